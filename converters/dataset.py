@@ -1,0 +1,114 @@
+"""Where scenarios come from: ``--data`` paths, the ``P4P_SUMO_DATA`` variable, the bundled set.
+
+Every command that reads scenarios resolves its inputs here, so the rules are the same
+everywhere:
+
+1. ``--data PATH...`` (files, directories, globs) when given;
+2. else the ``P4P_SUMO_DATA`` environment variable (paths separated by ``os.pathsep``);
+3. else the scenarios bundled in ``networks/scenarios/`` (a fresh install runs with no download).
+
+Lookups by scenario id go through the on-disk index (``converters.scenario_index``), so finding
+one scenario among thousands of files decodes only that record.
+"""
+
+from __future__ import annotations
+
+import difflib
+import glob
+import os
+from collections.abc import Iterable, Sequence
+from pathlib import Path
+
+from converters.errors import InputError
+from converters.scenario import Scenario
+from converters.scenario_index import IndexEntry, ScenarioIndex
+from converters.womd_reader import read_scenario_at
+
+DATA_ENV_VAR = "P4P_SUMO_DATA"
+REPO_ROOT = Path(__file__).resolve().parent.parent
+NETWORKS_DIR = REPO_ROOT / "networks"
+BUNDLED_SCENARIOS_DIR = NETWORKS_DIR / "scenarios"
+
+# Names that are TFRecord files; WOMD's are `*.tfrecord-00000-of-01000`, others `*.tfrecord`.
+_RECORD_PATTERNS = ("*.tfrecord*", "*.tfrec", "*.tfrecords")
+
+
+class DataError(InputError):
+    """Bad ``--data`` input or unknown scenario id: a one-line message for the user."""
+
+
+def default_data_args() -> list[str]:
+    """The data paths used when ``--data`` is not given."""
+    env = os.environ.get(DATA_ENV_VAR, "").strip()
+    if env:
+        return [p for p in env.split(os.pathsep) if p]
+    if not BUNDLED_SCENARIOS_DIR.is_dir():
+        raise DataError(
+            f"no --data given, ${DATA_ENV_VAR} is not set, and there are no bundled scenarios "
+            f"in {BUNDLED_SCENARIOS_DIR}: pass --data PATH"
+        )
+    return [str(BUNDLED_SCENARIOS_DIR)]
+
+
+def _files_in_dir(directory: Path) -> list[Path]:
+    found: set[Path] = set()
+    for pattern in _RECORD_PATTERNS:
+        found.update(p for p in directory.rglob(pattern) if p.is_file())
+    return sorted(found)
+
+
+def resolve_data_paths(data_args: Sequence[str] | None) -> list[Path]:
+    """Expand ``--data`` arguments (or the defaults) into a sorted list of record files."""
+    args = list(data_args) if data_args else default_data_args()
+    files: set[Path] = set()
+    for arg in args:
+        matches = sorted(glob.glob(os.path.expanduser(arg))) if glob.has_magic(arg) else [arg]
+        if not matches:
+            raise DataError(f"--data {arg}: no file matches this pattern")
+        for match in matches:
+            path = Path(os.path.expanduser(match))
+            if path.is_dir():
+                inside = _files_in_dir(path)
+                if not inside and not glob.has_magic(arg):
+                    raise DataError(f"--data {arg}: directory holds no TFRecord files (*.tfrecord*)")
+                files.update(p.resolve() for p in inside)
+            elif path.is_file():
+                files.add(path.resolve())
+            else:
+                source = "--data" if data_args else f"${DATA_ENV_VAR}"
+                raise DataError(f"{source} {arg}: no such file or directory")
+    if not files:
+        raise DataError(f"--data {' '.join(args)}: no TFRecord files found")
+    return sorted(files)
+
+
+def index_entries(data_args: Sequence[str] | None, skip_bad: bool = False, progress=None) -> list[IndexEntry]:
+    """Index summaries of every scenario under the data paths (cached on disk)."""
+    return ScenarioIndex().entries(resolve_data_paths(data_args), skip_bad=skip_bad, progress=progress)
+
+
+def find_entry(data_args: Sequence[str] | None, scenario_id: str) -> IndexEntry:
+    """The index entry of one scenario; DataError naming the closest known ids otherwise."""
+    files = resolve_data_paths(data_args)
+    index = ScenarioIndex()
+    entry = index.lookup(files, scenario_id)
+    if entry is not None:
+        return entry
+    known = index.scenario_ids(files)
+    close = difflib.get_close_matches(scenario_id, known, n=3, cutoff=0.3)
+    if not close:
+        close = sorted(known)[:3]
+    hint = f"; closest known ids: {', '.join(close)}" if close else ""
+    raise DataError(f"unknown scenario id {scenario_id!r} in {len(files)} data file(s){hint}")
+
+
+def load_scenario(data_args: Sequence[str] | None, scenario_id: str) -> Scenario:
+    """Decode one scenario by id from the data paths (or the defaults)."""
+    entry = find_entry(data_args, scenario_id)
+    return read_scenario_at(entry.file, entry.offset)
+
+
+def iter_all_scenarios(data_args: Sequence[str] | None, skip_bad: bool = False) -> Iterable[Scenario]:
+    """Decode every scenario under the data paths, in index order."""
+    for entry in index_entries(data_args, skip_bad=skip_bad):
+        yield read_scenario_at(entry.file, entry.offset)

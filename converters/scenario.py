@@ -1,0 +1,315 @@
+"""Typed in-memory WOMD scenario: tracks as arrays with an explicit state layout, plus the map.
+
+Why a layout of its own: arrays from WOMD, from SUMO and from a predictor all look like
+``(agents, steps, k)`` floats. Naming every column once here (``StateColumn``) means code says
+``states[..., StateColumn.HEADING]`` and never a bare ``7``, so they cannot be mixed up silently.
+
+Conventions (the project's, see ``shared/reference/p4p-spec.md``): SI units (m, m/s, rad);
+``x, y`` is the WOMD box *centre* in the scenario's own frame (offsets of thousands of metres are
+kept); heading is counter-clockwise from +x, normalised to [-pi, pi); 10 Hz steps.
+
+Invalid states never leak as positions: wherever ``valid`` is False every state column is NaN.
+"""
+
+from __future__ import annotations
+
+import enum
+from dataclasses import dataclass, field
+
+import numpy as np
+
+
+class StateColumn(enum.IntEnum):
+    """Column index of each quantity in ``Tracks.states[..., column]``."""
+
+    X = 0  # box centre x, m
+    Y = 1  # box centre y, m
+    Z = 2  # box centre z, m
+    LENGTH = 3  # box length along the heading, m
+    WIDTH = 4  # box width, m
+    HEIGHT = 5  # box height, m
+    HEADING = 6  # yaw, rad, counter-clockwise from +x, in [-pi, pi)
+    VX = 7  # velocity x, m/s
+    VY = 8  # velocity y, m/s
+
+
+STATE_DIM = len(StateColumn)
+
+
+class ObjectType(enum.IntEnum):
+    """WOMD ``Track.ObjectType``."""
+
+    UNSET = 0
+    VEHICLE = 1
+    PEDESTRIAN = 2
+    CYCLIST = 3
+    OTHER = 4
+
+
+class LaneType(enum.IntEnum):
+    """WOMD ``LaneCenter.LaneType``."""
+
+    UNDEFINED = 0
+    FREEWAY = 1
+    SURFACE_STREET = 2
+    BIKE_LANE = 3
+
+
+class RoadLineType(enum.IntEnum):
+    """WOMD ``RoadLine.RoadLineType`` (also the type of a lane boundary segment)."""
+
+    UNKNOWN = 0
+    BROKEN_SINGLE_WHITE = 1
+    SOLID_SINGLE_WHITE = 2
+    SOLID_DOUBLE_WHITE = 3
+    BROKEN_SINGLE_YELLOW = 4
+    BROKEN_DOUBLE_YELLOW = 5
+    SOLID_SINGLE_YELLOW = 6
+    SOLID_DOUBLE_YELLOW = 7
+    PASSING_DOUBLE_YELLOW = 8
+
+
+class RoadEdgeType(enum.IntEnum):
+    """WOMD ``RoadEdge.RoadEdgeType``."""
+
+    UNKNOWN = 0
+    BOUNDARY = 1
+    MEDIAN = 2
+
+
+class SignalState(enum.IntEnum):
+    """WOMD ``TrafficSignalLaneState.State``."""
+
+    UNKNOWN = 0
+    ARROW_STOP = 1
+    ARROW_CAUTION = 2
+    ARROW_GO = 3
+    STOP = 4
+    CAUTION = 5
+    GO = 6
+    FLASHING_STOP = 7
+    FLASHING_CAUTION = 8
+
+
+#: Signal states that mean "stop here" (spec: trivial traffic-light conflicts).
+STOP_SIGNAL_STATES = frozenset(
+    {SignalState.ARROW_STOP, SignalState.STOP, SignalState.FLASHING_STOP}
+)
+
+MPH_TO_MPS = 0.44704
+
+
+def normalize_angle(angle_rad: np.ndarray | float) -> np.ndarray:
+    """Wrap angles to [-pi, pi). Real WOMD headings range over about [-4.7, 10.2] rad."""
+    return np.mod(np.asarray(angle_rad, dtype=np.float64) + np.pi, 2.0 * np.pi) - np.pi
+
+
+@dataclass
+class Tracks:
+    """All agents of a scenario over all steps.
+
+    ``states`` is ``(num_tracks, num_steps, STATE_DIM)`` float64 in the ``StateColumn`` layout,
+    NaN wherever ``valid`` (``(num_tracks, num_steps)`` bool) is False.
+    """
+
+    ids: np.ndarray  # (A,) int64, WOMD track ids
+    object_types: np.ndarray  # (A,) int8, ObjectType values
+    states: np.ndarray  # (A, T, STATE_DIM) float64
+    valid: np.ndarray  # (A, T) bool
+
+    @property
+    def num_tracks(self) -> int:
+        return int(self.ids.shape[0])
+
+    @property
+    def num_steps(self) -> int:
+        return int(self.states.shape[1])
+
+    def column(self, col: StateColumn) -> np.ndarray:
+        """``(A, T)`` view of one state column."""
+        return self.states[..., col]
+
+    @property
+    def xy(self) -> np.ndarray:
+        """``(A, T, 2)`` box centres."""
+        return self.states[..., StateColumn.X : StateColumn.Y + 1]
+
+    @property
+    def heading(self) -> np.ndarray:
+        return self.states[..., StateColumn.HEADING]
+
+    @property
+    def speed_mps(self) -> np.ndarray:
+        """``(A, T)`` speed from the logged velocity (NaN where invalid)."""
+        return np.hypot(self.states[..., StateColumn.VX], self.states[..., StateColumn.VY])
+
+    def index_of(self, track_id: int) -> int:
+        """Index of the track with WOMD id ``track_id``; KeyError naming the id otherwise."""
+        hits = np.flatnonzero(self.ids == track_id)
+        if hits.size == 0:
+            raise KeyError(f"no track with id {track_id}")
+        return int(hits[0])
+
+    def validate(self) -> None:
+        """Raise ValueError when shapes or the NaN-where-invalid rule are broken."""
+        a, t = self.valid.shape
+        if self.ids.shape != (a,) or self.object_types.shape != (a,):
+            raise ValueError("tracks: ids/object_types must have one entry per track")
+        if self.states.shape != (a, t, STATE_DIM):
+            raise ValueError(f"tracks: states shape {self.states.shape} != {(a, t, STATE_DIM)}")
+        if self.states.dtype != np.float64 or self.valid.dtype != np.bool_:
+            raise ValueError("tracks: states must be float64 and valid bool")
+        if not np.all(np.isnan(self.states[~self.valid])):
+            raise ValueError("tracks: invalid states must be NaN")
+        if np.isnan(self.states[self.valid]).any():
+            raise ValueError("tracks: valid states must be finite")
+        h = self.heading[self.valid]
+        if h.size and (h.min() < -np.pi or h.max() >= np.pi):
+            raise ValueError("tracks: headings must lie in [-pi, pi)")
+
+
+@dataclass
+class BoundarySegment:
+    """Part of a lane (``lane_start_index..lane_end_index`` of its polyline) bounded by a line."""
+
+    lane_start_index: int
+    lane_end_index: int
+    boundary_feature_id: int
+    boundary_type: int  # RoadLineType
+
+
+@dataclass
+class LaneNeighbor:
+    """A lane beside this one over an index range of both polylines."""
+
+    feature_id: int
+    self_start_index: int
+    self_end_index: int
+    neighbor_start_index: int
+    neighbor_end_index: int
+    boundaries: list[BoundarySegment] = field(default_factory=list)
+
+
+@dataclass
+class Lane:
+    """A WOMD lane centre line. ``polyline`` is ``(N, 3)`` x, y, z in metres."""
+
+    id: int
+    polyline: np.ndarray
+    type: int  # LaneType
+    speed_limit_mps: float  # converted from WOMD mph; 0.0 where the record has none
+    interpolating: bool
+    entry_lanes: list[int] = field(default_factory=list)
+    exit_lanes: list[int] = field(default_factory=list)
+    left_neighbors: list[LaneNeighbor] = field(default_factory=list)
+    right_neighbors: list[LaneNeighbor] = field(default_factory=list)
+    left_boundaries: list[BoundarySegment] = field(default_factory=list)
+    right_boundaries: list[BoundarySegment] = field(default_factory=list)
+
+
+@dataclass
+class RoadLine:
+    id: int
+    type: int  # RoadLineType
+    polyline: np.ndarray  # (N, 3)
+
+
+@dataclass
+class RoadEdge:
+    id: int
+    type: int  # RoadEdgeType
+    polyline: np.ndarray  # (N, 3)
+
+
+@dataclass
+class StopSign:
+    id: int
+    lanes: list[int]  # ids of the lanes it controls
+    position: np.ndarray  # (3,)
+
+
+@dataclass
+class PolygonFeature:
+    """Crosswalk, speed bump or driveway: a closed polygon ``(N, 3)``."""
+
+    id: int
+    polygon: np.ndarray
+
+
+@dataclass
+class RoadMap:
+    """The static map, every feature keyed by its WOMD feature id."""
+
+    lanes: dict[int, Lane] = field(default_factory=dict)
+    road_lines: dict[int, RoadLine] = field(default_factory=dict)
+    road_edges: dict[int, RoadEdge] = field(default_factory=dict)
+    stop_signs: dict[int, StopSign] = field(default_factory=dict)
+    crosswalks: dict[int, PolygonFeature] = field(default_factory=dict)
+    speed_bumps: dict[int, PolygonFeature] = field(default_factory=dict)
+    driveways: dict[int, PolygonFeature] = field(default_factory=dict)
+
+
+@dataclass
+class TrafficSignals:
+    """Per-step signal states of the signal-controlled lanes.
+
+    ``states[t, j]`` is the ``SignalState`` of lane ``lane_ids[j]`` at step ``t``
+    (``SignalState.UNKNOWN`` where the record says nothing of that lane at that step);
+    ``stop_points[j]`` is the lane's stop point (x, y, z), NaN if never given.
+    """
+
+    lane_ids: np.ndarray  # (L,) int64
+    states: np.ndarray  # (T, L) int8
+    stop_points: np.ndarray  # (L, 3) float64
+
+    @property
+    def num_lanes(self) -> int:
+        return int(self.lane_ids.shape[0])
+
+    def state_of(self, lane_id: int, step: int) -> SignalState:
+        hits = np.flatnonzero(self.lane_ids == lane_id)
+        if hits.size == 0:
+            return SignalState.UNKNOWN
+        return SignalState(int(self.states[step, hits[0]]))
+
+    def validate(self, num_steps: int) -> None:
+        n = self.lane_ids.shape[0]
+        if self.states.shape != (num_steps, n) or self.stop_points.shape != (n, 3):
+            raise ValueError("signals: states must be (steps, lanes) and stop_points (lanes, 3)")
+
+
+@dataclass
+class Scenario:
+    """One WOMD scenario, decoded. ``tracks_to_predict`` are track *indices*,
+    ``objects_of_interest`` track *ids* (as in WOMD)."""
+
+    scenario_id: str
+    timestamps_seconds: np.ndarray  # (T,) float64
+    current_time_index: int
+    sdc_track_index: int
+    tracks: Tracks
+    objects_of_interest: list[int]
+    tracks_to_predict: list[int]
+    road_map: RoadMap
+    signals: TrafficSignals
+
+    @property
+    def num_steps(self) -> int:
+        return int(self.timestamps_seconds.shape[0])
+
+    def validate(self) -> None:
+        """Raise ValueError naming the scenario and the broken field."""
+        try:
+            self.tracks.validate()
+            if self.tracks.num_steps != self.num_steps:
+                raise ValueError("tracks and timestamps_seconds disagree on the number of steps")
+            self.signals.validate(self.num_steps)
+            if not 0 <= self.current_time_index < self.num_steps:
+                raise ValueError(f"current_time_index {self.current_time_index} out of range")
+            if not 0 <= self.sdc_track_index < self.tracks.num_tracks:
+                raise ValueError(f"sdc_track_index {self.sdc_track_index} out of range")
+            bad = [i for i in self.tracks_to_predict if not 0 <= i < self.tracks.num_tracks]
+            if bad:
+                raise ValueError(f"tracks_to_predict indices out of range: {bad}")
+        except ValueError as exc:
+            raise ValueError(f"scenario {self.scenario_id}: {exc}") from None

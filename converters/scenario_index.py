@@ -1,0 +1,223 @@
+"""On-disk scenario index: scenario id -> (file, byte offset) plus a summary per scenario.
+
+Why: WOMD comes as thousands of TFRecord files of hundreds of scenarios each. Finding one id by
+decoding everything would take minutes; with the index it is a few ``stat`` calls and one SQLite
+query. Each file is indexed once; its rows are invalidated when the file's size or modification
+time changes. The cache is one SQLite database (safe for several worker processes) at
+``$P4P_SUMO_CACHE/scenario-index.sqlite`` (default ``~/.cache/p4p-sumo``).
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import sqlite3
+from collections.abc import Callable, Sequence
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+from converters.tfrecord import RecordError, iter_records
+from converters.womd_reader import parse_scenario_proto
+
+CACHE_ENV_VAR = "P4P_SUMO_CACHE"
+_SCHEMA_VERSION = 1
+
+
+@dataclass(frozen=True)
+class IndexEntry:
+    """What ``p4p-sumo scenarios`` lists for one scenario (exactly these keys in ``--json``)."""
+
+    scenario_id: str
+    file: str
+    offset: int
+    num_tracks: int
+    num_lanes: int
+    has_signals: bool
+    objects_of_interest: list[int]
+
+    def to_json(self) -> dict:
+        return asdict(self)
+
+
+def default_cache_dir() -> Path:
+    env = os.environ.get(CACHE_ENV_VAR)
+    if env:
+        return Path(env)
+    base = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
+    return Path(base) / "p4p-sumo"
+
+
+def summarize_record(data: bytes, path: str, offset: int) -> IndexEntry:
+    """Index entry of one record (parses the protobuf; builds no arrays)."""
+    message = parse_scenario_proto(data, path, offset)
+    num_lanes = sum(1 for f in message.map_features if f.WhichOneof("feature_data") == "lane")
+    has_signals = any(len(d.lane_states) > 0 for d in message.dynamic_map_states)
+    return IndexEntry(
+        scenario_id=message.scenario_id,
+        file=path,
+        offset=offset,
+        num_tracks=len(message.tracks),
+        num_lanes=num_lanes,
+        has_signals=has_signals,
+        objects_of_interest=[int(i) for i in message.objects_of_interest],
+    )
+
+
+def index_file(path: str, skip_bad: bool = False) -> tuple[list[IndexEntry], list[RecordError]]:
+    """Summaries of every record of one file, and the bad records skipped (``skip_bad``)."""
+    errors: list[RecordError] = []
+    entries = []
+    for record in iter_records(path, skip_bad=skip_bad, errors=errors):
+        try:
+            entries.append(summarize_record(record.data, path, record.offset))
+        except RecordError as exc:
+            if not skip_bad:
+                raise
+            errors.append(exc)
+    return entries, errors
+
+
+class ScenarioIndex:
+    """The cached index. Methods take the list of record files to consider."""
+
+    def __init__(self, cache_dir: str | os.PathLike | None = None):
+        self.cache_dir = Path(cache_dir) if cache_dir else default_cache_dir()
+        self.db_path = self.cache_dir / "scenario-index.sqlite"
+
+    def _connect(self) -> sqlite3.Connection:
+        self.cache_dir.mkdir(parents=True, exist_ok=True)
+        con = sqlite3.connect(self.db_path, timeout=60)
+        con.execute("PRAGMA journal_mode=WAL")
+        version = con.execute("PRAGMA user_version").fetchone()[0]
+        if version != _SCHEMA_VERSION:
+            con.executescript(
+                """
+                DROP TABLE IF EXISTS files;
+                DROP TABLE IF EXISTS scenarios;
+                CREATE TABLE files (path TEXT PRIMARY KEY, size INTEGER, mtime_ns INTEGER,
+                                    errors TEXT);
+                CREATE TABLE scenarios (path TEXT, offset INTEGER, scenario_id TEXT,
+                                        num_tracks INTEGER, num_lanes INTEGER,
+                                        has_signals INTEGER, objects_of_interest TEXT,
+                                        PRIMARY KEY (path, offset));
+                CREATE INDEX scenarios_by_id ON scenarios (scenario_id);
+                """
+            )
+            con.execute(f"PRAGMA user_version={_SCHEMA_VERSION}")
+            con.commit()
+        return con
+
+    def refresh(
+        self,
+        files: Sequence[Path],
+        skip_bad: bool = False,
+        progress: Callable[[int, int], None] | None = None,
+    ) -> list[RecordError]:
+        """Index every file that is new or changed since it was indexed.
+
+        Returns the bad records of the given files (skipped with ``skip_bad``; without it the
+        first one is raised, also when it was found by an earlier, tolerant run).
+        """
+        con = self._connect()
+        try:
+            known = {
+                row[0]: (row[1], row[2], row[3])
+                for row in con.execute("SELECT path, size, mtime_ns, errors FROM files")
+            }
+            stale = []
+            problems: list[RecordError] = []
+            for f in files:
+                st = os.stat(f)
+                cached = known.get(str(f))
+                if cached is None or cached[0] != st.st_size or cached[1] != st.st_mtime_ns:
+                    stale.append((str(f), st))
+                elif cached[2]:
+                    problems.extend(RecordError(str(f), e["offset"], e["reason"]) for e in json.loads(cached[2]))
+            if problems and not skip_bad:
+                raise problems[0]
+            for done, (path, st) in enumerate(stale):
+                entries, errors = index_file(path, skip_bad=skip_bad)
+                problems.extend(errors)
+                with con:
+                    con.execute("DELETE FROM scenarios WHERE path = ?", (path,))
+                    con.executemany(
+                        "INSERT OR REPLACE INTO scenarios VALUES (?, ?, ?, ?, ?, ?, ?)",
+                        [
+                            (path, e.offset, e.scenario_id, e.num_tracks, e.num_lanes,
+                             int(e.has_signals), json.dumps(e.objects_of_interest))
+                            for e in entries
+                        ],
+                    )
+                    con.execute(
+                        "INSERT OR REPLACE INTO files VALUES (?, ?, ?, ?)",
+                        (path, st.st_size, st.st_mtime_ns,
+                         json.dumps([{"offset": e.offset, "reason": e.reason} for e in errors])
+                         if errors else None),
+                    )
+                if progress is not None:
+                    progress(done + 1, len(stale))
+            return problems
+        finally:
+            con.close()
+
+    @staticmethod
+    def _entry(row) -> IndexEntry:
+        return IndexEntry(
+            scenario_id=row[2],
+            file=row[0],
+            offset=row[1],
+            num_tracks=row[3],
+            num_lanes=row[4],
+            has_signals=bool(row[5]),
+            objects_of_interest=json.loads(row[6]),
+        )
+
+    def entries(
+        self,
+        files: Sequence[Path],
+        skip_bad: bool = False,
+        progress: Callable[[int, int], None] | None = None,
+    ) -> list[IndexEntry]:
+        """Every scenario of the given files, ordered by file then offset."""
+        self.refresh(files, skip_bad=skip_bad, progress=progress)
+        wanted = [str(f) for f in files]
+        con = self._connect()
+        try:
+            out = []
+            for path in wanted:
+                rows = con.execute(
+                    "SELECT * FROM scenarios WHERE path = ? ORDER BY offset", (path,)
+                ).fetchall()
+                out.extend(self._entry(r) for r in rows)
+            return out
+        finally:
+            con.close()
+
+    def lookup(self, files: Sequence[Path], scenario_id: str) -> IndexEntry | None:
+        """The entry of ``scenario_id`` among the given files, or None."""
+        self.refresh(files, skip_bad=True)
+        wanted = {str(f) for f in files}
+        con = self._connect()
+        try:
+            rows = con.execute(
+                "SELECT * FROM scenarios WHERE scenario_id = ? ORDER BY path, offset", (scenario_id,)
+            ).fetchall()
+        finally:
+            con.close()
+        for row in rows:
+            if row[0] in wanted:
+                return self._entry(row)
+        return None
+
+    def scenario_ids(self, files: Sequence[Path]) -> list[str]:
+        """Every scenario id among the given (already indexed) files."""
+        wanted = {str(f) for f in files}
+        con = self._connect()
+        try:
+            rows = con.execute("SELECT path, scenario_id FROM scenarios").fetchall()
+        finally:
+            con.close()
+        return sorted({sid for path, sid in rows if path in wanted})
+
+
+__all__ = ["IndexEntry", "ScenarioIndex", "index_file", "summarize_record"]

@@ -1,0 +1,192 @@
+"""TFRecord framing without TensorFlow: iterate, seek and write records, verifying both CRCs.
+
+Each record is ``uint64 length | uint32 masked_crc32c(length) | data | uint32 masked_crc32c(data)``
+(little endian). gzip-compressed files (some WOMD mirrors) are recognised by their magic bytes and
+read through ``gzip``; their offsets are offsets into the decompressed stream.
+
+Errors are ``RecordError``s whose message is one line naming the file and byte offset, so a
+command can print it as is.
+"""
+
+from __future__ import annotations
+
+import gzip
+import io
+import os
+import struct
+from collections.abc import Iterable, Iterator
+from dataclasses import dataclass
+
+import crc32c
+
+from converters.errors import InputError
+
+_HEADER = struct.Struct("<QI")
+_FOOTER = struct.Struct("<I")
+_GZIP_MAGIC = b"\x1f\x8b"
+# No WOMD record comes near this (a 20 s scenario is a few MB); a larger "length" is corruption.
+MAX_RECORD_BYTES = 1 << 30
+
+
+class RecordError(InputError):
+    """A record that cannot be read: corrupt, truncated, or not a Scenario."""
+
+    def __init__(self, path: str | os.PathLike, offset: int, reason: str):
+        self.path = os.fspath(path)
+        self.offset = offset
+        self.reason = reason
+        super().__init__(f"{self.path}: record at byte offset {offset}: {reason}")
+
+
+def masked_crc32c(data: bytes) -> int:
+    """TFRecord's masked CRC-32C."""
+    crc = crc32c.crc32c(data)
+    return (((crc >> 15) | (crc << 17)) + 0xA282EAD8) & 0xFFFFFFFF
+
+
+def is_gzip_file(path: str | os.PathLike) -> bool:
+    with open(path, "rb") as fh:
+        return fh.read(2) == _GZIP_MAGIC
+
+
+def _open(path: str | os.PathLike) -> io.BufferedIOBase:
+    if is_gzip_file(path):
+        return gzip.open(path, "rb")  # type: ignore[return-value]
+    return open(path, "rb")
+
+
+@dataclass(frozen=True)
+class Record:
+    offset: int  # byte offset of the record's header (in the decompressed stream for gzip)
+    data: bytes
+
+
+def _read_exact(fh: io.BufferedIOBase, n: int) -> bytes:
+    chunks = []
+    while n > 0:
+        chunk = fh.read(n)
+        if not chunk:
+            break
+        chunks.append(chunk)
+        n -= len(chunk)
+    return b"".join(chunks)
+
+
+def _read_at(fh: io.BufferedIOBase, path, offset: int) -> tuple[bytes, int] | None:
+    """Read the record whose header starts at ``offset`` (fh positioned there).
+
+    Returns (data, offset of the next record), or None at a clean end of file.
+    Raises RecordError.
+    """
+    header = _read_exact(fh, _HEADER.size)
+    if not header:
+        return None
+    if len(header) < _HEADER.size:
+        raise RecordError(path, offset, f"truncated header ({len(header)} of 12 bytes)")
+    length, length_crc = _HEADER.unpack(header)
+    if masked_crc32c(header[:8]) != length_crc:
+        raise RecordError(path, offset, "length CRC mismatch (corrupt record)")
+    if length > MAX_RECORD_BYTES:
+        raise RecordError(path, offset, f"implausible record length {length}")
+    data = _read_exact(fh, length)
+    footer = _read_exact(fh, _FOOTER.size)
+    if len(data) < length or len(footer) < _FOOTER.size:
+        raise RecordError(
+            path, offset, f"truncated record (needs {length + 16} bytes, file ends first)"
+        )
+    (data_crc,) = _FOOTER.unpack(footer)
+    if masked_crc32c(data) != data_crc:
+        raise RecordError(path, offset, "data CRC mismatch (corrupt record)")
+    return data, offset + _HEADER.size + length + _FOOTER.size
+
+
+def _resync(buf: bytes, start: int) -> int | None:
+    """First offset >= start in ``buf`` where a header with a valid length CRC begins."""
+    end = len(buf) - _HEADER.size
+    for pos in range(start, end + 1):
+        length, length_crc = _HEADER.unpack_from(buf, pos)
+        if length <= MAX_RECORD_BYTES and masked_crc32c(buf[pos : pos + 8]) == length_crc:
+            return pos
+    return None
+
+
+def iter_records(
+    path: str | os.PathLike,
+    skip_bad: bool = False,
+    errors: list[RecordError] | None = None,
+) -> Iterator[Record]:
+    """Yield every record of a TFRecord file (plain or gzip).
+
+    Without ``skip_bad`` the first bad record raises RecordError. With it, a record with a bad
+    data CRC is skipped, a bad header is resynchronised by scanning for the next valid header,
+    and a truncated tail ends the file; each problem is appended to ``errors`` if given.
+    """
+    if not skip_bad:
+        with _open(path) as fh:
+            offset = 0
+            while (item := _read_at(fh, path, offset)) is not None:
+                yield Record(offset, item[0])
+                offset = item[1]
+        return
+    # Tolerant mode works on the whole buffer so it can rescan after a bad header.
+    with _open(path) as fh:
+        buf = fh.read()
+    stream = io.BytesIO(buf)
+    offset = 0
+    while offset < len(buf):
+        stream.seek(offset)
+        try:
+            item = _read_at(stream, path, offset)
+        except RecordError as exc:
+            if errors is not None:
+                errors.append(exc)
+            if "data CRC" in exc.reason:
+                length = _HEADER.unpack_from(buf, offset)[0]
+                offset += _HEADER.size + length + _FOOTER.size
+                continue
+            if "truncated" in exc.reason:
+                return
+            found = _resync(buf, offset + 1)
+            if found is None:
+                return
+            offset = found
+            continue
+        if item is None:
+            return
+        yield Record(offset, item[0])
+        offset = item[1]
+
+
+def read_record_at(path: str | os.PathLike, offset: int) -> bytes:
+    """Read one record by byte offset (random access; gzip files decompress up to it)."""
+    with _open(path) as fh:
+        fh.seek(offset)
+        item = _read_at(fh, path, offset)
+        if item is None:
+            raise RecordError(path, offset, "offset is at or past the end of the file")
+        return item[0]
+
+
+def write_records(path: str | os.PathLike, records: Iterable[bytes], compress: bool = False) -> list[int]:
+    """Write records as a TFRecord file (gzip if ``compress``); return each record's offset.
+
+    gzip output uses mtime 0 so the same records give byte-identical files.
+    """
+    offsets = []
+    raw = open(path, "wb")
+    out = gzip.GzipFile(fileobj=raw, mode="wb", mtime=0) if compress else raw
+    try:
+        pos = 0
+        for data in records:
+            header = struct.pack("<Q", len(data))
+            out.write(header)
+            out.write(struct.pack("<I", masked_crc32c(header)))
+            out.write(data)
+            out.write(struct.pack("<I", masked_crc32c(data)))
+            offsets.append(pos)
+            pos += len(data) + 16
+    finally:
+        if compress:
+            out.close()
+        raw.close()
+    return offsets

@@ -1,0 +1,65 @@
+"""The ``p4p-sumo`` command line.
+
+Each subcommand lives in its own module with a ``register(subparsers)`` function that adds its
+parser and sets ``func`` (``args -> exit code``). Errors that are the user's input
+(``converters.errors.InputError``) print as one line with a non-zero exit code; anything else is a
+bug and keeps its traceback.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from collections.abc import Sequence
+
+from converters.errors import InputError
+from p4p_sumo import __version__
+
+# Modules that provide subcommands, in --help order. Each has register(subparsers).
+_COMMAND_MODULES = (
+    "p4p_sumo.commands.scenarios",
+    "converters.convert_command",
+)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="p4p-sumo",
+        description=(
+            "Closed-loop SUMO co-simulation for testing motion predictors by the conflicts they "
+            "reveal (P4P). Data: --data PATH, else $P4P_SUMO_DATA, else the bundled scenarios."
+        ),
+    )
+    parser.add_argument("--version", action="version", version=f"p4p-sumo {__version__}")
+    subparsers = parser.add_subparsers(dest="command", metavar="COMMAND")
+    import importlib
+
+    for name in _COMMAND_MODULES:
+        try:
+            module = importlib.import_module(name)
+        except ModuleNotFoundError as exc:
+            if exc.name != name:  # a real missing dependency, not a command still to come
+                raise
+            continue
+        module.register(subparsers)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    if not getattr(args, "func", None):
+        parser.print_help()
+        return 0
+    try:
+        return int(args.func(args) or 0)
+    except InputError as exc:
+        print(f"p4p-sumo: error: {exc}", file=sys.stderr)
+        return exc.exit_code
+    except KeyboardInterrupt:
+        print("p4p-sumo: interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

@@ -1,0 +1,1 @@
+"""Subcommands of ``p4p-sumo``; each module has ``register(subparsers)``."""
