@@ -174,7 +174,7 @@ def write_records(path: str | os.PathLike, records: Iterable[bytes], compress: b
     """
     offsets = []
     raw = open(path, "wb")
-    out = gzip.GzipFile(fileobj=raw, mode="wb", mtime=0) if compress else raw
+    out = gzip.GzipFile(filename="", fileobj=raw, mode="wb", mtime=0) if compress else raw
     try:
         pos = 0
         for data in records:
