@@ -19,6 +19,9 @@ from p4p_sumo import __version__
 _COMMAND_MODULES = (
     "p4p_sumo.commands.scenarios",
     "converters.convert_command",
+    "converters.synth_command",
+    "p4p_sumo.commands.run",
+    "p4p_sumo.commands.bench",
 )
 
 

@@ -1,0 +1,68 @@
+"""Planner constants as named presets (spec "Planner"), every one overridable.
+
+``paper`` reads the paper's text as SI units; ``intersim`` is what the released InterSim code
+effectively does (its constants are per frame). Override any field with
+``PlannerConfig.from_preset("paper", decel_mps2=1.0)`` or ``--planner-set decel_mps2=1.0``.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+from dataclasses import dataclass
+from pathlib import Path
+
+from converters.errors import InputError
+
+
+@dataclass(frozen=True)
+class PlannerConfig:
+    accel_mps2: float  # a_acc: towards the lane speed limit
+    decel_mps2: float  # a_dec: towards a lower limit, and for ordinary stops
+    emergency_decel_mps2: float  # a_emg
+    emergency_distance_m: float  # d_emg: a stop point closer than this is an emergency stop
+    stop_margin_m: float  # fixed margin before the cross point (paper: 2 m)
+    # InterSim's margin is 1.5 x half the other agent's length; when set, it replaces stop_margin_m.
+    stop_margin_half_length_factor: float | None = None
+    lookahead_s: float = 1.0  # Bezier join target: a lane point about 1 s ahead ...
+    min_lookahead_m: float = 10.0  # ... at least this far
+    route_search_m: float = 300.0  # how far the route search looks for the goal
+    goal_tolerance_m: float = 4.0  # a route "passes the goal" within this distance
+
+    def stop_margin_for(self, other_length_m: float) -> float:
+        if self.stop_margin_half_length_factor is not None:
+            return self.stop_margin_half_length_factor * 0.5 * other_length_m
+        return self.stop_margin_m
+
+    @classmethod
+    def from_preset(cls, name: str, **overrides) -> "PlannerConfig":
+        if name not in PRESETS:
+            raise InputError(f"--planner-preset {name}: unknown preset (known: {', '.join(PRESETS)})")
+        fields = {f.name for f in dataclasses.fields(cls)}
+        bad = sorted(set(overrides) - fields)
+        if bad:
+            raise InputError(f"planner option {bad[0]}: unknown (known: {', '.join(sorted(fields))})")
+        return dataclasses.replace(PRESETS[name], **overrides)
+
+    @classmethod
+    def from_file(cls, path: str | Path, preset: str = "paper") -> "PlannerConfig":
+        """A JSON object of overrides on top of ``preset``."""
+        try:
+            overrides = json.loads(Path(path).read_text())
+        except (OSError, json.JSONDecodeError) as exc:
+            raise InputError(f"planner config {path}: {exc}") from None
+        if not isinstance(overrides, dict):
+            raise InputError(f"planner config {path}: must hold a JSON object")
+        return cls.from_preset(preset, **overrides)
+
+
+PRESETS: dict[str, PlannerConfig] = {
+    "paper": PlannerConfig(
+        accel_mps2=0.3, decel_mps2=0.75, emergency_decel_mps2=1.5, emergency_distance_m=2.0,
+        stop_margin_m=2.0,
+    ),
+    "intersim": PlannerConfig(
+        accel_mps2=2.7, decel_mps2=7.5, emergency_decel_mps2=15.0, emergency_distance_m=4.0,
+        stop_margin_m=2.0, stop_margin_half_length_factor=1.5,
+    ),
+}

@@ -1,0 +1,187 @@
+"""The P4P planner (paper Sec. IV-A-2; spec "Planner").
+
+Route once (closest heading-compatible lane, the routes through connecting lanes, the shortest
+one passing the goal, else a seeded random one), then at every step:
+
+1. path: the route polyline from the ego's projection, joined by a cubic Bezier when the ego is
+   off the lane centre or not aligned with it;
+2. nominal plan: towards the lane speed limit at a_acc / a_dec (the "pre-defined trajectory",
+   made without regard to other agents; the P4P predictor and the metrics use it);
+3. revision: if any predicted sample collides with the nominal plan at the same future step
+   (exact oriented boxes, swept between steps), brake along the same path to stop a margin before
+   the earliest such point (emergency stop at a_emg when it is closer than d_emg).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from converters.errors import InputError
+from converters.scenario import StateColumn, normalize_angle
+from p4p_sumo.geometry import trajectories_overlap_same_time
+from p4p_sumo.sumo_lane_graph import SumoLaneGraph
+from p4p_sumo.planner.config import PlannerConfig
+from p4p_sumo.planner.path import Path, join_with_bezier
+from p4p_sumo.planner.speed import nominal_profile, stop_profile
+from p4p_sumo.predictors.base import Prediction
+from p4p_sumo.trajectory import HORIZON_STEPS, TRAJ_DIM, TrajColumn, trajectory_boxes
+
+# Off the lane by more than this (m or rad) and the path starts with a Bezier join.
+_JOIN_LATERAL_M = 0.3
+_JOIN_HEADING_RAD = 0.1
+
+
+class NoRouteError(InputError):
+    """The ego stands on no lane it could drive."""
+
+
+@dataclass(frozen=True)
+class PlanResult:
+    """One step's planning output (``TrajColumn`` layout, steps t+1..t+80)."""
+
+    nominal: np.ndarray  # (HORIZON_STEPS, TRAJ_DIM): without regard to others
+    plan: np.ndarray  # (HORIZON_STEPS, TRAJ_DIM): what the ego will do
+    revised: bool  # a predicted collision made the planner brake
+    emergency: bool
+    yielded_to: list[int] = field(default_factory=list)  # ids whose samples caused the revision
+    stop_s_m: float = float("nan")  # distance along the path to the stop point, when revised
+
+
+def _plan_along(path: Path, s_m: np.ndarray, speed_mps: np.ndarray) -> np.ndarray:
+    out = np.empty((s_m.shape[0], TRAJ_DIM))
+    xy = path.xy_at(s_m)
+    out[:, TrajColumn.X] = xy[:, 0]
+    out[:, TrajColumn.Y] = xy[:, 1]
+    # Heading of the path just ahead of each point (stable when the ego stands still).
+    out[:, TrajColumn.HEADING] = normalize_angle(path.heading_at(np.minimum(s_m + 0.05, path.length_m)))
+    out[:, TrajColumn.SPEED] = speed_mps
+    return out
+
+
+class P4PPlanner:
+    """The ego planner. ``start`` once with the ego's first state, then
+    ``nominal_plan`` and ``compute_planner_trajectory`` at every step."""
+
+    def __init__(self, lane_graph: SumoLaneGraph, config: PlannerConfig, ego_length_m: float, ego_width_m: float,
+                 goal_xy: np.ndarray, seed: int = 0):
+        self.graph = lane_graph
+        self.config = config
+        self.ego_length_m = float(ego_length_m)
+        self.ego_width_m = float(ego_width_m)
+        self.goal_xy = np.asarray(goal_xy, dtype=np.float64)
+        self.rng = np.random.default_rng(seed)
+        self.route: list[int] = []
+        self.route_path: Path | None = None
+        self.passes_goal = False
+        self._progress_s = 0.0
+        self._path: Path | None = None
+
+    # -- route -------------------------------------------------------------------------------
+    def start(self, ego_state: np.ndarray) -> list[str]:
+        """Choose the route from the ego's state; returns its SUMO edge ids."""
+        xy = ego_state[[StateColumn.X, StateColumn.Y]]
+        matches = self.graph.match(xy, float(ego_state[StateColumn.HEADING]), max_distance_m=4.0)
+        if not matches:
+            raise NoRouteError(
+                f"ego at ({xy[0]:.1f}, {xy[1]:.1f}): no heading-compatible lane within 4 m"
+            )
+        best: tuple[float, list[int]] | None = None
+        all_routes: list[list[int]] = []
+        first = matches[0]
+        for m in matches[:3]:
+            for route in self.graph.routes_from(m.lane, m.s_m, self.config.route_search_m):
+                path = Path.from_points(self.graph.route_polyline(route, m.s_m), 1.0)
+                all_routes.append(route)
+                s_goal, d_goal = path.project(self.goal_xy)
+                if d_goal <= self.config.goal_tolerance_m and (best is None or s_goal < best[0]):
+                    best = (s_goal, route)
+                    first = m
+        if best is not None:
+            self.route, self.passes_goal = best[1], True
+        else:
+            routes = self.graph.routes_from(first.lane, first.s_m, self.config.route_search_m)
+            self.route = routes[int(self.rng.integers(len(routes)))]
+        polyline = self.graph.route_polyline(self.route, first.s_m)
+        limits = self._limits_along(self.route, polyline)
+        self.route_path = Path.from_points(polyline, limits)
+        self._progress_s = 0.0
+        return self.graph.route_edges(self.route)
+
+    def _limits_along(self, route: list[int], polyline: np.ndarray) -> np.ndarray:
+        """Speed limit of each polyline vertex: that of the route lane nearest to it."""
+        limits = np.empty(len(polyline))
+        lane_pts = [(self.graph.shapes[lane], self.graph.speed_limit_mps[lane]) for lane in route]
+        for i, p in enumerate(polyline):
+            best = min(lane_pts, key=lambda lp: np.min(np.hypot(*(lp[0] - p).T)))
+            limits[i] = best[1]
+        # A lane without a limit (0) must not stop the ego: fall back to 13.4 m/s (30 mph).
+        limits[limits <= 0] = 13.4
+        return limits
+
+    # -- per step ----------------------------------------------------------------------------
+    def _current_path(self, ego_state: np.ndarray) -> Path:
+        assert self.route_path is not None, "start() first"
+        route = self.route_path
+        xy = ego_state[[StateColumn.X, StateColumn.Y]]
+        heading = float(ego_state[StateColumn.HEADING])
+        # Project within a window ahead of the last progress, so a route that passes near
+        # itself (a U-shaped turn) is never projected onto its later part.
+        window = route.sub_path(max(self._progress_s - 2.0, 0.0))
+        offset = max(self._progress_s - 2.0, 0.0)
+        s_local, lateral = window.project(xy)
+        s_now = offset + s_local
+        self._progress_s = max(self._progress_s, s_now)
+        lane_heading = float(route.heading_at(np.array(s_now)))
+        heading_err = abs(float(normalize_angle(heading - lane_heading)))
+        if lateral <= _JOIN_LATERAL_M and heading_err <= _JOIN_HEADING_RAD:
+            return route.sub_path(s_now)
+        speed = float(np.hypot(ego_state[StateColumn.VX], ego_state[StateColumn.VY]))
+        join_s = min(s_now + max(self.config.min_lookahead_m, speed * self.config.lookahead_s), route.length_m)
+        if join_s - s_now < 1.0:
+            return route.sub_path(s_now)
+        return join_with_bezier(xy, heading, route, join_s)
+
+    def nominal_plan(self, ego_state: np.ndarray) -> np.ndarray:
+        """The plan without regard to other agents, ``(HORIZON_STEPS, TRAJ_DIM)``."""
+        self._path = self._current_path(ego_state)
+        speed = float(np.hypot(ego_state[StateColumn.VX], ego_state[StateColumn.VY]))
+        s, v = nominal_profile(speed, self._path, self.config)
+        self._nominal_s = s
+        return _plan_along(self._path, s, v)
+
+    def compute_planner_trajectory(
+        self,
+        ego_state: np.ndarray,
+        nominal: np.ndarray,
+        prediction: Prediction,
+        agent_lengths_m: np.ndarray,
+        agent_widths_m: np.ndarray,
+    ) -> PlanResult:
+        """Revise ``nominal`` (from ``nominal_plan`` this step) against the predicted samples.
+
+        ``agent_lengths_m`` / ``agent_widths_m`` are ``(N,)``, aligned with ``prediction.agent_ids``.
+        """
+        assert self._path is not None, "nominal_plan() first"
+        n = prediction.agent_ids.shape[0]
+        if n == 0:
+            return PlanResult(nominal, nominal, False, False)
+        ego_boxes = trajectory_boxes(nominal, self.ego_length_m, self.ego_width_m)  # (H, 5)
+        sample_boxes = trajectory_boxes(prediction.samples, agent_lengths_m[:, None], agent_widths_m[:, None])
+        hit = trajectories_overlap_same_time(ego_boxes, sample_boxes, swept=True)  # (N, K)
+        if not hit.overlap.any():
+            return PlanResult(nominal, nominal, False, False)
+        first = np.where(hit.overlap, hit.first_step, HORIZON_STEPS)
+        # The earliest cross point over all colliding samples; margin per the other's length.
+        stop_points = []
+        for i, k in zip(*np.nonzero(hit.overlap)):
+            step = int(first[i, k])
+            margin = self.config.stop_margin_for(float(agent_lengths_m[i]))
+            stop_points.append((float(self._nominal_s[step]) - margin, int(prediction.agent_ids[i])))
+        stop_s = min(p[0] for p in stop_points)
+        yielded_to = sorted({aid for _, aid in stop_points})
+        speed = float(np.hypot(ego_state[StateColumn.VX], ego_state[StateColumn.VY]))
+        s, v, emergency = stop_profile(speed, stop_s, self.config)
+        plan = _plan_along(self._path, s, v)
+        return PlanResult(nominal, plan, True, emergency, yielded_to, stop_s)

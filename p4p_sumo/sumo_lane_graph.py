@@ -1,0 +1,154 @@
+"""The SUMO lane graph as arrays: lane shapes, lengths, speed limits and successor lanes.
+
+Why its own module: the planner (ego routes), the physics-based predictor (every successor route
+of an agent) and the reactive agents all ask the same two questions, "which lane is this box on,
+heading-compatible?" and "which lane sequences lead on from here for d metres?". Internal
+(junction) lanes are part of the graph, so a route is a chain of lanes a vehicle really drives,
+and the polyline of a route is the concatenation of its lanes' shapes (which the converter made
+the WOMD polylines).
+
+The net is read with sumolib once per run; the nearest-lane query uses a shapely STRtree.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import shapely
+import sumolib
+
+from converters.scenario import normalize_angle
+
+
+@dataclass(frozen=True)
+class LaneMatch:
+    """A box position projected on a lane: lane index, arc length ``s_m``, lateral distance."""
+
+    lane: int
+    s_m: float
+    distance_m: float
+    heading_error_rad: float
+
+
+class SumoLaneGraph:
+    """Lanes of a SUMO network, indexed 0..N-1 (``lane_ids[i]`` is the SUMO lane id)."""
+
+    def __init__(self, net: sumolib.net.Net):
+        lanes = [lane for edge in net.getEdges(withInternal=True) for lane in edge.getLanes()]
+        lanes.sort(key=lambda lane: lane.getID())  # a stable order: determinism
+        self.lane_ids: list[str] = [lane.getID() for lane in lanes]
+        self.index: dict[str, int] = {lid: i for i, lid in enumerate(self.lane_ids)}
+        self.edge_ids: list[str] = [lane.getEdge().getID() for lane in lanes]
+        self.is_internal = np.array([lane.getEdge().getFunction() == "internal" for lane in lanes])
+        self.speed_limit_mps = np.array([lane.getSpeed() for lane in lanes], dtype=np.float64)
+        self.shapes: list[np.ndarray] = [np.asarray(lane.getShape(), dtype=np.float64)[:, :2] for lane in lanes]
+        self.cum_length: list[np.ndarray] = []
+        for shape in self.shapes:
+            seg = np.hypot(*np.diff(shape, axis=0).T) if len(shape) > 1 else np.zeros(0)
+            self.cum_length.append(np.concatenate([[0.0], np.cumsum(seg)]))
+        self.length_m = np.array([c[-1] for c in self.cum_length])
+        self.successors: list[list[int]] = []
+        for lane in lanes:
+            nxt = []
+            for conn in lane.getOutgoing():
+                via = conn.getViaLaneID()
+                target = via if via else conn.getToLane().getID()
+                if target in self.index and self.index[target] not in nxt:
+                    nxt.append(self.index[target])
+            self.successors.append(sorted(nxt, key=lambda i: self.lane_ids[i]))
+        self._lines = [shapely.LineString(s) if len(s) > 1 else shapely.Point(s[0]) for s in self.shapes]
+        self._tree = shapely.STRtree(self._lines)
+
+    @classmethod
+    def from_net_file(cls, path: str | Path) -> "SumoLaneGraph":
+        return cls(sumolib.net.readNet(str(path), withInternal=True))
+
+    def __len__(self) -> int:
+        return len(self.lane_ids)
+
+    # -- positions on lanes ------------------------------------------------------------------
+    def heading_at(self, lane: int, s_m: float) -> float:
+        """Direction of lane ``lane`` at arc length ``s_m`` (rad, CCW from +x)."""
+        shape, cum = self.shapes[lane], self.cum_length[lane]
+        if len(shape) < 2:
+            return 0.0
+        k = int(np.clip(np.searchsorted(cum, s_m, side="right") - 1, 0, len(shape) - 2))
+        d = shape[k + 1] - shape[k]
+        return float(np.arctan2(d[1], d[0]))
+
+    def point_at(self, lane: int, s_m: float) -> np.ndarray:
+        shape, cum = self.shapes[lane], self.cum_length[lane]
+        return np.array([np.interp(s_m, cum, shape[:, 0]), np.interp(s_m, cum, shape[:, 1])])
+
+    def match(
+        self,
+        xy: np.ndarray,
+        heading_rad: float,
+        max_distance_m: float = 3.0,
+        max_heading_error_rad: float = np.pi / 3,
+        allow_internal: bool = True,
+    ) -> list[LaneMatch]:
+        """Heading-compatible lanes within ``max_distance_m`` of ``xy``, best first.
+
+        Ranked by lateral distance plus a heading penalty (2 m per rad), so on overlapping
+        junction lanes the one pointing the agent's way wins.
+        """
+        point = shapely.Point(float(xy[0]), float(xy[1]))
+        candidates = self._tree.query(point, predicate="dwithin", distance=max_distance_m)
+        out = []
+        for i in candidates.tolist():
+            if not allow_internal and self.is_internal[i]:
+                continue
+            line = self._lines[i]
+            s = float(line.project(point)) if isinstance(line, shapely.LineString) else 0.0
+            dist = float(line.distance(point))
+            err = abs(float(normalize_angle(heading_rad - self.heading_at(i, s))))
+            if err <= max_heading_error_rad:
+                out.append(LaneMatch(i, s, dist, err))
+        out.sort(key=lambda m: (m.distance_m + 2.0 * m.heading_error_rad, self.lane_ids[m.lane]))
+        return out
+
+    # -- routes ------------------------------------------------------------------------------
+    def routes_from(self, lane: int, s_m: float, distance_m: float, max_routes: int = 64) -> list[list[int]]:
+        """Every lane sequence starting on ``lane`` at ``s_m`` that covers ``distance_m``
+        (or ends at a dead end first), in a deterministic depth-first order."""
+        routes: list[list[int]] = []
+        stack = [([lane], self.length_m[lane] - s_m)]
+        while stack and len(routes) < max_routes:
+            route, covered = stack.pop()
+            nxt = self.successors[route[-1]]
+            if covered >= distance_m or not nxt:
+                routes.append(route)
+                continue
+            for succ in reversed(nxt):
+                if succ not in route:  # no loops
+                    stack.append((route + [succ], covered + self.length_m[succ]))
+        return routes
+
+    def route_polyline(self, route: list[int], start_s_m: float = 0.0) -> np.ndarray:
+        """``(M, 2)`` polyline of a lane chain, starting at ``start_s_m`` on its first lane."""
+        parts = []
+        first = self.shapes[route[0]]
+        cum = self.cum_length[route[0]]
+        k = int(np.searchsorted(cum, start_s_m, side="right"))
+        parts.append(np.vstack([self.point_at(route[0], start_s_m), first[k:]]))
+        for lane in route[1:]:
+            shape = self.shapes[lane]
+            if np.allclose(parts[-1][-1], shape[0], atol=1e-6):
+                shape = shape[1:]
+            parts.append(shape)
+        poly = np.vstack(parts)
+        keep = np.concatenate([[True], np.hypot(*np.diff(poly, axis=0).T) > 1e-6])
+        return poly[keep]
+
+    def route_edges(self, route: list[int]) -> list[str]:
+        """The normal (non-internal) edge ids of a lane chain, for ``vehicle.setRoute``."""
+        edges: list[str] = []
+        for lane in route:
+            if not self.is_internal[lane]:
+                edge = self.edge_ids[lane]
+                if not edges or edges[-1] != edge:
+                    edges.append(edge)
+        return edges

@@ -1,0 +1,50 @@
+"""Layouts of the arrays the closed loop passes around, named once (trajdata-style).
+
+- Observed states (history read back from SUMO, logged tracks) use the scenario layout
+  ``converters.scenario.StateColumn`` (x, y, z, length, width, height, heading, vx, vy).
+- Predicted samples and plans use ``TrajColumn`` (x, y, heading, speed): the box size is a
+  property of the agent, not of a time step.
+- Boxes for overlap checks are ``p4p_sumo.geometry.BoxColumn`` (x, y, heading, length, width);
+  ``trajectory_boxes`` turns a trajectory into boxes, ``geometry.boxes_from_states`` a state.
+"""
+
+from __future__ import annotations
+
+import enum
+
+import numpy as np
+
+STEP_S = 0.1  # simulation and WOMD step
+HISTORY_STEPS = 11  # 1.1 s of observed history (steps t-10..t)
+HORIZON_STEPS = 80  # 8 s predicted / planned
+NUM_SAMPLES = 6  # K ranked samples per agent; sample 0 is top-1
+
+
+class TrajColumn(enum.IntEnum):
+    """Column of a predicted sample or plan ``(..., steps, TRAJ_DIM)``."""
+
+    X = 0  # box centre x, m
+    Y = 1  # box centre y, m
+    HEADING = 2  # rad, CCW from +x, [-pi, pi)
+    SPEED = 3  # m/s along the heading
+
+
+TRAJ_DIM = len(TrajColumn)
+
+
+def trajectory_boxes(traj: np.ndarray, length_m: np.ndarray | float, width_m: np.ndarray | float) -> np.ndarray:
+    """``(..., T, TRAJ_DIM)`` trajectories -> ``(..., T, 5)`` boxes (x, y, heading, length, width).
+
+    ``length_m`` / ``width_m`` broadcast against the leading dimensions (one per trajectory).
+    """
+    per_step = traj.shape[:-1]  # (..., T)
+
+    def per_step_value(v):
+        v = np.asarray(v, dtype=np.float64)
+        return np.broadcast_to(v[..., None] if v.ndim else v, per_step)
+
+    length, width = per_step_value(length_m), per_step_value(width_m)
+    return np.stack(
+        [traj[..., TrajColumn.X], traj[..., TrajColumn.Y], traj[..., TrajColumn.HEADING], length, width], axis=-1
+    )
+

@@ -1,0 +1,37 @@
+"""Small SUMO networks the tests build with the real netconvert (no WOMD conversion involved),
+for testing the lane graph and the planner on their own."""
+
+from __future__ import annotations
+
+import subprocess
+from pathlib import Path
+
+import sumolib
+
+_NODES = """<nodes>
+  <node id="C" x="1000" y="2000" type="priority"/>
+  <node id="N" x="1000" y="2100"/><node id="S" x="1000" y="1900"/>
+  <node id="E" x="1100" y="2000"/><node id="W" x="900" y="2000"/>
+</nodes>
+"""
+_EDGES = """<edges>
+  <edge id="WC" from="W" to="C" numLanes="1" speed="10.0"/><edge id="CW" from="C" to="W" numLanes="1" speed="10.0"/>
+  <edge id="EC" from="E" to="C" numLanes="1" speed="10.0"/><edge id="CE" from="C" to="E" numLanes="1" speed="10.0"/>
+  <edge id="NC" from="N" to="C" numLanes="1" speed="10.0"/><edge id="CN" from="C" to="N" numLanes="1" speed="10.0"/>
+  <edge id="SC" from="S" to="C" numLanes="1" speed="10.0"/><edge id="CS" from="C" to="S" numLanes="1" speed="10.0"/>
+</edges>
+"""
+
+
+def build_cross_net(directory: Path) -> Path:
+    """A 4-way priority junction at (1000, 2000) with 100 m one-lane arms, 10 m/s limits."""
+    directory.mkdir(parents=True, exist_ok=True)
+    (directory / "x.nod.xml").write_text(_NODES)
+    (directory / "x.edg.xml").write_text(_EDGES)
+    net = directory / "x.net.xml"
+    subprocess.run(
+        [sumolib.checkBinary("netconvert"), "-n", str(directory / "x.nod.xml"), "-e", str(directory / "x.edg.xml"),
+         "-o", str(net), "--no-turnarounds", "true", "--offset.disable-normalization", "true", "--no-warnings", "true"],
+        check=True, capture_output=True,
+    )
+    return net

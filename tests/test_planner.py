@@ -1,0 +1,152 @@
+"""The P4P planner on a real netconvert network: route choice, nominal plan, revision."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from converters.scenario import STATE_DIM, StateColumn
+from p4p_sumo.sumo_lane_graph import SumoLaneGraph
+from p4p_sumo.planner.config import PRESETS, PlannerConfig
+from p4p_sumo.planner.p4p_planner import NoRouteError, P4PPlanner
+from p4p_sumo.planner.path import Path, cubic_bezier
+from p4p_sumo.planner.speed import nominal_profile, stop_profile
+from p4p_sumo.predictors.base import Prediction
+from p4p_sumo.trajectory import HORIZON_STEPS, NUM_SAMPLES, TRAJ_DIM, TrajColumn
+from tests.sumo_nets import build_cross_net
+
+
+@pytest.fixture(scope="module")
+def graph(tmp_path_factory):
+    return SumoLaneGraph.from_net_file(build_cross_net(tmp_path_factory.mktemp("net")))
+
+
+def ego_state(x, y, heading, speed):
+    s = np.zeros(STATE_DIM)
+    s[StateColumn.X], s[StateColumn.Y], s[StateColumn.HEADING] = x, y, heading
+    s[StateColumn.VX], s[StateColumn.VY] = speed * np.cos(heading), speed * np.sin(heading)
+    s[StateColumn.LENGTH], s[StateColumn.WIDTH] = 4.5, 2.0
+    return s
+
+
+def test_lane_graph_successors_go_through_internal_lanes(graph):
+    wc = graph.index["WC_0"]
+    assert all(graph.is_internal[i] for i in graph.successors[wc])
+    targets = {graph.lane_ids[graph.successors[i][0]] for i in graph.successors[wc]}
+    assert targets == {"CN_0", "CE_0", "CS_0"}
+    routes = graph.routes_from(wc, 0.0, 150.0)
+    assert {tuple(graph.route_edges(r)) for r in routes} == {("WC", "CN"), ("WC", "CE"), ("WC", "CS")}
+
+
+def test_lane_match_is_heading_compatible(graph):
+    # Both directions of the west arm are near y=2000; heading picks the eastbound lane.
+    east = graph.match(np.array([950.0, 1998.4]), 0.0)
+    west = graph.match(np.array([950.0, 2001.6]), np.pi)
+    assert graph.lane_ids[east[0].lane] == "WC_0" and graph.lane_ids[west[0].lane] == "CW_0"
+
+
+@pytest.mark.parametrize("goal, edges", [((1000.0 - 1.6, 2080.0), ["WC", "CN"]), ((1000.0 + 1.6, 1920.0), ["WC", "CS"])])
+def test_route_passes_the_goal(graph, goal, edges):
+    planner = P4PPlanner(graph, PRESETS["paper"], 4.5, 2.0, np.array(goal), seed=0)
+    assert planner.start(ego_state(920.0, 1998.4, 0.0, 8.0)) == edges
+    assert planner.passes_goal
+
+
+def test_route_without_goal_is_seeded_random(graph):
+    picks = set()
+    for seed in range(6):
+        p = P4PPlanner(graph, PRESETS["paper"], 4.5, 2.0, np.array([0.0, 0.0]), seed=seed)
+        picks.add(tuple(p.start(ego_state(920.0, 1998.4, 0.0, 8.0))))
+        again = P4PPlanner(graph, PRESETS["paper"], 4.5, 2.0, np.array([0.0, 0.0]), seed=seed)
+        assert tuple(again.start(ego_state(920.0, 1998.4, 0.0, 8.0))) in picks
+    assert len(picks) >= 2
+
+
+def test_no_lane_is_a_clear_error(graph):
+    planner = P4PPlanner(graph, PRESETS["paper"], 4.5, 2.0, np.array([0.0, 0.0]))
+    with pytest.raises(NoRouteError, match="no heading-compatible lane"):
+        planner.start(ego_state(500.0, 500.0, 0.0, 5.0))
+
+
+def test_nominal_profile_accelerates_and_stops_at_the_end():
+    cfg = PRESETS["paper"]
+    path = Path.from_points(np.array([[0.0, 0.0], [200.0, 0.0]]), 10.0)
+    s, v = nominal_profile(5.0, path, cfg)
+    assert v[0] == pytest.approx(5.03) and v[-1] == pytest.approx(5.0 + 0.3 * 8.0)
+    short = Path.from_points(np.array([[0.0, 0.0], [10.0, 0.0]]), 10.0)
+    s, v = nominal_profile(5.0, short, cfg)
+    assert s.max() <= 10.0 + 1e-9 and v[-1] < 0.5
+
+
+def test_stop_profile_stops_before_the_point():
+    cfg = PRESETS["paper"]
+    s, v, emergency = stop_profile(5.0, 30.0, cfg, steps=120)
+    assert not emergency and s[-1] <= 30.0 + 1e-9 and s[-1] > 29.0 and v[-1] == 0.0
+    assert v[0] == 5.0  # holds its speed until the braking point ...
+    assert np.all(np.diff(v) >= -cfg.decel_mps2 * 0.1 - 1e-9)  # ... then brakes at a_dec
+    s, v, emergency = stop_profile(5.0, 1.0, cfg)
+    assert emergency
+    assert np.all(np.diff(v) >= -cfg.emergency_decel_mps2 * 0.1 - 1e-9)  # never harder than a_emg
+
+
+def test_bezier_endpoints_and_tangents():
+    p1, p2, p3, p4 = (np.array(p, float) for p in ([0, 0], [3, 0], [7, 2], [10, 2]))
+    pts = cubic_bezier(p1, p2, p3, p4)
+    assert np.allclose(pts[0], p1) and np.allclose(pts[-1], p4)
+    d0 = pts[1] - pts[0]
+    assert abs(np.arctan2(d0[1], d0[0])) < 0.1
+
+
+def _prediction_standing_at(x, y, heading=np.pi / 2, length=4.5):
+    samples = np.zeros((1, NUM_SAMPLES, HORIZON_STEPS, TRAJ_DIM))
+    samples[..., TrajColumn.X], samples[..., TrajColumn.Y], samples[..., TrajColumn.HEADING] = x, y, heading
+    probs = np.full((1, NUM_SAMPLES), 1.0 / NUM_SAMPLES)
+    return Prediction(np.array([77]), samples, probs), np.array([length]), np.array([2.0])
+
+
+def test_planner_yields_to_a_predicted_collision(graph):
+    cfg = PlannerConfig.from_preset("intersim")  # strong brakes: a clean stop
+    planner = P4PPlanner(graph, cfg, 4.5, 2.0, np.array([1100.0, 1998.4]))
+    state = ego_state(920.0, 1998.4, 0.0, 8.0)
+    planner.start(state)
+    nominal = planner.nominal_plan(state)
+    assert nominal[-1, TrajColumn.X] > 980.0  # the nominal plan drives on through x = 960
+    pred, lengths, widths = _prediction_standing_at(960.0, 1998.4)
+    result = planner.compute_planner_trajectory(state, nominal, pred, lengths, widths)
+    assert result.revised and result.yielded_to == [77]
+    front = result.plan[:, TrajColumn.X] + 2.25
+    margin = cfg.stop_margin_for(4.5)
+    assert front.max() <= 960.0 - 1.0 + 1e-6  # the other box's near side is at x = 959
+    assert front.max() >= 959.0 - margin - 2.5  # and it stops near the margin, not far before
+    assert result.plan[-1, TrajColumn.SPEED] == 0.0
+
+
+def test_planner_keeps_nominal_without_conflict(graph):
+    planner = P4PPlanner(graph, PRESETS["paper"], 4.5, 2.0, np.array([1100.0, 1998.4]))
+    state = ego_state(920.0, 1998.4, 0.0, 8.0)
+    planner.start(state)
+    nominal = planner.nominal_plan(state)
+    pred, lengths, widths = _prediction_standing_at(960.0, 2030.0)
+    result = planner.compute_planner_trajectory(state, nominal, pred, lengths, widths)
+    assert not result.revised and np.array_equal(result.plan, nominal)
+
+
+def test_bezier_join_when_off_the_lane(graph):
+    planner = P4PPlanner(graph, PRESETS["paper"], 4.5, 2.0, np.array([1100.0, 1998.4]))
+    planner.start(ego_state(920.0, 1998.4, 0.0, 8.0))
+    off = ego_state(925.0, 1997.0, 0.15, 8.0)  # 1.4 m right of the lane, turned left
+    plan = planner.nominal_plan(off)
+    ys = plan[:, TrajColumn.Y]
+    assert abs(ys[-1] - 1998.4) < 0.05  # back on the lane centre
+    assert np.all(np.abs(np.diff(plan[:, TrajColumn.HEADING])) < 0.1)  # smooth, no kink
+
+
+def test_config_overrides_and_errors(tmp_path):
+    assert PlannerConfig.from_preset("paper", decel_mps2=2.0).decel_mps2 == 2.0
+    with pytest.raises(Exception, match="unknown preset"):
+        PlannerConfig.from_preset("fast")
+    with pytest.raises(Exception, match="planner option nope"):
+        PlannerConfig.from_preset("paper", nope=1)
+    f = tmp_path / "p.json"
+    f.write_text('{"accel_mps2": 1.0}')
+    assert PlannerConfig.from_file(f, "intersim").accel_mps2 == 1.0

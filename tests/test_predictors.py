@@ -1,0 +1,80 @@
+"""Built-in predictors and loading a user's predictor by module path."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from converters.scenario import STATE_DIM, ObjectType, StateColumn
+from p4p_sumo.predictors import PREDICTORS, PredictionInput, PredictorContext, load_predictor
+from p4p_sumo.predictors.constant_velocity import SPEED_MULTIPLIERS
+from p4p_sumo.trajectory import HISTORY_STEPS, HORIZON_STEPS, TrajColumn
+
+
+def observation(num_agents=3, ego_index=0):
+    history = np.zeros((num_agents, HISTORY_STEPS, STATE_DIM))
+    for a in range(num_agents):
+        history[a, :, StateColumn.X] = 100.0 * a + np.arange(HISTORY_STEPS) * 0.5
+        history[a, :, StateColumn.Y] = -50.0
+        history[a, :, StateColumn.VX] = 5.0
+        history[a, :, StateColumn.VY] = 0.0
+        history[a, :, StateColumn.HEADING] = 0.0
+        history[a, :, StateColumn.LENGTH] = 4.0
+    valid = np.ones((num_agents, HISTORY_STEPS), dtype=bool)
+    valid[2, -1] = False  # agent 2 left: not predicted
+    history[2, -1] = np.nan
+    return PredictionInput(
+        step=20, agent_ids=np.array([10, 11, 12]), object_types=np.full(num_agents, ObjectType.VEHICLE, dtype=np.int8),
+        history=history, history_valid=valid, ego_index=ego_index,
+    )
+
+
+def test_constant_velocity_samples():
+    obs = observation()
+    obs.validate()
+    pred = load_predictor("cv").compute_predicted_trajectories(obs)
+    pred.validate()
+    assert pred.agent_ids.tolist() == [11]  # not the ego, not the agent that is gone
+    x0 = obs.history[1, -1, StateColumn.X]
+    # Sample k after 8 s: x0 + 5 m/s * multiplier_k * 8 s.
+    assert np.allclose(pred.samples[0, :, -1, TrajColumn.X], x0 + 5.0 * SPEED_MULTIPLIERS * 8.0)
+    assert np.allclose(pred.samples[0, 0, :, TrajColumn.Y], -50.0)
+    assert np.allclose(pred.samples[0, :, 0, TrajColumn.SPEED], 5.0 * SPEED_MULTIPLIERS)
+    assert pred.probabilities[0, 0] == pred.probabilities[0].max()
+    assert np.isnan(pred.yield_probability).all()
+
+
+def test_unknown_predictor_lists_the_known_ones():
+    with pytest.raises(Exception, match="unknown predictor.*cv"):
+        load_predictor("magic")
+    with pytest.raises(Exception, match="cannot import"):
+        load_predictor("no_such_module_xyz:Thing")
+    with pytest.raises(Exception, match="has no Nope"):
+        load_predictor("p4p_sumo.predictors.constant_velocity:Nope")
+
+
+def test_user_predictor_by_module_path():
+    pred = load_predictor("p4p_sumo.predictors.constant_velocity:ConstantVelocityPredictor")
+    assert pred.name == "cv"
+
+
+def test_log_oracle_returns_the_logged_future():
+    from tests.womd_builders import make_scenario_proto
+    from converters.womd_reader import decode_scenario
+
+    scenario = decode_scenario(make_scenario_proto(invalid_steps=(25,)).SerializeToString())
+    tracks = scenario.tracks
+    step = 20
+    hist = tracks.states[:, step - 10 : step + 1]
+    obs = PredictionInput(step, tracks.ids, tracks.object_types, np.nan_to_num(hist), tracks.valid[:, step - 10 : step + 1], ego_index=2)
+    oracle = PREDICTORS["log"]()
+    assert oracle.is_oracle
+    oracle.initialize(PredictorContext(scenario, lane_graph=None, seed=0))
+    pred = oracle.compute_predicted_trajectories(obs)
+    pred.validate()
+    assert pred.agent_ids.tolist() == [100, 101]
+    h = 3  # step 24
+    assert pred.samples[0, 0, h, TrajColumn.X] == tracks.states[0, step + 1 + h, StateColumn.X]
+    # Step 25 is invalid in the log: the previous state is held.
+    assert pred.samples[0, 0, 4, TrajColumn.X] == pred.samples[0, 0, 3, TrajColumn.X]
+    assert pred.samples.shape[2] == HORIZON_STEPS and np.isfinite(pred.samples).all()
