@@ -78,3 +78,46 @@ def test_log_oracle_returns_the_logged_future():
     # Step 25 is invalid in the log: the previous state is held.
     assert pred.samples[0, 0, 4, TrajColumn.X] == pred.samples[0, 0, 3, TrajColumn.X]
     assert pred.samples.shape[2] == HORIZON_STEPS and np.isfinite(pred.samples).all()
+
+
+def test_physics_predictor_follows_every_lane_route(tmp_path):
+    from p4p_sumo.sumo_lane_graph import SumoLaneGraph
+    from tests.sumo_nets import build_cross_net
+
+    graph = SumoLaneGraph.from_net_file(build_cross_net(tmp_path))
+    obs = observation()
+    history = obs.history.copy()
+    # Agent 1: eastbound on WC towards the junction at (1000, 2000), 8 m/s, lane centre y=1998.4.
+    history[1, :, StateColumn.X] = 960.0 + 0.8 * np.arange(HISTORY_STEPS) - 8.0
+    history[1, :, StateColumn.Y] = 1998.4
+    history[1, :, StateColumn.VX], history[1, :, StateColumn.VY] = 8.0, 0.0
+    # Agent 0 (not the ego here): a parked car.
+    history[0, :, StateColumn.VX] = 0.0
+    types = obs.object_types.copy()
+    obs = PredictionInput(20, obs.agent_ids, types, history, obs.history_valid, ego_index=2)
+    predictor = load_predictor("p4p-norelation")
+    predictor.initialize(PredictorContext(scenario=None, lane_graph=graph, seed=0))
+    pred = predictor.compute_predicted_trajectories(obs)
+    pred.validate()
+    assert pred.agent_ids.tolist() == [10, 11]
+    parked = pred.samples[0]
+    assert np.allclose(parked[..., TrajColumn.X], history[0, -1, StateColumn.X])
+    ends = pred.samples[1, :, -1, :2]
+    # Left (north), straight (east) and right (south) are all among the samples ...
+    assert (ends[:, 1] > 2010).any() and (ends[:, 1] < 1990).any() and (np.abs(ends[:, 1] - 1998.4) < 0.5).any()
+    # ... the top-1 goes straight on (the agent's heading and zero yaw rate), at constant speed.
+    assert abs(ends[0, 1] - 1998.4) < 0.5 and ends[0, 0] == pytest.approx(history[1, -1, StateColumn.X] + 64.0, abs=0.5)
+
+
+def test_physics_predictor_pedestrian_headings():
+    obs = observation()
+    types = np.full(3, ObjectType.PEDESTRIAN, dtype=np.int8)
+    history = obs.history.copy()
+    history[:, :, StateColumn.VX] = 1.5
+    obs = PredictionInput(20, obs.agent_ids, types, history, obs.history_valid, ego_index=0)
+    predictor = load_predictor("p4p-norelation")
+    predictor.initialize(PredictorContext(scenario=None, lane_graph=None, seed=0))
+    pred = predictor.compute_predicted_trajectories(obs)
+    headings = np.degrees(pred.samples[0, :, 0, TrajColumn.HEADING])
+    assert np.allclose(sorted(headings[:5]), [-20, -10, 0, 10, 20])
+    assert pred.samples[0, 5, 0, TrajColumn.SPEED] == pytest.approx(0.75)

@@ -8,11 +8,13 @@ from converters.errors import InputError
 from p4p_sumo.predictors.base import Prediction, PredictionInput, Predictor, PredictorContext
 from p4p_sumo.predictors.constant_velocity import ConstantVelocityPredictor
 from p4p_sumo.predictors.log_oracle import LogOraclePredictor
+from p4p_sumo.predictors.physics import PhysicsPredictor
 
 #: Built-in predictors by command-line name.
 PREDICTORS: dict[str, type[Predictor]] = {
     ConstantVelocityPredictor.name: ConstantVelocityPredictor,
     LogOraclePredictor.name: LogOraclePredictor,
+    PhysicsPredictor.name: PhysicsPredictor,
 }
 
 

@@ -1,0 +1,291 @@
+"""One closed-loop run: libsumo world, P4P planner for the ego, a predictor, an agent policy.
+
+Time line (spec): history steps 0..10 come from the log; the loop runs steps 11..90, or until
+the first ego collision. At each step t the predictor and planner see the states up to t-1 as
+read back from SUMO; the ego moves to the first state of its plan, the agent policy moves every
+other agent, the signals take the WOMD states of step t, and SUMO makes one step. The states
+read back after the step are step t of the run.
+
+Every call into the predictor, planner, agent policy and SUMO is timed here (nuPlan-style), not
+in the components.
+"""
+
+from __future__ import annotations
+
+import time
+from collections import defaultdict
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from converters.scenario import STATE_DIM, Scenario, StateColumn
+from p4p_sumo import metrics as metric_lib
+from p4p_sumo.agents import AgentPolicyContext, load_agent_policy
+from p4p_sumo.ego import choose_ego
+from p4p_sumo.geometry import BoxColumn, boxes_from_states, boxes_overlap
+from p4p_sumo.network_inputs import ScenarioNetwork
+from p4p_sumo.planner.config import PlannerConfig
+from p4p_sumo.planner.p4p_planner import P4PPlanner
+from p4p_sumo.predictors import PredictionInput, PredictorContext, load_predictor
+from p4p_sumo.sumo_lane_graph import SumoLaneGraph
+from p4p_sumo.sumo_world import AgentSpec, SumoWorld
+from p4p_sumo.trajectory import HISTORY_STEPS, HORIZON_STEPS, TrajColumn, trajectory_boxes
+
+TIMING_KEYS = ("sumo", "predict", "plan", "agents", "total")
+
+
+@dataclass(frozen=True)
+class RunOptions:
+    predictor: str = "cv"
+    agents: str = "log"
+    ego_track_id: int | None = None
+    planner: PlannerConfig = field(default_factory=lambda: PlannerConfig.from_preset("paper"))
+    planner_preset: str = "paper"
+    seed: int = 0
+    fcd_file: Path | None = None
+    #: Stop after this many closed-loop steps (tests, benchmarks); None = to the end of the log.
+    max_steps: int | None = None
+
+
+@dataclass
+class RunOutput:
+    """What a run produces: the JSON summary, the metric input, and the per-step log."""
+
+    result: dict
+    scenario_log: metric_lib.ScenarioLog
+    step_log: list[dict]
+    realised_states: np.ndarray  # (A, T, STATE_DIM), the run's trajectories (log up to step 10)
+    realised_valid: np.ndarray  # (A, T)
+
+
+def _state_from_plan(row: np.ndarray, length_m: float, width_m: float) -> np.ndarray:
+    state = np.zeros(STATE_DIM)
+    state[StateColumn.X] = row[TrajColumn.X]
+    state[StateColumn.Y] = row[TrajColumn.Y]
+    state[StateColumn.HEADING] = row[TrajColumn.HEADING]
+    state[StateColumn.VX] = row[TrajColumn.SPEED] * np.cos(row[TrajColumn.HEADING])
+    state[StateColumn.VY] = row[TrajColumn.SPEED] * np.sin(row[TrajColumn.HEADING])
+    state[StateColumn.LENGTH] = length_m
+    state[StateColumn.WIDTH] = width_m
+    return state
+
+
+def agent_sizes(scenario: Scenario) -> tuple[np.ndarray, np.ndarray]:
+    """Per-track box size: the median of its valid logged sizes (WOMD sizes jitter per step)."""
+    tracks = scenario.tracks
+    length = np.nanmedian(np.where(tracks.valid, tracks.states[..., StateColumn.LENGTH], np.nan), axis=1)
+    width = np.nanmedian(np.where(tracks.valid, tracks.states[..., StateColumn.WIDTH], np.nan), axis=1)
+    return np.nan_to_num(length, nan=4.5), np.nan_to_num(width, nan=2.0)
+
+
+def _near_plan(plan_boxes: np.ndarray, sample_boxes: np.ndarray) -> np.ndarray:
+    """``(N,)`` agents whose samples' bounding box comes within reach of the plan's: only those
+    can overlap it, so only those need keeping in the step record (memory, not results)."""
+    reach = 0.5 * np.hypot(plan_boxes[:, BoxColumn.LENGTH], plan_boxes[:, BoxColumn.WIDTH]).max()
+    lo = plan_boxes[:, :2].min(axis=0) - reach
+    hi = plan_boxes[:, :2].max(axis=0) + reach
+    s_reach = 0.5 * np.hypot(sample_boxes[..., BoxColumn.LENGTH], sample_boxes[..., BoxColumn.WIDTH]).max(axis=(1, 2))
+    s_lo = sample_boxes[..., :2].min(axis=(1, 2)) - s_reach[:, None]
+    s_hi = sample_boxes[..., :2].max(axis=(1, 2)) + s_reach[:, None]
+    return np.all((s_lo <= hi) & (s_hi >= lo), axis=1)
+
+
+def run_closed_loop(scenario: Scenario, network: ScenarioNetwork, options: RunOptions) -> RunOutput:
+    """Run one scenario in closed loop and score it (spec "Metrics")."""
+    tracks = scenario.tracks
+    num_tracks, num_steps = tracks.num_tracks, tracks.num_steps
+    t0 = scenario.current_time_index
+    last_possible = num_steps - 1
+    if options.max_steps is not None:
+        last_possible = min(last_possible, t0 + options.max_steps)
+
+    predictor = load_predictor(options.predictor)
+    policy = load_agent_policy(options.agents)
+    ego = choose_ego(scenario, options.seed, options.ego_track_id)
+    graph = SumoLaneGraph.from_net_file(network.net_file)
+    lengths, widths = agent_sizes(scenario)
+    ego_i = ego.track_index
+
+    # The run's trajectories: the log up to the current step, then what SUMO reports.
+    realised = np.full((num_tracks, num_steps, STATE_DIM), np.nan)
+    realised_valid = np.zeros((num_tracks, num_steps), dtype=bool)
+    realised[:, : t0 + 1] = tracks.states[:, : t0 + 1]
+    realised_valid[:, : t0 + 1] = tracks.valid[:, : t0 + 1]
+    for a in range(num_tracks):  # one box size per agent, as SUMO knows it
+        ok = realised_valid[a, : t0 + 1]
+        realised[a, : t0 + 1][ok, StateColumn.LENGTH] = lengths[a]
+        realised[a, : t0 + 1][ok, StateColumn.WIDTH] = widths[a]
+
+    planner = P4PPlanner(graph, options.planner, lengths[ego_i], widths[ego_i], ego.goal_xy, options.seed)
+    ego_edges = planner.start(realised[ego_i, t0])
+    predictor.initialize(PredictorContext(scenario, graph, options.seed))
+    policy.initialize(AgentPolicyContext(scenario, graph, ego_i, options.seed))
+
+    sumo_ids = [str(int(i)) for i in tracks.ids]
+    world = SumoWorld(network.net_file, seed=options.seed, fcd_file=options.fcd_file)
+    timings: dict[str, list[float]] = defaultdict(list)
+    step_log: list[dict] = []
+    step_records: list[metric_lib.StepRecord] = []
+    collision_step, collided_with = -1, []
+    last_step = t0
+    try:
+        for a in range(num_tracks):
+            edges = ego_edges if a == ego_i else network.route_for(int(tracks.ids[a]), graph, realised[a, t0] if realised_valid[a, t0] else None)
+            world.register(AgentSpec(sumo_ids[a], int(tracks.object_types[a]), float(lengths[a]), float(widths[a]), tuple(edges)))
+        # Place everyone valid at the current step, then let SUMO take them in.
+        for a in np.flatnonzero(realised_valid[:, t0]):
+            world.place(sumo_ids[a], realised[a, t0])
+        world.set_signal_states(network.signal_states(scenario, t0))
+        world.step()
+
+        for t in range(t0 + 1, last_possible + 1):
+            tic = time.perf_counter()
+            window = slice(t - HISTORY_STEPS, t)
+            ego_state = realised[ego_i, t - 1]
+            t_plan0 = time.perf_counter()
+            nominal = planner.nominal_plan(ego_state)
+            t_pred0 = time.perf_counter()
+            observation = PredictionInput(
+                step=t - 1,
+                agent_ids=tracks.ids,
+                object_types=tracks.object_types,
+                history=np.nan_to_num(realised[:, window]),
+                history_valid=realised_valid[:, window],
+                ego_index=ego_i,
+                ego_nominal_plan=nominal,
+            )
+            prediction = predictor.compute_predicted_trajectories(observation)
+            t_pred1 = time.perf_counter()
+            rows = np.array([tracks.index_of(int(i)) for i in prediction.agent_ids], dtype=np.int64)
+            plan = planner.compute_planner_trajectory(ego_state, nominal, prediction, lengths[rows], widths[rows])
+            t_plan1 = time.perf_counter()
+            targets = policy.compute_agent_states(t, realised, realised_valid, plan.plan)
+            t_agents1 = time.perf_counter()
+
+            ego_next = _state_from_plan(plan.plan[0], lengths[ego_i], widths[ego_i])
+            for a in range(num_tracks):
+                if a == ego_i:
+                    world.place(sumo_ids[a], ego_next)
+                elif targets.valid[a]:
+                    state = targets.states[a].copy()
+                    state[StateColumn.LENGTH], state[StateColumn.WIDTH] = lengths[a], widths[a]
+                    world.place(sumo_ids[a], state)
+                else:
+                    world.remove(sumo_ids[a])
+            world.set_signal_states(network.signal_states(scenario, t))
+            world.step()
+            states, present = world.read_states(sumo_ids)
+            realised[:, t] = states
+            realised_valid[:, t] = present
+            t_sumo1 = time.perf_counter()
+
+            # The metric input of this step: the nominal plan and the samples as boxes.
+            plan_boxes = trajectory_boxes(nominal, lengths[ego_i], widths[ego_i])
+            sample_boxes = trajectory_boxes(prediction.samples, lengths[rows][:, None], widths[rows][:, None])
+            keep = np.ones(rows.size, dtype=bool) if not step_records else _near_plan(plan_boxes, sample_boxes)
+            relations = None
+            if predictor.has_relation:
+                p = prediction.yield_probability[keep]
+                relations = np.where(
+                    np.isnan(p), metric_lib.Relation.UNKNOWN,
+                    np.where(p >= 0.5, metric_lib.Relation.AGENT_YIELDS, metric_lib.Relation.AGENT_PASSES),
+                ).astype(np.int8)
+            step_records.append(
+                metric_lib.StepRecord(
+                    step=t - 1,
+                    ego_plan=plan_boxes,
+                    ego_plan_valid=np.ones(HORIZON_STEPS, dtype=bool),
+                    agent_ids=prediction.agent_ids[keep],
+                    predictions=sample_boxes[keep],
+                    prediction_valid=np.ones(sample_boxes[keep].shape[:3], dtype=bool),
+                    relations=relations,
+                )
+            )
+            sumo_collisions = world.sumo_collisions()
+            step_log.append(
+                {
+                    "step": t,
+                    "ego": ego_next[[StateColumn.X, StateColumn.Y, StateColumn.HEADING]].round(3).tolist()
+                    + [round(float(plan.plan[0, TrajColumn.SPEED]), 3)],
+                    "plan_revised": plan.revised,
+                    "emergency": plan.emergency,
+                    "yielded_to": plan.yielded_to,
+                    "plan_xy": plan.plan[::10, :2].round(2).tolist(),
+                    "nominal_xy": nominal[::10, :2].round(2).tolist(),
+                    "predicted_agents": int(prediction.agent_ids.size),
+                    "sumo_collisions": sumo_collisions,
+                }
+            )
+            timings["predict"].append(t_pred1 - t_pred0)
+            timings["plan"].append((t_pred0 - t_plan0) + (t_plan1 - t_pred1))
+            timings["agents"].append(t_agents1 - t_plan1)
+            timings["sumo"].append(t_sumo1 - t_agents1)
+            timings["total"].append(time.perf_counter() - tic)
+            last_step = t
+
+            # Exact oriented boxes of the states read back from SUMO.
+            if realised_valid[ego_i, t]:
+                others = np.flatnonzero(realised_valid[:, t])
+                others = others[others != ego_i]
+                hit = boxes_overlap(boxes_from_states(realised[ego_i, t])[None], boxes_from_states(realised[others, t]))
+                if hit.any():
+                    collision_step = t
+                    collided_with = [int(tracks.ids[i]) for i in others[hit]]
+                    step_log[-1]["collision_with"] = collided_with
+                    break
+    finally:
+        world.close()
+
+    agents = np.array([a for a in range(num_tracks) if a != ego_i])
+    run_record = metric_lib.RunRecord(
+        ego_id=ego.track_id,
+        ego_boxes=np.nan_to_num(boxes_from_states(realised[ego_i])),
+        ego_valid=realised_valid[ego_i],
+        agent_ids=tracks.ids[agents],
+        agent_boxes=np.nan_to_num(boxes_from_states(realised[agents])),
+        agent_valid=realised_valid[agents],
+        last_step=last_step,
+        current_step=t0,
+    )
+    scenario_log = metric_lib.ScenarioLog(run_record, tuple(step_records), scenario.scenario_id)
+    values = metric_lib.evaluate(scenario_log)
+    events = values["conflict_events"].info
+    by_record_step: dict[int, list[int]] = defaultdict(list)
+    for step, agent_id in zip(events["steps"].tolist(), events["agent_ids"].tolist()):
+        by_record_step[int(step)].append(int(agent_id))
+    for entry in step_log:  # entry "step" t holds the record made from step t-1
+        entry["conflicts_with"] = sorted(by_record_step.get(entry["step"] - 1, []))
+
+    def number(name):
+        r = values[name]
+        return None if not bool(r.valid) else round(float(r.value), 6)
+
+    result = {
+        "scenario_id": scenario.scenario_id,
+        "ego_id": ego.track_id,
+        "ego_source": ego.source,
+        "predictor": options.predictor,
+        "predictor_is_oracle": bool(predictor.is_oracle),
+        "agents": options.agents,
+        "planner_preset": options.planner_preset,
+        "seed": options.seed,
+        "steps": last_step - t0,
+        "collision": collision_step >= 0,
+        "collision_step": collision_step if collision_step >= 0 else None,
+        "collided_with": collided_with,
+        "progress_m": number("progress_m"),
+        "stuck": bool(values["stuck"].value == 1.0) if values["stuck"].valid else None,
+        "conflict_events": int(values["conflict_events"].value),
+        "recall_top1": number("recall_top1"),
+        "recall_top6": number("recall_top6"),
+        "relation_accuracy": number("relation_accuracy"),
+        "relation_events": int(values["relation_accuracy"].count or 0),
+        "min_ade_m": number("min_ade_m"),
+        "min_fde_m": number("min_fde_m"),
+        "route_passes_goal": planner.passes_goal,
+        "sumo_collisions": sum(len(s["sumo_collisions"]) for s in step_log),
+        "fallback_placements": world.fallback_placements,
+        "ms_per_step": {k: round(1e3 * float(np.mean(timings[k])), 3) if timings[k] else 0.0 for k in TIMING_KEYS},
+    }
+    return RunOutput(result, scenario_log, step_log, realised, realised_valid)

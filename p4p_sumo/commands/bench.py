@@ -1,0 +1,67 @@
+"""``p4p-sumo bench``: where the time of a closed-loop step goes, against the replay floor."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+
+from p4p_sumo.commands.common import add_json_option
+from p4p_sumo.commands.run import add_run_options, planner_config_from_args
+
+
+def register(subparsers) -> None:
+    parser = subparsers.add_parser(
+        "bench",
+        help="time a closed-loop run (ms per step: sumo, predict, plan, agents) against the replay floor",
+        description="Runs the closed loop on one scenario and prints the mean milliseconds per step "
+        "split into sumo / predict / plan / agents, the wall time of the whole run including "
+        "start-up, and the floor: the same agents moved by moveToXY from the log with no "
+        "prediction or planning.",
+    )
+    add_run_options(parser)
+    add_json_option(parser)
+    parser.add_argument("--repeat", type=int, default=1, help="runs to average (default 1)")
+    parser.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    from p4p_sumo.replay_floor import replay_floor_ms_per_step
+    from p4p_sumo.runner import prepare_scenario, run_prepared
+
+    scenario, network = prepare_scenario(args.data, args.scenario)
+    walls, splits = [], []
+    for _ in range(max(args.repeat, 1)):
+        tic = time.perf_counter()
+        output = run_prepared(
+            scenario, network, predictor=args.predictor, agents=args.agents, ego_track_id=args.ego,
+            planner=planner_config_from_args(args), planner_preset=args.planner_preset, seed=args.seed,
+            max_steps=args.max_steps,
+        )
+        walls.append(time.perf_counter() - tic)
+        splits.append(output.result["ms_per_step"])
+    floor = replay_floor_ms_per_step(scenario, network, args.max_steps)
+    mean = {k: round(sum(s[k] for s in splits) / len(splits), 3) for k in splits[0]}
+    report = {
+        "scenario_id": scenario.scenario_id,
+        "predictor": args.predictor,
+        "agents": args.agents,
+        "steps": output.result["steps"],
+        "ms_per_step": mean,
+        "floor_ms_per_step": round(floor, 3),
+        "ratio_to_floor": round(mean["total"] / floor, 2) if floor > 0 else None,
+        "run_wall_s": round(sum(walls) / len(walls), 3),
+    }
+    if args.json:
+        json.dump(report, sys.stdout)
+        sys.stdout.write("\n")
+    else:
+        m = report["ms_per_step"]
+        print(
+            f"{report['scenario_id']} {report['predictor']}+{report['agents']}, {report['steps']} steps: "
+            f"{m['total']:.2f} ms/step (sumo {m['sumo']:.2f}, predict {m['predict']:.2f}, plan {m['plan']:.2f}, "
+            f"agents {m['agents']:.2f}); floor {report['floor_ms_per_step']:.2f} ms/step "
+            f"(x{report['ratio_to_floor']}); whole run {report['run_wall_s']:.2f} s incl. start-up"
+        )
+    return 0

@@ -1,0 +1,110 @@
+"""``p4p-sumo run``: one closed-loop run of one scenario."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+from converters.errors import InputError
+from p4p_sumo.commands.common import add_data_option, add_json_option
+from p4p_sumo.planner.config import PRESETS, PlannerConfig
+
+
+def add_run_options(parser: argparse.ArgumentParser) -> None:
+    """Options shared by ``run`` and ``bench`` (and later ``render``)."""
+    add_data_option(parser)
+    parser.add_argument("--scenario", metavar="ID", help="scenario id (default: the first scenario of the data)")
+    parser.add_argument("--predictor", default="cv", help="cv, log (oracle), or package.module:ClassName (default: cv)")
+    from p4p_sumo.agents import DEFAULT_AGENT_POLICY
+
+    parser.add_argument("--agents", default=DEFAULT_AGENT_POLICY, help=f"agent policy (default: {DEFAULT_AGENT_POLICY})")
+    parser.add_argument("--ego", type=int, metavar="TRACK_ID", help="ego track id (default: seeded choice, spec)")
+    parser.add_argument("--planner-preset", default="paper", choices=sorted(PRESETS))
+    parser.add_argument("--planner-config", metavar="FILE", help="JSON object of planner constants overriding the preset")
+    parser.add_argument("--planner-set", nargs="+", default=[], metavar="NAME=VALUE",
+                        help="override planner constants, e.g. decel_mps2=1.0")
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--max-steps", type=int, help="stop after this many closed-loop steps")
+
+
+def planner_config_from_args(args: argparse.Namespace) -> PlannerConfig:
+    config = PlannerConfig.from_file(args.planner_config, args.planner_preset) if args.planner_config else PlannerConfig.from_preset(args.planner_preset)
+    overrides = {}
+    for item in args.planner_set:
+        name, sep, value = item.partition("=")
+        if not sep:
+            raise InputError(f"--planner-set {item}: expected NAME=VALUE")
+        try:
+            overrides[name] = float(value)
+        except ValueError:
+            raise InputError(f"--planner-set {item}: {value!r} is not a number") from None
+    if overrides:
+        import dataclasses
+
+        known = {f.name for f in dataclasses.fields(PlannerConfig)}
+        bad = sorted(set(overrides) - known)
+        if bad:
+            raise InputError(f"--planner-set {bad[0]}: unknown planner constant (known: {', '.join(sorted(known))})")
+        config = dataclasses.replace(config, **overrides)
+    return config
+
+
+def register(subparsers) -> None:
+    parser = subparsers.add_parser(
+        "run",
+        help="run one scenario in closed loop and print its metrics",
+        description="Closed-loop run: the P4P planner drives the ego from the predictor's output, "
+        "the agent policy moves every other agent, libsumo steps the world at 0.1 s.",
+    )
+    add_run_options(parser)
+    add_json_option(parser)
+    parser.add_argument("--out", metavar="DIR", help="write result.json and the per-step log steps.jsonl here")
+    parser.add_argument("--fcd", metavar="FILE", help="write SUMO's FCD trace of the run (every agent, every step)")
+    parser.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    from p4p_sumo.runner import run_scenario_by_id
+
+    output = run_scenario_by_id(
+        data=args.data,
+        scenario_id=args.scenario,
+        predictor=args.predictor,
+        agents=args.agents,
+        ego_track_id=args.ego,
+        planner=planner_config_from_args(args),
+        planner_preset=args.planner_preset,
+        seed=args.seed,
+        fcd_file=Path(args.fcd) if args.fcd else None,
+        max_steps=args.max_steps,
+    )
+    result = output.result
+    if args.out:
+        from p4p_sumo.runner import write_run_outputs
+
+        write_run_outputs(output, Path(args.out))
+    if args.json:
+        json.dump(result, sys.stdout)
+        sys.stdout.write("\n")
+    else:
+        print(format_summary(result))
+    return 0
+
+
+def _fmt(value, spec=".2f", suffix=""):
+    return "n/a" if value is None else f"{value:{spec}}{suffix}"
+
+
+def format_summary(r: dict) -> str:
+    outcome = f"COLLISION at step {r['collision_step']} with {r['collided_with']}" if r["collision"] else "no collision"
+    oracle = " (oracle)" if r.get("predictor_is_oracle") else ""
+    return (
+        f"{r['scenario_id']} ego {r['ego_id']} predictor {r['predictor']}{oracle} agents {r['agents']} seed {r['seed']}: "
+        f"{outcome}, progress {_fmt(r['progress_m'], '.1f', ' m')}{' (stuck)' if r['stuck'] else ''}, "
+        f"{r['conflict_events']} conflict events, recall top-1 {_fmt(r['recall_top1'], '.1%')} "
+        f"top-6 {_fmt(r['recall_top6'], '.1%')}, relation acc. {_fmt(r['relation_accuracy'], '.1%')}, "
+        f"minADE {_fmt(r['min_ade_m'], '.2f', ' m')} minFDE {_fmt(r['min_fde_m'], '.2f', ' m')}, "
+        f"{r['steps']} steps at {r['ms_per_step']['total']:.1f} ms/step"
+    )

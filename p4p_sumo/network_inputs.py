@@ -1,0 +1,76 @@
+"""What the co-simulation takes from a converted network: the net file, each agent's
+map-matched route, and the traffic-light states of every step.
+
+The converter (``converters.convert``) writes these next to the net; this module is the one
+place that reads them, so the loop never parses converter files itself.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+import sumolib
+
+from converters.scenario import Scenario, StateColumn
+from p4p_sumo.sumo_lane_graph import SumoLaneGraph
+
+
+@dataclass
+class ScenarioNetwork:
+    net_file: Path
+    routes: dict[int, tuple[str, ...]] = field(default_factory=dict)  # track id -> edge ids
+    tls_states: dict[str, list[str]] = field(default_factory=dict)  # tls id -> state string per step
+
+    @classmethod
+    def from_files(cls, net_file: Path, rou_file: Path | None, tls_json: Path | None) -> "ScenarioNetwork":
+        routes: dict[int, tuple[str, ...]] = {}
+        if rou_file is not None and rou_file.exists():
+            for vehicle in sumolib.xml.parse(str(rou_file), "vehicle"):
+                edges = tuple(vehicle.route[0].edges.split()) if vehicle.route else ()
+                try:
+                    track_id = int(vehicle.id)
+                except ValueError:
+                    continue
+                if edges:
+                    routes[track_id] = edges
+        tls: dict[str, list[str]] = {}
+        if tls_json is not None and tls_json.exists():
+            raw = json.loads(tls_json.read_text())
+            for tls_id, entry in raw.get("tls", raw).items():
+                tls[tls_id] = list(entry["states_per_step"])
+        return cls(Path(net_file), routes, tls)
+
+    @classmethod
+    def for_scenario(cls, scenario: Scenario) -> "ScenarioNetwork":
+        """The bundled/converted network of ``scenario``, converting it when missing."""
+        from converters.convert import ensure_converted
+
+        files = ensure_converted(scenario)
+        return cls.from_files(files.net, files.rou, files.tls_json)
+
+    def route_for(self, track_id: int, graph: SumoLaneGraph, state: np.ndarray | None) -> tuple[str, ...]:
+        """The agent's map-matched route; for an agent the converter could not match, the edge
+        under its first state (placement falls back to free moves when it leaves it)."""
+        if track_id in self.routes:
+            return self.routes[track_id]
+        if state is not None:
+            xy = state[[StateColumn.X, StateColumn.Y]]
+            matches = graph.match(xy, float(state[StateColumn.HEADING]), max_distance_m=10.0, allow_internal=False)
+            if not matches:
+                matches = graph.match(xy, float(state[StateColumn.HEADING]), max_distance_m=50.0,
+                                      max_heading_error_rad=np.pi, allow_internal=False)
+            if matches:
+                return (graph.edge_ids[matches[0].lane],)
+        normal = [e for e, internal in zip(graph.edge_ids, graph.is_internal) if not internal]
+        return (normal[0],)
+
+    def signal_states(self, scenario: Scenario, step: int) -> dict[str, str]:
+        """SUMO link states of every traffic light at ``step`` (from the WOMD signal states)."""
+        out = {}
+        for tls_id, states in self.tls_states.items():
+            if states:
+                out[tls_id] = states[min(step, len(states) - 1)]
+        return out

@@ -1,0 +1,131 @@
+"""``p4p-norelation``: P4P's physics-based trajectory generator on its own (spec "Predictors").
+
+Vehicles and cyclists: every lane route out of the agent's current heading-compatible lane far
+enough for 8 s at its current speed, driven at that constant speed; the agent joins its route
+with a cubic Bezier from where it actually is. Routes are ranked by how well they agree with
+where the agent is heading (its heading and yaw rate extrapolated 1 s ahead); with fewer than 6
+routes, speed variants of the best routes fill the rest (multipliers 0.7, 1.3, 0.4, 1.6, in that
+order). Pedestrians: constant speed with the heading turned by 0, +-10, +-20 deg, plus one at
+half speed. Parked agents (slower than 0.3 m/s) stay where they are. An agent on no lane falls
+back to the pedestrian rule's shape (constant speed, perturbed headings).
+
+Every conflict these samples show is kept: with this predictor the planner yields to all.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from converters.scenario import ObjectType, StateColumn, normalize_angle
+from p4p_sumo.planner.path import Path, join_with_bezier
+from p4p_sumo.predictors.base import Prediction, PredictionInput, Predictor
+from p4p_sumo.trajectory import HORIZON_STEPS, NUM_SAMPLES, STEP_S, TRAJ_DIM, TrajColumn
+
+PARKED_SPEED_MPS = 0.3
+FILL_SPEED_MULTIPLIERS = (0.7, 1.3, 0.4, 1.6)
+PEDESTRIAN_TURNS_DEG = (0.0, 10.0, -10.0, 20.0, -20.0)
+PEDESTRIAN_SLOW_FACTOR = 0.5
+LANE_MATCH_DISTANCE_M = 3.0
+#: A route is followed from a lane point this far ahead (at least), joined by a Bezier.
+JOIN_AHEAD_S = 1.0
+MIN_JOIN_AHEAD_M = 4.0
+_T = STEP_S * np.arange(1, HORIZON_STEPS + 1)
+
+
+def _straight(x: float, y: float, heading: float, speed: float) -> np.ndarray:
+    out = np.empty((HORIZON_STEPS, TRAJ_DIM))
+    out[:, TrajColumn.X] = x + speed * _T * np.cos(heading)
+    out[:, TrajColumn.Y] = y + speed * _T * np.sin(heading)
+    out[:, TrajColumn.HEADING] = normalize_angle(heading)
+    out[:, TrajColumn.SPEED] = speed
+    return out
+
+
+def _along(path: Path, speed: float) -> np.ndarray:
+    s = np.minimum(speed * _T, path.length_m)
+    xy = path.xy_at(s)
+    out = np.empty((HORIZON_STEPS, TRAJ_DIM))
+    out[:, TrajColumn.X] = xy[:, 0]
+    out[:, TrajColumn.Y] = xy[:, 1]
+    out[:, TrajColumn.HEADING] = normalize_angle(path.heading_at(np.minimum(s + 0.05, path.length_m)))
+    out[:, TrajColumn.SPEED] = np.where(s < path.length_m, speed, 0.0)
+    return out
+
+
+def _yaw_rate(history: np.ndarray, valid: np.ndarray) -> float:
+    """Mean yaw rate over the valid part of the last 0.5 s (rad/s)."""
+    ok = np.flatnonzero(valid[-6:])
+    if ok.size < 2:
+        return 0.0
+    h = history[-6:][ok, StateColumn.HEADING]
+    dh = normalize_angle(h[-1] - h[0])
+    return float(dh / ((ok[-1] - ok[0]) * STEP_S))
+
+
+class PhysicsPredictor(Predictor):
+    name = "p4p-norelation"
+
+    # -- per agent type ----------------------------------------------------------------------
+    def _pedestrian(self, state: np.ndarray, speed: float, heading: float) -> np.ndarray:
+        x, y = state[StateColumn.X], state[StateColumn.Y]
+        samples = [_straight(x, y, heading + np.radians(d), speed) for d in PEDESTRIAN_TURNS_DEG]
+        samples.append(_straight(x, y, heading, PEDESTRIAN_SLOW_FACTOR * speed))
+        return np.stack(samples)
+
+    def _vehicle(self, state: np.ndarray, speed: float, heading: float, yaw_rate: float) -> np.ndarray | None:
+        graph = self.context.lane_graph
+        xy = state[[StateColumn.X, StateColumn.Y]]
+        matches = graph.match(xy, heading, max_distance_m=LANE_MATCH_DISTANCE_M)
+        if not matches:
+            return None
+        best = matches[0]
+        reach_m = speed * HORIZON_STEPS * STEP_S + 5.0
+        join_ahead = max(MIN_JOIN_AHEAD_M, speed * JOIN_AHEAD_S)
+        routes = graph.routes_from(best.lane, best.s_m, reach_m + join_ahead, max_routes=12)
+        # Where the agent is heading in 1 s, from its yaw rate: the ranking reference.
+        probe_s = max(speed * 1.0, 2.0)
+        expected = heading + yaw_rate * 1.0
+        ranked = []
+        for route in routes:
+            polyline = graph.route_polyline(route, best.s_m)
+            lane_path = Path.from_points(polyline, 1.0)
+            if lane_path.length_m < 0.5:
+                continue
+            join_s = min(join_ahead, lane_path.length_m)
+            path = join_with_bezier(xy, heading, lane_path, join_s) if best.distance_m > 0.2 or best.heading_error_rad > 0.05 else lane_path
+            along = float(path.heading_at(np.array(min(probe_s, path.length_m))))
+            far = float(path.heading_at(np.array(min(3 * probe_s, path.length_m))))
+            score = abs(float(normalize_angle(along - expected))) + 0.5 * abs(float(normalize_angle(far - expected - yaw_rate * 2.0)))
+            ranked.append((score, graph.lane_ids[route[-1]], path))
+        if not ranked:
+            return None
+        ranked.sort(key=lambda r: (r[0], r[1]))
+        paths = [r[2] for r in ranked[:NUM_SAMPLES]]
+        samples = [_along(p, speed) for p in paths]
+        fill = 0
+        while len(samples) < NUM_SAMPLES:
+            multiplier = FILL_SPEED_MULTIPLIERS[fill % len(FILL_SPEED_MULTIPLIERS)]
+            samples.append(_along(paths[(fill // len(FILL_SPEED_MULTIPLIERS)) % len(paths)], speed * multiplier))
+            fill += 1
+        return np.stack(samples)
+
+    def compute_predicted_trajectories(self, observation: PredictionInput) -> Prediction:
+        idx = observation.predicted_indices
+        out = np.empty((idx.size, NUM_SAMPLES, HORIZON_STEPS, TRAJ_DIM))
+        for row, a in enumerate(idx):
+            state = observation.history[a, -1]
+            speed = float(np.hypot(state[StateColumn.VX], state[StateColumn.VY]))
+            heading = float(state[StateColumn.HEADING])
+            if speed < PARKED_SPEED_MPS:
+                out[row] = _straight(state[StateColumn.X], state[StateColumn.Y], heading, 0.0)[None]
+                continue
+            kind = observation.object_types[a]
+            samples = None
+            if kind in (ObjectType.VEHICLE, ObjectType.CYCLIST):
+                yaw = _yaw_rate(observation.history[a], observation.history_valid[a])
+                samples = self._vehicle(state, speed, heading, yaw)
+            if samples is None:
+                samples = self._pedestrian(state, speed, heading)
+            out[row] = samples
+        probs = np.tile(np.linspace(2.0, 1.0, NUM_SAMPLES) / np.linspace(2.0, 1.0, NUM_SAMPLES).sum(), (idx.size, 1))
+        return Prediction(observation.agent_ids[idx].copy(), out, probs)

@@ -1,0 +1,50 @@
+"""From a scenario id to a finished run: find the scenario, make sure its network exists
+(converting on the fly), run the closed loop, write the outputs."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+from converters.dataset import index_entries, load_scenario
+from converters.scenario import Scenario
+from p4p_sumo.closed_loop import RunOptions, RunOutput, run_closed_loop
+from p4p_sumo.network_inputs import ScenarioNetwork
+from p4p_sumo.planner.config import PlannerConfig
+
+
+def prepare_scenario(data, scenario_id: str | None) -> tuple[Scenario, ScenarioNetwork]:
+    """Decode the scenario (the first of the data when no id is given) and load its network,
+    converting it first when it is missing or stale."""
+    if scenario_id is None:
+        entries = index_entries(data)
+        scenario_id = entries[0].scenario_id
+    scenario = load_scenario(data, scenario_id)
+    return scenario, ScenarioNetwork.for_scenario(scenario)
+
+
+def run_prepared(scenario: Scenario, network: ScenarioNetwork, *, predictor: str = "cv", agents: str = "log",
+                 ego_track_id: int | None = None, planner: PlannerConfig | None = None,
+                 planner_preset: str = "paper", seed: int = 0, fcd_file: Path | None = None,
+                 max_steps: int | None = None) -> RunOutput:
+    options = RunOptions(
+        predictor=predictor, agents=agents, ego_track_id=ego_track_id,
+        planner=planner or PlannerConfig.from_preset(planner_preset), planner_preset=planner_preset,
+        seed=seed, fcd_file=fcd_file, max_steps=max_steps,
+    )
+    return run_closed_loop(scenario, network, options)
+
+
+def run_scenario_by_id(data, scenario_id: str | None, **kwargs) -> RunOutput:
+    scenario, network = prepare_scenario(data, scenario_id)
+    return run_prepared(scenario, network, **kwargs)
+
+
+def write_run_outputs(output: RunOutput, out_dir: Path) -> None:
+    """``result.json`` (the run's JSON) and ``steps.jsonl`` (one JSON object per step: the ego's
+    state and plan, whether and for whom it braked, the predictions' size, the conflicts)."""
+    out_dir.mkdir(parents=True, exist_ok=True)
+    (out_dir / "result.json").write_text(json.dumps(output.result, indent=2) + "\n")
+    with open(out_dir / "steps.jsonl", "w") as fh:
+        for entry in output.step_log:
+            fh.write(json.dumps(entry) + "\n")

@@ -1,0 +1,217 @@
+"""The SUMO side of the co-simulation: one libsumo simulation, agents placed from outside.
+
+Why a wrapper: every remote-controlled agent needs the same careful sequence (sumo-notes.md):
+add with a route, speed mode 32 and no lane changes, then each step ``moveToXY`` with
+``keepRoute=3`` and a small ``matchThreshold`` at the *front bumper* in SUMO's angle convention,
+then ``setSpeed``; fall back to free placement when an agent leaves its route; remove agents
+that have no state. States are read back in one subscription call and converted to the
+project's box-centre ``StateColumn`` layout, so nothing outside this module sees SUMO's
+conventions.
+
+libsumo runs SUMO inside this process: one simulation per process at a time.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from dataclasses import dataclass
+from pathlib import Path
+
+import libsumo
+import numpy as np
+import sumolib
+
+from converters.errors import InputError
+from converters.scenario import STATE_DIM, ObjectType, StateColumn, normalize_angle
+from p4p_sumo.trajectory import STEP_S
+
+_SUB_VARS = (libsumo.constants.VAR_POSITION, libsumo.constants.VAR_ANGLE, libsumo.constants.VAR_SPEED)
+MATCH_THRESHOLD_M = 5.0
+FCD_ATTRIBUTES = "x,y,angle,speed,lane,pos,acceleration"
+
+#: SUMO vehicle class per WOMD object type. Pedestrians are vehicles of class "ignoring"
+#: (persons cannot be remote-controlled reliably, sumo-notes.md); cyclists ride as bicycles.
+VCLASS = {
+    ObjectType.VEHICLE: "passenger",
+    ObjectType.PEDESTRIAN: "ignoring",
+    ObjectType.CYCLIST: "bicycle",
+    ObjectType.OTHER: "ignoring",
+    ObjectType.UNSET: "ignoring",
+}
+
+
+class SumoStartError(InputError):
+    """SUMO refused the network (a broken or missing net file)."""
+
+
+def sumo_angle_deg(heading_rad: np.ndarray | float) -> np.ndarray:
+    """Project heading (CCW from +x, rad) -> SUMO angle (clockwise from north, degrees)."""
+    return np.mod(90.0 - np.degrees(heading_rad), 360.0)
+
+
+def heading_from_sumo_angle(angle_deg: np.ndarray | float) -> np.ndarray:
+    return normalize_angle(np.radians(90.0 - np.asarray(angle_deg, dtype=np.float64)))
+
+
+@dataclass(frozen=True)
+class AgentSpec:
+    """What SUMO needs to know of an agent once: its id, size, class and route."""
+
+    sumo_id: str
+    object_type: int
+    length_m: float
+    width_m: float
+    route_edges: tuple[str, ...]
+
+
+class SumoWorld:
+    """One running libsumo simulation with remote-controlled agents."""
+
+    def __init__(self, net_file: str | Path, seed: int = 0, fcd_file: str | Path | None = None,
+                 extra_args: list[str] | None = None):
+        self.net_file = Path(net_file)
+        self.fcd_file = Path(fcd_file) if fcd_file else None
+        args = [
+            sumolib.checkBinary("sumo"), "-n", str(self.net_file),
+            "--step-length", f"{STEP_S}", "--begin", "0",
+            "--seed", str(int(seed)),
+            "--no-step-log", "true", "--no-warnings", "true",
+            "--collision.action", "warn", "--collision.check-junctions", "true",
+            "--collision.mingap-factor", "0",
+            "--time-to-teleport", "-1",
+        ]
+        if self.fcd_file:
+            self.fcd_file.parent.mkdir(parents=True, exist_ok=True)
+            args += ["--fcd-output", str(self.fcd_file), "--fcd-output.attributes", FCD_ATTRIBUTES]
+        args += extra_args or []
+        try:
+            libsumo.start(args)
+        except libsumo.TraCIException as exc:
+            raise SumoStartError(f"{self.net_file}: SUMO cannot load this network ({exc})") from None
+        except Exception as exc:  # libsumo raises plain errors for unreadable files
+            raise SumoStartError(f"{self.net_file}: SUMO cannot load this network ({exc})") from None
+        self.specs: dict[str, AgentSpec] = {}
+        self.present: set[str] = set()
+        self._route_count = 0
+        self.fallback_placements = 0
+
+    # -- agents ------------------------------------------------------------------------------
+    def register(self, spec: AgentSpec) -> None:
+        """Declare an agent (its vType and route); it enters SUMO at its first ``place``."""
+        type_id = f"t_{spec.sumo_id}"
+        libsumo.vehicletype.copy("DEFAULT_VEHTYPE", type_id)
+        libsumo.vehicletype.setLength(type_id, max(spec.length_m, 0.1))
+        libsumo.vehicletype.setWidth(type_id, max(spec.width_m, 0.1))
+        libsumo.vehicletype.setMinGap(type_id, 0.0)
+        libsumo.vehicletype.setVehicleClass(type_id, VCLASS.get(ObjectType(spec.object_type), "ignoring"))
+        if spec.object_type == ObjectType.PEDESTRIAN:
+            libsumo.vehicletype.setShapeClass(type_id, "pedestrian")
+        elif spec.object_type == ObjectType.CYCLIST:
+            libsumo.vehicletype.setShapeClass(type_id, "bicycle")
+        self.specs[spec.sumo_id] = spec
+
+    def _add(self, spec: AgentSpec, edges: tuple[str, ...]) -> None:
+        route_id = f"r_{spec.sumo_id}_{self._route_count}"
+        self._route_count += 1
+        libsumo.route.add(route_id, list(edges))
+        libsumo.vehicle.add(spec.sumo_id, route_id, f"t_{spec.sumo_id}", depart="now",
+                            departLane="best" if spec.object_type == ObjectType.VEHICLE else "first")
+        libsumo.vehicle.setSpeedMode(spec.sumo_id, 32)
+        libsumo.vehicle.setLaneChangeMode(spec.sumo_id, 0)
+        libsumo.vehicle.subscribe(spec.sumo_id, _SUB_VARS)
+        self.present.add(spec.sumo_id)
+
+    def set_route(self, sumo_id: str, edges: list[str]) -> None:
+        """Replace the route of a registered agent (the ego's planned route)."""
+        spec = self.specs[sumo_id]
+        self.specs[sumo_id] = AgentSpec(spec.sumo_id, spec.object_type, spec.length_m, spec.width_m, tuple(edges))
+        if sumo_id in self.present:
+            libsumo.vehicle.setRoute(sumo_id, list(edges))
+
+    def place(self, sumo_id: str, state: np.ndarray) -> None:
+        """Put an agent at a box-centre state (``StateColumn`` layout) for the coming step."""
+        spec = self.specs[sumo_id]
+        if sumo_id not in self.present:
+            self._add(spec, spec.route_edges)
+        heading = float(state[StateColumn.HEADING])
+        half = 0.5 * spec.length_m
+        x_front = float(state[StateColumn.X]) + half * math.cos(heading)
+        y_front = float(state[StateColumn.Y]) + half * math.sin(heading)
+        angle = float(sumo_angle_deg(heading))
+        try:
+            libsumo.vehicle.moveToXY(sumo_id, "", -1, x_front, y_front, angle, keepRoute=3,
+                                     matchThreshold=MATCH_THRESHOLD_M)
+        except libsumo.TraCIException:
+            # Off its route (or off every lane): free placement keeps the exact position.
+            self.fallback_placements += 1
+            libsumo.vehicle.moveToXY(sumo_id, "", -1, x_front, y_front, angle, keepRoute=6,
+                                     matchThreshold=100.0)
+        speed = float(np.hypot(state[StateColumn.VX], state[StateColumn.VY]))
+        libsumo.vehicle.setSpeed(sumo_id, max(speed, 0.0))
+
+    def remove(self, sumo_id: str) -> None:
+        """Take an agent out (no valid state at this step): it must not stand in the way."""
+        if sumo_id in self.present:
+            try:
+                libsumo.vehicle.remove(sumo_id)
+            except libsumo.TraCIException:
+                pass
+            self.present.discard(sumo_id)
+
+    # -- signals, stepping, read-back --------------------------------------------------------
+    def set_signal_states(self, states: dict[str, str]) -> None:
+        for tls_id, link_states in states.items():
+            libsumo.trafficlight.setRedYellowGreenState(tls_id, link_states)
+
+    def step(self) -> None:
+        libsumo.simulationStep()
+        # SUMO may drop a vehicle at the end of its route: keep `present` truthful.
+        arrived = set(libsumo.simulation.getArrivedIDList())
+        self.present -= arrived
+
+    def read_states(self, sumo_ids: list[str]) -> tuple[np.ndarray, np.ndarray]:
+        """``(N, STATE_DIM)`` box-centre states of the given agents and a ``(N,)`` presence mask."""
+        results = libsumo.vehicle.getAllSubscriptionResults()
+        out = np.full((len(sumo_ids), STATE_DIM), np.nan)
+        ok = np.zeros(len(sumo_ids), dtype=bool)
+        for i, sid in enumerate(sumo_ids):
+            r = results.get(sid)
+            if not r or sid not in self.present:
+                continue
+            spec = self.specs[sid]
+            heading = float(heading_from_sumo_angle(r[libsumo.constants.VAR_ANGLE]))
+            fx, fy = r[libsumo.constants.VAR_POSITION]
+            speed = r[libsumo.constants.VAR_SPEED]
+            half = 0.5 * spec.length_m
+            out[i, StateColumn.X] = fx - half * math.cos(heading)
+            out[i, StateColumn.Y] = fy - half * math.sin(heading)
+            out[i, StateColumn.Z] = 0.0
+            out[i, StateColumn.LENGTH] = spec.length_m
+            out[i, StateColumn.WIDTH] = spec.width_m
+            out[i, StateColumn.HEIGHT] = 0.0
+            out[i, StateColumn.HEADING] = heading
+            out[i, StateColumn.VX] = speed * math.cos(heading)
+            out[i, StateColumn.VY] = speed * math.sin(heading)
+            ok[i] = True
+        return out, ok
+
+    def sumo_collisions(self) -> list[tuple[str, str]]:
+        """SUMO's own collision list of the last step (a secondary signal)."""
+        return [(c.collider, c.victim) for c in libsumo.simulation.getCollisions()]
+
+    def close(self) -> None:
+        libsumo.close()
+        if self.fcd_file and self.fcd_file.exists():
+            strip_generated_header(self.fcd_file)
+
+
+_GENERATED = re.compile(rb"<!-- generated on .*?-->\s*", re.DOTALL)
+
+
+def strip_generated_header(path: Path) -> None:
+    """Drop the ``<!-- generated on <time> ... -->`` block SUMO writes first: it carries the wall
+    clock and the output paths, so without this two identical runs differ in bytes."""
+    raw = path.read_bytes()
+    head, rest = raw[:65536], raw[65536:]
+    path.write_bytes(_GENERATED.sub(b"", head, count=1) + rest)
