@@ -45,10 +45,19 @@ class ScenarioNetwork:
 
     @classmethod
     def for_scenario(cls, scenario: Scenario) -> "ScenarioNetwork":
-        """The bundled/converted network of ``scenario``, converting it when missing."""
-        from converters.convert import ensure_converted
+        """The converted network of ``scenario``, converting it when missing or stale.
 
-        files = ensure_converted(scenario)
+        A network under ``networks/<id>/`` (the bundled set, or one converted there with
+        ``p4p-sumo convert``) is used in place; any other scenario is converted into the cache
+        (``$P4P_SUMO_CACHE/networks``), so runs on your own WOMD data never write into the
+        repository.
+        """
+        from converters.convert import ensure_converted
+        from converters.dataset import NETWORKS_DIR
+        from converters.scenario_index import default_cache_dir
+
+        out_dir = NETWORKS_DIR if (NETWORKS_DIR / scenario.scenario_id).is_dir() else default_cache_dir() / "networks"
+        files = ensure_converted(scenario, out_dir)
         return cls.from_files(files.net, files.rou, files.tls_json)
 
     def route_for(self, track_id: int, graph: SumoLaneGraph, state: np.ndarray | None) -> tuple[str, ...]:

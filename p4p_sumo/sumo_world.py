@@ -154,6 +154,9 @@ class SumoWorld:
         """Take an agent out (no valid state at this step): it must not stand in the way."""
         if sumo_id in self.present:
             try:
+                # Unsubscribe first: a removed vehicle that is still subscribed makes the next
+                # simulationStep fail with "Vehicle ... is not known" (libsumo 1.28).
+                libsumo.vehicle.unsubscribe(sumo_id)
                 libsumo.vehicle.remove(sumo_id)
             except libsumo.TraCIException:
                 pass

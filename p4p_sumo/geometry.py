@@ -1,0 +1,528 @@
+"""Oriented 2-D boxes: corners, exact overlap, swept (continuous) overlap and trajectory checks.
+
+Everything here is plain numpy and broadcasts over leading dimensions, because the closed loop
+asks the same question for 100+ agents x 6 samples x 80 steps at every 0.1 s step.
+
+Box layout (``BoxColumn``): ``(..., 5)`` float = ``[x_m, y_m, heading_rad, length_m, width_m]``,
+``x, y`` the box *centre* (as in WOMD and ``converters.scenario``), heading counter-clockwise from
++x, length along the heading. ``boxes_from_states`` converts the ``StateColumn`` layout.
+
+Overlap rule (the spec: exact separating-axis test, no shrinking):
+    two boxes overlap iff their projections overlap by more than ``TOUCH_TOLERANCE_M`` on every
+    separating axis. Boxes that only touch (edge to edge, corner to corner, penetration 0 up to
+    float noise) do **not** overlap. The tolerance is 1 micrometre: far above the rounding noise
+    of coordinates thousands of metres from the origin (~1e-12 m), far below any physical gap.
+
+NaN never overlaps: every comparison with NaN is False, so a NaN box is "separated". Callers
+should still pass validity masks, which are the documented way to exclude steps.
+
+Trajectory checks:
+    * ``trajectories_overlap_same_time``: collision in time *and* space, optionally with a
+      continuous (swept) test between consecutive steps so a fast crossing between two samples
+      is not missed. Used by the planner ("a predicted sample indicates a collision").
+    * ``trajectories_overlap_any_time``: crossing in space at any pair of times (the spec's
+      *conflict*). Uses a broad phase (trajectory bounding boxes, then per-step-pair bounding
+      circles) before the exact box test, so it stays cheap when few trajectories are close.
+"""
+
+from __future__ import annotations
+
+import enum
+from typing import NamedTuple
+
+import numpy as np
+
+from converters.scenario import StateColumn
+
+#: Penetration (m) a pair must exceed on every axis to count as overlapping; see module doc.
+TOUCH_TOLERANCE_M = 1e-6
+
+#: Below this relative displacement (m) over a step, the sweep axis is degenerate and skipped.
+_MIN_SWEEP_M = 1e-9
+
+#: Upper bound on the number of (pair, step, step) elements materialised at once in the any-time
+#: broad phase (about 8 bytes x 3 arrays each), to keep memory bounded when many are close.
+_PAIRWISE_CHUNK_ELEMENTS = 1 << 21
+
+
+class BoxColumn(enum.IntEnum):
+    """Column index of each quantity in a ``(..., 5)`` box array."""
+
+    X = 0  # centre x, m
+    Y = 1  # centre y, m
+    HEADING = 2  # rad, CCW from +x
+    LENGTH = 3  # along the heading, m
+    WIDTH = 4  # across the heading, m
+
+
+BOX_DIM = len(BoxColumn)
+
+
+def boxes_from_states(states: np.ndarray) -> np.ndarray:
+    """``(..., STATE_DIM)`` states in the ``StateColumn`` layout -> ``(..., 5)`` boxes."""
+    states = np.asarray(states, dtype=np.float64)
+    cols = [StateColumn.X, StateColumn.Y, StateColumn.HEADING, StateColumn.LENGTH, StateColumn.WIDTH]
+    return states[..., cols]
+
+
+def make_boxes(x, y, heading, length, width) -> np.ndarray:
+    """Stack broadcastable components into a ``(..., 5)`` box array."""
+    parts = np.broadcast_arrays(*(np.asarray(v, dtype=np.float64) for v in (x, y, heading, length, width)))
+    return np.stack(parts, axis=-1)
+
+
+def box_corners(x, y, heading, length, width) -> np.ndarray:
+    """Corners ``(..., 4, 2)`` of oriented boxes, broadcasting over any leading shape.
+
+    Order is counter-clockwise: front-right, front-left, rear-left, rear-right (front = the
+    heading direction), so the result is a valid convex polygon for ``polygon_overlap_sat``.
+    """
+    x, y, heading, length, width = np.broadcast_arrays(
+        *(np.asarray(v, dtype=np.float64) for v in (x, y, heading, length, width))
+    )
+    c, s = np.cos(heading), np.sin(heading)
+    # Local corner offsets (along, across) in CCW order.
+    along = np.array([0.5, 0.5, -0.5, -0.5])
+    across = np.array([-0.5, 0.5, 0.5, -0.5])
+    lon = length[..., None] * along  # (..., 4)
+    lat = width[..., None] * across
+    cx = x[..., None] + lon * c[..., None] - lat * s[..., None]
+    cy = y[..., None] + lon * s[..., None] + lat * c[..., None]
+    return np.stack([cx, cy], axis=-1)
+
+
+def corners_of(boxes: np.ndarray) -> np.ndarray:
+    """``box_corners`` of a ``(..., 5)`` box array."""
+    b = np.asarray(boxes, dtype=np.float64)
+    return box_corners(b[..., 0], b[..., 1], b[..., 2], b[..., 3], b[..., 4])
+
+
+def _interval_overlap(lo_a, hi_a, lo_b, hi_b):
+    """Length of the intersection of [lo_a, hi_a] and [lo_b, hi_b] (negative when apart)."""
+    return np.minimum(hi_a, hi_b) - np.maximum(lo_a, lo_b)
+
+
+def _box_sat_penetration_m(a: np.ndarray, b: np.ndarray, motion_ab: np.ndarray | None) -> np.ndarray:
+    """Smallest projection overlap (m) over the separating axes of box ``a`` swept by
+    ``motion_ab`` (``(..., 2)``, the displacement of ``a`` relative to ``b``) against box ``b``.
+
+    The sweep of a box along a segment is the Minkowski sum box + segment: a convex polygon whose
+    edges are parallel to the box's edges or to the segment. So the candidate axes are the two
+    axes of each box plus the segment's normal, and SAT on them is exact. ``motion_ab=None``
+    means no motion (the plain box-box test, four axes). Positive result = overlap; for the
+    static case it is the minimum translation distance that separates the boxes.
+    """
+    a = np.asarray(a, dtype=np.float64)
+    b = np.asarray(b, dtype=np.float64)
+    dx = b[..., 0] - a[..., 0]
+    dy = b[..., 1] - a[..., 1]
+    ca, sa = np.cos(a[..., 2]), np.sin(a[..., 2])
+    cb, sb = np.cos(b[..., 2]), np.sin(b[..., 2])
+    hla, hwa = 0.5 * a[..., 3], 0.5 * a[..., 4]
+    hlb, hwb = 0.5 * b[..., 3], 0.5 * b[..., 4]
+    # Relative orientation terms: |cos(hb - ha)| and |sin(hb - ha)| are all a box needs to
+    # project itself on the other box's axes.
+    cos_d = np.abs(ca * cb + sa * sb)
+    sin_d = np.abs(sb * ca - cb * sa)
+
+    if motion_ab is None:
+        mx = my = None
+    else:
+        motion_ab = np.asarray(motion_ab, dtype=np.float64)
+        mx, my = motion_ab[..., 0], motion_ab[..., 1]
+
+    def axis(nx, ny, ra, rb):
+        # Centre gap of b minus a, and a's sweep offset, projected on axis n.
+        gap = dx * nx + dy * ny
+        if mx is None:
+            return ra + rb - np.abs(gap)
+        m = mx * nx + my * ny
+        return _interval_overlap(np.minimum(m, 0.0) - ra, np.maximum(m, 0.0) + ra, gap - rb, gap + rb)
+
+    pen = axis(ca, sa, hla, hlb * cos_d + hwb * sin_d)
+    pen = np.minimum(pen, axis(-sa, ca, hwa, hlb * sin_d + hwb * cos_d))
+    pen = np.minimum(pen, axis(cb, sb, hla * cos_d + hwa * sin_d, hlb))
+    pen = np.minimum(pen, axis(-sb, cb, hla * sin_d + hwa * cos_d, hwb))
+    if mx is not None:
+        norm = np.hypot(mx, my)
+        moving = norm > _MIN_SWEEP_M
+        safe = np.where(moving, norm, 1.0)
+        nx, ny = -my / safe, mx / safe
+        ra = hla * np.abs(ca * nx + sa * ny) + hwa * np.abs(-sa * nx + ca * ny)
+        rb = hlb * np.abs(cb * nx + sb * ny) + hwb * np.abs(-sb * nx + cb * ny)
+        pen_sweep = axis(nx, ny, ra, rb)
+        pen = np.minimum(pen, np.where(moving, pen_sweep, np.inf))
+    return pen
+
+
+def boxes_penetration_m(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Separating-axis penetration (m) of boxes ``a`` and ``b`` (``(..., 5)``, broadcast).
+
+    Positive: they overlap and this is the shortest translation that separates them. Zero:
+    touching. Negative: separated, and its magnitude is the gap along the best separating axis
+    (a lower bound on the Euclidean gap). NaN in -> NaN out.
+    """
+    return _box_sat_penetration_m(a, b, None)
+
+
+def boxes_overlap(a: np.ndarray, b: np.ndarray, tolerance_m: float = TOUCH_TOLERANCE_M) -> np.ndarray:
+    """Exact oriented-box overlap ``(...)`` bool of ``(..., 5)`` boxes broadcast together.
+
+    No shrinking. Touching boxes (penetration <= ``tolerance_m``) do not overlap.
+    """
+    return _box_sat_penetration_m(a, b, None) > tolerance_m
+
+
+def swept_boxes_overlap(
+    a0: np.ndarray,
+    a1: np.ndarray,
+    b0: np.ndarray,
+    b1: np.ndarray,
+    tolerance_m: float = TOUCH_TOLERANCE_M,
+) -> np.ndarray:
+    """Do boxes ``a`` and ``b`` touch at any time while moving from step 0 to step 1?
+
+    Positions are interpolated linearly between the two steps. For a translation the test is
+    exact *in time*: ``a(s)`` and ``b(s)`` meet for some s in [0, 1] iff box ``a0`` swept by the
+    relative displacement ``(a1 - a0) - (b1 - b0)`` meets box ``b0``. Two agents that pass the same
+    spot a fraction of a step apart are therefore not reported (a hull-of-both-steps test would
+    report them, and would also flag a car following another closer than speed x 0.1 s).
+
+    Rotation during the step is handled by running the test twice, with the orientations of
+    step 0 and of step 1 held (both endpoints are then exact); in between the orientation error
+    is at most the heading change over the step (about 0.05 rad at 0.5 rad/s), which moves a
+    5 m car's corner by about 0.1 m.
+    """
+    a0, a1, b0, b1 = (np.asarray(v, dtype=np.float64) for v in (a0, a1, b0, b1))
+    motion = (a1[..., :2] - a0[..., :2]) - (b1[..., :2] - b0[..., :2])
+    start = _box_sat_penetration_m(a0, b0, motion)
+    end = _box_sat_penetration_m(a1, b1, -motion)
+    return (start > tolerance_m) | (end > tolerance_m)
+
+
+def polygon_overlap_sat(
+    poly_a: np.ndarray, poly_b: np.ndarray, tolerance_m: float = TOUCH_TOLERANCE_M
+) -> np.ndarray:
+    """Overlap of convex polygons ``(..., N, 2)`` and ``(..., M, 2)`` by the separating axis test.
+
+    Vertices in order (either orientation). Repeated vertices are allowed: zero-length edges
+    give no axis. Same touching rule as ``boxes_overlap``. For non-convex input the result is
+    that of the convex hulls only when every hull edge is a polygon edge, so pass convex
+    polygons.
+    """
+    pa = np.asarray(poly_a, dtype=np.float64)
+    pb = np.asarray(poly_b, dtype=np.float64)
+    # Centre both on a common point so large map offsets do not cost precision.
+    origin = pa[..., :1, :]
+    pa = pa - origin
+    pb = pb - origin
+
+    def normals(p):
+        edge = np.roll(p, -1, axis=-2) - p
+        length = np.hypot(edge[..., 0], edge[..., 1])
+        ok = length > _MIN_SWEEP_M
+        safe = np.where(ok, length, 1.0)
+        n = np.stack([-edge[..., 1] / safe, edge[..., 0] / safe], axis=-1)
+        return n, ok
+
+    na, oka = normals(pa)
+    nb, okb = normals(pb)
+    lead = np.broadcast_shapes(na.shape[:-2], nb.shape[:-2])
+    axes = np.concatenate(
+        [np.broadcast_to(na, lead + na.shape[-2:]), np.broadcast_to(nb, lead + nb.shape[-2:])], axis=-2
+    )
+    axis_ok = np.concatenate(
+        [np.broadcast_to(oka, lead + oka.shape[-1:]), np.broadcast_to(okb, lead + okb.shape[-1:])], axis=-1
+    )
+    proj_a = np.einsum("...nd,...kd->...kn", pa, axes)  # (..., axes, N)
+    proj_b = np.einsum("...md,...kd->...km", pb, axes)
+    pen = _interval_overlap(proj_a.min(-1), proj_a.max(-1), proj_b.min(-1), proj_b.max(-1))
+    pen = np.where(axis_ok, pen, np.inf)
+    return pen.min(axis=-1) > tolerance_m
+
+
+# --------------------------------------------------------------------------------------------
+# Trajectories
+# --------------------------------------------------------------------------------------------
+
+
+class SameTimeOverlap(NamedTuple):
+    """Result of ``trajectories_overlap_same_time``.
+
+    ``first_step`` (int64, -1 if none): the first step k at which the two touch, or during the
+    interval (k, k+1) when the swept test is on. It is the last sampled step *before* contact
+    begins (or the contact step itself when they already touch there), which is the
+    conservative reference for a stop point.
+    """
+
+    overlap: np.ndarray  # (...) bool
+    first_step: np.ndarray  # (...) int64
+
+
+class AnyTimeOverlap(NamedTuple):
+    """Result of ``trajectories_overlap_any_time`` (crossing in space at any pair of times).
+
+    ``touched_a[..., i]``: box ``a[i]`` overlaps some valid box of ``b`` (the part of ``a``'s path
+    in the crossing region); ``touched_b`` likewise. ``first_step_a``/``first_step_b``: the
+    first such step of each (-1 if none), i.e. when each first enters the other's path.
+    ``cross_pair[..., :]`` = ``(first_step_a, j)`` with j the first step of ``b`` overlapping
+    ``a[first_step_a]``: the first cross point along ``a`` ((-1, -1) if none).
+    """
+
+    overlap: np.ndarray  # (...) bool
+    first_step_a: np.ndarray  # (...) int64
+    first_step_b: np.ndarray  # (...) int64
+    cross_pair: np.ndarray  # (..., 2) int64
+    touched_a: np.ndarray  # (..., Ta) bool
+    touched_b: np.ndarray  # (..., Tb) bool
+
+
+def _valid_or_finite(traj: np.ndarray, valid: np.ndarray | None) -> np.ndarray:
+    """Caller's mask AND "no NaN/inf in the row". The row sum by a matrix-vector product is a
+    NaN/inf detector about 7x faster than ``isfinite(...).all(-1)`` on the strided last axis."""
+    finite = np.isfinite(traj @ np.ones(traj.shape[-1]))
+    return finite if valid is None else np.asarray(valid, dtype=bool) & finite
+
+
+def _half_diagonal_m(boxes: np.ndarray) -> np.ndarray:
+    """Radius of the circle around each box: a safe bound for the broad phase."""
+    return 0.5 * np.sqrt(boxes[..., BoxColumn.LENGTH] ** 2 + boxes[..., BoxColumn.WIDTH] ** 2)
+
+
+class _FlatPair(NamedTuple):
+    """Both sides flattened over their own leading shapes, plus the map from each element of
+    the broadcast batch to its trajectory on each side. Broadcasting happens on indices, so a
+    single ego plan is never copied once per agent sample."""
+
+    a: np.ndarray  # (Na, Ta, 5)
+    valid_a: np.ndarray  # (Na, Ta)
+    b: np.ndarray  # (Nb, Tb, 5)
+    valid_b: np.ndarray  # (Nb, Tb)
+    ia_of: np.ndarray  # (N,) index into a for each batch element
+    ib_of: np.ndarray  # (N,)
+    lead: tuple[int, ...]  # broadcast batch shape, N = prod(lead)
+
+
+def _flatten_pair(traj_a, traj_b, valid_a, valid_b) -> _FlatPair:
+    a = np.asarray(traj_a, dtype=np.float64)
+    b = np.asarray(traj_b, dtype=np.float64)
+    if a.shape[-1] != BOX_DIM or b.shape[-1] != BOX_DIM or a.ndim < 2 or b.ndim < 2:
+        raise ValueError(f"trajectories must be (..., T, {BOX_DIM}), got {a.shape} and {b.shape}")
+    va = _valid_or_finite(a, valid_a)
+    vb = _valid_or_finite(b, valid_b)
+    ta, tb = a.shape[-2], b.shape[-2]
+    lead_a = np.broadcast_shapes(a.shape[:-2], va.shape[:-1])
+    lead_b = np.broadcast_shapes(b.shape[:-2], vb.shape[:-1])
+    lead = np.broadcast_shapes(lead_a, lead_b)
+    # reshape copies only when the input itself was a broadcast view.
+    return _FlatPair(
+        a=np.broadcast_to(a, lead_a + (ta, BOX_DIM)).reshape(-1, ta, BOX_DIM),
+        valid_a=np.broadcast_to(va, lead_a + (ta,)).reshape(-1, ta),
+        b=np.broadcast_to(b, lead_b + (tb, BOX_DIM)).reshape(-1, tb, BOX_DIM),
+        valid_b=np.broadcast_to(vb, lead_b + (tb,)).reshape(-1, tb),
+        ia_of=np.broadcast_to(np.arange(int(np.prod(lead_a, dtype=np.int64))).reshape(lead_a), lead).ravel(),
+        ib_of=np.broadcast_to(np.arange(int(np.prod(lead_b, dtype=np.int64))).reshape(lead_b), lead).ravel(),
+        lead=lead,
+    )
+
+
+def _aabb_candidates(aabb_a: np.ndarray, aabb_b: np.ndarray, ia_of, ib_of) -> np.ndarray:
+    """Flat batch indices whose two trajectory bounding boxes intersect."""
+    box_a = aabb_a[ia_of]
+    box_b = aabb_b[ib_of]
+    return np.flatnonzero(
+        (box_a[:, 0] <= box_b[:, 2])
+        & (box_b[:, 0] <= box_a[:, 2])
+        & (box_a[:, 1] <= box_b[:, 3])
+        & (box_b[:, 1] <= box_a[:, 3])
+    )
+
+
+def trajectories_overlap_same_time(
+    traj_a: np.ndarray,
+    traj_b: np.ndarray,
+    valid_a: np.ndarray | None = None,
+    valid_b: np.ndarray | None = None,
+    swept: bool = True,
+    tolerance_m: float = TOUCH_TOLERANCE_M,
+) -> SameTimeOverlap:
+    """Do two box trajectories ``(..., T, 5)`` collide at the same step (time and space)?
+
+    Leading dimensions broadcast (e.g. one ego plan ``(T, 5)`` against predictions
+    ``(A, K, T, 5)``). ``valid_*`` ``(..., T)`` bool (default: rows without NaN). A step counts
+    when both are valid there; with ``swept=True`` each interval (k, k+1) where both are valid
+    at both ends is also checked continuously (``swept_boxes_overlap``).
+
+    Broad phase: trajectories whose bounding boxes (of the step circles, which also contain
+    everything swept between steps) do not meet are dropped whole; for the rest, a step or an
+    interval gets the exact test only if the centres are within the sum of the half-diagonals
+    (plus twice the relative displacement, for an interval).
+    """
+    fp = _flatten_pair(traj_a, traj_b, valid_a, valid_b)
+    num_steps = fp.a.shape[-2]
+    if fp.b.shape[-2] != num_steps:
+        raise ValueError(f"same-time check needs equal horizons, got {num_steps} and {fp.b.shape[-2]}")
+    ra_all = _half_diagonal_m(fp.a)
+    rb_all = _half_diagonal_m(fp.b)
+    cand = _aabb_candidates(
+        _trajectory_aabb(fp.a, fp.valid_a, ra_all), _trajectory_aabb(fp.b, fp.valid_b, rb_all), fp.ia_of, fp.ib_of
+    )
+    num_pairs = fp.ia_of.size
+    overlap = np.zeros(num_pairs, dtype=bool)
+    first = np.full(num_pairs, -1, dtype=np.int64)
+    if cand.size:
+        ia, ib = fp.ia_of[cand], fp.ib_of[cand]
+        a, b = fp.a[ia], fp.b[ib]  # (n, T, 5) candidates only
+        both = fp.valid_a[ia] & fp.valid_b[ib]
+        reach = ra_all[ia] + rb_all[ib]
+        dist = np.hypot(b[..., 0] - a[..., 0], b[..., 1] - a[..., 1])
+        hits = np.zeros(both.shape, dtype=bool)
+
+        with np.errstate(invalid="ignore"):
+            near = both & (dist <= reach + tolerance_m)
+        idx = np.nonzero(near)
+        if idx[0].size:
+            hits[idx] = boxes_overlap(a[idx], b[idx], tolerance_m)
+
+        if swept and num_steps > 1:
+            both_iv = both[:, :-1] & both[:, 1:]
+            rel = (a[:, 1:, :2] - a[:, :-1, :2]) - (b[:, 1:, :2] - b[:, :-1, :2])
+            rel_m = np.hypot(rel[..., 0], rel[..., 1])
+            reach_iv = np.maximum(reach[:, :-1], reach[:, 1:])
+            with np.errstate(invalid="ignore"):
+                near_iv = both_iv & (dist[:, :-1] <= reach_iv + 2.0 * rel_m + tolerance_m)
+            p, k = np.nonzero(near_iv)
+            if p.size:
+                hits[p, k] |= swept_boxes_overlap(a[p, k], a[p, k + 1], b[p, k], b[p, k + 1], tolerance_m)
+
+        any_hit = hits.any(axis=-1)
+        overlap[cand] = any_hit
+        first[cand] = np.where(any_hit, np.argmax(hits, axis=-1), -1)
+    return SameTimeOverlap(overlap.reshape(fp.lead), first.reshape(fp.lead))
+
+
+def _trajectory_aabb(boxes: np.ndarray, valid: np.ndarray, radius_m: np.ndarray) -> np.ndarray:
+    """``(..., 4)`` = xmin, ymin, xmax, ymax of the step circles over valid steps (empty, i.e.
+    min > max, when no step is valid)."""
+    x, y = boxes[..., 0], boxes[..., 1]
+    xmin = np.min(x - radius_m, axis=-1, where=valid, initial=np.inf)
+    ymin = np.min(y - radius_m, axis=-1, where=valid, initial=np.inf)
+    xmax = np.max(x + radius_m, axis=-1, where=valid, initial=-np.inf)
+    ymax = np.max(y + radius_m, axis=-1, where=valid, initial=-np.inf)
+    return np.stack([xmin, ymin, xmax, ymax], axis=-1)
+
+
+def _circles_meet_aabb(boxes: np.ndarray, radius_m: np.ndarray, aabb: np.ndarray) -> np.ndarray:
+    """``(n, T)``: does the circle of each step of ``boxes`` ``(n, T, 5)`` meet ``aabb`` ``(n, 4)``?"""
+    x, y = boxes[..., 0], boxes[..., 1]
+    with np.errstate(invalid="ignore"):
+        return (
+            (x + radius_m >= aabb[:, None, 0])
+            & (x - radius_m <= aabb[:, None, 2])
+            & (y + radius_m >= aabb[:, None, 1])
+            & (y - radius_m <= aabb[:, None, 3])
+        )
+
+
+def _ragged_step_pairs(steps_a: np.ndarray, steps_b: np.ndarray):
+    """All (pair, i, j) with ``steps_a[pair, i]`` and ``steps_b[pair, j]``, without building the
+    dense ``(n, Ta, Tb)`` product: each active a-step is repeated once per active b-step of the
+    same pair."""
+    pa, i = np.nonzero(steps_a)  # sorted by pair
+    pb, j = np.nonzero(steps_b)
+    num = steps_a.shape[0]
+    count_b = np.bincount(pb, minlength=num)
+    start_b = np.cumsum(count_b) - count_b
+    rep = count_b[pa]
+    total = int(rep.sum())
+    if total == 0:
+        empty = np.zeros(0, dtype=np.int64)
+        return empty, empty, empty
+    src = np.repeat(np.arange(pa.size), rep)
+    within = np.arange(total) - np.repeat(np.cumsum(rep) - rep, rep)
+    return pa[src], i[src], j[start_b[pa[src]] + within]
+
+
+def trajectories_overlap_any_time(
+    traj_a: np.ndarray,
+    traj_b: np.ndarray,
+    valid_a: np.ndarray | None = None,
+    valid_b: np.ndarray | None = None,
+    tolerance_m: float = TOUCH_TOLERANCE_M,
+) -> AnyTimeOverlap:
+    """Does some box of ``traj_a`` ``(..., Ta, 5)`` overlap some box of ``traj_b`` ``(..., Tb, 5)``?
+
+    Crossing in space at any pair of times (the spec's conflict). Leading dimensions broadcast;
+    the horizons may differ. Only the sampled boxes are compared (the spec's definition): an
+    agent that moves more than its own length per step can step over a thin crossing.
+
+    Cost: per-trajectory bounding boxes (O(T) each, computed on the un-broadcast inputs), then
+    for the trajectory pairs whose bounding boxes meet, a bounding-circle test on every step
+    pair, then the exact box test on the surviving step pairs.
+    """
+    fp = _flatten_pair(traj_a, traj_b, valid_a, valid_b)
+    a_flat, va_flat, b_flat, vb_flat = fp.a, fp.valid_a, fp.b, fp.valid_b
+    ia_of, ib_of, lead = fp.ia_of, fp.ib_of, fp.lead
+    ta, tb = a_flat.shape[-2], b_flat.shape[-2]
+    num_pairs = ia_of.size
+
+    touched_a = np.zeros((num_pairs, ta), dtype=bool)
+    touched_b = np.zeros((num_pairs, tb), dtype=bool)
+    first_a = np.full(num_pairs, ta, dtype=np.int64)
+    pair_b = np.full(num_pairs, tb, dtype=np.int64)
+
+    # Broad phase 1: trajectory bounding boxes.
+    ra_all = _half_diagonal_m(a_flat)
+    rb_all = _half_diagonal_m(b_flat)
+    aabb_a = _trajectory_aabb(a_flat, va_flat, ra_all)
+    aabb_b = _trajectory_aabb(b_flat, vb_flat, rb_all)
+    cand = _aabb_candidates(aabb_a, aabb_b, ia_of, ib_of)
+
+    a_rows, b_rows = a_flat.reshape(-1, BOX_DIM), b_flat.reshape(-1, BOX_DIM)
+    ra_rows, rb_rows = ra_all.ravel(), rb_all.ravel()
+    chunk = max(1, _PAIRWISE_CHUNK_ELEMENTS // (ta * tb))
+    for start in range(0, cand.size, chunk):
+        pairs = cand[start : start + chunk]
+        ia, ib = ia_of[pairs], ib_of[pairs]
+        # Broad phase 2: only the steps of each side whose circle meets the other side's
+        # trajectory bounding box can take part in a crossing.
+        steps_a = va_flat[ia] & _circles_meet_aabb(a_flat[ia], ra_all[ia], aabb_b[ib])
+        steps_b = vb_flat[ib] & _circles_meet_aabb(b_flat[ib], rb_all[ib], aabb_a[ia])
+        p, i, j = _ragged_step_pairs(steps_a, steps_b)
+        if p.size == 0:
+            continue
+        # Broad phase 3: bounding circles of each surviving step pair. Gathers go through flat
+        # row indices (np.take), several times faster than 2-D fancy indexing here.
+        row_a = ia[p] * ta + i
+        row_b = ib[p] * tb + j
+        box_i = np.take(a_rows, row_a, axis=0)
+        box_j = np.take(b_rows, row_b, axis=0)
+        reach = np.take(ra_rows, row_a) + np.take(rb_rows, row_b)
+        dx = box_i[:, 0] - box_j[:, 0]
+        dy = box_i[:, 1] - box_j[:, 1]
+        near = dx * dx + dy * dy <= reach * reach + tolerance_m
+        p, i, j = p[near], i[near], j[near]
+        hit = boxes_overlap(box_i[near], box_j[near], tolerance_m)
+        p, i, j = p[hit], i[hit], j[hit]
+        if p.size == 0:
+            continue
+        gp = pairs[p]
+        touched_a[gp, i] = True
+        touched_b[gp, j] = True
+        np.minimum.at(first_a, gp, i)
+        at_first = i == first_a[gp]
+        np.minimum.at(pair_b, gp[at_first], j[at_first])
+
+    overlap = touched_a.any(axis=-1)
+    first_a = np.where(overlap, first_a, -1)
+    first_b = np.where(overlap, np.argmax(touched_b, axis=-1), -1)
+    pair_b = np.where(overlap, pair_b, -1)
+    cross = np.stack([first_a, pair_b], axis=-1)
+    return AnyTimeOverlap(
+        overlap=overlap.reshape(lead),
+        first_step_a=first_a.reshape(lead),
+        first_step_b=first_b.reshape(lead),
+        cross_pair=cross.reshape(lead + (2,)),
+        touched_a=touched_a.reshape(lead + (ta,)),
+        touched_b=touched_b.reshape(lead + (tb,)),
+    )

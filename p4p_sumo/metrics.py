@@ -1,0 +1,568 @@
+"""Closed-loop metrics of the spec ("Metrics"), one function each, looked up by name.
+
+Waymax-style: every metric takes one scenario's ``ScenarioLog`` and returns a ``MetricResult``
+(a value, whether it is defined for this scenario, and the weight it carries when pooled over
+scenarios). ``aggregate`` pools per-scenario results into the reported number, so that rates
+average over scenarios while recall averages over conflict events (the spec's "share of conflict
+events"), without each caller re-deriving the weighting.
+
+Time indexing (the contract with the closed loop):
+    * ``RunRecord`` arrays are indexed by the absolute WOMD step 0..T-1 (T = 91): history from
+      the log up to ``current_step`` (10), then the states read back from SUMO up to
+      ``last_step`` (90, or the step of the first ego collision, where the run stops).
+    * ``StepRecord.step`` = t is the latest state the predictor and planner saw; the plan and the
+      predictions cover steps t+1 .. t+H (H = 80), so index h of either is absolute step t+1+h.
+      The first closed-loop record has t = ``current_step``.
+
+Boxes are ``(..., 5)`` ``[x_m, y_m, heading_rad, length_m, width_m]`` (``geometry.BoxColumn``),
+centre positions, every validity mask bool. See ``docs/metrics.md`` for the definitions as
+implemented and the choices made where the spec is open.
+"""
+
+from __future__ import annotations
+
+import enum
+from collections.abc import Callable, Iterable, Mapping, Sequence
+from dataclasses import dataclass, field
+from types import MappingProxyType
+from typing import Any
+
+import numpy as np
+
+from p4p_sumo.geometry import BOX_DIM, trajectories_overlap_any_time, trajectories_overlap_same_time
+
+#: The ego "is stuck" when it travels less than this over the whole run (spec).
+STUCK_THRESHOLD_M = 0.5
+
+#: Ranked samples counted by the top-K recalls (sample 0 = top-1).
+TOP_K_VALUES = (1, 6)
+
+#: Samples from which relation accuracy identifies a conflict (the spec: "identified with top-6").
+RELATION_TOP_K = 6
+
+
+class Relation(enum.IntEnum):
+    """Yield/pass relation of an agent towards the ego, as stored in ``StepRecord.relations``."""
+
+    UNKNOWN = -1  # no relation predictor output for this agent: fall back to the samples
+    AGENT_YIELDS = 0  # the ego passes first
+    AGENT_PASSES = 1  # the agent passes first, the ego yields
+
+
+# --------------------------------------------------------------------------------------------
+# Inputs
+# --------------------------------------------------------------------------------------------
+
+
+def _check_boxes(name: str, boxes: np.ndarray, valid: np.ndarray, shape: tuple[int, ...]) -> None:
+    if boxes.shape != shape + (BOX_DIM,):
+        raise ValueError(f"{name}: shape {boxes.shape} != {shape + (BOX_DIM,)}")
+    if valid.shape != shape or valid.dtype != np.bool_:
+        raise ValueError(f"{name}: valid mask must be bool of shape {shape}, got {valid.dtype} {valid.shape}")
+    if not np.isfinite(boxes[valid]).all():
+        raise ValueError(f"{name}: valid boxes must be finite")
+    if (boxes[valid][:, 3:5] < 0).any():
+        raise ValueError(f"{name}: box length and width must be >= 0")
+
+
+@dataclass(frozen=True)
+class RunRecord:
+    """The realised states of one closed-loop run (from SUMO), by absolute step.
+
+    ``ego_boxes`` ``(T, 5)`` and ``ego_valid`` ``(T,)``; ``agent_boxes`` ``(A, T, 5)`` and
+    ``agent_valid`` ``(A, T)`` for every non-ego agent, ``agent_ids`` ``(A,)`` their track ids.
+    Steps after ``last_step`` are ignored whatever their masks say (the run ended there).
+    """
+
+    ego_id: int
+    ego_boxes: np.ndarray
+    ego_valid: np.ndarray
+    agent_ids: np.ndarray
+    agent_boxes: np.ndarray
+    agent_valid: np.ndarray
+    last_step: int
+    current_step: int = 10
+
+    @property
+    def num_steps(self) -> int:
+        return int(self.ego_boxes.shape[0])
+
+    def validate(self) -> None:
+        t = self.num_steps
+        a = int(np.asarray(self.agent_ids).shape[0])
+        _check_boxes("run ego", self.ego_boxes, self.ego_valid, (t,))
+        _check_boxes("run agents", self.agent_boxes, self.agent_valid, (a, t))
+        if self.agent_ids.shape != (a,) or len(set(self.agent_ids.tolist())) != a:
+            raise ValueError("run: agent_ids must be one unique id per agent")
+        if self.ego_id in set(self.agent_ids.tolist()):
+            raise ValueError("run: the ego must not be among the agents")
+        if not 0 <= self.current_step <= self.last_step < t:
+            raise ValueError(f"run: need 0 <= current_step <= last_step < {t}")
+
+
+@dataclass(frozen=True)
+class StepRecord:
+    """What the predictor and planner produced at one closed-loop step t = ``step``.
+
+    ``ego_plan`` ``(H, 5)`` / ``ego_plan_valid`` ``(H,)``: the *nominal* plan P_t (the planner's
+    pre-defined trajectory, before collision avoidance), steps t+1..t+H.
+    ``predictions`` ``(A, K, Hp, 5)`` / ``prediction_valid`` ``(A, K, Hp)``: the ranked samples
+    (sample 0 = top-1) for the agents ``agent_ids`` ``(A,)``; lengths and widths are the agent's.
+    ``relations`` ``(A,)`` int8 ``Relation`` values from a relation predictor, or None.
+    """
+
+    step: int
+    ego_plan: np.ndarray
+    ego_plan_valid: np.ndarray
+    agent_ids: np.ndarray
+    predictions: np.ndarray
+    prediction_valid: np.ndarray
+    relations: np.ndarray | None = None
+
+    def validate(self) -> None:
+        h = int(self.ego_plan.shape[0])
+        _check_boxes(f"step {self.step} plan", self.ego_plan, self.ego_plan_valid, (h,))
+        if self.predictions.ndim != 4:
+            raise ValueError(f"step {self.step}: predictions must be (A, K, H, 5)")
+        a, k, hp, _ = self.predictions.shape
+        _check_boxes(f"step {self.step} predictions", self.predictions, self.prediction_valid, (a, k, hp))
+        if self.agent_ids.shape != (a,) or len(set(self.agent_ids.tolist())) != a:
+            raise ValueError(f"step {self.step}: agent_ids must be one unique id per predicted agent")
+        if self.relations is not None:
+            if self.relations.shape != (a,):
+                raise ValueError(f"step {self.step}: relations must be (A,)")
+            if not np.isin(self.relations, [r.value for r in Relation]).all():
+                raise ValueError(f"step {self.step}: relations must be Relation values")
+
+
+@dataclass(frozen=True)
+class ScenarioLog:
+    """One closed-loop run and the per-step records, the input of every metric.
+
+    Immutable, so derived analyses (the conflict events, shared by three metrics) are memoised
+    on the instance.
+    """
+
+    run: RunRecord
+    steps: tuple[StepRecord, ...]
+    scenario_id: str = ""
+    _cache: dict = field(default_factory=dict, init=False, repr=False, compare=False)
+
+    def validate(self) -> None:
+        try:
+            self.run.validate()
+            seen = [s.step for s in self.steps]
+            if seen != sorted(set(seen)):
+                raise ValueError("step records must have increasing, unique steps")
+            for rec in self.steps:
+                if not self.run.current_step <= rec.step <= self.run.last_step:
+                    raise ValueError(f"step record {rec.step} outside the run")
+                rec.validate()
+        except ValueError as exc:
+            raise ValueError(f"scenario {self.scenario_id!r}: {exc}") from None
+
+
+# --------------------------------------------------------------------------------------------
+# Results and registry
+# --------------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class MetricResult:
+    """A metric for one scenario (or pooled by ``aggregate``).
+
+    ``value``: the number (NaN where not ``valid``). ``valid``: whether it is defined here (e.g.
+    recall needs at least one conflict event). ``count``: the weight when pooled (events,
+    agents, or 1 for per-scenario rates). ``info``: read-only extras (event lists, counts).
+    """
+
+    value: float | np.ndarray
+    valid: bool | np.ndarray
+    count: int | None = None
+    info: Mapping[str, Any] = field(default_factory=lambda: MappingProxyType({}))
+
+
+MetricFn = Callable[[ScenarioLog], MetricResult]
+METRICS: dict[str, MetricFn] = {}
+
+
+def register_metric(name: str) -> Callable[[MetricFn], MetricFn]:
+    """Decorator: make ``fn(log) -> MetricResult`` available as ``get_metric(name)``."""
+
+    def decorate(fn: MetricFn) -> MetricFn:
+        if name in METRICS:
+            raise ValueError(f"metric {name!r} is already registered")
+        METRICS[name] = fn
+        return fn
+
+    return decorate
+
+
+def get_metric(name: str) -> MetricFn:
+    try:
+        return METRICS[name]
+    except KeyError:
+        raise KeyError(f"unknown metric {name!r}; known: {', '.join(sorted(METRICS))}") from None
+
+
+def evaluate(log: ScenarioLog, names: Iterable[str] | None = None) -> dict[str, MetricResult]:
+    """Run the named metrics (default: all registered) on one scenario."""
+    return {name: get_metric(name)(log) for name in (sorted(METRICS) if names is None else names)}
+
+
+def aggregate(results: Sequence[MetricResult]) -> MetricResult:
+    """Pool per-scenario results: the ``count``-weighted mean of the valid values.
+
+    With count 1 per scenario this is the mean over scenarios (collision rate, progress, stuck
+    rate); with count = events it is the share over all events (recall, relation accuracy).
+    """
+    valid = [r for r in results if bool(r.valid) and (r.count is None or r.count > 0)]
+    weights = np.array([1 if r.count is None else r.count for r in valid], dtype=np.float64)
+    if not valid:
+        return MetricResult(float("nan"), False, 0, MappingProxyType({"num_scenarios": len(results)}))
+    values = np.array([float(r.value) for r in valid])
+    return MetricResult(
+        float(np.sum(values * weights) / np.sum(weights)),
+        True,
+        int(weights.sum()),
+        MappingProxyType({"num_scenarios": len(results), "num_valid_scenarios": len(valid)}),
+    )
+
+
+def _result(value, valid, count=None, **info) -> MetricResult:
+    return MetricResult(value, valid, count, MappingProxyType(info))
+
+
+# --------------------------------------------------------------------------------------------
+# Safety and efficiency
+# --------------------------------------------------------------------------------------------
+
+
+@register_metric("collision")
+def collision(log: ScenarioLog) -> MetricResult:
+    """1.0 if the ego's box overlaps a valid agent's box at the same step, else 0.0.
+
+    Closed-loop steps only (``current_step`` + 1 .. ``last_step``): overlaps in the logged history
+    are not the planner's doing. Exact boxes, no sweep (the spec: "at the same step").
+    info: ``first_step`` (absolute, -1 if none) and ``agent_ids`` colliding at that step.
+    """
+    run = log.run
+    steps = np.arange(run.num_steps)
+    closed_loop = (steps > run.current_step) & (steps <= run.last_step)
+    hit = trajectories_overlap_same_time(
+        run.ego_boxes,
+        run.agent_boxes,
+        run.ego_valid & closed_loop,
+        run.agent_valid & closed_loop,
+        swept=False,
+    )
+    if not hit.overlap.any():
+        return _result(0.0, True, 1, first_step=-1, agent_ids=np.zeros(0, dtype=np.int64))
+    first = int(hit.first_step[hit.overlap].min())
+    ids = run.agent_ids[hit.overlap & (hit.first_step == first)]
+    return _result(1.0, True, 1, first_step=first, agent_ids=np.asarray(ids, dtype=np.int64))
+
+
+def _ego_path_length_m(run: RunRecord) -> float:
+    """Sum of the distances between consecutive valid ego positions, ``current_step`` to
+    ``last_step`` (an invalid step in between is bridged by its neighbours)."""
+    window = slice(run.current_step, run.last_step + 1)
+    xy = run.ego_boxes[window, :2][run.ego_valid[window]]
+    if xy.shape[0] < 2:
+        return 0.0
+    return float(np.linalg.norm(np.diff(xy, axis=0), axis=-1).sum())
+
+
+@register_metric("progress_m")
+def progress_m(log: ScenarioLog) -> MetricResult:
+    """Metres travelled by the ego from ``current_step`` until the run ends (path length)."""
+    valid = bool(log.run.ego_valid[log.run.current_step])
+    return _result(_ego_path_length_m(log.run) if valid else float("nan"), valid, 1)
+
+
+@register_metric("stuck")
+def stuck(log: ScenarioLog) -> MetricResult:
+    """1.0 if the ego travels less than ``STUCK_THRESHOLD_M`` over the whole run, else 0.0."""
+    valid = bool(log.run.ego_valid[log.run.current_step])
+    moved_m = _ego_path_length_m(log.run)
+    return _result(float(moved_m < STUCK_THRESHOLD_M) if valid else float("nan"), valid, 1, moved_m=moved_m)
+
+
+# --------------------------------------------------------------------------------------------
+# Conflicts
+# --------------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class ConflictEvents:
+    """All conflict events of a scenario, one row per (step, agent), with what the recall and
+    relation metrics need. Absolute steps; -1 where something never happens.
+
+    ``sample_hits`` ``(E, K)``: sample k of the agent's prediction at that step overlaps P_t in
+    space (False where the agent was not predicted). ``sample_agent_first`` /
+    ``sample_plan_first`` ``(E, K)``: the first absolute step at which the sample enters the
+    plan's path and the plan enters the sample's path. ``predicted_relation`` ``(E,)``: the
+    relation predictor's output (``Relation.UNKNOWN`` if none). ``agent_first`` / ``ego_first``
+    ``(E,)``: the first step the realised agent enters P_t's path, and the first step the
+    realised ego enters the crossing region (the agent's boxes that overlap P_t).
+    """
+
+    step: np.ndarray  # (E,) int64
+    agent_id: np.ndarray  # (E,) int64
+    predicted: np.ndarray  # (E,) bool, the agent was in the step's predictions
+    sample_hits: np.ndarray  # (E, K) bool
+    sample_agent_first: np.ndarray  # (E, K) int64
+    sample_plan_first: np.ndarray  # (E, K) int64
+    predicted_relation: np.ndarray  # (E,) int8
+    agent_first: np.ndarray  # (E,) int64
+    ego_first: np.ndarray  # (E,) int64
+
+    @property
+    def num_events(self) -> int:
+        return int(self.step.shape[0])
+
+
+def _window(run: RunRecord, step: int, horizon: int) -> tuple[np.ndarray, np.ndarray]:
+    """Absolute steps step+1 .. step+horizon and whether each is inside the run."""
+    idx = step + 1 + np.arange(horizon)
+    inside = idx <= run.last_step
+    return np.minimum(idx, run.num_steps - 1), inside
+
+
+def _events_at_step(run: RunRecord, rec: StepRecord, num_samples: int) -> dict[str, np.ndarray]:
+    t = rec.step
+    horizon = rec.ego_plan.shape[0]
+    idx, inside = _window(run, t, horizon)
+    # F_a,t: realised boxes t+1..end of the agents present (valid) at t.
+    future = run.agent_boxes[:, idx]
+    future_valid = run.agent_valid[:, idx] & inside & run.agent_valid[:, t : t + 1]
+    real = trajectories_overlap_any_time(rec.ego_plan, future, rec.ego_plan_valid, future_valid)
+    ev = np.flatnonzero(real.overlap)
+    e = ev.size
+    out = {
+        "step": np.full(e, t, dtype=np.int64),
+        "agent_id": run.agent_ids[ev].astype(np.int64),
+        "agent_first": t + 1 + real.first_step_b[ev],
+        "predicted": np.zeros(e, dtype=bool),
+        "sample_hits": np.zeros((e, num_samples), dtype=bool),
+        "sample_agent_first": np.full((e, num_samples), -1, dtype=np.int64),
+        "sample_plan_first": np.full((e, num_samples), -1, dtype=np.int64),
+        "predicted_relation": np.full(e, Relation.UNKNOWN, dtype=np.int8),
+        "ego_first": np.full(e, -1, dtype=np.int64),
+    }
+    if e == 0:
+        return out
+
+    # Realised ego entering the crossing region: the agent's boxes that overlap P_t.
+    ego = trajectories_overlap_any_time(
+        run.ego_boxes[idx], future[ev], run.ego_valid[idx] & inside, real.touched_b[ev]
+    )
+    out["ego_first"] = np.where(ego.overlap, t + 1 + ego.first_step_a, -1)
+
+    # Predictions of the same agents at this step.
+    row_of = {int(i): r for r, i in enumerate(rec.agent_ids.tolist())}
+    rows = np.array([row_of.get(int(i), -1) for i in out["agent_id"]], dtype=np.int64)
+    has = rows >= 0
+    out["predicted"] = has
+    if has.any():
+        k = min(num_samples, rec.predictions.shape[1])
+        samples = rec.predictions[rows[has], :k]
+        pred = trajectories_overlap_any_time(
+            rec.ego_plan, samples, rec.ego_plan_valid, rec.prediction_valid[rows[has], :k]
+        )
+        out["sample_hits"][has, :k] = pred.overlap
+        out["sample_agent_first"][has, :k] = np.where(pred.overlap, t + 1 + pred.first_step_b, -1)
+        out["sample_plan_first"][has, :k] = np.where(pred.overlap, t + 1 + pred.first_step_a, -1)
+        if rec.relations is not None:
+            out["predicted_relation"][has] = rec.relations[rows[has]]
+    return out
+
+
+def conflict_events(log: ScenarioLog) -> ConflictEvents:
+    """The conflict events of a scenario (memoised on the log).
+
+    At each step record t, agent a (valid at t) conflicts when some valid box of its realised
+    future F_a,t (t+1 .. min(t+H, last_step)) overlaps some valid box of the nominal plan P_t.
+    """
+    if "conflict_events" in log._cache:
+        return log._cache["conflict_events"]
+    num_samples = max(TOP_K_VALUES + (RELATION_TOP_K,))
+    parts = [_events_at_step(log.run, rec, num_samples) for rec in log.steps]
+    keys = ConflictEvents.__dataclass_fields__.keys()
+    if parts:
+        merged = {k: np.concatenate([p[k] for p in parts]) for k in keys}
+    else:
+        merged = _events_at_step(log.run, _empty_step(log), num_samples)
+    events = ConflictEvents(**merged)
+    log._cache["conflict_events"] = events
+    return events
+
+
+def _empty_step(log: ScenarioLog) -> StepRecord:
+    """A step record with no plan, used to build an empty ``ConflictEvents`` of the right shapes."""
+    return StepRecord(
+        step=log.run.current_step,
+        ego_plan=np.zeros((1, BOX_DIM)),
+        ego_plan_valid=np.zeros(1, dtype=bool),
+        agent_ids=np.zeros(0, dtype=np.int64),
+        predictions=np.zeros((0, 1, 1, BOX_DIM)),
+        prediction_valid=np.zeros((0, 1, 1), dtype=bool),
+    )
+
+
+@register_metric("conflict_events")
+def conflict_event_count(log: ScenarioLog) -> MetricResult:
+    """Number of conflict events in the scenario (pooled: mean per scenario).
+
+    info: ``steps`` and ``agent_ids`` of the events (absolute steps).
+    """
+    ev = conflict_events(log)
+    return _result(float(ev.num_events), True, 1, steps=ev.step, agent_ids=ev.agent_id)
+
+
+def _recall(log: ScenarioLog, top_k: int) -> MetricResult:
+    ev = conflict_events(log)
+    n = ev.num_events
+    if n == 0:
+        return _result(float("nan"), False, 0, identified=0, unpredicted=0)
+    identified = ev.sample_hits[:, :top_k].any(axis=1)
+    return _result(
+        float(identified.mean()),
+        True,
+        n,
+        identified=int(identified.sum()),
+        unpredicted=int((~ev.predicted).sum()),
+    )
+
+
+@register_metric("recall_top1")
+def recall_top1(log: ScenarioLog) -> MetricResult:
+    """Share of conflict events whose agent's top-1 sample overlaps P_t in space."""
+    return _recall(log, 1)
+
+
+@register_metric("recall_top6")
+def recall_top6(log: ScenarioLog) -> MetricResult:
+    """Share of conflict events for which one of the agent's top-6 samples overlaps P_t."""
+    return _recall(log, 6)
+
+
+def realised_relations(ev: ConflictEvents) -> np.ndarray:
+    """``(E,)`` int8: who first occupied the crossing region in the run.
+
+    The agent's entry step is ``agent_first`` (it always exists: an event means the agent's
+    realised boxes overlap P_t); the ego's is ``ego_first``. The earlier one passes; an ego that
+    never enters the region within the window let the agent pass. A tie is ``UNKNOWN``.
+    """
+    out = np.full(ev.num_events, Relation.AGENT_PASSES, dtype=np.int8)
+    ego_reached = ev.ego_first >= 0
+    out[ego_reached & (ev.ego_first < ev.agent_first)] = Relation.AGENT_YIELDS
+    out[ego_reached & (ev.ego_first == ev.agent_first)] = Relation.UNKNOWN
+    return out
+
+
+def predicted_relations(ev: ConflictEvents, top_k: int = RELATION_TOP_K) -> np.ndarray:
+    """``(E,)`` int8: the predicted relation; ``UNKNOWN`` where no top-K sample crosses P_t.
+
+    The relation predictor's output where there is one; otherwise the top-ranked crossing
+    sample decides: the agent passes if that sample enters the plan's path no later than the
+    plan enters the sample's path (a tie counts as the agent passing: the cautious reading).
+    """
+    hits = ev.sample_hits[:, :top_k]
+    any_hit = hits.any(axis=1)
+    best = np.argmax(hits, axis=1)
+    rows = np.arange(ev.num_events)
+    agent_first = ev.sample_agent_first[rows, best]
+    plan_first = ev.sample_plan_first[rows, best]
+    from_samples = np.where(agent_first <= plan_first, Relation.AGENT_PASSES, Relation.AGENT_YIELDS)
+    out = np.where(ev.predicted_relation != Relation.UNKNOWN, ev.predicted_relation, from_samples)
+    return np.where(any_hit, out, Relation.UNKNOWN).astype(np.int8)
+
+
+@register_metric("relation_accuracy")
+def relation_accuracy(log: ScenarioLog) -> MetricResult:
+    """Over the events identified with top-6, the share whose predicted relation matches the
+    realised one. Events with an undecidable realised relation (a tie) are left out and counted
+    in ``info['undecided']``; ``info['ego_never_entered']`` counts events the ego never reached.
+    """
+    ev = conflict_events(log)
+    identified = ev.sample_hits[:, :RELATION_TOP_K].any(axis=1)
+    real = realised_relations(ev)
+    decided = identified & (real != Relation.UNKNOWN)
+    info = {
+        "identified": int(identified.sum()),
+        "undecided": int((identified & (real == Relation.UNKNOWN)).sum()),
+        "ego_never_entered": int((identified & (ev.ego_first < 0)).sum()),
+    }
+    n = int(decided.sum())
+    if n == 0:
+        return _result(float("nan"), False, 0, **info)
+    pred = predicted_relations(ev)
+    return _result(float((pred[decided] == real[decided]).mean()), True, n, **info)
+
+
+# --------------------------------------------------------------------------------------------
+# Displacement errors
+# --------------------------------------------------------------------------------------------
+
+
+def _displacement_errors(log: ScenarioLog) -> tuple[np.ndarray, np.ndarray, dict[str, Any]]:
+    """Per-agent minADE and minFDE (m) of the first step record's prediction.
+
+    Agents: predicted there, valid at that step, with at least one valid realised step in the
+    horizon. minADE and minFDE take their minimum over the samples independently (as the WOMD
+    motion metrics do). A sample contributes to ADE over the steps where both it and the
+    realised state are valid, and to FDE only if it is valid at the agent's last valid step.
+    """
+    if "displacement" in log._cache:
+        return log._cache["displacement"]
+    run = log.run
+    empty = (np.zeros(0), np.zeros(0), {"step": -1, "agent_ids": np.zeros(0, dtype=np.int64)})
+    if not log.steps:
+        return empty
+    rec = log.steps[0]
+    t = rec.step
+    _, k, horizon, _ = rec.predictions.shape
+    idx, inside = _window(run, t, horizon)
+    row_in_run = {int(i): r for r, i in enumerate(run.agent_ids.tolist())}
+    ade, fde, ids = [], [], []
+    for p_row, agent_id in enumerate(rec.agent_ids.tolist()):
+        r = row_in_run.get(int(agent_id))
+        if r is None or not run.agent_valid[r, t]:
+            continue
+        real_valid = run.agent_valid[r, idx] & inside  # (H,)
+        if not real_valid.any():
+            continue
+        err = np.linalg.norm(rec.predictions[p_row, :, :, :2] - run.agent_boxes[r, idx, :2], axis=-1)  # (K, H)
+        both = rec.prediction_valid[p_row] & real_valid
+        n = both.sum(axis=1)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            sample_ade = np.where(n > 0, np.where(both, err, 0.0).sum(axis=1) / n, np.inf)
+        last = int(np.flatnonzero(real_valid)[-1])
+        sample_fde = np.where(rec.prediction_valid[p_row, :, last], err[:, last], np.inf)
+        if not np.isfinite(sample_ade).any() or not np.isfinite(sample_fde).any():
+            continue
+        ade.append(sample_ade.min())
+        fde.append(sample_fde.min())
+        ids.append(agent_id)
+    out = (np.array(ade), np.array(fde), {"step": t, "agent_ids": np.array(ids, dtype=np.int64), "samples": k})
+    log._cache["displacement"] = out
+    return out
+
+
+@register_metric("min_ade_m")
+def min_ade_m(log: ScenarioLog) -> MetricResult:
+    """Mean over agents of the best sample's average displacement (m), first-step prediction."""
+    ade, _, info = _displacement_errors(log)
+    if ade.size == 0:
+        return _result(float("nan"), False, 0, **info)
+    return _result(float(ade.mean()), True, int(ade.size), per_agent_m=ade, **info)
+
+
+@register_metric("min_fde_m")
+def min_fde_m(log: ScenarioLog) -> MetricResult:
+    """Mean over agents of the best sample's displacement (m) at the agent's last valid step."""
+    _, fde, info = _displacement_errors(log)
+    if fde.size == 0:
+        return _result(float("nan"), False, 0, **info)
+    return _result(float(fde.mean()), True, int(fde.size), per_agent_m=fde, **info)

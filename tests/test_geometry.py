@@ -1,0 +1,378 @@
+"""Oriented boxes: hand-built cases with known answers, plus cross-checks against shapely and a
+brute-force loop for the vectorised / broad-phase code paths."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import shapely
+
+from p4p_sumo.geometry import (
+    TOUCH_TOLERANCE_M,
+    box_corners,
+    boxes_from_states,
+    boxes_overlap,
+    boxes_penetration_m,
+    corners_of,
+    make_boxes,
+    polygon_overlap_sat,
+    swept_boxes_overlap,
+    trajectories_overlap_any_time,
+    trajectories_overlap_same_time,
+)
+from converters.scenario import STATE_DIM, StateColumn
+
+HALF_PI = np.pi / 2
+
+
+def box(x, y, heading=0.0, length=4.0, width=2.0):
+    return np.array([x, y, heading, length, width], dtype=np.float64)
+
+
+def random_boxes(rng, n, spread=3.0):
+    return make_boxes(
+        rng.uniform(-spread, spread, n),
+        rng.uniform(-spread, spread, n),
+        rng.uniform(-np.pi, np.pi, n),
+        rng.uniform(0.5, 5.0, n),
+        rng.uniform(0.3, 3.0, n),
+    )
+
+
+# ---------------------------------------------------------------- corners and layout
+
+
+def test_box_corners_rotated_quarter_turn_ccw_order():
+    corners = box_corners(1.0, 2.0, HALF_PI, 4.0, 2.0)
+    # Heading +y: front is +y, the box's left (+y of local frame) is -x.
+    expected = np.array([[2.0, 4.0], [0.0, 4.0], [0.0, 0.0], [2.0, 0.0]])
+    np.testing.assert_allclose(corners, expected, atol=1e-12)
+    # Counter-clockwise: positive signed area = length x width.
+    x, y = corners[:, 0], corners[:, 1]
+    assert 0.5 * np.sum(x * np.roll(y, -1) - np.roll(x, -1) * y) == pytest.approx(8.0)
+
+
+def test_box_corners_broadcasts_leading_shapes():
+    corners = box_corners(np.zeros((3, 1)), 0.0, np.zeros((1, 5)), 4.0, np.array([1.0, 2.0, 3.0, 4.0, 5.0]))
+    assert corners.shape == (3, 5, 4, 2)
+    np.testing.assert_allclose(corners[0, 4, 1], [2.0, 2.5])
+
+
+def test_boxes_from_states_picks_the_state_columns():
+    states = np.arange(STATE_DIM, dtype=np.float64)
+    b = boxes_from_states(states)
+    assert b.tolist() == [
+        StateColumn.X,
+        StateColumn.Y,
+        StateColumn.HEADING,
+        StateColumn.LENGTH,
+        StateColumn.WIDTH,
+    ]
+
+
+# ---------------------------------------------------------------- box overlap
+
+
+def test_overlap_axis_aligned_and_penetration_depth():
+    assert boxes_overlap(box(0, 0), box(3.5, 0))
+    assert boxes_penetration_m(box(0, 0), box(3.5, 0)) == pytest.approx(0.5)
+    assert not boxes_overlap(box(0, 0), box(4.5, 0))
+    assert boxes_penetration_m(box(0, 0), box(4.5, 0)) == pytest.approx(-0.5)
+
+
+def test_overlap_only_when_rotated():
+    a = box(0, 0, 0.0, 4.0, 1.0)
+    assert not boxes_overlap(a, box(0, 1.5, 0.0, 4.0, 1.0))  # parallel, 0.5 m gap
+    assert boxes_overlap(a, box(0, 1.5, HALF_PI, 4.0, 1.0))  # same centre, turned across
+
+
+def test_separated_although_axis_aligned_bounds_overlap():
+    # Two thin diagonal boxes side by side: their axis-aligned bounding boxes overlap heavily,
+    # but they are 1.41 m apart across their width (0.5 m): only a true SAT says "separate".
+    a = box(0, 0, np.pi / 4, 4.0, 0.5)
+    b = box(1, -1, np.pi / 4, 4.0, 0.5)
+    assert not boxes_overlap(a, b)
+    assert boxes_penetration_m(a, b) == pytest.approx(-(np.sqrt(2.0) - 0.5))
+
+
+def test_touching_edges_and_corners_do_not_overlap():
+    a = box(0, 0, 0.0, 2.0, 2.0)
+    assert not boxes_overlap(a, box(2, 0, 0.0, 2.0, 2.0))  # edge to edge
+    assert not boxes_overlap(a, box(2, 2, 0.0, 2.0, 2.0))  # corner to corner
+    assert boxes_overlap(a, box(2 - 1e-3, 2 - 1e-3, 0.0, 2.0, 2.0))
+
+
+def test_diamond_vertex_touching_an_edge():
+    a = box(0, 0, 0.0, 2.0, 2.0)
+    side = 1.0
+    half_diag = side / np.sqrt(2.0)
+    touching = box(1.0 + half_diag, 0.0, np.pi / 4, side, side)  # vertex at (1, 0)
+    assert not boxes_overlap(a, touching)
+    assert boxes_overlap(a, touching - np.array([0.01, 0, 0, 0, 0]))
+
+
+def test_touching_far_from_origin_is_still_touching():
+    # Map frames put boxes thousands of metres from the origin; float noise must not turn a
+    # touch into an overlap, nor hide a 0.1 mm overlap.
+    a = box(5123.4, -3021.7, 0.3, 4.0, 2.0)
+    direction = np.array([np.cos(0.3), np.sin(0.3)])
+    b = a.copy()
+    b[:2] += 4.0 * direction
+    assert not boxes_overlap(a, b)
+    b[:2] -= 1e-4 * direction
+    assert boxes_overlap(a, b)
+
+
+def test_nan_boxes_never_overlap():
+    assert not boxes_overlap(box(0, 0), np.full(5, np.nan))
+
+
+def test_boxes_overlap_matches_shapely_on_random_boxes():
+    rng = np.random.default_rng(1)
+    a, b = random_boxes(rng, 5000), random_boxes(rng, 5000)
+    pen = boxes_penetration_m(a, b)
+    area = shapely.area(shapely.intersection(shapely.polygons(corners_of(a)), shapely.polygons(corners_of(b))))
+    clear = np.abs(pen) > 1e-6  # leave out the near-touching cases where "area > 0" is fragile
+    assert clear.mean() > 0.99
+    np.testing.assert_array_equal(boxes_overlap(a, b)[clear], (area > 0)[clear])
+    # The SAT gap of separated boxes is a lower bound of their true distance.
+    dist = shapely.distance(shapely.polygons(corners_of(a)), shapely.polygons(corners_of(b)))
+    sep = pen < 0
+    assert np.all(-pen[sep] <= dist[sep] + 1e-9)
+
+
+# ---------------------------------------------------------------- convex polygons
+
+
+def test_polygon_sat_triangle_and_square():
+    square = np.array([[0, 0], [1, 0], [1, 1], [0, 1]], dtype=float)
+    near = np.array([[1.2, 0.5], [2.0, 0.0], [2.0, 1.0]])  # left vertex 0.2 m off the square
+    assert not polygon_overlap_sat(square, near)
+    assert polygon_overlap_sat(square, near - [0.3, 0.0])
+    # The separating axis here is a triangle edge normal, not a square one: moved up, the
+    # triangle's lower-left edge clears the square's corner only on that axis.
+    tri = np.array([[0.5, 1.6], [1.6, 0.5], [2.0, 2.0]])
+    assert not polygon_overlap_sat(square, tri)
+    assert polygon_overlap_sat(square, tri - [0.2, 0.2])
+
+
+def test_polygon_sat_ignores_repeated_vertices_and_orientation():
+    square = np.array([[0, 0], [1, 0], [1, 0], [1, 1], [0, 1]], dtype=float)  # repeated vertex
+    other = np.array([[0.5, 0.5], [0.5, 2.0], [2.0, 2.0], [2.0, 0.5]])  # clockwise
+    assert polygon_overlap_sat(square, other)
+    assert not polygon_overlap_sat(square, other + [1.0, 0.0])  # moved clear: x from 1.5
+    assert not polygon_overlap_sat(square, other + [0.5, 0.0])  # edge to edge at x = 1
+
+
+def test_polygon_sat_agrees_with_boxes_overlap():
+    rng = np.random.default_rng(2)
+    a, b = random_boxes(rng, 3000), random_boxes(rng, 3000)
+    clear = np.abs(boxes_penetration_m(a, b)) > 1e-6
+    np.testing.assert_array_equal(
+        polygon_overlap_sat(corners_of(a), corners_of(b))[clear], boxes_overlap(a, b)[clear]
+    )
+
+
+# ---------------------------------------------------------------- swept boxes
+
+
+def test_fast_crossing_only_caught_by_the_sweep():
+    # 4 x 2 box jumping 20 m in one step, straight through a static 2 x 2 box.
+    a0, a1 = box(-10, 0), box(10, 0)
+    b = box(0, 0, 0.0, 2.0, 2.0)
+    assert not boxes_overlap(a0, b) and not boxes_overlap(a1, b)
+    assert swept_boxes_overlap(a0, a1, b, b)
+    # Passing 0.5 m beside it is not a hit.
+    assert not swept_boxes_overlap(a0 + [0, 2.5, 0, 0, 0], a1 + [0, 2.5, 0, 0, 0], b, b)
+
+
+def test_sweep_is_exact_in_time_for_crossing_paths():
+    # Unit boxes on perpendicular paths through the origin. A is at the crossing for
+    # s in [0.25, 0.75]; B arrives there at s = 0.85: the paths cross but they never touch.
+    # (The hull of each box's two steps would say "collision".)
+    unit = dict(length=1.0, width=1.0)
+    a0, a1 = box(-2, 0, **unit), box(2, 0, **unit)
+    b0, b1 = box(0, -4.4, HALF_PI, **unit), box(0, -0.4, HALF_PI, **unit)
+    assert not swept_boxes_overlap(a0, a1, b0, b1)
+    s = np.linspace(0.0, 1.0, 2001)[:, None]
+    assert not boxes_overlap(a0 + s * (a1 - a0), b0 + s * (b1 - b0)).any()
+    # Half a metre earlier, B meets A inside the step.
+    b0e, b1e = b0 + [0, 0.5, 0, 0, 0], b1 + [0, 0.5, 0, 0, 0]
+    assert swept_boxes_overlap(a0, a1, b0e, b1e)
+    assert boxes_overlap(a0 + s * (a1 - a0), b0e + s * (b1e - b0e)).any()
+
+
+def test_sweep_car_following_closer_than_a_step_is_not_a_collision():
+    # 15 m/s, 1 m bumper gap: the follower's front covers where the leader's rear was, but
+    # never at the same time.
+    follower0, follower1 = box(0, 0), box(1.5, 0)
+    leader0, leader1 = box(5, 0), box(6.5, 0)
+    assert not swept_boxes_overlap(follower0, follower1, leader0, leader1)
+
+
+def test_sweep_matches_dense_sampling_for_translations():
+    rng = np.random.default_rng(3)
+    n = 4000
+    a0, b0 = random_boxes(rng, n), random_boxes(rng, n)
+    a1, b1 = a0.copy(), b0.copy()
+    a1[:, :2] += rng.uniform(-4, 4, (n, 2))
+    b1[:, :2] += rng.uniform(-4, 4, (n, 2))
+    s = np.linspace(0.0, 1.0, 801)[:, None, None]
+    pen = boxes_penetration_m(a0 + s * (a1 - a0), b0 + s * (b1 - b0)).max(axis=0)
+    clear = np.abs(pen) > 0.05  # sampling resolution: ~0.01 m of motion between samples
+    np.testing.assert_array_equal(swept_boxes_overlap(a0, a1, b0, b1)[clear], (pen > 0)[clear])
+
+
+def test_sweep_with_rotation_catches_the_end_pose():
+    # B turns during the step; it only reaches A with its final orientation.
+    a = box(0, 0, 0.0, 4.0, 1.0)
+    b0 = box(0, 1.5, 0.0, 4.0, 1.0)
+    b1 = box(0, 1.5, HALF_PI, 4.0, 1.0)
+    assert swept_boxes_overlap(a, a, b0, b1)
+
+
+# ---------------------------------------------------------------- trajectories, same time
+
+
+def straight(x0, y0, vx, vy, steps, length=4.0, width=2.0, dt=1.0):
+    t = dt * np.arange(steps)
+    heading = np.arctan2(vy, vx) if (vx or vy) else 0.0
+    return make_boxes(x0 + vx * t, y0 + vy * t, heading, length, width)
+
+
+def test_same_time_first_step_and_masks():
+    ego = straight(0, 0, 1, 0, 10)  # x = 0..9
+    other = straight(12, 0, -1, 0, 10)  # head-on, x = 12..3; centres 4 m apart at step 4
+    hit = trajectories_overlap_same_time(ego, other, swept=False)
+    assert hit.overlap and hit.first_step == 5
+    valid = np.ones(10, dtype=bool)
+    valid[5:] = False
+    assert not trajectories_overlap_same_time(ego, other, valid, swept=False).overlap
+    # With the sweep, contact begins inside (4, 5): the interval's start step is reported.
+    assert trajectories_overlap_same_time(ego, other).first_step == 4
+
+
+def test_same_time_crossing_at_different_times_is_not_a_collision():
+    ego = straight(-10, 0, 1, 0, 30)  # passes x = 0 at step 10
+    agent = straight(0, -25, 0, 1, 30)  # reaches y = 0 at step 25, when the ego is long gone
+    assert not trajectories_overlap_same_time(ego, agent).overlap
+    assert trajectories_overlap_any_time(ego, agent).overlap
+
+
+def test_same_time_fast_crossing_needs_the_sweep():
+    ego = straight(0, 0, 0, 0, 5, 4.0, 2.0)  # standing at the origin, y in [-1, 1]
+    # A 1 x 1 box falling 10 m per step: y = 15, 5, -5, ... jumps over the ego between steps 1, 2.
+    fast = straight(0, 15, 0, -10, 5, 1.0, 1.0)
+    plain = trajectories_overlap_same_time(ego, fast, swept=False)
+    swept = trajectories_overlap_same_time(ego, fast, swept=True)
+    assert not plain.overlap
+    assert swept.overlap and swept.first_step == 1
+
+
+def test_same_time_broadcast_matches_brute_force():
+    rng = np.random.default_rng(4)
+    steps = 12
+    plan = straight(0, 0, 1.5, 0, steps)
+    start = rng.uniform(-10, 20, size=(7, 3, 1, 2))
+    vel = rng.uniform(-3, 3, size=(7, 3, 1, 2))
+    t = np.arange(steps)[None, None, :, None]
+    xy = start + vel * t
+    heading = np.broadcast_to(np.arctan2(vel[..., 1], vel[..., 0]), xy.shape[:-1])
+    preds = make_boxes(xy[..., 0], xy[..., 1], heading, 4.0, 2.0)
+    valid = rng.random((7, 3, steps)) > 0.1
+    got = trajectories_overlap_same_time(plan, preds, None, valid, swept=True)
+    assert got.overlap.shape == (7, 3) and got.overlap.any() and not got.overlap.all()
+    for i in range(7):
+        for k in range(3):
+            first = -1
+            for s in range(steps):
+                hit = valid[i, k, s] and boxes_overlap(plan[s], preds[i, k, s])
+                if s + 1 < steps and valid[i, k, s] and valid[i, k, s + 1]:
+                    hit = hit or swept_boxes_overlap(plan[s], plan[s + 1], preds[i, k, s], preds[i, k, s + 1])
+                if hit:
+                    first = s
+                    break
+            assert got.first_step[i, k] == first
+            assert got.overlap[i, k] == (first >= 0)
+
+
+def test_same_time_rejects_different_horizons():
+    with pytest.raises(ValueError, match="equal horizons"):
+        trajectories_overlap_same_time(straight(0, 0, 1, 0, 5), straight(0, 0, 1, 0, 6))
+
+
+# ---------------------------------------------------------------- trajectories, any time
+
+
+def test_any_time_crossing_indices():
+    ego = straight(-10, 0, 1, 0, 30)  # x = -10 + k
+    agent = straight(0, -25, 0, 1, 40)  # y = -25 + j, heading +y, 4 long, 2 wide
+    res = trajectories_overlap_any_time(ego, agent)
+    assert res.overlap
+    # Ego box x in [x-2, x+2] meets the agent's x in [-1, 1] for x in (-3, 3): k = 8..12.
+    np.testing.assert_array_equal(np.flatnonzero(res.touched_a), np.arange(8, 13))
+    # Agent box y in [y-2, y+2] meets the ego's y in [-1, 1] for y in (-3, 3): j = 23..27.
+    np.testing.assert_array_equal(np.flatnonzero(res.touched_b), np.arange(23, 28))
+    assert res.first_step_a == 8 and res.first_step_b == 23
+    # Ego box 8 (x = -2, front edge at 0) first overlaps agent box 23 (y = -2).
+    np.testing.assert_array_equal(res.cross_pair, [8, 23])
+
+
+def test_any_time_no_crossing_and_masks():
+    ego = straight(-10, 0, 1, 0, 30)
+    parallel = straight(-10, 3.5, 1, 0, 30)  # next lane, 1.5 m clear
+    assert not trajectories_overlap_any_time(ego, parallel).overlap
+    agent = straight(0, -25, 0, 1, 40)
+    valid = np.ones(40, dtype=bool)
+    valid[23:28] = False  # exactly the steps on the ego's path
+    res = trajectories_overlap_any_time(ego, agent, None, valid)
+    assert not res.overlap
+    assert res.first_step_a == -1 and res.first_step_b == -1
+    np.testing.assert_array_equal(res.cross_pair, [-1, -1])
+
+
+def test_any_time_matches_brute_force_with_broadcasting():
+    rng = np.random.default_rng(5)
+    ta, tb = 15, 9
+    plan = straight(0, 0, 2.0, 0.3, ta)
+    start = rng.uniform(-15, 40, size=(20, 4, 1, 2))
+    vel = rng.uniform(-4, 4, size=(20, 4, 1, 2))
+    xy = start + vel * np.arange(tb)[None, None, :, None]
+    heading = np.broadcast_to(rng.uniform(-np.pi, np.pi, (20, 4, 1)), xy.shape[:-1])
+    preds = make_boxes(xy[..., 0], xy[..., 1], heading, 4.5, 1.8)
+    valid = rng.random((20, 4, tb)) > 0.2
+    res = trajectories_overlap_any_time(plan, preds, None, valid)
+    assert res.overlap.shape == (20, 4) and res.touched_b.shape == (20, 4, tb)
+    assert 0 < res.overlap.sum() < res.overlap.size
+    for i in range(20):
+        for k in range(4):
+            m = boxes_overlap(plan[:, None], preds[i, k][None, :]) & valid[i, k][None, :]
+            np.testing.assert_array_equal(res.touched_a[i, k], m.any(axis=1))
+            np.testing.assert_array_equal(res.touched_b[i, k], m.any(axis=0))
+            if m.any():
+                first_a = int(np.flatnonzero(m.any(axis=1))[0])
+                assert res.first_step_a[i, k] == first_a
+                assert res.first_step_b[i, k] == int(np.flatnonzero(m.any(axis=0))[0])
+                assert res.cross_pair[i, k, 1] == int(np.flatnonzero(m[first_a])[0])
+            else:
+                assert res.first_step_a[i, k] == -1
+
+
+def test_any_time_chunking_gives_the_same_answer(monkeypatch):
+    import p4p_sumo.geometry as geometry
+
+    rng = np.random.default_rng(6)
+    plan = straight(0, 0, 1.0, 0, 20)
+    preds = make_boxes(
+        rng.uniform(-5, 25, (30, 20)), rng.uniform(-3, 3, (30, 20)), rng.uniform(-3, 3, (30, 20)), 4.0, 2.0
+    )
+    whole = trajectories_overlap_any_time(plan, preds)
+    monkeypatch.setattr(geometry, "_PAIRWISE_CHUNK_ELEMENTS", 400)  # one pair per chunk
+    chunked = trajectories_overlap_any_time(plan, preds)
+    for x, y in zip(whole, chunked):
+        np.testing.assert_array_equal(x, y)
+    assert whole.overlap.any()
+
+
+def test_tolerance_constant_is_small_but_positive():
+    assert 0 < TOUCH_TOLERANCE_M < 1e-3
