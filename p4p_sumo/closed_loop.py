@@ -284,7 +284,11 @@ def run_closed_loop(scenario: Scenario, network: ScenarioNetwork, options: RunOp
         "min_ade_m": number("min_ade_m"),
         "min_fde_m": number("min_fde_m"),
         "route_passes_goal": planner.passes_goal,
-        "sumo_collisions": sum(len(s["sumo_collisions"]) for s in step_log),
+        # SUMO's own collision list (a secondary signal: it misses side-by-side and cross-edge
+        # overlaps): the ones that involve the ego.
+        "sumo_ego_collisions": sum(
+            1 for s in step_log for pair in s["sumo_collisions"] if sumo_ids[ego_i] in pair
+        ),
         "fallback_placements": world.fallback_placements,
         "ms_per_step": {k: round(1e3 * float(np.mean(timings[k])), 3) if timings[k] else 0.0 for k in TIMING_KEYS},
     }

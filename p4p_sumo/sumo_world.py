@@ -21,6 +21,7 @@ from pathlib import Path
 import libsumo
 import numpy as np
 import sumolib
+from lxml import etree
 
 from converters.errors import InputError
 from converters.scenario import STATE_DIM, ObjectType, StateColumn, normalize_angle
@@ -43,6 +44,19 @@ VCLASS = {
 
 class SumoStartError(InputError):
     """SUMO refused the network (a broken or missing net file)."""
+
+
+def check_net_file(path: Path) -> None:
+    """Refuse a missing or malformed net file before libsumo sees it: libsumo 1.28 crashes the
+    whole process (segmentation fault) on malformed XML instead of raising."""
+    if not path.is_file():
+        raise SumoStartError(f"{path}: no such network file")
+    try:
+        root = etree.parse(str(path)).getroot()
+    except etree.XMLSyntaxError as exc:
+        raise SumoStartError(f"{path}: SUMO cannot load this network (malformed XML: {exc})") from None
+    if root.tag != "net":
+        raise SumoStartError(f"{path}: SUMO cannot load this network (root element <{root.tag}>, not <net>)")
 
 
 def sumo_angle_deg(heading_rad: np.ndarray | float) -> np.ndarray:
@@ -85,6 +99,7 @@ class SumoWorld:
             self.fcd_file.parent.mkdir(parents=True, exist_ok=True)
             args += ["--fcd-output", str(self.fcd_file), "--fcd-output.attributes", FCD_ATTRIBUTES]
         args += extra_args or []
+        check_net_file(self.net_file)
         try:
             libsumo.start(args)
         except libsumo.TraCIException as exc:
@@ -117,6 +132,10 @@ class SumoWorld:
         libsumo.route.add(route_id, list(edges))
         libsumo.vehicle.add(spec.sumo_id, route_id, f"t_{spec.sumo_id}", depart="now",
                             departLane="best" if spec.object_type == ObjectType.VEHICLE else "first")
+        # Insert it on a lane of its route first: a vehicle whose very first position is off
+        # every lane (a parked car beside the road) has no lane at all, and SUMO 1.28's FCD
+        # output then crashes the process. The moveToXY that follows still sets the exact pose.
+        libsumo.vehicle.moveTo(spec.sumo_id, f"{edges[0]}_0", 0.0)
         libsumo.vehicle.setSpeedMode(spec.sumo_id, 32)
         libsumo.vehicle.setLaneChangeMode(spec.sumo_id, 0)
         libsumo.vehicle.subscribe(spec.sumo_id, _SUB_VARS)

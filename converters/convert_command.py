@@ -1,0 +1,100 @@
+"""``p4p-sumo convert``: build the SUMO network, routes and fidelity report of WOMD scenarios.
+
+One scenario (``--scenario ID``) prints its report; ``--all`` converts every scenario under the
+data paths with a progress bar, continues past failures and records each failure's typed reason
+(``<out>/convert_failures.json``). Unchanged scenarios are skipped (hash + converter version).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+from converters.convert import ConversionError, convert_scenario, network_files
+from converters.dataset import NETWORKS_DIR, index_entries, load_scenario
+from converters.errors import InputError
+from converters.womd_reader import read_scenario_at
+from p4p_sumo.commands.common import add_data_option, add_json_option
+
+#: Report keys shown by the one-scenario text output, in order.
+SUMMARY_KEYS = (
+    "path_error_max_m", "path_error_mean_m", "connectivity", "conflict_coverage",
+    "route_coverage", "match_lateral_error_mean_m", "netconvert_warnings", "seconds",
+)
+
+
+def register(subparsers) -> None:
+    parser = subparsers.add_parser(
+        "convert",
+        help="convert WOMD scenarios to SUMO networks, routes and a fidelity report",
+        description="Convert a WOMD scenario to <out>/<ID>/<ID>.net.xml, .rou.xml, .sumocfg, "
+        "plain XML inputs, <ID>.tls.json and report.json. Re-conversion is skipped when the "
+        "scenario and converter version are unchanged (use --force).",
+    )
+    add_data_option(parser)
+    group = parser.add_mutually_exclusive_group(required=True)
+    group.add_argument("--scenario", metavar="ID", help="scenario id to convert")
+    group.add_argument("--all", action="store_true", help="convert every scenario under the data paths")
+    parser.add_argument("--out", metavar="DIR", type=Path, default=NETWORKS_DIR,
+                        help=f"output folder (default: {NETWORKS_DIR})")
+    parser.add_argument("--force", action="store_true", help="convert even when up to date")
+    add_json_option(parser)
+    parser.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    if args.scenario:
+        scenario = load_scenario(args.data, args.scenario)
+        report = convert_scenario(scenario, args.out, force=args.force)
+        folder = network_files(scenario.scenario_id, args.out).folder
+        if args.json:
+            json.dump(report, sys.stdout, sort_keys=True)
+            sys.stdout.write("\n")
+        else:
+            state = "up to date (skipped)" if report.get("skipped") else "converted"
+            print(f"{scenario.scenario_id}: {state} -> {folder}")
+            for key in SUMMARY_KEYS:
+                print(f"  {key:<28} {report.get(key)}")
+        return 0
+    return _run_all(args)
+
+
+def _run_all(args: argparse.Namespace) -> int:
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+
+    entries = index_entries(args.data, skip_bad=True)
+    results, failures = [], []
+    with Progress(
+        TextColumn("convert"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
+        TextColumn("{task.fields[current]}"), transient=args.json, disable=args.json,
+        console=None,
+    ) as progress:
+        task = progress.add_task("convert", total=len(entries), current="")
+        for entry in entries:
+            progress.update(task, current=entry.scenario_id)
+            try:
+                scenario = read_scenario_at(entry.file, entry.offset)
+                report = convert_scenario(scenario, args.out, force=args.force)
+                results.append({k: report.get(k) for k in ("scenario_id", "skipped", *SUMMARY_KEYS)})
+            except ConversionError as exc:
+                failures.append({"scenario_id": entry.scenario_id, "reason": exc.reason, "message": str(exc)})
+            except InputError as exc:
+                reason = "netconvert_failed" if "netconvert" in str(exc) else "bad_input"
+                failures.append({"scenario_id": entry.scenario_id, "reason": reason, "message": str(exc)})
+            except Exception as exc:  # a converter bug: record it, keep going, show it
+                failures.append({"scenario_id": entry.scenario_id, "reason": "internal_error",
+                                 "message": f"{type(exc).__name__}: {exc}"})
+            progress.advance(task)
+    Path(args.out).mkdir(parents=True, exist_ok=True)
+    (Path(args.out) / "convert_failures.json").write_text(json.dumps(failures, indent=1) + "\n")
+    summary = {"converted": len(results), "failed": len(failures), "results": results, "failures": failures}
+    if args.json:
+        json.dump(summary, sys.stdout, sort_keys=True)
+        sys.stdout.write("\n")
+    else:
+        print(f"{len(results)} converted, {len(failures)} failed (reasons in {Path(args.out) / 'convert_failures.json'})")
+        for f in failures:
+            print(f"  {f['scenario_id']}: {f['reason']}: {f['message']}", file=sys.stderr)
+    return 0 if not failures else 1

@@ -1,0 +1,639 @@
+"""The WOMD lane graph reshaped for SUMO "design B": road lanes, intersections and the paths through them.
+
+Why this shape (see ``shared/reference/sumo-notes.md``): lanes outside intersections become
+one-lane SUMO edges, while the lanes inside an intersection become *connections* of one SUMO
+junction per physical intersection, so SUMO's junction logic sees every crossing of turning
+movements. This module decides, from the WOMD map alone (no SUMO involved):
+
+1. ``repair_lanes``: which lanes are usable (NaN, duplicate and single points, zero length,
+   dangling or one-sided links are repaired or dropped, every action logged);
+2. ``classify``: which lanes are intersection lanes (no boundaries, ``interpolating``, named in
+   the signal states, or crossing a lane that is neither a neighbour nor linked to it);
+3. lanes that run *through* an intersection without a split, or that start or end inside one,
+   are cut into a road stub and an intersection part, so every intersection lane has a way in
+   and a way out;
+4. ``group``: union-find over intersection lanes joined by links *and* by geometric contact
+   (topology alone splits one physical intersection into overlapping junctions);
+5. road lanes whose both ends fall in the same junction (a lane split at a crosswalk inside the
+   intersection) join that junction;
+6. the paths of intersection lanes from every in-lane to every out-lane, and which pairs of them
+   conflict geometrically (crossing or merging), which is what SUMO must know as foes.
+
+All coordinates are the WOMD frame, metres, 2-D (x, y).
+"""
+
+from __future__ import annotations
+
+from collections import defaultdict
+from dataclasses import dataclass, field
+
+import numpy as np
+import shapely
+from shapely import STRtree
+
+from converters.scenario import LaneType, Scenario
+
+#: Points closer than this to their predecessor are duplicates (WOMD samples about every 0.5 m).
+DUPLICATE_POINT_TOLERANCE_M = 1e-3
+#: Lanes shorter than this carry no usable direction and are dropped.
+MIN_LANE_LENGTH_M = 0.05
+#: Intersection lanes closer than this belong to the same physical intersection.
+CONTACT_DISTANCE_M = 1.0
+#: A crossing counts only this far (arc length) from both lanes' ends: ends touch at splits/merges.
+CROSSING_END_MARGIN_M = 0.5
+#: Road stub cut this far before the first (after the last) crossing of a through lane.
+THROUGH_LANE_STUB_CLEARANCE_M = 1.0
+#: Shortest stub worth cutting off a through lane.
+MIN_STUB_LENGTH_M = 0.5
+#: Paths longer than this many intersection lanes are not followed (guards against cycles).
+MAX_PATH_LANES = 16
+
+
+class UnionFind:
+    """Disjoint sets over hashable items; ``find`` with path halving, union by smaller root."""
+
+    def __init__(self) -> None:
+        self.parent: dict = {}
+
+    def add(self, item) -> None:
+        self.parent.setdefault(item, item)
+
+    def find(self, item):
+        self.add(item)
+        parent = self.parent
+        while parent[item] != item:
+            parent[item] = parent[parent[item]]
+            item = parent[item]
+        return item
+
+    def union(self, a, b) -> None:
+        ra, rb = self.find(a), self.find(b)
+        if ra != rb:
+            # Deterministic root: the smaller item (items of one kind compare cleanly).
+            if _sort_key(rb) < _sort_key(ra):
+                ra, rb = rb, ra
+            self.parent[rb] = ra
+
+    def groups(self) -> dict:
+        out: dict = defaultdict(list)
+        for item in self.parent:
+            out[self.find(item)].append(item)
+        return out
+
+
+def _sort_key(item):
+    return tuple(str(x) for x in item) if isinstance(item, tuple) else (str(item),)
+
+
+@dataclass
+class LanePiece:
+    """A usable lane: a whole WOMD lane, or a part of one cut at an intersection boundary.
+
+    ``key`` is the WOMD id as text for a whole lane, ``"<id>.in"`` / ``"<id>.out"`` for the road
+    stubs cut off a through lane, ``"<id>"`` staying on the intersection part. ``s_range_m`` is
+    the piece's arc-length range on the WOMD lane.
+    """
+
+    key: str
+    womd_id: int
+    xy: np.ndarray  # (N, 2) m
+    lane_type: int  # LaneType
+    speed_limit_mps: float
+    width_m: float
+    entries: list[str] = field(default_factory=list)
+    exits: list[str] = field(default_factory=list)
+    neighbors: set[int] = field(default_factory=set)  # WOMD ids of left/right neighbours
+    has_boundaries: bool = False
+    interpolating: bool = False
+    signalised: bool = False  # named in the WOMD signal states
+    stop_controlled: bool = False  # named by a WOMD stop sign
+    intersection: bool = False
+    why_intersection: str = ""
+    s_range_m: tuple[float, float] = (0.0, 0.0)
+
+    @property
+    def length_m(self) -> float:
+        return float(np.sum(np.linalg.norm(np.diff(self.xy, axis=0), axis=1)))
+
+    @property
+    def is_bike(self) -> bool:
+        return self.lane_type == LaneType.BIKE_LANE
+
+
+@dataclass
+class JunctionPath:
+    """One way through a junction: in-lane -> intersection lanes -> out-lane (keys)."""
+
+    from_key: str
+    via: tuple[str, ...]  # intersection lane keys in driving order (empty: direct link)
+    to_key: str
+    junction: str  # node id
+
+
+@dataclass
+class LaneGraph:
+    """The classified, grouped and repaired lane graph of one scenario."""
+
+    scenario_id: str
+    lanes: dict[str, LanePiece]  # keys sorted
+    junction_of_lane: dict[str, str]  # intersection lane key -> junction id
+    junction_lanes: dict[str, list[str]]  # junction id -> intersection lane keys
+    paths: list[JunctionPath]
+    repairs: dict
+    crossing_pairs: list[tuple[str, str]]  # intersection lane pairs that cross (keys, sorted)
+    from_node: dict[str, str]  # road lane key -> SUMO node at its start
+    to_node: dict[str, str]  # road lane key -> SUMO node at its end
+
+    @property
+    def road_keys(self) -> list[str]:
+        return [k for k, p in self.lanes.items() if not p.intersection]
+
+    @property
+    def intersection_keys(self) -> list[str]:
+        return [k for k, p in self.lanes.items() if p.intersection]
+
+
+# --------------------------------------------------------------------------------------------
+# 1. repairs
+
+
+def _clean_polyline(poly: np.ndarray) -> tuple[np.ndarray, int]:
+    """Finite x, y with consecutive duplicates removed; returns (xy, number of points removed)."""
+    xy = np.asarray(poly, dtype=np.float64).reshape(-1, poly.shape[-1] if poly.ndim == 2 else 3)[:, :2]
+    n0 = len(xy)
+    xy = xy[np.all(np.isfinite(xy), axis=1)]
+    if len(xy) > 1:
+        step = np.linalg.norm(np.diff(xy, axis=0), axis=1)
+        keep = np.concatenate([[True], step > DUPLICATE_POINT_TOLERANCE_M])
+        xy = xy[keep]
+    return xy, n0 - len(xy)
+
+
+def _lane_width_m(lane, scenario: Scenario, xy: np.ndarray) -> float | None:
+    """Lane width from the distance of the centre line to its boundary road lines, else None."""
+    lines = scenario.road_map.road_lines
+    sides = []
+    for boundaries in (lane.left_boundaries, lane.right_boundaries):
+        dists = []
+        for seg in boundaries:
+            line = lines.get(seg.boundary_feature_id)
+            if line is None or len(line.polyline) < 2:
+                continue
+            lo = max(0, min(seg.lane_start_index, len(xy) - 1))
+            hi = max(lo, min(seg.lane_end_index, len(xy) - 1))
+            pts = xy[lo : hi + 1 : 4]
+            bxy = line.polyline[:, :2]
+            if not np.all(np.isfinite(bxy)):
+                continue
+            d = shapely.distance(shapely.points(pts), shapely.linestrings(bxy))
+            dists.append(d)
+        if dists:
+            sides.append(float(np.median(np.concatenate(dists))))
+    if not sides:
+        return None
+    width = sum(sides) if len(sides) == 2 else 2.0 * sides[0]
+    if not 2.0 <= width <= 6.0:
+        return None
+    return width
+
+
+def repair_lanes(scenario: Scenario, default_width_m: float = 3.5) -> tuple[dict[str, LanePiece], dict]:
+    """Usable lanes keyed by WOMD id (as text) plus a log of every repair made."""
+    repairs = {
+        "dropped_lanes": [],  # {"lane": id, "reason": ...}
+        "removed_points": 0,
+        "removed_links": 0,  # links to lanes that do not exist (or were dropped)
+        "symmetrised_links": 0,  # links known to one side only
+        "default_width_lanes": 0,
+    }
+    road_map = scenario.road_map
+    signal_ids = set(int(x) for x in np.asarray(scenario.signals.lane_ids).tolist())
+    stop_ids = {int(l) for s in road_map.stop_signs.values() for l in s.lanes}
+    pieces: dict[str, LanePiece] = {}
+    for lane_id in sorted(road_map.lanes):
+        lane = road_map.lanes[lane_id]
+        poly = np.asarray(lane.polyline, dtype=np.float64)
+        if poly.size == 0:
+            repairs["dropped_lanes"].append({"lane": int(lane_id), "reason": "no points"})
+            continue
+        xy, removed = _clean_polyline(poly.reshape(len(poly), -1))
+        repairs["removed_points"] += removed
+        if len(xy) < 2:
+            repairs["dropped_lanes"].append({"lane": int(lane_id), "reason": "single point"})
+            continue
+        length = float(np.sum(np.linalg.norm(np.diff(xy, axis=0), axis=1)))
+        if length < MIN_LANE_LENGTH_M:
+            repairs["dropped_lanes"].append({"lane": int(lane_id), "reason": "zero length"})
+            continue
+        width = _lane_width_m(lane, scenario, xy)
+        if width is None:
+            width = default_width_m
+            repairs["default_width_lanes"] += 1
+        speed = float(lane.speed_limit_mps) if np.isfinite(lane.speed_limit_mps) else 0.0
+        pieces[str(lane_id)] = LanePiece(
+            key=str(lane_id),
+            womd_id=int(lane_id),
+            xy=xy,
+            lane_type=int(lane.type),
+            speed_limit_mps=max(speed, 0.0),
+            width_m=width,
+            entries=[str(int(x)) for x in lane.entry_lanes],
+            exits=[str(int(x)) for x in lane.exit_lanes],
+            neighbors={int(n.feature_id) for n in (*lane.left_neighbors, *lane.right_neighbors)},
+            has_boundaries=bool(lane.left_boundaries or lane.right_boundaries),
+            interpolating=bool(lane.interpolating),
+            signalised=int(lane_id) in signal_ids,
+            stop_controlled=int(lane_id) in stop_ids,
+            s_range_m=(0.0, length),
+        )
+    # Links: drop those to unknown lanes, then make both sides agree.
+    for piece in pieces.values():
+        for attr in ("entries", "exits"):
+            links = getattr(piece, attr)
+            kept = sorted({k for k in links if k in pieces and k != piece.key}, key=int)
+            repairs["removed_links"] += len(links) - len(kept)
+            setattr(piece, attr, kept)
+    for piece in pieces.values():
+        for succ in piece.exits:
+            if piece.key not in pieces[succ].entries:
+                pieces[succ].entries.append(piece.key)
+                repairs["symmetrised_links"] += 1
+        for pred in piece.entries:
+            if piece.key not in pieces[pred].exits:
+                pieces[pred].exits.append(piece.key)
+                repairs["symmetrised_links"] += 1
+    for piece in pieces.values():
+        piece.entries.sort(key=int)
+        piece.exits.sort(key=int)
+    return pieces, repairs
+
+
+# --------------------------------------------------------------------------------------------
+# 2. classification
+
+
+def make_lines(polylines: list[np.ndarray]) -> np.ndarray:
+    """Shapely LineStrings of a list of (N_i, 2) arrays, built in one vectorised call."""
+    if not polylines:
+        return np.empty(0, dtype=object)
+    coords = np.vstack(polylines)
+    index = np.repeat(np.arange(len(polylines)), [len(p) for p in polylines])
+    return shapely.linestrings(coords, indices=index)
+
+
+def _cum_length(xy: np.ndarray) -> np.ndarray:
+    return np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(xy, axis=0), axis=1))])
+
+
+def find_crossings(pieces: dict[str, LanePiece]) -> dict[tuple[str, str], list[tuple[float, float]]]:
+    """Interior crossings between lanes that are neither neighbours nor linked.
+
+    Returns ``{(key_a, key_b): [(s_a, s_b), ...]}`` with ``key_a < key_b`` (string order) and the
+    arc lengths of each crossing point on both lanes. Contacts within ``CROSSING_END_MARGIN_M``
+    of a lane end are splits and merges, not crossings.
+    """
+    keys = list(pieces)
+    lines = make_lines([pieces[k].xy for k in keys])
+    tree = STRtree(lines)
+    left, right = tree.query(lines, predicate="intersects")
+    mask = left < right
+    left, right = left[mask], right[mask]
+    out: dict[tuple[str, str], list[tuple[float, float]]] = {}
+    if left.size == 0:
+        return out
+    inter = shapely.intersection(lines[left], lines[right])
+    lengths = np.array([pieces[k].length_m for k in keys])
+    for i, j, geom in zip(left.tolist(), right.tolist(), inter):
+        a, b = pieces[keys[i]], pieces[keys[j]]
+        if a.womd_id == b.womd_id:
+            continue
+        if b.womd_id in a.neighbors or a.womd_id in b.neighbors:
+            continue
+        if b.key in a.exits or b.key in a.entries:
+            continue
+        pts = shapely.get_coordinates(geom)
+        if len(pts) == 0:
+            continue
+        sa = shapely.line_locate_point(lines[i], shapely.points(pts))
+        sb = shapely.line_locate_point(lines[j], shapely.points(pts))
+        interior = (
+            (sa > CROSSING_END_MARGIN_M)
+            & (sa < lengths[i] - CROSSING_END_MARGIN_M)
+            & (sb > CROSSING_END_MARGIN_M)
+            & (sb < lengths[j] - CROSSING_END_MARGIN_M)
+        )
+        if interior.any():
+            ka, kb = sorted((a.key, b.key))
+            sa_i, sb_i = sa[interior], sb[interior]
+            if ka != a.key:
+                sa_i, sb_i = sb_i, sa_i
+            out[(ka, kb)] = sorted(zip(sa_i.tolist(), sb_i.tolist()))
+    return out
+
+
+def classify(pieces: dict[str, LanePiece], crossings) -> None:
+    """Mark intersection lanes in place (``intersection``, ``why_intersection``)."""
+    crossing_keys = {k for pair in crossings for k in pair}
+    for piece in pieces.values():
+        reasons = []
+        if not piece.has_boundaries:
+            reasons.append("no boundaries")
+        if piece.interpolating:
+            reasons.append("interpolating")
+        if piece.signalised:
+            reasons.append("signalised")
+        if piece.key in crossing_keys:
+            reasons.append("crosses another lane")
+        piece.intersection = bool(reasons)
+        piece.why_intersection = ", ".join(reasons)
+
+
+# --------------------------------------------------------------------------------------------
+# 3. lanes without a way in or out
+
+
+def _slice_polyline(xy: np.ndarray, s0: float, s1: float) -> np.ndarray:
+    """The part of ``xy`` between arc lengths ``s0 < s1`` (end points interpolated)."""
+    cum = _cum_length(xy)
+    inner = xy[(cum > s0) & (cum < s1)]
+    start = np.array([np.interp(s0, cum, xy[:, 0]), np.interp(s0, cum, xy[:, 1])])
+    end = np.array([np.interp(s1, cum, xy[:, 0]), np.interp(s1, cum, xy[:, 1])])
+    out = np.vstack([start, inner, end])
+    step = np.linalg.norm(np.diff(out, axis=0), axis=1)
+    return out[np.concatenate([[True], step > DUPLICATE_POINT_TOLERANCE_M])]
+
+
+def _replace_link(pieces: dict[str, LanePiece], keys: list[str], attr: str, old: str, new: str) -> None:
+    for k in keys:
+        links = getattr(pieces[k], attr)
+        setattr(pieces[k], attr, [new if x == old else x for x in links])
+
+
+def open_dead_intersection_lanes(pieces: dict[str, LanePiece], crossings, repairs: dict) -> None:
+    """Give every intersection lane a way in and out.
+
+    An intersection lane without predecessors (successors) cannot be a junction connection. If
+    it crosses other lanes it runs *through* the intersection without a split at the stop line:
+    cut a road stub off its start (end) just before its first (after its last) crossing. If it
+    crosses nothing it is a lane of its own and becomes a road lane.
+    """
+    cross_s: dict[str, list[float]] = defaultdict(list)
+    for (ka, kb), pts in crossings.items():
+        for sa, sb in pts:
+            cross_s[ka].append(sa)
+            cross_s[kb].append(sb)
+    repairs.setdefault("split_through_lanes", [])
+    repairs.setdefault("promoted_to_road", [])
+    for key in list(pieces):
+        piece = pieces[key]
+        if not piece.intersection:
+            continue
+        need_in, need_out = not piece.entries, not piece.exits
+        if not (need_in or need_out):
+            continue
+        length = piece.length_m
+        s = sorted(cross_s.get(key, []))
+        s_in = s[0] - THROUGH_LANE_STUB_CLEARANCE_M if s else None
+        s_out = s[-1] + THROUGH_LANE_STUB_CLEARANCE_M if s else None
+        can_in = s_in is not None and s_in >= MIN_STUB_LENGTH_M
+        can_out = s_out is not None and length - s_out >= MIN_STUB_LENGTH_M
+        if (need_in and not can_in) or (need_out and not can_out) or (
+            need_in and need_out and s_in >= s_out
+        ):
+            piece.intersection = False
+            repairs["promoted_to_road"].append(piece.womd_id)
+            continue
+        lo = s_in if need_in else 0.0
+        hi = s_out if need_out else length
+        base = piece.s_range_m[0]
+        if need_in:
+            stub = LanePiece(
+                key=f"{key}.in", womd_id=piece.womd_id, xy=_slice_polyline(piece.xy, 0.0, lo),
+                lane_type=piece.lane_type, speed_limit_mps=piece.speed_limit_mps,
+                width_m=piece.width_m, entries=[], exits=[key], neighbors=set(piece.neighbors),
+                has_boundaries=piece.has_boundaries, stop_controlled=piece.stop_controlled,
+                s_range_m=(base, base + lo),
+            )
+            pieces[stub.key] = stub
+            piece.entries = [stub.key]
+        if need_out:
+            stub = LanePiece(
+                key=f"{key}.out", womd_id=piece.womd_id, xy=_slice_polyline(piece.xy, hi, length),
+                lane_type=piece.lane_type, speed_limit_mps=piece.speed_limit_mps,
+                width_m=piece.width_m, entries=[key], exits=[], neighbors=set(piece.neighbors),
+                has_boundaries=piece.has_boundaries, s_range_m=(base + hi, base + length),
+            )
+            pieces[stub.key] = stub
+            piece.exits = [stub.key]
+        piece.xy = _slice_polyline(piece.xy, lo, hi)
+        piece.s_range_m = (base + lo, base + hi)
+        repairs["split_through_lanes"].append(piece.womd_id)
+
+
+# --------------------------------------------------------------------------------------------
+# 4./5. grouping into junctions and nodes
+
+
+def _group_intersections(pieces: dict[str, LanePiece]) -> UnionFind:
+    uf = UnionFind()
+    inter = [k for k, p in pieces.items() if p.intersection]
+    for k in inter:
+        uf.add(("L", k))
+        for succ in pieces[k].exits:
+            if pieces[succ].intersection:
+                uf.union(("L", k), ("L", succ))
+    if inter:
+        lines = make_lines([pieces[k].xy for k in inter])
+        tree = STRtree(lines)
+        a, b = tree.query(lines, predicate="dwithin", distance=CONTACT_DISTANCE_M)
+        for i, j in zip(a.tolist(), b.tolist()):
+            if i < j:
+                uf.union(("L", inter[i]), ("L", inter[j]))
+    return uf
+
+
+def assign_nodes(pieces: dict[str, LanePiece]) -> tuple[dict[str, str], dict[str, str], dict[str, str]]:
+    """SUMO node of every road lane's start and end and of every intersection lane.
+
+    Union-find over lane ends: an intersection cluster is one node; a road lane's end joins the
+    node of each of its successors' starts (road or intersection), which makes lane splits and
+    merges outside intersections single nodes too. Returns (from_node, to_node, node_of_lane).
+    """
+    uf = _group_intersections(pieces)
+    for key, piece in pieces.items():
+        if piece.intersection:
+            continue
+        uf.add(("S", key))
+        uf.add(("E", key))
+        for succ in piece.exits:
+            target = ("L", succ) if pieces[succ].intersection else ("S", succ)
+            uf.union(("E", key), target)
+        for pred in piece.entries:
+            if pieces[pred].intersection:
+                uf.union(("S", key), ("L", pred))
+    # Name the groups deterministically: junctions (with intersection lanes) "J<n>", others "n<n>".
+    groups = uf.groups()
+    roots = sorted(groups, key=lambda r: min(int(_womd_of(m[1])) * 10 + _kind_rank(m[0]) for m in groups[r]))
+    name: dict = {}
+    nj = nn = 0
+    for root in roots:
+        members = groups[root]
+        if any(m[0] == "L" for m in members):
+            name[root] = f"J{nj}"
+            nj += 1
+        else:
+            name[root] = f"n{nn}"
+            nn += 1
+    from_node, to_node, node_of_lane = {}, {}, {}
+    for key, piece in pieces.items():
+        if piece.intersection:
+            node_of_lane[key] = name[uf.find(("L", key))]
+        else:
+            from_node[key] = name[uf.find(("S", key))]
+            to_node[key] = name[uf.find(("E", key))]
+    return from_node, to_node, node_of_lane
+
+
+def _womd_of(key: str) -> str:
+    return key.split(".")[0]
+
+
+def _kind_rank(kind: str) -> int:
+    return {"L": 0, "S": 1, "E": 2}[kind]
+
+
+# --------------------------------------------------------------------------------------------
+# 6. paths
+
+
+def enumerate_paths(pieces: dict[str, LanePiece], from_node, to_node, node_of_lane) -> tuple[list[JunctionPath], list]:
+    """Every in-lane -> intersection lanes -> out-lane path, plus direct road-to-road links.
+
+    Where two paths join the same in- and out-lane (SUMO allows one connection per lane pair)
+    the shorter one is kept; the others are returned as the second value.
+    """
+    paths: list[JunctionPath] = []
+    for key in (k for k, p in pieces.items() if not p.intersection):
+        piece = pieces[key]
+        for succ in piece.exits:
+            if not pieces[succ].intersection:
+                paths.append(JunctionPath(key, (), succ, to_node[key]))
+                continue
+            stack = [(succ, (succ,))]
+            while stack:
+                lane, via = stack.pop()
+                for nxt in pieces[lane].exits:
+                    if not pieces[nxt].intersection:
+                        paths.append(JunctionPath(key, via, nxt, node_of_lane[via[0]]))
+                    elif nxt not in via and len(via) < MAX_PATH_LANES:
+                        stack.append((nxt, via + (nxt,)))
+    best: dict[tuple[str, str], JunctionPath] = {}
+    dropped = []
+    for path in paths:
+        pair = (path.from_key, path.to_key)
+        length = sum(pieces[k].length_m for k in path.via)
+        if pair in best:
+            old = best[pair]
+            old_len = sum(pieces[k].length_m for k in old.via)
+            if (length, path.via) < (old_len, old.via):
+                best[pair], path = path, old
+            dropped.append(path)
+        else:
+            best[pair] = path
+    kept = sorted(best.values(), key=lambda p: (p.junction, p.from_key, p.to_key))
+    return kept, dropped
+
+
+def path_polyline(pieces: dict[str, LanePiece], path: JunctionPath, with_ends: bool = False) -> np.ndarray:
+    """The concatenated WOMD polylines of a path (optionally with its in- and out-lane)."""
+    keys = ([path.from_key] if with_ends else []) + list(path.via) + ([path.to_key] if with_ends else [])
+    if not keys:
+        return np.vstack([pieces[path.from_key].xy[-1], pieces[path.to_key].xy[0]])
+    xy = np.vstack([pieces[k].xy for k in keys])
+    step = np.linalg.norm(np.diff(xy, axis=0), axis=1)
+    return xy[np.concatenate([[True], step > DUPLICATE_POINT_TOLERANCE_M])]
+
+
+def path_conflicts(pieces: dict[str, LanePiece], paths: list[JunctionPath]) -> list[tuple[int, int, str]]:
+    """Pairs of paths of one junction, entering from different lanes, that cross or merge.
+
+    These are the pairs SUMO's junction logic must treat as foes. Returns ``(i, j, kind)`` with
+    ``i < j`` indices into ``paths`` and kind ``"merge"`` (same out-lane, or paths that share an
+    intersection lane) or ``"cross"`` (their intersection-lane polylines intersect).
+    """
+    by_junction: dict[str, list[int]] = defaultdict(list)
+    for i, p in enumerate(paths):
+        by_junction[p.junction].append(i)
+    out: list[tuple[int, int, str]] = []
+    for idx in by_junction.values():
+        if len(idx) < 2:
+            continue
+        lines = make_lines([path_polyline(pieces, paths[i]) for i in idx])
+        tree = STRtree(lines)
+        a, b = tree.query(lines, predicate="intersects")
+        touching = {(idx[i], idx[j]) for i, j in zip(a.tolist(), b.tolist()) if i < j}
+        for i in range(len(idx)):
+            for j in range(i + 1, len(idx)):
+                pi, pj = paths[idx[i]], paths[idx[j]]
+                if pi.from_key == pj.from_key:
+                    continue
+                if pi.to_key == pj.to_key or set(pi.via) & set(pj.via):
+                    out.append((idx[i], idx[j], "merge"))
+                elif (idx[i], idx[j]) in touching:
+                    out.append((idx[i], idx[j], "cross"))
+    return sorted(out)
+
+
+# --------------------------------------------------------------------------------------------
+# driver
+
+
+def build_lane_graph(scenario: Scenario, default_width_m: float = 3.5) -> LaneGraph:
+    """Repair, classify, split, group and connect the lanes of ``scenario``."""
+    pieces, repairs = repair_lanes(scenario, default_width_m)
+    crossings = find_crossings(pieces)
+    classify(pieces, crossings)
+    open_dead_intersection_lanes(pieces, crossings, repairs)
+    repairs.setdefault("joined_into_junction", [])
+    # Road lanes with both ends in one junction (split at a crosswalk inside it) join it; repeat
+    # because joining can merge junctions.
+    for _ in range(len(pieces) + 1):
+        from_node, to_node, node_of_lane = assign_nodes(pieces)
+        loops = [
+            k for k, p in pieces.items()
+            if not p.intersection and from_node[k] == to_node[k] and from_node[k].startswith("J")
+            and p.entries and p.exits
+        ]
+        if not loops:
+            break
+        for k in loops:
+            pieces[k].intersection = True
+            pieces[k].why_intersection = "both ends inside one junction"
+            repairs["joined_into_junction"].append(k)
+    pieces = dict(sorted(pieces.items(), key=lambda kv: _piece_sort_key(kv[0])))
+    paths, dropped = enumerate_paths(pieces, from_node, to_node, node_of_lane)
+    repairs["ambiguous_paths_dropped"] = len(dropped)
+    junction_lanes: dict[str, list[str]] = defaultdict(list)
+    for k, j in node_of_lane.items():
+        junction_lanes[j].append(k)
+    crossing_pairs = sorted(
+        (a, b) for (a, b) in crossings
+        if a in pieces and b in pieces and pieces[a].intersection and pieces[b].intersection
+    )
+    graph = LaneGraph(
+        scenario_id=scenario.scenario_id,
+        lanes=pieces,
+        junction_of_lane=dict(sorted(node_of_lane.items())),
+        junction_lanes={j: sorted(v, key=_piece_sort_key) for j, v in sorted(junction_lanes.items())},
+        paths=paths,
+        repairs=repairs,
+        crossing_pairs=crossing_pairs,
+        from_node=from_node,
+        to_node=to_node,
+    )
+    return graph
+
+
+def _piece_sort_key(key: str):
+    base, _, part = key.partition(".")
+    return (int(base), part)
