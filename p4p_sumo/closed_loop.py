@@ -79,15 +79,19 @@ def agent_sizes(scenario: Scenario) -> tuple[np.ndarray, np.ndarray]:
     return np.nan_to_num(length, nan=4.5), np.nan_to_num(width, nan=2.0)
 
 
-def _near_plan(plan_boxes: np.ndarray, sample_boxes: np.ndarray) -> np.ndarray:
+def _near_plan(plan_boxes: np.ndarray, samples: np.ndarray, lengths_m: np.ndarray, widths_m: np.ndarray) -> np.ndarray:
     """``(N,)`` agents whose samples' bounding box comes within reach of the plan's: only those
-    can overlap it, so only those need keeping in the step record (memory, not results)."""
-    reach = 0.5 * np.hypot(plan_boxes[:, BoxColumn.LENGTH], plan_boxes[:, BoxColumn.WIDTH]).max()
+    can overlap it, so only those need keeping in the step record (memory, not results).
+
+    ``samples`` ``(N, K, H, TRAJ_DIM)``; reach = half-diagonals of the ego and agent boxes.
+    """
+    reach = 0.5 * np.hypot(plan_boxes[0, BoxColumn.LENGTH], plan_boxes[0, BoxColumn.WIDTH])
     lo = plan_boxes[:, :2].min(axis=0) - reach
     hi = plan_boxes[:, :2].max(axis=0) + reach
-    s_reach = 0.5 * np.hypot(sample_boxes[..., BoxColumn.LENGTH], sample_boxes[..., BoxColumn.WIDTH]).max(axis=(1, 2))
-    s_lo = sample_boxes[..., :2].min(axis=(1, 2)) - s_reach[:, None]
-    s_hi = sample_boxes[..., :2].max(axis=(1, 2)) + s_reach[:, None]
+    xy = samples[..., : TrajColumn.Y + 1].reshape(samples.shape[0], -1, 2)
+    s_reach = (0.5 * np.hypot(lengths_m, widths_m))[:, None]
+    s_lo = xy.min(axis=1) - s_reach
+    s_hi = xy.max(axis=1) + s_reach
     return np.all((s_lo <= hi) & (s_hi >= lo), axis=1)
 
 
@@ -182,8 +186,11 @@ def run_closed_loop(scenario: Scenario, network: ScenarioNetwork, options: RunOp
 
             # The metric input of this step: the nominal plan and the samples as boxes.
             plan_boxes = trajectory_boxes(nominal, lengths[ego_i], widths[ego_i])
-            sample_boxes = trajectory_boxes(prediction.samples, lengths[rows][:, None], widths[rows][:, None])
-            keep = np.ones(rows.size, dtype=bool) if not step_records else _near_plan(plan_boxes, sample_boxes)
+            if step_records:  # the first record stays whole: minADE/minFDE use every agent
+                keep = _near_plan(plan_boxes, prediction.samples, lengths[rows], widths[rows])
+            else:
+                keep = np.ones(rows.size, dtype=bool)
+            sample_boxes = trajectory_boxes(prediction.samples[keep], lengths[rows][keep, None], widths[rows][keep, None])
             relations = None
             if predictor.has_relation:
                 p = prediction.yield_probability[keep]
@@ -197,8 +204,8 @@ def run_closed_loop(scenario: Scenario, network: ScenarioNetwork, options: RunOp
                     ego_plan=plan_boxes,
                     ego_plan_valid=np.ones(HORIZON_STEPS, dtype=bool),
                     agent_ids=prediction.agent_ids[keep],
-                    predictions=sample_boxes[keep],
-                    prediction_valid=np.ones(sample_boxes[keep].shape[:3], dtype=bool),
+                    predictions=sample_boxes,
+                    prediction_valid=np.ones(sample_boxes.shape[:3], dtype=bool),
                     relations=relations,
                 )
             )

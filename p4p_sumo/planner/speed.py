@@ -6,6 +6,8 @@ future step, so a plan is ``path.xy_at(s)`` with these speeds.
 
 from __future__ import annotations
 
+import bisect
+
 import numpy as np
 
 from p4p_sumo.planner.config import PlannerConfig
@@ -23,8 +25,11 @@ def nominal_profile(speed_mps: float, path: Path, config: PlannerConfig, steps: 
     v = np.empty(steps)
     cur_s, cur_v = 0.0, max(float(speed_mps), 0.0)
     length = path.length_m
+    # Scalar lookups in a step loop: bisect on Python lists beats numpy's per-call overhead.
+    vertex_s = path.s_m.tolist()
+    limits = path.speed_limit_mps.tolist()
     for k in range(steps):
-        limit = float(path.speed_limit_at(np.array(cur_s)))
+        limit = limits[max(bisect.bisect_right(vertex_s, cur_s) - 1, 0)]
         room = max(length - cur_s, 0.0)
         target = min(limit, np.sqrt(2.0 * config.decel_mps2 * room))
         if cur_v < target:
