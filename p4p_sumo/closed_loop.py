@@ -57,6 +57,8 @@ class RunOutput:
     step_log: list[dict]
     realised_states: np.ndarray  # (A, T, STATE_DIM), the run's trajectories (log up to step 10)
     realised_valid: np.ndarray  # (A, T)
+    track_ids: np.ndarray  # (A,) WOMD track ids, the rows of realised_states
+    object_types: np.ndarray  # (A,)
 
 
 def _state_from_plan(row: np.ndarray, length_m: float, width_m: float) -> np.ndarray:
@@ -148,7 +150,7 @@ def run_closed_loop(scenario: Scenario, network: ScenarioNetwork, options: RunOp
             window = slice(t - HISTORY_STEPS, t)
             ego_state = realised[ego_i, t - 1]
             t_plan0 = time.perf_counter()
-            nominal = planner.nominal_plan(ego_state)
+            nominal = planner.nominal_plan(ego_state, network.signal_states(scenario, t - 1))
             t_pred0 = time.perf_counter()
             observation = PredictionInput(
                 step=t - 1,
@@ -299,4 +301,4 @@ def run_closed_loop(scenario: Scenario, network: ScenarioNetwork, options: RunOp
         "fallback_placements": world.fallback_placements,
         "ms_per_step": {k: round(1e3 * float(np.mean(timings[k])), 3) if timings[k] else 0.0 for k in TIMING_KEYS},
     }
-    return RunOutput(result, scenario_log, step_log, realised, realised_valid)
+    return RunOutput(result, scenario_log, step_log, realised, realised_valid, tracks.ids.copy(), tracks.object_types.copy())

@@ -6,11 +6,14 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
+import numpy as np
+
 from converters.dataset import index_entries, load_scenario
 from converters.scenario import Scenario
 from p4p_sumo.closed_loop import RunOptions, RunOutput, run_closed_loop
 from p4p_sumo.network_inputs import ScenarioNetwork
 from p4p_sumo.planner.config import PlannerConfig
+from p4p_sumo.step_details import predicted_conflicts
 
 
 def prepare_scenario(data, scenario_id: str | None) -> tuple[Scenario, ScenarioNetwork]:
@@ -41,10 +44,28 @@ def run_scenario_by_id(data, scenario_id: str | None, **kwargs) -> RunOutput:
 
 
 def write_run_outputs(output: RunOutput, out_dir: Path) -> None:
-    """``result.json`` (the run's JSON) and ``steps.jsonl`` (one JSON object per step: the ego's
-    state and plan, whether and for whom it braked, the predictions' size, the conflicts)."""
+    """Write what others load after the run:
+
+    - ``result.json``: the run's JSON (as ``run --json`` prints it);
+    - ``steps.jsonl``: one JSON object per step: the ego's state, its plan and nominal plan
+      (every 1 s), whether and for whom it braked, the realised conflicts (``conflicts_with``)
+      and the predicted ones (``predicted_conflicts``: samples, cross point, relation);
+    - ``trajectories.npz``: the run's states (``states`` (A, T, 9) in the ``StateColumn``
+      layout, ``valid``, ``track_ids``, ``object_types``, ``ego_id``, ``last_step``).
+    """
     out_dir.mkdir(parents=True, exist_ok=True)
     (out_dir / "result.json").write_text(json.dumps(output.result, indent=2) + "\n")
+    details = predicted_conflicts(output.scenario_log)
     with open(out_dir / "steps.jsonl", "w") as fh:
         for entry in output.step_log:
-            fh.write(json.dumps(entry) + "\n")
+            row = dict(entry, predicted_conflicts=details.get(entry["step"] - 1, []))
+            fh.write(json.dumps(row) + "\n")
+    np.savez_compressed(
+        out_dir / "trajectories.npz",
+        states=output.realised_states,
+        valid=output.realised_valid,
+        track_ids=output.track_ids,
+        object_types=output.object_types,
+        ego_id=np.int64(output.result["ego_id"]),
+        last_step=np.int64(output.scenario_log.run.last_step),
+    )

@@ -50,11 +50,15 @@ class SumoLaneGraph:
             self.cum_length.append(np.concatenate([[0.0], np.cumsum(seg)]))
         self.length_m = np.array([c[-1] for c in self.cum_length])
         self.successors: list[list[int]] = []
+        #: Signal of the junction link a lane starts: internal lane index -> (tls id, link index).
+        self.link_signal: dict[int, tuple[str, int]] = {}
         for lane in lanes:
             nxt = []
             for conn in lane.getOutgoing():
                 via = conn.getViaLaneID()
                 target = via if via else conn.getToLane().getID()
+                if conn.getTLSID() and target in self.index:
+                    self.link_signal[self.index[target]] = (conn.getTLSID(), int(conn.getTLLinkIndex()))
                 if target in self.index and self.index[target] not in nxt:
                     nxt.append(self.index[target])
             self.successors.append(sorted(nxt, key=lambda i: self.lane_ids[i]))
@@ -142,6 +146,14 @@ class SumoLaneGraph:
         poly = np.vstack(parts)
         keep = np.concatenate([[True], np.hypot(*np.diff(poly, axis=0).T) > 1e-6])
         return poly[keep]
+
+    def route_lane_starts(self, route: list[int], start_s_m: float = 0.0) -> np.ndarray:
+        """Arc length along ``route_polyline(route, start_s_m)`` at which each lane begins."""
+        starts = np.empty(len(route))
+        starts[0] = -start_s_m
+        for i in range(1, len(route)):
+            starts[i] = starts[i - 1] + self.length_m[route[i - 1]]
+        return starts
 
     def route_edges(self, route: list[int]) -> list[str]:
         """The normal (non-internal) edge ids of a lane chain, for ``vehicle.setRoute``."""

@@ -23,10 +23,12 @@ _EDGES = """<edges>
 """
 
 
-def build_cross_net(directory: Path) -> Path:
-    """A 4-way priority junction at (1000, 2000) with 100 m one-lane arms, 10 m/s limits."""
+def build_cross_net(directory: Path, traffic_light: bool = False) -> Path:
+    """A 4-way junction at (1000, 2000) with 100 m one-lane arms, 10 m/s limits (priority, or
+    a traffic light with one link per connection)."""
     directory.mkdir(parents=True, exist_ok=True)
-    (directory / "x.nod.xml").write_text(_NODES)
+    nodes = _NODES.replace('type="priority"', 'type="traffic_light"') if traffic_light else _NODES
+    (directory / "x.nod.xml").write_text(nodes)
     (directory / "x.edg.xml").write_text(_EDGES)
     net = directory / "x.net.xml"
     subprocess.run(

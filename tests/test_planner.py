@@ -150,3 +150,49 @@ def test_config_overrides_and_errors(tmp_path):
     f = tmp_path / "p.json"
     f.write_text('{"accel_mps2": 1.0}')
     assert PlannerConfig.from_file(f, "intersim").accel_mps2 == 1.0
+
+
+@pytest.fixture(scope="module")
+def tls_graph(tmp_path_factory):
+    return SumoLaneGraph.from_net_file(build_cross_net(tmp_path_factory.mktemp("tlsnet"), traffic_light=True))
+
+
+def _signal_planner(graph, **overrides):
+    planner = P4PPlanner(graph, PlannerConfig.from_preset("intersim", **overrides), 4.5, 2.0, np.array([1100.0, 1998.4]))
+    state = ego_state(960.0, 1998.4, 0.0, 6.0)
+    planner.start(state)
+    return planner, state
+
+
+def test_red_link_stops_the_nominal_plan(tls_graph):
+    tls_id = next(iter({t for t, _ in tls_graph.link_signal.values()}))
+    num_links = 1 + max(i for _, i in tls_graph.link_signal.values())
+    planner, state = _signal_planner(tls_graph)
+    red = planner.nominal_plan(state, {tls_id: "r" * num_links})
+    stop_line_x = min(s[0, 0] for lane, s in enumerate(tls_graph.shapes) if lane in tls_graph.link_signal)
+    front = red[:, TrajColumn.X] + 2.25
+    assert front.max() <= stop_line_x - 1.0 + 0.05  # front stops 1 m before the line
+    assert red[-1, TrajColumn.SPEED] == 0.0
+    green = planner.nominal_plan(state, {tls_id: "G" * num_links})
+    assert green[-1, TrajColumn.X] > 1000.0  # through the junction
+    off, _ = _signal_planner(tls_graph, respect_signals=False)
+    assert off.nominal_plan(state, {tls_id: "r" * num_links})[-1, TrajColumn.X] > 1000.0
+
+
+def test_a_follower_is_not_braked_for(graph):
+    planner = P4PPlanner(graph, PRESETS["intersim"], 4.5, 2.0, np.array([1100.0, 1998.4]))
+    state = ego_state(940.0, 1998.4, 0.0, 4.0)
+    planner.start(state)
+    nominal = planner.nominal_plan(state)
+    # A car 8 m behind at 12 m/s on the same lane: its samples run into the ego from behind.
+    samples = np.zeros((1, NUM_SAMPLES, HORIZON_STEPS, TRAJ_DIM))
+    t = 0.1 * np.arange(1, HORIZON_STEPS + 1)
+    samples[..., TrajColumn.X] = 932.0 + 12.0 * t
+    samples[..., TrajColumn.Y] = 1998.4
+    samples[..., TrajColumn.SPEED] = 12.0
+    pred = Prediction(np.array([5]), samples, np.full((1, NUM_SAMPLES), 1 / NUM_SAMPLES))
+    assert not planner.compute_planner_trajectory(state, nominal, pred, np.array([4.5]), np.array([2.0])).revised
+    strict = P4PPlanner(graph, PlannerConfig.from_preset("intersim", ignore_from_behind=False), 4.5, 2.0, np.array([1100.0, 1998.4]))
+    strict.start(state)
+    nominal = strict.nominal_plan(state)
+    assert strict.compute_planner_trajectory(state, nominal, pred, np.array([4.5]), np.array([2.0])).revised

@@ -27,6 +27,20 @@ def add_run_options(parser: argparse.ArgumentParser) -> None:
                         help="override planner constants, e.g. decel_mps2=1.0")
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--max-steps", type=int, help="stop after this many closed-loop steps")
+    parser.add_argument("--relation-weights", metavar="FILE",
+                        help="p4p: relation predictor weights (default: the weights shipped in the package)")
+    parser.add_argument("--relation-threshold", type=float, metavar="P",
+                        help="p4p: an agent with P(yield) >= P is taken to yield (default 0.5; "
+                        "higher = fewer agents assumed to yield = a more conservative ego)")
+
+
+def predictor_options_from_args(args: argparse.Namespace) -> dict:
+    """Keyword options for ``load_predictor`` (only those given on the command line)."""
+    options = {"relation_weights": getattr(args, "relation_weights", None),
+               "relation_threshold": getattr(args, "relation_threshold", None)}
+    if options["relation_threshold"] is not None and not 0.0 <= options["relation_threshold"] <= 1.0:
+        raise InputError(f"--relation-threshold {options['relation_threshold']}: must lie in [0, 1]")
+    return {k: v for k, v in options.items() if v is not None}
 
 
 def planner_config_from_args(args: argparse.Namespace) -> PlannerConfig:
@@ -36,10 +50,13 @@ def planner_config_from_args(args: argparse.Namespace) -> PlannerConfig:
         name, sep, value = item.partition("=")
         if not sep:
             raise InputError(f"--planner-set {item}: expected NAME=VALUE")
+        if value.lower() in ("true", "false", "on", "off", "yes", "no"):
+            overrides[name] = value.lower() in ("true", "on", "yes")
+            continue
         try:
             overrides[name] = float(value)
         except ValueError:
-            raise InputError(f"--planner-set {item}: {value!r} is not a number") from None
+            raise InputError(f"--planner-set {item}: {value!r} is not a number or true/false") from None
     if overrides:
         import dataclasses
 
@@ -79,6 +96,8 @@ def run(args: argparse.Namespace) -> int:
         seed=args.seed,
         fcd_file=Path(args.fcd) if args.fcd else None,
         max_steps=args.max_steps,
+        # Passed only when given, so runs without them do not depend on the runner taking it.
+        **({"predictor_options": opts} if (opts := predictor_options_from_args(args)) else {}),
     )
     result = output.result
     if args.out:

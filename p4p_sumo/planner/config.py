@@ -28,6 +28,10 @@ class PlannerConfig:
     min_lookahead_m: float = 10.0  # ... at least this far
     route_search_m: float = 300.0  # how far the route search looks for the goal
     goal_tolerance_m: float = 4.0  # a route "passes the goal" within this distance
+    # Choices the paper's text leaves open (docs/planner.md):
+    respect_signals: bool = True  # stop before a red link (or a yellow one it can stop for)
+    stop_line_gap_m: float = 1.0  # the ego's front stops this far before a red link
+    ignore_from_behind: bool = True  # a predicted hit from behind (a follower) is not braked for
 
     def stop_margin_for(self, other_length_m: float) -> float:
         if self.stop_margin_half_length_factor is not None:

@@ -77,6 +77,8 @@ class P4PPlanner:
         self.passes_goal = False
         self._progress_s = 0.0
         self._path: Path | None = None
+        self._path_offset_s = 0.0  # arc length on route_path where the current path starts
+        self._signal_links: list[tuple[float, str, int]] = []
 
     # -- route -------------------------------------------------------------------------------
     def start(self, ego_state: np.ndarray) -> list[str]:
@@ -107,6 +109,13 @@ class P4PPlanner:
         limits = self._limits_along(self.route, polyline)
         self.route_path = Path.from_points(polyline, limits)
         self._progress_s = 0.0
+        # Where each signalised junction link of the route begins (arc length on route_path).
+        starts = self.graph.route_lane_starts(self.route, first.s_m)
+        self._signal_links = [
+            (float(starts[i]), *self.graph.link_signal[lane])
+            for i, lane in enumerate(self.route)
+            if lane in self.graph.link_signal and starts[i] > 0.0
+        ]
         return self.graph.route_edges(self.route)
 
     def _limits_along(self, route: list[int], polyline: np.ndarray) -> np.ndarray:
@@ -133,6 +142,7 @@ class P4PPlanner:
         s_local, lateral = window.project(xy)
         s_now = offset + s_local
         self._progress_s = max(self._progress_s, s_now)
+        self._path_offset_s = s_now
         lane_heading = float(route.heading_at(np.array(s_now)))
         heading_err = abs(float(normalize_angle(heading - lane_heading)))
         if lateral <= _JOIN_LATERAL_M and heading_err <= _JOIN_HEADING_RAD:
@@ -143,13 +153,54 @@ class P4PPlanner:
             return route.sub_path(s_now)
         return join_with_bezier(xy, heading, route, join_s)
 
-    def nominal_plan(self, ego_state: np.ndarray) -> np.ndarray:
-        """The plan without regard to other agents, ``(HORIZON_STEPS, TRAJ_DIM)``."""
+    def _signal_stop_s(self, speed_mps: float, signal_states: dict[str, str] | None) -> float | None:
+        """Arc length (on the current path) where the ego's centre must stop for a red link
+        ahead, or None. Yellow counts as red when the ego can still stop at a_dec; a red link it
+        can no longer stop for even at a_emg is passed (it entered on yellow)."""
+        if not self.config.respect_signals or not signal_states:
+            return None
+        for link_s, tls_id, index in self._signal_links:
+            ahead = link_s - self._path_offset_s
+            if ahead <= 0.0:
+                continue
+            states = signal_states.get(tls_id)
+            if states is None or index >= len(states):
+                continue
+            char = states[index]
+            stop_s = ahead - self.config.stop_line_gap_m - 0.5 * self.ego_length_m
+            braking_m = speed_mps * speed_mps / 2.0
+            if char in "rRsSu":
+                if stop_s >= 0.0 and braking_m / self.config.emergency_decel_mps2 <= stop_s + 0.5:
+                    return max(stop_s, 0.0)
+            elif char in "yY":
+                if stop_s >= 0.0 and braking_m / self.config.decel_mps2 <= stop_s:
+                    return stop_s
+            return None  # the first signalised link ahead decides
+        return None
+
+    def nominal_plan(self, ego_state: np.ndarray, signal_states: dict[str, str] | None = None) -> np.ndarray:
+        """The plan without regard to other agents, ``(HORIZON_STEPS, TRAJ_DIM)``: lane speed
+        limits, and (``respect_signals``) a stop before a red link of the route."""
         self._path = self._current_path(ego_state)
         speed = float(np.hypot(ego_state[StateColumn.VX], ego_state[StateColumn.VY]))
         s, v = nominal_profile(speed, self._path, self.config)
+        stop_s = self._signal_stop_s(speed, signal_states)
+        if stop_s is not None and stop_s < s[-1]:
+            s_stop, v_stop, _ = stop_profile(speed, stop_s, self.config)
+            # Until the stop takes over, never faster than the nominal profile.
+            use_stop = s_stop <= s
+            s, v = np.where(use_stop, s_stop, s), np.where(use_stop, v_stop, v)
         self._nominal_s = s
         return _plan_along(self._path, s, v)
+
+    @staticmethod
+    def _hit_from_behind(ego_row: np.ndarray, agent_row: np.ndarray) -> bool:
+        """The agent's box centre is behind the ego's (in the ego's frame) at the first contact:
+        a follower running into the ego, which braking cannot avoid (it makes it worse)."""
+        h = ego_row[TrajColumn.HEADING]
+        dx = agent_row[TrajColumn.X] - ego_row[TrajColumn.X]
+        dy = agent_row[TrajColumn.Y] - ego_row[TrajColumn.Y]
+        return bool(dx * np.cos(h) + dy * np.sin(h) < 0.0)
 
     def compute_planner_trajectory(
         self,
@@ -177,8 +228,12 @@ class P4PPlanner:
         stop_points = []
         for i, k in zip(*np.nonzero(hit.overlap)):
             step = int(first[i, k])
+            if self.config.ignore_from_behind and self._hit_from_behind(nominal[step], prediction.samples[i, k, step]):
+                continue
             margin = self.config.stop_margin_for(float(agent_lengths_m[i]))
             stop_points.append((float(self._nominal_s[step]) - margin, int(prediction.agent_ids[i])))
+        if not stop_points:
+            return PlanResult(nominal, nominal, False, False)
         stop_s = min(p[0] for p in stop_points)
         yielded_to = sorted({aid for _, aid in stop_points})
         speed = float(np.hypot(ego_state[StateColumn.VX], ego_state[StateColumn.VY]))

@@ -1,0 +1,239 @@
+"""From a seed to WOMD records: map -> SUMO network -> simulated traffic -> scenario record.
+
+Each scenario ``index`` of a run with ``seed`` draws every random choice from its own stream,
+``SeedSequence([seed, index])``, so a scenario does not depend on which worker made it or on
+the other scenarios: the same seed and options give byte-identical files, with one worker or
+many. Kinds are dealt round-robin, so any ``count >= len(kinds)`` covers every kind.
+
+The network the traffic runs on is built by the project's converter from the generated map,
+the same conversion ``p4p-sumo convert`` applies to the finished record.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import multiprocessing
+import os
+import tempfile
+from collections.abc import Iterator, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from converters.scenario import (
+    STATE_DIM,
+    ObjectType,
+    Scenario,
+    StateColumn,
+    Tracks,
+    TrafficSignals,
+)
+from converters.synth import interaction, pedestrians, signals, traffic
+from converters.synth.maps import MAP_KINDS, SynthMap, generate_map
+from converters.synth.network import build_network, meets_targets
+from converters.synth.records import scenario_bytes
+from converters.tfrecord import write_records
+
+NUM_STEPS = 91
+CURRENT_INDEX = 10
+MAX_TRACKS_TO_PREDICT = 8
+MAX_MAP_ATTEMPTS = 8
+
+
+@dataclass(frozen=True)
+class SynthResult:
+    """One generated scenario: the record and what was measured while making it."""
+
+    index: int
+    kind: str
+    scenario_id: str
+    record: bytes
+    conflict: bool  # objects_of_interest cross within interaction.PET_MAX_S
+    pet_s: float
+    collisions: int  # SUMO-reported collisions in the recorded span
+    map_attempts: int  # maps drawn until one met the converter's fidelity targets
+
+
+def scenario_id_for(seed: int, index: int) -> str:
+    """A 16-hex-digit id like WOMD's, fixed by (seed, index)."""
+    return hashlib.sha256(f"p4p-synth:{seed}:{index}".encode()).hexdigest()[:16]
+
+
+def _map_only_scenario(scenario_id: str, synth_map: SynthMap, programme) -> Scenario:
+    """The map (and signal lanes) as a typed scenario, for converting before traffic exists."""
+    lane_ids, states, stops = _signal_arrays(synth_map, programme, np.zeros((NUM_STEPS, 0), dtype=np.int8))
+    if programme is not None:
+        chars = np.array([programme.chars_at(t) for t in range(NUM_STEPS)])
+        states = signals.womd_states(chars, programme.arrow)
+    return Scenario(
+        scenario_id=scenario_id,
+        timestamps_seconds=np.round(np.arange(NUM_STEPS) * signals.STEP_S, 6),
+        current_time_index=CURRENT_INDEX,
+        sdc_track_index=0,
+        tracks=Tracks(ids=np.zeros(0, dtype=np.int64), object_types=np.zeros(0, dtype=np.int8),
+                      states=np.zeros((0, NUM_STEPS, STATE_DIM)), valid=np.zeros((0, NUM_STEPS), dtype=bool)),
+        objects_of_interest=[],
+        tracks_to_predict=[],
+        road_map=synth_map.road_map,
+        signals=TrafficSignals(lane_ids=lane_ids, states=states, stop_points=stops),
+    )
+
+
+def _signal_arrays(synth_map: SynthMap, programme, window_states: np.ndarray):
+    """Signal lane ids, (T, L) states and stop points (the intersection lane's first point)."""
+    if programme is None:
+        return np.zeros(0, dtype=np.int64), np.zeros((NUM_STEPS, 0), dtype=np.int8), np.zeros((0, 3))
+    stops = np.array([synth_map.road_map.lanes[int(l)].polyline[0] for l in programme.lane_ids])
+    return programme.lane_ids.copy(), window_states, stops
+
+
+def _choose_sdc(valid: np.ndarray, types: np.ndarray, exclude: set[int], rng: np.random.Generator) -> int:
+    """A vehicle present over the whole window (the log's recording car), else the most present."""
+    vehicles = [a for a in range(len(types)) if types[a] == ObjectType.VEHICLE and a not in exclude]
+    full = [a for a in vehicles if valid[a].all()]
+    if full:
+        return int(full[int(rng.integers(len(full)))])
+    candidates = [a for a in vehicles if valid[a, CURRENT_INDEX]] or vehicles or list(range(len(types)))
+    return int(max(candidates, key=lambda a: (int(valid[a].sum()), -a)))
+
+
+def generate_one(seed: int, index: int, kinds: Sequence[str] = MAP_KINDS) -> SynthResult:
+    """Generate scenario ``index`` of the run with ``seed`` (kinds dealt round-robin)."""
+    kind = kinds[index % len(kinds)]
+    rng_map, rng_signal, rng_traffic, rng_ped, rng_pick = (
+        np.random.default_rng(s) for s in np.random.SeedSequence([seed, index]).spawn(5))
+    scenario_id = scenario_id_for(seed, index)
+    with tempfile.TemporaryDirectory(prefix="p4p-synth-") as tmp:
+        # A map the converter cannot reproduce within its fidelity targets is drawn again from
+        # the same stream (deterministic). Seen: about 1 in 12 two-lane skewed crossings lose a
+        # few junction foes in netconvert.
+        for attempt in range(MAX_MAP_ATTEMPTS):
+            synth_map = generate_map(kind, rng_map)
+            programme = signals.make_programme(synth_map, rng_signal)
+            net = build_network(_map_only_scenario(scenario_id, synth_map, programme), Path(tmp))
+            missed = meets_targets(net.fidelity)
+            if not missed:
+                break
+        else:
+            raise RuntimeError(f"scenario {scenario_id} ({kind}): {MAX_MAP_ATTEMPTS} maps in a row miss the "
+                               f"converter's fidelity targets, last: {', '.join(missed)}")
+        sim = traffic.simulate(synth_map, programme, net.net_path, net.tls_links, rng_traffic,
+                               sumo_seed=int(rng_pick.integers(1, 2**31 - 1)))
+
+    # The interacting pair and the window that shows it.
+    lane_of_agent = [a.movement.lane_id for a in sim.agents]
+    xy = sim.states[..., :2]
+    eligible = np.ones(len(sim.agents), dtype=bool)
+    lanes = synth_map.road_map.lanes
+    paths = [lanes[a.movement.lane_id].polyline[:, :2] for a in sim.agents]
+    chosen = interaction.choose_interaction(lane_of_agent, paths, xy, sim.valid,
+                                            interaction.crossing_points(synth_map), eligible)
+    w0, w1 = chosen.window_start, chosen.window_start + NUM_STEPS
+    warmup_steps = int(round(traffic.WARMUP_S / signals.STEP_S))
+    peds = pedestrians.walk_pedestrians(synth_map, programme, warmup_steps, xy, sim.valid, rng_ped)
+
+    # Every agent present in the window: vehicles and cyclists, then pedestrians.
+    veh = [a for a in range(len(sim.agents)) if sim.valid[a, w0:w1].any()]
+    ped = [p for p in range(peds.valid.shape[0]) if peds.valid[p, w0:w1].any()]
+    n = len(veh) + len(ped)
+    raw = np.full((n, NUM_STEPS, STATE_DIM), np.nan)
+    valid = np.zeros((n, NUM_STEPS), dtype=bool)
+    types = np.zeros(n, dtype=np.int8)
+    for row, a in enumerate(veh):
+        agent = sim.agents[a]
+        types[row] = agent.object_type
+        _fill(raw[row], sim.states[a, w0:w1], agent.length_m, agent.width_m, agent.height_m, synth_map.elevation_m)
+        valid[row] = sim.valid[a, w0:w1]
+    for k, p in enumerate(ped):
+        row = len(veh) + k
+        types[row] = ObjectType.PEDESTRIAN
+        _fill(raw[row], peds.states[p, w0:w1], peds.length_m[p], peds.width_m[p], peds.height_m[p],
+              synth_map.elevation_m)
+        valid[row] = peds.valid[p, w0:w1]
+    raw[~valid] = np.nan
+    pair_rows = [veh.index(chosen.agent_a), veh.index(chosen.agent_b)]
+    sdc = _choose_sdc(valid, types, set(pair_rows), rng_pick)
+
+    # Track order: shuffled like a log, ids ascending, the recording car last as in WOMD.
+    order = [int(i) for i in rng_pick.permutation(n) if i != sdc] + [sdc]
+    ids = np.sort(rng_pick.choice(np.arange(1, 5000), size=n, replace=False))
+    position = {old: new for new, old in enumerate(order)}
+    tracks = Tracks(ids=ids.astype(np.int64), object_types=types[order], states=raw[order], valid=valid[order])
+
+    # Tracks to predict: the pair, then others present now and over most of the future that move.
+    c = CURRENT_INDEX
+    moved = np.nan_to_num(np.hypot(*(np.nanmax(raw[..., :2], 1) - np.nanmin(raw[..., :2], 1)).T))
+    others = [r for r in range(n) if r not in pair_rows and r != sdc and valid[r, c]
+              and valid[r, c + 1:].sum() >= 60 and moved[r] > 2.0]
+    others = [others[i] for i in rng_pick.permutation(len(others))][: MAX_TRACKS_TO_PREDICT - 2]
+    to_predict = [position[r] for r in pair_rows + others]
+
+    lane_ids, states, stops = _signal_arrays(synth_map, programme, sim.signal_states[w0:w1])
+    scenario = Scenario(
+        scenario_id=scenario_id,
+        timestamps_seconds=np.round(np.arange(NUM_STEPS) * signals.STEP_S, 6),
+        current_time_index=CURRENT_INDEX,
+        sdc_track_index=n - 1,
+        tracks=tracks,
+        objects_of_interest=[int(ids[position[r]]) for r in pair_rows],
+        tracks_to_predict=to_predict,
+        road_map=synth_map.road_map,
+        signals=TrafficSignals(lane_ids=lane_ids, states=states, stop_points=stops),
+    )
+    return SynthResult(index, kind, scenario_id, scenario_bytes(scenario),
+                       interaction.crossing_conflict(scenario), chosen.pet_s, sim.collisions, attempt + 1)
+
+
+def _fill(out: np.ndarray, state5: np.ndarray, length_m: float, width_m: float, height_m: float,
+          elevation_m: float) -> None:
+    """Write (x, y, heading, vx, vy) rows plus the box size into the StateColumn layout."""
+    out[:, StateColumn.X] = state5[:, 0]
+    out[:, StateColumn.Y] = state5[:, 1]
+    out[:, StateColumn.Z] = elevation_m + height_m / 2.0
+    out[:, StateColumn.LENGTH] = length_m
+    out[:, StateColumn.WIDTH] = width_m
+    out[:, StateColumn.HEIGHT] = height_m
+    out[:, StateColumn.HEADING] = state5[:, 2]
+    out[:, StateColumn.VX] = state5[:, 3]
+    out[:, StateColumn.VY] = state5[:, 4]
+
+
+def _worker(job: tuple[int, int, tuple[str, ...]]) -> SynthResult:
+    return generate_one(*job)
+
+
+def iter_generate(count: int, seed: int, kinds: Sequence[str] = MAP_KINDS,
+                  workers: int | None = None) -> Iterator[SynthResult]:
+    """Scenarios ``0..count-1`` in index order, made by ``workers`` processes (libsumo allows
+    one simulation per process). ``workers=1`` runs in this process."""
+    jobs = [(seed, i, tuple(kinds)) for i in range(count)]
+    workers = min(workers or os.cpu_count() or 1, max(count, 1))
+    if workers <= 1:
+        for job in jobs:
+            yield _worker(job)
+        return
+    ctx = multiprocessing.get_context("spawn")
+    with ctx.Pool(workers) as pool:
+        yield from pool.imap(_worker, jobs, chunksize=1)
+
+
+def write_scenarios(out_dir: str | os.PathLike, count: int, seed: int, kinds: Sequence[str] = MAP_KINDS,
+                    per_file: int = 100, workers: int | None = None, progress=None,
+                    compress: bool = False) -> list[SynthResult]:
+    """Generate ``count`` scenarios into TFRecord files of ``per_file`` records each, named like
+    WOMD's (``synth-<seed>.tfrecord-00000-of-00001``; gzip-compressed with ``compress``, which
+    the reader recognises by content). Returns every result in index order."""
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    results: list[SynthResult] = []
+    for result in iter_generate(count, seed, kinds, workers):
+        results.append(result)
+        if progress is not None:
+            progress(result)
+    shards = max(1, -(-count // per_file))
+    for k in range(shards):
+        chunk = results[k * per_file:(k + 1) * per_file]
+        write_records(out / f"synth-{seed}.tfrecord-{k:05d}-of-{shards:05d}", (r.record for r in chunk),
+                      compress=compress)
+    return results

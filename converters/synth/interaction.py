@@ -1,0 +1,182 @@
+"""Which two agents interact, and whether their paths really cross in time.
+
+WOMD's interactive split names in ``objects_of_interest`` two agents that interact. Here the
+pair is found, not asserted: two road users whose movements cross at a conflict point of the
+map and who pass that point within ``PET_MAX_S`` of each other (post-encroachment time), both
+present at the current step and both passing after it, so a predictor has to get the
+interaction right. The scenario's 9.1 s window is then placed around that interaction.
+
+``crossing_conflict`` measures the same thing on a finished scenario from its tracks alone (no
+map knowledge), which is how the share of scenarios with a crossing conflict is reported.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import shapely
+
+from converters.scenario import Scenario
+from converters.synth.maps import SynthMap
+
+#: Two agents pass the same point at most this far apart in time to count as a conflict.
+PET_MAX_S = 5.0
+#: An agent "passes" a conflict point when its box centre comes this close to it.
+PASS_DISTANCE_M = 1.5
+#: Paths meeting at less than this angle merge or follow rather than cross.
+MIN_CROSSING_ANGLE_RAD = np.radians(15.0)
+STEP_S = 0.1
+WINDOW_STEPS = 91
+CURRENT_INDEX = 10
+
+
+def crossing_points(synth_map: SynthMap) -> dict[tuple[int, int], np.ndarray]:
+    """(lane a, lane b) -> crossing point xy for intersection lanes that cross (a < b).
+
+    Lanes from the same entry or into the same exit touch only at their shared end, which is a
+    split or a merge, not a crossing, so those pairs are left out.
+    """
+    moves = sorted(synth_map.movements, key=lambda m: m.lane_id)
+    lines = [shapely.LineString(synth_map.road_map.lanes[m.lane_id].polyline[:, :2]) for m in moves]
+    out: dict[tuple[int, int], np.ndarray] = {}
+    for i, a in enumerate(moves):
+        for j in range(i + 1, len(moves)):
+            b = moves[j]
+            if a.from_lane_id == b.from_lane_id or a.to_lane_id == b.to_lane_id:
+                continue
+            hit = lines[i].intersection(lines[j])
+            if hit.is_empty:
+                continue
+            pts = shapely.get_coordinates(hit)
+            out[(a.lane_id, b.lane_id)] = pts[0]
+    return out
+
+
+def path_progress_m(path_xy: np.ndarray, xy: np.ndarray, valid: np.ndarray) -> np.ndarray:
+    """(S,) arc length along ``path_xy`` of each valid position of a track (NaN elsewhere).
+
+    The arc length of the nearest path vertex: paths are sampled every 0.5 m, so this is within
+    0.25 m of the exact projection at a fraction of its cost (it runs for every agent).
+    """
+    arc = np.concatenate(([0.0], np.cumsum(np.hypot(*np.diff(path_xy, axis=0).T))))
+    out = np.full(len(valid), np.nan)
+    if valid.any():
+        d2 = ((xy[valid][:, None, :] - path_xy[None, :, :]) ** 2).sum(axis=-1)
+        out[valid] = arc[np.argmin(d2, axis=1)]
+    return out
+
+
+def pass_step(progress_m: np.ndarray, point_arc_m: float) -> int | None:
+    """First step at which an agent has reached ``point_arc_m`` along its path, if it was seen
+    before it (an agent already past the point at its first state did not pass it here)."""
+    seen = np.flatnonzero(~np.isnan(progress_m))
+    if seen.size == 0 or progress_m[seen[0]] >= point_arc_m:
+        return None
+    past = seen[progress_m[seen] >= point_arc_m]
+    return int(past[0]) if past.size else None
+
+
+@dataclass(frozen=True)
+class Interaction:
+    """Two agents (indices into the simulated agents) and the window that shows them."""
+
+    agent_a: int
+    agent_b: int
+    window_start: int  # first recorded step of the 91-step window
+    pet_s: float
+    conflict: bool  # False when no crossing pair fit a window: the fallback pair
+
+
+def choose_interaction(
+    lane_of_agent: list[int],
+    path_of_agent: list[np.ndarray],
+    xy: np.ndarray,
+    valid: np.ndarray,
+    points: dict[tuple[int, int], np.ndarray],
+    eligible: np.ndarray,
+) -> Interaction:
+    """The crossing pair with the smallest post-encroachment time that a window can show.
+
+    ``lane_of_agent[a]`` is the intersection lane agent ``a`` drives, ``path_of_agent[a]`` that
+    lane's polyline ``(N, 2)`` (positions before it project onto its start, after it onto its
+    end, so "reached the point" still reads right); ``xy`` ``(A, S, 2)``, ``valid``
+    ``(A, S)``; ``eligible[a]`` marks agents that may be chosen. Window constraints: both agents
+    valid at the current step and both passing the conflict point after it and inside the window.
+    """
+    num_steps = valid.shape[1]
+    by_lane: dict[int, list[int]] = {}
+    for a, lane in enumerate(lane_of_agent):
+        if eligible[a]:
+            by_lane.setdefault(lane, []).append(a)
+    progress: dict[int, np.ndarray] = {}
+
+    def passed(agent: int, point: np.ndarray) -> int | None:
+        if agent not in progress:
+            progress[agent] = path_progress_m(path_of_agent[agent], xy[agent], valid[agent])
+        arc = path_progress_m(path_of_agent[agent], point[None, :], np.ones(1, dtype=bool))[0]
+        return pass_step(progress[agent], float(arc))
+
+    best: tuple | None = None
+    for (la, lb), point in sorted(points.items()):
+        for a in by_lane.get(la, []):
+            ta = passed(a, point)
+            if ta is None:
+                continue
+            for b in by_lane.get(lb, []):
+                tb = passed(b, point)
+                if tb is None:
+                    continue
+                pet = abs(ta - tb) * STEP_S
+                if pet > PET_MAX_S:
+                    continue
+                # Window starts w with current step c = w + 10 < min(ta, tb), max(ta, tb) <= w + 90.
+                lo = max(max(ta, tb) - (WINDOW_STEPS - 1), 0)
+                hi = min(min(ta, tb) - CURRENT_INDEX - 1, num_steps - WINDOW_STEPS)
+                starts = [w for w in range(lo, hi + 1)
+                          if valid[a, w + CURRENT_INDEX] and valid[b, w + CURRENT_INDEX]]
+                if not starts:
+                    continue
+                key = (pet, a, b)
+                if best is None or key < best[0]:
+                    best = (key, starts[len(starts) // 2])
+    if best is not None:
+        (pet, a, b), start = best
+        return Interaction(a, b, start, pet, True)
+    # Fallback: the two eligible agents closest to each other at the current step of the last window.
+    start = num_steps - WINDOW_STEPS
+    c = start + CURRENT_INDEX
+    present = np.flatnonzero(valid[:, c] & eligible)
+    if present.size < 2:
+        present = np.flatnonzero(valid[:, c])
+    d = np.hypot(*(xy[present, c][:, None] - xy[present, c][None]).transpose(2, 0, 1))
+    d[np.diag_indices_from(d)] = np.inf
+    i, j = np.unravel_index(int(np.argmin(d)), d.shape)
+    return Interaction(int(present[min(i, j)]), int(present[max(i, j)]), start, float("inf"), False)
+
+
+def crossing_conflict(scenario: Scenario, pet_max_s: float = PET_MAX_S) -> bool:
+    """True when the two ``objects_of_interest`` cross paths within ``pet_max_s``.
+
+    From the tracks alone: the valid centre paths intersect at a point where their headings
+    differ by at least ``MIN_CROSSING_ANGLE_RAD`` (so followers and merges do not count), and
+    both agents pass that point no more than ``pet_max_s`` apart.
+    """
+    if len(scenario.objects_of_interest) < 2:
+        return False
+    tracks = scenario.tracks
+    idx = [tracks.index_of(i) for i in scenario.objects_of_interest[:2]]
+    xy = [tracks.xy[a][tracks.valid[a]] for a in idx]
+    times = [scenario.timestamps_seconds[tracks.valid[a]] for a in idx]
+    heading = [tracks.heading[a][tracks.valid[a]] for a in idx]
+    if min(len(p) for p in xy) < 2:
+        return False
+    hit = shapely.LineString(xy[0]).intersection(shapely.LineString(xy[1]))
+    for point in shapely.get_coordinates(hit):
+        k = [int(np.argmin(np.hypot(*(p - point).T))) for p in xy]
+        turn = abs(float(np.mod(heading[0][k[0]] - heading[1][k[1]] + np.pi, 2 * np.pi) - np.pi))
+        if turn < MIN_CROSSING_ANGLE_RAD or turn > np.pi - MIN_CROSSING_ANGLE_RAD:
+            continue
+        if abs(times[0][k[0]] - times[1][k[1]]) <= pet_max_s:
+            return True
+    return False

@@ -1,0 +1,418 @@
+"""Procedural lane-level intersection maps, drawn the way WOMD draws them.
+
+A map is one intersection of 3 or 4 *arms* (roads leaving the centre at some angle). Each arm
+carries incoming lanes (towards the centre, ending at the stop line) and outgoing lanes (leaving
+it). Inside the intersection every turning movement is its own lane (no boundaries, one entry
+lane, one exit lane), as in WOMD. Lanes of one direction are left/right neighbours with the
+dashed line between them as their boundary; the innermost lanes are bounded by the centre line,
+the outermost by the road edge that runs around the corner to the next arm. Crosswalks lie
+between the stop line and the intersection box; stop signs name the lanes they control.
+
+Right-hand traffic. All angles are radians counter-clockwise from +x; all lengths metres. The
+map sits at a large coordinate offset (thousands of metres), like real WOMD frames.
+
+Kinds (``MAP_KINDS``):
+
+- ``signal4``: signalised 4-way, 1-3 lanes per direction, arms within a few degrees of 90.
+- ``stop4``: all-way-stop 4-way, 1-2 lanes per direction.
+- ``priority3``: T-junction; the stem has a stop sign, the main road has the right of way.
+- ``skew4``: 4-way whose roads cross at 55-75 degrees; two-way stop on the minor road.
+- ``arterial``: multi-lane arterial (2-3 through lanes plus a dedicated left-turn lane) crossing
+  a minor road; signalised with protected left-turn phases for the arterial.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from converters.scenario import (
+    BoundarySegment,
+    Lane,
+    LaneNeighbor,
+    LaneType,
+    MPH_TO_MPS,
+    PolygonFeature,
+    RoadEdge,
+    RoadEdgeType,
+    RoadLine,
+    RoadLineType,
+    RoadMap,
+    StopSign,
+)
+from converters.synth import curves
+
+MAP_KINDS = ("signal4", "stop4", "priority3", "skew4", "arterial")
+
+# Arm control: how traffic entering from the arm is regulated.
+SIGNAL, STOP, PRIORITY = "signal", "stop", "priority"
+
+
+@dataclass(frozen=True)
+class Arm:
+    """One road leaving the intersection centre."""
+
+    index: int
+    angle_rad: float  # outward direction, CCW from +x
+    axis: str  # "A" or "B": arms of one road share an axis (signal phases go by axis)
+    lanes_in: int
+    lanes_out: int
+    dedicated_left: bool  # innermost incoming lane turns left only (arterial)
+    lane_width_m: float
+    speed_limit_mph: float
+    control: str  # SIGNAL, STOP or PRIORITY
+    length_m: float  # stop line to the map border
+    crosswalk: bool
+
+    @property
+    def direction(self) -> np.ndarray:
+        return curves.unit(self.angle_rad)
+
+    @property
+    def normal(self) -> np.ndarray:
+        return curves.left_normal(self.direction)
+
+    @property
+    def half_width_in_m(self) -> float:
+        """Centre line to the outer edge on the incoming side (+normal)."""
+        return self.lanes_in * self.lane_width_m
+
+    @property
+    def half_width_out_m(self) -> float:
+        """Centre line to the outer edge on the outgoing side (-normal)."""
+        return self.lanes_out * self.lane_width_m
+
+
+@dataclass(frozen=True)
+class Movement:
+    """A turning movement: one intersection lane from an incoming to an outgoing lane."""
+
+    lane_id: int  # the intersection lane
+    from_lane_id: int
+    to_lane_id: int
+    from_arm: int
+    to_arm: int
+    turn: str  # "left", "straight" or "right"
+
+
+@dataclass(frozen=True)
+class CrosswalkSpan:
+    """A crosswalk and the two kerb points pedestrians walk between."""
+
+    feature_id: int
+    arm: int
+    start_xy: np.ndarray  # kerb on the outgoing side (-normal)
+    end_xy: np.ndarray  # kerb on the incoming side (+normal)
+
+
+@dataclass
+class SynthMap:
+    """A generated map: the WOMD road map plus what traffic generation needs to know of it."""
+
+    kind: str
+    road_map: RoadMap
+    arms: list[Arm]
+    movements: list[Movement]
+    incoming: dict[int, list[int]]  # arm -> incoming lane ids, innermost first
+    outgoing: dict[int, list[int]]  # arm -> outgoing lane ids, innermost first
+    crosswalks: list[CrosswalkSpan]
+    centre_xy: np.ndarray
+    elevation_m: float
+    stop_radius_m: dict[int, float] = field(default_factory=dict)  # arm -> stop line distance
+
+    @property
+    def signalised(self) -> bool:
+        return any(arm.control == SIGNAL for arm in self.arms)
+
+    def movement_of_lane(self) -> dict[int, Movement]:
+        return {m.lane_id: m for m in self.movements}
+
+
+# ---------------------------------------------------------------------------------------------
+# Layout of each kind: arm angles, lane counts, control.
+
+
+def _angle_jitter(rng: np.random.Generator, max_deg: float) -> float:
+    return float(np.radians(rng.uniform(-max_deg, max_deg)))
+
+
+def _layout(kind: str, rng: np.random.Generator) -> list[dict]:
+    """Arm parameters for one map of ``kind`` (angles relative to a random base)."""
+    width = float(rng.uniform(3.3, 3.8))
+    main_mph = float(rng.choice([25.0, 30.0, 35.0]))
+    minor_mph = float(rng.choice([25.0, 30.0]))
+    arms: list[dict] = []
+    if kind == "signal4":
+        lanes = {"A": int(rng.choice([1, 2, 2, 3])), "B": int(rng.choice([1, 2]))}
+        for k in range(4):
+            axis = "AB"[k % 2]
+            arms.append(dict(angle=k * np.pi / 2 + _angle_jitter(rng, 6.0), axis=axis,
+                             lanes_in=lanes[axis], lanes_out=lanes[axis], control=SIGNAL,
+                             mph=main_mph if axis == "A" else minor_mph))
+    elif kind == "stop4":
+        lanes = {"A": int(rng.choice([1, 1, 2])), "B": 1}
+        for k in range(4):
+            axis = "AB"[k % 2]
+            arms.append(dict(angle=k * np.pi / 2 + _angle_jitter(rng, 8.0), axis=axis,
+                             lanes_in=lanes[axis], lanes_out=lanes[axis], control=STOP, mph=25.0))
+    elif kind == "priority3":
+        main = int(rng.choice([1, 2]))
+        stem_angle = np.pi / 2 + _angle_jitter(rng, 20.0)
+        arms.append(dict(angle=0.0, axis="A", lanes_in=main, lanes_out=main, control=PRIORITY, mph=main_mph))
+        arms.append(dict(angle=stem_angle, axis="B", lanes_in=1, lanes_out=1, control=STOP, mph=minor_mph))
+        arms.append(dict(angle=np.pi + _angle_jitter(rng, 5.0), axis="A", lanes_in=main, lanes_out=main,
+                         control=PRIORITY, mph=main_mph))
+    elif kind == "skew4":
+        main = int(rng.choice([1, 2]))
+        cross = float(np.radians(rng.uniform(55.0, 75.0)))
+        angles = [0.0, cross, np.pi + _angle_jitter(rng, 4.0), np.pi + cross + _angle_jitter(rng, 4.0)]
+        for k, angle in enumerate(angles):
+            axis = "AB"[k % 2]
+            arms.append(dict(angle=angle, axis=axis, lanes_in=main if axis == "A" else 1,
+                             lanes_out=main if axis == "A" else 1,
+                             control=PRIORITY if axis == "A" else STOP,
+                             mph=main_mph if axis == "A" else minor_mph))
+    elif kind == "arterial":
+        through = int(rng.choice([2, 3]))
+        minor = int(rng.choice([1, 2]))
+        for k in range(4):
+            axis = "AB"[k % 2]
+            arms.append(dict(angle=k * np.pi / 2 + _angle_jitter(rng, 4.0), axis=axis,
+                             lanes_in=through + 1 if axis == "A" else minor,
+                             lanes_out=through if axis == "A" else minor,
+                             dedicated_left=axis == "A", control=SIGNAL,
+                             mph=float(rng.choice([35.0, 40.0, 45.0])) if axis == "A" else minor_mph))
+    else:
+        raise ValueError(f"unknown map kind {kind!r}; known: {', '.join(MAP_KINDS)}")
+    for spec in arms:
+        spec["width"] = width
+    return arms
+
+
+# ---------------------------------------------------------------------------------------------
+# Geometry.
+
+
+def _turn_class(from_arm: Arm, to_arm: Arm) -> str | None:
+    """Left/straight/right for driving in along ``from_arm`` and out along ``to_arm``."""
+    travel = from_arm.angle_rad + np.pi
+    delta = float(np.mod(to_arm.angle_rad - travel + np.pi, 2 * np.pi) - np.pi)
+    if abs(delta) < np.radians(45.0):
+        return "straight"
+    if abs(delta) > np.radians(160.0):
+        return None  # a U-turn: not generated
+    return "left" if delta > 0 else "right"
+
+
+def _corner_distance_m(a_m: float, b_m: float, gap_rad: float) -> float:
+    """Distance from the centre, along the first arm, of the corner where its edge at lateral
+    offset ``a_m`` meets the edge of the next arm (``gap_rad`` further CCW) at offset ``b_m``."""
+    if gap_rad > np.radians(150.0):
+        return 0.0  # nearly straight on: the roads continue into each other
+    return (b_m + a_m * np.cos(gap_rad)) / np.sin(gap_rad)
+
+
+def _box_radii_m(arms: list[Arm]) -> list[float]:
+    """For each arm, the distance from the centre where its road meets the intersection box."""
+    n = len(arms)
+    radii = [0.0] * n
+    for k in range(n):
+        j = (k + 1) % n
+        gap = float(np.mod(arms[j].angle_rad - arms[k].angle_rad, 2 * np.pi))
+        a, b = arms[k].half_width_in_m, arms[j].half_width_out_m
+        radii[k] = max(radii[k], _corner_distance_m(a, b, gap))
+        radii[j] = max(radii[j], _corner_distance_m(b, a, gap))
+    return radii
+
+
+def _movement_plan(arm: Arm, arms: list[Arm]) -> list[tuple[int, int, int, str]]:
+    """(incoming lane index, target arm, outgoing lane index, turn) for every movement of an arm.
+
+    The innermost lane turns left (only left on an arterial with a dedicated lane), the
+    outermost turns right, every lane of the through road goes straight to the lane of the
+    same position (clipped to the outgoing lane count).
+    """
+    targets = {}
+    for other in arms:
+        if other.index != arm.index:
+            turn = _turn_class(arm, other)
+            if turn is not None and turn not in targets:
+                targets[turn] = other
+    n = arm.lanes_in
+    first_through = 1 if arm.dedicated_left else 0
+    plan = []
+    for i in range(n):
+        if "left" in targets and i == 0:
+            plan.append((i, targets["left"].index, 0, "left"))
+        if "straight" in targets and i >= first_through:
+            out = targets["straight"]
+            plan.append((i, out.index, min(i - first_through, out.lanes_out - 1), "straight"))
+        if "right" in targets and i == n - 1:
+            out = targets["right"]
+            plan.append((i, out.index, out.lanes_out - 1, "right"))
+    return plan
+
+
+class _Ids:
+    """Sequential WOMD feature ids (one id space for every feature kind, as in WOMD)."""
+
+    def __init__(self, start: int):
+        self.next = start
+
+    def take(self) -> int:
+        self.next += 1
+        return self.next - 1
+
+
+def _points3(xy: np.ndarray, z_m: float) -> np.ndarray:
+    return np.column_stack((xy, np.full(len(xy), z_m)))
+
+
+def generate_map(kind: str, rng: np.random.Generator) -> SynthMap:
+    """One map of ``kind``; every random choice comes from ``rng`` (deterministic)."""
+    specs = _layout(kind, rng)
+    base = float(rng.uniform(-np.pi, np.pi))
+    arms = [
+        Arm(index=k, angle_rad=float(np.mod(base + s["angle"] + np.pi, 2 * np.pi) - np.pi), axis=s["axis"],
+            lanes_in=s["lanes_in"], lanes_out=s["lanes_out"], dedicated_left=s.get("dedicated_left", False),
+            lane_width_m=s["width"], speed_limit_mph=s["mph"], control=s["control"],
+            length_m=float(rng.uniform(55.0, 80.0)),
+            crosswalk=bool(rng.random() < (0.85 if s["control"] != PRIORITY else 0.4)))
+        for k, s in enumerate(specs)
+    ]
+    # Arms sorted CCW so that "next arm" means the neighbour around the corner.
+    order = sorted(range(len(arms)), key=lambda k: arms[k].angle_rad)
+    arms = [dataclasses.replace(arms[k], index=i) for i, k in enumerate(order)]
+
+    sign = rng.choice([-1.0, 1.0], size=2)
+    centre = sign * rng.uniform(1500.0, 9000.0, size=2)
+    z_m = float(rng.uniform(-200.0, 200.0))
+    ids = _Ids(int(rng.integers(1, 300)))
+    road_map = RoadMap()
+
+    box = _box_radii_m(arms)
+    corner_margin = [float(rng.uniform(3.0, 6.0)) for _ in arms]
+    crosswalk_width = 4.0
+    box_r = [box[k] + corner_margin[k] for k in range(len(arms))]
+    stop_r = [box_r[k] + (crosswalk_width + 1.5 if arms[k].crosswalk else 1.0) for k in range(len(arms))]
+
+    def at(arm: Arm, radial_m: float, lateral_m: float) -> np.ndarray:
+        return centre + arm.direction * radial_m + arm.normal * lateral_m
+
+    # Road lanes: incoming (towards the centre) and outgoing, innermost first.
+    incoming: dict[int, list[int]] = {}
+    outgoing: dict[int, list[int]] = {}
+    for arm in arms:
+        w, r0, r1 = arm.lane_width_m, stop_r[arm.index], stop_r[arm.index] + arm.length_m
+        incoming[arm.index] = []
+        for i in range(arm.lanes_in):
+            lateral = (i + 0.5) * w
+            lid = ids.take()
+            incoming[arm.index].append(lid)
+            road_map.lanes[lid] = Lane(lid, _points3(curves.segment(at(arm, r1, lateral), at(arm, r0, lateral)), z_m),
+                                       LaneType.SURFACE_STREET, arm.speed_limit_mph * MPH_TO_MPS, False)
+        outgoing[arm.index] = []
+        for i in range(arm.lanes_out):
+            lateral = -(i + 0.5) * w
+            lid = ids.take()
+            outgoing[arm.index].append(lid)
+            road_map.lanes[lid] = Lane(lid, _points3(curves.segment(at(arm, r0, lateral), at(arm, r1, lateral)), z_m),
+                                       LaneType.SURFACE_STREET, arm.speed_limit_mph * MPH_TO_MPS, False)
+
+    # Intersection lanes, one per movement.
+    movements: list[Movement] = []
+    for arm in arms:
+        for lane_index, to_index, out_index, turn in _movement_plan(arm, arms):
+            src = road_map.lanes[incoming[arm.index][lane_index]]
+            dst = road_map.lanes[outgoing[to_index][out_index]]
+            out_arm = arms[to_index]
+            xy = curves.turn_curve(src.polyline[-1, :2], -arm.direction, dst.polyline[0, :2], out_arm.direction)
+            lid = ids.take()
+            speed = min(src.speed_limit_mps, dst.speed_limit_mps) if turn == "straight" else 25.0 * MPH_TO_MPS
+            road_map.lanes[lid] = Lane(lid, _points3(xy, z_m), LaneType.SURFACE_STREET, speed, False,
+                                       entry_lanes=[src.id], exit_lanes=[dst.id])
+            src.exit_lanes.append(lid)
+            dst.entry_lanes.append(lid)
+            movements.append(Movement(lid, src.id, dst.id, arm.index, to_index, turn))
+
+    # Road lines: centre line and lane dividers of every arm; neighbours and boundaries.
+    edge_of_side: dict[tuple[int, str], int] = {}
+    for arm in arms:
+        w, r0, r1 = arm.lane_width_m, stop_r[arm.index], stop_r[arm.index] + arm.length_m
+        centre_id = ids.take()
+        centre_type = RoadLineType.SOLID_DOUBLE_YELLOW
+        road_map.road_lines[centre_id] = RoadLine(centre_id, centre_type,
+                                                  _points3(curves.segment(at(arm, r0, 0.0), at(arm, r1, 0.0)), z_m))
+        for side, lane_ids in ((1.0, incoming[arm.index]), (-1.0, outgoing[arm.index])):
+            dividers = []
+            for i in range(len(lane_ids) - 1):
+                lateral = side * (i + 1) * w
+                did = ids.take()
+                solid = arm.dedicated_left and side > 0 and i == 0
+                dtype = RoadLineType.SOLID_SINGLE_WHITE if solid else RoadLineType.BROKEN_SINGLE_WHITE
+                xy = curves.segment(at(arm, r1, lateral), at(arm, r0, lateral)) if side > 0 else \
+                    curves.segment(at(arm, r0, lateral), at(arm, r1, lateral))
+                road_map.road_lines[did] = RoadLine(did, dtype, _points3(xy, z_m))
+                dividers.append((did, dtype))
+            for i, lid in enumerate(lane_ids):
+                lane = road_map.lanes[lid]
+                last = len(lane.polyline) - 1
+                if i == 0:
+                    lane.left_boundaries.append(BoundarySegment(0, last, centre_id, centre_type))
+                else:
+                    did, dtype = dividers[i - 1]
+                    lane.left_boundaries.append(BoundarySegment(0, last, did, dtype))
+                    lane.left_neighbors.append(LaneNeighbor(lane_ids[i - 1], 0, last, 0, last,
+                                                            [BoundarySegment(0, last, did, dtype)]))
+                if i + 1 < len(lane_ids):
+                    did, dtype = dividers[i]
+                    lane.right_boundaries.append(BoundarySegment(0, last, did, dtype))
+                    lane.right_neighbors.append(LaneNeighbor(lane_ids[i + 1], 0, last, 0, last,
+                                                             [BoundarySegment(0, last, did, dtype)]))
+
+    # Road edges: one per corner, from an arm's incoming side round to the next arm's outgoing side.
+    for k, arm in enumerate(arms):
+        nxt = arms[(k + 1) % len(arms)]
+        a, b = arm.half_width_in_m, nxt.half_width_out_m
+        # The kerb runs straight past the crosswalk and turns the corner from the stop line on,
+        # like the right-turn lane it bounds.
+        p_far, p_box = at(arm, stop_r[k] + arm.length_m, a), at(arm, stop_r[k], a)
+        q_box, q_far = at(nxt, stop_r[nxt.index], -b), at(nxt, stop_r[nxt.index] + nxt.length_m, -b)
+        xy = np.vstack((curves.segment(p_far, p_box)[:-1],
+                        curves.turn_curve(p_box, -arm.direction, q_box, nxt.direction)[:-1],
+                        curves.segment(q_box, q_far)))
+        eid = ids.take()
+        road_map.road_edges[eid] = RoadEdge(eid, RoadEdgeType.BOUNDARY, _points3(xy, z_m))
+        edge_of_side[(k, "in")] = eid
+        edge_of_side[(nxt.index, "out")] = eid
+    for arm in arms:
+        for side, lane_ids in (("in", incoming[arm.index]), ("out", outgoing[arm.index])):
+            lane = road_map.lanes[lane_ids[-1]]
+            lane.right_boundaries.append(BoundarySegment(0, len(lane.polyline) - 1, edge_of_side[(arm.index, side)],
+                                                         RoadLineType.UNKNOWN))
+
+    # Stop signs at the right kerb of every stop-controlled approach.
+    for arm in arms:
+        if arm.control == STOP:
+            sid = ids.take()
+            pos = at(arm, stop_r[arm.index], arm.half_width_in_m + 1.0)
+            road_map.stop_signs[sid] = StopSign(sid, list(incoming[arm.index]), np.array([pos[0], pos[1], z_m]))
+
+    # Crosswalks between the stop line and the box, kerb to kerb.
+    spans: list[CrosswalkSpan] = []
+    for arm in arms:
+        if not arm.crosswalk:
+            continue
+        r_a, r_b = box_r[arm.index] + 0.5, box_r[arm.index] + 0.5 + crosswalk_width
+        lo, hi = -arm.half_width_out_m, arm.half_width_in_m
+        corners = np.array([at(arm, r_a, lo), at(arm, r_a, hi), at(arm, r_b, hi), at(arm, r_b, lo)])
+        cid = ids.take()
+        road_map.crosswalks[cid] = PolygonFeature(cid, _points3(corners, z_m))
+        mid = 0.5 * (r_a + r_b)
+        spans.append(CrosswalkSpan(cid, arm.index, at(arm, mid, lo), at(arm, mid, hi)))
+
+    return SynthMap(kind=kind, road_map=road_map, arms=arms, movements=movements, incoming=incoming,
+                    outgoing=outgoing, crosswalks=spans, centre_xy=centre, elevation_m=z_m,
+                    stop_radius_m={arm.index: stop_r[arm.index] for arm in arms})

@@ -1,0 +1,76 @@
+"""``p4p-sumo synth``: write synthetic WOMD scenarios (procedural maps, SUMO-driven traffic).
+
+The files are TFRecords of WOMD ``Scenario`` records in the real schema, so
+``p4p-sumo scenarios --data DIR`` and every other command read them like real data. The same
+``--seed``, ``--count`` and ``--kinds`` give byte-identical files (any ``--workers``).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+from collections import Counter
+
+from converters.errors import InputError
+from converters.synth.maps import MAP_KINDS
+from p4p_sumo.commands.common import add_json_option
+
+
+def register(subparsers) -> None:
+    parser = subparsers.add_parser(
+        "synth",
+        help="generate synthetic WOMD scenarios (lane-level maps, SUMO-driven agents)",
+        description="Generate WOMD Scenario records: procedural intersections drawn lane by lane "
+        "as WOMD draws them, vehicles and cyclists from SUMO's traffic and junction models on the "
+        "converted network, pedestrians taking gaps at crosswalks. Kinds are dealt round-robin.",
+    )
+    parser.add_argument("--out", required=True, metavar="DIR", help="output directory (created)")
+    parser.add_argument("--count", type=int, default=10, help="number of scenarios (default 10)")
+    parser.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
+    parser.add_argument("--kinds", nargs="+", choices=MAP_KINDS, default=list(MAP_KINDS), metavar="KIND",
+                        help=f"map kinds, dealt round-robin (default all: {' '.join(MAP_KINDS)})")
+    parser.add_argument("--per-file", type=int, default=100, metavar="N",
+                        help="scenarios per TFRecord file (default 100)")
+    parser.add_argument("--workers", type=int, default=None,
+                        help="worker processes (default: one per CPU; libsumo runs one simulation per process)")
+    parser.add_argument("--gzip", action="store_true",
+                        help="gzip-compress the files (about 4x smaller; the reader detects it)")
+    add_json_option(parser)
+    parser.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    from converters.synth.generate import write_scenarios
+
+    if args.count < 1:
+        raise InputError(f"--count {args.count}: must be at least 1")
+    if args.per_file < 1:
+        raise InputError(f"--per-file {args.per_file}: must be at least 1")
+    if args.seed < 0:
+        raise InputError(f"--seed {args.seed}: must be non-negative")
+    start = time.perf_counter()
+    results = write_scenarios(args.out, args.count, args.seed, kinds=args.kinds, per_file=args.per_file,
+                              workers=args.workers, compress=args.gzip)
+    elapsed = time.perf_counter() - start
+    conflicts = sum(r.conflict for r in results)
+    if args.json:
+        json.dump({
+            "out": str(args.out),
+            "seed": args.seed,
+            "scenarios": [{"scenario_id": r.scenario_id, "kind": r.kind, "conflict": r.conflict,
+                           "pet_s": r.pet_s if r.pet_s != float("inf") else None,
+                           "sumo_collisions": r.collisions} for r in results],
+            "conflict_share": conflicts / len(results),
+            "scenarios_per_s": len(results) / elapsed,
+        }, sys.stdout)
+        sys.stdout.write("\n")
+        return 0
+    kinds = Counter(r.kind for r in results)
+    print(f"wrote {len(results)} scenario(s) to {args.out} in {elapsed:.1f} s "
+          f"({len(results) / elapsed:.2f} scenarios/s)")
+    print("kinds: " + ", ".join(f"{k} {kinds[k]}" for k in MAP_KINDS if kinds[k]))
+    print(f"crossing conflict between the objects of interest: {conflicts}/{len(results)} "
+          f"({100.0 * conflicts / len(results):.0f}%)")
+    return 0

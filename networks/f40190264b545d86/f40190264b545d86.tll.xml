@@ -1,0 +1,23 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<tlLogics>
+    <tlLogic id="J0" type="static" programID="womd" offset="0">
+        <phase duration="3.6" state="rrrrggGrrrrggG"/>
+        <phase duration="3" state="rrrryyyrrrryyy"/>
+        <phase duration="1.5" state="rrrrrrrrrrrrrr"/>
+        <phase duration="1" state="GrrrrrrGrrrrrr"/>
+    </tlLogic>
+    <connection from="218" to="231" fromLane="0" toLane="0" tl="J0" linkIndex="0"/>
+    <connection from="219" to="228" fromLane="0" toLane="0" tl="J0" linkIndex="1"/>
+    <connection from="220" to="224" fromLane="0" toLane="0" tl="J0" linkIndex="3"/>
+    <connection from="220" to="229" fromLane="0" toLane="0" tl="J0" linkIndex="2"/>
+    <connection from="223" to="221" fromLane="0" toLane="0" tl="J0" linkIndex="4"/>
+    <connection from="223" to="229" fromLane="0" toLane="0" tl="J0" linkIndex="6"/>
+    <connection from="223" to="231" fromLane="0" toLane="0" tl="J0" linkIndex="5"/>
+    <connection from="225" to="224" fromLane="0" toLane="0" tl="J0" linkIndex="7"/>
+    <connection from="226" to="221" fromLane="0" toLane="0" tl="J0" linkIndex="8"/>
+    <connection from="227" to="222" fromLane="0" toLane="0" tl="J0" linkIndex="9"/>
+    <connection from="227" to="231" fromLane="0" toLane="0" tl="J0" linkIndex="10"/>
+    <connection from="230" to="222" fromLane="0" toLane="0" tl="J0" linkIndex="13"/>
+    <connection from="230" to="224" fromLane="0" toLane="0" tl="J0" linkIndex="12"/>
+    <connection from="230" to="228" fromLane="0" toLane="0" tl="J0" linkIndex="11"/>
+</tlLogics>

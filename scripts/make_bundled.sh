@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# Regenerate the bundled scenario set and its SUMO networks (what a fresh install runs on).
+#
+#   scripts/make_bundled.sh            # 15 scenarios, 3 of every kind, seed 2024
+#   COUNT=20 SEED=7 scripts/make_bundled.sh
+#
+# Writes networks/scenarios/synth-<seed>.tfrecord-00000-of-00001 (gzip), its manifest
+# (networks/scenarios/manifest.json: id, kind, conflict of every scenario) and networks/<ID>/
+# (p4p-sumo convert --all), after removing the previous set's scenario and network folders.
+# Same COUNT and SEED give byte-identical scenario files. Fails if any network misses the
+# converter's fidelity targets.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+COUNT="${COUNT:-15}"
+SEED="${SEED:-2024}"
+PY="${PYTHON:-python}"
+
+if [[ -f networks/scenarios/manifest.json ]]; then
+    "$PY" - <<'PY'
+import json, shutil
+from pathlib import Path
+for s in json.loads(Path("networks/scenarios/manifest.json").read_text())["scenarios"]:
+    shutil.rmtree(Path("networks") / s["scenario_id"], ignore_errors=True)
+PY
+fi
+rm -rf networks/scenarios
+mkdir -p networks/scenarios
+"$PY" -m p4p_sumo.cli synth --out networks/scenarios --count "$COUNT" --seed "$SEED" --gzip --json \
+    | "$PY" -c 'import json, sys; d = json.load(sys.stdin); d.pop("scenarios_per_s"); d["out"] = "networks/scenarios"; print(json.dumps(d, indent=1, sort_keys=True))' \
+    > networks/scenarios/manifest.json
+"$PY" -m p4p_sumo.cli convert --data networks/scenarios --all --force --json > /tmp/p4p-bundled-convert.json
+"$PY" - <<'PY'
+import json, sys
+from converters.synth.network import meets_targets
+d = json.load(open("/tmp/p4p-bundled-convert.json"))
+bad = [(r["scenario_id"], meets_targets(r)) for r in d["results"] if meets_targets(r)] + \
+      [(f["scenario_id"], [f["message"]]) for f in d["failures"]]
+for sid, why in bad:
+    print(f"{sid}: {'; '.join(why)}", file=sys.stderr)
+worst = max(r["path_error_max_m"] for r in d["results"])
+print(f"bundled: {d['converted']} converted, {d['failed']} failed, path_error_max_m {worst}, "
+      f"min conflict_coverage {min(r['conflict_coverage'] for r in d['results'])}, "
+      f"min route_coverage {min(r['route_coverage'] for r in d['results'])}")
+sys.exit(1 if bad else 0)
+PY

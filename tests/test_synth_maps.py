@@ -1,0 +1,98 @@
+"""Synthetic maps are drawn the way WOMD draws maps (no SUMO needed: fast)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import shapely
+
+from converters.scenario import RoadLineType, SignalState
+from converters.synth import signals
+from converters.synth.maps import MAP_KINDS, SIGNAL, STOP, generate_map
+
+
+def _maps(kind: str, n: int = 6):
+    return [generate_map(kind, np.random.default_rng(seed)) for seed in range(n)]
+
+
+@pytest.mark.parametrize("kind", MAP_KINDS)
+def test_lane_graph_is_womd_like(kind):
+    for m in _maps(kind):
+        rm = m.road_map
+        line_ids, edge_ids = set(rm.road_lines), set(rm.road_edges)
+        inter = {mv.lane_id for mv in m.movements}
+        for lid, lane in rm.lanes.items():
+            step = np.hypot(*np.diff(lane.polyline[:, :2], axis=0).T)
+            assert step.max() <= 0.5 + 1e-9 and step.min() > 0.4, (kind, lid)
+            assert np.abs(lane.polyline[:, :2]).min() > 500.0  # large WOMD-like offset
+            if lid in inter:
+                assert not lane.left_boundaries and not lane.right_boundaries
+                assert len(lane.entry_lanes) == 1 and len(lane.exit_lanes) == 1
+            else:
+                assert lane.left_boundaries and lane.right_boundaries
+                for b in lane.left_boundaries + lane.right_boundaries:
+                    assert b.boundary_feature_id in line_ids | edge_ids
+                    assert b.lane_end_index == len(lane.polyline) - 1
+                for n in lane.left_neighbors:
+                    assert any(r.feature_id == lid for r in rm.lanes[n.feature_id].right_neighbors)
+            for other in lane.entry_lanes:
+                assert lid in rm.lanes[other].exit_lanes
+        # Lanes join end to start exactly.
+        for mv in m.movements:
+            assert np.allclose(rm.lanes[mv.from_lane_id].polyline[-1], rm.lanes[mv.lane_id].polyline[0])
+            assert np.allclose(rm.lanes[mv.lane_id].polyline[-1], rm.lanes[mv.to_lane_id].polyline[0])
+        # Turning lanes keep clear of the kerbs.
+        edges = [shapely.LineString(e.polyline[:, :2]) for e in rm.road_edges.values()]
+        for mv in m.movements:
+            lane = shapely.LineString(rm.lanes[mv.lane_id].polyline[:, :2])
+            assert min(lane.distance(e) for e in edges) > 1.0
+        ids = [*rm.lanes, *rm.road_lines, *rm.road_edges, *rm.stop_signs, *rm.crosswalks]
+        assert len(ids) == len(set(ids))
+        assert all(len(c.polygon) == 4 for c in rm.crosswalks.values())
+
+
+def test_kind_specifics():
+    for m in _maps("stop4"):
+        assert len(m.road_map.stop_signs) == 4
+        for sign in m.road_map.stop_signs.values():
+            assert sign.lanes and all(not m.road_map.lanes[l].entry_lanes for l in sign.lanes)
+    for m in _maps("priority3"):
+        assert len(m.arms) == 3 and len(m.road_map.stop_signs) == 1
+    for m in _maps("skew4"):
+        angles = sorted(a.angle_rad for a in m.arms)
+        gaps = np.degrees(np.diff(angles + [angles[0] + 2 * np.pi]))
+        assert gaps.min() < 80.0  # not a right-angle crossing
+        assert sum(a.control == STOP for a in m.arms) == 2
+    lane_counts = set()
+    for m in _maps("arterial"):
+        main = [a for a in m.arms if a.dedicated_left]
+        assert len(main) == 2 and all(a.lanes_in == a.lanes_out + 1 for a in main)
+        lane_counts.add(main[0].lanes_out)
+        solid = [l for l in m.road_map.road_lines.values() if l.type == RoadLineType.SOLID_SINGLE_WHITE]
+        assert len(solid) == 2  # the left-turn lane's solid divider on each main arm
+    assert lane_counts == {2, 3}
+
+
+def test_signal_programme_protects_arterial_lefts():
+    m = generate_map("arterial", np.random.default_rng(3))
+    prog = signals.make_programme(m, np.random.default_rng(4))
+    assert prog is not None and all(a.control == SIGNAL for a in m.arms)
+    states = signals.womd_states(prog.cycle, prog.arrow)
+    arrow_cols = np.flatnonzero(prog.arrow)
+    assert arrow_cols.size == 2
+    assert set(np.unique(states[:, arrow_cols])) == {SignalState.ARROW_STOP, SignalState.ARROW_CAUTION,
+                                                     SignalState.ARROW_GO}
+    circ = np.flatnonzero(~prog.arrow)
+    assert set(np.unique(states[:, circ])) == {SignalState.STOP, SignalState.CAUTION, SignalState.GO}
+    # No two movements that cross are ever green together unless one yields ('g').
+    moves = sorted(m.movements, key=lambda mv: mv.lane_id)
+    lines = [shapely.LineString(m.road_map.lanes[mv.lane_id].polyline[:, :2]) for mv in moves]
+    for i in range(len(moves)):
+        for j in range(i + 1, len(moves)):
+            a, b = moves[i], moves[j]
+            if a.from_lane_id == b.from_lane_id or a.to_lane_id == b.to_lane_id:
+                continue
+            if lines[i].intersects(lines[j]):
+                both = (prog.cycle[:, i] == "G") & (prog.cycle[:, j] == "G")
+                assert not both.any(), (a, b)
+    assert signals.make_programme(generate_map("stop4", np.random.default_rng(0)), np.random.default_rng(0)) is None
