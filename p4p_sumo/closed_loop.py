@@ -28,6 +28,7 @@ from p4p_sumo.network_inputs import ScenarioNetwork
 from p4p_sumo.planner.config import PlannerConfig
 from p4p_sumo.planner.p4p_planner import P4PPlanner
 from p4p_sumo.predictors import PredictionInput, PredictorContext, load_predictor
+from p4p_sumo.realism import lane_area, realism_figures
 from p4p_sumo.sumo_lane_graph import SumoLaneGraph
 from p4p_sumo.sumo_world import AgentSpec, SumoWorld
 from p4p_sumo.trajectory import HISTORY_STEPS, HORIZON_STEPS, TrajColumn, trajectory_boxes
@@ -126,7 +127,7 @@ def run_closed_loop(scenario: Scenario, network: ScenarioNetwork, options: RunOp
     planner = P4PPlanner(graph, options.planner, lengths[ego_i], widths[ego_i], ego.goal_xy, options.seed)
     ego_edges = planner.start(realised[ego_i, t0])
     predictor.initialize(PredictorContext(scenario, graph, options.seed))
-    policy.initialize(AgentPolicyContext(scenario, graph, ego_i, options.seed))
+    policy.initialize(AgentPolicyContext(scenario, graph, ego_i, options.seed, network.matched_track_ids))
 
     sumo_ids = [str(int(i)) for i in tracks.ids]
     world = SumoWorld(network.net_file, seed=options.seed, fcd_file=options.fcd_file)
@@ -170,9 +171,12 @@ def run_closed_loop(scenario: Scenario, network: ScenarioNetwork, options: RunOp
             t_agents1 = time.perf_counter()
 
             ego_next = _state_from_plan(plan.plan[0], lengths[ego_i], widths[ego_i])
+            sumo_driven = targets.sumo_driven if targets.sumo_driven is not None else np.zeros(num_tracks, dtype=bool)
             for a in range(num_tracks):
                 if a == ego_i:
                     world.place(sumo_ids[a], ego_next)
+                elif targets.valid[a] and sumo_driven[a] and sumo_ids[a] in world.present:
+                    world.release(sumo_ids[a])
                 elif targets.valid[a]:
                     state = targets.states[a].copy()
                     state[StateColumn.LENGTH], state[StateColumn.WIDTH] = lengths[a], widths[a]
@@ -270,6 +274,10 @@ def run_closed_loop(scenario: Scenario, network: ScenarioNetwork, options: RunOp
         r = values[name]
         return None if not bool(r.valid) else round(float(r.value), 6)
 
+    realism = realism_figures(
+        realised, realised_valid, tracks.states, tracks.valid, tracks.object_types, ego_i,
+        t0 + 1, last_step, lane_area(graph),
+    ) if last_step > t0 else {}
     result = {
         "scenario_id": scenario.scenario_id,
         "ego_id": ego.track_id,
@@ -299,6 +307,7 @@ def run_closed_loop(scenario: Scenario, network: ScenarioNetwork, options: RunOp
             1 for s in step_log for pair in s["sumo_collisions"] if sumo_ids[ego_i] in pair
         ),
         "fallback_placements": world.fallback_placements,
+        **{f"realism_{k}": v for k, v in realism.items()},
         "ms_per_step": {k: round(1e3 * float(np.mean(timings[k])), 3) if timings[k] else 0.0 for k in TIMING_KEYS},
     }
     return RunOutput(result, scenario_log, step_log, realised, realised_valid, tracks.ids.copy(), tracks.object_types.copy())

@@ -23,9 +23,12 @@ class ScenarioNetwork:
     net_file: Path
     routes: dict[int, tuple[str, ...]] = field(default_factory=dict)  # track id -> edge ids
     tls_states: dict[str, list[str]] = field(default_factory=dict)  # tls id -> state string per step
+    #: Tracks whose whole valid track the converter matched to a connected route.
+    matched_track_ids: frozenset[int] | None = None
 
     @classmethod
-    def from_files(cls, net_file: Path, rou_file: Path | None, tls_json: Path | None) -> "ScenarioNetwork":
+    def from_files(cls, net_file: Path, rou_file: Path | None, tls_json: Path | None,
+                   lanes_json: Path | None = None) -> "ScenarioNetwork":
         routes: dict[int, tuple[str, ...]] = {}
         if rou_file is not None and rou_file.exists():
             for vehicle in sumolib.xml.parse(str(rou_file), "vehicle"):
@@ -41,7 +44,11 @@ class ScenarioNetwork:
             raw = json.loads(tls_json.read_text())
             for tls_id, entry in raw.get("tls", raw).items():
                 tls[tls_id] = list(entry["states_per_step"])
-        return cls(Path(net_file), routes, tls)
+        matched = None
+        if lanes_json is not None and lanes_json.exists():
+            side = json.loads(lanes_json.read_text()).get("routes", {})
+            matched = frozenset(int(k) for k, v in side.items() if v.get("matched"))
+        return cls(Path(net_file), routes, tls, matched)
 
     @classmethod
     def for_scenario(cls, scenario: Scenario) -> "ScenarioNetwork":
@@ -58,7 +65,7 @@ class ScenarioNetwork:
 
         out_dir = NETWORKS_DIR if (NETWORKS_DIR / scenario.scenario_id).is_dir() else default_cache_dir() / "networks"
         files = ensure_converted(scenario, out_dir)
-        return cls.from_files(files.net, files.rou, files.tls_json)
+        return cls.from_files(files.net, files.rou, files.tls_json, files.lanes_json)
 
     def route_for(self, track_id: int, graph: SumoLaneGraph, state: np.ndarray | None) -> tuple[str, ...]:
         """The agent's map-matched route; for an agent the converter could not match, the edge

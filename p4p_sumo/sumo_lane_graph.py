@@ -43,6 +43,7 @@ class SumoLaneGraph:
         self.edge_ids: list[str] = [lane.getEdge().getID() for lane in lanes]
         self.is_internal = np.array([lane.getEdge().getFunction() == "internal" for lane in lanes])
         self.speed_limit_mps = np.array([lane.getSpeed() for lane in lanes], dtype=np.float64)
+        self.width_m = np.array([lane.getWidth() for lane in lanes], dtype=np.float64)
         self.shapes: list[np.ndarray] = [np.asarray(lane.getShape(), dtype=np.float64)[:, :2] for lane in lanes]
         self.cum_length: list[np.ndarray] = []
         for shape in self.shapes:

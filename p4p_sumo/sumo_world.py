@@ -108,6 +108,7 @@ class SumoWorld:
             raise SumoStartError(f"{self.net_file}: SUMO cannot load this network ({exc})") from None
         self.specs: dict[str, AgentSpec] = {}
         self.present: set[str] = set()
+        self.released: set[str] = set()  # driven by SUMO's own models
         self._route_count = 0
         self.fallback_placements = 0
 
@@ -169,6 +170,16 @@ class SumoWorld:
         speed = float(np.hypot(state[StateColumn.VX], state[StateColumn.VY]))
         libsumo.vehicle.setSpeed(sumo_id, max(speed, 0.0))
 
+    def release(self, sumo_id: str) -> None:
+        """Hand a present agent to SUMO's car-following and junction models (from this step on
+        it is driven by SUMO, along its route; idempotent)."""
+        if sumo_id in self.released or sumo_id not in self.present:
+            return
+        libsumo.vehicle.setSpeed(sumo_id, -1.0)  # give speed control back
+        libsumo.vehicle.setSpeedMode(sumo_id, 31)  # all safety checks on
+        libsumo.vehicle.setMinGap(sumo_id, 2.5)
+        self.released.add(sumo_id)
+
     def remove(self, sumo_id: str) -> None:
         """Take an agent out (no valid state at this step): it must not stand in the way."""
         if sumo_id in self.present:
@@ -180,6 +191,7 @@ class SumoWorld:
             except libsumo.TraCIException:
                 pass
             self.present.discard(sumo_id)
+            self.released.discard(sumo_id)
 
     # -- signals, stepping, read-back --------------------------------------------------------
     def set_signal_states(self, states: dict[str, str]) -> None:
@@ -191,6 +203,7 @@ class SumoWorld:
         # SUMO may drop a vehicle at the end of its route: keep `present` truthful.
         arrived = set(libsumo.simulation.getArrivedIDList())
         self.present -= arrived
+        self.released -= arrived
 
     def read_states(self, sumo_ids: list[str]) -> tuple[np.ndarray, np.ndarray]:
         """``(N, STATE_DIM)`` box-centre states of the given agents and a ``(N,)`` presence mask."""

@@ -121,3 +121,14 @@ def test_broken_network_is_a_clear_error(tmp_path):
     net.write_text("<net><edge id='a'")
     with pytest.raises(SumoStartError, match="broken.net.xml: SUMO cannot load this network"):
         SumoWorld(net)
+
+
+def test_realism_figures_for_log_replay_and_sumo_agents(womd_sample_path, capsys):
+    base = ["--data", str(womd_sample_path), "--scenario", SAMPLE_ID, "--ego", "1676", "--max-steps", "30"]
+    log = _run_json(capsys, *base, "--agents", "log")
+    assert log["realism_agent_ade_to_log_m"] == 0.0 and log["realism_agents_reacted"] == 0
+    assert log["realism_off_road_events"] == 0
+    sumo = _run_json(capsys, *base, "--agents", "sumo")
+    assert sumo["agents"] == "sumo" and sumo["steps"] == 30
+    # SUMO's own models drive the moving vehicles: they no longer follow their logs exactly.
+    assert sumo["realism_agents_reacted"] > 0 and sumo["realism_agent_ade_to_log_m"] > 0.0

@@ -5,8 +5,12 @@ from __future__ import annotations
 from converters.errors import InputError
 from p4p_sumo.agents.base import AgentPolicy, AgentPolicyContext, AgentTargets
 from p4p_sumo.agents.log_replay import LogReplayPolicy
+from p4p_sumo.agents.sumo_native import SumoNativePolicy
 
-AGENT_POLICIES: dict[str, type[AgentPolicy]] = {LogReplayPolicy.name: LogReplayPolicy}
+AGENT_POLICIES: dict[str, type[AgentPolicy]] = {
+    LogReplayPolicy.name: LogReplayPolicy,
+    SumoNativePolicy.name: SumoNativePolicy,
+}
 DEFAULT_AGENT_POLICY = "log"
 
 

@@ -23,19 +23,28 @@ class AgentPolicyContext:
     lane_graph: SumoLaneGraph
     ego_index: int
     seed: int
+    #: Tracks the converter map-matched to a connected route (None: unknown, assume all).
+    matched_track_ids: frozenset[int] | None = None
 
 
 @dataclass(frozen=True)
 class AgentTargets:
     """States of every track after the step (``StateColumn`` layout); ``valid[a]`` False means
-    the agent is not in the world at that step (it is taken out of SUMO)."""
+    the agent is not in the world at that step (it is taken out of SUMO).
+
+    ``sumo_driven[a]`` True hands agent ``a`` to SUMO's own models for this step: it is not
+    placed (``states[a]`` is only used to insert it when it is not in SUMO yet).
+    """
 
     states: np.ndarray  # (A, STATE_DIM)
     valid: np.ndarray  # (A,) bool
+    sumo_driven: np.ndarray | None = None  # (A,) bool; None = nobody
 
     def validate(self, num_tracks: int) -> None:
         if self.states.shape != (num_tracks, STATE_DIM) or self.valid.shape != (num_tracks,):
             raise ValueError("agent targets must be (tracks, STATE_DIM) and (tracks,)")
+        if self.sumo_driven is not None and self.sumo_driven.shape != (num_tracks,):
+            raise ValueError("agent targets: sumo_driven must be (tracks,)")
         if not np.isfinite(self.states[self.valid]).all():
             raise ValueError("agent targets: valid rows must be finite")
 
