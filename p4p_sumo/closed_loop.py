@@ -44,6 +44,7 @@ class RunOptions:
     planner: PlannerConfig = field(default_factory=lambda: PlannerConfig.from_preset("paper"))
     planner_preset: str = "paper"
     seed: int = 0
+    diverse: bool = False  # reactive agents: random feasible routes and Bezier joins (seeded)
     fcd_file: Path | None = None
     #: Stop after this many closed-loop steps (tests, benchmarks); None = to the end of the log.
     max_steps: int | None = None
@@ -108,7 +109,7 @@ def run_closed_loop(scenario: Scenario, network: ScenarioNetwork, options: RunOp
         last_possible = min(last_possible, t0 + options.max_steps)
 
     predictor = load_predictor(options.predictor)
-    policy = load_agent_policy(options.agents)
+    policy = load_agent_policy(options.agents, diverse=options.diverse) if options.agents == "reactive" else load_agent_policy(options.agents)
     ego = choose_ego(scenario, options.seed, options.ego_track_id)
     graph = SumoLaneGraph.from_net_file(network.net_file)
     lengths, widths = agent_sizes(scenario)
@@ -127,7 +128,8 @@ def run_closed_loop(scenario: Scenario, network: ScenarioNetwork, options: RunOp
     planner = P4PPlanner(graph, options.planner, lengths[ego_i], widths[ego_i], ego.goal_xy, options.seed)
     ego_edges = planner.start(realised[ego_i, t0])
     predictor.initialize(PredictorContext(scenario, graph, options.seed))
-    policy.initialize(AgentPolicyContext(scenario, graph, ego_i, options.seed, network.matched_track_ids))
+    policy.initialize(AgentPolicyContext(scenario, graph, ego_i, options.seed, network.matched_track_ids,
+                                         lambda step: network.signal_states(scenario, step)))
 
     sumo_ids = [str(int(i)) for i in tracks.ids]
     world = SumoWorld(network.net_file, seed=options.seed, fcd_file=options.fcd_file)
@@ -285,6 +287,7 @@ def run_closed_loop(scenario: Scenario, network: ScenarioNetwork, options: RunOp
         "predictor": options.predictor,
         "predictor_is_oracle": bool(predictor.is_oracle),
         "agents": options.agents,
+        "diverse": options.diverse,
         "planner_preset": options.planner_preset,
         "seed": options.seed,
         "steps": last_step - t0,

@@ -10,6 +10,7 @@ import numpy as np
 
 from converters.dataset import index_entries, load_scenario
 from converters.scenario import Scenario
+from p4p_sumo.agents import DEFAULT_AGENT_POLICY
 from p4p_sumo.closed_loop import RunOptions, RunOutput, run_closed_loop
 from p4p_sumo.network_inputs import ScenarioNetwork
 from p4p_sumo.planner.config import PlannerConfig
@@ -26,11 +27,11 @@ def prepare_scenario(data, scenario_id: str | None) -> tuple[Scenario, ScenarioN
     return scenario, ScenarioNetwork.for_scenario(scenario)
 
 
-def run_prepared(scenario: Scenario, network: ScenarioNetwork, *, predictor: str = "cv", agents: str = "log",
+def run_prepared(scenario: Scenario, network: ScenarioNetwork, *, predictor: str = "cv", agents: str = DEFAULT_AGENT_POLICY,
                  ego_track_id: int | None = None, planner: PlannerConfig | None = None,
                  planner_preset: str = "paper", seed: int = 0, fcd_file: Path | None = None,
-                 max_steps: int | None = None) -> RunOutput:
-    options = RunOptions(
+                 max_steps: int | None = None, diverse: bool = False) -> RunOutput:
+    options = RunOptions(diverse=diverse,
         predictor=predictor, agents=agents, ego_track_id=ego_track_id,
         planner=planner or PlannerConfig.from_preset(planner_preset), planner_preset=planner_preset,
         seed=seed, fcd_file=fcd_file, max_steps=max_steps,

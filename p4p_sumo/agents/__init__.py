@@ -5,19 +5,26 @@ from __future__ import annotations
 from converters.errors import InputError
 from p4p_sumo.agents.base import AgentPolicy, AgentPolicyContext, AgentTargets
 from p4p_sumo.agents.log_replay import LogReplayPolicy
+from p4p_sumo.agents.reactive import ReactivePolicy
 from p4p_sumo.agents.sumo_native import SumoNativePolicy
 
 AGENT_POLICIES: dict[str, type[AgentPolicy]] = {
     LogReplayPolicy.name: LogReplayPolicy,
     SumoNativePolicy.name: SumoNativePolicy,
+    ReactivePolicy.name: ReactivePolicy,
 }
-DEFAULT_AGENT_POLICY = "log"
+DEFAULT_AGENT_POLICY = "reactive"
 
 
-def load_agent_policy(name: str) -> AgentPolicy:
+def load_agent_policy(name: str, **options) -> AgentPolicy:
+    """A policy by name; ``options`` (``diverse``, ``relation_threshold``, ``relation_weights``)
+    go to the policies that take them (the reactive one)."""
     if name not in AGENT_POLICIES:
         raise InputError(f"--agents {name}: unknown agent policy (known: {', '.join(sorted(AGENT_POLICIES))})")
-    return AGENT_POLICIES[name]()
+    cls = AGENT_POLICIES[name]
+    if cls is ReactivePolicy:
+        return cls(**options)
+    return cls()
 
 
 __all__ = ["AGENT_POLICIES", "AgentPolicy", "AgentPolicyContext", "AgentTargets", "load_agent_policy"]

@@ -9,6 +9,7 @@ the scenario's tracks; the ego's row is ignored. ``log`` replays the log; the re
 from __future__ import annotations
 
 import abc
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -25,6 +26,8 @@ class AgentPolicyContext:
     seed: int
     #: Tracks the converter map-matched to a connected route (None: unknown, assume all).
     matched_track_ids: frozenset[int] | None = None
+    #: step -> {tls id: SUMO link states} (the WOMD signal states of that step).
+    signal_states: Callable[[int], dict[str, str]] | None = None
 
 
 @dataclass(frozen=True)
