@@ -37,7 +37,7 @@ def run(args: argparse.Namespace) -> int:
         output = run_prepared(
             scenario, network, predictor=args.predictor, agents=args.agents, ego_track_id=args.ego,
             planner=planner_config_from_args(args), planner_preset=args.planner_preset, seed=args.seed,
-            max_steps=args.max_steps,
+            max_steps=args.max_steps, diverse=args.diverse,
         )
         walls.append(time.perf_counter() - tic)
         splits.append(output.result["ms_per_step"])

@@ -20,6 +20,8 @@ def add_run_options(parser: argparse.ArgumentParser) -> None:
     from p4p_sumo.agents import DEFAULT_AGENT_POLICY
 
     parser.add_argument("--agents", default=DEFAULT_AGENT_POLICY, help=f"agent policy (default: {DEFAULT_AGENT_POLICY})")
+    parser.add_argument("--diverse", action="store_true",
+                        help="reactive agents take random feasible routes and Bezier joins (seeded)")
     parser.add_argument("--ego", type=int, metavar="TRACK_ID", help="ego track id (default: seeded choice, spec)")
     parser.add_argument("--planner-preset", default="paper", choices=sorted(PRESETS))
     parser.add_argument("--planner-config", metavar="FILE", help="JSON object of planner constants overriding the preset")
