@@ -34,6 +34,8 @@ from p4p_sumo.sumo_world import AgentSpec, SumoWorld
 from p4p_sumo.trajectory import HISTORY_STEPS, HORIZON_STEPS, TrajColumn, trajectory_boxes
 
 TIMING_KEYS = ("sumo", "predict", "plan", "agents", "total")
+#: Plan points kept in the step log: 0.1 s ahead, then every 0.5 s to 8 s.
+PLAN_LOG_STEPS = np.r_[0, 4:HORIZON_STEPS:5]
 
 
 @dataclass(frozen=True)
@@ -45,6 +47,8 @@ class RunOptions:
     planner_preset: str = "paper"
     seed: int = 0
     diverse: bool = False  # reactive agents: random feasible routes and Bezier joins (seeded)
+    #: Keyword options of the predictor (p4p: relation_weights, relation_threshold).
+    predictor_options: dict = field(default_factory=dict)
     fcd_file: Path | None = None
     #: Stop after this many closed-loop steps (tests, benchmarks); None = to the end of the log.
     max_steps: int | None = None
@@ -108,7 +112,7 @@ def run_closed_loop(scenario: Scenario, network: ScenarioNetwork, options: RunOp
     if options.max_steps is not None:
         last_possible = min(last_possible, t0 + options.max_steps)
 
-    predictor = load_predictor(options.predictor)
+    predictor = load_predictor(options.predictor, **options.predictor_options)
     policy = load_agent_policy(options.agents, diverse=options.diverse) if options.agents == "reactive" else load_agent_policy(options.agents)
     ego = choose_ego(scenario, options.seed, options.ego_track_id)
     graph = SumoLaneGraph.from_net_file(network.net_file)
@@ -226,8 +230,8 @@ def run_closed_loop(scenario: Scenario, network: ScenarioNetwork, options: RunOp
                     "plan_revised": plan.revised,
                     "emergency": plan.emergency,
                     "yielded_to": plan.yielded_to,
-                    "plan_xy": plan.plan[::10, :2].round(2).tolist(),
-                    "nominal_xy": nominal[::10, :2].round(2).tolist(),
+                    "plan_xy": plan.plan[PLAN_LOG_STEPS, :2].round(2).tolist(),
+                    "nominal_xy": nominal[PLAN_LOG_STEPS, :2].round(2).tolist(),
                     "predicted_agents": int(prediction.agent_ids.size),
                     "sumo_collisions": sumo_collisions,
                 }

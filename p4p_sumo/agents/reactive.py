@@ -123,7 +123,7 @@ class ReactivePolicy(AgentPolicy):
             goal = tracks.states[a, last, [StateColumn.X, StateColumn.Y]]
             config = AGENT_PLANNER
             if self.diverse:
-                goal = np.array([np.inf, np.inf])  # no route passes it: a random feasible one
+                goal = None  # a random feasible route
                 config = replace(config, min_lookahead_m=config.min_lookahead_m * float(self.rng.uniform(0.6, 1.6)))
             planner = P4PPlanner(self.context.lane_graph, config, self.lengths[a], self.widths[a], goal,
                                  seed=int(self.rng.integers(1 << 31)))

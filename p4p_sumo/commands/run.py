@@ -98,8 +98,8 @@ def run(args: argparse.Namespace) -> int:
         seed=args.seed,
         fcd_file=Path(args.fcd) if args.fcd else None,
         max_steps=args.max_steps,
-        # Passed only when given, so runs without them do not depend on the runner taking it.
-        **({"predictor_options": opts} if (opts := predictor_options_from_args(args)) else {}),
+        diverse=args.diverse,
+        predictor_options=predictor_options_from_args(args),
     )
     result = output.result
     if args.out:

@@ -70,7 +70,8 @@ class P4PPlanner:
         self.config = config
         self.ego_length_m = float(ego_length_m)
         self.ego_width_m = float(ego_width_m)
-        self.goal_xy = np.asarray(goal_xy, dtype=np.float64)
+        # None: no goal, the route is a seeded random feasible one (reactive agents' --diverse).
+        self.goal_xy = None if goal_xy is None else np.asarray(goal_xy, dtype=np.float64)
         self.rng = np.random.default_rng(seed)
         self.route: list[int] = []
         self.route_path: Path | None = None
@@ -90,12 +91,12 @@ class P4PPlanner:
                 f"ego at ({xy[0]:.1f}, {xy[1]:.1f}): no heading-compatible lane within 4 m"
             )
         best: tuple[float, list[int]] | None = None
-        all_routes: list[list[int]] = []
         first = matches[0]
         for m in matches[:3]:
             for route in self.graph.routes_from(m.lane, m.s_m, self.config.route_search_m):
                 path = Path.from_points(self.graph.route_polyline(route, m.s_m), 1.0)
-                all_routes.append(route)
+                if self.goal_xy is None:
+                    continue
                 s_goal, d_goal = path.project(self.goal_xy)
                 if d_goal <= self.config.goal_tolerance_m and (best is None or s_goal < best[0]):
                     best = (s_goal, route)

@@ -1,0 +1,24 @@
+"""Making the runs to draw, when ``render`` is not given saved ones: one closed-loop run per
+predictor, same scenario, same seed, same options.
+
+Why sequential in this process: libsumo holds one simulation per process, but it starts and
+closes cleanly again and again (``SumoWorld`` closes it in a ``finally``), so runs one after the
+other need no subprocesses, and the scenario and its network are decoded once for all of them.
+"""
+
+from __future__ import annotations
+
+from p4p_sumo.render.recording import RunRecording
+
+
+def record_runs(data, scenario_id: str | None, predictors: list[str], **run_kwargs) -> list[RunRecording]:
+    """One ``RunRecording`` per predictor name. ``run_kwargs`` go to ``runner.run_prepared``
+    (agents, ego_track_id, planner, planner_preset, seed, max_steps, predictor_options)."""
+    from p4p_sumo.runner import prepare_scenario, run_prepared
+
+    scenario, network = prepare_scenario(data, scenario_id)
+    recordings = []
+    for name in predictors:
+        output = run_prepared(scenario, network, predictor=name, **run_kwargs)
+        recordings.append(RunRecording.from_output(scenario, output))
+    return recordings
