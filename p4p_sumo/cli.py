@@ -22,6 +22,10 @@ _COMMAND_MODULES = (
     "converters.synth_command",
     "p4p_sumo.commands.run",
     "p4p_sumo.commands.bench",
+    "p4p_sumo.commands.train",
+    "p4p_sumo.commands.conflicts",
+    "p4p_sumo.commands.compare",
+    "p4p_sumo.commands.render",
 )
 
 
