@@ -1,0 +1,104 @@
+"""What one run of a batch is, and what every run of the batch shares.
+
+A run is identified by ``RunKey`` = (scenario, predictor, seed): that is the row key of
+``results.jsonl`` and the resume rule. Everything else that changes a result (agent policy,
+planner constants, step limit, predictor options) is the same for the whole batch and lives in
+``BatchSettings``; its ``fingerprint`` is stored beside the results so a directory never mixes
+runs made with different settings.
+
+Everything here is a frozen, picklable dataclass: jobs cross process boundaries (spawned
+workers, Ray tasks) by pickling.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import re
+from collections.abc import Iterable, Mapping, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from p4p_sumo.planner.config import PlannerConfig
+
+
+@dataclass(frozen=True, order=True)
+class RunKey:
+    scenario_id: str
+    predictor: str
+    seed: int
+
+    @classmethod
+    def from_row(cls, row: Mapping[str, Any]) -> "RunKey":
+        return cls(str(row["scenario_id"]), str(row["predictor"]), int(row["seed"]))
+
+    @property
+    def label(self) -> str:
+        return f"{self.scenario_id} {self.predictor} seed {self.seed}"
+
+
+@dataclass(frozen=True)
+class BatchSettings:
+    """What every run of a batch shares.
+
+    ``data``: the resolved record files (absolute paths), so workers find the scenarios
+    whatever their working directory or environment. ``predictor_options``: keyword options for
+    ``load_predictor`` per predictor name (only predictors that take them have an entry).
+    """
+
+    data: tuple[str, ...]
+    agents: str = "log"
+    diverse: bool = False  # reactive agents: seeded random feasible routes (runner's ``diverse``)
+    planner: PlannerConfig = field(default_factory=lambda: PlannerConfig.from_preset("paper"))
+    planner_preset: str = "paper"
+    max_steps: int | None = None
+    predictor_options: tuple[tuple[str, tuple[tuple[str, Any], ...]], ...] = ()
+
+    def options_for(self, predictor: str) -> dict[str, Any]:
+        return dict(dict(self.predictor_options).get(predictor, ()))
+
+    def fingerprint(self) -> dict[str, Any]:
+        """The settings that change results (JSON-able): runs of one results file share them.
+        The data files are left out: a scenario id names the same scenario wherever it is read."""
+        return {
+            "agents": self.agents,
+            "diverse": self.diverse,
+            "planner_preset": self.planner_preset,
+            "planner": dataclasses.asdict(self.planner),
+            "max_steps": self.max_steps,
+            "predictor_options": {name: {k: _jsonable(v) for k, v in opts} for name, opts in self.predictor_options},
+        }
+
+
+def _jsonable(value: Any) -> Any:
+    return str(value) if isinstance(value, Path) else value
+
+
+@dataclass(frozen=True)
+class Job:
+    key: RunKey
+    fcd_file: str | None = None  # where the run's FCD trace goes (None: no trace)
+
+
+_UNSAFE = re.compile(r"[^A-Za-z0-9._-]+")
+
+
+def fcd_file_name(key: RunKey) -> str:
+    """``<scenario>__<predictor>__seed<N>.fcd.xml``; characters unsafe in file names (the
+    ``:`` of ``package.module:Class``) become ``_``."""
+    return f"{_UNSAFE.sub('_', key.scenario_id)}__{_UNSAFE.sub('_', key.predictor)}__seed{key.seed}.fcd.xml"
+
+
+def make_jobs(scenario_ids: Sequence[str], predictors: Sequence[str], seeds: Iterable[int],
+              fcd_dir: Path | None = None) -> list[Job]:
+    """Every (scenario, predictor, seed), scenario-major: a partial batch then covers whole
+    scenarios for every predictor, which is what the paired comparison needs."""
+    seeds = list(seeds)
+    jobs = []
+    for scenario_id in scenario_ids:
+        for seed in seeds:
+            for predictor in predictors:
+                key = RunKey(scenario_id, predictor, seed)
+                fcd = str(Path(fcd_dir) / fcd_file_name(key)) if fcd_dir is not None else None
+                jobs.append(Job(key, fcd))
+    return jobs

@@ -1,0 +1,151 @@
+"""What runs inside a worker process: one job in, one result row out.
+
+A row is the run's JSON (``RunOutput.result``, as ``p4p-sumo run --json`` prints it) plus:
+
+- ``status``: ``ok`` or ``failed``; ``reason``: one line saying why it failed (None when ok);
+  ``detail``: the end of the traceback or of the worker's stderr, for a failed row;
+- ``metrics``: ``{name: {"value", "valid", "count"}}`` for the table metrics, straight from
+  ``p4p_sumo.metrics.evaluate``: ``count`` is the pooling weight (conflict events, relation
+  events, agents, or none for per-scenario rates), which the run JSON does not carry for every
+  metric and the report needs to pool exactly as ``metrics.aggregate`` does;
+- ``wall_s``: seconds from loading the scenario to the end of the run; ``fcd_file``;
+  ``p4p_sumo_version`` (rows appended on a resume may come from newer code);
+  ``worker_pid``.
+
+Python errors become failed rows here. What this process cannot report (a segfault, a kill, a
+hang) the owner of the process records (``local_pool``, ``isolated``).
+"""
+
+from __future__ import annotations
+
+import fcntl
+import math
+import os
+import signal
+import time
+import traceback
+from collections.abc import Iterator, Mapping
+from contextlib import contextmanager
+from pathlib import Path
+from typing import Any
+
+from p4p_sumo import __version__
+from p4p_sumo.batch.jobs import BatchSettings, Job, RunKey
+
+#: Metrics stored with their pooling weights (the paper's Tables II and III).
+ROW_METRICS = ("min_fde_m", "min_ade_m", "recall_top1", "recall_top6", "relation_accuracy",
+               "collision", "progress_m", "stuck")
+#: What a pooled worker sends when it takes a job (``local_pool`` starts the timeout clock then).
+STARTED = ("started",)
+STATUS_OK = "ok"
+STATUS_FAILED = "failed"
+_DETAIL_CHARS = 2000
+
+
+def failed_row(key: RunKey, reason: str, *, agents: str | None = None, wall_s: float | None = None,
+               detail: str | None = None, fcd_file: str | None = None) -> dict[str, Any]:
+    """The row of a run that gave no result; ``reason`` is kept to one line."""
+    return {
+        "status": STATUS_FAILED,
+        "reason": " ".join(reason.split()) or "unknown failure",
+        "scenario_id": key.scenario_id,
+        "predictor": key.predictor,
+        "seed": key.seed,
+        "agents": agents,
+        "detail": detail[-_DETAIL_CHARS:] if detail else None,
+        "wall_s": None if wall_s is None else round(wall_s, 3),
+        "fcd_file": fcd_file,
+        "p4p_sumo_version": __version__,
+    }
+
+
+def _metric_json(result) -> dict[str, Any]:
+    value = float(result.value)
+    valid = bool(result.valid) and math.isfinite(value)
+    return {"value": value if valid else None, "valid": valid,
+            "count": None if result.count is None else int(result.count)}
+
+
+def ok_row(job: Job, result: Mapping[str, Any], metrics: Mapping[str, Any], wall_s: float) -> dict[str, Any]:
+    row: dict[str, Any] = {"status": STATUS_OK, "reason": None}
+    row.update(result)
+    row["metrics"] = {name: _metric_json(metrics[name]) for name in ROW_METRICS}
+    row["wall_s"] = round(wall_s, 3)
+    row["fcd_file"] = job.fcd_file
+    row["p4p_sumo_version"] = __version__
+    return row
+
+
+@contextmanager
+def scenario_lock(scenario_id: str) -> Iterator[None]:
+    """Serialise preparing one scenario across processes: the first run of a scenario may
+    convert its network, and two workers converting the same one would write the same files."""
+    from converters.scenario_index import default_cache_dir
+
+    lock_dir = default_cache_dir() / "locks"
+    lock_dir.mkdir(parents=True, exist_ok=True)
+    with open(lock_dir / f"{scenario_id}.lock", "w") as fh:
+        fcntl.flock(fh, fcntl.LOCK_EX)
+        try:
+            yield
+        finally:
+            fcntl.flock(fh, fcntl.LOCK_UN)
+
+
+def execute(settings: BatchSettings, job: Job) -> dict[str, Any]:
+    """Run one job in this process and return its row (a failed row for any Python error)."""
+    from p4p_sumo.metrics import evaluate
+    from p4p_sumo.runner import prepare_scenario, run_prepared
+
+    key = job.key
+    tic = time.perf_counter()
+    try:
+        with scenario_lock(key.scenario_id):
+            scenario, network = prepare_scenario(list(settings.data), key.scenario_id)
+        extra = {}
+        options = settings.options_for(key.predictor)
+        if options:  # passed only when given, as `p4p-sumo run` does
+            extra["predictor_options"] = options
+        if settings.diverse:
+            extra["diverse"] = True
+        fcd = Path(job.fcd_file) if job.fcd_file else None
+        if fcd is not None:
+            fcd.parent.mkdir(parents=True, exist_ok=True)
+        output = run_prepared(
+            scenario, network, predictor=key.predictor, agents=settings.agents, planner=settings.planner,
+            planner_preset=settings.planner_preset, seed=key.seed, fcd_file=fcd, max_steps=settings.max_steps,
+            **extra,
+        )
+        metrics = evaluate(output.scenario_log, ROW_METRICS)
+    except Exception as exc:  # noqa: BLE001 - every error of a run is that run's failure
+        return failed_row(key, f"{type(exc).__name__}: {exc}", agents=settings.agents,
+                          wall_s=time.perf_counter() - tic, detail=traceback.format_exc(), fcd_file=job.fcd_file)
+    return ok_row(job, output.result, metrics, time.perf_counter() - tic)
+
+
+def serve(conn) -> None:
+    """Worker process main loop (``local_pool``): receive ``(settings, job)``, send the row,
+    until ``None`` arrives or the pipe closes.
+
+    SIGINT is ignored: Ctrl-C belongs to the batch owner, which stops the workers itself, so an
+    interrupted run is simply not recorded (and runs again on resume) instead of being recorded
+    as a failure. After a failed row the process exits: a run that raised may have left libsumo
+    or a predictor in an unknown state, and a fresh process costs about a second.
+    """
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    import p4p_sumo.runner  # noqa: F401 - imported before the first job so its clock starts after
+
+    while True:
+        try:
+            message = conn.recv()
+        except (EOFError, OSError):
+            return
+        if message is None:
+            return
+        settings, job = message
+        conn.send(STARTED)
+        row = execute(settings, job)
+        row["worker_pid"] = os.getpid()
+        conn.send(row)
+        if row["status"] != STATUS_OK:
+            return

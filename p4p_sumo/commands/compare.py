@@ -1,0 +1,308 @@
+"""``p4p-sumo compare``: every selected scenario x predictor x seed in closed loop, in worker
+processes, resumable; then the paper's Tables II and III with bootstrap intervals and plots.
+
+Outputs in ``--out DIR``: ``results.jsonl`` (one row per run, appended as runs finish),
+``settings.json``, ``summary.md``, ``summary.csv``, ``per_scenario.csv``, ``metrics.png``,
+``per_scenario.png``. See docs/compare.md.
+"""
+
+from __future__ import annotations
+
+import argparse
+import difflib
+import inspect
+import json
+import os
+import sys
+from collections.abc import Iterator, Sequence
+from pathlib import Path
+
+from converters.errors import InputError
+from p4p_sumo.commands.common import add_data_option, add_json_option
+
+DEFAULT_TIMEOUT_S = 600.0
+
+
+def _default_workers() -> int:
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except AttributeError:  # pragma: no cover - not Linux
+        return max(1, os.cpu_count() or 1)
+
+
+def register(subparsers) -> None:
+    from p4p_sumo.agents import DEFAULT_AGENT_POLICY
+    from p4p_sumo.planner.config import PRESETS
+
+    parser = subparsers.add_parser(
+        "compare",
+        help="run many scenarios x predictors x seeds in parallel and report Tables II/III",
+        description="Closed-loop runs of every selected scenario with every predictor and seed, one "
+        "libsumo simulation per worker process. Results are appended to DIR/results.jsonl as runs "
+        "finish; a rerun skips the runs already there (failed ones are retried unless --skip-failed). "
+        "A run that crashes its worker or exceeds --timeout is recorded as failed with the reason. "
+        "Then DIR/summary.md, summary.csv and plots: the paper's Table II (minFDE, minADE, recall "
+        "top-1/top-6, relation accuracy) and Table III (collision, progress, stuck) per predictor "
+        "with bootstrap intervals over scenarios.",
+    )
+    add_data_option(parser)
+    parser.add_argument("--predictors", required=True, metavar="NAME,...",
+                        help="comma-separated predictors: cv, log (oracle), p4p-norelation, p4p, or "
+                        "package.module:ClassName")
+    parser.add_argument("--agents", default=DEFAULT_AGENT_POLICY, help=f"agent policy (default: {DEFAULT_AGENT_POLICY})")
+    parser.add_argument("--diverse", action="store_true",
+                        help="reactive agents: seeded random feasible routes, so seeds differ more")
+    which = parser.add_mutually_exclusive_group()
+    which.add_argument("--scenarios", metavar="ID,...", help="only these scenario ids (in this order)")
+    which.add_argument("--limit", type=int, metavar="N", help="only the first N selected scenarios (index order)")
+    parser.add_argument("--conflicts", default="all", metavar="CATEGORY,...",
+                        help="only scenarios of these conflict categories (p4p-sumo conflicts): none, blocking, "
+                        "traffic-light, non-trivial, or all (default: all; the paper evaluates non-trivial)")
+    parser.add_argument("--seeds", type=int, default=1, metavar="N", help="seeds 0..N-1 per scenario (default 1)")
+    parser.add_argument("--workers", type=int, default=None, metavar="N",
+                        help="parallel runs (default: the CPUs of this machine; ray: the cluster's CPUs)")
+    parser.add_argument("--backend", choices=("local", "ray"), default="local",
+                        help="local: worker processes on this machine (default); ray: Ray tasks")
+    parser.add_argument("--ray-address", metavar="ADDRESS",
+                        help="ray: an existing cluster (auto, ray://HOST:10001); default: start a local one")
+    parser.add_argument("--timeout", type=float, default=DEFAULT_TIMEOUT_S, metavar="S",
+                        help=f"a run with no result after S seconds is killed and recorded as failed (default {DEFAULT_TIMEOUT_S:g})")
+    parser.add_argument("--fcd-dir", metavar="DIR", help="write every run's FCD trace here, "
+                        "<scenario>__<predictor>__seed<N>.fcd.xml")
+    parser.add_argument("--out", required=True, metavar="DIR", help="results and reports go here")
+    parser.add_argument("--skip-failed", action="store_true", help="on a rerun, do not retry runs that failed")
+    parser.add_argument("--planner-preset", default="paper", choices=sorted(PRESETS))
+    parser.add_argument("--planner-config", metavar="FILE", help="JSON object of planner constants overriding the preset")
+    parser.add_argument("--planner-set", nargs="+", default=[], metavar="NAME=VALUE",
+                        help="override planner constants, e.g. decel_mps2=1.0")
+    parser.add_argument("--relation-weights", metavar="FILE", help="p4p: relation predictor weights")
+    parser.add_argument("--relation-threshold", type=float, metavar="P", help="p4p: P(yield) threshold")
+    parser.add_argument("--max-steps", type=int, metavar="N",
+                        help="stop each run after N closed-loop steps (quick looks and tests; not the paper's setting)")
+    parser.add_argument("--bootstrap", type=int, default=1000, metavar="N", help="bootstrap resamples (default 1000)")
+    parser.add_argument("--bootstrap-seed", type=int, default=0, metavar="SEED")
+    parser.add_argument("--no-progress", action="store_true", help="no progress bar (failures still print)")
+    add_json_option(parser)
+    parser.set_defaults(func=run)
+
+
+# --------------------------------------------------------------------------------------------
+# Validation (all before the first run starts)
+# --------------------------------------------------------------------------------------------
+
+
+def _split(text: str, flag: str) -> list[str]:
+    items = [s.strip() for s in text.split(",") if s.strip()]
+    if not items:
+        raise InputError(f"{flag}: empty list")
+    dupes = sorted({s for s in items if items.count(s) > 1})
+    if dupes:
+        raise InputError(f"{flag}: {dupes[0]} is listed twice")
+    return items
+
+
+def _check_counts(args: argparse.Namespace) -> None:
+    for flag, value, low in (("--seeds", args.seeds, 1), ("--workers", args.workers, 1), ("--limit", args.limit, 1),
+                             ("--max-steps", args.max_steps, 1), ("--bootstrap", args.bootstrap, 1)):
+        if value is not None and value < low:
+            raise InputError(f"{flag} {value}: must be at least {low}")
+    if args.timeout is not None and args.timeout <= 0:
+        raise InputError(f"--timeout {args.timeout:g}: must be positive")
+    if args.ray_address and args.backend != "ray":
+        raise InputError("--ray-address: only with --backend ray")
+
+
+def predictor_options(predictors: Sequence[str], given: dict) -> dict[str, dict]:
+    """Load every predictor once here (so a bad name, module or weights file stops the batch
+    before it starts) and give each the options its constructor takes."""
+    from p4p_sumo.predictors import load_predictor
+
+    out: dict[str, dict] = {}
+    used: set[str] = set()
+    for name in predictors:
+        instance = load_predictor(name)
+        try:
+            params = inspect.signature(type(instance)).parameters
+        except (TypeError, ValueError):
+            params = {}
+        takes_any = any(p.kind is inspect.Parameter.VAR_KEYWORD for p in params.values())
+        mine = {k: v for k, v in given.items() if takes_any or k in params}
+        if mine:
+            load_predictor(name, **mine)
+            out[name] = mine
+            used.update(mine)
+    unused = sorted(set(given) - used)
+    if unused:
+        raise InputError(f"--{unused[0].replace('_', '-')}: none of --predictors {','.join(predictors)} takes it")
+    return out
+
+
+def select_scenarios(args: argparse.Namespace, progress=None) -> list[str]:
+    """Scenario ids in run order: --scenarios (as given) or the index order, then --conflicts,
+    then --limit."""
+    from converters.dataset import DataError, index_entries
+    from p4p_sumo.conflict_categories import ConflictCategory, categorize_entries
+
+    entries = {}
+    for e in index_entries(args.data):
+        entries.setdefault(e.scenario_id, e)
+    if not entries:
+        raise DataError("the data holds no scenarios")
+    if args.scenarios:
+        ids = _split(args.scenarios, "--scenarios")
+        for sid in ids:
+            if sid not in entries:
+                close = difflib.get_close_matches(sid, list(entries), n=3, cutoff=0.3)
+                hint = f"; closest known ids: {', '.join(close)}" if close else ""
+                raise DataError(f"--scenarios: unknown scenario id {sid!r}{hint}")
+    else:
+        ids = list(entries)
+    wanted = _split(args.conflicts, "--conflicts")
+    if wanted != ["all"]:
+        try:
+            keys = {ConflictCategory.from_key(k).key for k in wanted}
+        except ValueError as exc:
+            raise InputError(f"--conflicts: {exc} or all") from None
+        categories = categorize_entries([entries[s] for s in ids], progress=progress)
+        ids = [c.scenario_id for c in categories if c.category.key in keys]
+    if args.limit is not None:
+        ids = ids[: args.limit]
+    if not ids:
+        raise DataError(f"no scenario left to run (--conflicts {args.conflicts})")
+    return ids
+
+
+# --------------------------------------------------------------------------------------------
+# The batch
+# --------------------------------------------------------------------------------------------
+
+
+def _rows(args: argparse.Namespace, settings, todo, workers: int) -> Iterator[dict]:
+    if args.backend == "ray":
+        from p4p_sumo.batch.ray_backend import run_ray
+
+        return run_ray(settings, todo, timeout_s=args.timeout, address=args.ray_address, max_in_flight=args.workers)
+    from p4p_sumo.batch.local_pool import LocalPool
+
+    return LocalPool(workers, timeout_s=args.timeout).run(settings, todo)
+
+
+def _progress(disabled: bool):
+    from rich.console import Console
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
+
+    return Progress(
+        TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(),
+        TextColumn("[red]{task.fields[failed]} failed"), TimeElapsedColumn(), TextColumn("ETA"),
+        TimeRemainingColumn(), console=Console(stderr=True), disable=disabled,
+    )
+
+
+def write_reports(out_dir: Path, comparison, latest, selected_rows, settings_text: dict) -> list[Path]:
+    """summary.md, summary.csv, per_scenario.csv and the plots; returns the files written."""
+    from p4p_sumo.report import tables
+
+    written = []
+    for name, text in (("summary.md", tables.to_markdown(comparison, settings_text)),
+                       ("summary.csv", tables.to_csv(comparison)),
+                       ("per_scenario.csv", tables.per_scenario_csv(selected_rows))):
+        (out_dir / name).write_text(text)
+        written.append(out_dir / name)
+    try:
+        from p4p_sumo.report.plots import plot_metrics, plot_per_scenario
+    except ImportError as exc:  # pragma: no cover - matplotlib is a dependency
+        print(f"p4p-sumo: plots skipped: {exc}", file=sys.stderr)
+        return written
+    try:
+        plot_metrics(comparison, out_dir / "metrics.png")
+        plot_per_scenario(comparison, latest, out_dir / "per_scenario.png")
+    except ImportError as exc:
+        print(f"p4p-sumo: plots skipped: {exc} (pip install matplotlib)", file=sys.stderr)
+        return written
+    written += [out_dir / "metrics.png", out_dir / "per_scenario.png"]
+    return written
+
+
+def run(args: argparse.Namespace) -> int:
+    from converters.dataset import resolve_data_paths
+    from p4p_sumo.agents import load_agent_policy
+    from p4p_sumo.batch.jobs import BatchSettings, make_jobs
+    from p4p_sumo.batch.results import ResultStore, rows_for, runs_to_do
+    from p4p_sumo.commands.run import planner_config_from_args, predictor_options_from_args
+    from p4p_sumo.report.tables import compare
+
+    _check_counts(args)
+    predictors = _split(args.predictors, "--predictors")
+    load_agent_policy(args.agents)
+    planner = planner_config_from_args(args)
+    options = predictor_options(predictors, predictor_options_from_args(args))
+    data = tuple(str(p) for p in resolve_data_paths(args.data))
+    settings = BatchSettings(
+        data=data, agents=args.agents, diverse=args.diverse, planner=planner, planner_preset=args.planner_preset,
+        max_steps=args.max_steps,
+        predictor_options=tuple(sorted((name, tuple(sorted(o.items()))) for name, o in options.items())),
+    )
+    out_dir = Path(args.out)
+    store = ResultStore(out_dir)
+    store.check_settings(settings.fingerprint())
+
+    progress = _progress(args.no_progress or args.json)
+    with progress:
+        if args.conflicts != "all":
+            cat_task = progress.add_task("categories", total=None, failed=0)
+            ids = select_scenarios(args, progress=lambda done, total: progress.update(cat_task, completed=done, total=total))
+            progress.remove_task(cat_task)
+        else:
+            ids = select_scenarios(args)
+    seeds = list(range(args.seeds))
+    fcd_dir = Path(args.fcd_dir).resolve() if args.fcd_dir else None
+    jobs = make_jobs(ids, predictors, seeds, fcd_dir)
+    latest = store.latest()
+    todo = runs_to_do(jobs, latest, retry_failed=not args.skip_failed)
+    workers = args.workers or _default_workers()
+    where = f"{args.backend} backend" + ("" if args.backend == "ray" and not args.workers else f", {workers} workers")
+    print(f"compare: {len(ids)} scenarios x {len(predictors)} predictors x {len(seeds)} seeds = {len(jobs)} runs; "
+          f"{len(jobs) - len(todo)} already in {store.results_path}, {len(todo)} to run ({where})", file=sys.stderr)
+    if store.torn_lines:
+        print(f"p4p-sumo: {store.torn_lines} unreadable line(s) in {store.results_path} skipped", file=sys.stderr)
+
+    failed = 0
+    interrupted = False
+    if todo:
+        rows = _rows(args, settings, todo, min(workers, len(todo)))
+        progress = _progress(args.no_progress or args.json)
+        with progress:
+            task = progress.add_task("runs", total=len(todo), failed=0)
+            try:
+                for row in rows:
+                    store.append(row)
+                    if row.get("status") != "ok":
+                        failed += 1
+                        progress.console.print(f"[red]failed[/red] {row['scenario_id']} {row['predictor']} "
+                                               f"seed {row['seed']}: {row.get('reason')}", markup=True, highlight=False,
+                                               soft_wrap=True)
+                    progress.update(task, advance=1, failed=failed)
+            except KeyboardInterrupt:
+                interrupted = True
+            finally:
+                rows.close()
+
+    latest = store.latest()
+    comparison = compare(latest, ids, predictors, seeds, resamples=args.bootstrap, bootstrap_seed=args.bootstrap_seed)
+    settings_text = {"agents": args.agents + (" (diverse)" if args.diverse else ""), "planner preset": args.planner_preset,
+                     "max steps": args.max_steps if args.max_steps else "none (to the end of the log)",
+                     "conflicts": args.conflicts}
+    written = write_reports(out_dir, comparison, latest, rows_for([j.key for j in jobs], latest), settings_text)
+    if interrupted:
+        print(f"p4p-sumo: interrupted; finished runs are in {store.results_path}, rerun to resume", file=sys.stderr)
+        raise KeyboardInterrupt
+    if args.json:
+        from p4p_sumo.report.tables import to_json
+
+        json.dump(dict(to_json(comparison), new_failures=failed, outputs=[str(p) for p in written]), sys.stdout)
+        sys.stdout.write("\n")
+    else:
+        text = (out_dir / "summary.md").read_text()
+        print(text.split("## Runs")[0].rstrip())
+        print(f"\n{failed} of {len(todo)} new run(s) failed; reports: {', '.join(p.name for p in written)} in {out_dir}")
+    return 0

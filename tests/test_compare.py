@@ -1,0 +1,151 @@
+"""``p4p-sumo compare`` end to end: real closed-loop runs in worker processes on the bundled
+scenarios (short runs: --max-steps), resume, crashes and timeouts of workers, Ray.
+
+Predictors that misbehave on one scenario come from tests/crashing_predictor.py, loaded as
+``tests.crashing_predictor:ClassName`` like any user predictor.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from p4p_sumo.cli import main
+from tests.crashing_predictor import TARGET_SCENARIO
+
+BUNDLED_PREDICTORS = ("cv", "p4p-norelation", "p4p")
+CRASHERS = {
+    "tests.crashing_predictor:SigkillPredictor": "worker process crashed: killed by SIGKILL",
+    "tests.crashing_predictor:ExitPredictor": "worker process exited with code 3 without a result",
+    "tests.crashing_predictor:RaisingPredictor": "RuntimeError: deliberate test failure",
+    "tests.crashing_predictor:HangingPredictor": "timeout: no result after 4 s (worker killed)",
+}
+QUICK = ["--agents", "log", "--max-steps", "3", "--no-progress", "--bootstrap", "100"]
+TIMING_FIELDS = {"ms_per_step", "wall_s", "worker_pid", "fcd_file"}
+
+
+def _rows(out: Path) -> list[dict]:
+    return [json.loads(line) for line in (out / "results.jsonl").read_text().splitlines()]
+
+
+def _compare(out: Path, predictors, *extra: str) -> int:
+    return main(["compare", "--predictors", ",".join(predictors), "--out", str(out), *QUICK, *extra])
+
+
+@pytest.fixture(scope="module")
+def bundled_batch(tmp_path_factory):
+    """cv, p4p-norelation, p4p on all 15 bundled scenarios with 2 workers (the issue's case)."""
+    out = tmp_path_factory.mktemp("compare-bundled")
+    rc = _compare(out / "out", BUNDLED_PREDICTORS, "--workers", "2", "--fcd-dir", str(out / "fcd"))
+    assert rc == 0
+    return out
+
+
+def test_bundled_compare_writes_a_row_per_run_reports_and_resumes(bundled_batch, capsys):
+    out = bundled_batch / "out"
+    rows = _rows(out)
+    keys = {(r["scenario_id"], r["predictor"], r["seed"]) for r in rows}
+    assert len(rows) == len(keys) == 15 * len(BUNDLED_PREDICTORS)
+    assert all(r["status"] == "ok" and r["reason"] is None and r["steps"] == 3 for r in rows)
+    assert {r["predictor"] for r in rows} == set(BUNDLED_PREDICTORS)
+    for name in ("summary.md", "summary.csv", "per_scenario.csv", "settings.json"):
+        assert (out / name).is_file(), name
+    for name in ("metrics.png", "per_scenario.png"):
+        assert (out / name).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n", name
+    summary = (out / "summary.md").read_text()
+    assert "## Table II: prediction" in summary and "## Table III: planning" in summary
+    assert summary.startswith("# Predictor comparison\n\n15 scenarios")
+    csv_lines = (out / "summary.csv").read_text().splitlines()
+    assert [line.split(",")[0] for line in csv_lines[1:]] == list(BUNDLED_PREDICTORS)
+    assert len((out / "per_scenario.csv").read_text().splitlines()) == 1 + len(rows)
+    fcd = sorted(p.name for p in (bundled_batch / "fcd").iterdir())
+    assert len(fcd) == len(rows) and "f3cda31ca3a51e32__p4p-norelation__seed0.fcd.xml" in fcd
+    assert all(Path(r["fcd_file"]).is_file() for r in rows)
+
+    capsys.readouterr()
+    assert _compare(out, BUNDLED_PREDICTORS, "--workers", "2") == 0
+    assert "45 already in" in capsys.readouterr().err
+    assert len(_rows(out)) == len(rows)  # nothing ran again
+
+
+def test_results_do_not_depend_on_the_number_of_workers(bundled_batch, tmp_path):
+    scenarios = "ef2f90cc893e8e51,f76dab77bd3fedad"
+    assert _compare(tmp_path, ("cv", "p4p-norelation"), "--workers", "1", "--scenarios", scenarios) == 0
+    mine = {(r["scenario_id"], r["predictor"]): r for r in _rows(tmp_path)}
+    theirs = {(r["scenario_id"], r["predictor"]): r for r in _rows(bundled_batch / "out")}
+    assert len(mine) == 4
+    for key, row in mine.items():
+        strip = lambda r: {k: v for k, v in r.items() if k not in TIMING_FIELDS}  # noqa: E731
+        assert strip(row) == strip(theirs[key]), key
+
+
+def test_crashed_killed_hung_and_raising_runs_are_recorded_and_the_batch_goes_on(tmp_path, capsys):
+    predictors = ("cv", *CRASHERS)
+    rc = _compare(tmp_path, predictors, "--limit", "3", "--workers", "2", "--timeout", "4")
+    assert rc == 0
+    rows = _rows(tmp_path)
+    assert len(rows) == 3 * len(predictors)
+    failed = {r["predictor"]: r for r in rows if r["status"] == "failed"}
+    assert set(failed) == set(CRASHERS)
+    for predictor, reason in CRASHERS.items():
+        assert failed[predictor]["scenario_id"] == TARGET_SCENARIO
+        assert failed[predictor]["reason"] == reason
+    assert "Traceback" in failed["tests.crashing_predictor:RaisingPredictor"]["detail"]
+    ok = [r for r in rows if r["status"] == "ok"]
+    assert len(ok) == 3 + 2 * len(CRASHERS)  # every other run finished, on both other scenarios
+    summary = (tmp_path / "summary.md").read_text()
+    assert summary.startswith("# Predictor comparison\n\n2 scenarios")
+    assert f"- {TARGET_SCENARIO}:" in summary and "killed by SIGKILL" in summary
+    assert "4 of 15 new run(s) failed" in capsys.readouterr().out
+
+    # --skip-failed: the failures stay as they are.
+    assert _compare(tmp_path, predictors, "--limit", "3", "--workers", "2", "--skip-failed") == 0
+    assert len(_rows(tmp_path)) == len(rows)
+    # Default: failed runs are retried (here only the SIGKILL one is still selected).
+    assert _compare(tmp_path, ("cv", "tests.crashing_predictor:SigkillPredictor"), "--limit", "3", "--workers", "2") == 0
+    again = _rows(tmp_path)
+    assert len(again) == len(rows) + 1
+    assert again[-1]["predictor"] == "tests.crashing_predictor:SigkillPredictor" and again[-1]["status"] == "failed"
+
+
+def test_conflicts_option_selects_scenarios_by_category(tmp_path):
+    assert _compare(tmp_path, ("cv",), "--conflicts", "blocking,traffic-light", "--workers", "2") == 0
+    assert sorted(r["scenario_id"] for r in _rows(tmp_path)) == ["f76dab77bd3fedad", "fe76ff5624923259"]
+
+
+@pytest.mark.parametrize("args, message", [
+    (["--predictors", "cv,nope"], "--predictor nope: unknown predictor"),
+    (["--predictors", "cv,cv"], "--predictors: cv is listed twice"),
+    (["--predictors", "cv", "--conflicts", "trivial"], "--conflicts: unknown conflict category 'trivial'"),
+    (["--predictors", "cv", "--seeds", "0"], "--seeds 0: must be at least 1"),
+    (["--predictors", "cv", "--scenarios", "f3cda31ca3a51e3"], "unknown scenario id 'f3cda31ca3a51e3'"),
+    (["--predictors", "cv", "--relation-threshold", "0.7"], "--relation-threshold: none of --predictors cv takes it"),
+    (["--predictors", "cv", "--agents", "nobody"], "--agents nobody: unknown agent policy"),
+])
+def test_bad_input_is_one_line_and_nothing_runs(tmp_path, capsys, args, message):
+    rc = main(["compare", "--out", str(tmp_path / "out"), "--no-progress", *args])
+    err = capsys.readouterr().err
+    assert rc == 2
+    assert err.startswith("p4p-sumo: error: ") and message in err and err.count("\n") == 1
+    assert not (tmp_path / "out" / "results.jsonl").exists()
+
+
+def test_a_directory_made_with_other_settings_is_refused(bundled_batch, capsys):
+    rc = main(["compare", "--predictors", "cv", "--out", str(bundled_batch / "out"), "--agents", "log",
+               "--max-steps", "4", "--no-progress"])
+    assert rc == 2
+    assert "holds results made with other settings (max_steps: 3 there, 4 now)" in capsys.readouterr().err
+
+
+def test_ray_backend_runs_the_same_jobs_and_records_a_crash(tmp_path):
+    pytest.importorskip("ray", reason="Ray is not installed (pip install 'p4p-sumo[ray]')")
+    predictors = ("cv", "tests.crashing_predictor:SigkillPredictor")
+    rc = _compare(tmp_path, predictors, "--limit", "3", "--backend", "ray", "--workers", "2", "--timeout", "60")
+    assert rc == 0
+    rows = _rows(tmp_path)
+    assert len(rows) == 6
+    (failed,) = [r for r in rows if r["status"] == "failed"]
+    assert failed["scenario_id"] == TARGET_SCENARIO and failed["reason"] == "worker process crashed: killed by SIGKILL"
+    assert (tmp_path / "summary.md").is_file()

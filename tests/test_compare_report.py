@@ -1,0 +1,134 @@
+"""The parts of ``compare`` that need no simulation: pooling and bootstrap of the tables, the
+results store and its resume rule, job naming. (End-to-end batches: test_compare.py.)"""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+from converters.errors import InputError
+from p4p_sumo import metrics as metric_lib
+from p4p_sumo.batch.jobs import BatchSettings, Job, RunKey, fcd_file_name, make_jobs
+from p4p_sumo.batch.local_pool import death_reason
+from p4p_sumo.batch.results import ResultStore, runs_to_do
+from p4p_sumo.batch.worker import ROW_METRICS, failed_row
+from p4p_sumo.report import tables
+from p4p_sumo.report.bootstrap import ratio_interval, resample_indices
+
+
+def _row(sid, predictor, *, recall=(1.0, 1), collision=0.0, progress=10.0, seed=0):
+    """A minimal ok row: recall_top1/top6 = value with `count` events."""
+    value, events = recall
+    metrics = {name: {"value": 1.0, "valid": True, "count": 3} for name in ROW_METRICS}
+    for name in ("recall_top1", "recall_top6", "relation_accuracy"):
+        metrics[name] = {"value": value if events else None, "valid": bool(events), "count": events}
+    metrics["collision"] = {"value": collision, "valid": True, "count": 1}
+    metrics["progress_m"] = {"value": progress, "valid": True, "count": 1}
+    metrics["stuck"] = {"value": 0.0, "valid": True, "count": 1}
+    return {"status": "ok", "reason": None, "scenario_id": sid, "predictor": predictor, "seed": seed,
+            "progress_m": progress, "collision": bool(collision), "recall_top6": value if events else None,
+            "metrics": metrics}
+
+
+def _latest(rows):
+    return {RunKey.from_row(r): r for r in rows}
+
+
+def test_recall_pools_over_events_and_rates_over_runs():
+    # Scenario a: 1 event, missed; b: 9 events, all recalled -> 90% over events (not 50%).
+    rows = [_row("a", "cv", recall=(0.0, 1), collision=1.0, progress=4.0),
+            _row("b", "cv", recall=(1.0, 9), progress=20.0),
+            _row("c", "cv", recall=(0.0, 0), progress=30.0)]  # no event: recall undefined there
+    c = tables.compare(_latest(rows), ["a", "b", "c"], ["cv"], [0], resamples=200)
+    est = c.predictors[0].estimates
+    assert est["recall_top1"].value == pytest.approx(0.9)
+    assert est["recall_top1"].weight == 10 and est["recall_top1"].scenarios == 2
+    assert est["collision"].value == pytest.approx(1 / 3)
+    assert est["progress_m"].value == pytest.approx(18.0)
+    # Exactly metrics.aggregate's pooling.
+    def result(m):
+        return metric_lib.MetricResult(float("nan") if m["value"] is None else m["value"], m["valid"], m["count"])
+
+    results = [result(r["metrics"]["recall_top1"]) for r in rows]
+    assert est["recall_top1"].value == pytest.approx(metric_lib.aggregate(results).value)
+    assert est["progress_m"].low <= est["progress_m"].value <= est["progress_m"].high
+
+
+def test_tables_use_only_scenarios_every_predictor_finished():
+    rows = [_row("a", "cv"), _row("a", "p4p"), _row("b", "cv"),
+            failed_row(RunKey("b", "p4p", 0), "worker process crashed: killed by SIGSEGV")]
+    c = tables.compare(_latest(rows), ["a", "b", "z"], ["cv", "p4p"], [0], resamples=50)
+    assert c.scenario_ids == ("a",)
+    excluded = dict(c.excluded)
+    assert "SIGSEGV" in excluded["b"] and "not run" in excluded["z"]
+    assert c.missing_runs == 2 and len(c.failures) == 1
+    cv, p4p = c.predictors
+    assert (cv.runs_ok, cv.runs_failed, p4p.runs_ok, p4p.runs_failed) == (2, 0, 1, 1)
+    md = tables.to_markdown(c)
+    assert "Table II" in md and "Table III" in md and "SIGSEGV" in md and "have no result yet" in md
+    lines = tables.to_csv(c).splitlines()
+    assert lines[0].startswith("predictor,label,scenarios,runs_ok,runs_failed,min_fde_m,min_fde_m_low")
+    assert len(lines) == 3 and lines[1].startswith("cv,cv,1,2,0,")
+
+
+def test_bootstrap_is_seeded_paired_and_brackets_the_estimate():
+    rng = np.random.default_rng(1)
+    num, den = rng.uniform(0, 5, 40), rng.uniform(1, 6, 40)
+    idx = resample_indices(40, 500, seed=7)
+    a, b = ratio_interval(num, den, idx), ratio_interval(num, den, resample_indices(40, 500, seed=7))
+    assert a == b
+    assert a.low < a.value < a.high
+    assert a.value == pytest.approx(num.sum() / den.sum())
+    assert ratio_interval(num, den, resample_indices(40, 500, seed=8)) != a
+    empty = ratio_interval(np.zeros(3), np.zeros(3), resample_indices(3, 10))
+    assert np.isnan(empty.value)
+
+
+def test_store_skips_a_torn_line_and_appends_on_a_fresh_one(tmp_path):
+    store = ResultStore(tmp_path)
+    store.append(_row("a", "cv"))
+    with open(store.results_path, "a") as fh:
+        fh.write('{"status": "ok", "scenario_id": "b", "pred')  # killed mid-write
+    store.append(_row("c", "cv"))
+    rows = store.read_rows()
+    assert [r["scenario_id"] for r in rows] == ["a", "c"] and store.torn_lines == 1
+
+
+def test_resume_rule_skips_ok_rows_and_retries_failed_ones(tmp_path):
+    store = ResultStore(tmp_path)
+    jobs = make_jobs(["a", "b", "c"], ["cv"], [0])
+    store.append(_row("a", "cv"))
+    store.append(failed_row(RunKey("b", "cv", 0), "timeout: no result after 5 s"))
+    latest = store.latest()
+    assert [j.key.scenario_id for j in runs_to_do(jobs, latest)] == ["b", "c"]
+    assert [j.key.scenario_id for j in runs_to_do(jobs, latest, retry_failed=False)] == ["c"]
+    store.append(_row("b", "cv"))  # the retry succeeded: the latest row wins
+    assert store.latest()[RunKey("b", "cv", 0)]["status"] == "ok"
+    assert len(store.read_rows()) == 3  # the old failure stays as history
+
+
+def test_settings_mismatch_is_refused(tmp_path):
+    base = BatchSettings(data=("x",), agents="log")
+    ResultStore(tmp_path).check_settings(base.fingerprint())
+    ResultStore(tmp_path).check_settings(BatchSettings(data=("elsewhere",), agents="log").fingerprint())
+    with pytest.raises(InputError, match=r"other settings \(max_steps: null there, 5 now\)"):
+        ResultStore(tmp_path).check_settings(BatchSettings(data=("x",), agents="log", max_steps=5).fingerprint())
+    assert json.loads((tmp_path / "settings.json").read_text())["agents"] == "log"
+
+
+def test_jobs_are_scenario_major_and_fcd_names_are_safe(tmp_path):
+    jobs = make_jobs(["s1", "s2"], ["cv", "pkg.mod:My Pred"], [0, 1], fcd_dir=tmp_path)
+    assert [(j.key.scenario_id, j.key.seed, j.key.predictor) for j in jobs[:4]] == [
+        ("s1", 0, "cv"), ("s1", 0, "pkg.mod:My Pred"), ("s1", 1, "cv"), ("s1", 1, "pkg.mod:My Pred")]
+    assert fcd_file_name(RunKey("s1", "pkg.mod:My Pred", 1)) == "s1__pkg.mod_My_Pred__seed1.fcd.xml"
+    assert len({j.fcd_file for j in jobs}) == len(jobs)
+    assert isinstance(jobs[0], Job) and jobs[0].fcd_file.startswith(str(tmp_path))
+
+
+def test_death_reasons_name_the_signal_or_exit_code():
+    assert death_reason(-11) == "worker process crashed: killed by SIGSEGV"
+    assert death_reason(-9) == "worker process crashed: killed by SIGKILL"
+    assert "exited with code 3" in death_reason(3)
+    assert failed_row(RunKey("a", "cv", 0), "two\nlines")["reason"] == "two lines"
