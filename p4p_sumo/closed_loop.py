@@ -200,16 +200,20 @@ def run_closed_loop(scenario: Scenario, network: ScenarioNetwork, options: RunOp
             plan_boxes = trajectory_boxes(nominal, lengths[ego_i], widths[ego_i])
             if step_records:  # the first record stays whole: minADE/minFDE use every agent
                 keep = _near_plan(plan_boxes, prediction.samples, lengths[rows], widths[rows])
+                if prediction.declared_conflicts is not None:
+                    keep |= prediction.declared_conflicts.any(axis=1)
             else:
                 keep = np.ones(rows.size, dtype=bool)
             sample_boxes = trajectory_boxes(prediction.samples[keep], lengths[rows][keep, None], widths[rows][keep, None])
             relations = None
             if predictor.has_relation:
                 p = prediction.yield_probability[keep]
+                threshold = float(getattr(predictor, "relation_threshold", 0.5))
                 relations = np.where(
                     np.isnan(p), metric_lib.Relation.UNKNOWN,
-                    np.where(p >= 0.5, metric_lib.Relation.AGENT_YIELDS, metric_lib.Relation.AGENT_PASSES),
+                    np.where(p >= threshold, metric_lib.Relation.AGENT_YIELDS, metric_lib.Relation.AGENT_PASSES),
                 ).astype(np.int8)
+            declared = None if prediction.declared_conflicts is None else prediction.declared_conflicts[keep]
             step_records.append(
                 metric_lib.StepRecord(
                     step=t - 1,
@@ -219,6 +223,7 @@ def run_closed_loop(scenario: Scenario, network: ScenarioNetwork, options: RunOp
                     predictions=sample_boxes,
                     prediction_valid=np.ones(sample_boxes.shape[:3], dtype=bool),
                     relations=relations,
+                    declared_hits=declared,
                 )
             )
             sumo_collisions = world.sumo_collisions()

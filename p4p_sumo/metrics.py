@@ -118,6 +118,9 @@ class StepRecord:
     predictions: np.ndarray
     prediction_valid: np.ndarray
     relations: np.ndarray | None = None
+    #: (A, K) bool or None: samples the predictor reports as crossing P_t before it re-timed
+    #: them (p4p's yielding agents); they count as revealing the conflict.
+    declared_hits: np.ndarray | None = None
 
     def validate(self) -> None:
         h = int(self.ego_plan.shape[0])
@@ -133,6 +136,8 @@ class StepRecord:
                 raise ValueError(f"step {self.step}: relations must be (A,)")
             if not np.isin(self.relations, [r.value for r in Relation]).all():
                 raise ValueError(f"step {self.step}: relations must be Relation values")
+        if self.declared_hits is not None and self.declared_hits.shape != (a, k):
+            raise ValueError(f"step {self.step}: declared_hits must be (A, K)")
 
 
 @dataclass(frozen=True)
@@ -370,7 +375,10 @@ def _events_at_step(run: RunRecord, rec: StepRecord, num_samples: int) -> dict[s
         pred = trajectories_overlap_any_time(
             rec.ego_plan, samples, rec.ego_plan_valid, rec.prediction_valid[rows[has], :k]
         )
-        out["sample_hits"][has, :k] = pred.overlap
+        hits = pred.overlap
+        if rec.declared_hits is not None:
+            hits = hits | rec.declared_hits[rows[has], :k]
+        out["sample_hits"][has, :k] = hits
         out["sample_agent_first"][has, :k] = np.where(pred.overlap, t + 1 + pred.first_step_b, -1)
         out["sample_plan_first"][has, :k] = np.where(pred.overlap, t + 1 + pred.first_step_a, -1)
         if rec.relations is not None:

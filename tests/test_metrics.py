@@ -419,3 +419,31 @@ def test_evaluate_runs_every_registered_metric():
     results = evaluate(log)
     assert set(results) == set(METRICS)
     assert results["recall_top1"].value == 1.0 and results["collision"].value == 0.0
+
+
+def test_declared_conflicts_count_for_recall():
+    """A predictor that found a crossing sample and re-timed it to yield (p4p) revealed the
+    conflict: the re-timed sample no longer crosses, but recall counts it."""
+    from p4p_sumo.metrics import RunRecord, ScenarioLog, StepRecord, evaluate
+
+    t_total, h = 20, 6
+    ego = np.zeros((t_total, 5))
+    ego[:, 0] = np.arange(t_total) * 1.0  # ego drives along +x
+    ego[:, 3], ego[:, 4] = 4.0, 2.0
+    agent = np.zeros((1, t_total, 5))
+    agent[0, :, 0], agent[0, :, 1] = 12.0, 10.0 - np.arange(t_total) * 1.0  # crosses x = 12
+    agent[0, :, 2], agent[0, :, 3], agent[0, :, 4] = -np.pi / 2, 4.0, 2.0
+    run = RunRecord(1, ego, np.ones(t_total, bool), np.array([7]), agent, np.ones((1, t_total), bool),
+                    last_step=t_total - 1, current_step=2)
+    plan = ego[3:3 + h].copy()
+    plan[:, 0] = 3.0 + 2.5 * np.arange(1, h + 1)  # P_2 reaches x = 18
+    far = np.zeros((1, 6, h, 5))
+    far[..., 0], far[..., 1], far[..., 3], far[..., 4] = 12.0, 30.0, 4.0, 2.0  # a sample that stops far away
+    base = dict(step=2, ego_plan=plan, ego_plan_valid=np.ones(h, bool), agent_ids=np.array([7]),
+                predictions=far, prediction_valid=np.ones((1, 6, h), bool))
+    plain = evaluate(ScenarioLog(run, (StepRecord(**base),)), ["recall_top6"])["recall_top6"]
+    declared = np.zeros((1, 6), bool)
+    declared[0, 2] = True
+    told = evaluate(ScenarioLog(run, (StepRecord(**base, declared_hits=declared),)), ["recall_top1", "recall_top6"])
+    assert plain.value == 0.0
+    assert told["recall_top6"].value == 1.0 and told["recall_top1"].value == 0.0

@@ -3,11 +3,13 @@
 from __future__ import annotations
 
 import importlib
+import inspect
 
 from converters.errors import InputError
 from p4p_sumo.predictors.base import Prediction, PredictionInput, Predictor, PredictorContext
 from p4p_sumo.predictors.constant_velocity import ConstantVelocityPredictor
 from p4p_sumo.predictors.log_oracle import LogOraclePredictor
+from p4p_sumo.predictors.p4p import P4PPredictor
 from p4p_sumo.predictors.physics import PhysicsPredictor
 
 #: Built-in predictors by command-line name.
@@ -15,6 +17,7 @@ PREDICTORS: dict[str, type[Predictor]] = {
     ConstantVelocityPredictor.name: ConstantVelocityPredictor,
     LogOraclePredictor.name: LogOraclePredictor,
     PhysicsPredictor.name: PhysicsPredictor,
+    P4PPredictor.name: P4PPredictor,
 }
 
 
@@ -22,10 +25,31 @@ class UnknownPredictorError(InputError):
     pass
 
 
-def load_predictor(name: str) -> Predictor:
-    """A predictor instance from a built-in name or ``package.module:ClassName``."""
+def _instantiate(name: str, cls, options: dict) -> Predictor:
+    """``cls(**options)``; an option the class does not take is the user's error, named."""
+    try:
+        accepted = inspect.signature(cls).parameters
+    except (TypeError, ValueError):
+        accepted = {}
+    takes_any = any(p.kind is inspect.Parameter.VAR_KEYWORD for p in accepted.values())
+    unknown = [k for k in options if k not in accepted and not takes_any]
+    if unknown:
+        flag = "--" + unknown[0].replace("_", "-")
+        raise UnknownPredictorError(f"--predictor {name}: does not take {flag} (only p4p has a relation predictor)")
+    return cls(**options)
+
+
+def load_predictor(name: str, **options) -> Predictor:
+    """A predictor instance from a built-in name or ``package.module:ClassName``.
+
+    ``options`` are keyword arguments for the predictor's constructor; ``None`` values mean
+    "not given" and are dropped, so callers may pass every option they have. ``p4p`` takes
+    ``relation_weights`` (a weights file; default: the shipped weights) and
+    ``relation_threshold`` (P(yield) at or above which an agent is taken to yield; default 0.5).
+    """
+    options = {k: v for k, v in options.items() if v is not None}
     if name in PREDICTORS:
-        return PREDICTORS[name]()
+        return _instantiate(name, PREDICTORS[name], options)
     if ":" in name:
         module_name, _, class_name = name.partition(":")
         try:
@@ -40,7 +64,7 @@ def load_predictor(name: str) -> Predictor:
                 f"--predictor {name}: {class_name} does not follow the predictor protocol "
                 "(no compute_predicted_trajectories)"
             )
-        return cls()
+        return _instantiate(name, cls, options)
     known = ", ".join(sorted(PREDICTORS))
     raise UnknownPredictorError(
         f"--predictor {name}: unknown predictor (known: {known}; or package.module:ClassName)"

@@ -72,6 +72,10 @@ class Prediction:
     samples: np.ndarray  # (N, K, HORIZON_STEPS, TRAJ_DIM) float64
     probabilities: np.ndarray  # (N, K), each row sums to 1, non-increasing
     yield_probability: np.ndarray = field(default=None)  # (N,) float64, NaN = no relation
+    #: (N, K) bool, for predictors that re-time samples after finding a conflict (p4p): sample k
+    #: of agent i crossed the ego's nominal plan before it was re-timed to yield. The conflict
+    #: was revealed even though the returned sample no longer crosses (recall counts it).
+    declared_conflicts: np.ndarray | None = None
 
     def __post_init__(self):
         if self.yield_probability is None:
@@ -87,6 +91,8 @@ class Prediction:
             raise ValueError("probabilities must be (N, K) and yield_probability (N,)")
         if not np.isfinite(self.samples).all():
             raise ValueError("samples must be finite")
+        if self.declared_conflicts is not None and self.declared_conflicts.shape != (n, NUM_SAMPLES):
+            raise ValueError("declared_conflicts must be (N, K) bool")
 
     @classmethod
     def empty(cls) -> "Prediction":

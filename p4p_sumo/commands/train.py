@@ -1,0 +1,98 @@
+"""``p4p-sumo train relation``: train the relation predictor on logged scenarios.
+
+Reads every scenario under ``--data`` (real WOMD or ``p4p-sumo synth`` output), labels the
+crossing pairs, splits by scenario, trains, and writes the best weights to ``--out`` with the
+checkpoint (``--out`` + ``.ckpt``, for ``--resume``) and the metrics JSON beside it. See
+``p4p_sumo.relation.train`` and ``docs/relation.md``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+from converters.errors import InputError
+from p4p_sumo.commands.common import add_data_option, add_json_option
+
+
+def register(subparsers) -> None:
+    parser = subparsers.add_parser("train", help="train a learned model (relation predictor)",
+                                   description="Train one of the project's learned models on scenarios.")
+    models = parser.add_subparsers(dest="model", metavar="MODEL")
+    rel = models.add_parser(
+        "relation",
+        help="the P4P relation predictor: P(agent yields to ego)",
+        description="Label crossing pairs of the logged futures (who reaches the crossing first passes), "
+        "split by scenario, train the VectorNet relation model, keep the best epoch by validation accuracy.",
+    )
+    add_data_option(rel)
+    rel.add_argument("--out", required=True, metavar="FILE", help="weights file to write (e.g. relation.pt)")
+    rel.add_argument("--epochs", type=int, default=10, help="epochs (default 10)")
+    rel.add_argument("--device", choices=("cpu", "cuda"), help="default: cuda when available, else cpu")
+    rel.add_argument("--resume", action="store_true", help="continue from the checkpoint beside --out")
+    rel.add_argument("--seed", type=int, default=0, help="seed of the initialisation, batch order and scene choice")
+    rel.add_argument("--batch-size", type=int, default=32, help="scenes per batch (default 32)")
+    rel.add_argument("--lr", type=float, default=1e-3, help="Adam learning rate (default 1e-3)")
+    rel.add_argument("--hidden-size", type=int, default=None, help="encoder width (default 64; M2I uses 128)")
+    rel.add_argument("--val-fraction", type=float, default=0.2, help="share of scenarios for validation (default 0.2)")
+    add_json_option(rel)
+    rel.set_defaults(func=run_relation)
+    parser.set_defaults(func=lambda args: (parser.print_help(), 0)[1])
+
+
+def run_relation(args: argparse.Namespace) -> int:
+    from rich.console import Console
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
+
+    from converters.dataset import index_entries
+    from converters.womd_reader import read_scenario_at
+    from p4p_sumo.relation.model import RelationModelConfig
+    from p4p_sumo.relation.train import TrainConfig, build_dataset, resolve_device, train
+
+    out = Path(args.out)
+    if out.is_dir():
+        raise InputError(f"--out {out}: is a directory; give a file name such as {out / 'relation.pt'}")
+    model = RelationModelConfig() if args.hidden_size is None else RelationModelConfig(hidden_size=args.hidden_size)
+    config = TrainConfig(epochs=args.epochs, batch_size=args.batch_size, learning_rate=args.lr,
+                         val_fraction=args.val_fraction, seed=args.seed, model=model)
+    try:
+        config.validate()
+    except ValueError as exc:
+        raise InputError(str(exc)) from None
+    device = resolve_device(args.device)
+    entries = index_entries(args.data)
+    console = Console(stderr=True)
+    columns = (TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(), TimeRemainingColumn())
+    with Progress(*columns, console=console, transient=True, disable=args.json) as progress:
+        task = progress.add_task("labelling scenarios", total=len(entries))
+        scenarios = (read_scenario_at(e.file, e.offset) for e in entries)
+        dataset = build_dataset(scenarios, config, on_scenario=lambda _s: progress.advance(task))
+        progress.remove_task(task)
+        meta = {"data_files": sorted({str(e.file) for e in entries}), "device": str(device),
+                "command": "p4p-sumo train relation " + " ".join(sys.argv[3:]) if len(sys.argv) > 3 else ""}
+        result = train(dataset, config, out, device, resume=args.resume, progress=progress, meta=meta)
+    best_val = result.best.get("val", {})
+    if args.json:
+        json.dump({"weights": str(out), "metrics": str(result.metrics_file), "best_epoch": result.best.get("epoch"),
+                   "val": best_val, "data": result.summary}, sys.stdout)
+        sys.stdout.write("\n")
+    else:
+        d = result.summary
+        allv, hard = best_val.get("all", {}), best_val.get("non_trivial", {})
+        print(f"trained on {d['train_scenarios']} scenarios ({d['train']['pairs']} pairs), "
+              f"validated on {d['val_scenarios']} ({d['val']['pairs']} pairs) on {device}")
+        print(f"best epoch {result.best.get('epoch')}: val accuracy {_pct(allv.get('accuracy'))} "
+              f"(majority {_pct(allv.get('majority_accuracy'))}), F1 {_num(allv.get('f1'))}; "
+              f"non-trivial pairs: accuracy {_pct(hard.get('accuracy'))}, F1 {_num(hard.get('f1'))}")
+        print(f"weights: {out}  metrics: {result.metrics_file}")
+    return 0
+
+
+def _pct(v) -> str:
+    return "n/a" if v is None else f"{v:.1%}"
+
+
+def _num(v) -> str:
+    return "n/a" if v is None else f"{v:.3f}"

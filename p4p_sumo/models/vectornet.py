@@ -1,0 +1,124 @@
+"""VectorNet encoder (Gao et al. 2020) as used by M2I's relation predictor (Sun et al. 2022).
+
+Why its own module: the relation predictor uses it now, TNT / DenseTNT will reuse it later; the
+encoder knows nothing about what a vector means, only that a scene is a set of polylines, each a
+short sequence of fixed-width vectors.
+
+Shapes (B scenes, P polylines per scene, V vectors per polyline, D features per vector):
+
+* ``vectors`` ``(B, P, V, D)`` float32, ``vector_mask`` ``(B, P, V)`` bool (True = real vector),
+  ``polyline_mask`` ``(B, P)`` bool (True = real polyline, i.e. at least one real vector).
+* Output ``(B, P, H)``: one feature per polyline after the global attention graph, H the hidden
+  size. Padded polylines get zeros and never take part in attention.
+
+Architecture (M2I sizes are the defaults: hidden 128, 3 subgraph layers):
+
+1. Polyline subgraph, per layer: ``Linear -> LayerNorm -> ReLU`` on every vector, then each
+   vector's output is concatenated with the max-pool of the outputs over its polyline (masked),
+   so a vector sees its whole polyline. The polyline feature is the max-pool of the last layer's
+   per-vector output (H wide).
+2. Global interaction graph: multi-head self-attention over the polylines of a scene (masked),
+   with a residual connection and LayerNorm, so every polyline sees the agents and lanes near it.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass
+
+import torch
+from torch import nn
+
+#: Value used for masked entries before a max-pool: below any ReLU output.
+_MASKED = -1e4
+
+
+@dataclass(frozen=True)
+class VectorNetConfig:
+    """Sizes of the encoder. ``vector_dim`` is fixed by the feature layout of the caller."""
+
+    vector_dim: int
+    hidden_size: int = 128
+    subgraph_layers: int = 3
+    attention_heads: int = 2
+    global_layers: int = 1
+
+    def validate(self) -> None:
+        if self.vector_dim < 1 or self.hidden_size < 1 or self.subgraph_layers < 1 or self.global_layers < 1:
+            raise ValueError(f"VectorNetConfig: sizes must be positive, got {self}")
+        if self.hidden_size % self.attention_heads:
+            raise ValueError(f"VectorNetConfig: hidden_size {self.hidden_size} not divisible by {self.attention_heads} heads")
+
+    def to_dict(self) -> dict:
+        return asdict(self)
+
+
+def masked_max(x: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
+    """Max-pool ``x`` ``(..., V, H)`` over its vectors (axis -2) where ``mask`` ``(..., V)`` is
+    True; 0 for a polyline with no vector masked in."""
+    filled = x.masked_fill(~mask.unsqueeze(-1), _MASKED)
+    out = filled.max(dim=-2).values
+    return out * mask.any(dim=-1, keepdim=True)
+
+
+class PolylineSubgraph(nn.Module):
+    """Per-polyline subgraph: vectors -> one H-wide feature per polyline."""
+
+    def __init__(self, vector_dim: int, hidden_size: int, num_layers: int):
+        super().__init__()
+        self.layers = nn.ModuleList()
+        width = vector_dim
+        for _ in range(num_layers):
+            self.layers.append(nn.Sequential(nn.Linear(width, hidden_size), nn.LayerNorm(hidden_size), nn.ReLU()))
+            width = 2 * hidden_size  # own output ++ max-pool over the polyline
+
+    def forward(self, vectors: torch.Tensor, vector_mask: torch.Tensor) -> torch.Tensor:
+        x = vectors
+        out = None
+        for i, layer in enumerate(self.layers):
+            out = layer(x)  # (..., V, H)
+            if i + 1 < len(self.layers):
+                pooled = masked_max(out, vector_mask)  # (..., H)
+                x = torch.cat([out, pooled.unsqueeze(-2).expand_as(out)], dim=-1)
+        return masked_max(out, vector_mask)
+
+
+class GlobalGraph(nn.Module):
+    """Masked multi-head self-attention over polylines, residual + LayerNorm."""
+
+    def __init__(self, hidden_size: int, num_heads: int):
+        super().__init__()
+        self.num_heads = num_heads
+        self.qkv = nn.Linear(hidden_size, 3 * hidden_size)
+        self.out = nn.Linear(hidden_size, hidden_size)
+        self.norm = nn.LayerNorm(hidden_size)
+
+    def forward(self, x: torch.Tensor, polyline_mask: torch.Tensor) -> torch.Tensor:
+        b, p, h = x.shape
+        d = h // self.num_heads
+        q, k, v = self.qkv(x).view(b, p, 3, self.num_heads, d).permute(2, 0, 3, 1, 4)  # (B, heads, P, d) each
+        scores = (q @ k.transpose(-1, -2)) / math.sqrt(d)  # (B, heads, P, P)
+        scores = scores.masked_fill(~polyline_mask[:, None, None, :], _MASKED)
+        attended = torch.softmax(scores, dim=-1) @ v  # (B, heads, P, d)
+        attended = attended.transpose(1, 2).reshape(b, p, h)
+        y = self.norm(x + self.out(attended))
+        return y * polyline_mask.unsqueeze(-1)
+
+
+class VectorNetEncoder(nn.Module):
+    """Subgraph per polyline, then the global graph: ``(B, P, V, D) -> (B, P, H)``."""
+
+    def __init__(self, config: VectorNetConfig):
+        super().__init__()
+        config.validate()
+        self.config = config
+        self.subgraph = PolylineSubgraph(config.vector_dim, config.hidden_size, config.subgraph_layers)
+        self.global_graph = nn.ModuleList(
+            GlobalGraph(config.hidden_size, config.attention_heads) for _ in range(config.global_layers)
+        )
+
+    def forward(self, vectors: torch.Tensor, vector_mask: torch.Tensor, polyline_mask: torch.Tensor) -> torch.Tensor:
+        x = self.subgraph(vectors, vector_mask) * polyline_mask.unsqueeze(-1)
+        for layer in self.global_graph:
+            x = layer(x, polyline_mask)
+        return x

@@ -1,0 +1,163 @@
+"""``p4p``: the physics-based samples, refined by the learned relation predictor (paper Sec. IV-B).
+
+Per step:
+
+1. Samples from the generator (``PhysicsPredictor``, i.e. ``p4p-norelation``).
+2. Conflicts: agents with a sample whose boxes cross the ego's nominal plan in space
+   (``geometry.trajectories_overlap_any_time``, the spec's conflict). Without a nominal plan
+   there is nothing to relate to and the samples are returned as they are.
+3. Relation of each conflicting agent, P(agent yields to ego):
+   * rule "ahead on the ego's path": the agent's box now overlaps the ego's nominal plan. No one
+     passes through it, so the ego yields: P = 0;
+   * rule "behind the ego on its lane": the agent is behind the ego (its centre more than half
+     the ego's length behind the ego's centre, along the ego's heading), within
+     ``SAME_LANE_LATERAL_M`` of its line and heading within ``SAME_LANE_HEADING_RAD``: it
+     yields, P = 1 (without this, a follower predicted at constant speed would run into the ego
+     from behind and make it brake);
+   * otherwise the relation model (``p4p_sumo.relation``), all such agents of the step in one
+     forward pass.
+4. Refinement: an agent with P >= ``relation_threshold`` yields: each of its samples that
+   conflicts is re-timed along its own path to stop ``STOP_MARGIN_M`` before the point where it
+   first enters the ego's path (``planner.speed.stop_profile`` with ``AGENT_STOP``). If even
+   firm braking cannot stop in time, the sample overshoots and the conflict stays (the ego then
+   yields). Samples of agents that pass are unchanged, and the planner resolves them.
+
+The threshold is the knob of the paper's Sec. IV-B-3: raising it means fewer agents are believed
+to yield, so the ego yields more often (more conservative). ``yield_probability`` is set for
+every conflicting agent (rules give 0 or 1) and NaN for the others.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path as FilePath
+
+import numpy as np
+
+from converters.errors import InputError
+from converters.scenario import StateColumn
+from p4p_sumo.geometry import boxes_from_states, trajectories_overlap_any_time
+from p4p_sumo.planner.config import PlannerConfig
+from p4p_sumo.planner.path import Path
+from p4p_sumo.planner.speed import stop_profile
+from p4p_sumo.predictors.base import Prediction, PredictionInput, Predictor, PredictorContext
+from p4p_sumo.predictors.physics import PhysicsPredictor
+from p4p_sumo.relation.features import LaneMap
+from p4p_sumo.trajectory import NUM_SAMPLES, TrajColumn, trajectory_boxes
+
+DEFAULT_RELATION_THRESHOLD = 0.5
+STOP_MARGIN_M = 2.0  # the spec's yield margin (reactive policy, planner preset `paper`)
+#: How a yielding agent is predicted to brake: hold speed, then a_dec = 2 m/s^2 (ordinary
+#: braking); up to 4 m/s^2 when that is too late; stop points behind the agent: 4 m/s^2 at once.
+AGENT_STOP = PlannerConfig(accel_mps2=0.0, decel_mps2=2.0, emergency_decel_mps2=4.0, emergency_distance_m=0.0,
+                           stop_margin_m=STOP_MARGIN_M)
+SAME_LANE_LATERAL_M = 1.8  # about half a lane width
+SAME_LANE_HEADING_RAD = np.radians(30.0)
+DEFAULT_LENGTH_M, DEFAULT_WIDTH_M = 4.5, 2.0
+
+SOURCE_NONE, SOURCE_AHEAD, SOURCE_BEHIND, SOURCE_MODEL = "none", "rule-ahead", "rule-behind", "model"
+
+
+def _sizes(history_now: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    length = history_now[..., StateColumn.LENGTH]
+    width = history_now[..., StateColumn.WIDTH]
+    return np.where(length > 0, length, DEFAULT_LENGTH_M), np.where(width > 0, width, DEFAULT_WIDTH_M)
+
+
+def retime_to_stop(sample: np.ndarray, start_xy: np.ndarray, cross_step: int, speed_mps: float,
+                   margin_m: float = STOP_MARGIN_M, config: PlannerConfig = AGENT_STOP) -> np.ndarray:
+    """``sample`` ``(H, TRAJ_DIM)`` slowed down along its own path to stop ``margin_m`` before
+    its position at ``cross_step`` (the step it first enters the ego's path)."""
+    points = np.vstack([start_xy[None], sample[:, [TrajColumn.X, TrajColumn.Y]]])
+    path = Path.from_points(points, 0.0)
+    if path.length_m < 1e-3:
+        return sample.copy()
+    cross_s = float(np.hypot(*np.diff(points[: cross_step + 2], axis=0).T).sum())
+    s, v, _ = stop_profile(speed_mps, cross_s - margin_m, config, steps=sample.shape[0])
+    out = sample.copy()
+    xy = path.xy_at(s)
+    out[:, TrajColumn.X], out[:, TrajColumn.Y] = xy[:, 0], xy[:, 1]
+    out[:, TrajColumn.HEADING] = path.heading_at(np.minimum(s + 0.05, path.length_m))
+    out[:, TrajColumn.SPEED] = v
+    return out
+
+
+class P4PPredictor(Predictor):
+    name = "p4p"
+    has_relation = True
+
+    def __init__(self, relation_weights: str | FilePath | None = None,
+                 relation_threshold: float = DEFAULT_RELATION_THRESHOLD):
+        threshold = float(relation_threshold)
+        if not 0.0 <= threshold <= 1.0:
+            raise InputError(f"--relation-threshold {relation_threshold}: must lie in [0, 1]")
+        self.relation_weights = relation_weights
+        self.relation_threshold = threshold
+        # Load now, so a bad weights file fails before a run starts (torch is imported here
+        # only: the other predictors do not need it).
+        from p4p_sumo.relation.model import RelationPredictor
+
+        self.relation = RelationPredictor.load(relation_weights)
+        self.generator = PhysicsPredictor()
+        self.lane_map: LaneMap | None = None
+        #: Per step: agent id -> how its relation was decided (SOURCE_*), for logs and tests.
+        self.last_sources: dict[int, str] = {}
+
+    def initialize(self, context: PredictorContext) -> None:
+        super().initialize(context)
+        self.generator.initialize(context)
+        if context.lane_graph is not None:
+            self.lane_map = self.relation.lane_map_from_sumo(context.lane_graph)
+        else:
+            self.lane_map = LaneMap.from_polylines([], self.relation.feature_config)
+
+    def compute_predicted_trajectories(self, observation: PredictionInput) -> Prediction:
+        base = self.generator.compute_predicted_trajectories(observation)
+        self.last_sources = {}
+        plan = observation.ego_nominal_plan
+        n = base.agent_ids.shape[0]
+        if plan is None or n == 0:
+            return base
+        obs = observation
+        ego = obs.ego_index
+        rows = obs.predicted_indices  # aligned with base.agent_ids (the generator's order)
+        ego_now = obs.history[ego, -1]
+        ego_len, ego_wid = _sizes(ego_now)
+        lengths, widths = _sizes(obs.history[rows, -1])
+        plan_boxes = trajectory_boxes(plan, ego_len, ego_wid)  # (H, 5)
+        sample_boxes = trajectory_boxes(base.samples, lengths[:, None], widths[:, None])  # (N, K, H, 5)
+        cross = trajectories_overlap_any_time(plan_boxes, sample_boxes)
+        conflicting = np.flatnonzero(cross.overlap.any(axis=1))
+        p_yield = np.full(n, np.nan)
+        if conflicting.size == 0:
+            return Prediction(base.agent_ids, base.samples, base.probabilities, p_yield)
+
+        # Rule: the agent's box now on the ego's path ahead -> the ego yields.
+        now_boxes = boxes_from_states(obs.history[rows[conflicting], -1])[:, None]  # (C, 1, 5)
+        ahead = trajectories_overlap_any_time(plan_boxes, now_boxes).overlap
+        # Rule: behind the ego, on its lane, heading its way -> the agent yields.
+        rel = obs.history[rows[conflicting], -1][:, [StateColumn.X, StateColumn.Y]] - ego_now[[StateColumn.X, StateColumn.Y]]
+        h = float(ego_now[StateColumn.HEADING])
+        along = rel @ np.array([np.cos(h), np.sin(h)])
+        across = rel @ np.array([-np.sin(h), np.cos(h)])
+        dheading = np.angle(np.exp(1j * (obs.history[rows[conflicting], -1, StateColumn.HEADING] - h)))
+        behind = (~ahead & (along < -0.5 * ego_len) & (np.abs(across) < SAME_LANE_LATERAL_M)
+                  & (np.abs(dheading) < SAME_LANE_HEADING_RAD))
+        p = np.where(ahead, 0.0, np.where(behind, 1.0, np.nan))
+        ask = np.flatnonzero(~ahead & ~behind)
+        if ask.size:
+            p[ask] = self.relation.predict_yield_probability(
+                obs.history, obs.history_valid, obs.object_types, np.full(ask.size, ego), rows[conflicting[ask]],
+                self.lane_map,
+            )
+        p_yield[conflicting] = p
+        for c, src in zip(conflicting, np.where(ahead, SOURCE_AHEAD, np.where(behind, SOURCE_BEHIND, SOURCE_MODEL))):
+            self.last_sources[int(base.agent_ids[c])] = str(src)
+
+        samples = base.samples.copy()
+        for i in conflicting[p >= self.relation_threshold]:
+            start = obs.history[rows[i], -1, [StateColumn.X, StateColumn.Y]]
+            for k in np.flatnonzero(cross.overlap[i]):
+                speed = float(base.samples[i, k, 0, TrajColumn.SPEED])  # the sample's own (variant) speed
+                samples[i, k] = retime_to_stop(base.samples[i, k], start, int(cross.first_step_b[i, k]), speed)
+        assert samples.shape[1] == NUM_SAMPLES
+        return Prediction(base.agent_ids, samples, base.probabilities, p_yield, declared_conflicts=cross.overlap.copy())

@@ -1,0 +1,209 @@
+"""The relation predictor: P(agent yields to ego) from histories and the map (paper Sec. IV-B).
+
+``RelationNet`` is a VectorNet encoder (``p4p_sumo.models.vectornet``) over one scene per ego
+frame, and an MLP head on the pair of polyline features (ego slot, target slot) giving two logits,
+pass (0) and yield (1). Because the head reads the target from the encoded scene, every target
+of one ego is classified from a single encoding: all conflicting agents of a closed-loop step
+cost one forward pass.
+
+``RelationPredictor`` is the API for the rest of the project (the ``p4p`` predictor and the
+reactive agent policy)::
+
+    rel = RelationPredictor.load()                       # shipped weights, or .load(path)
+    lane_map = rel.lane_map_from_sumo(lane_graph)        # once per run
+    p = rel.predict_yield_probability(history, history_valid, object_types,
+                                      ego_indices, agent_indices, lane_map)
+
+Pairs may have different egos (a reactive agent asks from its own frame); pairs sharing an ego
+share a scene, and all scenes go through the network in one batch.
+
+Weights file: ``torch.save`` of a plain dict ``{"format", "config", "state_dict", "meta"}``
+(config and meta hold only numbers, strings, lists and dicts), so it loads with
+``torch.load(..., weights_only=True)``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+
+import numpy as np
+import torch
+from torch import nn
+
+from converters.errors import InputError
+from p4p_sumo.models import WEIGHTS_DIR
+from p4p_sumo.models.vectornet import VectorNetConfig, VectorNetEncoder
+from p4p_sumo.relation.features import VECTOR_DIM, FeatureConfig, LaneMap, SceneBatch, build_scene, collate
+
+WEIGHTS_FORMAT = "p4p-sumo-relation-v1"
+DEFAULT_WEIGHTS = WEIGHTS_DIR / "relation.pt"
+PASS, YIELD = 0, 1
+
+
+class RelationWeightsError(InputError):
+    """A weights file that is missing or not a relation model: one line for the user."""
+
+
+@dataclass(frozen=True)
+class RelationModelConfig:
+    """Everything needed to rebuild the network and its inputs (saved with the weights)."""
+
+    features: FeatureConfig = field(default_factory=FeatureConfig)
+    hidden_size: int = 64  # M2I: 128; 64 keeps 16 pairs under 10 ms on 2 shared CPU cores
+    subgraph_layers: int = 3  # M2I: 3
+    attention_heads: int = 2
+    global_layers: int = 1
+
+    def encoder_config(self) -> VectorNetConfig:
+        return VectorNetConfig(VECTOR_DIM, self.hidden_size, self.subgraph_layers, self.attention_heads, self.global_layers)
+
+    def validate(self) -> None:
+        self.features.validate()
+        self.encoder_config().validate()
+
+    def to_dict(self) -> dict:
+        d = asdict(self)
+        d["features"] = self.features.to_dict()
+        return d
+
+    @classmethod
+    def from_dict(cls, d: dict) -> "RelationModelConfig":
+        d = dict(d)
+        features = FeatureConfig(**d.pop("features", {}))
+        return cls(features=features, **d)
+
+
+class RelationNet(nn.Module):
+    """VectorNet encoder + pair head. The ego is polyline slot 0 of every scene."""
+
+    def __init__(self, config: RelationModelConfig):
+        super().__init__()
+        config.validate()
+        self.config = config
+        h = config.hidden_size
+        self.encoder = VectorNetEncoder(config.encoder_config())
+        self.head = nn.Sequential(nn.Linear(2 * h, h), nn.LayerNorm(h), nn.ReLU(), nn.Linear(h, 2))
+
+    def forward(self, vectors, vector_mask, polyline_mask, pair_scene, pair_target_slot) -> torch.Tensor:
+        """``(n, 2)`` logits (pass, yield) for the ``n`` (scene, target slot) queries."""
+        encoded = self.encoder(vectors, vector_mask, polyline_mask)  # (B, P, H)
+        ego = encoded[pair_scene, 0]
+        target = encoded[pair_scene, pair_target_slot]
+        return self.head(torch.cat([ego, target], dim=-1))
+
+    def forward_batch(self, batch: SceneBatch, device: torch.device | str = "cpu") -> torch.Tensor:
+        return self(*batch_tensors(batch, device))
+
+
+def batch_tensors(batch: SceneBatch, device) -> tuple[torch.Tensor, ...]:
+    return (
+        torch.from_numpy(batch.vectors).to(device),
+        torch.from_numpy(batch.vector_mask).to(device),
+        torch.from_numpy(batch.polyline_mask).to(device),
+        torch.from_numpy(batch.pair_scene).to(device),
+        torch.from_numpy(batch.pair_target_slot).to(device),
+    )
+
+
+def save_weights(net: RelationNet, path: str | Path, meta: dict | None = None) -> None:
+    """Write ``net`` as a weights-only-loadable file (CPU tensors)."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    state = {k: v.detach().cpu().clone() for k, v in net.state_dict().items()}
+    torch.save({"format": WEIGHTS_FORMAT, "config": net.config.to_dict(), "state_dict": state, "meta": meta or {}}, path)
+
+
+def load_weights(path: str | Path) -> tuple[RelationNet, dict]:
+    """``(net in eval mode on the CPU, meta)`` from a file written by ``save_weights``."""
+    path = Path(path)
+    if not path.is_file():
+        raise RelationWeightsError(f"relation weights {path}: no such file")
+    try:
+        blob = torch.load(path, map_location="cpu", weights_only=True)
+    except Exception as exc:  # a corrupt or foreign file: one line, not a pickle traceback
+        raise RelationWeightsError(f"relation weights {path}: cannot load ({type(exc).__name__}: {exc})") from None
+    if not isinstance(blob, dict) or blob.get("format") != WEIGHTS_FORMAT:
+        raise RelationWeightsError(f"relation weights {path}: not a relation model file ({WEIGHTS_FORMAT})")
+    try:
+        net = RelationNet(RelationModelConfig.from_dict(blob["config"]))
+        net.load_state_dict(blob["state_dict"])
+    except (TypeError, ValueError, RuntimeError, KeyError) as exc:
+        raise RelationWeightsError(f"relation weights {path}: does not match the model ({exc})") from None
+    net.eval()
+    return net, dict(blob.get("meta", {}))
+
+
+class RelationPredictor:
+    """P(agent yields to ego) for (ego, agent) pairs of one observation."""
+
+    #: Torch threads during inference. One step's batch is small, so it is latency-bound: on a
+    #: shared 2-core machine a second thread only adds synchronisation (measured 3-5x slower
+    #: under load). None leaves torch's setting alone.
+    DEFAULT_NUM_THREADS = 1
+
+    def __init__(self, net: RelationNet, meta: dict | None = None, device: str = "cpu",
+                 num_threads: int | None = DEFAULT_NUM_THREADS):
+        self.net = net.to(device).eval()
+        self.meta = meta or {}
+        self.device = device
+        self.num_threads = num_threads
+
+    @classmethod
+    def load(cls, path: str | Path | None = None, device: str = "cpu",
+             num_threads: int | None = DEFAULT_NUM_THREADS) -> "RelationPredictor":
+        """From ``path``, or the weights shipped in the package when ``path`` is None."""
+        net, meta = load_weights(DEFAULT_WEIGHTS if path is None else path)
+        return cls(net, meta, device, num_threads)
+
+    @property
+    def feature_config(self) -> FeatureConfig:
+        return self.net.config.features
+
+    def lane_map_from_sumo(self, lane_graph) -> LaneMap:
+        return LaneMap.from_sumo_lane_graph(lane_graph, self.feature_config)
+
+    def lane_map_from_road_map(self, road_map) -> LaneMap:
+        return LaneMap.from_road_map(road_map, self.feature_config)
+
+    def predict_yield_probability(
+        self,
+        history: np.ndarray,
+        history_valid: np.ndarray,
+        object_types: np.ndarray,
+        ego_indices: np.ndarray,
+        agent_indices: np.ndarray,
+        lane_map: LaneMap,
+    ) -> np.ndarray:
+        """``(n,)`` float64 P(agent ``agent_indices[i]`` yields to ``ego_indices[i]``).
+
+        ``history`` ``(A, 11, STATE_DIM)``, ``history_valid`` ``(A, 11)`` and ``object_types``
+        ``(A,)`` as in ``PredictionInput``; indices are rows of these arrays; every ego must be
+        valid now. One forward pass for all pairs.
+        """
+        egos = np.asarray(ego_indices, dtype=np.int64).ravel()
+        agents = np.asarray(agent_indices, dtype=np.int64).ravel()
+        if egos.shape != agents.shape:
+            raise ValueError("predict_yield_probability: ego_indices and agent_indices must pair up")
+        if egos.size == 0:
+            return np.zeros(0)
+        unique_egos = np.unique(egos)
+        scenes = [
+            build_scene(history, history_valid, object_types, int(e), agents[egos == e], lane_map, self.feature_config)
+            for e in unique_egos
+        ]
+        batch = collate(scenes)
+        threads = torch.get_num_threads()
+        if self.num_threads is not None:
+            torch.set_num_threads(self.num_threads)
+        try:
+            with torch.inference_mode():
+                logits = self.net.forward_batch(batch, self.device)
+                p_yield = torch.softmax(logits, dim=-1)[:, YIELD].double().cpu().numpy()
+        finally:
+            torch.set_num_threads(threads)
+        # collate lists queries scene by scene, each scene's in the order of its pairs.
+        out = np.empty(egos.size)
+        for k, e in enumerate(unique_egos):
+            out[egos == e] = p_yield[batch.pair_scene == k]
+        return out

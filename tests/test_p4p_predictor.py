@@ -1,0 +1,135 @@
+"""The ``p4p`` predictor: conflicts with the nominal plan, the cheap rules, the relation model,
+re-timing of yielding agents, the threshold knob, and a short closed-loop run."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from converters.errors import InputError
+from converters.scenario import STATE_DIM, ObjectType, StateColumn
+from p4p_sumo.geometry import trajectories_overlap_any_time
+from p4p_sumo.predictors import PredictionInput, PredictorContext, load_predictor
+from p4p_sumo.predictors.p4p import SOURCE_AHEAD, SOURCE_BEHIND, SOURCE_MODEL, P4PPredictor
+from p4p_sumo.trajectory import HISTORY_STEPS, HORIZON_STEPS, STEP_S, TRAJ_DIM, TrajColumn, trajectory_boxes
+
+EAST_LANE_Y = 1998.4  # WC / CE lane centre of the cross net (junction at (1000, 2000))
+NORTH_LANE_X = 1001.6  # SC / CN lane centre
+
+
+@pytest.fixture(scope="module")
+def graph(tmp_path_factory):
+    from p4p_sumo.sumo_lane_graph import SumoLaneGraph
+    from tests.sumo_nets import build_cross_net
+
+    return SumoLaneGraph.from_net_file(build_cross_net(tmp_path_factory.mktemp("cross")))
+
+
+def _history(x, y, heading, speed):
+    """11 steps of constant velocity ending at (x, y)."""
+    h = np.zeros((HISTORY_STEPS, STATE_DIM))
+    back = STEP_S * np.arange(-(HISTORY_STEPS - 1), 1)
+    h[:, StateColumn.X] = x + speed * back * np.cos(heading)
+    h[:, StateColumn.Y] = y + speed * back * np.sin(heading)
+    h[:, StateColumn.HEADING] = heading
+    h[:, StateColumn.VX], h[:, StateColumn.VY] = speed * np.cos(heading), speed * np.sin(heading)
+    h[:, StateColumn.LENGTH], h[:, StateColumn.WIDTH] = 4.5, 2.0
+    return h
+
+
+def scene_observation(with_plan=True):
+    """Ego east-bound at 10 m/s; agents: 1 crossing north-bound, 2 behind the ego on its lane,
+    3 parked on the ego's path ahead, 4 driving away north of the junction."""
+    history = np.stack([
+        _history(970.0, EAST_LANE_Y, 0.0, 10.0),
+        _history(NORTH_LANE_X, 1975.0, np.pi / 2, 8.0),
+        _history(930.0, EAST_LANE_Y, 0.0, 10.0),
+        _history(1015.0, EAST_LANE_Y, 0.0, 0.0),
+        _history(NORTH_LANE_X, 2060.0, np.pi / 2, 8.0),
+    ])
+    plan = np.zeros((HORIZON_STEPS, TRAJ_DIM))
+    t = STEP_S * np.arange(1, HORIZON_STEPS + 1)
+    plan[:, TrajColumn.X] = 970.0 + np.minimum(10.0 * t, 50.0)  # the ego plans to stop at x = 1020
+    plan[:, TrajColumn.Y] = EAST_LANE_Y
+    plan[:, TrajColumn.SPEED] = np.where(10.0 * t < 50.0, 10.0, 0.0)
+    n = history.shape[0]
+    return PredictionInput(
+        step=10, agent_ids=np.arange(100, 100 + n), object_types=np.full(n, ObjectType.VEHICLE, dtype=np.int8),
+        history=history, history_valid=np.ones((n, HISTORY_STEPS), dtype=bool), ego_index=0,
+        ego_nominal_plan=plan if with_plan else None,
+    )
+
+
+def _predict(graph, threshold=0.5, with_plan=True):
+    predictor = load_predictor("p4p", relation_threshold=threshold)
+    predictor.initialize(PredictorContext(scenario=None, lane_graph=graph, seed=0))
+    obs = scene_observation(with_plan)
+    pred = predictor.compute_predicted_trajectories(obs)
+    pred.validate()
+    base = load_predictor("p4p-norelation")
+    base.initialize(PredictorContext(scenario=None, lane_graph=graph, seed=0))
+    return predictor, obs, pred, base.compute_predicted_trajectories(obs)
+
+
+def _conflicts(obs, samples):
+    plan = trajectory_boxes(obs.ego_nominal_plan, 4.5, 2.0)
+    return trajectories_overlap_any_time(plan, trajectory_boxes(samples, 4.5, 2.0)).overlap
+
+
+def test_rules_model_and_no_relation(graph):
+    predictor, obs, pred, base = _predict(graph)
+    assert predictor.has_relation and pred.agent_ids.tolist() == [101, 102, 103, 104]
+    assert predictor.last_sources == {101: SOURCE_MODEL, 102: SOURCE_BEHIND, 103: SOURCE_AHEAD}
+    p = pred.yield_probability
+    assert 0.0 < p[0] < 1.0  # from the model
+    assert p[1] == 1.0 and p[2] == 0.0  # the rules
+    assert np.isnan(p[3])  # driving away: no conflict, no relation
+    # The parked car ahead passes (the ego yields): its samples are the generator's.
+    assert np.array_equal(pred.samples[2], base.samples[2]) and np.array_equal(pred.samples[3], base.samples[3])
+    assert np.array_equal(pred.probabilities, base.probabilities)
+
+
+def test_yielding_agent_stops_before_the_ego_path(graph):
+    _, obs, pred, base = _predict(graph)
+    assert _conflicts(obs, base.samples[1]).sum() >= 5  # the follower crosses the plan in its samples ...
+    assert not _conflicts(obs, pred.samples[1]).any()  # ... and stops before it once it yields
+    crossing = _conflicts(obs, base.samples[1])
+    follower = pred.samples[1][crossing]
+    assert (np.diff(follower[..., TrajColumn.SPEED], axis=-1) <= 1e-9).all()
+    assert np.allclose(follower[:, -1, TrajColumn.SPEED], 0.0)
+    assert np.array_equal(pred.samples[1][~crossing], base.samples[1][~crossing])  # the slow one is kept
+    # It keeps its path: still on its lane, heading east.
+    assert np.allclose(follower[..., TrajColumn.Y], EAST_LANE_Y, atol=0.2)
+
+
+def test_threshold_sets_who_is_taken_to_yield(graph):
+    _, obs, eager, base = _predict(graph, threshold=0.0)  # everyone the model asks about yields
+    crossing = _conflicts(obs, base.samples[0])
+    assert crossing.any() and not _conflicts(obs, eager.samples[0]).any()
+    assert np.array_equal(eager.samples[0][~crossing], base.samples[0][~crossing])  # only conflicting samples change
+    _, obs, cautious, base = _predict(graph, threshold=1.0)  # no one is believed to yield, but by rule
+    assert np.array_equal(cautious.samples[0], base.samples[0])
+    assert not _conflicts(obs, cautious.samples[1]).any()  # the rule still holds
+
+
+def test_without_a_nominal_plan_the_samples_are_the_generators(graph):
+    _, _, pred, base = _predict(graph, with_plan=False)
+    assert np.array_equal(pred.samples, base.samples) and np.isnan(pred.yield_probability).all()
+
+
+def test_options_are_checked(tmp_path):
+    with pytest.raises(InputError, match="relation-threshold"):
+        load_predictor("p4p", relation_threshold=1.5)
+    with pytest.raises(InputError, match="does not take --relation-threshold"):
+        load_predictor("cv", relation_threshold=0.3)
+    with pytest.raises(InputError, match="no such file"):
+        load_predictor("p4p", relation_weights=str(tmp_path / "missing.pt"))
+    assert isinstance(load_predictor("p4p", relation_weights=None, relation_threshold=None), P4PPredictor)
+
+
+def test_closed_loop_runs_with_p4p(womd_sample_path):
+    from p4p_sumo.runner import run_scenario_by_id
+
+    for name in ("p4p", "p4p-norelation"):
+        result = run_scenario_by_id([str(womd_sample_path)], None, predictor=name, max_steps=8).result
+        assert result["predictor"] == name and result["steps"] == 8
