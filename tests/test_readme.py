@@ -23,7 +23,7 @@ def test_readme_predictor_example_runs(monkeypatch):
 
     output = run_scenario_by_id(None, None, predictor="my_predictors:StandStill", max_steps=5)
     assert output.result["predictor"] == "my_predictors:StandStill" and output.result["steps"] == 5
-    assert "PYTHONPATH=. p4p-sumo run --predictor my_predictors:StandStill" in readme
+    assert "p4p-sumo run --predictor my_predictors:StandStill" in readme
 
 
 def test_readme_names_the_two_commands():

@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import importlib
+import os
+import sys
 import inspect
 
 from converters.errors import InputError
@@ -39,6 +41,19 @@ def _instantiate(name: str, cls, options: dict) -> Predictor:
     return cls(**options)
 
 
+def _import_user_module(module_name: str):
+    """Import a user's module; the working directory counts as on the path (as for
+    ``python -m``), so ``p4p-sumo run --predictor my_predictors:Mine`` finds ./my_predictors.py."""
+    try:
+        return importlib.import_module(module_name)
+    except ModuleNotFoundError as exc:
+        cwd = os.getcwd()
+        if cwd in sys.path or not (exc.name and module_name.startswith(exc.name)):
+            raise
+        sys.path.append(cwd)
+        return importlib.import_module(module_name)
+
+
 def load_predictor(name: str, **options) -> Predictor:
     """A predictor instance from a built-in name or ``package.module:ClassName``.
 
@@ -53,7 +68,7 @@ def load_predictor(name: str, **options) -> Predictor:
     if ":" in name:
         module_name, _, class_name = name.partition(":")
         try:
-            module = importlib.import_module(module_name)
+            module = _import_user_module(module_name)
         except ImportError as exc:
             raise UnknownPredictorError(f"--predictor {name}: cannot import {module_name} ({exc})") from None
         cls = getattr(module, class_name, None)
