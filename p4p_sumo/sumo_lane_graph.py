@@ -53,6 +53,8 @@ class SumoLaneGraph:
         self.successors: list[list[int]] = []
         #: Signal of the junction link a lane starts: internal lane index -> (tls id, link index).
         self.link_signal: dict[int, tuple[str, int]] = {}
+        #: Junction links behind a stop sign (SUMO link state 's' or all-way stop 'w').
+        self.stop_links: set[int] = set()
         for lane in lanes:
             nxt = []
             for conn in lane.getOutgoing():
@@ -60,6 +62,8 @@ class SumoLaneGraph:
                 target = via if via else conn.getToLane().getID()
                 if conn.getTLSID() and target in self.index:
                     self.link_signal[self.index[target]] = (conn.getTLSID(), int(conn.getTLLinkIndex()))
+                if conn.getState() in ("s", "w") and via and target in self.index:
+                    self.stop_links.add(self.index[target])
                 if target in self.index and self.index[target] not in nxt:
                     nxt.append(self.index[target])
             self.successors.append(sorted(nxt, key=lambda i: self.lane_ids[i]))

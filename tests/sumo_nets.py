@@ -23,11 +23,12 @@ _EDGES = """<edges>
 """
 
 
-def build_cross_net(directory: Path, traffic_light: bool = False) -> Path:
-    """A 4-way junction at (1000, 2000) with 100 m one-lane arms, 10 m/s limits (priority, or
-    a traffic light with one link per connection)."""
+def build_cross_net(directory: Path, traffic_light: bool = False, node_type: str = "priority") -> Path:
+    """A 4-way junction at (1000, 2000) with 100 m one-lane arms, 10 m/s limits (``node_type``:
+    priority, allway_stop, ...; ``traffic_light`` gives one link per connection)."""
     directory.mkdir(parents=True, exist_ok=True)
-    nodes = _NODES.replace('type="priority"', 'type="traffic_light"') if traffic_light else _NODES
+    node_type = "traffic_light" if traffic_light else node_type
+    nodes = _NODES.replace('type="priority"', f'type="{node_type}"')
     (directory / "x.nod.xml").write_text(nodes)
     (directory / "x.edg.xml").write_text(_EDGES)
     net = directory / "x.net.xml"

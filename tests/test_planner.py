@@ -196,3 +196,21 @@ def test_a_follower_is_not_braked_for(graph):
     strict.start(state)
     nominal = strict.nominal_plan(state)
     assert strict.compute_planner_trajectory(state, nominal, pred, np.array([4.5]), np.array([2.0])).revised
+
+
+def test_stop_sign_stops_once_then_goes(tmp_path):
+    graph = SumoLaneGraph.from_net_file(build_cross_net(tmp_path, node_type="allway_stop"))
+    assert graph.stop_links
+    planner = P4PPlanner(graph, PlannerConfig.from_preset("intersim"), 4.5, 2.0, np.array([1100.0, 1998.4]))
+    approach = ego_state(960.0, 1998.4, 0.0, 6.0)
+    planner.start(approach)
+    plan = planner.nominal_plan(approach)
+    line_x = min(graph.shapes[lane][0, 0] for lane in graph.stop_links)
+    assert plan[:, TrajColumn.X].max() + 2.25 <= line_x - 1.0 + 0.05 and plan[-1, TrajColumn.SPEED] == 0.0
+    # Standing at the line: the stop is made, the next plan crosses the junction.
+    stopped = ego_state(plan[-1, TrajColumn.X], 1998.4, 0.0, 0.0)
+    planner.nominal_plan(stopped)
+    assert planner.nominal_plan(stopped)[-1, TrajColumn.X] > 1000.0
+    off = P4PPlanner(graph, PlannerConfig.from_preset("intersim", respect_stop_signs=False), 4.5, 2.0, np.array([1100.0, 1998.4]))
+    off.start(approach)
+    assert off.nominal_plan(approach)[-1, TrajColumn.X] > 1000.0

@@ -30,6 +30,7 @@ class PlannerConfig:
     goal_tolerance_m: float = 4.0  # a route "passes the goal" within this distance
     # Choices the paper's text leaves open (docs/planner.md):
     respect_signals: bool = True  # stop before a red link (or a yellow one it can stop for)
+    respect_stop_signs: bool = True  # come to a stop before a stop-sign link once, then go
     stop_line_gap_m: float = 1.0  # the ego's front stops this far before a red link
     ignore_from_behind: bool = True  # a predicted hit from behind (a follower) is not braked for
 

@@ -80,6 +80,8 @@ class P4PPlanner:
         self._path: Path | None = None
         self._path_offset_s = 0.0  # arc length on route_path where the current path starts
         self._signal_links: list[tuple[float, str, int]] = []
+        self._stop_links: list[float] = []
+        self._stopped_at: set[float] = set()
 
     # -- route -------------------------------------------------------------------------------
     def start(self, ego_state: np.ndarray) -> list[str]:
@@ -117,6 +119,9 @@ class P4PPlanner:
             for i, lane in enumerate(self.route)
             if lane in self.graph.link_signal and starts[i] > 0.0
         ]
+        self._stop_links = [float(starts[i]) for i, lane in enumerate(self.route)
+                            if lane in self.graph.stop_links and starts[i] > 0.0]
+        self._stopped_at: set[float] = set()
         return self.graph.route_edges(self.route)
 
     def _limits_along(self, route: list[int], polyline: np.ndarray) -> np.ndarray:
@@ -179,13 +184,38 @@ class P4PPlanner:
             return None  # the first signalised link ahead decides
         return None
 
+    def _stop_sign_s(self, speed_mps: float) -> float | None:
+        """Arc length (on the current path) where the centre stops for the next stop-sign link
+        not yet stopped at. A stop counts once the vehicle stands (< 0.3 m/s) within 4 m of
+        its stop point; then it goes, yielding only as its predictions demand."""
+        if not self.config.respect_stop_signs:
+            return None
+        for link_s in self._stop_links:
+            if link_s in self._stopped_at:
+                continue
+            ahead = link_s - self._path_offset_s
+            stop_s = ahead - self.config.stop_line_gap_m - 0.5 * self.ego_length_m
+            if ahead <= 0.0:
+                self._stopped_at.add(link_s)  # already past it
+                continue
+            if speed_mps < 0.3 and stop_s < 4.0:
+                self._stopped_at.add(link_s)
+                continue
+            braking_m = speed_mps * speed_mps / (2.0 * self.config.emergency_decel_mps2)
+            if stop_s >= 0.0 and braking_m <= stop_s + 0.5:
+                return max(stop_s, 0.0)
+            self._stopped_at.add(link_s)  # too late to stop: it goes through
+        return None
+
     def nominal_plan(self, ego_state: np.ndarray, signal_states: dict[str, str] | None = None) -> np.ndarray:
         """The plan without regard to other agents, ``(HORIZON_STEPS, TRAJ_DIM)``: lane speed
-        limits, and (``respect_signals``) a stop before a red link of the route."""
+        limits, a stop before a red link of the route (``respect_signals``) and one stop at
+        each stop sign (``respect_stop_signs``)."""
         self._path = self._current_path(ego_state)
         speed = float(np.hypot(ego_state[StateColumn.VX], ego_state[StateColumn.VY]))
         s, v = nominal_profile(speed, self._path, self.config)
-        stop_s = self._signal_stop_s(speed, signal_states)
+        stops = [x for x in (self._signal_stop_s(speed, signal_states), self._stop_sign_s(speed)) if x is not None]
+        stop_s = min(stops) if stops else None
         if stop_s is not None and stop_s < s[-1]:
             s_stop, v_stop, _ = stop_profile(speed, stop_s, self.config)
             # Until the stop takes over, never faster than the nominal profile.
