@@ -82,6 +82,21 @@ def resolve_data_paths(data_args: Sequence[str] | None) -> list[Path]:
     return sorted(files)
 
 
+def default_scenario_id(data_args: Sequence[str] | None) -> str:
+    """The scenario a command takes when no ``--scenario`` is given: the bundled set's
+    designated default (``default_scenario_id`` in its manifest) when reading the bundled set,
+    else the first scenario of the data."""
+    if not data_args and not os.environ.get(DATA_ENV_VAR, "").strip():
+        manifest = BUNDLED_SCENARIOS_DIR / "manifest.json"
+        if manifest.is_file():
+            import json
+
+            chosen = json.loads(manifest.read_text()).get("default_scenario_id")
+            if chosen:
+                return str(chosen)
+    return index_entries(data_args)[0].scenario_id
+
+
 def index_entries(data_args: Sequence[str] | None, skip_bad: bool = False, progress=None) -> list[IndexEntry]:
     """Index summaries of every scenario under the data paths (cached on disk)."""
     return ScenarioIndex().entries(resolve_data_paths(data_args), skip_bad=skip_bad, progress=progress)

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import numpy as np
 
-from converters.dataset import find_entry, index_entries, load_scenario
+from converters.dataset import default_scenario_id, find_entry, load_scenario
 from converters.scenario import Scenario
 from p4p_sumo.agents import DEFAULT_AGENT_POLICY
 from p4p_sumo.closed_loop import RunOptions, RunOutput, run_closed_loop
@@ -18,11 +18,10 @@ from p4p_sumo.step_details import predicted_conflicts
 
 
 def prepare_scenario(data, scenario_id: str | None) -> tuple[Scenario, ScenarioNetwork]:
-    """Decode the scenario (the first of the data when no id is given) and load its network,
+    """Decode the scenario (the default one when no id is given: ``default_scenario_id``) and load its network,
     converting it first when it is missing or stale."""
     if scenario_id is None:
-        entries = index_entries(data)
-        scenario_id = entries[0].scenario_id
+        scenario_id = default_scenario_id(data)
     scenario = load_scenario(data, scenario_id)
     return scenario, ScenarioNetwork.for_scenario(scenario)
 

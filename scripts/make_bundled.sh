@@ -13,6 +13,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 COUNT="${COUNT:-15}"
 SEED="${SEED:-2024}"
+# The scenario `p4p-sumo run` takes when neither --data nor --scenario is given (a signalised
+# 4-way of seed 2024 with many conflicts); any other set falls back to its first scenario.
+DEFAULT_ID="${DEFAULT_ID:-94e9f55fa7010e49}"
 PY="${PYTHON:-python}"
 
 if [[ -f networks/scenarios/manifest.json ]]; then
@@ -28,6 +31,15 @@ mkdir -p networks/scenarios
 "$PY" -m p4p_sumo.cli synth --out networks/scenarios --count "$COUNT" --seed "$SEED" --gzip --json \
     | "$PY" -c 'import json, sys; d = json.load(sys.stdin); d.pop("scenarios_per_s"); d["out"] = "networks/scenarios"; print(json.dumps(d, indent=1, sort_keys=True))' \
     > networks/scenarios/manifest.json
+DEFAULT_ID="$DEFAULT_ID" "$PY" - <<'PY'
+import json, os
+from pathlib import Path
+p = Path("networks/scenarios/manifest.json")
+m = json.loads(p.read_text())
+ids = [s["scenario_id"] for s in m["scenarios"]]
+m["default_scenario_id"] = os.environ["DEFAULT_ID"] if os.environ["DEFAULT_ID"] in ids else ids[0]
+p.write_text(json.dumps(m, indent=1, sort_keys=True) + "\n")
+PY
 "$PY" -m p4p_sumo.cli convert --data networks/scenarios --all --force --json > /tmp/p4p-bundled-convert.json
 "$PY" - <<'PY'
 import json, sys

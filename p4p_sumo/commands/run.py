@@ -15,7 +15,7 @@ from p4p_sumo.planner.config import PRESETS, PlannerConfig
 def add_run_options(parser: argparse.ArgumentParser) -> None:
     """Options shared by ``run`` and ``bench`` (and later ``render``)."""
     add_data_option(parser)
-    parser.add_argument("--scenario", metavar="ID", help="scenario id (default: the first scenario of the data)")
+    parser.add_argument("--scenario", metavar="ID", help="scenario id (default: the bundled default, or the first scenario of --data)")
     parser.add_argument("--predictor", default="cv", help="cv, log (oracle), or package.module:ClassName (default: cv)")
     from p4p_sumo.agents import DEFAULT_AGENT_POLICY
 
