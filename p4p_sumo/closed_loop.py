@@ -103,6 +103,71 @@ def _near_plan(plan_boxes: np.ndarray, samples: np.ndarray, lengths_m: np.ndarra
     return np.all((s_lo <= hi) & (s_hi >= lo), axis=1)
 
 
+def _step_record(step: int, nominal: np.ndarray, prediction, predictor, ego_length_m: float,
+                 ego_width_m: float, lengths_m: np.ndarray, widths_m: np.ndarray,
+                 keep_all: bool) -> metric_lib.StepRecord:
+    """The metric input of one step: the nominal plan P_t and the predicted samples as boxes,
+    with the relations (thresholded as the predictor does) and the declared conflicts.
+
+    Only agents whose samples come near the plan are kept (the others cannot overlap it), except
+    in the first record (``keep_all``): minADE/minFDE use every agent there.
+    """
+    plan_boxes = trajectory_boxes(nominal, ego_length_m, ego_width_m)
+    keep = np.ones(prediction.agent_ids.size, dtype=bool)
+    if not keep_all:
+        keep = _near_plan(plan_boxes, prediction.samples, lengths_m, widths_m)
+        if prediction.declared_conflicts is not None:
+            keep |= prediction.declared_conflicts.any(axis=1)
+    sample_boxes = trajectory_boxes(prediction.samples[keep], lengths_m[keep, None], widths_m[keep, None])
+    relations = None
+    if predictor.has_relation:
+        p = prediction.yield_probability[keep]
+        threshold = float(getattr(predictor, "relation_threshold", 0.5))
+        relations = np.where(
+            np.isnan(p), metric_lib.Relation.UNKNOWN,
+            np.where(p >= threshold, metric_lib.Relation.AGENT_YIELDS, metric_lib.Relation.AGENT_PASSES),
+        ).astype(np.int8)
+    declared = None if prediction.declared_conflicts is None else prediction.declared_conflicts[keep]
+    return metric_lib.StepRecord(
+        step=step,
+        ego_plan=plan_boxes,
+        ego_plan_valid=np.ones(HORIZON_STEPS, dtype=bool),
+        agent_ids=prediction.agent_ids[keep],
+        predictions=sample_boxes,
+        prediction_valid=np.ones(sample_boxes.shape[:3], dtype=bool),
+        relations=relations,
+        declared_hits=declared,
+    )
+
+
+def _apply_targets(world: SumoWorld, sumo_ids: list[str], ego_i: int, ego_next: np.ndarray,
+                   targets, lengths: np.ndarray, widths: np.ndarray) -> None:
+    """Move everyone for the coming SUMO step: the ego along its plan, the others to the
+    policy's states (or hand them to SUMO, or take them out)."""
+    sumo_driven = targets.sumo_driven if targets.sumo_driven is not None else np.zeros(len(sumo_ids), dtype=bool)
+    for a, sid in enumerate(sumo_ids):
+        if a == ego_i:
+            world.place(sid, ego_next)
+        elif targets.valid[a] and sumo_driven[a] and sid in world.present:
+            world.release(sid)
+        elif targets.valid[a]:
+            state = targets.states[a].copy()
+            state[StateColumn.LENGTH], state[StateColumn.WIDTH] = lengths[a], widths[a]
+            world.place(sid, state)
+        else:
+            world.remove(sid)
+
+
+def _ego_collisions(states: np.ndarray, valid: np.ndarray, ego_i: int) -> np.ndarray:
+    """Rows whose exact oriented box overlaps the ego's, from the states read back from SUMO."""
+    if not valid[ego_i]:
+        return np.zeros(0, dtype=np.int64)
+    others = np.flatnonzero(valid)
+    others = others[others != ego_i]
+    hit = boxes_overlap(boxes_from_states(states[ego_i])[None], boxes_from_states(states[others]))
+    return others[hit]
+
+
 def run_closed_loop(scenario: Scenario, network: ScenarioNetwork, options: RunOptions) -> RunOutput:
     """Run one scenario in closed loop and score it (spec "Metrics")."""
     tracks = scenario.tracks
@@ -113,7 +178,7 @@ def run_closed_loop(scenario: Scenario, network: ScenarioNetwork, options: RunOp
         last_possible = min(last_possible, t0 + options.max_steps)
 
     predictor = load_predictor(options.predictor, **options.predictor_options)
-    policy = load_agent_policy(options.agents, diverse=options.diverse) if options.agents == "reactive" else load_agent_policy(options.agents)
+    policy = load_agent_policy(options.agents, **({"diverse": True} if options.diverse else {}))
     ego = choose_ego(scenario, options.seed, options.ego_track_id)
     graph = SumoLaneGraph.from_net_file(network.net_file)
     lengths, widths = agent_sizes(scenario)
@@ -177,18 +242,7 @@ def run_closed_loop(scenario: Scenario, network: ScenarioNetwork, options: RunOp
             t_agents1 = time.perf_counter()
 
             ego_next = _state_from_plan(plan.plan[0], lengths[ego_i], widths[ego_i])
-            sumo_driven = targets.sumo_driven if targets.sumo_driven is not None else np.zeros(num_tracks, dtype=bool)
-            for a in range(num_tracks):
-                if a == ego_i:
-                    world.place(sumo_ids[a], ego_next)
-                elif targets.valid[a] and sumo_driven[a] and sumo_ids[a] in world.present:
-                    world.release(sumo_ids[a])
-                elif targets.valid[a]:
-                    state = targets.states[a].copy()
-                    state[StateColumn.LENGTH], state[StateColumn.WIDTH] = lengths[a], widths[a]
-                    world.place(sumo_ids[a], state)
-                else:
-                    world.remove(sumo_ids[a])
+            _apply_targets(world, sumo_ids, ego_i, ego_next, targets, lengths, widths)
             world.set_signal_states(network.signal_states(scenario, t))
             world.step()
             states, present = world.read_states(sumo_ids)
@@ -196,35 +250,9 @@ def run_closed_loop(scenario: Scenario, network: ScenarioNetwork, options: RunOp
             realised_valid[:, t] = present
             t_sumo1 = time.perf_counter()
 
-            # The metric input of this step: the nominal plan and the samples as boxes.
-            plan_boxes = trajectory_boxes(nominal, lengths[ego_i], widths[ego_i])
-            if step_records:  # the first record stays whole: minADE/minFDE use every agent
-                keep = _near_plan(plan_boxes, prediction.samples, lengths[rows], widths[rows])
-                if prediction.declared_conflicts is not None:
-                    keep |= prediction.declared_conflicts.any(axis=1)
-            else:
-                keep = np.ones(rows.size, dtype=bool)
-            sample_boxes = trajectory_boxes(prediction.samples[keep], lengths[rows][keep, None], widths[rows][keep, None])
-            relations = None
-            if predictor.has_relation:
-                p = prediction.yield_probability[keep]
-                threshold = float(getattr(predictor, "relation_threshold", 0.5))
-                relations = np.where(
-                    np.isnan(p), metric_lib.Relation.UNKNOWN,
-                    np.where(p >= threshold, metric_lib.Relation.AGENT_YIELDS, metric_lib.Relation.AGENT_PASSES),
-                ).astype(np.int8)
-            declared = None if prediction.declared_conflicts is None else prediction.declared_conflicts[keep]
             step_records.append(
-                metric_lib.StepRecord(
-                    step=t - 1,
-                    ego_plan=plan_boxes,
-                    ego_plan_valid=np.ones(HORIZON_STEPS, dtype=bool),
-                    agent_ids=prediction.agent_ids[keep],
-                    predictions=sample_boxes,
-                    prediction_valid=np.ones(sample_boxes.shape[:3], dtype=bool),
-                    relations=relations,
-                    declared_hits=declared,
-                )
+                _step_record(t - 1, nominal, prediction, predictor, lengths[ego_i], widths[ego_i],
+                             lengths[rows], widths[rows], keep_all=not step_records)
             )
             sumo_collisions = world.sumo_collisions()
             step_log.append(
@@ -248,16 +276,12 @@ def run_closed_loop(scenario: Scenario, network: ScenarioNetwork, options: RunOp
             timings["total"].append(time.perf_counter() - tic)
             last_step = t
 
-            # Exact oriented boxes of the states read back from SUMO.
-            if realised_valid[ego_i, t]:
-                others = np.flatnonzero(realised_valid[:, t])
-                others = others[others != ego_i]
-                hit = boxes_overlap(boxes_from_states(realised[ego_i, t])[None], boxes_from_states(realised[others, t]))
-                if hit.any():
-                    collision_step = t
-                    collided_with = [int(tracks.ids[i]) for i in others[hit]]
-                    step_log[-1]["collision_with"] = collided_with
-                    break
+            hit = _ego_collisions(realised[:, t], realised_valid[:, t], ego_i)
+            if hit.size:
+                collision_step = t
+                collided_with = [int(tracks.ids[i]) for i in hit]
+                step_log[-1]["collision_with"] = collided_with
+                break
     finally:
         world.close()
 

@@ -24,6 +24,9 @@ def load_agent_policy(name: str, **options) -> AgentPolicy:
     cls = AGENT_POLICIES[name]
     if cls is ReactivePolicy:
         return cls(**options)
+    if options:
+        flag = "--" + next(iter(options)).replace("_", "-")
+        raise InputError(f"{flag} applies to --agents reactive, not --agents {name}")
     return cls()
 
 
