@@ -16,7 +16,8 @@ def add_run_options(parser: argparse.ArgumentParser) -> None:
     """Options shared by ``run`` and ``bench`` (and later ``render``)."""
     add_data_option(parser)
     parser.add_argument("--scenario", metavar="ID", help="scenario id (default: the bundled default, or the first scenario of --data)")
-    parser.add_argument("--predictor", default="cv", help="cv, log (oracle), or package.module:ClassName (default: cv)")
+    parser.add_argument("--predictor", default="cv",
+                        help="cv, p4p-norelation, p4p, tnt, densetnt, log (oracle), or package.module:ClassName (default: cv)")
     from p4p_sumo.agents import DEFAULT_AGENT_POLICY
 
     parser.add_argument("--agents", default=DEFAULT_AGENT_POLICY, help=f"agent policy (default: {DEFAULT_AGENT_POLICY})")
@@ -29,6 +30,8 @@ def add_run_options(parser: argparse.ArgumentParser) -> None:
                         help="override planner constants, e.g. decel_mps2=1.0")
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--max-steps", type=int, help="stop after this many closed-loop steps")
+    parser.add_argument("--weights", metavar="FILE",
+                        help="tnt / densetnt: model weights (default: the weights shipped in the package)")
     parser.add_argument("--relation-weights", metavar="FILE",
                         help="p4p: relation predictor weights (default: the weights shipped in the package)")
     parser.add_argument("--relation-threshold", type=float, metavar="P",
@@ -39,7 +42,8 @@ def add_run_options(parser: argparse.ArgumentParser) -> None:
 def predictor_options_from_args(args: argparse.Namespace) -> dict:
     """Keyword options for ``load_predictor`` (only those given on the command line)."""
     options = {"relation_weights": getattr(args, "relation_weights", None),
-               "relation_threshold": getattr(args, "relation_threshold", None)}
+               "relation_threshold": getattr(args, "relation_threshold", None),
+               "weights": getattr(args, "weights", None)}
     if options["relation_threshold"] is not None and not 0.0 <= options["relation_threshold"] <= 1.0:
         raise InputError(f"--relation-threshold {options['relation_threshold']}: must lie in [0, 1]")
     return {k: v for k, v in options.items() if v is not None}

@@ -10,9 +10,11 @@ import inspect
 from converters.errors import InputError
 from p4p_sumo.predictors.base import Prediction, PredictionInput, Predictor, PredictorContext
 from p4p_sumo.predictors.constant_velocity import ConstantVelocityPredictor
+from p4p_sumo.predictors.densetnt import DenseTNTPredictor
 from p4p_sumo.predictors.log_oracle import LogOraclePredictor
 from p4p_sumo.predictors.p4p import P4PPredictor
 from p4p_sumo.predictors.physics import PhysicsPredictor
+from p4p_sumo.predictors.tnt import TNTPredictor
 
 #: Built-in predictors by command-line name.
 PREDICTORS: dict[str, type[Predictor]] = {
@@ -20,6 +22,8 @@ PREDICTORS: dict[str, type[Predictor]] = {
     LogOraclePredictor.name: LogOraclePredictor,
     PhysicsPredictor.name: PhysicsPredictor,
     P4PPredictor.name: P4PPredictor,
+    TNTPredictor.name: TNTPredictor,
+    DenseTNTPredictor.name: DenseTNTPredictor,
 }
 
 
@@ -37,7 +41,9 @@ def _instantiate(name: str, cls, options: dict) -> Predictor:
     unknown = [k for k in options if k not in accepted and not takes_any]
     if unknown:
         flag = "--" + unknown[0].replace("_", "-")
-        raise UnknownPredictorError(f"--predictor {name}: does not take {flag} (only p4p has a relation predictor)")
+        takers = {"--relation-weights": "p4p", "--relation-threshold": "p4p", "--weights": "tnt and densetnt"}
+        hint = f" (it is for {takers[flag]})" if flag in takers else ""
+        raise UnknownPredictorError(f"--predictor {name}: does not take {flag}{hint}")
     return cls(**options)
 
 
@@ -61,6 +67,9 @@ def load_predictor(name: str, **options) -> Predictor:
     "not given" and are dropped, so callers may pass every option they have. ``p4p`` takes
     ``relation_weights`` (a weights file; default: the shipped weights) and
     ``relation_threshold`` (P(yield) at or above which an agent is taken to yield; default 0.5).
+    ``tnt`` and ``densetnt`` take ``weights`` (a weights file; default: the shipped weights),
+    ``range_m`` (agents within it of the ego are predicted by the model, the rest at constant
+    velocity; default 50), ``device`` and ``num_threads``.
     """
     options = {k: v for k, v in options.items() if v is not None}
     if name in PREDICTORS:

@@ -1,0 +1,118 @@
+"""From scored candidates to the 6 ranked samples a predictor returns.
+
+* ``select_by_nms`` (TNT): trajectories sorted by score; greedily keep the best one whose end
+  point is further than ``distance_m`` from every kept end point; if fewer than 6 survive, the
+  best suppressed ones fill up (so there are always 6, still in score order).
+* ``select_goal_set`` (DenseTNT): the goal set that maximises the expected hit rate under the
+  dense goal distribution, i.e. the probability mass within ``hit_radius_m`` (the 2 m miss
+  threshold) of at least one chosen goal. That objective is monotone submodular, so greedy
+  selection is within (1 - 1/e) of the optimum; its marginal gains are non-increasing, which
+  gives the ranking and the sample probabilities for free. DenseTNT (Gu et al. 2021) optimises
+  the same kind of objective offline to teach a goal-set predictor; here it runs online, which
+  is cheap at a few hundred goals.
+* ``samples_in_world``: agent-frame positions -> ``TrajColumn`` samples (x, y, heading, speed)
+  in the world frame, heading and speed from the position differences.
+
+All selection runs batched over agents in torch.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import torch
+
+from converters.scenario import normalize_angle
+from p4p_sumo.trajectory import NUM_SAMPLES, STEP_S, TRAJ_DIM, TrajColumn
+
+#: DenseTNT picks its goal set among this many most likely goals (of a few hundred).
+GOAL_SET_CHOICES = 64
+#: ... and covers the probability mass of this many most likely goals.
+GOAL_SET_SUPPORT = 128
+#: Below this speed (m/s) a sample's heading is carried over instead of taken from its motion.
+MIN_HEADING_SPEED_MPS = 0.5
+
+
+def select_by_nms(end_xy_m: torch.Tensor, scores: torch.Tensor, distance_m: float,
+                  k: int = NUM_SAMPLES) -> torch.Tensor:
+    """``(N, T, 2)`` end points, ``(N, T)`` scores (``-inf`` = absent) -> ``(N, k)`` indices into T."""
+    n, t = scores.shape
+    order = torch.argsort(scores, dim=1, descending=True, stable=True)  # (N, T)
+    ends = torch.gather(end_xy_m, 1, order[..., None].expand(n, t, 2))
+    close = torch.cdist(ends, ends) <= distance_m  # (N, T, T)
+    kept = torch.zeros(n, t, dtype=torch.bool, device=scores.device)
+    suppressed = ~torch.isfinite(torch.gather(scores, 1, order))
+    for j in range(t):  # T is small (the top targets); agents stay batched
+        take = ~suppressed[:, j] & (kept.sum(dim=1) < k)
+        kept[:, j] = take
+        suppressed = suppressed | (close[:, j] & take[:, None])
+    # Rank: kept ones first (in score order), then the rest in score order.
+    rank_key = (~kept).to(torch.int64) * t + torch.arange(t, device=scores.device)[None]
+    chosen = torch.argsort(rank_key, dim=1, stable=True)[:, :k]
+    return torch.gather(order, 1, chosen)
+
+
+def select_goal_set(goals_xy_m: torch.Tensor, probs: torch.Tensor, hit_radius_m: float,
+                    k: int = NUM_SAMPLES, choices: int = GOAL_SET_CHOICES,
+                    support: int = GOAL_SET_SUPPORT) -> tuple[torch.Tensor, torch.Tensor]:
+    """Greedy expected-hit-rate goal set: ``(N, M, 2)`` goals, ``(N, M)`` probabilities (0 on
+    padding) -> ``(N, k)`` goal indices and ``(N, k)`` their marginal hit mass (non-increasing).
+
+    Goals are chosen among the ``choices`` most likely ones, and the mass they cover is that of
+    the ``support`` most likely goals (the tail of a few hundred dense goals adds little mass,
+    and the greedy loop's cost is ``choices x support`` per agent and step).
+    """
+    n, m = probs.shape
+    g, t = min(choices, m), min(support, m)
+    sup_p, sup = probs.topk(t, dim=1)  # (N, T), sorted: the first G are the choices
+    sup_xy = torch.gather(goals_xy_m, 1, sup[..., None].expand(n, t, 2))
+    cover = (torch.cdist(sup_xy[:, :g], sup_xy) <= hit_radius_m).to(probs.dtype)  # (N, G, T): choice i covers j
+    remaining = sup_p.clone()
+    open_ = sup_p[:, :g] > 0
+    rows = torch.arange(n, device=probs.device)
+    chosen, gains = [], []
+    for _ in range(k):
+        gain = (cover @ remaining[..., None])[..., 0].masked_fill(~open_, -1.0)  # (N, G): mass newly covered
+        best = gain.argmax(dim=1)
+        chosen.append(sup[rows, best])
+        gains.append(gain[rows, best].clamp(min=0.0))
+        remaining = remaining * (1.0 - cover[rows, best])
+        open_ = open_.clone()
+        open_[rows, best] = False  # never twice, even when nothing is left to cover
+    return torch.stack(chosen, 1), torch.stack(gains, 1)
+
+
+def ranked_probabilities(weights: np.ndarray) -> np.ndarray:
+    """``(N, K)`` non-negative, non-increasing weights -> rows summing to 1 (uniform if all 0)."""
+    w = np.maximum(np.asarray(weights, dtype=np.float64), 0.0) + 1e-9
+    w = np.minimum.accumulate(w, axis=1)  # guard the ranking against round-off
+    return w / w.sum(axis=1, keepdims=True)
+
+
+def samples_in_world(local_xy_m: np.ndarray, origin_xy: np.ndarray, heading_rad: np.ndarray) -> np.ndarray:
+    """``(N, K, H, 2)`` agent-frame positions -> ``(N, K, H, TRAJ_DIM)`` world samples.
+
+    Heading is the direction of motion between steps (from the current position for the first),
+    carried over while slower than ``MIN_HEADING_SPEED_MPS``; speed is step length / 0.1 s.
+    """
+    n, k, h, _ = local_xy_m.shape
+    # ``features.to_world_frame`` written out on (N, K, H) arrays (this runs every step).
+    a = np.pi / 2.0 - np.asarray(heading_rad, dtype=np.float64)
+    c, s = np.cos(a)[:, None, None], np.sin(a)[:, None, None]
+    lx, ly = local_xy_m[..., 0], local_xy_m[..., 1]
+    wx = c * lx + s * ly + origin_xy[:, 0, None, None]
+    wy = c * ly - s * lx + origin_xy[:, 1, None, None]
+    dx = np.diff(wx, axis=2, prepend=np.broadcast_to(origin_xy[:, 0, None, None], (n, k, 1)))
+    dy = np.diff(wy, axis=2, prepend=np.broadcast_to(origin_xy[:, 1, None, None], (n, k, 1)))
+    speed = np.hypot(dx, dy) / STEP_S
+    moving = speed >= MIN_HEADING_SPEED_MPS
+    motion_heading = np.arctan2(dy, dx)
+    # Carry the last moving heading forward (the current heading before the first move).
+    last = np.where(moving, np.arange(h)[None, None, :], -1)
+    last = np.maximum.accumulate(last, axis=2)
+    carried = np.take_along_axis(motion_heading, np.maximum(last, 0), axis=2)
+    heading = np.where(last >= 0, carried, np.asarray(heading_rad)[:, None, None])
+    out = np.empty((n, k, h, TRAJ_DIM))
+    out[..., TrajColumn.X], out[..., TrajColumn.Y] = wx, wy
+    out[..., TrajColumn.HEADING] = normalize_angle(heading)
+    out[..., TrajColumn.SPEED] = speed
+    return out

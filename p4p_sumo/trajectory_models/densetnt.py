@@ -1,0 +1,140 @@
+"""DenseTNT (Gu et al. 2021): anchor-free goal prediction over dense lane points.
+
+Differences from TNT (``tnt``), as in the paper:
+
+* goals are *dense* (lane points every 1 m in reach, plus a 3 m grid around the agent for
+  agents off the lanes) and are the predictions themselves: no offsets, no anchors;
+* each goal gets its own feature by attending to the agent's scene (the encoded lanes and
+  agents), so whether a point is reachable depends on the map around it, not only on where it
+  lies relative to the agent; a softmax over all goals is the dense goal probability, trained
+  with cross-entropy on the goal nearest the logged end point;
+* no trajectory scoring: the 6 goals are the set that maximises the expected hit rate (mass
+  within 2 m) under that distribution (``decoding.select_goal_set``), ranked by the mass each
+  adds; a trajectory is completed per goal (``layers.TrajectoryCompletion``, teacher-forced
+  with the logged end point in training).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass, field
+
+import torch
+from torch import nn
+from torch.nn import functional as F
+
+from p4p_sumo.models.vectornet import VectorNetConfig, VectorNetEncoder
+from p4p_sumo.relation.features import VECTOR_DIM
+from p4p_sumo.trajectory_models.decoding import select_goal_set
+from p4p_sumo.trajectory_models.features import CANDIDATE_DIM, TrajectoryFeatureConfig
+from p4p_sumo.trajectory_models.layers import (
+    MASKED_LOGIT,
+    TrajectoryCompletion,
+    deep_mlp,
+    mlp,
+    nearest_candidate,
+    trajectory_regression_loss,
+)
+
+
+def dense_features() -> TrajectoryFeatureConfig:
+    """DenseTNT's goal set: lane points at 1 m (up to 256 in reach, thinned evenly beyond) and the grid."""
+    return TrajectoryFeatureConfig(lane_candidate_spacing_m=1.0, max_lane_candidates=256)
+
+
+@dataclass(frozen=True)
+class DenseTNTConfig:
+    features: TrajectoryFeatureConfig = field(default_factory=dense_features)
+    hidden_size: int = 64
+    subgraph_layers: int = 2  # VectorNet / M2I: 3; 2 halves the encoder cost (the 30 ms budget)
+    attention_heads: int = 2
+    global_layers: int = 1
+    hit_radius_m: float = 2.0  # the miss-rate threshold the goal set optimises
+
+    kind = "densetnt"
+
+    def encoder_config(self) -> VectorNetConfig:
+        return VectorNetConfig(VECTOR_DIM, self.hidden_size, self.subgraph_layers, self.attention_heads, self.global_layers)
+
+    def validate(self) -> None:
+        self.features.validate()
+        self.encoder_config().validate()
+        if self.hit_radius_m <= 0:
+            raise ValueError("DenseTNTConfig: hit_radius_m must be positive")
+
+    def to_dict(self) -> dict:
+        d = asdict(self)
+        d["features"] = self.features.to_dict()
+        return d
+
+    @classmethod
+    def from_dict(cls, d: dict) -> "DenseTNTConfig":
+        d = dict(d)
+        return cls(features=TrajectoryFeatureConfig(**d.pop("features", {})), **d)
+
+
+class GoalAttention(nn.Module):
+    """Each goal point attends over the encoded polylines of its scene (one head, residual)."""
+
+    def __init__(self, hidden: int):
+        super().__init__()
+        self.q = nn.Linear(hidden, hidden)
+        self.kv = nn.Linear(hidden, 2 * hidden)
+        self.norm = nn.LayerNorm(hidden)
+
+    def forward(self, goals: torch.Tensor, scene: torch.Tensor, polyline_mask: torch.Tensor) -> torch.Tensor:
+        k, v = self.kv(scene).chunk(2, dim=-1)  # (N, P, H)
+        scores = self.q(goals) @ k.transpose(1, 2) / math.sqrt(goals.shape[-1])  # (N, M, P)
+        scores = scores.masked_fill(~polyline_mask[:, None, :], MASKED_LOGIT)
+        return self.norm(goals + torch.softmax(scores, dim=-1) @ v)
+
+
+class DenseTNTNet(nn.Module):
+    def __init__(self, config: DenseTNTConfig):
+        super().__init__()
+        config.validate()
+        self.config = config
+        h = config.hidden_size
+        self.scale_m = config.features.position_scale_m
+        self.encoder = VectorNetEncoder(config.encoder_config())
+        self.goal_embed = mlp(CANDIDATE_DIM, h, h)
+        self.goal_attention = GoalAttention(h)
+        self.goal_head = deep_mlp(2 * h, h, 1)  # two hidden layers, as TNT's target head
+        self.completion = TrajectoryCompletion(h)
+
+    def goal_logits(self, vectors, vector_mask, polyline_mask, candidates, candidate_mask):
+        """Agent feature ``(N, H)`` and masked goal logits ``(N, M)``."""
+        scene = self.encoder(vectors, vector_mask, polyline_mask)
+        agent = scene[:, 0]
+        # The per-goal MLPs run on the real goals only (a third of a batch's slots are padding);
+        # the attention needs the (N, M) layout. Same function as running them on every slot.
+        owner = candidate_mask.nonzero(as_tuple=True)  # (agent, slot) of every real goal
+        embedded = candidates.new_zeros(candidates.shape[:2] + (agent.shape[-1],))
+        embedded[owner] = self.goal_embed(candidates[owner])
+        goals = self.goal_attention(embedded, scene, polyline_mask)[owner]  # (R, H)
+        first = self.goal_head[0]  # the head reads [agent, goal]: pair_forward, one row per goal
+        h = agent.shape[-1]
+        x = goals @ first.weight[:, h:].T + (agent @ first.weight[:, :h].T + first.bias)[owner[0]]
+        for layer in list(self.goal_head)[1:]:
+            x = layer(x)
+        logits = torch.full(candidate_mask.shape, MASKED_LOGIT, dtype=x.dtype, device=x.device)
+        logits[owner] = x[:, 0]
+        return agent, logits
+
+    def loss(self, vectors, vector_mask, polyline_mask, candidates, candidate_mask, future, future_valid) -> dict:
+        agent, logits = self.goal_logits(vectors, vector_mask, polyline_mask, candidates, candidate_mask)
+        end = future[:, -1]
+        label = nearest_candidate(candidates[..., :2], candidate_mask, end)
+        goal = F.cross_entropy(logits, label)
+        completed = self.completion(agent, end[:, None])[:, 0]
+        regression = trajectory_regression_loss(completed, future, future_valid, self.scale_m)
+        return {"loss": goal + regression, "goal_cls": goal, "regression": regression}
+
+    def predict(self, vectors, vector_mask, polyline_mask, candidates, candidate_mask) -> tuple[torch.Tensor, torch.Tensor]:
+        """``(N, 6, 80, 2)`` scaled trajectories, best first, and ``(N, 6)`` hit masses."""
+        agent, logits = self.goal_logits(vectors, vector_mask, polyline_mask, candidates, candidate_mask)
+        probs = torch.softmax(logits, dim=1) * candidate_mask
+        chosen, gains = select_goal_set(candidates[..., :2] * self.scale_m, probs, self.config.hit_radius_m)
+        goals = torch.gather(candidates[..., :2], 1, chosen[..., None].expand(-1, -1, 2))
+        trajectories = self.completion(agent, goals)
+        return trajectories, gains

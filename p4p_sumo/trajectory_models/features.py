@@ -1,0 +1,407 @@
+"""Agent-centric inputs of TNT / DenseTNT: one small scene per predicted agent, the candidate end
+points of its trajectory, and (training) its future, all in the agent's own frame.
+
+Why agent-centric (not one shared frame): a target-driven decoder reasons about *where this
+agent can be in 8 s*; in the agent's frame (centred on its box, its heading along +y, as TNT
+and DenseTNT normalise) the same manoeuvre looks the same wherever and however it happens, so a
+small model trained on a few hundred scenarios generalises. The price is one scene per agent;
+the scenes are small (the agent, its 5 nearest neighbours, the 20 nearest lane chunks) and all
+agents of a step are encoded in one batch.
+
+The scene vectors are the relation predictor's (``p4p_sumo.relation.features``): its
+``build_scene`` with the predicted agent in the ego slot (slot 0, ``IS_EGO`` set) and no target
+queries, its ``LaneMap`` from WOMD lanes (training) or the SUMO lane graph (run time) alike.
+
+Candidates (``CandidateMap``): points on the lane centre lines, every
+``lane_candidate_spacing_m`` (TNT: 2 m; DenseTNT: 1 m, "dense"), within the distance the agent
+can reach in 8 s (``reach_m``), plus a fixed grid around the agent (``grid_*``) so that agents
+off the lanes or standing still (pedestrians, parked cars) have candidates near their goal too.
+When more lane points are in reach than ``max_lane_candidates``, they are thinned on a coarser
+square grid (``thin_to_cap``), so coverage stays even in space, near and far alike; the
+offsets (TNT) or the trajectory completion close the remaining gap. A candidate is
+``(x, y, is_lane)`` in the agent frame, positions divided by ``position_scale_m``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass
+
+import numpy as np
+
+from converters.scenario import ObjectType, StateColumn
+from p4p_sumo.relation.features import VECTOR_DIM, FeatureConfig, LaneMap, VectorColumn, build_scene
+from p4p_sumo.trajectory import HORIZON_STEPS, STEP_S
+
+HORIZON_S = HORIZON_STEPS * STEP_S
+CANDIDATE_DIM = 3  # x, y (agent frame, / position_scale_m), is_lane
+
+
+@dataclass(frozen=True)
+class TrajectoryFeatureConfig:
+    """How an agent's scene and candidates are built. Stored with the weights."""
+
+    max_agents: int = 6  # the predicted agent + its nearest neighbours valid now
+    max_map_polylines: int = 20  # nearest lane chunks (20 m each)
+    map_radius_m: float = 60.0
+    lane_candidate_spacing_m: float = 2.0
+    max_lane_candidates: int = 224
+    grid_half_width_m: float = 12.0
+    grid_spacing_m: float = 3.0
+    #: Reach in 8 s: min_reach_m + reach_speed_factor * speed * 8 s, at most max_reach_m.
+    min_reach_m: float = 90.0  # a car waiting at a light or a stop line may be 40-85 m on in 8 s
+    reach_speed_factor: float = 1.2
+    max_reach_m: float = 130.0
+    #: Lane points further behind the agent than this are never candidates (agents do not reverse).
+    behind_limit_m: float = 8.0
+
+    def scene_config(self) -> FeatureConfig:
+        return FeatureConfig(max_agents=self.max_agents, max_map_polylines=self.max_map_polylines,
+                             map_radius_m=self.map_radius_m)
+
+    @property
+    def position_scale_m(self) -> float:
+        return self.scene_config().position_scale_m
+
+    def grid_points_m(self) -> np.ndarray:
+        """``(G, 2)`` the fixed grid around the agent, agent frame, metres."""
+        n = int(round(self.grid_half_width_m / self.grid_spacing_m))
+        axis = self.grid_spacing_m * np.arange(-n, n + 1)
+        gx, gy = np.meshgrid(axis, axis, indexing="ij")
+        return np.stack([gx.ravel(), gy.ravel()], axis=-1)
+
+    @property
+    def max_candidates(self) -> int:
+        return self.max_lane_candidates + len(self.grid_points_m())
+
+    def validate(self) -> None:
+        self.scene_config().validate()
+        if self.lane_candidate_spacing_m <= 0 or self.grid_spacing_m <= 0 or self.grid_half_width_m < 0:
+            raise ValueError("TrajectoryFeatureConfig: spacings must be positive")
+        if self.max_lane_candidates < 1:
+            raise ValueError("TrajectoryFeatureConfig: max_lane_candidates must be at least 1")
+        if not 0 < self.min_reach_m <= self.max_reach_m:
+            raise ValueError("TrajectoryFeatureConfig: need 0 < min_reach_m <= max_reach_m")
+
+    def to_dict(self) -> dict:
+        return asdict(self)
+
+
+# --------------------------------------------------------------------------------------------
+# Frames
+# --------------------------------------------------------------------------------------------
+
+
+def frame_rotations(heading_rad: np.ndarray) -> np.ndarray:
+    """``(N,)`` headings -> ``(N, 2, 2)`` matrices taking world vectors into each agent's frame
+    (heading along +y), the same rotation as the relation features use."""
+    a = np.pi / 2.0 - np.asarray(heading_rad, dtype=np.float64)
+    c, s = np.cos(a), np.sin(a)
+    return np.stack([np.stack([c, -s], -1), np.stack([s, c], -1)], -2)
+
+
+def to_agent_frame(xy: np.ndarray, origin_xy: np.ndarray, heading_rad: np.ndarray) -> np.ndarray:
+    """World points ``(N, ..., 2)`` -> agent frames (one per leading row)."""
+    rot = frame_rotations(heading_rad)  # (N, 2, 2)
+    rel = xy - origin_xy.reshape((-1,) + (1,) * (xy.ndim - 2) + (2,))
+    flat = rel.reshape(rel.shape[0], -1, 2)
+    return np.einsum("nij,npj->npi", rot, flat).reshape(rel.shape)
+
+
+def to_world_frame(local_xy: np.ndarray, origin_xy: np.ndarray, heading_rad: np.ndarray) -> np.ndarray:
+    """Inverse of ``to_agent_frame``: ``(N, ..., 2)`` agent-frame points -> world."""
+    rot = frame_rotations(heading_rad)
+    flat = local_xy.reshape(local_xy.shape[0], -1, 2)
+    world = np.einsum("nji,npj->npi", rot, flat).reshape(local_xy.shape)
+    return world + origin_xy.reshape((-1,) + (1,) * (local_xy.ndim - 2) + (2,))
+
+
+# --------------------------------------------------------------------------------------------
+# Candidates
+# --------------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class CandidateMap:
+    """All lane centre-line points at ``spacing_m`` (world frame), built once per map."""
+
+    points_xy: np.ndarray  # (L, 2) float64
+
+    @classmethod
+    def from_lane_map(cls, lane_map: LaneMap, spacing_m: float) -> "CandidateMap":
+        """Segment start points of every chunk, each segment cut into pieces of at most
+        ``spacing_m`` (a chunk's end point is the next chunk's start)."""
+        if len(lane_map) == 0:
+            return cls(np.zeros((0, 2)))
+        pts = lane_map.points  # (C, V+1, 2)
+        v = pts.shape[1] - 1
+        seg_len = np.hypot(*(pts[:, 1:] - pts[:, :-1]).transpose(2, 0, 1))
+        pieces = max(int(np.ceil(float(seg_len.max(initial=0.0)) / spacing_m - 1e-9)), 1)
+        frac = np.arange(pieces) / pieces  # (k,)
+        start, end = pts[:, :-1, None, :], pts[:, 1:, None, :]
+        sub = start + (end - start) * frac[None, None, :, None]  # (C, V, k, 2)
+        real = np.arange(v)[None, :] < lane_map.num_vectors[:, None]  # (C, V)
+        return cls(sub[real].reshape(-1, 2))
+
+    def __len__(self) -> int:
+        return int(self.points_xy.shape[0])
+
+
+def reach_m(speed_mps: np.ndarray, config: TrajectoryFeatureConfig) -> np.ndarray:
+    return np.minimum(config.min_reach_m + config.reach_speed_factor * np.asarray(speed_mps) * HORIZON_S,
+                      config.max_reach_m)
+
+
+def _first_per_cell(points_xy: np.ndarray, cell_m: float) -> np.ndarray:
+    """Index of the first point in each occupied square cell of side ``cell_m``."""
+    cells = np.floor(points_xy / cell_m).astype(np.int64)
+    _, first = np.unique(cells[:, 0] * 1_000_003 + cells[:, 1], return_index=True)
+    return first
+
+
+def thin_to_cap(points_xy: np.ndarray, spacing_m: float, cap: int) -> np.ndarray:
+    """Indices of at most ``cap`` of ``points_xy``, spread evenly in 2D: one point (the first
+    in map order) per occupied cell of a square grid whose side is ``f * spacing_m``, ``f`` the
+    smallest integer from ``ceil(len / cap)`` up (lane points are nearly one-dimensional, so
+    that first guess mostly fits) whose cells fit under ``cap``; the first ``cap`` points if
+    none up to 64 does."""
+    n = points_xy.shape[0]
+    if n <= cap:
+        return np.arange(n)
+    for f in range(max(2, -(-n // cap)), 65):
+        first = _first_per_cell(points_xy, f * spacing_m)
+        if first.size <= cap:
+            return np.sort(first)
+    return np.arange(cap)
+
+
+def agent_candidates(candidate_map: CandidateMap, origin_xy: np.ndarray, heading_rad: np.ndarray,
+                     speed_mps: np.ndarray, config: TrajectoryFeatureConfig) -> list[np.ndarray]:
+    """Per agent, ``(M_i, 3)`` float32 candidates ``(x, y, is_lane)``, agent frame, metres:
+    lane points in reach (thinned when too many), then the grid."""
+    grid = config.grid_points_m()
+    grid_rows = np.concatenate([grid, np.zeros((len(grid), 1))], axis=1)
+    n = origin_xy.shape[0]
+    if len(candidate_map) == 0 or n == 0:
+        return [grid_rows.astype(np.float32) for _ in range(n)]
+    # The rotation of ``frame_rotations`` written out: (N, L) arithmetic, no (N, L, 2) copies.
+    dx = candidate_map.points_xy[None, :, 0] - origin_xy[:, 0, None]
+    dy = candidate_map.points_xy[None, :, 1] - origin_xy[:, 1, None]
+    a = np.pi / 2.0 - np.asarray(heading_rad, dtype=np.float64)
+    c, s = np.cos(a)[:, None], np.sin(a)[:, None]
+    local_x, local_y = c * dx - s * dy, s * dx + c * dy
+    dist2 = dx * dx + dy * dy  # no square root: compared with reach squared
+    ok = (dist2 <= (reach_m(speed_mps, config) ** 2)[:, None]) & (local_y >= -config.behind_limit_m)
+    out = []
+    for i in range(n):
+        idx = np.flatnonzero(ok[i])
+        xy = np.stack([local_x[i, idx], local_y[i, idx]], axis=-1)
+        keep = thin_to_cap(xy, config.lane_candidate_spacing_m, config.max_lane_candidates)
+        lane_rows = np.concatenate([xy[keep], np.ones((keep.size, 1))], axis=1)
+        out.append(np.concatenate([lane_rows, grid_rows]).astype(np.float32))
+    return out
+
+
+# --------------------------------------------------------------------------------------------
+# Agent scenes and batches
+# --------------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class AgentScene:
+    """One predicted agent's inputs: scene vectors (agent in slot 0) and candidates."""
+
+    vectors: np.ndarray  # (P, V, VECTOR_DIM) float32
+    vector_mask: np.ndarray  # (P, V) bool
+    candidates: np.ndarray  # (M, CANDIDATE_DIM) float32, agent frame, metres
+    origin_xy: np.ndarray  # (2,) float64, world
+    heading_rad: float
+
+
+def build_agent_scenes(history: np.ndarray, history_valid: np.ndarray, object_types: np.ndarray,
+                       agent_rows: np.ndarray, lane_map: LaneMap, candidate_map: CandidateMap,
+                       config: TrajectoryFeatureConfig) -> list[AgentScene]:
+    """Inputs of every agent in ``agent_rows`` (all valid now), from ``PredictionInput``-layout
+    histories ``(A, 11, STATE_DIM)`` / ``(A, 11)``."""
+    rows = np.asarray(agent_rows, dtype=np.int64)
+    if rows.size == 0:
+        return []
+    if not history_valid[rows, -1].all():
+        raise ValueError("trajectory features: every predicted agent must be valid at the current step")
+    now = history[rows, -1]
+    origin = now[:, [StateColumn.X, StateColumn.Y]].astype(np.float64)
+    heading = now[:, StateColumn.HEADING].astype(np.float64)
+    speed = np.hypot(now[:, StateColumn.VX], now[:, StateColumn.VY])
+    candidates = agent_candidates(candidate_map, origin, heading, speed, config)
+    scene_config = config.scene_config()
+    none = np.zeros(0, dtype=np.int64)
+    scenes = []
+    for i, row in enumerate(rows.tolist()):
+        s = build_scene(history, history_valid, object_types, row, none, lane_map, scene_config)
+        scenes.append(AgentScene(s.vectors, s.vector_mask, candidates[i], origin[i], float(heading[i])))
+    return scenes
+
+
+@dataclass(frozen=True)
+class AgentBatch:
+    """Agent scenes padded to common sizes (numpy; ``tensors`` makes torch inputs)."""
+
+    vectors: np.ndarray  # (N, P, V, VECTOR_DIM) float32
+    vector_mask: np.ndarray  # (N, P, V) bool
+    polyline_mask: np.ndarray  # (N, P) bool
+    candidates: np.ndarray  # (N, M, CANDIDATE_DIM) float32, positions / position_scale_m
+    candidate_mask: np.ndarray  # (N, M) bool
+    origin_xy: np.ndarray  # (N, 2) float64
+    heading_rad: np.ndarray  # (N,) float64
+
+    def tensors(self, device="cpu") -> tuple:
+        import torch
+
+        return tuple(torch.from_numpy(a).to(device) for a in
+                     (self.vectors, self.vector_mask, self.polyline_mask, self.candidates, self.candidate_mask))
+
+
+def collate_agents(scenes: list[AgentScene], position_scale_m: float) -> AgentBatch:
+    n = len(scenes)
+    p = max(s.vectors.shape[0] for s in scenes)
+    v = scenes[0].vectors.shape[1]
+    m = max(s.candidates.shape[0] for s in scenes)
+    vectors = np.zeros((n, p, v, VECTOR_DIM), dtype=np.float32)
+    vmask = np.zeros((n, p, v), dtype=bool)
+    cands = np.zeros((n, m, CANDIDATE_DIM), dtype=np.float32)
+    cmask = np.zeros((n, m), dtype=bool)
+    for i, s in enumerate(scenes):
+        vectors[i, : s.vectors.shape[0]] = s.vectors
+        vmask[i, : s.vectors.shape[0]] = s.vector_mask
+        k = s.candidates.shape[0]
+        cands[i, :k] = s.candidates
+        cmask[i, :k] = True
+    cands[..., :2] /= position_scale_m
+    origin = np.stack([s.origin_xy for s in scenes])
+    heading = np.array([s.heading_rad for s in scenes])
+    return AgentBatch(vectors, vmask, vmask.any(axis=-1), cands, cmask, origin, heading)
+
+
+# --------------------------------------------------------------------------------------------
+# The same batch, built for all agents at once (run time)
+# --------------------------------------------------------------------------------------------
+
+_TYPE_COLUMNS = np.full(max(ObjectType) + 1, VectorColumn.OTHER_AGENT, dtype=np.int64)
+_TYPE_COLUMNS[ObjectType.VEHICLE] = VectorColumn.VEHICLE
+_TYPE_COLUMNS[ObjectType.PEDESTRIAN] = VectorColumn.PEDESTRIAN
+_TYPE_COLUMNS[ObjectType.CYCLIST] = VectorColumn.CYCLIST
+
+
+def build_agent_batch(history: np.ndarray, history_valid: np.ndarray, object_types: np.ndarray,
+                      agent_rows: np.ndarray, lane_map: LaneMap, candidate_map: CandidateMap,
+                      config: TrajectoryFeatureConfig) -> AgentBatch:
+    """``collate_agents(build_agent_scenes(...))`` computed for all agents at once.
+
+    Why a second path: the per-agent one calls ``relation.features.build_scene`` once per agent,
+    about 0.3 ms of numpy call overhead each, a third of the 30 ms step budget at 30 agents.
+    This one does the same selection and the same vector arithmetic (``agent_vectors`` /
+    ``lane_vectors`` of the relation features, with one frame per scene) on ``(N, ...)`` arrays.
+    The only difference is the slot layout: agent slots are padded to ``max_agents`` before the
+    lane slots, where collate packs them; the encoder is permutation-equivariant and padded
+    polylines are masked, so the result is the same
+    (``tests/test_tnt.py::test_batched_features_match_the_per_agent_scenes``). Training keeps
+    the per-agent path: its examples are stored one agent at a time.
+    """
+    rows = np.asarray(agent_rows, dtype=np.int64)
+    if rows.size and not history_valid[rows, -1].all():
+        raise ValueError("trajectory features: every predicted agent must be valid at the current step")
+    sc = config.scene_config()
+    n, v = rows.size, sc.vectors_per_polyline
+    now = history[rows, -1]
+    origin = now[:, [StateColumn.X, StateColumn.Y]].astype(np.float64)
+    heading = now[:, StateColumn.HEADING].astype(np.float64)
+    speed = np.hypot(now[:, StateColumn.VX], now[:, StateColumn.VY])
+    a = np.pi / 2.0 - heading
+    cos_a, sin_a = np.cos(a), np.sin(a)
+
+    def rotate(x, y):  # world offsets (N, ...) -> agent frame, the rotation of ``frame_rotations``
+        c = cos_a.reshape((-1,) + (1,) * (x.ndim - 1))
+        s = sin_a.reshape((-1,) + (1,) * (x.ndim - 1))
+        return c * x - s * y, s * x + c * y
+
+    # Agents: the agent itself, then the nearest others valid now within the map radius.
+    valid_now = history_valid[:, -1]
+    all_xy = np.where(valid_now[:, None], history[:, -1, :2], np.inf)
+    d = np.hypot(all_xy[None, :, 0] - origin[:, None, 0], all_xy[None, :, 1] - origin[:, None, 1])  # (N, A)
+    d[np.arange(n), rows] = np.inf
+    d[d > sc.map_radius_m] = np.inf
+    near = np.argsort(d, axis=1, kind="stable")[:, : sc.max_agents - 1]
+    near_real = np.isfinite(np.take_along_axis(d, near, axis=1))
+    pad = sc.max_agents - 1 - near.shape[1]  # fewer agents in the scene than slots: always max_agents slots
+    near = np.pad(near, ((0, 0), (0, pad)))
+    near_real = np.pad(near_real, ((0, 0), (0, pad)))
+    slot_rows = np.concatenate([rows[:, None], near], axis=1)  # (N, max_agents)
+    slot_real = np.concatenate([np.ones((n, 1), dtype=bool), near_real], axis=1)
+    valid = history_valid[slot_rows] & slot_real[..., None]  # (N, S, 11)
+    states = np.where(valid[..., None], history[slot_rows], 0.0)
+    x, y = rotate(states[..., StateColumn.X] - origin[:, 0, None, None], states[..., StateColumn.Y] - origin[:, 1, None, None])
+    vx, vy = rotate(states[..., StateColumn.VX], states[..., StateColumn.VY])
+    hd = states[..., StateColumn.HEADING] + a[:, None, None]
+    ps, vs = sc.position_scale_m, sc.speed_scale_mps
+    mask = valid[..., :-1] & valid[..., 1:]
+    alone = valid[..., -1] & ~mask.any(axis=-1)
+    start_x, start_y = x[..., :-1].copy(), y[..., :-1].copy()
+    start_x[alone, -1], start_y[alone, -1] = x[alone, -1], y[alone, -1]
+    mask[alone, -1] = True
+    agents = np.zeros(mask.shape + (VECTOR_DIM,), dtype=np.float32)
+    agents[..., VectorColumn.X_START], agents[..., VectorColumn.Y_START] = start_x / ps, start_y / ps
+    agents[..., VectorColumn.X_END], agents[..., VectorColumn.Y_END] = x[..., 1:] / ps, y[..., 1:] / ps
+    agents[..., VectorColumn.COS_HEADING], agents[..., VectorColumn.SIN_HEADING] = np.cos(hd[..., 1:]), np.sin(hd[..., 1:])
+    agents[..., VectorColumn.VX], agents[..., VectorColumn.VY] = vx[..., 1:] / vs, vy[..., 1:] / vs
+    agents[..., VectorColumn.LENGTH] = states[..., 1:, StateColumn.LENGTH] / sc.size_scale_m
+    agents[..., VectorColumn.WIDTH] = states[..., 1:, StateColumn.WIDTH] / sc.size_scale_m
+    agents[..., VectorColumn.TIME_S] = 0.1 * (np.arange(1, v + 1) - v)
+    agents[:, 0, :, VectorColumn.IS_EGO] = 1.0
+    type_cols = _TYPE_COLUMNS[np.clip(np.asarray(object_types, dtype=np.int64)[slot_rows], 0, len(_TYPE_COLUMNS) - 1)]
+    np.put_along_axis(agents, np.broadcast_to(type_cols[:, :, None, None], mask.shape + (1,)), 1.0, axis=-1)
+    agents[~mask] = 0.0
+
+    # Lanes: the nearest chunks (by their nearest point) within the map radius.
+    if len(lane_map) and sc.max_map_polylines:
+        pts = lane_map.points  # (C, V+1, 2)
+        dc = np.hypot(pts[None, :, :, 0] - origin[:, None, None, 0], pts[None, :, :, 1] - origin[:, None, None, 1]).min(axis=2)
+        dc[dc > sc.map_radius_m] = np.inf
+        chunks = np.argsort(dc, axis=1, kind="stable")[:, : sc.max_map_polylines]  # (N, K)
+        chunk_real = np.isfinite(np.take_along_axis(dc, chunks, axis=1))
+        lx, ly = rotate(pts[chunks][..., 0] - origin[:, 0, None, None], pts[chunks][..., 1] - origin[:, 1, None, None])
+        sx, sy = lx[..., 1:] - lx[..., :-1], ly[..., 1:] - ly[..., :-1]
+        norm = np.maximum(np.hypot(sx, sy), 1e-9)
+        lane_mask = (np.arange(v) < lane_map.num_vectors[chunks][..., None]) & chunk_real[..., None]
+        lanes = np.zeros(lane_mask.shape + (VECTOR_DIM,), dtype=np.float32)
+        lanes[..., VectorColumn.X_START], lanes[..., VectorColumn.Y_START] = lx[..., :-1] / ps, ly[..., :-1] / ps
+        lanes[..., VectorColumn.X_END], lanes[..., VectorColumn.Y_END] = lx[..., 1:] / ps, ly[..., 1:] / ps
+        lanes[..., VectorColumn.COS_HEADING], lanes[..., VectorColumn.SIN_HEADING] = sx / norm, sy / norm
+        lanes[..., VectorColumn.IS_LANE] = 1.0
+        lanes[~lane_mask] = 0.0
+    else:
+        lanes, lane_mask = np.zeros((n, 0, v, VECTOR_DIM), dtype=np.float32), np.zeros((n, 0, v), dtype=bool)
+    vectors = np.concatenate([agents, lanes], axis=1)
+    vector_mask = np.concatenate([mask, lane_mask], axis=1)
+
+    candidates = agent_candidates(candidate_map, origin, heading, speed, config)
+    m = max((c.shape[0] for c in candidates), default=0)
+    cands = np.zeros((n, m, CANDIDATE_DIM), dtype=np.float32)
+    cmask = np.zeros((n, m), dtype=bool)
+    for i, c in enumerate(candidates):
+        cands[i, : c.shape[0]] = c
+        cmask[i, : c.shape[0]] = True
+    cands[..., :2] /= ps
+    return AgentBatch(vectors, vector_mask, vector_mask.any(axis=-1), cands, cmask, origin, heading)
+
+
+# --------------------------------------------------------------------------------------------
+# Futures (training labels)
+# --------------------------------------------------------------------------------------------
+
+
+def future_in_agent_frame(future_states: np.ndarray, future_valid: np.ndarray, origin_xy: np.ndarray,
+                          heading_rad: np.ndarray) -> np.ndarray:
+    """``(N, H, STATE_DIM)`` logged futures -> ``(N, H, 2)`` float32 agent-frame positions (m),
+    0 where not valid."""
+    xy = np.where(future_valid[..., None], future_states[..., [StateColumn.X, StateColumn.Y]], 0.0)
+    local = to_agent_frame(np.where(future_valid[..., None], xy, origin_xy[:, None, :]), origin_xy, heading_rad)
+    return np.where(future_valid[..., None], local, 0.0).astype(np.float32)

@@ -1,0 +1,77 @@
+"""Building blocks TNT and DenseTNT share: an MLP, the goal-conditioned trajectory completion,
+and the losses of the goal classification and of trajectory regression.
+
+Units: network inputs and outputs are agent-frame positions divided by ``position_scale_m``
+(order 1); the losses convert back to metres so their size means something (a smooth-L1 of
+1 = about 1 m of error).
+"""
+
+from __future__ import annotations
+
+import torch
+from torch import nn
+from torch.nn import functional as F
+
+from p4p_sumo.trajectory import HORIZON_STEPS
+
+#: Logit of a padded candidate: never chosen, zero probability.
+MASKED_LOGIT = -1e9
+
+
+def mlp(in_dim: int, hidden: int, out_dim: int) -> nn.Sequential:
+    """Linear -> LayerNorm -> ReLU -> Linear, as TNT's heads."""
+    return nn.Sequential(nn.Linear(in_dim, hidden), nn.LayerNorm(hidden), nn.ReLU(), nn.Linear(hidden, out_dim))
+
+
+def deep_mlp(in_dim: int, hidden: int, out_dim: int) -> nn.Sequential:
+    """Two hidden layers (Linear -> LayerNorm -> ReLU each), then a Linear."""
+    return nn.Sequential(nn.Linear(in_dim, hidden), nn.LayerNorm(hidden), nn.ReLU(),
+                         nn.Linear(hidden, hidden), nn.LayerNorm(hidden), nn.ReLU(), nn.Linear(hidden, out_dim))
+
+
+def pair_forward(head: nn.Sequential, per_agent: torch.Tensor, per_item: torch.Tensor) -> torch.Tensor:
+    """``head(cat([per_agent broadcast to every item, per_item], -1))`` without building the
+    concatenation: the first Linear is split into its agent and item halves, so the agent half
+    is computed once per agent instead of once per candidate. Exactly the same function (and
+    the same weights) as the concatenated form; it is what keeps hundreds of candidates per
+    agent cheap. ``per_agent`` ``(N, A)``, ``per_item`` ``(N, M, B)``, ``head[0]`` a Linear
+    on A + B inputs."""
+    first = head[0]
+    a = per_agent.shape[-1]
+    x = (per_item @ first.weight[:, a:].T + (per_agent @ first.weight[:, :a].T + first.bias)[:, None])
+    for layer in list(head)[1:]:
+        x = layer(x)
+    return x
+
+
+class TrajectoryCompletion(nn.Module):
+    """``(agent feature, goal)`` -> the 80 positions leading there (TNT stage 2, DenseTNT's
+    completion). Goal-conditioned and deterministic: one trajectory per goal."""
+
+    def __init__(self, hidden: int):
+        super().__init__()
+        self.goal_embed = nn.Sequential(nn.Linear(2, hidden), nn.ReLU())
+        self.head = nn.Sequential(nn.Linear(2 * hidden, 2 * hidden), nn.LayerNorm(2 * hidden), nn.ReLU(),
+                                  nn.Linear(2 * hidden, HORIZON_STEPS * 2))
+
+    def forward(self, agent: torch.Tensor, goals: torch.Tensor) -> torch.Tensor:
+        """``agent`` ``(N, H)``, ``goals`` ``(N, K, 2)`` scaled -> ``(N, K, 80, 2)`` scaled."""
+        n, k, _ = goals.shape
+        return pair_forward(self.head, agent, self.goal_embed(goals)).view(n, k, HORIZON_STEPS, 2)
+
+
+def nearest_candidate(candidates_xy: torch.Tensor, candidate_mask: torch.Tensor, end_xy: torch.Tensor) -> torch.Tensor:
+    """Index of the real candidate nearest to each ``end_xy`` ``(N, 2)``: the classification label."""
+    d = torch.linalg.vector_norm(candidates_xy - end_xy[:, None], dim=-1)
+    return d.masked_fill(~candidate_mask, float("inf")).argmin(dim=1)
+
+
+def masked_logits(logits: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
+    return logits.masked_fill(~mask, MASKED_LOGIT)
+
+
+def trajectory_regression_loss(pred: torch.Tensor, target: torch.Tensor, valid: torch.Tensor, scale_m: float) -> torch.Tensor:
+    """Smooth-L1 (1 m) over the valid steps, metres; ``pred`` / ``target`` ``(N, 80, 2)`` scaled."""
+    err = F.smooth_l1_loss(pred * scale_m, target * scale_m, reduction="none", beta=1.0).sum(-1)  # (N, 80)
+    w = valid.to(err.dtype)
+    return (err * w).sum() / w.sum().clamp(min=1.0)

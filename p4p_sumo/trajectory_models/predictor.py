@@ -1,0 +1,109 @@
+"""The run-time ``Predictor`` of TNT and DenseTNT (``--predictor tnt`` / ``densetnt``).
+
+Per closed-loop step: every agent to predict within ``range_m`` (default 50 m) of the ego gets
+its agent-centric scene and candidates (``features``), all of them go through the network in one
+batch (one forward pass per step), and the 6 selected trajectories become world-frame samples
+(``decoding.samples_in_world``), ranked, with probabilities from the model's ranking weights
+(TNT: softmax of the trajectory scores; DenseTNT: the goal-set hit masses). Agents further than
+``range_m`` from the ego cannot affect its 8 s plan; they get Constant Velocity samples, which
+cost nothing. The map is the SUMO lane graph (``LaneMap.from_sumo_lane_graph``), built once per
+run, as the relation predictor does.
+
+Torch runs with one thread during inference (the relation predictor's finding: one step's batch
+is latency-bound and a second thread on the shared 2-core machine only slows it).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from converters.errors import InputError
+from converters.scenario import StateColumn
+from p4p_sumo.predictors.base import Prediction, PredictionInput, Predictor, PredictorContext
+from p4p_sumo.predictors.constant_velocity import ConstantVelocityPredictor
+from p4p_sumo.relation.features import LaneMap
+from p4p_sumo.trajectory_models.features import CandidateMap, build_agent_batch
+
+# torch, the networks and the decoding are imported when a predictor is built: importing the
+# predictor registry (every CLI command does) must stay cheap.
+
+DEFAULT_RANGE_M = 50.0
+
+
+class LearnedTrajectoryPredictor(Predictor):
+    """Base of ``TNTPredictor`` and ``DenseTNTPredictor``; subclasses set ``name`` (= model kind).
+
+    Options: ``weights`` (a weights file; default the shipped ``p4p_sumo/models/weights/<name>.pt``),
+    ``range_m`` (agents this close to the ego are predicted by the model), ``device``,
+    ``num_threads`` (torch threads during inference; None leaves torch's setting).
+    """
+
+    name = "unnamed-learned"
+    DEFAULT_NUM_THREADS = 1
+
+    def __init__(self, weights: str | None = None, range_m: float = DEFAULT_RANGE_M, device: str = "cpu",
+                 num_threads: int | None = DEFAULT_NUM_THREADS):
+        if not range_m > 0:
+            raise InputError(f"--predictor {self.name}: range_m {range_m} must be positive")
+        from p4p_sumo.trajectory_models.weights import load_weights
+
+        self.net, self.meta = load_weights(self.name, weights)
+        self.net = self.net.to(device)
+        self.device = device
+        self.range_m = float(range_m)
+        self.num_threads = num_threads
+        self._fallback = ConstantVelocityPredictor()
+        self._lane_map: LaneMap | None = None
+        self._candidate_map: CandidateMap | None = None
+
+    @property
+    def features(self):
+        return self.net.config.features
+
+    def initialize(self, context: PredictorContext) -> None:
+        super().initialize(context)
+        self.set_lane_map(LaneMap.from_sumo_lane_graph(context.lane_graph, self.features.scene_config()))
+
+    def set_lane_map(self, lane_map: LaneMap) -> None:
+        """The map to predict on (``initialize`` builds it from the SUMO lane graph; a caller with
+        a WOMD road map may pass ``LaneMap.from_road_map(...)`` instead)."""
+        self._lane_map = lane_map
+        self._candidate_map = CandidateMap.from_lane_map(lane_map, self.features.lane_candidate_spacing_m)
+
+    def compute_predicted_trajectories(self, observation: PredictionInput) -> Prediction:
+        if self._lane_map is None:
+            raise RuntimeError(f"{self.name}: initialize() was not called")
+        prediction = self._fallback.compute_predicted_trajectories(observation)
+        idx = observation.predicted_indices
+        if idx.size == 0:
+            return prediction
+        now_xy = observation.history[idx, -1][:, [StateColumn.X, StateColumn.Y]]
+        if observation.history_valid[observation.ego_index, -1]:
+            ego_xy = observation.history[observation.ego_index, -1, [StateColumn.X, StateColumn.Y]]
+            near = np.hypot(*(now_xy - ego_xy).T) <= self.range_m
+        else:
+            near = np.ones(idx.size, dtype=bool)
+        if not near.any():
+            return prediction
+        import torch
+
+        from p4p_sumo.trajectory_models.decoding import ranked_probabilities, samples_in_world
+
+        rows = idx[near]
+        batch = build_agent_batch(observation.history, observation.history_valid, observation.object_types, rows,
+                                  self._lane_map, self._candidate_map, self.features)
+        threads = torch.get_num_threads()
+        if self.num_threads is not None:
+            torch.set_num_threads(self.num_threads)
+        try:
+            with torch.inference_mode():
+                trajectories, weights = self.net.predict(*batch.tensors(self.device))
+                local = (trajectories * self.net.scale_m).double().cpu().numpy()
+                weights = weights.double().cpu().numpy()
+        finally:
+            torch.set_num_threads(threads)
+        samples = prediction.samples.copy()
+        probabilities = prediction.probabilities.copy()
+        samples[near] = samples_in_world(local, batch.origin_xy, batch.heading_rad)
+        probabilities[near] = ranked_probabilities(weights)
+        return Prediction(prediction.agent_ids, samples, probabilities)

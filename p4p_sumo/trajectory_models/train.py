@@ -1,0 +1,334 @@
+"""Training TNT / DenseTNT on logged scenarios (``p4p-sumo train tnt|densetnt``).
+
+Examples: at each anchor step ``t`` (default 10, WOMD's "now"; a step needs 10 steps of history
+and 80 of future inside the scenario), every agent valid at ``t`` and at ``t + 80`` is one
+example: its agent-centric scene and candidates (``features``) and its logged future in its own
+frame (steps in between may be missing; they are left out of the loss and the metrics).
+
+Split: by scenario with the relation predictor's rule (``relation.train.validation_split``,
+``crc32`` of the id), so the same scenarios validate for every model and adding data does not
+reshuffle. Validation (and the optional ``--test-data`` set, all of whose scenarios are held
+out) scores every example agent except the SDC (in the closed loop the ego is not predicted)
+with the full inference path (6 selected samples) and, with the same metric code
+(``metrics``), the Constant Velocity predictor (``predictors.constant_velocity``) on the same
+agents.
+
+Adam, batches of agents in a seeded order per epoch, so a resumed run equals an uninterrupted
+one. Outputs next to ``--out``: the weights of the epoch with the best validation minADE, the
+checkpoint ``<out>.ckpt`` after the last finished epoch (``--resume``), and
+``<out-stem>.metrics.json``.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import time
+from collections.abc import Callable, Iterable
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from converters.scenario import ObjectType, Scenario
+from p4p_sumo.predictors.base import PredictionInput
+from p4p_sumo.predictors.constant_velocity import ConstantVelocityPredictor
+from p4p_sumo.relation.features import LaneMap
+from p4p_sumo.relation.train import TrainingError, checkpoint_path, metrics_path, resolve_device, validation_split
+from p4p_sumo.trajectory import HISTORY_STEPS, HORIZON_STEPS, TrajColumn
+from p4p_sumo.trajectory_models.features import (
+    AgentScene,
+    CandidateMap,
+    build_agent_scenes,
+    collate_agents,
+    future_in_agent_frame,
+    to_agent_frame,
+)
+from p4p_sumo.trajectory_models.metrics import per_agent_errors, summarise
+from p4p_sumo.trajectory_models.weights import MODEL_KINDS, build_net, save_weights
+
+CHECKPOINT_FORMAT = "p4p-sumo-trajectory-checkpoint-v1"
+
+__all__ = ["TrainConfig", "TrainingError", "build_dataset", "train", "evaluate", "resolve_device"]
+
+
+@dataclass(frozen=True)
+class TrainConfig:
+    kind: str = "tnt"
+    epochs: int = 10
+    batch_size: int = 32  # agents per batch
+    learning_rate: float = 1e-3
+    lr_decay_per_epoch: float = 0.9  # lr of epoch e = learning_rate * decay**e (resumable as is)
+    weight_decay: float = 1e-4
+    val_fraction: float = 0.2
+    seed: int = 0
+    anchor_steps: tuple[int, ...] = (10,)
+    model: object = None  # TNTConfig / DenseTNTConfig; None = the kind's defaults
+
+    def __post_init__(self):
+        if self.kind not in MODEL_KINDS:
+            raise TrainingError(f"unknown model {self.kind!r} (known: {', '.join(MODEL_KINDS)})")
+        if self.model is None:
+            object.__setattr__(self, "model", MODEL_KINDS[self.kind][0]())
+
+    def validate(self) -> None:
+        if self.epochs < 1 or self.batch_size < 2:
+            raise TrainingError(f"--epochs {self.epochs} / batch size {self.batch_size}: need at least 1 epoch and 2 agents a batch")
+        if not 0.0 < self.val_fraction < 1.0:
+            raise TrainingError(f"validation fraction {self.val_fraction}: must lie in (0, 1)")
+        if self.learning_rate <= 0 or not 0 < self.lr_decay_per_epoch <= 1:
+            raise TrainingError("learning rate must be positive and its decay per epoch in (0, 1]")
+        try:
+            self.model.validate()
+        except ValueError as exc:
+            raise TrainingError(str(exc)) from None
+
+    def to_dict(self) -> dict:
+        d = {f.name: getattr(self, f.name) for f in dataclasses.fields(self)}
+        d["anchor_steps"] = list(self.anchor_steps)
+        d["model"] = self.model.to_dict()
+        return d
+
+
+# --------------------------------------------------------------------------------------------
+# Examples
+# --------------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Example:
+    """One agent at one anchor step. ``cv_xy`` (``(6, 80, 2)``, agent frame) is the Constant
+    Velocity prediction, kept for scored agents (not the SDC) so baselines use the same agents."""
+
+    scenario_id: str
+    scene: AgentScene
+    future_xy: np.ndarray  # (80, 2) float32, agent frame, metres
+    future_valid: np.ndarray  # (80,) bool, last step True
+    object_type: int
+    is_sdc: bool
+    cv_xy: np.ndarray | None
+
+
+def usable_anchors(scenario: Scenario, anchors: Iterable[int]) -> list[int]:
+    return [t for t in anchors if HISTORY_STEPS - 1 <= t and t + HORIZON_STEPS < scenario.num_steps]
+
+
+def scenario_examples(scenario: Scenario, config: TrainConfig) -> list[Example]:
+    features = config.model.features
+    lane_map = LaneMap.from_road_map(scenario.road_map, features.scene_config())
+    candidate_map = CandidateMap.from_lane_map(lane_map, features.lane_candidate_spacing_m)
+    tracks = scenario.tracks
+    cv = ConstantVelocityPredictor()
+    out = []
+    for t in usable_anchors(scenario, config.anchor_steps):
+        rows = np.flatnonzero(tracks.valid[:, t] & tracks.valid[:, t + HORIZON_STEPS])
+        if rows.size == 0:
+            continue
+        window = slice(t - HISTORY_STEPS + 1, t + 1)
+        history, valid = tracks.states[:, window], tracks.valid[:, window]
+        scenes = build_agent_scenes(history, valid, tracks.object_types, rows, lane_map, candidate_map, features)
+        future = slice(t + 1, t + 1 + HORIZON_STEPS)
+        origin = np.stack([s.origin_xy for s in scenes])
+        heading = np.array([s.heading_rad for s in scenes])
+        fut_valid = tracks.valid[rows, future]
+        fut_xy = future_in_agent_frame(tracks.states[rows, future], fut_valid, origin, heading)
+        obs = PredictionInput(t, tracks.ids, tracks.object_types, history, valid, scenario.sdc_track_index)
+        cv_pred = cv.compute_predicted_trajectories(obs)
+        cv_row = {int(a): i for i, a in enumerate(cv_pred.agent_ids.tolist())}
+        for i, row in enumerate(rows.tolist()):
+            is_sdc = row == scenario.sdc_track_index
+            cv_xy = None
+            if not is_sdc and int(tracks.ids[row]) in cv_row:
+                world = cv_pred.samples[cv_row[int(tracks.ids[row])]][..., [TrajColumn.X, TrajColumn.Y]]
+                cv_xy = to_agent_frame(world.reshape(1, -1, 2), origin[i : i + 1], heading[i : i + 1]).reshape(world.shape)
+            out.append(Example(scenario.scenario_id, scenes[i], fut_xy[i], fut_valid[i].copy(),
+                               int(tracks.object_types[row]), is_sdc, cv_xy))
+    return out
+
+
+@dataclass
+class Dataset:
+    train: list[Example]
+    val: list[Example]
+    train_scenarios: list[str]
+    val_scenarios: list[str]
+
+    def summary(self) -> dict:
+        def counts(examples):
+            types = np.array([e.object_type for e in examples], dtype=np.int64)
+            return {"agents": len(examples), "scored_agents": sum(e.cv_xy is not None for e in examples),
+                    **{ObjectType(k).name.lower(): int((types == k).sum()) for k in
+                       (ObjectType.VEHICLE, ObjectType.PEDESTRIAN, ObjectType.CYCLIST)}}
+        return {"train_scenarios": len(self.train_scenarios), "val_scenarios": len(self.val_scenarios),
+                "train": counts(self.train), "val": counts(self.val)}
+
+
+def build_dataset(scenarios: Iterable[Scenario], config: TrainConfig,
+                  on_scenario: Callable[[Scenario], None] | None = None, hold_out_all: bool = False) -> Dataset:
+    """Examples of every scenario, split by scenario id (``hold_out_all``: every scenario
+    validates, for a test set)."""
+    per_scenario: list[tuple[str, list[Example]]] = []
+    for scenario in scenarios:
+        per_scenario.append((scenario.scenario_id, scenario_examples(scenario, config)))
+        if on_scenario is not None:
+            on_scenario(scenario)
+    ids = [sid for sid, _ in per_scenario]
+    if len(set(ids)) != len(ids):
+        raise TrainingError("the data holds a scenario id twice: pass each file once")
+    is_val = {sid: hold_out_all or validation_split(sid, config.val_fraction) for sid in ids}
+    if not hold_out_all and len(ids) >= 2 and not any(is_val.values()):
+        is_val[ids[0]] = True  # too few scenarios for the fraction: still validate on one
+    if not hold_out_all and len(ids) >= 2 and all(is_val.values()):
+        is_val[ids[-1]] = False
+    train = [e for sid, ex in per_scenario if not is_val[sid] for e in ex]
+    val = [e for sid, ex in per_scenario if is_val[sid] for e in ex]
+    if not hold_out_all and not train:
+        raise TrainingError(f"no training agents in {len(ids)} scenario(s): no agent is seen for 8 s after step 10")
+    return Dataset(train, val, [s for s in ids if not is_val[s]], [s for s in ids if is_val[s]])
+
+
+# --------------------------------------------------------------------------------------------
+# Batches, evaluation
+# --------------------------------------------------------------------------------------------
+
+
+def batch_inputs(examples: list[Example], scale_m: float, device) -> tuple[tuple, torch.Tensor, torch.Tensor]:
+    batch = collate_agents([e.scene for e in examples], scale_m)
+    future = torch.from_numpy(np.stack([e.future_xy for e in examples]) / np.float32(scale_m)).to(device)
+    valid = torch.from_numpy(np.stack([e.future_valid for e in examples])).to(device)
+    return batch.tensors(device), future, valid
+
+
+def predict_local(net, examples: list[Example], device, batch_size: int = 128) -> np.ndarray:
+    """``(N, 6, 80, 2)`` agent-frame samples (m) of the full inference path."""
+    net.eval()
+    out = []
+    with torch.inference_mode():
+        for start in range(0, len(examples), batch_size):
+            chunk = examples[start : start + batch_size]
+            inputs, _, _ = batch_inputs(chunk, net.scale_m, device)
+            trajectories, _ = net.predict(*inputs)
+            out.append((trajectories * net.scale_m).double().cpu().numpy())
+    return np.concatenate(out) if out else np.zeros((0, 6, HORIZON_STEPS, 2))
+
+
+def evaluate(net, examples: list[Example], device) -> dict:
+    """minADE / minFDE / miss rate of the model and of Constant Velocity on the scored agents,
+    overall and per agent type."""
+    scored = [e for e in examples if e.cv_xy is not None]
+    if not scored:
+        empty = summarise(np.zeros(0), np.zeros(0))
+        return {"model": empty, "cv": empty, "by_type": {}}
+    future = np.stack([e.future_xy for e in scored]).astype(np.float64)
+    valid = np.stack([e.future_valid for e in scored])
+    types = np.array([e.object_type for e in scored])
+    model_ade, model_fde = per_agent_errors(predict_local(net, scored, device), future, valid)
+    cv_ade, cv_fde = per_agent_errors(np.stack([e.cv_xy for e in scored]), future, valid)
+    by_type = {}
+    for t in (ObjectType.VEHICLE, ObjectType.PEDESTRIAN, ObjectType.CYCLIST):
+        m = types == t
+        if m.any():
+            by_type[t.name.lower()] = {"model": summarise(model_ade[m], model_fde[m]), "cv": summarise(cv_ade[m], cv_fde[m])}
+    return {"model": summarise(model_ade, model_fde), "cv": summarise(cv_ade, cv_fde), "by_type": by_type}
+
+
+# --------------------------------------------------------------------------------------------
+# Training
+# --------------------------------------------------------------------------------------------
+
+
+@dataclass
+class TrainResult:
+    best: dict
+    history: list[dict]
+    summary: dict
+    weights: Path
+    metrics_file: Path
+    test: dict | None = field(default=None)
+
+
+def train(dataset: Dataset, config: TrainConfig, out: Path, device: torch.device, resume: bool = False,
+          progress=None, meta: dict | None = None, test_set: list[Example] | None = None) -> TrainResult:
+    """Train, keep the best epoch (validation minADE) in ``out``, write checkpoint and metrics."""
+    config.validate()
+    torch.manual_seed(config.seed)
+    net = build_net(config.kind, config.model).to(device)
+    optimiser = torch.optim.Adam(net.parameters(), lr=config.learning_rate, weight_decay=config.weight_decay)
+    history: list[dict] = []
+    best: dict = {}
+    start_epoch = 0
+    ckpt = checkpoint_path(out)
+    if resume and ckpt.is_file():
+        blob = torch.load(ckpt, map_location="cpu", weights_only=True)
+        if blob.get("format") != CHECKPOINT_FORMAT or _resumable(blob.get("config")) != _resumable(config.to_dict()):
+            raise TrainingError(f"--resume: {ckpt} was written with other options; remove it or match them")
+        net.load_state_dict(blob["model"])
+        optimiser.load_state_dict(blob["optimizer"])
+        history, best, start_epoch = list(blob["history"]), dict(blob["best"]), int(blob["epoch"]) + 1
+
+    summary = dataset.summary()
+    for epoch in range(start_epoch, config.epochs):
+        tic = time.perf_counter()
+        net.train()
+        for group in optimiser.param_groups:
+            group["lr"] = config.learning_rate * config.lr_decay_per_epoch ** epoch
+        order = np.random.default_rng([config.seed, epoch]).permutation(len(dataset.train))
+        # A batch of one agent breaks nothing but wastes a step: drop a trailing singleton.
+        starts = [s for s in range(0, len(order), config.batch_size) if len(order) - s >= 2 or s == 0]
+        task = progress.add_task(f"{config.kind} epoch {epoch + 1}/{config.epochs}", total=len(starts)) if progress else None
+        totals: dict[str, float] = {}
+        seen = 0
+        for start in starts:
+            chosen = [dataset.train[i] for i in order[start : start + config.batch_size]]
+            inputs, future, valid = batch_inputs(chosen, net.scale_m, device)
+            terms = net.loss(*inputs, future, valid)
+            optimiser.zero_grad(set_to_none=True)
+            terms["loss"].backward()
+            torch.nn.utils.clip_grad_norm_(net.parameters(), 5.0)
+            optimiser.step()
+            for k, v in terms.items():
+                totals[k] = totals.get(k, 0.0) + float(v.detach()) * len(chosen)
+            seen += len(chosen)
+            if progress:
+                progress.advance(task)
+        if progress:
+            progress.remove_task(task)
+        val = evaluate(net, dataset.val, device)
+        record = {"epoch": epoch + 1, "train": {k: v / max(seen, 1) for k, v in totals.items()}, "val": val,
+                  "seconds": time.perf_counter() - tic}
+        history.append(record)
+        ade = val["model"]["min_ade_m"]
+        score = -ade if ade is not None else -record["train"]["loss"]
+        if not best or score > best["score"]:
+            best = {"score": score, "epoch": epoch + 1, "val": val}
+            save_weights(net, out, meta={**(meta or {}), "epoch": epoch + 1, "val": _headline(val), "data": summary})
+        torch.save({"format": CHECKPOINT_FORMAT, "config": config.to_dict(), "epoch": epoch,
+                    "model": {k: v.detach().cpu() for k, v in net.state_dict().items()},
+                    "optimizer": optimiser.state_dict(), "history": history, "best": best}, ckpt)
+        _write_metrics(out, config, summary, history, best, meta, None)
+    test = None
+    if test_set is not None:
+        from p4p_sumo.trajectory_models.weights import load_weights
+
+        best_net, _ = load_weights(config.kind, out)
+        test = evaluate(best_net.to(device), test_set, device)
+    _write_metrics(out, config, summary, history, best, meta, test)
+    return TrainResult(best, history, summary, out, metrics_path(out), test)
+
+
+def _headline(val: dict) -> dict:
+    return {"model": val["model"], "cv": val["cv"]}
+
+
+def _resumable(config_dict) -> dict | None:
+    """Options a resumed run must share with its checkpoint (all but the epoch count)."""
+    if not isinstance(config_dict, dict):
+        return None
+    return {k: v for k, v in config_dict.items() if k != "epochs"}
+
+
+def _write_metrics(out: Path, config: TrainConfig, summary: dict, history: list[dict], best: dict, meta, test) -> None:
+    doc = {"weights": str(out), "model": config.kind, "config": config.to_dict(), "data": summary, "meta": meta or {},
+           "best_epoch": best.get("epoch"), "val": best.get("val"), "test": test, "history": history}
+    metrics_path(out).write_text(json.dumps(doc, indent=2) + "\n")
