@@ -41,6 +41,7 @@ from torch import nn
 
 from converters.errors import InputError
 from converters.scenario import Scenario
+from p4p_sumo.models.checkpoint import resume_from_checkpoint, save_checkpoint
 from p4p_sumo.relation.features import LaneMap, Scene, build_scene, collate
 from p4p_sumo.relation.labels import label_pairs, usable_anchor_steps
 from p4p_sumo.relation.model import YIELD, RelationModelConfig, RelationNet, batch_tensors, save_weights
@@ -274,12 +275,8 @@ def train(dataset: Dataset, config: TrainConfig, out: Path, device: torch.device
     start_epoch = 0
     ckpt = checkpoint_path(out)
     if resume and ckpt.is_file():
-        blob = torch.load(ckpt, map_location="cpu", weights_only=True)
-        if blob.get("format") != CHECKPOINT_FORMAT or _resumable(blob.get("config")) != _resumable(config.to_dict()):
-            raise TrainingError(f"--resume: {ckpt} was written with other options; remove it or match them")
-        net.load_state_dict(blob["model"])
-        optimiser.load_state_dict(blob["optimizer"])
-        history, best, start_epoch = list(blob["history"]), dict(blob["best"]), int(blob["epoch"]) + 1
+        history, best, start_epoch = resume_from_checkpoint(
+            ckpt, CHECKPOINT_FORMAT, config.to_dict(), net, optimiser, TrainingError)
 
     summary = dataset.summary()
     for epoch in range(start_epoch, config.epochs):
@@ -312,20 +309,13 @@ def train(dataset: Dataset, config: TrainConfig, out: Path, device: torch.device
             best = {"score": score, "epoch": epoch + 1, "val": val, "train_accuracy": record["train_accuracy"]}
             save_weights(net, out, meta={**(meta or {}), "epoch": epoch + 1, "val": val,
                                          "train_accuracy": record["train_accuracy"], "data": summary})
-        torch.save({"format": CHECKPOINT_FORMAT, "config": config.to_dict(), "epoch": epoch,
-                    "model": {k: v.detach().cpu() for k, v in net.state_dict().items()},
-                    "optimizer": optimiser.state_dict(), "history": history, "best": best}, ckpt)
+        save_checkpoint(ckpt, CHECKPOINT_FORMAT, config.to_dict(), epoch, net, optimiser, history, best)
         _write_metrics(out, config, summary, history, best, meta)  # after every epoch: readable while training
     # Also after a resume that had no epoch left to run, so the file names this run's options.
     _write_metrics(out, config, summary, history, best, meta)
     return TrainResult(best, history, summary, out, metrics_path(out))
 
 
-def _resumable(config_dict) -> dict | None:
-    """The options a resumed run must share with the checkpoint (all but the epoch count)."""
-    if not isinstance(config_dict, dict):
-        return None
-    return {k: v for k, v in config_dict.items() if k != "epochs"}
 
 
 def _write_metrics(out: Path, config: TrainConfig, summary: dict, history: list[dict], best: dict, meta) -> None:

@@ -32,6 +32,7 @@ import numpy as np
 import torch
 
 from converters.scenario import ObjectType, Scenario
+from p4p_sumo.models.checkpoint import resume_from_checkpoint, save_checkpoint
 from p4p_sumo.predictors.base import PredictionInput
 from p4p_sumo.predictors.constant_velocity import ConstantVelocityPredictor
 from p4p_sumo.relation.features import LaneMap
@@ -260,12 +261,8 @@ def train(dataset: Dataset, config: TrainConfig, out: Path, device: torch.device
     start_epoch = 0
     ckpt = checkpoint_path(out)
     if resume and ckpt.is_file():
-        blob = torch.load(ckpt, map_location="cpu", weights_only=True)
-        if blob.get("format") != CHECKPOINT_FORMAT or _resumable(blob.get("config")) != _resumable(config.to_dict()):
-            raise TrainingError(f"--resume: {ckpt} was written with other options; remove it or match them")
-        net.load_state_dict(blob["model"])
-        optimiser.load_state_dict(blob["optimizer"])
-        history, best, start_epoch = list(blob["history"]), dict(blob["best"]), int(blob["epoch"]) + 1
+        history, best, start_epoch = resume_from_checkpoint(
+            ckpt, CHECKPOINT_FORMAT, config.to_dict(), net, optimiser, TrainingError)
 
     summary = dataset.summary()
     for epoch in range(start_epoch, config.epochs):
@@ -303,9 +300,7 @@ def train(dataset: Dataset, config: TrainConfig, out: Path, device: torch.device
         if not best or score > best["score"]:
             best = {"score": score, "epoch": epoch + 1, "val": val}
             save_weights(net, out, meta={**(meta or {}), "epoch": epoch + 1, "val": _headline(val), "data": summary})
-        torch.save({"format": CHECKPOINT_FORMAT, "config": config.to_dict(), "epoch": epoch,
-                    "model": {k: v.detach().cpu() for k, v in net.state_dict().items()},
-                    "optimizer": optimiser.state_dict(), "history": history, "best": best}, ckpt)
+        save_checkpoint(ckpt, CHECKPOINT_FORMAT, config.to_dict(), epoch, net, optimiser, history, best)
         _write_metrics(out, config, summary, history, best, meta, None)
     test = None
     if test_set is not None:
@@ -321,11 +316,6 @@ def _headline(val: dict) -> dict:
     return {"model": val["model"], "cv": val["cv"]}
 
 
-def _resumable(config_dict) -> dict | None:
-    """Options a resumed run must share with its checkpoint (all but the epoch count)."""
-    if not isinstance(config_dict, dict):
-        return None
-    return {k: v for k, v in config_dict.items() if k != "epochs"}
 
 
 def _write_metrics(out: Path, config: TrainConfig, summary: dict, history: list[dict], best: dict, meta, test) -> None:
