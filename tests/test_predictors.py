@@ -121,3 +121,14 @@ def test_physics_predictor_pedestrian_headings():
     headings = np.degrees(pred.samples[0, :, 0, TrajColumn.HEADING])
     assert np.allclose(sorted(headings[:5]), [-20, -10, 0, 10, 20])
     assert pred.samples[0, 5, 0, TrajColumn.SPEED] == pytest.approx(0.75)
+
+
+def test_model_modules_import_first_and_cv_needs_no_torch():
+    import subprocess
+    import sys
+
+    first = subprocess.run([sys.executable, "-c", "import p4p_sumo.trajectory_models.predictor"], capture_output=True, text=True)
+    assert first.returncode == 0, first.stderr
+    code = "import sys, p4p_sumo.closed_loop; from p4p_sumo.predictors import load_predictor; load_predictor('cv'); print('torch' in sys.modules)"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.strip()
+    assert out == "False"

@@ -10,21 +10,30 @@ import inspect
 from converters.errors import InputError
 from p4p_sumo.predictors.base import Prediction, PredictionInput, Predictor, PredictorContext
 from p4p_sumo.predictors.constant_velocity import ConstantVelocityPredictor
-from p4p_sumo.predictors.densetnt import DenseTNTPredictor
 from p4p_sumo.predictors.log_oracle import LogOraclePredictor
-from p4p_sumo.predictors.p4p import P4PPredictor
 from p4p_sumo.predictors.physics import PhysicsPredictor
-from p4p_sumo.predictors.tnt import TNTPredictor
 
-#: Built-in predictors by command-line name.
-PREDICTORS: dict[str, type[Predictor]] = {
+#: Built-in predictors by command-line name: a class, or ``"module:Class"`` for the learned ones,
+#: imported when first asked for. So a run with ``cv`` never imports torch, and importing a model
+#: module first (``p4p_sumo.trajectory_models.predictor``) never meets a half-built registry.
+PREDICTORS: dict[str, type[Predictor] | str] = {
     ConstantVelocityPredictor.name: ConstantVelocityPredictor,
     LogOraclePredictor.name: LogOraclePredictor,
     PhysicsPredictor.name: PhysicsPredictor,
-    P4PPredictor.name: P4PPredictor,
-    TNTPredictor.name: TNTPredictor,
-    DenseTNTPredictor.name: DenseTNTPredictor,
+    "p4p": "p4p_sumo.predictors.p4p:P4PPredictor",
+    "tnt": "p4p_sumo.predictors.tnt:TNTPredictor",
+    "densetnt": "p4p_sumo.predictors.densetnt:DenseTNTPredictor",
 }
+
+
+def predictor_class(name: str) -> type[Predictor]:
+    """The class of a built-in predictor (importing a learned one on first use)."""
+    entry = PREDICTORS[name]
+    if isinstance(entry, str):
+        module_name, _, class_name = entry.partition(":")
+        entry = getattr(importlib.import_module(module_name), class_name)
+        PREDICTORS[name] = entry
+    return entry
 
 
 class UnknownPredictorError(InputError):
@@ -73,7 +82,7 @@ def load_predictor(name: str, **options) -> Predictor:
     """
     options = {k: v for k, v in options.items() if v is not None}
     if name in PREDICTORS:
-        return _instantiate(name, PREDICTORS[name], options)
+        return _instantiate(name, predictor_class(name), options)
     if ":" in name:
         module_name, _, class_name = name.partition(":")
         try:
@@ -95,4 +104,4 @@ def load_predictor(name: str, **options) -> Predictor:
     )
 
 
-__all__ = ["PREDICTORS", "Prediction", "PredictionInput", "Predictor", "PredictorContext", "load_predictor"]
+__all__ = ["PREDICTORS", "Prediction", "PredictionInput", "Predictor", "PredictorContext", "load_predictor", "predictor_class"]
