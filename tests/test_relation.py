@@ -271,3 +271,24 @@ def test_train_command_rejects_bad_input(tmp_path, capsys):
     assert main(["train", "relation", "--data", str(tmp_path / "nothing"), "--out", str(tmp_path / "r.pt")]) != 0
     assert "no such file" in capsys.readouterr().err
     assert main(["train", "relation", "--data", str(tmp_path), "--out", str(tmp_path), "--epochs", "0"]) != 0
+
+
+def test_subgraph_split_linear_equals_the_concatenated_form():
+    """The subgraph computes Linear([h, maxpool(h)]) without the concatenation: same numbers."""
+    import torch
+
+    from p4p_sumo.models.vectornet import PolylineSubgraph, masked_max
+
+    torch.manual_seed(0)
+    sub = PolylineSubgraph(vector_dim=7, hidden_size=16, num_layers=3).eval()
+    vectors = torch.randn(2, 5, 4, 7)
+    mask = torch.rand(2, 5, 4) > 0.3
+    with torch.no_grad():
+        x, out = vectors, None
+        for i, layer in enumerate(sub.layers):  # the textbook (concatenated) form
+            out = layer(x)
+            if i + 1 < len(sub.layers):
+                pooled = masked_max(out, mask)
+                x = torch.cat([out, pooled.unsqueeze(-2).expand_as(out)], dim=-1)
+        reference = masked_max(out, mask)
+        assert torch.allclose(sub(vectors, mask), reference, atol=1e-5)

@@ -73,13 +73,16 @@ class PolylineSubgraph(nn.Module):
             width = 2 * hidden_size  # own output ++ max-pool over the polyline
 
     def forward(self, vectors: torch.Tensor, vector_mask: torch.Tensor) -> torch.Tensor:
-        x = vectors
-        out = None
-        for i, layer in enumerate(self.layers):
-            out = layer(x)  # (..., V, H)
-            if i + 1 < len(self.layers):
-                pooled = masked_max(out, vector_mask)  # (..., H)
-                x = torch.cat([out, pooled.unsqueeze(-2).expand_as(out)], dim=-1)
+        out = self.layers[0](vectors)  # (..., V, H)
+        for layer in self.layers[1:]:
+            pooled = masked_max(out, vector_mask)  # (..., H)
+            # Linear on [out, pooled broadcast over V], without building the concatenation:
+            # the pooled half is the same for every vector of a polyline, so it is computed once
+            # per polyline. The same function and weights as the concatenated form.
+            linear, norm, act = layer
+            h = out.shape[-1]
+            y = out @ linear.weight[:, :h].T + (pooled @ linear.weight[:, h:].T + linear.bias).unsqueeze(-2)
+            out = act(norm(y))
         return masked_max(out, vector_mask)
 
 
