@@ -34,6 +34,7 @@ from torch import nn
 from converters.errors import InputError
 from p4p_sumo.models import WEIGHTS_DIR
 from p4p_sumo.models.vectornet import VectorNetConfig, VectorNetEncoder
+from p4p_sumo.models.weights_file import read_weights_file, restore_net, write_weights_file
 from p4p_sumo.relation.features import VECTOR_DIM, FeatureConfig, LaneMap, SceneBatch, build_scene, collate
 
 WEIGHTS_FORMAT = "p4p-sumo-relation-v1"
@@ -108,30 +109,14 @@ def batch_tensors(batch: SceneBatch, device) -> tuple[torch.Tensor, ...]:
 
 def save_weights(net: RelationNet, path: str | Path, meta: dict | None = None) -> None:
     """Write ``net`` as a weights-only-loadable file (CPU tensors)."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    state = {k: v.detach().cpu().clone() for k, v in net.state_dict().items()}
-    torch.save({"format": WEIGHTS_FORMAT, "config": net.config.to_dict(), "state_dict": state, "meta": meta or {}}, path)
+    write_weights_file(path, WEIGHTS_FORMAT, net, meta)
 
 
 def load_weights(path: str | Path) -> tuple[RelationNet, dict]:
     """``(net in eval mode on the CPU, meta)`` from a file written by ``save_weights``."""
-    path = Path(path)
-    if not path.is_file():
-        raise RelationWeightsError(f"relation weights {path}: no such file")
-    try:
-        blob = torch.load(path, map_location="cpu", weights_only=True)
-    except Exception as exc:  # a corrupt or foreign file: one line, not a pickle traceback
-        raise RelationWeightsError(f"relation weights {path}: cannot load ({type(exc).__name__}: {exc})") from None
-    if not isinstance(blob, dict) or blob.get("format") != WEIGHTS_FORMAT:
-        raise RelationWeightsError(f"relation weights {path}: not a relation model file ({WEIGHTS_FORMAT})")
-    try:
-        net = RelationNet(RelationModelConfig.from_dict(blob["config"]))
-        net.load_state_dict(blob["state_dict"])
-    except (TypeError, ValueError, RuntimeError, KeyError) as exc:
-        raise RelationWeightsError(f"relation weights {path}: does not match the model ({exc})") from None
-    net.eval()
-    return net, dict(blob.get("meta", {}))
+    blob = read_weights_file(path, WEIGHTS_FORMAT, "relation weights", "relation model", RelationWeightsError)
+    return restore_net(blob, lambda config: RelationNet(RelationModelConfig.from_dict(config)),
+                       "relation weights", path, RelationWeightsError)
 
 
 class RelationPredictor:

@@ -17,17 +17,17 @@ Differences from TNT (``tnt``), as in the paper:
 from __future__ import annotations
 
 import math
-from dataclasses import asdict, dataclass, field
+from dataclasses import dataclass, field
 
 import torch
 from torch import nn
 from torch.nn import functional as F
 
-from p4p_sumo.models.vectornet import VectorNetConfig, VectorNetEncoder
-from p4p_sumo.relation.features import VECTOR_DIM
+from p4p_sumo.models.vectornet import VectorNetEncoder
 from p4p_sumo.trajectory_models.decoding import select_goal_set
 from p4p_sumo.trajectory_models.features import CANDIDATE_DIM, TrajectoryFeatureConfig
 from p4p_sumo.trajectory_models.layers import (
+    ModelConfigMixin,
     MASKED_LOGIT,
     TrajectoryCompletion,
     deep_mlp,
@@ -43,7 +43,7 @@ def dense_features() -> TrajectoryFeatureConfig:
 
 
 @dataclass(frozen=True)
-class DenseTNTConfig:
+class DenseTNTConfig(ModelConfigMixin):
     features: TrajectoryFeatureConfig = field(default_factory=dense_features)
     hidden_size: int = 64
     subgraph_layers: int = 2  # VectorNet / M2I: 3; 2 halves the encoder cost (the 30 ms budget)
@@ -53,24 +53,11 @@ class DenseTNTConfig:
 
     kind = "densetnt"
 
-    def encoder_config(self) -> VectorNetConfig:
-        return VectorNetConfig(VECTOR_DIM, self.hidden_size, self.subgraph_layers, self.attention_heads, self.global_layers)
-
     def validate(self) -> None:
         self.features.validate()
         self.encoder_config().validate()
         if self.hit_radius_m <= 0:
             raise ValueError("DenseTNTConfig: hit_radius_m must be positive")
-
-    def to_dict(self) -> dict:
-        d = asdict(self)
-        d["features"] = self.features.to_dict()
-        return d
-
-    @classmethod
-    def from_dict(cls, d: dict) -> "DenseTNTConfig":
-        d = dict(d)
-        return cls(features=TrajectoryFeatureConfig(**d.pop("features", {})), **d)
 
 
 class GoalAttention(nn.Module):

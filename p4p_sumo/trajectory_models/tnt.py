@@ -19,18 +19,18 @@ Stages, for each agent (one agent-centric scene each, ``features``):
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass, field
+from dataclasses import dataclass, field
 
 import torch
 from torch import nn
 from torch.nn import functional as F
 
-from p4p_sumo.models.vectornet import VectorNetConfig, VectorNetEncoder
-from p4p_sumo.relation.features import VECTOR_DIM
+from p4p_sumo.models.vectornet import VectorNetEncoder
 from p4p_sumo.trajectory import HORIZON_STEPS, NUM_SAMPLES
 from p4p_sumo.trajectory_models.decoding import select_by_nms
 from p4p_sumo.trajectory_models.features import CANDIDATE_DIM, TrajectoryFeatureConfig
 from p4p_sumo.trajectory_models.layers import (
+    ModelConfigMixin,
     TrajectoryCompletion,
     deep_mlp,
     masked_logits,
@@ -42,7 +42,7 @@ from p4p_sumo.trajectory_models.layers import (
 
 
 @dataclass(frozen=True)
-class TNTConfig:
+class TNTConfig(ModelConfigMixin):
     """Network, candidate and selection sizes (stored with the weights)."""
 
     features: TrajectoryFeatureConfig = field(default_factory=TrajectoryFeatureConfig)
@@ -58,24 +58,11 @@ class TNTConfig:
 
     kind = "tnt"
 
-    def encoder_config(self) -> VectorNetConfig:
-        return VectorNetConfig(VECTOR_DIM, self.hidden_size, self.subgraph_layers, self.attention_heads, self.global_layers)
-
     def validate(self) -> None:
         self.features.validate()
         self.encoder_config().validate()
         if self.top_targets < NUM_SAMPLES or self.train_scored_targets < 2:
             raise ValueError(f"TNTConfig: top_targets must be >= {NUM_SAMPLES} and train_scored_targets >= 2")
-
-    def to_dict(self) -> dict:
-        d = asdict(self)
-        d["features"] = self.features.to_dict()
-        return d
-
-    @classmethod
-    def from_dict(cls, d: dict) -> "TNTConfig":
-        d = dict(d)
-        return cls(features=TrajectoryFeatureConfig(**d.pop("features", {})), **d)
 
 
 class TNTNet(nn.Module):

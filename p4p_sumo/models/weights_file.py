@@ -1,0 +1,51 @@
+"""Weights files of every learned model (relation, TNT, DenseTNT): one format, one reader.
+
+A file is ``torch.save`` of ``{"format", "config", "state_dict", "meta", ...}`` holding only
+tensors and plain values, so it loads with ``torch.load(..., weights_only=True)`` (no pickled
+code runs). Whatever is wrong with a file (missing, corrupt, another model's, shapes that do
+not match) is one line for the user, naming the file.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from pathlib import Path
+
+import torch
+from torch import nn
+
+from converters.errors import InputError
+
+
+def write_weights_file(path: str | Path, fmt: str, net: nn.Module, meta: dict | None = None, **extra) -> None:
+    """Write ``net`` (its ``config.to_dict()`` and CPU tensors) as a weights-only-loadable file."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    state = {k: v.detach().cpu().clone() for k, v in net.state_dict().items()}
+    torch.save({"format": fmt, **extra, "config": net.config.to_dict(), "state_dict": state, "meta": meta or {}}, path)
+
+
+def read_weights_file(path: str | Path, fmt: str, what: str, model: str, error: type[InputError]) -> dict:
+    """The checked contents of a weights file; ``what`` starts the messages ("relation
+    weights"), ``model`` names the file kind expected ("relation model")."""
+    path = Path(path)
+    if not path.is_file():
+        raise error(f"{what} {path}: no such file")
+    try:
+        blob = torch.load(path, map_location="cpu", weights_only=True)
+    except Exception as exc:  # a corrupt or foreign file: one line, not a pickle traceback
+        raise error(f"{what} {path}: cannot load ({type(exc).__name__}: {exc})") from None
+    if not isinstance(blob, dict) or blob.get("format") != fmt:
+        raise error(f"{what} {path}: not a {model} file ({fmt})")
+    return blob
+
+
+def restore_net(blob: dict, build: Callable[[dict], nn.Module], what: str, path: str | Path,
+                error: type[InputError]) -> tuple[nn.Module, dict]:
+    """``(net in eval mode on the CPU, meta)``: ``build(config dict)`` then the saved tensors."""
+    try:
+        net = build(blob["config"])
+        net.load_state_dict(blob["state_dict"])
+    except (TypeError, ValueError, RuntimeError, KeyError) as exc:
+        raise error(f"{what} {path}: does not match the model ({exc})") from None
+    return net.eval(), dict(blob.get("meta", {}))
