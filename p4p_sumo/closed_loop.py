@@ -103,6 +103,28 @@ def _near_plan(plan_boxes: np.ndarray, samples: np.ndarray, lengths_m: np.ndarra
     return np.all((s_lo <= hi) & (s_hi >= lo), axis=1)
 
 
+def register_agents(world: SumoWorld, scenario: Scenario, network: ScenarioNetwork, graph: SumoLaneGraph,
+                    lengths: np.ndarray, widths: np.ndarray, routes: dict[int, list[str]] | None = None,
+                    at_step: int | None = None) -> list[str]:
+    """Declare every track to SUMO (size, class, route): ``routes[track index]`` (the ego's
+    planned one) or the converter's map-matched route; for a track it could not match, the edge
+    under its state at ``at_step`` (None: its first valid state). Returns the SUMO ids."""
+    tracks = scenario.tracks
+    sumo_ids = [str(int(i)) for i in tracks.ids]
+    for a in range(tracks.num_tracks):
+        if routes and a in routes:
+            edges = routes[a]
+        else:
+            step = at_step
+            if step is None:
+                first = np.flatnonzero(tracks.valid[a])
+                step = int(first[0]) if first.size else None
+            state = tracks.states[a, step] if step is not None and tracks.valid[a, step] else None
+            edges = network.route_for(int(tracks.ids[a]), graph, state)
+        world.register(AgentSpec(sumo_ids[a], int(tracks.object_types[a]), float(lengths[a]), float(widths[a]), tuple(edges)))
+    return sumo_ids
+
+
 def _step_record(step: int, nominal: np.ndarray, prediction, predictor, ego_length_m: float,
                  ego_width_m: float, lengths_m: np.ndarray, widths_m: np.ndarray,
                  keep_all: bool) -> metric_lib.StepRecord:
@@ -208,9 +230,7 @@ def run_closed_loop(scenario: Scenario, network: ScenarioNetwork, options: RunOp
     collision_step, collided_with = -1, []
     last_step = t0
     try:
-        for a in range(num_tracks):
-            edges = ego_edges if a == ego_i else network.route_for(int(tracks.ids[a]), graph, realised[a, t0] if realised_valid[a, t0] else None)
-            world.register(AgentSpec(sumo_ids[a], int(tracks.object_types[a]), float(lengths[a]), float(widths[a]), tuple(edges)))
+        register_agents(world, scenario, network, graph, lengths, widths, {ego_i: ego_edges}, at_step=t0)
         # Place everyone valid at the current step, then let SUMO take them in.
         for a in np.flatnonzero(realised_valid[:, t0]):
             world.place(sumo_ids[a], realised[a, t0])

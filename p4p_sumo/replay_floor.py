@@ -8,10 +8,10 @@ import time
 import numpy as np
 
 from converters.scenario import Scenario
-from p4p_sumo.closed_loop import agent_sizes
+from p4p_sumo.closed_loop import agent_sizes, register_agents
 from p4p_sumo.network_inputs import ScenarioNetwork
 from p4p_sumo.sumo_lane_graph import SumoLaneGraph
-from p4p_sumo.sumo_world import AgentSpec, SumoWorld
+from p4p_sumo.sumo_world import SumoWorld
 
 
 def replay_floor_ms_per_step(scenario: Scenario, network: ScenarioNetwork, max_steps: int | None = None) -> float:
@@ -21,15 +21,10 @@ def replay_floor_ms_per_step(scenario: Scenario, network: ScenarioNetwork, max_s
     last = tracks.num_steps - 1 if max_steps is None else min(tracks.num_steps - 1, t0 + max_steps)
     graph = SumoLaneGraph.from_net_file(network.net_file)
     lengths, widths = agent_sizes(scenario)
-    ids = [str(int(i)) for i in tracks.ids]
     world = SumoWorld(network.net_file)
     times = []
     try:
-        for a in range(tracks.num_tracks):
-            first = np.flatnonzero(tracks.valid[a])
-            state = tracks.states[a, first[0]] if first.size else None
-            edges = network.route_for(int(tracks.ids[a]), graph, state)
-            world.register(AgentSpec(ids[a], int(tracks.object_types[a]), float(lengths[a]), float(widths[a]), tuple(edges)))
+        ids = register_agents(world, scenario, network, graph, lengths, widths)
         for t in range(t0, last + 1):
             tic = time.perf_counter()
             for a in range(tracks.num_tracks):
