@@ -223,6 +223,7 @@ def run_closed_loop(scenario: Scenario, network: ScenarioNetwork, options: RunOp
                                          lambda step: network.signal_states(scenario, step)))
 
     sumo_ids = [str(int(i)) for i in tracks.ids]
+    row_of = {int(i): a for a, i in enumerate(tracks.ids)}  # track id -> row, for every step
     world = SumoWorld(network.net_file, seed=options.seed, fcd_file=options.fcd_file)
     timings: dict[str, list[float]] = defaultdict(list)
     step_log: list[dict] = []
@@ -255,7 +256,7 @@ def run_closed_loop(scenario: Scenario, network: ScenarioNetwork, options: RunOp
             )
             prediction = predictor.compute_predicted_trajectories(observation)
             t_pred1 = time.perf_counter()
-            rows = np.array([tracks.index_of(int(i)) for i in prediction.agent_ids], dtype=np.int64)
+            rows = np.array([row_of[int(i)] for i in prediction.agent_ids], dtype=np.int64)
             plan = planner.compute_planner_trajectory(ego_state, nominal, prediction, lengths[rows], widths[rows])
             t_plan1 = time.perf_counter()
             targets = policy.compute_agent_states(t, realised, realised_valid, plan.plan)
