@@ -177,9 +177,12 @@ class ScenarioIndex:
         files: Sequence[Path],
         skip_bad: bool = False,
         progress: Callable[[int, int], None] | None = None,
+        refresh: bool = True,
     ) -> list[IndexEntry]:
-        """Every scenario of the given files, ordered by file then offset."""
-        self.refresh(files, skip_bad=skip_bad, progress=progress)
+        """Every scenario of the given files, ordered by file then offset (``refresh=False``:
+        the caller has just refreshed them)."""
+        if refresh:
+            self.refresh(files, skip_bad=skip_bad, progress=progress)
         wanted = [str(f) for f in files]
         con = self._connect()
         try:

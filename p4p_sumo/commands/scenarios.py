@@ -6,7 +6,7 @@ import argparse
 import json
 import sys
 
-from converters.dataset import index_entries, resolve_data_paths
+from converters.dataset import resolve_data_paths
 from converters.scenario_index import ScenarioIndex
 from p4p_sumo.commands.common import add_data_option, add_json_option
 
@@ -30,10 +30,10 @@ def register(subparsers) -> None:
 
 def run(args: argparse.Namespace) -> int:
     files = resolve_data_paths(args.data)
-    problems = ScenarioIndex().refresh(files, skip_bad=args.skip_bad)
-    for problem in problems:
+    index = ScenarioIndex()
+    for problem in index.refresh(files, skip_bad=args.skip_bad):
         print(f"p4p-sumo: skipped: {problem}", file=sys.stderr)
-    entries = index_entries(args.data, skip_bad=args.skip_bad)
+    entries = index.entries(files, refresh=False)
     if args.json:
         json.dump([e.to_json() for e in entries], sys.stdout)
         sys.stdout.write("\n")
