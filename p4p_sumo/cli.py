@@ -14,6 +14,7 @@ from collections.abc import Sequence
 
 from converters.errors import InputError
 from p4p_sumo import __version__
+from p4p_sumo.malloc_tuning import keep_freed_memory
 
 # Modules that provide subcommands, in --help order. Each has register(subparsers).
 _COMMAND_MODULES = (
@@ -55,6 +56,7 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv: Sequence[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
+    keep_freed_memory()
     if not getattr(args, "func", None):
         parser.print_help()
         return 0

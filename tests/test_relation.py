@@ -292,3 +292,21 @@ def test_subgraph_split_linear_equals_the_concatenated_form():
                 x = torch.cat([out, pooled.unsqueeze(-2).expand_as(out)], dim=-1)
         reference = masked_max(out, mask)
         assert torch.allclose(sub(vectors, mask), reference, atol=1e-5)
+
+
+def test_masked_max_equals_the_textbook_masked_max_on_relu_outputs():
+    """masked_max zeroes padded vectors and takes amax: for the non-negative (ReLU) outputs it
+    pools, that is exactly the max over the real vectors, and 0 for a polyline with none."""
+    import torch
+
+    from p4p_sumo.models.vectornet import masked_max
+
+    torch.manual_seed(1)
+    x = torch.relu(torch.randn(3, 6, 5, 8))
+    mask = torch.rand(3, 6, 5) > 0.4
+    mask[0, 0] = False  # a polyline with no real vector
+    mask[1, 2] = True
+    reference = torch.where(mask[..., None], x, torch.tensor(float("-inf"))).max(dim=-2).values
+    reference = torch.where(mask.any(-1, keepdim=True), reference, torch.zeros(()))
+    assert torch.equal(masked_max(x, mask), reference)
+    assert torch.equal(masked_max(x, mask)[0, 0], torch.zeros(8))

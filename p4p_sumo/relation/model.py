@@ -32,6 +32,7 @@ import torch
 from torch import nn
 
 from converters.errors import InputError
+from p4p_sumo.malloc_tuning import keep_freed_memory
 from p4p_sumo.models import WEIGHTS_DIR
 from p4p_sumo.models.vectornet import VectorNetConfig, VectorNetEncoder
 from p4p_sumo.models.weights_file import read_weights_file, restore_net, write_weights_file
@@ -129,6 +130,7 @@ class RelationPredictor:
 
     def __init__(self, net: RelationNet, meta: dict | None = None, device: str = "cpu",
                  num_threads: int | None = DEFAULT_NUM_THREADS):
+        keep_freed_memory()  # per-step tensors reuse heap pages instead of page-faulting
         self.net = net.to(device).eval()
         self.meta = meta or {}
         self.device = device

@@ -45,8 +45,10 @@ class LearnedTrajectoryPredictor(Predictor):
                  num_threads: int | None = DEFAULT_NUM_THREADS):
         if not range_m > 0:
             raise InputError(f"--predictor {self.name}: range_m {range_m} must be positive")
+        from p4p_sumo.malloc_tuning import keep_freed_memory
         from p4p_sumo.trajectory_models.weights import load_weights
 
+        keep_freed_memory()  # per-step tensors reuse heap pages (a third of the step otherwise)
         self.net, self.meta = load_weights(self.name, weights)
         self.net = self.net.to(device)
         self.device = device
