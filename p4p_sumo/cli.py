@@ -24,6 +24,7 @@ _COMMAND_MODULES = (
     "p4p_sumo.commands.run",
     "p4p_sumo.commands.bench",
     "p4p_sumo.commands.train",
+    "p4p_sumo.commands.evaluate",
     "p4p_sumo.commands.conflicts",
     "p4p_sumo.commands.compare",
     "p4p_sumo.commands.render",

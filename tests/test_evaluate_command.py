@@ -1,0 +1,37 @@
+"""``p4p-sumo evaluate tnt|densetnt``: open-loop figures of weights on the user's scenarios."""
+
+from __future__ import annotations
+
+import json
+
+from converters.tfrecord import write_records
+from p4p_sumo.cli import main
+from tests.womd_builders import make_scenario_proto
+
+
+def test_evaluate_shipped_densetnt_on_the_bundled_set_beats_constant_velocity(capsys):
+    assert main(["evaluate", "densetnt", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["model"] == "densetnt" and out["scenarios"] == 15
+    model, cv = out["densetnt"], out["cv"]
+    assert model["agents"] == cv["agents"] > 100  # the same agents for both
+    # The shipped model on generated scenes it was not trained on (the bundled set is its own seed).
+    assert model["min_ade_m"] < 0.75 * cv["min_ade_m"] and model["miss_rate"] < cv["miss_rate"]
+    assert set(out["by_type"]) == {"vehicle", "pedestrian", "cyclist"}
+    assert sum(b["densetnt"]["agents"] for b in out["by_type"].values()) == model["agents"]
+
+
+def test_evaluate_rejects_weights_of_the_other_model(capsys):
+    from p4p_sumo.trajectory_models.weights import default_weights
+
+    assert main(["evaluate", "tnt", "--weights", str(default_weights("densetnt"))]) == 2
+    err = capsys.readouterr().err.strip()
+    assert err.count("\n") == 0 and "densetnt.pt" in err and "not tnt" in err
+
+
+def test_evaluate_names_data_with_nothing_to_score(tmp_path, capsys):
+    short = tmp_path / "short.tfrecord"  # 50 steps: no agent has 8 s of future after step 10
+    write_records(short, [make_scenario_proto(num_steps=50).SerializeToString()])
+    assert main(["evaluate", "tnt", "--data", str(short)]) == 2
+    err = capsys.readouterr().err.strip()
+    assert err.count("\n") == 0 and "--data" in err and "nothing to score" in err
