@@ -234,9 +234,11 @@ def test_weights_round_trip_and_bad_files(tmp_path):
         load_weights("densetnt", tmp_path / "t.pt")
     with pytest.raises(TrajectoryWeightsError, match="no such file"):
         load_weights("tnt", tmp_path / "missing.pt")
-    (tmp_path / "junk.pt").write_bytes(b"junk")
-    with pytest.raises(TrajectoryWeightsError, match="cannot load"):
-        load_weights("tnt", tmp_path / "junk.pt")
+    for junk in (b"junk", b"garbage\n"):  # the second makes torch's unpickler print a long advice
+        (tmp_path / "junk.pt").write_bytes(junk)
+        with pytest.raises(TrajectoryWeightsError, match="cannot load") as caught:
+            load_weights("tnt", tmp_path / "junk.pt")
+        assert "\n" not in str(caught.value) and "junk.pt" in str(caught.value)
 
 
 # -- the predictor ------------------------------------------------------------------------------

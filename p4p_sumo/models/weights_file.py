@@ -34,7 +34,10 @@ def read_weights_file(path: str | Path, fmt: str, what: str, model: str, error: 
     try:
         blob = torch.load(path, map_location="cpu", weights_only=True)
     except Exception as exc:  # a corrupt or foreign file: one line, not a pickle traceback
-        raise error(f"{what} {path}: cannot load ({type(exc).__name__}: {exc})") from None
+        # torch's own message runs to several lines (advice on weights_only): keep its first.
+        reason = (str(exc).strip().splitlines() or [""])[0][:200]
+        raise error(f"{what} {path}: cannot load, not a weights file of this project "
+                    f"({type(exc).__name__}: {reason})") from None
     if not isinstance(blob, dict) or blob.get("format") != fmt:
         raise error(f"{what} {path}: not a {model} file ({fmt})")
     return blob
