@@ -6,8 +6,8 @@ again. glibc serves blocks above its mmap threshold (128 KB at start, adapting u
 fresh ``mmap`` and gives them back with ``munmap`` on free, and it trims the top of the heap once
 more than the trim threshold is free; either way the next step touches new pages and pays a
 page fault per 4 KB. On this project's 2-core VM that was a third of DenseTNT's step on the
-busiest held-out scene (median 27-35 ms -> 22 ms, and the spread between runs shrank from
-+-7 ms to +-1 ms; ``python benchmarks/bench_trajectory_predictors.py``). PyTorch's CPU
+busiest held-out scene (median 27-35 ms -> about 22 ms, p90 32-39 -> 23-24 ms in the same
+back-to-back runs; ``python benchmarks/bench_trajectory_predictors.py``). PyTorch's CPU
 performance guide recommends jemalloc / tcmalloc for the same reason; two ``mallopt`` calls get
 the effect without another library or an ``LD_PRELOAD``.
 

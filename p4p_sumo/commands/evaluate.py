@@ -40,11 +40,9 @@ def run_evaluate(args: argparse.Namespace) -> int:
 
     from converters.dataset import index_entries
     from converters.womd_reader import read_scenario_at
-    from p4p_sumo.malloc_tuning import keep_freed_memory
     from p4p_sumo.trajectory_models.train import TrainConfig, build_dataset, evaluate, resolve_device
     from p4p_sumo.trajectory_models.weights import default_weights, load_weights
 
-    keep_freed_memory()
     net, _meta = load_weights(args.model, args.weights)
     device = resolve_device(args.device)
     net = net.to(device)
