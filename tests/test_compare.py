@@ -149,3 +149,26 @@ def test_ray_backend_runs_the_same_jobs_and_records_a_crash(tmp_path):
     (failed,) = [r for r in rows if r["status"] == "failed"]
     assert failed["scenario_id"] == TARGET_SCENARIO and failed["reason"] == "worker process crashed: killed by SIGKILL"
     assert (tmp_path / "summary.md").is_file()
+
+
+def test_runs_dir_keeps_each_run_for_render_from_run(tmp_path, capsys):
+    """--runs-dir keeps result.json / steps.jsonl / trajectories.npz per run; `render
+    --from-run` draws a kept run exactly as it draws the same run made live."""
+    scenario = "ef2f90cc893e8e51"
+    assert _compare(tmp_path / "out", ("cv", "p4p-norelation"), "--workers", "1", "--scenarios", scenario,
+                    "--runs-dir", str(tmp_path / "runs")) == 0
+    rows = _rows(tmp_path / "out")
+    assert len(rows) == 2
+    for row in rows:
+        run_dir = Path(row["run_dir"])
+        assert run_dir.name == f"{scenario}__{row['predictor']}__seed0"
+        for name in ("result.json", "steps.jsonl", "trajectories.npz"):
+            assert (run_dir / name).is_file(), name
+        kept = json.loads((run_dir / "result.json").read_text())
+        assert {k: row[k] for k in kept} == kept  # the row is the run's JSON plus batch fields
+        assert len((run_dir / "steps.jsonl").read_text().splitlines()) == row["steps"]
+    kept_png, live_png = tmp_path / "kept.png", tmp_path / "live.png"
+    assert main(["render", "--from-run", rows[0]["run_dir"], "--out", str(kept_png)]) == 0
+    assert main(["render", "--scenario", scenario, "--predictor", rows[0]["predictor"], "--agents", "log",
+                 "--max-steps", "3", "--out", str(live_png)]) == 0
+    assert kept_png.read_bytes() == live_png.read_bytes()

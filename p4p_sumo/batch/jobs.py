@@ -78,19 +78,24 @@ def _jsonable(value: Any) -> Any:
 class Job:
     key: RunKey
     fcd_file: str | None = None  # where the run's FCD trace goes (None: no trace)
+    run_dir: str | None = None  # where the run's result.json / steps.jsonl / trajectories.npz go (None: not kept)
 
 
 _UNSAFE = re.compile(r"[^A-Za-z0-9._-]+")
 
 
+def run_stem(key: RunKey) -> str:
+    """``<scenario>__<predictor>__seed<N>``, the name of a run's files; characters unsafe in
+    file names (the ``:`` of ``package.module:Class``) become ``_``."""
+    return f"{_UNSAFE.sub('_', key.scenario_id)}__{_UNSAFE.sub('_', key.predictor)}__seed{key.seed}"
+
+
 def fcd_file_name(key: RunKey) -> str:
-    """``<scenario>__<predictor>__seed<N>.fcd.xml``; characters unsafe in file names (the
-    ``:`` of ``package.module:Class``) become ``_``."""
-    return f"{_UNSAFE.sub('_', key.scenario_id)}__{_UNSAFE.sub('_', key.predictor)}__seed{key.seed}.fcd.xml"
+    return run_stem(key) + ".fcd.xml"
 
 
 def make_jobs(scenario_ids: Sequence[str], predictors: Sequence[str], seeds: Iterable[int],
-              fcd_dir: Path | None = None) -> list[Job]:
+              fcd_dir: Path | None = None, runs_dir: Path | None = None) -> list[Job]:
     """Every (scenario, predictor, seed), scenario-major: a partial batch then covers whole
     scenarios for every predictor, which is what the paired comparison needs."""
     seeds = list(seeds)
@@ -100,5 +105,6 @@ def make_jobs(scenario_ids: Sequence[str], predictors: Sequence[str], seeds: Ite
             for predictor in predictors:
                 key = RunKey(scenario_id, predictor, seed)
                 fcd = str(Path(fcd_dir) / fcd_file_name(key)) if fcd_dir is not None else None
-                jobs.append(Job(key, fcd))
+                run_dir = str(Path(runs_dir) / run_stem(key)) if runs_dir is not None else None
+                jobs.append(Job(key, fcd, run_dir))
     return jobs

@@ -9,6 +9,8 @@ A row is the run's JSON (``RunOutput.result``, as ``p4p-sumo run --json`` prints
   events, agents, or none for per-scenario rates), which the run JSON does not carry for every
   metric and the report needs to pool exactly as ``metrics.aggregate`` does;
 - ``wall_s``: seconds from loading the scenario to the end of the run; ``fcd_file``;
+  ``run_dir`` (the run's ``result.json`` / ``steps.jsonl`` / ``trajectories.npz``, which
+  ``p4p-sumo render --from-run`` reads; None unless ``compare --runs-dir``);
   ``p4p_sumo_version`` (rows appended on a resume may come from newer code);
   ``worker_pid``.
 
@@ -72,6 +74,7 @@ def ok_row(job: Job, result: Mapping[str, Any], metrics: Mapping[str, Any], wall
     row["metrics"] = {name: _metric_json(metrics[name]) for name in ROW_METRICS}
     row["wall_s"] = round(wall_s, 3)
     row["fcd_file"] = job.fcd_file
+    row["run_dir"] = job.run_dir
     row["p4p_sumo_version"] = __version__
     return row
 
@@ -95,7 +98,7 @@ def scenario_lock(scenario_id: str) -> Iterator[None]:
 def execute(settings: BatchSettings, job: Job) -> dict[str, Any]:
     """Run one job in this process and return its row (a failed row for any Python error)."""
     from p4p_sumo.metrics import evaluate
-    from p4p_sumo.runner import prepare_scenario, run_prepared
+    from p4p_sumo.runner import prepare_scenario, run_prepared, write_run_outputs
 
     key = job.key
     tic = time.perf_counter()
@@ -117,6 +120,8 @@ def execute(settings: BatchSettings, job: Job) -> dict[str, Any]:
             **extra,
         )
         metrics = evaluate(output.scenario_log, ROW_METRICS)
+        if job.run_dir:
+            write_run_outputs(output, Path(job.run_dir))
     except Exception as exc:  # noqa: BLE001 - every error of a run is that run's failure
         return failed_row(key, f"{type(exc).__name__}: {exc}", agents=settings.agents,
                           wall_s=time.perf_counter() - tic, detail=traceback.format_exc(), fcd_file=job.fcd_file)

@@ -69,6 +69,9 @@ def register(subparsers) -> None:
                         help=f"a run with no result after S seconds is killed and recorded as failed (default {DEFAULT_TIMEOUT_S:g})")
     parser.add_argument("--fcd-dir", metavar="DIR", help="write every run's FCD trace here, "
                         "<scenario>__<predictor>__seed<N>.fcd.xml")
+    parser.add_argument("--runs-dir", metavar="DIR", help="keep every run's result.json, steps.jsonl and "
+                        "trajectories.npz in DIR/<scenario>__<predictor>__seed<N>/ (what `p4p-sumo render "
+                        "--from-run` reads; about 0.5-1 MB per run)")
     parser.add_argument("--out", required=True, metavar="DIR", help="results and reports go here")
     parser.add_argument("--skip-failed", action="store_true", help="on a rerun, do not retry runs that failed")
     parser.add_argument("--planner-preset", default="paper", choices=sorted(PRESETS))
@@ -256,7 +259,8 @@ def run(args: argparse.Namespace) -> int:
             ids = select_scenarios(args)
     seeds = list(range(args.seeds))
     fcd_dir = Path(args.fcd_dir).resolve() if args.fcd_dir else None
-    jobs = make_jobs(ids, predictors, seeds, fcd_dir)
+    runs_dir = Path(args.runs_dir).resolve() if args.runs_dir else None
+    jobs = make_jobs(ids, predictors, seeds, fcd_dir, runs_dir)
     latest = store.latest()
     todo = runs_to_do(jobs, latest, retry_failed=not args.skip_failed)
     workers = args.workers or _default_workers()
