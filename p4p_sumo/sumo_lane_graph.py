@@ -145,7 +145,10 @@ class SumoLaneGraph:
         parts.append(np.vstack([self.point_at(route[0], start_s_m), first[k:]]))
         for lane in route[1:]:
             shape = self.shapes[lane]
-            if np.allclose(parts[-1][-1], shape[0], atol=1e-6):
+            # np.allclose(end, start, atol=1e-6) on the two coordinates, written out: the numpy
+            # call cost 45 us, a fifth of the route polylines the predictors build each step.
+            (ex, ey), (sx, sy) = parts[-1][-1].tolist(), shape[0].tolist()
+            if abs(ex - sx) <= 1e-6 + 1e-5 * abs(sx) and abs(ey - sy) <= 1e-6 + 1e-5 * abs(sy):
                 shape = shape[1:]
             parts.append(shape)
         poly = np.vstack(parts)

@@ -41,14 +41,18 @@ def _straight(x: float, y: float, heading: float, speed: float) -> np.ndarray:
     return out
 
 
-def _along(path: Path, speed: float) -> np.ndarray:
-    s = np.minimum(speed * _T, path.length_m)
+def _along(path: Path, speeds_mps: np.ndarray) -> np.ndarray:
+    """``(K, 80, TRAJ_DIM)``: ``path`` driven at each of the ``(K,)`` constant speeds, stopping
+    at its end. All speeds of a path in one call: most agents have fewer than 6 routes and get
+    speed variants of the same path (per-sample calls were a quarter of this predictor's time)."""
+    speeds = np.asarray(speeds_mps, dtype=np.float64)[:, None]
+    s = np.minimum(speeds * _T, path.length_m)  # (K, 80)
     xy = path.xy_at(s)
-    out = np.empty((HORIZON_STEPS, TRAJ_DIM))
-    out[:, TrajColumn.X] = xy[:, 0]
-    out[:, TrajColumn.Y] = xy[:, 1]
-    out[:, TrajColumn.HEADING] = normalize_angle(path.heading_at(np.minimum(s + 0.05, path.length_m)))
-    out[:, TrajColumn.SPEED] = np.where(s < path.length_m, speed, 0.0)
+    out = np.empty(s.shape + (TRAJ_DIM,))
+    out[..., TrajColumn.X] = xy[..., 0]
+    out[..., TrajColumn.Y] = xy[..., 1]
+    out[..., TrajColumn.HEADING] = normalize_angle(path.heading_at(np.minimum(s + 0.05, path.length_m)))
+    out[..., TrajColumn.SPEED] = np.where(s < path.length_m, speeds, 0.0)
     return out
 
 
@@ -101,13 +105,19 @@ class PhysicsPredictor(Predictor):
             return None
         ranked.sort(key=lambda r: (r[0], r[1]))
         paths = [r[2] for r in ranked[:NUM_SAMPLES]]
-        samples = [_along(p, speed) for p in paths]
-        fill = 0
-        while len(samples) < NUM_SAMPLES:
-            multiplier = FILL_SPEED_MULTIPLIERS[fill % len(FILL_SPEED_MULTIPLIERS)]
-            samples.append(_along(paths[(fill // len(FILL_SPEED_MULTIPLIERS)) % len(paths)], speed * multiplier))
-            fill += 1
-        return np.stack(samples)
+        # Sample k < len(paths) drives path k at the agent's speed; the rest fill up with speed
+        # variants: fill j drives path (j // 4) % len(paths) at FILL_SPEED_MULTIPLIERS[j % 4].
+        path_of = list(range(len(paths)))
+        speed_of = [speed] * len(paths)
+        for fill in range(NUM_SAMPLES - len(paths)):
+            path_of.append((fill // len(FILL_SPEED_MULTIPLIERS)) % len(paths))
+            speed_of.append(speed * FILL_SPEED_MULTIPLIERS[fill % len(FILL_SPEED_MULTIPLIERS)])
+        samples = np.empty((NUM_SAMPLES, HORIZON_STEPS, TRAJ_DIM))
+        path_of, speed_of = np.array(path_of), np.array(speed_of)
+        for k, path in enumerate(paths):
+            rows = np.flatnonzero(path_of == k)
+            samples[rows] = _along(path, speed_of[rows])
+        return samples
 
     def compute_predicted_trajectories(self, observation: PredictionInput) -> Prediction:
         idx = observation.predicted_indices
