@@ -1,4 +1,4 @@
-"""``p4p-sumo evaluate tnt|densetnt``: open-loop figures of weights on the user's scenarios."""
+"""``p4p-sumo evaluate relation|tnt|densetnt``: held-out figures of weights on the user's scenarios."""
 
 from __future__ import annotations
 
@@ -35,3 +35,21 @@ def test_evaluate_names_data_with_nothing_to_score(tmp_path, capsys):
     assert main(["evaluate", "tnt", "--data", str(short)]) == 2
     err = capsys.readouterr().err.strip()
     assert err.count("\n") == 0 and "--data" in err and "nothing to score" in err
+
+
+def test_evaluate_shipped_relation_on_the_bundled_set_beats_the_majority_class(capsys):
+    assert main(["evaluate", "relation", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["model"] == "relation" and out["scenarios"] == 15
+    every, hard = out["all"], out["non_trivial"]
+    assert every["pairs"] > hard["pairs"] > 50
+    # Scenes of a seed the model was not trained on (the bundled set is seed 2024, training 11).
+    assert every["accuracy"] > every["majority_accuracy"] + 0.3 and hard["accuracy"] > hard["majority_accuracy"] + 0.2
+
+
+def test_evaluate_relation_rejects_a_trajectory_model_file(capsys):
+    from p4p_sumo.trajectory_models.weights import default_weights
+
+    assert main(["evaluate", "relation", "--weights", str(default_weights("tnt"))]) == 2
+    err = capsys.readouterr().err.strip()
+    assert err.count("\n") == 0 and "tnt.pt" in err and "not a relation model file" in err

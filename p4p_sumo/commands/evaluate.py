@@ -1,12 +1,17 @@
-"""``p4p-sumo evaluate tnt|densetnt``: open-loop figures of a weights file on your own scenarios.
+"""``p4p-sumo evaluate relation|tnt|densetnt``: held-out figures of a weights file on your own scenarios.
 
-Why a command of its own: the README and ``docs/trajectory_predictors.md`` state minADE / minFDE
-/ miss rate of the shipped weights against Constant Velocity on a held-out set; with this a user
-re-measures them (or scores weights of their own) on any data without training. It is exactly
-the scoring of ``p4p-sumo train --test-data``: every scenario of ``--data`` is held out, every
-agent valid at step 10 and at step 90 except the SDC is scored, the model through the full
-inference path (6 selected samples) and Constant Velocity on the same agents by the same code
-(``p4p_sumo.trajectory_models.train.evaluate``).
+Why a command of its own: the README and the docs state the figures of the shipped weights on
+held-out data; with this a user re-measures them (or scores weights of their own) on any data
+without training. Every scenario of ``--data`` is held out and scored exactly as the training
+commands score their validation split:
+
+* ``tnt`` / ``densetnt`` (``p4p_sumo.trajectory_models.train.evaluate``, as ``train
+  --test-data``): every agent valid at step 10 and at step 90 except the SDC, open loop, the
+  model through its full inference path (6 selected samples) and Constant Velocity on the same
+  agents by the same code: minADE, minFDE, miss rate (2 m at 8 s), overall and per type;
+* ``relation`` (``p4p_sumo.relation.train.evaluate``): the labelled crossing pairs of the logged
+  futures (the training labels, the same scenes), accuracy / precision / recall / F1 of "agent
+  yields" at P >= 0.5 against the majority class, over all pairs and the non-trivial ones.
 """
 
 from __future__ import annotations
@@ -18,15 +23,18 @@ import sys
 from converters.errors import InputError
 from p4p_sumo.commands.common import add_data_option, add_json_option
 
+MODELS = ("relation", "tnt", "densetnt")
+
 
 def register(subparsers) -> None:
     parser = subparsers.add_parser(
-        "evaluate", help="open-loop minADE / minFDE / miss rate of TNT or DenseTNT weights vs Constant Velocity",
-        description="Score a TNT or DenseTNT weights file (default: the shipped one) on every scenario of --data, "
-        "open loop: minADE, minFDE and miss rate (2 m at 8 s) of the model and of Constant Velocity on the same "
-        "agents (all agents seen at steps 10 and 90 except the SDC), overall and per agent type.",
+        "evaluate", help="held-out figures of relation / TNT / DenseTNT weights (TNT/DenseTNT against Constant Velocity)",
+        description="Score a weights file (default: the shipped one) on every scenario of --data, held out. "
+        "tnt/densetnt: open-loop minADE, minFDE and miss rate (2 m at 8 s) of the model and of Constant Velocity "
+        "on the same agents (all agents seen at steps 10 and 90 except the SDC), overall and per agent type. "
+        "relation: accuracy and F1 of 'agent yields' on the labelled crossing pairs, all and non-trivial.",
     )
-    parser.add_argument("model", choices=("tnt", "densetnt"), help="which model the weights are")
+    parser.add_argument("model", choices=MODELS, help="which model the weights are")
     add_data_option(parser)
     parser.add_argument("--weights", metavar="FILE", help="weights file (default: the shipped weights)")
     parser.add_argument("--device", choices=("cpu", "cuda"), help="default: cuda when available, else cpu")
@@ -35,24 +43,43 @@ def register(subparsers) -> None:
 
 
 def run_evaluate(args: argparse.Namespace) -> int:
+    from converters.dataset import index_entries
+
+    entries = index_entries(args.data)
+    if args.model == "relation":
+        return _relation(args, entries)
+    return _trajectory_model(args, entries)
+
+
+def _scenarios(entries, json_mode: bool):
+    """The scenarios of ``entries``, read lazily, with a progress bar on stderr."""
     from rich.console import Console
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
-    from converters.dataset import index_entries
     from converters.womd_reader import read_scenario_at
+
+    columns = (TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn())
+    with Progress(*columns, console=Console(stderr=True), transient=True, disable=json_mode) as progress:
+        task = progress.add_task("reading scenarios", total=len(entries))
+        for e in entries:
+            yield read_scenario_at(e.file, e.offset)
+            progress.advance(task)
+
+
+def _print_json(obj: dict) -> None:
+    json.dump(obj, sys.stdout)
+    sys.stdout.write("\n")
+
+
+def _trajectory_model(args: argparse.Namespace, entries) -> int:
     from p4p_sumo.trajectory_models.train import TrainConfig, build_dataset, evaluate, resolve_device
     from p4p_sumo.trajectory_models.weights import default_weights, load_weights
 
     net, _meta = load_weights(args.model, args.weights)
     device = resolve_device(args.device)
     net = net.to(device)
-    entries = index_entries(args.data)
     config = TrainConfig(kind=args.model, model=net.config)
-    columns = (TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn())
-    with Progress(*columns, console=Console(stderr=True), transient=True, disable=args.json) as progress:
-        task = progress.add_task("reading scenarios", total=len(entries))
-        examples = build_dataset((read_scenario_at(e.file, e.offset) for e in entries), config,
-                                 on_scenario=lambda _s: progress.advance(task), hold_out_all=True).val
+    examples = build_dataset(_scenarios(entries, args.json), config, hold_out_all=True).val
     figures = evaluate(net, examples, device)
     scored = figures["model"]["agents"]
     if scored == 0:
@@ -62,9 +89,8 @@ def run_evaluate(args: argparse.Namespace) -> int:
     if args.json:
         # Figures keyed by predictor name: {"densetnt": {...}, "cv": {...}, "by_type": {...}}.
         named = lambda block: {args.model: block["model"], "cv": block["cv"]}  # noqa: E731
-        json.dump({"model": args.model, "weights": weights, "scenarios": len(entries), **named(figures),
-                   "by_type": {t: named(b) for t, b in figures["by_type"].items()}}, sys.stdout)
-        sys.stdout.write("\n")
+        _print_json({"model": args.model, "weights": weights, "scenarios": len(entries), **named(figures),
+                     "by_type": {t: named(b) for t, b in figures["by_type"].items()}})
         return 0
     print(f"{args.model} ({weights}) on {len(entries)} scenario(s), {scored} scored agents, open loop, 6 samples, 8 s:")
     rows = [("all", figures)] + list(figures["by_type"].items())
@@ -74,4 +100,29 @@ def run_evaluate(args: argparse.Namespace) -> int:
             m = block[who]
             print(f"  {label:10s} {name:8s} minADE {m['min_ade_m']:.3f} m  minFDE {m['min_fde_m']:.3f} m  "
                   f"miss rate {m['miss_rate']:.1%}  ({n} agents)")
+    return 0
+
+
+def _relation(args: argparse.Namespace, entries) -> int:
+    from p4p_sumo.relation.model import DEFAULT_WEIGHTS, load_weights
+    from p4p_sumo.relation.train import TrainConfig, evaluate, resolve_device, scenario_examples
+
+    net, _meta = load_weights(DEFAULT_WEIGHTS if args.weights is None else args.weights)
+    device = resolve_device(args.device)
+    net = net.to(device)
+    config = TrainConfig(model=net.config)
+    examples = [e for scenario in _scenarios(entries, args.json) for e in scenario_examples(scenario, config)]
+    figures = evaluate(net, examples, device)
+    if figures["all"]["pairs"] == 0:
+        raise InputError(f"--data: none of the {len(entries)} scenario(s) has a pair of agents whose logged "
+                         "futures cross: nothing to score")
+    weights = str(args.weights or DEFAULT_WEIGHTS)
+    if args.json:
+        _print_json({"model": "relation", "weights": weights, "scenarios": len(entries), **figures})
+        return 0
+    print(f"relation ({weights}) on {len(entries)} scenario(s), P(yield) >= 0.5:")
+    for label, m in (("all pairs", figures["all"]), ("non-trivial", figures["non_trivial"])):
+        if m["pairs"]:
+            print(f"  {label:12s} accuracy {m['accuracy']:.1%} (majority class {m['majority_accuracy']:.1%})  "
+                  f"F1 {m['f1']:.3f}  precision {m['precision']:.3f}  recall {m['recall']:.3f}  ({m['pairs']} pairs)")
     return 0
