@@ -53,3 +53,30 @@ def test_evaluate_relation_rejects_a_trajectory_model_file(capsys):
     assert main(["evaluate", "relation", "--weights", str(default_weights("tnt"))]) == 2
     err = capsys.readouterr().err.strip()
     assert err.count("\n") == 0 and "tnt.pt" in err and "not a relation model file" in err
+
+
+def test_evaluate_pools_chunks_exactly(monkeypatch, capsys):
+    """Scenarios are scored in chunks (memory); the figures do not depend on the chunk size."""
+    import p4p_sumo.commands.evaluate as evaluate_command
+
+    figures = {}
+    for size in (32, 4):
+        monkeypatch.setattr(evaluate_command, "SCENARIOS_PER_CHUNK", size)
+        for model in ("tnt", "relation"):
+            assert main(["evaluate", model, "--json"]) == 0
+            figures[(model, size)] = json.loads(capsys.readouterr().out)
+    assert figures[("tnt", 32)] == figures[("tnt", 4)]
+    assert figures[("relation", 32)] == figures[("relation", 4)]
+
+
+def test_evaluate_refuses_the_same_scenarios_twice(tmp_path, capsys):
+    import shutil
+
+    from tests.conftest import REPO_ROOT
+
+    bundled = next((REPO_ROOT / "networks" / "scenarios").glob("*.tfrecord*"))
+    copy = tmp_path / "copy.tfrecord"
+    shutil.copy(bundled, copy)  # the same scenarios under another name
+    assert main(["evaluate", "relation", "--data", str(bundled), str(copy)]) == 2
+    err = capsys.readouterr().err.strip()
+    assert err.count("\n") == 0 and "pass each file once" in err and "copy.tfrecord" in err

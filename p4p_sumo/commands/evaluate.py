@@ -3,7 +3,8 @@
 Why a command of its own: the README and the docs state the figures of the shipped weights on
 held-out data; with this a user re-measures them (or scores weights of their own) on any data
 without training. Every scenario of ``--data`` is held out and scored exactly as the training
-commands score their validation split:
+commands score their validation split (read and scored in chunks, so any amount of data fits in
+memory; figures pool per agent / per pair, the same as one batch):
 
 * ``tnt`` / ``densetnt`` (``p4p_sumo.trajectory_models.train.evaluate``, as ``train
   --test-data``): every agent valid at step 10 and at step 90 except the SDC, open loop, the
@@ -24,6 +25,8 @@ from converters.errors import InputError
 from p4p_sumo.commands.common import add_data_option, add_json_option
 
 MODELS = ("relation", "tnt", "densetnt")
+#: Scenarios whose scenes are held in memory at once (a WOMD validation shard is ~150).
+SCENARIOS_PER_CHUNK = 32
 
 
 def register(subparsers) -> None:
@@ -61,8 +64,14 @@ def _scenarios(entries, json_mode: bool):
     columns = (TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn())
     with Progress(*columns, console=Console(stderr=True), transient=True, disable=json_mode) as progress:
         task = progress.add_task("reading scenarios", total=len(entries))
+        seen: dict[str, str] = {}
         for e in entries:
-            yield read_scenario_at(e.file, e.offset)
+            scenario = read_scenario_at(e.file, e.offset)
+            if scenario.scenario_id in seen:  # the same data passed twice would count twice
+                raise InputError(f"--data: scenario {scenario.scenario_id} is in {seen[scenario.scenario_id]} "
+                                 f"and in {e.file}: pass each file once")
+            seen[scenario.scenario_id] = str(e.file)
+            yield scenario
             progress.advance(task)
 
 
@@ -71,16 +80,32 @@ def _print_json(obj: dict) -> None:
     sys.stdout.write("\n")
 
 
+def _chunks(items, size: int):
+    """Lists of up to ``size`` consecutive items: the scenes of one chunk of scenarios are scored
+    and dropped before the next chunk is read, so memory stays flat on a data set of any size."""
+    chunk = []
+    for item in items:
+        chunk.append(item)
+        if len(chunk) == size:
+            yield chunk
+            chunk = []
+    if chunk:
+        yield chunk
+
+
 def _trajectory_model(args: argparse.Namespace, entries) -> int:
-    from p4p_sumo.trajectory_models.train import TrainConfig, build_dataset, evaluate, resolve_device
+    from p4p_sumo.trajectory_models.train import AgentErrors, TrainConfig, agent_errors, resolve_device, scenario_examples
     from p4p_sumo.trajectory_models.weights import default_weights, load_weights
 
     net, _meta = load_weights(args.model, args.weights)
     device = resolve_device(args.device)
     net = net.to(device)
     config = TrainConfig(kind=args.model, model=net.config)
-    examples = build_dataset(_scenarios(entries, args.json), config, hold_out_all=True).val
-    figures = evaluate(net, examples, device)
+    errors = AgentErrors.empty()
+    for chunk in _chunks(_scenarios(entries, args.json), SCENARIOS_PER_CHUNK):
+        examples = [e for scenario in chunk for e in scenario_examples(scenario, config)]
+        errors = errors.extend(agent_errors(net, examples, device))
+    figures = errors.summary()
     scored = figures["model"]["agents"]
     if scored == 0:
         raise InputError(f"--data: none of the {len(entries)} scenario(s) has an agent (other than the SDC) "
@@ -104,15 +129,20 @@ def _trajectory_model(args: argparse.Namespace, entries) -> int:
 
 
 def _relation(args: argparse.Namespace, entries) -> int:
+    import numpy as np
+
     from p4p_sumo.relation.model import DEFAULT_WEIGHTS, load_weights
-    from p4p_sumo.relation.train import TrainConfig, evaluate, resolve_device, scenario_examples
+    from p4p_sumo.relation.train import TrainConfig, pair_metrics, pair_predictions, resolve_device, scenario_examples
 
     net, _meta = load_weights(DEFAULT_WEIGHTS if args.weights is None else args.weights)
     device = resolve_device(args.device)
     net = net.to(device)
     config = TrainConfig(model=net.config)
-    examples = [e for scenario in _scenarios(entries, args.json) for e in scenario_examples(scenario, config)]
-    figures = evaluate(net, examples, device)
+    parts = []
+    for chunk in _chunks(_scenarios(entries, args.json), SCENARIOS_PER_CHUNK):
+        parts.append(pair_predictions(net, [e for scenario in chunk for e in scenario_examples(scenario, config)], device))
+    labels, predicted, trivial = (np.concatenate([p[i] for p in parts]) for i in range(3))
+    figures = pair_metrics(labels, predicted, trivial)
     if figures["all"]["pairs"] == 0:
         raise InputError(f"--data: none of the {len(entries)} scenario(s) has a pair of agents whose logged "
                          "futures cross: nothing to score")

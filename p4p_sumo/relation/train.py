@@ -205,23 +205,27 @@ def _batches(examples: list[Example], batch_size: int, order: np.ndarray):
         yield batch, np.concatenate([e.labels for e in chosen]), np.concatenate([e.trivial for e in chosen])
 
 
-def evaluate(net: RelationNet, examples: list[Example], device, batch_size: int = 64) -> dict:
-    """Validation metrics at the 0.5 threshold, over all pairs and the non-trivial ones."""
+def pair_predictions(net: RelationNet, examples: list[Example], device,
+                     batch_size: int = 64) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """``(labels, predicted yield at P >= 0.5, trivial)`` per labelled pair, bool arrays."""
     if not examples:
-        return {"all": binary_metrics([], []), "non_trivial": binary_metrics([], [])}
+        return np.zeros(0, dtype=bool), np.zeros(0, dtype=bool), np.zeros(0, dtype=bool)
     net.eval()
     labels, preds, trivial = [], [], []
     with torch.inference_mode():
         for batch, y, triv in _batches(examples, batch_size, np.arange(len(examples))):
             p = torch.softmax(net(*batch_tensors(batch, device)), dim=-1)[:, YIELD].cpu().numpy()
-            labels.append(y), preds.append(p >= 0.5), trivial.append(triv)
-    labels, preds, trivial = np.concatenate(labels), np.concatenate(preds), np.concatenate(trivial)
-    return {"all": binary_metrics(labels, preds), "non_trivial": binary_metrics(labels[~trivial], preds[~trivial])}
+            labels.append(y.astype(bool)), preds.append(p >= 0.5), trivial.append(triv)
+    return np.concatenate(labels), np.concatenate(preds), np.concatenate(trivial)
 
 
-# --------------------------------------------------------------------------------------------
-# Training
-# --------------------------------------------------------------------------------------------
+def pair_metrics(labels: np.ndarray, predicted: np.ndarray, trivial: np.ndarray) -> dict:
+    return {"all": binary_metrics(labels, predicted), "non_trivial": binary_metrics(labels[~trivial], predicted[~trivial])}
+
+
+def evaluate(net: RelationNet, examples: list[Example], device, batch_size: int = 64) -> dict:
+    """Validation metrics at the 0.5 threshold, over all pairs and the non-trivial ones."""
+    return pair_metrics(*pair_predictions(net, examples, device, batch_size))
 
 
 def class_weights(examples: list[Example]) -> torch.Tensor:

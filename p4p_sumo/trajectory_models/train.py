@@ -51,7 +51,7 @@ from p4p_sumo.trajectory_models.weights import MODEL_KINDS, build_net, save_weig
 
 CHECKPOINT_FORMAT = "p4p-sumo-trajectory-checkpoint-v1"
 
-__all__ = ["TrainConfig", "TrainingError", "build_dataset", "train", "evaluate", "resolve_device"]
+__all__ = ["TrainConfig", "TrainingError", "build_dataset", "train", "evaluate", "agent_errors", "resolve_device"]
 
 
 @dataclass(frozen=True)
@@ -214,24 +214,53 @@ def predict_local(net, examples: list[Example], device, batch_size: int = 128) -
     return np.concatenate(out) if out else np.zeros((0, 6, HORIZON_STEPS, 2))
 
 
+@dataclass
+class AgentErrors:
+    """Per scored agent: minADE / minFDE (m) of the model and of Constant Velocity, and its type.
+    Kept per agent so figures of many chunks of data pool exactly (``extend``, ``summary``)."""
+
+    model_ade: np.ndarray
+    model_fde: np.ndarray
+    cv_ade: np.ndarray
+    cv_fde: np.ndarray
+    object_type: np.ndarray
+
+    @classmethod
+    def empty(cls) -> "AgentErrors":
+        return cls(*(np.zeros(0) for _ in range(4)), np.zeros(0, dtype=np.int64))
+
+    def extend(self, other: "AgentErrors") -> "AgentErrors":
+        return AgentErrors(*(np.concatenate([getattr(self, f.name), getattr(other, f.name)])
+                             for f in dataclasses.fields(self)))
+
+    def summary(self) -> dict:
+        """minADE / minFDE / miss rate of the model and of CV, overall and per agent type."""
+        by_type = {}
+        for t in (ObjectType.VEHICLE, ObjectType.PEDESTRIAN, ObjectType.CYCLIST):
+            m = self.object_type == t
+            if m.any():
+                by_type[t.name.lower()] = {"model": summarise(self.model_ade[m], self.model_fde[m]),
+                                           "cv": summarise(self.cv_ade[m], self.cv_fde[m])}
+        return {"model": summarise(self.model_ade, self.model_fde), "cv": summarise(self.cv_ade, self.cv_fde),
+                "by_type": by_type}
+
+
+def agent_errors(net, examples: list[Example], device) -> AgentErrors:
+    """The errors of the model (full inference path) and of Constant Velocity on the scored agents."""
+    scored = [e for e in examples if e.cv_xy is not None]
+    if not scored:
+        return AgentErrors.empty()
+    future = np.stack([e.future_xy for e in scored]).astype(np.float64)
+    valid = np.stack([e.future_valid for e in scored])
+    model_ade, model_fde = per_agent_errors(predict_local(net, scored, device), future, valid)
+    cv_ade, cv_fde = per_agent_errors(np.stack([e.cv_xy for e in scored]), future, valid)
+    return AgentErrors(model_ade, model_fde, cv_ade, cv_fde, np.array([e.object_type for e in scored], dtype=np.int64))
+
+
 def evaluate(net, examples: list[Example], device) -> dict:
     """minADE / minFDE / miss rate of the model and of Constant Velocity on the scored agents,
     overall and per agent type."""
-    scored = [e for e in examples if e.cv_xy is not None]
-    if not scored:
-        empty = summarise(np.zeros(0), np.zeros(0))
-        return {"model": empty, "cv": empty, "by_type": {}}
-    future = np.stack([e.future_xy for e in scored]).astype(np.float64)
-    valid = np.stack([e.future_valid for e in scored])
-    types = np.array([e.object_type for e in scored])
-    model_ade, model_fde = per_agent_errors(predict_local(net, scored, device), future, valid)
-    cv_ade, cv_fde = per_agent_errors(np.stack([e.cv_xy for e in scored]), future, valid)
-    by_type = {}
-    for t in (ObjectType.VEHICLE, ObjectType.PEDESTRIAN, ObjectType.CYCLIST):
-        m = types == t
-        if m.any():
-            by_type[t.name.lower()] = {"model": summarise(model_ade[m], model_fde[m]), "cv": summarise(cv_ade[m], cv_fde[m])}
-    return {"model": summarise(model_ade, model_fde), "cv": summarise(cv_ade, cv_fde), "by_type": by_type}
+    return agent_errors(net, examples, device).summary()
 
 
 # --------------------------------------------------------------------------------------------
