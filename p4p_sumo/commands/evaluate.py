@@ -101,11 +101,10 @@ def _trajectory_model(args: argparse.Namespace, entries) -> int:
     device = resolve_device(args.device)
     net = net.to(device)
     config = TrainConfig(kind=args.model, model=net.config)
-    errors = AgentErrors.empty()
+    parts = []
     for chunk in _chunks(_scenarios(entries, args.json), SCENARIOS_PER_CHUNK):
-        examples = [e for scenario in chunk for e in scenario_examples(scenario, config)]
-        errors = errors.extend(agent_errors(net, examples, device))
-    figures = errors.summary()
+        parts.append(agent_errors(net, [e for scenario in chunk for e in scenario_examples(scenario, config)], device))
+    figures = AgentErrors.concatenate(parts).summary()
     scored = figures["model"]["agents"]
     if scored == 0:
         raise InputError(f"--data: none of the {len(entries)} scenario(s) has an agent (other than the SDC) "

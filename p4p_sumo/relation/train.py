@@ -228,6 +228,11 @@ def evaluate(net: RelationNet, examples: list[Example], device, batch_size: int 
     return pair_metrics(*pair_predictions(net, examples, device, batch_size))
 
 
+# --------------------------------------------------------------------------------------------
+# Training
+# --------------------------------------------------------------------------------------------
+
+
 def class_weights(examples: list[Example]) -> torch.Tensor:
     """Inverse-frequency weights (pass, yield), normalised to mean 1; a missing class gets 1."""
     labels = np.concatenate([e.labels for e in examples])

@@ -217,7 +217,7 @@ def predict_local(net, examples: list[Example], device, batch_size: int = 128) -
 @dataclass
 class AgentErrors:
     """Per scored agent: minADE / minFDE (m) of the model and of Constant Velocity, and its type.
-    Kept per agent so figures of many chunks of data pool exactly (``extend``, ``summary``)."""
+    Kept per agent so figures of many chunks of data pool exactly (``concatenate``, ``summary``)."""
 
     model_ade: np.ndarray
     model_fde: np.ndarray
@@ -229,9 +229,10 @@ class AgentErrors:
     def empty(cls) -> "AgentErrors":
         return cls(*(np.zeros(0) for _ in range(4)), np.zeros(0, dtype=np.int64))
 
-    def extend(self, other: "AgentErrors") -> "AgentErrors":
-        return AgentErrors(*(np.concatenate([getattr(self, f.name), getattr(other, f.name)])
-                             for f in dataclasses.fields(self)))
+    @classmethod
+    def concatenate(cls, parts: list["AgentErrors"]) -> "AgentErrors":
+        parts = [cls.empty()] + list(parts)
+        return cls(*(np.concatenate([getattr(p, f.name) for p in parts]) for f in dataclasses.fields(cls)))
 
     def summary(self) -> dict:
         """minADE / minFDE / miss rate of the model and of CV, overall and per agent type."""
