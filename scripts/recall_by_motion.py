@@ -68,10 +68,8 @@ def main() -> None:
     args = parser.parse_args()
 
     from converters.dataset import index_entries
-    from p4p_sumo.malloc_tuning import keep_freed_memory
     from p4p_sumo.runner import run_scenario_by_id
 
-    keep_freed_memory()
     ids = [e.scenario_id for e in index_entries(args.data)][: args.limit]
     table: dict[str, collections.Counter] = {}
     for predictor in args.predictors.split(","):
