@@ -19,8 +19,8 @@ import numpy as np
 REPO = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(REPO))
 
-from converters.dataset import index_entries  # noqa: E402
-from p4p_sumo.runner import prepare_scenario, run_prepared  # noqa: E402
+from p4p_sumo.converters.dataset import index_entries  # noqa: E402
+from p4p_sumo.simulation.runner import prepare_scenario, run_prepared  # noqa: E402
 
 POLICIES = ("log", "sumo", "reactive")
 

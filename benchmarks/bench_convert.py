@@ -18,8 +18,8 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(REPO))
 
-from converters.convert import convert_scenario  # noqa: E402
-from converters.womd_reader import iter_scenarios  # noqa: E402
+from p4p_sumo.converters.convert import convert_scenario  # noqa: E402
+from p4p_sumo.converters.womd_reader import iter_scenarios  # noqa: E402
 
 DEFAULT_DATA = REPO.parent / "shared" / "data" / "womd" / "motion_data_one_scenario.tfrecord"
 

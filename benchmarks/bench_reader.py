@@ -20,9 +20,9 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(REPO))
 
-from converters.tfrecord import write_records  # noqa: E402
-from converters.womd_reader import decode_scenario  # noqa: E402
-from converters.tfrecord import iter_records  # noqa: E402
+from p4p_sumo.converters.tfrecord import write_records  # noqa: E402
+from p4p_sumo.converters.womd_reader import decode_scenario  # noqa: E402
+from p4p_sumo.converters.tfrecord import iter_records  # noqa: E402
 
 
 def main() -> None:
@@ -54,7 +54,7 @@ def main() -> None:
             write_records(data_dir / f"part.tfrecord-{i:05d}-of-{args.files:05d}", records)
         env = dict(os.environ, P4P_SUMO_CACHE=str(tmp / "cache"))
         os.environ["P4P_SUMO_CACHE"] = str(tmp / "cache")
-        from converters.dataset import find_entry
+        from p4p_sumo.converters.dataset import find_entry
 
         t0 = time.perf_counter()
         find_entry([str(data_dir)], "f0000s0")
@@ -63,7 +63,7 @@ def main() -> None:
         t0 = time.perf_counter()
         entry = find_entry([str(data_dir)], target)
         lookup_s = time.perf_counter() - t0
-        code = ("import time; t=time.perf_counter(); from converters.dataset import find_entry; "
+        code = ("import time; t=time.perf_counter(); from p4p_sumo.converters.dataset import find_entry; "
                 f"e=find_entry([{str(data_dir)!r}], {target!r}); print(time.perf_counter()-t)")
         t0 = time.perf_counter()
         out = subprocess.run([sys.executable, "-c", code], env=env, cwd=REPO, capture_output=True, text=True, check=True)

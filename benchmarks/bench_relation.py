@@ -28,7 +28,7 @@ def main() -> None:
     parser.add_argument("--weights", default=None, help="default: the weights shipped in the package")
     args = parser.parse_args()
 
-    from converters.dataset import iter_all_scenarios
+    from p4p_sumo.converters.dataset import iter_all_scenarios
     from p4p_sumo.relation.features import build_scene
     from p4p_sumo.relation.model import RelationPredictor
 

@@ -21,9 +21,9 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(REPO))
 
-from converters.synth.generate import write_scenarios  # noqa: E402
-from converters.synth.interaction import PET_MAX_S  # noqa: E402
-from converters.synth.maps import MAP_KINDS  # noqa: E402
+from p4p_sumo.synth.generate import write_scenarios  # noqa: E402
+from p4p_sumo.synth.interaction import PET_MAX_S  # noqa: E402
+from p4p_sumo.synth.maps import MAP_KINDS  # noqa: E402
 
 
 def main() -> None:

@@ -53,7 +53,7 @@ def main() -> None:
     parser.add_argument("--sweep", action="store_true", help="time every scanned scenario and fit ms per agent")
     args = parser.parse_args()
 
-    from converters.dataset import iter_all_scenarios
+    from p4p_sumo.converters.dataset import iter_all_scenarios
     from p4p_sumo.predictors import load_predictor
     from p4p_sumo.relation.features import LaneMap
 

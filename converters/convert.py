@@ -26,13 +26,13 @@ from pathlib import Path
 
 import numpy as np
 
-from converters import fidelity
-from converters.dataset import NETWORKS_DIR
-from converters.errors import InputError
-from converters.lane_graph import build_lane_graph
-from converters.routes import build_elements, match_tracks, write_routes
-from converters.scenario import ObjectType, Scenario
-from converters.sumo_network import (
+from p4p_sumo.converters import fidelity
+from p4p_sumo.converters.dataset import NETWORKS_DIR
+from p4p_sumo.errors import InputError
+from p4p_sumo.converters.lane_graph import build_lane_graph
+from p4p_sumo.converters.routes import build_elements, match_tracks, write_routes
+from p4p_sumo.scenario import ObjectType, Scenario
+from p4p_sumo.converters.sumo_network import (
     NetworkFiles,
     run_netconvert,
     write_crosswalk_polygons,

@@ -7,7 +7,7 @@ everywhere:
 2. else the ``P4P_SUMO_DATA`` environment variable (paths separated by ``os.pathsep``);
 3. else the scenarios bundled in ``networks/scenarios/`` (a fresh install runs with no download).
 
-Lookups by scenario id go through the on-disk index (``converters.scenario_index``), so finding
+Lookups by scenario id go through the on-disk index (``p4p_sumo.converters.scenario_index``), so finding
 one scenario among thousands of files decodes only that record.
 """
 
@@ -19,10 +19,10 @@ import os
 from collections.abc import Iterable, Sequence
 from pathlib import Path
 
-from converters.errors import InputError
-from converters.scenario import Scenario
-from converters.scenario_index import IndexEntry, ScenarioIndex
-from converters.womd_reader import read_scenario_at
+from p4p_sumo.errors import InputError
+from p4p_sumo.scenario import Scenario
+from p4p_sumo.converters.scenario_index import IndexEntry, ScenarioIndex
+from p4p_sumo.converters.womd_reader import read_scenario_at
 
 DATA_ENV_VAR = "P4P_SUMO_DATA"
 REPO_ROOT = Path(__file__).resolve().parent.parent

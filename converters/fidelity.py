@@ -20,7 +20,7 @@ import shapely
 import sumolib
 from lxml import etree
 
-from converters.lane_graph import LaneGraph, make_lines, path_polyline
+from p4p_sumo.converters.lane_graph import LaneGraph, make_lines, path_polyline
 
 #: Hausdorff densification: compare points at most this share of a segment apart.
 HAUSDORFF_DENSIFY = 0.25

@@ -31,7 +31,7 @@ import numpy as np
 import shapely
 from shapely import STRtree
 
-from converters.scenario import LaneType, Scenario
+from p4p_sumo.scenario import LaneType, Scenario
 
 #: Points closer than this to their predecessor are duplicates (WOMD samples about every 0.5 m).
 DUPLICATE_POINT_TOLERANCE_M = 1e-3

@@ -27,8 +27,8 @@ import numpy as np
 import shapely
 from shapely import STRtree
 
-from converters.lane_graph import LaneGraph, make_lines, path_polyline
-from converters.scenario import ObjectType, Scenario, StateColumn
+from p4p_sumo.converters.lane_graph import LaneGraph, make_lines, path_polyline
+from p4p_sumo.scenario import ObjectType, Scenario, StateColumn
 
 STEP_S = 0.1
 #: Track samples are taken every this many metres of movement (and at the first and last step).

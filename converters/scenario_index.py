@@ -16,8 +16,8 @@ from collections.abc import Callable, Sequence
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
-from converters.tfrecord import RecordError, iter_records
-from converters.womd_reader import parse_scenario_proto
+from p4p_sumo.converters.tfrecord import RecordError, iter_records
+from p4p_sumo.converters.womd_reader import parse_scenario_proto
 
 CACHE_ENV_VAR = "P4P_SUMO_CACHE"
 _SCHEMA_VERSION = 1

@@ -26,9 +26,9 @@ import numpy as np
 import shapely
 import sumolib
 
-from converters.errors import InputError
-from converters.lane_graph import LaneGraph, make_lines, path_conflicts, path_polyline
-from converters.scenario import Scenario, SignalState
+from p4p_sumo.errors import InputError
+from p4p_sumo.converters.lane_graph import LaneGraph, make_lines, path_conflicts, path_polyline
+from p4p_sumo.scenario import Scenario, SignalState
 
 #: Douglas-Peucker tolerance for shapes: under 1 cm deviation, a quarter of the points.
 SIMPLIFY_TOLERANCE_M = 0.02

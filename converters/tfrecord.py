@@ -19,7 +19,7 @@ from dataclasses import dataclass
 
 import crc32c
 
-from converters.errors import InputError
+from p4p_sumo.errors import InputError
 
 _HEADER = struct.Struct("<QI")
 _FOOTER = struct.Struct("<I")

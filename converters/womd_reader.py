@@ -1,4 +1,4 @@
-"""Decode WOMD ``Scenario`` records into the typed ``converters.scenario.Scenario``.
+"""Decode WOMD ``Scenario`` records into the typed ``p4p_sumo.scenario.Scenario``.
 
 No TensorFlow and no waymo-open-dataset: the project's own ``proto/womd_scenario.proto``
 (generated module committed beside it) parses the bytes, and this module turns the message into
@@ -14,8 +14,8 @@ from collections.abc import Iterator
 import numpy as np
 from google.protobuf.message import DecodeError
 
-from converters.proto import womd_scenario_pb2 as pb
-from converters.scenario import (
+from p4p_sumo.converters.proto import womd_scenario_pb2 as pb
+from p4p_sumo.scenario import (
     MPH_TO_MPS,
     STATE_DIM,
     BoundarySegment,
@@ -32,7 +32,7 @@ from converters.scenario import (
     TrafficSignals,
     normalize_angle,
 )
-from converters.tfrecord import RecordError, iter_records, read_record_at
+from p4p_sumo.converters.tfrecord import RecordError, iter_records, read_record_at
 
 # Keys every WOMD tf.Example record carries (tf_example/... files of the release).
 _TF_EXAMPLE_KEYS = (b"state/past/x", b"roadgraph_samples/xyz", b"scenario/id", b"state/id")

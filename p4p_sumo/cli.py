@@ -2,7 +2,7 @@
 
 Each subcommand lives in its own module with a ``register(subparsers)`` function that adds its
 parser and sets ``func`` (``args -> exit code``). Errors that are the user's input
-(``converters.errors.InputError``) print as one line with a non-zero exit code; anything else is a
+(``p4p_sumo.errors.InputError``) print as one line with a non-zero exit code; anything else is a
 bug and keeps its traceback.
 """
 
@@ -12,15 +12,15 @@ import argparse
 import sys
 from collections.abc import Sequence
 
-from converters.errors import InputError
+from p4p_sumo.errors import InputError
 from p4p_sumo import __version__
-from p4p_sumo.malloc_tuning import keep_freed_memory
+from p4p_sumo.process.malloc_tuning import keep_freed_memory
 
 # Modules that provide subcommands, in --help order. Each has register(subparsers).
 _COMMAND_MODULES = (
     "p4p_sumo.commands.scenarios",
-    "converters.convert_command",
-    "converters.synth_command",
+    "p4p_sumo.commands.convert",
+    "p4p_sumo.commands.synth",
     "p4p_sumo.commands.run",
     "p4p_sumo.commands.bench",
     "p4p_sumo.commands.train",

@@ -11,8 +11,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from converters.errors import InputError
-from converters.scenario import ObjectType, Scenario, StateColumn
+from p4p_sumo.errors import InputError
+from p4p_sumo.scenario import ObjectType, Scenario, StateColumn
 
 
 

@@ -4,7 +4,7 @@ Everything here is plain numpy and broadcasts over leading dimensions, because t
 asks the same question for 100+ agents x 6 samples x 80 steps at every 0.1 s step.
 
 Box layout (``BoxColumn``): ``(..., 5)`` float = ``[x_m, y_m, heading_rad, length_m, width_m]``,
-``x, y`` the box *centre* (as in WOMD and ``converters.scenario``), heading counter-clockwise from
+``x, y`` the box *centre* (as in WOMD and ``p4p_sumo.scenario``), heading counter-clockwise from
 +x, length along the heading. ``boxes_from_states`` converts the ``StateColumn`` layout.
 
 Overlap rule (the spec: exact separating-axis test, no shrinking):
@@ -32,7 +32,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from converters.scenario import StateColumn
+from p4p_sumo.scenario import StateColumn
 
 #: Penetration (m) a pair must exceed on every axis to count as overlapping; see module doc.
 TOUCH_TOLERANCE_M = 1e-6

@@ -1,7 +1,7 @@
 """Layouts of the arrays the closed loop passes around, named once (trajdata-style).
 
 - Observed states (history read back from SUMO, logged tracks) use the scenario layout
-  ``converters.scenario.StateColumn`` (x, y, z, length, width, height, heading, vx, vy).
+  ``p4p_sumo.scenario.StateColumn`` (x, y, z, length, width, height, heading, vx, vy).
 - Predicted samples and plans use ``TrajColumn`` (x, y, heading, speed): the box size is a
   property of the agent, not of a time step.
 - Boxes for overlap checks are ``p4p_sumo.geometry.BoxColumn`` (x, y, heading, length, width);

@@ -43,7 +43,7 @@ PY
 "$PY" -m p4p_sumo.cli convert --data networks/scenarios --all --force --json > /tmp/p4p-bundled-convert.json
 "$PY" - <<'PY'
 import json, sys
-from converters.synth.network import meets_targets
+from p4p_sumo.synth.network import meets_targets
 d = json.load(open("/tmp/p4p-bundled-convert.json"))
 bad = [(r["scenario_id"], meets_targets(r)) for r in d["results"] if meets_targets(r)] + \
       [(f["scenario_id"], [f["message"]]) for f in d["failures"]]

@@ -2,7 +2,7 @@
 
 Why: on the bundled set the physics-based predictors (cv, p4p-norelation, p4p) find fewer of
 the realised conflicts than TNT / DenseTNT, the opposite of the paper. Splitting the conflict
-events (``p4p_sumo.metrics.conflict_events``: agent a at step t conflicts when its realised
+events (``p4p_sumo.evaluation.metrics.conflict_events``: agent a at step t conflicts when its realised
 future overlaps the ego's nominal plan) by the agent's speed at t shows where: an agent standing
 still at t (slower than 0.3 m/s over the last 0.1 s) is predicted to stay by the physics rules
 (spec: "Parked agents: static"; constant speed otherwise), so when it then drives off into the
@@ -39,7 +39,7 @@ def events_by_motion(log) -> collections.Counter:
     """``{(speed class, hit top-6): count}`` over the predicted conflict events of one run
     (events of agents that were not predicted at that step are left out: they have no samples)."""
     from p4p_sumo.geometry import BoxColumn
-    from p4p_sumo.metrics import conflict_events
+    from p4p_sumo.evaluation.metrics import conflict_events
     from p4p_sumo.trajectory import STEP_S
 
     events = conflict_events(log)
@@ -67,8 +67,8 @@ def main() -> None:
     parser.add_argument("--json", action="store_true")
     args = parser.parse_args()
 
-    from converters.dataset import index_entries
-    from p4p_sumo.runner import run_scenario_by_id
+    from p4p_sumo.converters.dataset import index_entries
+    from p4p_sumo.simulation.runner import run_scenario_by_id
 
     ids = [e.scenario_id for e in index_entries(args.data)][: args.limit]
     table: dict[str, collections.Counter] = {}

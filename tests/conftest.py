@@ -28,6 +28,6 @@ def womd_sample_path() -> Path:
 
 @pytest.fixture(scope="session")
 def womd_sample(womd_sample_path):
-    from converters.womd_reader import iter_scenarios
+    from p4p_sumo.converters.womd_reader import iter_scenarios
 
     return next(iter_scenarios(womd_sample_path))

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from converters.scenario import (
+from p4p_sumo.scenario import (
     BoundarySegment,
     Lane,
     LaneType,

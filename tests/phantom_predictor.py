@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from converters.scenario import StateColumn
+from p4p_sumo.scenario import StateColumn
 from p4p_sumo.predictors.base import Prediction, Predictor
 from p4p_sumo.trajectory import HORIZON_STEPS, NUM_SAMPLES, TRAJ_DIM, TrajColumn
 

@@ -8,11 +8,11 @@ import numpy as np
 import pytest
 import sumolib
 
-from converters.scenario import ObjectType
-from converters.womd_reader import decode_scenario
+from p4p_sumo.scenario import ObjectType
+from p4p_sumo.converters.womd_reader import decode_scenario
 from p4p_sumo.cli import main
 from p4p_sumo.ego import NoUsableEgoError, choose_ego
-from p4p_sumo.sumo_world import SumoStartError, SumoWorld
+from p4p_sumo.sumo.world import SumoStartError, SumoWorld
 from tests.womd_builders import make_scenario_proto
 
 SAMPLE_ID = "637f20cafde22ff8"

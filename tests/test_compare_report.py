@@ -8,8 +8,8 @@ import json
 import numpy as np
 import pytest
 
-from converters.errors import InputError
-from p4p_sumo import metrics as metric_lib
+from p4p_sumo.errors import InputError
+from p4p_sumo.evaluation import metrics as metric_lib
 from p4p_sumo.batch.jobs import BatchSettings, Job, RunKey, fcd_file_name, make_jobs
 from p4p_sumo.batch.local_pool import death_reason
 from p4p_sumo.batch.results import ResultStore, runs_to_do

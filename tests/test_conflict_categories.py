@@ -8,10 +8,10 @@ import json
 import numpy as np
 import pytest
 
-from converters.scenario import ObjectType, SignalState, TrafficSignals
-from p4p_sumo import conflict_categories as cc
+from p4p_sumo.scenario import ObjectType, SignalState, TrafficSignals
+from p4p_sumo.evaluation import conflict_categories as cc
 from p4p_sumo.cli import main
-from p4p_sumo.conflict_categories import ConflictCategory, categorize_scenario
+from p4p_sumo.evaluation.conflict_categories import ConflictCategory, categorize_scenario
 from tests.convert_maps import NUM_STEPS, four_way_lanes, make_scenario, track_along
 
 # four_way_lanes: arm 0 E, 1 N, 2 W, 3 S; turning lane 100 + 10*i + j from arm i to arm j.
@@ -103,7 +103,7 @@ def test_category_keys_round_trip_and_order_by_hardness():
 
 
 def test_bundled_table_one_and_cache(monkeypatch):
-    from converters.dataset import index_entries
+    from p4p_sumo.converters.dataset import index_entries
 
     entries = index_entries(None)
     table = cc.category_table(cc.categorize_entries(entries))
@@ -117,7 +117,7 @@ def test_bundled_table_one_and_cache(monkeypatch):
 
 
 def test_conflicts_command_json_and_list(tmp_path, capsys, womd_sample_path):
-    from converters.dataset import BUNDLED_SCENARIOS_DIR
+    from p4p_sumo.converters.dataset import BUNDLED_SCENARIOS_DIR
 
     listing = tmp_path / "categories.json"
     rc = main(["conflicts", "--data", str(BUNDLED_SCENARIOS_DIR), str(womd_sample_path), "--json",

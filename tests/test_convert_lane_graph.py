@@ -3,7 +3,7 @@
 import numpy as np
 
 from tests import convert_maps as cm
-from converters.lane_graph import UnionFind, build_lane_graph, path_conflicts
+from p4p_sumo.converters.lane_graph import UnionFind, build_lane_graph, path_conflicts
 
 
 def test_four_way_is_one_junction_with_every_movement():

@@ -7,8 +7,8 @@ import pytest
 import sumolib
 
 from tests import convert_maps as cm
-from converters.convert import convert_scenario, ensure_converted, load_tls_mapping, network_files
-from converters.errors import InputError
+from p4p_sumo.converters.convert import convert_scenario, ensure_converted, load_tls_mapping, network_files
+from p4p_sumo.errors import InputError
 
 MAPS = {
     "four_way": cm.four_way,
@@ -127,7 +127,7 @@ def test_output_is_deterministic_and_reconversion_skipped(tmp_path):
 
 
 def test_netconvert_failure_is_an_input_error(tmp_path, monkeypatch):
-    from converters import sumo_network
+    from p4p_sumo.converters import sumo_network
 
     monkeypatch.setattr(sumo_network, "NETCONVERT_OPTIONS", ("--no-such-option", "1"))
     with pytest.raises(InputError, match="scenario fourway: netconvert failed"):
@@ -144,8 +144,8 @@ def test_map_without_lanes_is_an_input_error(tmp_path):
 
 @pytest.mark.parametrize("index", range(5))  # one of each synthetic map kind
 def test_generated_scenarios_meet_targets(index, tmp_path):
-    generate = pytest.importorskip("converters.synth.generate")
-    from converters.womd_reader import decode_scenario
+    generate = pytest.importorskip("p4p_sumo.synth.generate")
+    from p4p_sumo.converters.womd_reader import decode_scenario
 
     scenario = decode_scenario(generate.generate_one(7, index).record)
     report = convert_scenario(scenario, tmp_path)

@@ -9,7 +9,7 @@ import subprocess
 import pytest
 import sumolib
 
-from converters.convert import convert_scenario, load_tls_mapping, network_files
+from p4p_sumo.converters.convert import convert_scenario, load_tls_mapping, network_files
 
 
 @pytest.fixture(scope="module")

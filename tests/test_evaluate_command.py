@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import json
 
-from converters.tfrecord import write_records
+from p4p_sumo.converters.tfrecord import write_records
 from p4p_sumo.cli import main
 from tests.womd_builders import make_scenario_proto
 

@@ -20,7 +20,7 @@ from p4p_sumo.geometry import (
     trajectories_overlap_any_time,
     trajectories_overlap_same_time,
 )
-from converters.scenario import STATE_DIM, StateColumn
+from p4p_sumo.scenario import STATE_DIM, StateColumn
 
 HALF_PI = np.pi / 2
 

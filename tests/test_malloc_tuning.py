@@ -1,4 +1,4 @@
-"""The allocator tuning (p4p_sumo/malloc_tuning.py): with it, a DenseTNT step reuses heap pages
+"""The allocator tuning (p4p_sumo/process/malloc_tuning.py): with it, a DenseTNT step reuses heap pages
 instead of page-faulting on fresh mmaps; P4P_SUMO_MALLOC_TUNING=0 turns it off.
 
 Each case runs in its own process: the tuning is process-wide and applied once."""
@@ -17,8 +17,8 @@ from tests.conftest import REPO_ROOT
 # Minor page faults per predictor step after warm-up (the cost the tuning removes).
 _SCRIPT = """
 import resource, sys
-from converters.dataset import iter_all_scenarios
-from p4p_sumo.malloc_tuning import keep_freed_memory
+from p4p_sumo.converters.dataset import iter_all_scenarios
+from p4p_sumo.process.malloc_tuning import keep_freed_memory
 from p4p_sumo.predictors import load_predictor
 from p4p_sumo.predictors.base import PredictionInput
 from p4p_sumo.relation.features import LaneMap

@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from p4p_sumo.geometry import make_boxes
-from p4p_sumo.metrics import (
+from p4p_sumo.evaluation.metrics import (
     METRICS,
     MetricResult,
     Relation,
@@ -424,7 +424,7 @@ def test_evaluate_runs_every_registered_metric():
 def test_declared_conflicts_count_for_recall():
     """A predictor that found a crossing sample and re-timed it to yield (p4p) revealed the
     conflict: the re-timed sample no longer crosses, but recall counts it."""
-    from p4p_sumo.metrics import RunRecord, ScenarioLog, StepRecord, evaluate
+    from p4p_sumo.evaluation.metrics import RunRecord, ScenarioLog, StepRecord, evaluate
 
     t_total, h = 20, 6
     ego = np.zeros((t_total, 5))

@@ -6,8 +6,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from converters.errors import InputError
-from converters.scenario import STATE_DIM, ObjectType, StateColumn
+from p4p_sumo.errors import InputError
+from p4p_sumo.scenario import STATE_DIM, ObjectType, StateColumn
 from p4p_sumo.geometry import trajectories_overlap_any_time
 from p4p_sumo.predictors import PredictionInput, PredictorContext, load_predictor
 from p4p_sumo.predictors.p4p import SOURCE_AHEAD, SOURCE_BEHIND, SOURCE_MODEL, P4PPredictor
@@ -19,7 +19,7 @@ NORTH_LANE_X = 1001.6  # SC / CN lane centre
 
 @pytest.fixture(scope="module")
 def graph(tmp_path_factory):
-    from p4p_sumo.sumo_lane_graph import SumoLaneGraph
+    from p4p_sumo.sumo.lane_graph import SumoLaneGraph
     from tests.sumo_nets import build_cross_net
 
     return SumoLaneGraph.from_net_file(build_cross_net(tmp_path_factory.mktemp("cross")))
@@ -128,7 +128,7 @@ def test_options_are_checked(tmp_path):
 
 
 def test_closed_loop_runs_with_p4p(womd_sample_path):
-    from p4p_sumo.runner import run_scenario_by_id
+    from p4p_sumo.simulation.runner import run_scenario_by_id
 
     for name in ("p4p", "p4p-norelation"):
         result = run_scenario_by_id([str(womd_sample_path)], None, predictor=name, max_steps=8).result

@@ -5,8 +5,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from converters.scenario import STATE_DIM, StateColumn
-from p4p_sumo.sumo_lane_graph import SumoLaneGraph
+from p4p_sumo.scenario import STATE_DIM, StateColumn
+from p4p_sumo.sumo.lane_graph import SumoLaneGraph
 from p4p_sumo.planner.config import PRESETS, PlannerConfig
 from p4p_sumo.planner.p4p_planner import NoRouteError, P4PPlanner
 from p4p_sumo.planner.path import Path, cubic_bezier

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from converters.scenario import STATE_DIM, ObjectType, StateColumn
+from p4p_sumo.scenario import STATE_DIM, ObjectType, StateColumn
 from p4p_sumo.predictors import PREDICTORS, PredictionInput, PredictorContext, load_predictor
 from p4p_sumo.predictors.constant_velocity import SPEED_MULTIPLIERS
 from p4p_sumo.trajectory import HISTORY_STEPS, HORIZON_STEPS, TrajColumn
@@ -60,7 +60,7 @@ def test_user_predictor_by_module_path():
 
 def test_log_oracle_returns_the_logged_future():
     from tests.womd_builders import make_scenario_proto
-    from converters.womd_reader import decode_scenario
+    from p4p_sumo.converters.womd_reader import decode_scenario
 
     scenario = decode_scenario(make_scenario_proto(invalid_steps=(25,)).SerializeToString())
     tracks = scenario.tracks
@@ -81,7 +81,7 @@ def test_log_oracle_returns_the_logged_future():
 
 
 def test_physics_predictor_follows_every_lane_route(tmp_path):
-    from p4p_sumo.sumo_lane_graph import SumoLaneGraph
+    from p4p_sumo.sumo.lane_graph import SumoLaneGraph
     from tests.sumo_nets import build_cross_net
 
     graph = SumoLaneGraph.from_net_file(build_cross_net(tmp_path))
@@ -129,6 +129,6 @@ def test_model_modules_import_first_and_cv_needs_no_torch():
 
     first = subprocess.run([sys.executable, "-c", "import p4p_sumo.trajectory_models.predictor"], capture_output=True, text=True)
     assert first.returncode == 0, first.stderr
-    code = "import sys, p4p_sumo.closed_loop; from p4p_sumo.predictors import load_predictor; load_predictor('cv'); print('torch' in sys.modules)"
+    code = "import sys, p4p_sumo.simulation.closed_loop; from p4p_sumo.predictors import load_predictor; load_predictor('cv'); print('torch' in sys.modules)"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.strip()
     assert out == "False"

@@ -6,8 +6,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from converters.scenario import StateColumn
-from p4p_sumo.runner import prepare_scenario, run_prepared
+from p4p_sumo.scenario import StateColumn
+from p4p_sumo.simulation.runner import prepare_scenario, run_prepared
 
 # A bundled (generated) scenario whose ego has a follower: with log replay the follower runs
 # into the braking ego.

@@ -19,7 +19,7 @@ def test_readme_predictor_example_runs(monkeypatch):
     module = types.ModuleType("my_predictors")
     exec(compile(block, "README.md", "exec"), module.__dict__)
     monkeypatch.setitem(sys.modules, "my_predictors", module)
-    from p4p_sumo.runner import run_scenario_by_id
+    from p4p_sumo.simulation.runner import run_scenario_by_id
 
     output = run_scenario_by_id(None, None, predictor="my_predictors:StandStill", max_steps=5)
     assert output.result["predictor"] == "my_predictors:StandStill" and output.result["steps"] == 5

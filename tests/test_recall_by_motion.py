@@ -16,8 +16,8 @@ def _script():
 
 
 def test_split_adds_up_to_the_recall_metric():
-    from p4p_sumo.metrics import conflict_events, recall_top6
-    from p4p_sumo.runner import run_scenario_by_id
+    from p4p_sumo.evaluation.metrics import conflict_events, recall_top6
+    from p4p_sumo.simulation.runner import run_scenario_by_id
 
     script = _script()
     out = run_scenario_by_id(None, "f3cda31ca3a51e32", predictor="p4p-norelation", agents="log", max_steps=30)

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 import torch
 
-from converters.scenario import (
+from p4p_sumo.scenario import (
     STATE_DIM, Lane, LaneType, RoadMap, Scenario, StateColumn, Tracks, TrafficSignals,
 )
 from p4p_sumo.relation.features import (
@@ -104,8 +104,8 @@ def test_scene_is_in_the_ego_frame():
 
 def test_lane_maps_from_womd_and_sumo_agree(womd_sample):
     """Train-time (WOMD lanes) and run-time (SUMO lane graph) chunks lie on the same lines."""
-    from p4p_sumo.network_inputs import ScenarioNetwork
-    from p4p_sumo.sumo_lane_graph import SumoLaneGraph
+    from p4p_sumo.sumo.network_inputs import ScenarioNetwork
+    from p4p_sumo.sumo.lane_graph import SumoLaneGraph
 
     config = FeatureConfig()
     graph = SumoLaneGraph.from_net_file(ScenarioNetwork.for_scenario(womd_sample).net_file)
@@ -213,8 +213,8 @@ def test_shipped_weights_are_small_and_documented():
 
 
 def _write_crossings(path, count, seed):
-    from converters.synth.records import scenario_bytes
-    from converters.tfrecord import write_records
+    from p4p_sumo.synth.records import scenario_bytes
+    from p4p_sumo.converters.tfrecord import write_records
 
     rng = np.random.default_rng(seed)
     records = [

@@ -15,8 +15,8 @@ from p4p_sumo.relation.train import TrainConfig, build_dataset, evaluate, train
 
 @pytest.fixture(scope="module")
 def generated_scenarios(tmp_path_factory):
-    from converters.dataset import iter_all_scenarios
-    from converters.synth.generate import write_scenarios
+    from p4p_sumo.converters.dataset import iter_all_scenarios
+    from p4p_sumo.synth.generate import write_scenarios
 
     out = tmp_path_factory.mktemp("synth")
     write_scenarios(out, 36, seed=3, workers=2)

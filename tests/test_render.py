@@ -16,7 +16,7 @@ from matplotlib.colors import to_rgb
 from matplotlib.path import Path as MplPath
 from PIL import Image
 
-from converters.scenario import StateColumn
+from p4p_sumo.scenario import StateColumn
 from p4p_sumo.cli import main
 from p4p_sumo.render import style
 from p4p_sumo.render.frames import FrameRenderer
@@ -32,7 +32,7 @@ STEPS = 8
 @pytest.fixture(scope="module")
 def live_outputs():
     """The recording and the RunOutput it came from (so a saved copy can be written)."""
-    from p4p_sumo.runner import prepare_scenario, run_prepared
+    from p4p_sumo.simulation.runner import prepare_scenario, run_prepared
 
     scenario, network = prepare_scenario(None, SCENARIO)
     output = run_prepared(scenario, network, predictor="cv", max_steps=STEPS)
@@ -131,7 +131,7 @@ def test_mp4_has_a_frame_per_step(recording, tmp_path):
 
 
 def test_saved_run_renders_like_the_live_one_and_is_deterministic(live_outputs, tmp_path):
-    from p4p_sumo.runner import write_run_outputs
+    from p4p_sumo.simulation.runner import write_run_outputs
 
     recording, output = live_outputs
     write_run_outputs(output, tmp_path / "run")
@@ -195,7 +195,7 @@ def test_bad_input_is_a_one_line_error(recording, tmp_path, capsys):
 
 
 def test_saved_run_of_other_data_is_refused(live_outputs, tmp_path, capsys):
-    from p4p_sumo.runner import write_run_outputs
+    from p4p_sumo.simulation.runner import write_run_outputs
 
     _, output = live_outputs
     write_run_outputs(output, tmp_path / "run")

@@ -7,10 +7,10 @@ import os
 
 import pytest
 
-from converters import dataset
-from converters.dataset import DataError, find_entry, load_scenario, resolve_data_paths
-from converters.scenario_index import ScenarioIndex
-from converters.tfrecord import RecordError, write_records
+from p4p_sumo.converters import dataset
+from p4p_sumo.converters.dataset import DataError, find_entry, load_scenario, resolve_data_paths
+from p4p_sumo.converters.scenario_index import ScenarioIndex
+from p4p_sumo.converters.tfrecord import RecordError, write_records
 from p4p_sumo.cli import main
 from tests.womd_builders import make_scenario_proto, make_tf_example_bytes
 
@@ -66,7 +66,7 @@ def test_lookup_does_not_decode_once_indexed(tmp_path, monkeypatch):
     def fail(*args, **kwargs):
         raise AssertionError("the index re-read a record it had already indexed")
 
-    monkeypatch.setattr("converters.scenario_index.index_file", fail)
+    monkeypatch.setattr("p4p_sumo.converters.scenario_index.index_file", fail)
     assert index.lookup([path], "x2").scenario_id == "x2"
 
 

@@ -7,11 +7,11 @@ import json
 import numpy as np
 import pytest
 
-from converters.scenario import ObjectType, StateColumn
-from converters.synth.generate import generate_one, write_scenarios
-from converters.synth.interaction import crossing_conflict
-from converters.synth.maps import MAP_KINDS
-from converters.womd_reader import decode_scenario, iter_scenarios
+from p4p_sumo.scenario import ObjectType, StateColumn
+from p4p_sumo.synth.generate import generate_one, write_scenarios
+from p4p_sumo.synth.interaction import crossing_conflict
+from p4p_sumo.synth.maps import MAP_KINDS
+from p4p_sumo.converters.womd_reader import decode_scenario, iter_scenarios
 from p4p_sumo.cli import main
 
 SEED = 11

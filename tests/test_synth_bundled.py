@@ -7,10 +7,10 @@ import json
 
 import pytest
 
-from converters.dataset import BUNDLED_SCENARIOS_DIR, NETWORKS_DIR, resolve_data_paths
-from converters.synth.maps import MAP_KINDS
-from converters.synth.network import meets_targets
-from converters.womd_reader import iter_scenarios
+from p4p_sumo.converters.dataset import BUNDLED_SCENARIOS_DIR, NETWORKS_DIR, resolve_data_paths
+from p4p_sumo.synth.maps import MAP_KINDS
+from p4p_sumo.synth.network import meets_targets
+from p4p_sumo.converters.womd_reader import iter_scenarios
 
 MANIFEST = BUNDLED_SCENARIOS_DIR / "manifest.json"
 
@@ -44,8 +44,8 @@ def test_bundled_networks_meet_fidelity_targets(manifest):
 
 @pytest.mark.slow
 def test_generated_scenarios_convert_within_targets(tmp_path):
-    from converters.convert import convert_scenario
-    from converters.synth.generate import write_scenarios
+    from p4p_sumo.converters.convert import convert_scenario
+    from p4p_sumo.synth.generate import write_scenarios
 
     write_scenarios(tmp_path / "s", 10, seed=5, workers=2)
     for f in sorted((tmp_path / "s").iterdir()):

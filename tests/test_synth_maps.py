@@ -6,9 +6,9 @@ import numpy as np
 import pytest
 import shapely
 
-from converters.scenario import RoadLineType, SignalState
-from converters.synth import signals
-from converters.synth.maps import MAP_KINDS, SIGNAL, STOP, generate_map
+from p4p_sumo.scenario import RoadLineType, SignalState
+from p4p_sumo.synth import signals
+from p4p_sumo.synth.maps import MAP_KINDS, SIGNAL, STOP, generate_map
 
 
 def _maps(kind: str, n: int = 6):

@@ -7,7 +7,7 @@ import struct
 
 import pytest
 
-from converters.tfrecord import (
+from p4p_sumo.converters.tfrecord import (
     RecordError,
     is_gzip_file,
     iter_records,

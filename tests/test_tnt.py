@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 import torch
 
-from converters.scenario import STATE_DIM, Lane, LaneType, RoadMap, Scenario, StateColumn, Tracks, TrafficSignals
+from p4p_sumo.scenario import STATE_DIM, Lane, LaneType, RoadMap, Scenario, StateColumn, Tracks, TrafficSignals
 from p4p_sumo.predictors.base import PredictionInput
 from p4p_sumo.relation.features import LaneMap, VectorColumn
 from p4p_sumo.trajectory import HORIZON_STEPS, NUM_SAMPLES, TrajColumn
@@ -276,8 +276,8 @@ def test_unknown_option_is_one_line(capsys):
 
 
 def write_braking(path, count, seed):
-    from converters.synth.records import scenario_bytes
-    from converters.tfrecord import write_records
+    from p4p_sumo.synth.records import scenario_bytes
+    from p4p_sumo.converters.tfrecord import write_records
 
     rng = np.random.default_rng(seed)
     write_records(path, [

@@ -7,9 +7,9 @@ import math
 import numpy as np
 import pytest
 
-from converters.scenario import MPH_TO_MPS, ObjectType, SignalState, StateColumn
-from converters.tfrecord import RecordError, write_records
-from converters.womd_reader import decode_scenario, iter_scenarios, read_scenario_at
+from p4p_sumo.scenario import MPH_TO_MPS, ObjectType, SignalState, StateColumn
+from p4p_sumo.converters.tfrecord import RecordError, write_records
+from p4p_sumo.converters.womd_reader import decode_scenario, iter_scenarios, read_scenario_at
 from tests.womd_builders import make_scenario_proto, make_tf_example_bytes
 
 

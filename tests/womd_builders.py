@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import math
 
-from converters.proto import womd_scenario_pb2 as pb
+from p4p_sumo.converters.proto import womd_scenario_pb2 as pb
 
 
 def make_scenario_proto(

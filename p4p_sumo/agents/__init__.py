@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from converters.errors import InputError
+from p4p_sumo.errors import InputError
 from p4p_sumo.agents.base import AgentPolicy, AgentPolicyContext, AgentTargets
 from p4p_sumo.agents.log_replay import LogReplayPolicy
 from p4p_sumo.agents.reactive import ReactivePolicy

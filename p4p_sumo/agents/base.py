@@ -14,8 +14,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from converters.scenario import STATE_DIM, Scenario
-from p4p_sumo.sumo_lane_graph import SumoLaneGraph
+from p4p_sumo.scenario import STATE_DIM, Scenario
+from p4p_sumo.sumo.lane_graph import SumoLaneGraph
 
 
 @dataclass(frozen=True)

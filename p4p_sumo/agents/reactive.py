@@ -32,7 +32,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from converters.scenario import ObjectType, StateColumn
+from p4p_sumo.scenario import ObjectType, StateColumn
 from p4p_sumo.agents.base import AgentPolicy, AgentPolicyContext, AgentTargets
 from p4p_sumo.geometry import trajectories_overlap_any_time, trajectories_overlap_same_time
 from p4p_sumo.planner.config import PlannerConfig
@@ -99,7 +99,7 @@ class ReactivePolicy(AgentPolicy):
 
     def initialize(self, context: AgentPolicyContext) -> None:
         super().initialize(context)
-        from p4p_sumo.closed_loop import agent_sizes  # the sizes SUMO knows
+        from p4p_sumo.simulation.closed_loop import agent_sizes  # the sizes SUMO knows
 
         self.lengths, self.widths = agent_sizes(context.scenario)
         self.rng = np.random.default_rng([context.seed, 7])

@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from converters.scenario import ObjectType
+from p4p_sumo.scenario import ObjectType
 from p4p_sumo.agents.base import AgentPolicy, AgentPolicyContext, AgentTargets
 
 PARKED_MAX_SPEED_MPS = 0.5

@@ -20,7 +20,7 @@ from __future__ import annotations
 import os
 from collections.abc import Iterator, Sequence
 
-from converters.errors import InputError
+from p4p_sumo.errors import InputError
 from p4p_sumo.batch.isolated import run_isolated
 from p4p_sumo.batch.jobs import BatchSettings, Job
 from p4p_sumo.batch.worker import failed_row

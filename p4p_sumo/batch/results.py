@@ -23,7 +23,7 @@ from collections.abc import Iterable, Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
-from converters.errors import InputError
+from p4p_sumo.errors import InputError
 from p4p_sumo.batch.jobs import Job, RunKey
 from p4p_sumo.batch.worker import STATUS_OK
 

@@ -5,7 +5,7 @@ A row is the run's JSON (``RunOutput.result``, as ``p4p-sumo run --json`` prints
 - ``status``: ``ok`` or ``failed``; ``reason``: one line saying why it failed (None when ok);
   ``detail``: the end of the traceback or of the worker's stderr, for a failed row;
 - ``metrics``: ``{name: {"value", "valid", "count"}}`` for the table metrics, straight from
-  ``p4p_sumo.metrics.evaluate``: ``count`` is the pooling weight (conflict events, relation
+  ``p4p_sumo.evaluation.metrics.evaluate``: ``count`` is the pooling weight (conflict events, relation
   events, agents, or none for per-scenario rates), which the run JSON does not carry for every
   metric and the report needs to pool exactly as ``metrics.aggregate`` does;
 - ``wall_s``: seconds from loading the scenario to the end of the run; ``fcd_file``;
@@ -83,7 +83,7 @@ def ok_row(job: Job, result: Mapping[str, Any], metrics: Mapping[str, Any], wall
 def scenario_lock(scenario_id: str) -> Iterator[None]:
     """Serialise preparing one scenario across processes: the first run of a scenario may
     convert its network, and two workers converting the same one would write the same files."""
-    from converters.scenario_index import default_cache_dir
+    from p4p_sumo.converters.scenario_index import default_cache_dir
 
     lock_dir = default_cache_dir() / "locks"
     lock_dir.mkdir(parents=True, exist_ok=True)
@@ -97,8 +97,8 @@ def scenario_lock(scenario_id: str) -> Iterator[None]:
 
 def execute(settings: BatchSettings, job: Job) -> dict[str, Any]:
     """Run one job in this process and return its row (a failed row for any Python error)."""
-    from p4p_sumo.metrics import evaluate
-    from p4p_sumo.runner import prepare_scenario, run_prepared, write_run_outputs
+    from p4p_sumo.evaluation.metrics import evaluate
+    from p4p_sumo.simulation.runner import prepare_scenario, run_prepared, write_run_outputs
 
     key = job.key
     tic = time.perf_counter()
@@ -138,7 +138,7 @@ def serve(conn) -> None:
     or a predictor in an unknown state, and a fresh process costs about a second.
     """
     signal.signal(signal.SIGINT, signal.SIG_IGN)
-    import p4p_sumo.runner  # noqa: F401 - imported before the first job so its clock starts after
+    import p4p_sumo.simulation.runner  # noqa: F401 - imported before the first job so its clock starts after
 
     while True:
         try:

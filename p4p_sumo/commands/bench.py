@@ -27,8 +27,8 @@ def register(subparsers) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from p4p_sumo.replay_floor import replay_floor_ms_per_step
-    from p4p_sumo.runner import prepare_scenario, run_prepared
+    from p4p_sumo.simulation.replay_floor import replay_floor_ms_per_step
+    from p4p_sumo.simulation.runner import prepare_scenario, run_prepared
 
     scenario, network = prepare_scenario(args.data, args.scenario)
     walls, splits = [], []

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 
-from converters.dataset import DATA_ENV_VAR
+from p4p_sumo.converters.dataset import DATA_ENV_VAR
 
 
 def add_data_option(parser: argparse.ArgumentParser) -> None:

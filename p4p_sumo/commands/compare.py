@@ -17,7 +17,7 @@ import sys
 from collections.abc import Iterator, Sequence
 from pathlib import Path
 
-from converters.errors import InputError
+from p4p_sumo.errors import InputError
 from p4p_sumo.commands.common import add_data_option, add_json_option
 
 DEFAULT_TIMEOUT_S = 600.0
@@ -143,8 +143,8 @@ def predictor_options(predictors: Sequence[str], given: dict) -> dict[str, dict]
 def select_scenarios(args: argparse.Namespace, progress=None) -> list[str]:
     """Scenario ids in run order: --scenarios (as given) or the index order, then --conflicts,
     then --limit."""
-    from converters.dataset import DataError, index_entries
-    from p4p_sumo.conflict_categories import ConflictCategory, categorize_entries
+    from p4p_sumo.converters.dataset import DataError, index_entries
+    from p4p_sumo.evaluation.conflict_categories import ConflictCategory, categorize_entries
 
     entries = {}
     for e in index_entries(args.data):
@@ -227,7 +227,7 @@ def write_reports(out_dir: Path, comparison, latest, selected_rows, settings_tex
 
 
 def run(args: argparse.Namespace) -> int:
-    from converters.dataset import resolve_data_paths
+    from p4p_sumo.converters.dataset import resolve_data_paths
     from p4p_sumo.agents import load_agent_policy
     from p4p_sumo.batch.jobs import BatchSettings, make_jobs
     from p4p_sumo.batch.results import ResultStore, rows_for, runs_to_do

@@ -1,6 +1,6 @@
 """``p4p-sumo conflicts``: the paper's Table I (scenario conflict categories) for the data.
 
-Rules in ``p4p_sumo/conflict_categories.py``; ``compare --conflicts CATEGORY`` selects with the
+Rules in ``p4p_sumo/evaluation/conflict_categories.py``; ``compare --conflicts CATEGORY`` selects with the
 same (cached) categories.
 """
 
@@ -11,7 +11,7 @@ import json
 import sys
 from pathlib import Path
 
-from converters.errors import InputError
+from p4p_sumo.errors import InputError
 from p4p_sumo.commands.common import add_data_option, add_json_option
 
 
@@ -32,7 +32,7 @@ def register(subparsers) -> None:
 
 
 def format_table(table) -> str:
-    from p4p_sumo.conflict_categories import PAPER_SHARES_PCT, ConflictCategory
+    from p4p_sumo.evaluation.conflict_categories import PAPER_SHARES_PCT, ConflictCategory
 
     lines = [f"Table I: scenario conflict categories, {table.total} scenario(s)",
              f"{'category':<24} {'count':>6} {'share':>7}   paper train / val."]
@@ -50,8 +50,8 @@ def format_table(table) -> str:
 
 
 def run(args: argparse.Namespace) -> int:
-    from converters.dataset import index_entries
-    from p4p_sumo.conflict_categories import categorize_entries, category_table
+    from p4p_sumo.converters.dataset import index_entries
+    from p4p_sumo.evaluation.conflict_categories import categorize_entries, category_table
 
     entries = index_entries(args.data)
     categories = categorize_entries(entries)

@@ -21,7 +21,7 @@ import argparse
 import json
 import sys
 
-from converters.errors import InputError
+from p4p_sumo.errors import InputError
 from p4p_sumo.commands.common import add_data_option, add_json_option
 
 MODELS = ("relation", "tnt", "densetnt")
@@ -46,7 +46,7 @@ def register(subparsers) -> None:
 
 
 def run_evaluate(args: argparse.Namespace) -> int:
-    from converters.dataset import index_entries
+    from p4p_sumo.converters.dataset import index_entries
 
     entries = index_entries(args.data)
     if args.model == "relation":
@@ -59,7 +59,7 @@ def _scenarios(entries, json_mode: bool):
     from rich.console import Console
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
-    from converters.womd_reader import read_scenario_at
+    from p4p_sumo.converters.womd_reader import read_scenario_at
 
     columns = (TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn())
     with Progress(*columns, console=Console(stderr=True), transient=True, disable=json_mode) as progress:

@@ -10,7 +10,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from converters.errors import InputError
+from p4p_sumo.errors import InputError
 from p4p_sumo.commands.run import add_run_options, planner_config_from_args, predictor_options_from_args
 
 #: Panels side by side at most: beyond 4, a 1280 px picture leaves too little of each run.

@@ -7,7 +7,7 @@ import json
 import sys
 from pathlib import Path
 
-from converters.errors import InputError
+from p4p_sumo.errors import InputError
 from p4p_sumo.commands.common import add_data_option, add_json_option
 from p4p_sumo.planner.config import PRESETS, PlannerConfig
 
@@ -89,7 +89,7 @@ def register(subparsers) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from p4p_sumo.runner import run_scenario_by_id
+    from p4p_sumo.simulation.runner import run_scenario_by_id
 
     output = run_scenario_by_id(
         data=args.data,
@@ -107,7 +107,7 @@ def run(args: argparse.Namespace) -> int:
     )
     result = output.result
     if args.out:
-        from p4p_sumo.runner import write_run_outputs
+        from p4p_sumo.simulation.runner import write_run_outputs
 
         write_run_outputs(output, Path(args.out))
     if args.json:

@@ -6,8 +6,8 @@ import argparse
 import json
 import sys
 
-from converters.dataset import resolve_data_paths
-from converters.scenario_index import ScenarioIndex
+from p4p_sumo.converters.dataset import resolve_data_paths
+from p4p_sumo.converters.scenario_index import ScenarioIndex
 from p4p_sumo.commands.common import add_data_option, add_json_option
 
 

@@ -17,7 +17,7 @@ import json
 import sys
 from pathlib import Path
 
-from converters.errors import InputError
+from p4p_sumo.errors import InputError
 from p4p_sumo.commands.common import add_data_option, add_json_option
 
 
@@ -71,8 +71,8 @@ def run_relation(args: argparse.Namespace) -> int:
     from rich.console import Console
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
 
-    from converters.dataset import index_entries
-    from converters.womd_reader import read_scenario_at
+    from p4p_sumo.converters.dataset import index_entries
+    from p4p_sumo.converters.womd_reader import read_scenario_at
     from p4p_sumo.relation.model import RelationModelConfig
     from p4p_sumo.relation.train import TrainConfig, build_dataset, resolve_device, train
 
@@ -121,8 +121,8 @@ def run_trajectory_model(args: argparse.Namespace) -> int:
     from rich.console import Console
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
 
-    from converters.dataset import index_entries
-    from converters.womd_reader import read_scenario_at
+    from p4p_sumo.converters.dataset import index_entries
+    from p4p_sumo.converters.womd_reader import read_scenario_at
     from p4p_sumo.trajectory_models.train import TrainConfig, build_dataset, resolve_device, train
     from p4p_sumo.trajectory_models.weights import MODEL_KINDS
 

@@ -12,7 +12,7 @@ from pathlib import Path
 
 import torch
 
-from converters.errors import InputError
+from p4p_sumo.errors import InputError
 
 
 def resumable_options(config_dict) -> dict | None:

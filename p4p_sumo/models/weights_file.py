@@ -14,7 +14,7 @@ from pathlib import Path
 import torch
 from torch import nn
 
-from converters.errors import InputError
+from p4p_sumo.errors import InputError
 
 
 def write_weights_file(path: str | Path, fmt: str, net: nn.Module, meta: dict | None = None, **extra) -> None:

@@ -12,7 +12,7 @@ import json
 from dataclasses import dataclass
 from pathlib import Path
 
-from converters.errors import InputError
+from p4p_sumo.errors import InputError
 
 
 @dataclass(frozen=True)

@@ -18,10 +18,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from converters.errors import InputError
-from converters.scenario import StateColumn, normalize_angle
+from p4p_sumo.errors import InputError
+from p4p_sumo.scenario import StateColumn, normalize_angle
 from p4p_sumo.geometry import trajectories_overlap_same_time
-from p4p_sumo.sumo_lane_graph import SumoLaneGraph
+from p4p_sumo.sumo.lane_graph import SumoLaneGraph
 from p4p_sumo.planner.config import PlannerConfig
 from p4p_sumo.planner.path import Path, join_with_bezier
 from p4p_sumo.planner.speed import nominal_profile, stop_profile

@@ -7,7 +7,7 @@ import os
 import sys
 import inspect
 
-from converters.errors import InputError
+from p4p_sumo.errors import InputError
 from p4p_sumo.predictors.base import Prediction, PredictionInput, Predictor, PredictorContext
 from p4p_sumo.predictors.constant_velocity import ConstantVelocityPredictor
 from p4p_sumo.predictors.log_oracle import LogOraclePredictor

@@ -13,8 +13,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from converters.scenario import STATE_DIM, Scenario
-from p4p_sumo.sumo_lane_graph import SumoLaneGraph
+from p4p_sumo.scenario import STATE_DIM, Scenario
+from p4p_sumo.sumo.lane_graph import SumoLaneGraph
 from p4p_sumo.trajectory import HISTORY_STEPS, HORIZON_STEPS, NUM_SAMPLES, TRAJ_DIM
 
 

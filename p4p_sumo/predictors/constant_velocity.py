@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from converters.scenario import StateColumn
+from p4p_sumo.scenario import StateColumn
 from p4p_sumo.predictors.base import Prediction, PredictionInput, Predictor
 from p4p_sumo.trajectory import HORIZON_STEPS, STEP_S, TRAJ_DIM, TrajColumn
 

@@ -33,8 +33,8 @@ from pathlib import Path as FilePath
 
 import numpy as np
 
-from converters.errors import InputError
-from converters.scenario import StateColumn
+from p4p_sumo.errors import InputError
+from p4p_sumo.scenario import StateColumn
 from p4p_sumo.geometry import boxes_from_states, trajectories_overlap_any_time
 from p4p_sumo.planner.config import PlannerConfig
 from p4p_sumo.planner.path import Path

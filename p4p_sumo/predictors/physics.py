@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from converters.scenario import ObjectType, StateColumn, normalize_angle
+from p4p_sumo.scenario import ObjectType, StateColumn, normalize_angle
 from p4p_sumo.planner.path import Path, join_with_bezier
 from p4p_sumo.predictors.base import Prediction, PredictionInput, Predictor
 from p4p_sumo.trajectory import HORIZON_STEPS, NUM_SAMPLES, STEP_S, TRAJ_DIM, TrajColumn

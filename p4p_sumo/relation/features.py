@@ -39,7 +39,7 @@ from dataclasses import asdict, dataclass
 
 import numpy as np
 
-from converters.scenario import ObjectType, RoadMap, StateColumn
+from p4p_sumo.scenario import ObjectType, RoadMap, StateColumn
 from p4p_sumo.trajectory import HISTORY_STEPS, STEP_S
 
 

@@ -26,7 +26,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from converters.scenario import ObjectType, Scenario
+from p4p_sumo.scenario import ObjectType, Scenario
 from p4p_sumo.geometry import boxes_from_states, trajectories_overlap_any_time
 from p4p_sumo.trajectory import HISTORY_STEPS, HORIZON_STEPS
 

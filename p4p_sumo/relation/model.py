@@ -31,8 +31,8 @@ import numpy as np
 import torch
 from torch import nn
 
-from converters.errors import InputError
-from p4p_sumo.malloc_tuning import keep_freed_memory
+from p4p_sumo.errors import InputError
+from p4p_sumo.process.malloc_tuning import keep_freed_memory
 from p4p_sumo.models import WEIGHTS_DIR
 from p4p_sumo.models.vectornet import VectorNetConfig, VectorNetEncoder
 from p4p_sumo.models.weights_file import read_weights_file, restore_net, write_weights_file

@@ -39,8 +39,8 @@ import numpy as np
 import torch
 from torch import nn
 
-from converters.errors import InputError
-from converters.scenario import Scenario
+from p4p_sumo.errors import InputError
+from p4p_sumo.scenario import Scenario
 from p4p_sumo.models.checkpoint import resume_from_checkpoint, save_checkpoint
 from p4p_sumo.relation.features import LaneMap, Scene, build_scene, collate
 from p4p_sumo.relation.labels import label_pairs, usable_anchor_steps

@@ -21,7 +21,7 @@ from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 from matplotlib.patches import Patch
 
-from converters.scenario import ObjectType
+from p4p_sumo.scenario import ObjectType
 from p4p_sumo.render import style
 from p4p_sumo.render.recording import RunRecording
 from p4p_sumo.render.scene import ScenePanel, follow_box, view_box

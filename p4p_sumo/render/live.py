@@ -14,7 +14,7 @@ from p4p_sumo.render.recording import RunRecording
 def record_runs(data, scenario_id: str | None, predictors: list[str], **run_kwargs) -> list[RunRecording]:
     """One ``RunRecording`` per predictor name. ``run_kwargs`` go to ``runner.run_prepared``
     (agents, ego_track_id, planner, planner_preset, seed, max_steps, predictor_options)."""
-    from p4p_sumo.runner import prepare_scenario, run_prepared
+    from p4p_sumo.simulation.runner import prepare_scenario, run_prepared
 
     scenario, network = prepare_scenario(data, scenario_id)
     recordings = []

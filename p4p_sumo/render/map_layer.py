@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 from matplotlib.collections import LineCollection, PolyCollection
 
-from converters.scenario import RoadLineType, Scenario, SignalState
+from p4p_sumo.scenario import RoadLineType, Scenario, SignalState
 from p4p_sumo.render import style
 
 

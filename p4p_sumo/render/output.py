@@ -9,7 +9,7 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
-from converters.errors import InputError
+from p4p_sumo.errors import InputError
 from p4p_sumo.render.frames import FrameRenderer
 from p4p_sumo.render.recording import RunRecording
 from p4p_sumo.render.video import gif_palette, output_format, write_gif, write_mp4, write_png

@@ -16,8 +16,8 @@ from pathlib import Path
 
 import numpy as np
 
-from converters.errors import InputError
-from converters.scenario import STATE_DIM, Scenario
+from p4p_sumo.errors import InputError
+from p4p_sumo.scenario import STATE_DIM, Scenario
 
 #: Seconds per simulation step (WOMD and SUMO both run at 10 Hz).
 STEP_S = 0.1
@@ -77,7 +77,7 @@ class RunRecording:
     @classmethod
     def from_output(cls, scenario: Scenario, output) -> "RunRecording":
         """From a ``closed_loop.RunOutput`` just made: the same rows ``run --out`` would save."""
-        from p4p_sumo.runner import step_rows
+        from p4p_sumo.simulation.runner import step_rows
 
         steps = {int(row["step"]): row for row in step_rows(output)}
         return cls(scenario, dict(output.result), steps, np.asarray(output.realised_states),
@@ -88,7 +88,7 @@ class RunRecording:
     def from_run_dir(cls, run_dir: Path, data) -> "RunRecording":
         """From a directory written by ``run --out``; the scenario is looked up in ``data``
         (``--data`` paths or the defaults) by the id in ``result.json``."""
-        from converters.dataset import load_scenario
+        from p4p_sumo.converters.dataset import load_scenario
 
         run_dir = Path(run_dir)
         if not run_dir.is_dir():
@@ -117,7 +117,7 @@ class RunRecording:
         source = result.get("data_source")
         if not data and source and Path(source["file"]).is_file():
             # The run recorded where its scenario came from: no --data needed.
-            from converters.womd_reader import read_scenario_at
+            from p4p_sumo.converters.womd_reader import read_scenario_at
 
             scenario = read_scenario_at(source["file"], int(source["offset"]))
         else:

@@ -20,7 +20,7 @@ import numpy as np
 from matplotlib.collections import LineCollection, PolyCollection
 from matplotlib.transforms import offset_copy
 
-from converters.scenario import ObjectType, StateColumn
+from p4p_sumo.scenario import ObjectType, StateColumn
 from p4p_sumo.geometry import box_corners
 from p4p_sumo.render import style
 from p4p_sumo.render.map_layer import SignalLayer, draw_static_map

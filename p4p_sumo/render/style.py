@@ -8,7 +8,7 @@ points and labels, so type and relation can both be read from one box.
 
 from __future__ import annotations
 
-from converters.scenario import ObjectType, RoadLineType, SignalState
+from p4p_sumo.scenario import ObjectType, RoadLineType, SignalState
 
 #: Output width in pixels (the issue's legibility target); the height follows the layout.
 WIDTH_PX = 1280

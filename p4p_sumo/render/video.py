@@ -19,7 +19,7 @@ import numpy as np
 from matplotlib.colors import to_rgb
 from PIL import Image
 
-from converters.errors import InputError
+from p4p_sumo.errors import InputError
 from p4p_sumo.render import style
 
 FORMATS = (".png", ".gif", ".mp4")

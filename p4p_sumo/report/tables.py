@@ -1,6 +1,6 @@
 """The paper's Table II (prediction) and Table III (planning) per predictor, from result rows.
 
-Pooling is the spec's (``p4p_sumo.metrics.aggregate``, weights from each row's ``metrics``):
+Pooling is the spec's (``p4p_sumo.evaluation.metrics.aggregate``, weights from each row's ``metrics``):
 recall and relation accuracy over *events* (weight = conflict events / relation events of the
 run), minADE/minFDE over agents, collision, progress and stuck over runs (one per scenario and
 seed). With several seeds a scenario contributes each of its seeds' runs.
@@ -21,7 +21,7 @@ from typing import Any
 
 import numpy as np
 
-from p4p_sumo import metrics as metric_lib
+from p4p_sumo.evaluation import metrics as metric_lib
 from p4p_sumo.batch.jobs import RunKey
 from p4p_sumo.batch.worker import STATUS_OK
 from p4p_sumo.report.bootstrap import DEFAULT_LEVEL, DEFAULT_RESAMPLES, ratio_interval, resample_indices

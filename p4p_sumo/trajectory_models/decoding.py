@@ -21,7 +21,7 @@ from __future__ import annotations
 import numpy as np
 import torch
 
-from converters.scenario import normalize_angle
+from p4p_sumo.scenario import normalize_angle
 from p4p_sumo.trajectory import NUM_SAMPLES, STEP_S, TRAJ_DIM, TrajColumn
 
 #: DenseTNT picks its goal set among this many most likely goals (of a few hundred).

@@ -28,7 +28,7 @@ from dataclasses import asdict, dataclass
 
 import numpy as np
 
-from converters.scenario import ObjectType, StateColumn
+from p4p_sumo.scenario import ObjectType, StateColumn
 from p4p_sumo.relation.features import VECTOR_DIM, FeatureConfig, LaneMap, VectorColumn, build_scene
 from p4p_sumo.trajectory import HORIZON_STEPS, STEP_S
 

@@ -17,8 +17,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from converters.errors import InputError
-from converters.scenario import StateColumn
+from p4p_sumo.errors import InputError
+from p4p_sumo.scenario import StateColumn
 from p4p_sumo.predictors.base import Prediction, PredictionInput, Predictor, PredictorContext
 from p4p_sumo.predictors.constant_velocity import ConstantVelocityPredictor
 from p4p_sumo.relation.features import LaneMap
@@ -45,7 +45,7 @@ class LearnedTrajectoryPredictor(Predictor):
                  num_threads: int | None = DEFAULT_NUM_THREADS):
         if not range_m > 0:
             raise InputError(f"--predictor {self.name}: range_m {range_m} must be positive")
-        from p4p_sumo.malloc_tuning import keep_freed_memory
+        from p4p_sumo.process.malloc_tuning import keep_freed_memory
         from p4p_sumo.trajectory_models.weights import load_weights
 
         keep_freed_memory()  # per-step tensors reuse heap pages (a third of the step otherwise)

@@ -31,7 +31,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from converters.scenario import ObjectType, Scenario
+from p4p_sumo.scenario import ObjectType, Scenario
 from p4p_sumo.models.checkpoint import resume_from_checkpoint, save_checkpoint
 from p4p_sumo.predictors.base import PredictionInput
 from p4p_sumo.predictors.constant_velocity import ConstantVelocityPredictor

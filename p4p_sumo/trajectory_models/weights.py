@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from converters.errors import InputError
+from p4p_sumo.errors import InputError
 from p4p_sumo.models import WEIGHTS_DIR
 from p4p_sumo.models.weights_file import read_weights_file, restore_net, write_weights_file
 from p4p_sumo.trajectory_models.densetnt import DenseTNTConfig, DenseTNTNet

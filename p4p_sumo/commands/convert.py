@@ -12,10 +12,10 @@ import json
 import sys
 from pathlib import Path
 
-from converters.convert import ConversionError, convert_scenario, network_files
-from converters.dataset import NETWORKS_DIR, index_entries, load_scenario
-from converters.errors import InputError
-from converters.womd_reader import read_scenario_at
+from p4p_sumo.converters.convert import ConversionError, convert_scenario, network_files
+from p4p_sumo.converters.dataset import NETWORKS_DIR, index_entries, load_scenario
+from p4p_sumo.errors import InputError
+from p4p_sumo.converters.womd_reader import read_scenario_at
 from p4p_sumo.commands.common import add_data_option, add_json_option
 
 #: Report keys shown by the one-scenario text output, in order.

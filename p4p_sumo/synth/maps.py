@@ -28,7 +28,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from converters.scenario import (
+from p4p_sumo.scenario import (
     BoundarySegment,
     Lane,
     LaneNeighbor,
@@ -42,7 +42,7 @@ from converters.scenario import (
     RoadMap,
     StopSign,
 )
-from converters.synth import curves
+from p4p_sumo.synth import curves
 
 MAP_KINDS = ("signal4", "stop4", "priority3", "skew4", "arterial")
 

@@ -13,8 +13,8 @@ import sys
 import time
 from collections import Counter
 
-from converters.errors import InputError
-from converters.synth.maps import MAP_KINDS
+from p4p_sumo.errors import InputError
+from p4p_sumo.synth.maps import MAP_KINDS
 from p4p_sumo.commands.common import add_json_option
 
 
@@ -42,7 +42,7 @@ def register(subparsers) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from converters.synth.generate import write_scenarios
+    from p4p_sumo.synth.generate import write_scenarios
 
     if args.count < 1:
         raise InputError(f"--count {args.count}: must be at least 1")

@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 
 from p4p_sumo.geometry import trajectories_overlap_any_time
-from p4p_sumo.metrics import Relation, ScenarioLog
+from p4p_sumo.evaluation.metrics import Relation, ScenarioLog
 
 #: Samples are stored every this many steps (0.5 s) to keep the log small.
 SAMPLE_STRIDE = 5

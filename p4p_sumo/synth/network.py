@@ -2,7 +2,7 @@
 
 Why no conversion code here: the traffic must run on the very network ``p4p-sumo convert``
 builds from the finished record (same lane graph, same junction logic, same traffic-light link
-indices), so this module only calls ``converters.convert.convert_scenario`` and hands back what
+indices), so this module only calls ``p4p_sumo.converters.convert.convert_scenario`` and hands back what
 the simulation needs: the net file, per traffic light which link index each WOMD intersection
 lane drives, and the converter's fidelity figures for the map.
 """
@@ -12,8 +12,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
-from converters.convert import convert_scenario, load_tls_mapping, network_files
-from converters.scenario import Scenario
+from p4p_sumo.converters.convert import convert_scenario, load_tls_mapping, network_files
+from p4p_sumo.scenario import Scenario
 
 #: The converter's fidelity targets; every generated map must meet them.
 FIDELITY_TARGETS = {"path_error_max_m": ("<=", 0.05), "connectivity": (">=", 1.0),

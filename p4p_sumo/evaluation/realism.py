@@ -20,9 +20,9 @@ from __future__ import annotations
 import numpy as np
 import shapely
 
-from converters.scenario import ObjectType, StateColumn
+from p4p_sumo.scenario import ObjectType, StateColumn
 from p4p_sumo.geometry import boxes_from_states, boxes_overlap
-from p4p_sumo.sumo_lane_graph import SumoLaneGraph
+from p4p_sumo.sumo.lane_graph import SumoLaneGraph
 
 OFF_ROAD_MARGIN_M = 1.0
 REACTED_DEVIATION_M = 1.0

@@ -17,8 +17,8 @@ from dataclasses import dataclass
 import numpy as np
 import shapely
 
-from converters.scenario import Scenario
-from converters.synth.maps import SynthMap
+from p4p_sumo.scenario import Scenario
+from p4p_sumo.synth.maps import SynthMap
 
 #: Two agents pass the same point at most this far apart in time to count as a conflict.
 PET_MAX_S = 5.0

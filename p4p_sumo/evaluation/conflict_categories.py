@@ -43,8 +43,8 @@ from pathlib import Path
 
 import numpy as np
 
-from converters.scenario import STOP_SIGNAL_STATES, ObjectType, Scenario, StateColumn
-from converters.scenario_index import IndexEntry, default_cache_dir
+from p4p_sumo.scenario import STOP_SIGNAL_STATES, ObjectType, Scenario, StateColumn
+from p4p_sumo.converters.scenario_index import IndexEntry, default_cache_dir
 from p4p_sumo.ego import NoUsableEgoError, choose_ego
 from p4p_sumo.geometry import boxes_from_states, trajectories_overlap_any_time
 
@@ -320,7 +320,7 @@ class CategoryCache:
 def categorize_entries(entries: Sequence[IndexEntry], progress: Callable[[int, int], None] | None = None,
                        cache: CategoryCache | None = None) -> list[ScenarioCategory]:
     """Categories of the indexed scenarios, in the order given (decoding only uncached ones)."""
-    from converters.womd_reader import read_scenario_at
+    from p4p_sumo.converters.womd_reader import read_scenario_at
 
     cache = cache or CategoryCache()
     known = cache.get_many(entries)

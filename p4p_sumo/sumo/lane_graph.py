@@ -19,7 +19,7 @@ import numpy as np
 import shapely
 import sumolib
 
-from converters.scenario import normalize_angle
+from p4p_sumo.scenario import normalize_angle
 
 
 @dataclass(frozen=True)

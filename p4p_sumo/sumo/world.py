@@ -23,8 +23,8 @@ import numpy as np
 import sumolib
 from lxml import etree
 
-from converters.errors import InputError
-from converters.scenario import STATE_DIM, ObjectType, StateColumn, normalize_angle
+from p4p_sumo.errors import InputError
+from p4p_sumo.scenario import STATE_DIM, ObjectType, StateColumn, normalize_angle
 from p4p_sumo.trajectory import STEP_S
 
 _SUB_VARS = (libsumo.constants.VAR_POSITION, libsumo.constants.VAR_ANGLE, libsumo.constants.VAR_SPEED)

@@ -8,13 +8,13 @@ from pathlib import Path
 
 import numpy as np
 
-from converters.dataset import default_scenario_id, find_entry, load_scenario
-from converters.scenario import Scenario
+from p4p_sumo.converters.dataset import default_scenario_id, find_entry, load_scenario
+from p4p_sumo.scenario import Scenario
 from p4p_sumo.agents import DEFAULT_AGENT_POLICY
-from p4p_sumo.closed_loop import RunOptions, RunOutput, run_closed_loop
-from p4p_sumo.network_inputs import ScenarioNetwork
+from p4p_sumo.simulation.closed_loop import RunOptions, RunOutput, run_closed_loop
+from p4p_sumo.sumo.network_inputs import ScenarioNetwork
 from p4p_sumo.planner.config import PlannerConfig
-from p4p_sumo.step_details import predicted_conflicts
+from p4p_sumo.evaluation.step_details import predicted_conflicts
 
 
 def prepare_scenario(data, scenario_id: str | None) -> tuple[Scenario, ScenarioNetwork]:

@@ -17,8 +17,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from converters.scenario import SignalState
-from converters.synth.maps import SIGNAL, SynthMap
+from p4p_sumo.scenario import SignalState
+from p4p_sumo.synth.maps import SIGNAL, SynthMap
 
 STEP_S = 0.1
 YELLOW_S = 3.0

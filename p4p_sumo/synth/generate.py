@@ -21,7 +21,7 @@ from pathlib import Path
 
 import numpy as np
 
-from converters.scenario import (
+from p4p_sumo.scenario import (
     STATE_DIM,
     ObjectType,
     Scenario,
@@ -29,11 +29,11 @@ from converters.scenario import (
     Tracks,
     TrafficSignals,
 )
-from converters.synth import interaction, pedestrians, signals, traffic
-from converters.synth.maps import MAP_KINDS, SynthMap, generate_map
-from converters.synth.network import build_network, meets_targets
-from converters.synth.records import scenario_bytes
-from converters.tfrecord import write_records
+from p4p_sumo.synth import interaction, pedestrians, signals, traffic
+from p4p_sumo.synth.maps import MAP_KINDS, SynthMap, generate_map
+from p4p_sumo.synth.network import build_network, meets_targets
+from p4p_sumo.synth.records import scenario_bytes
+from p4p_sumo.converters.tfrecord import write_records
 
 NUM_STEPS = 91
 CURRENT_INDEX = 10

@@ -1,7 +1,7 @@
 """What the co-simulation takes from a converted network: the net file, each agent's
 map-matched route, and the traffic-light states of every step.
 
-The converter (``converters.convert``) writes these next to the net; this module is the one
+The converter (``p4p_sumo.converters.convert``) writes these next to the net; this module is the one
 place that reads them, so the loop never parses converter files itself.
 """
 
@@ -14,8 +14,8 @@ from pathlib import Path
 import numpy as np
 import sumolib
 
-from converters.scenario import Scenario, StateColumn
-from p4p_sumo.sumo_lane_graph import SumoLaneGraph
+from p4p_sumo.scenario import Scenario, StateColumn
+from p4p_sumo.sumo.lane_graph import SumoLaneGraph
 
 
 @dataclass
@@ -59,9 +59,9 @@ class ScenarioNetwork:
         (``$P4P_SUMO_CACHE/networks``), so runs on your own WOMD data never write into the
         repository.
         """
-        from converters.convert import ensure_converted
-        from converters.dataset import NETWORKS_DIR
-        from converters.scenario_index import default_cache_dir
+        from p4p_sumo.converters.convert import ensure_converted
+        from p4p_sumo.converters.dataset import NETWORKS_DIR
+        from p4p_sumo.converters.scenario_index import default_cache_dir
 
         out_dir = NETWORKS_DIR if (NETWORKS_DIR / scenario.scenario_id).is_dir() else default_cache_dir() / "networks"
         files = ensure_converted(scenario, out_dir)

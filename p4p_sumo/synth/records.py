@@ -1,6 +1,6 @@
-"""Encode a typed ``converters.scenario.Scenario`` as a WOMD ``Scenario`` record.
+"""Encode a typed ``p4p_sumo.scenario.Scenario`` as a WOMD ``Scenario`` record.
 
-The inverse of ``converters.womd_reader``: synthetic scenarios are assembled in the typed form
+The inverse of ``p4p_sumo.converters.womd_reader``: synthetic scenarios are assembled in the typed form
 (the form every other part of the project works in) and written through this module, so the
 files hold exactly the real schema and the reader decodes them like real data. Conventions kept
 from real records: invalid states carry ``valid = false`` and nothing else; one
@@ -11,8 +11,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from converters.proto import womd_scenario_pb2 as pb
-from converters.scenario import MPH_TO_MPS, BoundarySegment, LaneNeighbor, Scenario, StateColumn
+from p4p_sumo.converters.proto import womd_scenario_pb2 as pb
+from p4p_sumo.scenario import MPH_TO_MPS, BoundarySegment, LaneNeighbor, Scenario, StateColumn
 
 
 def _set_points(target, points: np.ndarray) -> None:

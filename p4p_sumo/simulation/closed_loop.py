@@ -19,18 +19,18 @@ from pathlib import Path
 
 import numpy as np
 
-from converters.scenario import STATE_DIM, Scenario, StateColumn
-from p4p_sumo import metrics as metric_lib
+from p4p_sumo.scenario import STATE_DIM, Scenario, StateColumn
+from p4p_sumo.evaluation import metrics as metric_lib
 from p4p_sumo.agents import AgentPolicyContext, load_agent_policy
 from p4p_sumo.ego import choose_ego
 from p4p_sumo.geometry import BoxColumn, boxes_from_states, boxes_overlap
-from p4p_sumo.network_inputs import ScenarioNetwork
+from p4p_sumo.sumo.network_inputs import ScenarioNetwork
 from p4p_sumo.planner.config import PlannerConfig
 from p4p_sumo.planner.p4p_planner import P4PPlanner
 from p4p_sumo.predictors import PredictionInput, PredictorContext, load_predictor
-from p4p_sumo.realism import lane_area, realism_figures
-from p4p_sumo.sumo_lane_graph import SumoLaneGraph
-from p4p_sumo.sumo_world import AgentSpec, SumoWorld
+from p4p_sumo.evaluation.realism import lane_area, realism_figures
+from p4p_sumo.sumo.lane_graph import SumoLaneGraph
+from p4p_sumo.sumo.world import AgentSpec, SumoWorld
 from p4p_sumo.trajectory import HISTORY_STEPS, HORIZON_STEPS, TrajColumn, trajectory_boxes
 
 TIMING_KEYS = ("sumo", "predict", "plan", "agents", "total")

@@ -7,11 +7,11 @@ import time
 
 import numpy as np
 
-from converters.scenario import Scenario
-from p4p_sumo.closed_loop import agent_sizes, register_agents
-from p4p_sumo.network_inputs import ScenarioNetwork
-from p4p_sumo.sumo_lane_graph import SumoLaneGraph
-from p4p_sumo.sumo_world import SumoWorld
+from p4p_sumo.scenario import Scenario
+from p4p_sumo.simulation.closed_loop import agent_sizes, register_agents
+from p4p_sumo.sumo.network_inputs import ScenarioNetwork
+from p4p_sumo.sumo.lane_graph import SumoLaneGraph
+from p4p_sumo.sumo.world import SumoWorld
 
 
 def replay_floor_ms_per_step(scenario: Scenario, network: ScenarioNetwork, max_steps: int | None = None) -> float:

@@ -1,0 +1,1 @@
+"""Small utilities for the Python process itself (not the simulation): ``malloc_tuning``."""
