@@ -21,6 +21,7 @@ sys.path.insert(0, str(REPO))
 
 from p4p_sumo.converters.dataset import index_entries  # noqa: E402
 from p4p_sumo.simulation.runner import prepare_scenario, run_prepared  # noqa: E402
+from p4p_sumo.simulation.options import RunOptions  # noqa: E402
 
 POLICIES = ("log", "sumo", "reactive")
 
@@ -41,7 +42,7 @@ def main() -> None:
     for data, sid in jobs:
         scenario, network = prepare_scenario(data, sid)
         for policy in POLICIES:
-            r = run_prepared(scenario, network, predictor=args.predictor, agents=policy, max_steps=args.max_steps).result
+            r = run_prepared(scenario, network, RunOptions(predictor=args.predictor, agents=policy, max_steps=args.max_steps)).result.to_json()
             rows[policy].append(r)
             if data is not None:
                 sample_rows[policy] = r

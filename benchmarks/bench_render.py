@@ -17,6 +17,7 @@ import tempfile
 from pathlib import Path
 
 from p4p_sumo.render.live import record_runs
+from p4p_sumo.simulation.options import RunOptions
 from p4p_sumo.render.output import render_to_file
 
 DEFAULT_SCENARIO = "63eea32ffa1a8e1a"
@@ -35,7 +36,7 @@ def main() -> None:
     parser.add_argument("--out", help="keep the video here (default: a temporary file)")
     args = parser.parse_args()
 
-    (recording,) = record_runs(args.data, args.scenario, [args.predictor], ego_track_id=args.ego)
+    (recording,) = record_runs(args.data, args.scenario, [args.predictor], RunOptions(predictor=args.predictor, ego_track_id=args.ego))
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(args.out) if args.out else Path(tmp) / f"bench.{args.format}"
         times = []

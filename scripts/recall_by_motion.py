@@ -69,13 +69,14 @@ def main() -> None:
 
     from p4p_sumo.converters.dataset import index_entries
     from p4p_sumo.simulation.runner import run_scenario_by_id
+    from p4p_sumo.simulation.options import RunOptions
 
     ids = [e.scenario_id for e in index_entries(args.data)][: args.limit]
     table: dict[str, collections.Counter] = {}
     for predictor in args.predictors.split(","):
         total: collections.Counter = collections.Counter()
         for sid in ids:
-            out = run_scenario_by_id(args.data, sid, predictor=predictor, agents=args.agents, seed=args.seed)
+            out = run_scenario_by_id(args.data, sid, RunOptions(predictor=predictor, agents=args.agents, seed=args.seed))
             total.update(events_by_motion(out.scenario_log))
         table[predictor] = total
     names = [name for name, _ in SPEED_CLASSES] + [NO_SPEED]

@@ -11,6 +11,7 @@ import pytest
 from p4p_sumo.errors import InputError
 from p4p_sumo.evaluation import metrics as metric_lib
 from p4p_sumo.batch.jobs import BatchSettings, Job, RunKey, fcd_file_name, make_jobs
+from p4p_sumo.simulation.options import RunOptions
 from p4p_sumo.batch.local_pool import death_reason
 from p4p_sumo.batch.results import ResultStore, runs_to_do
 from p4p_sumo.batch.worker import ROW_METRICS, failed_row
@@ -110,11 +111,11 @@ def test_resume_rule_skips_ok_rows_and_retries_failed_ones(tmp_path):
 
 
 def test_settings_mismatch_is_refused(tmp_path):
-    base = BatchSettings(data=("x",), agents="log")
+    base = BatchSettings(data=("x",), options=RunOptions(agents="log"))
     ResultStore(tmp_path).check_settings(base.fingerprint())
-    ResultStore(tmp_path).check_settings(BatchSettings(data=("elsewhere",), agents="log").fingerprint())
+    ResultStore(tmp_path).check_settings(BatchSettings(data=("elsewhere",), options=RunOptions(agents="log")).fingerprint())
     with pytest.raises(InputError, match=r"other settings \(max_steps: null there, 5 now\)"):
-        ResultStore(tmp_path).check_settings(BatchSettings(data=("x",), agents="log", max_steps=5).fingerprint())
+        ResultStore(tmp_path).check_settings(BatchSettings(data=("x",), options=RunOptions(agents="log", max_steps=5)).fingerprint())
     assert json.loads((tmp_path / "settings.json").read_text())["agents"] == "log"
 
 

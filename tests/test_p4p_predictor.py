@@ -129,7 +129,8 @@ def test_options_are_checked(tmp_path):
 
 def test_closed_loop_runs_with_p4p(womd_sample_path):
     from p4p_sumo.simulation.runner import run_scenario_by_id
+    from p4p_sumo.simulation.options import RunOptions
 
     for name in ("p4p", "p4p-norelation"):
-        result = run_scenario_by_id([str(womd_sample_path)], None, predictor=name, max_steps=8).result
+        result = run_scenario_by_id([str(womd_sample_path)], None, RunOptions(predictor=name, max_steps=8)).result.to_json()
         assert result["predictor"] == name and result["steps"] == 8

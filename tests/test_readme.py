@@ -20,9 +20,10 @@ def test_readme_predictor_example_runs(monkeypatch):
     exec(compile(block, "README.md", "exec"), module.__dict__)
     monkeypatch.setitem(sys.modules, "my_predictors", module)
     from p4p_sumo.simulation.runner import run_scenario_by_id
+    from p4p_sumo.simulation.options import RunOptions
 
-    output = run_scenario_by_id(None, None, predictor="my_predictors:StandStill", max_steps=5)
-    assert output.result["predictor"] == "my_predictors:StandStill" and output.result["steps"] == 5
+    output = run_scenario_by_id(None, None, RunOptions(predictor="my_predictors:StandStill", max_steps=5))
+    assert output.result.predictor == "my_predictors:StandStill" and output.result.steps == 5
     assert "p4p-sumo run --predictor my_predictors:StandStill" in readme
 
 

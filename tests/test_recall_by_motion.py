@@ -18,9 +18,10 @@ def _script():
 def test_split_adds_up_to_the_recall_metric():
     from p4p_sumo.evaluation.metrics import conflict_events, recall_top6
     from p4p_sumo.simulation.runner import run_scenario_by_id
+    from p4p_sumo.simulation.options import RunOptions
 
     script = _script()
-    out = run_scenario_by_id(None, "f3cda31ca3a51e32", predictor="p4p-norelation", agents="log", max_steps=30)
+    out = run_scenario_by_id(None, "f3cda31ca3a51e32", RunOptions(predictor="p4p-norelation", agents="log", max_steps=30))
     counts = script.events_by_motion(out.scenario_log)
     events = conflict_events(out.scenario_log)
     recall = recall_top6(out.scenario_log)

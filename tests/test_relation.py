@@ -104,11 +104,11 @@ def test_scene_is_in_the_ego_frame():
 
 def test_lane_maps_from_womd_and_sumo_agree(womd_sample):
     """Train-time (WOMD lanes) and run-time (SUMO lane graph) chunks lie on the same lines."""
-    from p4p_sumo.sumo.network_inputs import ScenarioNetwork
+    from p4p_sumo.simulation.runner import prepare_network
     from p4p_sumo.sumo.lane_graph import SumoLaneGraph
 
     config = FeatureConfig()
-    graph = SumoLaneGraph.from_net_file(ScenarioNetwork.for_scenario(womd_sample).net_file)
+    graph = SumoLaneGraph.from_net_file(prepare_network(womd_sample).net_file)
     womd = LaneMap.from_road_map(womd_sample.road_map, config)
     sumo = LaneMap.from_sumo_lane_graph(graph, config)
     ego_xy = womd_sample.tracks.xy[womd_sample.sdc_track_index, 10]

@@ -21,6 +21,7 @@ from p4p_sumo.cli import main
 from p4p_sumo.render import style
 from p4p_sumo.render.frames import FrameRenderer
 from p4p_sumo.render.live import record_runs
+from p4p_sumo.simulation.options import RunOptions
 from p4p_sumo.render.output import render_to_file
 from p4p_sumo.render.recording import RunRecording
 from p4p_sumo.render.scene import _boxes
@@ -35,7 +36,7 @@ def live_outputs():
     from p4p_sumo.simulation.runner import prepare_scenario, run_prepared
 
     scenario, network = prepare_scenario(None, SCENARIO)
-    output = run_prepared(scenario, network, predictor="cv", max_steps=STEPS)
+    output = run_prepared(scenario, network, RunOptions(predictor="cv", max_steps=STEPS))
     return RunRecording.from_output(scenario, output), output
 
 
@@ -166,7 +167,7 @@ def test_follow_ego_keeps_the_ego_in_the_middle(recording):
 
 
 def test_side_by_side_panels_share_the_view(recording, tmp_path):
-    (log_run,) = record_runs(None, SCENARIO, ["log"], max_steps=STEPS)
+    (log_run,) = record_runs(None, SCENARIO, ["log"], RunOptions(max_steps=STEPS))
     renderer = FrameRenderer([recording, log_run], view_steps=[recording.default_step()])
     frame = renderer.frame(recording.default_step())
     assert frame.shape[1] == style.WIDTH_PX

@@ -39,11 +39,11 @@ def run_isolated(settings: BatchSettings, job: Job, timeout_s: float | None = No
             )
         except subprocess.TimeoutExpired:
             return failed_row(job.key, f"timeout: no result after {timeout_s:g} s (process killed)",
-                              agents=settings.agents, wall_s=time.monotonic() - tic, fcd_file=job.fcd_file)
+                              agents=settings.options.agents, wall_s=time.monotonic() - tic, fcd_file=job.fcd_file)
         if row_file.is_file():
             return json.loads(row_file.read_text())
         stderr = proc.stderr.decode(errors="replace") if proc.stderr else None
-        return failed_row(job.key, death_reason(proc.returncode), agents=settings.agents,
+        return failed_row(job.key, death_reason(proc.returncode), agents=settings.options.agents,
                           wall_s=time.monotonic() - tic, detail=stderr, fcd_file=job.fcd_file)
 
 

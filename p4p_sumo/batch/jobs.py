@@ -3,8 +3,9 @@
 A run is identified by ``RunKey`` = (scenario, predictor, seed): that is the row key of
 ``results.jsonl`` and the resume rule. Everything else that changes a result (agent policy,
 planner constants, step limit, predictor options) is the same for the whole batch and lives in
-``BatchSettings``; its ``fingerprint`` is stored beside the results so a directory never mixes
-runs made with different settings.
+``BatchSettings`` (the batch's ``RunOptions`` and each predictor's options); its
+``fingerprint`` is stored beside the results so a directory never mixes runs made with
+different settings.
 
 Everything here is a frozen, picklable dataclass: jobs cross process boundaries (spawned
 workers, Ray tasks) by pickling.
@@ -19,7 +20,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from p4p_sumo.planner.config import PlannerConfig
+from p4p_sumo.simulation.options import RunOptions
 
 
 @dataclass(frozen=True, order=True)
@@ -42,30 +43,36 @@ class BatchSettings:
     """What every run of a batch shares.
 
     ``data``: the resolved record files (absolute paths), so workers find the scenarios
-    whatever their working directory or environment. ``predictor_options``: keyword options for
-    ``load_predictor`` per predictor name (only predictors that take them have an entry).
+    whatever their working directory or environment. ``options``: the run options every run
+    shares (its ``predictor``, ``seed``, ``predictor_options`` and ``fcd_file`` are each job's).
+    ``predictor_options``: keyword options for ``load_predictor`` per predictor name (only
+    predictors that take them have an entry).
     """
 
     data: tuple[str, ...]
-    agents: str = "log"
-    diverse: bool = False  # reactive agents: seeded random feasible routes (runner's ``diverse``)
-    planner: PlannerConfig = field(default_factory=lambda: PlannerConfig.from_preset("paper"))
-    planner_preset: str = "paper"
-    max_steps: int | None = None
+    options: RunOptions = field(default_factory=RunOptions)
     predictor_options: tuple[tuple[str, tuple[tuple[str, Any], ...]], ...] = ()
 
     def options_for(self, predictor: str) -> dict[str, Any]:
         return dict(dict(self.predictor_options).get(predictor, ()))
 
+    def run_options(self, job: "Job") -> RunOptions:
+        """The options of one job's run."""
+        key = job.key
+        return dataclasses.replace(self.options, predictor=key.predictor, seed=key.seed,
+                                   predictor_options=self.options_for(key.predictor),
+                                   fcd_file=Path(job.fcd_file) if job.fcd_file else None)
+
     def fingerprint(self) -> dict[str, Any]:
         """The settings that change results (JSON-able): runs of one results file share them.
         The data files are left out: a scenario id names the same scenario wherever it is read."""
+        o = self.options
         return {
-            "agents": self.agents,
-            "diverse": self.diverse,
-            "planner_preset": self.planner_preset,
-            "planner": dataclasses.asdict(self.planner),
-            "max_steps": self.max_steps,
+            "agents": o.agents,
+            "diverse": o.diverse,
+            "planner_preset": o.planner_preset,
+            "planner": dataclasses.asdict(o.planner),
+            "max_steps": o.max_steps,
             "predictor_options": {name: {k: _jsonable(v) for k, v in opts} for name, opts in self.predictor_options},
         }
 

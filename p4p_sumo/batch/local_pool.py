@@ -117,14 +117,14 @@ class LocalPool:
                         if row is None:
                             worker.process.join(_STOP_GRACE_S)
                             row = failed_row(worker.job.key, death_reason(worker.process.exitcode),
-                                             agents=settings.agents, wall_s=now - worker.started_s,
+                                             agents=settings.options.agents, wall_s=now - worker.started_s,
                                              fcd_file=worker.job.fcd_file)
                         else:
                             reusable = row.get("status") == STATUS_OK
                     elif self.timeout_s is not None and now - worker.started_s > self.timeout_s:
                         self._stop(worker, kill=True)
                         row = failed_row(worker.job.key, f"timeout: no result after {self.timeout_s:g} s (worker killed)",
-                                         agents=settings.agents, wall_s=now - worker.started_s,
+                                         agents=settings.options.agents, wall_s=now - worker.started_s,
                                          fcd_file=worker.job.fcd_file)
                     if row is None:
                         continue

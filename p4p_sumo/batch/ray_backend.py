@@ -75,7 +75,7 @@ def run_ray(settings: BatchSettings, jobs: Sequence[Job], *, timeout_s: float | 
                     except ray.exceptions.RayError as exc:
                         first = str(exc).strip().splitlines()[0] if str(exc).strip() else ""
                         row = failed_row(job.key, f"ray task failed: {type(exc).__name__}: {first}",
-                                         agents=settings.agents, detail=str(exc), fcd_file=job.fcd_file)
+                                         agents=settings.options.agents, detail=str(exc), fcd_file=job.fcd_file)
                     yield row
         finally:
             for ref in in_flight:

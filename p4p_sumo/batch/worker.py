@@ -1,6 +1,6 @@
 """What runs inside a worker process: one job in, one result row out.
 
-A row is the run's JSON (``RunOutput.result``, as ``p4p-sumo run --json`` prints it) plus:
+A row is the run's JSON (``RunResult.to_json()``, as ``p4p-sumo run --json`` prints it) plus:
 
 - ``status``: ``ok`` or ``failed``; ``reason``: one line saying why it failed (None when ok);
   ``detail``: the end of the traceback or of the worker's stderr, for a failed row;
@@ -105,27 +105,17 @@ def execute(settings: BatchSettings, job: Job) -> dict[str, Any]:
     try:
         with scenario_lock(key.scenario_id):
             scenario, network = prepare_scenario(list(settings.data), key.scenario_id)
-        extra = {}
-        options = settings.options_for(key.predictor)
-        if options:  # passed only when given, as `p4p-sumo run` does
-            extra["predictor_options"] = options
-        if settings.diverse:
-            extra["diverse"] = True
-        fcd = Path(job.fcd_file) if job.fcd_file else None
-        if fcd is not None:
-            fcd.parent.mkdir(parents=True, exist_ok=True)
-        output = run_prepared(
-            scenario, network, predictor=key.predictor, agents=settings.agents, planner=settings.planner,
-            planner_preset=settings.planner_preset, seed=key.seed, fcd_file=fcd, max_steps=settings.max_steps,
-            **extra,
-        )
+        options = settings.run_options(job)
+        if options.fcd_file is not None:
+            options.fcd_file.parent.mkdir(parents=True, exist_ok=True)
+        output = run_prepared(scenario, network, options)
         metrics = evaluate(output.scenario_log, ROW_METRICS)
         if job.run_dir:
             write_run_outputs(output, Path(job.run_dir))
     except Exception as exc:  # noqa: BLE001 - every error of a run is that run's failure
-        return failed_row(key, f"{type(exc).__name__}: {exc}", agents=settings.agents,
+        return failed_row(key, f"{type(exc).__name__}: {exc}", agents=settings.options.agents,
                           wall_s=time.perf_counter() - tic, detail=traceback.format_exc(), fcd_file=job.fcd_file)
-    return ok_row(job, output.result, metrics, time.perf_counter() - tic)
+    return ok_row(job, output.result.to_json(), metrics, time.perf_counter() - tic)
 
 
 def serve(conn) -> None:

@@ -8,7 +8,7 @@ import sys
 import time
 
 from p4p_sumo.commands.common import add_json_option
-from p4p_sumo.commands.run import add_run_options, planner_config_from_args
+from p4p_sumo.commands.run import add_run_options, run_options_from_args
 
 
 def register(subparsers) -> None:
@@ -31,23 +31,20 @@ def run(args: argparse.Namespace) -> int:
     from p4p_sumo.simulation.runner import prepare_scenario, run_prepared
 
     scenario, network = prepare_scenario(args.data, args.scenario)
+    options = run_options_from_args(args)
     walls, splits = [], []
     for _ in range(max(args.repeat, 1)):
         tic = time.perf_counter()
-        output = run_prepared(
-            scenario, network, predictor=args.predictor, agents=args.agents, ego_track_id=args.ego,
-            planner=planner_config_from_args(args), planner_preset=args.planner_preset, seed=args.seed,
-            max_steps=args.max_steps, diverse=args.diverse,
-        )
+        output = run_prepared(scenario, network, options)
         walls.append(time.perf_counter() - tic)
-        splits.append(output.result["ms_per_step"])
+        splits.append(output.result.ms_per_step)
     floor = replay_floor_ms_per_step(scenario, network, args.max_steps)
     mean = {k: round(sum(s[k] for s in splits) / len(splits), 3) for k in splits[0]}
     report = {
         "scenario_id": scenario.scenario_id,
         "predictor": args.predictor,
         "agents": args.agents,
-        "steps": output.result["steps"],
+        "steps": output.result.steps,
         "ms_per_step": mean,
         "floor_ms_per_step": round(floor, 3),
         "ratio_to_floor": round(mean["total"] / floor, 2) if floor > 0 else None,

@@ -31,7 +31,7 @@ def _default_workers() -> int:
 
 
 def register(subparsers) -> None:
-    from p4p_sumo.agents import DEFAULT_AGENT_POLICY
+    from p4p_sumo.commands.run import add_agents_option
     from p4p_sumo.planner.config import PRESETS
 
     parser = subparsers.add_parser(
@@ -49,7 +49,7 @@ def register(subparsers) -> None:
     parser.add_argument("--predictors", required=True, metavar="NAME,...",
                         help="comma-separated predictors: cv, log (oracle), p4p-norelation, p4p, or "
                         "package.module:ClassName")
-    parser.add_argument("--agents", default=DEFAULT_AGENT_POLICY, help=f"agent policy (default: {DEFAULT_AGENT_POLICY})")
+    add_agents_option(parser)
     parser.add_argument("--diverse", action="store_true",
                         help="reactive agents: seeded random feasible routes, so seeds differ more")
     which = parser.add_mutually_exclusive_group()
@@ -232,6 +232,7 @@ def run(args: argparse.Namespace) -> int:
     from p4p_sumo.batch.jobs import BatchSettings, make_jobs
     from p4p_sumo.batch.results import ResultStore, rows_for, runs_to_do
     from p4p_sumo.commands.run import planner_config_from_args, predictor_options_from_args
+    from p4p_sumo.simulation.options import RunOptions
     from p4p_sumo.report.tables import compare
 
     _check_counts(args)
@@ -241,8 +242,9 @@ def run(args: argparse.Namespace) -> int:
     options = predictor_options(predictors, predictor_options_from_args(args))
     data = tuple(str(p) for p in resolve_data_paths(args.data))
     settings = BatchSettings(
-        data=data, agents=args.agents, diverse=args.diverse, planner=planner, planner_preset=args.planner_preset,
-        max_steps=args.max_steps,
+        data=data,
+        options=RunOptions(agents=args.agents, diverse=args.diverse, planner=planner,
+                           planner_preset=args.planner_preset, max_steps=args.max_steps),
         predictor_options=tuple(sorted((name, tuple(sorted(o.items()))) for name, o in options.items())),
     )
     out_dir = Path(args.out)

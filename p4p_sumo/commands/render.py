@@ -11,7 +11,7 @@ import argparse
 from pathlib import Path
 
 from p4p_sumo.errors import InputError
-from p4p_sumo.commands.run import add_run_options, planner_config_from_args, predictor_options_from_args
+from p4p_sumo.commands.run import add_run_options, run_options_from_args
 
 #: Panels side by side at most: beyond 4, a 1280 px picture leaves too little of each run.
 _MAX_PANELS = 4
@@ -78,11 +78,4 @@ def _recordings(args: argparse.Namespace) -> list:
             raise InputError(f"--compare {args.compare!r}: expected NAME,NAME")
         if len(predictors) > _MAX_PANELS:
             raise InputError(f"--compare {args.compare}: at most {_MAX_PANELS} side by side ({len(predictors)} given)")
-    options = predictor_options_from_args(args)
-    return record_runs(
-        args.data, args.scenario, predictors,
-        agents=args.agents, ego_track_id=args.ego, planner=planner_config_from_args(args),
-        planner_preset=args.planner_preset, seed=args.seed, max_steps=args.max_steps,
-        # Passed only when given, as `run` does, so runs without them do not depend on it.
-        **({"predictor_options": options} if options else {}),
-    )
+    return record_runs(args.data, args.scenario, predictors, run_options_from_args(args))

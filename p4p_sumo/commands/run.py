@@ -10,25 +10,27 @@ from pathlib import Path
 from p4p_sumo.errors import InputError
 from p4p_sumo.commands.common import add_data_option, add_json_option
 from p4p_sumo.planner.config import PRESETS, PlannerConfig
+from p4p_sumo.simulation.options import DEFAULT_RUN_OPTIONS, RunOptions
 
 
 def add_run_options(parser: argparse.ArgumentParser) -> None:
-    """Options shared by ``run`` and ``bench`` (and later ``render``)."""
+    """Options shared by ``run``, ``bench`` and ``render`` (``run_options_from_args`` reads them);
+    the defaults are ``RunOptions``'."""
+    defaults = DEFAULT_RUN_OPTIONS
     add_data_option(parser)
     parser.add_argument("--scenario", metavar="ID", help="scenario id (default: the bundled default, or the first scenario of --data)")
-    parser.add_argument("--predictor", default="cv",
-                        help="cv, p4p-norelation, p4p, tnt, densetnt, log (oracle), or package.module:ClassName (default: cv)")
-    from p4p_sumo.agents import DEFAULT_AGENT_POLICY
-
-    parser.add_argument("--agents", default=DEFAULT_AGENT_POLICY, help=f"agent policy (default: {DEFAULT_AGENT_POLICY})")
+    parser.add_argument("--predictor", default=defaults.predictor,
+                        help="cv, p4p-norelation, p4p, tnt, densetnt, log (oracle), or package.module:ClassName "
+                        f"(default: {defaults.predictor})")
+    add_agents_option(parser)
     parser.add_argument("--diverse", action="store_true",
                         help="reactive agents take random feasible routes and Bezier joins (seeded)")
     parser.add_argument("--ego", type=int, metavar="TRACK_ID", help="ego track id (default: seeded choice, spec)")
-    parser.add_argument("--planner-preset", default="paper", choices=sorted(PRESETS))
+    parser.add_argument("--planner-preset", default=defaults.planner_preset, choices=sorted(PRESETS))
     parser.add_argument("--planner-config", metavar="FILE", help="JSON object of planner constants overriding the preset")
     parser.add_argument("--planner-set", nargs="+", default=[], metavar="NAME=VALUE",
                         help="override planner constants, e.g. decel_mps2=1.0")
-    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--seed", type=int, default=defaults.seed)
     parser.add_argument("--max-steps", type=int, help="stop after this many closed-loop steps")
     parser.add_argument("--weights", metavar="FILE",
                         help="tnt / densetnt: model weights (default: the weights shipped in the package)")
@@ -37,6 +39,23 @@ def add_run_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--relation-threshold", type=float, metavar="P",
                         help="p4p: an agent with P(yield) >= P is taken to yield (default 0.5; "
                         "higher = fewer agents assumed to yield = a more conservative ego)")
+
+
+def add_agents_option(parser: argparse.ArgumentParser) -> None:
+    default = DEFAULT_RUN_OPTIONS.agents
+    parser.add_argument("--agents", default=default, help=f"agent policy (default: {default})")
+
+
+def run_options_from_args(args: argparse.Namespace, **overrides) -> RunOptions:
+    """The ``RunOptions`` the command line asks for; ``overrides`` set fields the command
+    decides itself (``fcd_file``)."""
+    fields = dict(
+        predictor=args.predictor, agents=args.agents, ego_track_id=args.ego,
+        planner_preset=args.planner_preset, planner=planner_config_from_args(args), seed=args.seed,
+        diverse=args.diverse, predictor_options=predictor_options_from_args(args), max_steps=args.max_steps,
+    )
+    fields.update(overrides)
+    return RunOptions(**fields)
 
 
 def predictor_options_from_args(args: argparse.Namespace) -> dict:
@@ -91,21 +110,9 @@ def register(subparsers) -> None:
 def run(args: argparse.Namespace) -> int:
     from p4p_sumo.simulation.runner import run_scenario_by_id
 
-    output = run_scenario_by_id(
-        data=args.data,
-        scenario_id=args.scenario,
-        predictor=args.predictor,
-        agents=args.agents,
-        ego_track_id=args.ego,
-        planner=planner_config_from_args(args),
-        planner_preset=args.planner_preset,
-        seed=args.seed,
-        fcd_file=Path(args.fcd) if args.fcd else None,
-        max_steps=args.max_steps,
-        diverse=args.diverse,
-        predictor_options=predictor_options_from_args(args),
-    )
-    result = output.result
+    options = run_options_from_args(args, fcd_file=Path(args.fcd) if args.fcd else None)
+    output = run_scenario_by_id(args.data, args.scenario, options)
+    result = output.result.to_json()
     if args.out:
         from p4p_sumo.simulation.runner import write_run_outputs
 

@@ -65,7 +65,9 @@ class Prediction:
     """K ranked samples per predicted agent (sample 0 is top-1), ``TrajColumn`` layout.
 
     ``samples[i, k, h]`` is the state at step ``step + 1 + h``. ``yield_probability[i]`` is
-    P(agent yields to the ego) from a relation predictor, NaN when the predictor has none.
+    P(agent yields to the ego) from a relation predictor, NaN when the predictor has none;
+    ``yield_threshold`` is the probability at or above which the predictor takes an agent to
+    yield (the relation it acted on, which the relation accuracy metric scores).
     """
 
     agent_ids: np.ndarray  # (N,) int64
@@ -76,6 +78,7 @@ class Prediction:
     #: of agent i crossed the ego's nominal plan before it was re-timed to yield. The conflict
     #: was revealed even though the returned sample no longer crosses (recall counts it).
     declared_conflicts: np.ndarray | None = None
+    yield_threshold: float = 0.5
 
     def __post_init__(self):
         if self.yield_probability is None:
@@ -93,6 +96,8 @@ class Prediction:
             raise ValueError("samples must be finite")
         if self.declared_conflicts is not None and self.declared_conflicts.shape != (n, NUM_SAMPLES):
             raise ValueError("declared_conflicts must be (N, K) bool")
+        if not 0.0 <= self.yield_threshold <= 1.0:
+            raise ValueError(f"yield_threshold {self.yield_threshold} must lie in [0, 1]")
 
     @classmethod
     def empty(cls) -> "Prediction":

@@ -129,7 +129,7 @@ class P4PPredictor(Predictor):
         conflicting = np.flatnonzero(cross.overlap.any(axis=1))
         p_yield = np.full(n, np.nan)
         if conflicting.size == 0:
-            return Prediction(base.agent_ids, base.samples, base.probabilities, p_yield)
+            return Prediction(base.agent_ids, base.samples, base.probabilities, p_yield, yield_threshold=self.relation_threshold)
 
         # Rule: the agent's box now on the ego's path ahead -> the ego yields.
         now_boxes = boxes_from_states(obs.history[rows[conflicting], -1])[:, None]  # (C, 1, 5)
@@ -160,4 +160,5 @@ class P4PPredictor(Predictor):
                 speed = float(base.samples[i, k, 0, TrajColumn.SPEED])  # the sample's own (variant) speed
                 samples[i, k] = retime_to_stop(base.samples[i, k], start, int(cross.first_step_b[i, k]), speed)
         assert samples.shape[1] == NUM_SAMPLES
-        return Prediction(base.agent_ids, samples, base.probabilities, p_yield, declared_conflicts=cross.overlap.copy())
+        return Prediction(base.agent_ids, samples, base.probabilities, p_yield, declared_conflicts=cross.overlap.copy(),
+                          yield_threshold=self.relation_threshold)

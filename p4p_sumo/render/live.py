@@ -8,17 +8,18 @@ other need no subprocesses, and the scenario and its network are decoded once fo
 
 from __future__ import annotations
 
+import dataclasses
+
 from p4p_sumo.render.recording import RunRecording
+from p4p_sumo.simulation.options import RunOptions
+from p4p_sumo.simulation.runner import prepare_scenario, run_prepared
 
 
-def record_runs(data, scenario_id: str | None, predictors: list[str], **run_kwargs) -> list[RunRecording]:
-    """One ``RunRecording`` per predictor name. ``run_kwargs`` go to ``runner.run_prepared``
-    (agents, ego_track_id, planner, planner_preset, seed, max_steps, predictor_options)."""
-    from p4p_sumo.simulation.runner import prepare_scenario, run_prepared
-
+def record_runs(data, scenario_id: str | None, predictors: list[str], options: RunOptions) -> list[RunRecording]:
+    """One ``RunRecording`` per predictor name, each run with ``options`` and that predictor."""
     scenario, network = prepare_scenario(data, scenario_id)
     recordings = []
     for name in predictors:
-        output = run_prepared(scenario, network, predictor=name, **run_kwargs)
+        output = run_prepared(scenario, network, dataclasses.replace(options, predictor=name))
         recordings.append(RunRecording.from_output(scenario, output))
     return recordings

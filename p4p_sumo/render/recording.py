@@ -76,13 +76,11 @@ class RunRecording:
 
     @classmethod
     def from_output(cls, scenario: Scenario, output) -> "RunRecording":
-        """From a ``closed_loop.RunOutput`` just made: the same rows ``run --out`` would save."""
-        from p4p_sumo.simulation.runner import step_rows
-
-        steps = {int(row["step"]): row for row in step_rows(output)}
-        return cls(scenario, dict(output.result), steps, np.asarray(output.realised_states),
+        """From a ``simulation.records.RunOutput`` just made: the same rows ``run --out`` would save."""
+        steps = {int(row["step"]): row for row in output.step_rows()}
+        return cls(scenario, output.result.to_json(), steps, np.asarray(output.realised_states),
                    np.asarray(output.realised_valid), np.asarray(output.track_ids),
-                   np.asarray(output.object_types), int(output.result["ego_id"]))
+                   np.asarray(output.object_types), int(output.result.ego_id))
 
     @classmethod
     def from_run_dir(cls, run_dir: Path, data) -> "RunRecording":

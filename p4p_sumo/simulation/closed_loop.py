@@ -1,70 +1,63 @@
-"""One closed-loop run: libsumo world, P4P planner for the ego, a predictor, an agent policy.
+"""One closed-loop run as an object: a world, the P4P planner for the ego, a predictor, an agent
+policy.
 
-Time line (spec): history steps 0..10 come from the log; the loop runs steps 11..90, or until
-the first ego collision. At each step t the predictor and planner see the states up to t-1 as
-read back from SUMO; the ego moves to the first state of its plan, the agent policy moves every
-other agent, the signals take the WOMD states of step t, and SUMO makes one step. The states
-read back after the step are step t of the run.
+Time line (docs/planner.md, "Per step"): history steps 0..10 come from the log; the loop
+runs steps 11..90, or until the first ego collision. At each step t the predictor and planner
+see the states up to t-1 as read back from the world; the ego moves to the first state of its
+plan, the agent policy moves every other agent, the signals take the WOMD states of step t, and
+the world makes one step. The states read back after the step are step t of the run.
 
-Every call into the predictor, planner, agent policy and SUMO is timed here (nuPlan-style), not
-in the components.
+``ClosedLoop`` is built from the scenario, its network and the ``RunOptions``; the world, the
+predictor and the agent policy can be injected (a test drives the loop with a world that needs
+no SUMO). ``step()`` does observe, predict, plan, agents and world, in that order; ``finish()``
+scores the run. Every call into the predictor, planner, agent policy and world is timed here
+(nuPlan-style), not in the components.
 """
 
 from __future__ import annotations
 
 import time
 from collections import defaultdict
-from dataclasses import dataclass, field
-from pathlib import Path
+from typing import Protocol
 
 import numpy as np
 
 from p4p_sumo.scenario import STATE_DIM, Scenario, StateColumn
 from p4p_sumo.evaluation import metrics as metric_lib
-from p4p_sumo.agents import AgentPolicyContext, load_agent_policy
+from p4p_sumo.agents import AgentPolicy, AgentPolicyContext, AgentTargets, load_agent_policy
 from p4p_sumo.ego import choose_ego
 from p4p_sumo.geometry import BoxColumn, boxes_from_states, boxes_overlap
 from p4p_sumo.sumo.network_inputs import ScenarioNetwork
-from p4p_sumo.planner.config import PlannerConfig
-from p4p_sumo.planner.p4p_planner import P4PPlanner
-from p4p_sumo.predictors import PredictionInput, PredictorContext, load_predictor
+from p4p_sumo.planner.p4p_planner import P4PPlanner, PlanResult
+from p4p_sumo.predictors import Prediction, PredictionInput, Predictor, PredictorContext, load_predictor
 from p4p_sumo.evaluation.realism import lane_area, realism_figures
+from p4p_sumo.simulation.options import RunOptions
+from p4p_sumo.simulation.records import TIMING_KEYS, RunOutput, RunResult, StepLogEntry
 from p4p_sumo.sumo.lane_graph import SumoLaneGraph
 from p4p_sumo.sumo.world import AgentSpec, SumoWorld
 from p4p_sumo.trajectory import HISTORY_STEPS, HORIZON_STEPS, TrajColumn, trajectory_boxes
 
-TIMING_KEYS = ("sumo", "predict", "plan", "agents", "total")
 #: Plan points kept in the step log: 0.1 s ahead, then every 0.5 s to 8 s.
 PLAN_LOG_STEPS = np.r_[0, 4:HORIZON_STEPS:5]
 
 
-@dataclass(frozen=True)
-class RunOptions:
-    predictor: str = "cv"
-    agents: str = "log"
-    ego_track_id: int | None = None
-    planner: PlannerConfig = field(default_factory=lambda: PlannerConfig.from_preset("paper"))
-    planner_preset: str = "paper"
-    seed: int = 0
-    diverse: bool = False  # reactive agents: random feasible routes and Bezier joins (seeded)
-    #: Keyword options of the predictor (p4p: relation_weights, relation_threshold).
-    predictor_options: dict = field(default_factory=dict)
-    fcd_file: Path | None = None
-    #: Stop after this many closed-loop steps (tests, benchmarks); None = to the end of the log.
-    max_steps: int | None = None
+class World(Protocol):
+    """What the loop needs of a world (``SumoWorld`` is the real one): agents are declared once,
+    placed (or handed to the world's own models, or taken out) before each step, and read back
+    after it."""
 
+    present: set[str]
+    fallback_placements: int
 
-@dataclass
-class RunOutput:
-    """What a run produces: the JSON summary, the metric input, and the per-step log."""
-
-    result: dict
-    scenario_log: metric_lib.ScenarioLog
-    step_log: list[dict]
-    realised_states: np.ndarray  # (A, T, STATE_DIM), the run's trajectories (log up to step 10)
-    realised_valid: np.ndarray  # (A, T)
-    track_ids: np.ndarray  # (A,) WOMD track ids, the rows of realised_states
-    object_types: np.ndarray  # (A,)
+    def register(self, spec: AgentSpec) -> None: ...
+    def place(self, sumo_id: str, state: np.ndarray) -> None: ...
+    def release(self, sumo_id: str) -> None: ...
+    def remove(self, sumo_id: str) -> None: ...
+    def set_signal_states(self, states: dict[str, str]) -> None: ...
+    def step(self) -> None: ...
+    def read_states(self, sumo_ids: list[str]) -> tuple[np.ndarray, np.ndarray]: ...
+    def sumo_collisions(self) -> list[tuple[str, str]]: ...
+    def close(self) -> None: ...
 
 
 def _state_from_plan(row: np.ndarray, length_m: float, width_m: float) -> np.ndarray:
@@ -103,7 +96,7 @@ def _near_plan(plan_boxes: np.ndarray, samples: np.ndarray, lengths_m: np.ndarra
     return np.all((s_lo <= hi) & (s_hi >= lo), axis=1)
 
 
-def register_agents(world: SumoWorld, scenario: Scenario, network: ScenarioNetwork, graph: SumoLaneGraph,
+def register_agents(world: World, scenario: Scenario, network: ScenarioNetwork, graph: SumoLaneGraph,
                     lengths: np.ndarray, widths: np.ndarray, routes: dict[int, list[str]] | None = None,
                     at_step: int | None = None) -> list[str]:
     """Declare every track to SUMO (size, class, route): ``routes[track index]`` (the ego's
@@ -125,11 +118,12 @@ def register_agents(world: SumoWorld, scenario: Scenario, network: ScenarioNetwo
     return sumo_ids
 
 
-def _step_record(step: int, nominal: np.ndarray, prediction, predictor, ego_length_m: float,
+def _step_record(step: int, nominal: np.ndarray, prediction: Prediction, has_relation: bool, ego_length_m: float,
                  ego_width_m: float, lengths_m: np.ndarray, widths_m: np.ndarray,
                  keep_all: bool) -> metric_lib.StepRecord:
     """The metric input of one step: the nominal plan P_t and the predicted samples as boxes,
-    with the relations (thresholded as the predictor does) and the declared conflicts.
+    with the relations (thresholded at the predictor's ``yield_threshold``) and the declared
+    conflicts.
 
     Only agents whose samples come near the plan are kept (the others cannot overlap it), except
     in the first record (``keep_all``): minADE/minFDE use every agent there.
@@ -142,9 +136,9 @@ def _step_record(step: int, nominal: np.ndarray, prediction, predictor, ego_leng
             keep |= prediction.declared_conflicts.any(axis=1)
     sample_boxes = trajectory_boxes(prediction.samples[keep], lengths_m[keep, None], widths_m[keep, None])
     relations = None
-    if predictor.has_relation:
+    if has_relation:
         p = prediction.yield_probability[keep]
-        threshold = float(getattr(predictor, "relation_threshold", 0.5))
+        threshold = float(prediction.yield_threshold)
         relations = np.where(
             np.isnan(p), metric_lib.Relation.UNKNOWN,
             np.where(p >= threshold, metric_lib.Relation.AGENT_YIELDS, metric_lib.Relation.AGENT_PASSES),
@@ -162,8 +156,8 @@ def _step_record(step: int, nominal: np.ndarray, prediction, predictor, ego_leng
     )
 
 
-def _apply_targets(world: SumoWorld, sumo_ids: list[str], ego_i: int, ego_next: np.ndarray,
-                   targets, lengths: np.ndarray, widths: np.ndarray) -> None:
+def _apply_targets(world: World, sumo_ids: list[str], ego_i: int, ego_next: np.ndarray,
+                   targets: AgentTargets, lengths: np.ndarray, widths: np.ndarray) -> None:
     """Move everyone for the coming SUMO step: the ego along its plan, the others to the
     policy's states (or hand them to SUMO, or take them out)."""
     sumo_driven = targets.sumo_driven if targets.sumo_driven is not None else np.zeros(len(sumo_ids), dtype=bool)
@@ -190,181 +184,246 @@ def _ego_collisions(states: np.ndarray, valid: np.ndarray, ego_i: int) -> np.nda
     return others[hit]
 
 
-def run_closed_loop(scenario: Scenario, network: ScenarioNetwork, options: RunOptions) -> RunOutput:
-    """Run one scenario in closed loop and score it (spec "Metrics")."""
-    tracks = scenario.tracks
-    num_tracks, num_steps = tracks.num_tracks, tracks.num_steps
-    t0 = scenario.current_time_index
-    last_possible = num_steps - 1
-    if options.max_steps is not None:
-        last_possible = min(last_possible, t0 + options.max_steps)
+class ClosedLoop:
+    """One closed-loop run of one scenario, a step at a time.
 
-    predictor = load_predictor(options.predictor, **options.predictor_options)
-    policy = load_agent_policy(options.agents, **({"diverse": True} if options.diverse else {}))
-    ego = choose_ego(scenario, options.seed, options.ego_track_id)
-    graph = SumoLaneGraph.from_net_file(network.net_file)
-    lengths, widths = agent_sizes(scenario)
-    ego_i = ego.track_index
+    Construction chooses the ego, starts its route, initialises the predictor and the agent
+    policy, declares every track to the world and lets it take in the states of the current
+    step (``scenario.current_time_index``). ``world``, ``predictor``, ``policy`` and
+    ``lane_graph`` default to the real ones for ``options`` (SUMO through libsumo, the lane
+    graph of ``network``); pass your own to test the loop or to reuse a loaded model.
+    """
 
-    # The run's trajectories: the log up to the current step, then what SUMO reports.
-    realised = np.full((num_tracks, num_steps, STATE_DIM), np.nan)
-    realised_valid = np.zeros((num_tracks, num_steps), dtype=bool)
-    realised[:, : t0 + 1] = tracks.states[:, : t0 + 1]
-    realised_valid[:, : t0 + 1] = tracks.valid[:, : t0 + 1]
-    for a in range(num_tracks):  # one box size per agent, as SUMO knows it
-        ok = realised_valid[a, : t0 + 1]
-        realised[a, : t0 + 1][ok, StateColumn.LENGTH] = lengths[a]
-        realised[a, : t0 + 1][ok, StateColumn.WIDTH] = widths[a]
+    def __init__(self, scenario: Scenario, network: ScenarioNetwork, options: RunOptions, *,
+                 world: World | None = None, predictor: Predictor | None = None,
+                 policy: AgentPolicy | None = None, lane_graph: SumoLaneGraph | None = None):
+        self.scenario, self.network, self.options = scenario, network, options
+        tracks = scenario.tracks
+        self.t0 = scenario.current_time_index
+        last = tracks.num_steps - 1
+        if options.max_steps is not None:
+            last = min(last, self.t0 + options.max_steps)
+        self.last_possible_step = last
 
-    planner = P4PPlanner(graph, options.planner, lengths[ego_i], widths[ego_i], ego.goal_xy, options.seed)
-    ego_edges = planner.start(realised[ego_i, t0])
-    predictor.initialize(PredictorContext(scenario, graph, options.seed))
-    policy.initialize(AgentPolicyContext(scenario, graph, ego_i, options.seed, network.matched_track_ids,
-                                         lambda step: network.signal_states(scenario, step)))
+        self.predictor = predictor if predictor is not None else load_predictor(options.predictor, **options.predictor_options)
+        self.policy = policy if policy is not None else load_agent_policy(options.agents, **options.agent_policy_options)
+        self.ego = choose_ego(scenario, options.seed, options.ego_track_id)
+        self.graph = lane_graph if lane_graph is not None else SumoLaneGraph.from_net_file(network.net_file)
+        self.lengths, self.widths = agent_sizes(scenario)
+        self.ego_i = ego_i = self.ego.track_index
 
-    sumo_ids = [str(int(i)) for i in tracks.ids]
-    row_of = {int(i): a for a, i in enumerate(tracks.ids)}  # track id -> row, for every step
-    world = SumoWorld(network.net_file, seed=options.seed, fcd_file=options.fcd_file)
-    timings: dict[str, list[float]] = defaultdict(list)
-    step_log: list[dict] = []
-    step_records: list[metric_lib.StepRecord] = []
-    collision_step, collided_with = -1, []
-    last_step = t0
+        # The run's trajectories: the log up to the current step, then what the world reports.
+        t0 = self.t0
+        self.realised = np.full((tracks.num_tracks, tracks.num_steps, STATE_DIM), np.nan)
+        self.realised_valid = np.zeros((tracks.num_tracks, tracks.num_steps), dtype=bool)
+        self.realised[:, : t0 + 1] = tracks.states[:, : t0 + 1]
+        self.realised_valid[:, : t0 + 1] = tracks.valid[:, : t0 + 1]
+        for a in range(tracks.num_tracks):  # one box size per agent, as the world knows it
+            ok = self.realised_valid[a, : t0 + 1]
+            self.realised[a, : t0 + 1][ok, StateColumn.LENGTH] = self.lengths[a]
+            self.realised[a, : t0 + 1][ok, StateColumn.WIDTH] = self.widths[a]
+
+        self.planner = P4PPlanner(self.graph, options.planner, self.lengths[ego_i], self.widths[ego_i],
+                                  self.ego.goal_xy, options.seed)
+        ego_edges = self.planner.start(self.realised[ego_i, t0])
+        self.predictor.initialize(PredictorContext(scenario, self.graph, options.seed))
+        self.policy.initialize(AgentPolicyContext(scenario, self.graph, ego_i, options.seed, network.matched_track_ids,
+                                                  self._signal_states))
+
+        self.sumo_ids = [str(int(i)) for i in tracks.ids]
+        self._row_of = {int(i): a for a, i in enumerate(tracks.ids)}  # track id -> row, for every step
+        self.world = world if world is not None else SumoWorld(network.net_file, seed=options.seed,
+                                                               fcd_file=options.fcd_file)
+        self.timings: dict[str, list[float]] = defaultdict(list)
+        self.step_log: list[StepLogEntry] = []
+        self.step_records: list[metric_lib.StepRecord] = []
+        self.collision_step: int | None = None
+        self.collided_with: list[int] = []
+        self.last_step = t0
+        self._closed = False
+        try:
+            register_agents(self.world, scenario, network, self.graph, self.lengths, self.widths,
+                            {ego_i: ego_edges}, at_step=t0)
+            # Place everyone valid at the current step, then let the world take them in.
+            for a in np.flatnonzero(self.realised_valid[:, t0]):
+                self.world.place(self.sumo_ids[a], self.realised[a, t0])
+            self.world.set_signal_states(self._signal_states(t0))
+            self.world.step()
+        except BaseException:
+            self.close()
+            raise
+
+    def _signal_states(self, step: int) -> dict[str, str]:
+        return self.network.signal_states(self.scenario, step)
+
+    @property
+    def done(self) -> bool:
+        """The ego collided, or the last step (end of the log or ``max_steps``) is made."""
+        return self.collision_step is not None or self.last_step >= self.last_possible_step
+
+    # -- one step ---------------------------------------------------------------------------
+    def step(self) -> StepLogEntry:
+        """Make step ``last_step + 1``: observe, predict, plan, agents, world."""
+        assert not self.done and not self._closed, "the run is over"
+        t = self.last_step + 1
+        tic = time.perf_counter()
+        t_plan0 = time.perf_counter()
+        ego_state = self.realised[self.ego_i, t - 1]
+        nominal = self.planner.nominal_plan(ego_state, self._signal_states(t - 1))
+        t_pred0 = time.perf_counter()
+        prediction = self.predictor.compute_predicted_trajectories(self._observe(t - 1, nominal))
+        t_pred1 = time.perf_counter()
+        rows = np.array([self._row_of[int(i)] for i in prediction.agent_ids], dtype=np.int64)
+        plan = self.planner.compute_planner_trajectory(ego_state, nominal, prediction, self.lengths[rows], self.widths[rows])
+        t_plan1 = time.perf_counter()
+        targets = self.policy.compute_agent_states(t, self.realised, self.realised_valid, plan.plan)
+        t_agents1 = time.perf_counter()
+        ego_next = self._advance_world(t, plan, targets)
+        t_sumo1 = time.perf_counter()
+
+        self.step_records.append(
+            _step_record(t - 1, nominal, prediction, self.predictor.has_relation, self.lengths[self.ego_i],
+                         self.widths[self.ego_i], self.lengths[rows], self.widths[rows], keep_all=not self.step_records)
+        )
+        entry = self._log_entry(t, ego_next, plan, nominal, prediction)
+        self.step_log.append(entry)
+        self.timings["predict"].append(t_pred1 - t_pred0)
+        self.timings["plan"].append((t_pred0 - t_plan0) + (t_plan1 - t_pred1))
+        self.timings["agents"].append(t_agents1 - t_plan1)
+        self.timings["sumo"].append(t_sumo1 - t_agents1)
+        self.timings["total"].append(time.perf_counter() - tic)
+        self.last_step = t
+
+        hit = _ego_collisions(self.realised[:, t], self.realised_valid[:, t], self.ego_i)
+        if hit.size:
+            self.collision_step = t
+            self.collided_with = [int(self.scenario.tracks.ids[i]) for i in hit]
+            entry.collision_with = self.collided_with
+        return entry
+
+    def _observe(self, step: int, nominal: np.ndarray) -> PredictionInput:
+        """What the predictor sees at ``step``: the last 1.1 s of every agent as read back from
+        the world, and the ego's nominal plan."""
+        tracks = self.scenario.tracks
+        window = slice(step + 1 - HISTORY_STEPS, step + 1)
+        return PredictionInput(
+            step=step,
+            agent_ids=tracks.ids,
+            object_types=tracks.object_types,
+            history=np.nan_to_num(self.realised[:, window]),
+            history_valid=self.realised_valid[:, window],
+            ego_index=self.ego_i,
+            ego_nominal_plan=nominal,
+        )
+
+    def _advance_world(self, t: int, plan: PlanResult, targets: AgentTargets) -> np.ndarray:
+        """Move everyone, step the world, read step ``t`` back; returns the ego's commanded state."""
+        ego_next = _state_from_plan(plan.plan[0], self.lengths[self.ego_i], self.widths[self.ego_i])
+        _apply_targets(self.world, self.sumo_ids, self.ego_i, ego_next, targets, self.lengths, self.widths)
+        self.world.set_signal_states(self._signal_states(t))
+        self.world.step()
+        states, present = self.world.read_states(self.sumo_ids)
+        self.realised[:, t] = states
+        self.realised_valid[:, t] = present
+        return ego_next
+
+    def _log_entry(self, t: int, ego_next: np.ndarray, plan: PlanResult, nominal: np.ndarray,
+                   prediction: Prediction) -> StepLogEntry:
+        return StepLogEntry(
+            step=t,
+            ego=ego_next[[StateColumn.X, StateColumn.Y, StateColumn.HEADING]].round(3).tolist()
+            + [round(float(plan.plan[0, TrajColumn.SPEED]), 3)],
+            plan_revised=plan.revised,
+            emergency=plan.emergency,
+            yielded_to=plan.yielded_to,
+            plan_xy=plan.plan[PLAN_LOG_STEPS, :2].round(2).tolist(),
+            nominal_xy=nominal[PLAN_LOG_STEPS, :2].round(2).tolist(),
+            predicted_agents=int(prediction.agent_ids.size),
+            sumo_collisions=self.world.sumo_collisions(),
+        )
+
+    # -- the end ----------------------------------------------------------------------------
+    def close(self) -> None:
+        """Stop the world (idempotent); the run's states stay for ``finish``."""
+        if not self._closed:
+            self._closed = True
+            self.world.close()
+
+    def finish(self) -> RunOutput:
+        """Close the world and score the run (docs/metrics.md): the metrics, the realism of the
+        other agents, and each step's realised conflict events in the step log."""
+        self.close()
+        tracks, ego_i, t0 = self.scenario.tracks, self.ego_i, self.t0
+        realised, realised_valid = self.realised, self.realised_valid
+        agents = np.array([a for a in range(tracks.num_tracks) if a != ego_i])
+        run_record = metric_lib.RunRecord(
+            ego_id=self.ego.track_id,
+            ego_boxes=np.nan_to_num(boxes_from_states(realised[ego_i])),
+            ego_valid=realised_valid[ego_i],
+            agent_ids=tracks.ids[agents],
+            agent_boxes=np.nan_to_num(boxes_from_states(realised[agents])),
+            agent_valid=realised_valid[agents],
+            last_step=self.last_step,
+            current_step=t0,
+        )
+        scenario_log = metric_lib.ScenarioLog(run_record, tuple(self.step_records), self.scenario.scenario_id)
+        values = metric_lib.evaluate(scenario_log)
+        events = values["conflict_events"].info
+        by_record_step: dict[int, list[int]] = defaultdict(list)
+        for step, agent_id in zip(events["steps"].tolist(), events["agent_ids"].tolist()):
+            by_record_step[int(step)].append(int(agent_id))
+        for entry in self.step_log:  # entry step t holds the record made from step t-1
+            entry.conflicts_with = sorted(by_record_step.get(entry.step - 1, []))
+
+        def number(name):
+            r = values[name]
+            return None if not bool(r.valid) else round(float(r.value), 6)
+
+        realism = realism_figures(
+            realised, realised_valid, tracks.states, tracks.valid, tracks.object_types, ego_i,
+            t0 + 1, self.last_step, lane_area(self.graph),
+        ) if self.last_step > t0 else {}
+        ego_sumo_id = self.sumo_ids[ego_i]
+        result = RunResult(
+            scenario_id=self.scenario.scenario_id,
+            ego_id=self.ego.track_id,
+            ego_source=self.ego.source,
+            predictor=self.options.predictor,
+            predictor_is_oracle=bool(self.predictor.is_oracle),
+            agents=self.options.agents,
+            diverse=self.options.diverse,
+            planner_preset=self.options.planner_preset,
+            seed=self.options.seed,
+            steps=self.last_step - t0,
+            collision_step=self.collision_step,
+            collided_with=self.collided_with,
+            progress_m=number("progress_m"),
+            stuck=bool(values["stuck"].value == 1.0) if values["stuck"].valid else None,
+            conflict_events=int(values["conflict_events"].value),
+            recall_top1=number("recall_top1"),
+            recall_top6=number("recall_top6"),
+            relation_accuracy=number("relation_accuracy"),
+            relation_events=int(values["relation_accuracy"].count or 0),
+            min_ade_m=number("min_ade_m"),
+            min_fde_m=number("min_fde_m"),
+            route_passes_goal=self.planner.passes_goal,
+            sumo_ego_collisions=sum(1 for s in self.step_log for pair in s.sumo_collisions if ego_sumo_id in pair),
+            fallback_placements=self.world.fallback_placements,
+            realism=realism,
+            ms_per_step={k: round(1e3 * float(np.mean(self.timings[k])), 3) if self.timings[k] else 0.0
+                         for k in TIMING_KEYS},
+        )
+        return RunOutput(result, scenario_log, self.step_log, realised, realised_valid,
+                         tracks.ids.copy(), tracks.object_types.copy())
+
+
+def run_closed_loop(scenario: Scenario, network: ScenarioNetwork, options: RunOptions, **components) -> RunOutput:
+    """Run one scenario in closed loop to its end and score it. ``components`` (``world``,
+    ``predictor``, ``policy``, ``lane_graph``) go to ``ClosedLoop``."""
+    loop = ClosedLoop(scenario, network, options, **components)
     try:
-        register_agents(world, scenario, network, graph, lengths, widths, {ego_i: ego_edges}, at_step=t0)
-        # Place everyone valid at the current step, then let SUMO take them in.
-        for a in np.flatnonzero(realised_valid[:, t0]):
-            world.place(sumo_ids[a], realised[a, t0])
-        world.set_signal_states(network.signal_states(scenario, t0))
-        world.step()
-
-        for t in range(t0 + 1, last_possible + 1):
-            tic = time.perf_counter()
-            window = slice(t - HISTORY_STEPS, t)
-            ego_state = realised[ego_i, t - 1]
-            t_plan0 = time.perf_counter()
-            nominal = planner.nominal_plan(ego_state, network.signal_states(scenario, t - 1))
-            t_pred0 = time.perf_counter()
-            observation = PredictionInput(
-                step=t - 1,
-                agent_ids=tracks.ids,
-                object_types=tracks.object_types,
-                history=np.nan_to_num(realised[:, window]),
-                history_valid=realised_valid[:, window],
-                ego_index=ego_i,
-                ego_nominal_plan=nominal,
-            )
-            prediction = predictor.compute_predicted_trajectories(observation)
-            t_pred1 = time.perf_counter()
-            rows = np.array([row_of[int(i)] for i in prediction.agent_ids], dtype=np.int64)
-            plan = planner.compute_planner_trajectory(ego_state, nominal, prediction, lengths[rows], widths[rows])
-            t_plan1 = time.perf_counter()
-            targets = policy.compute_agent_states(t, realised, realised_valid, plan.plan)
-            t_agents1 = time.perf_counter()
-
-            ego_next = _state_from_plan(plan.plan[0], lengths[ego_i], widths[ego_i])
-            _apply_targets(world, sumo_ids, ego_i, ego_next, targets, lengths, widths)
-            world.set_signal_states(network.signal_states(scenario, t))
-            world.step()
-            states, present = world.read_states(sumo_ids)
-            realised[:, t] = states
-            realised_valid[:, t] = present
-            t_sumo1 = time.perf_counter()
-
-            step_records.append(
-                _step_record(t - 1, nominal, prediction, predictor, lengths[ego_i], widths[ego_i],
-                             lengths[rows], widths[rows], keep_all=not step_records)
-            )
-            sumo_collisions = world.sumo_collisions()
-            step_log.append(
-                {
-                    "step": t,
-                    "ego": ego_next[[StateColumn.X, StateColumn.Y, StateColumn.HEADING]].round(3).tolist()
-                    + [round(float(plan.plan[0, TrajColumn.SPEED]), 3)],
-                    "plan_revised": plan.revised,
-                    "emergency": plan.emergency,
-                    "yielded_to": plan.yielded_to,
-                    "plan_xy": plan.plan[PLAN_LOG_STEPS, :2].round(2).tolist(),
-                    "nominal_xy": nominal[PLAN_LOG_STEPS, :2].round(2).tolist(),
-                    "predicted_agents": int(prediction.agent_ids.size),
-                    "sumo_collisions": sumo_collisions,
-                }
-            )
-            timings["predict"].append(t_pred1 - t_pred0)
-            timings["plan"].append((t_pred0 - t_plan0) + (t_plan1 - t_pred1))
-            timings["agents"].append(t_agents1 - t_plan1)
-            timings["sumo"].append(t_sumo1 - t_agents1)
-            timings["total"].append(time.perf_counter() - tic)
-            last_step = t
-
-            hit = _ego_collisions(realised[:, t], realised_valid[:, t], ego_i)
-            if hit.size:
-                collision_step = t
-                collided_with = [int(tracks.ids[i]) for i in hit]
-                step_log[-1]["collision_with"] = collided_with
-                break
+        while not loop.done:
+            loop.step()
     finally:
-        world.close()
-
-    agents = np.array([a for a in range(num_tracks) if a != ego_i])
-    run_record = metric_lib.RunRecord(
-        ego_id=ego.track_id,
-        ego_boxes=np.nan_to_num(boxes_from_states(realised[ego_i])),
-        ego_valid=realised_valid[ego_i],
-        agent_ids=tracks.ids[agents],
-        agent_boxes=np.nan_to_num(boxes_from_states(realised[agents])),
-        agent_valid=realised_valid[agents],
-        last_step=last_step,
-        current_step=t0,
-    )
-    scenario_log = metric_lib.ScenarioLog(run_record, tuple(step_records), scenario.scenario_id)
-    values = metric_lib.evaluate(scenario_log)
-    events = values["conflict_events"].info
-    by_record_step: dict[int, list[int]] = defaultdict(list)
-    for step, agent_id in zip(events["steps"].tolist(), events["agent_ids"].tolist()):
-        by_record_step[int(step)].append(int(agent_id))
-    for entry in step_log:  # entry "step" t holds the record made from step t-1
-        entry["conflicts_with"] = sorted(by_record_step.get(entry["step"] - 1, []))
-
-    def number(name):
-        r = values[name]
-        return None if not bool(r.valid) else round(float(r.value), 6)
-
-    realism = realism_figures(
-        realised, realised_valid, tracks.states, tracks.valid, tracks.object_types, ego_i,
-        t0 + 1, last_step, lane_area(graph),
-    ) if last_step > t0 else {}
-    result = {
-        "scenario_id": scenario.scenario_id,
-        "ego_id": ego.track_id,
-        "ego_source": ego.source,
-        "predictor": options.predictor,
-        "predictor_is_oracle": bool(predictor.is_oracle),
-        "agents": options.agents,
-        "diverse": options.diverse,
-        "planner_preset": options.planner_preset,
-        "seed": options.seed,
-        "steps": last_step - t0,
-        "collision": collision_step >= 0,
-        "collision_step": collision_step if collision_step >= 0 else None,
-        "collided_with": collided_with,
-        "progress_m": number("progress_m"),
-        "stuck": bool(values["stuck"].value == 1.0) if values["stuck"].valid else None,
-        "conflict_events": int(values["conflict_events"].value),
-        "recall_top1": number("recall_top1"),
-        "recall_top6": number("recall_top6"),
-        "relation_accuracy": number("relation_accuracy"),
-        "relation_events": int(values["relation_accuracy"].count or 0),
-        "min_ade_m": number("min_ade_m"),
-        "min_fde_m": number("min_fde_m"),
-        "route_passes_goal": planner.passes_goal,
-        # SUMO's own collision list (a secondary signal: it misses side-by-side and cross-edge
-        # overlaps): the ones that involve the ego.
-        "sumo_ego_collisions": sum(
-            1 for s in step_log for pair in s["sumo_collisions"] if sumo_ids[ego_i] in pair
-        ),
-        "fallback_placements": world.fallback_placements,
-        **{f"realism_{k}": v for k, v in realism.items()},
-        "ms_per_step": {k: round(1e3 * float(np.mean(timings[k])), 3) if timings[k] else 0.0 for k in TIMING_KEYS},
-    }
-    return RunOutput(result, scenario_log, step_log, realised, realised_valid, tracks.ids.copy(), tracks.object_types.copy())
+        loop.close()
+    return loop.finish()

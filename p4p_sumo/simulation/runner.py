@@ -8,49 +8,49 @@ from pathlib import Path
 
 import numpy as np
 
-from p4p_sumo.converters.dataset import default_scenario_id, find_entry, load_scenario
+from p4p_sumo.converters.convert import ensure_converted
+from p4p_sumo.converters.dataset import NETWORKS_DIR, default_scenario_id, find_entry, load_scenario
+from p4p_sumo.converters.scenario_index import default_cache_dir
 from p4p_sumo.scenario import Scenario
-from p4p_sumo.agents import DEFAULT_AGENT_POLICY
-from p4p_sumo.simulation.closed_loop import RunOptions, RunOutput, run_closed_loop
+from p4p_sumo.simulation.closed_loop import run_closed_loop
+from p4p_sumo.simulation.options import RunOptions
+from p4p_sumo.simulation.records import RunOutput
 from p4p_sumo.sumo.network_inputs import ScenarioNetwork
-from p4p_sumo.planner.config import PlannerConfig
-from p4p_sumo.evaluation.step_details import predicted_conflicts
+
+
+def prepare_network(scenario: Scenario) -> ScenarioNetwork:
+    """The converted network of ``scenario``, converting it first when missing or stale.
+
+    A network under ``networks/<id>/`` (the bundled set, or one converted there with
+    ``p4p-sumo convert``) is used in place; any other scenario is converted into the cache
+    (``$P4P_SUMO_CACHE/networks``), so runs on your own WOMD data never write into the
+    repository.
+    """
+    out_dir = NETWORKS_DIR if (NETWORKS_DIR / scenario.scenario_id).is_dir() else default_cache_dir() / "networks"
+    files = ensure_converted(scenario, out_dir)
+    return ScenarioNetwork.from_files(files.net, files.rou, files.tls_json, files.lanes_json)
 
 
 def prepare_scenario(data, scenario_id: str | None) -> tuple[Scenario, ScenarioNetwork]:
-    """Decode the scenario (the default one when no id is given: ``default_scenario_id``) and load its network,
-    converting it first when it is missing or stale."""
+    """Decode the scenario (the default one when no id is given: ``default_scenario_id``) and
+    load its network, converting it first when it is missing or stale."""
     if scenario_id is None:
         scenario_id = default_scenario_id(data)
     scenario = load_scenario(data, scenario_id)
-    return scenario, ScenarioNetwork.for_scenario(scenario)
+    return scenario, prepare_network(scenario)
 
 
-def run_prepared(scenario: Scenario, network: ScenarioNetwork, *, predictor: str = "cv", agents: str = DEFAULT_AGENT_POLICY,
-                 ego_track_id: int | None = None, planner: PlannerConfig | None = None,
-                 planner_preset: str = "paper", seed: int = 0, fcd_file: Path | None = None,
-                 max_steps: int | None = None, diverse: bool = False,
-                 predictor_options: dict | None = None) -> RunOutput:
-    options = RunOptions(diverse=diverse, predictor_options=dict(predictor_options or {}),
-        predictor=predictor, agents=agents, ego_track_id=ego_track_id,
-        planner=planner or PlannerConfig.from_preset(planner_preset), planner_preset=planner_preset,
-        seed=seed, fcd_file=fcd_file, max_steps=max_steps,
-    )
+def run_prepared(scenario: Scenario, network: ScenarioNetwork, options: RunOptions) -> RunOutput:
     return run_closed_loop(scenario, network, options)
 
 
-def run_scenario_by_id(data, scenario_id: str | None, **kwargs) -> RunOutput:
+def run_scenario_by_id(data, scenario_id: str | None, options: RunOptions) -> RunOutput:
+    """Find, prepare and run one scenario; the result says where the scenario was read from."""
     scenario, network = prepare_scenario(data, scenario_id)
-    output = run_prepared(scenario, network, **kwargs)
+    output = run_prepared(scenario, network, options)
     entry = find_entry(data, scenario.scenario_id)  # cached: tells later readers where it came from
-    output.result["data_source"] = {"file": entry.file, "offset": entry.offset}
+    output.result = output.result.with_data_source(entry.file, entry.offset)
     return output
-
-
-def step_rows(output: RunOutput) -> list[dict]:
-    """The per-step log with each step's predicted conflicts (what ``steps.jsonl`` holds)."""
-    details = predicted_conflicts(output.scenario_log)
-    return [dict(entry, predicted_conflicts=details.get(entry["step"] - 1, [])) for entry in output.step_log]
 
 
 def write_run_outputs(output: RunOutput, out_dir: Path) -> None:
@@ -64,9 +64,9 @@ def write_run_outputs(output: RunOutput, out_dir: Path) -> None:
       layout, ``valid``, ``track_ids``, ``object_types``, ``ego_id``, ``last_step``).
     """
     out_dir.mkdir(parents=True, exist_ok=True)
-    (out_dir / "result.json").write_text(json.dumps(output.result, indent=2) + "\n")
+    (out_dir / "result.json").write_text(json.dumps(output.result.to_json(), indent=2) + "\n")
     with open(out_dir / "steps.jsonl", "w") as fh:
-        for row in step_rows(output):
+        for row in output.step_rows():
             fh.write(json.dumps(row) + "\n")
     np.savez_compressed(
         out_dir / "trajectories.npz",
@@ -74,6 +74,6 @@ def write_run_outputs(output: RunOutput, out_dir: Path) -> None:
         valid=output.realised_valid,
         track_ids=output.track_ids,
         object_types=output.object_types,
-        ego_id=np.int64(output.result["ego_id"]),
+        ego_id=np.int64(output.result.ego_id),
         last_step=np.int64(output.scenario_log.run.last_step),
     )

@@ -50,23 +50,6 @@ class ScenarioNetwork:
             matched = frozenset(int(k) for k, v in side.items() if v.get("matched"))
         return cls(Path(net_file), routes, tls, matched)
 
-    @classmethod
-    def for_scenario(cls, scenario: Scenario) -> "ScenarioNetwork":
-        """The converted network of ``scenario``, converting it when missing or stale.
-
-        A network under ``networks/<id>/`` (the bundled set, or one converted there with
-        ``p4p-sumo convert``) is used in place; any other scenario is converted into the cache
-        (``$P4P_SUMO_CACHE/networks``), so runs on your own WOMD data never write into the
-        repository.
-        """
-        from p4p_sumo.converters.convert import ensure_converted
-        from p4p_sumo.converters.dataset import NETWORKS_DIR
-        from p4p_sumo.converters.scenario_index import default_cache_dir
-
-        out_dir = NETWORKS_DIR if (NETWORKS_DIR / scenario.scenario_id).is_dir() else default_cache_dir() / "networks"
-        files = ensure_converted(scenario, out_dir)
-        return cls.from_files(files.net, files.rou, files.tls_json, files.lanes_json)
-
     def route_for(self, track_id: int, graph: SumoLaneGraph, state: np.ndarray | None) -> tuple[str, ...]:
         """The agent's map-matched route; for an agent the converter could not match, the edge
         under its first state (placement falls back to free moves when it leaves it)."""

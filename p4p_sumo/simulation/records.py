@@ -1,0 +1,143 @@
+"""What a closed-loop run returns and logs, as typed records with one ``to_json()`` each.
+
+Why records: the step-log row and the run's JSON used to be dicts assembled in several places
+(the loop, the metric pass after it, the writer of ``steps.jsonl``). Each is now built in one
+place, and its JSON form, with its key order, is defined once here. ``run --json``,
+``result.json``, ``steps.jsonl`` and the batch rows all come from these.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from p4p_sumo.evaluation import metrics as metric_lib
+from p4p_sumo.evaluation.step_details import predicted_conflicts
+
+#: The loop's timers (ms per step), in the order the JSON lists them.
+TIMING_KEYS = ("sumo", "predict", "plan", "agents", "total")
+
+
+@dataclass
+class StepLogEntry:
+    """One closed-loop step of ``steps.jsonl``: step ``step``'s outcome, made from the
+    observation of step ``step - 1``.
+
+    Positions are rounded as logged (3 decimals for the ego's state, 2 for plan points).
+    ``conflicts_with`` (the realised conflict events of the step's record) is known only once
+    the run is scored, so the loop fills it in ``finish``.
+    """
+
+    step: int
+    ego: list[float]  # x, y, heading, speed of the ego's commanded state
+    plan_revised: bool
+    emergency: bool
+    yielded_to: list[int]
+    plan_xy: list[list[float]]  # the plan, 0.1 s ahead then every 0.5 s
+    nominal_xy: list[list[float]]  # the nominal plan at the same points
+    predicted_agents: int
+    sumo_collisions: list[tuple[str, str]]
+    collision_with: list[int] | None = None  # set on the step the ego collided
+    conflicts_with: list[int] = field(default_factory=list)
+
+    def to_json(self, predicted: list | None = None) -> dict[str, Any]:
+        """The ``steps.jsonl`` object; ``predicted`` (the step's predicted conflicts with their
+        samples, cross points and relations) is added as ``predicted_conflicts`` when given."""
+        row: dict[str, Any] = {
+            "step": self.step,
+            "ego": self.ego,
+            "plan_revised": self.plan_revised,
+            "emergency": self.emergency,
+            "yielded_to": self.yielded_to,
+            "plan_xy": self.plan_xy,
+            "nominal_xy": self.nominal_xy,
+            "predicted_agents": self.predicted_agents,
+            "sumo_collisions": self.sumo_collisions,
+        }
+        if self.collision_with is not None:
+            row["collision_with"] = self.collision_with
+        row["conflicts_with"] = self.conflicts_with
+        if predicted is not None:
+            row["predicted_conflicts"] = predicted
+        return row
+
+
+@dataclass(frozen=True)
+class RunResult:
+    """The run's summary, as ``p4p-sumo run --json`` prints it (README "Using it" lists the
+    keys). Metrics that are undefined for the run (recall without conflict events) are None."""
+
+    scenario_id: str
+    ego_id: int
+    ego_source: str
+    predictor: str
+    predictor_is_oracle: bool
+    agents: str
+    diverse: bool
+    planner_preset: str
+    seed: int
+    steps: int
+    collision_step: int | None
+    collided_with: list[int]
+    progress_m: float | None
+    stuck: bool | None
+    conflict_events: int
+    recall_top1: float | None
+    recall_top6: float | None
+    relation_accuracy: float | None
+    relation_events: int
+    min_ade_m: float | None
+    min_fde_m: float | None
+    route_passes_goal: bool
+    #: SUMO's own collision list, the entries that involve the ego (a secondary signal: SUMO
+    #: misses side-by-side and cross-edge overlaps).
+    sumo_ego_collisions: int
+    fallback_placements: int
+    #: How realistic the other agents were (``evaluation.realism``), keys without the prefix.
+    realism: dict[str, Any]
+    ms_per_step: dict[str, float]
+    #: Where the scenario was read from (``file``, ``offset``), when the runner looked it up.
+    data_source: dict[str, Any] | None = None
+
+    @property
+    def collision(self) -> bool:
+        return self.collision_step is not None
+
+    def with_data_source(self, file: str, offset: int) -> "RunResult":
+        return dataclasses.replace(self, data_source={"file": file, "offset": offset})
+
+    def to_json(self) -> dict[str, Any]:
+        out: dict[str, Any] = {}
+        for f in dataclasses.fields(self):
+            if f.name in ("realism", "data_source"):
+                continue
+            if f.name == "collision_step":
+                out["collision"] = self.collision
+            if f.name == "ms_per_step":
+                out.update({f"realism_{k}": v for k, v in self.realism.items()})
+            out[f.name] = getattr(self, f.name)
+        if self.data_source is not None:
+            out["data_source"] = self.data_source
+        return out
+
+
+@dataclass
+class RunOutput:
+    """What a run produces: its summary, the metric input, the step log and its trajectories."""
+
+    result: RunResult
+    scenario_log: metric_lib.ScenarioLog
+    step_log: list[StepLogEntry]
+    realised_states: np.ndarray  # (A, T, STATE_DIM), the run's trajectories (log up to step 10)
+    realised_valid: np.ndarray  # (A, T)
+    track_ids: np.ndarray  # (A,) WOMD track ids, the rows of realised_states
+    object_types: np.ndarray  # (A,)
+
+    def step_rows(self) -> list[dict[str, Any]]:
+        """The step log with each step's predicted conflicts (what ``steps.jsonl`` holds).
+        Computed on demand: batch runs that keep no step log never pay for it."""
+        details = predicted_conflicts(self.scenario_log)
+        return [entry.to_json(details.get(entry.step - 1, [])) for entry in self.step_log]
