@@ -27,6 +27,18 @@ def test_readme_predictor_example_runs(monkeypatch):
     assert "p4p-sumo run --predictor my_predictors:StandStill" in readme
 
 
+def test_readme_python_example_runs(capsys):
+    readme = (REPO_ROOT / "README.md").read_text()
+    block = next(b for b in _python_blocks(readme) if "ClosedLoop(" in b)
+    namespace: dict = {}
+    exec(compile(block, "README.md", "exec"), namespace)
+    output = namespace["output"]
+    assert output.result.steps == 20 and output.result.predictor == "p4p-norelation"
+    assert [e.step for e in output.step_log][-1] == 30
+    printed = capsys.readouterr().out.split()
+    assert float(printed[0]) == output.result.progress_m
+
+
 def test_readme_names_the_two_commands():
     readme = (REPO_ROOT / "README.md").read_text()
     ci = (REPO_ROOT / ".ci" / "run").read_text()
