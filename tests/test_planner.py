@@ -9,8 +9,7 @@ from p4p_sumo.scenario import STATE_DIM, StateColumn
 from p4p_sumo.sumo.lane_graph import SumoLaneGraph
 from p4p_sumo.planner.config import PRESETS, PlannerConfig
 from p4p_sumo.planner.p4p_planner import NoRouteError, P4PPlanner
-from p4p_sumo.planner.path import Path, cubic_bezier
-from p4p_sumo.planner.speed import nominal_profile, stop_profile
+from p4p_sumo.kinematics import Path, cubic_bezier, nominal_profile, stop_profile
 from p4p_sumo.predictors.base import Prediction
 from p4p_sumo.trajectory import HORIZON_STEPS, NUM_SAMPLES, TRAJ_DIM, TrajColumn
 from tests.sumo_nets import build_cross_net
@@ -71,20 +70,20 @@ def test_no_lane_is_a_clear_error(graph):
 def test_nominal_profile_accelerates_and_stops_at_the_end():
     cfg = PRESETS["paper"]
     path = Path.from_points(np.array([[0.0, 0.0], [200.0, 0.0]]), 10.0)
-    s, v = nominal_profile(5.0, path, cfg)
+    s, v = nominal_profile(5.0, path, cfg.acceleration_limits)
     assert v[0] == pytest.approx(5.03) and v[-1] == pytest.approx(5.0 + 0.3 * 8.0)
     short = Path.from_points(np.array([[0.0, 0.0], [10.0, 0.0]]), 10.0)
-    s, v = nominal_profile(5.0, short, cfg)
+    s, v = nominal_profile(5.0, short, cfg.acceleration_limits)
     assert s.max() <= 10.0 + 1e-9 and v[-1] < 0.5
 
 
 def test_stop_profile_stops_before_the_point():
     cfg = PRESETS["paper"]
-    s, v, emergency = stop_profile(5.0, 30.0, cfg, steps=120)
+    s, v, emergency = stop_profile(5.0, 30.0, cfg.acceleration_limits, steps=120)
     assert not emergency and s[-1] <= 30.0 + 1e-9 and s[-1] > 29.0 and v[-1] == 0.0
     assert v[0] == 5.0  # holds its speed until the braking point ...
     assert np.all(np.diff(v) >= -cfg.decel_mps2 * 0.1 - 1e-9)  # ... then brakes at a_dec
-    s, v, emergency = stop_profile(5.0, 1.0, cfg)
+    s, v, emergency = stop_profile(5.0, 1.0, cfg.acceleration_limits)
     assert emergency
     assert np.all(np.diff(v) >= -cfg.emergency_decel_mps2 * 0.1 - 1e-9)  # never harder than a_emg
 

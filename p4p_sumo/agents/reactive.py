@@ -20,7 +20,7 @@ every 0.1 s step:
    ahead of it, the agent yields; if the agent is already on the other's path ahead of it, it
    passes; otherwise the learned relation predictor (``p4p_sumo.relation``) decides, P(agent
    yields to the other) against ``relation_threshold``. To yield is to slow down smoothly and
-   stop ``YIELD_MARGIN_M`` before the first conflict point (``planner.speed.stop_profile``).
+   stop ``YIELD_MARGIN_M`` before the first conflict point (``kinematics.stop_profile``).
 
 The relation predictor is the same module the ``p4p`` predictor uses, with the same shipped
 weights. Agent sizes are the ones SUMO knows (the median logged box).
@@ -35,13 +35,11 @@ import numpy as np
 from p4p_sumo.scenario import ObjectType, StateColumn
 from p4p_sumo.agents.base import AgentPolicy, AgentPolicyContext, AgentTargets
 from p4p_sumo.geometry import trajectories_overlap_any_time, trajectories_overlap_same_time
+from p4p_sumo.kinematics import Path, constant_speed_profile, state_from_plan_row, stop_profile, trajectory_along
 from p4p_sumo.planner.config import PlannerConfig
 from p4p_sumo.planner.p4p_planner import NoRouteError, P4PPlanner
-from p4p_sumo.planner.path import Path
-from p4p_sumo.planner.speed import stop_profile
-from p4p_sumo.predictors.base import Prediction
 from p4p_sumo.predictors.log_oracle import logged_future
-from p4p_sumo.trajectory import HISTORY_STEPS, HORIZON_STEPS, NUM_SAMPLES, STEP_S, TRAJ_DIM, TrajColumn, trajectory_boxes
+from p4p_sumo.trajectory import HISTORY_STEPS, HORIZON_STEPS, trajectory_boxes
 
 #: How re-planned agents drive: human-like comfort limits (1.5 / 3 m/s^2), hard braking up to
 #: 8 m/s^2 (0.8 g: an agent entering the scene fast behind a queue needs it), a 2 m stop margin.
@@ -52,7 +50,6 @@ AGENT_PLANNER = PlannerConfig(
 YIELD_MARGIN_M = 2.0
 #: At most this many agents are pulled in per step (breadth-first), so one step stays cheap.
 MAX_REPLANNED_PER_STEP = 24
-_T = STEP_S * np.arange(1, HORIZON_STEPS + 1)
 
 
 @dataclass
@@ -76,16 +73,6 @@ def _logged_path(states: np.ndarray, valid: np.ndarray, start: int, now_xy: np.n
         direction = np.array([np.cos(heading), np.sin(heading)])
     pts = np.vstack([pts, pts[-1] + 80.0 * direction])
     return Path.from_points(pts, 0.0)
-
-
-def _follow(path: Path, speed_mps: float) -> np.ndarray:
-    s = np.minimum(speed_mps * _T, path.length_m)
-    xy = path.xy_at(s)
-    out = np.empty((HORIZON_STEPS, TRAJ_DIM))
-    out[:, TrajColumn.X], out[:, TrajColumn.Y] = xy[:, 0], xy[:, 1]
-    out[:, TrajColumn.HEADING] = path.heading_at(np.minimum(s + 0.05, path.length_m))
-    out[:, TrajColumn.SPEED] = speed_mps
-    return out
 
 
 class ReactivePolicy(AgentPolicy):
@@ -141,7 +128,8 @@ class ReactivePolicy(AgentPolicy):
             return r.planner.nominal_plan(state, signals)
         speed = float(np.hypot(state[StateColumn.VX], state[StateColumn.VY]))
         s_now, _ = r.path.project(state[[StateColumn.X, StateColumn.Y]])
-        return _follow(r.path.sub_path(s_now), speed)
+        path = r.path.sub_path(s_now)
+        return trajectory_along(path, constant_speed_profile(speed, path.length_m), speed)
 
     def _ahead_on_path(self, mover: int, mover_plan: np.ndarray, other: int, other_state: np.ndarray) -> bool:
         """The other party's current box overlaps the mover's planned path (any time)."""
@@ -245,13 +233,9 @@ class ReactivePolicy(AgentPolicy):
             plan = nominal
             if stop_s is not None:
                 speed = float(np.hypot(now[a, StateColumn.VX], now[a, StateColumn.VY]))
-                s, v, _ = stop_profile(speed, stop_s, AGENT_PLANNER)
-                path = Path.from_points(pts, 0.0)
-                plan = np.empty_like(nominal)
-                xy = path.xy_at(s)
-                plan[:, TrajColumn.X], plan[:, TrajColumn.Y], plan[:, TrajColumn.SPEED] = xy[:, 0], xy[:, 1], v
-                heading = path.heading_at(np.minimum(s + 0.05, path.length_m)) if path.length_m > 0 else np.full(HORIZON_STEPS, now[a, StateColumn.HEADING])
-                plan[:, TrajColumn.HEADING] = heading
+                s, v, _ = stop_profile(speed, stop_s, AGENT_PLANNER.acceleration_limits)
+                plan = trajectory_along(Path.from_points(pts, 0.0), s, v,
+                                        heading_on_point_rad=now[a, StateColumn.HEADING])
             new_plans[a] = plan
             r.plan = plan
             followers = present.copy()
@@ -262,14 +246,7 @@ class ReactivePolicy(AgentPolicy):
                 for b in np.flatnonzero(pull):
                     queue.append(int(b))
                     queued.add(int(b))
-            row = plan[0]
-            states[a, StateColumn.X], states[a, StateColumn.Y] = row[TrajColumn.X], row[TrajColumn.Y]
-            states[a, StateColumn.HEADING] = row[TrajColumn.HEADING]
-            states[a, StateColumn.VX] = row[TrajColumn.SPEED] * np.cos(row[TrajColumn.HEADING])
-            states[a, StateColumn.VY] = row[TrajColumn.SPEED] * np.sin(row[TrajColumn.HEADING])
-            states[a, StateColumn.LENGTH], states[a, StateColumn.WIDTH] = self.lengths[a], self.widths[a]
-            states[a, StateColumn.Z] = 0.0
-            states[a, StateColumn.HEIGHT] = 0.0
+            states[a] = state_from_plan_row(plan[0], self.lengths[a], self.widths[a])
             valid[a] = True
         # A re-planned agent that left the world (it never comes back on its log) stays out.
         for a in self.replanned:

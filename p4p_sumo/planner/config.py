@@ -13,6 +13,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from p4p_sumo.errors import InputError
+from p4p_sumo.kinematics import AccelerationLimits
 
 
 @dataclass(frozen=True)
@@ -33,6 +34,11 @@ class PlannerConfig:
     respect_stop_signs: bool = True  # come to a stop before a stop-sign link once, then go
     stop_line_gap_m: float = 1.0  # the ego's front stops this far before a red link
     ignore_from_behind: bool = True  # a predicted hit from behind (a follower) is not braked for
+
+    @property
+    def acceleration_limits(self) -> AccelerationLimits:
+        """a_acc, a_dec, a_emg and d_emg, as the speed profiles (``p4p_sumo.kinematics``) take them."""
+        return AccelerationLimits(self.accel_mps2, self.decel_mps2, self.emergency_decel_mps2, self.emergency_distance_m)
 
     def stop_margin_for(self, other_length_m: float) -> float:
         if self.stop_margin_half_length_factor is not None:

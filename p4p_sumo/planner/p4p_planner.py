@@ -22,11 +22,10 @@ from p4p_sumo.errors import InputError
 from p4p_sumo.scenario import StateColumn, normalize_angle
 from p4p_sumo.geometry import trajectories_overlap_same_time
 from p4p_sumo.sumo.lane_graph import SumoLaneGraph
+from p4p_sumo.kinematics import Path, join_with_bezier, nominal_profile, stop_profile, trajectory_along
 from p4p_sumo.planner.config import PlannerConfig
-from p4p_sumo.planner.path import Path, join_with_bezier
-from p4p_sumo.planner.speed import nominal_profile, stop_profile
 from p4p_sumo.predictors.base import Prediction
-from p4p_sumo.trajectory import HORIZON_STEPS, TRAJ_DIM, TrajColumn, trajectory_boxes
+from p4p_sumo.trajectory import HORIZON_STEPS, TrajColumn, trajectory_boxes
 
 # Off the lane by more than this (m or rad) and the path starts with a Bezier join.
 _JOIN_LATERAL_M = 0.3
@@ -47,17 +46,6 @@ class PlanResult:
     emergency: bool
     yielded_to: list[int] = field(default_factory=list)  # ids whose samples caused the revision
     stop_s_m: float = float("nan")  # distance along the path to the stop point, when revised
-
-
-def _plan_along(path: Path, s_m: np.ndarray, speed_mps: np.ndarray) -> np.ndarray:
-    out = np.empty((s_m.shape[0], TRAJ_DIM))
-    xy = path.xy_at(s_m)
-    out[:, TrajColumn.X] = xy[:, 0]
-    out[:, TrajColumn.Y] = xy[:, 1]
-    # Heading of the path just ahead of each point (stable when the ego stands still).
-    out[:, TrajColumn.HEADING] = normalize_angle(path.heading_at(np.minimum(s_m + 0.05, path.length_m)))
-    out[:, TrajColumn.SPEED] = speed_mps
-    return out
 
 
 class P4PPlanner:
@@ -213,16 +201,16 @@ class P4PPlanner:
         each stop sign (``respect_stop_signs``)."""
         self._path = self._current_path(ego_state)
         speed = float(np.hypot(ego_state[StateColumn.VX], ego_state[StateColumn.VY]))
-        s, v = nominal_profile(speed, self._path, self.config)
+        s, v = nominal_profile(speed, self._path, self.config.acceleration_limits)
         stops = [x for x in (self._signal_stop_s(speed, signal_states), self._stop_sign_s(speed)) if x is not None]
         stop_s = min(stops) if stops else None
         if stop_s is not None and stop_s < s[-1]:
-            s_stop, v_stop, _ = stop_profile(speed, stop_s, self.config)
+            s_stop, v_stop, _ = stop_profile(speed, stop_s, self.config.acceleration_limits)
             # Until the stop takes over, never faster than the nominal profile.
             use_stop = s_stop <= s
             s, v = np.where(use_stop, s_stop, s), np.where(use_stop, v_stop, v)
         self._nominal_s = s
-        return _plan_along(self._path, s, v)
+        return trajectory_along(self._path, s, v)
 
     @staticmethod
     def _hit_from_behind(ego_row: np.ndarray, agent_row: np.ndarray) -> bool:
@@ -268,6 +256,6 @@ class P4PPlanner:
         stop_s = min(p[0] for p in stop_points)
         yielded_to = sorted({aid for _, aid in stop_points})
         speed = float(np.hypot(ego_state[StateColumn.VX], ego_state[StateColumn.VY]))
-        s, v, emergency = stop_profile(speed, stop_s, self.config)
-        plan = _plan_along(self._path, s, v)
+        s, v, emergency = stop_profile(speed, stop_s, self.config.acceleration_limits)
+        plan = trajectory_along(self._path, s, v)
         return PlanResult(nominal, plan, True, emergency, yielded_to, stop_s)

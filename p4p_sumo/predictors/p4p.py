@@ -18,7 +18,7 @@ Per step:
      forward pass.
 4. Refinement: an agent with P >= ``relation_threshold`` yields: each of its samples that
    conflicts is re-timed along its own path to stop ``STOP_MARGIN_M`` before the point where it
-   first enters the ego's path (``planner.speed.stop_profile`` with ``AGENT_STOP``). If even
+   first enters the ego's path (``kinematics.stop_profile`` with ``AGENT_STOP``). If even
    firm braking cannot stop in time, the sample overshoots and the conflict stays (the ego then
    yields). Samples of agents that pass are unchanged, and the planner resolves them.
 
@@ -36,9 +36,7 @@ import numpy as np
 from p4p_sumo.errors import InputError
 from p4p_sumo.scenario import StateColumn
 from p4p_sumo.geometry import boxes_from_states, trajectories_overlap_any_time
-from p4p_sumo.planner.config import PlannerConfig
-from p4p_sumo.planner.path import Path
-from p4p_sumo.planner.speed import stop_profile
+from p4p_sumo.kinematics import AccelerationLimits, Path, stop_profile, trajectory_along
 from p4p_sumo.predictors.base import Prediction, PredictionInput, Predictor, PredictorContext
 from p4p_sumo.predictors.physics import PhysicsPredictor
 from p4p_sumo.relation.features import LaneMap
@@ -48,8 +46,7 @@ DEFAULT_RELATION_THRESHOLD = 0.5
 STOP_MARGIN_M = 2.0  # the spec's yield margin (reactive policy, planner preset `paper`)
 #: How a yielding agent is predicted to brake: hold speed, then a_dec = 2 m/s^2 (ordinary
 #: braking); up to 4 m/s^2 when that is too late; stop points behind the agent: 4 m/s^2 at once.
-AGENT_STOP = PlannerConfig(accel_mps2=0.0, decel_mps2=2.0, emergency_decel_mps2=4.0, emergency_distance_m=0.0,
-                           stop_margin_m=STOP_MARGIN_M)
+AGENT_STOP = AccelerationLimits(accel_mps2=0.0, decel_mps2=2.0, emergency_decel_mps2=4.0, emergency_distance_m=0.0)
 SAME_LANE_LATERAL_M = 1.8  # about half a lane width
 SAME_LANE_HEADING_RAD = np.radians(30.0)
 DEFAULT_LENGTH_M, DEFAULT_WIDTH_M = 4.5, 2.0
@@ -64,7 +61,7 @@ def _sizes(history_now: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 
 def retime_to_stop(sample: np.ndarray, start_xy: np.ndarray, cross_step: int, speed_mps: float,
-                   margin_m: float = STOP_MARGIN_M, config: PlannerConfig = AGENT_STOP) -> np.ndarray:
+                   margin_m: float = STOP_MARGIN_M, limits: AccelerationLimits = AGENT_STOP) -> np.ndarray:
     """``sample`` ``(H, TRAJ_DIM)`` slowed down along its own path to stop ``margin_m`` before
     its position at ``cross_step`` (the step it first enters the ego's path)."""
     points = np.vstack([start_xy[None], sample[:, [TrajColumn.X, TrajColumn.Y]]])
@@ -72,13 +69,8 @@ def retime_to_stop(sample: np.ndarray, start_xy: np.ndarray, cross_step: int, sp
     if path.length_m < 1e-3:
         return sample.copy()
     cross_s = float(np.hypot(*np.diff(points[: cross_step + 2], axis=0).T).sum())
-    s, v, _ = stop_profile(speed_mps, cross_s - margin_m, config, steps=sample.shape[0])
-    out = sample.copy()
-    xy = path.xy_at(s)
-    out[:, TrajColumn.X], out[:, TrajColumn.Y] = xy[:, 0], xy[:, 1]
-    out[:, TrajColumn.HEADING] = path.heading_at(np.minimum(s + 0.05, path.length_m))
-    out[:, TrajColumn.SPEED] = v
-    return out
+    s, v, _ = stop_profile(speed_mps, cross_s - margin_m, limits, steps=sample.shape[0])
+    return trajectory_along(path, s, v)
 
 
 class P4PPredictor(Predictor):

@@ -17,7 +17,7 @@ from __future__ import annotations
 import numpy as np
 
 from p4p_sumo.scenario import ObjectType, StateColumn, normalize_angle
-from p4p_sumo.planner.path import Path, join_with_bezier
+from p4p_sumo.kinematics import Path, constant_speed_profile, join_with_bezier, trajectory_along
 from p4p_sumo.predictors.base import Prediction, PredictionInput, Predictor
 from p4p_sumo.trajectory import HORIZON_STEPS, NUM_SAMPLES, STEP_S, TRAJ_DIM, TrajColumn
 
@@ -43,17 +43,11 @@ def _straight(x: float, y: float, heading: float, speed: float) -> np.ndarray:
 
 def _along(path: Path, speeds_mps: np.ndarray) -> np.ndarray:
     """``(K, 80, TRAJ_DIM)``: ``path`` driven at each of the ``(K,)`` constant speeds, stopping
-    at its end. All speeds of a path in one call: most agents have fewer than 6 routes and get
-    speed variants of the same path (per-sample calls were a quarter of this predictor's time)."""
-    speeds = np.asarray(speeds_mps, dtype=np.float64)[:, None]
-    s = np.minimum(speeds * _T, path.length_m)  # (K, 80)
-    xy = path.xy_at(s)
-    out = np.empty(s.shape + (TRAJ_DIM,))
-    out[..., TrajColumn.X] = xy[..., 0]
-    out[..., TrajColumn.Y] = xy[..., 1]
-    out[..., TrajColumn.HEADING] = normalize_angle(path.heading_at(np.minimum(s + 0.05, path.length_m)))
-    out[..., TrajColumn.SPEED] = np.where(s < path.length_m, speeds, 0.0)
-    return out
+    (speed 0) at its end. All speeds of a path in one call: most agents have fewer than 6 routes
+    and get speed variants of the same path (per-sample calls were a quarter of this predictor's time)."""
+    speeds = np.asarray(speeds_mps, dtype=np.float64)
+    s = constant_speed_profile(speeds, path.length_m)  # (K, 80)
+    return trajectory_along(path, s, np.where(s < path.length_m, speeds[:, None], 0.0))
 
 
 def _yaw_rate(history: np.ndarray, valid: np.ndarray) -> float:

@@ -23,6 +23,7 @@ from p4p_sumo.scenario import STATE_DIM, Scenario, StateColumn
 from p4p_sumo.evaluation import metrics as metric_lib
 from p4p_sumo.agents import AgentPolicyContext, load_agent_policy
 from p4p_sumo.ego import choose_ego
+from p4p_sumo.kinematics import state_from_plan_row
 from p4p_sumo.geometry import BoxColumn, boxes_from_states, boxes_overlap
 from p4p_sumo.sumo.network_inputs import ScenarioNetwork
 from p4p_sumo.planner.config import PlannerConfig
@@ -65,18 +66,6 @@ class RunOutput:
     realised_valid: np.ndarray  # (A, T)
     track_ids: np.ndarray  # (A,) WOMD track ids, the rows of realised_states
     object_types: np.ndarray  # (A,)
-
-
-def _state_from_plan(row: np.ndarray, length_m: float, width_m: float) -> np.ndarray:
-    state = np.zeros(STATE_DIM)
-    state[StateColumn.X] = row[TrajColumn.X]
-    state[StateColumn.Y] = row[TrajColumn.Y]
-    state[StateColumn.HEADING] = row[TrajColumn.HEADING]
-    state[StateColumn.VX] = row[TrajColumn.SPEED] * np.cos(row[TrajColumn.HEADING])
-    state[StateColumn.VY] = row[TrajColumn.SPEED] * np.sin(row[TrajColumn.HEADING])
-    state[StateColumn.LENGTH] = length_m
-    state[StateColumn.WIDTH] = width_m
-    return state
 
 
 def agent_sizes(scenario: Scenario) -> tuple[np.ndarray, np.ndarray]:
@@ -262,7 +251,7 @@ def run_closed_loop(scenario: Scenario, network: ScenarioNetwork, options: RunOp
             targets = policy.compute_agent_states(t, realised, realised_valid, plan.plan)
             t_agents1 = time.perf_counter()
 
-            ego_next = _state_from_plan(plan.plan[0], lengths[ego_i], widths[ego_i])
+            ego_next = state_from_plan_row(plan.plan[0], lengths[ego_i], widths[ego_i])
             _apply_targets(world, sumo_ids, ego_i, ego_next, targets, lengths, widths)
             world.set_signal_states(network.signal_states(scenario, t))
             world.step()

@@ -1,0 +1,241 @@
+"""Kinematics: paths, speed profiles along them, and the trajectories and states they make.
+
+A plan is a path (where) times a speed profile (when). Keeping the two apart lets the planner
+revise the speed along the same path when a predicted sample says "collision", exactly as the
+paper's planner does; the physics predictor, the ``p4p`` re-timing and the reactive agents drive
+their paths the same way, so all of them share this module:
+
+- ``Path``: a polyline parameterised by arc length, with the lane speed limit per vertex;
+  ``cubic_bezier`` / ``join_with_bezier`` build the smooth join onto a lane;
+- speed profiles: ``constant_speed_profile``, ``nominal_profile`` (towards the lane limit),
+  ``stop_profile`` (brake to stop at a point), each giving arc lengths per future step;
+- ``trajectory_along``: a path and a profile -> ``TrajColumn`` rows;
+- ``state_from_plan_row``: one ``TrajColumn`` row -> a ``StateColumn`` state (where an agent is
+  placed after the step).
+
+Core layer: imports only the scenario model, the trajectory layout and numpy.
+"""
+
+from __future__ import annotations
+
+import bisect
+from dataclasses import dataclass
+
+import numpy as np
+
+from p4p_sumo.scenario import STATE_DIM, StateColumn, normalize_angle
+from p4p_sumo.trajectory import HORIZON_STEPS, STEP_S, TRAJ_DIM, TrajColumn
+
+#: A trajectory's heading is that of the path this far ahead of each point: at a vertex (and
+#: when standing still) it is the direction the agent is about to take, not the one behind it.
+HEADING_LOOKAHEAD_M = 0.05
+
+
+# -- paths ------------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class Path:
+    """A polyline ``points`` (M, 2) with cumulative arc length ``s_m`` (M,) and, per vertex, the
+    speed limit ``speed_limit_mps`` (M,) of the lane it lies on."""
+
+    points: np.ndarray
+    s_m: np.ndarray
+    speed_limit_mps: np.ndarray
+
+    @classmethod
+    def from_points(cls, points: np.ndarray, speed_limit_mps: np.ndarray | float) -> Path:
+        points = np.asarray(points, dtype=np.float64)
+        limits = np.broadcast_to(np.asarray(speed_limit_mps, dtype=np.float64), (len(points),))
+        seg = np.hypot(*np.diff(points, axis=0).T)
+        keep = np.concatenate([[True], seg > 1e-6])
+        points, limits = points[keep], limits[keep]
+        s = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(points, axis=0).T))])
+        return cls(points, s, np.array(limits))
+
+    @property
+    def length_m(self) -> float:
+        return float(self.s_m[-1])
+
+    def xy_at(self, s: np.ndarray) -> np.ndarray:
+        """``(..., 2)`` points at arc lengths ``s`` (clipped to the path)."""
+        s = np.clip(s, 0.0, self.length_m)
+        return np.stack([np.interp(s, self.s_m, self.points[:, 0]), np.interp(s, self.s_m, self.points[:, 1])], axis=-1)
+
+    def heading_at(self, s: np.ndarray) -> np.ndarray:
+        """Direction of the segment holding each ``s`` (rad)."""
+        if len(self.points) < 2:
+            return np.zeros(np.shape(s))
+        k = np.clip(np.searchsorted(self.s_m, s, side="right") - 1, 0, len(self.points) - 2)
+        d = self.points[k + 1] - self.points[k]
+        return np.arctan2(d[..., 1], d[..., 0])
+
+    def speed_limit_at(self, s: np.ndarray) -> np.ndarray:
+        k = np.clip(np.searchsorted(self.s_m, s, side="right") - 1, 0, len(self.points) - 1)
+        return self.speed_limit_mps[k]
+
+    def project(self, xy: np.ndarray) -> tuple[float, float]:
+        """(arc length, distance) of the closest point of the path to ``xy``."""
+        a, b = self.points[:-1], self.points[1:]
+        ab = b - a
+        denom = np.maximum((ab * ab).sum(axis=1), 1e-12)
+        t = np.clip(((xy - a) * ab).sum(axis=1) / denom, 0.0, 1.0)
+        closest = a + t[:, None] * ab
+        d = np.hypot(*(closest - xy).T)
+        k = int(np.argmin(d))
+        return float(self.s_m[k] + t[k] * np.sqrt(denom[k])), float(d[k])
+
+    def sub_path(self, start_s_m: float) -> Path:
+        """The path from ``start_s_m`` on, re-parameterised from 0."""
+        k = int(np.searchsorted(self.s_m, start_s_m, side="right"))
+        first = self.xy_at(np.array(start_s_m))
+        limit0 = self.speed_limit_at(np.array(start_s_m))
+        points = np.vstack([first, self.points[k:]])
+        limits = np.concatenate([[limit0], self.speed_limit_mps[k:]])
+        return Path.from_points(points, limits)
+
+
+def cubic_bezier(p1: np.ndarray, p2: np.ndarray, p3: np.ndarray, p4: np.ndarray, spacing_m: float = 0.5) -> np.ndarray:
+    """Points of the cubic Bezier with control points p1..p4, about ``spacing_m`` apart."""
+    approx = np.hypot(*(p2 - p1)) + np.hypot(*(p3 - p2)) + np.hypot(*(p4 - p3))
+    n = max(int(np.ceil(approx / spacing_m)), 2)
+    t = np.linspace(0.0, 1.0, n + 1)[:, None]
+    return ((1 - t) ** 3) * p1 + 3 * ((1 - t) ** 2) * t * p2 + 3 * (1 - t) * (t**2) * p3 + (t**3) * p4
+
+
+def join_with_bezier(
+    position: np.ndarray,
+    heading_rad: float,
+    lane_path: Path,
+    join_s_m: float,
+) -> Path:
+    """A path that leaves ``position`` along ``heading_rad`` and joins ``lane_path`` at
+    ``join_s_m`` smoothly, then follows it (InterSim's construction, docs/planner.md):
+    p1 = position, p2 = p1 + min(7 m, d/2) along the heading, p4 = the lane point at the join,
+    p3 = p4 - d/4 along the lane direction there, d = |p4 - p1|."""
+    p1 = np.asarray(position, dtype=np.float64)
+    p4 = lane_path.xy_at(np.array(join_s_m))
+    d = float(np.hypot(*(p4 - p1)))
+    lane_dir = lane_path.heading_at(np.array(join_s_m))
+    p2 = p1 + min(7.0, d / 2.0) * np.array([np.cos(heading_rad), np.sin(heading_rad)])
+    p3 = p4 - (d / 4.0) * np.array([np.cos(lane_dir), np.sin(lane_dir)])
+    curve = cubic_bezier(p1, p2, p3, p4)
+    rest = lane_path.sub_path(join_s_m)
+    limit0 = float(lane_path.speed_limit_at(np.array(join_s_m)))
+    points = np.vstack([curve, rest.points[1:]])
+    limits = np.concatenate([np.full(len(curve), limit0), rest.speed_limit_mps[1:]])
+    return Path.from_points(points, limits)
+
+
+# -- speed profiles ---------------------------------------------------------------------------
+# Each integrates at the 0.1 s step over the horizon and returns the arc length (and speed)
+# after each future step, so a trajectory is ``trajectory_along(path, s, speed)``.
+@dataclass(frozen=True)
+class AccelerationLimits:
+    """How hard a speed profile speeds up and brakes (the planner's a_acc, a_dec, a_emg, d_emg).
+
+    Its own record, not the planner's config: the predictors and agents brake with limits of
+    their own and must not depend on the planner."""
+
+    accel_mps2: float  # a_acc: towards a higher lane speed limit
+    decel_mps2: float  # a_dec: towards a lower limit, and for ordinary stops
+    emergency_decel_mps2: float  # a_emg: the hardest braking
+    emergency_distance_m: float  # d_emg: a stop point closer than this is an emergency stop
+
+
+def constant_speed_profile(speed_mps: np.ndarray | float, path_length_m: float, steps: int = HORIZON_STEPS) -> np.ndarray:
+    """Arc lengths ``(..., steps)`` after each future step at each constant ``speed_mps``
+    (scalar or ``(...,)``), held at the end of a path ``path_length_m`` long."""
+    t = STEP_S * np.arange(1, steps + 1)
+    return np.minimum(np.asarray(speed_mps, dtype=np.float64)[..., None] * t, path_length_m)
+
+
+def nominal_profile(speed_mps: float, path: Path, limits: AccelerationLimits, steps: int = HORIZON_STEPS) -> tuple[np.ndarray, np.ndarray]:
+    """The paper's "pre-defined trajectory": towards the lane speed limit at a_acc / a_dec,
+    and slowing to a stop at the end of the path (a dead end or the end of the route).
+
+    Returns ``(s_m, speed_mps)``, each ``(steps,)``: the state after each future step.
+    """
+    s = np.empty(steps)
+    v = np.empty(steps)
+    cur_s, cur_v = 0.0, max(float(speed_mps), 0.0)
+    length = path.length_m
+    # Scalar lookups in a step loop: bisect on Python lists beats numpy's per-call overhead.
+    vertex_s = path.s_m.tolist()
+    lane_limits = path.speed_limit_mps.tolist()
+    for k in range(steps):
+        limit = lane_limits[max(bisect.bisect_right(vertex_s, cur_s) - 1, 0)]
+        room = max(length - cur_s, 0.0)
+        target = min(limit, np.sqrt(2.0 * limits.decel_mps2 * room))
+        if cur_v < target:
+            cur_v = min(target, cur_v + limits.accel_mps2 * STEP_S)
+        else:
+            cur_v = max(target, cur_v - limits.decel_mps2 * STEP_S)
+        cur_s = min(cur_s + cur_v * STEP_S, length)
+        s[k], v[k] = cur_s, cur_v
+    return s, v
+
+
+def stop_profile(speed_mps: float, stop_s_m: float, limits: AccelerationLimits, steps: int = HORIZON_STEPS) -> tuple[np.ndarray, np.ndarray, bool]:
+    """Brake to stop at arc length ``stop_s_m`` (the cross point minus the margin).
+
+    Emergency stop at a_emg when the stop point is closer than d_emg. Otherwise hold the current
+    speed and brake at a_dec so as to stop at the point; when a_dec can no longer stop in time,
+    brake at the deceleration that does, up to a_emg. Deceleration never exceeds a_emg, so a
+    point too close is overshot: the plan stays physical, and the collision it leads to is what
+    the metrics must see. Returns ``(s_m, speed_mps, emergency)``.
+    """
+    v0 = max(float(speed_mps), 0.0)
+    emergency = stop_s_m < limits.emergency_distance_m
+    t = STEP_S * np.arange(1, steps + 1)
+    if v0 <= 1e-9:
+        return np.zeros(steps), np.zeros(steps), emergency
+    if emergency:
+        decel, cruise_s = limits.emergency_decel_mps2, 0.0
+    else:
+        needed = v0 * v0 / (2.0 * max(stop_s_m, 1e-9))
+        decel = min(max(limits.decel_mps2, needed), limits.emergency_decel_mps2)
+        # Hold the speed until the braking point, so the stop ends at the point (or, when even
+        # a_emg is not enough, brake at a_emg from now on and overshoot).
+        cruise_s = max(stop_s_m - v0 * v0 / (2.0 * decel), 0.0)
+    cruise_t = cruise_s / v0
+    braking_t = np.clip(t - cruise_t, 0.0, v0 / decel)  # time spent braking so far
+    speed = np.where(t <= cruise_t, v0, np.maximum(v0 - decel * braking_t, 0.0))
+    s_m = np.minimum(t, cruise_t) * v0 + v0 * braking_t - 0.5 * decel * braking_t**2
+    return s_m, speed, emergency
+
+
+# -- trajectories and states ------------------------------------------------------------------
+def trajectory_along(path: Path, s_m: np.ndarray, speed_mps: np.ndarray | float,
+                     heading_on_point_rad: float = 0.0) -> np.ndarray:
+    """``(..., TRAJ_DIM)`` rows at arc lengths ``s_m`` ``(...)`` along ``path`` with speeds
+    ``speed_mps`` (broadcast against ``s_m``).
+
+    The heading is the path's just ahead of each point, wrapped to [-pi, pi) as ``TrajColumn``
+    says. A path that is a single point has no direction: there the heading is
+    ``heading_on_point_rad`` (the agent's current heading, say).
+    """
+    s_m = np.asarray(s_m, dtype=np.float64)
+    out = np.empty(s_m.shape + (TRAJ_DIM,))
+    xy = path.xy_at(s_m)
+    out[..., TrajColumn.X] = xy[..., 0]
+    out[..., TrajColumn.Y] = xy[..., 1]
+    if path.length_m > 0:
+        heading = path.heading_at(np.minimum(s_m + HEADING_LOOKAHEAD_M, path.length_m))
+    else:
+        heading = np.full(s_m.shape, heading_on_point_rad)
+    out[..., TrajColumn.HEADING] = normalize_angle(heading)
+    out[..., TrajColumn.SPEED] = speed_mps
+    return out
+
+
+def state_from_plan_row(row: np.ndarray, length_m: float, width_m: float) -> np.ndarray:
+    """The ``(STATE_DIM,)`` state of an agent at one plan row ``(TRAJ_DIM,)``: its position and
+    heading, its velocity along the heading, its box size; z and height 0 (SUMO works in 2-D)."""
+    state = np.zeros(STATE_DIM)
+    state[StateColumn.X] = row[TrajColumn.X]
+    state[StateColumn.Y] = row[TrajColumn.Y]
+    state[StateColumn.HEADING] = row[TrajColumn.HEADING]
+    state[StateColumn.VX] = row[TrajColumn.SPEED] * np.cos(row[TrajColumn.HEADING])
+    state[StateColumn.VY] = row[TrajColumn.SPEED] * np.sin(row[TrajColumn.HEADING])
+    state[StateColumn.LENGTH] = length_m
+    state[StateColumn.WIDTH] = width_m
+    return state
