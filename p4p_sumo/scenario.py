@@ -168,6 +168,14 @@ class Tracks:
             raise ValueError("tracks: headings must lie in [-pi, pi)")
 
 
+def agent_sizes(tracks: Tracks) -> tuple[np.ndarray, np.ndarray]:
+    """Per-track box ``(length_m, width_m)``, each ``(A,)``: the median of its valid logged sizes
+    (WOMD sizes jitter per step; SUMO knows one size per vehicle), 4.5 x 2.0 m where none is valid."""
+    length = np.nanmedian(np.where(tracks.valid, tracks.states[..., StateColumn.LENGTH], np.nan), axis=1)
+    width = np.nanmedian(np.where(tracks.valid, tracks.states[..., StateColumn.WIDTH], np.nan), axis=1)
+    return np.nan_to_num(length, nan=4.5), np.nan_to_num(width, nan=2.0)
+
+
 @dataclass
 class BoundarySegment:
     """Part of a lane (``lane_start_index..lane_end_index`` of its polyline) bounded by a line."""

@@ -32,7 +32,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from p4p_sumo.scenario import ObjectType, StateColumn
+from p4p_sumo.scenario import ObjectType, StateColumn, agent_sizes
 from p4p_sumo.agents.base import AgentPolicy, AgentPolicyContext, AgentTargets
 from p4p_sumo.geometry import trajectories_overlap_any_time, trajectories_overlap_same_time
 from p4p_sumo.kinematics import Path, constant_speed_profile, state_from_plan_row, stop_profile, trajectory_along
@@ -86,9 +86,7 @@ class ReactivePolicy(AgentPolicy):
 
     def initialize(self, context: AgentPolicyContext) -> None:
         super().initialize(context)
-        from p4p_sumo.simulation.closed_loop import agent_sizes  # the sizes SUMO knows
-
-        self.lengths, self.widths = agent_sizes(context.scenario)
+        self.lengths, self.widths = agent_sizes(context.scenario.tracks)  # the sizes SUMO knows
         self.rng = np.random.default_rng([context.seed, 7])
         self.replanned: dict[int, _Replanned] = {}
         self.replanned_order: list[int] = []

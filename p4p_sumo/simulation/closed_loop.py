@@ -19,7 +19,7 @@ from pathlib import Path
 
 import numpy as np
 
-from p4p_sumo.scenario import STATE_DIM, Scenario, StateColumn
+from p4p_sumo.scenario import STATE_DIM, Scenario, StateColumn, agent_sizes
 from p4p_sumo.evaluation import metrics as metric_lib
 from p4p_sumo.agents import AgentPolicyContext, load_agent_policy
 from p4p_sumo.ego import choose_ego
@@ -66,14 +66,6 @@ class RunOutput:
     realised_valid: np.ndarray  # (A, T)
     track_ids: np.ndarray  # (A,) WOMD track ids, the rows of realised_states
     object_types: np.ndarray  # (A,)
-
-
-def agent_sizes(scenario: Scenario) -> tuple[np.ndarray, np.ndarray]:
-    """Per-track box size: the median of its valid logged sizes (WOMD sizes jitter per step)."""
-    tracks = scenario.tracks
-    length = np.nanmedian(np.where(tracks.valid, tracks.states[..., StateColumn.LENGTH], np.nan), axis=1)
-    width = np.nanmedian(np.where(tracks.valid, tracks.states[..., StateColumn.WIDTH], np.nan), axis=1)
-    return np.nan_to_num(length, nan=4.5), np.nan_to_num(width, nan=2.0)
 
 
 def _near_plan(plan_boxes: np.ndarray, samples: np.ndarray, lengths_m: np.ndarray, widths_m: np.ndarray) -> np.ndarray:
@@ -192,7 +184,7 @@ def run_closed_loop(scenario: Scenario, network: ScenarioNetwork, options: RunOp
     policy = load_agent_policy(options.agents, **({"diverse": True} if options.diverse else {}))
     ego = choose_ego(scenario, options.seed, options.ego_track_id)
     graph = SumoLaneGraph.from_net_file(network.net_file)
-    lengths, widths = agent_sizes(scenario)
+    lengths, widths = agent_sizes(tracks)
     ego_i = ego.track_index
 
     # The run's trajectories: the log up to the current step, then what SUMO reports.

@@ -7,8 +7,8 @@ import time
 
 import numpy as np
 
-from p4p_sumo.scenario import Scenario
-from p4p_sumo.simulation.closed_loop import agent_sizes, register_agents
+from p4p_sumo.scenario import Scenario, agent_sizes
+from p4p_sumo.simulation.closed_loop import register_agents
 from p4p_sumo.sumo.network_inputs import ScenarioNetwork
 from p4p_sumo.sumo.lane_graph import SumoLaneGraph
 from p4p_sumo.sumo.world import SumoWorld
@@ -20,7 +20,7 @@ def replay_floor_ms_per_step(scenario: Scenario, network: ScenarioNetwork, max_s
     t0 = scenario.current_time_index
     last = tracks.num_steps - 1 if max_steps is None else min(tracks.num_steps - 1, t0 + max_steps)
     graph = SumoLaneGraph.from_net_file(network.net_file)
-    lengths, widths = agent_sizes(scenario)
+    lengths, widths = agent_sizes(tracks)
     world = SumoWorld(network.net_file)
     times = []
     try:
