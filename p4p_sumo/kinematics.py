@@ -204,14 +204,17 @@ def stop_profile(speed_mps: float, stop_s_m: float, limits: AccelerationLimits, 
 
 
 # -- trajectories and states ------------------------------------------------------------------
-def trajectory_along(path: Path, s_m: np.ndarray, speed_mps: np.ndarray | float,
-                     heading_on_point_rad: float = 0.0) -> np.ndarray:
+def trajectory_along(path: Path, s_m: np.ndarray, speed_mps: np.ndarray | float, *,
+                     wrap_heading: bool = True, heading_on_point_rad: float = 0.0) -> np.ndarray:
     """``(..., TRAJ_DIM)`` rows at arc lengths ``s_m`` ``(...)`` along ``path`` with speeds
-    ``speed_mps`` (broadcast against ``s_m``).
+    ``speed_mps`` (broadcast against ``s_m``); the heading is the path's just ahead of each point.
 
-    The heading is the path's just ahead of each point, wrapped to [-pi, pi) as ``TrajColumn``
-    says. A path that is a single point has no direction: there the heading is
-    ``heading_on_point_rad`` (the agent's current heading, say).
+    A path's headings lie in [-pi, pi] already; ``wrap_heading`` passes them through
+    ``normalize_angle`` (exactly [-pi, pi), as ``TrajColumn`` says), which also rounds them
+    differently in the last bit. The planner and the physics predictor wrap; the reactive agents
+    and the ``p4p`` re-timing never did, and pass False so their runs stay bit-identical (the
+    realised states of reactive runs differ by 1e-14 m otherwise). A path that is a single point
+    has no direction: there the heading is ``heading_on_point_rad`` (the agent's current one, say).
     """
     s_m = np.asarray(s_m, dtype=np.float64)
     out = np.empty(s_m.shape + (TRAJ_DIM,))
@@ -222,7 +225,7 @@ def trajectory_along(path: Path, s_m: np.ndarray, speed_mps: np.ndarray | float,
         heading = path.heading_at(np.minimum(s_m + HEADING_LOOKAHEAD_M, path.length_m))
     else:
         heading = np.full(s_m.shape, heading_on_point_rad)
-    out[..., TrajColumn.HEADING] = normalize_angle(heading)
+    out[..., TrajColumn.HEADING] = normalize_angle(heading) if wrap_heading else heading
     out[..., TrajColumn.SPEED] = speed_mps
     return out
 
