@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from p4p_sumo.errors import InputError
-from p4p_sumo.agents.base import AgentPolicy, AgentPolicyContext, AgentTargets
+from p4p_sumo.agents.base import AgentInput, AgentPolicy, AgentPolicyContext, AgentTargets
 from p4p_sumo.agents.log_replay import LogReplayPolicy
 from p4p_sumo.agents.reactive import ReactivePolicy
 from p4p_sumo.agents.sumo_native import SumoNativePolicy
@@ -30,4 +30,4 @@ def load_agent_policy(name: str, **options) -> AgentPolicy:
     return cls()
 
 
-__all__ = ["AGENT_POLICIES", "AgentPolicy", "AgentPolicyContext", "AgentTargets", "load_agent_policy"]
+__all__ = ["AGENT_POLICIES", "AgentInput", "AgentPolicy", "AgentPolicyContext", "AgentTargets", "load_agent_policy"]

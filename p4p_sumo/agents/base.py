@@ -1,7 +1,8 @@
 """The agent-policy protocol: who moves the non-ego agents each step.
 
 A policy sees the run so far (every agent's realised states, as read back from SUMO) and the
-ego's plan for this step, and returns where each agent is after the step. Rows are aligned with
+ego's plan for this step (one ``AgentInput``, as a predictor gets one ``PredictionInput``), and
+returns where each agent is after the step (``AgentTargets``). Rows are aligned with
 the scenario's tracks; the ego's row is ignored. ``log`` replays the log; the reactive
 (InterSim-style) and SUMO-native policies implement the same two methods.
 """
@@ -16,6 +17,7 @@ import numpy as np
 
 from p4p_sumo.scenario import STATE_DIM, Scenario
 from p4p_sumo.sumo.lane_graph import SumoLaneGraph
+from p4p_sumo.trajectory import HORIZON_STEPS, TRAJ_DIM
 
 
 @dataclass(frozen=True)
@@ -28,6 +30,27 @@ class AgentPolicyContext:
     matched_track_ids: frozenset[int] | None = None
     #: step -> {tls id: SUMO link states} (the WOMD signal states of that step).
     signal_states: Callable[[int], dict[str, str]] | None = None
+
+
+@dataclass(frozen=True)
+class AgentInput:
+    """One step's input to an agent policy: the run so far and the ego's plan from here."""
+
+    step: int  # the step the returned states are for
+    realised: np.ndarray  # (A, T, STATE_DIM) the run's states, rows = scenario tracks, filled up to step - 1
+    realised_valid: np.ndarray  # (A, T) bool
+    ego_plan: np.ndarray  # (HORIZON_STEPS, TRAJ_DIM) the ego's plan for steps step .. step+79
+
+    def validate(self) -> None:
+        if self.realised_valid.ndim != 2:
+            raise ValueError(f"realised_valid must be (tracks, steps), not {self.realised_valid.shape}")
+        a, t = self.realised_valid.shape
+        if self.realised.shape != (a, t, STATE_DIM):
+            raise ValueError(f"realised shape {self.realised.shape} != {(a, t, STATE_DIM)}")
+        if not 1 <= self.step < t:
+            raise ValueError(f"step {self.step} outside 1..{t - 1}: the states at step - 1 must be realised")
+        if self.ego_plan.shape != (HORIZON_STEPS, TRAJ_DIM):
+            raise ValueError(f"ego_plan shape {self.ego_plan.shape} != {(HORIZON_STEPS, TRAJ_DIM)}")
 
 
 @dataclass(frozen=True)
@@ -59,8 +82,5 @@ class AgentPolicy(abc.ABC):
         self.context = context
 
     @abc.abstractmethod
-    def compute_agent_states(
-        self, step: int, realised: np.ndarray, realised_valid: np.ndarray, ego_plan: np.ndarray
-    ) -> AgentTargets:
-        """States at ``step`` for every track. ``realised`` ``(A, T, STATE_DIM)`` holds the run
-        up to ``step - 1``; ``ego_plan`` ``(HORIZON_STEPS, TRAJ_DIM)`` the ego's plan from here."""
+    def compute_agent_states(self, agent_input: AgentInput) -> AgentTargets:
+        """States at ``agent_input.step`` for every track (the ego's row is ignored)."""

@@ -5,14 +5,15 @@ from __future__ import annotations
 
 import numpy as np
 
-from p4p_sumo.agents.base import AgentPolicy, AgentTargets
+from p4p_sumo.agents.base import AgentInput, AgentPolicy, AgentTargets
 
 
 class LogReplayPolicy(AgentPolicy):
     name = "log"
 
-    def compute_agent_states(self, step, realised, realised_valid, ego_plan) -> AgentTargets:
+    def compute_agent_states(self, agent_input: AgentInput) -> AgentTargets:
         tracks = self.context.scenario.tracks
+        step = agent_input.step
         if step >= tracks.num_steps:
             return AgentTargets(np.full((tracks.num_tracks, tracks.states.shape[-1]), np.nan),
                                 np.zeros(tracks.num_tracks, dtype=bool))

@@ -21,6 +21,8 @@ every 0.1 s step:
    passes; otherwise the learned relation predictor (``p4p_sumo.relation``) decides, P(agent
    yields to the other) against ``relation_threshold``. To yield is to slow down smoothly and
    stop ``YIELD_MARGIN_M`` before the first conflict point (``kinematics.stop_profile``).
+4. **States.** A re-planned agent moves to the first state of its plan; the others take their
+   logged state. A re-planned agent that left the world stays out.
 
 The relation predictor is the same module the ``p4p`` predictor uses, with the same shipped
 weights. Agent sizes are the ones SUMO knows (the median logged box).
@@ -28,12 +30,13 @@ weights. Agent sizes are the ones SUMO knows (the median logged box).
 
 from __future__ import annotations
 
+from collections.abc import Collection
 from dataclasses import dataclass, replace
 
 import numpy as np
 
 from p4p_sumo.scenario import ObjectType, StateColumn, agent_sizes
-from p4p_sumo.agents.base import AgentPolicy, AgentPolicyContext, AgentTargets
+from p4p_sumo.agents.base import AgentInput, AgentPolicy, AgentPolicyContext, AgentTargets
 from p4p_sumo.geometry import trajectories_overlap_any_time, trajectories_overlap_same_time
 from p4p_sumo.kinematics import Path, constant_speed_profile, state_from_plan_row, stop_profile, trajectory_along
 from p4p_sumo.planner.config import PlannerConfig
@@ -59,6 +62,22 @@ class _Replanned:
     planner: P4PPlanner | None
     path: Path | None
     plan: np.ndarray | None = None  # (HORIZON_STEPS, TRAJ_DIM), steps t..t+79 of the last step
+
+
+@dataclass(frozen=True)
+class _StepView:
+    """What the parts of one step read: the run at ``step - 1`` and everyone's future from there."""
+
+    step: int  # the step the states are for
+    now: np.ndarray  # (A, STATE_DIM) the realised states at step - 1 (NaN where absent)
+    present: np.ndarray  # (A,) bool: in the world at step - 1, the ego excluded
+    signals: dict[str, str]  # tls id -> SUMO link states at step - 1
+    history: np.ndarray  # (A, HISTORY_STEPS, STATE_DIM), NaN as 0: the relation predictor's input
+    history_valid: np.ndarray  # (A, HISTORY_STEPS) bool
+    ego_plan: np.ndarray  # (HORIZON_STEPS, TRAJ_DIM) for steps step .. step+79
+    futures: np.ndarray  # (A, HORIZON_STEPS, TRAJ_DIM): re-planned agents' last plans, the others' logs
+    future_valid: np.ndarray  # (A, HORIZON_STEPS) bool
+    future_boxes: np.ndarray  # (A, HORIZON_STEPS, 5) the futures as boxes
 
 
 def _logged_path(states: np.ndarray, valid: np.ndarray, start: int, now_xy: np.ndarray, heading: float) -> Path:
@@ -127,7 +146,7 @@ class ReactivePolicy(AgentPolicy):
         speed = float(np.hypot(state[StateColumn.VX], state[StateColumn.VY]))
         s_now, _ = r.path.project(state[[StateColumn.X, StateColumn.Y]])
         path = r.path.sub_path(s_now)
-        return trajectory_along(path, constant_speed_profile(speed, path.length_m), speed)
+        return trajectory_along(path, constant_speed_profile(speed, path.length_m), speed, wrap_heading=False)
 
     def _ahead_on_path(self, mover: int, mover_plan: np.ndarray, other: int, other_state: np.ndarray) -> bool:
         """The other party's current box overlaps the mover's planned path (any time)."""
@@ -149,105 +168,163 @@ class ReactivePolicy(AgentPolicy):
         )
         return bool(p[0] >= self.relation_threshold)
 
-    # -- the step ------------------------------------------------------------------------------
-    def compute_agent_states(self, step, realised, realised_valid, ego_plan) -> AgentTargets:
+    # -- the step, in four parts -------------------------------------------------------------------
+    def compute_agent_states(self, agent_input: AgentInput) -> AgentTargets:
+        """Who is re-planned, plan each of them (yielding where it must), then everyone's state:
+        the steps of the module docstring, one method each."""
+        view = self._observe(agent_input)
+        planned = self._plan_replanned(view, self._newly_overlapping_the_ego(view))
+        return self._targets(view, planned)
+
+    def _observe(self, agent_input: AgentInput) -> _StepView:
+        """The run at ``step - 1`` and everyone's future as it stands (re-planned agents' last
+        plans, shifted by the step; the others' logs). Who must be re-planned, and whom a
+        re-planned agent must not run into, is judged against these futures."""
         ctx = self.context
         tracks = ctx.scenario.tracks
-        ego = ctx.ego_index
-        num = tracks.num_tracks
-        in_log = step < tracks.num_steps
-        states = tracks.states[:, step].copy() if in_log else np.full((num, tracks.states.shape[-1]), np.nan)
-        valid = tracks.valid[:, step].copy() if in_log else np.zeros(num, dtype=bool)
-        now = realised[:, step - 1]
-        present = realised_valid[:, step - 1].copy()
-        present[ego] = False
-        signals = ctx.signal_states(step - 1) if ctx.signal_states else {}
-
-        # Everyone's future as it stands: re-planned agents' last plans, the others' logs.
+        step = agent_input.step
+        now = agent_input.realised[:, step - 1]
+        present = agent_input.realised_valid[:, step - 1].copy()
+        present[ctx.ego_index] = False
         futures = logged_future(tracks.states, tracks.valid, step - 1, np.nan_to_num(now))
-        future_valid = np.zeros((num, HORIZON_STEPS), dtype=bool)
+        future_valid = np.zeros((tracks.num_tracks, HORIZON_STEPS), dtype=bool)
         t_idx = np.minimum(step + np.arange(HORIZON_STEPS), tracks.num_steps - 1)
         future_valid[:] = tracks.valid[:, t_idx] & (step + np.arange(HORIZON_STEPS) < tracks.num_steps)
         for a, r in self.replanned.items():
             if r.plan is not None:
                 futures[a, :-1], futures[a, -1] = r.plan[1:], r.plan[-1]
                 future_valid[a] = True
-        boxes = trajectory_boxes(futures, self.lengths, self.widths)
-        ego_boxes = self._boxes(ego, ego_plan)
+        return _StepView(
+            step=step,
+            now=now,
+            present=present,
+            signals=ctx.signal_states(step - 1) if ctx.signal_states else {},
+            history=np.nan_to_num(agent_input.realised[:, step - HISTORY_STEPS : step]),
+            history_valid=agent_input.realised_valid[:, step - HISTORY_STEPS : step],
+            ego_plan=agent_input.ego_plan,
+            futures=futures,
+            future_valid=future_valid,
+            future_boxes=trajectory_boxes(futures, self.lengths, self.widths),
+        )
 
-        # 1. Who is re-planned: those whose future overlaps the ego's plan, then (breadth-first,
-        # below) log followers whose future overlaps a re-planned agent's new plan.
-        hit = trajectories_overlap_same_time(ego_boxes, boxes, None, future_valid).overlap & present
-        queue = [int(a) for a in np.flatnonzero(hit) if a not in self.replanned]
-        new_plans: dict[int, np.ndarray] = {}
-        history = np.nan_to_num(realised[:, step - HISTORY_STEPS : step])
-        history_valid = realised_valid[:, step - HISTORY_STEPS : step]
-        order = [a for a in self.replanned_order if present[a]]
+    def _newly_overlapping_the_ego(self, view: _StepView) -> list[int]:
+        """1. Who is re-planned: agents present whose future overlaps the ego's plan (same step,
+        swept boxes) and who follow their log so far. The log never saw this ego's plan, so
+        following it would drive them into the ego."""
+        ego = self.context.ego_index
+        hit = trajectories_overlap_same_time(self._boxes(ego, view.ego_plan), view.future_boxes, None,
+                                             view.future_valid).overlap & view.present
+        return [int(a) for a in np.flatnonzero(hit) if a not in self.replanned]
+
+    def _plan_replanned(self, view: _StepView, queue: list[int]) -> dict[int, np.ndarray]:
+        """2. Plan every re-planned agent present now, in order: the ones from earlier steps, then
+        those of ``queue`` and the log followers each new plan pulls in, breadth-first (at most
+        ``MAX_REPLANNED_PER_STEP`` new ones). The order matters: each agent yields (or not) to the
+        ego and to the agents planned before it. Returns agent row -> plan, in planning order."""
+        order = [a for a in self.replanned_order if view.present[a]]
         queued = set(queue)
+        planned: dict[int, np.ndarray] = {}
         pulled = 0
         i = 0
-        # 2. Plan every re-planned agent present now: the ones from earlier steps, then the newly
-        # pulled ones in breadth-first order. Each yields (or not) to the ego and to the agents
-        # planned before it.
         while i < len(order) or (queue and pulled < MAX_REPLANNED_PER_STEP):
             if i == len(order):
                 a = queue.pop(0)
-                self.replanned[a] = self._start_replanning(a, now[a], step)
+                self.replanned[a] = self._start_replanning(a, view.now[a], view.step)
                 self.replanned_order.append(a)
                 order.append(a)
                 pulled += 1
             a = order[i]
             i += 1
             r = self.replanned[a]
-            nominal = self._nominal(a, r, now[a], signals)
-            parties = [(ego, ego_plan)] + [(b, new_plans[b]) for b in new_plans]
-            stop_s = None
-            nominal_boxes = self._boxes(a, nominal)
-            # Arc length from where the agent is now to each plan step (index h + 1).
-            pts = np.vstack([now[a, [StateColumn.X, StateColumn.Y]][None], nominal[:, :2]])
-            s_plan = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(pts, axis=0).T))])
-            party_boxes = np.stack([self._boxes(b, plan_b) for b, plan_b in parties])  # one check for all
-            collide = trajectories_overlap_same_time(nominal_boxes, party_boxes, swept=True)
-            for j in np.flatnonzero(collide.overlap):
-                b, plan_b = parties[j]
-                if not self._yields(a, nominal, b, plan_b, now, history, history_valid):
-                    continue
-                point = float(s_plan[int(collide.first_step[j]) + 1]) - YIELD_MARGIN_M
-                stop_s = point if stop_s is None else min(stop_s, point)
-            # Log followers cannot react: a re-planned agent about to run into one (from behind
-            # or from the side) yields to it. One that would hit this agent from behind is pulled
-            # in and re-planned instead (below).
-            log_followers = present.copy()
-            log_followers[list(self.replanned)] = False
-            log_followers[a] = False
-            if log_followers.any():
-                hits = trajectories_overlap_same_time(nominal_boxes, boxes, None, future_valid & log_followers[:, None], swept=True)
-                for b in np.flatnonzero(hits.overlap):
-                    k = int(hits.first_step[b])
-                    if P4PPlanner._hit_from_behind(nominal[k], futures[b, k]):
-                        continue
-                    point = float(s_plan[k + 1]) - YIELD_MARGIN_M
-                    stop_s = point if stop_s is None else min(stop_s, point)
-            plan = nominal
-            if stop_s is not None:
-                speed = float(np.hypot(now[a, StateColumn.VX], now[a, StateColumn.VY]))
-                s, v, _ = stop_profile(speed, stop_s, AGENT_PLANNER.acceleration_limits)
-                plan = trajectory_along(Path.from_points(pts, 0.0), s, v,
-                                        heading_on_point_rad=now[a, StateColumn.HEADING])
-            new_plans[a] = plan
-            r.plan = plan
-            followers = present.copy()
-            followers[list(self.replanned)] = False
-            followers[list(queued)] = False
-            if followers.any():
-                pull = trajectories_overlap_same_time(self._boxes(a, plan), boxes, None, future_valid & followers[:, None]).overlap
-                for b in np.flatnonzero(pull):
-                    queue.append(int(b))
-                    queued.add(int(b))
+            r.plan = planned[a] = self._plan_agent(a, r, view, planned)
+            for b in self._pulled_in(a, r.plan, view, queued):
+                queue.append(b)
+                queued.add(b)
+        return planned
+
+    def _plan_agent(self, a: int, r: _Replanned, view: _StepView, planned: dict[int, np.ndarray]) -> np.ndarray:
+        """One agent's plan: its nominal plan, or, when it must yield to someone, a stop before the
+        first of the conflict points along the same path."""
+        now = view.now[a]
+        nominal = self._nominal(a, r, now, view.signals)
+        nominal_boxes = self._boxes(a, nominal)
+        # Arc length from where the agent is now to each plan step (index h + 1).
+        pts = np.vstack([now[[StateColumn.X, StateColumn.Y]][None], nominal[:, :2]])
+        s_plan = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(pts, axis=0).T))])
+        stop_points = (self._yield_stop_points(a, nominal, nominal_boxes, s_plan, view, planned)
+                       + self._log_follower_stop_points(nominal, nominal_boxes, s_plan, view))
+        if not stop_points:
+            return nominal
+        speed = float(np.hypot(now[StateColumn.VX], now[StateColumn.VY]))
+        s, v, _ = stop_profile(speed, min(stop_points), AGENT_PLANNER.acceleration_limits)
+        return trajectory_along(Path.from_points(pts, 0.0), s, v, wrap_heading=False,
+                                heading_on_point_rad=now[StateColumn.HEADING])
+
+    def _yield_stop_points(self, a: int, nominal: np.ndarray, nominal_boxes: np.ndarray, s_plan: np.ndarray,
+                           view: _StepView, planned: dict[int, np.ndarray]) -> list[float]:
+        """3. Conflicts: the parties whose plans collide with the agent's nominal plan (the ego,
+        then the agents planned before it this step: their plans are final for this step) and to
+        which it yields. Returns a stop point ``YIELD_MARGIN_M`` before each first contact."""
+        parties = [(self.context.ego_index, view.ego_plan), *planned.items()]
+        party_boxes = np.stack([self._boxes(b, plan_b) for b, plan_b in parties])  # one check for all
+        collide = trajectories_overlap_same_time(nominal_boxes, party_boxes, swept=True)
+        points = []
+        for j in np.flatnonzero(collide.overlap):
+            b, plan_b = parties[j]
+            if self._yields(a, nominal, b, plan_b, view.now, view.history, view.history_valid):
+                points.append(float(s_plan[int(collide.first_step[j]) + 1]) - YIELD_MARGIN_M)
+        return points
+
+    def _log_followers(self, view: _StepView, also_not: Collection[int] = ()) -> np.ndarray:
+        """``(A,)`` agents present that follow their logs (none re-planned, this one included)."""
+        followers = view.present.copy()
+        followers[list(self.replanned)] = False
+        followers[list(also_not)] = False
+        return followers
+
+    def _log_follower_stop_points(self, nominal: np.ndarray, nominal_boxes: np.ndarray, s_plan: np.ndarray,
+                                  view: _StepView) -> list[float]:
+        """Log followers cannot react, so a re-planned agent about to run into one (from behind or
+        from the side) yields to it: a stop point before each such contact. One that would hit
+        this agent from behind is not braked for (braking makes it worse); ``_pulled_in``
+        re-plans it instead."""
+        followers = self._log_followers(view)
+        if not followers.any():
+            return []
+        hits = trajectories_overlap_same_time(nominal_boxes, view.future_boxes, None,
+                                              view.future_valid & followers[:, None], swept=True)
+        points = []
+        for b in np.flatnonzero(hits.overlap):
+            k = int(hits.first_step[b])
+            if not P4PPlanner._hit_from_behind(nominal[k], view.futures[b, k]):
+                points.append(float(s_plan[k + 1]) - YIELD_MARGIN_M)
+        return points
+
+    def _pulled_in(self, a: int, plan: np.ndarray, view: _StepView, queued: set[int]) -> list[int]:
+        """Log followers (not queued yet) whose future overlaps agent ``a``'s new plan: their
+        logs assumed ``a`` kept to its own, so they are re-planned too (breadth-first)."""
+        followers = self._log_followers(view, also_not=queued)
+        if not followers.any():
+            return []
+        pull = trajectories_overlap_same_time(self._boxes(a, plan), view.future_boxes, None,
+                                              view.future_valid & followers[:, None]).overlap
+        return [int(b) for b in np.flatnonzero(pull)]
+
+    def _targets(self, view: _StepView, planned: dict[int, np.ndarray]) -> AgentTargets:
+        """4. Everyone's state at the step: the log's, except for the planned agents (the first
+        row of their plans, at the size SUMO knows). A re-planned agent that left the world
+        stays out: it never comes back on its log."""
+        tracks = self.context.scenario.tracks
+        step = view.step
+        if step < tracks.num_steps:
+            states, valid = tracks.states[:, step].copy(), tracks.valid[:, step].copy()
+        else:
+            states = np.full((tracks.num_tracks, tracks.states.shape[-1]), np.nan)
+            valid = np.zeros(tracks.num_tracks, dtype=bool)
+        for a, plan in planned.items():
             states[a] = state_from_plan_row(plan[0], self.lengths[a], self.widths[a])
             valid[a] = True
-        # A re-planned agent that left the world (it never comes back on its log) stays out.
         for a in self.replanned:
-            if not present[a]:
+            if not view.present[a]:
                 valid[a] = False
         return AgentTargets(states, valid)

@@ -14,7 +14,7 @@ from __future__ import annotations
 import numpy as np
 
 from p4p_sumo.scenario import ObjectType
-from p4p_sumo.agents.base import AgentPolicy, AgentPolicyContext, AgentTargets
+from p4p_sumo.agents.base import AgentInput, AgentPolicy, AgentPolicyContext, AgentTargets
 
 PARKED_MAX_SPEED_MPS = 0.5
 
@@ -30,8 +30,9 @@ class SumoNativePolicy(AgentPolicy):
         self.candidates = (tracks.object_types == ObjectType.VEHICLE) & moving & matched
         self.candidates[context.ego_index] = False
 
-    def compute_agent_states(self, step, realised, realised_valid, ego_plan) -> AgentTargets:
+    def compute_agent_states(self, agent_input: AgentInput) -> AgentTargets:
         tracks = self.context.scenario.tracks
+        step, realised_valid = agent_input.step, agent_input.realised_valid
         t0 = self.context.scenario.current_time_index
         in_log = step < tracks.num_steps
         states = tracks.states[:, step].copy() if in_log else np.full((tracks.num_tracks, tracks.states.shape[-1]), np.nan)

@@ -21,7 +21,7 @@ import numpy as np
 
 from p4p_sumo.scenario import STATE_DIM, Scenario, StateColumn, agent_sizes
 from p4p_sumo.evaluation import metrics as metric_lib
-from p4p_sumo.agents import AgentPolicyContext, load_agent_policy
+from p4p_sumo.agents import AgentInput, AgentPolicyContext, load_agent_policy
 from p4p_sumo.ego import choose_ego
 from p4p_sumo.kinematics import state_from_plan_row
 from p4p_sumo.geometry import BoxColumn, boxes_from_states, boxes_overlap
@@ -240,7 +240,7 @@ def run_closed_loop(scenario: Scenario, network: ScenarioNetwork, options: RunOp
             rows = np.array([row_of[int(i)] for i in prediction.agent_ids], dtype=np.int64)
             plan = planner.compute_planner_trajectory(ego_state, nominal, prediction, lengths[rows], widths[rows])
             t_plan1 = time.perf_counter()
-            targets = policy.compute_agent_states(t, realised, realised_valid, plan.plan)
+            targets = policy.compute_agent_states(AgentInput(t, realised, realised_valid, plan.plan))
             t_agents1 = time.perf_counter()
 
             ego_next = state_from_plan_row(plan.plan[0], lengths[ego_i], widths[ego_i])
