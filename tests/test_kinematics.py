@@ -5,7 +5,12 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from p4p_sumo.kinematics import Path, constant_speed_profile, state_from_plan_row, trajectory_along
+from p4p_sumo.kinematics import (
+    Path,
+    constant_speed_profile,
+    state_from_plan_row,
+    trajectory_along,
+)
 from p4p_sumo.scenario import STATE_DIM, StateColumn
 from p4p_sumo.trajectory import HORIZON_STEPS, STEP_S, TRAJ_DIM, TrajColumn
 
