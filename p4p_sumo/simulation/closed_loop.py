@@ -22,10 +22,11 @@ from typing import Protocol
 
 import numpy as np
 
-from p4p_sumo.scenario import STATE_DIM, Scenario, StateColumn
+from p4p_sumo.scenario import STATE_DIM, Scenario, StateColumn, agent_sizes
 from p4p_sumo.evaluation import metrics as metric_lib
-from p4p_sumo.agents import AgentPolicy, AgentPolicyContext, AgentTargets, load_agent_policy
+from p4p_sumo.agents import AgentInput, AgentPolicy, AgentPolicyContext, AgentTargets, load_agent_policy
 from p4p_sumo.ego import choose_ego
+from p4p_sumo.kinematics import state_from_plan_row
 from p4p_sumo.geometry import BoxColumn, boxes_from_states, boxes_overlap
 from p4p_sumo.sumo.network_inputs import ScenarioNetwork
 from p4p_sumo.planner.p4p_planner import P4PPlanner, PlanResult
@@ -58,26 +59,6 @@ class World(Protocol):
     def read_states(self, sumo_ids: list[str]) -> tuple[np.ndarray, np.ndarray]: ...
     def sumo_collisions(self) -> list[tuple[str, str]]: ...
     def close(self) -> None: ...
-
-
-def _state_from_plan(row: np.ndarray, length_m: float, width_m: float) -> np.ndarray:
-    state = np.zeros(STATE_DIM)
-    state[StateColumn.X] = row[TrajColumn.X]
-    state[StateColumn.Y] = row[TrajColumn.Y]
-    state[StateColumn.HEADING] = row[TrajColumn.HEADING]
-    state[StateColumn.VX] = row[TrajColumn.SPEED] * np.cos(row[TrajColumn.HEADING])
-    state[StateColumn.VY] = row[TrajColumn.SPEED] * np.sin(row[TrajColumn.HEADING])
-    state[StateColumn.LENGTH] = length_m
-    state[StateColumn.WIDTH] = width_m
-    return state
-
-
-def agent_sizes(scenario: Scenario) -> tuple[np.ndarray, np.ndarray]:
-    """Per-track box size: the median of its valid logged sizes (WOMD sizes jitter per step)."""
-    tracks = scenario.tracks
-    length = np.nanmedian(np.where(tracks.valid, tracks.states[..., StateColumn.LENGTH], np.nan), axis=1)
-    width = np.nanmedian(np.where(tracks.valid, tracks.states[..., StateColumn.WIDTH], np.nan), axis=1)
-    return np.nan_to_num(length, nan=4.5), np.nan_to_num(width, nan=2.0)
 
 
 def _near_plan(plan_boxes: np.ndarray, samples: np.ndarray, lengths_m: np.ndarray, widths_m: np.ndarray) -> np.ndarray:
@@ -209,7 +190,7 @@ class ClosedLoop:
         self.policy = policy if policy is not None else load_agent_policy(options.agents, **options.agent_policy_options)
         self.ego = choose_ego(scenario, options.seed, options.ego_track_id)
         self.graph = lane_graph if lane_graph is not None else SumoLaneGraph.from_net_file(network.net_file)
-        self.lengths, self.widths = agent_sizes(scenario)
+        self.lengths, self.widths = agent_sizes(tracks)
         self.ego_i = ego_i = self.ego.track_index
 
         # The run's trajectories: the log up to the current step, then what the world reports.
@@ -276,7 +257,7 @@ class ClosedLoop:
         rows = np.array([self._row_of[int(i)] for i in prediction.agent_ids], dtype=np.int64)
         plan = self.planner.compute_planner_trajectory(ego_state, nominal, prediction, self.lengths[rows], self.widths[rows])
         t_plan1 = time.perf_counter()
-        targets = self.policy.compute_agent_states(t, self.realised, self.realised_valid, plan.plan)
+        targets = self.policy.compute_agent_states(AgentInput(t, self.realised, self.realised_valid, plan.plan))
         t_agents1 = time.perf_counter()
         ego_next = self._advance_world(t, plan, targets)
         t_sumo1 = time.perf_counter()
@@ -318,7 +299,7 @@ class ClosedLoop:
 
     def _advance_world(self, t: int, plan: PlanResult, targets: AgentTargets) -> np.ndarray:
         """Move everyone, step the world, read step ``t`` back; returns the ego's commanded state."""
-        ego_next = _state_from_plan(plan.plan[0], self.lengths[self.ego_i], self.widths[self.ego_i])
+        ego_next = state_from_plan_row(plan.plan[0], self.lengths[self.ego_i], self.widths[self.ego_i])
         _apply_targets(self.world, self.sumo_ids, self.ego_i, ego_next, targets, self.lengths, self.widths)
         self.world.set_signal_states(self._signal_states(t))
         self.world.step()
