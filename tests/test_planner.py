@@ -109,7 +109,7 @@ def test_planner_yields_to_a_predicted_collision(graph):
     state = ego_state(920.0, 1998.4, 0.0, 8.0)
     planner.start(state)
     nominal = planner.nominal_plan(state)
-    assert nominal[-1, TrajColumn.X] > 980.0  # the nominal plan drives on through x = 960
+    assert nominal.trajectory[-1, TrajColumn.X] > 980.0  # the nominal plan drives on through x = 960
     pred, lengths, widths = _prediction_standing_at(960.0, 1998.4)
     result = planner.compute_planner_trajectory(state, nominal, pred, lengths, widths)
     assert result.revised and result.yielded_to == [77]
@@ -127,14 +127,14 @@ def test_planner_keeps_nominal_without_conflict(graph):
     nominal = planner.nominal_plan(state)
     pred, lengths, widths = _prediction_standing_at(960.0, 2030.0)
     result = planner.compute_planner_trajectory(state, nominal, pred, lengths, widths)
-    assert not result.revised and np.array_equal(result.plan, nominal)
+    assert not result.revised and np.array_equal(result.plan, nominal.trajectory)
 
 
 def test_bezier_join_when_off_the_lane(graph):
     planner = P4PPlanner(graph, PRESETS["paper"], 4.5, 2.0, np.array([1100.0, 1998.4]))
     planner.start(ego_state(920.0, 1998.4, 0.0, 8.0))
     off = ego_state(925.0, 1997.0, 0.15, 8.0)  # 1.4 m right of the lane, turned left
-    plan = planner.nominal_plan(off)
+    plan = planner.nominal_plan(off).trajectory
     ys = plan[:, TrajColumn.Y]
     assert abs(ys[-1] - 1998.4) < 0.05  # back on the lane centre
     assert np.all(np.abs(np.diff(plan[:, TrajColumn.HEADING])) < 0.1)  # smooth, no kink
@@ -167,15 +167,15 @@ def test_red_link_stops_the_nominal_plan(tls_graph):
     tls_id = next(iter({t for t, _ in tls_graph.link_signal.values()}))
     num_links = 1 + max(i for _, i in tls_graph.link_signal.values())
     planner, state = _signal_planner(tls_graph)
-    red = planner.nominal_plan(state, {tls_id: "r" * num_links})
+    red = planner.nominal_plan(state, {tls_id: "r" * num_links}).trajectory
     stop_line_x = min(s[0, 0] for lane, s in enumerate(tls_graph.shapes) if lane in tls_graph.link_signal)
     front = red[:, TrajColumn.X] + 2.25
     assert front.max() <= stop_line_x - 1.0 + 0.05  # front stops 1 m before the line
     assert red[-1, TrajColumn.SPEED] == 0.0
-    green = planner.nominal_plan(state, {tls_id: "G" * num_links})
+    green = planner.nominal_plan(state, {tls_id: "G" * num_links}).trajectory
     assert green[-1, TrajColumn.X] > 1000.0  # through the junction
     off, _ = _signal_planner(tls_graph, respect_signals=False)
-    assert off.nominal_plan(state, {tls_id: "r" * num_links})[-1, TrajColumn.X] > 1000.0
+    assert off.nominal_plan(state, {tls_id: "r" * num_links}).trajectory[-1, TrajColumn.X] > 1000.0
 
 
 def test_a_follower_is_not_braked_for(graph):
@@ -203,13 +203,13 @@ def test_stop_sign_stops_once_then_goes(tmp_path):
     planner = P4PPlanner(graph, PlannerConfig.from_preset("intersim"), 4.5, 2.0, np.array([1100.0, 1998.4]))
     approach = ego_state(960.0, 1998.4, 0.0, 6.0)
     planner.start(approach)
-    plan = planner.nominal_plan(approach)
+    plan = planner.nominal_plan(approach).trajectory
     line_x = min(graph.shapes[lane][0, 0] for lane in graph.stop_links)
     assert plan[:, TrajColumn.X].max() + 2.25 <= line_x - 1.0 + 0.05 and plan[-1, TrajColumn.SPEED] == 0.0
     # Standing at the line: the stop is made, the next plan crosses the junction.
     stopped = ego_state(plan[-1, TrajColumn.X], 1998.4, 0.0, 0.0)
     planner.nominal_plan(stopped)
-    assert planner.nominal_plan(stopped)[-1, TrajColumn.X] > 1000.0
+    assert planner.nominal_plan(stopped).trajectory[-1, TrajColumn.X] > 1000.0
     off = P4PPlanner(graph, PlannerConfig.from_preset("intersim", respect_stop_signs=False), 4.5, 2.0, np.array([1100.0, 1998.4]))
     off.start(approach)
-    assert off.nominal_plan(approach)[-1, TrajColumn.X] > 1000.0
+    assert off.nominal_plan(approach).trajectory[-1, TrajColumn.X] > 1000.0

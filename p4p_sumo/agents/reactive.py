@@ -142,7 +142,7 @@ class ReactivePolicy(AgentPolicy):
 
     def _nominal(self, a: int, r: _Replanned, state: np.ndarray, signals: dict[str, str]) -> np.ndarray:
         if r.planner is not None:
-            return r.planner.nominal_plan(state, signals)
+            return r.planner.nominal_plan(state, signals).trajectory
         speed = float(np.hypot(state[StateColumn.VX], state[StateColumn.VY]))
         s_now, _ = r.path.project(state[[StateColumn.X, StateColumn.Y]])
         path = r.path.sub_path(s_now)

@@ -37,6 +37,19 @@ class NoRouteError(InputError):
 
 
 @dataclass(frozen=True)
+class NominalPlan:
+    """This step's plan without regard to other agents, and how it was made: the path it follows
+    (from the ego's projection on its route) and the arc length of each of its states on that
+    path. The revision re-times the same path, so it needs both; passing them explicitly keeps
+    ``nominal_plan`` and ``compute_planner_trajectory`` free of hidden state between the calls.
+    """
+
+    trajectory: np.ndarray  # (HORIZON_STEPS, TRAJ_DIM), steps t+1..t+80
+    path: Path
+    s_m: np.ndarray  # (HORIZON_STEPS,) arc length on ``path`` of each row of ``trajectory``
+
+
+@dataclass(frozen=True)
 class PlanResult:
     """One step's planning output (``TrajColumn`` layout, steps t+1..t+80)."""
 
@@ -65,7 +78,6 @@ class P4PPlanner:
         self.route_path: Path | None = None
         self.passes_goal = False
         self._progress_s = 0.0
-        self._path: Path | None = None
         self._path_offset_s = 0.0  # arc length on route_path where the current path starts
         self._signal_links: list[tuple[float, str, int]] = []
         self._stop_links: list[float] = []
@@ -195,13 +207,13 @@ class P4PPlanner:
             self._stopped_at.add(link_s)  # too late to stop: it goes through
         return None
 
-    def nominal_plan(self, ego_state: np.ndarray, signal_states: dict[str, str] | None = None) -> np.ndarray:
-        """The plan without regard to other agents, ``(HORIZON_STEPS, TRAJ_DIM)``: lane speed
-        limits, a stop before a red link of the route (``respect_signals``) and one stop at
-        each stop sign (``respect_stop_signs``)."""
-        self._path = self._current_path(ego_state)
+    def nominal_plan(self, ego_state: np.ndarray, signal_states: dict[str, str] | None = None) -> NominalPlan:
+        """The plan without regard to other agents: lane speed limits, a stop before a red link
+        of the route (``respect_signals``) and one stop at each stop sign
+        (``respect_stop_signs``)."""
+        path = self._current_path(ego_state)
         speed = float(np.hypot(ego_state[StateColumn.VX], ego_state[StateColumn.VY]))
-        s, v = nominal_profile(speed, self._path, self.config.acceleration_limits)
+        s, v = nominal_profile(speed, path, self.config.acceleration_limits)
         stops = [x for x in (self._signal_stop_s(speed, signal_states), self._stop_sign_s(speed)) if x is not None]
         stop_s = min(stops) if stops else None
         if stop_s is not None and stop_s < s[-1]:
@@ -209,8 +221,7 @@ class P4PPlanner:
             # Until the stop takes over, never faster than the nominal profile.
             use_stop = s_stop <= s
             s, v = np.where(use_stop, s_stop, s), np.where(use_stop, v_stop, v)
-        self._nominal_s = s
-        return trajectory_along(self._path, s, v)
+        return NominalPlan(trajectory_along(path, s, v), path, s)
 
     @staticmethod
     def _hit_from_behind(ego_row: np.ndarray, agent_row: np.ndarray) -> bool:
@@ -224,16 +235,16 @@ class P4PPlanner:
     def compute_planner_trajectory(
         self,
         ego_state: np.ndarray,
-        nominal: np.ndarray,
+        nominal_plan: NominalPlan,
         prediction: Prediction,
         agent_lengths_m: np.ndarray,
         agent_widths_m: np.ndarray,
     ) -> PlanResult:
-        """Revise ``nominal`` (from ``nominal_plan`` this step) against the predicted samples.
+        """Revise this step's ``nominal_plan`` against the predicted samples.
 
         ``agent_lengths_m`` / ``agent_widths_m`` are ``(N,)``, aligned with ``prediction.agent_ids``.
         """
-        assert self._path is not None, "nominal_plan() first"
+        nominal = nominal_plan.trajectory
         n = prediction.agent_ids.shape[0]
         if n == 0:
             return PlanResult(nominal, nominal, False, False)
@@ -250,12 +261,12 @@ class P4PPlanner:
             if self.config.ignore_from_behind and self._hit_from_behind(nominal[step], prediction.samples[i, k, step]):
                 continue
             margin = self.config.stop_margin_for(float(agent_lengths_m[i]))
-            stop_points.append((float(self._nominal_s[step]) - margin, int(prediction.agent_ids[i])))
+            stop_points.append((float(nominal_plan.s_m[step]) - margin, int(prediction.agent_ids[i])))
         if not stop_points:
             return PlanResult(nominal, nominal, False, False)
         stop_s = min(p[0] for p in stop_points)
         yielded_to = sorted({aid for _, aid in stop_points})
         speed = float(np.hypot(ego_state[StateColumn.VX], ego_state[StateColumn.VY]))
         s, v, emergency = stop_profile(speed, stop_s, self.config.acceleration_limits)
-        plan = trajectory_along(self._path, s, v)
+        plan = trajectory_along(nominal_plan.path, s, v)
         return PlanResult(nominal, plan, True, emergency, yielded_to, stop_s)

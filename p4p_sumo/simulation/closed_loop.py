@@ -252,7 +252,7 @@ class ClosedLoop:
         ego_state = self.realised[self.ego_i, t - 1]
         nominal = self.planner.nominal_plan(ego_state, self._signal_states(t - 1))
         t_pred0 = time.perf_counter()
-        prediction = self.predictor.compute_predicted_trajectories(self._observe(t - 1, nominal))
+        prediction = self.predictor.compute_predicted_trajectories(self._observe(t - 1, nominal.trajectory))
         t_pred1 = time.perf_counter()
         rows = np.array([self._row_of[int(i)] for i in prediction.agent_ids], dtype=np.int64)
         plan = self.planner.compute_planner_trajectory(ego_state, nominal, prediction, self.lengths[rows], self.widths[rows])
@@ -263,10 +263,10 @@ class ClosedLoop:
         t_sumo1 = time.perf_counter()
 
         self.step_records.append(
-            _step_record(t - 1, nominal, prediction, self.predictor.has_relation, self.lengths[self.ego_i],
+            _step_record(t - 1, nominal.trajectory, prediction, self.predictor.has_relation, self.lengths[self.ego_i],
                          self.widths[self.ego_i], self.lengths[rows], self.widths[rows], keep_all=not self.step_records)
         )
-        entry = self._log_entry(t, ego_next, plan, nominal, prediction)
+        entry = self._log_entry(t, ego_next, plan, prediction)
         self.step_log.append(entry)
         self.timings["predict"].append(t_pred1 - t_pred0)
         self.timings["plan"].append((t_pred0 - t_plan0) + (t_plan1 - t_pred1))
@@ -308,8 +308,7 @@ class ClosedLoop:
         self.realised_valid[:, t] = present
         return ego_next
 
-    def _log_entry(self, t: int, ego_next: np.ndarray, plan: PlanResult, nominal: np.ndarray,
-                   prediction: Prediction) -> StepLogEntry:
+    def _log_entry(self, t: int, ego_next: np.ndarray, plan: PlanResult, prediction: Prediction) -> StepLogEntry:
         return StepLogEntry(
             step=t,
             ego=ego_next[[StateColumn.X, StateColumn.Y, StateColumn.HEADING]].round(3).tolist()
@@ -318,7 +317,7 @@ class ClosedLoop:
             emergency=plan.emergency,
             yielded_to=plan.yielded_to,
             plan_xy=plan.plan[PLAN_LOG_STEPS, :2].round(2).tolist(),
-            nominal_xy=nominal[PLAN_LOG_STEPS, :2].round(2).tolist(),
+            nominal_xy=plan.nominal[PLAN_LOG_STEPS, :2].round(2).tolist(),
             predicted_agents=int(prediction.agent_ids.size),
             sumo_collisions=self.world.sumo_collisions(),
         )
