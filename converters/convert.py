@@ -31,7 +31,7 @@ from p4p_sumo.converters.dataset import NETWORKS_DIR
 from p4p_sumo.errors import InputError
 from p4p_sumo.converters.lane_graph import build_lane_graph
 from p4p_sumo.converters.routes import build_elements, match_tracks, write_routes
-from p4p_sumo.scenario import ObjectType, Scenario
+from p4p_sumo.scenario import STEP_S, ObjectType, Scenario
 from p4p_sumo.converters.sumo_network import (
     NetworkFiles,
     run_netconvert,
@@ -41,7 +41,6 @@ from p4p_sumo.converters.sumo_network import (
 
 #: Bump whenever the output for an unchanged scenario changes: forces re-conversion.
 CONVERTER_VERSION = "1.0.0"
-STEP_S = 0.1
 
 
 class ConversionError(InputError):

@@ -28,9 +28,8 @@ import shapely
 from shapely import STRtree
 
 from p4p_sumo.converters.lane_graph import LaneGraph, make_lines, path_polyline
-from p4p_sumo.scenario import ObjectType, Scenario, StateColumn
+from p4p_sumo.scenario import STEP_S, ObjectType, Scenario, StateColumn
 
-STEP_S = 0.1
 #: Track samples are taken every this many metres of movement (and at the first and last step).
 SAMPLE_SPACING_M = 1.0
 #: States farther than this from a sample are not considered.

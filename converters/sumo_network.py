@@ -28,14 +28,13 @@ import sumolib
 
 from p4p_sumo.errors import InputError
 from p4p_sumo.converters.lane_graph import LaneGraph, make_lines, path_conflicts, path_polyline
-from p4p_sumo.scenario import Scenario, SignalState
+from p4p_sumo.scenario import STEP_S, Scenario, SignalState
 
 #: Douglas-Peucker tolerance for shapes: under 1 cm deviation, a quarter of the points.
 SIMPLIFY_TOLERANCE_M = 0.02
 #: Speed where WOMD has none (0 mph): 50 km/h for roads, 20 km/h for bike lanes.
 DEFAULT_SPEED_MPS = 13.89
 DEFAULT_BIKE_SPEED_MPS = 5.56
-STEP_S = 0.1
 
 NETCONVERT_OPTIONS = (
     "--offset.disable-normalization", "true",

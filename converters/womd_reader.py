@@ -18,6 +18,7 @@ from p4p_sumo.converters.proto import womd_scenario_pb2 as pb
 from p4p_sumo.scenario import (
     MPH_TO_MPS,
     STATE_DIM,
+    STEP_S,
     BoundarySegment,
     Lane,
     LaneNeighbor,
@@ -197,7 +198,7 @@ def scenario_from_proto(message: pb.Scenario) -> Scenario:
     num_steps = timestamps.shape[0]
     if num_steps == 0:  # a record without timestamps: take the longest track
         num_steps = max((len(t.states) for t in message.tracks), default=0)
-        timestamps = np.arange(num_steps, dtype=np.float64) * 0.1
+        timestamps = np.arange(num_steps, dtype=np.float64) * STEP_S
     scenario = Scenario(
         scenario_id=message.scenario_id,
         timestamps_seconds=timestamps,

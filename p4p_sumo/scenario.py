@@ -18,6 +18,13 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+#: Seconds per step: WOMD records at 10 Hz, and SUMO and the closed loop step at the same rate.
+STEP_S = 0.1
+#: Steps of a WOMD scenario (9.1 s): history steps 0..10, then 80 steps of future.
+WOMD_NUM_STEPS = 91
+#: Index of WOMD's "current" step, the last step of the 1.1 s history a predictor sees.
+WOMD_CURRENT_TIME_INDEX = 10
+
 
 class StateColumn(enum.IntEnum):
     """Column index of each quantity in ``Tracks.states[..., column]``."""

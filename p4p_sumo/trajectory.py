@@ -14,9 +14,13 @@ import enum
 
 import numpy as np
 
-STEP_S = 0.1  # simulation and WOMD step
-HISTORY_STEPS = 11  # 1.1 s of observed history (steps t-10..t)
-HORIZON_STEPS = 80  # 8 s predicted / planned
+# STEP_S is imported here for the prediction, planning and agent modules that read it from this
+# module; its home is p4p_sumo.scenario.
+from p4p_sumo.scenario import STEP_S as STEP_S
+from p4p_sumo.scenario import WOMD_CURRENT_TIME_INDEX, WOMD_NUM_STEPS
+
+HISTORY_STEPS = WOMD_CURRENT_TIME_INDEX + 1  # 11: 1.1 s of observed history (steps t-10..t)
+HORIZON_STEPS = WOMD_NUM_STEPS - HISTORY_STEPS  # 80: 8 s predicted / planned
 NUM_SAMPLES = 6  # K ranked samples per agent; sample 0 is top-1
 
 

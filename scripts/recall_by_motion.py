@@ -40,7 +40,7 @@ def events_by_motion(log) -> collections.Counter:
     (events of agents that were not predicted at that step are left out: they have no samples)."""
     from p4p_sumo.geometry import BoxColumn
     from p4p_sumo.evaluation.metrics import conflict_events
-    from p4p_sumo.trajectory import STEP_S
+    from p4p_sumo.scenario import STEP_S
 
     events = conflict_events(log)
     run = log.run

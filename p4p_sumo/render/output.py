@@ -13,9 +13,10 @@ from p4p_sumo.errors import InputError
 from p4p_sumo.render.frames import FrameRenderer
 from p4p_sumo.render.recording import RunRecording
 from p4p_sumo.render.video import gif_palette, output_format, write_gif, write_mp4, write_png
+from p4p_sumo.scenario import STEP_S
 
 #: Frames per second of a video: the simulation's own 10 Hz, so a video plays in real time.
-DEFAULT_FPS = 10.0
+DEFAULT_FPS = 1.0 / STEP_S
 
 
 @dataclass(frozen=True)

@@ -17,10 +17,8 @@ from pathlib import Path
 import numpy as np
 
 from p4p_sumo.errors import InputError
-from p4p_sumo.scenario import STATE_DIM, Scenario
+from p4p_sumo.scenario import STATE_DIM, STEP_S, Scenario
 
-#: Seconds per simulation step (WOMD and SUMO both run at 10 Hz).
-STEP_S = 0.1
 
 
 class RunDirError(InputError):

@@ -20,11 +20,11 @@ import numpy as np
 from matplotlib.collections import LineCollection, PolyCollection
 from matplotlib.transforms import offset_copy
 
-from p4p_sumo.scenario import ObjectType, StateColumn
+from p4p_sumo.scenario import STEP_S, ObjectType, StateColumn
 from p4p_sumo.geometry import box_corners
 from p4p_sumo.render import style
 from p4p_sumo.render.map_layer import SignalLayer, draw_static_map
-from p4p_sumo.render.recording import STEP_S, RunRecording
+from p4p_sumo.render.recording import RunRecording
 
 #: Where the status box wraps its list of relations (about a 600 px wide panel).
 _STATUS_LINE_CHARS = 80

@@ -24,8 +24,7 @@ import sumolib
 from lxml import etree
 
 from p4p_sumo.errors import InputError
-from p4p_sumo.scenario import STATE_DIM, ObjectType, StateColumn, normalize_angle
-from p4p_sumo.trajectory import STEP_S
+from p4p_sumo.scenario import STATE_DIM, STEP_S, ObjectType, StateColumn, normalize_angle
 
 _SUB_VARS = (libsumo.constants.VAR_POSITION, libsumo.constants.VAR_ANGLE, libsumo.constants.VAR_SPEED)
 MATCH_THRESHOLD_M = 5.0

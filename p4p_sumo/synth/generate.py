@@ -23,6 +23,9 @@ import numpy as np
 
 from p4p_sumo.scenario import (
     STATE_DIM,
+    STEP_S,
+    WOMD_CURRENT_TIME_INDEX,
+    WOMD_NUM_STEPS,
     ObjectType,
     Scenario,
     StateColumn,
@@ -35,8 +38,6 @@ from p4p_sumo.synth.network import build_network, meets_targets
 from p4p_sumo.synth.records import scenario_bytes
 from p4p_sumo.converters.tfrecord import write_records
 
-NUM_STEPS = 91
-CURRENT_INDEX = 10
 MAX_TRACKS_TO_PREDICT = 8
 MAX_MAP_ATTEMPTS = 8
 
@@ -62,17 +63,17 @@ def scenario_id_for(seed: int, index: int) -> str:
 
 def _map_only_scenario(scenario_id: str, synth_map: SynthMap, programme) -> Scenario:
     """The map (and signal lanes) as a typed scenario, for converting before traffic exists."""
-    lane_ids, states, stops = _signal_arrays(synth_map, programme, np.zeros((NUM_STEPS, 0), dtype=np.int8))
+    lane_ids, states, stops = _signal_arrays(synth_map, programme, np.zeros((WOMD_NUM_STEPS, 0), dtype=np.int8))
     if programme is not None:
-        chars = np.array([programme.chars_at(t) for t in range(NUM_STEPS)])
+        chars = np.array([programme.chars_at(t) for t in range(WOMD_NUM_STEPS)])
         states = signals.womd_states(chars, programme.arrow)
     return Scenario(
         scenario_id=scenario_id,
-        timestamps_seconds=np.round(np.arange(NUM_STEPS) * signals.STEP_S, 6),
-        current_time_index=CURRENT_INDEX,
+        timestamps_seconds=np.round(np.arange(WOMD_NUM_STEPS) * STEP_S, 6),
+        current_time_index=WOMD_CURRENT_TIME_INDEX,
         sdc_track_index=0,
         tracks=Tracks(ids=np.zeros(0, dtype=np.int64), object_types=np.zeros(0, dtype=np.int8),
-                      states=np.zeros((0, NUM_STEPS, STATE_DIM)), valid=np.zeros((0, NUM_STEPS), dtype=bool)),
+                      states=np.zeros((0, WOMD_NUM_STEPS, STATE_DIM)), valid=np.zeros((0, WOMD_NUM_STEPS), dtype=bool)),
         objects_of_interest=[],
         tracks_to_predict=[],
         road_map=synth_map.road_map,
@@ -83,7 +84,7 @@ def _map_only_scenario(scenario_id: str, synth_map: SynthMap, programme) -> Scen
 def _signal_arrays(synth_map: SynthMap, programme, window_states: np.ndarray):
     """Signal lane ids, (T, L) states and stop points (the intersection lane's first point)."""
     if programme is None:
-        return np.zeros(0, dtype=np.int64), np.zeros((NUM_STEPS, 0), dtype=np.int8), np.zeros((0, 3))
+        return np.zeros(0, dtype=np.int64), np.zeros((WOMD_NUM_STEPS, 0), dtype=np.int8), np.zeros((0, 3))
     stops = np.array([synth_map.road_map.lanes[int(l)].polyline[0] for l in programme.lane_ids])
     return programme.lane_ids.copy(), window_states, stops
 
@@ -94,7 +95,7 @@ def _choose_sdc(valid: np.ndarray, types: np.ndarray, exclude: set[int], rng: np
     full = [a for a in vehicles if valid[a].all()]
     if full:
         return int(full[int(rng.integers(len(full)))])
-    candidates = [a for a in vehicles if valid[a, CURRENT_INDEX]] or vehicles or list(range(len(types)))
+    candidates = [a for a in vehicles if valid[a, WOMD_CURRENT_TIME_INDEX]] or vehicles or list(range(len(types)))
     return int(max(candidates, key=lambda a: (int(valid[a].sum()), -a)))
 
 
@@ -129,16 +130,16 @@ def generate_one(seed: int, index: int, kinds: Sequence[str] = MAP_KINDS) -> Syn
     paths = [lanes[a.movement.lane_id].polyline[:, :2] for a in sim.agents]
     chosen = interaction.choose_interaction(lane_of_agent, paths, xy, sim.valid,
                                             interaction.crossing_points(synth_map), eligible)
-    w0, w1 = chosen.window_start, chosen.window_start + NUM_STEPS
-    warmup_steps = int(round(traffic.WARMUP_S / signals.STEP_S))
+    w0, w1 = chosen.window_start, chosen.window_start + WOMD_NUM_STEPS
+    warmup_steps = int(round(traffic.WARMUP_S / STEP_S))
     peds = pedestrians.walk_pedestrians(synth_map, programme, warmup_steps, xy, sim.valid, rng_ped)
 
     # Every agent present in the window: vehicles and cyclists, then pedestrians.
     veh = [a for a in range(len(sim.agents)) if sim.valid[a, w0:w1].any()]
     ped = [p for p in range(peds.valid.shape[0]) if peds.valid[p, w0:w1].any()]
     n = len(veh) + len(ped)
-    raw = np.full((n, NUM_STEPS, STATE_DIM), np.nan)
-    valid = np.zeros((n, NUM_STEPS), dtype=bool)
+    raw = np.full((n, WOMD_NUM_STEPS, STATE_DIM), np.nan)
+    valid = np.zeros((n, WOMD_NUM_STEPS), dtype=bool)
     types = np.zeros(n, dtype=np.int8)
     for row, a in enumerate(veh):
         agent = sim.agents[a]
@@ -162,7 +163,7 @@ def generate_one(seed: int, index: int, kinds: Sequence[str] = MAP_KINDS) -> Syn
     tracks = Tracks(ids=ids.astype(np.int64), object_types=types[order], states=raw[order], valid=valid[order])
 
     # Tracks to predict: the pair, then others present now and over most of the future that move.
-    c = CURRENT_INDEX
+    c = WOMD_CURRENT_TIME_INDEX
     moved = np.nan_to_num(np.hypot(*(np.nanmax(raw[..., :2], 1) - np.nanmin(raw[..., :2], 1)).T))
     others = [r for r in range(n) if r not in pair_rows and r != sdc and valid[r, c]
               and valid[r, c + 1:].sum() >= 60 and moved[r] > 2.0]
@@ -172,8 +173,8 @@ def generate_one(seed: int, index: int, kinds: Sequence[str] = MAP_KINDS) -> Syn
     lane_ids, states, stops = _signal_arrays(synth_map, programme, sim.signal_states[w0:w1])
     scenario = Scenario(
         scenario_id=scenario_id,
-        timestamps_seconds=np.round(np.arange(NUM_STEPS) * signals.STEP_S, 6),
-        current_time_index=CURRENT_INDEX,
+        timestamps_seconds=np.round(np.arange(WOMD_NUM_STEPS) * STEP_S, 6),
+        current_time_index=WOMD_CURRENT_TIME_INDEX,
         sdc_track_index=n - 1,
         tracks=tracks,
         objects_of_interest=[int(ids[position[r]]) for r in pair_rows],

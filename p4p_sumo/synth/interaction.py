@@ -17,7 +17,7 @@ from dataclasses import dataclass
 import numpy as np
 import shapely
 
-from p4p_sumo.scenario import Scenario
+from p4p_sumo.scenario import STEP_S, WOMD_CURRENT_TIME_INDEX, WOMD_NUM_STEPS, Scenario
 from p4p_sumo.synth.maps import SynthMap
 
 #: Two agents pass the same point at most this far apart in time to count as a conflict.
@@ -26,9 +26,6 @@ PET_MAX_S = 5.0
 PASS_DISTANCE_M = 1.5
 #: Paths meeting at less than this angle merge or follow rather than cross.
 MIN_CROSSING_ANGLE_RAD = np.radians(15.0)
-STEP_S = 0.1
-WINDOW_STEPS = 91
-CURRENT_INDEX = 10
 
 
 def crossing_points(synth_map: SynthMap) -> dict[tuple[int, int], np.ndarray]:
@@ -131,10 +128,10 @@ def choose_interaction(
                 if pet > PET_MAX_S:
                     continue
                 # Window starts w with current step c = w + 10 < min(ta, tb), max(ta, tb) <= w + 90.
-                lo = max(max(ta, tb) - (WINDOW_STEPS - 1), 0)
-                hi = min(min(ta, tb) - CURRENT_INDEX - 1, num_steps - WINDOW_STEPS)
+                lo = max(max(ta, tb) - (WOMD_NUM_STEPS - 1), 0)
+                hi = min(min(ta, tb) - WOMD_CURRENT_TIME_INDEX - 1, num_steps - WOMD_NUM_STEPS)
                 starts = [w for w in range(lo, hi + 1)
-                          if valid[a, w + CURRENT_INDEX] and valid[b, w + CURRENT_INDEX]]
+                          if valid[a, w + WOMD_CURRENT_TIME_INDEX] and valid[b, w + WOMD_CURRENT_TIME_INDEX]]
                 if not starts:
                     continue
                 key = (pet, a, b)
@@ -144,8 +141,8 @@ def choose_interaction(
         (pet, a, b), start = best
         return Interaction(a, b, start, pet, True)
     # Fallback: the two eligible agents closest to each other at the current step of the last window.
-    start = num_steps - WINDOW_STEPS
-    c = start + CURRENT_INDEX
+    start = num_steps - WOMD_NUM_STEPS
+    c = start + WOMD_CURRENT_TIME_INDEX
     present = np.flatnonzero(valid[:, c] & eligible)
     if present.size < 2:
         present = np.flatnonzero(valid[:, c])

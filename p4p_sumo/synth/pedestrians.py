@@ -18,8 +18,9 @@ from dataclasses import dataclass
 import numpy as np
 import shapely
 
+from p4p_sumo.scenario import STEP_S
 from p4p_sumo.synth.maps import SIGNAL, SynthMap
-from p4p_sumo.synth.signals import STEP_S, SignalProgramme
+from p4p_sumo.synth.signals import SignalProgramme
 
 #: Vehicle centres within this distance of a crosswalk occupy it (half a car length and margin).
 OCCUPY_BUFFER_M = 3.5

@@ -17,10 +17,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from p4p_sumo.scenario import SignalState
+from p4p_sumo.scenario import STEP_S, SignalState
 from p4p_sumo.synth.maps import SIGNAL, SynthMap
 
-STEP_S = 0.1
 YELLOW_S = 3.0
 ALL_RED_S = 1.5
 

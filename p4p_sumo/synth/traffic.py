@@ -21,9 +21,9 @@ from pathlib import Path
 
 import numpy as np
 
-from p4p_sumo.scenario import ObjectType
+from p4p_sumo.scenario import STEP_S, ObjectType
 from p4p_sumo.synth.maps import PRIORITY, STOP, Movement, SynthMap
-from p4p_sumo.synth.signals import STEP_S, SignalProgramme, womd_states
+from p4p_sumo.synth.signals import SignalProgramme, womd_states
 
 #: Traffic settles (queues form, the intersection fills) before anything is recorded.
 WARMUP_S = 25.0
