@@ -363,12 +363,6 @@ def _slice_polyline(xy: np.ndarray, s0: float, s1: float) -> np.ndarray:
     return out[np.concatenate([[True], step > DUPLICATE_POINT_TOLERANCE_M])]
 
 
-def _replace_link(pieces: dict[str, LanePiece], keys: list[str], attr: str, old: str, new: str) -> None:
-    for k in keys:
-        links = getattr(pieces[k], attr)
-        setattr(pieces[k], attr, [new if x == old else x for x in links])
-
-
 def open_dead_intersection_lanes(pieces: dict[str, LanePiece], crossings, repairs: dict) -> None:
     """Give every intersection lane a way in and out.
 

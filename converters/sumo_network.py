@@ -156,10 +156,6 @@ def edge_id(key: str) -> str:
     return key
 
 
-def _xml_escape(s: str) -> str:
-    return s.replace("&", "&amp;").replace("<", "&lt;").replace('"', "&quot;")
-
-
 # --------------------------------------------------------------------------------------------
 # signals and stop signs
 

@@ -66,18 +66,6 @@ def _as_line_type(value: int):
         return RoadLineType.UNKNOWN
 
 
-def map_extent(scenario: Scenario) -> tuple[float, float, float, float] | None:
-    """``(xmin, ymin, xmax, ymax)`` of every map polyline, None for an empty map."""
-    road_map = scenario.road_map
-    chunks = [lane.polyline[:, :2] for lane in road_map.lanes.values()]
-    chunks += [e.polyline[:, :2] for e in road_map.road_edges.values()]
-    chunks = [c for c in chunks if len(c)]
-    if not chunks:
-        return None
-    xy = np.concatenate(chunks)
-    return float(xy[:, 0].min()), float(xy[:, 1].min()), float(xy[:, 0].max()), float(xy[:, 1].max())
-
-
 class SignalLayer:
     """One marker per signal-controlled lane at its stop point, coloured by the lane's state at
     the step shown (WOMD's states: the closed loop gives SUMO exactly these)."""

@@ -23,7 +23,6 @@ from p4p_sumo.errors import InputError
 from p4p_sumo.render import style
 
 FORMATS = (".png", ".gif", ".mp4")
-VIDEO_FORMATS = (".gif", ".mp4")
 
 
 class OutputError(InputError):

@@ -46,7 +46,6 @@ COLUMNS: tuple[MetricColumn, ...] = (
     MetricColumn("progress_m", "progress m", "III", False, "runs"),
     MetricColumn("stuck", "stuck", "III", True, "runs"),
 )
-COLUMN_BY_NAME = {c.name: c for c in COLUMNS}
 
 
 @dataclass(frozen=True)

@@ -141,13 +141,6 @@ class SumoWorld:
         libsumo.vehicle.subscribe(spec.sumo_id, _SUB_VARS)
         self.present.add(spec.sumo_id)
 
-    def set_route(self, sumo_id: str, edges: list[str]) -> None:
-        """Replace the route of a registered agent (the ego's planned route)."""
-        spec = self.specs[sumo_id]
-        self.specs[sumo_id] = AgentSpec(spec.sumo_id, spec.object_type, spec.length_m, spec.width_m, tuple(edges))
-        if sumo_id in self.present:
-            libsumo.vehicle.setRoute(sumo_id, list(edges))
-
     def place(self, sumo_id: str, state: np.ndarray) -> None:
         """Put an agent at a box-centre state (``StateColumn`` layout) for the coming step."""
         spec = self.specs[sumo_id]

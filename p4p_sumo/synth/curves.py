@@ -62,10 +62,6 @@ def turn_curve(
     return resample(dense, spacing_m)
 
 
-def polyline_length_m(points_xy: np.ndarray) -> float:
-    return float(np.hypot(*np.diff(points_xy[:, :2], axis=0).T).sum())
-
-
 def unit(angle_rad: float) -> np.ndarray:
     """Unit vector at ``angle_rad`` counter-clockwise from +x."""
     return np.array([np.cos(angle_rad), np.sin(angle_rad)])

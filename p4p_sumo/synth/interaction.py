@@ -22,8 +22,6 @@ from p4p_sumo.synth.maps import SynthMap
 
 #: Two agents pass the same point at most this far apart in time to count as a conflict.
 PET_MAX_S = 5.0
-#: An agent "passes" a conflict point when its box centre comes this close to it.
-PASS_DISTANCE_M = 1.5
 #: Paths meeting at less than this angle merge or follow rather than cross.
 MIN_CROSSING_ANGLE_RAD = np.radians(15.0)
 

@@ -126,9 +126,6 @@ class SynthMap:
     def signalised(self) -> bool:
         return any(arm.control == SIGNAL for arm in self.arms)
 
-    def movement_of_lane(self) -> dict[int, Movement]:
-        return {m.lane_id: m for m in self.movements}
-
 
 # ---------------------------------------------------------------------------------------------
 # Layout of each kind: arm angles, lane counts, control.
