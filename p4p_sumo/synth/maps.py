@@ -42,7 +42,7 @@ from p4p_sumo.scenario import (
     RoadMap,
     StopSign,
 )
-from p4p_sumo.synth import curves
+from p4p_sumo.synth.curves import left_normal, segment, turn_curve, unit
 
 MAP_KINDS = ("signal4", "stop4", "priority3", "skew4", "arterial")
 
@@ -68,11 +68,11 @@ class Arm:
 
     @property
     def direction(self) -> np.ndarray:
-        return curves.unit(self.angle_rad)
+        return unit(self.angle_rad)
 
     @property
     def normal(self) -> np.ndarray:
-        return curves.left_normal(self.direction)
+        return left_normal(self.direction)
 
     @property
     def half_width_in_m(self) -> float:
@@ -308,14 +308,14 @@ def generate_map(kind: str, rng: np.random.Generator) -> SynthMap:
             lateral = (i + 0.5) * w
             lid = ids.take()
             incoming[arm.index].append(lid)
-            road_map.lanes[lid] = Lane(lid, _points3(curves.segment(at(arm, r1, lateral), at(arm, r0, lateral)), z_m),
+            road_map.lanes[lid] = Lane(lid, _points3(segment(at(arm, r1, lateral), at(arm, r0, lateral)), z_m),
                                        LaneType.SURFACE_STREET, arm.speed_limit_mph * MPH_TO_MPS, False)
         outgoing[arm.index] = []
         for i in range(arm.lanes_out):
             lateral = -(i + 0.5) * w
             lid = ids.take()
             outgoing[arm.index].append(lid)
-            road_map.lanes[lid] = Lane(lid, _points3(curves.segment(at(arm, r0, lateral), at(arm, r1, lateral)), z_m),
+            road_map.lanes[lid] = Lane(lid, _points3(segment(at(arm, r0, lateral), at(arm, r1, lateral)), z_m),
                                        LaneType.SURFACE_STREET, arm.speed_limit_mph * MPH_TO_MPS, False)
 
     # Intersection lanes, one per movement.
@@ -325,7 +325,7 @@ def generate_map(kind: str, rng: np.random.Generator) -> SynthMap:
             src = road_map.lanes[incoming[arm.index][lane_index]]
             dst = road_map.lanes[outgoing[to_index][out_index]]
             out_arm = arms[to_index]
-            xy = curves.turn_curve(src.polyline[-1, :2], -arm.direction, dst.polyline[0, :2], out_arm.direction)
+            xy = turn_curve(src.polyline[-1, :2], -arm.direction, dst.polyline[0, :2], out_arm.direction)
             lid = ids.take()
             speed = min(src.speed_limit_mps, dst.speed_limit_mps) if turn == "straight" else 25.0 * MPH_TO_MPS
             road_map.lanes[lid] = Lane(lid, _points3(xy, z_m), LaneType.SURFACE_STREET, speed, False,
@@ -341,7 +341,7 @@ def generate_map(kind: str, rng: np.random.Generator) -> SynthMap:
         centre_id = ids.take()
         centre_type = RoadLineType.SOLID_DOUBLE_YELLOW
         road_map.road_lines[centre_id] = RoadLine(centre_id, centre_type,
-                                                  _points3(curves.segment(at(arm, r0, 0.0), at(arm, r1, 0.0)), z_m))
+                                                  _points3(segment(at(arm, r0, 0.0), at(arm, r1, 0.0)), z_m))
         for side, lane_ids in ((1.0, incoming[arm.index]), (-1.0, outgoing[arm.index])):
             dividers = []
             for i in range(len(lane_ids) - 1):
@@ -349,8 +349,8 @@ def generate_map(kind: str, rng: np.random.Generator) -> SynthMap:
                 did = ids.take()
                 solid = arm.dedicated_left and side > 0 and i == 0
                 dtype = RoadLineType.SOLID_SINGLE_WHITE if solid else RoadLineType.BROKEN_SINGLE_WHITE
-                xy = curves.segment(at(arm, r1, lateral), at(arm, r0, lateral)) if side > 0 else \
-                    curves.segment(at(arm, r0, lateral), at(arm, r1, lateral))
+                xy = segment(at(arm, r1, lateral), at(arm, r0, lateral)) if side > 0 else \
+                    segment(at(arm, r0, lateral), at(arm, r1, lateral))
                 road_map.road_lines[did] = RoadLine(did, dtype, _points3(xy, z_m))
                 dividers.append((did, dtype))
             for i, lid in enumerate(lane_ids):
@@ -377,9 +377,9 @@ def generate_map(kind: str, rng: np.random.Generator) -> SynthMap:
         # like the right-turn lane it bounds.
         p_far, p_box = at(arm, stop_r[k] + arm.length_m, a), at(arm, stop_r[k], a)
         q_box, q_far = at(nxt, stop_r[nxt.index], -b), at(nxt, stop_r[nxt.index] + nxt.length_m, -b)
-        xy = np.vstack((curves.segment(p_far, p_box)[:-1],
-                        curves.turn_curve(p_box, -arm.direction, q_box, nxt.direction)[:-1],
-                        curves.segment(q_box, q_far)))
+        xy = np.vstack((segment(p_far, p_box)[:-1],
+                        turn_curve(p_box, -arm.direction, q_box, nxt.direction)[:-1],
+                        segment(q_box, q_far)))
         eid = ids.take()
         road_map.road_edges[eid] = RoadEdge(eid, RoadEdgeType.BOUNDARY, _points3(xy, z_m))
         edge_of_side[(k, "in")] = eid
