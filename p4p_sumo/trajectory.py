@@ -14,9 +14,7 @@ import enum
 
 import numpy as np
 
-# STEP_S is imported here for the prediction, planning and agent modules that read it from this
-# module; its home is p4p_sumo.scenario.
-from p4p_sumo.scenario import STEP_S as STEP_S
+from p4p_sumo.scenario import STEP_S  # noqa: F401  (read from here by predictors, planner, agents)
 from p4p_sumo.scenario import WOMD_CURRENT_TIME_INDEX, WOMD_NUM_STEPS
 
 HISTORY_STEPS = WOMD_CURRENT_TIME_INDEX + 1  # 11: 1.1 s of observed history (steps t-10..t)
