@@ -1,6 +1,6 @@
 """The WOMD lane graph reshaped for SUMO "design B": road lanes, intersections and the paths through them.
 
-Why this shape (see ``shared/reference/sumo-notes.md``): lanes outside intersections become
+Why this shape (``docs/converter.md``, "Design"): lanes outside intersections become
 one-lane SUMO edges, while the lanes inside an intersection become *connections* of one SUMO
 junction per physical intersection, so SUMO's junction logic sees every crossing of turning
 movements. This module decides, from the WOMD map alone (no SUMO involved):

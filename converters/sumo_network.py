@@ -1,9 +1,9 @@
 """Write a ``LaneGraph`` as SUMO plain XML (nod/edg/con/tll) and build the net with netconvert.
 
-Why plain XML and these options (measured, ``shared/reference/sumo-notes.md``): every road lane
-is a one-lane edge with ``spreadType="center"`` and the WOMD polyline as shape, every junction
-path a ``<connection>`` whose ``shape`` is the WOMD intersection-lane polyline, one node per
-intersection; netconvert then keeps the geometry (``--offset.disable-normalization``,
+Why plain XML and these options (measured; ``docs/converter.md``, "Design", steps 5-9): every
+road lane is a one-lane edge with ``spreadType="center"`` and the WOMD polyline as shape, every
+junction path a ``<connection>`` whose ``shape`` is the WOMD intersection-lane polyline, one node
+per intersection; netconvert then keeps the geometry (``--offset.disable-normalization``,
 ``--geometry.remove false``, ``--plain.extend-edge-shape false``, ``--junctions.endpoint-shape``)
 and computes the junction logic (which connections are foes) from those shapes.
 

@@ -1,4 +1,4 @@
-"""Choosing the ego of a closed-loop run (spec "Time line of one closed-loop run").
+"""Choosing the ego of a closed-loop run (``docs/planner.md``, "Per run").
 
 Seeded random choice among the ``objects_of_interest`` that are vehicles with valid history;
 else among the ``tracks_to_predict`` vehicles; else the SDC. ``--ego TRACK_ID`` overrides. The

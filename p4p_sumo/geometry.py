@@ -7,7 +7,8 @@ Box layout (``BoxColumn``): ``(..., 5)`` float = ``[x_m, y_m, heading_rad, lengt
 ``x, y`` the box *centre* (as in WOMD and ``p4p_sumo.scenario``), heading counter-clockwise from
 +x, length along the heading. ``boxes_from_states`` converts the ``StateColumn`` layout.
 
-Overlap rule (the spec: exact separating-axis test, no shrinking):
+Overlap rule (``docs/metrics.md``, "Boxes and overlap": exact separating-axis test, boxes are
+never shrunk):
     two boxes overlap iff their projections overlap by more than ``TOUCH_TOLERANCE_M`` on every
     separating axis. Boxes that only touch (edge to edge, corner to corner, penetration 0 up to
     float noise) do **not** overlap. The tolerance is 1 micrometre: far above the rounding noise
@@ -20,9 +21,11 @@ Trajectory checks:
     * ``trajectories_overlap_same_time``: collision in time *and* space, optionally with a
       continuous (swept) test between consecutive steps so a fast crossing between two samples
       is not missed. Used by the planner ("a predicted sample indicates a collision").
-    * ``trajectories_overlap_any_time``: crossing in space at any pair of times (the spec's
-      *conflict*). Uses a broad phase (trajectory bounding boxes, then per-step-pair bounding
-      circles) before the exact box test, so it stays cheap when few trajectories are close.
+    * ``trajectories_overlap_any_time``: crossing in space at any pair of times (a *conflict*
+      of the metrics, ``docs/metrics.md``: some box of one overlaps some box of the other,
+      whatever the times). Uses a broad phase (trajectory bounding boxes, then per-step-pair
+      bounding circles) before the exact box test, so it stays cheap when few trajectories are
+      close.
 """
 
 from __future__ import annotations
@@ -452,9 +455,10 @@ def trajectories_overlap_any_time(
 ) -> AnyTimeOverlap:
     """Does some box of ``traj_a`` ``(..., Ta, 5)`` overlap some box of ``traj_b`` ``(..., Tb, 5)``?
 
-    Crossing in space at any pair of times (the spec's conflict). Leading dimensions broadcast;
-    the horizons may differ. Only the sampled boxes are compared (the spec's definition): an
-    agent that moves more than its own length per step can step over a thin crossing.
+    Crossing in space at any pair of times (the metrics' conflict, ``docs/metrics.md``, "Boxes
+    and overlap"). Leading dimensions broadcast; the horizons may differ. Only the sampled boxes
+    are compared, as the conflict is defined: an agent that moves more than its own length per
+    step can step over a thin crossing.
 
     Cost: per-trajectory bounding boxes (O(T) each, computed on the un-broadcast inputs), then
     for the trajectory pairs whose bounding boxes meet, a bounding-circle test on every step

@@ -4,9 +4,9 @@ Why a layout of its own: arrays from WOMD, from SUMO and from a predictor all lo
 ``(agents, steps, k)`` floats. Naming every column once here (``StateColumn``) means code says
 ``states[..., StateColumn.HEADING]`` and never a bare ``7``, so they cannot be mixed up silently.
 
-Conventions (the project's, see ``shared/reference/p4p-spec.md``): SI units (m, m/s, rad);
-``x, y`` is the WOMD box *centre* in the scenario's own frame (offsets of thousands of metres are
-kept); heading is counter-clockwise from +x, normalised to [-pi, pi); 10 Hz steps.
+Conventions (``docs/scenario.md``, "Conventions"): SI units (m, m/s, rad); ``x, y`` is the WOMD
+box *centre* in the scenario's own frame (offsets of thousands of metres are kept); heading is
+counter-clockwise from +x, normalised to [-pi, pi); 10 Hz steps, 91 of them, step 10 "now".
 
 Invalid states never leak as positions: wherever ``valid`` is False every state column is NaN.
 """
@@ -98,7 +98,8 @@ class SignalState(enum.IntEnum):
     FLASHING_CAUTION = 8
 
 
-#: Signal states that mean "stop here" (spec: trivial traffic-light conflicts).
+#: Signal states that mean "stop here". A crossing where exactly one of the two agents' lanes shows
+#: one of them is a trivial traffic-light conflict (``docs/compare.md``, "Conflict categories").
 STOP_SIGNAL_STATES = frozenset(
     {SignalState.ARROW_STOP, SignalState.STOP, SignalState.FLASHING_STOP}
 )

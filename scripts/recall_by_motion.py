@@ -5,8 +5,9 @@ the realised conflicts than TNT / DenseTNT, the opposite of the paper. Splitting
 events (``p4p_sumo.evaluation.metrics.conflict_events``: agent a at step t conflicts when its realised
 future overlaps the ego's nominal plan) by the agent's speed at t shows where: an agent standing
 still at t (slower than 0.3 m/s over the last 0.1 s) is predicted to stay by the physics rules
-(spec: "Parked agents: static"; constant speed otherwise), so when it then drives off into the
-ego's path the conflict was not predicted. Each run is the same closed loop as ``p4p-sumo run``.
+(``docs/predictors.md``: parked agents stay where they are, the others keep their speed), so
+when it then drives off into the ego's path the conflict was not predicted. Each run is the
+same closed loop as ``p4p-sumo run``.
 
     python scripts/recall_by_motion.py [--data PATH...] [--predictors cv,p4p-norelation,densetnt]
         [--agents reactive] [--seed 0] [--limit N] [--json]

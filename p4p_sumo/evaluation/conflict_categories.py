@@ -1,4 +1,4 @@
-"""Scenario conflict categories (paper Table I; spec "Scenario conflict categories").
+"""Scenario conflict categories (paper Table I; ``docs/compare.md``, "Conflict categories").
 
 Why this exists: the paper evaluates predictors only on scenarios whose conflict is
 *non-trivial*, i.e. not settled by one agent already standing in the other's way or by a red

@@ -1,10 +1,11 @@
-"""Closed-loop metrics of the spec ("Metrics"), one function each, looked up by name.
+"""Closed-loop metrics (paper Sec. IV-A-4, ``docs/metrics.md``), one function each, by name.
 
 Waymax-style: every metric takes one scenario's ``ScenarioLog`` and returns a ``MetricResult``
 (a value, whether it is defined for this scenario, and the weight it carries when pooled over
 scenarios). ``aggregate`` pools per-scenario results into the reported number, so that rates
-average over scenarios while recall averages over conflict events (the spec's "share of conflict
-events"), without each caller re-deriving the weighting.
+average over scenarios while recall averages over conflict events (a share of all conflict
+events, ``docs/metrics.md``, "Results, registry, pooling"), without each caller re-deriving the
+weighting.
 
 Time indexing (the contract with the closed loop):
     * ``RunRecord`` arrays are indexed by the absolute WOMD step 0..T-1 (T = 91): history from
@@ -16,7 +17,7 @@ Time indexing (the contract with the closed loop):
 
 Boxes are ``(..., 5)`` ``[x_m, y_m, heading_rad, length_m, width_m]`` (``geometry.BoxColumn``),
 centre positions, every validity mask bool. See ``docs/metrics.md`` for the definitions as
-implemented and the choices made where the spec is open.
+implemented and the choices made where the paper leaves a definition open.
 """
 
 from __future__ import annotations
@@ -31,13 +32,15 @@ import numpy as np
 
 from p4p_sumo.geometry import BOX_DIM, trajectories_overlap_any_time, trajectories_overlap_same_time
 
-#: The ego "is stuck" when it travels less than this over the whole run (spec).
+#: The ego "is stuck" when it travels less than this over the whole run (``docs/metrics.md``,
+#: ``stuck``).
 STUCK_THRESHOLD_M = 0.5
 
 #: Ranked samples counted by the top-K recalls (sample 0 = top-1).
 TOP_K_VALUES = (1, 6)
 
-#: Samples from which relation accuracy identifies a conflict (the spec: "identified with top-6").
+#: Relation accuracy is scored over the conflict events some of the top-6 samples identify
+#: (``docs/metrics.md``, ``relation_accuracy``).
 RELATION_TOP_K = 6
 
 
@@ -248,7 +251,8 @@ def collision(log: ScenarioLog) -> MetricResult:
     """1.0 if the ego's box overlaps a valid agent's box at the same step, else 0.0.
 
     Closed-loop steps only (``current_step`` + 1 .. ``last_step``): overlaps in the logged history
-    are not the planner's doing. Exact boxes, no sweep (the spec: "at the same step").
+    are not the planner's doing. Exact boxes at the same step, no sweep (``docs/metrics.md``,
+    ``collision``).
     info: ``first_step`` (absolute, -1 if none) and ``agent_ids`` colliding at that step.
     """
     run = log.run

@@ -1,6 +1,7 @@
 """The paper's Table II (prediction) and Table III (planning) per predictor, from result rows.
 
-Pooling is the spec's (``p4p_sumo.evaluation.metrics.aggregate``, weights from each row's ``metrics``):
+Pooling is the metrics' own (``docs/metrics.md``, "Results, registry, pooling";
+``p4p_sumo.evaluation.metrics.aggregate``, weights from each row's ``metrics``):
 recall and relation accuracy over *events* (weight = conflict events / relation events of the
 run), minADE/minFDE over agents, collision, progress and stuck over runs (one per scenario and
 seed). With several seeds a scenario contributes each of its seeds' runs.

@@ -1,12 +1,12 @@
 """The SUMO side of the co-simulation: one libsumo simulation, agents placed from outside.
 
-Why a wrapper: every remote-controlled agent needs the same careful sequence (sumo-notes.md):
-add with a route, speed mode 32 and no lane changes, then each step ``moveToXY`` with
-``keepRoute=3`` and a small ``matchThreshold`` at the *front bumper* in SUMO's angle convention,
-then ``setSpeed``; fall back to free placement when an agent leaves its route; remove agents
-that have no state. States are read back in one subscription call and converted to the
-project's box-centre ``StateColumn`` layout, so nothing outside this module sees SUMO's
-conventions.
+Why a wrapper: every remote-controlled agent needs the same careful sequence (``docs/planner.md``,
+"SUMO conventions handled in p4p_sumo/sumo/world.py"): add with a route, speed mode 32 and no
+lane changes, then each step ``moveToXY`` with ``keepRoute=3`` and a small ``matchThreshold`` at
+the *front bumper* in SUMO's angle convention, then ``setSpeed``; fall back to free placement
+when an agent leaves its route; remove agents that have no state. States are read back in one
+subscription call and converted to the project's box-centre ``StateColumn`` layout, so nothing
+outside this module sees SUMO's conventions.
 
 libsumo runs SUMO inside this process: one simulation per process at a time.
 """
@@ -31,7 +31,8 @@ MATCH_THRESHOLD_M = 5.0
 FCD_ATTRIBUTES = "x,y,angle,speed,lane,pos,acceleration"
 
 #: SUMO vehicle class per WOMD object type. Pedestrians are vehicles of class "ignoring"
-#: (persons cannot be remote-controlled reliably, sumo-notes.md); cyclists ride as bicycles.
+#: (SUMO's ``person.moveToXY`` has open issues, so no persons are remote-controlled); cyclists
+#: ride as bicycles.
 VCLASS = {
     ObjectType.VEHICLE: "passenger",
     ObjectType.PEDESTRIAN: "ignoring",
