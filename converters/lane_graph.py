@@ -1,6 +1,6 @@
 """The WOMD lane graph reshaped for SUMO "design B": road lanes, intersections and the paths through them.
 
-Why this shape (see ``shared/reference/sumo-notes.md``): lanes outside intersections become
+Why this shape (``docs/converter.md``, "Design"): lanes outside intersections become
 one-lane SUMO edges, while the lanes inside an intersection become *connections* of one SUMO
 junction per physical intersection, so SUMO's junction logic sees every crossing of turning
 movements. This module decides, from the WOMD map alone (no SUMO involved):
@@ -361,12 +361,6 @@ def _slice_polyline(xy: np.ndarray, s0: float, s1: float) -> np.ndarray:
     out = np.vstack([start, inner, end])
     step = np.linalg.norm(np.diff(out, axis=0), axis=1)
     return out[np.concatenate([[True], step > DUPLICATE_POINT_TOLERANCE_M])]
-
-
-def _replace_link(pieces: dict[str, LanePiece], keys: list[str], attr: str, old: str, new: str) -> None:
-    for k in keys:
-        links = getattr(pieces[k], attr)
-        setattr(pieces[k], attr, [new if x == old else x for x in links])
 
 
 def open_dead_intersection_lanes(pieces: dict[str, LanePiece], crossings, repairs: dict) -> None:

@@ -1,9 +1,9 @@
 """Write a ``LaneGraph`` as SUMO plain XML (nod/edg/con/tll) and build the net with netconvert.
 
-Why plain XML and these options (measured, ``shared/reference/sumo-notes.md``): every road lane
-is a one-lane edge with ``spreadType="center"`` and the WOMD polyline as shape, every junction
-path a ``<connection>`` whose ``shape`` is the WOMD intersection-lane polyline, one node per
-intersection; netconvert then keeps the geometry (``--offset.disable-normalization``,
+Why plain XML and these options (measured; ``docs/converter.md``, "Design", steps 5-9): every
+road lane is a one-lane edge with ``spreadType="center"`` and the WOMD polyline as shape, every
+junction path a ``<connection>`` whose ``shape`` is the WOMD intersection-lane polyline, one node
+per intersection; netconvert then keeps the geometry (``--offset.disable-normalization``,
 ``--geometry.remove false``, ``--plain.extend-edge-shape false``, ``--junctions.endpoint-shape``)
 and computes the junction logic (which connections are foes) from those shapes.
 
@@ -28,14 +28,13 @@ import sumolib
 
 from p4p_sumo.errors import InputError
 from p4p_sumo.converters.lane_graph import LaneGraph, make_lines, path_conflicts, path_polyline
-from p4p_sumo.scenario import Scenario, SignalState
+from p4p_sumo.scenario import STEP_S, Scenario, SignalState
 
 #: Douglas-Peucker tolerance for shapes: under 1 cm deviation, a quarter of the points.
 SIMPLIFY_TOLERANCE_M = 0.02
 #: Speed where WOMD has none (0 mph): 50 km/h for roads, 20 km/h for bike lanes.
 DEFAULT_SPEED_MPS = 13.89
 DEFAULT_BIKE_SPEED_MPS = 5.56
-STEP_S = 0.1
 
 NETCONVERT_OPTIONS = (
     "--offset.disable-normalization", "true",
@@ -155,10 +154,6 @@ def simplify(xy: np.ndarray, tolerance_m: float = SIMPLIFY_TOLERANCE_M) -> np.nd
 def edge_id(key: str) -> str:
     """SUMO edge id of a road lane: the WOMD lane id (``"<id>.in"``/``".out"`` for stubs)."""
     return key
-
-
-def _xml_escape(s: str) -> str:
-    return s.replace("&", "&amp;").replace("<", "&lt;").replace('"', "&quot;")
 
 
 # --------------------------------------------------------------------------------------------

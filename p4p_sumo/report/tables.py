@@ -1,6 +1,7 @@
 """The paper's Table II (prediction) and Table III (planning) per predictor, from result rows.
 
-Pooling is the spec's (``p4p_sumo.evaluation.metrics.aggregate``, weights from each row's ``metrics``):
+Pooling is the metrics' own (``docs/metrics.md``, "Results, registry, pooling";
+``p4p_sumo.evaluation.metrics.aggregate``, weights from each row's ``metrics``):
 recall and relation accuracy over *events* (weight = conflict events / relation events of the
 run), minADE/minFDE over agents, collision, progress and stuck over runs (one per scenario and
 seed). With several seeds a scenario contributes each of its seeds' runs.
@@ -46,7 +47,6 @@ COLUMNS: tuple[MetricColumn, ...] = (
     MetricColumn("progress_m", "progress m", "III", False, "runs"),
     MetricColumn("stuck", "stuck", "III", True, "runs"),
 )
-COLUMN_BY_NAME = {c.name: c for c in COLUMNS}
 
 
 @dataclass(frozen=True)

@@ -1,12 +1,12 @@
 """The SUMO side of the co-simulation: one libsumo simulation, agents placed from outside.
 
-Why a wrapper: every remote-controlled agent needs the same careful sequence (sumo-notes.md):
-add with a route, speed mode 32 and no lane changes, then each step ``moveToXY`` with
-``keepRoute=3`` and a small ``matchThreshold`` at the *front bumper* in SUMO's angle convention,
-then ``setSpeed``; fall back to free placement when an agent leaves its route; remove agents
-that have no state. States are read back in one subscription call and converted to the
-project's box-centre ``StateColumn`` layout, so nothing outside this module sees SUMO's
-conventions.
+Why a wrapper: every remote-controlled agent needs the same careful sequence (``docs/planner.md``,
+"SUMO conventions handled in p4p_sumo/sumo/world.py"): add with a route, speed mode 32 and no
+lane changes, then each step ``moveToXY`` with ``keepRoute=3`` and a small ``matchThreshold`` at
+the *front bumper* in SUMO's angle convention, then ``setSpeed``; fall back to free placement
+when an agent leaves its route; remove agents that have no state. States are read back in one
+subscription call and converted to the project's box-centre ``StateColumn`` layout, so nothing
+outside this module sees SUMO's conventions.
 
 libsumo runs SUMO inside this process: one simulation per process at a time.
 """
@@ -24,15 +24,15 @@ import sumolib
 from lxml import etree
 
 from p4p_sumo.errors import InputError
-from p4p_sumo.scenario import STATE_DIM, ObjectType, StateColumn, normalize_angle
-from p4p_sumo.trajectory import STEP_S
+from p4p_sumo.scenario import STATE_DIM, STEP_S, ObjectType, StateColumn, normalize_angle
 
 _SUB_VARS = (libsumo.constants.VAR_POSITION, libsumo.constants.VAR_ANGLE, libsumo.constants.VAR_SPEED)
 MATCH_THRESHOLD_M = 5.0
 FCD_ATTRIBUTES = "x,y,angle,speed,lane,pos,acceleration"
 
 #: SUMO vehicle class per WOMD object type. Pedestrians are vehicles of class "ignoring"
-#: (persons cannot be remote-controlled reliably, sumo-notes.md); cyclists ride as bicycles.
+#: (SUMO's ``person.moveToXY`` has open issues, so no persons are remote-controlled); cyclists
+#: ride as bicycles.
 VCLASS = {
     ObjectType.VEHICLE: "passenger",
     ObjectType.PEDESTRIAN: "ignoring",
@@ -141,13 +141,6 @@ class SumoWorld:
         libsumo.vehicle.setLaneChangeMode(spec.sumo_id, 0)
         libsumo.vehicle.subscribe(spec.sumo_id, _SUB_VARS)
         self.present.add(spec.sumo_id)
-
-    def set_route(self, sumo_id: str, edges: list[str]) -> None:
-        """Replace the route of a registered agent (the ego's planned route)."""
-        spec = self.specs[sumo_id]
-        self.specs[sumo_id] = AgentSpec(spec.sumo_id, spec.object_type, spec.length_m, spec.width_m, tuple(edges))
-        if sumo_id in self.present:
-            libsumo.vehicle.setRoute(sumo_id, list(edges))
 
     def place(self, sumo_id: str, state: np.ndarray) -> None:
         """Put an agent at a box-centre state (``StateColumn`` layout) for the coming step."""
