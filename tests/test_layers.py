@@ -223,7 +223,8 @@ def test_the_collector_sees_every_kind_of_import():
     assert ("p4p_sumo.synth.generate", "p4p_sumo.synth.signals") in edges
     assert edges[("p4p_sumo.cli", "p4p_sumo.commands.run")].how == BY_NAME
     # function level, converters/ as p4p_sumo.converters
-    assert edges[("p4p_sumo.sumo.network_inputs", "p4p_sumo.converters.convert")].how == IN_FUNCTION
+    assert edges[("p4p_sumo.batch.worker", "p4p_sumo.simulation.runner")].how == IN_FUNCTION
+    assert ("p4p_sumo.simulation.runner", "p4p_sumo.converters.convert") in edges
 
 
 def test_no_import_cycles():
