@@ -23,8 +23,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from p4p_sumo.scenario import STATE_DIM, StateColumn, normalize_angle
-from p4p_sumo.trajectory import HORIZON_STEPS, STEP_S, TRAJ_DIM, TrajColumn
+from p4p_sumo.scenario import STATE_DIM, STEP_S, StateColumn, normalize_angle
+from p4p_sumo.trajectory import HORIZON_STEPS, TRAJ_DIM, TrajColumn
+
+#: How far before a conflict point a yielding road user stops (the reactive agents, and the p4p
+#: predictor's re-timed samples of agents it expects to yield).
+YIELD_MARGIN_M = 2.0
 
 #: A trajectory's heading is that of the path this far ahead of each point: at a vertex (and
 #: when standing still) it is the direction the agent is about to take, not the one behind it.

@@ -20,6 +20,8 @@ from p4p_sumo.scenario import WOMD_CURRENT_TIME_INDEX, WOMD_NUM_STEPS
 HISTORY_STEPS = WOMD_CURRENT_TIME_INDEX + 1  # 11: 1.1 s of observed history (steps t-10..t)
 HORIZON_STEPS = WOMD_NUM_STEPS - HISTORY_STEPS  # 80: 8 s predicted / planned
 NUM_SAMPLES = 6  # K ranked samples per agent; sample 0 is top-1
+#: Seconds from now of each row of a sample or plan (0.1 .. 8.0 s).
+HORIZON_TIMES_S = STEP_S * np.arange(1, HORIZON_STEPS + 1)
 
 
 class TrajColumn(enum.IntEnum):

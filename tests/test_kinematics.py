@@ -11,8 +11,8 @@ from p4p_sumo.kinematics import (
     state_from_plan_row,
     trajectory_along,
 )
-from p4p_sumo.scenario import STATE_DIM, StateColumn
-from p4p_sumo.trajectory import HORIZON_STEPS, STEP_S, TRAJ_DIM, TrajColumn
+from p4p_sumo.scenario import STATE_DIM, STEP_S, StateColumn
+from p4p_sumo.trajectory import HORIZON_STEPS, TRAJ_DIM, TrajColumn
 
 # An L: 10 m east, then 10 m north.
 CORNER = Path.from_points(np.array([[0.0, 0.0], [10.0, 0.0], [10.0, 10.0]]), 5.0)

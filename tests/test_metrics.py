@@ -304,7 +304,7 @@ def test_relation_ego_that_never_enters_the_region():
 
 
 def test_relation_same_lane_leader_passes_and_follower_yields():
-    # The spec's cheap rules, which the realised definition must reproduce: an agent ahead on
+    # The p4p predictor's cheap rules (docs/relation.md), which the realised definition must reproduce: an agent ahead on
     # the ego's lane is passed by no one (the ego yields); one behind it yields.
     ego = ego_track()
     leader = make_boxes(np.arange(T) - 2.0, 0.0, 0.0, 4.0, 2.0)  # x = 8 at step 10, 4 m gap

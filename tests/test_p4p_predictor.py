@@ -7,11 +7,11 @@ import numpy as np
 import pytest
 
 from p4p_sumo.errors import InputError
-from p4p_sumo.scenario import STATE_DIM, ObjectType, StateColumn
+from p4p_sumo.scenario import STATE_DIM, STEP_S, ObjectType, StateColumn
 from p4p_sumo.geometry import trajectories_overlap_any_time
 from p4p_sumo.predictors import PredictionInput, PredictorContext, load_predictor
 from p4p_sumo.predictors.p4p import SOURCE_AHEAD, SOURCE_BEHIND, SOURCE_MODEL, P4PPredictor
-from p4p_sumo.trajectory import HISTORY_STEPS, HORIZON_STEPS, STEP_S, TRAJ_DIM, TrajColumn, trajectory_boxes
+from p4p_sumo.trajectory import HISTORY_STEPS, HORIZON_STEPS, TRAJ_DIM, TrajColumn, trajectory_boxes
 
 EAST_LANE_Y = 1998.4  # WC / CE lane centre of the cross net (junction at (1000, 2000))
 NORTH_LANE_X = 1001.6  # SC / CN lane centre

@@ -1,4 +1,6 @@
-"""``reactive``: the interactive simulator policy (InterSim-style, spec "Reactive agent policy").
+"""``reactive``: the interactive simulator policy (InterSim-style; docs/agents.md,
+"reactive": agents whose future overlaps the ego's plan are re-planned, and yield or pass by rule
+or by the relation predictor).
 
 Log replay cannot measure what the paper measures: its agents never react to the ego. Here,
 every 0.1 s step:
@@ -38,7 +40,9 @@ import numpy as np
 from p4p_sumo.scenario import ObjectType, StateColumn, agent_sizes
 from p4p_sumo.agents.base import AgentInput, AgentPolicy, AgentPolicyContext, AgentTargets
 from p4p_sumo.geometry import trajectories_overlap_any_time, trajectories_overlap_same_time
-from p4p_sumo.kinematics import Path, constant_speed_profile, state_from_plan_row, stop_profile, trajectory_along
+from p4p_sumo.kinematics import (
+    YIELD_MARGIN_M, Path, constant_speed_profile, state_from_plan_row, stop_profile, trajectory_along,
+)
 from p4p_sumo.planner.config import PlannerConfig
 from p4p_sumo.planner.p4p_planner import NoRouteError, P4PPlanner
 from p4p_sumo.predictors.log_oracle import logged_future
@@ -50,7 +54,6 @@ AGENT_PLANNER = PlannerConfig(
     accel_mps2=1.5, decel_mps2=3.0, emergency_decel_mps2=8.0, emergency_distance_m=2.0,
     stop_margin_m=2.0, lookahead_s=1.0, min_lookahead_m=6.0, route_search_m=200.0,
 )
-YIELD_MARGIN_M = 2.0
 #: At most this many agents are pulled in per step (breadth-first), so one step stays cheap.
 MAX_REPLANNED_PER_STEP = 24
 

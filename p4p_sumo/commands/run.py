@@ -25,7 +25,7 @@ def add_run_options(parser: argparse.ArgumentParser) -> None:
     add_agents_option(parser)
     parser.add_argument("--diverse", action="store_true",
                         help="reactive agents take random feasible routes and Bezier joins (seeded)")
-    parser.add_argument("--ego", type=int, metavar="TRACK_ID", help="ego track id (default: seeded choice, spec)")
+    parser.add_argument("--ego", type=int, metavar="TRACK_ID", help="ego track id (default: a seeded choice, docs/planner.md \"Per run\")")
     parser.add_argument("--planner-preset", default=defaults.planner_preset, choices=sorted(PRESETS))
     parser.add_argument("--planner-config", metavar="FILE", help="JSON object of planner constants overriding the preset")
     parser.add_argument("--planner-set", nargs="+", default=[], metavar="NAME=VALUE",

@@ -1,4 +1,4 @@
-"""Planner constants as named presets (spec "Planner"), every one overridable.
+"""Planner constants as named presets (docs/planner.md, "Constants"), every one overridable.
 
 ``paper`` reads the paper's text as SI units; ``intersim`` is what the released InterSim code
 effectively does (its constants are per frame). Override any field with

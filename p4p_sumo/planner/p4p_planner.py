@@ -1,4 +1,4 @@
-"""The P4P planner (paper Sec. IV-A-2; spec "Planner").
+"""The P4P planner (paper Sec. IV-A-2; docs/planner.md, "Per run" and "Per step").
 
 Route once (closest heading-compatible lane, the routes through connecting lanes, the shortest
 one passing the goal, else a seeded random one), then at every step:

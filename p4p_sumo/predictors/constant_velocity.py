@@ -1,7 +1,7 @@
 """Constant Velocity (Schoeller et al. 2020): the last velocity held, heading fixed.
 
 The six samples are the same straight line at speed multipliers 1.0 (top-1), 0.9, 1.1, 0.5, 1.5
-and 2.0 (spec). A strong, cheap baseline: the paper finds it reveals more conflicts than the
+and 2.0 (docs/predictors.md, "cv"). A strong, cheap baseline: the paper finds it reveals more conflicts than the
 learned predictors.
 """
 
@@ -11,7 +11,7 @@ import numpy as np
 
 from p4p_sumo.scenario import StateColumn
 from p4p_sumo.predictors.base import Prediction, PredictionInput, Predictor
-from p4p_sumo.trajectory import HORIZON_STEPS, STEP_S, TRAJ_DIM, TrajColumn
+from p4p_sumo.trajectory import HORIZON_TIMES_S, TRAJ_DIM, TrajColumn
 
 SPEED_MULTIPLIERS = np.array([1.0, 0.9, 1.1, 0.5, 1.5, 2.0])
 # Ranked but not calibrated: geometric weights so sample 0 is clearly top-1.
@@ -28,7 +28,7 @@ class ConstantVelocityPredictor(Predictor):
         speed = np.hypot(vx, vy)
         # Heading of motion when moving; the box heading when (nearly) standing still.
         heading = np.where(speed > 0.2, np.arctan2(vy, vx), now[:, StateColumn.HEADING])
-        t = STEP_S * np.arange(1, HORIZON_STEPS + 1)  # (H,)
+        t = HORIZON_TIMES_S  # (H,)
         dist = speed[:, None, None] * SPEED_MULTIPLIERS[None, :, None] * t[None, None, :]  # (N, K, H)
         samples = np.empty(dist.shape + (TRAJ_DIM,))
         samples[..., TrajColumn.X] = now[:, StateColumn.X, None, None] + dist * np.cos(heading)[:, None, None]

@@ -4,7 +4,8 @@ Per step:
 
 1. Samples from the generator (``PhysicsPredictor``, i.e. ``p4p-norelation``).
 2. Conflicts: agents with a sample whose boxes cross the ego's nominal plan in space
-   (``geometry.trajectories_overlap_any_time``, the spec's conflict). Without a nominal plan
+   (``geometry.trajectories_overlap_any_time``: a conflict is boxes that cross at any pair of
+   times, docs/metrics.md). Without a nominal plan
    there is nothing to relate to and the samples are returned as they are.
 3. Relation of each conflicting agent, P(agent yields to ego):
    * rule "ahead on the ego's path": the agent's box now overlaps the ego's nominal plan. No one
@@ -17,7 +18,7 @@ Per step:
    * otherwise the relation model (``p4p_sumo.relation``), all such agents of the step in one
      forward pass.
 4. Refinement: an agent with P >= ``relation_threshold`` yields: each of its samples that
-   conflicts is re-timed along its own path to stop ``STOP_MARGIN_M`` before the point where it
+   conflicts is re-timed along its own path to stop ``YIELD_MARGIN_M`` before the point where it
    first enters the ego's path (``kinematics.stop_profile`` with ``AGENT_STOP``). If even
    firm braking cannot stop in time, the sample overshoots and the conflict stays (the ego then
    yields). Samples of agents that pass are unchanged, and the planner resolves them.
@@ -36,14 +37,13 @@ import numpy as np
 from p4p_sumo.errors import InputError
 from p4p_sumo.scenario import StateColumn
 from p4p_sumo.geometry import boxes_from_states, trajectories_overlap_any_time
-from p4p_sumo.kinematics import AccelerationLimits, Path, stop_profile, trajectory_along
+from p4p_sumo.kinematics import YIELD_MARGIN_M, AccelerationLimits, Path, stop_profile, trajectory_along
 from p4p_sumo.predictors.base import Prediction, PredictionInput, Predictor, PredictorContext
 from p4p_sumo.predictors.physics import PhysicsPredictor
 from p4p_sumo.relation.features import LaneMap
 from p4p_sumo.trajectory import NUM_SAMPLES, TrajColumn, trajectory_boxes
 
 DEFAULT_RELATION_THRESHOLD = 0.5
-STOP_MARGIN_M = 2.0  # the spec's yield margin (reactive policy, planner preset `paper`)
 #: How a yielding agent is predicted to brake: hold speed, then a_dec = 2 m/s^2 (ordinary
 #: braking); up to 4 m/s^2 when that is too late; stop points behind the agent: 4 m/s^2 at once.
 AGENT_STOP = AccelerationLimits(accel_mps2=0.0, decel_mps2=2.0, emergency_decel_mps2=4.0, emergency_distance_m=0.0)
@@ -61,7 +61,7 @@ def _sizes(history_now: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 
 def retime_to_stop(sample: np.ndarray, start_xy: np.ndarray, cross_step: int, speed_mps: float,
-                   margin_m: float = STOP_MARGIN_M, limits: AccelerationLimits = AGENT_STOP) -> np.ndarray:
+                   margin_m: float = YIELD_MARGIN_M, limits: AccelerationLimits = AGENT_STOP) -> np.ndarray:
     """``sample`` ``(H, TRAJ_DIM)`` slowed down along its own path to stop ``margin_m`` before
     its position at ``cross_step`` (the step it first enters the ego's path)."""
     points = np.vstack([start_xy[None], sample[:, [TrajColumn.X, TrajColumn.Y]]])

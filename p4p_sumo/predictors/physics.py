@@ -1,4 +1,5 @@
-"""``p4p-norelation``: P4P's physics-based trajectory generator on its own (spec "Predictors").
+"""``p4p-norelation``: P4P's physics-based trajectory generator on its own (docs/predictors.md,
+"p4p-norelation").
 
 Vehicles and cyclists: every lane route out of the agent's current heading-compatible lane far
 enough for 8 s at its current speed, driven at that constant speed; the agent joins its route
@@ -16,10 +17,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from p4p_sumo.scenario import ObjectType, StateColumn, normalize_angle
+from p4p_sumo.scenario import STEP_S, ObjectType, StateColumn, normalize_angle
 from p4p_sumo.kinematics import Path, constant_speed_profile, join_with_bezier, trajectory_along
 from p4p_sumo.predictors.base import Prediction, PredictionInput, Predictor
-from p4p_sumo.trajectory import HORIZON_STEPS, NUM_SAMPLES, STEP_S, TRAJ_DIM, TrajColumn
+from p4p_sumo.trajectory import HORIZON_STEPS, HORIZON_TIMES_S, NUM_SAMPLES, TRAJ_DIM, TrajColumn
 
 PARKED_SPEED_MPS = 0.3
 FILL_SPEED_MULTIPLIERS = (0.7, 1.3, 0.4, 1.6)
@@ -29,13 +30,12 @@ LANE_MATCH_DISTANCE_M = 3.0
 #: A route is followed from a lane point this far ahead (at least), joined by a Bezier.
 JOIN_AHEAD_S = 1.0
 MIN_JOIN_AHEAD_M = 4.0
-_T = STEP_S * np.arange(1, HORIZON_STEPS + 1)
 
 
 def _straight(x: float, y: float, heading: float, speed: float) -> np.ndarray:
     out = np.empty((HORIZON_STEPS, TRAJ_DIM))
-    out[:, TrajColumn.X] = x + speed * _T * np.cos(heading)
-    out[:, TrajColumn.Y] = y + speed * _T * np.sin(heading)
+    out[:, TrajColumn.X] = x + speed * HORIZON_TIMES_S * np.cos(heading)
+    out[:, TrajColumn.Y] = y + speed * HORIZON_TIMES_S * np.sin(heading)
     out[:, TrajColumn.HEADING] = normalize_angle(heading)
     out[:, TrajColumn.SPEED] = speed
     return out
