@@ -29,7 +29,7 @@ def main() -> None:
     args = parser.parse_args()
 
     from p4p_sumo.converters.dataset import iter_all_scenarios
-    from p4p_sumo.relation.features import build_scene
+    from p4p_sumo.models.scene_features import build_scene
     from p4p_sumo.relation.model import RelationPredictor
 
     scenario = next(iter(iter_all_scenarios([args.data])))

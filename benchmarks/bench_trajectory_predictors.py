@@ -55,7 +55,7 @@ def main() -> None:
 
     from p4p_sumo.converters.dataset import iter_all_scenarios
     from p4p_sumo.predictors import load_predictor
-    from p4p_sumo.relation.features import LaneMap
+    from p4p_sumo.models.scene_features import LaneMap
 
     scenarios = list(itertools.islice(iter_all_scenarios([args.data]), max(args.scan, 1)))
     if args.sweep:
@@ -97,7 +97,7 @@ def _median_ms(predictor, obs, repeats: int) -> float:
 
 def _sweep(scenarios, args) -> None:
     from p4p_sumo.predictors import load_predictor
-    from p4p_sumo.relation.features import LaneMap
+    from p4p_sumo.models.scene_features import LaneMap
 
     observations = [(_observation(s), s) for s in scenarios]
     counts = np.array([_agents_in_range(obs, args.range_m) for obs, _ in observations])

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 import torch
 
-from p4p_sumo.relation.features import LaneMap
+from p4p_sumo.models.scene_features import LaneMap
 from p4p_sumo.trajectory import HORIZON_STEPS, NUM_SAMPLES
 from p4p_sumo.trajectory_models.decoding import select_goal_set
 from p4p_sumo.trajectory_models.densetnt import DenseTNTConfig, DenseTNTNet

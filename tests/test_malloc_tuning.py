@@ -21,7 +21,7 @@ from p4p_sumo.converters.dataset import iter_all_scenarios
 from p4p_sumo.process.malloc_tuning import keep_freed_memory
 from p4p_sumo.predictors import load_predictor
 from p4p_sumo.predictors.base import PredictionInput
-from p4p_sumo.relation.features import LaneMap
+from p4p_sumo.models.scene_features import LaneMap
 sc = next(iter_all_scenarios([sys.argv[1]]))
 t = sc.current_time_index
 window = slice(t - 10, t + 1)

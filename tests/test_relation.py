@@ -11,9 +11,10 @@ import torch
 from p4p_sumo.scenario import (
     STATE_DIM, Lane, LaneType, RoadMap, Scenario, StateColumn, Tracks, TrafficSignals,
 )
-from p4p_sumo.relation.features import (
-    VECTOR_DIM, FeatureConfig, LaneMap, VectorColumn, build_scene, collate, resample_polyline,
+from p4p_sumo.models.scene_features import (
+    VECTOR_DIM, FeatureConfig, LaneMap, VectorColumn, build_scene, resample_polyline,
 )
+from p4p_sumo.relation.features import collate
 from p4p_sumo.relation.labels import label_pairs
 from p4p_sumo.relation.model import (
     DEFAULT_WEIGHTS, RelationModelConfig, RelationNet, RelationPredictor, RelationWeightsError, load_weights,

@@ -12,6 +12,8 @@ import torch
 from p4p_sumo.relation.model import RelationModelConfig
 from p4p_sumo.relation.train import TrainConfig, build_dataset, evaluate, train
 
+pytestmark = pytest.mark.slow
+
 
 @pytest.fixture(scope="module")
 def generated_scenarios(tmp_path_factory):

@@ -12,7 +12,7 @@ import torch
 
 from p4p_sumo.scenario import STATE_DIM, Lane, LaneType, RoadMap, Scenario, StateColumn, Tracks, TrafficSignals
 from p4p_sumo.predictors.base import PredictionInput
-from p4p_sumo.relation.features import LaneMap, VectorColumn
+from p4p_sumo.models.scene_features import LaneMap, VectorColumn
 from p4p_sumo.trajectory import HORIZON_STEPS, NUM_SAMPLES, TrajColumn
 from p4p_sumo.trajectory_models.decoding import ranked_probabilities, samples_in_world, select_by_nms
 from p4p_sumo.trajectory_models.features import (

@@ -94,7 +94,8 @@ def _chunks(items, size: int):
 
 
 def _trajectory_model(args: argparse.Namespace, entries) -> int:
-    from p4p_sumo.trajectory_models.train import AgentErrors, TrainConfig, agent_errors, resolve_device, scenario_examples
+    from p4p_sumo.models.training import resolve_device
+    from p4p_sumo.trajectory_models.train import AgentErrors, TrainConfig, agent_errors, scenario_examples
     from p4p_sumo.trajectory_models.weights import default_weights, load_weights
 
     net, _meta = load_weights(args.model, args.weights)
@@ -131,7 +132,8 @@ def _relation(args: argparse.Namespace, entries) -> int:
     import numpy as np
 
     from p4p_sumo.relation.model import DEFAULT_WEIGHTS, load_weights
-    from p4p_sumo.relation.train import TrainConfig, pair_metrics, pair_predictions, resolve_device, scenario_examples
+    from p4p_sumo.models.training import resolve_device
+    from p4p_sumo.relation.train import TrainConfig, pair_metrics, pair_predictions, scenario_examples
 
     net, _meta = load_weights(DEFAULT_WEIGHTS if args.weights is None else args.weights)
     device = resolve_device(args.device)

@@ -8,6 +8,8 @@ scenario, trains, and writes the best weights to ``--out`` with the checkpoint (
 * ``tnt`` / ``densetnt``: the learned trajectory predictors (``p4p_sumo.trajectory_models.train``,
   ``docs/trajectory_predictors.md``); validation reports minADE / minFDE / miss rate of the
   model and of Constant Velocity on the same agents.
+
+Both run the one training loop of ``p4p_sumo.models.training``.
 """
 
 from __future__ import annotations
@@ -73,8 +75,9 @@ def run_relation(args: argparse.Namespace) -> int:
 
     from p4p_sumo.converters.dataset import index_entries
     from p4p_sumo.converters.womd_reader import read_scenario_at
+    from p4p_sumo.models.training import resolve_device
     from p4p_sumo.relation.model import RelationModelConfig
-    from p4p_sumo.relation.train import TrainConfig, build_dataset, resolve_device, train
+    from p4p_sumo.relation.train import TrainConfig, build_dataset, train
 
     out = Path(args.out)
     if out.is_dir():
@@ -123,13 +126,14 @@ def run_trajectory_model(args: argparse.Namespace) -> int:
 
     from p4p_sumo.converters.dataset import index_entries
     from p4p_sumo.converters.womd_reader import read_scenario_at
-    from p4p_sumo.trajectory_models.train import TrainConfig, build_dataset, resolve_device, train
+    from p4p_sumo.models.training import resolve_device
+    from p4p_sumo.trajectory_models.train import TrainConfig, build_dataset, train
     from p4p_sumo.trajectory_models.weights import MODEL_KINDS
 
     out = Path(args.out)
     if out.is_dir():
         raise InputError(f"--out {out}: is a directory; give a file name such as {out / (args.kind + '.pt')}")
-    model = MODEL_KINDS[args.kind][0]()
+    model = MODEL_KINDS[args.kind].config_type()
     if args.hidden_size is not None:
         model = dataclasses.replace(model, hidden_size=args.hidden_size)
     config = TrainConfig(kind=args.kind, epochs=args.epochs, batch_size=args.batch_size, learning_rate=args.lr,

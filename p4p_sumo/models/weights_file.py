@@ -8,16 +8,15 @@ not match) is one line for the user, naming the file.
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from pathlib import Path
 
 import torch
-from torch import nn
 
 from p4p_sumo.errors import InputError
+from p4p_sumo.models.scene_net import SceneNet
 
 
-def write_weights_file(path: str | Path, fmt: str, net: nn.Module, meta: dict | None = None, **extra) -> None:
+def write_weights_file(path: str | Path, fmt: str, net: SceneNet, meta: dict | None = None, **extra) -> None:
     """Write ``net`` (its ``config.to_dict()`` and CPU tensors) as a weights-only-loadable file."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
@@ -43,11 +42,12 @@ def read_weights_file(path: str | Path, fmt: str, what: str, model: str, error: 
     return blob
 
 
-def restore_net(blob: dict, build: Callable[[dict], nn.Module], what: str, path: str | Path,
-                error: type[InputError]) -> tuple[nn.Module, dict]:
-    """``(net in eval mode on the CPU, meta)``: ``build(config dict)`` then the saved tensors."""
+def restore_net(blob: dict, net_type: type[SceneNet], what: str, path: str | Path,
+                error: type[InputError]) -> tuple[SceneNet, dict]:
+    """``(net in eval mode on the CPU, meta)``: ``net_type`` built from the stored config, then
+    the saved tensors."""
     try:
-        net = build(blob["config"])
+        net = net_type.from_config_dict(blob["config"])
         net.load_state_dict(blob["state_dict"])
     except (TypeError, ValueError, RuntimeError, KeyError) as exc:
         raise error(f"{what} {path}: does not match the model ({exc})") from None

@@ -41,7 +41,7 @@ from p4p_sumo.planner.path import Path
 from p4p_sumo.planner.speed import stop_profile
 from p4p_sumo.predictors.base import Prediction, PredictionInput, Predictor, PredictorContext
 from p4p_sumo.predictors.physics import PhysicsPredictor
-from p4p_sumo.relation.features import LaneMap
+from p4p_sumo.models.scene_features import LaneMap
 from p4p_sumo.trajectory import NUM_SAMPLES, TrajColumn, trajectory_boxes
 
 DEFAULT_RELATION_THRESHOLD = 0.5

@@ -1,10 +1,11 @@
 """The learned relation predictor (paper Sec. IV-B): P(agent yields to ego) for (ego, agent)
 pairs, from observed histories and lane centre lines, VectorNet-encoded.
 
-Modules, one concept each: ``features`` (scene -> vectors, from WOMD lanes or the SUMO lane
-graph alike), ``labels`` (yield / pass from logged futures), ``model`` (the network, weights I/O
-and the ``RelationPredictor`` API), ``train`` (``p4p-sumo train relation``). See
-``docs/relation.md``.
+Modules, one concept each: ``features`` (scenes batched with their (ego, target) queries; the
+scene vectors themselves, from WOMD lanes or the SUMO lane graph alike, are
+``p4p_sumo.models.scene_features``), ``labels`` (yield / pass from logged futures), ``model``
+(the network, weights I/O and the ``RelationPredictor`` API), ``train`` (``p4p-sumo train
+relation``, on the loop of ``p4p_sumo.models.training``). See ``docs/relation.md``.
 """
 
 from __future__ import annotations
@@ -13,8 +14,6 @@ import importlib
 
 # Lazy exports: importing the features (numpy only) must not pull in torch.
 _EXPORTS = {
-    "FeatureConfig": "p4p_sumo.relation.features",
-    "LaneMap": "p4p_sumo.relation.features",
     "DEFAULT_WEIGHTS": "p4p_sumo.relation.model",
     "RelationModelConfig": "p4p_sumo.relation.model",
     "RelationPredictor": "p4p_sumo.relation.model",

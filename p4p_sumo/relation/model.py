@@ -24,7 +24,7 @@ Weights file: ``torch.save`` of a plain dict ``{"format", "config", "state_dict"
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass, field
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
@@ -34,9 +34,10 @@ from torch import nn
 from p4p_sumo.errors import InputError
 from p4p_sumo.process.malloc_tuning import keep_freed_memory
 from p4p_sumo.models import WEIGHTS_DIR
-from p4p_sumo.models.vectornet import VectorNetConfig, VectorNetEncoder
+from p4p_sumo.models.scene_features import FeatureConfig, LaneMap, build_scene
+from p4p_sumo.models.scene_net import SceneNet, SceneNetConfig
 from p4p_sumo.models.weights_file import read_weights_file, restore_net, write_weights_file
-from p4p_sumo.relation.features import VECTOR_DIM, FeatureConfig, LaneMap, SceneBatch, build_scene, collate
+from p4p_sumo.relation.features import SceneBatch, collate
 
 WEIGHTS_FORMAT = "p4p-sumo-relation-v1"
 DEFAULT_WEIGHTS = WEIGHTS_DIR / "relation.pt"
@@ -48,7 +49,7 @@ class RelationWeightsError(InputError):
 
 
 @dataclass(frozen=True)
-class RelationModelConfig:
+class RelationModelConfig(SceneNetConfig):
     """Everything needed to rebuild the network and its inputs (saved with the weights)."""
 
     features: FeatureConfig = field(default_factory=FeatureConfig)
@@ -57,34 +58,17 @@ class RelationModelConfig:
     attention_heads: int = 2
     global_layers: int = 1
 
-    def encoder_config(self) -> VectorNetConfig:
-        return VectorNetConfig(VECTOR_DIM, self.hidden_size, self.subgraph_layers, self.attention_heads, self.global_layers)
-
-    def validate(self) -> None:
-        self.features.validate()
-        self.encoder_config().validate()
-
-    def to_dict(self) -> dict:
-        d = asdict(self)
-        d["features"] = self.features.to_dict()
-        return d
-
-    @classmethod
-    def from_dict(cls, d: dict) -> "RelationModelConfig":
-        d = dict(d)
-        features = FeatureConfig(**d.pop("features", {}))
-        return cls(features=features, **d)
+    features_type = FeatureConfig
 
 
-class RelationNet(nn.Module):
+class RelationNet(SceneNet):
     """VectorNet encoder + pair head. The ego is polyline slot 0 of every scene."""
 
+    config_type = RelationModelConfig
+
     def __init__(self, config: RelationModelConfig):
-        super().__init__()
-        config.validate()
-        self.config = config
+        super().__init__(config)
         h = config.hidden_size
-        self.encoder = VectorNetEncoder(config.encoder_config())
         self.head = nn.Sequential(nn.Linear(2 * h, h), nn.LayerNorm(h), nn.ReLU(), nn.Linear(h, 2))
 
     def forward(self, vectors, vector_mask, polyline_mask, pair_scene, pair_target_slot) -> torch.Tensor:
@@ -116,8 +100,7 @@ def save_weights(net: RelationNet, path: str | Path, meta: dict | None = None) -
 def load_weights(path: str | Path) -> tuple[RelationNet, dict]:
     """``(net in eval mode on the CPU, meta)`` from a file written by ``save_weights``."""
     blob = read_weights_file(path, WEIGHTS_FORMAT, "relation weights", "relation model", RelationWeightsError)
-    return restore_net(blob, lambda config: RelationNet(RelationModelConfig.from_dict(config)),
-                       "relation weights", path, RelationWeightsError)
+    return restore_net(blob, RelationNet, "relation weights", path, RelationWeightsError)
 
 
 class RelationPredictor:

@@ -9,27 +9,23 @@ anchor) every ego with a non-trivial pair is kept and at most ``max_trivial_scen
 egos with trivial pairs only (a seeded choice): the model still sees those, but they do not
 swamp the ambiguous crossings it exists for.
 
-Split: by scenario, deterministic (``crc32`` of the scenario id), so a scenario's pairs never sit
-on both sides and adding data does not reshuffle the old split.
+Split: by scenario (``p4p_sumo.models.training.validation_split``, ``crc32`` of the id), so a
+scenario's pairs never sit on both sides and adding data does not reshuffle the old split; with
+too few scenarios for the fraction, the one with the smallest hash validates.
 
 Loss: cross-entropy weighted by inverse class frequency over the training pairs (the classes
-are unbalanced, e.g. pedestrians mostly yield). Adam; batches of scenes in a seeded order per
-epoch, so a run and a resumed run see the same batches.
+are unbalanced, e.g. pedestrians mostly yield). Batches of scenes; the loop (seeded order,
+Adam, checkpoint and ``--resume``) is ``p4p_sumo.models.training``'s.
 
-Outputs, next to ``--out``:
-
-* ``--out``: the weights of the epoch with the best validation accuracy (``model.save_weights``);
-* ``<out>.ckpt``: the checkpoint after the last finished epoch (model, optimiser, history), which
-  ``--resume`` continues from;
-* ``<out-stem>.metrics.json``: data summary, per-epoch loss, validation accuracy / F1 / precision /
-  recall (all pairs and non-trivial pairs) and the majority-class baseline.
+Outputs, next to ``--out``: the weights of the epoch with the best validation accuracy
+(``model.save_weights``), the checkpoint ``<out>.ckpt`` and ``<out-stem>.metrics.json`` (data
+summary, per-epoch loss, validation accuracy / F1 / precision / recall over all pairs and the
+non-trivial ones, and the majority-class baseline).
 """
 
 from __future__ import annotations
 
 import dataclasses
-import json
-import time
 import zlib
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
@@ -39,19 +35,30 @@ import numpy as np
 import torch
 from torch import nn
 
-from p4p_sumo.errors import InputError
-from p4p_sumo.scenario import Scenario
-from p4p_sumo.models.checkpoint import resume_from_checkpoint, save_checkpoint
-from p4p_sumo.relation.features import LaneMap, Scene, build_scene, collate
+from p4p_sumo.models.scene_features import LaneMap, Scene, build_scene
+from p4p_sumo.models.training import (
+    EpochOutcome,
+    ModelTraining,
+    SplitDataset,
+    TrainingError,
+    TrainResult,
+    split_by_scenario,
+    train_model,
+)
+from p4p_sumo.relation.features import collate
 from p4p_sumo.relation.labels import label_pairs, usable_anchor_steps
-from p4p_sumo.relation.model import YIELD, RelationModelConfig, RelationNet, batch_tensors, save_weights
+from p4p_sumo.relation.model import (
+    YIELD,
+    RelationModelConfig,
+    RelationNet,
+    batch_tensors,
+    load_weights,
+    save_weights,
+)
+from p4p_sumo.scenario import Scenario
 from p4p_sumo.trajectory import HISTORY_STEPS
 
 CHECKPOINT_FORMAT = "p4p-sumo-relation-checkpoint-v1"
-
-
-class TrainingError(InputError):
-    """Data or options that cannot train a model: one line for the user."""
 
 
 @dataclass(frozen=True)
@@ -102,11 +109,6 @@ class Example:
             raise ValueError("example: one label and one trivial flag per target")
 
 
-def validation_split(scenario_id: str, val_fraction: float) -> bool:
-    """True when ``scenario_id`` belongs to the validation set (stable across data sets)."""
-    return (zlib.crc32(scenario_id.encode()) % 10_000) < val_fraction * 10_000
-
-
 def scenario_examples(scenario: Scenario, config: TrainConfig) -> list[Example]:
     """The examples of one scenario (see the module doc for which scenes are kept)."""
     tracks = scenario.tracks
@@ -136,44 +138,27 @@ def scenario_examples(scenario: Scenario, config: TrainConfig) -> list[Example]:
 
 
 @dataclass
-class Dataset:
+class Dataset(SplitDataset):
     train: list[Example]
     val: list[Example]
-    train_scenarios: list[str]
-    val_scenarios: list[str]
 
-    def summary(self) -> dict:
-        def counts(examples):
-            labels = np.concatenate([e.labels for e in examples]) if examples else np.zeros(0, dtype=np.int64)
-            trivial = np.concatenate([e.trivial for e in examples]) if examples else np.zeros(0, dtype=bool)
-            return {"scenes": len(examples), "pairs": int(labels.size), "yield": int(labels.sum()),
-                    "pass": int(labels.size - labels.sum()), "non_trivial_pairs": int((~trivial).sum())}
-        return {"train_scenarios": len(self.train_scenarios), "val_scenarios": len(self.val_scenarios),
-                "train": counts(self.train), "val": counts(self.val)}
+    @staticmethod
+    def counts(examples: list[Example]) -> dict:
+        labels = np.concatenate([e.labels for e in examples]) if examples else np.zeros(0, dtype=np.int64)
+        trivial = np.concatenate([e.trivial for e in examples]) if examples else np.zeros(0, dtype=bool)
+        return {"scenes": len(examples), "pairs": int(labels.size), "yield": int(labels.sum()),
+                "pass": int(labels.size - labels.sum()), "non_trivial_pairs": int((~trivial).sum())}
 
 
 def build_dataset(scenarios: Iterable[Scenario], config: TrainConfig,
                   on_scenario: Callable[[Scenario], None] | None = None) -> Dataset:
     """Examples of every scenario, split by scenario id."""
-    per_scenario: list[tuple[str, list[Example]]] = []
-    for scenario in scenarios:
-        per_scenario.append((scenario.scenario_id, scenario_examples(scenario, config)))
-        if on_scenario is not None:
-            on_scenario(scenario)
-    ids = [sid for sid, _ in per_scenario]
-    if len(set(ids)) != len(ids):
-        raise TrainingError("the data holds a scenario id twice: pass each file once")
-    is_val = {sid: validation_split(sid, config.val_fraction) for sid in ids}
-    if len(ids) >= 2 and not any(is_val.values()):
-        # Too few scenarios for the fraction: the one with the smallest hash validates.
-        is_val[min(ids, key=lambda s: zlib.crc32(s.encode()))] = True
-    if len(ids) >= 2 and all(is_val.values()):
-        is_val[max(ids, key=lambda s: zlib.crc32(s.encode()))] = False
-    train = [e for sid, ex in per_scenario if not is_val[sid] for e in ex]
-    val = [e for sid, ex in per_scenario if is_val[sid] for e in ex]
-    if not train:
-        raise TrainingError(f"no labelled training pairs in {len(ids)} scenario(s): the data has no crossing agents")
-    return Dataset(train, val, [s for s in ids if not is_val[s]], [s for s in ids if is_val[s]])
+    dataset = split_by_scenario(scenarios, lambda s: scenario_examples(s, config), config.val_fraction, Dataset,
+                                fallback_key=lambda sid: zlib.crc32(sid.encode()), on_scenario=on_scenario)
+    if not dataset.train:
+        n = len(dataset.train_scenarios) + len(dataset.val_scenarios)
+        raise TrainingError(f"no labelled training pairs in {n} scenario(s): the data has no crossing agents")
+    return dataset
 
 
 # --------------------------------------------------------------------------------------------
@@ -198,9 +183,9 @@ def binary_metrics(labels: np.ndarray, predicted: np.ndarray) -> dict:
             "f1": f1, "majority_accuracy": float(majority)}
 
 
-def _batches(examples: list[Example], batch_size: int, order: np.ndarray):
-    for start in range(0, len(order), batch_size):
-        chosen = [examples[i] for i in order[start : start + batch_size]]
+def _batches(examples: list[Example], batch_size: int):
+    for start in range(0, len(examples), batch_size):
+        chosen = examples[start : start + batch_size]
         batch = collate([e.scene for e in chosen])
         yield batch, np.concatenate([e.labels for e in chosen]), np.concatenate([e.trivial for e in chosen])
 
@@ -213,7 +198,7 @@ def pair_predictions(net: RelationNet, examples: list[Example], device,
     net.eval()
     labels, preds, trivial = [], [], []
     with torch.inference_mode():
-        for batch, y, triv in _batches(examples, batch_size, np.arange(len(examples))):
+        for batch, y, triv in _batches(examples, batch_size):
             p = torch.softmax(net(*batch_tensors(batch, device)), dim=-1)[:, YIELD].cpu().numpy()
             labels.append(y.astype(bool)), preds.append(p >= 0.5), trivial.append(triv)
     return np.concatenate(labels), np.concatenate(preds), np.concatenate(trivial)
@@ -241,94 +226,51 @@ def class_weights(examples: list[Example]) -> torch.Tensor:
     return torch.tensor(w, dtype=torch.float32)
 
 
-def checkpoint_path(out: Path) -> Path:
-    return out.with_name(out.name + ".ckpt")
+class RelationTraining(ModelTraining):
+    """The relation predictor's pieces of the training loop: class-weighted cross-entropy over
+    the pairs of a batch of scenes, the best epoch by validation accuracy."""
 
+    checkpoint_format = CHECKPOINT_FORMAT
 
-def metrics_path(out: Path) -> Path:
-    return out.with_name(out.stem + ".metrics.json")
+    def __init__(self, config: TrainConfig, dataset: Dataset, device: torch.device):
+        super().__init__(config)
+        self.dataset = dataset
+        self.loss_fn = nn.CrossEntropyLoss(weight=class_weights(dataset.train).to(device))
 
+    def progress_label(self) -> str:
+        return "epoch"
 
-def resolve_device(name: str | None) -> torch.device:
-    if name in (None, "auto"):
-        return torch.device("cuda" if torch.cuda.is_available() else "cpu")
-    if name == "cuda" and not torch.cuda.is_available():
-        raise TrainingError("--device cuda: no CUDA device is available here (use --device cpu)")
-    if name not in ("cpu", "cuda"):
-        raise TrainingError(f"--device {name}: expected cpu or cuda")
-    return torch.device(name)
+    def build_net(self) -> RelationNet:
+        return RelationNet(self.config.model)
 
+    def batch_loss(self, net, examples, device):
+        labels = np.concatenate([e.labels for e in examples])
+        logits = net(*batch_tensors(collate([e.scene for e in examples]), device))
+        return {"loss": self.loss_fn(logits, torch.from_numpy(labels).to(device))}, labels.size
 
-@dataclass
-class TrainResult:
-    best: dict
-    history: list[dict]
-    summary: dict
-    weights: Path
-    metrics_file: Path
+    def evaluate(self, net, examples, device) -> dict:
+        return evaluate(net, examples, device)
+
+    def epoch_outcome(self, net, train_means, val, device) -> EpochOutcome:
+        train_loss = train_means.get("loss", 0.0)
+        train_accuracy = evaluate(net, self.dataset.train, device)["all"]["accuracy"]
+        score = val["all"]["accuracy"] if val["all"]["accuracy"] is not None else -train_loss
+        return EpochOutcome({"train_loss": train_loss, "train_accuracy": train_accuracy, "val": val}, score,
+                            {"val": val, "train_accuracy": train_accuracy},
+                            {"val": val, "train_accuracy": train_accuracy})
+
+    def save_weights(self, net, path, meta) -> None:
+        save_weights(net, path, meta)
+
+    def load_weights(self, path) -> RelationNet:
+        return load_weights(path)[0]
+
+    def metrics_fields(self, best, test) -> dict:
+        return {"train_accuracy": best.get("train_accuracy")}
 
 
 def train(dataset: Dataset, config: TrainConfig, out: Path, device: torch.device, resume: bool = False,
           progress=None, meta: dict | None = None) -> TrainResult:
-    """Train, keep the best epoch's weights in ``out``, write the checkpoint and metrics JSON.
-
-    ``progress``: an optional ``rich.progress.Progress`` (a bar per epoch over batches).
-    """
-    config.validate()
-    torch.manual_seed(config.seed)
-    net = RelationNet(config.model).to(device)
-    optimiser = torch.optim.Adam(net.parameters(), lr=config.learning_rate, weight_decay=config.weight_decay)
-    loss_fn = nn.CrossEntropyLoss(weight=class_weights(dataset.train).to(device))
-    history: list[dict] = []
-    best: dict = {}
-    start_epoch = 0
-    ckpt = checkpoint_path(out)
-    if resume and ckpt.is_file():
-        history, best, start_epoch = resume_from_checkpoint(
-            ckpt, CHECKPOINT_FORMAT, config.to_dict(), net, optimiser, TrainingError)
-
-    summary = dataset.summary()
-    for epoch in range(start_epoch, config.epochs):
-        tic = time.perf_counter()
-        net.train()
-        order = np.random.default_rng([config.seed, epoch]).permutation(len(dataset.train))
-        num_batches = (len(order) + config.batch_size - 1) // config.batch_size
-        task = progress.add_task(f"epoch {epoch + 1}/{config.epochs}", total=num_batches) if progress else None
-        total_loss, total_pairs = 0.0, 0
-        for batch, y, _ in _batches(dataset.train, config.batch_size, order):
-            logits = net(*batch_tensors(batch, device))
-            loss = loss_fn(logits, torch.from_numpy(y).to(device))
-            optimiser.zero_grad(set_to_none=True)
-            loss.backward()
-            optimiser.step()
-            total_loss += float(loss.detach()) * y.size
-            total_pairs += y.size
-            if progress:
-                progress.advance(task)
-        if progress:
-            progress.remove_task(task)
-        val = evaluate(net, dataset.val, device)
-        train_eval = evaluate(net, dataset.train, device)
-        record = {"epoch": epoch + 1, "train_loss": total_loss / max(total_pairs, 1),
-                  "train_accuracy": train_eval["all"]["accuracy"], "val": val,
-                  "seconds": time.perf_counter() - tic}
-        history.append(record)
-        score = val["all"]["accuracy"] if val["all"]["accuracy"] is not None else -record["train_loss"]
-        if not best or score > best["score"]:
-            best = {"score": score, "epoch": epoch + 1, "val": val, "train_accuracy": record["train_accuracy"]}
-            save_weights(net, out, meta={**(meta or {}), "epoch": epoch + 1, "val": val,
-                                         "train_accuracy": record["train_accuracy"], "data": summary})
-        save_checkpoint(ckpt, CHECKPOINT_FORMAT, config.to_dict(), epoch, net, optimiser, history, best)
-        _write_metrics(out, config, summary, history, best, meta)  # after every epoch: readable while training
-    # Also after a resume that had no epoch left to run, so the file names this run's options.
-    _write_metrics(out, config, summary, history, best, meta)
-    return TrainResult(best, history, summary, out, metrics_path(out))
-
-
-
-
-def _write_metrics(out: Path, config: TrainConfig, summary: dict, history: list[dict], best: dict, meta) -> None:
-    doc = {"weights": str(out), "config": config.to_dict(), "data": summary, "meta": meta or {},
-           "best_epoch": best.get("epoch"), "val": best.get("val"), "train_accuracy": best.get("train_accuracy"),
-           "history": history}
-    metrics_path(out).write_text(json.dumps(doc, indent=2) + "\n")
+    """Train, keep the best epoch's weights in ``out``, write the checkpoint and metrics JSON
+    (``p4p_sumo.models.training.train_model``)."""
+    return train_model(RelationTraining(config, dataset, device), dataset, out, device, resume, progress, meta)

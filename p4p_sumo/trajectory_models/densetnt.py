@@ -23,11 +23,10 @@ import torch
 from torch import nn
 from torch.nn import functional as F
 
-from p4p_sumo.models.vectornet import VectorNetEncoder
+from p4p_sumo.models.scene_net import SceneNet, SceneNetConfig
 from p4p_sumo.trajectory_models.decoding import select_goal_set
 from p4p_sumo.trajectory_models.features import CANDIDATE_DIM, TrajectoryFeatureConfig
 from p4p_sumo.trajectory_models.layers import (
-    ModelConfigMixin,
     MASKED_LOGIT,
     TrajectoryCompletion,
     deep_mlp,
@@ -43,7 +42,7 @@ def dense_features() -> TrajectoryFeatureConfig:
 
 
 @dataclass(frozen=True)
-class DenseTNTConfig(ModelConfigMixin):
+class DenseTNTConfig(SceneNetConfig):
     features: TrajectoryFeatureConfig = field(default_factory=dense_features)
     hidden_size: int = 64
     subgraph_layers: int = 2  # VectorNet / M2I: 3; 2 halves the encoder cost (the 30 ms budget)
@@ -52,10 +51,10 @@ class DenseTNTConfig(ModelConfigMixin):
     hit_radius_m: float = 2.0  # the miss-rate threshold the goal set optimises
 
     kind = "densetnt"
+    features_type = TrajectoryFeatureConfig
 
     def validate(self) -> None:
-        self.features.validate()
-        self.encoder_config().validate()
+        super().validate()
         if self.hit_radius_m <= 0:
             raise ValueError("DenseTNTConfig: hit_radius_m must be positive")
 
@@ -78,14 +77,13 @@ class GoalAttention(nn.Module):
         return self.norm(goals + torch.softmax(scores, dim=-1) @ v)
 
 
-class DenseTNTNet(nn.Module):
+class DenseTNTNet(SceneNet):
+    config_type = DenseTNTConfig
+
     def __init__(self, config: DenseTNTConfig):
-        super().__init__()
-        config.validate()
-        self.config = config
+        super().__init__(config)
         h = config.hidden_size
         self.scale_m = config.features.position_scale_m
-        self.encoder = VectorNetEncoder(config.encoder_config())
         self.goal_embed = mlp(CANDIDATE_DIM, h, h)
         self.goal_attention = GoalAttention(h)
         self.goal_head = deep_mlp(2 * h, h, 1)  # two hidden layers, as TNT's target head

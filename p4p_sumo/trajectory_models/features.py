@@ -8,9 +8,10 @@ small model trained on a few hundred scenarios generalises. The price is one sce
 the scenes are small (the agent, its 5 nearest neighbours, the 20 nearest lane chunks) and all
 agents of a step are encoded in one batch.
 
-The scene vectors are the relation predictor's (``p4p_sumo.relation.features``): its
-``build_scene`` with the predicted agent in the ego slot (slot 0, ``IS_EGO`` set) and no target
-queries, its ``LaneMap`` from WOMD lanes (training) or the SUMO lane graph (run time) alike.
+The scene vectors are the shared ones (``p4p_sumo.models.scene_features``, as the relation
+predictor's): ``build_scene`` with the predicted agent in the ego slot (slot 0, ``IS_EGO`` set)
+and no target queries, the ``LaneMap`` from WOMD lanes (training) or the SUMO lane graph (run
+time) alike.
 
 Candidates (``CandidateMap``): points on the lane centre lines, every
 ``lane_candidate_spacing_m`` (TNT: 2 m; DenseTNT: 1 m, "dense"), within the distance the agent
@@ -29,7 +30,7 @@ from dataclasses import asdict, dataclass
 import numpy as np
 
 from p4p_sumo.scenario import ObjectType, StateColumn
-from p4p_sumo.relation.features import VECTOR_DIM, FeatureConfig, LaneMap, VectorColumn, build_scene
+from p4p_sumo.models.scene_features import VECTOR_DIM, FeatureConfig, LaneMap, VectorColumn, build_scene
 from p4p_sumo.trajectory import HORIZON_STEPS, STEP_S
 
 HORIZON_S = HORIZON_STEPS * STEP_S
@@ -93,7 +94,7 @@ class TrajectoryFeatureConfig:
 
 def frame_rotations(heading_rad: np.ndarray) -> np.ndarray:
     """``(N,)`` headings -> ``(N, 2, 2)`` matrices taking world vectors into each agent's frame
-    (heading along +y), the same rotation as the relation features use."""
+    (heading along +y), the same rotation as the scene features use."""
     a = np.pi / 2.0 - np.asarray(heading_rad, dtype=np.float64)
     c, s = np.cos(a), np.sin(a)
     return np.stack([np.stack([c, -s], -1), np.stack([s, c], -1)], -2)
@@ -296,10 +297,10 @@ def build_agent_batch(history: np.ndarray, history_valid: np.ndarray, object_typ
                       config: TrajectoryFeatureConfig) -> AgentBatch:
     """``collate_agents(build_agent_scenes(...))`` computed for all agents at once.
 
-    Why a second path: the per-agent one calls ``relation.features.build_scene`` once per agent,
+    Why a second path: the per-agent one calls ``models.scene_features.build_scene`` once per agent,
     about 0.3 ms of numpy call overhead each, a third of the 30 ms step budget at 30 agents.
     This one does the same selection and the same vector arithmetic (``agent_vectors`` /
-    ``lane_vectors`` of the relation features, with one frame per scene) on ``(N, ...)`` arrays.
+    ``lane_vectors`` of the scene features, with one frame per scene) on ``(N, ...)`` arrays.
     The only difference is the slot layout: agent slots are padded to ``max_agents`` before the
     lane slots, where collate packs them; the encoder is permutation-equivariant and padded
     polylines are masked, so the result is the same

@@ -8,38 +8,14 @@ Units: network inputs and outputs are agent-frame positions divided by ``positio
 
 from __future__ import annotations
 
-import dataclasses
-
 import torch
 from torch import nn
 from torch.nn import functional as F
 
-from p4p_sumo.models.vectornet import VectorNetConfig
-from p4p_sumo.relation.features import VECTOR_DIM
 from p4p_sumo.trajectory import HORIZON_STEPS
-from p4p_sumo.trajectory_models.features import TrajectoryFeatureConfig
 
 #: Logit of a padded candidate: never chosen, zero probability.
 MASKED_LOGIT = -1e9
-
-
-class ModelConfigMixin:
-    """What the TNT and DenseTNT config dataclasses share: the encoder sizes (fields
-    ``hidden_size``, ``subgraph_layers``, ``attention_heads``, ``global_layers``) and the
-    round trip through the plain dict stored in a weights file (``features`` nested)."""
-
-    def encoder_config(self) -> VectorNetConfig:
-        return VectorNetConfig(VECTOR_DIM, self.hidden_size, self.subgraph_layers, self.attention_heads, self.global_layers)
-
-    def to_dict(self) -> dict:
-        d = dataclasses.asdict(self)
-        d["features"] = self.features.to_dict()
-        return d
-
-    @classmethod
-    def from_dict(cls, d: dict):
-        d = dict(d)
-        return cls(features=TrajectoryFeatureConfig(**d.pop("features", {})), **d)
 
 
 def mlp(in_dim: int, hidden: int, out_dim: int) -> nn.Sequential:

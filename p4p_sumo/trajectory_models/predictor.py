@@ -18,10 +18,10 @@ from __future__ import annotations
 import numpy as np
 
 from p4p_sumo.errors import InputError
+from p4p_sumo.models.scene_features import LaneMap
 from p4p_sumo.scenario import StateColumn
 from p4p_sumo.predictors.base import Prediction, PredictionInput, Predictor, PredictorContext
 from p4p_sumo.predictors.constant_velocity import ConstantVelocityPredictor
-from p4p_sumo.relation.features import LaneMap
 from p4p_sumo.trajectory_models.features import CandidateMap, build_agent_batch
 
 # torch, the networks and the decoding are imported when a predictor is built: importing the

@@ -25,12 +25,11 @@ import torch
 from torch import nn
 from torch.nn import functional as F
 
-from p4p_sumo.models.vectornet import VectorNetEncoder
+from p4p_sumo.models.scene_net import SceneNet, SceneNetConfig
 from p4p_sumo.trajectory import HORIZON_STEPS, NUM_SAMPLES
 from p4p_sumo.trajectory_models.decoding import select_by_nms
 from p4p_sumo.trajectory_models.features import CANDIDATE_DIM, TrajectoryFeatureConfig
 from p4p_sumo.trajectory_models.layers import (
-    ModelConfigMixin,
     TrajectoryCompletion,
     deep_mlp,
     masked_logits,
@@ -42,7 +41,7 @@ from p4p_sumo.trajectory_models.layers import (
 
 
 @dataclass(frozen=True)
-class TNTConfig(ModelConfigMixin):
+class TNTConfig(SceneNetConfig):
     """Network, candidate and selection sizes (stored with the weights)."""
 
     features: TrajectoryFeatureConfig = field(default_factory=TrajectoryFeatureConfig)
@@ -57,22 +56,21 @@ class TNTConfig(ModelConfigMixin):
     score_loss_weight: float = 0.5
 
     kind = "tnt"
+    features_type = TrajectoryFeatureConfig
 
     def validate(self) -> None:
-        self.features.validate()
-        self.encoder_config().validate()
+        super().validate()
         if self.top_targets < NUM_SAMPLES or self.train_scored_targets < 2:
             raise ValueError(f"TNTConfig: top_targets must be >= {NUM_SAMPLES} and train_scored_targets >= 2")
 
 
-class TNTNet(nn.Module):
+class TNTNet(SceneNet):
+    config_type = TNTConfig
+
     def __init__(self, config: TNTConfig):
-        super().__init__()
-        config.validate()
-        self.config = config
+        super().__init__(config)
         h = config.hidden_size
         self.scale_m = config.features.position_scale_m
-        self.encoder = VectorNetEncoder(config.encoder_config())
         # Two hidden layers each: with one, the candidate logits stayed near uniform for
         # hundreds of steps (the score needs a product of agent motion and candidate position).
         self.candidate_embed = mlp(CANDIDATE_DIM, h, h)

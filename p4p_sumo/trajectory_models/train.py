@@ -5,38 +5,43 @@ and 80 of future inside the scenario), every agent valid at ``t`` and at ``t + 8
 example: its agent-centric scene and candidates (``features``) and its logged future in its own
 frame (steps in between may be missing; they are left out of the loss and the metrics).
 
-Split: by scenario with the relation predictor's rule (``relation.train.validation_split``,
+Split: by scenario with the rule every model uses (``models.training.validation_split``,
 ``crc32`` of the id), so the same scenarios validate for every model and adding data does not
-reshuffle. Validation (and the optional ``--test-data`` set, all of whose scenarios are held
+reshuffle; with too few scenarios for the fraction, the first one validates. Validation (and the optional ``--test-data`` set, all of whose scenarios are held
 out) scores every example agent except the SDC (in the closed loop the ego is not predicted)
 with the full inference path (6 selected samples) and, with the same metric code
 (``metrics``), the Constant Velocity predictor (``predictors.constant_velocity``) on the same
 agents.
 
-Adam, batches of agents in a seeded order per epoch, so a resumed run equals an uninterrupted
-one. Outputs next to ``--out``: the weights of the epoch with the best validation minADE, the
-checkpoint ``<out>.ckpt`` after the last finished epoch (``--resume``), and
-``<out-stem>.metrics.json``.
+Batches of agents, the learning rate decaying per epoch, gradients clipped at norm 5; the loop
+(seeded order, Adam, checkpoint and ``--resume``) is ``p4p_sumo.models.training``'s. Outputs next
+to ``--out``: the weights of the epoch with the best validation minADE, the checkpoint
+``<out>.ckpt`` after the last finished epoch (``--resume``), and ``<out-stem>.metrics.json``.
 """
 
 from __future__ import annotations
 
 import dataclasses
-import json
-import time
 from collections.abc import Callable, Iterable
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 import torch
 
-from p4p_sumo.scenario import ObjectType, Scenario
-from p4p_sumo.models.checkpoint import resume_from_checkpoint, save_checkpoint
+from p4p_sumo.models.scene_features import LaneMap
+from p4p_sumo.models.training import (
+    EpochOutcome,
+    ModelTraining,
+    SplitDataset,
+    TrainingError,
+    TrainResult,
+    split_by_scenario,
+    train_model,
+)
 from p4p_sumo.predictors.base import PredictionInput
 from p4p_sumo.predictors.constant_velocity import ConstantVelocityPredictor
-from p4p_sumo.relation.features import LaneMap
-from p4p_sumo.relation.train import TrainingError, checkpoint_path, metrics_path, resolve_device, validation_split
+from p4p_sumo.scenario import ObjectType, Scenario
 from p4p_sumo.trajectory import HISTORY_STEPS, HORIZON_STEPS, TrajColumn
 from p4p_sumo.trajectory_models.features import (
     AgentScene,
@@ -47,11 +52,9 @@ from p4p_sumo.trajectory_models.features import (
     to_agent_frame,
 )
 from p4p_sumo.trajectory_models.metrics import per_agent_errors, summarise
-from p4p_sumo.trajectory_models.weights import MODEL_KINDS, build_net, save_weights
+from p4p_sumo.trajectory_models.weights import MODEL_KINDS, load_weights, save_weights
 
 CHECKPOINT_FORMAT = "p4p-sumo-trajectory-checkpoint-v1"
-
-__all__ = ["TrainConfig", "TrainingError", "build_dataset", "train", "evaluate", "agent_errors", "resolve_device"]
 
 
 @dataclass(frozen=True)
@@ -71,7 +74,7 @@ class TrainConfig:
         if self.kind not in MODEL_KINDS:
             raise TrainingError(f"unknown model {self.kind!r} (known: {', '.join(MODEL_KINDS)})")
         if self.model is None:
-            object.__setattr__(self, "model", MODEL_KINDS[self.kind][0]())
+            object.__setattr__(self, "model", MODEL_KINDS[self.kind].config_type())
 
     def validate(self) -> None:
         if self.epochs < 1 or self.batch_size < 2:
@@ -149,44 +152,28 @@ def scenario_examples(scenario: Scenario, config: TrainConfig) -> list[Example]:
 
 
 @dataclass
-class Dataset:
+class Dataset(SplitDataset):
     train: list[Example]
     val: list[Example]
-    train_scenarios: list[str]
-    val_scenarios: list[str]
 
-    def summary(self) -> dict:
-        def counts(examples):
-            types = np.array([e.object_type for e in examples], dtype=np.int64)
-            return {"agents": len(examples), "scored_agents": sum(e.cv_xy is not None for e in examples),
-                    **{ObjectType(k).name.lower(): int((types == k).sum()) for k in
-                       (ObjectType.VEHICLE, ObjectType.PEDESTRIAN, ObjectType.CYCLIST)}}
-        return {"train_scenarios": len(self.train_scenarios), "val_scenarios": len(self.val_scenarios),
-                "train": counts(self.train), "val": counts(self.val)}
+    @staticmethod
+    def counts(examples: list[Example]) -> dict:
+        types = np.array([e.object_type for e in examples], dtype=np.int64)
+        return {"agents": len(examples), "scored_agents": sum(e.cv_xy is not None for e in examples),
+                **{ObjectType(k).name.lower(): int((types == k).sum()) for k in
+                   (ObjectType.VEHICLE, ObjectType.PEDESTRIAN, ObjectType.CYCLIST)}}
 
 
 def build_dataset(scenarios: Iterable[Scenario], config: TrainConfig,
                   on_scenario: Callable[[Scenario], None] | None = None, hold_out_all: bool = False) -> Dataset:
     """Examples of every scenario, split by scenario id (``hold_out_all``: every scenario
     validates, for a test set)."""
-    per_scenario: list[tuple[str, list[Example]]] = []
-    for scenario in scenarios:
-        per_scenario.append((scenario.scenario_id, scenario_examples(scenario, config)))
-        if on_scenario is not None:
-            on_scenario(scenario)
-    ids = [sid for sid, _ in per_scenario]
-    if len(set(ids)) != len(ids):
-        raise TrainingError("the data holds a scenario id twice: pass each file once")
-    is_val = {sid: hold_out_all or validation_split(sid, config.val_fraction) for sid in ids}
-    if not hold_out_all and len(ids) >= 2 and not any(is_val.values()):
-        is_val[ids[0]] = True  # too few scenarios for the fraction: still validate on one
-    if not hold_out_all and len(ids) >= 2 and all(is_val.values()):
-        is_val[ids[-1]] = False
-    train = [e for sid, ex in per_scenario if not is_val[sid] for e in ex]
-    val = [e for sid, ex in per_scenario if is_val[sid] for e in ex]
-    if not hold_out_all and not train:
-        raise TrainingError(f"no training agents in {len(ids)} scenario(s): no agent is seen for 8 s after step 10")
-    return Dataset(train, val, [s for s in ids if not is_val[s]], [s for s in ids if is_val[s]])
+    dataset = split_by_scenario(scenarios, lambda s: scenario_examples(s, config), config.val_fraction, Dataset,
+                                on_scenario=on_scenario, hold_out_all=hold_out_all)
+    if not hold_out_all and not dataset.train:
+        n = len(dataset.train_scenarios) + len(dataset.val_scenarios)
+        raise TrainingError(f"no training agents in {n} scenario(s): no agent is seen for 8 s after step 10")
+    return dataset
 
 
 # --------------------------------------------------------------------------------------------
@@ -269,86 +256,54 @@ def evaluate(net, examples: list[Example], device) -> dict:
 # --------------------------------------------------------------------------------------------
 
 
-@dataclass
-class TrainResult:
-    best: dict
-    history: list[dict]
-    summary: dict
-    weights: Path
-    metrics_file: Path
-    test: dict | None = field(default=None)
+class TrajectoryTraining(ModelTraining):
+    """TNT's / DenseTNT's pieces of the training loop: the network's own loss terms over a batch
+    of agents, the best epoch by validation minADE."""
+
+    checkpoint_format = CHECKPOINT_FORMAT
+    max_grad_norm = 5.0
+
+    def progress_label(self) -> str:
+        return f"{self.config.kind} epoch"
+
+    def build_net(self):
+        return MODEL_KINDS[self.config.kind](self.config.model)
+
+    def epoch_learning_rate(self, epoch: int) -> float:
+        return self.config.learning_rate * self.config.lr_decay_per_epoch ** epoch
+
+    def batch_starts(self, num_examples: int) -> list[int]:
+        # A batch of one agent breaks nothing but wastes a step: drop a trailing singleton.
+        return [s for s in super().batch_starts(num_examples) if num_examples - s >= 2 or s == 0]
+
+    def batch_loss(self, net, examples, device):
+        inputs, future, valid = batch_inputs(examples, net.scale_m, device)
+        return net.loss(*inputs, future, valid), len(examples)
+
+    def evaluate(self, net, examples, device) -> dict:
+        return evaluate(net, examples, device)
+
+    def epoch_outcome(self, net, train_means, val, device) -> EpochOutcome:
+        ade = val["model"]["min_ade_m"]
+        score = -ade if ade is not None else -train_means["loss"]
+        return EpochOutcome({"train": train_means, "val": val}, score, {"val": val},
+                            {"val": {"model": val["model"], "cv": val["cv"]}})
+
+    def save_weights(self, net, path, meta) -> None:
+        save_weights(net, path, meta)
+
+    def load_weights(self, path):
+        return load_weights(self.config.kind, path)[0]
+
+    def metrics_header(self) -> dict:
+        return {"model": self.config.kind}
+
+    def metrics_fields(self, best, test) -> dict:
+        return {"test": test}
 
 
 def train(dataset: Dataset, config: TrainConfig, out: Path, device: torch.device, resume: bool = False,
           progress=None, meta: dict | None = None, test_set: list[Example] | None = None) -> TrainResult:
-    """Train, keep the best epoch (validation minADE) in ``out``, write checkpoint and metrics."""
-    config.validate()
-    torch.manual_seed(config.seed)
-    net = build_net(config.kind, config.model).to(device)
-    optimiser = torch.optim.Adam(net.parameters(), lr=config.learning_rate, weight_decay=config.weight_decay)
-    history: list[dict] = []
-    best: dict = {}
-    start_epoch = 0
-    ckpt = checkpoint_path(out)
-    if resume and ckpt.is_file():
-        history, best, start_epoch = resume_from_checkpoint(
-            ckpt, CHECKPOINT_FORMAT, config.to_dict(), net, optimiser, TrainingError)
-
-    summary = dataset.summary()
-    for epoch in range(start_epoch, config.epochs):
-        tic = time.perf_counter()
-        net.train()
-        for group in optimiser.param_groups:
-            group["lr"] = config.learning_rate * config.lr_decay_per_epoch ** epoch
-        order = np.random.default_rng([config.seed, epoch]).permutation(len(dataset.train))
-        # A batch of one agent breaks nothing but wastes a step: drop a trailing singleton.
-        starts = [s for s in range(0, len(order), config.batch_size) if len(order) - s >= 2 or s == 0]
-        task = progress.add_task(f"{config.kind} epoch {epoch + 1}/{config.epochs}", total=len(starts)) if progress else None
-        totals: dict[str, float] = {}
-        seen = 0
-        for start in starts:
-            chosen = [dataset.train[i] for i in order[start : start + config.batch_size]]
-            inputs, future, valid = batch_inputs(chosen, net.scale_m, device)
-            terms = net.loss(*inputs, future, valid)
-            optimiser.zero_grad(set_to_none=True)
-            terms["loss"].backward()
-            torch.nn.utils.clip_grad_norm_(net.parameters(), 5.0)
-            optimiser.step()
-            for k, v in terms.items():
-                totals[k] = totals.get(k, 0.0) + float(v.detach()) * len(chosen)
-            seen += len(chosen)
-            if progress:
-                progress.advance(task)
-        if progress:
-            progress.remove_task(task)
-        val = evaluate(net, dataset.val, device)
-        record = {"epoch": epoch + 1, "train": {k: v / max(seen, 1) for k, v in totals.items()}, "val": val,
-                  "seconds": time.perf_counter() - tic}
-        history.append(record)
-        ade = val["model"]["min_ade_m"]
-        score = -ade if ade is not None else -record["train"]["loss"]
-        if not best or score > best["score"]:
-            best = {"score": score, "epoch": epoch + 1, "val": val}
-            save_weights(net, out, meta={**(meta or {}), "epoch": epoch + 1, "val": _headline(val), "data": summary})
-        save_checkpoint(ckpt, CHECKPOINT_FORMAT, config.to_dict(), epoch, net, optimiser, history, best)
-        _write_metrics(out, config, summary, history, best, meta, None)
-    test = None
-    if test_set is not None:
-        from p4p_sumo.trajectory_models.weights import load_weights
-
-        best_net, _ = load_weights(config.kind, out)
-        test = evaluate(best_net.to(device), test_set, device)
-    _write_metrics(out, config, summary, history, best, meta, test)
-    return TrainResult(best, history, summary, out, metrics_path(out), test)
-
-
-def _headline(val: dict) -> dict:
-    return {"model": val["model"], "cv": val["cv"]}
-
-
-
-
-def _write_metrics(out: Path, config: TrainConfig, summary: dict, history: list[dict], best: dict, meta, test) -> None:
-    doc = {"weights": str(out), "model": config.kind, "config": config.to_dict(), "data": summary, "meta": meta or {},
-           "best_epoch": best.get("epoch"), "val": best.get("val"), "test": test, "history": history}
-    metrics_path(out).write_text(json.dumps(doc, indent=2) + "\n")
+    """Train, keep the best epoch (validation minADE) in ``out``, write checkpoint and metrics
+    (``p4p_sumo.models.training.train_model``); ``test_set`` is scored with the best weights."""
+    return train_model(TrajectoryTraining(config), dataset, out, device, resume, progress, meta, test_set)

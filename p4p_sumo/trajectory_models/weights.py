@@ -16,8 +16,8 @@ from p4p_sumo.trajectory_models.tnt import TNTConfig, TNTNet
 
 WEIGHTS_FORMAT = "p4p-sumo-trajectory-v1"
 
-#: kind -> (config class, network class)
-MODEL_KINDS = {"tnt": (TNTConfig, TNTNet), "densetnt": (DenseTNTConfig, DenseTNTNet)}
+#: kind -> network class (its config class is ``config_type``)
+MODEL_KINDS = {TNTConfig.kind: TNTNet, DenseTNTConfig.kind: DenseTNTNet}
 
 
 class TrajectoryWeightsError(InputError):
@@ -26,13 +26,6 @@ class TrajectoryWeightsError(InputError):
 
 def default_weights(kind: str) -> Path:
     return WEIGHTS_DIR / f"{kind}.pt"
-
-
-def build_net(kind: str, config=None):
-    if kind not in MODEL_KINDS:
-        raise TrajectoryWeightsError(f"unknown trajectory model {kind!r} (known: {', '.join(MODEL_KINDS)})")
-    config_cls, net_cls = MODEL_KINDS[kind]
-    return net_cls(config if config is not None else config_cls())
 
 
 def save_weights(net, path: str | Path, meta: dict | None = None) -> None:
@@ -46,5 +39,4 @@ def load_weights(kind: str, path: str | Path | None = None):
     blob = read_weights_file(path, WEIGHTS_FORMAT, what, "trajectory model", TrajectoryWeightsError)
     if blob.get("kind") != kind:
         raise TrajectoryWeightsError(f"{what} {path}: holds a {blob.get('kind')} model, not {kind}")
-    config_cls, net_cls = MODEL_KINDS[kind]
-    return restore_net(blob, lambda config: net_cls(config_cls.from_dict(config)), what, path, TrajectoryWeightsError)
+    return restore_net(blob, MODEL_KINDS[kind], what, path, TrajectoryWeightsError)
