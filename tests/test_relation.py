@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -311,3 +312,43 @@ def test_masked_max_equals_the_textbook_masked_max_on_relu_outputs():
     reference = torch.where(mask.any(-1, keepdim=True), reference, torch.zeros(()))
     assert torch.equal(masked_max(x, mask), reference)
     assert torch.equal(masked_max(x, mask)[0, 0], torch.zeros(8))
+
+
+def _imported_modules(package_dir) -> dict[str, set[str]]:
+    """``{file: modules it imports}`` for every module under ``package_dir``, function-level
+    imports included."""
+    import ast
+
+    found = {}
+    for path in sorted(package_dir.rglob("*.py")):
+        names = set()
+        for node in ast.walk(ast.parse(path.read_text())):
+            if isinstance(node, ast.Import):
+                names |= {a.name for a in node.names}
+            elif isinstance(node, ast.ImportFrom) and node.module:
+                names.add(node.module)
+                names |= {f"{node.module}.{a.name}" for a in node.names}  # from p4p_sumo import relation
+        found[str(path.relative_to(package_dir.parent))] = names
+    return found
+
+
+def test_model_packages_import_only_the_shared_models_package():
+    """relation and trajectory_models share their scene vectors, nets and training loop through
+    p4p_sumo.models, not through each other; p4p_sumo.models is below both (and the predictors)."""
+    import p4p_sumo
+
+    root = Path(p4p_sumo.__file__).parent
+    rules = {"models": ("p4p_sumo.relation", "p4p_sumo.trajectory_models", "p4p_sumo.predictors"),
+             "relation": ("p4p_sumo.trajectory_models",), "trajectory_models": ("p4p_sumo.relation",)}
+    for package, forbidden in rules.items():
+        for file, modules in _imported_modules(root / package).items():
+            bad = sorted(m for m in modules if m.startswith(forbidden))
+            assert not bad, f"{file} imports {bad}"
+
+
+def test_scene_features_import_without_torch():
+    import subprocess
+    import sys
+
+    code = "import sys, p4p_sumo.models.scene_features, p4p_sumo.relation.features; print('torch' in sys.modules)"
+    assert subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.strip() == "False"
