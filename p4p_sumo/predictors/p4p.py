@@ -40,7 +40,7 @@ from p4p_sumo.geometry import boxes_from_states, trajectories_overlap_any_time
 from p4p_sumo.kinematics import YIELD_MARGIN_M, AccelerationLimits, Path, stop_profile, trajectory_along
 from p4p_sumo.predictors.base import Prediction, PredictionInput, Predictor, PredictorContext
 from p4p_sumo.predictors.physics import PhysicsPredictor
-from p4p_sumo.relation.features import LaneMap
+from p4p_sumo.models.scene_features import LaneMap
 from p4p_sumo.trajectory import NUM_SAMPLES, TrajColumn, trajectory_boxes
 
 DEFAULT_RELATION_THRESHOLD = 0.5
