@@ -14,8 +14,7 @@ import enum
 
 import numpy as np
 
-from p4p_sumo.scenario import STEP_S  # noqa: F401  (read from here by predictors, planner, agents)
-from p4p_sumo.scenario import WOMD_CURRENT_TIME_INDEX, WOMD_NUM_STEPS
+from p4p_sumo.scenario import STEP_S, WOMD_CURRENT_TIME_INDEX, WOMD_NUM_STEPS
 
 HISTORY_STEPS = WOMD_CURRENT_TIME_INDEX + 1  # 11: 1.1 s of observed history (steps t-10..t)
 HORIZON_STEPS = WOMD_NUM_STEPS - HISTORY_STEPS  # 80: 8 s predicted / planned

@@ -116,7 +116,6 @@ class ReactivePolicy(AgentPolicy):
 
         self.relation = RelationPredictor.load(self.relation_weights)
         self.lane_map = self.relation.lane_map_from_sumo(context.lane_graph)
-        self.relation_calls = 0
 
     # -- building blocks -----------------------------------------------------------------------
     def _boxes(self, a: int, traj: np.ndarray) -> np.ndarray:
@@ -164,7 +163,6 @@ class ReactivePolicy(AgentPolicy):
             return True
         if self._ahead_on_path(b, plan_b, a, now[a]):
             return False
-        self.relation_calls += 1
         p = self.relation.predict_yield_probability(
             history, history_valid, self.context.scenario.tracks.object_types,
             np.array([b]), np.array([a]), self.lane_map,

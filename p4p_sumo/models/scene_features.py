@@ -13,7 +13,7 @@ removes the difference in point spacing (WOMD: 0.5 m; SUMO: simplified shapes), 
 same chunks up to where lanes are split.
 
 Frame: centred on the ego's box centre at the current step, rotated so the ego's heading points
-along +y (M2I / the spec). Positions are divided by ``position_scale_m``, speeds by
+along +y (M2I; docs/relation.md, "Model"). Positions are divided by ``position_scale_m``, speeds by
 ``speed_scale_mps`` and sizes by ``size_scale_m`` so inputs are of order 1.
 
 Polylines of one scene, in slot order: slot 0 the ego, then the target agents (whose relation to
@@ -40,8 +40,8 @@ from dataclasses import asdict, dataclass
 
 import numpy as np
 
-from p4p_sumo.scenario import ObjectType, RoadMap, StateColumn
-from p4p_sumo.trajectory import HISTORY_STEPS, STEP_S
+from p4p_sumo.scenario import STEP_S, ObjectType, RoadMap, StateColumn
+from p4p_sumo.trajectory import HISTORY_STEPS
 
 
 class VectorColumn(enum.IntEnum):

@@ -1,4 +1,4 @@
-"""Yield / pass labels from logged scenarios (spec "Relation predictor"), real WOMD or generated.
+"""Yield / pass labels from logged scenarios (docs/relation.md, "Labels"), real WOMD or generated.
 
 A labelled pair is (ego candidate, other agent) at an *anchor* step t (the step that plays
 "now"; the 11 history steps t-10..t are the input):
@@ -15,7 +15,7 @@ A labelled pair is (ego candidate, other agent) at an *anchor* step t (the step 
   first step overlapping the ego's path. ``agent_yields`` = the ego gets there first. Ties
   (same step) are ambiguous and left out.
 
-A pair is also flagged ``trivial`` (blocking, spec "Scenario conflict categories") when already
+A pair is also flagged ``trivial`` (blocking: docs/compare.md, "Conflict categories") when already
 at t one of the two stands on the other's future path: the P4P predictor settles those by rule,
 so validation reports accuracy on the non-trivial pairs too.
 """

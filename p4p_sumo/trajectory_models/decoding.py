@@ -21,8 +21,8 @@ from __future__ import annotations
 import numpy as np
 import torch
 
-from p4p_sumo.scenario import normalize_angle
-from p4p_sumo.trajectory import NUM_SAMPLES, STEP_S, TRAJ_DIM, TrajColumn
+from p4p_sumo.scenario import STEP_S, normalize_angle
+from p4p_sumo.trajectory import NUM_SAMPLES, TRAJ_DIM, TrajColumn
 
 #: DenseTNT picks its goal set among this many most likely goals (of a few hundred).
 GOAL_SET_CHOICES = 64

@@ -29,9 +29,9 @@ from dataclasses import asdict, dataclass
 
 import numpy as np
 
-from p4p_sumo.scenario import ObjectType, StateColumn
+from p4p_sumo.scenario import STEP_S, ObjectType, StateColumn
 from p4p_sumo.models.scene_features import VECTOR_DIM, FeatureConfig, LaneMap, VectorColumn, build_scene
-from p4p_sumo.trajectory import HORIZON_STEPS, STEP_S
+from p4p_sumo.trajectory import HORIZON_STEPS
 
 HORIZON_S = HORIZON_STEPS * STEP_S
 CANDIDATE_DIM = 3  # x, y (agent frame, / position_scale_m), is_lane
@@ -69,10 +69,6 @@ class TrajectoryFeatureConfig:
         axis = self.grid_spacing_m * np.arange(-n, n + 1)
         gx, gy = np.meshgrid(axis, axis, indexing="ij")
         return np.stack([gx.ravel(), gy.ravel()], axis=-1)
-
-    @property
-    def max_candidates(self) -> int:
-        return self.max_lane_candidates + len(self.grid_points_m())
 
     def validate(self) -> None:
         self.scene_config().validate()
@@ -355,7 +351,7 @@ def build_agent_batch(history: np.ndarray, history_valid: np.ndarray, object_typ
     agents[..., VectorColumn.VX], agents[..., VectorColumn.VY] = vx[..., 1:] / vs, vy[..., 1:] / vs
     agents[..., VectorColumn.LENGTH] = states[..., 1:, StateColumn.LENGTH] / sc.size_scale_m
     agents[..., VectorColumn.WIDTH] = states[..., 1:, StateColumn.WIDTH] / sc.size_scale_m
-    agents[..., VectorColumn.TIME_S] = 0.1 * (np.arange(1, v + 1) - v)
+    agents[..., VectorColumn.TIME_S] = STEP_S * (np.arange(1, v + 1) - v)
     agents[:, 0, :, VectorColumn.IS_EGO] = 1.0
     type_cols = _TYPE_COLUMNS[np.clip(np.asarray(object_types, dtype=np.int64)[slot_rows], 0, len(_TYPE_COLUMNS) - 1)]
     np.put_along_axis(agents, np.broadcast_to(type_cols[:, :, None, None], mask.shape + (1,)), 1.0, axis=-1)
