@@ -31,8 +31,7 @@ def _default_workers() -> int:
 
 
 def register(subparsers) -> None:
-    from p4p_sumo.commands.run import add_agents_option
-    from p4p_sumo.planner.config import PRESETS
+    from p4p_sumo.commands.run import add_shared_run_options
 
     parser = subparsers.add_parser(
         "compare",
@@ -49,9 +48,7 @@ def register(subparsers) -> None:
     parser.add_argument("--predictors", required=True, metavar="NAME,...",
                         help="comma-separated predictors: cv, log (oracle), p4p-norelation, p4p, or "
                         "package.module:ClassName")
-    add_agents_option(parser)
-    parser.add_argument("--diverse", action="store_true",
-                        help="reactive agents: seeded random feasible routes, so seeds differ more")
+    add_shared_run_options(parser)
     which = parser.add_mutually_exclusive_group()
     which.add_argument("--scenarios", metavar="ID,...", help="only these scenario ids (in this order)")
     which.add_argument("--limit", type=int, metavar="N", help="only the first N selected scenarios (index order)")
@@ -74,14 +71,6 @@ def register(subparsers) -> None:
                         "--from-run` reads; about 0.5-1 MB per run)")
     parser.add_argument("--out", required=True, metavar="DIR", help="results and reports go here")
     parser.add_argument("--skip-failed", action="store_true", help="on a rerun, do not retry runs that failed")
-    parser.add_argument("--planner-preset", default="paper", choices=sorted(PRESETS))
-    parser.add_argument("--planner-config", metavar="FILE", help="JSON object of planner constants overriding the preset")
-    parser.add_argument("--planner-set", nargs="+", default=[], metavar="NAME=VALUE",
-                        help="override planner constants, e.g. decel_mps2=1.0")
-    parser.add_argument("--relation-weights", metavar="FILE", help="p4p: relation predictor weights")
-    parser.add_argument("--relation-threshold", type=float, metavar="P", help="p4p: P(yield) threshold")
-    parser.add_argument("--max-steps", type=int, metavar="N",
-                        help="stop each run after N closed-loop steps (quick looks and tests; not the paper's setting)")
     parser.add_argument("--bootstrap", type=int, default=1000, metavar="N", help="bootstrap resamples (default 1000)")
     parser.add_argument("--bootstrap-seed", type=int, default=0, metavar="SEED")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar (failures still print)")

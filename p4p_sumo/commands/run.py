@@ -14,24 +14,31 @@ from p4p_sumo.simulation.options import DEFAULT_RUN_OPTIONS, RunOptions
 
 
 def add_run_options(parser: argparse.ArgumentParser) -> None:
-    """Options shared by ``run``, ``bench`` and ``render`` (``run_options_from_args`` reads them);
-    the defaults are ``RunOptions``'."""
+    """Options of one run: ``run``, ``bench`` and ``render`` (``run_options_from_args`` reads
+    them); the defaults are ``RunOptions``'."""
     defaults = DEFAULT_RUN_OPTIONS
     add_data_option(parser)
     parser.add_argument("--scenario", metavar="ID", help="scenario id (default: the bundled default, or the first scenario of --data)")
     parser.add_argument("--predictor", default=defaults.predictor,
                         help="cv, p4p-norelation, p4p, tnt, densetnt, log (oracle), or package.module:ClassName "
                         f"(default: {defaults.predictor})")
-    add_agents_option(parser)
-    parser.add_argument("--diverse", action="store_true",
-                        help="reactive agents take random feasible routes and Bezier joins (seeded)")
     parser.add_argument("--ego", type=int, metavar="TRACK_ID", help="ego track id (default: a seeded choice, docs/planner.md \"Per run\")")
+    parser.add_argument("--seed", type=int, default=defaults.seed)
+    add_shared_run_options(parser)
+
+
+def add_shared_run_options(parser: argparse.ArgumentParser) -> None:
+    """Options every run of a command shares, one run (``run``) or many (``compare``)."""
+    defaults = DEFAULT_RUN_OPTIONS
+    parser.add_argument("--agents", default=defaults.agents, help=f"agent policy (default: {defaults.agents})")
+    parser.add_argument("--diverse", action="store_true",
+                        help="reactive agents take random feasible routes and Bezier joins (seeded), so seeds differ more")
     parser.add_argument("--planner-preset", default=defaults.planner_preset, choices=sorted(PRESETS))
     parser.add_argument("--planner-config", metavar="FILE", help="JSON object of planner constants overriding the preset")
     parser.add_argument("--planner-set", nargs="+", default=[], metavar="NAME=VALUE",
                         help="override planner constants, e.g. decel_mps2=1.0")
-    parser.add_argument("--seed", type=int, default=defaults.seed)
-    parser.add_argument("--max-steps", type=int, help="stop after this many closed-loop steps")
+    parser.add_argument("--max-steps", type=int, metavar="N",
+                        help="stop each run after N closed-loop steps (quick looks and tests; not the paper's setting)")
     parser.add_argument("--weights", metavar="FILE",
                         help="tnt / densetnt: model weights (default: the weights shipped in the package)")
     parser.add_argument("--relation-weights", metavar="FILE",
@@ -39,11 +46,6 @@ def add_run_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--relation-threshold", type=float, metavar="P",
                         help="p4p: an agent with P(yield) >= P is taken to yield (default 0.5; "
                         "higher = fewer agents assumed to yield = a more conservative ego)")
-
-
-def add_agents_option(parser: argparse.ArgumentParser) -> None:
-    default = DEFAULT_RUN_OPTIONS.agents
-    parser.add_argument("--agents", default=default, help=f"agent policy (default: {default})")
 
 
 def run_options_from_args(args: argparse.Namespace, **overrides) -> RunOptions:
