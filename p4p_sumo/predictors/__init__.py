@@ -21,6 +21,8 @@ PREDICTORS: dict[str, type[Predictor] | str] = {
     LogOraclePredictor.name: LogOraclePredictor,
     PhysicsPredictor.name: PhysicsPredictor,
     "p4p": "p4p_sumo.predictors.p4p:P4PPredictor",
+    "p4p-norelation-plus": "p4p_sumo.predictors.startup:StartUpPhysicsPredictor",
+    "p4p-plus": "p4p_sumo.predictors.startup:P4PPlusPredictor",
     "tnt": "p4p_sumo.predictors.tnt:TNTPredictor",
     "densetnt": "p4p_sumo.predictors.densetnt:DenseTNTPredictor",
 }

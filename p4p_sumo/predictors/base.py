@@ -9,6 +9,7 @@ needs to subclass ``Predictor`` (or provide the same two methods).
 from __future__ import annotations
 
 import abc
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -25,6 +26,9 @@ class PredictorContext:
     scenario: Scenario  # the scenario as logged (the `log` oracle reads its future from here)
     lane_graph: SumoLaneGraph  # the SUMO lane graph of the converted network
     seed: int
+    #: step -> {tls id: SUMO link states}: the signals as they are at that step (a predictor
+    #: reads the present, ``observation.step``, never a later one). None: no signals known.
+    signal_states: Callable[[int], dict[str, str]] | None = None
 
 
 @dataclass(frozen=True)

@@ -207,7 +207,7 @@ class ClosedLoop:
         self.planner = P4PPlanner(self.graph, options.planner, self.lengths[ego_i], self.widths[ego_i],
                                   self.ego.goal_xy, options.seed)
         ego_edges = self.planner.start(self.realised[ego_i, t0])
-        self.predictor.initialize(PredictorContext(scenario, self.graph, options.seed))
+        self.predictor.initialize(PredictorContext(scenario, self.graph, options.seed, self._signal_states))
         self.policy.initialize(AgentPolicyContext(scenario, self.graph, ego_i, options.seed, network.matched_track_ids,
                                                   self._signal_states))
 

@@ -1,0 +1,192 @@
+"""``p4p-norelation-plus`` and ``p4p-plus``: the physics predictors, and waiting agents may go.
+
+Beyond the paper. The paper's physics rules predict a standing agent to stay where it is (the
+"parked" rule of ``p4p-norelation``, docs/predictors.md). On the bundled set that rule misses
+every conflict with a car that waits at a stop line, at the head of a queue or inside a junction
+and then drives into the ego's path (README, "What it measures"). Here a standing vehicle or
+cyclist is first classified:
+
+- **waiting** when it stands on a lane centre (within ``ON_LANE_M``) and is inside a junction,
+  or at a stop line (its lane meets a junction link within ``STOP_LINE_REACH_M`` ahead), or in
+  a queue (another agent stands or drives within ``QUEUE_GAP_M`` ahead of it on its path), or
+  it moved during its history (it has just stopped);
+- **parked** otherwise: off the lane centre (by the kerb, in a parking row), or standing through
+  its whole history with no lead vehicle, no stop line and no junction.
+
+A parked agent stays, as before. A waiting agent keeps a static top-1 sample; its other five
+samples start from rest along its lane-graph routes (straightest first) at ``START_ACCEL_MPS2``
+up to the lane's speed limit, with start delays of 0, 1, 2, ... s where it has fewer routes
+than samples. A red (or red-yellow) signal on the route's junction link in front holds the agent
+on that route (static samples); a stop sign delays every start by ``STOP_SIGN_DELAY_S``.
+
+``p4p-plus`` is the ``p4p`` predictor (the learned relation predictor on top) with this
+generator. ``p4p`` and ``p4p-norelation`` stay the paper's literal versions.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path as FilePath
+
+import numpy as np
+
+from p4p_sumo.kinematics import Path, join_with_bezier, trajectory_along
+from p4p_sumo.predictors.base import Prediction, PredictionInput
+from p4p_sumo.predictors.p4p import DEFAULT_RELATION_THRESHOLD, P4PPredictor
+from p4p_sumo.predictors.physics import LANE_MATCH_DISTANCE_M, PARKED_SPEED_MPS, PhysicsPredictor
+from p4p_sumo.scenario import ObjectType, StateColumn, normalize_angle
+from p4p_sumo.trajectory import HORIZON_STEPS, HORIZON_TIMES_S, NUM_SAMPLES, TRAJ_DIM
+
+#: Start-up acceleration of a waiting car: 1.5 m/s^2 is a typical comfortable urban start
+#: (measured queue discharge is 1-2.5 m/s^2); it reaches 12 m/s after 8 s.
+START_ACCEL_MPS2 = 1.5
+#: Start delays (s) when an agent has fewer routes than samples: route j of n, delay k // n.
+START_DELAY_STEP_S = 1.0
+#: A stop sign in front: every start waits this long more (the stop itself).
+STOP_SIGN_DELAY_S = 2.0
+#: Farther than this from its lane's centre line, a standing car is parked (kerb, parking row).
+ON_LANE_M = 1.0
+#: Its lane meets a junction link within this distance ahead: it stands at a stop line.
+STOP_LINE_REACH_M = 8.0
+#: Another agent within this distance ahead on its path (and within ``QUEUE_LATERAL_M`` of it):
+#: the standing car is in a queue.
+QUEUE_GAP_M = 15.0
+QUEUE_LATERAL_M = 1.5
+#: Faster than this at any valid step of its history: it moved, so it has just stopped.
+MOVED_SPEED_MPS = 1.0
+#: A red light for the link: SUMO link states red, red-yellow (``u``) and traffic-light stop.
+RED_STATES = frozenset("rRu")
+#: Used when a lane has no speed limit (0) in the network (30 mph).
+FALLBACK_LIMIT_MPS = 13.4
+#: Start-up routes reach this far (the 8 s from rest at START_ACCEL_MPS2 is 48 m).
+ROUTE_REACH_M = 0.5 * START_ACCEL_MPS2 * (HORIZON_TIMES_S[-1] ** 2) + 10.0
+
+
+def start_up_profile(delay_s: float, limit_mps: float, length_m: float) -> tuple[np.ndarray, np.ndarray]:
+    """``(s_m, speed_mps)`` per future step of an agent that waits ``delay_s``, then accelerates
+    from rest at ``START_ACCEL_MPS2`` to ``limit_mps`` and holds it; it stops at the path's end."""
+    moving_t = np.clip(HORIZON_TIMES_S - delay_s, 0.0, None)
+    t_up = limit_mps / START_ACCEL_MPS2
+    accel_t = np.minimum(moving_t, t_up)
+    s = 0.5 * START_ACCEL_MPS2 * accel_t**2 + limit_mps * (moving_t - accel_t)
+    v = START_ACCEL_MPS2 * accel_t
+    at_end = s >= length_m
+    return np.minimum(s, length_m), np.where(at_end, 0.0, v)
+
+
+class StartUpPhysicsPredictor(PhysicsPredictor):
+    """``p4p-norelation`` whose waiting (not parked) standing vehicles and cyclists may start."""
+
+    name = "p4p-norelation-plus"
+
+    def compute_predicted_trajectories(self, observation: PredictionInput) -> Prediction:
+        base = super().compute_predicted_trajectories(observation)
+        idx = observation.predicted_indices
+        if idx.size == 0:
+            return base
+        now = observation.history[idx, -1]
+        speed = np.hypot(now[:, StateColumn.VX], now[:, StateColumn.VY])
+        kinds = observation.object_types[idx]
+        standing = (speed < PARKED_SPEED_MPS) & np.isin(kinds, (ObjectType.VEHICLE, ObjectType.CYCLIST))
+        if not standing.any():
+            return base
+        signals = self._signal_states(observation.step)
+        samples = base.samples.copy()
+        for row in np.flatnonzero(standing):
+            started = self._start_up_samples(observation, int(idx[row]), signals)
+            if started is not None:
+                samples[row, 1:] = started
+        return Prediction(base.agent_ids, samples, base.probabilities)
+
+    def _signal_states(self, step: int) -> dict[str, str]:
+        lookup = self.context.signal_states
+        return lookup(step) if lookup is not None else {}
+
+    # -- is it waiting? ------------------------------------------------------------------------
+    def _moved_in_history(self, observation: PredictionInput, a: int) -> bool:
+        h, ok = observation.history[a], observation.history_valid[a]
+        speeds = np.hypot(h[ok, StateColumn.VX], h[ok, StateColumn.VY])
+        return bool(speeds.size and speeds.max() >= MOVED_SPEED_MPS)
+
+    def _queued(self, observation: PredictionInput, a: int, path: Path) -> bool:
+        """Another valid agent within ``QUEUE_GAP_M`` ahead on ``path`` (lateral within
+        ``QUEUE_LATERAL_M`` of the path, so a car on the next lane is not a lead)."""
+        others = np.flatnonzero(observation.history_valid[:, -1])
+        others = others[others != a]
+        if others.size == 0:
+            return False
+        xy = observation.history[others, -1][:, [StateColumn.X, StateColumn.Y]]
+        own = observation.history[a, -1][[StateColumn.X, StateColumn.Y]]
+        near = others[np.hypot(*(xy - own).T) <= QUEUE_GAP_M + 5.0]
+        for b in near:
+            s, lateral = path.project(observation.history[b, -1][[StateColumn.X, StateColumn.Y]])
+            if 0.5 < s <= QUEUE_GAP_M and lateral <= QUEUE_LATERAL_M:
+                return True
+        return False
+
+    # -- the samples -----------------------------------------------------------------------------
+    def _start_up_samples(self, observation: PredictionInput, a: int, signals: dict[str, str]) -> np.ndarray | None:
+        """``(K-1, H, TRAJ_DIM)`` start-up samples of a waiting agent, or None when it is parked."""
+        graph = self.context.lane_graph
+        state = observation.history[a, -1]
+        xy = state[[StateColumn.X, StateColumn.Y]]
+        heading = float(state[StateColumn.HEADING])
+        matches = graph.match(xy, heading, max_distance_m=LANE_MATCH_DISTANCE_M)
+        if not matches or matches[0].distance_m > ON_LANE_M:
+            return None  # off the lane centre: parked
+        best = matches[0]
+        routes = graph.routes_from(best.lane, best.s_m, ROUTE_REACH_M, max_routes=12)
+        candidates = []
+        for route in routes:
+            lane_path = Path.from_points(graph.route_polyline(route, best.s_m), 1.0)
+            if lane_path.length_m < 0.5:
+                continue
+            starts = graph.route_lane_starts(route, best.s_m)
+            # The first junction link ahead on this route: its signal and stop sign decide.
+            link = next((i for i, lane in enumerate(route) if graph.is_internal[lane] and starts[i] > 0.0), None)
+            link_lane = route[link] if link is not None else None
+            link_ahead_m = float(starts[link]) if link is not None else np.inf
+            path = lane_path
+            if best.distance_m > 0.2 or best.heading_error_rad > 0.05:
+                path = join_with_bezier(xy, heading, lane_path, min(4.0, lane_path.length_m))
+            limit = float(graph.speed_limit_mps[best.lane]) or FALLBACK_LIMIT_MPS
+            straightness = abs(float(normalize_angle(path.heading_at(np.array(min(20.0, path.length_m))) - heading)))
+            candidates.append((straightness, graph.lane_ids[route[-1]], path, link_lane, link_ahead_m, limit))
+        if not candidates:
+            return None
+        in_junction = bool(graph.is_internal[best.lane])
+        at_stop_line = any(c[4] <= STOP_LINE_REACH_M for c in candidates)
+        waiting = (in_junction or at_stop_line or self._moved_in_history(observation, a)
+                   or self._queued(observation, a, candidates[0][2]))
+        if not waiting:
+            return None
+        candidates.sort(key=lambda c: (c[0], c[1]))
+        candidates = candidates[: NUM_SAMPLES - 1]
+        out = np.empty((NUM_SAMPLES - 1, HORIZON_STEPS, TRAJ_DIM))
+        for k in range(NUM_SAMPLES - 1):
+            _, _, path, link_lane, link_ahead_m, limit = candidates[k % len(candidates)]
+            held = False
+            delay = START_DELAY_STEP_S * (k // len(candidates))
+            if link_lane is not None and link_ahead_m <= STOP_LINE_REACH_M:
+                signal = graph.link_signal.get(link_lane)
+                if signal is not None:
+                    states = signals.get(signal[0], "")
+                    held = signal[1] < len(states) and states[signal[1]] in RED_STATES
+                if link_lane in graph.stop_links:
+                    delay += STOP_SIGN_DELAY_S
+            if held:
+                s, v = np.zeros(HORIZON_STEPS), np.zeros(HORIZON_STEPS)
+            else:
+                s, v = start_up_profile(delay, limit, path.length_m)
+            out[k] = trajectory_along(path, s, v, heading_on_point_rad=heading)
+        return out
+
+
+class P4PPlusPredictor(P4PPredictor):
+    """``p4p`` (relation predictor on top) with the start-up generator."""
+
+    name = "p4p-plus"
+
+    def __init__(self, relation_weights: str | FilePath | None = None,
+                 relation_threshold: float = DEFAULT_RELATION_THRESHOLD):
+        super().__init__(relation_weights, relation_threshold)
+        self.generator = StartUpPhysicsPredictor()

@@ -1,0 +1,108 @@
+"""``p4p-norelation-plus``: waiting agents may start, parked ones stay, red holds, stop signs delay.
+
+All on the 4-way cross net (junction at (1000, 2000), 100 m one-lane arms, 10 m/s limits): the
+east-bound lane runs along y = 1998.4 and meets the junction at about x = 992.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from p4p_sumo.predictors import PredictionInput, PredictorContext, load_predictor
+from p4p_sumo.predictors.startup import START_ACCEL_MPS2, STOP_SIGN_DELAY_S, start_up_profile
+from p4p_sumo.scenario import ObjectType, StateColumn
+from p4p_sumo.sumo.lane_graph import SumoLaneGraph
+from p4p_sumo.trajectory import HISTORY_STEPS, HORIZON_TIMES_S, TrajColumn
+from tests.sumo_nets import build_cross_net
+from tests.test_p4p_predictor import EAST_LANE_Y, NORTH_LANE_X, _history
+
+EGO = _history(NORTH_LANE_X, 2060.0, np.pi / 2, 8.0)  # north of the junction, driving away
+
+
+def _graph(tmp_path_factory, **kwargs):
+    return SumoLaneGraph.from_net_file(build_cross_net(tmp_path_factory.mktemp("net"), **kwargs))
+
+
+@pytest.fixture(scope="module")
+def graph(tmp_path_factory):
+    return _graph(tmp_path_factory)
+
+
+def _predict(graph, *agents, signals=None, name="p4p-norelation-plus"):
+    """Samples of ``agents`` (histories), the ego first and unpredicted."""
+    history = np.stack([EGO, *agents])
+    n = history.shape[0]
+    obs = PredictionInput(step=10, agent_ids=np.arange(n), object_types=np.full(n, ObjectType.VEHICLE, dtype=np.int8),
+                          history=history, history_valid=np.ones((n, HISTORY_STEPS), dtype=bool), ego_index=0)
+    predictor = load_predictor(name)
+    lookup = (lambda step: signals) if signals is not None else None
+    predictor.initialize(PredictorContext(scenario=None, lane_graph=graph, seed=0, signal_states=lookup))
+    prediction = predictor.compute_predicted_trajectories(obs)
+    prediction.validate()
+    return prediction.samples
+
+
+def _travel_m(samples):
+    """(N, K) distance from the first to the last point of each sample."""
+    xy = samples[..., [TrajColumn.X, TrajColumn.Y]]
+    return np.hypot(*(xy[:, :, -1] - xy[:, :, 0]).transpose(2, 0, 1))
+
+
+def test_start_up_profile_waits_accelerates_and_holds_the_limit():
+    s, v = start_up_profile(delay_s=1.0, limit_mps=6.0, length_m=1000.0)
+    assert np.all(s[HORIZON_TIMES_S <= 1.0] == 0.0)
+    t = 3.0  # 2 s of acceleration: 0.5 * a * t^2
+    k = int(np.argmin(np.abs(HORIZON_TIMES_S - t)))
+    assert s[k] == pytest.approx(0.5 * START_ACCEL_MPS2 * 2.0**2) and v[k] == pytest.approx(START_ACCEL_MPS2 * 2.0)
+    assert v.max() == pytest.approx(6.0) and np.all(np.diff(s) >= 0)
+    s, v = start_up_profile(0.0, 10.0, length_m=5.0)  # stops at the end of its path
+    assert s.max() == pytest.approx(5.0) and v[-1] == 0.0
+
+
+def test_a_car_waiting_at_the_stop_line_may_start_and_keeps_a_static_top1(graph):
+    samples = _predict(graph, _history(988.0, EAST_LANE_Y, 0.0, 0.0))[0]
+    travel = _travel_m(samples[None])[0]
+    assert travel[0] == 0.0  # top-1: it stays
+    assert np.all(travel[1:] > 20.0)  # the others drive off through the junction
+    # Without the start-up rule, the paper's generator keeps all six static.
+    assert np.all(_travel_m(_predict(graph, _history(988.0, EAST_LANE_Y, 0.0, 0.0), name="p4p-norelation")) == 0.0)
+
+
+def test_a_parked_car_stays(graph):
+    alone = _history(930.0, EAST_LANE_Y, 0.0, 0.0)  # 60 m from the stop line, no lead, never moved
+    kerb = _history(988.0, EAST_LANE_Y - 2.5, 0.0, 0.0)  # at the stop line but off the lane centre
+    assert np.all(_travel_m(_predict(graph, alone, kerb)) == 0.0)
+
+
+def test_a_queued_car_and_one_that_just_stopped_may_start(graph):
+    queued = _history(930.0, EAST_LANE_Y, 0.0, 0.0)
+    lead = _history(940.0, EAST_LANE_Y, 0.0, 0.0)
+    samples = _predict(graph, queued, lead)
+    # The queued car (a car stands 10 m ahead) starts, one route with delays 0 .. 4 s.
+    assert np.all(_travel_m(samples)[0, 1:] > 10.0) and _travel_m(samples)[0, 0] == 0.0
+    just_stopped = _history(930.0, EAST_LANE_Y, 0.0, 0.0)
+    just_stopped[:5, StateColumn.VX] = 3.0  # it drove at 3 m/s half a second ago
+    assert np.all(_travel_m(_predict(graph, just_stopped))[0, 1:] > 10.0)
+
+
+def test_a_red_light_holds_the_car_and_a_green_one_lets_it_go(tmp_path_factory):
+    tls = _graph(tmp_path_factory, traffic_light=True)
+    waiting = _history(988.0, EAST_LANE_Y, 0.0, 0.0)
+    (tls_id,) = {tid for tid, _ in tls.link_signal.values()}
+    links = 1 + max(i for _, i in tls.link_signal.values())
+    assert np.all(_travel_m(_predict(tls, waiting, signals={tls_id: "r" * links})) == 0.0)
+    assert np.all(_travel_m(_predict(tls, waiting, signals={tls_id: "G" * links}))[0, 1:] > 20.0)
+
+
+def test_a_stop_sign_delays_the_start(tmp_path_factory):
+    stop = _graph(tmp_path_factory, node_type="allway_stop")
+    samples = _predict(stop, _history(988.0, EAST_LANE_Y, 0.0, 0.0))[0]
+    moved = np.hypot(*(samples[:, :, :2] - samples[:, :1, :2]).transpose(2, 0, 1))  # (K, H)
+    first_move_s = HORIZON_TIMES_S[np.argmax(moved[1:] > 1e-9, axis=1)]
+    assert np.all(first_move_s > STOP_SIGN_DELAY_S) and np.all(moved[1:, -1] > 10.0)
+
+
+def test_p4p_plus_uses_the_start_up_generator(graph):
+    samples = _predict(graph, _history(988.0, EAST_LANE_Y, 0.0, 0.0), name="p4p-plus")
+    assert np.all(_travel_m(samples)[0, 1:] > 20.0)
