@@ -168,6 +168,7 @@ def convert_scenario(scenario: Scenario, out_dir: Path | str | None = None, forc
     errors = fidelity.path_errors_m(graph, chains)
     conn, missing_links = fidelity.connectivity(graph, chains, fidelity.womd_links(scenario))
     cover, missed = fidelity.conflict_coverage(graph, chains, plan["conflicts"], files.net)
+    false_foes = fidelity.false_conflicts(graph, chains, files.net)
     _write_tls_json(files, plan["tls"])
     _write_lanes_json(files, graph, chains, matches, scenario)
 
@@ -186,6 +187,7 @@ def convert_scenario(scenario: Scenario, out_dir: Path | str | None = None, forc
         "path_error_mean_m": _r(finite.mean()) if finite.size else 0.0,
         "connectivity": _r(conn, 6),
         "conflict_coverage": _r(cover, 6),
+        "false_conflicts": len(false_foes),
         "route_coverage": _r(len(matched) / len(vehicles), 6) if vehicles else 1.0,
         "match_lateral_error_mean_m": _r(lateral.mean()) if lateral.size else 0.0,
         "netconvert_warnings": len(warnings),
@@ -199,6 +201,7 @@ def convert_scenario(scenario: Scenario, out_dir: Path | str | None = None, forc
             "junction_paths": sum(1 for p in graph.paths if p.via),
             "direct_links": sum(1 for p in graph.paths if not p.via),
             "conflicting_path_pairs": len(plan["conflicts"]),
+            "grade_separated_lane_pairs": len(graph.grade_separated_pairs),
             "traffic_lights": len(plan["tls"]),
             "stop_junctions": len(plan["stops"]),
             "moving_vehicles": len(vehicles),
@@ -209,6 +212,9 @@ def convert_scenario(scenario: Scenario, out_dir: Path | str | None = None, forc
         "missed_conflicts": [
             {"a": _path_name(graph.paths[i]), "b": _path_name(graph.paths[j]), "kind": k}
             for i, j, k in missed
+        ],
+        "false_conflict_pairs": [
+            {"a": _path_name(graph.paths[i]), "b": _path_name(graph.paths[j])} for i, j in false_foes
         ],
         "unmatched_vehicles": [
             {"track_id": int(scenario.tracks.ids[m.track_index]), "reason": m.reason}

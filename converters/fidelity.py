@@ -8,7 +8,11 @@ so anything netconvert changed (cut shapes, dropped connections, merged foes) sh
   lane, the connection's internal lanes via ``via``, out-edge lane). Target <= 0.05 m.
 - ``connectivity``: share of WOMD successor links (between usable lanes) that SUMO can drive.
 - ``conflict_coverage``: share of pairs of junction paths from different in-lanes whose WOMD
-  polylines cross or merge that the junction's ``<request foes=...>`` marks as foes.
+  polylines cross (at one level, ``lane_graph.VERTICAL_CLEARANCE_M``) or merge that the
+  junction's ``<request foes=...>`` marks as foes.
+- ``false_conflicts``: pairs of paths SUMO marks as foes (either way) whose WOMD paths never
+  meet in 3-D (2-D for maps without heights): neither cross at one level, nor merge, nor share
+  their in-lane. A bridge over a road merged into the road's junction shows here.
 """
 
 from __future__ import annotations
@@ -20,7 +24,7 @@ import shapely
 import sumolib
 from lxml import etree
 
-from p4p_sumo.converters.lane_graph import LaneGraph, make_lines, path_polyline
+from p4p_sumo.converters.lane_graph import LaneGraph, make_lines, path_polyline, path_polyline_z, paths_meet
 
 #: Hausdorff densification: compare points at most this share of a segment apart.
 HAUSDORFF_DENSIFY = 0.25
@@ -132,12 +136,10 @@ def junction_foes(net_path) -> tuple[dict[str, tuple[int, str]], dict[str, list[
     return lane_index, foes
 
 
-def conflict_coverage(graph: LaneGraph, chains, conflicts, net_path) -> tuple[float, list]:
-    """Share of WOMD-conflicting path pairs that SUMO treats as foes; and the missed pairs."""
-    lane_index, foes = junction_foes(net_path)
+def _links(chains, lane_index) -> list[tuple[int, str] | None]:
+    """``(request index, junction)`` of every path's SUMO link (None where it has none)."""
 
-    def link_of(i):
-        chain = chains[i]
+    def link_of(chain):
         if chain is None:
             return None
         # intLanes names a link's last internal lane where an internal junction splits it.
@@ -146,13 +148,51 @@ def conflict_coverage(graph: LaneGraph, chains, conflicts, net_path) -> tuple[fl
                 return lane_index[lane]
         return None
 
+    return [link_of(c) for c in chains]
+
+
+def _is_foe(foes, li, lj) -> bool:
+    """Whether SUMO's request row of link ``li`` marks ``lj`` (same junction) as a foe."""
+    row = foes[li[1]][li[0]]
+    return bool(row) and row[len(row) - 1 - lj[0]] == "1"
+
+
+def false_conflicts(graph: LaneGraph, chains, net_path) -> list[tuple[int, int]]:
+    """Path pairs SUMO treats as foes whose WOMD paths never meet in 3-D (``paths_meet``)."""
+    lane_index, foes = junction_foes(net_path)
+    links = _links(chains, lane_index)
+    by_junction: dict[str, list[int]] = {}
+    for i, link in enumerate(links):
+        if link is not None:
+            by_junction.setdefault(link[1], []).append(i)
+    geoms: dict[int, tuple] = {}
+
+    def geom(i):
+        if i not in geoms:
+            xy, z = path_polyline_z(graph.lanes, graph.paths[i])
+            geoms[i] = (xy, z, shapely.linestrings(xy))
+        return geoms[i]
+
+    out = []
+    for idx in by_junction.values():
+        for a in range(len(idx)):
+            for b in range(a + 1, len(idx)):
+                i, j = idx[a], idx[b]
+                if not (_is_foe(foes, links[i], links[j]) or _is_foe(foes, links[j], links[i])):
+                    continue
+                if paths_meet(graph.lanes, graph.paths[i], graph.paths[j], geom(i), geom(j)) is None:
+                    out.append((min(i, j), max(i, j)))
+    return sorted(out)
+
+
+def conflict_coverage(graph: LaneGraph, chains, conflicts, net_path) -> tuple[float, list]:
+    """Share of WOMD-conflicting path pairs that SUMO treats as foes; and the missed pairs."""
+    lane_index, foes = junction_foes(net_path)
+    links = _links(chains, lane_index)
     missed = []
     for i, j, kind in conflicts:
-        li, lj = link_of(i), link_of(j)
-        ok = False
-        if li and lj and li[1] == lj[1]:
-            row = foes[li[1]][li[0]]
-            ok = bool(row) and row[len(row) - 1 - lj[0]] == "1"
+        li, lj = links[i], links[j]
+        ok = bool(li and lj and li[1] == lj[1]) and _is_foe(foes, li, lj)
         if not ok:
             missed.append((i, j, kind))
     total = len(conflicts)

@@ -19,7 +19,10 @@ movements. This module decides, from the WOMD map alone (no SUMO involved):
 6. the paths of intersection lanes from every in-lane to every out-lane, and which pairs of them
    conflict geometrically (crossing or merging), which is what SUMO must know as foes.
 
-All coordinates are the WOMD frame, metres, 2-D (x, y).
+All coordinates are the WOMD frame, metres. Plan geometry is 2-D (x, y); the WOMD polyline
+height ``z`` rides along each lane (``LanePiece.z``) so that lanes crossing in plan but apart in
+height at the crossing (a bridge over a road) are neither crossings, nor in contact, nor
+conflicts (``VERTICAL_CLEARANCE_M``). Maps without heights behave as 2-D.
 """
 
 from __future__ import annotations
@@ -45,6 +48,12 @@ CROSSING_END_MARGIN_M = 0.5
 THROUGH_LANE_STUB_CLEARANCE_M = 1.0
 #: Shortest stub worth cutting off a through lane.
 MIN_STUB_LENGTH_M = 0.5
+#: Two lanes whose heights differ by more than this where they meet in plan are on different
+#: levels (a bridge over a road): no crossing, no contact, no conflict. At-grade WOMD crossings
+#: differ by a few centimetres (the sample: at most 0.07 m over its 114 crossing points), real overpasses by
+#: 4.5 m and more, and the issue's freeway map had grade-separated pairs from 2 m up, so the
+#: threshold sits between (docs/converter.md, "Heights").
+VERTICAL_CLEARANCE_M = 1.5
 #: Paths longer than this many intersection lanes are not followed (guards against cycles).
 MAX_PATH_LANES = 16
 
@@ -110,6 +119,7 @@ class LanePiece:
     intersection: bool = False
     why_intersection: str = ""
     s_range_m: tuple[float, float] = (0.0, 0.0)
+    z: np.ndarray | None = None  # (N,) m, aligned with xy; None: the map has no heights
 
     @property
     def length_m(self) -> float:
@@ -141,6 +151,7 @@ class LaneGraph:
     paths: list[JunctionPath]
     repairs: dict
     crossing_pairs: list[tuple[str, str]]  # intersection lane pairs that cross (keys, sorted)
+    grade_separated_pairs: list[tuple[str, str]]  # lane pairs crossing in plan on different levels
     from_node: dict[str, str]  # road lane key -> SUMO node at its start
     to_node: dict[str, str]  # road lane key -> SUMO node at its end
 
@@ -157,16 +168,43 @@ class LaneGraph:
 # 1. repairs
 
 
-def _clean_polyline(poly: np.ndarray) -> tuple[np.ndarray, int]:
-    """Finite x, y with consecutive duplicates removed; returns (xy, number of points removed)."""
-    xy = np.asarray(poly, dtype=np.float64).reshape(-1, poly.shape[-1] if poly.ndim == 2 else 3)[:, :2]
-    n0 = len(xy)
-    xy = xy[np.all(np.isfinite(xy), axis=1)]
-    if len(xy) > 1:
-        step = np.linalg.norm(np.diff(xy, axis=0), axis=1)
+def _clean_polyline(poly: np.ndarray) -> tuple[np.ndarray, np.ndarray | None, int]:
+    """Finite x, y with consecutive duplicates removed; returns (xy, z, number of points removed).
+
+    ``z`` is the height of each kept point, None when the polyline has no finite height at all
+    (a 2-D map); single missing heights are filled from their neighbours along the lane.
+    """
+    pts = np.asarray(poly, dtype=np.float64).reshape(-1, poly.shape[-1] if poly.ndim == 2 else 3)
+    n0 = len(pts)
+    pts = pts[np.all(np.isfinite(pts[:, :2]), axis=1)]
+    if len(pts) > 1:
+        step = np.linalg.norm(np.diff(pts[:, :2], axis=0), axis=1)
         keep = np.concatenate([[True], step > DUPLICATE_POINT_TOLERANCE_M])
-        xy = xy[keep]
-    return xy, n0 - len(xy)
+        pts = pts[keep]
+    xy = pts[:, :2]
+    z = None
+    if pts.shape[1] >= 3 and np.isfinite(pts[:, 2]).any():
+        z = pts[:, 2].copy()
+        bad = ~np.isfinite(z)
+        if bad.any():
+            s = _cum_length(xy)
+            z[bad] = np.interp(s[bad], s[~bad], z[~bad])
+    return xy, z, n0 - len(xy)
+
+
+def height_at(z: np.ndarray | None, xy: np.ndarray, s_m) -> np.ndarray:
+    """Height of a polyline at arc lengths ``s_m`` (NaN everywhere when it has no heights)."""
+    s_m = np.atleast_1d(np.asarray(s_m, dtype=np.float64))
+    if z is None:
+        return np.full(s_m.shape, np.nan)
+    return np.interp(s_m, _cum_length(xy), z)
+
+
+def vertically_apart(za, zb) -> np.ndarray:
+    """True where two heights differ by more than ``VERTICAL_CLEARANCE_M`` (False where either
+    is unknown: without heights lanes that meet in plan meet)."""
+    with np.errstate(invalid="ignore"):
+        return np.abs(np.asarray(za) - np.asarray(zb)) > VERTICAL_CLEARANCE_M
 
 
 def _lane_width_m(lane, scenario: Scenario, xy: np.ndarray) -> float | None:
@@ -216,7 +254,7 @@ def repair_lanes(scenario: Scenario, default_width_m: float = 3.5) -> tuple[dict
         if poly.size == 0:
             repairs["dropped_lanes"].append({"lane": int(lane_id), "reason": "no points"})
             continue
-        xy, removed = _clean_polyline(poly.reshape(len(poly), -1))
+        xy, z, removed = _clean_polyline(poly.reshape(len(poly), -1))
         repairs["removed_points"] += removed
         if len(xy) < 2:
             repairs["dropped_lanes"].append({"lane": int(lane_id), "reason": "single point"})
@@ -245,6 +283,7 @@ def repair_lanes(scenario: Scenario, default_width_m: float = 3.5) -> tuple[dict
             signalised=int(lane_id) in signal_ids,
             stop_controlled=int(lane_id) in stop_ids,
             s_range_m=(0.0, length),
+            z=z,
         )
     # Links: drop those to unknown lanes, then make both sides agree.
     for piece in pieces.values():
@@ -285,12 +324,15 @@ def _cum_length(xy: np.ndarray) -> np.ndarray:
     return np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(xy, axis=0), axis=1))])
 
 
-def find_crossings(pieces: dict[str, LanePiece]) -> dict[tuple[str, str], list[tuple[float, float]]]:
+def find_crossings(pieces: dict[str, LanePiece],
+                   grade_separated: set[tuple[str, str]] | None = None) -> dict[tuple[str, str], list[tuple[float, float]]]:
     """Interior crossings between lanes that are neither neighbours nor linked.
 
     Returns ``{(key_a, key_b): [(s_a, s_b), ...]}`` with ``key_a < key_b`` (string order) and the
     arc lengths of each crossing point on both lanes. Contacts within ``CROSSING_END_MARGIN_M``
-    of a lane end are splits and merges, not crossings.
+    of a lane end are splits and merges, not crossings; plan crossings where the lanes are
+    ``vertically_apart`` (one passes over the other) are not crossings either and are added to
+    ``grade_separated`` when given.
     """
     keys = list(pieces)
     lines = make_lines([pieces[k].xy for k in keys])
@@ -322,6 +364,10 @@ def find_crossings(pieces: dict[str, LanePiece]) -> dict[tuple[str, str], list[t
             & (sb > CROSSING_END_MARGIN_M)
             & (sb < lengths[j] - CROSSING_END_MARGIN_M)
         )
+        apart = vertically_apart(height_at(a.z, a.xy, sa), height_at(b.z, b.xy, sb))
+        if grade_separated is not None and (interior & apart).any():
+            grade_separated.add(tuple(sorted((a.key, b.key))))
+        interior &= ~apart
         if interior.any():
             ka, kb = sorted((a.key, b.key))
             sa_i, sb_i = sa[interior], sb[interior]
@@ -352,15 +398,24 @@ def classify(pieces: dict[str, LanePiece], crossings) -> None:
 # 3. lanes without a way in or out
 
 
-def _slice_polyline(xy: np.ndarray, s0: float, s1: float) -> np.ndarray:
-    """The part of ``xy`` between arc lengths ``s0 < s1`` (end points interpolated)."""
+def _slice_polyline(xy: np.ndarray, s0: float, s1: float, z: np.ndarray | None = None):
+    """The part of ``xy`` between arc lengths ``s0 < s1`` (end points interpolated); with ``z``
+    given, returns ``(xy, z)`` with the heights of the kept points."""
     cum = _cum_length(xy)
-    inner = xy[(cum > s0) & (cum < s1)]
-    start = np.array([np.interp(s0, cum, xy[:, 0]), np.interp(s0, cum, xy[:, 1])])
-    end = np.array([np.interp(s1, cum, xy[:, 0]), np.interp(s1, cum, xy[:, 1])])
-    out = np.vstack([start, inner, end])
+    inside = (cum > s0) & (cum < s1)
+    s = np.concatenate([[s0], cum[inside], [s1]])
+    out = np.column_stack([np.interp(s, cum, xy[:, 0]), np.interp(s, cum, xy[:, 1])])
     step = np.linalg.norm(np.diff(out, axis=0), axis=1)
-    return out[np.concatenate([[True], step > DUPLICATE_POINT_TOLERANCE_M])]
+    keep = np.concatenate([[True], step > DUPLICATE_POINT_TOLERANCE_M])
+    if z is None:
+        return out[keep]
+    return out[keep], np.interp(s, cum, z)[keep]
+
+
+def _slice_piece(piece: LanePiece, s0: float, s1: float) -> tuple[np.ndarray, np.ndarray | None]:
+    if piece.z is None:
+        return _slice_polyline(piece.xy, s0, s1), None
+    return _slice_polyline(piece.xy, s0, s1, piece.z)
 
 
 def open_dead_intersection_lanes(pieces: dict[str, LanePiece], crossings, repairs: dict) -> None:
@@ -401,8 +456,9 @@ def open_dead_intersection_lanes(pieces: dict[str, LanePiece], crossings, repair
         hi = s_out if need_out else length
         base = piece.s_range_m[0]
         if need_in:
+            xy_in, z_in = _slice_piece(piece, 0.0, lo)
             stub = LanePiece(
-                key=f"{key}.in", womd_id=piece.womd_id, xy=_slice_polyline(piece.xy, 0.0, lo),
+                key=f"{key}.in", womd_id=piece.womd_id, xy=xy_in, z=z_in,
                 lane_type=piece.lane_type, speed_limit_mps=piece.speed_limit_mps,
                 width_m=piece.width_m, entries=[], exits=[key], neighbors=set(piece.neighbors),
                 has_boundaries=piece.has_boundaries, stop_controlled=piece.stop_controlled,
@@ -411,21 +467,40 @@ def open_dead_intersection_lanes(pieces: dict[str, LanePiece], crossings, repair
             pieces[stub.key] = stub
             piece.entries = [stub.key]
         if need_out:
+            xy_out, z_out = _slice_piece(piece, hi, length)
             stub = LanePiece(
-                key=f"{key}.out", womd_id=piece.womd_id, xy=_slice_polyline(piece.xy, hi, length),
+                key=f"{key}.out", womd_id=piece.womd_id, xy=xy_out, z=z_out,
                 lane_type=piece.lane_type, speed_limit_mps=piece.speed_limit_mps,
                 width_m=piece.width_m, entries=[key], exits=[], neighbors=set(piece.neighbors),
                 has_boundaries=piece.has_boundaries, s_range_m=(base + hi, base + length),
             )
             pieces[stub.key] = stub
             piece.exits = [stub.key]
-        piece.xy = _slice_polyline(piece.xy, lo, hi)
+        piece.xy, piece.z = _slice_piece(piece, lo, hi)
         piece.s_range_m = (base + lo, base + hi)
         repairs["split_through_lanes"].append(piece.womd_id)
 
 
 # --------------------------------------------------------------------------------------------
 # 4./5. grouping into junctions and nodes
+
+
+def _contact_at_one_level(a: LanePiece, b: LanePiece, line_a, line_b) -> bool:
+    """Whether lanes ``a`` and ``b`` (in plan within ``CONTACT_DISTANCE_M``) come that close
+    somewhere at the same level: the vertices of each within the contact distance of the other,
+    compared in height with the other's nearest point. A lane on a bridge over another is
+    close in plan but never at one level."""
+    if a.z is None or b.z is None:
+        return True
+    for p, q, line_q in ((a, b, line_b), (b, a, line_a)):
+        pts = shapely.points(p.xy)
+        near = shapely.distance(pts, line_q) <= CONTACT_DISTANCE_M
+        if not near.any():
+            continue
+        s_q = shapely.line_locate_point(line_q, pts[near])
+        if (~vertically_apart(p.z[near], height_at(q.z, q.xy, s_q))).any():
+            return True
+    return False
 
 
 def _group_intersections(pieces: dict[str, LanePiece]) -> UnionFind:
@@ -441,7 +516,7 @@ def _group_intersections(pieces: dict[str, LanePiece]) -> UnionFind:
         tree = STRtree(lines)
         a, b = tree.query(lines, predicate="dwithin", distance=CONTACT_DISTANCE_M)
         for i, j in zip(a.tolist(), b.tolist()):
-            if i < j:
+            if i < j and _contact_at_one_level(pieces[inter[i]], pieces[inter[j]], lines[i], lines[j]):
                 uf.union(("L", inter[i]), ("L", inter[j]))
     return uf
 
@@ -538,14 +613,61 @@ def enumerate_paths(pieces: dict[str, LanePiece], from_node, to_node, node_of_la
     return kept, dropped
 
 
+def _path_keys(path: JunctionPath, with_ends: bool) -> list[str]:
+    return ([path.from_key] if with_ends else []) + list(path.via) + ([path.to_key] if with_ends else [])
+
+
 def path_polyline(pieces: dict[str, LanePiece], path: JunctionPath, with_ends: bool = False) -> np.ndarray:
     """The concatenated WOMD polylines of a path (optionally with its in- and out-lane)."""
-    keys = ([path.from_key] if with_ends else []) + list(path.via) + ([path.to_key] if with_ends else [])
+    return path_polyline_z(pieces, path, with_ends)[0]
+
+
+def path_polyline_z(pieces: dict[str, LanePiece], path: JunctionPath,
+                    with_ends: bool = False) -> tuple[np.ndarray, np.ndarray | None]:
+    """``path_polyline`` and the height of each of its points (None where a lane has none)."""
+    keys = _path_keys(path, with_ends)
     if not keys:
-        return np.vstack([pieces[path.from_key].xy[-1], pieces[path.to_key].xy[0]])
+        a, b = pieces[path.from_key], pieces[path.to_key]
+        z = None if a.z is None or b.z is None else np.array([a.z[-1], b.z[0]])
+        return np.vstack([a.xy[-1], b.xy[0]]), z
     xy = np.vstack([pieces[k].xy for k in keys])
+    heights = [pieces[k].z for k in keys]
+    z = None if any(h is None for h in heights) else np.concatenate(heights)
     step = np.linalg.norm(np.diff(xy, axis=0), axis=1)
-    return xy[np.concatenate([[True], step > DUPLICATE_POINT_TOLERANCE_M])]
+    keep = np.concatenate([[True], step > DUPLICATE_POINT_TOLERANCE_M])
+    return xy[keep], (None if z is None else z[keep])
+
+
+def cross_at_one_level(xy_a: np.ndarray, z_a, xy_b: np.ndarray, z_b, line_a=None, line_b=None) -> bool:
+    """Whether two polylines meet in plan at a point where they are not ``vertically_apart``
+    (in plan alone when either has no heights)."""
+    line_a = shapely.linestrings(xy_a) if line_a is None else line_a
+    line_b = shapely.linestrings(xy_b) if line_b is None else line_b
+    if not shapely.intersects(line_a, line_b):
+        return False
+    if z_a is None or z_b is None:
+        return True
+    pts = shapely.get_coordinates(shapely.intersection(line_a, line_b))
+    if len(pts) == 0:
+        return True  # touching without a point (numerically): treat as meeting
+    points = shapely.points(pts)
+    za = height_at(z_a, xy_a, shapely.line_locate_point(line_a, points))
+    zb = height_at(z_b, xy_b, shapely.line_locate_point(line_b, points))
+    return bool((~vertically_apart(za, zb)).any())
+
+
+def paths_meet(pieces: dict[str, LanePiece], pi: JunctionPath, pj: JunctionPath, geom_i=None, geom_j=None) -> str | None:
+    """How two junction paths meet: ``"merge"`` (same out-lane or a shared intersection lane),
+    ``"cross"`` (their intersection-lane polylines cross at one level), ``"diverge"`` (same
+    in-lane) or None (they never meet in 3-D). ``geom_*`` are optional prebuilt
+    ``(xy, z, line)`` of the paths."""
+    if pi.from_key == pj.from_key:
+        return "diverge"
+    if pi.to_key == pj.to_key or set(pi.via) & set(pj.via):
+        return "merge"
+    xy_i, z_i, line_i = geom_i if geom_i is not None else (*path_polyline_z(pieces, pi), None)
+    xy_j, z_j, line_j = geom_j if geom_j is not None else (*path_polyline_z(pieces, pj), None)
+    return "cross" if cross_at_one_level(xy_i, z_i, xy_j, z_j, line_i, line_j) else None
 
 
 def path_conflicts(pieces: dict[str, LanePiece], paths: list[JunctionPath]) -> list[tuple[int, int, str]]:
@@ -553,7 +675,8 @@ def path_conflicts(pieces: dict[str, LanePiece], paths: list[JunctionPath]) -> l
 
     These are the pairs SUMO's junction logic must treat as foes. Returns ``(i, j, kind)`` with
     ``i < j`` indices into ``paths`` and kind ``"merge"`` (same out-lane, or paths that share an
-    intersection lane) or ``"cross"`` (their intersection-lane polylines intersect).
+    intersection lane) or ``"cross"`` (their intersection-lane polylines intersect at one level:
+    a path over another on a bridge is no conflict).
     """
     by_junction: dict[str, list[int]] = defaultdict(list)
     for i, p in enumerate(paths):
@@ -562,10 +685,11 @@ def path_conflicts(pieces: dict[str, LanePiece], paths: list[JunctionPath]) -> l
     for idx in by_junction.values():
         if len(idx) < 2:
             continue
-        lines = make_lines([path_polyline(pieces, paths[i]) for i in idx])
+        geoms = [path_polyline_z(pieces, paths[i]) for i in idx]
+        lines = make_lines([g[0] for g in geoms])
         tree = STRtree(lines)
         a, b = tree.query(lines, predicate="intersects")
-        touching = {(idx[i], idx[j]) for i, j in zip(a.tolist(), b.tolist()) if i < j}
+        touching = {(i, j) for i, j in zip(a.tolist(), b.tolist()) if i < j}
         for i in range(len(idx)):
             for j in range(i + 1, len(idx)):
                 pi, pj = paths[idx[i]], paths[idx[j]]
@@ -573,7 +697,8 @@ def path_conflicts(pieces: dict[str, LanePiece], paths: list[JunctionPath]) -> l
                     continue
                 if pi.to_key == pj.to_key or set(pi.via) & set(pj.via):
                     out.append((idx[i], idx[j], "merge"))
-                elif (idx[i], idx[j]) in touching:
+                elif (i, j) in touching and cross_at_one_level(geoms[i][0], geoms[i][1], geoms[j][0], geoms[j][1],
+                                                               lines[i], lines[j]):
                     out.append((idx[i], idx[j], "cross"))
     return sorted(out)
 
@@ -585,7 +710,8 @@ def path_conflicts(pieces: dict[str, LanePiece], paths: list[JunctionPath]) -> l
 def build_lane_graph(scenario: Scenario, default_width_m: float = 3.5) -> LaneGraph:
     """Repair, classify, split, group and connect the lanes of ``scenario``."""
     pieces, repairs = repair_lanes(scenario, default_width_m)
-    crossings = find_crossings(pieces)
+    grade_separated: set[tuple[str, str]] = set()
+    crossings = find_crossings(pieces, grade_separated)
     classify(pieces, crossings)
     open_dead_intersection_lanes(pieces, crossings, repairs)
     repairs.setdefault("joined_into_junction", [])
@@ -622,6 +748,7 @@ def build_lane_graph(scenario: Scenario, default_width_m: float = 3.5) -> LaneGr
         paths=paths,
         repairs=repairs,
         crossing_pairs=crossing_pairs,
+        grade_separated_pairs=sorted(grade_separated),
         from_node=from_node,
         to_node=to_node,
     )
