@@ -10,7 +10,7 @@ import pytest
 from p4p_sumo.scenario import ObjectType, StateColumn
 from p4p_sumo.synth.generate import generate_one, write_scenarios
 from p4p_sumo.synth.interaction import crossing_conflict
-from p4p_sumo.synth.maps import MAP_KINDS
+from p4p_sumo.synth.maps import DEFAULT_KINDS
 from p4p_sumo.converters.womd_reader import decode_scenario, iter_scenarios
 from p4p_sumo.cli import main
 
@@ -20,11 +20,11 @@ SEED = 11
 @pytest.fixture(scope="module")
 def results():
     """One scenario of every kind (index i gets kind i)."""
-    return [generate_one(SEED, i) for i in range(len(MAP_KINDS))]
+    return [generate_one(SEED, i) for i in range(len(DEFAULT_KINDS))]
 
 
 def test_every_kind_reads_like_real_data(results):
-    assert [r.kind for r in results] == list(MAP_KINDS)
+    assert [r.kind for r in results] == list(DEFAULT_KINDS)
     for r in results:
         s = decode_scenario(r.record)
         assert s.scenario_id == r.scenario_id and len(s.scenario_id) == 16

@@ -25,7 +25,7 @@ def test_lane_graph_is_womd_like(kind):
             step = np.hypot(*np.diff(lane.polyline[:, :2], axis=0).T)
             assert step.max() <= 0.5 + 1e-9 and step.min() > 0.4, (kind, lid)
             assert np.abs(lane.polyline[:, :2]).min() > 500.0  # large WOMD-like offset
-            if lid in inter:
+            if lid in inter and m.kind != "overpass":  # overpass movements are road lanes (ramps)
                 assert not lane.left_boundaries and not lane.right_boundaries
                 assert len(lane.entry_lanes) == 1 and len(lane.exit_lanes) == 1
             else:
@@ -71,6 +71,35 @@ def test_kind_specifics():
         solid = [l for l in m.road_map.road_lines.values() if l.type == RoadLineType.SOLID_SINGLE_WHITE]
         assert len(solid) == 2  # the left-turn lane's solid divider on each main arm
     assert lane_counts == {2, 3}
+
+
+def test_overpass_bridge_is_5_to_8_m_above_the_road_it_crosses():
+    for m in _maps("overpass"):
+        lanes = m.road_map.lanes
+        assert not m.road_map.stop_signs and not m.road_map.crosswalks and not m.signalised
+        assert {mv.turn for mv in m.movements} == {"straight", "right"}  # no left crossing a level
+        straights = [mv for mv in m.movements if mv.turn == "straight"]
+        below = [mv for mv in straights if m.arms[mv.from_arm].axis == "A"]
+        above = [mv for mv in straights if m.arms[mv.from_arm].axis == "B"]
+        assert below and above
+        for a in below:
+            for b in above:
+                la, lb = lanes[a.lane_id].polyline, lanes[b.lane_id].polyline
+                hit = shapely.LineString(la[:, :2]).intersection(shapely.LineString(lb[:, :2]))
+                assert not hit.is_empty  # they cross in plan ...
+                za, zb = np.ptp(la[:, 2]), np.ptp(lb[:, 2])
+                assert za == 0.0 and zb == 0.0
+                assert 5.0 <= lb[0, 2] - la[0, 2] <= 8.0  # ... with the bridge 5-8 m above
+        for mv in m.movements:  # ramps climb or descend between the levels, level at both ends
+            z = lanes[mv.lane_id].polyline[:, 2]
+            assert z[0] == lanes[mv.from_lane_id].polyline[-1, 2] and z[-1] == lanes[mv.to_lane_id].polyline[0, 2]
+            if mv.turn == "right":
+                assert 5.0 <= abs(z[-1] - z[0]) <= 8.0
+                assert np.all(np.diff(z) * np.sign(z[-1] - z[0]) >= -1e-12)
+    a = generate_map("overpass", np.random.default_rng(5)).road_map
+    b = generate_map("overpass", np.random.default_rng(5)).road_map
+    assert sorted(a.lanes) == sorted(b.lanes)
+    assert all(np.array_equal(a.lanes[k].polyline, b.lanes[k].polyline) for k in a.lanes)
 
 
 def test_signal_programme_protects_arterial_lefts():

@@ -14,7 +14,7 @@ import time
 from collections import Counter
 
 from p4p_sumo.errors import InputError
-from p4p_sumo.synth.maps import MAP_KINDS
+from p4p_sumo.synth.maps import DEFAULT_KINDS, MAP_KINDS
 from p4p_sumo.commands.common import add_json_option
 
 
@@ -29,8 +29,9 @@ def register(subparsers) -> None:
     parser.add_argument("--out", required=True, metavar="DIR", help="output directory (created)")
     parser.add_argument("--count", type=int, default=10, help="number of scenarios (default 10)")
     parser.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
-    parser.add_argument("--kinds", nargs="+", choices=MAP_KINDS, default=list(MAP_KINDS), metavar="KIND",
-                        help=f"map kinds, dealt round-robin (default all: {' '.join(MAP_KINDS)})")
+    parser.add_argument("--kinds", nargs="+", choices=MAP_KINDS, default=list(DEFAULT_KINDS), metavar="KIND",
+                        help=f"map kinds, dealt round-robin (known: {' '.join(MAP_KINDS)}; "
+                             f"default: {' '.join(DEFAULT_KINDS)})")
     parser.add_argument("--per-file", type=int, default=100, metavar="N",
                         help="scenarios per TFRecord file (default 100)")
     parser.add_argument("--workers", type=int, default=None,

@@ -15,6 +15,6 @@ real data. Modules, one concept each:
 - ``generate``: seed -> records, in parallel, deterministic.
 """
 
-from p4p_sumo.synth.maps import MAP_KINDS
+from p4p_sumo.synth.maps import DEFAULT_KINDS, MAP_KINDS
 
-__all__ = ["MAP_KINDS"]
+__all__ = ["DEFAULT_KINDS", "MAP_KINDS"]

@@ -33,7 +33,7 @@ from p4p_sumo.scenario import (
     TrafficSignals,
 )
 from p4p_sumo.synth import interaction, pedestrians, signals, traffic
-from p4p_sumo.synth.maps import MAP_KINDS, SynthMap, generate_map
+from p4p_sumo.synth.maps import DEFAULT_KINDS, SynthMap, generate_map
 from p4p_sumo.synth.network import build_network, meets_targets
 from p4p_sumo.synth.records import scenario_bytes
 from p4p_sumo.converters.tfrecord import write_records
@@ -99,7 +99,7 @@ def _choose_sdc(valid: np.ndarray, types: np.ndarray, exclude: set[int], rng: np
     return int(max(candidates, key=lambda a: (int(valid[a].sum()), -a)))
 
 
-def generate_one(seed: int, index: int, kinds: Sequence[str] = MAP_KINDS) -> SynthResult:
+def generate_one(seed: int, index: int, kinds: Sequence[str] = DEFAULT_KINDS) -> SynthResult:
     """Generate scenario ``index`` of the run with ``seed`` (kinds dealt round-robin)."""
     kind = kinds[index % len(kinds)]
     rng_map, rng_signal, rng_traffic, rng_ped, rng_pick = (
@@ -144,7 +144,8 @@ def generate_one(seed: int, index: int, kinds: Sequence[str] = MAP_KINDS) -> Syn
     for row, a in enumerate(veh):
         agent = sim.agents[a]
         types[row] = agent.object_type
-        _fill(raw[row], sim.states[a, w0:w1], agent.length_m, agent.width_m, agent.height_m, synth_map.elevation_m)
+        ground = _ground_height_m(synth_map, agent.movement, sim.states[a, w0:w1, :2])
+        _fill(raw[row], sim.states[a, w0:w1], agent.length_m, agent.width_m, agent.height_m, ground)
         valid[row] = sim.valid[a, w0:w1]
     for k, p in enumerate(ped):
         row = len(veh) + k
@@ -186,8 +187,22 @@ def generate_one(seed: int, index: int, kinds: Sequence[str] = MAP_KINDS) -> Syn
                        interaction.crossing_conflict(scenario), chosen.pet_s, sim.collisions, attempt + 1)
 
 
+def _ground_height_m(synth_map: SynthMap, movement, xy: np.ndarray) -> np.ndarray:
+    """(S,) height of the road under each position of an agent driving ``movement``: the height
+    of the nearest point of its in-lane, movement lane and out-lane (on an overpass the bridge
+    road is 5-8 m above the road below, and a ramp climbs between them). NaN rows stay NaN."""
+    lanes = synth_map.road_map.lanes
+    pts = np.vstack([lanes[k].polyline for k in (movement.from_lane_id, movement.lane_id, movement.to_lane_id)])
+    out = np.full(len(xy), synth_map.elevation_m)
+    ok = np.isfinite(xy).all(axis=1)
+    if ok.any():
+        d2 = ((xy[ok, None, :] - pts[None, :, :2]) ** 2).sum(axis=-1)
+        out[ok] = pts[np.argmin(d2, axis=1), 2]
+    return out
+
+
 def _fill(out: np.ndarray, state5: np.ndarray, length_m: float, width_m: float, height_m: float,
-          elevation_m: float) -> None:
+          elevation_m) -> None:
     """Write (x, y, heading, vx, vy) rows plus the box size into the StateColumn layout."""
     out[:, StateColumn.X] = state5[:, 0]
     out[:, StateColumn.Y] = state5[:, 1]
@@ -204,7 +219,7 @@ def _worker(job: tuple[int, int, tuple[str, ...]]) -> SynthResult:
     return generate_one(*job)
 
 
-def iter_generate(count: int, seed: int, kinds: Sequence[str] = MAP_KINDS,
+def iter_generate(count: int, seed: int, kinds: Sequence[str] = DEFAULT_KINDS,
                   workers: int | None = None) -> Iterator[SynthResult]:
     """Scenarios ``0..count-1`` in index order, made by ``workers`` processes (libsumo allows
     one simulation per process). ``workers=1`` runs in this process."""
@@ -219,7 +234,7 @@ def iter_generate(count: int, seed: int, kinds: Sequence[str] = MAP_KINDS,
         yield from pool.imap(_worker, jobs, chunksize=1)
 
 
-def write_scenarios(out_dir: str | os.PathLike, count: int, seed: int, kinds: Sequence[str] = MAP_KINDS,
+def write_scenarios(out_dir: str | os.PathLike, count: int, seed: int, kinds: Sequence[str] = DEFAULT_KINDS,
                     per_file: int = 100, workers: int | None = None, progress=None,
                     compress: bool = False) -> list[SynthResult]:
     """Generate ``count`` scenarios into TFRecord files of ``per_file`` records each, named like

@@ -18,12 +18,19 @@ import numpy as np
 import shapely
 
 from p4p_sumo.scenario import STEP_S, WOMD_CURRENT_TIME_INDEX, WOMD_NUM_STEPS, Scenario
+from p4p_sumo.converters.lane_graph import VERTICAL_CLEARANCE_M
 from p4p_sumo.synth.maps import SynthMap
 
 #: Two agents pass the same point at most this far apart in time to count as a conflict.
 PET_MAX_S = 5.0
 #: Paths meeting at less than this angle merge or follow rather than cross.
 MIN_CROSSING_ANGLE_RAD = np.radians(15.0)
+
+
+def _height_at(polyline: np.ndarray, line, pts_xy: np.ndarray) -> np.ndarray:
+    """Heights of a lane polyline (N, 3) at points on it."""
+    arc = np.concatenate(([0.0], np.cumsum(np.hypot(*np.diff(polyline[:, :2], axis=0).T))))
+    return np.interp(shapely.line_locate_point(line, shapely.points(pts_xy)), arc, polyline[:, 2])
 
 
 def crossing_points(synth_map: SynthMap) -> dict[tuple[int, int], np.ndarray]:
@@ -44,7 +51,12 @@ def crossing_points(synth_map: SynthMap) -> dict[tuple[int, int], np.ndarray]:
             if hit.is_empty:
                 continue
             pts = shapely.get_coordinates(hit)
-            out[(a.lane_id, b.lane_id)] = pts[0]
+            # A crossing in plan only (one lane on a bridge over the other) is no conflict point.
+            za = _height_at(synth_map.road_map.lanes[a.lane_id].polyline, lines[i], pts)
+            zb = _height_at(synth_map.road_map.lanes[b.lane_id].polyline, lines[j], pts)
+            at_grade = np.abs(za - zb) <= VERTICAL_CLEARANCE_M
+            if at_grade.any():
+                out[(a.lane_id, b.lane_id)] = pts[np.argmax(at_grade)]
     return out
 
 

@@ -19,6 +19,12 @@ Kinds (``MAP_KINDS``):
 - ``skew4``: 4-way whose roads cross at 55-75 degrees; two-way stop on the minor road.
 - ``arterial``: multi-lane arterial (2-3 through lanes plus a dedicated left-turn lane) crossing
   a minor road; signalised with protected left-turn phases for the arterial.
+- ``overpass`` (not in ``DEFAULT_KINDS``: the hard cases of real WOMD): a road on a bridge
+  5-8 m above another road that it crosses, with a ramp in every quadrant (right turns that
+  climb or descend; no left turns, which would cross the other level). The lanes under and over
+  the bridge cross in plan only; every polyline carries its height. Through lanes and ramps are
+  drawn as real road lanes (with boundary lines), so a ramp splits off before the bridge and
+  merges after it, as on a freeway, and no junction joins the two levels.
 """
 
 from __future__ import annotations
@@ -44,7 +50,16 @@ from p4p_sumo.scenario import (
 )
 from p4p_sumo.synth.curves import left_normal, segment, turn_curve, unit
 
-MAP_KINDS = ("signal4", "stop4", "priority3", "skew4", "arterial")
+#: What ``synth`` makes by default (and what the bundled set holds).
+DEFAULT_KINDS = ("signal4", "stop4", "priority3", "skew4", "arterial")
+#: Kinds of real-WOMD hard cases, generated on request (``synth --kinds``).
+HARD_KINDS = ("overpass",)
+MAP_KINDS = DEFAULT_KINDS + HARD_KINDS
+#: Height of the bridge road over the road it crosses (real overpasses: 5-8 m deck to road).
+OVERPASS_HEIGHT_M = (5.0, 8.0)
+#: Stop line (here: the ramp split and merge points) distance from the centre on an overpass;
+#: the ramps climb the bridge height along a quarter turn of this radius (grades of 8-15%).
+OVERPASS_RAMP_RADIUS_M = (32.0, 42.0)
 
 # Arm control: how traffic entering from the arm is regulated.
 SIGNAL, STOP, PRIORITY = "signal", "stop", "priority"
@@ -119,8 +134,9 @@ class SynthMap:
     outgoing: dict[int, list[int]]  # arm -> outgoing lane ids, innermost first
     crosswalks: list[CrosswalkSpan]
     centre_xy: np.ndarray
-    elevation_m: float
+    elevation_m: float  # ground level (the lower road of an overpass)
     stop_radius_m: dict[int, float] = field(default_factory=dict)  # arm -> stop line distance
+    arm_elevation_m: dict[int, float] = field(default_factory=dict)  # arm -> height of its road
 
     @property
     def signalised(self) -> bool:
@@ -181,6 +197,13 @@ def _layout(kind: str, rng: np.random.Generator) -> list[dict]:
                              lanes_out=through if axis == "A" else minor,
                              dedicated_left=axis == "A", control=SIGNAL,
                              mph=float(rng.choice([35.0, 40.0, 45.0])) if axis == "A" else minor_mph))
+    elif kind == "overpass":
+        lanes = {"A": int(rng.choice([1, 2])), "B": int(rng.choice([1, 2]))}
+        mph = {"A": float(rng.choice([40.0, 45.0, 50.0])), "B": main_mph}
+        for k in range(4):
+            axis = "AB"[k % 2]  # A: the road below, B: the bridge
+            arms.append(dict(angle=k * np.pi / 2 + _angle_jitter(rng, 5.0), axis=axis,
+                             lanes_in=lanes[axis], lanes_out=lanes[axis], control=PRIORITY, mph=mph[axis]))
     else:
         raise ValueError(f"unknown map kind {kind!r}; known: {', '.join(MAP_KINDS)}")
     for spec in arms:
@@ -224,7 +247,7 @@ def _box_radii_m(arms: list[Arm]) -> list[float]:
     return radii
 
 
-def _movement_plan(arm: Arm, arms: list[Arm]) -> list[tuple[int, int, int, str]]:
+def _movement_plan(arm: Arm, arms: list[Arm], lefts: bool = True) -> list[tuple[int, int, int, str]]:
     """(incoming lane index, target arm, outgoing lane index, turn) for every movement of an arm.
 
     The innermost lane turns left (only left on an arterial with a dedicated lane), the
@@ -235,7 +258,7 @@ def _movement_plan(arm: Arm, arms: list[Arm]) -> list[tuple[int, int, int, str]]
     for other in arms:
         if other.index != arm.index:
             turn = _turn_class(arm, other)
-            if turn is not None and turn not in targets:
+            if turn is not None and turn not in targets and (lefts or turn != "left"):
                 targets[turn] = other
     n = arm.lanes_in
     first_through = 1 if arm.dedicated_left else 0
@@ -263,8 +286,24 @@ class _Ids:
         return self.next - 1
 
 
-def _points3(xy: np.ndarray, z_m: float) -> np.ndarray:
-    return np.column_stack((xy, np.full(len(xy), z_m)))
+def _points3(xy: np.ndarray, z_m) -> np.ndarray:
+    """(N, 3) points: ``xy`` at height ``z_m`` (a number, or one height per point)."""
+    return np.column_stack((xy, np.broadcast_to(np.asarray(z_m, dtype=np.float64), (len(xy),))))
+
+
+def _ramp_heights(xy: np.ndarray, z_start_m: float, z_end_m: float) -> np.ndarray:
+    """Heights along a polyline going from ``z_start_m`` to ``z_end_m`` (smoothstep in arc
+    length: level at both ends, steepest in the middle, as a ramp's vertical curve)."""
+    arc = np.concatenate(([0.0], np.cumsum(np.hypot(*np.diff(xy, axis=0).T))))
+    u = arc / arc[-1] if arc[-1] > 0 else np.zeros_like(arc)
+    return z_start_m + (z_end_m - z_start_m) * u * u * (3.0 - 2.0 * u)
+
+
+def _offset_line(xy: np.ndarray, lateral_m: float) -> np.ndarray:
+    """A polyline offset sideways by ``lateral_m`` (positive: left of the driving direction)."""
+    d = np.gradient(xy, axis=0)
+    d /= np.linalg.norm(d, axis=1, keepdims=True)
+    return xy + lateral_m * np.column_stack((-d[:, 1], d[:, 0]))
 
 
 def generate_map(kind: str, rng: np.random.Generator) -> SynthMap:
@@ -276,9 +315,10 @@ def generate_map(kind: str, rng: np.random.Generator) -> SynthMap:
             lanes_in=s["lanes_in"], lanes_out=s["lanes_out"], dedicated_left=s.get("dedicated_left", False),
             lane_width_m=s["width"], speed_limit_mph=s["mph"], control=s["control"],
             length_m=float(rng.uniform(55.0, 80.0)),
-            crosswalk=bool(rng.random() < (0.85 if s["control"] != PRIORITY else 0.4)))
+            crosswalk=bool(rng.random() < (0.85 if s["control"] != PRIORITY else 0.4)) and kind != "overpass")
         for k, s in enumerate(specs)
     ]
+    overpass = kind == "overpass"
     # Arms sorted CCW so that "next arm" means the neighbour around the corner.
     order = sorted(range(len(arms)), key=lambda k: arms[k].angle_rad)
     arms = [dataclasses.replace(arms[k], index=i) for i, k in enumerate(order)]
@@ -286,6 +326,8 @@ def generate_map(kind: str, rng: np.random.Generator) -> SynthMap:
     sign = rng.choice([-1.0, 1.0], size=2)
     centre = sign * rng.uniform(1500.0, 9000.0, size=2)
     z_m = float(rng.uniform(-200.0, 200.0))
+    bridge_m = float(rng.uniform(*OVERPASS_HEIGHT_M)) if overpass else 0.0
+    level = {arm.index: z_m + (bridge_m if arm.axis == "B" else 0.0) for arm in arms}
     ids = _Ids(int(rng.integers(1, 300)))
     road_map = RoadMap()
 
@@ -294,6 +336,9 @@ def generate_map(kind: str, rng: np.random.Generator) -> SynthMap:
     crosswalk_width = 4.0
     box_r = [box[k] + corner_margin[k] for k in range(len(arms))]
     stop_r = [box_r[k] + (crosswalk_width + 1.5 if arms[k].crosswalk else 1.0) for k in range(len(arms))]
+    if overpass:
+        ramp_r = float(rng.uniform(*OVERPASS_RAMP_RADIUS_M))
+        stop_r = [ramp_r + box[k] for k in range(len(arms))]
 
     def at(arm: Arm, radial_m: float, lateral_m: float) -> np.ndarray:
         return centre + arm.direction * radial_m + arm.normal * lateral_m
@@ -308,28 +353,40 @@ def generate_map(kind: str, rng: np.random.Generator) -> SynthMap:
             lateral = (i + 0.5) * w
             lid = ids.take()
             incoming[arm.index].append(lid)
-            road_map.lanes[lid] = Lane(lid, _points3(segment(at(arm, r1, lateral), at(arm, r0, lateral)), z_m),
+            road_map.lanes[lid] = Lane(lid, _points3(segment(at(arm, r1, lateral), at(arm, r0, lateral)), level[arm.index]),
                                        LaneType.SURFACE_STREET, arm.speed_limit_mph * MPH_TO_MPS, False)
         outgoing[arm.index] = []
         for i in range(arm.lanes_out):
             lateral = -(i + 0.5) * w
             lid = ids.take()
             outgoing[arm.index].append(lid)
-            road_map.lanes[lid] = Lane(lid, _points3(segment(at(arm, r0, lateral), at(arm, r1, lateral)), z_m),
+            road_map.lanes[lid] = Lane(lid, _points3(segment(at(arm, r0, lateral), at(arm, r1, lateral)), level[arm.index]),
                                        LaneType.SURFACE_STREET, arm.speed_limit_mph * MPH_TO_MPS, False)
 
     # Intersection lanes, one per movement.
     movements: list[Movement] = []
     for arm in arms:
-        for lane_index, to_index, out_index, turn in _movement_plan(arm, arms):
+        for lane_index, to_index, out_index, turn in _movement_plan(arm, arms, lefts=not overpass):
             src = road_map.lanes[incoming[arm.index][lane_index]]
             dst = road_map.lanes[outgoing[to_index][out_index]]
             out_arm = arms[to_index]
             xy = turn_curve(src.polyline[-1, :2], -arm.direction, dst.polyline[0, :2], out_arm.direction)
             lid = ids.take()
             speed = min(src.speed_limit_mps, dst.speed_limit_mps) if turn == "straight" else 25.0 * MPH_TO_MPS
-            road_map.lanes[lid] = Lane(lid, _points3(xy, z_m), LaneType.SURFACE_STREET, speed, False,
+            if overpass and turn == "straight":
+                speed = src.speed_limit_mps
+            z = _ramp_heights(xy, level[arm.index], level[to_index])
+            road_map.lanes[lid] = Lane(lid, _points3(xy, z), LaneType.SURFACE_STREET, speed, False,
                                        entry_lanes=[src.id], exit_lanes=[dst.id])
+            if overpass:  # a real road lane (through lane or ramp): lines on both sides
+                last = len(xy) - 1
+                for side, bounds in ((1.0, road_map.lanes[lid].left_boundaries),
+                                     (-1.0, road_map.lanes[lid].right_boundaries)):
+                    line_id = ids.take()
+                    road_map.road_lines[line_id] = RoadLine(
+                        line_id, RoadLineType.SOLID_SINGLE_WHITE,
+                        _points3(_offset_line(xy, side * arm.lane_width_m / 2.0), z))
+                    bounds.append(BoundarySegment(0, last, line_id, RoadLineType.SOLID_SINGLE_WHITE))
             src.exit_lanes.append(lid)
             dst.entry_lanes.append(lid)
             movements.append(Movement(lid, src.id, dst.id, arm.index, to_index, turn))
@@ -341,7 +398,8 @@ def generate_map(kind: str, rng: np.random.Generator) -> SynthMap:
         centre_id = ids.take()
         centre_type = RoadLineType.SOLID_DOUBLE_YELLOW
         road_map.road_lines[centre_id] = RoadLine(centre_id, centre_type,
-                                                  _points3(segment(at(arm, r0, 0.0), at(arm, r1, 0.0)), z_m))
+                                                  _points3(segment(at(arm, r0, 0.0), at(arm, r1, 0.0)),
+                                                           level[arm.index]))
         for side, lane_ids in ((1.0, incoming[arm.index]), (-1.0, outgoing[arm.index])):
             dividers = []
             for i in range(len(lane_ids) - 1):
@@ -351,7 +409,7 @@ def generate_map(kind: str, rng: np.random.Generator) -> SynthMap:
                 dtype = RoadLineType.SOLID_SINGLE_WHITE if solid else RoadLineType.BROKEN_SINGLE_WHITE
                 xy = segment(at(arm, r1, lateral), at(arm, r0, lateral)) if side > 0 else \
                     segment(at(arm, r0, lateral), at(arm, r1, lateral))
-                road_map.road_lines[did] = RoadLine(did, dtype, _points3(xy, z_m))
+                road_map.road_lines[did] = RoadLine(did, dtype, _points3(xy, level[arm.index]))
                 dividers.append((did, dtype))
             for i, lid in enumerate(lane_ids):
                 lane = road_map.lanes[lid]
@@ -377,11 +435,14 @@ def generate_map(kind: str, rng: np.random.Generator) -> SynthMap:
         # like the right-turn lane it bounds.
         p_far, p_box = at(arm, stop_r[k] + arm.length_m, a), at(arm, stop_r[k], a)
         q_box, q_far = at(nxt, stop_r[nxt.index], -b), at(nxt, stop_r[nxt.index] + nxt.length_m, -b)
-        xy = np.vstack((segment(p_far, p_box)[:-1],
-                        turn_curve(p_box, -arm.direction, q_box, nxt.direction)[:-1],
-                        segment(q_box, q_far)))
+        approach, corner, leave = (segment(p_far, p_box)[:-1], turn_curve(p_box, -arm.direction, q_box, nxt.direction),
+                                   segment(q_box, q_far))
+        xy = np.vstack((approach, corner[:-1], leave))
+        z = np.concatenate((np.full(len(approach), level[k]),
+                            _ramp_heights(corner, level[k], level[nxt.index])[:-1],
+                            np.full(len(leave), level[nxt.index])))
         eid = ids.take()
-        road_map.road_edges[eid] = RoadEdge(eid, RoadEdgeType.BOUNDARY, _points3(xy, z_m))
+        road_map.road_edges[eid] = RoadEdge(eid, RoadEdgeType.BOUNDARY, _points3(xy, z))
         edge_of_side[(k, "in")] = eid
         edge_of_side[(nxt.index, "out")] = eid
     for arm in arms:
@@ -395,7 +456,7 @@ def generate_map(kind: str, rng: np.random.Generator) -> SynthMap:
         if arm.control == STOP:
             sid = ids.take()
             pos = at(arm, stop_r[arm.index], arm.half_width_in_m + 1.0)
-            road_map.stop_signs[sid] = StopSign(sid, list(incoming[arm.index]), np.array([pos[0], pos[1], z_m]))
+            road_map.stop_signs[sid] = StopSign(sid, list(incoming[arm.index]), np.array([pos[0], pos[1], level[arm.index]]))
 
     # Crosswalks between the stop line and the box, kerb to kerb.
     spans: list[CrosswalkSpan] = []
@@ -406,10 +467,10 @@ def generate_map(kind: str, rng: np.random.Generator) -> SynthMap:
         lo, hi = -arm.half_width_out_m, arm.half_width_in_m
         corners = np.array([at(arm, r_a, lo), at(arm, r_a, hi), at(arm, r_b, hi), at(arm, r_b, lo)])
         cid = ids.take()
-        road_map.crosswalks[cid] = PolygonFeature(cid, _points3(corners, z_m))
+        road_map.crosswalks[cid] = PolygonFeature(cid, _points3(corners, level[arm.index]))
         mid = 0.5 * (r_a + r_b)
         spans.append(CrosswalkSpan(cid, arm.index, at(arm, mid, lo), at(arm, mid, hi)))
 
     return SynthMap(kind=kind, road_map=road_map, arms=arms, movements=movements, incoming=incoming,
                     outgoing=outgoing, crosswalks=spans, centre_xy=centre, elevation_m=z_m,
-                    stop_radius_m={arm.index: stop_r[arm.index] for arm in arms})
+                    stop_radius_m={arm.index: stop_r[arm.index] for arm in arms}, arm_elevation_m=level)

@@ -134,11 +134,15 @@ def simulate(
         traci.vehicletype.copy("DEFAULT_BIKETYPE", "bike")
         traci.vehicletype.setImperfection("car", 0.3)
         routes = set()
+        edges = set(traci.edge.getIDList())
         agents: list[Agent] = []
         for n, ((depart, move, cyclist), (length, width, height)) in enumerate(zip(demand, sizes)):
             rid = f"r{move.lane_id}"
             if rid not in routes:
-                traci.route.add(rid, [str(move.from_lane_id), str(move.to_lane_id)])
+                # A movement lane the converter made a road edge (an overpass's through lanes
+                # and ramps) is driven as an edge of its own; one inside a junction is not.
+                via = [str(move.lane_id)] if str(move.lane_id) in edges else []
+                traci.route.add(rid, [str(move.from_lane_id), *via, str(move.to_lane_id)])
                 routes.add(rid)
             vid = f"{'b' if cyclist else 'v'}{n}"
             traci.vehicle.add(vid, rid, typeID="bike" if cyclist else "car", depart=f"{depart:.1f}",
