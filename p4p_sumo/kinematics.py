@@ -76,14 +76,26 @@ class Path:
         k = np.clip(np.searchsorted(self.s_m, s, side="right") - 1, 0, len(self.points) - 1)
         return self.speed_limit_mps[k]
 
-    def project(self, xy: np.ndarray) -> tuple[float, float]:
-        """(arc length, distance) of the closest point of the path to ``xy``."""
+    def project(self, xy: np.ndarray, s_min_m: float | None = None, s_max_m: float | None = None) -> tuple[float, float]:
+        """(arc length, distance) of the closest point of the path to ``xy``; with ``s_min_m`` /
+        ``s_max_m``, the closest point of the part of the path between those arc lengths (a
+        route that passes near itself must not be projected onto its later part)."""
+        if len(self.points) < 2:
+            return 0.0, float(np.hypot(*(self.points[0] - xy)))
         a, b = self.points[:-1], self.points[1:]
         ab = b - a
         denom = np.maximum((ab * ab).sum(axis=1), 1e-12)
         t = np.clip(((xy - a) * ab).sum(axis=1) / denom, 0.0, 1.0)
+        if s_min_m is not None or s_max_m is not None:
+            seg_len = np.sqrt(denom)
+            lo = -np.inf if s_min_m is None else min(float(s_min_m), self.length_m)
+            hi = np.inf if s_max_m is None else max(float(s_max_m), lo)
+            inside = (self.s_m[1:] >= lo) & (self.s_m[:-1] <= hi)
+            t = np.clip(t, (lo - self.s_m[:-1]) / seg_len, (hi - self.s_m[:-1]) / seg_len).clip(0.0, 1.0)
         closest = a + t[:, None] * ab
         d = np.hypot(*(closest - xy).T)
+        if s_min_m is not None or s_max_m is not None:
+            d = np.where(inside, d, np.inf)
         k = int(np.argmin(d))
         return float(self.s_m[k] + t[k] * np.sqrt(denom[k])), float(d[k])
 

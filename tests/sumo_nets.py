@@ -38,3 +38,21 @@ def build_cross_net(directory: Path, traffic_light: bool = False, node_type: str
         check=True, capture_output=True,
     )
     return net
+
+
+def build_net(directory: Path, nodes: dict[str, tuple[float, float]], edges: list[tuple[str, str, str]],
+              speed_mps: float = 10.0) -> Path:
+    """A network of one-lane edges ``(id, from node, to node)`` between ``nodes`` (id -> x, y),
+    built by netconvert without turnarounds (no U-turn links)."""
+    directory.mkdir(parents=True, exist_ok=True)
+    node_xml = "".join(f'  <node id="{n}" x="{x}" y="{y}" type="priority"/>\n' for n, (x, y) in nodes.items())
+    edge_xml = "".join(f'  <edge id="{e}" from="{a}" to="{b}" numLanes="1" speed="{speed_mps}"/>\n' for e, a, b in edges)
+    (directory / "g.nod.xml").write_text(f"<nodes>\n{node_xml}</nodes>\n")
+    (directory / "g.edg.xml").write_text(f"<edges>\n{edge_xml}</edges>\n")
+    net = directory / "g.net.xml"
+    subprocess.run(
+        [sumolib.checkBinary("netconvert"), "-n", str(directory / "g.nod.xml"), "-e", str(directory / "g.edg.xml"),
+         "-o", str(net), "--no-turnarounds", "true", "--offset.disable-normalization", "true", "--no-warnings", "true"],
+        check=True, capture_output=True,
+    )
+    return net

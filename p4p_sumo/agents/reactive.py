@@ -121,7 +121,10 @@ class ReactivePolicy(AgentPolicy):
     def _boxes(self, a: int, traj: np.ndarray) -> np.ndarray:
         return trajectory_boxes(traj, self.lengths[a], self.widths[a])
 
-    def _start_replanning(self, a: int, state: np.ndarray, step: int) -> _Replanned:
+    def _start_replanning(self, a: int, state: np.ndarray, step: int, history: np.ndarray | None = None,
+                          history_valid: np.ndarray | None = None) -> _Replanned:
+        """Start agent ``a`` on its planner (vehicles, cyclists on a lane; the start lane from its
+        state and its ``(T, STATE_DIM)`` history up to ``step - 1``) or on its logged path."""
         tracks = self.context.scenario.tracks
         kind = tracks.object_types[a]
         if kind in (ObjectType.VEHICLE, ObjectType.CYCLIST):
@@ -134,7 +137,7 @@ class ReactivePolicy(AgentPolicy):
             planner = P4PPlanner(self.context.lane_graph, config, self.lengths[a], self.widths[a], goal,
                                  seed=int(self.rng.integers(1 << 31)))
             try:
-                planner.start(state)
+                planner.start(state, history, history_valid)
                 return _Replanned(planner, None)
             except NoRouteError:
                 pass
@@ -230,7 +233,7 @@ class ReactivePolicy(AgentPolicy):
         while i < len(order) or (queue and pulled < MAX_REPLANNED_PER_STEP):
             if i == len(order):
                 a = queue.pop(0)
-                self.replanned[a] = self._start_replanning(a, view.now[a], view.step)
+                self.replanned[a] = self._start_replanning(a, view.now[a], view.step, view.history[a], view.history_valid[a])
                 self.replanned_order.append(a)
                 order.append(a)
                 pulled += 1

@@ -21,7 +21,7 @@ import numpy as np
 from p4p_sumo.errors import InputError
 from p4p_sumo.scenario import StateColumn, normalize_angle
 from p4p_sumo.geometry import trajectories_overlap_same_time
-from p4p_sumo.sumo.lane_graph import SumoLaneGraph
+from p4p_sumo.sumo.lane_graph import SumoLaneGraph, motion_heading
 from p4p_sumo.kinematics import Path, join_with_bezier, nominal_profile, stop_profile, trajectory_along
 from p4p_sumo.planner.config import PlannerConfig
 from p4p_sumo.predictors.base import Prediction
@@ -30,6 +30,63 @@ from p4p_sumo.trajectory import HORIZON_STEPS, TrajColumn, trajectory_boxes
 # Off the lane by more than this (m or rad) and the path starts with a Bezier join.
 _JOIN_LATERAL_M = 0.3
 _JOIN_HEADING_RAD = 0.1
+
+
+#: How far behind its progress an agent may be projected onto its route (it may stand still,
+#: or be placed a little back by the world) ...
+PROJECTION_BEHIND_M = 2.0
+#: ... and how far beyond the distance it moved since the last projection: arc length runs
+#: ahead of the distance moved where an agent beside its route takes the inside of a bend.
+PROJECTION_AHEAD_SLACK_M = 1.0
+
+
+class RouteProgress:
+    """Where an agent is along its route, step by step: monotone, and bounded ahead by how far it
+    moved since the last projection. Why bounded: a route that loops round a block back through
+    the same junction (or its return leg beside the first one) is closer to the agent than its
+    own lane as soon as it is a little off it; an unbounded projection jumped 90 m ahead onto the
+    return leg and the agent made a U-turn (issue 15)."""
+
+    def __init__(self, route_path: Path, start_xy: np.ndarray | None = None):
+        """``start_xy``: where the agent stood when its route was made (the route begins at its
+        projection)."""
+        self.route_path = route_path
+        self.progress_s = 0.0
+        self._last_xy = None if start_xy is None else np.asarray(start_xy, dtype=np.float64).copy()
+
+    def advance(self, xy: np.ndarray) -> tuple[float, float]:
+        """Project ``xy``: ``(arc length, lateral distance)``; the progress becomes the larger of
+        the old progress and the arc length."""
+        xy = np.asarray(xy, dtype=np.float64)
+        moved = 0.0 if self._last_xy is None else float(np.hypot(*(xy - self._last_xy)))
+        lo = max(self.progress_s - PROJECTION_BEHIND_M, 0.0)
+        hi = self.progress_s + moved + PROJECTION_AHEAD_SLACK_M
+        s_now, lateral = self.route_path.project(xy, lo, hi)
+        self.progress_s = max(self.progress_s, s_now)
+        self._last_xy = xy.copy()
+        return s_now, lateral
+
+
+def route_tracking(route_path: Path, states: np.ndarray, window_steps: int) -> tuple[float, float]:
+    """How well an agent's realised ``(T, STATE_DIM)`` states follow its route: the largest
+    lateral offset from it (m) and the largest heading change over ``window_steps`` steps that
+    the route's own heading change there does not explain (rad). A bad start (the wrong lane, a
+    jump onto another leg) shows as a large value of either."""
+    progress = RouteProgress(route_path)
+    s = np.empty(len(states))
+    lateral = np.empty(len(states))
+    for i, state in enumerate(states):
+        s[i], lateral[i] = progress.advance(state[[StateColumn.X, StateColumn.Y]])
+    if len(states) == 0:
+        return 0.0, 0.0
+    route_heading = route_path.heading_at(np.minimum(s, route_path.length_m))
+    heading = states[:, StateColumn.HEADING]
+    w = min(window_steps, len(states) - 1)
+    if w <= 0:
+        return float(lateral.max()), 0.0
+    turned = normalize_angle(heading[w:] - heading[:-w])
+    route_turned = normalize_angle(route_heading[w:] - route_heading[:-w])
+    return float(lateral.max()), float(np.max(np.abs(normalize_angle(turned - route_turned))))
 
 
 class NoRouteError(InputError):
@@ -77,28 +134,39 @@ class P4PPlanner:
         self.route: list[int] = []
         self.route_path: Path | None = None
         self.passes_goal = False
-        self._progress_s = 0.0
+        self.progress: RouteProgress | None = None
         self._path_offset_s = 0.0  # arc length on route_path where the current path starts
         self._signal_links: list[tuple[float, str, int]] = []
         self._stop_links: list[float] = []
         self._stopped_at: set[float] = set()
 
     # -- route -------------------------------------------------------------------------------
-    def start(self, ego_state: np.ndarray) -> list[str]:
-        """Choose the route from the ego's state; returns its SUMO edge ids."""
+    def start(self, ego_state: np.ndarray, history: np.ndarray | None = None,
+              history_valid: np.ndarray | None = None) -> list[str]:
+        """Choose the route from the ego's state; returns its SUMO edge ids.
+
+        The start lane is the one that best explains the logged state (``SumoLaneGraph.
+        start_lanes``: position, heading and, from ``history`` ``(T, STATE_DIM)`` whose last row is
+        now, the direction of the last second of motion); the goal chooses the route among the
+        routes out of that lane, and between lanes only where they explain the state equally well.
+        """
         xy = ego_state[[StateColumn.X, StateColumn.Y]]
-        matches = self.graph.match(xy, float(ego_state[StateColumn.HEADING]), max_distance_m=4.0)
+        heading = float(ego_state[StateColumn.HEADING])
+        moving = None
+        if history is not None and history_valid is not None:
+            moving = motion_heading(history, history_valid)
+        matches = self.graph.start_lanes(xy, heading, moving, max_distance_m=4.0)
         if not matches:
             raise NoRouteError(
                 f"ego at ({xy[0]:.1f}, {xy[1]:.1f}): no heading-compatible lane within 4 m"
             )
         best: tuple[float, list[int]] | None = None
         first = matches[0]
-        for m in matches[:3]:
+        for m in matches:
             for route in self.graph.routes_from(m.lane, m.s_m, self.config.route_search_m):
-                path = Path.from_points(self.graph.route_polyline(route, m.s_m), 1.0)
                 if self.goal_xy is None:
                     continue
+                path = Path.from_points(self.graph.route_polyline(route, m.s_m), 1.0)
                 s_goal, d_goal = path.project(self.goal_xy)
                 if d_goal <= self.config.goal_tolerance_m and (best is None or s_goal < best[0]):
                     best = (s_goal, route)
@@ -111,7 +179,7 @@ class P4PPlanner:
         polyline = self.graph.route_polyline(self.route, first.s_m)
         limits = self._limits_along(self.route, polyline)
         self.route_path = Path.from_points(polyline, limits)
-        self._progress_s = 0.0
+        self.progress = RouteProgress(self.route_path, xy)
         # Where each signalised junction link of the route begins (arc length on route_path).
         starts = self.graph.route_lane_starts(self.route, first.s_m)
         self._signal_links = [
@@ -141,13 +209,7 @@ class P4PPlanner:
         route = self.route_path
         xy = ego_state[[StateColumn.X, StateColumn.Y]]
         heading = float(ego_state[StateColumn.HEADING])
-        # Project within a window ahead of the last progress, so a route that passes near
-        # itself (a U-shaped turn) is never projected onto its later part.
-        window = route.sub_path(max(self._progress_s - 2.0, 0.0))
-        offset = max(self._progress_s - 2.0, 0.0)
-        s_local, lateral = window.project(xy)
-        s_now = offset + s_local
-        self._progress_s = max(self._progress_s, s_now)
+        s_now, lateral = self.progress.advance(xy)
         self._path_offset_s = s_now
         lane_heading = float(route.heading_at(np.array(s_now)))
         heading_err = abs(float(normalize_angle(heading - lane_heading)))

@@ -1,7 +1,8 @@
 """``p4p-norelation``: P4P's physics-based trajectory generator on its own (docs/predictors.md,
 "p4p-norelation").
 
-Vehicles and cyclists: every lane route out of the agent's current heading-compatible lane far
+Vehicles and cyclists: every lane route out of the agent's start lane (the one that best explains
+its position, heading and last second of motion, ``SumoLaneGraph.start_lanes``) far
 enough for 8 s at its current speed, driven at that constant speed; the agent joins its route
 with a cubic Bezier from where it actually is. Routes are ranked by how well they agree with
 where the agent is heading (its heading and yaw rate extrapolated 1 s ahead); with fewer than 6
@@ -19,6 +20,7 @@ import numpy as np
 
 from p4p_sumo.scenario import STEP_S, ObjectType, StateColumn, normalize_angle
 from p4p_sumo.kinematics import Path, constant_speed_profile, join_with_bezier, trajectory_along
+from p4p_sumo.sumo.lane_graph import motion_heading
 from p4p_sumo.predictors.base import Prediction, PredictionInput, Predictor
 from p4p_sumo.trajectory import HORIZON_STEPS, HORIZON_TIMES_S, NUM_SAMPLES, TRAJ_DIM, TrajColumn
 
@@ -70,10 +72,13 @@ class PhysicsPredictor(Predictor):
         samples.append(_straight(x, y, heading, PEDESTRIAN_SLOW_FACTOR * speed))
         return np.stack(samples)
 
-    def _vehicle(self, state: np.ndarray, speed: float, heading: float, yaw_rate: float) -> np.ndarray | None:
+    def _vehicle(self, state: np.ndarray, speed: float, heading: float, yaw_rate: float,
+                 moving_heading: float | None = None) -> np.ndarray | None:
         graph = self.context.lane_graph
         xy = state[[StateColumn.X, StateColumn.Y]]
-        matches = graph.match(xy, heading, max_distance_m=LANE_MATCH_DISTANCE_M)
+        # The lane that best explains where the agent is, how it points and where it has been
+        # going for the last second: the same start rule as the planner's and the agents'.
+        matches = graph.start_lanes(xy, heading, moving_heading, max_distance_m=LANE_MATCH_DISTANCE_M)
         if not matches:
             return None
         best = matches[0]
@@ -127,7 +132,8 @@ class PhysicsPredictor(Predictor):
             samples = None
             if kind in (ObjectType.VEHICLE, ObjectType.CYCLIST):
                 yaw = _yaw_rate(observation.history[a], observation.history_valid[a])
-                samples = self._vehicle(state, speed, heading, yaw)
+                moving = motion_heading(observation.history[a], observation.history_valid[a])
+                samples = self._vehicle(state, speed, heading, yaw, moving)
             if samples is None:
                 samples = self._pedestrian(state, speed, heading)
             out[row] = samples

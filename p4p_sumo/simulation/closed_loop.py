@@ -29,7 +29,7 @@ from p4p_sumo.ego import choose_ego
 from p4p_sumo.kinematics import state_from_plan_row
 from p4p_sumo.geometry import BoxColumn, boxes_from_states, boxes_overlap
 from p4p_sumo.sumo.network_inputs import ScenarioNetwork
-from p4p_sumo.planner.p4p_planner import P4PPlanner, PlanResult
+from p4p_sumo.planner.p4p_planner import P4PPlanner, PlanResult, route_tracking
 from p4p_sumo.predictors import Prediction, PredictionInput, Predictor, PredictorContext, load_predictor
 from p4p_sumo.evaluation.realism import lane_area, realism_figures
 from p4p_sumo.simulation.options import RunOptions
@@ -40,6 +40,8 @@ from p4p_sumo.trajectory import HISTORY_STEPS, HORIZON_STEPS, TrajColumn, trajec
 
 #: Plan points kept in the step log: 0.1 s ahead, then every 0.5 s to 8 s.
 PLAN_LOG_STEPS = np.r_[0, 4:HORIZON_STEPS:5]
+#: The ego's heading change its route does not explain is measured over this many steps (2 s).
+ROUTE_TURN_WINDOW_STEPS = 20
 
 
 class World(Protocol):
@@ -206,7 +208,8 @@ class ClosedLoop:
 
         self.planner = P4PPlanner(self.graph, options.planner, self.lengths[ego_i], self.widths[ego_i],
                                   self.ego.goal_xy, options.seed)
-        ego_edges = self.planner.start(self.realised[ego_i, t0])
+        ego_edges = self.planner.start(self.realised[ego_i, t0], self.realised[ego_i, : t0 + 1],
+                                       self.realised_valid[ego_i, : t0 + 1])
         self.predictor.initialize(PredictorContext(scenario, self.graph, options.seed))
         self.policy.initialize(AgentPolicyContext(scenario, self.graph, ego_i, options.seed, network.matched_track_ids,
                                                   self._signal_states))
@@ -364,6 +367,9 @@ class ClosedLoop:
             t0 + 1, self.last_step, lane_area(self.graph),
         ) if self.last_step > t0 else {}
         ego_sumo_id = self.sumo_ids[ego_i]
+        ego_rows = np.flatnonzero(realised_valid[ego_i, t0 : self.last_step + 1]) + t0
+        max_offset_m, max_turn_rad = route_tracking(self.planner.route_path, realised[ego_i, ego_rows],
+                                                    ROUTE_TURN_WINDOW_STEPS)
         result = RunResult(
             scenario_id=self.scenario.scenario_id,
             ego_id=self.ego.track_id,
@@ -387,6 +393,8 @@ class ClosedLoop:
             min_ade_m=number("min_ade_m"),
             min_fde_m=number("min_fde_m"),
             route_passes_goal=self.planner.passes_goal,
+            ego_max_route_offset_m=round(max_offset_m, 3),
+            ego_max_unexplained_turn_deg=round(float(np.degrees(max_turn_rad)), 2),
             sumo_ego_collisions=sum(1 for s in self.step_log for pair in s.sumo_collisions if ego_sumo_id in pair),
             fallback_placements=self.world.fallback_placements,
             realism=realism,

@@ -92,6 +92,11 @@ class RunResult:
     min_ade_m: float | None
     min_fde_m: float | None
     route_passes_goal: bool
+    #: How well the ego followed its route (a bad start lane or a jump onto another leg of the
+    #: route shows here): its largest lateral offset from the route, and its largest heading
+    #: change over 2 s that the route's own heading change does not explain.
+    ego_max_route_offset_m: float
+    ego_max_unexplained_turn_deg: float
     #: SUMO's own collision list, the entries that involve the ego (a secondary signal: SUMO
     #: misses side-by-side and cross-edge overlaps).
     sumo_ego_collisions: int

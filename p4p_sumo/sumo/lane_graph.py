@@ -19,7 +19,15 @@ import numpy as np
 import shapely
 import sumolib
 
-from p4p_sumo.scenario import normalize_angle
+from p4p_sumo.scenario import STEP_S, StateColumn, normalize_angle
+
+#: Ranking lanes for a box: a heading error costs this many metres of lateral distance per rad.
+HEADING_PENALTY_M_PER_RAD = 2.0
+#: Start lanes whose score is within this of the best explain the agent equally well
+#: (overlapping junction lanes, the two lanes of a diverge); only among those may the goal decide.
+EQUALLY_GOOD_M = 0.5
+#: The last second of motion gives a direction of travel once the agent moved this far in it.
+MOTION_MIN_M = 1.0
 
 
 @dataclass(frozen=True)
@@ -119,6 +127,33 @@ class SumoLaneGraph:
         out.sort(key=lambda m: (m.distance_m + 2.0 * m.heading_error_rad, self.lane_ids[m.lane]))
         return out
 
+    def start_lanes(self, xy: np.ndarray, heading_rad: float, motion_heading_rad: float | None = None,
+                    max_distance_m: float = 4.0) -> list[LaneMatch]:
+        """The lanes that best explain an agent's logged state, best first: every heading-
+        compatible lane within ``max_distance_m`` scored by lateral distance plus the heading
+        penalty (both for the logged heading and, when known, for the direction of its last
+        second of motion), and only those within ``EQUALLY_GOOD_M`` of the best kept.
+
+        Why not let the goal choose among all nearby lanes: arc lengths to the goal measured from
+        different lanes are not comparable, so a neighbour lane 2-4 m away at 40 deg won the
+        choice and the agent jumped sideways at its first step (issue 15). The goal may only
+        break ties between lanes that explain the agent equally well.
+        """
+        matches = self.match(xy, heading_rad, max_distance_m=max_distance_m)
+        if not matches:
+            return []
+
+        def score(m: LaneMatch) -> float:
+            value = m.distance_m + HEADING_PENALTY_M_PER_RAD * m.heading_error_rad
+            if motion_heading_rad is not None:
+                motion_err = abs(float(normalize_angle(motion_heading_rad - self.heading_at(m.lane, m.s_m))))
+                value += HEADING_PENALTY_M_PER_RAD * motion_err
+            return value
+
+        scored = sorted(((score(m), self.lane_ids[m.lane], m) for m in matches), key=lambda t: (t[0], t[1]))
+        best = scored[0][0]
+        return [m for value, _, m in scored if value <= best + EQUALLY_GOOD_M]
+
     # -- routes ------------------------------------------------------------------------------
     def routes_from(self, lane: int, s_m: float, distance_m: float, max_routes: int = 64) -> list[list[int]]:
         """Every lane sequence starting on ``lane`` at ``s_m`` that covers ``distance_m``
@@ -172,3 +207,18 @@ class SumoLaneGraph:
                 if not edges or edges[-1] != edge:
                     edges.append(edge)
         return edges
+
+
+def motion_heading(history: np.ndarray, valid: np.ndarray) -> float | None:
+    """Direction of an agent's last second of motion (rad) from its ``(T, STATE_DIM)`` history
+    (the last row is now), or None when it moved less than ``MOTION_MIN_M`` in it (standing,
+    creeping: then its logged heading alone must do)."""
+    steps = int(round(1.0 / STEP_S))
+    rows = np.flatnonzero(valid[-(steps + 1):])
+    if rows.size < 2 or not valid[-1]:
+        return None
+    window = history[-(steps + 1):]
+    d = window[rows[-1], [StateColumn.X, StateColumn.Y]] - window[rows[0], [StateColumn.X, StateColumn.Y]]
+    if float(np.hypot(*d)) < MOTION_MIN_M:
+        return None
+    return float(np.arctan2(d[1], d[0]))

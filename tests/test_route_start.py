@@ -1,0 +1,115 @@
+"""Where the ego and the re-planned agents start, and how they are projected onto their routes
+(issue 15): the start lane is the one that explains the logged state, not the one with the
+shortest arc length to the goal; progress along a route is monotone and bounded ahead, so a
+route that loops back past the agent is never projected onto its return leg."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from p4p_sumo.kinematics import Path
+from p4p_sumo.planner.config import PRESETS
+from p4p_sumo.planner.p4p_planner import P4PPlanner, RouteProgress, route_tracking
+from p4p_sumo.scenario import STATE_DIM, StateColumn, normalize_angle
+from p4p_sumo.sumo.lane_graph import SumoLaneGraph, motion_heading
+from p4p_sumo.trajectory import TrajColumn
+from tests.sumo_nets import build_net
+from tests.test_planner import ego_state
+
+_C40, _S40 = np.cos(np.radians(40.0)), np.sin(np.radians(40.0))
+
+
+@pytest.fixture(scope="module")
+def ramp_graph(tmp_path_factory):
+    """A road east (W -> J, then north to G and Z) and a ramp that crosses it at 40 deg and
+    reaches G by a much shorter way: beside the road, the ramp lane is 2-3.5 m from a car on the
+    road and its route to a goal beyond G is 45 m shorter."""
+    nodes = {"W": (0, 0), "J": (120, 0), "G": (120, 80), "Z": (120, 200), "R0": (30, -8),
+             "K": (30 + 90 * _C40, -8 + 90 * _S40)}
+    edges = [("WJ", "W", "J"), ("JG", "J", "G"), ("GZ", "G", "Z"), ("RK", "R0", "K"), ("KG", "K", "G")]
+    return SumoLaneGraph.from_net_file(build_net(tmp_path_factory.mktemp("ramp"), nodes, edges))
+
+
+@pytest.fixture(scope="module")
+def block_graph(tmp_path_factory):
+    """Two-way roads round a 40 m block (A B C D) with an arm W -> A: a car on W -> A whose goal
+    lies behind it on A -> W must drive round the block, and its route's return leg runs beside
+    its own lane, 3.2 m away, the other way."""
+    nodes = {"W": (-100, 0), "A": (0, 0), "B": (40, 0), "C": (40, 40), "D": (0, 40)}
+    pairs = [("W", "A"), ("A", "B"), ("B", "C"), ("C", "D"), ("D", "A")]
+    edges = [(a + b, a, b) for a, b in pairs] + [(b + a, b, a) for a, b in pairs]
+    return SumoLaneGraph.from_net_file(build_net(tmp_path_factory.mktemp("block"), nodes, edges))
+
+
+def test_a_neighbour_lane_at_40_deg_loses_to_the_own_lane(ramp_graph):
+    g = ramp_graph
+    ego = ego_state(44.0, -1.2, 0.001, 8.0)  # 0.4 m left of the road's lane centre (y = -1.6)
+    matches = {g.lane_ids[m.lane]: m for m in g.match(ego[:2], 0.001, max_distance_m=4.0)}
+    ramp = matches["RK_0"]  # the case: a neighbour 1.6-3.8 m away, about 40 deg off
+    assert 1.6 <= ramp.distance_m <= 3.8 and abs(np.degrees(ramp.heading_error_rad) - 40.0) < 2.0
+    planner = P4PPlanner(g, PRESETS["paper"], 4.5, 2.0, np.array([121.6, 100.0]))
+    edges = planner.start(ego)
+    assert edges == ["WJ", "JG", "GZ"] and planner.passes_goal
+    # The route's first state lies within 0.5 m and 10 deg of the logged state ...
+    start = planner.route_path
+    assert np.hypot(*(start.points[0] - ego[:2])) <= 0.5
+    assert abs(np.degrees(normalize_angle(start.heading_at(np.array(0.0)) - ego[StateColumn.HEADING]))) <= 10.0
+    # ... and so does the first planned state: no sideways jump at the first step.
+    first = planner.nominal_plan(ego).trajectory[0]
+    assert np.hypot(first[TrajColumn.X] - 44.0 - 0.8, first[TrajColumn.Y] + 1.2) <= 0.5
+    assert abs(np.degrees(first[TrajColumn.HEADING])) <= 10.0
+
+
+def test_the_last_second_of_motion_counts(ramp_graph):
+    """Where the ramp is nearer than the road, the heading and the direction the car came from
+    decide: a car that drove along the road stays on it."""
+    hist = np.zeros((11, STATE_DIM))
+    hist[:, StateColumn.X] = np.linspace(36.0, 44.0, 11)
+    hist[:, StateColumn.Y] = -1.6
+    valid = np.ones(11, dtype=bool)
+    assert motion_heading(hist, valid) == pytest.approx(0.0)
+    standing = hist.copy()
+    standing[:, StateColumn.X] = 44.0
+    assert motion_heading(standing, valid) is None
+    # Where the ramp crosses the road, a logged heading 30 deg off the road (WOMD headings of
+    # slow cars are noisy) alone points to the ramp; the motion along the road decides for it.
+    xy, noisy = np.array([40.1, -1.2]), np.radians(30.0)
+    assert ramp_graph.lane_ids[ramp_graph.start_lanes(xy, noisy)[0].lane] == "RK_0"
+    assert [ramp_graph.lane_ids[m.lane] for m in ramp_graph.start_lanes(xy, noisy, 0.0)] == ["WJ_0"]
+
+
+def test_a_looping_route_is_not_projected_onto_its_return_leg(block_graph):
+    g = block_graph
+    planner = P4PPlanner(g, PRESETS["paper"], 4.5, 2.0, np.array([-60.0, 1.6]))
+    edges = planner.start(ego_state(-30.0, -1.6, 0.0, 8.0))
+    assert edges[0] == "WA" and edges[-1] == "AW" and planner.passes_goal  # round the block and back
+    # One step later the car stands 1.8 m left of its lane, nearer the return leg (1.4 m).
+    path = planner._current_path(ego_state(-29.2, 0.2, 0.0, 8.0))
+    assert planner.progress.progress_s < 2.0
+    headings = np.degrees(path.heading_at(np.array([0.0, 5.0, 10.0, 20.0])))
+    assert np.all(np.abs(headings) < 20.0)  # on along its own lane, no U-turn
+
+
+def test_route_progress_is_monotone_and_bounded_ahead(block_graph):
+    planner = P4PPlanner(block_graph, PRESETS["paper"], 4.5, 2.0, np.array([-60.0, 1.6]))
+    planner.start(ego_state(-30.0, -1.6, 0.0, 8.0))
+    progress = RouteProgress(planner.route_path, np.array([-30.0, -1.6]))
+    last = 0.0
+    for k in range(1, 20):  # 1 m a step, weaving towards the return leg
+        xy = np.array([-30.0 + k, -1.6 + (1.9 if k % 2 else 0.0)])
+        progress.advance(xy)
+        assert last <= progress.progress_s <= last + np.hypot(1.0, 1.9) + 1.0
+        last = progress.progress_s
+    assert last == pytest.approx(19.0, abs=0.5)
+
+
+def test_route_tracking_figures():
+    route = Path.from_points(np.array([[0.0, 0.0], [100.0, 0.0]]), 10.0)
+    states = np.zeros((40, STATE_DIM))
+    states[:, StateColumn.X] = np.arange(40.0)
+    states[:, StateColumn.Y] = np.where(np.arange(40) >= 30, 0.7, 0.1)
+    states[30:, StateColumn.HEADING] = np.radians(25.0)  # turns 25 deg where the route is straight
+    offset, turn = route_tracking(route, states, 20)
+    assert offset == pytest.approx(0.7)
+    assert np.degrees(turn) == pytest.approx(25.0)
