@@ -67,9 +67,6 @@ class IdealWorld:
                 out[i], ok[i] = self.states[sid], True
         return out, ok
 
-    def sumo_collisions(self):
-        return []
-
     def close(self) -> None:
         self.closed = True
 

@@ -133,3 +133,25 @@ def test_death_reasons_name_the_signal_or_exit_code():
     assert death_reason(-9) == "worker process crashed: killed by SIGKILL"
     assert "exited with code 3" in death_reason(3)
     assert failed_row(RunKey("a", "cv", 0), "two\nlines")["reason"] == "two lines"
+
+
+def test_table_iii_rates_at_fault_collisions_and_shows_the_others():
+    """Three runs: one rear-ended (not at fault), one with a box appearing on the ego (data), one
+    clean: Table III's collision rate is 0%, the others stand beside it, the raw fact is 2 of 3."""
+    rows = [_row("a", "cv", collision=1.0), _row("b", "cv", collision=1.0), _row("c", "cv")]
+    for row, kind in zip(rows, ("not_at_fault", "data", None)):
+        for name in ("at_fault_collision", "not_at_fault_collision", "data_collision"):
+            row["metrics"][name] = {"value": float(name == f"{kind}_collision"), "valid": True, "count": 1}
+    old = _row("d", "cv")  # written before the kinds existed: their rates leave it out
+    for name in ("at_fault_collision", "not_at_fault_collision", "data_collision"):
+        del old["metrics"][name]
+    c = tables.compare(_latest(rows + [old]), ["a", "b", "c", "d"], ["cv"], [0], resamples=50)
+    est = c.predictors[0].estimates
+    assert est["at_fault_collision"].value == 0.0 and est["at_fault_collision"].weight == 3
+    assert est["not_at_fault_collision"].value == pytest.approx(1 / 3)
+    assert est["data_collision"].value == pytest.approx(1 / 3)
+    assert est["collision"].value == pytest.approx(2 / 4)
+    md = tables.to_markdown(c)
+    table_iii = md[md.index("## Table III"):]
+    header = table_iii.splitlines()[2]
+    assert header.index("collision (at fault)") < header.index("not at fault") < header.index("data")

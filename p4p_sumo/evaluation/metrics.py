@@ -30,7 +30,8 @@ from typing import Any
 
 import numpy as np
 
-from p4p_sumo.geometry import BOX_DIM, trajectories_overlap_any_time, trajectories_overlap_same_time
+from p4p_sumo.scenario import STEP_S
+from p4p_sumo.geometry import BOX_DIM, BoxColumn, trajectories_overlap_any_time, trajectories_overlap_same_time
 
 #: The ego "is stuck" when it travels less than this over the whole run (``docs/metrics.md``,
 #: ``stuck``).
@@ -246,6 +247,54 @@ def _result(value, valid, count=None, **info) -> MetricResult:
 # --------------------------------------------------------------------------------------------
 
 
+# Ego collisions, nuPlan-style (its ``no_ego_at_fault_collisions`` is the reference;
+# docs/metrics.md, "Collisions"). On real WOMD the raw fact "the ego's box overlapped another"
+# mixes three things: the ego drove into someone (what a predictor should prevent), someone
+# drove into the ego (a follower rear-ending it: no ego plan prevents that), and the data put a
+# box on the ego (track fragmentation: a track ends and the same car comes back under a new id).
+AT_FAULT = "at_fault"
+NOT_AT_FAULT = "not_at_fault"
+DATA = "data"
+#: The kinds, in the order results list them.
+COLLISION_KINDS = (AT_FAULT, NOT_AT_FAULT, DATA)
+#: Under this speed the ego stands: whoever hits it is not hit by it.
+STOPPED_SPEED_MPS = 0.1
+
+
+def classify_ego_collision(ego_box: np.ndarray, ego_velocity: np.ndarray, other_box: np.ndarray,
+                           other_velocity: np.ndarray | None) -> str:
+    """The kind of a collision of the ego with another agent, from their ``(5,)`` boxes at the
+    collision step and their ``(2,)`` velocities (m/s) into it; ``other_velocity`` None: the
+    other was not there the step before.
+
+    - ``data``: the other was not there the step before (it appeared overlapping the ego);
+    - ``not_at_fault``: the ego stood (under ``STOPPED_SPEED_MPS``), or the other's centre is
+      behind the ego's and the ego was slower along its heading than the other (rear-ended);
+    - ``at_fault``: everything else: the ego drove into the other's box, front or side while
+      moving (nuPlan counts a moving side collision as the ego's where the ego is off its lane;
+      the metric does not judge lanes and counts all of them).
+    """
+    if other_velocity is None:
+        return DATA
+    heading = float(ego_box[BoxColumn.HEADING])
+    forward = np.array([np.cos(heading), np.sin(heading)])
+    ego_speed = float(np.hypot(*ego_velocity))
+    if ego_speed < STOPPED_SPEED_MPS:
+        return NOT_AT_FAULT
+    offset = other_box[[BoxColumn.X, BoxColumn.Y]] - ego_box[[BoxColumn.X, BoxColumn.Y]]
+    if float(offset @ forward) < 0.0 and ego_speed < float(np.asarray(other_velocity) @ forward):
+        return NOT_AT_FAULT
+    return AT_FAULT
+
+
+def _velocity(boxes: np.ndarray, valid: np.ndarray, step: int) -> np.ndarray | None:
+    """``(2,)`` velocity into ``step`` from the box centres at ``step - 1`` and ``step`` (None
+    when the box was not there at ``step - 1``)."""
+    if step < 1 or not valid[step - 1]:
+        return None
+    return (boxes[step, :2] - boxes[step - 1, :2]) / STEP_S
+
+
 @register_metric("collision")
 def collision(log: ScenarioLog) -> MetricResult:
     """1.0 if the ego's box overlaps a valid agent's box at the same step, else 0.0.
@@ -253,7 +302,8 @@ def collision(log: ScenarioLog) -> MetricResult:
     Closed-loop steps only (``current_step`` + 1 .. ``last_step``): overlaps in the logged history
     are not the planner's doing. Exact boxes at the same step, no sweep (``docs/metrics.md``,
     ``collision``).
-    info: ``first_step`` (absolute, -1 if none) and ``agent_ids`` colliding at that step.
+    info: ``first_step`` (absolute, -1 if none), ``agent_ids`` colliding at that step and the
+    ``kinds`` of those collisions (``classify_ego_collision``, aligned with ``agent_ids``).
     """
     run = log.run
     steps = np.arange(run.num_steps)
@@ -266,10 +316,41 @@ def collision(log: ScenarioLog) -> MetricResult:
         swept=False,
     )
     if not hit.overlap.any():
-        return _result(0.0, True, 1, first_step=-1, agent_ids=np.zeros(0, dtype=np.int64))
+        return _result(0.0, True, 1, first_step=-1, agent_ids=np.zeros(0, dtype=np.int64), kinds=())
     first = int(hit.first_step[hit.overlap].min())
-    ids = run.agent_ids[hit.overlap & (hit.first_step == first)]
-    return _result(1.0, True, 1, first_step=first, agent_ids=np.asarray(ids, dtype=np.int64))
+    rows = np.flatnonzero(hit.overlap & (hit.first_step == first))
+    ego_velocity = _velocity(run.ego_boxes, run.ego_valid, first)
+    ego_velocity = np.zeros(2) if ego_velocity is None else ego_velocity
+    kinds = tuple(
+        classify_ego_collision(run.ego_boxes[first], ego_velocity, run.agent_boxes[a, first],
+                               _velocity(run.agent_boxes[a], run.agent_valid[a], first))
+        for a in rows
+    )
+    return _result(1.0, True, 1, first_step=first, agent_ids=np.asarray(run.agent_ids[rows], dtype=np.int64),
+                   kinds=kinds)
+
+
+def _collision_of_kind(log: ScenarioLog, kind: str) -> MetricResult:
+    raw = collision(log)
+    return _result(float(kind in raw.info["kinds"]), True, 1)
+
+
+@register_metric("at_fault_collision")
+def at_fault_collision(log: ScenarioLog) -> MetricResult:
+    """1.0 if a collision of the ego's first collision step is its fault (Table III's rate)."""
+    return _collision_of_kind(log, AT_FAULT)
+
+
+@register_metric("not_at_fault_collision")
+def not_at_fault_collision(log: ScenarioLog) -> MetricResult:
+    """1.0 if another agent ran into the ego (standing, or slower than its follower)."""
+    return _collision_of_kind(log, NOT_AT_FAULT)
+
+
+@register_metric("data_collision")
+def data_collision(log: ScenarioLog) -> MetricResult:
+    """1.0 if a box appeared on the ego (a fragmented track re-appearing under a new id)."""
+    return _collision_of_kind(log, DATA)
 
 
 def _ego_path_length_m(run: RunRecord) -> float:

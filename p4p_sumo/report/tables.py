@@ -43,7 +43,12 @@ COLUMNS: tuple[MetricColumn, ...] = (
     MetricColumn("recall_top1", "recall top-1", "II", True, "conflict events"),
     MetricColumn("recall_top6", "recall top-6", "II", True, "conflict events"),
     MetricColumn("relation_accuracy", "relation acc.", "II", True, "relation events"),
-    MetricColumn("collision", "collision", "III", True, "runs"),
+    # Table III's collision rate counts the ego's at-fault collisions (nuPlan-style, docs/metrics.md
+    # "Collisions"); the others stand beside it, and the raw fact stays in the CSV.
+    MetricColumn("at_fault_collision", "collision (at fault)", "III", True, "runs"),
+    MetricColumn("not_at_fault_collision", "not at fault", "III", True, "runs"),
+    MetricColumn("data_collision", "data", "III", True, "runs"),
+    MetricColumn("collision", "any collision", "III", True, "runs"),
     MetricColumn("progress_m", "progress m", "III", False, "runs"),
     MetricColumn("stuck", "stuck", "III", True, "runs"),
 )
@@ -81,7 +86,9 @@ class Comparison:
 
 
 def _metric_result(row: Mapping[str, Any], name: str) -> metric_lib.MetricResult:
-    m = row["metrics"][name]
+    m = row["metrics"].get(name)
+    if m is None:  # a row written before the metric existed (a resumed comparison)
+        return metric_lib.MetricResult(float("nan"), False, None)
     return metric_lib.MetricResult(float("nan") if m["value"] is None else float(m["value"]), bool(m["valid"]), m["count"])
 
 
@@ -171,7 +178,9 @@ def to_markdown(c: Comparison, settings: Mapping[str, Any] | None = None) -> str
         f"{len(c.scenario_ids)} scenarios (those where every predictor finished every seed), "
         f"seeds {seeds}. Brackets: {pct}% bootstrap interval over scenarios ({c.resamples} resamples, "
         f"seed {c.bootstrap_seed}, the same resamples for every predictor). Recall and relation accuracy "
-        f"are pooled over events, minADE/minFDE over agents, collision/progress/stuck over runs."
+        f"are pooled over events, minADE/minFDE over agents, collision/progress/stuck over runs. "
+        f"Collision: the ego's at-fault collisions; not at fault (rear-ended, hit while standing) and "
+        f"data (a track that appeared on the ego) beside it."
     )
     if settings:
         out += ["", "Settings: " + ", ".join(f"{k} {v}" for k, v in settings.items() if k != "planner")]
@@ -181,7 +190,7 @@ def to_markdown(c: Comparison, settings: Mapping[str, Any] | None = None) -> str
         header.append("conflict events" if table == "II" else "runs")
         rows = []
         for p in c.predictors:
-            extra = p.estimates["recall_top1"].weight if table == "II" else p.estimates["collision"].weight
+            extra = p.estimates["recall_top1"].weight if table == "II" else p.estimates["progress_m"].weight
             rows.append([p.label, *[format_estimate(p.estimates[col.name], col.percent) for col in cols],
                          str(len(c.scenario_ids)), str(extra)])
         out += ["", f"## {title}", "", *_markdown_table(header, rows)]
@@ -218,7 +227,7 @@ def to_csv(c: Comparison) -> str:
 
 
 PER_SCENARIO_FIELDS = ("scenario_id", "predictor", "seed", "status", "reason", "ego_id", "steps", "collision",
-                       "collision_step", "progress_m", "stuck", "conflict_events", "recall_top1", "recall_top6",
+                       "at_fault_collision", "collision_kinds", "collision_step", "deferred_placements", "progress_m", "stuck", "conflict_events", "recall_top1", "recall_top6",
                        "relation_accuracy", "relation_events", "min_ade_m", "min_fde_m", "wall_s")
 
 
@@ -228,9 +237,19 @@ def per_scenario_csv(rows: Sequence[Mapping[str, Any]]) -> str:
     writer = csv.writer(buf, lineterminator="\n")
     writer.writerow(PER_SCENARIO_FIELDS)
     for row in sorted(rows, key=lambda r: (str(r["scenario_id"]), str(r["predictor"]), int(r["seed"]))):
-        writer.writerow([_num(row.get(f)) if isinstance(row.get(f), float) else ("" if row.get(f) is None else row.get(f))
-                         for f in PER_SCENARIO_FIELDS])
+        writer.writerow([_cell(row.get(f)) for f in PER_SCENARIO_FIELDS])
     return buf.getvalue()
+
+
+def _cell(value: Any) -> str:
+    """A per-scenario CSV cell: numbers as ``_num``, lists (``collision_kinds``) joined by ';'."""
+    if value is None:
+        return ""
+    if isinstance(value, float):
+        return _num(value)
+    if isinstance(value, (list, tuple)):
+        return ";".join(map(str, value))
+    return value
 
 
 def _num(x: float) -> str:

@@ -59,7 +59,6 @@ class World(Protocol):
     def set_signal_states(self, states: dict[str, str]) -> None: ...
     def step(self) -> None: ...
     def read_states(self, sumo_ids: list[str]) -> tuple[np.ndarray, np.ndarray]: ...
-    def sumo_collisions(self) -> list[tuple[str, str]]: ...
     def close(self) -> None: ...
 
 
@@ -69,6 +68,8 @@ def _near_plan(plan_boxes: np.ndarray, samples: np.ndarray, lengths_m: np.ndarra
 
     ``samples`` ``(N, K, H, TRAJ_DIM)``; reach = half-diagonals of the ego and agent boxes.
     """
+    if samples.shape[0] == 0:  # a predictor that predicted nobody this step
+        return np.zeros(0, dtype=bool)
     reach = 0.5 * np.hypot(plan_boxes[0, BoxColumn.LENGTH], plan_boxes[0, BoxColumn.WIDTH])
     lo = plan_boxes[:, :2].min(axis=0) - reach
     hi = plan_boxes[:, :2].max(axis=0) + reach
@@ -140,21 +141,41 @@ def _step_record(step: int, nominal: np.ndarray, prediction: Prediction, has_rel
 
 
 def _apply_targets(world: World, sumo_ids: list[str], ego_i: int, ego_next: np.ndarray,
-                   targets: AgentTargets, lengths: np.ndarray, widths: np.ndarray) -> None:
+                   targets: AgentTargets, lengths: np.ndarray, widths: np.ndarray,
+                   deferred: set[int]) -> set[int]:
     """Move everyone for the coming SUMO step: the ego along its plan, the others to the
-    policy's states (or hand them to SUMO, or take them out)."""
+    policy's states (or hand them to SUMO, or take them out). An agent that would enter the world
+    on the ego's box is kept out until it is clear (``_entries_on_the_ego``); returns the rows
+    kept out this step (``deferred`` are those kept out the step before)."""
     sumo_driven = targets.sumo_driven if targets.sumo_driven is not None else np.zeros(len(sumo_ids), dtype=bool)
+    states = targets.states.copy()
+    states[:, StateColumn.LENGTH], states[:, StateColumn.WIDTH] = lengths, widths
+    entering = np.array([targets.valid[a] and a != ego_i and sumo_ids[a] not in world.present
+                         for a in range(len(sumo_ids))], dtype=bool)
+    kept_out = set(_entries_on_the_ego(ego_next, states, entering).tolist())
     for a, sid in enumerate(sumo_ids):
         if a == ego_i:
             world.place(sid, ego_next)
+        elif a in kept_out:
+            continue
         elif targets.valid[a] and sumo_driven[a] and sid in world.present:
             world.release(sid)
         elif targets.valid[a]:
-            state = targets.states[a].copy()
-            state[StateColumn.LENGTH], state[StateColumn.WIDTH] = lengths[a], widths[a]
-            world.place(sid, state)
+            world.place(sid, states[a])
         else:
             world.remove(sid)
+    return kept_out
+
+
+def _entries_on_the_ego(ego_state: np.ndarray, states: np.ndarray, entering: np.ndarray) -> np.ndarray:
+    """Rows of ``entering`` agents whose state overlaps the ego's box. WOMD fragments tracks: a
+    car's track ends and the same car comes back under a new id, often on a box the ego now
+    holds; placed there, it is a collision the data made, not the ego."""
+    rows = np.flatnonzero(entering)
+    if rows.size == 0:
+        return rows
+    hit = boxes_overlap(boxes_from_states(ego_state)[None], boxes_from_states(states[rows]))
+    return rows[hit]
 
 
 def _ego_collisions(states: np.ndarray, valid: np.ndarray, ego_i: int) -> np.ndarray:
@@ -223,14 +244,23 @@ class ClosedLoop:
         self.step_records: list[metric_lib.StepRecord] = []
         self.collision_step: int | None = None
         self.collided_with: list[int] = []
+        self._kept_out: set[int] = set()
+        self.deferred_placements = 0  # entries kept out because they were on the ego's box
         self.last_step = t0
         self._closed = False
         try:
             register_agents(self.world, scenario, network, self.graph, self.lengths, self.widths,
                             {ego_i: ego_edges}, at_step=t0)
-            # Place everyone valid at the current step, then let the world take them in.
+            # Place everyone valid at the current step (except boxes on the ego's), then let the
+            # world take them in.
+            valid_now = self.realised_valid[:, t0].copy()
+            valid_now[ego_i] = False
+            self._kept_out = set(_entries_on_the_ego(self.realised[ego_i, t0], np.nan_to_num(self.realised[:, t0]),
+                                                     valid_now).tolist())
+            self.deferred_placements = len(self._kept_out)
             for a in np.flatnonzero(self.realised_valid[:, t0]):
-                self.world.place(self.sumo_ids[a], self.realised[a, t0])
+                if a not in self._kept_out:
+                    self.world.place(self.sumo_ids[a], self.realised[a, t0])
             self.world.set_signal_states(self._signal_states(t0))
             self.world.step()
         except BaseException:
@@ -303,7 +333,10 @@ class ClosedLoop:
     def _advance_world(self, t: int, plan: PlanResult, targets: AgentTargets) -> np.ndarray:
         """Move everyone, step the world, read step ``t`` back; returns the ego's commanded state."""
         ego_next = state_from_plan_row(plan.plan[0], self.lengths[self.ego_i], self.widths[self.ego_i])
-        _apply_targets(self.world, self.sumo_ids, self.ego_i, ego_next, targets, self.lengths, self.widths)
+        kept_out = _apply_targets(self.world, self.sumo_ids, self.ego_i, ego_next, targets, self.lengths,
+                                  self.widths, self._kept_out)
+        self.deferred_placements += len(kept_out - self._kept_out)
+        self._kept_out = kept_out
         self.world.set_signal_states(self._signal_states(t))
         self.world.step()
         states, present = self.world.read_states(self.sumo_ids)
@@ -322,7 +355,6 @@ class ClosedLoop:
             plan_xy=plan.plan[PLAN_LOG_STEPS, :2].round(2).tolist(),
             nominal_xy=plan.nominal[PLAN_LOG_STEPS, :2].round(2).tolist(),
             predicted_agents=int(prediction.agent_ids.size),
-            sumo_collisions=self.world.sumo_collisions(),
         )
 
     # -- the end ----------------------------------------------------------------------------
@@ -331,6 +363,11 @@ class ClosedLoop:
         if not self._closed:
             self._closed = True
             self.world.close()
+
+    def _collision_kinds(self, info) -> list[str]:
+        """The metric's kind of each collision of ``collided_with`` (same boxes, same step)."""
+        kind_of = dict(zip(info["agent_ids"].tolist(), info["kinds"]))
+        return [kind_of.get(i, metric_lib.AT_FAULT) for i in self.collided_with]
 
     def finish(self) -> RunOutput:
         """Close the world and score the run (docs/metrics.md): the metrics, the realism of the
@@ -366,7 +403,6 @@ class ClosedLoop:
             realised, realised_valid, tracks.states, tracks.valid, tracks.object_types, ego_i,
             t0 + 1, self.last_step, lane_area(self.graph),
         ) if self.last_step > t0 else {}
-        ego_sumo_id = self.sumo_ids[ego_i]
         ego_rows = np.flatnonzero(realised_valid[ego_i, t0 : self.last_step + 1]) + t0
         max_offset_m, max_turn_rad = route_tracking(self.planner.route_path, realised[ego_i, ego_rows],
                                                     ROUTE_TURN_WINDOW_STEPS)
@@ -395,7 +431,8 @@ class ClosedLoop:
             route_passes_goal=self.planner.passes_goal,
             ego_max_route_offset_m=round(max_offset_m, 3),
             ego_max_unexplained_turn_deg=round(float(np.degrees(max_turn_rad)), 2),
-            sumo_ego_collisions=sum(1 for s in self.step_log for pair in s.sumo_collisions if ego_sumo_id in pair),
+            collision_kinds=self._collision_kinds(values["collision"].info),
+            deferred_placements=self.deferred_placements,
             fallback_placements=self.world.fallback_placements,
             realism=realism,
             ms_per_step={k: round(1e3 * float(np.mean(self.timings[k])), 3) if self.timings[k] else 0.0

@@ -39,7 +39,6 @@ class StepLogEntry:
     plan_xy: list[list[float]]  # the plan, 0.1 s ahead then every 0.5 s
     nominal_xy: list[list[float]]  # the nominal plan at the same points
     predicted_agents: int
-    sumo_collisions: list[tuple[str, str]]
     collision_with: list[int] | None = None  # set on the step the ego collided
     conflicts_with: list[int] = field(default_factory=list)
 
@@ -55,7 +54,6 @@ class StepLogEntry:
             "plan_xy": self.plan_xy,
             "nominal_xy": self.nominal_xy,
             "predicted_agents": self.predicted_agents,
-            "sumo_collisions": self.sumo_collisions,
         }
         if self.collision_with is not None:
             row["collision_with"] = self.collision_with
@@ -97,9 +95,11 @@ class RunResult:
     #: change over 2 s that the route's own heading change does not explain.
     ego_max_route_offset_m: float
     ego_max_unexplained_turn_deg: float
-    #: SUMO's own collision list, the entries that involve the ego (a secondary signal: SUMO
-    #: misses side-by-side and cross-edge overlaps).
-    sumo_ego_collisions: int
+    #: The kind of each collision of ``collided_with`` (``metrics.classify_ego_collision``:
+    #: at_fault, not_at_fault, data); ``collision`` stays the raw fact.
+    collision_kinds: list[str]
+    #: Agents kept out of the world because they would have entered on the ego's box.
+    deferred_placements: int
     fallback_placements: int
     #: How realistic the other agents were (``evaluation.realism``), keys without the prefix.
     realism: dict[str, Any]
@@ -111,6 +111,11 @@ class RunResult:
     def collision(self) -> bool:
         return self.collision_step is not None
 
+    @property
+    def at_fault_collision(self) -> bool:
+        """The ego drove into someone (``collision_kinds`` holds an at-fault one)."""
+        return metric_lib.AT_FAULT in self.collision_kinds
+
     def with_data_source(self, file: str, offset: int) -> "RunResult":
         return dataclasses.replace(self, data_source={"file": file, "offset": offset})
 
@@ -121,6 +126,7 @@ class RunResult:
                 continue
             if f.name == "collision_step":
                 out["collision"] = self.collision
+                out["at_fault_collision"] = self.at_fault_collision
             if f.name == "ms_per_step":
                 out.update({f"realism_{k}": v for k, v in self.realism.items()})
             out[f.name] = getattr(self, f.name)

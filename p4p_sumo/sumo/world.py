@@ -224,10 +224,6 @@ class SumoWorld:
             ok[i] = True
         return out, ok
 
-    def sumo_collisions(self) -> list[tuple[str, str]]:
-        """SUMO's own collision list of the last step (a secondary signal)."""
-        return [(c.collider, c.victim) for c in libsumo.simulation.getCollisions()]
-
     def close(self) -> None:
         libsumo.close()
         if self.fcd_file and self.fcd_file.exists():

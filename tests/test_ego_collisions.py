@@ -1,0 +1,158 @@
+"""Ego collisions, nuPlan-style (issue 15): at fault (the ego drove into the other's box), not at
+fault (rear-ended while standing), data (a fragmented WOMD track re-appearing on the ego), and the
+deferred placement of a track whose first state lies on the ego's box.
+
+The loop runs in ``IdealWorld`` (tests/test_closed_loop_object.py) on the bundled default
+scenario with its tracks edited into each case, so every collision is exactly the one built."""
+
+from __future__ import annotations
+
+import copy
+
+import numpy as np
+import pytest
+
+from p4p_sumo.predictors.base import Prediction, Predictor
+from p4p_sumo.scenario import STATE_DIM, StateColumn
+from p4p_sumo.simulation.closed_loop import ClosedLoop, run_closed_loop
+from p4p_sumo.evaluation.metrics import AT_FAULT, DATA, NOT_AT_FAULT, classify_ego_collision
+from p4p_sumo.geometry import boxes_from_states
+from p4p_sumo.simulation.options import RunOptions
+from p4p_sumo.simulation.runner import prepare_scenario
+from p4p_sumo.trajectory import HORIZON_STEPS, NUM_SAMPLES, TRAJ_DIM
+from tests.phantom_predictor import PhantomAhead
+from tests.test_closed_loop_object import CrashingWorld, IdealWorld
+
+
+class SeesNobody(Predictor):
+    """Predicts no agent at all: the ego plans as if the road were empty."""
+
+    name = "sees-nobody"
+
+    def compute_predicted_trajectories(self, observation):
+        return Prediction(np.zeros(0, dtype=np.int64), np.zeros((0, NUM_SAMPLES, HORIZON_STEPS, TRAJ_DIM)),
+                          np.zeros((0, NUM_SAMPLES)))
+
+
+@pytest.fixture(scope="module")
+def base():
+    scenario, network = prepare_scenario(None, None)
+    probe = ClosedLoop(scenario, network, RunOptions(agents="log", max_steps=1), world=IdealWorld())
+    probe.close()
+    return scenario, network, probe.ego_i
+
+
+def _state(x, y, heading, speed, length=4.5, width=2.0):
+    s = np.zeros(STATE_DIM)
+    s[StateColumn.X], s[StateColumn.Y], s[StateColumn.HEADING] = x, y, heading
+    s[StateColumn.VX], s[StateColumn.VY] = speed * np.cos(heading), speed * np.sin(heading)
+    s[StateColumn.LENGTH], s[StateColumn.WIDTH] = length, width
+    return s
+
+
+def _edited(scenario, ego, other_rows):
+    """A copy with every track but the ego and ``other_rows`` taken out, so only the case's agents
+    can touch the ego."""
+    sc = copy.deepcopy(scenario)
+    tracks = sc.tracks
+    for a in range(tracks.num_tracks):
+        if a != ego and a not in other_rows:
+            tracks.valid[a] = False
+            tracks.states[a] = np.nan
+    return sc
+
+
+def _others(tracks, ego, n):
+    return [a for a in range(tracks.num_tracks) if a != ego][:n]
+
+
+def _along(ego_now, distance_m):
+    h = ego_now[StateColumn.HEADING]
+    return ego_now[StateColumn.X] + distance_m * np.cos(h), ego_now[StateColumn.Y] + distance_m * np.sin(h), h
+
+
+def _kind(ego, other, other_was_present=True):
+    velocity = lambda s: s[[StateColumn.VX, StateColumn.VY]]  # noqa: E731
+    return classify_ego_collision(boxes_from_states(ego), velocity(ego), boxes_from_states(other),
+                                  velocity(other) if other_was_present else None)
+
+
+def test_the_rules_on_hand_built_states():
+    ego_moving, ego_standing = _state(0, 0, 0.0, 5.0), _state(0, 0, 0.0, 0.0)
+    ahead_standing = _state(4.0, 0, 0.0, 0.0)
+    behind_fast = _state(-4.0, 0, 0.0, 9.0)
+    side = _state(0.5, 1.5, np.pi / 2, 3.0)
+    assert _kind(ego_moving, ahead_standing) == AT_FAULT
+    assert _kind(ego_standing, behind_fast) == NOT_AT_FAULT
+    assert _kind(_state(0, 0, 0.0, 4.0), behind_fast) == NOT_AT_FAULT  # slower than its follower
+    assert _kind(_state(0, 0, 0.0, 12.0), behind_fast) == AT_FAULT  # faster: it closed in on it
+    assert _kind(ego_standing, side) == NOT_AT_FAULT
+    assert _kind(ego_moving, side) == AT_FAULT
+    assert _kind(ego_moving, ahead_standing, other_was_present=False) == DATA
+
+
+def test_a_fragmented_track_on_the_ego_is_deferred_not_a_collision(base):
+    """Track B ends its first fragment elsewhere and comes back, under its id, on the box the
+    ego holds: it enters the world only once the ego has left that box."""
+    scenario, network, ego = base
+    t0 = scenario.current_time_index
+    (b,) = _others(scenario.tracks, ego, 1)
+    sc = _edited(scenario, ego, [b])
+    tracks = sc.tracks
+    tracks.valid[b] = False
+    tracks.states[b] = np.nan
+    tracks.states[b, t0 + 1:] = _state(*_along(tracks.states[ego, t0], 0.0), 0.0)
+    tracks.valid[b, t0 + 1:] = True
+    output = run_closed_loop(sc, network, RunOptions(agents="log", max_steps=40), world=IdealWorld(),
+                             predictor=SeesNobody())
+    result = output.result
+    assert not result.collision and result.deferred_placements == 1
+    # It did enter, once clear, standing where its log says.
+    entered = np.flatnonzero(output.realised_valid[b, t0 + 1:])
+    assert entered.size and entered[0] > 0
+
+
+def test_a_box_appearing_on_the_ego_is_a_data_collision(base):
+    scenario, network, ego = base
+    t0 = scenario.current_time_index
+    (b,) = _others(scenario.tracks, ego, 1)
+    sc = _edited(scenario, ego, [])  # b is never in the log: the world alone puts it there
+    tracks = sc.tracks
+    world = CrashingWorld(str(int(tracks.ids[ego])), str(int(tracks.ids[b])), at=3)
+    result = run_closed_loop(sc, network, RunOptions(agents="log"), world=world, predictor=SeesNobody()).result
+    assert result.collision and result.collided_with == [int(tracks.ids[b])]
+    assert result.collision_kinds == [DATA] and not result.at_fault_collision
+    assert result.to_json()["at_fault_collision"] is False
+
+
+def test_the_ego_driving_into_a_standing_car_is_at_fault(base):
+    scenario, network, ego = base
+    t0 = scenario.current_time_index
+    (b,) = _others(scenario.tracks, ego, 1)
+    sc = _edited(scenario, ego, [b])
+    tracks = sc.tracks
+    assert tracks.speed_mps[ego, t0] > 2.0  # the case: the ego is moving
+    tracks.states[b] = _state(*_along(tracks.states[ego, t0], 12.0), 0.0)
+    tracks.valid[b] = True
+    result = run_closed_loop(sc, network, RunOptions(agents="log"), world=IdealWorld(), predictor=SeesNobody()).result
+    assert result.collision and result.collided_with == [int(tracks.ids[b])]
+    assert result.collision_kinds == [AT_FAULT] and result.at_fault_collision
+
+
+def test_a_follower_rear_ending_the_standing_ego_is_not_its_fault(base):
+    """The ego stands (its history made stationary; a phantom 8 m ahead keeps it there); car B
+    comes from 20 m behind at 8 m/s along the ego's heading and runs into it."""
+    scenario, network, ego = base
+    t0 = scenario.current_time_index
+    (b,) = _others(scenario.tracks, ego, 1)
+    sc = _edited(scenario, ego, [b])
+    tracks = sc.tracks
+    now = tracks.states[ego, t0].copy()
+    tracks.states[ego, : t0 + 1] = _state(now[StateColumn.X], now[StateColumn.Y], now[StateColumn.HEADING], 0.0,
+                                          now[StateColumn.LENGTH], now[StateColumn.WIDTH])
+    for t in range(tracks.num_steps):
+        tracks.states[b, t] = _state(*_along(now, -20.0 + 8.0 * 0.1 * t), 8.0)
+    tracks.valid[b] = True
+    result = run_closed_loop(sc, network, RunOptions(agents="log"), world=IdealWorld(), predictor=PhantomAhead()).result
+    assert result.collision and result.collided_with == [int(tracks.ids[b])]
+    assert result.collision_kinds == [NOT_AT_FAULT] and not result.at_fault_collision
