@@ -190,17 +190,23 @@ def nominal_profile(speed_mps: float, path: Path, limits: AccelerationLimits, st
     return s, v
 
 
-def stop_profile(speed_mps: float, stop_s_m: float, limits: AccelerationLimits, steps: int = HORIZON_STEPS) -> tuple[np.ndarray, np.ndarray, bool]:
-    """Brake to stop at arc length ``stop_s_m`` (the cross point minus the margin).
+def stop_profile(speed_mps: float, stop_s_m: float, limits: AccelerationLimits, steps: int = HORIZON_STEPS, *,
+                 cross_s_m: float | None = None, brake_as_needed: bool = False) -> tuple[np.ndarray, np.ndarray, bool]:
+    """Brake to stop at arc length ``stop_s_m`` (the cross point ``cross_s_m`` minus the margin).
 
-    Emergency stop at a_emg when the stop point is closer than d_emg. Otherwise hold the current
-    speed and brake at a_dec so as to stop at the point; when a_dec can no longer stop in time,
-    brake at the deceleration that does, up to a_emg. Deceleration never exceeds a_emg, so a
-    point too close is overshot: the plan stays physical, and the collision it leads to is what
-    the metrics must see. Returns ``(s_m, speed_mps, emergency)``.
+    Emergency stop at a_emg when the cross point (the paper's and the spec's reading; the stop
+    point itself when no cross point is given) is closer than d_emg. Otherwise ordinary braking:
+    hold the current speed and brake at a_dec so as to stop at the point; when a_dec can no
+    longer stop in time, brake at a_dec from now on: ordinary braking never exceeds a_dec, and
+    the point comes closer until the emergency stop takes over. ``brake_as_needed`` brakes as hard
+    as the stop needs, up to a_emg: for a line the vehicle must not pass (a red link, a stop
+    sign), and for the other road users (reactive agents yielding, the ``p4p`` predictor's
+    re-timed samples), which are not the planner's ordinary braking. Deceleration never exceeds a_emg, so a point too close is overshot:
+    the plan stays physical, and the collision it leads to is what the metrics must see.
+    Returns ``(s_m, speed_mps, emergency)``.
     """
     v0 = max(float(speed_mps), 0.0)
-    emergency = stop_s_m < limits.emergency_distance_m
+    emergency = (stop_s_m if cross_s_m is None else cross_s_m) < limits.emergency_distance_m
     t = STEP_S * np.arange(1, steps + 1)
     if v0 <= 1e-9:
         return np.zeros(steps), np.zeros(steps), emergency
@@ -208,9 +214,10 @@ def stop_profile(speed_mps: float, stop_s_m: float, limits: AccelerationLimits, 
         decel, cruise_s = limits.emergency_decel_mps2, 0.0
     else:
         needed = v0 * v0 / (2.0 * max(stop_s_m, 1e-9))
-        decel = min(max(limits.decel_mps2, needed), limits.emergency_decel_mps2)
-        # Hold the speed until the braking point, so the stop ends at the point (or, when even
-        # a_emg is not enough, brake at a_emg from now on and overshoot).
+        ceiling = limits.emergency_decel_mps2 if brake_as_needed else limits.decel_mps2
+        decel = min(max(limits.decel_mps2, needed), ceiling)
+        # Hold the speed until the braking point, so the stop ends at the point (or, when the
+        # deceleration allowed is not enough, brake at it from now on and overshoot).
         cruise_s = max(stop_s_m - v0 * v0 / (2.0 * decel), 0.0)
     cruise_t = cruise_s / v0
     braking_t = np.clip(t - cruise_t, 0.0, v0 / decel)  # time spent braking so far

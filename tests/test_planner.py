@@ -46,7 +46,7 @@ def test_lane_match_is_heading_compatible(graph):
 
 @pytest.mark.parametrize("goal, edges", [((1000.0 - 1.6, 2080.0), ["WC", "CN"]), ((1000.0 + 1.6, 1920.0), ["WC", "CS"])])
 def test_route_passes_the_goal(graph, goal, edges):
-    planner = P4PPlanner(graph, PRESETS["paper"], 4.5, 2.0, np.array(goal), seed=0)
+    planner = P4PPlanner(graph, PRESETS["paper-literal"], 4.5, 2.0, np.array(goal), seed=0)
     assert planner.start(ego_state(920.0, 1998.4, 0.0, 8.0)) == edges
     assert planner.passes_goal
 
@@ -54,21 +54,21 @@ def test_route_passes_the_goal(graph, goal, edges):
 def test_route_without_goal_is_seeded_random(graph):
     picks = set()
     for seed in range(6):
-        p = P4PPlanner(graph, PRESETS["paper"], 4.5, 2.0, np.array([0.0, 0.0]), seed=seed)
+        p = P4PPlanner(graph, PRESETS["paper-literal"], 4.5, 2.0, np.array([0.0, 0.0]), seed=seed)
         picks.add(tuple(p.start(ego_state(920.0, 1998.4, 0.0, 8.0))))
-        again = P4PPlanner(graph, PRESETS["paper"], 4.5, 2.0, np.array([0.0, 0.0]), seed=seed)
+        again = P4PPlanner(graph, PRESETS["paper-literal"], 4.5, 2.0, np.array([0.0, 0.0]), seed=seed)
         assert tuple(again.start(ego_state(920.0, 1998.4, 0.0, 8.0))) in picks
     assert len(picks) >= 2
 
 
 def test_no_lane_is_a_clear_error(graph):
-    planner = P4PPlanner(graph, PRESETS["paper"], 4.5, 2.0, np.array([0.0, 0.0]))
+    planner = P4PPlanner(graph, PRESETS["paper-literal"], 4.5, 2.0, np.array([0.0, 0.0]))
     with pytest.raises(NoRouteError, match="no heading-compatible lane"):
         planner.start(ego_state(500.0, 500.0, 0.0, 5.0))
 
 
 def test_nominal_profile_accelerates_and_stops_at_the_end():
-    cfg = PRESETS["paper"]
+    cfg = PRESETS["paper-literal"]
     path = Path.from_points(np.array([[0.0, 0.0], [200.0, 0.0]]), 10.0)
     s, v = nominal_profile(5.0, path, cfg.acceleration_limits)
     assert v[0] == pytest.approx(5.03) and v[-1] == pytest.approx(5.0 + 0.3 * 8.0)
@@ -78,7 +78,7 @@ def test_nominal_profile_accelerates_and_stops_at_the_end():
 
 
 def test_stop_profile_stops_before_the_point():
-    cfg = PRESETS["paper"]
+    cfg = PRESETS["paper-literal"]
     s, v, emergency = stop_profile(5.0, 30.0, cfg.acceleration_limits, steps=120)
     assert not emergency and s[-1] <= 30.0 + 1e-9 and s[-1] > 29.0 and v[-1] == 0.0
     assert v[0] == 5.0  # holds its speed until the braking point ...
@@ -121,7 +121,7 @@ def test_planner_yields_to_a_predicted_collision(graph):
 
 
 def test_planner_keeps_nominal_without_conflict(graph):
-    planner = P4PPlanner(graph, PRESETS["paper"], 4.5, 2.0, np.array([1100.0, 1998.4]))
+    planner = P4PPlanner(graph, PRESETS["paper-literal"], 4.5, 2.0, np.array([1100.0, 1998.4]))
     state = ego_state(920.0, 1998.4, 0.0, 8.0)
     planner.start(state)
     nominal = planner.nominal_plan(state)
@@ -131,7 +131,7 @@ def test_planner_keeps_nominal_without_conflict(graph):
 
 
 def test_bezier_join_when_off_the_lane(graph):
-    planner = P4PPlanner(graph, PRESETS["paper"], 4.5, 2.0, np.array([1100.0, 1998.4]))
+    planner = P4PPlanner(graph, PRESETS["paper-literal"], 4.5, 2.0, np.array([1100.0, 1998.4]))
     planner.start(ego_state(920.0, 1998.4, 0.0, 8.0))
     off = ego_state(925.0, 1997.0, 0.15, 8.0)  # 1.4 m right of the lane, turned left
     plan = planner.nominal_plan(off).trajectory
@@ -141,11 +141,11 @@ def test_bezier_join_when_off_the_lane(graph):
 
 
 def test_config_overrides_and_errors(tmp_path):
-    assert PlannerConfig.from_preset("paper", decel_mps2=2.0).decel_mps2 == 2.0
+    assert PlannerConfig.from_preset("default", decel_mps2=2.0).decel_mps2 == 2.0
     with pytest.raises(Exception, match="unknown preset"):
         PlannerConfig.from_preset("fast")
     with pytest.raises(Exception, match="planner option nope"):
-        PlannerConfig.from_preset("paper", nope=1)
+        PlannerConfig.from_preset("default", nope=1)
     f = tmp_path / "p.json"
     f.write_text('{"accel_mps2": 1.0}')
     assert PlannerConfig.from_file(f, "intersim").accel_mps2 == 1.0

@@ -48,7 +48,7 @@ def test_a_neighbour_lane_at_40_deg_loses_to_the_own_lane(ramp_graph):
     matches = {g.lane_ids[m.lane]: m for m in g.match(ego[:2], 0.001, max_distance_m=4.0)}
     ramp = matches["RK_0"]  # the case: a neighbour 1.6-3.8 m away, about 40 deg off
     assert 1.6 <= ramp.distance_m <= 3.8 and abs(np.degrees(ramp.heading_error_rad) - 40.0) < 2.0
-    planner = P4PPlanner(g, PRESETS["paper"], 4.5, 2.0, np.array([121.6, 100.0]))
+    planner = P4PPlanner(g, PRESETS["paper-literal"], 4.5, 2.0, np.array([121.6, 100.0]))
     edges = planner.start(ego)
     assert edges == ["WJ", "JG", "GZ"] and planner.passes_goal
     # The route's first state lies within 0.5 m and 10 deg of the logged state ...
@@ -81,7 +81,7 @@ def test_the_last_second_of_motion_counts(ramp_graph):
 
 def test_a_looping_route_is_not_projected_onto_its_return_leg(block_graph):
     g = block_graph
-    planner = P4PPlanner(g, PRESETS["paper"], 4.5, 2.0, np.array([-60.0, 1.6]))
+    planner = P4PPlanner(g, PRESETS["paper-literal"], 4.5, 2.0, np.array([-60.0, 1.6]))
     edges = planner.start(ego_state(-30.0, -1.6, 0.0, 8.0))
     assert edges[0] == "WA" and edges[-1] == "AW" and planner.passes_goal  # round the block and back
     # One step later the car stands 1.8 m left of its lane, nearer the return leg (1.4 m).
@@ -92,7 +92,7 @@ def test_a_looping_route_is_not_projected_onto_its_return_leg(block_graph):
 
 
 def test_route_progress_is_monotone_and_bounded_ahead(block_graph):
-    planner = P4PPlanner(block_graph, PRESETS["paper"], 4.5, 2.0, np.array([-60.0, 1.6]))
+    planner = P4PPlanner(block_graph, PRESETS["paper-literal"], 4.5, 2.0, np.array([-60.0, 1.6]))
     planner.start(ego_state(-30.0, -1.6, 0.0, 8.0))
     progress = RouteProgress(planner.route_path, np.array([-30.0, -1.6]))
     last = 0.0

@@ -260,7 +260,7 @@ class ReactivePolicy(AgentPolicy):
         if not stop_points:
             return nominal
         speed = float(np.hypot(now[StateColumn.VX], now[StateColumn.VY]))
-        s, v, _ = stop_profile(speed, min(stop_points), AGENT_PLANNER.acceleration_limits)
+        s, v, _ = stop_profile(speed, min(stop_points), AGENT_PLANNER.acceleration_limits, brake_as_needed=True)
         return trajectory_along(Path.from_points(pts, 0.0), s, v, wrap_heading=False,
                                 heading_on_point_rad=now[StateColumn.HEADING])
 

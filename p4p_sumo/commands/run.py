@@ -92,6 +92,7 @@ def planner_config_from_args(args: argparse.Namespace) -> PlannerConfig:
         if bad:
             raise InputError(f"--planner-set {bad[0]}: unknown planner constant (known: {', '.join(sorted(known))})")
         config = dataclasses.replace(config, **overrides)
+        config.validate("--planner-set")
     return config
 
 

@@ -1,14 +1,18 @@
 """Planner constants as named presets (docs/planner.md, "Constants"), every one overridable.
 
-``paper`` reads the paper's text as SI units; ``intersim`` is what the released InterSim code
-effectively does (its constants are per frame). Override any field with
-``PlannerConfig.from_preset("paper", decel_mps2=1.0)`` or ``--planner-set decel_mps2=1.0``.
+``default`` is the paper's planner with braking constants that can stop (an ego at 14 m/s stops
+for a standing queue 60 m ahead); ``paper-literal`` reads the paper's text as SI units (its
+1.5 m/s^2 emergency braking cannot stop such an ego); ``intersim`` is what the released InterSim
+code effectively does (its constants are per frame). Override any field with
+``PlannerConfig.from_preset("default", decel_mps2=1.0)`` or ``--planner-set decel_mps2=1.0``; every
+value is checked (``validate``: type, finite, sign, range) with the field named.
 """
 
 from __future__ import annotations
 
 import dataclasses
 import json
+import math
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -35,6 +39,36 @@ class PlannerConfig:
     stop_line_gap_m: float = 1.0  # the ego's front stops this far before a red link
     ignore_from_behind: bool = True  # a predicted hit from behind (a follower) is not braked for
 
+    def validate(self, source: str = "planner option") -> None:
+        """Raise ``InputError`` naming the first bad field: numbers must be real, finite numbers
+        (not bools, strings or null) and the accelerations, distances and lookaheads positive
+        (margins and d_emg may be 0); switches must be true/false."""
+        positive = {"accel_mps2", "decel_mps2", "emergency_decel_mps2", "lookahead_s", "min_lookahead_m",
+                    "route_search_m", "stop_margin_half_length_factor"}
+        for f in dataclasses.fields(self):
+            value = getattr(self, f.name)
+            if f.name in _SWITCHES:
+                if not isinstance(value, bool):
+                    raise InputError(f"{source} {f.name}={value!r}: must be true or false")
+                continue
+            if value is None and f.name == "stop_margin_half_length_factor":
+                continue
+            if isinstance(value, bool) or not isinstance(value, (int, float)):
+                raise InputError(f"{source} {f.name}={value!r}: must be a number")
+            if not math.isfinite(value):
+                raise InputError(f"{source} {f.name}={value!r}: must be finite")
+            if f.name in positive and value <= 0:
+                raise InputError(f"{source} {f.name}={value!r}: must be > 0")
+            if value < 0:
+                raise InputError(f"{source} {f.name}={value!r}: must be >= 0")
+        if self.emergency_decel_mps2 < self.decel_mps2:
+            raise InputError(f"{source} emergency_decel_mps2={self.emergency_decel_mps2!r}: must be >= "
+                             f"decel_mps2 ({self.decel_mps2!r})")
+
+    def to_json(self) -> dict:
+        """The resolved constants, as every result records them."""
+        return dataclasses.asdict(self)
+
     @property
     def acceleration_limits(self) -> AccelerationLimits:
         """a_acc, a_dec, a_emg and d_emg, as the speed profiles (``p4p_sumo.kinematics``) take them."""
@@ -53,10 +87,12 @@ class PlannerConfig:
         bad = sorted(set(overrides) - fields)
         if bad:
             raise InputError(f"planner option {bad[0]}: unknown (known: {', '.join(sorted(fields))})")
-        return dataclasses.replace(PRESETS[name], **overrides)
+        config = dataclasses.replace(PRESETS[name], **overrides)
+        config.validate()
+        return config
 
     @classmethod
-    def from_file(cls, path: str | Path, preset: str = "paper") -> "PlannerConfig":
+    def from_file(cls, path: str | Path, preset: str = "default") -> "PlannerConfig":
         """A JSON object of overrides on top of ``preset``."""
         try:
             overrides = json.loads(Path(path).read_text())
@@ -64,11 +100,26 @@ class PlannerConfig:
             raise InputError(f"planner config {path}: {exc}") from None
         if not isinstance(overrides, dict):
             raise InputError(f"planner config {path}: must hold a JSON object")
-        return cls.from_preset(preset, **overrides)
+        try:
+            config = cls.from_preset(preset, **overrides)
+        except InputError as exc:
+            raise InputError(f"planner config {path}: {exc}") from None
+        return config
 
+
+#: The true/false fields.
+_SWITCHES = frozenset({"respect_signals", "respect_stop_signs", "ignore_from_behind"})
 
 PRESETS: dict[str, PlannerConfig] = {
-    "paper": PlannerConfig(
+    # The paper's planner with braking that can stop: a_dec 3 m/s^2 stops from 14 m/s in 33 m,
+    # a_emg 6 m/s^2 when the cross point is under d_emg = 4 m.
+    "default": PlannerConfig(
+        accel_mps2=0.3, decel_mps2=3.0, emergency_decel_mps2=6.0, emergency_distance_m=4.0,
+        stop_margin_m=2.0,
+    ),
+    # The paper's constants read literally as SI units: its emergency braking cannot stop an ego
+    # at 14 m/s before a standing queue 60 m ahead (docs/planner.md, "Constants").
+    "paper-literal": PlannerConfig(
         accel_mps2=0.3, decel_mps2=0.75, emergency_decel_mps2=1.5, emergency_distance_m=2.0,
         stop_margin_m=2.0,
     ),

@@ -279,7 +279,7 @@ class P4PPlanner:
         stops = [x for x in (self._signal_stop_s(speed, signal_states), self._stop_sign_s(speed)) if x is not None]
         stop_s = min(stops) if stops else None
         if stop_s is not None and stop_s < s[-1]:
-            s_stop, v_stop, _ = stop_profile(speed, stop_s, self.config.acceleration_limits)
+            s_stop, v_stop, _ = stop_profile(speed, stop_s, self.config.acceleration_limits, brake_as_needed=True)
             # Until the stop takes over, never faster than the nominal profile.
             use_stop = s_stop <= s
             s, v = np.where(use_stop, s_stop, s), np.where(use_stop, v_stop, v)
@@ -323,12 +323,14 @@ class P4PPlanner:
             if self.config.ignore_from_behind and self._hit_from_behind(nominal[step], prediction.samples[i, k, step]):
                 continue
             margin = self.config.stop_margin_for(float(agent_lengths_m[i]))
-            stop_points.append((float(nominal_plan.s_m[step]) - margin, int(prediction.agent_ids[i])))
+            cross_s = float(nominal_plan.s_m[step])
+            stop_points.append((cross_s - margin, cross_s, int(prediction.agent_ids[i])))
         if not stop_points:
             return PlanResult(nominal, nominal, False, False)
         stop_s = min(p[0] for p in stop_points)
-        yielded_to = sorted({aid for _, aid in stop_points})
+        cross_s = min(p[1] for p in stop_points)  # the emergency stop is judged on the cross point
+        yielded_to = sorted({aid for _, _, aid in stop_points})
         speed = float(np.hypot(ego_state[StateColumn.VX], ego_state[StateColumn.VY]))
-        s, v, emergency = stop_profile(speed, stop_s, self.config.acceleration_limits)
+        s, v, emergency = stop_profile(speed, stop_s, self.config.acceleration_limits, cross_s_m=cross_s)
         plan = trajectory_along(nominal_plan.path, s, v)
         return PlanResult(nominal, plan, True, emergency, yielded_to, stop_s)

@@ -69,7 +69,7 @@ def retime_to_stop(sample: np.ndarray, start_xy: np.ndarray, cross_step: int, sp
     if path.length_m < 1e-3:
         return sample.copy()
     cross_s = float(np.hypot(*np.diff(points[: cross_step + 2], axis=0).T).sum())
-    s, v, _ = stop_profile(speed_mps, cross_s - margin_m, limits, steps=sample.shape[0])
+    s, v, _ = stop_profile(speed_mps, cross_s - margin_m, limits, steps=sample.shape[0], brake_as_needed=True)
     return trajectory_along(path, s, v, wrap_heading=False)
 
 

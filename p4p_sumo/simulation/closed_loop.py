@@ -415,6 +415,7 @@ class ClosedLoop:
             agents=self.options.agents,
             diverse=self.options.diverse,
             planner_preset=self.options.planner_preset,
+            planner=self.options.planner.to_json(),
             seed=self.options.seed,
             steps=self.last_step - t0,
             collision_step=self.collision_step,

@@ -28,7 +28,7 @@ class RunOptions:
     predictor: str = "cv"
     agents: str = "reactive"
     ego_track_id: int | None = None
-    planner_preset: str = "paper"
+    planner_preset: str = "default"
     planner: PlannerConfig | None = None
     seed: int = 0
     #: Reactive agents take seeded random feasible routes and Bezier joins.

@@ -76,6 +76,8 @@ class RunResult:
     agents: str
     diverse: bool
     planner_preset: str
+    #: The resolved planner constants (``PlannerConfig.to_json``): the preset and every override.
+    planner: dict[str, Any]
     seed: int
     steps: int
     collision_step: int | None
