@@ -76,14 +76,26 @@ class Path:
         k = np.clip(np.searchsorted(self.s_m, s, side="right") - 1, 0, len(self.points) - 1)
         return self.speed_limit_mps[k]
 
-    def project(self, xy: np.ndarray) -> tuple[float, float]:
-        """(arc length, distance) of the closest point of the path to ``xy``."""
+    def project(self, xy: np.ndarray, s_min_m: float | None = None, s_max_m: float | None = None) -> tuple[float, float]:
+        """(arc length, distance) of the closest point of the path to ``xy``; with ``s_min_m`` /
+        ``s_max_m``, the closest point of the part of the path between those arc lengths (a
+        route that passes near itself must not be projected onto its later part)."""
+        if len(self.points) < 2:
+            return 0.0, float(np.hypot(*(self.points[0] - xy)))
         a, b = self.points[:-1], self.points[1:]
         ab = b - a
         denom = np.maximum((ab * ab).sum(axis=1), 1e-12)
         t = np.clip(((xy - a) * ab).sum(axis=1) / denom, 0.0, 1.0)
+        if s_min_m is not None or s_max_m is not None:
+            seg_len = np.sqrt(denom)
+            lo = -np.inf if s_min_m is None else min(float(s_min_m), self.length_m)
+            hi = np.inf if s_max_m is None else max(float(s_max_m), lo)
+            inside = (self.s_m[1:] >= lo) & (self.s_m[:-1] <= hi)
+            t = np.clip(t, (lo - self.s_m[:-1]) / seg_len, (hi - self.s_m[:-1]) / seg_len).clip(0.0, 1.0)
         closest = a + t[:, None] * ab
         d = np.hypot(*(closest - xy).T)
+        if s_min_m is not None or s_max_m is not None:
+            d = np.where(inside, d, np.inf)
         k = int(np.argmin(d))
         return float(self.s_m[k] + t[k] * np.sqrt(denom[k])), float(d[k])
 
@@ -178,17 +190,23 @@ def nominal_profile(speed_mps: float, path: Path, limits: AccelerationLimits, st
     return s, v
 
 
-def stop_profile(speed_mps: float, stop_s_m: float, limits: AccelerationLimits, steps: int = HORIZON_STEPS) -> tuple[np.ndarray, np.ndarray, bool]:
-    """Brake to stop at arc length ``stop_s_m`` (the cross point minus the margin).
+def stop_profile(speed_mps: float, stop_s_m: float, limits: AccelerationLimits, steps: int = HORIZON_STEPS, *,
+                 cross_s_m: float | None = None, brake_as_needed: bool = False) -> tuple[np.ndarray, np.ndarray, bool]:
+    """Brake to stop at arc length ``stop_s_m`` (the cross point ``cross_s_m`` minus the margin).
 
-    Emergency stop at a_emg when the stop point is closer than d_emg. Otherwise hold the current
-    speed and brake at a_dec so as to stop at the point; when a_dec can no longer stop in time,
-    brake at the deceleration that does, up to a_emg. Deceleration never exceeds a_emg, so a
-    point too close is overshot: the plan stays physical, and the collision it leads to is what
-    the metrics must see. Returns ``(s_m, speed_mps, emergency)``.
+    Emergency stop at a_emg when the cross point (the paper's and the spec's reading; the stop
+    point itself when no cross point is given) is closer than d_emg. Otherwise ordinary braking:
+    hold the current speed and brake at a_dec so as to stop at the point; when a_dec can no
+    longer stop in time, brake at a_dec from now on: ordinary braking never exceeds a_dec, and
+    the point comes closer until the emergency stop takes over. ``brake_as_needed`` brakes as hard
+    as the stop needs, up to a_emg: for a line the vehicle must not pass (a red link, a stop
+    sign), and for the other road users (reactive agents yielding, the ``p4p`` predictor's
+    re-timed samples), which are not the planner's ordinary braking. Deceleration never exceeds a_emg, so a point too close is overshot:
+    the plan stays physical, and the collision it leads to is what the metrics must see.
+    Returns ``(s_m, speed_mps, emergency)``.
     """
     v0 = max(float(speed_mps), 0.0)
-    emergency = stop_s_m < limits.emergency_distance_m
+    emergency = (stop_s_m if cross_s_m is None else cross_s_m) < limits.emergency_distance_m
     t = STEP_S * np.arange(1, steps + 1)
     if v0 <= 1e-9:
         return np.zeros(steps), np.zeros(steps), emergency
@@ -196,9 +214,10 @@ def stop_profile(speed_mps: float, stop_s_m: float, limits: AccelerationLimits, 
         decel, cruise_s = limits.emergency_decel_mps2, 0.0
     else:
         needed = v0 * v0 / (2.0 * max(stop_s_m, 1e-9))
-        decel = min(max(limits.decel_mps2, needed), limits.emergency_decel_mps2)
-        # Hold the speed until the braking point, so the stop ends at the point (or, when even
-        # a_emg is not enough, brake at a_emg from now on and overshoot).
+        ceiling = limits.emergency_decel_mps2 if brake_as_needed else limits.decel_mps2
+        decel = min(max(limits.decel_mps2, needed), ceiling)
+        # Hold the speed until the braking point, so the stop ends at the point (or, when the
+        # deceleration allowed is not enough, brake at it from now on and overshoot).
         cruise_s = max(stop_s_m - v0 * v0 / (2.0 * decel), 0.0)
     cruise_t = cruise_s / v0
     braking_t = np.clip(t - cruise_t, 0.0, v0 / decel)  # time spent braking so far
