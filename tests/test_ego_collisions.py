@@ -114,7 +114,6 @@ def test_a_fragmented_track_on_the_ego_is_deferred_not_a_collision(base):
 
 def test_a_box_appearing_on_the_ego_is_a_data_collision(base):
     scenario, network, ego = base
-    t0 = scenario.current_time_index
     (b,) = _others(scenario.tracks, ego, 1)
     sc = _edited(scenario, ego, [])  # b is never in the log: the world alone puts it there
     tracks = sc.tracks
