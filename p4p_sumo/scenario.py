@@ -294,10 +294,34 @@ class TrafficSignals:
             raise ValueError("signals: states must be (steps, lanes) and stop_points (lanes, 3)")
 
 
+@dataclass(frozen=True)
+class Provenance:
+    """Which input format a scenario was read from and what its reader had to infer.
+
+    A WOMD Scenario record carries everything; a tf.Example record has no lane links, neighbours,
+    boundaries or speed limits, and a ScenarioNet pickle may run at another rate than 10 Hz. The
+    fidelity report reads this to say which figures rest on inferred data.
+    """
+
+    format: str = "scenario"  # "scenario" | "tf_example" | "scenarionet"
+    inferred: tuple[str, ...] = ()  # e.g. "lane_links", "lane_neighbors", "lane_boundaries", "speed_limits"
+    map_cut_at_edge: bool = False  # the record's roadgraph filled every slot: the map ends abruptly
+    resampled_from_hz: float | None = None  # the source rate when the tracks were resampled to 10 Hz
+    notes: tuple[str, ...] = ()  # one line each, for the report
+
+
+SCENARIO_PROVENANCE = Provenance()
+
+
 @dataclass
 class Scenario:
     """One WOMD scenario, decoded. ``tracks_to_predict`` are track *indices*,
-    ``objects_of_interest`` track *ids* (as in WOMD)."""
+    ``objects_of_interest`` track *ids* (as in WOMD).
+
+    ``provenance`` (a ``Provenance``) is deliberately not a dataclass field: it describes the
+    source, not the scenario, so field-wise hashing (``converters.convert.scenario_hash``) and
+    comparison see the same scenario whichever format it came from.
+    """
 
     scenario_id: str
     timestamps_seconds: np.ndarray  # (T,) float64
@@ -312,6 +336,14 @@ class Scenario:
     @property
     def num_steps(self) -> int:
         return int(self.timestamps_seconds.shape[0])
+
+    @property
+    def provenance(self) -> Provenance:
+        return self.__dict__.get("_provenance", SCENARIO_PROVENANCE)
+
+    @provenance.setter
+    def provenance(self, value: Provenance) -> None:
+        self.__dict__["_provenance"] = value
 
     def validate(self) -> None:
         """Raise ValueError naming the scenario and the broken field."""
