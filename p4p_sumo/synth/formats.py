@@ -25,10 +25,11 @@ from pathlib import Path
 
 import numpy as np
 
+from p4p_sumo.converters import scenarionet as sn
 from p4p_sumo.converters import tf_example as tfx
 from p4p_sumo.converters.proto import womd_scenario_pb2 as pb
 from p4p_sumo.converters.tfrecord import write_records
-from p4p_sumo.scenario import LaneType, Scenario, StateColumn
+from p4p_sumo.scenario import MPH_TO_MPS, LaneType, Scenario, StateColumn
 
 #: WOMD's tf.Example roadgraph spacing.
 ROADGRAPH_SPACING_M = 0.5
@@ -192,3 +193,144 @@ def tf_example_bytes(scenario: Scenario) -> bytes:
 def write_tf_examples(path: str | os.PathLike, scenarios: Iterable[Scenario], compress: bool = False) -> list[int]:
     """A TFRecord file of tf.Example records; returns each record's offset."""
     return write_records(path, (tf_example_bytes(s) for s in scenarios), compress=compress)
+
+
+# ---------------------------------------------------------------------------------------------
+# ScenarioNet
+
+#: The dataset name in file names and metadata.
+SCENARIONET_DATASET = "p4p_synth"
+
+
+def _type_name(table: dict, value: int, default: str) -> str:
+    names = {int(v): k for k, v in reversed(list(table.items()))}  # the first name of each value wins
+    return names.get(int(value), default)
+
+
+def _boundary_dicts(segments) -> list[dict]:
+    # ScenarioNet stores every boundary field as a string.
+    return [{"lane_start_index": str(b.lane_start_index), "lane_end_index": str(b.lane_end_index),
+             "boundary_type": _type_name(sn.ROAD_LINE_TYPES, b.boundary_type, "UNKNOWN_LINE"),
+             "boundary_feature_id": str(b.boundary_feature_id)} for b in segments]
+
+
+def _neighbor_dicts(neighbors) -> list[dict]:
+    return [{"id": str(n.feature_id), "feature_id": str(n.feature_id),
+             "self_start_index": str(n.self_start_index), "self_end_index": str(n.self_end_index),
+             "neighbor_start_index": str(n.neighbor_start_index), "neighbor_end_index": str(n.neighbor_end_index),
+             "boundaries": _boundary_dicts(n.boundaries)} for n in neighbors]
+
+
+def _map_features(scenario: Scenario) -> dict[str, dict]:
+    rm = scenario.road_map
+    out: dict[str, dict] = {}
+    for fid, lane in rm.lanes.items():
+        out[str(fid)] = {
+            "type": _type_name(sn.LANE_TYPES, lane.type, "LANE_UNKNOWN"),
+            "polyline": np.asarray(lane.polyline, dtype=np.float64),
+            "speed_limit_mph": lane.speed_limit_mps / MPH_TO_MPS if lane.speed_limit_mps else None,
+            "speed_limit_kmh": lane.speed_limit_mps * 3.6 if lane.speed_limit_mps else None,
+            "interpolating": bool(lane.interpolating),
+            "entry_lanes": [int(i) for i in lane.entry_lanes], "exit_lanes": [int(i) for i in lane.exit_lanes],
+            "left_neighbor": _neighbor_dicts(lane.left_neighbors),
+            "right_neighbor": _neighbor_dicts(lane.right_neighbors),
+            "left_boundaries": _boundary_dicts(lane.left_boundaries),
+            "right_boundaries": _boundary_dicts(lane.right_boundaries),
+        }
+    for fid, line in rm.road_lines.items():
+        out[str(fid)] = {"type": _type_name(sn.ROAD_LINE_TYPES, line.type, "UNKNOWN_LINE"),
+                         "polyline": np.asarray(line.polyline, dtype=np.float64)}
+    for fid, edge in rm.road_edges.items():
+        out[str(fid)] = {"type": _type_name(sn.ROAD_EDGE_TYPES, edge.type, "ROAD_EDGE_BOUNDARY"),
+                         "polyline": np.asarray(edge.polyline, dtype=np.float64)}
+    for fid, sign in rm.stop_signs.items():
+        out[str(fid)] = {"type": "STOP_SIGN", "lane": [int(i) for i in sign.lanes],
+                         "position": np.asarray(sign.position, dtype=np.float64)}
+    for kind, attr in sn.POLYGON_TYPES.items():
+        for fid, poly in getattr(rm, attr).items():
+            out[str(fid)] = {"type": kind, "polygon": np.asarray(poly.polygon, dtype=np.float64)}
+    return dict(sorted(out.items(), key=lambda kv: int(kv[0])))
+
+
+def _track_dicts(scenario: Scenario) -> dict[str, dict]:
+    """Tracks as ScenarioNet holds them, invalid states zero. float64 throughout (ScenarioNet's
+    own WOMD files hold float32, which the reader takes as well): normalised headings are not
+    float32 values, and the round trip must give back the same arrays."""
+    tr = scenario.tracks
+    states = np.where(tr.valid[..., None], tr.states, 0.0)
+    out = {}
+    for a in range(tr.num_tracks):
+        s = states[a]
+        out[str(int(tr.ids[a]))] = {
+            "type": _type_name(sn.OBJECT_TYPES, tr.object_types[a], "OTHER"),
+            "state": {
+                "position": s[:, StateColumn.X : StateColumn.Z + 1].copy(),
+                "heading": s[:, StateColumn.HEADING].copy(),
+                "velocity": s[:, StateColumn.VX : StateColumn.VY + 1].copy(),
+                "length": s[:, StateColumn.LENGTH].copy(),
+                "width": s[:, StateColumn.WIDTH].copy(),
+                "height": s[:, StateColumn.HEIGHT].copy(),
+                "valid": tr.valid[a].copy(),
+            },
+            "metadata": {"track_length": scenario.num_steps, "object_id": str(int(tr.ids[a])),
+                         "type": _type_name(sn.OBJECT_TYPES, tr.object_types[a], "OTHER"),
+                         "dataset": SCENARIONET_DATASET},
+        }
+    return out
+
+
+def _dynamic_map_states(scenario: Scenario) -> dict[str, dict]:
+    sig = scenario.signals
+    names = {int(v): k for k, v in sn.SIGNAL_STATES.items()}
+    out = {}
+    for j, lane in enumerate(sig.lane_ids.tolist()):
+        out[str(lane)] = {"type": "TRAFFIC_LIGHT", "lane": str(lane),
+                          "state": {"object_state": [names[int(v)] for v in sig.states[:, j]]},
+                          "stop_point": np.asarray(sig.stop_points[j], dtype=np.float64),
+                          "metadata": {"track_length": scenario.num_steps, "type": "TRAFFIC_LIGHT",
+                                       "object_id": str(lane), "dataset": SCENARIONET_DATASET}}
+    return out
+
+
+def scenarionet_dict(scenario: Scenario) -> dict:
+    """The ``ScenarioDescription`` of ``scenario`` as plain dicts, lists and numpy arrays."""
+    scenario.validate()
+    tr = scenario.tracks
+    ids = [str(int(i)) for i in tr.ids]
+    metadata = {
+        "scenario_id": scenario.scenario_id, "dataset": SCENARIONET_DATASET, "coordinate": "waymo",
+        "timestep": 0.1, "ts": np.asarray(scenario.timestamps_seconds, dtype=np.float64),
+        "current_time_index": int(scenario.current_time_index),
+        "sdc_id": ids[scenario.sdc_track_index], "sdc_track_index": int(scenario.sdc_track_index),
+        "objects_of_interest": [str(int(i)) for i in scenario.objects_of_interest],
+        "tracks_to_predict": {ids[i]: {"track_index": int(i), "track_id": ids[i], "difficulty": 0,
+                                       "object_type": _type_name(sn.OBJECT_TYPES, tr.object_types[i], "OTHER")}
+                              for i in scenario.tracks_to_predict},
+        "source_file": scenario.scenario_id, "track_length": scenario.num_steps, "metadrive_processed": False,
+    }
+    return {"id": scenario.scenario_id, "version": "2023-05-10", "length": scenario.num_steps,
+            "tracks": _track_dicts(scenario), "dynamic_map_states": _dynamic_map_states(scenario),
+            "map_features": _map_features(scenario), "metadata": metadata}
+
+
+def scenarionet_file_name(scenario_id: str) -> str:
+    return f"sd_{SCENARIONET_DATASET}_{scenario_id}.pkl"
+
+
+def write_scenarionet(out_dir: str | os.PathLike, scenarios: Iterable[Scenario]) -> list[Path]:
+    """A ScenarioNet database folder: one ``sd_*.pkl`` per scenario, ``dataset_summary.pkl``
+    (file name -> metadata) and ``dataset_mapping.pkl`` (file name -> sub-folder, "" here).
+    Returns the scenario files written."""
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    summary, mapping, files = {}, {}, []
+    for scenario in scenarios:
+        sd = scenarionet_dict(scenario)
+        name = scenarionet_file_name(scenario.scenario_id)
+        (out / name).write_bytes(pickle.dumps(sd, protocol=4))
+        summary[name] = sd["metadata"]
+        mapping[name] = ""
+        files.append(out / name)
+    (out / sn.SUMMARY_FILE).write_bytes(pickle.dumps(summary, protocol=4))
+    (out / sn.MAPPING_FILE).write_bytes(pickle.dumps(mapping, protocol=4))
+    return files
