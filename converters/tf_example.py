@@ -144,6 +144,18 @@ class TfExampleError(RecordError):
 # Decoding
 
 
+def is_tf_example_record(data: bytes) -> bool:
+    """True when record bytes parse as a tf.Example carrying WOMD's ``scenario/id`` and
+    ``state/id`` keys (a Scenario record never parses with both)."""
+    if not data or data[0] != 0x0A:  # an Example starts with its length-delimited `features`
+        return False
+    try:
+        keys = pb.TfExample.FromString(data).features.feature
+    except DecodeError:
+        return False
+    return SCENARIO_ID_KEY in keys and "state/id" in keys
+
+
 def parse_tf_example(data: bytes, path: str | os.PathLike = "<bytes>", offset: int = 0) -> dict:
     """Record bytes -> ``{key: numpy array}`` (bytes lists stay lists of bytes)."""
     try:

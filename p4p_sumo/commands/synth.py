@@ -1,7 +1,9 @@
 """``p4p-sumo synth``: write synthetic WOMD scenarios (procedural maps, SUMO-driven traffic).
 
 The files are TFRecords of WOMD ``Scenario`` records in the real schema, so
-``p4p-sumo scenarios --data DIR`` and every other command read them like real data. The same
+``p4p-sumo scenarios --data DIR`` and every other command read them like real data; with
+``--format tf_example`` or ``--format scenarionet`` the same scenarios are written in WOMD's
+tf.Example format or as a ScenarioNet database (``p4p_sumo.synth.formats``), for round trips. The same
 ``--seed``, ``--count`` and ``--kinds`` give byte-identical files (any ``--workers``).
 """
 
@@ -37,12 +39,17 @@ def register(subparsers) -> None:
                         help="worker processes (default: one per CPU; libsumo runs one simulation per process)")
     parser.add_argument("--gzip", action="store_true",
                         help="gzip-compress the files (about 4x smaller; the reader detects it)")
+    parser.add_argument("--format", dest="output_format", choices=("scenario", "tf_example", "scenarionet"),
+                        default="scenario",
+                        help="scenario: WOMD Scenario TFRecords (default); tf_example: WOMD tf.Example "
+                             "TFRecords (no lane graph: the reader infers it); scenarionet: a ScenarioNet "
+                             "database (sd_*.pkl, dataset_summary.pkl, dataset_mapping.pkl)")
     add_json_option(parser)
     parser.set_defaults(func=run)
 
 
 def run(args: argparse.Namespace) -> int:
-    from p4p_sumo.synth.generate import write_scenarios
+    from p4p_sumo.synth.formats import write_generated
 
     if args.count < 1:
         raise InputError(f"--count {args.count}: must be at least 1")
@@ -51,8 +58,8 @@ def run(args: argparse.Namespace) -> int:
     if args.seed < 0:
         raise InputError(f"--seed {args.seed}: must be non-negative")
     start = time.perf_counter()
-    results = write_scenarios(args.out, args.count, args.seed, kinds=args.kinds, per_file=args.per_file,
-                              workers=args.workers, compress=args.gzip)
+    results = write_generated(args.out, args.count, args.seed, args.output_format, kinds=args.kinds,
+                              per_file=args.per_file, workers=args.workers, compress=args.gzip)
     elapsed = time.perf_counter() - start
     conflicts = sum(r.conflict for r in results)
     if args.json:

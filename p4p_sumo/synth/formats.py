@@ -334,3 +334,40 @@ def write_scenarionet(out_dir: str | os.PathLike, scenarios: Iterable[Scenario])
     (out / sn.SUMMARY_FILE).write_bytes(pickle.dumps(summary, protocol=4))
     (out / sn.MAPPING_FILE).write_bytes(pickle.dumps(mapping, protocol=4))
     return files
+
+
+# ---------------------------------------------------------------------------------------------
+# Generated scenarios in any format
+
+#: What ``p4p-sumo synth --format`` writes.
+OUTPUT_FORMATS = ("scenario", "tf_example", "scenarionet")
+
+
+def write_generated(out_dir: str | os.PathLike, count: int, seed: int, output_format: str = "scenario",
+                    kinds=None, per_file: int = 100, workers: int | None = None,
+                    compress: bool = False) -> list:
+    """``synth``'s scenarios written as WOMD Scenario records (``generate.write_scenarios``,
+    unchanged), as tf.Example TFRecord files (``synth-<seed>.tf_example.tfrecord-KKKKK-of-NNNNN``,
+    ``per_file`` records each) or as one ScenarioNet database folder. The same seed gives the
+    same scenarios in every format. Returns the ``SynthResult`` of every scenario."""
+    from p4p_sumo.converters.womd_reader import decode_scenario
+    from p4p_sumo.synth.generate import MAP_KINDS, iter_generate, write_scenarios
+
+    kinds = list(kinds or MAP_KINDS)
+    if output_format == "scenario":
+        return write_scenarios(out_dir, count, seed, kinds=kinds, per_file=per_file, workers=workers,
+                               compress=compress)
+    if output_format not in OUTPUT_FORMATS:
+        raise ValueError(f"unknown output format {output_format!r}")
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    results = list(iter_generate(count, seed, kinds, workers))
+    scenarios = [decode_scenario(r.record) for r in results]
+    if output_format == "scenarionet":
+        write_scenarionet(out, scenarios)
+        return results
+    shards = max(1, -(-count // per_file))
+    for k in range(shards):
+        write_tf_examples(out / f"synth-{seed}.tf_example.tfrecord-{k:05d}-of-{shards:05d}",
+                          scenarios[k * per_file:(k + 1) * per_file], compress=compress)
+    return results
