@@ -415,6 +415,8 @@ def _is_turning_movement(lane: Lane, lanes: dict[int, Lane]) -> bool:
     """True for a lane that turns by ``TURN_MIN_DEG`` or more, leaves a fan-out (its predecessor
     has other successors) or joins a merge (its successor has other predecessors): the shapes of
     the movements inside an intersection (run after ``infer_lane_links``)."""
+    if len(lane.polyline) < 2:
+        return False
     start, end = _end_directions(lane.polyline[:, :2])
     if float(np.dot(start, end)) <= np.cos(np.radians(TURN_MIN_DEG)):
         return True
@@ -425,9 +427,9 @@ def _is_turning_movement(lane: Lane, lanes: dict[int, Lane]) -> bool:
 def infer_lane_boundaries(road_map: RoadMap) -> int:
     """Fill ``left_boundaries`` / ``right_boundaries`` with the road lines and edges beside a
     lane over at least ``BOUNDED_MIN_SHARE`` of its samples: on either side, or on both for a
-    lane shaped like a movement inside an intersection (a right turn runs along the kerb round
-    the corner with nothing on its left). Returns the number of lanes bounded (run after
-    ``infer_lane_links``)."""
+    lane shaped like a movement inside an intersection, or beside one (a right turn runs along
+    the kerb round the corner with nothing on its left). Returns the number of lanes bounded
+    (run after ``infer_lane_links`` and ``infer_lane_neighbors``)."""
     lines = {fid: l.polyline for fid, l in road_map.road_lines.items()}
     lines.update({fid: e.polyline for fid, e in road_map.road_edges.items()})
     types = {fid: int(l.type) for fid, l in road_map.road_lines.items()}
@@ -439,12 +441,17 @@ def infer_lane_boundaries(road_map: RoadMap) -> int:
     n = lanes.xy.shape[0]
     owner = {side: np.where((k := _nearest_per_side(q, s, lat, n, side)) >= 0, others.owner[np.maximum(k, 0)], -1)
              for side in (+1, -1)}
+    movements = {lid for lid, lane in road_map.lanes.items() if _is_turning_movement(lane, road_map.lanes)}
+    # A straight movement beside a turning one (the through lane next to a left-turn lane) is
+    # inside the intersection too.
+    movements |= {lid for lid, lane in road_map.lanes.items()
+                  if any(n.feature_id in movements for n in (*lane.left_neighbors, *lane.right_neighbors))}
     bounded = 0
     for lid, sl in _lane_slices(lanes).items():
         left, right = owner[+1][sl], owner[-1][sl]
         lane = road_map.lanes[lid]
         shares = sorted(((left >= 0).mean(), (right >= 0).mean()))
-        if (shares[0] if _is_turning_movement(lane, road_map.lanes) else shares[1]) < BOUNDED_MIN_SHARE:
+        if (shares[0] if lid in movements else shares[1]) < BOUNDED_MIN_SHARE:
             continue
         for per_sample, target in ((left, lane.left_boundaries), (right, lane.right_boundaries)):
             target.extend(BoundarySegment(lo, hi, fid, types[fid]) for fid, lo, hi in _runs(per_sample))
@@ -522,8 +529,8 @@ def decode_tf_example(data: bytes, path: str | os.PathLike = "<bytes>", offset: 
     features, full = _roadgraph_features(f)
     road_map, notes = _road_map(features)
     links = infer_lane_links(road_map.lanes)
-    bounded = infer_lane_boundaries(road_map)
     neighbors = infer_lane_neighbors(road_map.lanes)
+    bounded = infer_lane_boundaries(road_map)
     stop_lanes = infer_stop_sign_lanes(road_map)
     notes += [f"{links} lane links inferred (end-to-start within {LINK_RADIUS_M} m and "
               f"{LINK_MAX_HEADING_DIFF_DEG:.0f} deg)",
