@@ -351,9 +351,10 @@ def write_generated(out_dir: str | os.PathLike, count: int, seed: int, output_fo
     ``per_file`` records each) or as one ScenarioNet database folder. The same seed gives the
     same scenarios in every format. Returns the ``SynthResult`` of every scenario."""
     from p4p_sumo.converters.womd_reader import decode_scenario
-    from p4p_sumo.synth.generate import MAP_KINDS, iter_generate, write_scenarios
+    from p4p_sumo.synth.generate import iter_generate, write_scenarios
+    from p4p_sumo.synth.maps import DEFAULT_KINDS
 
-    kinds = list(kinds or MAP_KINDS)
+    kinds = list(kinds or DEFAULT_KINDS)
     if output_format == "scenario":
         return write_scenarios(out_dir, count, seed, kinds=kinds, per_file=per_file, workers=workers,
                                compress=compress)
