@@ -85,9 +85,15 @@ def test_the_rules_on_hand_built_states():
     assert _kind(ego_moving, ahead_standing) == AT_FAULT
     assert _kind(ego_standing, behind_fast) == NOT_AT_FAULT
     assert _kind(_state(0, 0, 0.0, 4.0), behind_fast) == NOT_AT_FAULT  # slower than its follower
-    assert _kind(_state(0, 0, 0.0, 12.0), behind_fast) == AT_FAULT  # faster: it closed in on it
+    # Contact at the ego's rear is never the ego's, however fast it was (nuPlan: active rear).
+    assert _kind(_state(0, 0, 0.0, 12.0), behind_fast) == NOT_AT_FAULT
     assert _kind(ego_standing, side) == NOT_AT_FAULT
-    assert _kind(ego_moving, side) == AT_FAULT
+    assert _kind(ego_moving, side) == AT_FAULT  # it drove sideways into a car driving away
+    # A crossing car hits the moving ego's side, behind its centre: the crosser closed in.
+    crosser = _state(-1.5, -2.0, np.pi / 2, 6.0)
+    assert _kind(_state(0, 0, 0.0, 2.0), crosser) == NOT_AT_FAULT
+    # The ego's front runs into a crossing car's side: the ego's.
+    assert _kind(_state(0, 0, 0.0, 8.0), _state(3.5, 0.0, np.pi / 2, 3.0)) == AT_FAULT
     assert _kind(ego_moving, ahead_standing, other_was_present=False) == DATA
 
 

@@ -31,7 +31,9 @@ from typing import Any
 import numpy as np
 
 from p4p_sumo.scenario import STEP_S
-from p4p_sumo.geometry import BOX_DIM, BoxColumn, trajectories_overlap_any_time, trajectories_overlap_same_time
+from p4p_sumo.geometry import (
+    BOX_DIM, BoxColumn, boxes_overlap, trajectories_overlap_any_time, trajectories_overlap_same_time,
+)
 
 #: The ego "is stuck" when it travels less than this over the whole run (``docs/metrics.md``,
 #: ``stuck``).
@@ -261,30 +263,55 @@ COLLISION_KINDS = (AT_FAULT, NOT_AT_FAULT, DATA)
 STOPPED_SPEED_MPS = 0.1
 
 
+#: Depth of the ego's front and rear bumper strips: contact there is a front or rear collision.
+BUMPER_DEPTH_M = 0.25
+
+
+def _bumper(box: np.ndarray, sign: float) -> np.ndarray:
+    """``(5,)`` strip ``BUMPER_DEPTH_M`` deep across the front (``sign`` +1) or rear (-1) of a box."""
+    heading = float(box[BoxColumn.HEADING])
+    shift = sign * 0.5 * (float(box[BoxColumn.LENGTH]) - BUMPER_DEPTH_M)
+    strip = np.array(box, dtype=np.float64)
+    strip[BoxColumn.X] += shift * np.cos(heading)
+    strip[BoxColumn.Y] += shift * np.sin(heading)
+    strip[BoxColumn.LENGTH] = BUMPER_DEPTH_M
+    return strip
+
+
 def classify_ego_collision(ego_box: np.ndarray, ego_velocity: np.ndarray, other_box: np.ndarray,
                            other_velocity: np.ndarray | None) -> str:
     """The kind of a collision of the ego with another agent, from their ``(5,)`` boxes at the
     collision step and their ``(2,)`` velocities (m/s) into it; ``other_velocity`` None: the
-    other was not there the step before.
+    other was not there the step before. After nuPlan's ``no_ego_at_fault_collisions``
+    (docs/metrics.md, "collision"), in this order:
 
-    - ``data``: the other was not there the step before (it appeared overlapping the ego);
-    - ``not_at_fault``: the ego stood (under ``STOPPED_SPEED_MPS``), or the other's centre is
-      behind the ego's and the ego was slower along its heading than the other (rear-ended);
-    - ``at_fault``: everything else: the ego drove into the other's box, front or side while
-      moving (nuPlan counts a moving side collision as the ego's where the ego is off its lane;
-      the metric does not judge lanes and counts all of them).
+    - ``data``: the other was not there the step before (it appeared overlapping the ego:
+      WOMD track fragmentation);
+    - ``not_at_fault``: the ego stood (under ``STOPPED_SPEED_MPS``);
+    - ``at_fault``: the other stood (the ego drove into a standing box), or the ego's front
+      bumper touches it (the ego drove into it);
+    - ``not_at_fault``: the ego's rear bumper touches it (rear-ended);
+    - a side contact: ``at_fault`` when the ego closed in on the other faster than the other on
+      the ego (nuPlan judges a side collision by whether the ego left its lane; the boxes alone
+      say who moved into whom), else ``not_at_fault`` (a crossing car hit the ego's side).
     """
     if other_velocity is None:
         return DATA
-    heading = float(ego_box[BoxColumn.HEADING])
-    forward = np.array([np.cos(heading), np.sin(heading)])
-    ego_speed = float(np.hypot(*ego_velocity))
-    if ego_speed < STOPPED_SPEED_MPS:
+    ego_velocity = np.asarray(ego_velocity, dtype=np.float64)
+    other_velocity = np.asarray(other_velocity, dtype=np.float64)
+    if float(np.hypot(*ego_velocity)) < STOPPED_SPEED_MPS:
         return NOT_AT_FAULT
-    offset = other_box[[BoxColumn.X, BoxColumn.Y]] - ego_box[[BoxColumn.X, BoxColumn.Y]]
-    if float(offset @ forward) < 0.0 and ego_speed < float(np.asarray(other_velocity) @ forward):
+    if float(np.hypot(*other_velocity)) < STOPPED_SPEED_MPS:
+        return AT_FAULT
+    if bool(boxes_overlap(_bumper(ego_box, +1.0), other_box)):
+        return AT_FAULT
+    if bool(boxes_overlap(_bumper(ego_box, -1.0), other_box)):
         return NOT_AT_FAULT
-    return AT_FAULT
+    towards = other_box[[BoxColumn.X, BoxColumn.Y]] - ego_box[[BoxColumn.X, BoxColumn.Y]]
+    towards = towards / max(float(np.hypot(*towards)), 1e-9)
+    ego_closing = float(ego_velocity @ towards)
+    other_closing = float(other_velocity @ -towards)
+    return AT_FAULT if ego_closing > other_closing else NOT_AT_FAULT
 
 
 def _velocity(boxes: np.ndarray, valid: np.ndarray, step: int) -> np.ndarray | None:
