@@ -31,7 +31,7 @@ from p4p_sumo.converters.dataset import NETWORKS_DIR
 from p4p_sumo.errors import InputError
 from p4p_sumo.converters.lane_graph import build_lane_graph
 from p4p_sumo.converters.routes import build_elements, match_tracks, write_routes
-from p4p_sumo.scenario import STEP_S, ObjectType, Scenario
+from p4p_sumo.scenario import STEP_S, ObjectType, Scenario, scenario_id_problem
 from p4p_sumo.converters.sumo_network import (
     NetworkFiles,
     run_netconvert,
@@ -52,7 +52,13 @@ class ConversionError(InputError):
 
 
 def network_files(scenario_id: str, out_dir: Path | str | None = None) -> NetworkFiles:
-    """Where the files of ``scenario_id`` live (``out_dir`` defaults to the repo's networks/)."""
+    """Where the files of ``scenario_id`` live (``out_dir`` defaults to the repo's networks/).
+
+    InputError for an id that is not a plain file name (``scenario_id_problem``): the folder
+    must stay inside ``out_dir`` whatever the record says."""
+    problem = scenario_id_problem(scenario_id)
+    if problem:
+        raise InputError(problem)
     base = Path(out_dir) if out_dir is not None else NETWORKS_DIR
     return NetworkFiles(base / scenario_id, scenario_id)
 

@@ -94,7 +94,10 @@ def default_scenario_id(data_args: Sequence[str] | None) -> str:
             chosen = json.loads(manifest.read_text()).get("default_scenario_id")
             if chosen:
                 return str(chosen)
-    return index_entries(data_args)[0].scenario_id
+    entries = index_entries(data_args)
+    if not entries:
+        raise DataError(f"--data {' '.join(data_args or default_data_args())}: the data holds no scenarios")
+    return entries[0].scenario_id
 
 
 def index_entries(data_args: Sequence[str] | None, skip_bad: bool = False, progress=None) -> list[IndexEntry]:
@@ -106,9 +109,14 @@ def find_entry(data_args: Sequence[str] | None, scenario_id: str) -> IndexEntry:
     """The index entry of one scenario; DataError naming the closest known ids otherwise."""
     files = resolve_data_paths(data_args)
     index = ScenarioIndex()
+    unreadable = index.refresh(files, skip_bad=True)
     entry = index.lookup(files, scenario_id)
     if entry is not None:
         return entry
+    if unreadable:  # the id may well be in a record that cannot be read: say that, not "unknown"
+        more = f" (and {len(unreadable) - 1} more)" if len(unreadable) > 1 else ""
+        raise DataError(f"scenario id {scenario_id!r} not found; a record that may hold it cannot be read: "
+                        f"{unreadable[0]}{more}")
     known = index.scenario_ids(files)
     close = difflib.get_close_matches(scenario_id, known, n=3, cutoff=0.3)
     if not close:

@@ -30,6 +30,7 @@ from p4p_sumo.scenario import (
     StateColumn,
     StopSign,
     Tracks,
+    scenario_id_problem,
     TrafficSignals,
     normalize_angle,
 )
@@ -69,6 +70,9 @@ def parse_scenario_proto(data: bytes, path: str | os.PathLike = "<bytes>", offse
         raise RecordError(path, offset, f"not a WOMD Scenario record ({exc})") from None
     if not message.scenario_id:
         raise RecordError(path, offset, "not a WOMD Scenario record (no scenario_id)")
+    problem = scenario_id_problem(message.scenario_id)
+    if problem:
+        raise RecordError(path, offset, problem)
     return message
 
 

@@ -14,6 +14,7 @@ Invalid states never leak as positions: wherever ``valid`` is False every state 
 from __future__ import annotations
 
 import enum
+import re
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -24,6 +25,22 @@ STEP_S = 0.1
 WOMD_NUM_STEPS = 91
 #: Index of WOMD's "current" step, the last step of the 1.1 s history a predictor sees.
 WOMD_CURRENT_TIME_INDEX = 10
+
+
+#: What a scenario id may look like. The id names the scenario's files and folders
+#: (``networks/<id>/<id>.net.xml``, the cache, batch lock and run files), so it must be a plain
+#: file name that cannot climb out of its directory: ASCII letters, digits, ``_`` and ``-``, at most
+#: 64 characters. Every WOMD id (16 hex digits) and every generated id matches; anything else
+#: (``../x``, ``/abs``, spaces, unicode, an empty id) is refused naming the record, never mapped.
+SCENARIO_ID_RE = re.compile(r"[A-Za-z0-9_-]{1,64}")
+
+
+def scenario_id_problem(scenario_id: object) -> str | None:
+    """Why ``scenario_id`` cannot be used as a file name, or None when it can."""
+    if not isinstance(scenario_id, str) or not SCENARIO_ID_RE.fullmatch(scenario_id):
+        return (f"scenario_id {scenario_id!r} is not a safe file name (allowed: ASCII letters, digits, "
+                "'_' and '-', 1 to 64 characters; WOMD ids are 16 hex digits)")
+    return None
 
 
 class StateColumn(enum.IntEnum):
@@ -315,6 +332,9 @@ class Scenario:
 
     def validate(self) -> None:
         """Raise ValueError naming the scenario and the broken field."""
+        problem = scenario_id_problem(self.scenario_id)
+        if problem:
+            raise ValueError(problem)
         try:
             self.tracks.validate()
             if self.tracks.num_steps != self.num_steps:

@@ -84,7 +84,12 @@ def scenario_lock(scenario_id: str) -> Iterator[None]:
     """Serialise preparing one scenario across processes: the first run of a scenario may
     convert its network, and two workers converting the same one would write the same files."""
     from p4p_sumo.converters.scenario_index import default_cache_dir
+    from p4p_sumo.errors import InputError
+    from p4p_sumo.scenario import scenario_id_problem
 
+    problem = scenario_id_problem(scenario_id)
+    if problem:
+        raise InputError(problem)
     lock_dir = default_cache_dir() / "locks"
     lock_dir.mkdir(parents=True, exist_ok=True)
     with open(lock_dir / f"{scenario_id}.lock", "w") as fh:

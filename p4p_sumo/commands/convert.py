@@ -2,7 +2,9 @@
 
 One scenario (``--scenario ID``) prints its report; ``--all`` converts every scenario under the
 data paths with a progress bar, continues past failures and records each failure's typed reason
-(``<out>/convert_failures.json``). Unchanged scenarios are skipped (hash + converter version).
+(``<out>/convert_failures.json``; a record that cannot be read is a ``corrupt_record`` failure
+naming its file and byte offset). Exit code: 0 all converted, 1 some failed, 2 none converted.
+Unchanged scenarios are skipped (hash + converter version).
 """
 
 from __future__ import annotations
@@ -13,7 +15,8 @@ import sys
 from pathlib import Path
 
 from p4p_sumo.converters.convert import ConversionError, convert_scenario, network_files
-from p4p_sumo.converters.dataset import NETWORKS_DIR, index_entries, load_scenario
+from p4p_sumo.converters.dataset import NETWORKS_DIR, DataError, load_scenario, resolve_data_paths
+from p4p_sumo.converters.scenario_index import ScenarioIndex
 from p4p_sumo.errors import InputError
 from p4p_sumo.converters.womd_reader import read_scenario_at
 from p4p_sumo.commands.common import add_data_option, add_json_option
@@ -64,8 +67,16 @@ def run(args: argparse.Namespace) -> int:
 def _run_all(args: argparse.Namespace) -> int:
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
-    entries = index_entries(args.data, skip_bad=True)
-    results, failures = [], []
+    files = resolve_data_paths(args.data)
+    index = ScenarioIndex()
+    unreadable = index.refresh(files, skip_bad=True)
+    entries = index.entries(files, refresh=False)
+    if not entries and not unreadable:
+        raise DataError(f"--data {' '.join(map(str, files))}: the data holds no scenarios")
+    results = []
+    # A record that cannot be read is a scenario that was not converted: a failure like any other.
+    failures = [{"scenario_id": None, "reason": "corrupt_record", "file": e.path, "offset": e.offset,
+                 "message": str(e)} for e in unreadable]
     with Progress(
         TextColumn("convert"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
         TextColumn("{task.fields[current]}"), transient=args.json, disable=args.json,
@@ -96,5 +107,8 @@ def _run_all(args: argparse.Namespace) -> int:
     else:
         print(f"{len(results)} converted, {len(failures)} failed (reasons in {Path(args.out) / 'convert_failures.json'})")
         for f in failures:
-            print(f"  {f['scenario_id']}: {f['reason']}: {f['message']}", file=sys.stderr)
-    return 0 if not failures else 1
+            where = f["scenario_id"] or f"{f['file']}:{f['offset']}"
+            print(f"  {where}: {f['reason']}: {f['message']}", file=sys.stderr)
+    if not failures:
+        return 0
+    return 1 if results else InputError.exit_code  # 1: some failed; 2: nothing could be converted
