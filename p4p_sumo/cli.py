@@ -31,8 +31,17 @@ _COMMAND_MODULES = (
 )
 
 
+class OneLineParser(argparse.ArgumentParser):
+    """An argument parser whose errors are one line (``p4p-sumo run: error: argument --seed: -1
+    must be 0 or more``) and exit code 2, like every other input error; subcommand parsers
+    inherit it."""
+
+    def error(self, message: str):
+        self.exit(2, f"{self.prog}: error: {' '.join(message.split())} (see {self.prog} --help)\n")
+
+
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(
+    parser = OneLineParser(
         prog="p4p-sumo",
         description=(
             "Closed-loop SUMO co-simulation for testing motion predictors by the conflicts they "
@@ -69,6 +78,20 @@ def main(argv: Sequence[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("p4p-sumo: interrupted", file=sys.stderr)
         return 130
+    except BrokenPipeError:  # `p4p-sumo scenarios --json | head`: the reader left, nothing to report
+        _silence_stdout()
+        return 0
+
+
+def _silence_stdout() -> None:
+    """Point stdout at /dev/null so the interpreter's final flush into the closed pipe does not
+    print a second BrokenPipeError at exit."""
+    import os
+
+    try:
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+    except (OSError, ValueError):  # stdout replaced by something without a descriptor (tests)
+        pass
 
 
 if __name__ == "__main__":  # pragma: no cover

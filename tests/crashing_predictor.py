@@ -64,3 +64,109 @@ class RaisingPredictor(_OnTarget):
 
     def _misbehave(self) -> None:
         raise RuntimeError("deliberate test failure")
+
+
+# --- Predictors whose output breaks Prediction's contract (on every scenario, from the first
+# step): the closed loop must name the predictor and the field (tests/test_bad_input.py).
+
+
+class _Broken(ConstantVelocityPredictor):
+    """A ``cv`` prediction with one field spoiled by ``spoil``."""
+
+    def spoil(self, p: Prediction, observation: PredictionInput) -> Prediction:
+        raise NotImplementedError
+
+    def compute_predicted_trajectories(self, observation: PredictionInput) -> Prediction:
+        return self.spoil(super().compute_predicted_trajectories(observation), observation)
+
+
+def _with(p: Prediction, **changes) -> Prediction:
+    import dataclasses
+
+    return dataclasses.replace(p, **changes)
+
+
+class NaNSamplesPredictor(_Broken):
+    name = "nan-samples"
+
+    def spoil(self, p, observation):
+        samples = p.samples.copy()
+        samples[0, 0, 5, 0] = float("nan")
+        return _with(p, samples=samples)
+
+
+class WrongShapePredictor(_Broken):
+    name = "wrong-shape"
+
+    def spoil(self, p, observation):
+        return _with(p, samples=p.samples[:, :3])
+
+
+class UnnormalisedPredictor(_Broken):
+    name = "unnormalised"
+
+    def spoil(self, p, observation):
+        return _with(p, probabilities=p.probabilities * 2.0)
+
+
+class NegativeProbabilityPredictor(_Broken):
+    name = "negative-probability"
+
+    def spoil(self, p, observation):
+        probs = p.probabilities.copy()
+        probs[:, 0] += 0.5
+        probs[:, 1] -= 0.5
+        return _with(p, probabilities=probs)
+
+
+class YieldOutOfRangePredictor(_Broken):
+    name = "yield-out-of-range"
+
+    def spoil(self, p, observation):
+        import numpy as np
+
+        return _with(p, yield_probability=np.full(p.agent_ids.shape, 1.5))
+
+
+class EgoPredictedPredictor(_Broken):
+    name = "ego-predicted"
+
+    def spoil(self, p, observation):
+        ids = p.agent_ids.copy()
+        ids[0] = observation.agent_ids[observation.ego_index]
+        return _with(p, agent_ids=ids)
+
+
+class DuplicateIdsPredictor(_Broken):
+    name = "duplicate-ids"
+
+    def spoil(self, p, observation):
+        ids = p.agent_ids.copy()
+        ids[1] = ids[0]
+        return _with(p, agent_ids=ids)
+
+
+class UnknownIdPredictor(_Broken):
+    name = "unknown-id"
+
+    def spoil(self, p, observation):
+        ids = p.agent_ids.copy()
+        ids[0] = 987654321
+        return _with(p, agent_ids=ids)
+
+
+class NotAPredictionPredictor(_Broken):
+    name = "not-a-prediction"
+
+    def spoil(self, p, observation):
+        return {"agent_ids": p.agent_ids}
+
+
+class NeverReturnsPredictor(ConstantVelocityPredictor):
+    """Never returns, on every scenario (``--predictor-timeout`` must end it)."""
+
+    name = "never-returns"
+
+    def compute_predicted_trajectories(self, observation):
+        while True:
+            time.sleep(0.05)

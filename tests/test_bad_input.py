@@ -11,6 +11,7 @@ would land inside ``tmp_path`` (where the test sees it) rather than somewhere un
 from __future__ import annotations
 
 import gzip
+import re
 import os
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -133,3 +134,82 @@ def test_womd_and_generated_ids_are_accepted(womd_sample_path):
         ids += [summarize_record(r.data, str(path), r.offset).scenario_id for r in iter_records(path)]
     assert len(ids) >= 15
     assert all(scenario_id_problem(i) is None for i in ids)
+
+
+# --------------------------------------------------------------------------------------------
+# 2. A predictor's output is checked at the boundary, every step
+# --------------------------------------------------------------------------------------------
+
+BROKEN_PREDICTORS = {  # tests/crashing_predictor.py class -> the field and problem named
+    "NaNSamplesPredictor": "samples: must be finite",
+    "WrongShapePredictor": "samples: shape (",
+    "UnnormalisedPredictor": "probabilities: each agent's row must sum to 1",
+    "NegativeProbabilityPredictor": "probabilities: must lie in [0, 1]",
+    "YieldOutOfRangePredictor": "yield_probability: must lie in [0, 1]",
+    "EgoPredictedPredictor": "agent_ids: holds the ego",
+    "DuplicateIdsPredictor": "agent_ids: agent",
+    "UnknownIdPredictor": "agent_ids: 987654321 is not an agent valid",
+    "NotAPredictionPredictor": "return value: must be a Prediction, got dict",
+}
+
+
+@pytest.mark.parametrize("cls", sorted(BROKEN_PREDICTORS))
+def test_run_names_the_predictor_and_the_broken_field(cls, sandbox, capsys):
+    name = f"tests.crashing_predictor:{cls}"
+    out = sandbox.out / "run"
+    assert_named_failure(sandbox, ["run", "--predictor", name, "--max-steps", "2", "--out", str(out)], capsys,
+                         f"predictor {name} at step 10", BROKEN_PREDICTORS[cls])
+    assert not out.exists()  # nothing half-written
+
+
+def test_run_ends_a_predictor_that_never_returns(sandbox, capsys):
+    name = "tests.crashing_predictor:NeverReturnsPredictor"
+    assert_named_failure(sandbox, ["run", "--predictor", name, "--predictor-timeout", "0.3", "--max-steps", "2"],
+                         capsys, f"predictor {name} at step 10: no prediction after 0.3 s")
+
+
+def test_compare_records_a_broken_prediction_and_a_hang_as_failed_rows(sandbox, capsys):
+    import json
+
+    broken = "tests.crashing_predictor:UnknownIdPredictor"
+    hang = "tests.crashing_predictor:NeverReturnsPredictor"
+    rc = main(["compare", "--predictors", f"cv,{broken},{hang}", "--limit", "1", "--max-steps", "2", "--workers", "1",
+               "--predictor-timeout", "0.3", "--bootstrap", "10", "--no-progress", "--out", str(sandbox.out)])
+    assert rc == 0
+    rows = {r["predictor"]: r for r in map(json.loads, (sandbox.out / "results.jsonl").read_text().splitlines())}
+    assert rows["cv"]["status"] == "ok"
+    assert rows[broken]["status"] == "failed"
+    assert f"predictor {broken} at step 10: agent_ids: 987654321 is not an agent valid" in rows[broken]["reason"]
+    assert rows[hang]["status"] == "failed" and "no prediction after 0.3 s" in rows[hang]["reason"]
+
+
+def test_prediction_validate_accepts_the_contract_and_names_each_breach():
+    import dataclasses
+
+    import numpy as np
+
+    from p4p_sumo.predictors.base import Prediction, PredictionError, PredictionInput
+    from p4p_sumo.trajectory import HISTORY_STEPS, HORIZON_STEPS, NUM_SAMPLES, TRAJ_DIM
+
+    a = 4
+    valid = np.ones((a, HISTORY_STEPS), dtype=bool)
+    valid[3, -1] = False  # agent 103 is not valid now
+    obs = PredictionInput(10, np.arange(100, 100 + a), np.ones(a, dtype=np.int8),
+                          np.zeros((a, HISTORY_STEPS, 9)), valid, ego_index=0)
+    good = Prediction(np.array([101, 102]), np.zeros((2, NUM_SAMPLES, HORIZON_STEPS, TRAJ_DIM)),
+                      np.full((2, NUM_SAMPLES), 1 / NUM_SAMPLES), np.array([np.nan, 0.3]))
+    good.validate(obs)
+    Prediction.empty().validate(obs)
+    for changes, text in (
+        ({"agent_ids": np.array([101, 103])}, "103 is not an agent valid at step 10"),
+        ({"agent_ids": np.array([101.0, 102.0])}, "agent_ids: must be a 1-D integer array"),
+        ({"samples": np.full((2, NUM_SAMPLES, HORIZON_STEPS, TRAJ_DIM), np.inf)}, "samples: must be finite"),
+        ({"probabilities": np.full((2, NUM_SAMPLES), np.nan)}, "probabilities: must be finite"),
+        ({"probabilities": [[1.0] * 6] * 2}, "probabilities: must be a numpy array, got list"),
+        ({"yield_probability": np.array([0.2, -0.1])}, "yield_probability: must lie in [0, 1]"),
+        ({"yield_probability": np.array([0.2, np.inf])}, "yield_probability: must lie in [0, 1]"),
+        ({"yield_threshold": float("nan")}, "yield_threshold"),
+        ({"declared_conflicts": np.zeros((2, 3), dtype=bool)}, "declared_conflicts"),
+    ):
+        with pytest.raises(PredictionError, match=re.escape(text)):
+            dataclasses.replace(good, **changes).validate(obs)

@@ -119,16 +119,22 @@ def test_conflicts_option_selects_scenarios_by_category(tmp_path):
     (["--predictors", "cv,nope"], "--predictor nope: unknown predictor"),
     (["--predictors", "cv,cv"], "--predictors: cv is listed twice"),
     (["--predictors", "cv", "--conflicts", "trivial"], "--conflicts: unknown conflict category 'trivial'"),
-    (["--predictors", "cv", "--seeds", "0"], "--seeds 0: must be at least 1"),
+    (["--predictors", "cv", "--seeds", "0"], "argument --seeds: 0 must be at least 1"),
+    (["--predictors", "cv", "--workers", "-3"], "argument --workers: -3 must be at least 1"),
+    (["--predictors", "cv", "--timeout", "inf"], "argument --timeout: 'inf' is not a finite number"),
+    (["--predictors", "cv", "--predictor-timeout", "0"], "argument --predictor-timeout: 0 must be positive"),
     (["--predictors", "cv", "--scenarios", "f3cda31ca3a51e3"], "unknown scenario id 'f3cda31ca3a51e3'"),
     (["--predictors", "cv", "--relation-threshold", "0.7"], "--relation-threshold: none of --predictors cv takes it"),
     (["--predictors", "cv", "--agents", "nobody"], "--agents nobody: unknown agent policy"),
 ])
 def test_bad_input_is_one_line_and_nothing_runs(tmp_path, capsys, args, message):
-    rc = main(["compare", "--out", str(tmp_path / "out"), "--no-progress", *args])
+    try:
+        rc = main(["compare", "--out", str(tmp_path / "out"), "--no-progress", *args])
+    except SystemExit as exc:  # an option value argparse refuses
+        rc = exc.code
     err = capsys.readouterr().err
     assert rc == 2
-    assert err.startswith("p4p-sumo: error: ") and message in err and err.count("\n") == 1
+    assert err.startswith("p4p-sumo") and "error: " in err and message in err and err.count("\n") == 1
     assert not (tmp_path / "out" / "results.jsonl").exists()
 
 

@@ -7,7 +7,7 @@ import json
 import sys
 import time
 
-from p4p_sumo.commands.common import add_json_option
+from p4p_sumo.commands.common import add_json_option, positive_int
 from p4p_sumo.commands.run import add_run_options, run_options_from_args
 
 
@@ -22,7 +22,7 @@ def register(subparsers) -> None:
     )
     add_run_options(parser)
     add_json_option(parser)
-    parser.add_argument("--repeat", type=int, default=1, help="runs to average (default 1)")
+    parser.add_argument("--repeat", type=positive_int, default=1, help="runs to average (default 1)")
     parser.set_defaults(func=run)
 
 

@@ -18,7 +18,7 @@ from collections.abc import Iterator, Sequence
 from pathlib import Path
 
 from p4p_sumo.errors import InputError
-from p4p_sumo.commands.common import add_data_option, add_json_option
+from p4p_sumo.commands.common import add_data_option, add_json_option, non_negative_int, positive_float, positive_int
 
 DEFAULT_TIMEOUT_S = 600.0
 
@@ -51,18 +51,18 @@ def register(subparsers) -> None:
     add_shared_run_options(parser)
     which = parser.add_mutually_exclusive_group()
     which.add_argument("--scenarios", metavar="ID,...", help="only these scenario ids (in this order)")
-    which.add_argument("--limit", type=int, metavar="N", help="only the first N selected scenarios (index order)")
+    which.add_argument("--limit", type=positive_int, metavar="N", help="only the first N selected scenarios (index order)")
     parser.add_argument("--conflicts", default="all", metavar="CATEGORY,...",
                         help="only scenarios of these conflict categories (p4p-sumo conflicts): none, blocking, "
                         "traffic-light, non-trivial, or all (default: all; the paper evaluates non-trivial)")
-    parser.add_argument("--seeds", type=int, default=1, metavar="N", help="seeds 0..N-1 per scenario (default 1)")
-    parser.add_argument("--workers", type=int, default=None, metavar="N",
+    parser.add_argument("--seeds", type=positive_int, default=1, metavar="N", help="seeds 0..N-1 per scenario (default 1)")
+    parser.add_argument("--workers", type=positive_int, default=None, metavar="N",
                         help="parallel runs (default: the CPUs of this machine; ray: the cluster's CPUs)")
     parser.add_argument("--backend", choices=("local", "ray"), default="local",
                         help="local: worker processes on this machine (default); ray: Ray tasks")
     parser.add_argument("--ray-address", metavar="ADDRESS",
                         help="ray: an existing cluster (auto, ray://HOST:10001); default: start a local one")
-    parser.add_argument("--timeout", type=float, default=DEFAULT_TIMEOUT_S, metavar="S",
+    parser.add_argument("--timeout", type=positive_float, default=DEFAULT_TIMEOUT_S, metavar="S",
                         help=f"a run with no result after S seconds is killed and recorded as failed (default {DEFAULT_TIMEOUT_S:g})")
     parser.add_argument("--fcd-dir", metavar="DIR", help="write every run's FCD trace here, "
                         "<scenario>__<predictor>__seed<N>.fcd.xml")
@@ -71,8 +71,8 @@ def register(subparsers) -> None:
                         "--from-run` reads; about 0.5-1 MB per run)")
     parser.add_argument("--out", required=True, metavar="DIR", help="results and reports go here")
     parser.add_argument("--skip-failed", action="store_true", help="on a rerun, do not retry runs that failed")
-    parser.add_argument("--bootstrap", type=int, default=1000, metavar="N", help="bootstrap resamples (default 1000)")
-    parser.add_argument("--bootstrap-seed", type=int, default=0, metavar="SEED")
+    parser.add_argument("--bootstrap", type=positive_int, default=1000, metavar="N", help="bootstrap resamples (default 1000)")
+    parser.add_argument("--bootstrap-seed", type=non_negative_int, default=0, metavar="SEED")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar (failures still print)")
     add_json_option(parser)
     parser.set_defaults(func=run)
@@ -233,7 +233,8 @@ def run(args: argparse.Namespace) -> int:
     settings = BatchSettings(
         data=data,
         options=RunOptions(agents=args.agents, diverse=args.diverse, planner=planner,
-                           planner_preset=args.planner_preset, max_steps=args.max_steps),
+                           planner_preset=args.planner_preset, max_steps=args.max_steps,
+                           predictor_timeout_s=args.predictor_timeout),
         predictor_options=tuple(sorted((name, tuple(sorted(o.items()))) for name, o in options.items())),
     )
     out_dir = Path(args.out)

@@ -10,6 +10,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from p4p_sumo.commands.common import non_negative_int, positive_float
 from p4p_sumo.errors import InputError
 from p4p_sumo.commands.run import add_run_options, run_options_from_args
 
@@ -28,7 +29,7 @@ def register(subparsers) -> None:
     )
     add_run_options(parser)
     parser.add_argument("--out", required=True, metavar="FILE", help="FILE.png (one step), FILE.gif or FILE.mp4 (the run)")
-    parser.add_argument("--step", type=int, metavar="N",
+    parser.add_argument("--step", type=non_negative_int, metavar="N",
                         help="PNG: the simulation step to draw (default: the first step where the plan "
                         "yields to a predicted conflict, else the first with one)")
     parser.add_argument("--follow-ego", action="store_true",
@@ -38,7 +39,7 @@ def register(subparsers) -> None:
     parser.add_argument("--from-run", nargs="+", metavar="DIR",
                         help="draw runs saved by `run --out DIR` instead of running (several: side by side); "
                         "the scenario is found in --data by the id in result.json")
-    parser.add_argument("--fps", type=float, default=10.0, help="video frames per second (default 10: real time)")
+    parser.add_argument("--fps", type=positive_float, default=10.0, help="video frames per second (default 10: real time)")
     parser.set_defaults(func=render)
 
 

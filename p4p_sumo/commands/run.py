@@ -8,7 +8,7 @@ import sys
 from pathlib import Path
 
 from p4p_sumo.errors import InputError
-from p4p_sumo.commands.common import add_data_option, add_json_option
+from p4p_sumo.commands.common import add_data_option, add_json_option, non_negative_int, positive_float, positive_int, probability
 from p4p_sumo.planner.config import PRESETS, PlannerConfig
 from p4p_sumo.simulation.options import DEFAULT_RUN_OPTIONS, RunOptions
 
@@ -23,7 +23,7 @@ def add_run_options(parser: argparse.ArgumentParser) -> None:
                         help="cv, p4p-norelation, p4p, tnt, densetnt, log (oracle), or package.module:ClassName "
                         f"(default: {defaults.predictor})")
     parser.add_argument("--ego", type=int, metavar="TRACK_ID", help="ego track id (default: a seeded choice, docs/planner.md \"Per run\")")
-    parser.add_argument("--seed", type=int, default=defaults.seed)
+    parser.add_argument("--seed", type=non_negative_int, default=defaults.seed)
     add_shared_run_options(parser)
 
 
@@ -37,13 +37,15 @@ def add_shared_run_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--planner-config", metavar="FILE", help="JSON object of planner constants overriding the preset")
     parser.add_argument("--planner-set", nargs="+", default=[], metavar="NAME=VALUE",
                         help="override planner constants, e.g. decel_mps2=1.0")
-    parser.add_argument("--max-steps", type=int, metavar="N",
+    parser.add_argument("--predictor-timeout", type=positive_float, metavar="S",
+                        help="end the run when one predictor call takes longer than S seconds (default: no limit)")
+    parser.add_argument("--max-steps", type=positive_int, metavar="N",
                         help="stop each run after N closed-loop steps (quick looks and tests; not the paper's setting)")
     parser.add_argument("--weights", metavar="FILE",
                         help="tnt / densetnt: model weights (default: the weights shipped in the package)")
     parser.add_argument("--relation-weights", metavar="FILE",
                         help="p4p: relation predictor weights (default: the weights shipped in the package)")
-    parser.add_argument("--relation-threshold", type=float, metavar="P",
+    parser.add_argument("--relation-threshold", type=probability, metavar="P",
                         help="p4p: an agent with P(yield) >= P is taken to yield (default 0.5; "
                         "higher = fewer agents assumed to yield = a more conservative ego)")
 
@@ -55,6 +57,7 @@ def run_options_from_args(args: argparse.Namespace, **overrides) -> RunOptions:
         predictor=args.predictor, agents=args.agents, ego_track_id=args.ego,
         planner_preset=args.planner_preset, planner=planner_config_from_args(args), seed=args.seed,
         diverse=args.diverse, predictor_options=predictor_options_from_args(args), max_steps=args.max_steps,
+        predictor_timeout_s=args.predictor_timeout,
     )
     fields.update(overrides)
     return RunOptions(**fields)

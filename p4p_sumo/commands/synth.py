@@ -15,7 +15,7 @@ from collections import Counter
 
 from p4p_sumo.errors import InputError
 from p4p_sumo.synth.maps import MAP_KINDS
-from p4p_sumo.commands.common import add_json_option
+from p4p_sumo.commands.common import add_json_option, non_negative_int, positive_int
 
 
 def register(subparsers) -> None:
@@ -27,13 +27,13 @@ def register(subparsers) -> None:
         "converted network, pedestrians taking gaps at crosswalks. Kinds are dealt round-robin.",
     )
     parser.add_argument("--out", required=True, metavar="DIR", help="output directory (created)")
-    parser.add_argument("--count", type=int, default=10, help="number of scenarios (default 10)")
-    parser.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
+    parser.add_argument("--count", type=positive_int, default=10, help="number of scenarios (default 10)")
+    parser.add_argument("--seed", type=non_negative_int, default=0, help="random seed (default 0)")
     parser.add_argument("--kinds", nargs="+", choices=MAP_KINDS, default=list(MAP_KINDS), metavar="KIND",
                         help=f"map kinds, dealt round-robin (default all: {' '.join(MAP_KINDS)})")
-    parser.add_argument("--per-file", type=int, default=100, metavar="N",
+    parser.add_argument("--per-file", type=positive_int, default=100, metavar="N",
                         help="scenarios per TFRecord file (default 100)")
-    parser.add_argument("--workers", type=int, default=None,
+    parser.add_argument("--workers", type=positive_int, default=None,
                         help="worker processes (default: one per CPU; libsumo runs one simulation per process)")
     parser.add_argument("--gzip", action="store_true",
                         help="gzip-compress the files (about 4x smaller; the reader detects it)")

@@ -20,7 +20,7 @@ import sys
 from pathlib import Path
 
 from p4p_sumo.errors import InputError
-from p4p_sumo.commands.common import add_data_option, add_json_option
+from p4p_sumo.commands.common import add_data_option, add_json_option, non_negative_int, positive_float, positive_int, probability
 
 
 def register(subparsers) -> None:
@@ -35,14 +35,14 @@ def register(subparsers) -> None:
     )
     add_data_option(rel)
     rel.add_argument("--out", required=True, metavar="FILE", help="weights file to write (e.g. relation.pt)")
-    rel.add_argument("--epochs", type=int, default=10, help="epochs (default 10)")
+    rel.add_argument("--epochs", type=positive_int, default=10, help="epochs (default 10)")
     rel.add_argument("--device", choices=("cpu", "cuda"), help="default: cuda when available, else cpu")
     rel.add_argument("--resume", action="store_true", help="continue from the checkpoint beside --out")
-    rel.add_argument("--seed", type=int, default=0, help="seed of the initialisation, batch order and scene choice")
-    rel.add_argument("--batch-size", type=int, default=32, help="scenes per batch (default 32)")
-    rel.add_argument("--lr", type=float, default=1e-3, help="Adam learning rate (default 1e-3)")
-    rel.add_argument("--hidden-size", type=int, default=None, help="encoder width (default 64; M2I uses 128)")
-    rel.add_argument("--val-fraction", type=float, default=0.2, help="share of scenarios for validation (default 0.2)")
+    rel.add_argument("--seed", type=non_negative_int, default=0, help="seed of the initialisation, batch order and scene choice")
+    rel.add_argument("--batch-size", type=positive_int, default=32, help="scenes per batch (default 32)")
+    rel.add_argument("--lr", type=positive_float, default=1e-3, help="Adam learning rate (default 1e-3)")
+    rel.add_argument("--hidden-size", type=positive_int, default=None, help="encoder width (default 64; M2I uses 128)")
+    rel.add_argument("--val-fraction", type=probability, default=0.2, help="share of scenarios for validation (default 0.2)")
     add_json_option(rel)
     rel.set_defaults(func=run_relation)
     for kind, paper in (("tnt", "TNT (Zhao et al. 2020): target candidates on lanes, offsets, scored trajectories, NMS"),
@@ -54,14 +54,14 @@ def register(subparsers) -> None:
         )
         add_data_option(sub)
         sub.add_argument("--out", required=True, metavar="FILE", help=f"weights file to write (e.g. {kind}.pt)")
-        sub.add_argument("--epochs", type=int, default=10, help="epochs (default 10)")
+        sub.add_argument("--epochs", type=positive_int, default=10, help="epochs (default 10)")
         sub.add_argument("--device", choices=("cpu", "cuda"), help="default: cuda when available, else cpu")
         sub.add_argument("--resume", action="store_true", help="continue from the checkpoint beside --out")
-        sub.add_argument("--seed", type=int, default=0, help="seed of the initialisation and the batch order")
-        sub.add_argument("--batch-size", type=int, default=32, help="agents per batch (default 32)")
-        sub.add_argument("--lr", type=float, default=1e-3, help="Adam learning rate (default 1e-3)")
-        sub.add_argument("--hidden-size", type=int, default=None, help="encoder width (default 64)")
-        sub.add_argument("--val-fraction", type=float, default=0.2, help="share of scenarios for validation (default 0.2)")
+        sub.add_argument("--seed", type=non_negative_int, default=0, help="seed of the initialisation and the batch order")
+        sub.add_argument("--batch-size", type=positive_int, default=32, help="agents per batch (default 32)")
+        sub.add_argument("--lr", type=positive_float, default=1e-3, help="Adam learning rate (default 1e-3)")
+        sub.add_argument("--hidden-size", type=positive_int, default=None, help="encoder width (default 64)")
+        sub.add_argument("--val-fraction", type=probability, default=0.2, help="share of scenarios for validation (default 0.2)")
         sub.add_argument("--test-data", nargs="+", metavar="PATH",
                          help="a held-out set (every scenario tests): the best weights are scored on it too")
         add_json_option(sub)

@@ -9,10 +9,15 @@ needs to subclass ``Predictor`` (or provide the same two methods).
 from __future__ import annotations
 
 import abc
+import signal
+import threading
+from collections.abc import Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 
 import numpy as np
 
+from p4p_sumo.errors import InputError
 from p4p_sumo.scenario import STATE_DIM, Scenario
 from p4p_sumo.sumo.lane_graph import SumoLaneGraph
 from p4p_sumo.trajectory import HISTORY_STEPS, HORIZON_STEPS, NUM_SAMPLES, TRAJ_DIM
@@ -60,6 +65,26 @@ class PredictionInput:
         return idx[idx != self.ego_index]
 
 
+#: How far a row of ``Prediction.probabilities`` may sum from 1 (float32 softmax rounding).
+PROBABILITY_SUM_TOLERANCE = 1e-3
+
+
+class PredictionError(InputError, ValueError):
+    """A prediction that breaks ``Prediction``'s contract; ``field`` names the broken field.
+    The closed loop adds the predictor's name and the step."""
+
+    def __init__(self, field: str, problem: str, where: str | None = None) -> None:
+        super().__init__(f"{where}: {field}: {problem}" if where else f"{field}: {problem}")
+        self.field = field
+        self.problem = problem
+
+
+def _check(value, field: str, ok: bool, problem: str):
+    if not ok:
+        raise PredictionError(field, problem)
+    return value
+
+
 @dataclass(frozen=True)
 class Prediction:
     """K ranked samples per predicted agent (sample 0 is top-1), ``TrajColumn`` layout.
@@ -84,20 +109,61 @@ class Prediction:
         if self.yield_probability is None:
             object.__setattr__(self, "yield_probability", np.full(self.agent_ids.shape[0], np.nan))
 
-    def validate(self) -> None:
-        n = self.agent_ids.shape[0]
-        if self.samples.shape != (n, NUM_SAMPLES, HORIZON_STEPS, TRAJ_DIM):
-            raise ValueError(
-                f"samples shape {self.samples.shape} != {(n, NUM_SAMPLES, HORIZON_STEPS, TRAJ_DIM)}"
-            )
-        if self.probabilities.shape != (n, NUM_SAMPLES) or self.yield_probability.shape != (n,):
-            raise ValueError("probabilities must be (N, K) and yield_probability (N,)")
-        if not np.isfinite(self.samples).all():
-            raise ValueError("samples must be finite")
-        if self.declared_conflicts is not None and self.declared_conflicts.shape != (n, NUM_SAMPLES):
-            raise ValueError("declared_conflicts must be (N, K) bool")
-        if not 0.0 <= self.yield_threshold <= 1.0:
-            raise ValueError(f"yield_threshold {self.yield_threshold} must lie in [0, 1]")
+    def validate(self, observation: PredictionInput | None = None) -> None:
+        """Check the contract; ``PredictionError`` naming the field otherwise.
+
+        Shapes (N agents, K = 6 samples of 80 steps), dtypes, finite samples, probabilities in
+        [0, 1] with each row summing to 1 (within ``PROBABILITY_SUM_TOLERANCE``),
+        ``yield_probability`` in [0, 1] or NaN, ``yield_threshold`` in [0, 1]. Given the
+        ``observation`` the prediction answers, also its ids: each an agent of the observation
+        that is valid now, none twice, never the ego. The closed loop calls this every step,
+        so a predictor's mistake is named where it is made, not as a planner error later.
+        """
+        for name in ("agent_ids", "samples", "probabilities"):
+            value = getattr(self, name)
+            _check(value, name, isinstance(value, np.ndarray), f"must be a numpy array, got {type(value).__name__}")
+        n = _check(self.agent_ids, "agent_ids", self.agent_ids.ndim == 1 and self.agent_ids.dtype.kind in "iu",
+                   f"must be a 1-D integer array, got shape {self.agent_ids.shape} dtype {self.agent_ids.dtype}").shape[0]
+        want = (n, NUM_SAMPLES, HORIZON_STEPS, TRAJ_DIM)
+        _check(self.samples, "samples", self.samples.shape == want, f"shape {self.samples.shape} != {want}")
+        _check(self.samples, "samples", self.samples.dtype.kind == "f", f"must be floats, got {self.samples.dtype}")
+        _check(self.samples, "samples", np.isfinite(self.samples).all(), "must be finite (NaN or inf found)")
+        p = self.probabilities
+        _check(p, "probabilities", p.shape == (n, NUM_SAMPLES), f"shape {p.shape} != {(n, NUM_SAMPLES)}")
+        _check(p, "probabilities", p.dtype.kind in "fiu" and np.isfinite(p).all(), "must be finite numbers")
+        _check(p, "probabilities", ((p >= 0.0) & (p <= 1.0)).all(), "must lie in [0, 1]")
+        sums = p.sum(axis=1)
+        bad = np.flatnonzero(np.abs(sums - 1.0) > PROBABILITY_SUM_TOLERANCE)
+        _check(p, "probabilities", not bad.size,
+               f"each agent's row must sum to 1 (agent {self._id(bad)} sums to {sums[bad[0]] if bad.size else 1:.4g})")
+        y = self.yield_probability
+        _check(y, "yield_probability", isinstance(y, np.ndarray) and y.shape == (n,),
+               f"shape {getattr(y, 'shape', None)} != {(n,)}")
+        _check(y, "yield_probability", y.dtype.kind == "f", f"must be floats (NaN = unknown), got {y.dtype}")
+        known = y[~np.isnan(y)]
+        _check(y, "yield_probability", (np.isfinite(known) & (known >= 0.0) & (known <= 1.0)).all(),
+               "must lie in [0, 1] (or be NaN where unknown)")
+        d = self.declared_conflicts
+        if d is not None:
+            _check(d, "declared_conflicts", isinstance(d, np.ndarray) and d.shape == (n, NUM_SAMPLES) and d.dtype == np.bool_,
+                   f"must be an ({n}, {NUM_SAMPLES}) bool array")
+        t = self.yield_threshold
+        _check(t, "yield_threshold", isinstance(t, (int, float, np.floating)) and bool(0.0 <= float(t) <= 1.0),
+               f"{t!r} must lie in [0, 1]")
+        if observation is None:
+            return
+        ids = self.agent_ids
+        unique, counts = np.unique(ids, return_counts=True)
+        _check(ids, "agent_ids", not (counts > 1).any(), f"agent {int(unique[counts > 1][0]) if (counts > 1).any() else None} is listed twice")
+        ego_id = observation.agent_ids[observation.ego_index]
+        _check(ids, "agent_ids", not (ids == ego_id).any(), f"holds the ego ({int(ego_id)}), which is never predicted")
+        allowed = observation.agent_ids[observation.predicted_indices]
+        stray = ids[~np.isin(ids, allowed)]
+        _check(ids, "agent_ids", not stray.size,
+               f"{int(stray[0]) if stray.size else ''} is not an agent valid at step {observation.step}")
+
+    def _id(self, rows: np.ndarray):
+        return int(self.agent_ids[rows[0]]) if rows.size else None
 
     @classmethod
     def empty(cls) -> "Prediction":
@@ -124,3 +190,31 @@ class Predictor(abc.ABC):
     @abc.abstractmethod
     def compute_predicted_trajectories(self, observation: PredictionInput) -> Prediction:
         """K = 6 ranked samples of 80 steps for every agent in ``observation.predicted_indices``."""
+
+
+class PredictorTimeoutError(InputError):
+    """A predictor that gave no prediction within ``--predictor-timeout`` seconds."""
+
+
+@contextmanager
+def prediction_deadline(timeout_s: float | None, what: str) -> Iterator[None]:
+    """Raise ``PredictorTimeoutError`` (naming ``what``) in the block once ``timeout_s`` passed.
+
+    A SIGALRM timer, so it interrupts pure-Python loops and sleeps alike; it works in the main
+    thread only (where ``run`` and every ``compare`` worker call the predictor); elsewhere, or
+    with ``timeout_s`` None, the block runs unguarded (``compare --timeout`` still ends the run).
+    """
+    if not timeout_s or threading.current_thread() is not threading.main_thread():
+        yield
+        return
+
+    def expired(signum, frame):
+        raise PredictorTimeoutError(f"{what}: no prediction after {timeout_s:g} s (--predictor-timeout)")
+
+    previous = signal.signal(signal.SIGALRM, expired)
+    signal.setitimer(signal.ITIMER_REAL, timeout_s)
+    try:
+        yield
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.signal(signal.SIGALRM, previous)

@@ -31,6 +31,7 @@ from p4p_sumo.geometry import BoxColumn, boxes_from_states, boxes_overlap
 from p4p_sumo.sumo.network_inputs import ScenarioNetwork
 from p4p_sumo.planner.p4p_planner import P4PPlanner, PlanResult
 from p4p_sumo.predictors import Prediction, PredictionInput, Predictor, PredictorContext, load_predictor
+from p4p_sumo.predictors.base import PredictionError, prediction_deadline
 from p4p_sumo.evaluation.realism import lane_area, realism_figures
 from p4p_sumo.simulation.options import RunOptions
 from p4p_sumo.simulation.records import TIMING_KEYS, RunOutput, RunResult, StepLogEntry
@@ -252,7 +253,7 @@ class ClosedLoop:
         ego_state = self.realised[self.ego_i, t - 1]
         nominal = self.planner.nominal_plan(ego_state, self._signal_states(t - 1))
         t_pred0 = time.perf_counter()
-        prediction = self.predictor.compute_predicted_trajectories(self._observe(t - 1, nominal.trajectory))
+        prediction = self._predict(t - 1, self._observe(t - 1, nominal.trajectory))
         t_pred1 = time.perf_counter()
         rows = np.array([self._row_of[int(i)] for i in prediction.agent_ids], dtype=np.int64)
         plan = self.planner.compute_planner_trajectory(ego_state, nominal, prediction, self.lengths[rows], self.widths[rows])
@@ -281,6 +282,20 @@ class ClosedLoop:
             self.collided_with = [int(self.scenario.tracks.ids[i]) for i in hit]
             entry.collision_with = self.collided_with
         return entry
+
+    def _predict(self, step: int, observation: PredictionInput) -> Prediction:
+        """The predictor's answer, checked at the boundary: within ``predictor_timeout_s`` and
+        following ``Prediction``'s contract (``PredictionError`` naming predictor, step, field)."""
+        who = f"predictor {self.options.predictor} at step {step}"
+        with prediction_deadline(self.options.predictor_timeout_s, who):
+            prediction = self.predictor.compute_predicted_trajectories(observation)
+        if not isinstance(prediction, Prediction):
+            raise PredictionError("return value", f"must be a Prediction, got {type(prediction).__name__}", who)
+        try:
+            prediction.validate(observation)
+        except PredictionError as exc:
+            raise PredictionError(exc.field, exc.problem, who) from None
+        return prediction
 
     def _observe(self, step: int, nominal: np.ndarray) -> PredictionInput:
         """What the predictor sees at ``step``: the last 1.1 s of every agent as read back from

@@ -37,6 +37,8 @@ class RunOptions:
     #: Stop after this many closed-loop steps (tests, benchmarks); None: to the end of the log.
     max_steps: int | None = None
     fcd_file: Path | None = None
+    #: A predictor call taking longer ends the run (``PredictorTimeoutError``); None: no limit.
+    predictor_timeout_s: float | None = None
 
     def __post_init__(self) -> None:
         if self.planner is None:
