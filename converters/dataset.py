@@ -118,6 +118,8 @@ def find_entry(data_args: Sequence[str] | None, scenario_id: str) -> IndexEntry:
         raise DataError(f"scenario id {scenario_id!r} not found; a record that may hold it cannot be read: "
                         f"{unreadable[0]}{more}")
     known = index.scenario_ids(files)
+    if not known:
+        raise DataError(f"unknown scenario id {scenario_id!r}: the data ({len(files)} file(s)) holds no scenarios")
     close = difflib.get_close_matches(scenario_id, known, n=3, cutoff=0.3)
     if not close:
         close = sorted(known)[:3]

@@ -14,6 +14,7 @@ import gzip
 import io
 import os
 import struct
+import zlib
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass
 
@@ -72,12 +73,27 @@ def _read_exact(fh: io.BufferedIOBase, n: int) -> bytes:
     return b"".join(chunks)
 
 
+#: What a damaged gzip stream raises while it is read (cut short, bad CRC, garbage inside).
+_STREAM_ERRORS = (EOFError, zlib.error, gzip.BadGzipFile)
+
+
+def _stream_error(path, offset: int, exc: Exception) -> RecordError:
+    return RecordError(path, offset, f"gzip stream cut short or corrupt ({exc})")
+
+
 def _read_at(fh: io.BufferedIOBase, path, offset: int) -> tuple[bytes, int] | None:
     """Read the record whose header starts at ``offset`` (fh positioned there).
 
     Returns (data, offset of the next record), or None at a clean end of file.
-    Raises RecordError.
+    Raises RecordError (also for a gzip stream that breaks inside the record).
     """
+    try:
+        return _read_record(fh, path, offset)
+    except _STREAM_ERRORS as exc:
+        raise _stream_error(path, offset, exc) from None
+
+
+def _read_record(fh: io.BufferedIOBase, path, offset: int) -> tuple[bytes, int] | None:
     header = _read_exact(fh, _HEADER.size)
     if not header:
         return None
@@ -128,9 +144,9 @@ def iter_records(
                 yield Record(offset, item[0])
                 offset = item[1]
         return
-    # Tolerant mode works on the whole buffer so it can rescan after a bad header.
-    with _open(path) as fh:
-        buf = fh.read()
+    # Tolerant mode works on the whole buffer so it can rescan after a bad header; a gzip
+    # stream that breaks keeps what decompressed before the break.
+    buf, broken = _read_all(path)
     stream = io.BytesIO(buf)
     offset = 0
     while offset < len(buf):
@@ -138,13 +154,15 @@ def iter_records(
         try:
             item = _read_at(stream, path, offset)
         except RecordError as exc:
+            if broken is not None and "truncated" in exc.reason:  # the record the break cut into
+                exc, broken = _stream_error(path, offset, broken), None
             if errors is not None:
                 errors.append(exc)
             if "data CRC" in exc.reason:
                 length = _HEADER.unpack_from(buf, offset)[0]
                 offset += _HEADER.size + length + _FOOTER.size
                 continue
-            if "truncated" in exc.reason:
+            if "truncated" in exc.reason or "gzip stream" in exc.reason:
                 return
             found = _resync(buf, offset + 1)
             if found is None:
@@ -152,15 +170,33 @@ def iter_records(
             offset = found
             continue
         if item is None:
-            return
+            break
         yield Record(offset, item[0])
         offset = item[1]
+    if broken is not None and errors is not None:  # the break fell between two records
+        errors.append(_stream_error(path, len(buf), broken))
+
+
+def _read_all(path: str | os.PathLike) -> tuple[bytes, Exception | None]:
+    """The whole (decompressed) file, and the error that broke a gzip stream cut short or
+    corrupt (then the bytes are those before the break)."""
+    chunks = []
+    with _open(path) as fh:
+        try:
+            while chunk := fh.read(1 << 16):
+                chunks.append(chunk)
+        except _STREAM_ERRORS as exc:
+            return b"".join(chunks), exc
+    return b"".join(chunks), None
 
 
 def read_record_at(path: str | os.PathLike, offset: int) -> bytes:
     """Read one record by byte offset (random access; gzip files decompress up to it)."""
     with _open(path) as fh:
-        fh.seek(offset)
+        try:
+            fh.seek(offset)
+        except _STREAM_ERRORS as exc:
+            raise _stream_error(path, offset, exc) from None
         item = _read_at(fh, path, offset)
         if item is None:
             raise RecordError(path, offset, "offset is at or past the end of the file")

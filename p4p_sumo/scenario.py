@@ -180,6 +180,9 @@ class Tracks:
         a, t = self.valid.shape
         if self.ids.shape != (a,) or self.object_types.shape != (a,):
             raise ValueError("tracks: ids/object_types must have one entry per track")
+        unique, counts = np.unique(self.ids, return_counts=True)
+        if (counts > 1).any():  # SUMO names vehicles by track id: a repeat would be fatal there
+            raise ValueError(f"tracks: track id {int(unique[counts > 1][0])} is used by {int(counts.max())} tracks")
         if self.states.shape != (a, t, STATE_DIM):
             raise ValueError(f"tracks: states shape {self.states.shape} != {(a, t, STATE_DIM)}")
         if self.states.dtype != np.float64 or self.valid.dtype != np.bool_:
@@ -281,6 +284,20 @@ class RoadMap:
     speed_bumps: dict[int, PolygonFeature] = field(default_factory=dict)
     driveways: dict[int, PolygonFeature] = field(default_factory=dict)
 
+    def validate(self) -> None:
+        """Raise ValueError naming the first feature with a coordinate that is NaN or infinite
+        (a corrupt map: netconvert and the lane geometry would carry it silently)."""
+        groups = (("lane", self.lanes, "polyline"), ("road line", self.road_lines, "polyline"),
+                  ("road edge", self.road_edges, "polyline"), ("stop sign", self.stop_signs, "position"),
+                  ("crosswalk", self.crosswalks, "polygon"), ("speed bump", self.speed_bumps, "polygon"),
+                  ("driveway", self.driveways, "polygon"))
+        for kind, features, attr in groups:
+            for fid, feature in features.items():
+                points = np.asarray(getattr(feature, attr), dtype=np.float64)
+                bad = np.flatnonzero(~np.isfinite(points.reshape(-1, points.shape[-1] if points.ndim else 1)).all(axis=1))
+                if bad.size:
+                    raise ValueError(f"map: {kind} {fid}: {attr} point {int(bad[0])} is not finite")
+
 
 @dataclass
 class TrafficSignals:
@@ -340,6 +357,7 @@ class Scenario:
             if self.tracks.num_steps != self.num_steps:
                 raise ValueError("tracks and timestamps_seconds disagree on the number of steps")
             self.signals.validate(self.num_steps)
+            self.road_map.validate()
             if not 0 <= self.current_time_index < self.num_steps:
                 raise ValueError(f"current_time_index {self.current_time_index} out of range")
             if not 0 <= self.sdc_track_index < self.tracks.num_tracks:

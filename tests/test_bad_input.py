@@ -11,8 +11,8 @@ would land inside ``tmp_path`` (where the test sees it) rather than somewhere un
 from __future__ import annotations
 
 import gzip
+import math
 import re
-import os
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
@@ -21,7 +21,7 @@ import pytest
 
 from p4p_sumo.cli import main
 from p4p_sumo.converters.tfrecord import iter_records, write_records
-from tests.womd_builders import make_scenario_proto
+from tests.womd_builders import make_scenario_proto, make_tf_example_bytes
 
 BUNDLED = Path(__file__).resolve().parent.parent / "networks" / "scenarios" / "synth-2024.tfrecord-00000-of-00001"
 
@@ -213,3 +213,282 @@ def test_prediction_validate_accepts_the_contract_and_names_each_breach():
     ):
         with pytest.raises(PredictionError, match=re.escape(text)):
             dataclasses.replace(good, **changes).validate(obs)
+
+
+# --------------------------------------------------------------------------------------------
+# 3-4. The corpus: damaged files, damaged records, damaged maps, bad option values
+# --------------------------------------------------------------------------------------------
+# Each builder writes one data file into the sandbox and returns it. The sample and the bundled
+# (generated) records are damaged as bytes or as protos; the builders' straight road is used
+# where a small scenario is enough.
+
+
+def _sample_bytes(womd_sample_path) -> bytes:
+    return next(iter_records(womd_sample_path)).data
+
+
+def _sample_proto(womd_sample_path):
+    from p4p_sumo.converters.proto import womd_scenario_pb2 as pb
+
+    return pb.Scenario.FromString(_sample_bytes(womd_sample_path))
+
+
+def _bundled_proto(index: int = 0):
+    from p4p_sumo.converters.proto import womd_scenario_pb2 as pb
+
+    return pb.Scenario.FromString(list(iter_records(BUNDLED))[index].data)
+
+
+def _write_bytes(box: Sandbox, name: str, data: bytes) -> Path:
+    path = box.data / f"{name}.tfrecord"
+    path.write_bytes(data)
+    return path
+
+
+def _framed(box: Sandbox, name: str, payload: bytes) -> Path:
+    path = box.data / f"{name}.tfrecord"
+    write_records(path, [payload])
+    return path
+
+
+def _damaged(box, name, proto, damage: Callable) -> Path:
+    damage(proto)
+    return box.record(name, proto)
+
+
+def _first_lane(proto):
+    return next(f.lane for f in proto.map_features if f.WhichOneof("feature_data") == "lane")
+
+
+def _set_point(points, index, x=None, y=None):
+    if x is not None:
+        points[index].x = x
+    if y is not None:
+        points[index].y = y
+
+
+def _one_point_lanes(proto):
+    for f in proto.map_features:
+        if f.WhichOneof("feature_data") == "lane":
+            del f.lane.polyline[1:]
+
+
+def _clear_lanes(proto):
+    keep = [f for f in proto.map_features if f.WhichOneof("feature_data") != "lane"]
+    del proto.map_features[:]
+    proto.map_features.extend(keep)
+
+
+def _duplicate_track_ids(proto):
+    proto.tracks[1].id = proto.tracks[0].id
+
+
+#: Files whose framing or protobuf is broken: every reading command must name file and offset.
+#: name -> (builder(box, sample_path) -> data file, text the error line must hold)
+FRAMING_CASES: dict[str, tuple[Callable, str]] = {}
+
+
+def framing_case(expected: str):
+    def register(builder):
+        FRAMING_CASES[builder.__name__.removeprefix("file_").replace("_", "-")] = (builder, expected)
+        return builder
+    return register
+
+
+def _sample_file_bytes(box: Sandbox, sample) -> bytes:
+    full = box.data / "sample-copy.bin"  # not *.tfrecord*: never read as data itself
+    write_records(full, [_sample_bytes(sample)])
+    return full.read_bytes()
+
+
+@framing_case("holds no scenarios")
+def file_empty(box, sample):
+    return _write_bytes(box, "empty", b"")
+
+
+@framing_case("record at byte offset 0: gzip stream cut short")
+def file_gzip_cut_in_first_record(box, sample):
+    return _write_bytes(box, "cut", BUNDLED.read_bytes()[:40_000])
+
+
+@framing_case("record at byte offset 0: gzip stream cut short or corrupt")
+def file_gzip_garbage_inside(box, sample):
+    data = gzip.compress(_sample_file_bytes(box, sample))
+    return _write_bytes(box, "garbled", data[:200] + bytes(64) + data[264:])
+
+
+@framing_case("record at byte offset 0: truncated record")
+def file_truncated_record(box, sample):
+    data = _sample_file_bytes(box, sample)
+    return _write_bytes(box, "trunc", data[: len(data) // 2])
+
+
+@framing_case("record at byte offset 0")
+def file_random_bytes(box, sample):
+    return _write_bytes(box, "random", bytes(range(256)) * 8)
+
+
+@framing_case("record at byte offset 0: data CRC mismatch")
+def file_data_crc(box, sample):
+    data = _sample_file_bytes(box, sample)
+    return _write_bytes(box, "crc", data[:100] + bytes([data[100] ^ 0xFF]) + data[101:])
+
+
+@framing_case("tf.Example record")
+def file_tf_example(box, sample):
+    return _framed(box, "tfex", make_tf_example_bytes())
+
+
+@framing_case("not a WOMD Scenario record")
+def file_not_a_scenario(box, sample):
+    return _framed(box, "junk", b"\xff\xff\xff\xff garbage")
+
+
+@framing_case("no scenario_id")
+def file_no_scenario_id(box, sample):
+    return _damaged(box, "noid", _sample_proto(sample), lambda p: p.ClearField("scenario_id"))
+
+
+@framing_case("is not a safe file name")
+def file_traversal_id(box, sample):
+    return _damaged(box, "trav", _sample_proto(sample), lambda p: setattr(p, "scenario_id", "../../../x"))
+
+
+#: Records that frame and parse but whose content is unusable: `convert` and `run` name them.
+CONTENT_CASES = {
+    "duplicate-track-ids": (lambda p: _duplicate_track_ids(p), "is used by 2 tracks"),
+    "sdc-index-out-of-range": (lambda p: setattr(p, "sdc_track_index", len(p.tracks) + 5), "sdc_track_index"),
+    "current-time-out-of-range": (lambda p: setattr(p, "current_time_index", 500), "current_time_index 500 out of range"),
+    "negative-current-time": (lambda p: setattr(p, "current_time_index", -1), "current_time_index -1 out of range"),
+    "tracks-to-predict-out-of-range": (lambda p: p.tracks_to_predict.add(track_index=9999), "tracks_to_predict"),
+    "no-tracks": (lambda p: p.ClearField("tracks"), "sdc_track_index"),
+    "no-lanes": (_clear_lanes, "the map has no usable lanes"),
+    "one-point-lanes": (_one_point_lanes, "the map has no usable lanes"),
+    "nan-lane-coordinate": (lambda p: _set_point(_first_lane(p).polyline, 3, x=math.nan), "polyline point 3 is not finite"),
+    "inf-lane-coordinate": (lambda p: _set_point(_first_lane(p).polyline, 0, y=math.inf), "polyline point 0 is not finite"),
+}
+
+#: Scenarios damaged as protos, each from the real sample and from a generated (bundled) one.
+CONTENT_SOURCES = {"womd": _sample_proto, "generated": lambda sample: _bundled_proto(2)}
+
+
+@pytest.mark.parametrize("case", sorted(FRAMING_CASES))
+def test_every_reading_command_names_a_broken_file(case, sandbox, womd_sample_path, capsys):
+    builder, expected = FRAMING_CASES[case]
+    data = str(builder(sandbox, womd_sample_path))
+    out = str(sandbox.out)
+    for argv in (["scenarios", "--data", data],
+                 ["convert", "--data", data, "--all", "--out", out],
+                 ["convert", "--data", data, "--scenario", "637f20cafde22ff8", "--out", out],
+                 ["run", "--data", data, "--max-steps", "2", "--out", out],
+                 ["compare", "--data", data, "--predictors", "cv", "--max-steps", "2", "--out", out, "--no-progress"]):
+        assert_named_failure(sandbox, argv, capsys, expected)
+
+
+@pytest.mark.parametrize("source", sorted(CONTENT_SOURCES))
+@pytest.mark.parametrize("case", sorted(CONTENT_CASES))
+def test_convert_and_run_name_an_unusable_scenario(case, source, sandbox, womd_sample_path, capsys):
+    damage, expected = CONTENT_CASES[case]
+    proto = CONTENT_SOURCES[source](womd_sample_path)
+    sid = proto.scenario_id
+    data = str(_damaged(sandbox, case, proto, damage))
+    for argv in (["convert", "--data", data, "--scenario", sid, "--out", str(sandbox.out)],
+                 ["run", "--data", data, "--scenario", sid, "--max-steps", "2", "--out", str(sandbox.out / "run")]):
+        assert_named_failure(sandbox, argv, capsys, expected)
+
+
+def test_convert_all_counts_unreadable_records_as_failures(sandbox, capsys):
+    """A gzip file cut in half (a download that stopped): its whole records convert, the cut one
+    is a failure naming file and offset, and the exit code (1: some failed) says so."""
+    import json
+
+    data = _write_bytes(sandbox, "half", BUNDLED.read_bytes()[: BUNDLED.stat().st_size // 2])
+    rc = main(["convert", "--data", str(data), "--all", "--out", str(sandbox.out), "--json"])
+    assert rc == 1
+    summary = json.loads(capsys.readouterr().out)
+    assert summary["converted"] == 8 and summary["failed"] == 1
+    (failure,) = json.loads((sandbox.out / "convert_failures.json").read_text())
+    assert failure["reason"] == "corrupt_record" and failure["file"] == str(data)
+    assert f"record at byte offset {failure['offset']}: gzip stream cut short" in failure["message"]
+
+
+#: Option values that must be refused before any work (argparse or the command's own checks).
+OPTION_CASES = {
+    "run-seed-negative": (["run", "--seed", "-1"], "argument --seed: -1 must be 0 or more"),
+    "run-max-steps-zero": (["run", "--max-steps", "0"], "argument --max-steps: 0 must be at least 1"),
+    "run-max-steps-text": (["run", "--max-steps", "ten"], "argument --max-steps: 'ten' is not an integer"),
+    "run-predictor-timeout-negative": (["run", "--predictor-timeout", "-2"], "argument --predictor-timeout: -2 must be positive"),
+    "run-relation-threshold-high": (["run", "--predictor", "p4p", "--relation-threshold", "1.5"],
+                                    "argument --relation-threshold: 1.5 must lie in [0, 1]"),
+    "run-unknown-predictor": (["run", "--predictor", "nope"], "--predictor nope"),
+    "run-unknown-agents": (["run", "--agents", "nobody"], "--agents nobody"),
+    "run-unknown-scenario": (["run", "--scenario", "0123456789abcdef"], "unknown scenario id '0123456789abcdef'"),
+    "run-unknown-ego": (["run", "--ego", "999999", "--max-steps", "2"], "999999"),
+    "run-out-is-a-file": (["run", "--out", "{file}"], "is a file, not a folder"),
+    "run-fcd-is-a-folder": (["run", "--fcd", "{out}"], "is a folder, not a file"),
+    "convert-out-is-a-file": (["convert", "--all", "--out", "{file}"], "is a file, not a folder"),
+    "compare-out-is-a-file": (["compare", "--predictors", "cv", "--out", "{file}"], "is a file, not a folder"),
+    "compare-seeds-zero": (["compare", "--predictors", "cv", "--seeds", "0", "--out", "{out}"], "argument --seeds: 0"),
+    "compare-workers-negative": (["compare", "--predictors", "cv", "--workers", "-1", "--out", "{out}"], "argument --workers"),
+    "compare-timeout-nan": (["compare", "--predictors", "cv", "--timeout", "nan", "--out", "{out}"], "argument --timeout"),
+    "compare-limit-zero": (["compare", "--predictors", "cv", "--limit", "0", "--out", "{out}"], "argument --limit"),
+    "synth-count-zero": (["synth", "--count", "0", "--out", "{out}"], "argument --count: 0 must be at least 1"),
+}
+
+
+@pytest.mark.parametrize("case", sorted(OPTION_CASES))
+def test_bad_option_values_are_one_line(case, sandbox, capsys):
+    argv, expected = OPTION_CASES[case]
+    a_file = sandbox.data / "a-file"
+    a_file.write_text("not a folder\n")
+    sandbox.out.mkdir()
+    argv = [a.format(file=a_file, out=sandbox.out) for a in argv]
+    assert_named_failure(sandbox, argv, capsys, expected)
+
+
+def test_a_truncated_cached_network_is_rebuilt(sandbox, womd_sample_path, capsys):
+    argv = ["run", "--data", str(womd_sample_path), "--max-steps", "2", "--json"]
+    assert main(argv) == 0
+    (net,) = (sandbox.cache / "networks").glob("*/*.net.xml")
+    whole = net.read_bytes()
+    net.write_bytes(whole[: len(whole) // 2])
+    capsys.readouterr()
+    assert main(argv) == 0
+    assert net.read_bytes() == whole  # rebuilt, byte-identical (the converter is deterministic)
+
+
+def test_a_stale_bundled_network_is_named_and_left_alone(sandbox, capsys, monkeypatch):
+    """A bundled network whose report.json no longer matches is not used and not rewritten in
+    the checkout: the scenario converts into the cache, with one note naming the folder."""
+    import shutil
+
+    import p4p_sumo.simulation.runner as runner
+
+    networks = sandbox.root / "networks"
+    shutil.copytree(runner.NETWORKS_DIR / "f3cda31ca3a51e32", networks / "f3cda31ca3a51e32")
+    report = networks / "f3cda31ca3a51e32" / "report.json"
+    report.write_text(report.read_text().replace('"converter_version": "', '"converter_version": "0.0-old-'))
+    before = {p: p.read_bytes() for p in networks.rglob("*") if p.is_file()}
+    monkeypatch.setattr(runner, "NETWORKS_DIR", networks)
+    assert main(["run", "--scenario", "f3cda31ca3a51e32", "--max-steps", "2", "--json"]) == 0
+    err = capsys.readouterr().err
+    assert f"{networks / 'f3cda31ca3a51e32'} is not used: it does not match the scenario" in err
+    assert before == {p: p.read_bytes() for p in networks.rglob("*") if p.is_file()}
+    assert (sandbox.cache / "networks" / "f3cda31ca3a51e32" / "f3cda31ca3a51e32.net.xml").is_file()
+
+
+def test_a_closed_pipe_is_not_a_traceback(sandbox):
+    """`p4p-sumo scenarios --json | head`: the reader leaves early; no BrokenPipeError."""
+    import subprocess
+    import sys
+
+    proc = subprocess.Popen([sys.executable, "-m", "p4p_sumo.cli", "scenarios", "--json"],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    proc.stdout.close()  # before the command writes a byte
+    err = proc.stderr.read().decode()
+    assert proc.wait() == 0 and "Traceback" not in err and "BrokenPipe" not in err, err
+
+
+def test_the_corpus_has_at_least_40_malformed_inputs():
+    assert len(FRAMING_CASES) + len(CONTENT_CASES) * len(CONTENT_SOURCES) + len(UNSAFE_IDS) + \
+        len(BROKEN_PREDICTORS) + len(OPTION_CASES) >= 40

@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import argparse
+import os
+from pathlib import Path
 
 from p4p_sumo.converters.dataset import DATA_ENV_VAR
 
@@ -67,3 +69,33 @@ def probability(text: str) -> float:
     if not 0.0 <= value <= 1.0:
         raise argparse.ArgumentTypeError(f"{value:g} must lie in [0, 1]")
     return value
+
+
+def _first_existing(path: Path) -> Path:
+    for candidate in (path, *path.parents):
+        if candidate.exists():
+            return candidate
+    return Path(".")
+
+
+def output_dir(text: str) -> Path:
+    """A folder to write into (created later if missing): refused now, before any work, when it
+    is a file, lies below a file, or cannot be written."""
+    path = Path(text).expanduser()
+    if path.exists() and not path.is_dir():
+        raise argparse.ArgumentTypeError(f"{text}: is a file, not a folder")
+    existing = _first_existing(path.absolute())
+    if not existing.is_dir():
+        raise argparse.ArgumentTypeError(f"{text}: {existing} is a file, not a folder")
+    if not os.access(existing, os.W_OK | os.X_OK):
+        raise argparse.ArgumentTypeError(f"{text}: {existing} is not writable")
+    return path
+
+
+def output_file(text: str) -> Path:
+    """A file to write: refused now when it is a folder or its folder cannot be made."""
+    path = Path(text).expanduser()
+    if path.is_dir():
+        raise argparse.ArgumentTypeError(f"{text}: is a folder, not a file")
+    output_dir(str(path.parent) if str(path.parent) else ".")
+    return path

@@ -18,7 +18,7 @@ from collections.abc import Iterator, Sequence
 from pathlib import Path
 
 from p4p_sumo.errors import InputError
-from p4p_sumo.commands.common import add_data_option, add_json_option, non_negative_int, positive_float, positive_int
+from p4p_sumo.commands.common import add_data_option, add_json_option, non_negative_int, output_dir, positive_float, positive_int
 
 DEFAULT_TIMEOUT_S = 600.0
 
@@ -64,12 +64,12 @@ def register(subparsers) -> None:
                         help="ray: an existing cluster (auto, ray://HOST:10001); default: start a local one")
     parser.add_argument("--timeout", type=positive_float, default=DEFAULT_TIMEOUT_S, metavar="S",
                         help=f"a run with no result after S seconds is killed and recorded as failed (default {DEFAULT_TIMEOUT_S:g})")
-    parser.add_argument("--fcd-dir", metavar="DIR", help="write every run's FCD trace here, "
+    parser.add_argument("--fcd-dir", type=output_dir, metavar="DIR", help="write every run's FCD trace here, "
                         "<scenario>__<predictor>__seed<N>.fcd.xml")
-    parser.add_argument("--runs-dir", metavar="DIR", help="keep every run's result.json, steps.jsonl and "
+    parser.add_argument("--runs-dir", type=output_dir, metavar="DIR", help="keep every run's result.json, steps.jsonl and "
                         "trajectories.npz in DIR/<scenario>__<predictor>__seed<N>/ (what `p4p-sumo render "
                         "--from-run` reads; about 0.5-1 MB per run)")
-    parser.add_argument("--out", required=True, metavar="DIR", help="results and reports go here")
+    parser.add_argument("--out", required=True, type=output_dir, metavar="DIR", help="results and reports go here")
     parser.add_argument("--skip-failed", action="store_true", help="on a rerun, do not retry runs that failed")
     parser.add_argument("--bootstrap", type=positive_int, default=1000, metavar="N", help="bootstrap resamples (default 1000)")
     parser.add_argument("--bootstrap-seed", type=non_negative_int, default=0, metavar="SEED")

@@ -19,7 +19,7 @@ from p4p_sumo.converters.dataset import NETWORKS_DIR, DataError, load_scenario, 
 from p4p_sumo.converters.scenario_index import ScenarioIndex
 from p4p_sumo.errors import InputError
 from p4p_sumo.converters.womd_reader import read_scenario_at
-from p4p_sumo.commands.common import add_data_option, add_json_option
+from p4p_sumo.commands.common import add_data_option, add_json_option, output_dir
 
 #: Report keys shown by the one-scenario text output, in order.
 SUMMARY_KEYS = (
@@ -40,7 +40,7 @@ def register(subparsers) -> None:
     group = parser.add_mutually_exclusive_group(required=True)
     group.add_argument("--scenario", metavar="ID", help="scenario id to convert")
     group.add_argument("--all", action="store_true", help="convert every scenario under the data paths")
-    parser.add_argument("--out", metavar="DIR", type=Path, default=NETWORKS_DIR,
+    parser.add_argument("--out", metavar="DIR", type=output_dir, default=NETWORKS_DIR,
                         help=f"output folder (default: {NETWORKS_DIR})")
     parser.add_argument("--force", action="store_true", help="convert even when up to date")
     add_json_option(parser)

@@ -10,7 +10,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from p4p_sumo.commands.common import non_negative_int, positive_float
+from p4p_sumo.commands.common import non_negative_int, output_file, positive_float
 from p4p_sumo.errors import InputError
 from p4p_sumo.commands.run import add_run_options, run_options_from_args
 
@@ -28,7 +28,7 @@ def register(subparsers) -> None:
         "options, or read from `run --out` directories with --from-run.",
     )
     add_run_options(parser)
-    parser.add_argument("--out", required=True, metavar="FILE", help="FILE.png (one step), FILE.gif or FILE.mp4 (the run)")
+    parser.add_argument("--out", required=True, type=output_file, metavar="FILE", help="FILE.png (one step), FILE.gif or FILE.mp4 (the run)")
     parser.add_argument("--step", type=non_negative_int, metavar="N",
                         help="PNG: the simulation step to draw (default: the first step where the plan "
                         "yields to a predicted conflict, else the first with one)")

@@ -8,7 +8,7 @@ import sys
 from pathlib import Path
 
 from p4p_sumo.errors import InputError
-from p4p_sumo.commands.common import add_data_option, add_json_option, non_negative_int, positive_float, positive_int, probability
+from p4p_sumo.commands.common import add_data_option, add_json_option, non_negative_int, output_dir, output_file, positive_float, positive_int, probability
 from p4p_sumo.planner.config import PRESETS, PlannerConfig
 from p4p_sumo.simulation.options import DEFAULT_RUN_OPTIONS, RunOptions
 
@@ -107,8 +107,8 @@ def register(subparsers) -> None:
     )
     add_run_options(parser)
     add_json_option(parser)
-    parser.add_argument("--out", metavar="DIR", help="write result.json and the per-step log steps.jsonl here")
-    parser.add_argument("--fcd", metavar="FILE", help="write SUMO's FCD trace of the run (every agent, every step)")
+    parser.add_argument("--out", type=output_dir, metavar="DIR", help="write result.json and the per-step log steps.jsonl here")
+    parser.add_argument("--fcd", type=output_file, metavar="FILE", help="write SUMO's FCD trace of the run (every agent, every step)")
     parser.set_defaults(func=run)
 
 

@@ -6,7 +6,7 @@ import argparse
 import json
 import sys
 
-from p4p_sumo.converters.dataset import resolve_data_paths
+from p4p_sumo.converters.dataset import DataError, resolve_data_paths
 from p4p_sumo.converters.scenario_index import ScenarioIndex
 from p4p_sumo.commands.common import add_data_option, add_json_option
 
@@ -34,6 +34,8 @@ def run(args: argparse.Namespace) -> int:
     for problem in index.refresh(files, skip_bad=args.skip_bad):
         print(f"p4p-sumo: skipped: {problem}", file=sys.stderr)
     entries = index.entries(files, refresh=False)
+    if not entries:
+        raise DataError(f"--data {' '.join(map(str, files))}: the data holds no scenarios")
     if args.json:
         json.dump([e.to_json() for e in entries], sys.stdout)
         sys.stdout.write("\n")

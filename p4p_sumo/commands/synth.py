@@ -15,7 +15,7 @@ from collections import Counter
 
 from p4p_sumo.errors import InputError
 from p4p_sumo.synth.maps import MAP_KINDS
-from p4p_sumo.commands.common import add_json_option, non_negative_int, positive_int
+from p4p_sumo.commands.common import add_json_option, non_negative_int, output_dir, positive_int
 
 
 def register(subparsers) -> None:
@@ -26,7 +26,7 @@ def register(subparsers) -> None:
         "as WOMD draws them, vehicles and cyclists from SUMO's traffic and junction models on the "
         "converted network, pedestrians taking gaps at crosswalks. Kinds are dealt round-robin.",
     )
-    parser.add_argument("--out", required=True, metavar="DIR", help="output directory (created)")
+    parser.add_argument("--out", required=True, type=output_dir, metavar="DIR", help="output directory (created)")
     parser.add_argument("--count", type=positive_int, default=10, help="number of scenarios (default 10)")
     parser.add_argument("--seed", type=non_negative_int, default=0, help="random seed (default 0)")
     parser.add_argument("--kinds", nargs="+", choices=MAP_KINDS, default=list(MAP_KINDS), metavar="KIND",

@@ -20,7 +20,7 @@ import sys
 from pathlib import Path
 
 from p4p_sumo.errors import InputError
-from p4p_sumo.commands.common import add_data_option, add_json_option, non_negative_int, positive_float, positive_int, probability
+from p4p_sumo.commands.common import add_data_option, add_json_option, non_negative_int, output_file, positive_float, positive_int, probability
 
 
 def register(subparsers) -> None:
@@ -34,7 +34,7 @@ def register(subparsers) -> None:
         "split by scenario, train the VectorNet relation model, keep the best epoch by validation accuracy.",
     )
     add_data_option(rel)
-    rel.add_argument("--out", required=True, metavar="FILE", help="weights file to write (e.g. relation.pt)")
+    rel.add_argument("--out", required=True, type=output_file, metavar="FILE", help="weights file to write (e.g. relation.pt)")
     rel.add_argument("--epochs", type=positive_int, default=10, help="epochs (default 10)")
     rel.add_argument("--device", choices=("cpu", "cuda"), help="default: cuda when available, else cpu")
     rel.add_argument("--resume", action="store_true", help="continue from the checkpoint beside --out")
@@ -53,7 +53,7 @@ def register(subparsers) -> None:
             "reports minADE, minFDE and miss rate (2 m at 8 s) of the model and of Constant Velocity.",
         )
         add_data_option(sub)
-        sub.add_argument("--out", required=True, metavar="FILE", help=f"weights file to write (e.g. {kind}.pt)")
+        sub.add_argument("--out", required=True, type=output_file, metavar="FILE", help=f"weights file to write (e.g. {kind}.pt)")
         sub.add_argument("--epochs", type=positive_int, default=10, help="epochs (default 10)")
         sub.add_argument("--device", choices=("cpu", "cuda"), help="default: cuda when available, else cpu")
         sub.add_argument("--resume", action="store_true", help="continue from the checkpoint beside --out")

@@ -4,11 +4,15 @@
 from __future__ import annotations
 
 import json
+import sys
 from pathlib import Path
+from xml.etree.ElementTree import ParseError
+from xml.sax import SAXException
 
 import numpy as np
 
-from p4p_sumo.converters.convert import ensure_converted
+from p4p_sumo.converters.convert import convert_scenario, ensure_converted, is_up_to_date, network_files, scenario_hash
+from p4p_sumo.converters.sumo_network import NetworkFiles
 from p4p_sumo.converters.dataset import NETWORKS_DIR, default_scenario_id, find_entry, load_scenario
 from p4p_sumo.converters.scenario_index import default_cache_dir
 from p4p_sumo.scenario import Scenario
@@ -16,18 +20,53 @@ from p4p_sumo.simulation.closed_loop import run_closed_loop
 from p4p_sumo.simulation.options import RunOptions
 from p4p_sumo.simulation.records import RunOutput
 from p4p_sumo.sumo.network_inputs import ScenarioNetwork
+from p4p_sumo.sumo.world import SumoStartError, check_net_file
 
 
 def prepare_network(scenario: Scenario) -> ScenarioNetwork:
     """The converted network of ``scenario``, converting it first when missing or stale.
 
     A network under ``networks/<id>/`` (the bundled set, or one converted there with
-    ``p4p-sumo convert``) is used in place; any other scenario is converted into the cache
-    (``$P4P_SUMO_CACHE/networks``), so runs on your own WOMD data never write into the
-    repository.
+    ``p4p-sumo convert``) is used in place when it is a complete conversion of this very
+    scenario by this converter version and its files parse. Otherwise it is named on stderr
+    and left alone (never rewritten in the checkout), and the scenario is converted into the
+    cache (``$P4P_SUMO_CACHE/networks``), where every other scenario goes too, so runs on your
+    own WOMD data never write into the repository. A cached network that does not parse
+    (a truncated ``.net.xml``) is rebuilt once; if it still does not, that is an InputError.
     """
-    out_dir = NETWORKS_DIR if (NETWORKS_DIR / scenario.scenario_id).is_dir() else default_cache_dir() / "networks"
-    files = ensure_converted(scenario, out_dir)
+    bundled = network_files(scenario.scenario_id, NETWORKS_DIR)
+    unused = network_problem(bundled, scenario) if bundled.folder.is_dir() else None
+    if bundled.folder.is_dir() and unused is None:
+        return load_network(bundled)
+    cache_dir = default_cache_dir() / "networks"
+    files = ensure_converted(scenario, cache_dir)
+    if network_problem(files, scenario) is not None:
+        convert_scenario(scenario, cache_dir, force=True)
+        problem = network_problem(files, scenario)
+        if problem is not None:
+            raise SumoStartError(f"{files.folder}: {problem}")
+    if unused is not None:  # said once the scenario did convert (an error above says enough)
+        print(f"p4p-sumo: note: {bundled.folder} is not used: {unused}; converted into {files.folder}", file=sys.stderr)
+    return load_network(files)
+
+
+#: What reading a damaged network folder raises (truncated XML or JSON, missing keys).
+_DAMAGED = (SumoStartError, ValueError, KeyError, TypeError, OSError, ParseError, SAXException)
+
+
+def network_problem(files: NetworkFiles, scenario: Scenario) -> str | None:
+    """Why the folder cannot serve as this scenario's network (stale or unreadable), or None."""
+    if not is_up_to_date(files, scenario_hash(scenario)):
+        return "it does not match the scenario (report.json's input hash or converter version differs, or files are missing)"
+    try:
+        check_net_file(files.net)
+        load_network(files)
+    except _DAMAGED as exc:
+        return f"its files do not load ({' '.join(str(exc).split())})"
+    return None
+
+
+def load_network(files: NetworkFiles) -> ScenarioNetwork:
     return ScenarioNetwork.from_files(files.net, files.rou, files.tls_json, files.lanes_json)
 
 
