@@ -215,6 +215,10 @@ def scenario_from_proto(message: pb.Scenario) -> Scenario:
         signals=_signals(message, num_steps),
     )
     scenario.validate()
+    try:
+        scenario.road_map.validate()
+    except ValueError as exc:
+        raise ValueError(f"scenario {scenario.scenario_id}: {exc}") from None
     return scenario
 
 

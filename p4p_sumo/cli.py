@@ -65,7 +65,10 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv: Sequence[str] | None = None) -> int:
     parser = build_parser()
-    args = parser.parse_args(argv)
+    try:
+        args = parser.parse_args(argv)
+    except SystemExit as exc:  # --help, --version, or an option argparse refused (one line printed)
+        return exc.code if isinstance(exc.code, int) else 2
     keep_freed_memory()
     if not getattr(args, "func", None):
         parser.print_help()

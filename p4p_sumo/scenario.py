@@ -285,8 +285,11 @@ class RoadMap:
     driveways: dict[int, PolygonFeature] = field(default_factory=dict)
 
     def validate(self) -> None:
-        """Raise ValueError naming the first feature with a coordinate that is NaN or infinite
-        (a corrupt map: netconvert and the lane geometry would carry it silently)."""
+        """Raise ValueError naming the first feature with a coordinate that is NaN or infinite.
+
+        The record decoder calls it: a WOMD record never holds such a point, so one is a corrupt
+        record, named as such. ``Scenario.validate`` does not: a map built in Python may still
+        carry them to the lane graph, which drops such points and reports the repair."""
         groups = (("lane", self.lanes, "polyline"), ("road line", self.road_lines, "polyline"),
                   ("road edge", self.road_edges, "polyline"), ("stop sign", self.stop_signs, "position"),
                   ("crosswalk", self.crosswalks, "polygon"), ("speed bump", self.speed_bumps, "polygon"),
@@ -357,7 +360,6 @@ class Scenario:
             if self.tracks.num_steps != self.num_steps:
                 raise ValueError("tracks and timestamps_seconds disagree on the number of steps")
             self.signals.validate(self.num_steps)
-            self.road_map.validate()
             if not 0 <= self.current_time_index < self.num_steps:
                 raise ValueError(f"current_time_index {self.current_time_index} out of range")
             if not 0 <= self.sdc_track_index < self.tracks.num_tracks:

@@ -60,10 +60,7 @@ def assert_named_failure(box: Sandbox, argv: list[str], capsys, *expected: str) 
     text, no traceback, and nothing new outside ``box.out`` and ``box.cache``."""
     before = box.files()
     capsys.readouterr()
-    try:
-        rc = main(argv)
-    except SystemExit as exc:  # argparse errors
-        rc = exc.code
+    rc = main(argv)
     captured = capsys.readouterr()
     err = captured.err
     lines = [line for line in err.splitlines() if line.strip() and "━" not in line]
@@ -482,11 +479,12 @@ def test_a_closed_pipe_is_not_a_traceback(sandbox):
     import subprocess
     import sys
 
-    proc = subprocess.Popen([sys.executable, "-m", "p4p_sumo.cli", "scenarios", "--json"],
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE)
-    proc.stdout.close()  # before the command writes a byte
-    err = proc.stderr.read().decode()
-    assert proc.wait() == 0 and "Traceback" not in err and "BrokenPipe" not in err, err
+    with subprocess.Popen([sys.executable, "-m", "p4p_sumo.cli", "scenarios", "--json"],
+                          stdout=subprocess.PIPE, stderr=subprocess.PIPE) as proc:
+        proc.stdout.close()  # before the command writes a byte
+        err = proc.stderr.read().decode()
+        rc = proc.wait()
+    assert rc == 0 and "Traceback" not in err and "BrokenPipe" not in err, err
 
 
 def test_the_corpus_has_at_least_40_malformed_inputs():

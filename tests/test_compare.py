@@ -128,10 +128,7 @@ def test_conflicts_option_selects_scenarios_by_category(tmp_path):
     (["--predictors", "cv", "--agents", "nobody"], "--agents nobody: unknown agent policy"),
 ])
 def test_bad_input_is_one_line_and_nothing_runs(tmp_path, capsys, args, message):
-    try:
-        rc = main(["compare", "--out", str(tmp_path / "out"), "--no-progress", *args])
-    except SystemExit as exc:  # an option value argparse refuses
-        rc = exc.code
+    rc = main(["compare", "--out", str(tmp_path / "out"), "--no-progress", *args])
     err = capsys.readouterr().err
     assert rc == 2
     assert err.startswith("p4p-sumo") and "error: " in err and message in err and err.count("\n") == 1

@@ -2,8 +2,6 @@
 
 import json
 
-import pytest
-
 from p4p_sumo.cli import main
 
 
@@ -39,5 +37,6 @@ def test_unknown_scenario_is_one_line_error(womd_sample_path, tmp_path, capsys):
 
 
 def test_scenario_and_all_are_exclusive(capsys):
-    with pytest.raises(SystemExit):
-        main(["convert", "--scenario", "x", "--all"])
+    assert main(["convert", "--scenario", "x", "--all"]) == 2
+    err = capsys.readouterr().err
+    assert "not allowed with argument" in err and err.count("\n") == 1

@@ -125,9 +125,6 @@ def test_scenarios_skip_bad(tmp_path, capsys):
 
 
 def test_version_and_help(capsys):
-    with pytest.raises(SystemExit) as info:
-        main(["--version"])
-    assert info.value.code == 0 and "p4p-sumo" in capsys.readouterr().out
-    with pytest.raises(SystemExit):
-        main(["--help"])
+    assert main(["--version"]) == 0 and "p4p-sumo" in capsys.readouterr().out
+    assert main(["--help"]) == 0
     assert "scenarios" in capsys.readouterr().out
