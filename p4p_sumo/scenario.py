@@ -14,6 +14,7 @@ Invalid states never leak as positions: wherever ``valid`` is False every state 
 from __future__ import annotations
 
 import enum
+import re
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -24,6 +25,22 @@ STEP_S = 0.1
 WOMD_NUM_STEPS = 91
 #: Index of WOMD's "current" step, the last step of the 1.1 s history a predictor sees.
 WOMD_CURRENT_TIME_INDEX = 10
+
+
+#: What a scenario id may look like. The id names the scenario's files and folders
+#: (``networks/<id>/<id>.net.xml``, the cache, batch lock and run files), so it must be a plain
+#: file name that cannot climb out of its directory: ASCII letters, digits, ``_`` and ``-``, at most
+#: 64 characters. Every WOMD id (16 hex digits) and every generated id matches; anything else
+#: (``../x``, ``/abs``, spaces, unicode, an empty id) is refused naming the record, never mapped.
+SCENARIO_ID_RE = re.compile(r"[A-Za-z0-9_-]{1,64}")
+
+
+def scenario_id_problem(scenario_id: object) -> str | None:
+    """Why ``scenario_id`` cannot be used as a file name, or None when it can."""
+    if not isinstance(scenario_id, str) or not SCENARIO_ID_RE.fullmatch(scenario_id):
+        return (f"scenario_id {scenario_id!r} is not a safe file name (allowed: ASCII letters, digits, "
+                "'_' and '-', 1 to 64 characters; WOMD ids are 16 hex digits)")
+    return None
 
 
 class StateColumn(enum.IntEnum):
@@ -163,6 +180,9 @@ class Tracks:
         a, t = self.valid.shape
         if self.ids.shape != (a,) or self.object_types.shape != (a,):
             raise ValueError("tracks: ids/object_types must have one entry per track")
+        unique, counts = np.unique(self.ids, return_counts=True)
+        if (counts > 1).any():  # SUMO names vehicles by track id: a repeat would be fatal there
+            raise ValueError(f"tracks: track id {int(unique[counts > 1][0])} is used by {int(counts.max())} tracks")
         if self.states.shape != (a, t, STATE_DIM):
             raise ValueError(f"tracks: states shape {self.states.shape} != {(a, t, STATE_DIM)}")
         if self.states.dtype != np.float64 or self.valid.dtype != np.bool_:
@@ -264,6 +284,23 @@ class RoadMap:
     speed_bumps: dict[int, PolygonFeature] = field(default_factory=dict)
     driveways: dict[int, PolygonFeature] = field(default_factory=dict)
 
+    def validate(self) -> None:
+        """Raise ValueError naming the first feature with a coordinate that is NaN or infinite.
+
+        The record decoder calls it: a WOMD record never holds such a point, so one is a corrupt
+        record, named as such. ``Scenario.validate`` does not: a map built in Python may still
+        carry them to the lane graph, which drops such points and reports the repair."""
+        groups = (("lane", self.lanes, "polyline"), ("road line", self.road_lines, "polyline"),
+                  ("road edge", self.road_edges, "polyline"), ("stop sign", self.stop_signs, "position"),
+                  ("crosswalk", self.crosswalks, "polygon"), ("speed bump", self.speed_bumps, "polygon"),
+                  ("driveway", self.driveways, "polygon"))
+        for kind, features, attr in groups:
+            for fid, feature in features.items():
+                points = np.asarray(getattr(feature, attr), dtype=np.float64)
+                bad = np.flatnonzero(~np.isfinite(points.reshape(-1, points.shape[-1] if points.ndim else 1)).all(axis=1))
+                if bad.size:
+                    raise ValueError(f"map: {kind} {fid}: {attr} point {int(bad[0])} is not finite")
+
 
 @dataclass
 class TrafficSignals:
@@ -347,6 +384,9 @@ class Scenario:
 
     def validate(self) -> None:
         """Raise ValueError naming the scenario and the broken field."""
+        problem = scenario_id_problem(self.scenario_id)
+        if problem:
+            raise ValueError(problem)
         try:
             self.tracks.validate()
             if self.tracks.num_steps != self.num_steps:
