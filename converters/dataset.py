@@ -21,8 +21,9 @@ from pathlib import Path
 
 from p4p_sumo.errors import InputError
 from p4p_sumo.scenario import Scenario
+from p4p_sumo.converters import scenarionet
+from p4p_sumo.converters.input_formats import read_scenario_any_at
 from p4p_sumo.converters.scenario_index import IndexEntry, ScenarioIndex
-from p4p_sumo.converters.womd_reader import read_scenario_at
 
 DATA_ENV_VAR = "P4P_SUMO_DATA"
 REPO_ROOT = Path(__file__).resolve().parent.parent
@@ -30,7 +31,10 @@ NETWORKS_DIR = REPO_ROOT / "networks"
 BUNDLED_SCENARIOS_DIR = NETWORKS_DIR / "scenarios"
 
 # Names that are TFRecord files; WOMD's are `*.tfrecord-00000-of-01000`, others `*.tfrecord`.
+# Either record kind (Scenario or tf.Example) is told by content, not by name.
 _RECORD_PATTERNS = ("*.tfrecord*", "*.tfrec", "*.tfrecords")
+# ScenarioNet: one scenario per `sd_*.pkl`; a database folder lists them in its summary.
+_SCENARIONET_PATTERN = "sd_*.pkl"
 
 
 class DataError(InputError):
@@ -51,9 +55,13 @@ def default_data_args() -> list[str]:
 
 
 def _files_in_dir(directory: Path) -> list[Path]:
+    """TFRecord files (either record kind) and ScenarioNet scenario files under ``directory``:
+    the ``sd_*.pkl`` files it holds and those its databases' summaries list."""
     found: set[Path] = set()
-    for pattern in _RECORD_PATTERNS:
+    for pattern in (*_RECORD_PATTERNS, _SCENARIONET_PATTERN):
         found.update(p for p in directory.rglob(pattern) if p.is_file())
+    for summary in directory.rglob(scenarionet.SUMMARY_FILE):
+        found.update(scenarionet.database_files(summary.parent))
     return sorted(found)
 
 
@@ -70,8 +78,11 @@ def resolve_data_paths(data_args: Sequence[str] | None) -> list[Path]:
             if path.is_dir():
                 inside = _files_in_dir(path)
                 if not inside and not glob.has_magic(arg):
-                    raise DataError(f"--data {arg}: directory holds no TFRecord files (*.tfrecord*)")
+                    raise DataError(f"--data {arg}: directory holds no TFRecord files (*.tfrecord*) and no "
+                                    f"ScenarioNet scenarios ({_SCENARIONET_PATTERN}, {scenarionet.SUMMARY_FILE})")
                 files.update(p.resolve() for p in inside)
+            elif path.is_file() and path.name == scenarionet.SUMMARY_FILE:
+                files.update(p.resolve() for p in scenarionet.database_files(path.parent))
             elif path.is_file():
                 files.add(path.resolve())
             else:
@@ -130,10 +141,10 @@ def find_entry(data_args: Sequence[str] | None, scenario_id: str) -> IndexEntry:
 def load_scenario(data_args: Sequence[str] | None, scenario_id: str) -> Scenario:
     """Decode one scenario by id from the data paths (or the defaults)."""
     entry = find_entry(data_args, scenario_id)
-    return read_scenario_at(entry.file, entry.offset)
+    return read_scenario_any_at(entry.file, entry.offset)
 
 
 def iter_all_scenarios(data_args: Sequence[str] | None, skip_bad: bool = False) -> Iterable[Scenario]:
     """Decode every scenario under the data paths, in index order."""
     for entry in index_entries(data_args, skip_bad=skip_bad):
-        yield read_scenario_at(entry.file, entry.offset)
+        yield read_scenario_any_at(entry.file, entry.offset)

@@ -18,8 +18,8 @@ from collections.abc import Iterator
 from pathlib import Path
 
 from p4p_sumo.converters import scenarionet, tf_example
-from p4p_sumo.converters.tfrecord import RecordError, iter_records
-from p4p_sumo.converters.womd_reader import iter_scenarios
+from p4p_sumo.converters.tfrecord import RecordError, iter_records, read_record_at
+from p4p_sumo.converters.womd_reader import decode_scenario, iter_scenarios
 from p4p_sumo.errors import InputError
 from p4p_sumo.scenario import Scenario
 
@@ -53,6 +53,30 @@ def detect_format(path: str | os.PathLike) -> str:
     if first is None:
         raise UnknownFormatError(f"{path}: an empty TFRecord file (no records to tell the format by)")
     return "tf_example" if tf_example.is_tf_example_record(first.data) else "scenario"
+
+
+def is_pickle_file(path: str | os.PathLike) -> bool:
+    """A ScenarioNet pickle (by its opcode header), not a TFRecord file."""
+    try:
+        with open(path, "rb") as fh:
+            return scenarionet.is_pickle(fh.read(2))
+    except OSError:
+        return False
+
+
+def decode_record(data: bytes, path: str | os.PathLike = "<bytes>", offset: int = 0) -> Scenario:
+    """One TFRecord record, a WOMD ``Scenario`` or a WOMD ``tf.Example``, told by content."""
+    if tf_example.is_tf_example_record(data):
+        return tf_example.decode_tf_example(data, path, offset)
+    return decode_scenario(data, path, offset)
+
+
+def read_scenario_any_at(path: str | os.PathLike, offset: int) -> Scenario:
+    """The scenario an index entry points at: the record at ``offset`` of a TFRecord file (either
+    record kind), or the one scenario of a ScenarioNet ``sd_*.pkl`` (offset 0)."""
+    if is_pickle_file(path):
+        return scenarionet.read_scenarionet_file(path)
+    return decode_record(read_record_at(path, offset), path, offset)
 
 
 def iter_scenarios_any(path: str | os.PathLike, skip_bad: bool = False,

@@ -16,11 +16,15 @@ from collections.abc import Callable, Sequence
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
+from p4p_sumo.converters import scenarionet, tf_example
+from p4p_sumo.converters.input_formats import is_pickle_file
 from p4p_sumo.converters.tfrecord import RecordError, iter_records
 from p4p_sumo.converters.womd_reader import parse_scenario_proto
+from p4p_sumo.errors import InputError
+from p4p_sumo.scenario import Scenario
 
 CACHE_ENV_VAR = "P4P_SUMO_CACHE"
-_SCHEMA_VERSION = 1
+_SCHEMA_VERSION = 2  # 2: the format column
 
 
 @dataclass(frozen=True)
@@ -34,6 +38,9 @@ class IndexEntry:
     num_lanes: int
     has_signals: bool
     objects_of_interest: list[int]
+    #: ``scenario`` (WOMD Scenario record), ``tf_example`` (WOMD tf.Example record) or
+    #: ``scenarionet`` (one ``sd_*.pkl``; offset 0).
+    format: str = "scenario"
 
     def to_json(self) -> dict:
         return asdict(self)
@@ -47,8 +54,24 @@ def default_cache_dir() -> Path:
     return Path(base) / "p4p-sumo"
 
 
+def _entry_of(scenario: Scenario, path: str, offset: int, fmt: str) -> IndexEntry:
+    return IndexEntry(
+        scenario_id=scenario.scenario_id,
+        file=path,
+        offset=offset,
+        num_tracks=scenario.tracks.num_tracks,
+        num_lanes=len(scenario.road_map.lanes),
+        has_signals=bool(scenario.signals.lane_ids.size),
+        objects_of_interest=[int(i) for i in scenario.objects_of_interest],
+        format=fmt,
+    )
+
+
 def summarize_record(data: bytes, path: str, offset: int) -> IndexEntry:
-    """Index entry of one record (parses the protobuf; builds no arrays)."""
+    """Index entry of one record. A WOMD Scenario record is only parsed (no arrays built); a
+    tf.Example record is decoded (its map is samples: the lanes exist only once built)."""
+    if tf_example.is_tf_example_record(data):
+        return _entry_of(tf_example.decode_tf_example(data, path, offset), path, offset, "tf_example")
     message = parse_scenario_proto(data, path, offset)
     num_lanes = sum(1 for f in message.map_features if f.WhichOneof("feature_data") == "lane")
     has_signals = any(len(d.lane_states) > 0 for d in message.dynamic_map_states)
@@ -64,9 +87,20 @@ def summarize_record(data: bytes, path: str, offset: int) -> IndexEntry:
 
 
 def index_file(path: str, skip_bad: bool = False) -> tuple[list[IndexEntry], list[RecordError]]:
-    """Summaries of every record of one file, and the bad records skipped (``skip_bad``)."""
+    """Summaries of every record of one file, and the bad records skipped (``skip_bad``). A
+    ScenarioNet ``sd_*.pkl`` holds one scenario (offset 0); its database's summary and mapping
+    files hold none."""
     errors: list[RecordError] = []
     entries = []
+    if is_pickle_file(path):
+        if Path(path).name in (scenarionet.SUMMARY_FILE, scenarionet.MAPPING_FILE):
+            return [], []
+        try:
+            return [_entry_of(scenarionet.read_scenarionet_file(path), path, 0, "scenarionet")], []
+        except InputError as exc:
+            if not skip_bad:
+                raise
+            return [], [RecordError(path, 0, str(exc))]
     for record in iter_records(path, skip_bad=skip_bad, errors=errors):
         try:
             entries.append(summarize_record(record.data, path, record.offset))
@@ -99,7 +133,7 @@ class ScenarioIndex:
                 CREATE TABLE scenarios (path TEXT, offset INTEGER, scenario_id TEXT,
                                         num_tracks INTEGER, num_lanes INTEGER,
                                         has_signals INTEGER, objects_of_interest TEXT,
-                                        PRIMARY KEY (path, offset));
+                                        format TEXT, PRIMARY KEY (path, offset));
                 CREATE INDEX scenarios_by_id ON scenarios (scenario_id);
                 """
             )
@@ -141,10 +175,10 @@ class ScenarioIndex:
                 with con:
                     con.execute("DELETE FROM scenarios WHERE path = ?", (path,))
                     con.executemany(
-                        "INSERT OR REPLACE INTO scenarios VALUES (?, ?, ?, ?, ?, ?, ?)",
+                        "INSERT OR REPLACE INTO scenarios VALUES (?, ?, ?, ?, ?, ?, ?, ?)",
                         [
                             (path, e.offset, e.scenario_id, e.num_tracks, e.num_lanes,
-                             int(e.has_signals), json.dumps(e.objects_of_interest))
+                             int(e.has_signals), json.dumps(e.objects_of_interest), e.format)
                             for e in entries
                         ],
                     )
@@ -170,6 +204,7 @@ class ScenarioIndex:
             num_lanes=row[4],
             has_signals=bool(row[5]),
             objects_of_interest=json.loads(row[6]),
+            format=row[7],
         )
 
     def entries(

@@ -185,11 +185,11 @@ class _Features:
     def get(self, key: str, shape: tuple[int, ...], dtype=None) -> np.ndarray:
         value = self.features.get(key)
         if value is None:
-            raise TfExampleError(self.path, self.offset, f"missing feature {key!r}")
+            raise TfExampleError(self.path, self.offset, f"WOMD tf.Example record without feature {key!r}")
         size = int(np.prod(shape))
         if value.size != size:
             raise TfExampleError(self.path, self.offset,
-                                 f"feature {key!r} holds {value.size} values, expected {size} {shape}")
+                                 f"WOMD tf.Example feature {key!r} holds {value.size} values, expected {size} {shape}")
         out = value.reshape(shape)
         return out.astype(dtype) if dtype is not None else out
 
@@ -521,11 +521,11 @@ def decode_tf_example(data: bytes, path: str | os.PathLike = "<bytes>", offset: 
     f = _Features(parse_tf_example(data, path, offset), path, offset)
     scenario_id = f.features[SCENARIO_ID_KEY][0].decode("utf-8", "replace") if f.features[SCENARIO_ID_KEY] else ""
     if not scenario_id:
-        raise TfExampleError(path, offset, "empty scenario/id")
+        raise TfExampleError(path, offset, "WOMD tf.Example record with an empty scenario/id")
     tracks, timestamps, flags = _tracks(f)
     sdc = np.flatnonzero(flags["state/is_sdc"] > 0)
     if tracks.num_tracks == 0 or sdc.size == 0:
-        raise TfExampleError(path, offset, f"scenario {scenario_id}: no valid agent marked state/is_sdc")
+        raise TfExampleError(path, offset, f"tf.Example scenario {scenario_id}: no valid agent marked state/is_sdc")
     features, full = _roadgraph_features(f)
     road_map, notes = _road_map(features)
     links = infer_lane_links(road_map.lanes)

@@ -7,8 +7,8 @@ is a defect of the tool (start lane, route, planner), not of a predictor.
 
     python scripts/log_replay_check.py [--data PATH...] [--seeds 3] [--max-steps N] [--json]
 
-Prints one line per run with a problem and a summary: runs, at-fault collisions, other
-collisions, runs whose ego's route is farther than 0.5 m from it at any step
+Prints one line per run with a problem (or an ego that cannot run, e.g. no lane under it) and a
+summary: runs, egos without a run, at-fault collisions, other collisions, runs whose ego's route is farther than 0.5 m from it at any step
 (``ego_max_route_offset_m``), and the largest unexplained 2 s heading change.
 """
 
@@ -45,6 +45,7 @@ def main(argv=None) -> int:
     args = parser.parse_args(argv)
 
     from p4p_sumo.converters.dataset import index_entries
+    from p4p_sumo.errors import InputError
     from p4p_sumo.simulation.options import RunOptions
     from p4p_sumo.simulation.runner import prepare_scenario, run_prepared
 
@@ -55,15 +56,23 @@ def main(argv=None) -> int:
         for ego in egos:
             for seed in range(args.seeds):
                 options = RunOptions(predictor="log", agents="log", ego_track_id=ego, seed=seed, max_steps=args.max_steps)
-                r = run_prepared(scenario, network, options).result
+                try:
+                    r = run_prepared(scenario, network, options).result
+                except InputError as exc:  # e.g. no drivable lane under this ego: not a run
+                    rows.append({"scenario_id": scenario.scenario_id, "ego_id": ego, "seed": seed, "error": str(exc)})
+                    print(json.dumps(rows[-1]), file=sys.stderr)
+                    break
                 row = {"scenario_id": scenario.scenario_id, "ego_id": ego, "seed": seed,
                        "collision_kinds": r.collision_kinds, "at_fault": r.at_fault_collision,
                        "route_offset_m": r.ego_max_route_offset_m, "unexplained_turn_deg": r.ego_max_unexplained_turn_deg}
                 rows.append(row)
                 if row["at_fault"] or row["route_offset_m"] > 0.5:
                     print(json.dumps(row), file=sys.stderr)
+    errors = [r for r in rows if "error" in r]
+    rows = [r for r in rows if "error" not in r]
     summary = {
         "runs": len(rows),
+        "egos_without_a_run": len(errors),
         "at_fault_collisions": sum(r["at_fault"] for r in rows),
         "other_collisions": sum(bool(r["collision_kinds"]) and not r["at_fault"] for r in rows),
         "route_offset_over_0_5_m": sum(r["route_offset_m"] > 0.5 for r in rows),

@@ -4,6 +4,7 @@ formats, each recognised without trusting file names."""
 from __future__ import annotations
 
 import gzip
+import json
 import shutil
 
 import numpy as np
@@ -67,3 +68,24 @@ def test_unknown_content_is_one_line(tmp_path):
     assert "\n" not in str(info.value) and str(junk) in str(info.value)
     with pytest.raises(UnknownFormatError, match="dataset_summary"):
         detect_format(tmp_path)
+
+
+def test_every_command_reads_every_format(three_formats, capsys):
+    """`--data` takes any of the three; `scenarios --json` says which; `run` gives the same
+    result (timings and source aside) from a Scenario record and from its ScenarioNet copy."""
+    results = {}
+    for fmt in ("scenario", "tf_example", "scenarionet"):
+        assert main(["scenarios", "--data", str(three_formats / fmt), "--json"]) == 0
+        (row,) = json.loads(capsys.readouterr().out)
+        assert row["format"] == fmt
+        assert main(["run", "--data", str(three_formats / fmt), "--scenario", row["scenario_id"], "--predictor", "cv",
+                     "--agents", "log", "--max-steps", "5", "--json"]) == 0
+        result = json.loads(capsys.readouterr().out)
+        for key in ("ms_per_step", "data_source"):
+            result.pop(key)
+        results[fmt] = result
+    assert results["scenario"] == results["scenarionet"]
+    assert results["tf_example"]["steps"] == 5
+    # The database's summary file names the whole database.
+    assert main(["scenarios", "--data", str(three_formats / "scenarionet" / "dataset_summary.pkl"), "--json"]) == 0
+    assert [r["format"] for r in json.loads(capsys.readouterr().out)] == ["scenarionet"]

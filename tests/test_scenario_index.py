@@ -95,6 +95,7 @@ def test_scenarios_json_on_sample(womd_sample_path, capsys):
             "num_lanes": 199,
             "has_signals": True,
             "objects_of_interest": [],
+            "format": "scenario",
         }
     ]
 

@@ -18,7 +18,7 @@ from p4p_sumo.converters.convert import ConversionError, convert_scenario, netwo
 from p4p_sumo.converters.dataset import NETWORKS_DIR, DataError, load_scenario, resolve_data_paths
 from p4p_sumo.converters.scenario_index import ScenarioIndex
 from p4p_sumo.errors import InputError
-from p4p_sumo.converters.womd_reader import read_scenario_at
+from p4p_sumo.converters.input_formats import read_scenario_any_at
 from p4p_sumo.commands.common import add_data_option, add_json_option, output_dir
 
 #: Report keys shown by the one-scenario text output, in order.
@@ -86,7 +86,7 @@ def _run_all(args: argparse.Namespace) -> int:
         for entry in entries:
             progress.update(task, current=entry.scenario_id)
             try:
-                scenario = read_scenario_at(entry.file, entry.offset)
+                scenario = read_scenario_any_at(entry.file, entry.offset)
                 report = convert_scenario(scenario, args.out, force=args.force)
                 results.append({k: report.get(k) for k in ("scenario_id", "skipped", *SUMMARY_KEYS)})
             except ConversionError as exc:

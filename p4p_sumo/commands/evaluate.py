@@ -59,14 +59,14 @@ def _scenarios(entries, json_mode: bool):
     from rich.console import Console
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
-    from p4p_sumo.converters.womd_reader import read_scenario_at
+    from p4p_sumo.converters.input_formats import read_scenario_any_at
 
     columns = (TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn())
     with Progress(*columns, console=Console(stderr=True), transient=True, disable=json_mode) as progress:
         task = progress.add_task("reading scenarios", total=len(entries))
         seen: dict[str, str] = {}
         for e in entries:
-            scenario = read_scenario_at(e.file, e.offset)
+            scenario = read_scenario_any_at(e.file, e.offset)
             if scenario.scenario_id in seen:  # the same data passed twice would count twice
                 raise InputError(f"--data: scenario {scenario.scenario_id} is in {seen[scenario.scenario_id]} "
                                  f"and in {e.file}: pass each file once")

@@ -74,7 +74,7 @@ def run_relation(args: argparse.Namespace) -> int:
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
 
     from p4p_sumo.converters.dataset import index_entries
-    from p4p_sumo.converters.womd_reader import read_scenario_at
+    from p4p_sumo.converters.input_formats import read_scenario_any_at
     from p4p_sumo.models.training import resolve_device
     from p4p_sumo.relation.model import RelationModelConfig
     from p4p_sumo.relation.train import TrainConfig, build_dataset, train
@@ -95,7 +95,7 @@ def run_relation(args: argparse.Namespace) -> int:
     columns = (TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(), TimeRemainingColumn())
     with Progress(*columns, console=console, transient=True, disable=args.json) as progress:
         task = progress.add_task("labelling scenarios", total=len(entries))
-        scenarios = (read_scenario_at(e.file, e.offset) for e in entries)
+        scenarios = (read_scenario_any_at(e.file, e.offset) for e in entries)
         dataset = build_dataset(scenarios, config, on_scenario=lambda _s: progress.advance(task))
         progress.remove_task(task)
         meta = {"data_files": sorted({str(e.file) for e in entries}), "device": str(device),
@@ -125,7 +125,7 @@ def run_trajectory_model(args: argparse.Namespace) -> int:
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
 
     from p4p_sumo.converters.dataset import index_entries
-    from p4p_sumo.converters.womd_reader import read_scenario_at
+    from p4p_sumo.converters.input_formats import read_scenario_any_at
     from p4p_sumo.models.training import resolve_device
     from p4p_sumo.trajectory_models.train import TrainConfig, build_dataset, train
     from p4p_sumo.trajectory_models.weights import MODEL_KINDS
@@ -147,10 +147,10 @@ def run_trajectory_model(args: argparse.Namespace) -> int:
     with Progress(*columns, console=console, transient=True, disable=args.json) as progress:
         task = progress.add_task("reading scenarios", total=len(entries) + len(test_entries))
         step = lambda _s: progress.advance(task)  # noqa: E731
-        dataset = build_dataset((read_scenario_at(e.file, e.offset) for e in entries), config, on_scenario=step)
+        dataset = build_dataset((read_scenario_any_at(e.file, e.offset) for e in entries), config, on_scenario=step)
         test_set = None
         if test_entries:
-            test_set = build_dataset((read_scenario_at(e.file, e.offset) for e in test_entries), config,
+            test_set = build_dataset((read_scenario_any_at(e.file, e.offset) for e in test_entries), config,
                                      on_scenario=step, hold_out_all=True).val
         progress.remove_task(task)
         meta = {"data_files": sorted({str(e.file) for e in entries}),

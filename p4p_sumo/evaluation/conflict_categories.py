@@ -320,7 +320,7 @@ class CategoryCache:
 def categorize_entries(entries: Sequence[IndexEntry], progress: Callable[[int, int], None] | None = None,
                        cache: CategoryCache | None = None) -> list[ScenarioCategory]:
     """Categories of the indexed scenarios, in the order given (decoding only uncached ones)."""
-    from p4p_sumo.converters.womd_reader import read_scenario_at
+    from p4p_sumo.converters.input_formats import read_scenario_any_at
 
     cache = cache or CategoryCache()
     known = cache.get_many(entries)
@@ -328,7 +328,7 @@ def categorize_entries(entries: Sequence[IndexEntry], progress: Callable[[int, i
     for done, entry in enumerate(entries):
         category = known.get((entry.file, entry.offset))
         if category is None:
-            category = categorize_scenario(read_scenario_at(entry.file, entry.offset))
+            category = categorize_scenario(read_scenario_any_at(entry.file, entry.offset))
             cache.put(entry, category)
         out.append(category)
         if progress is not None:

@@ -113,9 +113,9 @@ class RunRecording:
         source = result.get("data_source")
         if not data and source and Path(source["file"]).is_file():
             # The run recorded where its scenario came from: no --data needed.
-            from p4p_sumo.converters.womd_reader import read_scenario_at
+            from p4p_sumo.converters.input_formats import read_scenario_any_at
 
-            scenario = read_scenario_at(source["file"], int(source["offset"]))
+            scenario = read_scenario_any_at(source["file"], int(source["offset"]))
         else:
             scenario = load_scenario(data, str(result["scenario_id"]))
         recording = cls(scenario, result, steps, arrays["states"], arrays["valid"], arrays["track_ids"],
