@@ -40,7 +40,7 @@ ids = [s["scenario_id"] for s in m["scenarios"]]
 m["default_scenario_id"] = os.environ["DEFAULT_ID"] if os.environ["DEFAULT_ID"] in ids else ids[0]
 p.write_text(json.dumps(m, indent=1, sort_keys=True) + "\n")
 PY
-"$PY" -m p4p_sumo.cli convert --data networks/scenarios --all --force --json > /tmp/p4p-bundled-convert.json
+"$PY" -m p4p_sumo.cli convert --data networks/scenarios --all --force --out networks --json > /tmp/p4p-bundled-convert.json
 "$PY" - <<'PY'
 import json, sys
 from p4p_sumo.synth.network import meets_targets

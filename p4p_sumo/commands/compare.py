@@ -31,7 +31,7 @@ def _default_workers() -> int:
 
 
 def register(subparsers) -> None:
-    from p4p_sumo.commands.run import add_shared_run_options
+    from p4p_sumo.commands.run import PREDICTOR_NAMES, add_shared_run_options
 
     parser = subparsers.add_parser(
         "compare",
@@ -46,7 +46,7 @@ def register(subparsers) -> None:
     )
     add_data_option(parser)
     parser.add_argument("--predictors", required=True, metavar="NAME,...",
-                        help="comma-separated predictors: cv, log (oracle), p4p-norelation, p4p, or "
+                        help=f"comma-separated predictors: {', '.join(PREDICTOR_NAMES)} (log: an oracle), or "
                         "package.module:ClassName")
     add_shared_run_options(parser)
     which = parser.add_mutually_exclusive_group()

@@ -15,8 +15,8 @@ import sys
 from pathlib import Path
 
 from p4p_sumo.converters.convert import ConversionError, convert_scenario, network_files
-from p4p_sumo.converters.dataset import NETWORKS_DIR, DataError, load_scenario, resolve_data_paths
-from p4p_sumo.converters.scenario_index import ScenarioIndex
+from p4p_sumo.converters.dataset import DataError, load_scenario, resolve_data_paths
+from p4p_sumo.converters.scenario_index import ScenarioIndex, default_cache_dir
 from p4p_sumo.errors import InputError
 from p4p_sumo.converters.input_formats import read_scenario_any_at
 from p4p_sumo.commands.common import add_data_option, add_json_option, output_dir
@@ -40,14 +40,17 @@ def register(subparsers) -> None:
     group = parser.add_mutually_exclusive_group(required=True)
     group.add_argument("--scenario", metavar="ID", help="scenario id to convert")
     group.add_argument("--all", action="store_true", help="convert every scenario under the data paths")
-    parser.add_argument("--out", metavar="DIR", type=output_dir, default=NETWORKS_DIR,
-                        help=f"output folder (default: {NETWORKS_DIR})")
+    parser.add_argument("--out", metavar="DIR", type=output_dir, default=None,
+                        help="output folder (default: the cache, $P4P_SUMO_CACHE/networks, where `run` looks "
+                        "for converted scenarios; never the checkout unless asked)")
     parser.add_argument("--force", action="store_true", help="convert even when up to date")
     add_json_option(parser)
     parser.set_defaults(func=run)
 
 
 def run(args: argparse.Namespace) -> int:
+    if args.out is None:
+        args.out = default_cache_dir() / "networks"
     if args.scenario:
         scenario = load_scenario(args.data, args.scenario)
         report = convert_scenario(scenario, args.out, force=args.force)

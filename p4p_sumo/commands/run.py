@@ -20,17 +20,24 @@ def add_run_options(parser: argparse.ArgumentParser) -> None:
     add_data_option(parser)
     parser.add_argument("--scenario", metavar="ID", help="scenario id (default: the bundled default, or the first scenario of --data)")
     parser.add_argument("--predictor", default=defaults.predictor,
-                        help="cv, p4p-norelation, p4p, tnt, densetnt, log (oracle), or package.module:ClassName "
-                        f"(default: {defaults.predictor})")
+                        help=f"{', '.join(PREDICTOR_NAMES)} (log: the logged future, an oracle), or "
+                        f"package.module:ClassName (default: {defaults.predictor})")
     parser.add_argument("--ego", type=int, metavar="TRACK_ID", help="ego track id (default: a seeded choice, docs/planner.md \"Per run\")")
     parser.add_argument("--seed", type=non_negative_int, default=defaults.seed)
     add_shared_run_options(parser)
 
 
+#: The built-in names, spelled here so that building the parser imports no predictor or policy
+#: (``tests/test_cli_help.py`` checks them against the registries).
+PREDICTOR_NAMES = ("cv", "p4p-norelation", "p4p", "p4p-norelation-plus", "p4p-plus", "tnt", "densetnt", "log")
+AGENT_POLICY_NAMES = ("reactive", "sumo", "log")
+
+
 def add_shared_run_options(parser: argparse.ArgumentParser) -> None:
     """Options every run of a command shares, one run (``run``) or many (``compare``)."""
     defaults = DEFAULT_RUN_OPTIONS
-    parser.add_argument("--agents", default=defaults.agents, help=f"agent policy (default: {defaults.agents})")
+    parser.add_argument("--agents", default=defaults.agents,
+                        help=f"agent policy: {', '.join(AGENT_POLICY_NAMES)} (default: {defaults.agents})")
     parser.add_argument("--diverse", action="store_true",
                         help="reactive agents take random feasible routes and Bezier joins (seeded), so seeds differ more")
     parser.add_argument("--planner-preset", default=defaults.planner_preset, choices=sorted(PRESETS))
