@@ -36,7 +36,7 @@ import shapely
 from shapely import STRtree
 
 from p4p_sumo.converters.proto import womd_scenario_pb2 as pb
-from p4p_sumo.converters.tfrecord import RecordError, iter_records, read_record_at
+from p4p_sumo.converters.tfrecord import RecordError, iter_decoded, read_record_at
 from p4p_sumo.scenario import (
     MPH_TO_MPS,
     STATE_DIM,
@@ -568,11 +568,4 @@ def iter_tf_examples(path: str | os.PathLike, skip_bad: bool = False,
                      errors: list[RecordError] | None = None) -> Iterator[Scenario]:
     """Every scenario of one TFRecord file of tf.Example records (``skip_bad`` as in
     ``womd_reader.iter_scenarios``)."""
-    for record in iter_records(path, skip_bad=skip_bad, errors=errors):
-        try:
-            yield decode_tf_example(record.data, path, record.offset)
-        except RecordError as exc:
-            if not skip_bad:
-                raise
-            if errors is not None:
-                errors.append(exc)
+    return iter_decoded(path, decode_tf_example, skip_bad, errors)

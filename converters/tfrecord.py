@@ -15,12 +15,15 @@ import io
 import os
 import struct
 import zlib
-from collections.abc import Iterable, Iterator
+from collections.abc import Callable, Iterable, Iterator
 from dataclasses import dataclass
+from typing import TypeVar
 
 import crc32c
 
 from p4p_sumo.errors import InputError
+
+T = TypeVar("T")
 
 _HEADER = struct.Struct("<QI")
 _FOOTER = struct.Struct("<I")
@@ -188,6 +191,21 @@ def _read_all(path: str | os.PathLike) -> tuple[bytes, Exception | None]:
         except _STREAM_ERRORS as exc:
             return b"".join(chunks), exc
     return b"".join(chunks), None
+
+
+def iter_decoded(path: str | os.PathLike, decode: Callable[[bytes, str | os.PathLike, int], T],
+                 skip_bad: bool = False, errors: list[RecordError] | None = None) -> Iterator[T]:
+    """``decode(data, path, offset)`` of every record of one file. With ``skip_bad``, records
+    that fail framing or ``decode`` (a ``RecordError``) are skipped and collected in ``errors``;
+    otherwise the first one raises."""
+    for record in iter_records(path, skip_bad=skip_bad, errors=errors):
+        try:
+            yield decode(record.data, path, record.offset)
+        except RecordError as exc:
+            if not skip_bad:
+                raise
+            if errors is not None:
+                errors.append(exc)
 
 
 def read_record_at(path: str | os.PathLike, offset: int) -> bytes:

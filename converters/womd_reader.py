@@ -34,7 +34,7 @@ from p4p_sumo.scenario import (
     TrafficSignals,
     normalize_angle,
 )
-from p4p_sumo.converters.tfrecord import RecordError, iter_records, read_record_at
+from p4p_sumo.converters.tfrecord import RecordError, iter_decoded, read_record_at
 
 # Keys every WOMD tf.Example record carries (tf_example/... files of the release).
 _TF_EXAMPLE_KEYS = (b"state/past/x", b"roadgraph_samples/xyz", b"scenario/id", b"state/id")
@@ -243,11 +243,4 @@ def iter_scenarios(
 ) -> Iterator[Scenario]:
     """Every scenario of one TFRecord file. With ``skip_bad``, bad records are skipped and
     collected in ``errors``; otherwise the first one raises RecordError."""
-    for record in iter_records(path, skip_bad=skip_bad, errors=errors):
-        try:
-            yield decode_scenario(record.data, path, record.offset)
-        except RecordError as exc:
-            if not skip_bad:
-                raise
-            if errors is not None:
-                errors.append(exc)
+    return iter_decoded(path, decode_scenario, skip_bad, errors)
