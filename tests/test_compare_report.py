@@ -155,3 +155,17 @@ def test_table_iii_rates_at_fault_collisions_and_shows_the_others():
     table_iii = md[md.index("## Table III"):]
     header = table_iii.splitlines()[2]
     assert header.index("collision (at fault)") < header.index("not at fault") < header.index("data")
+
+
+def test_repair_moves_a_torn_line_out_once_and_keeps_it(tmp_path):
+    store = ResultStore(tmp_path)
+    store.append(_row("a", "cv"))
+    with open(store.results_path, "a") as fh:
+        fh.write('{"status": "ok", "scenario_id": "b", "pred')  # killed mid-write
+    store.append(_row("c", "cv"))
+    assert store.repair() == 1
+    assert [r["scenario_id"] for r in store.read_rows()] == ["a", "c"] and store.torn_lines == 0
+    assert (tmp_path / "results.torn.jsonl").read_text() == '{"status": "ok", "scenario_id": "b", "pred\n'
+    assert store.repair() == 0  # repaired once: a rerun has nothing to report
+    store.append(_row("d", "cv"))
+    assert [r["scenario_id"] for r in store.read_rows()] == ["a", "c", "d"]

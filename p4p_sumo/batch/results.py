@@ -3,7 +3,9 @@
 Why append-only JSON lines: a batch may be killed at any moment (Ctrl-C, a lost node, a full
 disk); every finished run is one line written and flushed as it finishes, so nothing finished is
 ever lost and a rerun resumes. A torn last line (the process died mid-write) is skipped on
-reading and counted in ``torn_lines``; the next append starts on a fresh line.
+reading and counted in ``torn_lines``; the next append starts on a fresh line. ``repair`` (run
+once by ``compare`` before it reads) moves such lines to ``results.torn.jsonl`` and rewrites
+the results without them, so a rerun reports a torn line once, not every time.
 
 Resume rule (``runs_to_do``): a run whose latest row is ``ok`` is never run again. A run whose
 latest row is ``failed`` is retried by default (a timeout on a busy machine, a bug fixed since)
@@ -28,6 +30,8 @@ from p4p_sumo.batch.jobs import Job, RunKey
 from p4p_sumo.batch.worker import STATUS_OK
 
 RESULTS_FILE = "results.jsonl"
+#: Where ``repair`` keeps the lines it took out of the results (nothing is thrown away).
+TORN_FILE = "results.torn.jsonl"
 SETTINGS_FILE = "settings.json"
 
 
@@ -74,6 +78,35 @@ class ResultStore:
                     continue
                 rows.append(row)
         return rows
+
+    def repair(self) -> int:
+        """Move the lines that do not parse as rows to ``TORN_FILE`` and rewrite the results
+        without them (atomically: a temporary file, then a rename). Returns how many moved."""
+        if not self.results_path.is_file():
+            return 0
+        good, torn = [], []
+        with open(self.results_path, encoding="utf-8", errors="replace") as fh:
+            for line in fh:
+                if not line.strip():
+                    continue
+                try:
+                    RunKey.from_row(json.loads(line))
+                    good.append(line if line.endswith("\n") else line + "\n")
+                except (json.JSONDecodeError, KeyError, TypeError, ValueError):
+                    torn.append(line.rstrip("\n") + "\n")
+        if not torn:
+            return 0
+        with open(self.out_dir / TORN_FILE, "a", encoding="utf-8") as fh:
+            fh.writelines(torn)
+            fh.flush()
+            os.fsync(fh.fileno())
+        tmp = self.results_path.with_suffix(".jsonl.tmp")
+        with open(tmp, "w", encoding="utf-8") as fh:
+            fh.writelines(good)
+            fh.flush()
+            os.fsync(fh.fileno())
+        os.replace(tmp, self.results_path)
+        return len(torn)
 
     def latest(self) -> dict[RunKey, dict[str, Any]]:
         """The latest row of each run (later lines win)."""

@@ -219,7 +219,7 @@ def run(args: argparse.Namespace) -> int:
     from p4p_sumo.converters.dataset import resolve_data_paths
     from p4p_sumo.agents import load_agent_policy
     from p4p_sumo.batch.jobs import BatchSettings, make_jobs
-    from p4p_sumo.batch.results import ResultStore, rows_for, runs_to_do
+    from p4p_sumo.batch.results import TORN_FILE, ResultStore, rows_for, runs_to_do
     from p4p_sumo.commands.run import planner_config_from_args, predictor_options_from_args
     from p4p_sumo.simulation.options import RunOptions
     from p4p_sumo.report.tables import compare
@@ -240,6 +240,10 @@ def run(args: argparse.Namespace) -> int:
     out_dir = Path(args.out)
     store = ResultStore(out_dir)
     store.check_settings(settings.fingerprint())
+    repaired = store.repair()
+    if repaired:
+        print(f"p4p-sumo: {repaired} unreadable line(s) of {store.results_path} moved to {TORN_FILE} "
+              "(a run killed mid-write; it runs again)", file=sys.stderr)
 
     progress = _progress(args.no_progress or args.json)
     with progress:
