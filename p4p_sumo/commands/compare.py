@@ -180,13 +180,13 @@ def _rows(args: argparse.Namespace, settings, todo, workers: int) -> Iterator[di
 
 
 def _progress(disabled: bool):
-    from rich.console import Console
-    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
+    from rich.progress import BarColumn, MofNCompleteColumn, TextColumn, TimeElapsedColumn, TimeRemainingColumn
+    from p4p_sumo.commands.progress import make_progress
 
-    return Progress(
+    return make_progress(
         TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(),
         TextColumn("[red]{task.fields[failed]} failed"), TimeElapsedColumn(), TextColumn("ETA"),
-        TimeRemainingColumn(), console=Console(stderr=True), disable=disabled,
+        TimeRemainingColumn(), disable=disabled,
     )
 
 

@@ -68,7 +68,8 @@ def run(args: argparse.Namespace) -> int:
 
 
 def _run_all(args: argparse.Namespace) -> int:
-    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+    from rich.progress import BarColumn, MofNCompleteColumn, TextColumn, TimeElapsedColumn
+    from p4p_sumo.commands.progress import make_progress
 
     files = resolve_data_paths(args.data)
     index = ScenarioIndex()
@@ -80,10 +81,9 @@ def _run_all(args: argparse.Namespace) -> int:
     # A record that cannot be read is a scenario that was not converted: a failure like any other.
     failures = [{"scenario_id": None, "reason": "corrupt_record", "file": e.path, "offset": e.offset,
                  "message": str(e)} for e in unreadable]
-    with Progress(
+    with make_progress(
         TextColumn("convert"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
         TextColumn("{task.fields[current]}"), transient=args.json, disable=args.json,
-        console=None,
     ) as progress:
         task = progress.add_task("convert", total=len(entries), current="")
         for entry in entries:

@@ -56,13 +56,13 @@ def run_evaluate(args: argparse.Namespace) -> int:
 
 def _scenarios(entries, json_mode: bool):
     """The scenarios of ``entries``, read lazily, with a progress bar on stderr."""
-    from rich.console import Console
-    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+    from rich.progress import BarColumn, MofNCompleteColumn, TextColumn, TimeElapsedColumn
+    from p4p_sumo.commands.progress import make_progress
 
     from p4p_sumo.converters.input_formats import read_scenario_any_at
 
     columns = (TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn())
-    with Progress(*columns, console=Console(stderr=True), transient=True, disable=json_mode) as progress:
+    with make_progress(*columns, transient=True, disable=json_mode) as progress:
         task = progress.add_task("reading scenarios", total=len(entries))
         seen: dict[str, str] = {}
         for e in entries:

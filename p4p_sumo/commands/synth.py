@@ -59,8 +59,17 @@ def run(args: argparse.Namespace) -> int:
     if args.seed < 0:
         raise InputError(f"--seed {args.seed}: must be non-negative")
     start = time.perf_counter()
-    results = write_generated(args.out, args.count, args.seed, args.output_format, kinds=args.kinds,
-                              per_file=args.per_file, workers=args.workers, compress=args.gzip)
+    from rich.progress import BarColumn, MofNCompleteColumn, TextColumn, TimeElapsedColumn, TimeRemainingColumn
+
+    from p4p_sumo.commands.progress import make_progress
+
+    columns = (TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
+               TimeRemainingColumn())
+    with make_progress(*columns, transient=True, disable=args.json) as progress:
+        task = progress.add_task("synth", total=args.count)
+        results = write_generated(args.out, args.count, args.seed, args.output_format, kinds=args.kinds,
+                                  per_file=args.per_file, workers=args.workers, compress=args.gzip,
+                                  progress=lambda _result: progress.advance(task))
     elapsed = time.perf_counter() - start
     conflicts = sum(r.conflict for r in results)
     if args.json:

@@ -70,8 +70,8 @@ def register(subparsers) -> None:
 
 
 def run_relation(args: argparse.Namespace) -> int:
-    from rich.console import Console
-    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
+    from rich.progress import BarColumn, MofNCompleteColumn, TextColumn, TimeElapsedColumn, TimeRemainingColumn
+    from p4p_sumo.commands.progress import make_progress
 
     from p4p_sumo.converters.dataset import index_entries
     from p4p_sumo.converters.input_formats import read_scenario_any_at
@@ -91,9 +91,8 @@ def run_relation(args: argparse.Namespace) -> int:
         raise InputError(str(exc)) from None
     device = resolve_device(args.device)
     entries = index_entries(args.data)
-    console = Console(stderr=True)
     columns = (TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(), TimeRemainingColumn())
-    with Progress(*columns, console=console, transient=True, disable=args.json) as progress:
+    with make_progress(*columns, transient=True, disable=args.json) as progress:
         task = progress.add_task("labelling scenarios", total=len(entries))
         scenarios = (read_scenario_any_at(e.file, e.offset) for e in entries)
         dataset = build_dataset(scenarios, config, on_scenario=lambda _s: progress.advance(task))
@@ -121,8 +120,8 @@ def run_relation(args: argparse.Namespace) -> int:
 def run_trajectory_model(args: argparse.Namespace) -> int:
     import dataclasses
 
-    from rich.console import Console
-    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
+    from rich.progress import BarColumn, MofNCompleteColumn, TextColumn, TimeElapsedColumn, TimeRemainingColumn
+    from p4p_sumo.commands.progress import make_progress
 
     from p4p_sumo.converters.dataset import index_entries
     from p4p_sumo.converters.input_formats import read_scenario_any_at
@@ -142,9 +141,8 @@ def run_trajectory_model(args: argparse.Namespace) -> int:
     device = resolve_device(args.device)
     entries = index_entries(args.data)
     test_entries = index_entries(args.test_data) if args.test_data else []
-    console = Console(stderr=True)
     columns = (TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(), TimeRemainingColumn())
-    with Progress(*columns, console=console, transient=True, disable=args.json) as progress:
+    with make_progress(*columns, transient=True, disable=args.json) as progress:
         task = progress.add_task("reading scenarios", total=len(entries) + len(test_entries))
         step = lambda _s: progress.advance(task)  # noqa: E731
         dataset = build_dataset((read_scenario_any_at(e.file, e.offset) for e in entries), config, on_scenario=step)

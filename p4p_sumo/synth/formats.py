@@ -345,7 +345,7 @@ OUTPUT_FORMATS = ("scenario", "tf_example", "scenarionet")
 
 def write_generated(out_dir: str | os.PathLike, count: int, seed: int, output_format: str = "scenario",
                     kinds=None, per_file: int = 100, workers: int | None = None,
-                    compress: bool = False) -> list:
+                    compress: bool = False, progress=None) -> list:
     """``synth``'s scenarios written as WOMD Scenario records (``generate.write_scenarios``,
     unchanged), as tf.Example TFRecord files (``synth-<seed>.tf_example.tfrecord-KKKKK-of-NNNNN``,
     ``per_file`` records each) or as one ScenarioNet database folder. The same seed gives the
@@ -357,12 +357,16 @@ def write_generated(out_dir: str | os.PathLike, count: int, seed: int, output_fo
     kinds = list(kinds or DEFAULT_KINDS)
     if output_format == "scenario":
         return write_scenarios(out_dir, count, seed, kinds=kinds, per_file=per_file, workers=workers,
-                               compress=compress)
+                               compress=compress, progress=progress)
     if output_format not in OUTPUT_FORMATS:
         raise ValueError(f"unknown output format {output_format!r}")
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
-    results = list(iter_generate(count, seed, kinds, workers))
+    results = []
+    for result in iter_generate(count, seed, kinds, workers):
+        results.append(result)
+        if progress is not None:
+            progress(result)
     scenarios = [decode_scenario(r.record) for r in results]
     if output_format == "scenarionet":
         write_scenarionet(out, scenarios)
