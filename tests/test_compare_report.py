@@ -87,12 +87,21 @@ def test_bootstrap_is_seeded_paired_and_brackets_the_estimate():
     assert np.isnan(empty.value)
 
 
-def test_store_skips_a_torn_line_and_appends_on_a_fresh_one(tmp_path):
+TORN = '{"status": "ok", "scenario_id": "b", "pred'
+
+
+def _store_with_a_torn_line(tmp_path) -> ResultStore:
+    """Rows a and c, and between them the start of row b, cut where a kill stopped its write."""
     store = ResultStore(tmp_path)
     store.append(_row("a", "cv"))
     with open(store.results_path, "a") as fh:
-        fh.write('{"status": "ok", "scenario_id": "b", "pred')  # killed mid-write
+        fh.write(TORN)
     store.append(_row("c", "cv"))
+    return store
+
+
+def test_store_skips_a_torn_line_and_appends_on_a_fresh_one(tmp_path):
+    store = _store_with_a_torn_line(tmp_path)
     rows = store.read_rows()
     assert [r["scenario_id"] for r in rows] == ["a", "c"] and store.torn_lines == 1
 
@@ -158,14 +167,10 @@ def test_table_iii_rates_at_fault_collisions_and_shows_the_others():
 
 
 def test_repair_moves_a_torn_line_out_once_and_keeps_it(tmp_path):
-    store = ResultStore(tmp_path)
-    store.append(_row("a", "cv"))
-    with open(store.results_path, "a") as fh:
-        fh.write('{"status": "ok", "scenario_id": "b", "pred')  # killed mid-write
-    store.append(_row("c", "cv"))
+    store = _store_with_a_torn_line(tmp_path)
     assert store.repair() == 1
     assert [r["scenario_id"] for r in store.read_rows()] == ["a", "c"] and store.torn_lines == 0
-    assert (tmp_path / "results.torn.jsonl").read_text() == '{"status": "ok", "scenario_id": "b", "pred\n'
+    assert (tmp_path / "results.torn.jsonl").read_text() == TORN + "\n"
     assert store.repair() == 0  # repaired once: a rerun has nothing to report
     store.append(_row("d", "cv"))
     assert [r["scenario_id"] for r in store.read_rows()] == ["a", "c", "d"]
