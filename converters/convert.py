@@ -28,7 +28,9 @@ import numpy as np
 
 from p4p_sumo.converters import fidelity
 from p4p_sumo.converters.dataset import NETWORKS_DIR
+from p4p_sumo.converters.scenario_index import default_cache_dir
 from p4p_sumo.errors import InputError
+from p4p_sumo.process.file_lock import exclusive_file_lock, folder_lock_path
 from p4p_sumo.converters.lane_graph import build_lane_graph
 from p4p_sumo.converters.routes import build_elements, match_tracks, write_routes
 from p4p_sumo.scenario import STEP_S, ObjectType, Scenario, scenario_id_problem
@@ -141,6 +143,18 @@ def is_up_to_date(files: NetworkFiles, input_hash: str) -> bool:
 
 def convert_scenario(scenario: Scenario, out_dir: Path | str | None = None, force: bool = False) -> dict:
     """Convert one scenario; returns the report (also written to ``report.json``).
+
+    One process at a time converts into a given folder (a lock in the cache's ``locks/``,
+    ``p4p_sumo.process.file_lock``): a second one waits, then finds the conversion done and
+    skips it, instead of writing the same files at the same moment.
+    """
+    folder = network_files(scenario.scenario_id, out_dir).folder
+    with exclusive_file_lock(folder_lock_path(default_cache_dir() / "locks", folder)):
+        return _convert_scenario_unlocked(scenario, out_dir, force)
+
+
+def _convert_scenario_unlocked(scenario: Scenario, out_dir: Path | str | None, force: bool) -> dict:
+    """``convert_scenario`` without the lock.
 
     Skipped (the stored report is returned with ``"skipped": true``) when the folder already
     holds a conversion of the same input by the same converter version, unless ``force``.

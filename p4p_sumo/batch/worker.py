@@ -20,7 +20,6 @@ hang) the owner of the process records (``local_pool``, ``isolated``).
 
 from __future__ import annotations
 
-import fcntl
 import math
 import os
 import signal
@@ -86,19 +85,14 @@ def scenario_lock(scenario_id: str) -> Iterator[None]:
     convert its network, and two workers converting the same one would write the same files."""
     from p4p_sumo.converters.scenario_index import default_cache_dir
     from p4p_sumo.errors import InputError
+    from p4p_sumo.process.file_lock import exclusive_file_lock
     from p4p_sumo.scenario import scenario_id_problem
 
     problem = scenario_id_problem(scenario_id)
     if problem:
         raise InputError(problem)
-    lock_dir = default_cache_dir() / "locks"
-    lock_dir.mkdir(parents=True, exist_ok=True)
-    with open(lock_dir / f"{scenario_id}.lock", "w") as fh:
-        fcntl.flock(fh, fcntl.LOCK_EX)
-        try:
-            yield
-        finally:
-            fcntl.flock(fh, fcntl.LOCK_UN)
+    with exclusive_file_lock(default_cache_dir() / "locks" / f"{scenario_id}.lock"):
+        yield
 
 
 def execute(settings: BatchSettings, job: Job) -> dict[str, Any]:

@@ -1,1 +1,2 @@
-"""Small utilities for the Python process itself (not the simulation): ``malloc_tuning``."""
+"""Small utilities for the Python process itself (not the simulation): ``malloc_tuning``,
+``file_lock``."""
