@@ -34,3 +34,14 @@ def test_synth_reports_progress_into_a_log(tmp_path, capsys, monkeypatch):
                  "--workers", "1"]) == 0
     err = capsys.readouterr().err
     assert "p4p-sumo: synth 1/2 (50%)" in err and "p4p-sumo: synth 2/2 (100%), done" in err
+
+
+def test_render_reports_its_runs_and_frames_into_a_log(tmp_path, capsys, monkeypatch):
+    monkeypatch.setenv("P4P_SUMO_PROGRESS_S", "0")
+    out = tmp_path / "run.gif"
+    assert main(["render", "--scenario", "63eea32ffa1a8e1a", "--compare", "cv,log", "--max-steps", "3",
+                 "--out", str(out)]) == 0
+    err = capsys.readouterr().err
+    assert "p4p-sumo: render runs 1/2 (50%)" in err and "p4p-sumo: render runs 2/2 (100%), done" in err
+    frames = int(re.search(r"render frames (\d+)/\1 \(100%\), done", err).group(1))
+    assert frames >= 3 and out.stat().st_size > 0

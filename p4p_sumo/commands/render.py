@@ -52,8 +52,24 @@ def render(args: argparse.Namespace) -> int:
         raise InputError(f"--step {args.step}: only a .png shows one step (a {out.suffix} shows every step)")
     if not out.parent.is_dir():
         raise InputError(f"--out {out}: directory {out.parent} does not exist")
-    recordings = _recordings(args)
-    summary = render_to_file(recordings, out, step=args.step, follow_ego=args.follow_ego, fps=args.fps)
+    from rich.progress import BarColumn, MofNCompleteColumn, TextColumn, TimeElapsedColumn
+
+    from p4p_sumo.commands.progress import make_progress
+
+    # Progress: the runs (made here unless --from-run), then the frames of a video.
+    with make_progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
+                       transient=True) as progress:
+        recordings = _recordings(args, progress)
+        frames_task = None
+
+        def on_frame(done: int, total: int) -> None:
+            nonlocal frames_task
+            if frames_task is None:
+                frames_task = progress.add_task("render frames", total=total)
+            progress.update(frames_task, completed=done)
+
+        summary = render_to_file(recordings, out, step=args.step, follow_ego=args.follow_ego, fps=args.fps,
+                                 on_frame=on_frame)
     steps = summary.steps
     what = f"step {steps[0]}" if len(steps) == 1 else f"{summary.frames} frames (steps {steps[0]}..{steps[-1]})"
     print(f"wrote {summary.path} ({summary.width_px}x{summary.height_px}, {what}, "
@@ -61,7 +77,7 @@ def render(args: argparse.Namespace) -> int:
     return 0
 
 
-def _recordings(args: argparse.Namespace) -> list:
+def _recordings(args: argparse.Namespace, progress) -> list:
     from p4p_sumo.render.recording import RunRecording
 
     if args.from_run:
@@ -79,4 +95,6 @@ def _recordings(args: argparse.Namespace) -> list:
             raise InputError(f"--compare {args.compare!r}: expected NAME,NAME")
         if len(predictors) > _MAX_PANELS:
             raise InputError(f"--compare {args.compare}: at most {_MAX_PANELS} side by side ({len(predictors)} given)")
-    return record_runs(args.data, args.scenario, predictors, run_options_from_args(args))
+    runs_task = progress.add_task("render runs", total=len(predictors))
+    return record_runs(args.data, args.scenario, predictors, run_options_from_args(args),
+                       on_run_done=lambda _name: progress.advance(runs_task))

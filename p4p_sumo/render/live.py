@@ -9,17 +9,22 @@ other need no subprocesses, and the scenario and its network are decoded once fo
 from __future__ import annotations
 
 import dataclasses
+from collections.abc import Callable
 
 from p4p_sumo.render.recording import RunRecording
 from p4p_sumo.simulation.options import RunOptions
 from p4p_sumo.simulation.runner import prepare_scenario, run_prepared
 
 
-def record_runs(data, scenario_id: str | None, predictors: list[str], options: RunOptions) -> list[RunRecording]:
-    """One ``RunRecording`` per predictor name, each run with ``options`` and that predictor."""
+def record_runs(data, scenario_id: str | None, predictors: list[str], options: RunOptions,
+                on_run_done: Callable[[str], None] | None = None) -> list[RunRecording]:
+    """One ``RunRecording`` per predictor name, each run with ``options`` and that predictor;
+    ``on_run_done(name)`` is called after each run (the command's progress)."""
     scenario, network = prepare_scenario(data, scenario_id)
     recordings = []
     for name in predictors:
         output = run_prepared(scenario, network, dataclasses.replace(options, predictor=name))
         recordings.append(RunRecording.from_output(scenario, output))
+        if on_run_done is not None:
+            on_run_done(name)
     return recordings

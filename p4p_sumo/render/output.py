@@ -6,6 +6,7 @@ Kept apart from the command so tests, benchmarks and notebooks render without ar
 from __future__ import annotations
 
 import time
+from collections.abc import Callable, Iterable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -31,11 +32,13 @@ class RenderSummary:
 
 
 def render_to_file(recordings: list[RunRecording], out: Path, *, step: int | None = None,
-                   follow_ego: bool = False, fps: float = DEFAULT_FPS) -> RenderSummary:
+                   follow_ego: bool = False, fps: float = DEFAULT_FPS,
+                   on_frame: Callable[[int, int], None] | None = None) -> RenderSummary:
     """Draw ``recordings`` (one panel each, same scenario) into ``out`` (.png, .gif or .mp4).
 
     PNG: the picture at ``step`` (default: the first run's ``default_step``). GIF/MP4: every
-    step any run reached; ``step`` must then be None.
+    step any run reached; ``step`` must then be None. ``on_frame(done, total)`` is called after
+    each video frame is encoded (the command's progress; a PNG is one frame).
     """
     out = Path(out)
     fmt = output_format(out)
@@ -60,11 +63,19 @@ def render_to_file(recordings: list[RunRecording], out: Path, *, step: int | Non
         if fmt == ".gif":
             picks = sorted({steps[0], steps[len(steps) // 2], steps[-1]})
             palette = gif_palette([renderer.frame(s) for s in picks])
-            write_gif(out, renderer.frames(steps), palette, fps)
+            write_gif(out, _reporting(renderer.frames(steps), len(steps), on_frame), palette, fps)
         else:
-            write_mp4(out, renderer.frames(steps), fps)
+            write_mp4(out, _reporting(renderer.frames(steps), len(steps), on_frame), fps)
     width, height = renderer.size_px
     return RenderSummary(out, len(steps), width, height, tuple(steps), time.perf_counter() - tic, out.stat().st_size)
+
+
+def _reporting(frames: Iterable, total: int, on_frame: Callable[[int, int], None] | None) -> Iterator:
+    """``frames``, calling ``on_frame(done, total)`` as each one is taken by the encoder."""
+    for done, frame in enumerate(frames, start=1):
+        yield frame
+        if on_frame is not None:
+            on_frame(done, total)
 
 
 def _check_same_scenario(recordings: list[RunRecording]) -> None:
