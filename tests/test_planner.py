@@ -213,3 +213,22 @@ def test_stop_sign_stops_once_then_goes(tmp_path):
     off = P4PPlanner(graph, PlannerConfig.from_preset("intersim", respect_stop_signs=False), 4.5, 2.0, np.array([1100.0, 1998.4]))
     off.start(approach)
     assert off.nominal_plan(approach).trajectory[-1, TrajColumn.X] > 1000.0
+
+
+def test_a_standing_ego_at_its_route_end_keeps_its_heading(graph):
+    """At the end of its route the remaining path is a point; the plan there must keep the
+    ego's heading (it was 0, east: a northbound ego turned its box 90 deg when it stopped)."""
+    planner = P4PPlanner(graph, PRESETS["default"], 4.5, 2.0, np.array([1000.0 - 1.6, 2080.0]))
+    assert planner.start(ego_state(920.0, 1998.4, 0.0, 8.0)) == ["WC", "CN"]
+    route = planner.route_path
+    for s_m in np.arange(0.0, route.length_m, 4.0):  # drive up to the end (progress is bounded per step)
+        x, y = route.xy_at(np.array([s_m]))[0]
+        planner.nominal_plan(ego_state(x, y, float(route.heading_at(np.array([s_m]))[0]), 8.0))
+    end_xy = route.xy_at(np.array([route.length_m]))[0]
+    standing = ego_state(end_xy[0], end_xy[1], np.pi / 2, 0.0)
+    nominal = planner.nominal_plan(standing)
+    np.testing.assert_allclose(nominal.trajectory[:, TrajColumn.X], end_xy[0])
+    np.testing.assert_allclose(nominal.trajectory[:, TrajColumn.HEADING], np.pi / 2)
+    pred, lengths, widths = _prediction_standing_at(end_xy[0], end_xy[1] - 3.0)
+    revised = planner.compute_planner_trajectory(standing, nominal, pred, lengths, widths)
+    np.testing.assert_allclose(revised.plan[:, TrajColumn.HEADING], np.pi / 2)

@@ -151,7 +151,8 @@ class ReactivePolicy(AgentPolicy):
         speed = float(np.hypot(state[StateColumn.VX], state[StateColumn.VY]))
         s_now, _ = r.path.project(state[[StateColumn.X, StateColumn.Y]])
         path = r.path.sub_path(s_now)
-        return trajectory_along(path, constant_speed_profile(speed, path.length_m), speed, wrap_heading=False)
+        return trajectory_along(path, constant_speed_profile(speed, path.length_m), speed, wrap_heading=False,
+                                heading_on_point_rad=float(state[StateColumn.HEADING]))
 
     def _ahead_on_path(self, mover: int, mover_plan: np.ndarray, other: int, other_state: np.ndarray) -> bool:
         """The other party's current box overlaps the mover's planned path (any time)."""

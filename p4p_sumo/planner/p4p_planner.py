@@ -283,7 +283,10 @@ class P4PPlanner:
             # Until the stop takes over, never faster than the nominal profile.
             use_stop = s_stop <= s
             s, v = np.where(use_stop, s_stop, s), np.where(use_stop, v_stop, v)
-        return NominalPlan(trajectory_along(path, s, v), path, s)
+        # At the end of its route the remaining path is a point: the ego keeps its heading there
+        # (without it a standing ego turned to heading 0, east, and its box with it).
+        heading = float(ego_state[StateColumn.HEADING])
+        return NominalPlan(trajectory_along(path, s, v, heading_on_point_rad=heading), path, s)
 
     @staticmethod
     def _hit_from_behind(ego_row: np.ndarray, agent_row: np.ndarray) -> bool:
@@ -332,5 +335,5 @@ class P4PPlanner:
         yielded_to = sorted({aid for _, _, aid in stop_points})
         speed = float(np.hypot(ego_state[StateColumn.VX], ego_state[StateColumn.VY]))
         s, v, emergency = stop_profile(speed, stop_s, self.config.acceleration_limits, cross_s_m=cross_s)
-        plan = trajectory_along(nominal_plan.path, s, v)
+        plan = trajectory_along(nominal_plan.path, s, v, heading_on_point_rad=float(ego_state[StateColumn.HEADING]))
         return PlanResult(nominal, plan, True, emergency, yielded_to, stop_s)
