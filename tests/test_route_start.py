@@ -10,7 +10,7 @@ import pytest
 
 from p4p_sumo.kinematics import Path
 from p4p_sumo.planner.config import PRESETS
-from p4p_sumo.planner.p4p_planner import P4PPlanner, RouteProgress, route_tracking
+from p4p_sumo.planner.p4p_planner import P4PPlanner, RouteProgress, first_step_sideways_m, route_tracking
 from p4p_sumo.scenario import STATE_DIM, StateColumn, normalize_angle
 from p4p_sumo.sumo.lane_graph import SumoLaneGraph, motion_heading
 from p4p_sumo.trajectory import TrajColumn
@@ -113,3 +113,22 @@ def test_route_tracking_figures():
     offset, turn = route_tracking(route, states, 20)
     assert offset == pytest.approx(0.7)
     assert np.degrees(turn) == pytest.approx(25.0)
+
+
+def test_first_step_sideways_is_the_move_across_the_heading():
+    states = np.zeros((3, STATE_DIM))
+    states[:, StateColumn.HEADING] = np.radians(30.0)
+    h = np.radians(30.0)
+    along, across = np.array([np.cos(h), np.sin(h)]), np.array([-np.sin(h), np.cos(h)])
+    states[1, [StateColumn.X, StateColumn.Y]] = 1.2 * along - 0.8 * across  # 1.2 m on, 0.8 m right
+    valid = np.array([True, True, False])
+    assert first_step_sideways_m(states, valid, 0) == pytest.approx(0.8)
+    assert first_step_sideways_m(states, valid, 1) is None  # the next state is not valid
+    assert first_step_sideways_m(states, valid, 2) is None  # no next state
+
+
+def test_a_planner_start_records_the_start_lane(ramp_graph):
+    planner = P4PPlanner(ramp_graph, PRESETS["default"], 4.5, 2.0, np.array([121.6, 100.0]))
+    planner.start(ego_state(44.0, -1.2, 0.001, 8.0))
+    assert ramp_graph.lane_ids[planner.start_match.lane] == "WJ_0"
+    assert planner.start_match.distance_m == pytest.approx(0.4, abs=0.01)

@@ -89,6 +89,17 @@ def route_tracking(route_path: Path, states: np.ndarray, window_steps: int) -> t
     return float(lateral.max()), float(np.max(np.abs(normalize_angle(turned - route_turned))))
 
 
+def first_step_sideways_m(states: np.ndarray, valid: np.ndarray, step: int) -> float | None:
+    """The sideways part (m, across the heading at ``step``) of an agent's move from ``step`` to
+    ``step + 1`` in its ``(T, STATE_DIM)`` states; None when either state is invalid. A start
+    on the wrong lane makes the agent jump across; joining its own lane moves it a few cm."""
+    if step + 1 >= len(states) or not (valid[step] and valid[step + 1]):
+        return None
+    dx, dy = states[step + 1, [StateColumn.X, StateColumn.Y]] - states[step, [StateColumn.X, StateColumn.Y]]
+    h = float(states[step, StateColumn.HEADING])
+    return round(abs(float(-dx * np.sin(h) + dy * np.cos(h))), 3)
+
+
 class NoRouteError(InputError):
     """The ego stands on no lane it could drive."""
 
@@ -176,6 +187,7 @@ class P4PPlanner:
         else:
             routes = self.graph.routes_from(first.lane, first.s_m, self.config.route_search_m)
             self.route = routes[int(self.rng.integers(len(routes)))]
+        self.start_match = first
         polyline = self.graph.route_polyline(self.route, first.s_m)
         limits = self._limits_along(self.route, polyline)
         self.route_path = Path.from_points(polyline, limits)

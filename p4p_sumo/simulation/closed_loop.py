@@ -29,7 +29,7 @@ from p4p_sumo.ego import choose_ego
 from p4p_sumo.kinematics import state_from_plan_row
 from p4p_sumo.geometry import BoxColumn, boxes_from_states, boxes_overlap
 from p4p_sumo.sumo.network_inputs import ScenarioNetwork
-from p4p_sumo.planner.p4p_planner import P4PPlanner, PlanResult, route_tracking
+from p4p_sumo.planner.p4p_planner import P4PPlanner, PlanResult, first_step_sideways_m, route_tracking
 from p4p_sumo.predictors import Prediction, PredictionInput, Predictor, PredictorContext, load_predictor
 from p4p_sumo.predictors.base import PredictionError, prediction_deadline
 from p4p_sumo.evaluation.realism import lane_area, realism_figures
@@ -447,6 +447,9 @@ class ClosedLoop:
             route_passes_goal=self.planner.passes_goal,
             ego_max_route_offset_m=round(max_offset_m, 3),
             ego_max_unexplained_turn_deg=round(float(np.degrees(max_turn_rad)), 2),
+            ego_start_lane_offset_m=round(float(self.planner.start_match.distance_m), 3),
+            ego_start_lane_heading_error_deg=round(float(np.degrees(self.planner.start_match.heading_error_rad)), 2),
+            ego_first_step_sideways_m=first_step_sideways_m(realised[ego_i], realised_valid[ego_i], t0),
             collision_kinds=self._collision_kinds(values["collision"].info),
             deferred_placements=self.deferred_placements,
             fallback_placements=self.world.fallback_placements,

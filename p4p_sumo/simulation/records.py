@@ -97,6 +97,13 @@ class RunResult:
     #: change over 2 s that the route's own heading change does not explain.
     ego_max_route_offset_m: float
     ego_max_unexplained_turn_deg: float
+    #: Where the ego starts: its start lane's lateral distance and heading error from the
+    #: logged state (how well the lane explains it; a lane the map lacks shows here), and the
+    #: sideways part of its first step (across the logged heading): a jump onto another lane
+    #: shows as more than about 0.5 m, a Bezier join onto its own lane as a few cm.
+    ego_start_lane_offset_m: float
+    ego_start_lane_heading_error_deg: float
+    ego_first_step_sideways_m: float | None
     #: The kind of each collision of ``collided_with`` (``metrics.classify_ego_collision``:
     #: at_fault, not_at_fault, data); ``collision`` stays the raw fact.
     collision_kinds: list[str]
