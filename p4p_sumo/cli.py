@@ -27,6 +27,7 @@ _COMMAND_MODULES = (
     "p4p_sumo.commands.evaluate",
     "p4p_sumo.commands.conflicts",
     "p4p_sumo.commands.compare",
+    "p4p_sumo.commands.study",
     "p4p_sumo.commands.render",
 )
 

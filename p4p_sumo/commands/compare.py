@@ -15,7 +15,9 @@ import json
 import os
 import sys
 from collections.abc import Iterator, Sequence
+from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 from p4p_sumo.errors import InputError
 from p4p_sumo.commands.common import add_data_option, add_json_option, non_negative_int, output_dir, positive_float, positive_int
@@ -31,8 +33,6 @@ def _default_workers() -> int:
 
 
 def register(subparsers) -> None:
-    from p4p_sumo.commands.run import PREDICTOR_NAMES, add_shared_run_options
-
     parser = subparsers.add_parser(
         "compare",
         help="run many scenarios x predictors x seeds in parallel and report Tables II/III",
@@ -44,10 +44,23 @@ def register(subparsers) -> None:
         "top-1/top-6, relation accuracy) and Table III (collision, progress, stuck) per predictor "
         "with bootstrap intervals over scenarios.",
     )
+    add_batch_options(parser)
+    parser.set_defaults(func=run)
+
+
+def add_batch_options(parser: argparse.ArgumentParser, default_predictors: str | None = None) -> None:
+    """The options of a batch of runs (``compare``, and ``study``, which runs one per planner
+    preset); ``--predictors`` is required unless ``default_predictors`` is given."""
+    from p4p_sumo.commands.run import PREDICTOR_NAMES, add_shared_run_options
+
     add_data_option(parser)
-    parser.add_argument("--predictors", required=True, metavar="NAME,...",
-                        help=f"comma-separated predictors: {', '.join(PREDICTOR_NAMES)} (log: an oracle), or "
-                        "package.module:ClassName")
+    predictors_help = (f"comma-separated predictors: {', '.join(PREDICTOR_NAMES)} (log: an oracle), or "
+                       "package.module:ClassName")
+    if default_predictors is None:
+        parser.add_argument("--predictors", required=True, metavar="NAME,...", help=predictors_help)
+    else:
+        parser.add_argument("--predictors", default=default_predictors, metavar="NAME,...",
+                            help=f"{predictors_help} (default: {default_predictors})")
     add_shared_run_options(parser)
     which = parser.add_mutually_exclusive_group()
     which.add_argument("--scenarios", metavar="ID,...", help="only these scenario ids (in this order)")
@@ -75,7 +88,6 @@ def register(subparsers) -> None:
     parser.add_argument("--bootstrap-seed", type=non_negative_int, default=0, metavar="SEED")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar (failures still print)")
     add_json_option(parser)
-    parser.set_defaults(func=run)
 
 
 # --------------------------------------------------------------------------------------------
@@ -215,7 +227,25 @@ def write_reports(out_dir: Path, comparison, latest, selected_rows, settings_tex
     return written
 
 
-def run(args: argparse.Namespace) -> int:
+@dataclass(frozen=True)
+class BatchOutcome:
+    """What one batch left behind: the tables' input and what ``run`` prints."""
+
+    comparison: Any  # report.tables.Comparison
+    latest: dict  # RunKey -> latest row
+    scenario_ids: list[str]
+    predictors: list[str]
+    seeds: list[int]
+    jobs: list
+    runs_to_do: int
+    new_failures: int
+    written: list[Path]
+    interrupted: bool
+
+
+def execute(args: argparse.Namespace) -> BatchOutcome:
+    """Run the batch ``args`` describes into ``args.out`` (resuming what is there) and write its
+    reports; an interruption (Ctrl-C) ends the runs early and still writes them."""
     from p4p_sumo.converters.dataset import resolve_data_paths
     from p4p_sumo.agents import load_agent_policy
     from p4p_sumo.batch.jobs import BatchSettings, make_jobs
@@ -295,14 +325,23 @@ def run(args: argparse.Namespace) -> int:
     written = write_reports(out_dir, comparison, latest, rows_for([j.key for j in jobs], latest), settings_text)
     if interrupted:
         print(f"p4p-sumo: interrupted; finished runs are in {store.results_path}, rerun to resume", file=sys.stderr)
+    return BatchOutcome(comparison, latest, ids, predictors, seeds, jobs, len(todo), failed, written, interrupted)
+
+
+def run(args: argparse.Namespace) -> int:
+    outcome = execute(args)
+    if outcome.interrupted:
         raise KeyboardInterrupt
+    out_dir = Path(args.out)
     if args.json:
         from p4p_sumo.report.tables import to_json
 
-        json.dump(dict(to_json(comparison), new_failures=failed, outputs=[str(p) for p in written]), sys.stdout)
+        json.dump(dict(to_json(outcome.comparison), new_failures=outcome.new_failures,
+                       outputs=[str(p) for p in outcome.written]), sys.stdout)
         sys.stdout.write("\n")
     else:
         text = (out_dir / "summary.md").read_text()
         print(text.split("## Runs")[0].rstrip())
-        print(f"\n{failed} of {len(todo)} new run(s) failed; reports: {', '.join(p.name for p in written)} in {out_dir}")
+        print(f"\n{outcome.new_failures} of {outcome.runs_to_do} new run(s) failed; reports: "
+              f"{', '.join(p.name for p in outcome.written)} in {out_dir}")
     return 0

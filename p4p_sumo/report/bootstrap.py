@@ -58,3 +58,26 @@ def ratio_interval(numerator: np.ndarray, denominator: np.ndarray, indices: np.n
     alpha = (1.0 - level) / 2.0
     low, high = np.quantile(ratios, [alpha, 1.0 - alpha])
     return Interval(value, float(low), float(high))
+
+
+def paired_ratio_difference(num_a: np.ndarray, den_a: np.ndarray, num_b: np.ndarray, den_b: np.ndarray,
+                            indices: np.ndarray, level: float = DEFAULT_LEVEL) -> Interval:
+    """``ratio(a) - ratio(b)`` of two pooled metrics over the *same* scenarios and the same
+    resamples (a paired difference: scenario difficulty cancels), with its percentile interval.
+
+    All arrays ``(n,)`` per-scenario sums aligned by scenario; ``indices`` from
+    ``resample_indices``. Resamples where either denominator is 0 are left out.
+    """
+    arrays = [np.asarray(x, dtype=np.float64) for x in (num_a, den_a, num_b, den_b)]
+    na, da, nb, db = arrays
+    if na.size == 0 or da.sum() <= 0 or db.sum() <= 0:
+        return Interval(float("nan"), float("nan"), float("nan"))
+    value = float(na.sum() / da.sum() - nb.sum() / db.sum())
+    rs = [x[indices].sum(axis=1) for x in arrays]
+    ok = (rs[1] > 0) & (rs[3] > 0)
+    if not ok.any():
+        return Interval(value, float("nan"), float("nan"))
+    diffs = rs[0][ok] / rs[1][ok] - rs[2][ok] / rs[3][ok]
+    alpha = (1.0 - level) / 2.0
+    low, high = np.quantile(diffs, [alpha, 1.0 - alpha])
+    return Interval(value, float(low), float(high))
