@@ -17,6 +17,7 @@ from collections import Counter
 
 from p4p_sumo.errors import InputError
 from p4p_sumo.synth.maps import DEFAULT_KINDS, MAP_KINDS
+from p4p_sumo.synth.profiles import DEFAULT_TRAFFIC, TRAFFIC_PROFILES
 from p4p_sumo.commands.common import add_json_option, non_negative_int, output_dir, positive_int
 
 
@@ -45,6 +46,10 @@ def register(subparsers) -> None:
                         help="scenario: WOMD Scenario TFRecords (default); tf_example: WOMD tf.Example "
                              "TFRecords (no lane graph: the reader infers it); scenarionet: a ScenarioNet "
                              "database (sd_*.pkl, dataset_summary.pkl, dataset_mapping.pkl)")
+    parser.add_argument("--traffic", choices=sorted(TRAFFIC_PROFILES), default=DEFAULT_TRAFFIC,
+                        help="traffic profile: normal (default) or busy (about twice the flows, pedestrian "
+                        "groups, rows of parked cars off the lanes, and fragmented tracks as WOMD has them; "
+                        "150-250 tracks in the busiest scenes)")
     add_json_option(parser)
     parser.set_defaults(func=run)
 
@@ -69,6 +74,7 @@ def run(args: argparse.Namespace) -> int:
         task = progress.add_task("synth", total=args.count)
         results = write_generated(args.out, args.count, args.seed, args.output_format, kinds=args.kinds,
                                   per_file=args.per_file, workers=args.workers, compress=args.gzip,
+                                  traffic_profile=args.traffic,
                                   progress=lambda _result: progress.advance(task))
     elapsed = time.perf_counter() - start
     conflicts = sum(r.conflict for r in results)

@@ -345,7 +345,7 @@ OUTPUT_FORMATS = ("scenario", "tf_example", "scenarionet")
 
 def write_generated(out_dir: str | os.PathLike, count: int, seed: int, output_format: str = "scenario",
                     kinds=None, per_file: int = 100, workers: int | None = None,
-                    compress: bool = False, progress=None) -> list:
+                    compress: bool = False, progress=None, traffic_profile: str = "normal") -> list:
     """``synth``'s scenarios written as WOMD Scenario records (``generate.write_scenarios``,
     unchanged), as tf.Example TFRecord files (``synth-<seed>.tf_example.tfrecord-KKKKK-of-NNNNN``,
     ``per_file`` records each) or as one ScenarioNet database folder. The same seed gives the
@@ -357,13 +357,13 @@ def write_generated(out_dir: str | os.PathLike, count: int, seed: int, output_fo
     kinds = list(kinds or DEFAULT_KINDS)
     if output_format == "scenario":
         return write_scenarios(out_dir, count, seed, kinds=kinds, per_file=per_file, workers=workers,
-                               compress=compress, progress=progress)
+                               compress=compress, progress=progress, traffic_profile=traffic_profile)
     if output_format not in OUTPUT_FORMATS:
         raise ValueError(f"unknown output format {output_format!r}")
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     results = []
-    for result in iter_generate(count, seed, kinds, workers):
+    for result in iter_generate(count, seed, kinds, workers, traffic_profile):
         results.append(result)
         if progress is not None:
             progress(result)

@@ -32,9 +32,11 @@ from p4p_sumo.scenario import (
     Tracks,
     TrafficSignals,
 )
-from p4p_sumo.synth import interaction, pedestrians, signals, traffic
+from p4p_sumo.synth import fragments, interaction, pedestrians, signals, traffic
+from p4p_sumo.synth import parked as parked_cars
 from p4p_sumo.synth.maps import DEFAULT_KINDS, SynthMap, generate_map
 from p4p_sumo.synth.network import build_network, meets_targets
+from p4p_sumo.synth.profiles import DEFAULT_TRAFFIC, TRAFFIC_PROFILES
 from p4p_sumo.synth.records import scenario_bytes
 from p4p_sumo.converters.tfrecord import write_records
 
@@ -99,11 +101,17 @@ def _choose_sdc(valid: np.ndarray, types: np.ndarray, exclude: set[int], rng: np
     return int(max(candidates, key=lambda a: (int(valid[a].sum()), -a)))
 
 
-def generate_one(seed: int, index: int, kinds: Sequence[str] = DEFAULT_KINDS) -> SynthResult:
-    """Generate scenario ``index`` of the run with ``seed`` (kinds dealt round-robin)."""
+def generate_one(seed: int, index: int, kinds: Sequence[str] = DEFAULT_KINDS,
+                 traffic_profile: str = DEFAULT_TRAFFIC) -> SynthResult:
+    """Generate scenario ``index`` of the run with ``seed`` (kinds dealt round-robin) with the
+    traffic of ``traffic_profile`` (``profiles.TRAFFIC_PROFILES``)."""
     kind = kinds[index % len(kinds)]
-    rng_map, rng_signal, rng_traffic, rng_ped, rng_pick = (
-        np.random.default_rng(s) for s in np.random.SeedSequence([seed, index]).spawn(5))
+    profile = TRAFFIC_PROFILES[traffic_profile]
+    profile.validate()
+    # Streams 6-7 serve only what a profile adds; the first five are those of the original
+    # generator (SeedSequence children do not depend on how many are spawned).
+    rng_map, rng_signal, rng_traffic, rng_ped, rng_pick, rng_parked, rng_fragment = (
+        np.random.default_rng(s) for s in np.random.SeedSequence([seed, index]).spawn(7))
     scenario_id = scenario_id_for(seed, index)
     with tempfile.TemporaryDirectory(prefix="p4p-synth-") as tmp:
         # A map the converter cannot reproduce within its fidelity targets is drawn again from
@@ -120,7 +128,7 @@ def generate_one(seed: int, index: int, kinds: Sequence[str] = DEFAULT_KINDS) ->
             raise RuntimeError(f"scenario {scenario_id} ({kind}): {MAX_MAP_ATTEMPTS} maps in a row miss the "
                                f"converter's fidelity targets, last: {', '.join(missed)}")
         sim = traffic.simulate(synth_map, programme, net.net_path, net.tls_links, rng_traffic,
-                               sumo_seed=int(rng_pick.integers(1, 2**31 - 1)))
+                               sumo_seed=int(rng_pick.integers(1, 2**31 - 1)), flow_scale=profile.flow_scale)
 
     # The interacting pair and the window that shows it.
     lane_of_agent = [a.movement.lane_id for a in sim.agents]
@@ -132,12 +140,15 @@ def generate_one(seed: int, index: int, kinds: Sequence[str] = DEFAULT_KINDS) ->
                                             interaction.crossing_points(synth_map), eligible)
     w0, w1 = chosen.window_start, chosen.window_start + WOMD_NUM_STEPS
     warmup_steps = int(round(traffic.WARMUP_S / STEP_S))
-    peds = pedestrians.walk_pedestrians(synth_map, programme, warmup_steps, xy, sim.valid, rng_ped)
+    peds = pedestrians.walk_pedestrians(synth_map, programme, warmup_steps, xy, sim.valid, rng_ped,
+                                        max_pedestrians=profile.max_pedestrians, group_size=profile.group_size)
+    parked = parked_cars.park_cars(synth_map, rng_parked, profile.parking_side_share,
+                                   lambda rng: traffic._agent_size(rng, cyclist=False))
 
-    # Every agent present in the window: vehicles and cyclists, then pedestrians.
+    # Every agent present in the window: vehicles and cyclists, pedestrians, then parked cars.
     veh = [a for a in range(len(sim.agents)) if sim.valid[a, w0:w1].any()]
     ped = [p for p in range(peds.valid.shape[0]) if peds.valid[p, w0:w1].any()]
-    n = len(veh) + len(ped)
+    n = len(veh) + len(ped) + len(parked.states)
     raw = np.full((n, WOMD_NUM_STEPS, STATE_DIM), np.nan)
     valid = np.zeros((n, WOMD_NUM_STEPS), dtype=bool)
     types = np.zeros(n, dtype=np.int8)
@@ -153,9 +164,18 @@ def generate_one(seed: int, index: int, kinds: Sequence[str] = DEFAULT_KINDS) ->
         _fill(raw[row], peds.states[p, w0:w1], peds.length_m[p], peds.width_m[p], peds.height_m[p],
               synth_map.elevation_m)
         valid[row] = peds.valid[p, w0:w1]
+    parked_rows = set(range(len(veh) + len(ped), n))
+    for k, row in enumerate(sorted(parked_rows)):
+        types[row] = ObjectType.VEHICLE
+        _fill(raw[row], np.repeat(parked.states[k][None], WOMD_NUM_STEPS, axis=0), parked.length_m[k],
+              parked.width_m[k], parked.height_m[k], parked.ground_m[k])
+        valid[row] = True
     raw[~valid] = np.nan
     pair_rows = [veh.index(chosen.agent_a), veh.index(chosen.agent_b)]
-    sdc = _choose_sdc(valid, types, set(pair_rows), rng_pick)
+    sdc = _choose_sdc(valid, types, set(pair_rows) | parked_rows, rng_pick)
+    raw, valid, types, _ = fragments.fragment_tracks(raw, valid, types, set(pair_rows) | {sdc},
+                                                     profile.fragmented_share, rng_fragment)
+    n = len(types)
 
     # Track order: shuffled like a log, ids ascending, the recording car last as in WOMD.
     order = [int(i) for i in rng_pick.permutation(n) if i != sdc] + [sdc]
@@ -215,15 +235,15 @@ def _fill(out: np.ndarray, state5: np.ndarray, length_m: float, width_m: float, 
     out[:, StateColumn.VY] = state5[:, 4]
 
 
-def _worker(job: tuple[int, int, tuple[str, ...]]) -> SynthResult:
+def _worker(job: tuple[int, int, tuple[str, ...], str]) -> SynthResult:
     return generate_one(*job)
 
 
 def iter_generate(count: int, seed: int, kinds: Sequence[str] = DEFAULT_KINDS,
-                  workers: int | None = None) -> Iterator[SynthResult]:
+                  workers: int | None = None, traffic_profile: str = DEFAULT_TRAFFIC) -> Iterator[SynthResult]:
     """Scenarios ``0..count-1`` in index order, made by ``workers`` processes (libsumo allows
     one simulation per process). ``workers=1`` runs in this process."""
-    jobs = [(seed, i, tuple(kinds)) for i in range(count)]
+    jobs = [(seed, i, tuple(kinds), traffic_profile) for i in range(count)]
     workers = min(workers or os.cpu_count() or 1, max(count, 1))
     if workers <= 1:
         for job in jobs:
@@ -236,14 +256,14 @@ def iter_generate(count: int, seed: int, kinds: Sequence[str] = DEFAULT_KINDS,
 
 def write_scenarios(out_dir: str | os.PathLike, count: int, seed: int, kinds: Sequence[str] = DEFAULT_KINDS,
                     per_file: int = 100, workers: int | None = None, progress=None,
-                    compress: bool = False) -> list[SynthResult]:
+                    compress: bool = False, traffic_profile: str = DEFAULT_TRAFFIC) -> list[SynthResult]:
     """Generate ``count`` scenarios into TFRecord files of ``per_file`` records each, named like
     WOMD's (``synth-<seed>.tfrecord-00000-of-00001``; gzip-compressed with ``compress``, which
     the reader recognises by content). Returns every result in index order."""
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     results: list[SynthResult] = []
-    for result in iter_generate(count, seed, kinds, workers):
+    for result in iter_generate(count, seed, kinds, workers, traffic_profile):
         results.append(result)
         if progress is not None:
             progress(result)

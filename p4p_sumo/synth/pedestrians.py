@@ -58,16 +58,20 @@ def walk_pedestrians(
     vehicle_xy: np.ndarray,
     vehicle_valid: np.ndarray,
     rng: np.random.Generator,
+    max_pedestrians: int = MAX_PEDESTRIANS,
+    group_size: tuple[int, int] = (1, 1),
 ) -> Pedestrians:
-    """Place up to ``MAX_PEDESTRIANS`` walkers over the recorded span.
+    """Place up to ``max_pedestrians`` walkers over the recorded span, each with
+    ``group_size`` - 1 companions (drawn from the inclusive range) walking beside it.
 
     ``programme_step0`` is the simulation step of recorded step 0 (for the signal states);
     ``vehicle_xy`` ``(A, S, 2)`` and ``vehicle_valid`` ``(A, S)`` are the recorded vehicles.
     """
     num_steps = vehicle_valid.shape[1]
     spans = synth_map.crosswalks
-    count = int(rng.integers(0, MAX_PEDESTRIANS + 1)) if spans else 0
+    count = int(rng.integers(0, max_pedestrians + 1)) if spans else 0
     states = np.full((count, num_steps, 5), np.nan)
+    companions: list[np.ndarray] = []
     arms = {a.index: a for a in synth_map.arms}
     lane_col: dict[int, int] = {}
     if programme is not None:
@@ -118,6 +122,33 @@ def walk_pedestrians(
         heading = np.arctan2(direction[:, 1], direction[:, 0])
         vel = np.where(moving[:, None], direction / np.maximum(np.hypot(*direction.T), 1e-9)[:, None] * speed, 0.0)
         states[p, present] = np.column_stack((x, y, heading, vel))[present]
+        if group_size[1] > 1:
+            companions += _companions(states[p], arm.direction, int(rng.integers(group_size[0], group_size[1] + 1)) - 1, rng)
+    if companions:
+        states = np.concatenate([states, np.stack(companions)])
+    total = len(states)
     valid = ~np.isnan(states[..., 0])
-    return Pedestrians(states=states, valid=valid, length_m=rng.uniform(0.5, 0.9, count),
-                       width_m=rng.uniform(0.5, 0.9, count), height_m=rng.uniform(1.5, 1.9, count))
+    return Pedestrians(states=states, valid=valid, length_m=rng.uniform(0.5, 0.9, total),
+                       width_m=rng.uniform(0.5, 0.9, total), height_m=rng.uniform(1.5, 1.9, total))
+
+
+#: Companions walk this far apart, side by side, along the road.
+COMPANION_SPACING_M = 0.75
+#: A companion trails its walker by up to this many steps.
+COMPANION_MAX_LAG_STEPS = 4
+
+
+def _companions(leader: np.ndarray, along_road: np.ndarray, count: int, rng: np.random.Generator) -> list[np.ndarray]:
+    """``count`` walkers beside ``leader`` ``(S, 5)``: its walk shifted sideways along the road
+    (alternating sides, ``COMPANION_SPACING_M`` apart) and a few steps behind in time, so a group
+    crosses together in the gap the walker found."""
+    out = []
+    for k in range(count):
+        side = (k // 2 + 1) * COMPANION_SPACING_M * (1.0 if k % 2 == 0 else -1.0)
+        lag = int(rng.integers(0, COMPANION_MAX_LAG_STEPS + 1))
+        walk = np.full_like(leader, np.nan)
+        walk[lag:] = leader[: len(leader) - lag]
+        walk[:, 0] += side * along_road[0]
+        walk[:, 1] += side * along_road[1]
+        out.append(walk)
+    return out

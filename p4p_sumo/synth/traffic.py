@@ -64,8 +64,10 @@ class SimulatedTracks:
     collisions: int  # SUMO-reported collisions during the recorded span
 
 
-def _schedule(synth_map: SynthMap, rng: np.random.Generator, horizon_s: float) -> list[tuple[float, Movement, bool]]:
-    """(depart time, movement, is cyclist) for every road user, in depart order."""
+def _schedule(synth_map: SynthMap, rng: np.random.Generator, horizon_s: float,
+              flow_scale: float = 1.0) -> list[tuple[float, Movement, bool]]:
+    """(depart time, movement, is cyclist) for every road user, in depart order; arrival rates
+    times ``flow_scale`` (a traffic profile's)."""
     by_lane: dict[int, list[Movement]] = {}
     for m in synth_map.movements:
         by_lane.setdefault(m.from_lane_id, []).append(m)
@@ -73,7 +75,7 @@ def _schedule(synth_map: SynthMap, rng: np.random.Generator, horizon_s: float) -
     for arm in synth_map.arms:
         lo, hi = _FLOW_VEH_PER_H[arm.control]
         for pos, lane_id in enumerate(synth_map.incoming[arm.index]):
-            rate_per_s = rng.uniform(lo, hi) / 3600.0
+            rate_per_s = rng.uniform(lo, hi) / 3600.0 * flow_scale
             moves = by_lane.get(lane_id, [])
             if not moves:
                 continue
@@ -108,6 +110,7 @@ def simulate(
     tls_links: dict[str, dict[int, int]],
     rng: np.random.Generator,
     sumo_seed: int,
+    flow_scale: float = 1.0,
 ) -> SimulatedTracks:
     """Run SUMO on ``net_path`` and record every road user over the recorded span.
 
@@ -118,7 +121,7 @@ def simulate(
     import libsumo as traci  # imported here: libsumo is loaded once per worker process
     from libsumo import constants as tc
 
-    demand = _schedule(synth_map, rng, WARMUP_S + RECORD_S)
+    demand = _schedule(synth_map, rng, WARMUP_S + RECORD_S, flow_scale)
     sizes = [_agent_size(rng, cyclist) for _, _, cyclist in demand]
     warmup_steps = int(round(WARMUP_S / STEP_S))
     record_steps = int(round(RECORD_S / STEP_S))
