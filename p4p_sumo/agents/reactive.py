@@ -23,6 +23,12 @@ every 0.1 s step:
    passes; otherwise the learned relation predictor (``p4p_sumo.relation``) decides, P(agent
    yields to the other) against ``relation_threshold``. To yield is to slow down smoothly and
    stop ``YIELD_MARGIN_M`` before the first conflict point (``kinematics.stop_profile``).
+   **Insisting agents**: a share ``insisting_share`` (default ``INSISTING_SHARE``, drawn per
+   agent from the run's seed) of the vehicles and cyclists do not yield to the ego when they have
+   right of way (their next junction link is green, or a major link of a priority junction:
+   ``SumoLaneGraph.has_right_of_way``), whatever the relation predictor says; only an ego
+   already on their path ahead stops them. Real drivers insist on their right of way; with
+   agents that always give way, a planner that misses a conflict is never punished for it.
 4. **States.** A re-planned agent moves to the first state of its plan; the others take their
    logged state. A re-planned agent that left the world stays out.
 
@@ -56,6 +62,8 @@ AGENT_PLANNER = PlannerConfig(
 )
 #: At most this many agents are pulled in per step (breadth-first), so one step stays cheap.
 MAX_REPLANNED_PER_STEP = 24
+#: Share of vehicles and cyclists that never yield to the ego while they have right of way.
+INSISTING_SHARE = 0.2
 
 
 @dataclass
@@ -101,15 +109,23 @@ class ReactivePolicy(AgentPolicy):
     name = "reactive"
 
     def __init__(self, diverse: bool = False, relation_threshold: float = 0.5,
-                 relation_weights: str | None = None):
+                 relation_weights: str | None = None, insisting_share: float = INSISTING_SHARE):
+        if not 0.0 <= float(insisting_share) <= 1.0:
+            raise ValueError(f"reactive agents: insisting_share {insisting_share} must lie in [0, 1]")
         self.diverse = bool(diverse)
         self.relation_threshold = float(relation_threshold)
         self.relation_weights = relation_weights
+        self.insisting_share = float(insisting_share)
 
     def initialize(self, context: AgentPolicyContext) -> None:
         super().initialize(context)
         self.lengths, self.widths = agent_sizes(context.scenario.tracks)  # the sizes SUMO knows
         self.rng = np.random.default_rng([context.seed, 7])
+        # A stream of its own, so who insists does not shift the routes --diverse draws.
+        draws = np.random.default_rng([context.seed, 11]).random(context.scenario.tracks.num_tracks)
+        kinds = context.scenario.tracks.object_types
+        self.insisting = {int(a) for a in np.flatnonzero((draws < self.insisting_share)
+                                                         & np.isin(kinds, (ObjectType.VEHICLE, ObjectType.CYCLIST)))}
         self.replanned: dict[int, _Replanned] = {}
         self.replanned_order: list[int] = []
         from p4p_sumo.relation import RelationPredictor
@@ -161,17 +177,29 @@ class ReactivePolicy(AgentPolicy):
         return bool(trajectories_overlap_any_time(self._boxes(mover, mover_plan), box).overlap)
 
     def _yields(self, a: int, plan_a: np.ndarray, b: int, plan_b: np.ndarray, now: np.ndarray,
-                history: np.ndarray, history_valid: np.ndarray) -> bool:
+                history: np.ndarray, history_valid: np.ndarray, signals: dict[str, str] | None = None) -> bool:
         """Does agent ``a`` yield to party ``b`` (the ego or another agent)?"""
         if self._ahead_on_path(a, plan_a, b, now[b]):
             return True
         if self._ahead_on_path(b, plan_b, a, now[a]):
+            return False
+        if b == self.context.ego_index and self._insists(a, signals):
             return False
         p = self.relation.predict_yield_probability(
             history, history_valid, self.context.scenario.tracks.object_types,
             np.array([b]), np.array([a]), self.lane_map,
         )
         return bool(p[0] >= self.relation_threshold)
+
+    def _insists(self, a: int, signals: dict[str, str] | None) -> bool:
+        """Agent ``a`` is an insisting one and has right of way at its next junction link."""
+        if a not in self.insisting:
+            return False
+        r = self.replanned.get(a)
+        if r is None or r.planner is None:
+            return False
+        link = r.planner.next_junction_link()
+        return link is not None and self.context.lane_graph.has_right_of_way(link, signals)
 
     # -- the step, in four parts -------------------------------------------------------------------
     def compute_agent_states(self, agent_input: AgentInput) -> AgentTargets:
@@ -276,7 +304,7 @@ class ReactivePolicy(AgentPolicy):
         points = []
         for j in np.flatnonzero(collide.overlap):
             b, plan_b = parties[j]
-            if self._yields(a, nominal, b, plan_b, view.now, view.history, view.history_valid):
+            if self._yields(a, nominal, b, plan_b, view.now, view.history, view.history_valid, view.signals):
                 points.append(float(s_plan[int(collide.first_step[j]) + 1]) - YIELD_MARGIN_M)
         return points
 

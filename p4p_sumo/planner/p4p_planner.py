@@ -147,6 +147,7 @@ class P4PPlanner:
         self.passes_goal = False
         self.progress: RouteProgress | None = None
         self._path_offset_s = 0.0  # arc length on route_path where the current path starts
+        self._junction_links: list[tuple[float, int]] = []  # (arc length where it ends, internal lane)
         self._signal_links: list[tuple[float, str, int]] = []
         self._stop_links: list[float] = []
         self._stopped_at: set[float] = set()
@@ -194,6 +195,8 @@ class P4PPlanner:
         self.progress = RouteProgress(self.route_path, xy)
         # Where each signalised junction link of the route begins (arc length on route_path).
         starts = self.graph.route_lane_starts(self.route, first.s_m)
+        self._junction_links = [(float(starts[i] + self.graph.length_m[lane]), lane) for i, lane in enumerate(self.route)
+                                if self.graph.is_internal[lane]]
         self._signal_links = [
             (float(starts[i]), *self.graph.link_signal[lane])
             for i, lane in enumerate(self.route)
@@ -232,6 +235,14 @@ class P4PPlanner:
         if join_s - s_now < 1.0:
             return route.sub_path(s_now)
         return join_with_bezier(xy, heading, route, join_s)
+
+    def next_junction_link(self) -> int | None:
+        """The junction link (internal lane) of the route the ego is on or drives to next, as of
+        the last ``nominal_plan``; None when no junction is left."""
+        for end_s, lane in self._junction_links:
+            if end_s > self._path_offset_s:
+                return lane
+        return None
 
     def _signal_stop_s(self, speed_mps: float, signal_states: dict[str, str] | None) -> float | None:
         """Arc length (on the current path) where the ego's centre must stop for a red link

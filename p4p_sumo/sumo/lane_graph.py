@@ -63,6 +63,10 @@ class SumoLaneGraph:
         self.link_signal: dict[int, tuple[str, int]] = {}
         #: Junction links behind a stop sign (SUMO link state 's' or all-way stop 'w').
         self.stop_links: set[int] = set()
+        #: SUMO's link state of each junction link (internal lane index -> 'M' major, 'm' minor,
+        #: 's' stop, 'w' all-way stop, '=' equal, 'o' / 'O' signal off or uncontrolled, ...);
+        #: a signalised link's right of way is its signal state at the step instead.
+        self.link_state: dict[int, str] = {}
         for lane in lanes:
             nxt = []
             for conn in lane.getOutgoing():
@@ -72,6 +76,8 @@ class SumoLaneGraph:
                     self.link_signal[self.index[target]] = (conn.getTLSID(), int(conn.getTLLinkIndex()))
                 if conn.getState() in ("s", "w") and via and target in self.index:
                     self.stop_links.add(self.index[target])
+                if via and target in self.index:
+                    self.link_state[self.index[target]] = conn.getState()
                 if target in self.index and self.index[target] not in nxt:
                     nxt.append(self.index[target])
             self.successors.append(sorted(nxt, key=lambda i: self.lane_ids[i]))
@@ -197,6 +203,15 @@ class SumoLaneGraph:
         for i in range(1, len(route)):
             starts[i] = starts[i - 1] + self.length_m[route[i - 1]]
         return starts
+
+    def has_right_of_way(self, link: int, signal_states: dict[str, str] | None) -> bool:
+        """Whether junction link ``link`` (an internal lane) has right of way now: green
+        ('G', not the permissive 'g') on a signalised link, a major link ('M') otherwise."""
+        if link in self.link_signal:
+            tls_id, index = self.link_signal[link]
+            states = (signal_states or {}).get(tls_id, "")
+            return index < len(states) and states[index] == "G"
+        return self.link_state.get(link) == "M"
 
     def route_edges(self, route: list[int]) -> list[str]:
         """The normal (non-internal) edge ids of a lane chain, for ``vehicle.setRoute``."""
