@@ -30,6 +30,7 @@ from p4p_sumo.converters import fidelity
 from p4p_sumo.converters.dataset import NETWORKS_DIR
 from p4p_sumo.errors import InputError
 from p4p_sumo.converters.lane_graph import build_lane_graph
+from p4p_sumo.converters.right_of_way import rewrite_junction_logic
 from p4p_sumo.converters.routes import build_elements, match_tracks, write_routes
 from p4p_sumo.scenario import STEP_S, ObjectType, Scenario, scenario_id_problem
 from p4p_sumo.converters.sumo_network import (
@@ -163,6 +164,7 @@ def convert_scenario(scenario: Scenario, out_dir: Path | str | None = None, forc
     write_crosswalk_polygons(scenario, files)
     warnings = run_netconvert(files)
     t_net = time.perf_counter()
+    right_of_way = rewrite_junction_logic(files.net, graph.paths, plan["conflicts"])
 
     elements = build_elements(graph)
     matches = match_tracks(scenario, graph, elements)
@@ -227,6 +229,7 @@ def convert_scenario(scenario: Scenario, out_dir: Path | str | None = None, forc
             for m in vehicles if not m.matched
         ],
         "repairs": graph.repairs,
+        "right_of_way": right_of_way.as_report(lambda i: _path_name(graph.paths[i])),
         "warnings": warnings,
         "files": {k: p.name for k, p in _file_map(files).items()},
     }

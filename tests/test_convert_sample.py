@@ -25,6 +25,12 @@ def test_sample_meets_targets(converted):
     assert report["connectivity"] == 1.0
     assert report["conflict_coverage"] >= 0.99
     assert report["route_coverage"] >= 0.95
+    # netconvert alone made 4 false foes here (162->172->190 and 170->172->190 against
+    # 194.in->194->192 and 200->197->197.out) and missed one merge; converters/right_of_way.py
+    # rewrites them from the WOMD conflicts.
+    assert report["false_conflicts"] == 0
+    assert report["conflict_coverage"] == 1.0
+    assert len(report["right_of_way"]["removed_false_foes"]) == 4
     # The 2 s target is a benchmark's (benchmarks/bench_convert.py), not a timed unit test: on a
     # loaded 2-core machine this conversion took 2.5 s once; the report must carry the figure.
     assert report["seconds"] > 0.0
