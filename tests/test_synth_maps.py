@@ -20,7 +20,7 @@ def test_lane_graph_is_womd_like(kind):
     for m in _maps(kind):
         rm = m.road_map
         line_ids, edge_ids = set(rm.road_lines), set(rm.road_edges)
-        inter = {mv.lane_id for mv in m.movements}
+        inter = {mv.lane_id for mv in m.movements} | {lid for chain in m.lane_chains for lid in chain}
         for lid, lane in rm.lanes.items():
             step = np.hypot(*np.diff(lane.polyline[:, :2], axis=0).T)
             assert step.max() <= 0.5 + 1e-9 and step.min() > 0.4, (kind, lid)

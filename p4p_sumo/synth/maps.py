@@ -19,6 +19,12 @@ Kinds (``MAP_KINDS``):
 - ``skew4``: 4-way whose roads cross at 55-75 degrees; two-way stop on the minor road.
 - ``arterial``: multi-lane arterial (2-3 through lanes plus a dedicated left-turn lane) crossing
   a minor road; signalised with protected left-turn phases for the arterial.
+- ``uturn4`` (not in ``DEFAULT_KINDS``): the all-way-stop 4-way of ``stop4`` where the
+  innermost lane of every approach may also turn back (a U-turn into the innermost outgoing
+  lane of its own arm), drawn as WOMD draws long junction paths: a chain of three intersection
+  lanes (into the box, the half circle round the centre line, back out to the stop line), so
+  every U-turn path chains three intersection lanes and merges with, or crosses, the other
+  arms' movements.
 - ``overpass`` (not in ``DEFAULT_KINDS``: the hard cases of real WOMD): a road on a bridge
   5-8 m above another road that it crosses, with a ramp in every quadrant (right turns that
   climb or descend; no left turns, which would cross the other level). The lanes under and over
@@ -48,12 +54,12 @@ from p4p_sumo.scenario import (
     RoadMap,
     StopSign,
 )
-from p4p_sumo.synth.curves import left_normal, segment, turn_curve, unit
+from p4p_sumo.synth.curves import left_normal, resample, segment, turn_curve, unit
 
 #: What ``synth`` makes by default (and what the bundled set holds).
 DEFAULT_KINDS = ("signal4", "stop4", "priority3", "skew4", "arterial")
 #: Kinds of real-WOMD hard cases, generated on request (``synth --kinds``).
-HARD_KINDS = ("overpass",)
+HARD_KINDS = ("overpass", "uturn4")
 MAP_KINDS = DEFAULT_KINDS + HARD_KINDS
 #: Height of the bridge road over the road it crosses (real overpasses: 5-8 m deck to road).
 OVERPASS_HEIGHT_M = (5.0, 8.0)
@@ -137,6 +143,8 @@ class SynthMap:
     elevation_m: float  # ground level (the lower road of an overpass)
     stop_radius_m: dict[int, float] = field(default_factory=dict)  # arm -> stop line distance
     arm_elevation_m: dict[int, float] = field(default_factory=dict)  # arm -> height of its road
+    #: Intersection paths drawn as chains of several lanes and not used by traffic (``uturn4``).
+    lane_chains: list[tuple[int, ...]] = field(default_factory=list)
 
     @property
     def signalised(self) -> bool:
@@ -164,7 +172,7 @@ def _layout(kind: str, rng: np.random.Generator) -> list[dict]:
             arms.append(dict(angle=k * np.pi / 2 + _angle_jitter(rng, 6.0), axis=axis,
                              lanes_in=lanes[axis], lanes_out=lanes[axis], control=SIGNAL,
                              mph=main_mph if axis == "A" else minor_mph))
-    elif kind == "stop4":
+    elif kind in ("stop4", "uturn4"):
         lanes = {"A": int(rng.choice([1, 1, 2])), "B": 1}
         for k in range(4):
             axis = "AB"[k % 2]
@@ -306,6 +314,33 @@ def _offset_line(xy: np.ndarray, lateral_m: float) -> np.ndarray:
     return xy + lateral_m * np.column_stack((-d[:, 1], d[:, 0]))
 
 
+#: Speed on a U-turn (WOMD maps carry the road's limit; drivers take it at walking pace).
+UTURN_SPEED_MPS = 10.0 * MPH_TO_MPS
+
+
+def _add_uturn_chain(road_map: RoadMap, ids: _Ids, arm: Arm, from_lane: int, to_lane: int,
+                     turn_r: float, at, z_m: float) -> list[int]:
+    """A U-turn from ``from_lane`` (incoming, innermost) back into ``to_lane`` (outgoing,
+    innermost) of the same arm, as a chain of three linked intersection lanes: straight on
+    from the stop line to ``turn_r`` from the centre, a half circle round the centre line,
+    straight back out to the stop line. Not a traffic movement (``SynthMap.movements``): the
+    map tests how the converter handles paths chaining several intersection lanes."""
+    src, dst = road_map.lanes[from_lane], road_map.lanes[to_lane]
+    w = arm.lane_width_m
+    start, end = src.polyline[-1, :2], dst.polyline[0, :2]
+    angles = np.linspace(0.0, np.pi, 181)
+    half_circle = resample(np.array([at(arm, turn_r - w / 2 * np.sin(a), w / 2 * np.cos(a)) for a in angles]))
+    pieces = [segment(start, half_circle[0]), half_circle, segment(half_circle[-1], end)]
+    chain = [ids.take() for _ in pieces]
+    for k, (lid, xy) in enumerate(zip(chain, pieces)):
+        road_map.lanes[lid] = Lane(lid, _points3(xy, z_m), LaneType.SURFACE_STREET, UTURN_SPEED_MPS, False,
+                                   entry_lanes=[from_lane if k == 0 else chain[k - 1]],
+                                   exit_lanes=[to_lane if k == 2 else chain[k + 1]])
+    src.exit_lanes.append(chain[0])
+    dst.entry_lanes.append(chain[-1])
+    return chain
+
+
 def generate_map(kind: str, rng: np.random.Generator) -> SynthMap:
     """One map of ``kind``; every random choice comes from ``rng`` (deterministic)."""
     specs = _layout(kind, rng)
@@ -391,6 +426,12 @@ def generate_map(kind: str, rng: np.random.Generator) -> SynthMap:
             dst.entry_lanes.append(lid)
             movements.append(Movement(lid, src.id, dst.id, arm.index, to_index, turn))
 
+    lane_chains = []
+    if kind == "uturn4":
+        for arm in arms:
+            lane_chains.append(_add_uturn_chain(road_map, ids, arm, incoming[arm.index][0], outgoing[arm.index][0],
+                                                turn_r=box[arm.index], at=at, z_m=level[arm.index]))
+
     # Road lines: centre line and lane dividers of every arm; neighbours and boundaries.
     edge_of_side: dict[tuple[int, str], int] = {}
     for arm in arms:
@@ -473,4 +514,5 @@ def generate_map(kind: str, rng: np.random.Generator) -> SynthMap:
 
     return SynthMap(kind=kind, road_map=road_map, arms=arms, movements=movements, incoming=incoming,
                     outgoing=outgoing, crosswalks=spans, centre_xy=centre, elevation_m=z_m,
-                    stop_radius_m={arm.index: stop_r[arm.index] for arm in arms}, arm_elevation_m=level)
+                    stop_radius_m={arm.index: stop_r[arm.index] for arm in arms}, arm_elevation_m=level,
+                    lane_chains=lane_chains)
