@@ -54,6 +54,8 @@ MIN_STUB_LENGTH_M = 0.5
 #: 4.5 m and more, and the issue's freeway map had grade-separated pairs from 2 m up, so the
 #: threshold sits between (docs/converter.md, "Heights").
 VERTICAL_CLEARANCE_M = 1.5
+#: A single-point lane touches a lane whose end (start) lies this close to its point.
+SINGLE_POINT_TOUCH_M = 0.5
 #: Paths longer than this many intersection lanes are not followed (guards against cycles).
 MAX_PATH_LANES = 16
 
@@ -120,6 +122,9 @@ class LanePiece:
     why_intersection: str = ""
     s_range_m: tuple[float, float] = (0.0, 0.0)
     z: np.ndarray | None = None  # (N,) m, aligned with xy; None: the map has no heights
+    #: successor key -> WOMD id of a signalised single-point lane merged into the link to it
+    #: (``merge_single_point_lanes``): that lane's signal controls the movement over the link.
+    link_signals: dict[str, int] = field(default_factory=dict)
 
     @property
     def length_m(self) -> float:
@@ -248,6 +253,7 @@ def repair_lanes(scenario: Scenario, default_width_m: float = 3.5) -> tuple[dict
     signal_ids = set(int(x) for x in np.asarray(scenario.signals.lane_ids).tolist())
     stop_ids = {int(l) for s in road_map.stop_signs.values() for l in s.lanes}
     pieces: dict[str, LanePiece] = {}
+    single_points: dict[int, np.ndarray] = {}  # WOMD id -> its one point (x, y)
     for lane_id in sorted(road_map.lanes):
         lane = road_map.lanes[lane_id]
         poly = np.asarray(lane.polyline, dtype=np.float64)
@@ -257,7 +263,7 @@ def repair_lanes(scenario: Scenario, default_width_m: float = 3.5) -> tuple[dict
         xy, z, removed = _clean_polyline(poly.reshape(len(poly), -1))
         repairs["removed_points"] += removed
         if len(xy) < 2:
-            repairs["dropped_lanes"].append({"lane": int(lane_id), "reason": "single point"})
+            single_points[int(lane_id)] = xy[0]
             continue
         length = float(np.sum(np.linalg.norm(np.diff(xy, axis=0), axis=1)))
         if length < MIN_LANE_LENGTH_M:
@@ -285,6 +291,8 @@ def repair_lanes(scenario: Scenario, default_width_m: float = 3.5) -> tuple[dict
             s_range_m=(0.0, length),
             z=z,
         )
+    repairs["merged_single_point_lanes"] = merge_single_point_lanes(
+        pieces, single_points, road_map, signal_ids, repairs)
     # Links: drop those to unknown lanes, then make both sides agree.
     for piece in pieces.values():
         for attr in ("entries", "exits"):
@@ -305,6 +313,58 @@ def repair_lanes(scenario: Scenario, default_width_m: float = 3.5) -> tuple[dict
         piece.entries.sort(key=int)
         piece.exits.sort(key=int)
     return pieces, repairs
+
+
+def merge_single_point_lanes(pieces: dict[str, LanePiece], single_points: dict[int, np.ndarray], road_map,
+                             signal_ids: set[int], repairs: dict) -> list[dict]:
+    """Merge each single-point WOMD lane into the lanes it touches instead of dropping it.
+
+    A lane of one point has no direction, so it cannot be an edge or a connection; but its links
+    and its signal matter (real WOMD: a single-point lane between an approach and the
+    intersection carried the signal of that movement). Its predecessors are linked straight to
+    its successors (the movement it stood for is kept), and a signal it carried moves onto those
+    bridged links (``LanePiece.link_signals``), or, without any, onto the links leaving (entering)
+    the lane whose end (start) it touches. It is merged into the lane it touches: a linked lane
+    whose end or start lies within ``SINGLE_POINT_TOUCH_M`` of the point, else any lane passing
+    that close. One that touches no lane is dropped, as before. Returns one report entry per
+    lane: ``{"lane", "merged_into", "bridged_links", "signal"}``.
+    """
+    merged = []
+    for pid in sorted(single_points):
+        pt, lane, key = single_points[pid], road_map.lanes[pid], str(pid)
+        preds = sorted({str(int(x)) for x in lane.entry_lanes if str(int(x)) in pieces}
+                       | {k for k, p in pieces.items() if key in p.exits}, key=int)
+        succs = sorted({str(int(x)) for x in lane.exit_lanes if str(int(x)) in pieces}
+                       | {k for k, p in pieces.items() if key in p.entries}, key=int)
+        touch = [k for k in preds if np.linalg.norm(pieces[k].xy[-1] - pt) <= SINGLE_POINT_TOUCH_M]
+        touch += [k for k in succs if np.linalg.norm(pieces[k].xy[0] - pt) <= SINGLE_POINT_TOUCH_M]
+        if not touch:
+            near = sorted((float(shapely.distance(shapely.points(pt), shapely.linestrings(p.xy))), k)
+                          for k, p in pieces.items())
+            touch = [k for d, k in near[:1] if d <= SINGLE_POINT_TOUCH_M]
+        if not touch:
+            repairs["dropped_lanes"].append({"lane": pid, "reason": "single point touching no lane"})
+            continue
+        into = touch[0]
+        bridged = [(a, b) for a in preds for b in succs if a != b]
+        for a, b in bridged:
+            if b not in pieces[a].exits:
+                pieces[a].exits.append(b)
+            if a not in pieces[b].entries:
+                pieces[b].entries.append(a)
+        signal = None
+        if pid in signal_ids:
+            links = bridged
+            if not links and np.linalg.norm(pieces[into].xy[-1] - pt) <= SINGLE_POINT_TOUCH_M:
+                links = [(into, b) for b in pieces[into].exits if b != key]
+            elif not links:
+                links = [(a, into) for a in pieces[into].entries if a != key]
+            for a, b in links:
+                pieces[a].link_signals[b] = pid
+            signal = {"moved_to_links": [[int(a.split(".")[0]), int(b.split(".")[0])] for a, b in links]}
+        merged.append({"lane": pid, "merged_into": int(into), "bridged_links": [[int(a), int(b)] for a, b in bridged],
+                       "signal": signal})
+    return merged
 
 
 # --------------------------------------------------------------------------------------------

@@ -165,15 +165,18 @@ def plan_signals(scenario: Scenario, graph: LaneGraph, conflicts) -> dict[str, T
     sig = scenario.signals
     sig_ids = [int(x) for x in np.asarray(sig.lane_ids).tolist()]
     col_of = {lid: j for j, lid in enumerate(sig_ids)}
-    # Controlling WOMD lane of each path: the first signalised lane on it, else its in-lane.
+    # Controlling WOMD lane of each path: the first signalised lane on it, else a signalised
+    # single-point lane merged into one of its links (lane_graph.merge_single_point_lanes),
+    # else its in-lane when signalised.
     controller: dict[int, int | None] = {}
     for i, path in enumerate(graph.paths):
-        ctrl = None
-        for key in (*path.via, path.from_key):
-            piece = graph.lanes[key]
-            if piece.signalised:
-                ctrl = piece.womd_id
-                break
+        chain = (path.from_key, *path.via, path.to_key)
+        ctrl = next((graph.lanes[k].womd_id for k in path.via if graph.lanes[k].signalised), None)
+        if ctrl is None:
+            ctrl = next((graph.lanes[a].link_signals[b] for a, b in zip(chain[:-1], chain[1:])
+                         if b in graph.lanes[a].link_signals), None)
+        if ctrl is None and graph.lanes[path.from_key].signalised:
+            ctrl = graph.lanes[path.from_key].womd_id
         controller[i] = ctrl
     by_node: dict[str, list[int]] = defaultdict(list)
     for i, path in enumerate(graph.paths):

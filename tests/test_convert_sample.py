@@ -53,8 +53,12 @@ def test_sample_signals_map_every_controlled_lane(converted):
 
 
 def test_sample_repairs_the_single_point_lane(converted):
+    """Lane 529 is one point at the end of lane 544 (linked 544 -> 529, nothing after it, no
+    signal): merged into 544, nothing to bridge, no longer dropped."""
     _, report, _ = converted
-    assert {"lane": 529, "reason": "single point"} in report["repairs"]["dropped_lanes"]
+    assert report["repairs"]["merged_single_point_lanes"] == [
+        {"lane": 529, "merged_into": 544, "bridged_links": [], "signal": None}]
+    assert all(d["lane"] != 529 for d in report["repairs"]["dropped_lanes"])
 
 
 def test_sample_runs_in_plain_sumo(converted):
