@@ -41,7 +41,7 @@ from p4p_sumo.converters.sumo_network import (
 )
 
 #: Bump whenever the output for an unchanged scenario changes: forces re-conversion.
-CONVERTER_VERSION = "1.0.0"
+CONVERTER_VERSION = "1.1.0"
 
 
 class ConversionError(InputError):

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<net version="1.20" junctionCornerDetail="5" limitTurnSpeed="5.50" avoidOverlap="0" junctionsEndpointShape="1" xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/net_file.xsd">
+<net xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" version="1.20" junctionCornerDetail="5" limitTurnSpeed="5.50" avoidOverlap="0" junctionsEndpointShape="1" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/net_file.xsd">
 
     <location netOffset="0.00,0.00" convBoundary="-6315.20,-5819.21,-6200.25,-5668.08" origBoundary="-6315.21,-5819.22,-6200.24,-5668.07" projParameter="!"/>
 
@@ -81,16 +81,16 @@
     </edge>
 
     <junction id="J0" type="priority_stop" x="-6257.02" y="-5734.46" incLanes="172_0 170_0 168_0 174_0" intLanes=":J0_0_0 :J0_1_0 :J0_12_0 :J0_3_0 :J0_4_0 :J0_5_0 :J0_6_0 :J0_7_0 :J0_13_0 :J0_9_0 :J0_10_0 :J0_11_0" shape="-6257.03,-5734.47 -6257.01,-5734.47 -6257.01,-5734.45 -6257.03,-5734.45" customShape="1">
-        <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
-        <request index="1"  response="000000000000" foes="111100110000" cont="0"/>
-        <request index="2"  response="000011000000" foes="110111110000" cont="1"/>
-        <request index="3"  response="000010000000" foes="100010000000" cont="0"/>
-        <request index="4"  response="000110000111" foes="100110000111" cont="0"/>
-        <request index="5"  response="011110000110" foes="011110000110" cont="0"/>
-        <request index="6"  response="000000000000" foes="010000000100" cont="0"/>
-        <request index="7"  response="000000000000" foes="110000111100" cont="0"/>
-        <request index="8"  response="000000000111" foes="110000110111" cont="1"/>
-        <request index="9"  response="000000000010" foes="000000100010" cont="0"/>
+        <request index="0" response="000000000000" foes="000100010000" cont="0"/>
+        <request index="1" response="000000000000" foes="111100110000" cont="0"/>
+        <request index="2" response="000011000000" foes="110011110000" cont="1"/>
+        <request index="3" response="000010000000" foes="100010000000" cont="0"/>
+        <request index="4" response="000110000111" foes="100110000111" cont="0"/>
+        <request index="5" response="011110000110" foes="011110000110" cont="0"/>
+        <request index="6" response="000000000000" foes="010000000100" cont="0"/>
+        <request index="7" response="000000000000" foes="110000111100" cont="0"/>
+        <request index="8" response="000000000011" foes="110000110011" cont="1"/>
+        <request index="9" response="000000000010" foes="000000100010" cont="0"/>
         <request index="10" response="000111000110" foes="000111100110" cont="0"/>
         <request index="11" response="000110011110" foes="000110011110" cont="0"/>
     </junction>
@@ -104,7 +104,7 @@
     <junction id="n7" type="dead_end" x="-6271.11" y="-5668.08" incLanes="175_0" intLanes="" shape="-6271.12,-5668.09 -6271.10,-5668.09 -6271.10,-5668.07 -6271.12,-5668.07" customShape="1"/>
 
     <junction id=":J0_12_0" type="internal" x="-6254.37" y="-5730.11" incLanes=":J0_2_0 168_0" intLanes=":J0_4_0 :J0_5_0 :J0_6_0 :J0_7_0 :J0_8_0 :J0_10_0 :J0_11_0"/>
-    <junction id=":J0_13_0" type="internal" x="-6259.21" y="-5735.88" incLanes=":J0_8_0 172_0 :J0_2_0" intLanes=":J0_12_0 :J0_0_0 :J0_1_0 :J0_2_0 :J0_4_0 :J0_5_0 :J0_10_0 :J0_11_0"/>
+    <junction id=":J0_13_0" type="internal" x="-6259.21" y="-5735.88" incLanes=":J0_8_0 172_0 :J0_2_0" intLanes=":J0_0_0 :J0_1_0 :J0_2_0 :J0_4_0 :J0_5_0 :J0_10_0 :J0_11_0"/>
 
     <connection from="168" to="171" fromLane="0" toLane="0" shape="-6265.77,-5741.26 -6264.51,-5740.50 -6263.65,-5740.06 -6262.74,-5739.68 -6261.81,-5739.39 -6261.33,-5739.30 -6260.84,-5739.25 -6260.36,-5739.26 -6259.87,-5739.31 -6259.40,-5739.43 -6258.94,-5739.61 -6258.52,-5739.85 -6258.12,-5740.13 -6257.76,-5740.46 -6257.12,-5741.20 -6256.58,-5742.01 -6256.11,-5742.87 -6255.51,-5744.21 -6255.00,-5745.58 -6254.54,-5746.97" via=":J0_6_0" dir="r" state="M"/>
     <connection from="168" to="173" fromLane="0" toLane="0" shape="-6265.77,-5741.26 -6260.82,-5738.00 -6256.31,-5734.97 -6252.24,-5732.17 -6248.20,-5729.32" via=":J0_7_0" dir="s" state="M"/>

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<net version="1.20" junctionCornerDetail="5" limitTurnSpeed="5.50" avoidOverlap="0" junctionsEndpointShape="1" xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/net_file.xsd">
+<net xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" version="1.20" junctionCornerDetail="5" limitTurnSpeed="5.50" avoidOverlap="0" junctionsEndpointShape="1" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/net_file.xsd">
 
     <location netOffset="0.00,0.00" convBoundary="-7558.68,6333.67,-7424.55,6472.32" origBoundary="-7558.69,6333.66,-7424.55,6472.33" projParameter="!"/>
 
@@ -81,18 +81,18 @@
     </edge>
 
     <junction id="J0" type="priority_stop" x="-7494.02" y="6400.76" incLanes="87_0 85_0 83_0 89_0" intLanes=":J0_0_0 :J0_1_0 :J0_2_0 :J0_3_0 :J0_4_0 :J0_12_0 :J0_6_0 :J0_7_0 :J0_8_0 :J0_9_0 :J0_10_0 :J0_13_0" shape="-7494.03,6400.75 -7494.01,6400.75 -7494.01,6400.77 -7494.03,6400.77" customShape="1">
-        <request index="0"  response="000000010000" foes="000100010000" cont="0"/>
-        <request index="1"  response="111000110000" foes="111100110000" cont="0"/>
-        <request index="2"  response="110011110000" foes="110011110000" cont="0"/>
-        <request index="3"  response="000000000000" foes="100010000000" cont="0"/>
-        <request index="4"  response="000000000000" foes="100110000111" cont="0"/>
-        <request index="5"  response="111000000000" foes="111110000110" cont="1"/>
-        <request index="6"  response="010000000000" foes="010000000100" cont="0"/>
-        <request index="7"  response="110000111000" foes="110000111100" cont="0"/>
-        <request index="8"  response="110000110011" foes="110000110011" cont="0"/>
-        <request index="9"  response="000000000000" foes="000000100010" cont="0"/>
+        <request index="0" response="000000010000" foes="000100010000" cont="0"/>
+        <request index="1" response="111000110000" foes="111100110000" cont="0"/>
+        <request index="2" response="110011110000" foes="110011110000" cont="0"/>
+        <request index="3" response="000000000000" foes="100010000000" cont="0"/>
+        <request index="4" response="000000000000" foes="100110000111" cont="0"/>
+        <request index="5" response="011000000000" foes="011110000110" cont="1"/>
+        <request index="6" response="010000000000" foes="010000000100" cont="0"/>
+        <request index="7" response="110000111000" foes="110000111100" cont="0"/>
+        <request index="8" response="110000110011" foes="110000110011" cont="0"/>
+        <request index="9" response="000000000000" foes="000000100010" cont="0"/>
         <request index="10" response="000000000000" foes="000111100110" cont="0"/>
-        <request index="11" response="000000011000" foes="000110111110" cont="1"/>
+        <request index="11" response="000000011000" foes="000110011110" cont="1"/>
     </junction>
     <junction id="n0" type="dead_end" x="-7538.74" y="6333.67" incLanes="" intLanes="" shape="-7538.75,6333.66 -7538.73,6333.66 -7538.73,6333.68 -7538.75,6333.68" customShape="1"/>
     <junction id="n1" type="dead_end" x="-7541.71" y="6335.74" incLanes="84_0" intLanes="" shape="-7541.72,6335.73 -7541.70,6335.73 -7541.70,6335.75 -7541.72,6335.75" customShape="1"/>

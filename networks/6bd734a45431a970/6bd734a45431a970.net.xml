@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<net version="1.20" junctionCornerDetail="5" limitTurnSpeed="5.50" avoidOverlap="0" junctionsEndpointShape="1" xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/net_file.xsd">
+<net xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" version="1.20" junctionCornerDetail="5" limitTurnSpeed="5.50" avoidOverlap="0" junctionsEndpointShape="1" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/net_file.xsd">
 
     <location netOffset="0.00,0.00" convBoundary="-2997.26,-6992.85,-2841.49,-6845.42" origBoundary="-2997.27,-6992.86,-2841.48,-6845.41" projParameter="!"/>
 
@@ -75,18 +75,18 @@
     </edge>
 
     <junction id="J0" type="allway_stop" x="-2913.57" y="-6922.35" incLanes="171_0 169_0 167_0 173_0" intLanes=":J0_0_0 :J0_1_0 :J0_2_0 :J0_3_0 :J0_4_0 :J0_5_0 :J0_6_0 :J0_7_0 :J0_8_0 :J0_9_0 :J0_10_0 :J0_11_0" shape="-2913.58,-6922.36 -2913.56,-6922.36 -2913.56,-6922.34 -2913.58,-6922.34" customShape="1">
-        <request index="0"  response="000100010000" foes="000100010000" cont="0"/>
-        <request index="1"  response="111100110000" foes="111100110000" cont="0"/>
-        <request index="2"  response="110011110000" foes="110011110000" cont="0"/>
-        <request index="3"  response="100010000000" foes="100010000000" cont="0"/>
-        <request index="4"  response="100110000111" foes="100110000111" cont="0"/>
-        <request index="5"  response="111110000110" foes="111110000110" cont="0"/>
-        <request index="6"  response="010000000100" foes="010000000100" cont="0"/>
-        <request index="7"  response="110000111100" foes="110000111100" cont="0"/>
-        <request index="8"  response="110000110011" foes="110000110011" cont="0"/>
-        <request index="9"  response="000000100010" foes="000000100010" cont="0"/>
+        <request index="0" response="000100010000" foes="000100010000" cont="0"/>
+        <request index="1" response="111100110000" foes="111100110000" cont="0"/>
+        <request index="2" response="110011110000" foes="110011110000" cont="0"/>
+        <request index="3" response="100010000000" foes="100010000000" cont="0"/>
+        <request index="4" response="100110000111" foes="100110000111" cont="0"/>
+        <request index="5" response="011110000110" foes="011110000110" cont="0"/>
+        <request index="6" response="010000000100" foes="010000000100" cont="0"/>
+        <request index="7" response="110000111100" foes="110000111100" cont="0"/>
+        <request index="8" response="110000110011" foes="110000110011" cont="0"/>
+        <request index="9" response="000000100010" foes="000000100010" cont="0"/>
         <request index="10" response="000111100110" foes="000111100110" cont="0"/>
-        <request index="11" response="000110011110" foes="000110111110" cont="0"/>
+        <request index="11" response="000110011110" foes="000110011110" cont="0"/>
     </junction>
     <junction id="n0" type="dead_end" x="-2996.13" y="-6952.17" incLanes="" intLanes="" shape="-2996.14,-6952.18 -2996.12,-6952.18 -2996.12,-6952.16 -2996.14,-6952.16" customShape="1"/>
     <junction id="n1" type="dead_end" x="-2997.26" y="-6948.54" incLanes="168_0" intLanes="" shape="-2997.27,-6948.55 -2997.25,-6948.55 -2997.25,-6948.53 -2997.27,-6948.53" customShape="1"/>

@@ -1,88 +1,103 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <routes>
-    <vType id="cyc_bicycle_1.79x0.75" vClass="bicycle" length="1.79" width="0.75" minGap="0.5" guiShape="bicycle"/>
     <vType id="veh_passenger_4.14x1.86" vClass="passenger" length="4.14" width="1.86" minGap="0.5" guiShape="passenger"/>
-    <vType id="veh_passenger_4.61x1.82" vClass="passenger" length="4.61" width="1.82" minGap="0.5" guiShape="passenger"/>
-    <vType id="veh_passenger_4.65x1.86" vClass="passenger" length="4.65" width="1.86" minGap="0.5" guiShape="passenger"/>
+    <vType id="veh_passenger_4.33x1.92" vClass="passenger" length="4.33" width="1.92" minGap="0.5" guiShape="passenger"/>
+    <vType id="veh_passenger_4.37x1.85" vClass="passenger" length="4.37" width="1.85" minGap="0.5" guiShape="passenger"/>
+    <vType id="veh_passenger_4.43x2.05" vClass="passenger" length="4.43" width="2.05" minGap="0.5" guiShape="passenger"/>
+    <vType id="veh_passenger_4.45x2.02" vClass="passenger" length="4.45" width="2.02" minGap="0.5" guiShape="passenger"/>
+    <vType id="veh_passenger_4.51x1.92" vClass="passenger" length="4.51" width="1.92" minGap="0.5" guiShape="passenger"/>
+    <vType id="veh_passenger_4.53x2.03" vClass="passenger" length="4.53" width="2.03" minGap="0.5" guiShape="passenger"/>
+    <vType id="veh_passenger_4.68x2.09" vClass="passenger" length="4.68" width="2.09" minGap="0.5" guiShape="passenger"/>
+    <vType id="veh_passenger_4.83x2.09" vClass="passenger" length="4.83" width="2.09" minGap="0.5" guiShape="passenger"/>
     <vType id="veh_passenger_4.88x1.91" vClass="passenger" length="4.88" width="1.91" minGap="0.5" guiShape="passenger"/>
-    <vType id="veh_passenger_4.93x2.05" vClass="passenger" length="4.93" width="2.05" minGap="0.5" guiShape="passenger"/>
-    <vType id="veh_passenger_4.95x1.92" vClass="passenger" length="4.95" width="1.92" minGap="0.5" guiShape="passenger"/>
-    <vType id="veh_passenger_4.96x1.81" vClass="passenger" length="4.96" width="1.81" minGap="0.5" guiShape="passenger"/>
     <vType id="veh_passenger_5.00x2.10" vClass="passenger" length="5.00" width="2.10" minGap="0.5" guiShape="passenger"/>
-    <vType id="veh_passenger_5.13x2.14" vClass="passenger" length="5.13" width="2.14" minGap="0.5" guiShape="passenger"/>
-    <vType id="veh_passenger_5.22x1.87" vClass="passenger" length="5.22" width="1.87" minGap="0.5" guiShape="passenger"/>
-    <vType id="veh_passenger_5.23x1.86" vClass="passenger" length="5.23" width="1.86" minGap="0.5" guiShape="passenger"/>
+    <vType id="veh_passenger_5.13x2.00" vClass="passenger" length="5.13" width="2.00" minGap="0.5" guiShape="passenger"/>
+    <vType id="veh_passenger_5.15x2.12" vClass="passenger" length="5.15" width="2.12" minGap="0.5" guiShape="passenger"/>
+    <vType id="veh_passenger_5.25x2.13" vClass="passenger" length="5.25" width="2.13" minGap="0.5" guiShape="passenger"/>
     <vType id="veh_passenger_5.27x1.99" vClass="passenger" length="5.27" width="1.99" minGap="0.5" guiShape="passenger"/>
     <vType id="veh_passenger_5.27x2.15" vClass="passenger" length="5.27" width="2.15" minGap="0.5" guiShape="passenger"/>
+    <vType id="veh_passenger_5.31x1.88" vClass="passenger" length="5.31" width="1.88" minGap="0.5" guiShape="passenger"/>
     <vType id="veh_passenger_5.31x2.06" vClass="passenger" length="5.31" width="2.06" minGap="0.5" guiShape="passenger"/>
-    <vType id="veh_passenger_6.27x2.55" vClass="passenger" length="6.27" width="2.55" minGap="0.5" guiShape="passenger"/>
-    <vType id="veh_passenger_6.57x2.45" vClass="passenger" length="6.57" width="2.45" minGap="0.5" guiShape="passenger"/>
-    <vehicle id="227" type="veh_passenger_5.23x1.86" depart="0.0" departLane="0" departPos="72.83" departSpeed="9.86">
-        <route edges="298 303"/>
+    <vType id="veh_passenger_5.32x1.85" vClass="passenger" length="5.32" width="1.85" minGap="0.5" guiShape="passenger"/>
+    <vType id="veh_passenger_5.39x1.80" vClass="passenger" length="5.39" width="1.80" minGap="0.5" guiShape="passenger"/>
+    <vehicle id="226" type="veh_passenger_5.39x1.80" depart="0.0" departLane="0" departPos="64.69" departSpeed="11.18">
+        <route edges="266"/>
         <param key="womd_track_index" value="0"/>
     </vehicle>
-    <vehicle id="804" type="veh_passenger_4.96x1.81" depart="0.0" departLane="0" departPos="61.78" departSpeed="10.95">
-        <route edges="303"/>
-        <param key="womd_track_index" value="2"/>
-    </vehicle>
-    <vehicle id="936" type="veh_passenger_5.31x2.06" depart="0.0" departLane="0" departPos="46.80" departSpeed="5.16">
-        <route edges="299"/>
-        <param key="womd_track_index" value="3"/>
-    </vehicle>
-    <vehicle id="1845" type="veh_passenger_5.00x2.10" depart="0.0" departLane="0" departPos="54.94" departSpeed="0.00">
-        <route edges="300"/>
-        <param key="womd_track_index" value="5"/>
-    </vehicle>
-    <vehicle id="2467" type="veh_passenger_4.61x1.82" depart="0.0" departLane="0" departPos="69.51" departSpeed="0.00">
-        <route edges="300"/>
-        <param key="womd_track_index" value="6"/>
-    </vehicle>
-    <vehicle id="2876" type="cyc_bicycle_1.79x0.75" depart="0.0" departLane="0" departPos="69.00" departSpeed="5.07">
-        <route edges="299"/>
-        <param key="womd_track_index" value="7"/>
-    </vehicle>
-    <vehicle id="2898" type="veh_passenger_5.13x2.14" depart="0.0" departLane="0" departPos="8.36" departSpeed="9.97">
-        <route edges="299"/>
-        <param key="womd_track_index" value="8"/>
-    </vehicle>
-    <vehicle id="3073" type="veh_passenger_4.65x1.86" depart="0.0" departLane="0" departPos="76.66" departSpeed="0.00">
-        <route edges="300 299"/>
-        <param key="womd_track_index" value="9"/>
-    </vehicle>
-    <vehicle id="3263" type="veh_passenger_4.88x1.91" depart="0.0" departLane="0" departPos="73.06" departSpeed="0.00">
-        <route edges="296 301"/>
-        <param key="womd_track_index" value="10"/>
-    </vehicle>
-    <vehicle id="3604" type="veh_passenger_5.27x2.15" depart="0.0" departLane="0" departPos="47.06" departSpeed="9.89">
-        <route edges="302 299"/>
-        <param key="womd_track_index" value="11"/>
-    </vehicle>
-    <vehicle id="3815" type="veh_passenger_4.93x2.05" depart="0.0" departLane="0" departPos="59.53" departSpeed="5.11">
-        <route edges="299"/>
-        <param key="womd_track_index" value="12"/>
-    </vehicle>
-    <vehicle id="4155" type="veh_passenger_6.57x2.45" depart="0.0" departLane="0" departPos="46.98" departSpeed="0.50">
-        <route edges="300"/>
-        <param key="womd_track_index" value="13"/>
-    </vehicle>
-    <vehicle id="4571" type="veh_passenger_5.27x1.99" depart="0.0" departLane="0" departPos="33.23" departSpeed="5.40">
-        <route edges="299"/>
-        <param key="womd_track_index" value="14"/>
-    </vehicle>
-    <vehicle id="4622" type="veh_passenger_5.22x1.87" depart="0.0" departLane="0" departPos="38.62" departSpeed="13.41">
-        <route edges="301"/>
-        <param key="womd_track_index" value="15"/>
-    </vehicle>
-    <vehicle id="4726" type="veh_passenger_4.95x1.92" depart="0.0" departLane="0" departPos="62.40" departSpeed="0.00">
-        <route edges="300"/>
-        <param key="womd_track_index" value="16"/>
-    </vehicle>
-    <vehicle id="534" type="veh_passenger_4.14x1.86" depart="4.3" departLane="0" departPos="4.24" departSpeed="11.18">
-        <route edges="298"/>
+    <vehicle id="533" type="veh_passenger_4.45x2.02" depart="0.0" departLane="0" departPos="74.75" departSpeed="0.00">
+        <route edges="268 273"/>
         <param key="womd_track_index" value="1"/>
     </vehicle>
-    <vehicle id="1816" type="veh_passenger_6.27x2.55" depart="5.8" departLane="0" departPos="6.37" departSpeed="12.75">
-        <route edges="296"/>
+    <vehicle id="803" type="veh_passenger_4.14x1.86" depart="0.0" departLane="0" departPos="61.94" departSpeed="0.00">
+        <route edges="274"/>
+        <param key="womd_track_index" value="2"/>
+    </vehicle>
+    <vehicle id="935" type="veh_passenger_5.31x2.06" depart="0.0" departLane="0" departPos="69.17" departSpeed="0.00">
+        <route edges="274"/>
+        <param key="womd_track_index" value="3"/>
+    </vehicle>
+    <vehicle id="1242" type="veh_passenger_5.31x1.88" depart="0.0" departLane="0" departPos="60.55" departSpeed="0.00">
+        <route edges="270 269"/>
+        <param key="womd_track_index" value="5"/>
+    </vehicle>
+    <vehicle id="1842" type="veh_passenger_4.83x2.09" depart="0.0" departLane="0" departPos="68.70" departSpeed="11.16">
+        <route edges="264 272"/>
+        <param key="womd_track_index" value="6"/>
+    </vehicle>
+    <vehicle id="2463" type="veh_passenger_5.13x2.00" depart="0.0" departLane="0" departPos="54.80" departSpeed="0.00">
+        <route edges="274"/>
+        <param key="womd_track_index" value="8"/>
+    </vehicle>
+    <vehicle id="2785" type="veh_passenger_4.53x2.03" depart="0.0" departLane="0" departPos="52.17" departSpeed="8.40">
+        <route edges="270 266"/>
+        <param key="womd_track_index" value="9"/>
+    </vehicle>
+    <vehicle id="2871" type="veh_passenger_4.37x1.85" depart="0.0" departLane="0" departPos="58.11" departSpeed="6.22">
+        <route edges="268"/>
+        <param key="womd_track_index" value="10"/>
+    </vehicle>
+    <vehicle id="2894" type="veh_passenger_5.00x2.10" depart="0.0" departLane="0" departPos="43.46" departSpeed="0.00">
+        <route edges="271"/>
+        <param key="womd_track_index" value="11"/>
+    </vehicle>
+    <vehicle id="3068" type="veh_passenger_5.27x1.99" depart="0.0" departLane="0" departPos="57.92" departSpeed="0.00">
+        <route edges="271"/>
+        <param key="womd_track_index" value="12"/>
+    </vehicle>
+    <vehicle id="3809" type="veh_passenger_4.33x1.92" depart="0.0" departLane="0" departPos="50.62" departSpeed="0.00">
+        <route edges="271"/>
+        <param key="womd_track_index" value="14"/>
+    </vehicle>
+    <vehicle id="4348" type="veh_passenger_5.27x2.15" depart="0.0" departLane="0" departPos="28.43" departSpeed="0.00">
+        <route edges="271"/>
+        <param key="womd_track_index" value="17"/>
+    </vehicle>
+    <vehicle id="4369" type="veh_passenger_4.43x2.05" depart="0.0" departLane="0" departPos="68.70" departSpeed="0.55">
+        <route edges="265 273"/>
+        <param key="womd_track_index" value="18"/>
+    </vehicle>
+    <vehicle id="4532" type="veh_passenger_4.88x1.91" depart="0.0" departLane="0" departPos="36.01" departSpeed="0.00">
+        <route edges="271"/>
+        <param key="womd_track_index" value="19"/>
+    </vehicle>
+    <vehicle id="3257" type="veh_passenger_5.25x2.13" depart="0.8" departLane="0" departPos="5.35" departSpeed="11.18">
+        <route edges="270 266"/>
+        <param key="womd_track_index" value="13"/>
+    </vehicle>
+    <vehicle id="4035" type="veh_passenger_5.15x2.12" depart="2.9" departLane="0" departPos="5.25" departSpeed="9.90">
+        <route edges="270 266"/>
+        <param key="womd_track_index" value="15"/>
+    </vehicle>
+    <vehicle id="4148" type="veh_passenger_4.68x2.09" depart="4.5" departLane="0" departPos="4.78" departSpeed="11.15">
+        <route edges="264"/>
+        <param key="womd_track_index" value="16"/>
+    </vehicle>
+    <vehicle id="2417" type="veh_passenger_5.32x1.85" depart="6.1" departLane="0" departPos="5.42" departSpeed="10.30">
+        <route edges="270"/>
+        <param key="womd_track_index" value="7"/>
+    </vehicle>
+    <vehicle id="1214" type="veh_passenger_4.51x1.92" depart="6.5" departLane="0" departPos="4.61" departSpeed="11.52">
+        <route edges="274"/>
         <param key="womd_track_index" value="4"/>
     </vehicle>
 </routes>
