@@ -5,7 +5,9 @@ The case: the generated skewed four-way of the bundled set (seed 2024, index 3, 
 ``172->182->171``, whose WOMD paths never meet (the real sample has four such pairs; the
 bundled set three in 15). On today's code before the rewrite (``converters/right_of_way.py``)
 the report reads ``false_conflicts`` 1 and in SUMO one of the two turning cars waits for the
-other; after it, neither waits for the other, while a true foe still makes a car wait.
+other; after it, neither waits for the other, while a true foe still makes a car wait. And
+the other way round: on a two-lane skewed four-way netconvert misses crossings; after the
+rewrite a car yields where before both drove on.
 """
 
 from __future__ import annotations
@@ -29,19 +31,24 @@ def skew4():
     return decode_scenario(generate_one(2024, 3).record)
 
 
-@pytest.fixture(scope="module")
-def nets(skew4, tmp_path_factory):
+def _convert_both(scenario, tmp_path_factory):
     """The converted net, and the same conversion with netconvert's request table left as is."""
     fixed = tmp_path_factory.mktemp("fixed")
     raw = tmp_path_factory.mktemp("raw")
-    report = convert_scenario(skew4, fixed)
+    report = convert_scenario(scenario, fixed)
     mp = pytest.MonkeyPatch()
     mp.setattr(convert_module, "rewrite_junction_logic", lambda *a, **k: RightOfWayEdit())
     try:
-        raw_report = convert_scenario(skew4, raw)
+        raw_report = convert_scenario(scenario, raw)
     finally:
         mp.undo()
-    return (report, network_files(skew4.scenario_id, fixed)), (raw_report, network_files(skew4.scenario_id, raw))
+    return ((report, network_files(scenario.scenario_id, fixed)),
+            (raw_report, network_files(scenario.scenario_id, raw)))
+
+
+@pytest.fixture(scope="module")
+def nets(skew4, tmp_path_factory):
+    return _convert_both(skew4, tmp_path_factory)
 
 
 def _pair_names(report):
@@ -121,17 +128,21 @@ def _edges(name: str) -> tuple[str, str]:
     return parts[0], parts[-1]
 
 
-@pytest.mark.parametrize("which", ["raw", "fixed"])
-def test_false_foe_makes_a_car_wait_only_in_netconvert_net(nets, which):
-    (_, fixed), (_, raw) = nets
-    files = raw if which == "raw" else fixed
-    a, b = _edges(FALSE_PAIR[0]), _edges(FALSE_PAIR[1])
+def _delays_s(files, pair: tuple[str, str]) -> list[float]:
+    """How much later each path's car leaves the junction when the other path's car comes too."""
+    a, b = _edges(pair[0]), _edges(pair[1])
     delays = []
-    for probe, other in (("a", b), ("b", a)):
-        mine = a if probe == "a" else b
+    for probe, mine, other in (("a", a, b), ("b", b, a)):
         alone = _arrival_s(files, {probe: mine}, probe)
         both = _arrival_s(files, {probe: mine, "other": other}, probe)
         delays.append(both - alone)
+    return delays
+
+
+@pytest.mark.parametrize("which", ["raw", "fixed"])
+def test_false_foe_makes_a_car_wait_only_in_netconvert_net(nets, which):
+    (_, fixed), (_, raw) = nets
+    delays = _delays_s(raw if which == "raw" else fixed, FALSE_PAIR)
     if which == "raw":
         assert max(delays) >= 1.5  # one of the two left turns waits for the other
     else:
@@ -156,3 +167,23 @@ def test_a_true_foe_still_makes_a_car_wait(nets, skew4):
     alone = _arrival_s(files, {"a": mine}, "a")
     both = _arrival_s(files, {"a": mine, "other": other}, "a")
     assert both - alone >= 1.5
+
+
+#: A two-lane skewed four-way of the bundled set (seed 2024, index 13): netconvert alone misses
+#: 4 crossings of its turns (conflict_coverage 0.88; ``synth`` used to reject such a map and
+#: draw another). This pair: a left turn across the opposite approach's path.
+MISSED_PAIR = ("264->277->272", "270->283->269")
+
+
+@pytest.fixture(scope="module")
+def skew4_two_lane_nets(tmp_path_factory):
+    return _convert_both(decode_scenario(generate_one(2024, 13).record), tmp_path_factory)
+
+
+def test_a_missed_crossing_is_added_and_one_car_yields(skew4_two_lane_nets):
+    (report, fixed), (raw_report, raw) = skew4_two_lane_nets
+    assert raw_report["conflict_coverage"] < 0.99
+    assert {"a": MISSED_PAIR[0], "b": MISSED_PAIR[1], "kind": "cross"} in raw_report["missed_conflicts"]
+    assert report["conflict_coverage"] == 1.0 and list(MISSED_PAIR) in report["right_of_way"]["added_missed_foes"]
+    assert max(_delays_s(raw, MISSED_PAIR)) <= 0.1  # netconvert's table: both drive on
+    assert max(_delays_s(fixed, MISSED_PAIR)) >= 1.5  # rewritten: one waits for the other
