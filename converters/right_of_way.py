@@ -57,6 +57,7 @@ class RightOfWayEdit:
         return {
             "removed_false_foes": [[name_of(i), name_of(j)] for i, j in self.removed],
             "added_missed_foes": [[name_of(i), name_of(j)] for i, j in self.added],
+            "paths_without_link": [name_of(i) for i in self.unmapped_paths],
         }
 
 
