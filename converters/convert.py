@@ -32,6 +32,7 @@ from p4p_sumo.converters.scenario_index import default_cache_dir
 from p4p_sumo.errors import InputError
 from p4p_sumo.process.file_lock import exclusive_file_lock, folder_lock_path
 from p4p_sumo.converters.lane_graph import build_lane_graph
+from p4p_sumo.converters.right_of_way import rewrite_junction_logic
 from p4p_sumo.converters.routes import build_elements, match_tracks, write_routes
 from p4p_sumo.scenario import STEP_S, ObjectType, Scenario, scenario_id_problem
 from p4p_sumo.converters.sumo_network import (
@@ -42,7 +43,7 @@ from p4p_sumo.converters.sumo_network import (
 )
 
 #: Bump whenever the output for an unchanged scenario changes: forces re-conversion.
-CONVERTER_VERSION = "1.0.0"
+CONVERTER_VERSION = "1.1.0"
 
 
 class ConversionError(InputError):
@@ -177,6 +178,7 @@ def _convert_scenario_unlocked(scenario: Scenario, out_dir: Path | str | None, f
     write_crosswalk_polygons(scenario, files)
     warnings = run_netconvert(files)
     t_net = time.perf_counter()
+    right_of_way = rewrite_junction_logic(files.net, graph.paths, plan["conflicts"])
 
     elements = build_elements(graph)
     matches = match_tracks(scenario, graph, elements)
@@ -241,6 +243,7 @@ def _convert_scenario_unlocked(scenario: Scenario, out_dir: Path | str | None, f
             for m in vehicles if not m.matched
         ],
         "repairs": graph.repairs,
+        "right_of_way": right_of_way.as_report(lambda i: _path_name(graph.paths[i])),
         "warnings": warnings,
         "files": {k: p.name for k, p in _file_map(files).items()},
     }
