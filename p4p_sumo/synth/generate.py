@@ -115,8 +115,9 @@ def generate_one(seed: int, index: int, kinds: Sequence[str] = DEFAULT_KINDS,
     scenario_id = scenario_id_for(seed, index)
     with tempfile.TemporaryDirectory(prefix="p4p-synth-") as tmp:
         # A map the converter cannot reproduce within its fidelity targets is drawn again from
-        # the same stream (deterministic). Seen: about 1 in 12 two-lane skewed crossings lose a
-        # few junction foes in netconvert.
+        # the same stream (deterministic). Before the converter rewrote netconvert's right of
+        # way (converter 1.1.0) about 1 in 12 two-lane skewed crossings lost a few junction
+        # foes; since then none of 40 needed it (benchmarks/bench_synth.py --count 40).
         for attempt in range(MAX_MAP_ATTEMPTS):
             synth_map = generate_map(kind, rng_map)
             programme = signals.make_programme(synth_map, rng_signal)
