@@ -120,8 +120,6 @@ def _tracks(message: pb.Scenario, num_steps: int) -> Tracks:
         ids[a] = track.id
         types[a] = track.object_type
         states = track.states
-        if len(states) > num_steps:
-            states = states[:num_steps]
         rows = [
             (s.center_x, s.center_y, s.center_z, s.length, s.width, s.height, s.heading,
              s.velocity_x, s.velocity_y)
@@ -198,11 +196,15 @@ def _signals(message: pb.Scenario, num_steps: int) -> TrafficSignals:
 
 def scenario_from_proto(message: pb.Scenario) -> Scenario:
     """Convert a parsed ``Scenario`` message to the typed container (validated)."""
+    # The whole record, whatever its length (91 steps, 199 in the 20 s split, or other) and its
+    # current step: a run chooses its 91-step window later (``Scenario.window``). Steps that only
+    # some tracks reach are kept; timestamps missing at the end continue at STEP_S.
     timestamps = np.asarray(message.timestamps_seconds, dtype=np.float64)
-    num_steps = timestamps.shape[0]
-    if num_steps == 0:  # a record without timestamps: take the longest track
-        num_steps = max((len(t.states) for t in message.tracks), default=0)
-        timestamps = np.arange(num_steps, dtype=np.float64) * STEP_S
+    num_steps = max([timestamps.shape[0]] + [len(t.states) for t in message.tracks])
+    if timestamps.shape[0] < num_steps:
+        start = timestamps[-1] + STEP_S if timestamps.size else 0.0
+        extra = start + np.arange(num_steps - timestamps.shape[0], dtype=np.float64) * STEP_S
+        timestamps = np.concatenate([timestamps, extra])
     scenario = Scenario(
         scenario_id=message.scenario_id,
         timestamps_seconds=timestamps,

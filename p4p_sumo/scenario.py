@@ -19,6 +19,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from p4p_sumo.errors import InputError
+
 #: Seconds per step: WOMD records at 10 Hz, and SUMO and the closed loop step at the same rate.
 STEP_S = 0.1
 #: Steps of a WOMD scenario (9.1 s): history steps 0..10, then 80 steps of future.
@@ -382,6 +384,16 @@ class Scenario:
     def provenance(self, value: Provenance) -> None:
         self.__dict__["_provenance"] = value
 
+    @property
+    def record_window(self) -> "RecordWindow | None":
+        """Which steps of its record this scenario shows (``window``), None for a record as read.
+        Not a field, like ``provenance``: the network of a record does not depend on the window."""
+        return self.__dict__.get("_record_window")
+
+    def window(self, start_step: int | None = None) -> "Scenario":
+        """The 91-step window on record step ``start_step`` (``window_scenario``)."""
+        return window_scenario(self, start_step)
+
     def validate(self) -> None:
         """Raise ValueError naming the scenario and the broken field."""
         problem = scenario_id_problem(self.scenario_id)
@@ -401,3 +413,127 @@ class Scenario:
                 raise ValueError(f"tracks_to_predict indices out of range: {bad}")
         except ValueError as exc:
             raise ValueError(f"scenario {self.scenario_id}: {exc}") from None
+
+
+# ---------------------------------------------------------------------------------------------
+# Windows of long records
+# ---------------------------------------------------------------------------------------------
+
+#: Steps of history before the current step in a window (WOMD's layout: 10 past steps + current).
+WINDOW_HISTORY_STEPS = WOMD_CURRENT_TIME_INDEX
+#: Steps of future after the current step in a window (8 s).
+WINDOW_FUTURE_STEPS = WOMD_NUM_STEPS - WOMD_CURRENT_TIME_INDEX - 1
+
+
+class StartStepError(InputError):
+    """A start step the record cannot serve: outside it, or leaving no history or no future."""
+
+
+@dataclass(frozen=True)
+class RecordWindow:
+    """Which steps of a record a windowed (91-step) scenario shows.
+
+    Step ``k`` of the window is step ``first_step + k`` of the record; the window's current step
+    (``WOMD_CURRENT_TIME_INDEX``) is record step ``start_step``. Window steps outside the record
+    (``first_step < 0`` or ``last_step >= record_steps``) hold invalid states, never invented ones.
+    ``source`` says how the start step was chosen: ``--start-step``, ``current_time_index`` (the
+    record's own current step) or ``first full history`` (a record whose own current step has
+    under 10 steps of history, such as a ScenarioNet export with ``current_time_index`` 0).
+    """
+
+    start_step: int
+    record_steps: int
+    record_current_time_index: int
+    source: str
+
+    @property
+    def first_step(self) -> int:
+        return self.start_step - WINDOW_HISTORY_STEPS
+
+    @property
+    def last_step(self) -> int:
+        return self.start_step + WINDOW_FUTURE_STEPS
+
+    @property
+    def last_logged_window_step(self) -> int:
+        """The window step of the record's last step (the window's last step when it ends inside)."""
+        return min(self.last_step, self.record_steps - 1) - self.first_step
+
+    def to_json(self) -> dict:
+        return {"first_step": self.first_step, "last_step": self.last_step, "record_steps": self.record_steps,
+                "record_current_time_index": self.record_current_time_index, "start_step_source": self.source}
+
+
+def default_start_step(num_steps: int, current_time_index: int) -> tuple[int, str]:
+    """The start step of a record run without ``--start-step``, and why.
+
+    The record's own current step when it has a full history (>= 10 steps) before it, so every
+    91-step WOMD record and every 20 s WOMD record (current step 10) runs as recorded; otherwise
+    the first step with a full history, step 10 (a ScenarioNet export whose current step is 0
+    and whose whole record is "future")."""
+    if current_time_index >= WINDOW_HISTORY_STEPS:
+        return current_time_index, "current_time_index"
+    return min(WINDOW_HISTORY_STEPS, max(num_steps - 2, 0)), "first full history"
+
+
+def _window_indices(first_step: int, record_steps: int) -> tuple[np.ndarray, np.ndarray]:
+    """Record index of every window step (clipped into the record) and whether it lies inside."""
+    steps = first_step + np.arange(WOMD_NUM_STEPS)
+    inside = (steps >= 0) & (steps < record_steps)
+    return np.clip(steps, 0, max(record_steps - 1, 0)), inside
+
+
+def window_scenario(scenario: Scenario, start_step: int | None = None) -> Scenario:
+    """The 91-step scenario (WOMD's layout, current step 10) centred on record step ``start_step``
+    (None: ``default_start_step``): 10 steps of history before it, 80 of future after it.
+
+    A pure function: the tracks, timestamps and signals are sliced (copies), the map, the SDC, the
+    tracks to predict and the objects of interest are kept. Window steps outside the record are
+    invalid (NaN states, unknown signals); timestamps there continue at ``STEP_S``. The result
+    carries its ``RecordWindow`` (``record_window``). Raises ``StartStepError`` (one line naming
+    the option and the record's length) for a start step outside the record or leaving no
+    history before it or no future after it.
+    """
+    num_steps = scenario.num_steps
+    source = "--start-step"
+    if start_step is None:
+        start_step, source = default_start_step(num_steps, scenario.current_time_index)
+    what = f"--start-step {start_step}" if source == "--start-step" else f"start step {start_step} (default: {source})"
+    usable = f"use 1..{num_steps - 2}" if num_steps >= 3 else "the record is too short to run"
+    record = f"scenario {scenario.scenario_id}'s record has {num_steps} steps (0..{num_steps - 1}); {usable}"
+    if not 0 <= start_step < num_steps:
+        raise StartStepError(f"{what}: out of range: {record}")
+    if start_step == 0:
+        raise StartStepError(f"{what}: leaves no history before the current step: {record}")
+    if start_step == num_steps - 1:
+        raise StartStepError(f"{what}: leaves no future after the current step: {record}")
+    window = RecordWindow(int(start_step), num_steps, scenario.current_time_index, source)
+    index, inside = _window_indices(window.first_step, num_steps)
+    tracks = scenario.tracks
+    valid = tracks.valid[:, index] & inside[None, :]
+    states = np.where(valid[..., None], tracks.states[:, index], np.nan)
+    ts = scenario.timestamps_seconds
+    timestamps = np.where(inside, ts[index], 0.0)
+    if not inside.all():  # continue the record's clock at STEP_S beyond either end
+        steps = window.first_step + np.arange(WOMD_NUM_STEPS)
+        before, after = steps < 0, steps >= num_steps
+        timestamps[before] = ts[0] + steps[before] * STEP_S
+        timestamps[after] = ts[-1] + (steps[after] - (num_steps - 1)) * STEP_S
+    signals = scenario.signals
+    windowed = Scenario(
+        scenario_id=scenario.scenario_id,
+        timestamps_seconds=timestamps,
+        current_time_index=WOMD_CURRENT_TIME_INDEX,
+        sdc_track_index=scenario.sdc_track_index,
+        tracks=Tracks(ids=tracks.ids.copy(), object_types=tracks.object_types.copy(), states=states, valid=valid),
+        objects_of_interest=list(scenario.objects_of_interest),
+        tracks_to_predict=list(scenario.tracks_to_predict),
+        road_map=scenario.road_map,
+        signals=TrafficSignals(signals.lane_ids.copy(),
+                               np.where(inside[:, None], signals.states[index], SignalState.UNKNOWN).astype(np.int8),
+                               signals.stop_points.copy()),
+    )
+    windowed.provenance = scenario.provenance
+    windowed.__dict__["_record_window"] = window
+    windowed.validate()
+    return windowed

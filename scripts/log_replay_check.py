@@ -52,7 +52,7 @@ def main(argv=None) -> int:
     rows = []
     for entry in index_entries(args.data):
         scenario, network = prepare_scenario(args.data, entry.scenario_id)
-        egos = usable_egos(scenario)[: args.limit_egos]
+        egos = usable_egos(scenario.window())[: args.limit_egos]  # at the record's default start step
         for ego in egos:
             for seed in range(args.seeds):
                 options = RunOptions(predictor="log", agents="log", ego_track_id=ego, seed=seed, max_steps=args.max_steps)

@@ -13,8 +13,10 @@ def make_scenario_proto(
     num_tracks: int = 3,
     invalid_steps: tuple[int, ...] = (),
     raw_heading: float | None = None,
+    lane_length_m: float = 100.0,
 ) -> pb.Scenario:
-    """A straight-road scenario: ``num_tracks`` vehicles at 10 m/s along +x, one lane.
+    """A straight-road scenario: ``num_tracks`` vehicles at 10 m/s along +x, one lane of
+    ``lane_length_m`` from x = 990 (long records need a longer lane: 20 s cover 200 m).
 
     ``invalid_steps`` marks those steps of track 0 invalid (fields left unset, as WOMD does);
     ``raw_heading`` stores that un-normalised heading in every valid state of track 1.
@@ -39,13 +41,31 @@ def make_scenario_proto(
     lane = s.map_features.add(id=7).lane
     lane.speed_limit_mph = 25.0
     lane.type = pb.LaneCenter.TYPE_SURFACE_STREET
-    for i in range(201):
+    for i in range(int(round(lane_length_m / 0.5)) + 1):
         lane.polyline.add(x=990.0 + 0.5 * i, y=-2000.0, z=1.0)
     for t in range(num_steps):
         dms = s.dynamic_map_states.add()
         ls = dms.lane_states.add(lane=7, state=pb.TrafficSignalLaneState.LANE_STATE_GO if t < 50 else pb.TrafficSignalLaneState.LANE_STATE_STOP)
         ls.stop_point.x, ls.stop_point.y, ls.stop_point.z = 1090.0, -2000.0, 1.0
     return s
+
+
+def cut_scenario_proto(proto: pb.Scenario, first_step: int, num_steps: int, scenario_id: str) -> pb.Scenario:
+    """Steps ``first_step .. first_step + num_steps - 1`` of a record as a record of their own,
+    current step 10 (WOMD's layout): a long record cut by hand, to compare a ``--start-step``
+    run of the long record with."""
+    cut = pb.Scenario()
+    cut.CopyFrom(proto)
+    cut.scenario_id, cut.current_time_index = scenario_id, 10
+    steps = slice(first_step, first_step + num_steps)
+    del cut.timestamps_seconds[:]
+    cut.timestamps_seconds.extend(list(proto.timestamps_seconds)[steps])
+    for track, source in zip(cut.tracks, proto.tracks):
+        del track.states[:]
+        track.states.extend(list(source.states)[steps])
+    del cut.dynamic_map_states[:]
+    cut.dynamic_map_states.extend(list(proto.dynamic_map_states)[steps])
+    return cut
 
 
 def make_tf_example_bytes() -> bytes:

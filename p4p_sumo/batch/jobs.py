@@ -65,9 +65,12 @@ class BatchSettings:
 
     def fingerprint(self) -> dict[str, Any]:
         """The settings that change results (JSON-able): runs of one results file share them.
-        The data files are left out: a scenario id names the same scenario wherever it is read."""
+        The data files are left out: a scenario id names the same scenario wherever it is read.
+        ``start_step`` is there only when set, so results files of records run from their
+        default start keep the fingerprint they had before the option existed."""
         o = self.options
-        return {
+        chosen = {} if o.start_step is None else {"start_step": o.start_step}
+        return chosen | {
             "agents": o.agents,
             "diverse": o.diverse,
             "planner_preset": o.planner_preset,

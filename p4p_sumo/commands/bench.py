@@ -28,7 +28,7 @@ def register(subparsers) -> None:
 
 def run(args: argparse.Namespace) -> int:
     from p4p_sumo.simulation.replay_floor import replay_floor_ms_per_step
-    from p4p_sumo.simulation.runner import prepare_scenario, run_prepared
+    from p4p_sumo.simulation.runner import prepare_scenario, run_prepared, window_run_inputs
 
     scenario, network = prepare_scenario(args.data, args.scenario)
     options = run_options_from_args(args)
@@ -38,7 +38,7 @@ def run(args: argparse.Namespace) -> int:
         output = run_prepared(scenario, network, options)
         walls.append(time.perf_counter() - tic)
         splits.append(output.result.ms_per_step)
-    floor = replay_floor_ms_per_step(scenario, network, args.max_steps)
+    floor = replay_floor_ms_per_step(*window_run_inputs(scenario, network, options.start_step), args.max_steps)
     mean = {k: round(sum(s[k] for s in splits) / len(splits), 3) for k in splits[0]}
     report = {
         "scenario_id": scenario.scenario_id,

@@ -234,7 +234,7 @@ def run(args: argparse.Namespace) -> int:
         data=data,
         options=RunOptions(agents=args.agents, diverse=args.diverse, planner=planner,
                            planner_preset=args.planner_preset, max_steps=args.max_steps,
-                           predictor_timeout_s=args.predictor_timeout),
+                           predictor_timeout_s=args.predictor_timeout, start_step=args.start_step),
         predictor_options=tuple(sorted((name, tuple(sorted(o.items()))) for name, o in options.items())),
     )
     out_dir = Path(args.out)
@@ -291,6 +291,7 @@ def run(args: argparse.Namespace) -> int:
     comparison = compare(latest, ids, predictors, seeds, resamples=args.bootstrap, bootstrap_seed=args.bootstrap_seed)
     settings_text = {"agents": args.agents + (" (diverse)" if args.diverse else ""), "planner preset": args.planner_preset,
                      "max steps": args.max_steps if args.max_steps else "none (to the end of the log)",
+                     "start step": args.start_step if args.start_step is not None else "each record's default",
                      "conflicts": args.conflicts}
     written = write_reports(out_dir, comparison, latest, rows_for([j.key for j in jobs], latest), settings_text)
     if interrupted:

@@ -46,6 +46,11 @@ def add_shared_run_options(parser: argparse.ArgumentParser) -> None:
                         help="override planner constants, e.g. decel_mps2=1.0")
     parser.add_argument("--predictor-timeout", type=positive_float, metavar="S",
                         help="end the run when one predictor call takes longer than S seconds (default: no limit)")
+    parser.add_argument("--start-step", type=non_negative_int, metavar="N",
+                        help="the record step to start from (its current step) in a record longer than 91 steps "
+                        "or with another current step: 10 steps of history before it, 80 of future after it "
+                        "(default: the record's current_time_index when it has 10 steps of history before it, "
+                        "else step 10; docs/scenario.md \"Long records\")")
     parser.add_argument("--max-steps", type=positive_int, metavar="N",
                         help="stop each run after N closed-loop steps (quick looks and tests; not the paper's setting)")
     parser.add_argument("--weights", metavar="FILE",
@@ -64,7 +69,7 @@ def run_options_from_args(args: argparse.Namespace, **overrides) -> RunOptions:
         predictor=args.predictor, agents=args.agents, ego_track_id=args.ego,
         planner_preset=args.planner_preset, planner=planner_config_from_args(args), seed=args.seed,
         diverse=args.diverse, predictor_options=predictor_options_from_args(args), max_steps=args.max_steps,
-        predictor_timeout_s=args.predictor_timeout,
+        predictor_timeout_s=args.predictor_timeout, start_step=args.start_step,
     )
     fields.update(overrides)
     return RunOptions(**fields)

@@ -21,5 +21,5 @@ def record_runs(data, scenario_id: str | None, predictors: list[str], options: R
     recordings = []
     for name in predictors:
         output = run_prepared(scenario, network, dataclasses.replace(options, predictor=name))
-        recordings.append(RunRecording.from_output(scenario, output))
+        recordings.append(RunRecording.from_output(output.scenario, output))  # the window the run saw
     return recordings

@@ -118,6 +118,9 @@ class RunRecording:
             scenario = read_scenario_any_at(source["file"], int(source["offset"]))
         else:
             scenario = load_scenario(data, str(result["scenario_id"]))
+        # The run saw a window of its record (result.json's start_step; older runs: the default).
+        start_step = result.get("start_step")
+        scenario = scenario.window(int(start_step) if start_step is not None else None)
         recording = cls(scenario, result, steps, arrays["states"], arrays["valid"], arrays["track_ids"],
                         arrays["object_types"], int(arrays["ego_id"]))
         recording._check(f"--from-run {run_dir}")

@@ -22,14 +22,14 @@ from typing import Protocol
 
 import numpy as np
 
-from p4p_sumo.scenario import STATE_DIM, Scenario, StateColumn, agent_sizes
+from p4p_sumo.scenario import STATE_DIM, WOMD_CURRENT_TIME_INDEX, WOMD_NUM_STEPS, Scenario, StateColumn, agent_sizes
 from p4p_sumo.evaluation import metrics as metric_lib
 from p4p_sumo.agents import AgentInput, AgentPolicy, AgentPolicyContext, AgentTargets, load_agent_policy
-from p4p_sumo.ego import choose_ego
+from p4p_sumo.ego import NoUsableEgoError, choose_ego
 from p4p_sumo.kinematics import state_from_plan_row
 from p4p_sumo.geometry import BoxColumn, boxes_from_states, boxes_overlap
 from p4p_sumo.sumo.network_inputs import ScenarioNetwork
-from p4p_sumo.planner.p4p_planner import P4PPlanner, PlanResult, route_tracking
+from p4p_sumo.planner.p4p_planner import NoRouteError, P4PPlanner, PlanResult, route_tracking
 from p4p_sumo.predictors import Prediction, PredictionInput, Predictor, PredictorContext, load_predictor
 from p4p_sumo.predictors.base import PredictionError, prediction_deadline
 from p4p_sumo.evaluation.realism import lane_area, realism_figures
@@ -202,10 +202,17 @@ class ClosedLoop:
     def __init__(self, scenario: Scenario, network: ScenarioNetwork, options: RunOptions, *,
                  world: World | None = None, predictor: Predictor | None = None,
                  policy: AgentPolicy | None = None, lane_graph: SumoLaneGraph | None = None):
+        if (scenario.num_steps, scenario.current_time_index) != (WOMD_NUM_STEPS, WOMD_CURRENT_TIME_INDEX):
+            raise ValueError(f"scenario {scenario.scenario_id}: the closed loop runs WOMD's layout ({WOMD_NUM_STEPS} "
+                             f"steps, current step {WOMD_CURRENT_TIME_INDEX}), not {scenario.num_steps} steps with "
+                             f"current step {scenario.current_time_index}: run scenario.window(start_step)")
         self.scenario, self.network, self.options = scenario, network, options
         tracks = scenario.tracks
         self.t0 = scenario.current_time_index
-        last = tracks.num_steps - 1
+        window = scenario.record_window
+        # A window that runs past the end of its record ends the run at the record's last step:
+        # beyond it nothing is logged, and nothing is invented.
+        last = tracks.num_steps - 1 if window is None else window.last_logged_window_step
         if options.max_steps is not None:
             last = min(last, self.t0 + options.max_steps)
         self.last_possible_step = last
@@ -230,8 +237,12 @@ class ClosedLoop:
 
         self.planner = P4PPlanner(self.graph, options.planner, self.lengths[ego_i], self.widths[ego_i],
                                   self.ego.goal_xy, options.seed)
-        ego_edges = self.planner.start(self.realised[ego_i, t0], self.realised[ego_i, : t0 + 1],
-                                       self.realised_valid[ego_i, : t0 + 1])
+        try:
+            ego_edges = self.planner.start(self.realised[ego_i, t0], self.realised[ego_i, : t0 + 1],
+                                           self.realised_valid[ego_i, : t0 + 1])
+        except NoRouteError as exc:
+            raise NoUsableEgoError(f"scenario {scenario.scenario_id}: no usable ego: track {self.ego.track_id} "
+                                   f"({self.ego.source}) is off the lane graph: {exc}") from None
         self.predictor.initialize(PredictorContext(scenario, self.graph, options.seed, self._signal_states))
         self.policy.initialize(AgentPolicyContext(scenario, self.graph, ego_i, options.seed, network.matched_track_ids,
                                                   self._signal_states))
@@ -389,6 +400,7 @@ class ClosedLoop:
         other agents, and each step's realised conflict events in the step log."""
         self.close()
         tracks, ego_i, t0 = self.scenario.tracks, self.ego_i, self.t0
+        window = self.scenario.record_window
         realised, realised_valid = self.realised, self.realised_valid
         agents = np.array([a for a in range(tracks.num_tracks) if a != ego_i])
         run_record = metric_lib.RunRecord(
@@ -432,6 +444,10 @@ class ClosedLoop:
             planner_preset=self.options.planner_preset,
             planner=self.options.planner.to_json(),
             seed=self.options.seed,
+            start_step=t0 if window is None else window.start_step,
+            window=window.to_json() if window is not None else {
+                "first_step": 0, "last_step": tracks.num_steps - 1, "record_steps": tracks.num_steps,
+                "record_current_time_index": t0, "start_step_source": "current_time_index"},
             steps=self.last_step - t0,
             collision_step=self.collision_step,
             collided_with=self.collided_with,

@@ -39,6 +39,9 @@ class RunOptions:
     fcd_file: Path | None = None
     #: A predictor call taking longer ends the run (``PredictorTimeoutError``); None: no limit.
     predictor_timeout_s: float | None = None
+    #: The record step the run starts from (its current step) in a record longer than 91 steps or
+    #: with another current step; None: ``scenario.default_start_step`` (docs/scenario.md, "Long records").
+    start_step: int | None = None
 
     def __post_init__(self) -> None:
         if self.planner is None:

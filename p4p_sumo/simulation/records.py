@@ -15,6 +15,7 @@ from typing import Any
 import numpy as np
 
 from p4p_sumo.evaluation import metrics as metric_lib
+from p4p_sumo.scenario import Scenario
 from p4p_sumo.evaluation.step_details import predicted_conflicts
 
 #: The loop's timers (ms per step), in the order the JSON lists them.
@@ -79,6 +80,11 @@ class RunResult:
     #: The resolved planner constants (``PlannerConfig.to_json``): the preset and every override.
     planner: dict[str, Any]
     seed: int
+    #: The record step the run started from (its current step), and the window of the record it
+    #: saw (``scenario.RecordWindow.to_json``): steps ``first_step..last_step`` of a record of
+    #: ``record_steps``; step ``k`` of ``steps.jsonl`` is record step ``first_step + k``.
+    start_step: int
+    window: dict[str, Any]
     steps: int
     collision_step: int | None
     collided_with: list[int]
@@ -144,10 +150,12 @@ class RunOutput:
     result: RunResult
     scenario_log: metric_lib.ScenarioLog
     step_log: list[StepLogEntry]
-    realised_states: np.ndarray  # (A, T, STATE_DIM), the run's trajectories (log up to step 10)
+    realised_states: np.ndarray  # (A, T, STATE_DIM), the run's trajectories (log up to the current step 10 of its window)
     realised_valid: np.ndarray  # (A, T)
     track_ids: np.ndarray  # (A,) WOMD track ids, the rows of realised_states
     object_types: np.ndarray  # (A,)
+    #: The scenario the run saw (the window of its record, ``runner.run_prepared`` sets it).
+    scenario: Scenario | None = None
 
     def step_rows(self) -> list[dict[str, Any]]:
         """The step log with each step's predicted conflicts (what ``steps.jsonl`` holds).

@@ -79,8 +79,22 @@ def prepare_scenario(data, scenario_id: str | None) -> tuple[Scenario, ScenarioN
     return scenario, prepare_network(scenario)
 
 
+def window_run_inputs(scenario: Scenario, network: ScenarioNetwork,
+                      start_step: int | None) -> tuple[Scenario, ScenarioNetwork]:
+    """The 91-step window of a record that a run starts from ``start_step`` sees, and its network
+    on the same steps (docs/scenario.md, "Long records"). The one place a run is windowed: the
+    loop, the predictors, the agents, the metrics and the replay floor all get these."""
+    windowed = scenario.window(start_step)
+    return windowed, network.window(windowed.record_window.first_step, windowed.num_steps)
+
+
 def run_prepared(scenario: Scenario, network: ScenarioNetwork, options: RunOptions) -> RunOutput:
-    return run_closed_loop(scenario, network, options)
+    """Run the record ``scenario`` (as read: any length, any current step) from
+    ``options.start_step`` in closed loop; ``network`` is the record's converted network."""
+    windowed, windowed_network = window_run_inputs(scenario, network, options.start_step)
+    output = run_closed_loop(windowed, windowed_network, options)
+    output.scenario = windowed
+    return output
 
 
 def run_scenario_by_id(data, scenario_id: str | None, options: RunOptions) -> RunOutput:

@@ -8,6 +8,7 @@ place that reads them, so the loop never parses converter files itself.
 from __future__ import annotations
 
 import json
+import dataclasses
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -65,6 +66,19 @@ class ScenarioNetwork:
                 return (graph.edge_ids[matches[0].lane],)
         normal = [e for e, internal in zip(graph.edge_ids, graph.is_internal) if not internal]
         return (normal[0],)
+
+    def window(self, first_step: int, num_steps: int) -> "ScenarioNetwork":
+        """The same network for a window of its record (``scenario.window_scenario``): step ``k``
+        of the window takes the signal states of record step ``first_step + k`` (the first or last
+        record step beyond either end, as ``signal_states`` does past the end). The routes are the
+        record's: a network is converted once per record, whatever the window."""
+        def cut(states: list[str]) -> list[str]:
+            if not states:
+                return states
+            index = np.clip(first_step + np.arange(num_steps), 0, len(states) - 1)
+            return [states[i] for i in index]
+
+        return dataclasses.replace(self, tls_states={tls: cut(states) for tls, states in self.tls_states.items()})
 
     def signal_states(self, scenario: Scenario, step: int) -> dict[str, str]:
         """SUMO link states of every traffic light at ``step`` (from the WOMD signal states)."""
