@@ -3,7 +3,8 @@
 No TensorFlow: a ``tf.train.Example`` is a plain protobuf (a map of named byte, float or int64
 lists), and the project's ``proto/womd_scenario.proto`` already defines it (``TfExample``).
 The record holds fixed-size tensors: 128 agent slots x (10 past + 1 current + 80 future) steps,
-up to 20,000 roadgraph samples (xyz, dir, type, id, valid) and 16 signal slots per step.
+up to 20,000 roadgraph samples (xyz, dir, type, id, valid) and 16 signal slots per step. A record
+with other past or future lengths is read whole, its current step after its past steps.
 
 What the format lacks is inferred here, and the scenario says so (``Scenario.provenance``):
 
@@ -69,7 +70,10 @@ NUM_FUTURE_STEPS = 80
 NUM_STEPS = NUM_PAST_STEPS + 1 + NUM_FUTURE_STEPS
 NUM_SIGNAL_SLOTS = 16
 ROADGRAPH_SLOTS = 20_000
-#: The time spans of ``state/<span>/<field>`` and ``traffic_light_state/<span>/<field>``.
+#: The time spans of ``state/<span>/<field>`` and ``traffic_light_state/<span>/<field>`` as WOMD
+#: writes them. A record with other past or future lengths (an export of a longer record) is read
+#: whole: its spans are measured from ``state/past/x`` and ``state/future/x`` (``_spans``), and
+#: the run chooses its 91-step window later (``Scenario.window``).
 SPANS = (("past", NUM_PAST_STEPS), ("current", 1), ("future", NUM_FUTURE_STEPS))
 #: ``state/<span>/<field>`` float fields, in the StateColumn order they fill.
 STATE_FLOAT_FIELDS = {
@@ -171,6 +175,8 @@ def parse_tf_example(data: bytes, path: str | os.PathLike = "<bytes>", offset: i
             out[key] = np.array(feature.int64_list.value, dtype=np.int64)
         elif kind == "bytes_list":
             out[key] = list(feature.bytes_list.value)
+        else:  # a feature with an empty list (a span of no steps: an export whose current step is 0)
+            out[key] = np.zeros(0, dtype=np.float32)
     if SCENARIO_ID_KEY not in out or "state/id" not in out:
         raise TfExampleError(path, offset, "not a WOMD tf.Example record (no scenario/id or state/id)")
     return out
@@ -181,6 +187,28 @@ class _Features:
 
     def __init__(self, features: dict, path, offset: int):
         self.features, self.path, self.offset = features, path, offset
+        self.spans = self._spans()
+
+    @property
+    def num_steps(self) -> int:
+        return sum(n for _, n in self.spans)
+
+    def _spans(self) -> tuple[tuple[str, int], ...]:
+        """Steps of each time span of this record (WOMD: 10, 1, 80), from ``state/<span>/x``."""
+        spans = []
+        for span, _ in SPANS:
+            key = f"state/{span}/x"
+            value = self.features.get(key)
+            if value is None:
+                raise TfExampleError(self.path, self.offset, f"WOMD tf.Example record without feature {key!r}")
+            if value.size % NUM_AGENT_SLOTS:
+                raise TfExampleError(self.path, self.offset, f"WOMD tf.Example record: feature {key!r} holds "
+                                     f"{value.size} values, not a whole number of steps of {NUM_AGENT_SLOTS} agent slots")
+            spans.append((span, value.size // NUM_AGENT_SLOTS))
+        if spans[1][1] != 1:
+            raise TfExampleError(self.path, self.offset, f"WOMD tf.Example record: feature 'state/current/x' holds "
+                                 f"{spans[1][1] * NUM_AGENT_SLOTS} values, expected {NUM_AGENT_SLOTS} (one current step)")
+        return tuple(spans)
 
     def get(self, key: str, shape: tuple[int, ...], dtype=None) -> np.ndarray:
         value = self.features.get(key)
@@ -195,7 +223,7 @@ class _Features:
 
     def span(self, group: str, field: str, shape_of, dtype=None) -> np.ndarray:
         """``<group>/past|current|future/<field>`` joined along time."""
-        parts = [self.get(f"{group}/{span}/{field}", shape_of(n), dtype) for span, n in SPANS]
+        parts = [self.get(f"{group}/{span}/{field}", shape_of(n), dtype) for span, n in self.spans]
         return np.concatenate(parts, axis=1 if group == "state" else 0)
 
 
@@ -203,7 +231,7 @@ def _tracks(f: _Features) -> tuple[Tracks, np.ndarray, dict[str, np.ndarray]]:
     """Used agent slots as Tracks, the timestamps (s), and the per-slot flags of those slots."""
     slots = NUM_AGENT_SLOTS
     valid = f.span("state", "valid", lambda n: (slots, n)) > 0
-    raw = np.zeros((slots, NUM_STEPS, STATE_DIM), dtype=np.float64)
+    raw = np.zeros((slots, f.num_steps, STATE_DIM), dtype=np.float64)
     for name, column in STATE_FLOAT_FIELDS.items():
         raw[..., column] = f.span("state", name, lambda n: (slots, n), np.float64)
     raw[..., StateColumn.HEADING] = normalize_angle(raw[..., StateColumn.HEADING])
@@ -242,7 +270,7 @@ def _signals(f: _Features) -> TrafficSignals:
     valid = f.span("traffic_light_state", "valid", shape) > 0
     xyz = np.stack([f.span("traffic_light_state", c, shape, np.float64) for c in "xyz"], axis=-1)
     lane_ids = np.unique(lane[valid]).astype(np.int64)
-    states = np.zeros((NUM_STEPS, lane_ids.size), dtype=np.int8)
+    states = np.zeros((f.num_steps, lane_ids.size), dtype=np.int8)
     stop_points = np.full((lane_ids.size, 3), np.nan)
     t, k = np.nonzero(valid)
     j = np.searchsorted(lane_ids, lane[t, k])
@@ -432,6 +460,8 @@ def infer_lane_boundaries(road_map: RoadMap) -> int:
     (run after ``infer_lane_links`` and ``infer_lane_neighbors``)."""
     lines = {fid: l.polyline for fid, l in road_map.road_lines.items()}
     lines.update({fid: e.polyline for fid, e in road_map.road_edges.items()})
+    if not lines or not road_map.lanes:  # nothing to bound with (a map of lanes only), or nothing to bound
+        return 0
     types = {fid: int(l.type) for fid, l in road_map.road_lines.items()}
     types.update({fid: int(RoadLineType.UNKNOWN) for fid in road_map.road_edges})
     lanes = _Samples({lid: lane.polyline for lid, lane in road_map.lanes.items()})
@@ -542,7 +572,7 @@ def decode_tf_example(data: bytes, path: str | os.PathLike = "<bytes>", offset: 
     scenario = Scenario(
         scenario_id=scenario_id,
         timestamps_seconds=timestamps,
-        current_time_index=NUM_PAST_STEPS,
+        current_time_index=f.spans[0][1],
         sdc_track_index=int(sdc[0]),
         tracks=tracks,
         objects_of_interest=[int(i) for i in tracks.ids[flags["state/objects_of_interest"] > 0]],

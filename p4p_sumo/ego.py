@@ -38,7 +38,7 @@ def unusable_reason(scenario: Scenario, index: int) -> str | None:
     if tracks.object_types[index] != ObjectType.VEHICLE:
         return "not a vehicle"
     if not tracks.valid[index, t0]:
-        return f"not valid at the current step {t0}"
+        return "not valid at the current step"
     if not tracks.valid[index, :t0].any():
         return "no history before the current step"
     if not tracks.valid[index, t0 + 1 :].any():

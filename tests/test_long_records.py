@@ -186,3 +186,73 @@ def test_no_usable_ego_off_the_lane_graph(long_record, capsys):
     assert main(["run", "--data", str(long_record["long"]), "--ego", "102", "--start-step", "60", "--max-steps", "1"]) == 2
     err = capsys.readouterr().err.strip()
     assert "\n" not in err and "no usable ego" in err and "track 102" in err and "off the lane graph" in err
+
+
+# -- the real sample inside a 20 s record ------------------------------------------------------
+
+def test_real_sample_inside_a_20s_record_runs_as_the_sample(womd_sample_path, tmp_path):
+    """The shared WOMD record as steps 60..150 of a 199-step one (nothing logged around it): from
+    ``--start-step 70`` the run (reactive agents, the map's signals) is the sample's own run."""
+    from p4p_sumo.converters.proto import womd_scenario_pb2 as pb
+    from p4p_sumo.converters.tfrecord import iter_records
+    from tests.womd_builders import embed_scenario_proto
+
+    sample = pb.Scenario.FromString(next(iter(iter_records(womd_sample_path))).data)
+    long = tmp_path / "sample20s.tfrecord"
+    write_records(long, [embed_scenario_proto(sample, 60, 48, sample.scenario_id + "_20s").SerializeToString()])
+    runs = {}
+    for name, data, extra in (("long", long, ["--start-step", "70"]), ("sample", womd_sample_path, [])):
+        out = tmp_path / name
+        assert main(["run", "--data", str(data), "--predictor", "cv", "--agents", "reactive", "--max-steps", "20",
+                     "--out", str(out), "--fcd", str(out / "fcd.xml"), *extra]) == 0
+        runs[name] = (out, json.loads((out / "result.json").read_text()))
+    assert runs["long"][1]["window"]["first_step"] == 60 and runs["long"][1]["window"]["record_steps"] == 199
+    _same_run(*(runs[n][0] for n in ("long", "sample")), *(runs[n][1] for n in ("long", "sample")))
+
+
+def test_real_sample_inside_a_20s_record_has_no_ego_at_its_own_current_step(womd_sample_path, tmp_path, capsys):
+    from p4p_sumo.converters.proto import womd_scenario_pb2 as pb
+    from p4p_sumo.converters.tfrecord import iter_records
+    from tests.womd_builders import embed_scenario_proto
+
+    sample = pb.Scenario.FromString(next(iter(iter_records(womd_sample_path))).data)
+    long = tmp_path / "sample20s.tfrecord"
+    write_records(long, [embed_scenario_proto(sample, 60, 48, sample.scenario_id + "_20s").SerializeToString()])
+    assert main(["run", "--data", str(long), "--max-steps", "1"]) == 2  # default: its current step 10
+    err = capsys.readouterr().err.strip()
+    assert "\n" not in err and "no usable ego at record step 10 of 199" in err and "not valid at the current step" in err
+
+
+# -- every reader keeps the whole record -------------------------------------------------------
+
+@pytest.mark.parametrize("num_steps, current", [(LONG_STEPS, 10), (120, 0), (91, 10)])
+def test_tf_example_keeps_records_of_any_length_and_current_step(tmp_path, num_steps, current):
+    from p4p_sumo.converters.tf_example import decode_tf_example
+    from p4p_sumo.synth.formats import tf_example_bytes
+
+    record = decode_scenario(long_proto("tfx0000000000001", num_steps=num_steps).SerializeToString())
+    record.current_time_index = current
+    back = decode_tf_example(tf_example_bytes(record))
+    assert (back.num_steps, back.current_time_index) == (num_steps, current)
+    np.testing.assert_array_equal(back.tracks.valid, record.tracks.valid)
+    np.testing.assert_allclose(back.tracks.xy, record.tracks.xy.astype(np.float32), atol=1e-3)
+    np.testing.assert_array_equal(back.signals.states, record.signals.states)
+
+
+def test_womd_reader_keeps_steps_beyond_the_timestamps():
+    proto = long_proto()
+    del proto.timestamps_seconds[91:]  # a record whose timestamps stop early: the states go on
+    record = decode_scenario(proto.SerializeToString())
+    assert record.num_steps == LONG_STEPS and record.tracks.valid.all()
+    np.testing.assert_allclose(np.diff(record.timestamps_seconds), 0.1, atol=1e-9)
+
+
+def test_a_long_tf_example_record_runs_from_its_start_step(tmp_path):
+    from p4p_sumo.synth.formats import write_tf_examples
+
+    record = decode_scenario(long_proto("tfx0000000000199").SerializeToString())
+    write_tf_examples(tmp_path / "long.tfrecord", [record])
+    assert main(["run", "--data", str(tmp_path / "long.tfrecord"), "--predictor", "log", "--agents", "log",
+                 "--start-step", "120", "--max-steps", "3", "--out", str(tmp_path / "run")]) == 0
+    result = json.loads((tmp_path / "run" / "result.json").read_text())
+    assert (result["start_step"], result["window"]["record_steps"], result["steps"]) == (120, LONG_STEPS, 3)

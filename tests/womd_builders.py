@@ -68,6 +68,27 @@ def cut_scenario_proto(proto: pb.Scenario, first_step: int, num_steps: int, scen
     return cut
 
 
+def embed_scenario_proto(proto: pb.Scenario, steps_before: int, steps_after: int, scenario_id: str) -> pb.Scenario:
+    """The record as steps ``steps_before ..`` of a longer one (a 20 s record around a 9.1 s one):
+    every track is invalid, and no signal is known, at the added steps; the current step stays 10.
+    A run of the long record from ``--start-step steps_before + 10`` sees exactly the original."""
+    long = pb.Scenario()
+    long.CopyFrom(proto)
+    long.scenario_id, long.current_time_index = scenario_id, 10
+    ts = list(proto.timestamps_seconds)
+    del long.timestamps_seconds[:]
+    long.timestamps_seconds.extend([ts[0] + 0.1 * (k - steps_before) for k in range(steps_before)] + ts
+                                   + [ts[-1] + 0.1 * (k + 1) for k in range(steps_after)])
+    for track, source in zip(long.tracks, proto.tracks):
+        del track.states[:]
+        track.states.extend([pb.ObjectState(valid=False)] * steps_before + list(source.states)
+                            + [pb.ObjectState(valid=False)] * steps_after)
+    del long.dynamic_map_states[:]
+    long.dynamic_map_states.extend([pb.DynamicMapState()] * steps_before + list(proto.dynamic_map_states)
+                                   + [pb.DynamicMapState()] * steps_after)
+    return long
+
+
 def make_tf_example_bytes() -> bytes:
     """A record shaped like WOMD's tf_example files (feature map with its usual keys)."""
     ex = pb.TfExample()

@@ -122,13 +122,13 @@ def _agent_slots(scenario: Scenario) -> list[int]:
 
 
 def tf_example_features(scenario: Scenario) -> dict[str, np.ndarray | list[bytes]]:
-    """``{key: values}`` of the tf.Example of a 91-step scenario (current step 10)."""
-    if scenario.num_steps != tfx.NUM_STEPS or scenario.current_time_index != tfx.NUM_PAST_STEPS:
-        raise ValueError(f"scenario {scenario.scenario_id}: tf.Example holds 91 steps with step 10 "
-                         f"current, not {scenario.num_steps} with step {scenario.current_time_index}")
+    """``{key: values}`` of the tf.Example of a scenario: WOMD's 10 past, 1 current and 80 future
+    steps for a 91-step scenario with current step 10; the scenario's own past and future lengths
+    otherwise (the reader measures them back)."""
     tracks = scenario.tracks
     slots = _agent_slots(scenario)
-    a, t = tfx.NUM_AGENT_SLOTS, tfx.NUM_STEPS
+    a, t = tfx.NUM_AGENT_SLOTS, scenario.num_steps
+    spans = (("past", scenario.current_time_index), ("current", 1), ("future", t - scenario.current_time_index - 1))
     states = np.full((a, t, len(StateColumn)), -1.0)
     valid = np.zeros((a, t), dtype=bool)
     states[: len(slots)] = np.where(tracks.valid[slots][..., None], tracks.states[slots], -1.0)
@@ -144,7 +144,7 @@ def tf_example_features(scenario: Scenario) -> dict[str, np.ndarray | list[bytes
         out[key] = per_agent[key].astype(np.float32 if key in ("state/id", "state/type") else np.int64)
     micros = np.rint(scenario.timestamps_seconds * 1e6).astype(np.int64)
     lo = 0
-    for span, n in tfx.SPANS:
+    for span, n in spans:
         sl = slice(lo, lo + n)
         for name, column in tfx.STATE_FLOAT_FIELDS.items():
             out[f"state/{span}/{name}"] = states[:, sl, column].astype(np.float32)
