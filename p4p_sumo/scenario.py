@@ -7,6 +7,9 @@ Why a layout of its own: arrays from WOMD, from SUMO and from a predictor all lo
 Conventions (``docs/scenario.md``, "Conventions"): SI units (m, m/s, rad); ``x, y`` is the WOMD
 box *centre* in the scenario's own frame (offsets of thousands of metres are kept); heading is
 counter-clockwise from +x, normalised to [-pi, pi); 10 Hz steps, 91 of them, step 10 "now".
+A record of another length or current step (WOMD's 20 s records, ScenarioNet exports) is kept
+whole; a run sees the 91-step window ``Scenario.window(start_step)`` cuts from it
+(``docs/scenario.md``, "Long records").
 
 Invalid states never leak as positions: wherever ``valid`` is False every state column is NaN.
 """

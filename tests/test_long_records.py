@@ -14,7 +14,7 @@ from p4p_sumo.cli import main
 from p4p_sumo.converters.tfrecord import write_records
 from p4p_sumo.converters.womd_reader import decode_scenario
 from p4p_sumo.ego import NoUsableEgoError, choose_ego
-from p4p_sumo.scenario import SignalState, StartStepError, default_start_step
+from p4p_sumo.scenario import SignalState, StartStepError, StateColumn, default_start_step
 from tests.womd_builders import cut_scenario_proto, make_scenario_proto
 
 #: 20 s at 10 Hz, as WOMD's training_20s records; the lane is long enough for the whole record.
@@ -256,3 +256,37 @@ def test_a_long_tf_example_record_runs_from_its_start_step(tmp_path):
                  "--start-step", "120", "--max-steps", "3", "--out", str(tmp_path / "run")]) == 0
     result = json.loads((tmp_path / "run" / "result.json").read_text())
     assert (result["start_step"], result["window"]["record_steps"], result["steps"]) == (120, LONG_STEPS, 3)
+
+
+# -- conflicts: categorised on the window a run sees -------------------------------------------
+
+def _stand_then_replay(scenario, standing_steps: int):
+    """``scenario`` after ``standing_steps`` steps in which every agent stands at its first state."""
+    import dataclasses
+
+    tracks = scenario.tracks
+    first = tracks.states[:, :1].copy()
+    first[..., StateColumn.VX : StateColumn.VY + 1] = 0.0
+    stand = np.repeat(first, standing_steps, axis=1)
+    states = np.concatenate([stand, tracks.states], axis=1)
+    valid = np.concatenate([np.repeat(tracks.valid[:, :1], standing_steps, axis=1), tracks.valid], axis=1)
+    n = states.shape[1]
+    signals = scenario.signals
+    return dataclasses.replace(
+        scenario, timestamps_seconds=np.arange(n) * 0.1,
+        tracks=dataclasses.replace(tracks, states=states, valid=valid),
+        signals=dataclasses.replace(signals, states=np.zeros((n, signals.num_lanes), dtype=np.int8)))
+
+
+def test_conflict_category_of_a_long_record_is_that_of_its_default_window():
+    from p4p_sumo.evaluation.conflict_categories import ConflictCategory, categorize_scenario
+    from tests.test_conflict_categories import _scenario
+
+    crossing = _scenario([(2, 0, 10.0, 5.0), (3, 1, 5.0, 0.0)])  # non-trivial around steps 25-80
+    assert categorize_scenario(crossing).category is ConflictCategory.NON_TRIVIAL
+    long = _stand_then_replay(crossing, 108)  # 199 steps: both stand still until step 108
+    long.validate()
+    assert long.num_steps == LONG_STEPS
+    # The default window (steps 0..90) shows two cars standing: no conflict; the run sees that.
+    assert categorize_scenario(long).category is ConflictCategory.NONE
+    assert categorize_scenario(long.window(118)).category is ConflictCategory.NON_TRIVIAL

@@ -43,13 +43,13 @@ from pathlib import Path
 
 import numpy as np
 
-from p4p_sumo.scenario import STOP_SIGNAL_STATES, ObjectType, Scenario, StateColumn
+from p4p_sumo.scenario import STOP_SIGNAL_STATES, ObjectType, Scenario, StartStepError, StateColumn
 from p4p_sumo.converters.scenario_index import IndexEntry, default_cache_dir
 from p4p_sumo.ego import NoUsableEgoError, choose_ego
 from p4p_sumo.geometry import boxes_from_states, trajectories_overlap_any_time
 
 #: Bump when a rule above changes: cached categories of older versions are recomputed.
-CATEGORY_VERSION = 1
+CATEGORY_VERSION = 2  # 2: records of other lengths are categorised on their default window
 LANE_MATCH_DISTANCE_M = 2.0
 LANE_MATCH_HEADING_RAD = np.pi / 4
 
@@ -224,7 +224,14 @@ def _pairs(scenario: Scenario) -> tuple[str, list[tuple[int, int]]]:
 
 
 def categorize_scenario(scenario: Scenario) -> ScenarioCategory:
-    """The Table I category of one scenario (rules in the module docstring)."""
+    """The Table I category of one scenario (rules in the module docstring), on the 91-step
+    window a run of the record sees by default (``Scenario.window``: the record itself for
+    WOMD's 91-step records)."""
+    if scenario.record_window is None:
+        try:
+            scenario = scenario.window()
+        except StartStepError:  # a record too short to run: no pair to categorise
+            return ScenarioCategory(scenario.scenario_id, ConflictCategory.NONE, "no-pair", ())
     tracks = scenario.tracks
     t0 = scenario.current_time_index
     source, pairs = _pairs(scenario)
