@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import enum
 import re
+import warnings
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -203,9 +204,12 @@ class Tracks:
 
 def agent_sizes(tracks: Tracks) -> tuple[np.ndarray, np.ndarray]:
     """Per-track box ``(length_m, width_m)``, each ``(A,)``: the median of its valid logged sizes
-    (WOMD sizes jitter per step; SUMO knows one size per vehicle), 4.5 x 2.0 m where none is valid."""
-    length = np.nanmedian(np.where(tracks.valid, tracks.states[..., StateColumn.LENGTH], np.nan), axis=1)
-    width = np.nanmedian(np.where(tracks.valid, tracks.states[..., StateColumn.WIDTH], np.nan), axis=1)
+    (WOMD sizes jitter per step; SUMO knows one size per vehicle), 4.5 x 2.0 m where none is valid
+    (a track of the record that the run's window does not show)."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)  # all-NaN rows: the defaults below
+        length = np.nanmedian(np.where(tracks.valid, tracks.states[..., StateColumn.LENGTH], np.nan), axis=1)
+        width = np.nanmedian(np.where(tracks.valid, tracks.states[..., StateColumn.WIDTH], np.nan), axis=1)
     return np.nan_to_num(length, nan=4.5), np.nan_to_num(width, nan=2.0)
 
 

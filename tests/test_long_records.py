@@ -290,3 +290,56 @@ def test_conflict_category_of_a_long_record_is_that_of_its_default_window():
     # The default window (steps 0..90) shows two cars standing: no conflict; the run sees that.
     assert categorize_scenario(long).category is ConflictCategory.NONE
     assert categorize_scenario(long.window(118)).category is ConflictCategory.NON_TRIVIAL
+
+
+# -- a generated 20 s record: SUMO-driven traffic, signals, reactive agents --------------------
+
+def test_synth_writes_long_records_and_refuses_other_durations(tmp_path, capsys):
+    assert main(["synth", "--out", str(tmp_path / "s"), "--count", "1", "--seed", "3", "--workers", "1",
+                 "--duration-s", "19.9"]) == 0
+    capsys.readouterr()
+    assert main(["scenarios", "--data", str(tmp_path / "s"), "--json"]) == 0
+    (entry,) = json.loads(capsys.readouterr().out)
+    from p4p_sumo.converters.dataset import load_scenario
+
+    record = load_scenario([str(tmp_path / "s")], entry["scenario_id"])
+    assert record.num_steps == LONG_STEPS and 10 <= record.current_time_index <= LONG_STEPS - 81
+    assert main(["synth", "--out", str(tmp_path / "x"), "--duration-s", "50"]) == 2
+    err = capsys.readouterr().err.strip()
+    assert "\n" not in err and "--duration-s 50" in err and "9.1..40 s" in err
+
+
+def test_generated_20s_record_from_a_start_step_runs_as_the_steps_cut_by_hand(tmp_path):
+    """Positions, plans and every logged figure agree; SUMO's lane labels in the FCD may not: the
+    agents keep the routes map-matched over the whole record, which run on past the window's end."""
+    import dataclasses
+    import re
+
+    from p4p_sumo.scenario import Tracks, TrafficSignals
+    from p4p_sumo.synth.generate import generate_one
+    from p4p_sumo.synth.records import scenario_bytes
+
+    result = generate_one(3, 0, num_steps=LONG_STEPS)
+    record = decode_scenario(result.record)
+    assert (record.num_steps, record.signals.num_lanes > 0) == (LONG_STEPS, True)
+    steps, t = slice(50, 141), record.tracks
+    cut = dataclasses.replace(
+        record, scenario_id=record.scenario_id + "_cut", timestamps_seconds=record.timestamps_seconds[steps],
+        current_time_index=10, tracks=Tracks(t.ids, t.object_types, t.states[:, steps], t.valid[:, steps]),
+        signals=TrafficSignals(record.signals.lane_ids, record.signals.states[steps], record.signals.stop_points))
+    write_records(tmp_path / "long.tfrecord", [result.record])
+    write_records(tmp_path / "cut.tfrecord", [scenario_bytes(cut)])
+    runs = {}
+    for name, extra in (("long", ["--start-step", "60"]), ("cut", [])):
+        out = tmp_path / name
+        assert main(["run", "--data", str(tmp_path / f"{name}.tfrecord"), "--predictor", "p4p-norelation",
+                     "--agents", "reactive", "--max-steps", "40", "--out", str(out), "--fcd", str(out / "fcd.xml"),
+                     *extra]) == 0
+        runs[name] = out
+    long, cut_dir = runs["long"], runs["cut"]
+    assert (long / "steps.jsonl").read_bytes() == (cut_dir / "steps.jsonl").read_bytes()
+    with np.load(long / "trajectories.npz") as a, np.load(cut_dir / "trajectories.npz") as b:
+        for key in a.files:
+            np.testing.assert_array_equal(a[key], b[key])
+    unlabelled = lambda path: re.sub(r' (pos|lane)="[^"]*"', "", path.read_text())  # noqa: E731
+    assert unlabelled(long / "fcd.xml") == unlabelled(cut_dir / "fcd.xml")

@@ -45,6 +45,10 @@ def register(subparsers) -> None:
                         help="scenario: WOMD Scenario TFRecords (default); tf_example: WOMD tf.Example "
                              "TFRecords (no lane graph: the reader infers it); scenarionet: a ScenarioNet "
                              "database (sd_*.pkl, dataset_summary.pkl, dataset_mapping.pkl)")
+    parser.add_argument("--duration-s", type=float, default=None, metavar="S",
+                        help="record length in seconds, 9.1 (WOMD's 91 steps, the default) to 40; e.g. 19.9 for "
+                             "WOMD's 20 s records of 199 steps (run them with --start-step, docs/scenario.md "
+                             "\"Long records\")")
     add_json_option(parser)
     parser.set_defaults(func=run)
 
@@ -58,6 +62,7 @@ def run(args: argparse.Namespace) -> int:
         raise InputError(f"--per-file {args.per_file}: must be at least 1")
     if args.seed < 0:
         raise InputError(f"--seed {args.seed}: must be non-negative")
+    num_steps = _num_steps(args.duration_s)
     start = time.perf_counter()
     from rich.progress import BarColumn, MofNCompleteColumn, TextColumn, TimeElapsedColumn, TimeRemainingColumn
 
@@ -69,7 +74,7 @@ def run(args: argparse.Namespace) -> int:
         task = progress.add_task("synth", total=args.count)
         results = write_generated(args.out, args.count, args.seed, args.output_format, kinds=args.kinds,
                                   per_file=args.per_file, workers=args.workers, compress=args.gzip,
-                                  progress=lambda _result: progress.advance(task))
+                                  progress=lambda _result: progress.advance(task), num_steps=num_steps)
     elapsed = time.perf_counter() - start
     conflicts = sum(r.conflict for r in results)
     if args.json:
@@ -91,3 +96,17 @@ def run(args: argparse.Namespace) -> int:
     print(f"crossing conflict between the objects of interest: {conflicts}/{len(results)} "
           f"({100.0 * conflicts / len(results):.0f}%)")
     return 0
+
+
+def _num_steps(duration_s: float | None) -> int:
+    """Steps of a record of ``duration_s`` seconds at 10 Hz (9.1 s: 91 steps); InputError outside 9.1..40 s."""
+    from p4p_sumo.scenario import STEP_S, WOMD_NUM_STEPS
+    from p4p_sumo.synth.traffic import RECORD_S
+
+    if duration_s is None:
+        return WOMD_NUM_STEPS
+    steps = int(round(duration_s / STEP_S)) if duration_s == duration_s else -1  # NaN: refused below
+    if not WOMD_NUM_STEPS <= steps <= int(round(RECORD_S / STEP_S)):
+        raise InputError(f"--duration-s {duration_s:g}: must lie in {WOMD_NUM_STEPS * STEP_S:g}..{RECORD_S:g} s "
+                         f"(a record of {WOMD_NUM_STEPS} to {int(round(RECORD_S / STEP_S))} steps at 10 Hz)")
+    return steps

@@ -345,25 +345,28 @@ OUTPUT_FORMATS = ("scenario", "tf_example", "scenarionet")
 
 def write_generated(out_dir: str | os.PathLike, count: int, seed: int, output_format: str = "scenario",
                     kinds=None, per_file: int = 100, workers: int | None = None,
-                    compress: bool = False, progress=None) -> list:
+                    compress: bool = False, progress=None, num_steps: int | None = None) -> list:
     """``synth``'s scenarios written as WOMD Scenario records (``generate.write_scenarios``,
     unchanged), as tf.Example TFRecord files (``synth-<seed>.tf_example.tfrecord-KKKKK-of-NNNNN``,
     ``per_file`` records each) or as one ScenarioNet database folder. The same seed gives the
-    same scenarios in every format. Returns the ``SynthResult`` of every scenario."""
+    same scenarios in every format; ``num_steps`` (default 91) makes long records
+    (``generate.generate_one``). Returns the ``SynthResult`` of every scenario."""
     from p4p_sumo.converters.womd_reader import decode_scenario
     from p4p_sumo.synth.generate import iter_generate, write_scenarios
+    from p4p_sumo.scenario import WOMD_NUM_STEPS
     from p4p_sumo.synth.maps import DEFAULT_KINDS
 
     kinds = list(kinds or DEFAULT_KINDS)
+    num_steps = num_steps or WOMD_NUM_STEPS
     if output_format == "scenario":
         return write_scenarios(out_dir, count, seed, kinds=kinds, per_file=per_file, workers=workers,
-                               compress=compress, progress=progress)
+                               compress=compress, progress=progress, num_steps=num_steps)
     if output_format not in OUTPUT_FORMATS:
         raise ValueError(f"unknown output format {output_format!r}")
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     results = []
-    for result in iter_generate(count, seed, kinds, workers):
+    for result in iter_generate(count, seed, kinds, workers, num_steps):
         results.append(result)
         if progress is not None:
             progress(result)

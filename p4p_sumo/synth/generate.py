@@ -84,23 +84,34 @@ def _map_only_scenario(scenario_id: str, synth_map: SynthMap, programme) -> Scen
 def _signal_arrays(synth_map: SynthMap, programme, window_states: np.ndarray):
     """Signal lane ids, (T, L) states and stop points (the intersection lane's first point)."""
     if programme is None:
-        return np.zeros(0, dtype=np.int64), np.zeros((WOMD_NUM_STEPS, 0), dtype=np.int8), np.zeros((0, 3))
+        return np.zeros(0, dtype=np.int64), np.zeros((window_states.shape[0], 0), dtype=np.int8), np.zeros((0, 3))
     stops = np.array([synth_map.road_map.lanes[int(l)].polyline[0] for l in programme.lane_ids])
     return programme.lane_ids.copy(), window_states, stops
 
 
-def _choose_sdc(valid: np.ndarray, types: np.ndarray, exclude: set[int], rng: np.random.Generator) -> int:
+def _choose_sdc(valid: np.ndarray, types: np.ndarray, exclude: set[int], rng: np.random.Generator,
+                current: int = WOMD_CURRENT_TIME_INDEX) -> int:
     """A vehicle present over the whole window (the log's recording car), else the most present."""
     vehicles = [a for a in range(len(types)) if types[a] == ObjectType.VEHICLE and a not in exclude]
     full = [a for a in vehicles if valid[a].all()]
     if full:
         return int(full[int(rng.integers(len(full)))])
-    candidates = [a for a in vehicles if valid[a, WOMD_CURRENT_TIME_INDEX]] or vehicles or list(range(len(types)))
+    candidates = [a for a in vehicles if valid[a, current]] or vehicles or list(range(len(types)))
     return int(max(candidates, key=lambda a: (int(valid[a].sum()), -a)))
 
 
-def generate_one(seed: int, index: int, kinds: Sequence[str] = DEFAULT_KINDS) -> SynthResult:
-    """Generate scenario ``index`` of the run with ``seed`` (kinds dealt round-robin)."""
+def generate_one(seed: int, index: int, kinds: Sequence[str] = DEFAULT_KINDS,
+                 num_steps: int = WOMD_NUM_STEPS) -> SynthResult:
+    """Generate scenario ``index`` of the run with ``seed`` (kinds dealt round-robin).
+
+    ``num_steps`` > 91 makes a long record (WOMD's 20 s records hold 199 steps) of the same
+    traffic: it holds the 91-step window of the chosen interaction, and its current step is that
+    window's current step (10 when the record starts with the window; later when the record has
+    to start earlier to fit in the simulated ``traffic.RECORD_S``). The map and the traffic are
+    those of the 91-step scenario of the same seed and index; the track ids and order are not
+    (they are drawn for the tracks present in the longer record)."""
+    if not WOMD_NUM_STEPS <= num_steps <= int(round(traffic.RECORD_S / STEP_S)):
+        raise ValueError(f"num_steps {num_steps}: must lie in {WOMD_NUM_STEPS}..{int(round(traffic.RECORD_S / STEP_S))}")
     kind = kinds[index % len(kinds)]
     rng_map, rng_signal, rng_traffic, rng_ped, rng_pick = (
         np.random.default_rng(s) for s in np.random.SeedSequence([seed, index]).spawn(5))
@@ -130,7 +141,9 @@ def generate_one(seed: int, index: int, kinds: Sequence[str] = DEFAULT_KINDS) ->
     paths = [lanes[a.movement.lane_id].polyline[:, :2] for a in sim.agents]
     chosen = interaction.choose_interaction(lane_of_agent, paths, xy, sim.valid,
                                             interaction.crossing_points(synth_map), eligible)
-    w0, w1 = chosen.window_start, chosen.window_start + WOMD_NUM_STEPS
+    w0 = min(chosen.window_start, sim.valid.shape[1] - num_steps)
+    w1 = w0 + num_steps
+    c = WOMD_CURRENT_TIME_INDEX + chosen.window_start - w0
     warmup_steps = int(round(traffic.WARMUP_S / STEP_S))
     peds = pedestrians.walk_pedestrians(synth_map, programme, warmup_steps, xy, sim.valid, rng_ped)
 
@@ -138,8 +151,8 @@ def generate_one(seed: int, index: int, kinds: Sequence[str] = DEFAULT_KINDS) ->
     veh = [a for a in range(len(sim.agents)) if sim.valid[a, w0:w1].any()]
     ped = [p for p in range(peds.valid.shape[0]) if peds.valid[p, w0:w1].any()]
     n = len(veh) + len(ped)
-    raw = np.full((n, WOMD_NUM_STEPS, STATE_DIM), np.nan)
-    valid = np.zeros((n, WOMD_NUM_STEPS), dtype=bool)
+    raw = np.full((n, num_steps, STATE_DIM), np.nan)
+    valid = np.zeros((n, num_steps), dtype=bool)
     types = np.zeros(n, dtype=np.int8)
     for row, a in enumerate(veh):
         agent = sim.agents[a]
@@ -155,7 +168,7 @@ def generate_one(seed: int, index: int, kinds: Sequence[str] = DEFAULT_KINDS) ->
         valid[row] = peds.valid[p, w0:w1]
     raw[~valid] = np.nan
     pair_rows = [veh.index(chosen.agent_a), veh.index(chosen.agent_b)]
-    sdc = _choose_sdc(valid, types, set(pair_rows), rng_pick)
+    sdc = _choose_sdc(valid, types, set(pair_rows), rng_pick, c)
 
     # Track order: shuffled like a log, ids ascending, the recording car last as in WOMD.
     order = [int(i) for i in rng_pick.permutation(n) if i != sdc] + [sdc]
@@ -164,7 +177,6 @@ def generate_one(seed: int, index: int, kinds: Sequence[str] = DEFAULT_KINDS) ->
     tracks = Tracks(ids=ids.astype(np.int64), object_types=types[order], states=raw[order], valid=valid[order])
 
     # Tracks to predict: the pair, then others present now and over most of the future that move.
-    c = WOMD_CURRENT_TIME_INDEX
     moved = np.nan_to_num(np.hypot(*(np.nanmax(raw[..., :2], 1) - np.nanmin(raw[..., :2], 1)).T))
     others = [r for r in range(n) if r not in pair_rows and r != sdc and valid[r, c]
               and valid[r, c + 1:].sum() >= 60 and moved[r] > 2.0]
@@ -174,8 +186,8 @@ def generate_one(seed: int, index: int, kinds: Sequence[str] = DEFAULT_KINDS) ->
     lane_ids, states, stops = _signal_arrays(synth_map, programme, sim.signal_states[w0:w1])
     scenario = Scenario(
         scenario_id=scenario_id,
-        timestamps_seconds=np.round(np.arange(WOMD_NUM_STEPS) * STEP_S, 6),
-        current_time_index=WOMD_CURRENT_TIME_INDEX,
+        timestamps_seconds=np.round(np.arange(num_steps) * STEP_S, 6),
+        current_time_index=c,
         sdc_track_index=n - 1,
         tracks=tracks,
         objects_of_interest=[int(ids[position[r]]) for r in pair_rows],
@@ -215,15 +227,16 @@ def _fill(out: np.ndarray, state5: np.ndarray, length_m: float, width_m: float, 
     out[:, StateColumn.VY] = state5[:, 4]
 
 
-def _worker(job: tuple[int, int, tuple[str, ...]]) -> SynthResult:
+def _worker(job: tuple[int, int, tuple[str, ...], int]) -> SynthResult:
     return generate_one(*job)
 
 
 def iter_generate(count: int, seed: int, kinds: Sequence[str] = DEFAULT_KINDS,
-                  workers: int | None = None) -> Iterator[SynthResult]:
+                  workers: int | None = None, num_steps: int = WOMD_NUM_STEPS) -> Iterator[SynthResult]:
     """Scenarios ``0..count-1`` in index order, made by ``workers`` processes (libsumo allows
-    one simulation per process). ``workers=1`` runs in this process."""
-    jobs = [(seed, i, tuple(kinds)) for i in range(count)]
+    one simulation per process). ``workers=1`` runs in this process. ``num_steps``: see
+    ``generate_one``."""
+    jobs = [(seed, i, tuple(kinds), num_steps) for i in range(count)]
     workers = min(workers or os.cpu_count() or 1, max(count, 1))
     if workers <= 1:
         for job in jobs:
@@ -236,14 +249,14 @@ def iter_generate(count: int, seed: int, kinds: Sequence[str] = DEFAULT_KINDS,
 
 def write_scenarios(out_dir: str | os.PathLike, count: int, seed: int, kinds: Sequence[str] = DEFAULT_KINDS,
                     per_file: int = 100, workers: int | None = None, progress=None,
-                    compress: bool = False) -> list[SynthResult]:
+                    compress: bool = False, num_steps: int = WOMD_NUM_STEPS) -> list[SynthResult]:
     """Generate ``count`` scenarios into TFRecord files of ``per_file`` records each, named like
     WOMD's (``synth-<seed>.tfrecord-00000-of-00001``; gzip-compressed with ``compress``, which
     the reader recognises by content). Returns every result in index order."""
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     results: list[SynthResult] = []
-    for result in iter_generate(count, seed, kinds, workers):
+    for result in iter_generate(count, seed, kinds, workers, num_steps):
         results.append(result)
         if progress is not None:
             progress(result)
