@@ -198,9 +198,9 @@ def scenario_from_proto(message: pb.Scenario) -> Scenario:
     """Convert a parsed ``Scenario`` message to the typed container (validated)."""
     # The whole record, whatever its length (91 steps, 199 in the 20 s split, or other) and its
     # current step: a run chooses its 91-step window later (``Scenario.window``). Steps that only
-    # some tracks reach are kept; timestamps missing at the end continue at STEP_S.
+    # some tracks (or only the signals) reach are kept; timestamps missing at the end continue at STEP_S.
     timestamps = np.asarray(message.timestamps_seconds, dtype=np.float64)
-    num_steps = max([timestamps.shape[0]] + [len(t.states) for t in message.tracks])
+    num_steps = max([timestamps.shape[0], len(message.dynamic_map_states)] + [len(t.states) for t in message.tracks])
     if timestamps.shape[0] < num_steps:
         start = timestamps[-1] + STEP_S if timestamps.size else 0.0
         extra = start + np.arange(num_steps - timestamps.shape[0], dtype=np.float64) * STEP_S
