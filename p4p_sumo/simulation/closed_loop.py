@@ -22,7 +22,8 @@ from typing import Protocol
 
 import numpy as np
 
-from p4p_sumo.scenario import STATE_DIM, WOMD_CURRENT_TIME_INDEX, WOMD_NUM_STEPS, Scenario, StateColumn, agent_sizes
+from p4p_sumo.scenario import (STATE_DIM, WOMD_CURRENT_TIME_INDEX, WOMD_NUM_STEPS, RecordWindow, Scenario, StateColumn,
+                               agent_sizes)
 from p4p_sumo.evaluation import metrics as metric_lib
 from p4p_sumo.agents import AgentInput, AgentPolicy, AgentPolicyContext, AgentTargets, load_agent_policy
 from p4p_sumo.ego import NoUsableEgoError, choose_ego
@@ -400,7 +401,8 @@ class ClosedLoop:
         other agents, and each step's realised conflict events in the step log."""
         self.close()
         tracks, ego_i, t0 = self.scenario.tracks, self.ego_i, self.t0
-        window = self.scenario.record_window
+        # A scenario built in 91-step form (not cut from a longer record) is its own window.
+        window = self.scenario.record_window or RecordWindow(t0, tracks.num_steps, t0, "current_time_index")
         realised, realised_valid = self.realised, self.realised_valid
         agents = np.array([a for a in range(tracks.num_tracks) if a != ego_i])
         run_record = metric_lib.RunRecord(
@@ -444,10 +446,8 @@ class ClosedLoop:
             planner_preset=self.options.planner_preset,
             planner=self.options.planner.to_json(),
             seed=self.options.seed,
-            start_step=t0 if window is None else window.start_step,
-            window=window.to_json() if window is not None else {
-                "first_step": 0, "last_step": tracks.num_steps - 1, "record_steps": tracks.num_steps,
-                "record_current_time_index": t0, "start_step_source": "current_time_index"},
+            start_step=window.start_step,
+            window=window.to_json(),
             steps=self.last_step - t0,
             collision_step=self.collision_step,
             collided_with=self.collided_with,
@@ -471,7 +471,7 @@ class ClosedLoop:
                          for k in TIMING_KEYS},
         )
         return RunOutput(result, scenario_log, self.step_log, realised, realised_valid,
-                         tracks.ids.copy(), tracks.object_types.copy())
+                         tracks.ids.copy(), tracks.object_types.copy(), self.scenario)
 
 
 def run_closed_loop(scenario: Scenario, network: ScenarioNetwork, options: RunOptions, **components) -> RunOutput:

@@ -154,7 +154,7 @@ class RunOutput:
     realised_valid: np.ndarray  # (A, T)
     track_ids: np.ndarray  # (A,) WOMD track ids, the rows of realised_states
     object_types: np.ndarray  # (A,)
-    #: The scenario the run saw (the window of its record, ``runner.run_prepared`` sets it).
+    #: The scenario the run saw (the window of its record that ``runner.run_prepared`` cut).
     scenario: Scenario | None = None
 
     def step_rows(self) -> list[dict[str, Any]]:

@@ -91,10 +91,7 @@ def window_run_inputs(scenario: Scenario, network: ScenarioNetwork,
 def run_prepared(scenario: Scenario, network: ScenarioNetwork, options: RunOptions) -> RunOutput:
     """Run the record ``scenario`` (as read: any length, any current step) from
     ``options.start_step`` in closed loop; ``network`` is the record's converted network."""
-    windowed, windowed_network = window_run_inputs(scenario, network, options.start_step)
-    output = run_closed_loop(windowed, windowed_network, options)
-    output.scenario = windowed
-    return output
+    return run_closed_loop(*window_run_inputs(scenario, network, options.start_step), options)
 
 
 def run_scenario_by_id(data, scenario_id: str | None, options: RunOptions) -> RunOutput:
