@@ -67,10 +67,11 @@ def main(argv=None) -> int:
     for entry in index_entries(args.data):
         scenario, network = prepare_scenario(args.data, entry.scenario_id)
         graph = SumoLaneGraph.from_net_file(network.net_file)
-        egos = usable_egos(scenario)[: args.limit_egos]
+        window = scenario.window()  # the record's default start step, as the runs use
+        egos = usable_egos(window)[: args.limit_egos]
         for ego in egos:
-            row_i = int(np.flatnonzero(scenario.tracks.ids == ego)[0])
-            now = scenario.tracks.states[row_i, scenario.current_time_index]
+            row_i = int(np.flatnonzero(window.tracks.ids == ego)[0])
+            now = window.tracks.states[row_i, window.current_time_index]
             close_lane = bool(graph.match(now[[StateColumn.X, StateColumn.Y]], float(now[StateColumn.HEADING]),
                                           max_distance_m=CLOSE_LANE_M, max_heading_error_rad=np.radians(CLOSE_LANE_DEG)))
             for seed in range(args.seeds):

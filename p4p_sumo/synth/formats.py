@@ -122,13 +122,13 @@ def _agent_slots(scenario: Scenario) -> list[int]:
 
 
 def tf_example_features(scenario: Scenario) -> dict[str, np.ndarray | list[bytes]]:
-    """``{key: values}`` of the tf.Example of a 91-step scenario (current step 10)."""
-    if scenario.num_steps != tfx.NUM_STEPS or scenario.current_time_index != tfx.NUM_PAST_STEPS:
-        raise ValueError(f"scenario {scenario.scenario_id}: tf.Example holds 91 steps with step 10 "
-                         f"current, not {scenario.num_steps} with step {scenario.current_time_index}")
+    """``{key: values}`` of the tf.Example of a scenario: WOMD's 10 past, 1 current and 80 future
+    steps for a 91-step scenario with current step 10; the scenario's own past and future lengths
+    otherwise (the reader measures them back)."""
     tracks = scenario.tracks
     slots = _agent_slots(scenario)
-    a, t = tfx.NUM_AGENT_SLOTS, tfx.NUM_STEPS
+    a, t = tfx.NUM_AGENT_SLOTS, scenario.num_steps
+    spans = (("past", scenario.current_time_index), ("current", 1), ("future", t - scenario.current_time_index - 1))
     states = np.full((a, t, len(StateColumn)), -1.0)
     valid = np.zeros((a, t), dtype=bool)
     states[: len(slots)] = np.where(tracks.valid[slots][..., None], tracks.states[slots], -1.0)
@@ -144,7 +144,7 @@ def tf_example_features(scenario: Scenario) -> dict[str, np.ndarray | list[bytes
         out[key] = per_agent[key].astype(np.float32 if key in ("state/id", "state/type") else np.int64)
     micros = np.rint(scenario.timestamps_seconds * 1e6).astype(np.int64)
     lo = 0
-    for span, n in tfx.SPANS:
+    for span, n in spans:
         sl = slice(lo, lo + n)
         for name, column in tfx.STATE_FLOAT_FIELDS.items():
             out[f"state/{span}/{name}"] = states[:, sl, column].astype(np.float32)
@@ -345,25 +345,30 @@ OUTPUT_FORMATS = ("scenario", "tf_example", "scenarionet")
 
 def write_generated(out_dir: str | os.PathLike, count: int, seed: int, output_format: str = "scenario",
                     kinds=None, per_file: int = 100, workers: int | None = None,
-                    compress: bool = False, progress=None, traffic_profile: str = "normal") -> list:
+                    compress: bool = False, progress=None, num_steps: int | None = None,
+                    traffic_profile: str = "normal") -> list:
     """``synth``'s scenarios written as WOMD Scenario records (``generate.write_scenarios``,
     unchanged), as tf.Example TFRecord files (``synth-<seed>.tf_example.tfrecord-KKKKK-of-NNNNN``,
     ``per_file`` records each) or as one ScenarioNet database folder. The same seed gives the
-    same scenarios in every format. Returns the ``SynthResult`` of every scenario."""
+    same scenarios in every format; ``num_steps`` (default 91) makes long records
+    (``generate.generate_one``). Returns the ``SynthResult`` of every scenario."""
     from p4p_sumo.converters.womd_reader import decode_scenario
     from p4p_sumo.synth.generate import iter_generate, write_scenarios
+    from p4p_sumo.scenario import WOMD_NUM_STEPS
     from p4p_sumo.synth.maps import DEFAULT_KINDS
 
     kinds = list(kinds or DEFAULT_KINDS)
+    num_steps = num_steps or WOMD_NUM_STEPS
     if output_format == "scenario":
         return write_scenarios(out_dir, count, seed, kinds=kinds, per_file=per_file, workers=workers,
-                               compress=compress, progress=progress, traffic_profile=traffic_profile)
+                               compress=compress, progress=progress, num_steps=num_steps,
+                               traffic_profile=traffic_profile)
     if output_format not in OUTPUT_FORMATS:
         raise ValueError(f"unknown output format {output_format!r}")
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     results = []
-    for result in iter_generate(count, seed, kinds, workers, traffic_profile):
+    for result in iter_generate(count, seed, kinds, workers, num_steps=num_steps, traffic_profile=traffic_profile):
         results.append(result)
         if progress is not None:
             progress(result)
