@@ -19,7 +19,7 @@ SAMPLE_ID = "637f20cafde22ff8"
 REQUIRED_KEYS = {
     "scenario_id", "ego_id", "predictor", "agents", "seed", "steps", "collision", "collision_step",
     "collided_with", "progress_m", "stuck", "conflict_events", "recall_top1", "recall_top6",
-    "relation_accuracy", "min_ade_m", "min_fde_m", "ms_per_step",
+    "relation_accuracy", "min_ade_m", "min_fde_m", "relevance", "fallback_events", "fallback_agents", "ms_per_step",
 }
 
 
@@ -56,6 +56,8 @@ def test_run_json_has_every_key(sample_runs):
     assert result["conflict_events"] > 0 and 0.0 <= result["recall_top6"] <= 1.0
     assert result["recall_top1"] <= result["recall_top6"]
     assert result["min_ade_m"] <= result["min_fde_m"] + 1e-9
+    assert result["relevance"]["max_distance_m"] is None  # the default rule: every valid agent
+    assert result["fallback_events"] == result["fallback_agents"] == 0  # cv predicts everyone itself
 
 
 def test_fcd_holds_the_ego_every_step(sample_runs):

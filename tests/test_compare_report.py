@@ -174,3 +174,23 @@ def test_repair_moves_a_torn_line_out_once_and_keeps_it(tmp_path):
     assert store.repair() == 0  # repaired once: a rerun has nothing to report
     store.append(_row("d", "cv"))
     assert [r["scenario_id"] for r in store.read_rows()] == ["a", "c", "d"]
+
+
+def test_table_ii_counts_what_each_predictor_left_to_a_fallback():
+    """Two runs of tnt left 3 + 4 conflict events and 1 + 2 agents to a fallback: Table II shows
+    their sums; cv left none; rows written before the count existed show n/a."""
+    rows = [_row("a", "cv"), _row("b", "cv"), _row("a", "tnt"), _row("b", "tnt"), _row("a", "old"), _row("b", "old")]
+    for row, (events, agents) in zip(rows[:4], ((0, 0), (0, 0), (3, 1), (4, 2))):
+        row.update(fallback_events=events, fallback_agents=agents)
+    rows[5].update(fallback_events=1, fallback_agents=1)  # rows[4] lacks them
+    c = tables.compare(_latest(rows), ["a", "b"], ["cv", "tnt", "old"], [0], resamples=20)
+    assert [p.fallback for p in c.predictors] == [{"fallback_events": 0, "fallback_agents": 0},
+                                                  {"fallback_events": 7, "fallback_agents": 3},
+                                                  {"fallback_events": None, "fallback_agents": None}]
+    md = tables.to_markdown(c)
+    table_ii = md[md.index("## Table II"):md.index("## Table III")]
+    assert "fallback events / agents" in table_ii.splitlines()[2]
+    assert [line.rsplit("|", 2)[-2].strip() for line in table_ii.splitlines()[4:7]] == ["0 / 0", "7 / 3", "n/a / n/a"]
+    lines = tables.to_csv(c).splitlines()
+    assert lines[0].endswith(",fallback_events,fallback_agents") and lines[2].endswith(",7,3")
+    assert tables.to_json(c)["predictors"][1]["fallback"] == {"fallback_events": 7, "fallback_agents": 3}

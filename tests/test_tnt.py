@@ -261,8 +261,18 @@ def test_tnt_predictor_with_shipped_weights_ranks_six_samples_per_agent():
     assert np.allclose(first.probabilities.sum(1), 1.0) and (np.diff(first.probabilities, axis=1) <= 1e-9).all()
     again = predictor.compute_predicted_trajectories(obs)
     assert np.array_equal(first.samples, again.samples)  # deterministic
-    # The pedestrian is 70 m from the ego, out of range: Constant Velocity (standing still).
+    # The pedestrian is 70 m from the ego, out of range: Constant Velocity (standing still),
+    # marked as a fallback (the result counts it and leaves it out of TNT's scores).
     assert np.allclose(first.samples[1, :, :, :2], obs.history[2, -1, :2])
+    assert first.fallback.tolist() == [False, True]
+    # By default the model predicts every agent the relevance rule admits: no fallback.
+    every = load_predictor("tnt")
+    every.set_lane_map(predictor._lane_map)
+    by_model = every.compute_predicted_trajectories(obs)
+    by_model.validate(obs)
+    assert by_model.agent_ids.tolist() == [8, 9] and not by_model.fallback.any()
+    np.testing.assert_allclose(by_model.samples[0], first.samples[0], atol=1e-3)  # the same model output
+    assert not np.allclose(by_model.samples[1, :, :, :2], obs.history[2, -1, :2])  # the model's, not CV's
 
 
 def test_unknown_option_is_one_line(capsys):

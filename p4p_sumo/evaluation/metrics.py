@@ -31,8 +31,9 @@ from typing import Any
 import numpy as np
 
 from p4p_sumo.scenario import STEP_S
+from p4p_sumo.evaluation.relevance import DEFAULT_RELEVANCE, RelevanceRule
 from p4p_sumo.geometry import (
-    BOX_DIM, BoxColumn, boxes_overlap, trajectories_overlap_any_time, trajectories_overlap_same_time,
+    BOX_DIM, AnyTimeOverlap, BoxColumn, boxes_overlap, trajectories_overlap_any_time, trajectories_overlap_same_time,
 )
 
 #: The ego "is stuck" when it travels less than this over the whole run (``docs/metrics.md``,
@@ -115,6 +116,12 @@ class StepRecord:
     ``predictions`` ``(A, K, Hp, 5)`` / ``prediction_valid`` ``(A, K, Hp)``: the ranked samples
     (sample 0 = top-1) for the agents ``agent_ids`` ``(A,)``; lengths and widths are the agent's.
     ``relations`` ``(A,)`` int8 ``Relation`` values from a relation predictor, or None.
+
+    The loop keeps samples only for agents that can cross the plan (memory); ``predicted_ids``
+    lists every agent the predictor answered for (None: exactly ``agent_ids``), so an agent whose
+    samples were dropped still counts as predicted (its samples cannot cross P_t: a miss).
+    ``fallback_ids``: of those, the agents the predictor left to a fallback
+    (``Prediction.fallback``), which its scores leave out (None: none).
     """
 
     step: int
@@ -127,6 +134,17 @@ class StepRecord:
     #: (A, K) bool or None: samples the predictor reports as crossing P_t before it re-timed
     #: them (p4p's yielding agents); they count as revealing the conflict.
     declared_hits: np.ndarray | None = None
+    predicted_ids: np.ndarray | None = None
+    fallback_ids: np.ndarray | None = None
+
+    @property
+    def all_predicted_ids(self) -> np.ndarray:
+        """Every agent the predictor answered for at this step."""
+        return self.agent_ids if self.predicted_ids is None else self.predicted_ids
+
+    @property
+    def all_fallback_ids(self) -> np.ndarray:
+        return np.zeros(0, dtype=np.int64) if self.fallback_ids is None else self.fallback_ids
 
     def validate(self) -> None:
         h = int(self.ego_plan.shape[0])
@@ -144,6 +162,10 @@ class StepRecord:
                 raise ValueError(f"step {self.step}: relations must be Relation values")
         if self.declared_hits is not None and self.declared_hits.shape != (a, k):
             raise ValueError(f"step {self.step}: declared_hits must be (A, K)")
+        if not np.isin(self.agent_ids, self.all_predicted_ids).all():
+            raise ValueError(f"step {self.step}: predicted_ids must hold every agent of agent_ids")
+        if not np.isin(self.all_fallback_ids, self.all_predicted_ids).all():
+            raise ValueError(f"step {self.step}: fallback_ids must be predicted agents")
 
 
 @dataclass(frozen=True)
@@ -151,12 +173,14 @@ class ScenarioLog:
     """One closed-loop run and the per-step records, the input of every metric.
 
     Immutable, so derived analyses (the conflict events, shared by three metrics) are memoised
-    on the instance.
+    on the instance. ``relevance``: the run's rule of which agents are scored at a step (the
+    one its predictor was asked to predict, ``evaluation.relevance``).
     """
 
     run: RunRecord
     steps: tuple[StepRecord, ...]
     scenario_id: str = ""
+    relevance: RelevanceRule = DEFAULT_RELEVANCE
     _cache: dict = field(default_factory=dict, init=False, repr=False, compare=False)
 
     def validate(self) -> None:
@@ -422,6 +446,8 @@ class ConflictEvents:
     relation predictor's output (``Relation.UNKNOWN`` if none). ``agent_first`` / ``ego_first``
     ``(E,)``: the first step the realised agent enters P_t's path, and the first step the
     realised ego enters the crossing region (the agent's boxes that overlap P_t).
+    ``fallback`` ``(E,)``: the predictor left the agent to a fallback at that step; recall and
+    relation accuracy leave these events out (they are another predictor's samples).
     """
 
     step: np.ndarray  # (E,) int64
@@ -433,10 +459,37 @@ class ConflictEvents:
     predicted_relation: np.ndarray  # (E,) int8
     agent_first: np.ndarray  # (E,) int64
     ego_first: np.ndarray  # (E,) int64
+    fallback: np.ndarray  # (E,) bool
 
     @property
     def num_events(self) -> int:
         return int(self.step.shape[0])
+
+    @property
+    def scored(self) -> np.ndarray:
+        """``(E,)`` bool: the events the predictor's recall and relation accuracy count."""
+        return ~self.fallback
+
+
+def sample_conflicts(rec: StepRecord, rows: np.ndarray | None = None,
+                     num_samples: int | None = None) -> tuple[np.ndarray, AnyTimeOverlap]:
+    """Which predicted samples reveal a conflict with the nominal plan P_t: the one definition
+    the metrics (recall, relation accuracy) and ``steps.jsonl`` (``step_details``) share.
+
+    Sample k of agent row i reveals it when its boxes cross P_t in space (at any pair of
+    times), or when the predictor declares that it did before the predictor re-timed it to
+    yield (``StepRecord.declared_hits``, p4p). Returns ``hits`` ``(R, K)`` for the rows ``rows``
+    of ``rec.agent_ids`` (default all) and the first ``num_samples`` samples (default all), and
+    the geometric overlap of the returned samples (cross steps; a declared-only sample has none).
+    """
+    rows = np.arange(rec.agent_ids.shape[0]) if rows is None else rows
+    k = rec.predictions.shape[1] if num_samples is None else min(num_samples, rec.predictions.shape[1])
+    overlap = trajectories_overlap_any_time(rec.ego_plan, rec.predictions[rows, :k], rec.ego_plan_valid,
+                                            rec.prediction_valid[rows, :k])
+    hits = overlap.overlap
+    if rec.declared_hits is not None:
+        hits = hits | rec.declared_hits[rows, :k]
+    return hits, overlap
 
 
 def _window(run: RunRecord, step: int, horizon: int) -> tuple[np.ndarray, np.ndarray]:
@@ -446,13 +499,22 @@ def _window(run: RunRecord, step: int, horizon: int) -> tuple[np.ndarray, np.nda
     return np.minimum(idx, run.num_steps - 1), inside
 
 
-def _events_at_step(run: RunRecord, rec: StepRecord, num_samples: int) -> dict[str, np.ndarray]:
+def scored_agents(run: RunRecord, step: int, rule: RelevanceRule) -> np.ndarray:
+    """``(A,)`` bool: the run's agents that ``rule`` admits at ``step`` (valid there and, where
+    the rule has a distance, close enough to the ego), from the run's own boxes."""
+    xy = run.agent_boxes[:, step, [BoxColumn.X, BoxColumn.Y]]
+    ego_xy = run.ego_boxes[step, [BoxColumn.X, BoxColumn.Y]]
+    return rule.admits(xy, run.agent_valid[:, step], ego_xy, bool(run.ego_valid[step]))
+
+
+def _events_at_step(run: RunRecord, rec: StepRecord, num_samples: int,
+                    rule: RelevanceRule = DEFAULT_RELEVANCE) -> dict[str, np.ndarray]:
     t = rec.step
     horizon = rec.ego_plan.shape[0]
     idx, inside = _window(run, t, horizon)
-    # F_a,t: realised boxes t+1..end of the agents present (valid) at t.
+    # F_a,t: realised boxes t+1..end of the agents the rule admits at t (valid at t).
     future = run.agent_boxes[:, idx]
-    future_valid = run.agent_valid[:, idx] & inside & run.agent_valid[:, t : t + 1]
+    future_valid = run.agent_valid[:, idx] & inside & scored_agents(run, t, rule)[:, None]
     real = trajectories_overlap_any_time(rec.ego_plan, future, rec.ego_plan_valid, future_valid)
     ev = np.flatnonzero(real.overlap)
     e = ev.size
@@ -466,6 +528,7 @@ def _events_at_step(run: RunRecord, rec: StepRecord, num_samples: int) -> dict[s
         "sample_plan_first": np.full((e, num_samples), -1, dtype=np.int64),
         "predicted_relation": np.full(e, Relation.UNKNOWN, dtype=np.int8),
         "ego_first": np.full(e, -1, dtype=np.int64),
+        "fallback": np.zeros(e, dtype=bool),
     }
     if e == 0:
         return out
@@ -476,20 +539,15 @@ def _events_at_step(run: RunRecord, rec: StepRecord, num_samples: int) -> dict[s
     )
     out["ego_first"] = np.where(ego.overlap, t + 1 + ego.first_step_a, -1)
 
-    # Predictions of the same agents at this step.
+    # Predictions of the same agents at this step (samples kept only where they can cross P_t).
+    out["predicted"] = np.isin(out["agent_id"], rec.all_predicted_ids)
+    out["fallback"] = np.isin(out["agent_id"], rec.all_fallback_ids)
     row_of = {int(i): r for r, i in enumerate(rec.agent_ids.tolist())}
     rows = np.array([row_of.get(int(i), -1) for i in out["agent_id"]], dtype=np.int64)
     has = rows >= 0
-    out["predicted"] = has
     if has.any():
         k = min(num_samples, rec.predictions.shape[1])
-        samples = rec.predictions[rows[has], :k]
-        pred = trajectories_overlap_any_time(
-            rec.ego_plan, samples, rec.ego_plan_valid, rec.prediction_valid[rows[has], :k]
-        )
-        hits = pred.overlap
-        if rec.declared_hits is not None:
-            hits = hits | rec.declared_hits[rows[has], :k]
+        hits, pred = sample_conflicts(rec, rows[has], k)
         out["sample_hits"][has, :k] = hits
         out["sample_agent_first"][has, :k] = np.where(pred.overlap, t + 1 + pred.first_step_b, -1)
         out["sample_plan_first"][has, :k] = np.where(pred.overlap, t + 1 + pred.first_step_a, -1)
@@ -507,7 +565,7 @@ def conflict_events(log: ScenarioLog) -> ConflictEvents:
     if "conflict_events" in log._cache:
         return log._cache["conflict_events"]
     num_samples = max(TOP_K_VALUES + (RELATION_TOP_K,))
-    parts = [_events_at_step(log.run, rec, num_samples) for rec in log.steps]
+    parts = [_events_at_step(log.run, rec, num_samples, log.relevance) for rec in log.steps]
     keys = ConflictEvents.__dataclass_fields__.keys()
     if parts:
         merged = {k: np.concatenate([p[k] for p in parts]) for k in keys}
@@ -532,26 +590,34 @@ def _empty_step(log: ScenarioLog) -> StepRecord:
 
 @register_metric("conflict_events")
 def conflict_event_count(log: ScenarioLog) -> MetricResult:
-    """Number of conflict events in the scenario (pooled: mean per scenario).
+    """Number of conflict events in the scenario (pooled: mean per scenario); the same events
+    for every predictor (the relevance rule's agents).
 
-    info: ``steps`` and ``agent_ids`` of the events (absolute steps).
+    info: ``steps`` and ``agent_ids`` of the events (absolute steps), ``fallback`` (events of
+    agents the predictor left to a fallback, which its recall leaves out).
     """
     ev = conflict_events(log)
-    return _result(float(ev.num_events), True, 1, steps=ev.step, agent_ids=ev.agent_id)
+    return _result(float(ev.num_events), True, 1, steps=ev.step, agent_ids=ev.agent_id,
+                   fallback=int(ev.fallback.sum()))
 
 
 def _recall(log: ScenarioLog, top_k: int) -> MetricResult:
+    """Over the scored events (those not left to a fallback): the share identified. An event
+    whose agent the predictor did not predict, or whose samples never came near P_t, is a miss."""
     ev = conflict_events(log)
-    n = ev.num_events
+    scored = ev.scored
+    n = int(scored.sum())
+    fallback = int(ev.fallback.sum())
     if n == 0:
-        return _result(float("nan"), False, 0, identified=0, unpredicted=0)
-    identified = ev.sample_hits[:, :top_k].any(axis=1)
+        return _result(float("nan"), False, 0, identified=0, unpredicted=0, fallback=fallback)
+    identified = ev.sample_hits[scored, :top_k].any(axis=1)
     return _result(
         float(identified.mean()),
         True,
         n,
         identified=int(identified.sum()),
-        unpredicted=int((~ev.predicted).sum()),
+        unpredicted=int((~ev.predicted[scored]).sum()),
+        fallback=fallback,
     )
 
 
@@ -601,12 +667,12 @@ def predicted_relations(ev: ConflictEvents, top_k: int = RELATION_TOP_K) -> np.n
 
 @register_metric("relation_accuracy")
 def relation_accuracy(log: ScenarioLog) -> MetricResult:
-    """Over the events identified with top-6, the share whose predicted relation matches the
-    realised one. Events with an undecidable realised relation (a tie) are left out and counted
+    """Over the scored events identified with top-6, the share whose predicted relation matches
+    the realised one. Events with an undecidable realised relation (a tie) are left out and counted
     in ``info['undecided']``; ``info['ego_never_entered']`` counts events the ego never reached.
     """
     ev = conflict_events(log)
-    identified = ev.sample_hits[:, :RELATION_TOP_K].any(axis=1)
+    identified = ev.sample_hits[:, :RELATION_TOP_K].any(axis=1) & ev.scored
     real = realised_relations(ev)
     decided = identified & (real != Relation.UNKNOWN)
     info = {
@@ -629,15 +695,16 @@ def relation_accuracy(log: ScenarioLog) -> MetricResult:
 def _displacement_errors(log: ScenarioLog) -> tuple[np.ndarray, np.ndarray, dict[str, Any]]:
     """Per-agent minADE and minFDE (m) of the first step record's prediction.
 
-    Agents: predicted there, valid at that step, with at least one valid realised step in the
-    horizon. minADE and minFDE take their minimum over the samples independently (as the WOMD
+    Agents: predicted there, admitted by the relevance rule at that step (valid there), with at
+    least one valid realised step in the horizon, and not left to a fallback by the predictor
+    (``info['fallback']`` counts those left out). minADE and minFDE take their minimum over the samples independently (as the WOMD
     motion metrics do). A sample contributes to ADE over the steps where both it and the
     realised state are valid, and to FDE only if it is valid at the agent's last valid step.
     """
     if "displacement" in log._cache:
         return log._cache["displacement"]
     run = log.run
-    empty = (np.zeros(0), np.zeros(0), {"step": -1, "agent_ids": np.zeros(0, dtype=np.int64)})
+    empty = (np.zeros(0), np.zeros(0), {"step": -1, "agent_ids": np.zeros(0, dtype=np.int64), "fallback": 0})
     if not log.steps:
         return empty
     rec = log.steps[0]
@@ -645,13 +712,18 @@ def _displacement_errors(log: ScenarioLog) -> tuple[np.ndarray, np.ndarray, dict
     _, k, horizon, _ = rec.predictions.shape
     idx, inside = _window(run, t, horizon)
     row_in_run = {int(i): r for r, i in enumerate(run.agent_ids.tolist())}
-    ade, fde, ids = [], [], []
+    admitted = scored_agents(run, t, log.relevance)
+    fallback_ids = set(rec.all_fallback_ids.tolist())
+    ade, fde, ids, fallback = [], [], [], 0
     for p_row, agent_id in enumerate(rec.agent_ids.tolist()):
         r = row_in_run.get(int(agent_id))
-        if r is None or not run.agent_valid[r, t]:
+        if r is None or not admitted[r]:
             continue
         real_valid = run.agent_valid[r, idx] & inside  # (H,)
         if not real_valid.any():
+            continue
+        if int(agent_id) in fallback_ids:
+            fallback += 1
             continue
         err = np.linalg.norm(rec.predictions[p_row, :, :, :2] - run.agent_boxes[r, idx, :2], axis=-1)  # (K, H)
         both = rec.prediction_valid[p_row] & real_valid
@@ -665,7 +737,8 @@ def _displacement_errors(log: ScenarioLog) -> tuple[np.ndarray, np.ndarray, dict
         ade.append(sample_ade.min())
         fde.append(sample_fde.min())
         ids.append(agent_id)
-    out = (np.array(ade), np.array(fde), {"step": t, "agent_ids": np.array(ids, dtype=np.int64), "samples": k})
+    out = (np.array(ade), np.array(fde),
+           {"step": t, "agent_ids": np.array(ids, dtype=np.int64), "samples": k, "fallback": fallback})
     log._cache["displacement"] = out
     return out
 

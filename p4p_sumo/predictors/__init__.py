@@ -79,8 +79,9 @@ def load_predictor(name: str, **options) -> Predictor:
     ``relation_weights`` (a weights file; default: the shipped weights) and
     ``relation_threshold`` (P(yield) at or above which an agent is taken to yield; default 0.5).
     ``tnt`` and ``densetnt`` take ``weights`` (a weights file; default: the shipped weights),
-    ``range_m`` (agents within it of the ego are predicted by the model, the rest at constant
-    velocity; default 50), ``device`` and ``num_threads``.
+    ``range_m`` (default None: the model predicts every agent the run's relevance rule admits;
+    a distance: only agents within it of the ego, the rest are Constant Velocity fallbacks,
+    counted and left out of the scores), ``device`` and ``num_threads``.
     """
     options = {k: v for k, v in options.items() if v is not None}
     if name in PREDICTORS:

@@ -18,7 +18,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from p4p_sumo.errors import InputError
-from p4p_sumo.scenario import STATE_DIM, Scenario
+from p4p_sumo.evaluation.relevance import DEFAULT_RELEVANCE, RelevanceRule
+from p4p_sumo.scenario import STATE_DIM, Scenario, StateColumn
 from p4p_sumo.sumo.lane_graph import SumoLaneGraph
 from p4p_sumo.trajectory import HISTORY_STEPS, HORIZON_STEPS, NUM_SAMPLES, TRAJ_DIM
 
@@ -51,6 +52,7 @@ class PredictionInput:
     history_valid: np.ndarray  # (A, HISTORY_STEPS) bool
     ego_index: int
     ego_nominal_plan: np.ndarray | None = None  # (HORIZON_STEPS, TRAJ_DIM), when the planner made one
+    relevance: RelevanceRule = DEFAULT_RELEVANCE
 
     def validate(self) -> None:
         a = self.agent_ids.shape[0]
@@ -62,10 +64,20 @@ class PredictionInput:
             raise ValueError(f"ego_index {self.ego_index} out of range")
 
     @property
-    def predicted_indices(self) -> np.ndarray:
-        """Agents to predict: every agent valid now except the ego."""
+    def valid_indices(self) -> np.ndarray:
+        """Every agent valid now except the ego (a prediction may hold any of them)."""
         idx = np.flatnonzero(self.history_valid[:, -1])
         return idx[idx != self.ego_index]
+
+    @property
+    def predicted_indices(self) -> np.ndarray:
+        """Agents to predict: those of ``valid_indices`` the relevance rule admits (the agents
+        the run scores; with the default rule, every one of them)."""
+        idx = self.valid_indices
+        xy = self.history[:, -1][:, [StateColumn.X, StateColumn.Y]]
+        e = self.ego_index
+        admitted = self.relevance.admits(xy[idx], np.ones(idx.size, dtype=bool), xy[e], bool(self.history_valid[e, -1]))
+        return idx[admitted]
 
 
 #: How far a row of ``Prediction.probabilities`` may sum from 1 (float32 softmax rounding).
@@ -107,6 +119,11 @@ class Prediction:
     #: was revealed even though the returned sample no longer crosses (recall counts it).
     declared_conflicts: np.ndarray | None = None
     yield_threshold: float = 0.5
+    #: (N,) bool or None (= none): agent i's samples are not the predictor's own but a fallback's
+    #: (TNT/DenseTNT with a ``range_m`` narrower than the run's relevance rule hand the agents
+    #: beyond it to Constant Velocity). The result counts these agents and leaves them out of
+    #: the predictor's minADE/minFDE, recall and relation accuracy (docs/metrics.md).
+    fallback: np.ndarray | None = None
 
     def __post_init__(self):
         if self.yield_probability is None:
@@ -150,6 +167,10 @@ class Prediction:
         if d is not None:
             _check(d, "declared_conflicts", isinstance(d, np.ndarray) and d.shape == (n, NUM_SAMPLES) and d.dtype == np.bool_,
                    f"must be an ({n}, {NUM_SAMPLES}) bool array")
+        f = self.fallback
+        if f is not None:
+            _check(f, "fallback", isinstance(f, np.ndarray) and f.shape == (n,) and f.dtype == np.bool_,
+                   f"must be an ({n},) bool array")
         t = self.yield_threshold
         _check(t, "yield_threshold", isinstance(t, (int, float, np.floating)) and bool(0.0 <= float(t) <= 1.0),
                f"{t!r} must lie in [0, 1]")
@@ -160,7 +181,7 @@ class Prediction:
         _check(ids, "agent_ids", not (counts > 1).any(), f"agent {int(unique[counts > 1][0]) if (counts > 1).any() else None} is listed twice")
         ego_id = observation.agent_ids[observation.ego_index]
         _check(ids, "agent_ids", not (ids == ego_id).any(), f"holds the ego ({int(ego_id)}), which is never predicted")
-        allowed = observation.agent_ids[observation.predicted_indices]
+        allowed = observation.agent_ids[observation.valid_indices]
         stray = ids[~np.isin(ids, allowed)]
         _check(ids, "agent_ids", not stray.size,
                f"{int(stray[0]) if stray.size else ''} is not an agent valid at step {observation.step}")

@@ -6,6 +6,10 @@ recall and relation accuracy over *events* (weight = conflict events / relation 
 run), minADE/minFDE over agents, collision, progress and stuck over runs (one per scenario and
 seed). With several seeds a scenario contributes each of its seeds' runs.
 
+Every predictor is scored on the same agents (the run's relevance rule, ``evaluation.relevance``);
+agents a predictor left to a fallback (``Prediction.fallback``) are not in its scores, and Table
+II counts them beside the scores (``fallback_events`` / ``fallback_agents`` of the runs).
+
 Paired comparison: the tables use only the scenarios where *every* predictor has an ``ok`` row
 for *every* seed, so each row of a table describes the same scenarios. Scenarios left out
 (a failed or missing run) are listed with the reason. Intervals: ``bootstrap.ratio_interval``
@@ -63,6 +67,10 @@ class Estimate:
     scenarios: int  # scenarios where the metric is defined
 
 
+#: Run keys that count what a predictor left to a fallback (``RunResult``), as Table II shows them.
+FALLBACK_COUNTS = ("fallback_events", "fallback_agents")
+
+
 @dataclass(frozen=True)
 class PredictorRow:
     predictor: str
@@ -70,6 +78,10 @@ class PredictorRow:
     runs_ok: int  # over every selected scenario, not only the common ones
     runs_failed: int
     estimates: Mapping[str, Estimate]
+    #: ``FALLBACK_COUNTS`` key -> the sum over the tables' runs: conflict events and first-step
+    #: agents the predictor left to a fallback, left out of its scores; None where a row was
+    #: written before the count existed.
+    fallback: Mapping[str, int | None]
 
 
 @dataclass(frozen=True)
@@ -141,9 +153,12 @@ def compare(latest: Mapping[RunKey, Mapping[str, Any]], scenario_ids: Sequence[s
                 float(pooled.value) if pooled.valid else float("nan"), interval.low, interval.high,
                 int(pooled.count or 0), int((den > 0).sum()),
             )
+        table_rows = [latest[RunKey(sid, predictor, seed)] for sid in common for seed in seeds]
+        fallback = {key: (None if any(r.get(key) is None for r in table_rows) else sum(int(r[key]) for r in table_rows))
+                    for key in FALLBACK_COUNTS}
         rows_out.append(PredictorRow(predictor, f"{predictor} (oracle)" if oracle else predictor, len(ok),
                                      sum(1 for r in mine if r is not None and r.get("status") != STATUS_OK),
-                                     estimates))
+                                     estimates, fallback))
     failures = tuple(r for r in selected if r is not None and r.get("status") != STATUS_OK)
     return Comparison(tuple(rows_out), tuple(common), tuple(seeds), tuple(excluded), failures,
                       sum(1 for r in selected if r is None), resamples, bootstrap_seed, level)
@@ -179,6 +194,8 @@ def to_markdown(c: Comparison, settings: Mapping[str, Any] | None = None) -> str
         f"seeds {seeds}. Brackets: {pct}% bootstrap interval over scenarios ({c.resamples} resamples, "
         f"seed {c.bootstrap_seed}, the same resamples for every predictor). Recall and relation accuracy "
         f"are pooled over events, minADE/minFDE over agents, collision/progress/stuck over runs. "
+        f"Every predictor is scored on the same agents; those a predictor left to a fallback (another "
+        f"predictor's samples) are left out of its scores and counted in Table II (fallback). "
         f"Collision: the ego's at-fault collisions; not at fault (rear-ended, hit while standing) and "
         f"data (a track that appeared on the ego) beside it."
     )
@@ -187,12 +204,14 @@ def to_markdown(c: Comparison, settings: Mapping[str, Any] | None = None) -> str
     for table, title in (("II", "Table II: prediction"), ("III", "Table III: planning")):
         cols = [col for col in COLUMNS if col.table == table]
         header = ["predictor", *[col.label for col in cols], "scenarios"]
-        header.append("conflict events" if table == "II" else "runs")
+        header += ["conflict events scored", "fallback events / agents"] if table == "II" else ["runs"]
         rows = []
         for p in c.predictors:
-            extra = p.estimates["recall_top1"].weight if table == "II" else p.estimates["progress_m"].weight
+            extra = [str(p.estimates["recall_top1"].weight)] if table == "II" else [str(p.estimates["progress_m"].weight)]
+            if table == "II":
+                extra.append(" / ".join("n/a" if p.fallback[k] is None else str(p.fallback[k]) for k in FALLBACK_COUNTS))
             rows.append([p.label, *[format_estimate(p.estimates[col.name], col.percent) for col in cols],
-                         str(len(c.scenario_ids)), str(extra)])
+                         str(len(c.scenario_ids)), *extra])
         out += ["", f"## {title}", "", *_markdown_table(header, rows)]
     out += ["", "## Runs", "", *_markdown_table(
         ["predictor", "ok", "failed"], [[p.label, str(p.runs_ok), str(p.runs_failed)] for p in c.predictors])]
@@ -216,19 +235,21 @@ def to_csv(c: Comparison) -> str:
     header = ["predictor", "label", "scenarios", "runs_ok", "runs_failed"]
     for col in COLUMNS:
         header += [col.name, f"{col.name}_low", f"{col.name}_high", f"{col.name}_weight"]
+    header += list(FALLBACK_COUNTS)
     writer.writerow(header)
     for p in c.predictors:
         line: list[Any] = [p.predictor, p.label, len(c.scenario_ids), p.runs_ok, p.runs_failed]
         for col in COLUMNS:
             e = p.estimates[col.name]
             line += [_num(e.value), _num(e.low), _num(e.high), e.weight]
+        line += ["" if p.fallback[k] is None else p.fallback[k] for k in FALLBACK_COUNTS]
         writer.writerow(line)
     return buf.getvalue()
 
 
 PER_SCENARIO_FIELDS = ("scenario_id", "predictor", "seed", "status", "reason", "ego_id", "steps", "collision",
                        "at_fault_collision", "collision_kinds", "collision_step", "deferred_placements", "progress_m", "stuck", "conflict_events", "recall_top1", "recall_top6",
-                       "relation_accuracy", "relation_events", "min_ade_m", "min_fde_m", "wall_s")
+                       "relation_accuracy", "relation_events", "min_ade_m", "min_fde_m", *FALLBACK_COUNTS, "wall_s")
 
 
 def per_scenario_csv(rows: Sequence[Mapping[str, Any]]) -> str:
@@ -265,7 +286,8 @@ def to_json(c: Comparison) -> dict[str, Any]:
         "scenarios": list(c.scenario_ids),
         "seeds": list(c.seeds),
         "predictors": [{"predictor": p.predictor, "label": p.label, "runs_ok": p.runs_ok, "runs_failed": p.runs_failed,
-                        "metrics": {k: est(v) for k, v in p.estimates.items()}} for p in c.predictors],
+                        "metrics": {k: est(v) for k, v in p.estimates.items()}, "fallback": dict(p.fallback)}
+                       for p in c.predictors],
         "excluded": [{"scenario_id": s, "why": w} for s, w in c.excluded],
         "failed_runs": len(c.failures),
         "missing_runs": c.missing_runs,

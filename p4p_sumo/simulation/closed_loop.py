@@ -33,6 +33,7 @@ from p4p_sumo.planner.p4p_planner import P4PPlanner, PlanResult, route_tracking
 from p4p_sumo.predictors import Prediction, PredictionInput, Predictor, PredictorContext, load_predictor
 from p4p_sumo.predictors.base import PredictionError, prediction_deadline
 from p4p_sumo.evaluation.realism import lane_area, realism_figures
+from p4p_sumo.evaluation.relevance import DEFAULT_RELEVANCE, RelevanceRule
 from p4p_sumo.simulation.options import RunOptions
 from p4p_sumo.simulation.records import TIMING_KEYS, RunOutput, RunResult, StepLogEntry
 from p4p_sumo.sumo.lane_graph import SumoLaneGraph
@@ -129,6 +130,7 @@ def _step_record(step: int, nominal: np.ndarray, prediction: Prediction, has_rel
             np.where(p >= threshold, metric_lib.Relation.AGENT_YIELDS, metric_lib.Relation.AGENT_PASSES),
         ).astype(np.int8)
     declared = None if prediction.declared_conflicts is None else prediction.declared_conflicts[keep]
+    fallback = None if prediction.fallback is None else prediction.agent_ids[prediction.fallback]
     return metric_lib.StepRecord(
         step=step,
         ego_plan=plan_boxes,
@@ -138,6 +140,8 @@ def _step_record(step: int, nominal: np.ndarray, prediction: Prediction, has_rel
         prediction_valid=np.ones(sample_boxes.shape[:3], dtype=bool),
         relations=relations,
         declared_hits=declared,
+        predicted_ids=None if keep.all() else prediction.agent_ids.copy(),
+        fallback_ids=fallback,
     )
 
 
@@ -197,12 +201,16 @@ class ClosedLoop:
     step (``scenario.current_time_index``). ``world``, ``predictor``, ``policy`` and
     ``lane_graph`` default to the real ones for ``options`` (SUMO through libsumo, the lane
     graph of ``network``); pass your own to test the loop or to reuse a loaded model.
+    ``relevance``: which agents the run predicts and scores (``evaluation.relevance``).
     """
 
     def __init__(self, scenario: Scenario, network: ScenarioNetwork, options: RunOptions, *,
                  world: World | None = None, predictor: Predictor | None = None,
-                 policy: AgentPolicy | None = None, lane_graph: SumoLaneGraph | None = None):
+                 policy: AgentPolicy | None = None, lane_graph: SumoLaneGraph | None = None,
+                 relevance: RelevanceRule = DEFAULT_RELEVANCE):
         self.scenario, self.network, self.options = scenario, network, options
+        relevance.validate()
+        self.relevance = relevance
         tracks = scenario.tracks
         self.t0 = scenario.current_time_index
         last = tracks.num_steps - 1
@@ -343,6 +351,7 @@ class ClosedLoop:
             history_valid=self.realised_valid[:, window],
             ego_index=self.ego_i,
             ego_nominal_plan=nominal,
+            relevance=self.relevance,
         )
 
     def _advance_world(self, t: int, plan: PlanResult, targets: AgentTargets) -> np.ndarray:
@@ -401,7 +410,8 @@ class ClosedLoop:
             last_step=self.last_step,
             current_step=t0,
         )
-        scenario_log = metric_lib.ScenarioLog(run_record, tuple(self.step_records), self.scenario.scenario_id)
+        scenario_log = metric_lib.ScenarioLog(run_record, tuple(self.step_records), self.scenario.scenario_id,
+                                              self.relevance)
         values = metric_lib.evaluate(scenario_log)
         events = values["conflict_events"].info
         by_record_step: dict[int, list[int]] = defaultdict(list)
@@ -444,6 +454,9 @@ class ClosedLoop:
             relation_events=int(values["relation_accuracy"].count or 0),
             min_ade_m=number("min_ade_m"),
             min_fde_m=number("min_fde_m"),
+            relevance=self.relevance.to_json(),
+            fallback_events=int(values["conflict_events"].info["fallback"]),
+            fallback_agents=int(values["min_ade_m"].info["fallback"]),
             route_passes_goal=self.planner.passes_goal,
             ego_max_route_offset_m=round(max_offset_m, 3),
             ego_max_unexplained_turn_deg=round(float(np.degrees(max_turn_rad)), 2),

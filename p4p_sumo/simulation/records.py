@@ -91,6 +91,12 @@ class RunResult:
     relation_events: int
     min_ade_m: float | None
     min_fde_m: float | None
+    #: The rule of which agents the run predicts and scores (``RelevanceRule.to_json``), and how
+    #: many of them the predictor left to a fallback (``Prediction.fallback``): conflict events
+    #: left out of its recall and relation accuracy, first-step agents left out of minADE/minFDE.
+    relevance: dict[str, Any]
+    fallback_events: int
+    fallback_agents: int
     route_passes_goal: bool
     #: How well the ego followed its route (a bad start lane or a jump onto another leg of the
     #: route shows here): its largest lateral offset from the route, and its largest heading

@@ -1,13 +1,17 @@
 """The run-time ``Predictor`` of TNT and DenseTNT (``--predictor tnt`` / ``densetnt``).
 
-Per closed-loop step: every agent to predict within ``range_m`` (default 50 m) of the ego gets
-its agent-centric scene and candidates (``features``), all of them go through the network in one
-batch (one forward pass per step), and the 6 selected trajectories become world-frame samples
-(``decoding.samples_in_world``), ranked, with probabilities from the model's ranking weights
-(TNT: softmax of the trajectory scores; DenseTNT: the goal-set hit masses). Agents further than
-``range_m`` from the ego cannot affect its 8 s plan; they get Constant Velocity samples, which
-cost nothing. The map is the SUMO lane graph (``LaneMap.from_sumo_lane_graph``), built once per
-run, as the relation predictor does.
+Per closed-loop step: every agent to predict (``observation.predicted_indices``: those the run's
+relevance rule admits, ``evaluation.relevance``) gets its agent-centric scene and candidates
+(``features``), all of them go through the network in one batch (one forward pass per step),
+and the 6 selected trajectories become world-frame samples (``decoding.samples_in_world``),
+ranked, with probabilities from the model's ranking weights (TNT: softmax of the trajectory
+scores; DenseTNT: the goal-set hit masses). The map is the SUMO lane graph
+(``LaneMap.from_sumo_lane_graph``), built once per run, as the relation predictor does.
+
+``range_m`` (default None: follow the relevance rule) narrows the model to the agents within
+that distance of the ego, to bound the cost per step on crowded scenes; the agents beyond it get
+Constant Velocity samples marked ``Prediction.fallback``, which the result counts and leaves out
+of this predictor's scores (they are not the model's predictions).
 
 Torch runs with one thread during inference (the relation predictor's finding: one step's batch
 is latency-bound and a second thread on the shared 2-core machine only slows it).
@@ -27,23 +31,25 @@ from p4p_sumo.trajectory_models.features import CandidateMap, build_agent_batch
 # torch, the networks and the decoding are imported when a predictor is built: importing the
 # predictor registry (every CLI command does) must stay cheap.
 
-DEFAULT_RANGE_M = 50.0
+#: None: the model predicts every agent the run's relevance rule admits.
+DEFAULT_RANGE_M: float | None = None
 
 
 class LearnedTrajectoryPredictor(Predictor):
     """Base of ``TNTPredictor`` and ``DenseTNTPredictor``; subclasses set ``name`` (= model kind).
 
     Options: ``weights`` (a weights file; default the shipped ``p4p_sumo/models/weights/<name>.pt``),
-    ``range_m`` (agents this close to the ego are predicted by the model), ``device``,
+    ``range_m`` (None: every agent to predict is predicted by the model; a distance: only agents
+    this close to the ego, the others are Constant Velocity fallbacks), ``device``,
     ``num_threads`` (torch threads during inference; None leaves torch's setting).
     """
 
     name = "unnamed-learned"
     DEFAULT_NUM_THREADS = 1
 
-    def __init__(self, weights: str | None = None, range_m: float = DEFAULT_RANGE_M, device: str = "cpu",
+    def __init__(self, weights: str | None = None, range_m: float | None = DEFAULT_RANGE_M, device: str = "cpu",
                  num_threads: int | None = DEFAULT_NUM_THREADS):
-        if not range_m > 0:
+        if range_m is not None and not range_m > 0:
             raise InputError(f"--predictor {self.name}: range_m {range_m} must be positive")
         from p4p_sumo.process.malloc_tuning import keep_freed_memory
         from p4p_sumo.trajectory_models.weights import load_weights
@@ -52,7 +58,7 @@ class LearnedTrajectoryPredictor(Predictor):
         self.net, self.meta = load_weights(self.name, weights)
         self.net = self.net.to(device)
         self.device = device
-        self.range_m = float(range_m)
+        self.range_m = None if range_m is None else float(range_m)
         self.num_threads = num_threads
         self._fallback = ConstantVelocityPredictor()
         self._lane_map: LaneMap | None = None
@@ -77,16 +83,13 @@ class LearnedTrajectoryPredictor(Predictor):
             raise RuntimeError(f"{self.name}: initialize() was not called")
         prediction = self._fallback.compute_predicted_trajectories(observation)
         idx = observation.predicted_indices
-        if idx.size == 0:
-            return prediction
-        now_xy = observation.history[idx, -1][:, [StateColumn.X, StateColumn.Y]]
-        if observation.history_valid[observation.ego_index, -1]:
+        near = np.ones(idx.size, dtype=bool)
+        if self.range_m is not None and observation.history_valid[observation.ego_index, -1]:
+            now_xy = observation.history[idx, -1][:, [StateColumn.X, StateColumn.Y]]
             ego_xy = observation.history[observation.ego_index, -1, [StateColumn.X, StateColumn.Y]]
             near = np.hypot(*(now_xy - ego_xy).T) <= self.range_m
-        else:
-            near = np.ones(idx.size, dtype=bool)
         if not near.any():
-            return prediction
+            return Prediction(prediction.agent_ids, prediction.samples, prediction.probabilities, fallback=~near)
         import torch
 
         from p4p_sumo.trajectory_models.decoding import ranked_probabilities, samples_in_world
@@ -108,4 +111,4 @@ class LearnedTrajectoryPredictor(Predictor):
         probabilities = prediction.probabilities.copy()
         samples[near] = samples_in_world(local, batch.origin_xy, batch.heading_rad)
         probabilities[near] = ranked_probabilities(weights)
-        return Prediction(prediction.agent_ids, samples, probabilities)
+        return Prediction(prediction.agent_ids, samples, probabilities, fallback=~near)
