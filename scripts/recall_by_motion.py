@@ -37,8 +37,12 @@ def speed_class(speed_mps: float) -> str:
 
 
 def events_by_motion(log) -> collections.Counter:
-    """``{(speed class, hit top-6): count}`` over the predicted conflict events of one run
-    (events of agents that were not predicted at that step are left out: they have no samples)."""
+    """``{(speed class, hit top-6): count}`` over the conflict events the run's recall scores
+    (every event except those the predictor left to a fallback, ``ConflictEvents.scored``): the
+    counts add up to ``recall_top6``'s own denominator and its hits to its identified events. An
+    event whose agent has no samples in the step record (not predicted, or its samples dropped
+    by the loop's memory filter because they never came near the plan) is a miss, as the metric
+    counts it."""
     from p4p_sumo.geometry import BoxColumn
     from p4p_sumo.evaluation.metrics import conflict_events
     from p4p_sumo.scenario import STEP_S
@@ -48,7 +52,7 @@ def events_by_motion(log) -> collections.Counter:
     row = {int(a): i for i, a in enumerate(run.agent_ids.tolist())}
     xy = run.agent_boxes[..., [BoxColumn.X, BoxColumn.Y]]
     counts: collections.Counter = collections.Counter()
-    for j in np.flatnonzero(events.predicted):
+    for j in np.flatnonzero(events.scored):
         a, t = row[int(events.agent_id[j])], int(events.step[j])
         if t < 1 or not run.agent_valid[a, t - 1]:
             name = NO_SPEED  # appeared this step: no speed yet
@@ -87,7 +91,7 @@ def main() -> None:
         json.dump({"scenarios": len(ids), "agents": args.agents, "seed": args.seed, "recall_top6": rows}, sys.stdout)
         print()
         return
-    print(f"{len(ids)} scenarios, agents {args.agents}, seed {args.seed}: top-{TOP_K} recall of predicted conflict "
+    print(f"{len(ids)} scenarios, agents {args.agents}, seed {args.seed}: top-{TOP_K} recall of the scored conflict "
           "events by the agent's speed when predicted")
     print("| predictor | " + " | ".join(names) + " |")
     print("|---|" + "---|" * len(names))
