@@ -181,7 +181,9 @@ class ScenePanel:
         hit_lines, hit_colours, miss_lines, miss_colours = [], [], [], []
         cross_xy, cross_colours = [], []
         timed = 0  # cross points that got a "+s" label
-        for n, conflict in enumerate(sorted(conflicts, key=lambda c: int(c["cross_step"]))):
+        # A conflict revealed only by samples the predictor re-timed (p4p) has no cross point.
+        by_cross = sorted(conflicts, key=lambda c: np.inf if c.get("cross_step") is None else int(c["cross_step"]))
+        for n, conflict in enumerate(by_cross):
             colour = style.RELATION_COLOURS.get(conflict["relation"], "#555555")
             samples = np.asarray(conflict["samples_xy"], dtype=float)
             rows = np.flatnonzero(rec.track_ids == int(conflict["agent_id"]))
@@ -193,12 +195,14 @@ class ScenePanel:
                 line = sample if start is None else np.vstack([start, sample])
                 (hit_lines if k in hit else miss_lines).append(line)
                 (hit_colours if k in hit else miss_colours).append(colour)
-            cross_xy.append(conflict["cross_point"])
-            cross_colours.append(colour)
             anchor = start if start is not None else samples[0, 0]
             source = "" if conflict.get("relation_source") == "relation_predictor" else "*"
             word = style.RELATION_WORDS.get(conflict["relation"], conflict["relation"])
             self._relation_label(n, anchor, f"{conflict['agent_id']} {word}{source}", colour)
+            if conflict.get("cross_point") is None:
+                continue
+            cross_xy.append(conflict["cross_point"])
+            cross_colours.append(colour)
             # Several agents often cross at one place: only the earliest there gets its time.
             point = np.asarray(conflict["cross_point"], dtype=float)
             if all(np.hypot(*(point - np.asarray(p, dtype=float))) > _CROSS_LABEL_SPACING_M for p in cross_xy[:-1]):
@@ -325,7 +329,8 @@ def view_box(recordings: list[RunRecording], steps: list[int] | None, margin_m: 
             points.append(ego_xy)
             points.extend(np.asarray(row.get("plan_xy") or [], dtype=float).reshape(-1, 2)[:plan_points])
             for c in row.get("predicted_conflicts") or []:
-                points.append(np.asarray(c["cross_point"], dtype=float))
+                if c.get("cross_point") is not None:
+                    points.append(np.asarray(c["cross_point"], dtype=float))
                 r = np.flatnonzero(rec.track_ids == int(c["agent_id"]))
                 if r.size and rec.valid[r[0], s] and np.hypot(*(rec.states[r[0], s, :2] - ego_xy)) <= agents_within_m:
                     points.append(rec.states[r[0], s, :2])
