@@ -102,32 +102,69 @@ def test_category_keys_round_trip_and_order_by_hardness():
         ConflictCategory.from_key("trivial")
 
 
-def test_bundled_table_one_and_cache(monkeypatch):
+def _write_one_of_each(path):
+    """Five hand-built scenarios whose categories follow from the rules above (same cases as the
+    tests before): none, blocking, traffic light and two non-trivial ones. Returns their ids by
+    category."""
+    from p4p_sumo.converters.tfrecord import write_records
+    from p4p_sumo.synth.records import scenario_bytes
+
+    cases = {
+        "cat-none": ([(2, 0, 8.0, 5.0), (0, 2, 8.0, 5.0)], None),
+        "cat-blocking": ([(2, 0, 8.0, 20.0), (2, 0, 8.0, 5.0)], None),
+        "cat-light": ([(2, 0, 10.0, 5.0), (3, 1, 5.0, 0.0)], _signals(SignalState.GO, SignalState.STOP)),
+        "cat-cross-1": ([(2, 0, 10.0, 5.0), (3, 1, 5.0, 0.0)], None),
+        "cat-cross-2": ([(0, 2, 10.0, 5.0), (1, 3, 5.0, 0.0)], None),
+    }
+    records = []
+    for sid, (spec, signals) in cases.items():
+        scenario = _scenario(spec, signals)
+        scenario.scenario_id = sid
+        records.append(scenario_bytes(scenario))
+    write_records(path, records)
+    return {"none": ["cat-none"], "blocking": ["cat-blocking"], "traffic-light": ["cat-light"],
+            "non-trivial": ["cat-cross-1", "cat-cross-2"]}
+
+
+def test_table_one_counts_each_category_and_caches(tmp_path, monkeypatch):
+    from p4p_sumo.converters.dataset import index_entries
+
+    path = tmp_path / "cases.tfrecord"
+    expected = _write_one_of_each(path)
+    entries = index_entries([str(path)])
+    cache = cc.CategoryCache(tmp_path / "cache")
+    table = cc.category_table(cc.categorize_entries(entries, cache=cache))
+    assert table.scenario_ids == expected
+    assert table.counts == {"none": 1, "blocking": 1, "traffic-light": 1, "non-trivial": 2}
+    assert table.share("non-trivial") == pytest.approx(2 / 5)
+    # A second pass comes from the cache: nothing is decoded or recomputed.
+    monkeypatch.setattr(cc, "categorize_scenario", lambda s: pytest.fail("recomputed a cached category"))
+    again = cc.category_table(cc.categorize_entries(entries, cache=cache))
+    assert again == table
+
+
+def test_conflicts_command_json_and_list(tmp_path, capsys, monkeypatch):
+    monkeypatch.setenv("P4P_SUMO_CACHE", str(tmp_path / "cache"))
+    path = tmp_path / "cases.tfrecord"
+    expected = _write_one_of_each(path)
+    listing = tmp_path / "categories.json"
+    rc = main(["conflicts", "--data", str(path), "--json", "--write-list", str(listing)])
+    assert rc == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["num_scenarios"] == 5
+    assert out["counts"] == {k: len(v) for k, v in expected.items()}
+    assert out["scenarios"] == expected
+    assert json.loads(listing.read_text()) == out["scenarios"]
+    rc = main(["conflicts", "--data", str(path)])
+    text = capsys.readouterr().out
+    assert rc == 0 and "trivial, traffic light" in text and "non-trivial (2):" in text
+
+
+def test_every_bundled_scenario_is_categorised():
+    """The bundled set (docs/compare.md lists its table): every scenario gets one category."""
     from p4p_sumo.converters.dataset import index_entries
 
     entries = index_entries(None)
     table = cc.category_table(cc.categorize_entries(entries))
-    # docs/compare.md records these counts.
-    assert table.counts == {"none": 0, "blocking": 1, "traffic-light": 1, "non-trivial": 13}
-    assert table.scenario_ids["traffic-light"] == ["f76dab77bd3fedad"]
-    # A second pass comes from the cache: nothing is decoded or recomputed.
-    monkeypatch.setattr(cc, "categorize_scenario", lambda s: pytest.fail("recomputed a cached category"))
-    again = cc.category_table(cc.categorize_entries(entries))
-    assert again == table
-
-
-def test_conflicts_command_json_and_list(tmp_path, capsys, womd_sample_path):
-    from p4p_sumo.converters.dataset import BUNDLED_SCENARIOS_DIR
-
-    listing = tmp_path / "categories.json"
-    rc = main(["conflicts", "--data", str(BUNDLED_SCENARIOS_DIR), str(womd_sample_path), "--json",
-               "--write-list", str(listing)])
-    assert rc == 0
-    out = json.loads(capsys.readouterr().out)
-    assert out["num_scenarios"] == 16
-    assert out["counts"] == {"none": 1, "blocking": 1, "traffic-light": 1, "non-trivial": 13}
-    assert out["scenarios"]["none"] == ["637f20cafde22ff8"]
-    assert json.loads(listing.read_text()) == out["scenarios"]
-    rc = main(["conflicts"])
-    text = capsys.readouterr().out
-    assert rc == 0 and "trivial, traffic light" in text and "non-trivial (13):" in text
+    assert table.total == len(entries) > 0
+    assert sorted(sid for ids in table.scenario_ids.values() for sid in ids) == sorted(e.scenario_id for e in entries)

@@ -13,7 +13,7 @@ from p4p_sumo.trajectory_models.decoding import select_goal_set
 from p4p_sumo.trajectory_models.densetnt import DenseTNTConfig, DenseTNTNet
 from p4p_sumo.trajectory_models.features import TrajectoryFeatureConfig
 from p4p_sumo.trajectory_models.weights import default_weights, load_weights, save_weights
-from tests.test_tnt import batch_for, braking_scenario, observation
+from tests.test_tnt import batch_for, braking_scenario, observation, shipped_model_and_cv_on_braking_cars
 
 SMALL = TrajectoryFeatureConfig(lane_candidate_spacing_m=1.0, max_lane_candidates=64, grid_half_width_m=4.0,
                                 grid_spacing_m=2.0)
@@ -65,8 +65,6 @@ def test_shipped_densetnt_on_the_real_sample(womd_sample):
     from p4p_sumo.predictors import load_predictor
 
     assert default_weights("densetnt").stat().st_size < 10 * 1024 * 1024
-    blob = torch.load(default_weights("densetnt"), map_location="cpu", weights_only=True)
-    assert blob["meta"]["val"]["model"]["min_ade_m"] < blob["meta"]["val"]["cv"]["min_ade_m"]
     predictor = load_predictor("densetnt")
     predictor.set_lane_map(LaneMap.from_road_map(womd_sample.road_map, predictor.features.scene_config()))
     obs = observation(womd_sample)
@@ -75,6 +73,14 @@ def test_shipped_densetnt_on_the_real_sample(womd_sample):
     assert prediction.agent_ids.size == obs.predicted_indices.size
     assert np.allclose(prediction.probabilities.sum(1), 1.0)
     assert (np.diff(prediction.probabilities, axis=1) <= 1e-9).all()
+
+
+@pytest.mark.xfail(strict=True, reason="known: the shipped DenseTNT weights lose to Constant Velocity on braking "
+                   "cars (measured minADE 4.84 m against 2.50 m); their metadata's held-out figure says otherwise")
+def test_shipped_densetnt_beats_constant_velocity_on_braking_cars():
+    scores = shipped_model_and_cv_on_braking_cars("densetnt")
+    assert scores["model"]["agents"] == scores["cv"]["agents"] == 12
+    assert scores["model"]["min_ade_m"] < scores["cv"]["min_ade_m"], scores
 
 
 def test_densetnt_learns_to_brake_where_constant_velocity_overshoots(tmp_path):

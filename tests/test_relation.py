@@ -202,13 +202,34 @@ def test_weights_round_trip_and_bad_files(tmp_path):
 def test_shipped_weights_are_small_and_documented():
     assert DEFAULT_WEIGHTS.is_file()
     assert DEFAULT_WEIGHTS.stat().st_size < 5 * 1024 * 1024
-    blob = torch.load(DEFAULT_WEIGHTS, map_location="cpu", weights_only=True)
-    assert blob["meta"]["val"]["all"]["accuracy"] > 0.5
     rel = RelationPredictor.load()
     s = crossing_scenario()
     p = rel.predict_yield_probability(s.tracks.states[:, :11], s.tracks.valid[:, :11], s.tracks.object_types,
                                       [0, 1], [1, 0], rel.lane_map_from_road_map(s.road_map))
     assert np.isfinite(p).all()
+
+
+def test_shipped_relation_model_on_hand_built_crossings():
+    """Two cars 40 m before an unsignalised crossing at constant speeds (ratio >= 1.5, both
+    ways round): by the label's definition the one that reaches the crossing first passes and
+    the other yields. Measured, not read back from the weights' metadata: 23 of 36 decisions
+    right; every case where the east-bound car arrives first is right, most where the
+    north-bound one does are wrong (the model mostly lets the east-bound car pass)."""
+    import itertools
+
+    rel = RelationPredictor.load()
+    right = total = 0
+    for east, north in itertools.permutations((3.0, 5.0, 8.0, 12.0, 15.0), 2):
+        if max(east, north) / min(east, north) < 1.5:
+            continue
+        s = crossing_scenario(east_speed=east, north_speed=north)
+        p = rel.predict_yield_probability(s.tracks.states[:, :11], s.tracks.valid[:, :11], s.tracks.object_types,
+                                          [0, 1], [1, 0], rel.lane_map_from_road_map(s.road_map))
+        # p[0]: P(north-bound yields to east-bound); p[1]: P(east-bound yields to north-bound).
+        right += int((p[0] >= 0.5) == (east > north)) + int((p[1] >= 0.5) == (north > east))
+        total += 2
+    assert total == 36
+    assert right / total > 0.5  # better than a coin on balanced labels
 
 
 # -- the training command ---------------------------------------------------------------------

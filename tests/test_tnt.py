@@ -248,9 +248,6 @@ def test_tnt_predictor_with_shipped_weights_ranks_six_samples_per_agent():
     from p4p_sumo.predictors import load_predictor
 
     assert default_weights("tnt").stat().st_size < 10 * 1024 * 1024
-    blob = torch.load(default_weights("tnt"), map_location="cpu", weights_only=True)
-    val = blob["meta"]["val"]
-    assert val["model"]["min_ade_m"] < val["cv"]["min_ade_m"]  # the shipped model beats CV
     scenario = braking_scenario(offset=(1000.0, 2000.0), heading_rad=-2.0)
     predictor = load_predictor("tnt", range_m=30.0)
     predictor.set_lane_map(LaneMap.from_road_map(scenario.road_map, predictor.features.scene_config()))
@@ -273,6 +270,28 @@ def test_tnt_predictor_with_shipped_weights_ranks_six_samples_per_agent():
     assert by_model.agent_ids.tolist() == [8, 9] and not by_model.fallback.any()
     np.testing.assert_allclose(by_model.samples[0], first.samples[0], atol=1e-3)  # the same model output
     assert not np.allclose(by_model.samples[1, :, :, :2], obs.history[2, -1, :2])  # the model's, not CV's
+
+
+def shipped_model_and_cv_on_braking_cars(kind: str) -> dict:
+    """minADE/minFDE of the shipped ``kind`` weights and of Constant Velocity on six hand-built
+    scenarios of cars braking to a stop (random speeds, decelerations, places and headings, fixed
+    seed): measured here, not read back from the weights file's own metadata."""
+    from p4p_sumo.trajectory_models.train import TrainConfig, build_dataset, evaluate
+
+    rng = np.random.default_rng(5)
+    scenarios = [braking_scenario(f"brake-{i}", rng.uniform(7, 12), rng.uniform(1.0, 2.5),
+                                  tuple(rng.uniform(-300, 300, 2)), rng.uniform(-3, 3)) for i in range(6)]
+    net, _ = load_weights(kind, None)
+    held_out = build_dataset(scenarios, TrainConfig(kind=kind, model=net.config), hold_out_all=True).val
+    return evaluate(net, held_out, "cpu")
+
+
+def test_shipped_tnt_beats_constant_velocity_on_braking_cars():
+    """A braking car is what Constant Velocity cannot predict (it holds the speed); measured
+    0.72 m against CV's 2.50 m minADE (12 agents)."""
+    scores = shipped_model_and_cv_on_braking_cars("tnt")
+    assert scores["model"]["agents"] == scores["cv"]["agents"] == 12
+    assert scores["model"]["min_ade_m"] < scores["cv"]["min_ade_m"], scores
 
 
 def test_unknown_option_is_one_line(capsys):
