@@ -134,7 +134,8 @@ class Prediction:
 
         Shapes (N agents, K = 6 samples of 80 steps), dtypes, finite samples, probabilities in
         [0, 1] with each row summing to 1 (within ``PROBABILITY_SUM_TOLERANCE``),
-        ``yield_probability`` in [0, 1] or NaN, ``yield_threshold`` in [0, 1]. Given the
+        ``yield_probability`` in [0, 1] or NaN, ``yield_threshold`` in [0, 1], ``declared_conflicts``
+        ``(N, K)`` and ``fallback`` ``(N,)`` bool where given. Given the
         ``observation`` the prediction answers, also its ids: each an agent of the observation
         that is valid now, none twice, never the ego. The closed loop calls this every step,
         so a predictor's mistake is named where it is made, not as a planner error later.
