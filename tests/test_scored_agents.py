@@ -156,3 +156,27 @@ def test_a_run_counts_its_fallback_agents_and_records_the_rule():
     assert marked.fallback_agents == plain_ade.count and marked.min_ade_m is None and marked.min_fde_m is None
     assert marked.conflict_events == plain.conflict_events == marked.fallback_events
     assert marked.recall_top1 is None and marked.recall_top6 is None and marked.relation_events == 0
+
+
+def test_tnt_with_a_narrower_range_counts_exactly_the_agents_beyond_it():
+    """TNT with ``range_m`` 50 on a bundled scenario: the first-step agents left to Constant
+    Velocity are exactly those the rule scores (valid, with a valid future step) that lie more
+    than 50 m from the ego; with the default range there are none."""
+    from p4p_sumo.evaluation.metrics import BoxColumn
+    from p4p_sumo.simulation.options import RunOptions
+    from p4p_sumo.simulation.runner import run_scenario_by_id
+
+    narrow = run_scenario_by_id(None, "f3cda31ca3a51e32", RunOptions(predictor="tnt", agents="log", max_steps=3,
+                                                                     predictor_options={"range_m": 50.0}))
+    run, t = narrow.scenario_log.run, narrow.scenario_log.run.current_step
+    xy = [BoxColumn.X, BoxColumn.Y]
+    distance_m = np.hypot(*(run.agent_boxes[:, t][:, xy] - run.ego_boxes[t, xy]).T)
+    has_future = run.agent_valid[:, t + 1 : run.last_step + 1].any(axis=1)
+    beyond = run.agent_valid[:, t] & has_future & (distance_m > 50.0)
+    assert beyond.sum() > 0
+    assert narrow.result.fallback_agents == int(beyond.sum())
+    ade = get_metric("min_ade_m")(narrow.scenario_log)
+    assert not set(ade.info["agent_ids"].tolist()) & set(run.agent_ids[beyond].tolist())
+    every = run_scenario_by_id(None, "f3cda31ca3a51e32", RunOptions(predictor="tnt", agents="log", max_steps=3))
+    assert every.result.fallback_agents == every.result.fallback_events == 0
+    assert get_metric("min_ade_m")(every.scenario_log).count == ade.count + int(beyond.sum())
