@@ -16,6 +16,8 @@ valid at the first step), so the default changes nothing a run scored before exc
 samples the learned models' rows are made of. ``max_distance_m`` narrows it to agents whose
 centre is within that distance of the ego's centre at the step; the agents outside are scored by
 no predictor (their conflict events are not events, their displacement errors not averaged).
+Because the planner plans on the predictions, such a rule also hides the agents outside it from
+the ego's planner: it changes the closed loop, not only the scores.
 """
 
 from __future__ import annotations
