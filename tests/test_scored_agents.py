@@ -93,11 +93,12 @@ def _observation(xy_now, rule=DEFAULT_RELEVANCE, ego_index=0):
                            np.ones((a, HISTORY_STEPS), dtype=bool), ego_index, relevance=rule)
 
 
-def test_the_rule_decides_which_agents_are_predicted():
+def test_the_rule_decides_which_agents_are_scored_not_which_are_predicted():
     xy = [(0.0, 0.0), (3.0, 4.0), (30.0, 40.0), (0.0, -49.0)]  # the ego, then 5 m, 50 m, 49 m away
-    assert _observation(xy).predicted_indices.tolist() == [1, 2, 3]
-    assert _observation(xy, RelevanceRule(49.5)).predicted_indices.tolist() == [1, 3]
-    assert _observation(xy, RelevanceRule(50.0)).predicted_indices.tolist() == [1, 2, 3]  # boundary included
+    assert _observation(xy).scored_indices.tolist() == [1, 2, 3]
+    assert _observation(xy, RelevanceRule(49.5)).scored_indices.tolist() == [1, 3]
+    assert _observation(xy, RelevanceRule(50.0)).scored_indices.tolist() == [1, 2, 3]  # boundary included
+    assert _observation(xy, RelevanceRule(49.5)).predicted_indices.tolist() == [1, 2, 3]  # the planner sees all
     with pytest.raises(ValueError, match="max_distance_m"):
         RelevanceRule(-1.0).validate()
     assert RelevanceRule(20.0).to_json()["max_distance_m"] == 20.0 and DEFAULT_RELEVANCE.to_json()["max_distance_m"] is None
@@ -180,3 +181,32 @@ def test_tnt_with_a_narrower_range_counts_exactly_the_agents_beyond_it():
     every = run_scenario_by_id(None, "f3cda31ca3a51e32", RunOptions(predictor="tnt", agents="log", max_steps=3))
     assert every.result.fallback_agents == every.result.fallback_events == 0
     assert get_metric("min_ade_m")(every.scenario_log).count == ade.count + int(beyond.sum())
+
+
+def test_a_distance_rule_changes_the_scores_not_the_run():
+    """The same cv run with the default rule and with a 30 m rule: the ego drives the same (the
+    planner sees every agent either way); the 30 m run's conflict events are exactly the default
+    run's events whose agent was within 30 m of the ego at the event's step."""
+    from p4p_sumo.evaluation.metrics import BoxColumn
+    from p4p_sumo.simulation.closed_loop import run_closed_loop
+    from p4p_sumo.simulation.options import RunOptions
+    from p4p_sumo.simulation.runner import prepare_scenario
+
+    # Here the ego's plan meets agents 24-25, 48, 71-75 and 93 m away: an agent 50 m off can
+    # conflict with the ego within 8 s.
+    scenario, network = prepare_scenario(None, "94e9f55fa7010e49")
+    options = RunOptions(predictor="cv", agents="log", max_steps=20)
+    every = run_closed_loop(scenario, network, options)
+    near = run_closed_loop(scenario, network, options, relevance=RelevanceRule(max_distance_m=30.0))
+    assert np.array_equal(every.realised_states, near.realised_states, equal_nan=True)
+    assert near.result.relevance["max_distance_m"] == 30.0
+    run = every.scenario_log.run
+    row = {int(a): i for i, a in enumerate(run.agent_ids.tolist())}
+    xy = [BoxColumn.X, BoxColumn.Y]
+    ev = conflict_events(every.scenario_log)
+    within = [np.hypot(*(run.agent_boxes[row[a], t][xy] - run.ego_boxes[t][xy])) <= 30.0
+              for t, a in zip(ev.step.tolist(), ev.agent_id.tolist())]
+    expected = sorted((t, a) for (t, a), w in zip(zip(ev.step.tolist(), ev.agent_id.tolist()), within) if w)
+    got = conflict_events(near.scenario_log)
+    assert sorted(zip(got.step.tolist(), got.agent_id.tolist())) == expected
+    assert 0 < len(expected) < ev.num_events

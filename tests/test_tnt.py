@@ -11,6 +11,7 @@ import pytest
 import torch
 
 from p4p_sumo.scenario import STATE_DIM, Lane, LaneType, RoadMap, Scenario, StateColumn, Tracks, TrafficSignals
+from p4p_sumo.evaluation.relevance import RelevanceRule
 from p4p_sumo.predictors.base import PredictionInput
 from p4p_sumo.models.scene_features import LaneMap, VectorColumn
 from p4p_sumo.trajectory import HORIZON_STEPS, NUM_SAMPLES, TrajColumn
@@ -270,6 +271,13 @@ def test_tnt_predictor_with_shipped_weights_ranks_six_samples_per_agent():
     assert by_model.agent_ids.tolist() == [8, 9] and not by_model.fallback.any()
     np.testing.assert_allclose(by_model.samples[0], first.samples[0], atol=1e-3)  # the same model output
     assert not np.allclose(by_model.samples[1, :, :, :2], obs.history[2, -1, :2])  # the model's, not CV's
+    # A run whose relevance rule stops at 30 m scores only the near agent: the model predicts it;
+    # the pedestrian is still predicted (the planner sees it), by Constant Velocity, as a fallback.
+    ruled = dataclasses.replace(obs, relevance=RelevanceRule(max_distance_m=30.0))
+    assert obs.agent_ids[ruled.scored_indices].tolist() == [8]
+    near_only = every.compute_predicted_trajectories(ruled)
+    assert near_only.agent_ids.tolist() == [8, 9] and near_only.fallback.tolist() == [False, True]
+    np.testing.assert_allclose(near_only.samples, first.samples, atol=1e-3)
 
 
 def shipped_model_and_cv_on_braking_cars(kind: str) -> dict:

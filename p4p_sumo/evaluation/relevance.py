@@ -5,19 +5,19 @@ Why one rule, on the evaluation side: a predictor that predicts only some agents
 model (TNT and DenseTNT once predicted only agents within 50 m of the ego and handed the rest
 to Constant Velocity) must not be scored on a different set of agents than the others, nor on
 another predictor's samples under its own name. The rule says which agents count at a step;
-the closed loop asks every predictor for exactly those (``PredictionInput.predicted_indices``),
-and the metrics score exactly those (conflict events, minADE/minFDE). Agents a predictor still
-leaves to a fallback are marked by it (``Prediction.fallback``), counted in the result and left
-out of its scores.
+the metrics score exactly those (conflict events, minADE/minFDE), and every predictor is told
+them (``PredictionInput.scored_indices``; it still predicts every valid agent, as the planner
+plans on all of them), so one that economises predicts the scored ones with its own model.
+Scored agents a predictor still leaves to a fallback are marked by it (``Prediction.fallback``),
+counted in the result and left out of its scores.
 
 The default admits every agent valid at the step (the spec's definitions: a conflict event is
 any agent whose realised future crosses the ego's plan; minADE/minFDE average over every agent
 valid at the first step), so the default changes nothing a run scored before except which
 samples the learned models' rows are made of. ``max_distance_m`` narrows it to agents whose
 centre is within that distance of the ego's centre at the step; the agents outside are scored by
-no predictor (their conflict events are not events, their displacement errors not averaged).
-Because the planner plans on the predictions, such a rule also hides the agents outside it from
-the ego's planner: it changes the closed loop, not only the scores.
+no predictor (their conflict events are not events, their displacement errors not averaged),
+while the planner still plans on their predictions.
 """
 
 from __future__ import annotations

@@ -42,7 +42,9 @@ class PredictionInput:
 
     ``history[a, -1]`` is agent ``a``'s state now (step ``step``); the 11 rows cover steps
     ``step-10 .. step`` in the ``StateColumn`` layout, NaN where not valid. The ego is one of the
-    agents (``ego_index``) so predictors can condition on it; it is not predicted.
+    agents (``ego_index``) so predictors can condition on it; it is not predicted. ``relevance`` is
+    the run's rule of which agents are scored (``evaluation.relevance``, ``scored_indices``): a
+    predictor that has to economise predicts those with its own model first.
     """
 
     step: int
@@ -64,16 +66,16 @@ class PredictionInput:
             raise ValueError(f"ego_index {self.ego_index} out of range")
 
     @property
-    def valid_indices(self) -> np.ndarray:
-        """Every agent valid now except the ego (a prediction may hold any of them)."""
+    def predicted_indices(self) -> np.ndarray:
+        """Agents to predict: every agent valid now except the ego (the planner plans on them)."""
         idx = np.flatnonzero(self.history_valid[:, -1])
         return idx[idx != self.ego_index]
 
     @property
-    def predicted_indices(self) -> np.ndarray:
-        """Agents to predict: those of ``valid_indices`` the relevance rule admits (the agents
-        the run scores; with the default rule, every one of them)."""
-        idx = self.valid_indices
+    def scored_indices(self) -> np.ndarray:
+        """Of ``predicted_indices``, the agents the run's relevance rule scores (with the default
+        rule, all of them): those a predictor must predict itself to be scored on them."""
+        idx = self.predicted_indices
         xy = self.history[:, -1][:, [StateColumn.X, StateColumn.Y]]
         e = self.ego_index
         admitted = self.relevance.admits(xy[idx], np.ones(idx.size, dtype=bool), xy[e], bool(self.history_valid[e, -1]))
@@ -182,7 +184,7 @@ class Prediction:
         _check(ids, "agent_ids", not (counts > 1).any(), f"agent {int(unique[counts > 1][0]) if (counts > 1).any() else None} is listed twice")
         ego_id = observation.agent_ids[observation.ego_index]
         _check(ids, "agent_ids", not (ids == ego_id).any(), f"holds the ego ({int(ego_id)}), which is never predicted")
-        allowed = observation.agent_ids[observation.valid_indices]
+        allowed = observation.agent_ids[observation.predicted_indices]
         stray = ids[~np.isin(ids, allowed)]
         _check(ids, "agent_ids", not stray.size,
                f"{int(stray[0]) if stray.size else ''} is not an agent valid at step {observation.step}")

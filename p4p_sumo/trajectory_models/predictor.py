@@ -1,17 +1,18 @@
 """The run-time ``Predictor`` of TNT and DenseTNT (``--predictor tnt`` / ``densetnt``).
 
-Per closed-loop step: every agent to predict (``observation.predicted_indices``: those the run's
-relevance rule admits, ``evaluation.relevance``) gets its agent-centric scene and candidates
-(``features``), all of them go through the network in one batch (one forward pass per step),
-and the 6 selected trajectories become world-frame samples (``decoding.samples_in_world``),
-ranked, with probabilities from the model's ranking weights (TNT: softmax of the trajectory
-scores; DenseTNT: the goal-set hit masses). The map is the SUMO lane graph
-(``LaneMap.from_sumo_lane_graph``), built once per run, as the relation predictor does.
+Per closed-loop step: every agent the run scores (``observation.scored_indices``: those its
+relevance rule admits, ``evaluation.relevance``; by default every agent to predict) gets its
+agent-centric scene and candidates (``features``), all of them go through the network in one
+batch (one forward pass per step), and the 6 selected trajectories become world-frame samples
+(``decoding.samples_in_world``), ranked, with probabilities from the model's ranking weights
+(TNT: softmax of the trajectory scores; DenseTNT: the goal-set hit masses). The map is the SUMO
+lane graph (``LaneMap.from_sumo_lane_graph``), built once per run, as the relation predictor
+does.
 
-``range_m`` (default None: follow the relevance rule) narrows the model to the agents within
-that distance of the ego, to bound the cost per step on crowded scenes; the agents beyond it get
-Constant Velocity samples marked ``Prediction.fallback``, which the result counts and leaves out
-of this predictor's scores (they are not the model's predictions).
+The other agents to predict (outside the rule, or beyond ``range_m`` when it is set: it bounds
+the cost per step on crowded scenes) get Constant Velocity samples, so the planner still sees
+them, marked ``Prediction.fallback``: they are not the model's predictions, and the result
+counts those the run scores and leaves them out of this predictor's scores.
 
 Torch runs with one thread during inference (the relation predictor's finding: one step's batch
 is latency-bound and a second thread on the shared 2-core machine only slows it).
@@ -82,12 +83,12 @@ class LearnedTrajectoryPredictor(Predictor):
         if self._lane_map is None:
             raise RuntimeError(f"{self.name}: initialize() was not called")
         prediction = self._fallback.compute_predicted_trajectories(observation)
-        idx = observation.predicted_indices
-        near = np.ones(idx.size, dtype=bool)
+        idx = observation.predicted_indices  # the rows of ``prediction``
+        near = np.isin(idx, observation.scored_indices)
         if self.range_m is not None and observation.history_valid[observation.ego_index, -1]:
             now_xy = observation.history[idx, -1][:, [StateColumn.X, StateColumn.Y]]
             ego_xy = observation.history[observation.ego_index, -1, [StateColumn.X, StateColumn.Y]]
-            near = np.hypot(*(now_xy - ego_xy).T) <= self.range_m
+            near &= np.hypot(*(now_xy - ego_xy).T) <= self.range_m
         if not near.any():
             return Prediction(prediction.agent_ids, prediction.samples, prediction.probabilities, fallback=~near)
         import torch
