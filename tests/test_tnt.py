@@ -11,6 +11,7 @@ import pytest
 import torch
 
 from p4p_sumo.scenario import STATE_DIM, Lane, LaneType, RoadMap, Scenario, StateColumn, Tracks, TrafficSignals
+from p4p_sumo.evaluation.relevance import RelevanceRule
 from p4p_sumo.predictors.base import PredictionInput
 from p4p_sumo.models.scene_features import LaneMap, VectorColumn
 from p4p_sumo.trajectory import HORIZON_STEPS, NUM_SAMPLES, TrajColumn
@@ -248,9 +249,6 @@ def test_tnt_predictor_with_shipped_weights_ranks_six_samples_per_agent():
     from p4p_sumo.predictors import load_predictor
 
     assert default_weights("tnt").stat().st_size < 10 * 1024 * 1024
-    blob = torch.load(default_weights("tnt"), map_location="cpu", weights_only=True)
-    val = blob["meta"]["val"]
-    assert val["model"]["min_ade_m"] < val["cv"]["min_ade_m"]  # the shipped model beats CV
     scenario = braking_scenario(offset=(1000.0, 2000.0), heading_rad=-2.0)
     predictor = load_predictor("tnt", range_m=30.0)
     predictor.set_lane_map(LaneMap.from_road_map(scenario.road_map, predictor.features.scene_config()))
@@ -261,8 +259,47 @@ def test_tnt_predictor_with_shipped_weights_ranks_six_samples_per_agent():
     assert np.allclose(first.probabilities.sum(1), 1.0) and (np.diff(first.probabilities, axis=1) <= 1e-9).all()
     again = predictor.compute_predicted_trajectories(obs)
     assert np.array_equal(first.samples, again.samples)  # deterministic
-    # The pedestrian is 70 m from the ego, out of range: Constant Velocity (standing still).
+    # The pedestrian is 70 m from the ego, out of range: Constant Velocity (standing still),
+    # marked as a fallback (the result counts it and leaves it out of TNT's scores).
     assert np.allclose(first.samples[1, :, :, :2], obs.history[2, -1, :2])
+    assert first.fallback.tolist() == [False, True]
+    # By default the model predicts every agent the relevance rule admits: no fallback.
+    every = load_predictor("tnt")
+    every.set_lane_map(predictor._lane_map)
+    by_model = every.compute_predicted_trajectories(obs)
+    by_model.validate(obs)
+    assert by_model.agent_ids.tolist() == [8, 9] and not by_model.fallback.any()
+    np.testing.assert_allclose(by_model.samples[0], first.samples[0], atol=1e-3)  # the same model output
+    assert not np.allclose(by_model.samples[1, :, :, :2], obs.history[2, -1, :2])  # the model's, not CV's
+    # A run whose relevance rule stops at 30 m scores only the near agent: the model predicts it;
+    # the pedestrian is still predicted (the planner sees it), by Constant Velocity, as a fallback.
+    ruled = dataclasses.replace(obs, relevance=RelevanceRule(max_distance_m=30.0))
+    assert obs.agent_ids[ruled.scored_indices].tolist() == [8]
+    near_only = every.compute_predicted_trajectories(ruled)
+    assert near_only.agent_ids.tolist() == [8, 9] and near_only.fallback.tolist() == [False, True]
+    np.testing.assert_allclose(near_only.samples, first.samples, atol=1e-3)
+
+
+def shipped_model_and_cv_on_braking_cars(kind: str) -> dict:
+    """minADE/minFDE of the shipped ``kind`` weights and of Constant Velocity on six hand-built
+    scenarios of cars braking to a stop (random speeds, decelerations, places and headings, fixed
+    seed): measured here, not read back from the weights file's own metadata."""
+    from p4p_sumo.trajectory_models.train import TrainConfig, build_dataset, evaluate
+
+    rng = np.random.default_rng(5)
+    scenarios = [braking_scenario(f"brake-{i}", rng.uniform(7, 12), rng.uniform(1.0, 2.5),
+                                  tuple(rng.uniform(-300, 300, 2)), rng.uniform(-3, 3)) for i in range(6)]
+    net, _ = load_weights(kind, None)
+    held_out = build_dataset(scenarios, TrainConfig(kind=kind, model=net.config), hold_out_all=True).val
+    return evaluate(net, held_out, "cpu")
+
+
+def test_shipped_tnt_beats_constant_velocity_on_braking_cars():
+    """A braking car is what Constant Velocity cannot predict (it holds the speed); measured
+    0.72 m against CV's 2.50 m minADE (12 agents)."""
+    scores = shipped_model_and_cv_on_braking_cars("tnt")
+    assert scores["model"]["agents"] == scores["cv"]["agents"] == 12
+    assert scores["model"]["min_ade_m"] < scores["cv"]["min_ade_m"], scores
 
 
 def test_unknown_option_is_one_line(capsys):

@@ -18,7 +18,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from p4p_sumo.errors import InputError
-from p4p_sumo.scenario import STATE_DIM, Scenario
+from p4p_sumo.evaluation.relevance import DEFAULT_RELEVANCE, RelevanceRule
+from p4p_sumo.scenario import STATE_DIM, Scenario, StateColumn
 from p4p_sumo.sumo.lane_graph import SumoLaneGraph
 from p4p_sumo.trajectory import HISTORY_STEPS, HORIZON_STEPS, NUM_SAMPLES, TRAJ_DIM
 
@@ -41,7 +42,9 @@ class PredictionInput:
 
     ``history[a, -1]`` is agent ``a``'s state now (step ``step``); the 11 rows cover steps
     ``step-10 .. step`` in the ``StateColumn`` layout, NaN where not valid. The ego is one of the
-    agents (``ego_index``) so predictors can condition on it; it is not predicted.
+    agents (``ego_index``) so predictors can condition on it; it is not predicted. ``relevance`` is
+    the run's rule of which agents are scored (``evaluation.relevance``, ``scored_indices``): a
+    predictor that has to economise predicts those with its own model first.
     """
 
     step: int
@@ -51,6 +54,7 @@ class PredictionInput:
     history_valid: np.ndarray  # (A, HISTORY_STEPS) bool
     ego_index: int
     ego_nominal_plan: np.ndarray | None = None  # (HORIZON_STEPS, TRAJ_DIM), when the planner made one
+    relevance: RelevanceRule = DEFAULT_RELEVANCE
 
     def validate(self) -> None:
         a = self.agent_ids.shape[0]
@@ -63,9 +67,19 @@ class PredictionInput:
 
     @property
     def predicted_indices(self) -> np.ndarray:
-        """Agents to predict: every agent valid now except the ego."""
+        """Agents to predict: every agent valid now except the ego (the planner plans on them)."""
         idx = np.flatnonzero(self.history_valid[:, -1])
         return idx[idx != self.ego_index]
+
+    @property
+    def scored_indices(self) -> np.ndarray:
+        """Of ``predicted_indices``, the agents the run's relevance rule scores (with the default
+        rule, all of them): those a predictor must predict itself to be scored on them."""
+        idx = self.predicted_indices
+        xy = self.history[:, -1][:, [StateColumn.X, StateColumn.Y]]
+        e = self.ego_index
+        admitted = self.relevance.admits(xy[idx], np.ones(idx.size, dtype=bool), xy[e], bool(self.history_valid[e, -1]))
+        return idx[admitted]
 
 
 #: How far a row of ``Prediction.probabilities`` may sum from 1 (float32 softmax rounding).
@@ -107,6 +121,11 @@ class Prediction:
     #: was revealed even though the returned sample no longer crosses (recall counts it).
     declared_conflicts: np.ndarray | None = None
     yield_threshold: float = 0.5
+    #: (N,) bool or None (= none): agent i's samples are not the predictor's own but a fallback's
+    #: (TNT/DenseTNT with a ``range_m`` narrower than the run's relevance rule hand the agents
+    #: beyond it to Constant Velocity). The result counts these agents and leaves them out of
+    #: the predictor's minADE/minFDE, recall and relation accuracy (docs/metrics.md).
+    fallback: np.ndarray | None = None
 
     def __post_init__(self):
         if self.yield_probability is None:
@@ -117,7 +136,8 @@ class Prediction:
 
         Shapes (N agents, K = 6 samples of 80 steps), dtypes, finite samples, probabilities in
         [0, 1] with each row summing to 1 (within ``PROBABILITY_SUM_TOLERANCE``),
-        ``yield_probability`` in [0, 1] or NaN, ``yield_threshold`` in [0, 1]. Given the
+        ``yield_probability`` in [0, 1] or NaN, ``yield_threshold`` in [0, 1], ``declared_conflicts``
+        ``(N, K)`` and ``fallback`` ``(N,)`` bool where given. Given the
         ``observation`` the prediction answers, also its ids: each an agent of the observation
         that is valid now, none twice, never the ego. The closed loop calls this every step,
         so a predictor's mistake is named where it is made, not as a planner error later.
@@ -150,6 +170,10 @@ class Prediction:
         if d is not None:
             _check(d, "declared_conflicts", isinstance(d, np.ndarray) and d.shape == (n, NUM_SAMPLES) and d.dtype == np.bool_,
                    f"must be an ({n}, {NUM_SAMPLES}) bool array")
+        f = self.fallback
+        if f is not None:
+            _check(f, "fallback", isinstance(f, np.ndarray) and f.shape == (n,) and f.dtype == np.bool_,
+                   f"must be an ({n},) bool array")
         t = self.yield_threshold
         _check(t, "yield_threshold", isinstance(t, (int, float, np.floating)) and bool(0.0 <= float(t) <= 1.0),
                f"{t!r} must lie in [0, 1]")
