@@ -194,3 +194,17 @@ def test_table_ii_counts_what_each_predictor_left_to_a_fallback():
     lines = tables.to_csv(c).splitlines()
     assert lines[0].endswith(",fallback_events,fallback_agents") and lines[2].endswith(",7,3")
     assert tables.to_json(c)["predictors"][1]["fallback"] == {"fallback_events": 7, "fallback_agents": 3}
+
+
+def test_runs_table_shows_how_many_agents_left_their_logs():
+    rows = []
+    for k, reacted in enumerate((0, 3, 1, 0)):
+        row = _row(f"s{k}", "cv")
+        row["realism_agents_reacted"] = reacted
+        rows.append(row)
+    c = tables.compare(_latest(rows), [f"s{k}" for k in range(4)], ["cv"], [0], resamples=50)
+    assert c.predictors[0].agents_left_log == (1.0, 0.5)  # (0 + 3 + 1 + 0) / 4 per run; 2 of 4 runs
+    assert "| cv | 4 | 0 | 1.00 | 50% |" in tables.to_markdown(c)
+    assert tables.to_json(c)["predictors"][0]["agents_left_log"] == {"mean_per_run": 1.0, "share_of_runs": 0.5}
+    del rows[0]["realism_agents_reacted"]  # a row written before the figure existed
+    assert tables.compare(_latest(rows), [f"s{k}" for k in range(4)], ["cv"], [0], resamples=50).predictors[0].agents_left_log is None

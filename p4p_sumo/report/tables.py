@@ -82,6 +82,10 @@ class PredictorRow:
     #: agents the predictor left to a fallback, left out of its scores; None where a row was
     #: written before the count existed.
     fallback: Mapping[str, int | None]
+    #: Agents that left their logs (``realism_agents_reacted``): the mean per run and the share of
+    #: runs with at least one, over the tables' runs (how much ``--diverse`` / reactive agents
+    #: changed the scene); None where a row lacks the figure.
+    agents_left_log: tuple[float, float] | None = None
 
 
 @dataclass(frozen=True)
@@ -156,9 +160,12 @@ def compare(latest: Mapping[RunKey, Mapping[str, Any]], scenario_ids: Sequence[s
         table_rows = [latest[RunKey(sid, predictor, seed)] for sid in common for seed in seeds]
         fallback = {key: (None if any(r.get(key) is None for r in table_rows) else sum(int(r[key]) for r in table_rows))
                     for key in FALLBACK_COUNTS}
+        reacted = [r.get("realism_agents_reacted") for r in table_rows]
+        left_log = None if not reacted or any(v is None for v in reacted) else \
+            (float(np.mean(reacted)), float(np.mean([v > 0 for v in reacted])))
         rows_out.append(PredictorRow(predictor, f"{predictor} (oracle)" if oracle else predictor, len(ok),
                                      sum(1 for r in mine if r is not None and r.get("status") != STATUS_OK),
-                                     estimates, fallback))
+                                     estimates, fallback, left_log))
     failures = tuple(r for r in selected if r is not None and r.get("status") != STATUS_OK)
     return Comparison(tuple(rows_out), tuple(common), tuple(seeds), tuple(excluded), failures,
                       sum(1 for r in selected if r is None), resamples, bootstrap_seed, level)
@@ -213,8 +220,14 @@ def to_markdown(c: Comparison, settings: Mapping[str, Any] | None = None) -> str
             rows.append([p.label, *[format_estimate(p.estimates[col.name], col.percent) for col in cols],
                          str(len(c.scenario_ids)), *extra])
         out += ["", f"## {title}", "", *_markdown_table(header, rows)]
+    def left_log(p: PredictorRow) -> list[str]:
+        if p.agents_left_log is None:
+            return ["n/a", "n/a"]
+        return [f"{p.agents_left_log[0]:.2f}", f"{100 * p.agents_left_log[1]:.0f}%"]
+
     out += ["", "## Runs", "", *_markdown_table(
-        ["predictor", "ok", "failed"], [[p.label, str(p.runs_ok), str(p.runs_failed)] for p in c.predictors])]
+        ["predictor", "ok", "failed", "agents that left their logs, per run", "runs where any did"],
+        [[p.label, str(p.runs_ok), str(p.runs_failed), *left_log(p)] for p in c.predictors])]
     if c.missing_runs:
         out += ["", f"{c.missing_runs} selected run(s) have no result yet (interrupted or not run): rerun to resume."]
     if c.excluded:
@@ -286,7 +299,9 @@ def to_json(c: Comparison) -> dict[str, Any]:
         "scenarios": list(c.scenario_ids),
         "seeds": list(c.seeds),
         "predictors": [{"predictor": p.predictor, "label": p.label, "runs_ok": p.runs_ok, "runs_failed": p.runs_failed,
-                        "metrics": {k: est(v) for k, v in p.estimates.items()}, "fallback": dict(p.fallback)}
+                        "metrics": {k: est(v) for k, v in p.estimates.items()}, "fallback": dict(p.fallback),
+                        "agents_left_log": None if p.agents_left_log is None else
+                        {"mean_per_run": round(p.agents_left_log[0], 4), "share_of_runs": round(p.agents_left_log[1], 4)}}
                        for p in c.predictors],
         "excluded": [{"scenario_id": s, "why": w} for s, w in c.excluded],
         "failed_runs": len(c.failures),
