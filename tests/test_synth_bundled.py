@@ -8,7 +8,7 @@ import json
 import pytest
 
 from p4p_sumo.converters.dataset import BUNDLED_SCENARIOS_DIR, NETWORKS_DIR, resolve_data_paths
-from p4p_sumo.synth.maps import DEFAULT_KINDS
+from p4p_sumo.synth.maps import DEFAULT_KINDS, HARD_KINDS
 from p4p_sumo.synth.network import meets_targets
 from p4p_sumo.converters.womd_reader import iter_scenarios
 
@@ -29,7 +29,9 @@ def test_bundled_set_covers_every_kind_and_is_the_default(manifest, monkeypatch)
     ids = [s.scenario_id for f in files for s in iter_scenarios(f)]
     assert 10 <= len(ids) <= 20
     assert ids == [s["scenario_id"] for s in manifest["scenarios"]]
-    assert {s["kind"] for s in manifest["scenarios"]} == set(DEFAULT_KINDS)
+    assert {s["kind"] for s in manifest["scenarios"]} == set(DEFAULT_KINDS) | set(HARD_KINDS)
+    # the hard kinds come with busy traffic (parked rows, fragmented tracks, pedestrian groups)
+    assert {s["traffic"] for s in manifest["scenarios"] if s["kind"] in HARD_KINDS} == {"busy"}
     assert manifest["conflict_share"] >= 0.5
     assert sum(f.stat().st_size for f in files) < 3_000_000
 
