@@ -34,6 +34,8 @@ import numpy as np
 import shapely
 from shapely import STRtree
 
+from p4p_sumo import geometry
+from p4p_sumo.geometry import VERTICAL_CLEARANCE_M  # lanes on different levels: defined once, there
 from p4p_sumo.scenario import LaneType, Scenario
 
 #: Points closer than this to their predecessor are duplicates (WOMD samples about every 0.5 m).
@@ -48,12 +50,6 @@ CROSSING_END_MARGIN_M = 0.5
 THROUGH_LANE_STUB_CLEARANCE_M = 1.0
 #: Shortest stub worth cutting off a through lane.
 MIN_STUB_LENGTH_M = 0.5
-#: Two lanes whose heights differ by more than this where they meet in plan are on different
-#: levels (a bridge over a road): no crossing, no contact, no conflict. At-grade WOMD crossings
-#: differ by a few centimetres (the sample: at most 0.07 m over its 114 crossing points), real overpasses by
-#: 4.5 m and more, and the issue's freeway map had grade-separated pairs from 2 m up, so the
-#: threshold sits between (docs/converter.md, "Heights").
-VERTICAL_CLEARANCE_M = 1.5
 #: Paths longer than this many intersection lanes are not followed (guards against cycles).
 MAX_PATH_LANES = 16
 
@@ -203,8 +199,7 @@ def height_at(z: np.ndarray | None, xy: np.ndarray, s_m) -> np.ndarray:
 def vertically_apart(za, zb) -> np.ndarray:
     """True where two heights differ by more than ``VERTICAL_CLEARANCE_M`` (False where either
     is unknown: without heights lanes that meet in plan meet)."""
-    with np.errstate(invalid="ignore"):
-        return np.abs(np.asarray(za) - np.asarray(zb)) > VERTICAL_CLEARANCE_M
+    return geometry.vertically_apart(za, zb, VERTICAL_CLEARANCE_M)
 
 
 def _lane_width_m(lane, scenario: Scenario, xy: np.ndarray) -> float | None:

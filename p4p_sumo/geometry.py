@@ -14,6 +14,13 @@ never shrunk):
     float noise) do **not** overlap. The tolerance is 1 micrometre: far above the rounding noise
     of coordinates thousands of metres from the origin (~1e-12 m), far below any physical gap.
 
+Levels (heights): boxes are 2-D, and a box's height ``z_m`` (the ``StateColumn.Z`` of its state,
+m) rides beside it as a separate array, ``(...)`` for boxes and ``(..., T)`` for trajectories,
+broadcast like the validity masks. Two boxes whose heights differ by more than
+``VERTICAL_CLEARANCE_M`` are *vertically apart* (a car on a bridge over a road, ``vertically_apart``)
+and never overlap, whatever their plan. No heights given (``None``) or a NaN height: 2-D, as before.
+The converter uses the same constant for lanes (``docs/converter.md``, step 2a).
+
 NaN never overlaps: every comparison with NaN is False, so a NaN box is "separated". Callers
 should still pass validity masks, which are the documented way to exclude steps.
 
@@ -39,6 +46,15 @@ from p4p_sumo.scenario import StateColumn
 
 #: Penetration (m) a pair must exceed on every axis to count as overlapping; see module doc.
 TOUCH_TOLERANCE_M = 1e-6
+
+#: Two heights (m) that differ by more than this are on different levels: lanes that cross in plan
+#: (the converter, ``p4p_sumo.converters.lane_graph``) and boxes that overlap in plan (everything
+#: here). At-grade WOMD crossings differ by a few centimetres (the sample: at most 0.07 m over its
+#: 114 crossing points), real overpasses by 4.5 m and more, and the issue's freeway map had
+#: grade-separated pairs from 2 m up, so the threshold sits between (docs/converter.md, "Heights").
+#: Box heights are box centres (road + half the box height), so two boxes on one road differ by
+#: half their height difference (under 1 m for a car beside a truck).
+VERTICAL_CLEARANCE_M = 1.5
 
 #: Below this relative displacement (m) over a step, the sweep axis is degenerate and skipped.
 _MIN_SWEEP_M = 1e-9
@@ -66,6 +82,20 @@ def boxes_from_states(states: np.ndarray) -> np.ndarray:
     states = np.asarray(states, dtype=np.float64)
     cols = [StateColumn.X, StateColumn.Y, StateColumn.HEADING, StateColumn.LENGTH, StateColumn.WIDTH]
     return states[..., cols]
+
+
+def vertically_apart(z_a, z_b, clearance_m: float = VERTICAL_CLEARANCE_M) -> np.ndarray:
+    """True where two heights (m, broadcast) differ by more than ``clearance_m``; False where
+    either is unknown (NaN): without heights, things that meet in plan meet."""
+    with np.errstate(invalid="ignore"):
+        return np.abs(np.asarray(z_a, dtype=np.float64) - np.asarray(z_b, dtype=np.float64)) > clearance_m
+
+
+def _at_one_level(z_a, z_b) -> np.ndarray | bool:
+    """``~vertically_apart``, or True when no heights are given (the 2-D test)."""
+    if z_a is None or z_b is None:
+        return True
+    return ~vertically_apart(z_a, z_b)
 
 
 def make_boxes(x, y, heading, length, width) -> np.ndarray:
@@ -168,12 +198,14 @@ def boxes_penetration_m(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return _box_sat_penetration_m(a, b, None)
 
 
-def boxes_overlap(a: np.ndarray, b: np.ndarray, tolerance_m: float = TOUCH_TOLERANCE_M) -> np.ndarray:
+def boxes_overlap(a: np.ndarray, b: np.ndarray, tolerance_m: float = TOUCH_TOLERANCE_M,
+                  z_a=None, z_b=None) -> np.ndarray:
     """Exact oriented-box overlap ``(...)`` bool of ``(..., 5)`` boxes broadcast together.
 
-    No shrinking. Touching boxes (penetration <= ``tolerance_m``) do not overlap.
+    No shrinking. Touching boxes (penetration <= ``tolerance_m``) do not overlap. With heights
+    ``z_a``/``z_b`` ``(...)``, boxes vertically apart do not overlap either.
     """
-    return _box_sat_penetration_m(a, b, None) > tolerance_m
+    return (_box_sat_penetration_m(a, b, None) > tolerance_m) & _at_one_level(z_a, z_b)
 
 
 def swept_boxes_overlap(
@@ -304,9 +336,24 @@ class _FlatPair(NamedTuple):
     ia_of: np.ndarray  # (N,) index into a for each batch element
     ib_of: np.ndarray  # (N,)
     lead: tuple[int, ...]  # broadcast batch shape, N = prod(lead)
+    z_a: np.ndarray | None = None  # (Na, Ta) box heights, None: 2-D
+    z_b: np.ndarray | None = None  # (Nb, Tb)
+
+    def at_one_level(self, ia: np.ndarray, i: np.ndarray, ib: np.ndarray, j: np.ndarray) -> np.ndarray | bool:
+        """Step ``i`` of a-trajectory ``ia`` and step ``j`` of b-trajectory ``ib`` are not
+        vertically apart (True everywhere without heights)."""
+        if self.z_a is None or self.z_b is None:
+            return True
+        return ~vertically_apart(self.z_a[ia, i], self.z_b[ib, j])
 
 
-def _flatten_pair(traj_a, traj_b, valid_a, valid_b) -> _FlatPair:
+def _flat_heights(z, lead: tuple[int, ...], num_steps: int) -> np.ndarray | None:
+    if z is None:
+        return None
+    return np.broadcast_to(np.asarray(z, dtype=np.float64), lead + (num_steps,)).reshape(-1, num_steps)
+
+
+def _flatten_pair(traj_a, traj_b, valid_a, valid_b, z_a=None, z_b=None) -> _FlatPair:
     a = np.asarray(traj_a, dtype=np.float64)
     b = np.asarray(traj_b, dtype=np.float64)
     if a.shape[-1] != BOX_DIM or b.shape[-1] != BOX_DIM or a.ndim < 2 or b.ndim < 2:
@@ -314,8 +361,8 @@ def _flatten_pair(traj_a, traj_b, valid_a, valid_b) -> _FlatPair:
     va = _valid_or_finite(a, valid_a)
     vb = _valid_or_finite(b, valid_b)
     ta, tb = a.shape[-2], b.shape[-2]
-    lead_a = np.broadcast_shapes(a.shape[:-2], va.shape[:-1])
-    lead_b = np.broadcast_shapes(b.shape[:-2], vb.shape[:-1])
+    lead_a = np.broadcast_shapes(a.shape[:-2], va.shape[:-1], np.shape(z_a)[:-1])
+    lead_b = np.broadcast_shapes(b.shape[:-2], vb.shape[:-1], np.shape(z_b)[:-1])
     lead = np.broadcast_shapes(lead_a, lead_b)
     # reshape copies only when the input itself was a broadcast view.
     return _FlatPair(
@@ -326,6 +373,8 @@ def _flatten_pair(traj_a, traj_b, valid_a, valid_b) -> _FlatPair:
         ia_of=np.broadcast_to(np.arange(int(np.prod(lead_a, dtype=np.int64))).reshape(lead_a), lead).ravel(),
         ib_of=np.broadcast_to(np.arange(int(np.prod(lead_b, dtype=np.int64))).reshape(lead_b), lead).ravel(),
         lead=lead,
+        z_a=None if z_b is None else _flat_heights(z_a, lead_a, ta),
+        z_b=None if z_a is None else _flat_heights(z_b, lead_b, tb),
     )
 
 
@@ -348,20 +397,24 @@ def trajectories_overlap_same_time(
     valid_b: np.ndarray | None = None,
     swept: bool = True,
     tolerance_m: float = TOUCH_TOLERANCE_M,
+    z_a: np.ndarray | None = None,
+    z_b: np.ndarray | None = None,
 ) -> SameTimeOverlap:
     """Do two box trajectories ``(..., T, 5)`` collide at the same step (time and space)?
 
     Leading dimensions broadcast (e.g. one ego plan ``(T, 5)`` against predictions
     ``(A, K, T, 5)``). ``valid_*`` ``(..., T)`` bool (default: rows without NaN). A step counts
     when both are valid there; with ``swept=True`` each interval (k, k+1) where both are valid
-    at both ends is also checked continuously (``swept_boxes_overlap``).
+    at both ends is also checked continuously (``swept_boxes_overlap``). Heights ``z_*``
+    ``(..., T)`` (default None: 2-D): a step whose boxes are vertically apart is no contact, an
+    interval only when they are apart at both its ends.
 
     Broad phase: trajectories whose bounding boxes (of the step circles, which also contain
     everything swept between steps) do not meet are dropped whole; for the rest, a step or an
     interval gets the exact test only if the centres are within the sum of the half-diagonals
     (plus twice the relative displacement, for an interval).
     """
-    fp = _flatten_pair(traj_a, traj_b, valid_a, valid_b)
+    fp = _flatten_pair(traj_a, traj_b, valid_a, valid_b, z_a, z_b)
     num_steps = fp.a.shape[-2]
     if fp.b.shape[-2] != num_steps:
         raise ValueError(f"same-time check needs equal horizons, got {num_steps} and {fp.b.shape[-2]}")
@@ -377,18 +430,22 @@ def trajectories_overlap_same_time(
         ia, ib = fp.ia_of[cand], fp.ib_of[cand]
         a, b = fp.a[ia], fp.b[ib]  # (n, T, 5) candidates only
         both = fp.valid_a[ia] & fp.valid_b[ib]
+        steps = np.arange(num_steps)
+        level = fp.at_one_level(ia[:, None], steps, ib[:, None], steps)  # (n, T) or True
         reach = ra_all[ia] + rb_all[ib]
         dist = np.hypot(b[..., 0] - a[..., 0], b[..., 1] - a[..., 1])
         hits = np.zeros(both.shape, dtype=bool)
 
         with np.errstate(invalid="ignore"):
-            near = both & (dist <= reach + tolerance_m)
+            near = both & level & (dist <= reach + tolerance_m)
         idx = np.nonzero(near)
         if idx[0].size:
             hits[idx] = boxes_overlap(a[idx], b[idx], tolerance_m)
 
         if swept and num_steps > 1:
             both_iv = both[:, :-1] & both[:, 1:]
+            if level is not True:
+                both_iv = both_iv & (level[:, :-1] | level[:, 1:])
             rel = (a[:, 1:, :2] - a[:, :-1, :2]) - (b[:, 1:, :2] - b[:, :-1, :2])
             rel_m = np.hypot(rel[..., 0], rel[..., 1])
             reach_iv = np.maximum(reach[:, :-1], reach[:, 1:])
@@ -452,19 +509,22 @@ def trajectories_overlap_any_time(
     valid_a: np.ndarray | None = None,
     valid_b: np.ndarray | None = None,
     tolerance_m: float = TOUCH_TOLERANCE_M,
+    z_a: np.ndarray | None = None,
+    z_b: np.ndarray | None = None,
 ) -> AnyTimeOverlap:
     """Does some box of ``traj_a`` ``(..., Ta, 5)`` overlap some box of ``traj_b`` ``(..., Tb, 5)``?
 
     Crossing in space at any pair of times (the metrics' conflict, ``docs/metrics.md``, "Boxes
     and overlap"). Leading dimensions broadcast; the horizons may differ. Only the sampled boxes
     are compared, as the conflict is defined: an agent that moves more than its own length per
-    step can step over a thin crossing.
+    step can step over a thin crossing. Heights ``z_*`` ``(..., T*)`` (default None: 2-D): a pair
+    of boxes vertically apart does not cross (a road under a bridge).
 
     Cost: per-trajectory bounding boxes (O(T) each, computed on the un-broadcast inputs), then
     for the trajectory pairs whose bounding boxes meet, a bounding-circle test on every step
     pair, then the exact box test on the surviving step pairs.
     """
-    fp = _flatten_pair(traj_a, traj_b, valid_a, valid_b)
+    fp = _flatten_pair(traj_a, traj_b, valid_a, valid_b, z_a, z_b)
     a_flat, va_flat, b_flat, vb_flat = fp.a, fp.valid_a, fp.b, fp.valid_b
     ia_of, ib_of, lead = fp.ia_of, fp.ib_of, fp.lead
     ta, tb = a_flat.shape[-2], b_flat.shape[-2]
@@ -504,7 +564,7 @@ def trajectories_overlap_any_time(
         reach = np.take(ra_rows, row_a) + np.take(rb_rows, row_b)
         dx = box_i[:, 0] - box_j[:, 0]
         dy = box_i[:, 1] - box_j[:, 1]
-        near = dx * dx + dy * dy <= reach * reach + tolerance_m
+        near = (dx * dx + dy * dy <= reach * reach + tolerance_m) & fp.at_one_level(ia[p], i, ib[p], j)
         p, i, j = p[near], i[near], j[near]
         hit = boxes_overlap(box_i[near], box_j[near], tolerance_m)
         p, i, j = p[hit], i[hit], j[hit]

@@ -376,3 +376,40 @@ def test_any_time_chunking_gives_the_same_answer(monkeypatch):
 
 def test_tolerance_constant_is_small_but_positive():
     assert 0 < TOUCH_TOLERANCE_M < 1e-3
+
+
+# -- heights ------------------------------------------------------------------------------------
+
+
+def test_boxes_vertically_apart_do_not_overlap():
+    """A car under a bridge: the same box in plan, 5 m apart in height, is no overlap; within the
+    clearance (a car beside a truck on one road) it still is, and NaN heights are 2-D."""
+    from p4p_sumo.geometry import VERTICAL_CLEARANCE_M, vertically_apart
+
+    box = np.array([10.0, 20.0, 0.3, 4.5, 2.0])
+    assert boxes_overlap(box, box)
+    assert not boxes_overlap(box, box, z_a=5.0, z_b=0.0)
+    assert boxes_overlap(box, box, z_a=VERTICAL_CLEARANCE_M, z_b=0.0)
+    assert boxes_overlap(box, box, z_a=np.nan, z_b=0.0)
+    np.testing.assert_array_equal(vertically_apart([0.0, 1.6, np.nan], 0.0), [False, True, False])
+
+
+def test_trajectory_overlaps_ignore_steps_on_another_level():
+    """Two cars whose paths cross in plan, one on a bridge: no same-time hit, no any-time
+    crossing; on one level both are found, at the same steps as without heights."""
+    from p4p_sumo.geometry import trajectories_overlap_any_time, trajectories_overlap_same_time
+
+    t = np.arange(40) * 0.1
+    a = np.stack([-20 + 10 * t, np.zeros_like(t), np.zeros_like(t), np.full_like(t, 4.5), np.full_like(t, 2.0)], -1)
+    b = np.stack([np.zeros_like(t), -20 + 10 * t, np.full_like(t, np.pi / 2), np.full_like(t, 4.5),
+                  np.full_like(t, 2.0)], -1)
+    flat_same = trajectories_overlap_same_time(a, b)
+    flat_any = trajectories_overlap_any_time(a, b)
+    assert flat_same.overlap and flat_any.overlap
+    low, high = np.zeros(40), np.full(40, 5.5)
+    assert not trajectories_overlap_same_time(a, b, z_a=low, z_b=high).overlap
+    assert not trajectories_overlap_any_time(a, b, z_a=low, z_b=high).overlap
+    same = trajectories_overlap_same_time(a, b, z_a=low, z_b=low + 0.3)
+    assert same.overlap and same.first_step == flat_same.first_step
+    both = trajectories_overlap_any_time(a[None], np.stack([b, b]), z_a=low, z_b=np.stack([high, low]))
+    np.testing.assert_array_equal(both.overlap, [False, True])

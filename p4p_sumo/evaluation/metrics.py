@@ -78,6 +78,8 @@ class RunRecord:
     ``ego_boxes`` ``(T, 5)`` and ``ego_valid`` ``(T,)``; ``agent_boxes`` ``(A, T, 5)`` and
     ``agent_valid`` ``(A, T)`` for every non-ego agent, ``agent_ids`` ``(A,)`` their track ids.
     Steps after ``last_step`` are ignored whatever their masks say (the run ended there).
+    ``ego_z_m`` ``(T,)`` / ``agent_z_m`` ``(A, T)``: box heights (m) on maps with two road levels
+    (None: 2-D); boxes vertically apart (``geometry.vertically_apart``) do not collide.
     """
 
     ego_id: int
@@ -88,6 +90,8 @@ class RunRecord:
     agent_valid: np.ndarray
     last_step: int
     current_step: int = 10
+    ego_z_m: np.ndarray | None = None
+    agent_z_m: np.ndarray | None = None
 
     @property
     def num_steps(self) -> int:
@@ -102,6 +106,9 @@ class RunRecord:
             raise ValueError("run: agent_ids must be one unique id per agent")
         if self.ego_id in set(self.agent_ids.tolist()):
             raise ValueError("run: the ego must not be among the agents")
+        if (self.ego_z_m is None) != (self.agent_z_m is None) or (
+                self.ego_z_m is not None and (self.ego_z_m.shape != (t,) or self.agent_z_m.shape != (a, t))):
+            raise ValueError(f"run: ego_z_m and agent_z_m must both be None or of shapes ({t},) and ({a}, {t})")
         if not 0 <= self.current_step <= self.last_step < t:
             raise ValueError(f"run: need 0 <= current_step <= last_step < {t}")
 
@@ -341,6 +348,8 @@ def collision(log: ScenarioLog) -> MetricResult:
         run.ego_valid & closed_loop,
         run.agent_valid & closed_loop,
         swept=False,
+        z_a=run.ego_z_m,
+        z_b=run.agent_z_m,
     )
     if not hit.overlap.any():
         return _result(0.0, True, 1, first_step=-1, agent_ids=np.zeros(0, dtype=np.int64), kinds=())

@@ -36,6 +36,7 @@ from p4p_sumo.evaluation.realism import lane_area, realism_figures
 from p4p_sumo.simulation.options import RunOptions
 from p4p_sumo.simulation.records import TIMING_KEYS, RunOutput, RunResult, StepLogEntry
 from p4p_sumo.sumo.lane_graph import SumoLaneGraph
+from p4p_sumo.sumo.road_levels import RoadLevels
 from p4p_sumo.sumo.world import AgentSpec, SumoWorld
 from p4p_sumo.trajectory import HISTORY_STEPS, HORIZON_STEPS, TrajColumn, trajectory_boxes
 
@@ -143,7 +144,7 @@ def _step_record(step: int, nominal: np.ndarray, prediction: Prediction, has_rel
 
 def _apply_targets(world: World, sumo_ids: list[str], ego_i: int, ego_next: np.ndarray,
                    targets: AgentTargets, lengths: np.ndarray, widths: np.ndarray,
-                   deferred: set[int]) -> set[int]:
+                   deferred: set[int], with_heights: bool = False) -> set[int]:
     """Move everyone for the coming SUMO step: the ego along its plan, the others to the
     policy's states (or hand them to SUMO, or take them out). An agent that would enter the world
     on the ego's box is kept out until it is clear (``_entries_on_the_ego``); returns the rows
@@ -153,7 +154,7 @@ def _apply_targets(world: World, sumo_ids: list[str], ego_i: int, ego_next: np.n
     states[:, StateColumn.LENGTH], states[:, StateColumn.WIDTH] = lengths, widths
     entering = np.array([targets.valid[a] and a != ego_i and sumo_ids[a] not in world.present
                          for a in range(len(sumo_ids))], dtype=bool)
-    kept_out = set(_entries_on_the_ego(ego_next, states, entering).tolist())
+    kept_out = set(_entries_on_the_ego(ego_next, states, entering, with_heights).tolist())
     for a, sid in enumerate(sumo_ids):
         if a == ego_i:
             world.place(sid, ego_next)
@@ -168,25 +169,34 @@ def _apply_targets(world: World, sumo_ids: list[str], ego_i: int, ego_next: np.n
     return kept_out
 
 
-def _entries_on_the_ego(ego_state: np.ndarray, states: np.ndarray, entering: np.ndarray) -> np.ndarray:
-    """Rows of ``entering`` agents whose state overlaps the ego's box. WOMD fragments tracks: a
-    car's track ends and the same car comes back under a new id, often on a box the ego now
-    holds; placed there, it is a collision the data made, not the ego."""
-    rows = np.flatnonzero(entering)
-    if rows.size == 0:
-        return rows
-    hit = boxes_overlap(boxes_from_states(ego_state)[None], boxes_from_states(states[rows]))
+def _overlapping_the_ego(ego_state: np.ndarray, states: np.ndarray, rows: np.ndarray, with_heights: bool) -> np.ndarray:
+    """The ``rows`` of ``states`` whose box overlaps the ego's; with heights, boxes vertically
+    apart from the ego's (``StateColumn.Z``, ``geometry.vertically_apart``) do not."""
+    z_ego, z_rows = (ego_state[StateColumn.Z], states[rows, StateColumn.Z]) if with_heights else (None, None)
+    hit = boxes_overlap(boxes_from_states(ego_state)[None], boxes_from_states(states[rows]), z_a=z_ego, z_b=z_rows)
     return rows[hit]
 
 
-def _ego_collisions(states: np.ndarray, valid: np.ndarray, ego_i: int) -> np.ndarray:
-    """Rows whose exact oriented box overlaps the ego's, from the states read back from SUMO."""
+def _entries_on_the_ego(ego_state: np.ndarray, states: np.ndarray, entering: np.ndarray,
+                        with_heights: bool = False) -> np.ndarray:
+    """Rows of ``entering`` agents whose state overlaps the ego's box. WOMD fragments tracks: a
+    car's track ends and the same car comes back under a new id, often on a box the ego now
+    holds; placed there, it is a collision the data made, not the ego. A box on another level
+    (a car on the road under the ego's bridge) is not on the ego's box."""
+    rows = np.flatnonzero(entering)
+    if rows.size == 0:
+        return rows
+    return _overlapping_the_ego(ego_state, states, rows, with_heights)
+
+
+def _ego_collisions(states: np.ndarray, valid: np.ndarray, ego_i: int, with_heights: bool = False) -> np.ndarray:
+    """Rows whose exact oriented box overlaps the ego's, from the states read back from SUMO (on
+    another level: no collision)."""
     if not valid[ego_i]:
         return np.zeros(0, dtype=np.int64)
     others = np.flatnonzero(valid)
     others = others[others != ego_i]
-    hit = boxes_overlap(boxes_from_states(states[ego_i])[None], boxes_from_states(states[others]))
-    return others[hit]
+    return _overlapping_the_ego(states[ego_i], states, others, with_heights)
 
 
 class ClosedLoop:
@@ -215,6 +225,11 @@ class ClosedLoop:
         self.ego = choose_ego(scenario, options.seed, options.ego_track_id)
         self.graph = lane_graph if lane_graph is not None else SumoLaneGraph.from_net_file(network.net_file)
         self.lengths, self.widths = agent_sizes(tracks)
+        # Heights only where roads cross on two levels (docs/scenario.md, "Heights in the loop");
+        # elsewhere the loop is 2-D, as before heights.
+        self.levels = RoadLevels.for_scenario(scenario)
+        self.box_heights_m = np.nan_to_num(np.nanmedian(
+            np.where(tracks.valid, tracks.states[..., StateColumn.HEIGHT], np.nan), axis=1)) if tracks.num_tracks else np.zeros(0)
         self.ego_i = ego_i = self.ego.track_index
 
         # The run's trajectories: the log up to the current step, then what the world reports.
@@ -257,7 +272,7 @@ class ClosedLoop:
             valid_now = self.realised_valid[:, t0].copy()
             valid_now[ego_i] = False
             self._kept_out = set(_entries_on_the_ego(self.realised[ego_i, t0], np.nan_to_num(self.realised[:, t0]),
-                                                     valid_now).tolist())
+                                                     valid_now, self.levels is not None).tolist())
             self.deferred_placements = len(self._kept_out)
             for a in np.flatnonzero(self.realised_valid[:, t0]):
                 if a not in self._kept_out:
@@ -309,7 +324,7 @@ class ClosedLoop:
         self.timings["total"].append(time.perf_counter() - tic)
         self.last_step = t
 
-        hit = _ego_collisions(self.realised[:, t], self.realised_valid[:, t], self.ego_i)
+        hit = _ego_collisions(self.realised[:, t], self.realised_valid[:, t], self.ego_i, self.levels is not None)
         if hit.size:
             self.collision_step = t
             self.collided_with = [int(self.scenario.tracks.ids[i]) for i in hit]
@@ -348,16 +363,30 @@ class ClosedLoop:
     def _advance_world(self, t: int, plan: PlanResult, targets: AgentTargets) -> np.ndarray:
         """Move everyone, step the world, read step ``t`` back; returns the ego's commanded state."""
         ego_next = state_from_plan_row(plan.plan[0], self.lengths[self.ego_i], self.widths[self.ego_i])
+        if self.levels is not None:  # the ego keeps its level until the world reports the step
+            ego_next[StateColumn.Z] = self.realised[self.ego_i, t - 1, StateColumn.Z]
         kept_out = _apply_targets(self.world, self.sumo_ids, self.ego_i, ego_next, targets, self.lengths,
-                                  self.widths, self._kept_out)
+                                  self.widths, self._kept_out, self.levels is not None)
         self.deferred_placements += len(kept_out - self._kept_out)
         self._kept_out = kept_out
         self.world.set_signal_states(self._signal_states(t))
         self.world.step()
         states, present = self.world.read_states(self.sumo_ids)
+        if self.levels is not None:
+            states[:, StateColumn.Z] = self._followed_box_z(t, states, present, targets)
         self.realised[:, t] = states
         self.realised_valid[:, t] = present
         return ego_next
+
+    def _followed_box_z(self, t: int, states: np.ndarray, present: np.ndarray, targets: AgentTargets) -> np.ndarray:
+        """``(A,)`` box-centre heights at step ``t`` (``RoadLevels.follow``): each present agent's
+        road followed from its box at ``t - 1``, or, for one that just entered, from the state it
+        was placed at (the policy's: the log's for a new track). NaN where unknown."""
+        h = self.box_heights_m
+        before = np.where(self.realised_valid[:, t - 1], self.realised[:, t - 1, StateColumn.Z],
+                          np.where(targets.valid, targets.states[:, StateColumn.Z], np.nan))
+        road = self.levels.follow(states[:, : StateColumn.Y + 1], before - 0.5 * h)
+        return np.where(present, road + 0.5 * h, np.nan)
 
     def _log_entry(self, t: int, ego_next: np.ndarray, plan: PlanResult, prediction: Prediction) -> StepLogEntry:
         return StepLogEntry(
@@ -398,6 +427,8 @@ class ClosedLoop:
             agent_ids=tracks.ids[agents],
             agent_boxes=np.nan_to_num(boxes_from_states(realised[agents])),
             agent_valid=realised_valid[agents],
+            ego_z_m=realised[ego_i, :, StateColumn.Z] if self.levels is not None else None,
+            agent_z_m=realised[agents][:, :, StateColumn.Z] if self.levels is not None else None,
             last_step=self.last_step,
             current_step=t0,
         )

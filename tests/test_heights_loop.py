@@ -1,0 +1,125 @@
+"""Heights in the closed loop (issue 16): a car under the ego's bridge is no collision.
+
+The case is the generated ``overpass`` map (p4p_sumo.synth.maps, seed 0: the bridge road
+164 -> 176 -> 169 runs 5.4 m over the road 162 -> 170 -> 167). The ego drives along the bridge;
+a car stands on the road below, right under the bridge. In plan their boxes overlap when the ego
+passes over it: a 2-D loop (the loop before heights) ends the run there with a collision. The run
+is a real one (SUMO through libsumo, the converted overpass network); the ego's predictor sees
+nobody, so the planner does not brake for the car below whatever it thinks of levels.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+import pytest
+import shapely
+
+from p4p_sumo.scenario import ObjectType, StateColumn, Tracks
+from p4p_sumo.simulation.closed_loop import ClosedLoop, _ego_collisions, _entries_on_the_ego
+from p4p_sumo.simulation.options import RunOptions
+from p4p_sumo.simulation.runner import prepare_network
+from p4p_sumo.sumo.road_levels import RoadLevels
+from p4p_sumo.synth.generate import _map_only_scenario
+from p4p_sumo.synth.maps import generate_map
+from tests.convert_maps import make_tracks, track_along
+from tests.test_ego_collisions import SeesNobody
+
+BRIDGE_LANES = (164, 176, 169)
+LOWER_LANE = 170
+BOX_HEIGHT_M = 1.5
+
+
+def _polyline(scenario, lane_ids) -> np.ndarray:
+    points = np.concatenate([scenario.road_map.lanes[i].polyline for i in lane_ids])
+    keep = np.r_[True, np.linalg.norm(np.diff(points[:, :2], axis=0), axis=1) > 1e-6]
+    return points[keep]
+
+
+def _with_heights(tracks: Tracks, polylines: list[np.ndarray]) -> Tracks:
+    """Box-centre z from the road under each logged box, as WOMD logs it."""
+    for a, line in enumerate(polylines):
+        ok = tracks.valid[a]
+        nearest = np.argmin(np.linalg.norm(line[None, :, :2] - tracks.states[a, ok, None, :2], axis=2), axis=1)
+        tracks.states[a, ok, StateColumn.Z] = line[nearest, 2] + 0.5 * BOX_HEIGHT_M
+    return tracks
+
+
+@pytest.fixture(scope="module")
+def overpass():
+    """The overpass map with the ego (track 100) on the bridge and a car (101) standing below it."""
+    scenario = _map_only_scenario("overpass00000000", generate_map("overpass", np.random.default_rng(0)), None)
+    bridge = _polyline(scenario, BRIDGE_LANES)
+    lower = _polyline(scenario, (LOWER_LANE,))
+    under = shapely.intersection(shapely.LineString(bridge[:, :2]), shapely.LineString(lower[:, :2]))
+    assert under.geom_type == "Point"  # the roads cross in plan once
+    s_under_m = shapely.LineString(bridge[:, :2]).project(under)
+    lower_line = shapely.LineString(lower[:, :2])
+    s_lower_m = lower_line.project(under)
+    # The ego reaches the point above the car about 4 s into the closed loop at 8 m/s.
+    ego_xy, ego_heading = track_along(bridge[:, :2], 8.0, start_offset_m=s_under_m - 8.0 * 5.0)
+    car_xy, car_heading = track_along(lower[:, :2], 0.0, start_offset_m=s_lower_m)
+    tracks = make_tracks([(ObjectType.VEHICLE, ego_xy, ego_heading, 4.5, 2.0),
+                          (ObjectType.VEHICLE, car_xy, car_heading, 4.5, 2.0)])
+    tracks.states[:, :, StateColumn.HEIGHT] = np.where(tracks.valid, BOX_HEIGHT_M, np.nan)
+    scenario = dataclasses.replace(scenario, tracks=_with_heights(tracks, [bridge, lower]), sdc_track_index=0,
+                                   tracks_to_predict=[0], objects_of_interest=[100])
+    return scenario, prepare_network(scenario)
+
+
+def test_the_map_has_two_levels_and_the_loop_follows_them(overpass):
+    scenario, _ = overpass
+    levels = RoadLevels.for_scenario(scenario)
+    assert levels is not None
+    bridge = _polyline(scenario, BRIDGE_LANES)
+    lower = _polyline(scenario, (LOWER_LANE,))
+    # Right under the bridge both roads are within reach in plan: the level before decides.
+    under = shapely.intersection(shapely.LineString(bridge[:, :2]), shapely.LineString(lower[:, :2]))
+    xy = np.array([[under.x, under.y]] * 2)
+    road = levels.follow(xy, np.array([bridge[0, 2], lower[0, 2]]))
+    np.testing.assert_allclose(road, [bridge[0, 2], lower[0, 2]], atol=0.3)
+    assert np.isnan(levels.follow(np.array([[0.0, 0.0]]), np.array([0.0]))[0])  # off every road
+
+
+def test_a_flat_map_has_no_levels():
+    flat = _map_only_scenario("flat00000000", generate_map("signal4", np.random.default_rng(0)), None)
+    assert RoadLevels.for_scenario(flat) is None
+
+
+def test_a_car_under_the_ego_on_a_bridge_is_no_collision(overpass):
+    scenario, network = overpass
+    options = RunOptions(agents="log", ego_track_id=100, max_steps=60)
+    loop = ClosedLoop(scenario, network, options, predictor=SeesNobody())
+    try:
+        while not loop.done:
+            loop.step()
+    finally:
+        loop.close()
+    out = loop.finish()
+    assert out.result.collision_step is None and not out.result.collided_with
+    assert out.result.collision_kinds == []
+    # The ego did drive over the car: their boxes overlapped in plan, 5 m apart in height.
+    ego, car = loop.realised[0], loop.realised[1]
+    both = loop.realised_valid[0] & loop.realised_valid[1]
+    over = both & (np.hypot(*(ego[:, :2] - car[:, :2]).T) < 2.0)
+    assert over[loop.t0 + 1:].any()
+    dz = np.abs(ego[over, StateColumn.Z] - car[over, StateColumn.Z])
+    assert (dz > 4.0).all()
+    first_over = int(np.flatnonzero(over)[0])
+    assert _ego_collisions(loop.realised[:, first_over], loop.realised_valid[:, first_over], 0).tolist() == [1]  # 2-D
+
+
+def test_the_same_boxes_on_one_level_still_collide(overpass):
+    """Heights only separate what is apart: a car on the ego's own level, on its box, collides."""
+    scenario, _ = overpass
+    ego_now = scenario.tracks.states[0, scenario.current_time_index]
+    on_the_ego = np.stack([ego_now, ego_now])
+    present = np.array([True, True])
+    assert _ego_collisions(on_the_ego, present, 0, with_heights=True).tolist() == [1]
+    assert _entries_on_the_ego(on_the_ego[0], on_the_ego, np.array([False, True]), with_heights=True).tolist() == [1]
+    below = on_the_ego.copy()
+    below[1, StateColumn.Z] -= 5.4
+    assert _ego_collisions(below, present, 0, with_heights=True).size == 0
+    assert _entries_on_the_ego(below[0], below, np.array([False, True]), with_heights=True).size == 0
+    assert _ego_collisions(below, present, 0).tolist() == [1]  # the 2-D test
