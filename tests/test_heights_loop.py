@@ -123,3 +123,19 @@ def test_the_same_boxes_on_one_level_still_collide(overpass):
     assert _ego_collisions(below, present, 0, with_heights=True).size == 0
     assert _entries_on_the_ego(below[0], below, np.array([False, True]), with_heights=True).size == 0
     assert _ego_collisions(below, present, 0).tolist() == [1]  # the 2-D test
+
+
+def test_the_planner_does_not_yield_to_a_car_under_its_bridge(overpass):
+    """With a predictor that sees the car below (constant velocity: it stands), a 2-D planner
+    stops for it on the bridge (the loop before heights: it yielded to 101 and made half the
+    progress); the followed road heights put its samples on the other level."""
+    scenario, network = overpass
+    loop = ClosedLoop(scenario, network, RunOptions(agents="log", ego_track_id=100, max_steps=60, predictor="cv"))
+    try:
+        while not loop.done:
+            loop.step()
+    finally:
+        loop.close()
+    out = loop.finish()
+    assert not any(101 in entry.yielded_to for entry in loop.step_log)
+    assert out.result.collision_step is None and out.result.progress_m > 45.0

@@ -25,6 +25,7 @@ from p4p_sumo.sumo.lane_graph import SumoLaneGraph, motion_heading
 from p4p_sumo.kinematics import Path, join_with_bezier, nominal_profile, stop_profile, trajectory_along
 from p4p_sumo.planner.config import PlannerConfig
 from p4p_sumo.predictors.base import Prediction
+from p4p_sumo.sumo.road_levels import RoadLevels, same_time_hits_at_one_level
 from p4p_sumo.trajectory import HORIZON_STEPS, TrajColumn, trajectory_boxes
 
 # Off the lane by more than this (m or rad) and the path starts with a Bezier join.
@@ -123,8 +124,11 @@ class P4PPlanner:
     ``nominal_plan`` and ``compute_planner_trajectory`` at every step."""
 
     def __init__(self, lane_graph: SumoLaneGraph, config: PlannerConfig, ego_length_m: float, ego_width_m: float,
-                 goal_xy: np.ndarray, seed: int = 0):
+                 goal_xy: np.ndarray, seed: int = 0, road_levels: RoadLevels | None = None):
+        """``road_levels``: the map's two road levels (``RoadLevels.for_scenario``; None on flat
+        maps): predicted samples on another level than the plan (under a bridge) are no hit."""
         self.graph = lane_graph
+        self.road_levels = road_levels
         self.config = config
         self.ego_length_m = float(ego_length_m)
         self.ego_width_m = float(ego_width_m)
@@ -301,10 +305,14 @@ class P4PPlanner:
         prediction: Prediction,
         agent_lengths_m: np.ndarray,
         agent_widths_m: np.ndarray,
+        ego_road_z_m: float | None = None,
+        agent_road_z_m: np.ndarray | None = None,
     ) -> PlanResult:
         """Revise this step's ``nominal_plan`` against the predicted samples.
 
         ``agent_lengths_m`` / ``agent_widths_m`` are ``(N,)``, aligned with ``prediction.agent_ids``.
+        With ``road_levels``, ``ego_road_z_m`` and ``agent_road_z_m`` ``(N,)`` (the road under
+        each now), a sample that touches the plan only on another level is no hit.
         """
         nominal = nominal_plan.trajectory
         n = prediction.agent_ids.shape[0]
@@ -313,6 +321,9 @@ class P4PPlanner:
         ego_boxes = trajectory_boxes(nominal, self.ego_length_m, self.ego_width_m)  # (H, 5)
         sample_boxes = trajectory_boxes(prediction.samples, agent_lengths_m[:, None], agent_widths_m[:, None])
         hit = trajectories_overlap_same_time(ego_boxes, sample_boxes, swept=True)  # (N, K)
+        if self.road_levels is not None and ego_road_z_m is not None and agent_road_z_m is not None:
+            hit = same_time_hits_at_one_level(self.road_levels, hit, ego_boxes, sample_boxes, ego_road_z_m,
+                                              agent_road_z_m)
         if not hit.overlap.any():
             return PlanResult(nominal, nominal, False, False)
         first = np.where(hit.overlap, hit.first_step, HORIZON_STEPS)

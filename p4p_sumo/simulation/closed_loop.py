@@ -244,7 +244,7 @@ class ClosedLoop:
             self.realised[a, : t0 + 1][ok, StateColumn.WIDTH] = self.widths[a]
 
         self.planner = P4PPlanner(self.graph, options.planner, self.lengths[ego_i], self.widths[ego_i],
-                                  self.ego.goal_xy, options.seed)
+                                  self.ego.goal_xy, options.seed, road_levels=self.levels)
         ego_edges = self.planner.start(self.realised[ego_i, t0], self.realised[ego_i, : t0 + 1],
                                        self.realised_valid[ego_i, : t0 + 1])
         self.predictor.initialize(PredictorContext(scenario, self.graph, options.seed, self._signal_states))
@@ -304,7 +304,9 @@ class ClosedLoop:
         prediction = self._predict(t - 1, self._observe(t - 1, nominal.trajectory))
         t_pred1 = time.perf_counter()
         rows = np.array([self._row_of[int(i)] for i in prediction.agent_ids], dtype=np.int64)
-        plan = self.planner.compute_planner_trajectory(ego_state, nominal, prediction, self.lengths[rows], self.widths[rows])
+        road_z = self._road_z_m(t - 1)
+        plan = self.planner.compute_planner_trajectory(ego_state, nominal, prediction, self.lengths[rows], self.widths[rows],
+                                                       *((road_z[self.ego_i], road_z[rows]) if road_z is not None else ()))
         t_plan1 = time.perf_counter()
         targets = self.policy.compute_agent_states(AgentInput(t, self.realised, self.realised_valid, plan.plan))
         t_agents1 = time.perf_counter()
@@ -377,6 +379,12 @@ class ClosedLoop:
         self.realised[:, t] = states
         self.realised_valid[:, t] = present
         return ego_next
+
+    def _road_z_m(self, step: int) -> np.ndarray | None:
+        """``(A,)`` height of the road under each box at ``step`` (None on a flat map)."""
+        if self.levels is None:
+            return None
+        return self.realised[:, step, StateColumn.Z] - 0.5 * self.box_heights_m
 
     def _followed_box_z(self, t: int, states: np.ndarray, present: np.ndarray, targets: AgentTargets) -> np.ndarray:
         """``(A,)`` box-centre heights at step ``t`` (``RoadLevels.follow``): each present agent's

@@ -24,6 +24,7 @@ import numpy as np
 import shapely
 
 from p4p_sumo.converters.lane_graph import find_crossings, repair_lanes
+from p4p_sumo.geometry import SameTimeOverlap, trajectories_overlap_same_time
 from p4p_sumo.scenario import Scenario
 
 #: Lane samples farther than this in plan from an agent's box centre are not its road (a lane
@@ -78,3 +79,39 @@ class RoadLevels:
         out[ok[query[first]]] = self.road_z_m[sample[first]]
         return out
 
+    def follow_paths(self, xy: np.ndarray, start_road_z_m: np.ndarray) -> np.ndarray:
+        """Road heights ``(..., H)`` along paths ``(..., H, 2)`` (plans, predicted samples), each
+        followed from ``start_road_z_m`` ``(...)`` (the road under the agent now) step by step, as
+        the loop follows the agents. A step with no road under it keeps the height before.
+
+        One tree query per step: call it for the few paths a 2-D test already found touching
+        (``same_time_hits_at_one_level``), not for every sample."""
+        xy = np.asarray(xy, dtype=np.float64)
+        lead, steps = xy.shape[:-2], xy.shape[-2]
+        road = np.broadcast_to(np.asarray(start_road_z_m, dtype=np.float64), lead).reshape(-1).copy()
+        flat = xy.reshape(-1, steps, 2)
+        out = np.empty((flat.shape[0], steps))
+        for k in range(steps):
+            found = self.follow(flat[:, k], road)
+            road = np.where(np.isnan(found), road, found)
+            out[:, k] = road
+        return out.reshape(lead + (steps,))
+
+
+def same_time_hits_at_one_level(levels: RoadLevels, hit: SameTimeOverlap, plan_boxes: np.ndarray,
+                                sample_boxes: np.ndarray, plan_road_z_m: float, sample_road_z_m: np.ndarray,
+                                swept: bool = True) -> SameTimeOverlap:
+    """``hit`` (``trajectories_overlap_same_time`` of one plan ``(H, 5)`` against samples
+    ``(N, K, H, 5)``, in 2-D) with the pairs on different levels taken out: the road heights are
+    followed along the plan from ``plan_road_z_m`` and along each touching sample from its
+    agent's ``sample_road_z_m`` ``(N,)``, and those pairs tested again with them. Only the 2-D
+    hits are followed, so a step without contact costs nothing."""
+    if not hit.overlap.any():
+        return hit
+    i, k = np.nonzero(hit.overlap)
+    paths = np.concatenate([plan_boxes[None, :, :2], sample_boxes[i, k, :, :2]])
+    road = levels.follow_paths(paths, np.r_[plan_road_z_m, np.asarray(sample_road_z_m, dtype=np.float64)[i]])
+    again = trajectories_overlap_same_time(plan_boxes, sample_boxes[i, k], swept=swept, z_a=road[0], z_b=road[1:])
+    overlap, first = hit.overlap.copy(), hit.first_step.copy()
+    overlap[i, k], first[i, k] = again.overlap, again.first_step
+    return SameTimeOverlap(overlap, first)
