@@ -46,26 +46,30 @@ def _with_heights(tracks: Tracks, polylines: list[np.ndarray]) -> Tracks:
     return tracks
 
 
-@pytest.fixture(scope="module")
-def overpass():
-    """The overpass map with the ego (track 100) on the bridge and a car (101) standing below it."""
+def _overpass_run(car_speed_mps: float):
+    """The overpass map with the ego (track 100) on the bridge and a car (101) on the road below,
+    both at the point where the roads cross 5 s into the log (the car standing there, or driving
+    through at ``car_speed_mps``)."""
     scenario = _map_only_scenario("overpass00000000", generate_map("overpass", np.random.default_rng(0)), None)
     bridge = _polyline(scenario, BRIDGE_LANES)
     lower = _polyline(scenario, (LOWER_LANE,))
     under = shapely.intersection(shapely.LineString(bridge[:, :2]), shapely.LineString(lower[:, :2]))
     assert under.geom_type == "Point"  # the roads cross in plan once
     s_under_m = shapely.LineString(bridge[:, :2]).project(under)
-    lower_line = shapely.LineString(lower[:, :2])
-    s_lower_m = lower_line.project(under)
-    # The ego reaches the point above the car about 4 s into the closed loop at 8 m/s.
+    s_lower_m = shapely.LineString(lower[:, :2]).project(under)
     ego_xy, ego_heading = track_along(bridge[:, :2], 8.0, start_offset_m=s_under_m - 8.0 * 5.0)
-    car_xy, car_heading = track_along(lower[:, :2], 0.0, start_offset_m=s_lower_m)
+    car_xy, car_heading = track_along(lower[:, :2], car_speed_mps, start_offset_m=s_lower_m - car_speed_mps * 5.0)
     tracks = make_tracks([(ObjectType.VEHICLE, ego_xy, ego_heading, 4.5, 2.0),
                           (ObjectType.VEHICLE, car_xy, car_heading, 4.5, 2.0)])
     tracks.states[:, :, StateColumn.HEIGHT] = np.where(tracks.valid, BOX_HEIGHT_M, np.nan)
     scenario = dataclasses.replace(scenario, tracks=_with_heights(tracks, [bridge, lower]), sdc_track_index=0,
                                    tracks_to_predict=[0], objects_of_interest=[100])
     return scenario, prepare_network(scenario)
+
+
+@pytest.fixture(scope="module")
+def overpass():
+    return _overpass_run(0.0)
 
 
 def test_the_map_has_two_levels_and_the_loop_follows_them(overpass):
@@ -139,3 +143,38 @@ def test_the_planner_does_not_yield_to_a_car_under_its_bridge(overpass):
     out = loop.finish()
     assert not any(101 in entry.yielded_to for entry in loop.step_log)
     assert out.result.collision_step is None and out.result.progress_m > 45.0
+
+
+def test_reactive_agents_do_not_yield_to_the_ego_over_their_road():
+    """A car driving under the bridge as the ego drives over it: a 2-D reactive policy re-plans
+    it (its log "runs into" the ego's plan) and stops it short of the bridge; on its own level
+    it follows its log."""
+    scenario, network = _overpass_run(10.0)
+    loop = ClosedLoop(scenario, network, RunOptions(agents="reactive", ego_track_id=100, max_steps=50),
+                      predictor=SeesNobody())
+    try:
+        while not loop.done:
+            loop.step()
+    finally:
+        loop.close()
+    assert loop.collision_step is None
+    assert not loop.policy.replanned
+    car, logged = loop.realised[1], scenario.tracks.states[1]
+    steps = np.flatnonzero(loop.realised_valid[1, loop.t0 + 1 : loop.last_step + 1]) + loop.t0 + 1
+    assert steps.size > 30
+    np.testing.assert_allclose(car[steps, :2], logged[steps, :2], atol=0.05)
+
+
+def test_the_p4p_predictor_sees_no_conflict_with_a_car_under_the_bridge(overpass):
+    """p4p asks who yields only for samples crossing the plan: a 2-D test finds the car below on
+    the plan (rule "ahead": the ego yields to it, in every step); on its level it is no conflict."""
+    scenario, network = overpass
+    loop = ClosedLoop(scenario, network, RunOptions(agents="log", ego_track_id=100, max_steps=3, predictor="p4p"))
+    try:
+        sources = []
+        while not loop.done:
+            loop.step()
+            sources.append(dict(loop.predictor.last_sources))
+    finally:
+        loop.close()
+    assert sources == [{}, {}, {}]

@@ -17,6 +17,7 @@ import numpy as np
 
 from p4p_sumo.scenario import STATE_DIM, Scenario
 from p4p_sumo.sumo.lane_graph import SumoLaneGraph
+from p4p_sumo.sumo.road_levels import RoadLevels
 from p4p_sumo.trajectory import HORIZON_STEPS, TRAJ_DIM
 
 
@@ -30,6 +31,9 @@ class AgentPolicyContext:
     matched_track_ids: frozenset[int] | None = None
     #: step -> {tls id: SUMO link states} (the WOMD signal states of that step).
     signal_states: Callable[[int], dict[str, str]] | None = None
+    #: The map's road levels where roads cross on two (None: a flat map, overlaps are 2-D); the
+    #: realised ``StateColumn.Z`` is then each box's followed height (docs/scenario.md).
+    road_levels: RoadLevels | None = None
 
 
 @dataclass(frozen=True)

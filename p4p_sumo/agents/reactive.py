@@ -46,6 +46,7 @@ from p4p_sumo.kinematics import (
 from p4p_sumo.planner.config import PlannerConfig
 from p4p_sumo.planner.p4p_planner import NoRouteError, P4PPlanner
 from p4p_sumo.predictors.log_oracle import logged_future
+from p4p_sumo.sumo.road_levels import overlap_at_one_level, road_z_under_m
 from p4p_sumo.trajectory import HISTORY_STEPS, HORIZON_STEPS, trajectory_boxes
 
 #: How re-planned agents drive: human-like comfort limits (1.5 / 3 m/s^2), hard braking up to
@@ -81,6 +82,8 @@ class _StepView:
     futures: np.ndarray  # (A, HORIZON_STEPS, TRAJ_DIM): re-planned agents' last plans, the others' logs
     future_valid: np.ndarray  # (A, HORIZON_STEPS) bool
     future_boxes: np.ndarray  # (A, HORIZON_STEPS, 5) the futures as boxes
+    #: (A,) height of the road under each box at step - 1 (None on a flat map: overlaps are 2-D)
+    road_z_m: np.ndarray | None = None
 
 
 def _logged_path(states: np.ndarray, valid: np.ndarray, start: int, now_xy: np.ndarray, heading: float) -> Path:
@@ -109,6 +112,7 @@ class ReactivePolicy(AgentPolicy):
     def initialize(self, context: AgentPolicyContext) -> None:
         super().initialize(context)
         self.lengths, self.widths = agent_sizes(context.scenario.tracks)  # the sizes SUMO knows
+        self.levels = context.road_levels
         self.rng = np.random.default_rng([context.seed, 7])
         self.replanned: dict[int, _Replanned] = {}
         self.replanned_order: list[int] = []
@@ -153,18 +157,28 @@ class ReactivePolicy(AgentPolicy):
         path = r.path.sub_path(s_now)
         return trajectory_along(path, constant_speed_profile(speed, path.length_m), speed, wrap_heading=False)
 
-    def _ahead_on_path(self, mover: int, mover_plan: np.ndarray, other: int, other_state: np.ndarray) -> bool:
+    def _overlap(self, test, a: int, plan: np.ndarray, boxes: np.ndarray, rows, road_z_m: np.ndarray | None,
+                 valid_b: np.ndarray | None = None, **kwargs):
+        """``test`` of agent ``a``'s ``plan`` against ``boxes`` (of the agents ``rows``), boxes on
+        another road level than ``a``'s not counting (``overlap_at_one_level``)."""
+        if road_z_m is None:
+            return test(self._boxes(a, plan), boxes, valid_b=valid_b, **kwargs)
+        return overlap_at_one_level(self.levels, test, self._boxes(a, plan), boxes, road_z_m[a], road_z_m[rows],
+                                    valid_b=valid_b, **kwargs)
+
+    def _ahead_on_path(self, mover: int, mover_plan: np.ndarray, other: int, other_state: np.ndarray,
+                       road_z_m: np.ndarray | None = None) -> bool:
         """The other party's current box overlaps the mover's planned path (any time)."""
-        box = np.array([[other_state[StateColumn.X], other_state[StateColumn.Y], other_state[StateColumn.HEADING],
-                         self.lengths[other], self.widths[other]]])
-        return bool(trajectories_overlap_any_time(self._boxes(mover, mover_plan), box).overlap)
+        box = np.array([[[other_state[StateColumn.X], other_state[StateColumn.Y], other_state[StateColumn.HEADING],
+                          self.lengths[other], self.widths[other]]]])
+        return bool(self._overlap(trajectories_overlap_any_time, mover, mover_plan, box, [other], road_z_m).overlap[0])
 
     def _yields(self, a: int, plan_a: np.ndarray, b: int, plan_b: np.ndarray, now: np.ndarray,
-                history: np.ndarray, history_valid: np.ndarray) -> bool:
+                history: np.ndarray, history_valid: np.ndarray, road_z_m: np.ndarray | None = None) -> bool:
         """Does agent ``a`` yield to party ``b`` (the ego or another agent)?"""
-        if self._ahead_on_path(a, plan_a, b, now[b]):
+        if self._ahead_on_path(a, plan_a, b, now[b], road_z_m):
             return True
-        if self._ahead_on_path(b, plan_b, a, now[a]):
+        if self._ahead_on_path(b, plan_b, a, now[a], road_z_m):
             return False
         p = self.relation.predict_yield_probability(
             history, history_valid, self.context.scenario.tracks.object_types,
@@ -209,6 +223,7 @@ class ReactivePolicy(AgentPolicy):
             futures=futures,
             future_valid=future_valid,
             future_boxes=trajectory_boxes(futures, self.lengths, self.widths),
+            road_z_m=None if self.levels is None else road_z_under_m(now),
         )
 
     def _newly_overlapping_the_ego(self, view: _StepView) -> list[int]:
@@ -216,8 +231,9 @@ class ReactivePolicy(AgentPolicy):
         swept boxes) and who follow their log so far. The log never saw this ego's plan, so
         following it would drive them into the ego."""
         ego = self.context.ego_index
-        hit = trajectories_overlap_same_time(self._boxes(ego, view.ego_plan), view.future_boxes, None,
-                                             view.future_valid).overlap & view.present
+        everyone = np.arange(view.present.size)
+        hit = self._overlap(trajectories_overlap_same_time, ego, view.ego_plan, view.future_boxes, everyone,
+                            view.road_z_m, view.future_valid).overlap & view.present
         return [int(a) for a in np.flatnonzero(hit) if a not in self.replanned]
 
     def _plan_replanned(self, view: _StepView, queue: list[int]) -> dict[int, np.ndarray]:
@@ -251,12 +267,11 @@ class ReactivePolicy(AgentPolicy):
         first of the conflict points along the same path."""
         now = view.now[a]
         nominal = self._nominal(a, r, now, view.signals)
-        nominal_boxes = self._boxes(a, nominal)
         # Arc length from where the agent is now to each plan step (index h + 1).
         pts = np.vstack([now[[StateColumn.X, StateColumn.Y]][None], nominal[:, :2]])
         s_plan = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(pts, axis=0).T))])
-        stop_points = (self._yield_stop_points(a, nominal, nominal_boxes, s_plan, view, planned)
-                       + self._log_follower_stop_points(nominal, nominal_boxes, s_plan, view))
+        stop_points = (self._yield_stop_points(a, nominal, s_plan, view, planned)
+                       + self._log_follower_stop_points(a, nominal, s_plan, view))
         if not stop_points:
             return nominal
         speed = float(np.hypot(now[StateColumn.VX], now[StateColumn.VY]))
@@ -264,18 +279,19 @@ class ReactivePolicy(AgentPolicy):
         return trajectory_along(Path.from_points(pts, 0.0), s, v, wrap_heading=False,
                                 heading_on_point_rad=now[StateColumn.HEADING])
 
-    def _yield_stop_points(self, a: int, nominal: np.ndarray, nominal_boxes: np.ndarray, s_plan: np.ndarray,
+    def _yield_stop_points(self, a: int, nominal: np.ndarray, s_plan: np.ndarray,
                            view: _StepView, planned: dict[int, np.ndarray]) -> list[float]:
         """3. Conflicts: the parties whose plans collide with the agent's nominal plan (the ego,
         then the agents planned before it this step: their plans are final for this step) and to
         which it yields. Returns a stop point ``YIELD_MARGIN_M`` before each first contact."""
         parties = [(self.context.ego_index, view.ego_plan), *planned.items()]
         party_boxes = np.stack([self._boxes(b, plan_b) for b, plan_b in parties])  # one check for all
-        collide = trajectories_overlap_same_time(nominal_boxes, party_boxes, swept=True)
+        collide = self._overlap(trajectories_overlap_same_time, a, nominal, party_boxes, [b for b, _ in parties],
+                                view.road_z_m, swept=True)
         points = []
         for j in np.flatnonzero(collide.overlap):
             b, plan_b = parties[j]
-            if self._yields(a, nominal, b, plan_b, view.now, view.history, view.history_valid):
+            if self._yields(a, nominal, b, plan_b, view.now, view.history, view.history_valid, view.road_z_m):
                 points.append(float(s_plan[int(collide.first_step[j]) + 1]) - YIELD_MARGIN_M)
         return points
 
@@ -286,7 +302,7 @@ class ReactivePolicy(AgentPolicy):
         followers[list(also_not)] = False
         return followers
 
-    def _log_follower_stop_points(self, nominal: np.ndarray, nominal_boxes: np.ndarray, s_plan: np.ndarray,
+    def _log_follower_stop_points(self, a: int, nominal: np.ndarray, s_plan: np.ndarray,
                                   view: _StepView) -> list[float]:
         """Log followers cannot react, so a re-planned agent about to run into one (from behind or
         from the side) yields to it: a stop point before each such contact. One that would hit
@@ -295,8 +311,8 @@ class ReactivePolicy(AgentPolicy):
         followers = self._log_followers(view)
         if not followers.any():
             return []
-        hits = trajectories_overlap_same_time(nominal_boxes, view.future_boxes, None,
-                                              view.future_valid & followers[:, None], swept=True)
+        hits = self._overlap(trajectories_overlap_same_time, a, nominal, view.future_boxes, np.arange(followers.size),
+                             view.road_z_m, view.future_valid & followers[:, None], swept=True)
         points = []
         for b in np.flatnonzero(hits.overlap):
             k = int(hits.first_step[b])
@@ -310,8 +326,8 @@ class ReactivePolicy(AgentPolicy):
         followers = self._log_followers(view, also_not=queued)
         if not followers.any():
             return []
-        pull = trajectories_overlap_same_time(self._boxes(a, plan), view.future_boxes, None,
-                                              view.future_valid & followers[:, None]).overlap
+        pull = self._overlap(trajectories_overlap_same_time, a, plan, view.future_boxes, np.arange(followers.size),
+                             view.road_z_m, view.future_valid & followers[:, None]).overlap
         return [int(b) for b in np.flatnonzero(pull)]
 
     def _targets(self, view: _StepView, planned: dict[int, np.ndarray]) -> AgentTargets:

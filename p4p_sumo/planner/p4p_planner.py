@@ -25,7 +25,7 @@ from p4p_sumo.sumo.lane_graph import SumoLaneGraph, motion_heading
 from p4p_sumo.kinematics import Path, join_with_bezier, nominal_profile, stop_profile, trajectory_along
 from p4p_sumo.planner.config import PlannerConfig
 from p4p_sumo.predictors.base import Prediction
-from p4p_sumo.sumo.road_levels import RoadLevels, same_time_hits_at_one_level
+from p4p_sumo.sumo.road_levels import RoadLevels, overlap_at_one_level
 from p4p_sumo.trajectory import HORIZON_STEPS, TrajColumn, trajectory_boxes
 
 # Off the lane by more than this (m or rad) and the path starts with a Bezier join.
@@ -320,10 +320,9 @@ class P4PPlanner:
             return PlanResult(nominal, nominal, False, False)
         ego_boxes = trajectory_boxes(nominal, self.ego_length_m, self.ego_width_m)  # (H, 5)
         sample_boxes = trajectory_boxes(prediction.samples, agent_lengths_m[:, None], agent_widths_m[:, None])
-        hit = trajectories_overlap_same_time(ego_boxes, sample_boxes, swept=True)  # (N, K)
-        if self.road_levels is not None and ego_road_z_m is not None and agent_road_z_m is not None:
-            hit = same_time_hits_at_one_level(self.road_levels, hit, ego_boxes, sample_boxes, ego_road_z_m,
-                                              agent_road_z_m)
+        hit = overlap_at_one_level(self.road_levels, trajectories_overlap_same_time, ego_boxes, sample_boxes,
+                                   ego_road_z_m, None if agent_road_z_m is None else agent_road_z_m[:, None],
+                                   swept=True)  # (N, K)
         if not hit.overlap.any():
             return PlanResult(nominal, nominal, False, False)
         first = np.where(hit.overlap, hit.first_step, HORIZON_STEPS)

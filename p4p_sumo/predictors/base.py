@@ -20,6 +20,7 @@ import numpy as np
 from p4p_sumo.errors import InputError
 from p4p_sumo.scenario import STATE_DIM, Scenario
 from p4p_sumo.sumo.lane_graph import SumoLaneGraph
+from p4p_sumo.sumo.road_levels import RoadLevels
 from p4p_sumo.trajectory import HISTORY_STEPS, HORIZON_STEPS, NUM_SAMPLES, TRAJ_DIM
 
 
@@ -33,6 +34,9 @@ class PredictorContext:
     #: step -> {tls id: SUMO link states}: the signals as they are at that step (a predictor
     #: reads the present, ``observation.step``, never a later one). None: no signals known.
     signal_states: Callable[[int], dict[str, str]] | None = None
+    #: The map's road levels where roads cross on two (None: a flat map); the history's
+    #: ``StateColumn.Z`` is then each box's followed height (docs/scenario.md).
+    road_levels: RoadLevels | None = None
 
 
 @dataclass(frozen=True)

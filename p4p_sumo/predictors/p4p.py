@@ -41,6 +41,7 @@ from p4p_sumo.kinematics import YIELD_MARGIN_M, AccelerationLimits, Path, stop_p
 from p4p_sumo.predictors.base import Prediction, PredictionInput, Predictor, PredictorContext
 from p4p_sumo.predictors.physics import PhysicsPredictor
 from p4p_sumo.models.scene_features import LaneMap
+from p4p_sumo.sumo.road_levels import overlap_at_one_level, road_z_under_m
 from p4p_sumo.trajectory import NUM_SAMPLES, TrajColumn, trajectory_boxes
 
 DEFAULT_RELATION_THRESHOLD = 0.5
@@ -117,7 +118,11 @@ class P4PPredictor(Predictor):
         lengths, widths = _sizes(obs.history[rows, -1])
         plan_boxes = trajectory_boxes(plan, ego_len, ego_wid)  # (H, 5)
         sample_boxes = trajectory_boxes(base.samples, lengths[:, None], widths[:, None])  # (N, K, H, 5)
-        cross = trajectories_overlap_any_time(plan_boxes, sample_boxes)
+        # On a map with two road levels, samples on the other level than the plan do not cross it.
+        levels = getattr(getattr(self, "context", None), "road_levels", None)
+        road_z = road_z_under_m(obs.history[:, -1]) if levels is not None else np.full(obs.history.shape[0], np.nan)
+        cross = overlap_at_one_level(levels, trajectories_overlap_any_time, plan_boxes, sample_boxes,
+                                     road_z[ego], road_z[rows][:, None])
         conflicting = np.flatnonzero(cross.overlap.any(axis=1))
         p_yield = np.full(n, np.nan)
         if conflicting.size == 0:
@@ -125,7 +130,8 @@ class P4PPredictor(Predictor):
 
         # Rule: the agent's box now on the ego's path ahead -> the ego yields.
         now_boxes = boxes_from_states(obs.history[rows[conflicting], -1])[:, None]  # (C, 1, 5)
-        ahead = trajectories_overlap_any_time(plan_boxes, now_boxes).overlap
+        ahead = overlap_at_one_level(levels, trajectories_overlap_any_time, plan_boxes, now_boxes,
+                                     road_z[ego], road_z[rows[conflicting]]).overlap
         # Rule: behind the ego, on its lane, heading its way -> the agent yields.
         rel = obs.history[rows[conflicting], -1][:, [StateColumn.X, StateColumn.Y]] - ego_now[[StateColumn.X, StateColumn.Y]]
         h = float(ego_now[StateColumn.HEADING])

@@ -36,7 +36,7 @@ from p4p_sumo.evaluation.realism import lane_area, realism_figures
 from p4p_sumo.simulation.options import RunOptions
 from p4p_sumo.simulation.records import TIMING_KEYS, RunOutput, RunResult, StepLogEntry
 from p4p_sumo.sumo.lane_graph import SumoLaneGraph
-from p4p_sumo.sumo.road_levels import RoadLevels
+from p4p_sumo.sumo.road_levels import RoadLevels, logged_box_heights_m, road_z_under_m
 from p4p_sumo.sumo.world import AgentSpec, SumoWorld
 from p4p_sumo.trajectory import HISTORY_STEPS, HORIZON_STEPS, TrajColumn, trajectory_boxes
 
@@ -228,8 +228,7 @@ class ClosedLoop:
         # Heights only where roads cross on two levels (docs/scenario.md, "Heights in the loop");
         # elsewhere the loop is 2-D, as before heights.
         self.levels = RoadLevels.for_scenario(scenario)
-        self.box_heights_m = np.nan_to_num(np.nanmedian(
-            np.where(tracks.valid, tracks.states[..., StateColumn.HEIGHT], np.nan), axis=1)) if tracks.num_tracks else np.zeros(0)
+        self.box_heights_m = logged_box_heights_m(tracks)
         self.ego_i = ego_i = self.ego.track_index
 
         # The run's trajectories: the log up to the current step, then what the world reports.
@@ -247,9 +246,10 @@ class ClosedLoop:
                                   self.ego.goal_xy, options.seed, road_levels=self.levels)
         ego_edges = self.planner.start(self.realised[ego_i, t0], self.realised[ego_i, : t0 + 1],
                                        self.realised_valid[ego_i, : t0 + 1])
-        self.predictor.initialize(PredictorContext(scenario, self.graph, options.seed, self._signal_states))
+        self.predictor.initialize(PredictorContext(scenario, self.graph, options.seed, self._signal_states,
+                                                   road_levels=self.levels))
         self.policy.initialize(AgentPolicyContext(scenario, self.graph, ego_i, options.seed, network.matched_track_ids,
-                                                  self._signal_states))
+                                                  self._signal_states, road_levels=self.levels))
 
         self.sumo_ids = [str(int(i)) for i in tracks.ids]
         self._row_of = {int(i): a for a, i in enumerate(tracks.ids)}  # track id -> row, for every step
@@ -376,6 +376,7 @@ class ClosedLoop:
         states, present = self.world.read_states(self.sumo_ids)
         if self.levels is not None:
             states[:, StateColumn.Z] = self._followed_box_z(t, states, present, targets)
+            states[:, StateColumn.HEIGHT] = np.where(present, self.box_heights_m, np.nan)
         self.realised[:, t] = states
         self.realised_valid[:, t] = present
         return ego_next
@@ -384,17 +385,16 @@ class ClosedLoop:
         """``(A,)`` height of the road under each box at ``step`` (None on a flat map)."""
         if self.levels is None:
             return None
-        return self.realised[:, step, StateColumn.Z] - 0.5 * self.box_heights_m
+        return road_z_under_m(self.realised[:, step])
 
     def _followed_box_z(self, t: int, states: np.ndarray, present: np.ndarray, targets: AgentTargets) -> np.ndarray:
         """``(A,)`` box-centre heights at step ``t`` (``RoadLevels.follow``): each present agent's
         road followed from its box at ``t - 1``, or, for one that just entered, from the state it
         was placed at (the policy's: the log's for a new track). NaN where unknown."""
-        h = self.box_heights_m
-        before = np.where(self.realised_valid[:, t - 1], self.realised[:, t - 1, StateColumn.Z],
-                          np.where(targets.valid, targets.states[:, StateColumn.Z], np.nan))
-        road = self.levels.follow(states[:, : StateColumn.Y + 1], before - 0.5 * h)
-        return np.where(present, road + 0.5 * h, np.nan)
+        before = np.where(self.realised_valid[:, t - 1], road_z_under_m(self.realised[:, t - 1]),
+                          np.where(targets.valid, road_z_under_m(targets.states), np.nan))
+        road = self.levels.follow(states[:, : StateColumn.Y + 1], before)
+        return np.where(present, road + 0.5 * self.box_heights_m, np.nan)
 
     def _log_entry(self, t: int, ego_next: np.ndarray, plan: PlanResult, prediction: Prediction) -> StepLogEntry:
         return StepLogEntry(

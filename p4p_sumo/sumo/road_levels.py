@@ -18,14 +18,14 @@ loop stays 2-D and its outputs are what they were before heights.
 
 from __future__ import annotations
 
+import warnings
 from dataclasses import dataclass
 
 import numpy as np
 import shapely
 
 from p4p_sumo.converters.lane_graph import find_crossings, repair_lanes
-from p4p_sumo.geometry import SameTimeOverlap, trajectories_overlap_same_time
-from p4p_sumo.scenario import Scenario
+from p4p_sumo.scenario import Scenario, StateColumn, Tracks
 
 #: Lane samples farther than this in plan from an agent's box centre are not its road (a lane
 #: is 3-4 m wide; a parked car at the kerb is about 3 m from the centre line).
@@ -34,6 +34,24 @@ SEARCH_RADIUS_M = 4.0
 #: agent: a deck 5 m up "costs" 5 m, far more than the road below; a ramp climbing 0.1 m a step
 #: costs next to nothing.
 LEVEL_COST_PER_M = 1.0
+
+
+def road_z_under_m(states: np.ndarray) -> np.ndarray:
+    """Height of the road under boxes in the ``StateColumn`` layout: the box centre's z less half
+    the box height (NaN heights count 0)."""
+    states = np.asarray(states, dtype=np.float64)
+    return states[..., StateColumn.Z] - 0.5 * np.nan_to_num(states[..., StateColumn.HEIGHT])
+
+
+def logged_box_heights_m(tracks: Tracks) -> np.ndarray:
+    """``(A,)`` each track's median logged box height (0 where never logged): the height its box
+    keeps in the loop, as the length and width do (``scenario.agent_sizes``)."""
+    if tracks.num_tracks == 0:
+        return np.zeros(0)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)  # all-NaN rows: never logged
+        heights = np.nanmedian(np.where(tracks.valid, tracks.states[..., StateColumn.HEIGHT], np.nan), axis=1)
+    return np.nan_to_num(heights)
 
 
 @dataclass(frozen=True)
@@ -85,7 +103,7 @@ class RoadLevels:
         the loop follows the agents. A step with no road under it keeps the height before.
 
         One tree query per step: call it for the few paths a 2-D test already found touching
-        (``same_time_hits_at_one_level``), not for every sample."""
+        (``overlap_at_one_level``), not for every sample."""
         xy = np.asarray(xy, dtype=np.float64)
         lead, steps = xy.shape[:-2], xy.shape[-2]
         road = np.broadcast_to(np.asarray(start_road_z_m, dtype=np.float64), lead).reshape(-1).copy()
@@ -98,20 +116,31 @@ class RoadLevels:
         return out.reshape(lead + (steps,))
 
 
-def same_time_hits_at_one_level(levels: RoadLevels, hit: SameTimeOverlap, plan_boxes: np.ndarray,
-                                sample_boxes: np.ndarray, plan_road_z_m: float, sample_road_z_m: np.ndarray,
-                                swept: bool = True) -> SameTimeOverlap:
-    """``hit`` (``trajectories_overlap_same_time`` of one plan ``(H, 5)`` against samples
-    ``(N, K, H, 5)``, in 2-D) with the pairs on different levels taken out: the road heights are
-    followed along the plan from ``plan_road_z_m`` and along each touching sample from its
-    agent's ``sample_road_z_m`` ``(N,)``, and those pairs tested again with them. Only the 2-D
-    hits are followed, so a step without contact costs nothing."""
-    if not hit.overlap.any():
+def overlap_at_one_level(levels: RoadLevels | None, test, plan_boxes: np.ndarray, boxes: np.ndarray,
+                         plan_road_z_m: float | None, road_z_m, valid_b: np.ndarray | None = None, **kwargs):
+    """``test`` (``geometry.trajectories_overlap_same_time`` or ``_any_time``) of one plan
+    ``(H, 5)`` against trajectories ``(..., T, 5)``, with the pairs on different road levels taken
+    out: the 2-D test first, then its hits again with the road heights followed along the plan from
+    ``plan_road_z_m`` and along each hit trajectory from its ``road_z_m`` (broadcast to the
+    result's shape: the road under each agent now). Only 2-D hits are followed, so a step
+    without contact costs nothing more. Without ``levels`` (a flat map) or heights: the 2-D test.
+    ``valid_b`` ``(..., T)`` is the test's mask for ``boxes``; ``kwargs`` go to ``test``."""
+    hit = test(plan_boxes, boxes, valid_b=valid_b, **kwargs)
+    if levels is None or plan_road_z_m is None or road_z_m is None or not hit.overlap.any():
         return hit
-    i, k = np.nonzero(hit.overlap)
-    paths = np.concatenate([plan_boxes[None, :, :2], sample_boxes[i, k, :, :2]])
-    road = levels.follow_paths(paths, np.r_[plan_road_z_m, np.asarray(sample_road_z_m, dtype=np.float64)[i]])
-    again = trajectories_overlap_same_time(plan_boxes, sample_boxes[i, k], swept=swept, z_a=road[0], z_b=road[1:])
-    overlap, first = hit.overlap.copy(), hit.first_step.copy()
-    overlap[i, k], first[i, k] = again.overlap, again.first_step
-    return SameTimeOverlap(overlap, first)
+    idx = np.nonzero(hit.overlap)
+    hit_boxes = np.broadcast_to(boxes, hit.overlap.shape + boxes.shape[-2:])[idx]
+    start = np.broadcast_to(np.asarray(road_z_m, dtype=np.float64), hit.overlap.shape)[idx]
+    if hit_boxes.shape[-2] == plan_boxes.shape[-2]:  # one pass for the plan and the hits
+        road = levels.follow_paths(np.concatenate([plan_boxes[None, :, :2], hit_boxes[..., :2]]),
+                                   np.r_[plan_road_z_m, start])
+        plan_z, hit_z = road[0], road[1:]
+    else:
+        plan_z = levels.follow_paths(plan_boxes[:, :2], plan_road_z_m)
+        hit_z = levels.follow_paths(hit_boxes[..., :2], start)
+    hit_valid = None if valid_b is None else np.broadcast_to(valid_b, hit.overlap.shape + boxes.shape[-2:-1])[idx]
+    again = test(plan_boxes, hit_boxes, valid_b=hit_valid, z_a=plan_z, z_b=hit_z, **kwargs)
+    fields = [np.array(f, copy=True) for f in hit]
+    for whole, part in zip(fields, again):
+        whole[idx] = part
+    return type(hit)(*fields)
