@@ -17,7 +17,7 @@ import pytest
 import shapely
 
 from p4p_sumo.scenario import ObjectType, StateColumn, Tracks
-from p4p_sumo.simulation.closed_loop import ClosedLoop, _ego_collisions, _entries_on_the_ego
+from p4p_sumo.simulation.closed_loop import ClosedLoop, _ego_collisions, _entries_on_the_ego, run_closed_loop
 from p4p_sumo.simulation.options import RunOptions
 from p4p_sumo.simulation.runner import prepare_network
 from p4p_sumo.sumo.road_levels import RoadLevels
@@ -178,3 +178,13 @@ def test_the_p4p_predictor_sees_no_conflict_with_a_car_under_the_bridge(overpass
     finally:
         loop.close()
     assert sources == [{}, {}, {}]
+
+
+def test_a_car_under_the_bridge_is_no_conflict_event(overpass):
+    """The metrics' conflict events (the plan P_t against the agents' realised futures) see the
+    car below on another level: no event, where a 2-D test counts one at every step."""
+    scenario, network = overpass
+    options = RunOptions(agents="log", ego_track_id=100, max_steps=20)
+    out = run_closed_loop(scenario, network, options, predictor=SeesNobody())
+    assert out.result.conflict_events == 0
+    assert out.scenario_log.steps[0].ego_plan_z_m is not None

@@ -134,6 +134,9 @@ class StepRecord:
     #: (A, K) bool or None: samples the predictor reports as crossing P_t before it re-timed
     #: them (p4p's yielding agents); they count as revealing the conflict.
     declared_hits: np.ndarray | None = None
+    #: (H,) box heights (m) along P_t on maps with two road levels (None: 2-D): with the run's
+    #: ``agent_z_m``, realised boxes on another level than the plan are no conflict.
+    ego_plan_z_m: np.ndarray | None = None
 
     def validate(self) -> None:
         h = int(self.ego_plan.shape[0])
@@ -151,6 +154,8 @@ class StepRecord:
                 raise ValueError(f"step {self.step}: relations must be Relation values")
         if self.declared_hits is not None and self.declared_hits.shape != (a, k):
             raise ValueError(f"step {self.step}: declared_hits must be (A, K)")
+        if self.ego_plan_z_m is not None and self.ego_plan_z_m.shape != (h,):
+            raise ValueError(f"step {self.step}: ego_plan_z_m must be ({h},)")
 
 
 @dataclass(frozen=True)
@@ -462,7 +467,10 @@ def _events_at_step(run: RunRecord, rec: StepRecord, num_samples: int) -> dict[s
     # F_a,t: realised boxes t+1..end of the agents present (valid) at t.
     future = run.agent_boxes[:, idx]
     future_valid = run.agent_valid[:, idx] & inside & run.agent_valid[:, t : t + 1]
-    real = trajectories_overlap_any_time(rec.ego_plan, future, rec.ego_plan_valid, future_valid)
+    with_heights = rec.ego_plan_z_m is not None and run.agent_z_m is not None and run.ego_z_m is not None
+    future_z = run.agent_z_m[:, idx] if with_heights else None
+    real = trajectories_overlap_any_time(rec.ego_plan, future, rec.ego_plan_valid, future_valid,
+                                         z_a=rec.ego_plan_z_m if with_heights else None, z_b=future_z)
     ev = np.flatnonzero(real.overlap)
     e = ev.size
     out = {
@@ -481,7 +489,8 @@ def _events_at_step(run: RunRecord, rec: StepRecord, num_samples: int) -> dict[s
 
     # Realised ego entering the crossing region: the agent's boxes that overlap P_t.
     ego = trajectories_overlap_any_time(
-        run.ego_boxes[idx], future[ev], run.ego_valid[idx] & inside, real.touched_b[ev]
+        run.ego_boxes[idx], future[ev], run.ego_valid[idx] & inside, real.touched_b[ev],
+        z_a=run.ego_z_m[idx] if with_heights else None, z_b=future_z[ev] if with_heights else None,
     )
     out["ego_first"] = np.where(ego.overlap, t + 1 + ego.first_step_a, -1)
 

@@ -106,7 +106,7 @@ def register_agents(world: World, scenario: Scenario, network: ScenarioNetwork, 
 
 def _step_record(step: int, nominal: np.ndarray, prediction: Prediction, has_relation: bool, ego_length_m: float,
                  ego_width_m: float, lengths_m: np.ndarray, widths_m: np.ndarray,
-                 keep_all: bool) -> metric_lib.StepRecord:
+                 keep_all: bool, ego_plan_z_m: np.ndarray | None = None) -> metric_lib.StepRecord:
     """The metric input of one step: the nominal plan P_t and the predicted samples as boxes,
     with the relations (thresholded at the predictor's ``yield_threshold``) and the declared
     conflicts.
@@ -139,6 +139,7 @@ def _step_record(step: int, nominal: np.ndarray, prediction: Prediction, has_rel
         prediction_valid=np.ones(sample_boxes.shape[:3], dtype=bool),
         relations=relations,
         declared_hits=declared,
+        ego_plan_z_m=ego_plan_z_m,
     )
 
 
@@ -315,7 +316,8 @@ class ClosedLoop:
 
         self.step_records.append(
             _step_record(t - 1, nominal.trajectory, prediction, self.predictor.has_relation, self.lengths[self.ego_i],
-                         self.widths[self.ego_i], self.lengths[rows], self.widths[rows], keep_all=not self.step_records)
+                         self.widths[self.ego_i], self.lengths[rows], self.widths[rows], keep_all=not self.step_records,
+                         ego_plan_z_m=self._plan_box_z_m(nominal.trajectory, road_z))
         )
         entry = self._log_entry(t, ego_next, plan, prediction)
         self.step_log.append(entry)
@@ -386,6 +388,13 @@ class ClosedLoop:
         if self.levels is None:
             return None
         return road_z_under_m(self.realised[:, step])
+
+    def _plan_box_z_m(self, plan: np.ndarray, road_z: np.ndarray | None) -> np.ndarray | None:
+        """``(H,)`` the ego's box heights along a plan, its road followed from where it is (None
+        on a flat map)."""
+        if road_z is None:
+            return None
+        return self.levels.follow_paths(plan[:, :2], road_z[self.ego_i]) + 0.5 * self.box_heights_m[self.ego_i]
 
     def _followed_box_z(self, t: int, states: np.ndarray, present: np.ndarray, targets: AgentTargets) -> np.ndarray:
         """``(A,)`` box-centre heights at step ``t`` (``RoadLevels.follow``): each present agent's

@@ -75,43 +75,59 @@ class RoadLevels:
         z = np.concatenate([p.z for p in with_z]).astype(np.float64)
         return cls(xy, z, shapely.STRtree(shapely.points(xy)))
 
+    def _candidates(self, xy: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Every (position row, lane sample, plan distance m) within ``SEARCH_RADIUS_M`` of the
+        ``(M, 2)`` positions (NaN positions have none), from one tree query."""
+        ok = np.flatnonzero(np.isfinite(xy).all(axis=1))
+        if ok.size == 0:
+            empty = np.zeros(0, dtype=np.int64)
+            return empty, empty, np.zeros(0)
+        query, sample = self.tree.query(shapely.points(xy[ok]), predicate="dwithin", distance=SEARCH_RADIUS_M)
+        rows = ok[query]
+        return rows, sample, np.hypot(*(self.xy[sample] - xy[rows]).T)
+
+    def _choose(self, road_z_m: np.ndarray, rows: np.ndarray, sample: np.ndarray, plan_m: np.ndarray) -> None:
+        """Set ``road_z_m[row]`` to the height of the row's cheapest candidate: plan distance +
+        ``LEVEL_COST_PER_M`` x height change from ``road_z_m[row]`` (NaN: plan distance alone;
+        ties: the lowest sample index). Rows without a candidate keep their height."""
+        if rows.size == 0:
+            return
+        prev = road_z_m[rows]
+        rise = np.where(np.isnan(prev), 0.0, np.abs(self.road_z_m[sample] - np.nan_to_num(prev)))
+        order = np.lexsort((sample, plan_m + LEVEL_COST_PER_M * rise, rows))
+        first = order[np.r_[True, rows[order][1:] != rows[order][:-1]]]
+        road_z_m[rows[first]] = self.road_z_m[sample[first]]
+
     def follow(self, xy: np.ndarray, previous_road_z_m: np.ndarray) -> np.ndarray:
         """``(M,)`` road heights under ``(M, 2)`` positions, each the sample that minimises plan
         distance + ``LEVEL_COST_PER_M`` x height change from ``previous_road_z_m`` (NaN: plan
         distance alone). NaN where no lane sample lies within ``SEARCH_RADIUS_M`` or the position
         is NaN: off the roads, no level is known."""
         xy = np.asarray(xy, dtype=np.float64).reshape(-1, 2)
-        out = np.full(xy.shape[0], np.nan)
-        ok = np.flatnonzero(np.isfinite(xy).all(axis=1))
-        if ok.size == 0:
-            return out
-        query, sample = self.tree.query(shapely.points(xy[ok]), predicate="dwithin", distance=SEARCH_RADIUS_M)
-        if query.size == 0:
-            return out
-        plan_m = np.hypot(*(self.xy[sample] - xy[ok][query]).T)
-        prev = np.asarray(previous_road_z_m, dtype=np.float64).reshape(-1)[ok][query]
-        rise = np.where(np.isnan(prev), 0.0, np.abs(self.road_z_m[sample] - np.nan_to_num(prev)))
-        cost = plan_m + LEVEL_COST_PER_M * rise
-        order = np.lexsort((sample, cost, query))  # per agent the cheapest first (ties: lowest index)
-        first = order[np.r_[True, query[order][1:] != query[order][:-1]]]
-        out[ok[query[first]]] = self.road_z_m[sample[first]]
-        return out
+        road = np.asarray(previous_road_z_m, dtype=np.float64).reshape(-1).copy()
+        rows, sample, plan_m = self._candidates(xy)
+        self._choose(road, rows, sample, plan_m)
+        road[np.setdiff1d(np.arange(xy.shape[0]), rows)] = np.nan
+        return road
 
     def follow_paths(self, xy: np.ndarray, start_road_z_m: np.ndarray) -> np.ndarray:
         """Road heights ``(..., H)`` along paths ``(..., H, 2)`` (plans, predicted samples), each
         followed from ``start_road_z_m`` ``(...)`` (the road under the agent now) step by step, as
         the loop follows the agents. A step with no road under it keeps the height before.
 
-        One tree query per step: call it for the few paths a 2-D test already found touching
-        (``overlap_at_one_level``), not for every sample."""
+        One tree query for all points, then one choice per step: cheap for the few paths a 2-D
+        test found touching (``overlap_at_one_level``), not meant for every sample."""
         xy = np.asarray(xy, dtype=np.float64)
         lead, steps = xy.shape[:-2], xy.shape[-2]
         road = np.broadcast_to(np.asarray(start_road_z_m, dtype=np.float64), lead).reshape(-1).copy()
-        flat = xy.reshape(-1, steps, 2)
-        out = np.empty((flat.shape[0], steps))
+        rows, sample, plan_m = self._candidates(xy.reshape(-1, 2))
+        path, step = np.divmod(rows, steps)
+        order = np.argsort(step, kind="stable")
+        bounds = np.searchsorted(step[order], np.arange(steps + 1))
+        out = np.empty((road.size, steps))
         for k in range(steps):
-            found = self.follow(flat[:, k], road)
-            road = np.where(np.isnan(found), road, found)
+            at = order[bounds[k]: bounds[k + 1]]
+            self._choose(road, path[at], sample[at], plan_m[at])
             out[:, k] = road
         return out.reshape(lead + (steps,))
 
