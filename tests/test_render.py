@@ -205,3 +205,75 @@ def test_saved_run_of_other_data_is_refused(live_outputs, tmp_path, capsys):
     (tmp_path / "run" / "result.json").write_text(json.dumps(result))
     assert main(["render", "--from-run", str(tmp_path / "run"), "--out", str(tmp_path / "x.png")]) == 2
     assert "do not match scenario" in capsys.readouterr().err
+
+
+def test_the_upper_level_of_an_overpass_is_drawn_over_the_road_below(monkeypatch):
+    """On the generated overpass (seed 0: lanes 176 and 188 cross 5.4 m over 170 and 182) the
+    bridge lanes are drawn last, on a deck, with their own centre-line style: inside the deck no
+    pixel shows the lower road's lane centre lines. A flat map has no deck."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.collections import LineCollection
+
+    import shapely
+
+    from p4p_sumo.render import map_layer
+    from p4p_sumo.render.map_layer import UPPER_DECK_GID, UPPER_LANES_GID, draw_static_map
+    from p4p_sumo.synth.generate import _map_only_scenario
+    from p4p_sumo.synth.maps import generate_map
+
+    def flat_drawing(scenario):  # the map drawn as before levels
+        with monkeypatch.context() as patch:
+            patch.setattr(map_layer.RoadLevels, "for_scenario", classmethod(lambda cls, s: None))
+            fig, ax = plt.subplots(figsize=(6.4, 6.4), dpi=100)
+            draw_static_map(ax, scenario)
+        return fig, ax
+
+    def drawn(kind: str):
+        scenario = _map_only_scenario(f"{kind}00000000", generate_map(kind, np.random.default_rng(0)), None)
+        fig, ax = plt.subplots(figsize=(6.4, 6.4), dpi=100)
+        draw_static_map(ax, scenario)
+        return scenario, fig, ax, {c.get_gid(): c for c in ax.collections}
+
+    _, fig, ax, by_gid = drawn("signal4")
+    assert UPPER_DECK_GID not in by_gid and UPPER_LANES_GID not in by_gid
+    plt.close(fig)
+
+    scenario, fig, ax, by_gid = drawn("overpass")
+    deck, upper = by_gid[UPPER_DECK_GID], by_gid[UPPER_LANES_GID]
+    below = [c for c in ax.collections if c.get_gid() is None]
+    assert deck.get_zorder() > max(c.get_zorder() for c in below) and upper.get_zorder() > deck.get_zorder()
+    lanes = scenario.road_map.lanes
+    assert sorted(len(p) for p in upper.get_segments()) == sorted(len(lanes[i].polyline) for i in (176, 188))
+    lower_lines = [c for c in below if isinstance(c, LineCollection) and c.get_linewidth()[0] == style.LANE_CENTRE_WIDTH]
+    assert len(lower_lines) == 1 and len(lower_lines[0].get_segments()) == len(lanes) - 2  # not drawn twice
+    assert upper.get_linestyle() != lower_lines[0].get_linestyle()
+
+    # Where the lower road's centre lines pass under the deck (away from its edges and from the
+    # upper centre lines), the picture shows the deck.
+    deck_shape = shapely.Polygon(deck.get_paths()[0].vertices)
+    upper_lines = shapely.MultiLineString([lanes[i].polyline[:, :2] for i in (176, 188)])
+    under = np.concatenate([shapely.get_coordinates(shapely.segmentize(shapely.LineString(lanes[i].polyline[:, :2]), 0.1))
+                            for i in (170, 182)])
+    keep = [deck_shape.buffer(-0.6).contains(shapely.Point(p)) and upper_lines.distance(shapely.Point(p)) > 0.8
+            for p in under]
+    under = under[np.array(keep)]
+    assert len(under) >= 10
+    deck_rgb = np.array(to_rgb(style.UPPER_DECK_FACE)) * 255
+    assert (_pixels_at(fig, ax, under) - deck_rgb).__abs__().max() <= 10
+    assert ((_pixels_at(*flat_drawing(scenario), under) - deck_rgb).__abs__().max(axis=1) > 10).all()
+    plt.close("all")
+
+
+def _pixels_at(fig, ax, xy: np.ndarray) -> np.ndarray:
+    """RGB (0-255) of the picture at map points ``xy``, zoomed on the overpass's crossing."""
+    ax.set_xlim(-3800, -3690)
+    ax.set_ylim(-4720, -4610)
+    ax.set_aspect("equal")
+    ax.set_axis_off()
+    fig.canvas.draw()
+    frame = np.asarray(fig.canvas.buffer_rgba())[..., :3].astype(float)
+    px = ax.transData.transform(xy)
+    return frame[(frame.shape[0] - px[:, 1]).astype(int), px[:, 0].astype(int)]

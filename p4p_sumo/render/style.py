@@ -28,6 +28,16 @@ CROSSWALK_FACE = "#e4e4e4"
 CROSSWALK_EDGE = "#9a9a9a"
 SPEED_BUMP_FACE = "#f3d9b1"
 DRIVEWAY_FACE = "#ececec"
+# The upper level where roads cross on two (a bridge): a deck over the map below, stop signs and
+# agents still above it (zorder 3.5: over road lines and edges at 3, under stop signs at 4).
+UPPER_DECK_FACE = "#fbfbf8"
+UPPER_DECK_EDGE = "#3c3f44"
+UPPER_DECK_EDGE_WIDTH = 1.4
+UPPER_DECK_WIDTH_M = 3.6  # one lane
+UPPER_LANE_CENTRE = "#8e99a8"
+UPPER_LANE_CENTRE_WIDTH = 1.0
+UPPER_LANE_STYLE = (0, (6, 3))
+UPPER_LEVEL_ZORDER = 3.5
 STOP_SIGN = "#a01818"
 STOP_SIGN_SIZE = 110  # points^2
 

@@ -24,7 +24,7 @@ from dataclasses import dataclass
 import numpy as np
 import shapely
 
-from p4p_sumo.converters.lane_graph import find_crossings, repair_lanes
+from p4p_sumo.converters.lane_graph import LanePiece, find_crossings, height_at, repair_lanes
 from p4p_sumo.scenario import Scenario, StateColumn, Tracks
 
 #: Lane samples farther than this in plan from an agent's box centre are not its road (a lane
@@ -61,6 +61,9 @@ class RoadLevels:
     xy: np.ndarray  # (N, 2) m
     road_z_m: np.ndarray  # (N,) m
     tree: shapely.STRtree
+    #: WOMD ids of the lanes that pass *over* another lane (the upper side of each pair of lanes
+    #: crossing in plan on different levels): what a picture draws as a bridge deck.
+    upper_lane_ids: frozenset[int] = frozenset()
 
     @classmethod
     def for_scenario(cls, scenario: Scenario) -> RoadLevels | None:
@@ -73,7 +76,8 @@ class RoadLevels:
         with_z = [p for p in pieces.values() if p.z is not None]
         xy = np.concatenate([p.xy for p in with_z])
         z = np.concatenate([p.z for p in with_z]).astype(np.float64)
-        return cls(xy, z, shapely.STRtree(shapely.points(xy)))
+        upper = {_upper_of(pieces[a], pieces[b]) for a, b in grade_separated}
+        return cls(xy, z, shapely.STRtree(shapely.points(xy)), frozenset(upper - {None}))
 
     def _candidates(self, xy: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Every (position row, lane sample, plan distance m) within ``SEARCH_RADIUS_M`` of the
@@ -130,6 +134,20 @@ class RoadLevels:
             self._choose(road, path[at], sample[at], plan_m[at])
             out[:, k] = road
         return out.reshape(lead + (steps,))
+
+
+def _upper_of(a: LanePiece, b: LanePiece) -> int | None:
+    """The WOMD id of the lane of ``a`` and ``b`` that is higher where they cross in plan."""
+    line_a, line_b = shapely.LineString(a.xy), shapely.LineString(b.xy)
+    points = shapely.get_coordinates(shapely.intersection(line_a, line_b))
+    if points.size == 0:
+        return None
+    at = points[:1]
+    za = height_at(a.z, a.xy, shapely.line_locate_point(line_a, shapely.points(at)))[0]
+    zb = height_at(b.z, b.xy, shapely.line_locate_point(line_b, shapely.points(at)))[0]
+    if not np.isfinite(za - zb):
+        return None
+    return a.womd_id if za > zb else b.womd_id
 
 
 def overlap_at_one_level(levels: RoadLevels | None, test, plan_boxes: np.ndarray, boxes: np.ndarray,
