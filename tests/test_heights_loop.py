@@ -67,6 +67,16 @@ def _overpass_run(car_speed_mps: float):
     return scenario, prepare_network(scenario)
 
 
+def _run(loop: ClosedLoop):
+    """Run ``loop`` to its end; the loop (its realised states, policy, predictor) and its output."""
+    try:
+        while not loop.done:
+            loop.step()
+    finally:
+        loop.close()
+    return loop, loop.finish()
+
+
 @pytest.fixture(scope="module")
 def overpass():
     return _overpass_run(0.0)
@@ -94,13 +104,7 @@ def test_a_flat_map_has_no_levels():
 def test_a_car_under_the_ego_on_a_bridge_is_no_collision(overpass):
     scenario, network = overpass
     options = RunOptions(agents="log", ego_track_id=100, max_steps=60)
-    loop = ClosedLoop(scenario, network, options, predictor=SeesNobody())
-    try:
-        while not loop.done:
-            loop.step()
-    finally:
-        loop.close()
-    out = loop.finish()
+    loop, out = _run(ClosedLoop(scenario, network, options, predictor=SeesNobody()))
     assert out.result.collision_step is None and not out.result.collided_with
     assert out.result.collision_kinds == []
     # The ego did drive over the car: their boxes overlapped in plan, 5 m apart in height.
@@ -134,13 +138,8 @@ def test_the_planner_does_not_yield_to_a_car_under_its_bridge(overpass):
     stops for it on the bridge (the loop before heights: it yielded to 101 and made half the
     progress); the followed road heights put its samples on the other level."""
     scenario, network = overpass
-    loop = ClosedLoop(scenario, network, RunOptions(agents="log", ego_track_id=100, max_steps=60, predictor="cv"))
-    try:
-        while not loop.done:
-            loop.step()
-    finally:
-        loop.close()
-    out = loop.finish()
+    loop, out = _run(ClosedLoop(scenario, network, RunOptions(agents="log", ego_track_id=100, max_steps=60,
+                                                              predictor="cv")))
     assert not any(101 in entry.yielded_to for entry in loop.step_log)
     assert out.result.collision_step is None and out.result.progress_m > 45.0
 
@@ -150,13 +149,8 @@ def test_reactive_agents_do_not_yield_to_the_ego_over_their_road():
     it (its log "runs into" the ego's plan) and stops it short of the bridge; on its own level
     it follows its log."""
     scenario, network = _overpass_run(10.0)
-    loop = ClosedLoop(scenario, network, RunOptions(agents="reactive", ego_track_id=100, max_steps=50),
-                      predictor=SeesNobody())
-    try:
-        while not loop.done:
-            loop.step()
-    finally:
-        loop.close()
+    loop, _ = _run(ClosedLoop(scenario, network, RunOptions(agents="reactive", ego_track_id=100, max_steps=50),
+                              predictor=SeesNobody()))
     assert loop.collision_step is None
     assert not loop.policy.replanned
     car, logged = loop.realised[1], scenario.tracks.states[1]
