@@ -91,9 +91,9 @@ def test_the_map_has_two_levels_and_the_loop_follows_them(overpass):
     # Right under the bridge both roads are within reach in plan: the level before decides.
     under = shapely.intersection(shapely.LineString(bridge[:, :2]), shapely.LineString(lower[:, :2]))
     xy = np.array([[under.x, under.y]] * 2)
-    road = levels.follow(xy, np.array([bridge[0, 2], lower[0, 2]]))
+    road = levels.follow(xy, np.full(2, np.nan), np.array([bridge[0, 2], lower[0, 2]]))
     np.testing.assert_allclose(road, [bridge[0, 2], lower[0, 2]], atol=0.3)
-    assert np.isnan(levels.follow(np.array([[0.0, 0.0]]), np.array([0.0]))[0])  # off every road
+    assert np.isnan(levels.follow(np.array([[0.0, 0.0]]), np.array([0.0]), np.array([0.0]))[0])  # off every road
 
 
 def test_a_flat_map_has_no_levels():
@@ -182,3 +182,26 @@ def test_a_car_under_the_bridge_is_no_conflict_event(overpass):
     out = run_closed_loop(scenario, network, options, predictor=SeesNobody())
     assert out.result.conflict_events == 0
     assert out.scenario_log.steps[0].ego_plan_z_m is not None
+
+
+@pytest.mark.parametrize("seed", [0, 3])
+def test_following_a_lane_gives_its_own_heights_through_ramp_splits(seed):
+    """Along every lane of a generated overpass (ramps leaving and joining the roads, climbing
+    5-8 m) the followed height is the lane's own; 0.5 m off the centre line, where a ramp and
+    its road overlap in plan, it stays within the clearance (seed 3 is the steepest of 0-9:
+    1.04 m at most). Before the heading and tolerance terms: 1.34 m on the centre line, 2.2 m
+    off it."""
+    from p4p_sumo.geometry import VERTICAL_CLEARANCE_M
+    from p4p_sumo.sumo.road_levels import _directions_rad
+
+    scenario = _map_only_scenario("overpass00000000", generate_map("overpass", np.random.default_rng(seed)), None)
+    levels = RoadLevels.for_scenario(scenario)
+    for lane in scenario.road_map.lanes.values():
+        line = lane.polyline
+        heading = _directions_rad(line[:, :2])
+        np.testing.assert_allclose(levels.follow_paths(line[:, :2], heading, line[0, 2]), line[:, 2], atol=1e-9)
+        d = np.gradient(line[:, :2], axis=0)
+        right = np.c_[d[:, 1], -d[:, 0]] / np.linalg.norm(d, axis=1)[:, None]
+        for side in (1.0, -1.0):
+            off = levels.follow_paths(line[:, :2] + side * 0.5 * right, heading, line[0, 2])
+            assert np.abs(off - line[:, 2]).max() < VERTICAL_CLEARANCE_M - 0.4

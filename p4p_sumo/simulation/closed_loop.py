@@ -148,8 +148,9 @@ def _apply_targets(world: World, sumo_ids: list[str], ego_i: int, ego_next: np.n
                    deferred: set[int], with_heights: bool = False) -> set[int]:
     """Move everyone for the coming SUMO step: the ego along its plan, the others to the
     policy's states (or hand them to SUMO, or take them out). An agent that would enter the world
-    on the ego's box is kept out until it is clear (``_entries_on_the_ego``); returns the rows
-    kept out this step (``deferred`` are those kept out the step before)."""
+    on the ego's box is kept out until it is clear (``_entries_on_the_ego``; ``with_heights``: the
+    boxes' ``StateColumn.Z`` counts); returns the rows kept out this step (``deferred`` are those
+    kept out the step before)."""
     sumo_driven = targets.sumo_driven if targets.sumo_driven is not None else np.zeros(len(sumo_ids), dtype=bool)
     states = targets.states.copy()
     states[:, StateColumn.LENGTH], states[:, StateColumn.WIDTH] = lengths, widths
@@ -305,9 +306,11 @@ class ClosedLoop:
         prediction = self._predict(t - 1, self._observe(t - 1, nominal.trajectory))
         t_pred1 = time.perf_counter()
         rows = np.array([self._row_of[int(i)] for i in prediction.agent_ids], dtype=np.int64)
-        road_z = self._road_z_m(t - 1)
-        plan = self.planner.compute_planner_trajectory(ego_state, nominal, prediction, self.lengths[rows], self.widths[rows],
-                                                       *((road_z[self.ego_i], road_z[rows]) if road_z is not None else ()))
+        road_z = self._road_z_m(t - 1)  # None on a flat map
+        plan = self.planner.compute_planner_trajectory(
+            ego_state, nominal, prediction, self.lengths[rows], self.widths[rows],
+            ego_road_z_m=None if road_z is None else road_z[self.ego_i],
+            agent_road_z_m=None if road_z is None else road_z[rows])
         t_plan1 = time.perf_counter()
         targets = self.policy.compute_agent_states(AgentInput(t, self.realised, self.realised_valid, plan.plan))
         t_agents1 = time.perf_counter()
@@ -394,7 +397,8 @@ class ClosedLoop:
         on a flat map)."""
         if road_z is None:
             return None
-        return self.levels.follow_paths(plan[:, :2], road_z[self.ego_i]) + 0.5 * self.box_heights_m[self.ego_i]
+        return (self.levels.follow_paths(plan[:, :2], plan[:, TrajColumn.HEADING], road_z[self.ego_i])
+                + 0.5 * self.box_heights_m[self.ego_i])
 
     def _followed_box_z(self, t: int, states: np.ndarray, present: np.ndarray, targets: AgentTargets) -> np.ndarray:
         """``(A,)`` box-centre heights at step ``t`` (``RoadLevels.follow``): each present agent's
@@ -402,7 +406,7 @@ class ClosedLoop:
         was placed at (the policy's: the log's for a new track). NaN where unknown."""
         before = np.where(self.realised_valid[:, t - 1], road_z_under_m(self.realised[:, t - 1]),
                           np.where(targets.valid, road_z_under_m(targets.states), np.nan))
-        road = self.levels.follow(states[:, : StateColumn.Y + 1], before)
+        road = self.levels.follow(states[:, : StateColumn.Y + 1], states[:, StateColumn.HEADING], before)
         return np.where(present, road + 0.5 * self.box_heights_m, np.nan)
 
     def _log_entry(self, t: int, ego_next: np.ndarray, plan: PlanResult, prediction: Prediction) -> StepLogEntry:

@@ -6,8 +6,9 @@ logged z is where the *logged* car was, not where the simulated one is. The WOMD
 do carry z, and a car does not jump between levels: so each agent's road height is *followed*
 from step to step, starting from its logged box at the current step. At every step it is the
 height of the WOMD lane sample that is best in plan distance plus height change from the step
-before (``LEVEL_COST_PER_M``): under a bridge the road below wins (same height, the deck is 5 m
-up), on a ramp the ramp's own samples win as it climbs.
+before beyond a tolerance (``LEVEL_COST_PER_M``, ``LEVEL_TOLERANCE_M``): under a bridge the
+road below wins (same height, the deck is 5 m up), on a ramp the ramp's own samples win as it
+climbs.
 
 Box heights in the loop are box centres, as in WOMD (``StateColumn.Z`` = road + half the box
 height), so they compare with the logged history; ``geometry.vertically_apart`` tells levels
@@ -25,15 +26,28 @@ import numpy as np
 import shapely
 
 from p4p_sumo.converters.lane_graph import LanePiece, find_crossings, height_at, repair_lanes
+from p4p_sumo.geometry import BoxColumn
 from p4p_sumo.scenario import Scenario, StateColumn, Tracks
 
 #: Lane samples farther than this in plan from an agent's box centre are not its road (a lane
 #: is 3-4 m wide; a parked car at the kerb is about 3 m from the centre line).
 SEARCH_RADIUS_M = 4.0
-#: Metres of plan distance one metre of height change costs when choosing the road under an
-#: agent: a deck 5 m up "costs" 5 m, far more than the road below; a ramp climbing 0.1 m a step
-#: costs next to nothing.
+#: Metres of plan distance one metre of height change (beyond ``LEVEL_TOLERANCE_M``) costs when
+#: choosing the road under an agent: a deck 5 m up "costs" 4.5 m, far more than the road below
+#: is away in plan (a car off its lane centre: 1-2 m).
 LEVEL_COST_PER_M = 1.0
+#: Height change (m) from the step before that costs nothing: a road climbs at most about 0.3 m
+#: in one 0.1 s step (30 m/s on a 10% grade), so a climbing ramp is followed by plan distance
+#: alone, while two levels (more than ``VERTICAL_CLEARANCE_M`` = 1.5 m apart) never look alike.
+#: Without it a ramp diverging slowly from the road below was lost to that road for 1.3 m of
+#: climb (generated overpasses, seeds 3 and 4).
+LEVEL_TOLERANCE_M = 0.5
+#: Metres of plan distance one radian between an agent's heading and a lane's costs: where a
+#: ramp leaves the road (the two overlap in plan for a few metres while the ramp climbs), the car
+#: that keeps straight stays on the road, the one that turns off takes the ramp. 10 degrees cost
+#: 0.7 m. Without it a car 0.5 m off its lane centre could follow a ramp 2 m up (generated
+#: overpasses, seeds 0-9).
+HEADING_COST_M_PER_RAD = 4.0
 
 
 def road_z_under_m(states: np.ndarray) -> np.ndarray:
@@ -60,6 +74,7 @@ class RoadLevels:
 
     xy: np.ndarray  # (N, 2) m
     road_z_m: np.ndarray  # (N,) m
+    heading_rad: np.ndarray  # (N,) the lane's direction at each sample
     tree: shapely.STRtree
     #: WOMD ids of the lanes that pass *over* another lane (the upper side of each pair of lanes
     #: crossing in plan on different levels): what a picture draws as a bridge deck.
@@ -76,55 +91,63 @@ class RoadLevels:
         with_z = [p for p in pieces.values() if p.z is not None]
         xy = np.concatenate([p.xy for p in with_z])
         z = np.concatenate([p.z for p in with_z]).astype(np.float64)
+        heading = np.concatenate([_directions_rad(p.xy) for p in with_z])
         upper = {_upper_of(pieces[a], pieces[b]) for a, b in grade_separated}
-        return cls(xy, z, shapely.STRtree(shapely.points(xy)), frozenset(upper - {None}))
+        return cls(xy, z, heading, shapely.STRtree(shapely.points(xy)), frozenset(upper - {None}))
 
-    def _candidates(self, xy: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Every (position row, lane sample, plan distance m) within ``SEARCH_RADIUS_M`` of the
-        ``(M, 2)`` positions (NaN positions have none), from one tree query."""
+    def _candidates(self, xy: np.ndarray, heading_rad: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Every (position row, lane sample, plan cost m) within ``SEARCH_RADIUS_M`` of the
+        ``(M, 2)`` positions (NaN positions have none), from one tree query. Plan cost: the
+        distance, plus ``HEADING_COST_M_PER_RAD`` x the angle between the row's heading (NaN:
+        none) and the lane's."""
         ok = np.flatnonzero(np.isfinite(xy).all(axis=1))
         if ok.size == 0:
             empty = np.zeros(0, dtype=np.int64)
             return empty, empty, np.zeros(0)
         query, sample = self.tree.query(shapely.points(xy[ok]), predicate="dwithin", distance=SEARCH_RADIUS_M)
         rows = ok[query]
-        return rows, sample, np.hypot(*(self.xy[sample] - xy[rows]).T)
+        turn = np.abs(np.angle(np.exp(1j * (self.heading_rad[sample] - heading_rad[rows]))))
+        return rows, sample, np.hypot(*(self.xy[sample] - xy[rows]).T) + HEADING_COST_M_PER_RAD * np.nan_to_num(turn)
 
     def _choose(self, road_z_m: np.ndarray, rows: np.ndarray, sample: np.ndarray, plan_m: np.ndarray) -> None:
         """Set ``road_z_m[row]`` to the height of the row's cheapest candidate: plan distance +
-        ``LEVEL_COST_PER_M`` x height change from ``road_z_m[row]`` (NaN: plan distance alone;
-        ties: the lowest sample index). Rows without a candidate keep their height."""
+        ``LEVEL_COST_PER_M`` x the height change from ``road_z_m[row]`` beyond
+        ``LEVEL_TOLERANCE_M`` (NaN: plan distance alone; ties: the lowest sample index). Rows
+        without a candidate keep their height."""
         if rows.size == 0:
             return
         prev = road_z_m[rows]
-        rise = np.where(np.isnan(prev), 0.0, np.abs(self.road_z_m[sample] - np.nan_to_num(prev)))
+        rise = np.where(np.isnan(prev), 0.0,
+                        np.maximum(np.abs(self.road_z_m[sample] - np.nan_to_num(prev)) - LEVEL_TOLERANCE_M, 0.0))
         order = np.lexsort((sample, plan_m + LEVEL_COST_PER_M * rise, rows))
         first = order[np.r_[True, rows[order][1:] != rows[order][:-1]]]
         road_z_m[rows[first]] = self.road_z_m[sample[first]]
 
-    def follow(self, xy: np.ndarray, previous_road_z_m: np.ndarray) -> np.ndarray:
-        """``(M,)`` road heights under ``(M, 2)`` positions, each the sample that minimises plan
-        distance + ``LEVEL_COST_PER_M`` x height change from ``previous_road_z_m`` (NaN: plan
-        distance alone). NaN where no lane sample lies within ``SEARCH_RADIUS_M`` or the position
-        is NaN: off the roads, no level is known."""
+    def follow(self, xy: np.ndarray, heading_rad: np.ndarray, previous_road_z_m: np.ndarray) -> np.ndarray:
+        """``(M,)`` road heights under ``(M, 2)`` positions heading ``heading_rad`` ``(M,)`` (NaN:
+        unknown), each the lane sample cheapest in plan cost (``_candidates``) + height change
+        from ``previous_road_z_m`` (``_choose``). NaN where no lane sample lies within
+        ``SEARCH_RADIUS_M`` or the position is NaN: off the roads, no level is known."""
         xy = np.asarray(xy, dtype=np.float64).reshape(-1, 2)
         road = np.asarray(previous_road_z_m, dtype=np.float64).reshape(-1).copy()
-        rows, sample, plan_m = self._candidates(xy)
+        rows, sample, plan_m = self._candidates(xy, np.asarray(heading_rad, dtype=np.float64).reshape(-1))
         self._choose(road, rows, sample, plan_m)
         road[np.setdiff1d(np.arange(xy.shape[0]), rows)] = np.nan
         return road
 
-    def follow_paths(self, xy: np.ndarray, start_road_z_m: np.ndarray) -> np.ndarray:
-        """Road heights ``(..., H)`` along paths ``(..., H, 2)`` (plans, predicted samples), each
-        followed from ``start_road_z_m`` ``(...)`` (the road under the agent now) step by step, as
-        the loop follows the agents. A step with no road under it keeps the height before.
+    def follow_paths(self, xy: np.ndarray, heading_rad: np.ndarray, start_road_z_m: np.ndarray) -> np.ndarray:
+        """Road heights ``(..., H)`` along paths ``(..., H, 2)`` heading ``(..., H)`` (plans,
+        predicted samples), each followed from ``start_road_z_m`` ``(...)`` (the road under the
+        agent now) step by step, as the loop follows the agents. A step with no road under it
+        keeps the height before.
 
         One tree query for all points, then one choice per step: cheap for the few paths a 2-D
         test found touching (``overlap_at_one_level``), not meant for every sample."""
         xy = np.asarray(xy, dtype=np.float64)
         lead, steps = xy.shape[:-2], xy.shape[-2]
         road = np.broadcast_to(np.asarray(start_road_z_m, dtype=np.float64), lead).reshape(-1).copy()
-        rows, sample, plan_m = self._candidates(xy.reshape(-1, 2))
+        rows, sample, plan_m = self._candidates(xy.reshape(-1, 2),
+                                                np.broadcast_to(heading_rad, lead + (steps,)).reshape(-1))
         path, step = np.divmod(rows, steps)
         order = np.argsort(step, kind="stable")
         bounds = np.searchsorted(step[order], np.arange(steps + 1))
@@ -134,6 +157,14 @@ class RoadLevels:
             self._choose(road, path[at], sample[at], plan_m[at])
             out[:, k] = road
         return out.reshape(lead + (steps,))
+
+
+def _directions_rad(xy: np.ndarray) -> np.ndarray:
+    """``(N,)`` the direction of a polyline at each point (of the segment it starts; the last
+    point: of the last segment)."""
+    d = np.diff(xy, axis=0)
+    heading = np.arctan2(d[:, 1], d[:, 0])
+    return np.r_[heading, heading[-1:]] if heading.size else np.zeros(len(xy))
 
 
 def _upper_of(a: LanePiece, b: LanePiece) -> int | None:
@@ -166,12 +197,12 @@ def overlap_at_one_level(levels: RoadLevels | None, test, plan_boxes: np.ndarray
     hit_boxes = np.broadcast_to(boxes, hit.overlap.shape + boxes.shape[-2:])[idx]
     start = np.broadcast_to(np.asarray(road_z_m, dtype=np.float64), hit.overlap.shape)[idx]
     if hit_boxes.shape[-2] == plan_boxes.shape[-2]:  # one pass for the plan and the hits
-        road = levels.follow_paths(np.concatenate([plan_boxes[None, :, :2], hit_boxes[..., :2]]),
-                                   np.r_[plan_road_z_m, start])
+        both = np.concatenate([plan_boxes[None], hit_boxes])
+        road = levels.follow_paths(both[..., :2], both[..., BoxColumn.HEADING], np.r_[plan_road_z_m, start])
         plan_z, hit_z = road[0], road[1:]
     else:
-        plan_z = levels.follow_paths(plan_boxes[:, :2], plan_road_z_m)
-        hit_z = levels.follow_paths(hit_boxes[..., :2], start)
+        plan_z = levels.follow_paths(plan_boxes[:, :2], plan_boxes[:, BoxColumn.HEADING], plan_road_z_m)
+        hit_z = levels.follow_paths(hit_boxes[..., :2], hit_boxes[..., BoxColumn.HEADING], start)
     hit_valid = None if valid_b is None else np.broadcast_to(valid_b, hit.overlap.shape + boxes.shape[-2:-1])[idx]
     again = test(plan_boxes, hit_boxes, valid_b=hit_valid, z_a=plan_z, z_b=hit_z, **kwargs)
     fields = [np.array(f, copy=True) for f in hit]
