@@ -5,10 +5,11 @@ Why here and not from SUMO: the converted network's edge shapes are 2-D (docs/co
 logged z is where the *logged* car was, not where the simulated one is. The WOMD lane polylines
 do carry z, and a car does not jump between levels: so each agent's road height is *followed*
 from step to step, starting from its logged box at the current step. At every step it is the
-height of the WOMD lane sample that is best in plan distance plus height change from the step
-before beyond a tolerance (``LEVEL_COST_PER_M``, ``LEVEL_TOLERANCE_M``): under a bridge the
-road below wins (same height, the deck is 5 m up), on a ramp the ramp's own samples win as it
-climbs.
+height of the WOMD lane sample that is best in plan distance, in direction
+(``HEADING_COST_M_PER_RAD``) and in height change from the step before beyond a tolerance
+(``LEVEL_COST_PER_M``, ``LEVEL_TOLERANCE_M``): under a bridge the road below wins (same height,
+the deck is 5 m up), where a ramp leaves its road the one the car's heading keeps to, and on a
+ramp its own samples as it climbs.
 
 Box heights in the loop are box centres, as in WOMD (``StateColumn.Z`` = road + half the box
 height), so they compare with the logged history; ``geometry.vertically_apart`` tells levels
