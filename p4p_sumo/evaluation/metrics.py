@@ -79,6 +79,8 @@ class RunRecord:
     ``ego_boxes`` ``(T, 5)`` and ``ego_valid`` ``(T,)``; ``agent_boxes`` ``(A, T, 5)`` and
     ``agent_valid`` ``(A, T)`` for every non-ego agent, ``agent_ids`` ``(A,)`` their track ids.
     Steps after ``last_step`` are ignored whatever their masks say (the run ended there).
+    ``ego_z_m`` ``(T,)`` / ``agent_z_m`` ``(A, T)``: box heights (m) on maps with two road levels
+    (None: 2-D); boxes vertically apart (``geometry.vertically_apart``) do not collide.
     """
 
     ego_id: int
@@ -89,6 +91,8 @@ class RunRecord:
     agent_valid: np.ndarray
     last_step: int
     current_step: int = 10
+    ego_z_m: np.ndarray | None = None
+    agent_z_m: np.ndarray | None = None
 
     @property
     def num_steps(self) -> int:
@@ -103,6 +107,9 @@ class RunRecord:
             raise ValueError("run: agent_ids must be one unique id per agent")
         if self.ego_id in set(self.agent_ids.tolist()):
             raise ValueError("run: the ego must not be among the agents")
+        if (self.ego_z_m is None) != (self.agent_z_m is None) or (
+                self.ego_z_m is not None and (self.ego_z_m.shape != (t,) or self.agent_z_m.shape != (a, t))):
+            raise ValueError(f"run: ego_z_m and agent_z_m must both be None or of shapes ({t},) and ({a}, {t})")
         if not 0 <= self.current_step <= self.last_step < t:
             raise ValueError(f"run: need 0 <= current_step <= last_step < {t}")
 
@@ -145,6 +152,9 @@ class StepRecord:
     @property
     def all_fallback_ids(self) -> np.ndarray:
         return np.zeros(0, dtype=np.int64) if self.fallback_ids is None else self.fallback_ids
+    #: (H,) box heights (m) along P_t on maps with two road levels (None: 2-D): with the run's
+    #: ``agent_z_m``, realised boxes on another level than the plan are no conflict.
+    ego_plan_z_m: np.ndarray | None = None
 
     def validate(self) -> None:
         h = int(self.ego_plan.shape[0])
@@ -166,6 +176,8 @@ class StepRecord:
             raise ValueError(f"step {self.step}: predicted_ids must hold every agent of agent_ids")
         if not np.isin(self.all_fallback_ids, self.all_predicted_ids).all():
             raise ValueError(f"step {self.step}: fallback_ids must be predicted agents")
+        if self.ego_plan_z_m is not None and self.ego_plan_z_m.shape != (h,):
+            raise ValueError(f"step {self.step}: ego_plan_z_m must be ({h},)")
 
 
 @dataclass(frozen=True)
@@ -365,6 +377,8 @@ def collision(log: ScenarioLog) -> MetricResult:
         run.ego_valid & closed_loop,
         run.agent_valid & closed_loop,
         swept=False,
+        z_a=run.ego_z_m,
+        z_b=run.agent_z_m,
     )
     if not hit.overlap.any():
         return _result(0.0, True, 1, first_step=-1, agent_ids=np.zeros(0, dtype=np.int64), kinds=())
@@ -515,7 +529,10 @@ def _events_at_step(run: RunRecord, rec: StepRecord, num_samples: int,
     # F_a,t: realised boxes t+1..end of the agents the rule admits at t (valid at t).
     future = run.agent_boxes[:, idx]
     future_valid = run.agent_valid[:, idx] & inside & scored_agents(run, t, rule)[:, None]
-    real = trajectories_overlap_any_time(rec.ego_plan, future, rec.ego_plan_valid, future_valid)
+    with_heights = rec.ego_plan_z_m is not None and run.agent_z_m is not None and run.ego_z_m is not None
+    future_z = run.agent_z_m[:, idx] if with_heights else None
+    real = trajectories_overlap_any_time(rec.ego_plan, future, rec.ego_plan_valid, future_valid,
+                                         z_a=rec.ego_plan_z_m if with_heights else None, z_b=future_z)
     ev = np.flatnonzero(real.overlap)
     e = ev.size
     out = {
@@ -535,7 +552,8 @@ def _events_at_step(run: RunRecord, rec: StepRecord, num_samples: int,
 
     # Realised ego entering the crossing region: the agent's boxes that overlap P_t.
     ego = trajectories_overlap_any_time(
-        run.ego_boxes[idx], future[ev], run.ego_valid[idx] & inside, real.touched_b[ev]
+        run.ego_boxes[idx], future[ev], run.ego_valid[idx] & inside, real.touched_b[ev],
+        z_a=run.ego_z_m[idx] if with_heights else None, z_b=future_z[ev] if with_heights else None,
     )
     out["ego_first"] = np.where(ego.overlap, t + 1 + ego.first_step_a, -1)
 

@@ -38,6 +38,7 @@ from p4p_sumo.evaluation.relevance import DEFAULT_RELEVANCE, RelevanceRule
 from p4p_sumo.simulation.options import RunOptions
 from p4p_sumo.simulation.records import TIMING_KEYS, RunOutput, RunResult, StepLogEntry
 from p4p_sumo.sumo.lane_graph import SumoLaneGraph
+from p4p_sumo.sumo.road_levels import RoadLevels, logged_box_heights_m, road_z_under_m
 from p4p_sumo.sumo.world import AgentSpec, SumoWorld
 from p4p_sumo.trajectory import HISTORY_STEPS, HORIZON_STEPS, TrajColumn, trajectory_boxes
 
@@ -107,7 +108,7 @@ def register_agents(world: World, scenario: Scenario, network: ScenarioNetwork, 
 
 def _step_record(step: int, nominal: np.ndarray, prediction: Prediction, has_relation: bool, ego_length_m: float,
                  ego_width_m: float, lengths_m: np.ndarray, widths_m: np.ndarray,
-                 keep_all: bool) -> metric_lib.StepRecord:
+                 keep_all: bool, ego_plan_z_m: np.ndarray | None = None) -> metric_lib.StepRecord:
     """The metric input of one step: the nominal plan P_t and the predicted samples as boxes,
     with the relations (thresholded at the predictor's ``yield_threshold``) and the declared
     conflicts.
@@ -143,22 +144,24 @@ def _step_record(step: int, nominal: np.ndarray, prediction: Prediction, has_rel
         declared_hits=declared,
         predicted_ids=None if keep.all() else prediction.agent_ids.copy(),
         fallback_ids=fallback,
+        ego_plan_z_m=ego_plan_z_m,
     )
 
 
 def _apply_targets(world: World, sumo_ids: list[str], ego_i: int, ego_next: np.ndarray,
                    targets: AgentTargets, lengths: np.ndarray, widths: np.ndarray,
-                   deferred: set[int]) -> set[int]:
+                   deferred: set[int], with_heights: bool = False) -> set[int]:
     """Move everyone for the coming SUMO step: the ego along its plan, the others to the
     policy's states (or hand them to SUMO, or take them out). An agent that would enter the world
-    on the ego's box is kept out until it is clear (``_entries_on_the_ego``); returns the rows
-    kept out this step (``deferred`` are those kept out the step before)."""
+    on the ego's box is kept out until it is clear (``_entries_on_the_ego``; ``with_heights``: the
+    boxes' ``StateColumn.Z`` counts); returns the rows kept out this step (``deferred`` are those
+    kept out the step before)."""
     sumo_driven = targets.sumo_driven if targets.sumo_driven is not None else np.zeros(len(sumo_ids), dtype=bool)
     states = targets.states.copy()
     states[:, StateColumn.LENGTH], states[:, StateColumn.WIDTH] = lengths, widths
     entering = np.array([targets.valid[a] and a != ego_i and sumo_ids[a] not in world.present
                          for a in range(len(sumo_ids))], dtype=bool)
-    kept_out = set(_entries_on_the_ego(ego_next, states, entering).tolist())
+    kept_out = set(_entries_on_the_ego(ego_next, states, entering, with_heights).tolist())
     for a, sid in enumerate(sumo_ids):
         if a == ego_i:
             world.place(sid, ego_next)
@@ -173,25 +176,34 @@ def _apply_targets(world: World, sumo_ids: list[str], ego_i: int, ego_next: np.n
     return kept_out
 
 
-def _entries_on_the_ego(ego_state: np.ndarray, states: np.ndarray, entering: np.ndarray) -> np.ndarray:
-    """Rows of ``entering`` agents whose state overlaps the ego's box. WOMD fragments tracks: a
-    car's track ends and the same car comes back under a new id, often on a box the ego now
-    holds; placed there, it is a collision the data made, not the ego."""
-    rows = np.flatnonzero(entering)
-    if rows.size == 0:
-        return rows
-    hit = boxes_overlap(boxes_from_states(ego_state)[None], boxes_from_states(states[rows]))
+def _overlapping_the_ego(ego_state: np.ndarray, states: np.ndarray, rows: np.ndarray, with_heights: bool) -> np.ndarray:
+    """The ``rows`` of ``states`` whose box overlaps the ego's; with heights, boxes vertically
+    apart from the ego's (``StateColumn.Z``, ``geometry.vertically_apart``) do not."""
+    z_ego, z_rows = (ego_state[StateColumn.Z], states[rows, StateColumn.Z]) if with_heights else (None, None)
+    hit = boxes_overlap(boxes_from_states(ego_state)[None], boxes_from_states(states[rows]), z_a=z_ego, z_b=z_rows)
     return rows[hit]
 
 
-def _ego_collisions(states: np.ndarray, valid: np.ndarray, ego_i: int) -> np.ndarray:
-    """Rows whose exact oriented box overlaps the ego's, from the states read back from SUMO."""
+def _entries_on_the_ego(ego_state: np.ndarray, states: np.ndarray, entering: np.ndarray,
+                        with_heights: bool = False) -> np.ndarray:
+    """Rows of ``entering`` agents whose state overlaps the ego's box. WOMD fragments tracks: a
+    car's track ends and the same car comes back under a new id, often on a box the ego now
+    holds; placed there, it is a collision the data made, not the ego. A box on another level
+    (a car on the road under the ego's bridge) is not on the ego's box."""
+    rows = np.flatnonzero(entering)
+    if rows.size == 0:
+        return rows
+    return _overlapping_the_ego(ego_state, states, rows, with_heights)
+
+
+def _ego_collisions(states: np.ndarray, valid: np.ndarray, ego_i: int, with_heights: bool = False) -> np.ndarray:
+    """Rows whose exact oriented box overlaps the ego's, from the states read back from SUMO (on
+    another level: no collision)."""
     if not valid[ego_i]:
         return np.zeros(0, dtype=np.int64)
     others = np.flatnonzero(valid)
     others = others[others != ego_i]
-    hit = boxes_overlap(boxes_from_states(states[ego_i])[None], boxes_from_states(states[others]))
-    return others[hit]
+    return _overlapping_the_ego(states[ego_i], states, others, with_heights)
 
 
 class ClosedLoop:
@@ -231,6 +243,10 @@ class ClosedLoop:
         self.ego = choose_ego(scenario, options.seed, options.ego_track_id)
         self.graph = lane_graph if lane_graph is not None else SumoLaneGraph.from_net_file(network.net_file)
         self.lengths, self.widths = agent_sizes(tracks)
+        # Heights only where roads cross on two levels (docs/scenario.md, "Heights in the loop");
+        # elsewhere the loop is 2-D, as before heights.
+        self.levels = RoadLevels.for_scenario(scenario)
+        self.box_heights_m = logged_box_heights_m(tracks)
         self.ego_i = ego_i = self.ego.track_index
 
         # The run's trajectories: the log up to the current step, then what the world reports.
@@ -245,16 +261,17 @@ class ClosedLoop:
             self.realised[a, : t0 + 1][ok, StateColumn.WIDTH] = self.widths[a]
 
         self.planner = P4PPlanner(self.graph, options.planner, self.lengths[ego_i], self.widths[ego_i],
-                                  self.ego.goal_xy, options.seed)
+                                  self.ego.goal_xy, options.seed, road_levels=self.levels)
         try:
             ego_edges = self.planner.start(self.realised[ego_i, t0], self.realised[ego_i, : t0 + 1],
                                            self.realised_valid[ego_i, : t0 + 1])
         except NoRouteError as exc:
             raise NoUsableEgoError(f"scenario {scenario.scenario_id}: no usable ego: track {self.ego.track_id} "
                                    f"({self.ego.source}) is off the lane graph: {exc}") from None
-        self.predictor.initialize(PredictorContext(scenario, self.graph, options.seed, self._signal_states))
+        self.predictor.initialize(PredictorContext(scenario, self.graph, options.seed, self._signal_states,
+                                                   road_levels=self.levels))
         self.policy.initialize(AgentPolicyContext(scenario, self.graph, ego_i, options.seed, network.matched_track_ids,
-                                                  self._signal_states))
+                                                  self._signal_states, road_levels=self.levels))
 
         self.sumo_ids = [str(int(i)) for i in tracks.ids]
         self._row_of = {int(i): a for a, i in enumerate(tracks.ids)}  # track id -> row, for every step
@@ -277,7 +294,7 @@ class ClosedLoop:
             valid_now = self.realised_valid[:, t0].copy()
             valid_now[ego_i] = False
             self._kept_out = set(_entries_on_the_ego(self.realised[ego_i, t0], np.nan_to_num(self.realised[:, t0]),
-                                                     valid_now).tolist())
+                                                     valid_now, self.levels is not None).tolist())
             self.deferred_placements = len(self._kept_out)
             for a in np.flatnonzero(self.realised_valid[:, t0]):
                 if a not in self._kept_out:
@@ -309,7 +326,11 @@ class ClosedLoop:
         prediction = self._predict(t - 1, self._observe(t - 1, nominal.trajectory))
         t_pred1 = time.perf_counter()
         rows = np.array([self._row_of[int(i)] for i in prediction.agent_ids], dtype=np.int64)
-        plan = self.planner.compute_planner_trajectory(ego_state, nominal, prediction, self.lengths[rows], self.widths[rows])
+        road_z = self._road_z_m(t - 1)  # None on a flat map
+        plan = self.planner.compute_planner_trajectory(
+            ego_state, nominal, prediction, self.lengths[rows], self.widths[rows],
+            ego_road_z_m=None if road_z is None else road_z[self.ego_i],
+            agent_road_z_m=None if road_z is None else road_z[rows])
         t_plan1 = time.perf_counter()
         targets = self.policy.compute_agent_states(AgentInput(t, self.realised, self.realised_valid, plan.plan))
         t_agents1 = time.perf_counter()
@@ -318,7 +339,8 @@ class ClosedLoop:
 
         self.step_records.append(
             _step_record(t - 1, nominal.trajectory, prediction, self.predictor.has_relation, self.lengths[self.ego_i],
-                         self.widths[self.ego_i], self.lengths[rows], self.widths[rows], keep_all=not self.step_records)
+                         self.widths[self.ego_i], self.lengths[rows], self.widths[rows], keep_all=not self.step_records,
+                         ego_plan_z_m=self._plan_box_z_m(nominal.trajectory, road_z))
         )
         entry = self._log_entry(t, ego_next, plan, prediction)
         self.step_log.append(entry)
@@ -329,7 +351,7 @@ class ClosedLoop:
         self.timings["total"].append(time.perf_counter() - tic)
         self.last_step = t
 
-        hit = _ego_collisions(self.realised[:, t], self.realised_valid[:, t], self.ego_i)
+        hit = _ego_collisions(self.realised[:, t], self.realised_valid[:, t], self.ego_i, self.levels is not None)
         if hit.size:
             self.collision_step = t
             self.collided_with = [int(self.scenario.tracks.ids[i]) for i in hit]
@@ -369,16 +391,44 @@ class ClosedLoop:
     def _advance_world(self, t: int, plan: PlanResult, targets: AgentTargets) -> np.ndarray:
         """Move everyone, step the world, read step ``t`` back; returns the ego's commanded state."""
         ego_next = state_from_plan_row(plan.plan[0], self.lengths[self.ego_i], self.widths[self.ego_i])
+        if self.levels is not None:  # the ego keeps its level until the world reports the step
+            ego_next[StateColumn.Z] = self.realised[self.ego_i, t - 1, StateColumn.Z]
         kept_out = _apply_targets(self.world, self.sumo_ids, self.ego_i, ego_next, targets, self.lengths,
-                                  self.widths, self._kept_out)
+                                  self.widths, self._kept_out, self.levels is not None)
         self.deferred_placements += len(kept_out - self._kept_out)
         self._kept_out = kept_out
         self.world.set_signal_states(self._signal_states(t))
         self.world.step()
         states, present = self.world.read_states(self.sumo_ids)
+        if self.levels is not None:
+            states[:, StateColumn.Z] = self._followed_box_z(t, states, present, targets)
+            states[:, StateColumn.HEIGHT] = np.where(present, self.box_heights_m, np.nan)
         self.realised[:, t] = states
         self.realised_valid[:, t] = present
         return ego_next
+
+    def _road_z_m(self, step: int) -> np.ndarray | None:
+        """``(A,)`` height of the road under each box at ``step`` (None on a flat map)."""
+        if self.levels is None:
+            return None
+        return road_z_under_m(self.realised[:, step])
+
+    def _plan_box_z_m(self, plan: np.ndarray, road_z: np.ndarray | None) -> np.ndarray | None:
+        """``(H,)`` the ego's box heights along a plan, its road followed from where it is (None
+        on a flat map)."""
+        if road_z is None:
+            return None
+        return (self.levels.follow_paths(plan[:, :2], plan[:, TrajColumn.HEADING], road_z[self.ego_i])
+                + 0.5 * self.box_heights_m[self.ego_i])
+
+    def _followed_box_z(self, t: int, states: np.ndarray, present: np.ndarray, targets: AgentTargets) -> np.ndarray:
+        """``(A,)`` box-centre heights at step ``t`` (``RoadLevels.follow``): each present agent's
+        road followed from its box at ``t - 1``, or, for one that just entered, from the state it
+        was placed at (the policy's: the log's for a new track). NaN where unknown."""
+        before = np.where(self.realised_valid[:, t - 1], road_z_under_m(self.realised[:, t - 1]),
+                          np.where(targets.valid, road_z_under_m(targets.states), np.nan))
+        road = self.levels.follow(states[:, : StateColumn.Y + 1], states[:, StateColumn.HEADING], before)
+        return np.where(present, road + 0.5 * self.box_heights_m, np.nan)
 
     def _log_entry(self, t: int, ego_next: np.ndarray, plan: PlanResult, prediction: Prediction) -> StepLogEntry:
         return StepLogEntry(
@@ -421,6 +471,8 @@ class ClosedLoop:
             agent_ids=tracks.ids[agents],
             agent_boxes=np.nan_to_num(boxes_from_states(realised[agents])),
             agent_valid=realised_valid[agents],
+            ego_z_m=realised[ego_i, :, StateColumn.Z] if self.levels is not None else None,
+            agent_z_m=realised[agents][:, :, StateColumn.Z] if self.levels is not None else None,
             last_step=self.last_step,
             current_step=t0,
         )
