@@ -11,6 +11,13 @@ REPO_ROOT = Path(__file__).resolve().parent.parent
 WOMD_SAMPLE = REPO_ROOT.parent / "shared" / "data" / "womd" / "motion_data_one_scenario.tfrecord"
 
 
+def bundled_scenario_count() -> int:
+    """How many scenarios the bundled set holds (networks/scenarios/manifest.json)."""
+    import json
+
+    return len(json.loads((REPO_ROOT / "networks" / "scenarios" / "manifest.json").read_text())["scenarios"])
+
+
 @pytest.fixture(autouse=True, scope="session")
 def _isolated_index_cache(tmp_path_factory):
     mp = pytest.MonkeyPatch()

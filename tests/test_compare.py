@@ -13,6 +13,7 @@ from pathlib import Path
 import pytest
 
 from p4p_sumo.cli import main
+from tests.conftest import bundled_scenario_count
 from tests.crashing_predictor import TARGET_SCENARIO
 
 BUNDLED_PREDICTORS = ("cv", "p4p-norelation", "p4p")
@@ -36,7 +37,7 @@ def _compare(out: Path, predictors, *extra: str) -> int:
 
 @pytest.fixture(scope="module")
 def bundled_batch(tmp_path_factory):
-    """cv, p4p-norelation, p4p on all 15 bundled scenarios with 2 workers (the issue's case)."""
+    """cv, p4p-norelation, p4p on every bundled scenario with 2 workers (the issue's case)."""
     out = tmp_path_factory.mktemp("compare-bundled")
     rc = _compare(out / "out", BUNDLED_PREDICTORS, "--workers", "2", "--fcd-dir", str(out / "fcd"))
     assert rc == 0
@@ -47,7 +48,7 @@ def test_bundled_compare_writes_a_row_per_run_reports_and_resumes(bundled_batch,
     out = bundled_batch / "out"
     rows = _rows(out)
     keys = {(r["scenario_id"], r["predictor"], r["seed"]) for r in rows}
-    assert len(rows) == len(keys) == 15 * len(BUNDLED_PREDICTORS)
+    assert len(rows) == len(keys) == bundled_scenario_count() * len(BUNDLED_PREDICTORS)
     assert all(r["status"] == "ok" and r["reason"] is None and r["steps"] == 3 for r in rows)
     assert {r["predictor"] for r in rows} == set(BUNDLED_PREDICTORS)
     for name in ("summary.md", "summary.csv", "per_scenario.csv", "settings.json"):
@@ -56,7 +57,7 @@ def test_bundled_compare_writes_a_row_per_run_reports_and_resumes(bundled_batch,
         assert (out / name).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n", name
     summary = (out / "summary.md").read_text()
     assert "## Table II: prediction" in summary and "## Table III: planning" in summary
-    assert summary.startswith("# Predictor comparison\n\n15 scenarios")
+    assert summary.startswith(f"# Predictor comparison\n\n{bundled_scenario_count()} scenarios")
     csv_lines = (out / "summary.csv").read_text().splitlines()
     assert [line.split(",")[0] for line in csv_lines[1:]] == list(BUNDLED_PREDICTORS)
     assert len((out / "per_scenario.csv").read_text().splitlines()) == 1 + len(rows)
@@ -66,7 +67,7 @@ def test_bundled_compare_writes_a_row_per_run_reports_and_resumes(bundled_batch,
 
     capsys.readouterr()
     assert _compare(out, BUNDLED_PREDICTORS, "--workers", "2") == 0
-    assert "45 already in" in capsys.readouterr().err
+    assert f"{len(rows)} already in" in capsys.readouterr().err
     assert len(_rows(out)) == len(rows)  # nothing ran again
 
 
@@ -112,7 +113,14 @@ def test_crashed_killed_hung_and_raising_runs_are_recorded_and_the_batch_goes_on
 
 def test_conflicts_option_selects_scenarios_by_category(tmp_path):
     assert _compare(tmp_path, ("cv",), "--conflicts", "blocking,traffic-light", "--workers", "2") == 0
-    assert sorted(r["scenario_id"] for r in _rows(tmp_path)) == ["f76dab77bd3fedad", "fe76ff5624923259"]
+    from p4p_sumo.converters.dataset import index_entries
+    from p4p_sumo.evaluation.conflict_categories import categorize_entries
+
+    # exactly the scenarios `p4p-sumo conflicts` puts in those categories, and some of each kind of outcome
+    wanted = sorted(c.scenario_id for c in categorize_entries(list(index_entries(None)))
+                    if c.category.key in ("blocking", "traffic-light"))
+    assert 0 < len(wanted) < bundled_scenario_count()
+    assert sorted(r["scenario_id"] for r in _rows(tmp_path)) == wanted
 
 
 @pytest.mark.parametrize("args, message", [

@@ -53,6 +53,7 @@ def _crossing_policy(prio, insisting: bool, agent_start):
     policy.context = SimpleNamespace(ego_index=0, lane_graph=prio,
                                      scenario=SimpleNamespace(tracks=SimpleNamespace(object_types=np.ones(2, dtype=np.int8))))
     policy.lane_map = None
+    policy.levels = None  # a flat map
     policy.lengths, policy.widths = np.full(2, 4.5), np.full(2, 2.0)
     policy.insisting = {1} if insisting else set()
     planner = _planner(prio, agent_start, np.pi / 2, (1001.6, 2080.0))
@@ -85,7 +86,7 @@ def test_an_insisting_agent_with_right_of_way_does_not_yield_to_the_ego(graphs, 
     policy = _crossing_policy(prio, insisting, (1001.6, 1960.0))
     ego_plan, agent_plan = _straight_plan(970.0, 1998.4, 0.0), _straight_plan(1001.6, 1960.0, np.pi / 2)
     now = _now((970.0, 1998.4), (1001.6, 1960.0))
-    assert policy._yields(1, agent_plan, 0, ego_plan, now, None, None, {}) is yields
+    assert policy._yields(1, agent_plan, 0, ego_plan, now, None, None, signals={}) is yields
 
 
 def test_it_still_stops_for_an_ego_already_on_its_path(graphs):
@@ -93,7 +94,7 @@ def test_it_still_stops_for_an_ego_already_on_its_path(graphs):
     policy = _crossing_policy(prio, True, (1001.6, 1960.0))
     now = _now((1001.6, 1990.0), (1001.6, 1960.0))  # the ego's box stands in the agent's lane ahead
     ego_plan, agent_plan = _straight_plan(1001.6, 1990.0, 0.0, 0.0), _straight_plan(1001.6, 1960.0, np.pi / 2)
-    assert policy._yields(1, agent_plan, 0, ego_plan, now, None, None, {}) is True
+    assert policy._yields(1, agent_plan, 0, ego_plan, now, None, None, signals={}) is True
 
 
 def test_the_share_is_validated_and_documented():
