@@ -208,3 +208,27 @@ def test_runs_table_shows_how_many_agents_left_their_logs():
     assert tables.to_json(c)["predictors"][0]["agents_left_log"] == {"mean_per_run": 1.0, "share_of_runs": 0.5}
     del rows[0]["realism_agents_reacted"]  # a row written before the figure existed
     assert tables.compare(_latest(rows), [f"s{k}" for k in range(4)], ["cv"], [0], resamples=50).predictors[0].agents_left_log is None
+
+
+def _serve_after_owner_died(conn_pair):
+    from p4p_sumo.batch.worker import serve
+
+    serve(conn_pair)
+
+
+def test_a_worker_whose_batch_owner_died_ends_quietly(capfd):
+    """Killing `compare` with SIGTERM left its workers printing BrokenPipeError tracebacks into the
+    log; a worker that finds the pipe broken now just ends."""
+    import multiprocessing
+
+    ctx = multiprocessing.get_context("spawn")
+    owner, worker_end = ctx.Pipe()
+    job = make_jobs(["f3cda31ca3a51e32"], ["cv"], [0])[0]
+    owner.send((BatchSettings(data=()), job))  # the job is queued ...
+    proc = ctx.Process(target=_serve_after_owner_died, args=(worker_end,))
+    proc.start()
+    owner.close()  # ... and the owner dies before the worker answers
+    worker_end.close()
+    proc.join(60)
+    assert proc.exitcode == 0
+    assert "Traceback" not in capfd.readouterr().err

@@ -125,7 +125,8 @@ def serve(conn) -> None:
     SIGINT is ignored: Ctrl-C belongs to the batch owner, which stops the workers itself, so an
     interrupted run is simply not recorded (and runs again on resume) instead of being recorded
     as a failure. After a failed row the process exits: a run that raised may have left libsumo
-    or a predictor in an unknown state, and a fresh process costs about a second.
+    or a predictor in an unknown state, and a fresh process costs about a second. When the batch
+    owner is killed (SIGTERM, SIGKILL) the pipe breaks and the worker ends quietly.
     """
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     import p4p_sumo.simulation.runner  # noqa: F401 - imported before the first job so its clock starts after
@@ -138,9 +139,12 @@ def serve(conn) -> None:
         if message is None:
             return
         settings, job = message
-        conn.send(STARTED)
-        row = execute(settings, job)
-        row["worker_pid"] = os.getpid()
-        conn.send(row)
+        try:
+            conn.send(STARTED)
+            row = execute(settings, job)
+            row["worker_pid"] = os.getpid()
+            conn.send(row)
+        except (BrokenPipeError, EOFError, ConnectionResetError):
+            return  # the batch owner is gone (killed): nobody to tell, and no traceback to print
         if row["status"] != STATUS_OK:
             return
