@@ -208,3 +208,27 @@ def test_runs_table_shows_how_many_agents_left_their_logs():
     assert tables.to_json(c)["predictors"][0]["agents_left_log"] == {"mean_per_run": 1.0, "share_of_runs": 0.5}
     del rows[0]["realism_agents_reacted"]  # a row written before the figure existed
     assert tables.compare(_latest(rows), [f"s{k}" for k in range(4)], ["cv"], [0], resamples=50).predictors[0].agents_left_log is None
+
+
+def test_table_ii_shows_standing_false_alarms_pooled_over_alarms_beside_recall():
+    """Runs with 1 of 4 and 2 of 2 standing alarms false: 3 / 6 = 50% over alarms (not the mean
+    of 25% and 100% over runs), with the 6 alarms counted beside it; a run without alarms
+    (invalid) adds nothing; a predictor whose rows predate the metric shows n/a."""
+    rows = [_row("a", "tnt"), _row("b", "tnt"), _row("c", "tnt"), _row("a", "old"), _row("b", "old"), _row("c", "old")]
+    for row, metric in zip(rows[:3], ({"value": 0.25, "valid": True, "count": 4},
+                                      {"value": 1.0, "valid": True, "count": 2},
+                                      {"value": None, "valid": False, "count": 0})):
+        row["metrics"]["standing_false_alarm_rate"] = metric
+    for row in rows[3:]:
+        del row["metrics"]["standing_false_alarm_rate"]
+    c = tables.compare(_latest(rows), ["a", "b", "c"], ["tnt", "old"], [0], resamples=20)
+    est = c.predictors[0].estimates["standing_false_alarm_rate"]
+    assert est.value == pytest.approx(0.5) and est.weight == 6 and est.scenarios == 2
+    md = tables.to_markdown(c)
+    table_ii = md[md.index("## Table II"):md.index("## Table III")].splitlines()
+    header = [h.strip() for h in table_ii[2].split("|")[1:-1]]
+    assert header.index("standing false alarms") == header.index("recall top-6") + 1
+    cells = [[x.strip() for x in line.split("|")[1:-1]] for line in table_ii[4:6]]
+    column, count = header.index("standing false alarms"), header.index("standing alarms")
+    assert cells[0][column].startswith("50.00%") and cells[0][count] == "6"
+    assert cells[1][column] == "n/a" and cells[1][count] == "0"

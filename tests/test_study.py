@@ -81,6 +81,13 @@ def test_a_small_study_writes_its_tables_and_resumes(tmp_path, capsys):
     # cv and p4p-norelation are both physics-based: no claim compares them
     assert all(v["verdict"] == NOT_TESTED for vs in study["verdicts"].values() for v in vs)
     assert "(paper 17.29)" in md  # cv's minFDE in the paper, beside ours
+    # The standing false-alarm rate (beyond the paper) stands beside recall, with no paper value.
+    table_ii = md[md.index("## Table II: prediction, planner preset `default`"):md.index("## Table III: planning, planner preset `default`")]
+    header = [h.strip() for h in table_ii.splitlines()[2].split("|")[1:-1]]
+    column = header.index("standing false alarms")
+    assert header[column - 1] == "recall top-6"
+    cv_cells = [c.strip() for c in next(l for l in table_ii.splitlines() if l.startswith("| cv ")).split("|")[1:-1]]
+    assert "(paper" in cv_cells[column - 1] and "(paper" not in cv_cells[column]
     assert sum(study["table_one"].values()) == 2
     for preset in ("default", "intersim"):
         assert len((tmp_path / preset / "results.jsonl").read_text().splitlines()) == 4

@@ -34,7 +34,7 @@ from p4p_sumo import __version__
 from p4p_sumo.batch.jobs import BatchSettings, Job, RunKey
 
 #: Metrics stored with their pooling weights (the paper's Tables II and III).
-ROW_METRICS = ("min_fde_m", "min_ade_m", "recall_top1", "recall_top6", "relation_accuracy",
+ROW_METRICS = ("min_fde_m", "min_ade_m", "recall_top1", "recall_top6", "standing_false_alarm_rate", "relation_accuracy",
                "collision", "at_fault_collision", "not_at_fault_collision", "data_collision",
                "progress_m", "stuck")
 #: What a pooled worker sends when it takes a job (``local_pool`` starts the timeout clock then).

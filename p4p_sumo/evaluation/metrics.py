@@ -706,6 +706,93 @@ def relation_accuracy(log: ScenarioLog) -> MetricResult:
 
 
 # --------------------------------------------------------------------------------------------
+# False alarms on standing agents
+# --------------------------------------------------------------------------------------------
+
+#: An agent stands at step t when its speed into t is under this (m/s): the physics predictors'
+#: ``PARKED_SPEED_MPS`` (``predictors.physics``; the evaluation layer sits below the predictors,
+#: so the value is repeated here and ``tests/test_standing_alarms.py`` pins the two equal).
+STANDING_SPEED_MPS = 0.3
+
+#: The false-alarm rate judges the same top-6 samples as ``recall_top6``.
+ALARM_TOP_K = 6
+
+
+def standing_agents(run: RunRecord, step: int) -> np.ndarray:
+    """``(A,)`` bool: agents valid at ``step - 1`` and ``step`` whose box centre moved less than
+    ``STANDING_SPEED_MPS`` x ``STEP_S`` into ``step`` (an agent that just appeared has no speed
+    in the record and is not counted as standing)."""
+    if step < 1:
+        return np.zeros(run.agent_ids.shape[0], dtype=bool)
+    both = run.agent_valid[:, step - 1] & run.agent_valid[:, step]
+    moved_m = np.hypot(*(run.agent_boxes[:, step, :2] - run.agent_boxes[:, step - 1, :2]).T)
+    return both & (np.where(both, moved_m, np.inf) < STANDING_SPEED_MPS * STEP_S)
+
+
+@dataclass(frozen=True)
+class StandingAlarms:
+    """Every (step, agent) pair where a scored agent stood and its top-6 samples crossed P_t:
+    ``step``, ``agent_id`` ``(N,)``; ``conflict`` ``(N,)``: the pair is also a conflict event
+    (the agent's realised future did cross P_t)."""
+
+    step: np.ndarray  # (N,) int64
+    agent_id: np.ndarray  # (N,) int64
+    conflict: np.ndarray  # (N,) bool
+
+
+def standing_alarms(log: ScenarioLog) -> StandingAlarms:
+    """The predicted conflicts of standing agents (memoised on the log).
+
+    At each step record t: the agents the relevance rule admits at t that stand there
+    (``standing_agents``), that the predictor did not leave to a fallback, and some of whose
+    top-6 samples reveal a conflict with P_t (``sample_conflicts``, the recall's test). Each is
+    checked against the conflict events: a pair that is no event is a false alarm.
+    """
+    if "standing_alarms" in log._cache:
+        return log._cache["standing_alarms"]
+    run = log.run
+    events = conflict_events(log)
+    event_pairs = set(zip(events.step.tolist(), events.agent_id.tolist()))
+    run_row = {int(i): r for r, i in enumerate(run.agent_ids.tolist())}
+    steps, ids = [], []
+    for rec in log.steps:
+        t = rec.step
+        candidates = scored_agents(run, t, log.relevance) & standing_agents(run, t)
+        run_rows = np.array([run_row.get(int(i), -1) for i in rec.agent_ids.tolist()], dtype=np.int64)
+        keep = (run_rows >= 0) & ~np.isin(rec.agent_ids, rec.all_fallback_ids)
+        keep[keep] = candidates[run_rows[keep]]
+        rows = np.flatnonzero(keep)
+        if rows.size == 0:
+            continue
+        hits, _ = sample_conflicts(rec, rows, ALARM_TOP_K)
+        alarmed = rows[hits.any(axis=1)]
+        steps.extend([t] * alarmed.size)
+        ids.extend(rec.agent_ids[alarmed].tolist())
+    conflict = np.array([(s, i) in event_pairs for s, i in zip(steps, ids)], dtype=bool)
+    out = StandingAlarms(np.asarray(steps, dtype=np.int64), np.asarray(ids, dtype=np.int64), conflict)
+    log._cache["standing_alarms"] = out
+    return out
+
+
+@register_metric("standing_false_alarm_rate")
+def standing_false_alarm_rate(log: ScenarioLog) -> MetricResult:
+    """Over the (step, agent) pairs where a scored agent stood and one of its top-6 samples
+    crossed P_t, the share whose realised future did not cross P_t (no conflict event: the
+    agent stayed, or went elsewhere, within the event's window). Pooled over the pairs
+    (``count``); invalid where there is none. info: ``alarms`` (the pairs), ``false_alarms``,
+    ``agents`` (distinct agents among the pairs), ``steps`` and ``agent_ids`` of the false ones.
+    """
+    alarms = standing_alarms(log)
+    n = int(alarms.step.shape[0])
+    false = ~alarms.conflict
+    info = {"alarms": n, "false_alarms": int(false.sum()), "agents": len(set(alarms.agent_id.tolist())),
+            "steps": alarms.step[false], "agent_ids": alarms.agent_id[false]}
+    if n == 0:
+        return _result(float("nan"), False, 0, **info)
+    return _result(float(false.mean()), True, n, **info)
+
+
+# --------------------------------------------------------------------------------------------
 # Displacement errors
 # --------------------------------------------------------------------------------------------
 

@@ -46,6 +46,9 @@ COLUMNS: tuple[MetricColumn, ...] = (
     MetricColumn("min_ade_m", "minADE m", "II", False, "agents"),
     MetricColumn("recall_top1", "recall top-1", "II", True, "conflict events"),
     MetricColumn("recall_top6", "recall top-6", "II", True, "conflict events"),
+    # Beyond the paper (issue 18): how often a predicted conflict of a standing agent is a false
+    # alarm (docs/metrics.md, ``standing_false_alarm_rate``); lower is better.
+    MetricColumn("standing_false_alarm_rate", "standing false alarms", "II", True, "standing alarms"),
     MetricColumn("relation_accuracy", "relation acc.", "II", True, "relation events"),
     # Table III's collision rate counts the ego's at-fault collisions (nuPlan-style, docs/metrics.md
     # "Collisions"); the others stand beside it, and the raw fact stays in the CSV.
@@ -204,17 +207,20 @@ def to_markdown(c: Comparison, settings: Mapping[str, Any] | None = None) -> str
         f"Every predictor is scored on the same agents; those a predictor left to a fallback (another "
         f"predictor's samples) are left out of its scores and counted in Table II (fallback). "
         f"Collision: the ego's at-fault collisions; not at fault (rear-ended, hit while standing) and "
-        f"data (a track that appeared on the ego) beside it."
+        f"data (a track that appeared on the ego) beside it. Standing false alarms (beyond the paper): of "
+        f"the predicted conflicts of agents standing at the step (the standing alarms), the share whose "
+        f"realised future did not cross the ego's plan; pooled over those alarms."
     )
     if settings:
         out += ["", "Settings: " + ", ".join(f"{k} {v}" for k, v in settings.items() if k != "planner")]
     for table, title in (("II", "Table II: prediction"), ("III", "Table III: planning")):
         cols = [col for col in COLUMNS if col.table == table]
         header = ["predictor", *[col.label for col in cols], "scenarios"]
-        header += ["conflict events scored", "fallback events / agents"] if table == "II" else ["runs"]
+        header += ["conflict events scored", "standing alarms", "fallback events / agents"] if table == "II" else ["runs"]
         rows = []
         for p in c.predictors:
-            extra = [str(p.estimates["recall_top1"].weight)] if table == "II" else [str(p.estimates["progress_m"].weight)]
+            extra = [str(p.estimates["recall_top1"].weight), str(p.estimates["standing_false_alarm_rate"].weight)] \
+                if table == "II" else [str(p.estimates["progress_m"].weight)]
             if table == "II":
                 extra.append(" / ".join("n/a" if p.fallback[k] is None else str(p.fallback[k]) for k in FALLBACK_COUNTS))
             rows.append([p.label, *[format_estimate(p.estimates[col.name], col.percent) for col in cols],
@@ -262,7 +268,7 @@ def to_csv(c: Comparison) -> str:
 
 PER_SCENARIO_FIELDS = ("scenario_id", "predictor", "seed", "status", "reason", "ego_id", "steps", "collision",
                        "at_fault_collision", "collision_kinds", "collision_step", "deferred_placements", "progress_m", "stuck", "conflict_events", "recall_top1", "recall_top6",
-                       "relation_accuracy", "relation_events", "min_ade_m", "min_fde_m", *FALLBACK_COUNTS, "wall_s")
+                       "standing_false_alarm_rate", "standing_alarms", "relation_accuracy", "relation_events", "min_ade_m", "min_fde_m", *FALLBACK_COUNTS, "wall_s")
 
 
 def per_scenario_csv(rows: Sequence[Mapping[str, Any]]) -> str:

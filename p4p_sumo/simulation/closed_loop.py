@@ -520,6 +520,8 @@ class ClosedLoop:
             recall_top6=number("recall_top6"),
             relation_accuracy=number("relation_accuracy"),
             relation_events=int(values["relation_accuracy"].count or 0),
+            standing_false_alarm_rate=number("standing_false_alarm_rate"),
+            standing_alarms=int(values["standing_false_alarm_rate"].count or 0),
             min_ade_m=number("min_ade_m"),
             min_fde_m=number("min_fde_m"),
             relevance=self.relevance.to_json(),

@@ -95,6 +95,11 @@ class RunResult:
     recall_top6: float | None
     relation_accuracy: float | None
     relation_events: int
+    #: Of the (step, agent) pairs where a scored agent stood (under 0.3 m/s) and its top-6
+    #: samples crossed the nominal plan (``standing_alarms``), the share whose realised future did
+    #: not (``metrics.standing_false_alarm_rate``; None where there is no such pair).
+    standing_false_alarm_rate: float | None
+    standing_alarms: int
     min_ade_m: float | None
     min_fde_m: float | None
     #: The rule of which agents the run predicts and scores (``RelevanceRule.to_json``), and how
