@@ -19,7 +19,8 @@ What the format lacks is inferred here, and the scenario says so (``Scenario.pro
   one side only);
 - **neighbours**: parallel same-direction lanes ``NEIGHBOR_OFFSET_M`` apart;
 - **speed limits**: ``DEFAULT_SPEED_LIMIT_MPS`` by lane type;
-- **stop-sign lanes**: the lanes that end beside a stop sign, with the sign on their right.
+- **stop-sign lanes**: the lanes of one approach that end beside a stop sign entering a junction,
+  with the sign on their right (``infer_stop_sign_lanes``).
 
 A record whose roadgraph fills all 20,000 slots is cut off at the edge of the map; the
 provenance flags it (``map_cut_at_edge``).
@@ -129,6 +130,12 @@ MIN_SIDE_BY_SIDE_SAMPLES = 3
 #: across (a multi-lane approach; 24 m seen in the WOMD sample) and this far before their end.
 STOP_SIGN_MAX_LATERAL_M = 25.0
 STOP_SIGN_ALONG_M = 6.0
+#: A lane end whose one exit turns by at least this much leads into a junction (a turn), not
+#: into the next piece of the same road.
+JUNCTION_TURN_DEG = 30.0
+#: A stop sign faces one approach: the lanes it controls end heading within this of the one
+#: nearest to it.
+APPROACH_MAX_HEADING_DIFF_DEG = 30.0
 #: Speed limit by lane type where the format has none (the converter's defaults, 31 / 12.4 mph;
 #: 65 mph on freeways).
 DEFAULT_SPEED_LIMIT_MPS = {
@@ -517,28 +524,83 @@ def infer_lane_neighbors(lanes: dict[int, Lane]) -> int:
     return made
 
 
+def _heading_change_deg(a: np.ndarray, b: np.ndarray) -> float:
+    """Angle (deg) between two unit directions."""
+    return float(np.degrees(np.arccos(np.clip(a @ b, -1.0, 1.0))))
+
+
+def enters_junction(lane_id: int, lanes: dict[int, Lane], lines: dict[int, shapely.LineString],
+                    tree: STRtree, tree_ids: list[int]) -> bool:
+    """Whether the end of lane ``lane_id`` leads into a junction, from the inferred links: it
+    forks (two or more exits), or its one exit merges with another lane (two or more entries),
+    turns (its end heading differs from this lane's by ``JUNCTION_TURN_DEG`` or more) or crosses
+    another lane. What is left is a plain continuation, where a lane's polyline goes on as another
+    lane of the same road (WOMD splits lanes mid-road): no stop line there. A lane with no exit
+    (the map's edge) leads nowhere on the map."""
+    exits = [e for e in lanes[lane_id].exit_lanes if e in lines]
+    if len(exits) != 1:
+        return len(exits) > 1
+    exit_lane = lanes[exits[0]]
+    if len(exit_lane.entry_lanes) > 1:
+        return True
+    turn = _heading_change_deg(_end_directions(lanes[lane_id].polyline[:, :2])[1],
+                               _end_directions(exit_lane.polyline[:, :2])[1])
+    if turn >= JUNCTION_TURN_DEG:
+        return True
+    line = lines[exits[0]]
+    return any(line.crosses(lines[tree_ids[j]]) for j in tree.query(line) if tree_ids[j] != exits[0])
+
+
 def infer_stop_sign_lanes(road_map: RoadMap) -> int:
-    """Give each stop sign the lanes whose end it stands beside: on their right (right-hand
-    traffic, WOMD's US cities) within ``STOP_SIGN_MAX_LATERAL_M`` across, and at most
-    ``STOP_SIGN_ALONG_M`` before (or 1 m past) their end, bounded (not inside an intersection:
-    run after ``infer_lane_boundaries``); a lane beside several signs goes to the nearest. Returns the number of lanes given a sign."""
+    """Give each stop sign the lanes of the approach it stops (``docs/converter.md``, "Stop-sign
+    lanes"): a WOMD stop sign is a point beside the road near the stop line, and it controls the
+    lanes that end at that line entering the junction, pointing past it.
+
+    A lane is a candidate for a sign when it is bounded (not inside an intersection: run after
+    ``infer_lane_boundaries``), its end enters a junction (``enters_junction``), and the sign
+    stands on its right (right-hand traffic, WOMD's US cities) within ``STOP_SIGN_MAX_LATERAL_M``
+    across and at most ``STOP_SIGN_ALONG_M`` before (or 1 m past) its end; a lane beside several
+    signs goes to the nearest. A candidate that another candidate of the same sign leads into
+    starts at the stop line (the junction's first piece) and is dropped. Of the rest the sign
+    keeps one approach: those whose end
+    heading is within ``APPROACH_MAX_HEADING_DIFF_DEG`` of the nearest one's (a sign faces one
+    direction of traffic; lanes of a crossing road ending beside it are not its own). Returns
+    the number of lanes given a sign."""
     signs = sorted(road_map.stop_signs.values(), key=lambda sg: sg.id)
     if not signs:
         return 0
+    lanes = road_map.lanes
+    tree_ids = [lid for lid in sorted(lanes) if len(lanes[lid].polyline) >= 2]
+    lines = {lid: shapely.LineString(lanes[lid].polyline[:, :2]) for lid in tree_ids}
+    tree = STRtree([lines[lid] for lid in tree_ids])
     positions = np.array([sg.position[:2] for sg in signs])
-    made = 0
-    for lid, lane in sorted(road_map.lanes.items()):
-        if len(lane.polyline) < 2 or not (lane.left_boundaries or lane.right_boundaries):
+    candidates: dict[int, list[tuple[float, int, np.ndarray]]] = {}  # sign index -> (distance, lane, end direction)
+    for lid in tree_ids:
+        lane = lanes[lid]
+        if not (lane.left_boundaries or lane.right_boundaries):
             continue  # lanes inside an intersection end beside signs too, but are not stopped by them
         rel = positions - lane.polyline[-1, :2]
         direction = _end_directions(lane.polyline[:, :2])[1]
         lateral = direction[0] * rel[:, 1] - direction[1] * rel[:, 0]
         along = rel @ direction
         ok = (lateral >= -STOP_SIGN_MAX_LATERAL_M) & (lateral < 0) & (along >= -STOP_SIGN_ALONG_M) & (along <= 1.0)
-        if ok.any():
-            nearest = np.flatnonzero(ok)[np.argmin(np.hypot(rel[ok, 0], rel[ok, 1]))]
-            signs[nearest].lanes.append(lid)
-            made += 1
+        if not ok.any() or not enters_junction(lid, lanes, lines, tree, tree_ids):
+            continue
+        distance = np.hypot(rel[:, 0], rel[:, 1])
+        nearest = np.flatnonzero(ok)[np.argmin(distance[ok])]
+        candidates.setdefault(int(nearest), []).append((float(distance[nearest]), lid, direction))
+    made = 0
+    for k, found in sorted(candidates.items()):
+        own = {lid for _, lid, _ in found}
+        # A lane that another candidate of the sign leads into starts at (or past) the stop
+        # line: the junction's first piece, not the approach.
+        found = sorted((c for c in found if not own.intersection(lanes[c[1]].entry_lanes)), key=lambda c: (c[0], c[1]))
+        heading = found[0][2]
+        for _, lid, direction in found:
+            if _heading_change_deg(heading, direction) <= APPROACH_MAX_HEADING_DIFF_DEG:
+                signs[k].lanes.append(lid)
+                made += 1
+        signs[k].lanes.sort()
     return made
 
 

@@ -72,12 +72,17 @@ def test_real_womd_map_links_recovered(womd_sample):
     true, got = _links(womd_sample), _links(back)
     assert true <= got
     assert len(true) / len(got) >= 0.98
-    # Stop signs keep their positions; the lanes they control are a guess (measured: 5 of 8).
-    found = 0
+    # Stop signs keep their positions; the lanes they control are inferred (docs/converter.md,
+    # "Stop-sign lanes"; measured: 4 of the 8 true lanes among 9 guessed, where the rule before
+    # found 5 among 15). The sample's other true lanes start at the stop line (WOMD names the
+    # junction lanes there), which a rule for the approach lanes cannot name; 4 of the 9 guesses
+    # are exact duplicates of true lanes (two lanes drawn on one), which no geometry tells apart.
+    found = guessed = 0
     for sign_id, sign in womd_sample.road_map.stop_signs.items():
         np.testing.assert_allclose(back.road_map.stop_signs[sign_id].position, sign.position, atol=1e-3)
         found += len(set(sign.lanes) & set(back.road_map.stop_signs[sign_id].lanes))
-    assert found >= 5
+        guessed += len(back.road_map.stop_signs[sign_id].lanes)
+    assert found >= 4 and guessed <= 10
 
 
 def _junction_links(out_dir, scenario_id) -> set:
@@ -130,3 +135,72 @@ def test_scenario_record_is_not_a_tf_example():
 
     with pytest.raises(RecordError, match="not a"):
         tfx.decode_tf_example(scenario_bytes(_bundled(SMALL_ID)))
+
+
+def _map_only_scenario(kind: str, seed: int):
+    """A generated map of ``kind`` with one standing SDC (what a tf.Example record needs), no
+    traffic: the stop signs and the lanes they control are the generator's."""
+    from p4p_sumo.scenario import STATE_DIM, Scenario, StateColumn, Tracks, TrafficSignals
+    from p4p_sumo.synth.maps import generate_map
+
+    road_map = generate_map(kind, np.random.default_rng(seed)).road_map
+    start = next(lane for _, lane in sorted(road_map.lanes.items()) if len(lane.polyline) > 2).polyline[0]
+    steps = tfx.NUM_STEPS
+    states = np.zeros((1, steps, STATE_DIM))
+    states[0, :, StateColumn.X:StateColumn.Z + 1] = start
+    states[0, :, [StateColumn.LENGTH, StateColumn.WIDTH, StateColumn.HEIGHT]] = [[4.5], [2.0], [1.5]]
+    tracks = Tracks(ids=np.array([1]), object_types=np.array([1], dtype=np.int8), states=states,
+                    valid=np.ones((1, steps), dtype=bool))
+    signals = TrafficSignals(lane_ids=np.zeros(0, dtype=np.int64), states=np.zeros((steps, 0), dtype=np.int8),
+                             stop_points=np.zeros((0, 3)))
+    return Scenario(f"{kind}-{seed}", np.round(np.arange(steps) * 0.1, 6), tfx.NUM_PAST_STEPS, 0, tracks, [], [],
+                    road_map, signals)
+
+
+# uturn4 maps 3, 5 and 6: the rule before also gave a sign the first piece of a U-turn lane (it
+# starts at the stop line and was taken for bounded); the others were right before and stay so.
+@pytest.mark.parametrize("kind, seed", [("uturn4", 3), ("uturn4", 5), ("uturn4", 6), ("uturn4", 0), ("stop4", 0),
+                                        ("stop4", 1), ("priority3", 0), ("skew4", 0)])
+def test_stop_sign_lanes_of_generated_maps_are_the_scenario_originals(kind, seed):
+    original = _map_only_scenario(kind, seed)
+    assert original.road_map.stop_signs
+    back = tfx.decode_tf_example(tf_example_bytes(original))
+    for sign_id, sign in original.road_map.stop_signs.items():
+        assert sorted(back.road_map.stop_signs[sign_id].lanes) == sorted(sign.lanes), sign_id
+
+
+def _lane(lane_id, xy, bounded=True, entries=(), exits=()):
+    from p4p_sumo.scenario import BoundarySegment, Lane
+
+    poly = np.column_stack([np.asarray(xy, dtype=np.float64), np.zeros(len(xy))])
+    side = [BoundarySegment(0, len(xy) - 1, 900, 1)] if bounded else []
+    return Lane(lane_id, poly, 2, 13.9, False, list(entries), list(exits), right_boundaries=side)
+
+
+def _line(x0, y0, x1, y1, n=21):
+    return np.column_stack([np.linspace(x0, x1, n), np.linspace(y0, y1, n)])
+
+
+@pytest.mark.parametrize("layout, expected", [
+    ("continuation", []),  # lane 1 goes on as lane 2, straight: no junction, no stop line
+    ("fork", [1]),  # lane 1 also forks into a right turn (lane 3): it enters a junction
+    ("fork_and_crossing_road", [1]),  # lane 4 of the crossing road ends beside the sign too: not its
+])
+def test_a_stop_sign_controls_one_approach_that_enters_a_junction(layout, expected):
+    """A sign 3 m right of the end of lane 1 (driving +x, ending at x = 20): whether lane 1 is
+    its approach follows from the lane links alone (``tf_example.enters_junction``), and a lane of
+    another direction ending beside it is not the sign's (one approach per sign)."""
+    from p4p_sumo.scenario import RoadMap, StopSign
+
+    lanes = {1: _lane(1, _line(0, 0, 20, 0), exits=[2]), 2: _lane(2, _line(20, 0, 40, 0), entries=[1])}
+    if layout != "continuation":
+        lanes[1].exit_lanes.append(3)
+        lanes[3] = _lane(3, _line(20, 0, 24, -8), bounded=False, entries=[1])
+    if layout == "fork_and_crossing_road":
+        # Driving +y, ending 4.5 m left of the sign (lane 1 ends 3 m from it), also forking.
+        lanes[4] = _lane(4, _line(16, -15, 16, -3.5), exits=[5, 6])
+        lanes[5] = _lane(5, _line(16, -3.5, 16, 10), bounded=False, entries=[4])
+        lanes[6] = _lane(6, _line(16, -3.5, 8, 4), bounded=False, entries=[4])
+    road_map = RoadMap(lanes=lanes, stop_signs={7: StopSign(7, [], np.array([20.5, -3.0, 0.0]))})
+    tfx.infer_stop_sign_lanes(road_map)
+    assert road_map.stop_signs[7].lanes == expected
