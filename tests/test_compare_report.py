@@ -232,3 +232,27 @@ def test_a_worker_whose_batch_owner_died_ends_quietly(capfd):
     proc.join(60)
     assert proc.exitcode == 0
     assert "Traceback" not in capfd.readouterr().err
+
+
+def test_table_ii_shows_standing_false_alarms_pooled_over_alarms_beside_recall():
+    """Runs with 1 of 4 and 2 of 2 standing alarms false: 3 / 6 = 50% over alarms (not the mean
+    of 25% and 100% over runs), with the 6 alarms counted beside it; a run without alarms
+    (invalid) adds nothing; a predictor whose rows predate the metric shows n/a."""
+    rows = [_row("a", "tnt"), _row("b", "tnt"), _row("c", "tnt"), _row("a", "old"), _row("b", "old"), _row("c", "old")]
+    for row, metric in zip(rows[:3], ({"value": 0.25, "valid": True, "count": 4},
+                                      {"value": 1.0, "valid": True, "count": 2},
+                                      {"value": None, "valid": False, "count": 0})):
+        row["metrics"]["standing_false_alarm_rate"] = metric
+    for row in rows[3:]:
+        del row["metrics"]["standing_false_alarm_rate"]
+    c = tables.compare(_latest(rows), ["a", "b", "c"], ["tnt", "old"], [0], resamples=20)
+    est = c.predictors[0].estimates["standing_false_alarm_rate"]
+    assert est.value == pytest.approx(0.5) and est.weight == 6 and est.scenarios == 2
+    md = tables.to_markdown(c)
+    table_ii = md[md.index("## Table II"):md.index("## Table III")].splitlines()
+    header = [h.strip() for h in table_ii[2].split("|")[1:-1]]
+    assert header.index("standing false alarms") == header.index("recall top-6") + 1
+    cells = [[x.strip() for x in line.split("|")[1:-1]] for line in table_ii[4:6]]
+    column, count = header.index("standing false alarms"), header.index("standing alarms")
+    assert cells[0][column].startswith("50.00%") and cells[0][count] == "6"
+    assert cells[1][column] == "n/a" and cells[1][count] == "0"
