@@ -132,3 +132,47 @@ def test_a_planner_start_records_the_start_lane(ramp_graph):
     planner.start(ego_state(44.0, -1.2, 0.001, 8.0))
     assert ramp_graph.lane_ids[planner.start_match.lane] == "WJ_0"
     assert planner.start_match.distance_m == pytest.approx(0.4, abs=0.01)
+
+
+@pytest.fixture(scope="module")
+def two_lane_graph(tmp_path_factory):
+    """A two-lane road east (lanes 3.2 m apart) into a junction where only the left lane may turn
+    left (netconvert's default for a two-lane edge), towards a goal up the north arm."""
+    import subprocess
+
+    import sumolib
+
+    d = tmp_path_factory.mktemp("two-lane")
+    (d / "n.nod.xml").write_text('<nodes><node id="W" x="0" y="0"/><node id="C" x="150" y="0" type="priority"/>'
+                                 '<node id="E" x="250" y="0"/><node id="N" x="150" y="100"/></nodes>')
+    (d / "n.edg.xml").write_text('<edges><edge id="WC" from="W" to="C" numLanes="2" speed="13.9"/>'
+                                 '<edge id="CE" from="C" to="E" numLanes="2" speed="13.9"/>'
+                                 '<edge id="CN" from="C" to="N" numLanes="1" speed="13.9"/></edges>')
+    (d / "n.con.xml").write_text('<connections><connection from="WC" to="CN" fromLane="1" toLane="0"/>'
+                                 '<connection from="WC" to="CE" fromLane="0" toLane="0"/>'
+                                 '<connection from="WC" to="CE" fromLane="1" toLane="1"/></connections>')
+    subprocess.run([sumolib.checkBinary("netconvert"), "-n", str(d / "n.nod.xml"), "-e", str(d / "n.edg.xml"),
+                    "-x", str(d / "n.con.xml"), "-o", str(d / "n.net.xml"), "--no-turnarounds", "true",
+                    "--offset.disable-normalization", "true", "--no-warnings", "true"], check=True, capture_output=True)
+    return SumoLaneGraph.from_net_file(d / "n.net.xml")
+
+
+def test_a_car_in_the_right_lane_is_not_moved_to_the_left_lane_that_reaches_the_goal(two_lane_graph):
+    """Closely spaced parallel lanes (issue 15): the goal lies up a left turn only the left lane
+    makes. The right lane's car (0.5 m off its centre, 5 deg towards the left lane) starts on its
+    own lane; the old rule (shortest arc length to the goal among lanes within 4 m) chose the
+    left lane's route (WC -> CN, checked on commit 961eac9^) and joined it with a Bezier curve: a
+    lane change the logged car never made."""
+    g = two_lane_graph
+    right, left = g.index["WC_0"], g.index["WC_1"]
+    y_right = float(g.shapes[right][0, 1])
+    ego = ego_state(60.0, y_right + 0.5, np.radians(5.0), 10.0)
+    assert {g.lane_ids[m.lane] for m in g.match(ego[:2], float(ego[StateColumn.HEADING]), max_distance_m=4.0)} >= {"WC_0", "WC_1"}
+    planner = P4PPlanner(g, PRESETS["default"], 4.5, 2.0, np.array([148.4, 90.0]))
+    edges = planner.start(ego)
+    assert planner.start_match.lane == right and edges[0] == "WC"
+    assert not planner.passes_goal  # the right lane cannot turn left: it drives on east
+    first = planner.nominal_plan(ego).trajectory[0]
+    # one step of 0.1 s at 10 m/s moves it about 1 m along, a few cm across (no jump to y_left)
+    assert abs(first[TrajColumn.Y] - ego[StateColumn.Y]) < 0.15
+    assert left != right
