@@ -20,31 +20,38 @@ def test_lane_graph_is_womd_like(kind):
     for m in _maps(kind):
         rm = m.road_map
         line_ids, edge_ids = set(rm.road_lines), set(rm.road_edges)
-        inter = {mv.lane_id for mv in m.movements} | {lid for chain in m.lane_chains for lid in chain}
+        inter = ({lid for mv in m.movements for lid in mv.path if lid not in m.link_road_lanes}
+                 | {lid for chain in m.lane_chains for lid in chain})
         for lid, lane in rm.lanes.items():
             step = np.hypot(*np.diff(lane.polyline[:, :2], axis=0).T)
             assert step.max() <= 0.5 + 1e-9 and step.min() > 0.4, (kind, lid)
             assert np.abs(lane.polyline[:, :2]).min() > 500.0  # large WOMD-like offset
             if lid in inter and m.kind != "overpass":  # overpass movements are road lanes (ramps)
                 assert not lane.left_boundaries and not lane.right_boundaries
-                assert len(lane.entry_lanes) == 1 and len(lane.exit_lanes) == 1
+                # one entry and one exit, but a roundabout's merge piece joins the entry to the ring
+                assert len(lane.exit_lanes) == 1 and 1 <= len(lane.entry_lanes) <= (2 if m.kind == "roundabout" else 1)
             else:
                 assert lane.left_boundaries and lane.right_boundaries
-                for b in lane.left_boundaries + lane.right_boundaries:
-                    assert b.boundary_feature_id in line_ids | edge_ids
-                    assert b.lane_end_index == len(lane.polyline) - 1
+                for side in (lane.left_boundaries, lane.right_boundaries):
+                    assert all(b.boundary_feature_id in line_ids | edge_ids for b in side)
+                    # the segments of a side cover the lane, end to end (a junction chain's link
+                    # has one junction's kerb over its first half, the next one's over the second)
+                    spans = sorted((b.lane_start_index, b.lane_end_index) for b in side)
+                    assert spans[0][0] == 0 and spans[-1][1] == len(lane.polyline) - 1
+                    assert all(a[1] == b[0] for a, b in zip(spans, spans[1:]))
                 for n in lane.left_neighbors:
                     assert any(r.feature_id == lid for r in rm.lanes[n.feature_id].right_neighbors)
             for other in lane.entry_lanes:
                 assert lid in rm.lanes[other].exit_lanes
         # Lanes join end to start exactly.
         for mv in m.movements:
-            assert np.allclose(rm.lanes[mv.from_lane_id].polyline[-1], rm.lanes[mv.lane_id].polyline[0])
-            assert np.allclose(rm.lanes[mv.lane_id].polyline[-1], rm.lanes[mv.to_lane_id].polyline[0])
+            chain = [mv.from_lane_id, *mv.path, mv.to_lane_id]
+            for a, b in zip(chain, chain[1:]):
+                assert np.allclose(rm.lanes[a].polyline[-1], rm.lanes[b].polyline[0])
         # Turning lanes keep clear of the kerbs.
         edges = [shapely.LineString(e.polyline[:, :2]) for e in rm.road_edges.values()]
-        for mv in m.movements:
-            lane = shapely.LineString(rm.lanes[mv.lane_id].polyline[:, :2])
+        for lid in inter - {lid for chain in m.lane_chains for lid in chain}:
+            lane = shapely.LineString(rm.lanes[lid].polyline[:, :2])
             assert min(lane.distance(e) for e in edges) > 1.0
         ids = [*rm.lanes, *rm.road_lines, *rm.road_edges, *rm.stop_signs, *rm.crosswalks]
         assert len(ids) == len(set(ids))

@@ -31,6 +31,12 @@ Kinds (``MAP_KINDS``):
   the bridge cross in plan only; every polyline carries its height. Through lanes and ramps are
   drawn as real road lanes (with boundary lines), so a ramp splits off before the bridge and
   merges after it, as on a freeway, and no junction joins the two levels.
+- ``roundabout`` (not in ``DEFAULT_KINDS``; ``synth/roundabout.py``): a single-lane roundabout
+  with 3 or 4 arms, one junction per arm joined by circulating road lanes; every movement
+  chains an entry, ring pieces and an exit (``Movement.path_lane_ids``), entries have stop signs.
+- ``junction_chain`` (not in ``DEFAULT_KINDS``; ``synth/chain.py``): 2-3 junctions 15-40 m apart
+  along one main road (four-ways and Ts, two-way stops); movements span every junction between
+  their entry and exit.
 """
 
 from __future__ import annotations
@@ -59,7 +65,7 @@ from p4p_sumo.synth.curves import left_normal, resample, segment, turn_curve, un
 #: What ``synth`` makes by default (and what the bundled set holds).
 DEFAULT_KINDS = ("signal4", "stop4", "priority3", "skew4", "arterial")
 #: Kinds of real-WOMD hard cases, generated on request (``synth --kinds``).
-HARD_KINDS = ("overpass", "uturn4")
+HARD_KINDS = ("overpass", "uturn4", "roundabout", "junction_chain")
 MAP_KINDS = DEFAULT_KINDS + HARD_KINDS
 #: Height of the bridge road over the road it crosses (real overpasses: 5-8 m deck to road).
 OVERPASS_HEIGHT_M = (5.0, 8.0)
@@ -116,6 +122,15 @@ class Movement:
     from_arm: int
     to_arm: int
     turn: str  # "left", "straight" or "right"
+    #: Every lane driven between ``from_lane_id`` and ``to_lane_id`` in order, starting with
+    #: ``lane_id``, when the movement chains several (a roundabout's entry, ring pieces and
+    #: exit); empty: ``lane_id`` alone.
+    path_lane_ids: tuple[int, ...] = ()
+
+    @property
+    def path(self) -> tuple[int, ...]:
+        """The lanes between the in-lane and the out-lane, in driving order."""
+        return self.path_lane_ids or (self.lane_id,)
 
 
 @dataclass(frozen=True)
@@ -145,6 +160,12 @@ class SynthMap:
     arm_elevation_m: dict[int, float] = field(default_factory=dict)  # arm -> height of its road
     #: Intersection paths drawn as chains of several lanes and not used by traffic (``uturn4``).
     lane_chains: list[tuple[int, ...]] = field(default_factory=list)
+    #: Road lanes between two junctions of the map that movements drive through (a roundabout's
+    #: circulating lanes), neither incoming nor outgoing lanes of an arm.
+    link_road_lanes: list[int] = field(default_factory=list)
+    #: arm -> centre of the junction it leaves, where that is not ``centre_xy`` (a junction
+    #: chain's arms leave different junctions).
+    arm_origin_xy: dict[int, np.ndarray] = field(default_factory=dict)
 
     @property
     def signalised(self) -> bool:
@@ -343,6 +364,14 @@ def _add_uturn_chain(road_map: RoadMap, ids: _Ids, arm: Arm, from_lane: int, to_
 
 def generate_map(kind: str, rng: np.random.Generator) -> SynthMap:
     """One map of ``kind``; every random choice comes from ``rng`` (deterministic)."""
+    if kind == "roundabout":  # a ring of junctions, not one intersection box: a module of its own
+        from p4p_sumo.synth.roundabout import generate_roundabout
+
+        return generate_roundabout(rng)
+    if kind == "junction_chain":  # several junctions along one road: a module of its own
+        from p4p_sumo.synth.chain import generate_junction_chain
+
+        return generate_junction_chain(rng)
     specs = _layout(kind, rng)
     base = float(rng.uniform(-np.pi, np.pi))
     arms = [

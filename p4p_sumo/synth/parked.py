@@ -75,7 +75,7 @@ def park_cars(synth_map: SynthMap, rng: np.random.Generator, side_share: float, 
                 else:
                     heading = road_heading
                     lateral, step = near_edge + 0.5 * width + float(rng.uniform(0.0, 0.6)), length + float(rng.uniform(0.8, 2.5))
-                centre = synth_map.centre_xy + arm.direction * (r + 0.5 * step) + arm.normal * side * lateral
+                centre = synth_map.arm_origin_xy.get(arm.index, synth_map.centre_xy) + arm.direction * (r + 0.5 * step) + arm.normal * side * lateral
                 filled = rng.random() < FILL_SHARE
                 r += step
                 if not filled:

@@ -140,11 +140,13 @@ def simulate(
         edges = set(traci.edge.getIDList())
         agents: list[Agent] = []
         for n, ((depart, move, cyclist), (length, width, height)) in enumerate(zip(demand, sizes)):
-            rid = f"r{move.lane_id}"
+            # Movements that chain several lanes share their first one (a roundabout's entry).
+            rid = f"r{move.from_lane_id}-{move.to_lane_id}" if move.path_lane_ids else f"r{move.lane_id}"
             if rid not in routes:
                 # A movement lane the converter made a road edge (an overpass's through lanes
-                # and ramps) is driven as an edge of its own; one inside a junction is not.
-                via = [str(move.lane_id)] if str(move.lane_id) in edges else []
+                # and ramps, a roundabout's circulating lanes) is driven as an edge of its own;
+                # one inside a junction is not.
+                via = [str(lane) for lane in move.path if str(lane) in edges]
                 traci.route.add(rid, [str(move.from_lane_id), *via, str(move.to_lane_id)])
                 routes.add(rid)
             vid = f"{'b' if cyclist else 'v'}{n}"
