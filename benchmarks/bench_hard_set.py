@@ -1,9 +1,9 @@
 """Converter fidelity and speed on the "hard" generated set (issue 16): the map kinds and
 traffic real WOMD has and the bundled set lacks.
 
-Make the set (not committed; about 60 MB for 60 scenarios), then measure it:
+Make the set (not committed; about 40 MB for 60 scenarios, 15 of each kind), then measure it:
 
-    p4p-sumo synth --out /tmp/hard --count 60 --seed 16 --kinds overpass uturn4 --traffic busy
+    p4p-sumo synth --out /tmp/hard --count 60 --seed 16 --kinds overpass uturn4 roundabout junction_chain --traffic busy
     python benchmarks/bench_hard_set.py --data /tmp/hard
 
 Every scenario is converted from scratch (``force=True``) into a temporary folder. Prints one

@@ -29,7 +29,10 @@ def test_bundled_set_covers_every_kind_and_is_the_default(manifest, monkeypatch)
     ids = [s.scenario_id for f in files for s in iter_scenarios(f)]
     assert 10 <= len(ids) <= 20
     assert ids == [s["scenario_id"] for s in manifest["scenarios"]]
-    assert {s["kind"] for s in manifest["scenarios"]} == set(DEFAULT_KINDS) | set(HARD_KINDS)
+    # every default kind and some of the hard ones (scripts/make_bundled.sh's HARD_KINDS: the
+    # kinds added later, roundabout and junction_chain, are made on request only)
+    kinds = {s["kind"] for s in manifest["scenarios"]}
+    assert set(DEFAULT_KINDS) < kinds <= set(DEFAULT_KINDS) | set(HARD_KINDS)
     # the hard kinds come with busy traffic (parked rows, fragmented tracks, pedestrian groups)
     assert {s["traffic"] for s in manifest["scenarios"] if s["kind"] in HARD_KINDS} == {"busy"}
     assert manifest["conflict_share"] >= 0.5
