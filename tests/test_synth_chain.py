@@ -7,8 +7,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import shapely
+import sumolib
 
-from p4p_sumo.converters.convert import convert_scenario
+from p4p_sumo.converters.convert import convert_scenario, network_files
 from p4p_sumo.synth import traffic
 from p4p_sumo.synth.chain import LINK_LENGTH_M
 from p4p_sumo.synth.generate import _map_only_scenario
@@ -78,3 +79,36 @@ def test_sumo_traffic_drives_through_consecutive_junctions(tmp_path):
             assert shapely.LineString(lanes[mv.to_lane_id].polyline[:, :2]).distance(shapely.Point(last)) < 2.0
             through += 1
     assert through >= 3  # entered and left during the 40 s recorded (about 200 m of road)
+
+
+def test_driveways_leave_the_road_at_a_split_into_the_parking_area(tmp_path):
+    seen = 0
+    for seed in range(6):
+        m = _chain(seed)
+        rm = m.road_map
+        assert len(rm.driveways) == len(m.driveway_lanes)
+        kerbs = [shapely.LineString(e.polyline[:, :2]) for e in rm.road_edges.values()]
+        for lid in m.driveway_lanes:
+            seen += 1
+            drive = rm.lanes[lid]
+            (first,) = drive.entry_lanes
+            assert not drive.exit_lanes  # a dead end in the parking area
+            rest = next(x for x in rm.lanes[first].exit_lanes if x != lid)
+            assert rm.lanes[first].exit_lanes == [rest, lid]  # the road lane is split where it leaves
+            # it turns off the road, crossing no kerb, and ends beyond the sidewalk
+            own = {b.boundary_feature_id for b in drive.left_boundaries + drive.right_boundaries}
+            line = shapely.LineString(drive.polyline[:, :2])
+            assert not any(k.intersects(line) for fid, k in zip(rm.road_edges, kerbs) if fid not in own)
+            road = shapely.MultiLineString([rm.lanes[x].polyline[:, :2] for x in (first, rest)])
+            assert road.distance(shapely.Point(drive.polyline[-1, :2])) > 7.0
+            # traffic leaving by that road drives on past the split
+            movers = [mv for mv in m.movements if first in mv.path]
+            assert movers and all(mv.to_lane_id == rest for mv in movers)
+    assert seen >= 4
+    m = _chain(3)
+    report = convert_scenario(_map_only_scenario("chain_driveways", m, None), tmp_path)
+    assert report["connectivity"] == 1.0 and report["path_error_max_m"] <= 0.05  # the driveways' links too
+    net = sumolib.net.readNet(str(network_files("chain_driveways", tmp_path).net))
+    for lid in m.driveway_lanes:
+        (first,) = m.road_map.lanes[lid].entry_lanes
+        assert net.getEdge(str(lid)) in net.getEdge(str(first)).getOutgoing()

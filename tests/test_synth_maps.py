@@ -20,7 +20,10 @@ def test_lane_graph_is_womd_like(kind):
     for m in _maps(kind):
         rm = m.road_map
         line_ids, edge_ids = set(rm.road_lines), set(rm.road_edges)
-        inter = ({lid for mv in m.movements for lid in mv.path if lid not in m.link_road_lanes}
+        # road lanes a movement may drive between junctions: a roundabout's ring, a chain's
+        # links, an out-lane's first piece before a driveway splits off
+        road = set(m.link_road_lanes) | {lid for ids in m.outgoing.values() for lid in ids}
+        inter = ({lid for mv in m.movements for lid in mv.path if lid not in road}
                  | {lid for chain in m.lane_chains for lid in chain})
         for lid, lane in rm.lanes.items():
             step = np.hypot(*np.diff(lane.polyline[:, :2], axis=0).T)

@@ -17,6 +17,8 @@ a road entering the map to one leaving it, through every junction between
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 
 from p4p_sumo.scenario import (
@@ -32,13 +34,31 @@ from p4p_sumo.scenario import (
     RoadMap,
     StopSign,
 )
-from p4p_sumo.synth.curves import segment, turn_curve
-from p4p_sumo.synth.maps import PRIORITY, STOP, Arm, CrosswalkSpan, Movement, SynthMap, _Ids, _points3, _turn_class
+from p4p_sumo.synth.curves import resample, segment, turn_curve
+from p4p_sumo.synth.maps import (
+    PRIORITY,
+    STOP,
+    Arm,
+    CrosswalkSpan,
+    Movement,
+    SynthMap,
+    _Ids,
+    _offset_line,
+    _points3,
+    _turn_class,
+)
 
 #: Link road length between two junctions' stop lines (issue 16: 15-40 m apart).
 LINK_LENGTH_M = (15.0, 40.0)
 #: Stop line distance past the corners: room for a 4 m crosswalk (as ``maps.generate_map``).
 CROSSWALK_SPACE_M = 5.5
+#: Share of the main road's two ends (where it leaves the map) with a driveway into the
+#: parking area beside them; its lane's width, speed, and how far past the kerb it ends (in the
+#: parking rows of ``parked.py``, which begin 2.5 m past the kerb).
+DRIVEWAY_SHARE = 0.7
+DRIVEWAY_WIDTH_M = 3.0
+DRIVEWAY_SPEED_MPS = 5.0 * MPH_TO_MPS
+DRIVEWAY_DEPTH_M = 6.0
 
 
 def generate_junction_chain(rng: np.random.Generator) -> SynthMap:
@@ -242,10 +262,84 @@ def generate_junction_chain(rng: np.random.Generator) -> SynthMap:
             spans.append(CrosswalkSpan(cid, arm.index, at(arm, mid, -width), at(arm, mid, width)))
 
     map_arms = [a for a in arms if a.length_m > 0.0 and a.index not in back_arm]
+    # Driveways into the parking area beside the main road where it leaves the map.
+    driveway_lanes = []
+    for arm in [a for a in map_arms if a.control == PRIORITY]:  # the main road's two ends
+        if rng.random() >= DRIVEWAY_SHARE:
+            continue
+        r0 = junctions[arm_junction[arm.index]]["stop_r"]
+        first, _, drive = _add_driveway(road_map, ids, arm, at, outgoing_of[arm.index],
+                                        kerb_of[(arm.index, "out")], r0 + float(rng.uniform(15.0, 25.0)), width, z_m)
+        driveway_lanes.append(drive)
+        movements = [_through(mv, first, road_map.lanes[first].exit_lanes[0]) if mv.to_lane_id == first else mv
+                     for mv in movements]
     return SynthMap(kind="junction_chain", road_map=road_map, arms=map_arms, movements=movements,
                     incoming={a.index: [incoming_of[a.index]] for a in map_arms},
                     outgoing={a.index: [outgoing_of[a.index]] for a in map_arms},
                     crosswalks=spans, centre_xy=junctions[0]["centre"], elevation_m=z_m,
                     stop_radius_m={a.index: junctions[arm_junction[a.index]]["stop_r"] for a in map_arms},
                     arm_elevation_m={a.index: z_m for a in map_arms}, link_road_lanes=link_lanes,
-                    arm_origin_xy={a.index: arm_centre[a.index] for a in map_arms})
+                    arm_origin_xy={a.index: arm_centre[a.index] for a in map_arms}, driveway_lanes=driveway_lanes)
+
+
+def _through(mv: Movement, first: int, rest: int) -> Movement:
+    """``mv`` driving on past a driveway's split: its out-lane's first piece joins its path."""
+    return dataclasses.replace(mv, path_lane_ids=(*mv.path, first), to_lane_id=rest)
+
+
+def _add_driveway(road_map: RoadMap, ids: _Ids, arm: Arm, at, lane_id: int, kerb_id: int, radial_m: float,
+                  width: float, z_m: float) -> tuple[int, int, int]:
+    """A driveway off outgoing lane ``lane_id`` of ``arm`` at ``radial_m`` from the junction:
+    the lane is split there (WOMD splits a lane where another leaves it; the first piece keeps
+    the id), a short road lane turns right off it across the kerb into the parking area, the
+    kerb ``kerb_id`` breaks for its mouth, and a driveway polygon covers the sidewalk there.
+    Returns (first piece, rest of the lane, driveway lane)."""
+    lane = road_map.lanes[lane_id]
+    radial = (lane.polyline[:, :2] - at(arm, 0.0, 0.0)) @ arm.direction
+    k = int(np.argmin(np.abs(radial - radial_m)))
+    rest_id = ids.take()
+    rest = Lane(rest_id, lane.polyline[k:].copy(), lane.type, lane.speed_limit_mps, False,
+                entry_lanes=[lane_id], exit_lanes=list(lane.exit_lanes))
+    road_map.lanes[rest_id] = rest
+    centre_line = lane.left_boundaries[0]
+    lane.polyline = lane.polyline[: k + 1].copy()
+    lane.exit_lanes = [rest_id]
+    lane.left_boundaries = [BoundarySegment(0, k, centre_line.boundary_feature_id, centre_line.boundary_type)]
+    rest.left_boundaries = [BoundarySegment(0, len(rest.polyline) - 1, centre_line.boundary_feature_id,
+                                            centre_line.boundary_type)]
+    # The driveway: a right turn across the sidewalk, ending in the parking rows beyond it.
+    start = lane.polyline[-1, :2]
+    end = at(arm, radial_m + 7.0, -(width + DRIVEWAY_DEPTH_M))
+    xy = turn_curve(start, arm.direction, end, -arm.normal)
+    drive_id = ids.take()
+    drive = Lane(drive_id, _points3(xy, z_m), LaneType.SURFACE_STREET, DRIVEWAY_SPEED_MPS, False, entry_lanes=[lane_id])
+    road_map.lanes[drive_id] = drive
+    lane.exit_lanes.append(drive_id)
+    last = len(xy) - 1
+    for side, bounds in ((1.0, drive.left_boundaries), (-1.0, drive.right_boundaries)):
+        eid = ids.take()
+        road_map.road_edges[eid] = RoadEdge(eid, RoadEdgeType.BOUNDARY,
+                                            _points3(resample(_offset_line(xy, side * DRIVEWAY_WIDTH_M / 2)), z_m))
+        bounds.append(BoundarySegment(0, last, eid, RoadLineType.UNKNOWN))
+    # The kerb breaks for the driveway's mouth: its first part bounds the first piece of the
+    # lane, a new road edge the rest.
+    kerb = road_map.road_edges[kerb_id].polyline
+    off = kerb[:, :2] - at(arm, 0.0, 0.0)
+    along, across = off @ arm.direction, off @ arm.normal
+    on_side = np.abs(across + width) < 0.05
+    before = ~on_side | (along < radial_m - 1.0)
+    after = on_side & (along > radial_m + 9.0)
+    cut = int(np.flatnonzero(~before)[0])
+    road_map.road_edges[kerb_id] = RoadEdge(kerb_id, RoadEdgeType.BOUNDARY, kerb[:cut].copy())
+    rest_kerb = ids.take()
+    road_map.road_edges[rest_kerb] = RoadEdge(rest_kerb, RoadEdgeType.BOUNDARY, kerb[after].copy())
+    lane.right_boundaries = [BoundarySegment(0, k, kerb_id, RoadLineType.UNKNOWN)]
+    rest.right_boundaries = [BoundarySegment(0, len(rest.polyline) - 1, rest_kerb, RoadLineType.UNKNOWN)]
+    apron = ids.take()
+    road_map.driveways[apron] = PolygonFeature(apron, _points3(np.array([
+        at(arm, radial_m + 1.0, -width), at(arm, radial_m + 8.0, -width),
+        at(arm, radial_m + 8.0, -(width + 2.0)), at(arm, radial_m + 1.0, -(width + 2.0))]), z_m))
+    for other in rest.exit_lanes:
+        entries = road_map.lanes[other].entry_lanes
+        entries[entries.index(lane_id)] = rest_id
+    return lane_id, rest_id, drive_id

@@ -166,6 +166,8 @@ class SynthMap:
     #: arm -> centre of the junction it leaves, where that is not ``centre_xy`` (a junction
     #: chain's arms leave different junctions).
     arm_origin_xy: dict[int, np.ndarray] = field(default_factory=dict)
+    #: Short road lanes from a road into a parking area (dead ends; ``junction_chain``).
+    driveway_lanes: list[int] = field(default_factory=list)
 
     @property
     def signalised(self) -> bool:
