@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 import shapely
 import sumolib
-
 from p4p_sumo.converters.convert import convert_scenario, network_files
+
 from p4p_sumo.synth import traffic
 from p4p_sumo.synth.chain import LINK_LENGTH_M
 from p4p_sumo.synth.generate import _map_only_scenario

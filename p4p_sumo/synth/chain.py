@@ -22,10 +22,10 @@ import dataclasses
 import numpy as np
 
 from p4p_sumo.scenario import (
+    MPH_TO_MPS,
     BoundarySegment,
     Lane,
     LaneType,
-    MPH_TO_MPS,
     PolygonFeature,
     RoadEdge,
     RoadEdgeType,
@@ -106,7 +106,7 @@ def generate_junction_chain(rng: np.random.Generator) -> SynthMap:
     for j, junc in enumerate(junctions):
         if j == 0:
             junction_arms[j].append(add_arm(j, theta + np.pi, main_mph, PRIORITY, float(rng.uniform(55.0, 80.0)), False))
-        for s, angle in junc["minor"].items():
+        for angle in junc["minor"].values():
             junction_arms[j].append(add_arm(j, angle, minor_mph, STOP, float(rng.uniform(40.0, 70.0)),
                                             bool(rng.random() < 0.6)))
         if j + 1 < n_junctions:

@@ -32,10 +32,10 @@ from __future__ import annotations
 import numpy as np
 
 from p4p_sumo.scenario import (
+    MPH_TO_MPS,
     BoundarySegment,
     Lane,
     LaneType,
-    MPH_TO_MPS,
     PolygonFeature,
     RoadEdge,
     RoadEdgeType,
