@@ -42,16 +42,15 @@ Kinds (``MAP_KINDS``):
 from __future__ import annotations
 
 import dataclasses
-from dataclasses import dataclass, field
 
 import numpy as np
 
 from p4p_sumo.scenario import (
+    MPH_TO_MPS,
     BoundarySegment,
     Lane,
     LaneNeighbor,
     LaneType,
-    MPH_TO_MPS,
     PolygonFeature,
     RoadEdge,
     RoadEdgeType,
@@ -60,7 +59,22 @@ from p4p_sumo.scenario import (
     RoadMap,
     StopSign,
 )
-from p4p_sumo.synth.curves import left_normal, resample, segment, turn_curve, unit
+from p4p_sumo.synth.chain import generate_junction_chain
+from p4p_sumo.synth.curves import resample, segment, turn_curve
+from p4p_sumo.synth.map_parts import (  # noqa: F401 (re-exported: the kinds' common types)
+    PRIORITY,
+    SIGNAL,
+    STOP,
+    Arm,
+    CrosswalkSpan,
+    Movement,
+    SynthMap,
+    _Ids,
+    _offset_line,
+    _points3,
+    _turn_class,
+)
+from p4p_sumo.synth.roundabout import generate_roundabout
 
 #: What ``synth`` makes by default (and what the bundled set holds).
 DEFAULT_KINDS = ("signal4", "stop4", "priority3", "skew4", "arterial")
@@ -72,107 +86,6 @@ OVERPASS_HEIGHT_M = (5.0, 8.0)
 #: Stop line (here: the ramp split and merge points) distance from the centre on an overpass;
 #: the ramps climb the bridge height along a quarter turn of this radius (grades of 8-15%).
 OVERPASS_RAMP_RADIUS_M = (32.0, 42.0)
-
-# Arm control: how traffic entering from the arm is regulated.
-SIGNAL, STOP, PRIORITY = "signal", "stop", "priority"
-
-
-@dataclass(frozen=True)
-class Arm:
-    """One road leaving the intersection centre."""
-
-    index: int
-    angle_rad: float  # outward direction, CCW from +x
-    axis: str  # "A" or "B": arms of one road share an axis (signal phases go by axis)
-    lanes_in: int
-    lanes_out: int
-    dedicated_left: bool  # innermost incoming lane turns left only (arterial)
-    lane_width_m: float
-    speed_limit_mph: float
-    control: str  # SIGNAL, STOP or PRIORITY
-    length_m: float  # stop line to the map border
-    crosswalk: bool
-
-    @property
-    def direction(self) -> np.ndarray:
-        return unit(self.angle_rad)
-
-    @property
-    def normal(self) -> np.ndarray:
-        return left_normal(self.direction)
-
-    @property
-    def half_width_in_m(self) -> float:
-        """Centre line to the outer edge on the incoming side (+normal)."""
-        return self.lanes_in * self.lane_width_m
-
-    @property
-    def half_width_out_m(self) -> float:
-        """Centre line to the outer edge on the outgoing side (-normal)."""
-        return self.lanes_out * self.lane_width_m
-
-
-@dataclass(frozen=True)
-class Movement:
-    """A turning movement: one intersection lane from an incoming to an outgoing lane."""
-
-    lane_id: int  # the intersection lane
-    from_lane_id: int
-    to_lane_id: int
-    from_arm: int
-    to_arm: int
-    turn: str  # "left", "straight" or "right"
-    #: Every lane driven between ``from_lane_id`` and ``to_lane_id`` in order, starting with
-    #: ``lane_id``, when the movement chains several (a roundabout's entry, ring pieces and
-    #: exit); empty: ``lane_id`` alone.
-    path_lane_ids: tuple[int, ...] = ()
-
-    @property
-    def path(self) -> tuple[int, ...]:
-        """The lanes between the in-lane and the out-lane, in driving order."""
-        return self.path_lane_ids or (self.lane_id,)
-
-
-@dataclass(frozen=True)
-class CrosswalkSpan:
-    """A crosswalk and the two kerb points pedestrians walk between."""
-
-    feature_id: int
-    arm: int
-    start_xy: np.ndarray  # kerb on the outgoing side (-normal)
-    end_xy: np.ndarray  # kerb on the incoming side (+normal)
-
-
-@dataclass
-class SynthMap:
-    """A generated map: the WOMD road map plus what traffic generation needs to know of it."""
-
-    kind: str
-    road_map: RoadMap
-    arms: list[Arm]
-    movements: list[Movement]
-    incoming: dict[int, list[int]]  # arm -> incoming lane ids, innermost first
-    outgoing: dict[int, list[int]]  # arm -> outgoing lane ids, innermost first
-    crosswalks: list[CrosswalkSpan]
-    centre_xy: np.ndarray
-    elevation_m: float  # ground level (the lower road of an overpass)
-    stop_radius_m: dict[int, float] = field(default_factory=dict)  # arm -> stop line distance
-    arm_elevation_m: dict[int, float] = field(default_factory=dict)  # arm -> height of its road
-    #: Intersection paths drawn as chains of several lanes and not used by traffic (``uturn4``).
-    lane_chains: list[tuple[int, ...]] = field(default_factory=list)
-    #: Road lanes between two junctions of the map that movements drive through (a roundabout's
-    #: circulating lanes), neither incoming nor outgoing lanes of an arm.
-    link_road_lanes: list[int] = field(default_factory=list)
-    #: arm -> centre of the junction it leaves, where that is not ``centre_xy`` (a junction
-    #: chain's arms leave different junctions).
-    arm_origin_xy: dict[int, np.ndarray] = field(default_factory=dict)
-    #: Short road lanes from a road into a parking area (dead ends; ``junction_chain``).
-    driveway_lanes: list[int] = field(default_factory=list)
-
-    @property
-    def signalised(self) -> bool:
-        return any(arm.control == SIGNAL for arm in self.arms)
-
 
 # ---------------------------------------------------------------------------------------------
 # Layout of each kind: arm angles, lane counts, control.
@@ -246,17 +159,6 @@ def _layout(kind: str, rng: np.random.Generator) -> list[dict]:
 # Geometry.
 
 
-def _turn_class(from_arm: Arm, to_arm: Arm) -> str | None:
-    """Left/straight/right for driving in along ``from_arm`` and out along ``to_arm``."""
-    travel = from_arm.angle_rad + np.pi
-    delta = float(np.mod(to_arm.angle_rad - travel + np.pi, 2 * np.pi) - np.pi)
-    if abs(delta) < np.radians(45.0):
-        return "straight"
-    if abs(delta) > np.radians(160.0):
-        return None  # a U-turn: not generated
-    return "left" if delta > 0 else "right"
-
-
 def _corner_distance_m(a_m: float, b_m: float, gap_rad: float) -> float:
     """Distance from the centre, along the first arm, of the corner where its edge at lateral
     offset ``a_m`` meets the edge of the next arm (``gap_rad`` further CCW) at offset ``b_m``."""
@@ -306,35 +208,12 @@ def _movement_plan(arm: Arm, arms: list[Arm], lefts: bool = True) -> list[tuple[
     return plan
 
 
-class _Ids:
-    """Sequential WOMD feature ids (one id space for every feature kind, as in WOMD)."""
-
-    def __init__(self, start: int):
-        self.next = start
-
-    def take(self) -> int:
-        self.next += 1
-        return self.next - 1
-
-
-def _points3(xy: np.ndarray, z_m) -> np.ndarray:
-    """(N, 3) points: ``xy`` at height ``z_m`` (a number, or one height per point)."""
-    return np.column_stack((xy, np.broadcast_to(np.asarray(z_m, dtype=np.float64), (len(xy),))))
-
-
 def _ramp_heights(xy: np.ndarray, z_start_m: float, z_end_m: float) -> np.ndarray:
     """Heights along a polyline going from ``z_start_m`` to ``z_end_m`` (smoothstep in arc
     length: level at both ends, steepest in the middle, as a ramp's vertical curve)."""
     arc = np.concatenate(([0.0], np.cumsum(np.hypot(*np.diff(xy, axis=0).T))))
     u = arc / arc[-1] if arc[-1] > 0 else np.zeros_like(arc)
     return z_start_m + (z_end_m - z_start_m) * u * u * (3.0 - 2.0 * u)
-
-
-def _offset_line(xy: np.ndarray, lateral_m: float) -> np.ndarray:
-    """A polyline offset sideways by ``lateral_m`` (positive: left of the driving direction)."""
-    d = np.gradient(xy, axis=0)
-    d /= np.linalg.norm(d, axis=1, keepdims=True)
-    return xy + lateral_m * np.column_stack((-d[:, 1], d[:, 0]))
 
 
 #: Speed on a U-turn (WOMD maps carry the road's limit; drivers take it at walking pace).
@@ -367,12 +246,8 @@ def _add_uturn_chain(road_map: RoadMap, ids: _Ids, arm: Arm, from_lane: int, to_
 def generate_map(kind: str, rng: np.random.Generator) -> SynthMap:
     """One map of ``kind``; every random choice comes from ``rng`` (deterministic)."""
     if kind == "roundabout":  # a ring of junctions, not one intersection box: a module of its own
-        from p4p_sumo.synth.roundabout import generate_roundabout
-
         return generate_roundabout(rng)
     if kind == "junction_chain":  # several junctions along one road: a module of its own
-        from p4p_sumo.synth.chain import generate_junction_chain
-
         return generate_junction_chain(rng)
     specs = _layout(kind, rng)
     base = float(rng.uniform(-np.pi, np.pi))

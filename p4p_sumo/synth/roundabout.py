@@ -45,7 +45,7 @@ from p4p_sumo.scenario import (
     StopSign,
 )
 from p4p_sumo.synth.curves import resample, segment, turn_curve
-from p4p_sumo.synth.maps import (
+from p4p_sumo.synth.map_parts import (
     STOP,
     Arm,
     CrosswalkSpan,
