@@ -353,13 +353,51 @@ def _flat_heights(z, lead: tuple[int, ...], num_steps: int) -> np.ndarray | None
     return np.broadcast_to(np.asarray(z, dtype=np.float64), lead + (num_steps,)).reshape(-1, num_steps)
 
 
+class BoxTrajectories(NamedTuple):
+    """``(N, T, 5)`` box trajectories with what every overlap test derives from them (validity
+    including "no NaN", step radii, bounding boxes) computed once.
+
+    The reactive policy tests one plan after another against the same everyone's-future boxes
+    several times a step; passing them prepared as ``traj_b`` (with ``valid_b=None``) spares each
+    call those passes over all ``N x T`` boxes. ``only(rows)`` restricts them to some rows: the
+    same results as passing ``valid & rows[:, None]`` to the plain test.
+    """
+
+    boxes: np.ndarray  # (N, T, 5)
+    valid: np.ndarray  # (N, T) bool: the caller's mask AND finite
+    radius_m: np.ndarray  # (N, T) half-diagonals (``_half_diagonal_m``)
+    aabb: np.ndarray  # (N, 4) ``_trajectory_aabb`` over the valid steps
+
+    @classmethod
+    def prepare(cls, boxes: np.ndarray, valid: np.ndarray | None = None) -> BoxTrajectories:
+        boxes = np.asarray(boxes, dtype=np.float64)
+        if boxes.ndim != 3 or boxes.shape[-1] != BOX_DIM:
+            raise ValueError(f"prepared box trajectories must be (N, T, {BOX_DIM}), got {boxes.shape}")
+        ok = np.broadcast_to(_valid_or_finite(boxes, valid), boxes.shape[:-1])
+        radius = _half_diagonal_m(boxes)
+        return cls(boxes, ok, radius, _trajectory_aabb(boxes, ok, radius))
+
+    def only(self, rows: np.ndarray) -> BoxTrajectories:
+        """The same trajectories with every step of the rows not in ``rows`` (``(N,)`` bool)
+        invalid (their bounding boxes empty, as ``_trajectory_aabb`` makes them)."""
+        rows = np.asarray(rows, dtype=bool)
+        empty = np.array([np.inf, np.inf, -np.inf, -np.inf])
+        return self._replace(valid=self.valid & rows[:, None], aabb=np.where(rows[:, None], self.aabb, empty))
+
+
 def _flatten_pair(traj_a, traj_b, valid_a, valid_b, z_a=None, z_b=None) -> _FlatPair:
+    if isinstance(traj_b, BoxTrajectories):
+        if valid_b is not None:
+            raise ValueError("prepared box trajectories carry their own validity: restrict them with only()")
+        b, vb = traj_b.boxes, traj_b.valid  # already "valid and finite"
+    else:
+        b = np.asarray(traj_b, dtype=np.float64)
+        vb = None
     a = np.asarray(traj_a, dtype=np.float64)
-    b = np.asarray(traj_b, dtype=np.float64)
     if a.shape[-1] != BOX_DIM or b.shape[-1] != BOX_DIM or a.ndim < 2 or b.ndim < 2:
         raise ValueError(f"trajectories must be (..., T, {BOX_DIM}), got {a.shape} and {b.shape}")
     va = _valid_or_finite(a, valid_a)
-    vb = _valid_or_finite(b, valid_b)
+    vb = _valid_or_finite(b, valid_b) if vb is None else vb
     ta, tb = a.shape[-2], b.shape[-2]
     lead_a = np.broadcast_shapes(a.shape[:-2], va.shape[:-1], np.shape(z_a)[:-1])
     lead_b = np.broadcast_shapes(b.shape[:-2], vb.shape[:-1], np.shape(z_b)[:-1])
@@ -376,6 +414,15 @@ def _flatten_pair(traj_a, traj_b, valid_a, valid_b, z_a=None, z_b=None) -> _Flat
         z_a=None if z_b is None else _flat_heights(z_a, lead_a, ta),
         z_b=None if z_a is None else _flat_heights(z_b, lead_b, tb),
     )
+
+
+def _b_radius_and_aabb(fp: _FlatPair, traj_b) -> tuple[np.ndarray, np.ndarray]:
+    """The b side's step radii and trajectory bounding boxes: the prepared ones when ``traj_b``
+    is ``BoxTrajectories`` (and was not broadcast to more rows), else computed here."""
+    if isinstance(traj_b, BoxTrajectories) and fp.b.shape[0] == traj_b.boxes.shape[0]:
+        return traj_b.radius_m, traj_b.aabb
+    rb_all = _half_diagonal_m(fp.b)
+    return rb_all, _trajectory_aabb(fp.b, fp.valid_b, rb_all)
 
 
 def _aabb_candidates(aabb_a: np.ndarray, aabb_b: np.ndarray, ia_of, ib_of) -> np.ndarray:
@@ -419,10 +466,8 @@ def trajectories_overlap_same_time(
     if fp.b.shape[-2] != num_steps:
         raise ValueError(f"same-time check needs equal horizons, got {num_steps} and {fp.b.shape[-2]}")
     ra_all = _half_diagonal_m(fp.a)
-    rb_all = _half_diagonal_m(fp.b)
-    cand = _aabb_candidates(
-        _trajectory_aabb(fp.a, fp.valid_a, ra_all), _trajectory_aabb(fp.b, fp.valid_b, rb_all), fp.ia_of, fp.ib_of
-    )
+    rb_all, aabb_b = _b_radius_and_aabb(fp, traj_b)
+    cand = _aabb_candidates(_trajectory_aabb(fp.a, fp.valid_a, ra_all), aabb_b, fp.ia_of, fp.ib_of)
     num_pairs = fp.ia_of.size
     overlap = np.zeros(num_pairs, dtype=bool)
     first = np.full(num_pairs, -1, dtype=np.int64)
@@ -537,9 +582,8 @@ def trajectories_overlap_any_time(
 
     # Broad phase 1: trajectory bounding boxes.
     ra_all = _half_diagonal_m(a_flat)
-    rb_all = _half_diagonal_m(b_flat)
+    rb_all, aabb_b = _b_radius_and_aabb(fp, traj_b)
     aabb_a = _trajectory_aabb(a_flat, va_flat, ra_all)
-    aabb_b = _trajectory_aabb(b_flat, vb_flat, rb_all)
     cand = _aabb_candidates(aabb_a, aabb_b, ia_of, ib_of)
 
     a_rows, b_rows = a_flat.reshape(-1, BOX_DIM), b_flat.reshape(-1, BOX_DIM)

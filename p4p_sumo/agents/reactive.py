@@ -45,13 +45,13 @@ import numpy as np
 
 from p4p_sumo.scenario import ObjectType, StateColumn, agent_sizes
 from p4p_sumo.agents.base import AgentInput, AgentPolicy, AgentPolicyContext, AgentTargets
-from p4p_sumo.geometry import trajectories_overlap_any_time, trajectories_overlap_same_time
+from p4p_sumo.geometry import BoxTrajectories, trajectories_overlap_any_time, trajectories_overlap_same_time
 from p4p_sumo.kinematics import (
     YIELD_MARGIN_M, Path, constant_speed_profile, state_from_plan_row, stop_profile, trajectory_along,
 )
 from p4p_sumo.planner.config import PlannerConfig
 from p4p_sumo.planner.p4p_planner import NoRouteError, P4PPlanner
-from p4p_sumo.predictors.log_oracle import logged_future
+from p4p_sumo.predictors.log_oracle import LoggedFutures
 from p4p_sumo.sumo.road_levels import overlap_at_one_level, road_z_under_m
 from p4p_sumo.trajectory import HISTORY_STEPS, HORIZON_STEPS, trajectory_boxes
 
@@ -89,7 +89,8 @@ class _StepView:
     ego_plan: np.ndarray  # (HORIZON_STEPS, TRAJ_DIM) for steps step .. step+79
     futures: np.ndarray  # (A, HORIZON_STEPS, TRAJ_DIM): re-planned agents' last plans, the others' logs
     future_valid: np.ndarray  # (A, HORIZON_STEPS) bool
-    future_boxes: np.ndarray  # (A, HORIZON_STEPS, 5) the futures as boxes
+    future_boxes: BoxTrajectories  # (A, HORIZON_STEPS, 5) the futures as boxes (valid: future_valid), prepared
+    #: once a step for the overlap tests against them (several per re-planned agent)
     #: (A,) height of the road under each box at step - 1 (None on a flat map: overlaps are 2-D)
     road_z_m: np.ndarray | None = None
 
@@ -124,6 +125,7 @@ class ReactivePolicy(AgentPolicy):
         super().initialize(context)
         self.lengths, self.widths = agent_sizes(context.scenario.tracks)  # the sizes SUMO knows
         self.levels = context.road_levels
+        self.logs = LoggedFutures(context.scenario.tracks.states, context.scenario.tracks.valid)
         self.rng = np.random.default_rng([context.seed, 7])
         # A stream of its own, so who insists does not shift the routes --diverse draws.
         draws = np.random.default_rng([context.seed, 11]).random(context.scenario.tracks.num_tracks)
@@ -174,14 +176,26 @@ class ReactivePolicy(AgentPolicy):
         return trajectory_along(path, constant_speed_profile(speed, path.length_m), speed, wrap_heading=False,
                                 heading_on_point_rad=float(state[StateColumn.HEADING]))
 
-    def _overlap(self, test, a: int, plan: np.ndarray, boxes: np.ndarray, rows, road_z_m: np.ndarray | None,
-                 valid_b: np.ndarray | None = None, **kwargs):
-        """``test`` of agent ``a``'s ``plan`` against ``boxes`` (of the agents ``rows``), boxes on
-        another road level than ``a``'s not counting (``overlap_at_one_level``)."""
+    def _overlap(self, test, a: int, plan: np.ndarray, boxes: np.ndarray | BoxTrajectories, rows,
+                 road_z_m: np.ndarray | None, **kwargs):
+        """``test`` of agent ``a``'s ``plan`` against ``boxes`` (of the agents ``rows``; plain or
+        prepared ``BoxTrajectories``), boxes on another road level than ``a``'s not counting
+        (``overlap_at_one_level``: its 2-D pass takes the prepared boxes, its pass over the hits
+        with heights plain arrays)."""
+        plan_boxes = self._boxes(a, plan)
         if road_z_m is None:
-            return test(self._boxes(a, plan), boxes, valid_b=valid_b, **kwargs)
-        return overlap_at_one_level(self.levels, test, self._boxes(a, plan), boxes, road_z_m[a], road_z_m[rows],
-                                    valid_b=valid_b, **kwargs)
+            return test(plan_boxes, boxes, **kwargs)
+        if not isinstance(boxes, BoxTrajectories):
+            return overlap_at_one_level(self.levels, test, plan_boxes, boxes, road_z_m[a], road_z_m[rows], **kwargs)
+        prepared, plain_test = boxes, test
+
+        def test(plan_b, boxes_b, valid_b=None, **kw):
+            if boxes_b is prepared.boxes:
+                return plain_test(plan_b, prepared, **kw)
+            return plain_test(plan_b, boxes_b, valid_b=valid_b, **kw)
+
+        return overlap_at_one_level(self.levels, test, plan_boxes, prepared.boxes, road_z_m[a], road_z_m[rows],
+                                    valid_b=prepared.valid, **kwargs)
 
     def _ahead_on_path(self, mover: int, mover_plan: np.ndarray, other: int, other_state: np.ndarray,
                        road_z_m: np.ndarray | None = None) -> bool:
@@ -234,7 +248,7 @@ class ReactivePolicy(AgentPolicy):
         now = agent_input.realised[:, step - 1]
         present = agent_input.realised_valid[:, step - 1].copy()
         present[ctx.ego_index] = False
-        futures = logged_future(tracks.states, tracks.valid, step - 1, np.nan_to_num(now))
+        futures = self.logs.after(step - 1, np.nan_to_num(now))
         future_valid = np.zeros((tracks.num_tracks, HORIZON_STEPS), dtype=bool)
         t_idx = np.minimum(step + np.arange(HORIZON_STEPS), tracks.num_steps - 1)
         future_valid[:] = tracks.valid[:, t_idx] & (step + np.arange(HORIZON_STEPS) < tracks.num_steps)
@@ -252,7 +266,7 @@ class ReactivePolicy(AgentPolicy):
             ego_plan=agent_input.ego_plan,
             futures=futures,
             future_valid=future_valid,
-            future_boxes=trajectory_boxes(futures, self.lengths, self.widths),
+            future_boxes=BoxTrajectories.prepare(trajectory_boxes(futures, self.lengths, self.widths), future_valid),
             road_z_m=None if self.levels is None else road_z_under_m(now),
         )
 
@@ -263,7 +277,7 @@ class ReactivePolicy(AgentPolicy):
         ego = self.context.ego_index
         everyone = np.arange(view.present.size)
         hit = self._overlap(trajectories_overlap_same_time, ego, view.ego_plan, view.future_boxes, everyone,
-                            view.road_z_m, view.future_valid).overlap & view.present
+                            view.road_z_m).overlap & view.present
         return [int(a) for a in np.flatnonzero(hit) if a not in self.replanned]
 
     def _plan_replanned(self, view: _StepView, queue: list[int]) -> dict[int, np.ndarray]:
@@ -342,8 +356,8 @@ class ReactivePolicy(AgentPolicy):
         followers = self._log_followers(view)
         if not followers.any():
             return []
-        hits = self._overlap(trajectories_overlap_same_time, a, nominal, view.future_boxes, np.arange(followers.size),
-                             view.road_z_m, view.future_valid & followers[:, None], swept=True)
+        hits = self._overlap(trajectories_overlap_same_time, a, nominal, view.future_boxes.only(followers),
+                             np.arange(followers.size), view.road_z_m, swept=True)
         points = []
         for b in np.flatnonzero(hits.overlap):
             k = int(hits.first_step[b])
@@ -357,8 +371,8 @@ class ReactivePolicy(AgentPolicy):
         followers = self._log_followers(view, also_not=queued)
         if not followers.any():
             return []
-        pull = self._overlap(trajectories_overlap_same_time, a, plan, view.future_boxes, np.arange(followers.size),
-                             view.road_z_m, view.future_valid & followers[:, None]).overlap
+        pull = self._overlap(trajectories_overlap_same_time, a, plan, view.future_boxes.only(followers),
+                             np.arange(followers.size), view.road_z_m).overlap
         return [int(b) for b in np.flatnonzero(pull)]
 
     def _targets(self, view: _StepView, planned: dict[int, np.ndarray]) -> AgentTargets:

@@ -14,26 +14,51 @@ from p4p_sumo.predictors.base import Prediction, PredictionInput, Predictor
 from p4p_sumo.trajectory import HORIZON_STEPS, NUM_SAMPLES, TRAJ_DIM, TrajColumn
 
 
+class LoggedFutures:
+    """The forward fill of a log, computed once: for every track and step, the last valid step
+    at or before it. ``after(step, fallback)`` is then ``logged_future`` for any step by one
+    gather, not a loop over the 80 steps of the horizon (the reactive policy asks every step).
+    """
+
+    def __init__(self, states: np.ndarray, valid: np.ndarray):
+        valid = np.asarray(valid, dtype=bool)
+        self.num_tracks, self.num_steps = valid.shape
+        steps = np.arange(self.num_steps)
+        #: (A, T) the last valid step <= t, -1 where none
+        self.last_valid = np.maximum.accumulate(np.where(valid, steps, -1), axis=1)
+        #: (A * T, TRAJ_DIM) the log in the trajectory layout, one row per track and step
+        self._rows = _as_trajectory(np.asarray(states, dtype=np.float64)).reshape(-1, TRAJ_DIM)
+
+    def after(self, step: int, fallback: np.ndarray) -> np.ndarray:
+        """``(A, HORIZON_STEPS, TRAJ_DIM)`` logged future after ``step`` (steps step+1..step+80),
+        holding the last valid state where a step is invalid or past the log's end, starting
+        from ``fallback`` (``(A, STATE_DIM)``, the current state)."""
+        t = np.minimum(step + 1 + np.arange(HORIZON_STEPS), self.num_steps - 1)
+        source = self.last_valid[:, t]
+        from_log = source > step  # a valid step after ``step`` holds, else the fallback
+        rows = np.arange(self.num_tracks)[:, None] * self.num_steps + np.maximum(source, 0)
+        held = np.take(self._rows, rows, axis=0)
+        return np.where(from_log[..., None], held, _as_trajectory(np.asarray(fallback, dtype=np.float64))[:, None, :])
+
+
+def _as_trajectory(states: np.ndarray) -> np.ndarray:
+    """``(..., STATE_DIM)`` states -> ``(..., TRAJ_DIM)`` trajectory rows (x, y, heading, speed)."""
+    out = np.empty(states.shape[:-1] + (TRAJ_DIM,))
+    out[..., TrajColumn.X] = states[..., StateColumn.X]
+    out[..., TrajColumn.Y] = states[..., StateColumn.Y]
+    out[..., TrajColumn.HEADING] = states[..., StateColumn.HEADING]
+    out[..., TrajColumn.SPEED] = np.hypot(states[..., StateColumn.VX], states[..., StateColumn.VY])
+    return out
+
+
 def logged_future(states: np.ndarray, valid: np.ndarray, step: int, fallback: np.ndarray) -> np.ndarray:
     """``(A, HORIZON_STEPS, TRAJ_DIM)`` logged future after ``step`` (steps step+1..step+80).
 
     ``states``/``valid`` are the scenario's ``(A, T, STATE_DIM)`` / ``(A, T)``; where a step is not
     valid (or past the log's end) the previous value is held, starting from ``fallback``
-    (``(A, STATE_DIM)``, the current state).
+    (``(A, STATE_DIM)``, the current state). Asked for many steps of one log: ``LoggedFutures``.
     """
-    a, t_total = valid.shape
-    out = np.empty((a, HORIZON_STEPS, TRAJ_DIM))
-    cur = fallback.copy()
-    for h in range(HORIZON_STEPS):
-        t = step + 1 + h
-        if t < t_total:
-            ok = valid[:, t]
-            cur[ok] = states[ok, t]
-        out[:, h, TrajColumn.X] = cur[:, StateColumn.X]
-        out[:, h, TrajColumn.Y] = cur[:, StateColumn.Y]
-        out[:, h, TrajColumn.HEADING] = cur[:, StateColumn.HEADING]
-        out[:, h, TrajColumn.SPEED] = np.hypot(cur[:, StateColumn.VX], cur[:, StateColumn.VY])
-    return out
+    return LoggedFutures(states, valid).after(step, fallback)
 
 
 class LogOraclePredictor(Predictor):

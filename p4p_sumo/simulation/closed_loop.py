@@ -66,6 +66,19 @@ class World(Protocol):
     def close(self) -> None: ...
 
 
+#: The clock of the loop's step timers (``ms_per_step``): wall time by default; ``p4p-sumo bench
+#: --clock cpu`` switches it to the process's CPU time (``time.process_time``), which a machine
+#: shared with other work does not inflate.
+STEP_CLOCKS = {"wall": time.perf_counter, "cpu": time.process_time}
+_step_clock = STEP_CLOCKS["wall"]
+
+
+def set_step_clock(name: str) -> None:
+    """Time the steps of the runs that follow by ``STEP_CLOCKS[name]`` (this process)."""
+    global _step_clock
+    _step_clock = STEP_CLOCKS[name]
+
+
 def _near_plan(plan_boxes: np.ndarray, samples: np.ndarray, lengths_m: np.ndarray, widths_m: np.ndarray) -> np.ndarray:
     """``(N,)`` agents whose samples' bounding box comes within reach of the plan's: only those
     can overlap it, so only those need keeping in the step record (memory, not results).
@@ -77,10 +90,13 @@ def _near_plan(plan_boxes: np.ndarray, samples: np.ndarray, lengths_m: np.ndarra
     reach = 0.5 * np.hypot(plan_boxes[0, BoxColumn.LENGTH], plan_boxes[0, BoxColumn.WIDTH])
     lo = plan_boxes[:, :2].min(axis=0) - reach
     hi = plan_boxes[:, :2].max(axis=0) + reach
-    xy = samples[..., : TrajColumn.Y + 1].reshape(samples.shape[0], -1, 2)
+    # One contiguous (N, K*H) slab per coordinate: reducing it is several times faster than
+    # reducing the interleaved (N, K*H, 2) copy over its middle axis.
+    x = np.ascontiguousarray(samples[..., TrajColumn.X]).reshape(samples.shape[0], -1)
+    y = np.ascontiguousarray(samples[..., TrajColumn.Y]).reshape(samples.shape[0], -1)
     s_reach = (0.5 * np.hypot(lengths_m, widths_m))[:, None]
-    s_lo = xy.min(axis=1) - s_reach
-    s_hi = xy.max(axis=1) + s_reach
+    s_lo = np.stack([x.min(axis=1), y.min(axis=1)], axis=1) - s_reach
+    s_hi = np.stack([x.max(axis=1), y.max(axis=1)], axis=1) + s_reach
     return np.all((s_lo <= hi) & (s_hi >= lo), axis=1)
 
 
@@ -318,24 +334,24 @@ class ClosedLoop:
         """Make step ``last_step + 1``: observe, predict, plan, agents, world."""
         assert not self.done and not self._closed, "the run is over"
         t = self.last_step + 1
-        tic = time.perf_counter()
-        t_plan0 = time.perf_counter()
+        tic = _step_clock()
+        t_plan0 = _step_clock()
         ego_state = self.realised[self.ego_i, t - 1]
         nominal = self.planner.nominal_plan(ego_state, self._signal_states(t - 1))
-        t_pred0 = time.perf_counter()
+        t_pred0 = _step_clock()
         prediction = self._predict(t - 1, self._observe(t - 1, nominal.trajectory))
-        t_pred1 = time.perf_counter()
+        t_pred1 = _step_clock()
         rows = np.array([self._row_of[int(i)] for i in prediction.agent_ids], dtype=np.int64)
         road_z = self._road_z_m(t - 1)  # None on a flat map
         plan = self.planner.compute_planner_trajectory(
             ego_state, nominal, prediction, self.lengths[rows], self.widths[rows],
             ego_road_z_m=None if road_z is None else road_z[self.ego_i],
             agent_road_z_m=None if road_z is None else road_z[rows])
-        t_plan1 = time.perf_counter()
+        t_plan1 = _step_clock()
         targets = self.policy.compute_agent_states(AgentInput(t, self.realised, self.realised_valid, plan.plan))
-        t_agents1 = time.perf_counter()
+        t_agents1 = _step_clock()
         ego_next = self._advance_world(t, plan, targets)
-        t_sumo1 = time.perf_counter()
+        t_sumo1 = _step_clock()
 
         self.step_records.append(
             _step_record(t - 1, nominal.trajectory, prediction, self.predictor.has_relation, self.lengths[self.ego_i],
@@ -348,7 +364,7 @@ class ClosedLoop:
         self.timings["plan"].append((t_pred0 - t_plan0) + (t_plan1 - t_pred1))
         self.timings["agents"].append(t_agents1 - t_plan1)
         self.timings["sumo"].append(t_sumo1 - t_agents1)
-        self.timings["total"].append(time.perf_counter() - tic)
+        self.timings["total"].append(_step_clock() - tic)
         self.last_step = t
 
         hit = _ego_collisions(self.realised[:, t], self.realised_valid[:, t], self.ego_i, self.levels is not None)
