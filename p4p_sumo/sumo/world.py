@@ -151,7 +151,9 @@ class SumoWorld:
         half = 0.5 * spec.length_m
         x_front = float(state[StateColumn.X]) + half * math.cos(heading)
         y_front = float(state[StateColumn.Y]) + half * math.sin(heading)
-        angle = float(sumo_angle_deg(heading))
+        # ``sumo_angle_deg`` on one float, in plain Python: numpy's scalar overhead is most of a
+        # placement's own cost (degrees and % round as np.degrees and np.mod do, bit for bit).
+        angle = (90.0 - math.degrees(heading)) % 360.0
         try:
             libsumo.vehicle.moveToXY(sumo_id, "", -1, x_front, y_front, angle, keepRoute=3,
                                      matchThreshold=MATCH_THRESHOLD_M)
@@ -199,29 +201,37 @@ class SumoWorld:
         self.released -= arrived
 
     def read_states(self, sumo_ids: list[str]) -> tuple[np.ndarray, np.ndarray]:
-        """``(N, STATE_DIM)`` box-centre states of the given agents and a ``(N,)`` presence mask."""
+        """``(N, STATE_DIM)`` box-centre states of the given agents and a ``(N,)`` presence mask.
+
+        One pass over the subscription results gathers the agents present; the arithmetic is on
+        arrays. ``math.cos``/``math.sin`` per agent, not ``np.cos`` on the array: numpy's SIMD
+        kernels may round differently from libm, and the states feed every later step."""
         results = libsumo.vehicle.getAllSubscriptionResults()
         out = np.full((len(sumo_ids), STATE_DIM), np.nan)
         ok = np.zeros(len(sumo_ids), dtype=bool)
-        for i, sid in enumerate(sumo_ids):
-            r = results.get(sid)
-            if not r or sid not in self.present:
-                continue
-            spec = self.specs[sid]
-            heading = float(heading_from_sumo_angle(r[libsumo.constants.VAR_ANGLE]))
-            fx, fy = r[libsumo.constants.VAR_POSITION]
-            speed = r[libsumo.constants.VAR_SPEED]
-            half = 0.5 * spec.length_m
-            out[i, StateColumn.X] = fx - half * math.cos(heading)
-            out[i, StateColumn.Y] = fy - half * math.sin(heading)
-            out[i, StateColumn.Z] = 0.0
-            out[i, StateColumn.LENGTH] = spec.length_m
-            out[i, StateColumn.WIDTH] = spec.width_m
-            out[i, StateColumn.HEIGHT] = 0.0
-            out[i, StateColumn.HEADING] = heading
-            out[i, StateColumn.VX] = speed * math.cos(heading)
-            out[i, StateColumn.VY] = speed * math.sin(heading)
-            ok[i] = True
+        found = [(i, r) for i, sid in enumerate(sumo_ids) if (r := results.get(sid)) and sid in self.present]
+        if not found:
+            return out, ok
+        rows = np.array([i for i, _ in found], dtype=np.int64)
+        position = np.array([r[libsumo.constants.VAR_POSITION] for _, r in found], dtype=np.float64).reshape(-1, 2)
+        angle = np.array([r[libsumo.constants.VAR_ANGLE] for _, r in found], dtype=np.float64)
+        speed = np.array([r[libsumo.constants.VAR_SPEED] for _, r in found], dtype=np.float64)
+        length = np.array([self.specs[sumo_ids[i]].length_m for i in rows], dtype=np.float64)
+        width = np.array([self.specs[sumo_ids[i]].width_m for i in rows], dtype=np.float64)
+        heading = heading_from_sumo_angle(angle)
+        cos = np.array([math.cos(h) for h in heading.tolist()])
+        sin = np.array([math.sin(h) for h in heading.tolist()])
+        half = 0.5 * length
+        out[rows, StateColumn.X] = position[:, 0] - half * cos
+        out[rows, StateColumn.Y] = position[:, 1] - half * sin
+        out[rows, StateColumn.Z] = 0.0
+        out[rows, StateColumn.LENGTH] = length
+        out[rows, StateColumn.WIDTH] = width
+        out[rows, StateColumn.HEIGHT] = 0.0
+        out[rows, StateColumn.HEADING] = heading
+        out[rows, StateColumn.VX] = speed * cos
+        out[rows, StateColumn.VY] = speed * sin
+        ok[rows] = True
         return out, ok
 
     def close(self) -> None:
