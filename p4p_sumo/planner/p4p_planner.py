@@ -333,19 +333,23 @@ class P4PPlanner:
         agent_widths_m: np.ndarray,
         ego_road_z_m: float | None = None,
         agent_road_z_m: np.ndarray | None = None,
+        sample_boxes: np.ndarray | None = None,
     ) -> PlanResult:
         """Revise this step's ``nominal_plan`` against the predicted samples.
 
         ``agent_lengths_m`` / ``agent_widths_m`` are ``(N,)``, aligned with ``prediction.agent_ids``.
         With ``road_levels``, ``ego_road_z_m`` and ``agent_road_z_m`` ``(N,)`` (the road under
         each now), a sample that touches the plan only on another level is no hit.
+        ``sample_boxes``: ``trajectory_boxes`` of the samples at those sizes, when the caller has
+        built them already (the loop builds them once a step for the planner and the step record).
         """
         nominal = nominal_plan.trajectory
         n = prediction.agent_ids.shape[0]
         if n == 0:
             return PlanResult(nominal, nominal, False, False)
         ego_boxes = trajectory_boxes(nominal, self.ego_length_m, self.ego_width_m)  # (H, 5)
-        sample_boxes = trajectory_boxes(prediction.samples, agent_lengths_m[:, None], agent_widths_m[:, None])
+        if sample_boxes is None:
+            sample_boxes = trajectory_boxes(prediction.samples, agent_lengths_m[:, None], agent_widths_m[:, None])
         hit = overlap_at_one_level(self.road_levels, trajectories_overlap_same_time, ego_boxes, sample_boxes,
                                    ego_road_z_m, None if agent_road_z_m is None else agent_road_z_m[:, None],
                                    swept=True)  # (N, K)

@@ -124,13 +124,15 @@ def register_agents(world: World, scenario: Scenario, network: ScenarioNetwork, 
 
 def _step_record(step: int, nominal: np.ndarray, prediction: Prediction, has_relation: bool, ego_length_m: float,
                  ego_width_m: float, lengths_m: np.ndarray, widths_m: np.ndarray,
-                 keep_all: bool, ego_plan_z_m: np.ndarray | None = None) -> metric_lib.StepRecord:
+                 keep_all: bool, ego_plan_z_m: np.ndarray | None = None,
+                 sample_boxes: np.ndarray | None = None) -> metric_lib.StepRecord:
     """The metric input of one step: the nominal plan P_t and the predicted samples as boxes,
     with the relations (thresholded at the predictor's ``yield_threshold``) and the declared
     conflicts.
 
     Only agents whose samples come near the plan are kept (the others cannot overlap it), except
-    in the first record (``keep_all``): minADE/minFDE use every agent there.
+    in the first record (``keep_all``): minADE/minFDE use every agent there. ``sample_boxes``:
+    the samples as boxes at those sizes when the caller has them (the planner's).
     """
     plan_boxes = trajectory_boxes(nominal, ego_length_m, ego_width_m)
     keep = np.ones(prediction.agent_ids.size, dtype=bool)
@@ -138,7 +140,10 @@ def _step_record(step: int, nominal: np.ndarray, prediction: Prediction, has_rel
         keep = _near_plan(plan_boxes, prediction.samples, lengths_m, widths_m)
         if prediction.declared_conflicts is not None:
             keep |= prediction.declared_conflicts.any(axis=1)
-    sample_boxes = trajectory_boxes(prediction.samples[keep], lengths_m[keep, None], widths_m[keep, None])
+    if sample_boxes is None:
+        sample_boxes = trajectory_boxes(prediction.samples[keep], lengths_m[keep, None], widths_m[keep, None])
+    else:
+        sample_boxes = sample_boxes[keep]
     relations = None
     if has_relation:
         p = prediction.yield_probability[keep]
@@ -343,10 +348,12 @@ class ClosedLoop:
         t_pred1 = _step_clock()
         rows = np.array([self._row_of[int(i)] for i in prediction.agent_ids], dtype=np.int64)
         road_z = self._road_z_m(t - 1)  # None on a flat map
+        # The samples as boxes once, for the planner and the step record.
+        sample_boxes = trajectory_boxes(prediction.samples, self.lengths[rows, None], self.widths[rows, None])
         plan = self.planner.compute_planner_trajectory(
             ego_state, nominal, prediction, self.lengths[rows], self.widths[rows],
             ego_road_z_m=None if road_z is None else road_z[self.ego_i],
-            agent_road_z_m=None if road_z is None else road_z[rows])
+            agent_road_z_m=None if road_z is None else road_z[rows], sample_boxes=sample_boxes)
         t_plan1 = _step_clock()
         targets = self.policy.compute_agent_states(AgentInput(t, self.realised, self.realised_valid, plan.plan))
         t_agents1 = _step_clock()
@@ -356,7 +363,7 @@ class ClosedLoop:
         self.step_records.append(
             _step_record(t - 1, nominal.trajectory, prediction, self.predictor.has_relation, self.lengths[self.ego_i],
                          self.widths[self.ego_i], self.lengths[rows], self.widths[rows], keep_all=not self.step_records,
-                         ego_plan_z_m=self._plan_box_z_m(nominal.trajectory, road_z))
+                         ego_plan_z_m=self._plan_box_z_m(nominal.trajectory, road_z), sample_boxes=sample_boxes)
         )
         entry = self._log_entry(t, ego_next, plan, prediction)
         self.step_log.append(entry)
