@@ -29,16 +29,26 @@ def register(subparsers) -> None:
     parser.add_argument("--clock", choices=("wall", "cpu"), default="wall",
                         help="time the loop's steps by wall time (default) or by this process's CPU time "
                         "(a loaded machine does not inflate it; the floor stays wall time)")
+    parser.add_argument("--sweep-agents", action="store_true",
+                        help="run every scenario of --data (scenes of different sizes) and fit, per timed "
+                        "part, ms/step = constant + per-agent cost x valid agents per step (least squares)")
     parser.set_defaults(func=run)
 
 
 def run(args: argparse.Namespace) -> int:
+    from p4p_sumo.simulation.closed_loop import set_step_clock
+
+    previous = set_step_clock(args.clock)
+    try:
+        return _sweep(args) if args.sweep_agents else _bench_one(args)
+    finally:
+        set_step_clock(previous)
+
+
+def _bench_one(args: argparse.Namespace) -> int:
     from p4p_sumo.simulation.replay_floor import replay_floor_ms_per_step
     from p4p_sumo.simulation.runner import prepare_scenario, run_prepared, window_run_inputs
 
-    from p4p_sumo.simulation.closed_loop import set_step_clock
-
-    set_step_clock(args.clock)
     scenario, network = prepare_scenario(args.data, args.scenario)
     options = run_options_from_args(args)
     walls, splits = [], []
@@ -73,4 +83,57 @@ def run(args: argparse.Namespace) -> int:
             f"agents {m['agents']:.2f}, record {m['record']:.2f}; {args.clock} clock); floor {report['floor_ms_per_step']:.2f} ms/step "
             f"(x{report['ratio_to_floor']}); whole run {report['run_wall_s']:.2f} s incl. start-up"
         )
+    return 0
+
+
+def valid_agents_per_step(output) -> float:
+    """Mean number of agents other than the ego in the world over the run's steps (the window's
+    current step is ``HISTORY_STEPS - 1``; the run's steps follow it)."""
+    from p4p_sumo.trajectory import HISTORY_STEPS
+
+    steps = output.result.steps
+    valid = output.realised_valid[:, HISTORY_STEPS : HISTORY_STEPS + steps]
+    return float(valid.sum(axis=0).mean()) - 1.0 if steps else 0.0
+
+
+def fit_per_agent_cost(agents: list[float], ms: list[float]) -> tuple[float, float]:
+    """Least-squares ``ms = constant + per_agent x agents``: (constant ms, ms per agent)."""
+    import numpy as np
+
+    per_agent, constant = np.polyfit(np.asarray(agents, dtype=float), np.asarray(ms, dtype=float), 1)
+    return float(constant), float(per_agent)
+
+
+def _sweep(args: argparse.Namespace) -> int:
+    from p4p_sumo.converters.dataset import index_entries
+    from p4p_sumo.simulation.runner import prepare_scenario, run_prepared
+
+    options = run_options_from_args(args)
+    rows = []
+    for entry in index_entries(args.data):
+        scenario, network = prepare_scenario(args.data, entry.scenario_id)
+        outputs = [run_prepared(scenario, network, options) for _ in range(max(args.repeat, 1))]
+        ms = {k: sorted(o.result.ms_per_step[k] for o in outputs)[len(outputs) // 2] for k in outputs[0].result.ms_per_step}
+        ms["record"] = max(ms["total"] - sum(ms[k] for k in TIMED_PARTS), 0.0)
+        rows.append({"scenario_id": entry.scenario_id, "agents_per_step": round(valid_agents_per_step(outputs[0]), 1),
+                     "steps": outputs[0].result.steps, "ms_per_step": {k: round(v, 3) for k, v in ms.items()}})
+    if len(rows) < 2:
+        print("p4p-sumo bench --sweep-agents: needs at least 2 scenarios in --data", file=sys.stderr)
+        return 2
+    parts = (*TIMED_PARTS, "record", "total")
+    agents = [r["agents_per_step"] for r in rows]
+    fits = {k: fit_per_agent_cost(agents, [r["ms_per_step"][k] for r in rows]) for k in parts}
+    report = {"predictor": args.predictor, "agents": args.agents, "clock": args.clock, "scenes": rows,
+              "fit": {k: {"constant_ms": round(c, 3), "ms_per_agent": round(m, 4)} for k, (c, m) in fits.items()}}
+    if args.json:
+        json.dump(report, sys.stdout)
+        sys.stdout.write("\n")
+        return 0
+    print(f"{args.predictor}+{args.agents}, {len(rows)} scenes, {args.clock} clock, median of {max(args.repeat, 1)}")
+    print("scenario_id        agents/step  " + "  ".join(f"{k:>7}" for k in parts))
+    for r in rows:
+        print(f"{r['scenario_id']:<18} {r['agents_per_step']:>11.1f}  " + "  ".join(f"{r['ms_per_step'][k]:7.2f}" for k in parts))
+    print("fit: ms/step = constant + per-agent x agents/step")
+    for k, (c, m) in fits.items():
+        print(f"  {k:<8} {c:7.2f} + {m:.4f} N")
     return 0

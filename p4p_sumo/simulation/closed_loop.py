@@ -73,10 +73,13 @@ STEP_CLOCKS = {"wall": time.perf_counter, "cpu": time.process_time}
 _step_clock = STEP_CLOCKS["wall"]
 
 
-def set_step_clock(name: str) -> None:
-    """Time the steps of the runs that follow by ``STEP_CLOCKS[name]`` (this process)."""
+def set_step_clock(name: str) -> str:
+    """Time the steps of the runs that follow by ``STEP_CLOCKS[name]`` (this process); returns
+    the name of the clock it replaces (to put it back)."""
     global _step_clock
+    previous = next(k for k, clock in STEP_CLOCKS.items() if clock is _step_clock)
     _step_clock = STEP_CLOCKS[name]
+    return previous
 
 
 def _near_plan(plan_boxes: np.ndarray, samples: np.ndarray, lengths_m: np.ndarray, widths_m: np.ndarray) -> np.ndarray:
