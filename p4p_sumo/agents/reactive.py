@@ -300,28 +300,32 @@ class ReactivePolicy(AgentPolicy):
             a = order[i]
             i += 1
             r = self.replanned[a]
-            r.plan = planned[a] = self._plan_agent(a, r, view, planned)
-            for b in self._pulled_in(a, r.plan, view, queued):
+            plan, followers_hit = self._plan_agent(a, r, view, planned)
+            r.plan = planned[a] = plan
+            for b in self._pulled_in(a, r.plan, view, queued, followers_hit):
                 queue.append(b)
                 queued.add(b)
         return planned
 
-    def _plan_agent(self, a: int, r: _Replanned, view: _StepView, planned: dict[int, np.ndarray]) -> np.ndarray:
+    def _plan_agent(self, a: int, r: _Replanned, view: _StepView,
+                    planned: dict[int, np.ndarray]) -> tuple[np.ndarray, np.ndarray | None]:
         """One agent's plan: its nominal plan, or, when it must yield to someone, a stop before the
-        first of the conflict points along the same path."""
+        first of the conflict points along the same path. With it, when the plan is the nominal
+        one, the ``(A,)`` log followers whose futures it overlaps (``_pulled_in`` asks the same
+        question of the plan; None when the plan is a stop)."""
         now = view.now[a]
         nominal = self._nominal(a, r, now, view.signals)
         # Arc length from where the agent is now to each plan step (index h + 1).
         pts = np.vstack([now[[StateColumn.X, StateColumn.Y]][None], nominal[:, :2]])
         s_plan = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(pts, axis=0).T))])
-        stop_points = (self._yield_stop_points(a, nominal, s_plan, view, planned)
-                       + self._log_follower_stop_points(a, nominal, s_plan, view))
+        follower_points, followers_hit = self._log_follower_stop_points(a, nominal, s_plan, view)
+        stop_points = self._yield_stop_points(a, nominal, s_plan, view, planned) + follower_points
         if not stop_points:
-            return nominal
+            return nominal, followers_hit
         speed = float(np.hypot(now[StateColumn.VX], now[StateColumn.VY]))
         s, v, _ = stop_profile(speed, min(stop_points), AGENT_PLANNER.acceleration_limits, brake_as_needed=True)
         return trajectory_along(Path.from_points(pts, 0.0), s, v, wrap_heading=False,
-                                heading_on_point_rad=now[StateColumn.HEADING])
+                                heading_on_point_rad=now[StateColumn.HEADING]), None
 
     def _yield_stop_points(self, a: int, nominal: np.ndarray, s_plan: np.ndarray,
                            view: _StepView, planned: dict[int, np.ndarray]) -> list[float]:
@@ -348,14 +352,14 @@ class ReactivePolicy(AgentPolicy):
         return followers
 
     def _log_follower_stop_points(self, a: int, nominal: np.ndarray, s_plan: np.ndarray,
-                                  view: _StepView) -> list[float]:
+                                  view: _StepView) -> tuple[list[float], np.ndarray]:
         """Log followers cannot react, so a re-planned agent about to run into one (from behind or
         from the side) yields to it: a stop point before each such contact. One that would hit
         this agent from behind is not braked for (braking makes it worse); ``_pulled_in``
-        re-plans it instead."""
+        re-plans it instead. Also returns the ``(A,)`` followers the nominal plan overlaps."""
         followers = self._log_followers(view)
         if not followers.any():
-            return []
+            return [], followers
         hits = self._overlap(trajectories_overlap_same_time, a, nominal, view.future_boxes.only(followers),
                              np.arange(followers.size), view.road_z_m, swept=True)
         points = []
@@ -363,14 +367,19 @@ class ReactivePolicy(AgentPolicy):
             k = int(hits.first_step[b])
             if not P4PPlanner._hit_from_behind(nominal[k], view.futures[b, k]):
                 points.append(float(s_plan[k + 1]) - YIELD_MARGIN_M)
-        return points
+        return points, hits.overlap
 
-    def _pulled_in(self, a: int, plan: np.ndarray, view: _StepView, queued: set[int]) -> list[int]:
+    def _pulled_in(self, a: int, plan: np.ndarray, view: _StepView, queued: set[int],
+                   followers_hit: np.ndarray | None = None) -> list[int]:
         """Log followers (not queued yet) whose future overlaps agent ``a``'s new plan: their
-        logs assumed ``a`` kept to its own, so they are re-planned too (breadth-first)."""
+        logs assumed ``a`` kept to its own, so they are re-planned too (breadth-first).
+        ``followers_hit``: the log followers this same plan overlaps (the same swept test, row by
+        row, on a superset of the rows: ``_plan_agent``), so the test is not run twice."""
         followers = self._log_followers(view, also_not=queued)
         if not followers.any():
             return []
+        if followers_hit is not None:
+            return [int(b) for b in np.flatnonzero(followers_hit & followers)]
         pull = self._overlap(trajectories_overlap_same_time, a, plan, view.future_boxes.only(followers),
                              np.arange(followers.size), view.road_z_m).overlap
         return [int(b) for b in np.flatnonzero(pull)]
