@@ -95,6 +95,35 @@ def test_the_rules_on_hand_built_states():
     # The ego's front runs into a crossing car's side: the ego's.
     assert _kind(_state(0, 0, 0.0, 8.0), _state(3.5, 0.0, np.pi / 2, 3.0)) == AT_FAULT
     assert _kind(ego_moving, ahead_standing, other_was_present=False) == DATA
+    # The log itself has the contact (generated lanes overlapping at a ramp split; annotation
+    # overlaps): data, however the boxes meet.
+    velocity = lambda s: s[[StateColumn.VX, StateColumn.VY]]  # noqa: E731
+    assert classify_ego_collision(boxes_from_states(ego_moving), velocity(ego_moving), boxes_from_states(ahead_standing),
+                                  velocity(ahead_standing), logged_contact=True) == DATA
+
+
+def test_a_contact_the_log_already_has_is_a_data_collision():
+    """The collision metric reads ``RunRecord.logged_contact``: the same overlap is at fault
+    without it and data with it (bundled 81feac7c119c82b1: every predictor "drove into" a car
+    its own log overlapped at the first step)."""
+    from p4p_sumo.evaluation.metrics import RunRecord, ScenarioLog, get_metric
+
+    t = 13
+    ego = np.zeros((t, 5))
+    ego[:, 0], ego[:, 3], ego[:, 4] = np.arange(t) * 1.0, 4.5, 2.0  # 10 m/s along x
+    other = np.zeros((1, t, 5))
+    other[0, :, 0], other[0, :, 3], other[0, :, 4] = 13.0, 4.5, 2.0  # standing; reached at step 11
+    valid = np.ones(t, dtype=bool)
+
+    def kinds(contact):
+        run = RunRecord(1, ego, valid, np.array([2]), other, valid[None].copy(), last_step=t - 1, current_step=10,
+                        logged_contact=contact)
+        return get_metric("collision")(ScenarioLog(run, (), "x")).info["kinds"]
+
+    contact = np.zeros((1, t), dtype=bool)
+    assert kinds(None) == (AT_FAULT,) and kinds(contact) == (AT_FAULT,)
+    contact[0, 9:] = True
+    assert kinds(contact) == (DATA,)
 
 
 def test_a_fragmented_track_on_the_ego_is_deferred_not_a_collision(base):
@@ -139,6 +168,11 @@ def test_the_ego_driving_into_a_standing_car_is_at_fault(base):
     assert tracks.speed_mps[ego, t0] > 2.0  # the case: the ego is moving
     tracks.states[b] = _state(*_along(tracks.states[ego, t0], 12.0), 0.0)
     tracks.valid[b] = True
+    # The log stops its ego behind B (a real log never drives through a car); the planner, fed a
+    # predictor that sees nobody, does not.
+    behind = _state(*_along(tracks.states[ego, t0], 4.0), 0.0, tracks.states[ego, t0, StateColumn.LENGTH],
+                    tracks.states[ego, t0, StateColumn.WIDTH])
+    tracks.states[ego, t0 + 1:] = behind
     result = run_closed_loop(sc, network, RunOptions(agents="log"), world=IdealWorld(), predictor=SeesNobody()).result
     assert result.collision and result.collided_with == [int(tracks.ids[b])]
     assert result.collision_kinds == [AT_FAULT] and result.at_fault_collision
@@ -161,3 +195,13 @@ def test_a_follower_rear_ending_the_standing_ego_is_not_its_fault(base):
     result = run_closed_loop(sc, network, RunOptions(agents="log"), world=IdealWorld(), predictor=PhantomAhead()).result
     assert result.collision and result.collided_with == [int(tracks.ids[b])]
     assert result.collision_kinds == [NOT_AT_FAULT] and not result.at_fault_collision
+
+
+def test_a_bundled_scene_whose_log_drives_through_a_car_is_a_data_collision():
+    """Bundled busy overpass 81feac7c119c82b1: the recording car's log drives at 11 m/s through a
+    car queued on a lane that overlaps its own where a ramp splits off (the generator's lanes),
+    1.4 m ahead of it at the current step: no planner can avoid it, and the log has the contact."""
+    scenario, network = prepare_scenario(None, "81feac7c119c82b1")
+    result = run_closed_loop(scenario, network, RunOptions(agents="log", max_steps=4)).result
+    assert result.collision and result.collision_kinds == [DATA] * len(result.collided_with)
+    assert not result.at_fault_collision

@@ -93,6 +93,11 @@ class RunRecord:
     current_step: int = 10
     ego_z_m: np.ndarray | None = None
     agent_z_m: np.ndarray | None = None
+    #: ``(A, T)`` bool or None: the agent's *logged* box overlaps the ego's logged box at that
+    #: step (the recording itself has the contact: generated traffic on lanes that overlap at a
+    #: ramp split, annotation overlaps in WOMD). A collision where the log has one too is
+    #: ``data``, not the planner's doing.
+    logged_contact: np.ndarray | None = None
 
     @property
     def num_steps(self) -> int:
@@ -315,14 +320,15 @@ def _bumper(box: np.ndarray, sign: float) -> np.ndarray:
 
 
 def classify_ego_collision(ego_box: np.ndarray, ego_velocity: np.ndarray, other_box: np.ndarray,
-                           other_velocity: np.ndarray | None) -> str:
+                           other_velocity: np.ndarray | None, logged_contact: bool = False) -> str:
     """The kind of a collision of the ego with another agent, from their ``(5,)`` boxes at the
     collision step and their ``(2,)`` velocities (m/s) into it; ``other_velocity`` None: the
-    other was not there the step before. After nuPlan's ``no_ego_at_fault_collisions``
-    (docs/metrics.md, "collision"), in this order:
+    other was not there the step before; ``logged_contact``: their logged boxes overlap at that
+    step too. After nuPlan's ``no_ego_at_fault_collisions`` (docs/metrics.md, "collision"), in
+    this order:
 
     - ``data``: the other was not there the step before (it appeared overlapping the ego:
-      WOMD track fragmentation);
+      WOMD track fragmentation), or the log itself has the contact at that step;
     - ``not_at_fault``: the ego stood (under ``STOPPED_SPEED_MPS``);
     - ``at_fault``: the other stood (the ego drove into a standing box), or the ego's front
       bumper touches it (the ego drove into it);
@@ -331,7 +337,7 @@ def classify_ego_collision(ego_box: np.ndarray, ego_velocity: np.ndarray, other_
       the ego (nuPlan judges a side collision by whether the ego left its lane; the boxes alone
       say who moved into whom), else ``not_at_fault`` (a crossing car hit the ego's side).
     """
-    if other_velocity is None:
+    if other_velocity is None or logged_contact:
         return DATA
     ego_velocity = np.asarray(ego_velocity, dtype=np.float64)
     other_velocity = np.asarray(other_velocity, dtype=np.float64)
@@ -388,7 +394,8 @@ def collision(log: ScenarioLog) -> MetricResult:
     ego_velocity = np.zeros(2) if ego_velocity is None else ego_velocity
     kinds = tuple(
         classify_ego_collision(run.ego_boxes[first], ego_velocity, run.agent_boxes[a, first],
-                               _velocity(run.agent_boxes[a], run.agent_valid[a], first))
+                               _velocity(run.agent_boxes[a], run.agent_valid[a], first),
+                               run.logged_contact is not None and bool(run.logged_contact[a, first]))
         for a in rows
     )
     return _result(1.0, True, 1, first_step=first, agent_ids=np.asarray(run.agent_ids[rows], dtype=np.int64),

@@ -481,6 +481,21 @@ class ClosedLoop:
         kind_of = dict(zip(info["agent_ids"].tolist(), info["kinds"]))
         return [kind_of.get(i, metric_lib.AT_FAULT) for i in self.collided_with]
 
+    def _logged_contact(self, agents: np.ndarray) -> np.ndarray:
+        """``(A, T)``: the agent's logged box overlaps the ego's logged box at that step (same
+        road level on maps with two): contacts the recording itself holds (generated lanes that
+        overlap where a ramp splits off, annotation overlaps, a log whose ego drives through a
+        car). Real logs hold no true ego collisions, so a collision the log has too is the
+        data's, not the planner's."""
+        tracks, ego_i = self.scenario.tracks, self.ego_i
+        ego_boxes = np.nan_to_num(boxes_from_states(tracks.states[ego_i]))
+        agent_boxes = np.nan_to_num(boxes_from_states(tracks.states[agents]))
+        heights = self.levels is not None
+        z_ego = tracks.states[ego_i, :, StateColumn.Z][None] if heights else None
+        z_agents = tracks.states[agents][:, :, StateColumn.Z] if heights else None
+        both = tracks.valid[ego_i][None] & tracks.valid[agents]
+        return boxes_overlap(ego_boxes[None], agent_boxes, z_a=z_ego, z_b=z_agents) & both
+
     def finish(self) -> RunOutput:
         """Close the world and score the run (docs/metrics.md): the metrics, the realism of the
         other agents, and each step's realised conflict events in the step log."""
@@ -501,6 +516,7 @@ class ClosedLoop:
             agent_z_m=realised[agents][:, :, StateColumn.Z] if self.levels is not None else None,
             last_step=self.last_step,
             current_step=t0,
+            logged_contact=self._logged_contact(agents),
         )
         scenario_log = metric_lib.ScenarioLog(run_record, tuple(self.step_records), self.scenario.scenario_id,
                                               self.relevance)
