@@ -228,7 +228,7 @@ def stop_profile(speed_mps: float, stop_s_m: float, limits: AccelerationLimits, 
 
 # -- trajectories and states ------------------------------------------------------------------
 def trajectory_along(path: Path, s_m: np.ndarray, speed_mps: np.ndarray | float, *,
-                     wrap_heading: bool = True, heading_on_point_rad: float = 0.0) -> np.ndarray:
+                     wrap_heading: bool = True, heading_on_point_rad: float | None = None) -> np.ndarray:
     """``(..., TRAJ_DIM)`` rows at arc lengths ``s_m`` ``(...)`` along ``path`` with speeds
     ``speed_mps`` (broadcast against ``s_m``); the heading is the path's just ahead of each point.
 
@@ -237,7 +237,9 @@ def trajectory_along(path: Path, s_m: np.ndarray, speed_mps: np.ndarray | float,
     differently in the last bit. The planner and the physics predictor wrap; the reactive agents
     and the ``p4p`` re-timing never did, and pass False so their runs stay bit-identical (the
     realised states of reactive runs differ by 1e-14 m otherwise). A path that is a single point
-    has no direction: there the heading is ``heading_on_point_rad`` (the agent's current one, say).
+    has no direction: there the heading is ``heading_on_point_rad`` (the agent's current one), and
+    a caller that can meet such a path must give it (it used to default to 0, east: an agent at
+    the end of its route turned its box there), so it is a ValueError to leave it out then.
     """
     s_m = np.asarray(s_m, dtype=np.float64)
     out = np.empty(s_m.shape + (TRAJ_DIM,))
@@ -247,6 +249,8 @@ def trajectory_along(path: Path, s_m: np.ndarray, speed_mps: np.ndarray | float,
     if path.length_m > 0:
         heading = path.heading_at(np.minimum(s_m + HEADING_LOOKAHEAD_M, path.length_m))
     else:
+        if heading_on_point_rad is None:
+            raise ValueError("trajectory_along: a single-point path has no direction; pass heading_on_point_rad")
         heading = np.full(s_m.shape, heading_on_point_rad)
     out[..., TrajColumn.HEADING] = normalize_angle(heading) if wrap_heading else heading
     out[..., TrajColumn.SPEED] = speed_mps

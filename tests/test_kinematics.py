@@ -55,3 +55,9 @@ def test_state_from_plan_row():
     assert state[StateColumn.VX] == pytest.approx(0.0) and state[StateColumn.VY] == pytest.approx(4.0)
     assert state[StateColumn.LENGTH] == 4.5 and state[StateColumn.WIDTH] == 2.0
     assert state[StateColumn.Z] == 0.0 and state[StateColumn.HEIGHT] == 0.0
+
+
+def test_a_single_point_path_without_a_heading_is_refused():
+    point = Path.from_points(np.array([[3.0, 4.0], [3.0, 4.0]]), 0.0)
+    with pytest.raises(ValueError, match="heading_on_point_rad"):
+        trajectory_along(point, np.zeros(4), 0.0)
