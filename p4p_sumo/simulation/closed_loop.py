@@ -516,7 +516,8 @@ class ClosedLoop:
             agent_z_m=realised[agents][:, :, StateColumn.Z] if self.levels is not None else None,
             last_step=self.last_step,
             current_step=t0,
-            logged_contact=self._logged_contact(agents),
+            # only a collision needs it: the matrix costs an A x T box test
+            logged_contact=self._logged_contact(agents) if self.collision_step is not None else None,
         )
         scenario_log = metric_lib.ScenarioLog(run_record, tuple(self.step_records), self.scenario.scenario_id,
                                               self.relevance)

@@ -16,6 +16,7 @@ from dataclasses import dataclass
 import numpy as np
 import shapely
 
+from p4p_sumo.geometry import box_corners
 from p4p_sumo.synth.maps import SynthMap
 from p4p_sumo.synth.pedestrians import SIDEWALK_OFFSET_M
 
@@ -39,17 +40,16 @@ class ParkedCars:
 
 
 def _box(xy: np.ndarray, heading: float, length: float, width: float) -> shapely.Polygon:
-    c, s = np.cos(heading), np.sin(heading)
-    half = np.array([[length, width], [-length, width], [-length, -width], [length, -width]]) / 2.0
-    return shapely.Polygon(xy + half @ np.array([[c, s], [-s, c]]))
+    return shapely.Polygon(box_corners(xy[0], xy[1], heading, length, width))
 
 
 def park_cars(synth_map: SynthMap, rng: np.random.Generator, side_share: float, car_size) -> ParkedCars:
     """Rows of parked cars on a share ``side_share`` of the road sides; ``car_size(rng)`` gives
     (length, width, height) of one car."""
     lanes = synth_map.road_map.lanes
-    keep_off = [shapely.LineString(lane.polyline[:, :2]).buffer(0.5 * arm_width) for lane, arm_width in
-                ((lane, _lane_width(synth_map)) for lane in lanes.values()) if len(lane.polyline) >= 2]
+    half_lane_m = 0.5 * max(arm.lane_width_m for arm in synth_map.arms)
+    keep_off = [shapely.LineString(lane.polyline[:, :2]).buffer(half_lane_m) for lane in lanes.values()
+                if len(lane.polyline) >= 2]
     keep_off += [shapely.Polygon(cw.polygon[:, :2]) for cw in synth_map.road_map.crosswalks.values()]
     obstacles = shapely.STRtree(keep_off)
     placed: list[shapely.Polygon] = []
@@ -92,6 +92,3 @@ def park_cars(synth_map: SynthMap, rng: np.random.Generator, side_share: float, 
     arr = np.array(rows, dtype=np.float64).reshape(-1, 5)
     return ParkedCars(arr, np.array(lengths), np.array(widths), np.array(heights), np.array(ground))
 
-
-def _lane_width(synth_map: SynthMap) -> float:
-    return max(arm.lane_width_m for arm in synth_map.arms)
