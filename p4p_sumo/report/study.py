@@ -33,7 +33,7 @@ import numpy as np
 
 from p4p_sumo.batch.jobs import RunKey
 from p4p_sumo.report.bootstrap import Interval, paired_ratio_difference, resample_indices
-from p4p_sumo.report.tables import COLUMNS, Comparison, _metric_result, _weighted
+from p4p_sumo.report.tables import COLUMNS, Comparison, _metric_result, _weighted, format_estimate
 
 HOLDS, FAILS, NOT_SEPARABLE, NOT_TESTED = "holds", "fails", "not separable at this n", "not tested"
 
@@ -163,17 +163,8 @@ def judge_claims(comparison: Comparison, latest: Mapping[RunKey, Mapping[str, An
 _LABELS = {c.name: (c.label, c.percent) for c in COLUMNS}
 
 
-def _value(x: float, percent: bool) -> str:
-    if x is None or not np.isfinite(x):
-        return "n/a"
-    return f"{100 * x:.2f}%" if percent else f"{x:.2f}"
-
-
-def _interval(iv: Interval, percent: bool) -> str:
-    text = _value(iv.value, percent)
-    if np.isfinite(iv.low) and np.isfinite(iv.high):
-        text += f" [{_value(iv.low, percent)}, {_value(iv.high, percent)}]"
-    return text
+def _value(x: float | None, percent: bool) -> str:
+    return format_estimate(Interval(float("nan") if x is None else x, float("nan"), float("nan")), percent)
 
 
 def side_by_side_rows(comparison: Comparison, metrics: Sequence[str]) -> list[list[str]]:
@@ -184,7 +175,7 @@ def side_by_side_rows(comparison: Comparison, metrics: Sequence[str]) -> list[li
         for metric in metrics:
             _, percent = _LABELS[metric]
             e = p.estimates[metric]
-            text = _interval(Interval(e.value, e.low, e.high), percent)
+            text = format_estimate(e, percent)
             paper = PAPER_RESULTS.get(p.predictor, {}).get(metric)
             if paper is not None:
                 text += f" (paper {_value(paper, percent)})"
@@ -207,7 +198,7 @@ def claims_markdown(verdicts: Sequence[ClaimVerdict]) -> list[str]:
             label, percent = _LABELS[t.metric]
             side = "higher" if t.direction > 0 else "lower"
             lines.append(f"| ({key}) | {t.better} | {t.worse} | {label} ({side} is better) | "
-                         f"{_interval(t.difference, percent)} | {t.verdict} |")
+                         f"{format_estimate(t.difference, percent)} | {t.verdict} |")
     return lines
 
 

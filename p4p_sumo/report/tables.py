@@ -29,7 +29,7 @@ import numpy as np
 from p4p_sumo.evaluation import metrics as metric_lib
 from p4p_sumo.batch.jobs import RunKey
 from p4p_sumo.batch.worker import STATUS_OK
-from p4p_sumo.report.bootstrap import DEFAULT_LEVEL, DEFAULT_RESAMPLES, ratio_interval, resample_indices
+from p4p_sumo.report.bootstrap import DEFAULT_LEVEL, DEFAULT_RESAMPLES, Interval, ratio_interval, resample_indices
 
 
 @dataclass(frozen=True)
@@ -179,7 +179,8 @@ def compare(latest: Mapping[RunKey, Mapping[str, Any]], scenario_ids: Sequence[s
 # --------------------------------------------------------------------------------------------
 
 
-def format_estimate(e: Estimate, percent: bool) -> str:
+def format_estimate(e: Estimate | Interval, percent: bool) -> str:
+    """``value [low, high]`` (shares as %); the interval only where it is known."""
     if not np.isfinite(e.value):
         return "n/a"
     scale, spec, suffix = (100.0, ".2f", "%") if percent else (1.0, ".2f", "")
