@@ -42,10 +42,10 @@ from p4p_sumo.synth.map_parts import (
     CrosswalkSpan,
     Movement,
     SynthMap,
-    _Ids,
-    _offset_line,
-    _points3,
-    _turn_class,
+    FeatureIds,
+    offset_line,
+    points3,
+    turn_class,
 )
 
 #: Link road length between two junctions' stop lines (issue 16: 15-40 m apart).
@@ -70,7 +70,7 @@ def generate_junction_chain(rng: np.random.Generator) -> SynthMap:
     sign = rng.choice([-1.0, 1.0], size=2)
     origin = sign * rng.uniform(1500.0, 9000.0, size=2)
     z_m = float(rng.uniform(-200.0, 200.0))
-    ids = _Ids(int(rng.integers(1, 300)))
+    ids = FeatureIds(int(rng.integers(1, 300)))
     road_map = RoadMap()
     d_main = np.array([np.cos(theta), np.sin(theta)])
 
@@ -125,7 +125,7 @@ def generate_junction_chain(rng: np.random.Generator) -> SynthMap:
 
     def add_lane(xy: np.ndarray, mph: float) -> int:
         lid = ids.take()
-        road_map.lanes[lid] = Lane(lid, _points3(xy, z_m), LaneType.SURFACE_STREET, mph * MPH_TO_MPS, False)
+        road_map.lanes[lid] = Lane(lid, points3(xy, z_m), LaneType.SURFACE_STREET, mph * MPH_TO_MPS, False)
         return lid
 
     # Road lanes: an arm's incoming lane ends at its junction's stop line, its outgoing lane
@@ -152,7 +152,7 @@ def generate_junction_chain(rng: np.random.Generator) -> SynthMap:
     for j, junc_arms in enumerate(junction_arms):
         for arm in junc_arms:
             for out in junc_arms:
-                turn = _turn_class(arm, out) if out.index != arm.index else None
+                turn = turn_class(arm, out) if out.index != arm.index else None
                 if turn is None:
                     continue
                 src, dst = road_map.lanes[incoming_of[arm.index]], road_map.lanes[outgoing_of[out.index]]
@@ -177,7 +177,7 @@ def generate_junction_chain(rng: np.random.Generator) -> SynthMap:
             for turn_lane, out_lane, _ in sorted(turns.get(lane, [])):
                 if out_lane in exit_arm_of:
                     to = exit_arm_of[out_lane]
-                    turn = _turn_class(arm, to) or "straight"
+                    turn = turn_class(arm, to) or "straight"
                     full = (*path, turn_lane)
                     movements.append(Movement(full[0], incoming_of[arm.index], out_lane, arm.index, to.index, turn,
                                               full if len(full) > 1 else ()))
@@ -197,7 +197,7 @@ def generate_junction_chain(rng: np.random.Generator) -> SynthMap:
         r0 = junctions[arm_junction[arm.index]]["stop_r"]
         cid = ids.take()
         road_map.road_lines[cid] = RoadLine(cid, RoadLineType.SOLID_DOUBLE_YELLOW,
-                                            _points3(segment(at(arm, r0, 0.0), at(arm, r0 + arm.length_m, 0.0)), z_m))
+                                            points3(segment(at(arm, r0, 0.0), at(arm, r0 + arm.length_m, 0.0)), z_m))
         bound(incoming_of[arm.index], "left", cid, RoadLineType.SOLID_DOUBLE_YELLOW)
         bound(outgoing_of[arm.index], "left", cid, RoadLineType.SOLID_DOUBLE_YELLOW)
 
@@ -223,7 +223,7 @@ def generate_junction_chain(rng: np.random.Generator) -> SynthMap:
             corner = turn_curve(p_box, -arm.direction, q_box, nxt.direction)
             xy = np.vstack((segment(p_far, p_box)[:-1], corner[:-1], segment(q_box, q_far)))
             eid = ids.take()
-            road_map.road_edges[eid] = RoadEdge(eid, RoadEdgeType.BOUNDARY, _points3(xy, z_m))
+            road_map.road_edges[eid] = RoadEdge(eid, RoadEdgeType.BOUNDARY, points3(xy, z_m))
             kerb_of[(arm.index, "in")] = eid
             kerb_of[(nxt.index, "out")] = eid
     for arm in arms:
@@ -257,7 +257,7 @@ def generate_junction_chain(rng: np.random.Generator) -> SynthMap:
             r_b = r_a + 4.0
             corners = np.array([at(arm, r_a, -width), at(arm, r_a, width), at(arm, r_b, width), at(arm, r_b, -width)])
             cid = ids.take()
-            road_map.crosswalks[cid] = PolygonFeature(cid, _points3(corners, z_m))
+            road_map.crosswalks[cid] = PolygonFeature(cid, points3(corners, z_m))
             mid = 0.5 * (r_a + r_b)
             spans.append(CrosswalkSpan(cid, arm.index, at(arm, mid, -width), at(arm, mid, width)))
 
@@ -287,7 +287,7 @@ def _through(mv: Movement, first: int, rest: int) -> Movement:
     return dataclasses.replace(mv, path_lane_ids=(*mv.path, first), to_lane_id=rest)
 
 
-def _add_driveway(road_map: RoadMap, ids: _Ids, arm: Arm, at, lane_id: int, kerb_id: int, radial_m: float,
+def _add_driveway(road_map: RoadMap, ids: FeatureIds, arm: Arm, at, lane_id: int, kerb_id: int, radial_m: float,
                   width: float, z_m: float) -> tuple[int, int, int]:
     """A driveway off outgoing lane ``lane_id`` of ``arm`` at ``radial_m`` from the junction:
     the lane is split there (WOMD splits a lane where another leaves it; the first piece keeps
@@ -312,14 +312,14 @@ def _add_driveway(road_map: RoadMap, ids: _Ids, arm: Arm, at, lane_id: int, kerb
     end = at(arm, radial_m + 7.0, -(width + DRIVEWAY_DEPTH_M))
     xy = turn_curve(start, arm.direction, end, -arm.normal)
     drive_id = ids.take()
-    drive = Lane(drive_id, _points3(xy, z_m), LaneType.SURFACE_STREET, DRIVEWAY_SPEED_MPS, False, entry_lanes=[lane_id])
+    drive = Lane(drive_id, points3(xy, z_m), LaneType.SURFACE_STREET, DRIVEWAY_SPEED_MPS, False, entry_lanes=[lane_id])
     road_map.lanes[drive_id] = drive
     lane.exit_lanes.append(drive_id)
     last = len(xy) - 1
     for side, bounds in ((1.0, drive.left_boundaries), (-1.0, drive.right_boundaries)):
         eid = ids.take()
         road_map.road_edges[eid] = RoadEdge(eid, RoadEdgeType.BOUNDARY,
-                                            _points3(resample(_offset_line(xy, side * DRIVEWAY_WIDTH_M / 2)), z_m))
+                                            points3(resample(offset_line(xy, side * DRIVEWAY_WIDTH_M / 2)), z_m))
         bounds.append(BoundarySegment(0, last, eid, RoadLineType.UNKNOWN))
     # The kerb breaks for the driveway's mouth: its first part bounds the first piece of the
     # lane, a new road edge the rest.
@@ -336,7 +336,7 @@ def _add_driveway(road_map: RoadMap, ids: _Ids, arm: Arm, at, lane_id: int, kerb
     lane.right_boundaries = [BoundarySegment(0, k, kerb_id, RoadLineType.UNKNOWN)]
     rest.right_boundaries = [BoundarySegment(0, len(rest.polyline) - 1, rest_kerb, RoadLineType.UNKNOWN)]
     apron = ids.take()
-    road_map.driveways[apron] = PolygonFeature(apron, _points3(np.array([
+    road_map.driveways[apron] = PolygonFeature(apron, points3(np.array([
         at(arm, radial_m + 1.0, -width), at(arm, radial_m + 8.0, -width),
         at(arm, radial_m + 8.0, -(width + 2.0)), at(arm, radial_m + 1.0, -(width + 2.0))]), z_m))
     for other in rest.exit_lanes:

@@ -116,7 +116,7 @@ class SynthMap:
         return any(arm.control == SIGNAL for arm in self.arms)
 
 
-def _turn_class(from_arm: Arm, to_arm: Arm) -> str | None:
+def turn_class(from_arm: Arm, to_arm: Arm) -> str | None:
     """Left/straight/right for driving in along ``from_arm`` and out along ``to_arm``."""
     travel = from_arm.angle_rad + np.pi
     delta = float(np.mod(to_arm.angle_rad - travel + np.pi, 2 * np.pi) - np.pi)
@@ -127,7 +127,7 @@ def _turn_class(from_arm: Arm, to_arm: Arm) -> str | None:
     return "left" if delta > 0 else "right"
 
 
-class _Ids:
+class FeatureIds:
     """Sequential WOMD feature ids (one id space for every feature kind, as in WOMD)."""
 
     def __init__(self, start: int):
@@ -138,12 +138,12 @@ class _Ids:
         return self.next - 1
 
 
-def _points3(xy: np.ndarray, z_m) -> np.ndarray:
+def points3(xy: np.ndarray, z_m) -> np.ndarray:
     """(N, 3) points: ``xy`` at height ``z_m`` (a number, or one height per point)."""
     return np.column_stack((xy, np.broadcast_to(np.asarray(z_m, dtype=np.float64), (len(xy),))))
 
 
-def _offset_line(xy: np.ndarray, lateral_m: float) -> np.ndarray:
+def offset_line(xy: np.ndarray, lateral_m: float) -> np.ndarray:
     """A polyline offset sideways by ``lateral_m`` (positive: left of the driving direction)."""
     d = np.gradient(xy, axis=0)
     d /= np.linalg.norm(d, axis=1, keepdims=True)

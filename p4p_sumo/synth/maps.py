@@ -69,10 +69,10 @@ from p4p_sumo.synth.map_parts import (  # noqa: F401 (re-exported: the kinds' co
     CrosswalkSpan,
     Movement,
     SynthMap,
-    _Ids,
-    _offset_line,
-    _points3,
-    _turn_class,
+    FeatureIds,
+    offset_line,
+    points3,
+    turn_class,
 )
 from p4p_sumo.synth.roundabout import generate_roundabout
 
@@ -190,7 +190,7 @@ def _movement_plan(arm: Arm, arms: list[Arm], lefts: bool = True) -> list[tuple[
     targets = {}
     for other in arms:
         if other.index != arm.index:
-            turn = _turn_class(arm, other)
+            turn = turn_class(arm, other)
             if turn is not None and turn not in targets and (lefts or turn != "left"):
                 targets[turn] = other
     n = arm.lanes_in
@@ -220,7 +220,7 @@ def _ramp_heights(xy: np.ndarray, z_start_m: float, z_end_m: float) -> np.ndarra
 UTURN_SPEED_MPS = 10.0 * MPH_TO_MPS
 
 
-def _add_uturn_chain(road_map: RoadMap, ids: _Ids, arm: Arm, from_lane: int, to_lane: int,
+def _add_uturn_chain(road_map: RoadMap, ids: FeatureIds, arm: Arm, from_lane: int, to_lane: int,
                      turn_r: float, at, z_m: float) -> list[int]:
     """A U-turn from ``from_lane`` (incoming, innermost) back into ``to_lane`` (outgoing,
     innermost) of the same arm, as a chain of three linked intersection lanes: straight on
@@ -235,7 +235,7 @@ def _add_uturn_chain(road_map: RoadMap, ids: _Ids, arm: Arm, from_lane: int, to_
     pieces = [segment(start, half_circle[0]), half_circle, segment(half_circle[-1], end)]
     chain = [ids.take() for _ in pieces]
     for k, (lid, xy) in enumerate(zip(chain, pieces)):
-        road_map.lanes[lid] = Lane(lid, _points3(xy, z_m), LaneType.SURFACE_STREET, UTURN_SPEED_MPS, False,
+        road_map.lanes[lid] = Lane(lid, points3(xy, z_m), LaneType.SURFACE_STREET, UTURN_SPEED_MPS, False,
                                    entry_lanes=[from_lane if k == 0 else chain[k - 1]],
                                    exit_lanes=[to_lane if k == 2 else chain[k + 1]])
     src.exit_lanes.append(chain[0])
@@ -269,7 +269,7 @@ def generate_map(kind: str, rng: np.random.Generator) -> SynthMap:
     z_m = float(rng.uniform(-200.0, 200.0))
     bridge_m = float(rng.uniform(*OVERPASS_HEIGHT_M)) if overpass else 0.0
     level = {arm.index: z_m + (bridge_m if arm.axis == "B" else 0.0) for arm in arms}
-    ids = _Ids(int(rng.integers(1, 300)))
+    ids = FeatureIds(int(rng.integers(1, 300)))
     road_map = RoadMap()
 
     box = _box_radii_m(arms)
@@ -294,14 +294,14 @@ def generate_map(kind: str, rng: np.random.Generator) -> SynthMap:
             lateral = (i + 0.5) * w
             lid = ids.take()
             incoming[arm.index].append(lid)
-            road_map.lanes[lid] = Lane(lid, _points3(segment(at(arm, r1, lateral), at(arm, r0, lateral)), level[arm.index]),
+            road_map.lanes[lid] = Lane(lid, points3(segment(at(arm, r1, lateral), at(arm, r0, lateral)), level[arm.index]),
                                        LaneType.SURFACE_STREET, arm.speed_limit_mph * MPH_TO_MPS, False)
         outgoing[arm.index] = []
         for i in range(arm.lanes_out):
             lateral = -(i + 0.5) * w
             lid = ids.take()
             outgoing[arm.index].append(lid)
-            road_map.lanes[lid] = Lane(lid, _points3(segment(at(arm, r0, lateral), at(arm, r1, lateral)), level[arm.index]),
+            road_map.lanes[lid] = Lane(lid, points3(segment(at(arm, r0, lateral), at(arm, r1, lateral)), level[arm.index]),
                                        LaneType.SURFACE_STREET, arm.speed_limit_mph * MPH_TO_MPS, False)
 
     # Intersection lanes, one per movement.
@@ -317,7 +317,7 @@ def generate_map(kind: str, rng: np.random.Generator) -> SynthMap:
             if overpass and turn == "straight":
                 speed = src.speed_limit_mps
             z = _ramp_heights(xy, level[arm.index], level[to_index])
-            road_map.lanes[lid] = Lane(lid, _points3(xy, z), LaneType.SURFACE_STREET, speed, False,
+            road_map.lanes[lid] = Lane(lid, points3(xy, z), LaneType.SURFACE_STREET, speed, False,
                                        entry_lanes=[src.id], exit_lanes=[dst.id])
             if overpass:  # a real road lane (through lane or ramp): lines on both sides
                 last = len(xy) - 1
@@ -326,7 +326,7 @@ def generate_map(kind: str, rng: np.random.Generator) -> SynthMap:
                     line_id = ids.take()
                     road_map.road_lines[line_id] = RoadLine(
                         line_id, RoadLineType.SOLID_SINGLE_WHITE,
-                        _points3(_offset_line(xy, side * arm.lane_width_m / 2.0), z))
+                        points3(offset_line(xy, side * arm.lane_width_m / 2.0), z))
                     bounds.append(BoundarySegment(0, last, line_id, RoadLineType.SOLID_SINGLE_WHITE))
             src.exit_lanes.append(lid)
             dst.entry_lanes.append(lid)
@@ -345,7 +345,7 @@ def generate_map(kind: str, rng: np.random.Generator) -> SynthMap:
         centre_id = ids.take()
         centre_type = RoadLineType.SOLID_DOUBLE_YELLOW
         road_map.road_lines[centre_id] = RoadLine(centre_id, centre_type,
-                                                  _points3(segment(at(arm, r0, 0.0), at(arm, r1, 0.0)),
+                                                  points3(segment(at(arm, r0, 0.0), at(arm, r1, 0.0)),
                                                            level[arm.index]))
         for side, lane_ids in ((1.0, incoming[arm.index]), (-1.0, outgoing[arm.index])):
             dividers = []
@@ -356,7 +356,7 @@ def generate_map(kind: str, rng: np.random.Generator) -> SynthMap:
                 dtype = RoadLineType.SOLID_SINGLE_WHITE if solid else RoadLineType.BROKEN_SINGLE_WHITE
                 xy = segment(at(arm, r1, lateral), at(arm, r0, lateral)) if side > 0 else \
                     segment(at(arm, r0, lateral), at(arm, r1, lateral))
-                road_map.road_lines[did] = RoadLine(did, dtype, _points3(xy, level[arm.index]))
+                road_map.road_lines[did] = RoadLine(did, dtype, points3(xy, level[arm.index]))
                 dividers.append((did, dtype))
             for i, lid in enumerate(lane_ids):
                 lane = road_map.lanes[lid]
@@ -389,7 +389,7 @@ def generate_map(kind: str, rng: np.random.Generator) -> SynthMap:
                             _ramp_heights(corner, level[k], level[nxt.index])[:-1],
                             np.full(len(leave), level[nxt.index])))
         eid = ids.take()
-        road_map.road_edges[eid] = RoadEdge(eid, RoadEdgeType.BOUNDARY, _points3(xy, z))
+        road_map.road_edges[eid] = RoadEdge(eid, RoadEdgeType.BOUNDARY, points3(xy, z))
         edge_of_side[(k, "in")] = eid
         edge_of_side[(nxt.index, "out")] = eid
     for arm in arms:
@@ -414,7 +414,7 @@ def generate_map(kind: str, rng: np.random.Generator) -> SynthMap:
         lo, hi = -arm.half_width_out_m, arm.half_width_in_m
         corners = np.array([at(arm, r_a, lo), at(arm, r_a, hi), at(arm, r_b, hi), at(arm, r_b, lo)])
         cid = ids.take()
-        road_map.crosswalks[cid] = PolygonFeature(cid, _points3(corners, level[arm.index]))
+        road_map.crosswalks[cid] = PolygonFeature(cid, points3(corners, level[arm.index]))
         mid = 0.5 * (r_a + r_b)
         spans.append(CrosswalkSpan(cid, arm.index, at(arm, mid, lo), at(arm, mid, hi)))
 

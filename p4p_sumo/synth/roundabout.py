@@ -51,10 +51,10 @@ from p4p_sumo.synth.map_parts import (
     CrosswalkSpan,
     Movement,
     SynthMap,
-    _Ids,
-    _offset_line,
-    _points3,
-    _turn_class,
+    FeatureIds,
+    offset_line,
+    points3,
+    turn_class,
 )
 
 #: Ring centre-line radius (inscribed circle diameter about 36-50 m, single-lane roundabouts).
@@ -99,7 +99,7 @@ def generate_roundabout(rng: np.random.Generator) -> SynthMap:
     sign = rng.choice([-1.0, 1.0], size=2)
     centre = sign * rng.uniform(1500.0, 9000.0, size=2)
     z_m = float(rng.uniform(-200.0, 200.0))
-    ids = _Ids(int(rng.integers(1, 300)))
+    ids = FeatureIds(int(rng.integers(1, 300)))
     flare = [float(rng.uniform(2.0, 3.0)) for _ in arms]
     yield_r = radius + width / 2 + float(rng.uniform(*YIELD_LINE_GAP_M))
     road_map = RoadMap()
@@ -112,7 +112,7 @@ def generate_roundabout(rng: np.random.Generator) -> SynthMap:
 
     def add_lane(xy: np.ndarray, speed_mps: float) -> int:
         lid = ids.take()
-        road_map.lanes[lid] = Lane(lid, _points3(xy, z_m), LaneType.SURFACE_STREET, speed_mps, False)
+        road_map.lanes[lid] = Lane(lid, points3(xy, z_m), LaneType.SURFACE_STREET, speed_mps, False)
         return lid
 
     def link(a: int, b: int) -> None:
@@ -162,7 +162,7 @@ def generate_roundabout(rng: np.random.Generator) -> SynthMap:
     movements = []
     for arm in arms:
         for to in arms:
-            turn = _turn_class(arm, to)
+            turn = turn_class(arm, to)
             if to.index == arm.index or turn is None:
                 continue
             path = [entry[arm.index], merge[arm.index], ring[arm.index]]
@@ -183,12 +183,12 @@ def generate_roundabout(rng: np.random.Generator) -> SynthMap:
     for arm in arms:
         cid = ids.take()
         xy = segment(at(arm, yield_r, 0.0), at(arm, yield_r + arm.length_m, 0.0))
-        road_map.road_lines[cid] = RoadLine(cid, RoadLineType.SOLID_DOUBLE_YELLOW, _points3(xy, z_m))
+        road_map.road_lines[cid] = RoadLine(cid, RoadLineType.SOLID_DOUBLE_YELLOW, points3(xy, z_m))
         boundary(incoming[arm.index][0], "left", cid, RoadLineType.SOLID_DOUBLE_YELLOW)
         boundary(outgoing[arm.index][0], "left", cid, RoadLineType.SOLID_DOUBLE_YELLOW)
     island = ids.take()
     road_map.road_edges[island] = RoadEdge(island, RoadEdgeType.MEDIAN,
-                                           _points3(_arc(centre, radius - width / 2, 0.0, 2 * np.pi), z_m))
+                                           points3(_arc(centre, radius - width / 2, 0.0, 2 * np.pi), z_m))
     for k in range(n_arms):
         boundary(ring[k], "left", island, RoadLineType.UNKNOWN)
     for k in range(n_arms):
@@ -197,7 +197,7 @@ def generate_roundabout(rng: np.random.Generator) -> SynthMap:
         centre_line = np.vstack([road_map.lanes[lid].polyline[(1 if i else 0):, :2] for i, lid in enumerate(chain)])
         eid = ids.take()
         road_map.road_edges[eid] = RoadEdge(eid, RoadEdgeType.BOUNDARY,
-                                            _points3(resample(_offset_line(centre_line, -width / 2)), z_m))
+                                            points3(resample(offset_line(centre_line, -width / 2)), z_m))
         for lid in (incoming[k][0], ring[k], outgoing[nxt][0]):
             boundary(lid, "right", eid, RoadLineType.UNKNOWN)
 
@@ -214,7 +214,7 @@ def generate_roundabout(rng: np.random.Generator) -> SynthMap:
         r_b = r_a + 4.0
         corners = np.array([at(arm, r_a, -width), at(arm, r_a, width), at(arm, r_b, width), at(arm, r_b, -width)])
         cid = ids.take()
-        road_map.crosswalks[cid] = PolygonFeature(cid, _points3(corners, z_m))
+        road_map.crosswalks[cid] = PolygonFeature(cid, points3(corners, z_m))
         mid = 0.5 * (r_a + r_b)
         spans.append(CrosswalkSpan(cid, arm.index, at(arm, mid, -width), at(arm, mid, width)))
 
