@@ -102,6 +102,24 @@ def test_the_rules_on_hand_built_states():
                                   velocity(ahead_standing), logged_contact=True) == DATA
 
 
+def test_cutting_across_an_agents_right_of_way_is_the_egos_fault():
+    """A crossing car with right of way hits the moving ego's side: by the boxes alone the
+    crosser closed in (not at fault), but the ego had cut across its path (the reactive policy's
+    judgement, RunRecord.cut_off_by_ego): the ego failed to give way. A standing ego stays not at
+    fault, a follower rear-ending it too."""
+    velocity = lambda s: s[[StateColumn.VX, StateColumn.VY]]  # noqa: E731
+
+    def kind(ego, other, cut_off):
+        return classify_ego_collision(boxes_from_states(ego), velocity(ego), boxes_from_states(other), velocity(other),
+                                      cut_off_by_ego=cut_off)
+
+    ego, crosser = _state(0, 0, 0.0, 2.0), _state(-1.5, -2.0, np.pi / 2, 6.0)
+    assert kind(ego, crosser, False) == NOT_AT_FAULT
+    assert kind(ego, crosser, True) == AT_FAULT
+    assert kind(_state(0, 0, 0.0, 0.0), crosser, True) == NOT_AT_FAULT
+    assert kind(_state(0, 0, 0.0, 12.0), _state(-4.0, 0, 0.0, 14.0), False) == NOT_AT_FAULT
+
+
 def test_a_contact_the_log_already_has_is_a_data_collision():
     """The collision metric reads ``RunRecord.logged_contact``: the same overlap is at fault
     without it and data with it (bundled 81feac7c119c82b1: every predictor "drove into" a car

@@ -1,6 +1,7 @@
-"""Insisting agents (issue 18): a share of the reactive agents do not yield to the ego while
-they have right of way (a green signal, or the major road of a priority junction), whatever
-the relation predictor says; an ego already on their path ahead still stops them."""
+"""Insisting agents and reaction time (issue 18): a share of the reactive agents do not yield to
+the ego while they have right of way (a green signal, or the major road of a priority
+junction), whatever the relation predictor says; an ego that cuts across an agent's path ahead
+is braked for only after the reaction time, one ahead in the agent's own direction at once."""
 
 from __future__ import annotations
 
@@ -9,7 +10,8 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
-from p4p_sumo.agents.reactive import INSISTING_SHARE, ReactivePolicy, _Replanned
+from p4p_sumo.agents.reactive import INSISTING_SHARE, REACTION_S, ReactivePolicy, _Replanned
+from p4p_sumo.scenario import STEP_S
 from p4p_sumo.planner.config import PRESETS
 from p4p_sumo.planner.p4p_planner import P4PPlanner
 from p4p_sumo.sumo.lane_graph import SumoLaneGraph
@@ -46,9 +48,9 @@ def test_right_of_way_is_a_major_link_or_a_green_signal(graphs):
     assert not tl.has_right_of_way(link, {})  # no signal state known: no right of way
 
 
-def _crossing_policy(prio, insisting: bool, agent_start):
-    """Agent 1 on the major road (S -> N), the ego (0) on the minor one (W -> E); the relation
-    predictor says the agent yields (P = 1)."""
+def _crossing_policy(prio, insisting: bool, agent_start, agent_heading=np.pi / 2, agent_goal=(1001.6, 2080.0)):
+    """Agent 1 on the major road (S -> N; or as given), the ego (0) on the minor one (W -> E);
+    the relation predictor says the agent yields (P = 1)."""
     policy = ReactivePolicy(insisting_share=1.0 if insisting else 0.0)
     policy.context = SimpleNamespace(ego_index=0, lane_graph=prio,
                                      scenario=SimpleNamespace(tracks=SimpleNamespace(object_types=np.ones(2, dtype=np.int8))))
@@ -56,10 +58,11 @@ def _crossing_policy(prio, insisting: bool, agent_start):
     policy.levels = None  # a flat map
     policy.lengths, policy.widths = np.full(2, 4.5), np.full(2, 2.0)
     policy.insisting = {1} if insisting else set()
-    planner = _planner(prio, agent_start, np.pi / 2, (1001.6, 2080.0))
+    planner = _planner(prio, agent_start, agent_heading, agent_goal)
     policy.replanned = {1: _Replanned(planner, None)}
     policy.relation = SimpleNamespace(predict_yield_probability=lambda *a, **k: np.array([1.0]))
     policy.relation_threshold = 0.5
+    policy._ego_crossing_since, policy._yielded_to_ego_at = {}, {}
     return policy
 
 
@@ -86,18 +89,61 @@ def test_an_insisting_agent_with_right_of_way_does_not_yield_to_the_ego(graphs, 
     policy = _crossing_policy(prio, insisting, (1001.6, 1960.0))
     ego_plan, agent_plan = _straight_plan(970.0, 1998.4, 0.0), _straight_plan(1001.6, 1960.0, np.pi / 2)
     now = _now((970.0, 1998.4), (1001.6, 1960.0))
-    assert policy._yields(1, agent_plan, 0, ego_plan, now, None, None, signals={}) is yields
+    assert policy._yields(1, agent_plan, 0, ego_plan, now, None, None, signals={}, step=20) is yields
 
 
-def test_it_still_stops_for_an_ego_already_on_its_path(graphs):
+REACTION_STEPS = int(round(REACTION_S / STEP_S))
+
+
+@pytest.mark.parametrize("insisting", [False, True])
+def test_an_ego_cutting_across_the_path_ahead_is_braked_for_after_the_reaction_time(graphs, insisting):
+    """The ego stands across the agent's lane 30 m ahead (it drove in from the side): the agent
+    keeps going for REACTION_S, then yields; the old rule stopped it within the step."""
     prio, _ = graphs
-    policy = _crossing_policy(prio, True, (1001.6, 1960.0))
+    policy = _crossing_policy(prio, insisting, (1001.6, 1960.0))
     now = _now((1001.6, 1990.0), (1001.6, 1960.0))  # the ego's box stands in the agent's lane ahead
     ego_plan, agent_plan = _straight_plan(1001.6, 1990.0, 0.0, 0.0), _straight_plan(1001.6, 1960.0, np.pi / 2)
-    assert policy._yields(1, agent_plan, 0, ego_plan, now, None, None, signals={}) is True
+    first = 20
+    decisions = [policy._yields(1, agent_plan, 0, ego_plan, now, None, None, signals={}, step=first + k)
+                 for k in range(REACTION_STEPS + 2)]
+    assert decisions == [False] * REACTION_STEPS + [True, True]
+
+
+def test_an_agent_that_must_give_way_brakes_for_an_ego_across_its_path_at_once(graphs):
+    """On the minor road (W -> E, SUMO state m) the agent has no right of way: it looks out, no
+    reaction time."""
+    prio, _ = graphs
+    policy = _crossing_policy(prio, False, (960.0, 1998.4), 0.0, (1080.0, 1998.4))
+    now = _now((990.0, 1998.4), (960.0, 1998.4))
+    now[0, 6], now[1, 6] = np.pi / 2, 0.0  # the ego stands across the minor road ahead of the agent
+    ego_plan, agent_plan = _straight_plan(990.0, 1998.4, np.pi / 2, 0.0), _straight_plan(960.0, 1998.4, 0.0)
+    assert policy._yields(1, agent_plan, 0, ego_plan, now, None, None, signals={}, step=20) is True
+
+
+def test_an_ego_ahead_in_the_agents_own_direction_is_braked_for_at_once(graphs):
+    prio, _ = graphs
+    policy = _crossing_policy(prio, True, (1001.6, 1960.0))
+    now = _now((1001.6, 1990.0), (1001.6, 1960.0))
+    now[0, 6] = np.pi / 2 + 0.3  # the ego heads (nearly) the agent's way, ahead of it in its lane
+    ego_plan, agent_plan = _straight_plan(1001.6, 1990.0, np.pi / 2, 0.0), _straight_plan(1001.6, 1960.0, np.pi / 2)
+    assert policy._yields(1, agent_plan, 0, ego_plan, now, None, None, signals={}, step=20) is True
+
+
+def test_an_agent_already_giving_way_keeps_giving_way_when_the_ego_arrives(graphs):
+    """No surprise: the agent yielded to the ego the step before (the relation predictor said
+    so), so the ego now in its path is braked for at once."""
+    prio, _ = graphs
+    policy = _crossing_policy(prio, False, (1001.6, 1960.0))
+    far = _now((970.0, 1998.4), (1001.6, 1960.0))
+    ego_far, agent_plan = _straight_plan(970.0, 1998.4, 0.0), _straight_plan(1001.6, 1960.0, np.pi / 2)
+    assert policy._yields(1, agent_plan, 0, ego_far, far, None, None, signals={}, step=19) is True
+    near = _now((1001.6, 1990.0), (1001.6, 1960.0))
+    assert policy._yields(1, agent_plan, 0, _straight_plan(1001.6, 1990.0, 0.0, 0.0), near, None, None,
+                          signals={}, step=20) is True
 
 
 def test_the_share_is_validated_and_documented():
     assert 0.0 < INSISTING_SHARE < 1.0
+    assert 0.5 <= REACTION_S <= 2.5
     with pytest.raises(ValueError, match="insisting_share"):
         ReactivePolicy(insisting_share=1.5)

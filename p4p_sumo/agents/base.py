@@ -64,17 +64,24 @@ class AgentTargets:
 
     ``sumo_driven[a]`` True hands agent ``a`` to SUMO's own models for this step: it is not
     placed (``states[a]`` is only used to insert it when it is not in SUMO yet).
+
+    ``cut_off_by_ego[a]`` True: the policy judged that the ego has cut across agent ``a``'s path
+    ahead while ``a`` had right of way (the reactive policy's surprise, docs/agents.md); a
+    collision with it is then the ego's fault (``evaluation.metrics.classify_ego_collision``).
     """
 
     states: np.ndarray  # (A, STATE_DIM)
     valid: np.ndarray  # (A,) bool
     sumo_driven: np.ndarray | None = None  # (A,) bool; None = nobody
+    cut_off_by_ego: np.ndarray | None = None  # (A,) bool; None = nobody
 
     def validate(self, num_tracks: int) -> None:
         if self.states.shape != (num_tracks, STATE_DIM) or self.valid.shape != (num_tracks,):
             raise ValueError("agent targets must be (tracks, STATE_DIM) and (tracks,)")
         if self.sumo_driven is not None and self.sumo_driven.shape != (num_tracks,):
             raise ValueError("agent targets: sumo_driven must be (tracks,)")
+        if self.cut_off_by_ego is not None and self.cut_off_by_ego.shape != (num_tracks,):
+            raise ValueError("agent targets: cut_off_by_ego must be (tracks,)")
         if not np.isfinite(self.states[self.valid]).all():
             raise ValueError("agent targets: valid rows must be finite")
 

@@ -23,12 +23,20 @@ every 0.1 s step:
    passes; otherwise the learned relation predictor (``p4p_sumo.relation``) decides, P(agent
    yields to the other) against ``relation_threshold``. To yield is to slow down smoothly and
    stop ``YIELD_MARGIN_M`` before the first conflict point (``kinematics.stop_profile``).
+   **Reaction time**: an agent with right of way at its next junction link (green ``G``, or a
+   major link: ``SumoLaneGraph.has_right_of_way``) does not expect the ego to cut across its
+   path ahead (headings more than ``SAME_DIRECTION_RAD`` apart, and the agent was not already
+   giving way to it): it brakes for it only ``REACTION_S`` after it first has it there. An ego
+   ahead in the agent's own direction, one it already gave way to, or any ego in the way of an
+   agent that must give way itself is braked for at once. Without it every agent stopped within
+   0.1 s for an ego that drove into its way, so a planner that missed a conflict was never
+   punished (issue 18).
    **Insisting agents**: a share ``insisting_share`` (default ``INSISTING_SHARE``, drawn per
    agent from the run's seed) of the vehicles and cyclists do not yield to the ego when they have
    right of way (their next junction link is green, or a major link of a priority junction:
-   ``SumoLaneGraph.has_right_of_way``), whatever the relation predictor says; only an ego
-   already on their path ahead stops them. Real drivers insist on their right of way; with
-   agents that always give way, a planner that misses a conflict is never punished for it.
+   ``SumoLaneGraph.has_right_of_way``), whatever the relation predictor says. Real drivers
+   insist on their right of way; with agents that always give way, a planner that misses a
+   conflict is never punished for it.
 4. **States.** A re-planned agent moves to the first state of its plan; the others take their
    logged state. A re-planned agent that left the world stays out.
 
@@ -43,7 +51,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from p4p_sumo.scenario import ObjectType, StateColumn, agent_sizes
+from p4p_sumo.scenario import STEP_S, ObjectType, StateColumn, agent_sizes
 from p4p_sumo.agents.base import AgentInput, AgentPolicy, AgentPolicyContext, AgentTargets
 from p4p_sumo.geometry import BoxTrajectories, trajectories_overlap_any_time, trajectories_overlap_same_time
 from p4p_sumo.kinematics import (
@@ -65,6 +73,19 @@ AGENT_PLANNER = PlannerConfig(
 MAX_REPLANNED_PER_STEP = 24
 #: Share of vehicles and cyclists that never yield to the ego while they have right of way.
 INSISTING_SHARE = 0.2
+#: How long a re-planned agent takes to react to an ego that has cut across its path ahead
+#: (a driver not already giving way to it does not expect it): a human perception-reaction time
+#: for an unexpected obstacle (typically 0.7-1.5 s; the AASHTO stopping-sight design value is
+#: 2.5 s). Until then it keeps its plan.
+REACTION_S = 1.0
+#: Headings closer than this: the ego drives the agent's way (ahead in its lane), not across it.
+SAME_DIRECTION_RAD = np.deg2rad(45.0)
+
+
+def _same_direction(state_a: np.ndarray, state_b: np.ndarray) -> bool:
+    """Two ``(STATE_DIM,)`` states head the same way within ``SAME_DIRECTION_RAD``."""
+    diff = float(state_a[StateColumn.HEADING]) - float(state_b[StateColumn.HEADING])
+    return abs((diff + np.pi) % (2.0 * np.pi) - np.pi) < SAME_DIRECTION_RAD
 
 
 @dataclass
@@ -134,6 +155,10 @@ class ReactivePolicy(AgentPolicy):
                                                          & np.isin(kinds, (ObjectType.VEHICLE, ObjectType.CYCLIST)))}
         self.replanned: dict[int, _Replanned] = {}
         self.replanned_order: list[int] = []
+        #: agent -> the step it first had the ego across its path ahead, by surprise
+        self._ego_crossing_since: dict[int, int] = {}
+        #: agent -> the last step it yielded to the ego
+        self._yielded_to_ego_at: dict[int, int] = {}
         from p4p_sumo.relation import RelationPredictor
 
         self.relation = RelationPredictor.load(self.relation_weights)
@@ -206,13 +231,30 @@ class ReactivePolicy(AgentPolicy):
 
     def _yields(self, a: int, plan_a: np.ndarray, b: int, plan_b: np.ndarray, now: np.ndarray,
                 history: np.ndarray, history_valid: np.ndarray, road_z_m: np.ndarray | None = None,
-                signals: dict[str, str] | None = None) -> bool:
-        """Does agent ``a`` yield to party ``b`` (the ego or another agent)?"""
+                signals: dict[str, str] | None = None, step: int = 0) -> bool:
+        """Does agent ``a`` yield to party ``b`` (the ego or another agent) at ``step``?"""
+        if b != self.context.ego_index:
+            return self._yields_to_party(a, plan_a, b, plan_b, now, history, history_valid, road_z_m, signals)
+        yields = self._yields_to_party(a, plan_a, b, plan_b, now, history, history_valid, road_z_m, signals, step)
+        if yields:
+            self._yielded_to_ego_at[a] = step
+        return yields
+
+    def _yields_to_party(self, a: int, plan_a: np.ndarray, b: int, plan_b: np.ndarray, now: np.ndarray,
+                         history: np.ndarray, history_valid: np.ndarray, road_z_m: np.ndarray | None,
+                         signals: dict[str, str] | None, step: int | None = None) -> bool:
+        """The rule of the module docstring's point 3; ``step`` is given for the ego only (the
+        reaction time to an ego that cut across the agent's path)."""
+        is_ego = step is not None
         if self._ahead_on_path(a, plan_a, b, now[b], road_z_m):
+            if is_ego and self._surprised_by_ego(a, now, step, signals):
+                return self._reacted_to_crossing_ego(a, step)
             return True
+        if is_ego:
+            self._ego_crossing_since.pop(a, None)
         if self._ahead_on_path(b, plan_b, a, now[a], road_z_m):
             return False
-        if b == self.context.ego_index and self._insists(a, signals):
+        if is_ego and self._insists(a, signals):
             return False
         p = self.relation.predict_yield_probability(
             history, history_valid, self.context.scenario.tracks.object_types,
@@ -220,10 +262,30 @@ class ReactivePolicy(AgentPolicy):
         )
         return bool(p[0] >= self.relation_threshold)
 
+    def _surprised_by_ego(self, a: int, now: np.ndarray, step: int, signals: dict[str, str] | None) -> bool:
+        """The ego on agent ``a``'s path ahead is a surprise: the agent has right of way at its
+        next junction link (a driver who must give way looks out for others), the ego came
+        across (not the agent's way), and the agent was not already giving way to it the step
+        before."""
+        if _same_direction(now[a], now[self.context.ego_index]):
+            return False
+        if self._yielded_to_ego_at.get(a) == step - 1:
+            return False
+        return self._has_right_of_way(a, signals)
+
+    def _reacted_to_crossing_ego(self, a: int, step: int) -> bool:
+        """Agent ``a`` has had the ego across its path ahead since a surprise: it keeps its plan
+        until ``REACTION_S`` have passed since it first saw the ego there, then yields (brakes, up
+        to the emergency rate)."""
+        since = self._ego_crossing_since.setdefault(a, step)
+        return (step - since) * STEP_S >= REACTION_S - 1e-9
+
     def _insists(self, a: int, signals: dict[str, str] | None) -> bool:
         """Agent ``a`` is an insisting one and has right of way at its next junction link."""
-        if a not in self.insisting:
-            return False
+        return a in self.insisting and self._has_right_of_way(a, signals)
+
+    def _has_right_of_way(self, a: int, signals: dict[str, str] | None) -> bool:
+        """Re-planned agent ``a``'s next junction link is green or a major link."""
         r = self.replanned.get(a)
         if r is None or r.planner is None:
             return False
@@ -336,11 +398,13 @@ class ReactivePolicy(AgentPolicy):
         party_boxes = np.stack([self._boxes(b, plan_b) for b, plan_b in parties])  # one check for all
         collide = self._overlap(trajectories_overlap_same_time, a, nominal, party_boxes, [b for b, _ in parties],
                                 view.road_z_m, swept=True)
+        if not collide.overlap[0]:
+            self._ego_crossing_since.pop(a, None)  # the ego is off its path: a fresh surprise next time
         points = []
         for j in np.flatnonzero(collide.overlap):
             b, plan_b = parties[j]
             if self._yields(a, nominal, b, plan_b, view.now, view.history, view.history_valid, view.road_z_m,
-                            view.signals):
+                            view.signals, view.step):
                 points.append(float(s_plan[int(collide.first_step[j]) + 1]) - YIELD_MARGIN_M)
         return points
 
@@ -401,4 +465,6 @@ class ReactivePolicy(AgentPolicy):
         for a in self.replanned:
             if not view.present[a]:
                 valid[a] = False
-        return AgentTargets(states, valid)
+        cut_off = np.zeros(tracks.num_tracks, dtype=bool)
+        cut_off[list(self._ego_crossing_since)] = True
+        return AgentTargets(states, valid, cut_off_by_ego=cut_off & valid)

@@ -98,6 +98,10 @@ class RunRecord:
     #: ramp split, annotation overlaps in WOMD). A collision where the log has one too is
     #: ``data``, not the planner's doing.
     logged_contact: np.ndarray | None = None
+    #: ``(A, T)`` bool or None: the agent policy judged that the ego had cut across the agent's
+    #: path ahead while the agent had right of way (``AgentTargets.cut_off_by_ego``): a side
+    #: contact with it is the ego's fault (it failed to give way).
+    cut_off_by_ego: np.ndarray | None = None
 
     @property
     def num_steps(self) -> int:
@@ -115,6 +119,10 @@ class RunRecord:
         if (self.ego_z_m is None) != (self.agent_z_m is None) or (
                 self.ego_z_m is not None and (self.ego_z_m.shape != (t,) or self.agent_z_m.shape != (a, t))):
             raise ValueError(f"run: ego_z_m and agent_z_m must both be None or of shapes ({t},) and ({a}, {t})")
+        for name in ("logged_contact", "cut_off_by_ego"):
+            matrix = getattr(self, name)
+            if matrix is not None and np.asarray(matrix).shape != (a, t):
+                raise ValueError(f"run: {name} must be None or of shape ({a}, {t})")
         if not 0 <= self.current_step <= self.last_step < t:
             raise ValueError(f"run: need 0 <= current_step <= last_step < {t}")
 
@@ -320,18 +328,22 @@ def _bumper(box: np.ndarray, sign: float) -> np.ndarray:
 
 
 def classify_ego_collision(ego_box: np.ndarray, ego_velocity: np.ndarray, other_box: np.ndarray,
-                           other_velocity: np.ndarray | None, logged_contact: bool = False) -> str:
+                           other_velocity: np.ndarray | None, logged_contact: bool = False,
+                           cut_off_by_ego: bool = False) -> str:
     """The kind of a collision of the ego with another agent, from their ``(5,)`` boxes at the
     collision step and their ``(2,)`` velocities (m/s) into it; ``other_velocity`` None: the
     other was not there the step before; ``logged_contact``: their logged boxes overlap at that
-    step too. After nuPlan's ``no_ego_at_fault_collisions`` (docs/metrics.md, "collision"), in
-    this order:
+    step too; ``cut_off_by_ego``: the ego had cut across the other's path ahead while the other
+    had right of way (the agent policy's judgement, ``RunRecord.cut_off_by_ego``). After
+    nuPlan's ``no_ego_at_fault_collisions`` (docs/metrics.md, "collision"), in this order:
 
     - ``data``: the other was not there the step before (it appeared overlapping the ego:
       WOMD track fragmentation), or the log itself has the contact at that step;
     - ``not_at_fault``: the ego stood (under ``STOPPED_SPEED_MPS``);
     - ``at_fault``: the other stood (the ego drove into a standing box), or the ego's front
       bumper touches it (the ego drove into it);
+    - ``at_fault``: the ego cut across the other's right of way (it failed to give way: the
+      other hits its side);
     - ``not_at_fault``: the ego's rear bumper touches it (rear-ended);
     - a side contact: ``at_fault`` when the ego closed in on the other faster than the other on
       the ego (nuPlan judges a side collision by whether the ego left its lane; the boxes alone
@@ -346,6 +358,8 @@ def classify_ego_collision(ego_box: np.ndarray, ego_velocity: np.ndarray, other_
     if float(np.hypot(*other_velocity)) < STOPPED_SPEED_MPS:
         return AT_FAULT
     if bool(boxes_overlap(_bumper(ego_box, +1.0), other_box)):
+        return AT_FAULT
+    if cut_off_by_ego:
         return AT_FAULT
     if bool(boxes_overlap(_bumper(ego_box, -1.0), other_box)):
         return NOT_AT_FAULT
@@ -395,7 +409,8 @@ def collision(log: ScenarioLog) -> MetricResult:
     kinds = tuple(
         classify_ego_collision(run.ego_boxes[first], ego_velocity, run.agent_boxes[a, first],
                                _velocity(run.agent_boxes[a], run.agent_valid[a], first),
-                               run.logged_contact is not None and bool(run.logged_contact[a, first]))
+                               run.logged_contact is not None and bool(run.logged_contact[a, first]),
+                               run.cut_off_by_ego is not None and bool(run.cut_off_by_ego[a, first]))
         for a in rows
     )
     return _result(1.0, True, 1, first_step=first, agent_ids=np.asarray(run.agent_ids[rows], dtype=np.int64),

@@ -277,6 +277,8 @@ class ClosedLoop:
         t0 = self.t0
         self.realised = np.full((tracks.num_tracks, tracks.num_steps, STATE_DIM), np.nan)
         self.realised_valid = np.zeros((tracks.num_tracks, tracks.num_steps), dtype=bool)
+        #: (A, T) bool: the agent policy judged the ego cut across the agent's right of way then
+        self.cut_off_by_ego = np.zeros((tracks.num_tracks, tracks.num_steps), dtype=bool)
         self.realised[:, : t0 + 1] = tracks.states[:, : t0 + 1]
         self.realised_valid[:, : t0 + 1] = tracks.valid[:, : t0 + 1]
         for a in range(tracks.num_tracks):  # one box size per agent, as the world knows it
@@ -360,6 +362,8 @@ class ClosedLoop:
         t_plan1 = _step_clock()
         targets = self.policy.compute_agent_states(AgentInput(t, self.realised, self.realised_valid, plan.plan))
         t_agents1 = _step_clock()
+        if targets.cut_off_by_ego is not None:
+            self.cut_off_by_ego[:, t] = targets.cut_off_by_ego
         ego_next = self._advance_world(t, plan, targets)
         t_sumo1 = _step_clock()
 
@@ -518,6 +522,7 @@ class ClosedLoop:
             current_step=t0,
             # only a collision needs it: the matrix costs an A x T box test
             logged_contact=self._logged_contact(agents) if self.collision_step is not None else None,
+            cut_off_by_ego=self.cut_off_by_ego[agents],
         )
         scenario_log = metric_lib.ScenarioLog(run_record, tuple(self.step_records), self.scenario.scenario_id,
                                               self.relevance)
