@@ -43,7 +43,8 @@ def test_overpass_levels_share_no_junction_and_no_foes(seed, tmp_path):
     graph = build_lane_graph(scenario)
     assert graph.grade_separated_pairs  # the roads do cross in plan
     assert not graph.intersection_keys and not graph.junction_lanes  # nothing joins the levels
-    assert {kind for *_, kind in path_conflicts(graph.lanes, graph.paths)} == {"merge"}  # ramp merges only
+    # ramps leave and join the roads in lanes of their own: no merges, no conflicts at all
+    assert not path_conflicts(graph.lanes, graph.paths)
     report = convert_scenario(scenario, tmp_path)
     assert report["false_conflicts"] == 0
     assert report["conflict_coverage"] == 1.0 and report["connectivity"] == 1.0

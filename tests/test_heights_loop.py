@@ -1,7 +1,7 @@
 """Heights in the closed loop (issue 16): a car under the ego's bridge is no collision.
 
 The case is the generated ``overpass`` map (p4p_sumo.synth.maps, seed 0: the bridge road
-164 -> 176 -> 169 runs 5.4 m over the road 162 -> 170 -> 167). The ego drives along the bridge;
+166 -> 184 -> 176 runs 5.4 m over the road 162 -> 178 -> 172). The ego drives along the bridge;
 a car stands on the road below, right under the bridge. In plan their boxes overlap when the ego
 passes over it: a 2-D loop (the loop before heights) ends the run there with a collision. The run
 is a real one (SUMO through libsumo, the converted overpass network); the ego's predictor sees
@@ -26,8 +26,8 @@ from p4p_sumo.synth.maps import generate_map
 from tests.convert_maps import make_tracks, track_along
 from tests.test_ego_collisions import SeesNobody
 
-BRIDGE_LANES = (164, 176, 169)
-LOWER_LANE = 170
+BRIDGE_LANES = (166, 184, 176)
+LOWER_LANE = 178
 BOX_HEIGHT_M = 1.5
 
 

@@ -1,8 +1,8 @@
 """In plain ``sumo`` on a converted overpass, the road below loses no time to the bridge (issue 16).
 
-The generated ``overpass`` map (p4p_sumo.synth.maps, seed 0): the road 162 -> 170 -> 167 (and
-166 -> 182 -> 163 the other way) runs 5.4 m under the bridge 164 -> 176 -> 169 (168 -> 188 ->
-165). Flows drive both roads for 5 minutes; SUMO's tripinfo ``timeLoss`` of the lower road's
+The generated ``overpass`` map (p4p_sumo.synth.maps, seed 0): the road 162 -> 178 -> 172 (and
+170 -> 190 -> 164 the other way) runs 5.4 m under the bridge 166 -> 184 -> 176 (174 -> 196 ->
+168). Flows drive both roads for 5 minutes; SUMO's tripinfo ``timeLoss`` of the lower road's
 vehicles is compared with a run on the same network without the upper road (netconvert
 ``--keep-edges.explicit`` of the lower road) carrying only the lower flows. The issue's bound:
 no more than 10% more time lost. A 2-D converter (``VERTICAL_CLEARANCE_M = inf``: the
@@ -24,8 +24,8 @@ from p4p_sumo.converters.convert import convert_scenario, network_files
 from p4p_sumo.synth.generate import _map_only_scenario
 from p4p_sumo.synth.maps import generate_map
 
-LOWER_ROAD = (("162", "170", "167"), ("166", "182", "163"))  # WOMD lane ids = SUMO edge ids here
-UPPER_ROAD = (("164", "176", "169"), ("168", "188", "165"))
+LOWER_ROAD = (("162", "178", "172"), ("170", "190", "164"))  # WOMD lane ids = SUMO edge ids here
+UPPER_ROAD = (("166", "184", "176"), ("174", "196", "168"))
 VEHICLES_PER_HOUR = 720  # per direction: a car every 5 s
 FLOW_S = 300
 MAX_EXTRA_TIME_LOSS = 0.10

@@ -208,7 +208,7 @@ def test_saved_run_of_other_data_is_refused(live_outputs, tmp_path, capsys):
 
 
 def test_the_upper_level_of_an_overpass_is_drawn_over_the_road_below(monkeypatch):
-    """On the generated overpass (seed 0: lanes 176 and 188 cross 5.4 m over 170 and 182) the
+    """On the generated overpass (seed 0: lanes 184 and 196 cross 5.4 m over 178 and 190) the
     bridge lanes are drawn last, on a deck, with their own centre-line style: inside the deck no
     pixel shows the lower road's lane centre lines. A flat map has no deck."""
     import matplotlib
@@ -246,7 +246,7 @@ def test_the_upper_level_of_an_overpass_is_drawn_over_the_road_below(monkeypatch
     below = [c for c in ax.collections if c.get_gid() is None]
     assert deck.get_zorder() > max(c.get_zorder() for c in below) and upper.get_zorder() > deck.get_zorder()
     lanes = scenario.road_map.lanes
-    assert sorted(len(p) for p in upper.get_segments()) == sorted(len(lanes[i].polyline) for i in (176, 188))
+    assert sorted(len(p) for p in upper.get_segments()) == sorted(len(lanes[i].polyline) for i in (184, 196))
     lower_lines = [c for c in below if isinstance(c, LineCollection) and c.get_linewidth()[0] == style.LANE_CENTRE_WIDTH]
     assert len(lower_lines) == 1 and len(lower_lines[0].get_segments()) == len(lanes) - 2  # not drawn twice
     assert upper.get_linestyle() != lower_lines[0].get_linestyle()
@@ -254,9 +254,9 @@ def test_the_upper_level_of_an_overpass_is_drawn_over_the_road_below(monkeypatch
     # Where the lower road's centre lines pass under the deck (away from its edges and from the
     # upper centre lines), the picture shows the deck.
     deck_shape = shapely.Polygon(deck.get_paths()[0].vertices)
-    upper_lines = shapely.MultiLineString([lanes[i].polyline[:, :2] for i in (176, 188)])
+    upper_lines = shapely.MultiLineString([lanes[i].polyline[:, :2] for i in (184, 196)])
     under = np.concatenate([shapely.get_coordinates(shapely.segmentize(shapely.LineString(lanes[i].polyline[:, :2]), 0.1))
-                            for i in (170, 182)])
+                            for i in (178, 190)])
     keep = [deck_shape.buffer(-0.6).contains(shapely.Point(p)) and upper_lines.distance(shapely.Point(p)) > 0.8
             for p in under]
     under = under[np.array(keep)]

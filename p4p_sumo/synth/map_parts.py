@@ -34,6 +34,11 @@ class Arm:
     control: str  # SIGNAL, STOP or PRIORITY
     length_m: float  # stop line to the map border
     crosswalk: bool
+    #: The outermost lane on each side is a ramp's own: the incoming one only turns right (an
+    #: exit lane, one lane width outside the through lanes where the ramp leaves them), the
+    #: outgoing one is only entered by the ramp from the arm before (an acceleration lane), so
+    #: ramp and through traffic never share a lane where they part or join (``overpass``).
+    dedicated_right: bool = False
 
     @property
     def direction(self) -> np.ndarray:

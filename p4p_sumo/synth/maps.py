@@ -30,7 +30,10 @@ Kinds (``MAP_KINDS``):
   climb or descend; no left turns, which would cross the other level). The lanes under and over
   the bridge cross in plan only; every polyline carries its height. Through lanes and ramps are
   drawn as real road lanes (with boundary lines), so a ramp splits off before the bridge and
-  merges after it, as on a freeway, and no junction joins the two levels.
+  merges after it, as on a freeway, and no junction joins the two levels. A ramp leaves from an
+  exit lane of its own outside the through lanes and ends in an acceleration lane of its own
+  (``Arm.dedicated_right``), so ramp and through traffic are a lane apart where they part and
+  join (they overlapped in plan where a ramp left a shared lane).
 - ``roundabout`` (not in ``DEFAULT_KINDS``; ``synth/roundabout.py``): a single-lane roundabout
   with 3 or 4 arms, one junction per arm joined by circulating road lanes; every movement
   chains an entry, ring pieces and an exit (``Movement.path_lane_ids``), entries have stop signs.
@@ -146,8 +149,10 @@ def _layout(kind: str, rng: np.random.Generator) -> list[dict]:
         mph = {"A": float(rng.choice([40.0, 45.0, 50.0])), "B": main_mph}
         for k in range(4):
             axis = "AB"[k % 2]  # A: the road below, B: the bridge
+            # Through lanes plus a ramp lane on each side (``Arm.dedicated_right``).
             arms.append(dict(angle=k * np.pi / 2 + _angle_jitter(rng, 5.0), axis=axis,
-                             lanes_in=lanes[axis], lanes_out=lanes[axis], control=PRIORITY, mph=mph[axis]))
+                             lanes_in=lanes[axis] + 1, lanes_out=lanes[axis] + 1, dedicated_right=True,
+                             control=PRIORITY, mph=mph[axis]))
     else:
         raise ValueError(f"unknown map kind {kind!r}; known: {', '.join(MAP_KINDS)}")
     for spec in arms:
@@ -185,7 +190,8 @@ def _movement_plan(arm: Arm, arms: list[Arm], lefts: bool = True) -> list[tuple[
 
     The innermost lane turns left (only left on an arterial with a dedicated lane), the
     outermost turns right, every lane of the through road goes straight to the lane of the
-    same position (clipped to the outgoing lane count).
+    same position (clipped to the outgoing lane count). With ``dedicated_right`` the outermost
+    lane only turns right, into the target's outermost lane, which nothing else enters.
     """
     targets = {}
     for other in arms:
@@ -195,13 +201,15 @@ def _movement_plan(arm: Arm, arms: list[Arm], lefts: bool = True) -> list[tuple[
                 targets[turn] = other
     n = arm.lanes_in
     first_through = 1 if arm.dedicated_left else 0
+    end_through = n - 1 if arm.dedicated_right else n
     plan = []
     for i in range(n):
         if "left" in targets and i == 0:
             plan.append((i, targets["left"].index, 0, "left"))
-        if "straight" in targets and i >= first_through:
+        if "straight" in targets and first_through <= i < end_through:
             out = targets["straight"]
-            plan.append((i, out.index, min(i - first_through, out.lanes_out - 1), "straight"))
+            through_out = out.lanes_out - (1 if out.dedicated_right else 0)
+            plan.append((i, out.index, min(i - first_through, through_out - 1), "straight"))
         if "right" in targets and i == n - 1:
             out = targets["right"]
             plan.append((i, out.index, out.lanes_out - 1, "right"))
@@ -256,7 +264,8 @@ def generate_map(kind: str, rng: np.random.Generator) -> SynthMap:
             lanes_in=s["lanes_in"], lanes_out=s["lanes_out"], dedicated_left=s.get("dedicated_left", False),
             lane_width_m=s["width"], speed_limit_mph=s["mph"], control=s["control"],
             length_m=float(rng.uniform(55.0, 80.0)),
-            crosswalk=bool(rng.random() < (0.85 if s["control"] != PRIORITY else 0.4)) and kind != "overpass")
+            crosswalk=bool(rng.random() < (0.85 if s["control"] != PRIORITY else 0.4)) and kind != "overpass",
+            dedicated_right=s.get("dedicated_right", False))
         for k, s in enumerate(specs)
     ]
     overpass = kind == "overpass"
@@ -352,7 +361,9 @@ def generate_map(kind: str, rng: np.random.Generator) -> SynthMap:
             for i in range(len(lane_ids) - 1):
                 lateral = side * (i + 1) * w
                 did = ids.take()
-                solid = arm.dedicated_left and side > 0 and i == 0
+                # solid beside a lane of its own: a dedicated left, a ramp's exit or entry lane
+                solid = (arm.dedicated_left and side > 0 and i == 0) or \
+                    (arm.dedicated_right and i == len(lane_ids) - 2)
                 dtype = RoadLineType.SOLID_SINGLE_WHITE if solid else RoadLineType.BROKEN_SINGLE_WHITE
                 xy = segment(at(arm, r1, lateral), at(arm, r0, lateral)) if side > 0 else \
                     segment(at(arm, r0, lateral), at(arm, r1, lateral))
