@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 
 from p4p_sumo.predictors.base import Prediction, Predictor
-from p4p_sumo.scenario import STATE_DIM, StateColumn
+from p4p_sumo.scenario import STATE_DIM, ObjectType, StateColumn
 from p4p_sumo.simulation.closed_loop import ClosedLoop, run_closed_loop
 from p4p_sumo.evaluation.metrics import AT_FAULT, DATA, NOT_AT_FAULT, classify_ego_collision
 from p4p_sumo.geometry import boxes_from_states
@@ -198,10 +198,18 @@ def test_a_follower_rear_ending_the_standing_ego_is_not_its_fault(base):
 
 
 def test_a_bundled_scene_whose_log_drives_through_a_car_is_a_data_collision():
-    """Bundled busy overpass 81feac7c119c82b1: the recording car's log drives at 11 m/s through a
-    car queued on a lane that overlaps its own where a ramp splits off (the generator's lanes),
-    1.4 m ahead of it at the current step: no planner can avoid it, and the log has the contact."""
+    """Bundled busy overpass 81feac7c119c82b1, edited as the generator once made it (its ramps
+    overlapped the through lanes, issue 16): the recording car's log drives at 13 m/s into a car
+    standing 2 m ahead of it at the current step: no planner can avoid it, and the log has the
+    contact."""
     scenario, network = prepare_scenario(None, "81feac7c119c82b1")
-    result = run_closed_loop(scenario, network, RunOptions(agents="log", max_steps=4)).result
+    ego, t0 = scenario.sdc_track_index, scenario.current_time_index
+    car = next(a for a in range(scenario.tracks.num_tracks)
+               if a != ego and scenario.tracks.object_types[a] == ObjectType.VEHICLE)
+    sc = _edited(scenario, ego, [car])
+    standing = sc.tracks.states[ego, t0 + 5].copy()  # where the ego's log is 0.5 s on
+    standing[[StateColumn.VX, StateColumn.VY]] = 0.0
+    sc.tracks.states[car], sc.tracks.valid[car] = standing, True
+    result = run_closed_loop(sc, network, RunOptions(agents="log", max_steps=4)).result
     assert result.collision and result.collision_kinds == [DATA] * len(result.collided_with)
     assert not result.at_fault_collision

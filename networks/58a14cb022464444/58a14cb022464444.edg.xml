@@ -1,69 +1,93 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <edges>
-    <edge id="180" from="n0" to="n1" priority="2" numLanes="1" speed="22.352" width="3.8" spreadType="center" disallow="pedestrian" shape="-5487.488,5120.188 -5441.845,5179.371">
+    <edge id="180" from="n0" to="n1" priority="2" numLanes="1" speed="22.352" width="3.8" spreadType="center" disallow="pedestrian" shape="-5490.066,5116.845 -5444.423,5176.027">
         <param key="womd_lane_id" value="180"/>
     </edge>
-    <edge id="181" from="n2" to="n3" priority="2" numLanes="1" speed="22.352" width="3.8" spreadType="center" disallow="pedestrian" shape="-5484.479,5117.868 -5438.836,5177.05">
+    <edge id="181" from="n2" to="n3" priority="2" numLanes="1" speed="22.352" width="3.8" spreadType="center" disallow="pedestrian" shape="-5487.057,5114.525 -5441.414,5173.707">
         <param key="womd_lane_id" value="181"/>
     </edge>
-    <edge id="182" from="n4" to="n5" priority="2" numLanes="1" speed="22.352" width="3.8" spreadType="center" disallow="pedestrian" shape="-5444.853,5181.691 -5490.496,5122.509">
+    <edge id="182" from="n4" to="n5" priority="2" numLanes="1" speed="22.352" width="3.8" spreadType="center" disallow="pedestrian" shape="-5484.049,5112.205 -5438.406,5171.387">
         <param key="womd_lane_id" value="182"/>
     </edge>
-    <edge id="183" from="n6" to="n7" priority="2" numLanes="1" speed="22.352" width="3.8" spreadType="center" disallow="pedestrian" shape="-5447.862,5184.011 -5493.505,5124.829">
+    <edge id="183" from="n6" to="n7" priority="2" numLanes="1" speed="22.352" width="3.8" spreadType="center" disallow="pedestrian" shape="-5447.432,5178.348 -5493.075,5119.166">
         <param key="womd_lane_id" value="183"/>
     </edge>
-    <edge id="184" from="n8" to="n9" priority="2" numLanes="1" speed="15.646" width="3.8" spreadType="center" disallow="pedestrian" shape="-5319.998,5148.573 -5374.236,5189.231">
+    <edge id="184" from="n8" to="n9" priority="2" numLanes="1" speed="22.352" width="3.8" spreadType="center" disallow="pedestrian" shape="-5450.44,5180.668 -5496.084,5121.486">
         <param key="womd_lane_id" value="184"/>
     </edge>
-    <edge id="185" from="n10" to="n11" priority="2" numLanes="1" speed="15.646" width="3.8" spreadType="center" disallow="pedestrian" shape="-5376.515,5186.191 -5322.277,5145.533">
+    <edge id="185" from="n10" to="n11" priority="2" numLanes="1" speed="22.352" width="3.8" spreadType="center" disallow="pedestrian" shape="-5453.449,5182.989 -5499.092,5123.807">
         <param key="womd_lane_id" value="185"/>
     </edge>
-    <edge id="186" from="n12" to="n13" priority="2" numLanes="1" speed="22.352" width="3.8" spreadType="center" disallow="pedestrian" shape="-5347.021,5314.813 -5389.836,5255.432">
+    <edge id="186" from="n12" to="n13" priority="2" numLanes="1" speed="15.646" width="3.8" spreadType="center" disallow="pedestrian" shape="-5316.999,5146.325 -5371.237,5186.983">
         <param key="womd_lane_id" value="186"/>
     </edge>
-    <edge id="187" from="n14" to="n15" priority="2" numLanes="1" speed="22.352" width="3.8" spreadType="center" disallow="pedestrian" shape="-5350.103,5317.035 -5392.918,5257.654">
+    <edge id="187" from="n14" to="n15" priority="2" numLanes="1" speed="15.646" width="3.8" spreadType="center" disallow="pedestrian" shape="-5314.72,5149.365 -5368.958,5190.023">
         <param key="womd_lane_id" value="187"/>
     </edge>
-    <edge id="188" from="n16" to="n17" priority="2" numLanes="1" speed="22.352" width="3.8" spreadType="center" disallow="pedestrian" shape="-5386.754,5253.21 -5343.939,5312.591">
+    <edge id="188" from="n16" to="n17" priority="2" numLanes="1" speed="15.646" width="3.8" spreadType="center" disallow="pedestrian" shape="-5373.516,5183.943 -5319.278,5143.285">
         <param key="womd_lane_id" value="188"/>
     </edge>
-    <edge id="189" from="n18" to="n19" priority="2" numLanes="1" speed="22.352" width="3.8" spreadType="center" disallow="pedestrian" shape="-5383.672,5250.988 -5340.857,5310.369">
+    <edge id="189" from="n18" to="n19" priority="2" numLanes="1" speed="15.646" width="3.8" spreadType="center" disallow="pedestrian" shape="-5375.795,5180.903 -5321.557,5140.245">
         <param key="womd_lane_id" value="189"/>
     </edge>
-    <edge id="190" from="n20" to="n21" priority="2" numLanes="1" speed="15.646" width="3.8" spreadType="center" disallow="pedestrian" shape="-5517.311,5278.147 -5458.464,5241.927">
+    <edge id="190" from="n20" to="n21" priority="2" numLanes="1" speed="22.352" width="3.8" spreadType="center" disallow="pedestrian" shape="-5344.84,5317.838 -5387.655,5258.457">
         <param key="womd_lane_id" value="190"/>
     </edge>
-    <edge id="191" from="n22" to="n23" priority="2" numLanes="1" speed="15.646" width="3.8" spreadType="center" disallow="pedestrian" shape="-5456.472,5245.163 -5515.319,5281.383">
+    <edge id="191" from="n22" to="n23" priority="2" numLanes="1" speed="22.352" width="3.8" spreadType="center" disallow="pedestrian" shape="-5347.922,5320.061 -5390.737,5260.679">
         <param key="womd_lane_id" value="191"/>
     </edge>
-    <edge id="192" from="n1" to="n16" priority="2" numLanes="1" speed="22.352" width="3.8" spreadType="center" disallow="pedestrian" shape="-5441.845,5179.371 -5434.868,5188.455 -5427.927,5197.566 -5420.723,5207.103 -5413.856,5216.27 -5407.024,5225.464 -5400.23,5234.685 -5393.473,5243.933 -5386.754,5253.21">
+    <edge id="192" from="n24" to="n25" priority="2" numLanes="1" speed="22.352" width="3.8" spreadType="center" disallow="pedestrian" shape="-5351.004,5322.283 -5393.819,5262.901">
         <param key="womd_lane_id" value="192"/>
     </edge>
-    <edge id="195" from="n3" to="n18" priority="2" numLanes="1" speed="22.352" width="3.8" spreadType="center" disallow="pedestrian" shape="-5438.836,5177.05 -5431.85,5186.146 -5424.9,5195.27 -5417.686,5204.819 -5410.81,5213.998 -5403.969,5223.205 -5397.166,5232.438 -5390.4,5241.699 -5383.672,5250.988">
+    <edge id="193" from="n26" to="n27" priority="2" numLanes="1" speed="22.352" width="3.8" spreadType="center" disallow="pedestrian" shape="-5384.573,5256.235 -5341.758,5315.616">
+        <param key="womd_lane_id" value="193"/>
+    </edge>
+    <edge id="194" from="n28" to="n29" priority="2" numLanes="1" speed="22.352" width="3.8" spreadType="center" disallow="pedestrian" shape="-5381.491,5254.013 -5338.676,5313.394">
+        <param key="womd_lane_id" value="194"/>
+    </edge>
+    <edge id="195" from="n30" to="n31" priority="2" numLanes="1" speed="22.352" width="3.8" spreadType="center" disallow="pedestrian" shape="-5378.409,5251.791 -5335.594,5311.172">
         <param key="womd_lane_id" value="195"/>
     </edge>
-    <edge id="198" from="n3" to="n10" priority="2" numLanes="1" speed="11.176" width="3.8" spreadType="center" disallow="pedestrian" shape="-5438.836,5177.05 -5436.686,5179.782 -5434.795,5182.086 -5432.853,5184.346 -5430.849,5186.552 -5428.773,5188.69 -5426.98,5190.407 -5425.12,5192.052 -5423.578,5193.305 -5421.985,5194.491 -5420.335,5195.598 -5418.626,5196.611 -5416.857,5197.515 -5415.03,5198.292 -5413.148,5198.927 -5412.189,5199.187 -5411.22,5199.405 -5409.751,5199.655 -5408.269,5199.809 -5407.277,5199.858 -5406.284,5199.865 -5404.796,5199.8 -5402.822,5199.577 -5400.869,5199.213 -5398.944,5198.722 -5397.051,5198.122 -5395.19,5197.425 -5393.363,5196.647 -5391.123,5195.575 -5388.929,5194.411 -5386.352,5192.915 -5384.246,5191.6 -5381.761,5189.954 -5379.319,5188.246 -5376.515,5186.191">
+    <edge id="196" from="n32" to="n33" priority="2" numLanes="1" speed="15.646" width="3.8" spreadType="center" disallow="pedestrian" shape="-5520.906,5280.36 -5462.059,5244.14">
+        <param key="womd_lane_id" value="196"/>
+    </edge>
+    <edge id="197" from="n34" to="n35" priority="2" numLanes="1" speed="15.646" width="3.8" spreadType="center" disallow="pedestrian" shape="-5522.898,5277.124 -5464.051,5240.904">
+        <param key="womd_lane_id" value="197"/>
+    </edge>
+    <edge id="198" from="n36" to="n37" priority="2" numLanes="1" speed="15.646" width="3.8" spreadType="center" disallow="pedestrian" shape="-5460.068,5247.376 -5518.914,5283.596">
         <param key="womd_lane_id" value="198"/>
     </edge>
-    <edge id="201" from="n9" to="n22" priority="2" numLanes="1" speed="15.646" width="3.8" spreadType="center" disallow="pedestrian" shape="-5374.236,5189.231 -5383.878,5196.373 -5394.006,5203.696 -5404.219,5210.901 -5414.512,5217.99 -5424.886,5224.962 -5435.338,5231.815 -5445.867,5238.55 -5456.472,5245.163">
-        <param key="womd_lane_id" value="201"/>
+    <edge id="199" from="n38" to="n39" priority="2" numLanes="1" speed="15.646" width="3.8" spreadType="center" disallow="pedestrian" shape="-5458.076,5250.612 -5516.923,5286.831">
+        <param key="womd_lane_id" value="199"/>
     </edge>
-    <edge id="204" from="n9" to="n18" priority="2" numLanes="1" speed="11.176" width="3.8" spreadType="center" disallow="pedestrian" shape="-5374.236,5189.231 -5377.007,5191.354 -5379.342,5193.224 -5381.631,5195.151 -5383.863,5197.143 -5385.669,5198.862 -5387.414,5200.643 -5389.085,5202.493 -5390.356,5204.03 -5391.559,5205.621 -5392.679,5207.271 -5393.702,5208.983 -5394.612,5210.758 -5395.391,5212.593 -5395.88,5214.007 -5396.157,5214.965 -5396.393,5215.934 -5396.667,5217.404 -5396.845,5218.889 -5396.91,5219.884 -5396.932,5220.881 -5396.888,5222.377 -5396.693,5224.361 -5396.355,5226.327 -5395.891,5228.266 -5395.314,5230.175 -5394.642,5232.053 -5393.887,5233.899 -5392.845,5236.164 -5391.711,5238.384 -5390.501,5240.564 -5388.965,5243.132 -5387.355,5245.653 -5385.684,5248.135 -5383.672,5250.988">
-        <param key="womd_lane_id" value="204"/>
+    <edge id="200" from="n1" to="n26" priority="2" numLanes="1" speed="22.352" width="3.8" spreadType="center" disallow="pedestrian" shape="-5444.423,5176.027 -5436.841,5185.899 -5429.297,5195.801 -5421.493,5206.13 -5414.029,5216.092 -5406.604,5226.083 -5399.219,5236.103 -5391.875,5246.154 -5384.573,5256.235">
+        <param key="womd_lane_id" value="200"/>
     </edge>
-    <edge id="207" from="n13" to="n4" priority="2" numLanes="1" speed="22.352" width="3.8" spreadType="center" disallow="pedestrian" shape="-5389.836,5255.432 -5396.546,5246.168 -5403.294,5236.931 -5410.079,5227.723 -5416.902,5218.541 -5423.76,5209.386 -5430.954,5199.862 -5437.886,5190.763 -5444.853,5181.691">
-        <param key="womd_lane_id" value="207"/>
+    <edge id="203" from="n3" to="n28" priority="2" numLanes="1" speed="22.352" width="3.8" spreadType="center" disallow="pedestrian" shape="-5441.414,5173.707 -5433.823,5183.591 -5426.27,5193.505 -5418.456,5203.847 -5410.983,5213.82 -5403.549,5223.824 -5396.155,5233.856 -5388.802,5243.919 -5381.491,5254.013">
+        <param key="womd_lane_id" value="203"/>
     </edge>
-    <edge id="210" from="n15" to="n6" priority="2" numLanes="1" speed="22.352" width="3.8" spreadType="center" disallow="pedestrian" shape="-5392.918,5257.654 -5399.655,5248.352 -5406.431,5239.078 -5413.245,5229.832 -5420.096,5220.613 -5426.983,5211.422 -5433.907,5202.257 -5440.866,5193.121 -5447.862,5184.011">
-        <param key="womd_lane_id" value="210"/>
+    <edge id="206" from="n5" to="n18" priority="2" numLanes="1" speed="11.176" width="3.8" spreadType="center" disallow="pedestrian" shape="-5438.406,5171.387 -5436.245,5174.134 -5434.346,5176.452 -5432.395,5178.726 -5430.385,5180.948 -5428.303,5183.103 -5426.505,5184.835 -5424.642,5186.497 -5423.098,5187.765 -5421.503,5188.966 -5419.852,5190.09 -5418.141,5191.121 -5416.371,5192.045 -5414.541,5192.844 -5412.655,5193.502 -5411.694,5193.773 -5410.722,5194.004 -5409.248,5194.271 -5407.76,5194.442 -5406.763,5194.503 -5405.765,5194.521 -5404.268,5194.47 -5402.281,5194.266 -5400.315,5193.916 -5398.376,5193.438 -5396.468,5192.847 -5394.594,5192.157 -5392.752,5191.383 -5390.496,5190.315 -5388.286,5189.152 -5385.692,5187.654 -5383.571,5186.336 -5381.072,5184.684 -5378.615,5182.969 -5375.795,5180.903">
+        <param key="womd_lane_id" value="206"/>
     </edge>
-    <edge id="213" from="n15" to="n22" priority="2" numLanes="1" speed="11.176" width="3.8" spreadType="center" disallow="pedestrian" shape="-5392.918,5257.654 -5394.993,5254.837 -5396.823,5252.46 -5398.709,5250.128 -5400.33,5248.226 -5402.344,5246.003 -5404.089,5244.214 -5405.902,5242.493 -5407.407,5241.177 -5408.966,5239.925 -5410.582,5238.748 -5412.259,5237.66 -5413.998,5236.673 -5415.798,5235.804 -5417.657,5235.067 -5419.566,5234.475 -5421.026,5234.132 -5422.503,5233.878 -5424.492,5233.677 -5426.491,5233.63 -5428.487,5233.728 -5430.473,5233.96 -5432.442,5234.31 -5434.388,5234.767 -5436.311,5235.316 -5438.209,5235.945 -5440.546,5236.828 -5442.848,5237.803 -5445.565,5239.073 -5448.238,5240.432 -5450.873,5241.865 -5453.474,5243.358 -5456.472,5245.163">
-        <param key="womd_lane_id" value="213"/>
+    <edge id="209" from="n13" to="n36" priority="2" numLanes="1" speed="15.646" width="3.8" spreadType="center" disallow="pedestrian" shape="-5371.237,5186.983 -5381.68,5194.717 -5392.616,5202.621 -5403.644,5210.397 -5414.76,5218.047 -5425.962,5225.571 -5437.248,5232.968 -5448.617,5240.237 -5460.068,5247.376">
+        <param key="womd_lane_id" value="209"/>
     </edge>
-    <edge id="216" from="n21" to="n10" priority="2" numLanes="1" speed="15.646" width="3.8" spreadType="center" disallow="pedestrian" shape="-5458.464,5241.927 -5447.895,5235.337 -5437.403,5228.626 -5426.988,5221.796 -5416.651,5214.849 -5406.393,5207.785 -5396.216,5200.605 -5386.123,5193.308 -5376.515,5186.191">
-        <param key="womd_lane_id" value="216"/>
+    <edge id="212" from="n15" to="n30" priority="2" numLanes="1" speed="11.176" width="3.8" spreadType="center" disallow="pedestrian" shape="-5368.958,5190.023 -5371.73,5192.146 -5374.066,5194.017 -5376.355,5195.944 -5378.588,5197.937 -5380.394,5199.656 -5382.14,5201.437 -5383.811,5203.287 -5385.083,5204.824 -5386.286,5206.415 -5387.407,5208.065 -5388.431,5209.777 -5389.342,5211.552 -5390.122,5213.388 -5390.611,5214.801 -5390.888,5215.759 -5391.125,5216.728 -5391.4,5218.199 -5391.578,5219.684 -5391.644,5220.68 -5391.666,5221.677 -5391.623,5223.172 -5391.429,5225.157 -5391.092,5227.123 -5390.627,5229.063 -5390.052,5230.973 -5389.38,5232.851 -5388.625,5234.698 -5387.583,5236.963 -5386.449,5239.184 -5385.238,5241.365 -5383.703,5243.933 -5382.093,5246.455 -5380.421,5248.938 -5378.409,5251.791">
+        <param key="womd_lane_id" value="212"/>
     </edge>
-    <edge id="219" from="n21" to="n6" priority="2" numLanes="1" speed="11.176" width="3.8" spreadType="center" disallow="pedestrian" shape="-5458.464,5241.927 -5455.51,5240.063 -5453.016,5238.406 -5450.567,5236.685 -5448.567,5235.192 -5446.615,5233.638 -5444.722,5232.014 -5442.901,5230.309 -5441.509,5228.878 -5440.188,5227.382 -5438.953,5225.814 -5437.822,5224.17 -5437.054,5222.886 -5436.585,5222.005 -5436.154,5221.104 -5435.586,5219.72 -5435.262,5218.776 -5434.984,5217.817 -5434.659,5216.357 -5434.446,5214.875 -5434.365,5213.881 -5434.334,5212.883 -5434.375,5211.387 -5434.459,5210.393 -5434.585,5209.403 -5434.849,5207.929 -5435.324,5205.991 -5435.924,5204.088 -5436.629,5202.22 -5437.424,5200.39 -5438.523,5198.15 -5439.718,5195.96 -5440.993,5193.815 -5442.334,5191.711 -5444.015,5189.234 -5445.76,5186.801 -5447.862,5184.011">
-        <param key="womd_lane_id" value="219"/>
+    <edge id="215" from="n21" to="n6" priority="2" numLanes="1" speed="22.352" width="3.8" spreadType="center" disallow="pedestrian" shape="-5387.655,5258.457 -5394.69,5248.742 -5402.061,5238.653 -5409.472,5228.594 -5416.924,5218.564 -5424.416,5208.565 -5432.249,5198.196 -5439.821,5188.257 -5447.432,5178.348">
+        <param key="womd_lane_id" value="215"/>
+    </edge>
+    <edge id="218" from="n23" to="n8" priority="2" numLanes="1" speed="22.352" width="3.8" spreadType="center" disallow="pedestrian" shape="-5390.737,5260.679 -5397.764,5250.976 -5405.125,5240.899 -5412.528,5230.852 -5419.971,5220.835 -5427.453,5210.848 -5435.276,5200.493 -5442.839,5190.565 -5450.44,5180.668">
+        <param key="womd_lane_id" value="218"/>
+    </edge>
+    <edge id="221" from="n25" to="n38" priority="2" numLanes="1" speed="11.176" width="3.8" spreadType="center" disallow="pedestrian" shape="-5393.819,5262.901 -5395.888,5260.093 -5397.713,5257.725 -5399.593,5255.401 -5401.539,5253.131 -5403.561,5250.928 -5405.313,5249.157 -5407.135,5247.457 -5408.647,5246.159 -5410.214,5244.926 -5411.837,5243.771 -5413.521,5242.704 -5415.266,5241.742 -5417.072,5240.898 -5418.933,5240.186 -5420.843,5239.618 -5422.302,5239.293 -5423.778,5239.054 -5425.762,5238.873 -5427.755,5238.842 -5429.745,5238.952 -5431.723,5239.193 -5433.684,5239.55 -5435.623,5240.01 -5438.014,5240.71 -5439.899,5241.357 -5442.222,5242.257 -5444.51,5243.243 -5447.213,5244.522 -5449.874,5245.886 -5452.497,5247.32 -5455.088,5248.811 -5458.076,5250.612">
+        <param key="womd_lane_id" value="221"/>
+    </edge>
+    <edge id="224" from="n33" to="n16" priority="2" numLanes="1" speed="15.646" width="3.8" spreadType="center" disallow="pedestrian" shape="-5462.059,5244.14 -5450.646,5237.024 -5439.313,5229.779 -5428.064,5222.406 -5416.898,5214.907 -5405.818,5207.281 -5394.826,5199.53 -5383.925,5191.651 -5373.516,5183.943">
+        <param key="womd_lane_id" value="224"/>
+    </edge>
+    <edge id="227" from="n35" to="n10" priority="2" numLanes="1" speed="11.176" width="3.8" spreadType="center" disallow="pedestrian" shape="-5464.051,5240.904 -5461.097,5239.04 -5458.603,5237.383 -5456.154,5235.662 -5454.155,5234.169 -5452.203,5232.616 -5450.309,5230.991 -5448.488,5229.286 -5447.096,5227.855 -5445.775,5226.359 -5444.54,5224.791 -5443.409,5223.148 -5442.641,5221.863 -5442.172,5220.982 -5441.741,5220.082 -5441.173,5218.697 -5440.849,5217.753 -5440.571,5216.795 -5440.246,5215.334 -5440.033,5213.852 -5439.952,5212.858 -5439.921,5211.86 -5439.962,5210.364 -5440.046,5209.37 -5440.173,5208.38 -5440.436,5206.906 -5440.911,5204.968 -5441.511,5203.065 -5442.216,5201.198 -5443.011,5199.367 -5444.11,5197.127 -5445.305,5194.937 -5446.58,5192.793 -5447.921,5190.689 -5449.602,5188.211 -5451.347,5185.778 -5453.449,5182.989">
+        <param key="womd_lane_id" value="227"/>
     </edge>
 </edges>

@@ -1,87 +1,111 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <edges>
-    <edge id="185" from="n0" to="n1" priority="2" numLanes="1" speed="13.411" width="3.431" spreadType="center" disallow="pedestrian" shape="7703.237,2406.553 7771.574,2407.214">
+    <edge id="185" from="n0" to="n1" priority="2" numLanes="1" speed="13.411" width="3.431" spreadType="center" disallow="pedestrian" shape="7699.649,2406.518 7767.986,2407.179">
         <param key="womd_lane_id" value="185"/>
     </edge>
-    <edge id="186" from="n2" to="n3" priority="2" numLanes="1" speed="13.411" width="3.431" spreadType="center" disallow="pedestrian" shape="7703.27,2403.122 7771.607,2403.783">
+    <edge id="186" from="n2" to="n3" priority="2" numLanes="1" speed="13.411" width="3.431" spreadType="center" disallow="pedestrian" shape="7699.682,2403.087 7768.019,2403.748">
         <param key="womd_lane_id" value="186"/>
     </edge>
-    <edge id="187" from="n4" to="n5" priority="2" numLanes="1" speed="13.411" width="3.431" spreadType="center" disallow="pedestrian" shape="7771.541,2410.645 7703.204,2409.984">
+    <edge id="187" from="n4" to="n5" priority="2" numLanes="1" speed="13.411" width="3.431" spreadType="center" disallow="pedestrian" shape="7699.715,2399.657 7768.052,2400.317">
         <param key="womd_lane_id" value="187"/>
     </edge>
-    <edge id="188" from="n6" to="n7" priority="2" numLanes="1" speed="13.411" width="3.431" spreadType="center" disallow="pedestrian" shape="7771.508,2414.076 7703.171,2413.415">
+    <edge id="188" from="n6" to="n7" priority="2" numLanes="1" speed="13.411" width="3.431" spreadType="center" disallow="pedestrian" shape="7767.952,2410.61 7699.615,2409.949">
         <param key="womd_lane_id" value="188"/>
     </edge>
-    <edge id="189" from="n8" to="n9" priority="2" numLanes="1" speed="20.117" width="3.431" spreadType="center" disallow="pedestrian" shape="7812.151,2299.264 7814.51,2366.219">
+    <edge id="189" from="n8" to="n9" priority="2" numLanes="1" speed="13.411" width="3.431" spreadType="center" disallow="pedestrian" shape="7767.919,2414.041 7699.582,2413.38">
         <param key="womd_lane_id" value="189"/>
     </edge>
-    <edge id="190" from="n10" to="n11" priority="2" numLanes="1" speed="20.117" width="3.431" spreadType="center" disallow="pedestrian" shape="7815.58,2299.144 7817.939,2366.098">
+    <edge id="190" from="n10" to="n11" priority="2" numLanes="1" speed="13.411" width="3.431" spreadType="center" disallow="pedestrian" shape="7767.886,2417.472 7699.549,2416.811">
         <param key="womd_lane_id" value="190"/>
     </edge>
-    <edge id="191" from="n12" to="n13" priority="2" numLanes="1" speed="20.117" width="3.431" spreadType="center" disallow="pedestrian" shape="7811.081,2366.339 7808.723,2299.385">
+    <edge id="191" from="n12" to="n13" priority="2" numLanes="1" speed="20.117" width="3.431" spreadType="center" disallow="pedestrian" shape="7812.019,2295.511 7814.378,2362.466">
         <param key="womd_lane_id" value="191"/>
     </edge>
-    <edge id="192" from="n14" to="n15" priority="2" numLanes="1" speed="20.117" width="3.431" spreadType="center" disallow="pedestrian" shape="7807.652,2366.46 7805.294,2299.506">
+    <edge id="192" from="n14" to="n15" priority="2" numLanes="1" speed="20.117" width="3.431" spreadType="center" disallow="pedestrian" shape="7815.448,2295.391 7817.807,2362.345">
         <param key="womd_lane_id" value="192"/>
     </edge>
-    <edge id="193" from="n16" to="n17" priority="2" numLanes="1" speed="13.411" width="3.431" spreadType="center" disallow="pedestrian" shape="7931.919,2396.248 7857.279,2405.656">
+    <edge id="193" from="n16" to="n17" priority="2" numLanes="1" speed="20.117" width="3.431" spreadType="center" disallow="pedestrian" shape="7818.877,2295.27 7821.236,2362.224">
         <param key="womd_lane_id" value="193"/>
     </edge>
-    <edge id="194" from="n18" to="n19" priority="2" numLanes="1" speed="13.411" width="3.431" spreadType="center" disallow="pedestrian" shape="7932.348,2399.652 7857.708,2409.06">
+    <edge id="194" from="n18" to="n19" priority="2" numLanes="1" speed="20.117" width="3.431" spreadType="center" disallow="pedestrian" shape="7810.949,2362.586 7808.59,2295.632">
         <param key="womd_lane_id" value="194"/>
     </edge>
-    <edge id="195" from="n20" to="n21" priority="2" numLanes="1" speed="13.411" width="3.431" spreadType="center" disallow="pedestrian" shape="7856.85,2402.252 7931.49,2392.844">
+    <edge id="195" from="n20" to="n21" priority="2" numLanes="1" speed="20.117" width="3.431" spreadType="center" disallow="pedestrian" shape="7807.52,2362.707 7805.161,2295.753">
         <param key="womd_lane_id" value="195"/>
     </edge>
-    <edge id="196" from="n22" to="n23" priority="2" numLanes="1" speed="13.411" width="3.431" spreadType="center" disallow="pedestrian" shape="7856.421,2398.848 7931.061,2389.44">
+    <edge id="196" from="n22" to="n23" priority="2" numLanes="1" speed="20.117" width="3.431" spreadType="center" disallow="pedestrian" shape="7804.091,2362.828 7801.732,2295.874">
         <param key="womd_lane_id" value="196"/>
     </edge>
-    <edge id="197" from="n24" to="n25" priority="2" numLanes="1" speed="20.117" width="3.431" spreadType="center" disallow="pedestrian" shape="7825.692,2518.74 7817.653,2451.646">
+    <edge id="197" from="n24" to="n25" priority="2" numLanes="1" speed="13.411" width="3.431" spreadType="center" disallow="pedestrian" shape="7935.645,2395.779 7861.005,2405.187">
         <param key="womd_lane_id" value="197"/>
     </edge>
-    <edge id="198" from="n26" to="n27" priority="2" numLanes="1" speed="20.117" width="3.431" spreadType="center" disallow="pedestrian" shape="7822.285,2519.148 7814.246,2452.054">
+    <edge id="198" from="n26" to="n27" priority="2" numLanes="1" speed="13.411" width="3.431" spreadType="center" disallow="pedestrian" shape="7936.074,2399.183 7861.434,2408.591">
         <param key="womd_lane_id" value="198"/>
     </edge>
-    <edge id="199" from="n28" to="n29" priority="2" numLanes="1" speed="20.117" width="3.431" spreadType="center" disallow="pedestrian" shape="7821.06,2451.238 7829.099,2518.332">
+    <edge id="199" from="n28" to="n29" priority="2" numLanes="1" speed="13.411" width="3.431" spreadType="center" disallow="pedestrian" shape="7936.503,2402.587 7861.863,2411.995">
         <param key="womd_lane_id" value="199"/>
     </edge>
-    <edge id="200" from="n30" to="n31" priority="2" numLanes="1" speed="20.117" width="3.431" spreadType="center" disallow="pedestrian" shape="7824.467,2450.829 7832.505,2517.924">
+    <edge id="200" from="n30" to="n31" priority="2" numLanes="1" speed="13.411" width="3.431" spreadType="center" disallow="pedestrian" shape="7860.576,2401.782 7935.216,2392.375">
         <param key="womd_lane_id" value="200"/>
     </edge>
-    <edge id="201" from="n1" to="n20" priority="2" numLanes="1" speed="13.411" width="3.431" spreadType="center" disallow="pedestrian" shape="7771.574,2407.214 7776.573,2407.242 7782.072,2407.226 7787.071,2407.169 7792.569,2407.061 7797.566,2406.921 7803.061,2406.722 7808.555,2406.475 7814.046,2406.18 7819.534,2405.839 7825.02,2405.45 7830.501,2405.014 7835.481,2404.577 7840.955,2404.051 7846.424,2403.478 7851.888,2402.857 7856.85,2402.252">
+    <edge id="201" from="n32" to="n33" priority="2" numLanes="1" speed="13.411" width="3.431" spreadType="center" disallow="pedestrian" shape="7860.147,2398.378 7934.787,2388.97">
         <param key="womd_lane_id" value="201"/>
     </edge>
-    <edge id="204" from="n3" to="n22" priority="2" numLanes="1" speed="13.411" width="3.431" spreadType="center" disallow="pedestrian" shape="7771.607,2403.783 7776.579,2403.811 7782.048,2403.795 7787.02,2403.739 7792.488,2403.631 7797.458,2403.492 7802.924,2403.293 7808.387,2403.048 7813.849,2402.755 7819.307,2402.415 7824.763,2402.028 7830.215,2401.595 7835.168,2401.16 7840.612,2400.637 7846.052,2400.067 7851.486,2399.45 7856.421,2398.848">
+    <edge id="202" from="n34" to="n35" priority="2" numLanes="1" speed="13.411" width="3.431" spreadType="center" disallow="pedestrian" shape="7859.718,2394.974 7934.358,2385.566">
+        <param key="womd_lane_id" value="202"/>
+    </edge>
+    <edge id="203" from="n36" to="n37" priority="2" numLanes="1" speed="20.117" width="3.431" spreadType="center" disallow="pedestrian" shape="7826.098,2522.126 7818.059,2455.032">
+        <param key="womd_lane_id" value="203"/>
+    </edge>
+    <edge id="204" from="n38" to="n39" priority="2" numLanes="1" speed="20.117" width="3.431" spreadType="center" disallow="pedestrian" shape="7822.691,2522.534 7814.652,2455.44">
         <param key="womd_lane_id" value="204"/>
     </edge>
-    <edge id="207" from="n3" to="n14" priority="2" numLanes="1" speed="11.176" width="3.431" spreadType="center" disallow="pedestrian" shape="7771.607,2403.783 7774.598,2403.779 7777.09,2403.719 7779.579,2403.598 7782.064,2403.402 7784.045,2403.183 7786.019,2402.897 7787.979,2402.533 7789.92,2402.08 7791.834,2401.521 7793.244,2401.023 7794.625,2400.45 7795.969,2399.794 7797.265,2399.049 7798.504,2398.213 7799.675,2397.282 7800.765,2396.259 7801.768,2395.15 7802.677,2393.963 7803.49,2392.709 7804.209,2391.398 7804.839,2390.042 7805.549,2388.179 7805.993,2386.751 7806.484,2384.819 7806.871,2382.863 7807.171,2380.892 7807.396,2378.911 7807.556,2376.923 7807.68,2374.434 7807.733,2371.942 7807.726,2369.45 7807.652,2366.46">
+    <edge id="205" from="n40" to="n41" priority="2" numLanes="1" speed="20.117" width="3.431" spreadType="center" disallow="pedestrian" shape="7819.284,2522.942 7811.245,2455.848">
+        <param key="womd_lane_id" value="205"/>
+    </edge>
+    <edge id="206" from="n42" to="n43" priority="2" numLanes="1" speed="20.117" width="3.431" spreadType="center" disallow="pedestrian" shape="7821.466,2454.623 7829.504,2521.718">
+        <param key="womd_lane_id" value="206"/>
+    </edge>
+    <edge id="207" from="n44" to="n45" priority="2" numLanes="1" speed="20.117" width="3.431" spreadType="center" disallow="pedestrian" shape="7824.872,2454.215 7832.911,2521.31">
         <param key="womd_lane_id" value="207"/>
     </edge>
-    <edge id="210" from="n9" to="n28" priority="2" numLanes="1" speed="20.117" width="3.431" spreadType="center" disallow="pedestrian" shape="7814.51,2366.219 7814.933,2376.685 7815.491,2387.644 7816.166,2398.597 7816.918,2409.045 7817.82,2419.982 7818.791,2430.411 7819.87,2440.831 7821.06,2451.238">
-        <param key="womd_lane_id" value="210"/>
+    <edge id="208" from="n46" to="n47" priority="2" numLanes="1" speed="20.117" width="3.431" spreadType="center" disallow="pedestrian" shape="7828.279,2453.807 7836.318,2520.901">
+        <param key="womd_lane_id" value="208"/>
     </edge>
-    <edge id="213" from="n11" to="n30" priority="2" numLanes="1" speed="20.117" width="3.431" spreadType="center" disallow="pedestrian" shape="7817.939,2366.098 7818.36,2376.529 7818.917,2387.451 7819.589,2398.367 7820.339,2408.78 7821.238,2419.679 7822.205,2430.074 7823.281,2440.458 7824.467,2450.829">
-        <param key="womd_lane_id" value="213"/>
+    <edge id="209" from="n1" to="n30" priority="2" numLanes="1" speed="13.411" width="3.431" spreadType="center" disallow="pedestrian" shape="7767.986,2407.179 7773.475,2407.21 7779.463,2407.191 7784.952,2407.128 7790.939,2407.008 7796.426,2406.852 7802.41,2406.632 7808.392,2406.36 7814.371,2406.036 7819.85,2405.694 7825.823,2405.272 7831.793,2404.798 7837.758,2404.273 7843.718,2403.696 7849.177,2403.122 7855.127,2402.447 7860.576,2401.782">
+        <param key="womd_lane_id" value="209"/>
     </edge>
-    <edge id="216" from="n11" to="n22" priority="2" numLanes="1" speed="11.176" width="3.431" spreadType="center" disallow="pedestrian" shape="7817.939,2366.098 7818.078,2369.091 7818.251,2371.581 7818.487,2374.067 7818.73,2376.049 7819.029,2378.024 7819.393,2379.988 7819.833,2381.936 7820.362,2383.862 7820.996,2385.756 7821.55,2387.148 7822.179,2388.507 7822.891,2389.824 7823.693,2391.09 7824.587,2392.291 7825.576,2393.415 7826.658,2394.451 7827.827,2395.388 7829.072,2396.22 7830.382,2396.946 7831.744,2397.568 7833.147,2398.092 7834.581,2398.524 7836.038,2398.874 7838.004,2399.226 7839.986,2399.466 7841.978,2399.611 7843.975,2399.675 7845.972,2399.669 7848.467,2399.581 7850.958,2399.417 7853.445,2399.189 7856.421,2398.848">
-        <param key="womd_lane_id" value="216"/>
+    <edge id="212" from="n3" to="n32" priority="2" numLanes="1" speed="13.411" width="3.431" spreadType="center" disallow="pedestrian" shape="7768.019,2403.748 7773.51,2403.779 7779.5,2403.76 7784.991,2403.696 7790.981,2403.575 7796.47,2403.418 7802.456,2403.196 7807.942,2402.947 7813.924,2402.626 7819.405,2402.285 7825.38,2401.864 7831.352,2401.392 7837.32,2400.868 7843.282,2400.292 7848.744,2399.718 7854.696,2399.043 7860.147,2398.378">
+        <param key="womd_lane_id" value="212"/>
     </edge>
-    <edge id="219" from="n17" to="n4" priority="2" numLanes="1" speed="13.411" width="3.431" spreadType="center" disallow="pedestrian" shape="7857.279,2405.656 7852.319,2406.261 7846.858,2406.882 7841.391,2407.456 7835.92,2407.982 7830.942,2408.42 7825.463,2408.857 7819.98,2409.248 7814.494,2409.591 7809.005,2409.887 7803.514,2410.137 7798.021,2410.339 7793.026,2410.482 7787.531,2410.594 7782.034,2410.657 7776.538,2410.673 7771.541,2410.645">
-        <param key="womd_lane_id" value="219"/>
+    <edge id="215" from="n5" to="n22" priority="2" numLanes="1" speed="11.176" width="3.431" spreadType="center" disallow="pedestrian" shape="7768.052,2400.317 7771.049,2400.313 7773.547,2400.253 7776.042,2400.129 7778.532,2399.931 7780.517,2399.709 7782.495,2399.42 7784.459,2399.052 7786.404,2398.594 7788.32,2398.029 7789.732,2397.526 7791.114,2396.946 7792.458,2396.284 7793.755,2395.532 7794.992,2394.688 7796.161,2393.75 7797.248,2392.719 7798.248,2391.603 7799.153,2390.409 7799.962,2389.148 7800.677,2387.831 7801.303,2386.469 7801.845,2385.072 7802.31,2383.647 7802.825,2381.717 7803.233,2379.761 7803.551,2377.788 7803.791,2375.804 7803.999,2373.315 7804.122,2370.82 7804.173,2368.323 7804.165,2365.825 7804.091,2362.828">
+        <param key="womd_lane_id" value="215"/>
     </edge>
-    <edge id="222" from="n19" to="n6" priority="2" numLanes="1" speed="13.411" width="3.431" spreadType="center" disallow="pedestrian" shape="7857.708,2409.06 7852.75,2409.665 7847.291,2410.286 7841.827,2410.86 7836.358,2411.387 7830.885,2411.868 7825.407,2412.302 7819.927,2412.69 7814.443,2413.031 7808.956,2413.325 7803.468,2413.573 7797.977,2413.774 7792.984,2413.915 7787.491,2414.026 7781.997,2414.089 7776.502,2414.104 7771.508,2414.076">
-        <param key="womd_lane_id" value="222"/>
+    <edge id="218" from="n13" to="n42" priority="2" numLanes="1" speed="20.117" width="3.431" spreadType="center" disallow="pedestrian" shape="7814.378,2362.466 7814.842,2373.951 7815.425,2385.431 7816.158,2397.403 7816.981,2408.868 7817.921,2420.324 7818.98,2431.769 7820.161,2443.203 7821.466,2454.623">
+        <param key="womd_lane_id" value="218"/>
     </edge>
-    <edge id="225" from="n19" to="n30" priority="2" numLanes="1" speed="11.176" width="3.431" spreadType="center" disallow="pedestrian" shape="7857.708,2409.06 7854.747,2409.464 7852.287,2409.851 7849.836,2410.293 7847.398,2410.802 7844.978,2411.39 7843.059,2411.928 7841.162,2412.536 7839.293,2413.227 7837.461,2414.01 7836.12,2414.668 7834.386,2415.649 7833.137,2416.469 7831.943,2417.367 7830.813,2418.345 7829.757,2419.402 7828.785,2420.537 7827.904,2421.743 7827.117,2423.013 7826.426,2424.338 7825.828,2425.707 7825.32,2427.112 7824.771,2429.027 7824.447,2430.486 7824.118,2432.451 7823.892,2434.43 7823.754,2436.418 7823.692,2438.409 7823.694,2440.402 7823.775,2442.891 7823.929,2445.377 7824.143,2447.858 7824.467,2450.829">
-        <param key="womd_lane_id" value="225"/>
+    <edge id="221" from="n15" to="n44" priority="2" numLanes="1" speed="20.117" width="3.431" spreadType="center" disallow="pedestrian" shape="7817.807,2362.345 7818.27,2373.794 7818.85,2385.238 7819.581,2397.173 7820.401,2408.602 7821.339,2420.022 7822.395,2431.432 7823.572,2442.831 7824.872,2454.215">
+        <param key="womd_lane_id" value="221"/>
     </edge>
-    <edge id="228" from="n25" to="n12" priority="2" numLanes="1" speed="20.117" width="3.431" spreadType="center" disallow="pedestrian" shape="7817.653,2451.646 7816.466,2441.264 7815.34,2430.376 7814.375,2419.971 7813.478,2409.061 7812.73,2398.639 7812.058,2387.713 7811.503,2376.78 7811.081,2366.339">
-        <param key="womd_lane_id" value="228"/>
+    <edge id="224" from="n17" to="n34" priority="2" numLanes="1" speed="11.176" width="3.431" spreadType="center" disallow="pedestrian" shape="7821.236,2362.224 7821.374,2365.217 7821.548,2367.708 7821.784,2370.193 7822.096,2372.67 7822.41,2374.643 7822.792,2376.603 7823.253,2378.546 7823.807,2380.465 7824.47,2382.349 7825.048,2383.731 7825.704,2385.077 7826.445,2386.379 7827.277,2387.624 7828.203,2388.801 7829.224,2389.897 7830.335,2390.901 7831.531,2391.803 7832.799,2392.6 7834.127,2393.291 7835.505,2393.879 7836.919,2394.372 7838.362,2394.776 7839.824,2395.1 7841.795,2395.422 7843.78,2395.637 7845.774,2395.76 7847.771,2395.805 7849.768,2395.785 7851.764,2395.707 7854.255,2395.543 7856.741,2395.316 7859.718,2394.974">
+        <param key="womd_lane_id" value="224"/>
     </edge>
-    <edge id="231" from="n27" to="n14" priority="2" numLanes="1" speed="20.117" width="3.431" spreadType="center" disallow="pedestrian" shape="7814.246,2452.054 7813.055,2441.637 7811.925,2430.712 7810.957,2420.273 7810.057,2409.326 7809.273,2398.37 7808.633,2387.905 7808.075,2376.936 7807.652,2366.46">
-        <param key="womd_lane_id" value="231"/>
+    <edge id="227" from="n25" to="n6" priority="2" numLanes="1" speed="13.411" width="3.431" spreadType="center" disallow="pedestrian" shape="7861.005,2405.187 7855.558,2405.851 7849.611,2406.527 7843.657,2407.151 7837.699,2407.724 7831.736,2408.246 7825.768,2408.717 7819.797,2409.136 7814.321,2409.476 7808.343,2409.798 7802.364,2410.068 7796.382,2410.286 7790.897,2410.441 7784.912,2410.56 7779.425,2410.623 7773.439,2410.641 7767.952,2410.61">
+        <param key="womd_lane_id" value="227"/>
     </edge>
-    <edge id="234" from="n27" to="n6" priority="2" numLanes="1" speed="11.176" width="3.431" spreadType="center" disallow="pedestrian" shape="7814.246,2452.054 7813.861,2449.091 7813.409,2446.137 7812.971,2443.685 7812.465,2441.247 7811.881,2438.826 7811.347,2436.907 7810.744,2435.008 7810.064,2433.136 7809.295,2431.298 7808.654,2429.949 7807.706,2428.197 7806.918,2426.928 7805.761,2425.307 7804.81,2424.154 7803.79,2423.063 7802.702,2422.04 7801.549,2421.089 7800.338,2420.214 7799.076,2419.416 7797.323,2418.469 7795.967,2417.843 7794.113,2417.114 7792.696,2416.64 7790.78,2416.095 7788.841,2415.639 7786.885,2415.261 7784.917,2414.951 7782.446,2414.646 7779.966,2414.418 7777.481,2414.256 7774.495,2414.133 7771.508,2414.076">
-        <param key="womd_lane_id" value="234"/>
+    <edge id="230" from="n27" to="n8" priority="2" numLanes="1" speed="13.411" width="3.431" spreadType="center" disallow="pedestrian" shape="7861.434,2408.591 7855.99,2409.255 7850.044,2409.931 7844.093,2410.555 7838.137,2411.129 7832.176,2411.652 7826.211,2412.124 7820.243,2412.545 7814.768,2412.887 7808.793,2413.211 7802.816,2413.483 7796.836,2413.705 7791.353,2413.862 7785.371,2413.984 7779.388,2414.054 7773.404,2414.072 7767.919,2414.041">
+        <param key="womd_lane_id" value="230"/>
+    </edge>
+    <edge id="233" from="n29" to="n46" priority="2" numLanes="1" speed="11.176" width="3.431" spreadType="center" disallow="pedestrian" shape="7861.863,2411.995 7858.911,2412.396 7855.969,2412.862 7853.527,2413.312 7851.099,2413.827 7848.689,2414.422 7846.778,2414.966 7844.89,2415.58 7843.029,2416.275 7841.207,2417.064 7839.873,2417.726 7838.149,2418.711 7836.908,2419.535 7835.721,2420.435 7834.599,2421.414 7833.551,2422.472 7832.586,2423.606 7831.71,2424.811 7830.928,2426.079 7830.241,2427.4 7829.647,2428.766 7829.141,2430.166 7828.594,2432.075 7828.271,2433.529 7827.942,2435.488 7827.715,2437.46 7827.575,2439.442 7827.512,2441.427 7827.513,2443.413 7827.592,2445.894 7827.744,2448.372 7827.957,2450.845 7828.279,2453.807">
+        <param key="womd_lane_id" value="233"/>
+    </edge>
+    <edge id="236" from="n37" to="n18" priority="2" numLanes="1" speed="20.117" width="3.431" spreadType="center" disallow="pedestrian" shape="7818.059,2455.032 7816.757,2443.637 7815.578,2432.23 7814.519,2420.81 7813.579,2409.38 7812.755,2397.942 7812.02,2385.997 7811.412,2374.045 7810.949,2362.586">
+        <param key="womd_lane_id" value="236"/>
+    </edge>
+    <edge id="239" from="n39" to="n20" priority="2" numLanes="1" speed="20.117" width="3.431" spreadType="center" disallow="pedestrian" shape="7814.652,2455.44 7813.353,2444.071 7812.176,2432.689 7811.118,2421.296 7810.139,2409.396 7809.319,2397.983 7808.587,2386.065 7807.982,2374.14 7807.52,2362.707">
+        <param key="womd_lane_id" value="239"/>
+    </edge>
+    <edge id="242" from="n41" to="n10" priority="2" numLanes="1" speed="11.176" width="3.431" spreadType="center" disallow="pedestrian" shape="7811.245,2455.848 7810.862,2452.892 7810.411,2449.945 7809.975,2447.499 7809.473,2445.066 7808.894,2442.65 7808.365,2440.734 7807.77,2438.838 7807.099,2436.967 7806.343,2435.13 7805.49,2433.335 7804.53,2431.595 7803.735,2430.334 7802.57,2428.725 7801.615,2427.58 7800.591,2426.498 7799.501,2425.482 7798.347,2424.538 7797.137,2423.668 7795.876,2422.873 7794.128,2421.929 7792.774,2421.305 7790.926,2420.575 7789.039,2419.953 7787.122,2419.428 7785.184,2418.988 7783.23,2418.623 7781.266,2418.323 7778.799,2418.027 7776.325,2417.806 7773.845,2417.648 7770.867,2417.528 7767.886,2417.472">
+        <param key="womd_lane_id" value="242"/>
     </edge>
 </edges>

@@ -142,13 +142,13 @@ def generate_one(seed: int, index: int, kinds: Sequence[str] = DEFAULT_KINDS,
                                sumo_seed=int(rng_pick.integers(1, 2**31 - 1)), flow_scale=profile.flow_scale)
 
     # The interacting pair and the window that shows it.
-    lane_of_agent = [a.movement.lane_id for a in sim.agents]
+    movement_of_agent = [a.movement.path for a in sim.agents]
     xy = sim.states[..., :2]
     eligible = np.ones(len(sim.agents), dtype=bool)
-    lanes = synth_map.road_map.lanes
-    paths = [lanes[a.movement.lane_id].polyline[:, :2] for a in sim.agents]
-    chosen = interaction.choose_interaction(lane_of_agent, paths, xy, sim.valid,
-                                            interaction.crossing_points(synth_map), eligible)
+    path_xy = {path: interaction.path_polyline(synth_map, path) for path in set(movement_of_agent)}
+    paths = [path_xy[path] for path in movement_of_agent]
+    chosen = interaction.choose_interaction(movement_of_agent, paths, xy, sim.valid,
+                                            interaction.conflict_points(synth_map), eligible)
     w0 = min(chosen.window_start, sim.valid.shape[1] - num_steps)
     w1 = w0 + num_steps
     c = WOMD_CURRENT_TIME_INDEX + chosen.window_start - w0

@@ -33,31 +33,80 @@ def _height_at(polyline: np.ndarray, line, pts_xy: np.ndarray) -> np.ndarray:
     return np.interp(shapely.line_locate_point(line, shapely.points(pts_xy)), arc, polyline[:, 2])
 
 
-def crossing_points(synth_map: SynthMap) -> dict[tuple[int, int], np.ndarray]:
-    """(lane a, lane b) -> crossing point xy for intersection lanes that cross (a < b).
+def _lane_crossing(synth_map: SynthMap, la: int, lb: int) -> np.ndarray | None:
+    """The first at-grade point (along ``la``) where two lanes cross in plan, or None.
 
-    Lanes from the same entry or into the same exit touch only at their shared end, which is a
-    split or a merge, not a crossing, so those pairs are left out.
+    Lanes that leave one lane or join one touch only there, at a split or a merge; lanes that
+    follow each other touch at their shared end: neither is a crossing, so those pairs are None.
     """
-    moves = sorted(synth_map.movements, key=lambda m: m.lane_id)
-    lines = [shapely.LineString(synth_map.road_map.lanes[m.lane_id].polyline[:, :2]) for m in moves]
-    out: dict[tuple[int, int], np.ndarray] = {}
+    lanes = synth_map.road_map.lanes
+    a, b = lanes[la], lanes[lb]
+    if la == lb or la in b.entry_lanes or la in b.exit_lanes or \
+            set(a.entry_lanes) & set(b.entry_lanes) or set(a.exit_lanes) & set(b.exit_lanes):
+        return None
+    line_a, line_b = shapely.LineString(a.polyline[:, :2]), shapely.LineString(b.polyline[:, :2])
+    hit = line_a.intersection(line_b)
+    if hit.is_empty:
+        return None
+    pts = shapely.get_coordinates(hit)
+    # A crossing in plan only (one lane on a bridge over the other) is no conflict point.
+    at_grade = np.abs(_height_at(a.polyline, line_a, pts) - _height_at(b.polyline, line_b, pts)) <= VERTICAL_CLEARANCE_M
+    return pts[np.argmax(at_grade)] if at_grade.any() else None
+
+
+def _merge_point(synth_map: SynthMap, path_a: tuple[int, ...], path_b: tuple[int, ...]) -> np.ndarray | None:
+    """Where two paths join inside the map: the start of the first lane of ``path_a`` that
+    ``path_b`` also drives and that the two reach from different lanes (a roundabout's entry
+    joining the circulating traffic, a turn joining the main road of a junction chain)."""
+    before_b = {lane: path_b[k - 1] for k, lane in enumerate(path_b) if k > 0}
+    for k in range(1, len(path_a)):
+        lane = path_a[k]
+        if lane in before_b and before_b[lane] != path_a[k - 1]:
+            return synth_map.road_map.lanes[lane].polyline[0, :2].copy()
+    return None
+
+
+def conflict_points(synth_map: SynthMap) -> dict[tuple[tuple[int, ...], tuple[int, ...]], np.ndarray]:
+    """(path a, path b) -> conflict point xy for movements whose paths meet (``Movement.path``,
+    a < b): where they cross, else where they join.
+
+    Every intersection lane of one movement's path is compared with every one of the other's
+    (a roundabout's entry, ring pieces and exit; each turn of a junction chain), not only the
+    first, so a crossing at any junction a movement drives through is a candidate; the point is
+    the first along path a. Paths without a crossing that join inside the map (a lane both
+    drive, reached from different lanes: the merges of a roundabout, whose single-lane ring has
+    no crossing at all) meet where they join. Movements from the same entry or into the same
+    exit part or join at the map's own lanes (the one-junction kinds' merges into an out-lane),
+    which is not counted, so those pairs are left out.
+    """
+    road_lanes = set(synth_map.link_road_lanes)
+    moves = sorted(synth_map.movements, key=lambda m: m.path)
+    junction_lanes = [[lane for lane in m.path if lane not in road_lanes] for m in moves]
+    cache: dict[tuple[int, int], np.ndarray | None] = {}
+    out: dict[tuple[tuple[int, ...], tuple[int, ...]], np.ndarray] = {}
     for i, a in enumerate(moves):
         for j in range(i + 1, len(moves)):
             b = moves[j]
             if a.from_lane_id == b.from_lane_id or a.to_lane_id == b.to_lane_id:
                 continue
-            hit = lines[i].intersection(lines[j])
-            if hit.is_empty:
-                continue
-            pts = shapely.get_coordinates(hit)
-            # A crossing in plan only (one lane on a bridge over the other) is no conflict point.
-            za = _height_at(synth_map.road_map.lanes[a.lane_id].polyline, lines[i], pts)
-            zb = _height_at(synth_map.road_map.lanes[b.lane_id].polyline, lines[j], pts)
-            at_grade = np.abs(za - zb) <= VERTICAL_CLEARANCE_M
-            if at_grade.any():
-                out[(a.lane_id, b.lane_id)] = pts[np.argmax(at_grade)]
+            for la in junction_lanes[i]:
+                hits = [cache.setdefault((la, lb), _lane_crossing(synth_map, la, lb)) for lb in junction_lanes[j]]
+                hits = [h for h in hits if h is not None]
+                if hits:
+                    out[(a.path, b.path)] = hits[0]
+                    break
+            else:
+                joined = _merge_point(synth_map, a.path, b.path)
+                if joined is not None:
+                    out[(a.path, b.path)] = joined
     return out
+
+
+def path_polyline(synth_map: SynthMap, path: tuple[int, ...]) -> np.ndarray:
+    """``(N, 2)`` plan polyline of a movement's path: its lanes' centre lines end to end (each
+    lane's first point, the previous lane's last, left out after the first lane)."""
+    lanes = synth_map.road_map.lanes
+    return np.concatenate([lanes[lane].polyline[(0 if k == 0 else 1):, :2] for k, lane in enumerate(path)])
 
 
 def path_progress_m(path_xy: np.ndarray, xy: np.ndarray, valid: np.ndarray) -> np.ndarray:
@@ -96,7 +145,7 @@ class Interaction:
 
 
 def choose_interaction(
-    lane_of_agent: list[int],
+    movement_of_agent: list[tuple[int, ...]],
     path_of_agent: list[np.ndarray],
     xy: np.ndarray,
     valid: np.ndarray,
@@ -105,17 +154,18 @@ def choose_interaction(
 ) -> Interaction:
     """The crossing pair with the smallest post-encroachment time that a window can show.
 
-    ``lane_of_agent[a]`` is the intersection lane agent ``a`` drives, ``path_of_agent[a]`` that
-    lane's polyline ``(N, 2)`` (positions before it project onto its start, after it onto its
-    end, so "reached the point" still reads right); ``xy`` ``(A, S, 2)``, ``valid``
+    ``movement_of_agent[a]`` is the path (``Movement.path``, the keys of ``points``) agent ``a``
+    drives, ``path_of_agent[a]`` that path's polyline ``(N, 2)`` (positions before it project
+    onto its start, after it onto its end, so "reached the point" still reads right); ``xy``
+    ``(A, S, 2)``, ``valid``
     ``(A, S)``; ``eligible[a]`` marks agents that may be chosen. Window constraints: both agents
     valid at the current step and both passing the conflict point after it and inside the window.
     """
     num_steps = valid.shape[1]
-    by_lane: dict[int, list[int]] = {}
-    for a, lane in enumerate(lane_of_agent):
+    by_lane: dict[tuple[int, ...], list[int]] = {}
+    for a, path in enumerate(movement_of_agent):
         if eligible[a]:
-            by_lane.setdefault(lane, []).append(a)
+            by_lane.setdefault(path, []).append(a)
     progress: dict[int, np.ndarray] = {}
 
     def passed(agent: int, point: np.ndarray) -> int | None:
