@@ -10,7 +10,8 @@ import shapely
 import sumolib
 from p4p_sumo.converters.convert import convert_scenario, network_files
 
-from p4p_sumo.synth import traffic
+from p4p_sumo.scenario import SignalState
+from p4p_sumo.synth import signals, traffic
 from p4p_sumo.synth.chain import LINK_LENGTH_M
 from p4p_sumo.synth.generate import _map_only_scenario
 from p4p_sumo.synth.maps import HARD_KINDS, generate_map
@@ -52,11 +53,63 @@ def test_chain_is_a_hard_kind_deterministic_with_links_15_to_40_m():
 @pytest.mark.parametrize("seed", [0, 1, 2])
 def test_converted_within_targets_one_junction_each(seed, tmp_path):
     m = _chain(seed)
-    report = convert_scenario(_map_only_scenario(f"chain{seed:06d}", m, None), tmp_path)
+    programme = signals.make_programme(m, np.random.default_rng(seed))
+    report = convert_scenario(_map_only_scenario(f"chain{seed:06d}", m, programme), tmp_path)
     assert report["path_error_max_m"] <= 0.05 and report["connectivity"] == 1.0
     assert report["conflict_coverage"] == 1.0 and report["false_conflicts"] == 0
     assert report["counts"]["junctions"] == len(m.link_road_lanes) // 2 + 1
-    assert report["counts"]["stop_junctions"] == report["counts"]["junctions"]  # two-way stops
+    # the signalised junctions (its four-ways, else its first), two-way stops at the others
+    assert report["counts"]["traffic_lights"] == len(m.signal_junctions) >= 1
+    assert report["counts"]["stop_junctions"] == report["counts"]["junctions"] - len(m.signal_junctions)
+
+
+_STOP_STATES = {int(SignalState.STOP), int(SignalState.ARROW_STOP)}
+
+
+@pytest.mark.parametrize("seed, signalised", [(0, 1), (5, 2)])
+def test_signalised_junctions_have_traffic_lights_that_the_traffic_obeys(seed, signalised, tmp_path):
+    """``signals.py`` plans each signalised junction's phases (the chain's four-ways, else its
+    first junction) from that junction's own turn lanes, on one cycle length; the converted net
+    has a traffic light at each of those nodes, and no simulated vehicle enters a lane there
+    while its light is red (the record's states are read back from SUMO)."""
+    m = _chain(seed)
+    assert len(m.signal_junctions) == signalised
+    programme = signals.make_programme(m, np.random.default_rng(seed))
+    assert sorted(programme.lane_ids) == sorted(t.lane_id for turns in m.signal_junctions for t in turns)
+    net = build_network(_map_only_scenario(f"chain_signal{seed}", m, programme), tmp_path)
+    lanes = m.road_map.lanes
+    by_approaches = {}
+    for turns in m.signal_junctions:
+        assert {t.axis for t in turns} == {"A", "B"}  # main road and minor road on phases of their own
+        phased = programme.cycle[:, np.isin(programme.lane_ids, [t.lane_id for t in turns])]
+        assert (phased == "G").any(axis=1).any() and (phased == "r").all(axis=1).any()  # green, all-red
+        by_approaches[frozenset(str(lanes[t.lane_id].entry_lanes[0]) for t in turns)] = {t.lane_id for t in turns}
+    sumo_net = sumolib.net.readNet(str(net.net_path))
+    assert len(sumo_net.getTrafficLights()) == signalised
+    for tls in sumo_net.getTrafficLights():
+        approaches = frozenset(conn[0].getEdge().getID() for conn in tls.getConnections())
+        assert set(net.tls_links[tls.getID()]) == by_approaches[approaches]  # one junction's lanes each
+
+    sim = traffic.simulate(m, programme, net.net_path, net.tls_links, np.random.default_rng(7), sumo_seed=11,
+                           flow_scale=2.5)
+    col = {int(lane): j for j, lane in enumerate(sim.signal_lane_ids)}
+    entries = waited_on_red = 0
+    for a, agent in enumerate(sim.agents):
+        for lane in (x for x in agent.movement.path if x in col):
+            line = lanes[lane].polyline[:, :2]
+            d = (line[1] - line[0]) / np.linalg.norm(line[1] - line[0])
+            heading = sim.states[a, :, 2]
+            front = sim.states[a, :, :2] + 0.5 * agent.length_m * np.column_stack((np.cos(heading), np.sin(heading)))
+            ahead_m = (front - line[0]) @ d
+            ok = sim.valid[a]
+            crossing = np.flatnonzero(ok[1:] & ok[:-1] & (ahead_m[:-1] < 0.0) & (ahead_m[1:] >= 0.0)) + 1
+            for step in crossing:  # the front bumper passes the stop line at this step
+                entries += 1
+                assert int(sim.signal_states[step, col[lane]]) not in _STOP_STATES, (a, lane, step)
+            speed = np.hypot(sim.states[a, :, 3], sim.states[a, :, 4])
+            standing = np.flatnonzero(ok & (ahead_m > -8.0) & (ahead_m < 0.0) & (speed < 0.3))
+            waited_on_red += any(int(sim.signal_states[t, col[lane]]) in _STOP_STATES for t in standing)
+    assert entries >= 10 and waited_on_red >= 3  # traffic went through on green and stood at red
 
 
 def test_sumo_traffic_drives_through_consecutive_junctions(tmp_path):

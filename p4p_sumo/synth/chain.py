@@ -10,7 +10,10 @@ outgoing lane of one junction and the incoming lane of the next), with a minor r
 Drawn as ``maps.generate_map`` draws one intersection: one lane per direction, polylines at
 0.5 m with z, boundaries (the double yellow centre line, the kerbs: one road edge per corner),
 every turning movement its own intersection lane, crosswalks on some minor arms, and a two-way
-stop: the minor road stops, the main road has the right of way. A traffic movement drives from
+stop: the minor road stops, the main road has the right of way; except at the chain's four-ways
+(or its first junction where it has none), which are signalised (``SynthMap.signal_junctions``,
+one list of turns per junction: the main road's turns on one phase, the minor road's on the
+other, lefts permissive; ``signals.py`` plans each junction's phases, on a common cycle). A traffic movement drives from
 a road entering the map to one leaving it, through every junction between
 (``Movement.path_lane_ids``: turn, link lane, turn, ...).
 """
@@ -37,10 +40,12 @@ from p4p_sumo.scenario import (
 from p4p_sumo.synth.curves import resample, segment, turn_curve
 from p4p_sumo.synth.map_parts import (
     PRIORITY,
+    SIGNAL,
     STOP,
     Arm,
     CrosswalkSpan,
     Movement,
+    SignalTurn,
     SynthMap,
     FeatureIds,
     offset_line,
@@ -82,6 +87,8 @@ def generate_junction_chain(rng: np.random.Generator) -> SynthMap:
         minor = {s: theta + s * np.pi / 2 + np.radians(rng.uniform(-8.0, 8.0)) for s in sides}
         box_r = width + float(rng.uniform(3.0, 5.0))  # where the corners' kerbs leave the arms
         junctions.append(dict(centre=origin.copy(), minor=minor, box_r=box_r, stop_r=box_r + CROSSWALK_SPACE_M))
+    # Signalised junctions: the four-ways (the busiest crossings), else the first junction.
+    signalised = [j for j, junc in enumerate(junctions) if len(junc["minor"]) == 2] or [0]
     for j in range(1, n_junctions):  # stop line to stop line: the link's length
         gap = junctions[j - 1]["stop_r"] + junctions[j]["stop_r"] + float(rng.uniform(*LINK_LENGTH_M))
         junctions[j]["centre"] = junctions[j - 1]["centre"] + d_main * gap
@@ -107,8 +114,8 @@ def generate_junction_chain(rng: np.random.Generator) -> SynthMap:
         if j == 0:
             junction_arms[j].append(add_arm(j, theta + np.pi, main_mph, PRIORITY, float(rng.uniform(55.0, 80.0)), False))
         for angle in junc["minor"].values():
-            junction_arms[j].append(add_arm(j, angle, minor_mph, STOP, float(rng.uniform(40.0, 70.0)),
-                                            bool(rng.random() < 0.6)))
+            junction_arms[j].append(add_arm(j, angle, minor_mph, SIGNAL if j in signalised else STOP,
+                                            float(rng.uniform(40.0, 70.0)), bool(rng.random() < 0.6)))
         if j + 1 < n_junctions:
             link_length = float(np.hypot(*(junctions[j + 1]["centre"] - junc["centre"]))) - junc["stop_r"] \
                 - junctions[j + 1]["stop_r"]
@@ -149,6 +156,7 @@ def generate_junction_chain(rng: np.random.Generator) -> SynthMap:
 
     # Intersection lanes: every turn at every junction (no U-turns).
     turns: dict[int, list[tuple[int, int, str]]] = {}  # incoming lane -> (turn lane, out-lane, turn)
+    signal_turns: dict[int, list[SignalTurn]] = {j: [] for j in signalised}  # junction -> its turns
     for j, junc_arms in enumerate(junction_arms):
         for arm in junc_arms:
             for out in junc_arms:
@@ -164,6 +172,8 @@ def generate_junction_chain(rng: np.random.Generator) -> SynthMap:
                 src.exit_lanes.append(lid)
                 dst.entry_lanes.append(lid)
                 turns.setdefault(src.id, []).append((lid, dst.id, turn))
+                if j in signal_turns:
+                    signal_turns[j].append(SignalTurn(lid, "A" if arm.control == PRIORITY else "B", turn, False))
 
     # Movements: from every lane entering the map to every lane leaving it, through the links.
     link_lanes = sorted({outgoing_of[a.index] for a, _ in link_pairs} | {incoming_of[a.index] for a, _ in link_pairs})
@@ -243,15 +253,17 @@ def generate_junction_chain(rng: np.random.Generator) -> SynthMap:
             lane.right_boundaries += [BoundarySegment(0, last // 2, first, RoadLineType.UNKNOWN),
                                       BoundarySegment(last // 2, last, second, RoadLineType.UNKNOWN)]
 
-    # Stop signs on the minor roads; crosswalks across some of them, just behind the stop line.
+    # Stop signs on the minor roads (not at the signalised junction); crosswalks across some
+    # minor roads, just behind the stop line.
     spans = []
     for arm in arms:
-        if arm.control != STOP:
+        if arm.control not in (STOP, SIGNAL):
             continue
         r0 = junctions[arm_junction[arm.index]]["stop_r"]
-        sid = ids.take()
-        pos = at(arm, r0, width + 1.0)
-        road_map.stop_signs[sid] = StopSign(sid, [incoming_of[arm.index]], np.array([pos[0], pos[1], z_m]))
+        if arm.control == STOP:
+            sid = ids.take()
+            pos = at(arm, r0, width + 1.0)
+            road_map.stop_signs[sid] = StopSign(sid, [incoming_of[arm.index]], np.array([pos[0], pos[1], z_m]))
         if arm.crosswalk:
             r_a = junctions[arm_junction[arm.index]]["box_r"] + 0.5
             r_b = r_a + 4.0
@@ -279,7 +291,8 @@ def generate_junction_chain(rng: np.random.Generator) -> SynthMap:
                     crosswalks=spans, centre_xy=junctions[0]["centre"], elevation_m=z_m,
                     stop_radius_m={a.index: junctions[arm_junction[a.index]]["stop_r"] for a in map_arms},
                     arm_elevation_m={a.index: z_m for a in map_arms}, link_road_lanes=link_lanes,
-                    arm_origin_xy={a.index: arm_centre[a.index] for a in map_arms}, driveway_lanes=driveway_lanes)
+                    arm_origin_xy={a.index: arm_centre[a.index] for a in map_arms}, driveway_lanes=driveway_lanes,
+                    signal_junctions=[signal_turns[j] for j in signalised])
 
 
 def _through(mv: Movement, first: int, rest: int) -> Movement:

@@ -90,6 +90,16 @@ class CrosswalkSpan:
     end_xy: np.ndarray  # kerb on the incoming side (+normal)
 
 
+@dataclass(frozen=True)
+class SignalTurn:
+    """One signal-controlled intersection lane of a signalised junction and how it is phased."""
+
+    lane_id: int
+    axis: str  # the road it comes in on ("A" or "B"): phases go by axis
+    turn: str  # "left", "straight" or "right"
+    protected: bool  # a left-arrow phase of its own (arterial lefts)
+
+
 @dataclass
 class SynthMap:
     """A generated map: the WOMD road map plus what traffic generation needs to know of it."""
@@ -115,10 +125,14 @@ class SynthMap:
     arm_origin_xy: dict[int, np.ndarray] = field(default_factory=dict)
     #: Short road lanes from a road into a parking area (dead ends; ``junction_chain``).
     driveway_lanes: list[int] = field(default_factory=list)
+    #: The signal-controlled lanes of each signalised junction, for maps whose signalised
+    #: junction is not simply "every movement's first lane" (``junction_chain``: one of its
+    #: junctions); empty: ``signals.py`` phases the movements of the signalised arms.
+    signal_junctions: list[list[SignalTurn]] = field(default_factory=list)
 
     @property
     def signalised(self) -> bool:
-        return any(arm.control == SIGNAL for arm in self.arms)
+        return bool(self.signal_junctions) or any(arm.control == SIGNAL for arm in self.arms)
 
 
 def turn_class(from_arm: Arm, to_arm: Arm) -> str | None:

@@ -38,8 +38,8 @@ Kinds (``MAP_KINDS``):
   with 3 or 4 arms, one junction per arm joined by circulating road lanes; every movement
   chains an entry, ring pieces and an exit (``Movement.path_lane_ids``), entries have stop signs.
 - ``junction_chain`` (not in ``DEFAULT_KINDS``; ``synth/chain.py``): 2-3 junctions 15-40 m apart
-  along one main road (four-ways and Ts, two-way stops); movements span every junction between
-  their entry and exit.
+  along one main road (four-ways and Ts; signals at the four-ways, two-way stops at the rest);
+  movements span every junction between their entry and exit.
 """
 
 from __future__ import annotations

@@ -18,7 +18,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from p4p_sumo.scenario import STEP_S, SignalState
-from p4p_sumo.synth.maps import SIGNAL, SynthMap
+from p4p_sumo.synth.map_parts import SIGNAL, SignalTurn, SynthMap
 
 YELLOW_S = 3.0
 ALL_RED_S = 1.5
@@ -46,38 +46,73 @@ def _steps(seconds: float) -> int:
     return int(round(seconds / STEP_S))
 
 
-def make_programme(synth_map: SynthMap, rng: np.random.Generator) -> SignalProgramme | None:
-    """The fixed-time programme of a signalised map (None for unsignalised maps)."""
-    if not synth_map.signalised:
-        return None
+def _movement_turns(synth_map: SynthMap) -> list[SignalTurn]:
+    """The signal lanes of a one-intersection map: every movement's lane, phased by its arm."""
     arms = {arm.index: arm for arm in synth_map.arms}
     moves = sorted(synth_map.movements, key=lambda m: m.lane_id)
-    lane_ids = np.array([m.lane_id for m in moves], dtype=np.int64)
-    axis = np.array([arms[m.from_arm].axis for m in moves])
-    is_left = np.array([m.turn == "left" for m in moves])
-    protected = np.array([arms[m.from_arm].dedicated_left for m in moves]) & is_left
     if any(arms[m.from_arm].control != SIGNAL for m in moves):
         raise ValueError("a signalised map must signal every approach")
+    return [SignalTurn(m.lane_id, arms[m.from_arm].axis, m.turn,
+                       arms[m.from_arm].dedicated_left and m.turn == "left") for m in moves]
 
-    phases: list[tuple[int, np.ndarray]] = []
 
-    def phase(seconds: float, chars: np.ndarray) -> None:
-        phases.append((_steps(seconds), chars))
+def make_programme(synth_map: SynthMap, rng: np.random.Generator) -> SignalProgramme | None:
+    """The fixed-time programme of a signalised map (None for unsignalised maps).
+
+    Planned per junction: each signalised junction (``SynthMap.signal_junctions``, or the
+    one intersection of a map whose arms are signalised) gets its own phases and cycle
+    position. Junctions of one map share the first junction's cycle length (a coordinated
+    corridor, as real signals along one road are): each later junction's green times are
+    scaled to it. Lanes are ordered by id in the programme.
+    """
+    if not synth_map.signalised:
+        return None
+    junctions = synth_map.signal_junctions or [_movement_turns(synth_map)]
+    parts = []
+    for k, turns in enumerate(junctions):
+        cycle, offset = _junction_cycle(turns, rng, parts[0][2].shape[0] if parts else None)
+        parts.append((turns, np.roll(cycle, -offset, axis=0) if k else cycle, cycle, offset))
+    turns = [t for part in parts for t in part[0]]
+    cycle = np.concatenate([part[1] for part in parts], axis=1)
+    order = np.argsort([t.lane_id for t in turns], kind="stable")
+    return SignalProgramme(lane_ids=np.array([turns[j].lane_id for j in order], dtype=np.int64),
+                           arrow=np.array([turns[j].protected for j in order], dtype=bool), cycle=cycle[:, order],
+                           offset_steps=parts[0][3])
+
+
+def _junction_cycle(turns: list[SignalTurn], rng: np.random.Generator,
+                    cycle_steps: int | None) -> tuple[np.ndarray, int]:
+    """One junction's cycle ``(C, L)`` of link states for ``turns`` and its cycle position at
+    simulation step 0; with ``cycle_steps`` the green times are scaled so that C equals it."""
+    axis = np.array([t.axis for t in turns])
+    is_left = np.array([t.turn == "left" for t in turns])
+    protected = np.array([t.protected for t in turns], dtype=bool)
+    phases: list[list] = []  # [steps, chars, is_green]
+
+    def phase(seconds: float, chars: np.ndarray, green: bool = False) -> None:
+        phases.append([_steps(seconds), chars, green])
 
     for ax in ("A", "B"):
         on = axis == ax
-        red = np.full(len(moves), "r")
+        red = np.full(len(turns), "r")
         if (protected & on).any():
             arrow_green = np.where(protected & on, "G", "r")
-            phase(rng.uniform(6.0, 10.0), arrow_green)
+            phase(rng.uniform(6.0, 10.0), arrow_green, True)
             phase(YELLOW_S, np.where(protected & on, "y", "r"))
         green = np.where(on & ~protected, np.where(is_left, "g", "G"), "r")
-        phase(rng.uniform(14.0, 26.0) if ax == "A" else rng.uniform(10.0, 18.0), green)
+        phase(rng.uniform(14.0, 26.0) if ax == "A" else rng.uniform(10.0, 18.0), green, True)
         phase(YELLOW_S, np.where(on & ~protected, "y", "r"))
         phase(ALL_RED_S, red)
-    cycle = np.concatenate([np.repeat(chars[None, :], n, axis=0) for n, chars in phases])
-    return SignalProgramme(lane_ids=lane_ids, arrow=protected, cycle=cycle,
-                           offset_steps=int(rng.integers(0, cycle.shape[0])))
+    if cycle_steps is not None:
+        fixed = sum(n for n, _, g in phases if not g)
+        greens = [k for k, (_, _, g) in enumerate(phases) if g]
+        total = sum(phases[k][0] for k in greens)
+        scaled = [max(int(round(phases[k][0] * (cycle_steps - fixed) / total)), 1) for k in greens]
+        scaled[-1] += cycle_steps - fixed - sum(scaled)
+        for k, n in zip(greens, scaled):
+            phases[k][0] = n
+    cycle = np.concatenate([np.repeat(chars[None, :], n, axis=0) for n, chars, _ in phases])
+    return cycle, int(rng.integers(0, cycle.shape[0]))
 
 
 _CIRCULAR = {"G": SignalState.GO, "g": SignalState.GO, "y": SignalState.CAUTION, "Y": SignalState.CAUTION,
