@@ -7,7 +7,8 @@ real data. Modules, one concept each:
 - ``curves``: polylines sampled every 0.5 m, as WOMD samples lanes;
 - ``map_parts``: what every map kind is made of (arms, movements, ``SynthMap``) and shared helpers;
 - ``maps``: the intersection kinds, drawn lane by lane (``MAP_KINDS``, ``generate_map``);
-- ``roundabout``, ``chain``: the ``roundabout`` and ``junction_chain`` kinds (several junctions);
+- ``roundabout``, ``chain``, ``median_uturn``: the ``roundabout``, ``junction_chain`` and
+  ``median_uturn`` kinds (several junctions);
 - ``signals``: fixed-time signal programmes and SUMO link state <-> WOMD lane state;
 - ``network``: the SUMO network of a map, built by the project's converter;
 - ``traffic``: vehicles and cyclists from SUMO's traffic and junction models (libsumo);

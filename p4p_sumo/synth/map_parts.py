@@ -39,6 +39,9 @@ class Arm:
     #: outgoing one is only entered by the ramp from the arm before (an acceleration lane), so
     #: ramp and through traffic never share a lane where they part or join (``overpass``).
     dedicated_right: bool = False
+    #: Width of a median between the two directions' lanes (``median_uturn``); 0: the centre
+    #: line divides them.
+    median_m: float = 0.0
 
     @property
     def direction(self) -> np.ndarray:
@@ -51,12 +54,12 @@ class Arm:
     @property
     def half_width_in_m(self) -> float:
         """Centre line to the outer edge on the incoming side (+normal)."""
-        return self.lanes_in * self.lane_width_m
+        return self.median_m / 2 + self.lanes_in * self.lane_width_m
 
     @property
     def half_width_out_m(self) -> float:
         """Centre line to the outer edge on the outgoing side (-normal)."""
-        return self.lanes_out * self.lane_width_m
+        return self.median_m / 2 + self.lanes_out * self.lane_width_m
 
 
 @dataclass(frozen=True)

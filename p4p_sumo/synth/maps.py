@@ -40,6 +40,10 @@ Kinds (``MAP_KINDS``):
 - ``junction_chain`` (not in ``DEFAULT_KINDS``; ``synth/chain.py``): 2-3 junctions 15-40 m apart
   along one main road (four-ways and Ts; signals at the four-ways, two-way stops at the rest);
   movements span every junction between their entry and exit.
+- ``median_uturn`` (not in ``DEFAULT_KINDS``; ``synth/median_uturn.py``): a divided road (a median
+  5-9 m wide) meeting a minor road at a T without lefts; left-turners go on to a U-turn crossover
+  30-90 m downstream and come back (main road: then right into the minor road; minor road: right,
+  then the U-turn).
 """
 
 from __future__ import annotations
@@ -77,12 +81,13 @@ from p4p_sumo.synth.map_parts import (  # noqa: F401 (re-exported: the kinds' co
     points3,
     turn_class,
 )
+from p4p_sumo.synth.median_uturn import generate_median_uturn
 from p4p_sumo.synth.roundabout import generate_roundabout
 
 #: What ``synth`` makes by default (and what the bundled set holds).
 DEFAULT_KINDS = ("signal4", "stop4", "priority3", "skew4", "arterial")
 #: Kinds of real-WOMD hard cases, generated on request (``synth --kinds``).
-HARD_KINDS = ("overpass", "uturn4", "roundabout", "junction_chain")
+HARD_KINDS = ("overpass", "uturn4", "roundabout", "junction_chain", "median_uturn")
 MAP_KINDS = DEFAULT_KINDS + HARD_KINDS
 #: Height of the bridge road over the road it crosses (real overpasses: 5-8 m deck to road).
 OVERPASS_HEIGHT_M = (5.0, 8.0)
@@ -257,6 +262,8 @@ def generate_map(kind: str, rng: np.random.Generator) -> SynthMap:
         return generate_roundabout(rng)
     if kind == "junction_chain":  # several junctions along one road: a module of its own
         return generate_junction_chain(rng)
+    if kind == "median_uturn":  # a divided road with U-turn crossovers: a module of its own
+        return generate_median_uturn(rng)
     specs = _layout(kind, rng)
     base = float(rng.uniform(-np.pi, np.pi))
     arms = [
