@@ -6,7 +6,9 @@ Every run reports, for the non-ego agents, over the closed-loop steps:
   over the steps where both exist (0 for exact log replay);
 - ``agent_agent_collisions``: pairs of non-ego agents whose exact boxes overlap at some step
   while their logged boxes at that step do not (WOMD's own annotation overlaps, e.g. people
-  walking in a group, are not the policy's doing);
+  walking in a group, are not the policy's doing); on maps with two road levels boxes
+  vertically apart (``geometry.vertically_apart`` of their box-centre z) do not overlap, as in
+  the collision metric and the conflict events (a car on a bridge over another is no collision);
 - ``off_road_events``: agent-steps with a vehicle's or cyclist's box centre more than
   ``OFF_ROAD_MARGIN_M`` outside every lane polygon where its logged state at that step is not
   (so 0 for log replay), for agents that were on a lane at the current step (parked cars in a
@@ -49,9 +51,12 @@ def realism_figures(
     first_step: int,
     last_step: int,
     area: shapely.Geometry,
+    with_heights: bool = False,
 ) -> dict:
     """The four figures above. Arrays are ``(A, T, STATE_DIM)`` / ``(A, T)``; steps
-    ``first_step..last_step`` are the closed-loop ones."""
+    ``first_step..last_step`` are the closed-loop ones. ``with_heights``: the map has two road
+    levels and the states' z column holds each box's height (the loop's ``RoadLevels``); without
+    it the overlap test is 2-D."""
     steps = slice(first_step, last_step + 1)
     others = np.array([a for a in range(realised.shape[0]) if a != ego_index], dtype=np.int64)
     run_xy = realised[others, steps][..., [StateColumn.X, StateColumn.Y]]
@@ -76,11 +81,14 @@ def realism_figures(
         if not near.any():
             continue
         ii, jj = iu[0][near], iu[1][near]
-        hit = boxes_overlap(boxes[ii], boxes[jj])
+        z = realised[present, t, StateColumn.Z] if with_heights else None
+        hit = boxes_overlap(boxes[ii], boxes[jj], z_a=None if z is None else z[ii], z_b=None if z is None else z[jj])
         for i, j in zip(ii[hit], jj[hit]):
             a, b = int(present[i]), int(present[j])
             if logged_valid[a, t] and logged_valid[b, t]:
-                log_hit = boxes_overlap(boxes_from_states(logged[a, t]), boxes_from_states(logged[b, t]))
+                log_z = (logged[a, t, StateColumn.Z], logged[b, t, StateColumn.Z]) if with_heights else (None, None)
+                log_hit = boxes_overlap(boxes_from_states(logged[a, t]), boxes_from_states(logged[b, t]),
+                                        z_a=log_z[0], z_b=log_z[1])
                 if bool(log_hit):
                     continue
             pairs.add((a, b))

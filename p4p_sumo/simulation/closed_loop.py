@@ -535,7 +535,7 @@ class ClosedLoop:
 
         realism = realism_figures(
             realised, realised_valid, tracks.states, tracks.valid, tracks.object_types, ego_i,
-            t0 + 1, self.last_step, lane_area(self.graph),
+            t0 + 1, self.last_step, lane_area(self.graph), with_heights=self.levels is not None,
         ) if self.last_step > t0 else {}
         ego_rows = np.flatnonzero(realised_valid[ego_i, t0 : self.last_step + 1]) + t0
         max_offset_m, max_turn_rad = route_tracking(self.planner.route_path, realised[ego_i, ego_rows],
