@@ -34,6 +34,14 @@ class Arm:
     control: str  # SIGNAL, STOP or PRIORITY
     length_m: float  # stop line to the map border
     crosswalk: bool
+    #: The outermost lane on each side is a ramp's own: the incoming one only turns right (an
+    #: exit lane, one lane width outside the through lanes where the ramp leaves them), the
+    #: outgoing one is only entered by the ramp from the arm before (an acceleration lane), so
+    #: ramp and through traffic never share a lane where they part or join (``overpass``).
+    dedicated_right: bool = False
+    #: Width of a median between the two directions' lanes (``median_uturn``); 0: the centre
+    #: line divides them.
+    median_m: float = 0.0
 
     @property
     def direction(self) -> np.ndarray:
@@ -46,12 +54,12 @@ class Arm:
     @property
     def half_width_in_m(self) -> float:
         """Centre line to the outer edge on the incoming side (+normal)."""
-        return self.lanes_in * self.lane_width_m
+        return self.median_m / 2 + self.lanes_in * self.lane_width_m
 
     @property
     def half_width_out_m(self) -> float:
         """Centre line to the outer edge on the outgoing side (-normal)."""
-        return self.lanes_out * self.lane_width_m
+        return self.median_m / 2 + self.lanes_out * self.lane_width_m
 
 
 @dataclass(frozen=True)
@@ -85,6 +93,16 @@ class CrosswalkSpan:
     end_xy: np.ndarray  # kerb on the incoming side (+normal)
 
 
+@dataclass(frozen=True)
+class SignalTurn:
+    """One signal-controlled intersection lane of a signalised junction and how it is phased."""
+
+    lane_id: int
+    axis: str  # the road it comes in on ("A" or "B"): phases go by axis
+    turn: str  # "left", "straight" or "right"
+    protected: bool  # a left-arrow phase of its own (arterial lefts)
+
+
 @dataclass
 class SynthMap:
     """A generated map: the WOMD road map plus what traffic generation needs to know of it."""
@@ -110,10 +128,14 @@ class SynthMap:
     arm_origin_xy: dict[int, np.ndarray] = field(default_factory=dict)
     #: Short road lanes from a road into a parking area (dead ends; ``junction_chain``).
     driveway_lanes: list[int] = field(default_factory=list)
+    #: The signal-controlled lanes of each signalised junction, for maps whose signalised
+    #: junction is not simply "every movement's first lane" (``junction_chain``: one of its
+    #: junctions); empty: ``signals.py`` phases the movements of the signalised arms.
+    signal_junctions: list[list[SignalTurn]] = field(default_factory=list)
 
     @property
     def signalised(self) -> bool:
-        return any(arm.control == SIGNAL for arm in self.arms)
+        return bool(self.signal_junctions) or any(arm.control == SIGNAL for arm in self.arms)
 
 
 def turn_class(from_arm: Arm, to_arm: Arm) -> str | None:

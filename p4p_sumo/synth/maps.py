@@ -30,13 +30,20 @@ Kinds (``MAP_KINDS``):
   climb or descend; no left turns, which would cross the other level). The lanes under and over
   the bridge cross in plan only; every polyline carries its height. Through lanes and ramps are
   drawn as real road lanes (with boundary lines), so a ramp splits off before the bridge and
-  merges after it, as on a freeway, and no junction joins the two levels.
+  merges after it, as on a freeway, and no junction joins the two levels. A ramp leaves from an
+  exit lane of its own outside the through lanes and ends in an acceleration lane of its own
+  (``Arm.dedicated_right``), so ramp and through traffic are a lane apart where they part and
+  join (they overlapped in plan where a ramp left a shared lane).
 - ``roundabout`` (not in ``DEFAULT_KINDS``; ``synth/roundabout.py``): a single-lane roundabout
   with 3 or 4 arms, one junction per arm joined by circulating road lanes; every movement
   chains an entry, ring pieces and an exit (``Movement.path_lane_ids``), entries have stop signs.
 - ``junction_chain`` (not in ``DEFAULT_KINDS``; ``synth/chain.py``): 2-3 junctions 15-40 m apart
-  along one main road (four-ways and Ts, two-way stops); movements span every junction between
-  their entry and exit.
+  along one main road (four-ways and Ts; signals at the four-ways, two-way stops at the rest);
+  movements span every junction between their entry and exit.
+- ``median_uturn`` (not in ``DEFAULT_KINDS``; ``synth/median_uturn.py``): a divided road (a median
+  5-9 m wide) meeting a minor road at a T without lefts; left-turners go on to a U-turn crossover
+  30-90 m downstream and come back (main road: then right into the minor road; minor road: right,
+  then the U-turn).
 """
 
 from __future__ import annotations
@@ -74,12 +81,13 @@ from p4p_sumo.synth.map_parts import (  # noqa: F401 (re-exported: the kinds' co
     points3,
     turn_class,
 )
+from p4p_sumo.synth.median_uturn import generate_median_uturn
 from p4p_sumo.synth.roundabout import generate_roundabout
 
 #: What ``synth`` makes by default (and what the bundled set holds).
 DEFAULT_KINDS = ("signal4", "stop4", "priority3", "skew4", "arterial")
 #: Kinds of real-WOMD hard cases, generated on request (``synth --kinds``).
-HARD_KINDS = ("overpass", "uturn4", "roundabout", "junction_chain")
+HARD_KINDS = ("overpass", "uturn4", "roundabout", "junction_chain", "median_uturn")
 MAP_KINDS = DEFAULT_KINDS + HARD_KINDS
 #: Height of the bridge road over the road it crosses (real overpasses: 5-8 m deck to road).
 OVERPASS_HEIGHT_M = (5.0, 8.0)
@@ -146,8 +154,10 @@ def _layout(kind: str, rng: np.random.Generator) -> list[dict]:
         mph = {"A": float(rng.choice([40.0, 45.0, 50.0])), "B": main_mph}
         for k in range(4):
             axis = "AB"[k % 2]  # A: the road below, B: the bridge
+            # Through lanes plus a ramp lane on each side (``Arm.dedicated_right``).
             arms.append(dict(angle=k * np.pi / 2 + _angle_jitter(rng, 5.0), axis=axis,
-                             lanes_in=lanes[axis], lanes_out=lanes[axis], control=PRIORITY, mph=mph[axis]))
+                             lanes_in=lanes[axis] + 1, lanes_out=lanes[axis] + 1, dedicated_right=True,
+                             control=PRIORITY, mph=mph[axis]))
     else:
         raise ValueError(f"unknown map kind {kind!r}; known: {', '.join(MAP_KINDS)}")
     for spec in arms:
@@ -185,7 +195,8 @@ def _movement_plan(arm: Arm, arms: list[Arm], lefts: bool = True) -> list[tuple[
 
     The innermost lane turns left (only left on an arterial with a dedicated lane), the
     outermost turns right, every lane of the through road goes straight to the lane of the
-    same position (clipped to the outgoing lane count).
+    same position (clipped to the outgoing lane count). With ``dedicated_right`` the outermost
+    lane only turns right, into the target's outermost lane, which nothing else enters.
     """
     targets = {}
     for other in arms:
@@ -195,13 +206,15 @@ def _movement_plan(arm: Arm, arms: list[Arm], lefts: bool = True) -> list[tuple[
                 targets[turn] = other
     n = arm.lanes_in
     first_through = 1 if arm.dedicated_left else 0
+    end_through = n - 1 if arm.dedicated_right else n
     plan = []
     for i in range(n):
         if "left" in targets and i == 0:
             plan.append((i, targets["left"].index, 0, "left"))
-        if "straight" in targets and i >= first_through:
+        if "straight" in targets and first_through <= i < end_through:
             out = targets["straight"]
-            plan.append((i, out.index, min(i - first_through, out.lanes_out - 1), "straight"))
+            through_out = out.lanes_out - (1 if out.dedicated_right else 0)
+            plan.append((i, out.index, min(i - first_through, through_out - 1), "straight"))
         if "right" in targets and i == n - 1:
             out = targets["right"]
             plan.append((i, out.index, out.lanes_out - 1, "right"))
@@ -249,6 +262,8 @@ def generate_map(kind: str, rng: np.random.Generator) -> SynthMap:
         return generate_roundabout(rng)
     if kind == "junction_chain":  # several junctions along one road: a module of its own
         return generate_junction_chain(rng)
+    if kind == "median_uturn":  # a divided road with U-turn crossovers: a module of its own
+        return generate_median_uturn(rng)
     specs = _layout(kind, rng)
     base = float(rng.uniform(-np.pi, np.pi))
     arms = [
@@ -256,7 +271,8 @@ def generate_map(kind: str, rng: np.random.Generator) -> SynthMap:
             lanes_in=s["lanes_in"], lanes_out=s["lanes_out"], dedicated_left=s.get("dedicated_left", False),
             lane_width_m=s["width"], speed_limit_mph=s["mph"], control=s["control"],
             length_m=float(rng.uniform(55.0, 80.0)),
-            crosswalk=bool(rng.random() < (0.85 if s["control"] != PRIORITY else 0.4)) and kind != "overpass")
+            crosswalk=bool(rng.random() < (0.85 if s["control"] != PRIORITY else 0.4)) and kind != "overpass",
+            dedicated_right=s.get("dedicated_right", False))
         for k, s in enumerate(specs)
     ]
     overpass = kind == "overpass"
@@ -352,7 +368,9 @@ def generate_map(kind: str, rng: np.random.Generator) -> SynthMap:
             for i in range(len(lane_ids) - 1):
                 lateral = side * (i + 1) * w
                 did = ids.take()
-                solid = arm.dedicated_left and side > 0 and i == 0
+                # solid beside a lane of its own: a dedicated left, a ramp's exit or entry lane
+                solid = (arm.dedicated_left and side > 0 and i == 0) or \
+                    (arm.dedicated_right and i == len(lane_ids) - 2)
                 dtype = RoadLineType.SOLID_SINGLE_WHITE if solid else RoadLineType.BROKEN_SINGLE_WHITE
                 xy = segment(at(arm, r1, lateral), at(arm, r0, lateral)) if side > 0 else \
                     segment(at(arm, r0, lateral), at(arm, r1, lateral))
