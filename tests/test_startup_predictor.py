@@ -10,8 +10,10 @@ import numpy as np
 import pytest
 
 from p4p_sumo.predictors import PredictionInput, PredictorContext, load_predictor
-from p4p_sumo.predictors.startup import START_ACCEL_MPS2, STOP_SIGN_DELAY_S, start_up_profile
-from p4p_sumo.scenario import ObjectType, StateColumn
+from p4p_sumo.predictors.startup import (
+    PULLING_AWAY_ACCELS_MPS2, START_ACCEL_MPS2, STOP_SIGN_DELAY_S, start_up_profile,
+)
+from p4p_sumo.scenario import STEP_S, ObjectType, StateColumn
 from p4p_sumo.sumo.lane_graph import SumoLaneGraph
 from p4p_sumo.trajectory import HISTORY_STEPS, HORIZON_TIMES_S, TrajColumn
 from tests.sumo_nets import build_cross_net
@@ -58,6 +60,39 @@ def test_start_up_profile_waits_accelerates_and_holds_the_limit():
     assert v.max() == pytest.approx(6.0) and np.all(np.diff(s) >= 0)
     s, v = start_up_profile(0.0, 10.0, length_m=5.0)  # stops at the end of its path
     assert s.max() == pytest.approx(5.0) and v[-1] == 0.0
+
+
+def test_start_up_profile_from_a_speed_keeps_accelerating():
+    s, v = start_up_profile(0.0, 10.0, 1000.0, speed0_mps=1.0, accel_mps2=2.0)
+    k = int(np.argmin(np.abs(HORIZON_TIMES_S - 2.0)))
+    assert s[k] == pytest.approx(1.0 * 2.0 + 0.5 * 2.0 * 2.0**2) and v[k] == pytest.approx(5.0)
+    assert v.max() == pytest.approx(10.0)
+    s, v = start_up_profile(0.0, 5.0, 1000.0, speed0_mps=7.0)  # over the limit: it holds its speed
+    assert np.allclose(v, 7.0) and s[-1] == pytest.approx(7.0 * HORIZON_TIMES_S[-1])
+
+
+def _pulling_away(x, speed_now, gain):
+    """East-bound history ending at (x, EAST_LANE_Y) whose speed rose by ``gain`` m/s over the
+    last 0.5 s (linear ramp; positions integrate the speeds)."""
+    h = _history(x, EAST_LANE_Y, 0.0, 0.0)
+    speeds = np.clip(speed_now - gain * (1.0 - np.arange(h.shape[0]) / (h.shape[0] - 1)) * 2.0, 0.0, None)
+    xs = x - np.concatenate([np.cumsum((speeds[::-1] * STEP_S))[::-1][1:], [0.0]])
+    h[:, StateColumn.X], h[:, StateColumn.VX] = xs, speeds
+    return h
+
+
+def test_a_car_pulling_away_keeps_accelerating_and_keeps_its_constant_speed_top1(graph):
+    """Queue head starting at the stop line at 1.2 m/s (it was at 0.2 m/s 0.5 s ago): the paper's
+    rule keeps it under 15 m in 8 s; its samples 1-5 accelerate through the junction. A car as
+    slow that is not gaining speed keeps the paper's six samples."""
+    going = _pulling_away(986.0, 1.2, 1.0)
+    samples, paper = _predict(graph, going)[0], _predict(graph, going, name="p4p-norelation")[0]
+    assert np.array_equal(samples[0], paper[0])  # top-1: the paper's sample
+    assert _travel_m(paper[None]).max() < 15.0
+    assert np.all(_travel_m(samples[None])[0, 1:] > 30.0)
+    assert len(PULLING_AWAY_ACCELS_MPS2) >= 2
+    steady = _history(986.0, EAST_LANE_Y, 0.0, 1.2)
+    assert np.array_equal(_predict(graph, steady), _predict(graph, steady, name="p4p-norelation"))
 
 
 def test_a_car_waiting_at_the_stop_line_may_start_and_keeps_a_static_top1(graph):

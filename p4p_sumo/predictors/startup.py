@@ -19,6 +19,13 @@ up to the lane's speed limit, with start delays of 0, 1, 2, ... s where it has f
 than samples. A red (or red-yellow) signal on the route's junction link in front holds the agent
 on that route (static samples); a stop sign delays every start by ``STOP_SIGN_DELAY_S``.
 
+A vehicle or cyclist **pulling away** (slower than ``PULLING_AWAY_MAX_MPS`` and faster by
+``PULLING_AWAY_GAIN_MPS`` than ``PULLING_AWAY_WINDOW_S`` ago: a queue starting at a green) keeps
+its constant-speed top-1 sample; its other five go on accelerating from its speed along its
+lane-graph routes (``PULLING_AWAY_ACCELS_MPS2`` in turn on a repeated route). Without it the
+physics rule kept such a car at walking pace for 8 s: on 20 evaluation scenarios, 48 of the 67
+conflict events ``p4p-norelation-plus`` missed were agents at 0.3-3 m/s (docs/predictors.md).
+
 ``p4p-plus`` is the ``p4p`` predictor (the learned relation predictor on top) with this
 generator. ``p4p`` and ``p4p-norelation`` stay the paper's literal versions.
 """
@@ -33,7 +40,7 @@ from p4p_sumo.kinematics import Path, join_with_bezier, trajectory_along
 from p4p_sumo.predictors.base import Prediction, PredictionInput
 from p4p_sumo.predictors.p4p import DEFAULT_RELATION_THRESHOLD, P4PPredictor
 from p4p_sumo.predictors.physics import LANE_MATCH_DISTANCE_M, PARKED_SPEED_MPS, PhysicsPredictor
-from p4p_sumo.scenario import ObjectType, StateColumn, normalize_angle
+from p4p_sumo.scenario import STEP_S, ObjectType, StateColumn, normalize_angle
 from p4p_sumo.trajectory import HORIZON_STEPS, HORIZON_TIMES_S, NUM_SAMPLES, TRAJ_DIM
 
 #: Start-up acceleration of a waiting car: 1.5 m/s^2 is a typical comfortable urban start
@@ -61,14 +68,29 @@ FALLBACK_LIMIT_MPS = 13.4
 ROUTE_REACH_M = 0.5 * START_ACCEL_MPS2 * (HORIZON_TIMES_S[-1] ** 2) + 10.0
 
 
-def start_up_profile(delay_s: float, limit_mps: float, length_m: float) -> tuple[np.ndarray, np.ndarray]:
+#: A vehicle or cyclist slower than this that has gained speed over the last
+#: ``PULLING_AWAY_WINDOW_S`` by more than ``PULLING_AWAY_GAIN_MPS`` is pulling away (a queue
+#: starting at a green, a car leaving a stop sign): the physics rule's constant speed would
+#: keep it at walking pace for 8 s.
+PULLING_AWAY_MAX_MPS = 3.0
+PULLING_AWAY_WINDOW_S = 0.5
+PULLING_AWAY_GAIN_MPS = 0.25
+#: Accelerations of a pulling-away agent's samples on the same route, in turn (measured queue
+#: discharge is 1-2.5 m/s^2): its samples differ in how briskly it goes, not in when.
+PULLING_AWAY_ACCELS_MPS2 = (START_ACCEL_MPS2, 2.5, 1.0)
+
+
+def start_up_profile(delay_s: float, limit_mps: float, length_m: float, speed0_mps: float = 0.0,
+                     accel_mps2: float = START_ACCEL_MPS2) -> tuple[np.ndarray, np.ndarray]:
     """``(s_m, speed_mps)`` per future step of an agent that waits ``delay_s``, then accelerates
-    from rest at ``START_ACCEL_MPS2`` to ``limit_mps`` and holds it; it stops at the path's end."""
+    from ``speed0_mps`` (rest by default) at ``accel_mps2`` to ``limit_mps`` and holds it (an
+    agent already at or over the limit holds its speed); it stops at the path's end."""
+    top = max(float(limit_mps), float(speed0_mps))
     moving_t = np.clip(HORIZON_TIMES_S - delay_s, 0.0, None)
-    t_up = limit_mps / START_ACCEL_MPS2
+    t_up = (top - speed0_mps) / accel_mps2
     accel_t = np.minimum(moving_t, t_up)
-    s = 0.5 * START_ACCEL_MPS2 * accel_t**2 + limit_mps * (moving_t - accel_t)
-    v = START_ACCEL_MPS2 * accel_t
+    s = speed0_mps * accel_t + 0.5 * accel_mps2 * accel_t**2 + top * (moving_t - accel_t)
+    v = np.where(moving_t > 0.0, speed0_mps + accel_mps2 * accel_t, speed0_mps if delay_s <= 0.0 else 0.0)
     at_end = s >= length_m
     return np.minimum(s, length_m), np.where(at_end, 0.0, v)
 
@@ -86,16 +108,29 @@ class StartUpPhysicsPredictor(PhysicsPredictor):
         now = observation.history[idx, -1]
         speed = np.hypot(now[:, StateColumn.VX], now[:, StateColumn.VY])
         kinds = observation.object_types[idx]
-        standing = (speed < PARKED_SPEED_MPS) & np.isin(kinds, (ObjectType.VEHICLE, ObjectType.CYCLIST))
-        if not standing.any():
+        drivers = np.isin(kinds, (ObjectType.VEHICLE, ObjectType.CYCLIST))
+        standing = (speed < PARKED_SPEED_MPS) & drivers
+        pulling_away = ((speed >= PARKED_SPEED_MPS) & (speed < PULLING_AWAY_MAX_MPS) & drivers
+                        & (speed - self._speed_before(observation, idx) > PULLING_AWAY_GAIN_MPS))
+        if not (standing.any() or pulling_away.any()):
             return base
         signals = self._signal_states(observation.step)
         samples = base.samples.copy()
-        for row in np.flatnonzero(standing):
-            started = self._start_up_samples(observation, int(idx[row]), signals)
+        for row in np.flatnonzero(standing | pulling_away):
+            started = self._start_up_samples(observation, int(idx[row]), signals,
+                                             float(speed[row]) if pulling_away[row] else 0.0)
             if started is not None:
                 samples[row, 1:] = started
         return Prediction(base.agent_ids, samples, base.probabilities)
+
+    @staticmethod
+    def _speed_before(observation: PredictionInput, idx: np.ndarray) -> np.ndarray:
+        """``(N,)`` speed ``PULLING_AWAY_WINDOW_S`` before now (inf where that step is not valid:
+        no gain can be seen)."""
+        back = -1 - int(round(PULLING_AWAY_WINDOW_S / STEP_S))
+        then = observation.history[idx, back]
+        speed = np.hypot(then[:, StateColumn.VX], then[:, StateColumn.VY])
+        return np.where(observation.history_valid[idx, back], speed, np.inf)
 
     def _signal_states(self, step: int) -> dict[str, str]:
         lookup = self.context.signal_states
@@ -124,8 +159,13 @@ class StartUpPhysicsPredictor(PhysicsPredictor):
         return False
 
     # -- the samples -----------------------------------------------------------------------------
-    def _start_up_samples(self, observation: PredictionInput, a: int, signals: dict[str, str]) -> np.ndarray | None:
-        """``(K-1, H, TRAJ_DIM)`` start-up samples of a waiting agent, or None when it is parked."""
+    def _start_up_samples(self, observation: PredictionInput, a: int, signals: dict[str, str],
+                          speed0_mps: float = 0.0) -> np.ndarray | None:
+        """``(K-1, H, TRAJ_DIM)`` start-up samples of a waiting agent (standing: ``speed0_mps``
+        0) or of one pulling away at ``speed0_mps``, or None when it is parked (off the lane
+        centre, or standing with nothing to wait for). A pulling-away agent is already going:
+        no start delays and no red hold; its samples on one route differ in acceleration
+        (``PULLING_AWAY_ACCELS_MPS2``)."""
         graph = self.context.lane_graph
         state = observation.history[a, -1]
         xy = state[[StateColumn.X, StateColumn.Y]]
@@ -155,7 +195,7 @@ class StartUpPhysicsPredictor(PhysicsPredictor):
             return None
         in_junction = bool(graph.is_internal[best.lane])
         at_stop_line = any(c[4] <= STOP_LINE_REACH_M for c in candidates)
-        waiting = (in_junction or at_stop_line or self._moved_in_history(observation, a)
+        waiting = (speed0_mps > 0.0 or in_junction or at_stop_line or self._moved_in_history(observation, a)
                    or self._queued(observation, a, candidates[0][2]))
         if not waiting:
             return None
@@ -164,8 +204,14 @@ class StartUpPhysicsPredictor(PhysicsPredictor):
         out = np.empty((NUM_SAMPLES - 1, HORIZON_STEPS, TRAJ_DIM))
         for k in range(NUM_SAMPLES - 1):
             _, _, path, link_lane, link_ahead_m, limit = candidates[k % len(candidates)]
+            turn = k // len(candidates)
+            if speed0_mps > 0.0:
+                accel = PULLING_AWAY_ACCELS_MPS2[turn % len(PULLING_AWAY_ACCELS_MPS2)]
+                s, v = start_up_profile(0.0, limit, path.length_m, speed0_mps, accel)
+                out[k] = trajectory_along(path, s, v, heading_on_point_rad=heading)
+                continue
             held = False
-            delay = START_DELAY_STEP_S * (k // len(candidates))
+            delay = START_DELAY_STEP_S * turn
             if link_lane is not None and link_ahead_m <= STOP_LINE_REACH_M:
                 signal = graph.link_signal.get(link_lane)
                 if signal is not None:
