@@ -548,6 +548,25 @@ def _ragged_step_pairs(steps_a: np.ndarray, steps_b: np.ndarray):
     return pa[src], i[src], j[start_b[pa[src]] + within]
 
 
+def _repeats_previous_step(boxes: np.ndarray, valid: np.ndarray, z: np.ndarray | None) -> np.ndarray:
+    """``(N, T)`` bool: step t is valid, step t-1 is valid, and its box (and height, when heights
+    are given) is bit-identical to step t-1's: a stopped car's, or a plan that holds still."""
+    same = np.zeros(valid.shape, dtype=bool)
+    if valid.shape[1] > 1:
+        same[:, 1:] = valid[:, 1:] & valid[:, :-1] & (boxes[:, 1:] == boxes[:, :-1]).all(axis=-1)
+        if z is not None:
+            same[:, 1:] &= z[:, 1:] == z[:, :-1]
+    return same
+
+
+def _spread_over_repeats(touched: np.ndarray, repeats: np.ndarray) -> np.ndarray:
+    """``touched`` ``(N, T)`` computed on the first step of each run of repeated steps only
+    (``_repeats_previous_step``), copied to the whole run: identical boxes give identical tests."""
+    steps = np.arange(touched.shape[1])
+    first_of_run = np.maximum.accumulate(np.where(repeats, 0, steps), axis=1)
+    return np.take_along_axis(touched, first_of_run, axis=1)
+
+
 def trajectories_overlap_any_time(
     traj_a: np.ndarray,
     traj_b: np.ndarray,
@@ -567,7 +586,9 @@ def trajectories_overlap_any_time(
 
     Cost: per-trajectory bounding boxes (O(T) each, computed on the un-broadcast inputs), then
     for the trajectory pairs whose bounding boxes meet, a bounding-circle test on every step
-    pair, then the exact box test on the surviving step pairs.
+    pair, then the exact box test on the surviving step pairs. A run of steps whose boxes are
+    bit-identical (a stopped car or ego: most of a busy scene's steps) is tested at its first
+    step only and the answer copied to the run: the same results to the bit, for far fewer pairs.
     """
     fp = _flatten_pair(traj_a, traj_b, valid_a, valid_b, z_a, z_b)
     a_flat, va_flat, b_flat, vb_flat = fp.a, fp.valid_a, fp.b, fp.valid_b
@@ -586,6 +607,11 @@ def trajectories_overlap_any_time(
     aabb_a = _trajectory_aabb(a_flat, va_flat, ra_all)
     cand = _aabb_candidates(aabb_a, aabb_b, ia_of, ib_of)
 
+    # Only the first step of each run of identical boxes takes part in the step pairs.
+    repeats_a = _repeats_previous_step(a_flat, va_flat, fp.z_a)
+    repeats_b = _repeats_previous_step(b_flat, vb_flat, fp.z_b)
+    first_a_of_run, first_b_of_run = va_flat & ~repeats_a, vb_flat & ~repeats_b
+
     a_rows, b_rows = a_flat.reshape(-1, BOX_DIM), b_flat.reshape(-1, BOX_DIM)
     ra_rows, rb_rows = ra_all.ravel(), rb_all.ravel()
     chunk = max(1, _PAIRWISE_CHUNK_ELEMENTS // (ta * tb))
@@ -594,8 +620,8 @@ def trajectories_overlap_any_time(
         ia, ib = ia_of[pairs], ib_of[pairs]
         # Broad phase 2: only the steps of each side whose circle meets the other side's
         # trajectory bounding box can take part in a crossing.
-        steps_a = va_flat[ia] & _circles_meet_aabb(a_flat[ia], ra_all[ia], aabb_b[ib])
-        steps_b = vb_flat[ib] & _circles_meet_aabb(b_flat[ib], rb_all[ib], aabb_a[ia])
+        steps_a = first_a_of_run[ia] & _circles_meet_aabb(a_flat[ia], ra_all[ia], aabb_b[ib])
+        steps_b = first_b_of_run[ib] & _circles_meet_aabb(b_flat[ib], rb_all[ib], aabb_a[ia])
         p, i, j = _ragged_step_pairs(steps_a, steps_b)
         if p.size == 0:
             continue
@@ -621,6 +647,12 @@ def trajectories_overlap_any_time(
         at_first = i == first_a[gp]
         np.minimum.at(pair_b, gp[at_first], j[at_first])
 
+    # The first step of a run is the run's earliest, so first_a and pair_b (earliest touching
+    # steps) are already exact; touched_* only need copying along the runs.
+    if repeats_a.any():
+        touched_a = _spread_over_repeats(touched_a, repeats_a[ia_of])
+    if repeats_b.any():
+        touched_b = _spread_over_repeats(touched_b, repeats_b[ib_of])
     overlap = touched_a.any(axis=-1)
     first_a = np.where(overlap, first_a, -1)
     first_b = np.where(overlap, np.argmax(touched_b, axis=-1), -1)

@@ -358,6 +358,58 @@ def test_any_time_matches_brute_force_with_broadcasting():
                 assert res.first_step_a[i, k] == -1
 
 
+def _any_time_brute_force(plan, preds, valid, res, z_plan=None, z_preds=None):
+    """Assert ``res`` (the any-time test of ``plan`` against every ``preds[n, k]``) is what
+    testing every step pair gives."""
+    n, k = preds.shape[:2]
+    for i in range(n):
+        for s in range(k):
+            zb = None if z_preds is None else z_preds[i, s][None, :]
+            za = None if z_plan is None else z_plan[:, None]
+            m = boxes_overlap(plan[:, None], preds[i, s][None, :], z_a=za, z_b=zb) & valid[i, s][None, :]
+            np.testing.assert_array_equal(res.touched_a[i, s], m.any(axis=1))
+            np.testing.assert_array_equal(res.touched_b[i, s], m.any(axis=0))
+            assert res.overlap[i, s] == m.any()
+            if m.any():
+                first_a = int(np.flatnonzero(m.any(axis=1))[0])
+                assert res.first_step_a[i, s] == first_a
+                assert res.first_step_b[i, s] == int(np.flatnonzero(m.any(axis=0))[0])
+                assert res.cross_pair[i, s, 1] == int(np.flatnonzero(m[first_a])[0])
+            else:
+                assert res.first_step_a[i, s] == res.first_step_b[i, s] == -1
+
+
+@pytest.mark.parametrize("with_heights", [False, True])
+def test_any_time_stopped_plans_and_agents_match_brute_force(with_heights):
+    """A busy scene's plans and samples are mostly standing still: runs of bit-identical boxes,
+    which the test checks at their first step only (``geometry._repeats_previous_step``). Agents
+    queued along the plan's own path, stopping and starting, with gaps in their validity, an ego
+    that stops half-way (and, with heights, one that passes a level change while stopped): every
+    output must be the exhaustive test's."""
+    rng = np.random.default_rng(11)
+    steps = 40
+    plan_x = np.minimum(np.arange(steps, dtype=float), 12.0)  # drives 12 m, then holds still
+    plan = make_boxes(plan_x, 0.0, 0.0, 4.5, 2.0)
+    n, k = 25, 6
+    start_x = rng.uniform(-20, 30, (n, k, 1))
+    speed = rng.choice([0.0, 0.0, 0.5, 1.5], (n, k, 1))
+    stop_at = rng.uniform(-5, 40, (n, k, 1))
+    x = np.minimum(start_x + speed * np.arange(steps), np.maximum(start_x, stop_at))
+    lateral = rng.choice([-3.5, -1.0, 0.0, 0.4, 2.2], (n, k, 1)) + rng.normal(0, 0.2, (n, k, 1))
+    heading = rng.normal(0, 0.15, (n, k, 1))
+    preds = make_boxes(x, lateral, heading, rng.uniform(3.5, 5.5, (n, k, 1)), rng.uniform(1.6, 2.2, (n, k, 1)))
+    valid = rng.random((n, k, steps)) > 0.1
+    z_plan = z_preds = None
+    if with_heights:
+        z_plan = np.where(np.arange(steps) < 30, 0.0, 6.0)  # the same box, another level
+        z_preds = np.broadcast_to(rng.choice([0.0, 6.0], (n, k, 1)), (n, k, steps))
+    res = trajectories_overlap_any_time(plan, preds, None, valid, z_a=z_plan, z_b=z_preds)
+    repeated = (preds[..., 1:, :] == preds[..., :-1, :]).all(-1) & valid[..., 1:] & valid[..., :-1]
+    assert repeated.mean() > 0.4  # the shortcut is exercised
+    _any_time_brute_force(plan, preds, valid, res, z_plan, z_preds)
+    assert 0 < res.overlap.sum() < res.overlap.size
+
+
 def test_any_time_chunking_gives_the_same_answer(monkeypatch):
     import p4p_sumo.geometry as geometry
 
