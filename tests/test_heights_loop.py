@@ -205,3 +205,40 @@ def test_following_a_lane_gives_its_own_heights_through_ramp_splits(seed):
         for side in (1.0, -1.0):
             off = levels.follow_paths(line[:, :2] + side * 0.5 * right, heading, line[0, 2])
             assert np.abs(off - line[:, 2]).max() < VERTICAL_CLEARANCE_M - 0.4
+
+
+def test_following_paths_that_stop_matches_choosing_every_step():
+    """Paths that stand still for a while (stopped cars, a plan holding still) are not chosen
+    again once they settle (``RoadLevels.follow_paths``): the heights must be those of choosing
+    at every step, on lanes that climb ramps, from starting heights on either level (one that
+    takes a step to settle) and with NaN positions."""
+    from p4p_sumo.sumo.road_levels import _directions_rad
+
+    scenario = _map_only_scenario("overpass00000000", generate_map("overpass", np.random.default_rng(3)), None)
+    levels = RoadLevels.for_scenario(scenario)
+    rng = np.random.default_rng(0)
+    paths, headings, starts = [], [], []
+    for lane in scenario.road_map.lanes.values():
+        line = lane.polyline
+        for _ in range(3):
+            # Drive some samples of the lane, stand still, drive on, stand still (80 steps).
+            idx = np.sort(rng.integers(0, len(line), 80))
+            idx[:rng.integers(1, 10)] = idx[0]  # starts standing
+            idx[rng.integers(0, 60):][:rng.integers(5, 20)] = idx[rng.integers(0, 60)]
+            xy = line[idx, :2] + rng.normal(0, 0.3, 2)
+            paths.append(xy)
+            headings.append(_directions_rad(line[:, :2])[idx])
+            starts.append(line[idx[0], 2] + rng.choice([0.0, 6.0, np.nan, rng.uniform(-1.5, 1.5)]))
+    xy, heading, start = np.array(paths), np.array(headings), np.array(starts)
+    xy[0, 30:40] = np.nan
+    got = levels.follow_paths(xy, heading, start)
+
+    want = np.empty(heading.shape)
+    road = start.copy()
+    for k in range(xy.shape[1]):
+        rows, sample, plan_m = levels._candidates(xy[:, k], heading[:, k])
+        levels._choose(road, rows, sample, plan_m)
+        want[:, k] = road
+    np.testing.assert_array_equal(got, want)
+    moving = (xy[:, 1:] != xy[:, :-1]).any(-1)
+    assert (~moving).mean() > 0.2 and np.isfinite(got).any()

@@ -143,18 +143,32 @@ class RoadLevels:
         keeps the height before.
 
         One tree query for all points, then one choice per step: cheap for the few paths a 2-D
-        test found touching (``overlap_at_one_level``), not meant for every sample."""
+        test found touching (``overlap_at_one_level``), not meant for every sample.
+
+        A path standing still (a stopped car's samples, a plan holding still) settles: once a
+        step repeats the step before's position, heading *and* starting height, its choice is the
+        step before's to the bit (the choice depends on nothing else), so it is not made again
+        until the path moves."""
         xy = np.asarray(xy, dtype=np.float64)
         lead, steps = xy.shape[:-2], xy.shape[-2]
         road = np.broadcast_to(np.asarray(start_road_z_m, dtype=np.float64), lead).reshape(-1).copy()
-        rows, sample, plan_m = self._candidates(xy.reshape(-1, 2),
-                                                np.broadcast_to(heading_rad, lead + (steps,)).reshape(-1))
+        heading = np.broadcast_to(heading_rad, lead + (steps,)).reshape(-1, steps)
+        rows, sample, plan_m = self._candidates(xy.reshape(-1, 2), heading.reshape(-1))
         path, step = np.divmod(rows, steps)
         order = np.argsort(step, kind="stable")
         bounds = np.searchsorted(step[order], np.arange(steps + 1))
+        flat_xy = xy.reshape(-1, steps, 2)
+        # same_input[:, k]: step k has step k-1's position and heading, bit for bit.
+        same_input = np.zeros((road.size, steps), dtype=bool)
+        same_input[:, 1:] = (flat_xy[:, 1:] == flat_xy[:, :-1]).all(axis=-1) & (heading[:, 1:] == heading[:, :-1])
         out = np.empty((road.size, steps))
+        before = road.copy()  # the height each path started step k-1 from
         for k in range(steps):
             at = order[bounds[k]: bounds[k + 1]]
+            if k > 0:
+                settled = same_input[:, k] & ((road == before) | (np.isnan(road) & np.isnan(before)))
+                before = road.copy()
+                at = at[~settled[path[at]]]
             self._choose(road, path[at], sample[at], plan_m[at])
             out[:, k] = road
         return out.reshape(lead + (steps,))
