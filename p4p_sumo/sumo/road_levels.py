@@ -153,23 +153,30 @@ class RoadLevels:
         lead, steps = xy.shape[:-2], xy.shape[-2]
         road = np.broadcast_to(np.asarray(start_road_z_m, dtype=np.float64), lead).reshape(-1).copy()
         heading = np.broadcast_to(heading_rad, lead + (steps,)).reshape(-1, steps)
-        rows, sample, plan_m = self._candidates(xy.reshape(-1, 2), heading.reshape(-1))
-        path, step = np.divmod(rows, steps)
-        order = np.argsort(step, kind="stable")
-        bounds = np.searchsorted(step[order], np.arange(steps + 1))
         flat_xy = xy.reshape(-1, steps, 2)
         # same_input[:, k]: step k has step k-1's position and heading, bit for bit.
         same_input = np.zeros((road.size, steps), dtype=bool)
         same_input[:, 1:] = (flat_xy[:, 1:] == flat_xy[:, :-1]).all(axis=-1) & (heading[:, 1:] == heading[:, :-1])
+        # One tree query for the points that differ from the step before; a repeated point that
+        # has not settled yet gets its (identical) candidates again at its step.
+        queried = np.flatnonzero(~same_input.ravel())
+        rows, sample, plan_m = self._candidates(flat_xy.reshape(-1, 2)[queried], heading.ravel()[queried])
+        path, step = np.divmod(queried[rows], steps)
+        order = np.argsort(step, kind="stable")
+        bounds = np.searchsorted(step[order], np.arange(steps + 1))
         out = np.empty((road.size, steps))
         before = road.copy()  # the height each path started step k-1 from
         for k in range(steps):
             at = order[bounds[k]: bounds[k + 1]]
+            rows_k, sample_k, plan_k = path[at], sample[at], plan_m[at]
             if k > 0:
                 settled = same_input[:, k] & ((road == before) | (np.isnan(road) & np.isnan(before)))
                 before = road.copy()
-                at = at[~settled[path[at]]]
-            self._choose(road, path[at], sample[at], plan_m[at])
+                again = np.flatnonzero(same_input[:, k] & ~settled)
+                if again.size:
+                    r, s, m = self._candidates(flat_xy[again, k], heading[again, k])
+                    rows_k, sample_k, plan_k = np.r_[rows_k, again[r]], np.r_[sample_k, s], np.r_[plan_k, m]
+            self._choose(road, rows_k, sample_k, plan_k)
             out[:, k] = road
         return out.reshape(lead + (steps,))
 
