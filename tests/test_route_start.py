@@ -176,3 +176,34 @@ def test_a_car_in_the_right_lane_is_not_moved_to_the_left_lane_that_reaches_the_
     # one step of 0.1 s at 10 m/s moves it about 1 m along, a few cm across (no jump to y_left)
     assert abs(first[TrajColumn.Y] - ego[StateColumn.Y]) < 0.15
     assert left != right
+
+
+@pytest.mark.parametrize("allow_internal", [True, False])
+def test_match_is_the_per_lane_projection(ramp_graph, allow_internal):
+    """``SumoLaneGraph.match`` projects onto all candidate lanes in one vectorised GEOS call: the
+    arc lengths, distances, heading errors and order must be those of projecting onto each lane
+    with its own geometry's methods, at points on, between and off the lanes, internal lanes
+    (junctions) included or not."""
+    import shapely
+
+    graph = ramp_graph
+    rng = np.random.default_rng(4)
+    vertices = np.concatenate(graph.shapes)
+    near_lanes = vertices[rng.integers(0, len(vertices), 300)] + rng.normal(0, 2.0, (300, 2))
+    checked = 0
+    for xy, heading in zip(near_lanes, rng.uniform(-np.pi, np.pi, 300)):
+        got = graph.match(xy, heading, max_distance_m=4.0, allow_internal=allow_internal)
+        point = shapely.Point(*xy)
+        want = []
+        for i in graph._tree.query(point, predicate="dwithin", distance=4.0).tolist():
+            if not allow_internal and graph.is_internal[i]:
+                continue
+            line = graph._lines[i]
+            s = float(line.project(point)) if isinstance(line, shapely.LineString) else 0.0
+            err = abs(float(normalize_angle(heading - graph.heading_at(i, s))))
+            if err <= np.pi / 3:
+                want.append((i, s, float(line.distance(point)), err))
+        want.sort(key=lambda m: (m[2] + 2.0 * m[3], graph.lane_ids[m[0]]))
+        assert [(m.lane, m.s_m, m.distance_m, m.heading_error_rad) for m in got] == want
+        checked += len(want)
+    assert checked > 50

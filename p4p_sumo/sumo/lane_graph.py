@@ -83,6 +83,10 @@ class SumoLaneGraph:
             self.successors.append(sorted(nxt, key=lambda i: self.lane_ids[i]))
         self._lines = [shapely.LineString(s) if len(s) > 1 else shapely.Point(s[0]) for s in self.shapes]
         self._tree = shapely.STRtree(self._lines)
+        #: The same geometries as an array (vectorised GEOS calls: the same functions the
+        #: geometries' methods call, one call for all candidates of a match).
+        self._line_array = np.array(self._lines, dtype=object)
+        self._is_line = np.array([isinstance(line, shapely.LineString) for line in self._lines], dtype=bool)
 
     @classmethod
     def from_net_file(cls, path: str | Path) -> "SumoLaneGraph":
@@ -120,16 +124,18 @@ class SumoLaneGraph:
         """
         point = shapely.Point(float(xy[0]), float(xy[1]))
         candidates = self._tree.query(point, predicate="dwithin", distance=max_distance_m)
+        if not allow_internal:
+            candidates = candidates[~np.asarray(self.is_internal, dtype=bool)[candidates]]
+        lines = self._line_array[candidates]
+        along = np.zeros(candidates.size)
+        on_line = self._is_line[candidates]
+        along[on_line] = shapely.line_locate_point(lines[on_line], point)
+        dist = shapely.distance(lines, point)
         out = []
-        for i in candidates.tolist():
-            if not allow_internal and self.is_internal[i]:
-                continue
-            line = self._lines[i]
-            s = float(line.project(point)) if isinstance(line, shapely.LineString) else 0.0
-            dist = float(line.distance(point))
+        for i, s, d in zip(candidates.tolist(), along.tolist(), dist.tolist()):
             err = abs(float(normalize_angle(heading_rad - self.heading_at(i, s))))
             if err <= max_heading_error_rad:
-                out.append(LaneMatch(i, s, dist, err))
+                out.append(LaneMatch(i, s, d, err))
         out.sort(key=lambda m: (m.distance_m + 2.0 * m.heading_error_rad, self.lane_ids[m.lane]))
         return out
 
