@@ -331,33 +331,6 @@ def test_any_time_no_crossing_and_masks():
     np.testing.assert_array_equal(res.cross_pair, [-1, -1])
 
 
-def test_any_time_matches_brute_force_with_broadcasting():
-    rng = np.random.default_rng(5)
-    ta, tb = 15, 9
-    plan = straight(0, 0, 2.0, 0.3, ta)
-    start = rng.uniform(-15, 40, size=(20, 4, 1, 2))
-    vel = rng.uniform(-4, 4, size=(20, 4, 1, 2))
-    xy = start + vel * np.arange(tb)[None, None, :, None]
-    heading = np.broadcast_to(rng.uniform(-np.pi, np.pi, (20, 4, 1)), xy.shape[:-1])
-    preds = make_boxes(xy[..., 0], xy[..., 1], heading, 4.5, 1.8)
-    valid = rng.random((20, 4, tb)) > 0.2
-    res = trajectories_overlap_any_time(plan, preds, None, valid)
-    assert res.overlap.shape == (20, 4) and res.touched_b.shape == (20, 4, tb)
-    assert 0 < res.overlap.sum() < res.overlap.size
-    for i in range(20):
-        for k in range(4):
-            m = boxes_overlap(plan[:, None], preds[i, k][None, :]) & valid[i, k][None, :]
-            np.testing.assert_array_equal(res.touched_a[i, k], m.any(axis=1))
-            np.testing.assert_array_equal(res.touched_b[i, k], m.any(axis=0))
-            if m.any():
-                first_a = int(np.flatnonzero(m.any(axis=1))[0])
-                assert res.first_step_a[i, k] == first_a
-                assert res.first_step_b[i, k] == int(np.flatnonzero(m.any(axis=0))[0])
-                assert res.cross_pair[i, k, 1] == int(np.flatnonzero(m[first_a])[0])
-            else:
-                assert res.first_step_a[i, k] == -1
-
-
 def _any_time_brute_force(plan, preds, valid, res, z_plan=None, z_preds=None):
     """Assert ``res`` (the any-time test of ``plan`` against every ``preds[n, k]``) is what
     testing every step pair gives."""
@@ -377,6 +350,22 @@ def _any_time_brute_force(plan, preds, valid, res, z_plan=None, z_preds=None):
                 assert res.cross_pair[i, s, 1] == int(np.flatnonzero(m[first_a])[0])
             else:
                 assert res.first_step_a[i, s] == res.first_step_b[i, s] == -1
+
+
+def test_any_time_matches_brute_force_with_broadcasting():
+    rng = np.random.default_rng(5)
+    ta, tb = 15, 9
+    plan = straight(0, 0, 2.0, 0.3, ta)
+    start = rng.uniform(-15, 40, size=(20, 4, 1, 2))
+    vel = rng.uniform(-4, 4, size=(20, 4, 1, 2))
+    xy = start + vel * np.arange(tb)[None, None, :, None]
+    heading = np.broadcast_to(rng.uniform(-np.pi, np.pi, (20, 4, 1)), xy.shape[:-1])
+    preds = make_boxes(xy[..., 0], xy[..., 1], heading, 4.5, 1.8)
+    valid = rng.random((20, 4, tb)) > 0.2
+    res = trajectories_overlap_any_time(plan, preds, None, valid)
+    assert res.overlap.shape == (20, 4) and res.touched_b.shape == (20, 4, tb)
+    assert 0 < res.overlap.sum() < res.overlap.size
+    _any_time_brute_force(plan, preds, valid, res)
 
 
 @pytest.mark.parametrize("with_heights", [False, True])
