@@ -559,6 +559,14 @@ def _repeats_previous_step(boxes: np.ndarray, valid: np.ndarray, z: np.ndarray |
     return same
 
 
+def _repeats_in_rows(boxes: np.ndarray, valid: np.ndarray, z: np.ndarray | None, rows: np.ndarray) -> np.ndarray:
+    """``_repeats_previous_step`` of the trajectories ``rows`` of ``boxes`` ``(N, T, 5)``; False
+    in every other row."""
+    repeats = np.zeros(valid.shape, dtype=bool)
+    repeats[rows] = _repeats_previous_step(boxes[rows], valid[rows], None if z is None else z[rows])
+    return repeats
+
+
 def _spread_over_repeats(touched: np.ndarray, repeats: np.ndarray) -> np.ndarray:
     """``touched`` ``(N, T)`` computed on the first step of each run of repeated steps only
     (``_repeats_previous_step``), copied to the whole run: identical boxes give identical tests."""
@@ -608,8 +616,10 @@ def trajectories_overlap_any_time(
     cand = _aabb_candidates(aabb_a, aabb_b, ia_of, ib_of)
 
     # Only the first step of each run of identical boxes takes part in the step pairs.
-    repeats_a = _repeats_previous_step(a_flat, va_flat, fp.z_a)
-    repeats_b = _repeats_previous_step(b_flat, vb_flat, fp.z_b)
+    # Only the trajectories of candidate pairs are looked at (the reactive policy's prepared
+    # everyone's-future boxes have far more rows than candidates).
+    repeats_a = _repeats_in_rows(a_flat, va_flat, fp.z_a, np.unique(ia_of[cand]))
+    repeats_b = _repeats_in_rows(b_flat, vb_flat, fp.z_b, np.unique(ib_of[cand]))
     first_a_of_run, first_b_of_run = va_flat & ~repeats_a, vb_flat & ~repeats_b
 
     a_rows, b_rows = a_flat.reshape(-1, BOX_DIM), b_flat.reshape(-1, BOX_DIM)
