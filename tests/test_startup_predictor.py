@@ -11,7 +11,7 @@ import pytest
 
 from p4p_sumo.predictors import PredictionInput, PredictorContext, load_predictor
 from p4p_sumo.predictors.startup import (
-    PULLING_AWAY_ACCELS_MPS2, START_ACCEL_MPS2, STOP_SIGN_DELAY_S, start_up_profile,
+    PULLING_AWAY_ACCELS_MPS2, RED_STOP_GAP_M, START_ACCEL_MPS2, STOP_SIGN_DELAY_S, start_up_profile,
 )
 from p4p_sumo.scenario import STEP_S, ObjectType, StateColumn
 from p4p_sumo.sumo.lane_graph import SumoLaneGraph
@@ -126,8 +126,29 @@ def test_a_red_light_holds_the_car_and_a_green_one_lets_it_go(tmp_path_factory):
     waiting = _history(988.0, EAST_LANE_Y, 0.0, 0.0)
     (tls_id,) = {tid for tid, _ in tls.link_signal.values()}
     links = 1 + max(i for _, i in tls.link_signal.values())
-    assert np.all(_travel_m(_predict(tls, waiting, signals={tls_id: "r" * links})) == 0.0)
-    assert np.all(_travel_m(_predict(tls, waiting, signals={tls_id: "G" * links}))[0, 1:] > 20.0)
+    red, green = {tls_id: "r" * links}, {tls_id: "G" * links}
+    held = _predict(tls, waiting, signals=red)
+    # It may close up to RED_STOP_GAP_M before the link (the junction lane starts at x = 992.8), no more.
+    assert np.all(held[..., TrajColumn.X].max(axis=(1, 2)) + 2.25 <= 992.8 - RED_STOP_GAP_M + 1e-6)
+    assert _travel_m(held)[0, 0] == 0.0
+    assert np.all(_travel_m(_predict(tls, waiting, signals=green))[0, 1:] > 20.0)
+
+
+def test_a_red_light_holds_the_cars_queued_behind_the_head_too(tmp_path_factory):
+    """The third car of a queue at a red light, 20 m behind the head: it may close up, but no
+    sample's front passes the stop line (the old rule held only cars within 8 m of the line, so
+    this one "started" through the red, and an ego waiting beside such a queue never went)."""
+    tls = _graph(tmp_path_factory, traffic_light=True)
+    (tls_id,) = {tid for tid, _ in tls.link_signal.values()}
+    links = 1 + max(i for _, i in tls.link_signal.values())
+    head, second, third = (_history(x, EAST_LANE_Y, 0.0, 0.0) for x in (988.0, 981.0, 968.0))
+    samples = _predict(tls, head, second, third, signals={tls_id: "r" * links})
+    stop_line_x = 992.0
+    front_x = samples[..., TrajColumn.X].max(axis=(1, 2)) + 2.25
+    assert np.all(front_x <= stop_line_x)
+    assert _travel_m(samples[2:3]).max() > 5.0  # the third car closes up
+    green = _predict(tls, head, second, third, signals={tls_id: "G" * links})
+    assert np.all(_travel_m(green[2:3])[0, 1:] > 20.0)
 
 
 def test_a_stop_sign_delays_the_start(tmp_path_factory):

@@ -16,8 +16,12 @@ cyclist is first classified:
 A parked agent stays, as before. A waiting agent keeps a static top-1 sample; its other five
 samples start from rest along its lane-graph routes (straightest first) at ``START_ACCEL_MPS2``
 up to the lane's speed limit, with start delays of 0, 1, 2, ... s where it has fewer routes
-than samples. A red (or red-yellow) signal on the route's junction link in front holds the agent
-on that route (static samples); a stop sign delays every start by ``STOP_SIGN_DELAY_S``.
+than samples. A red (or red-yellow) signal on the route's first junction link ahead, however far
+back in the queue the agent stands, holds it on that route: it may close up, its front stopping
+``RED_STOP_GAP_M`` before the link (a queue head at the line stays static); a stop sign delays
+every start by ``STOP_SIGN_DELAY_S``. (The hold once applied only within ``STOP_LINE_REACH_M`` of
+the link, so the cars queued behind a red head "started" through it, and an ego waiting beside the
+queue was stuck for the whole run.)
 
 A vehicle or cyclist **pulling away** (slower than ``PULLING_AWAY_MAX_MPS`` and faster by
 ``PULLING_AWAY_GAIN_MPS`` than ``PULLING_AWAY_WINDOW_S`` ago: a queue starting at a green) keeps
@@ -62,6 +66,8 @@ QUEUE_LATERAL_M = 1.5
 MOVED_SPEED_MPS = 1.0
 #: A red light for the link: SUMO link states red, red-yellow (``u``) and traffic-light stop.
 RED_STATES = frozenset("rRu")
+#: Behind a red link a waiting agent may close up, its front stopping this far before the link.
+RED_STOP_GAP_M = 1.0
 #: Used when a lane has no speed limit (0) in the network (30 mph).
 FALLBACK_LIMIT_MPS = 13.4
 #: Start-up routes reach this far (the 8 s from rest at START_ACCEL_MPS2 is 48 m).
@@ -202,27 +208,27 @@ class StartUpPhysicsPredictor(PhysicsPredictor):
         candidates.sort(key=lambda c: (c[0], c[1]))
         candidates = candidates[: NUM_SAMPLES - 1]
         out = np.empty((NUM_SAMPLES - 1, HORIZON_STEPS, TRAJ_DIM))
+        length_m = float(state[StateColumn.LENGTH])
         for k in range(NUM_SAMPLES - 1):
             _, _, path, link_lane, link_ahead_m, limit = candidates[k % len(candidates)]
             turn = k // len(candidates)
-            if speed0_mps > 0.0:
-                accel = PULLING_AWAY_ACCELS_MPS2[turn % len(PULLING_AWAY_ACCELS_MPS2)]
-                s, v = start_up_profile(0.0, limit, path.length_m, speed0_mps, accel)
-                out[k] = trajectory_along(path, s, v, heading_on_point_rad=heading)
-                continue
-            held = False
-            delay = START_DELAY_STEP_S * turn
-            if link_lane is not None and link_ahead_m <= STOP_LINE_REACH_M:
+            reach_m, delay = path.length_m, START_DELAY_STEP_S * turn
+            if link_lane is not None:
                 signal = graph.link_signal.get(link_lane)
                 if signal is not None:
                     states = signals.get(signal[0], "")
-                    held = signal[1] < len(states) and states[signal[1]] in RED_STATES
-                if link_lane in graph.stop_links:
+                    if signal[1] < len(states) and states[signal[1]] in RED_STATES:
+                        # It may close up, but its front stops RED_STOP_GAP_M before the red link.
+                        reach_m = min(reach_m, link_ahead_m - 0.5 * length_m - RED_STOP_GAP_M)
+                if link_ahead_m <= STOP_LINE_REACH_M and link_lane in graph.stop_links:
                     delay += STOP_SIGN_DELAY_S
-            if held:
+            if speed0_mps > 0.0:  # already going: no start delay, its samples differ in acceleration
+                accel = PULLING_AWAY_ACCELS_MPS2[turn % len(PULLING_AWAY_ACCELS_MPS2)]
+                s, v = start_up_profile(0.0, limit, max(reach_m, 0.0), speed0_mps, accel)
+            elif reach_m <= 0.0:
                 s, v = np.zeros(HORIZON_STEPS), np.zeros(HORIZON_STEPS)
             else:
-                s, v = start_up_profile(delay, limit, path.length_m)
+                s, v = start_up_profile(delay, limit, reach_m)
             out[k] = trajectory_along(path, s, v, heading_on_point_rad=heading)
         return out
 
