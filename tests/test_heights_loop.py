@@ -242,3 +242,19 @@ def test_following_paths_that_stop_matches_choosing_every_step():
     np.testing.assert_array_equal(got, want)
     moving = (xy[:, 1:] != xy[:, :-1]).any(-1)
     assert (~moving).mean() > 0.2 and np.isfinite(got).any()
+
+
+def test_a_predicted_sample_under_the_bridge_reveals_no_conflict(overpass):
+    """Recall's samples are tested at their level too: constant velocity predicts the car below
+    standing under the bridge, on the ego's plan in plan view (a 2-D test counts it as revealing
+    a conflict at every step); its followed heights put it 5 m under the plan."""
+    from p4p_sumo.evaluation.metrics import sample_conflicts
+
+    scenario, network = overpass
+    out = run_closed_loop(scenario, network, RunOptions(agents="log", ego_track_id=100, max_steps=5, predictor="cv"))
+    for rec in out.scenario_log.steps:
+        rows = np.flatnonzero(rec.agent_ids == 101)
+        assert rows.size == 1 and rec.prediction_z_m is not None
+        hits, _ = sample_conflicts(rec, rows)
+        flat, _ = sample_conflicts(dataclasses.replace(rec, prediction_z_m=None), rows)
+        assert flat.all() and not hits.any()

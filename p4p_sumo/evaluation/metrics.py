@@ -168,6 +168,10 @@ class StepRecord:
     #: (H,) box heights (m) along P_t on maps with two road levels (None: 2-D): with the run's
     #: ``agent_z_m``, realised boxes on another level than the plan are no conflict.
     ego_plan_z_m: np.ndarray | None = None
+    #: (A, K, H) box heights (m) along the kept samples on maps with two road levels (None:
+    #: 2-D; NaN where not followed: samples that do not meet P_t in plan): with
+    #: ``ego_plan_z_m``, a sample crossing P_t on another level reveals no conflict.
+    prediction_z_m: np.ndarray | None = None
 
     def validate(self) -> None:
         h = int(self.ego_plan.shape[0])
@@ -191,6 +195,8 @@ class StepRecord:
             raise ValueError(f"step {self.step}: fallback_ids must be predicted agents")
         if self.ego_plan_z_m is not None and self.ego_plan_z_m.shape != (h,):
             raise ValueError(f"step {self.step}: ego_plan_z_m must be ({h},)")
+        if self.prediction_z_m is not None and self.prediction_z_m.shape != (a, k, hp):
+            raise ValueError(f"step {self.step}: prediction_z_m must be ({a}, {k}, {hp})")
 
 
 @dataclass(frozen=True)
@@ -513,15 +519,19 @@ def sample_conflicts(rec: StepRecord, rows: np.ndarray | None = None,
     the metrics (recall, relation accuracy) and ``steps.jsonl`` (``step_details``) share.
 
     Sample k of agent row i reveals it when its boxes cross P_t in space (at any pair of
-    times), or when the predictor declares that it did before the predictor re-timed it to
-    yield (``StepRecord.declared_hits``, p4p). Returns ``hits`` ``(R, K)`` for the rows ``rows``
-    of ``rec.agent_ids`` (default all) and the first ``num_samples`` samples (default all), and
-    the geometric overlap of the returned samples (cross steps; a declared-only sample has none).
+    times; on a map with two road levels, at one level: ``StepRecord.prediction_z_m``), or when
+    the predictor declares that it did before the predictor re-timed it to yield
+    (``StepRecord.declared_hits``, p4p). Returns ``hits`` ``(R, K)`` for the rows ``rows`` of
+    ``rec.agent_ids`` (default all) and the first ``num_samples`` samples (default all), and the
+    geometric overlap of the returned samples (cross steps; a declared-only sample has none).
     """
     rows = np.arange(rec.agent_ids.shape[0]) if rows is None else rows
     k = rec.predictions.shape[1] if num_samples is None else min(num_samples, rec.predictions.shape[1])
+    with_heights = rec.ego_plan_z_m is not None and rec.prediction_z_m is not None
     overlap = trajectories_overlap_any_time(rec.ego_plan, rec.predictions[rows, :k], rec.ego_plan_valid,
-                                            rec.prediction_valid[rows, :k])
+                                            rec.prediction_valid[rows, :k],
+                                            z_a=rec.ego_plan_z_m if with_heights else None,
+                                            z_b=rec.prediction_z_m[rows, :k] if with_heights else None)
     hits = overlap.overlap
     if rec.declared_hits is not None:
         hits = hits | rec.declared_hits[rows, :k]

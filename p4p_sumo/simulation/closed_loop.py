@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import time
 from collections import defaultdict
+from collections.abc import Callable
 from typing import Protocol
 
 import numpy as np
@@ -28,7 +29,7 @@ from p4p_sumo.evaluation import metrics as metric_lib
 from p4p_sumo.agents import AgentInput, AgentPolicy, AgentPolicyContext, AgentTargets, load_agent_policy
 from p4p_sumo.ego import NoUsableEgoError, choose_ego
 from p4p_sumo.kinematics import state_from_plan_row
-from p4p_sumo.geometry import BoxColumn, boxes_from_states, boxes_overlap
+from p4p_sumo.geometry import BoxColumn, boxes_from_states, boxes_overlap, trajectories_overlap_any_time
 from p4p_sumo.sumo.network_inputs import ScenarioNetwork
 from p4p_sumo.planner.p4p_planner import NoRouteError, P4PPlanner, PlanResult, first_step_sideways_m, route_tracking
 from p4p_sumo.predictors import Prediction, PredictionInput, Predictor, PredictorContext, load_predictor
@@ -128,7 +129,8 @@ def register_agents(world: World, scenario: Scenario, network: ScenarioNetwork, 
 def _step_record(step: int, nominal: np.ndarray, prediction: Prediction, has_relation: bool, ego_length_m: float,
                  ego_width_m: float, lengths_m: np.ndarray, widths_m: np.ndarray,
                  keep_all: bool, ego_plan_z_m: np.ndarray | None = None,
-                 sample_boxes: np.ndarray | None = None) -> metric_lib.StepRecord:
+                 sample_boxes: np.ndarray | None = None,
+                 sample_box_z_m: Callable[[np.ndarray, np.ndarray], np.ndarray] | None = None) -> metric_lib.StepRecord:
     """The metric input of one step: the nominal plan P_t and the predicted samples as boxes,
     with the relations (thresholded at the predictor's ``yield_threshold``) and the declared
     conflicts.
@@ -136,6 +138,8 @@ def _step_record(step: int, nominal: np.ndarray, prediction: Prediction, has_rel
     Only agents whose samples come near the plan are kept (the others cannot overlap it), except
     in the first record (``keep_all``): minADE/minFDE use every agent there. ``sample_boxes``:
     the samples as boxes at those sizes when the caller has them (the planner's).
+    ``sample_box_z_m(keep, boxes)``: on a map with two road levels, the ``(N, K, H)`` box
+    heights of the kept agents' sample boxes (None: 2-D).
     """
     plan_boxes = trajectory_boxes(nominal, ego_length_m, ego_width_m)
     keep = np.ones(prediction.agent_ids.size, dtype=bool)
@@ -169,6 +173,7 @@ def _step_record(step: int, nominal: np.ndarray, prediction: Prediction, has_rel
         predicted_ids=None if keep.all() else prediction.agent_ids.copy(),
         fallback_ids=fallback,
         ego_plan_z_m=ego_plan_z_m,
+        prediction_z_m=None if sample_box_z_m is None or ego_plan_z_m is None else sample_box_z_m(keep, sample_boxes),
     )
 
 
@@ -370,7 +375,8 @@ class ClosedLoop:
         self.step_records.append(
             _step_record(t - 1, nominal.trajectory, prediction, self.predictor.has_relation, self.lengths[self.ego_i],
                          self.widths[self.ego_i], self.lengths[rows], self.widths[rows], keep_all=not self.step_records,
-                         ego_plan_z_m=self._plan_box_z_m(nominal.trajectory, road_z), sample_boxes=sample_boxes)
+                         ego_plan_z_m=self._plan_box_z_m(nominal.trajectory, road_z), sample_boxes=sample_boxes,
+                         sample_box_z_m=None if road_z is None else self._sample_box_z(nominal.trajectory, rows, road_z))
         )
         entry = self._log_entry(t, ego_next, plan, prediction)
         self.step_log.append(entry)
@@ -450,6 +456,26 @@ class ClosedLoop:
             return None
         return (self.levels.follow_paths(plan[:, :2], plan[:, TrajColumn.HEADING], road_z[self.ego_i])
                 + 0.5 * self.box_heights_m[self.ego_i])
+
+    def _sample_box_z(self, nominal: np.ndarray, rows: np.ndarray,
+                      road_z: np.ndarray) -> Callable[[np.ndarray, np.ndarray], np.ndarray]:
+        """The step record's ``sample_box_z_m``: heights along the kept samples that meet the
+        plan in plan view (a 2-D test first: following roads is not meant for every sample),
+        each followed from the road under its agent now; NaN for the others (they meet nothing)."""
+        plan_boxes = trajectory_boxes(nominal, self.lengths[self.ego_i], self.widths[self.ego_i])
+
+        def heights(keep: np.ndarray, boxes: np.ndarray) -> np.ndarray:
+            z = np.full(boxes.shape[:3], np.nan)
+            touch = trajectories_overlap_any_time(plan_boxes, boxes).overlap
+            if touch.any():
+                agent, sample = np.nonzero(touch)
+                kept_rows = rows[keep][agent]
+                xy = boxes[agent, sample][..., [BoxColumn.X, BoxColumn.Y]]
+                road = self.levels.follow_paths(xy, boxes[agent, sample][..., BoxColumn.HEADING], road_z[kept_rows])
+                z[agent, sample] = road + 0.5 * self.box_heights_m[kept_rows, None]
+            return z
+
+        return heights
 
     def _followed_box_z(self, t: int, states: np.ndarray, present: np.ndarray, targets: AgentTargets) -> np.ndarray:
         """``(A,)`` box-centre heights at step ``t`` (``RoadLevels.follow``): each present agent's
