@@ -11,7 +11,7 @@ import pytest
 
 from p4p_sumo.predictors import PredictionInput, PredictorContext, load_predictor
 from p4p_sumo.predictors.startup import (
-    PULLING_AWAY_ACCELS_MPS2, RED_STOP_GAP_M, START_ACCEL_MPS2, STOP_SIGN_DELAY_S, start_up_profile,
+    PULLING_AWAY_ACCELS_MPS2, RED_CHANGE_DELAYS_S, RED_STOP_GAP_M, START_ACCEL_MPS2, STOP_SIGN_DELAY_S, start_up_profile,
 )
 from p4p_sumo.scenario import STEP_S, ObjectType, StateColumn
 from p4p_sumo.sumo.lane_graph import SumoLaneGraph
@@ -127,10 +127,15 @@ def test_a_red_light_holds_the_car_and_a_green_one_lets_it_go(tmp_path_factory):
     (tls_id,) = {tid for tid, _ in tls.link_signal.values()}
     links = 1 + max(i for _, i in tls.link_signal.values())
     red, green = {tls_id: "r" * links}, {tls_id: "G" * links}
-    held = _predict(tls, waiting, signals=red)
-    # It may close up to RED_STOP_GAP_M before the link (the junction lane starts at x = 992.8), no more.
-    assert np.all(held[..., TrajColumn.X].max(axis=(1, 2)) + 2.25 <= 992.8 - RED_STOP_GAP_M + 1e-6)
-    assert _travel_m(held)[0, 0] == 0.0
+    held = _predict(tls, waiting, signals=red)[0]
+    # Held samples close up to RED_STOP_GAP_M before the link (the junction lane starts at
+    # x = 992.8), no more; the others (the light may change) wait at least RED_CHANGE_DELAYS_S[0].
+    before_line = held[..., TrajColumn.X].max(axis=1) + 2.25 <= 992.8 - RED_STOP_GAP_M + 1e-6
+    first = HORIZON_TIMES_S <= RED_CHANGE_DELAYS_S[0]
+    waits = np.all(held[:, first, TrajColumn.X] == held[:, :1, TrajColumn.X], axis=1)
+    assert np.all(before_line | waits)
+    assert before_line.sum() >= 3 and (~before_line).sum() >= 1  # top-1 and most stay, one hedges
+    assert _travel_m(held[None])[0, 0] == 0.0
     assert np.all(_travel_m(_predict(tls, waiting, signals=green))[0, 1:] > 20.0)
 
 
@@ -144,9 +149,12 @@ def test_a_red_light_holds_the_cars_queued_behind_the_head_too(tmp_path_factory)
     head, second, third = (_history(x, EAST_LANE_Y, 0.0, 0.0) for x in (988.0, 981.0, 968.0))
     samples = _predict(tls, head, second, third, signals={tls_id: "r" * links})
     stop_line_x = 992.0
-    front_x = samples[..., TrajColumn.X].max(axis=(1, 2)) + 2.25
-    assert np.all(front_x <= stop_line_x)
-    assert _travel_m(samples[2:3]).max() > 5.0  # the third car closes up
+    front_x = samples[..., TrajColumn.X].max(axis=2) + 2.25
+    first = HORIZON_TIMES_S <= RED_CHANGE_DELAYS_S[0]
+    waits = np.all(samples[:, :, first, TrajColumn.X] == samples[:, :, :1, TrajColumn.X], axis=2)
+    assert np.all((front_x <= stop_line_x) | waits)  # held, or waiting for the light to change
+    closes_up = (front_x[2] <= stop_line_x) & (_travel_m(samples[2:3])[0] > 5.0)
+    assert closes_up.any()  # the third car closes up towards the line
     green = _predict(tls, head, second, third, signals={tls_id: "G" * links})
     assert np.all(_travel_m(green[2:3])[0, 1:] > 20.0)
 

@@ -18,7 +18,9 @@ samples start from rest along its lane-graph routes (straightest first) at ``STA
 up to the lane's speed limit, with start delays of 0, 1, 2, ... s where it has fewer routes
 than samples. A red (or red-yellow) signal on the route's first junction link ahead, however far
 back in the queue the agent stands, holds it on that route: it may close up, its front stopping
-``RED_STOP_GAP_M`` before the link (a queue head at the line stays static); a stop sign delays
+``RED_STOP_GAP_M`` before the link (a queue head at the line stays static). The light may change
+within the horizon: where a red route repeats, every second repeat starts after a change at the
+quartiles of the horizon instead (``RED_CHANGE_DELAYS_S``: 2 s, 6 s). A stop sign delays
 every start by ``STOP_SIGN_DELAY_S``. (The hold once applied only within ``STOP_LINE_REACH_M`` of
 the link, so the cars queued behind a red head "started" through it, and an ego waiting beside the
 queue was stuck for the whole run.)
@@ -68,6 +70,11 @@ MOVED_SPEED_MPS = 1.0
 RED_STATES = frozenset("rRu")
 #: Behind a red link a waiting agent may close up, its front stopping this far before the link.
 RED_STOP_GAP_M = 1.0
+#: A red light may turn green within the 8 s horizon (predictors see only its state now): on a
+#: red route, every second repeat of the route (odd ``turn``) starts after one of these delays
+#: instead of being held: the quartiles of a change time uniform over the horizon (2 s, 6 s),
+#: chosen a priori, not fitted.
+RED_CHANGE_DELAYS_S = (0.25 * HORIZON_TIMES_S[-1], 0.75 * HORIZON_TIMES_S[-1])
 #: Used when a lane has no speed limit (0) in the network (30 mph).
 FALLBACK_LIMIT_MPS = 13.4
 #: Start-up routes reach this far (the 8 s from rest at START_ACCEL_MPS2 is 48 m).
@@ -218,8 +225,11 @@ class StartUpPhysicsPredictor(PhysicsPredictor):
                 if signal is not None:
                     states = signals.get(signal[0], "")
                     if signal[1] < len(states) and states[signal[1]] in RED_STATES:
-                        # It may close up, but its front stops RED_STOP_GAP_M before the red link.
-                        reach_m = min(reach_m, link_ahead_m - 0.5 * length_m - RED_STOP_GAP_M)
+                        if turn % 2 == 0 or speed0_mps > 0.0:
+                            # It may close up, but its front stops RED_STOP_GAP_M before the red link.
+                            reach_m = min(reach_m, link_ahead_m - 0.5 * length_m - RED_STOP_GAP_M)
+                        else:  # the light may change within the horizon
+                            delay = RED_CHANGE_DELAYS_S[min(turn // 2, len(RED_CHANGE_DELAYS_S) - 1)]
                 if link_ahead_m <= STOP_LINE_REACH_M and link_lane in graph.stop_links:
                     delay += STOP_SIGN_DELAY_S
             if speed0_mps > 0.0:  # already going: no start delay, its samples differ in acceleration
