@@ -232,20 +232,18 @@ class ReactivePolicy(AgentPolicy):
     def _yields(self, a: int, plan_a: np.ndarray, b: int, plan_b: np.ndarray, now: np.ndarray,
                 history: np.ndarray, history_valid: np.ndarray, road_z_m: np.ndarray | None = None,
                 signals: dict[str, str] | None = None, step: int = 0) -> bool:
-        """Does agent ``a`` yield to party ``b`` (the ego or another agent) at ``step``?"""
-        if b != self.context.ego_index:
-            return self._yields_to_party(a, plan_a, b, plan_b, now, history, history_valid, road_z_m, signals)
-        yields = self._yields_to_party(a, plan_a, b, plan_b, now, history, history_valid, road_z_m, signals, step)
-        if yields:
+        """Does agent ``a`` yield to party ``b`` (the ego or another agent) at ``step``? A yield
+        to the ego is remembered: an ego the agent already gives way to is no surprise."""
+        yields = self._yield_rule(a, plan_a, b, plan_b, now, history, history_valid, road_z_m, signals, step)
+        if yields and b == self.context.ego_index:
             self._yielded_to_ego_at[a] = step
         return yields
 
-    def _yields_to_party(self, a: int, plan_a: np.ndarray, b: int, plan_b: np.ndarray, now: np.ndarray,
-                         history: np.ndarray, history_valid: np.ndarray, road_z_m: np.ndarray | None,
-                         signals: dict[str, str] | None, step: int | None = None) -> bool:
-        """The rule of the module docstring's point 3; ``step`` is given for the ego only (the
-        reaction time to an ego that cut across the agent's path)."""
-        is_ego = step is not None
+    def _yield_rule(self, a: int, plan_a: np.ndarray, b: int, plan_b: np.ndarray, now: np.ndarray,
+                    history: np.ndarray, history_valid: np.ndarray, road_z_m: np.ndarray | None,
+                    signals: dict[str, str] | None, step: int) -> bool:
+        """The rule of the module docstring's point 3 (reaction time and insisting: the ego only)."""
+        is_ego = b == self.context.ego_index
         if self._ahead_on_path(a, plan_a, b, now[b], road_z_m):
             if is_ego and self._surprised_by_ego(a, now, step, signals):
                 return self._reacted_to_crossing_ego(a, step)

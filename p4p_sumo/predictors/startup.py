@@ -177,8 +177,8 @@ class StartUpPhysicsPredictor(PhysicsPredictor):
         """``(K-1, H, TRAJ_DIM)`` start-up samples of a waiting agent (standing: ``speed0_mps``
         0) or of one pulling away at ``speed0_mps``, or None when it is parked (off the lane
         centre, or standing with nothing to wait for). A pulling-away agent is already going:
-        no start delays and no red hold; its samples on one route differ in acceleration
-        (``PULLING_AWAY_ACCELS_MPS2``)."""
+        no start delays (it still stops before a red link); its samples on one route differ in
+        acceleration (``PULLING_AWAY_ACCELS_MPS2``)."""
         graph = self.context.lane_graph
         state = observation.history[a, -1]
         xy = state[[StateColumn.X, StateColumn.Y]]

@@ -16,9 +16,9 @@ scores the run. Every call into the predictor, planner, agent policy and world i
 
 from __future__ import annotations
 
+import dataclasses
 import time
 from collections import defaultdict
-from collections.abc import Callable
 from typing import Protocol
 
 import numpy as np
@@ -129,8 +129,7 @@ def register_agents(world: World, scenario: Scenario, network: ScenarioNetwork, 
 def _step_record(step: int, nominal: np.ndarray, prediction: Prediction, has_relation: bool, ego_length_m: float,
                  ego_width_m: float, lengths_m: np.ndarray, widths_m: np.ndarray,
                  keep_all: bool, ego_plan_z_m: np.ndarray | None = None,
-                 sample_boxes: np.ndarray | None = None,
-                 sample_box_z_m: Callable[[np.ndarray, np.ndarray], np.ndarray] | None = None) -> metric_lib.StepRecord:
+                 sample_boxes: np.ndarray | None = None) -> metric_lib.StepRecord:
     """The metric input of one step: the nominal plan P_t and the predicted samples as boxes,
     with the relations (thresholded at the predictor's ``yield_threshold``) and the declared
     conflicts.
@@ -138,8 +137,6 @@ def _step_record(step: int, nominal: np.ndarray, prediction: Prediction, has_rel
     Only agents whose samples come near the plan are kept (the others cannot overlap it), except
     in the first record (``keep_all``): minADE/minFDE use every agent there. ``sample_boxes``:
     the samples as boxes at those sizes when the caller has them (the planner's).
-    ``sample_box_z_m(keep, boxes)``: on a map with two road levels, the ``(N, K, H)`` box
-    heights of the kept agents' sample boxes (None: 2-D).
     """
     plan_boxes = trajectory_boxes(nominal, ego_length_m, ego_width_m)
     keep = np.ones(prediction.agent_ids.size, dtype=bool)
@@ -173,7 +170,6 @@ def _step_record(step: int, nominal: np.ndarray, prediction: Prediction, has_rel
         predicted_ids=None if keep.all() else prediction.agent_ids.copy(),
         fallback_ids=fallback,
         ego_plan_z_m=ego_plan_z_m,
-        prediction_z_m=None if sample_box_z_m is None or ego_plan_z_m is None else sample_box_z_m(keep, sample_boxes),
     )
 
 
@@ -372,12 +368,13 @@ class ClosedLoop:
         ego_next = self._advance_world(t, plan, targets)
         t_sumo1 = _step_clock()
 
-        self.step_records.append(
-            _step_record(t - 1, nominal.trajectory, prediction, self.predictor.has_relation, self.lengths[self.ego_i],
-                         self.widths[self.ego_i], self.lengths[rows], self.widths[rows], keep_all=not self.step_records,
-                         ego_plan_z_m=self._plan_box_z_m(nominal.trajectory, road_z), sample_boxes=sample_boxes,
-                         sample_box_z_m=None if road_z is None else self._sample_box_z(nominal.trajectory, rows, road_z))
-        )
+        record = _step_record(t - 1, nominal.trajectory, prediction, self.predictor.has_relation,
+                              self.lengths[self.ego_i], self.widths[self.ego_i], self.lengths[rows], self.widths[rows],
+                              keep_all=not self.step_records, ego_plan_z_m=self._plan_box_z_m(nominal.trajectory, road_z),
+                              sample_boxes=sample_boxes)
+        if road_z is not None:
+            record = dataclasses.replace(record, prediction_z_m=self._sample_box_z(record, road_z))
+        self.step_records.append(record)
         entry = self._log_entry(t, ego_next, plan, prediction)
         self.step_log.append(entry)
         self.timings["predict"].append(t_pred1 - t_pred0)
@@ -457,25 +454,20 @@ class ClosedLoop:
         return (self.levels.follow_paths(plan[:, :2], plan[:, TrajColumn.HEADING], road_z[self.ego_i])
                 + 0.5 * self.box_heights_m[self.ego_i])
 
-    def _sample_box_z(self, nominal: np.ndarray, rows: np.ndarray,
-                      road_z: np.ndarray) -> Callable[[np.ndarray, np.ndarray], np.ndarray]:
-        """The step record's ``sample_box_z_m``: heights along the kept samples that meet the
-        plan in plan view (a 2-D test first: following roads is not meant for every sample),
-        each followed from the road under its agent now; NaN for the others (they meet nothing)."""
-        plan_boxes = trajectory_boxes(nominal, self.lengths[self.ego_i], self.widths[self.ego_i])
-
-        def heights(keep: np.ndarray, boxes: np.ndarray) -> np.ndarray:
-            z = np.full(boxes.shape[:3], np.nan)
-            touch = trajectories_overlap_any_time(plan_boxes, boxes).overlap
-            if touch.any():
-                agent, sample = np.nonzero(touch)
-                kept_rows = rows[keep][agent]
-                xy = boxes[agent, sample][..., [BoxColumn.X, BoxColumn.Y]]
-                road = self.levels.follow_paths(xy, boxes[agent, sample][..., BoxColumn.HEADING], road_z[kept_rows])
-                z[agent, sample] = road + 0.5 * self.box_heights_m[kept_rows, None]
-            return z
-
-        return heights
+    def _sample_box_z(self, record: metric_lib.StepRecord, road_z: np.ndarray) -> np.ndarray:
+        """``(N, K, H)`` box heights along the step record's kept samples: followed (each from the
+        road under its agent now) only for samples that meet the plan in plan view (following
+        roads is not meant for every sample); NaN for the others (they meet nothing)."""
+        z = np.full(record.predictions.shape[:3], np.nan)
+        touch = trajectories_overlap_any_time(record.ego_plan, record.predictions).overlap
+        if touch.any():
+            agent, sample = np.nonzero(touch)
+            rows = np.array([self._row_of[int(i)] for i in record.agent_ids[agent]], dtype=np.int64)
+            boxes = record.predictions[agent, sample]
+            road = self.levels.follow_paths(boxes[..., [BoxColumn.X, BoxColumn.Y]], boxes[..., BoxColumn.HEADING],
+                                            road_z[rows])
+            z[agent, sample] = road + 0.5 * self.box_heights_m[rows, None]
+        return z
 
     def _followed_box_z(self, t: int, states: np.ndarray, present: np.ndarray, targets: AgentTargets) -> np.ndarray:
         """``(A,)`` box-centre heights at step ``t`` (``RoadLevels.follow``): each present agent's
