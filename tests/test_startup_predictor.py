@@ -170,3 +170,102 @@ def test_a_stop_sign_delays_the_start(tmp_path_factory):
 def test_p4p_plus_uses_the_start_up_generator(graph):
     samples = _predict(graph, _history(988.0, EAST_LANE_Y, 0.0, 0.0), name="p4p-plus")
     assert np.all(_travel_m(samples)[0, 1:] > 20.0)
+
+
+# -- giving way to the ego (junction rules between the waiting agent and the ego's nominal plan) --
+
+def _ego_nominal(graph, start_xy, heading, speed_mps, goal_xy, signals):
+    """The ego's nominal plan from the P4P planner (default preset) and its history."""
+    from p4p_sumo.planner.config import PRESETS
+    from p4p_sumo.planner.p4p_planner import P4PPlanner
+    from tests.test_planner import ego_state
+
+    state = ego_state(*start_xy, heading, speed_mps)
+    planner = P4PPlanner(graph, PRESETS["default"], 4.5, 2.0, np.array(goal_xy))
+    planner.start(state)
+    return planner.nominal_plan(state, signals).trajectory, _history(*start_xy, heading, speed_mps)
+
+
+def _predict_beside_ego(graph, agent, ego_history, ego_plan, signals):
+    history = np.stack([ego_history, agent])
+    obs = PredictionInput(step=10, agent_ids=np.arange(2), object_types=np.full(2, ObjectType.VEHICLE, dtype=np.int8),
+                          history=history, history_valid=np.ones((2, HISTORY_STEPS), dtype=bool), ego_index=0,
+                          ego_nominal_plan=ego_plan)
+    predictor = load_predictor("p4p-norelation-plus")
+    predictor.initialize(PredictorContext(scenario=None, lane_graph=graph, seed=0, signal_states=lambda step: signals))
+    prediction = predictor.compute_predicted_trajectories(obs)
+    prediction.validate()
+    return prediction.samples[0]
+
+
+def _hits_the_plan_at_the_same_time(samples, plan):
+    from p4p_sumo.geometry import trajectories_overlap_same_time
+    from p4p_sumo.trajectory import trajectory_boxes
+
+    return trajectories_overlap_same_time(trajectory_boxes(plan, 4.5, 2.0), trajectory_boxes(samples, 4.5, 2.0)).overlap
+
+
+def _signals(graph, char):
+    (tls_id,) = {tid for tid, _ in graph.link_signal.values()}
+    return tls_id, [char] * (1 + max(i for _, i in graph.link_signal.values()))
+
+
+def test_a_left_turner_waits_for_the_oncoming_ego_then_turns_behind_it(tmp_path_factory):
+    """A car waiting to turn left (W -> N) at a permissive green, the ego coming the other way
+    (E -> W) on the same green: by the junction's rules the car gives way. Its start-up samples
+    hold before the crossing or turn once the ego's nominal plan has cleared it, so none meets
+    the plan at the same time (the old samples started at once, and a planner fed by them
+    stopped for a car that waited for it: a deadlock, d33591923de135da), and one still turns
+    across the ego's path (the conflict stays visible to recall)."""
+    tls = _graph(tmp_path_factory, traffic_light=True)
+    tls_id, states = _signals(tls, "g")  # both permissive, as the converter writes them
+    signals = {tls_id: "".join(states)}
+    plan, ego_history = _ego_nominal(tls, (1030.0, 2001.6), np.pi, 8.0, (920.0, 2001.6), signals)
+    samples = _predict_beside_ego(tls, _history(988.0, EAST_LANE_Y, 0.0, 0.0), ego_history, plan, signals)
+    assert not _hits_the_plan_at_the_same_time(samples, plan).any()
+    crossed = samples[1:, :, TrajColumn.Y] > 2003.0  # (K-1, H): across the ego's lane, northwards
+    assert crossed.any()
+    plan_past_s = HORIZON_TIMES_S[np.argmax(plan[:, TrajColumn.X] < 990.0)]  # the ego is past the left turn
+    assert HORIZON_TIMES_S[np.argmax(crossed[crossed.any(axis=1)], axis=1)].min() > plan_past_s
+    from p4p_sumo.geometry import trajectories_overlap_any_time
+    from p4p_sumo.trajectory import trajectory_boxes
+
+    assert trajectories_overlap_any_time(trajectory_boxes(plan, 4.5, 2.0),
+                                         trajectory_boxes(samples[1:], 4.5, 2.0)).overlap.any()  # recall sees it
+
+
+def test_an_oncoming_through_car_does_not_wait_for_an_ego_turning_left(tmp_path_factory):
+    """The other way round: the ego turns left (W -> N) across a through car waiting at the
+    oncoming stop line (E -> W); the ego gives way there, so the car's through samples start at
+    once and meet the ego's plan (it is shown the conflict it must give way to)."""
+    tls = _graph(tmp_path_factory, traffic_light=True)
+    tls_id, states = _signals(tls, "g")
+    signals = {tls_id: "".join(states)}
+    plan, ego_history = _ego_nominal(tls, (970.0, EAST_LANE_Y), 0.0, 8.0, (NORTH_LANE_X, 2080.0), signals)
+    car = _history(1012.0, 2001.6, np.pi, 0.0)
+    samples = _predict_beside_ego(tls, car, ego_history, plan, signals)
+    through = samples[1:, -1, TrajColumn.X] < 975.0
+    assert through.any() and np.all(_travel_m(samples[None])[0, 1:][through] > 30.0)
+    assert _hits_the_plan_at_the_same_time(samples[1:][through], plan).any()
+
+
+def test_a_red_turns_green_only_after_the_ego_on_its_green_has_cleared(tmp_path_factory):
+    """A car at a red (W -> E), the ego crossing (S -> N) on the green it has now: the samples
+    that hedge on the light changing start no earlier than the ego's nominal plan has cleared
+    the crossing, plus a gap (they used to start after a fixed 2 s and met the ego's plan)."""
+    from p4p_sumo.predictors.startup import GIVE_WAY_AFTER_S
+
+    tls = _graph(tmp_path_factory, traffic_light=True)
+    tls_id, states = _signals(tls, "r")
+    for link, (_, index) in tls.link_signal.items():
+        if tls.lane_ids[tls.successors[link][0]].startswith("CN"):
+            states[index] = "G"
+    signals = {tls_id: "".join(states)}
+    plan, ego_history = _ego_nominal(tls, (NORTH_LANE_X, 1950.0), np.pi / 2, 8.0, (NORTH_LANE_X, 2080.0), signals)
+    samples = _predict_beside_ego(tls, _history(988.0, EAST_LANE_Y, 0.0, 0.0), ego_history, plan, signals)
+    assert not _hits_the_plan_at_the_same_time(samples, plan).any()
+    on_ego_lane = samples[1:, :, TrajColumn.X] >= NORTH_LANE_X - 2.0  # (K-1, H): its centre in the ego's lane
+    passers = on_ego_lane.any(axis=1)
+    assert passers.any()  # some sample still goes through once the light has changed
+    cleared_s = HORIZON_TIMES_S[np.argmax(plan[:, TrajColumn.Y] - 2.25 > 2000.0 + 2.0)]  # ego's rear past the lane
+    assert HORIZON_TIMES_S[np.argmax(on_ego_lane[passers], axis=1)].min() >= cleared_s + GIVE_WAY_AFTER_S - 0.5

@@ -61,7 +61,7 @@ from p4p_sumo.planner.config import PlannerConfig
 from p4p_sumo.planner.p4p_planner import NoRouteError, P4PPlanner
 from p4p_sumo.predictors.log_oracle import LoggedFutures
 from p4p_sumo.sumo.road_levels import overlap_at_one_level, road_z_under_m
-from p4p_sumo.trajectory import HISTORY_STEPS, HORIZON_STEPS, trajectory_boxes
+from p4p_sumo.trajectory import HISTORY_STEPS, HORIZON_STEPS, TrajColumn, trajectory_boxes
 
 #: How re-planned agents drive: human-like comfort limits (1.5 / 3 m/s^2), hard braking up to
 #: 8 m/s^2 (0.8 g: an agent entering the scene fast behind a queue needs it), a 2 m stop margin.
@@ -78,6 +78,8 @@ INSISTING_SHARE = 0.2
 #: for an unexpected obstacle (typically 0.7-1.5 s; the AASHTO stopping-sight design value is
 #: 2.5 s). Until then it keeps its plan.
 REACTION_S = 1.0
+#: The ego's junction link is looked for at its pose now and every this many steps of its plan.
+EGO_LINK_STRIDE_STEPS = 5
 #: Headings closer than this: the ego drives the agent's way (ahead in its lane), not across it.
 SAME_DIRECTION_RAD = np.deg2rad(45.0)
 
@@ -245,14 +247,14 @@ class ReactivePolicy(AgentPolicy):
         """The rule of the module docstring's point 3 (reaction time and insisting: the ego only)."""
         is_ego = b == self.context.ego_index
         if self._ahead_on_path(a, plan_a, b, now[b], road_z_m):
-            if is_ego and self._surprised_by_ego(a, now, step, signals):
+            if is_ego and self._surprised_by_ego(a, now, step, signals, plan_b):
                 return self._reacted_to_crossing_ego(a, step)
             return True
         if is_ego:
             self._ego_crossing_since.pop(a, None)
         if self._ahead_on_path(b, plan_b, a, now[a], road_z_m):
             return False
-        if is_ego and self._insists(a, signals):
+        if is_ego and self._insists(a, signals, now[b], plan_b):
             return False
         p = self.relation.predict_yield_probability(
             history, history_valid, self.context.scenario.tracks.object_types,
@@ -260,7 +262,8 @@ class ReactivePolicy(AgentPolicy):
         )
         return bool(p[0] >= self.relation_threshold)
 
-    def _surprised_by_ego(self, a: int, now: np.ndarray, step: int, signals: dict[str, str] | None) -> bool:
+    def _surprised_by_ego(self, a: int, now: np.ndarray, step: int, signals: dict[str, str] | None,
+                          ego_plan: np.ndarray | None = None) -> bool:
         """The ego on agent ``a``'s path ahead is a surprise: the agent has right of way at its
         next junction link (a driver who must give way looks out for others), the ego came
         across (not the agent's way), and the agent was not already giving way to it the step
@@ -269,7 +272,7 @@ class ReactivePolicy(AgentPolicy):
             return False
         if self._yielded_to_ego_at.get(a) == step - 1:
             return False
-        return self._has_right_of_way(a, signals)
+        return self._has_right_of_way(a, signals, now[self.context.ego_index], ego_plan)
 
     def _reacted_to_crossing_ego(self, a: int, step: int) -> bool:
         """Agent ``a`` has had the ego across its path ahead since a surprise: it keeps its plan
@@ -278,17 +281,34 @@ class ReactivePolicy(AgentPolicy):
         since = self._ego_crossing_since.setdefault(a, step)
         return (step - since) * STEP_S >= REACTION_S - 1e-9
 
-    def _insists(self, a: int, signals: dict[str, str] | None) -> bool:
-        """Agent ``a`` is an insisting one and has right of way at its next junction link."""
-        return a in self.insisting and self._has_right_of_way(a, signals)
+    def _insists(self, a: int, signals: dict[str, str] | None, ego_now: np.ndarray | None = None,
+                 ego_plan: np.ndarray | None = None) -> bool:
+        """Agent ``a`` is an insisting one and has right of way over the ego at its next junction link."""
+        return a in self.insisting and self._has_right_of_way(a, signals, ego_now, ego_plan)
 
-    def _has_right_of_way(self, a: int, signals: dict[str, str] | None) -> bool:
-        """Re-planned agent ``a``'s next junction link is green or a major link."""
+    def _has_right_of_way(self, a: int, signals: dict[str, str] | None, ego_now: np.ndarray | None = None,
+                          ego_plan: np.ndarray | None = None) -> bool:
+        """Re-planned agent ``a``'s next junction link has right of way over the ego: it is green
+        ``G`` or major ``M``, or the ego's junction link (where it is now, else the first its
+        plan ``ego_plan`` takes) must give way to it (``SumoLaneGraph.must_give_way``: SUMO's
+        junction request). Why the pair: at a signal with crosswalks nearly every green vehicle
+        link is a permissive ``g`` (it yields to the walkers), yet a through car still has right
+        of way over an ego turning left across it."""
         r = self.replanned.get(a)
         if r is None or r.planner is None:
             return False
         link = r.planner.next_junction_link()
-        return link is not None and self.context.lane_graph.has_right_of_way(link, signals)
+        if link is None:
+            return False
+        graph = self.context.lane_graph
+        if graph.has_right_of_way(link, signals):
+            return True
+        if ego_now is None or ego_plan is None:
+            return False
+        poses = np.vstack([ego_now[[StateColumn.X, StateColumn.Y, StateColumn.HEADING]],
+                           ego_plan[::EGO_LINK_STRIDE_STEPS, [TrajColumn.X, TrajColumn.Y, TrajColumn.HEADING]]])
+        ego_link = graph.first_junction_link(poses[:, :2], poses[:, 2])
+        return ego_link is not None and graph.must_give_way(ego_link, link, signals)
 
     # -- the step, in four parts -------------------------------------------------------------------
     def compute_agent_states(self, agent_input: AgentInput) -> AgentTargets:

@@ -38,6 +38,7 @@ generator. ``p4p`` and ``p4p-norelation`` stay the paper's literal versions.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from pathlib import Path as FilePath
 
 import numpy as np
@@ -47,7 +48,7 @@ from p4p_sumo.predictors.base import Prediction, PredictionInput
 from p4p_sumo.predictors.p4p import DEFAULT_RELATION_THRESHOLD, P4PPredictor
 from p4p_sumo.predictors.physics import LANE_MATCH_DISTANCE_M, PARKED_SPEED_MPS, PhysicsPredictor
 from p4p_sumo.scenario import STEP_S, ObjectType, StateColumn, normalize_angle
-from p4p_sumo.trajectory import HORIZON_STEPS, HORIZON_TIMES_S, NUM_SAMPLES, TRAJ_DIM
+from p4p_sumo.trajectory import HORIZON_STEPS, HORIZON_TIMES_S, NUM_SAMPLES, TRAJ_DIM, TrajColumn
 
 #: Start-up acceleration of a waiting car: 1.5 m/s^2 is a typical comfortable urban start
 #: (measured queue discharge is 1-2.5 m/s^2); it reaches 12 m/s after 8 s.
@@ -75,6 +76,19 @@ RED_STOP_GAP_M = 1.0
 #: instead of being held: the quartiles of a change time uniform over the horizon (2 s, 6 s),
 #: chosen a priori, not fitted.
 RED_CHANGE_DELAYS_S = (0.25 * HORIZON_TIMES_S[-1], 0.75 * HORIZON_TIMES_S[-1])
+#: Giving way to the ego: a waiting agent whose junction link must give way (no right of way:
+#: permissive green ``g``, minor ``m``, stop) while the ego's nominal plan takes a link with right
+#: of way across its route holds its front this far before the crossing on every second repeat
+#: of the route (even ``turn``), and starts on the others only ``GIVE_WAY_AFTER_S`` after the
+#: nominal plan has cleared the crossing: SUMO's own junction model default (``jmTimegapMinor``,
+#: the time gap a minor-road driver keeps behind a priority vehicle).
+GIVE_WAY_STOP_GAP_M = 1.0
+GIVE_WAY_AFTER_S = 1.0
+#: The agent's route and the ego's nominal plan cross where their centre lines come within half
+#: the two widths plus this slack.
+CROSSING_SLACK_M = 0.3
+#: The ego's junction link at the crossing: a lane matched within this of a nominal plan point.
+EGO_LINK_MATCH_M = 1.5
 #: Used when a lane has no speed limit (0) in the network (30 mph).
 FALLBACK_LIMIT_MPS = 13.4
 #: Start-up routes reach this far (the 8 s from rest at START_ACCEL_MPS2 is 48 m).
@@ -106,6 +120,32 @@ def start_up_profile(delay_s: float, limit_mps: float, length_m: float, speed0_m
     v = np.where(moving_t > 0.0, speed0_mps + accel_mps2 * accel_t, speed0_mps if delay_s <= 0.0 else 0.0)
     at_end = s >= length_m
     return np.minimum(s, length_m), np.where(at_end, 0.0, v)
+
+
+@dataclass(frozen=True)
+class EgoCrossing:
+    """The ego's nominal plan across a waiting agent's start-up path at a junction."""
+
+    crossing_s_m: float  # along the agent's path, where the two first come close
+    ego_clear_s: float  # when the nominal plan has left the crossing
+    #: the agent's link must give way to the ego's (``SumoLaneGraph.must_give_way``)
+    gives_way: bool
+    #: the ego crosses on a signal that is not red now, on a link that is a foe of the agent's:
+    #: the agent's red cannot turn green before the ego has cleared
+    ego_on_green_foe: bool
+
+    def go_after_s(self, limit_mps: float) -> float:
+        """The start delay at which a start from rest (``START_ACCEL_MPS2`` up to ``limit_mps``)
+        reaches the crossing ``GIVE_WAY_AFTER_S`` after the ego has cleared it: the driver who
+        gives way times its start to the gap (a later start would leave the crossing unshown
+        within the horizon, an earlier one meets the ego)."""
+        limit_mps = max(limit_mps, 0.1)
+        ramp_m = 0.5 * limit_mps**2 / START_ACCEL_MPS2
+        if self.crossing_s_m <= ramp_m:
+            travel_s = float(np.sqrt(2.0 * self.crossing_s_m / START_ACCEL_MPS2))
+        else:
+            travel_s = limit_mps / START_ACCEL_MPS2 + (self.crossing_s_m - ramp_m) / limit_mps
+        return max(0.0, self.ego_clear_s + GIVE_WAY_AFTER_S - travel_s)
 
 
 class StartUpPhysicsPredictor(PhysicsPredictor):
@@ -203,7 +243,7 @@ class StartUpPhysicsPredictor(PhysicsPredictor):
                 path = join_with_bezier(xy, heading, lane_path, min(4.0, lane_path.length_m))
             limit = float(graph.speed_limit_mps[best.lane]) or FALLBACK_LIMIT_MPS
             straightness = abs(float(normalize_angle(path.heading_at(np.array(min(20.0, path.length_m))) - heading)))
-            candidates.append((straightness, graph.lane_ids[route[-1]], path, link_lane, link_ahead_m, limit))
+            candidates.append((straightness, graph.lane_ids[route[-1]], path, link_lane, link_ahead_m, limit, route))
         if not candidates:
             return None
         in_junction = bool(graph.is_internal[best.lane])
@@ -216,10 +256,19 @@ class StartUpPhysicsPredictor(PhysicsPredictor):
         candidates = candidates[: NUM_SAMPLES - 1]
         out = np.empty((NUM_SAMPLES - 1, HORIZON_STEPS, TRAJ_DIM))
         length_m = float(state[StateColumn.LENGTH])
+        width_m = float(state[StateColumn.WIDTH])
+        ego_crossings = {} if speed0_mps > 0.0 else {  # a pulling-away agent is already going
+            id(c[2]): self._ego_crossing(observation, c[2], c[6], signals, width_m) for c in candidates}
         for k in range(NUM_SAMPLES - 1):
-            _, _, path, link_lane, link_ahead_m, limit = candidates[k % len(candidates)]
+            _, _, path, link_lane, link_ahead_m, limit, _ = candidates[k % len(candidates)]
             turn = k // len(candidates)
             reach_m, delay = path.length_m, START_DELAY_STEP_S * turn
+            crossing = ego_crossings.get(id(path))
+            if crossing is not None and crossing.gives_way:
+                if turn % 2 == 0:  # it waits for the ego before the crossing ...
+                    reach_m = min(reach_m, crossing.crossing_s_m - 0.5 * length_m - GIVE_WAY_STOP_GAP_M)
+                else:  # ... or times its start to reach the crossing once the ego has passed
+                    delay = max(delay, crossing.go_after_s(limit))
             if link_lane is not None:
                 signal = graph.link_signal.get(link_lane)
                 if signal is not None:
@@ -228,8 +277,11 @@ class StartUpPhysicsPredictor(PhysicsPredictor):
                         if turn % 2 == 0 or speed0_mps > 0.0:
                             # It may close up, but its front stops RED_STOP_GAP_M before the red link.
                             reach_m = min(reach_m, link_ahead_m - 0.5 * length_m - RED_STOP_GAP_M)
-                        else:  # the light may change within the horizon
+                        else:  # the light may change within the horizon ...
                             delay = RED_CHANGE_DELAYS_S[min(turn // 2, len(RED_CHANGE_DELAYS_S) - 1)]
+                            if crossing is not None and crossing.ego_on_green_foe:
+                                # ... but the ego, crossing on the green it has now, clears first
+                                delay = max(delay, crossing.go_after_s(limit))
                 if link_ahead_m <= STOP_LINE_REACH_M and link_lane in graph.stop_links:
                     delay += STOP_SIGN_DELAY_S
             if speed0_mps > 0.0:  # already going: no start delay, its samples differ in acceleration
@@ -241,6 +293,46 @@ class StartUpPhysicsPredictor(PhysicsPredictor):
                 s, v = start_up_profile(delay, limit, reach_m)
             out[k] = trajectory_along(path, s, v, heading_on_point_rad=heading)
         return out
+
+
+    def _ego_link_at(self, plan: np.ndarray, step: int) -> int | None:
+        """The junction link the ego's nominal plan is on at ``step``, or the last one before it
+        within 3 s (a crossing just past a junction, on the lane the link leads to)."""
+        back = plan[max(0, step - 30): step + 1][::-2]
+        return self.context.lane_graph.first_junction_link(back[:, [TrajColumn.X, TrajColumn.Y]],
+                                                           back[:, TrajColumn.HEADING], EGO_LINK_MATCH_M)
+
+    def _ego_crossing(self, observation: PredictionInput, path: Path, route: list[int],
+                      signals: dict[str, str], width_m: float) -> EgoCrossing | None:
+        """Where the ego's nominal plan crosses the agent's start-up ``path`` (on ``route``) at a
+        junction, and who goes first there by the junction's rules; None where the plan does not
+        come within half the two widths (plus ``CROSSING_SLACK_M``) of the path, or the agent's
+        route or the ego's plan passes no junction link (docs/predictors.md, "Giving way")."""
+        plan = observation.ego_nominal_plan
+        graph = self.context.lane_graph
+        own_link = next((lane for lane in route if graph.is_internal[lane]), None)
+        if plan is None or own_link is None:
+            return None
+        ego = observation.history[observation.ego_index, -1]
+        reach_m = 0.5 * (width_m + float(ego[StateColumn.WIDTH])) + CROSSING_SLACK_M
+        s = np.arange(0.0, path.length_m + 1e-9, 0.5)
+        gap = path.xy_at(s)[:, None, :] - plan[None, :, [TrajColumn.X, TrajColumn.Y]]
+        near = np.hypot(gap[..., 0], gap[..., 1]) <= reach_m  # (path points, plan steps)
+        on_path = near.any(axis=1)
+        if not on_path.any():
+            return None
+        first = int(np.argmax(on_path))
+        zone = s <= s[first] + 2.0 * reach_m + float(ego[StateColumn.LENGTH])
+        steps_in_zone = np.flatnonzero(near[zone].any(axis=0))
+        ego_link = self._ego_link_at(plan, int(steps_in_zone[0]))
+        if ego_link is None:
+            return None
+        return EgoCrossing(
+            crossing_s_m=float(s[first]), ego_clear_s=float(HORIZON_TIMES_S[steps_in_zone[-1]]),
+            # the nominal plan stops for a red it can stop for: through the crossing, it is committed
+            gives_way=graph.must_give_way(own_link, ego_link, signals, other_committed=True),
+            ego_on_green_foe=(graph.is_signalised(ego_link) and not graph.is_red(ego_link, signals)
+                              and graph.are_foes(own_link, ego_link)))
 
 
 class P4PPlusPredictor(P4PPredictor):

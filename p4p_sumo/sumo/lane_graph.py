@@ -40,6 +40,10 @@ class LaneMatch:
     heading_error_rad: float
 
 
+#: SUMO link states of a red signal: red, red-yellow (``u``).
+RED_LINK_STATES = frozenset("rRu")
+
+
 class SumoLaneGraph:
     """Lanes of a SUMO network, indexed 0..N-1 (``lane_ids[i]`` is the SUMO lane id)."""
 
@@ -67,11 +71,24 @@ class SumoLaneGraph:
         #: 's' stop, 'w' all-way stop, '=' equal, 'o' / 'O' signal off or uncontrolled, ...);
         #: a signalised link's right of way is its signal state at the step instead.
         self.link_state: dict[int, str] = {}
+        #: The internal lane that starts each junction link, for every internal lane of it (a
+        #: left turn's wait position inside the junction is a second internal lane), and each
+        #: link's connection (its junction request: whom it must give way to).
+        self.link_start: dict[int, int] = {}
+        self._link_connection: dict[int, sumolib.net.connection.Connection] = {}
+        self._waits: dict[tuple[int, int], bool] = {}  # (link, other) -> _waits_in_request
         for lane in lanes:
             nxt = []
             for conn in lane.getOutgoing():
                 via = conn.getViaLaneID()
                 target = via if via else conn.getToLane().getID()
+                if via and via in self.index:
+                    from_internal = lane.getEdge().getFunction() == "internal"
+                    start = self.link_start.get(self.index[lane.getID()], self.index[lane.getID()]) if from_internal \
+                        else self.index[via]
+                    self.link_start[self.index[via]] = start
+                    if not from_internal:
+                        self._link_connection[self.index[via]] = conn
                 if conn.getTLSID() and target in self.index:
                     self.link_signal[self.index[target]] = (conn.getTLSID(), int(conn.getTLLinkIndex()))
                 if conn.getState() in ("s", "w") and via and target in self.index:
@@ -218,6 +235,70 @@ class SumoLaneGraph:
             states = (signal_states or {}).get(tls_id, "")
             return index < len(states) and states[index] == "G"
         return self.link_state.get(link) == "M"
+
+    def is_signalised(self, link: int) -> bool:
+        """A signal controls junction link ``link`` (any part of it)."""
+        return self.link_start.get(link, link) in self.link_signal
+
+    def is_red(self, link: int, signal_states: dict[str, str] | None) -> bool:
+        """Junction link ``link``'s signal shows red (or red-yellow) now; False where no signal
+        controls it."""
+        start = self.link_start.get(link, link)
+        if start not in self.link_signal:
+            return False
+        tls_id, index = self.link_signal[start]
+        states = (signal_states or {}).get(tls_id, "")
+        return index < len(states) and states[index] in RED_LINK_STATES
+
+    def must_give_way(self, link: int, other: int, signal_states: dict[str, str] | None,
+                      other_committed: bool = False) -> bool:
+        """Whether a vehicle on junction link ``link`` must give way to one on ``other`` now (both
+        internal lanes, any part of their links): ``link`` has no right of way of its own (not a
+        green ``G`` or major ``M`` link), ``other`` is not at red (or is ``other_committed``:
+        already in the junction or unable to stop, so it clears on a red), and SUMO's junction request
+        makes ``link`` wait for ``other`` but not the other way round (its ``response``: how
+        SUMO's own junction model decides). Why pairwise: where a permissive left turn is green
+        with the oncoming traffic, both are ``g`` (the converter's GO next to a green foe), so
+        "has no right of way" alone says nothing about the two cars: the left turn yields to the
+        oncoming through car, the through car to neither. Links that wait for each other in the
+        request (a signal never shows both green) and an all-way stop (``w``, first come first
+        served) give no order: False."""
+        a, b = self.link_start.get(link, link), self.link_start.get(other, other)
+        if a == b or self.link_state.get(a) == "w" or self.has_right_of_way(a, signal_states):
+            return False
+        if not other_committed and self.is_red(b, signal_states):
+            return False
+        return self._waits_in_request(a, b) and not self._waits_in_request(b, a)
+
+    def are_foes(self, link: int, other: int) -> bool:
+        """Junction links ``link`` and ``other`` (any part of them) cross or merge: SUMO's
+        junction request lists them as foes."""
+        a, b = self.link_start.get(link, link), self.link_start.get(other, other)
+        conn_a, conn_b = self._link_connection.get(a), self._link_connection.get(b)
+        if a == b or conn_a is None or conn_b is None or conn_a.getJunction() is not conn_b.getJunction():
+            return False
+        return conn_a.getJunction().areFoes(conn_a.getJunctionIndex(), conn_b.getJunctionIndex())
+
+    def _waits_in_request(self, a: int, b: int) -> bool:
+        """Link ``a``'s junction request (its ``response``) makes it wait for link ``b``."""
+        key = (a, b)
+        if key not in self._waits:
+            conn_a, conn_b = self._link_connection.get(a), self._link_connection.get(b)
+            self._waits[key] = bool(
+                conn_a is not None and conn_b is not None and conn_a.getJunction() is conn_b.getJunction()
+                and conn_a.getJunction().forbids(conn_b, conn_a))
+        return self._waits[key]
+
+    def first_junction_link(self, xy: np.ndarray, heading_rad: np.ndarray, max_distance_m: float = 1.5) -> int | None:
+        """The junction link (the internal lane that starts it) of the first of the poses
+        ``xy`` (N, 2), ``heading_rad`` (N,) that drives on one (the best heading-compatible
+        internal lane within ``max_distance_m``), or None when none does."""
+        for point, heading in zip(np.asarray(xy, dtype=np.float64), np.asarray(heading_rad, dtype=np.float64)):
+            internal = [m for m in self.match(point, float(heading), max_distance_m=max_distance_m)
+                        if self.is_internal[m.lane]]
+            if internal:
+                return self.link_start.get(internal[0].lane, internal[0].lane)
+        return None
 
     def route_edges(self, route: list[int]) -> list[str]:
         """The normal (non-internal) edge ids of a lane chain, for ``vehicle.setRoute``."""
