@@ -23,8 +23,9 @@ every 0.1 s step:
    passes; otherwise the learned relation predictor (``p4p_sumo.relation``) decides, P(agent
    yields to the other) against ``relation_threshold``. To yield is to slow down smoothly and
    stop ``YIELD_MARGIN_M`` before the first conflict point (``kinematics.stop_profile``).
-   **Reaction time**: an agent with right of way at its next junction link (green ``G``, or a
-   major link: ``SumoLaneGraph.has_right_of_way``) does not expect the ego to cut across its
+   **Reaction time**: an agent with right of way over the ego at its next junction link (green
+   ``G``, a major link, or a link the ego's junction link must give way to:
+   ``_has_right_of_way``) does not expect the ego to cut across its
    path ahead (headings more than ``SAME_DIRECTION_RAD`` apart, and the agent was not already
    giving way to it): it brakes for it only ``REACTION_S`` after it first has it there. An ego
    ahead in the agent's own direction, one it already gave way to, or any ego in the way of an
@@ -33,8 +34,7 @@ every 0.1 s step:
    punished (issue 18).
    **Insisting agents**: a share ``insisting_share`` (default ``INSISTING_SHARE``, drawn per
    agent from the run's seed) of the vehicles and cyclists do not yield to the ego when they have
-   right of way (their next junction link is green, or a major link of a priority junction:
-   ``SumoLaneGraph.has_right_of_way``), whatever the relation predictor says. Real drivers
+   right of way over it (as above), whatever the relation predictor says. Real drivers
    insist on their right of way; with agents that always give way, a planner that misses a
    conflict is never punished for it.
 4. **States.** A re-planned agent moves to the first state of its plan; the others take their
@@ -263,7 +263,7 @@ class ReactivePolicy(AgentPolicy):
         return bool(p[0] >= self.relation_threshold)
 
     def _surprised_by_ego(self, a: int, now: np.ndarray, step: int, signals: dict[str, str] | None,
-                          ego_plan: np.ndarray | None = None) -> bool:
+                          ego_plan: np.ndarray) -> bool:
         """The ego on agent ``a``'s path ahead is a surprise: the agent has right of way at its
         next junction link (a driver who must give way looks out for others), the ego came
         across (not the agent's way), and the agent was not already giving way to it the step
@@ -281,13 +281,12 @@ class ReactivePolicy(AgentPolicy):
         since = self._ego_crossing_since.setdefault(a, step)
         return (step - since) * STEP_S >= REACTION_S - 1e-9
 
-    def _insists(self, a: int, signals: dict[str, str] | None, ego_now: np.ndarray | None = None,
-                 ego_plan: np.ndarray | None = None) -> bool:
+    def _insists(self, a: int, signals: dict[str, str] | None, ego_now: np.ndarray, ego_plan: np.ndarray) -> bool:
         """Agent ``a`` is an insisting one and has right of way over the ego at its next junction link."""
         return a in self.insisting and self._has_right_of_way(a, signals, ego_now, ego_plan)
 
-    def _has_right_of_way(self, a: int, signals: dict[str, str] | None, ego_now: np.ndarray | None = None,
-                          ego_plan: np.ndarray | None = None) -> bool:
+    def _has_right_of_way(self, a: int, signals: dict[str, str] | None, ego_now: np.ndarray,
+                          ego_plan: np.ndarray) -> bool:
         """Re-planned agent ``a``'s next junction link has right of way over the ego: it is green
         ``G`` or major ``M``, or the ego's junction link (where it is now, else the first its
         plan ``ego_plan`` takes) must give way to it (``SumoLaneGraph.must_give_way``: SUMO's
@@ -303,8 +302,6 @@ class ReactivePolicy(AgentPolicy):
         graph = self.context.lane_graph
         if graph.has_right_of_way(link, signals):
             return True
-        if ego_now is None or ego_plan is None:
-            return False
         poses = np.vstack([ego_now[[StateColumn.X, StateColumn.Y, StateColumn.HEADING]],
                            ego_plan[::EGO_LINK_STRIDE_STEPS, [TrajColumn.X, TrajColumn.Y, TrajColumn.HEADING]]])
         ego_link = graph.first_junction_link(poses[:, :2], poses[:, 2])

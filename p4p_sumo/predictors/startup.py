@@ -25,6 +25,13 @@ every start by ``STOP_SIGN_DELAY_S``. (The hold once applied only within ``STOP_
 the link, so the cars queued behind a red head "started" through it, and an ego waiting beside the
 queue was stuck for the whole run.)
 
+**Giving way**: where the ego's nominal plan crosses a waiting agent's route at a junction and the
+junction's rules make the agent give way to the ego (``SumoLaneGraph.must_give_way``), its samples
+on that route hold before the crossing (even repeats) or time their start to reach it
+``GIVE_WAY_AFTER_S`` after the plan has cleared it; a red route's "may change" samples likewise
+wait for an ego crossing on a foe link's green (``EgoCrossing``). Without it a car that waited
+for the ego had samples that started at once, and the ego waited for it: a deadlock.
+
 A vehicle or cyclist **pulling away** (slower than ``PULLING_AWAY_MAX_MPS`` and faster by
 ``PULLING_AWAY_GAIN_MPS`` than ``PULLING_AWAY_WINDOW_S`` ago: a queue starting at a green) keeps
 its constant-speed top-1 sample; its other five go on accelerating from its speed along its
