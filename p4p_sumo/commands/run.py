@@ -148,13 +148,16 @@ def _fmt(value, spec=".2f", suffix=""):
 
 
 def format_summary(r: dict) -> str:
-    outcome = f"COLLISION at step {r['collision_step']} with {r['collided_with']}" if r["collision"] else "no collision"
+    kinds = ", ".join(r.get("collision_kinds") or [])
+    outcome = (f"COLLISION ({kinds}) at step {r['collision_step']} with {r['collided_with']}" if r["collision"]
+               else "no collision")
     oracle = " (oracle)" if r.get("predictor_is_oracle") else ""
     return (
         f"{r['scenario_id']} ego {r['ego_id']} predictor {r['predictor']}{oracle} agents {r['agents']} seed {r['seed']}: "
         f"{outcome}, progress {_fmt(r['progress_m'], '.1f', ' m')}{' (stuck)' if r['stuck'] else ''}, "
         f"{r['conflict_events']} conflict events, recall top-1 {_fmt(r['recall_top1'], '.1%')} "
         f"top-6 {_fmt(r['recall_top6'], '.1%')}, relation acc. {_fmt(r['relation_accuracy'], '.1%')}, "
+        f"standing false alarms {_fmt(r.get('standing_false_alarm_rate'), '.1%')} of {r.get('standing_alarms', 0)}, "
         f"minADE {_fmt(r['min_ade_m'], '.2f', ' m')} minFDE {_fmt(r['min_fde_m'], '.2f', ' m')}, "
         f"{r['steps']} steps at {r['ms_per_step']['total']:.1f} ms/step"
     )
