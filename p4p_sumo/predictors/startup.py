@@ -83,12 +83,12 @@ RED_STOP_GAP_M = 1.0
 #: instead of being held: the quartiles of a change time uniform over the horizon (2 s, 6 s),
 #: chosen a priori, not fitted.
 RED_CHANGE_DELAYS_S = (0.25 * HORIZON_TIMES_S[-1], 0.75 * HORIZON_TIMES_S[-1])
-#: Giving way to the ego: a waiting agent whose junction link must give way (no right of way:
-#: permissive green ``g``, minor ``m``, stop) while the ego's nominal plan takes a link with right
-#: of way across its route holds its front this far before the crossing on every second repeat
-#: of the route (even ``turn``), and starts on the others only ``GIVE_WAY_AFTER_S`` after the
-#: nominal plan has cleared the crossing: SUMO's own junction model default (``jmTimegapMinor``,
-#: the time gap a minor-road driver keeps behind a priority vehicle).
+#: Giving way to the ego: a waiting agent whose junction link must give way to the ego's where
+#: the ego's nominal plan crosses its route (``SumoLaneGraph.must_give_way``) holds its front this
+#: far before the crossing on every second repeat of the route (even ``turn``); on the others it
+#: times its start to reach the crossing ``GIVE_WAY_AFTER_S`` after the nominal plan has cleared
+#: it: SUMO's junction model default (``jmTimegapMinor``, the time gap a minor-road driver keeps
+#: behind a priority vehicle).
 GIVE_WAY_STOP_GAP_M = 1.0
 GIVE_WAY_AFTER_S = 1.0
 #: The agent's route and the ego's nominal plan cross where their centre lines come within half
@@ -264,13 +264,14 @@ class StartUpPhysicsPredictor(PhysicsPredictor):
         out = np.empty((NUM_SAMPLES - 1, HORIZON_STEPS, TRAJ_DIM))
         length_m = float(state[StateColumn.LENGTH])
         width_m = float(state[StateColumn.WIDTH])
-        ego_crossings = {} if speed0_mps > 0.0 else {  # a pulling-away agent is already going
-            id(c[2]): self._ego_crossing(observation, c[2], c[6], signals, width_m) for c in candidates}
+        # Where the ego's nominal plan crosses each route (a pulling-away agent is already going).
+        crossings = [None if speed0_mps > 0.0 else self._ego_crossing(observation, c[2], c[6], signals, width_m)
+                     for c in candidates]
         for k in range(NUM_SAMPLES - 1):
             _, _, path, link_lane, link_ahead_m, limit, _ = candidates[k % len(candidates)]
+            crossing = crossings[k % len(candidates)]
             turn = k // len(candidates)
             reach_m, delay = path.length_m, START_DELAY_STEP_S * turn
-            crossing = ego_crossings.get(id(path))
             if crossing is not None and crossing.gives_way:
                 if turn % 2 == 0:  # it waits for the ego before the crossing ...
                     reach_m = min(reach_m, crossing.crossing_s_m - 0.5 * length_m - GIVE_WAY_STOP_GAP_M)
@@ -300,7 +301,6 @@ class StartUpPhysicsPredictor(PhysicsPredictor):
                 s, v = start_up_profile(delay, limit, reach_m)
             out[k] = trajectory_along(path, s, v, heading_on_point_rad=heading)
         return out
-
 
     def _ego_link_at(self, plan: np.ndarray, step: int) -> int | None:
         """The junction link the ego's nominal plan is on at ``step``, or the last one before it
