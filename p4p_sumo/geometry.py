@@ -208,6 +208,32 @@ def boxes_overlap(a: np.ndarray, b: np.ndarray, tolerance_m: float = TOUCH_TOLER
     return (_box_sat_penetration_m(a, b, None) > tolerance_m) & _at_one_level(z_a, z_b)
 
 
+#: Margin (m) by which ``_separated_on_axes_of_a`` wants a gap beyond the bound: far above the
+#: rounding of the SAT's own projections (~1e-12 m at map coordinates), so a pair it calls
+#: separated is one the exact test calls separated too, to the bit.
+_REJECT_MARGIN_M = 1e-3
+
+
+def _separated_on_axes_of_a(a: np.ndarray, cos_a: np.ndarray, sin_a: np.ndarray, b: np.ndarray,
+                            radius_b_m: np.ndarray, tolerance_m: float = TOUCH_TOLERANCE_M) -> np.ndarray:
+    """``(n,)`` True where box ``b`` (``(n, 5)``), even as its bounding circle ``radius_b_m``, is
+    apart from box ``a`` along one of ``a``'s two axes (``cos_a``, ``sin_a``: of a's headings) by
+    more than ``_REJECT_MARGIN_M``.
+
+    A cheap, exact prefilter for ``boxes_overlap``: b's projection on any axis is at most its
+    half-diagonal, so such a pair is apart on that axis by more than the margin, its exact SAT
+    penetration is below zero by far more than the rounding, and ``boxes_overlap`` says False
+    for it. Needs only a's cos/sin (computed once per box row by the caller), none of b's. NaN
+    never rejects (the exact test then says False itself)."""
+    dx = b[:, 0] - a[:, 0]
+    dy = b[:, 1] - a[:, 1]
+    bound = radius_b_m + (_REJECT_MARGIN_M + tolerance_m)
+    with np.errstate(invalid="ignore"):
+        return (np.abs(dx * cos_a + dy * sin_a) > 0.5 * a[:, BoxColumn.LENGTH] + bound) | (
+            np.abs(dy * cos_a - dx * sin_a) > 0.5 * a[:, BoxColumn.WIDTH] + bound
+        )
+
+
 def swept_boxes_overlap(
     a0: np.ndarray,
     a1: np.ndarray,
@@ -543,9 +569,10 @@ def _ragged_step_pairs(steps_a: np.ndarray, steps_b: np.ndarray):
     if total == 0:
         empty = np.zeros(0, dtype=np.int64)
         return empty, empty, empty
-    src = np.repeat(np.arange(pa.size), rep)
-    within = np.arange(total) - np.repeat(np.cumsum(rep) - rep, rep)
-    return pa[src], i[src], j[start_b[pa[src]] + within]
+    # Repeat k of a-step e reads b-step start_b[pa[e]] + k: repeats of one offset per a-step plus
+    # a running count (np.repeat is several times faster than the equivalent fancy indexing).
+    offset = start_b[pa] - (np.cumsum(rep) - rep)
+    return np.repeat(pa, rep), np.repeat(i, rep), j[np.repeat(offset, rep) + np.arange(total)]
 
 
 def _repeats_previous_step(boxes: np.ndarray, valid: np.ndarray, z: np.ndarray | None) -> np.ndarray:
@@ -624,6 +651,18 @@ def trajectories_overlap_any_time(
 
     a_rows, b_rows = a_flat.reshape(-1, BOX_DIM), b_flat.reshape(-1, BOX_DIM)
     ra_rows, rb_rows = ra_all.ravel(), rb_all.ravel()
+    # Centres as their own contiguous columns: the bounding-circle test gathers only these (and
+    # the radii) for every step pair; whole boxes are gathered for the survivors only.
+    ax_rows, ay_rows = np.ascontiguousarray(a_rows[:, 0]), np.ascontiguousarray(a_rows[:, 1])
+    # a's axes per box row, for the exact prefilter before the box test; only the rows of
+    # candidate pairs (usually one plan) are worth the cos/sin.
+    frame_rows = np.zeros(a_rows.shape[0], dtype=bool).reshape(a_flat.shape[:2])
+    frame_rows[np.unique(ia_of[cand])] = True
+    frame_rows = np.flatnonzero(frame_rows)
+    cos_a_rows, sin_a_rows = np.zeros(a_rows.shape[0]), np.zeros(a_rows.shape[0])
+    cos_a_rows[frame_rows] = np.cos(a_rows[frame_rows, BoxColumn.HEADING])
+    sin_a_rows[frame_rows] = np.sin(a_rows[frame_rows, BoxColumn.HEADING])
+    bx_rows, by_rows = np.ascontiguousarray(b_rows[:, 0]), np.ascontiguousarray(b_rows[:, 1])
     chunk = max(1, _PAIRWISE_CHUNK_ELEMENTS // (ta * tb))
     for start in range(0, cand.size, chunk):
         pairs = cand[start : start + chunk]
@@ -639,15 +678,18 @@ def trajectories_overlap_any_time(
         # row indices (np.take), several times faster than 2-D fancy indexing here.
         row_a = ia[p] * ta + i
         row_b = ib[p] * tb + j
-        box_i = np.take(a_rows, row_a, axis=0)
-        box_j = np.take(b_rows, row_b, axis=0)
         reach = np.take(ra_rows, row_a) + np.take(rb_rows, row_b)
-        dx = box_i[:, 0] - box_j[:, 0]
-        dy = box_i[:, 1] - box_j[:, 1]
-        near = (dx * dx + dy * dy <= reach * reach + tolerance_m) & fp.at_one_level(ia[p], i, ib[p], j)
-        p, i, j = p[near], i[near], j[near]
-        hit = boxes_overlap(box_i[near], box_j[near], tolerance_m)
-        p, i, j = p[hit], i[hit], j[hit]
+        dx = np.take(ax_rows, row_a) - np.take(bx_rows, row_b)
+        dy = np.take(ay_rows, row_a) - np.take(by_rows, row_b)
+        near = np.flatnonzero((dx * dx + dy * dy <= reach * reach + tolerance_m) & fp.at_one_level(ia[p], i, ib[p], j))
+        row_a, row_b = row_a[near], row_b[near]
+        box_i, box_j = np.take(a_rows, row_a, axis=0), np.take(b_rows, row_b, axis=0)
+        # Exact prefilter on a's axes (most close pairs are apart), then the box test.
+        maybe = np.flatnonzero(~_separated_on_axes_of_a(box_i, np.take(cos_a_rows, row_a), np.take(sin_a_rows, row_a),
+                                                        box_j, np.take(rb_rows, row_b), tolerance_m))
+        near = near[maybe]
+        hit = boxes_overlap(box_i[maybe], box_j[maybe], tolerance_m)
+        p, i, j = p[near[hit]], i[near[hit]], j[near[hit]]
         if p.size == 0:
             continue
         gp = pairs[p]

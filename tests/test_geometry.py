@@ -454,3 +454,57 @@ def test_trajectory_overlaps_ignore_steps_on_another_level():
     assert same.overlap and same.first_step == flat_same.first_step
     both = trajectories_overlap_any_time(a[None], np.stack([b, b]), z_a=low, z_b=np.stack([high, low]))
     np.testing.assert_array_equal(both.overlap, [False, True])
+
+
+# ---------------------------------------------------------------- exact prefilters (fast paths)
+
+
+def test_axis_prefilter_rejects_only_pairs_the_box_test_calls_apart():
+    """``_separated_on_axes_of_a`` drops a pair before the box test in the any-time test; it must
+    never drop one that ``boxes_overlap`` calls overlapping. Random pairs, pairs placed just
+    inside, at and just beyond the bound on each of a's axes, and far from the origin (map
+    coordinates), in every orientation."""
+    from p4p_sumo.geometry import _half_diagonal_m, _separated_on_axes_of_a
+
+    rng = np.random.default_rng(21)
+    n = 20000
+    a = random_boxes(rng, n, spread=4.0)
+    b = random_boxes(rng, n, spread=4.0)
+    # Half the b boxes sit at a's half-size + b's half-diagonal along one of a's axes, +-1 mm.
+    cos_a, sin_a = np.cos(a[:, 2]), np.sin(a[:, 2])
+    along = rng.random(n) < 0.5
+    dist = np.where(along, 0.5 * a[:, 3], 0.5 * a[:, 4]) + _half_diagonal_m(b) + rng.uniform(-2e-3, 2e-3, n)
+    sign = rng.choice([-1.0, 1.0], n)
+    ux = np.where(along, cos_a, -sin_a) * sign
+    uy = np.where(along, sin_a, cos_a) * sign
+    edge = rng.random(n) < 0.5
+    b[edge, 0] = a[edge, 0] + dist[edge] * ux[edge]
+    b[edge, 1] = a[edge, 1] + dist[edge] * uy[edge]
+    for offset in (0.0, 4.0e5):  # a local frame and UTM-sized coordinates
+        a_o, b_o = a.copy(), b.copy()
+        a_o[:, :2] += offset
+        b_o[:, :2] += offset
+        rejected = _separated_on_axes_of_a(a_o, np.cos(a_o[:, 2]), np.sin(a_o[:, 2]), b_o, _half_diagonal_m(b_o))
+        overlap = boxes_overlap(a_o, b_o)
+        assert not (rejected & overlap).any()
+        assert 0.2 < rejected.mean() < 0.9  # it does drop pairs, and not everything
+        # Where it rejects, the exact penetration is at least the margin below zero.
+        assert (boxes_penetration_m(a_o, b_o)[rejected] < -1e-3 + 1e-9).all()
+    nan_box = np.full((1, 5), np.nan)
+    assert not _separated_on_axes_of_a(nan_box, np.cos(nan_box[:, 2]), np.sin(nan_box[:, 2]), box(0, 0)[None],
+                                       np.array([1.0]))[0]
+
+
+def test_ragged_step_pairs_match_the_dense_product():
+    from p4p_sumo.geometry import _ragged_step_pairs
+
+    rng = np.random.default_rng(22)
+    steps_a = rng.random((30, 12)) < 0.3
+    steps_b = rng.random((30, 9)) < 0.4
+    steps_b[3] = False  # a pair with no b-step
+    steps_a[5] = False
+    p, i, j = _ragged_step_pairs(steps_a, steps_b)
+    want = np.argwhere(steps_a[:, :, None] & steps_b[:, None, :])  # sorted by pair, i, j
+    np.testing.assert_array_equal(np.stack([p, i, j], axis=1), want)
+    empty = _ragged_step_pairs(np.zeros((4, 3), bool), steps_b[:4])
+    assert all(x.size == 0 for x in empty)
