@@ -48,11 +48,15 @@ class Path:
     @classmethod
     def from_points(cls, points: np.ndarray, speed_limit_mps: np.ndarray | float) -> Path:
         points = np.asarray(points, dtype=np.float64)
-        limits = np.broadcast_to(np.asarray(speed_limit_mps, dtype=np.float64), (len(points),))
+        limits = np.asarray(speed_limit_mps, dtype=np.float64)
+        limits = np.full(len(points), float(limits)) if limits.ndim == 0 else np.broadcast_to(limits, (len(points),))
         seg = np.hypot(*np.diff(points, axis=0).T)
-        keep = np.concatenate([[True], seg > 1e-6])
-        points, limits = points[keep], limits[keep]
-        s = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(points, axis=0).T))])
+        short = seg <= 1e-6
+        if short.any():  # drop repeated points, then measure the kept ones' segments
+            keep = np.concatenate([[True], ~short])
+            points, limits = points[keep], limits[keep]
+            seg = np.hypot(*np.diff(points, axis=0).T)
+        s = np.concatenate([[0.0], np.cumsum(seg)])
         return cls(points, s, np.array(limits))
 
     @property
@@ -68,12 +72,12 @@ class Path:
         """Direction of the segment holding each ``s`` (rad)."""
         if len(self.points) < 2:
             return np.zeros(np.shape(s))
-        k = np.clip(np.searchsorted(self.s_m, s, side="right") - 1, 0, len(self.points) - 2)
+        k = np.minimum(np.maximum(np.searchsorted(self.s_m, s, side="right") - 1, 0), len(self.points) - 2)
         d = self.points[k + 1] - self.points[k]
         return np.arctan2(d[..., 1], d[..., 0])
 
     def speed_limit_at(self, s: np.ndarray) -> np.ndarray:
-        k = np.clip(np.searchsorted(self.s_m, s, side="right") - 1, 0, len(self.points) - 1)
+        k = np.minimum(np.maximum(np.searchsorted(self.s_m, s, side="right") - 1, 0), len(self.points) - 1)
         return self.speed_limit_mps[k]
 
     def project(self, xy: np.ndarray, s_min_m: float | None = None, s_max_m: float | None = None) -> tuple[float, float]:

@@ -101,7 +101,7 @@ class SumoLaneGraph:
         shape, cum = self.shapes[lane], self.cum_length[lane]
         if len(shape) < 2:
             return 0.0
-        k = int(np.clip(np.searchsorted(cum, s_m, side="right") - 1, 0, len(shape) - 2))
+        k = min(max(int(np.searchsorted(cum, s_m, side="right")) - 1, 0), len(shape) - 2)
         d = shape[k + 1] - shape[k]
         return float(np.arctan2(d[1], d[0]))
 
