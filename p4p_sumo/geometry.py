@@ -38,6 +38,7 @@ Trajectory checks:
 from __future__ import annotations
 
 import enum
+import math
 from typing import NamedTuple
 
 import numpy as np
@@ -256,9 +257,15 @@ def swept_boxes_overlap(
     """
     a0, a1, b0, b1 = (np.asarray(v, dtype=np.float64) for v in (a0, a1, b0, b1))
     motion = (a1[..., :2] - a0[..., :2]) - (b1[..., :2] - b0[..., :2])
-    start = _box_sat_penetration_m(a0, b0, motion)
-    end = _box_sat_penetration_m(a1, b1, -motion)
-    return (start > tolerance_m) | (end > tolerance_m)
+    # Both halves in one elementwise pass: the same arithmetic per element, half the numpy calls
+    # (the closed loop calls this with a few dozen pairs at a time, where the calls dominate).
+    shape = motion.shape[:-1]
+
+    def halves(first, second, dim=BOX_DIM):
+        return np.stack([np.broadcast_to(first, shape + (dim,)), np.broadcast_to(second, shape + (dim,))])
+
+    pen = _box_sat_penetration_m(halves(a0, a1), halves(b0, b1), halves(motion, -motion, 2))
+    return (pen[0] > tolerance_m) | (pen[1] > tolerance_m)
 
 
 def polygon_overlap_sat(
@@ -425,21 +432,49 @@ def _flatten_pair(traj_a, traj_b, valid_a, valid_b, z_a=None, z_b=None) -> _Flat
     va = _valid_or_finite(a, valid_a)
     vb = _valid_or_finite(b, valid_b) if vb is None else vb
     ta, tb = a.shape[-2], b.shape[-2]
-    lead_a = np.broadcast_shapes(a.shape[:-2], va.shape[:-1], np.shape(z_a)[:-1])
-    lead_b = np.broadcast_shapes(b.shape[:-2], vb.shape[:-1], np.shape(z_b)[:-1])
-    lead = np.broadcast_shapes(lead_a, lead_b)
-    # reshape copies only when the input itself was a broadcast view.
+    lead_a = _lead_shape(a.shape[:-2], va.shape[:-1], z_a)
+    lead_b = _lead_shape(b.shape[:-2], vb.shape[:-1], z_b)
+    lead = lead_a if lead_a == lead_b else np.broadcast_shapes(lead_a, lead_b)
     return _FlatPair(
-        a=np.broadcast_to(a, lead_a + (ta, BOX_DIM)).reshape(-1, ta, BOX_DIM),
-        valid_a=np.broadcast_to(va, lead_a + (ta,)).reshape(-1, ta),
-        b=np.broadcast_to(b, lead_b + (tb, BOX_DIM)).reshape(-1, tb, BOX_DIM),
-        valid_b=np.broadcast_to(vb, lead_b + (tb,)).reshape(-1, tb),
-        ia_of=np.broadcast_to(np.arange(int(np.prod(lead_a, dtype=np.int64))).reshape(lead_a), lead).ravel(),
-        ib_of=np.broadcast_to(np.arange(int(np.prod(lead_b, dtype=np.int64))).reshape(lead_b), lead).ravel(),
+        a=_flat_rows(a, lead_a, (ta, BOX_DIM)),
+        valid_a=_flat_rows(va, lead_a, (ta,)),
+        b=_flat_rows(b, lead_b, (tb, BOX_DIM)),
+        valid_b=_flat_rows(vb, lead_b, (tb,)),
+        ia_of=_batch_index(lead_a, lead),
+        ib_of=_batch_index(lead_b, lead),
         lead=lead,
         z_a=None if z_b is None else _flat_heights(z_a, lead_a, ta),
         z_b=None if z_a is None else _flat_heights(z_b, lead_b, tb),
     )
+
+
+# The closed loop flattens a few dozen small pairs per step; these skip numpy's broadcasting
+# calls (several microseconds each) where the shapes already agree, with the same arrays out.
+def _lead_shape(boxes_lead: tuple[int, ...], valid_lead: tuple[int, ...], z) -> tuple[int, ...]:
+    """The leading (batch) shape of one side: its boxes', validity's and heights' broadcast."""
+    z_lead = () if z is None else np.shape(z)[:-1]
+    if boxes_lead == valid_lead and (z is None or z_lead == boxes_lead):
+        return boxes_lead
+    return np.broadcast_shapes(boxes_lead, valid_lead, z_lead)
+
+
+def _flat_rows(x: np.ndarray, lead: tuple[int, ...], tail: tuple[int, ...]) -> np.ndarray:
+    """``x`` broadcast to ``lead + tail`` as ``(prod(lead),) + tail`` rows, read-only (a view
+    unless ``x`` itself had to be broadcast)."""
+    if x.shape != lead + tail:
+        x = np.broadcast_to(x, lead + tail)
+    rows = x.reshape((-1,) + tail)
+    if rows.flags.writeable:
+        rows = rows.view()
+        rows.flags.writeable = False
+    return rows
+
+
+def _batch_index(own: tuple[int, ...], lead: tuple[int, ...]) -> np.ndarray:
+    """``(prod(lead),)`` index of one side's trajectory for each element of the broadcast batch."""
+    if own == lead:
+        return np.arange(math.prod(own))
+    return np.broadcast_to(np.arange(math.prod(own)).reshape(own), lead).ravel()
 
 
 def _b_radius_and_aabb(fp: _FlatPair, traj_b) -> tuple[np.ndarray, np.ndarray]:
@@ -536,11 +571,13 @@ def _trajectory_aabb(boxes: np.ndarray, valid: np.ndarray, radius_m: np.ndarray)
     """``(..., 4)`` = xmin, ymin, xmax, ymax of the step circles over valid steps (empty, i.e.
     min > max, when no step is valid)."""
     x, y = boxes[..., 0], boxes[..., 1]
-    xmin = np.min(x - radius_m, axis=-1, where=valid, initial=np.inf)
-    ymin = np.min(y - radius_m, axis=-1, where=valid, initial=np.inf)
-    xmax = np.max(x + radius_m, axis=-1, where=valid, initial=-np.inf)
-    ymax = np.max(y + radius_m, axis=-1, where=valid, initial=-np.inf)
-    return np.stack([xmin, ymin, xmax, ymax], axis=-1)
+    # One masked reduction for all four (a max is the negated min of the negated values, exactly).
+    # Invalid steps are set to +inf first: a masked reduction (where=) is several times slower.
+    ends = np.stack([x - radius_m, y - radius_m, -(x + radius_m), -(y + radius_m)], axis=-2)  # (..., 4, T)
+    np.copyto(ends, np.inf, where=~np.asarray(valid, dtype=bool)[..., None, :])
+    aabb = ends.min(axis=-1, initial=np.inf)
+    aabb[..., 2:] = -aabb[..., 2:]
+    return aabb
 
 
 def _circles_meet_aabb(boxes: np.ndarray, radius_m: np.ndarray, aabb: np.ndarray) -> np.ndarray:

@@ -508,3 +508,20 @@ def test_ragged_step_pairs_match_the_dense_product():
     np.testing.assert_array_equal(np.stack([p, i, j], axis=1), want)
     empty = _ragged_step_pairs(np.zeros((4, 3), bool), steps_b[:4])
     assert all(x.size == 0 for x in empty)
+
+
+def test_trajectory_bounding_boxes_match_a_loop_over_valid_steps():
+    from p4p_sumo.geometry import _half_diagonal_m, _trajectory_aabb
+
+    rng = np.random.default_rng(23)
+    boxes = make_boxes(rng.uniform(-4e5, 4e5, (12, 9)), rng.uniform(-50, 50, (12, 9)), 0.3, 4.5, 2.0)
+    valid = rng.random((12, 9)) > 0.3
+    valid[2] = False  # no valid step: an empty box (min > max)
+    radius = _half_diagonal_m(boxes)
+    got = _trajectory_aabb(boxes, valid, radius)
+    for n in range(12):
+        x, y, r = boxes[n, valid[n], 0], boxes[n, valid[n], 1], radius[n, valid[n]]
+        want = [np.inf, np.inf, -np.inf, -np.inf] if not valid[n].any() else [
+            (x - r).min(), (y - r).min(), (x + r).max(), (y + r).max()]
+        np.testing.assert_array_equal(got[n], want)
+    assert _trajectory_aabb(boxes[:, :0], valid[:, :0], radius[:, :0]).shape == (12, 4)
