@@ -207,3 +207,28 @@ def test_match_is_the_per_lane_projection(ramp_graph, allow_internal):
         assert [(m.lane, m.s_m, m.distance_m, m.heading_error_rad) for m in got] == want
         checked += len(want)
     assert checked > 50
+
+
+def test_match_many_is_match_point_by_point():
+    """``SumoLaneGraph.match_many`` (the physics generator's one batch of GEOS calls for all
+    agents of a step) must give every point exactly ``match``'s list: lanes, arc lengths,
+    distances, heading errors and order, on a converted real map (bundled scenario's network,
+    junction lanes included), at points on, between and far off the lanes; and
+    ``best_start_lanes`` of it must be ``start_lanes``."""
+    from pathlib import Path as FilePath
+
+    net = FilePath(__file__).resolve().parents[1] / "networks" / "09594baded13baf5" / "09594baded13baf5.net.xml"
+    graph = SumoLaneGraph.from_net_file(net)
+    rng = np.random.default_rng(5)
+    vertices = np.concatenate(graph.shapes)
+    xy = vertices[rng.integers(0, len(vertices), 400)] + rng.normal(0, 2.0, (400, 2))
+    xy[::50] += 500.0  # off the map: no lane
+    heading = rng.uniform(-np.pi, np.pi, 400)
+    got = graph.match_many(xy, heading, max_distance_m=3.0)
+    assert len(got) == 400
+    for p, h, matches in zip(xy, heading, got):
+        assert matches == graph.match(p, h, max_distance_m=3.0)
+        moving = h + rng.normal(0, 0.3)
+        assert graph.best_start_lanes(matches, moving) == graph.start_lanes(p, h, moving, max_distance_m=3.0)
+    assert sum(len(m) for m in got) > 300 and sum(not m for m in got) >= 8
+    assert graph.match_many(np.zeros((0, 2)), np.zeros(0)) == []

@@ -73,12 +73,16 @@ class PhysicsPredictor(Predictor):
         return np.stack(samples)
 
     def _vehicle(self, state: np.ndarray, speed: float, heading: float, yaw_rate: float,
-                 moving_heading: float | None = None) -> np.ndarray | None:
+                 moving_heading: float | None = None, lane_matches: list | None = None) -> np.ndarray | None:
+        """``lane_matches``: ``graph.match`` of the agent's position and heading within
+        ``LANE_MATCH_DISTANCE_M`` when already made (``match_many`` for all agents at once)."""
         graph = self.context.lane_graph
         xy = state[[StateColumn.X, StateColumn.Y]]
         # The lane that best explains where the agent is, how it points and where it has been
         # going for the last second: the same start rule as the planner's and the agents'.
-        matches = graph.start_lanes(xy, heading, moving_heading, max_distance_m=LANE_MATCH_DISTANCE_M)
+        if lane_matches is None:
+            lane_matches = graph.match(xy, heading, max_distance_m=LANE_MATCH_DISTANCE_M)
+        matches = graph.best_start_lanes(lane_matches, moving_heading)
         if not matches:
             return None
         best = matches[0]
@@ -96,9 +100,10 @@ class PhysicsPredictor(Predictor):
                 continue
             join_s = min(join_ahead, lane_path.length_m)
             path = join_with_bezier(xy, heading, lane_path, join_s) if best.distance_m > 0.2 or best.heading_error_rad > 0.05 else lane_path
-            along = float(path.heading_at(np.array(min(probe_s, path.length_m))))
-            far = float(path.heading_at(np.array(min(3 * probe_s, path.length_m))))
-            score = abs(float(normalize_angle(along - expected))) + 0.5 * abs(float(normalize_angle(far - expected - yaw_rate * 2.0)))
+            # The path's heading 1 s and 3 s ahead, against the expected one (both in one call each).
+            along, far = path.heading_at(np.array([min(probe_s, path.length_m), min(3 * probe_s, path.length_m)])).tolist()
+            off_along, off_far = normalize_angle(np.array([along - expected, far - expected - yaw_rate * 2.0])).tolist()
+            score = abs(off_along) + 0.5 * abs(off_far)
             ranked.append((score, graph.lane_ids[route[-1]], path))
         if not ranked:
             return None
@@ -121,6 +126,13 @@ class PhysicsPredictor(Predictor):
     def compute_predicted_trajectories(self, observation: PredictionInput) -> Prediction:
         idx = observation.predicted_indices
         out = np.empty((idx.size, NUM_SAMPLES, HORIZON_STEPS, TRAJ_DIM))
+        now = observation.history[idx, -1]
+        speeds = np.hypot(now[:, StateColumn.VX], now[:, StateColumn.VY])
+        # Lane matches of every moving vehicle and cyclist in one batch of GEOS calls.
+        on_lanes = (speeds >= PARKED_SPEED_MPS) & np.isin(observation.object_types[idx], [ObjectType.VEHICLE, ObjectType.CYCLIST])
+        lane_matches = dict(zip(np.flatnonzero(on_lanes).tolist(), self.context.lane_graph.match_many(
+            now[on_lanes][:, [StateColumn.X, StateColumn.Y]], now[on_lanes, StateColumn.HEADING],
+            max_distance_m=LANE_MATCH_DISTANCE_M))) if on_lanes.any() else {}
         for row, a in enumerate(idx):
             state = observation.history[a, -1]
             speed = float(np.hypot(state[StateColumn.VX], state[StateColumn.VY]))
@@ -133,7 +145,7 @@ class PhysicsPredictor(Predictor):
             if kind in (ObjectType.VEHICLE, ObjectType.CYCLIST):
                 yaw = _yaw_rate(observation.history[a], observation.history_valid[a])
                 moving = motion_heading(observation.history[a], observation.history_valid[a])
-                samples = self._vehicle(state, speed, heading, yaw, moving)
+                samples = self._vehicle(state, speed, heading, yaw, moving, lane_matches.get(row))
             if samples is None:
                 samples = self._pedestrian(state, speed, heading)
             out[row] = samples

@@ -131,6 +131,11 @@ class SumoLaneGraph:
         on_line = self._is_line[candidates]
         along[on_line] = shapely.line_locate_point(lines[on_line], point)
         dist = shapely.distance(lines, point)
+        return self._ranked_matches(candidates, along, dist, heading_rad, max_heading_error_rad)
+
+    def _ranked_matches(self, candidates: np.ndarray, along: np.ndarray, dist: np.ndarray, heading_rad: float,
+                        max_heading_error_rad: float) -> list[LaneMatch]:
+        """``match``'s answer from the candidate lanes, their arc lengths and distances."""
         out = []
         for i, s, d in zip(candidates.tolist(), along.tolist(), dist.tolist()):
             err = abs(float(normalize_angle(heading_rad - self.heading_at(i, s))))
@@ -138,6 +143,25 @@ class SumoLaneGraph:
                 out.append(LaneMatch(i, s, d, err))
         out.sort(key=lambda m: (m.distance_m + 2.0 * m.heading_error_rad, self.lane_ids[m.lane]))
         return out
+
+    def match_many(self, xy: np.ndarray, heading_rad: np.ndarray, max_distance_m: float = 3.0,
+                   max_heading_error_rad: float = np.pi / 3) -> list[list[LaneMatch]]:
+        """``match`` of each of ``(n, 2)`` positions with its heading, internal lanes allowed:
+        the same answers, with one tree query and one GEOS call of each kind for all of them (a
+        predictor matches a hundred agents a step)."""
+        xy = np.asarray(xy, dtype=np.float64).reshape(-1, 2)
+        points = shapely.points(xy)
+        which, candidates = self._tree.query(points, predicate="dwithin", distance=max_distance_m)
+        order = np.argsort(which, kind="stable")  # grouped by point (a match's order is its own sort)
+        which, candidates = which[order], candidates[order]
+        lines = self._line_array[candidates]
+        along = np.zeros(candidates.size)
+        on_line = self._is_line[candidates]
+        along[on_line] = shapely.line_locate_point(lines[on_line], points[which[on_line]])
+        dist = shapely.distance(lines, points[which])
+        bounds = np.searchsorted(which, np.arange(len(xy) + 1))
+        return [self._ranked_matches(candidates[lo:hi], along[lo:hi], dist[lo:hi], float(h), max_heading_error_rad)
+                for lo, hi, h in zip(bounds[:-1], bounds[1:], np.asarray(heading_rad, dtype=np.float64).tolist())]
 
     def start_lanes(self, xy: np.ndarray, heading_rad: float, motion_heading_rad: float | None = None,
                     max_distance_m: float = 4.0) -> list[LaneMatch]:
@@ -151,7 +175,10 @@ class SumoLaneGraph:
         choice and the agent jumped sideways at its first step (issue 15). The goal may only
         break ties between lanes that explain the agent equally well.
         """
-        matches = self.match(xy, heading_rad, max_distance_m=max_distance_m)
+        return self.best_start_lanes(self.match(xy, heading_rad, max_distance_m=max_distance_m), motion_heading_rad)
+
+    def best_start_lanes(self, matches: list[LaneMatch], motion_heading_rad: float | None = None) -> list[LaneMatch]:
+        """``start_lanes`` from the agent's ``match`` list (as ``match_many`` gives it)."""
         if not matches:
             return []
 
