@@ -65,7 +65,7 @@ class Path:
 
     def xy_at(self, s: np.ndarray) -> np.ndarray:
         """``(..., 2)`` points at arc lengths ``s`` (clipped to the path)."""
-        s = np.clip(s, 0.0, self.length_m)
+        s = np.minimum(np.maximum(s, 0.0), self.length_m)  # np.clip, without its per-call overhead
         return np.stack([np.interp(s, self.s_m, self.points[:, 0]), np.interp(s, self.s_m, self.points[:, 1])], axis=-1)
 
     def heading_at(self, s: np.ndarray) -> np.ndarray:
