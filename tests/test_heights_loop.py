@@ -258,3 +258,36 @@ def test_a_predicted_sample_under_the_bridge_reveals_no_conflict(overpass):
         hits, _ = sample_conflicts(rec, rows)
         flat, _ = sample_conflicts(dataclasses.replace(rec, prediction_z_m=None), rows)
         assert flat.all() and not hits.any()
+
+
+def test_choosing_the_road_is_the_lexsort_by_row_cost_and_sample():
+    """``RoadLevels._choose`` picks each row's cheapest candidate (plan cost + height change
+    beyond the tolerance), ties to the lowest lane sample, by two minimum reductions instead of
+    a sort: the heights must be those of the sort (row, cost, sample) taking each row's first,
+    on real candidates of a generated overpass (both levels within reach under the bridge),
+    from starting heights on either level, unknown (NaN) or in between, with forced ties."""
+    from p4p_sumo.sumo.road_levels import LEVEL_COST_PER_M, LEVEL_TOLERANCE_M
+
+    scenario = _map_only_scenario("overpass00000000", generate_map("overpass", np.random.default_rng(4)), None)
+    levels = RoadLevels.for_scenario(scenario)
+    rng = np.random.default_rng(1)
+    xy = levels.xy[rng.integers(0, len(levels.xy), 600)] + rng.normal(0, 1.5, (600, 2))
+    xy[::37] = np.nan  # no candidates: keeps its height
+    heading = rng.uniform(-np.pi, np.pi, 600)
+    heading[::5] = np.nan
+    rows, sample, plan_m = levels._candidates(xy, heading)
+    plan_m = np.where(rng.random(plan_m.size) < 0.2, np.round(plan_m), plan_m)  # ties in cost
+    start = levels.road_z_m[rng.integers(0, len(levels.road_z_m), 600)] + rng.choice([0.0, 0.3, 6.0, -6.0], 600)
+    start[::7] = np.nan
+    got = start.copy()
+    levels._choose(got, rows, sample, plan_m)
+
+    want = start.copy()
+    prev = want[rows]
+    rise = np.where(np.isnan(prev), 0.0,
+                    np.maximum(np.abs(levels.road_z_m[sample] - np.nan_to_num(prev)) - LEVEL_TOLERANCE_M, 0.0))
+    order = np.lexsort((sample, plan_m + LEVEL_COST_PER_M * rise, rows))
+    first = order[np.r_[True, rows[order][1:] != rows[order][:-1]]]
+    want[rows[first]] = levels.road_z_m[sample[first]]
+    np.testing.assert_array_equal(got, want)
+    assert np.unique(rows).size > 400 and np.isnan(got[::37][np.isnan(start[::37])]).all()

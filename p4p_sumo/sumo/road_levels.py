@@ -120,9 +120,17 @@ class RoadLevels:
         prev = road_z_m[rows]
         rise = np.where(np.isnan(prev), 0.0,
                         np.maximum(np.abs(self.road_z_m[sample] - np.nan_to_num(prev)) - LEVEL_TOLERANCE_M, 0.0))
-        order = np.lexsort((sample, plan_m + LEVEL_COST_PER_M * rise, rows))
-        first = order[np.r_[True, rows[order][1:] != rows[order][:-1]]]
-        road_z_m[rows[first]] = self.road_z_m[sample[first]]
+        cost = plan_m + LEVEL_COST_PER_M * rise  # finite: positions without a finite xy have no candidates
+        # The cheapest candidate of each row, ties to the lowest sample index: two unbuffered
+        # minimum reductions per row (the order a lexsort by row, cost, sample gives, without
+        # sorting; the follow loop makes this choice once per step of every followed path).
+        best = np.full(road_z_m.shape, np.inf)
+        np.minimum.at(best, rows, cost)
+        tied = cost == best[rows]
+        lowest = np.full(road_z_m.shape, self.road_z_m.size)
+        np.minimum.at(lowest, rows[tied], sample[tied])
+        chosen = np.flatnonzero(lowest < self.road_z_m.size)
+        road_z_m[chosen] = self.road_z_m[lowest[chosen]]
 
     def follow(self, xy: np.ndarray, heading_rad: np.ndarray, previous_road_z_m: np.ndarray) -> np.ndarray:
         """``(M,)`` road heights under ``(M, 2)`` positions heading ``heading_rad`` ``(M,)`` (NaN:
