@@ -38,6 +38,7 @@ Trajectory checks:
 from __future__ import annotations
 
 import enum
+import math
 from typing import NamedTuple
 
 import numpy as np
@@ -208,6 +209,32 @@ def boxes_overlap(a: np.ndarray, b: np.ndarray, tolerance_m: float = TOUCH_TOLER
     return (_box_sat_penetration_m(a, b, None) > tolerance_m) & _at_one_level(z_a, z_b)
 
 
+#: Margin (m) by which ``_separated_on_axes_of_a`` wants a gap beyond the bound: far above the
+#: rounding of the SAT's own projections (~1e-12 m at map coordinates), so a pair it calls
+#: separated is one the exact test calls separated too, to the bit.
+_REJECT_MARGIN_M = 1e-3
+
+
+def _separated_on_axes_of_a(a: np.ndarray, cos_a: np.ndarray, sin_a: np.ndarray, b: np.ndarray,
+                            radius_b_m: np.ndarray, tolerance_m: float = TOUCH_TOLERANCE_M) -> np.ndarray:
+    """``(n,)`` True where box ``b`` (``(n, 5)``), even as its bounding circle ``radius_b_m``, is
+    apart from box ``a`` along one of ``a``'s two axes (``cos_a``, ``sin_a``: of a's headings) by
+    more than ``_REJECT_MARGIN_M``.
+
+    A cheap, exact prefilter for ``boxes_overlap``: b's projection on any axis is at most its
+    half-diagonal, so such a pair is apart on that axis by more than the margin, its exact SAT
+    penetration is below zero by far more than the rounding, and ``boxes_overlap`` says False
+    for it. Needs only a's cos/sin (computed once per box row by the caller), none of b's. NaN
+    never rejects (the exact test then says False itself)."""
+    dx = b[:, 0] - a[:, 0]
+    dy = b[:, 1] - a[:, 1]
+    bound = radius_b_m + (_REJECT_MARGIN_M + tolerance_m)
+    with np.errstate(invalid="ignore"):
+        return (np.abs(dx * cos_a + dy * sin_a) > 0.5 * a[:, BoxColumn.LENGTH] + bound) | (
+            np.abs(dy * cos_a - dx * sin_a) > 0.5 * a[:, BoxColumn.WIDTH] + bound
+        )
+
+
 def swept_boxes_overlap(
     a0: np.ndarray,
     a1: np.ndarray,
@@ -230,9 +257,15 @@ def swept_boxes_overlap(
     """
     a0, a1, b0, b1 = (np.asarray(v, dtype=np.float64) for v in (a0, a1, b0, b1))
     motion = (a1[..., :2] - a0[..., :2]) - (b1[..., :2] - b0[..., :2])
-    start = _box_sat_penetration_m(a0, b0, motion)
-    end = _box_sat_penetration_m(a1, b1, -motion)
-    return (start > tolerance_m) | (end > tolerance_m)
+    # Both halves in one elementwise pass: the same arithmetic per element, half the numpy calls
+    # (the closed loop calls this with a few dozen pairs at a time, where the calls dominate).
+    shape = motion.shape[:-1]
+
+    def halves(first, second, dim=BOX_DIM):
+        return np.stack([np.broadcast_to(first, shape + (dim,)), np.broadcast_to(second, shape + (dim,))])
+
+    pen = _box_sat_penetration_m(halves(a0, a1), halves(b0, b1), halves(motion, -motion, 2))
+    return (pen[0] > tolerance_m) | (pen[1] > tolerance_m)
 
 
 def polygon_overlap_sat(
@@ -399,21 +432,49 @@ def _flatten_pair(traj_a, traj_b, valid_a, valid_b, z_a=None, z_b=None) -> _Flat
     va = _valid_or_finite(a, valid_a)
     vb = _valid_or_finite(b, valid_b) if vb is None else vb
     ta, tb = a.shape[-2], b.shape[-2]
-    lead_a = np.broadcast_shapes(a.shape[:-2], va.shape[:-1], np.shape(z_a)[:-1])
-    lead_b = np.broadcast_shapes(b.shape[:-2], vb.shape[:-1], np.shape(z_b)[:-1])
-    lead = np.broadcast_shapes(lead_a, lead_b)
-    # reshape copies only when the input itself was a broadcast view.
+    lead_a = _lead_shape(a.shape[:-2], va.shape[:-1], z_a)
+    lead_b = _lead_shape(b.shape[:-2], vb.shape[:-1], z_b)
+    lead = lead_a if lead_a == lead_b else np.broadcast_shapes(lead_a, lead_b)
     return _FlatPair(
-        a=np.broadcast_to(a, lead_a + (ta, BOX_DIM)).reshape(-1, ta, BOX_DIM),
-        valid_a=np.broadcast_to(va, lead_a + (ta,)).reshape(-1, ta),
-        b=np.broadcast_to(b, lead_b + (tb, BOX_DIM)).reshape(-1, tb, BOX_DIM),
-        valid_b=np.broadcast_to(vb, lead_b + (tb,)).reshape(-1, tb),
-        ia_of=np.broadcast_to(np.arange(int(np.prod(lead_a, dtype=np.int64))).reshape(lead_a), lead).ravel(),
-        ib_of=np.broadcast_to(np.arange(int(np.prod(lead_b, dtype=np.int64))).reshape(lead_b), lead).ravel(),
+        a=_flat_rows(a, lead_a, (ta, BOX_DIM)),
+        valid_a=_flat_rows(va, lead_a, (ta,)),
+        b=_flat_rows(b, lead_b, (tb, BOX_DIM)),
+        valid_b=_flat_rows(vb, lead_b, (tb,)),
+        ia_of=_batch_index(lead_a, lead),
+        ib_of=_batch_index(lead_b, lead),
         lead=lead,
         z_a=None if z_b is None else _flat_heights(z_a, lead_a, ta),
         z_b=None if z_a is None else _flat_heights(z_b, lead_b, tb),
     )
+
+
+# The closed loop flattens a few dozen small pairs per step; these skip numpy's broadcasting
+# calls (several microseconds each) where the shapes already agree, with the same arrays out.
+def _lead_shape(boxes_lead: tuple[int, ...], valid_lead: tuple[int, ...], z) -> tuple[int, ...]:
+    """The leading (batch) shape of one side: its boxes', validity's and heights' broadcast."""
+    z_lead = () if z is None else np.shape(z)[:-1]
+    if boxes_lead == valid_lead and (z is None or z_lead == boxes_lead):
+        return boxes_lead
+    return np.broadcast_shapes(boxes_lead, valid_lead, z_lead)
+
+
+def _flat_rows(x: np.ndarray, lead: tuple[int, ...], tail: tuple[int, ...]) -> np.ndarray:
+    """``x`` broadcast to ``lead + tail`` as ``(prod(lead),) + tail`` rows, read-only (a view
+    unless ``x`` itself had to be broadcast)."""
+    if x.shape != lead + tail:
+        x = np.broadcast_to(x, lead + tail)
+    rows = x.reshape((-1,) + tail)
+    if rows.flags.writeable:
+        rows = rows.view()
+        rows.flags.writeable = False
+    return rows
+
+
+def _batch_index(own: tuple[int, ...], lead: tuple[int, ...]) -> np.ndarray:
+    """``(prod(lead),)`` index of one side's trajectory for each element of the broadcast batch."""
+    if own == lead:
+        return np.arange(math.prod(own))
+    return np.broadcast_to(np.arange(math.prod(own)).reshape(own), lead).ravel()
 
 
 def _b_radius_and_aabb(fp: _FlatPair, traj_b) -> tuple[np.ndarray, np.ndarray]:
@@ -510,11 +571,13 @@ def _trajectory_aabb(boxes: np.ndarray, valid: np.ndarray, radius_m: np.ndarray)
     """``(..., 4)`` = xmin, ymin, xmax, ymax of the step circles over valid steps (empty, i.e.
     min > max, when no step is valid)."""
     x, y = boxes[..., 0], boxes[..., 1]
-    xmin = np.min(x - radius_m, axis=-1, where=valid, initial=np.inf)
-    ymin = np.min(y - radius_m, axis=-1, where=valid, initial=np.inf)
-    xmax = np.max(x + radius_m, axis=-1, where=valid, initial=-np.inf)
-    ymax = np.max(y + radius_m, axis=-1, where=valid, initial=-np.inf)
-    return np.stack([xmin, ymin, xmax, ymax], axis=-1)
+    # One masked reduction for all four (a max is the negated min of the negated values, exactly).
+    # Invalid steps are set to +inf first: a masked reduction (where=) is several times slower.
+    ends = np.stack([x - radius_m, y - radius_m, -(x + radius_m), -(y + radius_m)], axis=-2)  # (..., 4, T)
+    np.copyto(ends, np.inf, where=~np.asarray(valid, dtype=bool)[..., None, :])
+    aabb = ends.min(axis=-1, initial=np.inf)
+    aabb[..., 2:] = -aabb[..., 2:]
+    return aabb
 
 
 def _circles_meet_aabb(boxes: np.ndarray, radius_m: np.ndarray, aabb: np.ndarray) -> np.ndarray:
@@ -543,9 +606,10 @@ def _ragged_step_pairs(steps_a: np.ndarray, steps_b: np.ndarray):
     if total == 0:
         empty = np.zeros(0, dtype=np.int64)
         return empty, empty, empty
-    src = np.repeat(np.arange(pa.size), rep)
-    within = np.arange(total) - np.repeat(np.cumsum(rep) - rep, rep)
-    return pa[src], i[src], j[start_b[pa[src]] + within]
+    # Repeat k of a-step e reads b-step start_b[pa[e]] + k: repeats of one offset per a-step plus
+    # a running count (np.repeat is several times faster than the equivalent fancy indexing).
+    offset = start_b[pa] - (np.cumsum(rep) - rep)
+    return np.repeat(pa, rep), np.repeat(i, rep), j[np.repeat(offset, rep) + np.arange(total)]
 
 
 def _repeats_previous_step(boxes: np.ndarray, valid: np.ndarray, z: np.ndarray | None) -> np.ndarray:
@@ -624,6 +688,18 @@ def trajectories_overlap_any_time(
 
     a_rows, b_rows = a_flat.reshape(-1, BOX_DIM), b_flat.reshape(-1, BOX_DIM)
     ra_rows, rb_rows = ra_all.ravel(), rb_all.ravel()
+    # Centres as their own contiguous columns: the bounding-circle test gathers only these (and
+    # the radii) for every step pair; whole boxes are gathered for the survivors only.
+    ax_rows, ay_rows = np.ascontiguousarray(a_rows[:, 0]), np.ascontiguousarray(a_rows[:, 1])
+    # a's axes per box row, for the exact prefilter before the box test; only the rows of
+    # candidate pairs (usually one plan) are worth the cos/sin.
+    frame_rows = np.zeros(a_rows.shape[0], dtype=bool).reshape(a_flat.shape[:2])
+    frame_rows[np.unique(ia_of[cand])] = True
+    frame_rows = np.flatnonzero(frame_rows)
+    cos_a_rows, sin_a_rows = np.zeros(a_rows.shape[0]), np.zeros(a_rows.shape[0])
+    cos_a_rows[frame_rows] = np.cos(a_rows[frame_rows, BoxColumn.HEADING])
+    sin_a_rows[frame_rows] = np.sin(a_rows[frame_rows, BoxColumn.HEADING])
+    bx_rows, by_rows = np.ascontiguousarray(b_rows[:, 0]), np.ascontiguousarray(b_rows[:, 1])
     chunk = max(1, _PAIRWISE_CHUNK_ELEMENTS // (ta * tb))
     for start in range(0, cand.size, chunk):
         pairs = cand[start : start + chunk]
@@ -639,15 +715,18 @@ def trajectories_overlap_any_time(
         # row indices (np.take), several times faster than 2-D fancy indexing here.
         row_a = ia[p] * ta + i
         row_b = ib[p] * tb + j
-        box_i = np.take(a_rows, row_a, axis=0)
-        box_j = np.take(b_rows, row_b, axis=0)
         reach = np.take(ra_rows, row_a) + np.take(rb_rows, row_b)
-        dx = box_i[:, 0] - box_j[:, 0]
-        dy = box_i[:, 1] - box_j[:, 1]
-        near = (dx * dx + dy * dy <= reach * reach + tolerance_m) & fp.at_one_level(ia[p], i, ib[p], j)
-        p, i, j = p[near], i[near], j[near]
-        hit = boxes_overlap(box_i[near], box_j[near], tolerance_m)
-        p, i, j = p[hit], i[hit], j[hit]
+        dx = np.take(ax_rows, row_a) - np.take(bx_rows, row_b)
+        dy = np.take(ay_rows, row_a) - np.take(by_rows, row_b)
+        near = np.flatnonzero((dx * dx + dy * dy <= reach * reach + tolerance_m) & fp.at_one_level(ia[p], i, ib[p], j))
+        row_a, row_b = row_a[near], row_b[near]
+        box_i, box_j = np.take(a_rows, row_a, axis=0), np.take(b_rows, row_b, axis=0)
+        # Exact prefilter on a's axes (most close pairs are apart), then the box test.
+        maybe = np.flatnonzero(~_separated_on_axes_of_a(box_i, np.take(cos_a_rows, row_a), np.take(sin_a_rows, row_a),
+                                                        box_j, np.take(rb_rows, row_b), tolerance_m))
+        near = near[maybe]
+        hit = boxes_overlap(box_i[maybe], box_j[maybe], tolerance_m)
+        p, i, j = p[near[hit]], i[near[hit]], j[near[hit]]
         if p.size == 0:
             continue
         gp = pairs[p]
