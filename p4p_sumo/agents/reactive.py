@@ -290,9 +290,9 @@ class ReactivePolicy(AgentPolicy):
         """Re-planned agent ``a``'s next junction link has right of way over the ego: it is green
         ``G`` or major ``M``, or the ego's junction link (where it is now, else the first its
         plan ``ego_plan`` takes) must give way to it (``SumoLaneGraph.must_give_way``: SUMO's
-        junction request). Why the pair: at a signal with crosswalks nearly every green vehicle
-        link is a permissive ``g`` (it yields to the walkers), yet a through car still has right
-        of way over an ego turning left across it."""
+        junction request). Why the pair: where a permissive left turn is green with the oncoming
+        traffic the converter writes both links ``g`` (a WOMD GO beside a green foe), yet the
+        through car still has right of way over an ego turning left across it."""
         r = self.replanned.get(a)
         if r is None or r.planner is None:
             return False
