@@ -134,3 +134,25 @@ def test_closed_loop_runs_with_p4p(womd_sample_path):
     for name in ("p4p", "p4p-norelation"):
         result = run_scenario_by_id([str(womd_sample_path)], None, RunOptions(predictor=name, max_steps=8)).result.to_json()
         assert result["predictor"] == name and result["steps"] == 8
+
+
+def test_a_waiting_sample_retimed_to_yield_keeps_the_agents_heading():
+    """A start-up sample of a car 15 cm off its lane centre (no Bezier join under 0.2 m: the
+    sample runs along the centre) that waits 3 s, then goes (``p4p-plus``, giving way). Taken to
+    yield with the stop point behind it, it stays where it stands, facing its lane. The re-timed
+    path starts at the car and its first segment is the 15 cm sideways step onto the centre, so
+    the standing box took that heading: turned 90 deg across the lane (the ego's, in
+    d33591923de135da: 3.4 m of progress under ``intersim``; cb176d6fa0d4be5c 59.9 m against 96.0
+    m)."""
+    from p4p_sumo.kinematics import Path as KPath, trajectory_along
+    from p4p_sumo.predictors.p4p import retime_to_stop
+    from p4p_sumo.predictors.startup import start_up_profile
+
+    lane = KPath.from_points(np.array([[0.0, 0.0], [60.0, 0.0]]), 10.0)
+    s, v = start_up_profile(3.0, 10.0, lane.length_m)
+    sample = trajectory_along(lane, s, v, heading_on_point_rad=0.0)
+    car_xy = np.array([0.0, -0.15])
+    cross_step = int(np.argmax(sample[:, TrajColumn.X] > 20.0))
+    retimed = retime_to_stop(sample, car_xy, cross_step, float(sample[0, TrajColumn.SPEED]), margin_m=30.0)
+    assert np.allclose(retimed[:, [TrajColumn.X, TrajColumn.Y]], car_xy)  # it stands ...
+    assert np.allclose(retimed[:, TrajColumn.HEADING], 0.0)  # ... facing its lane

@@ -71,7 +71,14 @@ def retime_to_stop(sample: np.ndarray, start_xy: np.ndarray, cross_step: int, sp
         return sample.copy()
     cross_s = float(np.hypot(*np.diff(points[: cross_step + 2], axis=0).T).sum())
     s, v, _ = stop_profile(speed_mps, cross_s - margin_m, limits, steps=sample.shape[0], brake_as_needed=True)
-    return trajectory_along(path, s, v, wrap_heading=False)
+    out = trajectory_along(path, s, v, wrap_heading=False)
+    # Until it moves, the agent keeps the sample's own heading: the re-timed path starts at the
+    # agent, and where the sample runs along its lane centre a little beside it, the first
+    # segment is the sideways step onto the centre; a sample that stands (a start-up sample
+    # giving way, re-timed to stop where it is) took that heading, 90 deg across its lane.
+    still = s <= 1e-9
+    out[still, TrajColumn.HEADING] = sample[0, TrajColumn.HEADING]
+    return out
 
 
 class P4PPredictor(Predictor):
