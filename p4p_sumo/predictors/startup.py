@@ -176,6 +176,7 @@ class StartUpPhysicsPredictor(PhysicsPredictor):
             return base
         signals = self._signal_states(observation.step)
         samples = base.samples.copy()
+        self._plan_links: list[int | None] | None = None  # the nominal plan's junction links, this step
         for row in np.flatnonzero(standing | pulling_away):
             started = self._start_up_samples(observation, int(idx[row]), signals,
                                              float(speed[row]) if pulling_away[row] else 0.0)
@@ -304,10 +305,17 @@ class StartUpPhysicsPredictor(PhysicsPredictor):
 
     def _ego_link_at(self, plan: np.ndarray, step: int) -> int | None:
         """The junction link the ego's nominal plan is on at ``step``, or the last one before it
-        within 3 s (a crossing just past a junction, on the lane the link leads to)."""
-        back = plan[max(0, step - 30): step + 1][::-2]
-        return self.context.lane_graph.first_junction_link(back[:, [TrajColumn.X, TrajColumn.Y]],
-                                                           back[:, TrajColumn.HEADING], EGO_LINK_MATCH_M)
+        within 3 s (a crossing just past a junction, on the lane the link leads to), looked for
+        every second step. The plan's links are matched once a step, all in one batch (a busy
+        scene has dozens of waiting agents, each with routes to check)."""
+        if getattr(self, "_plan_links", None) is None:
+            graph = self.context.lane_graph
+            matches = graph.match_many(plan[:, [TrajColumn.X, TrajColumn.Y]], plan[:, TrajColumn.HEADING],
+                                       max_distance_m=EGO_LINK_MATCH_M)
+            internal = [next((m.lane for m in row if graph.is_internal[m.lane]), None) for row in matches]
+            self._plan_links = [None if lane is None else graph.link_start.get(lane, lane) for lane in internal]
+        return next((self._plan_links[j] for j in range(step, max(-1, step - 31), -2)
+                     if self._plan_links[j] is not None), None)
 
     def _ego_crossing(self, observation: PredictionInput, path: Path, route: list[int],
                       signals: dict[str, str], width_m: float) -> EgoCrossing | None:
