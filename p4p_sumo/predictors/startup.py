@@ -309,11 +309,8 @@ class StartUpPhysicsPredictor(PhysicsPredictor):
         every second step. The plan's links are matched once a step, all in one batch (a busy
         scene has dozens of waiting agents, each with routes to check)."""
         if getattr(self, "_plan_links", None) is None:
-            graph = self.context.lane_graph
-            matches = graph.match_many(plan[:, [TrajColumn.X, TrajColumn.Y]], plan[:, TrajColumn.HEADING],
-                                       max_distance_m=EGO_LINK_MATCH_M)
-            internal = [next((m.lane for m in row if graph.is_internal[m.lane]), None) for row in matches]
-            self._plan_links = [None if lane is None else graph.link_start.get(lane, lane) for lane in internal]
+            self._plan_links = self.context.lane_graph.junction_links_at(
+                plan[:, [TrajColumn.X, TrajColumn.Y]], plan[:, TrajColumn.HEADING], EGO_LINK_MATCH_M)
         return next((self._plan_links[j] for j in range(step, max(-1, step - 31), -2)
                      if self._plan_links[j] is not None), None)
 

@@ -258,10 +258,14 @@ class SumoLaneGraph:
         """Whether junction link ``link`` (an internal lane) has right of way now: green
         ('G', not the permissive 'g') on a signalised link, a major link ('M') otherwise."""
         if link in self.link_signal:
-            tls_id, index = self.link_signal[link]
-            states = (signal_states or {}).get(tls_id, "")
-            return index < len(states) and states[index] == "G"
+            return self._signal_char(link, signal_states) == "G"
         return self.link_state.get(link) == "M"
+
+    def _signal_char(self, link: int, signal_states: dict[str, str] | None) -> str:
+        """The SUMO state character signalised link ``link`` shows now ('' when unknown)."""
+        tls_id, index = self.link_signal[link]
+        states = (signal_states or {}).get(tls_id, "")
+        return states[index] if index < len(states) else ""
 
     def is_signalised(self, link: int) -> bool:
         """A signal controls junction link ``link`` (any part of it)."""
@@ -271,11 +275,7 @@ class SumoLaneGraph:
         """Junction link ``link``'s signal shows red (or red-yellow) now; False where no signal
         controls it."""
         start = self.link_start.get(link, link)
-        if start not in self.link_signal:
-            return False
-        tls_id, index = self.link_signal[start]
-        states = (signal_states or {}).get(tls_id, "")
-        return index < len(states) and states[index] in RED_LINK_STATES
+        return start in self.link_signal and self._signal_char(start, signal_states) in RED_LINK_STATES
 
     def must_give_way(self, link: int, other: int, signal_states: dict[str, str] | None,
                       other_committed: bool = False) -> bool:
@@ -316,16 +316,21 @@ class SumoLaneGraph:
                 and conn_a.getJunction().forbids(conn_b, conn_a))
         return self._waits[key]
 
+    def junction_links_at(self, xy: np.ndarray, heading_rad: np.ndarray, max_distance_m: float = 1.5) -> list[int | None]:
+        """For each of the poses ``xy`` (N, 2), ``heading_rad`` (N,): the junction link (the
+        internal lane that starts it) it drives on, the best heading-compatible internal lane
+        within ``max_distance_m``, or None when it is on no internal lane. One batch of GEOS
+        calls for all of them (``match_many``)."""
+        links: list[int | None] = []
+        for matches in self.match_many(xy, heading_rad, max_distance_m=max_distance_m):
+            lane = next((m.lane for m in matches if self.is_internal[m.lane]), None)
+            links.append(None if lane is None else self.link_start.get(lane, lane))
+        return links
+
     def first_junction_link(self, xy: np.ndarray, heading_rad: np.ndarray, max_distance_m: float = 1.5) -> int | None:
-        """The junction link (the internal lane that starts it) of the first of the poses
-        ``xy`` (N, 2), ``heading_rad`` (N,) that drives on one (the best heading-compatible
-        internal lane within ``max_distance_m``), or None when none does."""
-        for point, heading in zip(np.asarray(xy, dtype=np.float64), np.asarray(heading_rad, dtype=np.float64)):
-            internal = [m for m in self.match(point, float(heading), max_distance_m=max_distance_m)
-                        if self.is_internal[m.lane]]
-            if internal:
-                return self.link_start.get(internal[0].lane, internal[0].lane)
-        return None
+        """The junction link of the first of the poses that drives on one (``junction_links_at``),
+        or None when none does."""
+        return next((link for link in self.junction_links_at(xy, heading_rad, max_distance_m) if link is not None), None)
 
     def route_edges(self, route: list[int]) -> list[str]:
         """The normal (non-internal) edge ids of a lane chain, for ``vehicle.setRoute``."""
