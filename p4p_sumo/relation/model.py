@@ -33,6 +33,7 @@ from torch import nn
 
 from p4p_sumo.errors import InputError
 from p4p_sumo.process.malloc_tuning import keep_freed_memory
+from p4p_sumo.process.torch_inference import torch_inference
 from p4p_sumo.models import WEIGHTS_DIR
 from p4p_sumo.models.scene_features import FeatureConfig, LaneMap, build_scene
 from p4p_sumo.models.scene_net import SceneNet, SceneNetConfig
@@ -163,15 +164,9 @@ class RelationPredictor:
             for e in unique_egos
         ]
         batch = collate(scenes)
-        threads = torch.get_num_threads()
-        if self.num_threads is not None:
-            torch.set_num_threads(self.num_threads)
-        try:
-            with torch.inference_mode():
-                logits = self.net.forward_batch(batch, self.device)
-                p_yield = torch.softmax(logits, dim=-1)[:, YIELD].double().cpu().numpy()
-        finally:
-            torch.set_num_threads(threads)
+        with torch_inference(self.num_threads):
+            logits = self.net.forward_batch(batch, self.device)
+            p_yield = torch.softmax(logits, dim=-1)[:, YIELD].double().cpu().numpy()
         # collate lists queries scene by scene, each scene's in the order of its pairs.
         out = np.empty(egos.size)
         for k, e in enumerate(unique_egos):

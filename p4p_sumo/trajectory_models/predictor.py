@@ -91,23 +91,16 @@ class LearnedTrajectoryPredictor(Predictor):
             near &= np.hypot(*(now_xy - ego_xy).T) <= self.range_m
         if not near.any():
             return Prediction(prediction.agent_ids, prediction.samples, prediction.probabilities, fallback=~near)
-        import torch
-
+        from p4p_sumo.process.torch_inference import torch_inference
         from p4p_sumo.trajectory_models.decoding import ranked_probabilities, samples_in_world
 
         rows = idx[near]
         batch = build_agent_batch(observation.history, observation.history_valid, observation.object_types, rows,
                                   self._lane_map, self._candidate_map, self.features)
-        threads = torch.get_num_threads()
-        if self.num_threads is not None:
-            torch.set_num_threads(self.num_threads)
-        try:
-            with torch.inference_mode():
-                trajectories, weights = self.net.predict(*batch.tensors(self.device))
-                local = (trajectories * self.net.scale_m).double().cpu().numpy()
-                weights = weights.double().cpu().numpy()
-        finally:
-            torch.set_num_threads(threads)
+        with torch_inference(self.num_threads):
+            trajectories, weights = self.net.predict(*batch.tensors(self.device))
+            local = (trajectories * self.net.scale_m).double().cpu().numpy()
+            weights = weights.double().cpu().numpy()
         samples = prediction.samples.copy()
         probabilities = prediction.probabilities.copy()
         samples[near] = samples_in_world(local, batch.origin_xy, batch.heading_rad)
