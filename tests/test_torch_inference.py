@@ -40,6 +40,22 @@ def test_scope_flushes_inside_and_restores_every_setting():
     assert not subnormals_flushed() and torch.get_num_threads() == threads
 
 
+def test_the_probe_holds_when_imported_inside_a_flushing_scope():
+    """The probe value is made from its bits, so a module first imported while subnormals are
+    flushed still tells the two modes apart."""
+    import importlib
+
+    import p4p_sumo.process.torch_inference as scope_module
+
+    torch.set_flush_denormal(True)
+    try:
+        fresh = importlib.reload(scope_module)
+        assert fresh.subnormals_flushed()
+    finally:
+        torch.set_flush_denormal(False)
+    assert not fresh.subnormals_flushed()
+
+
 def test_a_scope_inside_a_flushing_caller_leaves_it_flushing():
     torch.set_flush_denormal(True)
     try:

@@ -24,16 +24,21 @@ from __future__ import annotations
 from contextlib import contextmanager
 from typing import Iterator
 
-#: A float32 subnormal: it survives a multiplication by one unless subnormals are flushed.
-_SUBNORMAL_PROBE = 1e-39
+import numpy as np
+
+#: The smallest float32 subnormal, made from its bits (a conversion would itself be flushed when
+#: this module is imported inside a flushing scope): it survives a multiplication by one unless
+#: subnormals are flushed.
+_SUBNORMAL_PROBE = np.array([1], dtype=np.uint32).view(np.float32)[0]
+_ONE = np.float32(1.0)
 
 
 def subnormals_flushed() -> bool:
-    """Whether this thread's CPU now flushes subnormal floats to zero (probed, as torch has no
-    getter for the mode it sets)."""
-    import torch
-
-    return bool(torch.tensor([_SUBNORMAL_PROBE], dtype=torch.float32).mul(1.0).item() == 0.0)
+    """Whether this thread's CPU now flushes subnormal floats to zero (probed with numpy, which
+    obeys the same flag, as torch has no getter for the mode it sets; a fraction of a
+    microsecond, where a torch tensor probe took 7 us and the scope is entered several times a
+    step)."""
+    return bool(_SUBNORMAL_PROBE * _ONE == 0.0)
 
 
 @contextmanager
