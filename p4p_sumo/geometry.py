@@ -612,6 +612,58 @@ def _ragged_step_pairs(steps_a: np.ndarray, steps_b: np.ndarray):
     return np.repeat(pa, rep), np.repeat(i, rep), j[np.repeat(offset, rep) + np.arange(total)]
 
 
+#: Steps per block of the any-time test's block broad phase (``_block_step_pairs``).
+_BLOCK_STEPS = 8
+
+
+def _block_bounds(boxes: np.ndarray, radius_m: np.ndarray, steps: np.ndarray) -> np.ndarray:
+    """``(n, B, 4)`` = xmin, ymin, -xmax, -ymax of the step circles of ``boxes`` ``(n, T, 5)``
+    over each block of ``_BLOCK_STEPS`` steps, counting only the ``steps`` ``(n, T)`` taken part
+    (+inf where a block has none, so it meets nothing). T is padded to whole blocks."""
+    n, t = steps.shape
+    pad = -t % _BLOCK_STEPS
+    x, y = boxes[..., 0], boxes[..., 1]
+    ends = np.stack([x - radius_m, y - radius_m, -(x + radius_m), -(y + radius_m)], axis=-1)  # (n, T, 4)
+    if pad:
+        ends = np.concatenate([ends, np.full((n, pad, 4), np.inf)], axis=1)
+        steps = np.concatenate([steps, np.zeros((n, pad), dtype=bool)], axis=1)
+    np.copyto(ends, np.inf, where=~steps[..., None])
+    return ends.reshape(n, -1, _BLOCK_STEPS, 4).min(axis=2)
+
+
+def _block_step_pairs(boxes_a, radius_a, steps_a, boxes_b, radius_b, steps_b, margin_m: float):
+    """The (pair, i, j) of ``_ragged_step_pairs(steps_a, steps_b)`` whose step circles can meet:
+    steps are grouped in blocks of ``_BLOCK_STEPS``, and only the block pairs whose circle bounds
+    come within ``margin_m`` of each other are expanded to step pairs. A step pair left out has
+    circles more than ``margin_m`` apart on x or y, so the bounding-circle test that follows
+    (which admits at most ``sqrt(tolerance)`` beyond touching, below ``margin_m``) rejects it too:
+    the same pairs survive that test, in another order, for a fraction of the gathers."""
+    lo_a = _block_bounds(boxes_a, radius_a, steps_a)  # (n, Ba, 4)
+    lo_b = _block_bounds(boxes_b, radius_b, steps_b)
+    with np.errstate(invalid="ignore"):
+        meet = (
+            (lo_a[:, :, None, 0] <= margin_m - lo_b[:, None, :, 2])
+            & (lo_b[:, None, :, 0] <= margin_m - lo_a[:, :, None, 2])
+            & (lo_a[:, :, None, 1] <= margin_m - lo_b[:, None, :, 3])
+            & (lo_b[:, None, :, 1] <= margin_m - lo_a[:, :, None, 3])
+        )
+    q, blk_a, blk_b = np.nonzero(meet)
+    if q.size == 0:
+        empty = np.zeros(0, dtype=np.int64)
+        return empty, empty, empty
+    s = _BLOCK_STEPS
+
+    def block_steps(steps, blk):
+        n, t = steps.shape
+        pad = -t % s
+        if pad:
+            steps = np.concatenate([steps, np.zeros((n, pad), dtype=bool)], axis=1)
+        return steps.reshape(n, -1, s)[q, blk]  # (num block pairs, s)
+
+    r, ii, jj = _ragged_step_pairs(block_steps(steps_a, blk_a), block_steps(steps_b, blk_b))
+    return q[r], blk_a[r] * s + ii, blk_b[r] * s + jj
+
+
 def _repeats_previous_step(boxes: np.ndarray, valid: np.ndarray, z: np.ndarray | None) -> np.ndarray:
     """``(N, T)`` bool: step t is valid, step t-1 is valid, and its box (and height, when heights
     are given) is bit-identical to step t-1's: a stopped car's, or a plan that holds still."""
@@ -701,6 +753,8 @@ def trajectories_overlap_any_time(
     sin_a_rows[frame_rows] = np.sin(a_rows[frame_rows, BoxColumn.HEADING])
     bx_rows, by_rows = np.ascontiguousarray(b_rows[:, 0]), np.ascontiguousarray(b_rows[:, 1])
     chunk = max(1, _PAIRWISE_CHUNK_ELEMENTS // (ta * tb))
+    # Circles the bounding-circle test admits overlap by at most sqrt(tolerance) beyond touching.
+    block_margin_m = math.sqrt(max(tolerance_m, 0.0)) + _REJECT_MARGIN_M
     for start in range(0, cand.size, chunk):
         pairs = cand[start : start + chunk]
         ia, ib = ia_of[pairs], ib_of[pairs]
@@ -708,7 +762,7 @@ def trajectories_overlap_any_time(
         # trajectory bounding box can take part in a crossing.
         steps_a = first_a_of_run[ia] & _circles_meet_aabb(a_flat[ia], ra_all[ia], aabb_b[ib])
         steps_b = first_b_of_run[ib] & _circles_meet_aabb(b_flat[ib], rb_all[ib], aabb_a[ia])
-        p, i, j = _ragged_step_pairs(steps_a, steps_b)
+        p, i, j = _block_step_pairs(a_flat[ia], ra_all[ia], steps_a, b_flat[ib], rb_all[ib], steps_b, block_margin_m)
         if p.size == 0:
             continue
         # Broad phase 3: bounding circles of each surviving step pair. Gathers go through flat

@@ -525,3 +525,38 @@ def test_trajectory_bounding_boxes_match_a_loop_over_valid_steps():
             (x - r).min(), (y - r).min(), (x + r).max(), (y + r).max()]
         np.testing.assert_array_equal(got[n], want)
     assert _trajectory_aabb(boxes[:, :0], valid[:, :0], radius[:, :0]).shape == (12, 4)
+
+
+@pytest.mark.parametrize("ta, tb", [(80, 80), (13, 21), (5, 9)])
+def test_block_step_pairs_keep_every_pair_the_circle_test_admits(ta, tb):
+    """The any-time test's block broad phase expands only block pairs whose circle bounds meet:
+    of the dense product of taking-part steps, exactly the pairs the bounding-circle test admits
+    survive it (horizons that are no whole number of blocks included), among them circles that
+    touch to within the tolerance, far from the origin."""
+    from p4p_sumo.geometry import TOUCH_TOLERANCE_M, _REJECT_MARGIN_M, _block_step_pairs, _half_diagonal_m
+
+    rng = np.random.default_rng(31)
+    n = 40
+    a = make_boxes(4e4 + rng.uniform(0, 60, (n, ta)), rng.uniform(0, 20, (n, ta)), rng.uniform(-3, 3, (n, ta)), 4.5, 2.0)
+    b = make_boxes(4e4 + rng.uniform(0, 60, (n, tb)), rng.uniform(0, 20, (n, tb)), rng.uniform(-3, 3, (n, tb)), 4.0, 1.8)
+    ra, rb = _half_diagonal_m(a), _half_diagonal_m(b)
+    # Pair 0: b's step 1 circle exactly touching a's step 0 circle along x.
+    b[0, 1, :2] = a[0, 0, :2] + [ra[0, 0] + rb[0, 1], 0.0]
+    steps_a, steps_b = rng.random((n, ta)) < 0.6, rng.random((n, tb)) < 0.6
+    steps_a[0, 0] = steps_b[0, 1] = True
+    steps_a[3] = False
+
+    def admitted(p, i, j):
+        reach = ra[p, i] + rb[p, j]
+        d2 = (a[p, i, 0] - b[p, j, 0]) ** 2 + (a[p, i, 1] - b[p, j, 1]) ** 2
+        keep = d2 <= reach * reach + TOUCH_TOLERANCE_M
+        return {(int(x), int(y), int(z)) for x, y, z in zip(p[keep], i[keep], j[keep])}
+
+    dense = np.nonzero(steps_a[:, :, None] & steps_b[:, None, :])
+    got = _block_step_pairs(a, ra, steps_a, b, rb, steps_b, np.sqrt(TOUCH_TOLERANCE_M) + _REJECT_MARGIN_M)
+    assert admitted(*got) == admitted(*dense)
+    assert (0, 0, 1) in admitted(*got)
+    assert got[0].size < dense[0].size  # blocks far apart are not expanded
+    triples = np.stack(got, axis=1)
+    assert len(np.unique(triples, axis=0)) == len(triples)  # no pair twice
+    assert steps_a[got[0], got[1]].all() and steps_b[got[0], got[2]].all()
