@@ -132,3 +132,28 @@ def test_model_modules_import_first_and_cv_needs_no_torch():
     code = "import sys, p4p_sumo.simulation.closed_loop; from p4p_sumo.predictors import load_predictor; load_predictor('cv'); print('torch' in sys.modules)"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.strip()
     assert out == "False"
+
+
+def test_drive_paths_is_trajectory_along_of_each_path_to_the_bit():
+    """The physics generator drives every agent's routes in one pass: each sample the same rows as
+    ``trajectory_along`` of its own path at its constant speed (held at the end of a short path,
+    with speed 0 there), whatever the other paths in the batch."""
+    from p4p_sumo.kinematics import Path, constant_speed_profile, trajectory_along
+    from p4p_sumo.predictors.physics import drive_paths
+
+    rng = np.random.default_rng(5)
+    paths = []
+    for n in (2, 7, 40, 3):
+        xy = 3e4 + np.cumsum(rng.uniform(-4, 6, (n, 2)), axis=0)
+        paths.append(Path.from_points(xy, 1.0))
+    path_of = np.array([2, 0, 2, 1, 3, 2, 1, 1, 0])
+    speeds = rng.uniform(0.3, 25.0, path_of.size)
+    speeds[1] = 40.0  # runs off its 2-point path early
+    got = drive_paths(paths, path_of, speeds)
+    for k, (p, v) in enumerate(zip(path_of, speeds)):
+        path = paths[p]
+        s = constant_speed_profile(np.array([v]), path.length_m)
+        want = trajectory_along(path, s, np.where(s < path.length_m, v, 0.0))[0]
+        np.testing.assert_array_equal(got[k], want)
+    assert got[1, -1, TrajColumn.SPEED] == 0.0 and got[0, 0, TrajColumn.SPEED] == speeds[0]
+    np.testing.assert_array_equal(got[1, -1, :2], paths[0].points[-1])  # held at the path's end

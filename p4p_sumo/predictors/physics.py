@@ -16,10 +16,12 @@ Every conflict these samples show is kept: with this predictor the planner yield
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
 from p4p_sumo.scenario import STEP_S, ObjectType, StateColumn, normalize_angle
-from p4p_sumo.kinematics import Path, constant_speed_profile, join_with_bezier, trajectory_along
+from p4p_sumo.kinematics import HEADING_LOOKAHEAD_M, Path, join_with_bezier
 from p4p_sumo.sumo.lane_graph import motion_heading
 from p4p_sumo.predictors.base import Prediction, PredictionInput, Predictor
 from p4p_sumo.trajectory import HORIZON_STEPS, HORIZON_TIMES_S, NUM_SAMPLES, TRAJ_DIM, TrajColumn
@@ -43,13 +45,58 @@ def _straight(x: float, y: float, heading: float, speed: float) -> np.ndarray:
     return out
 
 
-def _along(path: Path, speeds_mps: np.ndarray) -> np.ndarray:
-    """``(K, 80, TRAJ_DIM)``: ``path`` driven at each of the ``(K,)`` constant speeds, stopping
-    (speed 0) at its end. All speeds of a path in one call: most agents have fewer than 6 routes
-    and get speed variants of the same path (per-sample calls were a quarter of this predictor's time)."""
+@dataclass(frozen=True)
+class SampleRoutes:
+    """An agent's samples as paths driven at constant speeds: sample k drives
+    ``paths[path_of[k]]`` at ``speed_mps[k]`` (``(K,)`` each)."""
+
+    paths: list[Path]
+    path_of: np.ndarray  # (K,) int
+    speed_mps: np.ndarray  # (K,) float
+
+
+def drive_paths(paths: list[Path], path_of: np.ndarray, speeds_mps: np.ndarray) -> np.ndarray:
+    """``(S, 80, TRAJ_DIM)``: sample i drives ``paths[path_of[i]]`` at the constant speed
+    ``speeds_mps[i]``, stopping (speed 0) at its end: ``trajectory_along(path,
+    constant_speed_profile(v, L), where(s < L, v, 0))`` to the bit, for every sample of every agent
+    of a step at once. Per path only the lookups that need its own arrays (``np.interp``,
+    ``np.searchsorted``) run; the rest is one elementwise pass (per-path calls of the whole
+    chain were a third of this predictor's time on a busy scene)."""
+    path_of = np.asarray(path_of, dtype=np.int64)
     speeds = np.asarray(speeds_mps, dtype=np.float64)
-    s = constant_speed_profile(speeds, path.length_m)  # (K, 80)
-    return trajectory_along(path, s, np.where(s < path.length_m, speeds[:, None], 0.0))
+    order = np.argsort(path_of, kind="stable")  # the samples of a path side by side
+    counts = np.bincount(path_of, minlength=len(paths))
+    ends = np.cumsum(counts)
+    length = np.array([path.length_m for path in paths])
+    num_points = np.array([len(path.points) for path in paths])
+    first_point = np.cumsum(num_points) - num_points
+    on_path = path_of[order]
+    length_of = length[on_path][:, None]
+    speed = speeds[order][:, None]
+    s = np.minimum(speed * HORIZON_TIMES_S, length_of)  # constant_speed_profile
+    s_xy = np.minimum(np.maximum(s, 0.0), length_of)  # Path.xy_at's clip
+    s_heading = np.minimum(s + HEADING_LOOKAHEAD_M, length_of)
+    x, y = np.empty_like(s), np.empty_like(s)
+    segment = np.empty(s.shape, dtype=np.int64)
+    for p, path in enumerate(paths):
+        lo, hi = ends[p] - counts[p], ends[p]
+        if lo == hi:
+            continue
+        if num_points[p] < 2 or not path.length_m > 0:
+            raise ValueError("drive_paths: every path needs a length (two points or more)")
+        x[lo:hi] = np.interp(s_xy[lo:hi], path.s_m, path.points[:, 0])
+        y[lo:hi] = np.interp(s_xy[lo:hi], path.s_m, path.points[:, 1])
+        segment[lo:hi] = np.searchsorted(path.s_m, s_heading[lo:hi], side="right")
+    # Path.heading_at: the direction of the segment holding each point, on all paths at once.
+    points = np.concatenate([path.points for path in paths])
+    k = np.minimum(np.maximum(segment - 1, 0), num_points[on_path][:, None] - 2) + first_point[on_path][:, None]
+    d = points[k + 1] - points[k]
+    out = np.empty(s.shape + (TRAJ_DIM,))
+    out[order, :, TrajColumn.X] = x
+    out[order, :, TrajColumn.Y] = y
+    out[order, :, TrajColumn.HEADING] = normalize_angle(np.arctan2(d[..., 1], d[..., 0]))
+    out[order, :, TrajColumn.SPEED] = np.where(s < length_of, speed, 0.0)
+    return out
 
 
 def _yaw_rate(history: np.ndarray, valid: np.ndarray) -> float:
@@ -73,8 +120,9 @@ class PhysicsPredictor(Predictor):
         return np.stack(samples)
 
     def _vehicle(self, state: np.ndarray, speed: float, heading: float, yaw_rate: float,
-                 moving_heading: float | None = None, lane_matches: list | None = None) -> np.ndarray | None:
-        """``lane_matches``: ``graph.match`` of the agent's position and heading within
+                 moving_heading: float | None = None, lane_matches: list | None = None) -> SampleRoutes | None:
+        """The agent's samples as routes driven at constant speeds (``drive_paths`` drives them),
+        or None when it is on no lane. ``lane_matches``: ``graph.match`` of the agent's position and heading within
         ``LANE_MATCH_DISTANCE_M`` when already made (``match_many`` for all agents at once)."""
         graph = self.context.lane_graph
         xy = state[[StateColumn.X, StateColumn.Y]]
@@ -116,12 +164,7 @@ class PhysicsPredictor(Predictor):
         for fill in range(NUM_SAMPLES - len(paths)):
             path_of.append((fill // len(FILL_SPEED_MULTIPLIERS)) % len(paths))
             speed_of.append(speed * FILL_SPEED_MULTIPLIERS[fill % len(FILL_SPEED_MULTIPLIERS)])
-        samples = np.empty((NUM_SAMPLES, HORIZON_STEPS, TRAJ_DIM))
-        path_of, speed_of = np.array(path_of), np.array(speed_of)
-        for k, path in enumerate(paths):
-            rows = np.flatnonzero(path_of == k)
-            samples[rows] = _along(path, speed_of[rows])
-        return samples
+        return SampleRoutes(paths, np.array(path_of), np.array(speed_of))
 
     def compute_predicted_trajectories(self, observation: PredictionInput) -> Prediction:
         idx = observation.predicted_indices
@@ -133,6 +176,10 @@ class PhysicsPredictor(Predictor):
         lane_matches = dict(zip(np.flatnonzero(on_lanes).tolist(), self.context.lane_graph.match_many(
             now[on_lanes][:, [StateColumn.X, StateColumn.Y]], now[on_lanes, StateColumn.HEADING],
             max_distance_m=LANE_MATCH_DISTANCE_M))) if on_lanes.any() else {}
+        driven_rows: list[int] = []
+        paths: list[Path] = []
+        path_of: list[np.ndarray] = []
+        speed_of: list[np.ndarray] = []
         for row, a in enumerate(idx):
             state = observation.history[a, -1]
             speed = float(np.hypot(state[StateColumn.VX], state[StateColumn.VY]))
@@ -141,13 +188,21 @@ class PhysicsPredictor(Predictor):
                 out[row] = _straight(state[StateColumn.X], state[StateColumn.Y], heading, 0.0)[None]
                 continue
             kind = observation.object_types[a]
-            samples = None
+            routes = None
             if kind in (ObjectType.VEHICLE, ObjectType.CYCLIST):
                 yaw = _yaw_rate(observation.history[a], observation.history_valid[a])
                 moving = motion_heading(observation.history[a], observation.history_valid[a])
-                samples = self._vehicle(state, speed, heading, yaw, moving, lane_matches.get(row))
-            if samples is None:
-                samples = self._pedestrian(state, speed, heading)
-            out[row] = samples
+                routes = self._vehicle(state, speed, heading, yaw, moving, lane_matches.get(row))
+            if routes is None:
+                out[row] = self._pedestrian(state, speed, heading)
+                continue
+            # Driven below, all agents' routes at once.
+            driven_rows.append(row)
+            path_of.append(routes.path_of + len(paths))
+            paths.extend(routes.paths)
+            speed_of.append(routes.speed_mps)
+        if paths:
+            samples = drive_paths(paths, np.concatenate(path_of), np.concatenate(speed_of))
+            out[driven_rows] = samples.reshape(len(driven_rows), NUM_SAMPLES, HORIZON_STEPS, TRAJ_DIM)
         probs = np.tile(np.linspace(2.0, 1.0, NUM_SAMPLES) / np.linspace(2.0, 1.0, NUM_SAMPLES).sum(), (idx.size, 1))
         return Prediction(observation.agent_ids[idx].copy(), out, probs)
