@@ -232,3 +232,27 @@ def test_match_many_is_match_point_by_point():
         assert graph.best_start_lanes(matches, moving) == graph.start_lanes(p, h, moving, max_distance_m=3.0)
     assert sum(len(m) for m in got) > 300 and sum(not m for m in got) >= 8
     assert graph.match_many(np.zeros((0, 2)), np.zeros(0)) == []
+
+
+def test_route_polylines_of_one_start_lane_do_not_depend_on_the_cache(block_graph, tmp_path_factory):
+    """The physics generator asks for every route out of an agent's lane each step, with the part
+    after the first lane cached per route: the polylines at a new position are those of a graph
+    that never saw the routes (the cached rest does not remember where on the first lane it was
+    first asked), and each is the route's lane points from the start point on, no repeats."""
+    g = block_graph
+    lane = g.index[next(lid for lid in g.lane_ids if lid.startswith("WA"))]
+    fresh_net = build_net(tmp_path_factory.mktemp("block_fresh"), {"W": (-100, 0), "A": (0, 0), "B": (40, 0), "C": (40, 40), "D": (0, 40)},
+                          [(a + b, a, b) for a, b in [("W", "A"), ("A", "B"), ("B", "C"), ("C", "D"), ("D", "A")]]
+                          + [(b + a, b, a) for a, b in [("W", "A"), ("A", "B"), ("B", "C"), ("C", "D"), ("D", "A")]])
+    for s in (3.0, 50.0, float(g.length_m[lane]), float(g.length_m[lane]) + 0.5):
+        routes = g.routes_from(lane, s, 150.0, max_routes=12)
+        assert len(routes) > 1 and all(len(r) > 1 for r in routes)
+        fresh = SumoLaneGraph.from_net_file(fresh_net)
+        for route, poly in zip(routes, g.route_polylines(routes, s)):
+            np.testing.assert_array_equal(poly, fresh.route_polyline(route, s))
+            np.testing.assert_array_equal(poly[0], g.point_at(lane, s))
+            assert (np.hypot(*np.diff(poly, axis=0).T) > 1e-6).all()
+            lane_points = np.vstack([g.shapes[i] for i in route])
+            assert all(np.isclose(lane_points, p, atol=1e-9).all(axis=1).any() for p in poly[1:])
+    with pytest.raises(ValueError, match="one lane"):
+        g.route_polylines([[lane], [lane + 1]], 0.0)

@@ -36,12 +36,16 @@ JOIN_AHEAD_S = 1.0
 MIN_JOIN_AHEAD_M = 4.0
 
 
-def _straight(x: float, y: float, heading: float, speed: float) -> np.ndarray:
-    out = np.empty((HORIZON_STEPS, TRAJ_DIM))
-    out[:, TrajColumn.X] = x + speed * HORIZON_TIMES_S * np.cos(heading)
-    out[:, TrajColumn.Y] = y + speed * HORIZON_TIMES_S * np.sin(heading)
-    out[:, TrajColumn.HEADING] = normalize_angle(heading)
-    out[:, TrajColumn.SPEED] = speed
+def _straight(x, y, heading, speed) -> np.ndarray:
+    """``(..., 80, TRAJ_DIM)``: straight on from ``(x, y)`` along ``heading`` at the constant
+    ``speed`` (all broadcast to one shape ``(...)``: every parked agent and pedestrian sample of
+    a step in one call)."""
+    x, y, heading, speed = (np.asarray(v, dtype=np.float64)[..., None] for v in np.broadcast_arrays(x, y, heading, speed))
+    out = np.empty(np.broadcast_shapes(x.shape, heading.shape)[:-1] + (HORIZON_STEPS, TRAJ_DIM))
+    out[..., TrajColumn.X] = x + speed * HORIZON_TIMES_S * np.cos(heading)
+    out[..., TrajColumn.Y] = y + speed * HORIZON_TIMES_S * np.sin(heading)
+    out[..., TrajColumn.HEADING] = normalize_angle(heading)
+    out[..., TrajColumn.SPEED] = speed
     return out
 
 
@@ -113,11 +117,12 @@ class PhysicsPredictor(Predictor):
     name = "p4p-norelation"
 
     # -- per agent type ----------------------------------------------------------------------
-    def _pedestrian(self, state: np.ndarray, speed: float, heading: float) -> np.ndarray:
-        x, y = state[StateColumn.X], state[StateColumn.Y]
-        samples = [_straight(x, y, heading + np.radians(d), speed) for d in PEDESTRIAN_TURNS_DEG]
-        samples.append(_straight(x, y, heading, PEDESTRIAN_SLOW_FACTOR * speed))
-        return np.stack(samples)
+    @staticmethod
+    def _pedestrian(speed: float, heading: float) -> np.ndarray:
+        """``(K, 2)``: the heading (rad) and speed (m/s) of each sample, driven straight on
+        (``_straight``)."""
+        turned = heading + np.radians(np.array(PEDESTRIAN_TURNS_DEG))
+        return np.stack([np.r_[turned, heading], np.r_[np.full(turned.size, speed), PEDESTRIAN_SLOW_FACTOR * speed]], axis=-1)
 
     def _vehicle(self, state: np.ndarray, speed: float, heading: float, yaw_rate: float,
                  moving_heading: float | None = None, lane_matches: list | None = None) -> SampleRoutes | None:
@@ -141,8 +146,7 @@ class PhysicsPredictor(Predictor):
         probe_s = max(speed * 1.0, 2.0)
         expected = heading + yaw_rate * 1.0
         ranked = []
-        for route in routes:
-            polyline = graph.route_polyline(route, best.s_m)
+        for route, polyline in zip(routes, graph.route_polylines(routes, best.s_m)):
             lane_path = Path.from_points(polyline, 1.0)
             if lane_path.length_m < 0.5:
                 continue
@@ -176,6 +180,8 @@ class PhysicsPredictor(Predictor):
         lane_matches = dict(zip(np.flatnonzero(on_lanes).tolist(), self.context.lane_graph.match_many(
             now[on_lanes][:, [StateColumn.X, StateColumn.Y]], now[on_lanes, StateColumn.HEADING],
             max_distance_m=LANE_MATCH_DISTANCE_M))) if on_lanes.any() else {}
+        straight_rows: list[int] = []
+        straight_samples: list[np.ndarray] = []  # per straight row: (1 or K, 2) heading, speed
         driven_rows: list[int] = []
         paths: list[Path] = []
         path_of: list[np.ndarray] = []
@@ -185,7 +191,8 @@ class PhysicsPredictor(Predictor):
             speed = float(np.hypot(state[StateColumn.VX], state[StateColumn.VY]))
             heading = float(state[StateColumn.HEADING])
             if speed < PARKED_SPEED_MPS:
-                out[row] = _straight(state[StateColumn.X], state[StateColumn.Y], heading, 0.0)[None]
+                straight_rows.append(row)
+                straight_samples.append(np.array([[heading, 0.0]]))
                 continue
             kind = observation.object_types[a]
             routes = None
@@ -194,13 +201,19 @@ class PhysicsPredictor(Predictor):
                 moving = motion_heading(observation.history[a], observation.history_valid[a])
                 routes = self._vehicle(state, speed, heading, yaw, moving, lane_matches.get(row))
             if routes is None:
-                out[row] = self._pedestrian(state, speed, heading)
+                straight_rows.append(row)
+                straight_samples.append(self._pedestrian(speed, heading))
                 continue
             # Driven below, all agents' routes at once.
             driven_rows.append(row)
             path_of.append(routes.path_of + len(paths))
             paths.extend(routes.paths)
             speed_of.append(routes.speed_mps)
+        if straight_rows:  # parked agents (one sample, repeated) and pedestrians, all at once
+            rows = np.array(straight_rows)
+            hv = np.stack([np.broadcast_to(k, (NUM_SAMPLES, 2)) for k in straight_samples])  # (R, K, 2)
+            xy = now[rows][:, None, [StateColumn.X, StateColumn.Y]]
+            out[rows] = _straight(xy[..., 0], xy[..., 1], hv[..., 0], hv[..., 1])
         if paths:
             samples = drive_paths(paths, np.concatenate(path_of), np.concatenate(speed_of))
             out[driven_rows] = samples.reshape(len(driven_rows), NUM_SAMPLES, HORIZON_STEPS, TRAJ_DIM)

@@ -100,6 +100,8 @@ class SumoLaneGraph:
             self.successors.append(sorted(nxt, key=lambda i: self.lane_ids[i]))
         self._lines = [shapely.LineString(s) if len(s) > 1 else shapely.Point(s[0]) for s in self.shapes]
         self._tree = shapely.STRtree(self._lines)
+        #: route (lane tuple) -> its points after the first lane (``_route_rest``).
+        self._rest_cache: dict[tuple[int, ...], tuple[tuple[float, float], np.ndarray]] = {}
         #: The same geometries as an array (vectorised GEOS calls: the same functions the
         #: geometries' methods call, one call for all candidates of a match).
         self._line_array = np.array(self._lines, dtype=object)
@@ -229,22 +231,52 @@ class SumoLaneGraph:
 
     def route_polyline(self, route: list[int], start_s_m: float = 0.0) -> np.ndarray:
         """``(M, 2)`` polyline of a lane chain, starting at ``start_s_m`` on its first lane."""
-        parts = []
-        first = self.shapes[route[0]]
-        cum = self.cum_length[route[0]]
+        return self.route_polylines([route], start_s_m)[0]
+
+    def route_polylines(self, routes: list[list[int]], start_s_m: float = 0.0) -> list[np.ndarray]:
+        """``route_polyline`` of each of ``routes``, which all start on the same lane (the
+        ``routes_from`` of one position): the part on the first lane, which depends on
+        ``start_s_m``, is cut once, and the rest of each route comes from a per-route cache (it
+        does not depend on where on the first lane the agent is)."""
+        if not routes:
+            return []
+        lane = routes[0][0]
+        if any(route[0] != lane for route in routes):
+            raise ValueError("route_polylines: the routes must start on one lane")
+        first, cum = self.shapes[lane], self.cum_length[lane]
         k = int(np.searchsorted(cum, start_s_m, side="right"))
-        parts.append(np.vstack([self.point_at(route[0], start_s_m), first[k:]]))
-        for lane in route[1:]:
-            shape = self.shapes[lane]
-            # np.allclose(end, start, atol=1e-6) on the two coordinates, written out: the numpy
-            # call cost 45 us, a fifth of the route polylines the predictors build each step.
-            (ex, ey), (sx, sy) = parts[-1][-1].tolist(), shape[0].tolist()
-            if abs(ex - sx) <= 1e-6 + 1e-5 * abs(sx) and abs(ey - sy) <= 1e-6 + 1e-5 * abs(sy):
-                shape = shape[1:]
-            parts.append(shape)
-        poly = np.vstack(parts)
-        keep = np.concatenate([[True], np.hypot(*np.diff(poly, axis=0).T) > 1e-6])
-        return poly[keep]
+        head = np.vstack([self.point_at(lane, start_s_m), first[k:]])
+        (ex, ey) = head[-1].tolist()
+        out = []
+        for route in routes:
+            poly = head
+            if len(route) > 1:
+                start_xy, rest = self._route_rest(tuple(route))
+                # np.allclose(end, start, atol=1e-6) on the two coordinates, written out: the numpy
+                # call cost 45 us, a fifth of the route polylines the predictors build each step.
+                sx, sy = start_xy
+                if abs(ex - sx) <= 1e-6 + 1e-5 * abs(sx) and abs(ey - sy) <= 1e-6 + 1e-5 * abs(sy):
+                    rest = rest[1:]
+                poly = np.concatenate([head, rest])
+            keep = np.concatenate([[True], np.hypot(*np.diff(poly, axis=0).T) > 1e-6])
+            out.append(poly[keep])
+        return out
+
+    def _route_rest(self, route: tuple[int, ...]) -> tuple[tuple[float, float], np.ndarray]:
+        """The points of ``route`` after its first lane, each lane's first point dropped where it
+        repeats the previous lane's last (the second lane's is kept: whether it repeats depends
+        on the first lane's part, ``route_polylines`` decides), with the second lane's first point."""
+        cached = self._rest_cache.get(route)
+        if cached is None:
+            parts = [self.shapes[route[1]]]
+            for lane in route[2:]:
+                shape = self.shapes[lane]
+                (ex, ey), (sx, sy) = parts[-1][-1].tolist(), shape[0].tolist()
+                if abs(ex - sx) <= 1e-6 + 1e-5 * abs(sx) and abs(ey - sy) <= 1e-6 + 1e-5 * abs(sy):
+                    shape = shape[1:]
+                parts.append(shape)
+            cached = self._rest_cache[route] = (tuple(parts[0][0].tolist()), np.vstack(parts))
+        return cached
 
     def route_lane_starts(self, route: list[int], start_s_m: float = 0.0) -> np.ndarray:
         """Arc length along ``route_polyline(route, start_s_m)`` at which each lane begins."""
