@@ -226,12 +226,18 @@ def _separated_on_axes_of_a(a: np.ndarray, cos_a: np.ndarray, sin_a: np.ndarray,
     penetration is below zero by far more than the rounding, and ``boxes_overlap`` says False
     for it. Needs only a's cos/sin (computed once per box row by the caller), none of b's. NaN
     never rejects (the exact test then says False itself)."""
-    dx = b[:, 0] - a[:, 0]
-    dy = b[:, 1] - a[:, 1]
+    return _apart_on_axes_of_a(b[:, 0] - a[:, 0], b[:, 1] - a[:, 1], cos_a, sin_a, 0.5 * a[:, BoxColumn.LENGTH],
+                               0.5 * a[:, BoxColumn.WIDTH], radius_b_m, tolerance_m)
+
+
+def _apart_on_axes_of_a(dx, dy, cos_a, sin_a, half_length_a_m, half_width_a_m, radius_b_m,
+                        tolerance_m: float = TOUCH_TOLERANCE_M) -> np.ndarray:
+    """``_separated_on_axes_of_a`` from its parts: the centre offsets ``dx``, ``dy`` of b from a
+    and a's frame and half sizes (the any-time test gathers them per step pair, not whole boxes)."""
     bound = radius_b_m + (_REJECT_MARGIN_M + tolerance_m)
     with np.errstate(invalid="ignore"):
-        return (np.abs(dx * cos_a + dy * sin_a) > 0.5 * a[:, BoxColumn.LENGTH] + bound) | (
-            np.abs(dy * cos_a - dx * sin_a) > 0.5 * a[:, BoxColumn.WIDTH] + bound
+        return (np.abs(dx * cos_a + dy * sin_a) > half_length_a_m + bound) | (
+            np.abs(dy * cos_a - dx * sin_a) > half_width_a_m + bound
         )
 
 
@@ -635,9 +641,9 @@ def _block_step_pairs(boxes_a, radius_a, steps_a, boxes_b, radius_b, steps_b, ma
     """The (pair, i, j) of ``_ragged_step_pairs(steps_a, steps_b)`` whose step circles can meet:
     steps are grouped in blocks of ``_BLOCK_STEPS``, and only the block pairs whose circle bounds
     come within ``margin_m`` of each other are expanded to step pairs. A step pair left out has
-    circles more than ``margin_m`` apart on x or y, so the bounding-circle test that follows
-    (which admits at most ``sqrt(tolerance)`` beyond touching, below ``margin_m``) rejects it too:
-    the same pairs survive that test, in another order, for a fraction of the gathers."""
+    circles more than ``margin_m`` apart on x or y: its boxes are apart, and so is every pair a
+    bounding-circle test (admitting up to ``sqrt(tolerance)`` beyond touching, below
+    ``margin_m``) would reject. The same boxes overlap, for a fraction of the gathers."""
     lo_a = _block_bounds(boxes_a, radius_a, steps_a)  # (n, Ba, 4)
     lo_b = _block_bounds(boxes_b, radius_b, steps_b)
     with np.errstate(invalid="ignore"):
@@ -709,8 +715,10 @@ def trajectories_overlap_any_time(
     of boxes vertically apart does not cross (a road under a bridge).
 
     Cost: per-trajectory bounding boxes (O(T) each, computed on the un-broadcast inputs), then
-    for the trajectory pairs whose bounding boxes meet, a bounding-circle test on every step
-    pair, then the exact box test on the surviving step pairs. A run of steps whose boxes are
+    for the trajectory pairs whose bounding boxes meet, blocks of 8 steps whose circle bounds
+    meet, then on each of their step pairs b's bounding circle against a's box on a's axes, then
+    the exact box test on the surviving step pairs (every filter rejects only boxes that are
+    apart by far more than rounding, so the filters change the cost, never the answer). A run of steps whose boxes are
     bit-identical (a stopped car or ego: most of a busy scene's steps) is tested at its first
     step only and the answer copied to the run: the same results to the bit, for far fewer pairs.
     """
@@ -751,9 +759,11 @@ def trajectories_overlap_any_time(
     cos_a_rows, sin_a_rows = np.zeros(a_rows.shape[0]), np.zeros(a_rows.shape[0])
     cos_a_rows[frame_rows] = np.cos(a_rows[frame_rows, BoxColumn.HEADING])
     sin_a_rows[frame_rows] = np.sin(a_rows[frame_rows, BoxColumn.HEADING])
+    half_length_a_rows, half_width_a_rows = 0.5 * a_rows[:, BoxColumn.LENGTH], 0.5 * a_rows[:, BoxColumn.WIDTH]
     bx_rows, by_rows = np.ascontiguousarray(b_rows[:, 0]), np.ascontiguousarray(b_rows[:, 1])
     chunk = max(1, _PAIRWISE_CHUNK_ELEMENTS // (ta * tb))
-    # Circles the bounding-circle test admits overlap by at most sqrt(tolerance) beyond touching.
+    # Boxes that overlap have bounding circles that meet; the margin keeps rounding (and the
+    # tolerance, far below it) out of the blocks' decision.
     block_margin_m = math.sqrt(max(tolerance_m, 0.0)) + _REJECT_MARGIN_M
     for start in range(0, cand.size, chunk):
         pairs = cand[start : start + chunk]
@@ -765,21 +775,21 @@ def trajectories_overlap_any_time(
         p, i, j = _block_step_pairs(a_flat[ia], ra_all[ia], steps_a, b_flat[ib], rb_all[ib], steps_b, block_margin_m)
         if p.size == 0:
             continue
-        # Broad phase 3: bounding circles of each surviving step pair. Gathers go through flat
+        # Broad phase 3, on each step pair: b's bounding circle apart from a's box along one of
+        # a's axes (exact: such a pair is apart in the box test too, ``_separated_on_axes_of_a``;
+        # it also rejects every pair whose bounding circles are apart). Gathers go through flat
         # row indices (np.take), several times faster than 2-D fancy indexing here.
         row_a = ia[p] * ta + i
         row_b = ib[p] * tb + j
-        reach = np.take(ra_rows, row_a) + np.take(rb_rows, row_b)
-        dx = np.take(ax_rows, row_a) - np.take(bx_rows, row_b)
-        dy = np.take(ay_rows, row_a) - np.take(by_rows, row_b)
-        near = np.flatnonzero((dx * dx + dy * dy <= reach * reach + tolerance_m) & fp.at_one_level(ia[p], i, ib[p], j))
-        row_a, row_b = row_a[near], row_b[near]
-        box_i, box_j = np.take(a_rows, row_a, axis=0), np.take(b_rows, row_b, axis=0)
-        # Exact prefilter on a's axes (most close pairs are apart), then the box test.
-        maybe = np.flatnonzero(~_separated_on_axes_of_a(box_i, np.take(cos_a_rows, row_a), np.take(sin_a_rows, row_a),
-                                                        box_j, np.take(rb_rows, row_b), tolerance_m))
-        near = near[maybe]
-        hit = boxes_overlap(box_i[maybe], box_j[maybe], tolerance_m)
+        near = np.flatnonzero(~_apart_on_axes_of_a(
+            np.take(bx_rows, row_b) - np.take(ax_rows, row_a), np.take(by_rows, row_b) - np.take(ay_rows, row_a),
+            np.take(cos_a_rows, row_a), np.take(sin_a_rows, row_a), np.take(half_length_a_rows, row_a),
+            np.take(half_width_a_rows, row_a), np.take(rb_rows, row_b), tolerance_m))
+        level = fp.at_one_level(ia[p[near]], i[near], ib[p[near]], j[near])
+        if level is not True:
+            near = near[level]
+        # The exact box test on the rest.
+        hit = boxes_overlap(np.take(a_rows, row_a[near], axis=0), np.take(b_rows, row_b[near], axis=0), tolerance_m)
         p, i, j = p[near[hit]], i[near[hit]], j[near[hit]]
         if p.size == 0:
             continue
