@@ -181,7 +181,7 @@ class PhysicsPredictor(Predictor):
             now[on_lanes][:, [StateColumn.X, StateColumn.Y]], now[on_lanes, StateColumn.HEADING],
             max_distance_m=LANE_MATCH_DISTANCE_M))) if on_lanes.any() else {}
         straight_rows: list[int] = []
-        straight_samples: list[np.ndarray] = []  # per straight row: (1 or K, 2) heading, speed
+        straight_samples: list[list] = []  # per straight row: K x (heading, speed)
         driven_rows: list[int] = []
         paths: list[Path] = []
         path_of: list[np.ndarray] = []
@@ -192,7 +192,7 @@ class PhysicsPredictor(Predictor):
             heading = float(state[StateColumn.HEADING])
             if speed < PARKED_SPEED_MPS:
                 straight_rows.append(row)
-                straight_samples.append(np.array([[heading, 0.0]]))
+                straight_samples.append([[heading, 0.0]] * NUM_SAMPLES)
                 continue
             kind = observation.object_types[a]
             routes = None
@@ -202,7 +202,7 @@ class PhysicsPredictor(Predictor):
                 routes = self._vehicle(state, speed, heading, yaw, moving, lane_matches.get(row))
             if routes is None:
                 straight_rows.append(row)
-                straight_samples.append(self._pedestrian(speed, heading))
+                straight_samples.append(self._pedestrian(speed, heading).tolist())
                 continue
             # Driven below, all agents' routes at once.
             driven_rows.append(row)
@@ -211,7 +211,7 @@ class PhysicsPredictor(Predictor):
             speed_of.append(routes.speed_mps)
         if straight_rows:  # parked agents (one sample, repeated) and pedestrians, all at once
             rows = np.array(straight_rows)
-            hv = np.stack([np.broadcast_to(k, (NUM_SAMPLES, 2)) for k in straight_samples])  # (R, K, 2)
+            hv = np.array(straight_samples)  # (R, K, 2)
             xy = now[rows][:, None, [StateColumn.X, StateColumn.Y]]
             out[rows] = _straight(xy[..., 0], xy[..., 1], hv[..., 0], hv[..., 1])
         if paths:
