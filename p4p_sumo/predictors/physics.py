@@ -93,13 +93,16 @@ def drive_paths(paths: list[Path], path_of: np.ndarray, speeds_mps: np.ndarray) 
         segment[lo:hi] = np.searchsorted(path.s_m, s_heading[lo:hi], side="right")
     # Path.heading_at: the direction of the segment holding each point, on all paths at once.
     points = np.concatenate([path.points for path in paths])
+    px, py = np.ascontiguousarray(points[:, 0]), np.ascontiguousarray(points[:, 1])
     k = np.minimum(np.maximum(segment - 1, 0), num_points[on_path][:, None] - 2) + first_point[on_path][:, None]
-    d = points[k + 1] - points[k]
-    out = np.empty(s.shape + (TRAJ_DIM,))
-    out[order, :, TrajColumn.X] = x
-    out[order, :, TrajColumn.Y] = y
-    out[order, :, TrajColumn.HEADING] = normalize_angle(np.arctan2(d[..., 1], d[..., 0]))
-    out[order, :, TrajColumn.SPEED] = np.where(s < length_of, speed, 0.0)
+    heading = np.arctan2(np.take(py, k + 1) - np.take(py, k), np.take(px, k + 1) - np.take(px, k))
+    by_path = np.empty(s.shape + (TRAJ_DIM,))
+    by_path[..., TrajColumn.X] = x
+    by_path[..., TrajColumn.Y] = y
+    by_path[..., TrajColumn.HEADING] = normalize_angle(heading)
+    by_path[..., TrajColumn.SPEED] = np.where(s < length_of, speed, 0.0)
+    out = np.empty_like(by_path)
+    out[order] = by_path
     return out
 
 
