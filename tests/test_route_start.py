@@ -256,3 +256,22 @@ def test_route_polylines_of_one_start_lane_do_not_depend_on_the_cache(block_grap
             assert all(np.isclose(lane_points, p, atol=1e-9).all(axis=1).any() for p in poly[1:])
     with pytest.raises(ValueError, match="one lane"):
         g.route_polylines([[lane], [lane + 1]], 0.0)
+
+
+def test_lane_heading_is_its_segments_direction_to_the_bit(block_graph):
+    """``heading_at`` (asked for every candidate lane of every agent each step) is the direction
+    of the segment holding the arc length, computed from that segment alone: at vertices (the
+    segment after), between them, before the start and past the end (the first and last)."""
+    from p4p_sumo.sumo.lane_graph import _wrapped
+
+    g = block_graph
+    for lane in range(len(g)):
+        shape, cum = g.shapes[lane], g.cum_length[lane]
+        for s in np.r_[cum, (cum[1:] + cum[:-1]) / 2, -2.0, cum[-1] + 5.0].tolist():
+            k = min(max(int(np.searchsorted(cum, s, side="right")) - 1, 0), len(shape) - 2)
+            d = shape[k + 1] - shape[k]
+            assert g.heading_at(lane, s) == float(np.arctan2(d[1], d[0]))
+    angles = np.r_[np.random.default_rng(3).uniform(-30, 30, 2000), -np.pi, np.pi, 0.0, 3 * np.pi, -3 * np.pi]
+    wrapped = np.array([_wrapped(a) for a in angles.tolist()])
+    np.testing.assert_array_equal(wrapped, normalize_angle(angles))
+    assert wrapped.min() >= -np.pi and wrapped.max() < np.pi

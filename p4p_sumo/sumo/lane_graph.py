@@ -12,6 +12,8 @@ The net is read with sumolib once per run; the nearest-lane query uses a shapely
 
 from __future__ import annotations
 
+import bisect
+import math
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -19,7 +21,7 @@ import numpy as np
 import shapely
 import sumolib
 
-from p4p_sumo.scenario import STEP_S, StateColumn, normalize_angle
+from p4p_sumo.scenario import STEP_S, StateColumn
 
 #: Ranking lanes for a box: a heading error costs this many metres of lateral distance per rad.
 HEADING_PENALTY_M_PER_RAD = 2.0
@@ -28,6 +30,13 @@ HEADING_PENALTY_M_PER_RAD = 2.0
 EQUALLY_GOOD_M = 0.5
 #: The last second of motion gives a direction of travel once the agent moved this far in it.
 MOTION_MIN_M = 1.0
+
+
+def _wrapped(angle_rad: float) -> float:
+    """``normalize_angle`` of one float, in Python arithmetic: the same IEEE sum, and Python's
+    float ``%`` is numpy's ``mod`` (fmod, then the divisor's sign), so the same bits, without
+    numpy's per-call cost (the lane match ranks every candidate lane of every agent each step)."""
+    return (float(angle_rad) + math.pi) % (2.0 * math.pi) - math.pi
 
 
 @dataclass(frozen=True)
@@ -62,6 +71,9 @@ class SumoLaneGraph:
             seg = np.hypot(*np.diff(shape, axis=0).T) if len(shape) > 1 else np.zeros(0)
             self.cum_length.append(np.concatenate([[0.0], np.cumsum(seg)]))
         self.length_m = np.array([c[-1] for c in self.cum_length])
+        self._cum_list: list[list[float]] = [c.tolist() for c in self.cum_length]
+        self._segment_heading: list[list[float]] = [
+            np.arctan2(d[:, 1], d[:, 0]).tolist() for d in (np.diff(shape, axis=0) for shape in self.shapes)]
         self.successors: list[list[int]] = []
         #: Signal of the junction link a lane starts: internal lane index -> (tls id, link index).
         self.link_signal: dict[int, tuple[str, int]] = {}
@@ -116,13 +128,15 @@ class SumoLaneGraph:
 
     # -- positions on lanes ------------------------------------------------------------------
     def heading_at(self, lane: int, s_m: float) -> float:
-        """Direction of lane ``lane`` at arc length ``s_m`` (rad, CCW from +x)."""
-        shape, cum = self.shapes[lane], self.cum_length[lane]
-        if len(shape) < 2:
+        """Direction of lane ``lane`` at arc length ``s_m`` (rad, CCW from +x): that of the
+        segment holding ``s_m`` (the first or last one beyond the lane's ends). The segments'
+        directions are worked out once, and the segment found by bisection on a list: matching
+        a hundred agents asks this for every candidate lane of each, every step."""
+        headings = self._segment_heading[lane]
+        if not headings:
             return 0.0
-        k = min(max(int(np.searchsorted(cum, s_m, side="right")) - 1, 0), len(shape) - 2)
-        d = shape[k + 1] - shape[k]
-        return float(np.arctan2(d[1], d[0]))
+        k = min(max(bisect.bisect_right(self._cum_list[lane], s_m) - 1, 0), len(headings) - 1)
+        return headings[k]
 
     def point_at(self, lane: int, s_m: float) -> np.ndarray:
         shape, cum = self.shapes[lane], self.cum_length[lane]
@@ -157,7 +171,7 @@ class SumoLaneGraph:
         """``match``'s answer from the candidate lanes, their arc lengths and distances."""
         out = []
         for i, s, d in zip(candidates.tolist(), along.tolist(), dist.tolist()):
-            err = abs(float(normalize_angle(heading_rad - self.heading_at(i, s))))
+            err = abs(_wrapped(heading_rad - self.heading_at(i, s)))
             if err <= max_heading_error_rad:
                 out.append(LaneMatch(i, s, d, err))
         out.sort(key=lambda m: (m.distance_m + 2.0 * m.heading_error_rad, self.lane_ids[m.lane]))
@@ -204,7 +218,7 @@ class SumoLaneGraph:
         def score(m: LaneMatch) -> float:
             value = m.distance_m + HEADING_PENALTY_M_PER_RAD * m.heading_error_rad
             if motion_heading_rad is not None:
-                motion_err = abs(float(normalize_angle(motion_heading_rad - self.heading_at(m.lane, m.s_m))))
+                motion_err = abs(_wrapped(motion_heading_rad - self.heading_at(m.lane, m.s_m)))
                 value += HEADING_PENALTY_M_PER_RAD * motion_err
             return value
 
