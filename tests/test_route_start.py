@@ -262,7 +262,7 @@ def test_lane_heading_is_its_segments_direction_to_the_bit(block_graph):
     """``heading_at`` (asked for every candidate lane of every agent each step) is the direction
     of the segment holding the arc length, computed from that segment alone: at vertices (the
     segment after), between them, before the start and past the end (the first and last)."""
-    from p4p_sumo.sumo.lane_graph import _wrapped
+    from p4p_sumo.sumo.lane_graph import wrap_angle
 
     g = block_graph
     for lane in range(len(g)):
@@ -272,6 +272,6 @@ def test_lane_heading_is_its_segments_direction_to_the_bit(block_graph):
             d = shape[k + 1] - shape[k]
             assert g.heading_at(lane, s) == float(np.arctan2(d[1], d[0]))
     angles = np.r_[np.random.default_rng(3).uniform(-30, 30, 2000), -np.pi, np.pi, 0.0, 3 * np.pi, -3 * np.pi]
-    wrapped = np.array([_wrapped(a) for a in angles.tolist()])
+    wrapped = np.array([wrap_angle(a) for a in angles.tolist()])
     np.testing.assert_array_equal(wrapped, normalize_angle(angles))
     assert wrapped.min() >= -np.pi and wrapped.max() < np.pi

@@ -22,7 +22,7 @@ import numpy as np
 
 from p4p_sumo.scenario import STEP_S, ObjectType, StateColumn, normalize_angle
 from p4p_sumo.kinematics import HEADING_LOOKAHEAD_M, Path, join_with_bezier
-from p4p_sumo.sumo.lane_graph import motion_heading
+from p4p_sumo.sumo.lane_graph import motion_heading, wrap_angle
 from p4p_sumo.predictors.base import Prediction, PredictionInput, Predictor
 from p4p_sumo.trajectory import HORIZON_STEPS, HORIZON_TIMES_S, NUM_SAMPLES, TRAJ_DIM, TrajColumn
 
@@ -157,7 +157,7 @@ class PhysicsPredictor(Predictor):
             path = join_with_bezier(xy, heading, lane_path, join_s) if best.distance_m > 0.2 or best.heading_error_rad > 0.05 else lane_path
             # The path's heading 1 s and 3 s ahead, against the expected one (both in one call each).
             along, far = path.heading_at(np.array([min(probe_s, path.length_m), min(3 * probe_s, path.length_m)])).tolist()
-            off_along, off_far = normalize_angle(np.array([along - expected, far - expected - yaw_rate * 2.0])).tolist()
+            off_along, off_far = wrap_angle(along - expected), wrap_angle(far - expected - yaw_rate * 2.0)
             score = abs(off_along) + 0.5 * abs(off_far)
             ranked.append((score, graph.lane_ids[route[-1]], path))
         if not ranked:

@@ -32,7 +32,7 @@ EQUALLY_GOOD_M = 0.5
 MOTION_MIN_M = 1.0
 
 
-def _wrapped(angle_rad: float) -> float:
+def wrap_angle(angle_rad: float) -> float:
     """``normalize_angle`` of one float, in Python arithmetic: the same IEEE sum, and Python's
     float ``%`` is numpy's ``mod`` (fmod, then the divisor's sign), so the same bits, without
     numpy's per-call cost (the lane match ranks every candidate lane of every agent each step)."""
@@ -171,7 +171,7 @@ class SumoLaneGraph:
         """``match``'s answer from the candidate lanes, their arc lengths and distances."""
         out = []
         for i, s, d in zip(candidates.tolist(), along.tolist(), dist.tolist()):
-            err = abs(_wrapped(heading_rad - self.heading_at(i, s)))
+            err = abs(wrap_angle(heading_rad - self.heading_at(i, s)))
             if err <= max_heading_error_rad:
                 out.append(LaneMatch(i, s, d, err))
         out.sort(key=lambda m: (m.distance_m + 2.0 * m.heading_error_rad, self.lane_ids[m.lane]))
@@ -218,7 +218,7 @@ class SumoLaneGraph:
         def score(m: LaneMatch) -> float:
             value = m.distance_m + HEADING_PENALTY_M_PER_RAD * m.heading_error_rad
             if motion_heading_rad is not None:
-                motion_err = abs(_wrapped(motion_heading_rad - self.heading_at(m.lane, m.s_m)))
+                motion_err = abs(wrap_angle(motion_heading_rad - self.heading_at(m.lane, m.s_m)))
                 value += HEADING_PENALTY_M_PER_RAD * motion_err
             return value
 
