@@ -177,9 +177,14 @@ class StartUpPhysicsPredictor(PhysicsPredictor):
         signals = self._signal_states(observation.step)
         samples = base.samples.copy()
         self._plan_links: list[int | None] | None = None  # the nominal plan's junction links, this step
-        for row in np.flatnonzero(standing | pulling_away):
+        self._plan_xy: np.ndarray | None = None  # the nominal plan's positions, this step
+        rows = np.flatnonzero(standing | pulling_away)
+        # Lane matches of every agent that may start, in one batch of GEOS calls.
+        matches = self.context.lane_graph.match_many(now[rows][:, [StateColumn.X, StateColumn.Y]],
+                                                     now[rows, StateColumn.HEADING], max_distance_m=LANE_MATCH_DISTANCE_M)
+        for row, lane_matches in zip(rows, matches):
             started = self._start_up_samples(observation, int(idx[row]), signals,
-                                             float(speed[row]) if pulling_away[row] else 0.0)
+                                             float(speed[row]) if pulling_away[row] else 0.0, lane_matches)
             if started is not None:
                 samples[row, 1:] = started
         return Prediction(base.agent_ids, samples, base.probabilities)
@@ -221,24 +226,25 @@ class StartUpPhysicsPredictor(PhysicsPredictor):
 
     # -- the samples -----------------------------------------------------------------------------
     def _start_up_samples(self, observation: PredictionInput, a: int, signals: dict[str, str],
-                          speed0_mps: float = 0.0) -> np.ndarray | None:
+                          speed0_mps: float = 0.0, lane_matches: list | None = None) -> np.ndarray | None:
         """``(K-1, H, TRAJ_DIM)`` start-up samples of a waiting agent (standing: ``speed0_mps``
         0) or of one pulling away at ``speed0_mps``, or None when it is parked (off the lane
         centre, or standing with nothing to wait for). A pulling-away agent is already going:
         no start delays (it still stops before a red link); its samples on one route differ in
-        acceleration (``PULLING_AWAY_ACCELS_MPS2``)."""
+        acceleration (``PULLING_AWAY_ACCELS_MPS2``). ``lane_matches``: ``graph.match`` of its
+        position and heading within ``LANE_MATCH_DISTANCE_M`` when already made (``match_many``)."""
         graph = self.context.lane_graph
         state = observation.history[a, -1]
         xy = state[[StateColumn.X, StateColumn.Y]]
         heading = float(state[StateColumn.HEADING])
-        matches = graph.match(xy, heading, max_distance_m=LANE_MATCH_DISTANCE_M)
+        matches = graph.match(xy, heading, max_distance_m=LANE_MATCH_DISTANCE_M) if lane_matches is None else lane_matches
         if not matches or matches[0].distance_m > ON_LANE_M:
             return None  # off the lane centre: parked
         best = matches[0]
         routes = graph.routes_from(best.lane, best.s_m, ROUTE_REACH_M, max_routes=12)
         candidates = []
-        for route in routes:
-            lane_path = Path.from_points(graph.route_polyline(route, best.s_m), 1.0)
+        for route, polyline in zip(routes, graph.route_polylines(routes, best.s_m)):
+            lane_path = Path.from_points(polyline, 1.0)
             if lane_path.length_m < 0.5:
                 continue
             starts = graph.route_lane_starts(route, best.s_m)
@@ -328,8 +334,17 @@ class StartUpPhysicsPredictor(PhysicsPredictor):
         ego = observation.history[observation.ego_index, -1]
         reach_m = 0.5 * (width_m + float(ego[StateColumn.WIDTH])) + CROSSING_SLACK_M
         s = np.arange(0.0, path.length_m + 1e-9, 0.5)
-        gap = path.xy_at(s)[:, None, :] - plan[None, :, [TrajColumn.X, TrajColumn.Y]]
-        near = np.hypot(gap[..., 0], gap[..., 1]) <= reach_m  # (path points, plan steps)
+        points = path.xy_at(s)
+        if getattr(self, "_plan_xy", None) is None:
+            self._plan_xy = plan[:, [TrajColumn.X, TrajColumn.Y]]
+        # Only plan steps within reach of the path points' bounding box can be near one (the
+        # others' columns are all False): the distances of the rest, as for all.
+        lo, hi = points.min(axis=0) - (reach_m + 1e-6), points.max(axis=0) + (reach_m + 1e-6)
+        steps = np.flatnonzero(((self._plan_xy >= lo) & (self._plan_xy <= hi)).all(axis=1))
+        near = np.zeros((s.size, plan.shape[0]), dtype=bool)  # (path points, plan steps)
+        if steps.size:
+            gap = points[:, None, :] - self._plan_xy[None, steps]
+            near[:, steps] = np.hypot(gap[..., 0], gap[..., 1]) <= reach_m
         on_path = near.any(axis=1)
         if not on_path.any():
             return None
