@@ -269,3 +269,24 @@ def test_a_red_turns_green_only_after_the_ego_on_its_green_has_cleared(tmp_path_
     assert passers.any()  # some sample still goes through once the light has changed
     cleared_s = HORIZON_TIMES_S[np.argmax(plan[:, TrajColumn.Y] - 2.25 > 2000.0 + 2.0)]  # ego's rear past the lane
     assert HORIZON_TIMES_S[np.argmax(on_ego_lane[passers], axis=1)].min() >= cleared_s + GIVE_WAY_AFTER_S - 0.5
+
+
+@pytest.mark.parametrize("num_points, num_steps", [(37, 80), (8, 5), (1, 1), (0, 4)])
+def test_within_reach_is_the_dense_distance_test(num_points, num_steps):
+    """The giving-way rule's "does the plan come within reach of the path" measures only blocks
+    of points that can be within reach: the same answer as every distance, pairs exactly at the
+    reach (far from the origin) included."""
+    from p4p_sumo.predictors.startup import within_reach
+
+    rng = np.random.default_rng(num_points)
+    path = 5e4 + np.cumsum(rng.uniform(-0.5, 1.0, (num_points, 2)), axis=0)
+    plan = 5e4 + np.cumsum(rng.uniform(-0.2, 1.5, (num_steps, 2)), axis=0)
+    reach = 2.3
+    if num_points and num_steps:
+        plan[0] = path[-1] + [reach, 0.0]  # exactly at the reach
+    gap = path[:, None, :] - plan[None, :, :]
+    dense = np.hypot(gap[..., 0], gap[..., 1]) <= reach
+    got = within_reach(path, plan, reach)
+    np.testing.assert_array_equal(got, dense)
+    if num_points > 1:
+        assert got.any() and not got.all()

@@ -155,6 +155,39 @@ class EgoCrossing:
         return max(0.0, self.ego_clear_s + GIVE_WAY_AFTER_S - travel_s)
 
 
+#: Points per block in ``within_reach``'s broad phase.
+_REACH_BLOCK = 8
+
+
+def within_reach(points: np.ndarray, others: np.ndarray, reach_m: float) -> np.ndarray:
+    """``(P, Q)`` bool: ``hypot`` of point ``points[i]`` minus ``others[j]`` (``(P, 2)``,
+    ``(Q, 2)``) at most ``reach_m``. Distances are taken only between blocks of
+    ``_REACH_BLOCK`` consecutive points whose bounding boxes come within reach (plus 1e-6 m) of
+    each other: any other pair is farther apart on x or y alone, so False; the rest are the same
+    ``hypot`` of the same differences (a path and a plan run side by side over a few blocks)."""
+    num_p, num_q = len(points), len(others)
+    near = np.zeros((num_p, num_q), dtype=bool)
+    if num_p == 0 or num_q == 0:
+        return near
+    b = _REACH_BLOCK
+
+    def blocks(xy):
+        rows = np.minimum(np.arange(-(-len(xy) // b) * b), len(xy) - 1).reshape(-1, b)  # last row repeated
+        return rows, xy[rows].min(axis=1), xy[rows].max(axis=1)
+
+    rows_p, lo_p, hi_p = blocks(points)
+    rows_q, lo_q, hi_q = blocks(others)
+    margin = reach_m + 1e-6
+    meet = ((lo_p[:, None] - margin <= hi_q[None]) & (lo_q[None] - margin <= hi_p[:, None])).all(axis=-1)
+    bp, bq = np.nonzero(meet)
+    if bp.size:
+        i, j = rows_p[bp][:, :, None], rows_q[bq][:, None, :]  # (n, b, 1), (n, 1, b)
+        gap_x = points[i, 0] - others[j, 0]
+        gap_y = points[i, 1] - others[j, 1]
+        near[i, j] = np.hypot(gap_x, gap_y) <= reach_m
+    return near
+
+
 class StartUpPhysicsPredictor(PhysicsPredictor):
     """``p4p-norelation`` whose waiting (not parked) standing vehicles and cyclists may start."""
 
@@ -337,14 +370,7 @@ class StartUpPhysicsPredictor(PhysicsPredictor):
         points = path.xy_at(s)
         if getattr(self, "_plan_xy", None) is None:
             self._plan_xy = plan[:, [TrajColumn.X, TrajColumn.Y]]
-        # Only plan steps within reach of the path points' bounding box can be near one (the
-        # others' columns are all False): the distances of the rest, as for all.
-        lo, hi = points.min(axis=0) - (reach_m + 1e-6), points.max(axis=0) + (reach_m + 1e-6)
-        steps = np.flatnonzero(((self._plan_xy >= lo) & (self._plan_xy <= hi)).all(axis=1))
-        near = np.zeros((s.size, plan.shape[0]), dtype=bool)  # (path points, plan steps)
-        if steps.size:
-            gap = points[:, None, :] - self._plan_xy[None, steps]
-            near[:, steps] = np.hypot(gap[..., 0], gap[..., 1]) <= reach_m
+        near = within_reach(points, self._plan_xy, reach_m)  # (path points, plan steps)
         on_path = near.any(axis=1)
         if not on_path.any():
             return None
