@@ -157,3 +157,23 @@ def test_drive_paths_is_trajectory_along_of_each_path_to_the_bit():
         np.testing.assert_array_equal(got[k], want)
     assert got[1, -1, TrajColumn.SPEED] == 0.0 and got[0, 0, TrajColumn.SPEED] == speeds[0]
     np.testing.assert_array_equal(got[1, -1, :2], paths[0].points[-1])  # held at the path's end
+
+
+def test_trajectories_along_is_trajectory_along_of_each_row_to_the_bit():
+    """The p4p re-timing drives its yielding samples along their own paths in one pass: any
+    profile (standing, braking, past the path's end), headings unwrapped as the re-timing wants."""
+    from p4p_sumo.kinematics import Path, stop_profile, AccelerationLimits, trajectory_along
+    from p4p_sumo.predictors.physics import trajectories_along
+
+    rng = np.random.default_rng(9)
+    paths = [Path.from_points(-2e4 + np.cumsum(rng.uniform(-3, 5, (n, 2)), axis=0), 0.0) for n in (2, 30, 81)]
+    limits = AccelerationLimits(0.0, 2.0, 4.0, 0.0)
+    path_of = np.array([1, 2, 0, 2, 1])
+    profiles = [stop_profile(v, stop, limits, brake_as_needed=True)[:2] for v, stop in
+                [(8.0, 20.0), (0.0, 5.0), (12.0, 400.0), (15.0, 1.0), (3.0, 2.0)]]
+    s, v = np.stack([p[0] for p in profiles]), np.stack([p[1] for p in profiles])
+    for wrap in (False, True):
+        got = trajectories_along(paths, path_of, s, v, wrap_heading=wrap)
+        for row, p in enumerate(path_of):
+            np.testing.assert_array_equal(got[row], trajectory_along(paths[p], s[row], v[row], wrap_heading=wrap))
+    assert s[2, -1] > paths[0].length_m  # a profile past its path's end is held there

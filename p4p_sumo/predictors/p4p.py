@@ -37,9 +37,9 @@ import numpy as np
 from p4p_sumo.errors import InputError
 from p4p_sumo.scenario import StateColumn
 from p4p_sumo.geometry import boxes_from_states, trajectories_overlap_any_time
-from p4p_sumo.kinematics import YIELD_MARGIN_M, AccelerationLimits, Path, stop_profile, trajectory_along
+from p4p_sumo.kinematics import YIELD_MARGIN_M, AccelerationLimits, Path, stop_profile
 from p4p_sumo.predictors.base import Prediction, PredictionInput, Predictor, PredictorContext
-from p4p_sumo.predictors.physics import PhysicsPredictor
+from p4p_sumo.predictors.physics import PhysicsPredictor, trajectories_along
 from p4p_sumo.models.scene_features import LaneMap
 from p4p_sumo.sumo.road_levels import overlap_at_one_level, road_z_under_m
 from p4p_sumo.trajectory import NUM_SAMPLES, TrajColumn, trajectory_boxes
@@ -65,19 +65,38 @@ def retime_to_stop(sample: np.ndarray, start_xy: np.ndarray, cross_step: int, sp
                    margin_m: float = YIELD_MARGIN_M, limits: AccelerationLimits = AGENT_STOP) -> np.ndarray:
     """``sample`` ``(H, TRAJ_DIM)`` slowed down along its own path to stop ``margin_m`` before
     its position at ``cross_step`` (the step it first enters the ego's path)."""
-    points = np.vstack([start_xy[None], sample[:, [TrajColumn.X, TrajColumn.Y]]])
-    path = Path.from_points(points, 0.0)
-    if path.length_m < 1e-3:
-        return sample.copy()
-    cross_s = float(np.hypot(*np.diff(points[: cross_step + 2], axis=0).T).sum())
-    s, v, _ = stop_profile(speed_mps, cross_s - margin_m, limits, steps=sample.shape[0], brake_as_needed=True)
-    out = trajectory_along(path, s, v, wrap_heading=False)
+    return retime_all_to_stop(sample[None], np.asarray(start_xy)[None], [cross_step], [speed_mps], margin_m, limits)[0]
+
+
+def retime_all_to_stop(samples: np.ndarray, start_xy: np.ndarray, cross_steps, speeds_mps,
+                       margin_m: float = YIELD_MARGIN_M, limits: AccelerationLimits = AGENT_STOP) -> np.ndarray:
+    """``retime_to_stop`` of each of ``samples`` ``(n, H, TRAJ_DIM)`` (from ``start_xy`` ``(n, 2)``,
+    first entering the ego's path at ``cross_steps[i]``, at ``speeds_mps[i]``), the new
+    trajectories along their paths built in one pass (``physics.trajectories_along``)."""
+    out = np.array(samples, dtype=np.float64)
+    paths, rows, profiles = [], [], []
+    for n, sample in enumerate(samples):
+        points = np.vstack([start_xy[n][None], sample[:, [TrajColumn.X, TrajColumn.Y]]])
+        path = Path.from_points(points, 0.0)
+        if path.length_m < 1e-3:
+            continue  # the sample as it is
+        cross_step = int(cross_steps[n])
+        cross_s = float(np.hypot(*np.diff(points[: cross_step + 2], axis=0).T).sum())
+        s, v, _ = stop_profile(float(speeds_mps[n]), cross_s - margin_m, limits, steps=sample.shape[0], brake_as_needed=True)
+        paths.append(path)
+        rows.append(n)
+        profiles.append((s, v))
+    if not rows:
+        return out
+    s = np.stack([p[0] for p in profiles])
+    moved = trajectories_along(paths, np.arange(len(paths)), s, np.stack([p[1] for p in profiles]), wrap_heading=False)
     # Until it moves, the agent keeps the sample's own heading: the re-timed path starts at the
     # agent, and where the sample runs along its lane centre a little beside it, the first
     # segment is the sideways step onto the centre; a sample that stands (a start-up sample
     # giving way, re-timed to stop where it is) took that heading, 90 deg across its lane.
-    still = s <= 1e-9
-    out[still, TrajColumn.HEADING] = sample[0, TrajColumn.HEADING]
+    rows = np.array(rows)
+    moved[..., TrajColumn.HEADING] = np.where(s <= 1e-9, out[rows, :1, TrajColumn.HEADING], moved[..., TrajColumn.HEADING])
+    out[rows] = moved
     return out
 
 
@@ -159,11 +178,13 @@ class P4PPredictor(Predictor):
             self.last_sources[int(base.agent_ids[c])] = str(src)
 
         samples = base.samples.copy()
-        for i in conflicting[p >= self.relation_threshold]:
-            start = obs.history[rows[i], -1, [StateColumn.X, StateColumn.Y]]
-            for k in np.flatnonzero(cross.overlap[i]):
-                speed = float(base.samples[i, k, 0, TrajColumn.SPEED])  # the sample's own (variant) speed
-                samples[i, k] = retime_to_stop(base.samples[i, k], start, int(cross.first_step_b[i, k]), speed)
+        yields = np.zeros(n, dtype=bool)
+        yields[conflicting[p >= self.relation_threshold]] = True
+        i, k = np.nonzero(cross.overlap & yields[:, None])
+        if i.size:
+            samples[i, k] = retime_all_to_stop(
+                base.samples[i, k], obs.history[rows[i], -1][:, [StateColumn.X, StateColumn.Y]], cross.first_step_b[i, k],
+                base.samples[i, k, 0, TrajColumn.SPEED])  # each sample's own (variant) speed
         assert samples.shape[1] == NUM_SAMPLES
         return Prediction(base.agent_ids, samples, base.probabilities, p_yield, declared_conflicts=cross.overlap.copy(),
                           yield_threshold=self.relation_threshold)

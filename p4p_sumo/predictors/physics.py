@@ -63,11 +63,22 @@ def drive_paths(paths: list[Path], path_of: np.ndarray, speeds_mps: np.ndarray) 
     """``(S, 80, TRAJ_DIM)``: sample i drives ``paths[path_of[i]]`` at the constant speed
     ``speeds_mps[i]``, stopping (speed 0) at its end: ``trajectory_along(path,
     constant_speed_profile(v, L), where(s < L, v, 0))`` to the bit, for every sample of every agent
-    of a step at once. Per path only the lookups that need its own arrays (``np.interp``,
-    ``np.searchsorted``) run; the rest is one elementwise pass (per-path calls of the whole
-    chain were a third of this predictor's time on a busy scene)."""
+    of a step at once (``trajectories_along``)."""
     path_of = np.asarray(path_of, dtype=np.int64)
-    speeds = np.asarray(speeds_mps, dtype=np.float64)
+    speed = np.asarray(speeds_mps, dtype=np.float64)[:, None]
+    length_of = np.array([path.length_m for path in paths])[path_of][:, None]
+    s = np.minimum(speed * HORIZON_TIMES_S, length_of)  # constant_speed_profile
+    return trajectories_along(paths, path_of, s, np.where(s < length_of, speed, 0.0))
+
+
+def trajectories_along(paths: list[Path], path_of: np.ndarray, s_m: np.ndarray, speed_mps: np.ndarray,
+                       wrap_heading: bool = True) -> np.ndarray:
+    """``(S, T, TRAJ_DIM)``: row i is ``trajectory_along(paths[path_of[i]], s_m[i], speed_mps[i],
+    wrap_heading=wrap_heading)`` to the bit (``s_m``, ``speed_mps`` ``(S, T)``; every path with a
+    length), for many paths at once: per path only the lookups that need its own arrays
+    (``np.interp``, ``np.searchsorted``) run, the rest is one elementwise pass (per-path calls of
+    the whole chain were a third of the physics generator's time on a busy scene)."""
+    path_of = np.asarray(path_of, dtype=np.int64)
     order = np.argsort(path_of, kind="stable")  # the samples of a path side by side
     counts = np.bincount(path_of, minlength=len(paths))
     ends = np.cumsum(counts)
@@ -76,8 +87,7 @@ def drive_paths(paths: list[Path], path_of: np.ndarray, speeds_mps: np.ndarray) 
     first_point = np.cumsum(num_points) - num_points
     on_path = path_of[order]
     length_of = length[on_path][:, None]
-    speed = speeds[order][:, None]
-    s = np.minimum(speed * HORIZON_TIMES_S, length_of)  # constant_speed_profile
+    s = np.asarray(s_m, dtype=np.float64)[order]
     s_xy = np.minimum(np.maximum(s, 0.0), length_of)  # Path.xy_at's clip
     s_heading = np.minimum(s + HEADING_LOOKAHEAD_M, length_of)
     x, y = np.empty_like(s), np.empty_like(s)
@@ -87,7 +97,7 @@ def drive_paths(paths: list[Path], path_of: np.ndarray, speeds_mps: np.ndarray) 
         if lo == hi:
             continue
         if num_points[p] < 2 or not path.length_m > 0:
-            raise ValueError("drive_paths: every path needs a length (two points or more)")
+            raise ValueError("trajectories_along: every path needs a length (two points or more)")
         x[lo:hi] = np.interp(s_xy[lo:hi], path.s_m, path.points[:, 0])
         y[lo:hi] = np.interp(s_xy[lo:hi], path.s_m, path.points[:, 1])
         segment[lo:hi] = np.searchsorted(path.s_m, s_heading[lo:hi], side="right")
@@ -99,8 +109,8 @@ def drive_paths(paths: list[Path], path_of: np.ndarray, speeds_mps: np.ndarray) 
     by_path = np.empty(s.shape + (TRAJ_DIM,))
     by_path[..., TrajColumn.X] = x
     by_path[..., TrajColumn.Y] = y
-    by_path[..., TrajColumn.HEADING] = normalize_angle(heading)
-    by_path[..., TrajColumn.SPEED] = np.where(s < length_of, speed, 0.0)
+    by_path[..., TrajColumn.HEADING] = normalize_angle(heading) if wrap_heading else heading
+    by_path[..., TrajColumn.SPEED] = np.asarray(speed_mps, dtype=np.float64)[order]
     out = np.empty_like(by_path)
     out[order] = by_path
     return out
