@@ -50,11 +50,12 @@ from pathlib import Path as FilePath
 
 import numpy as np
 
-from p4p_sumo.kinematics import Path, join_with_bezier, trajectory_along
+from p4p_sumo.kinematics import Path, join_with_bezier
 from p4p_sumo.predictors.base import Prediction, PredictionInput
 from p4p_sumo.predictors.p4p import DEFAULT_RELATION_THRESHOLD, P4PPredictor
-from p4p_sumo.predictors.physics import LANE_MATCH_DISTANCE_M, PARKED_SPEED_MPS, PhysicsPredictor
-from p4p_sumo.scenario import STEP_S, ObjectType, StateColumn, normalize_angle
+from p4p_sumo.predictors.physics import LANE_MATCH_DISTANCE_M, PARKED_SPEED_MPS, PhysicsPredictor, trajectories_along
+from p4p_sumo.scenario import STEP_S, ObjectType, StateColumn
+from p4p_sumo.sumo.lane_graph import wrap_angle
 from p4p_sumo.trajectory import HORIZON_STEPS, HORIZON_TIMES_S, NUM_SAMPLES, TRAJ_DIM, TrajColumn
 
 #: Start-up acceleration of a waiting car: 1.5 m/s^2 is a typical comfortable urban start
@@ -155,6 +156,18 @@ class EgoCrossing:
         return max(0.0, self.ego_clear_s + GIVE_WAY_AFTER_S - travel_s)
 
 
+@dataclass(frozen=True)
+class StartUpSamples:
+    """An agent's K-1 start-up samples before they are driven: sample k runs along
+    ``paths[path_of[k]]`` with the arc lengths ``s_m[k]`` and speeds ``speed_mps[k]`` (``(K-1,
+    H)``), ``trajectory_along`` of them (``physics.trajectories_along`` drives a step's all at once)."""
+
+    paths: list[Path]
+    path_of: np.ndarray  # (K-1,) int
+    s_m: np.ndarray  # (K-1, H)
+    speed_mps: np.ndarray  # (K-1, H)
+
+
 #: Points per block in ``within_reach``'s broad phase.
 _REACH_BLOCK = 8
 
@@ -215,11 +228,19 @@ class StartUpPhysicsPredictor(PhysicsPredictor):
         # Lane matches of every agent that may start, in one batch of GEOS calls.
         matches = self.context.lane_graph.match_many(now[rows][:, [StateColumn.X, StateColumn.Y]],
                                                      now[rows, StateColumn.HEADING], max_distance_m=LANE_MATCH_DISTANCE_M)
+        started_rows, paths, path_of, s_m, speed_mps = [], [], [], [], []
         for row, lane_matches in zip(rows, matches):
             started = self._start_up_samples(observation, int(idx[row]), signals,
                                              float(speed[row]) if pulling_away[row] else 0.0, lane_matches)
             if started is not None:
-                samples[row, 1:] = started
+                started_rows.append(row)
+                path_of.extend(k + len(paths) for k in started.path_of)
+                paths.extend(started.paths)
+                s_m.append(started.s_m)
+                speed_mps.append(started.speed_mps)
+        if started_rows:  # all agents' start-up samples driven along their paths at once
+            driven = trajectories_along(paths, np.array(path_of), np.concatenate(s_m), np.concatenate(speed_mps))
+            samples[started_rows, 1:] = driven.reshape(len(started_rows), NUM_SAMPLES - 1, HORIZON_STEPS, TRAJ_DIM)
         return Prediction(base.agent_ids, samples, base.probabilities)
 
     @staticmethod
@@ -259,8 +280,8 @@ class StartUpPhysicsPredictor(PhysicsPredictor):
 
     # -- the samples -----------------------------------------------------------------------------
     def _start_up_samples(self, observation: PredictionInput, a: int, signals: dict[str, str],
-                          speed0_mps: float = 0.0, lane_matches: list | None = None) -> np.ndarray | None:
-        """``(K-1, H, TRAJ_DIM)`` start-up samples of a waiting agent (standing: ``speed0_mps``
+                          speed0_mps: float = 0.0, lane_matches: list | None = None) -> StartUpSamples | None:
+        """The K-1 start-up samples of a waiting agent (standing: ``speed0_mps``
         0) or of one pulling away at ``speed0_mps``, or None when it is parked (off the lane
         centre, or standing with nothing to wait for). A pulling-away agent is already going:
         no start delays (it still stops before a red link); its samples on one route differ in
@@ -289,7 +310,7 @@ class StartUpPhysicsPredictor(PhysicsPredictor):
             if best.distance_m > 0.2 or best.heading_error_rad > 0.05:
                 path = join_with_bezier(xy, heading, lane_path, min(4.0, lane_path.length_m))
             limit = float(graph.speed_limit_mps[best.lane]) or FALLBACK_LIMIT_MPS
-            straightness = abs(float(normalize_angle(path.heading_at(np.array(min(20.0, path.length_m))) - heading)))
+            straightness = abs(wrap_angle(float(path.heading_at(np.array(min(20.0, path.length_m)))) - heading))
             candidates.append((straightness, graph.lane_ids[route[-1]], path, link_lane, link_ahead_m, limit, route))
         if not candidates:
             return None
@@ -301,7 +322,7 @@ class StartUpPhysicsPredictor(PhysicsPredictor):
             return None
         candidates.sort(key=lambda c: (c[0], c[1]))
         candidates = candidates[: NUM_SAMPLES - 1]
-        out = np.empty((NUM_SAMPLES - 1, HORIZON_STEPS, TRAJ_DIM))
+        s_m, speed_mps = np.empty((2, NUM_SAMPLES - 1, HORIZON_STEPS))
         length_m = float(state[StateColumn.LENGTH])
         width_m = float(state[StateColumn.WIDTH])
         # Where the ego's nominal plan crosses each route (a pulling-away agent is already going).
@@ -339,8 +360,9 @@ class StartUpPhysicsPredictor(PhysicsPredictor):
                 s, v = np.zeros(HORIZON_STEPS), np.zeros(HORIZON_STEPS)
             else:
                 s, v = start_up_profile(delay, limit, reach_m)
-            out[k] = trajectory_along(path, s, v, heading_on_point_rad=heading)
-        return out
+            s_m[k], speed_mps[k] = s, v
+        # Every candidate path has a length (its lane part at least 0.5 m): no heading to make up.
+        return StartUpSamples([c[2] for c in candidates], np.arange(NUM_SAMPLES - 1) % len(candidates), s_m, speed_mps)
 
     def _ego_link_at(self, plan: np.ndarray, step: int) -> int | None:
         """The junction link the ego's nominal plan is on at ``step``, or the last one before it
