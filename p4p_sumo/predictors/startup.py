@@ -50,11 +50,12 @@ from pathlib import Path as FilePath
 
 import numpy as np
 
-from p4p_sumo.kinematics import Path, join_with_bezier, trajectory_along
+from p4p_sumo.kinematics import Path, join_with_bezier
 from p4p_sumo.predictors.base import Prediction, PredictionInput
 from p4p_sumo.predictors.p4p import DEFAULT_RELATION_THRESHOLD, P4PPredictor
-from p4p_sumo.predictors.physics import LANE_MATCH_DISTANCE_M, PARKED_SPEED_MPS, PhysicsPredictor
-from p4p_sumo.scenario import STEP_S, ObjectType, StateColumn, normalize_angle
+from p4p_sumo.predictors.physics import LANE_MATCH_DISTANCE_M, PARKED_SPEED_MPS, PhysicsPredictor, trajectories_along
+from p4p_sumo.scenario import STEP_S, ObjectType, StateColumn
+from p4p_sumo.sumo.lane_graph import wrap_angle
 from p4p_sumo.trajectory import HORIZON_STEPS, HORIZON_TIMES_S, NUM_SAMPLES, TRAJ_DIM, TrajColumn
 
 #: Start-up acceleration of a waiting car: 1.5 m/s^2 is a typical comfortable urban start
@@ -155,6 +156,51 @@ class EgoCrossing:
         return max(0.0, self.ego_clear_s + GIVE_WAY_AFTER_S - travel_s)
 
 
+@dataclass(frozen=True)
+class StartUpSamples:
+    """An agent's K-1 start-up samples before they are driven: sample k runs along
+    ``paths[path_of[k]]`` with the arc lengths ``s_m[k]`` and speeds ``speed_mps[k]`` (``(K-1,
+    H)``), ``trajectory_along`` of them (``physics.trajectories_along`` drives a step's all at once)."""
+
+    paths: list[Path]
+    path_of: np.ndarray  # (K-1,) int
+    s_m: np.ndarray  # (K-1, H)
+    speed_mps: np.ndarray  # (K-1, H)
+
+
+#: Points per block in ``within_reach``'s broad phase.
+_REACH_BLOCK = 8
+
+
+def within_reach(points: np.ndarray, others: np.ndarray, reach_m: float) -> np.ndarray:
+    """``(P, Q)`` bool: ``hypot`` of point ``points[i]`` minus ``others[j]`` (``(P, 2)``,
+    ``(Q, 2)``) at most ``reach_m``. Distances are taken only between blocks of
+    ``_REACH_BLOCK`` consecutive points whose bounding boxes come within reach (plus 1e-6 m) of
+    each other: any other pair is farther apart on x or y alone, so False; the rest are the same
+    ``hypot`` of the same differences (a path and a plan run side by side over a few blocks)."""
+    num_p, num_q = len(points), len(others)
+    near = np.zeros((num_p, num_q), dtype=bool)
+    if num_p == 0 or num_q == 0:
+        return near
+    b = _REACH_BLOCK
+
+    def blocks(xy):
+        rows = np.minimum(np.arange(-(-len(xy) // b) * b), len(xy) - 1).reshape(-1, b)  # last row repeated
+        return rows, xy[rows].min(axis=1), xy[rows].max(axis=1)
+
+    rows_p, lo_p, hi_p = blocks(points)
+    rows_q, lo_q, hi_q = blocks(others)
+    margin = reach_m + 1e-6
+    meet = ((lo_p[:, None] - margin <= hi_q[None]) & (lo_q[None] - margin <= hi_p[:, None])).all(axis=-1)
+    bp, bq = np.nonzero(meet)
+    if bp.size:
+        i, j = rows_p[bp][:, :, None], rows_q[bq][:, None, :]  # (n, b, 1), (n, 1, b)
+        gap_x = points[i, 0] - others[j, 0]
+        gap_y = points[i, 1] - others[j, 1]
+        near[i, j] = np.hypot(gap_x, gap_y) <= reach_m
+    return near
+
+
 class StartUpPhysicsPredictor(PhysicsPredictor):
     """``p4p-norelation`` whose waiting (not parked) standing vehicles and cyclists may start."""
 
@@ -177,11 +223,24 @@ class StartUpPhysicsPredictor(PhysicsPredictor):
         signals = self._signal_states(observation.step)
         samples = base.samples.copy()
         self._plan_links: list[int | None] | None = None  # the nominal plan's junction links, this step
-        for row in np.flatnonzero(standing | pulling_away):
+        self._plan_xy: np.ndarray | None = None  # the nominal plan's positions, this step
+        rows = np.flatnonzero(standing | pulling_away)
+        # Lane matches of every agent that may start, in one batch of GEOS calls.
+        matches = self.context.lane_graph.match_many(now[rows][:, [StateColumn.X, StateColumn.Y]],
+                                                     now[rows, StateColumn.HEADING], max_distance_m=LANE_MATCH_DISTANCE_M)
+        started_rows, paths, path_of, s_m, speed_mps = [], [], [], [], []
+        for row, lane_matches in zip(rows, matches):
             started = self._start_up_samples(observation, int(idx[row]), signals,
-                                             float(speed[row]) if pulling_away[row] else 0.0)
+                                             float(speed[row]) if pulling_away[row] else 0.0, lane_matches)
             if started is not None:
-                samples[row, 1:] = started
+                started_rows.append(row)
+                path_of.extend(k + len(paths) for k in started.path_of)
+                paths.extend(started.paths)
+                s_m.append(started.s_m)
+                speed_mps.append(started.speed_mps)
+        if started_rows:  # all agents' start-up samples driven along their paths at once
+            driven = trajectories_along(paths, np.array(path_of), np.concatenate(s_m), np.concatenate(speed_mps))
+            samples[started_rows, 1:] = driven.reshape(len(started_rows), NUM_SAMPLES - 1, HORIZON_STEPS, TRAJ_DIM)
         return Prediction(base.agent_ids, samples, base.probabilities)
 
     @staticmethod
@@ -221,24 +280,25 @@ class StartUpPhysicsPredictor(PhysicsPredictor):
 
     # -- the samples -----------------------------------------------------------------------------
     def _start_up_samples(self, observation: PredictionInput, a: int, signals: dict[str, str],
-                          speed0_mps: float = 0.0) -> np.ndarray | None:
-        """``(K-1, H, TRAJ_DIM)`` start-up samples of a waiting agent (standing: ``speed0_mps``
+                          speed0_mps: float = 0.0, lane_matches: list | None = None) -> StartUpSamples | None:
+        """The K-1 start-up samples of a waiting agent (standing: ``speed0_mps``
         0) or of one pulling away at ``speed0_mps``, or None when it is parked (off the lane
         centre, or standing with nothing to wait for). A pulling-away agent is already going:
         no start delays (it still stops before a red link); its samples on one route differ in
-        acceleration (``PULLING_AWAY_ACCELS_MPS2``)."""
+        acceleration (``PULLING_AWAY_ACCELS_MPS2``). ``lane_matches``: ``graph.match`` of its
+        position and heading within ``LANE_MATCH_DISTANCE_M`` when already made (``match_many``)."""
         graph = self.context.lane_graph
         state = observation.history[a, -1]
         xy = state[[StateColumn.X, StateColumn.Y]]
         heading = float(state[StateColumn.HEADING])
-        matches = graph.match(xy, heading, max_distance_m=LANE_MATCH_DISTANCE_M)
+        matches = graph.match(xy, heading, max_distance_m=LANE_MATCH_DISTANCE_M) if lane_matches is None else lane_matches
         if not matches or matches[0].distance_m > ON_LANE_M:
             return None  # off the lane centre: parked
         best = matches[0]
         routes = graph.routes_from(best.lane, best.s_m, ROUTE_REACH_M, max_routes=12)
         candidates = []
-        for route in routes:
-            lane_path = Path.from_points(graph.route_polyline(route, best.s_m), 1.0)
+        for route, polyline in zip(routes, graph.route_polylines(routes, best.s_m)):
+            lane_path = Path.from_points(polyline, 1.0)
             if lane_path.length_m < 0.5:
                 continue
             starts = graph.route_lane_starts(route, best.s_m)
@@ -250,7 +310,7 @@ class StartUpPhysicsPredictor(PhysicsPredictor):
             if best.distance_m > 0.2 or best.heading_error_rad > 0.05:
                 path = join_with_bezier(xy, heading, lane_path, min(4.0, lane_path.length_m))
             limit = float(graph.speed_limit_mps[best.lane]) or FALLBACK_LIMIT_MPS
-            straightness = abs(float(normalize_angle(path.heading_at(np.array(min(20.0, path.length_m))) - heading)))
+            straightness = abs(wrap_angle(float(path.heading_at(np.array(min(20.0, path.length_m)))) - heading))
             candidates.append((straightness, graph.lane_ids[route[-1]], path, link_lane, link_ahead_m, limit, route))
         if not candidates:
             return None
@@ -262,7 +322,7 @@ class StartUpPhysicsPredictor(PhysicsPredictor):
             return None
         candidates.sort(key=lambda c: (c[0], c[1]))
         candidates = candidates[: NUM_SAMPLES - 1]
-        out = np.empty((NUM_SAMPLES - 1, HORIZON_STEPS, TRAJ_DIM))
+        s_m, speed_mps = np.empty((2, NUM_SAMPLES - 1, HORIZON_STEPS))
         length_m = float(state[StateColumn.LENGTH])
         width_m = float(state[StateColumn.WIDTH])
         # Where the ego's nominal plan crosses each route (a pulling-away agent is already going).
@@ -300,8 +360,9 @@ class StartUpPhysicsPredictor(PhysicsPredictor):
                 s, v = np.zeros(HORIZON_STEPS), np.zeros(HORIZON_STEPS)
             else:
                 s, v = start_up_profile(delay, limit, reach_m)
-            out[k] = trajectory_along(path, s, v, heading_on_point_rad=heading)
-        return out
+            s_m[k], speed_mps[k] = s, v
+        # Every candidate path has a length (its lane part at least 0.5 m): no heading to make up.
+        return StartUpSamples([c[2] for c in candidates], np.arange(NUM_SAMPLES - 1) % len(candidates), s_m, speed_mps)
 
     def _ego_link_at(self, plan: np.ndarray, step: int) -> int | None:
         """The junction link the ego's nominal plan is on at ``step``, or the last one before it
@@ -328,8 +389,10 @@ class StartUpPhysicsPredictor(PhysicsPredictor):
         ego = observation.history[observation.ego_index, -1]
         reach_m = 0.5 * (width_m + float(ego[StateColumn.WIDTH])) + CROSSING_SLACK_M
         s = np.arange(0.0, path.length_m + 1e-9, 0.5)
-        gap = path.xy_at(s)[:, None, :] - plan[None, :, [TrajColumn.X, TrajColumn.Y]]
-        near = np.hypot(gap[..., 0], gap[..., 1]) <= reach_m  # (path points, plan steps)
+        points = path.xy_at(s)
+        if getattr(self, "_plan_xy", None) is None:
+            self._plan_xy = plan[:, [TrajColumn.X, TrajColumn.Y]]
+        near = within_reach(points, self._plan_xy, reach_m)  # (path points, plan steps)
         on_path = near.any(axis=1)
         if not on_path.any():
             return None

@@ -12,6 +12,8 @@ The net is read with sumolib once per run; the nearest-lane query uses a shapely
 
 from __future__ import annotations
 
+import bisect
+import math
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -19,7 +21,7 @@ import numpy as np
 import shapely
 import sumolib
 
-from p4p_sumo.scenario import STEP_S, StateColumn, normalize_angle
+from p4p_sumo.scenario import STEP_S, StateColumn
 
 #: Ranking lanes for a box: a heading error costs this many metres of lateral distance per rad.
 HEADING_PENALTY_M_PER_RAD = 2.0
@@ -28,6 +30,13 @@ HEADING_PENALTY_M_PER_RAD = 2.0
 EQUALLY_GOOD_M = 0.5
 #: The last second of motion gives a direction of travel once the agent moved this far in it.
 MOTION_MIN_M = 1.0
+
+
+def wrap_angle(angle_rad: float) -> float:
+    """``normalize_angle`` of one float, in Python arithmetic: the same IEEE sum, and Python's
+    float ``%`` is numpy's ``mod`` (fmod, then the divisor's sign), so the same bits, without
+    numpy's per-call cost (the lane match ranks every candidate lane of every agent each step)."""
+    return (float(angle_rad) + math.pi) % (2.0 * math.pi) - math.pi
 
 
 @dataclass(frozen=True)
@@ -62,6 +71,9 @@ class SumoLaneGraph:
             seg = np.hypot(*np.diff(shape, axis=0).T) if len(shape) > 1 else np.zeros(0)
             self.cum_length.append(np.concatenate([[0.0], np.cumsum(seg)]))
         self.length_m = np.array([c[-1] for c in self.cum_length])
+        self._cum_list: list[list[float]] = [c.tolist() for c in self.cum_length]
+        self._segment_heading: list[list[float]] = [
+            np.arctan2(d[:, 1], d[:, 0]).tolist() for d in (np.diff(shape, axis=0) for shape in self.shapes)]
         self.successors: list[list[int]] = []
         #: Signal of the junction link a lane starts: internal lane index -> (tls id, link index).
         self.link_signal: dict[int, tuple[str, int]] = {}
@@ -100,6 +112,8 @@ class SumoLaneGraph:
             self.successors.append(sorted(nxt, key=lambda i: self.lane_ids[i]))
         self._lines = [shapely.LineString(s) if len(s) > 1 else shapely.Point(s[0]) for s in self.shapes]
         self._tree = shapely.STRtree(self._lines)
+        #: route (lane tuple) -> its points after the first lane (``_route_rest``).
+        self._rest_cache: dict[tuple[int, ...], tuple[tuple[float, float], np.ndarray]] = {}
         #: The same geometries as an array (vectorised GEOS calls: the same functions the
         #: geometries' methods call, one call for all candidates of a match).
         self._line_array = np.array(self._lines, dtype=object)
@@ -114,13 +128,15 @@ class SumoLaneGraph:
 
     # -- positions on lanes ------------------------------------------------------------------
     def heading_at(self, lane: int, s_m: float) -> float:
-        """Direction of lane ``lane`` at arc length ``s_m`` (rad, CCW from +x)."""
-        shape, cum = self.shapes[lane], self.cum_length[lane]
-        if len(shape) < 2:
+        """Direction of lane ``lane`` at arc length ``s_m`` (rad, CCW from +x): that of the
+        segment holding ``s_m`` (the first or last one beyond the lane's ends). The segments'
+        directions are worked out once, and the segment found by bisection on a list: matching
+        a hundred agents asks this for every candidate lane of each, every step."""
+        headings = self._segment_heading[lane]
+        if not headings:
             return 0.0
-        k = min(max(int(np.searchsorted(cum, s_m, side="right")) - 1, 0), len(shape) - 2)
-        d = shape[k + 1] - shape[k]
-        return float(np.arctan2(d[1], d[0]))
+        k = min(max(bisect.bisect_right(self._cum_list[lane], s_m) - 1, 0), len(headings) - 1)
+        return headings[k]
 
     def point_at(self, lane: int, s_m: float) -> np.ndarray:
         shape, cum = self.shapes[lane], self.cum_length[lane]
@@ -155,7 +171,7 @@ class SumoLaneGraph:
         """``match``'s answer from the candidate lanes, their arc lengths and distances."""
         out = []
         for i, s, d in zip(candidates.tolist(), along.tolist(), dist.tolist()):
-            err = abs(float(normalize_angle(heading_rad - self.heading_at(i, s))))
+            err = abs(wrap_angle(heading_rad - self.heading_at(i, s)))
             if err <= max_heading_error_rad:
                 out.append(LaneMatch(i, s, d, err))
         out.sort(key=lambda m: (m.distance_m + 2.0 * m.heading_error_rad, self.lane_ids[m.lane]))
@@ -202,7 +218,7 @@ class SumoLaneGraph:
         def score(m: LaneMatch) -> float:
             value = m.distance_m + HEADING_PENALTY_M_PER_RAD * m.heading_error_rad
             if motion_heading_rad is not None:
-                motion_err = abs(float(normalize_angle(motion_heading_rad - self.heading_at(m.lane, m.s_m))))
+                motion_err = abs(wrap_angle(motion_heading_rad - self.heading_at(m.lane, m.s_m)))
                 value += HEADING_PENALTY_M_PER_RAD * motion_err
             return value
 
@@ -229,22 +245,52 @@ class SumoLaneGraph:
 
     def route_polyline(self, route: list[int], start_s_m: float = 0.0) -> np.ndarray:
         """``(M, 2)`` polyline of a lane chain, starting at ``start_s_m`` on its first lane."""
-        parts = []
-        first = self.shapes[route[0]]
-        cum = self.cum_length[route[0]]
+        return self.route_polylines([route], start_s_m)[0]
+
+    def route_polylines(self, routes: list[list[int]], start_s_m: float = 0.0) -> list[np.ndarray]:
+        """``route_polyline`` of each of ``routes``, which all start on the same lane (the
+        ``routes_from`` of one position): the part on the first lane, which depends on
+        ``start_s_m``, is cut once, and the rest of each route comes from a per-route cache (it
+        does not depend on where on the first lane the agent is)."""
+        if not routes:
+            return []
+        lane = routes[0][0]
+        if any(route[0] != lane for route in routes):
+            raise ValueError("route_polylines: the routes must start on one lane")
+        first, cum = self.shapes[lane], self.cum_length[lane]
         k = int(np.searchsorted(cum, start_s_m, side="right"))
-        parts.append(np.vstack([self.point_at(route[0], start_s_m), first[k:]]))
-        for lane in route[1:]:
-            shape = self.shapes[lane]
-            # np.allclose(end, start, atol=1e-6) on the two coordinates, written out: the numpy
-            # call cost 45 us, a fifth of the route polylines the predictors build each step.
-            (ex, ey), (sx, sy) = parts[-1][-1].tolist(), shape[0].tolist()
-            if abs(ex - sx) <= 1e-6 + 1e-5 * abs(sx) and abs(ey - sy) <= 1e-6 + 1e-5 * abs(sy):
-                shape = shape[1:]
-            parts.append(shape)
-        poly = np.vstack(parts)
-        keep = np.concatenate([[True], np.hypot(*np.diff(poly, axis=0).T) > 1e-6])
-        return poly[keep]
+        head = np.vstack([self.point_at(lane, start_s_m), first[k:]])
+        (ex, ey) = head[-1].tolist()
+        out = []
+        for route in routes:
+            poly = head
+            if len(route) > 1:
+                start_xy, rest = self._route_rest(tuple(route))
+                # np.allclose(end, start, atol=1e-6) on the two coordinates, written out: the numpy
+                # call cost 45 us, a fifth of the route polylines the predictors build each step.
+                sx, sy = start_xy
+                if abs(ex - sx) <= 1e-6 + 1e-5 * abs(sx) and abs(ey - sy) <= 1e-6 + 1e-5 * abs(sy):
+                    rest = rest[1:]
+                poly = np.concatenate([head, rest])
+            keep = np.concatenate([[True], np.hypot(*np.diff(poly, axis=0).T) > 1e-6])
+            out.append(poly[keep])
+        return out
+
+    def _route_rest(self, route: tuple[int, ...]) -> tuple[tuple[float, float], np.ndarray]:
+        """The points of ``route`` after its first lane, each lane's first point dropped where it
+        repeats the previous lane's last (the second lane's is kept: whether it repeats depends
+        on the first lane's part, ``route_polylines`` decides), with the second lane's first point."""
+        cached = self._rest_cache.get(route)
+        if cached is None:
+            parts = [self.shapes[route[1]]]
+            for lane in route[2:]:
+                shape = self.shapes[lane]
+                (ex, ey), (sx, sy) = parts[-1][-1].tolist(), shape[0].tolist()
+                if abs(ex - sx) <= 1e-6 + 1e-5 * abs(sx) and abs(ey - sy) <= 1e-6 + 1e-5 * abs(sy):
+                    shape = shape[1:]
+                parts.append(shape)
+            cached = self._rest_cache[route] = (tuple(parts[0][0].tolist()), np.vstack(parts))
+        return cached
 
     def route_lane_starts(self, route: list[int], start_s_m: float = 0.0) -> np.ndarray:
         """Arc length along ``route_polyline(route, start_s_m)`` at which each lane begins."""
