@@ -209,6 +209,23 @@ def boxes_overlap(a: np.ndarray, b: np.ndarray, tolerance_m: float = TOUCH_TOLER
     return (_box_sat_penetration_m(a, b, None) > tolerance_m) & _at_one_level(z_a, z_b)
 
 
+def box_meets_path(path_boxes: np.ndarray, box: np.ndarray, tolerance_m: float = TOUCH_TOLERANCE_M) -> bool:
+    """Does ``box`` ``(5,)`` overlap any box of ``path_boxes`` ``(T, 5)`` (``boxes_overlap``; NaN
+    boxes never do)? ``trajectories_overlap_any_time`` of a one-box trajectory against a path,
+    answered as one bool: the reactive agents ask it of another party's box against a plan a few
+    times per re-planned agent and step, where the general test's set-up is most of its cost.
+    Only the path's boxes whose bounding circle meets the box's get the exact test (a pair whose
+    circles are apart is apart)."""
+    path_boxes = np.asarray(path_boxes, dtype=np.float64)
+    box = np.asarray(box, dtype=np.float64)
+    reach = _half_diagonal_m(path_boxes) + _half_diagonal_m(box)
+    dx = path_boxes[:, BoxColumn.X] - box[BoxColumn.X]
+    dy = path_boxes[:, BoxColumn.Y] - box[BoxColumn.Y]
+    with np.errstate(invalid="ignore"):
+        near = np.flatnonzero(dx * dx + dy * dy <= reach * reach + tolerance_m)
+    return bool(near.size) and bool(boxes_overlap(path_boxes[near], box, tolerance_m).any())
+
+
 #: Margin (m) by which ``_separated_on_axes_of_a`` wants a gap beyond the bound: far above the
 #: rounding of the SAT's own projections (~1e-12 m at map coordinates), so a pair it calls
 #: separated is one the exact test calls separated too, to the bit.
@@ -262,7 +279,9 @@ def swept_boxes_overlap(
     shape = motion.shape[:-1]
 
     def halves(first, second, dim=BOX_DIM):
-        return np.stack([np.broadcast_to(first, shape + (dim,)), np.broadcast_to(second, shape + (dim,))])
+        both = np.empty((2,) + shape + (dim,))
+        both[0], both[1] = first, second  # broadcast on assignment
+        return both
 
     pen = _box_sat_penetration_m(halves(a0, a1), halves(b0, b1), halves(motion, -motion, 2))
     return (pen[0] > tolerance_m) | (pen[1] > tolerance_m)
@@ -482,8 +501,21 @@ def _b_radius_and_aabb(fp: _FlatPair, traj_b) -> tuple[np.ndarray, np.ndarray]:
     is ``BoxTrajectories`` (and was not broadcast to more rows), else computed here."""
     if isinstance(traj_b, BoxTrajectories) and fp.b.shape[0] == traj_b.boxes.shape[0]:
         return traj_b.radius_m, traj_b.aabb
-    rb_all = _half_diagonal_m(fp.b)
+    rb_all = _step_radii_m(fp.b)
     return rb_all, _trajectory_aabb(fp.b, fp.valid_b, rb_all)
+
+
+def _step_radii_m(boxes: np.ndarray) -> np.ndarray:
+    """``_half_diagonal_m`` of every step of ``(N, T, 5)`` trajectories. Where every trajectory
+    keeps its box size (``trajectory_boxes``: the planner's 100 agents x 6 samples x 80 steps),
+    the first step's radius broadcast along the steps: the same values (the same arithmetic on
+    the same sizes) from one comparison pass instead of the arithmetic on every step."""
+    def steady(column: BoxColumn) -> bool:  # one column at a time: numpy's fast inner loop
+        return bool((boxes[..., column] == boxes[:, :1, column]).all())
+
+    if boxes.ndim == 3 and boxes.shape[1] > 0 and steady(BoxColumn.LENGTH) and steady(BoxColumn.WIDTH):
+        return np.broadcast_to(_half_diagonal_m(boxes[:, :1]), boxes.shape[:-1])
+    return _half_diagonal_m(boxes)
 
 
 def _aabb_candidates(aabb_a: np.ndarray, aabb_b: np.ndarray, ia_of, ib_of) -> np.ndarray:
@@ -569,7 +601,37 @@ def trajectories_overlap_same_time(
 
 def _trajectory_aabb(boxes: np.ndarray, valid: np.ndarray, radius_m: np.ndarray) -> np.ndarray:
     """``(..., 4)`` = xmin, ymin, xmax, ymax of the step circles over valid steps (empty, i.e.
-    min > max, when no step is valid)."""
+    min > max, when no step is valid).
+
+    Where every valid step of a trajectory has one radius (a trajectory's box keeps its size:
+    ``trajectory_boxes``), its box is the extremes of the centres widened by that radius, found by
+    reductions over contiguous centre columns: the same bits as the per-step circles (rounding is
+    monotone, so ``min(x - r)`` is ``min(x) - r`` to the bit) for a fraction of the passes over
+    the ``(..., T)`` steps (the planner's ego plan against 100 agents x 6 samples x 80 steps every
+    step). A trajectory whose size changes takes the per-step circles."""
+    if boxes.ndim < 2 or boxes.shape[-2] == 0:
+        return _trajectory_aabb_per_step(boxes, valid, radius_m)
+    valid = np.broadcast_to(np.asarray(valid, dtype=bool), boxes.shape[:-1])
+    radius_m = np.broadcast_to(radius_m, boxes.shape[:-1])
+    first_radius = radius_m[..., :1]
+    if not ((radius_m == first_radius) | ~valid).all():
+        return _trajectory_aabb_per_step(boxes, valid, radius_m)
+    centres = np.ascontiguousarray(np.moveaxis(boxes[..., :2], -1, 0))  # (2, ..., T)
+    if valid.all():
+        lo, hi = centres.min(axis=-1), centres.max(axis=-1)
+    else:
+        lo = np.where(valid, centres, np.inf).min(axis=-1)
+        hi = np.where(valid, centres, -np.inf).max(axis=-1)
+    # No valid step: lo = inf, hi = -inf, widened by 0 (the radius there may be NaN).
+    radius = np.where(valid.any(axis=-1), first_radius[..., 0], 0.0)
+    aabb = np.empty(boxes.shape[:-2] + (4,))
+    aabb[..., 0], aabb[..., 1] = lo[0] - radius, lo[1] - radius
+    aabb[..., 2], aabb[..., 3] = hi[0] + radius, hi[1] + radius
+    return aabb
+
+
+def _trajectory_aabb_per_step(boxes: np.ndarray, valid: np.ndarray, radius_m: np.ndarray) -> np.ndarray:
+    """``_trajectory_aabb`` from every step's own circle (trajectories whose box size changes)."""
     x, y = boxes[..., 0], boxes[..., 1]
     # One masked reduction for all four (a max is the negated min of the negated values, exactly).
     # Invalid steps are set to +inf first: a masked reduction (where=) is several times slower.

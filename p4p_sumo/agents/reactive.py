@@ -53,7 +53,9 @@ import numpy as np
 
 from p4p_sumo.scenario import STEP_S, ObjectType, StateColumn, agent_sizes
 from p4p_sumo.agents.base import AgentInput, AgentPolicy, AgentPolicyContext, AgentTargets
-from p4p_sumo.geometry import BoxTrajectories, trajectories_overlap_any_time, trajectories_overlap_same_time
+from p4p_sumo.geometry import (
+    BoxTrajectories, SameTimeOverlap, box_meets_path, trajectories_overlap_any_time, trajectories_overlap_same_time,
+)
 from p4p_sumo.kinematics import (
     YIELD_MARGIN_M, Path, constant_speed_profile, state_from_plan_row, stop_profile, trajectory_along,
 )
@@ -226,10 +228,14 @@ class ReactivePolicy(AgentPolicy):
 
     def _ahead_on_path(self, mover: int, mover_plan: np.ndarray, other: int, other_state: np.ndarray,
                        road_z_m: np.ndarray | None = None) -> bool:
-        """The other party's current box overlaps the mover's planned path (any time)."""
-        box = np.array([[[other_state[StateColumn.X], other_state[StateColumn.Y], other_state[StateColumn.HEADING],
-                          self.lengths[other], self.widths[other]]]])
-        return bool(self._overlap(trajectories_overlap_any_time, mover, mover_plan, box, [other], road_z_m).overlap[0])
+        """The other party's current box overlaps the mover's planned path (any time; on a map
+        with two road levels, at the mover's level: ``_overlap``)."""
+        box = np.array([other_state[StateColumn.X], other_state[StateColumn.Y], other_state[StateColumn.HEADING],
+                        self.lengths[other], self.widths[other]])
+        if road_z_m is None:
+            return box_meets_path(self._boxes(mover, mover_plan), box)
+        return bool(self._overlap(trajectories_overlap_any_time, mover, mover_plan, box[None, None], [other],
+                                  road_z_m).overlap[0])
 
     def _yields(self, a: int, plan_a: np.ndarray, b: int, plan_b: np.ndarray, now: np.ndarray,
                 history: np.ndarray, history_valid: np.ndarray, road_z_m: np.ndarray | None = None,
@@ -363,6 +369,10 @@ class ReactivePolicy(AgentPolicy):
         ``MAX_REPLANNED_PER_STEP`` new ones). The order matters: each agent yields (or not) to the
         ego and to the agents planned before it. Returns agent row -> plan, in planning order."""
         order = [a for a in self.replanned_order if view.present[a]]
+        # Those re-planned before this step: their nominal plans depend on nothing planned this
+        # step, so they are made first and tested against the log followers in one batch.
+        nominals = {a: self._nominal(a, self.replanned[a], view.now[a], view.signals) for a in order}
+        follower_hits = self._log_follower_hits(nominals, view)
         queued = set(queue)
         planned: dict[int, np.ndarray] = {}
         pulled = 0
@@ -377,25 +387,28 @@ class ReactivePolicy(AgentPolicy):
             a = order[i]
             i += 1
             r = self.replanned[a]
-            plan, followers_hit = self._plan_agent(a, r, view, planned)
+            plan, followers_hit = self._plan_agent(a, r, view, planned, nominals.pop(a, None), follower_hits.pop(a, None))
             r.plan = planned[a] = plan
             for b in self._pulled_in(a, r.plan, view, queued, followers_hit):
                 queue.append(b)
                 queued.add(b)
         return planned
 
-    def _plan_agent(self, a: int, r: _Replanned, view: _StepView,
-                    planned: dict[int, np.ndarray]) -> tuple[np.ndarray, np.ndarray | None]:
+    def _plan_agent(self, a: int, r: _Replanned, view: _StepView, planned: dict[int, np.ndarray],
+                    nominal: np.ndarray | None = None,
+                    follower_hits: SameTimeOverlap | None = None) -> tuple[np.ndarray, np.ndarray | None]:
         """One agent's plan: its nominal plan, or, when it must yield to someone, a stop before the
         first of the conflict points along the same path. With it, when the plan is the nominal
         one, the ``(A,)`` log followers whose futures it overlaps (``_pulled_in`` asks the same
-        question of the plan; None when the plan is a stop)."""
+        question of the plan; None when the plan is a stop). ``nominal`` and ``follower_hits``:
+        made already (``_plan_replanned``, ``_log_follower_hits``)."""
         now = view.now[a]
-        nominal = self._nominal(a, r, now, view.signals)
+        if nominal is None:
+            nominal = self._nominal(a, r, now, view.signals)
         # Arc length from where the agent is now to each plan step (index h + 1).
         pts = np.vstack([now[[StateColumn.X, StateColumn.Y]][None], nominal[:, :2]])
         s_plan = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(pts, axis=0).T))])
-        follower_points, followers_hit = self._log_follower_stop_points(a, nominal, s_plan, view)
+        follower_points, followers_hit = self._log_follower_stop_points(a, nominal, s_plan, view, follower_hits)
         stop_points = self._yield_stop_points(a, nominal, s_plan, view, planned) + follower_points
         if not stop_points:
             return nominal, followers_hit
@@ -430,17 +443,38 @@ class ReactivePolicy(AgentPolicy):
         followers[list(also_not)] = False
         return followers
 
-    def _log_follower_stop_points(self, a: int, nominal: np.ndarray, s_plan: np.ndarray,
-                                  view: _StepView) -> tuple[list[float], np.ndarray]:
+    def _log_follower_hits(self, nominals: dict[int, np.ndarray], view: _StepView) -> dict[int, SameTimeOverlap]:
+        """The swept same-step test of several agents' nominal plans against the futures of the
+        agents following their logs now, in one call (on a flat map; {} on a map with two road
+        levels, where each agent's test follows heights along its own plan): agent -> ``(A,)``
+        result. Who follows its log only shrinks during a step (agents pulled in leave their
+        logs), so ``_log_follower_stop_points`` restricts the result to the followers of its
+        turn: per pair the test is the one it would run itself, to the bit."""
+        if view.road_z_m is not None or len(nominals) < 2:
+            return {}
+        followers = self._log_followers(view)
+        if not followers.any():
+            return {}
+        plans = np.stack([self._boxes(a, nominal) for a, nominal in nominals.items()])  # (n, H, 5)
+        hits = trajectories_overlap_same_time(plans[:, None], view.future_boxes.only(followers), swept=True)
+        return {a: SameTimeOverlap(hits.overlap[i], hits.first_step[i]) for i, a in enumerate(nominals)}
+
+    def _log_follower_stop_points(self, a: int, nominal: np.ndarray, s_plan: np.ndarray, view: _StepView,
+                                  follower_hits: SameTimeOverlap | None = None) -> tuple[list[float], np.ndarray]:
         """Log followers cannot react, so a re-planned agent about to run into one (from behind or
         from the side) yields to it: a stop point before each such contact. One that would hit
         this agent from behind is not braked for (braking makes it worse); ``_pulled_in``
-        re-plans it instead. Also returns the ``(A,)`` followers the nominal plan overlaps."""
+        re-plans it instead. Also returns the ``(A,)`` followers the nominal plan overlaps.
+        ``follower_hits``: the test of this plan made already, against a superset of the
+        followers (``_log_follower_hits``)."""
         followers = self._log_followers(view)
         if not followers.any():
             return [], followers
-        hits = self._overlap(trajectories_overlap_same_time, a, nominal, view.future_boxes.only(followers),
-                             np.arange(followers.size), view.road_z_m, swept=True)
+        if follower_hits is not None:
+            hits = SameTimeOverlap(follower_hits.overlap & followers, follower_hits.first_step)
+        else:
+            hits = self._overlap(trajectories_overlap_same_time, a, nominal, view.future_boxes.only(followers),
+                                 np.arange(followers.size), view.road_z_m, swept=True)
         points = []
         for b in np.flatnonzero(hits.overlap):
             k = int(hits.first_step[b])
