@@ -19,6 +19,7 @@ Core layer: imports only the scenario model, the trajectory layout and numpy.
 from __future__ import annotations
 
 import bisect
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -174,24 +175,29 @@ def nominal_profile(speed_mps: float, path: Path, limits: AccelerationLimits, st
 
     Returns ``(s_m, speed_mps)``, each ``(steps,)``: the state after each future step.
     """
-    s = np.empty(steps)
-    v = np.empty(steps)
+    s = [0.0] * steps
+    v = [0.0] * steps
     cur_s, cur_v = 0.0, max(float(speed_mps), 0.0)
     length = path.length_m
-    # Scalar lookups in a step loop: bisect on Python lists beats numpy's per-call overhead.
+    # A scalar loop in plain Python floats: bisect on lists and math.sqrt (IEEE sqrt, as
+    # np.sqrt) beat numpy's per-call overhead; the constants are the products the loop used to
+    # form every step, so every value is the same to the bit.
     vertex_s = path.s_m.tolist()
     lane_limits = path.speed_limit_mps.tolist()
+    two_decel = 2.0 * limits.decel_mps2
+    speed_up = limits.accel_mps2 * STEP_S
+    slow_down = limits.decel_mps2 * STEP_S
     for k in range(steps):
         limit = lane_limits[max(bisect.bisect_right(vertex_s, cur_s) - 1, 0)]
         room = max(length - cur_s, 0.0)
-        target = min(limit, np.sqrt(2.0 * limits.decel_mps2 * room))
+        target = min(limit, math.sqrt(two_decel * room))
         if cur_v < target:
-            cur_v = min(target, cur_v + limits.accel_mps2 * STEP_S)
+            cur_v = min(target, cur_v + speed_up)
         else:
-            cur_v = max(target, cur_v - limits.decel_mps2 * STEP_S)
+            cur_v = max(target, cur_v - slow_down)
         cur_s = min(cur_s + cur_v * STEP_S, length)
         s[k], v[k] = cur_s, cur_v
-    return s, v
+    return np.array(s), np.array(v)
 
 
 def stop_profile(speed_mps: float, stop_s_m: float, limits: AccelerationLimits, steps: int = HORIZON_STEPS, *,

@@ -40,14 +40,14 @@ def trajectory_boxes(traj: np.ndarray, length_m: np.ndarray | float, width_m: np
 
     ``length_m`` / ``width_m`` broadcast against the leading dimensions (one per trajectory).
     """
-    per_step = traj.shape[:-1]  # (..., T)
-
-    def per_step_value(v):
-        v = np.asarray(v, dtype=np.float64)
-        return np.broadcast_to(v[..., None] if v.ndim else v, per_step)
-
-    length, width = per_step_value(length_m), per_step_value(width_m)
-    return np.stack(
-        [traj[..., TrajColumn.X], traj[..., TrajColumn.Y], traj[..., TrajColumn.HEADING], length, width], axis=-1
-    )
+    traj = np.asarray(traj)
+    # Filled column by column (sizes broadcast on assignment): one pass, no per-step copies of
+    # the sizes (the loop turns 100 agents x 6 samples x 80 steps into boxes every step).
+    boxes = np.empty(traj.shape[:-1] + (5,), dtype=np.result_type(traj.dtype, np.float64))
+    boxes[..., :2] = traj[..., TrajColumn.X : TrajColumn.Y + 1]
+    boxes[..., 2] = traj[..., TrajColumn.HEADING]
+    for column, size in ((3, length_m), (4, width_m)):
+        size = np.asarray(size, dtype=np.float64)
+        boxes[..., column] = size[..., None] if size.ndim else size
+    return boxes
 
