@@ -589,6 +589,12 @@ def trajectories_overlap_same_time(
             reach_iv = np.maximum(reach[:, :-1], reach[:, 1:])
             with np.errstate(invalid="ignore"):
                 near_iv = both_iv & (dist[:, :-1] <= reach_iv + 2.0 * rel_m + tolerance_m)
+            # An interval from a pair's first contact at a step on changes neither answer (they
+            # touch; the first step is that one or an earlier interval's): only earlier ones count.
+            touched = hits.any(axis=-1)
+            if touched.any():
+                first_contact = np.where(touched, np.argmax(hits, axis=-1), num_steps)
+                near_iv &= steps[:-1] < first_contact[:, None]
             p, k = np.nonzero(near_iv)
             if p.size:
                 hits[p, k] |= swept_boxes_overlap(a[p, k], a[p, k + 1], b[p, k], b[p, k + 1], tolerance_m)
