@@ -60,6 +60,13 @@ VERTICAL_CLEARANCE_M = 1.5
 #: Below this relative displacement (m) over a step, the sweep axis is degenerate and skipped.
 _MIN_SWEEP_M = 1e-9
 
+#: Margin (m) by which two boxes must stay farther apart at both ends of an interval than their
+#: relative motion over it for the same-time test to skip the swept test of that interval. The
+#: exact swept test then finds them apart on one of its axes by at least the distance over
+#: sqrt(2) (its polygons' corners turn by at most 90 degrees), far above its rounding (~1e-12 m)
+#: and ``TOUCH_TOLERANCE_M``: skipping changes no answer.
+_SWEPT_CLEAR_MARGIN_M = 1e-3
+
 #: Upper bound on the number of (pair, step, step) elements materialised at once in the any-time
 #: broad phase (about 8 bytes x 3 arrays each), to keep memory bounded when many are close.
 _PAIRWISE_CHUNK_ELEMENTS = 1 << 21
@@ -518,6 +525,32 @@ def _step_radii_m(boxes: np.ndarray) -> np.ndarray:
     return _half_diagonal_m(boxes)
 
 
+def rows_that_may_meet(traj_a: np.ndarray, traj_b: np.ndarray, radius_b_m: np.ndarray) -> np.ndarray:
+    """``(N,)`` rows of ``traj_b`` ``(N, ..., T, 5)`` (an agent's samples) that can hold a
+    trajectory meeting ``traj_a`` ``(T, 5)`` (one plan) at all. ``radius_b_m`` ``(N,)``: at least
+    the half-diagonal of every box of the row (its agent's box).
+
+    A broad phase by rows for ``trajectories_overlap_same_time`` and ``_any_time``: a row whose
+    centres, widened by its radius, stay clear of the plan's trajectory bounding box (the one
+    those tests use) holds no trajectory whose bounding box meets it, so those tests would find
+    nothing in it. Testing only the other rows gives their answers to the bit, for one pass over
+    the rows' centres instead of every per-trajectory pass (the planner's 100 agents x 6 samples
+    x 80 steps, of which a few agents come near). A row with a NaN centre counts as near (the
+    tests skip NaN steps, the extremes here would not)."""
+    a = np.asarray(traj_a, dtype=np.float64)
+    aabb_a = _trajectory_aabb(a, _valid_or_finite(a, None), _half_diagonal_m(a))
+    rows = traj_b.shape[0]
+    x = np.ascontiguousarray(traj_b[..., BoxColumn.X]).reshape(rows, -1)
+    y = np.ascontiguousarray(traj_b[..., BoxColumn.Y]).reshape(rows, -1)
+    if x.shape[1] == 0:
+        return np.zeros(rows, dtype=bool)
+    radius = np.asarray(radius_b_m, dtype=np.float64)
+    lo_x, hi_x, lo_y, hi_y = x.min(axis=1), x.max(axis=1), y.min(axis=1), y.max(axis=1)
+    meet = ((lo_x - radius <= aabb_a[2]) & (aabb_a[0] <= hi_x + radius)
+            & (lo_y - radius <= aabb_a[3]) & (aabb_a[1] <= hi_y + radius))
+    return meet | np.isnan(lo_x + lo_y + radius)
+
+
 def _aabb_candidates(aabb_a: np.ndarray, aabb_b: np.ndarray, ia_of, ib_of) -> np.ndarray:
     """Flat batch indices whose two trajectory bounding boxes intersect."""
     box_a = aabb_a[ia_of]
@@ -577,8 +610,14 @@ def trajectories_overlap_same_time(
         with np.errstate(invalid="ignore"):
             near = both & level & (dist <= reach + tolerance_m)
         idx = np.nonzero(near)
+        # A lower bound (m) on the distance between the two boxes at each step: their circles'
+        # (negative where those meet), or better, the separation the exact test found on its
+        # axes (NaN where a box is).
+        gap_m = dist - reach
         if idx[0].size:
-            hits[idx] = boxes_overlap(a[idx], b[idx], tolerance_m)
+            penetration = _box_sat_penetration_m(a[idx], b[idx], None)
+            hits[idx] = penetration > tolerance_m  # ``boxes_overlap``
+            gap_m[idx] = np.maximum(gap_m[idx], -penetration)
 
         if swept and num_steps > 1:
             both_iv = both[:, :-1] & both[:, 1:]
@@ -595,6 +634,11 @@ def trajectories_overlap_same_time(
             if touched.any():
                 first_contact = np.where(touched, np.argmax(hits, axis=-1), num_steps)
                 near_iv &= steps[:-1] < first_contact[:, None]
+            # A box swept by the relative motion stays within that distance of where it began:
+            # boxes farther apart than it (by ``_SWEPT_CLEAR_MARGIN_M``) at both ends of an
+            # interval do not meet during it, and the exact swept test would say so.
+            with np.errstate(invalid="ignore"):
+                near_iv &= ~(np.minimum(gap_m[:, :-1], gap_m[:, 1:]) > rel_m + _SWEPT_CLEAR_MARGIN_M)
             p, k = np.nonzero(near_iv)
             if p.size:
                 hits[p, k] |= swept_boxes_overlap(a[p, k], a[p, k + 1], b[p, k], b[p, k + 1], tolerance_m)

@@ -1,0 +1,160 @@
+"""The step loop's speed-ups (issue 19: a 100-agent step) give the answers of the code they
+replace, to the bit: the same-time overlap test against a brute-force one (no broad phase, no
+skipped intervals), its trajectory bounding boxes against the per-step circles, the one-box path
+test against the any-time test, box building and the nominal speed profile against the numpy
+code they were, and the reactive agents' batched log-follower test against the per-agent test."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from p4p_sumo import geometry
+from p4p_sumo.agents.reactive import ReactivePolicy
+from p4p_sumo.geometry import (
+    boxes_overlap, box_meets_path, swept_boxes_overlap, trajectories_overlap_any_time, trajectories_overlap_same_time,
+)
+from p4p_sumo.kinematics import AccelerationLimits, Path, nominal_profile
+from p4p_sumo.scenario import STEP_S
+from p4p_sumo.simulation.options import RunOptions
+from p4p_sumo.simulation.runner import prepare_scenario, run_prepared
+from p4p_sumo.trajectory import TrajColumn, trajectory_boxes
+
+
+def _crowd(rng: np.random.Generator, num: int, steps: int = 30, sizes_change: bool = False) -> tuple[np.ndarray, np.ndarray]:
+    """``num`` box trajectories crossing a 30 m square (many meet, some stand still, some touch
+    at a step, some only between steps), a few steps invalid or NaN."""
+    start = rng.uniform(-15, 15, (num, 1, 2))
+    velocity = rng.uniform(-3.0, 3.0, (num, 1, 2)) * (rng.random((num, 1, 1)) < 0.8)
+    xy = start + velocity * np.arange(steps)[None, :, None]
+    heading = np.broadcast_to(np.arctan2(velocity[..., 1], velocity[..., 0]), (num, steps))
+    size = np.broadcast_to(rng.uniform(1, 5, (num, 1, 2)), (num, steps, 2)).copy()
+    if sizes_change:
+        size[::3, steps // 2:] += 0.5
+    boxes = np.concatenate([xy, heading[..., None], size], axis=-1)
+    boxes[rng.random((num, steps)) < 0.03] = np.nan
+    return boxes, rng.random((num, steps)) > 0.1
+
+
+def _same_time_brute_force(plan: np.ndarray, boxes: np.ndarray, valid: np.ndarray):
+    """Every step and every interval of every pair through the exact tests, nothing skipped."""
+    both = valid & np.isfinite(plan).all(-1) & np.isfinite(boxes).all(-1)
+    a = np.broadcast_to(plan, boxes.shape)
+    hits = both & boxes_overlap(a, boxes)
+    iv = both[:, :-1] & both[:, 1:]
+    hits[:, :-1] |= iv & swept_boxes_overlap(a[:, :-1], a[:, 1:], boxes[:, :-1], boxes[:, 1:])
+    overlap = hits.any(-1)
+    return overlap, np.where(overlap, np.argmax(hits, -1), -1)
+
+
+@pytest.mark.parametrize("sizes_change", [False, True])
+def test_same_time_overlap_matches_brute_force(sizes_change):
+    rng = np.random.default_rng(11)
+    boxes, valid = _crowd(rng, 80, sizes_change=sizes_change)
+    plans = _crowd(rng, 6)[0]
+    for plan in plans:
+        got = trajectories_overlap_same_time(plan, boxes, valid_b=valid)
+        want_overlap, want_first = _same_time_brute_force(plan, boxes, valid)
+        assert want_overlap.any() and not want_overlap.all()  # the case tests something
+        np.testing.assert_array_equal(got.overlap, want_overlap)
+        np.testing.assert_array_equal(got.first_step, want_first)
+    # Several plans at once (the reactive agents' batch): row by row the same answers.
+    batch = trajectories_overlap_same_time(plans[:, None], boxes, valid_b=valid)
+    for i, plan in enumerate(plans):
+        one = trajectories_overlap_same_time(plan, boxes, valid_b=valid)
+        np.testing.assert_array_equal(batch.overlap[i], one.overlap)
+        np.testing.assert_array_equal(batch.first_step[i], one.first_step)
+
+
+@pytest.mark.parametrize("sizes_change", [False, True])
+def test_trajectory_bounding_boxes_match_the_step_circles(sizes_change):
+    rng = np.random.default_rng(4)
+    boxes, valid = _crowd(rng, 40, sizes_change=sizes_change)
+    valid[3] = False  # no valid step: an empty box
+    valid = valid & np.isfinite(boxes).all(-1)
+    radius = geometry._half_diagonal_m(boxes)
+    radius[5] = np.nan  # a size never known, on a row with no valid step
+    valid[5] = False
+    for v in (valid, np.ones_like(valid) & np.isfinite(boxes).all(-1)):
+        got = geometry._trajectory_aabb(boxes, v, radius)
+        want = geometry._trajectory_aabb_per_step(boxes, v, radius)
+        np.testing.assert_array_equal(got, want)
+    assert np.isinf(geometry._trajectory_aabb(boxes, valid, radius)[[3, 5]]).all()
+    steady = geometry._step_radii_m(boxes)
+    np.testing.assert_array_equal(steady, geometry._half_diagonal_m(boxes))
+
+
+def test_one_box_on_a_path_matches_the_any_time_test():
+    rng = np.random.default_rng(8)
+    paths, _ = _crowd(rng, 12, steps=80)
+    others, _ = _crowd(rng, 40, steps=1)
+    answers = []
+    for path in paths:
+        for box in others[:, 0]:
+            want = bool(trajectories_overlap_any_time(path, box[None, None]).overlap[0])
+            assert box_meets_path(path, box) == want
+            answers.append(want)
+    assert any(answers) and not all(answers)
+
+
+def test_trajectory_boxes_are_the_stacked_columns():
+    rng = np.random.default_rng(2)
+    traj = rng.normal(size=(7, 3, 80, 4))
+    traj[0, 0, 5] = np.nan
+    lengths, widths = rng.uniform(1, 5, (7, 1)), rng.uniform(1, 2, (7, 1))
+    want = np.stack([traj[..., TrajColumn.X], traj[..., TrajColumn.Y], traj[..., TrajColumn.HEADING],
+                     np.broadcast_to(lengths[..., None], traj.shape[:-1]),
+                     np.broadcast_to(widths[..., None], traj.shape[:-1])], axis=-1)
+    np.testing.assert_array_equal(trajectory_boxes(traj, lengths, widths), want)
+    np.testing.assert_array_equal(trajectory_boxes(traj[0, 0], 4.5, 1.8)[:, 3:], np.tile([4.5, 1.8], (80, 1)))
+
+
+def _nominal_profile_numpy(speed_mps, path, limits, steps=80):
+    """The profile loop as it was, with numpy's sqrt and the products formed every step."""
+    import bisect
+
+    s, v = np.empty(steps), np.empty(steps)
+    cur_s, cur_v = 0.0, max(float(speed_mps), 0.0)
+    vertex_s, lane_limits = path.s_m.tolist(), path.speed_limit_mps.tolist()
+    for k in range(steps):
+        limit = lane_limits[max(bisect.bisect_right(vertex_s, cur_s) - 1, 0)]
+        target = min(limit, np.sqrt(2.0 * limits.decel_mps2 * max(path.length_m - cur_s, 0.0)))
+        if cur_v < target:
+            cur_v = min(target, cur_v + limits.accel_mps2 * STEP_S)
+        else:
+            cur_v = max(target, cur_v - limits.decel_mps2 * STEP_S)
+        cur_s = min(cur_s + cur_v * STEP_S, path.length_m)
+        s[k], v[k] = cur_s, cur_v
+    return s, v
+
+
+def test_nominal_profile_matches_the_numpy_loop():
+    rng = np.random.default_rng(6)
+    limits = AccelerationLimits(1.5, 3.0, 8.0, 2.0)
+    for _ in range(300):
+        points = np.cumsum(rng.uniform(0, rng.choice([0.5, 5.0, 30.0]), (int(rng.integers(2, 30)), 2)), axis=0)
+        path = Path.from_points(points, rng.choice([5.0, 8.33, 13.4, 20.0], len(points)))
+        speed = float(rng.choice([0.0, rng.uniform(0, 25)]))
+        for got, want in zip(nominal_profile(speed, path, limits), _nominal_profile_numpy(speed, path, limits)):
+            np.testing.assert_array_equal(got, want)
+
+
+def test_batched_log_follower_test_matches_the_per_agent_test(monkeypatch):
+    """A busy bundled scene (106 tracks, agents re-planned over many steps): each batched answer,
+    cut to the followers of the agent's turn, is the per-agent test's."""
+    checked = []
+    plain = ReactivePolicy._log_follower_stop_points
+
+    def both_ways(self, a, nominal, s_plan, view, follower_hits=None):
+        got = plain(self, a, nominal, s_plan, view, follower_hits)
+        if follower_hits is not None:
+            want = plain(self, a, nominal, s_plan, view, None)
+            assert got[0] == want[0]
+            np.testing.assert_array_equal(got[1], want[1])
+            checked.append(bool(got[1].any()))
+        return got
+
+    monkeypatch.setattr(ReactivePolicy, "_log_follower_stop_points", both_ways)
+    scenario, network = prepare_scenario(None, "344b8c549f39d0b2")
+    run_prepared(scenario, network, RunOptions(predictor="cv", agents="reactive", diverse=True, max_steps=20))
+    assert len(checked) >= 10 and any(checked)
