@@ -508,44 +508,33 @@ def _b_radius_and_aabb(fp: _FlatPair, traj_b) -> tuple[np.ndarray, np.ndarray]:
     is ``BoxTrajectories`` (and was not broadcast to more rows), else computed here."""
     if isinstance(traj_b, BoxTrajectories) and fp.b.shape[0] == traj_b.boxes.shape[0]:
         return traj_b.radius_m, traj_b.aabb
-    rb_all = _step_radii_m(fp.b)
+    rb_all = _half_diagonal_m(fp.b)
     return rb_all, _trajectory_aabb(fp.b, fp.valid_b, rb_all)
 
 
-def _step_radii_m(boxes: np.ndarray) -> np.ndarray:
-    """``_half_diagonal_m`` of every step of ``(N, T, 5)`` trajectories. Where every trajectory
-    keeps its box size (``trajectory_boxes``: the planner's 100 agents x 6 samples x 80 steps),
-    the first step's radius broadcast along the steps: the same values (the same arithmetic on
-    the same sizes) from one comparison pass instead of the arithmetic on every step."""
-    def steady(column: BoxColumn) -> bool:  # one column at a time: numpy's fast inner loop
-        return bool((boxes[..., column] == boxes[:, :1, column]).all())
-
-    if boxes.ndim == 3 and boxes.shape[1] > 0 and steady(BoxColumn.LENGTH) and steady(BoxColumn.WIDTH):
-        return np.broadcast_to(_half_diagonal_m(boxes[:, :1]), boxes.shape[:-1])
-    return _half_diagonal_m(boxes)
-
-
-def rows_that_may_meet(traj_a: np.ndarray, traj_b: np.ndarray, radius_b_m: np.ndarray) -> np.ndarray:
-    """``(N,)`` rows of ``traj_b`` ``(N, ..., T, 5)`` (an agent's samples) that can hold a
-    trajectory meeting ``traj_a`` ``(T, 5)`` (one plan) at all. ``radius_b_m`` ``(N,)``: at least
-    the half-diagonal of every box of the row (its agent's box).
+def rows_that_may_meet(traj_a: np.ndarray, x_b_m: np.ndarray, y_b_m: np.ndarray, radius_b_m: np.ndarray) -> np.ndarray:
+    """``(N,)`` rows of box trajectories ``b`` (``(N, ..., T)`` centres ``x_b_m``, ``y_b_m``: an
+    agent's samples) that can hold a trajectory meeting ``traj_a`` ``(T, 5)`` (one plan) at all.
+    ``radius_b_m`` ``(N,)``: at least the half-diagonal of every box of the row (its agent's box).
 
     A broad phase by rows for ``trajectories_overlap_same_time`` and ``_any_time``: a row whose
     centres, widened by its radius, stay clear of the plan's trajectory bounding box (the one
     those tests use) holds no trajectory whose bounding box meets it, so those tests would find
     nothing in it. Testing only the other rows gives their answers to the bit, for one pass over
     the rows' centres instead of every per-trajectory pass (the planner's 100 agents x 6 samples
-    x 80 steps, of which a few agents come near). A row with a NaN centre counts as near (the
-    tests skip NaN steps, the extremes here would not)."""
+    x 80 steps, of which a few agents come near). NaN centres are skipped, as the tests skip
+    them; a row with none known, or a NaN radius, counts as near."""
     a = np.asarray(traj_a, dtype=np.float64)
     aabb_a = _trajectory_aabb(a, _valid_or_finite(a, None), _half_diagonal_m(a))
-    rows = traj_b.shape[0]
-    x = np.ascontiguousarray(traj_b[..., BoxColumn.X]).reshape(rows, -1)
-    y = np.ascontiguousarray(traj_b[..., BoxColumn.Y]).reshape(rows, -1)
+    rows = x_b_m.shape[0]
+    x = np.ascontiguousarray(x_b_m, dtype=np.float64).reshape(rows, -1)
+    y = np.ascontiguousarray(y_b_m, dtype=np.float64).reshape(rows, -1)
     if x.shape[1] == 0:
         return np.zeros(rows, dtype=bool)
     radius = np.asarray(radius_b_m, dtype=np.float64)
-    lo_x, hi_x, lo_y, hi_y = x.min(axis=1), x.max(axis=1), y.min(axis=1), y.max(axis=1)
+    # fmin / fmax skip NaN centres (the tests skip those steps); a row of NaN stays NaN.
+    lo_x, hi_x = np.fmin.reduce(x, axis=1), np.fmax.reduce(x, axis=1)
+    lo_y, hi_y = np.fmin.reduce(y, axis=1), np.fmax.reduce(y, axis=1)
     meet = ((lo_x - radius <= aabb_a[2]) & (aabb_a[0] <= hi_x + radius)
             & (lo_y - radius <= aabb_a[3]) & (aabb_a[1] <= hi_y + radius))
     return meet | np.isnan(lo_x + lo_y + radius)
@@ -649,6 +638,11 @@ def trajectories_overlap_same_time(
     return SameTimeOverlap(overlap.reshape(fp.lead), first.reshape(fp.lead))
 
 
+#: Below this many steps (all trajectories together) ``_trajectory_aabb`` takes the per-step
+#: circles: its own checks and copies cost more than they save on a few plans.
+_AABB_BY_EXTREMES_MIN_STEPS = 16384
+
+
 def _trajectory_aabb(boxes: np.ndarray, valid: np.ndarray, radius_m: np.ndarray) -> np.ndarray:
     """``(..., 4)`` = xmin, ymin, xmax, ymax of the step circles over valid steps (empty, i.e.
     min > max, when no step is valid).
@@ -657,9 +651,9 @@ def _trajectory_aabb(boxes: np.ndarray, valid: np.ndarray, radius_m: np.ndarray)
     ``trajectory_boxes``), its box is the extremes of the centres widened by that radius, found by
     reductions over contiguous centre columns: the same bits as the per-step circles (rounding is
     monotone, so ``min(x - r)`` is ``min(x) - r`` to the bit) for a fraction of the passes over
-    the ``(..., T)`` steps (the planner's ego plan against 100 agents x 6 samples x 80 steps every
-    step). A trajectory whose size changes takes the per-step circles."""
-    if boxes.ndim < 2 or boxes.shape[-2] == 0:
+    the ``(..., T)`` steps (a plan against 100 agents x 6 samples x 80 steps, every
+    step). A trajectory whose size changes, and a few trajectories, take the per-step circles."""
+    if boxes.ndim < 2 or boxes.shape[-2] == 0 or boxes[..., 0].size < _AABB_BY_EXTREMES_MIN_STEPS:
         return _trajectory_aabb_per_step(boxes, valid, radius_m)
     valid = np.broadcast_to(np.asarray(valid, dtype=bool), boxes.shape[:-1])
     radius_m = np.broadcast_to(radius_m, boxes.shape[:-1])

@@ -12,7 +12,8 @@ import pytest
 from p4p_sumo import geometry
 from p4p_sumo.agents.reactive import ReactivePolicy
 from p4p_sumo.geometry import (
-    boxes_overlap, box_meets_path, swept_boxes_overlap, trajectories_overlap_any_time, trajectories_overlap_same_time,
+    boxes_overlap, box_meets_path, rows_that_may_meet, swept_boxes_overlap, trajectories_overlap_any_time,
+    trajectories_overlap_same_time,
 )
 from p4p_sumo.kinematics import AccelerationLimits, Path, nominal_profile
 from p4p_sumo.scenario import STEP_S
@@ -66,8 +67,32 @@ def test_same_time_overlap_matches_brute_force(sizes_change):
         np.testing.assert_array_equal(batch.first_step[i], one.first_step)
 
 
+def test_rows_far_from_the_plan_hold_no_overlap():
+    """The planner's broad phase by agents: 30 agents x 6 samples, tested only where their
+    samples come near the plan, give the answers of the test on all of them."""
+    rng = np.random.default_rng(9)
+    samples = np.stack([_crowd(rng, 6)[0] for _ in range(30)])  # (30, 6, T, 5), one size per sample
+    samples[..., 3:] = rng.uniform(1, 5, (30, 1, 1, 2))  # one box size per agent
+    samples[..., :2] *= 0.3  # slower (a 10 m square)
+    samples[..., :2] += rng.uniform(-40, 40, (30, 1, 1, 2))  # agents spread over a 90 m square
+    samples[4, 2, 7, :2] = np.nan  # a NaN centre: skipped
+    samples[5, :, :, 0] = np.nan  # no centre known: the row counts as near
+    radius = geometry._half_diagonal_m(samples[:, 0, 0])
+    plans = _crowd(rng, 5)[0]
+    plans[..., :2] *= 0.3
+    for plan in plans:
+        near = rows_that_may_meet(plan, samples[..., 0], samples[..., 1], radius)
+        whole = trajectories_overlap_same_time(plan, samples)
+        part = trajectories_overlap_same_time(plan, samples[near])
+        assert whole.overlap.any() and 0 < near.sum() < near.size and near[5]
+        assert not whole.overlap[~near].any()
+        np.testing.assert_array_equal(part.overlap, whole.overlap[near])
+        np.testing.assert_array_equal(part.first_step, whole.first_step[near])
+
+
 @pytest.mark.parametrize("sizes_change", [False, True])
-def test_trajectory_bounding_boxes_match_the_step_circles(sizes_change):
+def test_trajectory_bounding_boxes_match_the_step_circles(sizes_change, monkeypatch):
+    monkeypatch.setattr(geometry, "_AABB_BY_EXTREMES_MIN_STEPS", 0)  # the shortcut on a small crowd too
     rng = np.random.default_rng(4)
     boxes, valid = _crowd(rng, 40, sizes_change=sizes_change)
     valid[3] = False  # no valid step: an empty box
@@ -80,8 +105,6 @@ def test_trajectory_bounding_boxes_match_the_step_circles(sizes_change):
         want = geometry._trajectory_aabb_per_step(boxes, v, radius)
         np.testing.assert_array_equal(got, want)
     assert np.isinf(geometry._trajectory_aabb(boxes, valid, radius)[[3, 5]]).all()
-    steady = geometry._step_radii_m(boxes)
-    np.testing.assert_array_equal(steady, geometry._half_diagonal_m(boxes))
 
 
 def test_one_box_on_a_path_matches_the_any_time_test():

@@ -324,20 +324,24 @@ class P4PPlanner:
         dy = agent_row[TrajColumn.Y] - ego_row[TrajColumn.Y]
         return bool(dx * np.cos(h) + dy * np.sin(h) < 0.0)
 
-    def _sample_hits(self, ego_boxes: np.ndarray, sample_boxes: np.ndarray, agent_lengths_m: np.ndarray,
-                     agent_widths_m: np.ndarray, ego_road_z_m: float | None,
-                     agent_road_z_m: np.ndarray | None) -> SameTimeOverlap:
+    def _sample_hits(self, ego_boxes: np.ndarray, prediction: Prediction, agent_lengths_m: np.ndarray,
+                     agent_widths_m: np.ndarray, ego_road_z_m: float | None, agent_road_z_m: np.ndarray | None,
+                     sample_boxes: np.ndarray | None) -> SameTimeOverlap:
         """``(N, K)`` the swept same-time test of the plan's boxes against every sample (at one
         road level), run on the agents whose samples come near the plan at all
-        (``geometry.rows_that_may_meet``; the others cannot touch it): the answers of the test
-        on all of them, to the bit."""
+        (``geometry.rows_that_may_meet``; the others cannot touch it), whose samples alone are
+        made boxes: the answers of the test on all of them, to the bit."""
+        samples = prediction.samples
         radius = 0.5 * np.sqrt(np.asarray(agent_lengths_m, dtype=np.float64) ** 2
                                + np.asarray(agent_widths_m, dtype=np.float64) ** 2)
-        near = np.flatnonzero(rows_that_may_meet(ego_boxes, sample_boxes, radius))
-        overlap = np.zeros(sample_boxes.shape[:2], dtype=bool)
-        first = np.full(sample_boxes.shape[:2], -1, dtype=np.int64)
+        near = np.flatnonzero(rows_that_may_meet(ego_boxes, samples[..., TrajColumn.X], samples[..., TrajColumn.Y],
+                                                 radius))
+        overlap = np.zeros(samples.shape[:2], dtype=bool)
+        first = np.full(samples.shape[:2], -1, dtype=np.int64)
         if near.size:
-            part = overlap_at_one_level(self.road_levels, trajectories_overlap_same_time, ego_boxes, sample_boxes[near],
+            boxes = (trajectory_boxes(samples[near], agent_lengths_m[near, None], agent_widths_m[near, None])
+                     if sample_boxes is None else sample_boxes[near])
+            part = overlap_at_one_level(self.road_levels, trajectories_overlap_same_time, ego_boxes, boxes,
                                         ego_road_z_m, None if agent_road_z_m is None else agent_road_z_m[near, None],
                                         swept=True)
             overlap[near], first[near] = part.overlap, part.first_step
@@ -367,9 +371,8 @@ class P4PPlanner:
         if n == 0:
             return PlanResult(nominal, nominal, False, False)
         ego_boxes = trajectory_boxes(nominal, self.ego_length_m, self.ego_width_m)  # (H, 5)
-        if sample_boxes is None:
-            sample_boxes = trajectory_boxes(prediction.samples, agent_lengths_m[:, None], agent_widths_m[:, None])
-        hit = self._sample_hits(ego_boxes, sample_boxes, agent_lengths_m, agent_widths_m, ego_road_z_m, agent_road_z_m)
+        hit = self._sample_hits(ego_boxes, prediction, agent_lengths_m, agent_widths_m, ego_road_z_m, agent_road_z_m,
+                                sample_boxes)
         if not hit.overlap.any():
             return PlanResult(nominal, nominal, False, False)
         first = np.where(hit.overlap, hit.first_step, HORIZON_STEPS)

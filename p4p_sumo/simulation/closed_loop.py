@@ -136,7 +136,7 @@ def _step_record(step: int, nominal: np.ndarray, prediction: Prediction, has_rel
 
     Only agents whose samples come near the plan are kept (the others cannot overlap it), except
     in the first record (``keep_all``): minADE/minFDE use every agent there. ``sample_boxes``:
-    the samples as boxes at those sizes when the caller has them (the planner's).
+    the samples as boxes at those sizes when the caller has them (else the kept ones are made).
     """
     plan_boxes = trajectory_boxes(nominal, ego_length_m, ego_width_m)
     keep = np.ones(prediction.agent_ids.size, dtype=bool)
@@ -354,12 +354,12 @@ class ClosedLoop:
         t_pred1 = _step_clock()
         rows = np.array([self._row_of[int(i)] for i in prediction.agent_ids], dtype=np.int64)
         road_z = self._road_z_m(t - 1)  # None on a flat map
-        # The samples as boxes once, for the planner and the step record.
-        sample_boxes = trajectory_boxes(prediction.samples, self.lengths[rows, None], self.widths[rows, None])
+        # The planner and the step record each make boxes of the samples they need (those near
+        # the plan): most of a busy scene's samples are far from it.
         plan = self.planner.compute_planner_trajectory(
             ego_state, nominal, prediction, self.lengths[rows], self.widths[rows],
             ego_road_z_m=None if road_z is None else road_z[self.ego_i],
-            agent_road_z_m=None if road_z is None else road_z[rows], sample_boxes=sample_boxes)
+            agent_road_z_m=None if road_z is None else road_z[rows])
         t_plan1 = _step_clock()
         targets = self.policy.compute_agent_states(AgentInput(t, self.realised, self.realised_valid, plan.plan))
         t_agents1 = _step_clock()
@@ -370,8 +370,7 @@ class ClosedLoop:
 
         record = _step_record(t - 1, nominal.trajectory, prediction, self.predictor.has_relation,
                               self.lengths[self.ego_i], self.widths[self.ego_i], self.lengths[rows], self.widths[rows],
-                              keep_all=not self.step_records, ego_plan_z_m=self._plan_box_z_m(nominal.trajectory, road_z),
-                              sample_boxes=sample_boxes)
+                              keep_all=not self.step_records, ego_plan_z_m=self._plan_box_z_m(nominal.trajectory, road_z))
         if road_z is not None:
             record = dataclasses.replace(record, prediction_z_m=self._sample_box_z(record, road_z))
         self.step_records.append(record)
