@@ -184,7 +184,8 @@ def _apply_targets(world: World, sumo_ids: list[str], ego_i: int, ego_next: np.n
     sumo_driven = targets.sumo_driven if targets.sumo_driven is not None else np.zeros(len(sumo_ids), dtype=bool)
     states = targets.states.copy()
     states[:, StateColumn.LENGTH], states[:, StateColumn.WIDTH] = lengths, widths
-    entering = np.array([targets.valid[a] and a != ego_i and sumo_ids[a] not in world.present
+    valid, driven = targets.valid.tolist(), np.asarray(sumo_driven).tolist()  # plain bools for the loop
+    entering = np.array([valid[a] and a != ego_i and sumo_ids[a] not in world.present
                          for a in range(len(sumo_ids))], dtype=bool)
     kept_out = set(_entries_on_the_ego(ego_next, states, entering, with_heights).tolist())
     for a, sid in enumerate(sumo_ids):
@@ -192,9 +193,9 @@ def _apply_targets(world: World, sumo_ids: list[str], ego_i: int, ego_next: np.n
             world.place(sid, ego_next)
         elif a in kept_out:
             continue
-        elif targets.valid[a] and sumo_driven[a] and sid in world.present:
+        elif valid[a] and driven[a] and sid in world.present:
             world.release(sid)
-        elif targets.valid[a]:
+        elif valid[a]:
             world.place(sid, states[a])
         else:
             world.remove(sid)

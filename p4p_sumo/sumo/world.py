@@ -107,6 +107,8 @@ class SumoWorld:
         except Exception as exc:  # libsumo raises plain errors for unreadable files
             raise SumoStartError(f"{self.net_file}: SUMO cannot load this network ({exc})") from None
         self.specs: dict[str, AgentSpec] = {}
+        self._sizes_key: tuple[str, ...] | None = None
+        self._sizes = np.zeros((0, 2))
         self.present: set[str] = set()
         self.released: set[str] = set()  # driven by SUMO's own models
         self._route_count = 0
@@ -126,6 +128,7 @@ class SumoWorld:
         elif spec.object_type == ObjectType.CYCLIST:
             libsumo.vehicletype.setShapeClass(type_id, "bicycle")
         self.specs[spec.sumo_id] = spec
+        self._sizes_key = None  # ``_sizes_of`` reads the specs again
 
     def _add(self, spec: AgentSpec, edges: tuple[str, ...]) -> None:
         route_id = f"r_{spec.sumo_id}_{self._route_count}"
@@ -147,10 +150,11 @@ class SumoWorld:
         spec = self.specs[sumo_id]
         if sumo_id not in self.present:
             self._add(spec, spec.route_edges)
-        heading = float(state[StateColumn.HEADING])
+        row = state.tolist()  # plain floats at once: numpy's scalar indexing is most of the cost here
+        heading = row[StateColumn.HEADING]
         half = 0.5 * spec.length_m
-        x_front = float(state[StateColumn.X]) + half * math.cos(heading)
-        y_front = float(state[StateColumn.Y]) + half * math.sin(heading)
+        x_front = row[StateColumn.X] + half * math.cos(heading)
+        y_front = row[StateColumn.Y] + half * math.sin(heading)
         # ``sumo_angle_deg`` on one float, in plain Python: numpy's scalar overhead is most of a
         # placement's own cost (degrees and % round as np.degrees and np.mod do, bit for bit).
         angle = (90.0 - math.degrees(heading)) % 360.0
@@ -162,7 +166,7 @@ class SumoWorld:
             self.fallback_placements += 1
             libsumo.vehicle.moveToXY(sumo_id, "", -1, x_front, y_front, angle, keepRoute=6,
                                      matchThreshold=100.0)
-        speed = float(np.hypot(state[StateColumn.VX], state[StateColumn.VY]))
+        speed = float(np.hypot(row[StateColumn.VX], row[StateColumn.VY]))
         libsumo.vehicle.setSpeed(sumo_id, max(speed, 0.0))
 
     def release(self, sumo_id: str) -> None:
@@ -213,14 +217,15 @@ class SumoWorld:
         if not found:
             return out, ok
         rows = np.array([i for i, _ in found], dtype=np.int64)
-        position = np.array([r[libsumo.constants.VAR_POSITION] for _, r in found], dtype=np.float64).reshape(-1, 2)
-        angle = np.array([r[libsumo.constants.VAR_ANGLE] for _, r in found], dtype=np.float64)
-        speed = np.array([r[libsumo.constants.VAR_SPEED] for _, r in found], dtype=np.float64)
-        length = np.array([self.specs[sumo_ids[i]].length_m for i in rows], dtype=np.float64)
-        width = np.array([self.specs[sumo_ids[i]].width_m for i in rows], dtype=np.float64)
+        position_var, angle_var, speed_var = _SUB_VARS
+        # One pass over the results: x, y, angle, speed per agent found.
+        read = np.array([(*r[position_var], r[angle_var], r[speed_var]) for _, r in found], dtype=np.float64)
+        position, angle, speed = read[:, :2], read[:, 2], read[:, 3]
+        sizes = self._sizes_of(sumo_ids)[rows]
+        length, width = sizes[:, 0], sizes[:, 1]
         heading = heading_from_sumo_angle(angle)
-        cos = np.array([math.cos(h) for h in heading.tolist()])
-        sin = np.array([math.sin(h) for h in heading.tolist()])
+        turn = np.array([(math.cos(h), math.sin(h)) for h in heading.tolist()]).reshape(-1, 2)
+        cos, sin = turn[:, 0], turn[:, 1]
         half = 0.5 * length
         out[rows, StateColumn.X] = position[:, 0] - half * cos
         out[rows, StateColumn.Y] = position[:, 1] - half * sin
@@ -233,6 +238,16 @@ class SumoWorld:
         out[rows, StateColumn.VY] = speed * sin
         ok[rows] = True
         return out, ok
+
+    def _sizes_of(self, sumo_ids: list[str]) -> np.ndarray:
+        """``(N, 2)`` length and width of each of ``sumo_ids`` (declared once: kept between the
+        read-backs of a run, which ask for the same ids every step)."""
+        key = tuple(sumo_ids)
+        if key != self._sizes_key:
+            self._sizes = np.array([(self.specs[sid].length_m, self.specs[sid].width_m) for sid in sumo_ids],
+                                   dtype=np.float64).reshape(-1, 2)
+            self._sizes_key = key
+        return self._sizes
 
     def close(self) -> None:
         libsumo.close()
