@@ -163,8 +163,9 @@ def test_nominal_profile_matches_the_numpy_loop():
 
 
 def test_batched_log_follower_test_matches_the_per_agent_test(monkeypatch):
-    """A busy bundled scene (106 tracks, agents re-planned over many steps): each batched answer,
-    cut to the followers of the agent's turn, is the per-agent test's."""
+    """A busy bundled scene (106 tracks, agents re-planned over many steps): each batched answer
+    (nominal plans against the log followers; stop plans, for who they pull in), cut to the
+    followers of the agent's turn, is the per-agent test's."""
     checked = []
     plain = ReactivePolicy._log_follower_stop_points
 
@@ -177,7 +178,20 @@ def test_batched_log_follower_test_matches_the_per_agent_test(monkeypatch):
             checked.append(bool(got[1].any()))
         return got
 
+    pulled = []
+    plain_pulled_in = ReactivePolicy._pulled_in
+
+    def pulled_both_ways(self, a, plan, view, queued, followers_hit=None):
+        got = plain_pulled_in(self, a, plan, view, queued, followers_hit)
+        if followers_hit is not None:
+            assert got == plain_pulled_in(self, a, plan, view, queued, None)
+            pulled.append(len(got))
+        return got
+
     monkeypatch.setattr(ReactivePolicy, "_log_follower_stop_points", both_ways)
+    monkeypatch.setattr(ReactivePolicy, "_pulled_in", pulled_both_ways)
     scenario, network = prepare_scenario(None, "344b8c549f39d0b2")
-    run_prepared(scenario, network, RunOptions(predictor="cv", agents="reactive", diverse=True, max_steps=20))
+    for diverse in (False, True):  # stops that pull agents in; routes that run into log followers
+        run_prepared(scenario, network, RunOptions(predictor="cv", agents="reactive", diverse=diverse, max_steps=20))
     assert len(checked) >= 10 and any(checked)
+    assert len(pulled) >= 10 and any(pulled)

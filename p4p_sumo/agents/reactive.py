@@ -375,19 +375,29 @@ class ReactivePolicy(AgentPolicy):
         follower_hits = self._log_follower_hits(nominals, view)
         queued = set(queue)
         planned: dict[int, np.ndarray] = {}
-        pulled = 0
-        i = 0
-        while i < len(order) or (queue and pulled < MAX_REPLANNED_PER_STEP):
-            if i == len(order):
-                a = queue.pop(0)
-                self.replanned[a] = self._start_replanning(a, view.now[a], view.step, view.history[a], view.history_valid[a])
-                self.replanned_order.append(a)
-                order.append(a)
-                pulled += 1
-            a = order[i]
-            i += 1
+        # No agent joins them before all of them are planned, so the log followers their plans
+        # pull in are found after that, in their order (those of the stops in one batch): the
+        # queue they make is the one that pulling in after each plan made.
+        hits = {}
+        for a in order:
             r = self.replanned[a]
-            plan, followers_hit = self._plan_agent(a, r, view, planned, nominals.pop(a, None), follower_hits.pop(a, None))
+            plan, hits[a] = self._plan_agent(a, r, view, planned, nominals[a], follower_hits.get(a))
+            r.plan = planned[a] = plan
+        stop_hits = self._log_follower_hits({a: planned[a] for a in order if hits[a] is None}, view)
+        for a in order:
+            hit = hits[a] if hits[a] is not None else (stop_hits[a].overlap if a in stop_hits else None)
+            for b in self._pulled_in(a, planned[a], view, queued, hit):
+                queue.append(b)
+                queued.add(b)
+        # Then the queue, breadth-first: each new agent's plan may pull in more.
+        pulled = 0
+        while queue and pulled < MAX_REPLANNED_PER_STEP:
+            a = queue.pop(0)
+            self.replanned[a] = self._start_replanning(a, view.now[a], view.step, view.history[a], view.history_valid[a])
+            self.replanned_order.append(a)
+            pulled += 1
+            r = self.replanned[a]
+            plan, followers_hit = self._plan_agent(a, r, view, planned)
             r.plan = planned[a] = plan
             for b in self._pulled_in(a, r.plan, view, queued, followers_hit):
                 queue.append(b)
@@ -443,21 +453,21 @@ class ReactivePolicy(AgentPolicy):
         followers[list(also_not)] = False
         return followers
 
-    def _log_follower_hits(self, nominals: dict[int, np.ndarray], view: _StepView) -> dict[int, SameTimeOverlap]:
-        """The swept same-step test of several agents' nominal plans against the futures of the
-        agents following their logs now, in one call (on a flat map; {} on a map with two road
-        levels, where each agent's test follows heights along its own plan): agent -> ``(A,)``
-        result. Who follows its log only shrinks during a step (agents pulled in leave their
-        logs), so ``_log_follower_stop_points`` restricts the result to the followers of its
-        turn: per pair the test is the one it would run itself, to the bit."""
-        if view.road_z_m is not None or len(nominals) < 2:
+    def _log_follower_hits(self, plans: dict[int, np.ndarray], view: _StepView) -> dict[int, SameTimeOverlap]:
+        """The swept same-step test of several agents' plans against the futures of the agents
+        following their logs now, in one call (on a flat map; {} on a map with two road levels,
+        where each agent's test follows heights along its own plan): agent -> ``(A,)`` result.
+        Who follows its log (and is not queued) only shrinks during a step, so the users
+        (``_log_follower_stop_points``, ``_pulled_in``) restrict the result to the followers of
+        their turn: per pair the test is the one they would run themselves, to the bit."""
+        if view.road_z_m is not None or len(plans) < 2:
             return {}
         followers = self._log_followers(view)
         if not followers.any():
             return {}
-        plans = np.stack([self._boxes(a, nominal) for a, nominal in nominals.items()])  # (n, H, 5)
-        hits = trajectories_overlap_same_time(plans[:, None], view.future_boxes.only(followers), swept=True)
-        return {a: SameTimeOverlap(hits.overlap[i], hits.first_step[i]) for i, a in enumerate(nominals)}
+        boxes = np.stack([self._boxes(a, plan) for a, plan in plans.items()])  # (n, H, 5)
+        hits = trajectories_overlap_same_time(boxes[:, None], view.future_boxes.only(followers), swept=True)
+        return {a: SameTimeOverlap(hits.overlap[i], hits.first_step[i]) for i, a in enumerate(plans)}
 
     def _log_follower_stop_points(self, a: int, nominal: np.ndarray, s_plan: np.ndarray, view: _StepView,
                                   follower_hits: SameTimeOverlap | None = None) -> tuple[list[float], np.ndarray]:
@@ -487,7 +497,8 @@ class ReactivePolicy(AgentPolicy):
         """Log followers (not queued yet) whose future overlaps agent ``a``'s new plan: their
         logs assumed ``a`` kept to its own, so they are re-planned too (breadth-first).
         ``followers_hit``: the log followers this same plan overlaps (the same swept test, row by
-        row, on a superset of the rows: ``_plan_agent``), so the test is not run twice."""
+        row, on a superset of the rows: ``_plan_agent``, ``_log_follower_hits``), so the test is
+        not run again."""
         followers = self._log_followers(view, also_not=queued)
         if not followers.any():
             return []
