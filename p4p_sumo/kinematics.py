@@ -90,13 +90,16 @@ class Path:
         a, b = self.points[:-1], self.points[1:]
         ab = b - a
         denom = np.maximum((ab * ab).sum(axis=1), 1e-12)
-        t = np.clip(((xy - a) * ab).sum(axis=1) / denom, 0.0, 1.0)
+        # np.minimum / np.maximum: np.clip without its per-call overhead (the same values; a zero
+        # may lose its sign, which no sum or product below keeps).
+        t = np.minimum(np.maximum(((xy - a) * ab).sum(axis=1) / denom, 0.0), 1.0)
         if s_min_m is not None or s_max_m is not None:
             seg_len = np.sqrt(denom)
             lo = -np.inf if s_min_m is None else min(float(s_min_m), self.length_m)
             hi = np.inf if s_max_m is None else max(float(s_max_m), lo)
             inside = (self.s_m[1:] >= lo) & (self.s_m[:-1] <= hi)
-            t = np.clip(t, (lo - self.s_m[:-1]) / seg_len, (hi - self.s_m[:-1]) / seg_len).clip(0.0, 1.0)
+            t = np.minimum(np.maximum(t, (lo - self.s_m[:-1]) / seg_len), (hi - self.s_m[:-1]) / seg_len)
+            t = np.minimum(np.maximum(t, 0.0), 1.0)
         closest = a + t[:, None] * ab
         d = np.hypot(*(closest - xy).T)
         if s_min_m is not None or s_max_m is not None:
@@ -174,30 +177,97 @@ def nominal_profile(speed_mps: float, path: Path, limits: AccelerationLimits, st
     and slowing to a stop at the end of the path (a dead end or the end of the route).
 
     Returns ``(s_m, speed_mps)``, each ``(steps,)``: the state after each future step.
+
+    The rule is a step loop (each step's target speed depends on where the last one ended);
+    ``_NominalSteps`` runs it, most steps in blocks of numpy reductions that give the same bits.
     """
-    s = [0.0] * steps
-    v = [0.0] * steps
-    cur_s, cur_v = 0.0, max(float(speed_mps), 0.0)
-    length = path.length_m
-    # A scalar loop in plain Python floats: bisect on lists and math.sqrt (IEEE sqrt, as
-    # np.sqrt) beat numpy's per-call overhead; the constants are the products the loop used to
-    # form every step, so every value is the same to the bit.
-    vertex_s = path.s_m.tolist()
-    lane_limits = path.speed_limit_mps.tolist()
-    two_decel = 2.0 * limits.decel_mps2
-    speed_up = limits.accel_mps2 * STEP_S
-    slow_down = limits.decel_mps2 * STEP_S
-    for k in range(steps):
-        limit = lane_limits[max(bisect.bisect_right(vertex_s, cur_s) - 1, 0)]
-        room = max(length - cur_s, 0.0)
-        target = min(limit, math.sqrt(two_decel * room))
+    return _NominalSteps(speed_mps, path, limits).run(steps)
+
+
+class _NominalSteps:
+    """``nominal_profile``'s step loop. Per step: the target is the lane limit where the agent
+    is, or less where the end of the path is near (it must stop there at a_dec); the speed moves
+    towards it by at most a_acc or a_dec times the step; the arc length grows by speed times the
+    step, up to the path's end.
+
+    While the target stays one value L (one lane limit, the end far), the speeds are a running
+    sum of +a_acc*dt (or -a_dec*dt) clipped at L, and the arc lengths a running sum of speed*dt:
+    ``np.cumsum`` adds in the loop's order, so a block of steps comes out of a few array calls
+    with the loop's bits. A block is computed on that assumption, then checked step by step
+    (the target each step would really have from where the block put the step before); the
+    steps up to the first that fails are kept, and the next block starts there. The first step
+    of a block always holds (its target is L by definition), so each block gains a step at least;
+    near the path's end (the target falls every step) and after ``MAX_BLOCKS`` the rest runs as
+    the plain loop."""
+
+    MAX_BLOCKS = 4
+
+    def __init__(self, speed_mps: float, path: Path, limits: AccelerationLimits):
+        self.v0 = max(float(speed_mps), 0.0)
+        self.length = path.length_m
+        self.vertex_s = path.s_m
+        self.lane_limits = path.speed_limit_mps
+        self.two_decel = 2.0 * limits.decel_mps2
+        self.speed_up = limits.accel_mps2 * STEP_S
+        self.slow_down = limits.decel_mps2 * STEP_S
+
+    def _target(self, cur_s: float) -> float:
+        limit = float(self.lane_limits[max(bisect.bisect_right(self._vertex_list, cur_s) - 1, 0)])
+        return min(limit, math.sqrt(self.two_decel * max(self.length - cur_s, 0.0)))
+
+    def _step(self, cur_s: float, cur_v: float) -> tuple[float, float]:
+        """One step of the loop, in plain floats (math.sqrt is IEEE sqrt, as np.sqrt)."""
+        target = self._target(cur_s)
         if cur_v < target:
-            cur_v = min(target, cur_v + speed_up)
+            cur_v = min(target, cur_v + self.speed_up)
         else:
-            cur_v = max(target, cur_v - slow_down)
-        cur_s = min(cur_s + cur_v * STEP_S, length)
-        s[k], v[k] = cur_s, cur_v
-    return np.array(s), np.array(v)
+            cur_v = max(target, cur_v - self.slow_down)
+        return min(cur_s + cur_v * STEP_S, self.length), cur_v
+
+    def _near_the_end(self, cur_s: float) -> bool:
+        """The end of the path sets the target from ``cur_s`` on (it changes every step: the
+        plain loop is cheaper than blocks of one step)."""
+        limit = float(self.lane_limits[max(bisect.bisect_right(self._vertex_list, cur_s) - 1, 0)])
+        return self._target(cur_s) < limit
+
+    def _block(self, cur_s: float, cur_v: float, steps: int) -> tuple[np.ndarray, np.ndarray]:
+        """Up to ``steps`` steps from ``(cur_s, cur_v)`` that hold with the target fixed at the
+        first step's (at least one)."""
+        target = self._target(cur_s)
+        if cur_v < target:
+            v = np.minimum(np.cumsum(np.r_[cur_v, np.full(steps, self.speed_up)])[1:], target)
+        else:
+            v = np.maximum(np.cumsum(np.r_[cur_v, np.full(steps, -self.slow_down)])[1:], target)
+        s = np.cumsum(np.r_[cur_s, v * STEP_S])  # s[k]: before step k, then after it
+        # The loop's own target at each step, from where the block put the step before.
+        lane = np.maximum(np.searchsorted(self.vertex_s, s[:-1], side="right") - 1, 0)
+        actual = np.minimum(self.lane_limits[lane], np.sqrt(self.two_decel * np.maximum(self.length - s[:-1], 0.0)))
+        holds = (actual == target) & (s[1:] <= self.length)
+        keep = max(int(np.argmin(holds)) if not holds.all() else steps, 1)
+        if keep == 1 and not holds[0]:  # the path's end within this step: the loop's own step
+            one_s, one_v = self._step(cur_s, cur_v)
+            return np.array([one_s]), np.array([one_v])
+        return s[1:keep + 1], v[:keep]
+
+    def run(self, steps: int) -> tuple[np.ndarray, np.ndarray]:
+        self._vertex_list = self.vertex_s.tolist()
+        s_parts, v_parts = [], []
+        cur_s, cur_v, done = 0.0, self.v0, 0
+        for _ in range(self.MAX_BLOCKS):
+            if done == steps or not math.isfinite(cur_v) or self._near_the_end(cur_s):
+                break
+            s, v = self._block(cur_s, cur_v, steps - done)
+            s_parts.append(s)
+            v_parts.append(v)
+            done += s.size
+            cur_s, cur_v = float(s[-1]), float(v[-1])
+        rest_s, rest_v = [], []
+        for _ in range(steps - done):
+            cur_s, cur_v = self._step(cur_s, cur_v)
+            rest_s.append(cur_s)
+            rest_v.append(cur_v)
+        return (np.concatenate(s_parts + [np.array(rest_s, dtype=np.float64)]),
+                np.concatenate(v_parts + [np.array(rest_v, dtype=np.float64)]))
 
 
 def stop_profile(speed_mps: float, stop_s_m: float, limits: AccelerationLimits, steps: int = HORIZON_STEPS, *,
@@ -230,7 +300,7 @@ def stop_profile(speed_mps: float, stop_s_m: float, limits: AccelerationLimits, 
         # deceleration allowed is not enough, brake at it from now on and overshoot).
         cruise_s = max(stop_s_m - v0 * v0 / (2.0 * decel), 0.0)
     cruise_t = cruise_s / v0
-    braking_t = np.clip(t - cruise_t, 0.0, v0 / decel)  # time spent braking so far
+    braking_t = np.minimum(np.maximum(t - cruise_t, 0.0), v0 / decel)  # time spent braking so far (np.clip)
     speed = np.where(t <= cruise_t, v0, np.maximum(v0 - decel * braking_t, 0.0))
     s_m = np.minimum(t, cruise_t) * v0 + v0 * braking_t - 0.5 * decel * braking_t**2
     return s_m, speed, emergency
