@@ -589,6 +589,7 @@ def trajectories_overlap_same_time(
     if cand.size:
         ia, ib = fp.ia_of[cand], fp.ib_of[cand]
         a, b = fp.a[ia], fp.b[ib]  # (n, T, 5) candidates only
+        a_rows, b_rows = a.reshape(-1, BOX_DIM), b.reshape(-1, BOX_DIM)
         both = fp.valid_a[ia] & fp.valid_b[ib]
         steps = np.arange(num_steps)
         level = fp.at_one_level(ia[:, None], steps, ib[:, None], steps)  # (n, T) or True
@@ -604,7 +605,8 @@ def trajectories_overlap_same_time(
         # axes (NaN where a box is).
         gap_m = dist - reach
         if idx[0].size:
-            penetration = _box_sat_penetration_m(a[idx], b[idx], None)
+            rows = idx[0] * num_steps + idx[1]  # flat rows: np.take gathers faster than 2-D indexing
+            penetration = _box_sat_penetration_m(np.take(a_rows, rows, axis=0), np.take(b_rows, rows, axis=0), None)
             hits[idx] = penetration > tolerance_m  # ``boxes_overlap``
             gap_m[idx] = np.maximum(gap_m[idx], -penetration)
 
@@ -612,8 +614,11 @@ def trajectories_overlap_same_time(
             both_iv = both[:, :-1] & both[:, 1:]
             if level is not True:
                 both_iv = both_iv & (level[:, :-1] | level[:, 1:])
-            rel = (a[:, 1:, :2] - a[:, :-1, :2]) - (b[:, 1:, :2] - b[:, :-1, :2])
-            rel_m = np.hypot(rel[..., 0], rel[..., 1])
+            # The relative motion over each interval, one coordinate at a time (the same
+            # differences as on the (n, T, 2) slices, without their two-wide inner loop).
+            ax, ay, bx, by = a[..., 0], a[..., 1], b[..., 0], b[..., 1]
+            rel_m = np.hypot((ax[:, 1:] - ax[:, :-1]) - (bx[:, 1:] - bx[:, :-1]),
+                             (ay[:, 1:] - ay[:, :-1]) - (by[:, 1:] - by[:, :-1]))
             reach_iv = np.maximum(reach[:, :-1], reach[:, 1:])
             with np.errstate(invalid="ignore"):
                 near_iv = both_iv & (dist[:, :-1] <= reach_iv + 2.0 * rel_m + tolerance_m)
@@ -630,7 +635,10 @@ def trajectories_overlap_same_time(
                 near_iv &= ~(np.minimum(gap_m[:, :-1], gap_m[:, 1:]) > rel_m + _SWEPT_CLEAR_MARGIN_M)
             p, k = np.nonzero(near_iv)
             if p.size:
-                hits[p, k] |= swept_boxes_overlap(a[p, k], a[p, k + 1], b[p, k], b[p, k + 1], tolerance_m)
+                rows = p * num_steps + k
+                hits[p, k] |= swept_boxes_overlap(np.take(a_rows, rows, axis=0), np.take(a_rows, rows + 1, axis=0),
+                                                  np.take(b_rows, rows, axis=0), np.take(b_rows, rows + 1, axis=0),
+                                                  tolerance_m)
 
         any_hit = hits.any(axis=-1)
         overlap[cand] = any_hit
@@ -640,7 +648,7 @@ def trajectories_overlap_same_time(
 
 #: Below this many steps (all trajectories together) ``_trajectory_aabb`` takes the per-step
 #: circles: its own checks and copies cost more than they save on a few plans.
-_AABB_BY_EXTREMES_MIN_STEPS = 16384
+_AABB_BY_EXTREMES_MIN_STEPS = 4096
 
 
 def _trajectory_aabb(boxes: np.ndarray, valid: np.ndarray, radius_m: np.ndarray) -> np.ndarray:
