@@ -164,8 +164,9 @@ def test_nominal_profile_matches_the_numpy_loop():
 
 def test_batched_log_follower_test_matches_the_per_agent_test(monkeypatch):
     """A busy bundled scene (106 tracks, agents re-planned over many steps): each batched answer
-    (nominal plans against the log followers; stop plans, for who they pull in), cut to the
-    followers of the agent's turn, is the per-agent test's."""
+    (nominal plans against the log followers and against the ego and each other; stop plans,
+    for who they pull in), cut to the followers or parties of the agent's turn, is the per-agent
+    test's."""
     checked = []
     plain = ReactivePolicy._log_follower_stop_points
 
@@ -188,6 +189,19 @@ def test_batched_log_follower_test_matches_the_per_agent_test(monkeypatch):
             pulled.append(len(got))
         return got
 
+    parties_known = []
+    plain_parties = ReactivePolicy._party_collisions
+
+    def parties_both_ways(self, a, nominal, parties, view, known):
+        got = plain_parties(self, a, nominal, parties, view, known)
+        if known is not None:
+            want = plain_parties(self, a, nominal, parties, view, None)
+            np.testing.assert_array_equal(got.overlap, want.overlap)
+            np.testing.assert_array_equal(got.first_step, want.first_step)
+            parties_known.append(bool(got.overlap.any()))
+        return got
+
+    monkeypatch.setattr(ReactivePolicy, "_party_collisions", parties_both_ways)
     monkeypatch.setattr(ReactivePolicy, "_log_follower_stop_points", both_ways)
     monkeypatch.setattr(ReactivePolicy, "_pulled_in", pulled_both_ways)
     scenario, network = prepare_scenario(None, "344b8c549f39d0b2")
@@ -195,3 +209,4 @@ def test_batched_log_follower_test_matches_the_per_agent_test(monkeypatch):
         run_prepared(scenario, network, RunOptions(predictor="cv", agents="reactive", diverse=diverse, max_steps=20))
     assert len(checked) >= 10 and any(checked)
     assert len(pulled) >= 10 and any(pulled)
+    assert len(parties_known) >= 10 and any(parties_known)

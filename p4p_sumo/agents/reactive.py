@@ -373,6 +373,7 @@ class ReactivePolicy(AgentPolicy):
         # step, so they are made first and tested against the log followers in one batch.
         nominals = {a: self._nominal(a, self.replanned[a], view.now[a], view.signals) for a in order}
         follower_hits = self._log_follower_hits(nominals, view)
+        party_hits = self._nominal_party_hits(nominals, view)
         queued = set(queue)
         planned: dict[int, np.ndarray] = {}
         # No agent joins them before all of them are planned, so the log followers their plans
@@ -381,7 +382,7 @@ class ReactivePolicy(AgentPolicy):
         hits = {}
         for a in order:
             r = self.replanned[a]
-            plan, hits[a] = self._plan_agent(a, r, view, planned, nominals[a], follower_hits.get(a))
+            plan, hits[a] = self._plan_agent(a, r, view, planned, nominals[a], follower_hits.get(a), party_hits.get(a))
             r.plan = planned[a] = plan
         stop_hits = self._log_follower_hits({a: planned[a] for a in order if hits[a] is None}, view)
         for a in order:
@@ -405,13 +406,15 @@ class ReactivePolicy(AgentPolicy):
         return planned
 
     def _plan_agent(self, a: int, r: _Replanned, view: _StepView, planned: dict[int, np.ndarray],
-                    nominal: np.ndarray | None = None,
-                    follower_hits: SameTimeOverlap | None = None) -> tuple[np.ndarray, np.ndarray | None]:
+                    nominal: np.ndarray | None = None, follower_hits: SameTimeOverlap | None = None,
+                    party_hits: dict[int, tuple[np.ndarray, bool, int]] | None = None,
+                    ) -> tuple[np.ndarray, np.ndarray | None]:
         """One agent's plan: its nominal plan, or, when it must yield to someone, a stop before the
         first of the conflict points along the same path. With it, when the plan is the nominal
         one, the ``(A,)`` log followers whose futures it overlaps (``_pulled_in`` asks the same
-        question of the plan; None when the plan is a stop). ``nominal`` and ``follower_hits``:
-        made already (``_plan_replanned``, ``_log_follower_hits``)."""
+        question of the plan; None when the plan is a stop). ``nominal``, ``follower_hits`` and
+        ``party_hits``: made already (``_plan_replanned``, ``_log_follower_hits``,
+        ``_nominal_party_hits``)."""
         now = view.now[a]
         if nominal is None:
             nominal = self._nominal(a, r, now, view.signals)
@@ -419,7 +422,7 @@ class ReactivePolicy(AgentPolicy):
         pts = np.vstack([now[[StateColumn.X, StateColumn.Y]][None], nominal[:, :2]])
         s_plan = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(pts, axis=0).T))])
         follower_points, followers_hit = self._log_follower_stop_points(a, nominal, s_plan, view, follower_hits)
-        stop_points = self._yield_stop_points(a, nominal, s_plan, view, planned) + follower_points
+        stop_points = self._yield_stop_points(a, nominal, s_plan, view, planned, party_hits) + follower_points
         if not stop_points:
             return nominal, followers_hit
         speed = float(np.hypot(now[StateColumn.VX], now[StateColumn.VY]))
@@ -427,15 +430,55 @@ class ReactivePolicy(AgentPolicy):
         return trajectory_along(Path.from_points(pts, 0.0), s, v, wrap_heading=False,
                                 heading_on_point_rad=now[StateColumn.HEADING]), None
 
-    def _yield_stop_points(self, a: int, nominal: np.ndarray, s_plan: np.ndarray,
-                           view: _StepView, planned: dict[int, np.ndarray]) -> list[float]:
+    def _nominal_party_hits(self, nominals: dict[int, np.ndarray],
+                            view: _StepView) -> dict[int, dict[int, tuple[np.ndarray, bool, int]]]:
+        """The swept same-step test of each of these agents' nominal plans against the ego's plan
+        and every other one of these nominal plans, in one call (on a flat map; {} on a map with
+        two road levels): agent -> party -> (the party's plan tested, overlap, first step).
+        ``_yield_stop_points`` takes a party's answer from here when the party's final plan is
+        that plan (its nominal one, or the ego's), and tests the others (stops) itself: per pair
+        the test it would run, to the bit."""
+        if view.road_z_m is not None or len(nominals) < 2:
+            return {}
+        ego = self.context.ego_index
+        parties = [(ego, view.ego_plan), *nominals.items()]
+        party_boxes = np.stack([self._boxes(b, plan_b) for b, plan_b in parties])
+        movers = np.stack([self._boxes(a, nominal) for a, nominal in nominals.items()])
+        hits = trajectories_overlap_same_time(movers[:, None], party_boxes, swept=True)  # (n, n + 1)
+        overlap, first = hits.overlap.tolist(), hits.first_step.tolist()
+        return {a: {b: (plan_b, overlap[i][j], first[i][j]) for j, (b, plan_b) in enumerate(parties) if b != a}
+                for i, a in enumerate(nominals)}
+
+    def _party_collisions(self, a: int, nominal: np.ndarray, parties: list[tuple[int, np.ndarray]], view: _StepView,
+                          known: dict[int, tuple[np.ndarray, bool, int]] | None) -> SameTimeOverlap:
+        """``(len(parties),)`` the swept same-step test of the agent's nominal plan against each
+        party's plan: from ``known`` (``_nominal_party_hits``) where it tested that very plan, the
+        others in one call."""
+        overlap = np.zeros(len(parties), dtype=bool)
+        first = np.full(len(parties), -1, dtype=np.int64)
+        unknown = []
+        for j, (b, plan_b) in enumerate(parties):
+            entry = None if known is None else known.get(b)
+            if entry is not None and entry[0] is plan_b:
+                overlap[j], first[j] = entry[1], entry[2]
+            else:
+                unknown.append(j)
+        if unknown:
+            party_boxes = np.stack([self._boxes(parties[j][0], parties[j][1]) for j in unknown])  # one check for all
+            hit = self._overlap(trajectories_overlap_same_time, a, nominal, party_boxes, [parties[j][0] for j in unknown],
+                                view.road_z_m, swept=True)
+            overlap[unknown], first[unknown] = hit.overlap, hit.first_step
+        return SameTimeOverlap(overlap, first)
+
+    def _yield_stop_points(self, a: int, nominal: np.ndarray, s_plan: np.ndarray, view: _StepView,
+                           planned: dict[int, np.ndarray],
+                           party_hits: dict[int, tuple[np.ndarray, bool, int]] | None = None) -> list[float]:
         """3. Conflicts: the parties whose plans collide with the agent's nominal plan (the ego,
         then the agents planned before it this step: their plans are final for this step) and to
-        which it yields. Returns a stop point ``YIELD_MARGIN_M`` before each first contact."""
+        which it yields. Returns a stop point ``YIELD_MARGIN_M`` before each first contact.
+        ``party_hits``: tests of this plan made already (``_nominal_party_hits``)."""
         parties = [(self.context.ego_index, view.ego_plan), *planned.items()]
-        party_boxes = np.stack([self._boxes(b, plan_b) for b, plan_b in parties])  # one check for all
-        collide = self._overlap(trajectories_overlap_same_time, a, nominal, party_boxes, [b for b, _ in parties],
-                                view.road_z_m, swept=True)
+        collide = self._party_collisions(a, nominal, parties, view, party_hits)
         if not collide.overlap[0]:
             self._ego_crossing_since.pop(a, None)  # the ego is off its path: a fresh surprise next time
         points = []
