@@ -60,6 +60,13 @@ VERTICAL_CLEARANCE_M = 1.5
 #: Below this relative displacement (m) over a step, the sweep axis is degenerate and skipped.
 _MIN_SWEEP_M = 1e-9
 
+#: Margin (m) by which two boxes must stay farther apart at both ends of an interval than their
+#: relative motion over it for the same-time test to skip the swept test of that interval. The
+#: exact swept test then finds them apart on one of its axes by at least the distance over
+#: sqrt(2) (its polygons' corners turn by at most 90 degrees), far above its rounding (~1e-12 m)
+#: and ``TOUCH_TOLERANCE_M``: skipping changes no answer.
+_SWEPT_CLEAR_MARGIN_M = 1e-3
+
 #: Upper bound on the number of (pair, step, step) elements materialised at once in the any-time
 #: broad phase (about 8 bytes x 3 arrays each), to keep memory bounded when many are close.
 _PAIRWISE_CHUNK_ELEMENTS = 1 << 21
@@ -209,6 +216,23 @@ def boxes_overlap(a: np.ndarray, b: np.ndarray, tolerance_m: float = TOUCH_TOLER
     return (_box_sat_penetration_m(a, b, None) > tolerance_m) & _at_one_level(z_a, z_b)
 
 
+def box_meets_path(path_boxes: np.ndarray, box: np.ndarray, tolerance_m: float = TOUCH_TOLERANCE_M) -> bool:
+    """Does ``box`` ``(5,)`` overlap any box of ``path_boxes`` ``(T, 5)`` (``boxes_overlap``; NaN
+    boxes never do)? ``trajectories_overlap_any_time`` of a one-box trajectory against a path,
+    answered as one bool: the reactive agents ask it of another party's box against a plan a few
+    times per re-planned agent and step, where the general test's set-up is most of its cost.
+    Only the path's boxes whose bounding circle meets the box's get the exact test (a pair whose
+    circles are apart is apart)."""
+    path_boxes = np.asarray(path_boxes, dtype=np.float64)
+    box = np.asarray(box, dtype=np.float64)
+    reach = _half_diagonal_m(path_boxes) + _half_diagonal_m(box)
+    dx = path_boxes[:, BoxColumn.X] - box[BoxColumn.X]
+    dy = path_boxes[:, BoxColumn.Y] - box[BoxColumn.Y]
+    with np.errstate(invalid="ignore"):
+        near = np.flatnonzero(dx * dx + dy * dy <= reach * reach + tolerance_m)
+    return bool(near.size) and bool(boxes_overlap(path_boxes[near], box, tolerance_m).any())
+
+
 #: Margin (m) by which ``_separated_on_axes_of_a`` wants a gap beyond the bound: far above the
 #: rounding of the SAT's own projections (~1e-12 m at map coordinates), so a pair it calls
 #: separated is one the exact test calls separated too, to the bit.
@@ -268,7 +292,9 @@ def swept_boxes_overlap(
     shape = motion.shape[:-1]
 
     def halves(first, second, dim=BOX_DIM):
-        return np.stack([np.broadcast_to(first, shape + (dim,)), np.broadcast_to(second, shape + (dim,))])
+        both = np.empty((2,) + shape + (dim,))
+        both[0], both[1] = first, second  # broadcast on assignment
+        return both
 
     pen = _box_sat_penetration_m(halves(a0, a1), halves(b0, b1), halves(motion, -motion, 2))
     return (pen[0] > tolerance_m) | (pen[1] > tolerance_m)
@@ -492,6 +518,34 @@ def _b_radius_and_aabb(fp: _FlatPair, traj_b) -> tuple[np.ndarray, np.ndarray]:
     return rb_all, _trajectory_aabb(fp.b, fp.valid_b, rb_all)
 
 
+def rows_that_may_meet(traj_a: np.ndarray, x_b_m: np.ndarray, y_b_m: np.ndarray, radius_b_m: np.ndarray) -> np.ndarray:
+    """``(N,)`` rows of box trajectories ``b`` (``(N, ..., T)`` centres ``x_b_m``, ``y_b_m``: an
+    agent's samples) that can hold a trajectory meeting ``traj_a`` ``(T, 5)`` (one plan) at all.
+    ``radius_b_m`` ``(N,)``: at least the half-diagonal of every box of the row (its agent's box).
+
+    A broad phase by rows for ``trajectories_overlap_same_time`` and ``_any_time``: a row whose
+    centres, widened by its radius, stay clear of the plan's trajectory bounding box (the one
+    those tests use) holds no trajectory whose bounding box meets it, so those tests would find
+    nothing in it. Testing only the other rows gives their answers to the bit, for one pass over
+    the rows' centres instead of every per-trajectory pass (the planner's 100 agents x 6 samples
+    x 80 steps, of which a few agents come near). NaN centres are skipped, as the tests skip
+    them; a row with none known, or a NaN radius, counts as near."""
+    a = np.asarray(traj_a, dtype=np.float64)
+    aabb_a = _trajectory_aabb(a, _valid_or_finite(a, None), _half_diagonal_m(a))
+    rows = x_b_m.shape[0]
+    x = np.ascontiguousarray(x_b_m, dtype=np.float64).reshape(rows, -1)
+    y = np.ascontiguousarray(y_b_m, dtype=np.float64).reshape(rows, -1)
+    if x.shape[1] == 0:
+        return np.zeros(rows, dtype=bool)
+    radius = np.asarray(radius_b_m, dtype=np.float64)
+    # fmin / fmax skip NaN centres (the tests skip those steps); a row of NaN stays NaN.
+    lo_x, hi_x = np.fmin.reduce(x, axis=1), np.fmax.reduce(x, axis=1)
+    lo_y, hi_y = np.fmin.reduce(y, axis=1), np.fmax.reduce(y, axis=1)
+    meet = ((lo_x - radius <= aabb_a[2]) & (aabb_a[0] <= hi_x + radius)
+            & (lo_y - radius <= aabb_a[3]) & (aabb_a[1] <= hi_y + radius))
+    return meet | np.isnan(lo_x + lo_y + radius)
+
+
 def _aabb_candidates(aabb_a: np.ndarray, aabb_b: np.ndarray, ia_of, ib_of) -> np.ndarray:
     """Flat batch indices whose two trajectory bounding boxes intersect."""
     box_a = aabb_a[ia_of]
@@ -541,6 +595,7 @@ def trajectories_overlap_same_time(
     if cand.size:
         ia, ib = fp.ia_of[cand], fp.ib_of[cand]
         a, b = fp.a[ia], fp.b[ib]  # (n, T, 5) candidates only
+        a_rows, b_rows = a.reshape(-1, BOX_DIM), b.reshape(-1, BOX_DIM)
         both = fp.valid_a[ia] & fp.valid_b[ib]
         steps = np.arange(num_steps)
         level = fp.at_one_level(ia[:, None], steps, ib[:, None], steps)  # (n, T) or True
@@ -551,21 +606,45 @@ def trajectories_overlap_same_time(
         with np.errstate(invalid="ignore"):
             near = both & level & (dist <= reach + tolerance_m)
         idx = np.nonzero(near)
+        # A lower bound (m) on the distance between the two boxes at each step: their circles'
+        # (negative where those meet), or better, the separation the exact test found on its
+        # axes (NaN where a box is).
+        gap_m = dist - reach
         if idx[0].size:
-            hits[idx] = boxes_overlap(a[idx], b[idx], tolerance_m)
+            rows = idx[0] * num_steps + idx[1]  # flat rows: np.take gathers faster than 2-D indexing
+            penetration = _box_sat_penetration_m(np.take(a_rows, rows, axis=0), np.take(b_rows, rows, axis=0), None)
+            hits[idx] = penetration > tolerance_m  # ``boxes_overlap``
+            gap_m[idx] = np.maximum(gap_m[idx], -penetration)
 
         if swept and num_steps > 1:
             both_iv = both[:, :-1] & both[:, 1:]
             if level is not True:
                 both_iv = both_iv & (level[:, :-1] | level[:, 1:])
-            rel = (a[:, 1:, :2] - a[:, :-1, :2]) - (b[:, 1:, :2] - b[:, :-1, :2])
-            rel_m = np.hypot(rel[..., 0], rel[..., 1])
+            # The relative motion over each interval, one coordinate at a time (the same
+            # differences as on the (n, T, 2) slices, without their two-wide inner loop).
+            ax, ay, bx, by = a[..., 0], a[..., 1], b[..., 0], b[..., 1]
+            rel_m = np.hypot((ax[:, 1:] - ax[:, :-1]) - (bx[:, 1:] - bx[:, :-1]),
+                             (ay[:, 1:] - ay[:, :-1]) - (by[:, 1:] - by[:, :-1]))
             reach_iv = np.maximum(reach[:, :-1], reach[:, 1:])
             with np.errstate(invalid="ignore"):
                 near_iv = both_iv & (dist[:, :-1] <= reach_iv + 2.0 * rel_m + tolerance_m)
+            # An interval from a pair's first contact at a step on changes neither answer (they
+            # touch; the first step is that one or an earlier interval's): only earlier ones count.
+            touched = hits.any(axis=-1)
+            if touched.any():
+                first_contact = np.where(touched, np.argmax(hits, axis=-1), num_steps)
+                near_iv &= steps[:-1] < first_contact[:, None]
+            # A box swept by the relative motion stays within that distance of where it began:
+            # boxes farther apart than it (by ``_SWEPT_CLEAR_MARGIN_M``) at both ends of an
+            # interval do not meet during it, and the exact swept test would say so.
+            with np.errstate(invalid="ignore"):
+                near_iv &= ~(np.minimum(gap_m[:, :-1], gap_m[:, 1:]) > rel_m + _SWEPT_CLEAR_MARGIN_M)
             p, k = np.nonzero(near_iv)
             if p.size:
-                hits[p, k] |= swept_boxes_overlap(a[p, k], a[p, k + 1], b[p, k], b[p, k + 1], tolerance_m)
+                rows = p * num_steps + k
+                hits[p, k] |= swept_boxes_overlap(np.take(a_rows, rows, axis=0), np.take(a_rows, rows + 1, axis=0),
+                                                  np.take(b_rows, rows, axis=0), np.take(b_rows, rows + 1, axis=0),
+                                                  tolerance_m)
 
         any_hit = hits.any(axis=-1)
         overlap[cand] = any_hit
@@ -573,9 +652,44 @@ def trajectories_overlap_same_time(
     return SameTimeOverlap(overlap.reshape(fp.lead), first.reshape(fp.lead))
 
 
+#: Below this many steps (all trajectories together) ``_trajectory_aabb`` takes the per-step
+#: circles: its own checks and copies cost more than they save on a few plans.
+_AABB_BY_EXTREMES_MIN_STEPS = 4096
+
+
 def _trajectory_aabb(boxes: np.ndarray, valid: np.ndarray, radius_m: np.ndarray) -> np.ndarray:
     """``(..., 4)`` = xmin, ymin, xmax, ymax of the step circles over valid steps (empty, i.e.
-    min > max, when no step is valid)."""
+    min > max, when no step is valid).
+
+    Where every valid step of a trajectory has one radius (a trajectory's box keeps its size:
+    ``trajectory_boxes``), its box is the extremes of the centres widened by that radius, found by
+    reductions over contiguous centre columns: the same bits as the per-step circles (rounding is
+    monotone, so ``min(x - r)`` is ``min(x) - r`` to the bit) for a fraction of the passes over
+    the ``(..., T)`` steps (a plan against 100 agents x 6 samples x 80 steps, every
+    step). A trajectory whose size changes, and a few trajectories, take the per-step circles."""
+    if boxes.ndim < 2 or boxes.shape[-2] == 0 or boxes[..., 0].size < _AABB_BY_EXTREMES_MIN_STEPS:
+        return _trajectory_aabb_per_step(boxes, valid, radius_m)
+    valid = np.broadcast_to(np.asarray(valid, dtype=bool), boxes.shape[:-1])
+    radius_m = np.broadcast_to(radius_m, boxes.shape[:-1])
+    first_radius = radius_m[..., :1]
+    if not ((radius_m == first_radius) | ~valid).all():
+        return _trajectory_aabb_per_step(boxes, valid, radius_m)
+    centres = np.ascontiguousarray(np.moveaxis(boxes[..., :2], -1, 0))  # (2, ..., T)
+    if valid.all():
+        lo, hi = centres.min(axis=-1), centres.max(axis=-1)
+    else:
+        lo = np.where(valid, centres, np.inf).min(axis=-1)
+        hi = np.where(valid, centres, -np.inf).max(axis=-1)
+    # No valid step: lo = inf, hi = -inf, widened by 0 (the radius there may be NaN).
+    radius = np.where(valid.any(axis=-1), first_radius[..., 0], 0.0)
+    aabb = np.empty(boxes.shape[:-2] + (4,))
+    aabb[..., 0], aabb[..., 1] = lo[0] - radius, lo[1] - radius
+    aabb[..., 2], aabb[..., 3] = hi[0] + radius, hi[1] + radius
+    return aabb
+
+
+def _trajectory_aabb_per_step(boxes: np.ndarray, valid: np.ndarray, radius_m: np.ndarray) -> np.ndarray:
+    """``_trajectory_aabb`` from every step's own circle (trajectories whose box size changes)."""
     x, y = boxes[..., 0], boxes[..., 1]
     # One masked reduction for all four (a max is the negated min of the negated values, exactly).
     # Invalid steps are set to +inf first: a masked reduction (where=) is several times slower.

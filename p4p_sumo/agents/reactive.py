@@ -53,7 +53,9 @@ import numpy as np
 
 from p4p_sumo.scenario import STEP_S, ObjectType, StateColumn, agent_sizes
 from p4p_sumo.agents.base import AgentInput, AgentPolicy, AgentPolicyContext, AgentTargets
-from p4p_sumo.geometry import BoxTrajectories, trajectories_overlap_any_time, trajectories_overlap_same_time
+from p4p_sumo.geometry import (
+    BoxTrajectories, SameTimeOverlap, box_meets_path, trajectories_overlap_any_time, trajectories_overlap_same_time,
+)
 from p4p_sumo.kinematics import (
     YIELD_MARGIN_M, Path, constant_speed_profile, state_from_plan_row, stop_profile, trajectory_along,
 )
@@ -226,10 +228,14 @@ class ReactivePolicy(AgentPolicy):
 
     def _ahead_on_path(self, mover: int, mover_plan: np.ndarray, other: int, other_state: np.ndarray,
                        road_z_m: np.ndarray | None = None) -> bool:
-        """The other party's current box overlaps the mover's planned path (any time)."""
-        box = np.array([[[other_state[StateColumn.X], other_state[StateColumn.Y], other_state[StateColumn.HEADING],
-                          self.lengths[other], self.widths[other]]]])
-        return bool(self._overlap(trajectories_overlap_any_time, mover, mover_plan, box, [other], road_z_m).overlap[0])
+        """The other party's current box overlaps the mover's planned path (any time; on a map
+        with two road levels, at the mover's level: ``_overlap``)."""
+        box = np.array([other_state[StateColumn.X], other_state[StateColumn.Y], other_state[StateColumn.HEADING],
+                        self.lengths[other], self.widths[other]])
+        if road_z_m is None:
+            return box_meets_path(self._boxes(mover, mover_plan), box)
+        return bool(self._overlap(trajectories_overlap_any_time, mover, mover_plan, box[None, None], [other],
+                                  road_z_m).overlap[0])
 
     def _yields(self, a: int, plan_a: np.ndarray, b: int, plan_b: np.ndarray, now: np.ndarray,
                 history: np.ndarray, history_valid: np.ndarray, road_z_m: np.ndarray | None = None,
@@ -363,19 +369,34 @@ class ReactivePolicy(AgentPolicy):
         ``MAX_REPLANNED_PER_STEP`` new ones). The order matters: each agent yields (or not) to the
         ego and to the agents planned before it. Returns agent row -> plan, in planning order."""
         order = [a for a in self.replanned_order if view.present[a]]
+        # Those re-planned before this step: their nominal plans depend on nothing planned this
+        # step, so they are made first and tested against the log followers in one batch.
+        nominals = {a: self._nominal(a, self.replanned[a], view.now[a], view.signals) for a in order}
+        follower_hits = self._log_follower_hits(nominals, view)
+        party_hits = self._nominal_party_hits(nominals, view)
         queued = set(queue)
         planned: dict[int, np.ndarray] = {}
+        # No agent joins them before all of them are planned, so the log followers their plans
+        # pull in are found after that, in their order (those of the stops in one batch): the
+        # queue they make is the one that pulling in after each plan made.
+        hits = {}
+        for a in order:
+            r = self.replanned[a]
+            plan, hits[a] = self._plan_agent(a, r, view, planned, nominals[a], follower_hits.get(a), party_hits.get(a))
+            r.plan = planned[a] = plan
+        stop_hits = self._log_follower_hits({a: planned[a] for a in order if hits[a] is None}, view)
+        for a in order:
+            hit = hits[a] if hits[a] is not None else (stop_hits[a].overlap if a in stop_hits else None)
+            for b in self._pulled_in(a, planned[a], view, queued, hit):
+                queue.append(b)
+                queued.add(b)
+        # Then the queue, breadth-first: each new agent's plan may pull in more.
         pulled = 0
-        i = 0
-        while i < len(order) or (queue and pulled < MAX_REPLANNED_PER_STEP):
-            if i == len(order):
-                a = queue.pop(0)
-                self.replanned[a] = self._start_replanning(a, view.now[a], view.step, view.history[a], view.history_valid[a])
-                self.replanned_order.append(a)
-                order.append(a)
-                pulled += 1
-            a = order[i]
-            i += 1
+        while queue and pulled < MAX_REPLANNED_PER_STEP:
+            a = queue.pop(0)
+            self.replanned[a] = self._start_replanning(a, view.now[a], view.step, view.history[a], view.history_valid[a])
+            self.replanned_order.append(a)
+            pulled += 1
             r = self.replanned[a]
             plan, followers_hit = self._plan_agent(a, r, view, planned)
             r.plan = planned[a] = plan
@@ -384,19 +405,24 @@ class ReactivePolicy(AgentPolicy):
                 queued.add(b)
         return planned
 
-    def _plan_agent(self, a: int, r: _Replanned, view: _StepView,
-                    planned: dict[int, np.ndarray]) -> tuple[np.ndarray, np.ndarray | None]:
+    def _plan_agent(self, a: int, r: _Replanned, view: _StepView, planned: dict[int, np.ndarray],
+                    nominal: np.ndarray | None = None, follower_hits: SameTimeOverlap | None = None,
+                    party_hits: dict[int, tuple[np.ndarray, bool, int]] | None = None,
+                    ) -> tuple[np.ndarray, np.ndarray | None]:
         """One agent's plan: its nominal plan, or, when it must yield to someone, a stop before the
         first of the conflict points along the same path. With it, when the plan is the nominal
         one, the ``(A,)`` log followers whose futures it overlaps (``_pulled_in`` asks the same
-        question of the plan; None when the plan is a stop)."""
+        question of the plan; None when the plan is a stop). ``nominal``, ``follower_hits`` and
+        ``party_hits``: made already (``_plan_replanned``, ``_log_follower_hits``,
+        ``_nominal_party_hits``)."""
         now = view.now[a]
-        nominal = self._nominal(a, r, now, view.signals)
+        if nominal is None:
+            nominal = self._nominal(a, r, now, view.signals)
         # Arc length from where the agent is now to each plan step (index h + 1).
         pts = np.vstack([now[[StateColumn.X, StateColumn.Y]][None], nominal[:, :2]])
         s_plan = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(pts, axis=0).T))])
-        follower_points, followers_hit = self._log_follower_stop_points(a, nominal, s_plan, view)
-        stop_points = self._yield_stop_points(a, nominal, s_plan, view, planned) + follower_points
+        follower_points, followers_hit = self._log_follower_stop_points(a, nominal, s_plan, view, follower_hits)
+        stop_points = self._yield_stop_points(a, nominal, s_plan, view, planned, party_hits) + follower_points
         if not stop_points:
             return nominal, followers_hit
         speed = float(np.hypot(now[StateColumn.VX], now[StateColumn.VY]))
@@ -404,15 +430,55 @@ class ReactivePolicy(AgentPolicy):
         return trajectory_along(Path.from_points(pts, 0.0), s, v, wrap_heading=False,
                                 heading_on_point_rad=now[StateColumn.HEADING]), None
 
-    def _yield_stop_points(self, a: int, nominal: np.ndarray, s_plan: np.ndarray,
-                           view: _StepView, planned: dict[int, np.ndarray]) -> list[float]:
+    def _nominal_party_hits(self, nominals: dict[int, np.ndarray],
+                            view: _StepView) -> dict[int, dict[int, tuple[np.ndarray, bool, int]]]:
+        """The swept same-step test of each of these agents' nominal plans against the ego's plan
+        and every other one of these nominal plans, in one call (on a flat map; {} on a map with
+        two road levels): agent -> party -> (the party's plan tested, overlap, first step).
+        ``_yield_stop_points`` takes a party's answer from here when the party's final plan is
+        that plan (its nominal one, or the ego's), and tests the others (stops) itself: per pair
+        the test it would run, to the bit."""
+        if view.road_z_m is not None or len(nominals) < 2:
+            return {}
+        ego = self.context.ego_index
+        parties = [(ego, view.ego_plan), *nominals.items()]
+        party_boxes = np.stack([self._boxes(b, plan_b) for b, plan_b in parties])
+        movers = np.stack([self._boxes(a, nominal) for a, nominal in nominals.items()])
+        hits = trajectories_overlap_same_time(movers[:, None], party_boxes, swept=True)  # (n, n + 1)
+        overlap, first = hits.overlap.tolist(), hits.first_step.tolist()
+        return {a: {b: (plan_b, overlap[i][j], first[i][j]) for j, (b, plan_b) in enumerate(parties) if b != a}
+                for i, a in enumerate(nominals)}
+
+    def _party_collisions(self, a: int, nominal: np.ndarray, parties: list[tuple[int, np.ndarray]], view: _StepView,
+                          known: dict[int, tuple[np.ndarray, bool, int]] | None) -> SameTimeOverlap:
+        """``(len(parties),)`` the swept same-step test of the agent's nominal plan against each
+        party's plan: from ``known`` (``_nominal_party_hits``) where it tested that very plan, the
+        others in one call."""
+        overlap = np.zeros(len(parties), dtype=bool)
+        first = np.full(len(parties), -1, dtype=np.int64)
+        unknown = []
+        for j, (b, plan_b) in enumerate(parties):
+            entry = None if known is None else known.get(b)
+            if entry is not None and entry[0] is plan_b:
+                overlap[j], first[j] = entry[1], entry[2]
+            else:
+                unknown.append(j)
+        if unknown:
+            party_boxes = np.stack([self._boxes(parties[j][0], parties[j][1]) for j in unknown])  # one check for all
+            hit = self._overlap(trajectories_overlap_same_time, a, nominal, party_boxes, [parties[j][0] for j in unknown],
+                                view.road_z_m, swept=True)
+            overlap[unknown], first[unknown] = hit.overlap, hit.first_step
+        return SameTimeOverlap(overlap, first)
+
+    def _yield_stop_points(self, a: int, nominal: np.ndarray, s_plan: np.ndarray, view: _StepView,
+                           planned: dict[int, np.ndarray],
+                           party_hits: dict[int, tuple[np.ndarray, bool, int]] | None = None) -> list[float]:
         """3. Conflicts: the parties whose plans collide with the agent's nominal plan (the ego,
         then the agents planned before it this step: their plans are final for this step) and to
-        which it yields. Returns a stop point ``YIELD_MARGIN_M`` before each first contact."""
+        which it yields. Returns a stop point ``YIELD_MARGIN_M`` before each first contact.
+        ``party_hits``: tests of this plan made already (``_nominal_party_hits``)."""
         parties = [(self.context.ego_index, view.ego_plan), *planned.items()]
-        party_boxes = np.stack([self._boxes(b, plan_b) for b, plan_b in parties])  # one check for all
-        collide = self._overlap(trajectories_overlap_same_time, a, nominal, party_boxes, [b for b, _ in parties],
-                                view.road_z_m, swept=True)
+        collide = self._party_collisions(a, nominal, parties, view, party_hits)
         if not collide.overlap[0]:
             self._ego_crossing_since.pop(a, None)  # the ego is off its path: a fresh surprise next time
         points = []
@@ -430,17 +496,38 @@ class ReactivePolicy(AgentPolicy):
         followers[list(also_not)] = False
         return followers
 
-    def _log_follower_stop_points(self, a: int, nominal: np.ndarray, s_plan: np.ndarray,
-                                  view: _StepView) -> tuple[list[float], np.ndarray]:
+    def _log_follower_hits(self, plans: dict[int, np.ndarray], view: _StepView) -> dict[int, SameTimeOverlap]:
+        """The swept same-step test of several agents' plans against the futures of the agents
+        following their logs now, in one call (on a flat map; {} on a map with two road levels,
+        where each agent's test follows heights along its own plan): agent -> ``(A,)`` result.
+        Who follows its log (and is not queued) only shrinks during a step, so the users
+        (``_log_follower_stop_points``, ``_pulled_in``) restrict the result to the followers of
+        their turn: per pair the test is the one they would run themselves, to the bit."""
+        if view.road_z_m is not None or len(plans) < 2:
+            return {}
+        followers = self._log_followers(view)
+        if not followers.any():
+            return {}
+        boxes = np.stack([self._boxes(a, plan) for a, plan in plans.items()])  # (n, H, 5)
+        hits = trajectories_overlap_same_time(boxes[:, None], view.future_boxes.only(followers), swept=True)
+        return {a: SameTimeOverlap(hits.overlap[i], hits.first_step[i]) for i, a in enumerate(plans)}
+
+    def _log_follower_stop_points(self, a: int, nominal: np.ndarray, s_plan: np.ndarray, view: _StepView,
+                                  follower_hits: SameTimeOverlap | None = None) -> tuple[list[float], np.ndarray]:
         """Log followers cannot react, so a re-planned agent about to run into one (from behind or
         from the side) yields to it: a stop point before each such contact. One that would hit
         this agent from behind is not braked for (braking makes it worse); ``_pulled_in``
-        re-plans it instead. Also returns the ``(A,)`` followers the nominal plan overlaps."""
+        re-plans it instead. Also returns the ``(A,)`` followers the nominal plan overlaps.
+        ``follower_hits``: the test of this plan made already, against a superset of the
+        followers (``_log_follower_hits``)."""
         followers = self._log_followers(view)
         if not followers.any():
             return [], followers
-        hits = self._overlap(trajectories_overlap_same_time, a, nominal, view.future_boxes.only(followers),
-                             np.arange(followers.size), view.road_z_m, swept=True)
+        if follower_hits is not None:
+            hits = SameTimeOverlap(follower_hits.overlap & followers, follower_hits.first_step)
+        else:
+            hits = self._overlap(trajectories_overlap_same_time, a, nominal, view.future_boxes.only(followers),
+                                 np.arange(followers.size), view.road_z_m, swept=True)
         points = []
         for b in np.flatnonzero(hits.overlap):
             k = int(hits.first_step[b])
@@ -453,7 +540,8 @@ class ReactivePolicy(AgentPolicy):
         """Log followers (not queued yet) whose future overlaps agent ``a``'s new plan: their
         logs assumed ``a`` kept to its own, so they are re-planned too (breadth-first).
         ``followers_hit``: the log followers this same plan overlaps (the same swept test, row by
-        row, on a superset of the rows: ``_plan_agent``), so the test is not run twice."""
+        row, on a superset of the rows: ``_plan_agent``, ``_log_follower_hits``), so the test is
+        not run again."""
         followers = self._log_followers(view, also_not=queued)
         if not followers.any():
             return []
