@@ -4,7 +4,7 @@
         [--predictors cv,tnt,densetnt,p4p-norelation,p4p] [--max-steps 40] [--repeat 3] [--json]
 
 Each (scene, predictor) runs ``p4p-sumo bench --clock cpu --json`` in its own process (process CPU
-time per step, so a loaded machine inflates it less; the median of ``--repeat`` runs) with the
+time per step, so a loaded machine inflates it less; the mean of ``--repeat`` runs) with the
 default reactive agents, and is printed beside its target and its ratio to the bare libsumo
 step (the replay floor, measured in the same ``bench`` run, wall clock).
 
