@@ -53,3 +53,34 @@ def test_tuning_removes_the_page_faults_of_a_densetnt_step():
     assert applied and not disabled
     # Measured on the bundled default: ~1,400 faults per step untuned, 0 tuned.
     assert tuned <= 0.25 * untuned, (tuned, untuned)
+
+
+_RELEASE_SCRIPT = """
+from p4p_sumo.process.malloc_tuning import keep_freed_memory, release_freed_memory
+import numpy as np
+
+def rss_mb():
+    return int(open("/proc/self/status").read().split("VmRSS:")[1].split()[0]) / 1024
+
+assert keep_freed_memory()
+base = rss_mb()
+blocks = [np.ones(2**17) for _ in range(100)]  # 100 x 1 MiB: heap blocks under the tuned mmap threshold
+held = rss_mb()
+del blocks
+freed = rss_mb()
+released = release_freed_memory()
+print(round(held - base), round(freed - base), round(rss_mb() - base), released)
+"""
+
+
+@pytest.mark.skipif(platform.system() != "Linux" or platform.libc_ver()[0] != "glibc",
+                    reason="mallopt tuning applies to glibc on Linux only")
+def test_release_hands_a_finished_jobs_heap_back():
+    """With the tuning, 100 MiB freed stays resident (glibc trims the heap's top only beyond the
+    128 MiB threshold); the release between two batch jobs hands it back, so a worker's next
+    run starts from its base, not from the last run's heap."""
+    out = subprocess.run([sys.executable, "-c", _RELEASE_SCRIPT], cwd=REPO_ROOT, capture_output=True, text=True,
+                         check=True).stdout.split()
+    held, freed, after, released = int(out[0]), int(out[1]), int(out[2]), out[3] == "True"
+    assert held >= 95 and freed >= 0.9 * held, (held, freed)  # what the tuning keeps
+    assert released and after <= 0.1 * held, (held, freed, after)

@@ -32,6 +32,7 @@ from typing import Any
 
 from p4p_sumo import __version__
 from p4p_sumo.batch.jobs import BatchSettings, Job, RunKey
+from p4p_sumo.process.malloc_tuning import release_freed_memory
 
 #: Metrics stored with their pooling weights (the paper's Tables II and III).
 ROW_METRICS = ("min_fde_m", "min_ade_m", "recall_top1", "recall_top6", "standing_false_alarm_rate", "relation_accuracy",
@@ -148,3 +149,4 @@ def serve(conn) -> None:
             return  # the batch owner is gone (killed): nobody to tell, and no traceback to print
         if row["status"] != STATUS_OK:
             return
+        release_freed_memory()  # the next run starts from the worker's base, not this run's heap

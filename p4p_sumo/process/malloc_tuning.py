@@ -56,3 +56,23 @@ def _apply() -> bool:
     mallopt.restype = ctypes.c_int
     # mallopt returns 1 on success; musl's stub returns 0 and changes nothing.
     return mallopt(_M_MMAP_THRESHOLD, MMAP_THRESHOLD_BYTES) == 1 and mallopt(_M_TRIM_THRESHOLD, TRIM_THRESHOLD_BYTES) == 1
+
+
+def release_freed_memory() -> bool:
+    """Hand the heap's free pages back to the system (``malloc_trim(0)``), after a garbage
+    collection; True when glibc released any. For a process between two jobs: a batch worker
+    runs up to a hundred runs, and with the tuning above each run's freed working set (up to
+    ``TRIM_THRESHOLD_BYTES``) would stay resident into the next, on top of that run's own peak.
+    Nothing a run computes depends on it. Off glibc it only collects."""
+    import gc
+
+    gc.collect()
+    if not sys.platform.startswith("linux"):
+        return False
+    try:
+        malloc_trim = ctypes.CDLL(None).malloc_trim
+    except (OSError, AttributeError):
+        return False
+    malloc_trim.argtypes = (ctypes.c_size_t,)
+    malloc_trim.restype = ctypes.c_int
+    return malloc_trim(0) == 1

@@ -15,7 +15,21 @@ them, marked ``Prediction.fallback``: they are not the model's predictions, and 
 counts those the run scores and leaves them out of this predictor's scores.
 
 Torch runs with one thread during inference (the relation predictor's finding: one step's batch
-is latency-bound and a second thread on the shared 2-core machine only slows it).
+is latency-bound and a second thread on the shared 2-core machine only slows it), inside
+``process.torch_inference`` (subnormal activations flushed to zero).
+
+A crowded step goes through the network in passes of ``AGENTS_PER_PASS`` agents
+(``forward_passes``), so the memory a step takes stops growing with the agents: the network's
+intermediates hold one 64-float row per vector or candidate, 5-8 MB each for a 98-agent step,
+and in one pass a busy run's peak was 450-456 MB against 397-404 MB in passes of 32 (README
+Benchmarks; issue 19 keeps a batch worker under 500 MiB, and real WOMD steps predict up to 128
+agents). The time is the same. Every operation of the networks is per agent, so the passes give
+the same values, and bit for bit the same because MKL's matrix products compute a row the same
+way whatever else is in the product, as long as it is not in the product's last, partial block
+of rows: every pass but the last holds a multiple of 32 agents (so a multiple of 32 rows in every
+layer), the last pass's partial block is the whole batch's, and no pass is small (below about ten
+rows MKL takes another path). ``tests/test_learned_passes.py`` checks the property for every
+layer of the shipped nets, and the predictions.
 """
 
 from __future__ import annotations
@@ -25,6 +39,7 @@ import numpy as np
 from p4p_sumo.errors import InputError
 from p4p_sumo.models.scene_features import LaneMap
 from p4p_sumo.scenario import StateColumn
+from p4p_sumo.trajectory import HORIZON_STEPS, NUM_SAMPLES
 from p4p_sumo.predictors.base import Prediction, PredictionInput, Predictor, PredictorContext
 from p4p_sumo.predictors.constant_velocity import ConstantVelocityPredictor
 from p4p_sumo.trajectory_models.features import CandidateMap, build_agent_batch
@@ -34,6 +49,17 @@ from p4p_sumo.trajectory_models.features import CandidateMap, build_agent_batch
 
 #: None: the model predicts every agent the run's relevance rule admits.
 DEFAULT_RANGE_M: float | None = None
+
+#: Agents per forward pass on crowded steps (module docstring).
+AGENTS_PER_PASS = 32
+
+
+def forward_passes(num_agents: int, agents_per_pass: int = AGENTS_PER_PASS) -> list[slice]:
+    """Consecutive slices of ``num_agents`` rows: ``agents_per_pass`` each, the last one taking
+    the rest (``agents_per_pass`` to twice that less one); one slice below 2 x ``agents_per_pass``."""
+    passes = max(1, num_agents // agents_per_pass)
+    last = (passes - 1) * agents_per_pass
+    return [slice(i * agents_per_pass, (i + 1) * agents_per_pass) for i in range(passes - 1)] + [slice(last, num_agents)]
 
 
 class LearnedTrajectoryPredictor(Predictor):
@@ -97,10 +123,14 @@ class LearnedTrajectoryPredictor(Predictor):
         rows = idx[near]
         batch = build_agent_batch(observation.history, observation.history_valid, observation.object_types, rows,
                                   self._lane_map, self._candidate_map, self.features)
+        tensors = batch.tensors(self.device)
+        local = np.empty((rows.size, NUM_SAMPLES, HORIZON_STEPS, 2))
+        weights = np.empty((rows.size, NUM_SAMPLES))
         with torch_inference(self.num_threads):
-            trajectories, weights = self.net.predict(*batch.tensors(self.device))
-            local = (trajectories * self.net.scale_m).double().cpu().numpy()
-            weights = weights.double().cpu().numpy()
+            for part in forward_passes(rows.size):
+                trajectories, scores = self.net.predict(*(t[part] for t in tensors))
+                local[part] = (trajectories * self.net.scale_m).double().cpu().numpy()
+                weights[part] = scores.double().cpu().numpy()
         samples = prediction.samples.copy()
         probabilities = prediction.probabilities.copy()
         samples[near] = samples_in_world(local, batch.origin_xy, batch.heading_rad)
