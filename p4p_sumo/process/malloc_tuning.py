@@ -59,14 +59,13 @@ def _apply() -> bool:
 
 
 def release_freed_memory() -> bool:
-    """Hand the heap's free pages back to the system (``malloc_trim(0)``), after a garbage
-    collection; True when glibc released any. For a process between two jobs: a batch worker
-    runs up to a hundred runs, and with the tuning above each run's freed working set (up to
-    ``TRIM_THRESHOLD_BYTES``) would stay resident into the next, on top of that run's own peak.
-    Nothing a run computes depends on it. Off glibc it only collects."""
-    import gc
-
-    gc.collect()
+    """Hand the heap's free pages back to the system (``malloc_trim(0)``); True when glibc
+    released any. For a process between two jobs: a batch worker runs up to a hundred runs, and
+    with the tuning above each run's freed working set (up to ``TRIM_THRESHOLD_BYTES``) would
+    stay resident into the next, on top of that run's own peak. Nothing a run computes depends
+    on it. It takes 1-4 ms after a busy run (390 -> 356 MB); a full ``gc.collect()`` first would
+    free 17 MB more but took 80-90 ms, 5% of a `compare`, so the collector is left to its own
+    schedule. Off glibc it does nothing."""
     if not sys.platform.startswith("linux"):
         return False
     try:
