@@ -100,6 +100,21 @@ def retime_all_to_stop(samples: np.ndarray, start_xy: np.ndarray, cross_steps, s
     return out
 
 
+def _distinct_samples(samples: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The samples ``(N, K, H, TRAJ_DIM)`` worth testing: every sample of an agent, or only the
+    first where all of its samples are that one bit for bit (a parked agent). Returns the tested
+    ``(agent, sample)`` indices ``(M,)`` each, and for every ``(N, K)`` sample the index of the
+    tested one it is (itself, or its agent's first)."""
+    n, k = samples.shape[:2]
+    repeated = (samples[:, 1:] == samples[:, :1]).reshape(n, -1).all(axis=1) if k > 1 else np.ones(n, dtype=bool)
+    count = np.where(repeated, 1, k)
+    first = np.cumsum(count) - count  # index of each agent's first tested sample
+    agent = np.repeat(np.arange(n), count)
+    sample = np.arange(agent.size) - first[agent]
+    tested_of = first[:, None] + np.where(repeated[:, None], 0, np.arange(k)[None, :])
+    return agent, sample, tested_of
+
+
 class P4PPredictor(Predictor):
     name = "p4p"
     has_relation = True
@@ -143,13 +158,19 @@ class P4PPredictor(Predictor):
         ego_len, ego_wid = _sizes(ego_now)
         lengths, widths = _sizes(obs.history[rows, -1])
         plan_boxes = trajectory_boxes(plan, ego_len, ego_wid)  # (H, 5)
-        sample_boxes = trajectory_boxes(base.samples, lengths[:, None], widths[:, None])  # (N, K, H, 5)
         # On a map with two road levels, samples on the other level than the plan do not cross it.
         levels = getattr(getattr(self, "context", None), "road_levels", None)
         road_z = road_z_under_m(obs.history[:, -1]) if levels is not None else np.full(obs.history.shape[0], np.nan)
-        cross = overlap_at_one_level(levels, trajectories_overlap_any_time, plan_boxes, sample_boxes,
-                                     road_z[ego], road_z[rows][:, None])
-        conflicting = np.flatnonzero(cross.overlap.any(axis=1))
+        # Each distinct sample is tested once: a parked agent's samples are one trajectory
+        # repeated (a third to a half of a busy scene's agents), and the test answers each
+        # (plan, sample) pair on its own, so the copies take the answer of the first.
+        tested_agent, tested_sample, tested_of = _distinct_samples(base.samples)
+        sample_boxes = trajectory_boxes(base.samples[tested_agent, tested_sample], lengths[tested_agent],
+                                        widths[tested_agent])  # (M, H, 5)
+        tested = overlap_at_one_level(levels, trajectories_overlap_any_time, plan_boxes, sample_boxes,
+                                      road_z[ego], road_z[rows][tested_agent])
+        overlap, first_step_b = tested.overlap[tested_of], tested.first_step_b[tested_of]  # (N, K) each
+        conflicting = np.flatnonzero(overlap.any(axis=1))
         p_yield = np.full(n, np.nan)
         if conflicting.size == 0:
             return Prediction(base.agent_ids, base.samples, base.probabilities, p_yield, yield_threshold=self.relation_threshold)
@@ -180,11 +201,11 @@ class P4PPredictor(Predictor):
         samples = base.samples.copy()
         yields = np.zeros(n, dtype=bool)
         yields[conflicting[p >= self.relation_threshold]] = True
-        i, k = np.nonzero(cross.overlap & yields[:, None])
+        i, k = np.nonzero(overlap & yields[:, None])
         if i.size:
             samples[i, k] = retime_all_to_stop(
-                base.samples[i, k], obs.history[rows[i], -1][:, [StateColumn.X, StateColumn.Y]], cross.first_step_b[i, k],
+                base.samples[i, k], obs.history[rows[i], -1][:, [StateColumn.X, StateColumn.Y]], first_step_b[i, k],
                 base.samples[i, k, 0, TrajColumn.SPEED])  # each sample's own (variant) speed
         assert samples.shape[1] == NUM_SAMPLES
-        return Prediction(base.agent_ids, samples, base.probabilities, p_yield, declared_conflicts=cross.overlap.copy(),
+        return Prediction(base.agent_ids, samples, base.probabilities, p_yield, declared_conflicts=overlap,
                           yield_threshold=self.relation_threshold)
