@@ -135,18 +135,58 @@ def join_with_bezier(
     ``join_s_m`` smoothly, then follows it (InterSim's construction, docs/planner.md):
     p1 = position, p2 = p1 + min(7 m, d/2) along the heading, p4 = the lane point at the join,
     p3 = p4 - d/4 along the lane direction there, d = |p4 - p1|."""
-    p1 = np.asarray(position, dtype=np.float64)
-    p4 = lane_path.xy_at(np.array(join_s_m))
-    d = float(np.hypot(*(p4 - p1)))
-    lane_dir = lane_path.heading_at(np.array(join_s_m))
-    p2 = p1 + min(7.0, d / 2.0) * np.array([np.cos(heading_rad), np.sin(heading_rad)])
-    p3 = p4 - (d / 4.0) * np.array([np.cos(lane_dir), np.sin(lane_dir)])
-    curve = cubic_bezier(p1, p2, p3, p4)
-    rest = lane_path.sub_path(join_s_m)
-    limit0 = float(lane_path.speed_limit_at(np.array(join_s_m)))
-    points = np.vstack([curve, rest.points[1:]])
-    limits = np.concatenate([np.full(len(curve), limit0), rest.speed_limit_mps[1:]])
-    return Path.from_points(points, limits)
+    return join_routes_with_bezier(position, heading_rad, [lane_path], [join_s_m])[0]
+
+
+def join_routes_with_bezier(position: np.ndarray, heading_rad: float, lane_paths: list[Path],
+                            join_s_m: list[float]) -> list[Path]:
+    """``join_with_bezier(position, heading_rad, lane_paths[i], join_s_m[i])`` for each i, to the
+    bit. The curve, the join point and the lane's direction and speed limit there depend only on
+    the lane path up to the join (its points, arc lengths and limits through the first vertex
+    past it), so they are built once for all lane paths that agree there bit for bit: an agent's
+    routes out of one start lane, joined on that lane (the curve was a third of the physics
+    generator's time on the WOMD sample)."""
+    joins: dict[tuple, _BezierJoin] = {}
+    out = []
+    for lane_path, join_s in zip(lane_paths, join_s_m):
+        k = int(np.searchsorted(lane_path.s_m, join_s, side="right"))  # the first vertex past the join
+        # Bytes, not values: -0.0 and 0.0 are equal but may not give the same bits downstream.
+        key = (float(join_s), k, lane_path.points[: k + 1].tobytes(), lane_path.s_m[: k + 1].tobytes(),
+               lane_path.speed_limit_mps[: k + 1].tobytes())
+        join = joins.get(key)
+        if join is None:
+            join = joins[key] = _BezierJoin.build(position, heading_rad, lane_path, join_s)
+        out.append(join.onto(lane_path, k))
+    return out
+
+
+@dataclass(frozen=True)
+class _BezierJoin:
+    """The part of ``join_with_bezier``'s path before the lane: the curve ``(C, 2)``, the lane
+    point at the join and the lane's speed limit there."""
+
+    curve: np.ndarray
+    join_xy: np.ndarray
+    join_limit_mps: float
+
+    @classmethod
+    def build(cls, position: np.ndarray, heading_rad: float, lane_path: Path, join_s_m: float) -> _BezierJoin:
+        p1 = np.asarray(position, dtype=np.float64)
+        p4 = lane_path.xy_at(np.array(join_s_m))
+        d = float(np.hypot(*(p4 - p1)))
+        lane_dir = lane_path.heading_at(np.array(join_s_m))
+        p2 = p1 + min(7.0, d / 2.0) * np.array([np.cos(heading_rad), np.sin(heading_rad)])
+        p3 = p4 - (d / 4.0) * np.array([np.cos(lane_dir), np.sin(lane_dir)])
+        return cls(cubic_bezier(p1, p2, p3, p4), p4, float(lane_path.speed_limit_at(np.array(join_s_m))))
+
+    def onto(self, lane_path: Path, k: int) -> Path:
+        """The curve, then ``lane_path`` from its vertex ``k`` (the first past the join) on:
+        ``Path.sub_path`` of the lane at the join, its first point replaced by the curve."""
+        rest = Path.from_points(np.vstack([self.join_xy, lane_path.points[k:]]),
+                                np.concatenate([[self.join_limit_mps], lane_path.speed_limit_mps[k:]]))
+        points = np.vstack([self.curve, rest.points[1:]])
+        limits = np.concatenate([np.full(len(self.curve), self.join_limit_mps), rest.speed_limit_mps[1:]])
+        return Path.from_points(points, limits)
 
 
 # -- speed profiles ---------------------------------------------------------------------------

@@ -61,3 +61,48 @@ def test_a_single_point_path_without_a_heading_is_refused():
     point = Path.from_points(np.array([[3.0, 4.0], [3.0, 4.0]]), 0.0)
     with pytest.raises(ValueError, match="heading_on_point_rad"):
         trajectory_along(point, np.zeros(4), 0.0)
+
+
+def _join_reference(position, heading_rad, lane_path, join_s_m):
+    """``join_with_bezier`` as it was built before the curve was shared (the reference)."""
+    from p4p_sumo.kinematics import cubic_bezier
+
+    p1 = np.asarray(position, dtype=np.float64)
+    p4 = lane_path.xy_at(np.array(join_s_m))
+    d = float(np.hypot(*(p4 - p1)))
+    lane_dir = lane_path.heading_at(np.array(join_s_m))
+    p2 = p1 + min(7.0, d / 2.0) * np.array([np.cos(heading_rad), np.sin(heading_rad)])
+    p3 = p4 - (d / 4.0) * np.array([np.cos(lane_dir), np.sin(lane_dir)])
+    curve = cubic_bezier(p1, p2, p3, p4)
+    rest = lane_path.sub_path(join_s_m)
+    limit0 = float(lane_path.speed_limit_at(np.array(join_s_m)))
+    points = np.vstack([curve, rest.points[1:]])
+    limits = np.concatenate([np.full(len(curve), limit0), rest.speed_limit_mps[1:]])
+    return Path.from_points(points, limits)
+
+
+def test_routes_joined_on_their_shared_first_lane_share_one_curve_to_the_bit(monkeypatch):
+    """An agent's routes out of one start lane (straight, left, right after 12 m; one that bends
+    at 3 m, before the join) joined 6 m ahead: the paths are the reference construction's bit
+    for bit, and the curve is built once for the three that agree up to the join."""
+    from p4p_sumo import kinematics
+    from p4p_sumo.kinematics import join_routes_with_bezier
+
+    first = np.array([[0.0, 0.0], [4.0, 0.1], [12.0, 0.2]])
+    lanes = [Path.from_points(np.vstack([first, tail]), np.r_[13.9, 13.9, 13.9, np.full(len(tail), 8.3)])
+             for tail in ([[30.0, 0.3]], [[20.0, 8.0], [22.0, 20.0]], [[20.0, -8.0]])]
+    lanes.append(Path.from_points(np.array([[0.0, 0.0], [3.0, 0.0], [5.0, 4.0], [9.0, 12.0]]), 13.9))
+    position, heading = np.array([0.7, -1.3]), 0.35
+    builds = []
+    build = kinematics._BezierJoin.build.__func__
+    monkeypatch.setattr(kinematics._BezierJoin, "build", classmethod(lambda cls, *a: builds.append(1) or build(cls, *a)))
+    joined = join_routes_with_bezier(position, heading, lanes, [6.0] * len(lanes))
+    assert len(builds) == 2  # the three routes of the shared lane, and the one that bends before the join
+    for lane, path in zip(lanes, joined):
+        ref = _join_reference(position, heading, lane, 6.0)
+        for got, want in ((path.points, ref.points), (path.s_m, ref.s_m), (path.speed_limit_mps, ref.speed_limit_mps)):
+            assert got.tobytes() == want.tobytes()
+    # One route alone, and a join at the lane's very end.
+    for lane, join_s in ((lanes[1], 6.0), (lanes[0], lanes[0].length_m), (lanes[3], 0.0)):
+        path, ref = kinematics.join_with_bezier(position, heading, lane, join_s), _join_reference(position, heading, lane, join_s)
+        assert path.points.tobytes() == ref.points.tobytes() and path.s_m.tobytes() == ref.s_m.tobytes()

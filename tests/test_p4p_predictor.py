@@ -156,3 +156,30 @@ def test_a_waiting_sample_retimed_to_yield_keeps_the_agents_heading():
     retimed = retime_to_stop(sample, car_xy, cross_step, float(sample[0, TrajColumn.SPEED]), margin_m=30.0)
     assert np.allclose(retimed[:, [TrajColumn.X, TrajColumn.Y]], car_xy)  # it stands ...
     assert np.allclose(retimed[:, TrajColumn.HEADING], 0.0)  # ... facing its lane
+
+
+def test_distinct_samples_test_a_parked_agents_repeated_sample_once():
+    """A parked agent's six samples are one trajectory: it is tested once, and every (agent,
+    sample) pair gets the answer the full test gives it (a parked car on the plan, a moving one
+    whose samples differ, one of whose samples cross)."""
+    from p4p_sumo.predictors.p4p import _distinct_samples
+
+    t = STEP_S * np.arange(1, HORIZON_STEPS + 1)
+    samples = np.zeros((3, 6, HORIZON_STEPS, TRAJ_DIM))
+    samples[0, ..., TrajColumn.X] = 20.0  # parked on the plan
+    for k in range(6):  # moving north, fanning out; sample 0 crosses the plan
+        heading = np.pi / 2 + 0.3 * k
+        samples[1, k, :, TrajColumn.X] = 40.0 + 8.0 * t * np.cos(heading)
+        samples[1, k, :, TrajColumn.Y] = -12.0 + 8.0 * t * np.sin(heading)
+        samples[1, k, :, TrajColumn.HEADING] = heading
+    samples[2, ..., TrajColumn.X], samples[2, ..., TrajColumn.Y] = 10.0, 30.0  # parked off it
+    agent, sample, tested_of = _distinct_samples(samples)
+    assert agent.tolist() == [0, 1, 1, 1, 1, 1, 1, 2] and sample.tolist() == [0, 0, 1, 2, 3, 4, 5, 0]
+    plan = np.zeros((HORIZON_STEPS, TRAJ_DIM))
+    plan[:, TrajColumn.X] = 10.0 * t
+    plan_boxes = trajectory_boxes(plan, 4.5, 2.0)
+    full = trajectories_overlap_any_time(plan_boxes, trajectory_boxes(samples, 4.5, 2.0))
+    tested = trajectories_overlap_any_time(plan_boxes, trajectory_boxes(samples[agent, sample], 4.5, 2.0))
+    assert np.array_equal(tested.overlap[tested_of], full.overlap)
+    assert np.array_equal(tested.first_step_b[tested_of], full.first_step_b)
+    assert full.overlap[0].all() and full.overlap[1, 0] and not full.overlap[2].any()

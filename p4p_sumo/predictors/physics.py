@@ -21,7 +21,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from p4p_sumo.scenario import STEP_S, ObjectType, StateColumn, normalize_angle
-from p4p_sumo.kinematics import HEADING_LOOKAHEAD_M, Path, join_with_bezier
+from p4p_sumo.kinematics import HEADING_LOOKAHEAD_M, Path, join_routes_with_bezier
 from p4p_sumo.sumo.lane_graph import motion_heading, wrap_angle
 from p4p_sumo.predictors.base import Prediction, PredictionInput, Predictor
 from p4p_sumo.trajectory import HORIZON_STEPS, HORIZON_TIMES_S, NUM_SAMPLES, TRAJ_DIM, TrajColumn
@@ -158,13 +158,16 @@ class PhysicsPredictor(Predictor):
         # Where the agent is heading in 1 s, from its yaw rate: the ranking reference.
         probe_s = max(speed * 1.0, 2.0)
         expected = heading + yaw_rate * 1.0
+        kept = [(route, lane_path) for route, lane_path in
+                zip(routes, (Path.from_points(polyline, 1.0) for polyline in graph.route_polylines(routes, best.s_m)))
+                if not lane_path.length_m < 0.5]
+        lane_paths = [lane_path for _, lane_path in kept]
+        if best.distance_m > 0.2 or best.heading_error_rad > 0.05:  # off the lane centre: joined by a curve
+            joined = join_routes_with_bezier(xy, heading, lane_paths, [min(join_ahead, p.length_m) for p in lane_paths])
+        else:
+            joined = lane_paths
         ranked = []
-        for route, polyline in zip(routes, graph.route_polylines(routes, best.s_m)):
-            lane_path = Path.from_points(polyline, 1.0)
-            if lane_path.length_m < 0.5:
-                continue
-            join_s = min(join_ahead, lane_path.length_m)
-            path = join_with_bezier(xy, heading, lane_path, join_s) if best.distance_m > 0.2 or best.heading_error_rad > 0.05 else lane_path
+        for (route, _), path in zip(kept, joined):
             # The path's heading 1 s and 3 s ahead, against the expected one (both in one call each).
             along, far = path.heading_at(np.array([min(probe_s, path.length_m), min(3 * probe_s, path.length_m)])).tolist()
             off_along, off_far = wrap_angle(along - expected), wrap_angle(far - expected - yaw_rate * 2.0)
