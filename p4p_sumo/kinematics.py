@@ -48,16 +48,28 @@ class Path:
 
     @classmethod
     def from_points(cls, points: np.ndarray, speed_limit_mps: np.ndarray | float) -> Path:
+        # Built several times per route and step (the physics generator's lane paths and joins):
+        # plain slices and ufuncs, not np.diff / np.broadcast_to / np.concatenate, the same bits.
         points = np.asarray(points, dtype=np.float64)
-        limits = np.asarray(speed_limit_mps, dtype=np.float64)
-        limits = np.full(len(points), float(limits)) if limits.ndim == 0 else np.broadcast_to(limits, (len(points),))
-        seg = np.hypot(*np.diff(points, axis=0).T)
+        if type(speed_limit_mps) is float:
+            limits = np.full(len(points), speed_limit_mps)
+        else:
+            limits = np.asarray(speed_limit_mps, dtype=np.float64)
+            if limits.ndim == 0:
+                limits = np.full(len(points), float(limits))
+            elif limits.shape != (len(points),):
+                limits = np.broadcast_to(limits, (len(points),))
+        step = points[1:] - points[:-1]
+        seg = np.hypot(step[:, 0], step[:, 1])
         short = seg <= 1e-6
         if short.any():  # drop repeated points, then measure the kept ones' segments
             keep = np.concatenate([[True], ~short])
             points, limits = points[keep], limits[keep]
-            seg = np.hypot(*np.diff(points, axis=0).T)
-        s = np.concatenate([[0.0], np.cumsum(seg)])
+            step = points[1:] - points[:-1]
+            seg = np.hypot(step[:, 0], step[:, 1])
+        s = np.empty(len(points))
+        s[:1] = 0.0
+        np.cumsum(seg, out=s[1:])
         return cls(points, s, np.array(limits))
 
     @property

@@ -106,3 +106,21 @@ def test_routes_joined_on_their_shared_first_lane_share_one_curve_to_the_bit(mon
     for lane, join_s in ((lanes[1], 6.0), (lanes[0], lanes[0].length_m), (lanes[3], 0.0)):
         path, ref = kinematics.join_with_bezier(position, heading, lane, join_s), _join_reference(position, heading, lane, join_s)
         assert path.points.tobytes() == ref.points.tobytes() and path.s_m.tobytes() == ref.s_m.tobytes()
+
+
+def test_path_from_points_measures_as_np_diff_and_cumsum_to_the_bit():
+    """``Path.from_points`` (plain slices and an in-place cumsum) against the np.diff / hypot /
+    concatenate construction it replaced, with repeated points dropped and every kind of limit."""
+    rng = np.random.default_rng(7)
+    for n in (1, 2, 3, 40):
+        points = np.cumsum(rng.normal(size=(n, 2)) * 30.0, axis=0) + 5e3
+        if n > 3:
+            points[2] = points[1]  # a repeated point
+        for limits in (13.9, 8, np.float64(2.5), rng.random(n), rng.random(1)):
+            keep = np.concatenate([[True], np.hypot(*np.diff(points, axis=0).T) > 1e-6])
+            kept = points[keep]
+            want_s = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(kept, axis=0).T))])
+            want_limits = np.broadcast_to(np.asarray(limits, dtype=np.float64), (n,))[keep]
+            path = Path.from_points(points, limits)
+            assert path.points.tobytes() == kept.tobytes() and path.s_m.tobytes() == want_s.tobytes()
+            assert path.speed_limit_mps.tobytes() == want_limits.tobytes()
