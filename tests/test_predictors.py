@@ -177,3 +177,39 @@ def test_trajectories_along_is_trajectory_along_of_each_row_to_the_bit():
         for row, p in enumerate(path_of):
             np.testing.assert_array_equal(got[row], trajectory_along(paths[p], s[row], v[row], wrap_heading=wrap))
     assert s[2, -1] > paths[0].length_m  # a profile past its path's end is held there
+
+
+def test_yaw_rates_and_motion_headings_of_all_agents_at_once_are_the_per_agent_ones():
+    """The physics generator's batched yaw rates and motion headings against the per-agent rules
+    (``motion_heading``; the yaw rate written out), to the bit, on histories with gaps, a
+    last step missing, one valid step, none, a creeping agent and wrapped headings."""
+    from p4p_sumo.predictors.physics import _yaw_rates
+    from p4p_sumo.scenario import STATE_DIM, STEP_S, StateColumn, normalize_angle
+    from p4p_sumo.sumo.lane_graph import motion_heading, motion_headings
+
+    rng = np.random.default_rng(3)
+    n, steps = 40, 11
+    history = np.zeros((n, steps, STATE_DIM))
+    history[..., StateColumn.X] = np.cumsum(rng.normal(size=(n, steps)) * 2.0, axis=1)
+    history[..., StateColumn.Y] = np.cumsum(rng.normal(size=(n, steps)) * 2.0, axis=1)
+    history[..., StateColumn.HEADING] = rng.uniform(-4.7, 10.2, size=(n, steps))
+    history[5, :, :2] = 0.01 * np.arange(steps)[:, None]  # creeping: less than 1 m in 1 s
+    valid = rng.random((n, steps)) > 0.3
+    valid[0], valid[1], valid[2, :-1], valid[3] = True, False, False, True
+    valid[3, -1] = False
+
+    def yaw_rate(h, ok_mask):  # the per-agent rule
+        ok = np.flatnonzero(ok_mask[-6:])
+        if ok.size < 2:
+            return 0.0
+        heading = h[-6:][ok, StateColumn.HEADING]
+        return float(normalize_angle(heading[-1] - heading[0]) / ((ok[-1] - ok[0]) * STEP_S))
+
+    got_yaw = _yaw_rates(history, valid).tolist()
+    got_motion = motion_headings(history, valid)
+    assert got_motion[5] is None and got_motion[1] is None and got_motion[0] is not None
+    for a in range(n):
+        assert np.float64(got_yaw[a]).tobytes() == np.float64(yaw_rate(history[a], valid[a])).tobytes()
+        want = motion_heading(history[a], valid[a])
+        assert (got_motion[a] is None) == (want is None)
+        assert want is None or np.float64(got_motion[a]).tobytes() == np.float64(want).tobytes()

@@ -22,7 +22,7 @@ import numpy as np
 
 from p4p_sumo.scenario import STEP_S, ObjectType, StateColumn, normalize_angle
 from p4p_sumo.kinematics import HEADING_LOOKAHEAD_M, Path, join_routes_with_bezier
-from p4p_sumo.sumo.lane_graph import motion_heading, wrap_angle
+from p4p_sumo.sumo.lane_graph import motion_headings, wrap_angle
 from p4p_sumo.predictors.base import Prediction, PredictionInput, Predictor
 from p4p_sumo.trajectory import HORIZON_STEPS, HORIZON_TIMES_S, NUM_SAMPLES, TRAJ_DIM, TrajColumn
 
@@ -116,14 +116,19 @@ def trajectories_along(paths: list[Path], path_of: np.ndarray, s_m: np.ndarray, 
     return out
 
 
-def _yaw_rate(history: np.ndarray, valid: np.ndarray) -> float:
-    """Mean yaw rate over the valid part of the last 0.5 s (rad/s)."""
-    ok = np.flatnonzero(valid[-6:])
-    if ok.size < 2:
-        return 0.0
-    h = history[-6:][ok, StateColumn.HEADING]
-    dh = normalize_angle(h[-1] - h[0])
-    return float(dh / ((ok[-1] - ok[0]) * STEP_S))
+def _yaw_rates(history: np.ndarray, valid: np.ndarray) -> np.ndarray:
+    """Mean yaw rate (rad/s) of each agent ``(N, T, STATE_DIM)`` / ``(N, T)`` over the valid part
+    of its last 0.5 s (0 with fewer than two valid steps there), all agents at once (per agent,
+    a dozen small numpy calls were a tenth of the generator's time)."""
+    window = np.asarray(valid[:, -6:], dtype=bool)
+    n, w = window.shape
+    first = np.argmax(window, axis=1)
+    last = w - 1 - np.argmax(window[:, ::-1], axis=1)
+    heading = history[:, -6:, StateColumn.HEADING]
+    rows = np.arange(n)
+    dh = normalize_angle(heading[rows, last] - heading[rows, first])
+    moved = window.sum(axis=1) >= 2
+    return np.where(moved, dh / (np.where(moved, last - first, 1) * STEP_S), 0.0)
 
 
 class PhysicsPredictor(Predictor):
@@ -196,6 +201,9 @@ class PhysicsPredictor(Predictor):
         lane_matches = dict(zip(np.flatnonzero(on_lanes).tolist(), self.context.lane_graph.match_many(
             now[on_lanes][:, [StateColumn.X, StateColumn.Y]], now[on_lanes, StateColumn.HEADING],
             max_distance_m=LANE_MATCH_DISTANCE_M))) if on_lanes.any() else {}
+        # Yaw rates and motion headings of every agent predicted, in one pass each.
+        yaw_rates = _yaw_rates(observation.history[idx], observation.history_valid[idx]).tolist()
+        moving_headings = motion_headings(observation.history[idx], observation.history_valid[idx])
         straight_rows: list[int] = []
         straight_samples: list[list] = []  # per straight row: K x (heading, speed)
         driven_rows: list[int] = []
@@ -204,7 +212,7 @@ class PhysicsPredictor(Predictor):
         speed_of: list[np.ndarray] = []
         for row, a in enumerate(idx):
             state = observation.history[a, -1]
-            speed = float(np.hypot(state[StateColumn.VX], state[StateColumn.VY]))
+            speed = float(speeds[row])
             heading = float(state[StateColumn.HEADING])
             if speed < PARKED_SPEED_MPS:
                 straight_rows.append(row)
@@ -213,9 +221,7 @@ class PhysicsPredictor(Predictor):
             kind = observation.object_types[a]
             routes = None
             if kind in (ObjectType.VEHICLE, ObjectType.CYCLIST):
-                yaw = _yaw_rate(observation.history[a], observation.history_valid[a])
-                moving = motion_heading(observation.history[a], observation.history_valid[a])
-                routes = self._vehicle(state, speed, heading, yaw, moving, lane_matches.get(row))
+                routes = self._vehicle(state, speed, heading, yaw_rates[row], moving_headings[row], lane_matches.get(row))
             if routes is None:
                 straight_rows.append(row)
                 straight_samples.append(self._pedestrian(speed, heading).tolist())

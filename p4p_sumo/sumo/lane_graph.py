@@ -402,3 +402,18 @@ def motion_heading(history: np.ndarray, valid: np.ndarray) -> float | None:
     if float(np.hypot(*d)) < MOTION_MIN_M:
         return None
     return float(np.arctan2(d[1], d[0]))
+
+
+def motion_headings(history: np.ndarray, valid: np.ndarray) -> list[float | None]:
+    """``motion_heading`` of each agent ``(N, T, STATE_DIM)`` / ``(N, T)`` at once, to the bit."""
+    steps = int(round(1.0 / STEP_S))
+    window_valid = np.asarray(valid[:, -(steps + 1):], dtype=bool)
+    n, w = window_valid.shape
+    window = history[:, -(steps + 1):]
+    first = np.argmax(window_valid, axis=1)
+    last = w - 1 - np.argmax(window_valid[:, ::-1], axis=1)
+    rows = np.arange(n)
+    d = window[rows, last][:, [StateColumn.X, StateColumn.Y]] - window[rows, first][:, [StateColumn.X, StateColumn.Y]]
+    moving = (window_valid.sum(axis=1) >= 2) & window_valid[:, -1] & ~(np.hypot(d[:, 0], d[:, 1]) < MOTION_MIN_M)
+    heading = np.arctan2(d[:, 1], d[:, 0])
+    return [float(h) if m else None for h, m in zip(heading.tolist(), moving.tolist())]
