@@ -116,6 +116,14 @@ def trajectories_along(paths: list[Path], path_of: np.ndarray, s_m: np.ndarray, 
     return out
 
 
+def route_lane_paths(graph, routes: list[list[int]], start_s_m: float) -> list[tuple[list[int], Path]]:
+    """``(route, path)`` of each of ``routes`` (``graph.routes_from`` of one position) whose
+    polyline from ``start_s_m`` on is at least 0.5 m long (a shorter one has no direction to
+    follow), in their order."""
+    paths = (Path.from_points(polyline, 1.0) for polyline in graph.route_polylines(routes, start_s_m))
+    return [(route, path) for route, path in zip(routes, paths) if not path.length_m < 0.5]
+
+
 def _yaw_rates(history: np.ndarray, valid: np.ndarray) -> np.ndarray:
     """Mean yaw rate (rad/s) of each agent ``(N, T, STATE_DIM)`` / ``(N, T)`` over the valid part
     of its last 0.5 s (0 with fewer than two valid steps there), all agents at once (per agent,
@@ -163,9 +171,7 @@ class PhysicsPredictor(Predictor):
         # Where the agent is heading in 1 s, from its yaw rate: the ranking reference.
         probe_s = max(speed * 1.0, 2.0)
         expected = heading + yaw_rate * 1.0
-        kept = [(route, lane_path) for route, lane_path in
-                zip(routes, (Path.from_points(polyline, 1.0) for polyline in graph.route_polylines(routes, best.s_m)))
-                if not lane_path.length_m < 0.5]
+        kept = route_lane_paths(graph, routes, best.s_m)
         lane_paths = [lane_path for _, lane_path in kept]
         if best.distance_m > 0.2 or best.heading_error_rad > 0.05:  # off the lane centre: joined by a curve
             joined = join_routes_with_bezier(xy, heading, lane_paths, [min(join_ahead, p.length_m) for p in lane_paths])

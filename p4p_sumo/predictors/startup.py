@@ -50,10 +50,10 @@ from pathlib import Path as FilePath
 
 import numpy as np
 
-from p4p_sumo.kinematics import Path, join_with_bezier
+from p4p_sumo.kinematics import Path, join_routes_with_bezier
 from p4p_sumo.predictors.base import Prediction, PredictionInput
 from p4p_sumo.predictors.p4p import DEFAULT_RELATION_THRESHOLD, P4PPredictor
-from p4p_sumo.predictors.physics import LANE_MATCH_DISTANCE_M, PARKED_SPEED_MPS, PhysicsPredictor, trajectories_along
+from p4p_sumo.predictors.physics import LANE_MATCH_DISTANCE_M, PARKED_SPEED_MPS, PhysicsPredictor, route_lane_paths, trajectories_along
 from p4p_sumo.scenario import STEP_S, ObjectType, StateColumn
 from p4p_sumo.sumo.lane_graph import wrap_angle
 from p4p_sumo.trajectory import HORIZON_STEPS, HORIZON_TIMES_S, NUM_SAMPLES, TRAJ_DIM, TrajColumn
@@ -296,19 +296,17 @@ class StartUpPhysicsPredictor(PhysicsPredictor):
             return None  # off the lane centre: parked
         best = matches[0]
         routes = graph.routes_from(best.lane, best.s_m, ROUTE_REACH_M, max_routes=12)
+        kept = route_lane_paths(graph, routes, best.s_m)
+        paths = [lane_path for _, lane_path in kept]
+        if best.distance_m > 0.2 or best.heading_error_rad > 0.05:  # off the lane centre: joined by a curve
+            paths = join_routes_with_bezier(xy, heading, paths, [min(4.0, p.length_m) for p in paths])
         candidates = []
-        for route, polyline in zip(routes, graph.route_polylines(routes, best.s_m)):
-            lane_path = Path.from_points(polyline, 1.0)
-            if lane_path.length_m < 0.5:
-                continue
+        for (route, _), path in zip(kept, paths):
             starts = graph.route_lane_starts(route, best.s_m)
             # The first junction link ahead on this route: its signal and stop sign decide.
             link = next((i for i, lane in enumerate(route) if graph.is_internal[lane] and starts[i] > 0.0), None)
             link_lane = route[link] if link is not None else None
             link_ahead_m = float(starts[link]) if link is not None else np.inf
-            path = lane_path
-            if best.distance_m > 0.2 or best.heading_error_rad > 0.05:
-                path = join_with_bezier(xy, heading, lane_path, min(4.0, lane_path.length_m))
             limit = float(graph.speed_limit_mps[best.lane]) or FALLBACK_LIMIT_MPS
             straightness = abs(wrap_angle(float(path.heading_at(np.array(min(20.0, path.length_m)))) - heading))
             candidates.append((straightness, graph.lane_ids[route[-1]], path, link_lane, link_ahead_m, limit, route))
