@@ -203,7 +203,9 @@ class PhysicsPredictor(Predictor):
         now = observation.history[idx, -1]
         speeds = np.hypot(now[:, StateColumn.VX], now[:, StateColumn.VY])
         # Lane matches of every moving vehicle and cyclist in one batch of GEOS calls.
-        on_lanes = (speeds >= PARKED_SPEED_MPS) & np.isin(observation.object_types[idx], [ObjectType.VEHICLE, ObjectType.CYCLIST])
+        on_lane_kind = np.isin(observation.object_types[idx], [ObjectType.VEHICLE, ObjectType.CYCLIST])
+        on_lanes = (speeds >= PARKED_SPEED_MPS) & on_lane_kind
+        on_lane_kind = on_lane_kind.tolist()  # per agent below (an enum lookup per agent cost more than its test)
         lane_matches = dict(zip(np.flatnonzero(on_lanes).tolist(), self.context.lane_graph.match_many(
             now[on_lanes][:, [StateColumn.X, StateColumn.Y]], now[on_lanes, StateColumn.HEADING],
             max_distance_m=LANE_MATCH_DISTANCE_M))) if on_lanes.any() else {}
@@ -224,9 +226,8 @@ class PhysicsPredictor(Predictor):
                 straight_rows.append(row)
                 straight_samples.append([[heading, 0.0]] * NUM_SAMPLES)
                 continue
-            kind = observation.object_types[a]
             routes = None
-            if kind in (ObjectType.VEHICLE, ObjectType.CYCLIST):
+            if on_lane_kind[row]:
                 routes = self._vehicle(state, speed, heading, yaw_rates[row], moving_headings[row], lane_matches.get(row))
             if routes is None:
                 straight_rows.append(row)

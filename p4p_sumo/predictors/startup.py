@@ -121,7 +121,7 @@ def start_up_profile(delay_s: float, limit_mps: float, length_m: float, speed0_m
     from ``speed0_mps`` (rest by default) at ``accel_mps2`` to ``limit_mps`` and holds it (an
     agent already at or over the limit holds its speed); it stops at the path's end."""
     top = max(float(limit_mps), float(speed0_mps))
-    moving_t = np.clip(HORIZON_TIMES_S - delay_s, 0.0, None)
+    moving_t = np.maximum(HORIZON_TIMES_S - delay_s, 0.0)  # np.clip's values (t - d is never -0.0), without its overhead
     t_up = (top - speed0_mps) / accel_mps2
     accel_t = np.minimum(moving_t, t_up)
     s = speed0_mps * accel_t + 0.5 * accel_mps2 * accel_t**2 + top * (moving_t - accel_t)
@@ -386,10 +386,18 @@ class StartUpPhysicsPredictor(PhysicsPredictor):
             return None
         ego = observation.history[observation.ego_index, -1]
         reach_m = 0.5 * (width_m + float(ego[StateColumn.WIDTH])) + CROSSING_SLACK_M
-        s = np.arange(0.0, path.length_m + 1e-9, 0.5)
-        points = path.xy_at(s)
         if getattr(self, "_plan_xy", None) is None:
             self._plan_xy = plan[:, [TrajColumn.X, TrajColumn.Y]]
+            self._plan_bounds = (self._plan_xy.min(axis=0), self._plan_xy.max(axis=0))
+        # A path whose vertices' bounding box is farther than reach from the plan's on x or y
+        # has no point within reach (its points lie between its vertices, up to rounding far
+        # below the 1e-6 m slack): None, as within_reach's all-False answer gives below.
+        plan_lo, plan_hi = self._plan_bounds
+        margin = reach_m + 1e-6
+        if ((path.points.min(axis=0) - margin > plan_hi) | (plan_lo - margin > path.points.max(axis=0))).any():
+            return None
+        s = np.arange(0.0, path.length_m + 1e-9, 0.5)
+        points = path.xy_at(s)
         near = within_reach(points, self._plan_xy, reach_m)  # (path points, plan steps)
         on_path = near.any(axis=1)
         if not on_path.any():
