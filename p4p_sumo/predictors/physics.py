@@ -212,20 +212,22 @@ class PhysicsPredictor(Predictor):
         # Yaw rates and motion headings of every agent predicted, in one pass each.
         yaw_rates = _yaw_rates(observation.history[idx], observation.history_valid[idx]).tolist()
         moving_headings = motion_headings(observation.history[idx], observation.history_valid[idx])
+        # Parked agents (a third to two thirds of a busy scene's): one sample each, standing,
+        # copied to all K (the same values the K identical samples would get).
+        parked = speeds < PARKED_SPEED_MPS
+        if parked.any():
+            at = now[parked]
+            out[parked] = _straight(at[:, None, StateColumn.X], at[:, None, StateColumn.Y], at[:, None, StateColumn.HEADING], 0.0)
         straight_rows: list[int] = []
         straight_samples: list[list] = []  # per straight row: K x (heading, speed)
         driven_rows: list[int] = []
         paths: list[Path] = []
         path_of: list[np.ndarray] = []
         speed_of: list[np.ndarray] = []
-        for row, a in enumerate(idx):
-            state = observation.history[a, -1]
+        for row in np.flatnonzero(~parked).tolist():
+            state = observation.history[idx[row], -1]
             speed = float(speeds[row])
             heading = float(state[StateColumn.HEADING])
-            if speed < PARKED_SPEED_MPS:
-                straight_rows.append(row)
-                straight_samples.append([[heading, 0.0]] * NUM_SAMPLES)
-                continue
             routes = None
             if on_lane_kind[row]:
                 routes = self._vehicle(state, speed, heading, yaw_rates[row], moving_headings[row], lane_matches.get(row))
@@ -238,7 +240,7 @@ class PhysicsPredictor(Predictor):
             path_of.append(routes.path_of + len(paths))
             paths.extend(routes.paths)
             speed_of.append(routes.speed_mps)
-        if straight_rows:  # parked agents (one sample, repeated) and pedestrians, all at once
+        if straight_rows:  # pedestrians and agents on no lane, all at once
             rows = np.array(straight_rows)
             hv = np.array(straight_samples)  # (R, K, 2)
             xy = now[rows][:, None, [StateColumn.X, StateColumn.Y]]
