@@ -179,6 +179,25 @@ def test_trajectories_along_is_trajectory_along_of_each_row_to_the_bit():
     assert s[2, -1] > paths[0].length_m  # a profile past its path's end is held there
 
 
+def test_trajectories_along_on_the_vertices_and_the_ends_is_np_interp_to_the_bit():
+    """The one-pass interpolation against ``trajectory_along`` (np.interp per path), byte for
+    byte, at arc lengths exactly on each path's vertices, at 0, at the end and past both ends."""
+    from p4p_sumo.kinematics import Path, trajectory_along
+    from p4p_sumo.predictors.physics import trajectories_along
+
+    rng = np.random.default_rng(11)
+    paths = [Path.from_points(7e3 + np.cumsum(rng.uniform(-2, 9, (n, 2)), axis=0), 1.0) for n in (2, 12, 80)]
+    rows = []
+    for path in paths:
+        on_vertices = np.resize(path.s_m, HORIZON_STEPS)
+        on_vertices[:4] = (0.0, -1.0, path.length_m, path.length_m + 3.0)
+        rows.append(on_vertices)
+    s = np.stack(rows)
+    got = trajectories_along(paths, np.arange(3), s, np.ones_like(s))
+    for row, path in enumerate(paths):
+        assert got[row].tobytes() == trajectory_along(path, s[row], np.ones(HORIZON_STEPS)).tobytes()
+
+
 def test_yaw_rates_and_motion_headings_of_all_agents_at_once_are_the_per_agent_ones():
     """The physics generator's batched yaw rates and motion headings against the per-agent rules
     (``motion_heading``; the yaw rate written out), to the bit, on histories with gaps, a

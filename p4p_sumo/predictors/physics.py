@@ -90,7 +90,7 @@ def trajectories_along(paths: list[Path], path_of: np.ndarray, s_m: np.ndarray, 
     s = np.asarray(s_m, dtype=np.float64)[order]
     s_xy = np.minimum(np.maximum(s, 0.0), length_of)  # Path.xy_at's clip
     s_heading = np.minimum(s + HEADING_LOOKAHEAD_M, length_of)
-    x, y = np.empty_like(s), np.empty_like(s)
+    vertex = np.empty(s.shape, dtype=np.int64)
     segment = np.empty(s.shape, dtype=np.int64)
     for p, path in enumerate(paths):
         lo, hi = ends[p] - counts[p], ends[p]
@@ -98,13 +98,20 @@ def trajectories_along(paths: list[Path], path_of: np.ndarray, s_m: np.ndarray, 
             continue
         if num_points[p] < 2 or not path.length_m > 0:
             raise ValueError("trajectories_along: every path needs a length (two points or more)")
-        x[lo:hi] = np.interp(s_xy[lo:hi], path.s_m, path.points[:, 0])
-        y[lo:hi] = np.interp(s_xy[lo:hi], path.s_m, path.points[:, 1])
-        segment[lo:hi] = np.searchsorted(path.s_m, s_heading[lo:hi], side="right")
-    # Path.heading_at: the direction of the segment holding each point, on all paths at once.
+        vertex[lo:hi] = path.s_m.searchsorted(s_xy[lo:hi], side="right")
+        segment[lo:hi] = path.s_m.searchsorted(s_heading[lo:hi], side="right")
     points = np.concatenate([path.points for path in paths])
     px, py = np.ascontiguousarray(points[:, 0]), np.ascontiguousarray(points[:, 1])
-    k = np.minimum(np.maximum(segment - 1, 0), num_points[on_path][:, None] - 2) + first_point[on_path][:, None]
+    # Path.xy_at: np.interp's steps on all paths at once, from each point's vertex.
+    first_of, last_of = first_point[on_path][:, None], num_points[on_path][:, None] - 1
+    arc = np.concatenate([path.s_m for path in paths])
+    vertex -= 1
+    at_last = vertex == last_of
+    vertex += first_of
+    x = _interp_on_paths(s_xy, vertex, at_last, arc, px)
+    y = _interp_on_paths(s_xy, vertex, at_last, arc, py)
+    # Path.heading_at: the direction of the segment holding each point, on all paths at once.
+    k = np.minimum(np.maximum(segment - 1, 0), last_of - 1) + first_of
     heading = np.arctan2(np.take(py, k + 1) - np.take(py, k), np.take(px, k + 1) - np.take(px, k))
     by_path = np.empty(s.shape + (TRAJ_DIM,))
     by_path[..., TrajColumn.X] = x
@@ -122,6 +129,26 @@ def route_lane_paths(graph, routes: list[list[int]], start_s_m: float) -> list[t
     follow), in their order."""
     paths = (Path.from_points(polyline, 1.0) for polyline in graph.route_polylines(routes, start_s_m))
     return [(route, path) for route, path in zip(routes, paths) if not path.length_m < 0.5]
+
+
+def _interp_on_paths(s_m: np.ndarray, vertex: np.ndarray, at_last: np.ndarray, arc_m: np.ndarray,
+                     values: np.ndarray) -> np.ndarray:
+    """``np.interp(s_m, path.s_m, path_values)`` of each element on its own path, to the bit (the
+    steps of numpy's own loop, elementwise): ``vertex`` is the index, in the concatenated vertex
+    arrays ``arc_m`` / ``values``, of the path's last vertex at or before ``s_m`` (0 <= s_m <=
+    the path's length), ``at_last`` whether that is the path's last vertex."""
+    after = np.where(at_last, vertex, vertex + 1)
+    s0, s1 = np.take(arc_m, vertex), np.take(arc_m, after)
+    f0, f1 = np.take(values, vertex), np.take(values, after)
+    with np.errstate(all="ignore"):
+        slope = (f1 - f0) / (s1 - s0)
+        out = slope * (s_m - s0) + f0
+        bad = np.isnan(out)
+        if bad.any():  # numpy's fallback: from the segment's other end
+            again = slope * (s_m - s1) + f1
+            out = np.where(bad, np.where(np.isnan(again) & (f0 == f1), f0, again), out)
+    out = np.where(at_last | (s0 == s_m), f0, out)
+    return np.where(np.isnan(s_m), s_m, out)
 
 
 def _yaw_rates(history: np.ndarray, valid: np.ndarray) -> np.ndarray:
