@@ -106,7 +106,11 @@ def _distinct_samples(samples: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.n
     ``(agent, sample)`` indices ``(M,)`` each, and for every ``(N, K)`` sample the index of the
     tested one it is (itself, or its agent's first)."""
     n, k = samples.shape[:2]
-    repeated = (samples[:, 1:] == samples[:, :1]).reshape(n, -1).all(axis=1) if k > 1 else np.ones(n, dtype=bool)
+    repeated = np.ones(n, dtype=bool)
+    if k > 1:  # the last steps first: most moving agents' samples part by then
+        repeated = (samples[:, 1:, -1] == samples[:, :1, -1]).reshape(n, -1).all(axis=1)
+        maybe = np.flatnonzero(repeated)
+        repeated[maybe] = (samples[maybe, 1:] == samples[maybe, :1]).reshape(maybe.size, -1).all(axis=1)
     count = np.where(repeated, 1, k)
     first = np.cumsum(count) - count  # index of each agent's first tested sample
     agent = np.repeat(np.arange(n), count)
