@@ -290,3 +290,24 @@ def test_within_reach_is_the_dense_distance_test(num_points, num_steps):
     np.testing.assert_array_equal(got, dense)
     if num_points > 1:
         assert got.any() and not got.all()
+
+
+def test_paths_out_of_reach_of_the_plan_skip_the_distances_and_the_samples_stay(tmp_path_factory, monkeypatch):
+    """The left-turner scene (the ego's plan runs E -> W, the waiting car's routes go N, W and S):
+    the routes whose bounding box is out of reach of the plan's are skipped before the distance
+    test (some are), and the samples are the bits the full distance test gives."""
+    from p4p_sumo.predictors import startup
+
+    tls = _graph(tmp_path_factory, traffic_light=True)
+    tls_id, states = _signals(tls, "g")
+    signals = {tls_id: "".join(states)}
+    plan, ego_history = _ego_nominal(tls, (1030.0, 2001.6), np.pi, 8.0, (920.0, 2001.6), signals)
+    agent = _history(988.0, EAST_LANE_Y, 0.0, 0.0)
+    answers = []
+    real = startup.out_of_reach
+    monkeypatch.setattr(startup, "out_of_reach", lambda *a: answers.append(real(*a)) or answers[-1])
+    skipped = _predict_beside_ego(tls, agent, ego_history, plan, signals)
+    monkeypatch.setattr(startup, "out_of_reach", lambda *a: False)
+    full = _predict_beside_ego(tls, agent, ego_history, plan, signals)
+    assert any(answers) and not all(answers)
+    assert skipped.tobytes() == full.tobytes()

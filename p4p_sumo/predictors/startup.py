@@ -201,6 +201,15 @@ def within_reach(points: np.ndarray, others: np.ndarray, reach_m: float) -> np.n
     return near
 
 
+def out_of_reach(vertices: np.ndarray, lo: np.ndarray, hi: np.ndarray, reach_m: float) -> bool:
+    """Is the bounding box of a path's ``vertices`` ``(M, 2)`` farther than ``reach_m`` (plus
+    1e-6 m) from the box ``lo``, ``hi`` ``(2,)`` on x or y? Then no point of the path (each
+    between two vertices, up to rounding far below the slack) is within reach of any point in
+    the box: ``within_reach`` of its points and the points in the box is all False."""
+    margin = reach_m + 1e-6
+    return bool(((vertices.min(axis=0) - margin > hi) | (lo - margin > vertices.max(axis=0))).any())
+
+
 class StartUpPhysicsPredictor(PhysicsPredictor):
     """``p4p-norelation`` whose waiting (not parked) standing vehicles and cyclists may start."""
 
@@ -389,13 +398,8 @@ class StartUpPhysicsPredictor(PhysicsPredictor):
         if getattr(self, "_plan_xy", None) is None:
             self._plan_xy = plan[:, [TrajColumn.X, TrajColumn.Y]]
             self._plan_bounds = (self._plan_xy.min(axis=0), self._plan_xy.max(axis=0))
-        # A path whose vertices' bounding box is farther than reach from the plan's on x or y
-        # has no point within reach (its points lie between its vertices, up to rounding far
-        # below the 1e-6 m slack): None, as within_reach's all-False answer gives below.
-        plan_lo, plan_hi = self._plan_bounds
-        margin = reach_m + 1e-6
-        if ((path.points.min(axis=0) - margin > plan_hi) | (plan_lo - margin > path.points.max(axis=0))).any():
-            return None
+        if out_of_reach(path.points, *self._plan_bounds, reach_m):
+            return None  # as within_reach's all-False answer below gives
         s = np.arange(0.0, path.length_m + 1e-9, 0.5)
         points = path.xy_at(s)
         near = within_reach(points, self._plan_xy, reach_m)  # (path points, plan steps)
