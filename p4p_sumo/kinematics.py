@@ -67,10 +67,14 @@ class Path:
             points, limits = points[keep], limits[keep]
             step = points[1:] - points[:-1]
             seg = np.hypot(step[:, 0], step[:, 1])
-        s = np.empty(len(points))
-        s[:1] = 0.0
-        np.cumsum(seg, out=s[1:])
-        return cls(points, s, np.array(limits))
+        return cls(points, _arc_lengths(seg), np.array(limits))
+
+    @classmethod
+    def from_measured_points(cls, points: np.ndarray, segment_m: np.ndarray, speed_limit_mps: float) -> Path:
+        """``from_points(points, speed_limit_mps)`` of points ``(M, 2)`` whose segment lengths
+        ``segment_m`` ``(M-1,)`` (``hypot`` of consecutive differences) are known and all longer
+        than 1e-6 m (nothing to drop): the lane graph measures its route polylines anyway."""
+        return cls(points, _arc_lengths(segment_m), np.full(len(points), float(speed_limit_mps)))
 
     @property
     def length_m(self) -> float:
@@ -127,6 +131,14 @@ class Path:
         points = np.vstack([first, self.points[k:]])
         limits = np.concatenate([[limit0], self.speed_limit_mps[k:]])
         return Path.from_points(points, limits)
+
+
+def _arc_lengths(segment_m: np.ndarray) -> np.ndarray:
+    """``(M,)`` cumulative arc length from 0 over segments ``(M-1,)`` (np.cumsum's running sum)."""
+    s = np.empty(len(segment_m) + 1)
+    s[:1] = 0.0
+    np.cumsum(segment_m, out=s[1:])
+    return s
 
 
 def cubic_bezier(p1: np.ndarray, p2: np.ndarray, p3: np.ndarray, p4: np.ndarray, spacing_m: float = 0.5) -> np.ndarray:

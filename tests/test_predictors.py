@@ -232,3 +232,29 @@ def test_yaw_rates_and_motion_headings_of_all_agents_at_once_are_the_per_agent_o
         want = motion_heading(history[a], valid[a])
         assert (got_motion[a] is None) == (want is None)
         assert want is None or np.float64(got_motion[a]).tobytes() == np.float64(want).tobytes()
+
+
+def test_route_lane_paths_are_from_points_of_the_route_polylines_to_the_bit(tmp_path):
+    """The physics generator's route paths, measured by the lane graph as it cuts them, against
+    ``Path.from_points`` of ``route_polylines`` (every route out of a lane of the cross net,
+    from its start, a point inside and its very end)."""
+    from p4p_sumo.kinematics import Path
+    from p4p_sumo.predictors.physics import route_lane_paths
+    from p4p_sumo.sumo.lane_graph import SumoLaneGraph
+    from tests.sumo_nets import build_cross_net
+
+    graph = SumoLaneGraph.from_net_file(build_cross_net(tmp_path))
+    checked = 0
+    for lane in range(len(graph.lane_ids)):
+        length = float(graph.cum_length[lane][-1])
+        for start_s in (0.0, 0.37 * length, length):
+            routes = graph.routes_from(lane, start_s, 150.0, max_routes=12)
+            want = [(r, Path.from_points(p, 1.0)) for r, p in zip(routes, graph.route_polylines(routes, start_s))]
+            want = [(r, p) for r, p in want if not p.length_m < 0.5]
+            got = route_lane_paths(graph, routes, start_s)
+            assert [r for r, _ in got] == [r for r, _ in want]
+            for (_, g), (_, w) in zip(got, want):
+                assert g.points.tobytes() == w.points.tobytes() and g.s_m.tobytes() == w.s_m.tobytes()
+                assert g.speed_limit_mps.tobytes() == w.speed_limit_mps.tobytes()
+                checked += 1
+    assert checked > 20

@@ -127,7 +127,8 @@ def route_lane_paths(graph, routes: list[list[int]], start_s_m: float) -> list[t
     """``(route, path)`` of each of ``routes`` (``graph.routes_from`` of one position) whose
     polyline from ``start_s_m`` on is at least 0.5 m long (a shorter one has no direction to
     follow), in their order."""
-    paths = (Path.from_points(polyline, 1.0) for polyline in graph.route_polylines(routes, start_s_m))
+    paths = (Path.from_points(polyline, 1.0) if segment is None else Path.from_measured_points(polyline, segment, 1.0)
+             for polyline, segment in graph.measured_route_polylines(routes, start_s_m))
     return [(route, path) for route, path in zip(routes, paths) if not path.length_m < 0.5]
 
 

@@ -252,6 +252,13 @@ class SumoLaneGraph:
         ``routes_from`` of one position): the part on the first lane, which depends on
         ``start_s_m``, is cut once, and the rest of each route comes from a per-route cache (it
         does not depend on where on the first lane the agent is)."""
+        return [polyline for polyline, _ in self.measured_route_polylines(routes, start_s_m)]
+
+    def measured_route_polylines(self, routes: list[list[int]], start_s_m: float = 0.0
+                                 ) -> list[tuple[np.ndarray, np.ndarray | None]]:
+        """``route_polylines``, each with its segment lengths (``hypot`` of consecutive
+        differences, all longer than 1e-6 m), or None where a repeated point was dropped from it:
+        the predictors' paths along the routes need those lengths and would measure them again."""
         if not routes:
             return []
         lane = routes[0][0]
@@ -272,8 +279,13 @@ class SumoLaneGraph:
                 if abs(ex - sx) <= 1e-6 + 1e-5 * abs(sx) and abs(ey - sy) <= 1e-6 + 1e-5 * abs(sy):
                     rest = rest[1:]
                 poly = np.concatenate([head, rest])
-            keep = np.concatenate([[True], np.hypot(*np.diff(poly, axis=0).T) > 1e-6])
-            out.append(poly[keep])
+            step = poly[1:] - poly[:-1]
+            segment = np.hypot(step[:, 0], step[:, 1])
+            long = segment > 1e-6
+            if long.all():
+                out.append((poly if poly is not head else head.copy(), segment))
+            else:
+                out.append((poly[np.concatenate([[True], long])], None))
         return out
 
     def _route_rest(self, route: tuple[int, ...]) -> tuple[tuple[float, float], np.ndarray]:
