@@ -48,17 +48,33 @@ class Path:
 
     @classmethod
     def from_points(cls, points: np.ndarray, speed_limit_mps: np.ndarray | float) -> Path:
+        # Built several times per route and step (the physics generator's lane paths and joins):
+        # plain slices and ufuncs, not np.diff / np.broadcast_to / np.concatenate, the same bits.
         points = np.asarray(points, dtype=np.float64)
-        limits = np.asarray(speed_limit_mps, dtype=np.float64)
-        limits = np.full(len(points), float(limits)) if limits.ndim == 0 else np.broadcast_to(limits, (len(points),))
-        seg = np.hypot(*np.diff(points, axis=0).T)
+        if type(speed_limit_mps) is float:
+            limits = np.full(len(points), speed_limit_mps)
+        else:
+            limits = np.asarray(speed_limit_mps, dtype=np.float64)
+            if limits.ndim == 0:
+                limits = np.full(len(points), float(limits))
+            elif limits.shape != (len(points),):
+                limits = np.broadcast_to(limits, (len(points),))
+        step = points[1:] - points[:-1]
+        seg = np.hypot(step[:, 0], step[:, 1])
         short = seg <= 1e-6
         if short.any():  # drop repeated points, then measure the kept ones' segments
             keep = np.concatenate([[True], ~short])
             points, limits = points[keep], limits[keep]
-            seg = np.hypot(*np.diff(points, axis=0).T)
-        s = np.concatenate([[0.0], np.cumsum(seg)])
-        return cls(points, s, np.array(limits))
+            step = points[1:] - points[:-1]
+            seg = np.hypot(step[:, 0], step[:, 1])
+        return cls(points, _arc_lengths(seg), np.array(limits))
+
+    @classmethod
+    def from_measured_points(cls, points: np.ndarray, segment_m: np.ndarray, speed_limit_mps: float) -> Path:
+        """``from_points(points, speed_limit_mps)`` of points ``(M, 2)`` whose segment lengths
+        ``segment_m`` ``(M-1,)`` (``hypot`` of consecutive differences) are known and all longer
+        than 1e-6 m (nothing to drop): the lane graph measures its route polylines anyway."""
+        return cls(points, _arc_lengths(segment_m), np.full(len(points), float(speed_limit_mps)))
 
     @property
     def length_m(self) -> float:
@@ -117,6 +133,14 @@ class Path:
         return Path.from_points(points, limits)
 
 
+def _arc_lengths(segment_m: np.ndarray) -> np.ndarray:
+    """``(M,)`` cumulative arc length from 0 over segments ``(M-1,)`` (np.cumsum's running sum)."""
+    s = np.empty(len(segment_m) + 1)
+    s[:1] = 0.0
+    np.cumsum(segment_m, out=s[1:])
+    return s
+
+
 def cubic_bezier(p1: np.ndarray, p2: np.ndarray, p3: np.ndarray, p4: np.ndarray, spacing_m: float = 0.5) -> np.ndarray:
     """Points of the cubic Bezier with control points p1..p4, about ``spacing_m`` apart."""
     approx = np.hypot(*(p2 - p1)) + np.hypot(*(p3 - p2)) + np.hypot(*(p4 - p3))
@@ -135,18 +159,58 @@ def join_with_bezier(
     ``join_s_m`` smoothly, then follows it (InterSim's construction, docs/planner.md):
     p1 = position, p2 = p1 + min(7 m, d/2) along the heading, p4 = the lane point at the join,
     p3 = p4 - d/4 along the lane direction there, d = |p4 - p1|."""
-    p1 = np.asarray(position, dtype=np.float64)
-    p4 = lane_path.xy_at(np.array(join_s_m))
-    d = float(np.hypot(*(p4 - p1)))
-    lane_dir = lane_path.heading_at(np.array(join_s_m))
-    p2 = p1 + min(7.0, d / 2.0) * np.array([np.cos(heading_rad), np.sin(heading_rad)])
-    p3 = p4 - (d / 4.0) * np.array([np.cos(lane_dir), np.sin(lane_dir)])
-    curve = cubic_bezier(p1, p2, p3, p4)
-    rest = lane_path.sub_path(join_s_m)
-    limit0 = float(lane_path.speed_limit_at(np.array(join_s_m)))
-    points = np.vstack([curve, rest.points[1:]])
-    limits = np.concatenate([np.full(len(curve), limit0), rest.speed_limit_mps[1:]])
-    return Path.from_points(points, limits)
+    return join_routes_with_bezier(position, heading_rad, [lane_path], [join_s_m])[0]
+
+
+def join_routes_with_bezier(position: np.ndarray, heading_rad: float, lane_paths: list[Path],
+                            join_s_m: list[float]) -> list[Path]:
+    """``join_with_bezier(position, heading_rad, lane_paths[i], join_s_m[i])`` for each i, to the
+    bit. The curve, the join point and the lane's direction and speed limit there depend only on
+    the lane path up to the join (its points, arc lengths and limits through the first vertex
+    past it), so they are built once for all lane paths that agree there bit for bit: an agent's
+    routes out of one start lane, joined on that lane (the curve was a third of the physics
+    generator's time on the WOMD sample)."""
+    joins: dict[tuple, _BezierJoin] = {}
+    out = []
+    for lane_path, join_s in zip(lane_paths, join_s_m):
+        k = int(np.searchsorted(lane_path.s_m, join_s, side="right"))  # the first vertex past the join
+        # Bytes, not values: -0.0 and 0.0 are equal but may not give the same bits downstream.
+        key = (float(join_s), k, lane_path.points[: k + 1].tobytes(), lane_path.s_m[: k + 1].tobytes(),
+               lane_path.speed_limit_mps[: k + 1].tobytes())
+        join = joins.get(key)
+        if join is None:
+            join = joins[key] = _BezierJoin.build(position, heading_rad, lane_path, join_s)
+        out.append(join.onto(lane_path, k))
+    return out
+
+
+@dataclass(frozen=True)
+class _BezierJoin:
+    """The part of ``join_with_bezier``'s path before the lane: the curve ``(C, 2)``, the lane
+    point at the join and the lane's speed limit there."""
+
+    curve: np.ndarray
+    join_xy: np.ndarray
+    join_limit_mps: float
+
+    @classmethod
+    def build(cls, position: np.ndarray, heading_rad: float, lane_path: Path, join_s_m: float) -> _BezierJoin:
+        p1 = np.asarray(position, dtype=np.float64)
+        p4 = lane_path.xy_at(np.array(join_s_m))
+        d = float(np.hypot(*(p4 - p1)))
+        lane_dir = lane_path.heading_at(np.array(join_s_m))
+        p2 = p1 + min(7.0, d / 2.0) * np.array([np.cos(heading_rad), np.sin(heading_rad)])
+        p3 = p4 - (d / 4.0) * np.array([np.cos(lane_dir), np.sin(lane_dir)])
+        return cls(cubic_bezier(p1, p2, p3, p4), p4, float(lane_path.speed_limit_at(np.array(join_s_m))))
+
+    def onto(self, lane_path: Path, k: int) -> Path:
+        """The curve, then ``lane_path`` from its vertex ``k`` (the first past the join) on:
+        ``Path.sub_path`` of the lane at the join, its first point replaced by the curve."""
+        rest = Path.from_points(np.vstack([self.join_xy, lane_path.points[k:]]),
+                                np.concatenate([[self.join_limit_mps], lane_path.speed_limit_mps[k:]]))
+        points = np.vstack([self.curve, rest.points[1:]])
+        limits = np.concatenate([np.full(len(self.curve), self.join_limit_mps), rest.speed_limit_mps[1:]])
+        return Path.from_points(points, limits)
 
 
 # -- speed profiles ---------------------------------------------------------------------------

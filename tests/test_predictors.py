@@ -177,3 +177,84 @@ def test_trajectories_along_is_trajectory_along_of_each_row_to_the_bit():
         for row, p in enumerate(path_of):
             np.testing.assert_array_equal(got[row], trajectory_along(paths[p], s[row], v[row], wrap_heading=wrap))
     assert s[2, -1] > paths[0].length_m  # a profile past its path's end is held there
+
+
+def test_trajectories_along_on_the_vertices_and_the_ends_is_np_interp_to_the_bit():
+    """The one-pass interpolation against ``trajectory_along`` (np.interp per path), byte for
+    byte, at arc lengths exactly on each path's vertices, at 0, at the end and past both ends."""
+    from p4p_sumo.kinematics import Path, trajectory_along
+    from p4p_sumo.predictors.physics import trajectories_along
+
+    rng = np.random.default_rng(11)
+    paths = [Path.from_points(7e3 + np.cumsum(rng.uniform(-2, 9, (n, 2)), axis=0), 1.0) for n in (2, 12, 80)]
+    rows = []
+    for path in paths:
+        on_vertices = np.resize(path.s_m, HORIZON_STEPS)
+        on_vertices[:4] = (0.0, -1.0, path.length_m, path.length_m + 3.0)
+        rows.append(on_vertices)
+    s = np.stack(rows)
+    got = trajectories_along(paths, np.arange(3), s, np.ones_like(s))
+    for row, path in enumerate(paths):
+        assert got[row].tobytes() == trajectory_along(path, s[row], np.ones(HORIZON_STEPS)).tobytes()
+
+
+def test_yaw_rates_and_motion_headings_of_all_agents_at_once_are_the_per_agent_ones():
+    """The physics generator's batched yaw rates and motion headings against the per-agent rules
+    (``motion_heading``; the yaw rate written out), to the bit, on histories with gaps, a
+    last step missing, one valid step, none, a creeping agent and wrapped headings."""
+    from p4p_sumo.predictors.physics import _yaw_rates
+    from p4p_sumo.scenario import STATE_DIM, STEP_S, StateColumn, normalize_angle
+    from p4p_sumo.sumo.lane_graph import motion_heading, motion_headings
+
+    rng = np.random.default_rng(3)
+    n, steps = 40, 11
+    history = np.zeros((n, steps, STATE_DIM))
+    history[..., StateColumn.X] = np.cumsum(rng.normal(size=(n, steps)) * 2.0, axis=1)
+    history[..., StateColumn.Y] = np.cumsum(rng.normal(size=(n, steps)) * 2.0, axis=1)
+    history[..., StateColumn.HEADING] = rng.uniform(-4.7, 10.2, size=(n, steps))
+    history[5, :, :2] = 0.01 * np.arange(steps)[:, None]  # creeping: less than 1 m in 1 s
+    valid = rng.random((n, steps)) > 0.3
+    valid[0], valid[1], valid[2, :-1], valid[3] = True, False, False, True
+    valid[3, -1] = False
+
+    def yaw_rate(h, ok_mask):  # the per-agent rule
+        ok = np.flatnonzero(ok_mask[-6:])
+        if ok.size < 2:
+            return 0.0
+        heading = h[-6:][ok, StateColumn.HEADING]
+        return float(normalize_angle(heading[-1] - heading[0]) / ((ok[-1] - ok[0]) * STEP_S))
+
+    got_yaw = _yaw_rates(history, valid).tolist()
+    got_motion = motion_headings(history, valid)
+    assert got_motion[5] is None and got_motion[1] is None and got_motion[0] is not None
+    for a in range(n):
+        assert np.float64(got_yaw[a]).tobytes() == np.float64(yaw_rate(history[a], valid[a])).tobytes()
+        want = motion_heading(history[a], valid[a])
+        assert (got_motion[a] is None) == (want is None)
+        assert want is None or np.float64(got_motion[a]).tobytes() == np.float64(want).tobytes()
+
+
+def test_route_lane_paths_are_from_points_of_the_route_polylines_to_the_bit(tmp_path):
+    """The physics generator's route paths, measured by the lane graph as it cuts them, against
+    ``Path.from_points`` of ``route_polylines`` (every route out of a lane of the cross net,
+    from its start, a point inside and its very end)."""
+    from p4p_sumo.kinematics import Path
+    from p4p_sumo.predictors.physics import route_lane_paths
+    from p4p_sumo.sumo.lane_graph import SumoLaneGraph
+    from tests.sumo_nets import build_cross_net
+
+    graph = SumoLaneGraph.from_net_file(build_cross_net(tmp_path))
+    checked = 0
+    for lane in range(len(graph.lane_ids)):
+        length = float(graph.cum_length[lane][-1])
+        for start_s in (0.0, 0.37 * length, length):
+            routes = graph.routes_from(lane, start_s, 150.0, max_routes=12)
+            want = [(r, Path.from_points(p, 1.0)) for r, p in zip(routes, graph.route_polylines(routes, start_s))]
+            want = [(r, p) for r, p in want if not p.length_m < 0.5]
+            got = route_lane_paths(graph, routes, start_s)
+            assert [r for r, _ in got] == [r for r, _ in want]
+            for (_, g), (_, w) in zip(got, want):
+                assert g.points.tobytes() == w.points.tobytes() and g.s_m.tobytes() == w.s_m.tobytes()
+                assert g.speed_limit_mps.tobytes() == w.speed_limit_mps.tobytes()
+                checked += 1
+    assert checked > 20

@@ -21,8 +21,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from p4p_sumo.scenario import STEP_S, ObjectType, StateColumn, normalize_angle
-from p4p_sumo.kinematics import HEADING_LOOKAHEAD_M, Path, join_with_bezier
-from p4p_sumo.sumo.lane_graph import motion_heading, wrap_angle
+from p4p_sumo.kinematics import HEADING_LOOKAHEAD_M, Path, join_routes_with_bezier
+from p4p_sumo.sumo.lane_graph import motion_headings, wrap_angle
 from p4p_sumo.predictors.base import Prediction, PredictionInput, Predictor
 from p4p_sumo.trajectory import HORIZON_STEPS, HORIZON_TIMES_S, NUM_SAMPLES, TRAJ_DIM, TrajColumn
 
@@ -90,7 +90,7 @@ def trajectories_along(paths: list[Path], path_of: np.ndarray, s_m: np.ndarray, 
     s = np.asarray(s_m, dtype=np.float64)[order]
     s_xy = np.minimum(np.maximum(s, 0.0), length_of)  # Path.xy_at's clip
     s_heading = np.minimum(s + HEADING_LOOKAHEAD_M, length_of)
-    x, y = np.empty_like(s), np.empty_like(s)
+    vertex = np.empty(s.shape, dtype=np.int64)
     segment = np.empty(s.shape, dtype=np.int64)
     for p, path in enumerate(paths):
         lo, hi = ends[p] - counts[p], ends[p]
@@ -98,13 +98,20 @@ def trajectories_along(paths: list[Path], path_of: np.ndarray, s_m: np.ndarray, 
             continue
         if num_points[p] < 2 or not path.length_m > 0:
             raise ValueError("trajectories_along: every path needs a length (two points or more)")
-        x[lo:hi] = np.interp(s_xy[lo:hi], path.s_m, path.points[:, 0])
-        y[lo:hi] = np.interp(s_xy[lo:hi], path.s_m, path.points[:, 1])
-        segment[lo:hi] = np.searchsorted(path.s_m, s_heading[lo:hi], side="right")
-    # Path.heading_at: the direction of the segment holding each point, on all paths at once.
+        vertex[lo:hi] = path.s_m.searchsorted(s_xy[lo:hi], side="right")
+        segment[lo:hi] = path.s_m.searchsorted(s_heading[lo:hi], side="right")
     points = np.concatenate([path.points for path in paths])
     px, py = np.ascontiguousarray(points[:, 0]), np.ascontiguousarray(points[:, 1])
-    k = np.minimum(np.maximum(segment - 1, 0), num_points[on_path][:, None] - 2) + first_point[on_path][:, None]
+    # Path.xy_at: np.interp's steps on all paths at once, from each point's vertex.
+    first_of, last_of = first_point[on_path][:, None], num_points[on_path][:, None] - 1
+    arc = np.concatenate([path.s_m for path in paths])
+    vertex -= 1
+    at_last = vertex == last_of
+    vertex += first_of
+    x = _interp_on_paths(s_xy, vertex, at_last, arc, px)
+    y = _interp_on_paths(s_xy, vertex, at_last, arc, py)
+    # Path.heading_at: the direction of the segment holding each point, on all paths at once.
+    k = np.minimum(np.maximum(segment - 1, 0), last_of - 1) + first_of
     heading = np.arctan2(np.take(py, k + 1) - np.take(py, k), np.take(px, k + 1) - np.take(px, k))
     by_path = np.empty(s.shape + (TRAJ_DIM,))
     by_path[..., TrajColumn.X] = x
@@ -116,14 +123,48 @@ def trajectories_along(paths: list[Path], path_of: np.ndarray, s_m: np.ndarray, 
     return out
 
 
-def _yaw_rate(history: np.ndarray, valid: np.ndarray) -> float:
-    """Mean yaw rate over the valid part of the last 0.5 s (rad/s)."""
-    ok = np.flatnonzero(valid[-6:])
-    if ok.size < 2:
-        return 0.0
-    h = history[-6:][ok, StateColumn.HEADING]
-    dh = normalize_angle(h[-1] - h[0])
-    return float(dh / ((ok[-1] - ok[0]) * STEP_S))
+def route_lane_paths(graph, routes: list[list[int]], start_s_m: float) -> list[tuple[list[int], Path]]:
+    """``(route, path)`` of each of ``routes`` (``graph.routes_from`` of one position) whose
+    polyline from ``start_s_m`` on is at least 0.5 m long (a shorter one has no direction to
+    follow), in their order."""
+    paths = (Path.from_points(polyline, 1.0) if segment is None else Path.from_measured_points(polyline, segment, 1.0)
+             for polyline, segment in graph.measured_route_polylines(routes, start_s_m))
+    return [(route, path) for route, path in zip(routes, paths) if not path.length_m < 0.5]
+
+
+def _interp_on_paths(s_m: np.ndarray, vertex: np.ndarray, at_last: np.ndarray, arc_m: np.ndarray,
+                     values: np.ndarray) -> np.ndarray:
+    """``np.interp(s_m, path.s_m, path_values)`` of each element on its own path, to the bit (the
+    steps of numpy's own loop, elementwise): ``vertex`` is the index, in the concatenated vertex
+    arrays ``arc_m`` / ``values``, of the path's last vertex at or before ``s_m`` (0 <= s_m <=
+    the path's length), ``at_last`` whether that is the path's last vertex."""
+    after = np.where(at_last, vertex, vertex + 1)
+    s0, s1 = np.take(arc_m, vertex), np.take(arc_m, after)
+    f0, f1 = np.take(values, vertex), np.take(values, after)
+    with np.errstate(all="ignore"):
+        slope = (f1 - f0) / (s1 - s0)
+        out = slope * (s_m - s0) + f0
+        bad = np.isnan(out)
+        if bad.any():  # numpy's fallback: from the segment's other end
+            again = slope * (s_m - s1) + f1
+            out = np.where(bad, np.where(np.isnan(again) & (f0 == f1), f0, again), out)
+    out = np.where(at_last | (s0 == s_m), f0, out)
+    return np.where(np.isnan(s_m), s_m, out)
+
+
+def _yaw_rates(history: np.ndarray, valid: np.ndarray) -> np.ndarray:
+    """Mean yaw rate (rad/s) of each agent ``(N, T, STATE_DIM)`` / ``(N, T)`` over the valid part
+    of its last 0.5 s (0 with fewer than two valid steps there), all agents at once (per agent,
+    a dozen small numpy calls were a tenth of the generator's time)."""
+    window = np.asarray(valid[:, -6:], dtype=bool)
+    n, w = window.shape
+    first = np.argmax(window, axis=1)
+    last = w - 1 - np.argmax(window[:, ::-1], axis=1)
+    heading = history[:, -6:, StateColumn.HEADING]
+    rows = np.arange(n)
+    dh = normalize_angle(heading[rows, last] - heading[rows, first])
+    moved = window.sum(axis=1) >= 2
+    return np.where(moved, dh / (np.where(moved, last - first, 1) * STEP_S), 0.0)
 
 
 class PhysicsPredictor(Predictor):
@@ -158,13 +199,14 @@ class PhysicsPredictor(Predictor):
         # Where the agent is heading in 1 s, from its yaw rate: the ranking reference.
         probe_s = max(speed * 1.0, 2.0)
         expected = heading + yaw_rate * 1.0
+        kept = route_lane_paths(graph, routes, best.s_m)
+        lane_paths = [lane_path for _, lane_path in kept]
+        if best.distance_m > 0.2 or best.heading_error_rad > 0.05:  # off the lane centre: joined by a curve
+            joined = join_routes_with_bezier(xy, heading, lane_paths, [min(join_ahead, p.length_m) for p in lane_paths])
+        else:
+            joined = lane_paths
         ranked = []
-        for route, polyline in zip(routes, graph.route_polylines(routes, best.s_m)):
-            lane_path = Path.from_points(polyline, 1.0)
-            if lane_path.length_m < 0.5:
-                continue
-            join_s = min(join_ahead, lane_path.length_m)
-            path = join_with_bezier(xy, heading, lane_path, join_s) if best.distance_m > 0.2 or best.heading_error_rad > 0.05 else lane_path
+        for (route, _), path in zip(kept, joined):
             # The path's heading 1 s and 3 s ahead, against the expected one (both in one call each).
             along, far = path.heading_at(np.array([min(probe_s, path.length_m), min(3 * probe_s, path.length_m)])).tolist()
             off_along, off_far = wrap_angle(along - expected), wrap_angle(far - expected - yaw_rate * 2.0)
@@ -189,30 +231,34 @@ class PhysicsPredictor(Predictor):
         now = observation.history[idx, -1]
         speeds = np.hypot(now[:, StateColumn.VX], now[:, StateColumn.VY])
         # Lane matches of every moving vehicle and cyclist in one batch of GEOS calls.
-        on_lanes = (speeds >= PARKED_SPEED_MPS) & np.isin(observation.object_types[idx], [ObjectType.VEHICLE, ObjectType.CYCLIST])
+        on_lane_kind = np.isin(observation.object_types[idx], [ObjectType.VEHICLE, ObjectType.CYCLIST])
+        on_lanes = (speeds >= PARKED_SPEED_MPS) & on_lane_kind
+        on_lane_kind = on_lane_kind.tolist()  # per agent below (an enum lookup per agent cost more than its test)
         lane_matches = dict(zip(np.flatnonzero(on_lanes).tolist(), self.context.lane_graph.match_many(
             now[on_lanes][:, [StateColumn.X, StateColumn.Y]], now[on_lanes, StateColumn.HEADING],
             max_distance_m=LANE_MATCH_DISTANCE_M))) if on_lanes.any() else {}
+        # Yaw rates and motion headings of every agent predicted, in one pass each.
+        yaw_rates = _yaw_rates(observation.history[idx], observation.history_valid[idx]).tolist()
+        moving_headings = motion_headings(observation.history[idx], observation.history_valid[idx])
+        # Parked agents (a third to two thirds of a busy scene's): one sample each, standing,
+        # copied to all K (the same values the K identical samples would get).
+        parked = speeds < PARKED_SPEED_MPS
+        if parked.any():
+            at = now[parked]
+            out[parked] = _straight(at[:, None, StateColumn.X], at[:, None, StateColumn.Y], at[:, None, StateColumn.HEADING], 0.0)
         straight_rows: list[int] = []
         straight_samples: list[list] = []  # per straight row: K x (heading, speed)
         driven_rows: list[int] = []
         paths: list[Path] = []
         path_of: list[np.ndarray] = []
         speed_of: list[np.ndarray] = []
-        for row, a in enumerate(idx):
-            state = observation.history[a, -1]
-            speed = float(np.hypot(state[StateColumn.VX], state[StateColumn.VY]))
+        for row in np.flatnonzero(~parked).tolist():
+            state = observation.history[idx[row], -1]
+            speed = float(speeds[row])
             heading = float(state[StateColumn.HEADING])
-            if speed < PARKED_SPEED_MPS:
-                straight_rows.append(row)
-                straight_samples.append([[heading, 0.0]] * NUM_SAMPLES)
-                continue
-            kind = observation.object_types[a]
             routes = None
-            if kind in (ObjectType.VEHICLE, ObjectType.CYCLIST):
-                yaw = _yaw_rate(observation.history[a], observation.history_valid[a])
-                moving = motion_heading(observation.history[a], observation.history_valid[a])
-                routes = self._vehicle(state, speed, heading, yaw, moving, lane_matches.get(row))
+            if on_lane_kind[row]:
+                routes = self._vehicle(state, speed, heading, yaw_rates[row], moving_headings[row], lane_matches.get(row))
             if routes is None:
                 straight_rows.append(row)
                 straight_samples.append(self._pedestrian(speed, heading).tolist())
@@ -222,7 +268,7 @@ class PhysicsPredictor(Predictor):
             path_of.append(routes.path_of + len(paths))
             paths.extend(routes.paths)
             speed_of.append(routes.speed_mps)
-        if straight_rows:  # parked agents (one sample, repeated) and pedestrians, all at once
+        if straight_rows:  # pedestrians and agents on no lane, all at once
             rows = np.array(straight_rows)
             hv = np.array(straight_samples)  # (R, K, 2)
             xy = now[rows][:, None, [StateColumn.X, StateColumn.Y]]

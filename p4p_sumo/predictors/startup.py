@@ -50,10 +50,10 @@ from pathlib import Path as FilePath
 
 import numpy as np
 
-from p4p_sumo.kinematics import Path, join_with_bezier
+from p4p_sumo.kinematics import Path, join_routes_with_bezier
 from p4p_sumo.predictors.base import Prediction, PredictionInput
 from p4p_sumo.predictors.p4p import DEFAULT_RELATION_THRESHOLD, P4PPredictor
-from p4p_sumo.predictors.physics import LANE_MATCH_DISTANCE_M, PARKED_SPEED_MPS, PhysicsPredictor, trajectories_along
+from p4p_sumo.predictors.physics import LANE_MATCH_DISTANCE_M, PARKED_SPEED_MPS, PhysicsPredictor, route_lane_paths, trajectories_along
 from p4p_sumo.scenario import STEP_S, ObjectType, StateColumn
 from p4p_sumo.sumo.lane_graph import wrap_angle
 from p4p_sumo.trajectory import HORIZON_STEPS, HORIZON_TIMES_S, NUM_SAMPLES, TRAJ_DIM, TrajColumn
@@ -121,7 +121,7 @@ def start_up_profile(delay_s: float, limit_mps: float, length_m: float, speed0_m
     from ``speed0_mps`` (rest by default) at ``accel_mps2`` to ``limit_mps`` and holds it (an
     agent already at or over the limit holds its speed); it stops at the path's end."""
     top = max(float(limit_mps), float(speed0_mps))
-    moving_t = np.clip(HORIZON_TIMES_S - delay_s, 0.0, None)
+    moving_t = np.maximum(HORIZON_TIMES_S - delay_s, 0.0)  # np.clip's values (t - d is never -0.0), without its overhead
     t_up = (top - speed0_mps) / accel_mps2
     accel_t = np.minimum(moving_t, t_up)
     s = speed0_mps * accel_t + 0.5 * accel_mps2 * accel_t**2 + top * (moving_t - accel_t)
@@ -199,6 +199,15 @@ def within_reach(points: np.ndarray, others: np.ndarray, reach_m: float) -> np.n
         gap_y = points[i, 1] - others[j, 1]
         near[i, j] = np.hypot(gap_x, gap_y) <= reach_m
     return near
+
+
+def out_of_reach(vertices: np.ndarray, lo: np.ndarray, hi: np.ndarray, reach_m: float) -> bool:
+    """Is the bounding box of a path's ``vertices`` ``(M, 2)`` farther than ``reach_m`` (plus
+    1e-6 m) from the box ``lo``, ``hi`` ``(2,)`` on x or y? Then no point of the path (each
+    between two vertices, up to rounding far below the slack) is within reach of any point in
+    the box: ``within_reach`` of its points and the points in the box is all False."""
+    margin = reach_m + 1e-6
+    return bool(((vertices.min(axis=0) - margin > hi) | (lo - margin > vertices.max(axis=0))).any())
 
 
 class StartUpPhysicsPredictor(PhysicsPredictor):
@@ -296,19 +305,17 @@ class StartUpPhysicsPredictor(PhysicsPredictor):
             return None  # off the lane centre: parked
         best = matches[0]
         routes = graph.routes_from(best.lane, best.s_m, ROUTE_REACH_M, max_routes=12)
+        kept = route_lane_paths(graph, routes, best.s_m)
+        paths = [lane_path for _, lane_path in kept]
+        if best.distance_m > 0.2 or best.heading_error_rad > 0.05:  # off the lane centre: joined by a curve
+            paths = join_routes_with_bezier(xy, heading, paths, [min(4.0, p.length_m) for p in paths])
         candidates = []
-        for route, polyline in zip(routes, graph.route_polylines(routes, best.s_m)):
-            lane_path = Path.from_points(polyline, 1.0)
-            if lane_path.length_m < 0.5:
-                continue
+        for (route, _), path in zip(kept, paths):
             starts = graph.route_lane_starts(route, best.s_m)
             # The first junction link ahead on this route: its signal and stop sign decide.
             link = next((i for i, lane in enumerate(route) if graph.is_internal[lane] and starts[i] > 0.0), None)
             link_lane = route[link] if link is not None else None
             link_ahead_m = float(starts[link]) if link is not None else np.inf
-            path = lane_path
-            if best.distance_m > 0.2 or best.heading_error_rad > 0.05:
-                path = join_with_bezier(xy, heading, lane_path, min(4.0, lane_path.length_m))
             limit = float(graph.speed_limit_mps[best.lane]) or FALLBACK_LIMIT_MPS
             straightness = abs(wrap_angle(float(path.heading_at(np.array(min(20.0, path.length_m)))) - heading))
             candidates.append((straightness, graph.lane_ids[route[-1]], path, link_lane, link_ahead_m, limit, route))
@@ -388,10 +395,13 @@ class StartUpPhysicsPredictor(PhysicsPredictor):
             return None
         ego = observation.history[observation.ego_index, -1]
         reach_m = 0.5 * (width_m + float(ego[StateColumn.WIDTH])) + CROSSING_SLACK_M
-        s = np.arange(0.0, path.length_m + 1e-9, 0.5)
-        points = path.xy_at(s)
         if getattr(self, "_plan_xy", None) is None:
             self._plan_xy = plan[:, [TrajColumn.X, TrajColumn.Y]]
+            self._plan_bounds = (self._plan_xy.min(axis=0), self._plan_xy.max(axis=0))
+        if out_of_reach(path.points, *self._plan_bounds, reach_m):
+            return None  # as within_reach's all-False answer below gives
+        s = np.arange(0.0, path.length_m + 1e-9, 0.5)
+        points = path.xy_at(s)
         near = within_reach(points, self._plan_xy, reach_m)  # (path points, plan steps)
         on_path = near.any(axis=1)
         if not on_path.any():
