@@ -318,7 +318,12 @@ class ReactivePolicy(AgentPolicy):
         """Who is re-planned, plan each of them (yielding where it must), then everyone's state:
         the steps of the module docstring, one method each."""
         view = self._observe(agent_input)
-        planned = self._plan_replanned(view, self._newly_overlapping_the_ego(view))
+        # Those re-planned before this step: their nominal plans depend on nothing planned this
+        # step, so they are made first, and tested against the log followers in the ego's batch.
+        nominals = {a: self._nominal(a, self.replanned[a], view.now[a], view.signals)
+                    for a in self.replanned_order if view.present[a]}
+        ego_hit, follower_hits = self._ego_and_follower_hits(nominals, view)
+        planned = self._plan_replanned(view, self._newly_overlapping_the_ego(view, ego_hit), nominals, follower_hits)
         return self._targets(view, planned)
 
     def _observe(self, agent_input: AgentInput) -> _StepView:
@@ -353,26 +358,29 @@ class ReactivePolicy(AgentPolicy):
             road_z_m=None if self.levels is None else road_z_under_m(now),
         )
 
-    def _newly_overlapping_the_ego(self, view: _StepView) -> list[int]:
+    def _newly_overlapping_the_ego(self, view: _StepView, ego_hit: np.ndarray | None = None) -> list[int]:
         """1. Who is re-planned: agents present whose future overlaps the ego's plan (same step,
         swept boxes) and who follow their log so far. The log never saw this ego's plan, so
-        following it would drive them into the ego."""
-        ego = self.context.ego_index
-        everyone = np.arange(view.present.size)
-        hit = self._overlap(trajectories_overlap_same_time, ego, view.ego_plan, view.future_boxes, everyone,
-                            view.road_z_m).overlap & view.present
+        following it would drive them into the ego. ``ego_hit``: the ``(A,)`` test made already
+        (``_ego_and_follower_hits``)."""
+        if ego_hit is None:
+            ego = self.context.ego_index
+            everyone = np.arange(view.present.size)
+            ego_hit = self._overlap(trajectories_overlap_same_time, ego, view.ego_plan, view.future_boxes, everyone,
+                                    view.road_z_m).overlap
+        hit = ego_hit & view.present
         return [int(a) for a in np.flatnonzero(hit) if a not in self.replanned]
 
-    def _plan_replanned(self, view: _StepView, queue: list[int]) -> dict[int, np.ndarray]:
+    def _plan_replanned(self, view: _StepView, queue: list[int], nominals: dict[int, np.ndarray],
+                        follower_hits: dict[int, SameTimeOverlap]) -> dict[int, np.ndarray]:
         """2. Plan every re-planned agent present now, in order: the ones from earlier steps, then
         those of ``queue`` and the log followers each new plan pulls in, breadth-first (at most
         ``MAX_REPLANNED_PER_STEP`` new ones). The order matters: each agent yields (or not) to the
-        ego and to the agents planned before it. Returns agent row -> plan, in planning order."""
-        order = [a for a in self.replanned_order if view.present[a]]
-        # Those re-planned before this step: their nominal plans depend on nothing planned this
-        # step, so they are made first and tested against the log followers in one batch.
-        nominals = {a: self._nominal(a, self.replanned[a], view.now[a], view.signals) for a in order}
-        follower_hits = self._log_follower_hits(nominals, view)
+        ego and to the agents planned before it. ``nominals``: the nominal plans of the agents
+        re-planned before this step and present now, in their order; ``follower_hits``: their
+        tests against the log followers (``_ego_and_follower_hits``). Returns agent row -> plan,
+        in planning order."""
+        order = list(nominals)
         party_hits = self._nominal_party_hits(nominals, view)
         queued = set(queue)
         planned: dict[int, np.ndarray] = {}
@@ -495,6 +503,27 @@ class ReactivePolicy(AgentPolicy):
         followers[list(self.replanned)] = False
         followers[list(also_not)] = False
         return followers
+
+    def _ego_and_follower_hits(self, nominals: dict[int, np.ndarray],
+                               view: _StepView) -> tuple[np.ndarray | None, dict[int, SameTimeOverlap]]:
+        """The swept same-step test of the ego's plan against everyone's future and of the
+        ``nominals`` against the futures of the log followers, in one call on a flat map: the
+        ``(A,)`` ego result (``_newly_overlapping_the_ego``) and agent -> ``(A,)`` result as
+        ``_log_follower_hits`` gives it. Per pair the test is the one those run, to the bit: the
+        agents' rows are tested against everyone's futures and cut to the followers after (a
+        pair's answer depends on its two trajectories only). On a map with two road levels:
+        (None, {}), each test then following heights along its own plan."""
+        if view.road_z_m is not None:
+            return None, {}
+        ego = self.context.ego_index
+        plans = [(ego, view.ego_plan), *nominals.items()]
+        boxes = np.stack([self._boxes(a, plan) for a, plan in plans])  # (n + 1, H, 5)
+        hits = trajectories_overlap_same_time(boxes[:, None], view.future_boxes, swept=True)  # (n + 1, A)
+        followers = self._log_followers(view)
+        if not followers.any():
+            return hits.overlap[0], {}
+        return hits.overlap[0], {a: SameTimeOverlap(hits.overlap[i] & followers, np.where(followers, hits.first_step[i], -1))
+                                 for i, a in enumerate(nominals, start=1)}
 
     def _log_follower_hits(self, plans: dict[int, np.ndarray], view: _StepView) -> dict[int, SameTimeOverlap]:
         """The swept same-step test of several agents' plans against the futures of the agents
