@@ -164,9 +164,9 @@ def test_nominal_profile_matches_the_numpy_loop():
 
 def test_batched_log_follower_test_matches_the_per_agent_test(monkeypatch):
     """A busy bundled scene (106 tracks, agents re-planned over many steps): each batched answer
-    (nominal plans against the log followers and against the ego and each other; stop plans,
-    for who they pull in), cut to the followers or parties of the agent's turn, is the per-agent
-    test's."""
+    (the ego's plan against everyone's futures and nominal plans against the log followers in
+    one batch; nominal plans against the ego and each other; stop plans, for who they pull in),
+    cut to the followers or parties of the agent's turn, is the per-agent test's."""
     checked = []
     plain = ReactivePolicy._log_follower_stop_points
 
@@ -201,6 +201,17 @@ def test_batched_log_follower_test_matches_the_per_agent_test(monkeypatch):
             parties_known.append(bool(got.overlap.any()))
         return got
 
+    ego_known = []
+    plain_ego = ReactivePolicy._newly_overlapping_the_ego
+
+    def ego_both_ways(self, view, ego_hit=None):
+        got = plain_ego(self, view, ego_hit)
+        if ego_hit is not None:
+            assert got == plain_ego(self, view, None)
+            ego_known.append(len(got))
+        return got
+
+    monkeypatch.setattr(ReactivePolicy, "_newly_overlapping_the_ego", ego_both_ways)
     monkeypatch.setattr(ReactivePolicy, "_party_collisions", parties_both_ways)
     monkeypatch.setattr(ReactivePolicy, "_log_follower_stop_points", both_ways)
     monkeypatch.setattr(ReactivePolicy, "_pulled_in", pulled_both_ways)
@@ -210,3 +221,45 @@ def test_batched_log_follower_test_matches_the_per_agent_test(monkeypatch):
     assert len(checked) >= 10 and any(checked)
     assert len(pulled) >= 10 and any(pulled)
     assert len(parties_known) >= 10 and any(parties_known)
+    assert len(ego_known) == 40 and any(ego_known)  # the ego's test in the batch, every step
+
+
+def test_prediction_id_checks_match_unique_and_isin():
+    """``Prediction.validate``'s id checks by sorting and binary search name what ``np.unique``
+    and ``np.isin`` named (the smallest id listed twice; the first id not valid now), or pass
+    where they passed: random observations (ids unordered, some agents not valid, the ego
+    anywhere) and predictions (valid ids, repeats, strays, none)."""
+    import re
+
+    from p4p_sumo.predictors.base import Prediction, PredictionError, PredictionInput
+    from p4p_sumo.trajectory import HISTORY_STEPS, HORIZON_STEPS, NUM_SAMPLES, TRAJ_DIM
+
+    rng = np.random.default_rng(5)
+    outcomes = set()
+    for _ in range(300):
+        a = int(rng.integers(1, 12))
+        agent_ids = rng.choice(1000, a, replace=False).astype(np.int64)
+        valid = rng.random((a, HISTORY_STEPS)) < 0.8
+        ego = int(rng.integers(a))
+        obs = PredictionInput(10, agent_ids, np.ones(a, dtype=np.int8), np.zeros((a, HISTORY_STEPS, 9)), valid, ego)
+        allowed = agent_ids[obs.predicted_indices]
+        pool = np.concatenate([allowed, allowed, rng.choice(1000, 2)]) if allowed.size else rng.choice(1000, 3)
+        ids = rng.choice(pool, int(rng.integers(0, 6))).astype(np.int64)
+        ids = ids[ids != agent_ids[ego]]
+        n = ids.size
+        pred = Prediction(ids, np.zeros((n, NUM_SAMPLES, HORIZON_STEPS, TRAJ_DIM)), np.full((n, NUM_SAMPLES), 1 / NUM_SAMPLES))
+        unique, counts = np.unique(ids, return_counts=True)
+        stray = ids[~np.isin(ids, allowed)]
+        if (counts > 1).any():
+            want = f"agent {int(unique[counts > 1][0])} is listed twice"
+        elif stray.size:
+            want = f"{int(stray[0])} is not an agent valid at step 10"
+        else:
+            want = None
+        outcomes.add(want.split()[-1] if want else "ok")
+        if want is None:
+            pred.validate(obs)
+        else:
+            with pytest.raises(PredictionError, match=re.escape(want)):
+                pred.validate(obs)
+    assert outcomes == {"ok", "twice", "10"}  # every branch was met

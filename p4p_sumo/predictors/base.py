@@ -183,13 +183,18 @@ class Prediction:
                f"{t!r} must lie in [0, 1]")
         if observation is None:
             return
+        # Sorted ids and a binary search, not np.unique / np.isin: the same answers (the smallest
+        # id listed twice; the ids not allowed, in their order) at a fraction of their set-up
+        # cost (the closed loop validates every step's prediction).
         ids = self.agent_ids
-        unique, counts = np.unique(ids, return_counts=True)
-        _check(ids, "agent_ids", not (counts > 1).any(), f"agent {int(unique[counts > 1][0]) if (counts > 1).any() else None} is listed twice")
+        ordered = np.sort(ids)
+        twice = ordered[1:][ordered[1:] == ordered[:-1]]
+        _check(ids, "agent_ids", not twice.size, f"agent {int(twice[0]) if twice.size else None} is listed twice")
         ego_id = observation.agent_ids[observation.ego_index]
         _check(ids, "agent_ids", not (ids == ego_id).any(), f"holds the ego ({int(ego_id)}), which is never predicted")
-        allowed = observation.agent_ids[observation.predicted_indices]
-        stray = ids[~np.isin(ids, allowed)]
+        allowed = np.sort(observation.agent_ids[observation.predicted_indices])
+        at = np.minimum(np.searchsorted(allowed, ids), max(allowed.size - 1, 0))
+        stray = ids[~(allowed[at] == ids)] if allowed.size else ids
         _check(ids, "agent_ids", not stray.size,
                f"{int(stray[0]) if stray.size else ''} is not an agent valid at step {observation.step}")
 
