@@ -319,11 +319,12 @@ class ReactivePolicy(AgentPolicy):
         the steps of the module docstring, one method each."""
         view = self._observe(agent_input)
         # Those re-planned before this step: their nominal plans depend on nothing planned this
-        # step, so they are made first, and tested against the log followers in the ego's batch.
+        # step, so they are made first, and tested in the ego's batch (``_batched_tests``).
         nominals = {a: self._nominal(a, self.replanned[a], view.now[a], view.signals)
                     for a in self.replanned_order if view.present[a]}
-        ego_hit, follower_hits = self._ego_and_follower_hits(nominals, view)
-        planned = self._plan_replanned(view, self._newly_overlapping_the_ego(view, ego_hit), nominals, follower_hits)
+        ego_hit, follower_hits, party_hits = self._batched_tests(nominals, view)
+        planned = self._plan_replanned(view, self._newly_overlapping_the_ego(view, ego_hit), nominals, follower_hits,
+                                       party_hits)
         return self._targets(view, planned)
 
     def _observe(self, agent_input: AgentInput) -> _StepView:
@@ -362,7 +363,7 @@ class ReactivePolicy(AgentPolicy):
         """1. Who is re-planned: agents present whose future overlaps the ego's plan (same step,
         swept boxes) and who follow their log so far. The log never saw this ego's plan, so
         following it would drive them into the ego. ``ego_hit``: the ``(A,)`` test made already
-        (``_ego_and_follower_hits``)."""
+        (``_batched_tests``)."""
         if ego_hit is None:
             ego = self.context.ego_index
             everyone = np.arange(view.present.size)
@@ -372,16 +373,16 @@ class ReactivePolicy(AgentPolicy):
         return [int(a) for a in np.flatnonzero(hit) if a not in self.replanned]
 
     def _plan_replanned(self, view: _StepView, queue: list[int], nominals: dict[int, np.ndarray],
-                        follower_hits: dict[int, SameTimeOverlap]) -> dict[int, np.ndarray]:
+                        follower_hits: dict[int, SameTimeOverlap],
+                        party_hits: dict[int, dict[int, tuple[np.ndarray, bool, int]]]) -> dict[int, np.ndarray]:
         """2. Plan every re-planned agent present now, in order: the ones from earlier steps, then
         those of ``queue`` and the log followers each new plan pulls in, breadth-first (at most
         ``MAX_REPLANNED_PER_STEP`` new ones). The order matters: each agent yields (or not) to the
         ego and to the agents planned before it. ``nominals``: the nominal plans of the agents
-        re-planned before this step and present now, in their order; ``follower_hits``: their
-        tests against the log followers (``_ego_and_follower_hits``). Returns agent row -> plan,
-        in planning order."""
+        re-planned before this step and present now, in their order; ``follower_hits``,
+        ``party_hits``: their tests against the log followers and against the ego's plan and each
+        other (``_batched_tests``). Returns agent row -> plan, in planning order."""
         order = list(nominals)
-        party_hits = self._nominal_party_hits(nominals, view)
         queued = set(queue)
         planned: dict[int, np.ndarray] = {}
         # No agent joins them before all of them are planned, so the log followers their plans
@@ -422,7 +423,7 @@ class ReactivePolicy(AgentPolicy):
         one, the ``(A,)`` log followers whose futures it overlaps (``_pulled_in`` asks the same
         question of the plan; None when the plan is a stop). ``nominal``, ``follower_hits`` and
         ``party_hits``: made already (``_plan_replanned``, ``_log_follower_hits``,
-        ``_nominal_party_hits``)."""
+        ``_batched_tests``)."""
         now = view.now[a]
         if nominal is None:
             nominal = self._nominal(a, r, now, view.signals)
@@ -438,29 +439,10 @@ class ReactivePolicy(AgentPolicy):
         return trajectory_along(Path.from_points(pts, 0.0), s, v, wrap_heading=False,
                                 heading_on_point_rad=now[StateColumn.HEADING]), None
 
-    def _nominal_party_hits(self, nominals: dict[int, np.ndarray],
-                            view: _StepView) -> dict[int, dict[int, tuple[np.ndarray, bool, int]]]:
-        """The swept same-step test of each of these agents' nominal plans against the ego's plan
-        and every other one of these nominal plans, in one call (on a flat map; {} on a map with
-        two road levels): agent -> party -> (the party's plan tested, overlap, first step).
-        ``_yield_stop_points`` takes a party's answer from here when the party's final plan is
-        that plan (its nominal one, or the ego's), and tests the others (stops) itself: per pair
-        the test it would run, to the bit."""
-        if view.road_z_m is not None or len(nominals) < 2:
-            return {}
-        ego = self.context.ego_index
-        parties = [(ego, view.ego_plan), *nominals.items()]
-        party_boxes = np.stack([self._boxes(b, plan_b) for b, plan_b in parties])
-        movers = np.stack([self._boxes(a, nominal) for a, nominal in nominals.items()])
-        hits = trajectories_overlap_same_time(movers[:, None], party_boxes, swept=True)  # (n, n + 1)
-        overlap, first = hits.overlap.tolist(), hits.first_step.tolist()
-        return {a: {b: (plan_b, overlap[i][j], first[i][j]) for j, (b, plan_b) in enumerate(parties) if b != a}
-                for i, a in enumerate(nominals)}
-
     def _party_collisions(self, a: int, nominal: np.ndarray, parties: list[tuple[int, np.ndarray]], view: _StepView,
                           known: dict[int, tuple[np.ndarray, bool, int]] | None) -> SameTimeOverlap:
         """``(len(parties),)`` the swept same-step test of the agent's nominal plan against each
-        party's plan: from ``known`` (``_nominal_party_hits``) where it tested that very plan, the
+        party's plan: from ``known`` (``_batched_tests``) where it tested that very plan, the
         others in one call."""
         overlap = np.zeros(len(parties), dtype=bool)
         first = np.full(len(parties), -1, dtype=np.int64)
@@ -484,7 +466,7 @@ class ReactivePolicy(AgentPolicy):
         """3. Conflicts: the parties whose plans collide with the agent's nominal plan (the ego,
         then the agents planned before it this step: their plans are final for this step) and to
         which it yields. Returns a stop point ``YIELD_MARGIN_M`` before each first contact.
-        ``party_hits``: tests of this plan made already (``_nominal_party_hits``)."""
+        ``party_hits``: tests of this plan made already (``_batched_tests``)."""
         parties = [(self.context.ego_index, view.ego_plan), *planned.items()]
         collide = self._party_collisions(a, nominal, parties, view, party_hits)
         if not collide.overlap[0]:
@@ -504,26 +486,43 @@ class ReactivePolicy(AgentPolicy):
         followers[list(also_not)] = False
         return followers
 
-    def _ego_and_follower_hits(self, nominals: dict[int, np.ndarray],
-                               view: _StepView) -> tuple[np.ndarray | None, dict[int, SameTimeOverlap]]:
-        """The swept same-step test of the ego's plan against everyone's future and of the
-        ``nominals`` against the futures of the log followers, in one call on a flat map: the
-        ``(A,)`` ego result (``_newly_overlapping_the_ego``) and agent -> ``(A,)`` result as
-        ``_log_follower_hits`` gives it. Per pair the test is the one those run, to the bit: the
-        agents' rows are tested against everyone's futures and cut to the followers after (a
-        pair's answer depends on its two trajectories only). On a map with two road levels:
-        (None, {}), each test then following heights along its own plan."""
+    def _batched_tests(self, nominals: dict[int, np.ndarray], view: _StepView,
+                       ) -> tuple[np.ndarray | None, dict[int, SameTimeOverlap],
+                                  dict[int, dict[int, tuple[np.ndarray, bool, int]]]]:
+        """The swept same-step tests of the ego's plan and the ``nominals`` (the nominal plans of
+        the agents re-planned before this step) that no plan made this step changes, in one call
+        on a flat map: the plans against everyone's futures and against the plans themselves.
+        Returns the ``(A,)`` ego result (``_newly_overlapping_the_ego``); agent -> ``(A,)``
+        result against the log followers (``_log_follower_hits``' answer: cut to the followers
+        after the test); agent -> party -> (the party's plan tested, overlap, first step), the
+        parties the ego and the other nominal plans: ``_yield_stop_points`` takes a party's
+        answer from here when the party's final plan is that plan, and tests the others (stops)
+        itself. Per pair the test is the one those would run, to the bit (a pair's answer
+        depends on its two trajectories only, and the broad phase drops only pairs that do not
+        meet). On a map with two road levels: (None, {}, {}), each test then following heights
+        along its own plan."""
         if view.road_z_m is not None:
-            return None, {}
+            return None, {}, {}
         ego = self.context.ego_index
         plans = [(ego, view.ego_plan), *nominals.items()]
         boxes = np.stack([self._boxes(a, plan) for a, plan in plans])  # (n + 1, H, 5)
-        hits = trajectories_overlap_same_time(boxes[:, None], view.future_boxes, swept=True)  # (n + 1, A)
+        futures = view.future_boxes
+        num_agents = futures.boxes.shape[0]
+        if nominals:  # everyone's futures, then the plans: the rows of one prepared batch
+            own = BoxTrajectories.prepare(boxes)
+            futures = BoxTrajectories(*(np.concatenate([whole, part]) for whole, part in zip(futures, own)))
+        hits = trajectories_overlap_same_time(boxes[:, None], futures, swept=True)  # (n + 1, A [+ n + 1])
+        overlap, first = hits.overlap[:, num_agents:].tolist(), hits.first_step[:, num_agents:].tolist()
+        party_hits = {a: {b: (plan_b, overlap[i][j], first[i][j]) for j, (b, plan_b) in enumerate(plans) if b != a}
+                      for i, a in enumerate(nominals, start=1)}
+        ego_hit = hits.overlap[0, :num_agents]
         followers = self._log_followers(view)
         if not followers.any():
-            return hits.overlap[0], {}
-        return hits.overlap[0], {a: SameTimeOverlap(hits.overlap[i] & followers, np.where(followers, hits.first_step[i], -1))
-                                 for i, a in enumerate(nominals, start=1)}
+            return ego_hit, {}, party_hits
+        follower_hits = {a: SameTimeOverlap(hits.overlap[i, :num_agents] & followers,
+                                            np.where(followers, hits.first_step[i, :num_agents], -1))
+                         for i, a in enumerate(nominals, start=1)}
+        return ego_hit, follower_hits, party_hits
 
     def _log_follower_hits(self, plans: dict[int, np.ndarray], view: _StepView) -> dict[int, SameTimeOverlap]:
         """The swept same-step test of several agents' plans against the futures of the agents
