@@ -211,6 +211,14 @@ def test_batched_log_follower_test_matches_the_per_agent_test(monkeypatch):
             ego_known.append(len(got))
         return got
 
+    stops_tested = []
+    plain_stop = ReactivePolicy._test_against_stop
+
+    def count_stop_tests(self, b, stop_plan, later, nominals, party_hits):
+        stops_tested.append(len(later))
+        return plain_stop(self, b, stop_plan, later, nominals, party_hits)
+
+    monkeypatch.setattr(ReactivePolicy, "_test_against_stop", count_stop_tests)
     monkeypatch.setattr(ReactivePolicy, "_newly_overlapping_the_ego", ego_both_ways)
     monkeypatch.setattr(ReactivePolicy, "_party_collisions", parties_both_ways)
     monkeypatch.setattr(ReactivePolicy, "_log_follower_stop_points", both_ways)
@@ -222,6 +230,7 @@ def test_batched_log_follower_test_matches_the_per_agent_test(monkeypatch):
     assert len(pulled) >= 10 and any(pulled)
     assert len(parties_known) >= 10 and any(parties_known)
     assert len(ego_known) == 40 and any(ego_known)  # the ego's test in the batch, every step
+    assert stops_tested  # later agents' answers against a stop plan came from its batch
 
 
 def test_prediction_id_checks_match_unique_and_isin():

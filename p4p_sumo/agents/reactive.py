@@ -389,10 +389,12 @@ class ReactivePolicy(AgentPolicy):
         # pull in are found after that, in their order (those of the stops in one batch): the
         # queue they make is the one that pulling in after each plan made.
         hits = {}
-        for a in order:
+        for i, a in enumerate(order):
             r = self.replanned[a]
             plan, hits[a] = self._plan_agent(a, r, view, planned, nominals[a], follower_hits.get(a), party_hits.get(a))
             r.plan = planned[a] = plan
+            if plan is not nominals[a] and party_hits and i + 1 < len(order):
+                self._test_against_stop(a, plan, order[i + 1:], nominals, party_hits)
         stop_hits = self._log_follower_hits({a: planned[a] for a in order if hits[a] is None}, view)
         for a in order:
             hit = hits[a] if hits[a] is not None else (stop_hits[a].overlap if a in stop_hits else None)
@@ -438,6 +440,18 @@ class ReactivePolicy(AgentPolicy):
         s, v, _ = stop_profile(speed, min(stop_points), AGENT_PLANNER.acceleration_limits, brake_as_needed=True)
         return trajectory_along(Path.from_points(pts, 0.0), s, v, wrap_heading=False,
                                 heading_on_point_rad=now[StateColumn.HEADING]), None
+
+    def _test_against_stop(self, b: int, stop_plan: np.ndarray, later: list[int], nominals: dict[int, np.ndarray],
+                           party_hits: dict[int, dict[int, tuple[np.ndarray, bool, int]]]) -> None:
+        """Agent ``b`` stops this step (its final plan is not its nominal one): the swept
+        same-step test of each of the ``later`` agents' nominal plans against ``stop_plan``, in
+        one call (on a flat map), added to ``party_hits`` (``_batched_tests``), where
+        ``_party_collisions`` takes it: per pair the test it would run, to the bit."""
+        movers = np.stack([self._boxes(a, nominals[a]) for a in later])  # (m, H, 5)
+        hit = trajectories_overlap_same_time(movers[:, None], self._boxes(b, stop_plan)[None], swept=True)  # (m, 1)
+        overlap, first = hit.overlap[:, 0].tolist(), hit.first_step[:, 0].tolist()
+        for k, a in enumerate(later):
+            party_hits[a][b] = (stop_plan, overlap[k], first[k])
 
     def _party_collisions(self, a: int, nominal: np.ndarray, parties: list[tuple[int, np.ndarray]], view: _StepView,
                           known: dict[int, tuple[np.ndarray, bool, int]] | None) -> SameTimeOverlap:
