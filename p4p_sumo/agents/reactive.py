@@ -114,7 +114,7 @@ class _StepView:
     ego_plan: np.ndarray  # (HORIZON_STEPS, TRAJ_DIM) for steps step .. step+79
     futures: np.ndarray  # (A, HORIZON_STEPS, TRAJ_DIM): re-planned agents' last plans, the others' logs
     future_valid: np.ndarray  # (A, HORIZON_STEPS) bool
-    future_boxes: BoxTrajectories  # (A, HORIZON_STEPS, 5) the futures as boxes (valid: future_valid), prepared
+    future_boxes: BoxTrajectories  # (A, HORIZON_STEPS, 5) the futures as boxes (valid: future_valid of the log followers), prepared
     #: once a step for the overlap tests against them (several per re-planned agent)
     #: (A,) height of the road under each box at step - 1 (None on a flat map: overlaps are 2-D)
     road_z_m: np.ndarray | None = None
@@ -355,7 +355,11 @@ class ReactivePolicy(AgentPolicy):
             ego_plan=agent_input.ego_plan,
             futures=futures,
             future_valid=future_valid,
-            future_boxes=BoxTrajectories.prepare(trajectory_boxes(futures, self.lengths, self.widths), future_valid),
+            # Only the log followers' futures are ever tested: every result for the ego, an
+            # absent agent or a re-planned one is dropped (``_newly_overlapping_the_ego``,
+            # ``_log_followers``), so their boxes are invalid here and the tests skip them.
+            future_boxes=BoxTrajectories.prepare(trajectory_boxes(futures, self.lengths, self.widths),
+                                                 future_valid & self._log_followers_of(present)[:, None]),
             road_z_m=None if self.levels is None else road_z_under_m(now),
         )
 
@@ -495,9 +499,14 @@ class ReactivePolicy(AgentPolicy):
 
     def _log_followers(self, view: _StepView, also_not: Collection[int] = ()) -> np.ndarray:
         """``(A,)`` agents present that follow their logs (none re-planned, this one included)."""
-        followers = view.present.copy()
-        followers[list(self.replanned)] = False
+        followers = self._log_followers_of(view.present)
         followers[list(also_not)] = False
+        return followers
+
+    def _log_followers_of(self, present: np.ndarray) -> np.ndarray:
+        """``(A,)`` of the agents ``present``, those not re-planned."""
+        followers = present.copy()
+        followers[list(self.replanned)] = False
         return followers
 
     def _batched_tests(self, nominals: dict[int, np.ndarray], view: _StepView,
