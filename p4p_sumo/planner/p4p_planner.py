@@ -326,16 +326,18 @@ class P4PPlanner:
 
     def _sample_hits(self, ego_boxes: np.ndarray, prediction: Prediction, agent_lengths_m: np.ndarray,
                      agent_widths_m: np.ndarray, ego_road_z_m: float | None, agent_road_z_m: np.ndarray | None,
-                     sample_boxes: np.ndarray | None) -> SameTimeOverlap:
+                     sample_boxes: np.ndarray | None,
+                     sample_centres: tuple[np.ndarray, np.ndarray] | None = None) -> SameTimeOverlap:
         """``(N, K)`` the swept same-time test of the plan's boxes against every sample (at one
         road level), run on the agents whose samples come near the plan at all
         (``geometry.rows_that_may_meet``; the others cannot touch it), whose samples alone are
-        made boxes: the answers of the test on all of them, to the bit."""
+        made boxes: the answers of the test on all of them, to the bit. ``sample_centres``: the
+        samples' x and y, ``(N, K*H)`` each, when the caller has them."""
         samples = prediction.samples
         radius = 0.5 * np.sqrt(np.asarray(agent_lengths_m, dtype=np.float64) ** 2
                                + np.asarray(agent_widths_m, dtype=np.float64) ** 2)
-        near = np.flatnonzero(rows_that_may_meet(ego_boxes, samples[..., TrajColumn.X], samples[..., TrajColumn.Y],
-                                                 radius))
+        x, y = (samples[..., TrajColumn.X], samples[..., TrajColumn.Y]) if sample_centres is None else sample_centres
+        near = np.flatnonzero(rows_that_may_meet(ego_boxes, x, y, radius))
         overlap = np.zeros(samples.shape[:2], dtype=bool)
         first = np.full(samples.shape[:2], -1, dtype=np.int64)
         if near.size:
@@ -357,6 +359,7 @@ class P4PPlanner:
         ego_road_z_m: float | None = None,
         agent_road_z_m: np.ndarray | None = None,
         sample_boxes: np.ndarray | None = None,
+        sample_centres: tuple[np.ndarray, np.ndarray] | None = None,
     ) -> PlanResult:
         """Revise this step's ``nominal_plan`` against the predicted samples.
 
@@ -365,6 +368,8 @@ class P4PPlanner:
         each now), a sample that touches the plan only on another level is no hit.
         ``sample_boxes``: ``trajectory_boxes`` of the samples at those sizes, when the caller has
         built them already (the loop builds them once a step for the planner and the step record).
+        ``sample_centres``: the samples' x and y as ``(N, K*H)`` slabs, when the caller has made
+        them (the loop makes them once a step for the planner and the step record).
         """
         nominal = nominal_plan.trajectory
         n = prediction.agent_ids.shape[0]
@@ -372,7 +377,7 @@ class P4PPlanner:
             return PlanResult(nominal, nominal, False, False)
         ego_boxes = trajectory_boxes(nominal, self.ego_length_m, self.ego_width_m)  # (H, 5)
         hit = self._sample_hits(ego_boxes, prediction, agent_lengths_m, agent_widths_m, ego_road_z_m, agent_road_z_m,
-                                sample_boxes)
+                                sample_boxes, sample_centres)
         if not hit.overlap.any():
             return PlanResult(nominal, nominal, False, False)
         first = np.where(hit.overlap, hit.first_step, HORIZON_STEPS)

@@ -83,11 +83,22 @@ def set_step_clock(name: str) -> str:
     return previous
 
 
-def _near_plan(plan_boxes: np.ndarray, samples: np.ndarray, lengths_m: np.ndarray, widths_m: np.ndarray) -> np.ndarray:
+def _sample_centres(samples: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The ``(N, K*H)`` x and y of ``samples`` ``(N, K, H, TRAJ_DIM)``, each one contiguous slab:
+    the planner's broad phase and the step record's ``_near_plan`` both reduce them (made once a
+    step, not once each)."""
+    n, k, h = samples.shape[:3]
+    return (np.ascontiguousarray(samples[..., TrajColumn.X]).reshape(n, k * h),
+            np.ascontiguousarray(samples[..., TrajColumn.Y]).reshape(n, k * h))
+
+
+def _near_plan(plan_boxes: np.ndarray, samples: np.ndarray, lengths_m: np.ndarray, widths_m: np.ndarray,
+               centres: tuple[np.ndarray, np.ndarray] | None = None) -> np.ndarray:
     """``(N,)`` agents whose samples' bounding box comes within reach of the plan's: only those
     can overlap it, so only those need keeping in the step record (memory, not results).
 
     ``samples`` ``(N, K, H, TRAJ_DIM)``; reach = half-diagonals of the ego and agent boxes.
+    ``centres``: ``_sample_centres(samples)`` when the caller has them.
     """
     if samples.shape[0] == 0:  # a predictor that predicted nobody this step
         return np.zeros(0, dtype=bool)
@@ -96,8 +107,7 @@ def _near_plan(plan_boxes: np.ndarray, samples: np.ndarray, lengths_m: np.ndarra
     hi = plan_boxes[:, :2].max(axis=0) + reach
     # One contiguous (N, K*H) slab per coordinate: reducing it is several times faster than
     # reducing the interleaved (N, K*H, 2) copy over its middle axis.
-    x = np.ascontiguousarray(samples[..., TrajColumn.X]).reshape(samples.shape[0], -1)
-    y = np.ascontiguousarray(samples[..., TrajColumn.Y]).reshape(samples.shape[0], -1)
+    x, y = _sample_centres(samples) if centres is None else centres
     s_reach = (0.5 * np.hypot(lengths_m, widths_m))[:, None]
     s_lo = np.stack([x.min(axis=1), y.min(axis=1)], axis=1) - s_reach
     s_hi = np.stack([x.max(axis=1), y.max(axis=1)], axis=1) + s_reach
@@ -129,19 +139,21 @@ def register_agents(world: World, scenario: Scenario, network: ScenarioNetwork, 
 def _step_record(step: int, nominal: np.ndarray, prediction: Prediction, has_relation: bool, ego_length_m: float,
                  ego_width_m: float, lengths_m: np.ndarray, widths_m: np.ndarray,
                  keep_all: bool, ego_plan_z_m: np.ndarray | None = None,
-                 sample_boxes: np.ndarray | None = None) -> metric_lib.StepRecord:
+                 sample_boxes: np.ndarray | None = None,
+                 sample_centres: tuple[np.ndarray, np.ndarray] | None = None) -> metric_lib.StepRecord:
     """The metric input of one step: the nominal plan P_t and the predicted samples as boxes,
     with the relations (thresholded at the predictor's ``yield_threshold``) and the declared
     conflicts.
 
     Only agents whose samples come near the plan are kept (the others cannot overlap it), except
     in the first record (``keep_all``): minADE/minFDE use every agent there. ``sample_boxes``:
-    the samples as boxes at those sizes when the caller has them (else the kept ones are made).
+    the samples as boxes at those sizes when the caller has them (else the kept ones are made);
+    ``sample_centres``: ``_sample_centres`` of the samples, when the caller has them.
     """
     plan_boxes = trajectory_boxes(nominal, ego_length_m, ego_width_m)
     keep = np.ones(prediction.agent_ids.size, dtype=bool)
     if not keep_all:
-        keep = _near_plan(plan_boxes, prediction.samples, lengths_m, widths_m)
+        keep = _near_plan(plan_boxes, prediction.samples, lengths_m, widths_m, sample_centres)
         if prediction.declared_conflicts is not None:
             keep |= prediction.declared_conflicts.any(axis=1)
     if sample_boxes is None:
@@ -360,11 +372,13 @@ class ClosedLoop:
         rows = np.array([self._row_of[int(i)] for i in prediction.agent_ids], dtype=np.int64)
         road_z = self._road_z_m(t - 1)  # None on a flat map
         # The planner and the step record each make boxes of the samples they need (those near
-        # the plan): most of a busy scene's samples are far from it.
+        # the plan): most of a busy scene's samples are far from it. Which those are, both find
+        # from the samples' centres, made once.
+        centres = _sample_centres(prediction.samples) if prediction.agent_ids.size else None
         plan = self.planner.compute_planner_trajectory(
             ego_state, nominal, prediction, self.lengths[rows], self.widths[rows],
             ego_road_z_m=None if road_z is None else road_z[self.ego_i],
-            agent_road_z_m=None if road_z is None else road_z[rows])
+            agent_road_z_m=None if road_z is None else road_z[rows], sample_centres=centres)
         t_plan1 = _step_clock()
         targets = self.policy.compute_agent_states(AgentInput(t, self.realised, self.realised_valid, plan.plan))
         t_agents1 = _step_clock()
@@ -375,7 +389,8 @@ class ClosedLoop:
 
         record = _step_record(t - 1, nominal.trajectory, prediction, self.predictor.has_relation,
                               self.lengths[self.ego_i], self.widths[self.ego_i], self.lengths[rows], self.widths[rows],
-                              keep_all=not self.step_records, ego_plan_z_m=self._plan_box_z_m(nominal.trajectory, road_z))
+                              keep_all=not self.step_records, ego_plan_z_m=self._plan_box_z_m(nominal.trajectory, road_z),
+                              sample_centres=centres)
         if road_z is not None:
             record = dataclasses.replace(record, prediction_z_m=self._sample_box_z(record, road_z))
         self.step_records.append(record)
