@@ -214,9 +214,9 @@ def test_batched_log_follower_test_matches_the_per_agent_test(monkeypatch):
     stops_tested = []
     plain_stop = ReactivePolicy._test_against_stop
 
-    def count_stop_tests(self, b, stop_plan, later, nominals, party_hits):
+    def count_stop_tests(self, b, stop_plan, later, nominals, party_hits, view):
         stops_tested.append(len(later))
-        return plain_stop(self, b, stop_plan, later, nominals, party_hits)
+        return plain_stop(self, b, stop_plan, later, nominals, party_hits, view)
 
     monkeypatch.setattr(ReactivePolicy, "_test_against_stop", count_stop_tests)
     monkeypatch.setattr(ReactivePolicy, "_newly_overlapping_the_ego", ego_both_ways)
@@ -230,7 +230,7 @@ def test_batched_log_follower_test_matches_the_per_agent_test(monkeypatch):
     assert len(pulled) >= 10 and any(pulled)
     assert len(parties_known) >= 10 and any(parties_known)
     assert len(ego_known) == 40 and any(ego_known)  # the ego's test in the batch, every step
-    assert stops_tested  # later agents' answers against a stop plan came from its batch
+    assert any(stops_tested)  # later agents' answers against a stop plan came from its batch
 
 
 def test_prediction_id_checks_match_unique_and_isin():
