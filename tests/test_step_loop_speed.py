@@ -272,16 +272,3 @@ def test_prediction_id_checks_match_unique_and_isin():
             with pytest.raises(PredictionError, match=re.escape(want)):
                 pred.validate(obs)
     assert outcomes == {"ok", "twice", "10"}  # every branch was met
-
-
-def test_speeds_in_one_call_are_the_per_agent_speeds():
-    """The closed loop takes every placed agent's speed from one ``np.hypot`` call over the
-    velocities; ``SumoWorld.place`` took each from a call on the agent's two plain floats: the
-    same bits (here: velocities of every scale, signs, zeros and NaN)."""
-    rng = np.random.default_rng(3)
-    velocity = rng.normal(0.0, 1.0, (20000, 2)) * 10.0 ** rng.integers(-4, 3, (20000, 1))
-    velocity[::97] = 0.0
-    velocity[::101, 0] = np.nan
-    together = np.hypot(velocity[:, 0], velocity[:, 1]).tolist()
-    alone = [float(np.hypot(vx, vy)) for vx, vy in velocity.tolist()]
-    assert np.array(together).tobytes() == np.array(alone).tobytes()

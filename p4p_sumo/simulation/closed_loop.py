@@ -200,10 +200,6 @@ def _apply_targets(world: World, sumo_ids: list[str], ego_i: int, ego_next: np.n
     entering = np.array([valid[a] and a != ego_i and sumo_ids[a] not in world.present
                          for a in range(len(sumo_ids))], dtype=bool)
     kept_out = set(_entries_on_the_ego(ego_next, states, entering, with_heights).tolist())
-    # Rows as plain floats and every speed in one call each (``np.hypot`` gives an array the
-    # bits it gives each element alone), not per agent placed.
-    rows = states.tolist()
-    speeds = np.hypot(states[:, StateColumn.VX], states[:, StateColumn.VY]).tolist()
     for a, sid in enumerate(sumo_ids):
         if a == ego_i:
             world.place(sid, ego_next)
@@ -212,7 +208,7 @@ def _apply_targets(world: World, sumo_ids: list[str], ego_i: int, ego_next: np.n
         elif valid[a] and driven[a] and sid in world.present:
             world.release(sid)
         elif valid[a]:
-            world.place(sid, rows[a], speeds[a])
+            world.place(sid, states[a])
         else:
             world.remove(sid)
     return kept_out

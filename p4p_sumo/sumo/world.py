@@ -145,14 +145,12 @@ class SumoWorld:
         libsumo.vehicle.subscribe(spec.sumo_id, _SUB_VARS)
         self.present.add(spec.sumo_id)
 
-    def place(self, sumo_id: str, state: np.ndarray | list[float], speed_mps: float | None = None) -> None:
-        """Put an agent at a box-centre state (``StateColumn`` layout, an array or its
-        ``tolist()``) for the coming step. ``speed_mps``: ``np.hypot`` of its velocity, when the
-        caller has it (the closed loop takes every agent's in one call: the same bits)."""
+    def place(self, sumo_id: str, state: np.ndarray) -> None:
+        """Put an agent at a box-centre state (``StateColumn`` layout) for the coming step."""
         spec = self.specs[sumo_id]
         if sumo_id not in self.present:
             self._add(spec, spec.route_edges)
-        row = state if isinstance(state, list) else state.tolist()  # plain floats: numpy's scalar indexing costs
+        row = state.tolist()  # plain floats at once: numpy's scalar indexing is most of the cost here
         heading = row[StateColumn.HEADING]
         half = 0.5 * spec.length_m
         x_front = row[StateColumn.X] + half * math.cos(heading)
@@ -168,7 +166,7 @@ class SumoWorld:
             self.fallback_placements += 1
             libsumo.vehicle.moveToXY(sumo_id, "", -1, x_front, y_front, angle, keepRoute=6,
                                      matchThreshold=100.0)
-        speed = float(np.hypot(row[StateColumn.VX], row[StateColumn.VY])) if speed_mps is None else speed_mps
+        speed = float(np.hypot(row[StateColumn.VX], row[StateColumn.VY]))
         libsumo.vehicle.setSpeed(sumo_id, max(speed, 0.0))
 
     def release(self, sumo_id: str) -> None:
