@@ -183,3 +183,18 @@ def test_distinct_samples_test_a_parked_agents_repeated_sample_once():
     assert np.array_equal(tested.overlap[tested_of], full.overlap)
     assert np.array_equal(tested.first_step_b[tested_of], full.first_step_b)
     assert full.overlap[0].all() and full.overlap[1, 0] and not full.overlap[2].any()
+
+
+@pytest.mark.parametrize("agents", [0, 1, 4])
+def test_distinct_samples_with_no_parked_agent_or_none_at_all(agents):
+    """Every agent moving (no sample repeats even at the last step), or no agent at all: every
+    sample is tested, as itself. (A bundled scene's first steps, ef2f90cc893e8e51 under `p4p`,
+    once failed here reshaping the empty set of maybe-parked agents.)"""
+    from p4p_sumo.predictors.p4p import _distinct_samples
+
+    rng = np.random.default_rng(agents)
+    samples = rng.normal(size=(agents, 6, HORIZON_STEPS, TRAJ_DIM))
+    agent, sample, tested_of = _distinct_samples(samples)
+    assert agent.tolist() == np.repeat(np.arange(agents), 6).tolist()
+    assert sample.tolist() == np.tile(np.arange(6), agents).tolist()
+    assert tested_of.shape == (agents, 6) and tested_of.ravel().tolist() == list(range(6 * agents))

@@ -108,9 +108,10 @@ def _distinct_samples(samples: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.n
     n, k = samples.shape[:2]
     repeated = np.ones(n, dtype=bool)
     if k > 1:  # the last steps first: most moving agents' samples part by then
-        repeated = (samples[:, 1:, -1] == samples[:, :1, -1]).reshape(n, -1).all(axis=1)
+        last = samples[:, 1:, -1] == samples[:, :1, -1]  # (N, K-1, TRAJ_DIM)
+        repeated = last.all(axis=(1, 2))
         maybe = np.flatnonzero(repeated)
-        repeated[maybe] = (samples[maybe, 1:] == samples[maybe, :1]).reshape(maybe.size, -1).all(axis=1)
+        repeated[maybe] = (samples[maybe, 1:] == samples[maybe, :1]).all(axis=(1, 2, 3))
     count = np.where(repeated, 1, k)
     first = np.cumsum(count) - count  # index of each agent's first tested sample
     agent = np.repeat(np.arange(n), count)
