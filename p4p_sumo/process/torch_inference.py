@@ -9,7 +9,9 @@ generated scene (97 agents a step) this was a third of TNT's prediction time: 92
 ms/step with flushing (README Benchmarks). Flushing changes no result of this project's runs:
 a subnormal term is below half a unit in the last place of any sum it joins whose other terms
 are not subnormal too, and every LayerNorm adds its epsilon (1e-5) before dividing.
-``tests/test_torch_inference.py`` checks both the scope and that runs stay byte-identical.
+``tests/test_torch_inference.py`` checks the scope, and both networks' predictions bit for bit
+with and without flushing on scenes whose activations do hold subnormals; 16 runs (step logs,
+trajectories, FCD, results) were byte-identical before and after.
 
 The shipped weights themselves hold no subnormal value (``tests/test_weights_files.py``);
 this scope is for the activations, which weights cannot control.
