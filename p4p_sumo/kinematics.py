@@ -275,9 +275,11 @@ class _NominalSteps:
         self.speed_up = limits.accel_mps2 * STEP_S
         self.slow_down = limits.decel_mps2 * STEP_S
 
+    def _lane_limit(self, cur_s: float) -> float:
+        return float(self.lane_limits[max(bisect.bisect_right(self._vertex_list, cur_s) - 1, 0)])
+
     def _target(self, cur_s: float) -> float:
-        limit = float(self.lane_limits[max(bisect.bisect_right(self._vertex_list, cur_s) - 1, 0)])
-        return min(limit, math.sqrt(self.two_decel * max(self.length - cur_s, 0.0)))
+        return min(self._lane_limit(cur_s), math.sqrt(self.two_decel * max(self.length - cur_s, 0.0)))
 
     def _step(self, cur_s: float, cur_v: float) -> tuple[float, float]:
         """One step of the loop, in plain floats (math.sqrt is IEEE sqrt, as np.sqrt)."""
@@ -291,8 +293,7 @@ class _NominalSteps:
     def _near_the_end(self, cur_s: float) -> bool:
         """The end of the path sets the target from ``cur_s`` on (it changes every step: the
         plain loop is cheaper than blocks of one step)."""
-        limit = float(self.lane_limits[max(bisect.bisect_right(self._vertex_list, cur_s) - 1, 0)])
-        return self._target(cur_s) < limit
+        return self._target(cur_s) < self._lane_limit(cur_s)
 
     def _block(self, cur_s: float, cur_v: float, steps: int) -> tuple[np.ndarray, np.ndarray]:
         """Up to ``steps`` steps from ``(cur_s, cur_v)`` that hold with the target fixed at the

@@ -17,6 +17,7 @@ Invalid states never leak as positions: wherever ``valid`` is False every state 
 from __future__ import annotations
 
 import enum
+import math
 import re
 import warnings
 from dataclasses import dataclass, field
@@ -133,6 +134,14 @@ MPH_TO_MPS = 0.44704
 def normalize_angle(angle_rad: np.ndarray | float) -> np.ndarray:
     """Wrap angles to [-pi, pi). Real WOMD headings range over about [-4.7, 10.2] rad."""
     return np.mod(np.asarray(angle_rad, dtype=np.float64) + np.pi, 2.0 * np.pi) - np.pi
+
+
+def wrap_angle(angle_rad: float) -> float:
+    """``normalize_angle`` of one float, in Python arithmetic: the same IEEE sum, and Python's
+    float ``%`` is numpy's ``mod`` (fmod, then the divisor's sign), so the same bits, without
+    numpy's per-call cost (the lane match ranks every candidate lane of every agent each step,
+    the physics generator every route)."""
+    return (float(angle_rad) + math.pi) % (2.0 * math.pi) - math.pi
 
 
 @dataclass

@@ -262,7 +262,7 @@ def test_lane_heading_is_its_segments_direction_to_the_bit(block_graph):
     """``heading_at`` (asked for every candidate lane of every agent each step) is the direction
     of the segment holding the arc length, computed from that segment alone: at vertices (the
     segment after), between them, before the start and past the end (the first and last)."""
-    from p4p_sumo.sumo.lane_graph import wrap_angle
+    from p4p_sumo.scenario import wrap_angle
 
     g = block_graph
     for lane in range(len(g)):

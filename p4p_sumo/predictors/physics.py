@@ -20,9 +20,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from p4p_sumo.scenario import STEP_S, ObjectType, StateColumn, normalize_angle
+from p4p_sumo.scenario import STEP_S, ObjectType, StateColumn, normalize_angle, wrap_angle
 from p4p_sumo.kinematics import HEADING_LOOKAHEAD_M, Path, join_routes_with_bezier
-from p4p_sumo.sumo.lane_graph import motion_headings, wrap_angle
+from p4p_sumo.sumo.lane_graph import motion_headings
 from p4p_sumo.predictors.base import Prediction, PredictionInput, Predictor
 from p4p_sumo.trajectory import HORIZON_STEPS, HORIZON_TIMES_S, NUM_SAMPLES, TRAJ_DIM, TrajColumn
 

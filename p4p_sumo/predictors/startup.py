@@ -54,8 +54,7 @@ from p4p_sumo.kinematics import Path, join_routes_with_bezier
 from p4p_sumo.predictors.base import Prediction, PredictionInput
 from p4p_sumo.predictors.p4p import DEFAULT_RELATION_THRESHOLD, P4PPredictor
 from p4p_sumo.predictors.physics import LANE_MATCH_DISTANCE_M, PARKED_SPEED_MPS, PhysicsPredictor, route_lane_paths, trajectories_along
-from p4p_sumo.scenario import STEP_S, ObjectType, StateColumn
-from p4p_sumo.sumo.lane_graph import wrap_angle
+from p4p_sumo.scenario import STEP_S, ObjectType, StateColumn, wrap_angle
 from p4p_sumo.trajectory import HORIZON_STEPS, HORIZON_TIMES_S, NUM_SAMPLES, TRAJ_DIM, TrajColumn
 
 #: Start-up acceleration of a waiting car: 1.5 m/s^2 is a typical comfortable urban start

@@ -13,7 +13,6 @@ The net is read with sumolib once per run; the nearest-lane query uses a shapely
 from __future__ import annotations
 
 import bisect
-import math
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -21,7 +20,7 @@ import numpy as np
 import shapely
 import sumolib
 
-from p4p_sumo.scenario import STEP_S, StateColumn
+from p4p_sumo.scenario import STEP_S, StateColumn, wrap_angle
 
 #: Ranking lanes for a box: a heading error costs this many metres of lateral distance per rad.
 HEADING_PENALTY_M_PER_RAD = 2.0
@@ -30,13 +29,6 @@ HEADING_PENALTY_M_PER_RAD = 2.0
 EQUALLY_GOOD_M = 0.5
 #: The last second of motion gives a direction of travel once the agent moved this far in it.
 MOTION_MIN_M = 1.0
-
-
-def wrap_angle(angle_rad: float) -> float:
-    """``normalize_angle`` of one float, in Python arithmetic: the same IEEE sum, and Python's
-    float ``%`` is numpy's ``mod`` (fmod, then the divisor's sign), so the same bits, without
-    numpy's per-call cost (the lane match ranks every candidate lane of every agent each step)."""
-    return (float(angle_rad) + math.pi) % (2.0 * math.pi) - math.pi
 
 
 @dataclass(frozen=True)
