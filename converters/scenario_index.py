@@ -21,6 +21,7 @@ from p4p_sumo.converters.input_formats import is_pickle_file
 from p4p_sumo.converters.tfrecord import RecordError, iter_records
 from p4p_sumo.converters.womd_reader import parse_scenario_proto
 from p4p_sumo.errors import InputError
+from p4p_sumo.process.file_lock import exclusive_file_lock
 from p4p_sumo.scenario import Scenario
 
 CACHE_ENV_VAR = "P4P_SUMO_CACHE"
@@ -111,6 +112,43 @@ def index_file(path: str, skip_bad: bool = False) -> tuple[list[IndexEntry], lis
     return entries, errors
 
 
+def _is_set_up(con: sqlite3.Connection) -> bool:
+    return (con.execute("PRAGMA journal_mode").fetchone()[0] == "wal"
+            and con.execute("PRAGMA user_version").fetchone()[0] == _SCHEMA_VERSION)
+
+
+def _create_tables(con: sqlite3.Connection) -> None:
+    """(Re)create the index's tables unless the schema version read in the write transaction
+    says another process just did (its journal mode, read before, can be stale: a process that
+    trusted it dropped the rows another had just indexed). One transaction (SQLite's DDL is
+    transactional), so a process killed half-way leaves the old version, which the next one
+    rebuilds."""
+    con.isolation_level = None  # an explicit transaction: executescript would COMMIT it
+    try:
+        con.execute("BEGIN IMMEDIATE")
+        if con.execute("PRAGMA user_version").fetchone()[0] == _SCHEMA_VERSION:
+            con.execute("COMMIT")
+            return
+        for statement in (
+            "DROP TABLE IF EXISTS files",
+            "DROP TABLE IF EXISTS scenarios",
+            "CREATE TABLE files (path TEXT PRIMARY KEY, size INTEGER, mtime_ns INTEGER, errors TEXT)",
+            "CREATE TABLE scenarios (path TEXT, offset INTEGER, scenario_id TEXT, num_tracks INTEGER, "
+            "num_lanes INTEGER, has_signals INTEGER, objects_of_interest TEXT, format TEXT, "
+            "PRIMARY KEY (path, offset))",
+            "CREATE INDEX scenarios_by_id ON scenarios (scenario_id)",
+            f"PRAGMA user_version={_SCHEMA_VERSION}",
+        ):
+            con.execute(statement)
+        con.execute("COMMIT")
+    except BaseException:
+        if con.in_transaction:
+            con.execute("ROLLBACK")
+        raise
+    finally:
+        con.isolation_level = ""  # back to the module's implicit transactions
+
+
 class ScenarioIndex:
     """The cached index. Methods take the list of record files to consider."""
 
@@ -119,26 +157,19 @@ class ScenarioIndex:
         self.db_path = self.cache_dir / "scenario-index.sqlite"
 
     def _connect(self) -> sqlite3.Connection:
+        """A connection to the index, its file set up first if it is new or of another schema.
+
+        The set-up runs under a lock file, its version checked again in the write transaction:
+        several processes open a fresh cache at once (``compare`` workers, runs started together), and without it one
+        process's DROP ran between another's DROP and CREATE ("table files already exists"),
+        or two switches to WAL deadlocked, which SQLite answers at once with "database is
+        locked" whatever the timeout."""
         self.cache_dir.mkdir(parents=True, exist_ok=True)
         con = sqlite3.connect(self.db_path, timeout=60)
-        con.execute("PRAGMA journal_mode=WAL")
-        version = con.execute("PRAGMA user_version").fetchone()[0]
-        if version != _SCHEMA_VERSION:
-            con.executescript(
-                """
-                DROP TABLE IF EXISTS files;
-                DROP TABLE IF EXISTS scenarios;
-                CREATE TABLE files (path TEXT PRIMARY KEY, size INTEGER, mtime_ns INTEGER,
-                                    errors TEXT);
-                CREATE TABLE scenarios (path TEXT, offset INTEGER, scenario_id TEXT,
-                                        num_tracks INTEGER, num_lanes INTEGER,
-                                        has_signals INTEGER, objects_of_interest TEXT,
-                                        format TEXT, PRIMARY KEY (path, offset));
-                CREATE INDEX scenarios_by_id ON scenarios (scenario_id);
-                """
-            )
-            con.execute(f"PRAGMA user_version={_SCHEMA_VERSION}")
-            con.commit()
+        if not _is_set_up(con):
+            with exclusive_file_lock(self.cache_dir / "locks" / "scenario-index.lock"):
+                con.execute("PRAGMA journal_mode=WAL")
+                _create_tables(con)
         return con
 
     def refresh(

@@ -3,7 +3,9 @@
 from __future__ import annotations
 
 import json
+import multiprocessing
 import os
+import sqlite3
 
 import pytest
 
@@ -55,6 +57,48 @@ def test_index_is_invalidated_when_a_file_changes(tmp_path):
     _write(path, ["new1", "new2"])
     os.utime(path, ns=(1, 1))  # a different mtime even on coarse clocks
     assert [e.scenario_id for e in index.entries([path])] == ["new1", "new2"]
+
+
+def _open_index_together(cache_dir, record_path, barrier, answers):
+    barrier.wait()  # every process opens the fresh cache at the same moment
+    try:
+        answers.put([e.scenario_id for e in ScenarioIndex(cache_dir).entries([record_path])])
+    except Exception as exc:  # reported to the test, which fails on it
+        answers.put(repr(exc))
+
+
+def test_processes_opening_a_fresh_index_together(tmp_path):
+    """``compare`` workers or runs started together on a new machine all create the index at
+    once; before the creation took the write lock, 20 of 20 tries of 6 processes had one fail
+    with "table files already exists"."""
+    path = tmp_path / "a.tfrecord"
+    _write(path, ["s1", "s2"])
+    ctx = multiprocessing.get_context("fork")
+    for attempt in range(3):
+        cache = tmp_path / f"cache{attempt}"
+        barrier, answers = ctx.Barrier(6), ctx.Queue()
+        workers = [ctx.Process(target=_open_index_together, args=(cache, path, barrier, answers)) for _ in range(6)]
+        for w in workers:
+            w.start()
+        got = [answers.get(timeout=60) for _ in workers]
+        for w in workers:
+            w.join()
+        assert got == [["s1", "s2"]] * 6
+
+
+def test_an_index_of_an_older_schema_is_rebuilt(tmp_path):
+    path = tmp_path / "a.tfrecord"
+    _write(path, ["s1"])
+    cache = tmp_path / "cache"
+    cache.mkdir()
+    con = sqlite3.connect(cache / "scenario-index.sqlite")
+    con.execute("CREATE TABLE files (path TEXT PRIMARY KEY, size INTEGER, mtime_ns INTEGER, errors TEXT)")
+    con.execute("CREATE TABLE scenarios (path TEXT, offset INTEGER, scenario_id TEXT)")  # no format column
+    con.execute("INSERT INTO files VALUES (?, ?, ?, '')", (str(path), path.stat().st_size, path.stat().st_mtime_ns))
+    con.execute("PRAGMA user_version=1")
+    con.commit()
+    con.close()
+    assert [e.scenario_id for e in ScenarioIndex(cache).entries([path])] == ["s1"]
 
 
 def test_lookup_does_not_decode_once_indexed(tmp_path, monkeypatch):
