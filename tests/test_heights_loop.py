@@ -291,3 +291,78 @@ def test_choosing_the_road_is_the_lexsort_by_row_cost_and_sample():
     want[rows[first]] = levels.road_z_m[sample[first]]
     np.testing.assert_array_equal(got, want)
     assert np.unique(rows).size > 400 and np.isnan(got[::37][np.isnan(start[::37])]).all()
+
+
+def _tree_pairs(samples: np.ndarray, xy: np.ndarray) -> list[tuple[int, int]]:
+    """The (row, sample) pairs ``shapely.STRtree.query(..., predicate="dwithin")`` finds: the search
+    ``RoadLevels`` made before ``SampleGrid``."""
+    from p4p_sumo.sumo.road_levels import SEARCH_RADIUS_M
+
+    ok = np.flatnonzero(np.isfinite(xy).all(axis=1))
+    tree = shapely.STRtree(shapely.points(samples))
+    rows, sample = tree.query(shapely.points(xy[ok]), predicate="dwithin", distance=SEARCH_RADIUS_M)
+    return sorted(zip(ok[rows].tolist(), sample.tolist()))
+
+
+@pytest.mark.parametrize("offset_m", [0.0, 3.0e6])
+def test_the_sample_search_finds_the_trees_pairs_to_the_pair(offset_m):
+    """``SampleGrid.within`` must find exactly the pairs GEOS's tree finds, on the lane samples of
+    a generated overpass: positions near the lanes, positions at exactly the search radius from a
+    sample (and a few ulps either side: where the distance here and GEOS's could round apart, so
+    GEOS decides), along the axes (the tree's prescreen box edge), NaN, infinite and far off the
+    map; and the same map moved 3,000 km off its origin (the prescreen then runs on every pair).
+    Its differences must be the sample's less the position's, as the cost needs them."""
+    from p4p_sumo.sumo.road_levels import SEARCH_RADIUS_M, SampleGrid
+
+    scenario = _map_only_scenario("overpass00000000", generate_map("overpass", np.random.default_rng(2)), None)
+    samples = RoadLevels.for_scenario(scenario).xy + offset_m
+    rng = np.random.default_rng(5)
+    base = samples[rng.integers(0, len(samples), 3000)]
+    angle = rng.uniform(0.0, 2.0 * np.pi, 3000)
+    on_circle = [base + np.c_[np.cos(angle), np.sin(angle)] * SEARCH_RADIUS_M * (1.0 + eps)
+                 for eps in (0.0, 2e-16, -2e-16, 1e-13, -1e-13)]
+    xy = np.concatenate([base + rng.normal(0.0, 3.0, base.shape), *on_circle,
+                         base + [SEARCH_RADIUS_M, 0.0], base - [0.0, SEARCH_RADIUS_M],
+                         [[np.nan, 0.0], [np.inf, 1.0], [1e9, -1e9], [-1e12, 0.0]]])
+    grid = SampleGrid.of(samples)
+    assert grid.exact_prescreen == (offset_m > 0)
+    rows, sample, dx, dy = grid.within(xy)
+    assert sorted(zip(rows.tolist(), sample.tolist())) == _tree_pairs(samples, xy)
+    assert np.all(np.diff(rows) >= 0)  # grouped by row, in order
+    np.testing.assert_array_equal(dx, samples[sample, 0] - xy[rows, 0])
+    np.testing.assert_array_equal(dy, samples[sample, 1] - xy[rows, 1])
+    assert rows.size > 100_000
+
+
+def test_a_path_followed_again_is_answered_as_followed_fresh():
+    """``follow_paths`` keeps its answers by their exact inputs: a batch mixing paths it followed
+    before (one of them with a start of -0.0 where it saw 0.0: other bits, followed again) with
+    new ones must get what a fresh ``RoadLevels`` gives, and keeping at most
+    ``FOLLOWED_PATHS_KEPT`` answers must change nothing."""
+    from p4p_sumo.sumo import road_levels
+    from p4p_sumo.sumo.road_levels import _directions_rad
+
+    scenario = _map_only_scenario("overpass00000000", generate_map("overpass", np.random.default_rng(3)), None)
+    lines = [lane.polyline[:40] for lane in scenario.road_map.lanes.values() if len(lane.polyline) >= 40]
+    xy = np.array([line[:, :2] for line in lines])
+    heading = np.array([_directions_rad(line[:, :2]) for line in lines])
+    start = np.array([line[0, 2] for line in lines])
+    start[0] = 0.0
+    half = len(lines) // 2
+    levels = RoadLevels.for_scenario(scenario)
+    levels.follow_paths(xy[:half], heading[:half], start[:half])
+    again_start = start.copy()
+    again_start[0] = -0.0
+    got = levels.follow_paths(xy, heading, again_start)
+    fresh = RoadLevels.for_scenario(scenario)
+    np.testing.assert_array_equal(got, fresh.follow_paths(xy, heading, again_start))
+    assert len(levels._followed) == len(lines) + 1
+    kept = road_levels.FOLLOWED_PATHS_KEPT
+    try:
+        road_levels.FOLLOWED_PATHS_KEPT = 3
+        small = RoadLevels.for_scenario(scenario)
+        for lo in range(0, len(lines), 2):
+            small.follow_paths(xy[lo:lo + 4], heading[lo:lo + 4], start[lo:lo + 4])
+        np.testing.assert_array_equal(small.follow_paths(xy, heading, start), fresh.follow_paths(xy, heading, start))
+    finally:
+        road_levels.FOLLOWED_PATHS_KEPT = kept

@@ -21,7 +21,7 @@ loop stays 2-D and its outputs are what they were before heights.
 from __future__ import annotations
 
 import warnings
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 import shapely
@@ -49,6 +49,10 @@ LEVEL_TOLERANCE_M = 0.5
 #: 0.7 m. Without it a car 0.5 m off its lane centre could follow a ramp 2 m up (generated
 #: overpasses, seeds 0-9).
 HEADING_COST_M_PER_RAD = 4.0
+#: Followed paths ``RoadLevels.follow_paths`` keeps (by their exact inputs) to answer again: a
+#: step of a busy overpass follows a few hundred, each kept in about 2.5 kB (80 steps); the lot is
+#: dropped when full (answers are exact whenever they were made, so what is kept only saves time).
+FOLLOWED_PATHS_KEPT = 4096
 
 
 def road_z_under_m(states: np.ndarray) -> np.ndarray:
@@ -70,16 +74,135 @@ def logged_box_heights_m(tracks: Tracks) -> np.ndarray:
 
 
 @dataclass(frozen=True)
+class SampleGrid:
+    """The lane samples in narrow columns (strips along y), each sorted by y, to find the samples
+    within a radius of many positions at once as ``shapely.STRtree.query(points,
+    predicate="dwithin")`` finds them (to the pair), without a GEOS point per position or a tree
+    walk per position.
+
+    The samples are sorted by one key, column x ``span`` + y, so the samples a position may reach
+    in one column are one contiguous run of them, found by two ``searchsorted``: the columns a
+    radius reaches, and in each the y range of the radius plus a margin. The survivors then get
+    the tree's own tests (``within``)."""
+
+    radius_m: float  # the search radius
+    origin_xy: np.ndarray  # (2,) m, the low corner of column 0
+    column_m: float  # the width of a column
+    columns: int
+    span_m: float  # the key distance between two columns (more than the samples' y extent)
+    order: np.ndarray  # (N,) sample indices sorted by key
+    sorted_keys: np.ndarray  # (N,) the key of each sample in that order
+    sorted_xy: np.ndarray  # (2, N) m, the samples' x and y in that order
+    exact_prescreen: bool  # the map's coordinates are large enough that it must always run
+
+    #: Columns per search radius: a radius reaches at most this many columns each side. Narrower
+    #: columns fit the search disc closer (fewer pairs to test) at more runs per position.
+    COLUMNS_PER_RADIUS = 2
+    #: Beyond this (m) from the origin of the map's frame the rounding of a coordinate is no
+    #: longer negligible against ``within``'s margins, and every pair gets the tree's prescreen.
+    LARGE_COORDINATE_M = 1e6
+
+    @classmethod
+    def of(cls, xy: np.ndarray, radius_m: float = SEARCH_RADIUS_M) -> SampleGrid:
+        """The columns of ``(N, 2)`` samples for searches of ``radius_m``. A column is a hair over
+        ``radius_m / COLUMNS_PER_RADIUS`` wide, so that rounding in the column arithmetic (about
+        1e-12 m on map coordinates) can never put a sample within the radius more than
+        ``COLUMNS_PER_RADIUS`` columns away."""
+        xy = np.asarray(xy, dtype=np.float64).reshape(-1, 2)
+        column_m = radius_m / cls.COLUMNS_PER_RADIUS * (1.0 + 1e-6)
+        origin = xy.min(axis=0) if xy.size else np.zeros(2)
+        column = np.floor((xy[:, 0] - origin[0]) / column_m).astype(np.int64)
+        y_m = xy[:, 1] - origin[1]
+        extent = float(y_m.max()) if xy.size else 0.0
+        span = extent + 4.0 * radius_m + 1.0  # a column's queries stay 2 radii + 0.5 m off the next
+        order = np.lexsort((y_m, column))
+        keys = column[order] * span + y_m[order]
+        if np.any(np.diff(keys) < 0):
+            raise ValueError("SampleGrid: the column keys are not sorted (coordinates too large)")
+        return cls(float(radius_m), origin, column_m, int(column.max()) + 1 if xy.size else 0, span, order,
+                   keys, np.ascontiguousarray(xy[order].T),
+                   bool(xy.size and np.abs(xy).max() >= cls.LARGE_COORDINATE_M))
+
+    def within(self, xy: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """``(rows, samples, dx, dy)``: every pair of a position row of ``(M, 2)`` ``xy`` and a
+        sample within ``radius_m`` of it (rows of NaN or infinite positions have none), with
+        ``dx, dy`` = sample - position, grouped by row in row order (in no particular order
+        within a row: callers take minima).
+
+        The pairs are ``STRtree.query``'s with ``dwithin`` (shapely's ``STRtree_dwithin``): a
+        sample counts when it is inside the position's box widened by the radius (the tree's
+        prescreen) and GEOS's ``PreparedDistanceWithin`` says so. That test is a Euclidean
+        distance, off by a few ulps at most: a pair whose squared distance here is more than
+        1e-9 relative from the radius's square is decided by the distance here (and, that far
+        inside, is inside the prescreen box too, for coordinates under ``LARGE_COORDINATE_M``);
+        the rare pairs in that band get the tree's prescreen, in the same float arithmetic, and
+        GEOS's own test. The column and y-range search before it over-covers the radius (y by
+        1e-6 of it, far above the rounding of map coordinates), so it loses no pair."""
+        xy = np.asarray(xy, dtype=np.float64).reshape(-1, 2)
+        ok = np.flatnonzero(np.isfinite(xy).all(axis=1))
+        if ok.size == 0 or self.order.size == 0:
+            empty = np.zeros(0, dtype=np.int64)
+            return empty, empty, np.zeros(0), np.zeros(0)
+        reach, radius_m = self.COLUMNS_PER_RADIUS, self.radius_m
+        query = xy[ok]
+        # Clipped before the integer cast: a position far off the map gets empty runs.
+        column = np.clip(np.floor((query[:, 0] - self.origin_xy[0]) / self.column_m), -reach - 1,
+                         self.columns + reach).astype(np.int64)
+        columns = column[:, None] + np.arange(-reach, reach + 1)  # (m, 2 reach + 1)
+        # The y range, kept within 2 radii + 0.5 m of the column's samples (``span_m``).
+        y_m = query[:, 1] - self.origin_xy[1]
+        outside = 2.0 * radius_m + 0.5
+        y_max = self.span_m - 4.0 * radius_m - 1.0
+        y_lo = np.clip(y_m - radius_m * (1.0 + 1e-6), -outside, y_max + outside)
+        y_hi = np.clip(y_m + radius_m * (1.0 + 1e-6), -outside, y_max + outside)
+        start = np.searchsorted(self.sorted_keys, columns * self.span_m + y_lo[:, None], side="left")
+        stop = np.searchsorted(self.sorted_keys, columns * self.span_m + y_hi[:, None], side="right")
+        stop = np.where((columns < 0) | (columns >= self.columns), start, stop)
+        count = (stop - start).ravel()
+        total = int(count.sum())
+        at = np.repeat(start.ravel() - (np.cumsum(count) - count), count) + np.arange(total)
+        per_row = count.reshape(-1, 2 * reach + 1).sum(axis=1)
+        qx, qy = np.repeat(query[:, 0], per_row), np.repeat(query[:, 1], per_row)
+        dx = np.take(self.sorted_xy[0], at) - qx
+        dy = np.take(self.sorted_xy[1], at) - qy
+        squared = dx * dx + dy * dy
+        limit = radius_m * radius_m
+        near = squared <= limit * (1.0 + 1e-9)
+        # Pairs the distance here cannot decide (or all, on a map of large coordinates): their
+        # positions among the kept ones.
+        test = near if self.exact_prescreen else near & (squared >= limit * (1.0 - 1e-9))
+        at, dx, dy, row, squared = at[near], dx[near], dy[near], np.repeat(ok, per_row)[near], squared[near]
+        test = np.flatnonzero(test[near]) if test.any() else test[:0]
+        if test.size:
+            px, py = self.sorted_xy[0][at[test]], self.sorted_xy[1][at[test]]
+            qx, qy = xy[row[test], 0], xy[row[test], 1]
+            # The tree's prescreen: the sample's point envelope meets (x - r, y - r, x + r, y + r).
+            passed = np.ones(at.size, dtype=bool)
+            passed[test] = (px >= qx - radius_m) & (px <= qx + radius_m) & (py >= qy - radius_m) & (py <= qy + radius_m)
+            band = test[squared[test] >= limit * (1.0 - 1e-9)]
+            if band.size:
+                points = shapely.points(xy[row[band]])
+                shapely.prepare(points)  # the tree prepares its query geometry
+                passed[band] &= shapely.dwithin(points, shapely.points(self.sorted_xy[:, at[band]].T), radius_m)
+            at, row, dx, dy = at[passed], row[passed], dx[passed], dy[passed]
+        return row, self.order[at], dx, dy
+
+
+@dataclass(frozen=True)
 class RoadLevels:
     """The WOMD lane samples of a grade-separated map: plan positions and road heights."""
 
     xy: np.ndarray  # (N, 2) m
     road_z_m: np.ndarray  # (N,) m
     heading_rad: np.ndarray  # (N,) the lane's direction at each sample
-    tree: shapely.STRtree
+    grid: SampleGrid
     #: WOMD ids of the lanes that pass *over* another lane (the upper side of each pair of lanes
     #: crossing in plan on different levels): what a picture draws as a bridge deck.
     upper_lane_ids: frozenset[int] = frozenset()
+    #: ``follow_paths``'s answers by their exact inputs (positions, headings, start: the bytes),
+    #: at most ``FOLLOWED_PATHS_KEPT``: in one step the planner, the policy's tests and the step
+    #: record follow many of the same predicted samples and plans.
+    _followed: dict[bytes, np.ndarray] = field(default_factory=dict, init=False, repr=False, compare=False)
 
     @classmethod
     def for_scenario(cls, scenario: Scenario) -> RoadLevels | None:
@@ -94,24 +217,15 @@ class RoadLevels:
         z = np.concatenate([p.z for p in with_z]).astype(np.float64)
         heading = np.concatenate([_directions_rad(p.xy) for p in with_z])
         upper = {_upper_of(pieces[a], pieces[b]) for a, b in grade_separated}
-        return cls(xy, z, heading, shapely.STRtree(shapely.points(xy)), frozenset(upper - {None}))
+        return cls(xy, z, heading, SampleGrid.of(xy), frozenset(upper - {None}))
 
     def _candidates(self, xy: np.ndarray, heading_rad: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Every (position row, lane sample, plan cost m) within ``SEARCH_RADIUS_M`` of the
-        ``(M, 2)`` positions (NaN positions have none), from one tree query. Plan cost: the
+        ``(M, 2)`` positions (NaN positions have none; ``SampleGrid.within``). Plan cost: the
         distance, plus ``HEADING_COST_M_PER_RAD`` x the angle between the row's heading (NaN:
         none) and the lane's."""
-        ok = np.flatnonzero(np.isfinite(xy).all(axis=1))
-        if ok.size == 0:
-            empty = np.zeros(0, dtype=np.int64)
-            return empty, empty, np.zeros(0)
-        query, sample = self.tree.query(shapely.points(xy[ok]), predicate="dwithin", distance=SEARCH_RADIUS_M)
-        rows = ok[query]
+        rows, sample, dx, dy = self.grid.within(xy)
         turn = np.abs(np.angle(np.exp(1j * (self.heading_rad[sample] - heading_rad[rows]))))
-        # Coordinates gathered column by column (np.take): the same differences as gathering the
-        # (n, 2) rows, three times faster on the hundreds of thousands of pairs of a busy overpass.
-        dx = np.take(self.xy[:, 0], sample) - np.take(xy[:, 0], rows)
-        dy = np.take(self.xy[:, 1], sample) - np.take(xy[:, 1], rows)
         return rows, sample, np.hypot(dx, dy) + HEADING_COST_M_PER_RAD * np.nan_to_num(turn)
 
     def _choose(self, road_z_m: np.ndarray, rows: np.ndarray, sample: np.ndarray, plan_m: np.ndarray) -> None:
@@ -148,49 +262,117 @@ class RoadLevels:
         road[np.setdiff1d(np.arange(xy.shape[0]), rows)] = np.nan
         return road
 
+    def _choice(self, prev_road_z_m: np.ndarray, first: np.ndarray, count: np.ndarray, sample: np.ndarray,
+                plan_m: np.ndarray) -> np.ndarray:
+        """``(R,)`` ``_choose`` for R groups of candidates at once, each group a contiguous slice
+        ``first[r] : first[r] + count[r]`` of ``sample`` / ``plan_m``, chosen from
+        ``prev_road_z_m[r]``: the same per-pair cost, the same minimum and ties to the lowest
+        sample index (segment minima instead of scattered ones), so the same heights to the bit.
+        A group without candidates keeps its height."""
+        road = np.array(prev_road_z_m, dtype=np.float64, copy=True)
+        has = np.flatnonzero(count > 0)
+        if has.size == 0:
+            return road
+        count = count[has]
+        seg = np.cumsum(count) - count  # each group's first pair in the gathered arrays
+        pair = np.repeat(first[has] - seg, count) + np.arange(int(count.sum()))
+        prev = np.repeat(road[has], count)
+        sample = sample[pair]
+        rise = np.where(np.isnan(prev), 0.0,
+                        np.maximum(np.abs(self.road_z_m[sample] - np.nan_to_num(prev)) - LEVEL_TOLERANCE_M, 0.0))
+        cost = plan_m[pair] + LEVEL_COST_PER_M * rise
+        best = np.minimum.reduceat(cost, seg)
+        lowest = np.minimum.reduceat(np.where(cost == np.repeat(best, count), sample, self.road_z_m.size), seg)
+        chosen = lowest < self.road_z_m.size  # False only where a cost is NaN (as in _choose)
+        road[has[chosen]] = self.road_z_m[lowest[chosen]]
+        return road
+
     def follow_paths(self, xy: np.ndarray, heading_rad: np.ndarray, start_road_z_m: np.ndarray) -> np.ndarray:
         """Road heights ``(..., H)`` along paths ``(..., H, 2)`` heading ``(..., H)`` (plans,
         predicted samples), each followed from ``start_road_z_m`` ``(...)`` (the road under the
-        agent now) step by step, as the loop follows the agents. A step with no road under it
-        keeps the height before.
+        agent now) step by step, as the loop follows the agents: step k's height is the choice
+        among its candidates (``_candidates``, ``_choose``) from step k-1's. A step with no road
+        under it keeps the height before. Cheap for the few paths a 2-D test found touching
+        (``overlap_at_one_level``), not meant for every sample.
 
-        One tree query for all points, then one choice per step: cheap for the few paths a 2-D
-        test found touching (``overlap_at_one_level``), not meant for every sample.
-
-        A path standing still (a stopped car's samples, a plan holding still) settles: once a
-        step repeats the step before's position, heading *and* starting height, its choice is the
-        step before's to the bit (the choice depends on nothing else), so it is not made again
-        until the path moves."""
+        How, without a pass per step: a path is cut into *runs*, a step whose position or heading
+        differs from the step before's (bit for bit) and the steps repeating it (a stopped car's
+        samples, a plan holding still). One grid search finds each run's candidates. Every run is
+        then chosen from a guess of the height before it (the path's start for its first run,
+        NaN, i.e. plan cost alone, for the others), its repeated steps chosen again from the step
+        before until one repeats the height before it (from there on the choice is the same to
+        the bit: it depends on nothing else). Each sweep then redoes only the runs whose height
+        before changed (bit for bit) since they were chosen. When none did, every step is its
+        choice from the step before: the one sequence the step-by-step follow gives. The first
+        run of every path is exact after the first sweep, the second after the second, ...; in
+        practice two or three sweeps, since a choice rarely depends on the height before."""
         xy = np.asarray(xy, dtype=np.float64)
         lead, steps = xy.shape[:-2], xy.shape[-2]
-        road = np.broadcast_to(np.asarray(start_road_z_m, dtype=np.float64), lead).reshape(-1).copy()
-        heading = np.broadcast_to(heading_rad, lead + (steps,)).reshape(-1, steps)
+        start = np.broadcast_to(np.asarray(start_road_z_m, dtype=np.float64), lead).reshape(-1)
+        heading = np.broadcast_to(np.asarray(heading_rad, dtype=np.float64), lead + (steps,)).reshape(-1, steps)
         flat_xy = xy.reshape(-1, steps, 2)
-        # same_input[:, k]: step k has step k-1's position and heading, bit for bit.
-        same_input = np.zeros((road.size, steps), dtype=bool)
-        same_input[:, 1:] = (flat_xy[:, 1:] == flat_xy[:, :-1]).all(axis=-1) & (heading[:, 1:] == heading[:, :-1])
-        # One tree query for the points that differ from the step before; a repeated point that
-        # has not settled yet gets its (identical) candidates again at its step.
-        queried = np.flatnonzero(~same_input.ravel())
-        rows, sample, plan_m = self._candidates(flat_xy.reshape(-1, 2)[queried], heading.ravel()[queried])
-        path, step = np.divmod(queried[rows], steps)
-        order = np.argsort(step, kind="stable")
-        bounds = np.searchsorted(step[order], np.arange(steps + 1))
-        out = np.empty((road.size, steps))
-        before = road.copy()  # the height each path started step k-1 from
-        for k in range(steps):
-            at = order[bounds[k]: bounds[k + 1]]
-            rows_k, sample_k, plan_k = path[at], sample[at], plan_m[at]
-            if k > 0:
-                settled = same_input[:, k] & ((road == before) | (np.isnan(road) & np.isnan(before)))
-                before = road.copy()
-                again = np.flatnonzero(same_input[:, k] & ~settled)
-                if again.size:
-                    r, s, m = self._candidates(flat_xy[again, k], heading[again, k])
-                    rows_k, sample_k, plan_k = np.r_[rows_k, again[r]], np.r_[sample_k, s], np.r_[plan_k, m]
-            self._choose(road, rows_k, sample_k, plan_k)
-            out[:, k] = road
+        out = np.empty((start.size, steps))
+        if out.size == 0:
+            return out.reshape(lead + (steps,))
+        # Each path's heights depend on its own inputs alone: a path followed before (bit for
+        # bit the same positions, headings and start) is looked up (``_followed``).
+        inputs = np.concatenate([flat_xy.reshape(start.size, -1), heading, start[:, None]], axis=1)
+        keys = [row.tobytes() for row in inputs]
+        known = self._followed
+        new = [i for i, key in enumerate(keys) if key not in known]
+        if len(new) < len(keys):
+            for i, key in enumerate(keys):
+                if key in known:
+                    out[i] = known[key]
+        if new:
+            new = np.array(new)
+            out[new] = self._follow(flat_xy[new], heading[new], start[new])
+            if len(known) + new.size > FOLLOWED_PATHS_KEPT:
+                known.clear()
+            for i in new.tolist():
+                known[keys[i]] = out[i].copy()
         return out.reshape(lead + (steps,))
+
+    def _follow(self, flat_xy: np.ndarray, heading: np.ndarray, start: np.ndarray) -> np.ndarray:
+        """``follow_paths`` of ``(P, H, 2)`` paths heading ``(P, H)`` from ``start`` ``(P,)``,
+        without the look-up: ``(P, H)``."""
+        steps = flat_xy.shape[1]
+        out = np.empty((start.size, steps))
+        same_input = np.zeros((start.size, steps), dtype=bool)
+        same_input[:, 1:] = (flat_xy[:, 1:] == flat_xy[:, :-1]).all(axis=-1) & (heading[:, 1:] == heading[:, :-1])
+        run_at = np.flatnonzero(~same_input.ravel())  # each run's first step, flat (path * H + step)
+        run_path, run_step = np.divmod(run_at, steps)
+        run_len = np.diff(np.r_[run_at, out.size])
+        rows, sample, plan_m = self._candidates(flat_xy.reshape(-1, 2)[run_at], heading.ravel()[run_at])
+        first = np.searchsorted(rows, np.arange(run_at.size))  # pairs come grouped by row, in order
+        count = np.bincount(rows, minlength=run_at.size)
+        opens_path = run_step == 0
+        end = np.full(run_at.size, np.nan)  # the height after each run's last step
+        chosen_from = np.zeros(run_at.size, dtype=np.int64)  # the bits of the height it was chosen from
+        ever = np.zeros(run_at.size, dtype=bool)
+        while True:
+            before = np.where(opens_path, start[run_path], np.r_[np.nan, end[:-1]])
+            redo = np.flatnonzero(~ever | (chosen_from != before.view(np.int64)))
+            if redo.size == 0:
+                return out
+            ever[redo] = True
+            chosen_from[redo] = before[redo].view(np.int64)
+            height = before[redo]
+            for k in range(steps):  # the k-th step of each run still choosing
+                new = self._choice(height, first[redo], count[redo], sample, plan_m)
+                out[run_path[redo], run_step[redo] + k] = new
+                left = run_len[redo] - (k + 1)
+                settled = (new == height) | (np.isnan(new) & np.isnan(height))
+                done = (left == 0) | settled
+                fill = np.flatnonzero(settled & (left > 0))
+                if fill.size:  # a repeated step choosing from the height it gave: the same again
+                    n = left[fill]
+                    at = np.repeat(run_at[redo[fill]] + k + 1 - (np.cumsum(n) - n), n) + np.arange(int(n.sum()))
+                    out.reshape(-1)[at] = np.repeat(new[fill], n)
+                end[redo[done]] = new[done]
+                redo, height = redo[~done], new[~done]
+                if redo.size == 0:
+                    break
 
 
 def _directions_rad(xy: np.ndarray) -> np.ndarray:
