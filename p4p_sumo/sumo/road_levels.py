@@ -287,6 +287,28 @@ class RoadLevels:
         road[has[chosen]] = self.road_z_m[lowest[chosen]]
         return road
 
+    def _level_blind(self, first: np.ndarray, count: np.ndarray, sample: np.ndarray):
+        """For groups of candidates (``_choice``'s slices): a test of heights before ``(R,)``,
+        True where the group's choice from that height is its choice by plan cost alone. That is
+        so where no candidate's height change from it passes ``LEVEL_TOLERANCE_M`` (every rise
+        0, the cost the plan cost to the bit) or it is NaN (rise 0 by definition), for a group
+        with candidates (one without keeps the height it is given, so it is never blind). The
+        float difference is monotonic in the candidate's height, so the group's lowest and
+        highest heights decide for all of them (NaN heights among them: never blind)."""
+        z_lo = np.full(count.size, np.nan)
+        z_hi = np.full(count.size, np.nan)
+        has = count > 0
+        if has.any():
+            z = self.road_z_m[sample]
+            z_lo[has] = np.minimum.reduceat(z, first[has])
+            z_hi[has] = np.maximum.reduceat(z, first[has])
+
+        def blind(before_m: np.ndarray) -> np.ndarray:
+            flat = (np.abs(z_hi - before_m) <= LEVEL_TOLERANCE_M) & (np.abs(z_lo - before_m) <= LEVEL_TOLERANCE_M)
+            return has & (np.isnan(before_m) | flat)
+
+        return blind
+
     def follow_paths(self, xy: np.ndarray, heading_rad: np.ndarray, start_road_z_m: np.ndarray) -> np.ndarray:
         """Road heights ``(..., H)`` along paths ``(..., H, 2)`` heading ``(..., H)`` (plans,
         predicted samples), each followed from ``start_road_z_m`` ``(...)`` (the road under the
@@ -347,12 +369,18 @@ class RoadLevels:
         first = np.searchsorted(rows, np.arange(run_at.size))  # pairs come grouped by row, in order
         count = np.bincount(rows, minlength=run_at.size)
         opens_path = run_step == 0
+        level_blind = self._level_blind(first, count, sample)
         end = np.full(run_at.size, np.nan)  # the height after each run's last step
         chosen_from = np.zeros(run_at.size, dtype=np.int64)  # the bits of the height it was chosen from
         ever = np.zeros(run_at.size, dtype=bool)
         while True:
             before = np.where(opens_path, start[run_path], np.r_[np.nan, end[:-1]])
-            redo = np.flatnonzero(~ever | (chosen_from != before.view(np.int64)))
+            changed = ever & (chosen_from != before.view(np.int64))
+            # A run chosen from a height that, like the new one, leaves every candidate's rise at
+            # 0 has the same first choice from both, so the same heights: it is not redone.
+            same = changed & level_blind(chosen_from.view(np.float64)) & level_blind(before)
+            chosen_from[same] = before[same].view(np.int64)
+            redo = np.flatnonzero(~ever | (changed & ~same))
             if redo.size == 0:
                 return out
             ever[redo] = True
