@@ -712,52 +712,62 @@ def _circles_meet_aabb(boxes: np.ndarray, radius_m: np.ndarray, aabb: np.ndarray
         )
 
 
-def _ragged_step_pairs(steps_a: np.ndarray, steps_b: np.ndarray):
-    """All (pair, i, j) with ``steps_a[pair, i]`` and ``steps_b[pair, j]``, without building the
-    dense ``(n, Ta, Tb)`` product: each active a-step is repeated once per active b-step of the
-    same pair."""
-    pa, i = np.nonzero(steps_a)  # sorted by pair
-    pb, j = np.nonzero(steps_b)
-    num = steps_a.shape[0]
-    count_b = np.bincount(pb, minlength=num)
-    start_b = np.cumsum(count_b) - count_b
-    rep = count_b[pa]
-    total = int(rep.sum())
-    if total == 0:
-        empty = np.zeros(0, dtype=np.int64)
-        return empty, empty, empty
-    # Repeat k of a-step e reads b-step start_b[pa[e]] + k: repeats of one offset per a-step plus
-    # a running count (np.repeat is several times faster than the equivalent fancy indexing).
-    offset = start_b[pa] - (np.cumsum(rep) - rep)
-    return np.repeat(pa, rep), np.repeat(i, rep), j[np.repeat(offset, rep) + np.arange(total)]
-
-
-#: Steps per block of the any-time test's block broad phase (``_block_step_pairs``).
+#: Steps per block of the any-time test's block broad phase (``_near_step_pairs``).
 _BLOCK_STEPS = 8
+
+
+def _in_blocks(values: np.ndarray, fill) -> np.ndarray:
+    """``(n, T, ...)`` as ``(n, B, _BLOCK_STEPS, ...)``, T padded with ``fill`` to whole blocks."""
+    n, t = values.shape[:2]
+    pad = -t % _BLOCK_STEPS
+    if pad:
+        values = np.concatenate([values, np.full((n, pad) + values.shape[2:], fill, dtype=values.dtype)], axis=1)
+    return values.reshape((n, -1, _BLOCK_STEPS) + values.shape[2:])
 
 
 def _block_bounds(boxes: np.ndarray, radius_m: np.ndarray, steps: np.ndarray) -> np.ndarray:
     """``(n, B, 4)`` = xmin, ymin, -xmax, -ymax of the step circles of ``boxes`` ``(n, T, 5)``
     over each block of ``_BLOCK_STEPS`` steps, counting only the ``steps`` ``(n, T)`` taken part
     (+inf where a block has none, so it meets nothing). T is padded to whole blocks."""
-    n, t = steps.shape
-    pad = -t % _BLOCK_STEPS
     x, y = boxes[..., 0], boxes[..., 1]
     ends = np.stack([x - radius_m, y - radius_m, -(x + radius_m), -(y + radius_m)], axis=-1)  # (n, T, 4)
-    if pad:
-        ends = np.concatenate([ends, np.full((n, pad, 4), np.inf)], axis=1)
-        steps = np.concatenate([steps, np.zeros((n, pad), dtype=bool)], axis=1)
-    np.copyto(ends, np.inf, where=~steps[..., None])
-    return ends.reshape(n, -1, _BLOCK_STEPS, 4).min(axis=2)
+    ends = _in_blocks(ends, np.inf)
+    np.copyto(ends, np.inf, where=~_in_blocks(steps, False)[..., None])
+    return ends.min(axis=2)
 
 
-def _block_step_pairs(boxes_a, radius_a, steps_a, boxes_b, radius_b, steps_b, margin_m: float):
-    """The (pair, i, j) of ``_ragged_step_pairs(steps_a, steps_b)`` whose step circles can meet:
-    steps are grouped in blocks of ``_BLOCK_STEPS``, and only the block pairs whose circle bounds
-    come within ``margin_m`` of each other are expanded to step pairs. A step pair left out has
-    circles more than ``margin_m`` apart on x or y: its boxes are apart, and so is every pair a
-    bounding-circle test (admitting up to ``sqrt(tolerance)`` beyond touching, below
-    ``margin_m``) would reject. The same boxes overlap, for a fraction of the gathers."""
+class _AxisFrames(NamedTuple):
+    """Per box row of the a side (flat ``(Na * Ta,)``): the centre, the axes (cos/sin of the
+    heading) and the half sizes; per box row of the b side: the centre and the bounding-circle
+    radius. What the bounding-circle-on-a's-axes test (``_apart_on_axes_of_a``) reads."""
+
+    ax: np.ndarray
+    ay: np.ndarray
+    cos_a: np.ndarray
+    sin_a: np.ndarray
+    half_length_a_m: np.ndarray
+    half_width_a_m: np.ndarray
+    bx: np.ndarray
+    by: np.ndarray
+    radius_b_m: np.ndarray
+
+
+def _near_step_pairs(boxes_a, radius_a, steps_a, boxes_b, radius_b, steps_b, margin_m: float,
+                     frames: _AxisFrames, rows_a: np.ndarray, rows_b: np.ndarray, tolerance_m: float):
+    """The (pair, i, j) of the taking-part steps ``steps_a[pair, i]`` and ``steps_b[pair, j]``
+    (``(n, T*)`` of the pairs' trajectories ``boxes_*`` ``(n, T*, 5)``, circle radii
+    ``radius_*``) whose boxes the exact test must see, each once, sorted by pair, then block pair.
+
+    Steps are grouped in blocks of ``_BLOCK_STEPS``, and only the block pairs whose circle bounds
+    come within ``margin_m`` of each other are looked at: a step pair left out has circles more
+    than ``margin_m`` apart on x or y, so its boxes are apart. Inside a block pair, every step
+    pair at once (a dense ``(block pairs, 8, 8)`` product, from each block's 8 steps read once)
+    gets b's bounding circle against a's box on a's axes (``_apart_on_axes_of_a``, exact: such a
+    pair is apart in the box test too; it also rejects every pair whose circles are apart). The
+    step pairs of a busy scene's near blocks are nearly all of the 64, so the dense product
+    costs no more arithmetic than the pairs themselves and saves expanding and gathering each.
+    ``frames`` holds the rows' values, ``rows_a``/``rows_b`` ``(n,)`` the first flat row of each
+    pair's trajectories in it."""
     lo_a = _block_bounds(boxes_a, radius_a, steps_a)  # (n, Ba, 4)
     lo_b = _block_bounds(boxes_b, radius_b, steps_b)
     with np.errstate(invalid="ignore"):
@@ -771,17 +781,25 @@ def _block_step_pairs(boxes_a, radius_a, steps_a, boxes_b, radius_b, steps_b, ma
     if q.size == 0:
         empty = np.zeros(0, dtype=np.int64)
         return empty, empty, empty
-    s = _BLOCK_STEPS
+    block = np.arange(_BLOCK_STEPS)
+    step_a = blk_a[:, None] * _BLOCK_STEPS + block  # (Q, 8) steps of each block pair's a-block
+    step_b = blk_b[:, None] * _BLOCK_STEPS + block
+    # Flat rows of those steps (the padding past the horizon reads the last step; never taken part).
+    row_a = rows_a[q][:, None] + np.minimum(step_a, boxes_a.shape[1] - 1)
+    row_b = rows_b[q][:, None] + np.minimum(step_b, boxes_b.shape[1] - 1)
 
-    def block_steps(steps, blk):
-        n, t = steps.shape
-        pad = -t % s
-        if pad:
-            steps = np.concatenate([steps, np.zeros((n, pad), dtype=bool)], axis=1)
-        return steps.reshape(n, -1, s)[q, blk]  # (num block pairs, s)
+    def of_a(values):
+        return np.take(values, row_a)[:, :, None]  # (Q, 8, 1)
 
-    r, ii, jj = _ragged_step_pairs(block_steps(steps_a, blk_a), block_steps(steps_b, blk_b))
-    return q[r], blk_a[r] * s + ii, blk_b[r] * s + jj
+    def of_b(values):
+        return np.take(values, row_b)[:, None, :]  # (Q, 1, 8)
+
+    apart = _apart_on_axes_of_a(of_b(frames.bx) - of_a(frames.ax), of_b(frames.by) - of_a(frames.ay),
+                                of_a(frames.cos_a), of_a(frames.sin_a), of_a(frames.half_length_a_m),
+                                of_a(frames.half_width_a_m), of_b(frames.radius_b_m), tolerance_m)
+    taking_part = _in_blocks(steps_a, False)[q, blk_a][:, :, None] & _in_blocks(steps_b, False)[q, blk_b][:, None, :]
+    r, ii, jj = np.nonzero(taking_part & ~apart)
+    return q[r], step_a[r, ii], step_b[r, jj]
 
 
 def _repeats_previous_step(boxes: np.ndarray, valid: np.ndarray, z: np.ndarray | None) -> np.ndarray:
@@ -861,20 +879,21 @@ def trajectories_overlap_any_time(
     first_a_of_run, first_b_of_run = va_flat & ~repeats_a, vb_flat & ~repeats_b
 
     a_rows, b_rows = a_flat.reshape(-1, BOX_DIM), b_flat.reshape(-1, BOX_DIM)
-    ra_rows, rb_rows = ra_all.ravel(), rb_all.ravel()
-    # Centres as their own contiguous columns: the bounding-circle test gathers only these (and
-    # the radii) for every step pair; whole boxes are gathered for the survivors only.
-    ax_rows, ay_rows = np.ascontiguousarray(a_rows[:, 0]), np.ascontiguousarray(a_rows[:, 1])
     # a's axes per box row, for the exact prefilter before the box test; only the rows of
-    # candidate pairs (usually one plan) are worth the cos/sin.
+    # candidate pairs (usually one plan) are worth the cos/sin. Centres as their own contiguous
+    # columns: the prefilter gathers only these (and the radii, sizes) per block of steps.
     frame_rows = np.zeros(a_rows.shape[0], dtype=bool).reshape(a_flat.shape[:2])
     frame_rows[np.unique(ia_of[cand])] = True
     frame_rows = np.flatnonzero(frame_rows)
     cos_a_rows, sin_a_rows = np.zeros(a_rows.shape[0]), np.zeros(a_rows.shape[0])
     cos_a_rows[frame_rows] = np.cos(a_rows[frame_rows, BoxColumn.HEADING])
     sin_a_rows[frame_rows] = np.sin(a_rows[frame_rows, BoxColumn.HEADING])
-    half_length_a_rows, half_width_a_rows = 0.5 * a_rows[:, BoxColumn.LENGTH], 0.5 * a_rows[:, BoxColumn.WIDTH]
-    bx_rows, by_rows = np.ascontiguousarray(b_rows[:, 0]), np.ascontiguousarray(b_rows[:, 1])
+    frames = _AxisFrames(
+        ax=np.ascontiguousarray(a_rows[:, 0]), ay=np.ascontiguousarray(a_rows[:, 1]),
+        cos_a=cos_a_rows, sin_a=sin_a_rows,
+        half_length_a_m=0.5 * a_rows[:, BoxColumn.LENGTH], half_width_a_m=0.5 * a_rows[:, BoxColumn.WIDTH],
+        bx=np.ascontiguousarray(b_rows[:, 0]), by=np.ascontiguousarray(b_rows[:, 1]), radius_b_m=rb_all.ravel(),
+    )
     chunk = max(1, _PAIRWISE_CHUNK_ELEMENTS // (ta * tb))
     # Boxes that overlap have bounding circles that meet; the margin keeps rounding (and the
     # tolerance, far below it) out of the blocks' decision.
@@ -886,25 +905,21 @@ def trajectories_overlap_any_time(
         # trajectory bounding box can take part in a crossing.
         steps_a = first_a_of_run[ia] & _circles_meet_aabb(a_flat[ia], ra_all[ia], aabb_b[ib])
         steps_b = first_b_of_run[ib] & _circles_meet_aabb(b_flat[ib], rb_all[ib], aabb_a[ia])
-        p, i, j = _block_step_pairs(a_flat[ia], ra_all[ia], steps_a, b_flat[ib], rb_all[ib], steps_b, block_margin_m)
+        # Broad phase 3: blocks of steps, then b's bounding circle against a's box on a's axes.
+        p, i, j = _near_step_pairs(a_flat[ia], ra_all[ia], steps_a, b_flat[ib], rb_all[ib], steps_b, block_margin_m,
+                                   frames, ia * ta, ib * tb, tolerance_m)
         if p.size == 0:
             continue
-        # Broad phase 3, on each step pair: b's bounding circle apart from a's box along one of
-        # a's axes (exact: such a pair is apart in the box test too, ``_separated_on_axes_of_a``;
-        # it also rejects every pair whose bounding circles are apart). Gathers go through flat
-        # row indices (np.take), several times faster than 2-D fancy indexing here.
+        # Gathers go through flat row indices (np.take), several times faster than 2-D fancy
+        # indexing here.
         row_a = ia[p] * ta + i
         row_b = ib[p] * tb + j
-        near = np.flatnonzero(~_apart_on_axes_of_a(
-            np.take(bx_rows, row_b) - np.take(ax_rows, row_a), np.take(by_rows, row_b) - np.take(ay_rows, row_a),
-            np.take(cos_a_rows, row_a), np.take(sin_a_rows, row_a), np.take(half_length_a_rows, row_a),
-            np.take(half_width_a_rows, row_a), np.take(rb_rows, row_b), tolerance_m))
-        level = fp.at_one_level(ia[p[near]], i[near], ib[p[near]], j[near])
+        level = fp.at_one_level(ia[p], i, ib[p], j)
         if level is not True:
-            near = near[level]
+            p, i, j, row_a, row_b = p[level], i[level], j[level], row_a[level], row_b[level]
         # The exact box test on the rest.
-        hit = boxes_overlap(np.take(a_rows, row_a[near], axis=0), np.take(b_rows, row_b[near], axis=0), tolerance_m)
-        p, i, j = p[near[hit]], i[near[hit]], j[near[hit]]
+        hit = boxes_overlap(np.take(a_rows, row_a, axis=0), np.take(b_rows, row_b, axis=0), tolerance_m)
+        p, i, j = p[hit], i[hit], j[hit]
         if p.size == 0:
             continue
         gp = pairs[p]

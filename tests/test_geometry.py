@@ -495,21 +495,6 @@ def test_axis_prefilter_rejects_only_pairs_the_box_test_calls_apart():
                                        np.array([1.0]))[0]
 
 
-def test_ragged_step_pairs_match_the_dense_product():
-    from p4p_sumo.geometry import _ragged_step_pairs
-
-    rng = np.random.default_rng(22)
-    steps_a = rng.random((30, 12)) < 0.3
-    steps_b = rng.random((30, 9)) < 0.4
-    steps_b[3] = False  # a pair with no b-step
-    steps_a[5] = False
-    p, i, j = _ragged_step_pairs(steps_a, steps_b)
-    want = np.argwhere(steps_a[:, :, None] & steps_b[:, None, :])  # sorted by pair, i, j
-    np.testing.assert_array_equal(np.stack([p, i, j], axis=1), want)
-    empty = _ragged_step_pairs(np.zeros((4, 3), bool), steps_b[:4])
-    assert all(x.size == 0 for x in empty)
-
-
 def test_trajectory_bounding_boxes_match_a_loop_over_valid_steps():
     from p4p_sumo.geometry import _half_diagonal_m, _trajectory_aabb
 
@@ -528,35 +513,43 @@ def test_trajectory_bounding_boxes_match_a_loop_over_valid_steps():
 
 
 @pytest.mark.parametrize("ta, tb", [(80, 80), (13, 21), (5, 9)])
-def test_block_step_pairs_keep_every_pair_the_circle_test_admits(ta, tb):
-    """The any-time test's block broad phase expands only block pairs whose circle bounds meet:
-    of the dense product of taking-part steps, exactly the pairs the bounding-circle test admits
-    survive it (horizons that are no whole number of blocks included), among them circles that
-    touch to within the tolerance, far from the origin."""
-    from p4p_sumo.geometry import TOUCH_TOLERANCE_M, _REJECT_MARGIN_M, _block_step_pairs, _half_diagonal_m
+def test_near_step_pairs_are_the_taking_part_pairs_the_axis_test_keeps(ta, tb):
+    """The any-time test's broad phase (blocks of steps, then b's circle on a's axes over each
+    near block pair's dense product) gives exactly the taking-part step pairs that the axis test
+    alone keeps, each once (in block order; the caller's answers do not depend on it): horizons that are no whole number of blocks, rows read
+    at an offset into the flat frames, a circle that touches a's box to within the tolerance
+    far from the origin, and pairs with no step taking part included."""
+    from p4p_sumo.geometry import (
+        TOUCH_TOLERANCE_M, _REJECT_MARGIN_M, _AxisFrames, _apart_on_axes_of_a, _half_diagonal_m, _near_step_pairs)
 
     rng = np.random.default_rng(31)
     n = 40
     a = make_boxes(4e4 + rng.uniform(0, 60, (n, ta)), rng.uniform(0, 20, (n, ta)), rng.uniform(-3, 3, (n, ta)), 4.5, 2.0)
     b = make_boxes(4e4 + rng.uniform(0, 60, (n, tb)), rng.uniform(0, 20, (n, tb)), rng.uniform(-3, 3, (n, tb)), 4.0, 1.8)
     ra, rb = _half_diagonal_m(a), _half_diagonal_m(b)
-    # Pair 0: b's step 1 circle exactly touching a's step 0 circle along x.
-    b[0, 1, :2] = a[0, 0, :2] + [ra[0, 0] + rb[0, 1], 0.0]
+    # Pair 0: b's step 1 circle just within the tolerance of a's step 0 box along a's length.
+    a[0, 0, 2] = 0.0
+    b[0, 1, :2] = a[0, 0, :2] + [2.25 + rb[0, 1] + 0.5 * TOUCH_TOLERANCE_M, 0.0]
     steps_a, steps_b = rng.random((n, ta)) < 0.6, rng.random((n, tb)) < 0.6
     steps_a[0, 0] = steps_b[0, 1] = True
     steps_a[3] = False
+    # The frames of 3 leading rows nobody reads, then the pairs' rows.
+    a_rows = np.vstack([np.zeros((3 * ta, 5)), a.reshape(-1, 5)])
+    b_rows = np.vstack([np.zeros((3 * tb, 5)), b.reshape(-1, 5)])
+    frames = _AxisFrames(ax=a_rows[:, 0].copy(), ay=a_rows[:, 1].copy(), cos_a=np.cos(a_rows[:, 2]),
+                         sin_a=np.sin(a_rows[:, 2]), half_length_a_m=0.5 * a_rows[:, 3], half_width_a_m=0.5 * a_rows[:, 4],
+                         bx=b_rows[:, 0].copy(), by=b_rows[:, 1].copy(), radius_b_m=_half_diagonal_m(b_rows))
+    rows_a, rows_b = (3 + np.arange(n)) * ta, (3 + np.arange(n)) * tb
+    got = _near_step_pairs(a, ra, steps_a, b, rb, steps_b, np.sqrt(TOUCH_TOLERANCE_M) + _REJECT_MARGIN_M,
+                           frames, rows_a, rows_b, TOUCH_TOLERANCE_M)
 
-    def admitted(p, i, j):
-        reach = ra[p, i] + rb[p, j]
-        d2 = (a[p, i, 0] - b[p, j, 0]) ** 2 + (a[p, i, 1] - b[p, j, 1]) ** 2
-        keep = d2 <= reach * reach + TOUCH_TOLERANCE_M
-        return {(int(x), int(y), int(z)) for x, y, z in zip(p[keep], i[keep], j[keep])}
-
-    dense = np.nonzero(steps_a[:, :, None] & steps_b[:, None, :])
-    got = _block_step_pairs(a, ra, steps_a, b, rb, steps_b, np.sqrt(TOUCH_TOLERANCE_M) + _REJECT_MARGIN_M)
-    assert admitted(*got) == admitted(*dense)
-    assert (0, 0, 1) in admitted(*got)
-    assert got[0].size < dense[0].size  # blocks far apart are not expanded
-    triples = np.stack(got, axis=1)
-    assert len(np.unique(triples, axis=0)) == len(triples)  # no pair twice
-    assert steps_a[got[0], got[1]].all() and steps_b[got[0], got[2]].all()
+    p, i, j = np.nonzero(steps_a[:, :, None] & steps_b[:, None, :])  # the dense product, sorted
+    fa, fb = rows_a[p] + i, rows_b[p] + j
+    f = frames
+    apart = _apart_on_axes_of_a(f.bx[fb] - f.ax[fa], f.by[fb] - f.ay[fa], f.cos_a[fa], f.sin_a[fa],
+                                f.half_length_a_m[fa], f.half_width_a_m[fa], f.radius_b_m[fb], TOUCH_TOLERANCE_M)
+    want = np.stack([p[~apart], i[~apart], j[~apart]], axis=1)
+    got = np.stack(got, axis=1)
+    np.testing.assert_array_equal(got[np.lexsort(got.T[::-1])], want)
+    assert [0, 0, 1] in want.tolist()
+    assert 0 < len(want) < len(p)  # the axis test rejects most random pairs, not all
