@@ -371,6 +371,32 @@ def stop_profile(speed_mps: float, stop_s_m: float, limits: AccelerationLimits, 
     return s_m, speed, emergency
 
 
+def stop_profiles(speeds_mps: np.ndarray, stop_s_m: np.ndarray, limits: AccelerationLimits,
+                  steps: int = HORIZON_STEPS, *, brake_as_needed: bool = False) -> tuple[np.ndarray, np.ndarray]:
+    """``stop_profile(speeds_mps[i], stop_s_m[i], limits, steps, brake_as_needed=...)[:2]`` of
+    every row at once, ``(n, steps)`` each, to the bit (the same operations elementwise; NaN
+    behaves as Python's ``max``/``min`` there). The ``p4p`` predictor re-times a dozen or more
+    samples per step, where per-row calls were most of the re-timing's cost."""
+    speed = np.asarray(speeds_mps, dtype=np.float64)
+    stop_s = np.asarray(stop_s_m, dtype=np.float64)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        v0 = np.maximum(speed, 0.0)[:, None]  # max(v, 0.0): NaN stays NaN
+        emergency = (stop_s < limits.emergency_distance_m)[:, None]
+        ceiling = limits.emergency_decel_mps2 if brake_as_needed else limits.decel_mps2
+        needed = v0 * v0 / (2.0 * np.maximum(stop_s, 1e-9)[:, None])
+        # Python's max(a_dec, needed) keeps a_dec where needed is NaN: fmax.
+        decel = np.where(emergency, limits.emergency_decel_mps2, np.minimum(np.fmax(limits.decel_mps2, needed), ceiling))
+        cruise_s = np.where(emergency, 0.0, np.maximum(stop_s[:, None] - v0 * v0 / (2.0 * decel), 0.0))
+        t = STEP_S * np.arange(1, steps + 1)
+        cruise_t = cruise_s / v0
+        braking_t = np.minimum(np.maximum(t - cruise_t, 0.0), v0 / decel)
+        speed_out = np.where(t <= cruise_t, v0, np.maximum(v0 - decel * braking_t, 0.0))
+        s_out = np.minimum(t, cruise_t) * v0 + v0 * braking_t - 0.5 * decel * braking_t**2
+    standing = v0[:, 0] <= 1e-9
+    s_out[standing], speed_out[standing] = 0.0, 0.0
+    return s_out, speed_out
+
+
 # -- trajectories and states ------------------------------------------------------------------
 def trajectory_along(path: Path, s_m: np.ndarray, speed_mps: np.ndarray | float, *,
                      wrap_heading: bool = True, heading_on_point_rad: float | None = None) -> np.ndarray:

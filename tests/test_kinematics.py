@@ -124,3 +124,21 @@ def test_path_from_points_measures_as_np_diff_and_cumsum_to_the_bit():
             path = Path.from_points(points, limits)
             assert path.points.tobytes() == kept.tobytes() and path.s_m.tobytes() == want_s.tobytes()
             assert path.speed_limit_mps.tobytes() == want_limits.tobytes()
+
+
+def test_stop_profiles_are_stop_profile_of_each_row_to_the_bit():
+    """The batch stop profile (the ``p4p`` re-timing's) against the scalar one row by row, byte
+    for byte: standing, slow and fast agents, stop points ahead, at, and behind them (emergency),
+    points too close for ordinary braking, both braking ceilings, a NaN speed and stop point."""
+    from p4p_sumo.kinematics import AccelerationLimits, stop_profile, stop_profiles
+
+    rng = np.random.default_rng(5)
+    speeds = np.r_[0.0, -0.0, 1e-10, 0.3, 3.0, 12.0, 15.0, 30.0, np.nan, 8.0, rng.uniform(0, 25, 40)]
+    stops = np.r_[5.0, 5.0, 5.0, 0.0, -2.0, 400.0, 1.0, 60.0, 10.0, np.nan, rng.uniform(-5, 120, 40)]
+    for limits in (AccelerationLimits(0.0, 2.0, 4.0, 0.0), AccelerationLimits(1.0, 3.0, 6.0, 4.0)):
+        for as_needed in (False, True):
+            s, v = stop_profiles(speeds, stops, limits, steps=90, brake_as_needed=as_needed)
+            assert s.shape == v.shape == (speeds.size, 90)
+            for row in range(speeds.size):
+                want_s, want_v, _ = stop_profile(speeds[row], stops[row], limits, steps=90, brake_as_needed=as_needed)
+                assert s[row].tobytes() == want_s.tobytes() and v[row].tobytes() == want_v.tobytes(), row

@@ -198,3 +198,39 @@ def test_distinct_samples_with_no_parked_agent_or_none_at_all(agents):
     assert agent.tolist() == np.repeat(np.arange(agents), 6).tolist()
     assert sample.tolist() == np.tile(np.arange(6), agents).tolist()
     assert tested_of.shape == (agents, 6) and tested_of.ravel().tolist() == list(range(6 * agents))
+
+
+def test_retimed_samples_are_each_driven_along_its_own_path_to_its_stop_point():
+    """The one-pass re-timing against the sample-by-sample construction it replaced (each sample's
+    path from the agent through its points, the arc length to its cross step, ``stop_profile``,
+    ``trajectory_along``), byte for byte: samples that move, one with a standing part (repeated
+    points dropped from its path), one that stands (kept as it is) and one already crossing."""
+    from p4p_sumo.kinematics import Path as KPath, stop_profile, trajectory_along
+    from p4p_sumo.predictors.p4p import AGENT_STOP, YIELD_MARGIN_M, retime_all_to_stop
+
+    rng = np.random.default_rng(3)
+    num = 6
+    start = 3e3 + rng.uniform(-50, 50, (num, 2))
+    step = rng.uniform(0.2, 1.6, (num, HORIZON_STEPS, 2))
+    step[2, 30:50] = 0.0  # waits on its way
+    step[3] = 0.0  # stands
+    xy = start[:, None] + np.cumsum(step, axis=1)
+    samples = np.zeros((num, HORIZON_STEPS, TRAJ_DIM))
+    samples[..., TrajColumn.X], samples[..., TrajColumn.Y] = xy[..., 0], xy[..., 1]
+    samples[..., TrajColumn.HEADING] = np.arctan2(step[..., 1], step[..., 0])
+    samples[..., TrajColumn.SPEED] = 10.0 * np.hypot(step[..., 0], step[..., 1])
+    cross = np.array([40, 10, 60, 20, 0, 79])
+    speeds = samples[:, 0, TrajColumn.SPEED]
+    got = retime_all_to_stop(samples, start, cross, speeds)
+    for n in range(num):
+        points = np.vstack([start[n][None], xy[n]])
+        path = KPath.from_points(points, 0.0)
+        if path.length_m < 1e-3:
+            assert got[n].tobytes() == samples[n].tobytes()
+            continue
+        cross_s = float(np.hypot(*np.diff(points[: cross[n] + 2], axis=0).T).sum())
+        s, v, _ = stop_profile(float(speeds[n]), cross_s - YIELD_MARGIN_M, AGENT_STOP, steps=HORIZON_STEPS, brake_as_needed=True)
+        want = trajectory_along(path, s, v, wrap_heading=False)
+        want[:, TrajColumn.HEADING] = np.where(s <= 1e-9, samples[n, 0, TrajColumn.HEADING], want[:, TrajColumn.HEADING])
+        assert got[n].tobytes() == want.tobytes(), n
+    assert got[3].tobytes() == samples[3].tobytes()

@@ -37,7 +37,7 @@ import numpy as np
 from p4p_sumo.errors import InputError
 from p4p_sumo.scenario import StateColumn
 from p4p_sumo.geometry import boxes_from_states, trajectories_overlap_any_time
-from p4p_sumo.kinematics import YIELD_MARGIN_M, AccelerationLimits, Path, stop_profile
+from p4p_sumo.kinematics import YIELD_MARGIN_M, AccelerationLimits, Path, stop_profiles
 from p4p_sumo.predictors.base import Prediction, PredictionInput, Predictor, PredictorContext
 from p4p_sumo.predictors.physics import PhysicsPredictor, trajectories_along
 from p4p_sumo.models.scene_features import LaneMap
@@ -71,30 +71,42 @@ def retime_to_stop(sample: np.ndarray, start_xy: np.ndarray, cross_step: int, sp
 def retime_all_to_stop(samples: np.ndarray, start_xy: np.ndarray, cross_steps, speeds_mps,
                        margin_m: float = YIELD_MARGIN_M, limits: AccelerationLimits = AGENT_STOP) -> np.ndarray:
     """``retime_to_stop`` of each of ``samples`` ``(n, H, TRAJ_DIM)`` (from ``start_xy`` ``(n, 2)``,
-    first entering the ego's path at ``cross_steps[i]``, at ``speeds_mps[i]``), the new
-    trajectories along their paths built in one pass (``physics.trajectories_along``)."""
+    first entering the ego's path at ``cross_steps[i]``, at ``speeds_mps[i]``): the paths'
+    segments, their stop profiles (``kinematics.stop_profiles``) and the new trajectories along
+    them (``physics.trajectories_along``) each in one pass for all of them."""
     out = np.array(samples, dtype=np.float64)
-    paths, rows, profiles = [], [], []
-    for n, sample in enumerate(samples):
-        points = np.vstack([start_xy[n][None], sample[:, [TrajColumn.X, TrajColumn.Y]]])
-        path = Path.from_points(points, 0.0)
+    num, horizon = out.shape[:2]
+    if num == 0:
+        return out
+    points = np.empty((num, horizon + 1, 2))
+    points[:, 0] = start_xy
+    points[:, 1:] = out[..., [TrajColumn.X, TrajColumn.Y]]
+    step = points[:, 1:] - points[:, :-1]
+    segment_m = np.hypot(step[..., 0], step[..., 1])  # (n, H): Path.from_points' segments
+    arc_m = np.cumsum(segment_m, axis=1)  # its arc lengths, where no segment is dropped
+    # Each to the segment into its cross step (one contiguous row slice each: the same sum).
+    cross_s = np.array([segment_m[n, : int(cross_steps[n]) + 1].sum() for n in range(num)])
+    no_limits = np.zeros(horizon + 1)
+    paths, rows = [], []
+    for n in range(num):
+        if (segment_m[n] <= 1e-6).any():  # a standing part: Path.from_points drops its points
+            path = Path.from_points(points[n], 0.0)
+        else:
+            path = Path(points[n], np.r_[0.0, arc_m[n]], no_limits)
         if path.length_m < 1e-3:
             continue  # the sample as it is
-        cross_step = int(cross_steps[n])
-        cross_s = float(np.hypot(*np.diff(points[: cross_step + 2], axis=0).T).sum())
-        s, v, _ = stop_profile(float(speeds_mps[n]), cross_s - margin_m, limits, steps=sample.shape[0], brake_as_needed=True)
         paths.append(path)
         rows.append(n)
-        profiles.append((s, v))
     if not rows:
         return out
-    s = np.stack([p[0] for p in profiles])
-    moved = trajectories_along(paths, np.arange(len(paths)), s, np.stack([p[1] for p in profiles]), wrap_heading=False)
+    rows = np.array(rows)
+    s, v = stop_profiles(np.asarray(speeds_mps, dtype=np.float64)[rows], cross_s[rows] - margin_m, limits,
+                         steps=horizon, brake_as_needed=True)
+    moved = trajectories_along(paths, np.arange(len(paths)), s, v, wrap_heading=False)
     # Until it moves, the agent keeps the sample's own heading: the re-timed path starts at the
     # agent, and where the sample runs along its lane centre a little beside it, the first
     # segment is the sideways step onto the centre; a sample that stands (a start-up sample
     # giving way, re-timed to stop where it is) took that heading, 90 deg across its lane.
-    rows = np.array(rows)
     moved[..., TrajColumn.HEADING] = np.where(s <= 1e-9, out[rows, :1, TrajColumn.HEADING], moved[..., TrajColumn.HEADING])
     out[rows] = moved
     return out
