@@ -234,3 +234,28 @@ def test_retimed_samples_are_each_driven_along_its_own_path_to_its_stop_point():
         want[:, TrajColumn.HEADING] = np.where(s <= 1e-9, samples[n, 0, TrajColumn.HEADING], want[:, TrajColumn.HEADING])
         assert got[n].tobytes() == want.tobytes(), n
     assert got[3].tobytes() == samples[3].tobytes()
+
+
+def test_the_ahead_rule_asks_the_any_time_test_of_each_box_against_the_plan():
+    """The "ahead on the ego's path" rule tests each conflicting agent's box now against the plan
+    (``box_meets_path``): the any-time test's answer, to the bit, for boxes on the plan, beside
+    it, touching its side (not an overlap), far away and unknown (NaN), on a flat map."""
+    from p4p_sumo.predictors.p4p import _boxes_on_plan
+    from p4p_sumo.sumo.road_levels import overlap_at_one_level
+
+    x = 5e3 + np.linspace(0.0, 60.0, HORIZON_STEPS)
+    plan = np.stack([x, np.full_like(x, 2e3), np.zeros_like(x), np.full_like(x, 4.5), np.full_like(x, 2.0)], axis=1)
+    rng = np.random.default_rng(4)
+    boxes = np.stack([5e3 + rng.uniform(-10, 70, 40), 2e3 + rng.uniform(-6, 12, 40), rng.uniform(-3, 3, 40),
+                      np.full(40, 4.0), np.full(40, 1.8)], axis=1)
+    boxes[0] = plan[10]  # on it
+    boxes[1] = [plan[0, 0] - 30.0, plan[0, 1], 0.0, 4.0, 1.8]  # far behind
+    boxes[2] = np.nan  # unknown
+    # Touching the plan boxes' left sides exactly (heading 0 for all): no overlap.
+    boxes[3] = [plan[0, 0], plan[0, 1] + 1.0 + 0.9, 0.0, 4.0, 1.8]
+    got = _boxes_on_plan(plan, boxes, None, np.nan, np.full(40, np.nan))
+    want = overlap_at_one_level(None, trajectories_overlap_any_time, plan, boxes[:, None], np.nan,
+                                np.full(40, np.nan)).overlap
+    np.testing.assert_array_equal(got, want)
+    assert got[0] and not got[1] and not got[2] and not got[3]
+    assert 0 < got.sum() < 40
