@@ -259,3 +259,39 @@ def test_the_ahead_rule_asks_the_any_time_test_of_each_box_against_the_plan():
     np.testing.assert_array_equal(got, want)
     assert got[0] and not got[1] and not got[2] and not got[3]
     assert 0 < got.sum() < 40
+
+
+def test_only_samples_near_the_plan_are_tested_and_the_answers_are_the_full_tests():
+    """p4p tests only the samples whose centres come near the plan's bounding box at all; the
+    answers (crossing, first step on the plan's path) are those of the any-time test of every
+    sample, to the bit: samples crossing the plan, running beside it, far away, one whose box
+    only just reaches the plan's bounding box, and one with unknown steps."""
+    from p4p_sumo.predictors.p4p import P4PPredictor
+    from p4p_sumo.sumo.road_levels import overlap_at_one_level
+
+    rng = np.random.default_rng(8)
+    t = np.linspace(0.0, 1.0, HORIZON_STEPS)
+    plan = np.stack([4e3 + 60.0 * t, np.full_like(t, 900.0), np.zeros_like(t), np.full_like(t, 4.5), np.full_like(t, 2.0)],
+                    axis=1)
+    m = 30
+    samples = np.zeros((m, HORIZON_STEPS, TRAJ_DIM))
+    start = np.stack([4e3 + rng.uniform(-150, 200, m), 900.0 + rng.uniform(-150, 150, m)], axis=1)
+    start[:10] = np.stack([4e3 + rng.uniform(0, 60, 10), 900.0 + rng.uniform(-20, -5, 10)], axis=1)  # crossing
+    direction = rng.uniform(-np.pi, np.pi, m)
+    direction[:10] = np.pi / 2
+    speed = rng.uniform(0.0, 12.0, m)
+    samples[..., TrajColumn.X] = start[:, :1] + np.cos(direction)[:, None] * speed[:, None] * 8.0 * t
+    samples[..., TrajColumn.Y] = start[:, 1:] + np.sin(direction)[:, None] * speed[:, None] * 8.0 * t
+    samples[..., TrajColumn.HEADING] = direction[:, None]
+    lengths, widths = rng.uniform(3.5, 5.0, m), rng.uniform(1.6, 2.1, m)
+    # Standing just clear of the plan's bounding box (by 1 cm), and with unknown steps.
+    reach = 0.5 * np.hypot(4.5, 2.0) + 0.5 * np.hypot(lengths[10], widths[10])
+    samples[10, :, TrajColumn.X], samples[10, :, TrajColumn.Y] = 4e3 + 30.0, 900.0 + reach + 0.01
+    samples[11, 40:, :] = np.nan
+    no_z = np.full(m, np.nan)
+    overlap, first = P4PPredictor._samples_crossing_plan(plan, samples, lengths, widths, None, np.nan, no_z)
+    want = overlap_at_one_level(None, trajectories_overlap_any_time, plan,
+                                trajectory_boxes(samples, lengths, widths), np.nan, no_z)
+    np.testing.assert_array_equal(overlap, want.overlap)
+    np.testing.assert_array_equal(first, want.first_step_b)
+    assert 0 < overlap.sum() < m and not overlap[10]

@@ -36,7 +36,7 @@ import numpy as np
 
 from p4p_sumo.errors import InputError
 from p4p_sumo.scenario import StateColumn
-from p4p_sumo.geometry import box_meets_path, boxes_from_states, trajectories_overlap_any_time
+from p4p_sumo.geometry import box_meets_path, boxes_from_states, rows_that_may_meet, trajectories_overlap_any_time
 from p4p_sumo.kinematics import YIELD_MARGIN_M, AccelerationLimits, Path, stop_profiles
 from p4p_sumo.predictors.base import Prediction, PredictionInput, Predictor, PredictorContext
 from p4p_sumo.predictors.physics import PhysicsPredictor, trajectories_along
@@ -174,6 +174,28 @@ class P4PPredictor(Predictor):
         else:
             self.lane_map = LaneMap.from_polylines([], self.relation.feature_config)
 
+    @staticmethod
+    def _samples_crossing_plan(plan_boxes: np.ndarray, samples: np.ndarray, lengths_m: np.ndarray, widths_m: np.ndarray,
+                               levels, plan_road_z_m: float, road_z_m: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """``(overlap, first_step_b)`` ``(M,)`` each of the any-time test (at one road level) of the
+        plan ``(H, 5)`` against each of ``samples`` ``(M, H, TRAJ_DIM)`` (boxes of the given sizes,
+        from the road ``road_z_m`` under each), -1 where none. Only the samples whose centres,
+        widened by their box's half-diagonal, come near the plan's bounding box at all
+        (``geometry.rows_that_may_meet``, the test's own first broad phase) are made boxes and
+        tested: the same answers to the bit, without the per-sample set-up for the far ones (most
+        of a busy scene's)."""
+        overlap = np.zeros(samples.shape[0], dtype=bool)
+        first_step_b = np.full(samples.shape[0], -1, dtype=np.int64)
+        radius = 0.5 * np.sqrt(lengths_m**2 + widths_m**2)  # the test's own half-diagonal
+        near = np.flatnonzero(rows_that_may_meet(plan_boxes, samples[..., TrajColumn.X], samples[..., TrajColumn.Y],
+                                                 radius))
+        if near.size:
+            tested = overlap_at_one_level(levels, trajectories_overlap_any_time, plan_boxes,
+                                          trajectory_boxes(samples[near], lengths_m[near], widths_m[near]),
+                                          plan_road_z_m, road_z_m[near])
+            overlap[near], first_step_b[near] = tested.overlap, tested.first_step_b
+        return overlap, first_step_b
+
     def compute_predicted_trajectories(self, observation: PredictionInput) -> Prediction:
         base = self.generator.compute_predicted_trajectories(observation)
         self.last_sources = {}
@@ -195,11 +217,10 @@ class P4PPredictor(Predictor):
         # repeated (a third to a half of a busy scene's agents), and the test answers each
         # (plan, sample) pair on its own, so the copies take the answer of the first.
         tested_agent, tested_sample, tested_of = _distinct_samples(base.samples)
-        sample_boxes = trajectory_boxes(base.samples[tested_agent, tested_sample], lengths[tested_agent],
-                                        widths[tested_agent])  # (M, H, 5)
-        tested = overlap_at_one_level(levels, trajectories_overlap_any_time, plan_boxes, sample_boxes,
-                                      road_z[ego], road_z[rows][tested_agent])
-        overlap, first_step_b = tested.overlap[tested_of], tested.first_step_b[tested_of]  # (N, K) each
+        overlap, first_step_b = self._samples_crossing_plan(
+            plan_boxes, base.samples[tested_agent, tested_sample], lengths[tested_agent], widths[tested_agent],
+            levels, road_z[ego], road_z[rows][tested_agent])
+        overlap, first_step_b = overlap[tested_of], first_step_b[tested_of]  # (N, K) each
         conflicting = np.flatnonzero(overlap.any(axis=1))
         p_yield = np.full(n, np.nan)
         if conflicting.size == 0:
