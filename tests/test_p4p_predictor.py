@@ -198,3 +198,100 @@ def test_distinct_samples_with_no_parked_agent_or_none_at_all(agents):
     assert agent.tolist() == np.repeat(np.arange(agents), 6).tolist()
     assert sample.tolist() == np.tile(np.arange(6), agents).tolist()
     assert tested_of.shape == (agents, 6) and tested_of.ravel().tolist() == list(range(6 * agents))
+
+
+def test_retimed_samples_are_each_driven_along_its_own_path_to_its_stop_point():
+    """The one-pass re-timing against the sample-by-sample construction it replaced (each sample's
+    path from the agent through its points, the arc length to its cross step, ``stop_profile``,
+    ``trajectory_along``), byte for byte: samples that move, one with a standing part (repeated
+    points dropped from its path), one that stands (kept as it is) and one already crossing."""
+    from p4p_sumo.kinematics import Path as KPath, stop_profile, trajectory_along
+    from p4p_sumo.predictors.p4p import AGENT_STOP, YIELD_MARGIN_M, retime_all_to_stop
+
+    rng = np.random.default_rng(3)
+    num = 6
+    start = 3e3 + rng.uniform(-50, 50, (num, 2))
+    step = rng.uniform(0.2, 1.6, (num, HORIZON_STEPS, 2))
+    step[2, 30:50] = 0.0  # waits on its way
+    step[3] = 0.0  # stands
+    xy = start[:, None] + np.cumsum(step, axis=1)
+    samples = np.zeros((num, HORIZON_STEPS, TRAJ_DIM))
+    samples[..., TrajColumn.X], samples[..., TrajColumn.Y] = xy[..., 0], xy[..., 1]
+    samples[..., TrajColumn.HEADING] = np.arctan2(step[..., 1], step[..., 0])
+    samples[..., TrajColumn.SPEED] = 10.0 * np.hypot(step[..., 0], step[..., 1])
+    cross = np.array([40, 10, 60, 20, 0, 79])
+    speeds = samples[:, 0, TrajColumn.SPEED]
+    got = retime_all_to_stop(samples, start, cross, speeds)
+    for n in range(num):
+        points = np.vstack([start[n][None], xy[n]])
+        path = KPath.from_points(points, 0.0)
+        if path.length_m < 1e-3:
+            assert got[n].tobytes() == samples[n].tobytes()
+            continue
+        cross_s = float(np.hypot(*np.diff(points[: cross[n] + 2], axis=0).T).sum())
+        s, v, _ = stop_profile(float(speeds[n]), cross_s - YIELD_MARGIN_M, AGENT_STOP, steps=HORIZON_STEPS, brake_as_needed=True)
+        want = trajectory_along(path, s, v, wrap_heading=False)
+        want[:, TrajColumn.HEADING] = np.where(s <= 1e-9, samples[n, 0, TrajColumn.HEADING], want[:, TrajColumn.HEADING])
+        assert got[n].tobytes() == want.tobytes(), n
+    assert got[3].tobytes() == samples[3].tobytes()
+
+
+def test_the_ahead_rule_asks_the_any_time_test_of_each_box_against_the_plan():
+    """The "ahead on the ego's path" rule tests each conflicting agent's box now against the plan
+    (``box_meets_path``): the any-time test's answer, to the bit, for boxes on the plan, beside
+    it, touching its side (not an overlap), far away and unknown (NaN), on a flat map."""
+    from p4p_sumo.predictors.p4p import _boxes_on_plan
+    from p4p_sumo.sumo.road_levels import overlap_at_one_level
+
+    x = 5e3 + np.linspace(0.0, 60.0, HORIZON_STEPS)
+    plan = np.stack([x, np.full_like(x, 2e3), np.zeros_like(x), np.full_like(x, 4.5), np.full_like(x, 2.0)], axis=1)
+    rng = np.random.default_rng(4)
+    boxes = np.stack([5e3 + rng.uniform(-10, 70, 40), 2e3 + rng.uniform(-6, 12, 40), rng.uniform(-3, 3, 40),
+                      np.full(40, 4.0), np.full(40, 1.8)], axis=1)
+    boxes[0] = plan[10]  # on it
+    boxes[1] = [plan[0, 0] - 30.0, plan[0, 1], 0.0, 4.0, 1.8]  # far behind
+    boxes[2] = np.nan  # unknown
+    # Touching the plan boxes' left sides exactly (heading 0 for all): no overlap.
+    boxes[3] = [plan[0, 0], plan[0, 1] + 1.0 + 0.9, 0.0, 4.0, 1.8]
+    got = _boxes_on_plan(plan, boxes, None, np.nan, np.full(40, np.nan))
+    want = overlap_at_one_level(None, trajectories_overlap_any_time, plan, boxes[:, None], np.nan,
+                                np.full(40, np.nan)).overlap
+    np.testing.assert_array_equal(got, want)
+    assert got[0] and not got[1] and not got[2] and not got[3]
+    assert 0 < got.sum() < 40
+
+
+def test_only_samples_near_the_plan_are_tested_and_the_answers_are_the_full_tests():
+    """p4p tests only the samples whose centres come near the plan's bounding box at all; the
+    answers (crossing, first step on the plan's path) are those of the any-time test of every
+    sample, to the bit: samples crossing the plan, running beside it, far away, one whose box
+    only just reaches the plan's bounding box, and one with unknown steps."""
+    from p4p_sumo.predictors.p4p import P4PPredictor
+    from p4p_sumo.sumo.road_levels import overlap_at_one_level
+
+    rng = np.random.default_rng(8)
+    t = np.linspace(0.0, 1.0, HORIZON_STEPS)
+    plan = np.stack([4e3 + 60.0 * t, np.full_like(t, 900.0), np.zeros_like(t), np.full_like(t, 4.5), np.full_like(t, 2.0)],
+                    axis=1)
+    m = 30
+    samples = np.zeros((m, HORIZON_STEPS, TRAJ_DIM))
+    start = np.stack([4e3 + rng.uniform(-150, 200, m), 900.0 + rng.uniform(-150, 150, m)], axis=1)
+    start[:10] = np.stack([4e3 + rng.uniform(0, 60, 10), 900.0 + rng.uniform(-20, -5, 10)], axis=1)  # crossing
+    direction = rng.uniform(-np.pi, np.pi, m)
+    direction[:10] = np.pi / 2
+    speed = rng.uniform(0.0, 12.0, m)
+    samples[..., TrajColumn.X] = start[:, :1] + np.cos(direction)[:, None] * speed[:, None] * 8.0 * t
+    samples[..., TrajColumn.Y] = start[:, 1:] + np.sin(direction)[:, None] * speed[:, None] * 8.0 * t
+    samples[..., TrajColumn.HEADING] = direction[:, None]
+    lengths, widths = rng.uniform(3.5, 5.0, m), rng.uniform(1.6, 2.1, m)
+    # Standing just clear of the plan's bounding box (by 1 cm), and with unknown steps.
+    reach = 0.5 * np.hypot(4.5, 2.0) + 0.5 * np.hypot(lengths[10], widths[10])
+    samples[10, :, TrajColumn.X], samples[10, :, TrajColumn.Y] = 4e3 + 30.0, 900.0 + reach + 0.01
+    samples[11, 40:, :] = np.nan
+    no_z = np.full(m, np.nan)
+    overlap, first = P4PPredictor._samples_crossing_plan(plan, samples, lengths, widths, None, np.nan, no_z)
+    want = overlap_at_one_level(None, trajectories_overlap_any_time, plan,
+                                trajectory_boxes(samples, lengths, widths), np.nan, no_z)
+    np.testing.assert_array_equal(overlap, want.overlap)
+    np.testing.assert_array_equal(first, want.first_step_b)
+    assert 0 < overlap.sum() < m and not overlap[10]

@@ -36,8 +36,8 @@ import numpy as np
 
 from p4p_sumo.errors import InputError
 from p4p_sumo.scenario import StateColumn
-from p4p_sumo.geometry import boxes_from_states, trajectories_overlap_any_time
-from p4p_sumo.kinematics import YIELD_MARGIN_M, AccelerationLimits, Path, stop_profile
+from p4p_sumo.geometry import box_meets_path, boxes_from_states, rows_that_may_meet, trajectories_overlap_any_time
+from p4p_sumo.kinematics import YIELD_MARGIN_M, AccelerationLimits, Path, stop_profiles
 from p4p_sumo.predictors.base import Prediction, PredictionInput, Predictor, PredictorContext
 from p4p_sumo.predictors.physics import PhysicsPredictor, trajectories_along
 from p4p_sumo.models.scene_features import LaneMap
@@ -71,30 +71,42 @@ def retime_to_stop(sample: np.ndarray, start_xy: np.ndarray, cross_step: int, sp
 def retime_all_to_stop(samples: np.ndarray, start_xy: np.ndarray, cross_steps, speeds_mps,
                        margin_m: float = YIELD_MARGIN_M, limits: AccelerationLimits = AGENT_STOP) -> np.ndarray:
     """``retime_to_stop`` of each of ``samples`` ``(n, H, TRAJ_DIM)`` (from ``start_xy`` ``(n, 2)``,
-    first entering the ego's path at ``cross_steps[i]``, at ``speeds_mps[i]``), the new
-    trajectories along their paths built in one pass (``physics.trajectories_along``)."""
+    first entering the ego's path at ``cross_steps[i]``, at ``speeds_mps[i]``): the paths'
+    segments, their stop profiles (``kinematics.stop_profiles``) and the new trajectories along
+    them (``physics.trajectories_along``) each in one pass for all of them."""
     out = np.array(samples, dtype=np.float64)
-    paths, rows, profiles = [], [], []
-    for n, sample in enumerate(samples):
-        points = np.vstack([start_xy[n][None], sample[:, [TrajColumn.X, TrajColumn.Y]]])
-        path = Path.from_points(points, 0.0)
+    num, horizon = out.shape[:2]
+    if num == 0:
+        return out
+    points = np.empty((num, horizon + 1, 2))
+    points[:, 0] = start_xy
+    points[:, 1:] = out[..., [TrajColumn.X, TrajColumn.Y]]
+    step = points[:, 1:] - points[:, :-1]
+    segment_m = np.hypot(step[..., 0], step[..., 1])  # (n, H): Path.from_points' segments
+    arc_m = np.cumsum(segment_m, axis=1)  # its arc lengths, where no segment is dropped
+    # Each to the segment into its cross step (one contiguous row slice each: the same sum).
+    cross_s = np.array([segment_m[n, : int(cross_steps[n]) + 1].sum() for n in range(num)])
+    no_limits = np.zeros(horizon + 1)
+    paths, rows = [], []
+    for n in range(num):
+        if (segment_m[n] <= 1e-6).any():  # a standing part: Path.from_points drops its points
+            path = Path.from_points(points[n], 0.0)
+        else:
+            path = Path(points[n], np.r_[0.0, arc_m[n]], no_limits)
         if path.length_m < 1e-3:
             continue  # the sample as it is
-        cross_step = int(cross_steps[n])
-        cross_s = float(np.hypot(*np.diff(points[: cross_step + 2], axis=0).T).sum())
-        s, v, _ = stop_profile(float(speeds_mps[n]), cross_s - margin_m, limits, steps=sample.shape[0], brake_as_needed=True)
         paths.append(path)
         rows.append(n)
-        profiles.append((s, v))
     if not rows:
         return out
-    s = np.stack([p[0] for p in profiles])
-    moved = trajectories_along(paths, np.arange(len(paths)), s, np.stack([p[1] for p in profiles]), wrap_heading=False)
+    rows = np.array(rows)
+    s, v = stop_profiles(np.asarray(speeds_mps, dtype=np.float64)[rows], cross_s[rows] - margin_m, limits,
+                         steps=horizon, brake_as_needed=True)
+    moved = trajectories_along(paths, np.arange(len(paths)), s, v, wrap_heading=False)
     # Until it moves, the agent keeps the sample's own heading: the re-timed path starts at the
     # agent, and where the sample runs along its lane centre a little beside it, the first
     # segment is the sideways step onto the centre; a sample that stands (a start-up sample
     # giving way, re-timed to stop where it is) took that heading, 90 deg across its lane.
-    rows = np.array(rows)
     moved[..., TrajColumn.HEADING] = np.where(s <= 1e-9, out[rows, :1, TrajColumn.HEADING], moved[..., TrajColumn.HEADING])
     out[rows] = moved
     return out
@@ -118,6 +130,19 @@ def _distinct_samples(samples: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.n
     sample = np.arange(agent.size) - first[agent]
     tested_of = first[:, None] + np.where(repeated[:, None], 0, np.arange(k)[None, :])
     return agent, sample, tested_of
+
+
+def _boxes_on_plan(plan_boxes: np.ndarray, boxes: np.ndarray, levels, plan_road_z_m: float, road_z_m: np.ndarray) -> np.ndarray:
+    """``(C,)``: does each of ``boxes`` ``(C, 5)`` (agents now) overlap the plan ``(H, 5)``, at
+    one road level: ``overlap_at_one_level(levels, trajectories_overlap_any_time, plan_boxes,
+    boxes[:, None], ...).overlap`` to the bit. A box against a path is ``geometry.box_meets_path``
+    (the any-time test of a one-box trajectory, without its set-up, most of its cost for a few
+    boxes); only its hits are followed to their road levels, as ``overlap_at_one_level`` does."""
+    ahead = np.array([box_meets_path(plan_boxes, box) for box in boxes], dtype=bool)
+    if levels is not None and ahead.any():
+        ahead[ahead] = overlap_at_one_level(levels, trajectories_overlap_any_time, plan_boxes, boxes[ahead][:, None],
+                                            plan_road_z_m, road_z_m[ahead]).overlap
+    return ahead
 
 
 class P4PPredictor(Predictor):
@@ -149,6 +174,28 @@ class P4PPredictor(Predictor):
         else:
             self.lane_map = LaneMap.from_polylines([], self.relation.feature_config)
 
+    @staticmethod
+    def _samples_crossing_plan(plan_boxes: np.ndarray, samples: np.ndarray, lengths_m: np.ndarray, widths_m: np.ndarray,
+                               levels, plan_road_z_m: float, road_z_m: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """``(overlap, first_step_b)`` ``(M,)`` each of the any-time test (at one road level) of the
+        plan ``(H, 5)`` against each of ``samples`` ``(M, H, TRAJ_DIM)`` (boxes of the given sizes,
+        from the road ``road_z_m`` under each), -1 where none. Only the samples whose centres,
+        widened by their box's half-diagonal, come near the plan's bounding box at all
+        (``geometry.rows_that_may_meet``, the test's own first broad phase) are made boxes and
+        tested: the same answers to the bit, without the per-sample set-up for the far ones (most
+        of a busy scene's)."""
+        overlap = np.zeros(samples.shape[0], dtype=bool)
+        first_step_b = np.full(samples.shape[0], -1, dtype=np.int64)
+        radius = 0.5 * np.sqrt(lengths_m**2 + widths_m**2)  # the test's own half-diagonal
+        near = np.flatnonzero(rows_that_may_meet(plan_boxes, samples[..., TrajColumn.X], samples[..., TrajColumn.Y],
+                                                 radius))
+        if near.size:
+            tested = overlap_at_one_level(levels, trajectories_overlap_any_time, plan_boxes,
+                                          trajectory_boxes(samples[near], lengths_m[near], widths_m[near]),
+                                          plan_road_z_m, road_z_m[near])
+            overlap[near], first_step_b[near] = tested.overlap, tested.first_step_b
+        return overlap, first_step_b
+
     def compute_predicted_trajectories(self, observation: PredictionInput) -> Prediction:
         base = self.generator.compute_predicted_trajectories(observation)
         self.last_sources = {}
@@ -170,20 +217,18 @@ class P4PPredictor(Predictor):
         # repeated (a third to a half of a busy scene's agents), and the test answers each
         # (plan, sample) pair on its own, so the copies take the answer of the first.
         tested_agent, tested_sample, tested_of = _distinct_samples(base.samples)
-        sample_boxes = trajectory_boxes(base.samples[tested_agent, tested_sample], lengths[tested_agent],
-                                        widths[tested_agent])  # (M, H, 5)
-        tested = overlap_at_one_level(levels, trajectories_overlap_any_time, plan_boxes, sample_boxes,
-                                      road_z[ego], road_z[rows][tested_agent])
-        overlap, first_step_b = tested.overlap[tested_of], tested.first_step_b[tested_of]  # (N, K) each
+        overlap, first_step_b = self._samples_crossing_plan(
+            plan_boxes, base.samples[tested_agent, tested_sample], lengths[tested_agent], widths[tested_agent],
+            levels, road_z[ego], road_z[rows][tested_agent])
+        overlap, first_step_b = overlap[tested_of], first_step_b[tested_of]  # (N, K) each
         conflicting = np.flatnonzero(overlap.any(axis=1))
         p_yield = np.full(n, np.nan)
         if conflicting.size == 0:
             return Prediction(base.agent_ids, base.samples, base.probabilities, p_yield, yield_threshold=self.relation_threshold)
 
         # Rule: the agent's box now on the ego's path ahead -> the ego yields.
-        now_boxes = boxes_from_states(obs.history[rows[conflicting], -1])[:, None]  # (C, 1, 5)
-        ahead = overlap_at_one_level(levels, trajectories_overlap_any_time, plan_boxes, now_boxes,
-                                     road_z[ego], road_z[rows[conflicting]]).overlap
+        ahead = _boxes_on_plan(plan_boxes, boxes_from_states(obs.history[rows[conflicting], -1]), levels,
+                               road_z[ego], road_z[rows[conflicting]])
         # Rule: behind the ego, on its lane, heading its way -> the agent yields.
         rel = obs.history[rows[conflicting], -1][:, [StateColumn.X, StateColumn.Y]] - ego_now[[StateColumn.X, StateColumn.Y]]
         h = float(ego_now[StateColumn.HEADING])
