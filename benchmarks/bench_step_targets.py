@@ -47,6 +47,9 @@ def default_scenes() -> list[str]:
     scenes = [f"busy={busy}:{BUSY_SCENARIO}"]
     if WOMD_SAMPLE.is_file():
         scenes.append(f"womd={WOMD_SAMPLE}:{WOMD_SAMPLE_ID}")
+    else:  # said, not silent: a table without the real scene must not pass for the full one
+        print(f"bench_step_targets: the womd scene is left out: no WOMD sample at {WOMD_SAMPLE} "
+              f"(name it with --scene womd=FILE:{WOMD_SAMPLE_ID})", file=sys.stderr)
     return scenes
 
 
