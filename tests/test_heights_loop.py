@@ -207,11 +207,10 @@ def test_following_a_lane_gives_its_own_heights_through_ramp_splits(seed):
             assert np.abs(off - line[:, 2]).max() < VERTICAL_CLEARANCE_M - 0.4
 
 
-def test_following_paths_that_stop_matches_choosing_every_step():
-    """Paths that stand still for a while (stopped cars, a plan holding still) are not chosen
-    again once they settle (``RoadLevels.follow_paths``): the heights must be those of choosing
-    at every step, on lanes that climb ramps, from starting heights on either level (one that
-    takes a step to settle) and with NaN positions."""
+def _stop_and_go_paths():
+    """The levels of a generated overpass map (ramps that climb) and 80-step paths along its
+    lanes that drive, stand still, drive on and stand still, from starting heights on either
+    level, NaN or in between, one of them with NaN positions: ``(levels, xy, heading, start)``."""
     from p4p_sumo.sumo.road_levels import _directions_rad
 
     scenario = _map_only_scenario("overpass00000000", generate_map("overpass", np.random.default_rng(3)), None)
@@ -221,7 +220,6 @@ def test_following_paths_that_stop_matches_choosing_every_step():
     for lane in scenario.road_map.lanes.values():
         line = lane.polyline
         for _ in range(3):
-            # Drive some samples of the lane, stand still, drive on, stand still (80 steps).
             idx = np.sort(rng.integers(0, len(line), 80))
             idx[:rng.integers(1, 10)] = idx[0]  # starts standing
             idx[rng.integers(0, 60):][:rng.integers(5, 20)] = idx[rng.integers(0, 60)]
@@ -231,6 +229,15 @@ def test_following_paths_that_stop_matches_choosing_every_step():
             starts.append(line[idx[0], 2] + rng.choice([0.0, 6.0, np.nan, rng.uniform(-1.5, 1.5)]))
     xy, heading, start = np.array(paths), np.array(headings), np.array(starts)
     xy[0, 30:40] = np.nan
+    return levels, xy, heading, start
+
+
+def test_following_paths_that_stop_matches_choosing_every_step():
+    """Paths that stand still for a while (stopped cars, a plan holding still) are not chosen
+    again once they settle (``RoadLevels.follow_paths``): the heights must be those of choosing
+    at every step, on lanes that climb ramps, from starting heights on either level (one that
+    takes a step to settle) and with NaN positions."""
+    levels, xy, heading, start = _stop_and_go_paths()
     got = levels.follow_paths(xy, heading, start)
 
     want = np.empty(heading.shape)
@@ -366,3 +373,62 @@ def test_a_path_followed_again_is_answered_as_followed_fresh():
         np.testing.assert_array_equal(small.follow_paths(xy, heading, start), fresh.follow_paths(xy, heading, start))
     finally:
         road_levels.FOLLOWED_PATHS_KEPT = kept
+
+
+def test_following_only_the_needed_steps_gives_the_whole_paths_leading_steps():
+    """``follow_paths(..., steps_needed=n)`` follows each path only through its first ``n[i]``
+    steps: those must be the whole path's to the bit (and NaN after), for every length from 0 to
+    all, whether the answer is followed fresh, kept from a follow as long, or followed further
+    than kept."""
+    levels, xy, heading, start = _stop_and_go_paths()
+    whole = levels.follow_paths(xy, heading, start)
+    n = np.random.default_rng(1).integers(0, xy.shape[1] + 1, xy.shape[0])
+    n[:3] = [0, 1, xy.shape[1]]
+    leading = np.arange(xy.shape[1]) < n[:, None]
+    want = np.where(leading, whole, np.nan)
+    assert np.isfinite(want).sum() < 0.8 * np.isfinite(whole).sum()
+    levels._followed.clear()
+    np.testing.assert_array_equal(levels.follow_paths(xy, heading, start, steps_needed=n), want)  # fresh
+    np.testing.assert_array_equal(levels.follow_paths(xy, heading, start, steps_needed=n), want)  # kept
+    np.testing.assert_array_equal(levels.follow_paths(xy, heading, start), whole)  # followed further
+    shorter = n // 2
+    np.testing.assert_array_equal(levels.follow_paths(xy, heading, start, steps_needed=shorter),
+                                  np.where(np.arange(xy.shape[1]) < shorter[:, None], whole, np.nan))
+
+
+def test_the_step_records_sample_heights_are_followed_only_as_far_as_the_metrics_read():
+    """The step record's sample heights (``ClosedLoop._sample_box_z``) stop at each sample's last
+    step that meets the plan in plan view (NaN after): a car driving under the bridge leaves the
+    ego's path early in its 8 s samples. The metrics' test (``sample_conflicts``) must say to the
+    bit what it says with the samples followed to their ends."""
+    from p4p_sumo.evaluation.metrics import sample_conflicts
+    from p4p_sumo.geometry import BoxColumn, trajectories_overlap_any_time
+    from p4p_sumo.sumo.road_levels import road_z_under_m
+
+    scenario, network = _overpass_run(6.0)
+    out = run_closed_loop(scenario, network, RunOptions(agents="log", ego_track_id=100, max_steps=5, predictor="cv"))
+    levels = RoadLevels.for_scenario(scenario)
+    row_of = {int(i): r for r, i in enumerate(out.track_ids.tolist())}
+    cut = 0
+    for rec in out.scenario_log.steps:
+        touch = trajectories_overlap_any_time(rec.ego_plan, rec.predictions)
+        z, steps = rec.prediction_z_m, np.arange(rec.predictions.shape[2])
+        met = touch.touched_b
+        last = np.where(met.any(-1), met.shape[-1] - 1 - np.argmax(met[..., ::-1], -1), -1)
+        read = steps <= last[..., None]
+        assert np.isfinite(z[read]).all() and np.isnan(z[~read]).all()
+        cut += int((last[touch.overlap] < steps[-1]).sum())
+        # The same samples followed to their ends, each from the road under its agent then.
+        agent, sample = np.nonzero(touch.overlap)
+        rows = np.array([row_of[int(i)] for i in rec.agent_ids[agent]], dtype=np.int64)
+        boxes = rec.predictions[agent, sample]
+        full = np.full(z.shape, np.nan)
+        full[agent, sample] = 0.5 * BOX_HEIGHT_M + levels.follow_paths(
+            boxes[..., :2], boxes[..., BoxColumn.HEADING], road_z_under_m(out.realised_states[rows, rec.step]))
+        np.testing.assert_array_equal(full[read], z[read])
+        got, got_overlap = sample_conflicts(rec)
+        want, want_overlap = sample_conflicts(dataclasses.replace(rec, prediction_z_m=full))
+        np.testing.assert_array_equal(got, want)
+        for g, w in zip(got_overlap, want_overlap):
+            np.testing.assert_array_equal(g, w)
+    assert cut > 0  # some samples' heights stop before their ends

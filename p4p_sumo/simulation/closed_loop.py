@@ -472,15 +472,24 @@ class ClosedLoop:
     def _sample_box_z(self, record: metric_lib.StepRecord, road_z: np.ndarray) -> np.ndarray:
         """``(N, K, H)`` box heights along the step record's kept samples: followed (each from the
         road under its agent now) only for samples that meet the plan in plan view (following
-        roads is not meant for every sample); NaN for the others (they meet nothing)."""
+        roads is not meant for every sample), and only as far as the last of their steps that
+        meets it; NaN for the others (they meet nothing) and after that step.
+
+        The one reader of these heights is the metrics' any-time test of the same plan and
+        samples (``metrics.sample_conflicts``): a pair of steps counts when the boxes meet in
+        plan *and* at one level, so a height is read only at a step whose box meets the plan in
+        plan view. The steps after a sample's last such step are never read (nor are they
+        needed to follow the steps before: a height depends on the steps before it alone)."""
         z = np.full(record.predictions.shape[:3], np.nan)
-        touch = trajectories_overlap_any_time(record.ego_plan, record.predictions).overlap
-        if touch.any():
-            agent, sample = np.nonzero(touch)
+        touch = trajectories_overlap_any_time(record.ego_plan, record.predictions)
+        if touch.overlap.any():
+            agent, sample = np.nonzero(touch.overlap)
             rows = np.array([self._row_of[int(i)] for i in record.agent_ids[agent]], dtype=np.int64)
             boxes = record.predictions[agent, sample]
+            met = touch.touched_b[agent, sample]
+            last_met = met.shape[-1] - 1 - np.argmax(met[:, ::-1], axis=-1)
             road = self.levels.follow_paths(boxes[..., [BoxColumn.X, BoxColumn.Y]], boxes[..., BoxColumn.HEADING],
-                                            road_z[rows])
+                                            road_z[rows], steps_needed=last_met + 1)
             z[agent, sample] = road + 0.5 * self.box_heights_m[rows, None]
         return z
 

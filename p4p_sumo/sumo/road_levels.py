@@ -309,13 +309,20 @@ class RoadLevels:
 
         return blind
 
-    def follow_paths(self, xy: np.ndarray, heading_rad: np.ndarray, start_road_z_m: np.ndarray) -> np.ndarray:
+    def follow_paths(self, xy: np.ndarray, heading_rad: np.ndarray, start_road_z_m: np.ndarray,
+                     steps_needed: np.ndarray | None = None) -> np.ndarray:
         """Road heights ``(..., H)`` along paths ``(..., H, 2)`` heading ``(..., H)`` (plans,
         predicted samples), each followed from ``start_road_z_m`` ``(...)`` (the road under the
         agent now) step by step, as the loop follows the agents: step k's height is the choice
         among its candidates (``_candidates``, ``_choose``) from step k-1's. A step with no road
         under it keeps the height before. Cheap for the few paths a 2-D test found touching
         (``overlap_at_one_level``), not meant for every sample.
+
+        ``steps_needed`` ``(...)`` (default: all H): how many leading steps of each path the
+        caller reads; the heights after them are NaN. Step k's height depends on steps 0..k
+        alone, so the leading steps are the same to the bit as a whole path's, and the steps
+        after them are never followed (a sample that leaves the plan's path early is followed
+        only that far).
 
         How, without a pass per step: a path is cut into *runs*, a step whose position or heading
         differs from the step before's (bit for bit) and the steps repeating it (a stopped car's
@@ -333,35 +340,46 @@ class RoadLevels:
         start = np.broadcast_to(np.asarray(start_road_z_m, dtype=np.float64), lead).reshape(-1)
         heading = np.broadcast_to(np.asarray(heading_rad, dtype=np.float64), lead + (steps,)).reshape(-1, steps)
         flat_xy = xy.reshape(-1, steps, 2)
-        out = np.empty((start.size, steps))
+        needed = np.full(start.size, steps, dtype=np.int64) if steps_needed is None else \
+            np.clip(np.broadcast_to(np.asarray(steps_needed, dtype=np.int64), lead).reshape(-1), 0, steps)
+        out = np.full((start.size, steps), np.nan)
         if out.size == 0:
             return out.reshape(lead + (steps,))
         # Each path's heights depend on its own inputs alone: a path followed before (bit for
-        # bit the same positions, headings and start) is looked up (``_followed``).
+        # bit the same positions, headings and start) at least as far as asked is looked up
+        # (``_followed`` keeps each answer's exact leading steps).
         inputs = np.concatenate([flat_xy.reshape(start.size, -1), heading, start[:, None]], axis=1)
         keys = [row.tobytes() for row in inputs]
         known = self._followed
-        new = [i for i, key in enumerate(keys) if key not in known]
-        if len(new) < len(keys):
-            for i, key in enumerate(keys):
-                if key in known:
-                    out[i] = known[key]
+        new = []
+        for i, (key, n) in enumerate(zip(keys, needed.tolist())):
+            kept = known.get(key)
+            if kept is not None and kept.size >= n:
+                out[i, :n] = kept[:n]
+            elif n > 0:
+                new.append(i)
         if new:
             new = np.array(new)
-            out[new] = self._follow(flat_xy[new], heading[new], start[new])
+            out[new] = self._follow(flat_xy[new], heading[new], start[new], needed[new])
             if len(known) + new.size > FOLLOWED_PATHS_KEPT:
                 known.clear()
             for i in new.tolist():
-                known[keys[i]] = out[i].copy()
+                known[keys[i]] = out[i, : needed[i]].copy()
         return out.reshape(lead + (steps,))
 
-    def _follow(self, flat_xy: np.ndarray, heading: np.ndarray, start: np.ndarray) -> np.ndarray:
+    def _follow(self, flat_xy: np.ndarray, heading: np.ndarray, start: np.ndarray, needed: np.ndarray) -> np.ndarray:
         """``follow_paths`` of ``(P, H, 2)`` paths heading ``(P, H)`` from ``start`` ``(P,)``,
-        without the look-up: ``(P, H)``."""
+        the first ``needed`` ``(P,)`` (at least 1) steps of each, without the look-up: ``(P, H)``,
+        NaN after each path's needed steps."""
         steps = flat_xy.shape[1]
         out = np.empty((start.size, steps))
         same_input = np.zeros((start.size, steps), dtype=bool)
         same_input[:, 1:] = (flat_xy[:, 1:] == flat_xy[:, :-1]).all(axis=-1) & (heading[:, 1:] == heading[:, :-1])
+        # The steps after the needed ones join the last needed step's run: no search of their
+        # own, and the steps before choose as they would on the whole path (runs are chosen in
+        # step order, a path's first run from its start); they are set to NaN at the end.
+        beyond = np.arange(steps) >= needed[:, None]
+        same_input |= beyond
         run_at = np.flatnonzero(~same_input.ravel())  # each run's first step, flat (path * H + step)
         run_path, run_step = np.divmod(run_at, steps)
         run_len = np.diff(np.r_[run_at, out.size])
@@ -382,6 +400,7 @@ class RoadLevels:
             chosen_from[same] = before[same].view(np.int64)
             redo = np.flatnonzero(~ever | (changed & ~same))
             if redo.size == 0:
+                out[beyond] = np.nan
                 return out
             ever[redo] = True
             chosen_from[redo] = before[redo].view(np.int64)
