@@ -652,6 +652,52 @@ def trajectories_overlap_same_time(
     return SameTimeOverlap(overlap.reshape(fp.lead), first.reshape(fp.lead))
 
 
+#: Margin (m) ``same_time_steps_read`` adds to the reaches of the same-time test: its bound
+#: must hold whatever the rounding of the test's own arithmetic.
+_STEPS_READ_MARGIN_M = 0.5
+
+
+def same_time_steps_read(traj_a: np.ndarray, traj_b: np.ndarray, swept: bool = True,
+                         tolerance_m: float = TOUCH_TOLERANCE_M) -> np.ndarray:
+    """``(...)`` int64: for pairs of box trajectories ``(..., T, 5)`` (broadcast), how many
+    leading steps' heights ``trajectories_overlap_same_time`` (with the same ``swept`` and
+    ``tolerance_m``) may read; heights after them change none of its answers.
+
+    The test reads the heights of a step only where it may count: a step whose centres are
+    within the sum of the half-diagonals (plus the tolerance), or an end of an interval whose
+    start is within that plus twice the relative displacement (``swept``). Those are its own
+    filters, widened here by ``_STEPS_READ_MARGIN_M``, so the bound holds to the bit: any heights
+    after it (NaN included: "unknown") give the same answers. Invalid (NaN) steps read none."""
+    a, b = np.asarray(traj_a, dtype=np.float64), np.asarray(traj_b, dtype=np.float64)
+    steps = a.shape[-2]
+    ax, ay, bx, by = a[..., 0], a[..., 1], b[..., 0], b[..., 1]
+    reach = _half_diagonal_m(a) + _half_diagonal_m(b) + tolerance_m + _STEPS_READ_MARGIN_M
+    dist = np.hypot(bx - ax, by - ay)
+    with np.errstate(invalid="ignore"):
+        read = dist <= reach
+        if swept and steps > 1:
+            rel_m = np.hypot((ax[..., 1:] - ax[..., :-1]) - (bx[..., 1:] - bx[..., :-1]),
+                             (ay[..., 1:] - ay[..., :-1]) - (by[..., 1:] - by[..., :-1]))
+            interval = dist[..., :-1] <= np.maximum(reach[..., :-1], reach[..., 1:]) + 2.0 * rel_m
+            read[..., :-1] |= interval
+            read[..., 1:] |= interval
+    return np.where(read.any(axis=-1), steps - np.argmax(read[..., ::-1], axis=-1), 0)
+
+
+def any_time_steps_read(overlap: AnyTimeOverlap) -> tuple[np.ndarray, np.ndarray]:
+    """``(...)`` int64 each, for ``a`` and ``b``: how many leading steps' heights the any-time
+    test of the same pairs reads, given its 2-D answer ``overlap``: through each side's last
+    step that meets the other in plan. Heights count only where boxes meet in plan (a pair of
+    steps crosses when they meet *and* are at one level), and a step touching nothing in plan
+    touches nothing at any height, so heights after those steps (NaN included) change none of
+    the answers."""
+    def through_last(touched: np.ndarray) -> np.ndarray:
+        steps = touched.shape[-1]
+        return np.where(touched.any(axis=-1), steps - np.argmax(touched[..., ::-1], axis=-1), 0)
+
+    return through_last(overlap.touched_a), through_last(overlap.touched_b)
+
+
 #: Below this many steps (all trajectories together) ``_trajectory_aabb`` takes the per-step
 #: circles: its own checks and copies cost more than they save on a few plans.
 _AABB_BY_EXTREMES_MIN_STEPS = 4096

@@ -29,7 +29,9 @@ from p4p_sumo.evaluation import metrics as metric_lib
 from p4p_sumo.agents import AgentInput, AgentPolicy, AgentPolicyContext, AgentTargets, load_agent_policy
 from p4p_sumo.ego import NoUsableEgoError, choose_ego
 from p4p_sumo.kinematics import state_from_plan_row
-from p4p_sumo.geometry import BoxColumn, boxes_from_states, boxes_overlap, trajectories_overlap_any_time
+from p4p_sumo.geometry import (
+    BoxColumn, any_time_steps_read, boxes_from_states, boxes_overlap, trajectories_overlap_any_time,
+)
 from p4p_sumo.sumo.network_inputs import ScenarioNetwork
 from p4p_sumo.planner.p4p_planner import NoRouteError, P4PPlanner, PlanResult, first_step_sideways_m, route_tracking
 from p4p_sumo.predictors import Prediction, PredictionInput, Predictor, PredictorContext, load_predictor
@@ -486,10 +488,8 @@ class ClosedLoop:
             agent, sample = np.nonzero(touch.overlap)
             rows = np.array([self._row_of[int(i)] for i in record.agent_ids[agent]], dtype=np.int64)
             boxes = record.predictions[agent, sample]
-            met = touch.touched_b[agent, sample]
-            last_met = met.shape[-1] - 1 - np.argmax(met[:, ::-1], axis=-1)
             road = self.levels.follow_paths(boxes[..., [BoxColumn.X, BoxColumn.Y]], boxes[..., BoxColumn.HEADING],
-                                            road_z[rows], steps_needed=last_met + 1)
+                                            road_z[rows], steps_needed=any_time_steps_read(touch)[1][agent, sample])
             z[agent, sample] = road + 0.5 * self.box_heights_m[rows, None]
         return z
 

@@ -27,7 +27,9 @@ import numpy as np
 import shapely
 
 from p4p_sumo.converters.lane_graph import LanePiece, find_crossings, height_at, repair_lanes
-from p4p_sumo.geometry import BoxColumn
+from p4p_sumo.geometry import (
+    TOUCH_TOLERANCE_M, AnyTimeOverlap, BoxColumn, SameTimeOverlap, any_time_steps_read, same_time_steps_read,
+)
 from p4p_sumo.scenario import Scenario, StateColumn, Tracks
 
 #: Lane samples farther than this in plan from an agent's box centre are not its road (a lane
@@ -351,21 +353,43 @@ class RoadLevels:
         inputs = np.concatenate([flat_xy.reshape(start.size, -1), heading, start[:, None]], axis=1)
         keys = [row.tobytes() for row in inputs]
         known = self._followed
-        new = []
+        new, done = [], []  # paths to follow further, and the steps of each already followed
         for i, (key, n) in enumerate(zip(keys, needed.tolist())):
             kept = known.get(key)
-            if kept is not None and kept.size >= n:
-                out[i, :n] = kept[:n]
-            elif n > 0:
+            m = 0 if kept is None else kept.size
+            if m:
+                out[i, : min(m, n)] = kept[:n]
+            if m < n:
                 new.append(i)
+                done.append(m)
         if new:
-            new = np.array(new)
-            out[new] = self._follow(flat_xy[new], heading[new], start[new], needed[new])
+            new, done = np.array(new), np.array(done, dtype=np.int64)
+            self._follow_on(out, new, done, flat_xy, heading, start, needed)
             if len(known) + new.size > FOLLOWED_PATHS_KEPT:
                 known.clear()
             for i in new.tolist():
                 known[keys[i]] = out[i, : needed[i]].copy()
         return out.reshape(lead + (steps,))
+
+    def _follow_on(self, out: np.ndarray, paths: np.ndarray, done: np.ndarray, flat_xy: np.ndarray,
+                   heading: np.ndarray, start: np.ndarray, needed: np.ndarray) -> None:
+        """Fill ``out[p, done : needed[p]]`` for each of ``paths`` whose first ``done`` steps are
+        in ``out`` already (a kept answer that stopped short): the path from step ``done`` on,
+        followed from the height at ``done - 1``. Step k's height is the choice from step k-1's
+        (``follow_paths``), so this continues the whole follow to the bit."""
+        steps = out.shape[1]
+        if not done.any():
+            out[paths] = self._follow(flat_xy[paths], heading[paths], start[paths], needed[paths])
+            return
+        # Each path shifted to start at its first step to follow (padded with its last step,
+        # past what is needed).
+        at = np.minimum(done[:, None] + np.arange(steps), steps - 1)
+        shifted_xy = np.take_along_axis(flat_xy[paths], at[..., None], axis=1)
+        shifted_heading = np.take_along_axis(heading[paths], at, axis=1)
+        from_z = np.where(done > 0, out[paths, np.maximum(done - 1, 0)], start[paths])
+        road = self._follow(shifted_xy, shifted_heading, from_z, needed[paths] - done)
+        rows, k = np.nonzero(np.arange(steps) < (needed[paths] - done)[:, None])
+        out[paths[rows], done[rows] + k] = road[rows, k]
 
     def _follow(self, flat_xy: np.ndarray, heading: np.ndarray, start: np.ndarray, needed: np.ndarray) -> np.ndarray:
         """``follow_paths`` of ``(P, H, 2)`` paths heading ``(P, H)`` from ``start`` ``(P,)``,
@@ -450,8 +474,9 @@ def overlap_at_one_level(levels: RoadLevels | None, test, plan_boxes: np.ndarray
     ``(H, 5)`` against trajectories ``(..., T, 5)``, with the pairs on different road levels taken
     out: the 2-D test first, then its hits again with the road heights followed along the plan from
     ``plan_road_z_m`` and along each hit trajectory from its ``road_z_m`` (broadcast to the
-    result's shape: the road under each agent now). Only 2-D hits are followed, so a step
-    without contact costs nothing more. Without ``levels`` (a flat map) or heights: the 2-D test.
+    result's shape: the road under each agent now). Only 2-D hits are followed, and each only
+    through the last step whose height the test can read (``_steps_read``), so a step without
+    contact costs nothing more. Without ``levels`` (a flat map) or heights: the 2-D test.
     ``valid_b`` ``(..., T)`` is the test's mask for ``boxes``; ``kwargs`` go to ``test``."""
     hit = test(plan_boxes, boxes, valid_b=valid_b, **kwargs)
     if levels is None or plan_road_z_m is None or road_z_m is None or not hit.overlap.any():
@@ -459,16 +484,37 @@ def overlap_at_one_level(levels: RoadLevels | None, test, plan_boxes: np.ndarray
     idx = np.nonzero(hit.overlap)
     hit_boxes = np.broadcast_to(boxes, hit.overlap.shape + boxes.shape[-2:])[idx]
     start = np.broadcast_to(np.asarray(road_z_m, dtype=np.float64), hit.overlap.shape)[idx]
+    plan_needed, hit_needed = _steps_read(hit, idx, plan_boxes, hit_boxes, **kwargs)
     if hit_boxes.shape[-2] == plan_boxes.shape[-2]:  # one pass for the plan and the hits
         both = np.concatenate([plan_boxes[None], hit_boxes])
-        road = levels.follow_paths(both[..., :2], both[..., BoxColumn.HEADING], np.r_[plan_road_z_m, start])
+        road = levels.follow_paths(both[..., :2], both[..., BoxColumn.HEADING], np.r_[plan_road_z_m, start],
+                                   steps_needed=np.r_[plan_needed, hit_needed])
         plan_z, hit_z = road[0], road[1:]
     else:
-        plan_z = levels.follow_paths(plan_boxes[:, :2], plan_boxes[:, BoxColumn.HEADING], plan_road_z_m)
-        hit_z = levels.follow_paths(hit_boxes[..., :2], hit_boxes[..., BoxColumn.HEADING], start)
+        plan_z = levels.follow_paths(plan_boxes[:, :2], plan_boxes[:, BoxColumn.HEADING], plan_road_z_m,
+                                     steps_needed=plan_needed)
+        hit_z = levels.follow_paths(hit_boxes[..., :2], hit_boxes[..., BoxColumn.HEADING], start,
+                                    steps_needed=hit_needed)
     hit_valid = None if valid_b is None else np.broadcast_to(valid_b, hit.overlap.shape + boxes.shape[-2:-1])[idx]
     again = test(plan_boxes, hit_boxes, valid_b=hit_valid, z_a=plan_z, z_b=hit_z, **kwargs)
     fields = [np.array(f, copy=True) for f in hit]
     for whole, part in zip(fields, again):
         whole[idx] = part
     return type(hit)(*fields)
+
+
+def _steps_read(hit, idx, plan_boxes: np.ndarray, hit_boxes: np.ndarray, swept: bool = True,
+                tolerance_m: float = TOUCH_TOLERANCE_M, **_) -> tuple[int, np.ndarray]:
+    """How many leading steps of the plan (an int) and of each hit trajectory ``(n,)`` the test
+    with heights can read (``geometry.any_time_steps_read`` from the 2-D answer ``hit`` at
+    ``idx``, ``geometry.same_time_steps_read`` from the boxes): the heights after them change
+    none of its answers, so they are not followed. Another test's result: every step."""
+    if isinstance(hit, AnyTimeOverlap):
+        plan_read, hit_read = any_time_steps_read(hit)
+        plan_read, hit_read = plan_read[idx], hit_read[idx]
+    elif isinstance(hit, SameTimeOverlap):
+        hit_read = same_time_steps_read(plan_boxes, hit_boxes, swept=swept, tolerance_m=tolerance_m)
+        plan_read = hit_read
+    else:
+        return plan_boxes.shape[-2], np.full(hit_boxes.shape[0], hit_boxes.shape[-2], dtype=np.int64)
+    return int(plan_read.max()), hit_read
