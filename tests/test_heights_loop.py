@@ -432,3 +432,42 @@ def test_the_step_records_sample_heights_are_followed_only_as_far_as_the_metrics
         for g, w in zip(got_overlap, want_overlap):
             np.testing.assert_array_equal(g, w)
     assert cut > 0  # some samples' heights stop before their ends
+
+
+@pytest.mark.parametrize("test_name", ["same_time", "any_time"])
+def test_hits_followed_only_as_far_as_the_test_reads_give_the_whole_follows_answers(test_name):
+    """``overlap_at_one_level`` follows each 2-D hit (and the plan) only through the last step
+    whose height the test with heights can read (``geometry.same_time_steps_read``,
+    ``any_time_steps_read``): its answers must be, to the bit, those of the test with every hit
+    and the plan followed to their ends, on paths along the lanes of a map with ramps and a
+    bridge (paths that stop, start on either level, leave each other's way early)."""
+    from p4p_sumo import geometry
+    from p4p_sumo.sumo.road_levels import overlap_at_one_level
+
+    levels, xy, heading, start = _stop_and_go_paths()
+    ok = np.isfinite(xy).all(axis=(1, 2))
+    xy, heading, start = xy[ok], heading[ok], start[ok]
+    boxes = np.concatenate([xy, heading[..., None], np.full(heading.shape + (1,), 4.5),
+                            np.full(heading.shape + (1,), 2.0)], axis=-1)
+    test = getattr(geometry, f"trajectories_overlap_{test_name}")
+    cut = 0
+    for p in range(0, len(boxes), 7):
+        plan, others = boxes[p], np.delete(boxes, p, axis=0)
+        others_start = np.delete(start, p)
+        # A fresh RoadLevels for the whole follows: nothing kept from the cut ones.
+        got = overlap_at_one_level(levels, test, plan, others, start[p], others_start)
+        flat = test(plan, others)
+        fresh = RoadLevels(levels.xy, levels.road_z_m, levels.heading_rad, levels.grid)
+        plan_z = fresh.follow_paths(plan[:, :2], plan[:, 2], start[p])
+        others_z = fresh.follow_paths(others[..., :2], others[..., 2], others_start)
+        want = test(plan, others, z_a=plan_z, z_b=others_z)
+        hit = flat.overlap
+        for g, w, f in zip(got, want, flat):
+            np.testing.assert_array_equal(g[hit], w[hit])
+            np.testing.assert_array_equal(g[~hit], f[~hit])
+        if test_name == "same_time":
+            read = geometry.same_time_steps_read(plan, others[hit])
+        else:
+            read = geometry.any_time_steps_read(flat)[1][hit]
+        cut += int((read < plan.shape[0]).sum())
+    assert cut > 0
