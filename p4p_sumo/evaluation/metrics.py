@@ -169,7 +169,8 @@ class StepRecord:
     #: ``agent_z_m``, realised boxes on another level than the plan are no conflict.
     ego_plan_z_m: np.ndarray | None = None
     #: (A, K, H) box heights (m) along the kept samples on maps with two road levels (None:
-    #: 2-D; NaN where not followed: samples that do not meet P_t in plan): with
+    #: 2-D; NaN where not followed: samples that do not meet P_t in plan, and each sample's
+    #: steps after its last one that meets P_t in plan, which no test reads): with
     #: ``ego_plan_z_m``, a sample crossing P_t on another level reveals no conflict.
     prediction_z_m: np.ndarray | None = None
 
