@@ -232,6 +232,18 @@ def _stop_and_go_paths():
     return levels, xy, heading, start
 
 
+def _followed_step_by_step(levels: RoadLevels, xy: np.ndarray, heading: np.ndarray, start: np.ndarray) -> np.ndarray:
+    """The heights along paths chosen one step after the other (the definition ``follow_paths``
+    must meet to the bit)."""
+    want = np.empty(heading.shape)
+    road = start.copy()
+    for k in range(xy.shape[1]):
+        rows, sample, plan_m = levels._candidates(xy[:, k], heading[:, k])
+        levels._choose(road, rows, sample, plan_m)
+        want[:, k] = road
+    return want
+
+
 def test_following_paths_that_stop_matches_choosing_every_step():
     """Paths that stand still for a while (stopped cars, a plan holding still) are not chosen
     again once they settle (``RoadLevels.follow_paths``): the heights must be those of choosing
@@ -240,15 +252,27 @@ def test_following_paths_that_stop_matches_choosing_every_step():
     levels, xy, heading, start = _stop_and_go_paths()
     got = levels.follow_paths(xy, heading, start)
 
-    want = np.empty(heading.shape)
-    road = start.copy()
-    for k in range(xy.shape[1]):
-        rows, sample, plan_m = levels._candidates(xy[:, k], heading[:, k])
-        levels._choose(road, rows, sample, plan_m)
-        want[:, k] = road
+    want = _followed_step_by_step(levels, xy, heading, start)
     np.testing.assert_array_equal(got, want)
     moving = (xy[:, 1:] != xy[:, :-1]).any(-1)
     assert (~moving).mean() > 0.2 and np.isfinite(got).any()
+    # Both kinds of step are in it: candidates all at one height (the generated map's flat
+    # roads: taken without choosing) and of several heights (ramps, the bridge).
+    rows, sample, _ = levels._candidates(xy.reshape(-1, 2), heading.reshape(-1))
+    one = levels._one_height(rows, sample, xy.shape[0] * xy.shape[1])
+    has = np.bincount(rows, minlength=one.size) > 0
+    assert 0.1 < np.isfinite(one[has]).mean() < 0.9
+
+
+def test_following_paths_on_lanes_of_measured_heights_matches_choosing_every_step():
+    """The same on lanes whose heights vary by millimetres from sample to sample, as measured
+    WOMD lanes do (no two candidates at one height, so every step is chosen)."""
+    levels, xy, heading, start = _stop_and_go_paths()
+    noisy = levels.road_z_m + np.random.default_rng(2).normal(0.0, 0.005, levels.road_z_m.shape)
+    levels = RoadLevels(levels.xy, noisy, levels.heading_rad, levels.grid)
+    got = levels.follow_paths(xy, heading, start)
+    want = _followed_step_by_step(levels, xy, heading, start)
+    np.testing.assert_array_equal(got, want)
 
 
 def test_a_predicted_sample_under_the_bridge_reveals_no_conflict(overpass):

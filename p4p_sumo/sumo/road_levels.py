@@ -227,8 +227,14 @@ class RoadLevels:
         distance, plus ``HEADING_COST_M_PER_RAD`` x the angle between the row's heading (NaN:
         none) and the lane's."""
         rows, sample, dx, dy = self.grid.within(xy)
+        return rows, sample, self._plan_cost(rows, sample, dx, dy, heading_rad)
+
+    def _plan_cost(self, rows: np.ndarray, sample: np.ndarray, dx: np.ndarray, dy: np.ndarray,
+                   heading_rad: np.ndarray) -> np.ndarray:
+        """``_candidates``'s plan cost (m) of pairs (position row, lane sample) ``dx, dy`` apart,
+        one pair at a time (the same bits for a pair whatever others are computed with it)."""
         turn = np.abs(np.angle(np.exp(1j * (self.heading_rad[sample] - heading_rad[rows]))))
-        return rows, sample, np.hypot(dx, dy) + HEADING_COST_M_PER_RAD * np.nan_to_num(turn)
+        return np.hypot(dx, dy) + HEADING_COST_M_PER_RAD * np.nan_to_num(turn)
 
     def _choose(self, road_z_m: np.ndarray, rows: np.ndarray, sample: np.ndarray, plan_m: np.ndarray) -> None:
         """Set ``road_z_m[row]`` to the height of the row's cheapest candidate: plan distance +
@@ -288,6 +294,20 @@ class RoadLevels:
         chosen = lowest < self.road_z_m.size  # False only where a cost is NaN (as in _choose)
         road[has[chosen]] = self.road_z_m[lowest[chosen]]
         return road
+
+    def _one_height(self, rows: np.ndarray, sample: np.ndarray, num_rows: int) -> np.ndarray:
+        """``(num_rows,)`` the height all candidates of a row share, bit for bit (pairs grouped by
+        row in row order, as ``SampleGrid.within`` gives them); NaN for a row without candidates
+        or with two heights (or a NaN one) among them."""
+        one = np.full(num_rows, np.nan)
+        if rows.size == 0:
+            return one
+        first = np.searchsorted(rows, np.arange(num_rows))
+        has = np.flatnonzero(np.bincount(rows, minlength=num_rows) > 0)
+        z = self.road_z_m[sample]
+        lo, hi = np.minimum.reduceat(z, first[has]), np.maximum.reduceat(z, first[has])
+        one[has] = np.where(lo == hi, lo, np.nan)
+        return one
 
     def _level_blind(self, first: np.ndarray, count: np.ndarray, sample: np.ndarray):
         """For groups of candidates (``_choice``'s slices): a test of heights before ``(R,)``,
@@ -407,17 +427,30 @@ class RoadLevels:
         run_at = np.flatnonzero(~same_input.ravel())  # each run's first step, flat (path * H + step)
         run_path, run_step = np.divmod(run_at, steps)
         run_len = np.diff(np.r_[run_at, out.size])
-        rows, sample, plan_m = self._candidates(flat_xy.reshape(-1, 2)[run_at], heading.ravel()[run_at])
+        rows, sample, dx, dy = self.grid.within(flat_xy.reshape(-1, 2)[run_at])
+        # A run whose candidates all have one height (bit for bit: a road at one exact height,
+        # as generated maps' flat roads are) has that height at every step, whatever the costs
+        # and the height before (every cost is finite, so the choice is one of them): it takes
+        # no plan cost and no choosing.
+        one_height = self._one_height(rows, sample, run_at.size)
+        flat_run = ~np.isnan(one_height)
+        if flat_run.any():
+            chosen = ~flat_run[rows]
+            rows, sample, dx, dy = rows[chosen], sample[chosen], dx[chosen], dy[chosen]
+            n = run_len[flat_run]
+            at = np.repeat(run_at[flat_run] - (np.cumsum(n) - n), n) + np.arange(int(n.sum()))
+            out.reshape(-1)[at] = np.repeat(one_height[flat_run], n)
+        plan_m = self._plan_cost(rows, sample, dx, dy, heading.ravel()[run_at])
         first = np.searchsorted(rows, np.arange(run_at.size))  # pairs come grouped by row, in order
         count = np.bincount(rows, minlength=run_at.size)
         opens_path = run_step == 0
         level_blind = self._level_blind(first, count, sample)
-        end = np.full(run_at.size, np.nan)  # the height after each run's last step
+        end = np.where(flat_run, one_height, np.nan)  # the height after each run's last step
         chosen_from = np.zeros(run_at.size, dtype=np.int64)  # the bits of the height it was chosen from
-        ever = np.zeros(run_at.size, dtype=bool)
+        ever = flat_run.copy()
         while True:
             before = np.where(opens_path, start[run_path], np.r_[np.nan, end[:-1]])
-            changed = ever & (chosen_from != before.view(np.int64))
+            changed = ever & (chosen_from != before.view(np.int64)) & ~flat_run
             # A run chosen from a height that, like the new one, leaves every candidate's rise at
             # 0 has the same first choice from both, so the same heights: it is not redone.
             same = changed & level_blind(chosen_from.view(np.float64)) & level_blind(before)
