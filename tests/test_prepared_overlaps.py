@@ -73,4 +73,7 @@ def test_forward_fill_matches_holding_step_by_step():
         np.testing.assert_array_equal(logs.after(step, fallback), want)
         np.testing.assert_array_equal(logged_future(states, valid, step, fallback), want)
     assert (logs.after(50, fallback)[1, :, TrajColumn.X] == fallback[1, StateColumn.X]).all()  # left: holds now
+    some = np.array([1, 0, 7, 11])  # the futures of some tracks only (the reactive policy's log followers)
+    for step in (0, 45, 90):
+        np.testing.assert_array_equal(logs.after(step, fallback, some), logs.after(step, fallback)[some])
     assert (logs.after(30, fallback)[1, 20:, TrajColumn.X] == states[1, np.flatnonzero(valid[1])[-1], StateColumn.X]).all()

@@ -112,12 +112,27 @@ class _StepView:
     history: np.ndarray  # (A, HISTORY_STEPS, STATE_DIM), NaN as 0: the relation predictor's input
     history_valid: np.ndarray  # (A, HISTORY_STEPS) bool
     ego_plan: np.ndarray  # (HORIZON_STEPS, TRAJ_DIM) for steps step .. step+79
-    futures: np.ndarray  # (A, HORIZON_STEPS, TRAJ_DIM): re-planned agents' last plans, the others' logs
-    future_valid: np.ndarray  # (A, HORIZON_STEPS) bool
-    future_boxes: BoxTrajectories  # (A, HORIZON_STEPS, 5) the futures as boxes (valid: future_valid of the log followers), prepared
+    #: (n,) the agents whose futures are tested: the log followers present with a valid step
+    #: ahead in their logs (every test's answer for any other agent is "no overlap", or dropped)
+    future_rows: np.ndarray
+    future_index: np.ndarray  # (A,) each agent's row in ``future_rows``, -1 where none
+    futures: np.ndarray  # (n, HORIZON_STEPS, TRAJ_DIM): the logged futures of ``future_rows``
+    future_valid: np.ndarray  # (n, HORIZON_STEPS) bool
+    future_boxes: BoxTrajectories  # (n, HORIZON_STEPS, 5) the futures as boxes, prepared
     #: once a step for the overlap tests against them (several per re-planned agent)
     #: (A,) height of the road under each box at step - 1 (None on a flat map: overlaps are 2-D)
     road_z_m: np.ndarray | None = None
+
+    def per_agent(self, overlap: np.ndarray, first_step: np.ndarray) -> SameTimeOverlap:
+        """A test's ``(..., n)`` answers against ``future_boxes`` as ``(..., A)`` ones: no
+        overlap (first step -1) for the agents not in ``future_rows``, which is what the test
+        says of a trajectory without a valid step."""
+        shape = overlap.shape[:-1] + (self.future_index.size,)
+        whole_overlap = np.zeros(shape, dtype=bool)
+        whole_first = np.full(shape, -1, dtype=np.int64)
+        whole_overlap[..., self.future_rows] = overlap
+        whole_first[..., self.future_rows] = first_step
+        return SameTimeOverlap(whole_overlap, whole_first)
 
 
 def _logged_path(states: np.ndarray, valid: np.ndarray, start: int, now_xy: np.ndarray, heading: float) -> Path:
@@ -337,14 +352,17 @@ class ReactivePolicy(AgentPolicy):
         now = agent_input.realised[:, step - 1]
         present = agent_input.realised_valid[:, step - 1].copy()
         present[ctx.ego_index] = False
-        futures = self.logs.after(step - 1, np.nan_to_num(now))
-        future_valid = np.zeros((tracks.num_tracks, HORIZON_STEPS), dtype=bool)
         t_idx = np.minimum(step + np.arange(HORIZON_STEPS), tracks.num_steps - 1)
-        future_valid[:] = tracks.valid[:, t_idx] & (step + np.arange(HORIZON_STEPS) < tracks.num_steps)
-        for a, r in self.replanned.items():
-            if r.plan is not None:
-                futures[a, :-1], futures[a, -1] = r.plan[1:], r.plan[-1]
-                future_valid[a] = True
+        future_valid = tracks.valid[:, t_idx] & (step + np.arange(HORIZON_STEPS) < tracks.num_steps)
+        # Only the log followers' futures are ever tested: every result for the ego, an absent
+        # agent or a re-planned one is dropped (``_newly_overlapping_the_ego``,
+        # ``_log_followers``), and a future without a valid step overlaps nothing; so the
+        # futures are made, boxed and prepared for the others only (``future_rows``).
+        rows = np.flatnonzero(self._log_followers_of(present) & future_valid.any(axis=1))
+        index = np.full(tracks.num_tracks, -1, dtype=np.int64)
+        index[rows] = np.arange(rows.size)
+        futures = self.logs.after(step - 1, np.nan_to_num(now), rows)
+        future_valid = future_valid[rows]
         return _StepView(
             step=step,
             now=now,
@@ -353,13 +371,12 @@ class ReactivePolicy(AgentPolicy):
             history=np.nan_to_num(agent_input.realised[:, step - HISTORY_STEPS : step]),
             history_valid=agent_input.realised_valid[:, step - HISTORY_STEPS : step],
             ego_plan=agent_input.ego_plan,
+            future_rows=rows,
+            future_index=index,
             futures=futures,
             future_valid=future_valid,
-            # Only the log followers' futures are ever tested: every result for the ego, an
-            # absent agent or a re-planned one is dropped (``_newly_overlapping_the_ego``,
-            # ``_log_followers``), so their boxes are invalid here and the tests skip them.
-            future_boxes=BoxTrajectories.prepare(trajectory_boxes(futures, self.lengths, self.widths),
-                                                 future_valid & self._log_followers_of(present)[:, None]),
+            future_boxes=BoxTrajectories.prepare(trajectory_boxes(futures, self.lengths[rows], self.widths[rows]),
+                                                 future_valid),
             road_z_m=None if self.levels is None else road_z_under_m(now),
         )
 
@@ -370,9 +387,9 @@ class ReactivePolicy(AgentPolicy):
         (``_batched_tests``)."""
         if ego_hit is None:
             ego = self.context.ego_index
-            everyone = np.arange(view.present.size)
-            ego_hit = self._overlap(trajectories_overlap_same_time, ego, view.ego_plan, view.future_boxes, everyone,
-                                    view.road_z_m).overlap
+            hit = self._overlap(trajectories_overlap_same_time, ego, view.ego_plan, view.future_boxes, view.future_rows,
+                                view.road_z_m)
+            ego_hit = view.per_agent(hit.overlap, hit.first_step).overlap
         hit = ego_hit & view.present
         return [int(a) for a in np.flatnonzero(hit) if a not in self.replanned]
 
@@ -435,9 +452,15 @@ class ReactivePolicy(AgentPolicy):
         now = view.now[a]
         if nominal is None:
             nominal = self._nominal(a, r, now, view.signals)
-        # Arc length from where the agent is now to each plan step (index h + 1).
-        pts = np.vstack([now[[StateColumn.X, StateColumn.Y]][None], nominal[:, :2]])
-        s_plan = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(pts, axis=0).T))])
+        # Arc length from where the agent is now to each plan step (index h + 1); arrays filled
+        # in place (np.vstack / np.diff / np.concatenate's bits, without their per-call cost).
+        pts = np.empty((len(nominal) + 1, 2))
+        pts[0] = now[[StateColumn.X, StateColumn.Y]]
+        pts[1:] = nominal[:, :2]
+        step_xy = pts[1:] - pts[:-1]
+        s_plan = np.empty(len(pts))
+        s_plan[0] = 0.0
+        np.cumsum(np.hypot(step_xy[:, 0], step_xy[:, 1]), out=s_plan[1:])
         follower_points, followers_hit = self._log_follower_stop_points(a, nominal, s_plan, view, follower_hits)
         stop_points = self._yield_stop_points(a, nominal, s_plan, view, planned, party_hits) + follower_points
         if not stop_points:
@@ -459,16 +482,16 @@ class ReactivePolicy(AgentPolicy):
         stop_boxes = self._boxes(b, stop_plan)
         movers = np.stack([stop_boxes, *(self._boxes(a, nominals[a]) for a in later)])  # (1 + m, H, 5)
         futures = view.future_boxes
-        num_agents = futures.boxes.shape[0]
-        own = BoxTrajectories.prepare(stop_boxes[None])  # everyone's futures, then the stop plan
+        num_rows = futures.boxes.shape[0]
+        own = BoxTrajectories.prepare(stop_boxes[None])  # the tested futures, then the stop plan
         targets = BoxTrajectories(*(np.concatenate([whole, part]) for whole, part in zip(futures, own)))
-        hit = trajectories_overlap_same_time(movers[:, None], targets, swept=True)  # (1 + m, A + 1)
-        overlap, first = hit.overlap[1:, num_agents].tolist(), hit.first_step[1:, num_agents].tolist()
+        hit = trajectories_overlap_same_time(movers[:, None], targets, swept=True)  # (1 + m, n + 1)
+        overlap, first = hit.overlap[1:, num_rows].tolist(), hit.first_step[1:, num_rows].tolist()
         for k, a in enumerate(later):
             party_hits[a][b] = (stop_plan, overlap[k], first[k])
         followers = self._log_followers(view)
-        return SameTimeOverlap(hit.overlap[0, :num_agents] & followers,
-                               np.where(followers, hit.first_step[0, :num_agents], -1))
+        mine = view.per_agent(hit.overlap[0, :num_rows], hit.first_step[0, :num_rows])
+        return SameTimeOverlap(mine.overlap & followers, np.where(followers, mine.first_step, -1))
 
     def _party_collisions(self, a: int, nominal: np.ndarray, parties: list[tuple[int, np.ndarray]], view: _StepView,
                           known: dict[int, tuple[np.ndarray, bool, int]] | None) -> SameTimeOverlap:
@@ -543,20 +566,21 @@ class ReactivePolicy(AgentPolicy):
         plans = [(ego, view.ego_plan), *nominals.items()]
         boxes = np.stack([self._boxes(a, plan) for a, plan in plans])  # (n + 1, H, 5)
         futures = view.future_boxes
-        num_agents = futures.boxes.shape[0]
-        if nominals:  # everyone's futures, then the plans: the rows of one prepared batch
+        num_rows = futures.boxes.shape[0]
+        if nominals:  # the tested futures, then the plans: the rows of one prepared batch
             own = BoxTrajectories.prepare(boxes)
             futures = BoxTrajectories(*(np.concatenate([whole, part]) for whole, part in zip(futures, own)))
-        hits = trajectories_overlap_same_time(boxes[:, None], futures, swept=True)  # (n + 1, A [+ n + 1])
-        overlap, first = hits.overlap[:, num_agents:].tolist(), hits.first_step[:, num_agents:].tolist()
+        hits = trajectories_overlap_same_time(boxes[:, None], futures, swept=True)  # (n + 1, rows [+ n + 1])
+        overlap, first = hits.overlap[:, num_rows:].tolist(), hits.first_step[:, num_rows:].tolist()
         party_hits = {a: {b: (plan_b, overlap[i][j], first[i][j]) for j, (b, plan_b) in enumerate(plans) if b != a}
                       for i, a in enumerate(nominals, start=1)}
-        ego_hit = hits.overlap[0, :num_agents]
+        against_futures = view.per_agent(hits.overlap[:, :num_rows], hits.first_step[:, :num_rows])  # (n + 1, A)
+        ego_hit = against_futures.overlap[0]
         followers = self._log_followers(view)
         if not followers.any():
             return ego_hit, {}, party_hits
-        follower_hits = {a: SameTimeOverlap(hits.overlap[i, :num_agents] & followers,
-                                            np.where(followers, hits.first_step[i, :num_agents], -1))
+        follower_hits = {a: SameTimeOverlap(against_futures.overlap[i] & followers,
+                                            np.where(followers, against_futures.first_step[i], -1))
                          for i, a in enumerate(nominals, start=1)}
         return ego_hit, follower_hits, party_hits
 
@@ -573,7 +597,9 @@ class ReactivePolicy(AgentPolicy):
         if not followers.any():
             return {}
         boxes = np.stack([self._boxes(a, plan) for a, plan in plans.items()])  # (n, H, 5)
-        hits = trajectories_overlap_same_time(boxes[:, None], view.future_boxes.only(followers), swept=True)
+        hits = trajectories_overlap_same_time(boxes[:, None], view.future_boxes.only(followers[view.future_rows]),
+                                              swept=True)
+        hits = view.per_agent(hits.overlap, hits.first_step)
         return {a: SameTimeOverlap(hits.overlap[i], hits.first_step[i]) for i, a in enumerate(plans)}
 
     def _log_follower_stop_points(self, a: int, nominal: np.ndarray, s_plan: np.ndarray, view: _StepView,
@@ -590,12 +616,14 @@ class ReactivePolicy(AgentPolicy):
         if follower_hits is not None:
             hits = SameTimeOverlap(follower_hits.overlap & followers, follower_hits.first_step)
         else:
-            hits = self._overlap(trajectories_overlap_same_time, a, nominal, view.future_boxes.only(followers),
-                                 np.arange(followers.size), view.road_z_m, swept=True)
+            rows = view.future_rows
+            hits = self._overlap(trajectories_overlap_same_time, a, nominal, view.future_boxes.only(followers[rows]),
+                                 rows, view.road_z_m, swept=True)
+            hits = view.per_agent(hits.overlap, hits.first_step)
         points = []
         for b in np.flatnonzero(hits.overlap):
             k = int(hits.first_step[b])
-            if not P4PPlanner._hit_from_behind(nominal[k], view.futures[b, k]):
+            if not P4PPlanner._hit_from_behind(nominal[k], view.futures[view.future_index[b], k]):
                 points.append(float(s_plan[k + 1]) - YIELD_MARGIN_M)
         return points, hits.overlap
 
@@ -611,8 +639,10 @@ class ReactivePolicy(AgentPolicy):
             return []
         if followers_hit is not None:
             return [int(b) for b in np.flatnonzero(followers_hit & followers)]
-        pull = self._overlap(trajectories_overlap_same_time, a, plan, view.future_boxes.only(followers),
-                             np.arange(followers.size), view.road_z_m).overlap
+        rows = view.future_rows
+        pull = self._overlap(trajectories_overlap_same_time, a, plan, view.future_boxes.only(followers[rows]), rows,
+                             view.road_z_m)
+        pull = view.per_agent(pull.overlap, pull.first_step).overlap
         return [int(b) for b in np.flatnonzero(pull)]
 
     def _targets(self, view: _StepView, planned: dict[int, np.ndarray]) -> AgentTargets:

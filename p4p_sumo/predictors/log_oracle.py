@@ -29,16 +29,28 @@ class LoggedFutures:
         #: (A * T, TRAJ_DIM) the log in the trajectory layout, one row per track and step
         self._rows = _as_trajectory(np.asarray(states, dtype=np.float64)).reshape(-1, TRAJ_DIM)
 
-    def after(self, step: int, fallback: np.ndarray) -> np.ndarray:
+    def after(self, step: int, fallback: np.ndarray, tracks: np.ndarray | None = None) -> np.ndarray:
         """``(A, HORIZON_STEPS, TRAJ_DIM)`` logged future after ``step`` (steps step+1..step+80),
         holding the last valid state where a step is invalid or past the log's end, starting
-        from ``fallback`` (``(A, STATE_DIM)``, the current state)."""
+        from ``fallback`` (``(A, STATE_DIM)``, the current state). ``tracks``: ``(n,)`` track
+        rows, for the futures of those only (``(n, HORIZON_STEPS, TRAJ_DIM)``, the same rows to
+        the bit; the reactive policy needs the log followers' only)."""
         t = np.minimum(step + 1 + np.arange(HORIZON_STEPS), self.num_steps - 1)
-        source = self.last_valid[:, t]
-        from_log = source > step  # a valid step after ``step`` holds, else the fallback
-        rows = np.arange(self.num_tracks)[:, None] * self.num_steps + np.maximum(source, 0)
-        held = np.take(self._rows, rows, axis=0)
-        return np.where(from_log[..., None], held, _as_trajectory(np.asarray(fallback, dtype=np.float64))[:, None, :])
+        fallback = np.asarray(fallback, dtype=np.float64)
+        if tracks is None:
+            tracks = np.arange(self.num_tracks)
+        else:
+            tracks = np.asarray(tracks, dtype=np.int64)
+            fallback = fallback[tracks]
+        source = self.last_valid[tracks[:, None], t]
+        rows = tracks[:, None] * self.num_steps + np.maximum(source, 0)
+        held = np.take(self._rows, rows, axis=0)  # a fresh array: the fallback is written into it
+        # A valid step after ``step`` holds, else the fallback (the few steps past a track's
+        # log: set in place, not a where() over every step and column).
+        track, step_k = np.nonzero(source <= step)
+        if track.size:
+            held[track, step_k] = _as_trajectory(fallback[track])
+        return held
 
 
 def _as_trajectory(states: np.ndarray) -> np.ndarray:
