@@ -21,6 +21,7 @@ from __future__ import annotations
 import bisect
 import math
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
@@ -83,7 +84,10 @@ class Path:
     def xy_at(self, s: np.ndarray) -> np.ndarray:
         """``(..., 2)`` points at arc lengths ``s`` (clipped to the path)."""
         s = np.minimum(np.maximum(s, 0.0), self.length_m)  # np.clip, without its per-call overhead
-        return np.stack([np.interp(s, self.s_m, self.points[:, 0]), np.interp(s, self.s_m, self.points[:, 1])], axis=-1)
+        out = np.empty(np.shape(s) + (2,))  # filled column by column: np.stack's bits, not its cost
+        out[..., 0] = np.interp(s, self.s_m, self.points[:, 0])
+        out[..., 1] = np.interp(s, self.s_m, self.points[:, 1])
+        return out
 
     def heading_at(self, s: np.ndarray) -> np.ndarray:
         """Direction of the segment holding each ``s`` (rad)."""
@@ -103,14 +107,12 @@ class Path:
         route that passes near itself must not be projected onto its later part)."""
         if len(self.points) < 2:
             return 0.0, float(np.hypot(*(self.points[0] - xy)))
-        a, b = self.points[:-1], self.points[1:]
-        ab = b - a
-        denom = np.maximum((ab * ab).sum(axis=1), 1e-12)
+        a, ab, denom = self._segments
         # np.minimum / np.maximum: np.clip without its per-call overhead (the same values; a zero
         # may lose its sign, which no sum or product below keeps).
         t = np.minimum(np.maximum(((xy - a) * ab).sum(axis=1) / denom, 0.0), 1.0)
         if s_min_m is not None or s_max_m is not None:
-            seg_len = np.sqrt(denom)
+            seg_len = self._segment_lengths_m
             lo = -np.inf if s_min_m is None else min(float(s_min_m), self.length_m)
             hi = np.inf if s_max_m is None else max(float(s_max_m), lo)
             inside = (self.s_m[1:] >= lo) & (self.s_m[:-1] <= hi)
@@ -123,13 +125,28 @@ class Path:
         k = int(np.argmin(d))
         return float(self.s_m[k] + t[k] * np.sqrt(denom[k])), float(d[k])
 
+    @cached_property
+    def _segments(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """``project``'s segment starts, vectors and squared lengths (at least 1e-12), made once
+        per path: a route is projected on every step of a run."""
+        a = self.points[:-1]
+        ab = self.points[1:] - a
+        return a, ab, np.maximum((ab * ab).sum(axis=1), 1e-12)
+
+    @cached_property
+    def _segment_lengths_m(self) -> np.ndarray:
+        return np.sqrt(self._segments[2])
+
     def sub_path(self, start_s_m: float) -> Path:
         """The path from ``start_s_m`` on, re-parameterised from 0."""
-        k = int(np.searchsorted(self.s_m, start_s_m, side="right"))
-        first = self.xy_at(np.array(start_s_m))
-        limit0 = self.speed_limit_at(np.array(start_s_m))
-        points = np.vstack([first, self.points[k:]])
-        limits = np.concatenate([[limit0], self.speed_limit_mps[k:]])
+        k = int(self.s_m.searchsorted(start_s_m, side="right"))
+        rest = len(self.points) - k
+        points = np.empty((rest + 1, 2))  # the point at start_s_m, then the vertices past it
+        points[0] = self.xy_at(np.array(start_s_m))
+        points[1:] = self.points[k:]
+        limits = np.empty(rest + 1)
+        limits[0] = self.speed_limit_at(np.array(start_s_m))
+        limits[1:] = self.speed_limit_mps[k:]
         return Path.from_points(points, limits)
 
 
@@ -299,13 +316,19 @@ class _NominalSteps:
         """Up to ``steps`` steps from ``(cur_s, cur_v)`` that hold with the target fixed at the
         first step's (at least one)."""
         target = self._target(cur_s)
+        # Running sums from the current value (arrays filled in place, not np.r_: its per-call
+        # cost was a tenth of a nominal plan's).
+        terms = np.full(steps + 1, self.speed_up if cur_v < target else -self.slow_down)
+        terms[0] = cur_v
         if cur_v < target:
-            v = np.minimum(np.cumsum(np.r_[cur_v, np.full(steps, self.speed_up)])[1:], target)
+            v = np.minimum(terms.cumsum()[1:], target)
         else:
-            v = np.maximum(np.cumsum(np.r_[cur_v, np.full(steps, -self.slow_down)])[1:], target)
-        s = np.cumsum(np.r_[cur_s, v * STEP_S])  # s[k]: before step k, then after it
+            v = np.maximum(terms.cumsum()[1:], target)
+        terms[0] = cur_s
+        np.multiply(v, STEP_S, out=terms[1:])
+        s = terms.cumsum()  # s[k]: before step k, then after it
         # The loop's own target at each step, from where the block put the step before.
-        lane = np.maximum(np.searchsorted(self.vertex_s, s[:-1], side="right") - 1, 0)
+        lane = np.maximum(self.vertex_s.searchsorted(s[:-1], side="right") - 1, 0)
         actual = np.minimum(self.lane_limits[lane], np.sqrt(self.two_decel * np.maximum(self.length - s[:-1], 0.0)))
         holds = (actual == target) & (s[1:] <= self.length)
         keep = max(int(np.argmin(holds)) if not holds.all() else steps, 1)

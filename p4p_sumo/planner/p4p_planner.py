@@ -19,7 +19,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from p4p_sumo.errors import InputError
-from p4p_sumo.scenario import StateColumn, normalize_angle
+from p4p_sumo.scenario import StateColumn, normalize_angle, wrap_angle
 from p4p_sumo.geometry import SameTimeOverlap, rows_that_may_meet, trajectories_overlap_same_time
 from p4p_sumo.sumo.lane_graph import SumoLaneGraph, motion_heading
 from p4p_sumo.kinematics import Path, join_with_bezier, nominal_profile, stop_profile, trajectory_along
@@ -231,7 +231,7 @@ class P4PPlanner:
         s_now, lateral = self.progress.advance(xy)
         self._path_offset_s = s_now
         lane_heading = float(route.heading_at(np.array(s_now)))
-        heading_err = abs(float(normalize_angle(heading - lane_heading)))
+        heading_err = abs(wrap_angle(heading - lane_heading))  # normalize_angle's bits, in floats
         if lateral <= _JOIN_LATERAL_M and heading_err <= _JOIN_HEADING_RAD:
             return route.sub_path(s_now)
         speed = float(np.hypot(ego_state[StateColumn.VX], ego_state[StateColumn.VY]))
