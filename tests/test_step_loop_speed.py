@@ -214,9 +214,9 @@ def test_batched_log_follower_test_matches_the_per_agent_test(monkeypatch):
     stops_tested = []
     plain_stop = ReactivePolicy._test_against_stop
 
-    def count_stop_tests(self, b, stop_plan, later, nominals, party_hits, view):
+    def count_stop_tests(self, b, stop_plan, later, nominals, party_hits):
         stops_tested.append(len(later))
-        return plain_stop(self, b, stop_plan, later, nominals, party_hits, view)
+        return plain_stop(self, b, stop_plan, later, nominals, party_hits)
 
     monkeypatch.setattr(ReactivePolicy, "_test_against_stop", count_stop_tests)
     monkeypatch.setattr(ReactivePolicy, "_newly_overlapping_the_ego", ego_both_ways)

@@ -415,10 +415,9 @@ class ReactivePolicy(AgentPolicy):
             r = self.replanned[a]
             plan, hits[a] = self._plan_agent(a, r, view, planned, nominals[a], follower_hits.get(a), party_hits.get(a))
             r.plan = planned[a] = plan
-            if plan is not nominals[a] and party_hits:
-                stop_hits[a] = self._test_against_stop(a, plan, order[i + 1:], nominals, party_hits, view)
-        stop_hits.update(self._log_follower_hits({a: planned[a] for a in order if hits[a] is None and a not in stop_hits},
-                                                 view))
+            if plan is not nominals[a] and party_hits and order[i + 1:]:
+                self._test_against_stop(a, plan, order[i + 1:], nominals, party_hits)
+        stop_hits.update(self._log_follower_hits({a: planned[a] for a in order if hits[a] is None}, view))
         for a in order:
             hit = hits[a] if hits[a] is not None else (stop_hits[a].overlap if a in stop_hits else None)
             for b in self._pulled_in(a, planned[a], view, queued, hit):
@@ -471,27 +470,18 @@ class ReactivePolicy(AgentPolicy):
                                 heading_on_point_rad=now[StateColumn.HEADING]), None
 
     def _test_against_stop(self, b: int, stop_plan: np.ndarray, later: list[int], nominals: dict[int, np.ndarray],
-                           party_hits: dict[int, dict[int, tuple[np.ndarray, bool, int]]],
-                           view: _StepView) -> SameTimeOverlap:
-        """Agent ``b`` stops this step (its final plan is not its nominal one): in one call (on a
-        flat map), the swept same-step tests of ``stop_plan`` against the log followers' futures
-        (returned: ``_log_follower_hits``' answer, cut to the followers after the test) and of
-        each of the ``later`` agents' nominal plans against ``stop_plan`` (added to
-        ``party_hits``, ``_batched_tests``, where ``_party_collisions`` takes them). Per pair the
-        test those would run, to the bit."""
-        stop_boxes = self._boxes(b, stop_plan)
-        movers = np.stack([stop_boxes, *(self._boxes(a, nominals[a]) for a in later)])  # (1 + m, H, 5)
-        futures = view.future_boxes
-        num_rows = futures.boxes.shape[0]
-        own = BoxTrajectories.prepare(stop_boxes[None])  # the tested futures, then the stop plan
-        targets = BoxTrajectories(*(np.concatenate([whole, part]) for whole, part in zip(futures, own)))
-        hit = trajectories_overlap_same_time(movers[:, None], targets, swept=True)  # (1 + m, n + 1)
-        overlap, first = hit.overlap[1:, num_rows].tolist(), hit.first_step[1:, num_rows].tolist()
+                           party_hits: dict[int, dict[int, tuple[np.ndarray, bool, int]]]) -> None:
+        """Agent ``b`` stops this step (its final plan is not its nominal one): the swept
+        same-step tests of each of the ``later`` agents' nominal plans against ``stop_plan``, in
+        one call (on a flat map), added to ``party_hits`` (``_batched_tests``, where
+        ``_party_collisions`` takes them). Per pair the test it would run, to the bit. The stop
+        plan's test against the log followers waits for the batch of all stop plans
+        (``_log_follower_hits``): nothing planned before the queue needs it."""
+        movers = np.stack([self._boxes(a, nominals[a]) for a in later])  # (m, H, 5)
+        hit = trajectories_overlap_same_time(movers[:, None], self._boxes(b, stop_plan)[None], swept=True)  # (m, 1)
+        overlap, first = hit.overlap[:, 0].tolist(), hit.first_step[:, 0].tolist()
         for k, a in enumerate(later):
             party_hits[a][b] = (stop_plan, overlap[k], first[k])
-        followers = self._log_followers(view)
-        mine = view.per_agent(hit.overlap[0, :num_rows], hit.first_step[0, :num_rows])
-        return SameTimeOverlap(mine.overlap & followers, np.where(followers, mine.first_step, -1))
 
     def _party_collisions(self, a: int, nominal: np.ndarray, parties: list[tuple[int, np.ndarray]], view: _StepView,
                           known: dict[int, tuple[np.ndarray, bool, int]] | None) -> SameTimeOverlap:
