@@ -93,8 +93,14 @@ class Path:
         """Direction of the segment holding each ``s`` (rad)."""
         if len(self.points) < 2:
             return np.zeros(np.shape(s))
-        k = np.minimum(np.maximum(np.searchsorted(self.s_m, s, side="right") - 1, 0), len(self.points) - 2)
-        d = self.points[k + 1] - self.points[k]
+        k = np.minimum(np.maximum(self.s_m.searchsorted(s, side="right") - 1, 0), len(self.points) - 2)
+        return self._segment_headings_rad[k]
+
+    @cached_property
+    def _segment_headings_rad(self) -> np.ndarray:
+        """``(M-1,)`` the direction of each segment, made once per path (``heading_at`` is asked
+        for every plan step; the same arctan2 of the same differences)."""
+        d = self.points[1:] - self.points[:-1]
         return np.arctan2(d[..., 1], d[..., 0])
 
     def speed_limit_at(self, s: np.ndarray) -> np.ndarray:

@@ -162,6 +162,69 @@ def test_nominal_profile_matches_the_numpy_loop():
             np.testing.assert_array_equal(got, want)
 
 
+def test_path_queries_match_the_per_call_numpy_code():
+    """``Path``'s segment geometry made once per path (headings, projections) and its filled
+    arrays (``xy_at``, ``sub_path``) give the bits of the per-call code they replaced."""
+    rng = np.random.default_rng(8)
+    for _ in range(200):
+        n = int(rng.integers(2, 40))
+        points = np.cumsum(rng.uniform(-3.0, 6.0, (n, 2)), axis=0)
+        path = Path.from_points(points, rng.choice([5.0, 13.4], n))
+        pts, s_m = path.points, path.s_m
+        s = rng.uniform(-1.0, path.length_m + 1.0, 80)
+        k = np.minimum(np.maximum(np.searchsorted(s_m, s, side="right") - 1, 0), len(pts) - 2)
+        d = pts[k + 1] - pts[k]
+        np.testing.assert_array_equal(path.heading_at(s), np.arctan2(d[..., 1], d[..., 0]))
+        clipped = np.clip(s, 0.0, path.length_m)
+        np.testing.assert_array_equal(path.xy_at(s), np.stack([np.interp(clipped, s_m, pts[:, 0]),
+                                                                np.interp(clipped, s_m, pts[:, 1])], axis=-1))
+        start = float(rng.uniform(0.0, path.length_m))
+        k0 = int(np.searchsorted(s_m, start, side="right"))
+        want = Path.from_points(np.vstack([path.xy_at(np.array(start)), pts[k0:]]),
+                                np.concatenate([[path.speed_limit_at(np.array(start))], path.speed_limit_mps[k0:]]))
+        got = path.sub_path(start)
+        for field in ("points", "s_m", "speed_limit_mps"):
+            np.testing.assert_array_equal(getattr(got, field), getattr(want, field))
+        xy = pts[int(rng.integers(n))] + rng.normal(0.0, 2.0, 2)
+        a, b = pts[:-1], pts[1:]
+        ab = b - a
+        denom = np.maximum((ab * ab).sum(axis=1), 1e-12)
+        t = np.clip(((xy - a) * ab).sum(axis=1) / denom, 0.0, 1.0)
+        dist = np.hypot(*(a + t[:, None] * ab - xy).T)
+        j = int(np.argmin(dist))
+        assert path.project(xy) == (float(s_m[j] + t[j] * np.sqrt(denom[j])), float(dist[j]))
+
+
+def test_the_policy_prepares_the_futures_of_the_log_followers_only(monkeypatch):
+    """A busy bundled scene: the futures made, boxed and prepared each step are those of the log
+    followers present with a valid step ahead in their logs, exactly (the tests' answers for the
+    others are "no overlap" or dropped), and each is the log's future of that agent."""
+    views = []
+    plain_observe = ReactivePolicy._observe
+
+    def keep(self, agent_input):
+        view = plain_observe(self, agent_input)
+        views.append((self, view, self._log_followers_of(view.present)))  # who follows its log then
+        return view
+
+    monkeypatch.setattr(ReactivePolicy, "_observe", keep)
+    scenario, network = prepare_scenario(None, "344b8c549f39d0b2")
+    run_prepared(scenario, network, RunOptions(predictor="cv", agents="reactive", max_steps=12))
+    tracks = scenario.tracks
+    fewer = 0
+    for policy, view, followers in views:
+        ahead = np.zeros(tracks.num_tracks, dtype=bool)
+        ahead[:] = [tracks.valid[a, view.step:view.step + 80].any() for a in range(tracks.num_tracks)]
+        want = np.flatnonzero(followers & ahead)
+        np.testing.assert_array_equal(view.future_rows, want)
+        assert (view.future_index[want] == np.arange(want.size)).all() and (view.future_index >= 0).sum() == want.size
+        everyone = policy.logs.after(view.step - 1, np.nan_to_num(view.now))
+        np.testing.assert_array_equal(view.futures, everyone[want])
+        assert view.future_boxes.boxes.shape[0] == want.size
+        fewer += want.size < tracks.num_tracks
+    assert len(views) >= 10 and fewer == len(views)
+
+
 def test_batched_log_follower_test_matches_the_per_agent_test(monkeypatch):
     """A busy bundled scene (106 tracks, agents re-planned over many steps): each batched answer
     (the ego's plan against everyone's futures and nominal plans against the log followers in

@@ -173,6 +173,7 @@ class ReactivePolicy(AgentPolicy):
         self.insisting = {int(a) for a in np.flatnonzero((draws < self.insisting_share)
                                                          & np.isin(kinds, (ObjectType.VEHICLE, ObjectType.CYCLIST)))}
         self.replanned: dict[int, _Replanned] = {}
+        self._plan_boxes: dict[int, tuple[np.ndarray, int, np.ndarray]] = {}
         self.replanned_order: list[int] = []
         #: agent -> the step it first had the ego across its path ahead, by surprise
         self._ego_crossing_since: dict[int, int] = {}
@@ -185,7 +186,14 @@ class ReactivePolicy(AgentPolicy):
 
     # -- building blocks -----------------------------------------------------------------------
     def _boxes(self, a: int, traj: np.ndarray) -> np.ndarray:
-        return trajectory_boxes(traj, self.lengths[a], self.widths[a])
+        """Agent ``a``'s plan ``traj`` as boxes, made once per plan and step (a plan is tested in
+        several calls: the batches, its parties', ``_ahead_on_path``); read-only."""
+        made = self._plan_boxes.get(id(traj))
+        if made is not None and made[0] is traj and made[1] == a:
+            return made[2]
+        boxes = trajectory_boxes(traj, self.lengths[a], self.widths[a])
+        self._plan_boxes[id(traj)] = (traj, a, boxes)
+        return boxes
 
     def _start_replanning(self, a: int, state: np.ndarray, step: int, history: np.ndarray | None = None,
                           history_valid: np.ndarray | None = None) -> _Replanned:
@@ -332,6 +340,8 @@ class ReactivePolicy(AgentPolicy):
     def compute_agent_states(self, agent_input: AgentInput) -> AgentTargets:
         """Who is re-planned, plan each of them (yielding where it must), then everyone's state:
         the steps of the module docstring, one method each."""
+        #: id(plan) -> (plan, agent, its boxes) this step (``_boxes``); the plans are held, so no id recurs
+        self._plan_boxes: dict[int, tuple[np.ndarray, int, np.ndarray]] = {}
         view = self._observe(agent_input)
         # Those re-planned before this step: their nominal plans depend on nothing planned this
         # step, so they are made first, and tested in the ego's batch (``_batched_tests``).
