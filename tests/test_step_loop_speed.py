@@ -202,8 +202,8 @@ def test_the_policy_prepares_the_futures_of_the_log_followers_only(monkeypatch):
     views = []
     plain_observe = ReactivePolicy._observe
 
-    def keep(self, agent_input):
-        view = plain_observe(self, agent_input)
+    def keep(self, agent_input, *args):
+        view = plain_observe(self, agent_input, *args)
         views.append((self, view, self._log_followers_of(view.present)))  # who follows its log then
         return view
 

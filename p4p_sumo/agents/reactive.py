@@ -120,6 +120,9 @@ class _StepView:
     future_valid: np.ndarray  # (n, HORIZON_STEPS) bool
     future_boxes: BoxTrajectories  # (n, HORIZON_STEPS, 5) the futures as boxes, prepared
     #: once a step for the overlap tests against them (several per re-planned agent)
+    #: (n + 1 + m, HORIZON_STEPS, 5) on a flat map: ``future_boxes``, then the ego's plan and the
+    #: m nominal plans of the agents re-planned before this step, prepared together
+    batch: BoxTrajectories
     #: (A,) height of the road under each box at step - 1 (None on a flat map: overlaps are 2-D)
     road_z_m: np.ndarray | None = None
 
@@ -160,6 +163,8 @@ class ReactivePolicy(AgentPolicy):
         self.relation_threshold = float(relation_threshold)
         self.relation_weights = relation_weights
         self.insisting_share = float(insisting_share)
+        #: id(plan) -> (plan, agent, its boxes) this step (``_boxes``); the plans are held, so no id recurs
+        self._plan_boxes: dict[int, tuple[np.ndarray, int, np.ndarray]] = {}
 
     def initialize(self, context: AgentPolicyContext) -> None:
         super().initialize(context)
@@ -173,7 +178,6 @@ class ReactivePolicy(AgentPolicy):
         self.insisting = {int(a) for a in np.flatnonzero((draws < self.insisting_share)
                                                          & np.isin(kinds, (ObjectType.VEHICLE, ObjectType.CYCLIST)))}
         self.replanned: dict[int, _Replanned] = {}
-        self._plan_boxes: dict[int, tuple[np.ndarray, int, np.ndarray]] = {}
         self.replanned_order: list[int] = []
         #: agent -> the step it first had the ego across its path ahead, by surprise
         self._ego_crossing_since: dict[int, int] = {}
@@ -340,28 +344,36 @@ class ReactivePolicy(AgentPolicy):
     def compute_agent_states(self, agent_input: AgentInput) -> AgentTargets:
         """Who is re-planned, plan each of them (yielding where it must), then everyone's state:
         the steps of the module docstring, one method each."""
-        #: id(plan) -> (plan, agent, its boxes) this step (``_boxes``); the plans are held, so no id recurs
-        self._plan_boxes: dict[int, tuple[np.ndarray, int, np.ndarray]] = {}
-        view = self._observe(agent_input)
+        self._plan_boxes = {}  # a plan's boxes are made once a step
         # Those re-planned before this step: their nominal plans depend on nothing planned this
         # step, so they are made first, and tested in the ego's batch (``_batched_tests``).
-        nominals = {a: self._nominal(a, self.replanned[a], view.now[a], view.signals)
-                    for a in self.replanned_order if view.present[a]}
+        step = agent_input.step
+        present = self._present(agent_input)
+        signals = self.context.signal_states(step - 1) if self.context.signal_states else {}
+        nominals = {a: self._nominal(a, self.replanned[a], agent_input.realised[a, step - 1], signals)
+                    for a in self.replanned_order if present[a]}
+        view = self._observe(agent_input, present, signals, nominals)
         ego_hit, follower_hits, party_hits = self._batched_tests(nominals, view)
         planned = self._plan_replanned(view, self._newly_overlapping_the_ego(view, ego_hit), nominals, follower_hits,
                                        party_hits)
         return self._targets(view, planned)
 
-    def _observe(self, agent_input: AgentInput) -> _StepView:
-        """The run at ``step - 1`` and everyone's future as it stands (re-planned agents' last
-        plans, shifted by the step; the others' logs). Who must be re-planned, and whom a
-        re-planned agent must not run into, is judged against these futures."""
+    def _present(self, agent_input: AgentInput) -> np.ndarray:
+        """``(A,)`` the agents in the world at ``step - 1``, the ego excluded."""
+        present = agent_input.realised_valid[:, agent_input.step - 1].copy()
+        present[self.context.ego_index] = False
+        return present
+
+    def _observe(self, agent_input: AgentInput, present: np.ndarray, signals: dict[str, str],
+                 nominals: dict[int, np.ndarray]) -> _StepView:
+        """The run at ``step - 1`` and the log followers' futures as they stand. Who must be
+        re-planned, and whom a re-planned agent must not run into, is judged against these
+        futures. On a flat map their boxes are prepared in one batch with the ego's plan and the
+        ``nominals`` after them (``_StepView.batch``, ``_batched_tests``' targets)."""
         ctx = self.context
         tracks = ctx.scenario.tracks
         step = agent_input.step
         now = agent_input.realised[:, step - 1]
-        present = agent_input.realised_valid[:, step - 1].copy()
-        present[ctx.ego_index] = False
         t_idx = np.minimum(step + np.arange(HORIZON_STEPS), tracks.num_steps - 1)
         future_valid = tracks.valid[:, t_idx] & (step + np.arange(HORIZON_STEPS) < tracks.num_steps)
         # Only the log followers' futures are ever tested: every result for the ego, an absent
@@ -373,11 +385,25 @@ class ReactivePolicy(AgentPolicy):
         index[rows] = np.arange(rows.size)
         futures = self.logs.after(step - 1, np.nan_to_num(now), rows)
         future_valid = future_valid[rows]
+        plans = [(ctx.ego_index, agent_input.ego_plan), *nominals.items()] if self.levels is None else []
+        # The futures' boxes (``trajectory_boxes``' columns), then the plans': one array, one
+        # prepare (a row's validity, radii and bounding box are its own: the same bits as
+        # preparing the parts apart and concatenating them).
+        boxes = np.empty((rows.size + len(plans), HORIZON_STEPS, 5))
+        boxes[:rows.size, :, :2] = futures[..., TrajColumn.X : TrajColumn.Y + 1]
+        boxes[:rows.size, :, 2] = futures[..., TrajColumn.HEADING]
+        boxes[:rows.size, :, 3] = self.lengths[rows, None]
+        boxes[:rows.size, :, 4] = self.widths[rows, None]
+        for k, (a, plan) in enumerate(plans, start=rows.size):
+            boxes[k] = self._boxes(a, plan)
+        valid = np.ones(boxes.shape[:2], dtype=bool)
+        valid[:rows.size] = future_valid
+        batch = BoxTrajectories.prepare(boxes, valid)
         return _StepView(
             step=step,
             now=now,
             present=present,
-            signals=ctx.signal_states(step - 1) if ctx.signal_states else {},
+            signals=signals,
             history=np.nan_to_num(agent_input.realised[:, step - HISTORY_STEPS : step]),
             history_valid=agent_input.realised_valid[:, step - HISTORY_STEPS : step],
             ego_plan=agent_input.ego_plan,
@@ -385,8 +411,8 @@ class ReactivePolicy(AgentPolicy):
             future_index=index,
             futures=futures,
             future_valid=future_valid,
-            future_boxes=BoxTrajectories.prepare(trajectory_boxes(futures, self.lengths[rows], self.widths[rows]),
-                                                 future_valid),
+            future_boxes=BoxTrajectories(*(part[:rows.size] for part in batch)),
+            batch=batch,
             road_z_m=None if self.levels is None else road_z_under_m(now),
         )
 
@@ -564,12 +590,10 @@ class ReactivePolicy(AgentPolicy):
             return None, {}, {}
         ego = self.context.ego_index
         plans = [(ego, view.ego_plan), *nominals.items()]
-        boxes = np.stack([self._boxes(a, plan) for a, plan in plans])  # (n + 1, H, 5)
-        futures = view.future_boxes
-        num_rows = futures.boxes.shape[0]
-        if nominals:  # the tested futures, then the plans: the rows of one prepared batch
-            own = BoxTrajectories.prepare(boxes)
-            futures = BoxTrajectories(*(np.concatenate([whole, part]) for whole, part in zip(futures, own)))
+        num_rows = view.future_boxes.boxes.shape[0]
+        boxes = view.batch.boxes[num_rows:]  # (n + 1, H, 5): the plans' rows of the batch
+        # The tested futures, then the plans (the rows of one prepared batch, ``_observe``).
+        futures = view.batch if nominals else view.future_boxes
         hits = trajectories_overlap_same_time(boxes[:, None], futures, swept=True)  # (n + 1, rows [+ n + 1])
         overlap, first = hits.overlap[:, num_rows:].tolist(), hits.first_step[:, num_rows:].tolist()
         party_hits = {a: {b: (plan_b, overlap[i][j], first[i][j]) for j, (b, plan_b) in enumerate(plans) if b != a}
