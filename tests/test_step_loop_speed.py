@@ -198,7 +198,7 @@ def test_path_queries_match_the_per_call_numpy_code():
 def test_the_policy_prepares_the_futures_of_the_log_followers_only(monkeypatch):
     """A busy bundled scene: the futures made, boxed and prepared each step are those of the log
     followers present with a valid step ahead in their logs, exactly (the tests' answers for the
-    others are "no overlap" or dropped), and each is the log's future of that agent."""
+    others are "no overlap" or dropped), and each is the log's future of that agent as boxes."""
     views = []
     plain_observe = ReactivePolicy._observe
 
@@ -219,7 +219,10 @@ def test_the_policy_prepares_the_futures_of_the_log_followers_only(monkeypatch):
         np.testing.assert_array_equal(view.future_rows, want)
         assert (view.future_index[want] == np.arange(want.size)).all() and (view.future_index >= 0).sum() == want.size
         everyone = policy.logs.after(view.step - 1, np.nan_to_num(view.now))
-        np.testing.assert_array_equal(view.futures, everyone[want])
+        np.testing.assert_array_equal(view.future_boxes.boxes,
+                                      trajectory_boxes(everyone[want], policy.lengths[want], policy.widths[want]))
+        held_back = ~view.future_valid[:, -1]
+        assert held_back.any()  # some logs end within the horizon: their boxes hold the last state
         assert view.future_boxes.boxes.shape[0] == want.size
         fewer += want.size < tracks.num_tracks
     assert len(views) >= 10 and fewer == len(views)

@@ -54,7 +54,7 @@ import numpy as np
 from p4p_sumo.scenario import STEP_S, ObjectType, StateColumn, agent_sizes
 from p4p_sumo.agents.base import AgentInput, AgentPolicy, AgentPolicyContext, AgentTargets
 from p4p_sumo.geometry import (
-    BoxTrajectories, SameTimeOverlap, box_meets_path, trajectories_overlap_any_time, trajectories_overlap_same_time,
+    BoxColumn, BoxTrajectories, SameTimeOverlap, box_meets_path, trajectories_overlap_any_time, trajectories_overlap_same_time,
 )
 from p4p_sumo.kinematics import (
     YIELD_MARGIN_M, Path, constant_speed_profile, state_from_plan_row, stop_profile, trajectory_along,
@@ -116,10 +116,11 @@ class _StepView:
     #: ahead in their logs (every test's answer for any other agent is "no overlap", or dropped)
     future_rows: np.ndarray
     future_index: np.ndarray  # (A,) each agent's row in ``future_rows``, -1 where none
-    futures: np.ndarray  # (n, HORIZON_STEPS, TRAJ_DIM): the logged futures of ``future_rows``
     future_valid: np.ndarray  # (n, HORIZON_STEPS) bool
-    future_boxes: BoxTrajectories  # (n, HORIZON_STEPS, 5) the futures as boxes, prepared
-    #: once a step for the overlap tests against them (several per re-planned agent)
+    #: (n, HORIZON_STEPS, 5) the logged futures of ``future_rows`` as boxes (``LoggedFutures.
+    #: after``, the sizes SUMO knows), prepared once a step for the overlap tests against them
+    #: (several per re-planned agent)
+    future_boxes: BoxTrajectories
     #: (n + 1 + m, HORIZON_STEPS, 5) on a flat map: ``future_boxes``, then the ego's plan and the
     #: m nominal plans of the agents re-planned before this step, prepared together
     batch: BoxTrajectories
@@ -171,6 +172,16 @@ class ReactivePolicy(AgentPolicy):
         self.lengths, self.widths = agent_sizes(context.scenario.tracks)  # the sizes SUMO knows
         self.levels = context.road_levels
         self.logs = LoggedFutures(context.scenario.tracks.states, context.scenario.tracks.valid)
+        # The log as boxes, one row per track and step (``trajectory_boxes`` of the log at the
+        # sizes SUMO knows): the futures' boxes are gathered from it each step (``_observe``).
+        states = context.scenario.tracks.states
+        log_boxes = np.empty(states.shape[:2] + (5,))
+        log_boxes[..., BoxColumn.X] = states[..., StateColumn.X]
+        log_boxes[..., BoxColumn.Y] = states[..., StateColumn.Y]
+        log_boxes[..., BoxColumn.HEADING] = states[..., StateColumn.HEADING]
+        log_boxes[..., BoxColumn.LENGTH] = np.asarray(self.lengths, dtype=np.float64)[:, None]
+        log_boxes[..., BoxColumn.WIDTH] = np.asarray(self.widths, dtype=np.float64)[:, None]
+        self._log_boxes = log_boxes.reshape(-1, 5)
         self.rng = np.random.default_rng([context.seed, 7])
         # A stream of its own, so who insists does not shift the routes --diverse draws.
         draws = np.random.default_rng([context.seed, 11]).random(context.scenario.tracks.num_tracks)
@@ -383,17 +394,26 @@ class ReactivePolicy(AgentPolicy):
         rows = np.flatnonzero(self._log_followers_of(present) & future_valid.any(axis=1))
         index = np.full(tracks.num_tracks, -1, dtype=np.int64)
         index[rows] = np.arange(rows.size)
-        futures = self.logs.after(step - 1, np.nan_to_num(now), rows)
         future_valid = future_valid[rows]
         plans = [(ctx.ego_index, agent_input.ego_plan), *nominals.items()] if self.levels is None else []
-        # The futures' boxes (``trajectory_boxes``' columns), then the plans': one array, one
-        # prepare (a row's validity, radii and bounding box are its own: the same bits as
-        # preparing the parts apart and concatenating them).
+        # The futures' boxes (``trajectory_boxes`` of ``LoggedFutures.after``, gathered from the
+        # log's boxes, the current state where the log holds none ahead), then the plans': one
+        # array, one prepare (a row's validity, radii and bounding box are its own: the same bits
+        # as preparing the parts apart and concatenating them).
         boxes = np.empty((rows.size + len(plans), HORIZON_STEPS, 5))
-        boxes[:rows.size, :, :2] = futures[..., TrajColumn.X : TrajColumn.Y + 1]
-        boxes[:rows.size, :, 2] = futures[..., TrajColumn.HEADING]
-        boxes[:rows.size, :, 3] = self.lengths[rows, None]
-        boxes[:rows.size, :, 4] = self.widths[rows, None]
+        log_rows, held_back = self.logs.rows_after(step - 1, rows)
+        np.take(self._log_boxes, log_rows, axis=0, out=boxes[:rows.size])
+        track, step_k = np.nonzero(held_back)
+        if track.size:
+            fallback = np.nan_to_num(now[rows[track]])
+            agent = rows[track]
+            held = boxes[track, step_k]
+            held[:, BoxColumn.X] = fallback[:, StateColumn.X]
+            held[:, BoxColumn.Y] = fallback[:, StateColumn.Y]
+            held[:, BoxColumn.HEADING] = fallback[:, StateColumn.HEADING]
+            held[:, BoxColumn.LENGTH] = self.lengths[agent]
+            held[:, BoxColumn.WIDTH] = self.widths[agent]
+            boxes[track, step_k] = held
         for k, (a, plan) in enumerate(plans, start=rows.size):
             boxes[k] = self._boxes(a, plan)
         valid = np.ones(boxes.shape[:2], dtype=bool)
@@ -409,7 +429,6 @@ class ReactivePolicy(AgentPolicy):
             ego_plan=agent_input.ego_plan,
             future_rows=rows,
             future_index=index,
-            futures=futures,
             future_valid=future_valid,
             future_boxes=BoxTrajectories(*(part[:rows.size] for part in batch)),
             batch=batch,
@@ -647,7 +666,8 @@ class ReactivePolicy(AgentPolicy):
         points = []
         for b in np.flatnonzero(hits.overlap):
             k = int(hits.first_step[b])
-            if not P4PPlanner._hit_from_behind(nominal[k], view.futures[view.future_index[b], k]):
+            # A box row holds x, y (and heading) in the columns of a trajectory row.
+            if not P4PPlanner._hit_from_behind(nominal[k], view.future_boxes.boxes[view.future_index[b], k]):
                 points.append(float(s_plan[k + 1]) - YIELD_MARGIN_M)
         return points, hits.overlap
 

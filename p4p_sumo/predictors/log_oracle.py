@@ -35,22 +35,28 @@ class LoggedFutures:
         from ``fallback`` (``(A, STATE_DIM)``, the current state). ``tracks``: ``(n,)`` track
         rows, for the futures of those only (``(n, HORIZON_STEPS, TRAJ_DIM)``, the same rows to
         the bit; the reactive policy needs the log followers' only)."""
-        t = np.minimum(step + 1 + np.arange(HORIZON_STEPS), self.num_steps - 1)
         fallback = np.asarray(fallback, dtype=np.float64)
         if tracks is None:
             tracks = np.arange(self.num_tracks)
         else:
             tracks = np.asarray(tracks, dtype=np.int64)
             fallback = fallback[tracks]
-        source = self.last_valid[tracks[:, None], t]
-        rows = tracks[:, None] * self.num_steps + np.maximum(source, 0)
+        rows, held_back = self.rows_after(step, tracks)
         held = np.take(self._rows, rows, axis=0)  # a fresh array: the fallback is written into it
-        # A valid step after ``step`` holds, else the fallback (the few steps past a track's
-        # log: set in place, not a where() over every step and column).
-        track, step_k = np.nonzero(source <= step)
+        track, step_k = np.nonzero(held_back)
         if track.size:
             held[track, step_k] = _as_trajectory(fallback[track])
         return held
+
+    def rows_after(self, step: int, tracks: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """For ``after``'s futures of ``tracks`` ``(n,)``: ``(n, HORIZON_STEPS)`` the flat row
+        (track * T + step) of the log each future step holds, and where the fallback holds
+        instead (no valid step after ``step`` so far: the few steps past a track's log, set in
+        place by the caller rather than by a where() over every step). A caller with the log in
+        another layout (boxes) gathers from it with these rows."""
+        t = np.minimum(step + 1 + np.arange(HORIZON_STEPS), self.num_steps - 1)
+        source = self.last_valid[tracks[:, None], t]
+        return tracks[:, None] * self.num_steps + np.maximum(source, 0), source <= step
 
 
 def _as_trajectory(states: np.ndarray) -> np.ndarray:
