@@ -193,6 +193,18 @@ def test_path_queries_match_the_per_call_numpy_code():
         dist = np.hypot(*(a + t[:, None] * ab - xy).T)
         j = int(np.argmin(dist))
         assert path.project(xy) == (float(s_m[j] + t[j] * np.sqrt(denom[j])), float(dist[j]))
+        for _ in range(5):  # a window, as RouteProgress asks (some beyond the path, some empty)
+            lo = float(rng.uniform(-2.0, path.length_m + 1.0))
+            hi = max(lo + float(rng.choice([0.0, rng.uniform(0.0, 6.0)])), lo)
+            lo_c = min(lo, path.length_m)
+            hi_c = max(hi, lo_c)
+            seg_len = np.sqrt(denom)
+            inside = (s_m[1:] >= lo_c) & (s_m[:-1] <= hi_c)
+            tw = np.minimum(np.maximum(t, (lo_c - s_m[:-1]) / seg_len), (hi_c - s_m[:-1]) / seg_len)
+            tw = np.minimum(np.maximum(tw, 0.0), 1.0)
+            dw = np.where(inside, np.hypot(*(a + tw[:, None] * ab - xy).T), np.inf)
+            j = int(np.argmin(dw))
+            assert path.project(xy, lo, hi) == (float(s_m[j] + tw[j] * np.sqrt(denom[j])), float(dw[j]))
 
 
 def test_the_policy_prepares_the_futures_of_the_log_followers_only(monkeypatch):
