@@ -14,6 +14,7 @@ import dataclasses
 import json
 import math
 from dataclasses import dataclass
+from functools import cached_property
 from pathlib import Path
 
 from p4p_sumo.errors import InputError
@@ -69,9 +70,10 @@ class PlannerConfig:
         """The resolved constants, as every result records them."""
         return dataclasses.asdict(self)
 
-    @property
+    @cached_property
     def acceleration_limits(self) -> AccelerationLimits:
-        """a_acc, a_dec, a_emg and d_emg, as the speed profiles (``p4p_sumo.kinematics``) take them."""
+        """a_acc, a_dec, a_emg and d_emg, as the speed profiles (``p4p_sumo.kinematics``) take them
+        (made once per config: every nominal plan asks for them)."""
         return AccelerationLimits(self.accel_mps2, self.decel_mps2, self.emergency_decel_mps2, self.emergency_distance_m)
 
     def stop_margin_for(self, other_length_m: float) -> float:

@@ -55,7 +55,7 @@ class LoggedFutures:
         place by the caller rather than by a where() over every step). A caller with the log in
         another layout (boxes) gathers from it with these rows."""
         t = np.minimum(step + 1 + np.arange(HORIZON_STEPS), self.num_steps - 1)
-        source = self.last_valid[tracks[:, None], t]
+        source = self.last_valid[tracks][:, t]  # rows, then columns: cheaper than one 2-D fancy index
         return tracks[:, None] * self.num_steps + np.maximum(source, 0), source <= step
 
 
