@@ -54,7 +54,7 @@ import numpy as np
 from p4p_sumo.scenario import STEP_S, ObjectType, StateColumn, agent_sizes
 from p4p_sumo.agents.base import AgentInput, AgentPolicy, AgentPolicyContext, AgentTargets
 from p4p_sumo.geometry import (
-    BoxTrajectories, SameTimeOverlap, box_meets_path, trajectories_overlap_any_time, trajectories_overlap_same_time,
+    BoxColumn, BoxTrajectories, SameTimeOverlap, box_meets_path, trajectories_overlap_any_time, trajectories_overlap_same_time,
 )
 from p4p_sumo.kinematics import (
     YIELD_MARGIN_M, Path, constant_speed_profile, state_from_plan_row, stop_profile, trajectory_along,
@@ -112,12 +112,31 @@ class _StepView:
     history: np.ndarray  # (A, HISTORY_STEPS, STATE_DIM), NaN as 0: the relation predictor's input
     history_valid: np.ndarray  # (A, HISTORY_STEPS) bool
     ego_plan: np.ndarray  # (HORIZON_STEPS, TRAJ_DIM) for steps step .. step+79
-    futures: np.ndarray  # (A, HORIZON_STEPS, TRAJ_DIM): re-planned agents' last plans, the others' logs
-    future_valid: np.ndarray  # (A, HORIZON_STEPS) bool
-    future_boxes: BoxTrajectories  # (A, HORIZON_STEPS, 5) the futures as boxes (valid: future_valid of the log followers), prepared
-    #: once a step for the overlap tests against them (several per re-planned agent)
+    #: (n,) the agents whose futures are tested: the log followers present with a valid step
+    #: ahead in their logs (every test's answer for any other agent is "no overlap", or dropped)
+    future_rows: np.ndarray
+    future_index: np.ndarray  # (A,) each agent's row in ``future_rows``, -1 where none
+    future_valid: np.ndarray  # (n, HORIZON_STEPS) bool
+    #: (n, HORIZON_STEPS, 5) the logged futures of ``future_rows`` as boxes (``LoggedFutures.
+    #: after``, the sizes SUMO knows), prepared once a step for the overlap tests against them
+    #: (several per re-planned agent)
+    future_boxes: BoxTrajectories
+    #: (n + 1 + m, HORIZON_STEPS, 5) on a flat map: ``future_boxes``, then the ego's plan and the
+    #: m nominal plans of the agents re-planned before this step, prepared together
+    batch: BoxTrajectories
     #: (A,) height of the road under each box at step - 1 (None on a flat map: overlaps are 2-D)
     road_z_m: np.ndarray | None = None
+
+    def per_agent(self, overlap: np.ndarray, first_step: np.ndarray) -> SameTimeOverlap:
+        """A test's ``(..., n)`` answers against ``future_boxes`` as ``(..., A)`` ones: no
+        overlap (first step -1) for the agents not in ``future_rows``, which is what the test
+        says of a trajectory without a valid step."""
+        shape = overlap.shape[:-1] + (self.future_index.size,)
+        whole_overlap = np.zeros(shape, dtype=bool)
+        whole_first = np.full(shape, -1, dtype=np.int64)
+        whole_overlap[..., self.future_rows] = overlap
+        whole_first[..., self.future_rows] = first_step
+        return SameTimeOverlap(whole_overlap, whole_first)
 
 
 def _logged_path(states: np.ndarray, valid: np.ndarray, start: int, now_xy: np.ndarray, heading: float) -> Path:
@@ -145,12 +164,24 @@ class ReactivePolicy(AgentPolicy):
         self.relation_threshold = float(relation_threshold)
         self.relation_weights = relation_weights
         self.insisting_share = float(insisting_share)
+        #: id(plan) -> (plan, agent, its boxes) this step (``_boxes``); the plans are held, so no id recurs
+        self._plan_boxes: dict[int, tuple[np.ndarray, int, np.ndarray]] = {}
 
     def initialize(self, context: AgentPolicyContext) -> None:
         super().initialize(context)
         self.lengths, self.widths = agent_sizes(context.scenario.tracks)  # the sizes SUMO knows
         self.levels = context.road_levels
         self.logs = LoggedFutures(context.scenario.tracks.states, context.scenario.tracks.valid)
+        # The log as boxes, one row per track and step (``trajectory_boxes`` of the log at the
+        # sizes SUMO knows): the futures' boxes are gathered from it each step (``_observe``).
+        states = context.scenario.tracks.states
+        log_boxes = np.empty(states.shape[:2] + (5,))
+        log_boxes[..., BoxColumn.X] = states[..., StateColumn.X]
+        log_boxes[..., BoxColumn.Y] = states[..., StateColumn.Y]
+        log_boxes[..., BoxColumn.HEADING] = states[..., StateColumn.HEADING]
+        log_boxes[..., BoxColumn.LENGTH] = np.asarray(self.lengths, dtype=np.float64)[:, None]
+        log_boxes[..., BoxColumn.WIDTH] = np.asarray(self.widths, dtype=np.float64)[:, None]
+        self._log_boxes = log_boxes.reshape(-1, 5)
         self.rng = np.random.default_rng([context.seed, 7])
         # A stream of its own, so who insists does not shift the routes --diverse draws.
         draws = np.random.default_rng([context.seed, 11]).random(context.scenario.tracks.num_tracks)
@@ -170,7 +201,14 @@ class ReactivePolicy(AgentPolicy):
 
     # -- building blocks -----------------------------------------------------------------------
     def _boxes(self, a: int, traj: np.ndarray) -> np.ndarray:
-        return trajectory_boxes(traj, self.lengths[a], self.widths[a])
+        """Agent ``a``'s plan ``traj`` as boxes, made once per plan and step (a plan is tested in
+        several calls: the batches, its parties', ``_ahead_on_path``); read-only."""
+        made = self._plan_boxes.get(id(traj))
+        if made is not None and made[0] is traj and made[1] == a:
+            return made[2]
+        boxes = trajectory_boxes(traj, self.lengths[a], self.widths[a])
+        self._plan_boxes[id(traj)] = (traj, a, boxes)
+        return boxes
 
     def _start_replanning(self, a: int, state: np.ndarray, step: int, history: np.ndarray | None = None,
                           history_valid: np.ndarray | None = None) -> _Replanned:
@@ -317,49 +355,83 @@ class ReactivePolicy(AgentPolicy):
     def compute_agent_states(self, agent_input: AgentInput) -> AgentTargets:
         """Who is re-planned, plan each of them (yielding where it must), then everyone's state:
         the steps of the module docstring, one method each."""
-        view = self._observe(agent_input)
+        self._plan_boxes = {}  # a plan's boxes are made once a step
         # Those re-planned before this step: their nominal plans depend on nothing planned this
         # step, so they are made first, and tested in the ego's batch (``_batched_tests``).
-        nominals = {a: self._nominal(a, self.replanned[a], view.now[a], view.signals)
-                    for a in self.replanned_order if view.present[a]}
+        step = agent_input.step
+        present = self._present(agent_input)
+        signals = self.context.signal_states(step - 1) if self.context.signal_states else {}
+        nominals = {a: self._nominal(a, self.replanned[a], agent_input.realised[a, step - 1], signals)
+                    for a in self.replanned_order if present[a]}
+        view = self._observe(agent_input, present, signals, nominals)
         ego_hit, follower_hits, party_hits = self._batched_tests(nominals, view)
         planned = self._plan_replanned(view, self._newly_overlapping_the_ego(view, ego_hit), nominals, follower_hits,
                                        party_hits)
         return self._targets(view, planned)
 
-    def _observe(self, agent_input: AgentInput) -> _StepView:
-        """The run at ``step - 1`` and everyone's future as it stands (re-planned agents' last
-        plans, shifted by the step; the others' logs). Who must be re-planned, and whom a
-        re-planned agent must not run into, is judged against these futures."""
+    def _present(self, agent_input: AgentInput) -> np.ndarray:
+        """``(A,)`` the agents in the world at ``step - 1``, the ego excluded."""
+        present = agent_input.realised_valid[:, agent_input.step - 1].copy()
+        present[self.context.ego_index] = False
+        return present
+
+    def _observe(self, agent_input: AgentInput, present: np.ndarray, signals: dict[str, str],
+                 nominals: dict[int, np.ndarray]) -> _StepView:
+        """The run at ``step - 1`` and the log followers' futures as they stand. Who must be
+        re-planned, and whom a re-planned agent must not run into, is judged against these
+        futures. On a flat map their boxes are prepared in one batch with the ego's plan and the
+        ``nominals`` after them (``_StepView.batch``, ``_batched_tests``' targets)."""
         ctx = self.context
         tracks = ctx.scenario.tracks
         step = agent_input.step
         now = agent_input.realised[:, step - 1]
-        present = agent_input.realised_valid[:, step - 1].copy()
-        present[ctx.ego_index] = False
-        futures = self.logs.after(step - 1, np.nan_to_num(now))
-        future_valid = np.zeros((tracks.num_tracks, HORIZON_STEPS), dtype=bool)
         t_idx = np.minimum(step + np.arange(HORIZON_STEPS), tracks.num_steps - 1)
-        future_valid[:] = tracks.valid[:, t_idx] & (step + np.arange(HORIZON_STEPS) < tracks.num_steps)
-        for a, r in self.replanned.items():
-            if r.plan is not None:
-                futures[a, :-1], futures[a, -1] = r.plan[1:], r.plan[-1]
-                future_valid[a] = True
+        future_valid = tracks.valid[:, t_idx] & (step + np.arange(HORIZON_STEPS) < tracks.num_steps)
+        # Only the log followers' futures are ever tested: every result for the ego, an absent
+        # agent or a re-planned one is dropped (``_newly_overlapping_the_ego``,
+        # ``_log_followers``), and a future without a valid step overlaps nothing; so the
+        # futures are made, boxed and prepared for the others only (``future_rows``).
+        rows = np.flatnonzero(self._log_followers_of(present) & future_valid.any(axis=1))
+        index = np.full(tracks.num_tracks, -1, dtype=np.int64)
+        index[rows] = np.arange(rows.size)
+        future_valid = future_valid[rows]
+        plans = [(ctx.ego_index, agent_input.ego_plan), *nominals.items()] if self.levels is None else []
+        # The futures' boxes (``trajectory_boxes`` of ``LoggedFutures.after``, gathered from the
+        # log's boxes, the current state where the log holds none ahead), then the plans': one
+        # array, one prepare (a row's validity, radii and bounding box are its own: the same bits
+        # as preparing the parts apart and concatenating them).
+        boxes = np.empty((rows.size + len(plans), HORIZON_STEPS, 5))
+        log_rows, held_back = self.logs.rows_after(step - 1, rows)
+        np.take(self._log_boxes, log_rows, axis=0, out=boxes[:rows.size])
+        track, step_k = np.nonzero(held_back)
+        if track.size:
+            fallback = np.nan_to_num(now[rows[track]])
+            agent = rows[track]
+            held = boxes[track, step_k]
+            held[:, BoxColumn.X] = fallback[:, StateColumn.X]
+            held[:, BoxColumn.Y] = fallback[:, StateColumn.Y]
+            held[:, BoxColumn.HEADING] = fallback[:, StateColumn.HEADING]
+            held[:, BoxColumn.LENGTH] = self.lengths[agent]
+            held[:, BoxColumn.WIDTH] = self.widths[agent]
+            boxes[track, step_k] = held
+        for k, (a, plan) in enumerate(plans, start=rows.size):
+            boxes[k] = self._boxes(a, plan)
+        valid = np.ones(boxes.shape[:2], dtype=bool)
+        valid[:rows.size] = future_valid
+        batch = BoxTrajectories.prepare(boxes, valid)
         return _StepView(
             step=step,
             now=now,
             present=present,
-            signals=ctx.signal_states(step - 1) if ctx.signal_states else {},
+            signals=signals,
             history=np.nan_to_num(agent_input.realised[:, step - HISTORY_STEPS : step]),
             history_valid=agent_input.realised_valid[:, step - HISTORY_STEPS : step],
             ego_plan=agent_input.ego_plan,
-            futures=futures,
+            future_rows=rows,
+            future_index=index,
             future_valid=future_valid,
-            # Only the log followers' futures are ever tested: every result for the ego, an
-            # absent agent or a re-planned one is dropped (``_newly_overlapping_the_ego``,
-            # ``_log_followers``), so their boxes are invalid here and the tests skip them.
-            future_boxes=BoxTrajectories.prepare(trajectory_boxes(futures, self.lengths, self.widths),
-                                                 future_valid & self._log_followers_of(present)[:, None]),
+            future_boxes=BoxTrajectories(*(part[:rows.size] for part in batch)),
+            batch=batch,
             road_z_m=None if self.levels is None else road_z_under_m(now),
         )
 
@@ -370,9 +442,9 @@ class ReactivePolicy(AgentPolicy):
         (``_batched_tests``)."""
         if ego_hit is None:
             ego = self.context.ego_index
-            everyone = np.arange(view.present.size)
-            ego_hit = self._overlap(trajectories_overlap_same_time, ego, view.ego_plan, view.future_boxes, everyone,
-                                    view.road_z_m).overlap
+            hit = self._overlap(trajectories_overlap_same_time, ego, view.ego_plan, view.future_boxes, view.future_rows,
+                                view.road_z_m)
+            ego_hit = view.per_agent(hit.overlap, hit.first_step).overlap
         hit = ego_hit & view.present
         return [int(a) for a in np.flatnonzero(hit) if a not in self.replanned]
 
@@ -398,10 +470,9 @@ class ReactivePolicy(AgentPolicy):
             r = self.replanned[a]
             plan, hits[a] = self._plan_agent(a, r, view, planned, nominals[a], follower_hits.get(a), party_hits.get(a))
             r.plan = planned[a] = plan
-            if plan is not nominals[a] and party_hits:
-                stop_hits[a] = self._test_against_stop(a, plan, order[i + 1:], nominals, party_hits, view)
-        stop_hits.update(self._log_follower_hits({a: planned[a] for a in order if hits[a] is None and a not in stop_hits},
-                                                 view))
+            if plan is not nominals[a] and party_hits and order[i + 1:]:
+                self._test_against_stop(a, plan, order[i + 1:], nominals, party_hits)
+        stop_hits.update(self._log_follower_hits({a: planned[a] for a in order if hits[a] is None}, view))
         for a in order:
             hit = hits[a] if hits[a] is not None else (stop_hits[a].overlap if a in stop_hits else None)
             for b in self._pulled_in(a, planned[a], view, queued, hit):
@@ -435,9 +506,15 @@ class ReactivePolicy(AgentPolicy):
         now = view.now[a]
         if nominal is None:
             nominal = self._nominal(a, r, now, view.signals)
-        # Arc length from where the agent is now to each plan step (index h + 1).
-        pts = np.vstack([now[[StateColumn.X, StateColumn.Y]][None], nominal[:, :2]])
-        s_plan = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(pts, axis=0).T))])
+        # Arc length from where the agent is now to each plan step (index h + 1); arrays filled
+        # in place (np.vstack / np.diff / np.concatenate's bits, without their per-call cost).
+        pts = np.empty((len(nominal) + 1, 2))
+        pts[0] = now[[StateColumn.X, StateColumn.Y]]
+        pts[1:] = nominal[:, :2]
+        step_xy = pts[1:] - pts[:-1]
+        s_plan = np.empty(len(pts))
+        s_plan[0] = 0.0
+        np.cumsum(np.hypot(step_xy[:, 0], step_xy[:, 1]), out=s_plan[1:])
         follower_points, followers_hit = self._log_follower_stop_points(a, nominal, s_plan, view, follower_hits)
         stop_points = self._yield_stop_points(a, nominal, s_plan, view, planned, party_hits) + follower_points
         if not stop_points:
@@ -448,27 +525,18 @@ class ReactivePolicy(AgentPolicy):
                                 heading_on_point_rad=now[StateColumn.HEADING]), None
 
     def _test_against_stop(self, b: int, stop_plan: np.ndarray, later: list[int], nominals: dict[int, np.ndarray],
-                           party_hits: dict[int, dict[int, tuple[np.ndarray, bool, int]]],
-                           view: _StepView) -> SameTimeOverlap:
-        """Agent ``b`` stops this step (its final plan is not its nominal one): in one call (on a
-        flat map), the swept same-step tests of ``stop_plan`` against the log followers' futures
-        (returned: ``_log_follower_hits``' answer, cut to the followers after the test) and of
-        each of the ``later`` agents' nominal plans against ``stop_plan`` (added to
-        ``party_hits``, ``_batched_tests``, where ``_party_collisions`` takes them). Per pair the
-        test those would run, to the bit."""
-        stop_boxes = self._boxes(b, stop_plan)
-        movers = np.stack([stop_boxes, *(self._boxes(a, nominals[a]) for a in later)])  # (1 + m, H, 5)
-        futures = view.future_boxes
-        num_agents = futures.boxes.shape[0]
-        own = BoxTrajectories.prepare(stop_boxes[None])  # everyone's futures, then the stop plan
-        targets = BoxTrajectories(*(np.concatenate([whole, part]) for whole, part in zip(futures, own)))
-        hit = trajectories_overlap_same_time(movers[:, None], targets, swept=True)  # (1 + m, A + 1)
-        overlap, first = hit.overlap[1:, num_agents].tolist(), hit.first_step[1:, num_agents].tolist()
+                           party_hits: dict[int, dict[int, tuple[np.ndarray, bool, int]]]) -> None:
+        """Agent ``b`` stops this step (its final plan is not its nominal one): the swept
+        same-step tests of each of the ``later`` agents' nominal plans against ``stop_plan``, in
+        one call (on a flat map), added to ``party_hits`` (``_batched_tests``, where
+        ``_party_collisions`` takes them). Per pair the test it would run, to the bit. The stop
+        plan's test against the log followers waits for the batch of all stop plans
+        (``_log_follower_hits``): nothing planned before the queue needs it."""
+        movers = np.stack([self._boxes(a, nominals[a]) for a in later])  # (m, H, 5)
+        hit = trajectories_overlap_same_time(movers[:, None], self._boxes(b, stop_plan)[None], swept=True)  # (m, 1)
+        overlap, first = hit.overlap[:, 0].tolist(), hit.first_step[:, 0].tolist()
         for k, a in enumerate(later):
             party_hits[a][b] = (stop_plan, overlap[k], first[k])
-        followers = self._log_followers(view)
-        return SameTimeOverlap(hit.overlap[0, :num_agents] & followers,
-                               np.where(followers, hit.first_step[0, :num_agents], -1))
 
     def _party_collisions(self, a: int, nominal: np.ndarray, parties: list[tuple[int, np.ndarray]], view: _StepView,
                           known: dict[int, tuple[np.ndarray, bool, int]] | None) -> SameTimeOverlap:
@@ -541,22 +609,21 @@ class ReactivePolicy(AgentPolicy):
             return None, {}, {}
         ego = self.context.ego_index
         plans = [(ego, view.ego_plan), *nominals.items()]
-        boxes = np.stack([self._boxes(a, plan) for a, plan in plans])  # (n + 1, H, 5)
-        futures = view.future_boxes
-        num_agents = futures.boxes.shape[0]
-        if nominals:  # everyone's futures, then the plans: the rows of one prepared batch
-            own = BoxTrajectories.prepare(boxes)
-            futures = BoxTrajectories(*(np.concatenate([whole, part]) for whole, part in zip(futures, own)))
-        hits = trajectories_overlap_same_time(boxes[:, None], futures, swept=True)  # (n + 1, A [+ n + 1])
-        overlap, first = hits.overlap[:, num_agents:].tolist(), hits.first_step[:, num_agents:].tolist()
+        num_rows = view.future_boxes.boxes.shape[0]
+        boxes = view.batch.boxes[num_rows:]  # (n + 1, H, 5): the plans' rows of the batch
+        # The tested futures, then the plans (the rows of one prepared batch, ``_observe``).
+        futures = view.batch if nominals else view.future_boxes
+        hits = trajectories_overlap_same_time(boxes[:, None], futures, swept=True)  # (n + 1, rows [+ n + 1])
+        overlap, first = hits.overlap[:, num_rows:].tolist(), hits.first_step[:, num_rows:].tolist()
         party_hits = {a: {b: (plan_b, overlap[i][j], first[i][j]) for j, (b, plan_b) in enumerate(plans) if b != a}
                       for i, a in enumerate(nominals, start=1)}
-        ego_hit = hits.overlap[0, :num_agents]
+        against_futures = view.per_agent(hits.overlap[:, :num_rows], hits.first_step[:, :num_rows])  # (n + 1, A)
+        ego_hit = against_futures.overlap[0]
         followers = self._log_followers(view)
         if not followers.any():
             return ego_hit, {}, party_hits
-        follower_hits = {a: SameTimeOverlap(hits.overlap[i, :num_agents] & followers,
-                                            np.where(followers, hits.first_step[i, :num_agents], -1))
+        follower_hits = {a: SameTimeOverlap(against_futures.overlap[i] & followers,
+                                            np.where(followers, against_futures.first_step[i], -1))
                          for i, a in enumerate(nominals, start=1)}
         return ego_hit, follower_hits, party_hits
 
@@ -573,7 +640,9 @@ class ReactivePolicy(AgentPolicy):
         if not followers.any():
             return {}
         boxes = np.stack([self._boxes(a, plan) for a, plan in plans.items()])  # (n, H, 5)
-        hits = trajectories_overlap_same_time(boxes[:, None], view.future_boxes.only(followers), swept=True)
+        hits = trajectories_overlap_same_time(boxes[:, None], view.future_boxes.only(followers[view.future_rows]),
+                                              swept=True)
+        hits = view.per_agent(hits.overlap, hits.first_step)
         return {a: SameTimeOverlap(hits.overlap[i], hits.first_step[i]) for i, a in enumerate(plans)}
 
     def _log_follower_stop_points(self, a: int, nominal: np.ndarray, s_plan: np.ndarray, view: _StepView,
@@ -590,12 +659,15 @@ class ReactivePolicy(AgentPolicy):
         if follower_hits is not None:
             hits = SameTimeOverlap(follower_hits.overlap & followers, follower_hits.first_step)
         else:
-            hits = self._overlap(trajectories_overlap_same_time, a, nominal, view.future_boxes.only(followers),
-                                 np.arange(followers.size), view.road_z_m, swept=True)
+            rows = view.future_rows
+            hits = self._overlap(trajectories_overlap_same_time, a, nominal, view.future_boxes.only(followers[rows]),
+                                 rows, view.road_z_m, swept=True)
+            hits = view.per_agent(hits.overlap, hits.first_step)
         points = []
         for b in np.flatnonzero(hits.overlap):
             k = int(hits.first_step[b])
-            if not P4PPlanner._hit_from_behind(nominal[k], view.futures[b, k]):
+            # A box row holds x, y (and heading) in the columns of a trajectory row.
+            if not P4PPlanner._hit_from_behind(nominal[k], view.future_boxes.boxes[view.future_index[b], k]):
                 points.append(float(s_plan[k + 1]) - YIELD_MARGIN_M)
         return points, hits.overlap
 
@@ -611,8 +683,10 @@ class ReactivePolicy(AgentPolicy):
             return []
         if followers_hit is not None:
             return [int(b) for b in np.flatnonzero(followers_hit & followers)]
-        pull = self._overlap(trajectories_overlap_same_time, a, plan, view.future_boxes.only(followers),
-                             np.arange(followers.size), view.road_z_m).overlap
+        rows = view.future_rows
+        pull = self._overlap(trajectories_overlap_same_time, a, plan, view.future_boxes.only(followers[rows]), rows,
+                             view.road_z_m)
+        pull = view.per_agent(pull.overlap, pull.first_step).overlap
         return [int(b) for b in np.flatnonzero(pull)]
 
     def _targets(self, view: _StepView, planned: dict[int, np.ndarray]) -> AgentTargets:

@@ -29,16 +29,34 @@ class LoggedFutures:
         #: (A * T, TRAJ_DIM) the log in the trajectory layout, one row per track and step
         self._rows = _as_trajectory(np.asarray(states, dtype=np.float64)).reshape(-1, TRAJ_DIM)
 
-    def after(self, step: int, fallback: np.ndarray) -> np.ndarray:
+    def after(self, step: int, fallback: np.ndarray, tracks: np.ndarray | None = None) -> np.ndarray:
         """``(A, HORIZON_STEPS, TRAJ_DIM)`` logged future after ``step`` (steps step+1..step+80),
         holding the last valid state where a step is invalid or past the log's end, starting
-        from ``fallback`` (``(A, STATE_DIM)``, the current state)."""
+        from ``fallback`` (``(A, STATE_DIM)``, the current state). ``tracks``: ``(n,)`` track
+        rows, for the futures of those only (``(n, HORIZON_STEPS, TRAJ_DIM)``, the same rows to
+        the bit; the reactive policy needs the log followers' only)."""
+        fallback = np.asarray(fallback, dtype=np.float64)
+        if tracks is None:
+            tracks = np.arange(self.num_tracks)
+        else:
+            tracks = np.asarray(tracks, dtype=np.int64)
+            fallback = fallback[tracks]
+        rows, held_back = self.rows_after(step, tracks)
+        held = np.take(self._rows, rows, axis=0)  # a fresh array: the fallback is written into it
+        track, step_k = np.nonzero(held_back)
+        if track.size:
+            held[track, step_k] = _as_trajectory(fallback[track])
+        return held
+
+    def rows_after(self, step: int, tracks: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """For ``after``'s futures of ``tracks`` ``(n,)``: ``(n, HORIZON_STEPS)`` the flat row
+        (track * T + step) of the log each future step holds, and where the fallback holds
+        instead (no valid step after ``step`` so far: the few steps past a track's log, set in
+        place by the caller rather than by a where() over every step). A caller with the log in
+        another layout (boxes) gathers from it with these rows."""
         t = np.minimum(step + 1 + np.arange(HORIZON_STEPS), self.num_steps - 1)
-        source = self.last_valid[:, t]
-        from_log = source > step  # a valid step after ``step`` holds, else the fallback
-        rows = np.arange(self.num_tracks)[:, None] * self.num_steps + np.maximum(source, 0)
-        held = np.take(self._rows, rows, axis=0)
-        return np.where(from_log[..., None], held, _as_trajectory(np.asarray(fallback, dtype=np.float64))[:, None, :])
+        source = self.last_valid[tracks][:, t]  # rows, then columns: cheaper than one 2-D fancy index
+        return tracks[:, None] * self.num_steps + np.maximum(source, 0), source <= step
 
 
 def _as_trajectory(states: np.ndarray) -> np.ndarray:
