@@ -240,23 +240,15 @@ class RoadLevels:
         """Set ``road_z_m[row]`` to the height of the row's cheapest candidate: plan distance +
         ``LEVEL_COST_PER_M`` x the height change from ``road_z_m[row]`` beyond
         ``LEVEL_TOLERANCE_M`` (NaN: plan distance alone; ties: the lowest sample index). Rows
-        without a candidate keep their height."""
+        without a candidate keep their height. The pairs may come in any order: grouped by row
+        here, then ``_choice``, the one implementation of the choice."""
         if rows.size == 0:
             return
-        prev = road_z_m[rows]
-        rise = np.where(np.isnan(prev), 0.0,
-                        np.maximum(np.abs(self.road_z_m[sample] - np.nan_to_num(prev)) - LEVEL_TOLERANCE_M, 0.0))
-        cost = plan_m + LEVEL_COST_PER_M * rise  # finite: positions without a finite xy have no candidates
-        # The cheapest candidate of each row, ties to the lowest sample index: two unbuffered
-        # minimum reductions per row (the order a lexsort by row, cost, sample gives, without
-        # sorting; the follow loop makes this choice once per step of every followed path).
-        best = np.full(road_z_m.shape, np.inf)
-        np.minimum.at(best, rows, cost)
-        tied = cost == best[rows]
-        lowest = np.full(road_z_m.shape, self.road_z_m.size)
-        np.minimum.at(lowest, rows[tied], sample[tied])
-        chosen = np.flatnonzero(lowest < self.road_z_m.size)
-        road_z_m[chosen] = self.road_z_m[lowest[chosen]]
+        order = np.argsort(rows, kind="stable")
+        rows = rows[order]
+        first = np.searchsorted(rows, np.arange(road_z_m.size))
+        count = np.bincount(rows, minlength=road_z_m.size)
+        road_z_m[:] = self._choice(road_z_m, first, count, sample[order], plan_m[order])
 
     def follow(self, xy: np.ndarray, heading_rad: np.ndarray, previous_road_z_m: np.ndarray) -> np.ndarray:
         """``(M,)`` road heights under ``(M, 2)`` positions heading ``heading_rad`` ``(M,)`` (NaN:
@@ -272,11 +264,11 @@ class RoadLevels:
 
     def _choice(self, prev_road_z_m: np.ndarray, first: np.ndarray, count: np.ndarray, sample: np.ndarray,
                 plan_m: np.ndarray) -> np.ndarray:
-        """``(R,)`` ``_choose`` for R groups of candidates at once, each group a contiguous slice
-        ``first[r] : first[r] + count[r]`` of ``sample`` / ``plan_m``, chosen from
-        ``prev_road_z_m[r]``: the same per-pair cost, the same minimum and ties to the lowest
-        sample index (segment minima instead of scattered ones), so the same heights to the bit.
-        A group without candidates keeps its height."""
+        """``(R,)`` the heights chosen for R groups of candidates at once (``_choose``'s rule),
+        each group a contiguous slice ``first[r] : first[r] + count[r]`` of ``sample`` /
+        ``plan_m``, chosen from ``prev_road_z_m[r]``: per pair the plan cost + the height change
+        beyond the tolerance, each group's minimum and ties to the lowest sample index (segment
+        minima, no sort). A group without candidates keeps its height."""
         road = np.array(prev_road_z_m, dtype=np.float64, copy=True)
         has = np.flatnonzero(count > 0)
         if has.size == 0:
@@ -291,7 +283,7 @@ class RoadLevels:
         cost = plan_m[pair] + LEVEL_COST_PER_M * rise
         best = np.minimum.reduceat(cost, seg)
         lowest = np.minimum.reduceat(np.where(cost == np.repeat(best, count), sample, self.road_z_m.size), seg)
-        chosen = lowest < self.road_z_m.size  # False only where a cost is NaN (as in _choose)
+        chosen = lowest < self.road_z_m.size  # False only where a cost is NaN
         road[has[chosen]] = self.road_z_m[lowest[chosen]]
         return road
 
