@@ -54,7 +54,7 @@ import numpy as np
 from p4p_sumo.scenario import STEP_S, ObjectType, StateColumn, agent_sizes
 from p4p_sumo.agents.base import AgentInput, AgentPolicy, AgentPolicyContext, AgentTargets
 from p4p_sumo.geometry import (
-    BoxColumn, BoxTrajectories, SameTimeOverlap, box_meets_path, trajectories_overlap_any_time, trajectories_overlap_same_time,
+    BoxTrajectories, SameTimeOverlap, box_meets_path, make_boxes, trajectories_overlap_any_time, trajectories_overlap_same_time,
 )
 from p4p_sumo.kinematics import (
     YIELD_MARGIN_M, Path, constant_speed_profile, state_from_plan_row, stop_profile, trajectory_along,
@@ -174,14 +174,7 @@ class ReactivePolicy(AgentPolicy):
         self.logs = LoggedFutures(context.scenario.tracks.states, context.scenario.tracks.valid)
         # The log as boxes, one row per track and step (``trajectory_boxes`` of the log at the
         # sizes SUMO knows): the futures' boxes are gathered from it each step (``_observe``).
-        states = context.scenario.tracks.states
-        log_boxes = np.empty(states.shape[:2] + (5,))
-        log_boxes[..., BoxColumn.X] = states[..., StateColumn.X]
-        log_boxes[..., BoxColumn.Y] = states[..., StateColumn.Y]
-        log_boxes[..., BoxColumn.HEADING] = states[..., StateColumn.HEADING]
-        log_boxes[..., BoxColumn.LENGTH] = np.asarray(self.lengths, dtype=np.float64)[:, None]
-        log_boxes[..., BoxColumn.WIDTH] = np.asarray(self.widths, dtype=np.float64)[:, None]
-        self._log_boxes = log_boxes.reshape(-1, 5)
+        self._log_boxes = self._state_boxes(context.scenario.tracks.states, slice(None)).reshape(-1, 5)
         self.rng = np.random.default_rng([context.seed, 7])
         # A stream of its own, so who insists does not shift the routes --diverse draws.
         draws = np.random.default_rng([context.seed, 11]).random(context.scenario.tracks.num_tracks)
@@ -209,6 +202,15 @@ class ReactivePolicy(AgentPolicy):
         boxes = trajectory_boxes(traj, self.lengths[a], self.widths[a])
         self._plan_boxes[id(traj)] = (traj, a, boxes)
         return boxes
+
+    def _state_boxes(self, states: np.ndarray, agents) -> np.ndarray:
+        """``(..., 5)`` boxes of ``states`` ``(n, ..., STATE_DIM)`` of the ``agents`` rows (index
+        or slice), at the sizes SUMO knows (``trajectory_boxes``' sizes, not the log's)."""
+        lengths = np.asarray(self.lengths, dtype=np.float64)[agents]
+        widths = np.asarray(self.widths, dtype=np.float64)[agents]
+        extra = (None,) * (states.ndim - 2)  # the sizes broadcast over the steps, if any
+        return make_boxes(states[..., StateColumn.X], states[..., StateColumn.Y], states[..., StateColumn.HEADING],
+                          lengths[(slice(None),) + extra], widths[(slice(None),) + extra])
 
     def _start_replanning(self, a: int, state: np.ndarray, step: int, history: np.ndarray | None = None,
                           history_valid: np.ndarray | None = None) -> _Replanned:
@@ -405,15 +407,7 @@ class ReactivePolicy(AgentPolicy):
         np.take(self._log_boxes, log_rows, axis=0, out=boxes[:rows.size])
         track, step_k = np.nonzero(held_back)
         if track.size:
-            fallback = np.nan_to_num(now[rows[track]])
-            agent = rows[track]
-            held = boxes[track, step_k]
-            held[:, BoxColumn.X] = fallback[:, StateColumn.X]
-            held[:, BoxColumn.Y] = fallback[:, StateColumn.Y]
-            held[:, BoxColumn.HEADING] = fallback[:, StateColumn.HEADING]
-            held[:, BoxColumn.LENGTH] = self.lengths[agent]
-            held[:, BoxColumn.WIDTH] = self.widths[agent]
-            boxes[track, step_k] = held
+            boxes[track, step_k] = self._state_boxes(np.nan_to_num(now[rows[track]]), rows[track])
         for k, (a, plan) in enumerate(plans, start=rows.size):
             boxes[k] = self._boxes(a, plan)
         valid = np.ones(boxes.shape[:2], dtype=bool)
