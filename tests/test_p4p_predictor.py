@@ -240,8 +240,7 @@ def test_the_ahead_rule_asks_the_any_time_test_of_each_box_against_the_plan():
     """The "ahead on the ego's path" rule tests each conflicting agent's box now against the plan
     (``box_meets_path``): the any-time test's answer, to the bit, for boxes on the plan, beside
     it, touching its side (not an overlap), far away and unknown (NaN), on a flat map."""
-    from p4p_sumo.predictors.p4p import _boxes_on_plan
-    from p4p_sumo.sumo.road_levels import overlap_at_one_level
+    from p4p_sumo.sumo.road_levels import boxes_on_path_at_one_level, overlap_at_one_level
 
     x = 5e3 + np.linspace(0.0, 60.0, HORIZON_STEPS)
     plan = np.stack([x, np.full_like(x, 2e3), np.zeros_like(x), np.full_like(x, 4.5), np.full_like(x, 2.0)], axis=1)
@@ -253,7 +252,7 @@ def test_the_ahead_rule_asks_the_any_time_test_of_each_box_against_the_plan():
     boxes[2] = np.nan  # unknown
     # Touching the plan boxes' left sides exactly (heading 0 for all): no overlap.
     boxes[3] = [plan[0, 0], plan[0, 1] + 1.0 + 0.9, 0.0, 4.0, 1.8]
-    got = _boxes_on_plan(plan, boxes, None, np.nan, np.full(40, np.nan))
+    got = boxes_on_path_at_one_level(None, plan, boxes, np.nan, np.full(40, np.nan))
     want = overlap_at_one_level(None, trajectories_overlap_any_time, plan, boxes[:, None], np.nan,
                                 np.full(40, np.nan)).overlap
     np.testing.assert_array_equal(got, want)

@@ -54,7 +54,7 @@ import numpy as np
 from p4p_sumo.scenario import STEP_S, ObjectType, StateColumn, agent_sizes
 from p4p_sumo.agents.base import AgentInput, AgentPolicy, AgentPolicyContext, AgentTargets
 from p4p_sumo.geometry import (
-    BoxTrajectories, SameTimeOverlap, box_meets_path, make_boxes, trajectories_overlap_any_time, trajectories_overlap_same_time,
+    BoxTrajectories, SameTimeOverlap, box_meets_path, make_boxes, trajectories_overlap_same_time,
 )
 from p4p_sumo.kinematics import (
     YIELD_MARGIN_M, Path, constant_speed_profile, state_from_plan_row, stop_profile, trajectory_along,
@@ -62,7 +62,7 @@ from p4p_sumo.kinematics import (
 from p4p_sumo.planner.config import PlannerConfig
 from p4p_sumo.planner.p4p_planner import NoRouteError, P4PPlanner
 from p4p_sumo.predictors.log_oracle import LoggedFutures
-from p4p_sumo.sumo.road_levels import overlap_at_one_level, road_z_under_m
+from p4p_sumo.sumo.road_levels import boxes_on_path_at_one_level, overlap_at_one_level, road_z_under_m
 from p4p_sumo.trajectory import HISTORY_STEPS, HORIZON_STEPS, TrajColumn, trajectory_boxes
 
 #: How re-planned agents drive: human-like comfort limits (1.5 / 3 m/s^2), hard braking up to
@@ -269,13 +269,13 @@ class ReactivePolicy(AgentPolicy):
     def _ahead_on_path(self, mover: int, mover_plan: np.ndarray, other: int, other_state: np.ndarray,
                        road_z_m: np.ndarray | None = None) -> bool:
         """The other party's current box overlaps the mover's planned path (any time; on a map
-        with two road levels, at the mover's level: ``_overlap``)."""
+        with two road levels, at the mover's level: ``boxes_on_path_at_one_level``)."""
         box = np.array([other_state[StateColumn.X], other_state[StateColumn.Y], other_state[StateColumn.HEADING],
                         self.lengths[other], self.widths[other]])
         if road_z_m is None:
             return box_meets_path(self._boxes(mover, mover_plan), box)
-        return bool(self._overlap(trajectories_overlap_any_time, mover, mover_plan, box[None, None], [other],
-                                  road_z_m).overlap[0])
+        return bool(boxes_on_path_at_one_level(self.levels, self._boxes(mover, mover_plan), box[None], road_z_m[mover],
+                                               road_z_m[[other]])[0])
 
     def _yields(self, a: int, plan_a: np.ndarray, b: int, plan_b: np.ndarray, now: np.ndarray,
                 history: np.ndarray, history_valid: np.ndarray, road_z_m: np.ndarray | None = None,

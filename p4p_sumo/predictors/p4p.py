@@ -36,12 +36,12 @@ import numpy as np
 
 from p4p_sumo.errors import InputError
 from p4p_sumo.scenario import StateColumn
-from p4p_sumo.geometry import box_meets_path, boxes_from_states, rows_that_may_meet, trajectories_overlap_any_time
+from p4p_sumo.geometry import boxes_from_states, rows_that_may_meet, trajectories_overlap_any_time
 from p4p_sumo.kinematics import YIELD_MARGIN_M, AccelerationLimits, Path, stop_profiles
 from p4p_sumo.predictors.base import Prediction, PredictionInput, Predictor, PredictorContext
 from p4p_sumo.predictors.physics import PhysicsPredictor, trajectories_along
 from p4p_sumo.models.scene_features import LaneMap
-from p4p_sumo.sumo.road_levels import overlap_at_one_level, road_z_under_m
+from p4p_sumo.sumo.road_levels import boxes_on_path_at_one_level, overlap_at_one_level, road_z_under_m
 from p4p_sumo.trajectory import NUM_SAMPLES, TrajColumn, trajectory_boxes
 
 DEFAULT_RELATION_THRESHOLD = 0.5
@@ -132,19 +132,6 @@ def _distinct_samples(samples: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.n
     return agent, sample, tested_of
 
 
-def _boxes_on_plan(plan_boxes: np.ndarray, boxes: np.ndarray, levels, plan_road_z_m: float, road_z_m: np.ndarray) -> np.ndarray:
-    """``(C,)``: does each of ``boxes`` ``(C, 5)`` (agents now) overlap the plan ``(H, 5)``, at
-    one road level: ``overlap_at_one_level(levels, trajectories_overlap_any_time, plan_boxes,
-    boxes[:, None], ...).overlap`` to the bit. A box against a path is ``geometry.box_meets_path``
-    (the any-time test of a one-box trajectory, without its set-up, most of its cost for a few
-    boxes); only its hits are followed to their road levels, as ``overlap_at_one_level`` does."""
-    ahead = np.array([box_meets_path(plan_boxes, box) for box in boxes], dtype=bool)
-    if levels is not None and ahead.any():
-        ahead[ahead] = overlap_at_one_level(levels, trajectories_overlap_any_time, plan_boxes, boxes[ahead][:, None],
-                                            plan_road_z_m, road_z_m[ahead]).overlap
-    return ahead
-
-
 class P4PPredictor(Predictor):
     name = "p4p"
     has_relation = True
@@ -227,8 +214,8 @@ class P4PPredictor(Predictor):
             return Prediction(base.agent_ids, base.samples, base.probabilities, p_yield, yield_threshold=self.relation_threshold)
 
         # Rule: the agent's box now on the ego's path ahead -> the ego yields.
-        ahead = _boxes_on_plan(plan_boxes, boxes_from_states(obs.history[rows[conflicting], -1]), levels,
-                               road_z[ego], road_z[rows[conflicting]])
+        ahead = boxes_on_path_at_one_level(levels, plan_boxes, boxes_from_states(obs.history[rows[conflicting], -1]),
+                                           road_z[ego], road_z[rows[conflicting]])
         # Rule: behind the ego, on its lane, heading its way -> the agent yields.
         rel = obs.history[rows[conflicting], -1][:, [StateColumn.X, StateColumn.Y]] - ego_now[[StateColumn.X, StateColumn.Y]]
         h = float(ego_now[StateColumn.HEADING])

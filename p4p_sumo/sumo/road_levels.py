@@ -28,7 +28,8 @@ import shapely
 
 from p4p_sumo.converters.lane_graph import LanePiece, find_crossings, height_at, repair_lanes
 from p4p_sumo.geometry import (
-    TOUCH_TOLERANCE_M, AnyTimeOverlap, BoxColumn, SameTimeOverlap, any_time_steps_read, same_time_steps_read,
+    TOUCH_TOLERANCE_M, AnyTimeOverlap, BoxColumn, SameTimeOverlap, any_time_steps_read, box_meets_path,
+    same_time_steps_read, trajectories_overlap_any_time,
 )
 from p4p_sumo.scenario import Scenario, StateColumn, Tracks
 
@@ -543,3 +544,18 @@ def _steps_read(hit, idx, plan_boxes: np.ndarray, hit_boxes: np.ndarray, swept: 
     else:
         return plan_boxes.shape[-2], np.full(hit_boxes.shape[0], hit_boxes.shape[-2], dtype=np.int64)
     return int(plan_read.max()), hit_read
+
+
+def boxes_on_path_at_one_level(levels: RoadLevels | None, plan_boxes: np.ndarray, boxes: np.ndarray,
+                               plan_road_z_m: float | None, road_z_m) -> np.ndarray:
+    """``(C,)``: does each of ``boxes`` ``(C, 5)`` (road users now) overlap the path ``(H, 5)``,
+    at one road level: ``overlap_at_one_level(levels, trajectories_overlap_any_time, plan_boxes,
+    boxes[:, None], ...).overlap`` to the bit. A box against a path is ``geometry.box_meets_path``
+    (the any-time test of a one-box trajectory, without its set-up, most of its cost for a few
+    boxes); only its hits are followed to their road levels, as ``overlap_at_one_level`` does.
+    The "ahead on my path" rules of the ``p4p`` predictor and the reactive agents."""
+    ahead = np.array([box_meets_path(plan_boxes, box) for box in boxes], dtype=bool)
+    if levels is not None and ahead.any():
+        ahead[ahead] = overlap_at_one_level(levels, trajectories_overlap_any_time, plan_boxes, boxes[ahead][:, None],
+                                            plan_road_z_m, np.asarray(road_z_m)[ahead]).overlap
+    return ahead
