@@ -567,6 +567,7 @@ def trajectories_overlap_same_time(
     tolerance_m: float = TOUCH_TOLERANCE_M,
     z_a: np.ndarray | None = None,
     z_b: np.ndarray | None = None,
+    skip_pairs: np.ndarray | None = None,
 ) -> SameTimeOverlap:
     """Do two box trajectories ``(..., T, 5)`` collide at the same step (time and space)?
 
@@ -575,7 +576,11 @@ def trajectories_overlap_same_time(
     when both are valid there; with ``swept=True`` each interval (k, k+1) where both are valid
     at both ends is also checked continuously (``swept_boxes_overlap``). Heights ``z_*``
     ``(..., T)`` (default None: 2-D): a step whose boxes are vertically apart is no contact, an
-    interval only when they are apart at both its ends.
+    interval only when they are apart at both its ends. ``skip_pairs`` (bool, broadcast to the
+    result's shape; default None: none): pairs the caller does not read, left untested (no
+    overlap, first step -1), e.g. each plan against itself when a batch tests plans against
+    themselves; every other pair's answer is the same to the bit (a pair's answer depends on its
+    two trajectories alone).
 
     Broad phase: trajectories whose bounding boxes (of the step circles, which also contain
     everything swept between steps) do not meet are dropped whole; for the rest, a step or an
@@ -589,6 +594,8 @@ def trajectories_overlap_same_time(
     ra_all = _half_diagonal_m(fp.a)
     rb_all, aabb_b = _b_radius_and_aabb(fp, traj_b)
     cand = _aabb_candidates(_trajectory_aabb(fp.a, fp.valid_a, ra_all), aabb_b, fp.ia_of, fp.ib_of)
+    if skip_pairs is not None:
+        cand = cand[~np.broadcast_to(np.asarray(skip_pairs, dtype=bool), fp.lead).reshape(-1)[cand]]
     num_pairs = fp.ia_of.size
     overlap = np.zeros(num_pairs, dtype=bool)
     first = np.full(num_pairs, -1, dtype=np.int64)

@@ -296,6 +296,25 @@ def test_same_time_broadcast_matches_brute_force():
             assert got.overlap[i, k] == (first >= 0)
 
 
+def test_same_time_skipped_pairs_are_untested_and_the_rest_unchanged():
+    """A batch of plans against themselves (the reactive agents' ``_batched_tests``): the
+    diagonal, each plan against itself, always collides; skipped, it reads no overlap, and every
+    other pair keeps its answer to the bit."""
+    rng = np.random.default_rng(7)
+    steps = 16
+    start = rng.uniform(-8, 8, size=(5, 1, 2))
+    vel = rng.uniform(-2, 2, size=(5, 1, 2))
+    xy = start + vel * np.arange(steps)[None, :, None]
+    plans = make_boxes(xy[..., 0], xy[..., 1], np.arctan2(vel[..., 1], vel[..., 0]) + 0 * xy[..., 0], 4.5, 2.0)
+    whole = trajectories_overlap_same_time(plans[:, None], plans[None], swept=True)
+    assert whole.overlap[np.arange(5), np.arange(5)].all()
+    skip = np.eye(5, dtype=bool)
+    got = trajectories_overlap_same_time(plans[:, None], plans[None], swept=True, skip_pairs=skip)
+    assert not got.overlap[skip].any() and (got.first_step[skip] == -1).all()
+    assert np.array_equal(got.overlap[~skip], whole.overlap[~skip]) and whole.overlap[~skip].any()
+    assert np.array_equal(got.first_step[~skip], whole.first_step[~skip])
+
+
 def test_same_time_rejects_different_horizons():
     with pytest.raises(ValueError, match="equal horizons"):
         trajectories_overlap_same_time(straight(0, 0, 1, 0, 5), straight(0, 0, 1, 0, 6))

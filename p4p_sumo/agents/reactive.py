@@ -607,7 +607,13 @@ class ReactivePolicy(AgentPolicy):
         boxes = view.batch.boxes[num_rows:]  # (n + 1, H, 5): the plans' rows of the batch
         # The tested futures, then the plans (the rows of one prepared batch, ``_observe``).
         futures = view.batch if nominals else view.future_boxes
-        hits = trajectories_overlap_same_time(boxes[:, None], futures, swept=True)  # (n + 1, rows [+ n + 1])
+        # Each plan against itself (its own row among the plans) is never read: left untested.
+        itself = None
+        if nominals:
+            itself = np.zeros((boxes.shape[0], num_rows + boxes.shape[0]), dtype=bool)
+            itself[:, num_rows:] = np.eye(boxes.shape[0], dtype=bool)
+        hits = trajectories_overlap_same_time(boxes[:, None], futures, swept=True,
+                                              skip_pairs=itself)  # (n + 1, rows [+ n + 1])
         overlap, first = hits.overlap[:, num_rows:].tolist(), hits.first_step[:, num_rows:].tolist()
         party_hits = {a: {b: (plan_b, overlap[i][j], first[i][j]) for j, (b, plan_b) in enumerate(plans) if b != a}
                       for i, a in enumerate(nominals, start=1)}
