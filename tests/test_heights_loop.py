@@ -365,6 +365,35 @@ def test_the_sample_search_finds_the_trees_pairs_to_the_pair(offset_m):
     assert rows.size > 100_000
 
 
+@pytest.mark.parametrize("max_cells", [None, 64])
+def test_the_sample_search_by_cells_loses_no_pair_at_cell_edges(max_cells, monkeypatch):
+    """The y ranges are rounded out to whole cells of a table: positions whose search reaches
+    end exactly on a cell's edge (and an ulp either side), samples lying on cell edges, and a
+    table capped so small (``MAX_CELLS``) that its cells are two radii long must still give the
+    tree's pairs, to the pair."""
+    from p4p_sumo.sumo.road_levels import SEARCH_RADIUS_M, SampleGrid
+
+    if max_cells is not None:
+        monkeypatch.setattr(SampleGrid, "MAX_CELLS", max_cells)
+    scenario = _map_only_scenario("overpass00000000", generate_map("overpass", np.random.default_rng(3)), None)
+    samples = RoadLevels.for_scenario(scenario).xy
+    grid = SampleGrid.of(samples)
+    assert (grid.cell_m == 2.0 * SEARCH_RADIUS_M) == (max_cells is not None)
+    rng = np.random.default_rng(6)
+    # Samples moved onto cell edges (y), then positions a radius (and the search's margin) off them.
+    edge = samples[rng.integers(0, len(samples), 400)].copy()
+    edge[:, 1] = grid.origin_xy[1] + np.round((edge[:, 1] - grid.origin_xy[1]) / grid.cell_m) * grid.cell_m
+    samples = np.concatenate([samples, edge])
+    grid = SampleGrid.of(samples)
+    base = samples[rng.integers(0, len(samples), 2000)]
+    reach = [SEARCH_RADIUS_M, SEARCH_RADIUS_M * (1.0 + 1e-6)]
+    xy = np.concatenate([base + [0.0, sign * r * (1.0 + eps)] for r in reach for sign in (1.0, -1.0)
+                         for eps in (0.0, 2e-16, -2e-16)] + [base + rng.normal(0.0, 2.0, base.shape)])
+    rows, sample, _, _ = grid.within(xy)
+    assert sorted(zip(rows.tolist(), sample.tolist())) == _tree_pairs(samples, xy)
+    assert rows.size > 50_000
+
+
 def test_a_path_followed_again_is_answered_as_followed_fresh():
     """``follow_paths`` keeps its answers by their exact inputs: a batch mixing paths it followed
     before (one of them with a start of -0.0 where it saw 0.0: other bits, followed again) with

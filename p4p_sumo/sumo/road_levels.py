@@ -84,9 +84,10 @@ class SampleGrid:
     walk per position.
 
     The samples are sorted by one key, column x ``span`` + y, so the samples a position may reach
-    in one column are one contiguous run of them, found by two ``searchsorted``: the columns a
-    radius reaches, and in each the y range of the radius plus a margin. The survivors then get
-    the tree's own tests (``within``)."""
+    in one column are one contiguous run of them: the columns a radius reaches, and in each the
+    y range of the radius plus a margin, rounded out to whole *cells* (``cell_m`` of y), whose
+    first samples a table holds (a look-up, not a binary search per column and position). The
+    survivors then get the tree's own tests (``within``)."""
 
     radius_m: float  # the search radius
     origin_xy: np.ndarray  # (2,) m, the low corner of column 0
@@ -97,6 +98,9 @@ class SampleGrid:
     sorted_keys: np.ndarray  # (N,) the key of each sample in that order
     sorted_xy: np.ndarray  # (2, N) m, the samples' x and y in that order
     exact_prescreen: bool  # the map's coordinates are large enough that it must always run
+    cell_m: float  # the y extent of a cell
+    cells: int  # cells per column (the last one past the column's samples)
+    cell_start: np.ndarray  # (columns * cells,) the first sample (in key order) of each cell or after
 
     #: Columns per search radius: a radius reaches at most this many columns each side. Narrower
     #: columns fit the search disc closer (fewer pairs to test) at more runs per position.
@@ -104,6 +108,11 @@ class SampleGrid:
     #: Beyond this (m) from the origin of the map's frame the rounding of a coordinate is no
     #: longer negligible against ``within``'s margins, and every pair gets the tree's prescreen.
     LARGE_COORDINATE_M = 1e6
+    #: Cells per search radius along y: the runs over-cover the radius by a cell at most (finer:
+    #: fewer pairs to test, a larger table).
+    CELLS_PER_RADIUS = 16
+    #: The most cells the table holds (int64 each, 32 MiB); a larger map takes coarser cells.
+    MAX_CELLS = 1 << 22
 
     @classmethod
     def of(cls, xy: np.ndarray, radius_m: float = SEARCH_RADIUS_M) -> SampleGrid:
@@ -122,9 +131,19 @@ class SampleGrid:
         keys = column[order] * span + y_m[order]
         if np.any(np.diff(keys) < 0):
             raise ValueError("SampleGrid: the column keys are not sorted (coordinates too large)")
-        return cls(float(radius_m), origin, column_m, int(column.max()) + 1 if xy.size else 0, span, order,
+        columns = int(column.max()) + 1 if xy.size else 0
+        # Cell j of column c starts at key c * span + j * cell_m; the last cell lies past the
+        # column's highest sample (y <= extent), so its start is the next column's first sample.
+        # Cells stay under two radii (the last cell's start must stay below the next column's
+        # keys: span = extent + 4 radii + 1 m): a map of more than ~100 km^2 holds more cells.
+        cell_m = min(max(radius_m / cls.CELLS_PER_RADIUS, (extent + radius_m) * columns / cls.MAX_CELLS),
+                     2.0 * radius_m)
+        cells = int(np.floor(extent / cell_m)) + 2
+        cell_keys = (np.arange(columns) * span)[:, None] + np.arange(cells) * cell_m
+        cell_start = np.searchsorted(keys, cell_keys.ravel(), side="left")
+        return cls(float(radius_m), origin, column_m, columns, span, order,
                    keys, np.ascontiguousarray(xy[order].T),
-                   bool(xy.size and np.abs(xy).max() >= cls.LARGE_COORDINATE_M))
+                   bool(xy.size and np.abs(xy).max() >= cls.LARGE_COORDINATE_M), float(cell_m), cells, cell_start)
 
     def within(self, xy: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """``(rows, samples, dx, dy)``: every pair of a position row of ``(M, 2)`` ``xy`` and a
@@ -140,7 +159,8 @@ class SampleGrid:
         inside, is inside the prescreen box too, for coordinates under ``LARGE_COORDINATE_M``);
         the rare pairs in that band get the tree's prescreen, in the same float arithmetic, and
         GEOS's own test. The column and y-range search before it over-covers the radius (y by
-        1e-6 of it, far above the rounding of map coordinates), so it loses no pair."""
+        1e-6 of it, far above the rounding of map coordinates, then out to whole cells), so it
+        loses no pair: the pairs and their order are those of the exact y range."""
         xy = np.asarray(xy, dtype=np.float64).reshape(-1, 2)
         ok = np.flatnonzero(np.isfinite(xy).all(axis=1))
         if ok.size == 0 or self.order.size == 0:
@@ -152,15 +172,17 @@ class SampleGrid:
         column = np.clip(np.floor((query[:, 0] - self.origin_xy[0]) / self.column_m), -reach - 1,
                          self.columns + reach).astype(np.int64)
         columns = column[:, None] + np.arange(-reach, reach + 1)  # (m, 2 reach + 1)
-        # The y range, kept within 2 radii + 0.5 m of the column's samples (``span_m``).
+        # The y range in whole cells: from the cell holding y - r (its first sample) to the
+        # first cell past y + r (cells below the map's lowest sample or past its highest are
+        # the column's first or end).
         y_m = query[:, 1] - self.origin_xy[1]
-        outside = 2.0 * radius_m + 0.5
-        y_max = self.span_m - 4.0 * radius_m - 1.0
-        y_lo = np.clip(y_m - radius_m * (1.0 + 1e-6), -outside, y_max + outside)
-        y_hi = np.clip(y_m + radius_m * (1.0 + 1e-6), -outside, y_max + outside)
-        start = np.searchsorted(self.sorted_keys, columns * self.span_m + y_lo[:, None], side="left")
-        stop = np.searchsorted(self.sorted_keys, columns * self.span_m + y_hi[:, None], side="right")
-        stop = np.where((columns < 0) | (columns >= self.columns), start, stop)
+        last = self.cells - 1
+        cell_lo = np.clip(np.floor((y_m - radius_m * (1.0 + 1e-6)) / self.cell_m), 0, last).astype(np.int64)
+        cell_hi = np.clip(np.floor((y_m + radius_m * (1.0 + 1e-6)) / self.cell_m) + 1, 0, last).astype(np.int64)
+        off_map = (columns < 0) | (columns >= self.columns)
+        at_column = np.clip(columns, 0, max(self.columns - 1, 0)) * self.cells
+        start = np.take(self.cell_start, at_column + cell_lo[:, None])
+        stop = np.where(off_map, start, np.take(self.cell_start, at_column + cell_hi[:, None]))
         count = (stop - start).ravel()
         total = int(count.sum())
         at = np.repeat(start.ravel() - (np.cumsum(count) - count), count) + np.arange(total)
