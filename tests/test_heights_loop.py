@@ -524,3 +524,50 @@ def test_hits_followed_only_as_far_as_the_test_reads_give_the_whole_follows_answ
             read = geometry.any_time_steps_read(flat)[1][hit]
         cut += int((read < plan.shape[0]).sum())
     assert cut > 0
+
+
+def test_the_step_records_touch_test_takes_the_p4p_predictors_answers(monkeypatch):
+    """The step record's 2-D test of the plan against its samples (``RoadLevels.plan_touch_steps``)
+    asks what the ``p4p`` predictor's test (``overlap_at_one_level`` with the any-time test)
+    asked this step of the same plan and the samples it did not re-time: those pairs are looked
+    up, only the others tested, and every answer is the fresh test's steps read, to the bit (on
+    the step records of a p4p run on the overpass, with a car driving under the bridge)."""
+    from p4p_sumo.geometry import any_time_steps_read, trajectories_overlap_any_time
+    from p4p_sumo.sumo import road_levels
+    from p4p_sumo.sumo.road_levels import overlap_at_one_level
+
+    scenario, network = _overpass_run(6.0)
+    out = run_closed_loop(scenario, network, RunOptions(agents="log", ego_track_id=100, max_steps=4, predictor="p4p"))
+    tested_rows = []
+
+    def counted(plan, boxes, *args, **kwargs):
+        tested_rows.append(int(np.prod(np.shape(boxes)[:-2])))
+        return trajectories_overlap_any_time(plan, boxes, *args, **kwargs)
+
+    checked = 0
+    for rec in out.scenario_log.steps:
+        want = any_time_steps_read(trajectories_overlap_any_time(rec.ego_plan, rec.predictions))[1]
+        levels = RoadLevels.for_scenario(scenario)
+        monkeypatch.setattr(road_levels, "trajectories_overlap_any_time", counted)
+        tested_rows.clear()
+        np.testing.assert_array_equal(levels.plan_touch_steps(rec.ego_plan, rec.predictions), want)  # fresh
+        assert tested_rows == [rec.predictions.shape[0] * rec.predictions.shape[1]]
+        tested_rows.clear()
+        np.testing.assert_array_equal(levels.plan_touch_steps(rec.ego_plan, rec.predictions), want)  # kept
+        assert tested_rows == []
+        monkeypatch.undo()
+        # The predictor's test of some of the samples, then the record's of all.
+        levels = RoadLevels.for_scenario(scenario)
+        part = rec.predictions[:, :4]
+        overlap_at_one_level(levels, trajectories_overlap_any_time, rec.ego_plan, part.reshape((-1,) + part.shape[2:]),
+                             0.0, np.zeros(part.shape[0] * part.shape[1]))
+        monkeypatch.setattr(road_levels, "trajectories_overlap_any_time", counted)
+        tested_rows.clear()
+        np.testing.assert_array_equal(levels.plan_touch_steps(rec.ego_plan, rec.predictions), want)
+        asked = {row.tobytes() for row in part.reshape(-1, part.shape[-2] * part.shape[-1])}
+        rest = rec.predictions[:, 4:].reshape(-1, part.shape[-2] * part.shape[-1])
+        unasked = sum(row.tobytes() not in asked for row in rest)
+        assert tested_rows == ([unasked] if unasked else [])
+        monkeypatch.undo()
+        checked += int((want > 0).sum())
+    assert checked > 0  # some samples meet the plan

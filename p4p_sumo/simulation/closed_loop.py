@@ -29,9 +29,7 @@ from p4p_sumo.evaluation import metrics as metric_lib
 from p4p_sumo.agents import AgentInput, AgentPolicy, AgentPolicyContext, AgentTargets, load_agent_policy
 from p4p_sumo.ego import NoUsableEgoError, choose_ego
 from p4p_sumo.kinematics import state_from_plan_row
-from p4p_sumo.geometry import (
-    BoxColumn, any_time_steps_read, boxes_from_states, boxes_overlap, trajectories_overlap_any_time,
-)
+from p4p_sumo.geometry import BoxColumn, boxes_from_states, boxes_overlap
 from p4p_sumo.sumo.network_inputs import ScenarioNetwork
 from p4p_sumo.planner.p4p_planner import NoRouteError, P4PPlanner, PlanResult, first_step_sideways_m, route_tracking
 from p4p_sumo.predictors import Prediction, PredictionInput, Predictor, PredictorContext, load_predictor
@@ -483,13 +481,15 @@ class ClosedLoop:
         plan view. The steps after a sample's last such step are never read (nor are they
         needed to follow the steps before: a height depends on the steps before it alone)."""
         z = np.full(record.predictions.shape[:3], np.nan)
-        touch = trajectories_overlap_any_time(record.ego_plan, record.predictions)
-        if touch.overlap.any():
-            agent, sample = np.nonzero(touch.overlap)
+        # The 2-D test's steps read (``RoadLevels.plan_touch_steps``: the pairs the p4p predictor
+        # tested this step, the same plan and samples, are looked up).
+        steps_read = self.levels.plan_touch_steps(record.ego_plan, record.predictions)
+        if steps_read.any():
+            agent, sample = np.nonzero(steps_read)
             rows = np.array([self._row_of[int(i)] for i in record.agent_ids[agent]], dtype=np.int64)
             boxes = record.predictions[agent, sample]
             road = self.levels.follow_paths(boxes[..., [BoxColumn.X, BoxColumn.Y]], boxes[..., BoxColumn.HEADING],
-                                            road_z[rows], steps_needed=any_time_steps_read(touch)[1][agent, sample])
+                                            road_z[rows], steps_needed=steps_read[agent, sample])
             z[agent, sample] = road + 0.5 * self.box_heights_m[rows, None]
         return z
 

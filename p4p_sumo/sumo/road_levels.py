@@ -56,6 +56,10 @@ HEADING_COST_M_PER_RAD = 4.0
 #: step of a busy overpass follows a few hundred, each kept in about 2.5 kB (80 steps); the lot is
 #: dropped when full (answers are exact whenever they were made, so what is kept only saves time).
 FOLLOWED_PATHS_KEPT = 4096
+#: 2-D any-time answers of (plan, trajectory) pairs ``RoadLevels.plan_touch_steps`` keeps (by the
+#: pair's exact boxes): a step of a busy overpass keeps a few hundred (the ``p4p`` predictor's
+#: test of its samples against the ego's plan), each about 3.3 kB; dropped when full.
+PLAN_TOUCHES_KEPT = 4096
 
 
 def road_z_under_m(states: np.ndarray) -> np.ndarray:
@@ -228,6 +232,11 @@ class RoadLevels:
     #: at most ``FOLLOWED_PATHS_KEPT``: in one step the planner, the policy's tests and the step
     #: record follow many of the same predicted samples and plans.
     _followed: dict[bytes, np.ndarray] = field(default_factory=dict, init=False, repr=False, compare=False)
+    #: ``plan_touch_steps``'s answers by the exact boxes of (plan, trajectory), at most
+    #: ``PLAN_TOUCHES_KEPT``: the ``p4p`` predictor's 2-D test of its samples against the ego's
+    #: plan (``overlap_at_one_level``) answers most of the step record's (the same plan, and
+    #: the samples it did not re-time).
+    _touches: dict[tuple[bytes, bytes], int] = field(default_factory=dict, init=False, repr=False, compare=False)
 
     @classmethod
     def for_scenario(cls, scenario: Scenario) -> RoadLevels | None:
@@ -272,6 +281,36 @@ class RoadLevels:
         first = np.searchsorted(rows, np.arange(road_z_m.size))
         count = np.bincount(rows, minlength=road_z_m.size)
         road_z_m[:] = self._choice(road_z_m, first, count, sample[order], plan_m[order])
+
+    def plan_touch_steps(self, plan_boxes: np.ndarray, boxes: np.ndarray) -> np.ndarray:
+        """``(...)`` int64: for one plan ``(H, 5)`` against box trajectories ``(..., T, 5)``, how
+        many leading steps of each trajectory the any-time test with heights reads
+        (``geometry.any_time_steps_read`` of the 2-D ``trajectories_overlap_any_time``; 0: it
+        meets the plan nowhere in plan view). A pair's answer depends on its two trajectories
+        alone, so pairs answered before (``_touches``: bit for bit the same boxes) are looked up
+        and only the others tested: the same answers to the bit."""
+        plan_boxes = np.ascontiguousarray(plan_boxes, dtype=np.float64)
+        boxes = np.ascontiguousarray(boxes, dtype=np.float64)
+        lead, tail = boxes.shape[:-2], boxes.shape[-2:]
+        flat = boxes.reshape((-1,) + tail)
+        plan_key = plan_boxes.tobytes()
+        keys = [(plan_key, row.tobytes()) for row in flat]
+        known = self._touches
+        steps = np.array([known.get(key, -1) for key in keys], dtype=np.int64)
+        new = np.flatnonzero(steps < 0)
+        if new.size:
+            tested = trajectories_overlap_any_time(plan_boxes, flat[new])
+            steps[new] = self._remember_touches(plan_key, [keys[i] for i in new.tolist()], tested)
+        return steps.reshape(lead)
+
+    def _remember_touches(self, plan_key: bytes, keys: list[tuple[bytes, bytes]], tested: AnyTimeOverlap) -> np.ndarray:
+        """Keep the 2-D any-time answers ``tested`` of one plan (its boxes' bytes ``plan_key``)
+        against trajectories ``keys`` (in order) for ``plan_touch_steps``; returns their steps read."""
+        steps = any_time_steps_read(tested)[1].reshape(-1)
+        if len(self._touches) + len(keys) > PLAN_TOUCHES_KEPT:
+            self._touches.clear()
+        self._touches.update(zip(keys, steps.tolist()))
+        return steps
 
     def follow(self, xy: np.ndarray, heading_rad: np.ndarray, previous_road_z_m: np.ndarray) -> np.ndarray:
         """``(M,)`` road heights under ``(M, 2)`` positions heading ``heading_rad`` ``(M,)`` (NaN:
@@ -527,6 +566,8 @@ def overlap_at_one_level(levels: RoadLevels | None, test, plan_boxes: np.ndarray
     contact costs nothing more. Without ``levels`` (a flat map) or heights: the 2-D test.
     ``valid_b`` ``(..., T)`` is the test's mask for ``boxes``; ``kwargs`` go to ``test``."""
     hit = test(plan_boxes, boxes, valid_b=valid_b, **kwargs)
+    if levels is not None and test is trajectories_overlap_any_time and valid_b is None and not kwargs:
+        _remember_plan_touches(levels, plan_boxes, boxes, hit)
     if levels is None or plan_road_z_m is None or road_z_m is None or not hit.overlap.any():
         return hit
     idx = np.nonzero(hit.overlap)
@@ -549,6 +590,19 @@ def overlap_at_one_level(levels: RoadLevels | None, test, plan_boxes: np.ndarray
     for whole, part in zip(fields, again):
         whole[idx] = part
     return type(hit)(*fields)
+
+
+def _remember_plan_touches(levels: RoadLevels, plan_boxes: np.ndarray, boxes: np.ndarray, hit: AnyTimeOverlap) -> None:
+    """Keep the plain 2-D any-time answers of one plan ``(H, 5)`` against trajectories of its
+    horizon ``(..., H, 5)`` (the ``p4p`` predictor's test of its samples) for
+    ``RoadLevels.plan_touch_steps`` (the step record's test of the same plan and samples)."""
+    plan_boxes, boxes = np.asarray(plan_boxes), np.asarray(boxes)
+    if (plan_boxes.ndim != 2 or boxes.shape[-2:] != plan_boxes.shape or hit.overlap.shape != boxes.shape[:-2]
+            or plan_boxes.dtype != np.float64 or boxes.dtype != np.float64):
+        return
+    plan_key = np.ascontiguousarray(plan_boxes).tobytes()
+    rows = np.ascontiguousarray(boxes).reshape((-1,) + boxes.shape[-2:])
+    levels._remember_touches(plan_key, [(plan_key, row.tobytes()) for row in rows], hit)
 
 
 def _steps_read(hit, idx, plan_boxes: np.ndarray, hit_boxes: np.ndarray, swept: bool = True,
