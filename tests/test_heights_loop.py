@@ -550,11 +550,9 @@ def test_the_step_records_touch_test_takes_the_p4p_predictors_answers(monkeypatc
         levels = RoadLevels.for_scenario(scenario)
         monkeypatch.setattr(road_levels, "trajectories_overlap_any_time", counted)
         tested_rows.clear()
-        np.testing.assert_array_equal(levels.plan_touch_steps(rec.ego_plan, rec.predictions), want)  # fresh
+        np.testing.assert_array_equal(levels.plan_touch_steps(rec.ego_plan, rec.predictions), want)  # none kept
         assert tested_rows == [rec.predictions.shape[0] * rec.predictions.shape[1]]
-        tested_rows.clear()
-        np.testing.assert_array_equal(levels.plan_touch_steps(rec.ego_plan, rec.predictions), want)  # kept
-        assert tested_rows == []
+        assert not levels._touches  # the record asks last: what it answers is not kept
         monkeypatch.undo()
         # The predictor's test of some of the samples, then the record's of all.
         levels = RoadLevels.for_scenario(scenario)

@@ -236,7 +236,7 @@ class RoadLevels:
     #: ``PLAN_TOUCHES_KEPT``: the ``p4p`` predictor's 2-D test of its samples against the ego's
     #: plan (``overlap_at_one_level``) answers most of the step record's (the same plan, and
     #: the samples it did not re-time).
-    _touches: dict[tuple[bytes, bytes], int] = field(default_factory=dict, init=False, repr=False, compare=False)
+    _touches: dict[bytes, dict[bytes, int]] = field(default_factory=dict, init=False, repr=False, compare=False)
 
     @classmethod
     def for_scenario(cls, scenario: Scenario) -> RoadLevels | None:
@@ -287,30 +287,32 @@ class RoadLevels:
         many leading steps of each trajectory the any-time test with heights reads
         (``geometry.any_time_steps_read`` of the 2-D ``trajectories_overlap_any_time``; 0: it
         meets the plan nowhere in plan view). A pair's answer depends on its two trajectories
-        alone, so pairs answered before (``_touches``: bit for bit the same boxes) are looked up
-        and only the others tested: the same answers to the bit."""
+        alone, so the pairs a test of this plan answered before (``_touches``, by the exact boxes)
+        are looked up and only the others tested: the same answers to the bit. (What this
+        answers is not kept: the step record, its caller, asks last.)"""
         plan_boxes = np.ascontiguousarray(plan_boxes, dtype=np.float64)
         boxes = np.ascontiguousarray(boxes, dtype=np.float64)
         lead, tail = boxes.shape[:-2], boxes.shape[-2:]
+        known = self._touches.get(plan_boxes.tobytes())
+        if not known:  # a plan no test kept answers of (a cv run's): no look-up at all
+            return any_time_steps_read(trajectories_overlap_any_time(plan_boxes, boxes))[1]
         flat = boxes.reshape((-1,) + tail)
-        plan_key = plan_boxes.tobytes()
-        keys = [(plan_key, row.tobytes()) for row in flat]
-        known = self._touches
-        steps = np.array([known.get(key, -1) for key in keys], dtype=np.int64)
+        steps = np.array([known.get(row.tobytes(), -1) for row in flat], dtype=np.int64)
         new = np.flatnonzero(steps < 0)
         if new.size:
-            tested = trajectories_overlap_any_time(plan_boxes, flat[new])
-            steps[new] = self._remember_touches(plan_key, [keys[i] for i in new.tolist()], tested)
+            steps[new] = any_time_steps_read(trajectories_overlap_any_time(plan_boxes, flat[new]))[1]
         return steps.reshape(lead)
 
-    def _remember_touches(self, plan_key: bytes, keys: list[tuple[bytes, bytes]], tested: AnyTimeOverlap) -> np.ndarray:
-        """Keep the 2-D any-time answers ``tested`` of one plan (its boxes' bytes ``plan_key``)
-        against trajectories ``keys`` (in order) for ``plan_touch_steps``; returns their steps read."""
+    def _remember_touches(self, plan_boxes: np.ndarray, boxes: np.ndarray, tested: AnyTimeOverlap) -> None:
+        """Keep the 2-D any-time answers ``tested`` of one plan ``(H, 5)`` against trajectories
+        ``(..., H, 5)`` (float64, C order) for ``plan_touch_steps``, at most
+        ``PLAN_TOUCHES_KEPT`` over all plans (all dropped when full)."""
         steps = any_time_steps_read(tested)[1].reshape(-1)
-        if len(self._touches) + len(keys) > PLAN_TOUCHES_KEPT:
+        rows = boxes.reshape((-1,) + boxes.shape[-2:])
+        if sum(map(len, self._touches.values())) + rows.shape[0] > PLAN_TOUCHES_KEPT:
             self._touches.clear()
-        self._touches.update(zip(keys, steps.tolist()))
-        return steps
+        kept = self._touches.setdefault(plan_boxes.tobytes(), {})
+        kept.update(zip([row.tobytes() for row in rows], steps.tolist()))
 
     def follow(self, xy: np.ndarray, heading_rad: np.ndarray, previous_road_z_m: np.ndarray) -> np.ndarray:
         """``(M,)`` road heights under ``(M, 2)`` positions heading ``heading_rad`` ``(M,)`` (NaN:
@@ -600,9 +602,7 @@ def _remember_plan_touches(levels: RoadLevels, plan_boxes: np.ndarray, boxes: np
     if (plan_boxes.ndim != 2 or boxes.shape[-2:] != plan_boxes.shape or hit.overlap.shape != boxes.shape[:-2]
             or plan_boxes.dtype != np.float64 or boxes.dtype != np.float64):
         return
-    plan_key = np.ascontiguousarray(plan_boxes).tobytes()
-    rows = np.ascontiguousarray(boxes).reshape((-1,) + boxes.shape[-2:])
-    levels._remember_touches(plan_key, [(plan_key, row.tobytes()) for row in rows], hit)
+    levels._remember_touches(np.ascontiguousarray(plan_boxes), np.ascontiguousarray(boxes), hit)
 
 
 def _steps_read(hit, idx, plan_boxes: np.ndarray, hit_boxes: np.ndarray, swept: bool = True,
