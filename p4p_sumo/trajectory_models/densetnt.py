@@ -32,6 +32,7 @@ from p4p_sumo.trajectory_models.layers import (
     deep_mlp,
     mlp,
     nearest_candidate,
+    pair_forward_rows,
     trajectory_regression_loss,
 )
 
@@ -103,10 +104,7 @@ class DenseTNTNet(SceneNet):
         owner = torch.div(real, m, rounding_mode="floor")  # its agent
         embedded = candidates.new_zeros(n * m, h).index_copy_(0, real, self.goal_embed(candidates.reshape(n * m, -1)[real]))
         goals = self.goal_attention(embedded.view(n, m, h), scene, polyline_mask).reshape(n * m, h)[real]  # (R, H)
-        first = self.goal_head[0]  # the head reads [agent, goal]: pair_forward, one row per goal
-        x = goals @ first.weight[:, h:].T + (agent @ first.weight[:, :h].T + first.bias)[owner]
-        for layer in list(self.goal_head)[1:]:
-            x = layer(x)
+        x = pair_forward_rows(self.goal_head, agent, goals, owner)  # the head reads [agent, goal]
         logits = torch.full((n * m,), MASKED_LOGIT, dtype=x.dtype, device=x.device).index_copy_(0, real, x[:, 0])
         logits = logits.view(n, m)
         return agent, logits

@@ -44,6 +44,24 @@ def pair_forward(head: nn.Sequential, per_agent: torch.Tensor, per_item: torch.T
     return x
 
 
+def pair_forward_rows(head: nn.Sequential, per_agent: torch.Tensor, per_item: torch.Tensor,
+                      owner: torch.Tensor) -> torch.Tensor:
+    """``pair_forward`` on a flat list of items: ``per_item`` ``(R, B)``, item ``r`` belonging
+    to agent ``owner[r]`` -> ``(R, out)``. For heads that run on the real candidates or goals
+    only (a third of a batch's ``(N, M)`` slots are padding). The same function, and the same
+    bits as ``pair_forward`` on the padded layout when R is ten rows or more and every layer
+    has more than one output: such a matrix product computes a row the same whatever other
+    rows it holds and wherever the row lies (``tests/test_learned_passes.py``), and the agent
+    half is added elementwise either way. A one-output layer (DenseTNT's goal head, which
+    has always run this way) rounds a row depending on its neighbours."""
+    first = head[0]
+    a = per_agent.shape[-1]
+    x = per_item @ first.weight[:, a:].T + (per_agent @ first.weight[:, :a].T + first.bias)[owner]
+    for layer in list(head)[1:]:
+        x = layer(x)
+    return x
+
+
 class TrajectoryCompletion(nn.Module):
     """``(agent feature, goal)`` -> the 80 positions leading there (TNT stage 2, DenseTNT's
     completion). Goal-conditioned and deterministic: one trajectory per goal."""

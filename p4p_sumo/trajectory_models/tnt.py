@@ -36,6 +36,7 @@ from p4p_sumo.trajectory_models.layers import (
     mlp,
     nearest_candidate,
     pair_forward,
+    pair_forward_rows,
     trajectory_regression_loss,
 )
 
@@ -84,8 +85,19 @@ class TNTNet(SceneNet):
         return self.encoder(vectors, vector_mask, polyline_mask)[:, 0]
 
     def targets(self, agent, candidates, candidate_mask) -> tuple[torch.Tensor, torch.Tensor]:
-        """``(N, M)`` masked logits and ``(N, M, 2)`` offsets (scaled)."""
-        out = pair_forward(self.target_head, agent, self.candidate_embed(candidates))
+        """``(N, M)`` masked logits and ``(N, M, 2)`` offsets (scaled).
+
+        The head runs on the real candidates only (a third of the slots are padding), plus one
+        zero candidate per agent whose output fills that agent's padded slots (``collate``
+        pads with zeros): the function and the bits of the head on every slot
+        (``pair_forward_rows``), for two thirds of the cost."""
+        n, m = candidate_mask.shape
+        real = candidate_mask.reshape(-1).nonzero().squeeze(1)  # flat slot of every real candidate
+        owner = torch.cat([torch.div(real, m, rounding_mode="floor"), torch.arange(n, device=real.device)])
+        items = torch.cat([candidates.reshape(n * m, -1)[real], candidates.new_zeros(n, candidates.shape[-1])])
+        out = pair_forward_rows(self.target_head, agent, self.candidate_embed(items), owner)
+        r = real.numel()
+        out = out[r:].repeat_interleave(m, dim=0).index_copy_(0, real, out[:r]).view(n, m, -1)
         return masked_logits(out[..., 0], candidate_mask), out[..., 1:]
 
     def score(self, agent, trajectories) -> torch.Tensor:
