@@ -69,13 +69,25 @@ class GoalAttention(nn.Module):
         self.kv = nn.Linear(hidden, 2 * hidden)
         self.norm = nn.LayerNorm(hidden)
 
-    def forward(self, goals: torch.Tensor, scene: torch.Tensor, polyline_mask: torch.Tensor) -> torch.Tensor:
+    def forward(self, goals: torch.Tensor, slots: torch.Tensor, num_slots: int, scene: torch.Tensor,
+                polyline_mask: torch.Tensor) -> torch.Tensor:
+        """``goals`` ``(R, H)``: the real goals, goal ``r`` at flat slot ``slots[r]`` of the
+        ``(N, num_slots)`` layout; ``scene`` ``(N, P, H)`` -> ``(R, H)``.
+
+        Only the attention products need the ``(N, M)`` layout (one matrix product per scene);
+        the query projection, the residual and the LayerNorm run on the real goals alone (a
+        third of the slots are padding). Padded slots get a zero query, so a finite row that
+        is dropped: the real rows are the bits of running every slot (a product's row does not
+        depend on its other rows, ``layers.pair_forward_rows``)."""
+        n, h = scene.shape[0], goals.shape[-1]
         k, v = self.kv(scene).chunk(2, dim=-1)  # (N, P, H)
-        scores = self.q(goals) @ k.transpose(1, 2) / math.sqrt(goals.shape[-1])  # (N, M, P)
+        q = goals.new_zeros(n * num_slots, h).index_copy_(0, slots, self.q(goals)).view(n, num_slots, h)
+        scores = q @ k.transpose(1, 2) / math.sqrt(h)  # (N, M, P)
         # Padded polylines get MASKED_LOGIT added (every scene has its agent's polyline, so no row
         # is all padding): the same softmax as masked_fill, 7x cheaper than a broadcast fill.
         scores = scores + (~polyline_mask[:, None, :]).to(scores.dtype) * MASKED_LOGIT
-        return self.norm(goals + torch.softmax(scores, dim=-1) @ v)
+        attended = (torch.softmax(scores, dim=-1) @ v).view(n * num_slots, h).index_select(0, slots)
+        return self.norm(goals + attended)
 
 
 class DenseTNTNet(SceneNet):
@@ -94,16 +106,15 @@ class DenseTNTNet(SceneNet):
         """Agent feature ``(N, H)`` and masked goal logits ``(N, M)``."""
         scene = self.encoder(vectors, vector_mask, polyline_mask)
         agent = scene[:, 0]
-        # The per-goal MLPs run on the real goals only (a third of a batch's slots are padding);
-        # the attention needs the (N, M) layout. Same function as running them on every slot.
-        # Real goals are addressed by their flat slot (index_copy / index_select are much
+        # The per-goal layers run on the real goals only (a third of a batch's slots are padding);
+        # the attention products need the (N, M) layout. Same function as running them on every
+        # slot. Real goals are addressed by their flat slot (index_copy / index_select are much
         # cheaper than the (agent, slot) tuple indexing on CPU).
         n, m = candidate_mask.shape
-        h = agent.shape[-1]
         real = candidate_mask.reshape(-1).nonzero().squeeze(1)  # flat slot of every real goal
         owner = torch.div(real, m, rounding_mode="floor")  # its agent
-        embedded = candidates.new_zeros(n * m, h).index_copy_(0, real, self.goal_embed(candidates.reshape(n * m, -1)[real]))
-        goals = self.goal_attention(embedded.view(n, m, h), scene, polyline_mask).reshape(n * m, h)[real]  # (R, H)
+        embedded = self.goal_embed(candidates.reshape(n * m, -1).index_select(0, real))  # (R, H)
+        goals = self.goal_attention(embedded, real, m, scene, polyline_mask)  # (R, H)
         x = pair_forward_rows(self.goal_head, agent, goals, owner)  # the head reads [agent, goal]
         logits = torch.full((n * m,), MASKED_LOGIT, dtype=x.dtype, device=x.device).index_copy_(0, real, x[:, 0])
         logits = logits.view(n, m)
