@@ -38,17 +38,21 @@ def select_by_nms(end_xy_m: torch.Tensor, scores: torch.Tensor, distance_m: floa
     n, t = scores.shape
     order = torch.argsort(scores, dim=1, descending=True, stable=True)  # (N, T)
     ends = torch.gather(end_xy_m, 1, order[..., None].expand(n, t, 2))
-    close = torch.cdist(ends, ends) <= distance_m  # (N, T, T)
-    kept = torch.zeros(n, t, dtype=torch.bool, device=scores.device)
-    suppressed = ~torch.isfinite(torch.gather(scores, 1, order))
+    distance = torch.cdist(ends, ends).cpu().numpy()
+    close = distance <= distance.dtype.type(distance_m)  # (N, T, T); compared in float32, as torch does
+    # The greedy pass is pure logic on small boolean arrays: numpy, where each of its 32 x 4
+    # operations costs a microsecond instead of torch's several (the same decisions).
+    suppressed = ~torch.isfinite(torch.gather(scores, 1, order)).cpu().numpy()
+    kept = np.zeros((n, t), dtype=bool)
+    count = np.zeros(n, dtype=np.int64)
     for j in range(t):  # T is small (the top targets); agents stay batched
-        take = ~suppressed[:, j] & (kept.sum(dim=1) < k)
+        take = ~suppressed[:, j] & (count < k)
         kept[:, j] = take
-        suppressed = suppressed | (close[:, j] & take[:, None])
+        count += take
+        suppressed |= close[:, j] & take[:, None]
     # Rank: kept ones first (in score order), then the rest in score order.
-    rank_key = (~kept).to(torch.int64) * t + torch.arange(t, device=scores.device)[None]
-    chosen = torch.argsort(rank_key, dim=1, stable=True)[:, :k]
-    return torch.gather(order, 1, chosen)
+    chosen = np.argsort(~kept, axis=1, kind="stable")[:, :k]
+    return torch.gather(order, 1, torch.from_numpy(chosen).to(order.device))
 
 
 def select_goal_set(goals_xy_m: torch.Tensor, probs: torch.Tensor, hit_radius_m: float,
@@ -68,20 +72,28 @@ def select_goal_set(goals_xy_m: torch.Tensor, probs: torch.Tensor, hit_radius_m:
     # cover[n, j, i]: choice i covers support goal j. Laid out (T, G) so that the mass each
     # choice would newly cover is a row vector times a matrix, which is 6x faster on CPU than
     # the matrix times a column vector of the (G, T) layout (same numbers).
-    cover = (torch.cdist(sup_xy, sup_xy[:, :g]) <= hit_radius_m).to(probs.dtype)  # (N, T, G)
-    remaining = sup_p.clone()
-    open_ = sup_p[:, :g] > 0
-    rows = torch.arange(n, device=probs.device)
-    chosen, gains = [], []
-    for _ in range(k):
-        gain = (remaining[:, None, :] @ cover)[:, 0].masked_fill(~open_, -1.0)  # (N, G): mass newly covered
-        best = gain.argmax(dim=1)
-        chosen.append(sup[rows, best])
-        gains.append(gain[rows, best].clamp(min=0.0))
-        remaining = remaining * (1.0 - cover[rows, :, best])
-        open_ = open_.clone()
-        open_[rows, best] = False  # never twice, even when nothing is left to cover
-    return torch.stack(chosen, 1), torch.stack(gains, 1)
+    distance = torch.cdist(sup_xy, sup_xy[:, :g]).cpu().numpy()
+    cover_np = (distance <= distance.dtype.type(hit_radius_m)).astype(distance.dtype)  # (N, T, G)
+    cover = torch.from_numpy(cover_np)
+    # The products stay torch's (their sums set the gains' bits); the comparisons and the
+    # bookkeeping between the products are numpy on small arrays, where each operation costs
+    # a microsecond or a few and torch's take several to tens (a float comparison with a bool
+    # result was 5x slower in torch). The same arithmetic: the comparison in the distances'
+    # float32, 1 - cover is exact, a product is one rounding either way.
+    sup_np = sup.cpu().numpy()
+    remaining = sup_p.cpu().numpy().copy()  # (N, T) mass not yet covered
+    closed = ~(remaining[:, :g] > 0)
+    rows = np.arange(n)
+    chosen, gains = np.empty((n, k), dtype=np.int64), np.empty((n, k), dtype=remaining.dtype)
+    for step in range(k):
+        gain = (torch.from_numpy(remaining)[:, None, :] @ cover)[:, 0].numpy()  # (N, G): mass newly covered
+        gain[closed] = -1.0
+        best = gain.argmax(axis=1)  # the first of equal gains, as torch's argmax
+        chosen[:, step] = sup_np[rows, best]
+        gains[:, step] = np.maximum(gain[rows, best], 0.0)
+        remaining = remaining * (1.0 - cover_np[rows, :, best])
+        closed[rows, best] = True  # never twice, even when nothing is left to cover
+    return torch.from_numpy(chosen).to(probs.device), torch.from_numpy(gains).to(probs.device)
 
 
 def ranked_probabilities(weights: np.ndarray) -> np.ndarray:
