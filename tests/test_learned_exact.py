@@ -1,0 +1,160 @@
+"""The inference shortcuts of TNT / DenseTNT give the bits of the plain forms they replace, on a
+real busy batch (the bundled 95-agent scene, the shipped weights): heads on the real candidates
+only, DenseTNT's goal attention on the real goals only, NMS and the goal set's bookkeeping in
+numpy. Closed-loop runs must stay byte-identical (issue 19), so every comparison is
+``torch.equal``, not a tolerance."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+import torch
+from torch.nn import functional as F
+
+from p4p_sumo.converters.dataset import load_scenario
+from p4p_sumo.models.scene_features import LaneMap
+from p4p_sumo.predictors import load_predictor
+from p4p_sumo.process.torch_inference import torch_inference
+from p4p_sumo.trajectory_models.decoding import select_by_nms, select_goal_set
+from p4p_sumo.trajectory_models.features import CandidateMap, build_agent_batch
+from p4p_sumo.trajectory_models.layers import MASKED_LOGIT, masked_logits, pair_forward
+from p4p_sumo.trajectory_models.weights import load_weights
+from tests.test_learned_passes import _observation
+
+BUSY_SCENE = "52496964e7a7cf4c"  # bundled, 95 agents to predict
+
+
+@pytest.fixture(scope="module")
+def busy_inputs():
+    """``{kind: (net, batch tensors of the scene's first 40 agents)}``."""
+    scenario = load_scenario(None, BUSY_SCENE)
+    obs = _observation(scenario)
+    out = {}
+    for kind in ("tnt", "densetnt"):
+        predictor = load_predictor(kind)
+        features = predictor.features
+        lane_map = LaneMap.from_road_map(scenario.road_map, features.scene_config())
+        cmap = CandidateMap.from_lane_map(lane_map, features.lane_candidate_spacing_m)
+        rows = obs.scored_indices[:40]
+        batch = build_agent_batch(obs.history, obs.history_valid, obs.object_types, rows, lane_map, cmap, features)
+        assert not batch.candidate_mask.all()  # padded slots present: the shortcut has work to skip
+        out[kind] = (predictor.net, batch.tensors())
+    return out
+
+
+def test_product_rows_do_not_depend_on_which_rows_are_with_them():
+    """What the real-rows-only heads rely on: a Linear with more than one output gives a row
+    the same bits whatever rows share the product and wherever the row lies in it, from ten
+    rows up (one-output layers do not: ``test_learned_passes``)."""
+    generator = torch.Generator().manual_seed(1)
+    for kind in ("tnt", "densetnt"):
+        net, _ = load_weights(kind, None)
+        with torch_inference(num_threads=1):
+            for name, layer in net.named_modules():
+                if not isinstance(layer, torch.nn.Linear) or layer.out_features == 1:
+                    continue
+                x = torch.randn(3137, layer.in_features, generator=generator)
+                whole = F.linear(x, layer.weight, layer.bias)
+                for size in (11, 97, 2000):
+                    rows = torch.randperm(3137, generator=generator)[:size].sort().values
+                    assert torch.equal(F.linear(x[rows], layer.weight, layer.bias), whole[rows]), f"{kind} {name} {size}"
+
+
+def test_tnt_target_head_on_real_candidates_equals_the_head_on_every_slot(busy_inputs):
+    net, (vectors, vector_mask, polyline_mask, candidates, candidate_mask) = busy_inputs["tnt"]
+    with torch_inference(num_threads=1):
+        agent = net.agent_feature(vectors, vector_mask, polyline_mask)
+        every_slot = pair_forward(net.target_head, agent, net.candidate_embed(candidates))
+        logits, offsets = net.targets(agent, candidates, candidate_mask)
+    assert torch.equal(logits, masked_logits(every_slot[..., 0], candidate_mask))
+    assert torch.equal(offsets, every_slot[..., 1:])  # padded slots included
+
+
+def _goal_logits_on_every_slot(net, vectors, vector_mask, polyline_mask, candidates, candidate_mask):
+    """DenseTNT's goal logits with the goal attention run on the whole ``(N, M)`` layout."""
+    scene = net.encoder(vectors, vector_mask, polyline_mask)
+    agent = scene[:, 0]
+    n, m = candidate_mask.shape
+    h = agent.shape[-1]
+    real = candidate_mask.reshape(-1).nonzero().squeeze(1)
+    owner = torch.div(real, m, rounding_mode="floor")
+    embedded = candidates.new_zeros(n * m, h).index_copy_(0, real, net.goal_embed(candidates.reshape(n * m, -1)[real]))
+    goals = embedded.view(n, m, h)
+    attention = net.goal_attention
+    k, v = attention.kv(scene).chunk(2, dim=-1)
+    scores = attention.q(goals) @ k.transpose(1, 2) / math.sqrt(h)
+    scores = scores + (~polyline_mask[:, None, :]).to(scores.dtype) * MASKED_LOGIT
+    attended = attention.norm(goals + torch.softmax(scores, dim=-1) @ v).reshape(n * m, h)[real]
+    first = net.goal_head[0]
+    x = attended @ first.weight[:, h:].T + (agent @ first.weight[:, :h].T + first.bias)[owner]
+    for layer in list(net.goal_head)[1:]:
+        x = layer(x)
+    return torch.full((n * m,), MASKED_LOGIT).index_copy_(0, real, x[:, 0]).view(n, m)
+
+
+def test_densetnt_goal_attention_on_real_goals_equals_the_attention_on_every_slot(busy_inputs):
+    net, inputs = busy_inputs["densetnt"]
+    with torch_inference(num_threads=1):
+        _, logits = net.goal_logits(*inputs)
+        assert torch.equal(logits, _goal_logits_on_every_slot(net, *inputs))
+
+
+def _nms_by_definition(ends: torch.Tensor, scores: torch.Tensor, distance_m: float, k: int) -> list[list[int]]:
+    """``select_by_nms`` as its docstring says, one agent at a time in plain Python."""
+    out = []
+    for e, s in zip(ends.tolist(), scores.tolist()):
+        order = sorted(range(len(s)), key=lambda i: -s[i])  # stable: equal scores keep index order
+        kept = []
+        for i in order:
+            far = all(math.dist(e[i], e[j]) > distance_m for j in kept)
+            if math.isfinite(s[i]) and far and len(kept) < k:
+                kept.append(i)
+        out.append(kept + [i for i in order if i not in kept][: k - len(kept)])
+    return out
+
+
+def test_nms_equals_its_definition_with_ties_and_absent_targets():
+    generator = torch.Generator().manual_seed(3)
+    ends = torch.randint(0, 6, (64, 32, 2), generator=generator).to(torch.float32)  # many within 2 m, on a grid
+    scores = torch.randint(0, 5, (64, 32), generator=generator).to(torch.float32)  # many equal scores
+    scores[torch.rand(64, 32, generator=generator) < 0.2] = float("-inf")
+    scores[0] = float("-inf")  # an agent with no target at all
+    for k in (6, 3):
+        chosen = select_by_nms(ends, scores, distance_m=2.0, k=k)
+        assert chosen.tolist() == _nms_by_definition(ends, scores, 2.0, k)
+
+
+def _goal_set_in_torch(goals_xy_m, probs, hit_radius_m, k=6, choices=64, support=128):
+    """The greedy goal set with every step in torch (the form before the numpy bookkeeping)."""
+    n, m = probs.shape
+    g, t = min(choices, m), min(support, m)
+    sup_p, sup = probs.topk(t, dim=1)
+    sup_xy = torch.gather(goals_xy_m, 1, sup[..., None].expand(n, t, 2))
+    cover = (torch.cdist(sup_xy, sup_xy[:, :g]) <= hit_radius_m).to(probs.dtype)
+    remaining, open_, rows = sup_p.clone(), sup_p[:, :g] > 0, torch.arange(n)
+    chosen, gains = [], []
+    for _ in range(k):
+        gain = (remaining[:, None, :] @ cover)[:, 0].masked_fill(~open_, -1.0)
+        best = gain.argmax(dim=1)
+        chosen.append(sup[rows, best])
+        gains.append(gain[rows, best].clamp(min=0.0))
+        remaining = remaining * (1.0 - cover[rows, :, best])
+        open_ = open_.clone()
+        open_[rows, best] = False
+    return torch.stack(chosen, 1), torch.stack(gains, 1)
+
+
+def test_goal_set_equals_the_torch_form(busy_inputs):
+    net, (vectors, vector_mask, polyline_mask, candidates, candidate_mask) = busy_inputs["densetnt"]
+    with torch_inference(num_threads=1):
+        _, logits = net.goal_logits(vectors, vector_mask, polyline_mask, candidates, candidate_mask)
+        probs = torch.softmax(logits, dim=1) * candidate_mask
+        goals = candidates[..., :2] * net.scale_m
+        generator = torch.Generator().manual_seed(4)
+        few = torch.rand(8, 20, generator=generator) * (torch.rand(8, 20, generator=generator) < 0.3)  # few real goals
+        for case in ((goals, probs, 2.0), (goals, probs, 0.7), (goals[:8, :20], few, 2.0)):
+            chosen, gains = select_goal_set(*case)
+            ref_chosen, ref_gains = _goal_set_in_torch(*case)
+            assert torch.equal(chosen, ref_chosen) and torch.equal(gains, ref_gains)
