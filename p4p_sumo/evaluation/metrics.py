@@ -31,6 +31,7 @@ from typing import Any
 import numpy as np
 
 from p4p_sumo.scenario import STEP_S
+from p4p_sumo.evaluation.plan_crossings import FirstCrossings, first_crossings
 from p4p_sumo.evaluation.relevance import DEFAULT_RELEVANCE, RelevanceRule
 from p4p_sumo.geometry import (
     BOX_DIM, AnyTimeOverlap, BoxColumn, boxes_overlap, trajectories_overlap_any_time, trajectories_overlap_same_time,
@@ -539,6 +540,57 @@ def sample_conflicts(rec: StepRecord, rows: np.ndarray | None = None,
     return hits, overlap
 
 
+def sample_conflicts_of_run(steps: Sequence[StepRecord], rows: Sequence[np.ndarray],
+                            num_samples: int) -> list[tuple[np.ndarray, FirstCrossings]]:
+    """``sample_conflicts(rec, rows[r], num_samples)`` for every step record ``rec = steps[r]``
+    at once, the same values to the bit: ``hits`` ``(R, k)`` and the geometric overlap's
+    ``overlap``, ``first_step_a``, ``first_step_b`` ``(R, k)`` (``plan_crossings.FirstCrossings``,
+    all the metrics read of it), k = ``min(num_samples, K)``.
+
+    One ``plan_crossings.first_crossings`` over the run's plans and samples instead of an any-time
+    test per step: a metric reads only where each sample first crosses the plan, and the run-wide
+    search stops at the first crossing (docs/metrics.md, "Cost")."""
+    used = [r for r, rec in enumerate(steps) if rows[r].size]
+    out = [(np.zeros((0, min(num_samples, rec.predictions.shape[1])), dtype=bool),
+            FirstCrossings(*(np.zeros((0, min(num_samples, rec.predictions.shape[1])), dtype=d)
+                             for d in (bool, np.int64, np.int64)))) for rec in steps]
+    if not used:
+        return out
+    plan_steps = max(steps[r].ego_plan.shape[0] for r in used)
+    sample_steps = max(steps[r].predictions.shape[2] for r in used)
+    plans = np.zeros((len(used), plan_steps, BOX_DIM))
+    plan_valid = np.zeros((len(used), plan_steps), dtype=bool)
+    plan_z = np.full((len(used), plan_steps), np.nan)
+    boxes, valid, z, plan_of, shapes = [], [], [], [], []
+    for u, r in enumerate(used):
+        rec = steps[r]
+        h, (a, k, hp) = rec.ego_plan.shape[0], (rows[r].size, min(num_samples, rec.predictions.shape[1]),
+                                                 rec.predictions.shape[2])
+        plans[u, :h], plan_valid[u, :h] = rec.ego_plan, rec.ego_plan_valid
+        with_heights = rec.ego_plan_z_m is not None and rec.prediction_z_m is not None
+        if with_heights:
+            plan_z[u, :h] = rec.ego_plan_z_m
+        box = np.zeros((a * k, sample_steps, BOX_DIM))
+        box[:, :hp] = rec.predictions[rows[r], :k].reshape(a * k, hp, BOX_DIM)
+        ok = np.zeros((a * k, sample_steps), dtype=bool)
+        ok[:, :hp] = rec.prediction_valid[rows[r], :k].reshape(a * k, hp)
+        height = np.full((a * k, sample_steps), np.nan)
+        if with_heights:
+            height[:, :hp] = rec.prediction_z_m[rows[r], :k].reshape(a * k, hp)
+        boxes.append(box), valid.append(ok), z.append(height), plan_of.append(np.full(a * k, u)), shapes.append((a, k))
+    found = first_crossings(plans, plan_valid, plan_z, np.concatenate(boxes), np.concatenate(valid),
+                            np.concatenate(z), np.concatenate(plan_of))
+    start = 0
+    for r, (a, k) in zip(used, shapes):
+        part = FirstCrossings(*(f[start : start + a * k].reshape(a, k) for f in found))
+        start += a * k
+        hits = part.overlap
+        if steps[r].declared_hits is not None:
+            hits = hits | steps[r].declared_hits[rows[r], :k]
+        out[r] = (hits, part)
+    return out
+
+
 def _window(run: RunRecord, step: int, horizon: int) -> tuple[np.ndarray, np.ndarray]:
     """Absolute steps step+1 .. step+horizon and whether each is inside the run."""
     idx = step + 1 + np.arange(horizon)
@@ -590,21 +642,133 @@ def _events_at_step(run: RunRecord, rec: StepRecord, num_samples: int,
     )
     out["ego_first"] = np.where(ego.overlap, t + 1 + ego.first_step_a, -1)
 
-    # Predictions of the same agents at this step (samples kept only where they can cross P_t).
+    # Predictions of the same agents at this step (samples kept only where they can cross P_t):
+    # their sample fields are filled for the whole run at once (``_fill_sample_fields``).
     out["predicted"] = np.isin(out["agent_id"], rec.all_predicted_ids)
     out["fallback"] = np.isin(out["agent_id"], rec.all_fallback_ids)
+    return out
+
+
+def _event_fields(run: RunRecord, rec: StepRecord, rows: np.ndarray, agent_first: np.ndarray, ego_first: np.ndarray,
+                  num_samples: int) -> dict[str, np.ndarray]:
+    """The ``ConflictEvents`` fields of step record ``rec``'s events with the run's agent rows
+    ``rows``, their realised ``agent_first`` and ``ego_first``; the sample fields empty."""
+    e = rows.size
+    agent_id = run.agent_ids[rows].astype(np.int64)
+    return {
+        "step": np.full(e, rec.step, dtype=np.int64),
+        "agent_id": agent_id,
+        "agent_first": np.asarray(agent_first, dtype=np.int64),
+        "predicted": np.isin(agent_id, rec.all_predicted_ids) if e else np.zeros(0, dtype=bool),
+        "sample_hits": np.zeros((e, num_samples), dtype=bool),
+        "sample_agent_first": np.full((e, num_samples), -1, dtype=np.int64),
+        "sample_plan_first": np.full((e, num_samples), -1, dtype=np.int64),
+        "predicted_relation": np.full(e, Relation.UNKNOWN, dtype=np.int8),
+        "ego_first": np.asarray(ego_first, dtype=np.int64),
+        "fallback": np.isin(agent_id, rec.all_fallback_ids) if e else np.zeros(0, dtype=bool),
+    }
+
+
+def _realised_events(log: ScenarioLog, num_samples: int) -> list[dict[str, np.ndarray]]:
+    """``_events_at_step`` of every step record, the same values to the bit, from three
+    run-wide searches (``plan_crossings.first_crossings``) instead of two any-time tests per step.
+
+    The realised futures of consecutive steps are the same run-long boxes seen through a window
+    shifted by one step, so each search takes the agents' (and the ego's) run-long boxes once,
+    with each (step, agent) pair's window as the steps it looks at:
+
+    1. each step's plan against each scored agent's window: the events, and each one's first
+       touching step (``agent_first``);
+    2. which agent steps of the window touch the plan (the crossing region), asked only of the
+       steps some realised ego box overlaps in plan view at all (the others cannot give the ego's
+       entry), each as a one-step trajectory;
+    3. the ego's window against each event agent's crossing region: the ego's first entry
+       (``ego_first``).
+    """
+    run, steps = log.run, log.steps
+    if not steps:
+        return []
+    num_steps = run.num_steps
+    plan_steps = max(rec.ego_plan.shape[0] for rec in steps)
+    plans = np.zeros((len(steps), plan_steps, BOX_DIM))
+    plan_valid = np.zeros((len(steps), plan_steps), dtype=bool)
+    plan_z = np.full((len(steps), plan_steps), np.nan)
+    heights = np.zeros(len(steps), dtype=bool)
+    pair_rec, pair_agent, pair_lo, pair_hi = [], [], [], []
+    for r, rec in enumerate(steps):
+        h = rec.ego_plan.shape[0]
+        plans[r, :h], plan_valid[r, :h] = rec.ego_plan, rec.ego_plan_valid
+        heights[r] = rec.ego_plan_z_m is not None and run.agent_z_m is not None and run.ego_z_m is not None
+        if heights[r]:
+            plan_z[r, :h] = rec.ego_plan_z_m
+        agents = np.flatnonzero(scored_agents(run, rec.step, log.relevance))
+        pair_rec.append(np.full(agents.size, r)), pair_agent.append(agents)
+        # F_a,t: absolute steps t+1 .. min(t+H, last_step).
+        pair_lo.append(np.full(agents.size, rec.step + 1)), pair_hi.append(np.full(agents.size, min(rec.step + h, run.last_step)))
+    pair_rec, pair_agent = np.concatenate(pair_rec), np.concatenate(pair_agent)
+    pair_lo, pair_hi = np.concatenate(pair_lo), np.concatenate(pair_hi)
+    absolute = np.arange(num_steps)
+    window = (absolute >= pair_lo[:, None]) & (absolute <= pair_hi[:, None])  # (P, T)
+    real = first_crossings(plans, plan_valid, plan_z, run.agent_boxes, run.agent_valid, run.agent_z_m,
+                           pair_rec, pair_agent, steps_b=window)
+    ev = np.flatnonzero(real.overlap)
+    ev_rec, ev_agent, agent_first = pair_rec[ev], pair_agent[ev], real.first_step_b[ev]
+    ego_first = np.full(ev.size, -1, dtype=np.int64)
+    if ev.size:
+        # Agent steps some valid ego box overlaps in plan view (a superset of those it can enter).
+        agents = np.unique(ev_agent)
+        single = run.agent_boxes[agents].reshape(-1, 1, BOX_DIM)
+        egoable = np.zeros(run.agent_valid.shape, dtype=bool)
+        egoable[agents] = first_crossings(run.ego_boxes[None], run.ego_valid[None], None, single,
+                                          run.agent_valid[agents].reshape(-1, 1), None,
+                                          np.zeros(single.shape[0], dtype=np.int64)).overlap.reshape(agents.size, -1)
+        # The crossing region of each event, where it matters: the first touching step, and the
+        # later window steps the ego can enter that touch the plan.
+        region = np.zeros((ev.size, num_steps), dtype=bool)
+        region[np.arange(ev.size), agent_first] = True
+        ask = window[ev] & egoable[ev_agent] & (absolute > agent_first[:, None])
+        e3, s3 = np.nonzero(ask)
+        if e3.size:
+            z3 = None if run.agent_z_m is None else run.agent_z_m[ev_agent[e3], s3][:, None]
+            region[e3, s3] = first_crossings(plans, plan_valid, plan_z, run.agent_boxes[ev_agent[e3], s3][:, None],
+                                             run.agent_valid[ev_agent[e3], s3][:, None], z3, ev_rec[e3]).overlap
+        # The ego's window against the region: with the plan's heights where the step had them.
+        ego = np.stack([run.ego_boxes, run.ego_boxes])
+        ego_z = np.full((2, num_steps), np.nan)
+        if run.ego_z_m is not None:
+            ego_z[0] = run.ego_z_m
+        entered = first_crossings(ego, np.stack([run.ego_valid, run.ego_valid]), ego_z, run.agent_boxes, run.agent_valid,
+                                  run.agent_z_m, np.where(heights[ev_rec], 0, 1), ev_agent,
+                                  steps_a=window[ev], steps_b=region)
+        ego_first = np.where(entered.overlap, entered.first_step_a, -1)
+    out = []
+    for r, rec in enumerate(steps):
+        mine = ev_rec == r
+        out.append(_event_fields(run, rec, ev_agent[mine], agent_first[mine], ego_first[mine], num_samples))
+    return out
+
+
+def _prediction_rows(rec: StepRecord, agent_ids: np.ndarray) -> np.ndarray:
+    """``(n,)`` row of each of ``agent_ids`` in ``rec.agent_ids`` (-1: no samples kept for it)."""
     row_of = {int(i): r for r, i in enumerate(rec.agent_ids.tolist())}
-    rows = np.array([row_of.get(int(i), -1) for i in out["agent_id"]], dtype=np.int64)
-    has = rows >= 0
-    if has.any():
-        k = min(num_samples, rec.predictions.shape[1])
-        hits, pred = sample_conflicts(rec, rows[has], k)
+    return np.array([row_of.get(int(i), -1) for i in agent_ids.tolist()], dtype=np.int64)
+
+
+def _fill_sample_fields(steps: Sequence[StepRecord], parts: list[dict[str, np.ndarray]], num_samples: int) -> None:
+    """The sample fields of each step's events (``sample_conflicts`` of the event agents' first
+    ``num_samples`` samples against P_t), for every step record in one ``sample_conflicts_of_run``."""
+    rows = [_prediction_rows(rec, out["agent_id"]) for rec, out in zip(steps, parts)]
+    answers = sample_conflicts_of_run(steps, [r[r >= 0] for r in rows], num_samples)
+    for rec, out, row, (hits, pred) in zip(steps, parts, rows, answers):
+        has = row >= 0
+        if not has.any():
+            continue
+        t, k = rec.step, hits.shape[1]
         out["sample_hits"][has, :k] = hits
         out["sample_agent_first"][has, :k] = np.where(pred.overlap, t + 1 + pred.first_step_b, -1)
         out["sample_plan_first"][has, :k] = np.where(pred.overlap, t + 1 + pred.first_step_a, -1)
         if rec.relations is not None:
-            out["predicted_relation"][has] = rec.relations[rows[has]]
-    return out
+            out["predicted_relation"][has] = rec.relations[row[has]]
 
 
 def conflict_events(log: ScenarioLog) -> ConflictEvents:
@@ -616,7 +780,8 @@ def conflict_events(log: ScenarioLog) -> ConflictEvents:
     if "conflict_events" in log._cache:
         return log._cache["conflict_events"]
     num_samples = max(TOP_K_VALUES + (RELATION_TOP_K,))
-    parts = [_events_at_step(log.run, rec, num_samples, log.relevance) for rec in log.steps]
+    parts = _realised_events(log, num_samples)
+    _fill_sample_fields(log.steps, parts, num_samples)
     keys = ConflictEvents.__dataclass_fields__.keys()
     if parts:
         merged = {k: np.concatenate([p[k] for p in parts]) for k in keys}
@@ -787,19 +952,18 @@ def standing_alarms(log: ScenarioLog) -> StandingAlarms:
     events = conflict_events(log)
     event_pairs = set(zip(events.step.tolist(), events.agent_id.tolist()))
     run_row = {int(i): r for r, i in enumerate(run.agent_ids.tolist())}
-    steps, ids = [], []
+    rows_of_steps = []
     for rec in log.steps:
-        t = rec.step
-        candidates = scored_agents(run, t, log.relevance) & standing_agents(run, t)
+        candidates = scored_agents(run, rec.step, log.relevance) & standing_agents(run, rec.step)
         run_rows = np.array([run_row.get(int(i), -1) for i in rec.agent_ids.tolist()], dtype=np.int64)
         keep = (run_rows >= 0) & ~np.isin(rec.agent_ids, rec.all_fallback_ids)
         keep[keep] = candidates[run_rows[keep]]
-        rows = np.flatnonzero(keep)
-        if rows.size == 0:
-            continue
-        hits, _ = sample_conflicts(rec, rows, ALARM_TOP_K)
+        rows_of_steps.append(np.flatnonzero(keep))
+    steps, ids = [], []
+    for rec, rows, (hits, _) in zip(log.steps, rows_of_steps,
+                                    sample_conflicts_of_run(log.steps, rows_of_steps, ALARM_TOP_K)):
         alarmed = rows[hits.any(axis=1)]
-        steps.extend([t] * alarmed.size)
+        steps.extend([rec.step] * alarmed.size)
         ids.extend(rec.agent_ids[alarmed].tolist())
     conflict = np.array([(s, i) in event_pairs for s, i in zip(steps, ids)], dtype=bool)
     out = StandingAlarms(np.asarray(steps, dtype=np.int64), np.asarray(ids, dtype=np.int64), conflict)

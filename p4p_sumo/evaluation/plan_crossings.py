@@ -1,0 +1,253 @@
+"""Where each step's nominal plan first crosses box trajectories, for a whole run at once.
+
+The metrics ask, for every step record t, which predicted samples cross the plan P_t in space
+(``metrics.sample_conflicts``: recall, relation accuracy, standing false alarms), and read only
+three things of each sample's any-time overlap: whether it crosses, the first plan step that
+touches it and its own first step that touches the plan. ``geometry.trajectories_overlap_any_time``
+answers that one step record at a time and finds every touching pair of steps (its ``touched_*``
+masks), and a sample that follows the plan touches it at most pairs: the metrics' samples cost
+about half of a compare run's scoring.
+
+``first_crossings`` answers the three values for every (plan, trajectory) pair of the run in one
+pass, and stops looking at a pair as soon as its answer is known: steps are grouped in blocks of
+``BLOCK_STEPS``; the plan's blocks are visited in step order, and the first block holding a
+touching pair gives the plan's first step (and that the pair crosses); then the trajectory's
+blocks in step order give its first step. Each step pair looked at gets the same exact test as the
+any-time test (``geometry.boxes_overlap``, an elementwise function: the same bits for a pair
+whatever else is in the batch, at one road level when heights are given), and the filters before
+it (block bounds, then the step circles) drop only pairs whose circles are apart by more than
+``MARGIN_M``, far more than rounding: the same hit set, hence the same three values to the bit.
+As in the any-time test, a step whose box (and height) repeats the previous step's is not looked
+at: its answer is the previous step's, and the first step of a run is the run's earliest.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import NamedTuple
+
+import numpy as np
+
+from p4p_sumo.geometry import BOX_DIM, TOUCH_TOLERANCE_M, BoxColumn, boxes_overlap, vertically_apart
+
+#: Steps per block of the block broad phase.
+BLOCK_STEPS = 8
+
+#: Two steps whose bounding circles are farther apart than this (m) are never handed to the exact
+#: test: their boxes are apart by far more than its rounding and ``TOUCH_TOLERANCE_M``.
+MARGIN_M = math.sqrt(TOUCH_TOLERANCE_M) + 1e-3
+
+
+class FirstCrossings(NamedTuple):
+    """Per (plan, trajectory) pair: ``overlap`` (some box of one overlaps some box of the other),
+    ``first_step_a`` (the plan's first step touching the trajectory) and ``first_step_b`` (the
+    trajectory's first step touching the plan), -1 where they do not cross: the
+    ``overlap``/``first_step_a``/``first_step_b`` of ``geometry.AnyTimeOverlap``."""
+
+    overlap: np.ndarray  # (N,) bool
+    first_step_a: np.ndarray  # (N,) int64
+    first_step_b: np.ndarray  # (N,) int64
+
+
+class _Side(NamedTuple):
+    """One side's trajectories ``(n, T, 5)`` (T padded to whole blocks) as flat step rows."""
+
+    rows: np.ndarray  # (n * T, 5) boxes
+    x: np.ndarray  # (n * T,) centre x, contiguous
+    y: np.ndarray
+    radius_m: np.ndarray  # (n * T,) half-diagonals
+    z_m: np.ndarray  # (n * T,) heights, NaN: unknown (the 2-D test)
+    cos: np.ndarray  # (n * T,) of the headings (the plan side only)
+    sin: np.ndarray
+    half_length_m: np.ndarray  # (n * T,)
+    half_width_m: np.ndarray
+    ok: np.ndarray  # (n, T) bool: valid and finite
+    repeat: np.ndarray  # (n, T) bool: ok, the step before ok, and the same box and height
+    # (n, B, 4) xmin, ymin, -xmax, -ymax of each block's circles over all its ok steps (repeats
+    # too: a pair whose steps begin at a repeat looks at it, its predecessor being outside them)
+    bounds: np.ndarray
+    num_steps: int  # T
+
+
+def _valid_and_finite(boxes: np.ndarray, valid: np.ndarray) -> np.ndarray:
+    """The caller's mask and "no NaN/inf in the box" (as the any-time test reads validity)."""
+    return np.asarray(valid, dtype=bool) & np.isfinite(boxes @ np.ones(BOX_DIM))
+
+
+def _circle_extents(boxes: np.ndarray, ok: np.ndarray) -> np.ndarray:
+    """``(n, 4)`` xmin, ymin, xmax, ymax of the circles of each trajectory's ``ok`` steps
+    (empty, min > max, where none is)."""
+    x, y = boxes[..., BoxColumn.X], boxes[..., BoxColumn.Y]
+    radius = np.where(ok, 0.5 * np.sqrt(boxes[..., BoxColumn.LENGTH] ** 2 + boxes[..., BoxColumn.WIDTH] ** 2), 0.0)
+    reach = radius.max(axis=1, initial=0.0)
+    out = np.empty((boxes.shape[0], 4))
+    out[:, 0] = np.where(ok, x, np.inf).min(axis=1, initial=np.inf) - reach
+    out[:, 1] = np.where(ok, y, np.inf).min(axis=1, initial=np.inf) - reach
+    out[:, 2] = np.where(ok, x, -np.inf).max(axis=1, initial=-np.inf) + reach
+    out[:, 3] = np.where(ok, y, -np.inf).max(axis=1, initial=-np.inf) + reach
+    return out
+
+
+def _padded(values: np.ndarray, pad: int, fill) -> np.ndarray:
+    if not pad:
+        return values
+    return np.concatenate([values, np.full((values.shape[0], pad) + values.shape[2:], fill, dtype=values.dtype)], axis=1)
+
+
+def _side(boxes: np.ndarray, ok: np.ndarray, z_m: np.ndarray | None, with_axes: bool) -> _Side:
+    n, t = boxes.shape[:2]
+    pad = -t % BLOCK_STEPS
+    z = np.full((n, t), np.nan) if z_m is None else np.asarray(z_m, dtype=np.float64)
+    repeat = np.zeros_like(ok)
+    if t > 1:
+        same_z = (z[:, 1:] == z[:, :-1]) | (np.isnan(z[:, 1:]) & np.isnan(z[:, :-1]))
+        repeat[:, 1:] = ok[:, 1:] & ok[:, :-1] & (boxes[:, 1:] == boxes[:, :-1]).all(axis=-1) & same_z
+    boxes, z = _padded(boxes, pad, 0.0), _padded(z, pad, np.nan)
+    ok, repeat = _padded(ok, pad, False), _padded(repeat, pad, False)
+    t += pad
+    x, y = boxes[..., BoxColumn.X], boxes[..., BoxColumn.Y]
+    radius = 0.5 * np.sqrt(boxes[..., BoxColumn.LENGTH] ** 2 + boxes[..., BoxColumn.WIDTH] ** 2)
+    with np.errstate(invalid="ignore"):
+        ends = np.stack([x - radius, y - radius, -(x + radius), -(y + radius)], axis=-1)  # (n, T, 4)
+    np.copyto(ends, np.inf, where=~ok[..., None])
+    bounds = ends.reshape(n, -1, BLOCK_STEPS, 4).min(axis=2)
+    rows = boxes.reshape(-1, BOX_DIM)
+    heading = rows[:, BoxColumn.HEADING] if with_axes else np.zeros(0)
+    return _Side(rows, np.ascontiguousarray(x).ravel(), np.ascontiguousarray(y).ravel(), radius.ravel(), z.ravel(),
+                 np.cos(heading), np.sin(heading), 0.5 * rows[:, BoxColumn.LENGTH], 0.5 * rows[:, BoxColumn.WIDTH],
+                 ok, repeat, bounds, t)
+
+
+def _taking_part(side: _Side, of: np.ndarray, steps: np.ndarray | None) -> np.ndarray:
+    """``(N, T)``: the steps of trajectory ``of[n]`` that pair n looks at: valid, finite, among
+    the pair's ``steps`` (None: all), and not a repeat of the step before where that one is
+    looked at too (a repeat's answer is its predecessor's, which comes first)."""
+    ok = side.ok[of]
+    if steps is not None:
+        ok &= _padded(np.asarray(steps, dtype=bool), side.num_steps - steps.shape[1], False)
+    before = np.zeros_like(ok)
+    before[:, 1:] = ok[:, :-1]
+    return ok & ~(side.repeat[of] & before)
+
+
+def first_crossings(plans: np.ndarray, plan_valid: np.ndarray, plan_z_m: np.ndarray | None,
+                    boxes: np.ndarray, valid: np.ndarray, z_m: np.ndarray | None,
+                    plan_of: np.ndarray, traj_of: np.ndarray | None = None,
+                    steps_a: np.ndarray | None = None, steps_b: np.ndarray | None = None) -> FirstCrossings:
+    """For each pair n, plan ``plan_of[n]`` of ``plans`` ``(S, Ta, 5)`` (``plan_valid``, heights
+    ``plan_z_m`` or None) against trajectory ``traj_of[n]`` (default: n) of ``boxes`` ``(M, Tb, 5)``
+    (``valid``, ``z_m``), looking only at the pair's plan steps ``steps_a`` ``(N, Ta)`` and
+    trajectory steps ``steps_b`` ``(N, Tb)`` (None: all): the ``FirstCrossings`` of
+    ``geometry.trajectories_overlap_any_time`` of the plan and the trajectory with those steps'
+    validity ANDed in, to the bit (steps counted from each trajectory's start). A NaN height is
+    unknown (the pair is tested in plan view), as there."""
+    plans = np.asarray(plans, dtype=np.float64)
+    boxes = np.asarray(boxes, dtype=np.float64)
+    plan_of = np.asarray(plan_of, dtype=np.int64)
+    traj_of = np.arange(plan_of.shape[0]) if traj_of is None else np.asarray(traj_of, dtype=np.int64)
+    total = plan_of.shape[0]
+    overlap = np.zeros(total, dtype=bool)
+    first_a = np.full(total, -1, dtype=np.int64)
+    first_b = np.full(total, -1, dtype=np.int64)
+    if total == 0 or plans.shape[1] == 0 or boxes.shape[1] == 0:
+        return FirstCrossings(overlap, first_a, first_b)
+    # Only the pairs whose trajectories' circle extents meet can cross.
+    ok_a, ok_b = _valid_and_finite(plans, plan_valid), _valid_and_finite(boxes, valid)
+    box_a, box_b = _circle_extents(plans, ok_a)[plan_of], _circle_extents(boxes, ok_b)[traj_of]
+    near = np.flatnonzero((box_a[:, 0] <= box_b[:, 2] + MARGIN_M) & (box_b[:, 0] <= box_a[:, 2] + MARGIN_M)
+                          & (box_a[:, 1] <= box_b[:, 3] + MARGIN_M) & (box_b[:, 1] <= box_a[:, 3] + MARGIN_M))
+    if near.size == 0:
+        return FirstCrossings(overlap, first_a, first_b)
+    used, traj = np.unique(traj_of[near], return_inverse=True)
+    a = _side(plans, ok_a, plan_z_m, True)
+    b = _side(boxes[used], ok_b[used], None if z_m is None else np.asarray(z_m)[used], False)
+    part_a = _taking_part(a, plan_of[near], None if steps_a is None else np.asarray(steps_a)[near])
+    part_b = _taking_part(b, traj, None if steps_b is None else np.asarray(steps_b)[near])
+    found = _first_crossings(a, b, plan_of[near], traj, part_a, part_b)
+    overlap[near], first_a[near], first_b[near] = found
+    return FirstCrossings(overlap, first_a, first_b)
+
+
+def _first_crossings(a: _Side, b: _Side, plan_of: np.ndarray, traj_of: np.ndarray, part_a: np.ndarray,
+                     part_b: np.ndarray) -> FirstCrossings:
+    """``first_crossings`` of the prepared sides and the pairs' taking-part steps."""
+    num = plan_of.shape[0]
+    first_a = np.full(num, -1, dtype=np.int64)
+    first_b = np.full(num, -1, dtype=np.int64)
+    lo_a, lo_b = a.bounds[plan_of], b.bounds[traj_of]  # (N, Ba, 4), (N, Bb, 4)
+    with np.errstate(invalid="ignore"):
+        near = ((lo_a[:, :, None, 0] <= MARGIN_M - lo_b[:, None, :, 2])
+                & (lo_b[:, None, :, 0] <= MARGIN_M - lo_a[:, :, None, 2])
+                & (lo_a[:, :, None, 1] <= MARGIN_M - lo_b[:, None, :, 3])
+                & (lo_b[:, None, :, 1] <= MARGIN_M - lo_a[:, :, None, 3]))  # (N, Ba, Bb)
+    # ... and hold a step the pair looks at on both sides.
+    near &= (part_a.reshape(num, -1, BLOCK_STEPS).any(axis=2)[:, :, None]
+             & part_b.reshape(num, -1, BLOCK_STEPS).any(axis=2)[:, None, :])
+    block = np.arange(BLOCK_STEPS)
+    pairs = _Pairs(a, b, plan_of, traj_of, part_a, part_b)
+    # The plan's steps in order: the first step with a hit is the plan's first step (and says the
+    # pair crosses); each step is tested against the trajectory's steps in the blocks near its own.
+    open_ = near.any(axis=(1, 2))
+    near_a = near.any(axis=2)  # (N, Ba)
+    for i in range(a.num_steps):
+        n = np.flatnonzero(open_ & part_a[:, i] & near_a[:, i // BLOCK_STEPS])
+        if n.size == 0:
+            continue
+        q, blk_b = np.nonzero(near[n, i // BLOCK_STEPS, :])
+        hit_n = pairs.hits(n[q], np.full((q.size, 1), i), blk_b[:, None] * BLOCK_STEPS + block)
+        first_a[hit_n] = i
+        open_[hit_n] = False
+    overlap = first_a >= 0
+    # The trajectory's steps in order, for the pairs that cross.
+    open_ = overlap.copy()
+    near_b = near.any(axis=1)  # (N, Bb)
+    for j in range(b.num_steps):
+        n = np.flatnonzero(open_ & part_b[:, j] & near_b[:, j // BLOCK_STEPS])
+        if n.size == 0:
+            continue
+        q, blk_a = np.nonzero(near[n, :, j // BLOCK_STEPS])
+        hit_n = pairs.hits(n[q], blk_a[:, None] * BLOCK_STEPS + block, np.full((q.size, 1), j))
+        first_b[hit_n] = j
+        open_[hit_n] = False
+    return FirstCrossings(overlap, first_a, first_b)
+
+
+class _Pairs(NamedTuple):
+    """The prepared sides and, per pair, its plan, its trajectory and their taking-part steps."""
+
+    a: _Side
+    b: _Side
+    plan_of: np.ndarray  # (N,) into a
+    traj_of: np.ndarray  # (N,) into b
+    part_a: np.ndarray  # (N, Ta)
+    part_b: np.ndarray  # (N, Tb)
+
+    def hits(self, n: np.ndarray, i: np.ndarray, j: np.ndarray) -> np.ndarray:
+        """The pairs ``n`` ``(Q,)`` (repeated as often as they hit) with a touching step pair among
+        plan steps ``i`` ``(Q, m)`` x trajectory steps ``j`` ``(Q, p)``: both taking part, b's
+        circle within ``MARGIN_M`` of a's box on a's axes (farther, the boxes are apart on that
+        axis and the exact test says False), at one level, and ``boxes_overlap`` (the exact test,
+        on the pairs' boxes as contiguous rows)."""
+        a, b = self.a, self.b
+        row_a = self.plan_of[n][:, None] * a.num_steps + i
+        row_b = self.traj_of[n][:, None] * b.num_steps + j
+
+        def of_a(values):
+            return np.take(values, row_a)[:, :, None]  # (Q, m, 1)
+
+        def of_b(values):
+            return np.take(values, row_b)[:, None, :]  # (Q, 1, p)
+
+        part = (np.take(self.part_a, n[:, None] * self.part_a.shape[1] + i)[:, :, None]
+                & np.take(self.part_b, n[:, None] * self.part_b.shape[1] + j)[:, None, :])
+        dx, dy = of_b(b.x) - of_a(a.x), of_b(b.y) - of_a(a.y)
+        cos_a, sin_a, reach = of_a(a.cos), of_a(a.sin), of_b(b.radius_m) + MARGIN_M
+        with np.errstate(invalid="ignore"):
+            near = ((np.abs(dx * cos_a + dy * sin_a) <= of_a(a.half_length_m) + reach)
+                    & (np.abs(dy * cos_a - dx * sin_a) <= of_a(a.half_width_m) + reach))
+        q, ii, jj = np.nonzero(part & near)
+        ra, rb = row_a[q, ii], row_b[q, jj]
+        level = ~vertically_apart(np.take(a.z_m, ra), np.take(b.z_m, rb))
+        q, ra, rb = q[level], ra[level], rb[level]
+        hit = boxes_overlap(np.take(a.rows, ra, axis=0), np.take(b.rows, rb, axis=0), TOUCH_TOLERANCE_M)
+        return n[q[hit]]

@@ -1,0 +1,163 @@
+"""The run-wide crossing search (``evaluation.plan_crossings``) gives the metrics, to the bit, what
+the per-step any-time tests gave: on hand-made edge cases (steps past a trajectory's end, invalid
+and NaN boxes, stopped agents whose boxes repeat, heights apart, unknown and equal, horizons that
+are no whole number of blocks, pairs that look at a window of a shared trajectory) and on real
+closed-loop runs (the WOMD sample with its standing agents, a bundled scene with p4p, the
+generated overpass with two road levels)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from p4p_sumo.evaluation import metrics
+from p4p_sumo.evaluation.plan_crossings import first_crossings
+from p4p_sumo.geometry import BOX_DIM, trajectories_overlap_any_time
+from p4p_sumo.simulation.options import RunOptions
+from p4p_sumo.simulation.runner import run_scenario_by_id
+
+
+def _trajectories(rng, n: int, steps: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """``n`` box trajectories around the origin: straight drives at 0-12 m/s roughly through it,
+    some stopping part-way (their boxes repeat to the bit), some steps invalid or NaN, heights
+    on two levels with some unknown."""
+    start = rng.uniform(-20, 20, (n, 1, 2))
+    heading = np.arctan2(-start[..., 1], -start[..., 0]) + rng.normal(0.0, 0.5, (n, 1))
+    speed = rng.choice([0.0, 3.0, 8.0, 12.0], (n, 1))
+    t = np.arange(steps)[None, :] * 0.1
+    stop = rng.integers(0, steps + 1, (n, 1))
+    travelled = speed * np.minimum(t, stop * 0.1)
+    boxes = np.zeros((n, steps, BOX_DIM))
+    boxes[..., 0] = start[..., 0] + travelled * np.cos(heading)
+    boxes[..., 1] = start[..., 1] + travelled * np.sin(heading)
+    boxes[..., 2] = heading
+    boxes[..., 3] = rng.uniform(3.5, 6.0, (n, 1))
+    boxes[..., 4] = rng.uniform(1.6, 2.2, (n, 1))
+    valid = rng.random((n, steps)) > 0.1
+    boxes[rng.random((n, steps)) < 0.02] = np.nan
+    z = np.where(rng.random((n, 1)) < 0.3, 6.0, 0.5) + np.zeros((n, steps))
+    z[rng.random((n, steps)) < 0.05] = np.nan
+    return boxes, valid, z
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2])
+@pytest.mark.parametrize("with_heights", [False, True])
+def test_first_crossings_are_the_any_time_tests(seed, with_heights):
+    rng = np.random.default_rng(seed)
+    plans, plan_valid, plan_z = _trajectories(rng, 4, 80)
+    boxes, valid, z = _trajectories(rng, 60, 91)  # 91 steps: no whole number of 8-step blocks
+    plan_of = rng.integers(0, 4, 60)
+    got = first_crossings(plans, plan_valid, plan_z if with_heights else None, boxes, valid,
+                          z if with_heights else None, plan_of)
+    assert got.overlap.sum() >= 10 and (~got.overlap).sum() >= 10
+    for n in range(60):
+        want = trajectories_overlap_any_time(plans[plan_of[n]], boxes[n], plan_valid[plan_of[n]], valid[n],
+                                             z_a=plan_z[plan_of[n]] if with_heights else None,
+                                             z_b=z[n] if with_heights else None)
+        assert (got.overlap[n], got.first_step_a[n], got.first_step_b[n]) == (
+            bool(want.overlap), int(want.first_step_a), int(want.first_step_b)), n
+
+
+@pytest.mark.parametrize("seed", [3, 4])
+def test_windows_of_shared_trajectories_are_the_windowed_any_time_tests(seed):
+    """Pairs that look at a window of a run-long trajectory (the realised futures) and at some of
+    the plan's steps: the any-time test of the plan and the window, including windows that
+    begin on a stopped agent's repeated box and windows past the trajectory's end."""
+    rng = np.random.default_rng(seed)
+    plans, plan_valid, plan_z = _trajectories(rng, 5, 80)
+    boxes, valid, z = _trajectories(rng, 12, 91)
+    pairs = 200
+    plan_of, traj_of = rng.integers(0, 5, pairs), rng.integers(0, 12, pairs)
+    lo = rng.integers(0, 95, pairs)
+    hi = lo + rng.integers(0, 80, pairs)
+    steps_b = (np.arange(91) >= lo[:, None]) & (np.arange(91) <= hi[:, None])
+    steps_a = rng.random((pairs, 80)) > 0.2
+    got = first_crossings(plans, plan_valid, plan_z, boxes, valid, z, plan_of, traj_of, steps_a, steps_b)
+    assert got.overlap.sum() >= 10
+    for n in range(pairs):
+        p, a = plan_of[n], traj_of[n]
+        want = trajectories_overlap_any_time(plans[p], boxes[a], plan_valid[p] & steps_a[n], valid[a] & steps_b[n],
+                                             z_a=plan_z[p], z_b=z[a])
+        assert (got.overlap[n], got.first_step_a[n], got.first_step_b[n]) == (
+            bool(want.overlap), int(want.first_step_a), int(want.first_step_b)), n
+
+
+def test_no_pairs_and_no_steps():
+    plans, valid = np.zeros((2, 80, BOX_DIM)), np.zeros((2, 80), dtype=bool)
+    none = first_crossings(plans, valid, None, plans, valid, None, np.zeros(0, dtype=np.int64))
+    assert none.overlap.shape == (0,)
+    invalid = first_crossings(plans, valid, None, plans, valid, None, np.array([0, 1]))
+    assert not invalid.overlap.any() and (invalid.first_step_a == -1).all()
+
+
+def _per_step_events(log: metrics.ScenarioLog) -> metrics.ConflictEvents:
+    """The conflict events as the metrics found them step by step: ``_events_at_step``'s two
+    any-time tests, then ``sample_conflicts`` of the event agents' samples."""
+    num_samples = max(metrics.TOP_K_VALUES + (metrics.RELATION_TOP_K,))
+    parts = []
+    for rec in log.steps:
+        out = metrics._events_at_step(log.run, rec, num_samples, log.relevance)
+        rows = metrics._prediction_rows(rec, out["agent_id"])
+        has = rows >= 0
+        if has.any():
+            hits, pred = metrics.sample_conflicts(rec, rows[has], num_samples)
+            k = hits.shape[1]
+            out["sample_hits"][has, :k] = hits
+            out["sample_agent_first"][has, :k] = np.where(pred.overlap, rec.step + 1 + pred.first_step_b, -1)
+            out["sample_plan_first"][has, :k] = np.where(pred.overlap, rec.step + 1 + pred.first_step_a, -1)
+            if rec.relations is not None:
+                out["predicted_relation"][has] = rec.relations[rows[has]]
+        parts.append(out)
+    return metrics.ConflictEvents(**{k: np.concatenate([p[k] for p in parts])
+                                     for k in metrics.ConflictEvents.__dataclass_fields__})
+
+
+def _per_step_alarms(log: metrics.ScenarioLog) -> list[tuple[int, int]]:
+    run_row = {int(i): r for r, i in enumerate(log.run.agent_ids.tolist())}
+    alarms = []
+    for rec in log.steps:
+        standing = metrics.scored_agents(log.run, rec.step, log.relevance) & metrics.standing_agents(log.run, rec.step)
+        rows = [r for r, i in enumerate(rec.agent_ids.tolist())
+                if i in run_row and standing[run_row[i]] and i not in set(rec.all_fallback_ids.tolist())]
+        if rows:
+            hits, _ = metrics.sample_conflicts(rec, np.array(rows), metrics.ALARM_TOP_K)
+            alarms += [(rec.step, int(rec.agent_ids[r])) for r, hit in zip(rows, hits.any(axis=1)) if hit]
+    return alarms
+
+
+def _assert_as_per_step(log: metrics.ScenarioLog, min_events: int) -> None:
+    fresh = metrics.ScenarioLog(log.run, log.steps, log.scenario_id, log.relevance)
+    got, want = metrics.conflict_events(fresh), _per_step_events(fresh)
+    assert got.num_events >= min_events
+    for name in metrics.ConflictEvents.__dataclass_fields__:
+        a, b = getattr(got, name), getattr(want, name)
+        assert a.dtype == b.dtype and a.shape == b.shape and a.tobytes() == b.tobytes(), name
+    alarms = metrics.standing_alarms(fresh)
+    assert list(zip(alarms.step.tolist(), alarms.agent_id.tolist())) == _per_step_alarms(fresh)
+
+
+def test_the_womd_sample_run_gives_the_per_step_events(womd_sample_path):
+    """Real WOMD: agents that stop early and stand (their windows begin on repeated boxes)."""
+    out = run_scenario_by_id([str(womd_sample_path)], None, RunOptions(predictor="p4p", max_steps=25))
+    _assert_as_per_step(out.scenario_log, min_events=20)
+    assert len(metrics.standing_alarms(out.scenario_log).step) > 0
+
+
+def test_a_bundled_run_gives_the_per_step_events():
+    out = run_scenario_by_id(None, None, RunOptions(predictor="p4p", max_steps=20))
+    _assert_as_per_step(out.scenario_log, min_events=20)
+
+
+def test_a_two_level_run_gives_the_per_step_events():
+    """The overpass: the ego on the bridge, a car under it (heights on the plan, the samples and
+    the realised boxes); the boxes meet in plan view, and only the heights tell them apart."""
+    from tests.test_heights_loop import _overpass_run
+    from p4p_sumo.simulation.closed_loop import run_closed_loop
+
+    for speed_mps in (0.0, 6.0):
+        scenario, network = _overpass_run(speed_mps)
+        out = run_closed_loop(scenario, network, RunOptions(agents="log", ego_track_id=100, max_steps=30,
+                                                            predictor="cv"))
+        log = out.scenario_log
+        assert log.run.agent_z_m is not None and log.steps[0].ego_plan_z_m is not None
+        _assert_as_per_step(log, min_events=0)
