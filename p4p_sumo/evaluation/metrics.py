@@ -608,6 +608,9 @@ def scored_agents(run: RunRecord, step: int, rule: RelevanceRule) -> np.ndarray:
 
 def _events_at_step(run: RunRecord, rec: StepRecord, num_samples: int,
                     rule: RelevanceRule = DEFAULT_RELEVANCE) -> dict[str, np.ndarray]:
+    """The conflict events of one step record by the definition, two any-time tests (the sample
+    fields left empty): the reference ``_realised_events`` equals to the bit for every record
+    (``tests/test_plan_crossings.py``), and the empty events' shapes of a run without records."""
     t = rec.step
     horizon = rec.ego_plan.shape[0]
     idx, inside = _window(run, t, horizon)

@@ -1,24 +1,24 @@
 """Where each step's nominal plan first crosses box trajectories, for a whole run at once.
 
-The metrics ask, for every step record t, which predicted samples cross the plan P_t in space
-(``metrics.sample_conflicts``: recall, relation accuracy, standing false alarms), and read only
-three things of each sample's any-time overlap: whether it crosses, the first plan step that
-touches it and its own first step that touches the plan. ``geometry.trajectories_overlap_any_time``
-answers that one step record at a time and finds every touching pair of steps (its ``touched_*``
-masks), and a sample that follows the plan touches it at most pairs: the metrics' samples cost
-about half of a compare run's scoring.
+The metrics read, of each any-time test of a plan against a trajectory (``docs/metrics.md``,
+"Cost of the metrics"), only whether they cross, the plan's first step touching the trajectory
+and the trajectory's first step touching the plan. ``geometry.trajectories_overlap_any_time``
+answers one step record at a time and finds every touching pair of steps (its ``touched_*``
+masks): a sample or a realised car that follows the plan touches it at most of its step pairs.
 
-``first_crossings`` answers the three values for every (plan, trajectory) pair of the run in one
-pass, and stops looking at a pair as soon as its answer is known: steps are grouped in blocks of
-``BLOCK_STEPS``; the plan's blocks are visited in step order, and the first block holding a
+``first_crossings`` answers the three values for every (plan, trajectory) pair of a run in one
+call, each pair looking at its own steps of shared trajectories (a realised future is a window
+of the agent's run-long boxes), and stops looking at a pair once its answer is known: the plan's
+steps are visited in order, ``SWEEP_STEPS`` at a time, each against the trajectory's steps in
+the ``BLOCK_STEPS``-step blocks whose circle bounds come near its own block; the first with a
 touching pair gives the plan's first step (and that the pair crosses); then the trajectory's
-blocks in step order give its first step. Each step pair looked at gets the same exact test as the
-any-time test (``geometry.boxes_overlap``, an elementwise function: the same bits for a pair
-whatever else is in the batch, at one road level when heights are given), and the filters before
-it (block bounds, then the step circles) drop only pairs whose circles are apart by more than
-``MARGIN_M``, far more than rounding: the same hit set, hence the same three values to the bit.
-As in the any-time test, a step whose box (and height) repeats the previous step's is not looked
-at: its answer is the previous step's, and the first step of a run is the run's earliest.
+steps likewise give its first step. Each step pair looked at gets the any-time test's exact test
+(``geometry.boxes_overlap``, an elementwise function: the same bits for a pair whatever else is
+in the batch; at one road level where heights are given), and the filters before it (trajectory
+and block circle bounds, then each box's bounding circle against the other box on the other's
+axes) drop only pairs apart by more than ``MARGIN_M``, far more than rounding: the same hit set,
+hence the same three values to the bit. As in the any-time test, a step whose box (and height)
+repeats the step before it is not looked at where that step is: its answer is that step's.
 """
 
 from __future__ import annotations
@@ -32,6 +32,10 @@ from p4p_sumo.geometry import BOX_DIM, TOUCH_TOLERANCE_M, BoxColumn, boxes_overl
 
 #: Steps per block of the block broad phase.
 BLOCK_STEPS = 8
+
+#: Steps of one side tested together in the sweeps that look for each side's first touching step:
+#: fewer, larger batches against a few more tests of the steps after the first hit.
+SWEEP_STEPS = 4
 
 #: Two steps whose bounding circles are farther apart than this (m) are never handed to the exact
 #: test: their boxes are apart by far more than its rounding and ``TOUCH_TOLERANCE_M``.
@@ -57,7 +61,7 @@ class _Side(NamedTuple):
     y: np.ndarray
     radius_m: np.ndarray  # (n * T,) half-diagonals
     z_m: np.ndarray  # (n * T,) heights, NaN: unknown (the 2-D test)
-    cos: np.ndarray  # (n * T,) of the headings (the plan side only)
+    cos: np.ndarray  # (n * T,) of the headings
     sin: np.ndarray
     half_length_m: np.ndarray  # (n * T,)
     half_width_m: np.ndarray
@@ -94,7 +98,7 @@ def _padded(values: np.ndarray, pad: int, fill) -> np.ndarray:
     return np.concatenate([values, np.full((values.shape[0], pad) + values.shape[2:], fill, dtype=values.dtype)], axis=1)
 
 
-def _side(boxes: np.ndarray, ok: np.ndarray, z_m: np.ndarray | None, with_axes: bool) -> _Side:
+def _side(boxes: np.ndarray, ok: np.ndarray, z_m: np.ndarray | None) -> _Side:
     n, t = boxes.shape[:2]
     pad = -t % BLOCK_STEPS
     z = np.full((n, t), np.nan) if z_m is None else np.asarray(z_m, dtype=np.float64)
@@ -112,7 +116,7 @@ def _side(boxes: np.ndarray, ok: np.ndarray, z_m: np.ndarray | None, with_axes: 
     np.copyto(ends, np.inf, where=~ok[..., None])
     bounds = ends.reshape(n, -1, BLOCK_STEPS, 4).min(axis=2)
     rows = boxes.reshape(-1, BOX_DIM)
-    heading = rows[:, BoxColumn.HEADING] if with_axes else np.zeros(0)
+    heading = rows[:, BoxColumn.HEADING]
     return _Side(rows, np.ascontiguousarray(x).ravel(), np.ascontiguousarray(y).ravel(), radius.ravel(), z.ravel(),
                  np.cos(heading), np.sin(heading), 0.5 * rows[:, BoxColumn.LENGTH], 0.5 * rows[:, BoxColumn.WIDTH],
                  ok, repeat, bounds, t)
@@ -159,8 +163,8 @@ def first_crossings(plans: np.ndarray, plan_valid: np.ndarray, plan_z_m: np.ndar
     if near.size == 0:
         return FirstCrossings(overlap, first_a, first_b)
     used, traj = np.unique(traj_of[near], return_inverse=True)
-    a = _side(plans, ok_a, plan_z_m, True)
-    b = _side(boxes[used], ok_b[used], None if z_m is None else np.asarray(z_m)[used], False)
+    a = _side(plans, ok_a, plan_z_m)
+    b = _side(boxes[used], ok_b[used], None if z_m is None else np.asarray(z_m)[used])
     part_a = _taking_part(a, plan_of[near], None if steps_a is None else np.asarray(steps_a)[near])
     part_b = _taking_part(b, traj, None if steps_b is None else np.asarray(steps_b)[near])
     found = _first_crossings(a, b, plan_of[near], traj, part_a, part_b)
@@ -185,30 +189,42 @@ def _first_crossings(a: _Side, b: _Side, plan_of: np.ndarray, traj_of: np.ndarra
              & part_b.reshape(num, -1, BLOCK_STEPS).any(axis=2)[:, None, :])
     block = np.arange(BLOCK_STEPS)
     pairs = _Pairs(a, b, plan_of, traj_of, part_a, part_b)
-    # The plan's steps in order: the first step with a hit is the plan's first step (and says the
-    # pair crosses); each step is tested against the trajectory's steps in the blocks near its own.
+    # The plan's steps in order, ``SWEEP_STEPS`` at a time: the first of them with a hit is the
+    # plan's first step (and says the pair crosses); each is tested against the trajectory's steps
+    # in the blocks near its own.
     open_ = near.any(axis=(1, 2))
     near_a = near.any(axis=2)  # (N, Ba)
-    for i in range(a.num_steps):
-        n = np.flatnonzero(open_ & part_a[:, i] & near_a[:, i // BLOCK_STEPS])
+    big = np.iinfo(np.int64).max
+    for start in range(0, a.num_steps, SWEEP_STEPS):
+        steps = start + np.arange(SWEEP_STEPS)
+        n = np.flatnonzero(open_ & part_a[:, steps].any(axis=1) & near_a[:, start // BLOCK_STEPS])
         if n.size == 0:
             continue
-        q, blk_b = np.nonzero(near[n, i // BLOCK_STEPS, :])
-        hit_n = pairs.hits(n[q], np.full((q.size, 1), i), blk_b[:, None] * BLOCK_STEPS + block)
-        first_a[hit_n] = i
-        open_[hit_n] = False
+        q, blk_b = np.nonzero(near[n, start // BLOCK_STEPS, :])
+        hit_n, hit_i, _ = pairs.hits(n[q], np.broadcast_to(steps, (q.size, SWEEP_STEPS)),
+                                     blk_b[:, None] * BLOCK_STEPS + block)
+        first = np.full(num, big, dtype=np.int64)
+        np.minimum.at(first, hit_n, hit_i)
+        found = first < big
+        first_a[found] = first[found]
+        open_ &= ~found
     overlap = first_a >= 0
-    # The trajectory's steps in order, for the pairs that cross.
+    # The trajectory's steps in order, likewise, for the pairs that cross.
     open_ = overlap.copy()
     near_b = near.any(axis=1)  # (N, Bb)
-    for j in range(b.num_steps):
-        n = np.flatnonzero(open_ & part_b[:, j] & near_b[:, j // BLOCK_STEPS])
+    for start in range(0, b.num_steps, SWEEP_STEPS):
+        steps = start + np.arange(SWEEP_STEPS)
+        n = np.flatnonzero(open_ & part_b[:, steps].any(axis=1) & near_b[:, start // BLOCK_STEPS])
         if n.size == 0:
             continue
-        q, blk_a = np.nonzero(near[n, :, j // BLOCK_STEPS])
-        hit_n = pairs.hits(n[q], blk_a[:, None] * BLOCK_STEPS + block, np.full((q.size, 1), j))
-        first_b[hit_n] = j
-        open_[hit_n] = False
+        q, blk_a = np.nonzero(near[n, :, start // BLOCK_STEPS])
+        hit_n, _, hit_j = pairs.hits(n[q], blk_a[:, None] * BLOCK_STEPS + block,
+                                     np.broadcast_to(steps, (q.size, SWEEP_STEPS)))
+        first = np.full(num, big, dtype=np.int64)
+        np.minimum.at(first, hit_n, hit_j)
+        found = first < big
+        first_b[found] = first[found]
+        open_ &= ~found
     return FirstCrossings(overlap, first_a, first_b)
 
 
@@ -222,9 +238,9 @@ class _Pairs(NamedTuple):
     part_a: np.ndarray  # (N, Ta)
     part_b: np.ndarray  # (N, Tb)
 
-    def hits(self, n: np.ndarray, i: np.ndarray, j: np.ndarray) -> np.ndarray:
-        """The pairs ``n`` ``(Q,)`` (repeated as often as they hit) with a touching step pair among
-        plan steps ``i`` ``(Q, m)`` x trajectory steps ``j`` ``(Q, p)``: both taking part, b's
+    def hits(self, n: np.ndarray, i: np.ndarray, j: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The touching step pairs ``(n, i, j)`` among plan steps ``i`` ``(Q, m)`` x trajectory
+        steps ``j`` ``(Q, p)`` of pairs ``n`` ``(Q,)``: both taking part, b's
         circle within ``MARGIN_M`` of a's box on a's axes (farther, the boxes are apart on that
         axis and the exact test says False), at one level, and ``boxes_overlap`` (the exact test,
         on the pairs' boxes as contiguous rows)."""
@@ -247,7 +263,15 @@ class _Pairs(NamedTuple):
                     & (np.abs(dy * cos_a - dx * sin_a) <= of_a(a.half_width_m) + reach))
         q, ii, jj = np.nonzero(part & near)
         ra, rb = row_a[q, ii], row_b[q, jj]
+        # ... and a's bounding circle against b's box on b's axes, on the survivors.
+        dx, dy = np.take(b.x, rb) - np.take(a.x, ra), np.take(b.y, rb) - np.take(a.y, ra)
+        cos_b, sin_b, reach = np.take(b.cos, rb), np.take(b.sin, rb), np.take(a.radius_m, ra) + MARGIN_M
+        with np.errstate(invalid="ignore"):
+            near = ((np.abs(dx * cos_b + dy * sin_b) <= np.take(b.half_length_m, rb) + reach)
+                    & (np.abs(dy * cos_b - dx * sin_b) <= np.take(b.half_width_m, rb) + reach))
+        q, ii, jj, ra, rb = q[near], ii[near], jj[near], ra[near], rb[near]
         level = ~vertically_apart(np.take(a.z_m, ra), np.take(b.z_m, rb))
-        q, ra, rb = q[level], ra[level], rb[level]
+        q, ii, jj, ra, rb = q[level], ii[level], jj[level], ra[level], rb[level]
         hit = boxes_overlap(np.take(a.rows, ra, axis=0), np.take(b.rows, rb, axis=0), TOUCH_TOLERANCE_M)
-        return n[q[hit]]
+        q, ii, jj = q[hit], ii[hit], jj[hit]
+        return n[q], i[q, ii], j[q, jj]
