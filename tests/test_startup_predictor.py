@@ -311,3 +311,41 @@ def test_paths_out_of_reach_of_the_plan_skip_the_distances_and_the_samples_stay(
     full = _predict_beside_ego(tls, agent, ego_history, plan, signals)
     assert any(answers) and not all(answers)
     assert skipped.tobytes() == full.tobytes()
+
+
+def test_agents_standing_where_they_stood_keep_their_lane_and_routes_and_the_same_samples(tmp_path_factory, monkeypatch):
+    """A busy scene's standing agents (a queue at a red, a parked car) stand bit for bit where
+    they stood at the step before: their lane matching and route search are not redone (the
+    start-up generator's biggest cost on a 97-agent scene), and every sample is the bits a fresh
+    predictor gives; an agent that moved, however little, is matched again."""
+    tls = _graph(tmp_path_factory, traffic_light=True)
+    tls_id, states = _signals(tls, "r")
+    signals = {tls_id: "".join(states)}
+    ego = _history(NORTH_LANE_X, 2060.0, np.pi / 2, 8.0)
+    head, queued, parked = (_history(988.0, EAST_LANE_Y, 0.0, 0.0), _history(978.0, EAST_LANE_Y, 0.0, 0.0),
+                            _history(930.0, EAST_LANE_Y - 2.5, 0.0, 0.0))
+    creeping = _history(968.0, EAST_LANE_Y, 0.0, 0.0)
+
+    def observation(creep_m):
+        moved = creeping.copy()
+        moved[-1, StateColumn.X] += creep_m
+        history = np.stack([ego, head, queued, parked, moved])
+        return PredictionInput(step=10, agent_ids=np.arange(5), object_types=np.full(5, ObjectType.VEHICLE, dtype=np.int8),
+                               history=history, history_valid=np.ones((5, HISTORY_STEPS), dtype=bool), ego_index=0)
+
+    def fresh():
+        predictor = load_predictor("p4p-norelation-plus")
+        predictor.initialize(PredictorContext(scenario=None, lane_graph=tls, seed=0, signal_states=lambda step: signals))
+        return predictor
+
+    matched = []
+    real = SumoLaneGraph.match_many
+    monkeypatch.setattr(SumoLaneGraph, "match_many", lambda self, xy, *a, **k: matched.append(np.array(xy)) or real(self, xy, *a, **k))
+    predictor = fresh()
+    predictor.compute_predicted_trajectories(observation(0.0))
+    matched.clear()
+    second = predictor.compute_predicted_trajectories(observation(0.05)).samples
+    # Only the car that crept on was matched again.
+    assert len(matched) == 1 and matched[0].shape == (1, 2) and matched[0][0, 0] == 968.05
+    assert second.tobytes() == fresh().compute_predicted_trajectories(observation(0.05)).samples.tobytes()
+    assert _travel_m(second)[[0, 1, 3], 1:].max() > 1.0  # the queue may start (its samples are not all static)

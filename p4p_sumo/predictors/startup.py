@@ -46,6 +46,7 @@ generator. ``p4p`` and ``p4p-norelation`` stay the paper's literal versions.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 from pathlib import Path as FilePath
 
 import numpy as np
@@ -167,8 +168,76 @@ class StartUpSamples:
     speed_mps: np.ndarray  # (K-1, H)
 
 
+@dataclass(frozen=True)
+class StartRoute:
+    """One lane-graph route a standing agent may start along, as far as it follows from where
+    the agent stands (not from the step's plan, signals or neighbours)."""
+
+    straightness_rad: float  # its heading 20 m ahead against the agent's: the ranking
+    last_lane_id: str  # the tie-break of the ranking
+    path: Path
+    link_lane: int | None  # the first junction link ahead on it
+    link_ahead_m: float  # how far ahead that link begins (inf: none)
+    limit_mps: float  # the start lane's speed limit
+    route: list[int]
+
+    @cached_property
+    def probe_s_m(self) -> np.ndarray:
+        """The arc lengths, 0.5 m apart, at which ``_ego_crossing`` looks for the plan."""
+        return np.arange(0.0, self.path.length_m + 1e-9, 0.5)
+
+    @cached_property
+    def probe_xy(self) -> np.ndarray:
+        return self.path.xy_at(self.probe_s_m)
+
+    @cached_property
+    def probe_blocks(self) -> ReachBlocks:
+        return ReachBlocks.of(self.probe_xy)
+
+    @cached_property
+    def vertex_bounds(self) -> tuple[np.ndarray, np.ndarray]:
+        """The bounding box (lo, hi) of the path's vertices (``out_of_reach``)."""
+        return self.path.points.min(axis=0), self.path.points.max(axis=0)
+
+
+@dataclass(frozen=True)
+class StartPlace:
+    """What a standing (or pulling-away) agent's position and heading alone decide of its
+    start-up samples: its lane, its routes (``ranked``: straightest first, at most K-1), whether
+    it stands in a junction or at a stop line. A pure function of the position, the heading and
+    the lane graph, so it is made once for an agent that does not move between steps (most
+    standing agents of a busy scene; their lane matching and route search were most of the
+    start-up generator's time)."""
+
+    ranked: list[StartRoute]
+    first: StartRoute  # the first route in the lane graph's order (the queue test's)
+    in_junction: bool
+    at_stop_line: bool
+
+
 #: Points per block in ``within_reach``'s broad phase.
 _REACH_BLOCK = 8
+
+
+@dataclass(frozen=True)
+class ReachBlocks:
+    """Points ``(P, 2)`` in blocks of ``_REACH_BLOCK`` consecutive ones (the last point repeated
+    to fill the last block), with each block's bounding box: ``within_reach``'s broad phase,
+    made once for points asked about many times (the step's plan, a standing agent's path)."""
+
+    points: np.ndarray  # (P, 2)
+    rows: np.ndarray  # (B, _REACH_BLOCK) int: the points of each block
+    lo: np.ndarray  # (B, 2)
+    hi: np.ndarray  # (B, 2)
+
+    @classmethod
+    def of(cls, points: np.ndarray) -> ReachBlocks:
+        b = _REACH_BLOCK
+        if len(points) == 0:
+            empty = np.zeros((0, 2))
+            return cls(points, np.zeros((0, b), dtype=np.int64), empty, empty)
+        rows = np.minimum(np.arange(-(-len(points) // b) * b), len(points) - 1).reshape(-1, b)  # last row repeated
+        return cls(points, rows, points[rows].min(axis=1), points[rows].max(axis=1))
 
 
 def within_reach(points: np.ndarray, others: np.ndarray, reach_m: float) -> np.ndarray:
@@ -177,18 +246,18 @@ def within_reach(points: np.ndarray, others: np.ndarray, reach_m: float) -> np.n
     ``_REACH_BLOCK`` consecutive points whose bounding boxes come within reach (plus 1e-6 m) of
     each other: any other pair is farther apart on x or y alone, so False; the rest are the same
     ``hypot`` of the same differences (a path and a plan run side by side over a few blocks)."""
+    return blocks_within_reach(ReachBlocks.of(points), ReachBlocks.of(others), reach_m)
+
+
+def blocks_within_reach(p: ReachBlocks, q: ReachBlocks, reach_m: float) -> np.ndarray:
+    """``within_reach(p.points, q.points, reach_m)`` from points already in blocks."""
+    points, others = p.points, q.points
     num_p, num_q = len(points), len(others)
     near = np.zeros((num_p, num_q), dtype=bool)
     if num_p == 0 or num_q == 0:
         return near
-    b = _REACH_BLOCK
-
-    def blocks(xy):
-        rows = np.minimum(np.arange(-(-len(xy) // b) * b), len(xy) - 1).reshape(-1, b)  # last row repeated
-        return rows, xy[rows].min(axis=1), xy[rows].max(axis=1)
-
-    rows_p, lo_p, hi_p = blocks(points)
-    rows_q, lo_q, hi_q = blocks(others)
+    rows_p, lo_p, hi_p = p.rows, p.lo, p.hi
+    rows_q, lo_q, hi_q = q.rows, q.lo, q.hi
     margin = reach_m + 1e-6
     meet = ((lo_p[:, None] - margin <= hi_q[None]) & (lo_q[None] - margin <= hi_p[:, None])).all(axis=-1)
     bp, bq = np.nonzero(meet)
@@ -200,13 +269,42 @@ def within_reach(points: np.ndarray, others: np.ndarray, reach_m: float) -> np.n
     return near
 
 
-def out_of_reach(vertices: np.ndarray, lo: np.ndarray, hi: np.ndarray, reach_m: float) -> bool:
-    """Is the bounding box of a path's ``vertices`` ``(M, 2)`` farther than ``reach_m`` (plus
-    1e-6 m) from the box ``lo``, ``hi`` ``(2,)`` on x or y? Then no point of the path (each
-    between two vertices, up to rounding far below the slack) is within reach of any point in
-    the box: ``within_reach`` of its points and the points in the box is all False."""
+def out_of_reach(lo_v: np.ndarray, hi_v: np.ndarray, lo: np.ndarray, hi: np.ndarray, reach_m: float) -> bool:
+    """Is the bounding box ``lo_v``, ``hi_v`` ``(2,)`` of a path's vertices farther than
+    ``reach_m`` (plus 1e-6 m) from the box ``lo``, ``hi`` ``(2,)`` on x or y? Then no point of
+    the path (each between two vertices, up to rounding far below the slack) is within reach of
+    any point in the box: ``within_reach`` of its points and the points in the box is all False."""
     margin = reach_m + 1e-6
-    return bool(((vertices.min(axis=0) - margin > hi) | (lo - margin > vertices.max(axis=0))).any())
+    return bool(((lo_v - margin > hi) | (lo - margin > hi_v)).any())
+
+
+def start_place(graph, xy: np.ndarray, heading: float, lane_matches: list) -> StartPlace | None:
+    """The ``StartPlace`` of an agent standing at ``xy`` with ``heading`` (``lane_matches``: its
+    ``graph.match`` within ``LANE_MATCH_DISTANCE_M``), or None when it is parked by where it
+    stands: off the lane centre, or with no route to start along."""
+    if not lane_matches or lane_matches[0].distance_m > ON_LANE_M:
+        return None  # off the lane centre: parked
+    best = lane_matches[0]
+    routes = graph.routes_from(best.lane, best.s_m, ROUTE_REACH_M, max_routes=12)
+    kept = route_lane_paths(graph, routes, best.s_m)
+    paths = [lane_path for _, lane_path in kept]
+    if best.distance_m > 0.2 or best.heading_error_rad > 0.05:  # off the lane centre: joined by a curve
+        paths = join_routes_with_bezier(xy, heading, paths, [min(4.0, p.length_m) for p in paths])
+    candidates = []
+    for (route, _), path in zip(kept, paths):
+        starts = graph.route_lane_starts(route, best.s_m)
+        # The first junction link ahead on this route: its signal and stop sign decide.
+        link = next((i for i, lane in enumerate(route) if graph.is_internal[lane] and starts[i] > 0.0), None)
+        link_lane = route[link] if link is not None else None
+        link_ahead_m = float(starts[link]) if link is not None else np.inf
+        limit = float(graph.speed_limit_mps[best.lane]) or FALLBACK_LIMIT_MPS
+        straightness = abs(wrap_angle(float(path.heading_at(np.array(min(20.0, path.length_m)))) - heading))
+        candidates.append(StartRoute(straightness, graph.lane_ids[route[-1]], path, link_lane, link_ahead_m, limit, route))
+    if not candidates:
+        return None
+    ranked = sorted(candidates, key=lambda c: (c.straightness_rad, c.last_lane_id))[: NUM_SAMPLES - 1]
+    return StartPlace(ranked, candidates[0], bool(graph.is_internal[best.lane]),
+                      any(c.link_ahead_m <= STOP_LINE_REACH_M for c in candidates))
 
 
 class StartUpPhysicsPredictor(PhysicsPredictor):
@@ -232,14 +330,13 @@ class StartUpPhysicsPredictor(PhysicsPredictor):
         samples = base.samples.copy()
         self._plan_links: list[int | None] | None = None  # the nominal plan's junction links, this step
         self._plan_xy: np.ndarray | None = None  # the nominal plan's positions, this step
+        self._plan_blocks: ReachBlocks | None = None  # the nominal plan's positions in blocks, this step
         rows = np.flatnonzero(standing | pulling_away)
-        # Lane matches of every agent that may start, in one batch of GEOS calls.
-        matches = self.context.lane_graph.match_many(now[rows][:, [StateColumn.X, StateColumn.Y]],
-                                                     now[rows, StateColumn.HEADING], max_distance_m=LANE_MATCH_DISTANCE_M)
+        places = self._start_places(observation, idx[rows])
         started_rows, paths, path_of, s_m, speed_mps = [], [], [], [], []
-        for row, lane_matches in zip(rows, matches):
-            started = self._start_up_samples(observation, int(idx[row]), signals,
-                                             float(speed[row]) if pulling_away[row] else 0.0, lane_matches)
+        for row, place in zip(rows.tolist(), places):
+            started = None if place is None else self._start_up_samples(
+                observation, int(idx[row]), signals, float(speed[row]) if pulling_away[row] else 0.0, place)
             if started is not None:
                 started_rows.append(row)
                 path_of.extend(k + len(paths) for k in started.path_of)
@@ -250,6 +347,37 @@ class StartUpPhysicsPredictor(PhysicsPredictor):
             driven = trajectories_along(paths, np.array(path_of), np.concatenate(s_m), np.concatenate(speed_mps))
             samples[started_rows, 1:] = driven.reshape(len(started_rows), NUM_SAMPLES - 1, HORIZON_STEPS, TRAJ_DIM)
         return Prediction(base.agent_ids, samples, base.probabilities)
+
+    def initialize(self, context) -> None:
+        super().initialize(context)
+        #: agent id -> (its position and heading as bytes, its StartPlace or None): the last
+        #: step's, reused while the agent stands bit for bit where it stood.
+        self._places: dict[int, tuple[bytes, StartPlace | None]] = {}
+        self._last_plan_links = None
+
+    def _start_places(self, observation: PredictionInput, agents: np.ndarray) -> list[StartPlace | None]:
+        """``StartPlace`` (None: parked by where it stands) of each of ``agents`` (rows of the
+        observation): the last step's where an agent's position and heading are that one's bit
+        for bit, the rest from one batch of lane matches (GEOS calls)."""
+        states = observation.history[agents, -1][:, [StateColumn.X, StateColumn.Y, StateColumn.HEADING]]
+        cache = self.__dict__.setdefault("_places", {})
+        ids = observation.agent_ids[agents].tolist()
+        keys = [row.tobytes() for row in states]
+        out: list = [None] * len(ids)
+        missing = []
+        for i, (agent_id, key) in enumerate(zip(ids, keys)):
+            cached = cache.get(agent_id)
+            if cached is not None and cached[0] == key:
+                out[i] = cached[1]
+            else:
+                missing.append(i)
+        if missing:
+            graph = self.context.lane_graph
+            matches = graph.match_many(states[missing, :2], states[missing, 2], max_distance_m=LANE_MATCH_DISTANCE_M)
+            for i, lane_matches in zip(missing, matches):
+                out[i] = start_place(graph, states[i, :2], float(states[i, 2]), lane_matches)
+                cache[ids[i]] = (keys[i], out[i])
+        return out
 
     @staticmethod
     def _speed_before(observation: PredictionInput, idx: np.ndarray) -> np.ndarray:
@@ -287,55 +415,29 @@ class StartUpPhysicsPredictor(PhysicsPredictor):
         return False
 
     # -- the samples -----------------------------------------------------------------------------
-    def _start_up_samples(self, observation: PredictionInput, a: int, signals: dict[str, str],
-                          speed0_mps: float = 0.0, lane_matches: list | None = None) -> StartUpSamples | None:
+    def _start_up_samples(self, observation: PredictionInput, a: int, signals: dict[str, str], speed0_mps: float,
+                          place: StartPlace) -> StartUpSamples | None:
         """The K-1 start-up samples of a waiting agent (standing: ``speed0_mps``
-        0) or of one pulling away at ``speed0_mps``, or None when it is parked (off the lane
-        centre, or standing with nothing to wait for). A pulling-away agent is already going:
-        no start delays (it still stops before a red link); its samples on one route differ in
-        acceleration (``PULLING_AWAY_ACCELS_MPS2``). ``lane_matches``: ``graph.match`` of its
-        position and heading within ``LANE_MATCH_DISTANCE_M`` when already made (``match_many``)."""
+        0) or of one pulling away at ``speed0_mps``, from its ``place`` (``start_place``), or
+        None when it is parked (standing with nothing to wait for). A pulling-away agent is
+        already going: no start delays (it still stops before a red link); its samples on one
+        route differ in acceleration (``PULLING_AWAY_ACCELS_MPS2``)."""
         graph = self.context.lane_graph
         state = observation.history[a, -1]
-        xy = state[[StateColumn.X, StateColumn.Y]]
-        heading = float(state[StateColumn.HEADING])
-        matches = graph.match(xy, heading, max_distance_m=LANE_MATCH_DISTANCE_M) if lane_matches is None else lane_matches
-        if not matches or matches[0].distance_m > ON_LANE_M:
-            return None  # off the lane centre: parked
-        best = matches[0]
-        routes = graph.routes_from(best.lane, best.s_m, ROUTE_REACH_M, max_routes=12)
-        kept = route_lane_paths(graph, routes, best.s_m)
-        paths = [lane_path for _, lane_path in kept]
-        if best.distance_m > 0.2 or best.heading_error_rad > 0.05:  # off the lane centre: joined by a curve
-            paths = join_routes_with_bezier(xy, heading, paths, [min(4.0, p.length_m) for p in paths])
-        candidates = []
-        for (route, _), path in zip(kept, paths):
-            starts = graph.route_lane_starts(route, best.s_m)
-            # The first junction link ahead on this route: its signal and stop sign decide.
-            link = next((i for i, lane in enumerate(route) if graph.is_internal[lane] and starts[i] > 0.0), None)
-            link_lane = route[link] if link is not None else None
-            link_ahead_m = float(starts[link]) if link is not None else np.inf
-            limit = float(graph.speed_limit_mps[best.lane]) or FALLBACK_LIMIT_MPS
-            straightness = abs(wrap_angle(float(path.heading_at(np.array(min(20.0, path.length_m)))) - heading))
-            candidates.append((straightness, graph.lane_ids[route[-1]], path, link_lane, link_ahead_m, limit, route))
-        if not candidates:
-            return None
-        in_junction = bool(graph.is_internal[best.lane])
-        at_stop_line = any(c[4] <= STOP_LINE_REACH_M for c in candidates)
-        waiting = (speed0_mps > 0.0 or in_junction or at_stop_line or self._moved_in_history(observation, a)
-                   or self._queued(observation, a, candidates[0][2]))
+        waiting = (speed0_mps > 0.0 or place.in_junction or place.at_stop_line or self._moved_in_history(observation, a)
+                   or self._queued(observation, a, place.first.path))
         if not waiting:
             return None
-        candidates.sort(key=lambda c: (c[0], c[1]))
-        candidates = candidates[: NUM_SAMPLES - 1]
+        candidates = place.ranked
         s_m, speed_mps = np.empty((2, NUM_SAMPLES - 1, HORIZON_STEPS))
         length_m = float(state[StateColumn.LENGTH])
         width_m = float(state[StateColumn.WIDTH])
         # Where the ego's nominal plan crosses each route (a pulling-away agent is already going).
-        crossings = [None if speed0_mps > 0.0 else self._ego_crossing(observation, c[2], c[6], signals, width_m)
+        crossings = [None if speed0_mps > 0.0 else self._ego_crossing(observation, c, signals, width_m)
                      for c in candidates]
         for k in range(NUM_SAMPLES - 1):
-            _, _, path, link_lane, link_ahead_m, limit, _ = candidates[k % len(candidates)]
+            candidate = candidates[k % len(candidates)]
+            path, link_lane, link_ahead_m, limit = candidate.path, candidate.link_lane, candidate.link_ahead_m, candidate.limit_mps
             crossing = crossings[k % len(candidates)]
             turn = k // len(candidates)
             reach_m, delay = path.length_m, START_DELAY_STEP_S * turn
@@ -368,7 +470,7 @@ class StartUpPhysicsPredictor(PhysicsPredictor):
                 s, v = start_up_profile(delay, limit, reach_m)
             s_m[k], speed_mps[k] = s, v
         # Every candidate path has a length (its lane part at least 0.5 m): no heading to make up.
-        return StartUpSamples([c[2] for c in candidates], np.arange(NUM_SAMPLES - 1) % len(candidates), s_m, speed_mps)
+        return StartUpSamples([c.path for c in candidates], np.arange(NUM_SAMPLES - 1) % len(candidates), s_m, speed_mps)
 
     def _ego_link_at(self, plan: np.ndarray, step: int) -> int | None:
         """The junction link the ego's nominal plan is on at ``step``, or the last one before it
@@ -376,20 +478,26 @@ class StartUpPhysicsPredictor(PhysicsPredictor):
         every second step. The plan's links are matched once a step, all in one batch (a busy
         scene has dozens of waiting agents, each with routes to check)."""
         if getattr(self, "_plan_links", None) is None:
-            self._plan_links = self.context.lane_graph.junction_links_at(
-                plan[:, [TrajColumn.X, TrajColumn.Y]], plan[:, TrajColumn.HEADING], EGO_LINK_MATCH_M)
+            poses = plan[:, [TrajColumn.X, TrajColumn.Y, TrajColumn.HEADING]]
+            last = getattr(self, "_last_plan_links", None)  # a plan that holds still (a stopped ego): last step's links
+            if last is not None and last[0] == poses.tobytes():
+                self._plan_links = last[1]
+            else:
+                self._plan_links = self.context.lane_graph.junction_links_at(poses[:, :2], poses[:, 2], EGO_LINK_MATCH_M)
+                self._last_plan_links = (poses.tobytes(), self._plan_links)
         return next((self._plan_links[j] for j in range(step, max(-1, step - 31), -2)
                      if self._plan_links[j] is not None), None)
 
-    def _ego_crossing(self, observation: PredictionInput, path: Path, route: list[int],
+    def _ego_crossing(self, observation: PredictionInput, start: StartRoute,
                       signals: dict[str, str], width_m: float) -> EgoCrossing | None:
-        """Where the ego's nominal plan crosses the agent's start-up ``path`` (on ``route``) at a
-        junction, and who goes first there by the junction's rules; None where the plan does not
-        come within half the two widths (plus ``CROSSING_SLACK_M``) of the path, or the agent's
-        route or the ego's plan passes no junction link (docs/predictors.md, "Giving way")."""
+        """Where the ego's nominal plan crosses the agent's start-up path ``start.path`` (on
+        ``start.route``) at a junction, and who goes first there by the junction's rules; None
+        where the plan does not come within half the two widths (plus ``CROSSING_SLACK_M``) of
+        the path, or the agent's route or the ego's plan passes no junction link
+        (docs/predictors.md, "Giving way")."""
         plan = observation.ego_nominal_plan
         graph = self.context.lane_graph
-        own_link = next((lane for lane in route if graph.is_internal[lane]), None)
+        own_link = next((lane for lane in start.route if graph.is_internal[lane]), None)
         if plan is None or own_link is None:
             return None
         ego = observation.history[observation.ego_index, -1]
@@ -397,11 +505,12 @@ class StartUpPhysicsPredictor(PhysicsPredictor):
         if getattr(self, "_plan_xy", None) is None:
             self._plan_xy = plan[:, [TrajColumn.X, TrajColumn.Y]]
             self._plan_bounds = (self._plan_xy.min(axis=0), self._plan_xy.max(axis=0))
-        if out_of_reach(path.points, *self._plan_bounds, reach_m):
+        if out_of_reach(*start.vertex_bounds, *self._plan_bounds, reach_m):
             return None  # as within_reach's all-False answer below gives
-        s = np.arange(0.0, path.length_m + 1e-9, 0.5)
-        points = path.xy_at(s)
-        near = within_reach(points, self._plan_xy, reach_m)  # (path points, plan steps)
+        if getattr(self, "_plan_blocks", None) is None:
+            self._plan_blocks = ReachBlocks.of(self._plan_xy)
+        s = start.probe_s_m
+        near = blocks_within_reach(start.probe_blocks, self._plan_blocks, reach_m)  # (path points, plan steps)
         on_path = near.any(axis=1)
         if not on_path.any():
             return None
