@@ -294,32 +294,3 @@ def test_only_samples_near_the_plan_are_tested_and_the_answers_are_the_full_test
     np.testing.assert_array_equal(overlap, want.overlap)
     np.testing.assert_array_equal(first, want.first_step_b)
     assert 0 < overlap.sum() < m and not overlap[10]
-
-
-def test_distinct_samples_test_a_route_driven_twice_at_one_speed_once():
-    """An agent with one lane route (most vehicles of a busy scene's single-successor lanes):
-    the physics generator drives it at the speeds v, 0.7v, 1.3v, 0.4v, 1.6v and 0.7v again, so
-    sample 5 is sample 1 bit for bit. It is tested once and takes sample 1's answer; samples
-    that only end the same (both at the route's end) are still tested each, and a sample that
-    differs from an earlier one in one bit only (-0.0) is its own."""
-    from p4p_sumo.predictors.p4p import _distinct_samples
-
-    t = STEP_S * np.arange(1, HORIZON_STEPS + 1)
-    samples = np.zeros((2, 6, HORIZON_STEPS, TRAJ_DIM))
-    for k, factor in enumerate((1.0, 0.7, 1.3, 0.4, 1.6, 0.7)):  # one route, up to 60 m
-        samples[0, k, :, TrajColumn.X] = np.minimum(9.0 * factor * t, 60.0)
-        samples[0, k, :, TrajColumn.SPEED] = np.where(9.0 * factor * t < 60.0, 9.0 * factor, 0.0)
-    samples[1] = samples[0]
-    samples[1, 5, :, TrajColumn.HEADING] = -0.0  # == 0.0, but not the same bits
-    assert (samples[0, 2, -1] == samples[0, 4, -1]).all()  # both stopped at the route's end
-    agent, sample, tested_of = _distinct_samples(samples)
-    assert agent.tolist() == [0] * 5 + [1] * 6 and sample.tolist() == [0, 1, 2, 3, 4] + list(range(6))
-    assert tested_of[0].tolist() == [0, 1, 2, 3, 4, 1] and tested_of[1].tolist() == list(range(5, 11))
-    plan = np.zeros((HORIZON_STEPS, TRAJ_DIM))
-    plan[:, TrajColumn.X], plan[:, TrajColumn.Y] = 40.0, 10.0 - 0.5 * np.arange(HORIZON_STEPS)
-    plan[:, TrajColumn.HEADING] = -np.pi / 2
-    plan_boxes = trajectory_boxes(plan, 4.5, 2.0)
-    full = trajectories_overlap_any_time(plan_boxes, trajectory_boxes(samples, 4.5, 2.0))
-    tested = trajectories_overlap_any_time(plan_boxes, trajectory_boxes(samples[agent, sample], 4.5, 2.0))
-    assert np.array_equal(tested.overlap[tested_of], full.overlap) and full.overlap.any()
-    assert np.array_equal(tested.first_step_b[tested_of], full.first_step_b)

@@ -113,34 +113,22 @@ def retime_all_to_stop(samples: np.ndarray, start_xy: np.ndarray, cross_steps, s
 
 
 def _distinct_samples(samples: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """The samples ``(N, K, H, TRAJ_DIM)`` worth testing: every sample of an agent that is not
-    one of its earlier samples bit for bit. A parked agent's six are one trajectory (only its
-    first is tested), and an agent with one route drives it twice at the same speed (sample 5
-    repeats sample 1: about half of a busy scene's moving vehicles). Returns the tested ``(agent,
-    sample)`` indices ``(M,)`` each (by agent, then sample), and for every ``(N, K)`` sample the
-    index of the tested one it is (itself, or its agent's first sample that it repeats)."""
+    """The samples ``(N, K, H, TRAJ_DIM)`` worth testing: every sample of an agent, or only the
+    first where all of its samples are that one bit for bit (a parked agent). Returns the tested
+    ``(agent, sample)`` indices ``(M,)`` each, and for every ``(N, K)`` sample the index of the
+    tested one it is (itself, or its agent's first)."""
     n, k = samples.shape[:2]
-    first_equal = np.tile(np.arange(k), (n, 1))  # (N, K): the first sample of its agent it repeats
-    if k > 1 and n:
-        last = samples[:, :, -1]  # the last steps first: most moving agents' samples part by then
-        repeated = (last[:, 1:] == last[:, :1]).all(axis=(1, 2))
+    repeated = np.ones(n, dtype=bool)
+    if k > 1:  # the last steps first: most moving agents' samples part by then
+        last = samples[:, 1:, -1] == samples[:, :1, -1]  # (N, K-1, TRAJ_DIM)
+        repeated = last.all(axis=(1, 2))
         maybe = np.flatnonzero(repeated)
         repeated[maybe] = (samples[maybe, 1:] == samples[maybe, :1]).all(axis=(1, 2, 3))
-        first_equal[repeated] = 0
-        # The others: each pair of samples (j < i) whose last steps are the same bits, in full.
-        rest = np.flatnonzero(~repeated)
-        earlier, later = np.triu_indices(k, 1)
-        bits = samples.view(np.int64)
-        last_bits = bits[rest, :, -1]  # (R, K, TRAJ_DIM)
-        row, pair = np.nonzero((last_bits[:, earlier] == last_bits[:, later]).all(axis=-1))
-        if row.size:
-            agent, j, i = rest[row], earlier[pair], later[pair]
-            same = (bits[agent, j] == bits[agent, i]).all(axis=(1, 2))
-            np.minimum.at(first_equal, (agent[same], i[same]), j[same])
-    agent, sample = np.nonzero(first_equal == np.arange(k))  # each the first of its kind
-    index = np.zeros((n, k), dtype=np.int64)
-    index[agent, sample] = np.arange(agent.size)
-    tested_of = np.take_along_axis(index, first_equal, axis=1)
+    count = np.where(repeated, 1, k)
+    first = np.cumsum(count) - count  # index of each agent's first tested sample
+    agent = np.repeat(np.arange(n), count)
+    sample = np.arange(agent.size) - first[agent]
+    tested_of = first[:, None] + np.where(repeated[:, None], 0, np.arange(k)[None, :])
     return agent, sample, tested_of
 
 
