@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from p4p_sumo.evaluation import metrics
+from p4p_sumo.evaluation import metrics, plan_crossings
 from p4p_sumo.evaluation.plan_crossings import first_crossings
 from p4p_sumo.geometry import BOX_DIM, trajectories_overlap_any_time
 from p4p_sumo.simulation.options import RunOptions
@@ -161,3 +161,25 @@ def test_a_two_level_run_gives_the_per_step_events():
         log = out.scenario_log
         assert log.run.agent_z_m is not None and log.steps[0].ego_plan_z_m is not None
         _assert_as_per_step(log, min_events=0)
+
+
+def test_the_searches_in_small_groups_give_the_same_answers(monkeypatch):
+    """For a worker's memory, ``sample_conflicts_of_run`` searches the records in groups of at
+    most ``SAMPLE_ROWS_PER_SEARCH`` sample rows, and ``first_crossings`` sweeps at most
+    ``PAIRS_PER_SEARCH`` pairs at a time: with groups far smaller than a record's rows, the events
+    and alarms are unchanged."""
+    out = run_scenario_by_id(None, None, RunOptions(predictor="p4p", max_steps=20))
+    groups = []
+    real_group_search = metrics._sample_conflicts_of_records
+
+    def recording_group_search(steps, rows, num_samples, used, answers):
+        groups.append(sum(rows[r].size * min(num_samples, steps[r].predictions.shape[1]) for r in used) if len(used) > 1
+                      else 0)
+        return real_group_search(steps, rows, num_samples, used, answers)
+
+    monkeypatch.setattr(metrics, "_sample_conflicts_of_records", recording_group_search)
+    monkeypatch.setattr(metrics, "SAMPLE_ROWS_PER_SEARCH", 7)
+    monkeypatch.setattr(plan_crossings, "PAIRS_PER_SEARCH", 5)
+    _assert_as_per_step(out.scenario_log, min_events=20)
+    assert len(groups) > 20  # many searches, not one
+    assert max(groups) <= 7  # a group of several records stays within the bound

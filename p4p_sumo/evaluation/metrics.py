@@ -540,6 +540,14 @@ def sample_conflicts(rec: StepRecord, rows: np.ndarray | None = None,
     return hits, overlap
 
 
+#: Sample rows (agents x samples) of the step records one ``first_crossings`` search of
+#: ``sample_conflicts_of_run`` takes: a search holds about 12 kB per row (the boxes and the
+#: per-step columns it prepares), so a group stays within about 6 MB; the metrics' peak on a
+#: busy two-level run is about 13 MB (the per-step tests' order: 3 MB), not the 90 MB of one
+#: search over all of a busy run's standing samples.
+SAMPLE_ROWS_PER_SEARCH = 512
+
+
 def sample_conflicts_of_run(steps: Sequence[StepRecord], rows: Sequence[np.ndarray],
                             num_samples: int) -> list[tuple[np.ndarray, FirstCrossings]]:
     """``sample_conflicts(rec, rows[r], num_samples)`` for every step record ``rec = steps[r]``
@@ -549,13 +557,34 @@ def sample_conflicts_of_run(steps: Sequence[StepRecord], rows: Sequence[np.ndarr
 
     One ``plan_crossings.first_crossings`` over the run's plans and samples instead of an any-time
     test per step: a metric reads only where each sample first crosses the plan, and the run-wide
-    search stops at the first crossing (docs/metrics.md, "Cost")."""
-    used = [r for r, rec in enumerate(steps) if rows[r].size]
+    search stops at the first crossing (docs/metrics.md, "Cost").
+
+    The records are searched in groups of at most ``SAMPLE_ROWS_PER_SEARCH`` sample rows: every
+    pair is answered on its own, so the grouping changes no value, and it bounds the copies of
+    the samples' boxes (a busy run's standing alarms are about 80 records x 60 agents x 6
+    samples x 80 steps, 90 MB of boxes as one array)."""
     out = [(np.zeros((0, min(num_samples, rec.predictions.shape[1])), dtype=bool),
             FirstCrossings(*(np.zeros((0, min(num_samples, rec.predictions.shape[1])), dtype=d)
                              for d in (bool, np.int64, np.int64)))) for rec in steps]
-    if not used:
-        return out
+    group, group_rows = [], 0
+    for r, rec in enumerate(steps):
+        n = rows[r].size * min(num_samples, rec.predictions.shape[1])
+        if n == 0:
+            continue
+        if group and group_rows + n > SAMPLE_ROWS_PER_SEARCH:
+            _sample_conflicts_of_records(steps, rows, num_samples, group, out)
+            group, group_rows = [], 0
+        group.append(r)
+        group_rows += n
+    if group:
+        _sample_conflicts_of_records(steps, rows, num_samples, group, out)
+    return out
+
+
+def _sample_conflicts_of_records(steps: Sequence[StepRecord], rows: Sequence[np.ndarray], num_samples: int,
+                                 used: list[int], out: list) -> None:
+    """``sample_conflicts_of_run``'s answers for the records ``used`` (each with rows), written
+    into ``out``: one ``first_crossings`` search over their plans and samples."""
     plan_steps = max(steps[r].ego_plan.shape[0] for r in used)
     sample_steps = max(steps[r].predictions.shape[2] for r in used)
     plans = np.zeros((len(used), plan_steps, BOX_DIM))
@@ -588,7 +617,6 @@ def sample_conflicts_of_run(steps: Sequence[StepRecord], rows: Sequence[np.ndarr
         if steps[r].declared_hits is not None:
             hits = hits | steps[r].declared_hits[rows[r], :k]
         out[r] = (hits, part)
-    return out
 
 
 def _window(run: RunRecord, step: int, horizon: int) -> tuple[np.ndarray, np.ndarray]:

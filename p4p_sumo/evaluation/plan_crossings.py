@@ -37,6 +37,11 @@ BLOCK_STEPS = 8
 #: fewer, larger batches against a few more tests of the steps after the first hit.
 SWEEP_STEPS = 4
 
+#: Pairs one sweep takes (``first_crossings`` answers more in groups of this many): the sweeps'
+#: arrays hold a few kB per pair (single-step trajectories padded to a block most), so a group
+#: stays within about 15 MB; a run's worker stays under its 500 MiB (issue 19).
+PAIRS_PER_SEARCH = 1024
+
 #: Two steps whose bounding circles are farther apart than this (m) are never handed to the exact
 #: test: their boxes are apart by far more than its rounding and ``TOUCH_TOLERANCE_M``.
 MARGIN_M = math.sqrt(TOUCH_TOLERANCE_M) + 1e-3
@@ -165,10 +170,15 @@ def first_crossings(plans: np.ndarray, plan_valid: np.ndarray, plan_z_m: np.ndar
     used, traj = np.unique(traj_of[near], return_inverse=True)
     a = _side(plans, ok_a, plan_z_m)
     b = _side(boxes[used], ok_b[used], None if z_m is None else np.asarray(z_m)[used])
-    part_a = _taking_part(a, plan_of[near], None if steps_a is None else np.asarray(steps_a)[near])
-    part_b = _taking_part(b, traj, None if steps_b is None else np.asarray(steps_b)[near])
-    found = _first_crossings(a, b, plan_of[near], traj, part_a, part_b)
-    overlap[near], first_a[near], first_b[near] = found
+    # The pairs in groups of PAIRS_PER_SEARCH: each pair's answer is its own, and the sweeps'
+    # arrays grow with the pairs (a run's crossing-region search has thousands).
+    for start in range(0, near.size, PAIRS_PER_SEARCH):
+        group = near[start : start + PAIRS_PER_SEARCH]
+        part_a = _taking_part(a, plan_of[group], None if steps_a is None else np.asarray(steps_a)[group])
+        part_b = _taking_part(b, traj[start : start + PAIRS_PER_SEARCH],
+                              None if steps_b is None else np.asarray(steps_b)[group])
+        found = _first_crossings(a, b, plan_of[group], traj[start : start + PAIRS_PER_SEARCH], part_a, part_b)
+        overlap[group], first_a[group], first_b[group] = found
     return FirstCrossings(overlap, first_a, first_b)
 
 
