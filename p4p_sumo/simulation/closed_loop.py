@@ -17,6 +17,7 @@ scores the run. Every call into the predictor, planner, agent policy and world i
 from __future__ import annotations
 
 import dataclasses
+import functools
 import time
 from collections import defaultdict
 from typing import Protocol
@@ -308,10 +309,15 @@ class ClosedLoop:
         except NoRouteError as exc:
             raise NoUsableEgoError(f"scenario {scenario.scenario_id}: no usable ego: track {self.ego.track_id} "
                                    f"({self.ego.source}) is off the lane graph: {exc}") from None
-        self.predictor.initialize(PredictorContext(scenario, self.graph, options.seed, self._signal_states,
+        # The signal look-up the predictor and the policy keep is not a method of this loop: a
+        # bound method would make loop -> predictor -> context -> loop a reference cycle, and a
+        # finished run's step records (10-50 MB) would wait for Python's full garbage collection,
+        # so a batch worker's memory grew run after run (issue 19: 500 MiB per worker).
+        signal_states = functools.partial(network.signal_states, scenario)
+        self.predictor.initialize(PredictorContext(scenario, self.graph, options.seed, signal_states,
                                                    road_levels=self.levels))
         self.policy.initialize(AgentPolicyContext(scenario, self.graph, ego_i, options.seed, network.matched_track_ids,
-                                                  self._signal_states, road_levels=self.levels))
+                                                  signal_states, road_levels=self.levels))
 
         self.sumo_ids = [str(int(i)) for i in tracks.ids]
         self._row_of = {int(i): a for a, i in enumerate(tracks.ids)}  # track id -> row, for every step
