@@ -65,7 +65,9 @@ def release_freed_memory() -> bool:
     stay resident into the next, on top of that run's own peak. Nothing a run computes depends
     on it. It takes 1-4 ms after a busy run (390 -> 356 MB); a full ``gc.collect()`` first would
     free 17 MB more but took 80-90 ms, 5% of a `compare`, so the collector is left to its own
-    schedule. Off glibc it does nothing."""
+    schedule, and a run must be freed by reference counting alone: no reference cycle may hold
+    its step records (``tests/test_run_memory.py``; one did, and a worker grew 46 MB a run).
+    Off glibc it does nothing."""
     if not sys.platform.startswith("linux"):
         return False
     try:
