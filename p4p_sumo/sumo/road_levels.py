@@ -303,15 +303,21 @@ class RoadLevels:
             steps[new] = any_time_steps_read(trajectories_overlap_any_time(plan_boxes, flat[new]))[1]
         return steps.reshape(lead)
 
-    def _remember_touches(self, plan_boxes: np.ndarray, boxes: np.ndarray, tested: AnyTimeOverlap) -> None:
-        """Keep the 2-D any-time answers ``tested`` of one plan ``(H, 5)`` against trajectories
-        ``(..., H, 5)`` (float64, C order) for ``plan_touch_steps``, at most
-        ``PLAN_TOUCHES_KEPT`` over all plans (all dropped when full)."""
+    def remember_plan_touches(self, plan_boxes: np.ndarray, boxes: np.ndarray, tested: AnyTimeOverlap) -> None:
+        """Keep the plain 2-D any-time answers ``tested`` of one plan ``(H, 5)`` against
+        trajectories of its horizon ``(..., H, 5)`` (the ``p4p`` predictor's test of its samples,
+        through ``overlap_at_one_level``) for ``plan_touch_steps`` (the step record's test of the
+        same plan and samples), at most ``PLAN_TOUCHES_KEPT`` over all plans (all dropped when
+        full). Other shapes and dtypes are not kept."""
+        plan_boxes, boxes = np.asarray(plan_boxes), np.asarray(boxes)
+        if (plan_boxes.ndim != 2 or boxes.shape[-2:] != plan_boxes.shape or tested.overlap.shape != boxes.shape[:-2]
+                or plan_boxes.dtype != np.float64 or boxes.dtype != np.float64):
+            return
         steps = any_time_steps_read(tested)[1].reshape(-1)
-        rows = boxes.reshape((-1,) + boxes.shape[-2:])
+        rows = np.ascontiguousarray(boxes).reshape((-1,) + boxes.shape[-2:])
         if sum(map(len, self._touches.values())) + rows.shape[0] > PLAN_TOUCHES_KEPT:
             self._touches.clear()
-        kept = self._touches.setdefault(plan_boxes.tobytes(), {})
+        kept = self._touches.setdefault(np.ascontiguousarray(plan_boxes).tobytes(), {})
         kept.update(zip([row.tobytes() for row in rows], steps.tolist()))
 
     def follow(self, xy: np.ndarray, heading_rad: np.ndarray, previous_road_z_m: np.ndarray) -> np.ndarray:
@@ -569,7 +575,7 @@ def overlap_at_one_level(levels: RoadLevels | None, test, plan_boxes: np.ndarray
     ``valid_b`` ``(..., T)`` is the test's mask for ``boxes``; ``kwargs`` go to ``test``."""
     hit = test(plan_boxes, boxes, valid_b=valid_b, **kwargs)
     if levels is not None and test is trajectories_overlap_any_time and valid_b is None and not kwargs:
-        _remember_plan_touches(levels, plan_boxes, boxes, hit)
+        levels.remember_plan_touches(plan_boxes, boxes, hit)
     if levels is None or plan_road_z_m is None or road_z_m is None or not hit.overlap.any():
         return hit
     idx = np.nonzero(hit.overlap)
@@ -592,17 +598,6 @@ def overlap_at_one_level(levels: RoadLevels | None, test, plan_boxes: np.ndarray
     for whole, part in zip(fields, again):
         whole[idx] = part
     return type(hit)(*fields)
-
-
-def _remember_plan_touches(levels: RoadLevels, plan_boxes: np.ndarray, boxes: np.ndarray, hit: AnyTimeOverlap) -> None:
-    """Keep the plain 2-D any-time answers of one plan ``(H, 5)`` against trajectories of its
-    horizon ``(..., H, 5)`` (the ``p4p`` predictor's test of its samples) for
-    ``RoadLevels.plan_touch_steps`` (the step record's test of the same plan and samples)."""
-    plan_boxes, boxes = np.asarray(plan_boxes), np.asarray(boxes)
-    if (plan_boxes.ndim != 2 or boxes.shape[-2:] != plan_boxes.shape or hit.overlap.shape != boxes.shape[:-2]
-            or plan_boxes.dtype != np.float64 or boxes.dtype != np.float64):
-        return
-    levels._remember_touches(np.ascontiguousarray(plan_boxes), np.ascontiguousarray(boxes), hit)
 
 
 def _steps_read(hit, idx, plan_boxes: np.ndarray, hit_boxes: np.ndarray, swept: bool = True,

@@ -35,25 +35,23 @@ def pair_forward(head: nn.Sequential, per_agent: torch.Tensor, per_item: torch.T
     is computed once per agent instead of once per candidate. Exactly the same function (and
     the same weights) as the concatenated form; it is what keeps hundreds of candidates per
     agent cheap. ``per_agent`` ``(N, A)``, ``per_item`` ``(N, M, B)``, ``head[0]`` a Linear
-    on A + B inputs."""
-    first = head[0]
-    a = per_agent.shape[-1]
-    x = (per_item @ first.weight[:, a:].T + (per_agent @ first.weight[:, :a].T + first.bias)[:, None])
-    for layer in list(head)[1:]:
-        x = layer(x)
-    return x
+    on A + B inputs -> ``(N, M, out)``: ``pair_forward_rows`` of the N x M items in order (a
+    matrix product of ``(N, M, B)`` is that of its ``(N * M, B)`` rows)."""
+    n, m = per_item.shape[:2]
+    owner = torch.arange(n, device=per_item.device).repeat_interleave(m)
+    return pair_forward_rows(head, per_agent, per_item.reshape(n * m, -1), owner).view(n, m, -1)
 
 
 def pair_forward_rows(head: nn.Sequential, per_agent: torch.Tensor, per_item: torch.Tensor,
                       owner: torch.Tensor) -> torch.Tensor:
     """``pair_forward`` on a flat list of items: ``per_item`` ``(R, B)``, item ``r`` belonging
     to agent ``owner[r]`` -> ``(R, out)``. For heads that run on the real candidates or goals
-    only (a third of a batch's ``(N, M)`` slots are padding). The same function, and the same
-    bits as ``pair_forward`` on the padded layout when R is ten rows or more and every layer
-    has more than one output: such a matrix product computes a row the same whatever other
-    rows it holds and wherever the row lies (``tests/test_learned_passes.py``), and the agent
-    half is added elementwise either way. A one-output layer (DenseTNT's goal head, which
-    has always run this way) rounds a row depending on its neighbours."""
+    only (a third of a batch's ``(N, M)`` slots are padding): the same bits as ``pair_forward``
+    on the padded layout when R is ten rows or more and every layer has more than one output,
+    as such a matrix product computes a row the same whatever other rows it holds and wherever
+    the row lies (``tests/test_learned_passes.py``), and the agent half is added elementwise
+    either way. A one-output layer (DenseTNT's goal head, which has always run this way)
+    rounds a row depending on its neighbours."""
     first = head[0]
     a = per_agent.shape[-1]
     x = per_item @ first.weight[:, a:].T + (per_agent @ first.weight[:, :a].T + first.bias)[owner]
