@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 
 from p4p_sumo import geometry
+from p4p_sumo.agents import reactive
 from p4p_sumo.agents.reactive import ReactivePolicy
 from p4p_sumo.geometry import (
     boxes_overlap, box_meets_path, rows_that_may_meet, swept_boxes_overlap, trajectories_overlap_any_time,
@@ -240,11 +241,16 @@ def test_the_policy_prepares_the_futures_of_the_log_followers_only(monkeypatch):
     assert len(views) >= 10 and fewer == len(views)
 
 
-def test_batched_log_follower_test_matches_the_per_agent_test(monkeypatch):
-    """A busy bundled scene (106 tracks, agents re-planned over many steps): each batched answer
-    (the ego's plan against everyone's futures and nominal plans against the log followers in
-    one batch; nominal plans against the ego and each other; stop plans, for who they pull in),
-    cut to the followers or parties of the agent's turn, is the per-agent test's."""
+@pytest.mark.parametrize("scene, runs, steps", [
+    ("344b8c549f39d0b2", (False, True), 20),  # flat: stops that pull agents in; routes into log followers
+    ("81feac7c119c82b1", (False,), 16),  # two road levels: the 2-D hits again with heights, in the batch too
+])
+def test_batched_log_follower_test_matches_the_per_agent_test(monkeypatch, scene, runs, steps):
+    """Busy bundled scenes (106 tracks flat; 163 on a map with two road levels, agents
+    re-planned over many steps): each batched answer (the ego's plan against everyone's futures
+    and nominal plans against the log followers in one batch; nominal plans against the ego and
+    each other; stop plans, for who they pull in), cut to the followers or parties of the agent's
+    turn, is the per-agent test's (on two levels ``overlap_at_one_level`` one plan at a time)."""
     checked = []
     plain = ReactivePolicy._log_follower_stop_points
 
@@ -292,22 +298,37 @@ def test_batched_log_follower_test_matches_the_per_agent_test(monkeypatch):
     stops_tested = []
     plain_stop = ReactivePolicy._test_against_stop
 
-    def count_stop_tests(self, b, stop_plan, later, nominals, party_hits):
+    def count_stop_tests(self, b, stop_plan, later, nominals, party_hits, view):
         stops_tested.append(len(later))
-        return plain_stop(self, b, stop_plan, later, nominals, party_hits)
+        return plain_stop(self, b, stop_plan, later, nominals, party_hits, view)
 
+    taken_out = []  # on two levels: the batched 2-D hits the heights take out
+    plain_levels = reactive.same_time_hits_at_one_level
+
+    def count_taken_out(levels, hit, *args, **kwargs):
+        got = plain_levels(levels, hit, *args, **kwargs)
+        taken_out.append(int(hit.overlap.sum() - got.overlap.sum()))
+        return got
+
+    monkeypatch.setattr(reactive, "same_time_hits_at_one_level", count_taken_out)
     monkeypatch.setattr(ReactivePolicy, "_test_against_stop", count_stop_tests)
     monkeypatch.setattr(ReactivePolicy, "_newly_overlapping_the_ego", ego_both_ways)
     monkeypatch.setattr(ReactivePolicy, "_party_collisions", parties_both_ways)
     monkeypatch.setattr(ReactivePolicy, "_log_follower_stop_points", both_ways)
     monkeypatch.setattr(ReactivePolicy, "_pulled_in", pulled_both_ways)
-    scenario, network = prepare_scenario(None, "344b8c549f39d0b2")
-    for diverse in (False, True):  # stops that pull agents in; routes that run into log followers
-        run_prepared(scenario, network, RunOptions(predictor="cv", agents="reactive", diverse=diverse, max_steps=20))
-    assert len(checked) >= 10 and any(checked)
-    assert len(pulled) >= 10 and any(pulled)
-    assert len(parties_known) >= 10 and any(parties_known)
-    assert len(ego_known) == 40 and any(ego_known)  # the ego's test in the batch, every step
+    scenario, network = prepare_scenario(None, scene)
+    for diverse in runs:
+        run_prepared(scenario, network, RunOptions(predictor="cv", agents="reactive", diverse=diverse,
+                                                   max_steps=steps))
+    assert len(ego_known) == steps * len(runs) and any(ego_known)  # the ego's test in the batch, every step
+    assert len(checked) >= 10 and len(pulled) >= 10 and len(parties_known) >= 10
+    if scene == "81feac7c119c82b1":
+        # Most 2-D hits there are cars on the other level (157 of 235 in 16 steps): the batch's
+        # answers with heights are what the per-agent tests say, none of them a follower hit.
+        assert sum(taken_out) >= 50 and any(parties_known)
+        return
+    assert not taken_out  # a flat map has no heights to take hits out
+    assert any(checked) and any(pulled) and any(parties_known)
     assert any(stops_tested)  # later agents' answers against a stop plan came from its batch
 
 

@@ -62,7 +62,9 @@ from p4p_sumo.kinematics import (
 from p4p_sumo.planner.config import PlannerConfig
 from p4p_sumo.planner.p4p_planner import NoRouteError, P4PPlanner
 from p4p_sumo.predictors.log_oracle import LoggedFutures
-from p4p_sumo.sumo.road_levels import boxes_on_path_at_one_level, overlap_at_one_level, road_z_under_m
+from p4p_sumo.sumo.road_levels import (
+    boxes_on_path_at_one_level, overlap_at_one_level, road_z_under_m, same_time_hits_at_one_level,
+)
 from p4p_sumo.trajectory import HISTORY_STEPS, HORIZON_STEPS, TrajColumn, trajectory_boxes
 
 #: How re-planned agents drive: human-like comfort limits (1.5 / 3 m/s^2), hard braking up to
@@ -121,7 +123,7 @@ class _StepView:
     #: after``, the sizes SUMO knows), prepared once a step for the overlap tests against them
     #: (several per re-planned agent)
     future_boxes: BoxTrajectories
-    #: (n + 1 + m, HORIZON_STEPS, 5) on a flat map: ``future_boxes``, then the ego's plan and the
+    #: (n + 1 + m, HORIZON_STEPS, 5): ``future_boxes``, then the ego's plan and the
     #: m nominal plans of the agents re-planned before this step, prepared together
     batch: BoxTrajectories
     #: (A,) height of the road under each box at step - 1 (None on a flat map: overlaps are 2-D)
@@ -381,7 +383,7 @@ class ReactivePolicy(AgentPolicy):
                  nominals: dict[int, np.ndarray]) -> _StepView:
         """The run at ``step - 1`` and the log followers' futures as they stand. Who must be
         re-planned, and whom a re-planned agent must not run into, is judged against these
-        futures. On a flat map their boxes are prepared in one batch with the ego's plan and the
+        futures. Their boxes are prepared in one batch with the ego's plan and the
         ``nominals`` after them (``_StepView.batch``, ``_batched_tests``' targets)."""
         ctx = self.context
         tracks = ctx.scenario.tracks
@@ -397,7 +399,7 @@ class ReactivePolicy(AgentPolicy):
         index = np.full(tracks.num_tracks, -1, dtype=np.int64)
         index[rows] = np.arange(rows.size)
         future_valid = future_valid[rows]
-        plans = [(ctx.ego_index, agent_input.ego_plan), *nominals.items()] if self.levels is None else []
+        plans = [(ctx.ego_index, agent_input.ego_plan), *nominals.items()]
         # The futures' boxes (``trajectory_boxes`` of ``LoggedFutures.after``, gathered from the
         # log's boxes, the current state where the log holds none ahead), then the plans': one
         # array, one prepare (a row's validity, radii and bounding box are its own: the same bits
@@ -465,7 +467,7 @@ class ReactivePolicy(AgentPolicy):
             plan, hits[a] = self._plan_agent(a, r, view, planned, nominals[a], follower_hits.get(a), party_hits.get(a))
             r.plan = planned[a] = plan
             if plan is not nominals[a] and party_hits and order[i + 1:]:
-                self._test_against_stop(a, plan, order[i + 1:], nominals, party_hits)
+                self._test_against_stop(a, plan, order[i + 1:], nominals, party_hits, view)
         stop_hits.update(self._log_follower_hits({a: planned[a] for a in order if hits[a] is None}, view))
         for a in order:
             hit = hits[a] if hits[a] is not None else (stop_hits[a].overlap if a in stop_hits else None)
@@ -519,15 +521,19 @@ class ReactivePolicy(AgentPolicy):
                                 heading_on_point_rad=now[StateColumn.HEADING]), None
 
     def _test_against_stop(self, b: int, stop_plan: np.ndarray, later: list[int], nominals: dict[int, np.ndarray],
-                           party_hits: dict[int, dict[int, tuple[np.ndarray, bool, int]]]) -> None:
+                           party_hits: dict[int, dict[int, tuple[np.ndarray, bool, int]]], view: _StepView) -> None:
         """Agent ``b`` stops this step (its final plan is not its nominal one): the swept
         same-step tests of each of the ``later`` agents' nominal plans against ``stop_plan``, in
-        one call (on a flat map), added to ``party_hits`` (``_batched_tests``, where
+        one call, added to ``party_hits`` (``_batched_tests``, where
         ``_party_collisions`` takes them). Per pair the test it would run, to the bit. The stop
         plan's test against the log followers waits for the batch of all stop plans
         (``_log_follower_hits``): nothing planned before the queue needs it."""
         movers = np.stack([self._boxes(a, nominals[a]) for a in later])  # (m, H, 5)
-        hit = trajectories_overlap_same_time(movers[:, None], self._boxes(b, stop_plan)[None], swept=True)  # (m, 1)
+        stop_boxes = self._boxes(b, stop_plan)[None]
+        hit = trajectories_overlap_same_time(movers[:, None], stop_boxes, swept=True)  # (m, 1)
+        if view.road_z_m is not None:
+            hit = same_time_hits_at_one_level(self.levels, hit, movers, view.road_z_m[later], stop_boxes, None,
+                                              view.road_z_m[[b]])
         overlap, first = hit.overlap[:, 0].tolist(), hit.first_step[:, 0].tolist()
         for k, a in enumerate(later):
             party_hits[a][b] = (stop_plan, overlap[k], first[k])
@@ -588,8 +594,8 @@ class ReactivePolicy(AgentPolicy):
                        ) -> tuple[np.ndarray | None, dict[int, SameTimeOverlap],
                                   dict[int, dict[int, tuple[np.ndarray, bool, int]]]]:
         """The swept same-step tests of the ego's plan and the ``nominals`` (the nominal plans of
-        the agents re-planned before this step) that no plan made this step changes, in one call
-        on a flat map: the plans against everyone's futures and against the plans themselves.
+        the agents re-planned before this step) that no plan made this step changes, in one call:
+        the plans against everyone's futures and against the plans themselves.
         Returns the ``(A,)`` ego result (``_newly_overlapping_the_ego``); agent -> ``(A,)``
         result against the log followers (``_log_follower_hits``' answer: cut to the followers
         after the test); agent -> party -> (the party's plan tested, overlap, first step), the
@@ -597,10 +603,9 @@ class ReactivePolicy(AgentPolicy):
         answer from here when the party's final plan is that plan, and tests the others (stops)
         itself. Per pair the test is the one those would run, to the bit (a pair's answer
         depends on its two trajectories only, and the broad phase drops only pairs that do not
-        meet). On a map with two road levels: (None, {}, {}), each test then following heights
-        along its own plan."""
-        if view.road_z_m is not None:
-            return None, {}, {}
+        meet). On a map with two road levels the 2-D hits are tested again with heights in one
+        call (``same_time_hits_at_one_level``: per pair ``overlap_at_one_level``'s answer, which
+        the per-agent tests give)."""
         ego = self.context.ego_index
         plans = [(ego, view.ego_plan), *nominals.items()]
         num_rows = view.future_boxes.boxes.shape[0]
@@ -614,6 +619,11 @@ class ReactivePolicy(AgentPolicy):
             itself[:, num_rows:] = np.eye(boxes.shape[0], dtype=bool)
         hits = trajectories_overlap_same_time(boxes[:, None], futures, swept=True,
                                               skip_pairs=itself)  # (n + 1, rows [+ n + 1])
+        if view.road_z_m is not None:  # the 2-D hits again, with each side's road followed
+            planners = [a for a, _ in plans]
+            tested = np.r_[view.future_rows, planners] if nominals else view.future_rows
+            hits = same_time_hits_at_one_level(self.levels, hits, boxes, view.road_z_m[planners], futures.boxes,
+                                               futures.valid, view.road_z_m[tested])
         overlap, first = hits.overlap[:, num_rows:].tolist(), hits.first_step[:, num_rows:].tolist()
         party_hits = {a: {b: (plan_b, overlap[i][j], first[i][j]) for j, (b, plan_b) in enumerate(plans) if b != a}
                       for i, a in enumerate(nominals, start=1)}
@@ -629,19 +639,22 @@ class ReactivePolicy(AgentPolicy):
 
     def _log_follower_hits(self, plans: dict[int, np.ndarray], view: _StepView) -> dict[int, SameTimeOverlap]:
         """The swept same-step test of several agents' plans against the futures of the agents
-        following their logs now, in one call (on a flat map; {} on a map with two road levels,
-        where each agent's test follows heights along its own plan): agent -> ``(A,)`` result.
+        following their logs now, in one call (on a map with two road levels, its 2-D hits again
+        with heights: ``same_time_hits_at_one_level``): agent -> ``(A,)`` result.
         Who follows its log (and is not queued) only shrinks during a step, so the users
         (``_log_follower_stop_points``, ``_pulled_in``) restrict the result to the followers of
         their turn: per pair the test is the one they would run themselves, to the bit."""
-        if view.road_z_m is not None or len(plans) < 2:
+        if len(plans) < 2:
             return {}
         followers = self._log_followers(view)
         if not followers.any():
             return {}
         boxes = np.stack([self._boxes(a, plan) for a, plan in plans.items()])  # (n, H, 5)
-        hits = trajectories_overlap_same_time(boxes[:, None], view.future_boxes.only(followers[view.future_rows]),
-                                              swept=True)
+        futures = view.future_boxes.only(followers[view.future_rows])
+        hits = trajectories_overlap_same_time(boxes[:, None], futures, swept=True)
+        if view.road_z_m is not None:  # the 2-D hits again, with each side's road followed
+            hits = same_time_hits_at_one_level(self.levels, hits, boxes, view.road_z_m[list(plans)], futures.boxes,
+                                               futures.valid, view.road_z_m[view.future_rows])
         hits = view.per_agent(hits.overlap, hits.first_step)
         return {a: SameTimeOverlap(hits.overlap[i], hits.first_step[i]) for i, a in enumerate(plans)}
 

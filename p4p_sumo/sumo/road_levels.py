@@ -29,7 +29,7 @@ import shapely
 from p4p_sumo.converters.lane_graph import LanePiece, find_crossings, height_at, repair_lanes
 from p4p_sumo.geometry import (
     TOUCH_TOLERANCE_M, AnyTimeOverlap, BoxColumn, SameTimeOverlap, any_time_steps_read, box_meets_path,
-    same_time_steps_read, trajectories_overlap_any_time,
+    same_time_steps_read, trajectories_overlap_any_time, trajectories_overlap_same_time,
 )
 from p4p_sumo.scenario import Scenario, StateColumn, Tracks
 
@@ -598,6 +598,46 @@ def overlap_at_one_level(levels: RoadLevels | None, test, plan_boxes: np.ndarray
     for whole, part in zip(fields, again):
         whole[idx] = part
     return type(hit)(*fields)
+
+
+def same_time_hits_at_one_level(levels: RoadLevels, hit: SameTimeOverlap, plan_boxes: np.ndarray,
+                                plan_road_z_m: np.ndarray, boxes: np.ndarray, valid: np.ndarray | None,
+                                road_z_m: np.ndarray, swept: bool = True) -> SameTimeOverlap:
+    """The 2-D answers ``hit`` ``(P, M)`` of ``trajectories_overlap_same_time(plan_boxes[:, None],
+    boxes, swept=swept)`` (P plans ``(P, H, 5)`` against M trajectories ``(M, H, 5)`` of validity
+    ``valid`` ``(M, H)``, None: finite steps) with the pairs on different road levels taken out:
+    per pair, ``overlap_at_one_level``'s answer for that one plan against that trajectory, to the
+    bit. Why: the reactive agents test several plans against everyone's futures and each other
+    each step; one call for all of them (one follow of each plan and each hit trajectory, one test
+    with heights of all the hits) instead of one ``overlap_at_one_level`` per plan.
+
+    Per pair it is that function's pass over its hits: the plan's road followed from
+    ``plan_road_z_m[p]``, the trajectory's from ``road_z_m[m]``, each only through the last step
+    the test with heights can read (``geometry.same_time_steps_read``; a path hit by several
+    pairs, through the most any of them reads: the heights after a pair's own steps change none of
+    its answers, and a height depends on the steps before it alone), then the test with heights
+    of the 2-D hits. A pair's answer depends on its two trajectories alone, so testing the hits
+    together gives each its own answer."""
+    idx = np.nonzero(hit.overlap)
+    if idx[0].size == 0:
+        return hit
+    p, m = idx
+    plan_boxes, boxes = np.asarray(plan_boxes, dtype=np.float64), np.asarray(boxes, dtype=np.float64)
+    read = same_time_steps_read(plan_boxes[p], boxes[m], swept=swept)
+    plans, plan_of = np.unique(p, return_inverse=True)
+    targets, target_of = np.unique(m, return_inverse=True)
+    needed = np.zeros(plans.size + targets.size, dtype=np.int64)
+    np.maximum.at(needed, plan_of, read)
+    np.maximum.at(needed, plans.size + target_of, read)
+    paths = np.concatenate([plan_boxes[plans], boxes[targets]])
+    start = np.r_[np.asarray(plan_road_z_m, dtype=np.float64)[plans], np.asarray(road_z_m, dtype=np.float64)[targets]]
+    road = levels.follow_paths(paths[..., :2], paths[..., BoxColumn.HEADING], start, steps_needed=needed)
+    hit_valid = None if valid is None else np.asarray(valid, dtype=bool)[m]
+    again = trajectories_overlap_same_time(plan_boxes[p], boxes[m], valid_b=hit_valid, swept=swept,
+                                           z_a=road[plan_of], z_b=road[plans.size + target_of])
+    overlap, first = hit.overlap.copy(), hit.first_step.copy()
+    overlap[idx], first[idx] = again.overlap, again.first_step
+    return SameTimeOverlap(overlap, first)
 
 
 def _steps_read(hit, idx, plan_boxes: np.ndarray, hit_boxes: np.ndarray, swept: bool = True,
