@@ -28,8 +28,8 @@ import shapely
 
 from p4p_sumo.converters.lane_graph import LanePiece, find_crossings, height_at, repair_lanes
 from p4p_sumo.geometry import (
-    TOUCH_TOLERANCE_M, AnyTimeOverlap, BoxColumn, SameTimeOverlap, any_time_steps_read, box_meets_path,
-    same_time_steps_read, trajectories_overlap_any_time,
+    TOUCH_TOLERANCE_M, AnyTimeOverlap, BoxColumn, SameTimeOverlap, any_time_steps_read, box_meets_path, boxes_overlap,
+    same_time_steps_read, trajectories_overlap_any_time, trajectories_overlap_same_time, vertically_apart,
 )
 from p4p_sumo.scenario import Scenario, StateColumn, Tracks
 
@@ -600,6 +600,46 @@ def overlap_at_one_level(levels: RoadLevels | None, test, plan_boxes: np.ndarray
     return type(hit)(*fields)
 
 
+def same_time_hits_at_one_level(levels: RoadLevels, hit: SameTimeOverlap, plan_boxes: np.ndarray,
+                                plan_road_z_m: np.ndarray, boxes: np.ndarray, valid: np.ndarray | None,
+                                road_z_m: np.ndarray, swept: bool = True) -> SameTimeOverlap:
+    """The 2-D answers ``hit`` ``(P, M)`` of ``trajectories_overlap_same_time(plan_boxes[:, None],
+    boxes, swept=swept)`` (P plans ``(P, H, 5)`` against M trajectories ``(M, H, 5)`` of validity
+    ``valid`` ``(M, H)``, None: finite steps) with the pairs on different road levels taken out:
+    per pair, ``overlap_at_one_level``'s answer for that one plan against that trajectory, to the
+    bit. Why: the reactive agents test several plans against everyone's futures and each other
+    each step; one call for all of them (one follow of each plan and each hit trajectory, one test
+    with heights of all the hits) instead of one ``overlap_at_one_level`` per plan.
+
+    Per pair it is that function's pass over its hits: the plan's road followed from
+    ``plan_road_z_m[p]``, the trajectory's from ``road_z_m[m]``, each only through the last step
+    the test with heights can read (``geometry.same_time_steps_read``; a path hit by several
+    pairs, through the most any of them reads: the heights after a pair's own steps change none of
+    its answers, and a height depends on the steps before it alone), then the test with heights
+    of the 2-D hits. A pair's answer depends on its two trajectories alone, so testing the hits
+    together gives each its own answer."""
+    idx = np.nonzero(hit.overlap)
+    if idx[0].size == 0:
+        return hit
+    p, m = idx
+    plan_boxes, boxes = np.asarray(plan_boxes, dtype=np.float64), np.asarray(boxes, dtype=np.float64)
+    read = same_time_steps_read(plan_boxes[p], boxes[m], swept=swept)
+    plans, plan_of = np.unique(p, return_inverse=True)
+    targets, target_of = np.unique(m, return_inverse=True)
+    needed = np.zeros(plans.size + targets.size, dtype=np.int64)
+    np.maximum.at(needed, plan_of, read)
+    np.maximum.at(needed, plans.size + target_of, read)
+    paths = np.concatenate([plan_boxes[plans], boxes[targets]])
+    start = np.r_[np.asarray(plan_road_z_m, dtype=np.float64)[plans], np.asarray(road_z_m, dtype=np.float64)[targets]]
+    road = levels.follow_paths(paths[..., :2], paths[..., BoxColumn.HEADING], start, steps_needed=needed)
+    hit_valid = None if valid is None else np.asarray(valid, dtype=bool)[m]
+    again = trajectories_overlap_same_time(plan_boxes[p], boxes[m], valid_b=hit_valid, swept=swept,
+                                           z_a=road[plan_of], z_b=road[plans.size + target_of])
+    overlap, first = hit.overlap.copy(), hit.first_step.copy()
+    overlap[idx], first[idx] = again.overlap, again.first_step
+    return SameTimeOverlap(overlap, first)
+
+
 def _steps_read(hit, idx, plan_boxes: np.ndarray, hit_boxes: np.ndarray, swept: bool = True,
                 tolerance_m: float = TOUCH_TOLERANCE_M, **_) -> tuple[int, np.ndarray]:
     """How many leading steps of the plan (an int) and of each hit trajectory ``(n,)`` the test
@@ -623,10 +663,42 @@ def boxes_on_path_at_one_level(levels: RoadLevels | None, plan_boxes: np.ndarray
     at one road level: ``overlap_at_one_level(levels, trajectories_overlap_any_time, plan_boxes,
     boxes[:, None], ...).overlap`` to the bit. A box against a path is ``geometry.box_meets_path``
     (the any-time test of a one-box trajectory, without its set-up, most of its cost for a few
-    boxes); only its hits are followed to their road levels, as ``overlap_at_one_level`` does.
+    boxes); only its hits are followed to their road levels, as ``overlap_at_one_level`` does,
+    and tested again at the path's steps that meet the box (``_path_steps_meeting``: the
+    any-time test's ``touched_a`` of a one-box trajectory), not by the general test twice.
     The "ahead on my path" rules of the ``p4p`` predictor and the reactive agents."""
     ahead = np.array([box_meets_path(plan_boxes, box) for box in boxes], dtype=bool)
-    if levels is not None and ahead.any():
-        ahead[ahead] = overlap_at_one_level(levels, trajectories_overlap_any_time, plan_boxes, boxes[ahead][:, None],
-                                            plan_road_z_m, np.asarray(road_z_m)[ahead]).overlap
+    if levels is None or plan_road_z_m is None or road_z_m is None or not ahead.any():
+        return ahead
+    plan_boxes = np.asarray(plan_boxes, dtype=np.float64)
+    hit = np.flatnonzero(ahead)
+    hit_boxes = np.asarray(boxes, dtype=np.float64)[hit]
+    touched = np.stack([_path_steps_meeting(plan_boxes, box) for box in hit_boxes])  # (n, H)
+    # As ``overlap_at_one_level`` follows them: the path through its last step meeting any of
+    # the boxes (``geometry.any_time_steps_read``), each box (a one-step path) from the road
+    # under its road user now.
+    plan_needed = int(np.max(plan_boxes.shape[0] - np.argmax(touched[:, ::-1], axis=1)))
+    plan_z = levels.follow_paths(plan_boxes[:, :2], plan_boxes[:, BoxColumn.HEADING], plan_road_z_m,
+                                 steps_needed=plan_needed)
+    box_z = levels.follow_paths(hit_boxes[:, None, :2], hit_boxes[:, None, BoxColumn.HEADING],
+                                np.asarray(road_z_m, dtype=np.float64)[hit], steps_needed=np.ones(hit.size, dtype=np.int64))
+    ahead[hit] = (touched & ~vertically_apart(plan_z[None], box_z)).any(axis=1)
     return ahead
+
+
+def _path_steps_meeting(path_boxes: np.ndarray, box: np.ndarray, tolerance_m: float = TOUCH_TOLERANCE_M) -> np.ndarray:
+    """``(T,)`` bool: the boxes of ``path_boxes`` ``(T, 5)`` that overlap ``box`` ``(5,)``
+    (``boxes_overlap``; NaN boxes never do), i.e. ``touched_a`` of the any-time test of the path
+    against the one-box trajectory ``box[None]``: the exact test of each step whose bounding
+    circle meets the box's (``box_meets_path``'s filter; a pair whose circles are apart is
+    apart)."""
+    reach = 0.5 * np.sqrt(path_boxes[:, BoxColumn.LENGTH] ** 2 + path_boxes[:, BoxColumn.WIDTH] ** 2) \
+        + 0.5 * np.sqrt(box[BoxColumn.LENGTH] ** 2 + box[BoxColumn.WIDTH] ** 2)
+    dx = path_boxes[:, BoxColumn.X] - box[BoxColumn.X]
+    dy = path_boxes[:, BoxColumn.Y] - box[BoxColumn.Y]
+    touched = np.zeros(path_boxes.shape[0], dtype=bool)
+    with np.errstate(invalid="ignore"):
+        near = np.flatnonzero(dx * dx + dy * dy <= reach * reach + tolerance_m)
+    if near.size:
+        touched[near] = boxes_overlap(path_boxes[near], box, tolerance_m)
+    return touched
