@@ -19,6 +19,7 @@ from p4p_sumo.predictors import load_predictor
 from p4p_sumo.process.torch_inference import torch_inference
 from p4p_sumo.trajectory_models.decoding import select_by_nms, select_goal_set
 from p4p_sumo.trajectory_models.features import CandidateMap, build_agent_batch
+from p4p_sumo.models.vectornet import masked_max
 from p4p_sumo.trajectory_models.layers import MASKED_LOGIT, masked_logits, pair_forward
 from p4p_sumo.trajectory_models.weights import load_weights
 from tests.test_learned_passes import _observation
@@ -60,6 +61,37 @@ def test_product_rows_do_not_depend_on_which_rows_are_with_them():
                 for size in (11, 97, 2000):
                     rows = torch.randperm(3137, generator=generator)[:size].sort().values
                     assert torch.equal(F.linear(x[rows], layer.weight, layer.bias), whole[rows]), f"{kind} {name} {size}"
+
+
+def _subgraph_pooling_every_layer(subgraph, vectors, vector_mask):
+    """The polyline subgraph as it was before it zeroed padded rows in place: ``masked_max``
+    (a masked copy) at every pool, the layers' outputs left as they are."""
+    out = subgraph.layers[0](vectors)
+    for linear, norm, act in subgraph.layers[1:]:
+        h = out.shape[-1]
+        pooled = masked_max(out, vector_mask)
+        out = act(norm(out @ linear.weight[:, :h].T + (pooled @ linear.weight[:, h:].T + linear.bias).unsqueeze(-2)))
+    return masked_max(out, vector_mask)
+
+
+def test_subgraph_with_padded_rows_zeroed_equals_masked_max_pooling(busy_inputs):
+    """The encoder zeroes each layer's padded rows once (in place at inference, a copy under
+    autograd) and pools with a plain amax: the bits of pooling with ``masked_max``, for both
+    nets and the relation predictor's encoder, in inference and with gradients on (training)."""
+    from p4p_sumo.relation.model import DEFAULT_WEIGHTS, load_weights as load_relation_weights
+
+    relation, _ = load_relation_weights(DEFAULT_WEIGHTS)
+    for kind in ("tnt", "densetnt"):
+        net, (vectors, vector_mask, *_) = busy_inputs[kind]
+        for subgraph in (net.encoder.subgraph, relation.encoder.subgraph):
+            with torch_inference(num_threads=1):
+                assert torch.equal(subgraph(vectors, vector_mask), _subgraph_pooling_every_layer(subgraph, vectors, vector_mask))
+            with torch.enable_grad():
+                trained = subgraph(vectors, vector_mask)
+                trained.sum().backward()  # ReLU's saved outputs were not overwritten
+                with torch.no_grad():
+                    assert torch.equal(trained, _subgraph_pooling_every_layer(subgraph, vectors, vector_mask))
+            subgraph.zero_grad()
 
 
 def test_tnt_target_head_on_real_candidates_equals_the_head_on_every_slot(busy_inputs):

@@ -18,15 +18,22 @@ from p4p_sumo.trajectory import HORIZON_STEPS
 MASKED_LOGIT = -1e9
 
 
+def relu() -> nn.ReLU:
+    """The heads' ReLU, in place: it always follows a Linear or a LayerNorm, whose fresh output
+    nothing else reads (neither one's backward needs its output), so no second tensor per layer
+    is allocated and written. The same values as ``nn.ReLU()``."""
+    return nn.ReLU(inplace=True)
+
+
 def mlp(in_dim: int, hidden: int, out_dim: int) -> nn.Sequential:
     """Linear -> LayerNorm -> ReLU -> Linear, as TNT's heads."""
-    return nn.Sequential(nn.Linear(in_dim, hidden), nn.LayerNorm(hidden), nn.ReLU(), nn.Linear(hidden, out_dim))
+    return nn.Sequential(nn.Linear(in_dim, hidden), nn.LayerNorm(hidden), relu(), nn.Linear(hidden, out_dim))
 
 
 def deep_mlp(in_dim: int, hidden: int, out_dim: int) -> nn.Sequential:
     """Two hidden layers (Linear -> LayerNorm -> ReLU each), then a Linear."""
-    return nn.Sequential(nn.Linear(in_dim, hidden), nn.LayerNorm(hidden), nn.ReLU(),
-                         nn.Linear(hidden, hidden), nn.LayerNorm(hidden), nn.ReLU(), nn.Linear(hidden, out_dim))
+    return nn.Sequential(nn.Linear(in_dim, hidden), nn.LayerNorm(hidden), relu(),
+                         nn.Linear(hidden, hidden), nn.LayerNorm(hidden), relu(), nn.Linear(hidden, out_dim))
 
 
 def pair_forward(head: nn.Sequential, per_agent: torch.Tensor, per_item: torch.Tensor) -> torch.Tensor:
@@ -54,7 +61,8 @@ def pair_forward_rows(head: nn.Sequential, per_agent: torch.Tensor, per_item: to
     rounds a row depending on its neighbours."""
     first = head[0]
     a = per_agent.shape[-1]
-    x = per_item @ first.weight[:, a:].T + (per_agent @ first.weight[:, :a].T + first.bias)[owner]
+    x = per_item @ first.weight[:, a:].T
+    x += (per_agent @ first.weight[:, :a].T + first.bias).index_select(0, owner)  # a row copy, cheaper than [owner]
     for layer in list(head)[1:]:
         x = layer(x)
     return x
@@ -66,8 +74,8 @@ class TrajectoryCompletion(nn.Module):
 
     def __init__(self, hidden: int):
         super().__init__()
-        self.goal_embed = nn.Sequential(nn.Linear(2, hidden), nn.ReLU())
-        self.head = nn.Sequential(nn.Linear(2 * hidden, 2 * hidden), nn.LayerNorm(2 * hidden), nn.ReLU(),
+        self.goal_embed = nn.Sequential(nn.Linear(2, hidden), relu())
+        self.head = nn.Sequential(nn.Linear(2 * hidden, 2 * hidden), nn.LayerNorm(2 * hidden), relu(),
                                   nn.Linear(2 * hidden, HORIZON_STEPS * 2))
 
     def forward(self, agent: torch.Tensor, goals: torch.Tensor) -> torch.Tensor:

@@ -37,6 +37,7 @@ from p4p_sumo.trajectory_models.layers import (
     nearest_candidate,
     pair_forward,
     pair_forward_rows,
+    relu,
     trajectory_regression_loss,
 )
 
@@ -77,7 +78,7 @@ class TNTNet(SceneNet):
         self.candidate_embed = mlp(CANDIDATE_DIM, h, h)
         self.target_head = deep_mlp(2 * h, h, 3)  # logit, offset x, offset y
         self.completion = TrajectoryCompletion(h)
-        self.trajectory_embed = nn.Sequential(nn.Linear(HORIZON_STEPS * 2, h), nn.ReLU())
+        self.trajectory_embed = nn.Sequential(nn.Linear(HORIZON_STEPS * 2, h), relu())
         self.score_head = mlp(2 * h, h, 1)
 
     # -- stages ------------------------------------------------------------------------------
@@ -94,7 +95,7 @@ class TNTNet(SceneNet):
         n, m = candidate_mask.shape
         real = candidate_mask.reshape(-1).nonzero().squeeze(1)  # flat slot of every real candidate
         owner = torch.cat([torch.div(real, m, rounding_mode="floor"), torch.arange(n, device=real.device)])
-        items = torch.cat([candidates.reshape(n * m, -1)[real], candidates.new_zeros(n, candidates.shape[-1])])
+        items = torch.cat([candidates.reshape(n * m, -1).index_select(0, real), candidates.new_zeros(n, candidates.shape[-1])])
         out = pair_forward_rows(self.target_head, agent, self.candidate_embed(items), owner)
         r = real.numel()
         out = out[r:].repeat_interleave(m, dim=0).index_copy_(0, real, out[:r]).view(n, m, -1)
