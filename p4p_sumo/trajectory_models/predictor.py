@@ -39,7 +39,7 @@ import numpy as np
 from p4p_sumo.errors import InputError
 from p4p_sumo.models.scene_features import LaneMap
 from p4p_sumo.scenario import StateColumn
-from p4p_sumo.trajectory import HORIZON_STEPS, NUM_SAMPLES
+from p4p_sumo.trajectory import HORIZON_STEPS, NUM_SAMPLES, TRAJ_DIM
 from p4p_sumo.predictors.base import Prediction, PredictionInput, Predictor, PredictorContext
 from p4p_sumo.predictors.constant_velocity import ConstantVelocityPredictor
 from p4p_sumo.trajectory_models.features import CandidateMap, build_agent_batch
@@ -108,14 +108,14 @@ class LearnedTrajectoryPredictor(Predictor):
     def compute_predicted_trajectories(self, observation: PredictionInput) -> Prediction:
         if self._lane_map is None:
             raise RuntimeError(f"{self.name}: initialize() was not called")
-        prediction = self._fallback.compute_predicted_trajectories(observation)
-        idx = observation.predicted_indices  # the rows of ``prediction``
+        idx = observation.predicted_indices  # the rows of the prediction
         near = np.isin(idx, observation.scored_indices)
         if self.range_m is not None and observation.history_valid[observation.ego_index, -1]:
             now_xy = observation.history[idx, -1][:, [StateColumn.X, StateColumn.Y]]
             ego_xy = observation.history[observation.ego_index, -1, [StateColumn.X, StateColumn.Y]]
             near &= np.hypot(*(now_xy - ego_xy).T) <= self.range_m
         if not near.any():
+            prediction = self._fallback.compute_predicted_trajectories(observation)
             return Prediction(prediction.agent_ids, prediction.samples, prediction.probabilities, fallback=~near)
         from p4p_sumo.process.torch_inference import torch_inference
         from p4p_sumo.trajectory_models.decoding import ranked_probabilities, samples_in_world
@@ -131,8 +131,13 @@ class LearnedTrajectoryPredictor(Predictor):
                 trajectories, scores = self.net.predict(*(t[part] for t in tensors))
                 local[part] = (trajectories * self.net.scale_m).double().cpu().numpy()
                 weights[part] = scores.double().cpu().numpy()
-        samples = prediction.samples.copy()
-        probabilities = prediction.probabilities.copy()
+        if near.all():  # the usual case: no fallback row, so no Constant Velocity prediction to overwrite
+            agent_ids = observation.agent_ids[idx].copy()
+            samples = np.empty((idx.size, NUM_SAMPLES, HORIZON_STEPS, TRAJ_DIM))
+            probabilities = np.empty((idx.size, NUM_SAMPLES))
+        else:  # the Constant Velocity prediction's arrays are its own: the model's rows go into them
+            prediction = self._fallback.compute_predicted_trajectories(observation)
+            agent_ids, samples, probabilities = prediction.agent_ids, prediction.samples, prediction.probabilities
         samples[near] = samples_in_world(local, batch.origin_xy, batch.heading_rad)
         probabilities[near] = ranked_probabilities(weights)
-        return Prediction(prediction.agent_ids, samples, probabilities, fallback=~near)
+        return Prediction(agent_ids, samples, probabilities, fallback=~near)
