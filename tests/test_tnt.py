@@ -23,6 +23,7 @@ from p4p_sumo.trajectory_models.features import (
     build_agent_scenes,
     collate_agents,
     thin_to_cap,
+    thin_to_cap_per_agent,
     to_agent_frame,
     to_world_frame,
 )
@@ -127,6 +128,22 @@ def test_thinning_spreads_points_evenly_under_the_cap():
     kept = order[thin_to_cap(xy[order], 1.0, 60)]
     assert len(kept) <= 60 and len(np.unique(kept)) == len(kept)
     assert xy[kept, 0].max() > 90  # far points survive, not only the nearest
+
+
+def test_thinning_all_agents_at_once_keeps_what_thinning_each_agent_keeps():
+    """``thin_to_cap_per_agent`` (run time: one sort per cell size for every agent) against
+    ``thin_to_cap`` agent by agent: agents under the cap, thinned at the first cell size, at a
+    later one, and dense enough to fall back to their first ``cap`` points; with no points."""
+    rng = np.random.default_rng(5)
+    line = np.stack([np.arange(0, 300.0, 0.5), np.zeros(600)], -1)  # along a lane: first guess fits
+    blob = rng.uniform(-100.0, 100.0, (500, 2))  # spread in 2D: needs larger cells than the first guess
+    spread = rng.uniform(-1e4, 1e4, (400, 2))  # over 60 cells even at 64 spacings: the first ``cap`` points
+    agents = [rng.uniform(-80, 80, (30, 2)), line, np.zeros((0, 2)), blob, spread, line[::-1] + 3.3]
+    owner = np.concatenate([np.full(len(p), i) for i, p in enumerate(agents)])
+    keep = thin_to_cap_per_agent(owner, np.concatenate(agents), len(agents), 2.0, 60)
+    for i, points in enumerate(agents):
+        assert np.flatnonzero(keep[owner == i]).tolist() == thin_to_cap(points, 2.0, 60).tolist(), f"agent {i}"
+    assert keep[owner == 4].tolist() == [True] * 60 + [False] * 340 and keep[owner == 3].sum() <= 60
 
 
 def test_agent_scene_puts_the_agent_in_slot_0_of_its_own_frame():

@@ -171,31 +171,88 @@ def thin_to_cap(points_xy: np.ndarray, spacing_m: float, cap: int) -> np.ndarray
     return np.arange(cap)
 
 
+def thin_to_cap_per_agent(owner: np.ndarray, points_xy: np.ndarray, num_agents: int, spacing_m: float,
+                          cap: int) -> np.ndarray:
+    """``thin_to_cap`` of every agent's points at once: ``points_xy`` ``(R, 2)``, point ``r``
+    one of agent ``owner[r]``'s (``owner`` non-decreasing, each agent's points in its order) ->
+    ``(R,)`` bool, True for the points ``thin_to_cap`` keeps of its agent's.
+
+    Why: one ``np.unique`` and a dozen small numpy calls per agent were a third of a step's
+    batch building (``build_agent_batch``); here each cell size tried is one sort over all the
+    agents still over the cap. The same cells (the same float arithmetic), the same first point
+    per cell, the same fall-back to the first ``cap`` points (``tests/test_tnt.py``)."""
+    counts = np.bincount(owner, minlength=num_agents)
+    keep = np.ones(owner.size, dtype=bool)
+    factor = np.maximum(2, -(-counts // cap))  # thin_to_cap's first cell size, in spacings
+    pending = counts > cap
+    while pending.any():
+        last = pending & (factor > 64)  # no cell size up to 64 fits: the first ``cap`` points
+        if last.any():
+            rank = np.arange(owner.size) - (np.cumsum(counts) - counts)[owner]
+            keep[last[owner]] = rank[last[owner]] < cap
+            pending &= ~last
+            continue
+        rows = np.flatnonzero(pending[owner])
+        own = owner[rows]
+        cells = np.floor(points_xy[rows] / (factor[own] * spacing_m)[:, None]).astype(np.int64)
+        key = cells[:, 0] * 1_000_003 + cells[:, 1]  # thin_to_cap's cell key
+        key -= key.min()
+        key += own * (int(key.max()) + 1)  # one key per (agent, cell), agents apart
+        order = np.argsort(key, kind="stable")  # a cell's first point comes first
+        key = key[order]
+        new_cell = np.ones(rows.size, dtype=bool)
+        new_cell[1:] = key[1:] != key[:-1]
+        first = rows[order[new_cell]]
+        fits = pending & (np.bincount(owner[first], minlength=num_agents) <= cap)
+        done = fits[owner]
+        keep[done] = False
+        keep[first[fits[owner[first]]]] = True
+        pending &= ~fits
+        factor[pending] += 1
+    return keep
+
+
+def candidate_batch(candidate_map: CandidateMap, origin_xy: np.ndarray, heading_rad: np.ndarray,
+                    speed_mps: np.ndarray, config: TrajectoryFeatureConfig) -> tuple[np.ndarray, np.ndarray]:
+    """Every agent's candidates ``(x, y, is_lane)``, agent frame, metres, padded with zeros:
+    ``(N, M, 3)`` float32 and each agent's count ``(N,)``: lane points in reach (thinned when
+    too many), then the grid."""
+    grid = config.grid_points_m()
+    n = origin_xy.shape[0]
+    if len(candidate_map) == 0 or n == 0:
+        lane_counts = np.zeros(n, dtype=np.int64)
+        owner, lane_x, lane_y = lane_counts, np.zeros(0), np.zeros(0)
+    else:
+        # The rotation of ``frame_rotations`` written out: (N, L) arithmetic, no (N, L, 2) copies.
+        dx = candidate_map.points_xy[None, :, 0] - origin_xy[:, 0, None]
+        dy = candidate_map.points_xy[None, :, 1] - origin_xy[:, 1, None]
+        a = np.pi / 2.0 - np.asarray(heading_rad, dtype=np.float64)
+        c, s = np.cos(a)[:, None], np.sin(a)[:, None]
+        local_x, local_y = c * dx - s * dy, s * dx + c * dy
+        dist2 = dx * dx + dy * dy  # no square root: compared with reach squared
+        ok = (dist2 <= (reach_m(speed_mps, config) ** 2)[:, None]) & (local_y >= -config.behind_limit_m)
+        flat = np.flatnonzero(ok)  # agent by agent, each in map order
+        owner = flat // ok.shape[1]
+        lane_x, lane_y = local_x.ravel()[flat], local_y.ravel()[flat]
+        keep = thin_to_cap_per_agent(owner, np.stack([lane_x, lane_y], axis=-1), n, config.lane_candidate_spacing_m,
+                                     config.max_lane_candidates)
+        owner, lane_x, lane_y = owner[keep], lane_x[keep], lane_y[keep]
+        lane_counts = np.bincount(owner, minlength=n)
+    counts = lane_counts + len(grid)
+    out = np.zeros((n, int(counts.max(initial=0)), CANDIDATE_DIM), dtype=np.float32)
+    slot = np.arange(owner.size) - (np.cumsum(lane_counts) - lane_counts)[owner]
+    out[owner, slot, 0], out[owner, slot, 1], out[owner, slot, 2] = lane_x, lane_y, 1.0
+    grid_slots = lane_counts[:, None] + np.arange(len(grid))  # (N, G): right after the lane points
+    out[np.arange(n)[:, None], grid_slots, :2] = grid
+    return out, counts
+
+
 def agent_candidates(candidate_map: CandidateMap, origin_xy: np.ndarray, heading_rad: np.ndarray,
                      speed_mps: np.ndarray, config: TrajectoryFeatureConfig) -> list[np.ndarray]:
     """Per agent, ``(M_i, 3)`` float32 candidates ``(x, y, is_lane)``, agent frame, metres:
-    lane points in reach (thinned when too many), then the grid."""
-    grid = config.grid_points_m()
-    grid_rows = np.concatenate([grid, np.zeros((len(grid), 1))], axis=1)
-    n = origin_xy.shape[0]
-    if len(candidate_map) == 0 or n == 0:
-        return [grid_rows.astype(np.float32) for _ in range(n)]
-    # The rotation of ``frame_rotations`` written out: (N, L) arithmetic, no (N, L, 2) copies.
-    dx = candidate_map.points_xy[None, :, 0] - origin_xy[:, 0, None]
-    dy = candidate_map.points_xy[None, :, 1] - origin_xy[:, 1, None]
-    a = np.pi / 2.0 - np.asarray(heading_rad, dtype=np.float64)
-    c, s = np.cos(a)[:, None], np.sin(a)[:, None]
-    local_x, local_y = c * dx - s * dy, s * dx + c * dy
-    dist2 = dx * dx + dy * dy  # no square root: compared with reach squared
-    ok = (dist2 <= (reach_m(speed_mps, config) ** 2)[:, None]) & (local_y >= -config.behind_limit_m)
-    out = []
-    for i in range(n):
-        idx = np.flatnonzero(ok[i])
-        xy = np.stack([local_x[i, idx], local_y[i, idx]], axis=-1)
-        keep = thin_to_cap(xy, config.lane_candidate_spacing_m, config.max_lane_candidates)
-        lane_rows = np.concatenate([xy[keep], np.ones((keep.size, 1))], axis=1)
-        out.append(np.concatenate([lane_rows, grid_rows]).astype(np.float32))
-    return out
+    lane points in reach (thinned when too many), then the grid (``candidate_batch``'s rows)."""
+    cands, counts = candidate_batch(candidate_map, origin_xy, heading_rad, speed_mps, config)
+    return [cands[i, :k] for i, k in enumerate(counts.tolist())]
 
 
 # --------------------------------------------------------------------------------------------
@@ -379,13 +436,8 @@ def build_agent_batch(history: np.ndarray, history_valid: np.ndarray, object_typ
     vectors = np.concatenate([agents, lanes], axis=1)
     vector_mask = np.concatenate([mask, lane_mask], axis=1)
 
-    candidates = agent_candidates(candidate_map, origin, heading, speed, config)
-    m = max((c.shape[0] for c in candidates), default=0)
-    cands = np.zeros((n, m, CANDIDATE_DIM), dtype=np.float32)
-    cmask = np.zeros((n, m), dtype=bool)
-    for i, c in enumerate(candidates):
-        cands[i, : c.shape[0]] = c
-        cmask[i, : c.shape[0]] = True
+    cands, counts = candidate_batch(candidate_map, origin, heading, speed, config)
+    cmask = np.arange(cands.shape[1]) < counts[:, None]
     cands[..., :2] /= ps
     return AgentBatch(vectors, vector_mask, vector_mask.any(axis=-1), cands, cmask, origin, heading)
 
