@@ -82,12 +82,16 @@ class GoalAttention(nn.Module):
         n, h = scene.shape[0], goals.shape[-1]
         k, v = self.kv(scene).chunk(2, dim=-1)  # (N, P, H)
         q = goals.new_zeros(n * num_slots, h).index_copy_(0, slots, self.q(goals)).view(n, num_slots, h)
-        scores = q @ k.transpose(1, 2) / math.sqrt(h)  # (N, M, P)
+        # The (N, M, P) scores and the (R, H) sum are updated in place: fresh tensors that nothing
+        # else reads (the same operations; a third of the slots are padding, so they are large).
+        scores = q @ k.transpose(1, 2)
+        scores /= math.sqrt(h)  # (N, M, P)
         # Padded polylines get MASKED_LOGIT added (every scene has its agent's polyline, so no row
         # is all padding): the same softmax as masked_fill, 7x cheaper than a broadcast fill.
-        scores = scores + (~polyline_mask[:, None, :]).to(scores.dtype) * MASKED_LOGIT
+        scores += (~polyline_mask[:, None, :]).to(scores.dtype) * MASKED_LOGIT
         attended = (torch.softmax(scores, dim=-1) @ v).view(n * num_slots, h).index_select(0, slots)
-        return self.norm(goals + attended)
+        attended += goals  # = goals + attended
+        return self.norm(attended)
 
 
 class DenseTNTNet(SceneNet):
