@@ -882,6 +882,50 @@ def _spread_over_repeats(touched: np.ndarray, repeats: np.ndarray) -> np.ndarray
     return np.take_along_axis(touched, first_of_run, axis=1)
 
 
+def _step_pairs_overlap(a_rows: np.ndarray, b_rows: np.ndarray, frames: _AxisFrames, row_a: np.ndarray,
+                        row_b: np.ndarray, tolerance_m: float) -> np.ndarray:
+    """``boxes_overlap`` ``(n,)`` of the boxes at the flat rows ``row_a`` of ``a_rows`` and
+    ``row_b`` of ``b_rows``: first b as its own box (not its bounding circle) against a's two axes
+    (``_apart_on_axes_of_a_as_boxes``, exact), then the exact test on the rest. The bounding
+    circle lets through every step pair of a sample on the lane beside the plan (its circle,
+    2.4 m, spans the lane; its box's half width, 1 m, does not): on a busy two-level scene 9 of
+    10 step pairs that reached the exact test were such, and this rejects all but a handful of
+    them at a fraction of the test's cost."""
+    hit = np.zeros(row_a.size, dtype=bool)
+    if row_a.size == 0:
+        return hit
+    boxes_b = np.take(b_rows, row_b, axis=0)
+    apart = _apart_on_axes_of_a_as_boxes(
+        np.take(frames.bx, row_b) - np.take(frames.ax, row_a), np.take(frames.by, row_b) - np.take(frames.ay, row_a),
+        np.take(frames.cos_a, row_a), np.take(frames.sin_a, row_a), np.take(frames.half_length_a_m, row_a),
+        np.take(frames.half_width_a_m, row_a), boxes_b, tolerance_m)
+    near = np.flatnonzero(~apart)
+    if near.size:
+        hit[near] = boxes_overlap(np.take(a_rows, row_a[near], axis=0), boxes_b[near], tolerance_m)
+    return hit
+
+
+def _apart_on_axes_of_a_as_boxes(dx, dy, cos_a, sin_a, half_length_a_m, half_width_a_m, boxes_b: np.ndarray,
+                                 tolerance_m: float) -> np.ndarray:
+    """``(n,)`` True where box ``boxes_b`` ``(n, 5)`` (centre offsets ``dx``, ``dy`` from a's)
+    overlaps box a (its axes ``cos_a``, ``sin_a``, its half sizes) along one of a's two axes by
+    less than ``tolerance_m - _REJECT_MARGIN_M``: the SAT's own first two axes, with b's true
+    projection on them (not its bounding circle). The SAT's penetration is the least over its
+    axes, so it is at most the tolerance there and ``boxes_overlap`` says False for every pair
+    rejected here (the margin is far above the rounding of either computation). NaN never
+    rejects."""
+    heading_b = boxes_b[:, BoxColumn.HEADING]
+    cb, sb = np.cos(heading_b), np.sin(heading_b)
+    cos_d = np.abs(cos_a * cb + sin_a * sb)
+    sin_d = np.abs(sb * cos_a - cb * sin_a)
+    hlb, hwb = 0.5 * boxes_b[:, BoxColumn.LENGTH], 0.5 * boxes_b[:, BoxColumn.WIDTH]
+    slack = _REJECT_MARGIN_M - tolerance_m
+    with np.errstate(invalid="ignore"):
+        return (np.abs(dx * cos_a + dy * sin_a) > half_length_a_m + hlb * cos_d + hwb * sin_d + slack) | (
+            np.abs(dy * cos_a - dx * sin_a) > half_width_a_m + hlb * sin_d + hwb * cos_d + slack
+        )
+
+
 def trajectories_overlap_any_time(
     traj_a: np.ndarray,
     traj_b: np.ndarray,
@@ -970,8 +1014,8 @@ def trajectories_overlap_any_time(
         level = fp.at_one_level(ia[p], i, ib[p], j)
         if level is not True:
             p, i, j, row_a, row_b = p[level], i[level], j[level], row_a[level], row_b[level]
-        # The exact box test on the rest.
-        hit = boxes_overlap(np.take(a_rows, row_a, axis=0), np.take(b_rows, row_b, axis=0), tolerance_m)
+        # The exact box test on the rest (b's box against a's axes first).
+        hit = _step_pairs_overlap(a_rows, b_rows, frames, row_a, row_b, tolerance_m)
         p, i, j = p[hit], i[hit], j[hit]
         if p.size == 0:
             continue

@@ -572,3 +572,70 @@ def test_near_step_pairs_are_the_taking_part_pairs_the_axis_test_keeps(ta, tb):
     np.testing.assert_array_equal(got[np.lexsort(got.T[::-1])], want)
     assert [0, 0, 1] in want.tolist()
     assert 0 < len(want) < len(p)  # the axis test rejects most random pairs, not all
+
+
+def test_step_pairs_overlap_is_the_box_test_and_rejects_the_lane_beside():
+    """The any-time test's last filter (b as its own box on a's axes, then the exact test) says
+    what ``boxes_overlap`` says of every pair, to the bit: boxes touching to within the tolerance
+    on either side of it, far from the origin, at every relative heading, NaN boxes; and it keeps
+    from the exact test the pairs a bounding circle cannot reject: a car on the lane beside the
+    plan (3.5 m apart, its circle 2.4 m)."""
+    from p4p_sumo.geometry import (
+        TOUCH_TOLERANCE_M, _AxisFrames, _apart_on_axes_of_a, _apart_on_axes_of_a_as_boxes, _half_diagonal_m,
+        _step_pairs_overlap)
+
+    rng = np.random.default_rng(41)
+    n = 4000
+    a = make_boxes(4e4 + rng.uniform(0, 30, n), 1e3 + rng.uniform(0, 30, n), rng.uniform(-np.pi, np.pi, n),
+                   rng.uniform(3.5, 5.5, n), rng.uniform(1.6, 2.2, n))
+    b = make_boxes(4e4 + rng.uniform(0, 30, n), 1e3 + rng.uniform(0, 30, n), rng.uniform(-np.pi, np.pi, n),
+                   rng.uniform(3.5, 5.5, n), rng.uniform(1.6, 2.2, n))
+    # Side by side along a's width, touching to within +-2 tolerances (parallel or reversed).
+    side = slice(0, 1000)
+    gap = 0.5 * (a[side, 4] + b[side, 4]) + rng.choice([-2, -0.5, 0.5, 2], 1000) * TOUCH_TOLERANCE_M
+    b[side, 2] = a[side, 2] + rng.choice([0.0, np.pi], 1000)
+    b[side, 0] = a[side, 0] - np.sin(a[side, 2]) * gap
+    b[side, 1] = a[side, 1] + np.cos(a[side, 2]) * gap
+    # On the lane beside: 3.5 m across, level with it (within 2 m along).
+    beside = slice(1000, 2000)
+    along = rng.uniform(-2, 2, 1000)
+    a[beside, 3:], b[beside, 3:] = (4.5, 2.0), (4.8, 1.9)  # its circle (2.6 m) spans the gap
+    b[beside, 2] = a[beside, 2] + rng.normal(0, 0.05, 1000)
+    b[beside, 0] = a[beside, 0] + np.cos(a[beside, 2]) * along - np.sin(a[beside, 2]) * 3.5
+    b[beside, 1] = a[beside, 1] + np.sin(a[beside, 2]) * along + np.cos(a[beside, 2]) * 3.5
+    b[2000:2010] = np.nan
+    a[2010:2020, 2] = np.nan
+    frames = _AxisFrames(ax=a[:, 0].copy(), ay=a[:, 1].copy(), cos_a=np.cos(a[:, 2]), sin_a=np.sin(a[:, 2]),
+                         half_length_a_m=0.5 * a[:, 3], half_width_a_m=0.5 * a[:, 4],
+                         bx=b[:, 0].copy(), by=b[:, 1].copy(), radius_b_m=_half_diagonal_m(b))
+    rows = rng.permutation(n)
+    for tolerance in (TOUCH_TOLERANCE_M, 0.0, 0.05):
+        want = boxes_overlap(a[rows], b[rows], tolerance)
+        np.testing.assert_array_equal(_step_pairs_overlap(a, b, frames, rows, rows, tolerance), want)
+        assert 0 < want.sum() < n
+    assert boxes_overlap(a[side], b[side]).sum() not in (0, 1000)  # both sides of the tolerance
+    f = frames
+    apart = _apart_on_axes_of_a_as_boxes(f.bx[beside] - f.ax[beside], f.by[beside] - f.ay[beside], f.cos_a[beside],
+                                         f.sin_a[beside], f.half_length_a_m[beside], f.half_width_a_m[beside],
+                                         b[beside], TOUCH_TOLERANCE_M)
+    circle_apart = _apart_on_axes_of_a(f.bx[beside] - f.ax[beside], f.by[beside] - f.ay[beside], f.cos_a[beside],
+                                       f.sin_a[beside], f.half_length_a_m[beside], f.half_width_a_m[beside],
+                                       f.radius_b_m[beside], TOUCH_TOLERANCE_M)
+    assert apart.all() and not circle_apart.any()  # the circle lets all through, the box none
+
+
+def test_any_time_with_traffic_on_the_lane_beside_matches_brute_force():
+    """A plan along its lane with a busy lane beside it (samples 3.3-3.7 m across, some drifting
+    over, some merging in): every output of the any-time test is the exhaustive test's."""
+    rng = np.random.default_rng(43)
+    steps = 30
+    plan = make_boxes(np.arange(steps) * 0.8, 0.0, 0.0, 4.5, 2.0)
+    n, k = 12, 6
+    x = rng.uniform(-10, 25, (n, k, 1)) + rng.uniform(0, 1.5, (n, k, 1)) * np.arange(steps)
+    lateral = rng.uniform(3.3, 3.7, (n, k, 1)) - rng.choice([0.0, 0.0, 0.05, 0.12], (n, k, 1)) * np.arange(steps)
+    heading = np.where(lateral[..., 1:2] < lateral[..., :1], -0.05, 0.0) + rng.normal(0, 0.02, (n, k, 1))
+    preds = make_boxes(x, lateral, heading, rng.uniform(4.0, 5.0, (n, k, 1)), rng.uniform(1.7, 2.0, (n, k, 1)))
+    valid = rng.random((n, k, steps)) > 0.05
+    res = trajectories_overlap_any_time(plan, preds, None, valid)
+    _any_time_brute_force(plan, preds, valid, res)
+    assert 0 < res.overlap.sum() < res.overlap.size
