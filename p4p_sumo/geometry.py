@@ -882,26 +882,62 @@ def _spread_over_repeats(touched: np.ndarray, repeats: np.ndarray) -> np.ndarray
     return np.take_along_axis(touched, first_of_run, axis=1)
 
 
-def _step_pairs_overlap(a_rows: np.ndarray, b_rows: np.ndarray, frames: _AxisFrames, row_a: np.ndarray,
-                        row_b: np.ndarray, tolerance_m: float) -> np.ndarray:
-    """``boxes_overlap`` ``(n,)`` of the boxes at the flat rows ``row_a`` of ``a_rows`` and
-    ``row_b`` of ``b_rows``: first b as its own box (not its bounding circle) against a's two axes
-    (``_apart_on_axes_of_a_as_boxes``, exact), then the exact test on the rest. The bounding
-    circle lets through every step pair of a sample on the lane beside the plan (its circle,
-    2.4 m, spans the lane; its box's half width, 1 m, does not): on a busy two-level scene 9 of
-    10 step pairs that reached the exact test were such, and this rejects all but a handful of
-    them at a fraction of the test's cost."""
-    hit = np.zeros(row_a.size, dtype=bool)
-    if row_a.size == 0:
+def _hits_that_decide(a_rows: np.ndarray, b_rows: np.ndarray, frames: _AxisFrames, row_a: np.ndarray,
+                      row_b: np.ndarray, p: np.ndarray, i: np.ndarray, j: np.ndarray, num_pairs: int, ta: int,
+                      tb: int, tolerance_m: float) -> np.ndarray:
+    """``(n,)`` bool over the step pairs ``(p, i, j)`` (boxes at the flat rows ``row_a`` of
+    ``a_rows`` and ``row_b`` of ``b_rows``) that reach the exact test: True for the hits that
+    the any-time result (``touched_*``, ``first_a``, ``pair_b`` of each of ``num_pairs`` pairs)
+    is made of; a hit it does not need may be left False.
+
+    The exact test runs in two rounds. Round one: for each step of either side, its step pair
+    whose centres are nearest (ties all taken). Round two: the rest, less each pair whose two
+    steps round one's hits already touched and that comes after their earliest touch
+    (``first_a``, then ``pair_b``): whatever the test says of it, the result stays as it is. A
+    sample that runs along the plan (a car queued ahead on the ego's lane) overlaps it at every
+    step pair of a wide band (20,000 hits a step on a bundled scene), and one near pair per step
+    already touches the whole band. Round two's pairs first meet b as its own box (not its
+    bounding circle) on a's two axes (``_apart_on_axes_of_a_as_boxes``, exact): the circle lets
+    through every step pair of a sample on the lane beside the plan (its circle, 2.4 m, spans
+    the gap; its box's half width, 1 m, does not), 9 of 10 exact tests on a busy two-level
+    scene. The same result to the bit, for a fraction of the box tests."""
+    n = p.size
+    hit = np.zeros(n, dtype=bool)
+    if n == 0:
         return hit
-    boxes_b = np.take(b_rows, row_b, axis=0)
-    apart = _apart_on_axes_of_a_as_boxes(
-        np.take(frames.bx, row_b) - np.take(frames.ax, row_a), np.take(frames.by, row_b) - np.take(frames.ay, row_a),
-        np.take(frames.cos_a, row_a), np.take(frames.sin_a, row_a), np.take(frames.half_length_a_m, row_a),
-        np.take(frames.half_width_a_m, row_a), boxes_b, tolerance_m)
-    near = np.flatnonzero(~apart)
-    if near.size:
-        hit[near] = boxes_overlap(np.take(a_rows, row_a[near], axis=0), boxes_b[near], tolerance_m)
+    dx = np.take(frames.bx, row_b) - np.take(frames.ax, row_a)
+    dy = np.take(frames.by, row_b) - np.take(frames.ay, row_a)
+    gap = dx * dx + dy * dy
+    key_a, key_b = p * ta + i, p * tb + j
+    nearest_a = np.full(num_pairs * ta, np.inf)
+    nearest_b = np.full(num_pairs * tb, np.inf)
+    np.minimum.at(nearest_a, key_a, gap)
+    np.minimum.at(nearest_b, key_b, gap)
+    first = np.flatnonzero((gap == nearest_a[key_a]) | (gap == nearest_b[key_b]) | np.isnan(gap))
+    hit[first] = boxes_overlap(np.take(a_rows, row_a[first], axis=0), np.take(b_rows, row_b[first], axis=0),
+                               tolerance_m)
+    hp, hi, hj = p[hit], i[hit], j[hit]
+    touched_a = np.zeros(num_pairs * ta, dtype=bool)
+    touched_b = np.zeros(num_pairs * tb, dtype=bool)
+    touched_a[hp * ta + hi] = True
+    touched_b[hp * tb + hj] = True
+    first_a = np.full(num_pairs, ta, dtype=np.int64)
+    np.minimum.at(first_a, hp, hi)
+    pair_b = np.full(num_pairs, tb, dtype=np.int64)
+    at_first = hi == first_a[hp]
+    np.minimum.at(pair_b, hp[at_first], hj[at_first])
+    fa, pb = first_a[p], pair_b[p]
+    rest = ~(touched_a[key_a] & touched_b[key_b] & ((i > fa) | ((i == fa) & (j > pb))))
+    rest[first] = False
+    rest = np.flatnonzero(rest)
+    if rest.size:
+        ra, rb = row_a[rest], row_b[rest]
+        boxes_b = np.take(b_rows, rb, axis=0)
+        apart = _apart_on_axes_of_a_as_boxes(dx[rest], dy[rest], np.take(frames.cos_a, ra), np.take(frames.sin_a, ra),
+                                             np.take(frames.half_length_a_m, ra), np.take(frames.half_width_a_m, ra),
+                                             boxes_b, tolerance_m)
+        near = np.flatnonzero(~apart)
+        hit[rest[near]] = boxes_overlap(np.take(a_rows, ra[near], axis=0), boxes_b[near], tolerance_m)
     return hit
 
 
@@ -1014,8 +1050,8 @@ def trajectories_overlap_any_time(
         level = fp.at_one_level(ia[p], i, ib[p], j)
         if level is not True:
             p, i, j, row_a, row_b = p[level], i[level], j[level], row_a[level], row_b[level]
-        # The exact box test on the rest (b's box against a's axes first).
-        hit = _step_pairs_overlap(a_rows, b_rows, frames, row_a, row_b, tolerance_m)
+        # The exact box test on the rest, where its answer can change the result.
+        hit = _hits_that_decide(a_rows, b_rows, frames, row_a, row_b, p, i, j, pairs.size, ta, tb, tolerance_m)
         p, i, j = p[hit], i[hit], j[hit]
         if p.size == 0:
             continue

@@ -574,15 +574,13 @@ def test_near_step_pairs_are_the_taking_part_pairs_the_axis_test_keeps(ta, tb):
     assert 0 < len(want) < len(p)  # the axis test rejects most random pairs, not all
 
 
-def test_step_pairs_overlap_is_the_box_test_and_rejects_the_lane_beside():
-    """The any-time test's last filter (b as its own box on a's axes, then the exact test) says
-    what ``boxes_overlap`` says of every pair, to the bit: boxes touching to within the tolerance
-    on either side of it, far from the origin, at every relative heading, NaN boxes; and it keeps
-    from the exact test the pairs a bounding circle cannot reject: a car on the lane beside the
-    plan (3.5 m apart, its circle 2.4 m)."""
-    from p4p_sumo.geometry import (
-        TOUCH_TOLERANCE_M, _AxisFrames, _apart_on_axes_of_a, _apart_on_axes_of_a_as_boxes, _half_diagonal_m,
-        _step_pairs_overlap)
+def test_box_on_axes_prefilter_never_rejects_a_hit_and_rejects_the_lane_beside():
+    """The any-time test's filter before its exact test (b as its own box on a's axes) rejects
+    no pair that ``boxes_overlap`` calls a hit, to the bit: boxes touching to within the
+    tolerance on either side of it, far from the origin, at every relative heading, NaN boxes;
+    and it rejects the pairs a bounding circle cannot: a car level with the plan on the lane
+    beside (3.5 m apart, its circle 2.6 m)."""
+    from p4p_sumo.geometry import TOUCH_TOLERANCE_M, _apart_on_axes_of_a, _apart_on_axes_of_a_as_boxes, _half_diagonal_m
 
     rng = np.random.default_rng(41)
     n = 4000
@@ -605,37 +603,41 @@ def test_step_pairs_overlap_is_the_box_test_and_rejects_the_lane_beside():
     b[beside, 1] = a[beside, 1] + np.sin(a[beside, 2]) * along + np.cos(a[beside, 2]) * 3.5
     b[2000:2010] = np.nan
     a[2010:2020, 2] = np.nan
-    frames = _AxisFrames(ax=a[:, 0].copy(), ay=a[:, 1].copy(), cos_a=np.cos(a[:, 2]), sin_a=np.sin(a[:, 2]),
-                         half_length_a_m=0.5 * a[:, 3], half_width_a_m=0.5 * a[:, 4],
-                         bx=b[:, 0].copy(), by=b[:, 1].copy(), radius_b_m=_half_diagonal_m(b))
-    rows = rng.permutation(n)
-    for tolerance in (TOUCH_TOLERANCE_M, 0.0, 0.05):
-        want = boxes_overlap(a[rows], b[rows], tolerance)
-        np.testing.assert_array_equal(_step_pairs_overlap(a, b, frames, rows, rows, tolerance), want)
-        assert 0 < want.sum() < n
+    dx, dy, cos_a, sin_a = b[:, 0] - a[:, 0], b[:, 1] - a[:, 1], np.cos(a[:, 2]), np.sin(a[:, 2])
+    for tolerance in (TOUCH_TOLERANCE_M, 0.0, 0.05, -0.05):
+        hits = boxes_overlap(a, b, tolerance)
+        apart = _apart_on_axes_of_a_as_boxes(dx, dy, cos_a, sin_a, 0.5 * a[:, 3], 0.5 * a[:, 4], b, tolerance)
+        assert 0 < hits.sum() < n and not (apart & hits).any()
+        assert apart[beside].all() and not apart[2000:2020].any()
     assert boxes_overlap(a[side], b[side]).sum() not in (0, 1000)  # both sides of the tolerance
-    f = frames
-    apart = _apart_on_axes_of_a_as_boxes(f.bx[beside] - f.ax[beside], f.by[beside] - f.ay[beside], f.cos_a[beside],
-                                         f.sin_a[beside], f.half_length_a_m[beside], f.half_width_a_m[beside],
-                                         b[beside], TOUCH_TOLERANCE_M)
-    circle_apart = _apart_on_axes_of_a(f.bx[beside] - f.ax[beside], f.by[beside] - f.ay[beside], f.cos_a[beside],
-                                       f.sin_a[beside], f.half_length_a_m[beside], f.half_width_a_m[beside],
-                                       f.radius_b_m[beside], TOUCH_TOLERANCE_M)
-    assert apart.all() and not circle_apart.any()  # the circle lets all through, the box none
+    circle_apart = _apart_on_axes_of_a(dx, dy, cos_a, sin_a, 0.5 * a[:, 3], 0.5 * a[:, 4], _half_diagonal_m(b))
+    assert not circle_apart[beside].any()  # the circle lets them all through
 
 
-def test_any_time_with_traffic_on_the_lane_beside_matches_brute_force():
-    """A plan along its lane with a busy lane beside it (samples 3.3-3.7 m across, some drifting
-    over, some merging in): every output of the any-time test is the exhaustive test's."""
-    rng = np.random.default_rng(43)
-    steps = 30
-    plan = make_boxes(np.arange(steps) * 0.8, 0.0, 0.0, 4.5, 2.0)
-    n, k = 12, 6
-    x = rng.uniform(-10, 25, (n, k, 1)) + rng.uniform(0, 1.5, (n, k, 1)) * np.arange(steps)
-    lateral = rng.uniform(3.3, 3.7, (n, k, 1)) - rng.choice([0.0, 0.0, 0.05, 0.12], (n, k, 1)) * np.arange(steps)
-    heading = np.where(lateral[..., 1:2] < lateral[..., :1], -0.05, 0.0) + rng.normal(0, 0.02, (n, k, 1))
-    preds = make_boxes(x, lateral, heading, rng.uniform(4.0, 5.0, (n, k, 1)), rng.uniform(1.7, 2.0, (n, k, 1)))
+def test_any_time_tests_only_the_hits_that_decide(monkeypatch):
+    """Cars queued ahead on the plan's lane, standing and creeping: their samples overlap the
+    plan at every step pair of a wide band, and the exact test runs only where its answer can
+    change the result (round one's nearest pair per step, then what those hits leave open):
+    every output is the exhaustive test's, from well under half the hits' box tests."""
+    import p4p_sumo.geometry as geometry
+
+    rng = np.random.default_rng(47)
+    steps = 40
+    plan = make_boxes(np.minimum(np.arange(steps) * 1.5, 45.0), 0.0, 0.0, 4.5, 2.0)  # drives on, then waits
+    n, k = 8, 6
+    x = 8.0 + 6.0 * np.arange(n)[:, None, None] + rng.uniform(0, 0.3, (n, k, 1)) * np.arange(steps)
+    preds = make_boxes(x, rng.normal(0, 0.2, (n, k, 1)), rng.normal(0, 0.03, (n, k, 1)), 4.5, 1.9)
     valid = rng.random((n, k, steps)) > 0.05
+    tested = []
+    exact = geometry.boxes_overlap
+
+    def counted(a, b, tolerance_m=TOUCH_TOLERANCE_M, **kwargs):
+        tested.append(len(a))
+        return exact(a, b, tolerance_m, **kwargs)
+
+    monkeypatch.setattr(geometry, "boxes_overlap", counted)
     res = trajectories_overlap_any_time(plan, preds, None, valid)
+    monkeypatch.setattr(geometry, "boxes_overlap", exact)
     _any_time_brute_force(plan, preds, valid, res)
-    assert 0 < res.overlap.sum() < res.overlap.size
+    hits = (boxes_overlap(plan[:, None], preds[..., None, :, :]) & valid[..., None, :]).sum()
+    assert res.overlap.sum() > n * k // 2 and sum(tested) < 0.5 * hits
