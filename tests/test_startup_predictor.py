@@ -349,3 +349,48 @@ def test_agents_standing_where_they_stood_keep_their_lane_and_routes_and_the_sam
     assert len(matched) == 1 and matched[0].shape == (1, 2) and matched[0][0, 0] == 968.05
     assert second.tobytes() == fresh().compute_predicted_trajectories(observation(0.05)).samples.tobytes()
     assert _travel_m(second)[[0, 1, 3], 1:].max() > 1.0  # the queue may start (its samples are not all static)
+
+
+def test_the_plan_links_are_matched_only_where_asked_with_the_same_samples(tmp_path_factory, monkeypatch):
+    """The giving-way rule asks for the ego's junction link near the crossing only: the plan's
+    steps are matched to links when asked (a few of its 80), and the samples are those from
+    every step matched at once (the left turner waiting for the oncoming ego)."""
+    from p4p_sumo.predictors.startup import EGO_LINK_MATCH_M, StartUpPhysicsPredictor
+
+    tls = _graph(tmp_path_factory, traffic_light=True)
+    tls_id, states = _signals(tls, "g")
+    signals = {tls_id: "".join(states)}
+    plan, ego_history = _ego_nominal(tls, (1030.0, 2001.6), np.pi, 8.0, (920.0, 2001.6), signals)
+    agent = _history(988.0, EAST_LANE_Y, 0.0, 0.0)
+    matched = []
+    links_at = SumoLaneGraph.junction_links_at
+
+    def counted(self, xy, heading_rad, max_distance_m=1.5):
+        matched.append(len(xy))
+        return links_at(self, xy, heading_rad, max_distance_m)
+
+    monkeypatch.setattr(SumoLaneGraph, "junction_links_at", counted)
+    asked = _predict_beside_ego(tls, agent, ego_history, plan, signals)
+    every = links_at(tls, plan[:, [TrajColumn.X, TrajColumn.Y]], plan[:, TrajColumn.HEADING], EGO_LINK_MATCH_M)
+    monkeypatch.setattr(StartUpPhysicsPredictor, "_ego_link_at", lambda self, plan, step: next(
+        (every[j] for j in range(step, max(-1, step - 31), -2) if every[j] is not None), None))
+    np.testing.assert_array_equal(asked, _predict_beside_ego(tls, agent, ego_history, plan, signals))
+    assert any(link is not None for link in every) and 0 < sum(matched) < len(plan)
+
+
+def test_junction_links_are_match_many_s_first_internal_lane(tmp_path_factory):
+    """``junction_links_at`` matches against the junction lanes alone: for poses all over a
+    signalised cross junction (on the links, on the approaches, off every lane, every heading)
+    each link is the one of ``match_many``'s first internal lane, as it was."""
+    tls = _graph(tmp_path_factory, traffic_light=True)
+    rng = np.random.default_rng(5)
+    points = np.concatenate(tls.shapes)
+    xy = points[rng.integers(0, len(points), 2000)] + rng.normal(0, 1.0, (2000, 2))
+    heading = rng.uniform(-np.pi, np.pi, 2000)
+    want = []
+    for matches in tls.match_many(xy, heading, max_distance_m=1.5):
+        lane = next((m.lane for m in matches if tls.is_internal[m.lane]), None)
+        want.append(None if lane is None else tls.link_start.get(lane, lane))
+    got = tls.junction_links_at(xy, heading, 1.5)
+    assert got == want
+    assert 100 < sum(link is not None for link in got) < 1900

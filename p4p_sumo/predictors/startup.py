@@ -328,7 +328,7 @@ class StartUpPhysicsPredictor(PhysicsPredictor):
             return base
         signals = self._signal_states(observation.step)
         samples = base.samples.copy()
-        self._plan_links: list[int | None] | None = None  # the nominal plan's junction links, this step
+        self._plan_links: dict[int, int | None] | None = None  # plan step -> its junction link, as asked, this step
         self._plan_xy: np.ndarray | None = None  # the nominal plan's positions, this step
         self._plan_blocks: ReachBlocks | None = None  # the nominal plan's positions in blocks, this step
         rows = np.flatnonzero(standing | pulling_away)
@@ -475,18 +475,27 @@ class StartUpPhysicsPredictor(PhysicsPredictor):
     def _ego_link_at(self, plan: np.ndarray, step: int) -> int | None:
         """The junction link the ego's nominal plan is on at ``step``, or the last one before it
         within 3 s (a crossing just past a junction, on the lane the link leads to), looked for
-        every second step. The plan's links are matched once a step, all in one batch (a busy
-        scene has dozens of waiting agents, each with routes to check)."""
+        every second step. A plan step's link is matched when first asked for, the steps of one
+        question in one batch, and kept for the step (a busy scene has dozens of waiting agents,
+        each with routes to check; the crossings they ask about lie on a few of the plan's 80
+        steps). Each pose's link is its own (``junction_links_at`` matches each on its own), so
+        matching only the asked ones gives the same links."""
         if getattr(self, "_plan_links", None) is None:
             poses = plan[:, [TrajColumn.X, TrajColumn.Y, TrajColumn.HEADING]]
             last = getattr(self, "_last_plan_links", None)  # a plan that holds still (a stopped ego): last step's links
             if last is not None and last[0] == poses.tobytes():
                 self._plan_links = last[1]
             else:
-                self._plan_links = self.context.lane_graph.junction_links_at(poses[:, :2], poses[:, 2], EGO_LINK_MATCH_M)
+                self._plan_links = {}
                 self._last_plan_links = (poses.tobytes(), self._plan_links)
-        return next((self._plan_links[j] for j in range(step, max(-1, step - 31), -2)
-                     if self._plan_links[j] is not None), None)
+            self._plan_poses = poses
+        steps = range(step, max(-1, step - 31), -2)
+        links = self._plan_links
+        wanted = [j for j in steps if j not in links]
+        if wanted:
+            poses = self._plan_poses[wanted]
+            links.update(zip(wanted, self.context.lane_graph.junction_links_at(poses[:, :2], poses[:, 2], EGO_LINK_MATCH_M)))
+        return next((links[j] for j in steps if links[j] is not None), None)
 
     def _ego_crossing(self, observation: PredictionInput, start: StartRoute,
                       signals: dict[str, str], width_m: float) -> EgoCrossing | None:

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import bisect
 from dataclasses import dataclass
+from functools import cached_property
 from pathlib import Path
 
 import numpy as np
@@ -370,12 +371,42 @@ class SumoLaneGraph:
         """For each of the poses ``xy`` (N, 2), ``heading_rad`` (N,): the junction link (the
         internal lane that starts it) it drives on, the best heading-compatible internal lane
         within ``max_distance_m``, or None when it is on no internal lane. One batch of GEOS
-        calls for all of them (``match_many``)."""
-        links: list[int | None] = []
-        for matches in self.match_many(xy, heading_rad, max_distance_m=max_distance_m):
-            lane = next((m.lane for m in matches if self.is_internal[m.lane]), None)
-            links.append(None if lane is None else self.link_start.get(lane, lane))
+        calls for all of them, on the internal lanes only: ``match_many``'s ranking is one sort
+        key per lane (the distance, the heading error, the lane id), so its first internal lane
+        is the best of the internal lanes matched on their own (on a busy map most lanes near a
+        junction are the approaches, not the links)."""
+        xy = np.asarray(xy, dtype=np.float64).reshape(-1, 2)
+        lanes = self._internal_lanes
+        links: list[int | None] = [None] * len(xy)
+        if lanes.size == 0:
+            return links
+        points = shapely.points(xy)
+        which, found = self._internal_tree.query(points, predicate="dwithin", distance=max_distance_m)
+        order = np.argsort(which, kind="stable")
+        which, candidates = which[order], lanes[found[order]]
+        lines = self._line_array[candidates]
+        along = np.zeros(candidates.size)
+        on_line = self._is_line[candidates]
+        along[on_line] = shapely.line_locate_point(lines[on_line], points[which[on_line]])
+        dist = shapely.distance(lines, points[which])
+        bounds = np.searchsorted(which, np.arange(len(xy) + 1))
+        for n, (lo, hi, h) in enumerate(zip(bounds[:-1], bounds[1:], np.asarray(heading_rad, dtype=np.float64).tolist())):
+            if lo == hi:
+                continue
+            matches = self._ranked_matches(candidates[lo:hi], along[lo:hi], dist[lo:hi], float(h), np.pi / 3)
+            if matches:
+                lane = matches[0].lane
+                links[n] = self.link_start.get(lane, lane)
         return links
+
+    @cached_property
+    def _internal_lanes(self) -> np.ndarray:
+        """The internal (junction) lanes' indices, in order (``_internal_tree``'s geometries)."""
+        return np.flatnonzero(np.asarray(self.is_internal, dtype=bool))
+
+    @cached_property
+    def _internal_tree(self) -> shapely.STRtree:
+        return shapely.STRtree(self._line_array[self._internal_lanes])
 
     def first_junction_link(self, xy: np.ndarray, heading_rad: np.ndarray, max_distance_m: float = 1.5) -> int | None:
         """The junction link of the first of the poses that drives on one (``junction_links_at``),
