@@ -389,14 +389,17 @@ class SumoLaneGraph:
         on_line = self._is_line[candidates]
         along[on_line] = shapely.line_locate_point(lines[on_line], points[which[on_line]])
         dist = shapely.distance(lines, points[which])
-        bounds = np.searchsorted(which, np.arange(len(xy) + 1))
-        for n, (lo, hi, h) in enumerate(zip(bounds[:-1], bounds[1:], np.asarray(heading_rad, dtype=np.float64).tolist())):
-            if lo == hi:
-                continue
-            matches = self._ranked_matches(candidates[lo:hi], along[lo:hi], dist[lo:hi], float(h), np.pi / 3)
-            if matches:
-                lane = matches[0].lane
-                links[n] = self.link_start.get(lane, lane)
+        headings = np.asarray(heading_rad, dtype=np.float64).reshape(-1)[which].tolist()
+        # _ranked_matches' first lane, without making every match: the least (score, lane id).
+        best: dict[int, tuple[float, str, int]] = {}
+        for n, lane, s, d, h in zip(which.tolist(), candidates.tolist(), along.tolist(), dist.tolist(), headings):
+            err = abs(wrap_angle(h - self.heading_at(lane, s)))
+            if err <= np.pi / 3:
+                key = (d + 2.0 * err, self.lane_ids[lane], lane)
+                if n not in best or key < best[n]:
+                    best[n] = key
+        for n, (_, _, lane) in best.items():
+            links[n] = self.link_start.get(lane, lane)
         return links
 
     @cached_property
