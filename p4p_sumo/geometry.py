@@ -882,6 +882,11 @@ def _spread_over_repeats(touched: np.ndarray, repeats: np.ndarray) -> np.ndarray
     return np.take_along_axis(touched, first_of_run, axis=1)
 
 
+#: Fewer step pairs than this reach the exact test in one go (``_hits_that_decide``): the two
+#: rounds' set-up (a dozen whole-array passes) costs more than testing them all.
+_DECIDING_ROUNDS_MIN_PAIRS = 256
+
+
 def _hits_that_decide(a_rows: np.ndarray, b_rows: np.ndarray, frames: _AxisFrames, row_a: np.ndarray,
                       row_b: np.ndarray, p: np.ndarray, i: np.ndarray, j: np.ndarray, num_pairs: int, ta: int,
                       tb: int, tolerance_m: float) -> np.ndarray:
@@ -900,11 +905,12 @@ def _hits_that_decide(a_rows: np.ndarray, b_rows: np.ndarray, frames: _AxisFrame
     bounding circle) on a's two axes (``_apart_on_axes_of_a_as_boxes``, exact): the circle lets
     through every step pair of a sample on the lane beside the plan (its circle, 2.4 m, spans
     the gap; its box's half width, 1 m, does not), 9 of 10 exact tests on a busy two-level
-    scene. The same result to the bit, for a fraction of the box tests."""
+    scene. The same result to the bit, for a fraction of the box tests. Fewer than
+    ``_DECIDING_ROUNDS_MIN_PAIRS`` pairs are all tested at once (every hit found)."""
     n = p.size
+    if n < _DECIDING_ROUNDS_MIN_PAIRS:  # the rounds' own set-up would cost more than they save
+        return boxes_overlap(np.take(a_rows, row_a, axis=0), np.take(b_rows, row_b, axis=0), tolerance_m)
     hit = np.zeros(n, dtype=bool)
-    if n == 0:
-        return hit
     dx = np.take(frames.bx, row_b) - np.take(frames.ax, row_a)
     dy = np.take(frames.by, row_b) - np.take(frames.ay, row_a)
     gap = dx * dx + dy * dy
