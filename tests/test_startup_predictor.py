@@ -210,6 +210,16 @@ def _signals(graph, char):
     return tls_id, [char] * (1 + max(i for _, i in graph.link_signal.values()))
 
 
+def _left_turner_scene(tmp_path_factory):
+    """A car waiting at a permissive green to turn left (W -> N), the ego coming the other way
+    (E -> W): the signalised net, its signals, the ego's nominal plan and history, the car's history."""
+    tls = _graph(tmp_path_factory, traffic_light=True)
+    tls_id, states = _signals(tls, "g")
+    signals = {tls_id: "".join(states)}
+    plan, ego_history = _ego_nominal(tls, (1030.0, 2001.6), np.pi, 8.0, (920.0, 2001.6), signals)
+    return tls, signals, plan, ego_history, _history(988.0, EAST_LANE_Y, 0.0, 0.0)
+
+
 def test_a_left_turner_waits_for_the_oncoming_ego_then_turns_behind_it(tmp_path_factory):
     """A car waiting to turn left (W -> N) at a permissive green, the ego coming the other way
     (E -> W) on the same green: by the junction's rules the car gives way. Its start-up samples
@@ -298,11 +308,7 @@ def test_paths_out_of_reach_of_the_plan_skip_the_distances_and_the_samples_stay(
     test (some are), and the samples are the bits the full distance test gives."""
     from p4p_sumo.predictors import startup
 
-    tls = _graph(tmp_path_factory, traffic_light=True)
-    tls_id, states = _signals(tls, "g")
-    signals = {tls_id: "".join(states)}
-    plan, ego_history = _ego_nominal(tls, (1030.0, 2001.6), np.pi, 8.0, (920.0, 2001.6), signals)
-    agent = _history(988.0, EAST_LANE_Y, 0.0, 0.0)
+    tls, signals, plan, ego_history, agent = _left_turner_scene(tmp_path_factory)
     answers = []
     real = startup.out_of_reach
     monkeypatch.setattr(startup, "out_of_reach", lambda *a: answers.append(real(*a)) or answers[-1])
@@ -357,11 +363,7 @@ def test_the_plan_links_are_matched_only_where_asked_with_the_same_samples(tmp_p
     every step matched at once (the left turner waiting for the oncoming ego)."""
     from p4p_sumo.predictors.startup import EGO_LINK_MATCH_M, StartUpPhysicsPredictor
 
-    tls = _graph(tmp_path_factory, traffic_light=True)
-    tls_id, states = _signals(tls, "g")
-    signals = {tls_id: "".join(states)}
-    plan, ego_history = _ego_nominal(tls, (1030.0, 2001.6), np.pi, 8.0, (920.0, 2001.6), signals)
-    agent = _history(988.0, EAST_LANE_Y, 0.0, 0.0)
+    tls, signals, plan, ego_history, agent = _left_turner_scene(tmp_path_factory)
     matched = []
     links_at = SumoLaneGraph.junction_links_at
 
