@@ -882,6 +882,92 @@ def _spread_over_repeats(touched: np.ndarray, repeats: np.ndarray) -> np.ndarray
     return np.take_along_axis(touched, first_of_run, axis=1)
 
 
+#: Fewer step pairs than this reach the exact test in one go (``_hits_that_decide``): the two
+#: rounds' set-up (a dozen whole-array passes) costs more than testing them all.
+_DECIDING_ROUNDS_MIN_PAIRS = 256
+
+
+def _hits_that_decide(a_rows: np.ndarray, b_rows: np.ndarray, frames: _AxisFrames, row_a: np.ndarray,
+                      row_b: np.ndarray, p: np.ndarray, i: np.ndarray, j: np.ndarray, num_pairs: int, ta: int,
+                      tb: int, tolerance_m: float) -> np.ndarray:
+    """``(n,)`` bool over the step pairs ``(p, i, j)`` (boxes at the flat rows ``row_a`` of
+    ``a_rows`` and ``row_b`` of ``b_rows``) that reach the exact test: True for the hits that
+    the any-time result (``touched_*``, ``first_a``, ``pair_b`` of each of ``num_pairs`` pairs)
+    is made of; a hit it does not need may be left False.
+
+    The exact test runs in two rounds. Round one: for each step of either side, its step pair
+    whose centres are nearest (ties all taken). Round two: the rest, less each pair whose two
+    steps round one's hits already touched and that comes after their earliest touch
+    (``first_a``, then ``pair_b``): whatever the test says of it, the result stays as it is. A
+    sample that runs along the plan (a car queued ahead on the ego's lane) overlaps it at every
+    step pair of a wide band (20,000 hits a step on a bundled scene), and one near pair per step
+    already touches the whole band. Round two's pairs first meet b as its own box (not its
+    bounding circle) on a's two axes (``_apart_on_axes_of_a_as_boxes``, exact): the circle lets
+    through every step pair of a sample on the lane beside the plan (its circle, 2.4 m, spans
+    the gap; its box's half width, 1 m, does not), 9 of 10 exact tests on a busy two-level
+    scene. The same result to the bit, for a fraction of the box tests. Fewer than
+    ``_DECIDING_ROUNDS_MIN_PAIRS`` pairs are all tested at once (every hit found)."""
+    n = p.size
+    if n < _DECIDING_ROUNDS_MIN_PAIRS:  # the rounds' own set-up would cost more than they save
+        return boxes_overlap(np.take(a_rows, row_a, axis=0), np.take(b_rows, row_b, axis=0), tolerance_m)
+    hit = np.zeros(n, dtype=bool)
+    dx = np.take(frames.bx, row_b) - np.take(frames.ax, row_a)
+    dy = np.take(frames.by, row_b) - np.take(frames.ay, row_a)
+    gap = dx * dx + dy * dy
+    key_a, key_b = p * ta + i, p * tb + j
+    nearest_a = np.full(num_pairs * ta, np.inf)
+    nearest_b = np.full(num_pairs * tb, np.inf)
+    np.minimum.at(nearest_a, key_a, gap)
+    np.minimum.at(nearest_b, key_b, gap)
+    first = np.flatnonzero((gap == nearest_a[key_a]) | (gap == nearest_b[key_b]) | np.isnan(gap))
+    hit[first] = boxes_overlap(np.take(a_rows, row_a[first], axis=0), np.take(b_rows, row_b[first], axis=0),
+                               tolerance_m)
+    hp, hi, hj = p[hit], i[hit], j[hit]
+    touched_a = np.zeros(num_pairs * ta, dtype=bool)
+    touched_b = np.zeros(num_pairs * tb, dtype=bool)
+    touched_a[hp * ta + hi] = True
+    touched_b[hp * tb + hj] = True
+    first_a = np.full(num_pairs, ta, dtype=np.int64)
+    np.minimum.at(first_a, hp, hi)
+    pair_b = np.full(num_pairs, tb, dtype=np.int64)
+    at_first = hi == first_a[hp]
+    np.minimum.at(pair_b, hp[at_first], hj[at_first])
+    fa, pb = first_a[p], pair_b[p]
+    rest = ~(touched_a[key_a] & touched_b[key_b] & ((i > fa) | ((i == fa) & (j > pb))))
+    rest[first] = False
+    rest = np.flatnonzero(rest)
+    if rest.size:
+        ra, rb = row_a[rest], row_b[rest]
+        boxes_b = np.take(b_rows, rb, axis=0)
+        apart = _apart_on_axes_of_a_as_boxes(dx[rest], dy[rest], np.take(frames.cos_a, ra), np.take(frames.sin_a, ra),
+                                             np.take(frames.half_length_a_m, ra), np.take(frames.half_width_a_m, ra),
+                                             boxes_b, tolerance_m)
+        near = np.flatnonzero(~apart)
+        hit[rest[near]] = boxes_overlap(np.take(a_rows, ra[near], axis=0), boxes_b[near], tolerance_m)
+    return hit
+
+
+def _apart_on_axes_of_a_as_boxes(dx, dy, cos_a, sin_a, half_length_a_m, half_width_a_m, boxes_b: np.ndarray,
+                                 tolerance_m: float) -> np.ndarray:
+    """``(n,)`` True where box ``boxes_b`` ``(n, 5)`` (centre offsets ``dx``, ``dy`` from a's)
+    overlaps box a (its axes ``cos_a``, ``sin_a``, its half sizes) along one of a's two axes by
+    less than ``tolerance_m - _REJECT_MARGIN_M``: the SAT's own first two axes, with b's true
+    projection on them (not its bounding circle). The SAT's penetration is the least over its
+    axes, so it is at most the tolerance there and ``boxes_overlap`` says False for every pair
+    rejected here (the margin is far above the rounding of either computation). NaN never
+    rejects."""
+    heading_b = boxes_b[:, BoxColumn.HEADING]
+    cb, sb = np.cos(heading_b), np.sin(heading_b)
+    cos_d = np.abs(cos_a * cb + sin_a * sb)
+    sin_d = np.abs(sb * cos_a - cb * sin_a)
+    hlb, hwb = 0.5 * boxes_b[:, BoxColumn.LENGTH], 0.5 * boxes_b[:, BoxColumn.WIDTH]
+    slack = _REJECT_MARGIN_M - tolerance_m
+    with np.errstate(invalid="ignore"):
+        return (np.abs(dx * cos_a + dy * sin_a) > half_length_a_m + hlb * cos_d + hwb * sin_d + slack) | (
+            np.abs(dy * cos_a - dx * sin_a) > half_width_a_m + hlb * sin_d + hwb * cos_d + slack
+        )
+
+
 def trajectories_overlap_any_time(
     traj_a: np.ndarray,
     traj_b: np.ndarray,
@@ -970,8 +1056,8 @@ def trajectories_overlap_any_time(
         level = fp.at_one_level(ia[p], i, ib[p], j)
         if level is not True:
             p, i, j, row_a, row_b = p[level], i[level], j[level], row_a[level], row_b[level]
-        # The exact box test on the rest.
-        hit = boxes_overlap(np.take(a_rows, row_a, axis=0), np.take(b_rows, row_b, axis=0), tolerance_m)
+        # The exact box test on the rest, where its answer can change the result.
+        hit = _hits_that_decide(a_rows, b_rows, frames, row_a, row_b, p, i, j, pairs.size, ta, tb, tolerance_m)
         p, i, j = p[hit], i[hit], j[hit]
         if p.size == 0:
             continue

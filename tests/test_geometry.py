@@ -572,3 +572,72 @@ def test_near_step_pairs_are_the_taking_part_pairs_the_axis_test_keeps(ta, tb):
     np.testing.assert_array_equal(got[np.lexsort(got.T[::-1])], want)
     assert [0, 0, 1] in want.tolist()
     assert 0 < len(want) < len(p)  # the axis test rejects most random pairs, not all
+
+
+def test_box_on_axes_prefilter_never_rejects_a_hit_and_rejects_the_lane_beside():
+    """The any-time test's filter before its exact test (b as its own box on a's axes) rejects
+    no pair that ``boxes_overlap`` calls a hit, to the bit: boxes touching to within the
+    tolerance on either side of it, far from the origin, at every relative heading, NaN boxes;
+    and it rejects the pairs a bounding circle cannot: a car level with the plan on the lane
+    beside (3.5 m apart, its circle 2.6 m)."""
+    from p4p_sumo.geometry import TOUCH_TOLERANCE_M, _apart_on_axes_of_a, _apart_on_axes_of_a_as_boxes, _half_diagonal_m
+
+    rng = np.random.default_rng(41)
+    n = 4000
+    a = make_boxes(4e4 + rng.uniform(0, 30, n), 1e3 + rng.uniform(0, 30, n), rng.uniform(-np.pi, np.pi, n),
+                   rng.uniform(3.5, 5.5, n), rng.uniform(1.6, 2.2, n))
+    b = make_boxes(4e4 + rng.uniform(0, 30, n), 1e3 + rng.uniform(0, 30, n), rng.uniform(-np.pi, np.pi, n),
+                   rng.uniform(3.5, 5.5, n), rng.uniform(1.6, 2.2, n))
+    # Side by side along a's width, touching to within +-2 tolerances (parallel or reversed).
+    side = slice(0, 1000)
+    gap = 0.5 * (a[side, 4] + b[side, 4]) + rng.choice([-2, -0.5, 0.5, 2], 1000) * TOUCH_TOLERANCE_M
+    b[side, 2] = a[side, 2] + rng.choice([0.0, np.pi], 1000)
+    b[side, 0] = a[side, 0] - np.sin(a[side, 2]) * gap
+    b[side, 1] = a[side, 1] + np.cos(a[side, 2]) * gap
+    # On the lane beside: 3.5 m across, level with it (within 2 m along).
+    beside = slice(1000, 2000)
+    along = rng.uniform(-2, 2, 1000)
+    a[beside, 3:], b[beside, 3:] = (4.5, 2.0), (4.8, 1.9)  # its circle (2.6 m) spans the gap
+    b[beside, 2] = a[beside, 2] + rng.normal(0, 0.05, 1000)
+    b[beside, 0] = a[beside, 0] + np.cos(a[beside, 2]) * along - np.sin(a[beside, 2]) * 3.5
+    b[beside, 1] = a[beside, 1] + np.sin(a[beside, 2]) * along + np.cos(a[beside, 2]) * 3.5
+    b[2000:2010] = np.nan
+    a[2010:2020, 2] = np.nan
+    dx, dy, cos_a, sin_a = b[:, 0] - a[:, 0], b[:, 1] - a[:, 1], np.cos(a[:, 2]), np.sin(a[:, 2])
+    for tolerance in (TOUCH_TOLERANCE_M, 0.0, 0.05, -0.05):
+        hits = boxes_overlap(a, b, tolerance)
+        apart = _apart_on_axes_of_a_as_boxes(dx, dy, cos_a, sin_a, 0.5 * a[:, 3], 0.5 * a[:, 4], b, tolerance)
+        assert 0 < hits.sum() < n and not (apart & hits).any()
+        assert apart[beside].all() and not apart[2000:2020].any()
+    assert boxes_overlap(a[side], b[side]).sum() not in (0, 1000)  # both sides of the tolerance
+    circle_apart = _apart_on_axes_of_a(dx, dy, cos_a, sin_a, 0.5 * a[:, 3], 0.5 * a[:, 4], _half_diagonal_m(b))
+    assert not circle_apart[beside].any()  # the circle lets them all through
+
+
+def test_any_time_tests_only_the_hits_that_decide(monkeypatch):
+    """Cars queued ahead on the plan's lane, standing and creeping: their samples overlap the
+    plan at every step pair of a wide band, and the exact test runs only where its answer can
+    change the result (round one's nearest pair per step, then what those hits leave open):
+    every output is the exhaustive test's, from well under half the hits' box tests."""
+    import p4p_sumo.geometry as geometry
+
+    rng = np.random.default_rng(47)
+    steps = 40
+    plan = make_boxes(np.minimum(np.arange(steps) * 1.5, 45.0), 0.0, 0.0, 4.5, 2.0)  # drives on, then waits
+    n, k = 8, 6
+    x = 8.0 + 6.0 * np.arange(n)[:, None, None] + rng.uniform(0, 0.3, (n, k, 1)) * np.arange(steps)
+    preds = make_boxes(x, rng.normal(0, 0.2, (n, k, 1)), rng.normal(0, 0.03, (n, k, 1)), 4.5, 1.9)
+    valid = rng.random((n, k, steps)) > 0.05
+    tested = []
+    exact = geometry.boxes_overlap
+
+    def counted(a, b, tolerance_m=TOUCH_TOLERANCE_M, **kwargs):
+        tested.append(len(a))
+        return exact(a, b, tolerance_m, **kwargs)
+
+    monkeypatch.setattr(geometry, "boxes_overlap", counted)
+    res = trajectories_overlap_any_time(plan, preds, None, valid)
+    monkeypatch.setattr(geometry, "boxes_overlap", exact)
+    _any_time_brute_force(plan, preds, valid, res)
+    hits = (boxes_overlap(plan[:, None], preds[..., None, :, :]) & valid[..., None, :]).sum()
+    assert res.overlap.sum() > n * k // 2 and sum(tested) < 0.5 * hits
