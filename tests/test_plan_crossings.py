@@ -172,14 +172,47 @@ def test_the_searches_in_small_groups_give_the_same_answers(monkeypatch):
     groups = []
     real_group_search = metrics._sample_conflicts_of_records
 
-    def recording_group_search(steps, rows, num_samples, used, answers):
-        groups.append(sum(rows[r].size * min(num_samples, steps[r].predictions.shape[1]) for r in used) if len(used) > 1
-                      else 0)
-        return real_group_search(steps, rows, num_samples, used, answers)
+    def recording_group_search(steps, rows, used, answers):
+        groups.append(sum(samples.distinct.size for _, samples in used) if len(used) > 1 else 0)
+        return real_group_search(steps, rows, used, answers)
 
     monkeypatch.setattr(metrics, "_sample_conflicts_of_records", recording_group_search)
     monkeypatch.setattr(metrics, "SAMPLE_ROWS_PER_SEARCH", 7)
     monkeypatch.setattr(plan_crossings, "PAIRS_PER_SEARCH", 5)
     _assert_as_per_step(out.scenario_log, min_events=20)
-    assert len(groups) > 20  # many searches, not one
+    assert len(groups) > 10  # many searches, not one
     assert max(groups) <= 7  # a group of several records stays within the bound
+
+
+def test_pairs_that_want_no_first_trajectory_step_keep_the_rest():
+    """``first_b_of``: pairs left out answer -1 for the trajectory's first step and the any-time
+    test's overlap and plan step as ever; the others answer all three."""
+    rng = np.random.default_rng(5)
+    plans, plan_valid, plan_z = _trajectories(rng, 3, 80)
+    boxes, valid, z = _trajectories(rng, 120, 80)
+    plan_of = rng.integers(0, 3, 120)
+    wanted = rng.random(120) < 0.5
+    every = first_crossings(plans, plan_valid, plan_z, boxes, valid, z, plan_of)
+    some = first_crossings(plans, plan_valid, plan_z, boxes, valid, z, plan_of, first_b_of=wanted)
+    assert (every.overlap & ~wanted).sum() >= 5 and (every.overlap & wanted).sum() >= 5
+    assert np.array_equal(some.overlap, every.overlap) and np.array_equal(some.first_step_a, every.first_step_a)
+    assert np.array_equal(some.first_step_b, np.where(wanted, every.first_step_b, -1))
+
+
+def test_repeated_samples_are_searched_once_with_the_same_answers():
+    """A standing agent's samples are often one box trajectory six times over (p4p, cv): the run
+    search tests each distinct sample row of a record once and gives every copy its answer; the
+    answers are ``sample_conflicts``' of each row alone."""
+    out = run_scenario_by_id(None, None, RunOptions(predictor="p4p", max_steps=20))
+    log = out.scenario_log
+    rows = [np.arange(rec.agent_ids.size) for rec in log.steps]
+    k = metrics.ALARM_TOP_K
+    copies = sum(rows[r].size * min(k, rec.predictions.shape[1])
+                 - metrics._record_samples(rec, rows[r], min(k, rec.predictions.shape[1]), None).distinct.size
+                 for r, rec in enumerate(log.steps))
+    assert copies > 100  # the bundled scene's standing agents
+    for rec, (hits, found) in zip(log.steps, metrics.sample_conflicts_of_run(log.steps, rows, k)):
+        want_hits, want = metrics.sample_conflicts(rec, None, k)
+        assert np.array_equal(hits, want_hits)
+        for name in ("overlap", "first_step_a", "first_step_b"):
+            assert np.array_equal(getattr(found, name), getattr(want, name)), name

@@ -26,7 +26,7 @@ import enum
 from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from types import MappingProxyType
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 
@@ -395,8 +395,15 @@ def collision(log: ScenarioLog) -> MetricResult:
     ``collision``).
     info: ``first_step`` (absolute, -1 if none), ``agent_ids`` colliding at that step and the
     ``kinds`` of those collisions (``classify_ego_collision``, aligned with ``agent_ids``).
+    Memoised on the log: the three kind rates read it too.
     """
-    run = log.run
+    if "collision" not in log._cache:
+        log._cache["collision"] = _collision(log.run)
+    return log._cache["collision"]
+
+
+def _collision(run: RunRecord) -> MetricResult:
+    """``collision`` of the run, computed."""
     steps = np.arange(run.num_steps)
     closed_loop = (steps > run.current_step) & (steps <= run.last_step)
     hit = trajectories_overlap_same_time(
@@ -540,7 +547,7 @@ def sample_conflicts(rec: StepRecord, rows: np.ndarray | None = None,
     return hits, overlap
 
 
-#: Sample rows (agents x samples) of the step records one ``first_crossings`` search of
+#: Distinct sample rows (agents x samples) of the step records one ``first_crossings`` search of
 #: ``sample_conflicts_of_run`` takes: a search holds about 12 kB per row (the boxes and the
 #: per-step columns it prepares), so a group stays within about 6 MB; the metrics' peak on a
 #: busy two-level run is about 13 MB (the per-step tests' order: 3 MB), not the 90 MB of one
@@ -548,71 +555,117 @@ def sample_conflicts(rec: StepRecord, rows: np.ndarray | None = None,
 SAMPLE_ROWS_PER_SEARCH = 512
 
 
-def sample_conflicts_of_run(steps: Sequence[StepRecord], rows: Sequence[np.ndarray],
-                            num_samples: int) -> list[tuple[np.ndarray, FirstCrossings]]:
+class _RecordSamples(NamedTuple):
+    """The sample rows one step record puts into a search: of its ``a x k`` sample rows (agent
+    rows ``rows``, first ``k`` samples, row-major), the ``distinct`` ones (row indices into the
+    ``a x k``), each sample row's ``copy_of`` (index into ``distinct``), and which distinct rows
+    want their first steps (``first_steps``)."""
+
+    a: int
+    k: int
+    distinct: np.ndarray  # (u,) int64
+    copy_of: np.ndarray  # (a * k,) int64
+    first_steps: np.ndarray  # (u,) bool
+
+
+def _record_samples(rec: StepRecord, rows: np.ndarray, k: int, first_steps: np.ndarray | None) -> _RecordSamples:
+    """Which of the record's sample rows are copies of another: the same boxes, validity and
+    heights to the bit (a standing agent's samples are often one box repeated six times), so the
+    same answer against the one plan of the record; each is searched once."""
+    a, hp = rows.size, rec.predictions.shape[2]
+    boxes = rec.predictions[rows, :k].reshape(a * k, hp * BOX_DIM)
+    valid = rec.prediction_valid[rows, :k].reshape(a * k, hp)
+    with_heights = rec.ego_plan_z_m is not None and rec.prediction_z_m is not None
+    keys = [np.ascontiguousarray(boxes).view(np.uint8), np.ascontiguousarray(valid).view(np.uint8)]
+    if with_heights:
+        keys.append(np.ascontiguousarray(rec.prediction_z_m[rows, :k].reshape(a * k, hp)).view(np.uint8))
+    key_rows = np.concatenate(keys, axis=1)
+    first_of: dict[bytes, int] = {}
+    copy_of = np.array([first_of.setdefault(row.tobytes(), len(first_of)) for row in key_rows], dtype=np.int64)
+    distinct = np.unique(copy_of, return_index=True)[1]  # the first row of each distinct one
+    wanted = np.ones(a * k, dtype=bool) if first_steps is None else np.repeat(np.asarray(first_steps, dtype=bool), k)
+    want = np.zeros(distinct.size, dtype=bool)
+    np.logical_or.at(want, copy_of, wanted)
+    return _RecordSamples(a, k, distinct, copy_of, want)
+
+
+def sample_conflicts_of_run(steps: Sequence[StepRecord], rows: Sequence[np.ndarray], num_samples: int,
+                            first_steps: Sequence[np.ndarray | None] | None = None,
+                            ) -> list[tuple[np.ndarray, FirstCrossings]]:
     """``sample_conflicts(rec, rows[r], num_samples)`` for every step record ``rec = steps[r]``
     at once, the same values to the bit: ``hits`` ``(R, k)`` and the geometric overlap's
     ``overlap``, ``first_step_a``, ``first_step_b`` ``(R, k)`` (``plan_crossings.FirstCrossings``,
-    all the metrics read of it), k = ``min(num_samples, K)``.
+    all the metrics read of it), k = ``min(num_samples, K)``. ``first_steps``: per record, ``(R,)``
+    bool: the rows whose samples' ``first_step_b`` is read (None: all); the others answer -1
+    there (the standing alarms read only ``hits``), which spares the search the second sweep.
 
     One ``plan_crossings.first_crossings`` over the run's plans and samples instead of an any-time
     test per step: a metric reads only where each sample first crosses the plan, and the run-wide
-    search stops at the first crossing (docs/metrics.md, "Cost").
+    search stops at the first crossing (docs/metrics.md, "Cost"). A sample row that repeats
+    another of its record to the bit is searched once (``_record_samples``).
 
-    The records are searched in groups of at most ``SAMPLE_ROWS_PER_SEARCH`` sample rows: every
-    pair is answered on its own, so the grouping changes no value, and it bounds the copies of
-    the samples' boxes (a busy run's standing alarms are about 80 records x 60 agents x 6
-    samples x 80 steps, 90 MB of boxes as one array)."""
+    The records are searched in groups of at most ``SAMPLE_ROWS_PER_SEARCH`` distinct sample
+    rows: every pair is answered on its own, so the grouping changes no value, and it bounds the
+    copies of the samples' boxes (a busy run's standing alarms are about 80 records x 60 agents x
+    6 samples x 80 steps, 90 MB of boxes as one array)."""
     out = [(np.zeros((0, min(num_samples, rec.predictions.shape[1])), dtype=bool),
             FirstCrossings(*(np.zeros((0, min(num_samples, rec.predictions.shape[1])), dtype=d)
                              for d in (bool, np.int64, np.int64)))) for rec in steps]
-    group, group_rows = [], 0
+    group: list[tuple[int, _RecordSamples]] = []
+    group_rows = 0
     for r, rec in enumerate(steps):
-        n = rows[r].size * min(num_samples, rec.predictions.shape[1])
-        if n == 0:
+        if rows[r].size == 0 or min(num_samples, rec.predictions.shape[1]) == 0:
             continue
+        samples = _record_samples(rec, rows[r], min(num_samples, rec.predictions.shape[1]),
+                                  None if first_steps is None else first_steps[r])
+        n = samples.distinct.size
         if group and group_rows + n > SAMPLE_ROWS_PER_SEARCH:
-            _sample_conflicts_of_records(steps, rows, num_samples, group, out)
+            _sample_conflicts_of_records(steps, rows, group, out)
             group, group_rows = [], 0
-        group.append(r)
+        group.append((r, samples))
         group_rows += n
     if group:
-        _sample_conflicts_of_records(steps, rows, num_samples, group, out)
+        _sample_conflicts_of_records(steps, rows, group, out)
     return out
 
 
-def _sample_conflicts_of_records(steps: Sequence[StepRecord], rows: Sequence[np.ndarray], num_samples: int,
-                                 used: list[int], out: list) -> None:
-    """``sample_conflicts_of_run``'s answers for the records ``used`` (each with rows), written
-    into ``out``: one ``first_crossings`` search over their plans and samples."""
-    plan_steps = max(steps[r].ego_plan.shape[0] for r in used)
-    sample_steps = max(steps[r].predictions.shape[2] for r in used)
+def _sample_conflicts_of_records(steps: Sequence[StepRecord], rows: Sequence[np.ndarray],
+                                 used: list[tuple[int, _RecordSamples]], out: list) -> None:
+    """``sample_conflicts_of_run``'s answers for the records ``used`` (each with its distinct
+    sample rows), written into ``out``: one ``first_crossings`` search over their plans and
+    distinct samples."""
+    plan_steps = max(steps[r].ego_plan.shape[0] for r, _ in used)
+    sample_steps = max(steps[r].predictions.shape[2] for r, _ in used)
     plans = np.zeros((len(used), plan_steps, BOX_DIM))
     plan_valid = np.zeros((len(used), plan_steps), dtype=bool)
     plan_z = np.full((len(used), plan_steps), np.nan)
-    boxes, valid, z, plan_of, shapes = [], [], [], [], []
-    for u, r in enumerate(used):
+    boxes, valid, z, plan_of, first_b_of = [], [], [], [], []
+    for u, (r, samples) in enumerate(used):
         rec = steps[r]
-        h, (a, k, hp) = rec.ego_plan.shape[0], (rows[r].size, min(num_samples, rec.predictions.shape[1]),
-                                                 rec.predictions.shape[2])
+        h, hp, k = rec.ego_plan.shape[0], rec.predictions.shape[2], samples.k
         plans[u, :h], plan_valid[u, :h] = rec.ego_plan, rec.ego_plan_valid
         with_heights = rec.ego_plan_z_m is not None and rec.prediction_z_m is not None
         if with_heights:
             plan_z[u, :h] = rec.ego_plan_z_m
-        box = np.zeros((a * k, sample_steps, BOX_DIM))
-        box[:, :hp] = rec.predictions[rows[r], :k].reshape(a * k, hp, BOX_DIM)
-        ok = np.zeros((a * k, sample_steps), dtype=bool)
-        ok[:, :hp] = rec.prediction_valid[rows[r], :k].reshape(a * k, hp)
-        height = np.full((a * k, sample_steps), np.nan)
+        # Row d of the a x k sample rows is sample d % k of agent row rows[r][d // k].
+        agent, sample = rows[r][samples.distinct // k], samples.distinct % k
+        n = samples.distinct.size
+        box = np.zeros((n, sample_steps, BOX_DIM))
+        box[:, :hp] = rec.predictions[agent, sample]
+        ok = np.zeros((n, sample_steps), dtype=bool)
+        ok[:, :hp] = rec.prediction_valid[agent, sample]
+        height = np.full((n, sample_steps), np.nan)
         if with_heights:
-            height[:, :hp] = rec.prediction_z_m[rows[r], :k].reshape(a * k, hp)
-        boxes.append(box), valid.append(ok), z.append(height), plan_of.append(np.full(a * k, u)), shapes.append((a, k))
+            height[:, :hp] = rec.prediction_z_m[agent, sample]
+        boxes.append(box), valid.append(ok), z.append(height), plan_of.append(np.full(n, u))
+        first_b_of.append(samples.first_steps)
     found = first_crossings(plans, plan_valid, plan_z, np.concatenate(boxes), np.concatenate(valid),
-                            np.concatenate(z), np.concatenate(plan_of))
+                            np.concatenate(z), np.concatenate(plan_of), first_b_of=np.concatenate(first_b_of))
     start = 0
-    for r, (a, k) in zip(used, shapes):
-        part = FirstCrossings(*(f[start : start + a * k].reshape(a, k) for f in found))
-        start += a * k
+    for r, samples in used:
+        a, k, n = samples.a, samples.k, samples.distinct.size
+        part = FirstCrossings(*(f[start : start + n][samples.copy_of].reshape(a, k) for f in found))
+        start += n
         hits = part.overlap
         if steps[r].declared_hits is not None:
             hits = hits | steps[r].declared_hits[rows[r], :k]
@@ -752,7 +805,8 @@ def _realised_events(log: ScenarioLog, num_samples: int) -> list[dict[str, np.nd
         egoable = np.zeros(run.agent_valid.shape, dtype=bool)
         egoable[agents] = first_crossings(run.ego_boxes[None], run.ego_valid[None], None, single,
                                           run.agent_valid[agents].reshape(-1, 1), None,
-                                          np.zeros(single.shape[0], dtype=np.int64)).overlap.reshape(agents.size, -1)
+                                          np.zeros(single.shape[0], dtype=np.int64),
+                                          first_b_of=np.zeros(single.shape[0], dtype=bool)).overlap.reshape(agents.size, -1)
         # The crossing region of each event, where it matters: the first touching step, and the
         # later window steps the ego can enter that touch the plan.
         region = np.zeros((ev.size, num_steps), dtype=bool)
@@ -762,7 +816,8 @@ def _realised_events(log: ScenarioLog, num_samples: int) -> list[dict[str, np.nd
         if e3.size:
             z3 = None if run.agent_z_m is None else run.agent_z_m[ev_agent[e3], s3][:, None]
             region[e3, s3] = first_crossings(plans, plan_valid, plan_z, run.agent_boxes[ev_agent[e3], s3][:, None],
-                                             run.agent_valid[ev_agent[e3], s3][:, None], z3, ev_rec[e3]).overlap
+                                             run.agent_valid[ev_agent[e3], s3][:, None], z3, ev_rec[e3],
+                                             first_b_of=np.zeros(e3.size, dtype=bool)).overlap
         # The ego's window against the region: with the plan's heights where the step had them.
         ego = np.stack([run.ego_boxes, run.ego_boxes])
         ego_z = np.full((2, num_steps), np.nan)
@@ -770,7 +825,8 @@ def _realised_events(log: ScenarioLog, num_samples: int) -> list[dict[str, np.nd
             ego_z[0] = run.ego_z_m
         entered = first_crossings(ego, np.stack([run.ego_valid, run.ego_valid]), ego_z, run.agent_boxes, run.agent_valid,
                                   run.agent_z_m, np.where(heights[ev_rec], 0, 1), ev_agent,
-                                  steps_a=window[ev], steps_b=region)
+                                  steps_a=window[ev], steps_b=region,
+                                  first_b_of=np.zeros(ev.size, dtype=bool))
         ego_first = np.where(entered.overlap, entered.first_step_a, -1)
     out = []
     for r, rec in enumerate(steps):
@@ -785,21 +841,41 @@ def _prediction_rows(rec: StepRecord, agent_ids: np.ndarray) -> np.ndarray:
     return np.array([row_of.get(int(i), -1) for i in agent_ids.tolist()], dtype=np.int64)
 
 
-def _fill_sample_fields(steps: Sequence[StepRecord], parts: list[dict[str, np.ndarray]], num_samples: int) -> None:
-    """The sample fields of each step's events (``sample_conflicts`` of the event agents' first
-    ``num_samples`` samples against P_t), for every step record in one ``sample_conflicts_of_run``."""
-    rows = [_prediction_rows(rec, out["agent_id"]) for rec, out in zip(steps, parts)]
-    answers = sample_conflicts_of_run(steps, [r[r >= 0] for r in rows], num_samples)
-    for rec, out, row, (hits, pred) in zip(steps, parts, rows, answers):
+#: The samples of each event's agent the recall and relation metrics read (top-1, top-6).
+EVENT_SAMPLES = max(TOP_K_VALUES + (RELATION_TOP_K,))
+
+
+def _realised_event_parts(log: ScenarioLog) -> list[dict[str, np.ndarray]]:
+    """``_realised_events`` of the log, per step record (memoised on the log: the conflict events
+    and the sample search both read it; neither writes into it)."""
+    if "realised_events" not in log._cache:
+        log._cache["realised_events"] = _realised_events(log, EVENT_SAMPLES)
+    return log._cache["realised_events"]
+
+
+def _fill_sample_fields(steps: Sequence[StepRecord], parts: list[dict[str, np.ndarray]],
+                        merged: dict[str, np.ndarray], samples: "ScoredSamples") -> None:
+    """The sample fields of each step's events in ``merged`` (the ``parts`` one after the other):
+    ``sample_conflicts`` of the event agents' first ``EVENT_SAMPLES`` samples against P_t, read
+    from the run's one sample search (``scored_samples``)."""
+    start = 0
+    for rec, out, searched, (hits, pred) in zip(steps, parts, samples.rows, samples.answers):
+        e = out["agent_id"].size
+        view = {name: merged[name][start : start + e] for name in
+                ("sample_hits", "sample_agent_first", "sample_plan_first", "predicted_relation")}
+        start += e
+        row = _prediction_rows(rec, out["agent_id"])
         has = row >= 0
         if not has.any():
             continue
-        t, k = rec.step, hits.shape[1]
-        out["sample_hits"][has, :k] = hits
-        out["sample_agent_first"][has, :k] = np.where(pred.overlap, t + 1 + pred.first_step_b, -1)
-        out["sample_plan_first"][has, :k] = np.where(pred.overlap, t + 1 + pred.first_step_a, -1)
+        at = np.searchsorted(searched, row[has])
+        t, k = rec.step, min(EVENT_SAMPLES, hits.shape[1])
+        overlap = pred.overlap[at, :k]
+        view["sample_hits"][has, :k] = hits[at, :k]
+        view["sample_agent_first"][has, :k] = np.where(overlap, t + 1 + pred.first_step_b[at, :k], -1)
+        view["sample_plan_first"][has, :k] = np.where(overlap, t + 1 + pred.first_step_a[at, :k], -1)
         if rec.relations is not None:
-            out["predicted_relation"][has] = rec.relations[row[has]]
+            view["predicted_relation"][has] = rec.relations[row[has]]
 
 
 def conflict_events(log: ScenarioLog) -> ConflictEvents:
@@ -810,14 +886,13 @@ def conflict_events(log: ScenarioLog) -> ConflictEvents:
     """
     if "conflict_events" in log._cache:
         return log._cache["conflict_events"]
-    num_samples = max(TOP_K_VALUES + (RELATION_TOP_K,))
-    parts = _realised_events(log, num_samples)
-    _fill_sample_fields(log.steps, parts, num_samples)
+    parts = _realised_event_parts(log)
     keys = ConflictEvents.__dataclass_fields__.keys()
     if parts:
         merged = {k: np.concatenate([p[k] for p in parts]) for k in keys}
+        _fill_sample_fields(log.steps, parts, merged, scored_samples(log))
     else:
-        merged = _events_at_step(log.run, _empty_step(log), num_samples)
+        merged = _events_at_step(log.run, _empty_step(log), EVENT_SAMPLES)
     events = ConflictEvents(**merged)
     log._cache["conflict_events"] = events
     return events
@@ -969,6 +1044,51 @@ class StandingAlarms:
     conflict: np.ndarray  # (N,) bool
 
 
+def _standing_rows(log: ScenarioLog) -> list[np.ndarray]:
+    """Per step record, the prediction rows the alarms judge: agents the relevance rule admits
+    there that stand (``standing_agents``) and that the predictor did not leave to a fallback."""
+    run = log.run
+    run_row = {int(i): r for r, i in enumerate(run.agent_ids.tolist())}
+    rows_of_steps = []
+    for rec in log.steps:
+        candidates = scored_agents(run, rec.step, log.relevance) & standing_agents(run, rec.step)
+        run_rows = np.array([run_row.get(int(i), -1) for i in rec.agent_ids.tolist()], dtype=np.int64)
+        keep = (run_rows >= 0) & ~np.isin(rec.agent_ids, rec.all_fallback_ids)
+        keep[keep] = candidates[run_rows[keep]]
+        rows_of_steps.append(np.flatnonzero(keep))
+    return rows_of_steps
+
+
+class ScoredSamples(NamedTuple):
+    """The sample tests the metrics read, for every step record: the prediction ``rows`` tested
+    (sorted) and their ``answers`` (``sample_conflicts_of_run``: ``hits`` and the crossings of
+    their first ``max(EVENT_SAMPLES, ALARM_TOP_K)`` samples; first steps of the event rows only)."""
+
+    rows: list[np.ndarray]
+    answers: list[tuple[np.ndarray, FirstCrossings]]
+
+
+def scored_samples(log: ScenarioLog) -> ScoredSamples:
+    """One sample search for the conflict events and the standing alarms (memoised on the log).
+
+    The recall and relation metrics read the event agents' samples (whether and where they first
+    cross P_t), the alarms the standing agents' (whether they cross): a row both need is tested
+    once, and the rows only the alarms need skip the search for their first steps. Each answer
+    is that of ``sample_conflicts`` of its row alone, to the bit."""
+    if "scored_samples" in log._cache:
+        return log._cache["scored_samples"]
+    rows, first_steps = [], []
+    for rec, out, standing in zip(log.steps, _realised_event_parts(log), _standing_rows(log)):
+        event_rows = _prediction_rows(rec, out["agent_id"])
+        event_rows = event_rows[event_rows >= 0]
+        searched = np.union1d(event_rows, standing).astype(np.int64)
+        rows.append(searched)
+        first_steps.append(np.isin(searched, event_rows))
+    out = ScoredSamples(rows, sample_conflicts_of_run(log.steps, rows, max(EVENT_SAMPLES, ALARM_TOP_K), first_steps))
+    log._cache["scored_samples"] = out
+    return out
+
+
 def standing_alarms(log: ScenarioLog) -> StandingAlarms:
     """The predicted conflicts of standing agents (memoised on the log).
 
@@ -979,21 +1099,14 @@ def standing_alarms(log: ScenarioLog) -> StandingAlarms:
     """
     if "standing_alarms" in log._cache:
         return log._cache["standing_alarms"]
-    run = log.run
     events = conflict_events(log)
     event_pairs = set(zip(events.step.tolist(), events.agent_id.tolist()))
-    run_row = {int(i): r for r, i in enumerate(run.agent_ids.tolist())}
-    rows_of_steps = []
-    for rec in log.steps:
-        candidates = scored_agents(run, rec.step, log.relevance) & standing_agents(run, rec.step)
-        run_rows = np.array([run_row.get(int(i), -1) for i in rec.agent_ids.tolist()], dtype=np.int64)
-        keep = (run_rows >= 0) & ~np.isin(rec.agent_ids, rec.all_fallback_ids)
-        keep[keep] = candidates[run_rows[keep]]
-        rows_of_steps.append(np.flatnonzero(keep))
+    samples = scored_samples(log)
     steps, ids = [], []
-    for rec, rows, (hits, _) in zip(log.steps, rows_of_steps,
-                                    sample_conflicts_of_run(log.steps, rows_of_steps, ALARM_TOP_K)):
-        alarmed = rows[hits.any(axis=1)]
+    for rec, rows, searched, (hits, _) in zip(log.steps, _standing_rows(log), samples.rows, samples.answers):
+        if rows.size == 0:
+            continue
+        alarmed = rows[hits[np.searchsorted(searched, rows), :ALARM_TOP_K].any(axis=1)]
         steps.extend([rec.step] * alarmed.size)
         ids.extend(rec.agent_ids[alarmed].tolist())
     conflict = np.array([(s, i) in event_pairs for s, i in zip(steps, ids)], dtype=bool)

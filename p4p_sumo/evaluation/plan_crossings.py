@@ -142,14 +142,20 @@ def _taking_part(side: _Side, of: np.ndarray, steps: np.ndarray | None) -> np.nd
 def first_crossings(plans: np.ndarray, plan_valid: np.ndarray, plan_z_m: np.ndarray | None,
                     boxes: np.ndarray, valid: np.ndarray, z_m: np.ndarray | None,
                     plan_of: np.ndarray, traj_of: np.ndarray | None = None,
-                    steps_a: np.ndarray | None = None, steps_b: np.ndarray | None = None) -> FirstCrossings:
+                    steps_a: np.ndarray | None = None, steps_b: np.ndarray | None = None,
+                    first_b_of: np.ndarray | None = None) -> FirstCrossings:
     """For each pair n, plan ``plan_of[n]`` of ``plans`` ``(S, Ta, 5)`` (``plan_valid``, heights
     ``plan_z_m`` or None) against trajectory ``traj_of[n]`` (default: n) of ``boxes`` ``(M, Tb, 5)``
     (``valid``, ``z_m``), looking only at the pair's plan steps ``steps_a`` ``(N, Ta)`` and
     trajectory steps ``steps_b`` ``(N, Tb)`` (None: all): the ``FirstCrossings`` of
     ``geometry.trajectories_overlap_any_time`` of the plan and the trajectory with those steps'
     validity ANDed in, to the bit (steps counted from each trajectory's start). A NaN height is
-    unknown (the pair is tested in plan view), as there."""
+    unknown (the pair is tested in plan view), as there.
+
+    ``first_b_of`` ``(N,)`` bool: the pairs whose ``first_step_b`` is wanted (None: all); the
+    others answer -1 for it (their ``overlap`` and ``first_step_a`` as ever) and skip the second
+    sweep, which is most of the cost of a pair that crosses (a standing alarm reads only whether
+    a sample crosses)."""
     plans = np.asarray(plans, dtype=np.float64)
     boxes = np.asarray(boxes, dtype=np.float64)
     plan_of = np.asarray(plan_of, dtype=np.int64)
@@ -177,13 +183,14 @@ def first_crossings(plans: np.ndarray, plan_valid: np.ndarray, plan_z_m: np.ndar
         part_a = _taking_part(a, plan_of[group], None if steps_a is None else np.asarray(steps_a)[group])
         part_b = _taking_part(b, traj[start : start + PAIRS_PER_SEARCH],
                               None if steps_b is None else np.asarray(steps_b)[group])
-        found = _first_crossings(a, b, plan_of[group], traj[start : start + PAIRS_PER_SEARCH], part_a, part_b)
+        found = _first_crossings(a, b, plan_of[group], traj[start : start + PAIRS_PER_SEARCH], part_a, part_b,
+                                 None if first_b_of is None else np.asarray(first_b_of, dtype=bool)[group])
         overlap[group], first_a[group], first_b[group] = found
     return FirstCrossings(overlap, first_a, first_b)
 
 
 def _first_crossings(a: _Side, b: _Side, plan_of: np.ndarray, traj_of: np.ndarray, part_a: np.ndarray,
-                     part_b: np.ndarray) -> FirstCrossings:
+                     part_b: np.ndarray, first_b_of: np.ndarray | None) -> FirstCrossings:
     """``first_crossings`` of the prepared sides and the pairs' taking-part steps."""
     num = plan_of.shape[0]
     first_a = np.full(num, -1, dtype=np.int64)
@@ -219,8 +226,8 @@ def _first_crossings(a: _Side, b: _Side, plan_of: np.ndarray, traj_of: np.ndarra
         first_a[found] = first[found]
         open_ &= ~found
     overlap = first_a >= 0
-    # The trajectory's steps in order, likewise, for the pairs that cross.
-    open_ = overlap.copy()
+    # The trajectory's steps in order, likewise, for the pairs that cross (and want it).
+    open_ = overlap.copy() if first_b_of is None else overlap & first_b_of
     near_b = near.any(axis=1)  # (N, Bb)
     for start in range(0, b.num_steps, SWEEP_STEPS):
         steps = start + np.arange(SWEEP_STEPS)

@@ -41,6 +41,18 @@ def lane_area(graph: SumoLaneGraph) -> shapely.Geometry:
     return area
 
 
+def _off_road(area: shapely.Geometry, xy: np.ndarray) -> np.ndarray:
+    """``(N,)`` bool: the points ``xy`` ``(N, 2)`` are more than ``OFF_ROAD_MARGIN_M`` from
+    ``area``. A point inside it (the prepared area's point-in-polygon test, cheap) is at distance
+    0; only the others get the distance, which is the slow part over a run's thousands of agent
+    steps: the same answers as the distance of every point."""
+    off = np.zeros(xy.shape[0], dtype=bool)
+    outside = ~shapely.contains_xy(area, xy[:, 0], xy[:, 1])
+    if outside.any():
+        off[outside] = shapely.distance(area, shapely.points(xy[outside])) > OFF_ROAD_MARGIN_M
+    return off
+
+
 def realism_figures(
     realised: np.ndarray,
     realised_valid: np.ndarray,
@@ -107,12 +119,12 @@ def realism_figures(
         ok = realised_valid[idx, steps]
         xy = realised[idx, steps][..., [StateColumn.X, StateColumn.Y]][ok]
         if xy.size:
-            off = shapely.distance(area, shapely.points(xy)) > OFF_ROAD_MARGIN_M
+            off = _off_road(area, xy)
             # Where the log itself leaves the road (a car turning into a driveway), so does the
             # agent: only off-road steps the log does not have count.
             log_ok = logged_valid[idx, steps][ok]
             log_xy = np.nan_to_num(logged[idx, steps][..., [StateColumn.X, StateColumn.Y]][ok])
-            log_off = log_ok & (shapely.distance(area, shapely.points(log_xy)) > OFF_ROAD_MARGIN_M)
+            log_off = log_ok & _off_road(area, log_xy)
             off_road = int((off & ~log_off).sum())
     return {
         "agent_ade_to_log_m": round(ade, 4),
