@@ -99,13 +99,13 @@ def scenario_lock(scenario_id: str) -> Iterator[None]:
 def execute(settings: BatchSettings, job: Job) -> dict[str, Any]:
     """Run one job in this process and return its row (a failed row for any Python error)."""
     from p4p_sumo.evaluation.metrics import evaluate
-    from p4p_sumo.simulation.runner import prepare_scenario, run_prepared, write_run_outputs
+    from p4p_sumo.simulation.runner import prepare_scenario_kept, run_prepared, write_run_outputs
 
     key = job.key
     tic = time.perf_counter()
     try:
         with scenario_lock(key.scenario_id):
-            scenario, network = prepare_scenario(list(settings.data), key.scenario_id)
+            scenario, network = prepare_scenario_kept(settings.data, key.scenario_id)
         options = settings.run_options(job)
         if options.fcd_file is not None:
             options.fcd_file.parent.mkdir(parents=True, exist_ok=True)

@@ -35,8 +35,9 @@ from p4p_sumo.sumo.network_inputs import ScenarioNetwork
 from p4p_sumo.planner.p4p_planner import NoRouteError, P4PPlanner, PlanResult, first_step_sideways_m, route_tracking
 from p4p_sumo.predictors import Prediction, PredictionInput, Predictor, PredictorContext, load_predictor
 from p4p_sumo.predictors.base import PredictionError, prediction_deadline
-from p4p_sumo.evaluation.realism import lane_area, realism_figures
+from p4p_sumo.evaluation.realism import realism_figures
 from p4p_sumo.evaluation.relevance import DEFAULT_RELEVANCE, RelevanceRule
+from p4p_sumo.simulation import scene_cache
 from p4p_sumo.simulation.options import RunOptions
 from p4p_sumo.simulation.records import TIMING_KEYS, RunOutput, RunResult, StepLogEntry
 from p4p_sumo.sumo.lane_graph import SumoLaneGraph
@@ -280,7 +281,8 @@ class ClosedLoop:
         self.predictor = predictor if predictor is not None else load_predictor(options.predictor, **options.predictor_options)
         self.policy = policy if policy is not None else load_agent_policy(options.agents, **options.agent_policy_options)
         self.ego = choose_ego(scenario, options.seed, options.ego_track_id)
-        self.graph = lane_graph if lane_graph is not None else SumoLaneGraph.from_net_file(network.net_file)
+        # The lane graph of the scene's net is kept for its next run in this process (scene_cache).
+        self.graph = lane_graph if lane_graph is not None else scene_cache.lane_graph(network.net_file)
         self.lengths, self.widths = agent_sizes(tracks)
         # Heights only where roads cross on two levels (docs/scenario.md, "Heights in the loop");
         # elsewhere the loop is 2-D, as before heights.
@@ -588,7 +590,7 @@ class ClosedLoop:
 
         realism = realism_figures(
             realised, realised_valid, tracks.states, tracks.valid, tracks.object_types, ego_i,
-            t0 + 1, self.last_step, lane_area(self.graph), with_heights=self.levels is not None,
+            t0 + 1, self.last_step, scene_cache.lane_area(self.graph), with_heights=self.levels is not None,
         ) if self.last_step > t0 else {}
         ego_rows = np.flatnonzero(realised_valid[ego_i, t0 : self.last_step + 1]) + t0
         max_offset_m, max_turn_rad = route_tracking(self.planner.route_path, realised[ego_i, ego_rows],

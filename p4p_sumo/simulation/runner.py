@@ -16,6 +16,7 @@ from p4p_sumo.converters.sumo_network import NetworkFiles
 from p4p_sumo.converters.dataset import NETWORKS_DIR, default_scenario_id, find_entry, load_scenario
 from p4p_sumo.converters.scenario_index import default_cache_dir
 from p4p_sumo.scenario import Scenario
+from p4p_sumo.simulation import scene_cache
 from p4p_sumo.simulation.closed_loop import run_closed_loop
 from p4p_sumo.simulation.options import RunOptions
 from p4p_sumo.simulation.records import RunOutput
@@ -77,6 +78,19 @@ def prepare_scenario(data, scenario_id: str | None) -> tuple[Scenario, ScenarioN
         scenario_id = default_scenario_id(data)
     scenario = load_scenario(data, scenario_id)
     return scenario, prepare_network(scenario)
+
+
+def prepare_scenario_kept(data, scenario_id: str) -> tuple[Scenario, ScenarioNetwork]:
+    """``prepare_scenario`` in a long-lived process (a batch worker): the last scene's scenario
+    and network are kept for its next run while the data paths and the network folder's files
+    are unchanged (``scene_cache``)."""
+    return scene_cache.prepared(list(data), scenario_id, _network_folder_files,
+                                lambda: prepare_scenario(list(data), scenario_id))
+
+
+def _network_folder_files(network: ScenarioNetwork) -> list[Path]:
+    """Every file of the folder a network was loaded from (net, routes, signals, lanes, report)."""
+    return sorted(Path(network.net_file).parent.iterdir())
 
 
 def window_run_inputs(scenario: Scenario, network: ScenarioNetwork,
