@@ -580,9 +580,10 @@ def _record_samples(rec: StepRecord, rows: np.ndarray, k: int, first_steps: np.n
     if with_heights:
         keys.append(np.ascontiguousarray(rec.prediction_z_m[rows, :k].reshape(a * k, hp)).view(np.uint8))
     key_rows = np.concatenate(keys, axis=1)
-    first_of: dict[bytes, int] = {}
-    copy_of = np.array([first_of.setdefault(row.tobytes(), len(first_of)) for row in key_rows], dtype=np.int64)
-    distinct = np.unique(copy_of, return_index=True)[1]  # the first row of each distinct one
+    # Each row's bytes as one opaque value: equal values are equal rows, to the bit.
+    _, distinct, copy_of = np.unique(key_rows.view(np.dtype((np.void, key_rows.shape[1]))).ravel(),
+                                     return_index=True, return_inverse=True)
+    copy_of = copy_of.astype(np.int64).ravel()
     wanted = np.ones(a * k, dtype=bool) if first_steps is None else np.repeat(np.asarray(first_steps, dtype=bool), k)
     want = np.zeros(distinct.size, dtype=bool)
     np.logical_or.at(want, copy_of, wanted)
@@ -1066,6 +1067,7 @@ class ScoredSamples(NamedTuple):
 
     rows: list[np.ndarray]
     answers: list[tuple[np.ndarray, FirstCrossings]]
+    standing: list[np.ndarray]  # per record, the rows the alarms judge (``_standing_rows``)
 
 
 def scored_samples(log: ScenarioLog) -> ScoredSamples:
@@ -1077,14 +1079,15 @@ def scored_samples(log: ScenarioLog) -> ScoredSamples:
     is that of ``sample_conflicts`` of its row alone, to the bit."""
     if "scored_samples" in log._cache:
         return log._cache["scored_samples"]
-    rows, first_steps = [], []
-    for rec, out, standing in zip(log.steps, _realised_event_parts(log), _standing_rows(log)):
+    rows, first_steps, standing_rows = [], [], _standing_rows(log)
+    for rec, out, standing in zip(log.steps, _realised_event_parts(log), standing_rows):
         event_rows = _prediction_rows(rec, out["agent_id"])
         event_rows = event_rows[event_rows >= 0]
         searched = np.union1d(event_rows, standing).astype(np.int64)
         rows.append(searched)
         first_steps.append(np.isin(searched, event_rows))
-    out = ScoredSamples(rows, sample_conflicts_of_run(log.steps, rows, max(EVENT_SAMPLES, ALARM_TOP_K), first_steps))
+    out = ScoredSamples(rows, sample_conflicts_of_run(log.steps, rows, max(EVENT_SAMPLES, ALARM_TOP_K), first_steps),
+                        standing_rows)
     log._cache["scored_samples"] = out
     return out
 
@@ -1103,7 +1106,7 @@ def standing_alarms(log: ScenarioLog) -> StandingAlarms:
     event_pairs = set(zip(events.step.tolist(), events.agent_id.tolist()))
     samples = scored_samples(log)
     steps, ids = [], []
-    for rec, rows, searched, (hits, _) in zip(log.steps, _standing_rows(log), samples.rows, samples.answers):
+    for rec, rows, searched, (hits, _) in zip(log.steps, samples.standing, samples.rows, samples.answers):
         if rows.size == 0:
             continue
         alarmed = rows[hits[np.searchsorted(searched, rows), :ALARM_TOP_K].any(axis=1)]
