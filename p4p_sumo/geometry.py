@@ -821,16 +821,31 @@ def _near_step_pairs(boxes_a, radius_a, steps_a, boxes_b, radius_b, steps_b, mar
     costs no more arithmetic than the pairs themselves and saves expanding and gathering each.
     ``frames`` holds the rows' values, ``rows_a``/``rows_b`` ``(n,)`` the first flat row of each
     pair's trajectories in it."""
+    meet = _meeting_blocks(boxes_a, radius_a, steps_a, boxes_b, radius_b, steps_b, margin_m)
+    return _step_pairs_in_blocks(*np.nonzero(meet), boxes_a.shape[1], steps_a, boxes_b.shape[1], steps_b, frames,
+                                 rows_a, rows_b, tolerance_m)
+
+
+def _meeting_blocks(boxes_a, radius_a, steps_a, boxes_b, radius_b, steps_b, margin_m: float) -> np.ndarray:
+    """``(n, Ba, Bb)`` bool: the block pairs of ``_near_step_pairs`` whose circle bounds come
+    within ``margin_m`` of each other (only their step pairs can meet)."""
     lo_a = _block_bounds(boxes_a, radius_a, steps_a)  # (n, Ba, 4)
     lo_b = _block_bounds(boxes_b, radius_b, steps_b)
     with np.errstate(invalid="ignore"):
-        meet = (
+        return (
             (lo_a[:, :, None, 0] <= margin_m - lo_b[:, None, :, 2])
             & (lo_b[:, None, :, 0] <= margin_m - lo_a[:, :, None, 2])
             & (lo_a[:, :, None, 1] <= margin_m - lo_b[:, None, :, 3])
             & (lo_b[:, None, :, 1] <= margin_m - lo_a[:, :, None, 3])
         )
-    q, blk_a, blk_b = np.nonzero(meet)
+
+
+def _step_pairs_in_blocks(q: np.ndarray, blk_a: np.ndarray, blk_b: np.ndarray, ta: int, steps_a: np.ndarray, tb: int,
+                          steps_b: np.ndarray, frames: _AxisFrames, rows_a: np.ndarray, rows_b: np.ndarray,
+                          tolerance_m: float):
+    """``_near_step_pairs``'s (pair, i, j) inside the block pairs ``(q, blk_a, blk_b)`` (of
+    ``_meeting_blocks``; ``ta``, ``tb``: the horizons): every taking-part step pair of each, less
+    those b's bounding circle puts apart from a's box on a's axes."""
     if q.size == 0:
         empty = np.zeros(0, dtype=np.int64)
         return empty, empty, empty
@@ -838,8 +853,8 @@ def _near_step_pairs(boxes_a, radius_a, steps_a, boxes_b, radius_b, steps_b, mar
     step_a = blk_a[:, None] * _BLOCK_STEPS + block  # (Q, 8) steps of each block pair's a-block
     step_b = blk_b[:, None] * _BLOCK_STEPS + block
     # Flat rows of those steps (the padding past the horizon reads the last step; never taken part).
-    row_a = rows_a[q][:, None] + np.minimum(step_a, boxes_a.shape[1] - 1)
-    row_b = rows_b[q][:, None] + np.minimum(step_b, boxes_b.shape[1] - 1)
+    row_a = rows_a[q][:, None] + np.minimum(step_a, ta - 1)
+    row_b = rows_b[q][:, None] + np.minimum(step_b, tb - 1)
 
     def of_a(values):
         return np.take(values, row_a)[:, :, None]  # (Q, 8, 1)
@@ -968,42 +983,32 @@ def _apart_on_axes_of_a_as_boxes(dx, dy, cos_a, sin_a, half_length_a_m, half_wid
         )
 
 
-def trajectories_overlap_any_time(
-    traj_a: np.ndarray,
-    traj_b: np.ndarray,
-    valid_a: np.ndarray | None = None,
-    valid_b: np.ndarray | None = None,
-    tolerance_m: float = TOUCH_TOLERANCE_M,
-    z_a: np.ndarray | None = None,
-    z_b: np.ndarray | None = None,
-) -> AnyTimeOverlap:
-    """Does some box of ``traj_a`` ``(..., Ta, 5)`` overlap some box of ``traj_b`` ``(..., Tb, 5)``?
+class _AnyTimeSetUp(NamedTuple):
+    """What ``trajectories_overlap_any_time`` (and ``any_time_steps_read_b``) prepare before
+    their step pairs: the flattened pair, step radii, trajectory bounding boxes, the candidate
+    trajectory pairs (bounding boxes meet), the runs of repeated steps, the box rows and a's
+    axis frames."""
 
-    Crossing in space at any pair of times (the metrics' conflict, ``docs/metrics.md``, "Boxes
-    and overlap"). Leading dimensions broadcast; the horizons may differ. Only the sampled boxes
-    are compared, as the conflict is defined: an agent that moves more than its own length per
-    step can step over a thin crossing. Heights ``z_*`` ``(..., T*)`` (default None: 2-D): a pair
-    of boxes vertically apart does not cross (a road under a bridge).
+    fp: _FlatPair
+    ra_all: np.ndarray
+    rb_all: np.ndarray
+    aabb_a: np.ndarray
+    aabb_b: np.ndarray
+    cand: np.ndarray
+    repeats_a: np.ndarray
+    repeats_b: np.ndarray
+    first_a_of_run: np.ndarray
+    first_b_of_run: np.ndarray
+    a_rows: np.ndarray
+    b_rows: np.ndarray
+    frames: _AxisFrames
 
-    Cost: per-trajectory bounding boxes (O(T) each, computed on the un-broadcast inputs), then
-    for the trajectory pairs whose bounding boxes meet, blocks of 8 steps whose circle bounds
-    meet, then on each of their step pairs b's bounding circle against a's box on a's axes, then
-    the exact box test on the surviving step pairs (every filter rejects only boxes that are
-    apart by far more than rounding, so the filters change the cost, never the answer). A run of steps whose boxes are
-    bit-identical (a stopped car or ego: most of a busy scene's steps) is tested at its first
-    step only and the answer copied to the run: the same results to the bit, for far fewer pairs.
-    """
+
+def _any_time_set_up(traj_a, traj_b, valid_a, valid_b, z_a, z_b) -> _AnyTimeSetUp:
+    """``_AnyTimeSetUp`` of the any-time test's inputs."""
     fp = _flatten_pair(traj_a, traj_b, valid_a, valid_b, z_a, z_b)
     a_flat, va_flat, b_flat, vb_flat = fp.a, fp.valid_a, fp.b, fp.valid_b
-    ia_of, ib_of, lead = fp.ia_of, fp.ib_of, fp.lead
-    ta, tb = a_flat.shape[-2], b_flat.shape[-2]
-    num_pairs = ia_of.size
-
-    touched_a = np.zeros((num_pairs, ta), dtype=bool)
-    touched_b = np.zeros((num_pairs, tb), dtype=bool)
-    first_a = np.full(num_pairs, ta, dtype=np.int64)
-    pair_b = np.full(num_pairs, tb, dtype=np.int64)
-
+    ia_of, ib_of = fp.ia_of, fp.ib_of
     # Broad phase 1: trajectory bounding boxes.
     ra_all = _half_diagonal_m(a_flat)
     rb_all, aabb_b = _b_radius_and_aabb(fp, traj_b)
@@ -1033,6 +1038,47 @@ def trajectories_overlap_any_time(
         half_length_a_m=0.5 * a_rows[:, BoxColumn.LENGTH], half_width_a_m=0.5 * a_rows[:, BoxColumn.WIDTH],
         bx=np.ascontiguousarray(b_rows[:, 0]), by=np.ascontiguousarray(b_rows[:, 1]), radius_b_m=rb_all.ravel(),
     )
+    return _AnyTimeSetUp(fp, ra_all, rb_all, aabb_a, aabb_b, cand, repeats_a, repeats_b, first_a_of_run,
+                         first_b_of_run, a_rows, b_rows, frames)
+
+
+def trajectories_overlap_any_time(
+    traj_a: np.ndarray,
+    traj_b: np.ndarray,
+    valid_a: np.ndarray | None = None,
+    valid_b: np.ndarray | None = None,
+    tolerance_m: float = TOUCH_TOLERANCE_M,
+    z_a: np.ndarray | None = None,
+    z_b: np.ndarray | None = None,
+) -> AnyTimeOverlap:
+    """Does some box of ``traj_a`` ``(..., Ta, 5)`` overlap some box of ``traj_b`` ``(..., Tb, 5)``?
+
+    Crossing in space at any pair of times (the metrics' conflict, ``docs/metrics.md``, "Boxes
+    and overlap"). Leading dimensions broadcast; the horizons may differ. Only the sampled boxes
+    are compared, as the conflict is defined: an agent that moves more than its own length per
+    step can step over a thin crossing. Heights ``z_*`` ``(..., T*)`` (default None: 2-D): a pair
+    of boxes vertically apart does not cross (a road under a bridge).
+
+    Cost: per-trajectory bounding boxes (O(T) each, computed on the un-broadcast inputs), then
+    for the trajectory pairs whose bounding boxes meet, blocks of 8 steps whose circle bounds
+    meet, then on each of their step pairs b's bounding circle against a's box on a's axes, then
+    the exact box test on the surviving step pairs (every filter rejects only boxes that are
+    apart by far more than rounding, so the filters change the cost, never the answer). A run of steps whose boxes are
+    bit-identical (a stopped car or ego: most of a busy scene's steps) is tested at its first
+    step only and the answer copied to the run: the same results to the bit, for far fewer pairs.
+    """
+    fp, ra_all, rb_all, aabb_a, aabb_b, cand, repeats_a, repeats_b, first_a_of_run, first_b_of_run, a_rows, b_rows, \
+        frames = _any_time_set_up(traj_a, traj_b, valid_a, valid_b, z_a, z_b)
+    a_flat, b_flat = fp.a, fp.b
+    ia_of, ib_of, lead = fp.ia_of, fp.ib_of, fp.lead
+    ta, tb = a_flat.shape[-2], b_flat.shape[-2]
+    num_pairs = ia_of.size
+
+    touched_a = np.zeros((num_pairs, ta), dtype=bool)
+    touched_b = np.zeros((num_pairs, tb), dtype=bool)
+    first_a = np.full(num_pairs, ta, dtype=np.int64)
+    pair_b = np.full(num_pairs, tb, dtype=np.int64)
+
     chunk = max(1, _PAIRWISE_CHUNK_ELEMENTS // (ta * tb))
     # Boxes that overlap have bounding circles that meet; the margin keeps rounding (and the
     # tolerance, far below it) out of the blocks' decision.
@@ -1087,3 +1133,89 @@ def trajectories_overlap_any_time(
         touched_a=touched_a.reshape(lead + (ta,)),
         touched_b=touched_b.reshape(lead + (tb,)),
     )
+
+
+def any_time_steps_read_b(traj_a: np.ndarray, traj_b: np.ndarray, tolerance_m: float = TOUCH_TOLERANCE_M) -> np.ndarray:
+    """``(...)`` int64: ``any_time_steps_read(trajectories_overlap_any_time(traj_a, traj_b,
+    tolerance_m=tolerance_m))[1]`` to the bit (2-D, every finite step valid), without the rest of
+    the test: for each trajectory of ``traj_b`` ``(..., Tb, 5)``, how many leading steps reach
+    its last step whose box meets some box of ``traj_a`` ``(..., Ta, 5)`` (0: none meets). The
+    step record asks only this of its samples (how far to follow their heights,
+    ``RoadLevels.plan_touch_steps``).
+
+    The same broad phases and exact box test as the any-time test; only the last touching step
+    of each pair is searched for, so most exact tests are left out. First the block pairs of each
+    pair's highest b-block that meets a block of a: a pair touching there has its last step there
+    (no higher block can meet), and only the others are searched in their other blocks. In each
+    search the exact test goes first to each b step's nearest a step (by centres), then only to
+    the step pairs after the last hit so far (``_last_hits``): a hit at or before it changes no
+    answer. A run of repeated b steps counts as touched through its end, as the test copies it."""
+    fp, ra_all, rb_all, aabb_a, aabb_b, cand, _repeats_a, repeats_b, first_a_of_run, first_b_of_run, a_rows, b_rows, \
+        frames = _any_time_set_up(traj_a, traj_b, None, None, None, None)
+    a_flat, b_flat = fp.a, fp.b
+    ia_of, ib_of, lead = fp.ia_of, fp.ib_of, fp.lead
+    ta, tb = a_flat.shape[-2], b_flat.shape[-2]
+    last = np.full(ia_of.size, -1, dtype=np.int64)  # per pair: its last touching first-of-run b step
+    chunk = max(1, _PAIRWISE_CHUNK_ELEMENTS // (ta * tb))
+    block_margin_m = math.sqrt(max(tolerance_m, 0.0)) + _REJECT_MARGIN_M
+    for start in range(0, cand.size, chunk):
+        pairs = cand[start : start + chunk]
+        ia, ib = ia_of[pairs], ib_of[pairs]
+        steps_a = first_a_of_run[ia] & _circles_meet_aabb(a_flat[ia], ra_all[ia], aabb_b[ib])
+        steps_b = first_b_of_run[ib] & _circles_meet_aabb(b_flat[ib], rb_all[ib], aabb_a[ia])
+        meet = _meeting_blocks(a_flat[ia], ra_all[ia], steps_a, b_flat[ib], rb_all[ib], steps_b, block_margin_m)
+        b_meets = meet.any(axis=1)  # (n, Bb)
+        top = b_meets.shape[1] - 1 - np.argmax(b_meets[:, ::-1], axis=1)
+        at_top = meet & (np.arange(b_meets.shape[1]) == top[:, None])[:, None, :]
+        found = np.full(pairs.size, -1, dtype=np.int64)
+        for blocks in (at_top, None):
+            if blocks is None:  # the pairs not touching in their top block: all their other blocks
+                blocks = meet & ~at_top & (found < 0)[:, None, None]
+            p, i, j = _step_pairs_in_blocks(*np.nonzero(blocks), ta, steps_a, tb, steps_b, frames, ia * ta, ib * tb,
+                                            tolerance_m)
+            if p.size:
+                np.maximum(found, _last_hits(a_rows, b_rows, frames, ia[p] * ta + i, ib[p] * tb + j, p, j,
+                                             pairs.size, tb, tolerance_m), out=found)
+        last[pairs] = found
+    steps = np.zeros(ia_of.size, dtype=np.int64)
+    hit = np.flatnonzero(last >= 0)
+    if hit.size:
+        # Through the end of the run of repeated steps the last touching step starts.
+        after = np.arange(tb) > last[hit, None]
+        ends_run = after & ~repeats_b[ib_of[hit]]
+        steps[hit] = np.where(ends_run.any(axis=1), np.argmax(ends_run, axis=1), tb)
+    return steps.reshape(lead)
+
+
+def _last_hits(a_rows: np.ndarray, b_rows: np.ndarray, frames: _AxisFrames, row_a: np.ndarray, row_b: np.ndarray,
+               p: np.ndarray, j: np.ndarray, num_pairs: int, tb: int, tolerance_m: float) -> np.ndarray:
+    """``(num_pairs,)`` the last b step ``j`` among the step pairs ``(p, ·, j)`` (boxes at the flat
+    rows ``row_a`` of ``a_rows`` and ``row_b`` of ``b_rows``) whose boxes overlap
+    (``boxes_overlap``), -1 for a pair with none: each b step's nearest pair by centres first,
+    then only the pairs after the last hit so far (through ``_apart_on_axes_of_a_as_boxes``,
+    exact), as ``_hits_that_decide`` orders its rounds."""
+    last = np.full(num_pairs, -1, dtype=np.int64)
+    if p.size < _DECIDING_ROUNDS_MIN_PAIRS:
+        hit = boxes_overlap(np.take(a_rows, row_a, axis=0), np.take(b_rows, row_b, axis=0), tolerance_m)
+        np.maximum.at(last, p[hit], j[hit])
+        return last
+    dx = np.take(frames.bx, row_b) - np.take(frames.ax, row_a)
+    dy = np.take(frames.by, row_b) - np.take(frames.ay, row_a)
+    gap = dx * dx + dy * dy
+    key = p * tb + j
+    nearest = np.full(num_pairs * tb, np.inf)
+    np.minimum.at(nearest, key, gap)
+    first = (gap == nearest[key]) | np.isnan(gap)
+    tested = np.flatnonzero(first)
+    hit = boxes_overlap(np.take(a_rows, row_a[tested], axis=0), np.take(b_rows, row_b[tested], axis=0), tolerance_m)
+    np.maximum.at(last, p[tested[hit]], j[tested[hit]])
+    rest = np.flatnonzero(~first & (j > last[p]))
+    if rest.size:
+        ra, boxes_b = row_a[rest], np.take(b_rows, row_b[rest], axis=0)
+        apart = _apart_on_axes_of_a_as_boxes(dx[rest], dy[rest], np.take(frames.cos_a, ra), np.take(frames.sin_a, ra),
+                                             np.take(frames.half_length_a_m, ra), np.take(frames.half_width_a_m, ra),
+                                             boxes_b, tolerance_m)
+        near = np.flatnonzero(~apart)
+        hit = boxes_overlap(np.take(a_rows, ra[near], axis=0), boxes_b[near], tolerance_m)
+        np.maximum.at(last, p[rest[near[hit]]], j[rest[near[hit]]])
+    return last

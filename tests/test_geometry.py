@@ -434,6 +434,43 @@ def test_any_time_chunking_gives_the_same_answer(monkeypatch):
     assert whole.overlap.any()
 
 
+@pytest.mark.parametrize("chunk_elements", [None, 80 * 80 * 7])
+def test_any_time_steps_read_b_is_the_any_time_tests_steps_read(monkeypatch, chunk_elements):
+    """``any_time_steps_read_b`` (the step record's 2-D test: each sample's last step meeting the
+    plan) must give, to the bit, the b side of ``any_time_steps_read`` of the whole any-time test:
+    on a plan that drives and holds still, against samples queued along it (stopping, so runs of
+    repeated boxes that end past the last touching step), crossing it once, running beside it in
+    the next lane (near in every block, touching nowhere), with NaN steps; enough step pairs for
+    the nearest-first rounds (``_last_hits``), and, chunked, several chunks of pairs."""
+    import p4p_sumo.geometry as geometry
+    from p4p_sumo.geometry import any_time_steps_read, any_time_steps_read_b
+
+    if chunk_elements is not None:
+        monkeypatch.setattr(geometry, "_PAIRWISE_CHUNK_ELEMENTS", chunk_elements)
+    rng = np.random.default_rng(19)
+    steps = 80
+    plan = make_boxes(np.minimum(np.arange(steps) * 0.8, 40.0), 0.0, 0.0, 4.5, 2.0)
+    n, k = 30, 6
+    start_x = rng.uniform(-30, 60, (n, k, 1))
+    speed = rng.choice([0.0, 0.4, 1.2], (n, k, 1))
+    stop_at = rng.uniform(-10, 70, (n, k, 1))
+    x = np.minimum(start_x + speed * np.arange(steps), np.maximum(start_x, stop_at))
+    lateral = rng.choice([-3.6, -3.0, -1.0, 0.0, 2.1, 3.5], (n, k, 1)) + rng.normal(0, 0.1, (n, k, 1))
+    queued = make_boxes(x, lateral, rng.normal(0, 0.1, (n, k, 1)), 4.5, 1.9)
+    crossing = make_boxes(rng.uniform(0, 40, (10, k, 1)), -30 + 0.9 * np.arange(steps), np.pi / 2, 4.5, 1.9)
+    preds = np.concatenate([queued, crossing])
+    preds[rng.random(preds.shape[:-1]) < 0.05] = np.nan
+    want = any_time_steps_read(trajectories_overlap_any_time(plan, preds))[1]
+    np.testing.assert_array_equal(any_time_steps_read_b(plan, preds), want)
+    repeated = (preds[..., 1:, :] == preds[..., :-1, :]).all(-1)
+    ends_in_a_run = (want > 0) & (want < steps) & repeated[..., np.minimum(want, steps - 1) - 1]
+    assert ends_in_a_run.any()  # a last touch copied along a run of a stopped sample
+    assert (want == 0).any() and ((want > 0) & (want < steps)).any() and (want == steps).any()
+    # The plan's other sizes of batch: one sample, and a flat (n, T, 5) batch.
+    np.testing.assert_array_equal(any_time_steps_read_b(plan, preds[0, 0]), want[0, 0])
+    np.testing.assert_array_equal(any_time_steps_read_b(plan, preds.reshape(-1, steps, 5)), want.ravel())
+
+
 def test_tolerance_constant_is_small_but_positive():
     assert 0 < TOUCH_TOLERANCE_M < 1e-3
 

@@ -532,7 +532,7 @@ def test_the_step_records_touch_test_takes_the_p4p_predictors_answers(monkeypatc
     asked this step of the same plan and the samples it did not re-time: those pairs are looked
     up, only the others tested, and every answer is the fresh test's steps read, to the bit (on
     the step records of a p4p run on the overpass, with a car driving under the bridge)."""
-    from p4p_sumo.geometry import any_time_steps_read, trajectories_overlap_any_time
+    from p4p_sumo.geometry import any_time_steps_read, any_time_steps_read_b, trajectories_overlap_any_time
     from p4p_sumo.sumo import road_levels
     from p4p_sumo.sumo.road_levels import overlap_at_one_level
 
@@ -542,13 +542,13 @@ def test_the_step_records_touch_test_takes_the_p4p_predictors_answers(monkeypatc
 
     def counted(plan, boxes, *args, **kwargs):
         tested_rows.append(int(np.prod(np.shape(boxes)[:-2])))
-        return trajectories_overlap_any_time(plan, boxes, *args, **kwargs)
+        return any_time_steps_read_b(plan, boxes, *args, **kwargs)
 
     checked = 0
     for rec in out.scenario_log.steps:
         want = any_time_steps_read(trajectories_overlap_any_time(rec.ego_plan, rec.predictions))[1]
         levels = RoadLevels.for_scenario(scenario)
-        monkeypatch.setattr(road_levels, "trajectories_overlap_any_time", counted)
+        monkeypatch.setattr(road_levels, "any_time_steps_read_b", counted)
         tested_rows.clear()
         np.testing.assert_array_equal(levels.plan_touch_steps(rec.ego_plan, rec.predictions), want)  # none kept
         assert tested_rows == [rec.predictions.shape[0] * rec.predictions.shape[1]]
@@ -559,7 +559,7 @@ def test_the_step_records_touch_test_takes_the_p4p_predictors_answers(monkeypatc
         part = rec.predictions[:, :4]
         overlap_at_one_level(levels, trajectories_overlap_any_time, rec.ego_plan, part.reshape((-1,) + part.shape[2:]),
                              0.0, np.zeros(part.shape[0] * part.shape[1]))
-        monkeypatch.setattr(road_levels, "trajectories_overlap_any_time", counted)
+        monkeypatch.setattr(road_levels, "any_time_steps_read_b", counted)
         tested_rows.clear()
         np.testing.assert_array_equal(levels.plan_touch_steps(rec.ego_plan, rec.predictions), want)
         asked = {row.tobytes() for row in part.reshape(-1, part.shape[-2] * part.shape[-1])}

@@ -28,8 +28,9 @@ import shapely
 
 from p4p_sumo.converters.lane_graph import LanePiece, find_crossings, height_at, repair_lanes
 from p4p_sumo.geometry import (
-    TOUCH_TOLERANCE_M, AnyTimeOverlap, BoxColumn, SameTimeOverlap, any_time_steps_read, box_meets_path, boxes_overlap,
-    same_time_steps_read, trajectories_overlap_any_time, trajectories_overlap_same_time, vertically_apart,
+    TOUCH_TOLERANCE_M, AnyTimeOverlap, BoxColumn, SameTimeOverlap, any_time_steps_read, any_time_steps_read_b,
+    box_meets_path, boxes_overlap, same_time_steps_read, trajectories_overlap_any_time, trajectories_overlap_same_time,
+    vertically_apart,
 )
 from p4p_sumo.scenario import Scenario, StateColumn, Tracks
 
@@ -288,19 +289,21 @@ class RoadLevels:
         (``geometry.any_time_steps_read`` of the 2-D ``trajectories_overlap_any_time``; 0: it
         meets the plan nowhere in plan view). A pair's answer depends on its two trajectories
         alone, so the pairs a test of this plan answered before (``_touches``, by the exact boxes)
-        are looked up and only the others tested: the same answers to the bit. (What this
-        answers is not kept: the step record, its caller, asks last.)"""
+        are looked up and only the others tested: the same answers to the bit. They are tested
+        by ``geometry.any_time_steps_read_b``, which searches only each trajectory's last step
+        meeting the plan (the rest of the any-time test is not read here). (What this answers
+        is not kept: the step record, its caller, asks last.)"""
         plan_boxes = np.ascontiguousarray(plan_boxes, dtype=np.float64)
         boxes = np.ascontiguousarray(boxes, dtype=np.float64)
         lead, tail = boxes.shape[:-2], boxes.shape[-2:]
         known = self._touches.get(plan_boxes.tobytes())
         if not known:  # a plan no test kept answers of (a cv run's): no look-up at all
-            return any_time_steps_read(trajectories_overlap_any_time(plan_boxes, boxes))[1]
+            return any_time_steps_read_b(plan_boxes, boxes)
         flat = boxes.reshape((-1,) + tail)
         steps = np.array([known.get(row.tobytes(), -1) for row in flat], dtype=np.int64)
         new = np.flatnonzero(steps < 0)
         if new.size:
-            steps[new] = any_time_steps_read(trajectories_overlap_any_time(plan_boxes, flat[new]))[1]
+            steps[new] = any_time_steps_read_b(plan_boxes, flat[new])
         return steps.reshape(lead)
 
     def remember_plan_touches(self, plan_boxes: np.ndarray, boxes: np.ndarray, tested: AnyTimeOverlap) -> None:
