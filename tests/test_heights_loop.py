@@ -487,6 +487,37 @@ def test_the_step_records_sample_heights_are_followed_only_as_far_as_the_metrics
     assert cut > 0  # some samples' heights stop before their ends
 
 
+def test_a_path_given_twice_is_followed_once_as_far_as_its_copies_ask(monkeypatch):
+    """``follow_paths`` of a batch holding copies of one path (a standing agent's samples, one
+    box repeated) follows each distinct path once, as far as the most any copy asks, and gives
+    every row, to the bit, its own answer: the fresh follow of that row alone, NaN after its own
+    steps (on paths along the ramps and bridge of a generated overpass)."""
+    levels, xy, heading, start = _stop_and_go_paths()
+    n = 12
+    pick = np.r_[np.arange(n), np.arange(n), np.arange(0, n, 3)]  # every path twice, some three times
+    rng = np.random.default_rng(4)
+    needed = rng.integers(1, xy.shape[1] + 1, pick.size)
+    followed = []
+    plain_follow_on = RoadLevels._follow_on
+
+    def counted(self, out, paths, *args):
+        followed.append(paths.size)
+        return plain_follow_on(self, out, paths, *args)
+
+    monkeypatch.setattr(RoadLevels, "_follow_on", counted)
+    fresh = RoadLevels(levels.xy, levels.road_z_m, levels.heading_rad, levels.grid)
+    got = fresh.follow_paths(xy[pick], heading[pick], start[pick], steps_needed=needed)
+    assert followed == [n]
+    for row, (i, k) in enumerate(zip(pick, needed)):
+        alone = RoadLevels(levels.xy, levels.road_z_m, levels.heading_rad, levels.grid)
+        np.testing.assert_array_equal(got[row], alone.follow_paths(xy[i], heading[i], start[i], steps_needed=k))
+    # What was kept is the longest follow of each: asked again as far, nothing is followed.
+    followed.clear()
+    again = fresh.follow_paths(xy[pick], heading[pick], start[pick], steps_needed=needed)
+    np.testing.assert_array_equal(again, got)
+    assert followed == []
+
+
 @pytest.mark.parametrize("test_name", ["same_time", "any_time"])
 def test_hits_followed_only_as_far_as_the_test_reads_give_the_whole_follows_answers(test_name):
     """``overlap_at_one_level`` follows each 2-D hit (and the plan) only through the last step

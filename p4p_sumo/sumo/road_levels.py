@@ -437,23 +437,37 @@ class RoadLevels:
         # (``_followed`` keeps each answer's exact leading steps).
         inputs = np.concatenate([flat_xy.reshape(start.size, -1), heading, start[:, None]], axis=1)
         keys = [row.tobytes() for row in inputs]
+        # A path given more than once (the p4p predictor's samples of a standing agent, one box
+        # repeated) is followed once, as far as the most any of its copies asks, and copied.
         known = self._followed
         new, done = [], []  # paths to follow further, and the steps of each already followed
+        follower: dict[bytes, int] = {}  # the row that follows each path of ``new``
+        copies = []  # (row, the row it copies)
+        reach = needed.copy()  # how far each row of ``new`` follows
         for i, (key, n) in enumerate(zip(keys, needed.tolist())):
             kept = known.get(key)
             m = 0 if kept is None else kept.size
             if m:
                 out[i, : min(m, n)] = kept[:n]
             if m < n:
-                new.append(i)
-                done.append(m)
+                first = follower.get(key)
+                if first is None:
+                    follower[key] = i
+                    new.append(i)
+                    done.append(m)
+                else:
+                    copies.append((i, first))
+                    reach[first] = max(reach[first], n)
         if new:
             new, done = np.array(new), np.array(done, dtype=np.int64)
-            self._follow_on(out, new, done, flat_xy, heading, start, needed)
+            self._follow_on(out, new, done, flat_xy, heading, start, reach)
             if len(known) + new.size > FOLLOWED_PATHS_KEPT:
                 known.clear()
             for i in new.tolist():
-                known[keys[i]] = out[i, : needed[i]].copy()
+                known[keys[i]] = out[i, : reach[i]].copy()
+            for i, first in copies:
+                out[i, : needed[i]] = out[first, : needed[i]]
+            out[np.arange(steps) >= needed[:, None]] = np.nan  # a row followed further for a copy
         return out.reshape(lead + (steps,))
 
     def _follow_on(self, out: np.ndarray, paths: np.ndarray, done: np.ndarray, flat_xy: np.ndarray,
