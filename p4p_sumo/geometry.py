@@ -1042,6 +1042,29 @@ def _any_time_set_up(traj_a, traj_b, valid_a, valid_b, z_a, z_b) -> _AnyTimeSetU
                          first_b_of_run, a_rows, b_rows, frames)
 
 
+def _block_margin_m(tolerance_m: float) -> float:
+    """How near (m) two blocks' circle bounds must come for their step pairs to be looked at:
+    boxes that overlap have bounding circles that meet; the margin keeps rounding (and the
+    tolerance, far below it) out of the blocks' decision."""
+    return math.sqrt(max(tolerance_m, 0.0)) + _REJECT_MARGIN_M
+
+
+def _candidate_chunks(su: _AnyTimeSetUp):
+    """The candidate trajectory pairs of ``su`` in chunks of at most ``_PAIRWISE_CHUNK_ELEMENTS``
+    step pairs: ``(pairs, ia, ib, steps_a, steps_b)``, the chunk's batch indices, each side's
+    trajectory, and (broad phase 2) the steps of each side that take part: the first of a run,
+    whose circle meets the other side's trajectory bounding box."""
+    fp = su.fp
+    ta, tb = fp.a.shape[-2], fp.b.shape[-2]
+    chunk = max(1, _PAIRWISE_CHUNK_ELEMENTS // (ta * tb))
+    for start in range(0, su.cand.size, chunk):
+        pairs = su.cand[start : start + chunk]
+        ia, ib = fp.ia_of[pairs], fp.ib_of[pairs]
+        steps_a = su.first_a_of_run[ia] & _circles_meet_aabb(fp.a[ia], su.ra_all[ia], su.aabb_b[ib])
+        steps_b = su.first_b_of_run[ib] & _circles_meet_aabb(fp.b[ib], su.rb_all[ib], su.aabb_a[ia])
+        yield pairs, ia, ib, steps_a, steps_b
+
+
 def trajectories_overlap_any_time(
     traj_a: np.ndarray,
     traj_b: np.ndarray,
@@ -1067,8 +1090,9 @@ def trajectories_overlap_any_time(
     bit-identical (a stopped car or ego: most of a busy scene's steps) is tested at its first
     step only and the answer copied to the run: the same results to the bit, for far fewer pairs.
     """
-    fp, ra_all, rb_all, aabb_a, aabb_b, cand, repeats_a, repeats_b, first_a_of_run, first_b_of_run, a_rows, b_rows, \
-        frames = _any_time_set_up(traj_a, traj_b, valid_a, valid_b, z_a, z_b)
+    su = _any_time_set_up(traj_a, traj_b, valid_a, valid_b, z_a, z_b)
+    fp, ra_all, rb_all, repeats_a, repeats_b, a_rows, b_rows, frames = (
+        su.fp, su.ra_all, su.rb_all, su.repeats_a, su.repeats_b, su.a_rows, su.b_rows, su.frames)
     a_flat, b_flat = fp.a, fp.b
     ia_of, ib_of, lead = fp.ia_of, fp.ib_of, fp.lead
     ta, tb = a_flat.shape[-2], b_flat.shape[-2]
@@ -1079,17 +1103,8 @@ def trajectories_overlap_any_time(
     first_a = np.full(num_pairs, ta, dtype=np.int64)
     pair_b = np.full(num_pairs, tb, dtype=np.int64)
 
-    chunk = max(1, _PAIRWISE_CHUNK_ELEMENTS // (ta * tb))
-    # Boxes that overlap have bounding circles that meet; the margin keeps rounding (and the
-    # tolerance, far below it) out of the blocks' decision.
-    block_margin_m = math.sqrt(max(tolerance_m, 0.0)) + _REJECT_MARGIN_M
-    for start in range(0, cand.size, chunk):
-        pairs = cand[start : start + chunk]
-        ia, ib = ia_of[pairs], ib_of[pairs]
-        # Broad phase 2: only the steps of each side whose circle meets the other side's
-        # trajectory bounding box can take part in a crossing.
-        steps_a = first_a_of_run[ia] & _circles_meet_aabb(a_flat[ia], ra_all[ia], aabb_b[ib])
-        steps_b = first_b_of_run[ib] & _circles_meet_aabb(b_flat[ib], rb_all[ib], aabb_a[ia])
+    block_margin_m = _block_margin_m(tolerance_m)
+    for pairs, ia, ib, steps_a, steps_b in _candidate_chunks(su):
         # Broad phase 3: blocks of steps, then b's bounding circle against a's box on a's axes.
         p, i, j = _near_step_pairs(a_flat[ia], ra_all[ia], steps_a, b_flat[ib], rb_all[ib], steps_b, block_margin_m,
                                    frames, ia * ta, ib * tb, tolerance_m)
@@ -1150,19 +1165,14 @@ def any_time_steps_read_b(traj_a: np.ndarray, traj_b: np.ndarray, tolerance_m: f
     search the exact test goes first to each b step's nearest a step (by centres), then only to
     the step pairs after the last hit so far (``_last_hits``): a hit at or before it changes no
     answer. A run of repeated b steps counts as touched through its end, as the test copies it."""
-    fp, ra_all, rb_all, aabb_a, aabb_b, cand, _repeats_a, repeats_b, first_a_of_run, first_b_of_run, a_rows, b_rows, \
-        frames = _any_time_set_up(traj_a, traj_b, None, None, None, None)
+    su = _any_time_set_up(traj_a, traj_b, None, None, None, None)
+    fp, ra_all, rb_all, a_rows, b_rows, frames = su.fp, su.ra_all, su.rb_all, su.a_rows, su.b_rows, su.frames
     a_flat, b_flat = fp.a, fp.b
-    ia_of, ib_of, lead = fp.ia_of, fp.ib_of, fp.lead
+    ib_of, lead = fp.ib_of, fp.lead
     ta, tb = a_flat.shape[-2], b_flat.shape[-2]
-    last = np.full(ia_of.size, -1, dtype=np.int64)  # per pair: its last touching first-of-run b step
-    chunk = max(1, _PAIRWISE_CHUNK_ELEMENTS // (ta * tb))
-    block_margin_m = math.sqrt(max(tolerance_m, 0.0)) + _REJECT_MARGIN_M
-    for start in range(0, cand.size, chunk):
-        pairs = cand[start : start + chunk]
-        ia, ib = ia_of[pairs], ib_of[pairs]
-        steps_a = first_a_of_run[ia] & _circles_meet_aabb(a_flat[ia], ra_all[ia], aabb_b[ib])
-        steps_b = first_b_of_run[ib] & _circles_meet_aabb(b_flat[ib], rb_all[ib], aabb_a[ia])
+    last = np.full(fp.ia_of.size, -1, dtype=np.int64)  # per pair: its last touching first-of-run b step
+    block_margin_m = _block_margin_m(tolerance_m)
+    for pairs, ia, ib, steps_a, steps_b in _candidate_chunks(su):
         meet = _meeting_blocks(a_flat[ia], ra_all[ia], steps_a, b_flat[ib], rb_all[ib], steps_b, block_margin_m)
         b_meets = meet.any(axis=1)  # (n, Bb)
         top = b_meets.shape[1] - 1 - np.argmax(b_meets[:, ::-1], axis=1)
@@ -1177,12 +1187,12 @@ def any_time_steps_read_b(traj_a: np.ndarray, traj_b: np.ndarray, tolerance_m: f
                 np.maximum(found, _last_hits(a_rows, b_rows, frames, ia[p] * ta + i, ib[p] * tb + j, p, j,
                                              pairs.size, tb, tolerance_m), out=found)
         last[pairs] = found
-    steps = np.zeros(ia_of.size, dtype=np.int64)
+    steps = np.zeros(fp.ia_of.size, dtype=np.int64)
     hit = np.flatnonzero(last >= 0)
     if hit.size:
         # Through the end of the run of repeated steps the last touching step starts.
         after = np.arange(tb) > last[hit, None]
-        ends_run = after & ~repeats_b[ib_of[hit]]
+        ends_run = after & ~su.repeats_b[ib_of[hit]]
         steps[hit] = np.where(ends_run.any(axis=1), np.argmax(ends_run, axis=1), tb)
     return steps.reshape(lead)
 
