@@ -487,6 +487,37 @@ def test_the_step_records_sample_heights_are_followed_only_as_far_as_the_metrics
     assert cut > 0  # some samples' heights stop before their ends
 
 
+def test_a_path_given_twice_is_followed_once_as_far_as_its_copies_ask(monkeypatch):
+    """``follow_paths`` of a batch holding copies of one path (a standing agent's samples, one
+    box repeated) follows each distinct path once, as far as the most any copy asks, and gives
+    every row, to the bit, its own answer: the fresh follow of that row alone, NaN after its own
+    steps (on paths along the ramps and bridge of a generated overpass)."""
+    levels, xy, heading, start = _stop_and_go_paths()
+    n = 12
+    pick = np.r_[np.arange(n), np.arange(n), np.arange(0, n, 3)]  # every path twice, some three times
+    rng = np.random.default_rng(4)
+    needed = rng.integers(1, xy.shape[1] + 1, pick.size)
+    followed = []
+    plain_follow_on = RoadLevels._follow_on
+
+    def counted(self, out, paths, *args):
+        followed.append(paths.size)
+        return plain_follow_on(self, out, paths, *args)
+
+    monkeypatch.setattr(RoadLevels, "_follow_on", counted)
+    fresh = RoadLevels(levels.xy, levels.road_z_m, levels.heading_rad, levels.grid)
+    got = fresh.follow_paths(xy[pick], heading[pick], start[pick], steps_needed=needed)
+    assert followed == [n]
+    for row, (i, k) in enumerate(zip(pick, needed)):
+        alone = RoadLevels(levels.xy, levels.road_z_m, levels.heading_rad, levels.grid)
+        np.testing.assert_array_equal(got[row], alone.follow_paths(xy[i], heading[i], start[i], steps_needed=k))
+    # What was kept is the longest follow of each: asked again as far, nothing is followed.
+    followed.clear()
+    again = fresh.follow_paths(xy[pick], heading[pick], start[pick], steps_needed=needed)
+    np.testing.assert_array_equal(again, got)
+    assert followed == []
+
+
 @pytest.mark.parametrize("test_name", ["same_time", "any_time"])
 def test_hits_followed_only_as_far_as_the_test_reads_give_the_whole_follows_answers(test_name):
     """``overlap_at_one_level`` follows each 2-D hit (and the plan) only through the last step
@@ -532,7 +563,7 @@ def test_the_step_records_touch_test_takes_the_p4p_predictors_answers(monkeypatc
     asked this step of the same plan and the samples it did not re-time: those pairs are looked
     up, only the others tested, and every answer is the fresh test's steps read, to the bit (on
     the step records of a p4p run on the overpass, with a car driving under the bridge)."""
-    from p4p_sumo.geometry import any_time_steps_read, trajectories_overlap_any_time
+    from p4p_sumo.geometry import any_time_steps_read, any_time_steps_read_b, trajectories_overlap_any_time
     from p4p_sumo.sumo import road_levels
     from p4p_sumo.sumo.road_levels import overlap_at_one_level
 
@@ -542,13 +573,13 @@ def test_the_step_records_touch_test_takes_the_p4p_predictors_answers(monkeypatc
 
     def counted(plan, boxes, *args, **kwargs):
         tested_rows.append(int(np.prod(np.shape(boxes)[:-2])))
-        return trajectories_overlap_any_time(plan, boxes, *args, **kwargs)
+        return any_time_steps_read_b(plan, boxes, *args, **kwargs)
 
     checked = 0
     for rec in out.scenario_log.steps:
         want = any_time_steps_read(trajectories_overlap_any_time(rec.ego_plan, rec.predictions))[1]
         levels = RoadLevels.for_scenario(scenario)
-        monkeypatch.setattr(road_levels, "trajectories_overlap_any_time", counted)
+        monkeypatch.setattr(road_levels, "any_time_steps_read_b", counted)
         tested_rows.clear()
         np.testing.assert_array_equal(levels.plan_touch_steps(rec.ego_plan, rec.predictions), want)  # none kept
         assert tested_rows == [rec.predictions.shape[0] * rec.predictions.shape[1]]
@@ -559,7 +590,7 @@ def test_the_step_records_touch_test_takes_the_p4p_predictors_answers(monkeypatc
         part = rec.predictions[:, :4]
         overlap_at_one_level(levels, trajectories_overlap_any_time, rec.ego_plan, part.reshape((-1,) + part.shape[2:]),
                              0.0, np.zeros(part.shape[0] * part.shape[1]))
-        monkeypatch.setattr(road_levels, "trajectories_overlap_any_time", counted)
+        monkeypatch.setattr(road_levels, "any_time_steps_read_b", counted)
         tested_rows.clear()
         np.testing.assert_array_equal(levels.plan_touch_steps(rec.ego_plan, rec.predictions), want)
         asked = {row.tobytes() for row in part.reshape(-1, part.shape[-2] * part.shape[-1])}
