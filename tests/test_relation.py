@@ -373,3 +373,29 @@ def test_scene_features_import_without_torch():
 
     code = "import sys, p4p_sumo.models.scene_features, p4p_sumo.relation.features; print('torch' in sys.modules)"
     assert subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.strip() == "False"
+
+
+def test_a_weights_file_is_read_once_per_process_until_it_changes(tmp_path, monkeypatch):
+    """Every closed-loop run of a compare worker loads the relation weights (the reactive agents,
+    the p4p predictors): the second load of an unchanged file shares the first's net, whose
+    answers are those of a fresh load; a file written again is read again."""
+    import os
+
+    from p4p_sumo.relation import model
+
+    path = tmp_path / "rel.pt"
+    save_weights(_small_net(1), path)
+    reads = []
+    monkeypatch.setattr(model, "load_weights", lambda p: reads.append(p) or load_weights(p))
+    first, second = RelationPredictor.load(path), RelationPredictor.load(path)
+    assert len(reads) == 1 and second.net is first.net
+    s = crossing_scenario()
+    args = (s.tracks.states[:, :11], s.tracks.valid[:, :11], s.tracks.object_types, [0, 1], [1, 0])
+    fresh = RelationPredictor(*load_weights(path))
+    p_fresh = fresh.predict_yield_probability(*args, fresh.lane_map_from_road_map(s.road_map))
+    assert np.array_equal(second.predict_yield_probability(*args, second.lane_map_from_road_map(s.road_map)), p_fresh)
+    save_weights(_small_net(2), path)
+    os.utime(path, ns=(1, 1))  # another modification time for certain, however coarse the clock
+    third = RelationPredictor.load(path)
+    assert len(reads) == 2 and third.net is not first.net
+    assert not torch.equal(third.net.head[0].weight, first.net.head[0].weight)

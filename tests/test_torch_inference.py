@@ -138,10 +138,15 @@ def test_the_closed_loop_predictors_run_their_networks_in_the_scope(womd_sample)
     predictor.compute_predicted_trajectories(obs)
     assert seen == [True] and not subnormals_flushed()
 
-    relation = RelationPredictor.load()
-    seen = _flushing_seen_in_forward(relation.net)
+    relation = RelationPredictor.load()  # the process's shared net: the hook goes again after
+    seen: list[bool] = []
+    hook = relation.net.register_forward_hook(lambda *_: seen.append(subnormals_flushed()))
     ego = womd_sample.sdc_track_index
     others = [i for i in np.flatnonzero(tracks.valid[:, 10]) if i != ego][:3]
-    relation.predict_yield_probability(tracks.states[:, :11], tracks.valid[:, :11], tracks.object_types,
-                                       [ego] * len(others), others, relation.lane_map_from_road_map(womd_sample.road_map))
+    try:
+        relation.predict_yield_probability(tracks.states[:, :11], tracks.valid[:, :11], tracks.object_types,
+                                           [ego] * len(others), others,
+                                           relation.lane_map_from_road_map(womd_sample.road_map))
+    finally:
+        hook.remove()
     assert seen == [True] and not subnormals_flushed()

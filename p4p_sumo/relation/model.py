@@ -24,6 +24,8 @@ Weights file: ``torch.save`` of a plain dict ``{"format", "config", "state_dict"
 
 from __future__ import annotations
 
+import copy
+
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -104,6 +106,40 @@ def load_weights(path: str | Path) -> tuple[RelationNet, dict]:
     return restore_net(blob, RelationNet, "relation weights", path, RelationWeightsError)
 
 
+class _LoadedNets:
+    """The relation nets this process has loaded, by file (resolved path, size, modification
+    time: a file written again is loaded again) and device (``Module.to`` moves a net in place,
+    so each device has its own copy). A few entries at most: a process uses one or two files."""
+
+    MAX_ENTRIES = 4
+
+    def __init__(self):
+        self._nets: dict[tuple, tuple[RelationNet, dict]] = {}
+
+    def get(self, path: Path, device: str) -> tuple[RelationNet, dict]:
+        """``(net, a copy of its meta)`` of the weights file ``path`` on ``device``."""
+        try:
+            stat = path.stat()
+            key = (str(path.resolve()), stat.st_size, stat.st_mtime_ns, str(device))
+        except OSError:
+            key = None  # load_weights names the missing file
+        if key is None or key not in self._nets:
+            net, meta = load_weights(path)
+            if key is None:
+                return net, meta
+            while len(self._nets) >= self.MAX_ENTRIES:
+                self._nets.pop(next(iter(self._nets)))
+            self._nets[key] = (net.to(device).eval(), meta)
+        net, meta = self._nets[key]
+        return net, copy.deepcopy(meta)
+
+    def clear(self) -> None:
+        self._nets.clear()
+
+
+_LOADED_NETS = _LoadedNets()
+
+
 class RelationPredictor:
     """P(agent yields to ego) for (ego, agent) pairs of one observation."""
 
@@ -123,8 +159,14 @@ class RelationPredictor:
     @classmethod
     def load(cls, path: str | Path | None = None, device: str = "cpu",
              num_threads: int | None = DEFAULT_NUM_THREADS) -> "RelationPredictor":
-        """From ``path``, or the weights shipped in the package when ``path`` is None."""
-        net, meta = load_weights(DEFAULT_WEIGHTS if path is None else path)
+        """From ``path``, or the weights shipped in the package when ``path`` is None.
+
+        The loaded net is kept for the process (``_LOADED_NETS``): every closed-loop run of a
+        ``compare`` worker loads the same file, for the reactive agents and again for the
+        ``p4p`` predictors (4-8 ms CPU each). Inference never changes the net (eval mode,
+        ``torch.inference_mode``), so the predictors of one process can share it."""
+        weights = Path(DEFAULT_WEIGHTS if path is None else path)
+        net, meta = _LOADED_NETS.get(weights, device)
         return cls(net, meta, device, num_threads)
 
     @property
