@@ -190,3 +190,41 @@ def test_goal_set_equals_the_torch_form(busy_inputs):
             chosen, gains = select_goal_set(*case)
             ref_chosen, ref_gains = _goal_set_in_torch(*case)
             assert torch.equal(chosen, ref_chosen) and torch.equal(gains, ref_gains)
+
+
+@pytest.mark.parametrize("kind", ["tnt", "densetnt"])
+def test_frame_memo_gives_the_batches_built_from_scratch(kind):
+    """``FrameMemo`` keeps the lane slots and lane candidates of agents whose origin, heading and
+    speed did not change since the last step: over consecutive logged steps of the busy bundled
+    scene (parked and queued cars stand still, the others move; at the third step a different
+    set of agents is predicted, some of them new to the memo) the batches equal the ones built
+    without it, array for array, and the memo did keep rows."""
+    from p4p_sumo.trajectory_models.features import FrameMemo
+
+    scenario = load_scenario(None, BUSY_SCENE)
+    features = load_predictor(kind).features
+    lane_map = LaneMap.from_road_map(scenario.road_map, features.scene_config())
+    cmap = CandidateMap.from_lane_map(lane_map, features.lane_candidate_spacing_m)
+    memo = FrameMemo()
+    reused = 0
+    for step, pick in ((10, slice(0, 60)), (11, slice(0, 60)), (12, slice(20, None)), (13, slice(20, None))):
+        obs = _observation(scenario, step)
+        rows = obs.scored_indices[pick]
+        kept = set(memo._entries)
+        fresh = build_agent_batch(obs.history, obs.history_valid, obs.object_types, rows, lane_map, cmap, features)
+        remembered = build_agent_batch(obs.history, obs.history_valid, obs.object_types, rows, lane_map, cmap, features,
+                                       memo)
+        for name in ("vectors", "vector_mask", "polyline_mask", "candidates", "candidate_mask", "origin_xy", "heading_rad"):
+            assert np.array_equal(getattr(fresh, name), getattr(remembered, name)), (step, name)
+        reused += len(kept & set(memo._entries))
+    assert reused > 40  # the memo was used, not only filled
+    # A map without lanes: no lane slots and only the grid as candidates, with the memo as without.
+    from p4p_sumo.scenario import RoadMap
+
+    bare = LaneMap.from_road_map(RoadMap(), features.scene_config())
+    bare_cmap = CandidateMap.from_lane_map(bare, features.lane_candidate_spacing_m)
+    for _ in range(2):
+        with_memo = build_agent_batch(obs.history, obs.history_valid, obs.object_types, rows, bare, bare_cmap, features, memo)
+    plain = build_agent_batch(obs.history, obs.history_valid, obs.object_types, rows, bare, bare_cmap, features)
+    assert with_memo.vectors.shape[1] == features.max_agents
+    assert np.array_equal(with_memo.vectors, plain.vectors) and np.array_equal(with_memo.candidates, plain.candidates)

@@ -212,32 +212,37 @@ def thin_to_cap_per_agent(owner: np.ndarray, points_xy: np.ndarray, num_agents: 
     return keep
 
 
-def candidate_batch(candidate_map: CandidateMap, origin_xy: np.ndarray, heading_rad: np.ndarray,
-                    speed_mps: np.ndarray, config: TrajectoryFeatureConfig) -> tuple[np.ndarray, np.ndarray]:
-    """Every agent's candidates ``(x, y, is_lane)``, agent frame, metres, padded with zeros:
-    ``(N, M, 3)`` float32 and each agent's count ``(N,)``: lane points in reach (thinned when
-    too many), then the grid."""
-    grid = config.grid_points_m()
+def lane_candidates(candidate_map: CandidateMap, origin_xy: np.ndarray, heading_rad: np.ndarray,
+                    speed_mps: np.ndarray, config: TrajectoryFeatureConfig) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Every agent's lane candidates: the lane points in reach (thinned when too many), agent
+    frame, metres, as flat ``owner`` (non-decreasing agent index), ``x`` and ``y`` float64 arrays.
+    An agent's points depend on its own origin, heading and speed alone (``FrameMemo``)."""
     n = origin_xy.shape[0]
     if len(candidate_map) == 0 or n == 0:
-        lane_counts = np.zeros(n, dtype=np.int64)
-        owner, lane_x, lane_y = lane_counts, np.zeros(0), np.zeros(0)
-    else:
-        # The rotation of ``frame_rotations`` written out: (N, L) arithmetic, no (N, L, 2) copies.
-        dx = candidate_map.points_xy[None, :, 0] - origin_xy[:, 0, None]
-        dy = candidate_map.points_xy[None, :, 1] - origin_xy[:, 1, None]
-        a = np.pi / 2.0 - np.asarray(heading_rad, dtype=np.float64)
-        c, s = np.cos(a)[:, None], np.sin(a)[:, None]
-        local_x, local_y = c * dx - s * dy, s * dx + c * dy
-        dist2 = dx * dx + dy * dy  # no square root: compared with reach squared
-        ok = (dist2 <= (reach_m(speed_mps, config) ** 2)[:, None]) & (local_y >= -config.behind_limit_m)
-        flat = np.flatnonzero(ok)  # agent by agent, each in map order
-        owner = flat // ok.shape[1]
-        lane_x, lane_y = local_x.ravel()[flat], local_y.ravel()[flat]
-        keep = thin_to_cap_per_agent(owner, np.stack([lane_x, lane_y], axis=-1), n, config.lane_candidate_spacing_m,
-                                     config.max_lane_candidates)
-        owner, lane_x, lane_y = owner[keep], lane_x[keep], lane_y[keep]
-        lane_counts = np.bincount(owner, minlength=n)
+        return np.zeros(0, dtype=np.int64), np.zeros(0), np.zeros(0)
+    # The rotation of ``frame_rotations`` written out: (N, L) arithmetic, no (N, L, 2) copies.
+    dx = candidate_map.points_xy[None, :, 0] - origin_xy[:, 0, None]
+    dy = candidate_map.points_xy[None, :, 1] - origin_xy[:, 1, None]
+    a = np.pi / 2.0 - np.asarray(heading_rad, dtype=np.float64)
+    c, s = np.cos(a)[:, None], np.sin(a)[:, None]
+    local_x, local_y = c * dx - s * dy, s * dx + c * dy
+    dist2 = dx * dx + dy * dy  # no square root: compared with reach squared
+    ok = (dist2 <= (reach_m(speed_mps, config) ** 2)[:, None]) & (local_y >= -config.behind_limit_m)
+    flat = np.flatnonzero(ok)  # agent by agent, each in map order
+    owner = flat // ok.shape[1]
+    lane_x, lane_y = local_x.ravel()[flat], local_y.ravel()[flat]
+    keep = thin_to_cap_per_agent(owner, np.stack([lane_x, lane_y], axis=-1), n, config.lane_candidate_spacing_m,
+                                 config.max_lane_candidates)
+    return owner[keep], lane_x[keep], lane_y[keep]
+
+
+def candidate_layout(owner: np.ndarray, lane_x: np.ndarray, lane_y: np.ndarray, num_agents: int,
+                     config: TrajectoryFeatureConfig) -> tuple[np.ndarray, np.ndarray]:
+    """``lane_candidates``' points and the grid, padded with zeros: ``(N, M, 3)`` float32
+    ``(x, y, is_lane)`` and each agent's count ``(N,)``; an agent's lane points, then the grid."""
+    grid = config.grid_points_m()
+    n = num_agents
+    lane_counts = np.bincount(owner, minlength=n)
     counts = lane_counts + len(grid)
     out = np.zeros((n, int(counts.max(initial=0)), CANDIDATE_DIM), dtype=np.float32)
     slot = np.arange(owner.size) - (np.cumsum(lane_counts) - lane_counts)[owner]
@@ -245,6 +250,15 @@ def candidate_batch(candidate_map: CandidateMap, origin_xy: np.ndarray, heading_
     grid_slots = lane_counts[:, None] + np.arange(len(grid))  # (N, G): right after the lane points
     out[np.arange(n)[:, None], grid_slots, :2] = grid
     return out, counts
+
+
+def candidate_batch(candidate_map: CandidateMap, origin_xy: np.ndarray, heading_rad: np.ndarray,
+                    speed_mps: np.ndarray, config: TrajectoryFeatureConfig) -> tuple[np.ndarray, np.ndarray]:
+    """Every agent's candidates ``(x, y, is_lane)``, agent frame, metres, padded with zeros:
+    ``(N, M, 3)`` float32 and each agent's count ``(N,)``: lane points in reach (thinned when
+    too many), then the grid."""
+    owner, lane_x, lane_y = lane_candidates(candidate_map, origin_xy, heading_rad, speed_mps, config)
+    return candidate_layout(owner, lane_x, lane_y, origin_xy.shape[0], config)
 
 
 def agent_candidates(candidate_map: CandidateMap, origin_xy: np.ndarray, heading_rad: np.ndarray,
@@ -345,10 +359,105 @@ _TYPE_COLUMNS[ObjectType.PEDESTRIAN] = VectorColumn.PEDESTRIAN
 _TYPE_COLUMNS[ObjectType.CYCLIST] = VectorColumn.CYCLIST
 
 
+def lane_vectors(lane_map: LaneMap, origin_xy: np.ndarray, cos_a: np.ndarray, sin_a: np.ndarray,
+                 sc: FeatureConfig) -> tuple[np.ndarray, np.ndarray]:
+    """The lane slots of every agent's scene: its ``max_map_polylines`` nearest chunks (by their
+    nearest point) within the map radius, in its frame (``cos_a`` / ``sin_a`` of pi/2 - heading):
+    ``(N, K, V, VECTOR_DIM)`` float32 and ``(N, K, V)`` bool. An agent's rows depend on its own
+    origin and heading alone (``FrameMemo``)."""
+    n, v = origin_xy.shape[0], sc.vectors_per_polyline
+    if not (len(lane_map) and sc.max_map_polylines):
+        return np.zeros((n, 0, v, VECTOR_DIM), dtype=np.float32), np.zeros((n, 0, v), dtype=bool)
+    c, s = cos_a[:, None, None], sin_a[:, None, None]
+    ps = sc.position_scale_m
+    pts = lane_map.points  # (C, V+1, 2)
+    dc = np.hypot(pts[None, :, :, 0] - origin_xy[:, None, None, 0], pts[None, :, :, 1] - origin_xy[:, None, None, 1]).min(axis=2)
+    dc[dc > sc.map_radius_m] = np.inf
+    chunks = np.argsort(dc, axis=1, kind="stable")[:, : sc.max_map_polylines]  # (N, K)
+    chunk_real = np.isfinite(np.take_along_axis(dc, chunks, axis=1))
+    wx, wy = pts[chunks][..., 0] - origin_xy[:, 0, None, None], pts[chunks][..., 1] - origin_xy[:, 1, None, None]
+    lx, ly = c * wx - s * wy, s * wx + c * wy  # the rotation of ``frame_rotations``
+    sx, sy = lx[..., 1:] - lx[..., :-1], ly[..., 1:] - ly[..., :-1]
+    norm = np.maximum(np.hypot(sx, sy), 1e-9)
+    lane_mask = (np.arange(v) < lane_map.num_vectors[chunks][..., None]) & chunk_real[..., None]
+    lanes = np.zeros(lane_mask.shape + (VECTOR_DIM,), dtype=np.float32)
+    lanes[..., VectorColumn.X_START], lanes[..., VectorColumn.Y_START] = lx[..., :-1] / ps, ly[..., :-1] / ps
+    lanes[..., VectorColumn.X_END], lanes[..., VectorColumn.Y_END] = lx[..., 1:] / ps, ly[..., 1:] / ps
+    lanes[..., VectorColumn.COS_HEADING], lanes[..., VectorColumn.SIN_HEADING] = sx / norm, sy / norm
+    lanes[..., VectorColumn.IS_LANE] = 1.0
+    lanes[~lane_mask] = 0.0
+    return lanes, lane_mask
+
+
+class FrameMemo:
+    """The parts of an agent's inputs that depend on its own frame alone (its lane slots,
+    ``lane_vectors``, and its lane candidates, ``lane_candidates``), kept from one step to the
+    next for the agents whose origin, heading and speed are bit for bit the same.
+
+    Why: in the bundled scenes 27-75% of the agents predicted at a step stand still (queued at
+    a light, parked), and these two parts, a distance from every lane chunk and every lane point
+    of the map, are most of ``build_agent_batch``. Exact: each agent's rows are computed from
+    its own four numbers with arithmetic that is elementwise or per agent (the thinning too,
+    ``thin_to_cap_per_agent``), so the kept rows are the rows a fresh computation gives. Keyed by
+    the numbers' bits (not by agent id), so whatever agent has them gets them; only the last
+    step's entries are kept, and only for the maps and config they were built with (others
+    start it afresh).
+    """
+
+    def __init__(self) -> None:
+        self._entries: dict[bytes, tuple] = {}
+        self._built_with: tuple = ()
+
+    def frame_parts(self, lane_map: LaneMap, candidate_map: CandidateMap, origin_xy: np.ndarray,
+                    heading_rad: np.ndarray, speed_mps: np.ndarray, cos_a: np.ndarray, sin_a: np.ndarray,
+                    config: TrajectoryFeatureConfig) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """``lane_vectors(...)`` and ``candidate_batch(...)`` of every agent, the agents seen
+        at the last step with the same numbers taken from it."""
+        n = origin_xy.shape[0]
+        if not (len(self._built_with) == 3 and self._built_with[0] is lane_map and self._built_with[1] is candidate_map
+                and self._built_with[2] == config):
+            self._entries, self._built_with = {}, (lane_map, candidate_map, config)
+        keys = np.stack([origin_xy[:, 0], origin_xy[:, 1], heading_rad, speed_mps], axis=1)
+        keys = [row.tobytes() for row in keys]
+        kept = [self._entries.get(k) for k in keys]
+        new = np.array([e is None for e in kept], dtype=bool)
+        fresh = np.flatnonzero(new)
+        lanes_new, mask_new = lane_vectors(lane_map, origin_xy[fresh], cos_a[fresh], sin_a[fresh], config.scene_config())
+        owner, lane_x, lane_y = lane_candidates(candidate_map, origin_xy[fresh], heading_rad[fresh], speed_mps[fresh], config)
+        if fresh.size == n:
+            lanes, lane_mask = lanes_new, mask_new
+            ends = np.cumsum(np.bincount(owner, minlength=n))
+        else:
+            lanes = np.empty((n,) + lanes_new.shape[1:], dtype=lanes_new.dtype)
+            lane_mask = np.empty((n,) + mask_new.shape[1:], dtype=bool)
+            lanes[fresh], lane_mask[fresh] = lanes_new, mask_new
+            old = np.flatnonzero(~new)
+            lanes[old] = np.stack([kept[i][0] for i in old.tolist()])
+            lane_mask[old] = np.stack([kept[i][1] for i in old.tolist()])
+            cuts = np.cumsum(np.bincount(owner, minlength=fresh.size))[:-1]
+            xs, ys = np.split(lane_x, cuts), np.split(lane_y, cuts)
+            per_x, per_y = [None] * n, [None] * n
+            for j, i in enumerate(fresh.tolist()):
+                per_x[i], per_y[i] = xs[j], ys[j]
+            for i in old.tolist():
+                per_x[i], per_y[i] = kept[i][2], kept[i][3]
+            counts = np.array([x.size for x in per_x], dtype=np.int64)
+            owner = np.repeat(np.arange(n), counts)
+            lane_x, lane_y = np.concatenate(per_x), np.concatenate(per_y)
+            ends = np.cumsum(counts)
+        starts = ends - np.bincount(owner, minlength=n)
+        self._entries = {k: (lanes[i], lane_mask[i], lane_x[starts[i]:ends[i]], lane_y[starts[i]:ends[i]])
+                         for i, k in enumerate(keys)}
+        cands, counts = candidate_layout(owner, lane_x, lane_y, n, config)
+        return lanes, lane_mask, cands, counts
+
+
 def build_agent_batch(history: np.ndarray, history_valid: np.ndarray, object_types: np.ndarray,
                       agent_rows: np.ndarray, lane_map: LaneMap, candidate_map: CandidateMap,
-                      config: TrajectoryFeatureConfig) -> AgentBatch:
-    """``collate_agents(build_agent_scenes(...))`` computed for all agents at once.
+                      config: TrajectoryFeatureConfig, memo: FrameMemo | None = None) -> AgentBatch:
+    """``collate_agents(build_agent_scenes(...))`` computed for all agents at once (``memo``:
+    the lane slots and lane candidates of agents unchanged since the last step kept from it,
+    the same values).
 
     Why a second path: the per-agent one calls ``models.scene_features.build_scene`` once per agent,
     about 0.3 ms of numpy call overhead each, a third of the 30 ms step budget at 30 agents.
@@ -414,29 +523,14 @@ def build_agent_batch(history: np.ndarray, history_valid: np.ndarray, object_typ
     np.put_along_axis(agents, np.broadcast_to(type_cols[:, :, None, None], mask.shape + (1,)), 1.0, axis=-1)
     agents[~mask] = 0.0
 
-    # Lanes: the nearest chunks (by their nearest point) within the map radius.
-    if len(lane_map) and sc.max_map_polylines:
-        pts = lane_map.points  # (C, V+1, 2)
-        dc = np.hypot(pts[None, :, :, 0] - origin[:, None, None, 0], pts[None, :, :, 1] - origin[:, None, None, 1]).min(axis=2)
-        dc[dc > sc.map_radius_m] = np.inf
-        chunks = np.argsort(dc, axis=1, kind="stable")[:, : sc.max_map_polylines]  # (N, K)
-        chunk_real = np.isfinite(np.take_along_axis(dc, chunks, axis=1))
-        lx, ly = rotate(pts[chunks][..., 0] - origin[:, 0, None, None], pts[chunks][..., 1] - origin[:, 1, None, None])
-        sx, sy = lx[..., 1:] - lx[..., :-1], ly[..., 1:] - ly[..., :-1]
-        norm = np.maximum(np.hypot(sx, sy), 1e-9)
-        lane_mask = (np.arange(v) < lane_map.num_vectors[chunks][..., None]) & chunk_real[..., None]
-        lanes = np.zeros(lane_mask.shape + (VECTOR_DIM,), dtype=np.float32)
-        lanes[..., VectorColumn.X_START], lanes[..., VectorColumn.Y_START] = lx[..., :-1] / ps, ly[..., :-1] / ps
-        lanes[..., VectorColumn.X_END], lanes[..., VectorColumn.Y_END] = lx[..., 1:] / ps, ly[..., 1:] / ps
-        lanes[..., VectorColumn.COS_HEADING], lanes[..., VectorColumn.SIN_HEADING] = sx / norm, sy / norm
-        lanes[..., VectorColumn.IS_LANE] = 1.0
-        lanes[~lane_mask] = 0.0
+    if memo is None:
+        lanes, lane_mask = lane_vectors(lane_map, origin, cos_a, sin_a, sc)
+        cands, counts = candidate_batch(candidate_map, origin, heading, speed, config)
     else:
-        lanes, lane_mask = np.zeros((n, 0, v, VECTOR_DIM), dtype=np.float32), np.zeros((n, 0, v), dtype=bool)
+        lanes, lane_mask, cands, counts = memo.frame_parts(lane_map, candidate_map, origin, heading, speed, cos_a,
+                                                           sin_a, config)
     vectors = np.concatenate([agents, lanes], axis=1)
     vector_mask = np.concatenate([mask, lane_mask], axis=1)
-
-    cands, counts = candidate_batch(candidate_map, origin, heading, speed, config)
     cmask = np.arange(cands.shape[1]) < counts[:, None]
     cands[..., :2] /= ps
     return AgentBatch(vectors, vector_mask, vector_mask.any(axis=-1), cands, cmask, origin, heading)

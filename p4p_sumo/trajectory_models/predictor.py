@@ -7,7 +7,9 @@ batch (one forward pass per step), and the 6 selected trajectories become world-
 (``decoding.samples_in_world``), ranked, with probabilities from the model's ranking weights
 (TNT: softmax of the trajectory scores; DenseTNT: the goal-set hit masses). The map is the SUMO
 lane graph (``LaneMap.from_sumo_lane_graph``), built once per run, as the relation predictor
-does.
+does. The lane slots and lane candidates of agents that have not moved since the last step
+are kept from it (``features.FrameMemo``: the same values, without measuring the whole map
+again).
 
 The other agents to predict (outside the rule, or beyond ``range_m`` when it is set: it bounds
 the cost per step on crowded scenes) get Constant Velocity samples, so the planner still sees
@@ -42,7 +44,7 @@ from p4p_sumo.scenario import StateColumn
 from p4p_sumo.trajectory import HORIZON_STEPS, NUM_SAMPLES, TRAJ_DIM
 from p4p_sumo.predictors.base import Prediction, PredictionInput, Predictor, PredictorContext
 from p4p_sumo.predictors.constant_velocity import ConstantVelocityPredictor
-from p4p_sumo.trajectory_models.features import CandidateMap, build_agent_batch
+from p4p_sumo.trajectory_models.features import CandidateMap, FrameMemo, build_agent_batch
 
 # torch, the networks and the decoding are imported when a predictor is built: importing the
 # predictor registry (every CLI command does) must stay cheap.
@@ -90,6 +92,7 @@ class LearnedTrajectoryPredictor(Predictor):
         self._fallback = ConstantVelocityPredictor()
         self._lane_map: LaneMap | None = None
         self._candidate_map: CandidateMap | None = None
+        self._frame_memo = FrameMemo()
 
     @property
     def features(self):
@@ -104,6 +107,7 @@ class LearnedTrajectoryPredictor(Predictor):
         a WOMD road map may pass ``LaneMap.from_road_map(...)`` instead)."""
         self._lane_map = lane_map
         self._candidate_map = CandidateMap.from_lane_map(lane_map, self.features.lane_candidate_spacing_m)
+        self._frame_memo = FrameMemo()  # its kept rows are this map's
 
     def compute_predicted_trajectories(self, observation: PredictionInput) -> Prediction:
         if self._lane_map is None:
@@ -122,7 +126,7 @@ class LearnedTrajectoryPredictor(Predictor):
 
         rows = idx[near]
         batch = build_agent_batch(observation.history, observation.history_valid, observation.object_types, rows,
-                                  self._lane_map, self._candidate_map, self.features)
+                                  self._lane_map, self._candidate_map, self.features, self._frame_memo)
         tensors = batch.tensors(self.device)
         local = np.empty((rows.size, NUM_SAMPLES, HORIZON_STEPS, 2))
         weights = np.empty((rows.size, NUM_SAMPLES))
