@@ -228,3 +228,41 @@ def test_frame_memo_gives_the_batches_built_from_scratch(kind):
     plain = build_agent_batch(obs.history, obs.history_valid, obs.object_types, rows, bare, bare_cmap, features)
     assert with_memo.vectors.shape[1] == features.max_agents
     assert np.array_equal(with_memo.vectors, plain.vectors) and np.array_equal(with_memo.candidates, plain.candidates)
+
+
+def _samples_in_world_plain(local_xy_m, origin_xy, heading_rad):
+    """``samples_in_world`` as it was before its sums went in place and its angles skipped the
+    ``mod`` where in range (round 7)."""
+    from p4p_sumo.scenario import STEP_S, normalize_angle
+    from p4p_sumo.trajectory_models.decoding import MIN_HEADING_SPEED_MPS
+
+    n, k, h, _ = local_xy_m.shape
+    a = np.pi / 2.0 - np.asarray(heading_rad, dtype=np.float64)
+    c, s = np.cos(a)[:, None, None], np.sin(a)[:, None, None]
+    lx, ly = local_xy_m[..., 0], local_xy_m[..., 1]
+    wx = c * lx + s * ly + origin_xy[:, 0, None, None]
+    wy = c * ly - s * lx + origin_xy[:, 1, None, None]
+    dx = np.diff(wx, axis=2, prepend=np.broadcast_to(origin_xy[:, 0, None, None], (n, k, 1)))
+    dy = np.diff(wy, axis=2, prepend=np.broadcast_to(origin_xy[:, 1, None, None], (n, k, 1)))
+    speed = np.hypot(dx, dy) / STEP_S
+    last = np.maximum.accumulate(np.where(speed >= MIN_HEADING_SPEED_MPS, np.arange(h)[None, None, :], -1), axis=2)
+    carried = np.take_along_axis(np.arctan2(dy, dx), np.maximum(last, 0), axis=2)
+    heading = np.where(last >= 0, carried, np.asarray(heading_rad)[:, None, None])
+    return np.stack([wx, wy, normalize_angle(heading), speed], axis=-1)
+
+
+def test_samples_in_world_equal_the_plain_form(busy_inputs):
+    """The shipped TNT's trajectories of the busy batch, and a few standing still (the current
+    heading carried, from WOMD's heading range), to the world: the bits of the plain form."""
+    from p4p_sumo.trajectory_models.decoding import samples_in_world
+
+    net, inputs = busy_inputs["tnt"]
+    with torch_inference(num_threads=1):
+        trajectories, _ = net.predict(*inputs)
+    local = (trajectories * net.scale_m).double().numpy()
+    local[:5, :, 40:] = local[:5, :, 39:40]  # stop half way
+    local[5:8] = 0.0  # never move
+    rng = np.random.default_rng(2)
+    origin, heading = rng.uniform(-3000.0, 3000.0, (local.shape[0], 2)), rng.uniform(-4.7, 10.2, local.shape[0])
+    heading[:3] = (np.pi, -np.pi, np.pi / 2 - 1e-17)
+    assert np.array_equal(samples_in_world(local, origin, heading), _samples_in_world_plain(local, origin, heading))

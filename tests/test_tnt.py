@@ -380,3 +380,21 @@ def test_training_is_deterministic_and_the_loss_falls(tmp_path):
     losses = [h["train"]["loss"] for h in first.history]
     assert losses == [h["train"]["loss"] for h in second.history]
     assert losses[-1] < 0.7 * losses[0]
+
+
+def test_near_range_angle_normalization_is_normalize_angle_bit_for_bit():
+    """``decoding.normalize_near_range_angles`` skips the ``mod`` for angles already in range:
+    the bits of ``scenario.normalize_angle`` on in-range, out-of-range and edge values (+-pi,
+    their neighbours, signed zeros, subnormals, huge values, infinities, NaN)."""
+    from p4p_sumo.scenario import normalize_angle
+    from p4p_sumo.trajectory_models.decoding import normalize_near_range_angles
+
+    rng = np.random.default_rng(5)
+    edges = np.array([np.pi, -np.pi, 0.0, -0.0, 2 * np.pi, -2 * np.pi, 3 * np.pi, -3 * np.pi, np.pi / 2, 5e-324, -5e-324,
+                      1e300, -1e300, np.inf, -np.inf, np.nan])
+    x = np.concatenate([rng.uniform(-np.pi, np.pi, 20_000), rng.uniform(-40.0, 40.0, 5_000), edges])
+    x = np.concatenate([x, np.nextafter(x, np.inf), np.nextafter(x, -np.inf)]).reshape(3, -1)
+    with np.errstate(invalid="ignore"):
+        expected = normalize_angle(x)
+    got = normalize_near_range_angles(x)
+    assert got.shape == x.shape and np.array_equal(got.view(np.int64), expected.view(np.int64))

@@ -103,6 +103,22 @@ def ranked_probabilities(weights: np.ndarray) -> np.ndarray:
     return w / w.sum(axis=1, keepdims=True)
 
 
+def normalize_near_range_angles(angle_rad: np.ndarray) -> np.ndarray:
+    """``scenario.normalize_angle`` bit for bit, for angles that are mostly in range already
+    (``arctan2`` outputs): ``mod(a + pi, 2 pi) - pi``, with the ``mod`` only where ``a + pi`` is
+    outside ``[0, 2 pi)``, since there it returns its argument unchanged (``fmod`` of a smaller
+    non-negative number; a zero's sign is lost in the ``- pi`` either way). ``np.mod`` costs about
+    17 ns an element, the comparisons 1-2: it was a third of ``samples_in_world``. NaN and
+    infinities take the ``mod`` (``tests/test_tnt.py`` checks edge values bit for bit)."""
+    shifted = np.asarray(angle_rad, dtype=np.float64) + np.pi
+    wrap = ~((shifted >= 0.0) & (shifted < 2.0 * np.pi))
+    if wrap.any():
+        with np.errstate(invalid="ignore"):  # NaN / inf give NaN, as normalize_angle's mod (which warns)
+            shifted[wrap] = np.mod(shifted[wrap], 2.0 * np.pi)
+    shifted -= np.pi
+    return shifted
+
+
 def samples_in_world(local_xy_m: np.ndarray, origin_xy: np.ndarray, heading_rad: np.ndarray) -> np.ndarray:
     """``(N, K, H, 2)`` agent-frame positions -> ``(N, K, H, TRAJ_DIM)`` world samples.
 
@@ -110,15 +126,26 @@ def samples_in_world(local_xy_m: np.ndarray, origin_xy: np.ndarray, heading_rad:
     carried over while slower than ``MIN_HEADING_SPEED_MPS``; speed is step length / 0.1 s.
     """
     n, k, h, _ = local_xy_m.shape
-    # ``features.to_world_frame`` written out on (N, K, H) arrays (this runs every step).
+    # ``features.to_world_frame`` written out on (N, K, H) arrays (this runs every step), the
+    # sums in place in the same order: (c x + s y) + origin.
     a = np.pi / 2.0 - np.asarray(heading_rad, dtype=np.float64)
     c, s = np.cos(a)[:, None, None], np.sin(a)[:, None, None]
+    ox, oy = origin_xy[:, 0, None, None], origin_xy[:, 1, None, None]
     lx, ly = local_xy_m[..., 0], local_xy_m[..., 1]
-    wx = c * lx + s * ly + origin_xy[:, 0, None, None]
-    wy = c * ly - s * lx + origin_xy[:, 1, None, None]
-    dx = np.diff(wx, axis=2, prepend=np.broadcast_to(origin_xy[:, 0, None, None], (n, k, 1)))
-    dy = np.diff(wy, axis=2, prepend=np.broadcast_to(origin_xy[:, 1, None, None], (n, k, 1)))
-    speed = np.hypot(dx, dy) / STEP_S
+    wx = c * lx
+    wx += s * ly
+    wx += ox
+    wy = c * ly
+    wy -= s * lx
+    wy += oy
+    # np.diff with the current position prepended, without the concatenation.
+    dx, dy = np.empty_like(wx), np.empty_like(wy)
+    np.subtract(wx[..., :1], ox, out=dx[..., :1])
+    np.subtract(wx[..., 1:], wx[..., :-1], out=dx[..., 1:])
+    np.subtract(wy[..., :1], oy, out=dy[..., :1])
+    np.subtract(wy[..., 1:], wy[..., :-1], out=dy[..., 1:])
+    speed = np.hypot(dx, dy)
+    speed /= STEP_S
     moving = speed >= MIN_HEADING_SPEED_MPS
     motion_heading = np.arctan2(dy, dx)
     # Carry the last moving heading forward (the current heading before the first move).
@@ -128,6 +155,6 @@ def samples_in_world(local_xy_m: np.ndarray, origin_xy: np.ndarray, heading_rad:
     heading = np.where(last >= 0, carried, np.asarray(heading_rad)[:, None, None])
     out = np.empty((n, k, h, TRAJ_DIM))
     out[..., TrajColumn.X], out[..., TrajColumn.Y] = wx, wy
-    out[..., TrajColumn.HEADING] = normalize_angle(heading)
+    out[..., TrajColumn.HEADING] = normalize_near_range_angles(heading)
     out[..., TrajColumn.SPEED] = speed
     return out
