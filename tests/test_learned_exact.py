@@ -190,3 +190,79 @@ def test_goal_set_equals_the_torch_form(busy_inputs):
             chosen, gains = select_goal_set(*case)
             ref_chosen, ref_gains = _goal_set_in_torch(*case)
             assert torch.equal(chosen, ref_chosen) and torch.equal(gains, ref_gains)
+
+
+@pytest.mark.parametrize("kind", ["tnt", "densetnt"])
+def test_frame_memo_gives_the_batches_built_from_scratch(kind):
+    """``FrameMemo`` keeps the lane slots and lane candidates of agents whose origin, heading and
+    speed did not change since the last step: over consecutive logged steps of the busy bundled
+    scene (parked and queued cars stand still, the others move; at the third step a different
+    set of agents is predicted, some of them new to the memo) the batches equal the ones built
+    without it, array for array, and the memo did keep rows."""
+    from p4p_sumo.trajectory_models.features import FrameMemo
+
+    scenario = load_scenario(None, BUSY_SCENE)
+    features = load_predictor(kind).features
+    lane_map = LaneMap.from_road_map(scenario.road_map, features.scene_config())
+    cmap = CandidateMap.from_lane_map(lane_map, features.lane_candidate_spacing_m)
+    memo = FrameMemo()
+    reused = 0
+    for step, pick in ((10, slice(0, 60)), (11, slice(0, 60)), (12, slice(20, None)), (13, slice(20, None))):
+        obs = _observation(scenario, step)
+        rows = obs.scored_indices[pick]
+        kept = set(memo._entries)
+        fresh = build_agent_batch(obs.history, obs.history_valid, obs.object_types, rows, lane_map, cmap, features)
+        remembered = build_agent_batch(obs.history, obs.history_valid, obs.object_types, rows, lane_map, cmap, features,
+                                       memo)
+        for name in ("vectors", "vector_mask", "polyline_mask", "candidates", "candidate_mask", "origin_xy", "heading_rad"):
+            assert np.array_equal(getattr(fresh, name), getattr(remembered, name)), (step, name)
+        reused += len(kept & set(memo._entries))
+    assert reused > 40  # the memo was used, not only filled
+    # A map without lanes: no lane slots and only the grid as candidates, with the memo as without.
+    from p4p_sumo.scenario import RoadMap
+
+    bare = LaneMap.from_road_map(RoadMap(), features.scene_config())
+    bare_cmap = CandidateMap.from_lane_map(bare, features.lane_candidate_spacing_m)
+    for _ in range(2):
+        with_memo = build_agent_batch(obs.history, obs.history_valid, obs.object_types, rows, bare, bare_cmap, features, memo)
+    plain = build_agent_batch(obs.history, obs.history_valid, obs.object_types, rows, bare, bare_cmap, features)
+    assert with_memo.vectors.shape[1] == features.max_agents
+    assert np.array_equal(with_memo.vectors, plain.vectors) and np.array_equal(with_memo.candidates, plain.candidates)
+
+
+def _samples_in_world_plain(local_xy_m, origin_xy, heading_rad):
+    """``samples_in_world`` as it was before its sums went in place and its angles skipped the
+    ``mod`` where in range (round 7)."""
+    from p4p_sumo.scenario import STEP_S, normalize_angle
+    from p4p_sumo.trajectory_models.decoding import MIN_HEADING_SPEED_MPS
+
+    n, k, h, _ = local_xy_m.shape
+    a = np.pi / 2.0 - np.asarray(heading_rad, dtype=np.float64)
+    c, s = np.cos(a)[:, None, None], np.sin(a)[:, None, None]
+    lx, ly = local_xy_m[..., 0], local_xy_m[..., 1]
+    wx = c * lx + s * ly + origin_xy[:, 0, None, None]
+    wy = c * ly - s * lx + origin_xy[:, 1, None, None]
+    dx = np.diff(wx, axis=2, prepend=np.broadcast_to(origin_xy[:, 0, None, None], (n, k, 1)))
+    dy = np.diff(wy, axis=2, prepend=np.broadcast_to(origin_xy[:, 1, None, None], (n, k, 1)))
+    speed = np.hypot(dx, dy) / STEP_S
+    last = np.maximum.accumulate(np.where(speed >= MIN_HEADING_SPEED_MPS, np.arange(h)[None, None, :], -1), axis=2)
+    carried = np.take_along_axis(np.arctan2(dy, dx), np.maximum(last, 0), axis=2)
+    heading = np.where(last >= 0, carried, np.asarray(heading_rad)[:, None, None])
+    return np.stack([wx, wy, normalize_angle(heading), speed], axis=-1)
+
+
+def test_samples_in_world_equal_the_plain_form(busy_inputs):
+    """The shipped TNT's trajectories of the busy batch, and a few standing still (the current
+    heading carried, from WOMD's heading range), to the world: the bits of the plain form."""
+    from p4p_sumo.trajectory_models.decoding import samples_in_world
+
+    net, inputs = busy_inputs["tnt"]
+    with torch_inference(num_threads=1):
+        trajectories, _ = net.predict(*inputs)
+    local = (trajectories * net.scale_m).double().numpy()
+    local[:5, :, 40:] = local[:5, :, 39:40]  # stop half way
+    local[5:8] = 0.0  # never move
+    rng = np.random.default_rng(2)
+    origin, heading = rng.uniform(-3000.0, 3000.0, (local.shape[0], 2)), rng.uniform(-4.7, 10.2, local.shape[0])
+    heading[:3] = (np.pi, -np.pi, np.pi / 2 - 1e-17)
+    assert np.array_equal(samples_in_world(local, origin, heading), _samples_in_world_plain(local, origin, heading))
