@@ -8,6 +8,7 @@ Predictors that misbehave on one scenario come from tests/crashing_predictor.py,
 from __future__ import annotations
 
 import json
+import multiprocessing
 from pathlib import Path
 
 import pytest
@@ -77,6 +78,11 @@ def test_results_do_not_depend_on_the_number_of_workers(bundled_batch, tmp_path)
     mine = {(r["scenario_id"], r["predictor"]): r for r in _rows(tmp_path)}
     theirs = {(r["scenario_id"], r["predictor"]): r for r in _rows(bundled_batch / "out")}
     assert len(mine) == 4
+    # the busier scene (46 tracks, listed second) runs first, each scene's runs together; the
+    # reports keep the --scenarios order
+    assert [r["scenario_id"] for r in _rows(tmp_path)] == ["f76dab77bd3fedad"] * 2 + ["ef2f90cc893e8e51"] * 2
+    per_scenario = (tmp_path / "per_scenario.csv").read_text()
+    assert per_scenario.index("ef2f90cc893e8e51") < per_scenario.index("f76dab77bd3fedad")
     for key, row in mine.items():
         strip = lambda r: {k: v for k, v in r.items() if k not in TIMING_FIELDS}  # noqa: E731
         assert strip(row) == strip(theirs[key]), key
@@ -141,6 +147,7 @@ def test_bad_input_is_one_line_and_nothing_runs(tmp_path, capsys, args, message)
     assert rc == 2
     assert err.startswith("p4p-sumo") and "error: " in err and message in err and err.count("\n") == 1
     assert not (tmp_path / "out" / "results.jsonl").exists()
+    assert multiprocessing.active_children() == []  # the workers started ahead of the checks are stopped
 
 
 def test_a_directory_made_with_other_settings_is_refused(bundled_batch, capsys):
@@ -183,3 +190,32 @@ def test_runs_dir_keeps_each_run_for_render_from_run(tmp_path, capsys):
     assert main(["render", "--scenario", scenario, "--predictor", rows[0]["predictor"], "--agents", "log",
                  "--max-steps", "3", "--out", str(live_png)]) == 0
     assert kept_png.read_bytes() == live_png.read_bytes()
+
+
+def test_workers_started_ahead_import_the_learned_predictors_and_take_the_first_jobs():
+    """``compare`` starts its workers before it checks the input, and each builds the batch's
+    predictors once (torch and weights for tnt, about 1 s) while it waits, not inside its first run."""
+    import subprocess
+    import sys
+
+    from p4p_sumo.batch.jobs import BatchSettings, make_jobs
+    from p4p_sumo.batch.local_pool import LocalPool
+    from p4p_sumo.converters.dataset import resolve_data_paths
+    from p4p_sumo.simulation.options import RunOptions
+
+    check = ("import sys; import p4p_sumo.simulation.runner; before = 'torch' in sys.modules; "
+             "from p4p_sumo.batch.worker import warm_up_predictors; warm_up_predictors(['cv', 'tnt', 'nope']); "
+             "print(before, 'torch' in sys.modules)")
+    assert subprocess.run([sys.executable, "-c", check], capture_output=True, text=True, check=True).stdout.split() == [
+        "False", "True"]
+
+    pool = LocalPool(2, preload_predictors=("cv",))
+    pool.start_workers(5)  # at most the pool's 2
+    ahead = {child.pid for child in multiprocessing.active_children()}
+    assert len(ahead) == 2
+    settings = BatchSettings(data=tuple(str(p) for p in resolve_data_paths(None)),
+                             options=RunOptions(agents="log", max_steps=3))
+    rows = list(pool.run(settings, make_jobs(["ef2f90cc893e8e51"], ["cv"], [0])))
+    assert [r["status"] for r in rows] == ["ok"] and rows[0]["worker_pid"] in ahead
+    assert multiprocessing.active_children() == []  # the one that got no job is stopped too
+    pool.close()

@@ -118,3 +118,16 @@ def make_jobs(scenario_ids: Sequence[str], predictors: Sequence[str], seeds: Ite
                 run_dir = str(Path(runs_dir) / run_stem(key)) if runs_dir is not None else None
                 jobs.append(Job(key, fcd, run_dir))
     return jobs
+
+
+def heaviest_scenes_first(jobs: Sequence[Job], scene_size: Mapping[str, int]) -> list[Job]:
+    """The same jobs with whole scenes kept together and in their order (scene-major, as
+    ``make_jobs`` made them: a worker's scene cache relies on it), the scenes by decreasing
+    ``scene_size`` (a cheap known size, e.g. the track count; ties and unknown scenes keep
+    their order, unknown ones last). Busy scenes' runs take longest, so starting with them
+    leaves short runs for the end of the batch, when one worker may be waiting for the other.
+    Only the order the runs go out in changes, not what each run does."""
+    first_index: dict[str, int] = {}
+    for job in jobs:
+        first_index.setdefault(job.key.scenario_id, len(first_index))
+    return sorted(jobs, key=lambda job: (-scene_size.get(job.key.scenario_id, -1), first_index[job.key.scenario_id]))

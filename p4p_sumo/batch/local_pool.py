@@ -15,7 +15,10 @@ parent always knows which job a worker holds:
 
 Workers are started with the ``spawn`` method (a fresh interpreter: no libsumo state, no
 threads or locks inherited from the parent) and reused for ``max_runs_per_worker`` runs, which
-saves the ~1 s of interpreter start and imports per run.
+saves the ~1 s of interpreter start and imports per run. A worker builds the batch's predictors
+once (``preload_predictors``: torch and weights for the learned ones) before its first job, and
+``start_workers`` starts them ahead of ``run``, so the batch owner can do its own checks while
+they import (``compare`` does: ``close`` stops them when a check fails).
 """
 
 from __future__ import annotations
@@ -59,20 +62,37 @@ class _Worker:
 
 class LocalPool:
     def __init__(self, workers: int, timeout_s: float | None = None, max_runs_per_worker: int = 100,
-                 start_method: str = "spawn"):
+                 start_method: str = "spawn", preload_predictors: Sequence[str] = ()):
         if workers < 1:
             raise ValueError("workers must be at least 1")
         self.workers = workers
         self.timeout_s = timeout_s
         self.max_runs_per_worker = max_runs_per_worker
+        self.preload_predictors = tuple(preload_predictors)
         self._ctx = multiprocessing.get_context(start_method)
+        self._started: list[_Worker] = []  # started ahead of ``run``, no job yet
 
     def _start(self) -> _Worker:
         parent, child = self._ctx.Pipe(duplex=True)
-        process = self._ctx.Process(target=serve, args=(child,), daemon=True, name="p4p-sumo-worker")
+        process = self._ctx.Process(target=serve, args=(child, self.preload_predictors), daemon=True,
+                                    name="p4p-sumo-worker")
         process.start()
         child.close()
         return _Worker(process, parent)
+
+    def start_workers(self, count: int) -> None:
+        """Start up to ``count`` (at most ``workers``) worker processes now; ``run`` gives them
+        its first jobs. Their interpreter start and imports (1-2 s) then overlap whatever the
+        caller does before ``run``."""
+        while len(self._started) < min(count, self.workers):
+            self._started.append(self._start())
+
+    def close(self) -> None:
+        """Stop the workers started ahead that no ``run`` took (a batch that stopped before
+        its first run)."""
+        started, self._started = self._started, []
+        for worker in started:
+            self._stop(worker)
 
     @staticmethod
     def _stop(worker: _Worker, kill: bool = False) -> None:
@@ -93,7 +113,7 @@ class LocalPool:
         """Yield one row per job, in completion order. Closing the generator (or an exception
         in the consumer, e.g. Ctrl-C) stops every worker; unfinished jobs yield nothing."""
         pending = deque(jobs)
-        idle: list[_Worker] = []
+        idle, self._started = self._started, []
         busy: list[_Worker] = []
         try:
             while pending or busy:

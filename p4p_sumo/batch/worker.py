@@ -25,7 +25,7 @@ import os
 import signal
 import time
 import traceback
-from collections.abc import Iterator, Mapping
+from collections.abc import Iterator, Mapping, Sequence
 from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
@@ -119,9 +119,27 @@ def execute(settings: BatchSettings, job: Job) -> dict[str, Any]:
     return ok_row(job, output.result.to_json(), metrics, time.perf_counter() - tic)
 
 
-def serve(conn) -> None:
+def warm_up_predictors(names: Sequence[str]) -> None:
+    """Build each built-in predictor of ``names`` once (default options) and drop it, so a
+    worker imports torch and the model code and reads the shipped weights (about 1 s for a
+    learned one) while it waits for its first job instead of inside a run. Every run builds its
+    own predictor, so this leaves the worker as a run of that predictor would (the state every
+    later run of a worker starts from today); a name that fails here is left to the run, which
+    reports it as that run's failure. User predictors (``module:Class``) are not built here."""
+    from p4p_sumo.predictors import PREDICTORS, load_predictor
+
+    for name in names:
+        if name in PREDICTORS:
+            try:
+                load_predictor(name)
+            except Exception:  # noqa: BLE001, S110 - the run itself loads the predictor and says why it fails
+                pass
+
+
+def serve(conn, preload_predictors: Sequence[str] = ()) -> None:
     """Worker process main loop (``local_pool``): receive ``(settings, job)``, send the row,
-    until ``None`` arrives or the pipe closes.
+    until ``None`` arrives or the pipe closes. ``preload_predictors``: the batch's predictor
+    names, built once before the first job (``warm_up_predictors``).
 
     SIGINT is ignored: Ctrl-C belongs to the batch owner, which stops the workers itself, so an
     interrupted run is simply not recorded (and runs again on resume) instead of being recorded
@@ -131,6 +149,8 @@ def serve(conn) -> None:
     """
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     import p4p_sumo.simulation.runner  # noqa: F401 - imported before the first job so its clock starts after
+
+    warm_up_predictors(preload_predictors)
 
     while True:
         try:

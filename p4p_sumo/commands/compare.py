@@ -181,14 +181,39 @@ def select_scenarios(args: argparse.Namespace, progress=None) -> list[str]:
 # --------------------------------------------------------------------------------------------
 
 
-def _rows(args: argparse.Namespace, settings, todo, workers: int) -> Iterator[dict]:
+def _rows(args: argparse.Namespace, settings, todo, pool) -> Iterator[dict]:
     if args.backend == "ray":
         from p4p_sumo.batch.ray_backend import run_ray
 
         return run_ray(settings, todo, timeout_s=args.timeout, address=args.ray_address, max_in_flight=args.workers)
-    from p4p_sumo.batch.local_pool import LocalPool
+    return pool.run(settings, todo)
 
-    return LocalPool(workers, timeout_s=args.timeout).run(settings, todo)
+
+def _early_workers(args: argparse.Namespace, predictors: Sequence[str], workers: int) -> int:
+    """How many local workers to start before the checks (so their interpreter start and
+    imports overlap the parent's loading of every predictor): for a fresh ``--out`` as many as
+    the batch can use (bounded by the runs --scenarios / --limit allow); none on a resume, which
+    may have nothing left to run. Reads no input that the checks have not checked yet."""
+    from p4p_sumo.batch.results import ResultStore
+
+    if args.backend != "local" or ResultStore(Path(args.out)).results_path.exists():
+        return 0
+    if args.scenarios:
+        scenes = len({s.strip() for s in args.scenarios.split(",") if s.strip()})
+    else:
+        scenes = args.limit if args.limit is not None else workers
+    return min(workers, scenes * len(predictors) * args.seeds)
+
+
+def _track_counts(args: argparse.Namespace) -> dict[str, int]:
+    """Each scenario's track count from the data's index: the cheap known size of a scene
+    that ``heaviest_scenes_first`` orders the runs by."""
+    from p4p_sumo.converters.dataset import index_entries
+
+    counts: dict[str, int] = {}
+    for e in index_entries(args.data):
+        counts.setdefault(e.scenario_id, e.num_tracks)
+    return counts
 
 
 def _progress(disabled: bool):
@@ -245,17 +270,34 @@ class BatchOutcome:
 
 def execute(args: argparse.Namespace) -> BatchOutcome:
     """Run the batch ``args`` describes into ``args.out`` (resuming what is there) and write its
-    reports; an interruption (Ctrl-C) ends the runs early and still writes them."""
+    reports; an interruption (Ctrl-C) ends the runs early and still writes them. The local
+    workers start first (``_early_workers``) and import while the input is checked; a bad input
+    stops them before any run."""
+    _check_counts(args)
+    predictors = _split(args.predictors, "--predictors")
+    workers = args.workers or _default_workers()
+    pool = None
+    if args.backend == "local":
+        from p4p_sumo.batch.local_pool import LocalPool
+
+        pool = LocalPool(workers, timeout_s=args.timeout, preload_predictors=predictors)
+        pool.start_workers(_early_workers(args, predictors, workers))
+    try:
+        return _execute(args, predictors, workers, pool)
+    finally:
+        if pool is not None:
+            pool.close()
+
+
+def _execute(args: argparse.Namespace, predictors: list[str], workers: int, pool) -> BatchOutcome:
     from p4p_sumo.converters.dataset import resolve_data_paths
     from p4p_sumo.agents import load_agent_policy
-    from p4p_sumo.batch.jobs import BatchSettings, make_jobs
+    from p4p_sumo.batch.jobs import BatchSettings, heaviest_scenes_first, make_jobs
     from p4p_sumo.batch.results import TORN_FILE, ResultStore, rows_for, runs_to_do
     from p4p_sumo.commands.run import planner_config_from_args, predictor_options_from_args
     from p4p_sumo.simulation.options import RunOptions
     from p4p_sumo.report.tables import compare
 
-    _check_counts(args)
-    predictors = _split(args.predictors, "--predictors")
     load_agent_policy(args.agents)
     planner = planner_config_from_args(args)
     options = predictor_options(predictors, predictor_options_from_args(args))
@@ -288,8 +330,7 @@ def execute(args: argparse.Namespace) -> BatchOutcome:
     runs_dir = Path(args.runs_dir).resolve() if args.runs_dir else None
     jobs = make_jobs(ids, predictors, seeds, fcd_dir, runs_dir)
     latest = store.latest()
-    todo = runs_to_do(jobs, latest, retry_failed=not args.skip_failed)
-    workers = args.workers or _default_workers()
+    todo = heaviest_scenes_first(runs_to_do(jobs, latest, retry_failed=not args.skip_failed), _track_counts(args))
     where = f"{args.backend} backend" + ("" if args.backend == "ray" and not args.workers else f", {workers} workers")
     print(f"compare: {len(ids)} scenarios x {len(predictors)} predictors x {len(seeds)} seeds = {len(jobs)} runs; "
           f"{len(jobs) - len(todo)} already in {store.results_path}, {len(todo)} to run ({where})", file=sys.stderr)
@@ -299,7 +340,7 @@ def execute(args: argparse.Namespace) -> BatchOutcome:
     failed = 0
     interrupted = False
     if todo:
-        rows = _rows(args, settings, todo, min(workers, len(todo)))
+        rows = _rows(args, settings, todo, pool)
         progress = _progress(args.no_progress or args.json)
         with progress:
             task = progress.add_task("runs", total=len(todo), failed=0)
