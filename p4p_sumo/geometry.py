@@ -216,21 +216,31 @@ def boxes_overlap(a: np.ndarray, b: np.ndarray, tolerance_m: float = TOUCH_TOLER
     return (_box_sat_penetration_m(a, b, None) > tolerance_m) & _at_one_level(z_a, z_b)
 
 
-def box_meets_path(path_boxes: np.ndarray, box: np.ndarray, tolerance_m: float = TOUCH_TOLERANCE_M) -> bool:
-    """Does ``box`` ``(5,)`` overlap any box of ``path_boxes`` ``(T, 5)`` (``boxes_overlap``; NaN
-    boxes never do)? ``trajectories_overlap_any_time`` of a one-box trajectory against a path,
-    answered as one bool: the reactive agents ask it of another party's box against a plan a few
-    times per re-planned agent and step, where the general test's set-up is most of its cost.
-    Only the path's boxes whose bounding circle meets the box's get the exact test (a pair whose
-    circles are apart is apart)."""
+def path_boxes_meeting_box(path_boxes: np.ndarray, box: np.ndarray, tolerance_m: float = TOUCH_TOLERANCE_M) -> np.ndarray:
+    """``(T,)`` bool: the boxes of ``path_boxes`` ``(T, 5)`` that overlap ``box`` ``(5,)``
+    (``boxes_overlap``; NaN boxes never do), i.e. ``touched_a`` of ``trajectories_overlap_any_time``
+    of the path against the one-box trajectory ``box[None]``, without the general test's set-up
+    (most of its cost for one box). Only the path's boxes whose bounding circle meets the box's
+    get the exact test (a pair whose circles are apart is apart)."""
     path_boxes = np.asarray(path_boxes, dtype=np.float64)
     box = np.asarray(box, dtype=np.float64)
     reach = _half_diagonal_m(path_boxes) + _half_diagonal_m(box)
     dx = path_boxes[:, BoxColumn.X] - box[BoxColumn.X]
     dy = path_boxes[:, BoxColumn.Y] - box[BoxColumn.Y]
+    touched = np.zeros(path_boxes.shape[0], dtype=bool)
     with np.errstate(invalid="ignore"):
         near = np.flatnonzero(dx * dx + dy * dy <= reach * reach + tolerance_m)
-    return bool(near.size) and bool(boxes_overlap(path_boxes[near], box, tolerance_m).any())
+    if near.size:
+        touched[near] = boxes_overlap(path_boxes[near], box, tolerance_m)
+    return touched
+
+
+def box_meets_path(path_boxes: np.ndarray, box: np.ndarray, tolerance_m: float = TOUCH_TOLERANCE_M) -> bool:
+    """Does ``box`` ``(5,)`` overlap any box of ``path_boxes`` ``(T, 5)``
+    (``path_boxes_meeting_box`` of any step)? ``trajectories_overlap_any_time`` of a one-box
+    trajectory against a path, answered as one bool: the reactive agents ask it of another
+    party's box against a plan a few times per re-planned agent and step."""
+    return bool(path_boxes_meeting_box(path_boxes, box, tolerance_m).any())
 
 
 #: Margin (m) by which ``_separated_on_axes_of_a`` wants a gap beyond the bound: far above the
@@ -902,6 +912,30 @@ def _spread_over_repeats(touched: np.ndarray, repeats: np.ndarray) -> np.ndarray
 _DECIDING_ROUNDS_MIN_PAIRS = 256
 
 
+def _centre_offsets(frames: _AxisFrames, row_a: np.ndarray, row_b: np.ndarray):
+    """``dx``, ``dy`` and the squared distance of b's box centres (flat rows ``row_b``) from a's
+    (``row_a``): the two-round exact tests' nearest-pair key and their axes filter's input."""
+    dx = np.take(frames.bx, row_b) - np.take(frames.ax, row_a)
+    dy = np.take(frames.by, row_b) - np.take(frames.ay, row_a)
+    return dx, dy, dx * dx + dy * dy
+
+
+def _exact_hits_past_box_filter(a_rows: np.ndarray, b_rows: np.ndarray, frames: _AxisFrames, row_a: np.ndarray,
+                                row_b: np.ndarray, dx: np.ndarray, dy: np.ndarray, tolerance_m: float) -> np.ndarray:
+    """``(n,)`` bool: ``boxes_overlap`` of the step pairs at the flat rows ``row_a`` / ``row_b``
+    (centre offsets ``dx``, ``dy``), the exact test only on the pairs that
+    ``_apart_on_axes_of_a_as_boxes`` (exact) does not put apart: the second round of
+    ``_hits_that_decide`` and ``_last_hits``."""
+    hit = np.zeros(row_a.size, dtype=bool)
+    boxes_b = np.take(b_rows, row_b, axis=0)
+    apart = _apart_on_axes_of_a_as_boxes(dx, dy, np.take(frames.cos_a, row_a), np.take(frames.sin_a, row_a),
+                                         np.take(frames.half_length_a_m, row_a), np.take(frames.half_width_a_m, row_a),
+                                         boxes_b, tolerance_m)
+    near = np.flatnonzero(~apart)
+    hit[near] = boxes_overlap(np.take(a_rows, row_a[near], axis=0), boxes_b[near], tolerance_m)
+    return hit
+
+
 def _hits_that_decide(a_rows: np.ndarray, b_rows: np.ndarray, frames: _AxisFrames, row_a: np.ndarray,
                       row_b: np.ndarray, p: np.ndarray, i: np.ndarray, j: np.ndarray, num_pairs: int, ta: int,
                       tb: int, tolerance_m: float) -> np.ndarray:
@@ -926,9 +960,7 @@ def _hits_that_decide(a_rows: np.ndarray, b_rows: np.ndarray, frames: _AxisFrame
     if n < _DECIDING_ROUNDS_MIN_PAIRS:  # the rounds' own set-up would cost more than they save
         return boxes_overlap(np.take(a_rows, row_a, axis=0), np.take(b_rows, row_b, axis=0), tolerance_m)
     hit = np.zeros(n, dtype=bool)
-    dx = np.take(frames.bx, row_b) - np.take(frames.ax, row_a)
-    dy = np.take(frames.by, row_b) - np.take(frames.ay, row_a)
-    gap = dx * dx + dy * dy
+    dx, dy, gap = _centre_offsets(frames, row_a, row_b)
     key_a, key_b = p * ta + i, p * tb + j
     nearest_a = np.full(num_pairs * ta, np.inf)
     nearest_b = np.full(num_pairs * tb, np.inf)
@@ -952,13 +984,8 @@ def _hits_that_decide(a_rows: np.ndarray, b_rows: np.ndarray, frames: _AxisFrame
     rest[first] = False
     rest = np.flatnonzero(rest)
     if rest.size:
-        ra, rb = row_a[rest], row_b[rest]
-        boxes_b = np.take(b_rows, rb, axis=0)
-        apart = _apart_on_axes_of_a_as_boxes(dx[rest], dy[rest], np.take(frames.cos_a, ra), np.take(frames.sin_a, ra),
-                                             np.take(frames.half_length_a_m, ra), np.take(frames.half_width_a_m, ra),
-                                             boxes_b, tolerance_m)
-        near = np.flatnonzero(~apart)
-        hit[rest[near]] = boxes_overlap(np.take(a_rows, ra[near], axis=0), boxes_b[near], tolerance_m)
+        hit[rest] = _exact_hits_past_box_filter(a_rows, b_rows, frames, row_a[rest], row_b[rest], dx[rest], dy[rest],
+                                                tolerance_m)
     return hit
 
 
@@ -1209,9 +1236,7 @@ def _last_hits(a_rows: np.ndarray, b_rows: np.ndarray, frames: _AxisFrames, row_
         hit = boxes_overlap(np.take(a_rows, row_a, axis=0), np.take(b_rows, row_b, axis=0), tolerance_m)
         np.maximum.at(last, p[hit], j[hit])
         return last
-    dx = np.take(frames.bx, row_b) - np.take(frames.ax, row_a)
-    dy = np.take(frames.by, row_b) - np.take(frames.ay, row_a)
-    gap = dx * dx + dy * dy
+    dx, dy, gap = _centre_offsets(frames, row_a, row_b)
     key = p * tb + j
     nearest = np.full(num_pairs * tb, np.inf)
     np.minimum.at(nearest, key, gap)
@@ -1221,11 +1246,7 @@ def _last_hits(a_rows: np.ndarray, b_rows: np.ndarray, frames: _AxisFrames, row_
     np.maximum.at(last, p[tested[hit]], j[tested[hit]])
     rest = np.flatnonzero(~first & (j > last[p]))
     if rest.size:
-        ra, boxes_b = row_a[rest], np.take(b_rows, row_b[rest], axis=0)
-        apart = _apart_on_axes_of_a_as_boxes(dx[rest], dy[rest], np.take(frames.cos_a, ra), np.take(frames.sin_a, ra),
-                                             np.take(frames.half_length_a_m, ra), np.take(frames.half_width_a_m, ra),
-                                             boxes_b, tolerance_m)
-        near = np.flatnonzero(~apart)
-        hit = boxes_overlap(np.take(a_rows, ra[near], axis=0), boxes_b[near], tolerance_m)
-        np.maximum.at(last, p[rest[near[hit]]], j[rest[near[hit]]])
+        hit = rest[_exact_hits_past_box_filter(a_rows, b_rows, frames, row_a[rest], row_b[rest], dx[rest], dy[rest],
+                                               tolerance_m)]
+        np.maximum.at(last, p[hit], j[hit])
     return last

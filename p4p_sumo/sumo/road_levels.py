@@ -29,8 +29,8 @@ import shapely
 from p4p_sumo.converters.lane_graph import LanePiece, find_crossings, height_at, repair_lanes
 from p4p_sumo.geometry import (
     TOUCH_TOLERANCE_M, AnyTimeOverlap, BoxColumn, SameTimeOverlap, any_time_steps_read, any_time_steps_read_b,
-    box_meets_path, boxes_overlap, same_time_steps_read, trajectories_overlap_any_time, trajectories_overlap_same_time,
-    vertically_apart,
+    box_meets_path, path_boxes_meeting_box, same_time_steps_read, trajectories_overlap_any_time,
+    trajectories_overlap_same_time, vertically_apart,
 )
 from p4p_sumo.scenario import Scenario, StateColumn, Tracks
 
@@ -681,16 +681,20 @@ def boxes_on_path_at_one_level(levels: RoadLevels | None, plan_boxes: np.ndarray
     boxes[:, None], ...).overlap`` to the bit. A box against a path is ``geometry.box_meets_path``
     (the any-time test of a one-box trajectory, without its set-up, most of its cost for a few
     boxes); only its hits are followed to their road levels, as ``overlap_at_one_level`` does,
-    and tested again at the path's steps that meet the box (``_path_steps_meeting``: the
-    any-time test's ``touched_a`` of a one-box trajectory), not by the general test twice.
+    and tested again at the path's steps that meet the box (``geometry.path_boxes_meeting_box``:
+    the any-time test's ``touched_a`` of a one-box trajectory), not by the general test twice.
     The "ahead on my path" rules of the ``p4p`` predictor and the reactive agents."""
-    ahead = np.array([box_meets_path(plan_boxes, box) for box in boxes], dtype=bool)
-    if levels is None or plan_road_z_m is None or road_z_m is None or not ahead.any():
-        return ahead
+    if levels is None or plan_road_z_m is None or road_z_m is None:
+        return np.array([box_meets_path(plan_boxes, box) for box in boxes], dtype=bool)
     plan_boxes = np.asarray(plan_boxes, dtype=np.float64)
+    boxes = np.asarray(boxes, dtype=np.float64)
+    touched = np.array([path_boxes_meeting_box(plan_boxes, box) for box in boxes], dtype=bool).reshape(
+        len(boxes), plan_boxes.shape[0])  # (M, H)
+    ahead = touched.any(axis=1)
+    if not ahead.any():
+        return ahead
     hit = np.flatnonzero(ahead)
-    hit_boxes = np.asarray(boxes, dtype=np.float64)[hit]
-    touched = np.stack([_path_steps_meeting(plan_boxes, box) for box in hit_boxes])  # (n, H)
+    hit_boxes, touched = boxes[hit], touched[hit]
     # As ``overlap_at_one_level`` follows them: the path through its last step meeting any of
     # the boxes (``geometry.any_time_steps_read``), each box (a one-step path) from the road
     # under its road user now.
@@ -702,20 +706,3 @@ def boxes_on_path_at_one_level(levels: RoadLevels | None, plan_boxes: np.ndarray
     ahead[hit] = (touched & ~vertically_apart(plan_z[None], box_z)).any(axis=1)
     return ahead
 
-
-def _path_steps_meeting(path_boxes: np.ndarray, box: np.ndarray, tolerance_m: float = TOUCH_TOLERANCE_M) -> np.ndarray:
-    """``(T,)`` bool: the boxes of ``path_boxes`` ``(T, 5)`` that overlap ``box`` ``(5,)``
-    (``boxes_overlap``; NaN boxes never do), i.e. ``touched_a`` of the any-time test of the path
-    against the one-box trajectory ``box[None]``: the exact test of each step whose bounding
-    circle meets the box's (``box_meets_path``'s filter; a pair whose circles are apart is
-    apart)."""
-    reach = 0.5 * np.sqrt(path_boxes[:, BoxColumn.LENGTH] ** 2 + path_boxes[:, BoxColumn.WIDTH] ** 2) \
-        + 0.5 * np.sqrt(box[BoxColumn.LENGTH] ** 2 + box[BoxColumn.WIDTH] ** 2)
-    dx = path_boxes[:, BoxColumn.X] - box[BoxColumn.X]
-    dy = path_boxes[:, BoxColumn.Y] - box[BoxColumn.Y]
-    touched = np.zeros(path_boxes.shape[0], dtype=bool)
-    with np.errstate(invalid="ignore"):
-        near = np.flatnonzero(dx * dx + dy * dy <= reach * reach + tolerance_m)
-    if near.size:
-        touched[near] = boxes_overlap(path_boxes[near], box, tolerance_m)
-    return touched
