@@ -11,7 +11,9 @@ CPU time; the table gives the medians, and checks that old and new agree to the 
         --case "busy|--data DIR --scenario ba7bfa2b63742653|p4p" --case "womd|--data FILE|p4p"
 
 ``--old``: a checkout of the old code; its ``p4p_sumo/evaluation/metrics.py`` is loaded as a
-module of its own (everything it imports, geometry included, comes from the new tree).
+module of its own, with the old tree's other ``evaluation`` modules where they differ from the
+new ones (the crossing search); everything else it imports, geometry included, comes from the
+new tree.
 """
 
 from __future__ import annotations
@@ -30,13 +32,34 @@ import numpy as np
 from p4p_sumo.evaluation import metrics as new_metrics
 
 
-def load_old_metrics(checkout: str):
-    path = Path(checkout) / "p4p_sumo" / "evaluation" / "metrics.py"
-    spec = importlib.util.spec_from_file_location("old_metrics", path)
+def _load(name: str, path: Path):
+    spec = importlib.util.spec_from_file_location(name, path)
     module = importlib.util.module_from_spec(spec)
-    sys.modules["old_metrics"] = module  # dataclasses look their module up
+    sys.modules[name] = module  # dataclasses look their module up
     spec.loader.exec_module(module)
     return module
+
+
+def load_old_metrics(checkout: str):
+    """The old ``metrics.py``, importing the old ``evaluation`` modules where they differ from
+    the new ones (the crossing search above all), the rest from the new tree."""
+    old_dir, new_dir = Path(checkout) / "p4p_sumo" / "evaluation", Path(new_metrics.__file__).parent
+    swapped = {}
+    for path in sorted(old_dir.glob("*.py")):
+        if path.stem in ("__init__", "metrics") or not (new_dir / path.name).exists():
+            continue
+        if path.read_bytes() != (new_dir / path.name).read_bytes():
+            name = f"p4p_sumo.evaluation.{path.stem}"
+            swapped[name] = sys.modules.get(name)
+            sys.modules[name] = _load(f"old_{path.stem}", path)
+    try:
+        return _load("old_metrics", old_dir / "metrics.py")
+    finally:
+        for name, module in swapped.items():
+            if module is None:
+                del sys.modules[name]
+            else:
+                sys.modules[name] = module
 
 
 def record(args: list[str], predictor: str):

@@ -201,48 +201,60 @@ def _first_crossings(a: _Side, b: _Side, plan_of: np.ndarray, traj_of: np.ndarra
                 & (lo_b[:, None, :, 0] <= MARGIN_M - lo_a[:, :, None, 2])
                 & (lo_a[:, :, None, 1] <= MARGIN_M - lo_b[:, None, :, 3])
                 & (lo_b[:, None, :, 1] <= MARGIN_M - lo_a[:, :, None, 3]))  # (N, Ba, Bb)
-    # ... and hold a step the pair looks at on both sides.
-    near &= (part_a.reshape(num, -1, BLOCK_STEPS).any(axis=2)[:, :, None]
-             & part_b.reshape(num, -1, BLOCK_STEPS).any(axis=2)[:, None, :])
-    block = np.arange(BLOCK_STEPS)
-    pairs = _Pairs(a, b, plan_of, traj_of, part_a, part_b)
+    pairs = _Pairs(a, b, plan_of, traj_of, part_a, part_b,
+                   bool(np.isfinite(a.z_m).any() and np.isfinite(b.z_m).any()))
     # The plan's steps in order, ``SWEEP_STEPS`` at a time: the first of them with a hit is the
     # plan's first step (and says the pair crosses); each is tested against the trajectory's steps
-    # in the blocks near its own.
-    open_ = near.any(axis=(1, 2))
-    near_a = near.any(axis=2)  # (N, Ba)
-    big = np.iinfo(np.int64).max
-    for start in range(0, a.num_steps, SWEEP_STEPS):
-        steps = start + np.arange(SWEEP_STEPS)
-        n = np.flatnonzero(open_ & part_a[:, steps].any(axis=1) & near_a[:, start // BLOCK_STEPS])
-        if n.size == 0:
-            continue
-        q, blk_b = np.nonzero(near[n, start // BLOCK_STEPS, :])
-        hit_n, hit_i, _ = pairs.hits(n[q], np.broadcast_to(steps, (q.size, SWEEP_STEPS)),
-                                     blk_b[:, None] * BLOCK_STEPS + block)
-        first = np.full(num, big, dtype=np.int64)
-        np.minimum.at(first, hit_n, hit_i)
-        found = first < big
-        first_a[found] = first[found]
-        open_ &= ~found
+    # in the blocks near its own. The hits at that step also bound the trajectory's first step.
+    bound_b = _sweep(pairs, _near_blocks(near, part_a, part_b), along_a=True, found=first_a,
+                     open_=np.ones(num, dtype=bool))
     overlap = first_a >= 0
-    # The trajectory's steps in order, likewise, for the pairs that cross (and want it).
+    # The trajectory's steps in order, likewise, for the pairs that cross (and want it), below
+    # the bound: no plan step before the plan's first one touches any of them (the first sweep
+    # tested those against all), and the bound is a touching step.
     open_ = overlap.copy() if first_b_of is None else overlap & first_b_of
-    near_b = near.any(axis=1)  # (N, Bb)
-    for start in range(0, b.num_steps, SWEEP_STEPS):
+    first_b[open_] = bound_b[open_]
+    steps_a, steps_b = np.arange(part_a.shape[1]), np.arange(part_b.shape[1])
+    part_a = part_a & (steps_a >= first_a[:, None])
+    part_b = part_b & (steps_b < np.where(open_, bound_b, 0)[:, None])
+    _sweep(pairs._replace(part_a=part_a, part_b=part_b), _near_blocks(near, part_a, part_b), along_a=False,
+           found=first_b, open_=open_)
+    return FirstCrossings(overlap, first_a, first_b)
+
+
+def _near_blocks(near: np.ndarray, part_a: np.ndarray, part_b: np.ndarray) -> np.ndarray:
+    """``near`` ``(N, Ba, Bb)`` less the block pairs without a taking-part step on both sides."""
+    num = near.shape[0]
+    return near & (part_a.reshape(num, -1, BLOCK_STEPS).any(axis=2)[:, :, None]
+                   & part_b.reshape(num, -1, BLOCK_STEPS).any(axis=2)[:, None, :])
+
+
+def _sweep(pairs: "_Pairs", near: np.ndarray, along_a: bool, found: np.ndarray, open_: np.ndarray) -> np.ndarray:
+    """One side's steps in order (a's if ``along_a``, else b's), ``SWEEP_STEPS`` at a time, for
+    the ``open_`` pairs: each against the other side's steps in the blocks ``near`` its own,
+    until a pair's first touching step, written into ``found``. Returns, per pair, the other
+    side's first step touching that first step (-1 where none was found)."""
+    num = found.shape[0]
+    open_ = open_ & near.any(axis=(1, 2))
+    near_side = near.any(axis=2 if along_a else 1)  # (N, B) of the swept side
+    part = pairs.part_a if along_a else pairs.part_b
+    other = np.full(num, -1, dtype=np.int64)
+    block = np.arange(BLOCK_STEPS)
+    for start in range(0, part.shape[1], SWEEP_STEPS):
         steps = start + np.arange(SWEEP_STEPS)
-        n = np.flatnonzero(open_ & part_b[:, steps].any(axis=1) & near_b[:, start // BLOCK_STEPS])
+        n = np.flatnonzero(open_ & part[:, steps].any(axis=1) & near_side[:, start // BLOCK_STEPS])
         if n.size == 0:
             continue
-        q, blk_a = np.nonzero(near[n, :, start // BLOCK_STEPS])
-        hit_n, _, hit_j = pairs.hits(n[q], blk_a[:, None] * BLOCK_STEPS + block,
-                                     np.broadcast_to(steps, (q.size, SWEEP_STEPS)))
-        first = np.full(num, big, dtype=np.int64)
-        np.minimum.at(first, hit_n, hit_j)
-        found = first < big
-        first_b[found] = first[found]
-        open_ &= ~found
-    return FirstCrossings(overlap, first_a, first_b)
+        if along_a:
+            q, blk = np.nonzero(near[n, start // BLOCK_STEPS, :])
+            i, j = np.broadcast_to(steps, (q.size, SWEEP_STEPS)), blk[:, None] * BLOCK_STEPS + block
+        else:
+            q, blk = np.nonzero(near[n, :, start // BLOCK_STEPS])
+            i, j = blk[:, None] * BLOCK_STEPS + block, np.broadcast_to(steps, (q.size, SWEEP_STEPS))
+        hit, first, at = pairs.first_hits(n[q], i, j, along_a)
+        found[hit], other[hit] = first, at
+        open_[hit] = False
+    return other
 
 
 class _Pairs(NamedTuple):
@@ -254,13 +266,21 @@ class _Pairs(NamedTuple):
     traj_of: np.ndarray  # (N,) into b
     part_a: np.ndarray  # (N, Ta)
     part_b: np.ndarray  # (N, Tb)
+    heights: bool  # some step of each side has a height (else every pair is at one level)
 
-    def hits(self, n: np.ndarray, i: np.ndarray, j: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """The touching step pairs ``(n, i, j)`` among plan steps ``i`` ``(Q, m)`` x trajectory
-        steps ``j`` ``(Q, p)`` of pairs ``n`` ``(Q,)``: both taking part, b's
-        circle within ``MARGIN_M`` of a's box on a's axes (farther, the boxes are apart on that
-        axis and the exact test says False), at one level, and ``boxes_overlap`` (the exact test,
-        on the pairs' boxes as contiguous rows)."""
+    def first_hits(self, n: np.ndarray, i: np.ndarray, j: np.ndarray,
+                   along_a: bool) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Of the touching step pairs among plan steps ``i`` ``(Q, m)`` x trajectory steps ``j``
+        ``(Q, p)`` of pairs ``n`` ``(Q,)`` (non-decreasing; a pair may take several rows), per
+        pair with one: the pair, its first touching step of the swept side (a's if ``along_a``)
+        and the other side's first step touching that one.
+
+        Touching: both taking part, b's circle within ``MARGIN_M`` of a's box on a's axes and a's
+        circle of b's box on b's axes (farther, the boxes are apart on that axis and the exact
+        test says False), at one level, and ``boxes_overlap`` (the exact test, on the pairs'
+        boxes as contiguous rows). The exact test is asked first of each pair's first swept step
+        that passes the filters, then of the rest only for the pairs without a hit there (a
+        sample that follows the plan touches it at most step pairs of a block: one decides)."""
         a, b = self.a, self.b
         row_a = self.plan_of[n][:, None] * a.num_steps + i
         row_b = self.traj_of[n][:, None] * b.num_steps + j
@@ -279,16 +299,48 @@ class _Pairs(NamedTuple):
             near = ((np.abs(dx * cos_a + dy * sin_a) <= of_a(a.half_length_m) + reach)
                     & (np.abs(dy * cos_a - dx * sin_a) <= of_a(a.half_width_m) + reach))
         q, ii, jj = np.nonzero(part & near)
+        if q.size == 0:
+            return _NO_HITS
         ra, rb = row_a[q, ii], row_b[q, jj]
         # ... and a's bounding circle against b's box on b's axes, on the survivors.
         dx, dy = np.take(b.x, rb) - np.take(a.x, ra), np.take(b.y, rb) - np.take(a.y, ra)
         cos_b, sin_b, reach = np.take(b.cos, rb), np.take(b.sin, rb), np.take(a.radius_m, ra) + MARGIN_M
         with np.errstate(invalid="ignore"):
-            near = ((np.abs(dx * cos_b + dy * sin_b) <= np.take(b.half_length_m, rb) + reach)
+            keep = ((np.abs(dx * cos_b + dy * sin_b) <= np.take(b.half_length_m, rb) + reach)
                     & (np.abs(dy * cos_b - dx * sin_b) <= np.take(b.half_width_m, rb) + reach))
-        q, ii, jj, ra, rb = q[near], ii[near], jj[near], ra[near], rb[near]
-        level = ~vertically_apart(np.take(a.z_m, ra), np.take(b.z_m, rb))
-        q, ii, jj, ra, rb = q[level], ii[level], jj[level], ra[level], rb[level]
-        hit = boxes_overlap(np.take(a.rows, ra, axis=0), np.take(b.rows, rb, axis=0), TOUCH_TOLERANCE_M)
-        q, ii, jj = q[hit], ii[hit], jj[hit]
-        return n[q], i[q, ii], j[q, jj]
+        if self.heights:
+            keep &= ~vertically_apart(np.take(a.z_m, ra), np.take(b.z_m, rb))
+        q, ra, rb = q[keep], ra[keep], rb[keep]
+        if q.size == 0:
+            return _NO_HITS
+        pair = n[q]
+        step_a, step_b = i[q, ii[keep]], j[q, jj[keep]]
+        swept, across = (step_a, step_b) if along_a else (step_b, step_a)
+        # Each pair's first swept step among the candidates, then the exact test: there first,
+        # and on the rest for the pairs it left without a hit.
+        size = int(n.max()) + 1
+        first = np.full(size, _BIG, dtype=np.int64)
+        np.minimum.at(first, pair, swept)
+        ask = swept == first[pair]
+        hit = np.zeros(q.size, dtype=bool)
+        hit[ask] = boxes_overlap(np.take(a.rows, ra[ask], axis=0), np.take(b.rows, rb[ask], axis=0), TOUCH_TOLERANCE_M)
+        decided = np.zeros(size, dtype=bool)
+        decided[pair[hit]] = True
+        ask = ~ask & ~decided[pair]
+        if ask.any():
+            hit[ask] = boxes_overlap(np.take(a.rows, ra[ask], axis=0), np.take(b.rows, rb[ask], axis=0),
+                                     TOUCH_TOLERANCE_M)
+        pair, swept, across = pair[hit], swept[hit], across[hit]
+        if pair.size == 0:
+            return _NO_HITS
+        first = np.full(size, _BIG, dtype=np.int64)
+        np.minimum.at(first, pair, swept)
+        at = swept == first[pair]
+        other = np.full(size, _BIG, dtype=np.int64)
+        np.minimum.at(other, pair[at], across[at])
+        hit_pairs = np.flatnonzero(first < _BIG)
+        return hit_pairs, first[hit_pairs], other[hit_pairs]
+
+
+_BIG = np.iinfo(np.int64).max
+_NO_HITS = (np.zeros(0, dtype=np.int64), np.zeros(0, dtype=np.int64), np.zeros(0, dtype=np.int64))
