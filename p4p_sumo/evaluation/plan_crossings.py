@@ -37,6 +37,10 @@ BLOCK_STEPS = 8
 #: fewer, larger batches against a few more tests of the steps after the first hit.
 SWEEP_STEPS = 4
 
+#: Step pairs (upper bound) one round of a sweep tests at most, unless one block of each open pair
+#: alone has more: about 1 MB per float array of the round.
+CANDIDATES_PER_ROUND = 1 << 17
+
 #: Pairs one sweep takes (``first_crossings`` answers more in groups of this many): the sweeps'
 #: arrays hold a few kB per pair (single-step trajectories padded to a block most), so a group
 #: stays within about 15 MB; a run's worker stays under its 500 MiB (issue 19).
@@ -230,31 +234,40 @@ def _near_blocks(near: np.ndarray, part_a: np.ndarray, part_b: np.ndarray) -> np
 
 
 def _sweep(pairs: "_Pairs", near: np.ndarray, along_a: bool, found: np.ndarray, open_: np.ndarray) -> np.ndarray:
-    """One side's steps in order (a's if ``along_a``, else b's), ``SWEEP_STEPS`` at a time, for
-    the ``open_`` pairs: each against the other side's steps in the blocks ``near`` its own,
-    until a pair's first touching step, written into ``found``. Returns, per pair, the other
-    side's first step touching that first step (-1 where none was found)."""
+    """One side's steps in order (a's if ``along_a``, else b's), a block at a time, for the
+    ``open_`` pairs: each block against the other side's steps in the blocks ``near`` it, until a
+    pair's first touching step, written into ``found``. Returns, per pair, the other side's first
+    step touching that first step (-1 where none was found).
+
+    Each round takes every open pair's next blocks that have a near block (as many as keep the
+    round within ``CANDIDATES_PER_ROUND`` step pairs, at least one): few, large rounds (each costs
+    a hundred numpy calls whatever its size), and a pair stops at its first block with a hit."""
     num = found.shape[0]
-    open_ = open_ & near.any(axis=(1, 2))
     near_side = near.any(axis=2 if along_a else 1)  # (N, B) of the swept side
-    part = pairs.part_a if along_a else pairs.part_b
+    open_ = open_ & near_side.any(axis=1)
     other = np.full(num, -1, dtype=np.int64)
+    blocks = np.arange(near_side.shape[1])
+    next_block = np.zeros(num, dtype=np.int64)
     block = np.arange(BLOCK_STEPS)
-    for start in range(0, part.shape[1], SWEEP_STEPS):
-        steps = start + np.arange(SWEEP_STEPS)
-        n = np.flatnonzero(open_ & part[:, steps].any(axis=1) & near_side[:, start // BLOCK_STEPS])
+    while True:
+        n = np.flatnonzero(open_)
         if n.size == 0:
-            continue
+            return other
+        ahead = near_side[n] & (blocks >= next_block[n][:, None])  # (n, B)
+        take = ahead & (np.cumsum(ahead, axis=1) == 1)
+        q, blk = np.nonzero(take)
+        next_block[n[q]] = blk + 1
         if along_a:
-            q, blk = np.nonzero(near[n, start // BLOCK_STEPS, :])
-            i, j = np.broadcast_to(steps, (q.size, SWEEP_STEPS)), blk[:, None] * BLOCK_STEPS + block
+            r, other_blk = np.nonzero(near[n[q], blk, :])
         else:
-            q, blk = np.nonzero(near[n, :, start // BLOCK_STEPS])
-            i, j = blk[:, None] * BLOCK_STEPS + block, np.broadcast_to(steps, (q.size, SWEEP_STEPS))
-        hit, first, at = pairs.first_hits(n[q], i, j, along_a)
+            r, other_blk = np.nonzero(near[n[q], :, blk])
+        swept = blk[r][:, None] * BLOCK_STEPS + block
+        across = other_blk[:, None] * BLOCK_STEPS + block
+        pair = n[q[r]]
+        hit, first, at = pairs.first_hits(pair, *((swept, across) if along_a else (across, swept)), along_a)
         found[hit], other[hit] = first, at
         open_[hit] = False
-    return other
+        open_[n] &= (ahead & ~take).any(axis=1)
 
 
 class _Pairs(NamedTuple):
@@ -275,7 +288,7 @@ class _Pairs(NamedTuple):
         pair with one: the pair, its first touching step of the swept side (a's if ``along_a``)
         and the other side's first step touching that one.
 
-        Touching: both taking part, b's circle within ``MARGIN_M`` of a's box on a's axes and a's
+        Touching: both taking part (a step that does not has a reach of -inf), b's circle within ``MARGIN_M`` of a's box on a's axes and a's
         circle of b's box on b's axes (farther, the boxes are apart on that axis and the exact
         test says False), at one level, and ``boxes_overlap`` (the exact test, on the pairs'
         boxes as contiguous rows). The exact test is asked first of each pair's first swept step
@@ -291,14 +304,17 @@ class _Pairs(NamedTuple):
         def of_b(values):
             return np.take(values, row_b)[:, None, :]  # (Q, 1, p)
 
-        part = (np.take(self.part_a, n[:, None] * self.part_a.shape[1] + i)[:, :, None]
-                & np.take(self.part_b, n[:, None] * self.part_b.shape[1] + j)[:, None, :])
+        # A step not taking part gets a reach of -inf: no box is within it (NaN boxes neither).
+        part_a = np.take(self.part_a, n[:, None] * self.part_a.shape[1] + i)[:, :, None]
+        part_b = np.take(self.part_b, n[:, None] * self.part_b.shape[1] + j)[:, None, :]
+        half_length_a = np.where(part_a, of_a(a.half_length_m), -np.inf)
+        reach = np.where(part_b, of_b(b.radius_m), -np.inf) + MARGIN_M
         dx, dy = of_b(b.x) - of_a(a.x), of_b(b.y) - of_a(a.y)
-        cos_a, sin_a, reach = of_a(a.cos), of_a(a.sin), of_b(b.radius_m) + MARGIN_M
+        cos_a, sin_a = of_a(a.cos), of_a(a.sin)
         with np.errstate(invalid="ignore"):
-            near = ((np.abs(dx * cos_a + dy * sin_a) <= of_a(a.half_length_m) + reach)
+            near = ((np.abs(dx * cos_a + dy * sin_a) <= half_length_a + reach)
                     & (np.abs(dy * cos_a - dx * sin_a) <= of_a(a.half_width_m) + reach))
-        q, ii, jj = np.nonzero(part & near)
+        q, ii, jj = np.nonzero(near)
         if q.size == 0:
             return _NO_HITS
         ra, rb = row_a[q, ii], row_b[q, jj]
