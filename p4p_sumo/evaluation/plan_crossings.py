@@ -113,22 +113,38 @@ def _side(boxes: np.ndarray, ok: np.ndarray, z_m: np.ndarray | None) -> _Side:
     z = np.full((n, t), np.nan) if z_m is None else np.asarray(z_m, dtype=np.float64)
     repeat = np.zeros_like(ok)
     if t > 1:
-        same_z = (z[:, 1:] == z[:, :-1]) | (np.isnan(z[:, 1:]) & np.isnan(z[:, :-1]))
-        repeat[:, 1:] = ok[:, 1:] & ok[:, :-1] & (boxes[:, 1:] == boxes[:, :-1]).all(axis=-1) & same_z
+        # Column by column: one comparison of (n, T-1) each, not a reduction over 5 values.
+        same = ok[:, 1:] & ok[:, :-1]
+        for column in range(BOX_DIM):
+            same &= boxes[:, 1:, column] == boxes[:, :-1, column]
+        if z_m is not None:
+            same &= (z[:, 1:] == z[:, :-1]) | (np.isnan(z[:, 1:]) & np.isnan(z[:, :-1]))
+        repeat[:, 1:] = same
     boxes, z = _padded(boxes, pad, 0.0), _padded(z, pad, np.nan)
     ok, repeat = _padded(ok, pad, False), _padded(repeat, pad, False)
     t += pad
     x, y = boxes[..., BoxColumn.X], boxes[..., BoxColumn.Y]
     radius = 0.5 * np.sqrt(boxes[..., BoxColumn.LENGTH] ** 2 + boxes[..., BoxColumn.WIDTH] ** 2)
+    bounds = np.empty((n, t // BLOCK_STEPS, 4))
     with np.errstate(invalid="ignore"):
-        ends = np.stack([x - radius, y - radius, -(x + radius), -(y + radius)], axis=-1)  # (n, T, 4)
-    np.copyto(ends, np.inf, where=~ok[..., None])
-    bounds = ends.reshape(n, -1, BLOCK_STEPS, 4).min(axis=2)
+        for column, ends in enumerate((x - radius, y - radius, -(x + radius), -(y + radius))):
+            np.copyto(ends, np.inf, where=~ok)
+            bounds[..., column] = _block_minima(ends.reshape(n, -1, BLOCK_STEPS))
     rows = boxes.reshape(-1, BOX_DIM)
     heading = rows[:, BoxColumn.HEADING]
     return _Side(rows, np.ascontiguousarray(x).ravel(), np.ascontiguousarray(y).ravel(), radius.ravel(), z.ravel(),
                  np.cos(heading), np.sin(heading), 0.5 * rows[:, BoxColumn.LENGTH], 0.5 * rows[:, BoxColumn.WIDTH],
                  ok, repeat, bounds, t)
+
+
+def _block_minima(values: np.ndarray) -> np.ndarray:
+    """``(..., B)`` minima of ``values`` ``(..., B, S)`` over the last axis, as a tree of pairwise
+    ``np.minimum`` (a reduction over a short axis costs numpy far more)."""
+    while values.shape[-1] > 1:
+        half = values.shape[-1] // 2
+        low = np.minimum(values[..., :half], values[..., half : 2 * half])
+        values = np.concatenate([low, values[..., 2 * half :]], axis=-1) if values.shape[-1] % 2 else low
+    return values[..., 0]
 
 
 def _taking_part(side: _Side, of: np.ndarray, steps: np.ndarray | None) -> np.ndarray:
