@@ -216,3 +216,36 @@ def test_repeated_samples_are_searched_once_with_the_same_answers():
         assert np.array_equal(hits, want_hits)
         for name in ("overlap", "first_step_a", "first_step_b"):
             assert np.array_equal(getattr(found, name), getattr(want, name)), name
+
+
+def test_a_queue_on_the_plan_lane_is_decided_by_a_few_exact_tests(monkeypatch):
+    """A plan that runs into a queue of cars ahead on its lane (a busy WOMD approach: each car
+    touches the plan at dozens of step pairs): the search asks the exact test first at each
+    pair's first candidate step, which decides it, and its second sweep asks nothing where the
+    first's hit is at the car's first step; the answers are the any-time tests'. (Before, every
+    surviving step pair of a 4-step group was tested: 240 exact tests in 9 batches here.)"""
+    def line(x0_m: float, speed_mps: float, stop_step: int | None = None) -> np.ndarray:
+        t = np.arange(80) * 0.1 if stop_step is None else np.minimum(np.arange(80), stop_step) * 0.1
+        boxes = np.zeros((80, BOX_DIM))
+        boxes[:, 0], boxes[:, 3], boxes[:, 4] = x0_m + speed_mps * t, 4.5, 1.9
+        return boxes
+
+    plan = line(0.0, 12.0)[None]
+    cars = np.stack([line(15.0 + 9.0 * k, 6.0, stop_step=20 + 10 * k) for k in range(6)])
+    asked = []
+    exact_test = plan_crossings.boxes_overlap
+
+    def counting(a, b, tolerance_m):
+        asked.append(a.shape[0])
+        return exact_test(a, b, tolerance_m)
+
+    monkeypatch.setattr(plan_crossings, "boxes_overlap", counting)
+    every = np.ones((6, 80), dtype=bool)
+    got = first_crossings(plan, every[:1], None, cars, every, None, np.zeros(6, dtype=np.int64))
+    for n in range(6):
+        want = trajectories_overlap_any_time(plan[0], cars[n], every[0], every[n])
+        assert (got.overlap[n], got.first_step_a[n], got.first_step_b[n]) == (
+            bool(want.overlap), int(want.first_step_a), int(want.first_step_b)), n
+    assert got.overlap.all() and (got.first_step_b == 0).all()
+    assert sum(asked) <= 2 * len(cars)  # one step pair decides each car, two at most
+    assert len(asked) <= 3  # batches: the first sweep's rounds, none for the second
