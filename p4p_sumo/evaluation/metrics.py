@@ -569,21 +569,28 @@ class _RecordSamples(NamedTuple):
 
 
 def _record_samples(rec: StepRecord, rows: np.ndarray, k: int, first_steps: np.ndarray | None) -> _RecordSamples:
-    """Which of the record's sample rows are copies of another: the same boxes, validity and
-    heights to the bit (a standing agent's samples are often one box repeated six times), so the
-    same answer against the one plan of the record; each is searched once."""
+    """Which of the record's sample rows are copies of their agent's first sample: the same boxes,
+    validity and heights to the bit (a standing agent's samples are often one box repeated six
+    times), so the same answer against the one plan of the record; each is searched once.
+
+    Compared sample by sample with the agent's first (the boxes and heights as 64-bit words, so
+    bit for bit: -0.0 is not 0.0, a NaN equals only the same NaN), not sorted as byte strings: the
+    copies are an agent's own samples, and a copy not found (of another agent, or of a sample
+    other than the first) is only searched once more, with the same answer."""
     a, hp = rows.size, rec.predictions.shape[2]
-    boxes = rec.predictions[rows, :k].reshape(a * k, hp * BOX_DIM)
-    valid = rec.prediction_valid[rows, :k].reshape(a * k, hp)
-    with_heights = rec.ego_plan_z_m is not None and rec.prediction_z_m is not None
-    keys = [np.ascontiguousarray(boxes).view(np.uint8), np.ascontiguousarray(valid).view(np.uint8)]
-    if with_heights:
-        keys.append(np.ascontiguousarray(rec.prediction_z_m[rows, :k].reshape(a * k, hp)).view(np.uint8))
-    key_rows = np.concatenate(keys, axis=1)
-    # Each row's bytes as one opaque value: equal values are equal rows, to the bit.
-    _, distinct, copy_of = np.unique(key_rows.view(np.dtype((np.void, key_rows.shape[1]))).ravel(),
-                                     return_index=True, return_inverse=True)
-    copy_of = copy_of.astype(np.int64).ravel()
+    boxes = np.ascontiguousarray(rec.predictions[rows, :k]).view(np.int64)  # (a, k, hp, 5) bits
+    copy = (boxes == boxes[:, :1]).all(axis=(2, 3))  # (a, k)
+    valid = rec.prediction_valid[rows, :k]
+    copy &= (valid == valid[:, :1]).all(axis=2)
+    if rec.ego_plan_z_m is not None and rec.prediction_z_m is not None:
+        heights = np.ascontiguousarray(rec.prediction_z_m[rows, :k]).view(np.int64)
+        copy &= (heights == heights[:, :1]).all(axis=2)
+    copy[:, 0] = False  # the first sample is its own
+    copy = copy.ravel()
+    distinct = np.flatnonzero(~copy)  # every agent's first sample among them
+    index_of = np.cumsum(~copy) - 1  # (a * k,) index into distinct of each distinct row
+    first_of_agent = np.repeat(np.arange(a) * k, k)
+    copy_of = np.where(copy, index_of[first_of_agent], index_of).astype(np.int64)
     wanted = np.ones(a * k, dtype=bool) if first_steps is None else np.repeat(np.asarray(first_steps, dtype=bool), k)
     want = np.zeros(distinct.size, dtype=bool)
     np.logical_or.at(want, copy_of, wanted)
