@@ -80,6 +80,9 @@ class _Side(NamedTuple):
     # too: a pair whose steps begin at a repeat looks at it, its predecessor being outside them)
     bounds: np.ndarray
     num_steps: int  # T
+    #: Steps of a block that can be real: BLOCK_STEPS, or fewer for trajectories shorter than one
+    #: block (a single box, as the crossing-region searches ask), whose padding is not tested.
+    block_width: int
 
 
 def _valid_and_finite(boxes: np.ndarray, valid: np.ndarray) -> np.ndarray:
@@ -109,6 +112,7 @@ def _padded(values: np.ndarray, pad: int, fill) -> np.ndarray:
 
 def _side(boxes: np.ndarray, ok: np.ndarray, z_m: np.ndarray | None) -> _Side:
     n, t = boxes.shape[:2]
+    block_width = min(t, BLOCK_STEPS)
     pad = -t % BLOCK_STEPS
     z = np.full((n, t), np.nan) if z_m is None else np.asarray(z_m, dtype=np.float64)
     repeat = np.zeros_like(ok)
@@ -134,7 +138,7 @@ def _side(boxes: np.ndarray, ok: np.ndarray, z_m: np.ndarray | None) -> _Side:
     heading = rows[:, BoxColumn.HEADING]
     return _Side(rows, np.ascontiguousarray(x).ravel(), np.ascontiguousarray(y).ravel(), radius.ravel(), z.ravel(),
                  np.cos(heading), np.sin(heading), 0.5 * rows[:, BoxColumn.LENGTH], 0.5 * rows[:, BoxColumn.WIDTH],
-                 ok, repeat, bounds, t)
+                 ok, repeat, bounds, t, block_width)
 
 
 def _block_minima(values: np.ndarray) -> np.ndarray:
@@ -264,7 +268,8 @@ def _sweep(pairs: "_Pairs", near: np.ndarray, along_a: bool, found: np.ndarray, 
     other = np.full(num, -1, dtype=np.int64)
     blocks = np.arange(near_side.shape[1])
     next_block = np.zeros(num, dtype=np.int64)
-    block = np.arange(BLOCK_STEPS)
+    width_a, width_b = np.arange(pairs.a.block_width), np.arange(pairs.b.block_width)
+    width_swept, width_across = (width_a, width_b) if along_a else (width_b, width_a)
     while True:
         n = np.flatnonzero(open_)
         if n.size == 0:
@@ -277,8 +282,8 @@ def _sweep(pairs: "_Pairs", near: np.ndarray, along_a: bool, found: np.ndarray, 
             r, other_blk = np.nonzero(near[n[q], blk, :])
         else:
             r, other_blk = np.nonzero(near[n[q], :, blk])
-        swept = blk[r][:, None] * BLOCK_STEPS + block
-        across = other_blk[:, None] * BLOCK_STEPS + block
+        swept = blk[r][:, None] * BLOCK_STEPS + width_swept
+        across = other_blk[:, None] * BLOCK_STEPS + width_across
         pair = n[q[r]]
         hit, first, at = pairs.first_hits(pair, *((swept, across) if along_a else (across, swept)), along_a)
         found[hit], other[hit] = first, at
