@@ -741,6 +741,15 @@ def _events_at_step(run: RunRecord, rec: StepRecord, num_samples: int,
     return out
 
 
+def _members(values: np.ndarray, of: np.ndarray) -> np.ndarray:
+    """``np.isin(values, of)`` of one record's short id arrays, by one broadcast comparison
+    (``np.isin`` costs about 100 microseconds a call; the metrics make a few per step record)."""
+    values, of = np.asarray(values).ravel(), np.asarray(of).ravel()
+    if values.size * of.size > 1 << 16:
+        return np.isin(values, of)
+    return (values[:, None] == of[None, :]).any(axis=1)
+
+
 def _event_fields(run: RunRecord, rec: StepRecord, rows: np.ndarray, agent_first: np.ndarray, ego_first: np.ndarray,
                   num_samples: int) -> dict[str, np.ndarray]:
     """The ``ConflictEvents`` fields of step record ``rec``'s events with the run's agent rows
@@ -751,13 +760,13 @@ def _event_fields(run: RunRecord, rec: StepRecord, rows: np.ndarray, agent_first
         "step": np.full(e, rec.step, dtype=np.int64),
         "agent_id": agent_id,
         "agent_first": np.asarray(agent_first, dtype=np.int64),
-        "predicted": np.isin(agent_id, rec.all_predicted_ids) if e else np.zeros(0, dtype=bool),
+        "predicted": _members(agent_id, rec.all_predicted_ids),
         "sample_hits": np.zeros((e, num_samples), dtype=bool),
         "sample_agent_first": np.full((e, num_samples), -1, dtype=np.int64),
         "sample_plan_first": np.full((e, num_samples), -1, dtype=np.int64),
         "predicted_relation": np.full(e, Relation.UNKNOWN, dtype=np.int8),
         "ego_first": np.asarray(ego_first, dtype=np.int64),
-        "fallback": np.isin(agent_id, rec.all_fallback_ids) if e else np.zeros(0, dtype=bool),
+        "fallback": _members(agent_id, rec.all_fallback_ids),
     }
 
 
@@ -1061,7 +1070,7 @@ def _standing_rows(log: ScenarioLog) -> list[np.ndarray]:
     for rec in log.steps:
         candidates = scored_agents(run, rec.step, log.relevance) & standing_agents(run, rec.step)
         run_rows = np.array([run_row.get(int(i), -1) for i in rec.agent_ids.tolist()], dtype=np.int64)
-        keep = (run_rows >= 0) & ~np.isin(rec.agent_ids, rec.all_fallback_ids)
+        keep = (run_rows >= 0) & ~_members(rec.agent_ids, rec.all_fallback_ids)
         keep[keep] = candidates[run_rows[keep]]
         rows_of_steps.append(np.flatnonzero(keep))
     return rows_of_steps
@@ -1092,7 +1101,7 @@ def scored_samples(log: ScenarioLog) -> ScoredSamples:
         event_rows = event_rows[event_rows >= 0]
         searched = np.union1d(event_rows, standing).astype(np.int64)
         rows.append(searched)
-        first_steps.append(np.isin(searched, event_rows))
+        first_steps.append(_members(searched, event_rows))
     out = ScoredSamples(rows, sample_conflicts_of_run(log.steps, rows, max(EVENT_SAMPLES, ALARM_TOP_K), first_steps),
                         standing_rows)
     log._cache["scored_samples"] = out
