@@ -249,3 +249,47 @@ def test_a_queue_on_the_plan_lane_is_decided_by_a_few_exact_tests(monkeypatch):
     assert got.overlap.all() and (got.first_step_b == 0).all()
     assert sum(asked) <= 2 * len(cars)  # one step pair decides each car, two at most
     assert len(asked) <= 3  # batches: the first sweep's rounds, none for the second
+
+
+def test_pairs_that_stop_together_keep_whether_any_crosses():
+    """``stop_with``: pairs sharing a value stop once one of them crosses (an alarm reads only
+    whether any of an agent's top-6 samples crosses P_t): per value, "any crosses" is the full
+    search's; a crossing reported is a real one, with its plan step; pairs of their own values
+    answer as ever."""
+    rng = np.random.default_rng(6)
+    plans, plan_valid, plan_z = _trajectories(rng, 3, 80)
+    boxes, valid, z = _trajectories(rng, 240, 80)
+    plan_of = rng.integers(0, 3, 240)
+    stop_with = np.where(np.arange(240) < 180, np.arange(240) // 6, 1000 + np.arange(240))
+    every = first_crossings(plans, plan_valid, plan_z, boxes, valid, z, plan_of, first_b_of=np.zeros(240, dtype=bool))
+    some = first_crossings(plans, plan_valid, plan_z, boxes, valid, z, plan_of, first_b_of=np.zeros(240, dtype=bool),
+                           stop_with=stop_with)
+    groups = np.arange(30)
+    crossing_in = np.array([every.overlap[stop_with == g].sum() for g in groups])
+    assert (crossing_in >= 2).sum() >= 5  # groups where the others could stop
+    assert np.array_equal([some.overlap[stop_with == g].any() for g in groups], crossing_in > 0)
+    assert not (some.overlap & ~every.overlap).any()
+    assert np.array_equal(some.first_step_a[some.overlap], every.first_step_a[some.overlap])
+    assert some.overlap.sum() < every.overlap.sum()  # some did stop
+    own = np.arange(240) >= 180
+    for name in ("overlap", "first_step_a", "first_step_b"):
+        assert np.array_equal(getattr(some, name)[own], getattr(every, name)[own]), name
+
+
+def test_a_tnt_run_gives_the_per_step_alarms():
+    """TNT predicts standing agents moving (six different samples, several crossing P_t): the
+    alarm-only rows stop at their first crossing sample, and the alarms and events are still the
+    per-step tests'."""
+    out = run_scenario_by_id(None, None, RunOptions(predictor="tnt", max_steps=12))
+    log = out.scenario_log
+    _assert_as_per_step(log, min_events=5)
+    samples = metrics.scored_samples(log)
+    events = metrics._realised_event_parts(log)
+    alarm_only = [~np.isin(rows, metrics._prediction_rows(rec, part["agent_id"]))
+                  for rec, part, rows in zip(log.steps, events, samples.rows)]
+    every = metrics.sample_conflicts_of_run(log.steps, samples.rows, metrics.ALARM_TOP_K)
+    stopped = sum(int(hits[only].sum()) for (hits, _), only in zip(samples.answers, alarm_only))
+    crossing = sum(int(hits[only].sum()) for (hits, _), only in zip(every, alarm_only))
+    assert stopped < crossing  # rows with several crossing samples stopped at the first
+    for (hits, _), (all_hits, _) in zip(samples.answers, every):
+        assert np.array_equal(hits.any(axis=1), all_hits.any(axis=1))

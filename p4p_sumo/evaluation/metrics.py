@@ -558,17 +558,21 @@ SAMPLE_ROWS_PER_SEARCH = 512
 class _RecordSamples(NamedTuple):
     """The sample rows one step record puts into a search: of its ``a x k`` sample rows (agent
     rows ``rows``, first ``k`` samples, row-major), the ``distinct`` ones (row indices into the
-    ``a x k``), each sample row's ``copy_of`` (index into ``distinct``), and which distinct rows
-    want their first steps (``first_steps``)."""
+    ``a x k``), each sample row's ``copy_of`` (index into ``distinct``), which distinct rows
+    want their first steps (``first_steps``) and, per distinct row, the value of
+    ``first_crossings(stop_with=...)`` (``stop_with``: its agent's position for the rows of
+    which only whether any crosses is read, ``a`` + its own index for the others)."""
 
     a: int
     k: int
     distinct: np.ndarray  # (u,) int64
     copy_of: np.ndarray  # (a * k,) int64
     first_steps: np.ndarray  # (u,) bool
+    stop_with: np.ndarray  # (u,) int64, in [0, a + u)
 
 
-def _record_samples(rec: StepRecord, rows: np.ndarray, k: int, first_steps: np.ndarray | None) -> _RecordSamples:
+def _record_samples(rec: StepRecord, rows: np.ndarray, k: int, first_steps: np.ndarray | None,
+                    any_only: np.ndarray | None = None) -> _RecordSamples:
     """Which of the record's sample rows are copies of their agent's first sample: the same boxes,
     validity and heights to the bit (a standing agent's samples are often one box repeated six
     times), so the same answer against the one plan of the record; each is searched once.
@@ -594,11 +598,18 @@ def _record_samples(rec: StepRecord, rows: np.ndarray, k: int, first_steps: np.n
     wanted = np.ones(a * k, dtype=bool) if first_steps is None else np.repeat(np.asarray(first_steps, dtype=bool), k)
     want = np.zeros(distinct.size, dtype=bool)
     np.logical_or.at(want, copy_of, wanted)
-    return _RecordSamples(a, k, distinct, copy_of, want)
+    agent = distinct // k
+    if any_only is None:
+        together = np.zeros(distinct.size, dtype=bool)
+    else:
+        together = ~want & np.asarray(any_only, dtype=bool)[agent]
+    stop_with = np.where(together, agent, a + np.arange(distinct.size)).astype(np.int64)
+    return _RecordSamples(a, k, distinct, copy_of, want, stop_with)
 
 
 def sample_conflicts_of_run(steps: Sequence[StepRecord], rows: Sequence[np.ndarray], num_samples: int,
                             first_steps: Sequence[np.ndarray | None] | None = None,
+                            any_only: Sequence[np.ndarray | None] | None = None,
                             ) -> list[tuple[np.ndarray, FirstCrossings]]:
     """``sample_conflicts(rec, rows[r], num_samples)`` for every step record ``rec = steps[r]``
     at once, the same values to the bit: ``hits`` ``(R, k)`` and the geometric overlap's
@@ -606,6 +617,10 @@ def sample_conflicts_of_run(steps: Sequence[StepRecord], rows: Sequence[np.ndarr
     all the metrics read of it), k = ``min(num_samples, K)``. ``first_steps``: per record, ``(R,)``
     bool: the rows whose samples' ``first_step_b`` is read (None: all); the others answer -1
     there (the standing alarms read only ``hits``), which spares the search the second sweep.
+    ``any_only``: per record, ``(R,)`` bool: rows (that want no first steps) of which only
+    whether any of the k samples crosses is read (None: none): once one of a row's samples
+    crosses P_t, its others are not searched on, and answer no crossing unless they were found
+    to cross by then; ``hits.any(axis=1)`` is that of the whole search, to the bit.
 
     One ``plan_crossings.first_crossings`` over the run's plans and samples instead of an any-time
     test per step: a metric reads only where each sample first crosses the plan, and the run-wide
@@ -625,7 +640,8 @@ def sample_conflicts_of_run(steps: Sequence[StepRecord], rows: Sequence[np.ndarr
         if rows[r].size == 0 or min(num_samples, rec.predictions.shape[1]) == 0:
             continue
         samples = _record_samples(rec, rows[r], min(num_samples, rec.predictions.shape[1]),
-                                  None if first_steps is None else first_steps[r])
+                                  None if first_steps is None else first_steps[r],
+                                  None if any_only is None else any_only[r])
         n = samples.distinct.size
         if group and group_rows + n > SAMPLE_ROWS_PER_SEARCH:
             _sample_conflicts_of_records(steps, rows, group, out)
@@ -647,7 +663,8 @@ def _sample_conflicts_of_records(steps: Sequence[StepRecord], rows: Sequence[np.
     plans = np.zeros((len(used), plan_steps, BOX_DIM))
     plan_valid = np.zeros((len(used), plan_steps), dtype=bool)
     plan_z = np.full((len(used), plan_steps), np.nan)
-    boxes, valid, z, plan_of, first_b_of = [], [], [], [], []
+    boxes, valid, z, plan_of, first_b_of, stop_with = [], [], [], [], [], []
+    values = 0  # stop_with values used by the records before
     for u, (r, samples) in enumerate(used):
         rec = steps[r]
         h, hp, k = rec.ego_plan.shape[0], rec.predictions.shape[2], samples.k
@@ -667,8 +684,11 @@ def _sample_conflicts_of_records(steps: Sequence[StepRecord], rows: Sequence[np.
             height[:, :hp] = rec.prediction_z_m[agent, sample]
         boxes.append(box), valid.append(ok), z.append(height), plan_of.append(np.full(n, u))
         first_b_of.append(samples.first_steps)
+        stop_with.append(values + samples.stop_with)
+        values += samples.a + n
     found = first_crossings(plans, plan_valid, plan_z, np.concatenate(boxes), np.concatenate(valid),
-                            np.concatenate(z), np.concatenate(plan_of), first_b_of=np.concatenate(first_b_of))
+                            np.concatenate(z), np.concatenate(plan_of), first_b_of=np.concatenate(first_b_of),
+                            stop_with=np.concatenate(stop_with))
     start = 0
     for r, samples in used:
         a, k, n = samples.a, samples.k, samples.distinct.size
@@ -1079,7 +1099,8 @@ def _standing_rows(log: ScenarioLog) -> list[np.ndarray]:
 class ScoredSamples(NamedTuple):
     """The sample tests the metrics read, for every step record: the prediction ``rows`` tested
     (sorted) and their ``answers`` (``sample_conflicts_of_run``: ``hits`` and the crossings of
-    their first ``max(EVENT_SAMPLES, ALARM_TOP_K)`` samples; first steps of the event rows only)."""
+    their first ``max(EVENT_SAMPLES, ALARM_TOP_K)`` samples; first steps of the event rows only,
+    and of the rows only the alarms read only whether any sample crosses, ``hits.any(axis=1)``)."""
 
     rows: list[np.ndarray]
     answers: list[tuple[np.ndarray, FirstCrossings]]
@@ -1102,8 +1123,11 @@ def scored_samples(log: ScenarioLog) -> ScoredSamples:
         searched = np.union1d(event_rows, standing).astype(np.int64)
         rows.append(searched)
         first_steps.append(_members(searched, event_rows))
-    out = ScoredSamples(rows, sample_conflicts_of_run(log.steps, rows, max(EVENT_SAMPLES, ALARM_TOP_K), first_steps),
-                        standing_rows)
+    # The alarm-only rows are read only as "some of the top-6 crosses" (when the search takes no
+    # more samples than the alarms judge): their samples stop at the first that crosses.
+    any_only = [~f for f in first_steps] if EVENT_SAMPLES <= ALARM_TOP_K else None
+    out = ScoredSamples(rows, sample_conflicts_of_run(log.steps, rows, max(EVENT_SAMPLES, ALARM_TOP_K), first_steps,
+                                                      any_only), standing_rows)
     log._cache["scored_samples"] = out
     return out
 

@@ -9,10 +9,12 @@ masks): a sample or a realised car that follows the plan touches it at most of i
 ``first_crossings`` answers the three values for every (plan, trajectory) pair of a run in one
 call, each pair looking at its own steps of shared trajectories (a realised future is a window
 of the agent's run-long boxes), and stops looking at a pair once its answer is known: the plan's
-steps are visited in order, ``SWEEP_STEPS`` at a time, each against the trajectory's steps in
-the ``BLOCK_STEPS``-step blocks whose circle bounds come near its own block; the first with a
-touching pair gives the plan's first step (and that the pair crosses); then the trajectory's
-steps likewise give its first step. Each step pair looked at gets the any-time test's exact test
+steps are visited in order, a ``BLOCK_STEPS``-step block at a time (each round every open pair's
+next block), each against the trajectory's steps in the blocks whose circle bounds come near its
+own; the first with a touching pair gives the plan's first step (and that the pair crosses), the
+exact test asked first at the pair's first step that passes the filters; then the trajectory's
+steps likewise give its first step, looking only at the plan's steps from its first on and the
+trajectory's steps before the first sweep's earliest hit there. Each step pair tested gets the any-time test's exact test
 (``geometry.boxes_overlap``, an elementwise function: the same bits for a pair whatever else is
 in the batch; at one road level where heights are given), and the filters before it (trajectory
 and block circle bounds, then each box's bounding circle against the other box on the other's
@@ -32,14 +34,6 @@ from p4p_sumo.geometry import BOX_DIM, TOUCH_TOLERANCE_M, BoxColumn, boxes_overl
 
 #: Steps per block of the block broad phase.
 BLOCK_STEPS = 8
-
-#: Steps of one side tested together in the sweeps that look for each side's first touching step:
-#: fewer, larger batches against a few more tests of the steps after the first hit.
-SWEEP_STEPS = 4
-
-#: Step pairs (upper bound) one round of a sweep tests at most, unless one block of each open pair
-#: alone has more: about 1 MB per float array of the round.
-CANDIDATES_PER_ROUND = 1 << 17
 
 #: Pairs one sweep takes (``first_crossings`` answers more in groups of this many): the sweeps'
 #: arrays hold a few kB per pair (single-step trajectories padded to a block most), so a group
@@ -167,7 +161,7 @@ def first_crossings(plans: np.ndarray, plan_valid: np.ndarray, plan_z_m: np.ndar
                     boxes: np.ndarray, valid: np.ndarray, z_m: np.ndarray | None,
                     plan_of: np.ndarray, traj_of: np.ndarray | None = None,
                     steps_a: np.ndarray | None = None, steps_b: np.ndarray | None = None,
-                    first_b_of: np.ndarray | None = None) -> FirstCrossings:
+                    first_b_of: np.ndarray | None = None, stop_with: np.ndarray | None = None) -> FirstCrossings:
     """For each pair n, plan ``plan_of[n]`` of ``plans`` ``(S, Ta, 5)`` (``plan_valid``, heights
     ``plan_z_m`` or None) against trajectory ``traj_of[n]`` (default: n) of ``boxes`` ``(M, Tb, 5)``
     (``valid``, ``z_m``), looking only at the pair's plan steps ``steps_a`` ``(N, Ta)`` and
@@ -179,7 +173,13 @@ def first_crossings(plans: np.ndarray, plan_valid: np.ndarray, plan_z_m: np.ndar
     ``first_b_of`` ``(N,)`` bool: the pairs whose ``first_step_b`` is wanted (None: all); the
     others answer -1 for it (their ``overlap`` and ``first_step_a`` as ever) and skip the second
     sweep, which is most of the cost of a pair that crosses (a standing alarm reads only whether
-    a sample crosses)."""
+    a sample crosses).
+
+    ``stop_with`` ``(N,)`` int: pairs sharing a value stop being searched once one of them crosses,
+    for a caller that reads only whether any of them does (an alarm: whether any of an agent's
+    top-6 samples crosses P_t); those stopped answer no crossing. Where no pair of a value
+    crosses, every one was searched to the end, so "any of them crosses" is exact. Give pairs
+    that must be answered on their own a value of their own (None: every pair)."""
     plans = np.asarray(plans, dtype=np.float64)
     boxes = np.asarray(boxes, dtype=np.float64)
     plan_of = np.asarray(plan_of, dtype=np.int64)
@@ -208,13 +208,14 @@ def first_crossings(plans: np.ndarray, plan_valid: np.ndarray, plan_z_m: np.ndar
         part_b = _taking_part(b, traj[start : start + PAIRS_PER_SEARCH],
                               None if steps_b is None else np.asarray(steps_b)[group])
         found = _first_crossings(a, b, plan_of[group], traj[start : start + PAIRS_PER_SEARCH], part_a, part_b,
-                                 None if first_b_of is None else np.asarray(first_b_of, dtype=bool)[group])
+                                 None if first_b_of is None else np.asarray(first_b_of, dtype=bool)[group],
+                                 None if stop_with is None else np.asarray(stop_with)[group])
         overlap[group], first_a[group], first_b[group] = found
     return FirstCrossings(overlap, first_a, first_b)
 
 
 def _first_crossings(a: _Side, b: _Side, plan_of: np.ndarray, traj_of: np.ndarray, part_a: np.ndarray,
-                     part_b: np.ndarray, first_b_of: np.ndarray | None) -> FirstCrossings:
+                     part_b: np.ndarray, first_b_of: np.ndarray | None, stop_with: np.ndarray | None) -> FirstCrossings:
     """``first_crossings`` of the prepared sides and the pairs' taking-part steps."""
     num = plan_of.shape[0]
     first_a = np.full(num, -1, dtype=np.int64)
@@ -227,11 +228,11 @@ def _first_crossings(a: _Side, b: _Side, plan_of: np.ndarray, traj_of: np.ndarra
                 & (lo_b[:, None, :, 1] <= MARGIN_M - lo_a[:, :, None, 3]))  # (N, Ba, Bb)
     pairs = _Pairs(a, b, plan_of, traj_of, part_a, part_b,
                    bool(np.isfinite(a.z_m).any() and np.isfinite(b.z_m).any()))
-    # The plan's steps in order, ``SWEEP_STEPS`` at a time: the first of them with a hit is the
-    # plan's first step (and says the pair crosses); each is tested against the trajectory's steps
-    # in the blocks near its own. The hits at that step also bound the trajectory's first step.
+    # The plan's steps in order, a block at a time: the first with a hit is the plan's first step
+    # (and says the pair crosses); each is tested against the trajectory's steps in the blocks
+    # near its own. The hits at that step also bound the trajectory's first step.
     bound_b = _sweep(pairs, _near_blocks(near, part_a, part_b), along_a=True, found=first_a,
-                     open_=np.ones(num, dtype=bool))
+                     open_=np.ones(num, dtype=bool), stop_with=stop_with)
     overlap = first_a >= 0
     # The trajectory's steps in order, likewise, for the pairs that cross (and want it), below
     # the bound: no plan step before the plan's first one touches any of them (the first sweep
@@ -253,21 +254,28 @@ def _near_blocks(near: np.ndarray, part_a: np.ndarray, part_b: np.ndarray) -> np
                    & part_b.reshape(num, -1, BLOCK_STEPS).any(axis=2)[:, None, :])
 
 
-def _sweep(pairs: "_Pairs", near: np.ndarray, along_a: bool, found: np.ndarray, open_: np.ndarray) -> np.ndarray:
+def _sweep(pairs: "_Pairs", near: np.ndarray, along_a: bool, found: np.ndarray, open_: np.ndarray,
+           stop_with: np.ndarray | None = None) -> np.ndarray:
     """One side's steps in order (a's if ``along_a``, else b's), a block at a time, for the
     ``open_`` pairs: each block against the other side's steps in the blocks ``near`` it, until a
     pair's first touching step, written into ``found``. Returns, per pair, the other side's first
-    step touching that first step (-1 where none was found).
+    step touching that first step (-1 where none was found). ``stop_with``: as in
+    ``first_crossings``, pairs that stop with the first of their value that touches.
 
-    Each round takes every open pair's next blocks that have a near block (as many as keep the
-    round within ``CANDIDATES_PER_ROUND`` step pairs, at least one): few, large rounds (each costs
-    a hundred numpy calls whatever its size), and a pair stops at its first block with a hit."""
+    Each round takes every open pair's next block that has a near block: few, large rounds (each
+    costs about a hundred numpy calls whatever its size; on nine busy runs 745 rounds, where
+    4-step groups for all pairs in step took 2,807), and a pair stops at its first block with a
+    hit. (Several blocks of a pair in one round, or rounds of more than about 10^5 step pairs,
+    were slower: the later blocks of a pair that crosses, and arrays past the cache.)"""
     num = found.shape[0]
     near_side = near.any(axis=2 if along_a else 1)  # (N, B) of the swept side
     open_ = open_ & near_side.any(axis=1)
     other = np.full(num, -1, dtype=np.int64)
     blocks = np.arange(near_side.shape[1])
     next_block = np.zeros(num, dtype=np.int64)
+    if stop_with is not None:
+        values, value_of = np.unique(stop_with, return_inverse=True)
+        crossed = np.zeros(values.size, dtype=bool)
     width_a, width_b = np.arange(pairs.a.block_width), np.arange(pairs.b.block_width)
     width_swept, width_across = (width_a, width_b) if along_a else (width_b, width_a)
     while True:
@@ -288,6 +296,9 @@ def _sweep(pairs: "_Pairs", near: np.ndarray, along_a: bool, found: np.ndarray, 
         hit, first, at = pairs.first_hits(pair, *((swept, across) if along_a else (across, swept)), along_a)
         found[hit], other[hit] = first, at
         open_[hit] = False
+        if stop_with is not None and hit.size:
+            crossed[value_of[hit]] = True
+            open_ &= ~crossed[value_of]
         open_[n] &= (ahead & ~take).any(axis=1)
 
 
