@@ -201,8 +201,9 @@ class SampleGrid:
         # Pairs the distance here cannot decide (or all, on a map of large coordinates): their
         # positions among the kept ones.
         test = near if self.exact_prescreen else near & (squared >= limit * (1.0 - 1e-9))
-        at, dx, dy, row, squared = at[near], dx[near], dy[near], np.repeat(ok, per_row)[near], squared[near]
-        test = np.flatnonzero(test[near]) if test.any() else test[:0]
+        kept = np.flatnonzero(near)  # one index for the five gathers (a boolean mask is a pass each)
+        at, dx, dy, row, squared = at[kept], dx[kept], dy[kept], np.repeat(ok, per_row)[kept], squared[kept]
+        test = np.flatnonzero(test[kept]) if test.any() else test[:0]
         if test.size:
             px, py = self.sorted_xy[0][at[test]], self.sorted_xy[1][at[test]]
             qx, qy = xy[row[test], 0], xy[row[test], 1]
@@ -216,6 +217,97 @@ class SampleGrid:
                 passed[band] &= shapely.dwithin(points, shapely.points(self.sorted_xy[:, at[band]].T), radius_m)
             at, row, dx, dy = at[passed], row[passed], dx[passed], dy[passed]
         return row, self.order[at], dx, dy
+
+
+@dataclass(frozen=True)
+class OneHeightCells:
+    """Square cells of the map where the road under any position is known without a search:
+    every position in the cell has lane samples within ``SEARCH_RADIUS_M`` (``SampleGrid.within``'s
+    pairs), and all the samples it may have are at one height, bit for bit. There the road's
+    choice (``RoadLevels._choice``) is that height whatever the plan costs and the height before
+    (every cost is finite, so the choice is one of the candidates), and ``RoadLevels._follow``
+    takes it for a run starting there with no search and no choosing. Pays on maps whose roads
+    lie at one exact height away from their ramps (generated maps: about 3 in 4 of the followed
+    runs on the two-level bundled scenes), not on measured WOMD lanes (no two heights alike).
+
+    A cell is decided the first time a position falls in it (``sample``, kept for the run: a
+    run's positions keep to a few thousand cells of 0.5 m) by one search from its centre
+    (``search``) of a radius grown by the cell's half-diagonal and ``MARGIN_M``: every sample a
+    position in the cell may pair with lies within it; and the cell has a height only where one
+    of those samples lies within the radius less the half-diagonal and ``MARGIN_M`` of the
+    centre, so that every position in the cell pairs with it by the distance alone (far from the
+    radius, where ``within`` needs no prescreen or GEOS test). The margin (1 mm) is far above the
+    rounding of map coordinates (1e-9 m) and of ``within``'s own band (1e-9 of the radius)."""
+
+    origin_xy: np.ndarray  # (2,) m, the low corner of cell (0, 0)
+    cell_m: float
+    shape: tuple[int, int]  # cells along x and y
+    search: SampleGrid  # the lane samples, for searches of the cells' reach
+    road_z_m: np.ndarray  # (N,) the samples' heights, in the order ``search`` numbers them
+    inner_m: float  # a sample this close to a cell's centre pairs with every position in it
+    #: ``(cells,)`` int64 per cell: ``UNDECIDED``, ``NO_HEIGHT``, or a sample whose height it has
+    sample: np.ndarray
+
+    UNDECIDED = -2
+    NO_HEIGHT = -1
+    #: Metres added to (taken from) the reach of a cell's search (its certain pairs).
+    MARGIN_M = 1e-3
+    #: Side of a cell (m): finer cells decide more runs near a change of height, at more searches.
+    CELL_M = 0.5
+    #: The most cells the table holds (int64 each, 8 MiB); a larger map takes larger cells.
+    MAX_CELLS = 1 << 20
+
+    @classmethod
+    def of(cls, xy: np.ndarray, road_z_m: np.ndarray, radius_m: float = SEARCH_RADIUS_M) -> OneHeightCells:
+        """The (undecided) cells over the ``(N, 2)`` samples' extent and a radius around it:
+        farther off no position has a candidate (nor a cell, so it is searched as before)."""
+        xy = np.asarray(xy, dtype=np.float64).reshape(-1, 2)
+        lo = (xy.min(axis=0) if xy.size else np.zeros(2)) - radius_m
+        extent = ((xy.max(axis=0) if xy.size else np.zeros(2)) + radius_m) - lo
+        cell_m = max(cls.CELL_M, float(np.sqrt(extent[0] * extent[1] / cls.MAX_CELLS)))
+        shape = tuple(int(n) for n in np.floor(extent / cell_m).astype(np.int64) + 1)
+        half_diagonal_m = cell_m * np.sqrt(0.5)
+        return cls(lo, cell_m, shape, SampleGrid.of(xy, radius_m + half_diagonal_m + cls.MARGIN_M),
+                   np.asarray(road_z_m, dtype=np.float64), radius_m - half_diagonal_m - cls.MARGIN_M,
+                   np.full(shape[0] * shape[1], cls.UNDECIDED, dtype=np.int64))
+
+    def heights(self, xy: np.ndarray) -> np.ndarray:
+        """``(M,)`` the one road height under each of ``(M, 2)`` positions, NaN where its cell
+        has none (or it lies off the cells, or is not finite): there it takes a search."""
+        xy = np.asarray(xy, dtype=np.float64).reshape(-1, 2)
+        out = np.full(xy.shape[0], np.nan)
+        with np.errstate(invalid="ignore"):
+            at = np.floor((xy - self.origin_xy) / self.cell_m)
+        on = np.flatnonzero(np.isfinite(at).all(axis=1) & (at >= 0).all(axis=1)
+                            & (at[:, 0] < self.shape[0]) & (at[:, 1] < self.shape[1]))
+        if on.size == 0:
+            return out
+        cell = at[on, 0].astype(np.int64) * self.shape[1] + at[on, 1].astype(np.int64)
+        sample = self.sample[cell]
+        undecided = sample == self.UNDECIDED
+        if undecided.any():
+            self._decide(np.unique(cell[undecided]))
+            sample = self.sample[cell]
+        has = sample >= 0
+        out[on[has]] = self.road_z_m[sample[has]]
+        return out
+
+    def _decide(self, cells: np.ndarray) -> None:
+        """Decide ``cells`` (flat indices): a sample at their one height, or ``NO_HEIGHT``."""
+        ix, iy = np.divmod(cells, self.shape[1])
+        centre = self.origin_xy + (np.stack([ix, iy], axis=1) + 0.5) * self.cell_m
+        rows, sample, dx, dy = self.search.within(centre)
+        decided = np.full(cells.size, self.NO_HEIGHT, dtype=np.int64)
+        if rows.size:
+            first = np.searchsorted(rows, np.arange(cells.size))  # pairs come grouped by row, in order
+            has = np.flatnonzero(np.bincount(rows, minlength=cells.size) > 0)
+            bits = self.road_z_m[sample].view(np.int64)  # one height bit for bit (0.0 and -0.0 differ)
+            one = np.minimum.reduceat(bits, first[has]) == np.maximum.reduceat(bits, first[has])
+            near = np.minimum.reduceat(dx * dx + dy * dy, first[has]) <= self.inner_m * self.inner_m
+            some = sample[first[has]]
+            sure = one & near & np.isfinite(self.road_z_m[some]) & (self.inner_m > 0.0)
+            decided[has[sure]] = some[sure]
+        self.sample[cells] = decided
 
 
 @dataclass(frozen=True)
@@ -238,6 +330,11 @@ class RoadLevels:
     #: plan (``overlap_at_one_level``) answers most of the step record's (the same plan, and
     #: the samples it did not re-time).
     _touches: dict[bytes, dict[bytes, int]] = field(default_factory=dict, init=False, repr=False, compare=False)
+    #: The cells where the road under a position needs no search (decided as positions come).
+    cells: OneHeightCells = field(init=False, repr=False, compare=False)
+
+    def __post_init__(self):
+        object.__setattr__(self, "cells", OneHeightCells.of(self.xy, self.road_z_m))
 
     @classmethod
     def for_scenario(cls, scenario: Scenario) -> RoadLevels | None:
@@ -330,9 +427,17 @@ class RoadLevels:
         ``SEARCH_RADIUS_M`` or the position is NaN: off the roads, no level is known."""
         xy = np.asarray(xy, dtype=np.float64).reshape(-1, 2)
         road = np.asarray(previous_road_z_m, dtype=np.float64).reshape(-1).copy()
-        rows, sample, plan_m = self._candidates(xy, np.asarray(heading_rad, dtype=np.float64).reshape(-1))
-        self._choose(road, rows, sample, plan_m)
-        road[np.setdiff1d(np.arange(xy.shape[0]), rows)] = np.nan
+        # Where a position's cell has one height (``OneHeightCells``) the choice is that height
+        # from any height before: only the others are searched and chosen.
+        one_height = self.cells.heights(xy)
+        search = np.flatnonzero(np.isnan(one_height))
+        heading = np.asarray(heading_rad, dtype=np.float64).reshape(-1)
+        rows, sample, plan_m = self._candidates(xy[search], heading[search])
+        searched = road[search]
+        self._choose(searched, rows, sample, plan_m)
+        searched[np.setdiff1d(np.arange(search.size), rows)] = np.nan
+        road[search] = searched
+        road[~np.isnan(one_height)] = one_height[~np.isnan(one_height)]
         return road
 
     def _choice(self, prev_road_z_m: np.ndarray, first: np.ndarray, count: np.ndarray, sample: np.ndarray,
@@ -506,12 +611,17 @@ class RoadLevels:
         run_at = np.flatnonzero(~same_input.ravel())  # each run's first step, flat (path * H + step)
         run_path, run_step = np.divmod(run_at, steps)
         run_len = np.diff(np.r_[run_at, out.size])
-        rows, sample, dx, dy = self.grid.within(flat_xy.reshape(-1, 2)[run_at])
         # A run whose candidates all have one height (bit for bit: a road at one exact height,
         # as generated maps' flat roads are) has that height at every step, whatever the costs
         # and the height before (every cost is finite, so the choice is one of them): it takes
-        # no plan cost and no choosing.
-        one_height = self._one_height(rows, sample, run_at.size)
+        # no plan cost and no choosing, and where its cell says so (``OneHeightCells``), no
+        # search either.
+        run_xy = flat_xy.reshape(-1, 2)[run_at]
+        one_height = self.cells.heights(run_xy)
+        search = np.flatnonzero(np.isnan(one_height))
+        rows, sample, dx, dy = self.grid.within(run_xy[search])
+        one_height[search] = self._one_height(rows, sample, search.size)
+        rows = search[rows]
         flat_run = ~np.isnan(one_height)
         if flat_run.any():
             chosen = ~flat_run[rows]
