@@ -823,39 +823,80 @@ def _near_step_pairs(boxes_a, radius_a, steps_a, boxes_b, radius_b, steps_b, mar
 
     Steps are grouped in blocks of ``_BLOCK_STEPS``, and only the block pairs whose circle bounds
     come within ``margin_m`` of each other are looked at: a step pair left out has circles more
-    than ``margin_m`` apart on x or y, so its boxes are apart. Inside a block pair, every step
-    pair at once (a dense ``(block pairs, 8, 8)`` product, from each block's 8 steps read once)
-    gets b's bounding circle against a's box on a's axes (``_apart_on_axes_of_a``, exact: such a
-    pair is apart in the box test too; it also rejects every pair whose circles are apart). The
-    step pairs of a busy scene's near blocks are nearly all of the 64, so the dense product
-    costs no more arithmetic than the pairs themselves and saves expanding and gathering each.
-    ``frames`` holds the rows' values, ``rows_a``/``rows_b`` ``(n,)`` the first flat row of each
-    pair's trajectories in it."""
-    meet = _meeting_blocks(boxes_a, radius_a, steps_a, boxes_b, radius_b, steps_b, margin_m)
+    than ``margin_m`` apart on x or y, so its boxes are apart. Inside a block pair, each of a's
+    steps first meets the rectangle around b's whole block on a's axes
+    (``_apart_from_block_on_axes_of_a``), then the step pairs of the a steps it does not put apart
+    get b's bounding circle against a's box on a's axes (``_apart_on_axes_of_a``, exact: such a
+    pair is apart in the box test too; it also rejects every pair whose circles are apart). ``frames`` holds the rows' values,
+    ``rows_a``/``rows_b`` ``(n,)`` the first flat row of each pair's trajectories in it."""
+    meet, bounds_b = _meeting_blocks(boxes_a, radius_a, steps_a, boxes_b, radius_b, steps_b, margin_m)
     return _step_pairs_in_blocks(*np.nonzero(meet), boxes_a.shape[1], steps_a, boxes_b.shape[1], steps_b, frames,
-                                 rows_a, rows_b, tolerance_m)
+                                 rows_a, rows_b, tolerance_m, bounds_b)
 
 
-def _meeting_blocks(boxes_a, radius_a, steps_a, boxes_b, radius_b, steps_b, margin_m: float) -> np.ndarray:
+def _meeting_blocks(boxes_a, radius_a, steps_a, boxes_b, radius_b, steps_b, margin_m: float):
     """``(n, Ba, Bb)`` bool: the block pairs of ``_near_step_pairs`` whose circle bounds come
-    within ``margin_m`` of each other (only their step pairs can meet)."""
+    within ``margin_m`` of each other (only their step pairs can meet); and b's block bounds
+    ``(n, Bb, 4)`` (``_block_bounds``), which ``_step_pairs_in_blocks`` reads."""
     lo_a = _block_bounds(boxes_a, radius_a, steps_a)  # (n, Ba, 4)
     lo_b = _block_bounds(boxes_b, radius_b, steps_b)
     with np.errstate(invalid="ignore"):
-        return (
+        meet = (
             (lo_a[:, :, None, 0] <= margin_m - lo_b[:, None, :, 2])
             & (lo_b[:, None, :, 0] <= margin_m - lo_a[:, :, None, 2])
             & (lo_a[:, :, None, 1] <= margin_m - lo_b[:, None, :, 3])
             & (lo_b[:, None, :, 1] <= margin_m - lo_a[:, :, None, 3])
         )
+    return meet, lo_b
+
+
+#: Slack (m) added to the bound of ``_apart_from_block_on_axes_of_a``: far above the rounding of
+#: its rectangle's projections and of the step pairs' own test (~1e-11 m at map coordinates), so
+#: an a step it puts apart from a block has every one of its step pairs put apart by the step
+#: pairs' test too: ``_near_step_pairs`` gives the same step pairs, to the bit.
+_BLOCK_BOUND_SLACK_M = 1e-6
+
+
+def _apart_from_block_on_axes_of_a(bounds: np.ndarray, frames: _AxisFrames, row_a: np.ndarray,
+                                   tolerance_m: float) -> np.ndarray:
+    """``(Q, 8)`` True where a's box at the flat rows ``row_a`` ``(Q, 8)`` is apart, along one of
+    its two axes, from the rectangle ``bounds`` ``(Q, 4)`` (xmin, ymin, -xmax, -ymax: a block of
+    b's step circles, ``_block_bounds``) by more than ``_apart_on_axes_of_a``'s margin (plus
+    ``_BLOCK_BOUND_SLACK_M``). Every b step circle of the block lies inside the rectangle, so its
+    projection on either axis lies inside the rectangle's: an a step apart from the rectangle is
+    apart from each of the block's circles, and ``_apart_on_axes_of_a`` puts every one of its step
+    pairs apart (the slack is far above the rounding of either). The rectangle's projection on
+    a's length axis is ``half_x |cos| + half_y |sin|`` about its centre: narrow across a lane
+    for a block of a sample running beside the plan, which a circle around it is not."""
+    centre_x, centre_y = 0.5 * (bounds[:, 0] - bounds[:, 2]), 0.5 * (bounds[:, 1] - bounds[:, 3])
+    half_x = (-0.5 * (bounds[:, 0] + bounds[:, 2]))[:, None]  # (Q, 1)
+    half_y = (-0.5 * (bounds[:, 1] + bounds[:, 3]))[:, None]
+    dx = centre_x[:, None] - np.take(frames.ax, row_a)
+    dy = centre_y[:, None] - np.take(frames.ay, row_a)
+    cos_a, sin_a = np.take(frames.cos_a, row_a), np.take(frames.sin_a, row_a)
+    abs_cos, abs_sin = np.abs(cos_a), np.abs(sin_a)
+    slack = _REJECT_MARGIN_M + tolerance_m + _BLOCK_BOUND_SLACK_M
+    with np.errstate(invalid="ignore"):
+        return (np.abs(dx * cos_a + dy * sin_a) > np.take(frames.half_length_a_m, row_a) + half_x * abs_cos
+                + half_y * abs_sin + slack) | (
+            np.abs(dy * cos_a - dx * sin_a) > np.take(frames.half_width_a_m, row_a) + half_x * abs_sin
+            + half_y * abs_cos + slack)
 
 
 def _step_pairs_in_blocks(q: np.ndarray, blk_a: np.ndarray, blk_b: np.ndarray, ta: int, steps_a: np.ndarray, tb: int,
                           steps_b: np.ndarray, frames: _AxisFrames, rows_a: np.ndarray, rows_b: np.ndarray,
-                          tolerance_m: float):
+                          tolerance_m: float, bounds_b: np.ndarray | None = None):
     """``_near_step_pairs``'s (pair, i, j) inside the block pairs ``(q, blk_a, blk_b)`` (of
     ``_meeting_blocks``; ``ta``, ``tb``: the horizons): every taking-part step pair of each, less
-    those b's bounding circle puts apart from a's box on a's axes."""
+    those b's bounding circle puts apart from a's box on a's axes, sorted by block pair, then i,
+    then j.
+
+    With b's block bounds ``bounds_b`` (``(n, Bb, 4)``, ``_block_bounds``): each a step of a
+    block pair first meets the rectangle of b's block (it holds every b step's circle there) on
+    a's axes (``_apart_from_block_on_axes_of_a``), and only the a steps it does not put apart are
+    paired with b's 8 steps: the same step pairs come out, for a ``(Q, 8)`` test that spares a
+    third of the ``(Q, 8, 8)`` one on the busy uturn4 scene (a plan passing samples that cross
+    its blocks at an angle or run two lanes over)."""
     if q.size == 0:
         empty = np.zeros(0, dtype=np.int64)
         return empty, empty, empty
@@ -865,18 +906,20 @@ def _step_pairs_in_blocks(q: np.ndarray, blk_a: np.ndarray, blk_b: np.ndarray, t
     # Flat rows of those steps (the padding past the horizon reads the last step; never taken part).
     row_a = rows_a[q][:, None] + np.minimum(step_a, ta - 1)
     row_b = rows_b[q][:, None] + np.minimum(step_b, tb - 1)
-
-    def of_a(values):
-        return np.take(values, row_a)[:, :, None]  # (Q, 8, 1)
-
-    def of_b(values):
-        return np.take(values, row_b)[:, None, :]  # (Q, 1, 8)
-
-    apart = _apart_on_axes_of_a(of_b(frames.bx) - of_a(frames.ax), of_b(frames.by) - of_a(frames.ay),
-                                of_a(frames.cos_a), of_a(frames.sin_a), of_a(frames.half_length_a_m),
-                                of_a(frames.half_width_a_m), of_b(frames.radius_b_m), tolerance_m)
-    taking_part = _in_blocks(steps_a, False)[q, blk_a][:, :, None] & _in_blocks(steps_b, False)[q, blk_b][:, None, :]
-    r, ii, jj = np.nonzero(taking_part & ~apart)
+    part_a = _in_blocks(steps_a, False)[q, blk_a]  # (Q, 8)
+    part_b = _in_blocks(steps_b, False)[q, blk_b]
+    if bounds_b is not None:
+        part_a &= ~_apart_from_block_on_axes_of_a(bounds_b[q, blk_b], frames, row_a, tolerance_m)
+    r, ii = np.nonzero(part_a)  # the a steps left, by block pair, then step
+    at_a = row_a[r, ii][:, None]  # (K, 1)
+    at_b = row_b[r]  # (K, 8)
+    apart = _apart_on_axes_of_a(np.take(frames.bx, at_b) - np.take(frames.ax, at_a),
+                                np.take(frames.by, at_b) - np.take(frames.ay, at_a),
+                                np.take(frames.cos_a, at_a), np.take(frames.sin_a, at_a),
+                                np.take(frames.half_length_a_m, at_a), np.take(frames.half_width_a_m, at_a),
+                                np.take(frames.radius_b_m, at_b), tolerance_m)
+    k, jj = np.nonzero(part_b[r] & ~apart)
+    r, ii = r[k], ii[k]
     return q[r], step_a[r, ii], step_b[r, jj]
 
 
@@ -1200,7 +1243,8 @@ def any_time_steps_read_b(traj_a: np.ndarray, traj_b: np.ndarray, tolerance_m: f
     last = np.full(fp.ia_of.size, -1, dtype=np.int64)  # per pair: its last touching first-of-run b step
     block_margin_m = _block_margin_m(tolerance_m)
     for pairs, ia, ib, steps_a, steps_b in _candidate_chunks(su):
-        meet = _meeting_blocks(a_flat[ia], ra_all[ia], steps_a, b_flat[ib], rb_all[ib], steps_b, block_margin_m)
+        meet, bounds_b = _meeting_blocks(a_flat[ia], ra_all[ia], steps_a, b_flat[ib], rb_all[ib], steps_b,
+                                         block_margin_m)
         b_meets = meet.any(axis=1)  # (n, Bb)
         top = b_meets.shape[1] - 1 - np.argmax(b_meets[:, ::-1], axis=1)
         at_top = meet & (np.arange(b_meets.shape[1]) == top[:, None])[:, None, :]
@@ -1209,7 +1253,7 @@ def any_time_steps_read_b(traj_a: np.ndarray, traj_b: np.ndarray, tolerance_m: f
             if blocks is None:  # the pairs not touching in their top block: all their other blocks
                 blocks = meet & ~at_top & (found < 0)[:, None, None]
             p, i, j = _step_pairs_in_blocks(*np.nonzero(blocks), ta, steps_a, tb, steps_b, frames, ia * ta, ib * tb,
-                                            tolerance_m)
+                                            tolerance_m, bounds_b)
             if p.size:
                 np.maximum(found, _last_hits(a_rows, b_rows, frames, ia[p] * ta + i, ib[p] * tb + j, p, j,
                                              pairs.size, tb, tolerance_m), out=found)

@@ -678,3 +678,56 @@ def test_any_time_tests_only_the_hits_that_decide(monkeypatch):
     _any_time_brute_force(plan, preds, valid, res)
     hits = (boxes_overlap(plan[:, None], preds[..., None, :, :]) & valid[..., None, :]).sum()
     assert res.overlap.sum() > n * k // 2 and sum(tested) < 0.5 * hits
+
+
+def test_block_rectangle_filter_rejects_only_a_steps_whose_every_step_pair_the_axis_test_rejects():
+    """The any-time test's a-step-against-b-block filter (``_apart_from_block_on_axes_of_a``)
+    puts an a step apart from a block of b's steps only where ``_apart_on_axes_of_a`` puts every
+    taking-part step pair of it apart (so ``_near_step_pairs`` gives the same pairs): random
+    blocks far from the origin at all headings, and a b step's circle touching a's box to within
+    the tolerance; and it does reject the a steps of a plan passing a queue two lanes over, 5 m
+    across (the block's rectangle is narrow across the lanes; a circle around it, 4.4 m, would
+    reach the plan's box)."""
+    from p4p_sumo.geometry import (
+        TOUCH_TOLERANCE_M, _AxisFrames, _apart_from_block_on_axes_of_a, _apart_on_axes_of_a, _block_bounds,
+        _half_diagonal_m)
+
+    rng = np.random.default_rng(53)
+    q = 3000
+    a = make_boxes(4e4 + rng.uniform(0, 40, (q, 8)), 2e3 + rng.uniform(0, 40, (q, 8)), rng.uniform(-np.pi, np.pi, (q, 8)),
+                   4.8, 2.0)
+    centre = rng.uniform(0, 40, (q, 1, 2))
+    heading = rng.uniform(-np.pi, np.pi, (q, 1))
+    along = np.arange(8) * rng.uniform(0, 1.5, (q, 1))  # a sample driving, or standing
+    b = make_boxes(4e4 + centre[..., 0] + along * np.cos(heading), 2e3 + centre[..., 1] + along * np.sin(heading),
+                   heading + rng.normal(0, 0.05, (q, 8)), 4.5, 1.9)
+    # The last 1000 blocks: a plan level with a queue two lanes over, 5 m across.
+    beside = slice(2000, 3000)
+    a[beside, :, 2] = 0.3
+    a[beside, :, 0] = 4e4 + np.arange(8) * 1.0 * np.cos(0.3)
+    a[beside, :, 1] = 2e3 + np.arange(8) * 1.0 * np.sin(0.3)
+    b[beside, :, 2] = 0.3
+    offset = rng.uniform(-4, 4, (1000, 1)) + np.arange(8) * 0.3
+    b[beside, :, 0] = a[beside, :1, 0] + offset * np.cos(0.3) - 5.0 * np.sin(0.3)
+    b[beside, :, 1] = a[beside, :1, 1] + offset * np.sin(0.3) + 5.0 * np.cos(0.3)
+    # Block 0: b's step 3 circle just within the tolerance of a's step 5 box along a's width.
+    rb = _half_diagonal_m(b)
+    b[0, 3, :2] = a[0, 5, :2] + (1.0 + rb[0, 3] + 0.5 * TOUCH_TOLERANCE_M) * np.array([-np.sin(a[0, 5, 2]), np.cos(a[0, 5, 2])])
+    steps_b = rng.random((q, 8)) < 0.8
+    steps_b[0, 3] = True
+    bounds = _block_bounds(b, rb, steps_b)[:, 0]  # (q, 4): one block each
+    a_rows, b_rows = a.reshape(-1, 5), b.reshape(-1, 5)
+    frames = _AxisFrames(ax=a_rows[:, 0].copy(), ay=a_rows[:, 1].copy(), cos_a=np.cos(a_rows[:, 2]),
+                         sin_a=np.sin(a_rows[:, 2]), half_length_a_m=0.5 * a_rows[:, 3], half_width_a_m=0.5 * a_rows[:, 4],
+                         bx=b_rows[:, 0].copy(), by=b_rows[:, 1].copy(), radius_b_m=rb.ravel())
+    row_a = np.arange(q * 8).reshape(q, 8)
+    rejected = _apart_from_block_on_axes_of_a(bounds, frames, row_a, TOUCH_TOLERANCE_M)
+    fa, fb = row_a[:, :, None], row_a[:, None, :]  # every (a step, b step) of each block
+    f = frames
+    apart = _apart_on_axes_of_a(f.bx[fb] - f.ax[fa], f.by[fb] - f.ay[fa], f.cos_a[fa], f.sin_a[fa],
+                                f.half_length_a_m[fa], f.half_width_a_m[fa], f.radius_b_m[fb], TOUCH_TOLERANCE_M)
+    kept_pair = ~apart & steps_b[:, None, :]
+    assert not (rejected & kept_pair.any(axis=2)).any()
+    assert kept_pair[0, 5, 3] and not rejected[0, 5]
+    assert rejected[beside].all()  # two lanes over: every a step
+    assert 0.0 < rejected[:2000].mean() < 1.0
