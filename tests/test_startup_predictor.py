@@ -396,3 +396,46 @@ def test_junction_links_are_match_many_s_first_internal_lane(tmp_path_factory):
     got = tls.junction_links_at(xy, heading, 1.5)
     assert got == want
     assert 100 < sum(link is not None for link in got) < 1900
+
+
+def test_a_still_plan_keeps_the_crossings_of_agents_standing_where_they_stood(tmp_path_factory, monkeypatch):
+    """A stopped ego's nominal plan is the same bits step after step (24 of 40 steps on the busy
+    uturn4 scene): the crossings of a car standing where it stood (the left turner waiting for
+    the oncoming ego) are not worked out again, and the samples are the bits a fresh predictor
+    gives; a changed signal state, or a moved plan, works them out again."""
+    from p4p_sumo.predictors.startup import StartUpPhysicsPredictor
+
+    tls, signals, plan, ego_history, agent = _left_turner_scene(tmp_path_factory)
+    history = np.stack([ego_history, agent])
+    now = {"signals": signals}
+
+    def observation(ego_plan):
+        return PredictionInput(step=10, agent_ids=np.arange(2), object_types=np.full(2, ObjectType.VEHICLE, dtype=np.int8),
+                               history=history, history_valid=np.ones((2, HISTORY_STEPS), dtype=bool), ego_index=0,
+                               ego_nominal_plan=ego_plan)
+
+    def fresh():
+        predictor = load_predictor("p4p-norelation-plus")
+        predictor.initialize(PredictorContext(scenario=None, lane_graph=tls, seed=0, signal_states=lambda step: now["signals"]))
+        return predictor
+
+    worked_out = []
+    real = StartUpPhysicsPredictor._ego_crossing_found
+    monkeypatch.setattr(StartUpPhysicsPredictor, "_ego_crossing_found",
+                        lambda self, *a: worked_out.append(a[1]) or real(self, *a))
+    predictor = fresh()
+    first = predictor.compute_predicted_trajectories(observation(plan)).samples
+    asked = len(worked_out)
+    assert asked > 0
+    again = predictor.compute_predicted_trajectories(observation(plan.copy())).samples
+    assert len(worked_out) == asked  # all kept
+    assert again.tobytes() == first.tobytes()
+    moved = plan.copy()
+    moved[:, TrajColumn.X] -= 0.5
+    predictor.compute_predicted_trajectories(observation(moved))
+    assert len(worked_out) == 2 * asked
+    tls_id, states = _signals(tls, "r")
+    now["signals"] = {tls_id: "".join(states)}
+    red = predictor.compute_predicted_trajectories(observation(moved)).samples
+    assert len(worked_out) == 3 * asked
+    assert red.tobytes() == fresh().compute_predicted_trajectories(observation(moved)).samples.tobytes()

@@ -331,6 +331,7 @@ class StartUpPhysicsPredictor(PhysicsPredictor):
         self._plan_links: dict[int, int | None] | None = None  # plan step -> its junction link, as asked, this step
         self._plan_xy: np.ndarray | None = None  # the nominal plan's positions, this step
         self._plan_blocks: ReachBlocks | None = None  # the nominal plan's positions in blocks, this step
+        self._crossings = self._crossings_this_step(observation, signals)
         rows = np.flatnonzero(standing | pulling_away)
         places = self._start_places(observation, idx[rows])
         started_rows, paths, path_of, s_m, speed_mps = [], [], [], [], []
@@ -354,6 +355,25 @@ class StartUpPhysicsPredictor(PhysicsPredictor):
         #: step's, reused while the agent stands bit for bit where it stood.
         self._places: dict[int, tuple[bytes, StartPlace | None]] = {}
         self._last_plan_links = None
+        self._last_crossings = None
+
+    def _crossings_this_step(self, observation: PredictionInput, signals: dict[str, str]) -> dict:
+        """The step's ``_ego_crossing`` answers, ``(id(route), agent width) -> (route, answer)``:
+        the last step's where the ego's nominal plan, the ego's size and the signal states are
+        that step's bit for bit (a stopped ego: 24 of 40 steps on the busy uturn4 scene), else a
+        new, empty one. An answer is a function of those, the route (a standing agent's own,
+        kept with its ``StartPlace`` while it stands where it stood) and the agent's width alone,
+        so a kept answer is the one ``_ego_crossing`` would find again."""
+        plan = observation.ego_nominal_plan
+        if plan is None:
+            return {}
+        ego = observation.history[observation.ego_index, -1]
+        key = (np.ascontiguousarray(plan).tobytes(), ego[[StateColumn.WIDTH, StateColumn.LENGTH]].tobytes(), dict(signals))
+        last = getattr(self, "_last_crossings", None)
+        if last is not None and last[0] == key:
+            return last[1]
+        self._last_crossings = (key, {})
+        return self._last_crossings[1]
 
     def _start_places(self, observation: PredictionInput, agents: np.ndarray) -> list[StartPlace | None]:
         """``StartPlace`` (None: parked by where it stands) of each of ``agents`` (rows of the
@@ -503,7 +523,20 @@ class StartUpPhysicsPredictor(PhysicsPredictor):
         ``start.route``) at a junction, and who goes first there by the junction's rules; None
         where the plan does not come within half the two widths (plus ``CROSSING_SLACK_M``) of
         the path, or the agent's route or the ego's plan passes no junction link
-        (docs/predictors.md, "Giving way")."""
+        (docs/predictors.md, "Giving way"). Kept for the step's answers (``_crossings_this_step``)."""
+        memo = getattr(self, "_crossings", None)
+        if memo is None:
+            return self._ego_crossing_found(observation, start, signals, width_m)
+        kept = memo.get((id(start), width_m))
+        if kept is not None and kept[0] is start:
+            return kept[1]
+        crossing = self._ego_crossing_found(observation, start, signals, width_m)
+        memo[(id(start), width_m)] = (start, crossing)  # the route kept with it: its id is not reused meanwhile
+        return crossing
+
+    def _ego_crossing_found(self, observation: PredictionInput, start: StartRoute, signals: dict[str, str],
+                            width_m: float) -> EgoCrossing | None:
+        """``_ego_crossing`` worked out."""
         plan = observation.ego_nominal_plan
         graph = self.context.lane_graph
         own_link = next((lane for lane in start.route if graph.is_internal[lane]), None)
