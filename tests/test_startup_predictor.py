@@ -71,6 +71,27 @@ def test_start_up_profile_from_a_speed_keeps_accelerating():
     assert np.allclose(v, 7.0) and s[-1] == pytest.approx(7.0 * HORIZON_TIMES_S[-1])
 
 
+def test_start_up_profile_of_columns_is_each_row_s_profile_to_the_bit():
+    """An agent's samples' profiles in one call (columns of delays, limits, reaches, start speeds
+    and accelerations) are the bits of one call per sample: waits, ramps that reach the limit or
+    not, a start over the limit, a path that ends within the horizon, and reaches of zero."""
+    rng = np.random.default_rng(7)
+    n = 200
+    delay = rng.choice([0.0, 1.0, 2.0, 3.0, RED_CHANGE_DELAYS_S[0], 4.3], n)
+    limit = rng.uniform(2.0, 16.0, n)
+    length = np.where(rng.random(n) < 0.2, 0.0, rng.uniform(0.5, 120.0, n))
+    speed0 = np.where(rng.random(n) < 0.5, 0.0, rng.uniform(0.3, 18.0, n))
+    accel = rng.choice(PULLING_AWAY_ACCELS_MPS2, n)
+    s, v = start_up_profile(delay[:, None], limit[:, None], length[:, None], speed0[:, None], accel[:, None])
+    for i in range(n):
+        s_i, v_i = start_up_profile(float(delay[i]), float(limit[i]), float(length[i]), float(speed0[i]), float(accel[i]))
+        assert s[i].tobytes() == s_i.tobytes() and v[i].tobytes() == v_i.tobytes()
+    one_speed = start_up_profile(delay[:, None], limit[:, None], length[:, None], 0.0, START_ACCEL_MPS2)
+    for i in range(n):
+        assert all(x[i].tobytes() == y.tobytes() for x, y in zip(one_speed, start_up_profile(
+            float(delay[i]), float(limit[i]), float(length[i]))))
+
+
 def _pulling_away(x, speed_now, gain):
     """East-bound history ending at (x, EAST_LANE_Y) whose speed rose by ``gain`` m/s over the
     last 0.5 s (linear ramp; positions integrate the speeds)."""

@@ -115,17 +115,19 @@ PULLING_AWAY_GAIN_MPS = 0.25
 PULLING_AWAY_ACCELS_MPS2 = (START_ACCEL_MPS2, 2.5, 1.0)
 
 
-def start_up_profile(delay_s: float, limit_mps: float, length_m: float, speed0_mps: float = 0.0,
-                     accel_mps2: float = START_ACCEL_MPS2) -> tuple[np.ndarray, np.ndarray]:
+def start_up_profile(delay_s, limit_mps, length_m, speed0_mps=0.0,
+                     accel_mps2=START_ACCEL_MPS2) -> tuple[np.ndarray, np.ndarray]:
     """``(s_m, speed_mps)`` per future step of an agent that waits ``delay_s``, then accelerates
     from ``speed0_mps`` (rest by default) at ``accel_mps2`` to ``limit_mps`` and holds it (an
-    agent already at or over the limit holds its speed); it stops at the path's end."""
-    top = max(float(limit_mps), float(speed0_mps))
+    agent already at or over the limit holds its speed); it stops at the path's end. Floats give
+    ``(H,)`` each; columns ``(n, 1)`` (broadcast) give ``(n, H)``, row i the profile of row i's
+    values, to the bit (the same elementwise arithmetic): an agent's samples in one pass."""
+    top = np.maximum(limit_mps, speed0_mps)
     moving_t = np.maximum(HORIZON_TIMES_S - delay_s, 0.0)  # np.clip's values (t - d is never -0.0), without its overhead
     t_up = (top - speed0_mps) / accel_mps2
     accel_t = np.minimum(moving_t, t_up)
     s = speed0_mps * accel_t + 0.5 * accel_mps2 * accel_t**2 + top * (moving_t - accel_t)
-    v = np.where(moving_t > 0.0, speed0_mps + accel_mps2 * accel_t, speed0_mps if delay_s <= 0.0 else 0.0)
+    v = np.where(moving_t > 0.0, speed0_mps + accel_mps2 * accel_t, np.where(np.asarray(delay_s) <= 0.0, speed0_mps, 0.0))
     at_end = s >= length_m
     return np.minimum(s, length_m), np.where(at_end, 0.0, v)
 
@@ -449,7 +451,8 @@ class StartUpPhysicsPredictor(PhysicsPredictor):
         if not waiting:
             return None
         candidates = place.ranked
-        s_m, speed_mps = np.empty((2, NUM_SAMPLES - 1, HORIZON_STEPS))
+        # Each sample's start: its delay, speed limit, reach (how far it may go) and acceleration.
+        delay_s, limit_mps, reach_of_m, accel_mps2 = np.empty((4, NUM_SAMPLES - 1, 1))
         length_m = float(state[StateColumn.LENGTH])
         width_m = float(state[StateColumn.WIDTH])
         # Where the ego's nominal plan crosses each route (a pulling-away agent is already going).
@@ -481,14 +484,17 @@ class StartUpPhysicsPredictor(PhysicsPredictor):
                                 delay = max(delay, crossing.go_after_s(limit))
                 if link_ahead_m <= STOP_LINE_REACH_M and link_lane in graph.stop_links:
                     delay += STOP_SIGN_DELAY_S
+            limit_mps[k] = limit
             if speed0_mps > 0.0:  # already going: no start delay, its samples differ in acceleration
-                accel = PULLING_AWAY_ACCELS_MPS2[turn % len(PULLING_AWAY_ACCELS_MPS2)]
-                s, v = start_up_profile(0.0, limit, max(reach_m, 0.0), speed0_mps, accel)
-            elif reach_m <= 0.0:
-                s, v = np.zeros(HORIZON_STEPS), np.zeros(HORIZON_STEPS)
+                delay_s[k], reach_of_m[k] = 0.0, max(reach_m, 0.0)
+                accel_mps2[k] = PULLING_AWAY_ACCELS_MPS2[turn % len(PULLING_AWAY_ACCELS_MPS2)]
             else:
-                s, v = start_up_profile(delay, limit, reach_m)
-            s_m[k], speed_mps[k] = s, v
+                delay_s[k], reach_of_m[k], accel_mps2[k] = delay, reach_m, START_ACCEL_MPS2
+        # All samples' profiles in one pass; a standing sample with no way to go stays where it is.
+        s_m, speed_mps = start_up_profile(delay_s, limit_mps, reach_of_m, speed0_mps, accel_mps2)
+        if speed0_mps <= 0.0:
+            stays = reach_of_m[:, 0] <= 0.0
+            s_m[stays], speed_mps[stays] = 0.0, 0.0
         # Every candidate path has a length (its lane part at least 0.5 m): no heading to make up.
         return StartUpSamples([c.path for c in candidates], np.arange(NUM_SAMPLES - 1) % len(candidates), s_m, speed_mps)
 
