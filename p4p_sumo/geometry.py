@@ -906,21 +906,25 @@ def _step_pairs_in_blocks(q: np.ndarray, blk_a: np.ndarray, blk_b: np.ndarray, t
     # Flat rows of those steps (the padding past the horizon reads the last step; never taken part).
     row_a = rows_a[q][:, None] + np.minimum(step_a, ta - 1)
     row_b = rows_b[q][:, None] + np.minimum(step_b, tb - 1)
-    part_a = _in_blocks(steps_a, False)[q, blk_a]  # (Q, 8)
-    part_b = _in_blocks(steps_b, False)[q, blk_b]
+    # Gathers by flat index (np.take), several times faster than 2-D fancy indexing here.
+    num_blocks_a, num_blocks_b = -(-ta // _BLOCK_STEPS), -(-tb // _BLOCK_STEPS)
+    part_a = np.take(_in_blocks(steps_a, False).reshape(-1, _BLOCK_STEPS), q * num_blocks_a + blk_a, axis=0)  # (Q, 8)
+    part_b = np.take(_in_blocks(steps_b, False).reshape(-1, _BLOCK_STEPS), q * num_blocks_b + blk_b, axis=0)
     if bounds_b is not None:
-        part_a &= ~_apart_from_block_on_axes_of_a(bounds_b[q, blk_b], frames, row_a, tolerance_m)
-    r, ii = np.nonzero(part_a)  # the a steps left, by block pair, then step
-    at_a = row_a[r, ii][:, None]  # (K, 1)
-    at_b = row_b[r]  # (K, 8)
+        part_a &= ~_apart_from_block_on_axes_of_a(np.take(bounds_b.reshape(-1, 4), q * num_blocks_b + blk_b, axis=0),
+                                                  frames, row_a, tolerance_m)
+    left = np.flatnonzero(part_a)  # the a steps left (flat in (Q, 8)), by block pair, then step
+    r = left // _BLOCK_STEPS
+    at_a = np.take(row_a, left)[:, None]  # (K, 1)
+    at_b = np.take(row_b, r, axis=0)  # (K, 8)
     apart = _apart_on_axes_of_a(np.take(frames.bx, at_b) - np.take(frames.ax, at_a),
                                 np.take(frames.by, at_b) - np.take(frames.ay, at_a),
                                 np.take(frames.cos_a, at_a), np.take(frames.sin_a, at_a),
                                 np.take(frames.half_length_a_m, at_a), np.take(frames.half_width_a_m, at_a),
                                 np.take(frames.radius_b_m, at_b), tolerance_m)
-    k, jj = np.nonzero(part_b[r] & ~apart)
-    r, ii = r[k], ii[k]
-    return q[r], step_a[r, ii], step_b[r, jj]
+    k, jj = np.nonzero(np.take(part_b, r, axis=0) & ~apart)
+    r = np.take(r, k)
+    return np.take(q, r), np.take(step_a, np.take(left, k)), np.take(blk_b, r) * _BLOCK_STEPS + jj
 
 
 def _repeats_previous_step(boxes: np.ndarray, valid: np.ndarray, z: np.ndarray | None) -> np.ndarray:
