@@ -857,6 +857,12 @@ def _meeting_blocks(boxes_a, radius_a, steps_a, boxes_b, radius_b, steps_b, marg
 _BLOCK_BOUND_SLACK_M = 1e-6
 
 
+#: Fewer block pairs than this skip ``_apart_from_block_on_axes_of_a`` (``_step_pairs_in_blocks``):
+#: its set-up costs more than it spares on a few block pairs (the WOMD sample's calls have 3-100,
+#: the busy scenes' 500-1700).
+_BLOCK_FILTER_MIN_PAIRS = 128
+
+
 def _apart_from_block_on_axes_of_a(bounds: np.ndarray, frames: _AxisFrames, row_a: np.ndarray,
                                    tolerance_m: float) -> np.ndarray:
     """``(Q, 8)`` True where a's box at the flat rows ``row_a`` ``(Q, 8)`` is apart, along one of
@@ -891,8 +897,8 @@ def _step_pairs_in_blocks(q: np.ndarray, blk_a: np.ndarray, blk_b: np.ndarray, t
     those b's bounding circle puts apart from a's box on a's axes, sorted by block pair, then i,
     then j.
 
-    With b's block bounds ``bounds_b`` (``(n, Bb, 4)``, ``_block_bounds``): each a step of a
-    block pair first meets the rectangle of b's block (it holds every b step's circle there) on
+    With b's block bounds ``bounds_b`` (``(n, Bb, 4)``, ``_block_bounds``) and at least
+    ``_BLOCK_FILTER_MIN_PAIRS`` block pairs: each a step of a block pair first meets the rectangle of b's block (it holds every b step's circle there) on
     a's axes (``_apart_from_block_on_axes_of_a``), and only the a steps it does not put apart are
     paired with b's 8 steps: the same step pairs come out, for a ``(Q, 8)`` test that spares a
     third of the ``(Q, 8, 8)`` one on the busy uturn4 scene (a plan passing samples that cross
@@ -910,7 +916,7 @@ def _step_pairs_in_blocks(q: np.ndarray, blk_a: np.ndarray, blk_b: np.ndarray, t
     num_blocks_a, num_blocks_b = -(-ta // _BLOCK_STEPS), -(-tb // _BLOCK_STEPS)
     part_a = np.take(_in_blocks(steps_a, False).reshape(-1, _BLOCK_STEPS), q * num_blocks_a + blk_a, axis=0)  # (Q, 8)
     part_b = np.take(_in_blocks(steps_b, False).reshape(-1, _BLOCK_STEPS), q * num_blocks_b + blk_b, axis=0)
-    if bounds_b is not None:
+    if bounds_b is not None and q.size >= _BLOCK_FILTER_MIN_PAIRS:
         part_a &= ~_apart_from_block_on_axes_of_a(np.take(bounds_b.reshape(-1, 4), q * num_blocks_b + blk_b, axis=0),
                                                   frames, row_a, tolerance_m)
     left = np.flatnonzero(part_a)  # the a steps left (flat in (Q, 8)), by block pair, then step
