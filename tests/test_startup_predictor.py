@@ -71,6 +71,27 @@ def test_start_up_profile_from_a_speed_keeps_accelerating():
     assert np.allclose(v, 7.0) and s[-1] == pytest.approx(7.0 * HORIZON_TIMES_S[-1])
 
 
+def test_start_up_profile_of_columns_is_each_row_s_profile_to_the_bit():
+    """An agent's samples' profiles in one call (columns of delays, limits, reaches, start speeds
+    and accelerations) are the bits of one call per sample: waits, ramps that reach the limit or
+    not, a start over the limit, a path that ends within the horizon, and reaches of zero."""
+    rng = np.random.default_rng(7)
+    n = 200
+    delay = rng.choice([0.0, 1.0, 2.0, 3.0, RED_CHANGE_DELAYS_S[0], 4.3], n)
+    limit = rng.uniform(2.0, 16.0, n)
+    length = np.where(rng.random(n) < 0.2, 0.0, rng.uniform(0.5, 120.0, n))
+    speed0 = np.where(rng.random(n) < 0.5, 0.0, rng.uniform(0.3, 18.0, n))
+    accel = rng.choice(PULLING_AWAY_ACCELS_MPS2, n)
+    s, v = start_up_profile(delay[:, None], limit[:, None], length[:, None], speed0[:, None], accel[:, None])
+    for i in range(n):
+        s_i, v_i = start_up_profile(float(delay[i]), float(limit[i]), float(length[i]), float(speed0[i]), float(accel[i]))
+        assert s[i].tobytes() == s_i.tobytes() and v[i].tobytes() == v_i.tobytes()
+    one_speed = start_up_profile(delay[:, None], limit[:, None], length[:, None], 0.0, START_ACCEL_MPS2)
+    for i in range(n):
+        assert all(x[i].tobytes() == y.tobytes() for x, y in zip(one_speed, start_up_profile(
+            float(delay[i]), float(limit[i]), float(length[i]))))
+
+
 def _pulling_away(x, speed_now, gain):
     """East-bound history ending at (x, EAST_LANE_Y) whose speed rose by ``gain`` m/s over the
     last 0.5 s (linear ramp; positions integrate the speeds)."""
@@ -396,3 +417,46 @@ def test_junction_links_are_match_many_s_first_internal_lane(tmp_path_factory):
     got = tls.junction_links_at(xy, heading, 1.5)
     assert got == want
     assert 100 < sum(link is not None for link in got) < 1900
+
+
+def test_a_still_plan_keeps_the_crossings_of_agents_standing_where_they_stood(tmp_path_factory, monkeypatch):
+    """A stopped ego's nominal plan is the same bits step after step (24 of 40 steps on the busy
+    uturn4 scene): the crossings of a car standing where it stood (the left turner waiting for
+    the oncoming ego) are not worked out again, and the samples are the bits a fresh predictor
+    gives; a changed signal state, or a moved plan, works them out again."""
+    from p4p_sumo.predictors.startup import StartUpPhysicsPredictor
+
+    tls, signals, plan, ego_history, agent = _left_turner_scene(tmp_path_factory)
+    history = np.stack([ego_history, agent])
+    now = {"signals": signals}
+
+    def observation(ego_plan):
+        return PredictionInput(step=10, agent_ids=np.arange(2), object_types=np.full(2, ObjectType.VEHICLE, dtype=np.int8),
+                               history=history, history_valid=np.ones((2, HISTORY_STEPS), dtype=bool), ego_index=0,
+                               ego_nominal_plan=ego_plan)
+
+    def fresh():
+        predictor = load_predictor("p4p-norelation-plus")
+        predictor.initialize(PredictorContext(scenario=None, lane_graph=tls, seed=0, signal_states=lambda step: now["signals"]))
+        return predictor
+
+    worked_out = []
+    real = StartUpPhysicsPredictor._ego_crossing_found
+    monkeypatch.setattr(StartUpPhysicsPredictor, "_ego_crossing_found",
+                        lambda self, *a: worked_out.append(a[1]) or real(self, *a))
+    predictor = fresh()
+    first = predictor.compute_predicted_trajectories(observation(plan)).samples
+    asked = len(worked_out)
+    assert asked > 0
+    again = predictor.compute_predicted_trajectories(observation(plan.copy())).samples
+    assert len(worked_out) == asked  # all kept
+    assert again.tobytes() == first.tobytes()
+    moved = plan.copy()
+    moved[:, TrajColumn.X] -= 0.5
+    predictor.compute_predicted_trajectories(observation(moved))
+    assert len(worked_out) == 2 * asked
+    tls_id, states = _signals(tls, "r")
+    now["signals"] = {tls_id: "".join(states)}
+    red = predictor.compute_predicted_trajectories(observation(moved)).samples
+    assert len(worked_out) == 3 * asked
+    assert red.tobytes() == fresh().compute_predicted_trajectories(observation(moved)).samples.tobytes()

@@ -115,17 +115,19 @@ PULLING_AWAY_GAIN_MPS = 0.25
 PULLING_AWAY_ACCELS_MPS2 = (START_ACCEL_MPS2, 2.5, 1.0)
 
 
-def start_up_profile(delay_s: float, limit_mps: float, length_m: float, speed0_mps: float = 0.0,
-                     accel_mps2: float = START_ACCEL_MPS2) -> tuple[np.ndarray, np.ndarray]:
+def start_up_profile(delay_s, limit_mps, length_m, speed0_mps=0.0,
+                     accel_mps2=START_ACCEL_MPS2) -> tuple[np.ndarray, np.ndarray]:
     """``(s_m, speed_mps)`` per future step of an agent that waits ``delay_s``, then accelerates
     from ``speed0_mps`` (rest by default) at ``accel_mps2`` to ``limit_mps`` and holds it (an
-    agent already at or over the limit holds its speed); it stops at the path's end."""
-    top = max(float(limit_mps), float(speed0_mps))
+    agent already at or over the limit holds its speed); it stops at the path's end. Floats give
+    ``(H,)`` each; columns ``(n, 1)`` (broadcast) give ``(n, H)``, row i the profile of row i's
+    values, to the bit (the same elementwise arithmetic): an agent's samples in one pass."""
+    top = np.maximum(limit_mps, speed0_mps)
     moving_t = np.maximum(HORIZON_TIMES_S - delay_s, 0.0)  # np.clip's values (t - d is never -0.0), without its overhead
     t_up = (top - speed0_mps) / accel_mps2
     accel_t = np.minimum(moving_t, t_up)
     s = speed0_mps * accel_t + 0.5 * accel_mps2 * accel_t**2 + top * (moving_t - accel_t)
-    v = np.where(moving_t > 0.0, speed0_mps + accel_mps2 * accel_t, speed0_mps if delay_s <= 0.0 else 0.0)
+    v = np.where(moving_t > 0.0, speed0_mps + accel_mps2 * accel_t, np.where(np.asarray(delay_s) <= 0.0, speed0_mps, 0.0))
     at_end = s >= length_m
     return np.minimum(s, length_m), np.where(at_end, 0.0, v)
 
@@ -331,6 +333,7 @@ class StartUpPhysicsPredictor(PhysicsPredictor):
         self._plan_links: dict[int, int | None] | None = None  # plan step -> its junction link, as asked, this step
         self._plan_xy: np.ndarray | None = None  # the nominal plan's positions, this step
         self._plan_blocks: ReachBlocks | None = None  # the nominal plan's positions in blocks, this step
+        self._crossings = self._crossings_this_step(observation, signals)
         rows = np.flatnonzero(standing | pulling_away)
         places = self._start_places(observation, idx[rows])
         started_rows, paths, path_of, s_m, speed_mps = [], [], [], [], []
@@ -354,6 +357,25 @@ class StartUpPhysicsPredictor(PhysicsPredictor):
         #: step's, reused while the agent stands bit for bit where it stood.
         self._places: dict[int, tuple[bytes, StartPlace | None]] = {}
         self._last_plan_links = None
+        self._last_crossings = None
+
+    def _crossings_this_step(self, observation: PredictionInput, signals: dict[str, str]) -> dict:
+        """The step's ``_ego_crossing`` answers, ``(id(route), agent width) -> (route, answer)``:
+        the last step's where the ego's nominal plan, the ego's size and the signal states are
+        that step's bit for bit (a stopped ego: 24 of 40 steps on the busy uturn4 scene), else a
+        new, empty one. An answer is a function of those, the route (a standing agent's own,
+        kept with its ``StartPlace`` while it stands where it stood) and the agent's width alone,
+        so a kept answer is the one ``_ego_crossing`` would find again."""
+        plan = observation.ego_nominal_plan
+        if plan is None:
+            return {}
+        ego = observation.history[observation.ego_index, -1]
+        key = (np.ascontiguousarray(plan).tobytes(), ego[[StateColumn.WIDTH, StateColumn.LENGTH]].tobytes(), dict(signals))
+        last = getattr(self, "_last_crossings", None)
+        if last is not None and last[0] == key:
+            return last[1]
+        self._last_crossings = (key, {})
+        return self._last_crossings[1]
 
     def _start_places(self, observation: PredictionInput, agents: np.ndarray) -> list[StartPlace | None]:
         """``StartPlace`` (None: parked by where it stands) of each of ``agents`` (rows of the
@@ -429,7 +451,8 @@ class StartUpPhysicsPredictor(PhysicsPredictor):
         if not waiting:
             return None
         candidates = place.ranked
-        s_m, speed_mps = np.empty((2, NUM_SAMPLES - 1, HORIZON_STEPS))
+        # Each sample's start: its delay, speed limit, reach (how far it may go) and acceleration.
+        delay_s, limit_mps, reach_of_m, accel_mps2 = np.empty((4, NUM_SAMPLES - 1, 1))
         length_m = float(state[StateColumn.LENGTH])
         width_m = float(state[StateColumn.WIDTH])
         # Where the ego's nominal plan crosses each route (a pulling-away agent is already going).
@@ -461,14 +484,17 @@ class StartUpPhysicsPredictor(PhysicsPredictor):
                                 delay = max(delay, crossing.go_after_s(limit))
                 if link_ahead_m <= STOP_LINE_REACH_M and link_lane in graph.stop_links:
                     delay += STOP_SIGN_DELAY_S
+            limit_mps[k] = limit
             if speed0_mps > 0.0:  # already going: no start delay, its samples differ in acceleration
-                accel = PULLING_AWAY_ACCELS_MPS2[turn % len(PULLING_AWAY_ACCELS_MPS2)]
-                s, v = start_up_profile(0.0, limit, max(reach_m, 0.0), speed0_mps, accel)
-            elif reach_m <= 0.0:
-                s, v = np.zeros(HORIZON_STEPS), np.zeros(HORIZON_STEPS)
+                delay_s[k], reach_of_m[k] = 0.0, max(reach_m, 0.0)
+                accel_mps2[k] = PULLING_AWAY_ACCELS_MPS2[turn % len(PULLING_AWAY_ACCELS_MPS2)]
             else:
-                s, v = start_up_profile(delay, limit, reach_m)
-            s_m[k], speed_mps[k] = s, v
+                delay_s[k], reach_of_m[k], accel_mps2[k] = delay, reach_m, START_ACCEL_MPS2
+        # All samples' profiles in one pass; a standing sample with no way to go stays where it is.
+        s_m, speed_mps = start_up_profile(delay_s, limit_mps, reach_of_m, speed0_mps, accel_mps2)
+        if speed0_mps <= 0.0:
+            stays = reach_of_m[:, 0] <= 0.0
+            s_m[stays], speed_mps[stays] = 0.0, 0.0
         # Every candidate path has a length (its lane part at least 0.5 m): no heading to make up.
         return StartUpSamples([c.path for c in candidates], np.arange(NUM_SAMPLES - 1) % len(candidates), s_m, speed_mps)
 
@@ -503,7 +529,20 @@ class StartUpPhysicsPredictor(PhysicsPredictor):
         ``start.route``) at a junction, and who goes first there by the junction's rules; None
         where the plan does not come within half the two widths (plus ``CROSSING_SLACK_M``) of
         the path, or the agent's route or the ego's plan passes no junction link
-        (docs/predictors.md, "Giving way")."""
+        (docs/predictors.md, "Giving way"). Kept for the step's answers (``_crossings_this_step``)."""
+        memo = getattr(self, "_crossings", None)
+        if memo is None:
+            return self._ego_crossing_found(observation, start, signals, width_m)
+        kept = memo.get((id(start), width_m))
+        if kept is not None and kept[0] is start:
+            return kept[1]
+        crossing = self._ego_crossing_found(observation, start, signals, width_m)
+        memo[(id(start), width_m)] = (start, crossing)  # the route kept with it: its id is not reused meanwhile
+        return crossing
+
+    def _ego_crossing_found(self, observation: PredictionInput, start: StartRoute, signals: dict[str, str],
+                            width_m: float) -> EgoCrossing | None:
+        """``_ego_crossing`` worked out."""
         plan = observation.ego_nominal_plan
         graph = self.context.lane_graph
         own_link = next((lane for lane in start.route if graph.is_internal[lane]), None)
