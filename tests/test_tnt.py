@@ -133,12 +133,14 @@ def test_thinning_spreads_points_evenly_under_the_cap():
 def test_thinning_all_agents_at_once_keeps_what_thinning_each_agent_keeps():
     """``thin_to_cap_per_agent`` (run time: one sort per cell size for every agent) against
     ``thin_to_cap`` agent by agent: agents under the cap, thinned at the first cell size, at a
-    later one, and dense enough to fall back to their first ``cap`` points; with no points."""
+    later one, and dense enough to fall back to their first ``cap`` points; with no points; along a
+    lane and back, where a cell's first point is that of its first run of points, not its second."""
     rng = np.random.default_rng(5)
     line = np.stack([np.arange(0, 300.0, 0.5), np.zeros(600)], -1)  # along a lane: first guess fits
     blob = rng.uniform(-100.0, 100.0, (500, 2))  # spread in 2D: needs larger cells than the first guess
     spread = rng.uniform(-1e4, 1e4, (400, 2))  # over 60 cells even at 64 spacings: the first ``cap`` points
-    agents = [rng.uniform(-80, 80, (30, 2)), line, np.zeros((0, 2)), blob, spread, line[::-1] + 3.3]
+    there_and_back = np.concatenate([line[:300], line[:300][::-1] + [0.0, 0.7]])  # a U-turn: each cell in two runs
+    agents = [rng.uniform(-80, 80, (30, 2)), line, np.zeros((0, 2)), blob, spread, line[::-1] + 3.3, there_and_back]
     owner = np.concatenate([np.full(len(p), i) for i, p in enumerate(agents)])
     keep = thin_to_cap_per_agent(owner, np.concatenate(agents), len(agents), 2.0, 60)
     for i, points in enumerate(agents):

@@ -183,6 +183,7 @@ def thin_to_cap_per_agent(owner: np.ndarray, points_xy: np.ndarray, num_agents: 
     per cell, the same fall-back to the first ``cap`` points (``tests/test_tnt.py``)."""
     counts = np.bincount(owner, minlength=num_agents)
     keep = np.ones(owner.size, dtype=bool)
+    x, y = points_xy[:, 0], points_xy[:, 1]
     factor = np.maximum(2, -(-counts // cap))  # thin_to_cap's first cell size, in spacings
     pending = counts > cap
     while pending.any():
@@ -194,15 +195,26 @@ def thin_to_cap_per_agent(owner: np.ndarray, points_xy: np.ndarray, num_agents: 
             continue
         rows = np.flatnonzero(pending[owner])
         own = owner[rows]
-        cells = np.floor(points_xy[rows] / (factor[own] * spacing_m)[:, None]).astype(np.int64)
-        key = cells[:, 0] * 1_000_003 + cells[:, 1]  # thin_to_cap's cell key
+        # Column by column: numpy divides an (R, 2) array by an (R, 1) one several times slower
+        # than two (R,) arrays by an (R,) one, and gathers rows of a 1-D array faster too.
+        cell_m = factor[own] * spacing_m
+        key = np.floor(x[rows] / cell_m).astype(np.int64)
+        key *= 1_000_003
+        key += np.floor(y[rows] / cell_m).astype(np.int64)  # thin_to_cap's cell key
         key -= key.min()
         key += own * (int(key.max()) + 1)  # one key per (agent, cell), agents apart
+        # Lane points come in map order, so consecutive points mostly share a cell: a cell's
+        # first point is the first of a run of equal keys, and only the runs' first points
+        # are sorted (a third to a tenth of the points).
+        run = np.ones(rows.size, dtype=bool)
+        np.not_equal(key[1:], key[:-1], out=run[1:])
+        starts = np.flatnonzero(run)
+        key = key[starts]
         order = np.argsort(key, kind="stable")  # a cell's first point comes first
         key = key[order]
-        new_cell = np.ones(rows.size, dtype=bool)
-        new_cell[1:] = key[1:] != key[:-1]
-        first = rows[order[new_cell]]
+        new_cell = np.ones(starts.size, dtype=bool)
+        np.not_equal(key[1:], key[:-1], out=new_cell[1:])
+        first = rows[starts[order[new_cell]]]
         fits = pending & (np.bincount(owner[first], minlength=num_agents) <= cap)
         done = fits[owner]
         keep[done] = False
