@@ -266,3 +266,44 @@ def test_samples_in_world_equal_the_plain_form(busy_inputs):
     origin, heading = rng.uniform(-3000.0, 3000.0, (local.shape[0], 2)), rng.uniform(-4.7, 10.2, local.shape[0])
     heading[:3] = (np.pi, -np.pi, np.pi / 2 - 1e-17)
     assert np.array_equal(samples_in_world(local, origin, heading), _samples_in_world_plain(local, origin, heading))
+
+
+def test_nearest_point_distances_equal_measuring_every_point_within_the_radius():
+    """The chunks' bounding boxes skip the far chunks: within the radius the distances are those of
+    measuring every point of every chunk, bit for bit; beyond it both are out of range. Agents of
+    the busy bundled scene, one on a chunk's end point, and one far off the map."""
+    from p4p_sumo.trajectory_models.features import nearest_point_distances
+
+    scenario = load_scenario(None, BUSY_SCENE)
+    lane_map = LaneMap.from_road_map(scenario.road_map, load_predictor("tnt").features.scene_config())
+    pts = lane_map.points
+    obs = _observation(scenario)
+    origin = np.concatenate([obs.history[obs.scored_indices, -1, :2], pts[3, -1:], [[1e5, -1e5]]])
+    every = np.hypot(pts[None, :, :, 0] - origin[:, None, None, 0], pts[None, :, :, 1] - origin[:, None, None, 1]).min(axis=2)
+    for radius in (60.0, 5.0):
+        fast = nearest_point_distances(pts, origin, radius)
+        within = every <= radius
+        assert 0 < within.sum() < within.size
+        assert np.array_equal(fast[within], every[within]) and (fast[~within] > radius).all()
+    assert np.isinf(nearest_point_distances(pts, origin, 60.0)[-1]).all()
+
+
+def test_candidate_layout_scaled_equals_scaling_the_layout_in_metres():
+    """``build_agent_batch`` asks ``candidate_layout`` for positions divided by the position scale
+    (float32, on the real points): the bits of dividing the metre layout's ``[..., :2]`` afterwards."""
+    from p4p_sumo.trajectory_models.features import candidate_layout, lane_candidates
+
+    scenario = load_scenario(None, BUSY_SCENE)
+    features = load_predictor("densetnt").features
+    lane_map = LaneMap.from_road_map(scenario.road_map, features.scene_config())
+    cmap = CandidateMap.from_lane_map(lane_map, features.lane_candidate_spacing_m)
+    obs = _observation(scenario)
+    now = obs.history[obs.scored_indices, -1]
+    from p4p_sumo.scenario import StateColumn as C
+
+    owner, x, y = lane_candidates(cmap, now[:, [C.X, C.Y]], now[:, C.HEADING], np.hypot(now[:, C.VX], now[:, C.VY]), features)
+    metres, counts = candidate_layout(owner, x, y, now.shape[0], features)
+    scaled, scaled_counts = candidate_layout(owner, x, y, now.shape[0], features, features.position_scale_m)
+    metres[..., :2] /= features.position_scale_m
+    assert np.array_equal(counts, scaled_counts) and metres.dtype == scaled.dtype
+    assert np.array_equal(metres.view(np.uint32), scaled.view(np.uint32))  # bits, signed zeros included

@@ -232,14 +232,21 @@ def lane_candidates(candidate_map: CandidateMap, origin_xy: np.ndarray, heading_
     n = origin_xy.shape[0]
     if len(candidate_map) == 0 or n == 0:
         return np.zeros(0, dtype=np.int64), np.zeros(0), np.zeros(0)
-    # The rotation of ``frame_rotations`` written out: (N, L) arithmetic, no (N, L, 2) copies.
+    # The rotation of ``frame_rotations`` written out: (N, L) arithmetic, no (N, L, 2) copies;
+    # c dx - s dy, s dx + c dy and dx dx + dy dy with the sums in place (one product scratch).
     dx = candidate_map.points_xy[None, :, 0] - origin_xy[:, 0, None]
     dy = candidate_map.points_xy[None, :, 1] - origin_xy[:, 1, None]
     a = np.pi / 2.0 - np.asarray(heading_rad, dtype=np.float64)
     c, s = np.cos(a)[:, None], np.sin(a)[:, None]
-    local_x, local_y = c * dx - s * dy, s * dx + c * dy
-    dist2 = dx * dx + dy * dy  # no square root: compared with reach squared
-    ok = (dist2 <= (reach_m(speed_mps, config) ** 2)[:, None]) & (local_y >= -config.behind_limit_m)
+    product = np.empty_like(dx)
+    local_x = c * dx
+    local_x -= np.multiply(s, dy, out=product)
+    local_y = s * dx
+    local_y += np.multiply(c, dy, out=product)
+    dist2 = dx * dx
+    dist2 += np.multiply(dy, dy, out=product)  # no square root: compared with reach squared
+    ok = dist2 <= (reach_m(speed_mps, config) ** 2)[:, None]
+    ok &= local_y >= -config.behind_limit_m
     flat = np.flatnonzero(ok)  # agent by agent, each in map order
     owner = flat // ok.shape[1]
     lane_x, lane_y = local_x.ravel()[flat], local_y.ravel()[flat]
@@ -249,19 +256,32 @@ def lane_candidates(candidate_map: CandidateMap, origin_xy: np.ndarray, heading_
 
 
 def candidate_layout(owner: np.ndarray, lane_x: np.ndarray, lane_y: np.ndarray, num_agents: int,
-                     config: TrajectoryFeatureConfig) -> tuple[np.ndarray, np.ndarray]:
+                     config: TrajectoryFeatureConfig, position_scale_m: float = 1.0) -> tuple[np.ndarray, np.ndarray]:
     """``lane_candidates``' points and the grid, padded with zeros: ``(N, M, 3)`` float32
-    ``(x, y, is_lane)`` and each agent's count ``(N,)``; an agent's lane points, then the grid."""
-    grid = config.grid_points_m()
+    ``(x, y, is_lane)`` and each agent's count ``(N,)``; an agent's lane points, then the grid.
+    Positions in metres divided by ``position_scale_m`` (the network's inputs, ``build_agent_batch``).
+
+    The division is float32, of the float32 positions, as dividing the finished layout's
+    ``[..., :2]`` by the scale (what this replaces): the same bits, on the real points only
+    instead of every padded slot's strided pair."""
+    grid = config.grid_points_m().astype(np.float32)
+    lane_x, lane_y = lane_x.astype(np.float32), lane_y.astype(np.float32)
+    if position_scale_m != 1.0:
+        scale = np.float32(position_scale_m)
+        grid /= scale
+        lane_x /= scale
+        lane_y /= scale
     n = num_agents
     lane_counts = np.bincount(owner, minlength=n)
     counts = lane_counts + len(grid)
-    out = np.zeros((n, int(counts.max(initial=0)), CANDIDATE_DIM), dtype=np.float32)
-    slot = np.arange(owner.size) - (np.cumsum(lane_counts) - lane_counts)[owner]
-    out[owner, slot, 0], out[owner, slot, 1], out[owner, slot, 2] = lane_x, lane_y, 1.0
-    grid_slots = lane_counts[:, None] + np.arange(len(grid))  # (N, G): right after the lane points
-    out[np.arange(n)[:, None], grid_slots, :2] = grid
-    return out, counts
+    m = int(counts.max(initial=0))
+    out = np.zeros((n * m, CANDIDATE_DIM), dtype=np.float32)
+    # Flat rows (agent * M + slot): one index array instead of (agent, slot) pairs.
+    lane_rows = np.arange(owner.size) + (owner * m - (np.cumsum(lane_counts) - lane_counts)[owner])
+    out[lane_rows, 0], out[lane_rows, 1], out[lane_rows, 2] = lane_x, lane_y, 1.0
+    grid_rows = (np.arange(n) * m + lane_counts)[:, None] + np.arange(len(grid))  # (N, G): right after the lane points
+    out[grid_rows, :2] = grid
+    return out.reshape(n, m, CANDIDATE_DIM), counts
 
 
 def candidate_batch(candidate_map: CandidateMap, origin_xy: np.ndarray, heading_rad: np.ndarray,
@@ -371,6 +391,33 @@ _TYPE_COLUMNS[ObjectType.PEDESTRIAN] = VectorColumn.PEDESTRIAN
 _TYPE_COLUMNS[ObjectType.CYCLIST] = VectorColumn.CYCLIST
 
 
+#: Chunks whose bounding box is further than the radius plus this from an agent are out of its
+#: radius without measuring their points (far above the round-off of either distance).
+_BOX_MARGIN_M = 1.0
+
+
+def nearest_point_distances(points_xy: np.ndarray, origin_xy: np.ndarray, radius_m: float) -> np.ndarray:
+    """``(N, C)``: the distance from each origin ``(N, 2)`` to the nearest of each chunk's points
+    ``(C, V+1, 2)`` (``hypot``, then the minimum over the chunk), ``inf`` where the chunk's
+    bounding box is further than ``radius_m`` (+ a margin): exactly the distances of measuring
+    every point wherever they are within ``radius_m`` (the same elementwise ``hypot`` of the
+    same differences, the same minimum), and beyond it both say "out of range".
+
+    Why: in an agent's map radius lie a fraction of a map's chunks; measuring every point of
+    every chunk (``hypot`` is some 10 ns an element) was a fifth of a step's batch building on
+    the larger bundled maps."""
+    n, c = origin_xy.shape[0], points_xy.shape[0]
+    lo, hi = points_xy.min(axis=1), points_xy.max(axis=1)  # (C, 2)
+    ox, oy = origin_xy[:, 0, None], origin_xy[:, 1, None]
+    gap_x = np.maximum(np.maximum(lo[None, :, 0] - ox, ox - hi[None, :, 0]), 0.0)
+    gap_y = np.maximum(np.maximum(lo[None, :, 1] - oy, oy - hi[None, :, 1]), 0.0)
+    agent, chunk = np.nonzero(gap_x * gap_x + gap_y * gap_y <= (radius_m + _BOX_MARGIN_M) ** 2)
+    out = np.full((n, c), np.inf)
+    near = points_xy[chunk]  # (R, V+1, 2)
+    out[agent, chunk] = np.hypot(near[..., 0] - origin_xy[agent, 0, None], near[..., 1] - origin_xy[agent, 1, None]).min(axis=1)
+    return out
+
+
 def lane_vectors(lane_map: LaneMap, origin_xy: np.ndarray, cos_a: np.ndarray, sin_a: np.ndarray,
                  sc: FeatureConfig) -> tuple[np.ndarray, np.ndarray]:
     """The lane slots of every agent's scene: its ``max_map_polylines`` nearest chunks (by their
@@ -383,7 +430,7 @@ def lane_vectors(lane_map: LaneMap, origin_xy: np.ndarray, cos_a: np.ndarray, si
     c, s = cos_a[:, None, None], sin_a[:, None, None]
     ps = sc.position_scale_m
     pts = lane_map.points  # (C, V+1, 2)
-    dc = np.hypot(pts[None, :, :, 0] - origin_xy[:, None, None, 0], pts[None, :, :, 1] - origin_xy[:, None, None, 1]).min(axis=2)
+    dc = nearest_point_distances(pts, origin_xy, sc.map_radius_m)
     dc[dc > sc.map_radius_m] = np.inf
     chunks = np.argsort(dc, axis=1, kind="stable")[:, : sc.max_map_polylines]  # (N, K)
     chunk_real = np.isfinite(np.take_along_axis(dc, chunks, axis=1))
@@ -417,51 +464,56 @@ class FrameMemo:
     """
 
     def __init__(self) -> None:
-        self._entries: dict[bytes, tuple] = {}
+        self._entries: dict[bytes, int] = {}  # an agent's four numbers -> its row in the last step's arrays
         self._built_with: tuple = ()
+        self._last: tuple = ()  # the last step's lanes, lane mask, lane x, lane y, per-agent first point and count
 
     def frame_parts(self, lane_map: LaneMap, candidate_map: CandidateMap, origin_xy: np.ndarray,
                     heading_rad: np.ndarray, speed_mps: np.ndarray, cos_a: np.ndarray, sin_a: np.ndarray,
-                    config: TrajectoryFeatureConfig) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-        """``lane_vectors(...)`` and ``candidate_batch(...)`` of every agent, the agents seen
-        at the last step with the same numbers taken from it."""
+                    config: TrajectoryFeatureConfig,
+                    position_scale_m: float = 1.0) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """``lane_vectors(...)`` and ``candidate_layout(..., position_scale_m)`` of every agent,
+        the agents seen at the last step with the same numbers taken from it (whole-array
+        gathers from the last step's arrays, no per-agent copies)."""
         n = origin_xy.shape[0]
         if not (len(self._built_with) == 3 and self._built_with[0] is lane_map and self._built_with[1] is candidate_map
                 and self._built_with[2] == config):
             self._entries, self._built_with = {}, (lane_map, candidate_map, config)
         keys = np.stack([origin_xy[:, 0], origin_xy[:, 1], heading_rad, speed_mps], axis=1)
         keys = [row.tobytes() for row in keys]
-        kept = [self._entries.get(k) for k in keys]
-        new = np.array([e is None for e in kept], dtype=bool)
+        entries = self._entries
+        prev = np.array([entries.get(k, -1) for k in keys], dtype=np.int64)
+        new = prev < 0
         fresh = np.flatnonzero(new)
         lanes_new, mask_new = lane_vectors(lane_map, origin_xy[fresh], cos_a[fresh], sin_a[fresh], config.scene_config())
         owner, lane_x, lane_y = lane_candidates(candidate_map, origin_xy[fresh], heading_rad[fresh], speed_mps[fresh], config)
         if fresh.size == n:
             lanes, lane_mask = lanes_new, mask_new
-            ends = np.cumsum(np.bincount(owner, minlength=n))
+            counts = np.bincount(owner, minlength=n)
         else:
+            last_lanes, last_mask, last_x, last_y, last_first, last_counts = self._last
+            old = np.flatnonzero(~new)
+            src = prev[old]
             lanes = np.empty((n,) + lanes_new.shape[1:], dtype=lanes_new.dtype)
             lane_mask = np.empty((n,) + mask_new.shape[1:], dtype=bool)
             lanes[fresh], lane_mask[fresh] = lanes_new, mask_new
-            old = np.flatnonzero(~new)
-            lanes[old] = np.stack([kept[i][0] for i in old.tolist()])
-            lane_mask[old] = np.stack([kept[i][1] for i in old.tolist()])
-            cuts = np.cumsum(np.bincount(owner, minlength=fresh.size))[:-1]
-            xs, ys = np.split(lane_x, cuts), np.split(lane_y, cuts)
-            per_x, per_y = [None] * n, [None] * n
-            for j, i in enumerate(fresh.tolist()):
-                per_x[i], per_y[i] = xs[j], ys[j]
-            for i in old.tolist():
-                per_x[i], per_y[i] = kept[i][2], kept[i][3]
-            counts = np.array([x.size for x in per_x], dtype=np.int64)
+            lanes[old], lane_mask[old] = last_lanes[src], last_mask[src]
+            # Every agent's points, in agent order, gathered from [fresh points, last step's points].
+            counts = np.empty(n, dtype=np.int64)
+            counts[fresh] = np.bincount(owner, minlength=fresh.size)
+            counts[old] = last_counts[src]
+            source_first = np.empty(n, dtype=np.int64)
+            source_first[fresh] = np.cumsum(counts[fresh]) - counts[fresh]
+            source_first[old] = lane_x.size + last_first[src]
+            first = np.cumsum(counts) - counts
+            gather = np.repeat(source_first - first, counts) + np.arange(int(counts.sum()))
+            lane_x = np.concatenate([lane_x, last_x])[gather]
+            lane_y = np.concatenate([lane_y, last_y])[gather]
             owner = np.repeat(np.arange(n), counts)
-            lane_x, lane_y = np.concatenate(per_x), np.concatenate(per_y)
-            ends = np.cumsum(counts)
-        starts = ends - np.bincount(owner, minlength=n)
-        self._entries = {k: (lanes[i], lane_mask[i], lane_x[starts[i]:ends[i]], lane_y[starts[i]:ends[i]])
-                         for i, k in enumerate(keys)}
-        cands, counts = candidate_layout(owner, lane_x, lane_y, n, config)
-        return lanes, lane_mask, cands, counts
+        self._entries = dict(zip(keys, range(n)))
+        self._last = (lanes, lane_mask, lane_x, lane_y, np.cumsum(counts) - counts, counts)
+        cands, cand_counts = candidate_layout(owner, lane_x, lane_y, n, config, position_scale_m)
+        return lanes, lane_mask, cands, cand_counts
 
 
 def build_agent_batch(history: np.ndarray, history_valid: np.ndarray, object_types: np.ndarray,
@@ -537,14 +589,14 @@ def build_agent_batch(history: np.ndarray, history_valid: np.ndarray, object_typ
 
     if memo is None:
         lanes, lane_mask = lane_vectors(lane_map, origin, cos_a, sin_a, sc)
-        cands, counts = candidate_batch(candidate_map, origin, heading, speed, config)
+        owner, lane_x, lane_y = lane_candidates(candidate_map, origin, heading, speed, config)
+        cands, counts = candidate_layout(owner, lane_x, lane_y, n, config, ps)
     else:
         lanes, lane_mask, cands, counts = memo.frame_parts(lane_map, candidate_map, origin, heading, speed, cos_a,
-                                                           sin_a, config)
+                                                           sin_a, config, ps)
     vectors = np.concatenate([agents, lanes], axis=1)
     vector_mask = np.concatenate([mask, lane_mask], axis=1)
     cmask = np.arange(cands.shape[1]) < counts[:, None]
-    cands[..., :2] /= ps
     return AgentBatch(vectors, vector_mask, vector_mask.any(axis=-1), cands, cmask, origin, heading)
 
 
