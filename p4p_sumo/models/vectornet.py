@@ -97,7 +97,8 @@ class PolylineSubgraph(nn.Module):
         # and a real vector's row does not depend on them), so every pool is a plain amax.
         keep = vector_mask.unsqueeze(-1).to(vectors.dtype)
         out = zero_padded(self.layers[0](vectors), keep)  # (..., V, H)
-        for layer in self.layers[1:]:
+        for i in range(1, len(self.layers)):  # (slicing a ModuleList builds a new ModuleList every call)
+            layer = self.layers[i]
             pooled = out.amax(dim=-2)  # (..., H), = masked_max(out, vector_mask)
             # Linear on [out, pooled broadcast over V], without building the concatenation:
             # the pooled half is the same for every vector of a polyline, so it is computed once

@@ -49,6 +49,8 @@ def select_by_nms(end_xy_m: torch.Tensor, scores: torch.Tensor, distance_m: floa
         take = ~suppressed[:, j] & (count < k)
         kept[:, j] = take
         count += take
+        if j >= k - 1 and (count >= k).all():  # every agent has its k: no later target is taken
+            break
         suppressed |= close[:, j] & take[:, None]
     # Rank: kept ones first (in score order), then the rest in score order.
     chosen = np.argsort(~kept, axis=1, kind="stable")[:, :k]
