@@ -271,7 +271,8 @@ def test_samples_in_world_equal_the_plain_form(busy_inputs):
 def test_nearest_point_distances_equal_measuring_every_point_within_the_radius():
     """The chunks' bounding boxes skip the far chunks: within the radius the distances are those of
     measuring every point of every chunk, bit for bit; beyond it both are out of range. Agents of
-    the busy bundled scene, one on a chunk's end point, and one far off the map."""
+    the busy bundled scene, one on a chunk's end point, and one far off the map; at the map radius
+    (most chunks near: every point measured) and at 5 m (a few near: the near chunks gathered)."""
     from p4p_sumo.trajectory_models.features import nearest_point_distances
 
     scenario = load_scenario(None, BUSY_SCENE)
@@ -285,7 +286,7 @@ def test_nearest_point_distances_equal_measuring_every_point_within_the_radius()
         within = every <= radius
         assert 0 < within.sum() < within.size
         assert np.array_equal(fast[within], every[within]) and (fast[~within] > radius).all()
-    assert np.isinf(nearest_point_distances(pts, origin, 60.0)[-1]).all()
+    assert (nearest_point_distances(pts, origin, 5.0)[-1] > 5.0).all()
 
 
 def test_candidate_layout_scaled_equals_scaling_the_layout_in_metres():

@@ -394,6 +394,9 @@ _TYPE_COLUMNS[ObjectType.CYCLIST] = VectorColumn.CYCLIST
 #: Chunks whose bounding box is further than the radius plus this from an agent are out of its
 #: radius without measuring their points (far above the round-off of either distance).
 _BOX_MARGIN_M = 1.0
+#: ... unless more than this share of the (agent, chunk) pairs is near: then every point is measured
+#: (the gathers would cost more than the pairs they skip; the same distances either way).
+_MEASURE_ALL_SHARE = 0.5
 
 
 def nearest_point_distances(points_xy: np.ndarray, origin_xy: np.ndarray, radius_m: float) -> np.ndarray:
@@ -411,7 +414,11 @@ def nearest_point_distances(points_xy: np.ndarray, origin_xy: np.ndarray, radius
     ox, oy = origin_xy[:, 0, None], origin_xy[:, 1, None]
     gap_x = np.maximum(np.maximum(lo[None, :, 0] - ox, ox - hi[None, :, 0]), 0.0)
     gap_y = np.maximum(np.maximum(lo[None, :, 1] - oy, oy - hi[None, :, 1]), 0.0)
-    agent, chunk = np.nonzero(gap_x * gap_x + gap_y * gap_y <= (radius_m + _BOX_MARGIN_M) ** 2)
+    near_box = gap_x * gap_x + gap_y * gap_y <= (radius_m + _BOX_MARGIN_M) ** 2
+    agent, chunk = np.nonzero(near_box)
+    if agent.size > _MEASURE_ALL_SHARE * near_box.size:  # most chunks near (a small map): measure all, no gathers
+        return np.hypot(points_xy[None, :, :, 0] - origin_xy[:, None, None, 0],
+                        points_xy[None, :, :, 1] - origin_xy[:, None, None, 1]).min(axis=2)
     out = np.full((n, c), np.inf)
     near = points_xy[chunk]  # (R, V+1, 2)
     out[agent, chunk] = np.hypot(near[..., 0] - origin_xy[agent, 0, None], near[..., 1] - origin_xy[agent, 1, None]).min(axis=1)
