@@ -880,13 +880,10 @@ def _apart_from_block_on_axes_of_a(bounds: np.ndarray, frames: _AxisFrames, row_
     dx = centre_x[:, None] - np.take(frames.ax, row_a)
     dy = centre_y[:, None] - np.take(frames.ay, row_a)
     cos_a, sin_a = np.take(frames.cos_a, row_a), np.take(frames.sin_a, row_a)
-    abs_cos, abs_sin = np.abs(cos_a), np.abs(sin_a)
-    slack = _REJECT_MARGIN_M + tolerance_m + _BLOCK_BOUND_SLACK_M
-    with np.errstate(invalid="ignore"):
-        return (np.abs(dx * cos_a + dy * sin_a) > np.take(frames.half_length_a_m, row_a) + half_x * abs_cos
-                + half_y * abs_sin + slack) | (
-            np.abs(dy * cos_a - dx * sin_a) > np.take(frames.half_width_a_m, row_a) + half_x * abs_sin
-            + half_y * abs_cos + slack)
+    # The rectangle lies along the map's axes: its angle to a's length axis is a's heading.
+    return _rectangle_apart_on_axes_of_a(dx, dy, cos_a, sin_a, np.take(frames.half_length_a_m, row_a),
+                                         np.take(frames.half_width_a_m, row_a), half_x, half_y, np.abs(cos_a),
+                                         np.abs(sin_a), _REJECT_MARGIN_M + tolerance_m + _BLOCK_BOUND_SLACK_M)
 
 
 def _step_pairs_in_blocks(q: np.ndarray, blk_a: np.ndarray, blk_b: np.ndarray, ta: int, steps_a: np.ndarray, tb: int,
@@ -1053,14 +1050,24 @@ def _apart_on_axes_of_a_as_boxes(dx, dy, cos_a, sin_a, half_length_a_m, half_wid
     rejects."""
     heading_b = boxes_b[:, BoxColumn.HEADING]
     cb, sb = np.cos(heading_b), np.sin(heading_b)
-    cos_d = np.abs(cos_a * cb + sin_a * sb)
-    sin_d = np.abs(sb * cos_a - cb * sin_a)
-    hlb, hwb = 0.5 * boxes_b[:, BoxColumn.LENGTH], 0.5 * boxes_b[:, BoxColumn.WIDTH]
-    slack = _REJECT_MARGIN_M - tolerance_m
+    return _rectangle_apart_on_axes_of_a(dx, dy, cos_a, sin_a, half_length_a_m, half_width_a_m,
+                                         0.5 * boxes_b[:, BoxColumn.LENGTH], 0.5 * boxes_b[:, BoxColumn.WIDTH],
+                                         np.abs(cos_a * cb + sin_a * sb), np.abs(sb * cos_a - cb * sin_a),
+                                         _REJECT_MARGIN_M - tolerance_m)
+
+
+def _rectangle_apart_on_axes_of_a(dx, dy, cos_a, sin_a, half_length_a_m, half_width_a_m, half_length_b_m,
+                                  half_width_b_m, cos_d, sin_d, slack_m) -> np.ndarray:
+    """True where a rectangle b (centre offsets ``dx``, ``dy`` from box a's centre, half sizes
+    ``half_*_b_m``, ``cos_d`` / ``sin_d`` the absolute cosine and sine of the angle between its
+    length axis and a's) is apart from box a along one of a's two axes by more than ``slack_m``:
+    b's projection on a's length axis is ``half_length_b cos_d + half_width_b sin_d`` about its
+    centre (and the other way round on a's width axis). NaN never says apart."""
     with np.errstate(invalid="ignore"):
-        return (np.abs(dx * cos_a + dy * sin_a) > half_length_a_m + hlb * cos_d + hwb * sin_d + slack) | (
-            np.abs(dy * cos_a - dx * sin_a) > half_width_a_m + hlb * sin_d + hwb * cos_d + slack
-        )
+        return (np.abs(dx * cos_a + dy * sin_a) > half_length_a_m + half_length_b_m * cos_d + half_width_b_m * sin_d
+                + slack_m) | (
+            np.abs(dy * cos_a - dx * sin_a) > half_width_a_m + half_length_b_m * sin_d + half_width_b_m * cos_d
+            + slack_m)
 
 
 class _AnyTimeSetUp(NamedTuple):

@@ -219,6 +219,13 @@ class SampleGrid:
         return row, self.order[at], dx, dy
 
 
+def _row_groups(rows: np.ndarray, num_rows: int) -> tuple[np.ndarray, np.ndarray]:
+    """The rows with candidates among ``num_rows`` and where each one's pairs start, for
+    ``np.*.reduceat`` over ``SampleGrid.within``'s pairs (grouped by row, in row order)."""
+    has = np.flatnonzero(np.bincount(rows, minlength=num_rows) > 0)
+    return has, np.searchsorted(rows, has)
+
+
 @dataclass(frozen=True)
 class OneHeightCells:
     """Square cells of the map where the road under any position is known without a search:
@@ -299,12 +306,11 @@ class OneHeightCells:
         rows, sample, dx, dy = self.search.within(centre)
         decided = np.full(cells.size, self.NO_HEIGHT, dtype=np.int64)
         if rows.size:
-            first = np.searchsorted(rows, np.arange(cells.size))  # pairs come grouped by row, in order
-            has = np.flatnonzero(np.bincount(rows, minlength=cells.size) > 0)
+            has, starts = _row_groups(rows, cells.size)
             bits = self.road_z_m[sample].view(np.int64)  # one height bit for bit (0.0 and -0.0 differ)
-            one = np.minimum.reduceat(bits, first[has]) == np.maximum.reduceat(bits, first[has])
-            near = np.minimum.reduceat(dx * dx + dy * dy, first[has]) <= self.inner_m * self.inner_m
-            some = sample[first[has]]
+            one = np.minimum.reduceat(bits, starts) == np.maximum.reduceat(bits, starts)
+            near = np.minimum.reduceat(dx * dx + dy * dy, starts) <= self.inner_m * self.inner_m
+            some = sample[starts]
             sure = one & near & np.isfinite(self.road_z_m[some]) & (self.inner_m > 0.0)
             decided[has[sure]] = some[sure]
         self.sample[cells] = decided
@@ -437,7 +443,8 @@ class RoadLevels:
         self._choose(searched, rows, sample, plan_m)
         searched[np.setdiff1d(np.arange(search.size), rows)] = np.nan
         road[search] = searched
-        road[~np.isnan(one_height)] = one_height[~np.isnan(one_height)]
+        known = ~np.isnan(one_height)
+        road[known] = one_height[known]
         return road
 
     def _choice(self, prev_road_z_m: np.ndarray, first: np.ndarray, count: np.ndarray, sample: np.ndarray,
@@ -472,10 +479,9 @@ class RoadLevels:
         one = np.full(num_rows, np.nan)
         if rows.size == 0:
             return one
-        first = np.searchsorted(rows, np.arange(num_rows))
-        has = np.flatnonzero(np.bincount(rows, minlength=num_rows) > 0)
+        has, starts = _row_groups(rows, num_rows)
         z = self.road_z_m[sample]
-        lo, hi = np.minimum.reduceat(z, first[has]), np.maximum.reduceat(z, first[has])
+        lo, hi = np.minimum.reduceat(z, starts), np.maximum.reduceat(z, starts)
         one[has] = np.where(lo == hi, lo, np.nan)
         return one
 
