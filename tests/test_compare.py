@@ -192,6 +192,37 @@ def test_runs_dir_keeps_each_run_for_render_from_run(tmp_path, capsys):
     assert kept_png.read_bytes() == live_png.read_bytes()
 
 
+def test_the_parent_checks_predictors_without_building_the_built_in_defaults(tmp_path, capsys):
+    """The batch owner looks a built-in predictor with default options up (its class, for the
+    options it takes) and leaves building it to the workers, so it does not import torch while
+    they start; what the user gave (a weights file, a ``module:Class``) is still built, and a
+    bad one stops the batch with one line before any run."""
+    import subprocess
+    import sys
+
+    check = ("import sys; from p4p_sumo.commands.compare import predictor_options; "
+             "out = predictor_options(['cv', 'tnt', 'densetnt', 'p4p', 'p4p-plus'], {'relation_threshold': 0.7}); "
+             "print('torch' in sys.modules, sorted(out))")
+    assert subprocess.run([sys.executable, "-c", check], capture_output=True, text=True, check=True).stdout.split() == [
+        "True", "['p4p',", "'p4p-plus']"]  # the predictors given an option are built (p4p imports torch)
+    check = ("import sys; from p4p_sumo.commands.compare import predictor_options; "
+             "out = predictor_options(['cv', 'tnt', 'densetnt', 'p4p', 'p4p-norelation-plus'], {}); "
+             "print('torch' in sys.modules, out)")
+    assert subprocess.run([sys.executable, "-c", check], capture_output=True, text=True, check=True).stdout.split() == [
+        "False", "{}"]
+
+    missing = tmp_path / "missing.pt"
+    rc = main(["compare", "--predictors", "cv,tnt", "--weights", str(missing), "--out", str(tmp_path / "out"),
+               "--no-progress"])
+    err = capsys.readouterr().err
+    assert rc == 2 and str(missing) in err and err.count("\n") == 1
+    rc = main(["compare", "--predictors", "cv,tests.no_such_module:Mine", "--out", str(tmp_path / "out"), "--no-progress"])
+    err = capsys.readouterr().err
+    assert rc == 2 and "tests.no_such_module" in err and err.count("\n") == 1
+    assert not (tmp_path / "out" / "results.jsonl").exists()
+    assert multiprocessing.active_children() == []
+
+
 def test_workers_started_ahead_import_the_learned_predictors_and_take_the_first_jobs():
     """``compare`` starts its workers before it checks the input, and each builds the batch's
     predictors once (torch and weights for tnt, about 1 s) while it waits, not inside its first run."""

@@ -117,16 +117,25 @@ def _check_counts(args: argparse.Namespace) -> None:
 
 
 def predictor_options(predictors: Sequence[str], given: dict) -> dict[str, dict]:
-    """Load every predictor once here (so a bad name, module or weights file stops the batch
-    before it starts) and give each the options its constructor takes."""
-    from p4p_sumo.predictors import load_predictor
+    """Check every predictor here, so a bad name, module or weights file stops the batch before
+    it starts, and give each the options its constructor takes.
+
+    What is checked by building it here: a user's predictor (``module:Class``: its import and
+    its constructor) and a built-in one given options (``--weights`` and the like: the file it
+    names). A built-in predictor with its default options is only looked up (its class, for the
+    options its constructor takes): what building it would check is the installed package
+    (torch, the shipped weights), not the user's input, and every worker builds it anyway before
+    its first run (``worker.warm_up_predictors``; a run that cannot build it is a failed row
+    saying why). Building the learned ones here cost the parent about 1.5 s of CPU (importing
+    torch, reading the weights) while its workers were starting on the same cores."""
+    from p4p_sumo.predictors import PREDICTORS, load_predictor, predictor_class
 
     out: dict[str, dict] = {}
     used: set[str] = set()
     for name in predictors:
-        instance = load_predictor(name)
+        cls = predictor_class(name) if name in PREDICTORS else type(load_predictor(name))
         try:
-            params = inspect.signature(type(instance)).parameters
+            params = inspect.signature(cls).parameters
         except (TypeError, ValueError):
             params = {}
         takes_any = any(p.kind is inspect.Parameter.VAR_KEYWORD for p in params.values())
@@ -191,7 +200,7 @@ def _rows(args: argparse.Namespace, settings, todo, pool) -> Iterator[dict]:
 
 def _early_workers(args: argparse.Namespace, predictors: Sequence[str], workers: int) -> int:
     """How many local workers to start before the checks (so their interpreter start and
-    imports overlap the parent's loading of every predictor): for a fresh ``--out`` as many as
+    imports overlap the parent's checks): for a fresh ``--out`` as many as
     the batch can use (bounded by the runs --scenarios / --limit allow); none on a resume, which
     may have nothing left to run. Reads no input that the checks have not checked yet."""
     from p4p_sumo.batch.results import ResultStore
