@@ -1201,33 +1201,34 @@ def _displacement_errors(log: ScenarioLog) -> tuple[np.ndarray, np.ndarray, dict
     _, k, horizon, _ = rec.predictions.shape
     idx, inside = _window(run, t, horizon)
     row_in_run = {int(i): r for r, i in enumerate(run.agent_ids.tolist())}
-    admitted = scored_agents(run, t, log.relevance)
-    fallback_ids = set(rec.all_fallback_ids.tolist())
-    ade, fde, ids, fallback = [], [], [], 0
-    for p_row, agent_id in enumerate(rec.agent_ids.tolist()):
-        r = row_in_run.get(int(agent_id))
-        if r is None or not admitted[r]:
-            continue
-        real_valid = run.agent_valid[r, idx] & inside  # (H,)
-        if not real_valid.any():
-            continue
-        if int(agent_id) in fallback_ids:
-            fallback += 1
-            continue
-        err = np.linalg.norm(rec.predictions[p_row, :, :, :2] - run.agent_boxes[r, idx, :2], axis=-1)  # (K, H)
-        both = rec.prediction_valid[p_row] & real_valid
-        n = both.sum(axis=1)
-        with np.errstate(invalid="ignore", divide="ignore"):
-            sample_ade = np.where(n > 0, np.where(both, err, 0.0).sum(axis=1) / n, np.inf)
-        last = int(np.flatnonzero(real_valid)[-1])
-        sample_fde = np.where(rec.prediction_valid[p_row, :, last], err[:, last], np.inf)
-        if not np.isfinite(sample_ade).any() or not np.isfinite(sample_fde).any():
-            continue
-        ade.append(sample_ade.min())
-        fde.append(sample_fde.min())
-        ids.append(agent_id)
-    out = (np.array(ade), np.array(fde),
-           {"step": t, "agent_ids": np.array(ids, dtype=np.int64), "samples": k, "fallback": fallback})
+    # The agents scored (in the record's row order), then their errors all at once: each value
+    # is reduced over the same axis of the same length as agent by agent, so the same bits.
+    run_rows = np.array([row_in_run.get(i, -1) for i in rec.agent_ids.tolist()], dtype=np.int64)
+    known = run_rows >= 0
+    candidate = known & scored_agents(run, t, log.relevance)[run_rows]
+    candidate &= (run.agent_valid[run_rows][:, idx] & inside).any(axis=1)  # some valid realised step
+    left = candidate & _members(rec.agent_ids, rec.all_fallback_ids)
+    fallback = int(left.sum())
+    p_rows = np.flatnonzero(candidate & ~left)
+    r_rows = run_rows[p_rows]
+    real_valid = run.agent_valid[r_rows[:, None], idx] & inside  # (n, H)
+    # |sample - realised| as np.linalg.norm(axis=-1) makes it (sqrt of dx*dx + dy*dy, in that
+    # order), without its reduction over an axis of two.
+    dx = rec.predictions[p_rows, :, :, BoxColumn.X] - run.agent_boxes[r_rows[:, None], idx, BoxColumn.X][:, None]
+    dy = rec.predictions[p_rows, :, :, BoxColumn.Y] - run.agent_boxes[r_rows[:, None], idx, BoxColumn.Y][:, None]
+    err = np.sqrt(dx * dx + dy * dy)  # (n, K, H)
+    both = rec.prediction_valid[p_rows] & real_valid[:, None, :]
+    n = both.sum(axis=2)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        sample_ade = np.where(n > 0, np.where(both, err, 0.0).sum(axis=2) / n, np.inf)  # (n, K)
+    last = horizon - 1 - np.argmax(real_valid[:, ::-1], axis=1)  # each agent's last valid step
+    agents = np.arange(p_rows.size)
+    sample_fde = np.where(rec.prediction_valid[p_rows, :, last].reshape(p_rows.size, k),
+                          err[agents, :, last], np.inf)  # (n, K)
+    scored = np.isfinite(sample_ade).any(axis=1) & np.isfinite(sample_fde).any(axis=1)
+    ade, fde = sample_ade[scored].min(axis=1), sample_fde[scored].min(axis=1)
+    ids = rec.agent_ids[p_rows[scored]].astype(np.int64)
+    out = (ade, fde, {"step": t, "agent_ids": ids, "samples": k, "fallback": fallback})
     log._cache["displacement"] = out
     return out
 
