@@ -715,6 +715,68 @@ def scored_agents(run: RunRecord, step: int, rule: RelevanceRule) -> np.ndarray:
     return rule.admits(xy, run.agent_valid[:, step], ego_xy, bool(run.ego_valid[step]))
 
 
+class _RecordAgents(NamedTuple):
+    """Who is who in each step record, worked out once per run (memoised on the log: the events,
+    the sample search and the alarms each looked agents up record by record, by dictionaries of
+    ids): per record ``r`` and run agent ``a``, ``admitted[r, a]`` (the relevance rule admits it
+    at the record's step, ``scored_agents``), ``prediction_row[r, a]`` (its row in the record's
+    ``agent_ids``, -1: no samples kept), ``predicted[r, a]`` / ``fallback[r, a]`` (among
+    ``all_predicted_ids`` / ``all_fallback_ids``); ``run_rows[r]``: the run row of each of the
+    record's agent rows (-1: not an agent of the run)."""
+
+    admitted: np.ndarray  # (S, A) bool
+    prediction_row: np.ndarray  # (S, A) int64
+    predicted: np.ndarray  # (S, A) bool
+    fallback: np.ndarray  # (S, A) bool
+    run_rows: list[np.ndarray]  # per record (A_r,) int64
+
+
+def _run_rows_of(run: RunRecord, ids: np.ndarray) -> np.ndarray:
+    """``(n,)`` the run row of each of ``ids`` (-1: not an agent of the run; the run's ids are
+    unique, ``RunRecord.validate``)."""
+    ids = np.asarray(ids).ravel()
+    if run.agent_ids.size == 0 or ids.size == 0:
+        return np.full(ids.size, -1, dtype=np.int64)
+    order = np.argsort(run.agent_ids, kind="stable")
+    known = run.agent_ids[order]
+    at = np.minimum(np.searchsorted(known, ids), known.size - 1)
+    return np.where(known[at] == ids, order[at], -1).astype(np.int64)
+
+
+def _record_agents(log: ScenarioLog) -> _RecordAgents:
+    """The log's ``_RecordAgents`` (memoised on the log)."""
+    if "record_agents" in log._cache:
+        return log._cache["record_agents"]
+    run, steps = log.run, log.steps
+    shape = (len(steps), run.agent_ids.shape[0])
+    at = np.array([rec.step for rec in steps], dtype=np.int64)
+    admitted = log.relevance.admits_at_steps(run.agent_boxes[:, at][..., [BoxColumn.X, BoxColumn.Y]],
+                                             run.agent_valid[:, at], run.ego_boxes[at][:, [BoxColumn.X, BoxColumn.Y]],
+                                             run.ego_valid[at]).T.reshape(shape)
+
+    def rows_of(lists: list[np.ndarray]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        sizes = np.array([np.asarray(ids).size for ids in lists], dtype=np.int64)
+        flat = np.concatenate([np.asarray(ids).ravel() for ids in lists]) if lists else np.zeros(0, dtype=np.int64)
+        record = np.repeat(np.arange(len(lists)), sizes)
+        local = np.arange(flat.size) - np.repeat(np.cumsum(sizes) - sizes, sizes)
+        return _run_rows_of(run, flat), record, local
+
+    rows, record, local = rows_of([rec.agent_ids for rec in steps])
+    known = rows >= 0
+    prediction_row = np.full(shape, -1, dtype=np.int64)
+    prediction_row[record[known], rows[known]] = local[known]
+    run_rows = np.split(rows, np.cumsum([rec.agent_ids.shape[0] for rec in steps])[:-1]) if steps else []
+    member = []
+    for lists in ([rec.all_predicted_ids for rec in steps], [rec.all_fallback_ids for rec in steps]):
+        rows, record, _ = rows_of(lists)
+        mask = np.zeros(shape, dtype=bool)
+        mask[record[rows >= 0], rows[rows >= 0]] = True
+        member.append(mask)
+    out = _RecordAgents(admitted, prediction_row, member[0], member[1], run_rows)
+    log._cache["record_agents"] = out
+    return out
+
+
 def _events_at_step(run: RunRecord, rec: StepRecord, num_samples: int,
                     rule: RelevanceRule = DEFAULT_RELEVANCE) -> dict[str, np.ndarray]:
     """The conflict events of one step record by the definition, two any-time tests (the sample
@@ -770,24 +832,28 @@ def _members(values: np.ndarray, of: np.ndarray) -> np.ndarray:
     return (values[:, None] == of[None, :]).any(axis=1)
 
 
-def _event_fields(run: RunRecord, rec: StepRecord, rows: np.ndarray, agent_first: np.ndarray, ego_first: np.ndarray,
-                  num_samples: int) -> dict[str, np.ndarray]:
-    """The ``ConflictEvents`` fields of step record ``rec``'s events with the run's agent rows
-    ``rows``, their realised ``agent_first`` and ``ego_first``; the sample fields empty."""
-    e = rows.size
-    agent_id = run.agent_ids[rows].astype(np.int64)
-    return {
-        "step": np.full(e, rec.step, dtype=np.int64),
-        "agent_id": agent_id,
+def _event_fields(log: ScenarioLog, ev_rec: np.ndarray, ev_agent: np.ndarray, agent_first: np.ndarray,
+                  ego_first: np.ndarray, num_samples: int) -> list[dict[str, np.ndarray]]:
+    """Per step record, the ``ConflictEvents`` fields of its events (records ``ev_rec``,
+    non-decreasing, with the run's agent rows ``ev_agent``, their realised ``agent_first`` and
+    ``ego_first``); the sample fields empty. Made for the run at once, each record's fields a
+    slice of them (nothing writes into them)."""
+    agents = _record_agents(log)
+    e = ev_rec.size
+    fields = {
+        "step": np.array([rec.step for rec in log.steps], dtype=np.int64)[ev_rec],
+        "agent_id": log.run.agent_ids[ev_agent].astype(np.int64),
         "agent_first": np.asarray(agent_first, dtype=np.int64),
-        "predicted": _members(agent_id, rec.all_predicted_ids),
+        "predicted": agents.predicted[ev_rec, ev_agent],
         "sample_hits": np.zeros((e, num_samples), dtype=bool),
         "sample_agent_first": np.full((e, num_samples), -1, dtype=np.int64),
         "sample_plan_first": np.full((e, num_samples), -1, dtype=np.int64),
         "predicted_relation": np.full(e, Relation.UNKNOWN, dtype=np.int8),
         "ego_first": np.asarray(ego_first, dtype=np.int64),
-        "fallback": _members(agent_id, rec.all_fallback_ids),
+        "fallback": agents.fallback[ev_rec, ev_agent],
     }
+    bounds = np.searchsorted(ev_rec, np.arange(len(log.steps) + 1)).tolist()
+    return [{name: values[lo:hi] for name, values in fields.items()} for lo, hi in zip(bounds[:-1], bounds[1:])]
 
 
 def _realised_events(log: ScenarioLog, num_samples: int) -> list[dict[str, np.ndarray]]:
@@ -815,19 +881,19 @@ def _realised_events(log: ScenarioLog, num_samples: int) -> list[dict[str, np.nd
     plan_valid = np.zeros((len(steps), plan_steps), dtype=bool)
     plan_z = np.full((len(steps), plan_steps), np.nan)
     heights = np.zeros(len(steps), dtype=bool)
-    pair_rec, pair_agent, pair_lo, pair_hi = [], [], [], []
+    last_window_step = np.zeros(len(steps), dtype=np.int64)
     for r, rec in enumerate(steps):
         h = rec.ego_plan.shape[0]
         plans[r, :h], plan_valid[r, :h] = rec.ego_plan, rec.ego_plan_valid
         heights[r] = rec.ego_plan_z_m is not None and run.agent_z_m is not None and run.ego_z_m is not None
         if heights[r]:
             plan_z[r, :h] = rec.ego_plan_z_m
-        agents = np.flatnonzero(scored_agents(run, rec.step, log.relevance))
-        pair_rec.append(np.full(agents.size, r)), pair_agent.append(agents)
-        # F_a,t: absolute steps t+1 .. min(t+H, last_step).
-        pair_lo.append(np.full(agents.size, rec.step + 1)), pair_hi.append(np.full(agents.size, min(rec.step + h, run.last_step)))
-    pair_rec, pair_agent = np.concatenate(pair_rec), np.concatenate(pair_agent)
-    pair_lo, pair_hi = np.concatenate(pair_lo), np.concatenate(pair_hi)
+        last_window_step[r] = min(rec.step + h, run.last_step)
+    # Every (record, agent) pair the rule admits, by record then agent.
+    pair_rec, pair_agent = np.nonzero(_record_agents(log).admitted)
+    # F_a,t: absolute steps t+1 .. min(t+H, last_step).
+    step_of = np.array([rec.step for rec in steps], dtype=np.int64)
+    pair_lo, pair_hi = step_of[pair_rec] + 1, last_window_step[pair_rec]
     absolute = np.arange(num_steps)
     window = (absolute >= pair_lo[:, None]) & (absolute <= pair_hi[:, None])  # (P, T)
     real = first_crossings(plans, plan_valid, plan_z, run.agent_boxes, run.agent_valid, run.agent_z_m,
@@ -865,11 +931,7 @@ def _realised_events(log: ScenarioLog, num_samples: int) -> list[dict[str, np.nd
                                   steps_a=window[ev], steps_b=region,
                                   first_b_of=np.zeros(ev.size, dtype=bool))
         ego_first = np.where(entered.overlap, entered.first_step_a, -1)
-    out = []
-    for r, rec in enumerate(steps):
-        mine = ev_rec == r
-        out.append(_event_fields(run, rec, ev_agent[mine], agent_first[mine], ego_first[mine], num_samples))
-    return out
+    return _event_fields(log, ev_rec, ev_agent, agent_first, ego_first, num_samples)
 
 
 def _prediction_rows(rec: StepRecord, agent_ids: np.ndarray) -> np.ndarray:
@@ -890,18 +952,30 @@ def _realised_event_parts(log: ScenarioLog) -> list[dict[str, np.ndarray]]:
     return log._cache["realised_events"]
 
 
-def _fill_sample_fields(steps: Sequence[StepRecord], parts: list[dict[str, np.ndarray]],
+def _event_prediction_rows(log: ScenarioLog) -> list[np.ndarray]:
+    """Per step record, the prediction row of each of its events' agents (-1: no samples kept
+    for it), ``_prediction_rows`` of the record's events, for the run at once (memoised)."""
+    if "event_prediction_rows" not in log._cache:
+        parts = _realised_event_parts(log)
+        sizes = [p["agent_id"].size for p in parts]
+        run_rows = _run_rows_of(log.run, np.concatenate([p["agent_id"] for p in parts]) if parts else np.zeros(0))
+        rows = _record_agents(log).prediction_row[np.repeat(np.arange(len(parts)), sizes), run_rows]
+        log._cache["event_prediction_rows"] = np.split(rows, np.cumsum(sizes)[:-1]) if parts else []
+    return log._cache["event_prediction_rows"]
+
+
+def _fill_sample_fields(steps: Sequence[StepRecord], event_rows: list[np.ndarray],
                         merged: dict[str, np.ndarray], samples: "ScoredSamples") -> None:
-    """The sample fields of each step's events in ``merged`` (the ``parts`` one after the other):
+    """The sample fields of each step's events in ``merged`` (the step records' events one after
+    the other, their agents' prediction rows ``event_rows``, ``_event_prediction_rows``):
     ``sample_conflicts`` of the event agents' first ``EVENT_SAMPLES`` samples against P_t, read
     from the run's one sample search (``scored_samples``)."""
     start = 0
-    for rec, out, searched, (hits, pred) in zip(steps, parts, samples.rows, samples.answers):
-        e = out["agent_id"].size
+    for rec, row, searched, (hits, pred) in zip(steps, event_rows, samples.rows, samples.answers):
+        e = row.size
         view = {name: merged[name][start : start + e] for name in
                 ("sample_hits", "sample_agent_first", "sample_plan_first", "predicted_relation")}
         start += e
-        row = _prediction_rows(rec, out["agent_id"])
         has = row >= 0
         if not has.any():
             continue
@@ -927,7 +1001,7 @@ def conflict_events(log: ScenarioLog) -> ConflictEvents:
     keys = ConflictEvents.__dataclass_fields__.keys()
     if parts:
         merged = {k: np.concatenate([p[k] for p in parts]) for k in keys}
-        _fill_sample_fields(log.steps, parts, merged, scored_samples(log))
+        _fill_sample_fields(log.steps, _event_prediction_rows(log), merged, scored_samples(log))
     else:
         merged = _events_at_step(log.run, _empty_step(log), EVENT_SAMPLES)
     events = ConflictEvents(**merged)
@@ -1059,6 +1133,16 @@ STANDING_SPEED_MPS = 0.3
 ALARM_TOP_K = 6
 
 
+def _standing_at_steps(run: RunRecord, steps: np.ndarray) -> np.ndarray:
+    """``(S, A)``: ``standing_agents`` at each of ``steps``, the same values (elementwise)."""
+    steps = np.asarray(steps, dtype=np.int64)
+    before = np.maximum(steps - 1, 0)
+    both = run.agent_valid[:, before] & run.agent_valid[:, steps] & (steps >= 1)  # (A, S)
+    moved = run.agent_boxes[:, steps, :2] - run.agent_boxes[:, before, :2]
+    moved_m = np.hypot(moved[..., 0], moved[..., 1])
+    return (both & (np.where(both, moved_m, np.inf) < STANDING_SPEED_MPS * STEP_S)).T
+
+
 def standing_agents(run: RunRecord, step: int) -> np.ndarray:
     """``(A,)`` bool: agents valid at ``step - 1`` and ``step`` whose box centre moved less than
     ``STANDING_SPEED_MPS`` x ``STEP_S`` into ``step`` (an agent that just appeared has no speed
@@ -1084,13 +1168,13 @@ class StandingAlarms:
 def _standing_rows(log: ScenarioLog) -> list[np.ndarray]:
     """Per step record, the prediction rows the alarms judge: agents the relevance rule admits
     there that stand (``standing_agents``) and that the predictor did not leave to a fallback."""
-    run = log.run
-    run_row = {int(i): r for r, i in enumerate(run.agent_ids.tolist())}
+    agents = _record_agents(log)
+    standing = agents.admitted & _standing_at_steps(log.run, np.array([rec.step for rec in log.steps], dtype=np.int64))
     rows_of_steps = []
-    for rec in log.steps:
-        candidates = scored_agents(run, rec.step, log.relevance) & standing_agents(run, rec.step)
-        run_rows = np.array([run_row.get(int(i), -1) for i in rec.agent_ids.tolist()], dtype=np.int64)
-        keep = (run_rows >= 0) & ~_members(rec.agent_ids, rec.all_fallback_ids)
+    for r, rec in enumerate(log.steps):
+        candidates = standing[r]
+        run_rows = agents.run_rows[r]
+        keep = (run_rows >= 0) & ~agents.fallback[r, run_rows]
         keep[keep] = candidates[run_rows[keep]]
         rows_of_steps.append(np.flatnonzero(keep))
     return rows_of_steps
@@ -1117,8 +1201,7 @@ def scored_samples(log: ScenarioLog) -> ScoredSamples:
     if "scored_samples" in log._cache:
         return log._cache["scored_samples"]
     rows, first_steps, standing_rows = [], [], _standing_rows(log)
-    for rec, out, standing in zip(log.steps, _realised_event_parts(log), standing_rows):
-        event_rows = _prediction_rows(rec, out["agent_id"])
+    for event_rows, standing in zip(_event_prediction_rows(log), standing_rows):
         event_rows = event_rows[event_rows >= 0]
         searched = np.union1d(event_rows, standing).astype(np.int64)
         rows.append(searched)

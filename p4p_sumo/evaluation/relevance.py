@@ -55,6 +55,18 @@ class RelevanceRule:
         distance_m = np.hypot(*(np.asarray(agent_xy, dtype=np.float64) - np.asarray(ego_xy, dtype=np.float64)).T)
         return admitted & (distance_m <= self.max_distance_m)
 
+    def admits_at_steps(self, agent_xy: np.ndarray, agent_valid: np.ndarray, ego_xy: np.ndarray,
+                        ego_valid: np.ndarray) -> np.ndarray:
+        """``(A, S)`` bool: ``admits`` at S steps at once (centres ``agent_xy`` ``(A, S, 2)``,
+        validity ``agent_valid`` ``(A, S)``, the ego's ``ego_xy`` ``(S, 2)`` and ``ego_valid``
+        ``(S,)``), step by step the same values (the distance is elementwise)."""
+        admitted = np.asarray(agent_valid, dtype=bool).copy()
+        if self.max_distance_m is None:
+            return admitted
+        offset = np.asarray(agent_xy, dtype=np.float64) - np.asarray(ego_xy, dtype=np.float64)[None]
+        near = np.hypot(offset[..., 0], offset[..., 1]) <= self.max_distance_m
+        return admitted & (near | ~np.asarray(ego_valid, dtype=bool)[None])
+
     @property
     def distance_limit_m(self) -> float:
         """``max_distance_m``, or infinity where the rule has no distance limit."""
