@@ -84,12 +84,16 @@ def _valid_and_finite(boxes: np.ndarray, valid: np.ndarray) -> np.ndarray:
     return np.asarray(valid, dtype=bool) & np.isfinite(boxes @ np.ones(BOX_DIM))
 
 
-def _circle_extents(boxes: np.ndarray, ok: np.ndarray) -> np.ndarray:
-    """``(n, 4)`` xmin, ymin, xmax, ymax of the circles of each trajectory's ``ok`` steps
-    (empty, min > max, where none is)."""
+def _radius(boxes: np.ndarray) -> np.ndarray:
+    """``(n, T)`` half-diagonals (the bounding circles' radii) of ``(n, T, 5)`` boxes."""
+    return 0.5 * np.sqrt(boxes[..., BoxColumn.LENGTH] ** 2 + boxes[..., BoxColumn.WIDTH] ** 2)
+
+
+def _circle_extents(boxes: np.ndarray, ok: np.ndarray, radius: np.ndarray) -> np.ndarray:
+    """``(n, 4)`` xmin, ymin, xmax, ymax of the circles (``radius``) of each trajectory's ``ok``
+    steps (empty, min > max, where none is)."""
     x, y = boxes[..., BoxColumn.X], boxes[..., BoxColumn.Y]
-    radius = np.where(ok, 0.5 * np.sqrt(boxes[..., BoxColumn.LENGTH] ** 2 + boxes[..., BoxColumn.WIDTH] ** 2), 0.0)
-    reach = radius.max(axis=1, initial=0.0)
+    reach = np.where(ok, radius, 0.0).max(axis=1, initial=0.0)
     out = np.empty((boxes.shape[0], 4))
     out[:, 0] = np.where(ok, x, np.inf).min(axis=1, initial=np.inf) - reach
     out[:, 1] = np.where(ok, y, np.inf).min(axis=1, initial=np.inf) - reach
@@ -104,7 +108,9 @@ def _padded(values: np.ndarray, pad: int, fill) -> np.ndarray:
     return np.concatenate([values, np.full((values.shape[0], pad) + values.shape[2:], fill, dtype=values.dtype)], axis=1)
 
 
-def _side(boxes: np.ndarray, ok: np.ndarray, z_m: np.ndarray | None) -> _Side:
+def _side(boxes: np.ndarray, ok: np.ndarray, z_m: np.ndarray | None, radius: np.ndarray) -> _Side:
+    """The side of trajectories ``boxes`` ``(n, T, 5)`` (``ok`` steps, heights ``z_m`` or None,
+    the boxes' ``_radius``)."""
     n, t = boxes.shape[:2]
     block_width = min(t, BLOCK_STEPS)
     pad = -t % BLOCK_STEPS
@@ -118,11 +124,10 @@ def _side(boxes: np.ndarray, ok: np.ndarray, z_m: np.ndarray | None) -> _Side:
         if z_m is not None:
             same &= (z[:, 1:] == z[:, :-1]) | (np.isnan(z[:, 1:]) & np.isnan(z[:, :-1]))
         repeat[:, 1:] = same
-    boxes, z = _padded(boxes, pad, 0.0), _padded(z, pad, np.nan)
+    boxes, z, radius = _padded(boxes, pad, 0.0), _padded(z, pad, np.nan), _padded(radius, pad, 0.0)
     ok, repeat = _padded(ok, pad, False), _padded(repeat, pad, False)
     t += pad
     x, y = boxes[..., BoxColumn.X], boxes[..., BoxColumn.Y]
-    radius = 0.5 * np.sqrt(boxes[..., BoxColumn.LENGTH] ** 2 + boxes[..., BoxColumn.WIDTH] ** 2)
     bounds = np.empty((n, t // BLOCK_STEPS, 4))
     with np.errstate(invalid="ignore"):
         for column, ends in enumerate((x - radius, y - radius, -(x + radius), -(y + radius))):
@@ -183,6 +188,7 @@ def first_crossings(plans: np.ndarray, plan_valid: np.ndarray, plan_z_m: np.ndar
     plans = np.asarray(plans, dtype=np.float64)
     boxes = np.asarray(boxes, dtype=np.float64)
     plan_of = np.asarray(plan_of, dtype=np.int64)
+    own_trajectories = traj_of is None
     traj_of = np.arange(plan_of.shape[0]) if traj_of is None else np.asarray(traj_of, dtype=np.int64)
     total = plan_of.shape[0]
     overlap = np.zeros(total, dtype=bool)
@@ -192,14 +198,18 @@ def first_crossings(plans: np.ndarray, plan_valid: np.ndarray, plan_z_m: np.ndar
         return FirstCrossings(overlap, first_a, first_b)
     # Only the pairs whose trajectories' circle extents meet can cross.
     ok_a, ok_b = _valid_and_finite(plans, plan_valid), _valid_and_finite(boxes, valid)
-    box_a, box_b = _circle_extents(plans, ok_a)[plan_of], _circle_extents(boxes, ok_b)[traj_of]
+    radius_a, radius_b = _radius(plans), _radius(boxes)
+    box_a, box_b = _circle_extents(plans, ok_a, radius_a)[plan_of], _circle_extents(boxes, ok_b, radius_b)[traj_of]
     near = np.flatnonzero((box_a[:, 0] <= box_b[:, 2] + MARGIN_M) & (box_b[:, 0] <= box_a[:, 2] + MARGIN_M)
                           & (box_a[:, 1] <= box_b[:, 3] + MARGIN_M) & (box_b[:, 1] <= box_a[:, 3] + MARGIN_M))
     if near.size == 0:
         return FirstCrossings(overlap, first_a, first_b)
-    used, traj = np.unique(traj_of[near], return_inverse=True)
-    a = _side(plans, ok_a, plan_z_m)
-    b = _side(boxes[used], ok_b[used], None if z_m is None else np.asarray(z_m)[used])
+    if own_trajectories:  # traj_of is n: the near pairs' trajectories, in order
+        used, traj = near, np.arange(near.size)
+    else:
+        used, traj = np.unique(traj_of[near], return_inverse=True)
+    a = _side(plans, ok_a, plan_z_m, radius_a)
+    b = _side(boxes[used], ok_b[used], None if z_m is None else np.asarray(z_m)[used], radius_b[used])
     # The pairs in groups of PAIRS_PER_SEARCH: each pair's answer is its own, and the sweeps'
     # arrays grow with the pairs (a run's crossing-region search has thousands).
     for start in range(0, near.size, PAIRS_PER_SEARCH):
