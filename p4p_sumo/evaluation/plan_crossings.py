@@ -259,9 +259,16 @@ def _first_crossings(a: _Side, b: _Side, plan_of: np.ndarray, traj_of: np.ndarra
 
 def _near_blocks(near: np.ndarray, part_a: np.ndarray, part_b: np.ndarray) -> np.ndarray:
     """``near`` ``(N, Ba, Bb)`` less the block pairs without a taking-part step on both sides."""
-    num = near.shape[0]
-    return near & (part_a.reshape(num, -1, BLOCK_STEPS).any(axis=2)[:, :, None]
-                   & part_b.reshape(num, -1, BLOCK_STEPS).any(axis=2)[:, None, :])
+    return near & (_blocks_with_a_step(part_a)[:, :, None] & _blocks_with_a_step(part_b)[:, None, :])
+
+
+def _blocks_with_a_step(part: np.ndarray) -> np.ndarray:
+    """``(N, B)``: the blocks of ``part`` ``(N, B * BLOCK_STEPS)`` bool with a True step. A block of
+    8 bools is read as one 64-bit word (nonzero iff some step is True): numpy's ``any`` over an
+    axis of 8 costs far more (0.7 ms against 0.01 ms for 1,024 pairs of 10 blocks)."""
+    if BLOCK_STEPS == 8:
+        return np.ascontiguousarray(part).view(np.uint64) != 0
+    return part.reshape(part.shape[0], -1, BLOCK_STEPS).any(axis=2)
 
 
 def _sweep(pairs: "_Pairs", near: np.ndarray, along_a: bool, found: np.ndarray, open_: np.ndarray,
