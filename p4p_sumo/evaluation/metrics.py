@@ -590,15 +590,13 @@ def _record_samples(rec: StepRecord, rows: np.ndarray, k: int, first_steps: np.n
         heights = np.ascontiguousarray(rec.prediction_z_m[rows, :k]).view(np.int64)
         copy &= (heights == heights[:, :1]).all(axis=2)
     copy[:, 0] = False  # the first sample is its own
-    copy = copy.ravel()
-    distinct = np.flatnonzero(~copy)  # every agent's first sample among them
-    index_of = np.cumsum(~copy) - 1  # (a * k,) index into distinct of each distinct row
-    first_of_agent = np.repeat(np.arange(a) * k, k)
-    copy_of = np.where(copy, index_of[first_of_agent], index_of).astype(np.int64)
-    wanted = np.ones(a * k, dtype=bool) if first_steps is None else np.repeat(np.asarray(first_steps, dtype=bool), k)
-    want = np.zeros(distinct.size, dtype=bool)
-    np.logical_or.at(want, copy_of, wanted)
+    own = ~copy
+    distinct = np.flatnonzero(own)  # every agent's first sample among them
+    index_of = (np.cumsum(own) - 1).reshape(a, k)  # index into distinct of each distinct row
+    copy_of = np.where(copy, index_of[:, :1], index_of).ravel().astype(np.int64)  # a copy: its agent's first
     agent = distinct // k
+    # A distinct row stands for samples of its own agent only, so it wants first steps where its agent does.
+    want = np.ones(distinct.size, dtype=bool) if first_steps is None else np.asarray(first_steps, dtype=bool)[agent]
     if any_only is None:
         together = np.zeros(distinct.size, dtype=bool)
     else:
