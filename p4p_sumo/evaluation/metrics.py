@@ -661,7 +661,13 @@ def _sample_conflicts_of_records(steps: Sequence[StepRecord], rows: Sequence[np.
     plans = np.zeros((len(used), plan_steps, BOX_DIM))
     plan_valid = np.zeros((len(used), plan_steps), dtype=bool)
     plan_z = np.full((len(used), plan_steps), np.nan)
-    boxes, valid, z, plan_of, first_b_of, stop_with = [], [], [], [], [], []
+    # The distinct sample rows of the records one after the other, written in place.
+    sizes = [samples.distinct.size for _, samples in used]
+    starts = np.cumsum([0] + sizes).tolist()
+    boxes = np.zeros((starts[-1], sample_steps, BOX_DIM))
+    valid = np.zeros((starts[-1], sample_steps), dtype=bool)
+    z = np.full((starts[-1], sample_steps), np.nan)
+    stop_with = np.empty(starts[-1], dtype=np.int64)
     values = 0  # stop_with values used by the records before
     for u, (r, samples) in enumerate(used):
         rec = steps[r]
@@ -672,21 +678,17 @@ def _sample_conflicts_of_records(steps: Sequence[StepRecord], rows: Sequence[np.
             plan_z[u, :h] = rec.ego_plan_z_m
         # Row d of the a x k sample rows is sample d % k of agent row rows[r][d // k].
         agent, sample = rows[r][samples.distinct // k], samples.distinct % k
-        n = samples.distinct.size
-        box = np.zeros((n, sample_steps, BOX_DIM))
-        box[:, :hp] = rec.predictions[agent, sample]
-        ok = np.zeros((n, sample_steps), dtype=bool)
-        ok[:, :hp] = rec.prediction_valid[agent, sample]
-        height = np.full((n, sample_steps), np.nan)
+        mine = slice(starts[u], starts[u + 1])
+        boxes[mine, :hp] = rec.predictions[agent, sample]
+        valid[mine, :hp] = rec.prediction_valid[agent, sample]
         if with_heights:
-            height[:, :hp] = rec.prediction_z_m[agent, sample]
-        boxes.append(box), valid.append(ok), z.append(height), plan_of.append(np.full(n, u))
-        first_b_of.append(samples.first_steps)
-        stop_with.append(values + samples.stop_with)
-        values += samples.a + n
-    found = first_crossings(plans, plan_valid, plan_z, np.concatenate(boxes), np.concatenate(valid),
-                            np.concatenate(z), np.concatenate(plan_of), first_b_of=np.concatenate(first_b_of),
-                            stop_with=np.concatenate(stop_with))
+            z[mine, :hp] = rec.prediction_z_m[agent, sample]
+        stop_with[mine] = values + samples.stop_with
+        values += samples.a + sizes[u]
+    plan_of = np.repeat(np.arange(len(used)), sizes)
+    first_b_of = np.concatenate([samples.first_steps for _, samples in used])
+    found = first_crossings(plans, plan_valid, plan_z, boxes, valid, z, plan_of, first_b_of=first_b_of,
+                            stop_with=stop_with)
     start = 0
     for r, samples in used:
         a, k, n = samples.a, samples.k, samples.distinct.size
