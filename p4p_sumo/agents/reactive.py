@@ -512,7 +512,8 @@ class ReactivePolicy(AgentPolicy):
         s_plan[0] = 0.0
         np.cumsum(np.hypot(step_xy[:, 0], step_xy[:, 1]), out=s_plan[1:])
         follower_points, followers_hit = self._log_follower_stop_points(a, nominal, s_plan, view, follower_hits)
-        stop_points = self._yield_stop_points(a, nominal, s_plan, view, planned, party_hits) + follower_points
+        stop_points = self._yield_stop_points(a, nominal, s_plan, view, planned, party_hits,
+                                              follower_points) + follower_points
         if not stop_points:
             return nominal, followers_hit
         speed = float(np.hypot(now[StateColumn.VX], now[StateColumn.VY]))
@@ -561,22 +562,46 @@ class ReactivePolicy(AgentPolicy):
 
     def _yield_stop_points(self, a: int, nominal: np.ndarray, s_plan: np.ndarray, view: _StepView,
                            planned: dict[int, np.ndarray],
-                           party_hits: dict[int, tuple[np.ndarray, bool, int]] | None = None) -> list[float]:
+                           party_hits: dict[int, tuple[np.ndarray, bool, int]] | None = None,
+                           other_points: list[float] = ()) -> list[float]:
         """3. Conflicts: the parties whose plans collide with the agent's nominal plan (the ego,
         then the agents planned before it this step: their plans are final for this step) and to
-        which it yields. Returns a stop point ``YIELD_MARGIN_M`` before each first contact.
-        ``party_hits``: tests of this plan made already (``_batched_tests``)."""
+        which it yields. Returns a stop point ``YIELD_MARGIN_M`` before each first contact that
+        may be the nearest one. ``party_hits``: tests of this plan made already
+        (``_batched_tests``); ``other_points``: the agent's other stop points (log followers).
+
+        Only the nearest stop point is used (``_plan_agent`` stops there), so an agent party
+        whose stop point lies no nearer than one found already is not asked (``_yields``: the
+        rule and the relation predictor, most of this step's cost on a busy scene): the others
+        are asked nearest first. Exact: asking an agent party changes nothing but the answer
+        (only yields to the ego are remembered, and the ego is always asked, first), and the
+        minimum of finite floats is the same whichever are left out above it. Where ``s_plan``
+        is not finite (the minimum of NaNs depends on their order) every party is asked, in
+        order."""
         parties = [(self.context.ego_index, view.ego_plan), *planned.items()]
         collide = self._party_collisions(a, nominal, parties, view, party_hits)
         if not collide.overlap[0]:
             self._ego_crossing_since.pop(a, None)  # the ego is off its path: a fresh surprise next time
+        hits = [(float(s_plan[int(collide.first_step[j]) + 1]) - YIELD_MARGIN_M, int(j))
+                for j in np.flatnonzero(collide.overlap)]
+        if not np.isfinite(s_plan).all():
+            return [point for point, j in hits if self._yields_to(a, nominal, parties[j], view)]
+        ego_first = hits[:1] if hits and hits[0][1] == 0 else []
+        nearest = min(other_points, default=np.inf)
         points = []
-        for j in np.flatnonzero(collide.overlap):
-            b, plan_b = parties[j]
-            if self._yields(a, nominal, b, plan_b, view.now, view.history, view.history_valid, view.road_z_m,
-                            view.signals, view.step):
-                points.append(float(s_plan[int(collide.first_step[j]) + 1]) - YIELD_MARGIN_M)
+        for point, j in ego_first + sorted(hits[len(ego_first):]):  # the ego, then the agents nearest first
+            if j and point >= nearest:
+                break  # this one and the rest lie no nearer than a stop point found already
+            if self._yields_to(a, nominal, parties[j], view):
+                points.append(point)
+                nearest = min(nearest, point)
         return points
+
+    def _yields_to(self, a: int, nominal: np.ndarray, party: tuple[int, np.ndarray], view: _StepView) -> bool:
+        """``_yields`` of agent ``a`` on its ``nominal`` plan to ``party`` (row, plan) this step."""
+        b, plan_b = party
+        return self._yields(a, nominal, b, plan_b, view.now, view.history, view.history_valid, view.road_z_m,
+                            view.signals, view.step)
 
     def _log_followers(self, view: _StepView, also_not: Collection[int] = ()) -> np.ndarray:
         """``(A,)`` agents present that follow their logs (none re-planned, this one included)."""
