@@ -332,6 +332,53 @@ def test_batched_log_follower_test_matches_the_per_agent_test(monkeypatch, scene
     assert any(stops_tested)  # later agents' answers against a stop plan came from its batch
 
 
+def test_agents_ask_only_the_parties_that_may_stop_them_nearest(monkeypatch):
+    """A busy bundled scene (queues of agents stopping for one another): an agent asks a party
+    it collides with whether it yields only while that party's stop point may be the nearest one
+    (the only one its plan uses), and its nearest stop point is the one of asking every party
+    in order (the agent parties' answers have no memory; the ego is always asked, first)."""
+    ego_answers: dict[tuple[int, int], bool] = {}
+    asked = []
+    plain_yields = ReactivePolicy._yields
+
+    def keep_answers(self, a, plan_a, b, *args, **kwargs):
+        got = plain_yields(self, a, plan_a, b, *args, **kwargs)
+        asked.append(b)
+        if b == self.context.ego_index:
+            ego_answers[a, args[-1]] = got  # step: the last argument
+        return got
+
+    compared = []
+    plain = ReactivePolicy._yield_stop_points
+
+    def against_asking_all(self, a, nominal, s_plan, view, planned, party_hits=None, other_points=()):
+        before = len(asked)
+        got = plain(self, a, nominal, s_plan, view, planned, party_hits, other_points)
+        parties = [(self.context.ego_index, view.ego_plan), *planned.items()]
+        collide = self._party_collisions(a, nominal, parties, view, party_hits)
+        everyone = []
+        for j in np.flatnonzero(collide.overlap):
+            b, plan_b = parties[j]
+            if j == 0:
+                yields = ego_answers.pop((a, view.step))
+            else:
+                yields = plain_yields(self, a, nominal, b, plan_b, view.now, view.history, view.history_valid,
+                                      view.road_z_m, view.signals, view.step)
+            if yields:
+                everyone.append(float(s_plan[int(collide.first_step[j]) + 1]) - reactive.YIELD_MARGIN_M)
+        assert bool(got + list(other_points)) == bool(everyone + list(other_points))
+        if everyone or other_points:
+            assert min(got + list(other_points)) == min(everyone + list(other_points))
+            compared.append(int(collide.overlap.sum()) - (len(asked) - before))  # parties not asked
+        return got
+
+    monkeypatch.setattr(ReactivePolicy, "_yields", keep_answers)
+    monkeypatch.setattr(ReactivePolicy, "_yield_stop_points", against_asking_all)
+    scenario, network = prepare_scenario(None, "344b8c549f39d0b2")
+    run_prepared(scenario, network, RunOptions(predictor="cv", agents="reactive", max_steps=20))
+    assert len(compared) >= 50 and sum(compared) >= 50  # many agents stopped; many parties left unasked
+
+
 def test_prediction_id_checks_match_unique_and_isin():
     """``Prediction.validate``'s id checks by sorting and binary search name what ``np.unique``
     and ``np.isin`` named (the smallest id listed twice; the first id not valid now), or pass
