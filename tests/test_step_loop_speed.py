@@ -2,7 +2,8 @@
 replace, to the bit: the same-time overlap test against a brute-force one (no broad phase, no
 skipped intervals), its trajectory bounding boxes against the per-step circles, the one-box path
 test against the any-time test, box building and the nominal speed profile against the numpy
-code they were, and the reactive agents' batched log-follower test against the per-agent test."""
+code they were, the reactive agents' batched log-follower test against the per-agent test, and
+their answers kept from the step before and parties left unasked against asking everyone."""
 
 from __future__ import annotations
 
@@ -377,6 +378,72 @@ def test_agents_ask_only_the_parties_that_may_stop_them_nearest(monkeypatch):
     scenario, network = prepare_scenario(None, "344b8c549f39d0b2")
     run_prepared(scenario, network, RunOptions(predictor="cv", agents="reactive", max_steps=20))
     assert len(compared) >= 50 and sum(compared) >= 50  # many agents stopped; many parties left unasked
+
+
+def test_step_answers_live_for_their_step_and_the_next():
+    """An answer is found in its step and the next (and kept on by being found), then dropped;
+    keys are the exact bytes and shapes of the inputs."""
+    from p4p_sumo.agents.step_answers import StepAnswers, input_bytes
+
+    plan = np.arange(10.0).reshape(2, 5)
+    answers = StepAnswers()
+    answers.put(input_bytes(plan), False)
+    assert answers.get(input_bytes(plan.copy())) is False  # the same bits: found
+    assert answers.get(input_bytes(plan.reshape(5, 2))) is None  # other shape
+    assert answers.get(input_bytes(np.nextafter(plan, np.inf))) is None  # one bit off
+    answers.next_step()
+    answers.put(input_bytes(plan + 1), True)
+    answers.next_step()
+    assert answers.get(input_bytes(plan)) is None  # two steps old: gone
+    assert answers.get(input_bytes(plan + 1)) is True  # last step's: found, kept for the next
+    answers.next_step()
+    assert answers.get(input_bytes(plan + 1)) is True and len(answers) == 1
+
+
+def test_answers_kept_from_the_step_before_are_the_tests_answers(monkeypatch):
+    """A bundled scene with standing queues (fe76ff5624923259): the stop-plan tests and the
+    "on my path ahead" tests whose inputs are bit for bit the step before's take that step's
+    answers (many of them do), and every answer is the one the test itself gives."""
+    from p4p_sumo.agents.step_answers import StepAnswers
+    from p4p_sumo.scenario import StateColumn
+
+    taken = []
+    plain_get = StepAnswers.get
+
+    def counting_get(self, key):
+        got = plain_get(self, key)
+        taken.append(got is not None)
+        return got
+
+    stop_pairs = []
+    plain_stop = ReactivePolicy._test_against_stop
+
+    def stop_against_the_test(self, b, stop_plan, later, nominals, party_hits, view):
+        plain_stop(self, b, stop_plan, later, nominals, party_hits, view)
+        movers = np.stack([self._boxes(a, nominals[a]) for a in later])
+        want = trajectories_overlap_same_time(movers[:, None], self._boxes(b, stop_plan)[None], swept=True)
+        assert [party_hits[a][b][1:] for a in later] == list(zip(want.overlap[:, 0].tolist(),
+                                                                 want.first_step[:, 0].tolist()))
+        stop_pairs.append(bool(want.overlap.any()))
+
+    on_path = []
+    plain_path = ReactivePolicy._ahead_on_path
+
+    def path_against_the_test(self, mover, mover_plan, other, other_state, road_z_m=None):
+        got = plain_path(self, mover, mover_plan, other, other_state, road_z_m)
+        box = np.array([other_state[StateColumn.X], other_state[StateColumn.Y], other_state[StateColumn.HEADING],
+                        self.lengths[other], self.widths[other]])
+        assert got == box_meets_path(self._boxes(mover, mover_plan), box)
+        on_path.append(got)
+        return got
+
+    monkeypatch.setattr(StepAnswers, "get", counting_get)
+    monkeypatch.setattr(ReactivePolicy, "_test_against_stop", stop_against_the_test)
+    monkeypatch.setattr(ReactivePolicy, "_ahead_on_path", path_against_the_test)
+    scenario, network = prepare_scenario(None, "fe76ff5624923259")
+    run_prepared(scenario, network, RunOptions(predictor="cv", agents="reactive", max_steps=30))
+    assert any(stop_pairs) and any(on_path)  # plans that meet stops; boxes on paths
+    assert len(taken) >= 100 and sum(taken) >= 0.3 * len(taken)  # 153 of 344: many inputs were the step before's
 
 
 def test_prediction_id_checks_match_unique_and_isin():

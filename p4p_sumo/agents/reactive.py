@@ -53,6 +53,7 @@ import numpy as np
 
 from p4p_sumo.scenario import STEP_S, ObjectType, StateColumn, agent_sizes
 from p4p_sumo.agents.base import AgentInput, AgentPolicy, AgentPolicyContext, AgentTargets
+from p4p_sumo.agents.step_answers import StepAnswers, input_bytes
 from p4p_sumo.geometry import (
     BoxTrajectories, SameTimeOverlap, box_meets_path, make_boxes, trajectories_overlap_same_time,
 )
@@ -168,6 +169,12 @@ class ReactivePolicy(AgentPolicy):
         self.insisting_share = float(insisting_share)
         #: id(plan) -> (plan, agent, its boxes) this step (``_boxes``); the plans are held, so no id recurs
         self._plan_boxes: dict[int, tuple[np.ndarray, int, np.ndarray]] = {}
+        #: id(plan) -> (plan, agent, ``input_bytes`` of its boxes) this step (``_boxes_key``)
+        self._plan_box_keys: dict[int, tuple[np.ndarray, int, tuple]] = {}
+        # Pure tests whose inputs often repeat bit for bit from one step to the next (standing
+        # queues): their answers by those inputs, this step's and the last (``step_answers``).
+        self._stop_answers = StepAnswers()  # ``_test_against_stop``: (overlap, first step)
+        self._path_answers = StepAnswers()  # ``_ahead_on_path``: bool
 
     def initialize(self, context: AgentPolicyContext) -> None:
         super().initialize(context)
@@ -185,6 +192,7 @@ class ReactivePolicy(AgentPolicy):
                                                          & np.isin(kinds, (ObjectType.VEHICLE, ObjectType.CYCLIST)))}
         self.replanned: dict[int, _Replanned] = {}
         self.replanned_order: list[int] = []
+        self._stop_answers, self._path_answers = StepAnswers(), StepAnswers()  # a run of its own
         #: agent -> the step it first had the ego across its path ahead, by surprise
         self._ego_crossing_since: dict[int, int] = {}
         #: agent -> the last step it yielded to the ego
@@ -204,6 +212,16 @@ class ReactivePolicy(AgentPolicy):
         boxes = trajectory_boxes(traj, self.lengths[a], self.widths[a])
         self._plan_boxes[id(traj)] = (traj, a, boxes)
         return boxes
+
+    def _boxes_key(self, a: int, traj: np.ndarray) -> tuple:
+        """``input_bytes`` of agent ``a``'s plan ``traj`` as boxes (``_boxes``), made once per plan
+        and step: the key of the plan in the tests whose answers are kept (``StepAnswers``)."""
+        made = self._plan_box_keys.get(id(traj))
+        if made is not None and made[0] is traj and made[1] == a:
+            return made[2]
+        key = input_bytes(self._boxes(a, traj))
+        self._plan_box_keys[id(traj)] = (traj, a, key)
+        return key
 
     def _state_boxes(self, states: np.ndarray, agents) -> np.ndarray:
         """``(..., 5)`` boxes of ``states`` ``(n, ..., STATE_DIM)`` of the ``agents`` rows (index
@@ -271,13 +289,23 @@ class ReactivePolicy(AgentPolicy):
     def _ahead_on_path(self, mover: int, mover_plan: np.ndarray, other: int, other_state: np.ndarray,
                        road_z_m: np.ndarray | None = None) -> bool:
         """The other party's current box overlaps the mover's planned path (any time; on a map
-        with two road levels, at the mover's level: ``boxes_on_path_at_one_level``)."""
+        with two road levels, at the mover's level: ``boxes_on_path_at_one_level``). The answer
+        of the same plan boxes, box and heights the step before is taken (``StepAnswers``)."""
         box = np.array([other_state[StateColumn.X], other_state[StateColumn.Y], other_state[StateColumn.HEADING],
                         self.lengths[other], self.widths[other]])
+        # A pure test of the plan's boxes, the box (and the heights under them): its answer is
+        # kept, and taken where the same inputs come again next step (standing agents).
+        key = (self._boxes_key(mover, mover_plan), *input_bytes(box, None if road_z_m is None else road_z_m[[mover, other]]))
+        known = self._path_answers.get(key)
+        if known is not None:
+            return known
         if road_z_m is None:
-            return box_meets_path(self._boxes(mover, mover_plan), box)
-        return bool(boxes_on_path_at_one_level(self.levels, self._boxes(mover, mover_plan), box[None], road_z_m[mover],
-                                               road_z_m[[other]])[0])
+            meets = box_meets_path(self._boxes(mover, mover_plan), box)
+        else:
+            meets = bool(boxes_on_path_at_one_level(self.levels, self._boxes(mover, mover_plan), box[None],
+                                                    road_z_m[mover], road_z_m[[other]])[0])
+        self._path_answers.put(key, meets)
+        return meets
 
     def _yields(self, a: int, plan_a: np.ndarray, b: int, plan_b: np.ndarray, now: np.ndarray,
                 history: np.ndarray, history_valid: np.ndarray, road_z_m: np.ndarray | None = None,
@@ -359,7 +387,9 @@ class ReactivePolicy(AgentPolicy):
     def compute_agent_states(self, agent_input: AgentInput) -> AgentTargets:
         """Who is re-planned, plan each of them (yielding where it must), then everyone's state:
         the steps of the module docstring, one method each."""
-        self._plan_boxes = {}  # a plan's boxes are made once a step
+        self._plan_boxes, self._plan_box_keys = {}, {}  # a plan's boxes are made once a step
+        self._stop_answers.next_step()
+        self._path_answers.next_step()
         # Those re-planned before this step: their nominal plans depend on nothing planned this
         # step, so they are made first, and tested in the ego's batch (``_batched_tests``).
         step = agent_input.step
@@ -528,16 +558,34 @@ class ReactivePolicy(AgentPolicy):
         one call, added to ``party_hits`` (``_batched_tests``, where
         ``_party_collisions`` takes them). Per pair the test it would run, to the bit. The stop
         plan's test against the log followers waits for the batch of all stop plans
-        (``_log_follower_hits``): nothing planned before the queue needs it."""
-        movers = np.stack([self._boxes(a, nominals[a]) for a in later])  # (m, H, 5)
+        (``_log_follower_hits``): nothing planned before the queue needs it. A pair whose two
+        plans (and heights) are bit for bit those of a pair tested the step before takes that
+        answer (``StepAnswers``: in a standing queue most of them are)."""
+        road_z_m = view.road_z_m
+        stop_key = self._boxes_key(b, stop_plan)
+        keys = [(self._boxes_key(a, nominals[a]), stop_key, *input_bytes(None if road_z_m is None else road_z_m[[a, b]]))
+                for a in later]
+        untested = []
+        for a, key in zip(later, keys):
+            known = self._stop_answers.get(key)  # the same two plans tested the step before (queues)
+            if known is None:
+                untested.append(a)
+            else:
+                party_hits[a][b] = (stop_plan, *known)
+        if not untested:
+            return
+        movers = np.stack([self._boxes(a, nominals[a]) for a in untested])  # (m, H, 5)
         stop_boxes = self._boxes(b, stop_plan)[None]
         hit = trajectories_overlap_same_time(movers[:, None], stop_boxes, swept=True)  # (m, 1)
-        if view.road_z_m is not None:
-            hit = same_time_hits_at_one_level(self.levels, hit, movers, view.road_z_m[later], stop_boxes, None,
-                                              view.road_z_m[[b]])
+        if road_z_m is not None:
+            hit = same_time_hits_at_one_level(self.levels, hit, movers, road_z_m[untested], stop_boxes, None,
+                                              road_z_m[[b]])
         overlap, first = hit.overlap[:, 0].tolist(), hit.first_step[:, 0].tolist()
-        for k, a in enumerate(later):
-            party_hits[a][b] = (stop_plan, overlap[k], first[k])
+        answers = dict(zip(untested, zip(overlap, first)))
+        for a, key in zip(later, keys):
+            if a in answers:
+                self._stop_answers.put(key, answers[a])
+                party_hits[a][b] = (stop_plan, *answers[a])
 
     def _party_collisions(self, a: int, nominal: np.ndarray, parties: list[tuple[int, np.ndarray]], view: _StepView,
                           known: dict[int, tuple[np.ndarray, bool, int]] | None) -> SameTimeOverlap:
