@@ -401,9 +401,10 @@ def test_step_answers_live_for_their_step_and_the_next():
 
 
 def test_answers_kept_from_the_step_before_are_the_tests_answers(monkeypatch):
-    """A bundled scene with standing queues (fe76ff5624923259): the stop-plan tests and the
-    "on my path ahead" tests whose inputs are bit for bit the step before's take that step's
-    answers (many of them do), and every answer is the one the test itself gives."""
+    """A bundled scene with standing queues (fe76ff5624923259): the stop-plan tests, the "on
+    my path ahead" tests and the stop plans whose inputs are bit for bit the step before's take
+    that step's answers (many of them do), and every answer is the one the test itself gives."""
+    from p4p_sumo.kinematics import stop_profile, trajectory_along
     from p4p_sumo.agents.step_answers import StepAnswers
     from p4p_sumo.scenario import StateColumn
 
@@ -437,13 +438,27 @@ def test_answers_kept_from_the_step_before_are_the_tests_answers(monkeypatch):
         on_path.append(got)
         return got
 
+    stop_plans = []
+    plain_stop_plan = ReactivePolicy._stop_plan
+
+    def stop_plan_made_again(self, pts, now, stop_point_m):
+        got = plain_stop_plan(self, pts, now, stop_point_m)
+        speed = float(np.hypot(now[StateColumn.VX], now[StateColumn.VY]))
+        s, v, _ = stop_profile(speed, stop_point_m, reactive.AGENT_PLANNER.acceleration_limits, brake_as_needed=True)
+        want = trajectory_along(Path.from_points(pts, 0.0), s, v, wrap_heading=False,
+                                heading_on_point_rad=now[StateColumn.HEADING])
+        assert got.tobytes() == want.tobytes() and got.shape == want.shape
+        stop_plans.append(got)
+        return got
+
     monkeypatch.setattr(StepAnswers, "get", counting_get)
+    monkeypatch.setattr(ReactivePolicy, "_stop_plan", stop_plan_made_again)
     monkeypatch.setattr(ReactivePolicy, "_test_against_stop", stop_against_the_test)
     monkeypatch.setattr(ReactivePolicy, "_ahead_on_path", path_against_the_test)
     scenario, network = prepare_scenario(None, "fe76ff5624923259")
     run_prepared(scenario, network, RunOptions(predictor="cv", agents="reactive", max_steps=30))
-    assert any(stop_pairs) and any(on_path)  # plans that meet stops; boxes on paths
-    assert len(taken) >= 100 and sum(taken) >= 0.3 * len(taken)  # 153 of 344: many inputs were the step before's
+    assert any(stop_pairs) and any(on_path) and len(stop_plans) >= 50  # plans that meet stops; boxes on paths
+    assert len(taken) >= 100 and sum(taken) >= 0.3 * len(taken)  # 224 of 456: many inputs were the step before's
 
 
 def test_prediction_id_checks_match_unique_and_isin():

@@ -175,6 +175,7 @@ class ReactivePolicy(AgentPolicy):
         # queues): their answers by those inputs, this step's and the last (``step_answers``).
         self._stop_answers = StepAnswers()  # ``_test_against_stop``: (overlap, first step)
         self._path_answers = StepAnswers()  # ``_ahead_on_path``: bool
+        self._stop_plans = StepAnswers()  # ``_stop_plan``: the plan
 
     def initialize(self, context: AgentPolicyContext) -> None:
         super().initialize(context)
@@ -192,7 +193,7 @@ class ReactivePolicy(AgentPolicy):
                                                          & np.isin(kinds, (ObjectType.VEHICLE, ObjectType.CYCLIST)))}
         self.replanned: dict[int, _Replanned] = {}
         self.replanned_order: list[int] = []
-        self._stop_answers, self._path_answers = StepAnswers(), StepAnswers()  # a run of its own
+        self._stop_answers, self._path_answers, self._stop_plans = StepAnswers(), StepAnswers(), StepAnswers()
         #: agent -> the step it first had the ego across its path ahead, by surprise
         self._ego_crossing_since: dict[int, int] = {}
         #: agent -> the last step it yielded to the ego
@@ -390,6 +391,7 @@ class ReactivePolicy(AgentPolicy):
         self._plan_boxes, self._plan_box_keys = {}, {}  # a plan's boxes are made once a step
         self._stop_answers.next_step()
         self._path_answers.next_step()
+        self._stop_plans.next_step()
         # Those re-planned before this step: their nominal plans depend on nothing planned this
         # step, so they are made first, and tested in the ego's batch (``_batched_tests``).
         step = agent_input.step
@@ -546,10 +548,23 @@ class ReactivePolicy(AgentPolicy):
                                               follower_points) + follower_points
         if not stop_points:
             return nominal, followers_hit
+        return self._stop_plan(pts, now, min(stop_points)), None
+
+    def _stop_plan(self, pts: np.ndarray, now: np.ndarray, stop_point_m: float) -> np.ndarray:
+        """The plan that stops at ``stop_point_m`` along the path ``pts`` (``(H + 1, 2)``: where
+        the agent is ``now``, then its nominal plan's points), braking smoothly from its speed.
+        A pure function of these inputs: a standing agent in a queue asks for the same stop step
+        after step, so the last step's plan is taken (a copy) where they are the same bits."""
+        key = input_bytes(pts, now[[StateColumn.VX, StateColumn.VY, StateColumn.HEADING]], np.float64(stop_point_m))
+        known = self._stop_plans.get(key)
+        if known is not None:
+            return known.copy()
         speed = float(np.hypot(now[StateColumn.VX], now[StateColumn.VY]))
-        s, v, _ = stop_profile(speed, min(stop_points), AGENT_PLANNER.acceleration_limits, brake_as_needed=True)
-        return trajectory_along(Path.from_points(pts, 0.0), s, v, wrap_heading=False,
-                                heading_on_point_rad=now[StateColumn.HEADING]), None
+        s, v, _ = stop_profile(speed, stop_point_m, AGENT_PLANNER.acceleration_limits, brake_as_needed=True)
+        plan = trajectory_along(Path.from_points(pts, 0.0), s, v, wrap_heading=False,
+                                heading_on_point_rad=now[StateColumn.HEADING])
+        self._stop_plans.put(key, plan.copy())
+        return plan
 
     def _test_against_stop(self, b: int, stop_plan: np.ndarray, later: list[int], nominals: dict[int, np.ndarray],
                            party_hits: dict[int, dict[int, tuple[np.ndarray, bool, int]]], view: _StepView) -> None:

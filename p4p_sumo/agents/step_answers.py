@@ -4,10 +4,11 @@ Why: in a queue the agents stand still, and their plans (a stop where they are, 
 plan of the one behind) come out bit for bit the same step after step. On busy bundled scenes
 60-65% of the "nominal plan against a stop plan" tests (``ReactivePolicy._test_against_stop``)
 and 35-60% of the "is it on my path ahead" tests (``ReactivePolicy._ahead_on_path``) had the
-very inputs of a test the step before. Those tests are pure functions of their inputs (the two
-box trajectories, the heights under them on a map with two road levels, and the run's road
-levels), so their answers are taken from the step before where the inputs' bytes are the same:
-the same answer, to the bit, for none of the work.
+very inputs of a test the step before, and 65% of the stop plans (``ReactivePolicy._stop_plan``)
+those of a plan made the step before. These are pure functions of their inputs (the two box
+trajectories, the heights under them on a map with two road levels, and the run's road levels;
+the path, speed, heading and stop point), so their answers are taken from the step before where
+the inputs' bytes are the same: the same answer, to the bit, for none of the work.
 
 Only the answers of this step and the last are kept: a few dozen small entries.
 """
