@@ -791,12 +791,31 @@ def _in_blocks(values: np.ndarray, fill) -> np.ndarray:
 def _block_bounds(boxes: np.ndarray, radius_m: np.ndarray, steps: np.ndarray) -> np.ndarray:
     """``(n, B, 4)`` = xmin, ymin, -xmax, -ymax of the step circles of ``boxes`` ``(n, T, 5)``
     over each block of ``_BLOCK_STEPS`` steps, counting only the ``steps`` ``(n, T)`` taken part
-    (+inf where a block has none, so it meets nothing). T is padded to whole blocks."""
-    x, y = boxes[..., 0], boxes[..., 1]
-    ends = np.stack([x - radius_m, y - radius_m, -(x + radius_m), -(y + radius_m)], axis=-1)  # (n, T, 4)
-    ends = _in_blocks(ends, np.inf)
-    np.copyto(ends, np.inf, where=~_in_blocks(steps, False)[..., None])
-    return ends.min(axis=2)
+    (+inf where a block has none, so it meets nothing). T is padded to whole blocks.
+
+    The four ends are laid out as their own ``(n, T)`` planes (one elementwise pass each, masked
+    by ``putmask``) and each block's minimum is a chain of ``np.minimum`` over its 8 step columns:
+    a minimum is exact whatever the order, so the same bits as a reduction over an ``(n, B, 8, 4)``
+    view, for a fifth of its cost (a strided 8-element reduction per output, and ``copyto`` with a
+    broadcast mask, were most of it). A view of a ``(4, n, B)`` array."""
+    n, t = steps.shape
+    padded = -(-t // _BLOCK_STEPS) * _BLOCK_STEPS
+    ends = np.empty((4, n, padded))
+    ends[:, :, t:] = np.inf
+    x, y, part = boxes[..., 0], boxes[..., 1], ends[:, :, :t]
+    np.subtract(x, radius_m, out=part[0])
+    np.subtract(y, radius_m, out=part[1])
+    np.add(x, radius_m, out=part[2])
+    np.add(y, radius_m, out=part[3])
+    np.negative(part[2:], out=part[2:])
+    left_out = ~np.asarray(steps, dtype=bool)
+    for plane in part:
+        np.putmask(plane, left_out, np.inf)
+    columns = ends.reshape(-1, _BLOCK_STEPS)
+    low = np.minimum(columns[:, 0], columns[:, 1])
+    for k in range(2, _BLOCK_STEPS):
+        np.minimum(low, columns[:, k], out=low)
+    return np.moveaxis(low.reshape(4, n, padded // _BLOCK_STEPS), 0, -1)
 
 
 class _AxisFrames(NamedTuple):
@@ -905,10 +924,8 @@ def _step_pairs_in_blocks(q: np.ndarray, blk_a: np.ndarray, blk_b: np.ndarray, t
         return empty, empty, empty
     block = np.arange(_BLOCK_STEPS)
     step_a = blk_a[:, None] * _BLOCK_STEPS + block  # (Q, 8) steps of each block pair's a-block
-    step_b = blk_b[:, None] * _BLOCK_STEPS + block
     # Flat rows of those steps (the padding past the horizon reads the last step; never taken part).
     row_a = rows_a[q][:, None] + np.minimum(step_a, ta - 1)
-    row_b = rows_b[q][:, None] + np.minimum(step_b, tb - 1)
     # Gathers by flat index (np.take), several times faster than 2-D fancy indexing here.
     num_blocks_a, num_blocks_b = -(-ta // _BLOCK_STEPS), -(-tb // _BLOCK_STEPS)
     part_a = np.take(_in_blocks(steps_a, False).reshape(-1, _BLOCK_STEPS), q * num_blocks_a + blk_a, axis=0)  # (Q, 8)
@@ -919,15 +936,52 @@ def _step_pairs_in_blocks(q: np.ndarray, blk_a: np.ndarray, blk_b: np.ndarray, t
     left = np.flatnonzero(part_a)  # the a steps left (flat in (Q, 8)), by block pair, then step
     r = left // _BLOCK_STEPS
     at_a = np.take(row_a, left)[:, None]  # (K, 1)
-    at_b = np.take(row_b, r, axis=0)  # (K, 8)
-    apart = _apart_on_axes_of_a(np.take(frames.bx, at_b) - np.take(frames.ax, at_a),
-                                np.take(frames.by, at_b) - np.take(frames.ay, at_a),
-                                np.take(frames.cos_a, at_a), np.take(frames.sin_a, at_a),
-                                np.take(frames.half_length_a_m, at_a), np.take(frames.half_width_a_m, at_a),
-                                np.take(frames.radius_b_m, at_b), tolerance_m)
+    first_b = np.take(rows_b[q], r)  # (K,) each a step's b trajectory's first flat row, and b's block
+    block_b = np.take(blk_b, r)
+    apart = _circle_b_apart_on_axes_of_a(frames, at_a, first_b, block_b, tb, tolerance_m)
     k, jj = np.nonzero(np.take(part_b, r, axis=0) & ~apart)
     r = np.take(r, k)
-    return np.take(q, r), np.take(step_a, np.take(left, k)), np.take(blk_b, r) * _BLOCK_STEPS + jj
+    return np.take(q, r), np.take(step_a, np.take(left, k)), np.take(block_b, k) * _BLOCK_STEPS + jj
+
+
+def _block_of_rows(values: np.ndarray, first_rows: np.ndarray, blocks: np.ndarray, t: int) -> np.ndarray:
+    """``(K, 8)``: ``values`` (flat per box row) at the steps of block ``blocks`` ``(K,)`` of the
+    trajectories (horizon ``t``) that start at flat rows ``first_rows`` ``(K,)``; steps past the
+    horizon read the last step. Where ``t`` is a whole number of blocks (the 80-step horizon),
+    a block is 8 adjacent values: one gather of rows, several times faster than one of values."""
+    if t % _BLOCK_STEPS == 0:
+        return np.take(values.reshape(-1, _BLOCK_STEPS), first_rows // _BLOCK_STEPS + blocks, axis=0)
+    steps = np.minimum(blocks[:, None] * _BLOCK_STEPS + np.arange(_BLOCK_STEPS), t - 1)
+    return np.take(values, first_rows[:, None] + steps)
+
+
+def _circle_b_apart_on_axes_of_a(frames: _AxisFrames, at_a: np.ndarray, first_b: np.ndarray, block_b: np.ndarray,
+                                 tb: int, tolerance_m: float) -> np.ndarray:
+    """``(K, 8)``: ``_apart_on_axes_of_a`` of a's box at the flat rows ``at_a`` ``(K, 1)``
+    against the bounding circles of b's 8 steps of block ``block_b`` ``(K,)`` of the trajectory
+    starting at flat row ``first_b`` ``(K,)`` (horizon ``tb``): the dense step-pair test of
+    ``_step_pairs_in_blocks``. The same arithmetic, operation for operation, as
+    ``_apart_on_axes_of_a`` (so the same bits), done in place on a few ``(K, 8)`` buffers: the
+    busy scenes' tens of thousands of step pairs a call made a dozen fresh temporaries of it."""
+    cos_a, sin_a = np.take(frames.cos_a, at_a), np.take(frames.sin_a, at_a)
+    dx = _block_of_rows(frames.bx, first_b, block_b, tb)
+    dx -= np.take(frames.ax, at_a)
+    dy = _block_of_rows(frames.by, first_b, block_b, tb)
+    dy -= np.take(frames.ay, at_a)
+    bound = _block_of_rows(frames.radius_b_m, first_b, block_b, tb)
+    bound += _REJECT_MARGIN_M + tolerance_m
+    with np.errstate(invalid="ignore"):
+        along = dx * cos_a
+        along += dy * sin_a
+        np.abs(along, out=along)
+        across = dy * cos_a
+        dx *= sin_a
+        across -= dx
+        np.abs(across, out=across)
+        apart = along > bound + np.take(frames.half_length_a_m, at_a)
+        bound += np.take(frames.half_width_a_m, at_a)
+        apart |= across > bound
+    return apart
 
 
 def _repeats_previous_step(boxes: np.ndarray, valid: np.ndarray, z: np.ndarray | None) -> np.ndarray:
@@ -935,7 +989,14 @@ def _repeats_previous_step(boxes: np.ndarray, valid: np.ndarray, z: np.ndarray |
     are given) is bit-identical to step t-1's: a stopped car's, or a plan that holds still."""
     same = np.zeros(valid.shape, dtype=bool)
     if valid.shape[1] > 1:
-        same[:, 1:] = valid[:, 1:] & valid[:, :-1] & (boxes[:, 1:] == boxes[:, :-1]).all(axis=-1)
+        # Two valid (finite) boxes are equal iff every column's difference is zero (exact for finite
+        # floats), i.e. iff the sum of the differences' magnitudes is: a matrix-vector product, a
+        # fraction of the cost of ``(...== ...).all(axis=-1)`` over the strided 5-column axis.
+        # Invalid steps (NaN, inf) are masked out by ``valid`` whatever their difference says.
+        change = boxes[:, 1:] - boxes[:, :-1]
+        np.abs(change, out=change)
+        with np.errstate(invalid="ignore"):
+            same[:, 1:] = valid[:, 1:] & valid[:, :-1] & (change @ np.ones(boxes.shape[-1]) == 0.0)
         if z is not None:
             same[:, 1:] &= z[:, 1:] == z[:, :-1]
     return same
