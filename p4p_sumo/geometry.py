@@ -805,9 +805,9 @@ def _block_bounds(boxes: np.ndarray, radius_m: np.ndarray, steps: np.ndarray) ->
     x, y, part = boxes[..., 0], boxes[..., 1], ends[:, :, :t]
     np.subtract(x, radius_m, out=part[0])
     np.subtract(y, radius_m, out=part[1])
-    np.add(x, radius_m, out=part[2])
-    np.add(y, radius_m, out=part[3])
-    np.negative(part[2:], out=part[2:])
+    # Not in place on the strided planes: numpy 2.4 negates such a view of (n, 1) steps wrongly.
+    np.negative(x + radius_m, out=part[2])
+    np.negative(y + radius_m, out=part[3])
     left_out = ~np.asarray(steps, dtype=bool)
     for plane in part:
         np.putmask(plane, left_out, np.inf)
@@ -843,20 +843,22 @@ def _near_step_pairs(boxes_a, radius_a, steps_a, boxes_b, radius_b, steps_b, mar
     Steps are grouped in blocks of ``_BLOCK_STEPS``, and only the block pairs whose circle bounds
     come within ``margin_m`` of each other are looked at: a step pair left out has circles more
     than ``margin_m`` apart on x or y, so its boxes are apart. Inside a block pair, each of a's
-    steps first meets the rectangle around b's whole block on a's axes
-    (``_apart_from_block_on_axes_of_a``), then the step pairs of the a steps it does not put apart
-    get b's bounding circle against a's box on a's axes (``_apart_on_axes_of_a``, exact: such a
-    pair is apart in the box test too; it also rejects every pair whose circles are apart). ``frames`` holds the rows' values,
-    ``rows_a``/``rows_b`` ``(n,)`` the first flat row of each pair's trajectories in it."""
-    meet, bounds_b = _meeting_blocks(boxes_a, radius_a, steps_a, boxes_b, radius_b, steps_b, margin_m)
-    return _step_pairs_in_blocks(*np.nonzero(meet), boxes_a.shape[1], steps_a, boxes_b.shape[1], steps_b, frames,
-                                 rows_a, rows_b, tolerance_m, bounds_b)
+    steps first meets the oriented rectangle holding b's boxes of the whole block on a's axes
+    (``_apart_from_block_rectangle_on_axes_of_a``, exact: a's own axis separates it from every one
+    of those boxes), then the step pairs of the a steps it does not put apart get b's bounding
+    circle against a's box on a's axes (``_apart_on_axes_of_a``, exact: such a pair is apart in the
+    box test too). ``frames`` holds the rows' values, ``rows_a``/``rows_b`` ``(n,)`` the first flat
+    row of each pair's trajectories in it."""
+    meet = _meeting_blocks(boxes_a, radius_a, steps_a, boxes_b, radius_b, steps_b, margin_m)
+    q, blk_a, blk_b = np.nonzero(meet)
+    rects_b = _block_rectangles(boxes_b, steps_b) if q.size >= _BLOCK_FILTER_MIN_PAIRS else None
+    return _step_pairs_in_blocks(q, blk_a, blk_b, boxes_a.shape[1], steps_a, boxes_b.shape[1], steps_b, frames,
+                                 rows_a, rows_b, tolerance_m, rects_b)
 
 
 def _meeting_blocks(boxes_a, radius_a, steps_a, boxes_b, radius_b, steps_b, margin_m: float):
     """``(n, Ba, Bb)`` bool: the block pairs of ``_near_step_pairs`` whose circle bounds come
-    within ``margin_m`` of each other (only their step pairs can meet); and b's block bounds
-    ``(n, Bb, 4)`` (``_block_bounds``), which ``_step_pairs_in_blocks`` reads."""
+    within ``margin_m`` of each other (only their step pairs can meet)."""
     lo_a = _block_bounds(boxes_a, radius_a, steps_a)  # (n, Ba, 4)
     lo_b = _block_bounds(boxes_b, radius_b, steps_b)
     with np.errstate(invalid="ignore"):
@@ -866,59 +868,105 @@ def _meeting_blocks(boxes_a, radius_a, steps_a, boxes_b, radius_b, steps_b, marg
             & (lo_a[:, :, None, 1] <= margin_m - lo_b[:, None, :, 3])
             & (lo_b[:, None, :, 1] <= margin_m - lo_a[:, :, None, 3])
         )
-    return meet, lo_b
+    return meet
 
 
-#: Slack (m) added to the bound of ``_apart_from_block_on_axes_of_a``: far above the rounding of
-#: its rectangle's projections and of the step pairs' own test (~1e-11 m at map coordinates), so
-#: an a step it puts apart from a block has every one of its step pairs put apart by the step
-#: pairs' test too: ``_near_step_pairs`` gives the same step pairs, to the bit.
+#: Slack (m) added to the bound of ``_apart_from_block_rectangle_on_axes_of_a``: far above the
+#: rounding of its rectangle's construction and projections (~1e-11 m at map coordinates), so an
+#: a step it puts apart from a block is apart on one of its own axes from every box of the block
+#: by more than ``_REJECT_MARGIN_M``: the exact test says False for each of those step pairs.
 _BLOCK_BOUND_SLACK_M = 1e-6
 
 
-#: Fewer block pairs than this skip ``_apart_from_block_on_axes_of_a`` (``_step_pairs_in_blocks``):
-#: its set-up costs more than it spares on a few block pairs (the WOMD sample's calls have 3-100,
-#: the busy scenes' 500-1700).
+#: Fewer block pairs than this skip ``_apart_from_block_rectangle_on_axes_of_a``
+#: (``_step_pairs_in_blocks``): its set-up (``_block_rectangles``) costs more than it spares on a
+#: few block pairs (the WOMD sample's calls have 3-100, the busy scenes' 500-1700).
 _BLOCK_FILTER_MIN_PAIRS = 128
 
+#: Columns of ``_block_rectangles``.
+_RECT_DIM = 6  # centre x, centre y, cos and sin of the length axis, half length, half width
 
-def _apart_from_block_on_axes_of_a(bounds: np.ndarray, frames: _AxisFrames, row_a: np.ndarray,
-                                   tolerance_m: float) -> np.ndarray:
-    """``(Q, 8)`` True where a's box at the flat rows ``row_a`` ``(Q, 8)`` is apart, along one of
-    its two axes, from the rectangle ``bounds`` ``(Q, 4)`` (xmin, ymin, -xmax, -ymax: a block of
-    b's step circles, ``_block_bounds``) by more than ``_apart_on_axes_of_a``'s margin (plus
-    ``_BLOCK_BOUND_SLACK_M``). Every b step circle of the block lies inside the rectangle, so its
-    projection on either axis lies inside the rectangle's: an a step apart from the rectangle is
-    apart from each of the block's circles, and ``_apart_on_axes_of_a`` puts every one of its step
-    pairs apart (the slack is far above the rounding of either). The rectangle's projection on
-    a's length axis is ``half_x |cos| + half_y |sin|`` about its centre: narrow across a lane
-    for a block of a sample running beside the plan, which a circle around it is not."""
-    centre_x, centre_y = 0.5 * (bounds[:, 0] - bounds[:, 2]), 0.5 * (bounds[:, 1] - bounds[:, 3])
-    half_x = (-0.5 * (bounds[:, 0] + bounds[:, 2]))[:, None]  # (Q, 1)
-    half_y = (-0.5 * (bounds[:, 1] + bounds[:, 3]))[:, None]
-    dx = centre_x[:, None] - np.take(frames.ax, row_a)
-    dy = centre_y[:, None] - np.take(frames.ay, row_a)
-    cos_a, sin_a = np.take(frames.cos_a, row_a), np.take(frames.sin_a, row_a)
-    # The rectangle lies along the map's axes: its angle to a's length axis is a's heading.
-    return _rectangle_apart_on_axes_of_a(dx, dy, cos_a, sin_a, np.take(frames.half_length_a_m, row_a),
-                                         np.take(frames.half_width_a_m, row_a), half_x, half_y, np.abs(cos_a),
-                                         np.abs(sin_a), _REJECT_MARGIN_M + tolerance_m + _BLOCK_BOUND_SLACK_M)
+
+def _block_rectangles(boxes: np.ndarray, steps: np.ndarray) -> np.ndarray:
+    """``(n, B, 6)``: per block of ``_BLOCK_STEPS`` steps of ``boxes`` ``(n, T, 5)``, an oriented
+    rectangle holding the boxes of every step taking part (``steps`` ``(n, T)``): centre x, y,
+    the cos and sin of its length axis (the heading of the block's first taking-part step) and its
+    half length and width (NaN or empty where a block has no such step: it then puts nothing
+    apart). Each box's projection on the rectangle's axes is its centre's, widened by
+    ``half_length |cos d| + half_width |sin d|`` (``d`` the angle between the two), exactly as
+    the SAT projects it, so the rectangle holds every box to within rounding (~1e-12 m).
+
+    Why oriented: a block of a sample on the lane beside the plan is a thin strip along its lane
+    (a car's 2 m across); the map-axis rectangle around its bounding circles is 5 m across at
+    least, and far more on a lane at an angle to the map's axes: it reached the plan's boxes two
+    lanes over on the busy uturn4 scene, where this one puts two thirds of those a steps apart."""
+    part = _in_blocks(steps, False)  # (n, B, 8)
+    heading = _in_blocks(boxes[..., BoxColumn.HEADING], np.nan)
+    reference = np.take_along_axis(heading, np.argmax(part, axis=2)[..., None], axis=2)  # (n, B, 1)
+    cos_r, sin_r = np.cos(reference), np.sin(reference)
+    cos_h, sin_h = np.cos(heading), np.sin(heading)
+    cos_d = np.abs(cos_h * cos_r + sin_h * sin_r)
+    sin_d = np.abs(sin_h * cos_r - cos_h * sin_r)
+    half_length = 0.5 * _in_blocks(boxes[..., BoxColumn.LENGTH], np.nan)
+    half_width = 0.5 * _in_blocks(boxes[..., BoxColumn.WIDTH], np.nan)
+    x, y = _in_blocks(boxes[..., BoxColumn.X], np.nan), _in_blocks(boxes[..., BoxColumn.Y], np.nan)
+    along, across = x * cos_r + y * sin_r, y * cos_r - x * sin_r
+    reach_along = half_length * cos_d + half_width * sin_d
+    reach_across = half_length * sin_d + half_width * cos_d
+    lo_along = np.where(part, along - reach_along, np.inf).min(axis=2)
+    hi_along = np.where(part, along + reach_along, -np.inf).max(axis=2)
+    lo_across = np.where(part, across - reach_across, np.inf).min(axis=2)
+    hi_across = np.where(part, across + reach_across, -np.inf).max(axis=2)
+    cos_r, sin_r = cos_r[..., 0], sin_r[..., 0]
+    rects = np.empty(part.shape[:2] + (_RECT_DIM,))
+    with np.errstate(invalid="ignore"):  # empty blocks: inf - inf
+        mid_along, mid_across = 0.5 * (lo_along + hi_along), 0.5 * (lo_across + hi_across)
+        rects[..., 0] = mid_along * cos_r - mid_across * sin_r
+        rects[..., 1] = mid_along * sin_r + mid_across * cos_r
+        rects[..., 2], rects[..., 3] = cos_r, sin_r
+        rects[..., 4] = 0.5 * (hi_along - lo_along)
+        rects[..., 5] = 0.5 * (hi_across - lo_across)
+    return rects
+
+
+def _apart_from_block_rectangle_on_axes_of_a(rects: np.ndarray, frames: _AxisFrames, first_a: np.ndarray,
+                                             blocks_a: np.ndarray, ta: int, tolerance_m: float) -> np.ndarray:
+    """``(Q, 8)`` True where a's box at each step of block ``blocks_a`` ``(Q,)`` of the a
+    trajectory starting at flat row ``first_a`` ``(Q,)`` (horizon ``ta``) is apart, along one of
+    its two axes, from the oriented rectangle ``rects`` ``(Q, 6)`` (``_block_rectangles``: a block
+    of b's boxes) by more than ``_REJECT_MARGIN_M`` plus the tolerance and
+    ``_BLOCK_BOUND_SLACK_M``. Each of the block's boxes lies in the rectangle, so its projection on
+    a's axis lies in the rectangle's: that axis, one of the SAT's own, puts a's box apart from each
+    of them by more than the margin (far above the rounding of either computation), and the exact
+    test says False for every step pair of that a step and the block."""
+    def of_a(values):
+        return _block_of_rows(values, first_a, blocks_a, ta)
+
+    cos_a, sin_a = of_a(frames.cos_a), of_a(frames.sin_a)
+    centre_x, centre_y, cos_r, sin_r, half_length, half_width = (rects[:, k : k + 1] for k in range(_RECT_DIM))
+    return _rectangle_apart_on_axes_of_a(centre_x - of_a(frames.ax), centre_y - of_a(frames.ay), cos_a, sin_a,
+                                         of_a(frames.half_length_a_m), of_a(frames.half_width_a_m), half_length,
+                                         half_width, np.abs(cos_a * cos_r + sin_a * sin_r),
+                                         np.abs(sin_r * cos_a - cos_r * sin_a),
+                                         _REJECT_MARGIN_M + tolerance_m + _BLOCK_BOUND_SLACK_M)
 
 
 def _step_pairs_in_blocks(q: np.ndarray, blk_a: np.ndarray, blk_b: np.ndarray, ta: int, steps_a: np.ndarray, tb: int,
                           steps_b: np.ndarray, frames: _AxisFrames, rows_a: np.ndarray, rows_b: np.ndarray,
-                          tolerance_m: float, bounds_b: np.ndarray | None = None):
+                          tolerance_m: float, rects_b: np.ndarray | None = None):
     """``_near_step_pairs``'s (pair, i, j) inside the block pairs ``(q, blk_a, blk_b)`` (of
     ``_meeting_blocks``; ``ta``, ``tb``: the horizons): every taking-part step pair of each, less
-    those b's bounding circle puts apart from a's box on a's axes, sorted by block pair, then i,
-    then j.
+    those b's bounding circle puts apart from a's box on a's axes, and less those of the a steps
+    put apart from b's whole block, sorted by block pair, then i, then j (every pair left out is
+    apart in the exact test).
 
-    With b's block bounds ``bounds_b`` (``(n, Bb, 4)``, ``_block_bounds``) and at least
-    ``_BLOCK_FILTER_MIN_PAIRS`` block pairs: each a step of a block pair first meets the rectangle of b's block (it holds every b step's circle there) on
-    a's axes (``_apart_from_block_on_axes_of_a``), and only the a steps it does not put apart are
-    paired with b's 8 steps: the same step pairs come out, for a ``(Q, 8)`` test that spares a
-    third of the ``(Q, 8, 8)`` one on the busy uturn4 scene (a plan passing samples that cross
-    its blocks at an angle or run two lanes over)."""
+    With b's block rectangles ``rects_b`` (``(n, Bb, 6)``, ``_block_rectangles``) and at least
+    ``_BLOCK_FILTER_MIN_PAIRS`` block pairs: each a step of a block pair first meets the oriented
+    rectangle holding b's boxes of the block on a's axes
+    (``_apart_from_block_rectangle_on_axes_of_a``), and only the a steps it does not put apart are
+    paired with b's 8 steps: a ``(Q, 8)`` test that spares two thirds of the ``(Q, 8, 8)`` one on
+    the busy uturn4 scene (a plan passing samples on the lanes beside it or crossing its blocks at
+    an angle)."""
     if q.size == 0:
         empty = np.zeros(0, dtype=np.int64)
         return empty, empty, empty
@@ -930,9 +978,10 @@ def _step_pairs_in_blocks(q: np.ndarray, blk_a: np.ndarray, blk_b: np.ndarray, t
     num_blocks_a, num_blocks_b = -(-ta // _BLOCK_STEPS), -(-tb // _BLOCK_STEPS)
     part_a = np.take(_in_blocks(steps_a, False).reshape(-1, _BLOCK_STEPS), q * num_blocks_a + blk_a, axis=0)  # (Q, 8)
     part_b = np.take(_in_blocks(steps_b, False).reshape(-1, _BLOCK_STEPS), q * num_blocks_b + blk_b, axis=0)
-    if bounds_b is not None and q.size >= _BLOCK_FILTER_MIN_PAIRS:
-        part_a &= ~_apart_from_block_on_axes_of_a(np.take(bounds_b.reshape(-1, 4), q * num_blocks_b + blk_b, axis=0),
-                                                  frames, row_a, tolerance_m)
+    if rects_b is not None and q.size >= _BLOCK_FILTER_MIN_PAIRS:
+        part_a &= ~_apart_from_block_rectangle_on_axes_of_a(
+            np.take(rects_b.reshape(-1, _RECT_DIM), q * num_blocks_b + blk_b, axis=0), frames, rows_a[q], blk_a, ta,
+            tolerance_m)
     left = np.flatnonzero(part_a)  # the a steps left (flat in (Q, 8)), by block pair, then step
     r = left // _BLOCK_STEPS
     at_a = np.take(row_a, left)[:, None]  # (K, 1)
@@ -1321,8 +1370,8 @@ def any_time_steps_read_b(traj_a: np.ndarray, traj_b: np.ndarray, tolerance_m: f
     last = np.full(fp.ia_of.size, -1, dtype=np.int64)  # per pair: its last touching first-of-run b step
     block_margin_m = _block_margin_m(tolerance_m)
     for pairs, ia, ib, steps_a, steps_b in _candidate_chunks(su):
-        meet, bounds_b = _meeting_blocks(a_flat[ia], ra_all[ia], steps_a, b_flat[ib], rb_all[ib], steps_b,
-                                         block_margin_m)
+        meet = _meeting_blocks(a_flat[ia], ra_all[ia], steps_a, b_flat[ib], rb_all[ib], steps_b, block_margin_m)
+        rects_b = _block_rectangles(b_flat[ib], steps_b) if meet.sum() >= _BLOCK_FILTER_MIN_PAIRS else None
         b_meets = meet.any(axis=1)  # (n, Bb)
         top = b_meets.shape[1] - 1 - np.argmax(b_meets[:, ::-1], axis=1)
         at_top = meet & (np.arange(b_meets.shape[1]) == top[:, None])[:, None, :]
@@ -1331,7 +1380,7 @@ def any_time_steps_read_b(traj_a: np.ndarray, traj_b: np.ndarray, tolerance_m: f
             if blocks is None:  # the pairs not touching in their top block: all their other blocks
                 blocks = meet & ~at_top & (found < 0)[:, None, None]
             p, i, j = _step_pairs_in_blocks(*np.nonzero(blocks), ta, steps_a, tb, steps_b, frames, ia * ta, ib * tb,
-                                            tolerance_m, bounds_b)
+                                            tolerance_m, rects_b)
             if p.size:
                 np.maximum(found, _last_hits(a_rows, b_rows, frames, ia[p] * ta + i, ib[p] * tb + j, p, j,
                                              pairs.size, tb, tolerance_m), out=found)

@@ -570,13 +570,16 @@ def test_trajectory_bounding_boxes_match_a_loop_over_valid_steps():
 
 @pytest.mark.parametrize("ta, tb", [(80, 80), (13, 21), (5, 9)])
 def test_near_step_pairs_are_the_taking_part_pairs_the_axis_test_keeps(ta, tb):
-    """The any-time test's broad phase (blocks of steps, then b's circle on a's axes over each
-    near block pair's dense product) gives exactly the taking-part step pairs that the axis test
-    alone keeps, each once (in block order; the caller's answers do not depend on it): horizons that are no whole number of blocks, rows read
-    at an offset into the flat frames, a circle that touches a's box to within the tolerance
-    far from the origin, and pairs with no step taking part included."""
+    """The any-time test's broad phase (blocks of steps, a's steps against b's block rectangles,
+    then b's circle on a's axes over each near block pair's dense product) gives the taking-part
+    step pairs that the axis test alone keeps, each once (in block order; the caller's answers do
+    not depend on it), less only pairs the exact test calls apart: every overlapping pair is
+    there. Horizons that are no whole number of blocks, rows read at an offset into the flat
+    frames, a circle that touches a's box to within the tolerance far from the origin, pairs with
+    no step taking part, and enough block pairs for the block rectangles' filter."""
     from p4p_sumo.geometry import (
-        TOUCH_TOLERANCE_M, _REJECT_MARGIN_M, _AxisFrames, _apart_on_axes_of_a, _half_diagonal_m, _near_step_pairs)
+        _BLOCK_FILTER_MIN_PAIRS, TOUCH_TOLERANCE_M, _REJECT_MARGIN_M, _AxisFrames, _apart_on_axes_of_a,
+        _half_diagonal_m, _meeting_blocks, _near_step_pairs)
 
     rng = np.random.default_rng(31)
     n = 40
@@ -606,9 +609,16 @@ def test_near_step_pairs_are_the_taking_part_pairs_the_axis_test_keeps(ta, tb):
                                 f.half_length_a_m[fa], f.half_width_a_m[fa], f.radius_b_m[fb], TOUCH_TOLERANCE_M)
     want = np.stack([p[~apart], i[~apart], j[~apart]], axis=1)
     got = np.stack(got, axis=1)
-    np.testing.assert_array_equal(got[np.lexsort(got.T[::-1])], want)
-    assert [0, 0, 1] in want.tolist()
+    got_set, want_set = set(map(tuple, got.tolist())), set(map(tuple, want.tolist()))
+    assert len(got_set) == len(got) and got_set <= want_set
+    hit = boxes_overlap(a[want[:, 0], want[:, 1]], b[want[:, 0], want[:, 2]])
+    assert set(map(tuple, want[hit].tolist())) <= got_set  # the filters leave out no overlapping pair
+    assert (0, 0, 1) in got_set
     assert 0 < len(want) < len(p)  # the axis test rejects most random pairs, not all
+    if ta == 80:  # enough block pairs for the rectangles: they put more apart than the circles
+        margin = np.sqrt(TOUCH_TOLERANCE_M) + _REJECT_MARGIN_M
+        assert _meeting_blocks(a, ra, steps_a, b, rb, steps_b, margin).sum() >= _BLOCK_FILTER_MIN_PAIRS
+        assert len(got) < len(want)
 
 
 def test_box_on_axes_prefilter_never_rejects_a_hit_and_rejects_the_lane_beside():
@@ -680,17 +690,18 @@ def test_any_time_tests_only_the_hits_that_decide(monkeypatch):
     assert res.overlap.sum() > n * k // 2 and sum(tested) < 0.5 * hits
 
 
-def test_block_rectangle_filter_rejects_only_a_steps_whose_every_step_pair_the_axis_test_rejects():
-    """The any-time test's a-step-against-b-block filter (``_apart_from_block_on_axes_of_a``)
-    puts an a step apart from a block of b's steps only where ``_apart_on_axes_of_a`` puts every
-    taking-part step pair of it apart (so ``_near_step_pairs`` gives the same pairs): random
-    blocks far from the origin at all headings, and a b step's circle touching a's box to within
-    the tolerance; and it does reject the a steps of a plan passing a queue two lanes over, 5 m
-    across (the block's rectangle is narrow across the lanes; a circle around it, 4.4 m, would
-    reach the plan's box)."""
+def test_block_rectangle_filter_rejects_only_a_steps_apart_from_every_box_of_the_block():
+    """The any-time test's a-step-against-b-block filter (``_apart_from_block_rectangle_on_axes_of_a``
+    on ``_block_rectangles``) puts an a step apart from a block of b's steps only where every
+    taking-part step pair of it is apart in the exact test, and on one of a's own axes by more
+    than the margin: random blocks far from the origin at all headings (b turning inside its
+    block), a b box touching a's box to within the tolerance, blocks with steps not taking part.
+    And it rejects the a steps of a plan passing a queue on the lane beside it, 3.5 m across on a
+    lane at 40 degrees to the map's axes: boxes 1.9 m wide, where the map-axis rectangle around
+    the queue's bounding circles (round 8's filter) reaches over the plan's boxes."""
     from p4p_sumo.geometry import (
-        TOUCH_TOLERANCE_M, _AxisFrames, _apart_from_block_on_axes_of_a, _apart_on_axes_of_a, _block_bounds,
-        _half_diagonal_m)
+        _REJECT_MARGIN_M, TOUCH_TOLERANCE_M, _apart_from_block_rectangle_on_axes_of_a, _AxisFrames,
+        _block_bounds, _block_rectangles, _box_sat_penetration_m, _half_diagonal_m)
 
     rng = np.random.default_rng(53)
     q = 3000
@@ -700,34 +711,77 @@ def test_block_rectangle_filter_rejects_only_a_steps_whose_every_step_pair_the_a
     heading = rng.uniform(-np.pi, np.pi, (q, 1))
     along = np.arange(8) * rng.uniform(0, 1.5, (q, 1))  # a sample driving, or standing
     b = make_boxes(4e4 + centre[..., 0] + along * np.cos(heading), 2e3 + centre[..., 1] + along * np.sin(heading),
-                   heading + rng.normal(0, 0.05, (q, 8)), 4.5, 1.9)
-    # The last 1000 blocks: a plan level with a queue two lanes over, 5 m across.
+                   heading + np.cumsum(rng.normal(0, 0.1, (q, 8)), axis=1), 4.5, 1.9)
+    # The last 1000 blocks: a plan at 40 degrees level with a queue on the lane beside, 3.5 m across.
     beside = slice(2000, 3000)
-    a[beside, :, 2] = 0.3
-    a[beside, :, 0] = 4e4 + np.arange(8) * 1.0 * np.cos(0.3)
-    a[beside, :, 1] = 2e3 + np.arange(8) * 1.0 * np.sin(0.3)
-    b[beside, :, 2] = 0.3
+    lane = np.deg2rad(40.0)
+    a[beside, :, 2] = lane
+    a[beside, :, 0] = 4e4 + np.arange(8) * 1.0 * np.cos(lane)
+    a[beside, :, 1] = 2e3 + np.arange(8) * 1.0 * np.sin(lane)
+    b[beside, :, 2] = lane
     offset = rng.uniform(-4, 4, (1000, 1)) + np.arange(8) * 0.3
-    b[beside, :, 0] = a[beside, :1, 0] + offset * np.cos(0.3) - 5.0 * np.sin(0.3)
-    b[beside, :, 1] = a[beside, :1, 1] + offset * np.sin(0.3) + 5.0 * np.cos(0.3)
-    # Block 0: b's step 3 circle just within the tolerance of a's step 5 box along a's width.
-    rb = _half_diagonal_m(b)
-    b[0, 3, :2] = a[0, 5, :2] + (1.0 + rb[0, 3] + 0.5 * TOUCH_TOLERANCE_M) * np.array([-np.sin(a[0, 5, 2]), np.cos(a[0, 5, 2])])
+    b[beside, :, 0] = a[beside, :1, 0] + offset * np.cos(lane) - 3.5 * np.sin(lane)
+    b[beside, :, 1] = a[beside, :1, 1] + offset * np.sin(lane) + 3.5 * np.cos(lane)
+    # Block 0: b's step 3 box overlapping a's step 5 box by twice the tolerance across a's width.
+    b[0, 3, 2] = a[0, 5, 2]
+    b[0, 3, :2] = a[0, 5, :2] + (1.0 + 0.95 - 2.0 * TOUCH_TOLERANCE_M) * np.array([-np.sin(a[0, 5, 2]),
+                                                                                  np.cos(a[0, 5, 2])])
     steps_b = rng.random((q, 8)) < 0.8
     steps_b[0, 3] = True
-    bounds = _block_bounds(b, rb, steps_b)[:, 0]  # (q, 4): one block each
-    a_rows, b_rows = a.reshape(-1, 5), b.reshape(-1, 5)
+    a_rows = a.reshape(-1, 5)
     frames = _AxisFrames(ax=a_rows[:, 0].copy(), ay=a_rows[:, 1].copy(), cos_a=np.cos(a_rows[:, 2]),
                          sin_a=np.sin(a_rows[:, 2]), half_length_a_m=0.5 * a_rows[:, 3], half_width_a_m=0.5 * a_rows[:, 4],
-                         bx=b_rows[:, 0].copy(), by=b_rows[:, 1].copy(), radius_b_m=rb.ravel())
-    row_a = np.arange(q * 8).reshape(q, 8)
-    rejected = _apart_from_block_on_axes_of_a(bounds, frames, row_a, TOUCH_TOLERANCE_M)
-    fa, fb = row_a[:, :, None], row_a[:, None, :]  # every (a step, b step) of each block
-    f = frames
-    apart = _apart_on_axes_of_a(f.bx[fb] - f.ax[fa], f.by[fb] - f.ay[fa], f.cos_a[fa], f.sin_a[fa],
-                                f.half_length_a_m[fa], f.half_width_a_m[fa], f.radius_b_m[fb], TOUCH_TOLERANCE_M)
-    kept_pair = ~apart & steps_b[:, None, :]
-    assert not (rejected & kept_pair.any(axis=2)).any()
-    assert kept_pair[0, 5, 3] and not rejected[0, 5]
-    assert rejected[beside].all()  # two lanes over: every a step
+                         bx=None, by=None, radius_b_m=None)
+    rects = _block_rectangles(b, steps_b)[:, 0]  # (q, 6): one block each
+    rejected = _apart_from_block_rectangle_on_axes_of_a(rects, frames, np.arange(q) * 8, np.zeros(q, dtype=np.int64),
+                                                        8, TOUCH_TOLERANCE_M)
+    # Every (a step, b step) of each block: the SAT's overlap on a's two axes alone.
+    pa, pb = a[:, :, None], b[:, None, :]
+    dx, dy = pb[..., 0] - pa[..., 0], pb[..., 1] - pa[..., 1]
+    ca, sa, cb, sb = np.cos(pa[..., 2]), np.sin(pa[..., 2]), np.cos(pb[..., 2]), np.sin(pb[..., 2])
+    cos_d, sin_d = np.abs(ca * cb + sa * sb), np.abs(sb * ca - cb * sa)
+    on_a_axes = np.minimum(
+        0.5 * pa[..., 3] + 0.5 * pb[..., 3] * cos_d + 0.5 * pb[..., 4] * sin_d - np.abs(dx * ca + dy * sa),
+        0.5 * pa[..., 4] + 0.5 * pb[..., 3] * sin_d + 0.5 * pb[..., 4] * cos_d - np.abs(dy * ca - dx * sa))
+    taking_part = np.broadcast_to(steps_b[:, None, :], on_a_axes.shape)
+    nearest = np.where(taking_part, on_a_axes, -np.inf).max(axis=2)  # (q, 8): the nearest b box on a's axes
+    assert (nearest[rejected] < -_REJECT_MARGIN_M).all()
+    exact = _box_sat_penetration_m(pa, pb, None) > TOUCH_TOLERANCE_M
+    assert not (rejected[:, :, None] & exact & taking_part).any()
+    assert exact[0, 5, 3] and not rejected[0, 5]
+    assert rejected[beside].all()  # the lane beside: every a step
     assert 0.0 < rejected[:2000].mean() < 1.0
+    # Round 8's rectangle (the map-axis bounds of the queue's circles) reaches a's boxes: across
+    # the 40-degree lane it is wider than the gap.
+    bounds = _block_bounds(b[beside], _half_diagonal_m(b[beside]), steps_b[beside])[:, 0]
+    x_lo, x_hi = bounds[:, 0], -bounds[:, 2]
+    y_lo, y_hi = bounds[:, 1], -bounds[:, 3]
+    a_x, a_y = a[beside, :, 0], a[beside, :, 1]
+    assert ((x_lo[:, None] < a_x) & (a_x < x_hi[:, None]) & (y_lo[:, None] < a_y) & (a_y < y_hi[:, None])).any()
+
+
+@pytest.mark.parametrize("t", [1, 3, 8, 13, 80])
+def test_block_bounds_are_each_blocks_circle_extremes_over_its_taking_part_steps(t):
+    """``_block_bounds`` (xmin, ymin, -xmax, -ymax of each block's step circles, +inf where no
+    step of a block takes part) against the plain per-block minimum: horizons of one step (a box
+    against a path), part of a block, whole blocks; coordinates far from the origin."""
+    from p4p_sumo.geometry import _BLOCK_STEPS, _block_bounds, _half_diagonal_m
+
+    rng = np.random.default_rng(t)
+    n = 9
+    boxes = make_boxes(4e4 + rng.uniform(0, 50, (n, t)), 2e3 + rng.uniform(0, 50, (n, t)), rng.uniform(-3, 3, (n, t)),
+                       rng.uniform(3, 6, (n, t)), 2.0)
+    radius = _half_diagonal_m(boxes)
+    steps = rng.random((n, t)) < 0.6
+    steps[0] = False  # a pair with no step taking part
+    got = _block_bounds(boxes, radius, steps)
+    blocks = -(-t // _BLOCK_STEPS)
+    assert got.shape == (n, blocks, 4)
+    x, y = boxes[..., 0], boxes[..., 1]
+    for k in range(blocks):
+        cols = slice(k * _BLOCK_STEPS, (k + 1) * _BLOCK_STEPS)
+        part = steps[:, cols]
+        for column, ends in enumerate((x - radius, y - radius, -(x + radius), -(y + radius))):
+            want = np.where(part, ends[:, cols], np.inf).min(axis=1)
+            np.testing.assert_array_equal(got[:, k, column], want)
+    assert np.isinf(got[0]).all()
