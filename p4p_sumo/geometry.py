@@ -851,7 +851,7 @@ def _near_step_pairs(boxes_a, radius_a, steps_a, boxes_b, radius_b, steps_b, mar
     row of each pair's trajectories in it."""
     meet = _meeting_blocks(boxes_a, radius_a, steps_a, boxes_b, radius_b, steps_b, margin_m)
     q, blk_a, blk_b = np.nonzero(meet)
-    rects_b = _block_rectangles(boxes_b, steps_b) if q.size >= _BLOCK_FILTER_MIN_PAIRS else None
+    rects_b = _block_rectangles(boxes_b, steps_b, meet.any(axis=1)) if q.size >= _BLOCK_FILTER_MIN_PAIRS else None
     return _step_pairs_in_blocks(q, blk_a, blk_b, boxes_a.shape[1], steps_a, boxes_b.shape[1], steps_b, frames,
                                  rows_a, rows_b, tolerance_m, rects_b)
 
@@ -887,7 +887,7 @@ _BLOCK_FILTER_MIN_PAIRS = 128
 _RECT_DIM = 6  # centre x, centre y, cos and sin of the length axis, half length, half width
 
 
-def _block_rectangles(boxes: np.ndarray, steps: np.ndarray) -> np.ndarray:
+def _block_rectangles(boxes: np.ndarray, steps: np.ndarray, used: np.ndarray | None = None) -> np.ndarray:
     """``(n, B, 6)``: per block of ``_BLOCK_STEPS`` steps of ``boxes`` ``(n, T, 5)``, an oriented
     rectangle holding the boxes of every step taking part (``steps`` ``(n, T)``): centre x, y,
     the cos and sin of its length axis (the heading of the block's first taking-part step) and its
@@ -895,38 +895,55 @@ def _block_rectangles(boxes: np.ndarray, steps: np.ndarray) -> np.ndarray:
     apart). Each box's projection on the rectangle's axes is its centre's, widened by
     ``half_length |cos d| + half_width |sin d|`` (``d`` the angle between the two), exactly as
     the SAT projects it, so the rectangle holds every box to within rounding (~1e-12 m).
+    ``used`` ``(n, B)`` bool: only those blocks are worked out (the others are NaN).
 
     Why oriented: a block of a sample on the lane beside the plan is a thin strip along its lane
     (a car's 2 m across); the map-axis rectangle around its bounding circles is 5 m across at
     least, and far more on a lane at an angle to the map's axes: it reached the plan's boxes two
     lanes over on the busy uturn4 scene, where this one puts two thirds of those a steps apart."""
-    part = _in_blocks(steps, False)  # (n, B, 8)
-    heading = _in_blocks(boxes[..., BoxColumn.HEADING], np.nan)
-    reference = np.take_along_axis(heading, np.argmax(part, axis=2)[..., None], axis=2)  # (n, B, 1)
+    n, t = steps.shape
+    num_blocks = -(-t // _BLOCK_STEPS)
+    part = _in_blocks(steps, False).reshape(-1, _BLOCK_STEPS)  # (n * B, 8)
+    in_blocks = _in_blocks(boxes, np.nan).reshape(-1, _BLOCK_STEPS, BOX_DIM)
+    rects = np.full((n * num_blocks, _RECT_DIM), np.nan)
+    which = np.arange(n * num_blocks) if used is None else np.flatnonzero(used)
+    part, in_blocks = part[which], in_blocks[which]  # (U, 8), (U, 8, 5)
+    heading = in_blocks[..., BoxColumn.HEADING]
+    reference = np.take_along_axis(heading, np.argmax(part, axis=1)[:, None], axis=1)  # (U, 1)
     cos_r, sin_r = np.cos(reference), np.sin(reference)
     cos_h, sin_h = np.cos(heading), np.sin(heading)
     cos_d = np.abs(cos_h * cos_r + sin_h * sin_r)
     sin_d = np.abs(sin_h * cos_r - cos_h * sin_r)
-    half_length = 0.5 * _in_blocks(boxes[..., BoxColumn.LENGTH], np.nan)
-    half_width = 0.5 * _in_blocks(boxes[..., BoxColumn.WIDTH], np.nan)
-    x, y = _in_blocks(boxes[..., BoxColumn.X], np.nan), _in_blocks(boxes[..., BoxColumn.Y], np.nan)
+    half_length, half_width = 0.5 * in_blocks[..., BoxColumn.LENGTH], 0.5 * in_blocks[..., BoxColumn.WIDTH]
+    x, y = in_blocks[..., BoxColumn.X], in_blocks[..., BoxColumn.Y]
     along, across = x * cos_r + y * sin_r, y * cos_r - x * sin_r
     reach_along = half_length * cos_d + half_width * sin_d
     reach_across = half_length * sin_d + half_width * cos_d
-    lo_along = np.where(part, along - reach_along, np.inf).min(axis=2)
-    hi_along = np.where(part, along + reach_along, -np.inf).max(axis=2)
-    lo_across = np.where(part, across - reach_across, np.inf).min(axis=2)
-    hi_across = np.where(part, across + reach_across, -np.inf).max(axis=2)
-    cos_r, sin_r = cos_r[..., 0], sin_r[..., 0]
-    rects = np.empty(part.shape[:2] + (_RECT_DIM,))
+    left_out = ~part
+    lo_along = _least_over_block(along - reach_along, left_out)
+    hi_along = -_least_over_block(-(along + reach_along), left_out)
+    lo_across = _least_over_block(across - reach_across, left_out)
+    hi_across = -_least_over_block(-(across + reach_across), left_out)
+    cos_r, sin_r = cos_r[:, 0], sin_r[:, 0]
     with np.errstate(invalid="ignore"):  # empty blocks: inf - inf
         mid_along, mid_across = 0.5 * (lo_along + hi_along), 0.5 * (lo_across + hi_across)
-        rects[..., 0] = mid_along * cos_r - mid_across * sin_r
-        rects[..., 1] = mid_along * sin_r + mid_across * cos_r
-        rects[..., 2], rects[..., 3] = cos_r, sin_r
-        rects[..., 4] = 0.5 * (hi_along - lo_along)
-        rects[..., 5] = 0.5 * (hi_across - lo_across)
-    return rects
+        rects[which, 0] = mid_along * cos_r - mid_across * sin_r
+        rects[which, 1] = mid_along * sin_r + mid_across * cos_r
+        rects[which, 2], rects[which, 3] = cos_r, sin_r
+        rects[which, 4] = 0.5 * (hi_along - lo_along)
+        rects[which, 5] = 0.5 * (hi_across - lo_across)
+    return rects.reshape(n, num_blocks, _RECT_DIM)
+
+
+def _least_over_block(values: np.ndarray, left_out: np.ndarray) -> np.ndarray:
+    """``(U,)``: the least of each row of ``values`` ``(U, 8)`` over the steps not ``left_out``
+    (+inf where all are), by a chain of ``np.minimum`` over the 8 columns (exact in any order;
+    a reduction over a short last axis costs several times more). ``values`` is overwritten."""
+    np.putmask(values, left_out, np.inf)
+    least = np.minimum(values[:, 0], values[:, 1])
+    for k in range(2, values.shape[1]):
+        np.minimum(least, values[:, k], out=least)
+    return least
 
 
 def _apart_from_block_rectangle_on_axes_of_a(rects: np.ndarray, frames: _AxisFrames, first_a: np.ndarray,
@@ -1371,7 +1388,8 @@ def any_time_steps_read_b(traj_a: np.ndarray, traj_b: np.ndarray, tolerance_m: f
     block_margin_m = _block_margin_m(tolerance_m)
     for pairs, ia, ib, steps_a, steps_b in _candidate_chunks(su):
         meet = _meeting_blocks(a_flat[ia], ra_all[ia], steps_a, b_flat[ib], rb_all[ib], steps_b, block_margin_m)
-        rects_b = _block_rectangles(b_flat[ib], steps_b) if meet.sum() >= _BLOCK_FILTER_MIN_PAIRS else None
+        rects_b = (_block_rectangles(b_flat[ib], steps_b, meet.any(axis=1)) if meet.sum() >= _BLOCK_FILTER_MIN_PAIRS
+                   else None)
         b_meets = meet.any(axis=1)  # (n, Bb)
         top = b_meets.shape[1] - 1 - np.argmax(b_meets[:, ::-1], axis=1)
         at_top = meet & (np.arange(b_meets.shape[1]) == top[:, None])[:, None, :]

@@ -733,6 +733,10 @@ def test_block_rectangle_filter_rejects_only_a_steps_apart_from_every_box_of_the
                          sin_a=np.sin(a_rows[:, 2]), half_length_a_m=0.5 * a_rows[:, 3], half_width_a_m=0.5 * a_rows[:, 4],
                          bx=None, by=None, radius_b_m=None)
     rects = _block_rectangles(b, steps_b)[:, 0]  # (q, 6): one block each
+    used = np.arange(q) % 3 == 0  # only some blocks worked out: the same rectangles, NaN elsewhere
+    some = _block_rectangles(b, steps_b, used[:, None])[:, 0]
+    np.testing.assert_array_equal(some[used], rects[used])
+    assert np.isnan(some[~used]).all()
     rejected = _apart_from_block_rectangle_on_axes_of_a(rects, frames, np.arange(q) * 8, np.zeros(q, dtype=np.int64),
                                                         8, TOUCH_TOLERANCE_M)
     # Every (a step, b step) of each block: the SAT's overlap on a's two axes alone.
