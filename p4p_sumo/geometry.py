@@ -1059,9 +1059,9 @@ def _repeats_previous_step(boxes: np.ndarray, valid: np.ndarray, z: np.ndarray |
         # floats), i.e. iff the sum of the differences' magnitudes is: a matrix-vector product, a
         # fraction of the cost of ``(...== ...).all(axis=-1)`` over the strided 5-column axis.
         # Invalid steps (NaN, inf) are masked out by ``valid`` whatever their difference says.
-        change = boxes[:, 1:] - boxes[:, :-1]
-        np.abs(change, out=change)
-        with np.errstate(invalid="ignore"):
+        with np.errstate(invalid="ignore", over="ignore"):  # inf - inf, or a huge difference
+            change = boxes[:, 1:] - boxes[:, :-1]
+            np.abs(change, out=change)
             same[:, 1:] = valid[:, 1:] & valid[:, :-1] & (change @ np.ones(boxes.shape[-1]) == 0.0)
         if z is not None:
             same[:, 1:] &= z[:, 1:] == z[:, :-1]
@@ -1263,20 +1263,52 @@ def _block_margin_m(tolerance_m: float) -> float:
     return math.sqrt(max(tolerance_m, 0.0)) + _REJECT_MARGIN_M
 
 
+class _Chunk(NamedTuple):
+    """One chunk of ``_candidate_chunks``: the batch indices ``pairs`` of its candidate pairs,
+    each side's trajectory ``ia``, ``ib``, the steps of each side that take part, and each side's
+    boxes ``(n, T*, 5)`` and step radii ``(n, T*)`` of those trajectories (``_rows_of``)."""
+
+    pairs: np.ndarray
+    ia: np.ndarray
+    ib: np.ndarray
+    steps_a: np.ndarray
+    steps_b: np.ndarray
+    boxes_a: np.ndarray
+    radius_a: np.ndarray
+    boxes_b: np.ndarray
+    radius_b: np.ndarray
+
+
+def _rows_of(values: np.ndarray, rows: np.ndarray, every_pair: bool) -> np.ndarray:
+    """``values[rows]`` (one side's trajectories ``(N*, ...)`` of a chunk's pairs, ``rows`` their
+    indices), read-only, without the copy where it is not needed: a broadcast view of the one row
+    of a side with one trajectory (the plan against every sample, else copied once per sample,
+    twice a call), and ``values`` itself where ``every_pair`` (the chunk holds every pair of the
+    batch, in order) and the side has one trajectory per pair (its batch indices are then
+    ``arange``, ``_batch_index``). The same values either way; nothing writes to them."""
+    if values.shape[0] == 1:
+        return np.broadcast_to(values[0], (rows.size,) + values.shape[1:])
+    if every_pair and values.shape[0] == rows.size:
+        return values
+    return values[rows]
+
+
 def _candidate_chunks(su: _AnyTimeSetUp):
     """The candidate trajectory pairs of ``su`` in chunks of at most ``_PAIRWISE_CHUNK_ELEMENTS``
-    step pairs: ``(pairs, ia, ib, steps_a, steps_b)``, the chunk's batch indices, each side's
-    trajectory, and (broad phase 2) the steps of each side that take part: the first of a run,
-    whose circle meets the other side's trajectory bounding box."""
+    step pairs (``_Chunk``), with (broad phase 2) the steps of each side that take part: the
+    first of a run, whose circle meets the other side's trajectory bounding box."""
     fp = su.fp
     ta, tb = fp.a.shape[-2], fp.b.shape[-2]
     chunk = max(1, _PAIRWISE_CHUNK_ELEMENTS // (ta * tb))
     for start in range(0, su.cand.size, chunk):
         pairs = su.cand[start : start + chunk]
         ia, ib = fp.ia_of[pairs], fp.ib_of[pairs]
-        steps_a = su.first_a_of_run[ia] & _circles_meet_aabb(fp.a[ia], su.ra_all[ia], su.aabb_b[ib])
-        steps_b = su.first_b_of_run[ib] & _circles_meet_aabb(fp.b[ib], su.rb_all[ib], su.aabb_a[ia])
-        yield pairs, ia, ib, steps_a, steps_b
+        every_pair = pairs.size == fp.ia_of.size  # cand is sorted: then pairs is arange
+        boxes_a, radius_a = _rows_of(fp.a, ia, every_pair), _rows_of(su.ra_all, ia, every_pair)
+        boxes_b, radius_b = _rows_of(fp.b, ib, every_pair), _rows_of(su.rb_all, ib, every_pair)
+        steps_a = su.first_a_of_run[ia] & _circles_meet_aabb(boxes_a, radius_a, su.aabb_b[ib])
+        steps_b = su.first_b_of_run[ib] & _circles_meet_aabb(boxes_b, radius_b, su.aabb_a[ia])
+        yield _Chunk(pairs, ia, ib, steps_a, steps_b, boxes_a, radius_a, boxes_b, radius_b)
 
 
 def trajectories_overlap_any_time(
@@ -1305,8 +1337,8 @@ def trajectories_overlap_any_time(
     step only and the answer copied to the run: the same results to the bit, for far fewer pairs.
     """
     su = _any_time_set_up(traj_a, traj_b, valid_a, valid_b, z_a, z_b)
-    fp, ra_all, rb_all, repeats_a, repeats_b, a_rows, b_rows, frames = (
-        su.fp, su.ra_all, su.rb_all, su.repeats_a, su.repeats_b, su.a_rows, su.b_rows, su.frames)
+    fp, repeats_a, repeats_b, a_rows, b_rows, frames = (
+        su.fp, su.repeats_a, su.repeats_b, su.a_rows, su.b_rows, su.frames)
     a_flat, b_flat = fp.a, fp.b
     ia_of, ib_of, lead = fp.ia_of, fp.ib_of, fp.lead
     ta, tb = a_flat.shape[-2], b_flat.shape[-2]
@@ -1318,10 +1350,11 @@ def trajectories_overlap_any_time(
     pair_b = np.full(num_pairs, tb, dtype=np.int64)
 
     block_margin_m = _block_margin_m(tolerance_m)
-    for pairs, ia, ib, steps_a, steps_b in _candidate_chunks(su):
+    for chunk in _candidate_chunks(su):
+        pairs, ia, ib = chunk.pairs, chunk.ia, chunk.ib
         # Broad phase 3: blocks of steps, then b's bounding circle against a's box on a's axes.
-        p, i, j = _near_step_pairs(a_flat[ia], ra_all[ia], steps_a, b_flat[ib], rb_all[ib], steps_b, block_margin_m,
-                                   frames, ia * ta, ib * tb, tolerance_m)
+        p, i, j = _near_step_pairs(chunk.boxes_a, chunk.radius_a, chunk.steps_a, chunk.boxes_b, chunk.radius_b,
+                                   chunk.steps_b, block_margin_m, frames, ia * ta, ib * tb, tolerance_m)
         if p.size == 0:
             continue
         # Gathers go through flat row indices (np.take), several times faster than 2-D fancy
@@ -1380,16 +1413,18 @@ def any_time_steps_read_b(traj_a: np.ndarray, traj_b: np.ndarray, tolerance_m: f
     the step pairs after the last hit so far (``_last_hits``): a hit at or before it changes no
     answer. A run of repeated b steps counts as touched through its end, as the test copies it."""
     su = _any_time_set_up(traj_a, traj_b, None, None, None, None)
-    fp, ra_all, rb_all, a_rows, b_rows, frames = su.fp, su.ra_all, su.rb_all, su.a_rows, su.b_rows, su.frames
+    fp, a_rows, b_rows, frames = su.fp, su.a_rows, su.b_rows, su.frames
     a_flat, b_flat = fp.a, fp.b
     ib_of, lead = fp.ib_of, fp.lead
     ta, tb = a_flat.shape[-2], b_flat.shape[-2]
     last = np.full(fp.ia_of.size, -1, dtype=np.int64)  # per pair: its last touching first-of-run b step
     block_margin_m = _block_margin_m(tolerance_m)
-    for pairs, ia, ib, steps_a, steps_b in _candidate_chunks(su):
-        meet = _meeting_blocks(a_flat[ia], ra_all[ia], steps_a, b_flat[ib], rb_all[ib], steps_b, block_margin_m)
-        rects_b = (_block_rectangles(b_flat[ib], steps_b, meet.any(axis=1)) if meet.sum() >= _BLOCK_FILTER_MIN_PAIRS
-                   else None)
+    for chunk in _candidate_chunks(su):
+        pairs, ia, ib, steps_a, steps_b = chunk.pairs, chunk.ia, chunk.ib, chunk.steps_a, chunk.steps_b
+        meet = _meeting_blocks(chunk.boxes_a, chunk.radius_a, steps_a, chunk.boxes_b, chunk.radius_b, steps_b,
+                               block_margin_m)
+        rects_b = (_block_rectangles(chunk.boxes_b, steps_b, meet.any(axis=1))
+                   if meet.sum() >= _BLOCK_FILTER_MIN_PAIRS else None)
         b_meets = meet.any(axis=1)  # (n, Bb)
         top = b_meets.shape[1] - 1 - np.argmax(b_meets[:, ::-1], axis=1)
         at_top = meet & (np.arange(b_meets.shape[1]) == top[:, None])[:, None, :]

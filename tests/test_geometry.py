@@ -789,3 +789,20 @@ def test_block_bounds_are_each_blocks_circle_extremes_over_its_taking_part_steps
             want = np.where(part, ends[:, cols], np.inf).min(axis=1)
             np.testing.assert_array_equal(got[:, k, column], want)
     assert np.isinf(got[0]).all()
+
+
+def test_chunk_rows_are_the_rows_asked_for_copied_only_where_needed():
+    """``_rows_of`` (each side's trajectories of a chunk of the any-time test's pairs) gives
+    ``values[rows]`` in every case: one trajectory against many (a broadcast view, no copy),
+    every pair in order (the array itself), a subset or a broadcast batch (a copy)."""
+    from p4p_sumo.geometry import _rows_of
+
+    values = np.arange(4 * 3 * 5, dtype=np.float64).reshape(4, 3, 5)
+    one = values[:1]
+    cases = [(one, np.zeros(6, dtype=np.int64), False), (values, np.arange(4), True),
+             (values, np.array([0, 2, 3]), False), (values, np.array([0, 1, 2, 3, 0, 1, 2, 3]), False)]
+    for side, rows, every_pair in cases:
+        got = _rows_of(side, rows, every_pair)
+        np.testing.assert_array_equal(got, side[rows])
+    assert np.shares_memory(_rows_of(one, np.zeros(6, dtype=np.int64), False), one)
+    assert _rows_of(values, np.arange(4), True) is values
