@@ -1011,10 +1011,12 @@ def _step_pairs_in_blocks(q: np.ndarray, blk_a: np.ndarray, blk_b: np.ndarray, t
 
 
 def _block_of_rows(values: np.ndarray, first_rows: np.ndarray, blocks: np.ndarray, t: int) -> np.ndarray:
-    """``(K, 8)``: ``values`` (flat per box row) at the steps of block ``blocks`` ``(K,)`` of the
-    trajectories (horizon ``t``) that start at flat rows ``first_rows`` ``(K,)``; steps past the
-    horizon read the last step. Where ``t`` is a whole number of blocks (the 80-step horizon),
-    a block is 8 adjacent values: one gather of rows, several times faster than one of values."""
+    """``(K, 8)``: ``values`` (flat per box row, ``(N * t,)``) at the steps of block ``blocks``
+    ``(K,)`` of the trajectories (horizon ``t``) that start at flat rows ``first_rows`` ``(K,)``
+    (each a multiple of ``t``: a trajectory's first row); steps past the horizon read the last
+    step. Where ``t`` is a whole number of blocks (the 80-step horizon), a block is then 8
+    adjacent values at a multiple of 8: one gather of rows, several times faster than one of
+    values."""
     if t % _BLOCK_STEPS == 0:
         return np.take(values.reshape(-1, _BLOCK_STEPS), first_rows // _BLOCK_STEPS + blocks, axis=0)
     steps = np.minimum(blocks[:, None] * _BLOCK_STEPS + np.arange(_BLOCK_STEPS), t - 1)
