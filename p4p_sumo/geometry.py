@@ -791,12 +791,31 @@ def _in_blocks(values: np.ndarray, fill) -> np.ndarray:
 def _block_bounds(boxes: np.ndarray, radius_m: np.ndarray, steps: np.ndarray) -> np.ndarray:
     """``(n, B, 4)`` = xmin, ymin, -xmax, -ymax of the step circles of ``boxes`` ``(n, T, 5)``
     over each block of ``_BLOCK_STEPS`` steps, counting only the ``steps`` ``(n, T)`` taken part
-    (+inf where a block has none, so it meets nothing). T is padded to whole blocks."""
-    x, y = boxes[..., 0], boxes[..., 1]
-    ends = np.stack([x - radius_m, y - radius_m, -(x + radius_m), -(y + radius_m)], axis=-1)  # (n, T, 4)
-    ends = _in_blocks(ends, np.inf)
-    np.copyto(ends, np.inf, where=~_in_blocks(steps, False)[..., None])
-    return ends.min(axis=2)
+    (+inf where a block has none, so it meets nothing). T is padded to whole blocks.
+
+    The four ends are laid out as their own ``(n, T)`` planes (one elementwise pass each, masked
+    by ``putmask``) and each block's minimum is a chain of ``np.minimum`` over its 8 step columns:
+    a minimum is exact whatever the order, so the same bits as a reduction over an ``(n, B, 8, 4)``
+    view, for a fifth of its cost (a strided 8-element reduction per output, and ``copyto`` with a
+    broadcast mask, were most of it). A view of a ``(4, n, B)`` array."""
+    n, t = steps.shape
+    padded = -(-t // _BLOCK_STEPS) * _BLOCK_STEPS
+    ends = np.empty((4, n, padded))
+    ends[:, :, t:] = np.inf
+    x, y, part = boxes[..., 0], boxes[..., 1], ends[:, :, :t]
+    np.subtract(x, radius_m, out=part[0])
+    np.subtract(y, radius_m, out=part[1])
+    # Not in place on the strided planes: numpy 2.4 negates such a view of (n, 1) steps wrongly.
+    np.negative(x + radius_m, out=part[2])
+    np.negative(y + radius_m, out=part[3])
+    left_out = ~np.asarray(steps, dtype=bool)
+    for plane in part:
+        np.putmask(plane, left_out, np.inf)
+    columns = ends.reshape(-1, _BLOCK_STEPS)
+    low = np.minimum(columns[:, 0], columns[:, 1])
+    for k in range(2, _BLOCK_STEPS):
+        np.minimum(low, columns[:, k], out=low)
+    return np.moveaxis(low.reshape(4, n, padded // _BLOCK_STEPS), 0, -1)
 
 
 class _AxisFrames(NamedTuple):
@@ -824,20 +843,22 @@ def _near_step_pairs(boxes_a, radius_a, steps_a, boxes_b, radius_b, steps_b, mar
     Steps are grouped in blocks of ``_BLOCK_STEPS``, and only the block pairs whose circle bounds
     come within ``margin_m`` of each other are looked at: a step pair left out has circles more
     than ``margin_m`` apart on x or y, so its boxes are apart. Inside a block pair, each of a's
-    steps first meets the rectangle around b's whole block on a's axes
-    (``_apart_from_block_on_axes_of_a``), then the step pairs of the a steps it does not put apart
-    get b's bounding circle against a's box on a's axes (``_apart_on_axes_of_a``, exact: such a
-    pair is apart in the box test too; it also rejects every pair whose circles are apart). ``frames`` holds the rows' values,
-    ``rows_a``/``rows_b`` ``(n,)`` the first flat row of each pair's trajectories in it."""
-    meet, bounds_b = _meeting_blocks(boxes_a, radius_a, steps_a, boxes_b, radius_b, steps_b, margin_m)
-    return _step_pairs_in_blocks(*np.nonzero(meet), boxes_a.shape[1], steps_a, boxes_b.shape[1], steps_b, frames,
-                                 rows_a, rows_b, tolerance_m, bounds_b)
+    steps first meets the oriented rectangle holding b's boxes of the whole block on a's axes
+    (``_apart_from_block_rectangle_on_axes_of_a``, exact: a's own axis separates it from every one
+    of those boxes), then the step pairs of the a steps it does not put apart get b's bounding
+    circle against a's box on a's axes (``_apart_on_axes_of_a``, exact: such a pair is apart in the
+    box test too). ``frames`` holds the rows' values, ``rows_a``/``rows_b`` ``(n,)`` the first flat
+    row of each pair's trajectories in it."""
+    meet = _meeting_blocks(boxes_a, radius_a, steps_a, boxes_b, radius_b, steps_b, margin_m)
+    q, blk_a, blk_b = np.nonzero(meet)
+    rects_b = _block_rectangles(boxes_b, steps_b, meet.any(axis=1)) if q.size >= _BLOCK_FILTER_MIN_PAIRS else None
+    return _step_pairs_in_blocks(q, blk_a, blk_b, boxes_a.shape[1], steps_a, boxes_b.shape[1], steps_b, frames,
+                                 rows_a, rows_b, tolerance_m, rects_b)
 
 
 def _meeting_blocks(boxes_a, radius_a, steps_a, boxes_b, radius_b, steps_b, margin_m: float):
     """``(n, Ba, Bb)`` bool: the block pairs of ``_near_step_pairs`` whose circle bounds come
-    within ``margin_m`` of each other (only their step pairs can meet); and b's block bounds
-    ``(n, Bb, 4)`` (``_block_bounds``), which ``_step_pairs_in_blocks`` reads."""
+    within ``margin_m`` of each other (only their step pairs can meet)."""
     lo_a = _block_bounds(boxes_a, radius_a, steps_a)  # (n, Ba, 4)
     lo_b = _block_bounds(boxes_b, radius_b, steps_b)
     with np.errstate(invalid="ignore"):
@@ -847,87 +868,188 @@ def _meeting_blocks(boxes_a, radius_a, steps_a, boxes_b, radius_b, steps_b, marg
             & (lo_a[:, :, None, 1] <= margin_m - lo_b[:, None, :, 3])
             & (lo_b[:, None, :, 1] <= margin_m - lo_a[:, :, None, 3])
         )
-    return meet, lo_b
+    return meet
 
 
-#: Slack (m) added to the bound of ``_apart_from_block_on_axes_of_a``: far above the rounding of
-#: its rectangle's projections and of the step pairs' own test (~1e-11 m at map coordinates), so
-#: an a step it puts apart from a block has every one of its step pairs put apart by the step
-#: pairs' test too: ``_near_step_pairs`` gives the same step pairs, to the bit.
+#: Slack (m) added to the bound of ``_apart_from_block_rectangle_on_axes_of_a``: far above the
+#: rounding of its rectangle's construction and projections (~1e-11 m at map coordinates), so an
+#: a step it puts apart from a block is apart on one of its own axes from every box of the block
+#: by more than ``_REJECT_MARGIN_M``: the exact test says False for each of those step pairs.
 _BLOCK_BOUND_SLACK_M = 1e-6
 
 
-#: Fewer block pairs than this skip ``_apart_from_block_on_axes_of_a`` (``_step_pairs_in_blocks``):
-#: its set-up costs more than it spares on a few block pairs (the WOMD sample's calls have 3-100,
-#: the busy scenes' 500-1700).
+#: Fewer block pairs than this skip ``_apart_from_block_rectangle_on_axes_of_a``
+#: (``_step_pairs_in_blocks``): its set-up (``_block_rectangles``) costs more than it spares on a
+#: few block pairs (the WOMD sample's calls have 3-100, the busy scenes' 500-1700).
 _BLOCK_FILTER_MIN_PAIRS = 128
 
+#: Columns of ``_block_rectangles``.
+_RECT_DIM = 6  # centre x, centre y, cos and sin of the length axis, half length, half width
 
-def _apart_from_block_on_axes_of_a(bounds: np.ndarray, frames: _AxisFrames, row_a: np.ndarray,
-                                   tolerance_m: float) -> np.ndarray:
-    """``(Q, 8)`` True where a's box at the flat rows ``row_a`` ``(Q, 8)`` is apart, along one of
-    its two axes, from the rectangle ``bounds`` ``(Q, 4)`` (xmin, ymin, -xmax, -ymax: a block of
-    b's step circles, ``_block_bounds``) by more than ``_apart_on_axes_of_a``'s margin (plus
-    ``_BLOCK_BOUND_SLACK_M``). Every b step circle of the block lies inside the rectangle, so its
-    projection on either axis lies inside the rectangle's: an a step apart from the rectangle is
-    apart from each of the block's circles, and ``_apart_on_axes_of_a`` puts every one of its step
-    pairs apart (the slack is far above the rounding of either). The rectangle's projection on
-    a's length axis is ``half_x |cos| + half_y |sin|`` about its centre: narrow across a lane
-    for a block of a sample running beside the plan, which a circle around it is not."""
-    centre_x, centre_y = 0.5 * (bounds[:, 0] - bounds[:, 2]), 0.5 * (bounds[:, 1] - bounds[:, 3])
-    half_x = (-0.5 * (bounds[:, 0] + bounds[:, 2]))[:, None]  # (Q, 1)
-    half_y = (-0.5 * (bounds[:, 1] + bounds[:, 3]))[:, None]
-    dx = centre_x[:, None] - np.take(frames.ax, row_a)
-    dy = centre_y[:, None] - np.take(frames.ay, row_a)
-    cos_a, sin_a = np.take(frames.cos_a, row_a), np.take(frames.sin_a, row_a)
-    # The rectangle lies along the map's axes: its angle to a's length axis is a's heading.
-    return _rectangle_apart_on_axes_of_a(dx, dy, cos_a, sin_a, np.take(frames.half_length_a_m, row_a),
-                                         np.take(frames.half_width_a_m, row_a), half_x, half_y, np.abs(cos_a),
-                                         np.abs(sin_a), _REJECT_MARGIN_M + tolerance_m + _BLOCK_BOUND_SLACK_M)
+
+def _block_rectangles(boxes: np.ndarray, steps: np.ndarray, used: np.ndarray | None = None) -> np.ndarray:
+    """``(n, B, 6)``: per block of ``_BLOCK_STEPS`` steps of ``boxes`` ``(n, T, 5)``, an oriented
+    rectangle holding the boxes of every step taking part (``steps`` ``(n, T)``): centre x, y,
+    the cos and sin of its length axis (the heading of the block's first taking-part step) and its
+    half length and width (NaN or empty where a block has no such step: it then puts nothing
+    apart). Each box's projection on the rectangle's axes is its centre's, widened by
+    ``half_length |cos d| + half_width |sin d|`` (``d`` the angle between the two), exactly as
+    the SAT projects it, so the rectangle holds every box to within rounding (~1e-12 m).
+    ``used`` ``(n, B)`` bool: only those blocks are worked out (the others are NaN).
+
+    Why oriented: a block of a sample on the lane beside the plan is a thin strip along its lane
+    (a car's 2 m across); the map-axis rectangle around its bounding circles is 5 m across at
+    least, and far more on a lane at an angle to the map's axes: it reached the plan's boxes two
+    lanes over on the busy uturn4 scene, where this one puts two thirds of those a steps apart."""
+    n, t = steps.shape
+    num_blocks = -(-t // _BLOCK_STEPS)
+    part = _in_blocks(steps, False).reshape(-1, _BLOCK_STEPS)  # (n * B, 8)
+    in_blocks = _in_blocks(boxes, np.nan).reshape(-1, _BLOCK_STEPS, BOX_DIM)
+    rects = np.full((n * num_blocks, _RECT_DIM), np.nan)
+    which = np.arange(n * num_blocks) if used is None else np.flatnonzero(used)
+    part, in_blocks = part[which], in_blocks[which]  # (U, 8), (U, 8, 5)
+    heading = in_blocks[..., BoxColumn.HEADING]
+    reference = np.take_along_axis(heading, np.argmax(part, axis=1)[:, None], axis=1)  # (U, 1)
+    cos_r, sin_r = np.cos(reference), np.sin(reference)
+    cos_h, sin_h = np.cos(heading), np.sin(heading)
+    cos_d = np.abs(cos_h * cos_r + sin_h * sin_r)
+    sin_d = np.abs(sin_h * cos_r - cos_h * sin_r)
+    half_length, half_width = 0.5 * in_blocks[..., BoxColumn.LENGTH], 0.5 * in_blocks[..., BoxColumn.WIDTH]
+    x, y = in_blocks[..., BoxColumn.X], in_blocks[..., BoxColumn.Y]
+    along, across = x * cos_r + y * sin_r, y * cos_r - x * sin_r
+    reach_along = half_length * cos_d + half_width * sin_d
+    reach_across = half_length * sin_d + half_width * cos_d
+    left_out = ~part
+    lo_along = _least_over_block(along - reach_along, left_out)
+    hi_along = -_least_over_block(-(along + reach_along), left_out)
+    lo_across = _least_over_block(across - reach_across, left_out)
+    hi_across = -_least_over_block(-(across + reach_across), left_out)
+    cos_r, sin_r = cos_r[:, 0], sin_r[:, 0]
+    with np.errstate(invalid="ignore"):  # empty blocks: inf - inf
+        mid_along, mid_across = 0.5 * (lo_along + hi_along), 0.5 * (lo_across + hi_across)
+        rects[which, 0] = mid_along * cos_r - mid_across * sin_r
+        rects[which, 1] = mid_along * sin_r + mid_across * cos_r
+        rects[which, 2], rects[which, 3] = cos_r, sin_r
+        rects[which, 4] = 0.5 * (hi_along - lo_along)
+        rects[which, 5] = 0.5 * (hi_across - lo_across)
+    return rects.reshape(n, num_blocks, _RECT_DIM)
+
+
+def _least_over_block(values: np.ndarray, left_out: np.ndarray) -> np.ndarray:
+    """``(U,)``: the least of each row of ``values`` ``(U, 8)`` over the steps not ``left_out``
+    (+inf where all are), by a chain of ``np.minimum`` over the 8 columns (exact in any order;
+    a reduction over a short last axis costs several times more). ``values`` is overwritten."""
+    np.putmask(values, left_out, np.inf)
+    least = np.minimum(values[:, 0], values[:, 1])
+    for k in range(2, values.shape[1]):
+        np.minimum(least, values[:, k], out=least)
+    return least
+
+
+def _apart_from_block_rectangle_on_axes_of_a(rects: np.ndarray, frames: _AxisFrames, first_a: np.ndarray,
+                                             blocks_a: np.ndarray, ta: int, tolerance_m: float) -> np.ndarray:
+    """``(Q, 8)`` True where a's box at each step of block ``blocks_a`` ``(Q,)`` of the a
+    trajectory starting at flat row ``first_a`` ``(Q,)`` (horizon ``ta``) is apart, along one of
+    its two axes, from the oriented rectangle ``rects`` ``(Q, 6)`` (``_block_rectangles``: a block
+    of b's boxes) by more than ``_REJECT_MARGIN_M`` plus the tolerance and
+    ``_BLOCK_BOUND_SLACK_M``. Each of the block's boxes lies in the rectangle, so its projection on
+    a's axis lies in the rectangle's: that axis, one of the SAT's own, puts a's box apart from each
+    of them by more than the margin (far above the rounding of either computation), and the exact
+    test says False for every step pair of that a step and the block."""
+    def of_a(values):
+        return _block_of_rows(values, first_a, blocks_a, ta)
+
+    cos_a, sin_a = of_a(frames.cos_a), of_a(frames.sin_a)
+    centre_x, centre_y, cos_r, sin_r, half_length, half_width = (rects[:, k : k + 1] for k in range(_RECT_DIM))
+    return _rectangle_apart_on_axes_of_a(centre_x - of_a(frames.ax), centre_y - of_a(frames.ay), cos_a, sin_a,
+                                         of_a(frames.half_length_a_m), of_a(frames.half_width_a_m), half_length,
+                                         half_width, np.abs(cos_a * cos_r + sin_a * sin_r),
+                                         np.abs(sin_r * cos_a - cos_r * sin_a),
+                                         _REJECT_MARGIN_M + tolerance_m + _BLOCK_BOUND_SLACK_M)
 
 
 def _step_pairs_in_blocks(q: np.ndarray, blk_a: np.ndarray, blk_b: np.ndarray, ta: int, steps_a: np.ndarray, tb: int,
                           steps_b: np.ndarray, frames: _AxisFrames, rows_a: np.ndarray, rows_b: np.ndarray,
-                          tolerance_m: float, bounds_b: np.ndarray | None = None):
+                          tolerance_m: float, rects_b: np.ndarray | None = None):
     """``_near_step_pairs``'s (pair, i, j) inside the block pairs ``(q, blk_a, blk_b)`` (of
     ``_meeting_blocks``; ``ta``, ``tb``: the horizons): every taking-part step pair of each, less
-    those b's bounding circle puts apart from a's box on a's axes, sorted by block pair, then i,
-    then j.
+    those b's bounding circle puts apart from a's box on a's axes, and less those of the a steps
+    put apart from b's whole block, sorted by block pair, then i, then j (every pair left out is
+    apart in the exact test).
 
-    With b's block bounds ``bounds_b`` (``(n, Bb, 4)``, ``_block_bounds``) and at least
-    ``_BLOCK_FILTER_MIN_PAIRS`` block pairs: each a step of a block pair first meets the rectangle of b's block (it holds every b step's circle there) on
-    a's axes (``_apart_from_block_on_axes_of_a``), and only the a steps it does not put apart are
-    paired with b's 8 steps: the same step pairs come out, for a ``(Q, 8)`` test that spares a
-    third of the ``(Q, 8, 8)`` one on the busy uturn4 scene (a plan passing samples that cross
-    its blocks at an angle or run two lanes over)."""
+    With b's block rectangles ``rects_b`` (``(n, Bb, 6)``, ``_block_rectangles``) and at least
+    ``_BLOCK_FILTER_MIN_PAIRS`` block pairs: each a step of a block pair first meets the oriented
+    rectangle holding b's boxes of the block on a's axes
+    (``_apart_from_block_rectangle_on_axes_of_a``), and only the a steps it does not put apart are
+    paired with b's 8 steps: a ``(Q, 8)`` test that spares two thirds of the ``(Q, 8, 8)`` one on
+    the busy uturn4 scene (a plan passing samples on the lanes beside it or crossing its blocks at
+    an angle)."""
     if q.size == 0:
         empty = np.zeros(0, dtype=np.int64)
         return empty, empty, empty
     block = np.arange(_BLOCK_STEPS)
     step_a = blk_a[:, None] * _BLOCK_STEPS + block  # (Q, 8) steps of each block pair's a-block
-    step_b = blk_b[:, None] * _BLOCK_STEPS + block
     # Flat rows of those steps (the padding past the horizon reads the last step; never taken part).
     row_a = rows_a[q][:, None] + np.minimum(step_a, ta - 1)
-    row_b = rows_b[q][:, None] + np.minimum(step_b, tb - 1)
     # Gathers by flat index (np.take), several times faster than 2-D fancy indexing here.
     num_blocks_a, num_blocks_b = -(-ta // _BLOCK_STEPS), -(-tb // _BLOCK_STEPS)
     part_a = np.take(_in_blocks(steps_a, False).reshape(-1, _BLOCK_STEPS), q * num_blocks_a + blk_a, axis=0)  # (Q, 8)
     part_b = np.take(_in_blocks(steps_b, False).reshape(-1, _BLOCK_STEPS), q * num_blocks_b + blk_b, axis=0)
-    if bounds_b is not None and q.size >= _BLOCK_FILTER_MIN_PAIRS:
-        part_a &= ~_apart_from_block_on_axes_of_a(np.take(bounds_b.reshape(-1, 4), q * num_blocks_b + blk_b, axis=0),
-                                                  frames, row_a, tolerance_m)
+    if rects_b is not None and q.size >= _BLOCK_FILTER_MIN_PAIRS:
+        part_a &= ~_apart_from_block_rectangle_on_axes_of_a(
+            np.take(rects_b.reshape(-1, _RECT_DIM), q * num_blocks_b + blk_b, axis=0), frames, rows_a[q], blk_a, ta,
+            tolerance_m)
     left = np.flatnonzero(part_a)  # the a steps left (flat in (Q, 8)), by block pair, then step
     r = left // _BLOCK_STEPS
     at_a = np.take(row_a, left)[:, None]  # (K, 1)
-    at_b = np.take(row_b, r, axis=0)  # (K, 8)
-    apart = _apart_on_axes_of_a(np.take(frames.bx, at_b) - np.take(frames.ax, at_a),
-                                np.take(frames.by, at_b) - np.take(frames.ay, at_a),
-                                np.take(frames.cos_a, at_a), np.take(frames.sin_a, at_a),
-                                np.take(frames.half_length_a_m, at_a), np.take(frames.half_width_a_m, at_a),
-                                np.take(frames.radius_b_m, at_b), tolerance_m)
+    first_b = np.take(rows_b[q], r)  # (K,) each a step's b trajectory's first flat row, and b's block
+    block_b = np.take(blk_b, r)
+    apart = _circle_b_apart_on_axes_of_a(frames, at_a, first_b, block_b, tb, tolerance_m)
     k, jj = np.nonzero(np.take(part_b, r, axis=0) & ~apart)
     r = np.take(r, k)
-    return np.take(q, r), np.take(step_a, np.take(left, k)), np.take(blk_b, r) * _BLOCK_STEPS + jj
+    return np.take(q, r), np.take(step_a, np.take(left, k)), np.take(block_b, k) * _BLOCK_STEPS + jj
+
+
+def _block_of_rows(values: np.ndarray, first_rows: np.ndarray, blocks: np.ndarray, t: int) -> np.ndarray:
+    """``(K, 8)``: ``values`` (flat per box row, ``(N * t,)``) at the steps of block ``blocks``
+    ``(K,)`` of the trajectories (horizon ``t``) that start at flat rows ``first_rows`` ``(K,)``
+    (each a multiple of ``t``: a trajectory's first row); steps past the horizon read the last
+    step. Where ``t`` is a whole number of blocks (the 80-step horizon), a block is then 8
+    adjacent values at a multiple of 8: one gather of rows, several times faster than one of
+    values."""
+    if t % _BLOCK_STEPS == 0:
+        return np.take(values.reshape(-1, _BLOCK_STEPS), first_rows // _BLOCK_STEPS + blocks, axis=0)
+    steps = np.minimum(blocks[:, None] * _BLOCK_STEPS + np.arange(_BLOCK_STEPS), t - 1)
+    return np.take(values, first_rows[:, None] + steps)
+
+
+def _circle_b_apart_on_axes_of_a(frames: _AxisFrames, at_a: np.ndarray, first_b: np.ndarray, block_b: np.ndarray,
+                                 tb: int, tolerance_m: float) -> np.ndarray:
+    """``(K, 8)``: ``_apart_on_axes_of_a`` of a's box at the flat rows ``at_a`` ``(K, 1)``
+    against the bounding circles of b's 8 steps of block ``block_b`` ``(K,)`` of the trajectory
+    starting at flat row ``first_b`` ``(K,)`` (horizon ``tb``): the dense step-pair test of
+    ``_step_pairs_in_blocks``. The same arithmetic, operation for operation, as
+    ``_apart_on_axes_of_a`` (so the same bits), done in place on a few ``(K, 8)`` buffers: the
+    busy scenes' tens of thousands of step pairs a call made a dozen fresh temporaries of it."""
+    cos_a, sin_a = np.take(frames.cos_a, at_a), np.take(frames.sin_a, at_a)
+    dx = _block_of_rows(frames.bx, first_b, block_b, tb)
+    dx -= np.take(frames.ax, at_a)
+    dy = _block_of_rows(frames.by, first_b, block_b, tb)
+    dy -= np.take(frames.ay, at_a)
+    bound = _block_of_rows(frames.radius_b_m, first_b, block_b, tb)
+    bound += _REJECT_MARGIN_M + tolerance_m
+    with np.errstate(invalid="ignore"):
+        along = dx * cos_a
+        along += dy * sin_a
+        np.abs(along, out=along)
+        across = dy * cos_a
+        dx *= sin_a
+        across -= dx
+        np.abs(across, out=across)
+        apart = along > bound + np.take(frames.half_length_a_m, at_a)
+        bound += np.take(frames.half_width_a_m, at_a)
+        apart |= across > bound
+    return apart
 
 
 def _repeats_previous_step(boxes: np.ndarray, valid: np.ndarray, z: np.ndarray | None) -> np.ndarray:
@@ -935,7 +1057,14 @@ def _repeats_previous_step(boxes: np.ndarray, valid: np.ndarray, z: np.ndarray |
     are given) is bit-identical to step t-1's: a stopped car's, or a plan that holds still."""
     same = np.zeros(valid.shape, dtype=bool)
     if valid.shape[1] > 1:
-        same[:, 1:] = valid[:, 1:] & valid[:, :-1] & (boxes[:, 1:] == boxes[:, :-1]).all(axis=-1)
+        # Two valid (finite) boxes are equal iff every column's difference is zero (exact for finite
+        # floats), i.e. iff the sum of the differences' magnitudes is: a matrix-vector product, a
+        # fraction of the cost of ``(...== ...).all(axis=-1)`` over the strided 5-column axis.
+        # Invalid steps (NaN, inf) are masked out by ``valid`` whatever their difference says.
+        with np.errstate(invalid="ignore", over="ignore"):  # inf - inf, or a huge difference
+            change = boxes[:, 1:] - boxes[:, :-1]
+            np.abs(change, out=change)
+            same[:, 1:] = valid[:, 1:] & valid[:, :-1] & (change @ np.ones(boxes.shape[-1]) == 0.0)
         if z is not None:
             same[:, 1:] &= z[:, 1:] == z[:, :-1]
     return same
@@ -1136,20 +1265,52 @@ def _block_margin_m(tolerance_m: float) -> float:
     return math.sqrt(max(tolerance_m, 0.0)) + _REJECT_MARGIN_M
 
 
+class _Chunk(NamedTuple):
+    """One chunk of ``_candidate_chunks``: the batch indices ``pairs`` of its candidate pairs,
+    each side's trajectory ``ia``, ``ib``, the steps of each side that take part, and each side's
+    boxes ``(n, T*, 5)`` and step radii ``(n, T*)`` of those trajectories (``_rows_of``)."""
+
+    pairs: np.ndarray
+    ia: np.ndarray
+    ib: np.ndarray
+    steps_a: np.ndarray
+    steps_b: np.ndarray
+    boxes_a: np.ndarray
+    radius_a: np.ndarray
+    boxes_b: np.ndarray
+    radius_b: np.ndarray
+
+
+def _rows_of(values: np.ndarray, rows: np.ndarray, every_pair: bool) -> np.ndarray:
+    """``values[rows]`` (one side's trajectories ``(N*, ...)`` of a chunk's pairs, ``rows`` their
+    indices), read-only, without the copy where it is not needed: a broadcast view of the one row
+    of a side with one trajectory (the plan against every sample, else copied once per sample,
+    twice a call), and ``values`` itself where ``every_pair`` (the chunk holds every pair of the
+    batch, in order) and the side has one trajectory per pair (its batch indices are then
+    ``arange``, ``_batch_index``). The same values either way; nothing writes to them."""
+    if values.shape[0] == 1:
+        return np.broadcast_to(values[0], (rows.size,) + values.shape[1:])
+    if every_pair and values.shape[0] == rows.size:
+        return values
+    return values[rows]
+
+
 def _candidate_chunks(su: _AnyTimeSetUp):
     """The candidate trajectory pairs of ``su`` in chunks of at most ``_PAIRWISE_CHUNK_ELEMENTS``
-    step pairs: ``(pairs, ia, ib, steps_a, steps_b)``, the chunk's batch indices, each side's
-    trajectory, and (broad phase 2) the steps of each side that take part: the first of a run,
-    whose circle meets the other side's trajectory bounding box."""
+    step pairs (``_Chunk``), with (broad phase 2) the steps of each side that take part: the
+    first of a run, whose circle meets the other side's trajectory bounding box."""
     fp = su.fp
     ta, tb = fp.a.shape[-2], fp.b.shape[-2]
     chunk = max(1, _PAIRWISE_CHUNK_ELEMENTS // (ta * tb))
     for start in range(0, su.cand.size, chunk):
         pairs = su.cand[start : start + chunk]
         ia, ib = fp.ia_of[pairs], fp.ib_of[pairs]
-        steps_a = su.first_a_of_run[ia] & _circles_meet_aabb(fp.a[ia], su.ra_all[ia], su.aabb_b[ib])
-        steps_b = su.first_b_of_run[ib] & _circles_meet_aabb(fp.b[ib], su.rb_all[ib], su.aabb_a[ia])
-        yield pairs, ia, ib, steps_a, steps_b
+        every_pair = pairs.size == fp.ia_of.size  # cand is sorted: then pairs is arange
+        boxes_a, radius_a = _rows_of(fp.a, ia, every_pair), _rows_of(su.ra_all, ia, every_pair)
+        boxes_b, radius_b = _rows_of(fp.b, ib, every_pair), _rows_of(su.rb_all, ib, every_pair)
+        steps_a = su.first_a_of_run[ia] & _circles_meet_aabb(boxes_a, radius_a, su.aabb_b[ib])
+        steps_b = su.first_b_of_run[ib] & _circles_meet_aabb(boxes_b, radius_b, su.aabb_a[ia])
+        yield _Chunk(pairs, ia, ib, steps_a, steps_b, boxes_a, radius_a, boxes_b, radius_b)
 
 
 def trajectories_overlap_any_time(
@@ -1178,8 +1339,8 @@ def trajectories_overlap_any_time(
     step only and the answer copied to the run: the same results to the bit, for far fewer pairs.
     """
     su = _any_time_set_up(traj_a, traj_b, valid_a, valid_b, z_a, z_b)
-    fp, ra_all, rb_all, repeats_a, repeats_b, a_rows, b_rows, frames = (
-        su.fp, su.ra_all, su.rb_all, su.repeats_a, su.repeats_b, su.a_rows, su.b_rows, su.frames)
+    fp, repeats_a, repeats_b, a_rows, b_rows, frames = (
+        su.fp, su.repeats_a, su.repeats_b, su.a_rows, su.b_rows, su.frames)
     a_flat, b_flat = fp.a, fp.b
     ia_of, ib_of, lead = fp.ia_of, fp.ib_of, fp.lead
     ta, tb = a_flat.shape[-2], b_flat.shape[-2]
@@ -1191,10 +1352,11 @@ def trajectories_overlap_any_time(
     pair_b = np.full(num_pairs, tb, dtype=np.int64)
 
     block_margin_m = _block_margin_m(tolerance_m)
-    for pairs, ia, ib, steps_a, steps_b in _candidate_chunks(su):
+    for chunk in _candidate_chunks(su):
+        pairs, ia, ib = chunk.pairs, chunk.ia, chunk.ib
         # Broad phase 3: blocks of steps, then b's bounding circle against a's box on a's axes.
-        p, i, j = _near_step_pairs(a_flat[ia], ra_all[ia], steps_a, b_flat[ib], rb_all[ib], steps_b, block_margin_m,
-                                   frames, ia * ta, ib * tb, tolerance_m)
+        p, i, j = _near_step_pairs(chunk.boxes_a, chunk.radius_a, chunk.steps_a, chunk.boxes_b, chunk.radius_b,
+                                   chunk.steps_b, block_margin_m, frames, ia * ta, ib * tb, tolerance_m)
         if p.size == 0:
             continue
         # Gathers go through flat row indices (np.take), several times faster than 2-D fancy
@@ -1253,15 +1415,18 @@ def any_time_steps_read_b(traj_a: np.ndarray, traj_b: np.ndarray, tolerance_m: f
     the step pairs after the last hit so far (``_last_hits``): a hit at or before it changes no
     answer. A run of repeated b steps counts as touched through its end, as the test copies it."""
     su = _any_time_set_up(traj_a, traj_b, None, None, None, None)
-    fp, ra_all, rb_all, a_rows, b_rows, frames = su.fp, su.ra_all, su.rb_all, su.a_rows, su.b_rows, su.frames
+    fp, a_rows, b_rows, frames = su.fp, su.a_rows, su.b_rows, su.frames
     a_flat, b_flat = fp.a, fp.b
     ib_of, lead = fp.ib_of, fp.lead
     ta, tb = a_flat.shape[-2], b_flat.shape[-2]
     last = np.full(fp.ia_of.size, -1, dtype=np.int64)  # per pair: its last touching first-of-run b step
     block_margin_m = _block_margin_m(tolerance_m)
-    for pairs, ia, ib, steps_a, steps_b in _candidate_chunks(su):
-        meet, bounds_b = _meeting_blocks(a_flat[ia], ra_all[ia], steps_a, b_flat[ib], rb_all[ib], steps_b,
-                                         block_margin_m)
+    for chunk in _candidate_chunks(su):
+        pairs, ia, ib, steps_a, steps_b = chunk.pairs, chunk.ia, chunk.ib, chunk.steps_a, chunk.steps_b
+        meet = _meeting_blocks(chunk.boxes_a, chunk.radius_a, steps_a, chunk.boxes_b, chunk.radius_b, steps_b,
+                               block_margin_m)
+        rects_b = (_block_rectangles(chunk.boxes_b, steps_b, meet.any(axis=1))
+                   if meet.sum() >= _BLOCK_FILTER_MIN_PAIRS else None)
         b_meets = meet.any(axis=1)  # (n, Bb)
         top = b_meets.shape[1] - 1 - np.argmax(b_meets[:, ::-1], axis=1)
         at_top = meet & (np.arange(b_meets.shape[1]) == top[:, None])[:, None, :]
@@ -1270,7 +1435,7 @@ def any_time_steps_read_b(traj_a: np.ndarray, traj_b: np.ndarray, tolerance_m: f
             if blocks is None:  # the pairs not touching in their top block: all their other blocks
                 blocks = meet & ~at_top & (found < 0)[:, None, None]
             p, i, j = _step_pairs_in_blocks(*np.nonzero(blocks), ta, steps_a, tb, steps_b, frames, ia * ta, ib * tb,
-                                            tolerance_m, bounds_b)
+                                            tolerance_m, rects_b)
             if p.size:
                 np.maximum(found, _last_hits(a_rows, b_rows, frames, ia[p] * ta + i, ib[p] * tb + j, p, j,
                                              pairs.size, tb, tolerance_m), out=found)
