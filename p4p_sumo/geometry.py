@@ -452,6 +452,32 @@ class BoxTrajectories(NamedTuple):
         radius = _half_diagonal_m(boxes)
         return cls(boxes, ok, radius, _trajectory_aabb(boxes, ok, radius))
 
+    @classmethod
+    def of_one_size(cls, boxes: np.ndarray, centre_bounds_m: np.ndarray | None = None) -> BoxTrajectories:
+        """``prepare(boxes)`` of ``(N, T, 5)`` trajectories whose boxes keep the size of their
+        first step (``trajectory.trajectory_boxes`` of one size per trajectory: an agent's
+        samples), to the bit, for fewer passes over the ``N x T`` steps: each radius from the
+        first step (read-only, broadcast along the steps), and with ``centre_bounds_m`` ``(N, 4)``
+        (``centre_bounds`` of the centres) each bounding box without a pass: the extremes of the
+        centres widened by the radius, as ``_trajectory_aabb`` makes it (rounding is monotone, so
+        ``min(x - r)`` is ``min(x) - r``). Trajectories with a NaN or infinite step are
+        ``prepare``'s (predicted samples never are: ``Prediction.validate``)."""
+        boxes = np.asarray(boxes, dtype=np.float64)
+        if boxes.ndim != 3 or boxes.shape[-1] != BOX_DIM:
+            raise ValueError(f"prepared box trajectories must be (N, T, {BOX_DIM}), got {boxes.shape}")
+        ok = _valid_or_finite(boxes, None)
+        if not ok.all():  # a NaN size is no size of the trajectory's: every step's own, as prepare
+            return cls.prepare(boxes)
+        radius = np.broadcast_to(_half_diagonal_m(boxes[:, :1]), ok.shape)
+        if centre_bounds_m is None or boxes.shape[1] == 0:
+            return cls(boxes, ok, radius, _trajectory_aabb(boxes, ok, radius))
+        bounds = np.asarray(centre_bounds_m, dtype=np.float64).reshape(boxes.shape[0], 4)
+        r = radius[:, :1]
+        aabb = np.empty((boxes.shape[0], 4))
+        aabb[:, :2] = bounds[:, :2] - r
+        aabb[:, 2:] = bounds[:, 2:] + r
+        return cls(boxes, ok, radius, aabb)
+
     def only(self, rows: np.ndarray) -> BoxTrajectories:
         """The same trajectories with every step of the rows not in ``rows`` (``(N,)`` bool)
         invalid (their bounding boxes empty, as ``_trajectory_aabb`` makes them)."""
@@ -528,6 +554,15 @@ def _b_radius_and_aabb(fp: _FlatPair, traj_b) -> tuple[np.ndarray, np.ndarray]:
     return rb_all, _trajectory_aabb(fp.b, fp.valid_b, rb_all)
 
 
+def centre_bounds(x_m: np.ndarray, y_m: np.ndarray) -> np.ndarray:
+    """``(..., 4)`` = xmin, ymin, xmax, ymax over the last axis of centres ``x_m``, ``y_m``
+    ``(..., T)`` (``np.fmin`` / ``np.fmax``: NaN centres skipped, NaN where all are). The bounds
+    of a group of trajectories are those of their bounds (``np.fmin`` over them), to the bit."""
+    x, y = np.asarray(x_m, dtype=np.float64), np.asarray(y_m, dtype=np.float64)
+    return np.stack([np.fmin.reduce(x, axis=-1), np.fmin.reduce(y, axis=-1), np.fmax.reduce(x, axis=-1),
+                     np.fmax.reduce(y, axis=-1)], axis=-1)
+
+
 def rows_that_may_meet(traj_a: np.ndarray, x_b_m: np.ndarray, y_b_m: np.ndarray, radius_b_m: np.ndarray) -> np.ndarray:
     """``(N,)`` rows of box trajectories ``b`` (``(N, ..., T)`` centres ``x_b_m``, ``y_b_m``: an
     agent's samples) that can hold a trajectory meeting ``traj_a`` ``(T, 5)`` (one plan) at all.
@@ -540,17 +575,22 @@ def rows_that_may_meet(traj_a: np.ndarray, x_b_m: np.ndarray, y_b_m: np.ndarray,
     the rows' centres instead of every per-trajectory pass (the planner's 100 agents x 6 samples
     x 80 steps, of which a few agents come near). NaN centres are skipped, as the tests skip
     them; a row with none known, or a NaN radius, counts as near."""
-    a = np.asarray(traj_a, dtype=np.float64)
-    aabb_a = _trajectory_aabb(a, _valid_or_finite(a, None), _half_diagonal_m(a))
     rows = x_b_m.shape[0]
     x = np.ascontiguousarray(x_b_m, dtype=np.float64).reshape(rows, -1)
     y = np.ascontiguousarray(y_b_m, dtype=np.float64).reshape(rows, -1)
     if x.shape[1] == 0:
         return np.zeros(rows, dtype=bool)
+    return rows_whose_centres_may_meet(traj_a, centre_bounds(x, y), radius_b_m)
+
+
+def rows_whose_centres_may_meet(traj_a: np.ndarray, centre_bounds_b_m: np.ndarray, radius_b_m: np.ndarray) -> np.ndarray:
+    """``rows_that_may_meet`` from each row's ``centre_bounds`` ``(N, 4)`` (of all its centres),
+    when the caller has them (the closed loop makes the samples' once a step)."""
+    a = np.asarray(traj_a, dtype=np.float64)
+    aabb_a = _trajectory_aabb(a, _valid_or_finite(a, None), _half_diagonal_m(a))
+    bounds = np.asarray(centre_bounds_b_m, dtype=np.float64)
     radius = np.asarray(radius_b_m, dtype=np.float64)
-    # fmin / fmax skip NaN centres (the tests skip those steps); a row of NaN stays NaN.
-    lo_x, hi_x = np.fmin.reduce(x, axis=1), np.fmax.reduce(x, axis=1)
-    lo_y, hi_y = np.fmin.reduce(y, axis=1), np.fmax.reduce(y, axis=1)
+    lo_x, lo_y, hi_x, hi_y = bounds[:, 0], bounds[:, 1], bounds[:, 2], bounds[:, 3]
     meet = ((lo_x - radius <= aabb_a[2]) & (aabb_a[0] <= hi_x + radius)
             & (lo_y - radius <= aabb_a[3]) & (aabb_a[1] <= hi_y + radius))
     return meet | np.isnan(lo_x + lo_y + radius)

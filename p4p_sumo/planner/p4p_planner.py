@@ -20,7 +20,8 @@ import numpy as np
 
 from p4p_sumo.errors import InputError
 from p4p_sumo.scenario import StateColumn, normalize_angle, wrap_angle
-from p4p_sumo.geometry import SameTimeOverlap, rows_that_may_meet, trajectories_overlap_same_time
+from p4p_sumo.geometry import (BoxTrajectories, SameTimeOverlap, centre_bounds, rows_that_may_meet,
+                               rows_whose_centres_may_meet, trajectories_overlap_same_time)
 from p4p_sumo.sumo.lane_graph import SumoLaneGraph, motion_heading
 from p4p_sumo.kinematics import Path, join_with_bezier, nominal_profile, stop_profile, trajectory_along
 from p4p_sumo.planner.config import PlannerConfig
@@ -327,26 +328,38 @@ class P4PPlanner:
     def _sample_hits(self, ego_boxes: np.ndarray, prediction: Prediction, agent_lengths_m: np.ndarray,
                      agent_widths_m: np.ndarray, ego_road_z_m: float | None, agent_road_z_m: np.ndarray | None,
                      sample_boxes: np.ndarray | None,
-                     sample_centres: tuple[np.ndarray, np.ndarray] | None = None) -> SameTimeOverlap:
+                     sample_centres: tuple[np.ndarray, np.ndarray] | None = None,
+                     sample_bounds: np.ndarray | None = None) -> SameTimeOverlap:
         """``(N, K)`` the swept same-time test of the plan's boxes against every sample (at one
         road level), run on the agents whose samples come near the plan at all
         (``geometry.rows_that_may_meet``; the others cannot touch it), whose samples alone are
-        made boxes: the answers of the test on all of them, to the bit. ``sample_centres``: the
-        samples' x and y, ``(N, K*H)`` each, when the caller has them."""
+        made boxes, prepared for the test as trajectories of one size each
+        (``BoxTrajectories.of_one_size``, their bounding boxes from the centres' bounds): the
+        answers of the test on all of them, to the bit. ``sample_centres``: the samples' x and y,
+        ``(N, K*H)`` each, and ``sample_bounds``: their ``geometry.centre_bounds`` ``(N, 4)``, when
+        the caller has them."""
         samples = prediction.samples
         radius = 0.5 * np.sqrt(np.asarray(agent_lengths_m, dtype=np.float64) ** 2
                                + np.asarray(agent_widths_m, dtype=np.float64) ** 2)
         x, y = (samples[..., TrajColumn.X], samples[..., TrajColumn.Y]) if sample_centres is None else sample_centres
-        near = np.flatnonzero(rows_that_may_meet(ego_boxes, x, y, radius))
+        if sample_bounds is None:
+            near = np.flatnonzero(rows_that_may_meet(ego_boxes, x, y, radius))
+        else:
+            near = np.flatnonzero(rows_whose_centres_may_meet(ego_boxes, sample_bounds, radius))
         overlap = np.zeros(samples.shape[:2], dtype=bool)
         first = np.full(samples.shape[:2], -1, dtype=np.int64)
         if near.size:
             boxes = (trajectory_boxes(samples[near], agent_lengths_m[near, None], agent_widths_m[near, None])
                      if sample_boxes is None else sample_boxes[near])
-            part = overlap_at_one_level(self.road_levels, trajectories_overlap_same_time, ego_boxes, boxes,
-                                        ego_road_z_m, None if agent_road_z_m is None else agent_road_z_m[near, None],
-                                        swept=True)
-            overlap[near], first[near] = part.overlap, part.first_step
+            k = samples.shape[1]
+            # One trajectory per (agent, sample), in the (agent, sample) order of the answers.
+            per_sample = centre_bounds(x[near].reshape(near.size * k, -1), y[near].reshape(near.size * k, -1))
+            prepared = BoxTrajectories.of_one_size(boxes.reshape((-1,) + boxes.shape[2:]), per_sample)
+            road_z = None if agent_road_z_m is None else np.repeat(agent_road_z_m[near], k)
+            part = overlap_at_one_level(self.road_levels, trajectories_overlap_same_time, ego_boxes, prepared,
+                                        ego_road_z_m, road_z, swept=True)
+            overlap[near] = part.overlap.reshape(near.size, k)
+            first[near] = part.first_step.reshape(near.size, k)
         return SameTimeOverlap(overlap, first)
 
     def compute_planner_trajectory(
@@ -360,6 +373,7 @@ class P4PPlanner:
         agent_road_z_m: np.ndarray | None = None,
         sample_boxes: np.ndarray | None = None,
         sample_centres: tuple[np.ndarray, np.ndarray] | None = None,
+        sample_bounds: np.ndarray | None = None,
     ) -> PlanResult:
         """Revise this step's ``nominal_plan`` against the predicted samples.
 
@@ -370,6 +384,8 @@ class P4PPlanner:
         built them already (the loop builds them once a step for the planner and the step record).
         ``sample_centres``: the samples' x and y as ``(N, K*H)`` slabs, when the caller has made
         them (the loop makes them once a step for the planner and the step record).
+        ``sample_bounds``: ``geometry.centre_bounds`` ``(N, 4)`` of each agent's samples, likewise
+        (the loop makes them once a step from the centres).
         """
         nominal = nominal_plan.trajectory
         n = prediction.agent_ids.shape[0]
@@ -377,7 +393,7 @@ class P4PPlanner:
             return PlanResult(nominal, nominal, False, False)
         ego_boxes = trajectory_boxes(nominal, self.ego_length_m, self.ego_width_m)  # (H, 5)
         hit = self._sample_hits(ego_boxes, prediction, agent_lengths_m, agent_widths_m, ego_road_z_m, agent_road_z_m,
-                                sample_boxes, sample_centres)
+                                sample_boxes, sample_centres, sample_bounds)
         if not hit.overlap.any():
             return PlanResult(nominal, nominal, False, False)
         first = np.where(hit.overlap, hit.first_step, HORIZON_STEPS)

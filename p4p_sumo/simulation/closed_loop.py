@@ -30,7 +30,7 @@ from p4p_sumo.evaluation import metrics as metric_lib
 from p4p_sumo.agents import AgentInput, AgentPolicy, AgentPolicyContext, AgentTargets, load_agent_policy
 from p4p_sumo.ego import NoUsableEgoError, choose_ego
 from p4p_sumo.kinematics import state_from_plan_row
-from p4p_sumo.geometry import BoxColumn, boxes_from_states, boxes_overlap
+from p4p_sumo.geometry import BoxColumn, boxes_from_states, boxes_overlap, centre_bounds
 from p4p_sumo.sumo.network_inputs import ScenarioNetwork
 from p4p_sumo.planner.p4p_planner import NoRouteError, P4PPlanner, PlanResult, first_step_sideways_m, route_tracking
 from p4p_sumo.predictors import Prediction, PredictionInput, Predictor, PredictorContext, load_predictor
@@ -94,25 +94,38 @@ def _sample_centres(samples: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
             np.ascontiguousarray(samples[..., TrajColumn.Y]).reshape(n, k * h))
 
 
+def _sample_bounds(centres: tuple[np.ndarray, np.ndarray]) -> np.ndarray:
+    """``(N, 4)`` ``geometry.centre_bounds`` of each agent's samples from ``_sample_centres``'
+    slabs: the planner's broad phase and the step record's ``_near_plan`` both read them (made
+    once a step, not once each)."""
+    return centre_bounds(*centres)
+
+
 def _near_plan(plan_boxes: np.ndarray, samples: np.ndarray, lengths_m: np.ndarray, widths_m: np.ndarray,
-               centres: tuple[np.ndarray, np.ndarray] | None = None) -> np.ndarray:
+               centres: tuple[np.ndarray, np.ndarray] | None = None,
+               bounds: np.ndarray | None = None) -> np.ndarray:
     """``(N,)`` agents whose samples' bounding box comes within reach of the plan's: only those
     can overlap it, so only those need keeping in the step record (memory, not results).
 
-    ``samples`` ``(N, K, H, TRAJ_DIM)``; reach = half-diagonals of the ego and agent boxes.
-    ``centres``: ``_sample_centres(samples)`` when the caller has them.
+    ``samples`` ``(N, K, H, TRAJ_DIM)``, finite (``Prediction.validate``); reach = half-diagonals
+    of the ego and agent boxes. ``centres``: ``_sample_centres(samples)``, ``bounds``:
+    ``_sample_bounds`` of them, when the caller has them (of finite centres the bounds are their
+    minima and maxima, to the bit).
     """
     if samples.shape[0] == 0:  # a predictor that predicted nobody this step
         return np.zeros(0, dtype=bool)
     reach = 0.5 * np.hypot(plan_boxes[0, BoxColumn.LENGTH], plan_boxes[0, BoxColumn.WIDTH])
     lo = plan_boxes[:, :2].min(axis=0) - reach
     hi = plan_boxes[:, :2].max(axis=0) + reach
-    # One contiguous (N, K*H) slab per coordinate: reducing it is several times faster than
-    # reducing the interleaved (N, K*H, 2) copy over its middle axis.
-    x, y = _sample_centres(samples) if centres is None else centres
     s_reach = (0.5 * np.hypot(lengths_m, widths_m))[:, None]
-    s_lo = np.stack([x.min(axis=1), y.min(axis=1)], axis=1) - s_reach
-    s_hi = np.stack([x.max(axis=1), y.max(axis=1)], axis=1) + s_reach
+    if bounds is not None:
+        s_lo, s_hi = bounds[:, :2] - s_reach, bounds[:, 2:] + s_reach
+    else:
+        # One contiguous (N, K*H) slab per coordinate: reducing it is several times faster than
+        # reducing the interleaved (N, K*H, 2) copy over its middle axis.
+        x, y = _sample_centres(samples) if centres is None else centres
+        s_lo = np.stack([x.min(axis=1), y.min(axis=1)], axis=1) - s_reach
+        s_hi = np.stack([x.max(axis=1), y.max(axis=1)], axis=1) + s_reach
     return np.all((s_lo <= hi) & (s_hi >= lo), axis=1)
 
 
@@ -142,7 +155,8 @@ def _step_record(step: int, nominal: np.ndarray, prediction: Prediction, has_rel
                  ego_width_m: float, lengths_m: np.ndarray, widths_m: np.ndarray,
                  keep_all: bool, ego_plan_z_m: np.ndarray | None = None,
                  sample_boxes: np.ndarray | None = None,
-                 sample_centres: tuple[np.ndarray, np.ndarray] | None = None) -> metric_lib.StepRecord:
+                 sample_centres: tuple[np.ndarray, np.ndarray] | None = None,
+                 sample_bounds: np.ndarray | None = None) -> metric_lib.StepRecord:
     """The metric input of one step: the nominal plan P_t and the predicted samples as boxes,
     with the relations (thresholded at the predictor's ``yield_threshold``) and the declared
     conflicts.
@@ -150,12 +164,13 @@ def _step_record(step: int, nominal: np.ndarray, prediction: Prediction, has_rel
     Only agents whose samples come near the plan are kept (the others cannot overlap it), except
     in the first record (``keep_all``): minADE/minFDE use every agent there. ``sample_boxes``:
     the samples as boxes at those sizes when the caller has them (else the kept ones are made);
-    ``sample_centres``: ``_sample_centres`` of the samples, when the caller has them.
+    ``sample_centres``: ``_sample_centres`` of the samples, ``sample_bounds``: ``_sample_bounds``
+    of them, when the caller has them.
     """
     plan_boxes = trajectory_boxes(nominal, ego_length_m, ego_width_m)
     keep = np.ones(prediction.agent_ids.size, dtype=bool)
     if not keep_all:
-        keep = _near_plan(plan_boxes, prediction.samples, lengths_m, widths_m, sample_centres)
+        keep = _near_plan(plan_boxes, prediction.samples, lengths_m, widths_m, sample_centres, sample_bounds)
         if prediction.declared_conflicts is not None:
             keep |= prediction.declared_conflicts.any(axis=1)
     if sample_boxes is None:
@@ -378,11 +393,14 @@ class ClosedLoop:
         # The planner and the step record each make boxes of the samples they need (those near
         # the plan): most of a busy scene's samples are far from it. Which those are, both find
         # from the samples' centres, made once.
+        # Their bounds per agent (the planner's broad phase, the record's choice of agents)
+        # likewise.
         centres = _sample_centres(prediction.samples) if prediction.agent_ids.size else None
+        bounds = None if centres is None else _sample_bounds(centres)
         plan = self.planner.compute_planner_trajectory(
             ego_state, nominal, prediction, self.lengths[rows], self.widths[rows],
             ego_road_z_m=None if road_z is None else road_z[self.ego_i],
-            agent_road_z_m=None if road_z is None else road_z[rows], sample_centres=centres)
+            agent_road_z_m=None if road_z is None else road_z[rows], sample_centres=centres, sample_bounds=bounds)
         t_plan1 = _step_clock()
         targets = self.policy.compute_agent_states(AgentInput(t, self.realised, self.realised_valid, plan.plan))
         t_agents1 = _step_clock()
@@ -394,7 +412,7 @@ class ClosedLoop:
         record = _step_record(t - 1, nominal.trajectory, prediction, self.predictor.has_relation,
                               self.lengths[self.ego_i], self.widths[self.ego_i], self.lengths[rows], self.widths[rows],
                               keep_all=not self.step_records, ego_plan_z_m=self._plan_box_z_m(nominal.trajectory, road_z),
-                              sample_centres=centres)
+                              sample_centres=centres, sample_bounds=bounds)
         if road_z is not None:
             record = dataclasses.replace(record, prediction_z_m=self._sample_box_z(record, road_z))
         self.step_records.append(record)

@@ -28,8 +28,8 @@ import shapely
 
 from p4p_sumo.converters.lane_graph import LanePiece, find_crossings, height_at, repair_lanes
 from p4p_sumo.geometry import (
-    TOUCH_TOLERANCE_M, AnyTimeOverlap, BoxColumn, SameTimeOverlap, any_time_steps_read, any_time_steps_read_b,
-    box_meets_path, path_boxes_meeting_box, same_time_steps_read, trajectories_overlap_any_time,
+    TOUCH_TOLERANCE_M, AnyTimeOverlap, BoxColumn, BoxTrajectories, SameTimeOverlap, any_time_steps_read,
+    any_time_steps_read_b, box_meets_path, path_boxes_meeting_box, same_time_steps_read, trajectories_overlap_any_time,
     trajectories_overlap_same_time, vertically_apart,
 )
 from p4p_sumo.scenario import Scenario, StateColumn, Tracks
@@ -705,10 +705,19 @@ def overlap_at_one_level(levels: RoadLevels | None, test, plan_boxes: np.ndarray
     result's shape: the road under each agent now). Only 2-D hits are followed, and each only
     through the last step whose height the test can read (``_steps_read``), so a step without
     contact costs nothing more. Without ``levels`` (a flat map) or heights: the 2-D test.
-    ``valid_b`` ``(..., T)`` is the test's mask for ``boxes``; ``kwargs`` go to ``test``."""
-    hit = test(plan_boxes, boxes, valid_b=valid_b, **kwargs)
-    if levels is not None and test is trajectories_overlap_any_time and valid_b is None and not kwargs:
-        levels.remember_plan_touches(plan_boxes, boxes, hit)
+    ``valid_b`` ``(..., T)`` is the test's mask for ``boxes``; ``kwargs`` go to ``test``.
+    ``boxes`` may be prepared ``geometry.BoxTrajectories`` (they carry their mask: ``valid_b``
+    None): the 2-D test takes them as they are, the test of the hits with heights their boxes and
+    mask, as it would take the plain boxes (the same answers, to the bit)."""
+    if isinstance(boxes, BoxTrajectories):
+        if valid_b is not None:
+            raise ValueError("prepared box trajectories carry their own validity: restrict them with only()")
+        hit = test(plan_boxes, boxes, **kwargs)
+        boxes, valid_b = boxes.boxes, boxes.valid
+    else:
+        hit = test(plan_boxes, boxes, valid_b=valid_b, **kwargs)
+        if levels is not None and test is trajectories_overlap_any_time and valid_b is None and not kwargs:
+            levels.remember_plan_touches(plan_boxes, boxes, hit)
     if levels is None or plan_road_z_m is None or road_z_m is None or not hit.overlap.any():
         return hit
     idx = np.nonzero(hit.overlap)
