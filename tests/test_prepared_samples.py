@@ -114,3 +114,65 @@ def test_prepared_samples_at_one_level_are_the_plain_test():
     with pytest.raises(ValueError, match="only"):
         road_levels.overlap_at_one_level(levels, trajectories_overlap_same_time, plan, prepared, road_z[a], road_z,
                                          valid_b=valid)
+
+
+def _samples_with_repeats(rng: np.random.Generator, num: int = 30) -> np.ndarray:
+    """``(num, 6, 80, TRAJ_DIM)`` samples near the origin, some of them repeating their agent's
+    first bit for bit (standing agents: all of them), one only in its centres' bounds."""
+    from p4p_sumo.trajectory import HORIZON_STEPS, TRAJ_DIM
+
+    start = rng.uniform(-25, 25, (num, 1, 1, 2))
+    velocity = rng.uniform(-2.0, 2.0, (num, 6, 1, 2)) * 0.1
+    velocity[::4] = 0.0  # standing: all six samples alike
+    velocity[1::4, 2] = velocity[1::4, 0]  # sample 2 repeats sample 0
+    xy = start + velocity * np.arange(1, HORIZON_STEPS + 1)[None, None, :, None]
+    samples = np.zeros((num, 6, HORIZON_STEPS, TRAJ_DIM))
+    samples[..., :2] = xy
+    samples[..., 2] = np.arctan2(velocity[..., 1], velocity[..., 0])
+    samples[..., 3] = 10.0 * np.hypot(velocity[..., 0], velocity[..., 1])
+    samples[0, 5, :, 2] += 1e-3  # the same centres, another heading: not a repeat
+    return samples
+
+
+def test_repeated_samples_answer_as_their_agents_first():
+    """The planner's same-time test of each near agent's samples that repeat its first sample bit
+    for bit is not run again: every answer is the plain test's on all samples, to the bit."""
+    import types
+
+    from p4p_sumo.planner.p4p_planner import P4PPlanner, samples_repeating_the_first
+    from p4p_sumo.predictors.base import Prediction
+    from p4p_sumo.trajectory import trajectory_boxes
+
+    rng = np.random.default_rng(21)
+    samples = _samples_with_repeats(rng)
+    lengths, widths = rng.uniform(3.5, 5.0, samples.shape[0]), rng.uniform(1.6, 2.2, samples.shape[0])
+    prediction = Prediction(np.arange(samples.shape[0]) + 100, samples, np.full((samples.shape[0], 6), 1 / 6))
+    rows = np.arange(samples.shape[0])
+    bounds = centre_bounds(samples[..., 0], samples[..., 1])
+    repeat = samples_repeating_the_first(samples, rows, bounds)
+    assert repeat[4::4, 1:].all() and repeat[0, 1:5].all() and not repeat[0, 5] and repeat[1::4, 2].all()
+    assert not repeat[:, 0].any()
+    assert not repeat[2::4].any()
+    sign = samples.copy()
+    sign[2, 3] = sign[2, 0]
+    sign[2, 3, 0, 3] = -0.0 if sign[2, 0, 0, 3] == 0.0 else sign[2, 0, 0, 3]  # a zero of the other sign
+    sign[2, 0, 0, 3] = 0.0
+    assert not samples_repeating_the_first(sign, rows, centre_bounds(sign[..., 0], sign[..., 1]))[2, 3]
+    planner = types.SimpleNamespace(road_levels=None)
+    centres = _sample_centres(samples)
+    boxes = trajectory_boxes(samples, lengths[:, None], widths[:, None])
+    answered = []
+    for plan in _one_size_crowd(rng, 6, steps=80):
+        plan[:, 3:] = [4.6, 1.9]
+        plan[:, :2] *= 0.5
+        want = trajectories_overlap_same_time(plan, boxes, swept=True)
+        for kwargs in ({}, {"sample_centres": centres, "sample_bounds": _sample_bounds(centres)},
+                       {"sample_boxes": boxes}):
+            sample_boxes = kwargs.pop("sample_boxes", None)
+            got = P4PPlanner._sample_hits(planner, plan, prediction, lengths, widths, None, None, sample_boxes,
+                                          **kwargs)
+            np.testing.assert_array_equal(got.overlap, want.overlap)
+            np.testing.assert_array_equal(got.first_step, want.first_step)
+        answered.append(want.overlap)
+    answered = np.array(answered)
+    assert (answered & repeat).any() and not answered.all()  # repeats that hit: the case tests something

@@ -102,6 +102,21 @@ def first_step_sideways_m(states: np.ndarray, valid: np.ndarray, step: int) -> f
     return round(abs(float(-dx * np.sin(h) + dy * np.cos(h))), 3)
 
 
+def samples_repeating_the_first(samples: np.ndarray, rows: np.ndarray, bounds: np.ndarray) -> np.ndarray:
+    """``(n, K)`` bool: which samples of the agents ``rows`` of ``samples`` ``(N, K, H, D)`` are
+    bit for bit their agent's first sample (a standing agent's samples all are, as are a parked
+    car's): a test of one trajectory against them answers as of the first. ``bounds``
+    ``(n, K, 4)``: the samples' ``geometry.centre_bounds``; only samples whose bounds equal the
+    first's are compared whole (a moving agent's samples at other speeds never are)."""
+    repeat = np.zeros(bounds.shape[:2], dtype=bool)
+    i, j = np.nonzero((bounds[:, 1:] == bounds[:, :1]).all(axis=-1))
+    if i.size:
+        other = np.ascontiguousarray(samples[rows[i], j + 1]).view(np.uint8).reshape(i.size, -1)
+        first = np.ascontiguousarray(samples[rows[i], 0]).view(np.uint8).reshape(i.size, -1)
+        repeat[i, j + 1] = (other == first).all(axis=1)
+    return repeat
+
+
 class NoRouteError(InputError):
     """The ego stands on no lane it could drive."""
 
@@ -334,8 +349,9 @@ class P4PPlanner:
         road level), run on the agents whose samples come near the plan at all
         (``geometry.rows_that_may_meet``; the others cannot touch it), whose samples alone are
         made boxes, prepared for the test as trajectories of one size each
-        (``BoxTrajectories.of_one_size``, their bounding boxes from the centres' bounds): the
-        answers of the test on all of them, to the bit. ``sample_centres``: the samples' x and y,
+        (``BoxTrajectories.of_one_size``, their bounding boxes from the centres' bounds), less the
+        samples that repeat their agent's first bit for bit (``samples_repeating_the_first``:
+        they get its answers): the answers of the test on all of them, to the bit. ``sample_centres``: the samples' x and y,
         ``(N, K*H)`` each, and ``sample_bounds``: their ``geometry.centre_bounds`` ``(N, 4)``, when
         the caller has them."""
         samples = prediction.samples
@@ -348,18 +364,32 @@ class P4PPlanner:
             near = np.flatnonzero(rows_whose_centres_may_meet(ego_boxes, sample_bounds, radius))
         overlap = np.zeros(samples.shape[:2], dtype=bool)
         first = np.full(samples.shape[:2], -1, dtype=np.int64)
-        if near.size:
-            boxes = (trajectory_boxes(samples[near], agent_lengths_m[near, None], agent_widths_m[near, None])
-                     if sample_boxes is None else sample_boxes[near])
-            k = samples.shape[1]
-            # One trajectory per (agent, sample), in the (agent, sample) order of the answers.
-            per_sample = centre_bounds(x[near].reshape(near.size * k, -1), y[near].reshape(near.size * k, -1))
-            prepared = BoxTrajectories.of_one_size(boxes.reshape((-1,) + boxes.shape[2:]), per_sample)
-            road_z = None if agent_road_z_m is None else np.repeat(agent_road_z_m[near], k)
-            part = overlap_at_one_level(self.road_levels, trajectories_overlap_same_time, ego_boxes, prepared,
-                                        ego_road_z_m, road_z, swept=True)
-            overlap[near] = part.overlap.reshape(near.size, k)
-            first[near] = part.first_step.reshape(near.size, k)
+        if near.size == 0:
+            return SameTimeOverlap(overlap, first)
+        k = samples.shape[1]
+        # Each (agent, sample) of the near agents is one trajectory, in the order of the answers;
+        # a sample that repeats its agent's first (a standing agent's) is not tested again.
+        bounds = centre_bounds(x[near].reshape(near.size * k, -1), y[near].reshape(near.size * k, -1))
+        repeat = samples_repeating_the_first(samples, near, bounds.reshape(near.size, k, 4))
+        own = np.flatnonzero(~repeat.ravel())
+        flat = (near[:, None] * k + np.arange(k)).ravel()[own]  # rows of the (N * K) samples
+        agent = near[own // k]
+        if sample_boxes is None:
+            boxes = trajectory_boxes(np.take(samples.reshape((-1,) + samples.shape[2:]), flat, axis=0),
+                                     agent_lengths_m[agent], agent_widths_m[agent])
+        else:
+            boxes = np.take(sample_boxes.reshape((-1,) + sample_boxes.shape[2:]), flat, axis=0)
+        prepared = BoxTrajectories.of_one_size(boxes, bounds[own])
+        part = overlap_at_one_level(self.road_levels, trajectories_overlap_same_time, ego_boxes, prepared,
+                                    ego_road_z_m, None if agent_road_z_m is None else agent_road_z_m[agent],
+                                    swept=True)
+        near_overlap = np.zeros(near.size * k, dtype=bool)
+        near_first = np.full(near.size * k, -1, dtype=np.int64)
+        near_overlap[own], near_first[own] = part.overlap, part.first_step
+        near_overlap, near_first = near_overlap.reshape(near.size, k), near_first.reshape(near.size, k)
+        # Identical trajectories (and the same agent's road under them) give identical answers.
+        overlap[near] = np.where(repeat, near_overlap[:, :1], near_overlap)
+        first[near] = np.where(repeat, near_first[:, :1], near_first)
         return SameTimeOverlap(overlap, first)
 
     def compute_planner_trajectory(

@@ -392,9 +392,8 @@ class ClosedLoop:
         road_z = self._road_z_m(t - 1)  # None on a flat map
         # The planner and the step record each make boxes of the samples they need (those near
         # the plan): most of a busy scene's samples are far from it. Which those are, both find
-        # from the samples' centres, made once.
-        # Their bounds per agent (the planner's broad phase, the record's choice of agents)
-        # likewise.
+        # from the bounds of each agent's sample centres, made once (and the planner's boxes'
+        # bounds from the centres).
         centres = _sample_centres(prediction.samples) if prediction.agent_ids.size else None
         bounds = None if centres is None else _sample_bounds(centres)
         plan = self.planner.compute_planner_trajectory(
