@@ -82,21 +82,20 @@ def test_prepared_samples_at_one_level_are_the_plain_test():
     """On a bundled two-level scene, standing plans (at agents' boxes now) against everyone's
     logged futures: ``overlap_at_one_level`` of the prepared boxes (the planner's) answers as of
     the plain boxes, heights taking some 2-D hits out."""
-    from p4p_sumo.scenario import StateColumn, agent_sizes
+    from p4p_sumo.scenario import agent_sizes
     from p4p_sumo.simulation.runner import prepare_scenario
     from p4p_sumo.trajectory import HORIZON_STEPS
 
     scenario, _ = prepare_scenario(None, "81feac7c119c82b1")
     levels = road_levels.RoadLevels.for_scenario(scenario)
     tracks = scenario.tracks
-    lengths, widths = agent_sizes(tracks)
     start = 10
-    states = tracks.states[:, start:start + HORIZON_STEPS]
-    valid = tracks.valid[:, start:start + HORIZON_STEPS]
-    boxes = np.stack([states[..., StateColumn.X], states[..., StateColumn.Y], states[..., StateColumn.HEADING],
-                      np.broadcast_to(lengths[:, None], valid.shape), np.broadcast_to(widths[:, None], valid.shape)],
-                     axis=-1)
-    boxes = np.where(valid[..., None], boxes, np.nan)
+    window = slice(start, start + HORIZON_STEPS)
+    boxes = geometry.boxes_from_states(tracks.states[:, window])  # logged futures, one box size per track
+    boxes[..., geometry.BoxColumn.LENGTH], boxes[..., geometry.BoxColumn.WIDTH] = (
+        size[:, None] for size in agent_sizes(tracks))
+    valid = tracks.valid[:, window]
+    boxes[~valid] = np.nan
     road_z = road_levels.road_z_under_m(tracks.states[:, start])
     prepared = BoxTrajectories.of_one_size(boxes)
     moving = np.flatnonzero(valid.all(axis=1))[:25]
