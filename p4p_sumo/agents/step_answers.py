@@ -21,8 +21,9 @@ import numpy as np
 
 
 def input_bytes(*arrays: np.ndarray | None) -> tuple[tuple | None, ...]:
-    """A key of the exact bits (and shapes) of a test's input arrays (None stays None)."""
-    return tuple(None if a is None else (np.shape(a), np.ascontiguousarray(a).tobytes()) for a in arrays)
+    """A key of the exact bits (with dtypes and shapes) of a test's input arrays (None stays None)."""
+    return tuple(None if a is None else (np.asarray(a).dtype.str, np.shape(a), np.ascontiguousarray(a).tobytes())
+                 for a in arrays)
 
 
 class StepAnswers:

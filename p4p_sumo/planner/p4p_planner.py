@@ -411,7 +411,8 @@ class P4PPlanner:
         With ``road_levels``, ``ego_road_z_m`` and ``agent_road_z_m`` ``(N,)`` (the road under
         each now), a sample that touches the plan only on another level is no hit.
         ``sample_boxes``: ``trajectory_boxes`` of the samples at those sizes, when the caller has
-        built them already (the loop builds them once a step for the planner and the step record).
+        built them already (the loop does not: most samples of a busy scene are far from the plan,
+        so it passes their centres and bounds, and the boxes of the near ones are built here).
         ``sample_centres``: the samples' x and y as ``(N, K*H)`` slabs, when the caller has made
         them (the loop makes them once a step for the planner and the step record).
         ``sample_bounds``: ``geometry.centre_bounds`` ``(N, 4)`` of each agent's samples, likewise
