@@ -851,11 +851,23 @@ def _block_bounds(boxes: np.ndarray, radius_m: np.ndarray, steps: np.ndarray) ->
     left_out = ~np.asarray(steps, dtype=bool)
     for plane in part:
         np.putmask(plane, left_out, np.inf)
-    columns = ends.reshape(-1, _BLOCK_STEPS)
-    low = np.minimum(columns[:, 0], columns[:, 1])
-    for k in range(2, _BLOCK_STEPS):
-        np.minimum(low, columns[:, k], out=low)
+    low = least_over_columns(ends.reshape(-1, _BLOCK_STEPS))
     return np.moveaxis(low.reshape(4, n, padded // _BLOCK_STEPS), 0, -1)
+
+
+def least_over_columns(values: np.ndarray) -> np.ndarray:
+    """``(U,)``: the least of each row of ``values`` ``(U, S)`` (``S`` >= 1, a block's few steps),
+    as a chain of ``np.minimum`` over its columns. A minimum is exact whatever the order (NaN
+    wins either way), so these are the bits of ``values.min(axis=1)``, for a fraction of its
+    cost on a short axis (numpy's reduction then costs per output row; the chain is ``S - 1``
+    elementwise passes). The block bounds of the any-time test and of the metrics' crossing
+    search both take their block minima here."""
+    if values.shape[1] == 1:
+        return values[:, 0].copy()
+    low = np.minimum(values[:, 0], values[:, 1])
+    for k in range(2, values.shape[1]):
+        np.minimum(low, values[:, k], out=low)
+    return low
 
 
 class _AxisFrames(NamedTuple):
@@ -977,13 +989,9 @@ def _block_rectangles(boxes: np.ndarray, steps: np.ndarray, used: np.ndarray | N
 
 def _least_over_block(values: np.ndarray, left_out: np.ndarray) -> np.ndarray:
     """``(U,)``: the least of each row of ``values`` ``(U, 8)`` over the steps not ``left_out``
-    (+inf where all are), by a chain of ``np.minimum`` over the 8 columns (exact in any order;
-    a reduction over a short last axis costs several times more). ``values`` is overwritten."""
+    (+inf where all are; ``least_over_columns``). ``values`` is overwritten."""
     np.putmask(values, left_out, np.inf)
-    least = np.minimum(values[:, 0], values[:, 1])
-    for k in range(2, values.shape[1]):
-        np.minimum(least, values[:, k], out=least)
-    return least
+    return least_over_columns(values)
 
 
 def _apart_from_block_rectangle_on_axes_of_a(rects: np.ndarray, frames: _AxisFrames, first_a: np.ndarray,

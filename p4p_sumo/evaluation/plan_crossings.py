@@ -30,7 +30,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from p4p_sumo.geometry import BOX_DIM, TOUCH_TOLERANCE_M, BoxColumn, boxes_overlap, vertically_apart
+from p4p_sumo.geometry import BOX_DIM, TOUCH_TOLERANCE_M, BoxColumn, boxes_overlap, least_over_columns, vertically_apart
 
 #: Steps per block of the block broad phase.
 BLOCK_STEPS = 8
@@ -132,22 +132,12 @@ def _side(boxes: np.ndarray, ok: np.ndarray, z_m: np.ndarray | None, radius: np.
     with np.errstate(invalid="ignore"):
         for column, ends in enumerate((x - radius, y - radius, -(x + radius), -(y + radius))):
             np.copyto(ends, np.inf, where=~ok)
-            bounds[..., column] = _block_minima(ends.reshape(n, -1, BLOCK_STEPS))
+            bounds[..., column] = least_over_columns(ends.reshape(-1, BLOCK_STEPS)).reshape(n, -1)
     rows = boxes.reshape(-1, BOX_DIM)
     heading = rows[:, BoxColumn.HEADING]
     return _Side(rows, np.ascontiguousarray(x).ravel(), np.ascontiguousarray(y).ravel(), radius.ravel(), z.ravel(),
                  np.cos(heading), np.sin(heading), 0.5 * rows[:, BoxColumn.LENGTH], 0.5 * rows[:, BoxColumn.WIDTH],
                  ok, repeat, bounds, t, block_width)
-
-
-def _block_minima(values: np.ndarray) -> np.ndarray:
-    """``(..., B)`` minima of ``values`` ``(..., B, S)`` over the last axis, as a tree of pairwise
-    ``np.minimum`` (a reduction over a short axis costs numpy far more)."""
-    while values.shape[-1] > 1:
-        half = values.shape[-1] // 2
-        low = np.minimum(values[..., :half], values[..., half : 2 * half])
-        values = np.concatenate([low, values[..., 2 * half :]], axis=-1) if values.shape[-1] % 2 else low
-    return values[..., 0]
 
 
 def _taking_part(side: _Side, of: np.ndarray, steps: np.ndarray | None) -> np.ndarray:

@@ -117,15 +117,10 @@ def _near_plan(plan_boxes: np.ndarray, samples: np.ndarray, lengths_m: np.ndarra
     reach = 0.5 * np.hypot(plan_boxes[0, BoxColumn.LENGTH], plan_boxes[0, BoxColumn.WIDTH])
     lo = plan_boxes[:, :2].min(axis=0) - reach
     hi = plan_boxes[:, :2].max(axis=0) + reach
+    if bounds is None:
+        bounds = _sample_bounds(_sample_centres(samples) if centres is None else centres)
     s_reach = (0.5 * np.hypot(lengths_m, widths_m))[:, None]
-    if bounds is not None:
-        s_lo, s_hi = bounds[:, :2] - s_reach, bounds[:, 2:] + s_reach
-    else:
-        # One contiguous (N, K*H) slab per coordinate: reducing it is several times faster than
-        # reducing the interleaved (N, K*H, 2) copy over its middle axis.
-        x, y = _sample_centres(samples) if centres is None else centres
-        s_lo = np.stack([x.min(axis=1), y.min(axis=1)], axis=1) - s_reach
-        s_hi = np.stack([x.max(axis=1), y.max(axis=1)], axis=1) + s_reach
+    s_lo, s_hi = bounds[:, :2] - s_reach, bounds[:, 2:] + s_reach
     return np.all((s_lo <= hi) & (s_hi >= lo), axis=1)
 
 
