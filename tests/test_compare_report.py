@@ -256,3 +256,46 @@ def test_table_ii_shows_standing_false_alarms_pooled_over_alarms_beside_recall()
     column, count = header.index("standing false alarms"), header.index("standing alarms")
     assert cells[0][column].startswith("50.00%") and cells[0][count] == "6"
     assert cells[1][column] == "n/a" and cells[1][count] == "0"
+
+
+def test_plots_drawn_in_a_forked_child_are_the_bytes_of_drawing_both_here(tmp_path, monkeypatch):
+    from p4p_sumo.report import plots
+
+    rows = [_row(sid, p, recall=(r, 2), collision=c, progress=g) for sid, r, c, g in
+            (("a", 0.5, 0.0, 12.0), ("b", 1.0, 1.0, 3.0), ("c", 0.0, 0.0, 30.0)) for p in ("cv", "p4p")]
+    latest = _latest(rows)
+    c = tables.compare(latest, ["a", "b", "c"], ["cv", "p4p"], [0], resamples=50)
+    here = tmp_path / "here"
+    here.mkdir()
+    plots.plot_metrics(c, here / "m.png")
+    plots.plot_per_scenario(c, latest, here / "p.png")
+
+    forks = []
+    real_fork = plots.os.fork
+    monkeypatch.setattr(plots.os, "fork", lambda: forks.append(1) or real_fork())
+    plots.plot_comparison(c, latest, tmp_path / "m.png", tmp_path / "p.png")
+    assert forks, "one thread on POSIX: the per-scenario plot is drawn in a child"
+    assert (tmp_path / "m.png").read_bytes() == (here / "m.png").read_bytes()
+    assert (tmp_path / "p.png").read_bytes() == (here / "p.png").read_bytes()
+
+    # A child that fails (here: a per-scenario plot that cannot be written by the child, as the
+    # file's directory is missing until the parent makes it) leaves the plot to this process.
+    missing = tmp_path / "later"
+    real_plot = plots.plot_per_scenario
+
+    def plot_once_the_directory_exists(c_, latest_, path):
+        if plots.os.getpid() == parent:
+            path.parent.mkdir(exist_ok=True)
+        real_plot(c_, latest_, path)
+
+    parent = plots.os.getpid()
+    monkeypatch.setattr(plots, "plot_per_scenario", plot_once_the_directory_exists)
+    plots.plot_comparison(c, latest, tmp_path / "m2.png", missing / "p.png")
+    assert (missing / "p.png").read_bytes() == (here / "p.png").read_bytes()
+
+    # More than one thread running: no fork, the same files.
+    forks.clear()
+    monkeypatch.setattr(plots.threading, "active_count", lambda: 2)
+    plots.plot_comparison(c, latest, tmp_path / "m3.png", tmp_path / "p3.png")
+    assert not forks
+    assert (tmp_path / "p3.png").read_bytes() == (here / "p.png").read_bytes()

@@ -236,6 +236,16 @@ def _progress(disabled: bool):
     )
 
 
+def _prepare_plots() -> None:
+    """Import the plots' matplotlib (``report.plots.prepare``) while the last runs finish."""
+    try:
+        from p4p_sumo.report.plots import prepare
+
+        prepare()
+    except ImportError:  # pragma: no cover - matplotlib is a dependency; write_reports says it is missing
+        pass
+
+
 def write_reports(out_dir: Path, comparison, latest, selected_rows, settings_text: dict) -> list[Path]:
     """summary.md, summary.csv, per_scenario.csv and the plots; returns the files written."""
     from p4p_sumo.report import tables
@@ -247,13 +257,12 @@ def write_reports(out_dir: Path, comparison, latest, selected_rows, settings_tex
         (out_dir / name).write_text(text)
         written.append(out_dir / name)
     try:
-        from p4p_sumo.report.plots import plot_metrics, plot_per_scenario
+        from p4p_sumo.report.plots import plot_comparison
     except ImportError as exc:  # pragma: no cover - matplotlib is a dependency
         print(f"p4p-sumo: plots skipped: {exc}", file=sys.stderr)
         return written
     try:
-        plot_metrics(comparison, out_dir / "metrics.png")
-        plot_per_scenario(comparison, latest, out_dir / "per_scenario.png")
+        plot_comparison(comparison, latest, out_dir / "metrics.png", out_dir / "per_scenario.png")
     except ImportError as exc:
         print(f"p4p-sumo: plots skipped: {exc} (pip install matplotlib)", file=sys.stderr)
         return written
@@ -353,9 +362,14 @@ def _execute(args: argparse.Namespace, predictors: list[str], workers: int, pool
         progress = _progress(args.no_progress or args.json)
         with progress:
             task = progress.add_task("runs", total=len(todo), failed=0)
+            received, plots_prepared = 0, False
             try:
                 for row in rows:
                     store.append(row)
+                    received += 1
+                    if not plots_prepared and len(todo) - workers < received < len(todo):
+                        _prepare_plots()  # every run is out and a worker idle for good: its core is free
+                        plots_prepared = True
                     if row.get("status") != "ok":
                         failed += 1
                         progress.console.print(f"[red]failed[/red] {row['scenario_id']} {row['predictor']} "

@@ -11,6 +11,8 @@ PNG metadata carries no software version, so the same results give the same byte
 
 from __future__ import annotations
 
+import os
+import threading
 from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
@@ -30,6 +32,36 @@ def _pyplot():
     import matplotlib.pyplot as plt
 
     return plt
+
+
+def prepare() -> None:
+    """Import matplotlib now (about 0.6 s), ahead of the plots: ``compare`` calls this while its
+    last run is still going, on the core that run leaves free, instead of after it."""
+    _pyplot()
+
+
+def plot_comparison(c: Comparison, latest: Mapping[RunKey, Mapping[str, Any]], metrics_path: Path,
+                    per_scenario_path: Path) -> None:
+    """``plot_metrics`` and ``plot_per_scenario``, the second drawn in a forked child while this
+    process draws the first (they take about 1.0 and 0.4 s on this project's machine: the end of
+    a ``compare`` is this process alone, one core of two idle).
+
+    Forked only where that is safe: a POSIX ``fork`` and this process running one thread (a
+    fork copies the calling thread alone, so a lock another thread held would stay held in the
+    child). Drawing is deterministic, so the files are the bytes of drawing both here. A child
+    that fails leaves its plot to this process, which then raises what goes wrong."""
+    _pyplot()  # imported before the fork: the child has it
+    child = os.fork() if hasattr(os, "fork") and threading.active_count() == 1 else None
+    if child == 0:  # the child: draw, and leave without running this process's exit handlers
+        status = 1
+        try:
+            plot_per_scenario(c, latest, per_scenario_path)
+            status = 0
+        finally:
+            os._exit(status)
+    plot_metrics(c, metrics_path)
+    if child is None or os.waitpid(child, 0)[1] != 0:
+        plot_per_scenario(c, latest, per_scenario_path)
 
 
 def plot_metrics(c: Comparison, path: Path) -> None:
