@@ -72,9 +72,10 @@ def test_predictions_in_passes_equal_one_pass_bit_for_bit(kind, source, agents_p
     predictor.set_lane_map(LaneMap.from_road_map(scenario.road_map, predictor.features.scene_config()))
     obs = _observation(scenario)
     assert obs.scored_indices.size >= 2 * agents_per_pass
+    predictor._polyline_memo = None  # every pass computes all its polylines (tests/test_polyline_memo.py keeps some)
     calls: list[int] = []
     predict = predictor.net.predict
-    monkeypatch.setattr(predictor.net, "predict", lambda *t: calls.append(t[0].shape[0]) or predict(*t))
+    monkeypatch.setattr(predictor.net, "predict", lambda *t, **k: calls.append(t[0].shape[0]) or predict(*t, **k))
     monkeypatch.setattr(learned.forward_passes, "__defaults__", (10_000,))
     whole = predictor.compute_predicted_trajectories(obs)
     monkeypatch.setattr(learned.forward_passes, "__defaults__", (agents_per_pass,))

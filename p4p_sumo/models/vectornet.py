@@ -25,9 +25,13 @@ from __future__ import annotations
 
 import math
 from dataclasses import asdict, dataclass
+from typing import TYPE_CHECKING
 
 import torch
 from torch import nn
+
+if TYPE_CHECKING:
+    from p4p_sumo.models.polyline_memo import PolylineMemo
 
 #: Attention logit of a padded polyline: zero weight after the softmax.
 _MASKED = -1e4
@@ -145,8 +149,14 @@ class VectorNetEncoder(nn.Module):
             GlobalGraph(config.hidden_size, config.attention_heads) for _ in range(config.global_layers)
         )
 
-    def forward(self, vectors: torch.Tensor, vector_mask: torch.Tensor, polyline_mask: torch.Tensor) -> torch.Tensor:
-        x = self.subgraph(vectors, vector_mask) * polyline_mask.unsqueeze(-1)
+    def forward(self, vectors: torch.Tensor, vector_mask: torch.Tensor, polyline_mask: torch.Tensor,
+                memo: PolylineMemo | None = None) -> torch.Tensor:
+        """``memo``: the subgraph features of polylines seen at the last step taken from it (run
+        time; the same bits, ``polyline_memo``)."""
+        if memo is None:
+            x = self.subgraph(vectors, vector_mask) * polyline_mask.unsqueeze(-1)
+        else:
+            x = memo.features(self.subgraph, vectors, vector_mask, polyline_mask)
         for layer in self.global_graph:
             x = layer(x, polyline_mask)
         return x

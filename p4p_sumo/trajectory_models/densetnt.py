@@ -106,9 +106,10 @@ class DenseTNTNet(SceneNet):
         self.goal_head = deep_mlp(2 * h, h, 1)  # two hidden layers, as TNT's target head
         self.completion = TrajectoryCompletion(h)
 
-    def goal_logits(self, vectors, vector_mask, polyline_mask, candidates, candidate_mask):
-        """Agent feature ``(N, H)`` and masked goal logits ``(N, M)``."""
-        scene = self.encoder(vectors, vector_mask, polyline_mask)
+    def goal_logits(self, vectors, vector_mask, polyline_mask, candidates, candidate_mask, memo=None):
+        """Agent feature ``(N, H)`` and masked goal logits ``(N, M)`` (``memo``: a
+        ``models.polyline_memo.PolylineMemo``, the same bits)."""
+        scene = self.encoder(vectors, vector_mask, polyline_mask, memo)
         agent = scene[:, 0]
         # The per-goal layers run on the real goals only (a third of a batch's slots are padding);
         # the attention products need the (N, M) layout. Same function as running them on every
@@ -133,9 +134,10 @@ class DenseTNTNet(SceneNet):
         regression = trajectory_regression_loss(completed, future, future_valid, self.scale_m)
         return {"loss": goal + regression, "goal_cls": goal, "regression": regression}
 
-    def predict(self, vectors, vector_mask, polyline_mask, candidates, candidate_mask) -> tuple[torch.Tensor, torch.Tensor]:
+    def predict(self, vectors, vector_mask, polyline_mask, candidates, candidate_mask,
+                memo=None) -> tuple[torch.Tensor, torch.Tensor]:
         """``(N, 6, 80, 2)`` scaled trajectories, best first, and ``(N, 6)`` hit masses."""
-        agent, logits = self.goal_logits(vectors, vector_mask, polyline_mask, candidates, candidate_mask)
+        agent, logits = self.goal_logits(vectors, vector_mask, polyline_mask, candidates, candidate_mask, memo)
         probs = torch.softmax(logits, dim=1) * candidate_mask
         chosen, gains = select_goal_set(candidates[..., :2] * self.scale_m, probs, self.config.hit_radius_m)
         goals = torch.gather(candidates[..., :2], 1, chosen[..., None].expand(-1, -1, 2))

@@ -93,6 +93,7 @@ class LearnedTrajectoryPredictor(Predictor):
         self._lane_map: LaneMap | None = None
         self._candidate_map: CandidateMap | None = None
         self._frame_memo = FrameMemo()
+        self._polyline_memo = None  # a models.polyline_memo.PolylineMemo, made with the map (set_lane_map)
 
     @property
     def features(self):
@@ -108,6 +109,9 @@ class LearnedTrajectoryPredictor(Predictor):
         self._lane_map = lane_map
         self._candidate_map = CandidateMap.from_lane_map(lane_map, self.features.lane_candidate_spacing_m)
         self._frame_memo = FrameMemo()  # its kept rows are this map's
+        from p4p_sumo.models.polyline_memo import PolylineMemo
+
+        self._polyline_memo = PolylineMemo() if self.device == "cpu" else None  # ... and its polylines
 
     def compute_predicted_trajectories(self, observation: PredictionInput) -> Prediction:
         if self._lane_map is None:
@@ -130,9 +134,12 @@ class LearnedTrajectoryPredictor(Predictor):
         tensors = batch.tensors(self.device)
         local = np.empty((rows.size, NUM_SAMPLES, HORIZON_STEPS, 2))
         weights = np.empty((rows.size, NUM_SAMPLES))
+        memo = self._polyline_memo
+        if memo is not None:
+            memo.begin_step()
         with torch_inference(self.num_threads):
             for part in forward_passes(rows.size):
-                trajectories, scores = self.net.predict(*(t[part] for t in tensors))
+                trajectories, scores = self.net.predict(*(t[part] for t in tensors), memo=memo)
                 local[part] = (trajectories * self.net.scale_m).double().cpu().numpy()
                 weights[part] = scores.double().cpu().numpy()
         if near.all():  # the usual case: no fallback row, so no Constant Velocity prediction to overwrite

@@ -82,8 +82,8 @@ class TNTNet(SceneNet):
         self.score_head = mlp(2 * h, h, 1)
 
     # -- stages ------------------------------------------------------------------------------
-    def agent_feature(self, vectors, vector_mask, polyline_mask) -> torch.Tensor:
-        return self.encoder(vectors, vector_mask, polyline_mask)[:, 0]
+    def agent_feature(self, vectors, vector_mask, polyline_mask, memo=None) -> torch.Tensor:
+        return self.encoder(vectors, vector_mask, polyline_mask, memo)[:, 0]
 
     def targets(self, agent, candidates, candidate_mask) -> tuple[torch.Tensor, torch.Tensor]:
         """``(N, M)`` masked logits and ``(N, M, 2)`` offsets (scaled).
@@ -135,9 +135,11 @@ class TNTNet(SceneNet):
         return {"loss": total, "target_cls": cls, "offset": offset, "regression": regression, "scoring": scoring}
 
     # -- inference ---------------------------------------------------------------------------
-    def predict(self, vectors, vector_mask, polyline_mask, candidates, candidate_mask) -> tuple[torch.Tensor, torch.Tensor]:
-        """``(N, 6, 80, 2)`` scaled trajectories, best first, and ``(N, 6)`` ranking weights."""
-        agent = self.agent_feature(vectors, vector_mask, polyline_mask)
+    def predict(self, vectors, vector_mask, polyline_mask, candidates, candidate_mask,
+                memo=None) -> tuple[torch.Tensor, torch.Tensor]:
+        """``(N, 6, 80, 2)`` scaled trajectories, best first, and ``(N, 6)`` ranking weights
+        (``memo``: a ``models.polyline_memo.PolylineMemo``, the same bits)."""
+        agent = self.agent_feature(vectors, vector_mask, polyline_mask, memo)
         logits, offsets = self.targets(agent, candidates, candidate_mask)
         k = min(self.config.top_targets, logits.shape[1])
         top_logits, top = logits.topk(k, dim=1)
