@@ -9,7 +9,9 @@ batch (one forward pass per step), and the 6 selected trajectories become world-
 lane graph (``LaneMap.from_sumo_lane_graph``), built once per run, as the relation predictor
 does. The lane slots and lane candidates of agents that have not moved since the last step
 are kept from it (``features.FrameMemo``: the same values, without measuring the whole map
-again).
+again), and so are the encoder's subgraph features of the polylines fed at the last step
+(``models.polyline_memo.PolylineMemo``, keyed by the polylines' bytes: a standing agent's lanes
+and standing neighbours recur bit for bit; the same bits, the subgraph runs on the new ones).
 
 The other agents to predict (outside the rule, or beyond ``range_m`` when it is set: it bounds
 the cost per step on crowded scenes) get Constant Velocity samples, so the planner still sees
