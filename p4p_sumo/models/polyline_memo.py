@@ -18,10 +18,10 @@ empty ones (all vectors masked out) up to that, so no product has fewer than ten
 
 Keyed by the polyline's bytes (its ``V x D`` float32 vectors and ``V`` mask bytes), not by agent
 or slot, so whatever scene holds the polyline gets it. Bounded: only the polylines of the last
-step (``begin_step``) and of the current one are kept (about 1 KB each, a few MB on a busy
-step); a step more back added nothing in the bundled scenes (a standing agent's polylines
-recur at every step, so they stay kept). Scoped to one subgraph: fed another one, it starts
-afresh.
+step (``begin_step``) and of the current one are kept (about 1 KB each: up to 9 MB more at the peak
+of a 97-agent run); a step more back added next to nothing in the bundled scenes (a standing
+agent's polylines recur at every step, so they stay kept). Scoped to one subgraph: fed another
+one, it starts afresh; the predictor makes a new one with each lane map (each run).
 """
 
 from __future__ import annotations
@@ -64,15 +64,19 @@ class PolylineMemo:
     calls' own arrays (the step's batch, alive during that step anyway), not copies."""
 
     def __init__(self) -> None:
-        self._subgraph: torch.nn.Module | None = None
+        self._start(None)
+        self.polylines = 0  # real polylines fed and of them found kept (for measurements)
+        self.found = 0
+
+    def _start(self, subgraph: torch.nn.Module | None) -> None:
+        """Nothing kept, for ``subgraph``."""
+        self._subgraph = subgraph
         self._kept: list[_Call] = []  # the last step's calls
         self._sorted_hashes = np.zeros(0, dtype=np.int64)  # their real polylines' hashes, sorted
         self._sorted_call = np.zeros(0, dtype=np.int64)  # ... the call and flat slot of each
         self._sorted_slot = np.zeros(0, dtype=np.int64)
         self._step: list[_Call] = []  # this step's calls
         self._weights = np.zeros(0, dtype=np.int64)
-        self.polylines = 0  # real polylines fed and of them found kept (for measurements)
-        self.found = 0
 
     def begin_step(self) -> None:
         """The polylines of the step that ends now become the kept ones (the older are dropped)."""
@@ -88,8 +92,7 @@ class PolylineMemo:
         """``(B, P, V, D)`` float32 vectors, ``(B, P, V)`` and ``(B, P)`` masks (CPU) -> ``(B, P, H)``
         features (zeros for padded polylines), those of kept polylines taken from the memo."""
         if subgraph is not self._subgraph:
-            self.__init__()
-            self._subgraph = subgraph
+            self._start(subgraph)
         b, p, v, d = vectors.shape
         flat_vectors = vectors.reshape(b * p, v * d)
         flat_mask = vector_mask.reshape(b * p, v)
