@@ -9,7 +9,9 @@ batch (one forward pass per step), and the 6 selected trajectories become world-
 lane graph (``LaneMap.from_sumo_lane_graph``), built once per run, as the relation predictor
 does. The lane slots and lane candidates of agents that have not moved since the last step
 are kept from it (``features.FrameMemo``: the same values, without measuring the whole map
-again).
+again), and so are the encoder's subgraph features of the polylines fed at the last step
+(``models.polyline_memo.PolylineMemo``, keyed by the polylines' bytes: a standing agent's lanes
+and standing neighbours recur bit for bit; the same bits, the subgraph runs on the new ones).
 
 The other agents to predict (outside the rule, or beyond ``range_m`` when it is set: it bounds
 the cost per step on crowded scenes) get Constant Velocity samples, so the planner still sees
@@ -93,6 +95,7 @@ class LearnedTrajectoryPredictor(Predictor):
         self._lane_map: LaneMap | None = None
         self._candidate_map: CandidateMap | None = None
         self._frame_memo = FrameMemo()
+        self._polyline_memo = None  # a models.polyline_memo.PolylineMemo, made with the map (set_lane_map)
 
     @property
     def features(self):
@@ -108,6 +111,9 @@ class LearnedTrajectoryPredictor(Predictor):
         self._lane_map = lane_map
         self._candidate_map = CandidateMap.from_lane_map(lane_map, self.features.lane_candidate_spacing_m)
         self._frame_memo = FrameMemo()  # its kept rows are this map's
+        from p4p_sumo.models.polyline_memo import PolylineMemo
+
+        self._polyline_memo = PolylineMemo() if self.device == "cpu" else None  # ... and its polylines
 
     def compute_predicted_trajectories(self, observation: PredictionInput) -> Prediction:
         if self._lane_map is None:
@@ -130,9 +136,12 @@ class LearnedTrajectoryPredictor(Predictor):
         tensors = batch.tensors(self.device)
         local = np.empty((rows.size, NUM_SAMPLES, HORIZON_STEPS, 2))
         weights = np.empty((rows.size, NUM_SAMPLES))
+        memo = self._polyline_memo
+        if memo is not None:
+            memo.begin_step()
         with torch_inference(self.num_threads):
             for part in forward_passes(rows.size):
-                trajectories, scores = self.net.predict(*(t[part] for t in tensors))
+                trajectories, scores = self.net.predict(*(t[part] for t in tensors), memo=memo)
                 local[part] = (trajectories * self.net.scale_m).double().cpu().numpy()
                 weights[part] = scores.double().cpu().numpy()
         if near.all():  # the usual case: no fallback row, so no Constant Velocity prediction to overwrite
