@@ -400,6 +400,55 @@ def test_step_answers_live_for_their_step_and_the_next():
     assert answers.get(input_bytes(plan + 1)) is True and len(answers) == 1
 
 
+def test_batch_tests_the_nominal_plans_only_against_the_parties_before_them(monkeypatch):
+    """A busy bundled scene (344b8c549f39d0b2, about 20 agents re-planned at once): among the
+    plans of the batch (the ego's, then the nominal plans in planning order) only a nominal plan
+    against the ego's and those before it is tested (an agent's parties are the ego and the
+    agents planned before it): each plan against itself, the ego's against the others and each
+    against a later one are left out, half the pairs. Every answer an agent takes from the batch
+    is its party's and the test's (``test_batched_log_follower_test_matches_the_per_agent_test``
+    checks them against the per-agent test too)."""
+    in_batch = []
+    left_out = []  # per batch: (plans, the pairs among them left out)
+    plain_test = reactive.trajectories_overlap_same_time
+
+    def looked_at(traj_a, traj_b, *args, skip_pairs=None, **kwargs):
+        got = plain_test(traj_a, traj_b, *args, skip_pairs=skip_pairs, **kwargs)
+        if in_batch and skip_pairs is not None:
+            n = np.shape(traj_a)[0]
+            among = np.asarray(skip_pairs)[:, -n:]
+            left_out.append((n, among.copy()))
+            assert not np.asarray(skip_pairs)[:, :-n].any()  # every future tested
+            full = plain_test(traj_a, traj_b, *args, **kwargs)  # nothing left out
+            tested = ~np.asarray(skip_pairs)
+            np.testing.assert_array_equal(got.overlap[tested], full.overlap[tested])
+            np.testing.assert_array_equal(got.first_step[tested], full.first_step[tested])
+        return got
+
+    plain_batch = ReactivePolicy._batched_tests
+    taken = []
+
+    def batch(self, nominals, view):
+        in_batch.append(1)
+        try:
+            ego_hit, follower_hits, party_hits = plain_batch(self, nominals, view)
+        finally:
+            in_batch.pop()
+        order = list(nominals)
+        for i, a in enumerate(order):
+            assert list(party_hits[a]) == [self.context.ego_index, *order[:i]]  # its parties, in order
+            taken.append(sum(hit for _, hit, _ in party_hits[a].values()))
+        return ego_hit, follower_hits, party_hits
+
+    monkeypatch.setattr(reactive, "trajectories_overlap_same_time", looked_at)
+    monkeypatch.setattr(ReactivePolicy, "_batched_tests", batch)
+    scenario, network = prepare_scenario(None, "344b8c549f39d0b2")
+    run_prepared(scenario, network, RunOptions(predictor="cv", agents="reactive", max_steps=12))
+    assert len(left_out) >= 5 and max(n for n, _ in left_out) >= 10 and sum(taken) > 0
+    for n, among in left_out:
+        np.testing.assert_array_equal(among, ~np.tri(n, k=-1, dtype=bool))  # tested: below the diagonal
+
+
 def test_stop_plans_are_tested_only_against_plans_whose_bounding_boxes_meet_them(monkeypatch):
     """A busy bundled scene with queues (344b8c549f39d0b2): the test of a stop plan against the
     later agents' nominal plans passes the same-time test only the plans whose trajectory

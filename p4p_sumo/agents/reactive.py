@@ -711,7 +711,8 @@ class ReactivePolicy(AgentPolicy):
         Returns the ``(A,)`` ego result (``_newly_overlapping_the_ego``); agent -> ``(A,)``
         result against the log followers (``_log_follower_hits``' answer: cut to the followers
         after the test); agent -> party -> (the party's plan tested, overlap, first step), the
-        parties the ego and the other nominal plans: ``_yield_stop_points`` takes a party's
+        parties the ego and the nominal plans before the agent's (the only parties it has
+        among them; ``_test_against_stop`` adds the stops): ``_yield_stop_points`` takes a party's
         answer from here when the party's final plan is that plan, and tests the others (stops)
         itself. Per pair the test is the one those would run, to the bit (a pair's answer
         depends on its two trajectories only, and the broad phase drops only pairs that do not
@@ -724,20 +725,23 @@ class ReactivePolicy(AgentPolicy):
         boxes = view.batch.boxes[num_rows:]  # (n + 1, H, 5): the plans' rows of the batch
         # The tested futures, then the plans (the rows of one prepared batch, ``_observe``).
         futures = view.batch if nominals else view.future_boxes
-        # Each plan against itself (its own row among the plans) is never read: left untested.
-        itself = None
+        # Among the plans, only a nominal plan against those before it (the ego's first) is ever
+        # read: an agent's parties are the ego and the agents planned before it (``_plan_replanned``
+        # plans them in this order). The rest (each plan against itself, the ego's plan against
+        # the nominal plans, a plan against a later one: half the pairs) are left untested.
+        unread = None
         if nominals:
-            itself = np.zeros((boxes.shape[0], num_rows + boxes.shape[0]), dtype=bool)
-            itself[:, num_rows:] = np.eye(boxes.shape[0], dtype=bool)
+            unread = np.zeros((boxes.shape[0], num_rows + boxes.shape[0]), dtype=bool)
+            unread[:, num_rows:] = ~np.tri(boxes.shape[0], k=-1, dtype=bool)
         hits = trajectories_overlap_same_time(boxes[:, None], futures, swept=True,
-                                              skip_pairs=itself)  # (n + 1, rows [+ n + 1])
+                                              skip_pairs=unread)  # (n + 1, rows [+ n + 1])
         if view.road_z_m is not None:  # the 2-D hits again, with each side's road followed
             planners = [a for a, _ in plans]
             tested = np.r_[view.future_rows, planners] if nominals else view.future_rows
             hits = same_time_hits_at_one_level(self.levels, hits, boxes, view.road_z_m[planners], futures.boxes,
                                                futures.valid, view.road_z_m[tested])
         overlap, first = hits.overlap[:, num_rows:].tolist(), hits.first_step[:, num_rows:].tolist()
-        party_hits = {a: {b: (plan_b, overlap[i][j], first[i][j]) for j, (b, plan_b) in enumerate(plans) if b != a}
+        party_hits = {a: {b: (plan_b, overlap[i][j], first[i][j]) for j, (b, plan_b) in enumerate(plans[:i])}
                       for i, a in enumerate(nominals, start=1)}
         against_futures = view.per_agent(hits.overlap[:, :num_rows], hits.first_step[:, :num_rows])  # (n + 1, A)
         ego_hit = against_futures.overlap[0]
