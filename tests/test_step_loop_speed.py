@@ -449,6 +449,45 @@ def test_batch_tests_the_nominal_plans_only_against_the_parties_before_them(monk
         np.testing.assert_array_equal(among, ~np.tri(n, k=-1, dtype=bool))  # tested: below the diagonal
 
 
+def test_plans_that_hit_no_log_follower_do_not_look_for_the_followers(monkeypatch):
+    """344b8c549f39d0b2: almost no plan tested against the log followers in a batch hits one
+    (3 of 1551 in 80 steps); for those the stop points before followers and who is pulled in are
+    found without making the followers of the turn (``_log_followers``: a copy and two fancy
+    assignments per call, twice per agent), and where a plan does hit one the answers are those
+    of cutting to the followers first (``test_batched_log_follower_test_matches_the_per_agent_test``)."""
+    looked_up = []
+    plain_followers = ReactivePolicy._log_followers
+
+    def counting(self, view, also_not=()):
+        looked_up.append(1)
+        return plain_followers(self, view, also_not)
+
+    calls = []  # (method, whether its given hits hit anyone, how many times it made the followers)
+
+    def watched(name, plain, hits_of):
+        def method(self, *args):
+            before = len(looked_up)
+            got = plain(self, *args)
+            given = hits_of(args)
+            if given is not None:
+                calls.append((name, bool(given.any()), len(looked_up) - before))
+            return got
+        return method
+
+    stop_points = ReactivePolicy._log_follower_stop_points
+    pulled_in = ReactivePolicy._pulled_in
+    monkeypatch.setattr(ReactivePolicy, "_log_followers", counting)
+    monkeypatch.setattr(ReactivePolicy, "_log_follower_stop_points", watched(
+        "stop points", stop_points, lambda args: None if len(args) < 5 or args[4] is None else args[4].overlap))
+    monkeypatch.setattr(ReactivePolicy, "_pulled_in", watched(
+        "pulled in", pulled_in, lambda args: args[4] if len(args) >= 5 else None))
+    scenario, network = prepare_scenario(None, "344b8c549f39d0b2")
+    run_prepared(scenario, network, RunOptions(predictor="cv", agents="reactive", max_steps=12))
+    for name in ("stop points", "pulled in"):
+        missed = [made for method, hit, made in calls if method == name and not hit]
+        assert len(missed) >= 50 and not any(missed)  # many plans hit no follower: none made them
+
+
 def test_stop_plans_are_tested_only_against_plans_whose_bounding_boxes_meet_them(monkeypatch):
     """A busy bundled scene with queues (344b8c549f39d0b2): the test of a stop plan against the
     later agents' nominal plans passes the same-time test only the plans whose trajectory

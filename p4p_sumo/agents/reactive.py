@@ -781,13 +781,17 @@ class ReactivePolicy(AgentPolicy):
         this agent from behind is not braked for (braking makes it worse); ``_pulled_in``
         re-plans it instead. Also returns the ``(A,)`` followers the nominal plan overlaps.
         ``follower_hits``: the test of this plan made already, against a superset of the
-        followers (``_log_follower_hits``)."""
-        followers = self._log_followers(view)
-        if not followers.any():
-            return [], followers
+        followers (``_log_follower_hits``): cut to the followers of this turn, where it hits any
+        (it rarely does: 3 of 1551 plans on 344b8c549f39d0b2)."""
         if follower_hits is not None:
-            hits = SameTimeOverlap(follower_hits.overlap & followers, follower_hits.first_step)
+            overlap = follower_hits.overlap
+            if overlap.any():
+                overlap = overlap & self._log_followers(view)
+            hits = SameTimeOverlap(overlap, follower_hits.first_step)
         else:
+            followers = self._log_followers(view)
+            if not followers.any():
+                return [], followers
             rows = view.future_rows
             hits = self._overlap(trajectories_overlap_same_time, a, nominal, view.future_boxes.only(followers[rows]),
                                  rows, view.road_z_m, swept=True)
@@ -806,12 +810,14 @@ class ReactivePolicy(AgentPolicy):
         logs assumed ``a`` kept to its own, so they are re-planned too (breadth-first).
         ``followers_hit``: the log followers this same plan overlaps (the same swept test, row by
         row, on a superset of the rows: ``_plan_agent``, ``_log_follower_hits``), so the test is
-        not run again."""
+        not run again: of the followers it hits (rarely any: 11 of 1537 plans on
+        344b8c549f39d0b2), those still following their logs and not queued."""
+        if followers_hit is not None:
+            return [b for b in np.flatnonzero(followers_hit).tolist()
+                    if view.present[b] and b not in self.replanned and b not in queued]
         followers = self._log_followers(view, also_not=queued)
         if not followers.any():
             return []
-        if followers_hit is not None:
-            return [int(b) for b in np.flatnonzero(followers_hit & followers)]
         rows = view.future_rows
         pull = self._overlap(trajectories_overlap_same_time, a, plan, view.future_boxes.only(followers[rows]), rows,
                              view.road_z_m)
