@@ -488,48 +488,6 @@ def test_plans_that_hit_no_log_follower_do_not_look_for_the_followers(monkeypatc
         assert len(missed) >= 50 and not any(missed)  # many plans hit no follower: none made them
 
 
-def test_stop_plans_are_tested_only_against_plans_whose_bounding_boxes_meet_them(monkeypatch):
-    """A busy bundled scene with queues (344b8c549f39d0b2): the test of a stop plan against the
-    later agents' nominal plans passes the same-time test only the plans whose trajectory
-    bounding boxes meet the stop plan's (most do not: the test's own broad phase would drop them
-    whole), and every answer is the one of the test on all of them."""
-    from p4p_sumo.geometry import BoxTrajectories
-
-    inside = []  # while a stop is tested
-    passed = []  # (plans passed to the test, how many of them miss the stop plan's bounding box)
-    plain_test = reactive.trajectories_overlap_same_time
-
-    def looked_at(traj_a, traj_b, *args, **kwargs):
-        if inside:
-            bounds_a = BoxTrajectories.prepare(np.asarray(traj_a)[:, 0]).aabb
-            bounds_b = traj_b.aabb if isinstance(traj_b, BoxTrajectories) else BoxTrajectories.prepare(traj_b).aabb
-            passed.append((bounds_a.shape[0], int((~reactive._bounds_meet(bounds_a, bounds_b)).sum())))
-        return plain_test(traj_a, traj_b, *args, **kwargs)
-
-    stops = []
-    plain_stop = ReactivePolicy._test_against_stop
-
-    def stop_against_every_later_plan(self, b, stop_plan, later, nominals, party_hits, view):
-        inside.append(b)
-        try:
-            plain_stop(self, b, stop_plan, later, nominals, party_hits, view)
-        finally:
-            inside.pop()
-        movers = np.stack([self._boxes(a, nominals[a]) for a in later])
-        want = plain_test(movers[:, None], self._boxes(b, stop_plan)[None], swept=True)
-        assert [party_hits[a][b][1:] for a in later] == list(zip(want.overlap[:, 0].tolist(),
-                                                                 want.first_step[:, 0].tolist()))
-        stops.append((len(later), int(want.overlap.sum())))
-
-    monkeypatch.setattr(reactive, "trajectories_overlap_same_time", looked_at)
-    monkeypatch.setattr(ReactivePolicy, "_test_against_stop", stop_against_every_later_plan)
-    scenario, network = prepare_scenario(None, "344b8c549f39d0b2")
-    run_prepared(scenario, network, RunOptions(predictor="cv", agents="reactive", max_steps=20))
-    assert len(stops) >= 20 and sum(hits for _, hits in stops) > 0  # stops that later plans run into
-    assert passed and all(missing == 0 for _, missing in passed)  # none passed that misses the stop
-    assert sum(tested for tested, _ in passed) < 0.5 * sum(later for later, _ in stops)  # most miss it
-
-
 def test_answers_kept_from_the_step_before_are_the_tests_answers(monkeypatch):
     """A bundled scene with standing queues (fe76ff5624923259): the stop-plan tests, the "on
     my path ahead" tests and the stop plans whose inputs are bit for bit the step before's take

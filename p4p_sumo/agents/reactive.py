@@ -127,8 +127,6 @@ class _StepView:
     #: (n + 1 + m, HORIZON_STEPS, 5): ``future_boxes``, then the ego's plan and the
     #: m nominal plans of the agents re-planned before this step, prepared together
     batch: BoxTrajectories
-    #: agent -> the row of its nominal plan in ``batch`` (the agents re-planned before this step)
-    nominal_rows: dict[int, int]
     #: (A,) height of the road under each box at step - 1 (None on a flat map: overlaps are 2-D)
     road_z_m: np.ndarray | None = None
 
@@ -142,15 +140,6 @@ class _StepView:
         whole_overlap[..., self.future_rows] = overlap
         whole_first[..., self.future_rows] = first_step
         return SameTimeOverlap(whole_overlap, whole_first)
-
-
-def _bounds_meet(aabb_a: np.ndarray, aabb_b: np.ndarray) -> np.ndarray:
-    """``(...)`` bool: do trajectory bounding boxes ``aabb_a`` and ``aabb_b`` (``(..., 4)`` = xmin,
-    ymin, xmax, ymax, broadcast; ``BoxTrajectories.aabb``) intersect? The comparisons of
-    ``trajectories_overlap_same_time``'s broad phase: a pair whose boxes do not meet is no
-    overlap there (first step -1), so a caller that drops it first gets the test's answer."""
-    return ((aabb_a[..., 0] <= aabb_b[..., 2]) & (aabb_b[..., 0] <= aabb_a[..., 2])
-            & (aabb_a[..., 1] <= aabb_b[..., 3]) & (aabb_b[..., 1] <= aabb_a[..., 3]))
 
 
 def _logged_path(states: np.ndarray, valid: np.ndarray, start: int, now_xy: np.ndarray, heading: float) -> Path:
@@ -471,7 +460,6 @@ class ReactivePolicy(AgentPolicy):
             future_valid=future_valid,
             future_boxes=BoxTrajectories(*(part[:rows.size] for part in batch)),
             batch=batch,
-            nominal_rows={a: k for k, a in enumerate(nominals, start=rows.size + 1)},
             road_z_m=None if self.levels is None else road_z_under_m(now),
         )
 
@@ -587,26 +575,13 @@ class ReactivePolicy(AgentPolicy):
         plan's test against the log followers waits for the batch of all stop plans
         (``_log_follower_hits``): nothing planned before the queue needs it. A pair whose two
         plans (and heights) are bit for bit those of a pair tested the step before takes that
-        answer (``StepAnswers``: in a standing queue most of them are). A later plan whose
-        bounding box misses the stop plan's (the test's own broad phase, ``_bounds_meet``, on the
-        boxes prepared once a step) meets it nowhere: no overlap, with no key made and no test
-        run (on 344b8c549f39d0b2 three in four of them)."""
+        answer (``StepAnswers``: in a standing queue most of them are)."""
         road_z_m = view.road_z_m
-        stop = BoxTrajectories.prepare(self._boxes(b, stop_plan)[None])
-        near = _bounds_meet(view.batch.aabb[[view.nominal_rows[a] for a in later]], stop.aabb)  # (m,)
-        candidates = []
-        for a, meets in zip(later, near.tolist()):
-            if meets:
-                candidates.append(a)
-            else:
-                party_hits[a][b] = (stop_plan, False, -1)
-        if not candidates:
-            return
         stop_key = self._boxes_key(b, stop_plan)
         keys = [(self._boxes_key(a, nominals[a]), stop_key, *input_bytes(None if road_z_m is None else road_z_m[[a, b]]))
-                for a in candidates]
+                for a in later]
         untested = []
-        for a, key in zip(candidates, keys):
+        for a, key in zip(later, keys):
             known = self._stop_answers.get(key)  # the same two plans tested the step before (queues)
             if known is None:
                 untested.append(a)
@@ -615,13 +590,14 @@ class ReactivePolicy(AgentPolicy):
         if not untested:
             return
         movers = np.stack([self._boxes(a, nominals[a]) for a in untested])  # (m, H, 5)
-        hit = trajectories_overlap_same_time(movers[:, None], stop, swept=True)  # (m, 1)
+        stop_boxes = self._boxes(b, stop_plan)[None]
+        hit = trajectories_overlap_same_time(movers[:, None], stop_boxes, swept=True)  # (m, 1)
         if road_z_m is not None:
-            hit = same_time_hits_at_one_level(self.levels, hit, movers, road_z_m[untested], stop.boxes, None,
+            hit = same_time_hits_at_one_level(self.levels, hit, movers, road_z_m[untested], stop_boxes, None,
                                               road_z_m[[b]])
         overlap, first = hit.overlap[:, 0].tolist(), hit.first_step[:, 0].tolist()
         answers = dict(zip(untested, zip(overlap, first)))
-        for a, key in zip(candidates, keys):
+        for a, key in zip(later, keys):
             if a in answers:
                 self._stop_answers.put(key, answers[a])
                 party_hits[a][b] = (stop_plan, *answers[a])
