@@ -400,6 +400,94 @@ def test_step_answers_live_for_their_step_and_the_next():
     assert answers.get(input_bytes(plan + 1)) is True and len(answers) == 1
 
 
+def test_batch_tests_the_nominal_plans_only_against_the_parties_before_them(monkeypatch):
+    """A busy bundled scene (344b8c549f39d0b2, about 20 agents re-planned at once): among the
+    plans of the batch (the ego's, then the nominal plans in planning order) only a nominal plan
+    against the ego's and those before it is tested (an agent's parties are the ego and the
+    agents planned before it): each plan against itself, the ego's against the others and each
+    against a later one are left out, half the pairs. Every answer an agent takes from the batch
+    is its party's and the test's (``test_batched_log_follower_test_matches_the_per_agent_test``
+    checks them against the per-agent test too)."""
+    in_batch = []
+    left_out = []  # per batch: (plans, the pairs among them left out)
+    plain_test = reactive.trajectories_overlap_same_time
+
+    def looked_at(traj_a, traj_b, *args, skip_pairs=None, **kwargs):
+        got = plain_test(traj_a, traj_b, *args, skip_pairs=skip_pairs, **kwargs)
+        if in_batch and skip_pairs is not None:
+            n = np.shape(traj_a)[0]
+            among = np.asarray(skip_pairs)[:, -n:]
+            left_out.append((n, among.copy()))
+            assert not np.asarray(skip_pairs)[:, :-n].any()  # every future tested
+            full = plain_test(traj_a, traj_b, *args, **kwargs)  # nothing left out
+            tested = ~np.asarray(skip_pairs)
+            np.testing.assert_array_equal(got.overlap[tested], full.overlap[tested])
+            np.testing.assert_array_equal(got.first_step[tested], full.first_step[tested])
+        return got
+
+    plain_batch = ReactivePolicy._batched_tests
+    taken = []
+
+    def batch(self, nominals, view):
+        in_batch.append(1)
+        try:
+            ego_hit, follower_hits, party_hits = plain_batch(self, nominals, view)
+        finally:
+            in_batch.pop()
+        order = list(nominals)
+        for i, a in enumerate(order):
+            assert list(party_hits[a]) == [self.context.ego_index, *order[:i]]  # its parties, in order
+            taken.append(sum(hit for _, hit, _ in party_hits[a].values()))
+        return ego_hit, follower_hits, party_hits
+
+    monkeypatch.setattr(reactive, "trajectories_overlap_same_time", looked_at)
+    monkeypatch.setattr(ReactivePolicy, "_batched_tests", batch)
+    scenario, network = prepare_scenario(None, "344b8c549f39d0b2")
+    run_prepared(scenario, network, RunOptions(predictor="cv", agents="reactive", max_steps=12))
+    assert len(left_out) >= 5 and max(n for n, _ in left_out) >= 10 and sum(taken) > 0
+    for n, among in left_out:
+        np.testing.assert_array_equal(among, ~np.tri(n, k=-1, dtype=bool))  # tested: below the diagonal
+
+
+def test_plans_that_hit_no_log_follower_do_not_look_for_the_followers(monkeypatch):
+    """344b8c549f39d0b2: almost no plan tested against the log followers in a batch hits one
+    (3 of 1551 in 80 steps); for those the stop points before followers and who is pulled in are
+    found without making the followers of the turn (``_log_followers``: a copy and two fancy
+    assignments per call, twice per agent), and where a plan does hit one the answers are those
+    of cutting to the followers first (``test_batched_log_follower_test_matches_the_per_agent_test``)."""
+    looked_up = []
+    plain_followers = ReactivePolicy._log_followers
+
+    def counting(self, view, also_not=()):
+        looked_up.append(1)
+        return plain_followers(self, view, also_not)
+
+    calls = []  # (method, whether its given hits hit anyone, how many times it made the followers)
+
+    def watched(name, plain, hits_of):
+        def method(self, *args):
+            before = len(looked_up)
+            got = plain(self, *args)
+            given = hits_of(args)
+            if given is not None:
+                calls.append((name, bool(given.any()), len(looked_up) - before))
+            return got
+        return method
+
+    stop_points = ReactivePolicy._log_follower_stop_points
+    pulled_in = ReactivePolicy._pulled_in
+    monkeypatch.setattr(ReactivePolicy, "_log_followers", counting)
+    monkeypatch.setattr(ReactivePolicy, "_log_follower_stop_points", watched(
+        "stop points", stop_points, lambda args: None if len(args) < 5 or args[4] is None else args[4].overlap))
+    monkeypatch.setattr(ReactivePolicy, "_pulled_in", watched(
+        "pulled in", pulled_in, lambda args: args[4] if len(args) >= 5 else None))
+    scenario, network = prepare_scenario(None, "344b8c549f39d0b2")
+    run_prepared(scenario, network, RunOptions(predictor="cv", agents="reactive", max_steps=12))
+    for name in ("stop points", "pulled in"):
+        missed = [made for method, hit, made in calls if method == name and not hit]
+        assert len(missed) >= 50 and not any(missed)  # many plans hit no follower: none made them
+
+
 def test_answers_kept_from_the_step_before_are_the_tests_answers(monkeypatch):
     """A bundled scene with standing queues (fe76ff5624923259): the stop-plan tests, the "on
     my path ahead" tests and the stop plans whose inputs are bit for bit the step before's take

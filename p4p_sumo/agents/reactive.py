@@ -687,7 +687,8 @@ class ReactivePolicy(AgentPolicy):
         Returns the ``(A,)`` ego result (``_newly_overlapping_the_ego``); agent -> ``(A,)``
         result against the log followers (``_log_follower_hits``' answer: cut to the followers
         after the test); agent -> party -> (the party's plan tested, overlap, first step), the
-        parties the ego and the other nominal plans: ``_yield_stop_points`` takes a party's
+        parties the ego and the nominal plans before the agent's (the only parties it has
+        among them; ``_test_against_stop`` adds the stops): ``_yield_stop_points`` takes a party's
         answer from here when the party's final plan is that plan, and tests the others (stops)
         itself. Per pair the test is the one those would run, to the bit (a pair's answer
         depends on its two trajectories only, and the broad phase drops only pairs that do not
@@ -700,20 +701,23 @@ class ReactivePolicy(AgentPolicy):
         boxes = view.batch.boxes[num_rows:]  # (n + 1, H, 5): the plans' rows of the batch
         # The tested futures, then the plans (the rows of one prepared batch, ``_observe``).
         futures = view.batch if nominals else view.future_boxes
-        # Each plan against itself (its own row among the plans) is never read: left untested.
-        itself = None
+        # Among the plans, only a nominal plan against those before it (the ego's first) is ever
+        # read: an agent's parties are the ego and the agents planned before it (``_plan_replanned``
+        # plans them in this order). The rest (each plan against itself, the ego's plan against
+        # the nominal plans, a plan against a later one: half the pairs) are left untested.
+        unread = None
         if nominals:
-            itself = np.zeros((boxes.shape[0], num_rows + boxes.shape[0]), dtype=bool)
-            itself[:, num_rows:] = np.eye(boxes.shape[0], dtype=bool)
+            unread = np.zeros((boxes.shape[0], num_rows + boxes.shape[0]), dtype=bool)
+            unread[:, num_rows:] = ~np.tri(boxes.shape[0], k=-1, dtype=bool)
         hits = trajectories_overlap_same_time(boxes[:, None], futures, swept=True,
-                                              skip_pairs=itself)  # (n + 1, rows [+ n + 1])
+                                              skip_pairs=unread)  # (n + 1, rows [+ n + 1])
         if view.road_z_m is not None:  # the 2-D hits again, with each side's road followed
             planners = [a for a, _ in plans]
             tested = np.r_[view.future_rows, planners] if nominals else view.future_rows
             hits = same_time_hits_at_one_level(self.levels, hits, boxes, view.road_z_m[planners], futures.boxes,
                                                futures.valid, view.road_z_m[tested])
         overlap, first = hits.overlap[:, num_rows:].tolist(), hits.first_step[:, num_rows:].tolist()
-        party_hits = {a: {b: (plan_b, overlap[i][j], first[i][j]) for j, (b, plan_b) in enumerate(plans) if b != a}
+        party_hits = {a: {b: (plan_b, overlap[i][j], first[i][j]) for j, (b, plan_b) in enumerate(plans[:i])}
                       for i, a in enumerate(nominals, start=1)}
         against_futures = view.per_agent(hits.overlap[:, :num_rows], hits.first_step[:, :num_rows])  # (n + 1, A)
         ego_hit = against_futures.overlap[0]
@@ -753,13 +757,17 @@ class ReactivePolicy(AgentPolicy):
         this agent from behind is not braked for (braking makes it worse); ``_pulled_in``
         re-plans it instead. Also returns the ``(A,)`` followers the nominal plan overlaps.
         ``follower_hits``: the test of this plan made already, against a superset of the
-        followers (``_log_follower_hits``)."""
-        followers = self._log_followers(view)
-        if not followers.any():
-            return [], followers
+        followers (``_log_follower_hits``): cut to the followers of this turn, where it hits any
+        (it rarely does: 3 of 1551 plans on 344b8c549f39d0b2)."""
         if follower_hits is not None:
-            hits = SameTimeOverlap(follower_hits.overlap & followers, follower_hits.first_step)
+            overlap = follower_hits.overlap
+            if overlap.any():
+                overlap = overlap & self._log_followers(view)
+            hits = SameTimeOverlap(overlap, follower_hits.first_step)
         else:
+            followers = self._log_followers(view)
+            if not followers.any():
+                return [], followers
             rows = view.future_rows
             hits = self._overlap(trajectories_overlap_same_time, a, nominal, view.future_boxes.only(followers[rows]),
                                  rows, view.road_z_m, swept=True)
@@ -778,12 +786,14 @@ class ReactivePolicy(AgentPolicy):
         logs assumed ``a`` kept to its own, so they are re-planned too (breadth-first).
         ``followers_hit``: the log followers this same plan overlaps (the same swept test, row by
         row, on a superset of the rows: ``_plan_agent``, ``_log_follower_hits``), so the test is
-        not run again."""
+        not run again: of the followers it hits (rarely any: 11 of 1537 plans on
+        344b8c549f39d0b2), those still following their logs and not queued."""
+        if followers_hit is not None:
+            return [b for b in np.flatnonzero(followers_hit).tolist()
+                    if view.present[b] and b not in self.replanned and b not in queued]
         followers = self._log_followers(view, also_not=queued)
         if not followers.any():
             return []
-        if followers_hit is not None:
-            return [int(b) for b in np.flatnonzero(followers_hit & followers)]
         rows = view.future_rows
         pull = self._overlap(trajectories_overlap_same_time, a, plan, view.future_boxes.only(followers[rows]), rows,
                              view.road_z_m)
