@@ -61,6 +61,14 @@ FOLLOWED_PATHS_KEPT = 4096
 #: pair's exact boxes): a step of a busy overpass keeps a few hundred (the ``p4p`` predictor's
 #: test of its samples against the ego's plan), each about 3.3 kB; dropped when full.
 PLAN_TOUCHES_KEPT = 4096
+#: Metres by which a candidate's cost bound must exceed another's plan cost plus their height
+#: difference for it to be left out of a choice (``RoadLevels._contenders``): far above the
+#: rounding of costs (1e-14 m of plan cost, 1e-11 m of height change for heights within
+#: ``PRUNE_HEIGHT_BOUND_M``), far below any real difference of two candidates.
+PRUNE_MARGIN_M = 1e-6
+#: Heights (m, either sign) within which that rounding bound holds; a map or start height
+#: beyond it (none on Earth) is followed without leaving candidates out.
+PRUNE_HEIGHT_BOUND_M = 1e5
 
 
 def road_z_under_m(states: np.ndarray) -> np.ndarray:
@@ -338,9 +346,13 @@ class RoadLevels:
     _touches: dict[bytes, dict[bytes, int]] = field(default_factory=dict, init=False, repr=False, compare=False)
     #: The cells where the road under a position needs no search (decided as positions come).
     cells: OneHeightCells = field(init=False, repr=False, compare=False)
+    #: Every lane height is NaN or within ``PRUNE_HEIGHT_BOUND_M`` (``_prunes_from``).
+    _heights_bounded: bool = field(init=False, repr=False, compare=False)
 
     def __post_init__(self):
         object.__setattr__(self, "cells", OneHeightCells.of(self.xy, self.road_z_m))
+        z = np.asarray(self.road_z_m, dtype=np.float64)
+        object.__setattr__(self, "_heights_bounded", bool(np.all(np.isnan(z) | (np.abs(z) <= PRUNE_HEIGHT_BOUND_M))))
 
     @classmethod
     def for_scenario(cls, scenario: Scenario) -> RoadLevels | None:
@@ -371,6 +383,50 @@ class RoadLevels:
         one pair at a time (the same bits for a pair whatever others are computed with it)."""
         turn = np.abs(np.angle(np.exp(1j * (self.heading_rad[sample] - heading_rad[rows]))))
         return np.hypot(dx, dy) + HEADING_COST_M_PER_RAD * np.nan_to_num(turn)
+
+    def _prunes_from(self, start_road_z_m: np.ndarray) -> bool:
+        """Whether ``_contenders`` holds for paths followed from these heights: the map's lane
+        heights and these are all NaN or within ``PRUNE_HEIGHT_BOUND_M`` (every height a choice
+        is made from is one of them), so the rounding of a cost stays far below
+        ``PRUNE_MARGIN_M``."""
+        start = np.asarray(start_road_z_m, dtype=np.float64)
+        return self._heights_bounded and bool(np.all(np.isnan(start) | (np.abs(start) <= PRUNE_HEIGHT_BOUND_M)))
+
+    def _contenders(self, rows: np.ndarray, sample: np.ndarray, dx: np.ndarray, dy: np.ndarray,
+                    heading_rad: np.ndarray, num_rows: int) -> np.ndarray:
+        """``(n,)`` bool over pairs (position row, lane sample) grouped by row in row order
+        (``SampleGrid.within``'s): False for a candidate no choice of its row takes, from any
+        height before that ``_prunes_from`` allows (NaN included), so the choice among the others
+        is the same to the bit. Why: a position has some 25 candidates (lane samples every 0.5-1 m
+        within 4 m, on both levels) and the plan cost's complex exponential is most of following
+        a path; most candidates are plainly farther or turned away.
+
+        Each row's *reference* is its candidate of least cost bound: the distance plus
+        ``HEADING_COST_M_PER_RAD`` x the angle between the headings as plain arithmetic (within
+        1e-14 of the plan cost, ``_plan_cost``), whose exact plan cost is then taken. A
+        candidate whose bound exceeds the reference's plan cost + their height difference +
+        ``PRUNE_MARGIN_M`` costs more than the reference from every height before (a height
+        change beyond the tolerance moves the two costs apart by at most their height
+        difference; NaN before: the plan costs alone): it is never the cheapest nor tied with
+        it, so never chosen (and whatever its height, only heights are chosen). NaN anywhere in
+        the comparison keeps the candidate."""
+        keep = np.ones(rows.size, dtype=bool)
+        if rows.size == 0:
+            return keep
+        turn = np.abs(self.heading_rad[sample] - heading_rad[rows])
+        # The angle between the headings, |d| wrapped to [0, pi], for |d| up to 3 pi; beyond
+        # that (or a NaN heading, whose plan cost takes no angle) 0, still a lower bound.
+        turn = np.where(turn <= 3.0 * np.pi, np.minimum(turn, np.abs(2.0 * np.pi - turn)), 0.0)
+        bound_m = np.sqrt(dx * dx + dy * dy) + HEADING_COST_M_PER_RAD * turn
+        has, starts = _row_groups(rows, num_rows)
+        count = np.diff(np.r_[starts, rows.size])
+        least = np.repeat(np.minimum.reduceat(bound_m, starts), count)
+        ref = np.minimum.reduceat(np.where(bound_m == least, np.arange(rows.size), rows.size), starts)
+        ref_plan_m = self._plan_cost(rows[ref], sample[ref], dx[ref], dy[ref], heading_rad)
+        z = self.road_z_m[sample]
+        limit_m = np.repeat(ref_plan_m, count) + np.abs(z - np.repeat(z[ref], count)) + PRUNE_MARGIN_M
+        keep[bound_m > limit_m] = False
+        return keep
 
     def _choose(self, road_z_m: np.ndarray, rows: np.ndarray, sample: np.ndarray, plan_m: np.ndarray) -> None:
         """Set ``road_z_m[row]`` to the height of the row's cheapest candidate: plan distance +
@@ -501,9 +557,11 @@ class RoadLevels:
             z_lo[has] = np.minimum.reduceat(z, first[has])
             z_hi[has] = np.maximum.reduceat(z, first[has])
 
-        def blind(before_m: np.ndarray) -> np.ndarray:
-            flat = (np.abs(z_hi - before_m) <= LEVEL_TOLERANCE_M) & (np.abs(z_lo - before_m) <= LEVEL_TOLERANCE_M)
-            return has & (np.isnan(before_m) | flat)
+        def blind(before_m: np.ndarray, groups: np.ndarray) -> np.ndarray:
+            """``before_m`` ``(n,)``: heights before ``groups`` ``(n,)`` (indices)."""
+            lo, hi = z_lo[groups], z_hi[groups]
+            flat = (np.abs(hi - before_m) <= LEVEL_TOLERANCE_M) & (np.abs(lo - before_m) <= LEVEL_TOLERANCE_M)
+            return has[groups] & (np.isnan(before_m) | flat)
 
         return blind
 
@@ -623,9 +681,15 @@ class RoadLevels:
         # no plan cost and no choosing, and where its cell says so (``OneHeightCells``), no
         # search either.
         run_xy = flat_xy.reshape(-1, 2)[run_at]
+        run_heading = heading.reshape(-1)[run_at]
         one_height = self.cells.heights(run_xy)
         search = np.flatnonzero(np.isnan(one_height))
         rows, sample, dx, dy = self.grid.within(run_xy[search])
+        # Only the candidates that may be chosen from any height before (``_contenders``): the
+        # others change no choice, so a run whose contenders share one height is a flat run too.
+        if self._prunes_from(start):
+            keep = self._contenders(rows, sample, dx, dy, run_heading[search], search.size)
+            rows, sample, dx, dy = rows[keep], sample[keep], dx[keep], dy[keep]
         one_height[search] = self._one_height(rows, sample, search.size)
         rows = search[rows]
         flat_run = ~np.isnan(one_height)
@@ -635,43 +699,50 @@ class RoadLevels:
             n = run_len[flat_run]
             at = np.repeat(run_at[flat_run] - (np.cumsum(n) - n), n) + np.arange(int(n.sum()))
             out.reshape(-1)[at] = np.repeat(one_height[flat_run], n)
-        plan_m = self._plan_cost(rows, sample, dx, dy, heading.ravel()[run_at])
+        plan_m = self._plan_cost(rows, sample, dx, dy, run_heading)
         first = np.searchsorted(rows, np.arange(run_at.size))  # pairs come grouped by row, in order
         count = np.bincount(rows, minlength=run_at.size)
         opens_path = run_step == 0
         level_blind = self._level_blind(first, count, sample)
         end = np.where(flat_run, one_height, np.nan)  # the height after each run's last step
+        # The first sweep: every run still to choose, from its path's start (a path's first run)
+        # or the end of the run before (NaN where that is still to choose).
+        redo = np.flatnonzero(~flat_run)
+        before = np.where(opens_path, start[run_path], np.r_[np.nan, end[:-1]])[redo]
         chosen_from = np.zeros(run_at.size, dtype=np.int64)  # the bits of the height it was chosen from
-        ever = flat_run.copy()
-        while True:
-            before = np.where(opens_path, start[run_path], np.r_[np.nan, end[:-1]])
-            changed = ever & (chosen_from != before.view(np.int64)) & ~flat_run
-            # A run chosen from a height that, like the new one, leaves every candidate's rise at
-            # 0 has the same first choice from both, so the same heights: it is not redone.
-            same = changed & level_blind(chosen_from.view(np.float64)) & level_blind(before)
-            chosen_from[same] = before[same].view(np.int64)
-            redo = np.flatnonzero(~ever | (changed & ~same))
-            if redo.size == 0:
-                out[beyond] = np.nan
-                return out
-            ever[redo] = True
-            chosen_from[redo] = before[redo].view(np.int64)
-            height = before[redo]
+        while redo.size:
+            chosen_from[redo] = before.view(np.int64)
+            todo, height = redo, before
             for k in range(steps):  # the k-th step of each run still choosing
-                new = self._choice(height, first[redo], count[redo], sample, plan_m)
-                out[run_path[redo], run_step[redo] + k] = new
-                left = run_len[redo] - (k + 1)
+                new = self._choice(height, first[todo], count[todo], sample, plan_m)
+                out[run_path[todo], run_step[todo] + k] = new
+                left = run_len[todo] - (k + 1)
                 settled = (new == height) | (np.isnan(new) & np.isnan(height))
                 done = (left == 0) | settled
                 fill = np.flatnonzero(settled & (left > 0))
                 if fill.size:  # a repeated step choosing from the height it gave: the same again
                     n = left[fill]
-                    at = np.repeat(run_at[redo[fill]] + k + 1 - (np.cumsum(n) - n), n) + np.arange(int(n.sum()))
+                    at = np.repeat(run_at[todo[fill]] + k + 1 - (np.cumsum(n) - n), n) + np.arange(int(n.sum()))
                     out.reshape(-1)[at] = np.repeat(new[fill], n)
-                end[redo[done]] = new[done]
-                redo, height = redo[~done], new[~done]
-                if redo.size == 0:
+                end[todo[done]] = new[done]
+                todo, height = todo[~done], new[~done]
+                if todo.size == 0:
                     break
+            # Only a run right after one just chosen (on the same path, not flat) can have a new
+            # height before it: the next sweep tests those alone, not every run.
+            after = redo + 1
+            after = after[after < run_at.size]
+            after = after[~opens_path[after] & ~flat_run[after]]
+            before = end[after - 1]
+            changed = chosen_from[after] != before.view(np.int64)
+            after, before = after[changed], before[changed]
+            # A run chosen from a height that, like the new one, leaves every candidate's rise at
+            # 0 has the same first choice from both, so the same heights: it is not redone.
+            same = level_blind(chosen_from[after].view(np.float64), after) & level_blind(before, after)
+            chosen_from[after[same]] = before[same].view(np.int64)
+            redo, before = after[~same], before[~same]
+        out[beyond] = np.nan
+        return out
 
 
 def _directions_rad(xy: np.ndarray) -> np.ndarray:
