@@ -805,12 +805,36 @@ def overlap_at_one_level(levels: RoadLevels | None, test, plan_boxes: np.ndarray
                                      steps_needed=plan_needed)
         hit_z = levels.follow_paths(hit_boxes[..., :2], hit_boxes[..., BoxColumn.HEADING], start,
                                     steps_needed=hit_needed)
+    # Only the hits whose heights may be vertically apart from the plan's somewhere are tested
+    # again: for the others the test with heights is the 2-D test (``_may_be_apart``).
+    check = np.flatnonzero(_may_be_apart(hit, plan_z, hit_z))
+    if check.size == 0:
+        return hit
+    idx = tuple(i[check] for i in idx)
     hit_valid = None if valid_b is None else np.broadcast_to(valid_b, hit.overlap.shape + boxes.shape[-2:-1])[idx]
-    again = test(plan_boxes, hit_boxes, valid_b=hit_valid, z_a=plan_z, z_b=hit_z, **kwargs)
+    again = test(plan_boxes, hit_boxes[check], valid_b=hit_valid, z_a=plan_z, z_b=hit_z[check], **kwargs)
     fields = [np.array(f, copy=True) for f in hit]
     for whole, part in zip(fields, again):
         whole[idx] = part
     return type(hit)(*fields)
+
+
+def _may_be_apart(hit, plan_z: np.ndarray, hit_z: np.ndarray) -> np.ndarray:
+    """``(n,)``: may the test with heights of one plan (heights ``plan_z`` ``(H,)``) against n
+    hit trajectories (heights ``hit_z`` ``(n, T)``) answer otherwise than the 2-D test ``hit``
+    (its type says which test)? Heights enter those tests only as a mask of the step pairs at
+    one level (``geometry.vertically_apart`` False, NaN included), so a hit none of whose step
+    pairs is vertically apart has its 2-D answer to the bit. Same-time (``SameTimeOverlap``):
+    step k with step k, at every step. Any-time (``AnyTimeOverlap``): any step with any, of
+    which the farthest apart are the highest of one side's heights with the lowest of the
+    other's (the float difference is monotonic in each height). Another test: every hit may."""
+    if isinstance(hit, SameTimeOverlap):
+        return vertically_apart(plan_z, hit_z).any(axis=-1)
+    if not isinstance(hit, AnyTimeOverlap):
+        return np.ones(hit_z.shape[0], dtype=bool)
+    plan_lo, plan_hi = np.fmin.reduce(plan_z), np.fmax.reduce(plan_z)  # NaN only where all are
+    hit_lo, hit_hi = np.fmin.reduce(hit_z, axis=-1), np.fmax.reduce(hit_z, axis=-1)
+    return vertically_apart(plan_hi, hit_lo) | vertically_apart(hit_hi, plan_lo)
 
 
 def same_time_hits_at_one_level(levels: RoadLevels, hit: SameTimeOverlap, plan_boxes: np.ndarray,
@@ -845,9 +869,15 @@ def same_time_hits_at_one_level(levels: RoadLevels, hit: SameTimeOverlap, plan_b
     paths = np.concatenate([plan_boxes[plans], boxes[targets]])
     start = np.r_[np.asarray(plan_road_z_m, dtype=np.float64)[plans], np.asarray(road_z_m, dtype=np.float64)[targets]]
     road = levels.follow_paths(paths[..., :2], paths[..., BoxColumn.HEADING], start, steps_needed=needed)
+    z_a, z_b = road[plan_of], road[plans.size + target_of]
+    # The pairs at one level at every step keep their 2-D answers (``_may_be_apart``).
+    check = np.flatnonzero(vertically_apart(z_a, z_b).any(axis=-1))
+    if check.size == 0:
+        return hit
+    p, m, idx = p[check], m[check], (p[check], m[check])
     hit_valid = None if valid is None else np.asarray(valid, dtype=bool)[m]
     again = trajectories_overlap_same_time(plan_boxes[p], boxes[m], valid_b=hit_valid, swept=swept,
-                                           z_a=road[plan_of], z_b=road[plans.size + target_of])
+                                           z_a=z_a[check], z_b=z_b[check])
     overlap, first = hit.overlap.copy(), hit.first_step.copy()
     overlap[idx], first[idx] = again.overlap, again.first_step
     return SameTimeOverlap(overlap, first)
