@@ -39,7 +39,7 @@ def test_the_choice_among_contenders_is_the_choice_among_all_candidates():
     heading = levels.heading_rad[at] + rng.choice([0.0, 0.1, np.pi / 2, np.pi, -np.pi, 3.0 * np.pi, 7.0], n)
     heading[::11] = np.nan
     rows, sample, dx, dy = levels.grid.within(xy)
-    keep = levels._contenders(rows, sample, dx, dy, heading, n)
+    keep = levels._contenders(rows, sample, dx, dy, heading)
     plan_m = levels._plan_cost(rows, sample, dx, dy, heading)
     assert keep.mean() < 0.4 and np.unique(rows[keep]).size == np.unique(rows).size
     some_z = levels.road_z_m[rng.integers(0, len(levels.road_z_m), n)]

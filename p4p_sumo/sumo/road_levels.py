@@ -393,7 +393,7 @@ class RoadLevels:
         return self._heights_bounded and bool(np.all(np.isnan(start) | (np.abs(start) <= PRUNE_HEIGHT_BOUND_M)))
 
     def _contenders(self, rows: np.ndarray, sample: np.ndarray, dx: np.ndarray, dy: np.ndarray,
-                    heading_rad: np.ndarray, num_rows: int) -> np.ndarray:
+                    heading_rad: np.ndarray) -> np.ndarray:
         """``(n,)`` bool over pairs (position row, lane sample) grouped by row in row order
         (``SampleGrid.within``'s): False for a candidate no choice of its row takes, from any
         height before that ``_prunes_from`` allows (NaN included), so the choice among the others
@@ -404,29 +404,28 @@ class RoadLevels:
         Each row's *reference* is its candidate of least cost bound: the distance plus
         ``HEADING_COST_M_PER_RAD`` x the angle between the headings as plain arithmetic (within
         1e-14 of the plan cost, ``_plan_cost``), whose exact plan cost is then taken. A
-        candidate whose bound exceeds the reference's plan cost + their height difference +
-        ``PRUNE_MARGIN_M`` costs more than the reference from every height before (a height
-        change beyond the tolerance moves the two costs apart by at most their height
-        difference; NaN before: the plan costs alone): it is never the cheapest nor tied with
-        it, so never chosen (and whatever its height, only heights are chosen). NaN anywhere in
-        the comparison keeps the candidate."""
-        keep = np.ones(rows.size, dtype=bool)
+        candidate whose bound exceeds the reference's plan cost + ``LEVEL_COST_PER_M`` x their
+        height difference + ``PRUNE_MARGIN_M`` costs more than the reference from every height
+        before (the height change beyond the tolerance is 1-Lipschitz in the candidate's height,
+        so it moves the two costs apart by at most that; NaN before: the plan costs alone): it
+        is never the cheapest nor tied with it, so never chosen. NaN anywhere in the comparison
+        keeps the candidate; the reference always stays, so a row keeps some candidate."""
         if rows.size == 0:
-            return keep
+            return np.ones(0, dtype=bool)
         turn = np.abs(self.heading_rad[sample] - heading_rad[rows])
         # The angle between the headings, |d| wrapped to [0, pi], for |d| up to 3 pi; beyond
         # that (or a NaN heading, whose plan cost takes no angle) 0, still a lower bound.
         turn = np.where(turn <= 3.0 * np.pi, np.minimum(turn, np.abs(2.0 * np.pi - turn)), 0.0)
         bound_m = np.sqrt(dx * dx + dy * dy) + HEADING_COST_M_PER_RAD * turn
-        has, starts = _row_groups(rows, num_rows)
+        starts = np.flatnonzero(np.r_[True, rows[1:] != rows[:-1]])  # each row's first pair
         count = np.diff(np.r_[starts, rows.size])
         least = np.repeat(np.minimum.reduceat(bound_m, starts), count)
         ref = np.minimum.reduceat(np.where(bound_m == least, np.arange(rows.size), rows.size), starts)
         ref_plan_m = self._plan_cost(rows[ref], sample[ref], dx[ref], dy[ref], heading_rad)
         z = self.road_z_m[sample]
-        limit_m = np.repeat(ref_plan_m, count) + np.abs(z - np.repeat(z[ref], count)) + PRUNE_MARGIN_M
-        keep[bound_m > limit_m] = False
-        return keep
+        limit_m = (np.repeat(ref_plan_m, count) + LEVEL_COST_PER_M * np.abs(z - np.repeat(z[ref], count))
+                   + PRUNE_MARGIN_M)
+        return ~(bound_m > limit_m)
 
     def _choose(self, road_z_m: np.ndarray, rows: np.ndarray, sample: np.ndarray, plan_m: np.ndarray) -> None:
         """Set ``road_z_m[row]`` to the height of the row's cheapest candidate: plan distance +
@@ -493,10 +492,13 @@ class RoadLevels:
         # from any height before: only the others are searched and chosen.
         one_height = self.cells.heights(xy)
         search = np.flatnonzero(np.isnan(one_height))
-        heading = np.asarray(heading_rad, dtype=np.float64).reshape(-1)
-        rows, sample, plan_m = self._candidates(xy[search], heading[search])
+        heading = np.asarray(heading_rad, dtype=np.float64).reshape(-1)[search]
+        rows, sample, dx, dy = self.grid.within(xy[search])
         searched = road[search]
-        self._choose(searched, rows, sample, plan_m)
+        if self._prunes_from(searched):  # the choice among the contenders alone: the same heights
+            keep = np.flatnonzero(self._contenders(rows, sample, dx, dy, heading))
+            rows, sample, dx, dy = rows[keep], sample[keep], dx[keep], dy[keep]
+        self._choose(searched, rows, sample, self._plan_cost(rows, sample, dx, dy, heading))
         searched[np.setdiff1d(np.arange(search.size), rows)] = np.nan
         road[search] = searched
         known = ~np.isnan(one_height)
@@ -688,7 +690,7 @@ class RoadLevels:
         # Only the candidates that may be chosen from any height before (``_contenders``): the
         # others change no choice, so a run whose contenders share one height is a flat run too.
         if self._prunes_from(start):
-            keep = self._contenders(rows, sample, dx, dy, run_heading[search], search.size)
+            keep = np.flatnonzero(self._contenders(rows, sample, dx, dy, run_heading[search]))
             rows, sample, dx, dy = rows[keep], sample[keep], dx[keep], dy[keep]
         one_height[search] = self._one_height(rows, sample, search.size)
         rows = search[rows]
