@@ -18,6 +18,22 @@ from p4p_sumo.sumo import road_levels
 TWO_LEVELS_SCENE = "81feac7c119c82b1"  # bundled, 163 tracks, roads crossing on two levels
 
 
+def logged_future_boxes(scenario, start: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """``(boxes (A, H, 5), valid (A, H), road_z (A,))``: every track's logged future from
+    ``start`` over the horizon as boxes (NaN where not valid), and the road under each now."""
+    from p4p_sumo.scenario import StateColumn, agent_sizes
+    from p4p_sumo.trajectory import HORIZON_STEPS
+
+    tracks = scenario.tracks
+    lengths, widths = agent_sizes(tracks)
+    states = tracks.states[:, start:start + HORIZON_STEPS]
+    valid = tracks.valid[:, start:start + HORIZON_STEPS]
+    boxes = np.stack([states[..., StateColumn.X], states[..., StateColumn.Y], states[..., StateColumn.HEADING],
+                      np.broadcast_to(lengths[:, None], valid.shape), np.broadcast_to(widths[:, None], valid.shape)],
+                     axis=-1)
+    return np.where(valid[..., None], boxes, np.nan), valid, road_levels.road_z_under_m(tracks.states[:, start])
+
+
 def test_a_box_on_a_path_at_one_level_is_the_any_time_test_with_heights(monkeypatch):
     """Every "ahead on my path" answer of the reactive agents and the p4p predictor in a run on
     the two-level scene (boxes on the path in plan, followed to their levels) is the any-time
@@ -82,21 +98,11 @@ def test_batched_same_time_hits_at_one_level_are_each_plans_own_test():
     futures: the batch's answers with heights are ``overlap_at_one_level``'s of
     each plan alone, and the heights take some 2-D hits out."""
     from p4p_sumo.geometry import trajectories_overlap_same_time
-    from p4p_sumo.scenario import StateColumn, agent_sizes
     from p4p_sumo.trajectory import HORIZON_STEPS
 
     scenario, _ = prepare_scenario(None, TWO_LEVELS_SCENE)
     levels = road_levels.RoadLevels.for_scenario(scenario)
-    tracks = scenario.tracks
-    lengths, widths = agent_sizes(tracks)
-    start = 10
-    states = tracks.states[:, start:start + HORIZON_STEPS]
-    valid = tracks.valid[:, start:start + HORIZON_STEPS]
-    boxes = np.stack([states[..., StateColumn.X], states[..., StateColumn.Y], states[..., StateColumn.HEADING],
-                      np.broadcast_to(lengths[:, None], valid.shape), np.broadcast_to(widths[:, None], valid.shape)],
-                     axis=-1)
-    boxes = np.where(valid[..., None], boxes, np.nan)
-    road_z = road_levels.road_z_under_m(tracks.states[:, start])
+    boxes, valid, road_z = logged_future_boxes(scenario, 10)
     # Plans: standing where an agent is now (the traffic behind it, and on the other level, drives
     # through them).
     moving = np.flatnonzero(valid.all(axis=1))[:40]

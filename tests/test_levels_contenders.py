@@ -8,12 +8,14 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from p4p_sumo.geometry import BoxColumn, trajectories_overlap_any_time, trajectories_overlap_same_time
+from p4p_sumo.geometry import (
+    BoxColumn,
+    trajectories_overlap_any_time,
+    trajectories_overlap_same_time,
+)
 from p4p_sumo.simulation.runner import prepare_scenario
 from p4p_sumo.sumo import road_levels
 from p4p_sumo.sumo.road_levels import RoadLevels
-
-TWO_LEVELS_SCENE = "81feac7c119c82b1"  # bundled, 163 tracks, roads crossing on two levels
 
 
 def _measured_overpass() -> tuple[RoadLevels, np.random.Generator]:
@@ -88,21 +90,11 @@ def test_hits_at_one_level_keep_their_2d_answers(test, monkeypatch):
     with hits tested again only where they may be vertically apart are those of testing every
     hit again (every field, to the bit); hits at one level are not tested again, and the
     heights still take some out."""
-    from p4p_sumo.scenario import StateColumn, agent_sizes
-    from p4p_sumo.trajectory import HORIZON_STEPS
+    from tests.test_levels_batched import TWO_LEVELS_SCENE, logged_future_boxes
 
     scenario, _ = prepare_scenario(None, TWO_LEVELS_SCENE)
     levels = RoadLevels.for_scenario(scenario)
-    tracks = scenario.tracks
-    lengths, widths = agent_sizes(tracks)
-    start = 10
-    states = tracks.states[:, start:start + HORIZON_STEPS]
-    valid = tracks.valid[:, start:start + HORIZON_STEPS]
-    boxes = np.stack([states[..., StateColumn.X], states[..., StateColumn.Y], states[..., StateColumn.HEADING],
-                      np.broadcast_to(lengths[:, None], valid.shape), np.broadcast_to(widths[:, None], valid.shape)],
-                     axis=-1)
-    boxes = np.where(valid[..., None], boxes, np.nan)
-    road_z = road_levels.road_z_under_m(tracks.states[:, start])
+    boxes, valid, road_z = logged_future_boxes(scenario, 10)
     tested = []
     plain = test
 
