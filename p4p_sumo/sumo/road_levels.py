@@ -61,6 +61,14 @@ FOLLOWED_PATHS_KEPT = 4096
 #: pair's exact boxes): a step of a busy overpass keeps a few hundred (the ``p4p`` predictor's
 #: test of its samples against the ego's plan), each about 3.3 kB; dropped when full.
 PLAN_TOUCHES_KEPT = 4096
+#: Metres by which a candidate's cost bound must exceed another's plan cost plus their height
+#: difference for it to be left out of a choice (``RoadLevels._contenders``): far above the
+#: rounding of costs (1e-14 m of plan cost, 1e-11 m of height change for heights within
+#: ``PRUNE_HEIGHT_BOUND_M``), far below any real difference of two candidates.
+PRUNE_MARGIN_M = 1e-6
+#: Heights (m, either sign) within which that rounding bound holds; a map or start height
+#: beyond it (none on Earth) is followed without leaving candidates out.
+PRUNE_HEIGHT_BOUND_M = 1e5
 
 
 def road_z_under_m(states: np.ndarray) -> np.ndarray:
@@ -338,9 +346,13 @@ class RoadLevels:
     _touches: dict[bytes, dict[bytes, int]] = field(default_factory=dict, init=False, repr=False, compare=False)
     #: The cells where the road under a position needs no search (decided as positions come).
     cells: OneHeightCells = field(init=False, repr=False, compare=False)
+    #: Every lane height is NaN or within ``PRUNE_HEIGHT_BOUND_M`` (``_prunes_from``).
+    _heights_bounded: bool = field(init=False, repr=False, compare=False)
 
     def __post_init__(self):
         object.__setattr__(self, "cells", OneHeightCells.of(self.xy, self.road_z_m))
+        z = np.asarray(self.road_z_m, dtype=np.float64)
+        object.__setattr__(self, "_heights_bounded", bool(np.all(np.isnan(z) | (np.abs(z) <= PRUNE_HEIGHT_BOUND_M))))
 
     @classmethod
     def for_scenario(cls, scenario: Scenario) -> RoadLevels | None:
@@ -371,6 +383,49 @@ class RoadLevels:
         one pair at a time (the same bits for a pair whatever others are computed with it)."""
         turn = np.abs(np.angle(np.exp(1j * (self.heading_rad[sample] - heading_rad[rows]))))
         return np.hypot(dx, dy) + HEADING_COST_M_PER_RAD * np.nan_to_num(turn)
+
+    def _prunes_from(self, start_road_z_m: np.ndarray) -> bool:
+        """Whether ``_contenders`` holds for paths followed from these heights: the map's lane
+        heights and these are all NaN or within ``PRUNE_HEIGHT_BOUND_M`` (every height a choice
+        is made from is one of them), so the rounding of a cost stays far below
+        ``PRUNE_MARGIN_M``."""
+        start = np.asarray(start_road_z_m, dtype=np.float64)
+        return self._heights_bounded and bool(np.all(np.isnan(start) | (np.abs(start) <= PRUNE_HEIGHT_BOUND_M)))
+
+    def _contenders(self, rows: np.ndarray, sample: np.ndarray, dx: np.ndarray, dy: np.ndarray,
+                    heading_rad: np.ndarray) -> np.ndarray:
+        """``(n,)`` bool over pairs (position row, lane sample) grouped by row in row order
+        (``SampleGrid.within``'s): False for a candidate no choice of its row takes, from any
+        height before that ``_prunes_from`` allows (NaN included), so the choice among the others
+        is the same to the bit. Why: a position has some 25 candidates (lane samples every 0.5-1 m
+        within 4 m, on both levels) and the plan cost's complex exponential is most of following
+        a path; most candidates are plainly farther or turned away.
+
+        Each row's *reference* is its candidate of least cost bound: the distance plus
+        ``HEADING_COST_M_PER_RAD`` x the angle between the headings as plain arithmetic (within
+        1e-14 of the plan cost, ``_plan_cost``), whose exact plan cost is then taken. A
+        candidate whose bound exceeds the reference's plan cost + ``LEVEL_COST_PER_M`` x their
+        height difference + ``PRUNE_MARGIN_M`` costs more than the reference from every height
+        before (the height change beyond the tolerance is 1-Lipschitz in the candidate's height,
+        so it moves the two costs apart by at most that; NaN before: the plan costs alone): it
+        is never the cheapest nor tied with it, so never chosen. NaN anywhere in the comparison
+        keeps the candidate; the reference always stays, so a row keeps some candidate."""
+        if rows.size == 0:
+            return np.ones(0, dtype=bool)
+        turn = np.abs(self.heading_rad[sample] - heading_rad[rows])
+        # The angle between the headings, |d| wrapped to [0, pi], for |d| up to 3 pi; beyond
+        # that (or a NaN heading, whose plan cost takes no angle) 0, still a lower bound.
+        turn = np.where(turn <= 3.0 * np.pi, np.minimum(turn, np.abs(2.0 * np.pi - turn)), 0.0)
+        bound_m = np.sqrt(dx * dx + dy * dy) + HEADING_COST_M_PER_RAD * turn
+        starts = np.flatnonzero(np.r_[True, rows[1:] != rows[:-1]])  # each row's first pair
+        count = np.diff(np.r_[starts, rows.size])
+        least = np.repeat(np.minimum.reduceat(bound_m, starts), count)
+        ref = np.minimum.reduceat(np.where(bound_m == least, np.arange(rows.size), rows.size), starts)
+        ref_plan_m = self._plan_cost(rows[ref], sample[ref], dx[ref], dy[ref], heading_rad)
+        z = self.road_z_m[sample]
+        limit_m = (np.repeat(ref_plan_m, count) + LEVEL_COST_PER_M * np.abs(z - np.repeat(z[ref], count))
+                   + PRUNE_MARGIN_M)
+        return ~(bound_m > limit_m)
 
     def _choose(self, road_z_m: np.ndarray, rows: np.ndarray, sample: np.ndarray, plan_m: np.ndarray) -> None:
         """Set ``road_z_m[row]`` to the height of the row's cheapest candidate: plan distance +
@@ -437,10 +492,13 @@ class RoadLevels:
         # from any height before: only the others are searched and chosen.
         one_height = self.cells.heights(xy)
         search = np.flatnonzero(np.isnan(one_height))
-        heading = np.asarray(heading_rad, dtype=np.float64).reshape(-1)
-        rows, sample, plan_m = self._candidates(xy[search], heading[search])
+        heading = np.asarray(heading_rad, dtype=np.float64).reshape(-1)[search]
+        rows, sample, dx, dy = self.grid.within(xy[search])
         searched = road[search]
-        self._choose(searched, rows, sample, plan_m)
+        if self._prunes_from(searched):  # the choice among the contenders alone: the same heights
+            keep = np.flatnonzero(self._contenders(rows, sample, dx, dy, heading))
+            rows, sample, dx, dy = rows[keep], sample[keep], dx[keep], dy[keep]
+        self._choose(searched, rows, sample, self._plan_cost(rows, sample, dx, dy, heading))
         searched[np.setdiff1d(np.arange(search.size), rows)] = np.nan
         road[search] = searched
         known = ~np.isnan(one_height)
@@ -501,9 +559,11 @@ class RoadLevels:
             z_lo[has] = np.minimum.reduceat(z, first[has])
             z_hi[has] = np.maximum.reduceat(z, first[has])
 
-        def blind(before_m: np.ndarray) -> np.ndarray:
-            flat = (np.abs(z_hi - before_m) <= LEVEL_TOLERANCE_M) & (np.abs(z_lo - before_m) <= LEVEL_TOLERANCE_M)
-            return has & (np.isnan(before_m) | flat)
+        def blind(before_m: np.ndarray, groups: np.ndarray) -> np.ndarray:
+            """``before_m`` ``(n,)``: heights before ``groups`` ``(n,)`` (indices)."""
+            lo, hi = z_lo[groups], z_hi[groups]
+            flat = (np.abs(hi - before_m) <= LEVEL_TOLERANCE_M) & (np.abs(lo - before_m) <= LEVEL_TOLERANCE_M)
+            return has[groups] & (np.isnan(before_m) | flat)
 
         return blind
 
@@ -623,9 +683,15 @@ class RoadLevels:
         # no plan cost and no choosing, and where its cell says so (``OneHeightCells``), no
         # search either.
         run_xy = flat_xy.reshape(-1, 2)[run_at]
+        run_heading = heading.reshape(-1)[run_at]
         one_height = self.cells.heights(run_xy)
         search = np.flatnonzero(np.isnan(one_height))
         rows, sample, dx, dy = self.grid.within(run_xy[search])
+        # Only the candidates that may be chosen from any height before (``_contenders``): the
+        # others change no choice, so a run whose contenders share one height is a flat run too.
+        if self._prunes_from(start):
+            keep = np.flatnonzero(self._contenders(rows, sample, dx, dy, run_heading[search]))
+            rows, sample, dx, dy = rows[keep], sample[keep], dx[keep], dy[keep]
         one_height[search] = self._one_height(rows, sample, search.size)
         rows = search[rows]
         flat_run = ~np.isnan(one_height)
@@ -635,43 +701,50 @@ class RoadLevels:
             n = run_len[flat_run]
             at = np.repeat(run_at[flat_run] - (np.cumsum(n) - n), n) + np.arange(int(n.sum()))
             out.reshape(-1)[at] = np.repeat(one_height[flat_run], n)
-        plan_m = self._plan_cost(rows, sample, dx, dy, heading.ravel()[run_at])
+        plan_m = self._plan_cost(rows, sample, dx, dy, run_heading)
         first = np.searchsorted(rows, np.arange(run_at.size))  # pairs come grouped by row, in order
         count = np.bincount(rows, minlength=run_at.size)
         opens_path = run_step == 0
         level_blind = self._level_blind(first, count, sample)
         end = np.where(flat_run, one_height, np.nan)  # the height after each run's last step
+        # The first sweep: every run still to choose, from its path's start (a path's first run)
+        # or the end of the run before (NaN where that is still to choose).
+        redo = np.flatnonzero(~flat_run)
+        before = np.where(opens_path, start[run_path], np.r_[np.nan, end[:-1]])[redo]
         chosen_from = np.zeros(run_at.size, dtype=np.int64)  # the bits of the height it was chosen from
-        ever = flat_run.copy()
-        while True:
-            before = np.where(opens_path, start[run_path], np.r_[np.nan, end[:-1]])
-            changed = ever & (chosen_from != before.view(np.int64)) & ~flat_run
-            # A run chosen from a height that, like the new one, leaves every candidate's rise at
-            # 0 has the same first choice from both, so the same heights: it is not redone.
-            same = changed & level_blind(chosen_from.view(np.float64)) & level_blind(before)
-            chosen_from[same] = before[same].view(np.int64)
-            redo = np.flatnonzero(~ever | (changed & ~same))
-            if redo.size == 0:
-                out[beyond] = np.nan
-                return out
-            ever[redo] = True
-            chosen_from[redo] = before[redo].view(np.int64)
-            height = before[redo]
+        while redo.size:
+            chosen_from[redo] = before.view(np.int64)
+            todo, height = redo, before
             for k in range(steps):  # the k-th step of each run still choosing
-                new = self._choice(height, first[redo], count[redo], sample, plan_m)
-                out[run_path[redo], run_step[redo] + k] = new
-                left = run_len[redo] - (k + 1)
+                new = self._choice(height, first[todo], count[todo], sample, plan_m)
+                out[run_path[todo], run_step[todo] + k] = new
+                left = run_len[todo] - (k + 1)
                 settled = (new == height) | (np.isnan(new) & np.isnan(height))
                 done = (left == 0) | settled
                 fill = np.flatnonzero(settled & (left > 0))
                 if fill.size:  # a repeated step choosing from the height it gave: the same again
                     n = left[fill]
-                    at = np.repeat(run_at[redo[fill]] + k + 1 - (np.cumsum(n) - n), n) + np.arange(int(n.sum()))
+                    at = np.repeat(run_at[todo[fill]] + k + 1 - (np.cumsum(n) - n), n) + np.arange(int(n.sum()))
                     out.reshape(-1)[at] = np.repeat(new[fill], n)
-                end[redo[done]] = new[done]
-                redo, height = redo[~done], new[~done]
-                if redo.size == 0:
+                end[todo[done]] = new[done]
+                todo, height = todo[~done], new[~done]
+                if todo.size == 0:
                     break
+            # Only a run right after one just chosen (on the same path, not flat) can have a new
+            # height before it: the next sweep tests those alone, not every run.
+            after = redo + 1
+            after = after[after < run_at.size]
+            after = after[~opens_path[after] & ~flat_run[after]]
+            before = end[after - 1]
+            changed = chosen_from[after] != before.view(np.int64)
+            after, before = after[changed], before[changed]
+            # A run chosen from a height that, like the new one, leaves every candidate's rise at
+            # 0 has the same first choice from both, so the same heights: it is not redone.
+            same = level_blind(chosen_from[after].view(np.float64), after) & level_blind(before, after)
+            chosen_from[after[same]] = before[same].view(np.int64)
+            redo, before = after[~same], before[~same]
+        out[beyond] = np.nan
+        return out
 
 
 def _directions_rad(xy: np.ndarray) -> np.ndarray:
@@ -734,12 +807,36 @@ def overlap_at_one_level(levels: RoadLevels | None, test, plan_boxes: np.ndarray
                                      steps_needed=plan_needed)
         hit_z = levels.follow_paths(hit_boxes[..., :2], hit_boxes[..., BoxColumn.HEADING], start,
                                     steps_needed=hit_needed)
+    # Only the hits whose heights may be vertically apart from the plan's somewhere are tested
+    # again: for the others the test with heights is the 2-D test (``_may_be_apart``).
+    check = np.flatnonzero(_may_be_apart(hit, plan_z, hit_z))
+    if check.size == 0:
+        return hit
+    idx = tuple(i[check] for i in idx)
     hit_valid = None if valid_b is None else np.broadcast_to(valid_b, hit.overlap.shape + boxes.shape[-2:-1])[idx]
-    again = test(plan_boxes, hit_boxes, valid_b=hit_valid, z_a=plan_z, z_b=hit_z, **kwargs)
+    again = test(plan_boxes, hit_boxes[check], valid_b=hit_valid, z_a=plan_z, z_b=hit_z[check], **kwargs)
     fields = [np.array(f, copy=True) for f in hit]
     for whole, part in zip(fields, again):
         whole[idx] = part
     return type(hit)(*fields)
+
+
+def _may_be_apart(hit, plan_z: np.ndarray, hit_z: np.ndarray) -> np.ndarray:
+    """``(n,)``: may the test with heights of one plan (heights ``plan_z`` ``(H,)``) against n
+    hit trajectories (heights ``hit_z`` ``(n, T)``) answer otherwise than the 2-D test ``hit``
+    (its type says which test)? Heights enter those tests only as a mask of the step pairs at
+    one level (``geometry.vertically_apart`` False, NaN included), so a hit none of whose step
+    pairs is vertically apart has its 2-D answer to the bit. Same-time (``SameTimeOverlap``):
+    step k with step k, at every step. Any-time (``AnyTimeOverlap``): any step with any, of
+    which the farthest apart are the highest of one side's heights with the lowest of the
+    other's (the float difference is monotonic in each height). Another test: every hit may."""
+    if isinstance(hit, SameTimeOverlap):
+        return vertically_apart(plan_z, hit_z).any(axis=-1)
+    if not isinstance(hit, AnyTimeOverlap):
+        return np.ones(hit_z.shape[0], dtype=bool)
+    plan_lo, plan_hi = np.fmin.reduce(plan_z), np.fmax.reduce(plan_z)  # NaN only where all are
+    hit_lo, hit_hi = np.fmin.reduce(hit_z, axis=-1), np.fmax.reduce(hit_z, axis=-1)
+    return vertically_apart(plan_hi, hit_lo) | vertically_apart(hit_hi, plan_lo)
 
 
 def same_time_hits_at_one_level(levels: RoadLevels, hit: SameTimeOverlap, plan_boxes: np.ndarray,
@@ -774,9 +871,15 @@ def same_time_hits_at_one_level(levels: RoadLevels, hit: SameTimeOverlap, plan_b
     paths = np.concatenate([plan_boxes[plans], boxes[targets]])
     start = np.r_[np.asarray(plan_road_z_m, dtype=np.float64)[plans], np.asarray(road_z_m, dtype=np.float64)[targets]]
     road = levels.follow_paths(paths[..., :2], paths[..., BoxColumn.HEADING], start, steps_needed=needed)
+    z_a, z_b = road[plan_of], road[plans.size + target_of]
+    # The pairs at one level at every step keep their 2-D answers (``_may_be_apart``).
+    check = np.flatnonzero(vertically_apart(z_a, z_b).any(axis=-1))
+    if check.size == 0:
+        return hit
+    p, m, idx = p[check], m[check], (p[check], m[check])
     hit_valid = None if valid is None else np.asarray(valid, dtype=bool)[m]
     again = trajectories_overlap_same_time(plan_boxes[p], boxes[m], valid_b=hit_valid, swept=swept,
-                                           z_a=road[plan_of], z_b=road[plans.size + target_of])
+                                           z_a=z_a[check], z_b=z_b[check])
     overlap, first = hit.overlap.copy(), hit.first_step.copy()
     overlap[idx], first[idx] = again.overlap, again.first_step
     return SameTimeOverlap(overlap, first)
