@@ -116,6 +116,22 @@ def test_a_car_pulling_away_keeps_accelerating_and_keeps_its_constant_speed_top1
     assert np.array_equal(_predict(graph, steady), _predict(graph, steady, name="p4p-norelation"))
 
 
+def test_a_car_pulling_away_has_only_its_top1_driven_by_the_physics_rule(graph, monkeypatch):
+    """Its samples 1-5 are the start-up generator's: the physics rule drives only its top-1 (six
+    samples for a car going steadily), and both cars' samples stay the paper's where kept."""
+    import p4p_sumo.predictors.physics as physics
+
+    driven = []
+    drive = physics.drive_paths
+    monkeypatch.setattr(physics, "drive_paths", lambda paths, of, v: driven.append(len(of)) or drive(paths, of, v))
+    going, steady = _pulling_away(986.0, 1.2, 1.0), _history(960.0, EAST_LANE_Y, 0.0, 1.2)
+    samples = _predict(graph, going, steady)
+    assert driven == [1 + 6]
+    paper = _predict(graph, going, steady, name="p4p-norelation")
+    assert np.array_equal(samples[0, 0], paper[0, 0]) and np.array_equal(samples[1], paper[1])
+    assert np.all(_travel_m(samples[None, 0])[0, 1:] > 30.0)
+
+
 def test_a_car_waiting_at_the_stop_line_may_start_and_keeps_a_static_top1(graph):
     samples = _predict(graph, _history(988.0, EAST_LANE_Y, 0.0, 0.0))[0]
     travel = _travel_m(samples[None])[0]

@@ -226,6 +226,13 @@ class PhysicsPredictor(Predictor):
         return SampleRoutes(paths, np.array(path_of), np.array(speed_of))
 
     def compute_predicted_trajectories(self, observation: PredictionInput) -> Prediction:
+        return self._predicted(observation)
+
+    def _predicted(self, observation: PredictionInput, top_only: np.ndarray | None = None) -> Prediction:
+        """The prediction; ``top_only`` ``(N,)`` bool (rows of ``predicted_indices``): rows whose
+        samples 1..K-1 the caller replaces (the start-up generator's agents pulling away), left
+        unset there: of an agent on its lanes only the top-1 sample is driven (driving the
+        others was a sixth of the start-up generator's driving on a busy scene)."""
         idx = observation.predicted_indices
         out = np.empty((idx.size, NUM_SAMPLES, HORIZON_STEPS, TRAJ_DIM))
         now = observation.history[idx, -1]
@@ -248,10 +255,14 @@ class PhysicsPredictor(Predictor):
             out[parked] = _straight(at[:, None, StateColumn.X], at[:, None, StateColumn.Y], at[:, None, StateColumn.HEADING], 0.0)
         straight_rows: list[int] = []
         straight_samples: list[list] = []  # per straight row: K x (heading, speed)
-        driven_rows: list[int] = []
+        driven_rows: list[int] = []  # all K samples driven
+        top_rows: list[int] = []  # the top-1 sample driven (``top_only``)
+        top_only = top_only.tolist() if top_only is not None else [False] * idx.size
         paths: list[Path] = []
         path_of: list[np.ndarray] = []
         speed_of: list[np.ndarray] = []
+        top_path_of: list[int] = []
+        top_speed: list[float] = []
         for row in np.flatnonzero(~parked).tolist():
             state = observation.history[idx[row], -1]
             speed = float(speeds[row])
@@ -264,17 +275,25 @@ class PhysicsPredictor(Predictor):
                 straight_samples.append(self._pedestrian(speed, heading).tolist())
                 continue
             # Driven below, all agents' routes at once.
-            driven_rows.append(row)
-            path_of.append(routes.path_of + len(paths))
+            if top_only[row]:
+                top_rows.append(row)
+                top_path_of.append(int(routes.path_of[0]) + len(paths))
+                top_speed.append(float(routes.speed_mps[0]))
+            else:
+                driven_rows.append(row)
+                path_of.append(routes.path_of + len(paths))
+                speed_of.append(routes.speed_mps)
             paths.extend(routes.paths)
-            speed_of.append(routes.speed_mps)
         if straight_rows:  # pedestrians and agents on no lane, all at once
             rows = np.array(straight_rows)
             hv = np.array(straight_samples)  # (R, K, 2)
             xy = now[rows][:, None, [StateColumn.X, StateColumn.Y]]
             out[rows] = _straight(xy[..., 0], xy[..., 1], hv[..., 0], hv[..., 1])
         if paths:
-            samples = drive_paths(paths, np.concatenate(path_of), np.concatenate(speed_of))
-            out[driven_rows] = samples.reshape(len(driven_rows), NUM_SAMPLES, HORIZON_STEPS, TRAJ_DIM)
+            samples = drive_paths(paths, np.concatenate(path_of + [np.array(top_path_of, dtype=np.int64)]),
+                                  np.concatenate(speed_of + [np.array(top_speed)]))
+            full = len(driven_rows) * NUM_SAMPLES
+            out[driven_rows] = samples[:full].reshape(len(driven_rows), NUM_SAMPLES, HORIZON_STEPS, TRAJ_DIM)
+            out[top_rows, 0] = samples[full:]
         probs = np.tile(np.linspace(2.0, 1.0, NUM_SAMPLES) / np.linspace(2.0, 1.0, NUM_SAMPLES).sum(), (idx.size, 1))
         return Prediction(observation.agent_ids[idx].copy(), out, probs)

@@ -315,10 +315,9 @@ class StartUpPhysicsPredictor(PhysicsPredictor):
     name = "p4p-norelation-plus"
 
     def compute_predicted_trajectories(self, observation: PredictionInput) -> Prediction:
-        base = super().compute_predicted_trajectories(observation)
         idx = observation.predicted_indices
         if idx.size == 0:
-            return base
+            return super().compute_predicted_trajectories(observation)
         now = observation.history[idx, -1]
         speed = np.hypot(now[:, StateColumn.VX], now[:, StateColumn.VY])
         kinds = observation.object_types[idx]
@@ -327,15 +326,20 @@ class StartUpPhysicsPredictor(PhysicsPredictor):
         pulling_away = ((speed >= PARKED_SPEED_MPS) & (speed < PULLING_AWAY_MAX_MPS) & drivers
                         & (speed - self._speed_before(observation, idx) > PULLING_AWAY_GAIN_MPS))
         if not (standing.any() or pulling_away.any()):
-            return base
+            return super().compute_predicted_trajectories(observation)
+        rows = np.flatnonzero(standing | pulling_away)
+        places = self._start_places(observation, idx[rows])
+        # An agent pulling away from a place always gets start-up samples 1..K-1 (it is going,
+        # so waiting): of its physics samples only the top-1 is kept, so only that one is driven.
+        replaced = np.zeros(idx.size, dtype=bool)
+        replaced[[row for row, place in zip(rows.tolist(), places) if place is not None and pulling_away[row]]] = True
+        base = self._predicted(observation, top_only=replaced)
         signals = self._signal_states(observation.step)
-        samples = base.samples.copy()
+        samples = base.samples  # made for this call: written in place (a copy was a tenth of a millisecond a step)
         self._plan_links: dict[int, int | None] | None = None  # plan step -> its junction link, as asked, this step
         self._plan_xy: np.ndarray | None = None  # the nominal plan's positions, this step
         self._plan_blocks: ReachBlocks | None = None  # the nominal plan's positions in blocks, this step
         self._crossings = self._crossings_this_step(observation, signals)
-        rows = np.flatnonzero(standing | pulling_away)
-        places = self._start_places(observation, idx[rows])
         started_rows, paths, path_of, s_m, speed_mps = [], [], [], [], []
         for row, place in zip(rows.tolist(), places):
             started = None if place is None else self._start_up_samples(
