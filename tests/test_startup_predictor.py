@@ -15,7 +15,7 @@ from p4p_sumo.predictors.startup import (
 )
 from p4p_sumo.scenario import STEP_S, ObjectType, StateColumn
 from p4p_sumo.sumo.lane_graph import SumoLaneGraph
-from p4p_sumo.trajectory import HISTORY_STEPS, HORIZON_TIMES_S, TrajColumn
+from p4p_sumo.trajectory import HISTORY_STEPS, HORIZON_TIMES_S, NUM_SAMPLES, TrajColumn
 from tests.sumo_nets import build_cross_net
 from tests.test_p4p_predictor import EAST_LANE_Y, NORTH_LANE_X, _history
 
@@ -476,3 +476,39 @@ def test_a_still_plan_keeps_the_crossings_of_agents_standing_where_they_stood(tm
     red = predictor.compute_predicted_trajectories(observation(moved)).samples
     assert len(worked_out) == 3 * asked
     assert red.tobytes() == fresh().compute_predicted_trajectories(observation(moved)).samples.tobytes()
+
+
+def test_standing_agents_keep_their_start_up_samples_while_what_they_depend_on_holds(tmp_path_factory, monkeypatch):
+    """A queue at a red stands where it stood: at the next step its start-up samples are the last
+    step's, neither re-timed nor driven again, and the bits a fresh predictor gives; when the
+    light turns green they are made again (and are, again, a fresh predictor's)."""
+    import p4p_sumo.predictors.startup as startup
+
+    tls = _graph(tmp_path_factory, traffic_light=True)
+    tls_id, states = _signals(tls, "r")
+    signals = {tls_id: "".join(states)}
+    ego = _history(NORTH_LANE_X, 2060.0, np.pi / 2, 8.0)
+    history = np.stack([ego, _history(988.0, EAST_LANE_Y, 0.0, 0.0), _history(978.0, EAST_LANE_Y, 0.0, 0.0)])
+    obs = PredictionInput(step=10, agent_ids=np.arange(3), object_types=np.full(3, ObjectType.VEHICLE, dtype=np.int8),
+                          history=history, history_valid=np.ones((3, HISTORY_STEPS), dtype=bool), ego_index=0)
+
+    def fresh():
+        predictor = load_predictor("p4p-norelation-plus")
+        predictor.initialize(PredictorContext(scenario=None, lane_graph=tls, seed=0, signal_states=lambda step: dict(signals)))
+        return predictor
+
+    profiles, driven = [], []
+    profile, drive = startup.start_up_profile, startup.trajectories_along
+    monkeypatch.setattr(startup, "start_up_profile", lambda *a, **k: profiles.append(1) or profile(*a, **k))
+    monkeypatch.setattr(startup, "trajectories_along", lambda paths, of, *a: driven.append(len(of)) or drive(paths, of, *a))
+    predictor = fresh()
+    first = predictor.compute_predicted_trajectories(obs).samples
+    assert len(profiles) == 2 and driven == [2 * (NUM_SAMPLES - 1)]
+    profiles.clear(), driven.clear()
+    again = predictor.compute_predicted_trajectories(obs).samples
+    assert profiles == [] and driven == [] and again.tobytes() == first.tobytes()
+    signals[tls_id] = "".join(_signals(tls, "G")[1])
+    green = predictor.compute_predicted_trajectories(obs).samples
+    assert len(profiles) == 2 and driven == [2 * (NUM_SAMPLES - 1)]
+    assert green.tobytes() != first.tobytes()
+    assert green.tobytes() == fresh().compute_predicted_trajectories(obs).samples.tobytes()

@@ -309,6 +309,35 @@ def start_place(graph, xy: np.ndarray, heading: float, lane_matches: list) -> St
                       any(c.link_ahead_m <= STOP_LINE_REACH_M for c in candidates))
 
 
+@dataclass
+class KeptStart:
+    """A standing agent's start-up samples, kept for the next step: ``_start_up_samples`` of a
+    waiting standing agent is a function of its ``place`` (its routes), ``key``
+    (``_start_key``: the ego crossings of its routes, their signal states, its length) and
+    nothing else, so while those are the same (an agent that stands where it stood, the ego's
+    plan far away or still: half the standing agents' steps on the WOMD sample) the samples and
+    their trajectories (``driven``, once made) are the same too."""
+
+    place: StartPlace
+    key: tuple
+    started: StartUpSamples
+    driven: np.ndarray | None = None  # (K-1, H, TRAJ_DIM)
+
+
+def _start_key(graph, place: StartPlace, crossings: list, signals: dict[str, str], length_m: float) -> tuple:
+    """What a standing agent's start-up samples depend on beyond its ``place``: each route's ego
+    crossing (its floats as hex: bits, not values, so -0.0 is not 0.0) and the state its first
+    junction link's signal shows, and the agent's length."""
+    marks = []
+    for candidate, crossing in zip(place.ranked, crossings):
+        signal = graph.link_signal.get(candidate.link_lane) if candidate.link_lane is not None else None
+        states = signals.get(signal[0], "") if signal is not None else ""
+        marks.append((None if crossing is None else (crossing.crossing_s_m.hex(), crossing.ego_clear_s.hex(),
+                                                     crossing.gives_way, crossing.ego_on_green_foe),
+                      states[signal[1]] if signal is not None and signal[1] < len(states) else None))
+    return tuple(marks), float(length_m).hex()
+
+
 class StartUpPhysicsPredictor(PhysicsPredictor):
     """``p4p-norelation`` whose waiting (not parked) standing vehicles and cyclists may start."""
 
@@ -340,19 +369,31 @@ class StartUpPhysicsPredictor(PhysicsPredictor):
         self._plan_xy: np.ndarray | None = None  # the nominal plan's positions, this step
         self._plan_blocks: ReachBlocks | None = None  # the nominal plan's positions in blocks, this step
         self._crossings = self._crossings_this_step(observation, signals)
-        started_rows, paths, path_of, s_m, speed_mps = [], [], [], [], []
+        started_rows, kept_of_rows, paths, path_of, s_m, speed_mps = [], [], [], [], [], []
         for row, place in zip(rows.tolist(), places):
             started = None if place is None else self._start_up_samples(
                 observation, int(idx[row]), signals, float(speed[row]) if pulling_away[row] else 0.0, place)
-            if started is not None:
-                started_rows.append(row)
-                path_of.extend(k + len(paths) for k in started.path_of)
-                paths.extend(started.paths)
-                s_m.append(started.s_m)
-                speed_mps.append(started.speed_mps)
+            if started is None:
+                continue
+            kept = self._kept_starts.get(int(observation.agent_ids[idx[row]])) if not pulling_away[row] else None
+            if kept is not None and kept.started is not started:
+                kept = None
+            if kept is not None and kept.driven is not None:  # the same samples as last step's: driven then
+                samples[row, 1:] = kept.driven
+                continue
+            started_rows.append(row)
+            kept_of_rows.append(kept)
+            path_of.extend(k + len(paths) for k in started.path_of)
+            paths.extend(started.paths)
+            s_m.append(started.s_m)
+            speed_mps.append(started.speed_mps)
         if started_rows:  # all agents' start-up samples driven along their paths at once
             driven = trajectories_along(paths, np.array(path_of), np.concatenate(s_m), np.concatenate(speed_mps))
-            samples[started_rows, 1:] = driven.reshape(len(started_rows), NUM_SAMPLES - 1, HORIZON_STEPS, TRAJ_DIM)
+            driven = driven.reshape(len(started_rows), NUM_SAMPLES - 1, HORIZON_STEPS, TRAJ_DIM)
+            samples[started_rows, 1:] = driven
+            for kept, rows_driven in zip(kept_of_rows, driven):
+                if kept is not None:  # each row is its own samples' trajectory_along: the same bits alone
+                    kept.driven = rows_driven.copy()  # its own: a view would keep the whole batch
         return Prediction(base.agent_ids, samples, base.probabilities)
 
     def initialize(self, context) -> None:
@@ -360,6 +401,8 @@ class StartUpPhysicsPredictor(PhysicsPredictor):
         #: agent id -> (its position and heading as bytes, its StartPlace or None): the last
         #: step's, reused while the agent stands bit for bit where it stood.
         self._places: dict[int, tuple[bytes, StartPlace | None]] = {}
+        #: agent id -> its last start-up samples of a standing agent (``_start_up_samples``).
+        self._kept_starts: dict[int, KeptStart] = {}
         self._last_plan_links = None
         self._last_crossings = None
 
@@ -462,6 +505,12 @@ class StartUpPhysicsPredictor(PhysicsPredictor):
         # Where the ego's nominal plan crosses each route (a pulling-away agent is already going).
         crossings = [None if speed0_mps > 0.0 else self._ego_crossing(observation, c, signals, width_m)
                      for c in candidates]
+        if speed0_mps <= 0.0:  # standing: the last step's samples where all they depend on is as it was
+            agent_id = int(observation.agent_ids[a])
+            key = _start_key(graph, place, crossings, signals, length_m)
+            kept = self.__dict__.setdefault("_kept_starts", {}).get(agent_id)
+            if kept is not None and kept.place is place and kept.key == key:
+                return kept.started
         for k in range(NUM_SAMPLES - 1):
             candidate = candidates[k % len(candidates)]
             path, link_lane, link_ahead_m, limit = candidate.path, candidate.link_lane, candidate.link_ahead_m, candidate.limit_mps
@@ -500,7 +549,10 @@ class StartUpPhysicsPredictor(PhysicsPredictor):
             stays = reach_of_m[:, 0] <= 0.0
             s_m[stays], speed_mps[stays] = 0.0, 0.0
         # Every candidate path has a length (its lane part at least 0.5 m): no heading to make up.
-        return StartUpSamples([c.path for c in candidates], np.arange(NUM_SAMPLES - 1) % len(candidates), s_m, speed_mps)
+        started = StartUpSamples([c.path for c in candidates], np.arange(NUM_SAMPLES - 1) % len(candidates), s_m, speed_mps)
+        if speed0_mps <= 0.0:
+            self._kept_starts[agent_id] = KeptStart(place, key, started)
+        return started
 
     def _ego_link_at(self, plan: np.ndarray, step: int) -> int | None:
         """The junction link the ego's nominal plan is on at ``step``, or the last one before it
