@@ -182,6 +182,7 @@ class StartRoute:
     link_ahead_m: float  # how far ahead that link begins (inf: none)
     limit_mps: float  # the start lane's speed limit
     route: list[int]
+    own_link: int | None  # its first junction link (internal lane), or None (``_ego_crossing``)
 
     @cached_property
     def probe_s_m(self) -> np.ndarray:
@@ -197,9 +198,9 @@ class StartRoute:
         return ReachBlocks.of(self.probe_xy)
 
     @cached_property
-    def vertex_bounds(self) -> tuple[np.ndarray, np.ndarray]:
-        """The bounding box (lo, hi) of the path's vertices (``out_of_reach``)."""
-        return self.path.points.min(axis=0), self.path.points.max(axis=0)
+    def vertex_bounds(self) -> tuple[list[float], list[float]]:
+        """The bounding box (lo, hi), ``[x, y]`` each, of the path's vertices (``out_of_reach``)."""
+        return self.path.points.min(axis=0).tolist(), self.path.points.max(axis=0).tolist()
 
 
 @dataclass(frozen=True)
@@ -271,13 +272,16 @@ def blocks_within_reach(p: ReachBlocks, q: ReachBlocks, reach_m: float) -> np.nd
     return near
 
 
-def out_of_reach(lo_v: np.ndarray, hi_v: np.ndarray, lo: np.ndarray, hi: np.ndarray, reach_m: float) -> bool:
-    """Is the bounding box ``lo_v``, ``hi_v`` ``(2,)`` of a path's vertices farther than
-    ``reach_m`` (plus 1e-6 m) from the box ``lo``, ``hi`` ``(2,)`` on x or y? Then no point of
-    the path (each between two vertices, up to rounding far below the slack) is within reach of
-    any point in the box: ``within_reach`` of its points and the points in the box is all False."""
+def out_of_reach(lo_v, hi_v, lo, hi, reach_m: float) -> bool:
+    """Is the bounding box ``lo_v``, ``hi_v`` (``[x, y]`` each) of a path's vertices farther than
+    ``reach_m`` (plus 1e-6 m) from the box ``lo``, ``hi`` on x or y? Then no point of the path
+    (each between two vertices, up to rounding far below the slack) is within reach of any point
+    in the box: ``within_reach`` of its points and the points in the box is all False. Four
+    float comparisons (the same IEEE differences as numpy's on arrays, at a tenth of the cost:
+    it is asked for every route of every waiting agent each step the ego moves)."""
     margin = reach_m + 1e-6
-    return bool(((lo_v - margin > hi) | (lo - margin > hi_v)).any())
+    return (lo_v[0] - margin > hi[0] or lo_v[1] - margin > hi[1]
+            or lo[0] - margin > hi_v[0] or lo[1] - margin > hi_v[1])
 
 
 def start_place(graph, xy: np.ndarray, heading: float, lane_matches: list) -> StartPlace | None:
@@ -301,7 +305,9 @@ def start_place(graph, xy: np.ndarray, heading: float, lane_matches: list) -> St
         link_ahead_m = float(starts[link]) if link is not None else np.inf
         limit = float(graph.speed_limit_mps[best.lane]) or FALLBACK_LIMIT_MPS
         straightness = abs(wrap_angle(float(path.heading_at(np.array(min(20.0, path.length_m)))) - heading))
-        candidates.append(StartRoute(straightness, graph.lane_ids[route[-1]], path, link_lane, link_ahead_m, limit, route))
+        own_link = next((lane for lane in route if graph.is_internal[lane]), None)
+        candidates.append(StartRoute(straightness, graph.lane_ids[route[-1]], path, link_lane, link_ahead_m, limit, route,
+                                     own_link))
     if not candidates:
         return None
     ranked = sorted(candidates, key=lambda c: (c.straightness_rad, c.last_lane_id))[: NUM_SAMPLES - 1]
@@ -601,14 +607,14 @@ class StartUpPhysicsPredictor(PhysicsPredictor):
         """``_ego_crossing`` worked out."""
         plan = observation.ego_nominal_plan
         graph = self.context.lane_graph
-        own_link = next((lane for lane in start.route if graph.is_internal[lane]), None)
+        own_link = start.own_link
         if plan is None or own_link is None:
             return None
         ego = observation.history[observation.ego_index, -1]
         reach_m = 0.5 * (width_m + float(ego[StateColumn.WIDTH])) + CROSSING_SLACK_M
         if getattr(self, "_plan_xy", None) is None:
             self._plan_xy = plan[:, [TrajColumn.X, TrajColumn.Y]]
-            self._plan_bounds = (self._plan_xy.min(axis=0), self._plan_xy.max(axis=0))
+            self._plan_bounds = (self._plan_xy.min(axis=0).tolist(), self._plan_xy.max(axis=0).tolist())
         if out_of_reach(*start.vertex_bounds, *self._plan_bounds, reach_m):
             return None  # as within_reach's all-False answer below gives
         if getattr(self, "_plan_blocks", None) is None:
