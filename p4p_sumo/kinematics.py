@@ -131,6 +131,21 @@ class Path:
         k = int(np.argmin(d))
         return float(self.s_m[k] + t[k] * np.sqrt(denom[k])), float(d[k])
 
+    def project_many(self, xy: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """``project`` (no arc-length bounds) of each of ``(Q, 2)`` points, as ``(Q,)`` arc
+        lengths and ``(Q,)`` distances, to the bit: the same arithmetic on one ``(Q, M)`` array
+        (the start-up rule's queue test projects every agent near a standing one on its path)."""
+        xy = np.asarray(xy, dtype=np.float64).reshape(-1, 2)
+        if len(self.points) < 2:
+            return np.zeros(len(xy)), np.hypot(self.points[0, 0] - xy[:, 0], self.points[0, 1] - xy[:, 1])
+        a, ab, denom = self._segments
+        t = np.minimum(np.maximum(((xy[:, None] - a) * ab).sum(axis=2) / denom, 0.0), 1.0)  # (Q, M-1)
+        gap = a + t[..., None] * ab - xy[:, None]
+        d = np.hypot(gap[..., 0], gap[..., 1])
+        k = np.argmin(d, axis=1)
+        rows = np.arange(len(xy))
+        return self.s_m[k] + t[rows, k] * np.sqrt(denom[k]), d[rows, k]
+
     @cached_property
     def _segments(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """``project``'s segment starts, vectors and squared lengths (at least 1e-12), made once

@@ -142,3 +142,17 @@ def test_stop_profiles_are_stop_profile_of_each_row_to_the_bit():
             for row in range(speeds.size):
                 want_s, want_v, _ = stop_profile(speeds[row], stops[row], limits, steps=90, brake_as_needed=as_needed)
                 assert s[row].tobytes() == want_s.tobytes() and v[row].tobytes() == want_v.tobytes(), row
+
+
+def test_project_many_is_project_of_each_point_to_the_bit():
+    """The queue test's batch: each point's (arc length, distance) are ``project``'s bits, on
+    paths with short and long segments, points on vertices, beyond the ends and far away."""
+    rng = np.random.default_rng(3)
+    for trial in range(300):
+        points = np.cumsum(rng.normal(size=(int(rng.integers(1, 40)), 2)) * rng.choice([0.01, 1.0, 30.0]), axis=0) + 1000.0
+        path = Path.from_points(points, 1.0)
+        xy = points.mean(axis=0) + rng.normal(size=(int(rng.integers(1, 9)), 2)) * 20.0
+        xy[0] = path.points[int(rng.integers(0, len(path.points)))]
+        s, d = path.project_many(xy)
+        want = np.array([path.project(p) for p in xy])
+        assert s.tobytes() == want[:, 0].tobytes() and d.tobytes() == want[:, 1].tobytes()

@@ -482,12 +482,11 @@ class StartUpPhysicsPredictor(PhysicsPredictor):
             return False
         xy = observation.history[others, -1][:, [StateColumn.X, StateColumn.Y]]
         own = observation.history[a, -1][[StateColumn.X, StateColumn.Y]]
-        near = others[np.hypot(*(xy - own).T) <= QUEUE_GAP_M + 5.0]
-        for b in near:
-            s, lateral = path.project(observation.history[b, -1][[StateColumn.X, StateColumn.Y]])
-            if 0.5 < s <= QUEUE_GAP_M and lateral <= QUEUE_LATERAL_M:
-                return True
-        return False
+        near = np.hypot(*(xy - own).T) <= QUEUE_GAP_M + 5.0
+        if not near.any():
+            return False
+        s, lateral = path.project_many(xy[near])  # each near agent's ``path.project``, all at once
+        return bool(((0.5 < s) & (s <= QUEUE_GAP_M) & (lateral <= QUEUE_LATERAL_M)).any())
 
     # -- the samples -----------------------------------------------------------------------------
     def _start_up_samples(self, observation: PredictionInput, a: int, signals: dict[str, str], speed0_mps: float,
