@@ -512,3 +512,17 @@ def test_standing_agents_keep_their_start_up_samples_while_what_they_depend_on_h
     assert len(profiles) == 2 and driven == [2 * (NUM_SAMPLES - 1)]
     assert green.tobytes() != first.tobytes()
     assert green.tobytes() == fresh().compute_predicted_trajectories(obs).samples.tobytes()
+
+
+@pytest.mark.parametrize("reach_m", [0.5, 1.0, 1.9999, 2.0, 2.5])
+def test_out_of_reach_of_float_bounds_is_the_dense_test_all_false(reach_m):
+    """The reach test takes the boxes' corners as floats ([x, y] each): True exactly where
+    ``within_reach`` of the path's points and the box's points is all False (boxes 2 m apart
+    on x, overlapping on y)."""
+    from p4p_sumo.predictors.startup import out_of_reach, within_reach
+
+    path = np.array([[0.0, 0.0], [1.0, 1.0]])
+    box = np.array([[3.0, 0.5], [4.0, 1.5]])
+    far = out_of_reach(path.min(axis=0).tolist(), path.max(axis=0).tolist(), box.min(axis=0).tolist(),
+                       box.max(axis=0).tolist(), reach_m)
+    assert far == (reach_m < 2.0) == (not within_reach(np.array([[1.0, 1.0]]), np.array([[3.0, 1.0]]), reach_m).any())
