@@ -182,6 +182,7 @@ class StartRoute:
     link_ahead_m: float  # how far ahead that link begins (inf: none)
     limit_mps: float  # the start lane's speed limit
     route: list[int]
+    own_link: int | None  # its first junction link (internal lane), or None (``_ego_crossing``)
 
     @cached_property
     def probe_s_m(self) -> np.ndarray:
@@ -197,9 +198,9 @@ class StartRoute:
         return ReachBlocks.of(self.probe_xy)
 
     @cached_property
-    def vertex_bounds(self) -> tuple[np.ndarray, np.ndarray]:
-        """The bounding box (lo, hi) of the path's vertices (``out_of_reach``)."""
-        return self.path.points.min(axis=0), self.path.points.max(axis=0)
+    def vertex_bounds(self) -> tuple[list[float], list[float]]:
+        """The bounding box (lo, hi), ``[x, y]`` each, of the path's vertices (``out_of_reach``)."""
+        return self.path.points.min(axis=0).tolist(), self.path.points.max(axis=0).tolist()
 
 
 @dataclass(frozen=True)
@@ -271,13 +272,16 @@ def blocks_within_reach(p: ReachBlocks, q: ReachBlocks, reach_m: float) -> np.nd
     return near
 
 
-def out_of_reach(lo_v: np.ndarray, hi_v: np.ndarray, lo: np.ndarray, hi: np.ndarray, reach_m: float) -> bool:
-    """Is the bounding box ``lo_v``, ``hi_v`` ``(2,)`` of a path's vertices farther than
-    ``reach_m`` (plus 1e-6 m) from the box ``lo``, ``hi`` ``(2,)`` on x or y? Then no point of
-    the path (each between two vertices, up to rounding far below the slack) is within reach of
-    any point in the box: ``within_reach`` of its points and the points in the box is all False."""
+def out_of_reach(lo_v, hi_v, lo, hi, reach_m: float) -> bool:
+    """Is the bounding box ``lo_v``, ``hi_v`` (``[x, y]`` each) of a path's vertices farther than
+    ``reach_m`` (plus 1e-6 m) from the box ``lo``, ``hi`` on x or y? Then no point of the path
+    (each between two vertices, up to rounding far below the slack) is within reach of any point
+    in the box: ``within_reach`` of its points and the points in the box is all False. Four
+    float comparisons (the same IEEE differences as numpy's on arrays, at a tenth of the cost:
+    it is asked for every route of every waiting agent each step the ego moves)."""
     margin = reach_m + 1e-6
-    return bool(((lo_v - margin > hi) | (lo - margin > hi_v)).any())
+    return (lo_v[0] - margin > hi[0] or lo_v[1] - margin > hi[1]
+            or lo[0] - margin > hi_v[0] or lo[1] - margin > hi_v[1])
 
 
 def start_place(graph, xy: np.ndarray, heading: float, lane_matches: list) -> StartPlace | None:
@@ -301,12 +305,43 @@ def start_place(graph, xy: np.ndarray, heading: float, lane_matches: list) -> St
         link_ahead_m = float(starts[link]) if link is not None else np.inf
         limit = float(graph.speed_limit_mps[best.lane]) or FALLBACK_LIMIT_MPS
         straightness = abs(wrap_angle(float(path.heading_at(np.array(min(20.0, path.length_m)))) - heading))
-        candidates.append(StartRoute(straightness, graph.lane_ids[route[-1]], path, link_lane, link_ahead_m, limit, route))
+        own_link = next((lane for lane in route if graph.is_internal[lane]), None)
+        candidates.append(StartRoute(straightness, graph.lane_ids[route[-1]], path, link_lane, link_ahead_m, limit, route,
+                                     own_link))
     if not candidates:
         return None
     ranked = sorted(candidates, key=lambda c: (c.straightness_rad, c.last_lane_id))[: NUM_SAMPLES - 1]
     return StartPlace(ranked, candidates[0], bool(graph.is_internal[best.lane]),
                       any(c.link_ahead_m <= STOP_LINE_REACH_M for c in candidates))
+
+
+@dataclass
+class KeptStart:
+    """A standing agent's start-up samples, kept for the next step: ``_start_up_samples`` of a
+    waiting standing agent is a function of its ``place`` (its routes), ``key``
+    (``_start_key``: the ego crossings of its routes, their signal states, its length) and
+    nothing else, so while those are the same (an agent that stands where it stood, the ego's
+    plan far away or still: half the standing agents' steps on the WOMD sample) the samples and
+    their trajectories (``driven``, once made) are the same too."""
+
+    place: StartPlace
+    key: tuple
+    started: StartUpSamples
+    driven: np.ndarray | None = None  # (K-1, H, TRAJ_DIM)
+
+
+def _start_key(graph, place: StartPlace, crossings: list, signals: dict[str, str], length_m: float) -> tuple:
+    """What a standing agent's start-up samples depend on beyond its ``place``: each route's ego
+    crossing (its floats as hex: bits, not values, so -0.0 is not 0.0) and the state its first
+    junction link's signal shows, and the agent's length."""
+    marks = []
+    for candidate, crossing in zip(place.ranked, crossings):
+        signal = graph.link_signal.get(candidate.link_lane) if candidate.link_lane is not None else None
+        states = signals.get(signal[0], "") if signal is not None else ""
+        marks.append((None if crossing is None else (crossing.crossing_s_m.hex(), crossing.ego_clear_s.hex(),
+                                                     crossing.gives_way, crossing.ego_on_green_foe),
+                      states[signal[1]] if signal is not None and signal[1] < len(states) else None))
+    return tuple(marks), float(length_m).hex()
 
 
 class StartUpPhysicsPredictor(PhysicsPredictor):
@@ -315,10 +350,9 @@ class StartUpPhysicsPredictor(PhysicsPredictor):
     name = "p4p-norelation-plus"
 
     def compute_predicted_trajectories(self, observation: PredictionInput) -> Prediction:
-        base = super().compute_predicted_trajectories(observation)
         idx = observation.predicted_indices
         if idx.size == 0:
-            return base
+            return super().compute_predicted_trajectories(observation)
         now = observation.history[idx, -1]
         speed = np.hypot(now[:, StateColumn.VX], now[:, StateColumn.VY])
         kinds = observation.object_types[idx]
@@ -327,28 +361,45 @@ class StartUpPhysicsPredictor(PhysicsPredictor):
         pulling_away = ((speed >= PARKED_SPEED_MPS) & (speed < PULLING_AWAY_MAX_MPS) & drivers
                         & (speed - self._speed_before(observation, idx) > PULLING_AWAY_GAIN_MPS))
         if not (standing.any() or pulling_away.any()):
-            return base
+            return super().compute_predicted_trajectories(observation)
+        rows = np.flatnonzero(standing | pulling_away)
+        places = self._start_places(observation, idx[rows])
+        # An agent pulling away from a place always gets start-up samples 1..K-1 (it is going,
+        # so waiting): of its physics samples only the top-1 is kept, so only that one is driven.
+        replaced = np.zeros(idx.size, dtype=bool)
+        replaced[[row for row, place in zip(rows.tolist(), places) if place is not None and pulling_away[row]]] = True
+        base = self._predicted(observation, top_only=replaced)
         signals = self._signal_states(observation.step)
-        samples = base.samples.copy()
+        samples = base.samples  # made for this call: written in place (a copy was a tenth of a millisecond a step)
         self._plan_links: dict[int, int | None] | None = None  # plan step -> its junction link, as asked, this step
         self._plan_xy: np.ndarray | None = None  # the nominal plan's positions, this step
         self._plan_blocks: ReachBlocks | None = None  # the nominal plan's positions in blocks, this step
         self._crossings = self._crossings_this_step(observation, signals)
-        rows = np.flatnonzero(standing | pulling_away)
-        places = self._start_places(observation, idx[rows])
-        started_rows, paths, path_of, s_m, speed_mps = [], [], [], [], []
+        started_rows, kept_of_rows, paths, path_of, s_m, speed_mps = [], [], [], [], [], []
         for row, place in zip(rows.tolist(), places):
             started = None if place is None else self._start_up_samples(
                 observation, int(idx[row]), signals, float(speed[row]) if pulling_away[row] else 0.0, place)
-            if started is not None:
-                started_rows.append(row)
-                path_of.extend(k + len(paths) for k in started.path_of)
-                paths.extend(started.paths)
-                s_m.append(started.s_m)
-                speed_mps.append(started.speed_mps)
+            if started is None:
+                continue
+            kept = self._kept_starts.get(int(observation.agent_ids[idx[row]])) if not pulling_away[row] else None
+            if kept is not None and kept.started is not started:
+                kept = None
+            if kept is not None and kept.driven is not None:  # the same samples as last step's: driven then
+                samples[row, 1:] = kept.driven
+                continue
+            started_rows.append(row)
+            kept_of_rows.append(kept)
+            path_of.extend(k + len(paths) for k in started.path_of)
+            paths.extend(started.paths)
+            s_m.append(started.s_m)
+            speed_mps.append(started.speed_mps)
         if started_rows:  # all agents' start-up samples driven along their paths at once
             driven = trajectories_along(paths, np.array(path_of), np.concatenate(s_m), np.concatenate(speed_mps))
-            samples[started_rows, 1:] = driven.reshape(len(started_rows), NUM_SAMPLES - 1, HORIZON_STEPS, TRAJ_DIM)
+            driven = driven.reshape(len(started_rows), NUM_SAMPLES - 1, HORIZON_STEPS, TRAJ_DIM)
+            samples[started_rows, 1:] = driven
+            for kept, rows_driven in zip(kept_of_rows, driven):
+                if kept is not None:  # each row is its own samples' trajectory_along: the same bits alone
+                    kept.driven = rows_driven.copy()  # its own: a view would keep the whole batch
         return Prediction(base.agent_ids, samples, base.probabilities)
 
     def initialize(self, context) -> None:
@@ -356,6 +407,8 @@ class StartUpPhysicsPredictor(PhysicsPredictor):
         #: agent id -> (its position and heading as bytes, its StartPlace or None): the last
         #: step's, reused while the agent stands bit for bit where it stood.
         self._places: dict[int, tuple[bytes, StartPlace | None]] = {}
+        #: agent id -> its last start-up samples of a standing agent (``_start_up_samples``).
+        self._kept_starts: dict[int, KeptStart] = {}
         self._last_plan_links = None
         self._last_crossings = None
 
@@ -429,12 +482,11 @@ class StartUpPhysicsPredictor(PhysicsPredictor):
             return False
         xy = observation.history[others, -1][:, [StateColumn.X, StateColumn.Y]]
         own = observation.history[a, -1][[StateColumn.X, StateColumn.Y]]
-        near = others[np.hypot(*(xy - own).T) <= QUEUE_GAP_M + 5.0]
-        for b in near:
-            s, lateral = path.project(observation.history[b, -1][[StateColumn.X, StateColumn.Y]])
-            if 0.5 < s <= QUEUE_GAP_M and lateral <= QUEUE_LATERAL_M:
-                return True
-        return False
+        near = np.hypot(*(xy - own).T) <= QUEUE_GAP_M + 5.0
+        if not near.any():
+            return False
+        s, lateral = path.project_many(xy[near])  # each near agent's ``path.project``, all at once
+        return bool(((0.5 < s) & (s <= QUEUE_GAP_M) & (lateral <= QUEUE_LATERAL_M)).any())
 
     # -- the samples -----------------------------------------------------------------------------
     def _start_up_samples(self, observation: PredictionInput, a: int, signals: dict[str, str], speed0_mps: float,
@@ -458,6 +510,12 @@ class StartUpPhysicsPredictor(PhysicsPredictor):
         # Where the ego's nominal plan crosses each route (a pulling-away agent is already going).
         crossings = [None if speed0_mps > 0.0 else self._ego_crossing(observation, c, signals, width_m)
                      for c in candidates]
+        if speed0_mps <= 0.0:  # standing: the last step's samples where all they depend on is as it was
+            agent_id = int(observation.agent_ids[a])
+            key = _start_key(graph, place, crossings, signals, length_m)
+            kept = self.__dict__.setdefault("_kept_starts", {}).get(agent_id)
+            if kept is not None and kept.place is place and kept.key == key:
+                return kept.started
         for k in range(NUM_SAMPLES - 1):
             candidate = candidates[k % len(candidates)]
             path, link_lane, link_ahead_m, limit = candidate.path, candidate.link_lane, candidate.link_ahead_m, candidate.limit_mps
@@ -496,7 +554,10 @@ class StartUpPhysicsPredictor(PhysicsPredictor):
             stays = reach_of_m[:, 0] <= 0.0
             s_m[stays], speed_mps[stays] = 0.0, 0.0
         # Every candidate path has a length (its lane part at least 0.5 m): no heading to make up.
-        return StartUpSamples([c.path for c in candidates], np.arange(NUM_SAMPLES - 1) % len(candidates), s_m, speed_mps)
+        started = StartUpSamples([c.path for c in candidates], np.arange(NUM_SAMPLES - 1) % len(candidates), s_m, speed_mps)
+        if speed0_mps <= 0.0:
+            self._kept_starts[agent_id] = KeptStart(place, key, started)
+        return started
 
     def _ego_link_at(self, plan: np.ndarray, step: int) -> int | None:
         """The junction link the ego's nominal plan is on at ``step``, or the last one before it
@@ -545,14 +606,14 @@ class StartUpPhysicsPredictor(PhysicsPredictor):
         """``_ego_crossing`` worked out."""
         plan = observation.ego_nominal_plan
         graph = self.context.lane_graph
-        own_link = next((lane for lane in start.route if graph.is_internal[lane]), None)
+        own_link = start.own_link
         if plan is None or own_link is None:
             return None
         ego = observation.history[observation.ego_index, -1]
         reach_m = 0.5 * (width_m + float(ego[StateColumn.WIDTH])) + CROSSING_SLACK_M
         if getattr(self, "_plan_xy", None) is None:
             self._plan_xy = plan[:, [TrajColumn.X, TrajColumn.Y]]
-            self._plan_bounds = (self._plan_xy.min(axis=0), self._plan_xy.max(axis=0))
+            self._plan_bounds = (self._plan_xy.min(axis=0).tolist(), self._plan_xy.max(axis=0).tolist())
         if out_of_reach(*start.vertex_bounds, *self._plan_bounds, reach_m):
             return None  # as within_reach's all-False answer below gives
         if getattr(self, "_plan_blocks", None) is None:
