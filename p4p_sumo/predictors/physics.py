@@ -230,8 +230,9 @@ class PhysicsPredictor(Predictor):
 
     def _predicted(self, observation: PredictionInput, top_only: np.ndarray | None = None) -> Prediction:
         """The prediction; ``top_only`` ``(N,)`` bool (rows of ``predicted_indices``): rows whose
-        samples 1..K-1 the caller replaces (the start-up generator's agents pulling away), left
-        unset there: of an agent on its lanes only the top-1 sample is driven (driving the
+        samples 1..K-1 the caller replaces (the start-up generator's agents pulling away), NaN
+        there (so a row the caller missed fails ``Prediction.validate``): of an agent on its
+        lanes only the top-1 sample is driven (driving the
         others was a sixth of the start-up generator's driving on a busy scene)."""
         idx = observation.predicted_indices
         out = np.empty((idx.size, NUM_SAMPLES, HORIZON_STEPS, TRAJ_DIM))
@@ -295,5 +296,6 @@ class PhysicsPredictor(Predictor):
             full = len(driven_rows) * NUM_SAMPLES
             out[driven_rows] = samples[:full].reshape(len(driven_rows), NUM_SAMPLES, HORIZON_STEPS, TRAJ_DIM)
             out[top_rows, 0] = samples[full:]
+            out[top_rows, 1:] = np.nan  # the caller's to fill: NaN, not leftover memory, if it did not
         probs = np.tile(np.linspace(2.0, 1.0, NUM_SAMPLES) / np.linspace(2.0, 1.0, NUM_SAMPLES).sum(), (idx.size, 1))
         return Prediction(observation.agent_ids[idx].copy(), out, probs)

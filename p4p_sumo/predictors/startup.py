@@ -513,7 +513,7 @@ class StartUpPhysicsPredictor(PhysicsPredictor):
         if speed0_mps <= 0.0:  # standing: the last step's samples where all they depend on is as it was
             agent_id = int(observation.agent_ids[a])
             key = _start_key(graph, place, crossings, signals, length_m)
-            kept = self.__dict__.setdefault("_kept_starts", {}).get(agent_id)
+            kept = self._kept_starts.get(agent_id)
             if kept is not None and kept.place is place and kept.key == key:
                 return kept.started
         for k in range(NUM_SAMPLES - 1):
