@@ -822,8 +822,9 @@ def overlap_at_one_level(levels: RoadLevels | None, test, plan_boxes: np.ndarray
 
 
 def _may_be_apart(hit, plan_z: np.ndarray, hit_z: np.ndarray) -> np.ndarray:
-    """``(n,)``: may the test with heights of one plan (heights ``plan_z`` ``(H,)``) against n
-    hit trajectories (heights ``hit_z`` ``(n, T)``) answer otherwise than the 2-D test ``hit``
+    """``(n,)``: may the test with heights of one plan (heights ``plan_z`` ``(H,)``; for the
+    same-time test also one plan per hit, ``(n, H)``) against n hit trajectories (heights
+    ``hit_z`` ``(n, T)``) answer otherwise than the 2-D test ``hit``
     (its type says which test)? Heights enter those tests only as a mask of the step pairs at
     one level (``geometry.vertically_apart`` False, NaN included), so a hit none of whose step
     pairs is vertically apart has its 2-D answer to the bit. Same-time (``SameTimeOverlap``):
@@ -872,8 +873,8 @@ def same_time_hits_at_one_level(levels: RoadLevels, hit: SameTimeOverlap, plan_b
     start = np.r_[np.asarray(plan_road_z_m, dtype=np.float64)[plans], np.asarray(road_z_m, dtype=np.float64)[targets]]
     road = levels.follow_paths(paths[..., :2], paths[..., BoxColumn.HEADING], start, steps_needed=needed)
     z_a, z_b = road[plan_of], road[plans.size + target_of]
-    # The pairs at one level at every step keep their 2-D answers (``_may_be_apart``).
-    check = np.flatnonzero(vertically_apart(z_a, z_b).any(axis=-1))
+    # The pairs at one level at every step keep their 2-D answers.
+    check = np.flatnonzero(_may_be_apart(hit, z_a, z_b))
     if check.size == 0:
         return hit
     p, m, idx = p[check], m[check], (p[check], m[check])
