@@ -478,6 +478,17 @@ class BoxTrajectories(NamedTuple):
         aabb[:, 2:] = bounds[:, 2:] + r
         return cls(boxes, ok, radius, aabb)
 
+    @property
+    def shape(self) -> tuple[int, ...]:
+        """The boxes' shape: the trajectories stand for their boxes (``np.shape`` of them)."""
+        return self.boxes.shape
+
+    def column(self) -> BoxTrajectories:
+        """The same trajectories with an axis of one after the first (boxes ``(N, 1, T, 5)``),
+        as ``traj_a`` of ``trajectories_overlap_same_time``: each of them against every one of
+        ``traj_b``, its set-up (validity, radii, bounding boxes) already made."""
+        return BoxTrajectories(self.boxes[:, None], self.valid[:, None], self.radius_m[:, None], self.aabb[:, None])
+
     def only(self, rows: np.ndarray) -> BoxTrajectories:
         """The same trajectories with every step of the rows not in ``rows`` (``(N,)`` bool)
         invalid (their bounding boxes empty, as ``_trajectory_aabb`` makes them)."""
@@ -552,6 +563,17 @@ def _b_radius_and_aabb(fp: _FlatPair, traj_b) -> tuple[np.ndarray, np.ndarray]:
         return traj_b.radius_m, traj_b.aabb
     rb_all = _half_diagonal_m(fp.b)
     return rb_all, _trajectory_aabb(fp.b, fp.valid_b, rb_all)
+
+
+def _a_radius_and_aabb(fp: _FlatPair, prepared_a: BoxTrajectories | None) -> tuple[np.ndarray, np.ndarray]:
+    """The a side's step radii and trajectory bounding boxes of the same-time test: the prepared
+    ones (flattened as ``_flatten_pair`` flattens the boxes) when ``traj_a`` was
+    ``BoxTrajectories`` and was not broadcast to more rows, else computed here. The same bits:
+    a row's radii and bounding box are its own (``BoxTrajectories.prepare``)."""
+    if prepared_a is not None and fp.a.shape[0] == math.prod(prepared_a.boxes.shape[:-2]):
+        return prepared_a.radius_m.reshape(fp.a.shape[:-1]), prepared_a.aabb.reshape(-1, 4)
+    ra_all = _half_diagonal_m(fp.a)
+    return ra_all, _trajectory_aabb(fp.a, fp.valid_a, ra_all)
 
 
 def centre_bounds(x_m: np.ndarray, y_m: np.ndarray) -> np.ndarray:
@@ -630,20 +652,27 @@ def trajectories_overlap_same_time(
     result's shape; default None: none): pairs the caller does not read, left untested (no
     overlap, first step -1), e.g. each plan against itself when a batch tests plans against
     themselves; every other pair's answer is the same to the bit (a pair's answer depends on its
-    two trajectories alone).
+    two trajectories alone). Either side may be ``BoxTrajectories`` (with its ``valid_*`` None):
+    its set-up is taken, not made again (``BoxTrajectories.column`` for each of several
+    trajectories against every one of the other side).
 
     Broad phase: trajectories whose bounding boxes (of the step circles, which also contain
     everything swept between steps) do not meet are dropped whole; for the rest, a step or an
     interval gets the exact test only if the centres are within the sum of the half-diagonals
     (plus twice the relative displacement, for an interval).
     """
+    prepared_a = None
+    if isinstance(traj_a, BoxTrajectories):
+        if valid_a is not None:
+            raise ValueError("prepared box trajectories carry their own validity: restrict them with only()")
+        prepared_a, traj_a, valid_a = traj_a, traj_a.boxes, traj_a.valid  # valid: "valid and finite" already
     fp = _flatten_pair(traj_a, traj_b, valid_a, valid_b, z_a, z_b)
     num_steps = fp.a.shape[-2]
     if fp.b.shape[-2] != num_steps:
         raise ValueError(f"same-time check needs equal horizons, got {num_steps} and {fp.b.shape[-2]}")
-    ra_all = _half_diagonal_m(fp.a)
+    ra_all, aabb_a = _a_radius_and_aabb(fp, prepared_a)
     rb_all, aabb_b = _b_radius_and_aabb(fp, traj_b)
-    cand = _aabb_candidates(_trajectory_aabb(fp.a, fp.valid_a, ra_all), aabb_b, fp.ia_of, fp.ib_of)
+    cand = _aabb_candidates(aabb_a, aabb_b, fp.ia_of, fp.ib_of)
     if skip_pairs is not None:
         cand = cand[~np.broadcast_to(np.asarray(skip_pairs, dtype=bool), fp.lead).reshape(-1)[cand]]
     num_pairs = fp.ia_of.size

@@ -698,7 +698,8 @@ class ReactivePolicy(AgentPolicy):
         ego = self.context.ego_index
         plans = [(ego, view.ego_plan), *nominals.items()]
         num_rows = view.future_boxes.boxes.shape[0]
-        boxes = view.batch.boxes[num_rows:]  # (n + 1, H, 5): the plans' rows of the batch
+        plan_rows = BoxTrajectories(*(part[num_rows:] for part in view.batch))  # the plans' rows, prepared
+        boxes = plan_rows.boxes  # (n + 1, H, 5)
         # The tested futures, then the plans (the rows of one prepared batch, ``_observe``).
         futures = view.batch if nominals else view.future_boxes
         # Among the plans, only a nominal plan against those before it (the ego's first) is ever
@@ -709,7 +710,7 @@ class ReactivePolicy(AgentPolicy):
         if nominals:
             unread = np.zeros((boxes.shape[0], num_rows + boxes.shape[0]), dtype=bool)
             unread[:, num_rows:] = ~np.tri(boxes.shape[0], k=-1, dtype=bool)
-        hits = trajectories_overlap_same_time(boxes[:, None], futures, swept=True,
+        hits = trajectories_overlap_same_time(plan_rows.column(), futures, swept=True,
                                               skip_pairs=unread)  # (n + 1, rows [+ n + 1])
         if view.road_z_m is not None:  # the 2-D hits again, with each side's road followed
             planners = [a for a, _ in plans]

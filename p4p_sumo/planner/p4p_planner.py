@@ -171,6 +171,9 @@ class P4PPlanner:
         self._signal_links: list[tuple[float, str, int]] = []
         self._stop_links: list[float] = []
         self._stopped_at: set[float] = set()
+        #: (inputs, planner state, plan) of the last ``nominal_plan``, where it left the planner's
+        #: state as it found it (``nominal_plan``: the same inputs and state make the same plan)
+        self._last_nominal: tuple[tuple, tuple, NominalPlan] | None = None
 
     # -- route -------------------------------------------------------------------------------
     def start(self, ego_state: np.ndarray, history: np.ndarray | None = None,
@@ -225,6 +228,7 @@ class P4PPlanner:
         self._stop_links = [float(starts[i]) for i, lane in enumerate(self.route)
                             if lane in self.graph.stop_links and starts[i] > 0.0]
         self._stopped_at: set[float] = set()
+        self._last_nominal = None
         return self.graph.route_edges(self.route)
 
     def _limits_along(self, route: list[int], polyline: np.ndarray) -> np.ndarray:
@@ -315,7 +319,43 @@ class P4PPlanner:
     def nominal_plan(self, ego_state: np.ndarray, signal_states: dict[str, str] | None = None) -> NominalPlan:
         """The plan without regard to other agents: lane speed limits, a stop before a red link
         of the route (``respect_signals``) and one stop at each stop sign
-        (``respect_stop_signs``)."""
+        (``respect_stop_signs``).
+
+        A standing agent asks for it with the same state step after step. The plan is a pure
+        function of the inputs (the state, the route's signal states) and of the planner's
+        state before the call (the progress on the route, the stops passed), which it may also
+        change: where the last call found that state at a fixed point (it left it as it found
+        it), a call with the same inputs would compute the same plan and leave the state as it
+        is, so the last plan is returned (read-only, as every nominal plan made here)."""
+        inputs = (ego_state.dtype.str, ego_state.shape, ego_state.tobytes(), self._signal_key(signal_states))
+        before = self._nominal_state()
+        last = self._last_nominal
+        if last is not None and last[0] == inputs and last[1] == before:
+            return last[2]
+        plan = self._make_nominal_plan(ego_state, signal_states)
+        for array in (plan.trajectory, plan.s_m):
+            array.flags.writeable = False
+        self._last_nominal = (inputs, before, plan) if self._nominal_state() == before else None
+        return plan
+
+    def _signal_key(self, signal_states: dict[str, str] | None) -> tuple | None:
+        """What ``_signal_stop_s`` reads of ``signal_states``: whether there are any, and the
+        states of the route's signals."""
+        if not signal_states:
+            return None
+        return tuple(signal_states.get(tls_id) for _, tls_id, _ in self._signal_links)
+
+    def _nominal_state(self) -> tuple:
+        """The planner state a nominal plan reads and may change: the route progress (its arc
+        length and last position, by their bits) and the stop links passed.
+        ``_path_offset_s`` is written before it is read: an output, the same for the same inputs
+        and state."""
+        last_xy = self.progress._last_xy
+        return (float(self.progress.progress_s).hex(), None if last_xy is None else last_xy.tobytes(),
+                frozenset(self._stopped_at))
+
+    def _make_nominal_plan(self, ego_state: np.ndarray, signal_states: dict[str, str] | None) -> NominalPlan:
+        """``nominal_plan``, made."""
         path = self._current_path(ego_state)
         speed = float(np.hypot(ego_state[StateColumn.VX], ego_state[StateColumn.VY]))
         s, v = nominal_profile(speed, path, self.config.acceleration_limits)
