@@ -44,7 +44,7 @@ def _straight(x, y, heading, speed) -> np.ndarray:
     out = np.empty(np.broadcast_shapes(x.shape, heading.shape)[:-1] + (HORIZON_STEPS, TRAJ_DIM))
     out[..., TrajColumn.X] = x + speed * HORIZON_TIMES_S * np.cos(heading)
     out[..., TrajColumn.Y] = y + speed * HORIZON_TIMES_S * np.sin(heading)
-    out[..., TrajColumn.HEADING] = normalize_angle(heading)
+    out[..., TrajColumn.HEADING] = _normalized_heading(heading)
     out[..., TrajColumn.SPEED] = speed
     return out
 
@@ -79,17 +79,22 @@ def trajectories_along(paths: list[Path], path_of: np.ndarray, s_m: np.ndarray, 
     (``np.interp``, ``np.searchsorted``) run, the rest is one elementwise pass (per-path calls of
     the whole chain were a third of the physics generator's time on a busy scene)."""
     path_of = np.asarray(path_of, dtype=np.int64)
-    order = np.argsort(path_of, kind="stable")  # the samples of a path side by side
     counts = np.bincount(path_of, minlength=len(paths))
     ends = np.cumsum(counts)
     length = np.array([path.length_m for path in paths])
     num_points = np.array([len(path.points) for path in paths])
     first_point = np.cumsum(num_points) - num_points
-    on_path = path_of[order]
-    length_of = length[on_path][:, None]
-    s = np.asarray(s_m, dtype=np.float64)[order]
+    length_of = length[path_of][:, None]
+    s = np.asarray(s_m, dtype=np.float64)
     s_xy = np.minimum(np.maximum(s, 0.0), length_of)  # Path.xy_at's clip
     s_heading = np.minimum(s + HEADING_LOOKAHEAD_M, length_of)
+    # The lookups per path need its samples side by side: in path order (the re-timing's rows
+    # already are), their answers put back into the caller's; every other step is elementwise,
+    # so it runs in the caller's order (no reordering of the samples, in or out).
+    in_path_order = path_of.size < 2 or bool((path_of[1:] >= path_of[:-1]).all())
+    order = None if in_path_order else np.argsort(path_of, kind="stable")
+    xy_by_path = s_xy if order is None else s_xy[order]
+    heading_by_path = s_heading if order is None else s_heading[order]
     vertex = np.empty(s.shape, dtype=np.int64)
     segment = np.empty(s.shape, dtype=np.int64)
     for p, path in enumerate(paths):
@@ -98,28 +103,27 @@ def trajectories_along(paths: list[Path], path_of: np.ndarray, s_m: np.ndarray, 
             continue
         if num_points[p] < 2 or not path.length_m > 0:
             raise ValueError("trajectories_along: every path needs a length (two points or more)")
-        vertex[lo:hi] = path.s_m.searchsorted(s_xy[lo:hi], side="right")
-        segment[lo:hi] = path.s_m.searchsorted(s_heading[lo:hi], side="right")
+        vertex[lo:hi] = path.s_m.searchsorted(xy_by_path[lo:hi], side="right")
+        segment[lo:hi] = path.s_m.searchsorted(heading_by_path[lo:hi], side="right")
+    if order is not None:
+        vertex[order], segment[order] = vertex.copy(), segment.copy()
     points = np.concatenate([path.points for path in paths])
     px, py = np.ascontiguousarray(points[:, 0]), np.ascontiguousarray(points[:, 1])
     # Path.xy_at: np.interp's steps on all paths at once, from each point's vertex.
-    first_of, last_of = first_point[on_path][:, None], num_points[on_path][:, None] - 1
+    first_of, last_of = first_point[path_of][:, None], num_points[path_of][:, None] - 1
     arc = np.concatenate([path.s_m for path in paths])
     vertex -= 1
     at_last = vertex == last_of
     vertex += first_of
-    x = _interp_on_paths(s_xy, vertex, at_last, arc, px)
-    y = _interp_on_paths(s_xy, vertex, at_last, arc, py)
+    x, y = _interp_on_paths(s_xy, vertex, at_last, arc, px, py)
     # Path.heading_at: the direction of the segment holding each point, on all paths at once.
     k = np.minimum(np.maximum(segment - 1, 0), last_of - 1) + first_of
     heading = np.arctan2(np.take(py, k + 1) - np.take(py, k), np.take(px, k + 1) - np.take(px, k))
-    by_path = np.empty(s.shape + (TRAJ_DIM,))
-    by_path[..., TrajColumn.X] = x
-    by_path[..., TrajColumn.Y] = y
-    by_path[..., TrajColumn.HEADING] = normalize_angle(heading) if wrap_heading else heading
-    by_path[..., TrajColumn.SPEED] = np.asarray(speed_mps, dtype=np.float64)[order]
-    out = np.empty_like(by_path)
-    out[order] = by_path
+    out = np.empty(s.shape + (TRAJ_DIM,))
+    out[..., TrajColumn.X] = x
+    out[..., TrajColumn.Y] = y
+    out[..., TrajColumn.HEADING] = _normalized_heading(heading) if wrap_heading else heading
+    out[..., TrajColumn.SPEED] = speed_mps
     return out
 
 
@@ -133,23 +137,58 @@ def route_lane_paths(graph, routes: list[list[int]], start_s_m: float) -> list[t
 
 
 def _interp_on_paths(s_m: np.ndarray, vertex: np.ndarray, at_last: np.ndarray, arc_m: np.ndarray,
-                     values: np.ndarray) -> np.ndarray:
+                     *values: np.ndarray) -> list[np.ndarray]:
     """``np.interp(s_m, path.s_m, path_values)`` of each element on its own path, to the bit (the
-    steps of numpy's own loop, elementwise): ``vertex`` is the index, in the concatenated vertex
-    arrays ``arc_m`` / ``values``, of the path's last vertex at or before ``s_m`` (0 <= s_m <=
-    the path's length), ``at_last`` whether that is the path's last vertex."""
+    steps of numpy's own loop, elementwise), for each of ``values`` (the x and the y of the
+    vertices): ``vertex`` is the index, in the concatenated vertex arrays ``arc_m`` / ``values``,
+    of the path's last vertex at or before ``s_m`` (0 <= s_m <= the path's length), ``at_last``
+    whether that is the path's last vertex.
+
+    What depends on the arc lengths alone (the segment's ends and length, which elements sit on
+    a vertex) is worked out once for all of ``values``, and numpy's NaN fallback (from the
+    segment's other end) only for the elements that need it: a NaN off a vertex. An element on a
+    vertex takes the vertex's value, and an unknown ``s_m`` stays NaN, whatever the slope gave
+    (the samples held at their path's end are all 0/0 there). The same operations on the same
+    numbers wherever they decide the answer, so the same bits as ``np.interp``."""
     after = np.where(at_last, vertex, vertex + 1)
     s0, s1 = np.take(arc_m, vertex), np.take(arc_m, after)
-    f0, f1 = np.take(values, vertex), np.take(values, after)
+    on_vertex = at_last | (s0 == s_m)
+    unknown = np.isnan(s_m)
+    any_unknown = bool(unknown.any())
+    out = []
     with np.errstate(all="ignore"):
-        slope = (f1 - f0) / (s1 - s0)
-        out = slope * (s_m - s0) + f0
-        bad = np.isnan(out)
-        if bad.any():  # numpy's fallback: from the segment's other end
-            again = slope * (s_m - s1) + f1
-            out = np.where(bad, np.where(np.isnan(again) & (f0 == f1), f0, again), out)
-    out = np.where(at_last | (s0 == s_m), f0, out)
-    return np.where(np.isnan(s_m), s_m, out)
+        segment_m = s1 - s0
+        from_s0 = s_m - s0
+        for column in values:
+            f0, f1 = np.take(column, vertex), np.take(column, after)
+            slope = f1 - f0
+            slope /= segment_m
+            at = slope * from_s0
+            at += f0
+            redo = np.flatnonzero(np.isnan(at) & ~on_vertex)
+            if redo.size:  # numpy's fallback: from the segment's other end
+                start, end = np.take(f0, redo), np.take(f1, redo)  # flat indices, as np.put's
+                again = np.take(slope, redo) * (np.take(s_m, redo) - np.take(s1, redo)) + end
+                np.put(at, redo, np.where(np.isnan(again) & (start == end), start, again))
+            np.copyto(at, f0, where=on_vertex)
+            if any_unknown:
+                np.copyto(at, s_m, where=unknown)
+            out.append(at)
+    return out
+
+
+def _normalized_heading(heading_rad: np.ndarray) -> np.ndarray:
+    """``normalize_angle(heading_rad)``, to the bit, for any headings: where ``y = heading + pi``
+    lies in [0, 2 pi), ``np.mod(y, 2 pi)`` is ``y`` itself (``fmod`` is exact and keeps the sign;
+    a zero comes out +0.0, as ``y`` is), so ``np.mod`` (a libm ``fmod`` per element, most of
+    ``normalize_angle``'s cost) runs only on the rest. For ``np.arctan2``'s headings (in [-pi,
+    pi]) that is ``heading`` = pi alone (and NaN)."""
+    shifted = np.asarray(heading_rad, dtype=np.float64) + np.pi
+    rest = ~((shifted >= 0.0) & (shifted < 2.0 * np.pi))
+    if rest.any():
+        shifted[rest] = np.mod(shifted[rest], 2.0 * np.pi)
+    shifted -= np.pi
+    return shifted
 
 
 def _yaw_rates(history: np.ndarray, valid: np.ndarray) -> np.ndarray:
