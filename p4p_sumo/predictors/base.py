@@ -154,7 +154,11 @@ class Prediction:
         want = (n, NUM_SAMPLES, HORIZON_STEPS, TRAJ_DIM)
         _check(self.samples, "samples", self.samples.shape == want, f"shape {self.samples.shape} != {want}")
         _check(self.samples, "samples", self.samples.dtype.kind == "f", f"must be floats, got {self.samples.dtype}")
-        _check(self.samples, "samples", np.isfinite(self.samples).all(), "must be finite (NaN or inf found)")
+        # Finite iff the least and the greatest are (a NaN makes both NaN, an infinity one of
+        # them infinite): two reductions, not an (N, K, H, D) bool array.
+        _check(self.samples, "samples", self.samples.size == 0 or bool(np.isfinite(self.samples.min())
+                                                                       and np.isfinite(self.samples.max())),
+               "must be finite (NaN or inf found)")
         p = self.probabilities
         _check(p, "probabilities", p.shape == (n, NUM_SAMPLES), f"shape {p.shape} != {(n, NUM_SAMPLES)}")
         _check(p, "probabilities", p.dtype.kind in "fiu" and np.isfinite(p).all(), "must be finite numbers")

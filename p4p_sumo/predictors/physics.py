@@ -34,6 +34,9 @@ LANE_MATCH_DISTANCE_M = 3.0
 #: A route is followed from a lane point this far ahead (at least), joined by a Bezier.
 JOIN_AHEAD_S = 1.0
 MIN_JOIN_AHEAD_M = 4.0
+#: Every agent's sample probabilities: falling linearly from 2 to 1 over the ranks, normalised
+#: (made once: the same two linspaces and division every step gave the same bits).
+SAMPLE_PROBABILITIES = np.linspace(2.0, 1.0, NUM_SAMPLES) / np.linspace(2.0, 1.0, NUM_SAMPLES).sum()
 
 
 def _straight(x, y, heading, speed) -> np.ndarray:
@@ -93,20 +96,22 @@ def trajectories_along(paths: list[Path], path_of: np.ndarray, s_m: np.ndarray, 
     # so it runs in the caller's order (no reordering of the samples, in or out).
     in_path_order = path_of.size < 2 or bool((path_of[1:] >= path_of[:-1]).all())
     order = None if in_path_order else np.argsort(path_of, kind="stable")
-    xy_by_path = s_xy if order is None else s_xy[order]
-    heading_by_path = s_heading if order is None else s_heading[order]
-    vertex = np.empty(s.shape, dtype=np.int64)
-    segment = np.empty(s.shape, dtype=np.int64)
+    # Both lookups of a path's samples (its vertex for the position, its segment for the
+    # heading) in one search: the two arc lengths of each sample side by side.
+    queries = np.stack([s_xy, s_heading], axis=1)  # (S, 2, T)
+    if order is not None:
+        queries = queries[order]
+    found = np.empty(queries.shape, dtype=np.int64)
     for p, path in enumerate(paths):
         lo, hi = ends[p] - counts[p], ends[p]
         if lo == hi:
             continue
         if num_points[p] < 2 or not path.length_m > 0:
             raise ValueError("trajectories_along: every path needs a length (two points or more)")
-        vertex[lo:hi] = path.s_m.searchsorted(xy_by_path[lo:hi], side="right")
-        segment[lo:hi] = path.s_m.searchsorted(heading_by_path[lo:hi], side="right")
+        found[lo:hi] = path.s_m.searchsorted(queries[lo:hi], side="right")
     if order is not None:
-        vertex[order], segment[order] = vertex.copy(), segment.copy()
+        found[order] = found.copy()
+    vertex, segment = found[:, 0], found[:, 1]
     points = np.concatenate([path.points for path in paths])
     px, py = np.ascontiguousarray(points[:, 0]), np.ascontiguousarray(points[:, 1])
     # Path.xy_at: np.interp's steps on all paths at once, from each point's vertex.
@@ -278,7 +283,8 @@ class PhysicsPredictor(Predictor):
         now = observation.history[idx, -1]
         speeds = np.hypot(now[:, StateColumn.VX], now[:, StateColumn.VY])
         # Lane matches of every moving vehicle and cyclist in one batch of GEOS calls.
-        on_lane_kind = np.isin(observation.object_types[idx], [ObjectType.VEHICLE, ObjectType.CYCLIST])
+        kinds = observation.object_types[idx]
+        on_lane_kind = (kinds == ObjectType.VEHICLE) | (kinds == ObjectType.CYCLIST)  # np.isin's answer, without its set-up
         on_lanes = (speeds >= PARKED_SPEED_MPS) & on_lane_kind
         on_lane_kind = on_lane_kind.tolist()  # per agent below (an enum lookup per agent cost more than its test)
         lane_matches = dict(zip(np.flatnonzero(on_lanes).tolist(), self.context.lane_graph.match_many(
@@ -336,5 +342,5 @@ class PhysicsPredictor(Predictor):
             out[driven_rows] = samples[:full].reshape(len(driven_rows), NUM_SAMPLES, HORIZON_STEPS, TRAJ_DIM)
             out[top_rows, 0] = samples[full:]
             out[top_rows, 1:] = np.nan  # the caller's to fill: NaN, not leftover memory, if it did not
-        probs = np.tile(np.linspace(2.0, 1.0, NUM_SAMPLES) / np.linspace(2.0, 1.0, NUM_SAMPLES).sum(), (idx.size, 1))
+        probs = np.tile(SAMPLE_PROBABILITIES, (idx.size, 1))
         return Prediction(observation.agent_ids[idx].copy(), out, probs)
