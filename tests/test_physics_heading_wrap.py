@@ -18,6 +18,8 @@ def test_normalized_heading_is_normalize_angle_to_the_bit():
     want = normalize_angle(headings.reshape(-1, 4))
     assert got.tobytes() == want.tobytes()
     assert _normalized_heading(np.array([np.pi])).tobytes() == normalize_angle(np.array([np.pi])).tobytes()
+    for one in (np.pi, -np.pi, 0.5, 7.0, -9.5, np.nan):  # one heading, as a float
+        assert np.asarray(_normalized_heading(one)).tobytes() == np.asarray(normalize_angle(one)).tobytes()
 
 
 def test_interp_on_paths_is_np_interp_to_the_bit_with_its_nan_fallback():
@@ -47,3 +49,23 @@ def test_interp_on_paths_is_np_interp_to_the_bit_with_its_nan_fallback():
         want_y = np.stack([np.interp(q, arc, y) for q, arc, y in zip(queries, arcs, ys)])
     assert got_x.tobytes() == want_x.tobytes() and got_y.tobytes() == want_y.tobytes()
     assert np.isnan(want_x[0, 5:]).any() and np.isinf(want_x).any()  # the fallback's cases are there
+
+
+def test_prediction_validate_finds_one_non_finite_value_among_finite_samples():
+    """``Prediction.validate`` reads finiteness from the samples' least and greatest: a single
+    NaN, +inf or -inf anywhere fails it, finite samples (huge ones too) and no agents pass."""
+    import pytest
+
+    from p4p_sumo.predictors.base import Prediction, PredictionError
+    from p4p_sumo.trajectory import HORIZON_STEPS, NUM_SAMPLES, TRAJ_DIM
+
+    rng = np.random.default_rng(5)
+    samples = rng.normal(size=(3, NUM_SAMPLES, HORIZON_STEPS, TRAJ_DIM)) * 1e300
+    probabilities = np.full((3, NUM_SAMPLES), 1.0 / NUM_SAMPLES)
+    Prediction(np.arange(3), samples, probabilities).validate()
+    Prediction(np.arange(0), samples[:0], probabilities[:0]).validate()
+    for bad in (np.nan, np.inf, -np.inf):
+        broken = samples.copy()
+        broken[2, 4, 77, 1] = bad
+        with pytest.raises(PredictionError, match="samples: must be finite"):
+            Prediction(np.arange(3), broken, probabilities).validate()

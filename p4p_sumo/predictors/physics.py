@@ -188,7 +188,7 @@ def _normalized_heading(heading_rad: np.ndarray) -> np.ndarray:
     a zero comes out +0.0, as ``y`` is), so ``np.mod`` (a libm ``fmod`` per element, most of
     ``normalize_angle``'s cost) runs only on the rest. For ``np.arctan2``'s headings (in [-pi,
     pi]) that is ``heading`` = pi alone (and NaN)."""
-    shifted = np.asarray(heading_rad, dtype=np.float64) + np.pi
+    shifted = np.asarray(np.asarray(heading_rad, dtype=np.float64) + np.pi)  # an array, also of one heading
     rest = ~((shifted >= 0.0) & (shifted < 2.0 * np.pi))
     if rest.any():
         shifted[rest] = np.mod(shifted[rest], 2.0 * np.pi)
