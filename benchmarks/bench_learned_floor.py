@@ -28,7 +28,7 @@ import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from bench_step_targets import TARGET_MS_PER_STEP, default_scenes  # noqa: E402
+from bench_step_targets import TARGET_MS_PER_STEP, parse_scenes  # noqa: E402
 
 #: The network's arithmetic: the ops whose work the weights' sizes and the inputs' counts fix.
 DENSE_OPS = ("aten::addmm", "aten::mm", "aten::bmm", "aten::native_layer_norm", "aten::clamp_min_",
@@ -74,9 +74,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--json", action="store_true")
     args = parser.parse_args(argv)
     rows = []
-    for spec in args.scene or default_scenes():
-        name, _, where = spec.partition("=")
-        data, _, scenario_id = where.rpartition(":")
+    for name, data, scenario_id in parse_scenes(args.scene):
         for predictor in args.predictors.split(","):
             rows.append({"scene": name, **measure(data, scenario_id, predictor, args.max_steps)})
     if args.json:

@@ -53,6 +53,16 @@ def default_scenes() -> list[str]:
     return scenes
 
 
+def parse_scenes(specs: list[str] | None) -> list[tuple[str, str, str]]:
+    """``(name, data, scenario id)`` of each ``NAME=DATA:SCENARIO_ID`` (default: ``default_scenes``)."""
+    scenes = []
+    for spec in specs or default_scenes():
+        name, _, where = spec.partition("=")
+        data, _, scenario_id = where.rpartition(":")
+        scenes.append((name, data, scenario_id))
+    return scenes
+
+
 def bench(data: str, scenario_id: str, predictor: str, max_steps: int, repeat: int) -> dict:
     cmd = ["p4p-sumo", "bench", "--data", data, "--scenario", scenario_id, "--predictor", predictor,
            "--max-steps", str(max_steps), "--repeat", str(repeat), "--clock", "cpu", "--json"]
@@ -70,9 +80,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--json", action="store_true")
     args = parser.parse_args(argv)
     rows = []
-    for spec in args.scene or default_scenes():
-        name, _, where = spec.partition("=")
-        data, _, scenario_id = where.rpartition(":")
+    for name, data, scenario_id in parse_scenes(args.scene):
         for predictor in args.predictors.split(","):
             report = bench(data, scenario_id, predictor, args.max_steps, args.repeat)
             # run_wall_s is one whole run (start-up included, wall clock); its steps' share is

@@ -136,6 +136,24 @@ def normalize_angle(angle_rad: np.ndarray | float) -> np.ndarray:
     return np.mod(np.asarray(angle_rad, dtype=np.float64) + np.pi, 2.0 * np.pi) - np.pi
 
 
+def normalize_near_range_angles(angle_rad: np.ndarray | float) -> np.ndarray:
+    """``normalize_angle`` bit for bit, for angles that are mostly in range already (``arctan2``
+    outputs): ``mod(a + pi, 2 pi) - pi``, with the ``mod`` only where ``a + pi`` is outside
+    ``[0, 2 pi)``, since there it returns its argument unchanged (``fmod`` of a smaller
+    non-negative number keeps it and its sign; a zero comes out +0.0 after the ``- pi`` either
+    way). ``np.mod`` costs about 17 ns an element, the comparisons 1-2: it was a third of
+    ``samples_in_world`` and most of the physics generator's heading wrap. NaN and infinities
+    take the ``mod``. An array always (of one angle too). ``tests/test_tnt.py`` and
+    ``tests/test_physics_heading_wrap.py`` check edge values bit for bit."""
+    shifted = np.asarray(np.asarray(angle_rad, dtype=np.float64) + np.pi)  # an array, also of one angle
+    wrap = ~((shifted >= 0.0) & (shifted < 2.0 * np.pi))
+    if wrap.any():
+        with np.errstate(invalid="ignore"):  # NaN / inf give NaN, as normalize_angle's mod (which warns)
+            shifted[wrap] = np.mod(shifted[wrap], 2.0 * np.pi)
+    shifted -= np.pi
+    return shifted
+
+
 def wrap_angle(angle_rad: float) -> float:
     """``normalize_angle`` of one float, in Python arithmetic: the same IEEE sum, and Python's
     float ``%`` is numpy's ``mod`` (fmod, then the divisor's sign), so the same bits, without

@@ -1,25 +1,25 @@
-"""The physics generator's heading wrap (``_normalized_heading``) against ``normalize_angle``,
+"""The heading wrap the physics generator and the learned decoders use
+(``scenario.normalize_near_range_angles``) against ``normalize_angle``,
 byte for byte, on what ``np.arctan2`` gives: the ends of [-pi, pi], zeros of both signs, the
 values next to them, NaN, and many random segment directions."""
 
 import numpy as np
 
-from p4p_sumo.predictors.physics import _normalized_heading
-from p4p_sumo.scenario import normalize_angle
+from p4p_sumo.scenario import normalize_angle, normalize_near_range_angles
 
 
-def test_normalized_heading_is_normalize_angle_to_the_bit():
+def test_near_range_wrap_is_normalize_angle_to_the_bit():
     rng = np.random.default_rng(19)
     dx, dy = rng.normal(size=(2, 200_000)) * rng.choice([1e-9, 1.0, 1e4], size=(2, 200_000))
     edges = np.array([np.pi, -np.pi, 0.0, -0.0, np.nan, np.nextafter(np.pi, 0.0), np.nextafter(-np.pi, 0.0),
                       np.arctan2(0.0, -1.0), np.arctan2(-0.0, -1.0), np.arctan2(-0.0, 1.0), 1e-300, -1e-300])
     headings = np.concatenate([np.arctan2(dy, dx), edges])
-    got = _normalized_heading(headings.reshape(-1, 4))
+    got = normalize_near_range_angles(headings.reshape(-1, 4))
     want = normalize_angle(headings.reshape(-1, 4))
     assert got.tobytes() == want.tobytes()
-    assert _normalized_heading(np.array([np.pi])).tobytes() == normalize_angle(np.array([np.pi])).tobytes()
+    assert normalize_near_range_angles(np.array([np.pi])).tobytes() == normalize_angle(np.array([np.pi])).tobytes()
     for one in (np.pi, -np.pi, 0.5, 7.0, -9.5, np.nan):  # one heading, as a float
-        assert np.asarray(_normalized_heading(one)).tobytes() == np.asarray(normalize_angle(one)).tobytes()
+        assert np.asarray(normalize_near_range_angles(one)).tobytes() == np.asarray(normalize_angle(one)).tobytes()
 
 
 def test_interp_on_paths_is_np_interp_to_the_bit_with_its_nan_fallback():

@@ -385,11 +385,11 @@ def test_training_is_deterministic_and_the_loss_falls(tmp_path):
 
 
 def test_near_range_angle_normalization_is_normalize_angle_bit_for_bit():
-    """``decoding.normalize_near_range_angles`` skips the ``mod`` for angles already in range:
+    """``scenario.normalize_near_range_angles`` skips the ``mod`` for angles already in range:
     the bits of ``scenario.normalize_angle`` on in-range, out-of-range and edge values (+-pi,
     their neighbours, signed zeros, subnormals, huge values, infinities, NaN)."""
     from p4p_sumo.scenario import normalize_angle
-    from p4p_sumo.trajectory_models.decoding import normalize_near_range_angles
+    from p4p_sumo.scenario import normalize_near_range_angles
 
     rng = np.random.default_rng(5)
     edges = np.array([np.pi, -np.pi, 0.0, -0.0, 2 * np.pi, -2 * np.pi, 3 * np.pi, -3 * np.pi, np.pi / 2, 5e-324, -5e-324,

@@ -20,7 +20,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from p4p_sumo.scenario import STEP_S, ObjectType, StateColumn, normalize_angle, wrap_angle
+from p4p_sumo.scenario import (STEP_S, ObjectType, StateColumn, normalize_angle, normalize_near_range_angles,
+                               wrap_angle)
 from p4p_sumo.kinematics import HEADING_LOOKAHEAD_M, Path, join_routes_with_bezier
 from p4p_sumo.sumo.lane_graph import motion_headings
 from p4p_sumo.predictors.base import Prediction, PredictionInput, Predictor
@@ -47,7 +48,7 @@ def _straight(x, y, heading, speed) -> np.ndarray:
     out = np.empty(np.broadcast_shapes(x.shape, heading.shape)[:-1] + (HORIZON_STEPS, TRAJ_DIM))
     out[..., TrajColumn.X] = x + speed * HORIZON_TIMES_S * np.cos(heading)
     out[..., TrajColumn.Y] = y + speed * HORIZON_TIMES_S * np.sin(heading)
-    out[..., TrajColumn.HEADING] = _normalized_heading(heading)
+    out[..., TrajColumn.HEADING] = normalize_near_range_angles(heading)
     out[..., TrajColumn.SPEED] = speed
     return out
 
@@ -127,7 +128,7 @@ def trajectories_along(paths: list[Path], path_of: np.ndarray, s_m: np.ndarray, 
     out = np.empty(s.shape + (TRAJ_DIM,))
     out[..., TrajColumn.X] = x
     out[..., TrajColumn.Y] = y
-    out[..., TrajColumn.HEADING] = _normalized_heading(heading) if wrap_heading else heading
+    out[..., TrajColumn.HEADING] = normalize_near_range_angles(heading) if wrap_heading else heading
     out[..., TrajColumn.SPEED] = speed_mps
     return out
 
@@ -180,20 +181,6 @@ def _interp_on_paths(s_m: np.ndarray, vertex: np.ndarray, at_last: np.ndarray, a
                 np.copyto(at, s_m, where=unknown)
             out.append(at)
     return out
-
-
-def _normalized_heading(heading_rad: np.ndarray) -> np.ndarray:
-    """``normalize_angle(heading_rad)``, to the bit, for any headings: where ``y = heading + pi``
-    lies in [0, 2 pi), ``np.mod(y, 2 pi)`` is ``y`` itself (``fmod`` is exact and keeps the sign;
-    a zero comes out +0.0, as ``y`` is), so ``np.mod`` (a libm ``fmod`` per element, most of
-    ``normalize_angle``'s cost) runs only on the rest. For ``np.arctan2``'s headings (in [-pi,
-    pi]) that is ``heading`` = pi alone (and NaN)."""
-    shifted = np.asarray(np.asarray(heading_rad, dtype=np.float64) + np.pi)  # an array, also of one heading
-    rest = ~((shifted >= 0.0) & (shifted < 2.0 * np.pi))
-    if rest.any():
-        shifted[rest] = np.mod(shifted[rest], 2.0 * np.pi)
-    shifted -= np.pi
-    return shifted
 
 
 def _yaw_rates(history: np.ndarray, valid: np.ndarray) -> np.ndarray:

@@ -21,7 +21,7 @@ from __future__ import annotations
 import numpy as np
 import torch
 
-from p4p_sumo.scenario import STEP_S, normalize_angle
+from p4p_sumo.scenario import STEP_S, normalize_near_range_angles
 from p4p_sumo.trajectory import NUM_SAMPLES, TRAJ_DIM, TrajColumn
 
 #: DenseTNT picks its goal set among this many most likely goals (of a few hundred).
@@ -103,22 +103,6 @@ def ranked_probabilities(weights: np.ndarray) -> np.ndarray:
     w = np.maximum(np.asarray(weights, dtype=np.float64), 0.0) + 1e-9
     w = np.minimum.accumulate(w, axis=1)  # guard the ranking against round-off
     return w / w.sum(axis=1, keepdims=True)
-
-
-def normalize_near_range_angles(angle_rad: np.ndarray) -> np.ndarray:
-    """``scenario.normalize_angle`` bit for bit, for angles that are mostly in range already
-    (``arctan2`` outputs): ``mod(a + pi, 2 pi) - pi``, with the ``mod`` only where ``a + pi`` is
-    outside ``[0, 2 pi)``, since there it returns its argument unchanged (``fmod`` of a smaller
-    non-negative number; a zero's sign is lost in the ``- pi`` either way). ``np.mod`` costs about
-    17 ns an element, the comparisons 1-2: it was a third of ``samples_in_world``. NaN and
-    infinities take the ``mod`` (``tests/test_tnt.py`` checks edge values bit for bit)."""
-    shifted = np.asarray(angle_rad, dtype=np.float64) + np.pi
-    wrap = ~((shifted >= 0.0) & (shifted < 2.0 * np.pi))
-    if wrap.any():
-        with np.errstate(invalid="ignore"):  # NaN / inf give NaN, as normalize_angle's mod (which warns)
-            shifted[wrap] = np.mod(shifted[wrap], 2.0 * np.pi)
-    shifted -= np.pi
-    return shifted
 
 
 def samples_in_world(local_xy_m: np.ndarray, origin_xy: np.ndarray, heading_rad: np.ndarray) -> np.ndarray:
