@@ -113,14 +113,18 @@ class Path:
         route that passes near itself must not be projected onto its later part)."""
         if len(self.points) < 2:
             return 0.0, float(np.hypot(*(self.points[0] - xy)))
+        if s_min_m is not None or s_max_m is not None:
+            lo = -math.inf if s_min_m is None else min(float(s_min_m), self.length_m)
+            hi = math.inf if s_max_m is None else max(float(s_max_m), lo)
+            window = self._project_window(xy, lo, hi)
+            if window is not None:
+                return window
         a, ab, denom = self._segments
         # np.minimum / np.maximum: np.clip without its per-call overhead (the same values; a zero
         # may lose its sign, which no sum or product below keeps).
         t = np.minimum(np.maximum(((xy - a) * ab).sum(axis=1) / denom, 0.0), 1.0)
         if s_min_m is not None or s_max_m is not None:
             seg_len = self._segment_lengths_m
-            lo = -np.inf if s_min_m is None else min(float(s_min_m), self.length_m)
-            hi = np.inf if s_max_m is None else max(float(s_max_m), lo)
             inside = (self.s_m[1:] >= lo) & (self.s_m[:-1] <= hi)
             t = np.minimum(np.maximum(t, (lo - self.s_m[:-1]) / seg_len), (hi - self.s_m[:-1]) / seg_len)
             t = np.minimum(np.maximum(t, 0.0), 1.0)
@@ -130,6 +134,48 @@ class Path:
             d = np.where(inside, d, np.inf)
         k = int(np.argmin(d))
         return float(self.s_m[k] + t[k] * np.sqrt(denom[k])), float(d[k])
+
+    def _project_window(self, xy: np.ndarray, lo: float, hi: float) -> tuple[float, float] | None:
+        """``project`` between arc lengths ``lo`` and ``hi``, to the bit, on the segments inside
+        them only, in plain floats: the route progress projects each agent every step onto a
+        window of a few metres (one to three segments), where the whole path's two dozen numpy
+        calls were most of the cost. The same operations per segment in the same order (the
+        dot product ``dx * ab_x + dy * ab_y``, the clips as ``min`` / ``max``, which agree with
+        np.minimum / np.maximum on finite values); only the distance is np.hypot (``math.hypot``
+        rounds differently). The first closest segment wins, as np.argmin. None (the caller
+        runs the arrays) where the window holds no segment or a value is not finite (NaN
+        orders differently in ``min`` / ``max`` and ``argmin``)."""
+        x, y = float(xy[0]), float(xy[1])
+        floats = self._segment_floats
+        if floats is None or not (math.isfinite(x) and math.isfinite(y) and lo == lo and hi == hi):
+            return None
+        s, ax, ay, abx, aby, denom, seg_len = floats
+        # Segment j is inside where s[j + 1] >= lo and s[j] <= hi: a run of consecutive segments.
+        first = bisect.bisect_left(s, lo, 1) - 1
+        last = min(bisect.bisect_right(s, hi) - 1, len(s) - 2)
+        if first > last:
+            return None
+        best = None
+        for j in range(first, last + 1):
+            t = min(max(((x - ax[j]) * abx[j] + (y - ay[j]) * aby[j]) / denom[j], 0.0), 1.0)
+            t = min(max(t, (lo - s[j]) / seg_len[j]), (hi - s[j]) / seg_len[j])
+            t = min(max(t, 0.0), 1.0)
+            d = float(np.hypot((ax[j] + t * abx[j]) - x, (ay[j] + t * aby[j]) - y))
+            if best is None or d < best[0]:
+                best = (d, j, t)
+        d, j, t = best
+        return s[j] + t * seg_len[j], d
+
+    @cached_property
+    def _segment_floats(self) -> tuple[list[float], ...] | None:
+        """``_project_window``'s arrays as Python lists, made once per path: the arc lengths, the
+        segment starts (x, y), vectors (x, y), squared lengths and lengths; None where any is
+        not finite."""
+        a, ab, denom = self._segments
+        arrays = (self.s_m, a[:, 0], a[:, 1], ab[:, 0], ab[:, 1], denom, self._segment_lengths_m)
+        if not all(np.isfinite(v).all() for v in arrays):
+            return None
+        return tuple(v.tolist() for v in arrays)
 
     def project_many(self, xy: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """``project`` (no arc-length bounds) of each of ``(Q, 2)`` points, as ``(Q,)`` arc
@@ -159,10 +205,78 @@ class Path:
         return np.sqrt(self._segments[2])
 
     def sub_path(self, start_s_m: float) -> Path:
-        """The path from ``start_s_m`` on, re-parameterised from 0."""
-        k = int(self.s_m.searchsorted(start_s_m, side="right"))
+        """The path from ``start_s_m`` on, re-parameterised from 0.
+
+        ``from_points`` of the point at ``start_s_m`` and the vertices past it, to the bit, made
+        from what the path knows: the first point is ``xy_at`` / ``speed_limit_at`` in plain
+        floats (``_interp_floats``), the segment lengths past it are this path's own (the same
+        np.hypot of the same differences, ``_vertex_gaps_m``); only the first segment and the
+        running sum are new. The planner and every re-planned agent cut their route here each
+        step, where the numpy calls of the general construction were most of its cost. Where a
+        segment is short enough for ``from_points`` to drop a point, or the arc length is not
+        finite, the general construction runs."""
+        start = float(start_s_m)
+        floats = self._segment_floats
+        k = bisect.bisect_right(floats[0], start) if floats is not None else 0
+        if floats is None or len(floats[0]) < 2 or not math.isfinite(start) or self._last_short_gap >= k:
+            return self._sub_path_from_points(start_s_m)
         rest = len(self.points) - k
         points = np.empty((rest + 1, 2))  # the point at start_s_m, then the vertices past it
+        on_path = min(max(start, 0.0), floats[0][-1])  # xy_at's clip
+        points[0] = self._interp_floats(on_path, k if on_path == start else bisect.bisect_right(floats[0], on_path))
+        points[1:] = self.points[k:]
+        limits = np.empty(rest + 1)
+        limits[0] = self.speed_limit_mps[min(max(k - 1, 0), len(self.points) - 1)]
+        limits[1:] = self.speed_limit_mps[k:]
+        segment_m = np.empty(rest)
+        if rest:
+            segment_m[0] = np.hypot(points[1, 0] - points[0, 0], points[1, 1] - points[0, 1])
+            if not segment_m[0] > 1e-6:
+                return self._sub_path_from_points(start_s_m)
+            segment_m[1:] = self._vertex_gaps_m[k:]
+        return Path(points, _arc_lengths(segment_m), limits)
+
+    def _interp_floats(self, s: float, k: int) -> tuple[float, float]:
+        """``xy_at(s)`` for one finite ``s`` in [0, length], to the bit: the steps of np.interp's
+        own loop (the vertex at or before ``s``, then ``slope * (s - s_j) + f_j``, from the other
+        end where that is NaN), in plain floats. ``k``: the number of vertices at or before
+        ``s`` (``bisect_right`` of the arc lengths)."""
+        arc = self._segment_floats[0]
+        j = k - 1
+        if j < 0:
+            return float(self.points[0, 0]), float(self.points[0, 1])
+        if j == len(arc) - 1 or arc[j] == s:
+            return float(self.points[j, 0]), float(self.points[j, 1])
+        xy = []
+        for f in (self.points[j:j + 2, 0].tolist(), self.points[j:j + 2, 1].tolist()):
+            slope = (f[1] - f[0]) / (arc[j + 1] - arc[j])
+            value = slope * (s - arc[j]) + f[0]
+            if value != value:
+                value = slope * (s - arc[j + 1]) + f[1]
+                if value != value and f[0] == f[1]:
+                    value = f[0]
+            xy.append(value)
+        return xy[0], xy[1]
+
+    @cached_property
+    def _vertex_gaps_m(self) -> np.ndarray:
+        """``(M-1,)`` the np.hypot of consecutive vertices' differences (``from_points``' segment
+        lengths), made once per path for ``sub_path``."""
+        step = self.points[1:] - self.points[:-1]
+        return np.hypot(step[:, 0], step[:, 1])
+
+    @cached_property
+    def _last_short_gap(self) -> int:
+        """The index of the last vertex gap of 1e-6 m or less (``from_points`` drops the point
+        after it), -1 where none is."""
+        short = np.flatnonzero(~(self._vertex_gaps_m > 1e-6))
+        return int(short[-1]) if short.size else -1
+
+    def _sub_path_from_points(self, start_s_m: float) -> Path:
+        """``sub_path`` by the general construction."""
+        k = int(self.s_m.searchsorted(start_s_m, side="right"))
+        rest = len(self.points) - k
+        points = np.empty((rest + 1, 2))
         points[0] = self.xy_at(np.array(start_s_m))
         points[1:] = self.points[k:]
         limits = np.empty(rest + 1)
@@ -314,7 +428,7 @@ class _NominalSteps:
         self.slow_down = limits.decel_mps2 * STEP_S
 
     def _lane_limit(self, cur_s: float) -> float:
-        return float(self.lane_limits[max(bisect.bisect_right(self._vertex_list, cur_s) - 1, 0)])
+        return self._limit_list[max(bisect.bisect_right(self._vertex_list, cur_s) - 1, 0)]
 
     def _target(self, cur_s: float) -> float:
         return min(self._lane_limit(cur_s), math.sqrt(self.two_decel * max(self.length - cur_s, 0.0)))
@@ -348,18 +462,64 @@ class _NominalSteps:
         terms[0] = cur_s
         np.multiply(v, STEP_S, out=terms[1:])
         s = terms.cumsum()  # s[k]: before step k, then after it
-        # The loop's own target at each step, from where the block put the step before.
-        lane = np.maximum(self.vertex_s.searchsorted(s[:-1], side="right") - 1, 0)
-        actual = np.minimum(self.lane_limits[lane], np.sqrt(self.two_decel * np.maximum(self.length - s[:-1], 0.0)))
-        holds = (actual == target) & (s[1:] <= self.length)
-        keep = max(int(np.argmin(holds)) if not holds.all() else steps, 1)
-        if keep == 1 and not holds[0]:  # the path's end within this step: the loop's own step
+        if target >= 0.0 and math.isfinite(target) and math.isfinite(cur_s) and cur_v >= 0.0 and self.two_decel >= 0.0:
+            keep = self._first_failing_step(s.tolist(), target, steps)
+        else:
+            # The loop's own target at each step, from where the block put the step before.
+            lane = np.maximum(self.vertex_s.searchsorted(s[:-1], side="right") - 1, 0)
+            actual = np.minimum(self.lane_limits[lane], np.sqrt(self.two_decel * np.maximum(self.length - s[:-1], 0.0)))
+            holds = (actual == target) & (s[1:] <= self.length)
+            keep = int(np.argmin(holds)) if not holds.all() else steps
+        if keep == 0:  # the path's end within this step: the loop's own step
             one_s, one_v = self._step(cur_s, cur_v)
             return np.array([one_s]), np.array([one_v])
         return s[1:keep + 1], v[:keep]
 
+    def _end_target(self, cur_s: float) -> float:
+        """The target the end of the path sets at ``cur_s`` (``_target``'s second term)."""
+        return math.sqrt(self.two_decel * max(self.length - cur_s, 0.0))
+
+    def _first_failing_step(self, s: list[float], target: float, steps: int) -> int:
+        """The first step ``k`` of a block (``steps`` long, arc lengths ``s``: before each step,
+        then after the last) whose own target is not ``target`` or whose step ends past the
+        path's end; ``steps`` where none is. The block's arrays checked step by step were most
+        of its cost; here the failures are searched for: the speeds are >= 0, so ``s`` never
+        falls, and the end's target (``_end_target``, correctly rounded steps of monotone
+        functions) never rises with it: its first step below ``target`` and the first step past
+        the end are bisections; before them a step holds where its lane's limit is ``target``
+        (or more, where the end's target is exactly ``target``), tried run by run of
+        vertices with one limit."""
+        arc = self._vertex_list
+        past_end = bisect.bisect_right(s, self.length, 1) - 1  # the first k with s[k + 1] > length
+        lo, hi = 0, steps  # the first k with _end_target(s[k]) < target
+        while lo < hi:
+            mid = (lo + hi) // 2
+            if self._end_target(s[mid]) < target:
+                hi = mid
+            else:
+                lo = mid + 1
+        limit = min(past_end, lo, steps)
+        limits = self._limit_list
+        k = 0
+        while k < limit:
+            lane = max(bisect.bisect_right(arc, s[k]) - 1, 0)
+            lane_limit = limits[lane]
+            if lane_limit == target:
+                later = lane + 1  # the next vertex with another limit
+                while later < len(arc) and limits[later] == target:
+                    later += 1
+                if later == len(arc):
+                    return limit
+                k = bisect.bisect_left(s, arc[later], k + 1, limit)  # the first step that reaches it
+            elif lane_limit > target and self._end_target(s[k]) == target:
+                k += 1
+            else:
+                return k
+        return limit
+
     def run(self, steps: int) -> tuple[np.ndarray, np.ndarray]:
         self._vertex_list = self.vertex_s.tolist()
+        self._limit_list = self.lane_limits.tolist()
         s_parts, v_parts = [], []
         cur_s, cur_v, done = 0.0, self.v0, 0
         for _ in range(self.MAX_BLOCKS):
