@@ -13,11 +13,13 @@ shipped. This benchmark measures it, so a target below it is known to need a sma
 speed-ups.
 
 Each (scene, predictor): one closed-loop run timed by process CPU time (``bench --clock cpu``'s
-split), then the same run under ``torch.profiler``, whose dense-arithmetic ops
-(``DENSE_OPS``) give their share of the prediction's time. The profiler inflates the time around
-those ops more than the ops, so the share, and the floor ``share x predict + the rest of the
-step``, are if anything low. Scenes as ``bench_step_targets.py`` (the generated busy uturn4, 97
-valid agents a step, and the WOMD sample when ``../shared`` holds it).
+split), then the same run under ``torch.profiler``, whose dense-arithmetic ops (``DENSE_OPS``)
+give the arithmetic's milliseconds a step; the floor is those plus the rest of the step (all but
+the prediction). The profiler's op times are wall clock, so run it on a quiet machine (on a
+loaded one they grow by the load, and the floor with them); its bookkeeping around each op
+inflates the profiled run's prediction (printed in ``--json``), not the ops. Scenes as
+``bench_step_targets.py`` (the generated busy uturn4, 97 valid agents a step, and the WOMD
+sample when ``../shared`` holds it).
 """
 
 from __future__ import annotations
@@ -56,13 +58,13 @@ def measure(data: str, scenario_id: str, predictor: str, max_steps: int) -> dict
     finally:
         set_step_clock(previous)
     dense_us = sum(e.self_cpu_time_total for e in prof.key_averages() if e.key in DENSE_OPS)
-    dense_ms_per_step = dense_us / 1000.0 / profiled.steps
-    share = min(dense_ms_per_step / profiled.ms_per_step["predict"], 1.0)
     m = cpu.ms_per_step
+    dense_ms = min(dense_us / 1000.0 / profiled.steps, m["predict"])
     rest = m["total"] - m["predict"]
     return {"scenario_id": scenario_id, "predictor": predictor, "steps": cpu.steps, "ms_per_step": m,
-            "dense_share_of_predict": round(share, 3), "dense_ms_per_step": round(share * m["predict"], 2),
-            "rest_of_step_ms": round(rest, 2), "floor_ms_per_step": round(share * m["predict"] + rest, 2)}
+            "profiled_predict_ms_per_step": profiled.ms_per_step["predict"],
+            "dense_share_of_predict": round(dense_ms / m["predict"], 3), "dense_ms_per_step": round(dense_ms, 2),
+            "rest_of_step_ms": round(rest, 2), "floor_ms_per_step": round(dense_ms + rest, 2)}
 
 
 def main(argv: list[str] | None = None) -> int:
