@@ -33,6 +33,9 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from bench_step_targets import TARGET_MS_PER_STEP, parse_scenes  # noqa: E402
 
 #: The network's arithmetic: the ops whose work the weights' sizes and the inputs' counts fix.
+#: Left out, so the floor is if anything low (about a millisecond a step on the busy scene): the
+#: subgraph's max-pools (``aten::amax``) and the elementwise adds and multiplies of split layers
+#: and masks, which the same ops also serve elsewhere.
 DENSE_OPS = ("aten::addmm", "aten::mm", "aten::bmm", "aten::native_layer_norm", "aten::clamp_min_",
              "aten::clamp_min", "aten::relu_", "aten::relu", "aten::_softmax")
 OTHER_PARTS = ("sumo", "plan", "agents")
