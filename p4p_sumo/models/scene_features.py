@@ -73,6 +73,9 @@ _TYPE_COLUMN = {
     ObjectType.PEDESTRIAN: VectorColumn.PEDESTRIAN,
     ObjectType.CYCLIST: VectorColumn.CYCLIST,
 }
+#: ``_TYPE_COLUMN`` as an array indexed by ``ObjectType`` code: one fancy index per scene where
+#: looking each agent's type up (an enum construction per agent) was a tenth of a scene's cost.
+_TYPE_COLUMN_BY_CODE = np.array([_TYPE_COLUMN.get(t, VectorColumn.OTHER_AGENT) for t in ObjectType], dtype=np.int64)
 
 
 @dataclass(frozen=True)
@@ -227,6 +230,16 @@ def _select_agents(history: np.ndarray, valid_now: np.ndarray, ego_index: int, t
     return np.asarray(chosen, dtype=np.int64)
 
 
+def _type_columns(object_types: np.ndarray) -> np.ndarray:
+    """``(S,)`` ``ObjectType`` codes -> the one-hot column of each (``_TYPE_COLUMN``); a code
+    that is no ``ObjectType`` raises ``ValueError`` as ``ObjectType(code)`` does."""
+    codes = np.asarray(object_types).astype(np.int64)
+    unknown = (codes < 0) | (codes >= _TYPE_COLUMN_BY_CODE.size)
+    if unknown.any():
+        ObjectType(int(codes[unknown][0]))  # raises
+    return _TYPE_COLUMN_BY_CODE[codes]
+
+
 def agent_vectors(history: np.ndarray, history_valid: np.ndarray, object_types: np.ndarray, is_ego: np.ndarray,
                   origin_xy: np.ndarray, heading_rad: float, config: FeatureConfig) -> tuple[np.ndarray, np.ndarray]:
     """``(S, 11, STATE_DIM)`` histories -> ``(S, 10, VECTOR_DIM)`` vectors and ``(S, 10)`` mask."""
@@ -255,7 +268,7 @@ def agent_vectors(history: np.ndarray, history_valid: np.ndarray, object_types: 
     out[..., VectorColumn.WIDTH] = states[:, 1:, StateColumn.WIDTH] / config.size_scale_m
     out[..., VectorColumn.TIME_S] = STEP_S * (np.arange(1, v + 1) - v)
     out[..., VectorColumn.IS_EGO] = np.asarray(is_ego, dtype=np.float32)[:, None]
-    type_cols = np.array([_TYPE_COLUMN.get(ObjectType(int(t)), VectorColumn.OTHER_AGENT) for t in object_types], dtype=np.int64)
+    type_cols = _type_columns(object_types)
     out[np.arange(s), :, type_cols] = 1.0
     out[~mask] = 0.0
     return out, mask
@@ -292,8 +305,8 @@ def build_scene(history: np.ndarray, history_valid: np.ndarray, object_types: np
     if (targets == ego_index).any():
         raise ValueError("scene features: the ego cannot be its own target")
     # Repeated targets share one slot.
-    unique_targets, inverse = np.unique(targets, return_inverse=True)
-    first_seen = np.sort(np.unique(targets, return_index=True)[1])
+    unique_targets, first_index, inverse = np.unique(targets, return_index=True, return_inverse=True)
+    first_seen = np.sort(first_index)
     ordered = targets[first_seen]
     rows = _select_agents(history, history_valid[:, -1], ego_index, ordered, config)
     ego_state = history[ego_index, -1]

@@ -27,7 +27,17 @@ class SceneBatch:
 
 
 def collate(scenes: list[Scene]) -> SceneBatch:
-    """Pad ``scenes`` to the longest and list every target of every scene as one query."""
+    """Pad ``scenes`` to the longest and list every target of every scene as one query.
+
+    One scene (every closed-loop query of one ego) needs no padding: its arrays are used as
+    they are (``build_scene``'s are float32 and contiguous already), without the copy into a
+    zeroed batch: the same values."""
+    if len(scenes) == 1:
+        s = scenes[0]
+        vectors = np.ascontiguousarray(s.vectors, dtype=np.float32)[None]
+        mask = np.ascontiguousarray(s.vector_mask, dtype=bool)[None]
+        return SceneBatch(vectors, mask, mask.any(axis=-1),
+                          np.zeros(s.target_slots.size, dtype=np.int64), s.target_slots.astype(np.int64))
     p = max(s.num_polylines for s in scenes)
     v = scenes[0].vectors.shape[1]
     vectors = np.zeros((len(scenes), p, v, VECTOR_DIM), dtype=np.float32)

@@ -200,17 +200,24 @@ class RelationPredictor:
             raise ValueError("predict_yield_probability: ego_indices and agent_indices must pair up")
         if egos.size == 0:
             return np.zeros(0)
+        if (egos == egos[0]).all():  # one ego (every reactive agent's query): no regrouping
+            scene = build_scene(history, history_valid, object_types, int(egos[0]), agents, lane_map, self.feature_config)
+            return self._yield_probability(collate([scene]))
         unique_egos = np.unique(egos)
         scenes = [
             build_scene(history, history_valid, object_types, int(e), agents[egos == e], lane_map, self.feature_config)
             for e in unique_egos
         ]
         batch = collate(scenes)
-        with torch_inference(self.num_threads):
-            logits = self.net.forward_batch(batch, self.device)
-            p_yield = torch.softmax(logits, dim=-1)[:, YIELD].double().cpu().numpy()
+        p_yield = self._yield_probability(batch)
         # collate lists queries scene by scene, each scene's in the order of its pairs.
         out = np.empty(egos.size)
         for k, e in enumerate(unique_egos):
             out[egos == e] = p_yield[batch.pair_scene == k]
         return out
+
+    def _yield_probability(self, batch: SceneBatch) -> np.ndarray:
+        """``(n,)`` float64 P(yield) of ``batch``'s queries, in its order."""
+        with torch_inference(self.num_threads):
+            logits = self.net.forward_batch(batch, self.device)
+            return torch.softmax(logits, dim=-1)[:, YIELD].double().cpu().numpy()
