@@ -8,7 +8,7 @@ import pytest
 import torch
 
 from p4p_sumo.models import scene_features
-from p4p_sumo.models.scene_features import VECTOR_DIM, Scene, VectorColumn, agent_vectors, build_scene
+from p4p_sumo.models.scene_features import Scene, VectorColumn, agent_vectors, build_scene
 from p4p_sumo.process.torch_inference import torch_inference
 from p4p_sumo.relation.features import SceneBatch, collate
 from p4p_sumo.relation.model import YIELD, RelationPredictor
@@ -16,17 +16,17 @@ from p4p_sumo.scenario import ObjectType, StateColumn
 
 
 def _padded_collate(scenes) -> SceneBatch:
-    """``collate`` as it was: every batch, one scene too, copied into a zeroed padded array."""
-    p = max(s.num_polylines for s in scenes)
-    v = scenes[0].vectors.shape[1]
-    vectors = np.zeros((len(scenes), p, v, VECTOR_DIM), dtype=np.float32)
-    mask = np.zeros((len(scenes), p, v), dtype=bool)
-    for i, s in enumerate(scenes):
-        vectors[i, : s.num_polylines] = s.vectors
-        mask[i, : s.num_polylines] = s.vector_mask
-    pair_scene = np.concatenate([np.full(s.target_slots.size, i, dtype=np.int64) for i, s in enumerate(scenes)])
-    pair_slot = np.concatenate([s.target_slots for s in scenes]).astype(np.int64)
-    return SceneBatch(vectors, mask, mask.any(axis=-1), pair_scene, pair_slot)
+    """``collate`` as it was for one scene too: copied into a zeroed padded batch. The padded
+    path of ``collate`` itself, with a one-polyline scene after the longest as the second scene
+    (so nothing is padded beyond the first), the first scene's rows cut out again."""
+    if len(scenes) > 1:
+        return collate(scenes)
+    (s,) = scenes
+    stub = Scene(s.vectors[:1], s.vector_mask[:1], np.zeros(0, dtype=np.int64), s.agent_indices[:1])
+    both = collate([s, stub])
+    n = s.target_slots.size
+    return SceneBatch(both.vectors[:1], both.vector_mask[:1], both.polyline_mask[:1], both.pair_scene[:n],
+                      both.pair_target_slot[:n])
 
 
 def _reference_yield_probability(rel, history, valid, types, egos, agents, lane_map) -> np.ndarray:
