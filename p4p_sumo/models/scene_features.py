@@ -75,7 +75,8 @@ _TYPE_COLUMN = {
 }
 #: ``_TYPE_COLUMN`` as an array indexed by ``ObjectType`` code: one fancy index per scene where
 #: looking each agent's type up (an enum construction per agent) was a tenth of a scene's cost.
-_TYPE_COLUMN_BY_CODE = np.array([_TYPE_COLUMN.get(t, VectorColumn.OTHER_AGENT) for t in ObjectType], dtype=np.int64)
+_TYPE_COLUMN_BY_CODE = np.array([_TYPE_COLUMN.get(ObjectType(code), VectorColumn.OTHER_AGENT)
+                                 for code in range(max(ObjectType) + 1)], dtype=np.int64)
 
 
 @dataclass(frozen=True)
