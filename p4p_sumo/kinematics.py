@@ -93,14 +93,57 @@ class Path:
         """Direction of the segment holding each ``s`` (rad)."""
         if len(self.points) < 2:
             return np.zeros(np.shape(s))
-        k = np.minimum(np.maximum(self.s_m.searchsorted(s, side="right") - 1, 0), len(self.points) - 2)
-        return self._segment_headings_rad[k]
+        return self._headings_by_vertex_count[self.s_m.searchsorted(s, side="right")]
 
     @cached_property
     def _segment_headings_rad(self) -> np.ndarray:
-        """``(M-1,)`` the direction of each segment, made once per path (``heading_at`` is asked
-        for every plan step; the same arctan2 of the same differences)."""
+        """``(M-1,)`` the direction of each segment: arctan2 of consecutive vertices' differences."""
         d = self.points[1:] - self.points[:-1]
+        return np.arctan2(d[..., 1], d[..., 0])
+
+    @cached_property
+    def _headings_by_vertex_count(self) -> np.ndarray:
+        """``(M+1,)`` the heading ``heading_at`` gives to an arc length with ``n`` vertices at or
+        before it (``searchsorted(s, side="right")``): segment ``n - 1``'s, the first segment's
+        for ``n = 0`` and the last one's for ``n = M``, so the index needs no clip. Made once per
+        path (every plan step asks for one). Needs ``M >= 2``.
+
+        A ``sub_path`` from inside segment ``k - 1`` of its parent (``_heading_origin``) has
+        the parent's vertices from ``k`` on, so its segments past the first are the parent's
+        from ``k`` on, the same differences of the same numbers: their headings (entries 2 on)
+        are the parent's table from ``k + 1`` on; only the first segment's is new."""
+        origin = self.__dict__.get("_heading_origin")
+        if origin is not None:
+            parent, k = origin
+            table = np.empty(len(self.points) + 1)
+            table[:2] = self._first_segment_heading_rad
+            table[2:] = parent._headings_by_vertex_count[k + 1:]
+            return table
+        h = self._segment_headings_rad
+        table = np.empty(len(h) + 2)
+        table[0] = h[0]
+        table[1:-1] = h
+        table[-1] = h[-1]
+        return table
+
+    @cached_property
+    def _wrapped_headings_by_vertex_count(self) -> np.ndarray:
+        """``normalize_angle`` of ``_headings_by_vertex_count`` (elementwise: the same bits for
+        the same heading), made once per path, not once per trajectory point; a ``sub_path``'s
+        from its parent's, as ``_headings_by_vertex_count``."""
+        origin = self.__dict__.get("_heading_origin")
+        if origin is not None:
+            parent, k = origin
+            table = np.empty(len(self.points) + 1)
+            table[:2] = normalize_angle(self._first_segment_heading_rad)
+            table[2:] = parent._wrapped_headings_by_vertex_count[k + 1:]
+            return table
+        return normalize_angle(self._headings_by_vertex_count)
+
+    @cached_property
+    def _first_segment_heading_rad(self) -> np.ndarray:
+        """``(1,)`` the first segment's direction, as ``_segment_headings_rad[:1]``."""
+        d = self.points[1:2] - self.points[:1]
         return np.arctan2(d[..., 1], d[..., 0])
 
     def speed_limit_at(self, s: np.ndarray) -> np.ndarray:
@@ -234,7 +277,10 @@ class Path:
             if not segment_m[0] > 1e-6:
                 return self._sub_path_from_points(start_s_m)
             segment_m[1:] = self._vertex_gaps_m[k:]
-        return Path(points, _arc_lengths(segment_m), limits)
+        sub = Path(points, _arc_lengths(segment_m), limits)
+        if rest >= 2:  # its heading tables come from this path's (``_headings_by_vertex_count``)
+            sub.__dict__["_heading_origin"] = (self, k)
+        return sub
 
     def _interp_floats(self, s: float, k: int) -> tuple[float, float]:
         """``xy_at(s)`` for one finite ``s`` in [0, length], to the bit: the steps of np.interp's
@@ -381,10 +427,23 @@ class AccelerationLimits:
     emergency_distance_m: float  # d_emg: a stop point closer than this is an emergency stop
 
 
+def _step_times(steps: int) -> np.ndarray:
+    """``STEP_S * np.arange(1, steps + 1)``, the time after each future step, made once per
+    horizon length (read-only: every profile reads it, none writes it)."""
+    t = _STEP_TIMES.get(steps)
+    if t is None:
+        t = _STEP_TIMES[steps] = STEP_S * np.arange(1, steps + 1)
+        t.setflags(write=False)
+    return t
+
+
+_STEP_TIMES: dict[int, np.ndarray] = {}
+
+
 def constant_speed_profile(speed_mps: np.ndarray | float, path_length_m: float, steps: int = HORIZON_STEPS) -> np.ndarray:
     """Arc lengths ``(..., steps)`` after each future step at each constant ``speed_mps``
     (scalar or ``(...,)``), held at the end of a path ``path_length_m`` long."""
-    t = STEP_S * np.arange(1, steps + 1)
+    t = _step_times(steps)
     return np.minimum(np.asarray(speed_mps, dtype=np.float64)[..., None] * t, path_length_m)
 
 
@@ -556,7 +615,7 @@ def stop_profile(speed_mps: float, stop_s_m: float, limits: AccelerationLimits, 
     """
     v0 = max(float(speed_mps), 0.0)
     emergency = (stop_s_m if cross_s_m is None else cross_s_m) < limits.emergency_distance_m
-    t = STEP_S * np.arange(1, steps + 1)
+    t = _step_times(steps)
     if v0 <= 1e-9:
         return np.zeros(steps), np.zeros(steps), emergency
     if emergency:
@@ -591,7 +650,7 @@ def stop_profiles(speeds_mps: np.ndarray, stop_s_m: np.ndarray, limits: Accelera
         # Python's max(a_dec, needed) keeps a_dec where needed is NaN: fmax.
         decel = np.where(emergency, limits.emergency_decel_mps2, np.minimum(np.fmax(limits.decel_mps2, needed), ceiling))
         cruise_s = np.where(emergency, 0.0, np.maximum(stop_s[:, None] - v0 * v0 / (2.0 * decel), 0.0))
-        t = STEP_S * np.arange(1, steps + 1)
+        t = _step_times(steps)
         cruise_t = cruise_s / v0
         braking_t = np.minimum(np.maximum(t - cruise_t, 0.0), v0 / decel)
         speed_out = np.where(t <= cruise_t, v0, np.maximum(v0 - decel * braking_t, 0.0))
@@ -618,16 +677,24 @@ def trajectory_along(path: Path, s_m: np.ndarray, speed_mps: np.ndarray | float,
     """
     s_m = np.asarray(s_m, dtype=np.float64)
     out = np.empty(s_m.shape + (TRAJ_DIM,))
-    xy = path.xy_at(s_m)
-    out[..., TrajColumn.X] = xy[..., 0]
-    out[..., TrajColumn.Y] = xy[..., 1]
-    if path.length_m > 0:
-        heading = path.heading_at(np.minimum(s_m + HEADING_LOOKAHEAD_M, path.length_m))
+    length = path.length_m
+    if path.s_m[0] == 0.0:
+        # Path.xy_at, straight into the columns; without its clip: np.interp gives the first
+        # (last) vertex below (above) the arc lengths, as at 0 (the length) itself, and NaN stays.
+        out[..., TrajColumn.X] = np.interp(s_m, path.s_m, path.points[:, 0])
+        out[..., TrajColumn.Y] = np.interp(s_m, path.s_m, path.points[:, 1])
+    else:
+        out[..., :TrajColumn.HEADING] = path.xy_at(s_m)
+    if length > 0:
+        # Path.heading_at of the look-ahead arc lengths, wrapped or not, from its per-path tables.
+        ahead = np.minimum(s_m + HEADING_LOOKAHEAD_M, length)
+        out[..., TrajColumn.HEADING] = (path._wrapped_headings_by_vertex_count if wrap_heading else path._headings_by_vertex_count)[
+            path.s_m.searchsorted(ahead, side="right")]
     else:
         if heading_on_point_rad is None:
             raise ValueError("trajectory_along: a single-point path has no direction; pass heading_on_point_rad")
         heading = np.full(s_m.shape, heading_on_point_rad)
-    out[..., TrajColumn.HEADING] = normalize_angle(heading) if wrap_heading else heading
+        out[..., TrajColumn.HEADING] = normalize_angle(heading) if wrap_heading else heading
     out[..., TrajColumn.SPEED] = speed_mps
     return out
 

@@ -126,3 +126,68 @@ def test_the_block_check_finds_the_arrays_first_failing_step(monkeypatch):
         nominal_profile(float(rng.choice([0.0, rng.uniform(0.0, 25.0)])), path, accel)
     assert len(checked) > 500 and any(0 < k < 80 for k, _ in checked) and any(k == 80 for k, _ in checked)
     assert all(got == want for got, want in checked)
+
+
+def _trajectory_along_as_it_was(path: Path, s_m, speed_mps, *, wrap_heading=True, heading_on_point_rad=None):
+    """``trajectory_along`` before its per-path heading tables: ``xy_at`` with its clip, then
+    ``heading_at`` of the look-ahead from every segment's arctan2, wrapped per point."""
+    from p4p_sumo.scenario import normalize_angle
+    from p4p_sumo.trajectory import TRAJ_DIM
+
+    s_m = np.asarray(s_m, dtype=np.float64)
+    out = np.empty(s_m.shape + (TRAJ_DIM,))
+    s = np.clip(s_m, 0.0, path.length_m)
+    out[..., 0] = np.interp(s, path.s_m, path.points[:, 0])
+    out[..., 1] = np.interp(s, path.s_m, path.points[:, 1])
+    if path.length_m > 0:
+        d = path.points[1:] - path.points[:-1]
+        headings = np.arctan2(d[..., 1], d[..., 0])
+        ahead = np.minimum(s_m + kinematics.HEADING_LOOKAHEAD_M, path.length_m)
+        k = np.clip(path.s_m.searchsorted(ahead, side="right") - 1, 0, len(path.points) - 2)
+        heading = headings[k]
+    else:
+        heading = np.full(s_m.shape, heading_on_point_rad)
+    out[..., 2] = normalize_angle(heading) if wrap_heading else heading
+    out[..., 3] = speed_mps
+    return out
+
+
+def _profiles(rng, path: Path) -> list[np.ndarray]:
+    """Arc lengths a trajectory is asked at: a plan's (80 steps from 0, held at the end), a
+    block of them, the vertices, and values before 0, past the end and NaN."""
+    plan = np.minimum(np.cumsum(rng.uniform(0.0, 2.0, 80)), path.length_m)
+    odd = np.concatenate([path.s_m, [-1.0, -0.0, path.length_m + 1.0, np.nan], path.s_m - 1e-9])
+    return [plan, plan.reshape(4, 20), odd, np.float64(rng.uniform(0.0, path.length_m))]
+
+
+def test_trajectory_along_is_as_it_was_to_the_bit():
+    """On paths from ``from_points``, on sub paths (their heading tables from the parent's, also
+    a sub path's sub path) and on single-point paths, wrapped and not."""
+    rng = np.random.default_rng(14)
+    inherited = 0
+    for trial in range(300):
+        path = _random_path(rng)
+        paths = [path]
+        for _ in range(3):
+            start = float(rng.uniform(-1.0, paths[-1].length_m + 0.5))
+            paths.append(paths[-1].sub_path(start))
+        paths.append(path.sub_path(float(path.s_m[len(path.s_m) // 2])))  # from a vertex
+        for p in paths:
+            inherited += "_heading_origin" in p.__dict__
+            for s in _profiles(rng, p):
+                for wrap in (True, False):
+                    got = kinematics.trajectory_along(p, s, 3.0, wrap_heading=wrap, heading_on_point_rad=0.7)
+                    want = _trajectory_along_as_it_was(p, s, 3.0, wrap_heading=wrap, heading_on_point_rad=0.7)
+                    assert got.shape == want.shape and got.tobytes() == want.tobytes(), (trial, wrap)
+            if len(p.points) >= 2:
+                s = _profiles(rng, p)[2]
+                d = p.points[1:] - p.points[:-1]
+                k = np.clip(p.s_m.searchsorted(s, side="right") - 1, 0, len(p.points) - 2)
+                assert p.heading_at(s).tobytes() == np.arctan2(d[:, 1], d[:, 0])[k].tobytes()
+    assert inherited > 500  # the tables came from parents, not only from the points
+
+
+def test_step_times_are_the_arange_and_read_only():
+    for steps in (1, 80, 80, 17):
+        t = kinematics._step_times(steps)
+        assert t.tobytes() == (kinematics.STEP_S * np.arange(1, steps + 1)).tobytes() and not t.flags.writeable
