@@ -135,7 +135,9 @@ class Path:
         if origin is not None:
             parent, k = origin
             table = np.empty(len(self.points) + 1)
-            table[:2] = normalize_angle(self._first_segment_heading_rad)
+            # normalize_angle in plain floats: the same IEEE add and subtract, and Python's float
+            # % is np.mod's algorithm (fmod, then the divisor's sign), so the same bits.
+            table[:2] = (float(self._first_segment_heading_rad[0]) + math.pi) % (2.0 * math.pi) - math.pi
             table[2:] = parent._wrapped_headings_by_vertex_count[k + 1:]
             return table
         return normalize_angle(self._headings_by_vertex_count)
@@ -332,10 +334,12 @@ class Path:
 
 
 def _arc_lengths(segment_m: np.ndarray) -> np.ndarray:
-    """``(M,)`` cumulative arc length from 0 over segments ``(M-1,)`` (np.cumsum's running sum)."""
+    """``(M,)`` cumulative arc length from 0 over segments ``(M-1,)`` (np.cumsum's running sum:
+    np.add.accumulate is what np.cumsum runs, without its Python wrapper, which was most of the
+    cost for the few dozen segments of a path made every step)."""
     s = np.empty(len(segment_m) + 1)
     s[:1] = 0.0
-    np.cumsum(segment_m, out=s[1:])
+    np.add.accumulate(segment_m, out=s[1:])
     return s
 
 
@@ -512,15 +516,17 @@ class _NominalSteps:
         target = self._target(cur_s)
         # Running sums from the current value (arrays filled in place, not np.r_: its per-call
         # cost was a tenth of a nominal plan's).
-        terms = np.full(steps + 1, self.speed_up if cur_v < target else -self.slow_down)
+        terms = np.empty(steps + 1)  # np.full, without its Python-level wrapper
+        terms.fill(self.speed_up if cur_v < target else -self.slow_down)
         terms[0] = cur_v
+        # np.add.accumulate: the running sum np.cumsum runs, without the method's overhead.
         if cur_v < target:
-            v = np.minimum(terms.cumsum()[1:], target)
+            v = np.minimum(np.add.accumulate(terms)[1:], target)
         else:
-            v = np.maximum(terms.cumsum()[1:], target)
+            v = np.maximum(np.add.accumulate(terms)[1:], target)
         terms[0] = cur_s
         np.multiply(v, STEP_S, out=terms[1:])
-        s = terms.cumsum()  # s[k]: before step k, then after it
+        s = np.add.accumulate(terms)  # s[k]: before step k, then after it
         if target >= 0.0 and math.isfinite(target) and math.isfinite(cur_s) and cur_v >= 0.0 and self.two_decel >= 0.0:
             keep = self._first_failing_step(s.tolist(), target, steps)
         else:
@@ -589,6 +595,10 @@ class _NominalSteps:
             v_parts.append(v)
             done += s.size
             cur_s, cur_v = float(s[-1]), float(v[-1])
+        if done == steps and s_parts:  # the blocks cover the horizon (most plans): no loop, no empty part
+            if len(s_parts) == 1:
+                return s_parts[0], v_parts[0]
+            return np.concatenate(s_parts), np.concatenate(v_parts)
         rest_s, rest_v = [], []
         for _ in range(steps - done):
             cur_s, cur_v = self._step(cur_s, cur_v)

@@ -191,3 +191,40 @@ def test_step_times_are_the_arange_and_read_only():
     for steps in (1, 80, 80, 17):
         t = kinematics._step_times(steps)
         assert t.tobytes() == (kinematics.STEP_S * np.arange(1, steps + 1)).tobytes() and not t.flags.writeable
+
+
+def test_arc_lengths_and_the_block_sums_are_cumsum_to_the_bit():
+    """``np.add.accumulate`` (``_arc_lengths``, ``nominal_profile``'s blocks) against np.cumsum,
+    on segment lengths and on a block's terms (a speed, then +-a*dt; an arc length, then v*dt)."""
+    rng = np.random.default_rng(15)
+    for n in (1, 2, 7, 80, 81, 300):
+        for scale in (1e-3, 0.5, 40.0):
+            seg = rng.uniform(0.0, scale, n)
+            want = np.concatenate([[0.0], np.cumsum(seg)])
+            assert kinematics._arc_lengths(seg).tobytes() == want.tobytes()
+            terms = np.full(n + 1, rng.choice([0.15, -0.3, 0.1 * 1.5]))
+            terms[0] = rng.uniform(0.0, 20.0)
+            assert np.add.accumulate(terms).tobytes() == terms.cumsum().tobytes()
+
+
+def test_nominal_profile_is_the_step_loop_to_the_bit():
+    """``nominal_profile`` (blocks of running sums; one block's arrays returned as they are)
+    against its own plain loop (``_NominalSteps._step`` every step) on paths whose limits change."""
+    rng = np.random.default_rng(16)
+    for _ in range(300):
+        n = int(rng.integers(2, 30))
+        points = np.cumsum(rng.uniform(0.0, rng.choice([0.5, 3.0, 20.0]), (n, 2)), axis=0)
+        path = Path.from_points(points, np.repeat(rng.choice([5.0, 8.33, 13.4], n), 2)[:n])
+        accel = AccelerationLimits(float(rng.choice([0.5, 1.5, 3.0])), float(rng.choice([1.0, 3.0])), 8.0, 2.0)
+        v0 = float(rng.choice([0.0, rng.uniform(0.0, 25.0)]))
+        for steps in (0, 1, 80):
+            s, v = nominal_profile(v0, path, accel, steps)
+            loop = kinematics._NominalSteps(v0, path, accel)
+            loop._vertex_list, loop._limit_list = path.s_m.tolist(), path.speed_limit_mps.tolist()
+            cur, want_s, want_v = (0.0, loop.v0), [], []
+            for _ in range(steps):
+                cur = loop._step(*cur)
+                want_s.append(cur[0])
+                want_v.append(cur[1])
+            assert s.dtype == np.float64 and s.shape == (steps,) and v.shape == (steps,)
+            assert s.tobytes() == np.array(want_s).tobytes() and v.tobytes() == np.array(want_v).tobytes()
