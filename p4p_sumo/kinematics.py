@@ -696,10 +696,11 @@ def trajectory_along(path: Path, s_m: np.ndarray, speed_mps: np.ndarray | float,
     else:
         out[..., :TrajColumn.HEADING] = path.xy_at(s_m)
     if length > 0:
-        # Path.heading_at of the look-ahead arc lengths, wrapped or not, from its per-path tables.
-        ahead = np.minimum(s_m + HEADING_LOOKAHEAD_M, length)
+        # Path.heading_at of the look-ahead arc lengths (held at the path's end), wrapped or not,
+        # from its per-path tables. The hold is the index's: past the end, as at it, every
+        # vertex is at or before the arc length (and NaN sorts last).
         out[..., TrajColumn.HEADING] = (path._wrapped_headings_by_vertex_count if wrap_heading else path._headings_by_vertex_count)[
-            path.s_m.searchsorted(ahead, side="right")]
+            path.s_m.searchsorted(s_m + HEADING_LOOKAHEAD_M, side="right")]
     else:
         if heading_on_point_rad is None:
             raise ValueError("trajectory_along: a single-point path has no direction; pass heading_on_point_rad")
