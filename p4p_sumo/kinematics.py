@@ -280,7 +280,9 @@ class Path:
                 return self._sub_path_from_points(start_s_m)
             segment_m[1:] = self._vertex_gaps_m[k:]
         sub = Path(points, _arc_lengths(segment_m), limits)
-        if rest >= 2:  # its heading tables come from this path's (``_headings_by_vertex_count``)
+        # Its heading tables come from this path's (``_headings_by_vertex_count``); one level only,
+        # so that a sub path of a sub path holds no chain of paths alive and recurses no deeper.
+        if rest >= 2 and "_heading_origin" not in self.__dict__:
             sub.__dict__["_heading_origin"] = (self, k)
         return sub
 
