@@ -126,3 +126,105 @@ def test_the_block_check_finds_the_arrays_first_failing_step(monkeypatch):
         nominal_profile(float(rng.choice([0.0, rng.uniform(0.0, 25.0)])), path, accel)
     assert len(checked) > 500 and any(0 < k < 80 for k, _ in checked) and any(k == 80 for k, _ in checked)
     assert all(got == want for got, want in checked)
+
+
+def _trajectory_along_as_it_was(path: Path, s_m, speed_mps, *, wrap_heading=True, heading_on_point_rad=None):
+    """``trajectory_along`` before its per-path heading tables: ``xy_at`` with its clip, then
+    ``heading_at`` of the look-ahead from every segment's arctan2, wrapped per point."""
+    from p4p_sumo.scenario import normalize_angle
+    from p4p_sumo.trajectory import TRAJ_DIM
+
+    s_m = np.asarray(s_m, dtype=np.float64)
+    out = np.empty(s_m.shape + (TRAJ_DIM,))
+    s = np.clip(s_m, 0.0, path.length_m)
+    out[..., 0] = np.interp(s, path.s_m, path.points[:, 0])
+    out[..., 1] = np.interp(s, path.s_m, path.points[:, 1])
+    if path.length_m > 0:
+        d = path.points[1:] - path.points[:-1]
+        headings = np.arctan2(d[..., 1], d[..., 0])
+        ahead = np.minimum(s_m + kinematics.HEADING_LOOKAHEAD_M, path.length_m)
+        k = np.clip(path.s_m.searchsorted(ahead, side="right") - 1, 0, len(path.points) - 2)
+        heading = headings[k]
+    else:
+        heading = np.full(s_m.shape, heading_on_point_rad)
+    out[..., 2] = normalize_angle(heading) if wrap_heading else heading
+    out[..., 3] = speed_mps
+    return out
+
+
+def _profiles(rng, path: Path) -> list[np.ndarray]:
+    """Arc lengths a trajectory is asked at: a plan's (80 steps from 0, held at the end), a
+    block of them, the vertices, and values before 0, past the end and NaN."""
+    plan = np.minimum(np.cumsum(rng.uniform(0.0, 2.0, 80)), path.length_m)
+    odd = np.concatenate([path.s_m, [-1.0, -0.0, path.length_m + 1.0, np.nan], path.s_m - 1e-9])
+    return [plan, plan.reshape(4, 20), odd, np.float64(rng.uniform(0.0, path.length_m))]
+
+
+def test_trajectory_along_is_as_it_was_to_the_bit():
+    """On paths from ``from_points``, on sub paths (their heading tables from the parent's, also
+    a sub path's sub path) and on single-point paths, wrapped and not."""
+    rng = np.random.default_rng(14)
+    inherited = 0
+    for trial in range(300):
+        path = _random_path(rng)
+        paths = [path]
+        for _ in range(3):
+            start = float(rng.uniform(-1.0, paths[-1].length_m + 0.5))
+            paths.append(paths[-1].sub_path(start))
+        paths.append(path.sub_path(float(path.s_m[len(path.s_m) // 2])))  # from a vertex
+        for p in paths:
+            inherited += "_heading_origin" in p.__dict__
+            for s in _profiles(rng, p):
+                for wrap in (True, False):
+                    got = kinematics.trajectory_along(p, s, 3.0, wrap_heading=wrap, heading_on_point_rad=0.7)
+                    want = _trajectory_along_as_it_was(p, s, 3.0, wrap_heading=wrap, heading_on_point_rad=0.7)
+                    assert got.shape == want.shape and got.tobytes() == want.tobytes(), (trial, wrap)
+            if len(p.points) >= 2:
+                s = _profiles(rng, p)[2]
+                d = p.points[1:] - p.points[:-1]
+                k = np.clip(p.s_m.searchsorted(s, side="right") - 1, 0, len(p.points) - 2)
+                assert p.heading_at(s).tobytes() == np.arctan2(d[:, 1], d[:, 0])[k].tobytes()
+    assert inherited > 500  # the tables came from parents, not only from the points
+
+
+def test_step_times_are_the_arange_and_read_only():
+    for steps in (1, 80, 80, 17):
+        t = kinematics._step_times(steps)
+        assert t.tobytes() == (kinematics.STEP_S * np.arange(1, steps + 1)).tobytes() and not t.flags.writeable
+
+
+def test_arc_lengths_and_the_block_sums_are_cumsum_to_the_bit():
+    """``np.add.accumulate`` (``_arc_lengths``, ``nominal_profile``'s blocks) against np.cumsum,
+    on segment lengths and on a block's terms (a speed, then +-a*dt; an arc length, then v*dt)."""
+    rng = np.random.default_rng(15)
+    for n in (1, 2, 7, 80, 81, 300):
+        for scale in (1e-3, 0.5, 40.0):
+            seg = rng.uniform(0.0, scale, n)
+            want = np.concatenate([[0.0], np.cumsum(seg)])
+            assert kinematics._arc_lengths(seg).tobytes() == want.tobytes()
+            terms = np.full(n + 1, rng.choice([0.15, -0.3, 0.1 * 1.5]))
+            terms[0] = rng.uniform(0.0, 20.0)
+            assert np.add.accumulate(terms).tobytes() == terms.cumsum().tobytes()
+
+
+def test_nominal_profile_is_the_step_loop_to_the_bit():
+    """``nominal_profile`` (blocks of running sums; one block's arrays returned as they are)
+    against its own plain loop (``_NominalSteps._step`` every step) on paths whose limits change."""
+    rng = np.random.default_rng(16)
+    for _ in range(300):
+        n = int(rng.integers(2, 30))
+        points = np.cumsum(rng.uniform(0.0, rng.choice([0.5, 3.0, 20.0]), (n, 2)), axis=0)
+        path = Path.from_points(points, np.repeat(rng.choice([5.0, 8.33, 13.4], n), 2)[:n])
+        accel = AccelerationLimits(float(rng.choice([0.5, 1.5, 3.0])), float(rng.choice([1.0, 3.0])), 8.0, 2.0)
+        v0 = float(rng.choice([0.0, rng.uniform(0.0, 25.0)]))
+        for steps in (0, 1, 80):
+            s, v = nominal_profile(v0, path, accel, steps)
+            loop = kinematics._NominalSteps(v0, path, accel)
+            loop._vertex_list, loop._limit_list = path.s_m.tolist(), path.speed_limit_mps.tolist()
+            cur, want_s, want_v = (0.0, loop.v0), [], []
+            for _ in range(steps):
+                cur = loop._step(*cur)
+                want_s.append(cur[0])
+                want_v.append(cur[1])
+            assert s.dtype == np.float64 and s.shape == (steps,) and v.shape == (steps,)
+            assert s.tobytes() == np.array(want_s).tobytes() and v.tobytes() == np.array(want_v).tobytes()
