@@ -25,7 +25,7 @@ from functools import cached_property
 
 import numpy as np
 
-from p4p_sumo.scenario import STATE_DIM, STEP_S, StateColumn, normalize_angle
+from p4p_sumo.scenario import STATE_DIM, STEP_S, StateColumn, normalize_angle, wrap_angle
 from p4p_sumo.trajectory import HORIZON_STEPS, TRAJ_DIM, TrajColumn
 
 #: How far before a conflict point a yielding road user stops (the reactive agents, and the p4p
@@ -135,9 +135,7 @@ class Path:
         if origin is not None:
             parent, k = origin
             table = np.empty(len(self.points) + 1)
-            # normalize_angle in plain floats: the same IEEE add and subtract, and Python's float
-            # % is np.mod's algorithm (fmod, then the divisor's sign), so the same bits.
-            table[:2] = (float(self._first_segment_heading_rad[0]) + math.pi) % (2.0 * math.pi) - math.pi
+            table[:2] = wrap_angle(self._first_segment_heading_rad[0])  # normalize_angle of one float, the same bits
             table[2:] = parent._wrapped_headings_by_vertex_count[k + 1:]
             return table
         return normalize_angle(self._headings_by_vertex_count)
