@@ -24,13 +24,12 @@ sample when ``../shared`` holds it).
 
 from __future__ import annotations
 
-import argparse
 import json
 import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from bench_step_targets import TARGET_MS_PER_STEP, parse_scenes  # noqa: E402
+from bench_step_targets import TARGET_MS_PER_STEP, parse_scenes, scene_parser  # noqa: E402
 
 #: The network's arithmetic: the ops whose work the weights' sizes and the inputs' counts fix.
 #: Left out, so the floor is if anything low (about a millisecond a step on the busy scene): the
@@ -71,12 +70,7 @@ def measure(data: str, scenario_id: str, predictor: str, max_steps: int) -> dict
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("--scene", action="append", metavar="NAME=DATA:SCENARIO_ID",
-                        help="a scene (repeatable; default: busy and womd, as bench_step_targets.py)")
-    parser.add_argument("--predictors", default="tnt,densetnt")
-    parser.add_argument("--max-steps", type=int, default=40)
-    parser.add_argument("--json", action="store_true")
+    parser = scene_parser(__doc__, "tnt,densetnt")
     args = parser.parse_args(argv)
     rows = []
     for name, data, scenario_id in parse_scenes(args.scene):

@@ -53,6 +53,18 @@ def default_scenes() -> list[str]:
     return scenes
 
 
+def scene_parser(doc: str, predictors: str) -> argparse.ArgumentParser:
+    """The options the scene benchmarks share: ``--scene`` (repeatable), ``--predictors``,
+    ``--max-steps`` and ``--json``; the description is ``doc``'s first paragraph."""
+    parser = argparse.ArgumentParser(description=doc.split("\n\n")[0])
+    parser.add_argument("--scene", action="append", metavar="NAME=DATA:SCENARIO_ID",
+                        help="a scene (repeatable; default: busy and womd, bench_step_targets.py's docstring)")
+    parser.add_argument("--predictors", default=predictors)
+    parser.add_argument("--max-steps", type=int, default=40)
+    parser.add_argument("--json", action="store_true")
+    return parser
+
+
 def parse_scenes(specs: list[str] | None) -> list[tuple[str, str, str]]:
     """``(name, data, scenario id)`` of each ``NAME=DATA:SCENARIO_ID`` (default: ``default_scenes``)."""
     scenes = []
@@ -71,13 +83,8 @@ def bench(data: str, scenario_id: str, predictor: str, max_steps: int, repeat: i
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("--scene", action="append", metavar="NAME=DATA:SCENARIO_ID",
-                        help="a scene to time (repeatable; default: busy and womd, see above)")
-    parser.add_argument("--predictors", default=",".join(PAPER_PREDICTORS))
-    parser.add_argument("--max-steps", type=int, default=40)
+    parser = scene_parser(__doc__, ",".join(PAPER_PREDICTORS))
     parser.add_argument("--repeat", type=int, default=3)
-    parser.add_argument("--json", action="store_true")
     args = parser.parse_args(argv)
     rows = []
     for name, data, scenario_id in parse_scenes(args.scene):

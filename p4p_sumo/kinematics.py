@@ -25,7 +25,7 @@ from functools import cached_property
 
 import numpy as np
 
-from p4p_sumo.scenario import STATE_DIM, STEP_S, StateColumn, normalize_angle, wrap_angle
+from p4p_sumo.scenario import STATE_DIM, STEP_S, StateColumn, normalize_angle, normalize_near_range_angles
 from p4p_sumo.trajectory import HORIZON_STEPS, TRAJ_DIM, TrajColumn
 
 #: How far before a conflict point a yielding road user stops (the reactive agents, and the p4p
@@ -129,16 +129,9 @@ class Path:
     @cached_property
     def _wrapped_headings_by_vertex_count(self) -> np.ndarray:
         """``normalize_angle`` of ``_headings_by_vertex_count`` (elementwise: the same bits for
-        the same heading), made once per path, not once per trajectory point; a ``sub_path``'s
-        from its parent's, as ``_headings_by_vertex_count``."""
-        origin = self.__dict__.get("_heading_origin")
-        if origin is not None:
-            parent, k = origin
-            table = np.empty(len(self.points) + 1)
-            table[:2] = wrap_angle(self._first_segment_heading_rad[0])  # normalize_angle of one float, the same bits
-            table[2:] = parent._wrapped_headings_by_vertex_count[k + 1:]
-            return table
-        return normalize_angle(self._headings_by_vertex_count)
+        the same heading; ``normalize_near_range_angles``, as arctan2's headings are in range),
+        made once per path, not once per trajectory point."""
+        return normalize_near_range_angles(self._headings_by_vertex_count)
 
     @cached_property
     def _first_segment_heading_rad(self) -> np.ndarray:

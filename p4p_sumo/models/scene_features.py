@@ -74,8 +74,9 @@ _TYPE_COLUMN = {
     ObjectType.CYCLIST: VectorColumn.CYCLIST,
 }
 #: ``_TYPE_COLUMN`` as an array indexed by ``ObjectType`` code: one fancy index per scene where
-#: looking each agent's type up (an enum construction per agent) was a tenth of a scene's cost.
-_TYPE_COLUMN_BY_CODE = np.array([_TYPE_COLUMN.get(ObjectType(code), VectorColumn.OTHER_AGENT)
+#: looking each agent's type up (an enum construction per agent) was a tenth of a scene's cost
+#: (the relation scenes here; TNT / DenseTNT's batched scenes, ``trajectory_models.features``).
+TYPE_COLUMN_BY_CODE = np.array([_TYPE_COLUMN.get(ObjectType(code), VectorColumn.OTHER_AGENT)
                                  for code in range(max(ObjectType) + 1)], dtype=np.int64)
 
 
@@ -235,10 +236,10 @@ def _type_columns(object_types: np.ndarray) -> np.ndarray:
     """``(S,)`` ``ObjectType`` codes -> the one-hot column of each (``_TYPE_COLUMN``); a code
     that is no ``ObjectType`` raises ``ValueError`` as ``ObjectType(code)`` does."""
     codes = np.asarray(object_types).astype(np.int64)
-    unknown = (codes < 0) | (codes >= _TYPE_COLUMN_BY_CODE.size)
+    unknown = (codes < 0) | (codes >= TYPE_COLUMN_BY_CODE.size)
     if unknown.any():
         ObjectType(int(codes[unknown][0]))  # raises
-    return _TYPE_COLUMN_BY_CODE[codes]
+    return TYPE_COLUMN_BY_CODE[codes]
 
 
 def agent_vectors(history: np.ndarray, history_valid: np.ndarray, object_types: np.ndarray, is_ego: np.ndarray,

@@ -29,8 +29,8 @@ from dataclasses import asdict, dataclass
 
 import numpy as np
 
-from p4p_sumo.scenario import STEP_S, ObjectType, StateColumn
-from p4p_sumo.models.scene_features import VECTOR_DIM, FeatureConfig, LaneMap, VectorColumn, build_scene
+from p4p_sumo.scenario import STEP_S, StateColumn
+from p4p_sumo.models.scene_features import TYPE_COLUMN_BY_CODE, VECTOR_DIM, FeatureConfig, LaneMap, VectorColumn, build_scene
 from p4p_sumo.trajectory import HORIZON_STEPS
 
 HORIZON_S = HORIZON_STEPS * STEP_S
@@ -385,12 +385,6 @@ def collate_agents(scenes: list[AgentScene], position_scale_m: float) -> AgentBa
 # The same batch, built for all agents at once (run time)
 # --------------------------------------------------------------------------------------------
 
-_TYPE_COLUMNS = np.full(max(ObjectType) + 1, VectorColumn.OTHER_AGENT, dtype=np.int64)
-_TYPE_COLUMNS[ObjectType.VEHICLE] = VectorColumn.VEHICLE
-_TYPE_COLUMNS[ObjectType.PEDESTRIAN] = VectorColumn.PEDESTRIAN
-_TYPE_COLUMNS[ObjectType.CYCLIST] = VectorColumn.CYCLIST
-
-
 #: Chunks whose bounding box is further than the radius plus this from an agent are out of its
 #: radius without measuring their points (far above the round-off of either distance).
 _BOX_MARGIN_M = 1.0
@@ -590,7 +584,7 @@ def build_agent_batch(history: np.ndarray, history_valid: np.ndarray, object_typ
     agents[..., VectorColumn.WIDTH] = states[..., 1:, StateColumn.WIDTH] / sc.size_scale_m
     agents[..., VectorColumn.TIME_S] = STEP_S * (np.arange(1, v + 1) - v)
     agents[:, 0, :, VectorColumn.IS_EGO] = 1.0
-    type_cols = _TYPE_COLUMNS[np.clip(np.asarray(object_types, dtype=np.int64)[slot_rows], 0, len(_TYPE_COLUMNS) - 1)]
+    type_cols = TYPE_COLUMN_BY_CODE[np.clip(np.asarray(object_types, dtype=np.int64)[slot_rows], 0, len(TYPE_COLUMN_BY_CODE) - 1)]
     np.put_along_axis(agents, np.broadcast_to(type_cols[:, :, None, None], mask.shape + (1,)), 1.0, axis=-1)
     agents[~mask] = 0.0
 
