@@ -122,13 +122,19 @@ def trajectories_along(paths: list[Path], path_of: np.ndarray, s_m: np.ndarray, 
     at_last = vertex == last_of
     vertex += first_of
     x, y = _interp_on_paths(s_xy, vertex, at_last, arc, px, py)
-    # Path.heading_at: the direction of the segment holding each point, on all paths at once.
+    # Path.heading_at: the direction of the segment holding each point, on all paths at once,
+    # looked up in a table of every segment's direction (wrapped when asked: elementwise, so the
+    # same bits as wrapping each point's), made once for the few hundred segments, not for each
+    # of the thousands of points (the differences across two paths' boundary are never looked up).
     k = np.minimum(np.maximum(segment - 1, 0), last_of - 1) + first_of
-    heading = np.arctan2(np.take(py, k + 1) - np.take(py, k), np.take(px, k + 1) - np.take(px, k))
+    step = points[1:] - points[:-1]
+    segment_heading = np.arctan2(step[:, 1], step[:, 0])
+    if wrap_heading:
+        segment_heading = normalize_near_range_angles(segment_heading)
     out = np.empty(s.shape + (TRAJ_DIM,))
     out[..., TrajColumn.X] = x
     out[..., TrajColumn.Y] = y
-    out[..., TrajColumn.HEADING] = normalize_near_range_angles(heading) if wrap_heading else heading
+    out[..., TrajColumn.HEADING] = np.take(segment_heading, k)
     out[..., TrajColumn.SPEED] = speed_mps
     return out
 
@@ -140,6 +146,23 @@ def route_lane_paths(graph, routes: list[list[int]], start_s_m: float) -> list[t
     paths = (Path.from_points(polyline, 1.0) if segment is None else Path.from_measured_points(polyline, segment, 1.0)
              for polyline, segment in graph.measured_route_polylines(routes, start_s_m))
     return [(route, path) for route, path in zip(routes, paths) if not path.length_m < 0.5]
+
+
+def _headings_at(path: Path, s_m: tuple[float, ...]) -> list[float]:
+    """``path.heading_at(np.array(s_m)).tolist()`` of a path of two points or more: the
+    direction (``arctan2``, one element at a time: the same bits as of a whole array) of the
+    segment holding each arc length, the first segment's before the path and the last one's at
+    its end, worked out for those segments alone in plain floats. The ranking asks two headings
+    of each route path, new every step (the start moves), where ``heading_at`` made the path's
+    whole table of segment headings for them (a tenth of ``_vehicle``'s time)."""
+    last = len(path.points) - 2
+    points = path.points
+    out = []
+    for vertices in path.s_m.searchsorted(s_m, side="right").tolist():
+        k = min(max(vertices - 1, 0), last)
+        (x0, y0), (x1, y1) = points[k:k + 2].tolist()
+        out.append(float(np.arctan2(y1 - y0, x1 - x0)))
+    return out
 
 
 def _interp_on_paths(s_m: np.ndarray, vertex: np.ndarray, at_last: np.ndarray, arc_m: np.ndarray,
@@ -239,7 +262,7 @@ class PhysicsPredictor(Predictor):
         ranked = []
         for (route, _), path in zip(kept, joined):
             # The path's heading 1 s and 3 s ahead, against the expected one (both in one call each).
-            along, far = path.heading_at(np.array([min(probe_s, path.length_m), min(3 * probe_s, path.length_m)])).tolist()
+            along, far = _headings_at(path, (min(probe_s, path.length_m), min(3 * probe_s, path.length_m)))
             off_along, off_far = wrap_angle(along - expected), wrap_angle(far - expected - yaw_rate * 2.0)
             score = abs(off_along) + 0.5 * abs(off_far)
             ranked.append((score, graph.lane_ids[route[-1]], path))

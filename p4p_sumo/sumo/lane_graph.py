@@ -13,6 +13,7 @@ The net is read with sumolib once per run; the nearest-lane query uses a shapely
 from __future__ import annotations
 
 import bisect
+import math
 from dataclasses import dataclass
 from functools import cached_property
 from pathlib import Path
@@ -107,6 +108,7 @@ class SumoLaneGraph:
         self._tree = shapely.STRtree(self._lines)
         #: route (lane tuple) -> its points after the first lane (``_route_rest``).
         self._rest_cache: dict[tuple[int, ...], tuple[tuple[float, float], np.ndarray]] = {}
+        self._tail_cache: dict[tuple[tuple[int, ...], int], tuple[np.ndarray, np.ndarray | None]] = {}
         #: The same geometries as an array (vectorised GEOS calls: the same functions the
         #: geometries' methods call, one call for all candidates of a match).
         self._line_array = np.array(self._lines, dtype=object)
@@ -257,29 +259,102 @@ class SumoLaneGraph:
         lane = routes[0][0]
         if any(route[0] != lane for route in routes):
             raise ValueError("route_polylines: the routes must start on one lane")
-        first, cum = self.shapes[lane], self.cum_length[lane]
-        k = int(np.searchsorted(cum, start_s_m, side="right"))
-        head = np.vstack([self.point_at(lane, start_s_m), first[k:]])
-        (ex, ey) = head[-1].tolist()
+        start_s = float(start_s_m)
+        k = bisect.bisect_right(self._cum_list[lane], start_s)
+        if k == len(self.shapes[lane]) or not math.isfinite(start_s):
+            # Past the lane's last vertex (the head is the start point alone), or no arc length:
+            # the polylines made whole.
+            k = int(np.searchsorted(self.cum_length[lane], start_s_m, side="right"))
+            head = np.vstack([self.point_at(lane, start_s_m), self.shapes[lane][k:]])
+            return [self._measured(np.concatenate([head, self._route_rest_after(route, head[-1])])) for route in routes]
+        sx, sy = self._point_at_floats(lane, start_s, k)
         out = []
         for route in routes:
-            poly = head
-            if len(route) > 1:
-                start_xy, rest = self._route_rest(tuple(route))
-                # np.allclose(end, start, atol=1e-6) on the two coordinates, written out: the numpy
-                # call cost 45 us, a fifth of the route polylines the predictors build each step.
-                sx, sy = start_xy
-                if abs(ex - sx) <= 1e-6 + 1e-5 * abs(sx) and abs(ey - sy) <= 1e-6 + 1e-5 * abs(sy):
-                    rest = rest[1:]
-                poly = np.concatenate([head, rest])
-            step = poly[1:] - poly[:-1]
-            segment = np.hypot(step[:, 0], step[:, 1])
-            long = segment > 1e-6
-            if long.all():
-                out.append((poly if poly is not head else head.copy(), segment))
+            poly, segment, (tx, ty) = self._route_tail(tuple(route), k)
+            poly = poly.copy()
+            poly[0] = sx, sy
+            segment_0 = np.hypot(tx - sx, ty - sy)  # poly[1] - poly[0]'s, as a difference of the rows
+            if segment is None or not segment_0 > 1e-6:
+                out.append(self._measured(poly))
             else:
-                out.append((poly[np.concatenate([[True], long])], None))
+                segment = segment.copy()
+                segment[0] = segment_0
+                out.append((poly, segment))
         return out
+
+    def _point_at_floats(self, lane: int, s_m: float, k: int) -> tuple[float, float]:
+        """``point_at(lane, s_m)`` for a finite ``s_m``, to the bit, in plain floats: the steps of
+        np.interp's own loop (the vertex at or before ``s_m``, then ``slope * (s - s_j) + f_j``,
+        from the other end where that is NaN; before the lane its first point, from its last
+        vertex on its last), as ``kinematics.Path._interp_floats``. ``k``: the number of
+        vertices at or before ``s_m`` (``bisect_right`` of the lane's arc lengths)."""
+        shape, cum = self.shapes[lane], self._cum_list[lane]
+        j = k - 1
+        if j < 0:
+            return tuple(shape[0].tolist())
+        if j == len(cum) - 1 or cum[j] == s_m:
+            return tuple(shape[j].tolist())
+        (x0, y0), (x1, y1) = shape[j:j + 2].tolist()
+        xy = []
+        for f0, f1 in ((x0, x1), (y0, y1)):
+            slope = (f1 - f0) / (cum[j + 1] - cum[j])
+            value = slope * (s_m - cum[j]) + f0
+            if value != value:
+                value = slope * (s_m - cum[j + 1]) + f1
+                if value != value and f0 == f1:
+                    value = f0
+            xy.append(value)
+        return xy[0], xy[1]
+
+    def _route_tail(self, route: tuple[int, ...], k: int) -> tuple[np.ndarray, np.ndarray | None, tuple[float, float]]:
+        """A route polyline from its first lane's vertex ``k`` on (``k`` < the lane's vertex
+        count), one row ahead of it left for the start point, with its segment lengths, the
+        first left for the start point's (None where one is not longer than 1e-6 m), and its
+        first point. Why kept: an agent driving along its lane asks for the same routes step
+        after step, and everything of their polylines after the start point, whose arc length
+        moves, is the same (the head ends on the lane's last vertex, so whether the next lane's
+        first point repeats it does not depend on the start): only the start point and its
+        segment are new. The same differences and ``hypot`` of the same numbers, so the same
+        bits. Read-only: callers copy."""
+        key = (route, k)
+        cached = self._tail_cache.get(key)
+        if cached is None:
+            tail = self.shapes[route[0]][k:]
+            if len(route) > 1:
+                tail = np.concatenate([tail, self._route_rest_after(route, tail[-1])])
+            poly = np.zeros((len(tail) + 1, 2))
+            poly[1:] = tail
+            step = tail[1:] - tail[:-1]
+            segment = np.zeros(len(tail))
+            segment[1:] = np.hypot(step[:, 0], step[:, 1])
+            for array in (poly, segment):
+                array.flags.writeable = False
+            cached = self._tail_cache[key] = (poly, segment if (segment[1:] > 1e-6).all() else None,
+                                              tuple(tail[0].tolist()))
+        return cached
+
+    def _route_rest_after(self, route: list[int] | tuple[int, ...], end_xy: np.ndarray) -> np.ndarray:
+        """The points of ``route`` after its first lane, following a first-lane part that ends
+        at ``end_xy``: the second lane's first point dropped where it repeats that end."""
+        if len(route) < 2:
+            return np.empty((0, 2))
+        start_xy, rest = self._route_rest(tuple(route))
+        # np.allclose(end, start, atol=1e-6) on the two coordinates, written out: the numpy
+        # call cost 45 us, a fifth of the route polylines the predictors build each step.
+        (ex, ey), (sx, sy) = end_xy.tolist(), start_xy
+        if abs(ex - sx) <= 1e-6 + 1e-5 * abs(sx) and abs(ey - sy) <= 1e-6 + 1e-5 * abs(sy):
+            rest = rest[1:]
+        return rest
+
+    @staticmethod
+    def _measured(poly: np.ndarray) -> tuple[np.ndarray, np.ndarray | None]:
+        """``(poly, its segment lengths)``, or ``(poly less its repeated points, None)``."""
+        step = poly[1:] - poly[:-1]
+        segment = np.hypot(step[:, 0], step[:, 1])
+        long = segment > 1e-6
+        if long.all():
+            return poly, segment
+        return poly[np.concatenate([[True], long])], None
 
     def _route_rest(self, route: tuple[int, ...]) -> tuple[tuple[float, float], np.ndarray]:
         """The points of ``route`` after its first lane, each lane's first point dropped where it
