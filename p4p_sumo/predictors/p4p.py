@@ -235,7 +235,10 @@ class P4PPredictor(Predictor):
         for c, src in zip(conflicting, np.where(ahead, SOURCE_AHEAD, np.where(behind, SOURCE_BEHIND, SOURCE_MODEL))):
             self.last_sources[int(base.agent_ids[c])] = str(src)
 
-        samples = base.samples.copy()
+        # The generator's samples are made for this call (``PhysicsPredictor._predicted``, also
+        # under the start-up generator): re-timed in place (the copy was a fifth of a millisecond
+        # a step on a busy scene); the re-timing reads its samples out (a gather) before the write.
+        samples = base.samples
         yields = np.zeros(n, dtype=bool)
         yields[conflicting[p >= self.relation_threshold]] = True
         i, k = np.nonzero(overlap & yields[:, None])
