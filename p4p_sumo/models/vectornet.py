@@ -29,12 +29,19 @@ from typing import TYPE_CHECKING
 
 import torch
 from torch import nn
+from torch.nn import functional as F
 
 if TYPE_CHECKING:
     from p4p_sumo.models.polyline_memo import PolylineMemo
 
 #: Attention logit of a padded polyline: zero weight after the softmax.
 _MASKED = -1e4
+
+#: Polylines per scene the last global layer computes when a caller reads only the first ones
+#: (TNT reads the agent's, row 0): 16 rows per scene keep every product at 16 rows or more,
+#: where MKL computes a row the same whatever other rows the product holds (fewer can round
+#: differently, ``models.polyline_memo``).
+FIRST_ROWS = 16
 
 
 @dataclass(frozen=True)
@@ -125,16 +132,29 @@ class GlobalGraph(nn.Module):
         self.out = nn.Linear(hidden_size, hidden_size)
         self.norm = nn.LayerNorm(hidden_size)
 
-    def forward(self, x: torch.Tensor, polyline_mask: torch.Tensor) -> torch.Tensor:
+    def forward(self, x: torch.Tensor, polyline_mask: torch.Tensor, rows: int | None = None) -> torch.Tensor:
+        """``(B, P, H)`` -> ``(B, P, H)``; with ``rows``, the outputs of the first ``rows``
+        polylines of each scene only, ``(B, min(rows, P), H)``: their query projection,
+        attention, ``out`` and LayerNorm run on those rows alone (keys and values still come
+        from every polyline). The same bits as the rows of the full output: each step is per
+        row or a matrix product, whose rows do not depend on its other rows when it holds ten
+        or more (``FIRST_ROWS``; ``tests/test_vectornet_rows.py`` checks it on real scenes)."""
         b, p, h = x.shape
         d = h // self.num_heads
-        q, k, v = self.qkv(x).view(b, p, 3, self.num_heads, d).permute(2, 0, 3, 1, 4)  # (B, heads, P, d) each
-        scores = (q @ k.transpose(-1, -2)) / math.sqrt(d)  # (B, heads, P, P)
+        if rows is None or rows >= p:
+            q, k, v = self.qkv(x).view(b, p, 3, self.num_heads, d).permute(2, 0, 3, 1, 4)  # (B, heads, P, d) each
+            r = p
+        else:
+            r = rows
+            weight, bias = self.qkv.weight, self.qkv.bias  # rows: q, k, v projections
+            q = F.linear(x[:, :r], weight[:h], bias[:h]).view(b, r, self.num_heads, d).transpose(1, 2)
+            k, v = F.linear(x, weight[h:], bias[h:]).view(b, p, 2, self.num_heads, d).permute(2, 0, 3, 1, 4)
+        scores = (q @ k.transpose(-1, -2)) / math.sqrt(d)  # (B, heads, r, P)
         scores = scores.masked_fill(~polyline_mask[:, None, None, :], _MASKED)
-        attended = torch.softmax(scores, dim=-1) @ v  # (B, heads, P, d)
-        attended = attended.transpose(1, 2).reshape(b, p, h)
-        y = self.norm(x + self.out(attended))
-        return y * polyline_mask.unsqueeze(-1)
+        attended = torch.softmax(scores, dim=-1) @ v  # (B, heads, r, d)
+        attended = attended.transpose(1, 2).reshape(b, r, h)
+        y = self.norm(x[:, :r] + self.out(attended))
+        return y * polyline_mask[:, :r].unsqueeze(-1)
 
 
 class VectorNetEncoder(nn.Module):
@@ -150,13 +170,16 @@ class VectorNetEncoder(nn.Module):
         )
 
     def forward(self, vectors: torch.Tensor, vector_mask: torch.Tensor, polyline_mask: torch.Tensor,
-                memo: PolylineMemo | None = None) -> torch.Tensor:
+                memo: PolylineMemo | None = None, first_rows: int | None = None) -> torch.Tensor:
         """``memo``: the subgraph features of polylines seen at the last step taken from it (run
-        time; the same bits, ``polyline_memo``)."""
+        time; the same bits, ``polyline_memo``). ``first_rows``: only the first that many
+        polylines' outputs are returned, ``(B, min(first_rows, P), H)``, the last global layer
+        computing only those (``GlobalGraph.forward``; the same bits as the full output's)."""
         if memo is None:
             x = self.subgraph(vectors, vector_mask) * polyline_mask.unsqueeze(-1)
         else:
             x = memo.features(self.subgraph, vectors, vector_mask, polyline_mask)
-        for layer in self.global_graph:
-            x = layer(x, polyline_mask)
+        last = len(self.global_graph) - 1
+        for i, layer in enumerate(self.global_graph):
+            x = layer(x, polyline_mask, first_rows if i == last else None)
         return x

@@ -50,7 +50,7 @@ def pair_forward(head: nn.Sequential, per_agent: torch.Tensor, per_item: torch.T
 
 
 def pair_forward_rows(head: nn.Sequential, per_agent: torch.Tensor, per_item: torch.Tensor,
-                      owner: torch.Tensor) -> torch.Tensor:
+                      owner: torch.Tensor, item_of_row: torch.Tensor | None = None) -> torch.Tensor:
     """``pair_forward`` on a flat list of items: ``per_item`` ``(R, B)``, item ``r`` belonging
     to agent ``owner[r]`` -> ``(R, out)``. For heads that run on the real candidates or goals
     only (a third of a batch's ``(N, M)`` slots are padding): the same bits as ``pair_forward``
@@ -58,14 +58,55 @@ def pair_forward_rows(head: nn.Sequential, per_agent: torch.Tensor, per_item: to
     as such a matrix product computes a row the same whatever other rows it holds and wherever
     the row lies (``tests/test_learned_passes.py``), and the agent half is added elementwise
     either way. A one-output layer (DenseTNT's goal head, which has always run this way)
-    rounds a row depending on its neighbours."""
+    rounds a row depending on its neighbours.
+
+    ``item_of_row`` ``(R,)``: ``per_item`` holds distinct items (``shared_candidates``), row
+    ``r`` reading item ``item_of_row[r]``: the item half is computed once per distinct item
+    (the same bits, by that row property) and gathered."""
     first = head[0]
     a = per_agent.shape[-1]
     x = per_item @ first.weight[:, a:].T
+    if item_of_row is not None:
+        x = x.index_select(0, item_of_row)
     x += (per_agent @ first.weight[:, :a].T + first.bias).index_select(0, owner)  # a row copy, cheaper than [owner]
     for layer in list(head)[1:]:
         x = layer(x)
     return x
+
+
+#: Fewest distinct candidates ``shared_candidates`` embeds in one product (MKL computes a
+#: row of a product with fewer rows another way, ``pair_forward_rows``).
+MIN_DISTINCT_ROWS = 16
+
+
+def shared_candidates(items: torch.Tensor, num_agents: int) -> tuple[torch.Tensor, torch.Tensor] | None:
+    """``(distinct, item_of_row)`` with ``distinct[item_of_row]`` the bytes of ``items``: the
+    real candidates ``(R, 3)`` with the grid (``features.candidate_layout``: the non-lane rows,
+    the same G points after every agent's lane points) kept once instead of once per agent.
+    Why: the grid is half of a busy pass's candidates, and the candidate embedding of a row
+    depends on that row alone (per-row LayerNorm and ReLU, and products whose row bits do not
+    depend on the other rows from ten rows up, ``pair_forward_rows``), so embedding the
+    distinct rows and gathering gives the bits of embedding every row. ``None`` (embed every
+    row) when the non-lane rows are not ``num_agents`` copies, byte for byte, of one block,
+    or the distinct rows are fewer than ``MIN_DISTINCT_ROWS``."""
+    lane = items[:, 2] != 0
+    grid_at = (~lane).nonzero().squeeze(1)
+    g = grid_at.numel() // max(num_agents, 1)
+    if g == 0 or g * num_agents != grid_at.numel():
+        return None
+    grid = items.index_select(0, grid_at).view(num_agents, g, -1)
+    bits = grid.view(torch.int32)
+    if not torch.equal(bits, bits[:1].expand_as(bits)):
+        return None
+    lane_at = lane.nonzero().squeeze(1)
+    num_lane = lane_at.numel()
+    if num_lane + g < MIN_DISTINCT_ROWS:
+        return None
+    arange = torch.arange(num_lane + g, device=items.device)
+    item_of_row = torch.empty(items.shape[0], dtype=torch.long, device=items.device)
+    item_of_row.index_copy_(0, lane_at, arange[:num_lane])
+    item_of_row.index_copy_(0, grid_at, arange[num_lane:].repeat(num_agents))  # agent-major, G each
+    return torch.cat([items.index_select(0, lane_at), grid[0]]), item_of_row
 
 
 class TrajectoryCompletion(nn.Module):

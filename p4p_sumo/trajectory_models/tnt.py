@@ -26,6 +26,7 @@ from torch import nn
 from torch.nn import functional as F
 
 from p4p_sumo.models.scene_net import SceneNet, SceneNetConfig
+from p4p_sumo.models.vectornet import FIRST_ROWS
 from p4p_sumo.trajectory import HORIZON_STEPS, NUM_SAMPLES
 from p4p_sumo.trajectory_models.decoding import select_by_nms
 from p4p_sumo.trajectory_models.features import CANDIDATE_DIM, TrajectoryFeatureConfig
@@ -38,6 +39,7 @@ from p4p_sumo.trajectory_models.layers import (
     pair_forward,
     pair_forward_rows,
     relu,
+    shared_candidates,
     trajectory_regression_loss,
 )
 
@@ -82,21 +84,37 @@ class TNTNet(SceneNet):
         self.score_head = mlp(2 * h, h, 1)
 
     # -- stages ------------------------------------------------------------------------------
-    def agent_feature(self, vectors, vector_mask, polyline_mask, memo=None) -> torch.Tensor:
-        return self.encoder(vectors, vector_mask, polyline_mask, memo)[:, 0]
+    def agent_feature(self, vectors, vector_mask, polyline_mask, memo=None, first_rows=None) -> torch.Tensor:
+        """The agent's polyline (row 0) after the encoder. ``predict`` passes ``first_rows`` =
+        ``FIRST_ROWS``: the last global layer then computes those polylines only (the other
+        rows are never read; the same bits, ``VectorNetEncoder.forward``); training runs the
+        full layer."""
+        return self.encoder(vectors, vector_mask, polyline_mask, memo, first_rows=first_rows)[:, 0]
 
-    def targets(self, agent, candidates, candidate_mask) -> tuple[torch.Tensor, torch.Tensor]:
+    def targets(self, agent, candidates, candidate_mask, share_grid: bool = False) -> tuple[torch.Tensor, torch.Tensor]:
         """``(N, M)`` masked logits and ``(N, M, 2)`` offsets (scaled).
 
         The head runs on the real candidates only (a third of the slots are padding), plus one
         zero candidate per agent whose output fills that agent's padded slots (``collate``
         pads with zeros): the function and the bits of the head on every slot
-        (``pair_forward_rows``), for two thirds of the cost."""
+        (``pair_forward_rows``), for two thirds of the cost. ``share_grid`` (inference): the
+        candidate embedding and the head's item half run once per distinct candidate (the
+        grid every agent has, and the zero candidate, once: ``layers.shared_candidates``),
+        the same bits; training embeds every row."""
         n, m = candidate_mask.shape
         real = candidate_mask.reshape(-1).nonzero().squeeze(1)  # flat slot of every real candidate
         owner = torch.cat([torch.div(real, m, rounding_mode="floor"), torch.arange(n, device=real.device)])
-        items = torch.cat([candidates.reshape(n * m, -1).index_select(0, real), candidates.new_zeros(n, candidates.shape[-1])])
-        out = pair_forward_rows(self.target_head, agent, self.candidate_embed(items), owner)
+        real_items = candidates.reshape(n * m, -1).index_select(0, real)
+        zero = candidates.new_zeros(1, candidates.shape[-1])  # the padded slots' candidate (``collate`` pads with zeros)
+        shared = shared_candidates(real_items, n) if share_grid else None
+        if shared is None:
+            items = torch.cat([real_items, zero.expand(n, -1)])
+            out = pair_forward_rows(self.target_head, agent, self.candidate_embed(items), owner)
+        else:  # the grid and the zero candidate embedded once, not once per agent
+            distinct, item_of_row = shared
+            item_of_row = torch.cat([item_of_row, item_of_row.new_full((n,), distinct.shape[0])])
+            out = pair_forward_rows(self.target_head, agent, self.candidate_embed(torch.cat([distinct, zero])), owner,
+                                    item_of_row)
         r = real.numel()
         out = out[r:].repeat_interleave(m, dim=0).index_copy_(0, real, out[:r]).view(n, m, -1)
         return masked_logits(out[..., 0], candidate_mask), out[..., 1:]
@@ -139,8 +157,8 @@ class TNTNet(SceneNet):
                 memo=None) -> tuple[torch.Tensor, torch.Tensor]:
         """``(N, 6, 80, 2)`` scaled trajectories, best first, and ``(N, 6)`` ranking weights
         (``memo``: a ``models.polyline_memo.PolylineMemo``, the same bits)."""
-        agent = self.agent_feature(vectors, vector_mask, polyline_mask, memo)
-        logits, offsets = self.targets(agent, candidates, candidate_mask)
+        agent = self.agent_feature(vectors, vector_mask, polyline_mask, memo, first_rows=FIRST_ROWS)
+        logits, offsets = self.targets(agent, candidates, candidate_mask, share_grid=True)
         k = min(self.config.top_targets, logits.shape[1])
         top_logits, top = logits.topk(k, dim=1)
         goals = (torch.gather(candidates[..., :2], 1, top[..., None].expand(-1, -1, 2))
