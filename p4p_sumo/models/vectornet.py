@@ -138,7 +138,7 @@ class GlobalGraph(nn.Module):
         attention, ``out`` and LayerNorm run on those rows alone (keys and values still come
         from every polyline). The same bits as the rows of the full output: each step is per
         row or a matrix product, whose rows do not depend on its other rows when it holds ten
-        or more (``FIRST_ROWS``; ``tests/test_vectornet_rows.py`` checks it on real scenes)."""
+        or more (``FIRST_ROWS``; ``tests/test_learned_shortcuts.py`` checks it on real scenes)."""
         b, p, h = x.shape
         d = h // self.num_heads
         if rows is None or rows >= p:
