@@ -114,8 +114,13 @@ class PolylineMemo:
                 if not mine.any():
                     continue
                 here, there = real[match[mine]], slots[mine]
-                # the bytes themselves, so a hash collision is a miss
-                same = (call.words[there] == words[here]).all(axis=1) & (call.mask[there] == mask[here]).all(axis=1)
+                # The bytes themselves, so a hash collision is a miss; all of them at once first (the
+                # usual case: every match is the same polyline), row by row only if one differs.
+                kept_words, kept_mask, these_words, these_mask = call.words[there], call.mask[there], words[here], mask[here]
+                if np.array_equal(kept_words, these_words) and np.array_equal(kept_mask, these_mask):
+                    same = np.ones(there.size, dtype=bool)
+                else:
+                    same = (kept_words == these_words).all(axis=1) & (kept_mask == these_mask).all(axis=1)
                 here, there = here[same], there[same]
                 out.index_copy_(0, torch.from_numpy(here), call.features.index_select(0, torch.from_numpy(there)))
                 found[match[mine][same]] = True

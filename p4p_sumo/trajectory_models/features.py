@@ -25,6 +25,7 @@ offsets (TNT) or the trajectory completion close the remaining gap. A candidate 
 
 from __future__ import annotations
 
+import functools
 from dataclasses import asdict, dataclass
 
 import numpy as np
@@ -252,7 +253,20 @@ def lane_candidates(candidate_map: CandidateMap, origin_xy: np.ndarray, heading_
     lane_x, lane_y = local_x.ravel()[flat], local_y.ravel()[flat]
     keep = thin_to_cap_per_agent(owner, np.stack([lane_x, lane_y], axis=-1), n, config.lane_candidate_spacing_m,
                                  config.max_lane_candidates)
-    return owner[keep], lane_x[keep], lane_y[keep]
+    kept = np.flatnonzero(keep)  # one index array for the three takes (a boolean mask is scanned each time)
+    return owner[kept], lane_x[kept], lane_y[kept]
+
+
+@functools.lru_cache(maxsize=8)
+def _scaled_grid(config: TrajectoryFeatureConfig, position_scale_m: float) -> np.ndarray:
+    """``config.grid_points_m()`` as float32, divided (float32) by ``position_scale_m`` unless it
+    is 1: the same for every step of a run, so made once (its meshgrid was a tenth of
+    ``candidate_layout``). Read-only: shared by every call."""
+    grid = config.grid_points_m().astype(np.float32)
+    if position_scale_m != 1.0:
+        grid /= np.float32(position_scale_m)
+    grid.flags.writeable = False
+    return grid
 
 
 def candidate_layout(owner: np.ndarray, lane_x: np.ndarray, lane_y: np.ndarray, num_agents: int,
@@ -264,11 +278,10 @@ def candidate_layout(owner: np.ndarray, lane_x: np.ndarray, lane_y: np.ndarray, 
     The division is float32, of the float32 positions, as dividing the finished layout's
     ``[..., :2]`` by the scale (what this replaces): the same bits, on the real points only
     instead of every padded slot's strided pair."""
-    grid = config.grid_points_m().astype(np.float32)
+    grid = _scaled_grid(config, position_scale_m)
     lane_x, lane_y = lane_x.astype(np.float32), lane_y.astype(np.float32)
     if position_scale_m != 1.0:
         scale = np.float32(position_scale_m)
-        grid /= scale
         lane_x /= scale
         lane_y /= scale
     n = num_agents
@@ -517,6 +530,27 @@ class FrameMemo:
         return lanes, lane_mask, cands, cand_counts
 
 
+def first_of_stable_argsort(values: np.ndarray, k: int) -> np.ndarray:
+    """``np.argsort(values, axis=1, kind="stable")[:, :k]`` of an ``(N, A)`` float array without
+    NaN, by sorting only each row's entries up to its ``k``-th smallest value (ties with it
+    included): those are the stable sort's first ``k`` and more, ordered by (value, column) as
+    the stable sort orders them.
+
+    Why: a scene's nearest neighbours are 5 of ~100 agents; the full stable sort of every row
+    was the largest part of the agents' half of ``build_agent_batch`` (the same indices,
+    ``tests/test_trajectory_batch_exact.py``)."""
+    n, a = values.shape
+    k = min(k, a)
+    if n == 0 or k == 0 or np.isnan(values).any():
+        return np.argsort(values, axis=1, kind="stable")[:, :k]
+    kth = np.partition(values, k - 1, axis=1)[:, k - 1, None]
+    row, col = np.nonzero(values <= kth)  # row by row, columns increasing
+    order = np.lexsort((values[row, col], row))  # stable: equal values keep their columns' order
+    row, col = row[order], col[order]
+    rank = np.arange(row.size) - np.searchsorted(row, np.arange(n))[row]
+    return col[rank < k].reshape(n, k)
+
+
 def build_agent_batch(history: np.ndarray, history_valid: np.ndarray, object_types: np.ndarray,
                       agent_rows: np.ndarray, lane_map: LaneMap, candidate_map: CandidateMap,
                       config: TrajectoryFeatureConfig, memo: FrameMemo | None = None) -> AgentBatch:
@@ -557,11 +591,12 @@ def build_agent_batch(history: np.ndarray, history_valid: np.ndarray, object_typ
     d = np.hypot(all_xy[None, :, 0] - origin[:, None, 0], all_xy[None, :, 1] - origin[:, None, 1])  # (N, A)
     d[np.arange(n), rows] = np.inf
     d[d > sc.map_radius_m] = np.inf
-    near = np.argsort(d, axis=1, kind="stable")[:, : sc.max_agents - 1]
+    near = first_of_stable_argsort(d, sc.max_agents - 1)
     near_real = np.isfinite(np.take_along_axis(d, near, axis=1))
     pad = sc.max_agents - 1 - near.shape[1]  # fewer agents in the scene than slots: always max_agents slots
-    near = np.pad(near, ((0, 0), (0, pad)))
-    near_real = np.pad(near_real, ((0, 0), (0, pad)))
+    if pad:  # (np.pad costs tens of microseconds even when it pads nothing)
+        near = np.pad(near, ((0, 0), (0, pad)))
+        near_real = np.pad(near_real, ((0, 0), (0, pad)))
     slot_rows = np.concatenate([rows[:, None], near], axis=1)  # (N, max_agents)
     slot_real = np.concatenate([np.ones((n, 1), dtype=bool), near_real], axis=1)
     valid = history_valid[slot_rows] & slot_real[..., None]  # (N, S, 11)
@@ -585,7 +620,9 @@ def build_agent_batch(history: np.ndarray, history_valid: np.ndarray, object_typ
     agents[..., VectorColumn.TIME_S] = STEP_S * (np.arange(1, v + 1) - v)
     agents[:, 0, :, VectorColumn.IS_EGO] = 1.0
     type_cols = TYPE_COLUMN_BY_CODE[np.clip(np.asarray(object_types, dtype=np.int64)[slot_rows], 0, len(TYPE_COLUMN_BY_CODE) - 1)]
-    np.put_along_axis(agents, np.broadcast_to(type_cols[:, :, None, None], mask.shape + (1,)), 1.0, axis=-1)
+    # One 1.0 per (scene, slot, vector) in its type's column: an index assignment (put_along_axis
+    # builds the full index grids first).
+    agents[np.arange(n)[:, None, None], np.arange(sc.max_agents)[None, :, None], np.arange(v), type_cols[:, :, None]] = 1.0
     agents[~mask] = 0.0
 
     if memo is None:

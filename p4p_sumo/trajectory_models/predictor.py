@@ -43,7 +43,7 @@ import numpy as np
 from p4p_sumo.errors import InputError
 from p4p_sumo.models.scene_features import LaneMap
 from p4p_sumo.scenario import StateColumn
-from p4p_sumo.trajectory import HORIZON_STEPS, NUM_SAMPLES, TRAJ_DIM
+from p4p_sumo.trajectory import HORIZON_STEPS, NUM_SAMPLES
 from p4p_sumo.predictors.base import Prediction, PredictionInput, Predictor, PredictorContext
 from p4p_sumo.predictors.constant_velocity import ConstantVelocityPredictor
 from p4p_sumo.trajectory_models.features import CandidateMap, FrameMemo, build_agent_batch
@@ -144,13 +144,12 @@ class LearnedTrajectoryPredictor(Predictor):
                 trajectories, scores = self.net.predict(*(t[part] for t in tensors), memo=memo)
                 local[part] = (trajectories * self.net.scale_m).double().cpu().numpy()
                 weights[part] = scores.double().cpu().numpy()
-        if near.all():  # the usual case: no fallback row, so no Constant Velocity prediction to overwrite
-            agent_ids = observation.agent_ids[idx].copy()
-            samples = np.empty((idx.size, NUM_SAMPLES, HORIZON_STEPS, TRAJ_DIM))
-            probabilities = np.empty((idx.size, NUM_SAMPLES))
-        else:  # the Constant Velocity prediction's arrays are its own: the model's rows go into them
-            prediction = self._fallback.compute_predicted_trajectories(observation)
-            agent_ids, samples, probabilities = prediction.agent_ids, prediction.samples, prediction.probabilities
-        samples[near] = samples_in_world(local, batch.origin_xy, batch.heading_rad)
-        probabilities[near] = ranked_probabilities(weights)
-        return Prediction(agent_ids, samples, probabilities, fallback=~near)
+        model_samples = samples_in_world(local, batch.origin_xy, batch.heading_rad)
+        model_probabilities = ranked_probabilities(weights)
+        if near.all():  # the usual case: every row the model's, its arrays are the prediction's (no copy)
+            return Prediction(observation.agent_ids[idx].copy(), model_samples, model_probabilities, fallback=~near)
+        # The Constant Velocity prediction's arrays are its own: the model's rows go into them.
+        prediction = self._fallback.compute_predicted_trajectories(observation)
+        prediction.samples[near] = model_samples
+        prediction.probabilities[near] = model_probabilities
+        return Prediction(prediction.agent_ids, prediction.samples, prediction.probabilities, fallback=~near)
