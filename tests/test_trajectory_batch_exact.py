@@ -13,7 +13,6 @@ from p4p_sumo.models.scene_features import LaneMap
 from p4p_sumo.predictors import load_predictor
 from p4p_sumo.trajectory_models.features import (
     CandidateMap,
-    build_agent_batch,
     candidate_layout,
     first_of_stable_argsort,
     lane_candidates,
