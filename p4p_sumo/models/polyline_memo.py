@@ -102,11 +102,23 @@ class PolylineMemo:
         real = np.flatnonzero(polyline_mask.reshape(-1).numpy())
         if self._weights.size != words.shape[1]:
             self._weights = _hash_weights(words.shape[1])
-        hashes = (words @ self._weights)[real]
-        out = flat_vectors.new_zeros(b * p, subgraph.layers[-1][0].out_features)
+        # The same integers as ``words @ weights`` (integer arithmetic wraps the same in any order),
+        # a little sooner: numpy's integer matmul has no BLAS, and its loop is slower than einsum's.
+        hashes = np.einsum("ij,j->i", words, self._weights)[real]
+        # Every real slot's row is written below (found or computed): only the padded slots are zeroed.
+        out = flat_vectors.new_empty(b * p, subgraph.layers[-1][0].out_features)
+        if real.size < b * p:
+            padded = np.ones(b * p, dtype=bool)
+            padded[real] = False
+            out.index_fill_(0, torch.from_numpy(np.flatnonzero(padded)), 0.0)
         found = np.zeros(real.size, dtype=bool)
         if self._sorted_hashes.size:
-            at = np.minimum(np.searchsorted(self._sorted_hashes, hashes), self._sorted_hashes.size - 1)
+            # Searched in hash order (then put back in slot order): a sorted search for sorted
+            # keys walks the kept hashes forward, several times faster than random keys'.
+            order = np.argsort(hashes)
+            at = np.empty(hashes.size, dtype=np.int64)
+            at[order] = np.searchsorted(self._sorted_hashes, hashes[order])
+            np.minimum(at, self._sorted_hashes.size - 1, out=at)
             match = np.flatnonzero(self._sorted_hashes[at] == hashes)
             calls, slots = self._sorted_call[at[match]], self._sorted_slot[at[match]]
             for i, call in enumerate(self._kept):
@@ -116,7 +128,9 @@ class PolylineMemo:
                 here, there = real[match[mine]], slots[mine]
                 # The bytes themselves, so a hash collision is a miss; all of them at once first (the
                 # usual case: every match is the same polyline), row by row only if one differs.
-                kept_words, kept_mask, these_words, these_mask = call.words[there], call.mask[there], words[here], mask[here]
+                # (``np.take`` along rows: a third of the time of the same fancy index.)
+                kept_words, kept_mask = np.take(call.words, there, axis=0), np.take(call.mask, there, axis=0)
+                these_words, these_mask = np.take(words, here, axis=0), np.take(mask, here, axis=0)
                 if np.array_equal(kept_words, these_words) and np.array_equal(kept_mask, these_mask):
                     same = np.ones(there.size, dtype=bool)
                 else:
@@ -134,6 +148,6 @@ class PolylineMemo:
             computed = subgraph(new_vectors.view(-1, v, d), new_mask)
             out.index_copy_(0, new, computed[: new.numel()])
         self.polylines += real.size
-        self.found += int(found.sum())
+        self.found += int(np.count_nonzero(found))
         self._step.append(_Call(words, mask, real, hashes, out))
         return out.view(b, p, -1)

@@ -484,11 +484,13 @@ class FrameMemo:
 
     def frame_parts(self, lane_map: LaneMap, candidate_map: CandidateMap, origin_xy: np.ndarray,
                     heading_rad: np.ndarray, speed_mps: np.ndarray, cos_a: np.ndarray, sin_a: np.ndarray,
-                    config: TrajectoryFeatureConfig,
-                    position_scale_m: float = 1.0) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+                    config: TrajectoryFeatureConfig, position_scale_m: float = 1.0,
+                    lanes_out: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """``lane_vectors(...)`` and ``candidate_layout(..., position_scale_m)`` of every agent,
         the agents seen at the last step with the same numbers taken from it (whole-array
-        gathers from the last step's arrays, no per-agent copies)."""
+        gathers from the last step's arrays, no per-agent copies). ``lanes_out``: an array of the
+        lanes' shape (the lane slots of the batch's vectors) the lanes are gathered into when
+        some are kept, and returned as the lanes (the same values: one copy fewer)."""
         n = origin_xy.shape[0]
         if not (len(self._built_with) == 3 and self._built_with[0] is lane_map and self._built_with[1] is candidate_map
                 and self._built_with[2] == config):
@@ -508,7 +510,8 @@ class FrameMemo:
             last_lanes, last_mask, last_x, last_y, last_first, last_counts = self._last
             old = np.flatnonzero(~new)
             src = prev[old]
-            lanes = np.empty((n,) + lanes_new.shape[1:], dtype=lanes_new.dtype)
+            shape = (n,) + lanes_new.shape[1:]
+            lanes = lanes_out if lanes_out is not None and lanes_out.shape == shape else np.empty(shape, dtype=lanes_new.dtype)
             lane_mask = np.empty((n,) + mask_new.shape[1:], dtype=bool)
             lanes[fresh], lane_mask[fresh] = lanes_new, mask_new
             lanes[old], lane_mask[old] = last_lanes[src], last_mask[src]
@@ -625,14 +628,23 @@ def build_agent_batch(history: np.ndarray, history_valid: np.ndarray, object_typ
     agents[np.arange(n)[:, None, None], np.arange(sc.max_agents)[None, :, None], np.arange(v), type_cols[:, :, None]] = 1.0
     agents[~mask] = 0.0
 
+    # The batch's vectors in one array: the agent slots copied in, the lane slots gathered into it
+    # by the memo when it keeps some (a concatenation copied both, the kept lanes twice).
+    num_lanes = min(len(lane_map), sc.max_map_polylines) if sc.max_map_polylines else 0  # what ``lane_vectors`` gives
+    vectors = np.empty((n, sc.max_agents + num_lanes, v, VECTOR_DIM), dtype=np.float32)
+    vectors[:, : sc.max_agents] = agents
+    lane_slots = vectors[:, sc.max_agents:]
     if memo is None:
         lanes, lane_mask = lane_vectors(lane_map, origin, cos_a, sin_a, sc)
         owner, lane_x, lane_y = lane_candidates(candidate_map, origin, heading, speed, config)
         cands, counts = candidate_layout(owner, lane_x, lane_y, n, config, ps)
     else:
         lanes, lane_mask, cands, counts = memo.frame_parts(lane_map, candidate_map, origin, heading, speed, cos_a,
-                                                           sin_a, config, ps)
-    vectors = np.concatenate([agents, lanes], axis=1)
+                                                           sin_a, config, ps, lane_slots)
+    if lanes.shape != lane_slots.shape:  # (not expected: the old concatenation)
+        vectors = np.concatenate([agents, lanes], axis=1)
+    elif lanes is not lane_slots:
+        lane_slots[...] = lanes
     vector_mask = np.concatenate([mask, lane_mask], axis=1)
     cmask = np.arange(cands.shape[1]) < counts[:, None]
     return AgentBatch(vectors, vector_mask, vector_mask.any(axis=-1), cands, cmask, origin, heading)
