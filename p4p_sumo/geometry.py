@@ -1492,11 +1492,45 @@ def any_time_steps_read_b(traj_a: np.ndarray, traj_b: np.ndarray, tolerance_m: f
     the step pairs after the last hit so far (``_last_hits``): a hit at or before it changes no
     answer. A run of repeated b steps counts as touched through its end, as the test copies it."""
     su = _any_time_set_up(traj_a, traj_b, None, None, None, None)
+    fp, tb = su.fp, su.fp.b.shape[-2]
+    last = _extreme_touching_steps_b(su, tolerance_m, last=True)
+    steps = np.zeros(fp.ia_of.size, dtype=np.int64)
+    hit = np.flatnonzero(last >= 0)
+    if hit.size:
+        # Through the end of the run of repeated steps the last touching step starts.
+        after = np.arange(tb) > last[hit, None]
+        ends_run = after & ~su.repeats_b[fp.ib_of[hit]]
+        steps[hit] = np.where(ends_run.any(axis=1), np.argmax(ends_run, axis=1), tb)
+    return steps.reshape(fp.lead)
+
+
+def any_time_first_steps_b(traj_a: np.ndarray, traj_b: np.ndarray | BoxTrajectories,
+                           tolerance_m: float = TOUCH_TOLERANCE_M) -> np.ndarray:
+    """``(...)`` int64: ``trajectories_overlap_any_time(traj_a, traj_b,
+    tolerance_m=tolerance_m).first_step_b`` to the bit (2-D, every finite step valid; ``traj_b``
+    plain or prepared ``BoxTrajectories``), without the rest of the test: for each trajectory
+    of ``traj_b`` ``(..., Tb, 5)`` its first step whose box meets some box of ``traj_a``
+    ``(..., Ta, 5)``, -1 where none does (so ``>= 0`` is the test's ``overlap``). The ``p4p``
+    predictor asks only this of its samples against the plan on a map of one road level.
+
+    ``any_time_steps_read_b``'s search the other way round: first the block pairs of each
+    pair's lowest b-block that meets a block of a (a pair touching there has its first step
+    there), the others in their other blocks; in each, each b step's nearest a step first, then
+    only the step pairs before the first hit so far. The first step of a run of repeated b steps
+    is the run's earliest, so the first touching step is one the test pairs."""
+    su = _any_time_set_up(traj_a, traj_b, None, None, None, None)
+    return _extreme_touching_steps_b(su, tolerance_m, last=False).reshape(su.fp.lead)
+
+
+def _extreme_touching_steps_b(su: _AnyTimeSetUp, tolerance_m: float, last: bool) -> np.ndarray:
+    """``(N,)`` int64 per pair of ``su``: the last (``last``) or first touching first-of-run b
+    step (-1: none), by the broad phases and exact box test of the any-time test, searched in the
+    pair's highest (lowest) meeting b-block first and then nearest-first (``_last_hits``). The
+    first is searched as the last of the steps counted backwards (``tb - 1 - j``): the same
+    rounds, mirrored."""
     fp, a_rows, b_rows, frames = su.fp, su.a_rows, su.b_rows, su.frames
-    a_flat, b_flat = fp.a, fp.b
-    ib_of, lead = fp.ib_of, fp.lead
-    ta, tb = a_flat.shape[-2], b_flat.shape[-2]
-    last = np.full(fp.ia_of.size, -1, dtype=np.int64)  # per pair: its last touching first-of-run b step
+    ta, tb = fp.a.shape[-2], fp.b.shape[-2]
+    extreme = np.full(fp.ia_of.size, -1, dtype=np.int64)  # per pair, in the searched direction
     block_margin_m = _block_margin_m(tolerance_m)
     for chunk in _candidate_chunks(su):
         pairs, ia, ib, steps_a, steps_b = chunk.pairs, chunk.ia, chunk.ib, chunk.steps_a, chunk.steps_b
@@ -1505,26 +1539,25 @@ def any_time_steps_read_b(traj_a: np.ndarray, traj_b: np.ndarray, tolerance_m: f
         rects_b = (_block_rectangles(chunk.boxes_b, steps_b, meet.any(axis=1))
                    if meet.sum() >= _BLOCK_FILTER_MIN_PAIRS else None)
         b_meets = meet.any(axis=1)  # (n, Bb)
-        top = b_meets.shape[1] - 1 - np.argmax(b_meets[:, ::-1], axis=1)
-        at_top = meet & (np.arange(b_meets.shape[1]) == top[:, None])[:, None, :]
         found = np.full(pairs.size, -1, dtype=np.int64)
-        for blocks in (at_top, None):
+        if last:
+            top = b_meets.shape[1] - 1 - np.argmax(b_meets[:, ::-1], axis=1)
+            at_top = meet & (np.arange(b_meets.shape[1]) == top[:, None])[:, None, :]
+            rounds = (at_top, None)
+        else:
+            rounds = (meet,)
+        for blocks in rounds:
             if blocks is None:  # the pairs not touching in their top block: all their other blocks
                 blocks = meet & ~at_top & (found < 0)[:, None, None]
             p, i, j = _step_pairs_in_blocks(*np.nonzero(blocks), ta, steps_a, tb, steps_b, frames, ia * ta, ib * tb,
                                             tolerance_m, rects_b)
             if p.size:
-                np.maximum(found, _last_hits(a_rows, b_rows, frames, ia[p] * ta + i, ib[p] * tb + j, p, j,
-                                             pairs.size, tb, tolerance_m), out=found)
-        last[pairs] = found
-    steps = np.zeros(fp.ia_of.size, dtype=np.int64)
-    hit = np.flatnonzero(last >= 0)
-    if hit.size:
-        # Through the end of the run of repeated steps the last touching step starts.
-        after = np.arange(tb) > last[hit, None]
-        ends_run = after & ~su.repeats_b[ib_of[hit]]
-        steps[hit] = np.where(ends_run.any(axis=1), np.argmax(ends_run, axis=1), tb)
-    return steps.reshape(lead)
+                np.maximum(found, _last_hits(a_rows, b_rows, frames, ia[p] * ta + i, ib[p] * tb + j, p,
+                                             j if last else tb - 1 - j, pairs.size, tb, tolerance_m), out=found)
+        extreme[pairs] = found
+    if not last:
+        extreme = np.where(extreme >= 0, tb - 1 - extreme, -1)
+    return extreme
 
 
 def _last_hits(a_rows: np.ndarray, b_rows: np.ndarray, frames: _AxisFrames, row_a: np.ndarray, row_b: np.ndarray,

@@ -36,7 +36,8 @@ import numpy as np
 
 from p4p_sumo.errors import InputError
 from p4p_sumo.scenario import StateColumn
-from p4p_sumo.geometry import boxes_from_states, rows_that_may_meet, trajectories_overlap_any_time
+from p4p_sumo.geometry import (BoxTrajectories, any_time_first_steps_b, boxes_from_states, centre_bounds,
+                               rows_whose_centres_may_meet, trajectories_overlap_any_time)
 from p4p_sumo.kinematics import YIELD_MARGIN_M, AccelerationLimits, Path, stop_profiles
 from p4p_sumo.predictors.base import Prediction, PredictionInput, Predictor, PredictorContext
 from p4p_sumo.predictors.physics import PhysicsPredictor, trajectories_along
@@ -170,17 +171,28 @@ class P4PPredictor(Predictor):
         widened by their box's half-diagonal, come near the plan's bounding box at all
         (``geometry.rows_that_may_meet``, the test's own first broad phase) are made boxes and
         tested: the same answers to the bit, without the per-sample set-up for the far ones (most
-        of a busy scene's)."""
+        of a busy scene's). On a map of one road level only each near sample's first step touching
+        the plan is searched (``geometry.any_time_first_steps_b``: the test's ``first_step_b``,
+        ``overlap`` where it is found, without the ``touched_*`` nobody reads here)."""
         overlap = np.zeros(samples.shape[0], dtype=bool)
         first_step_b = np.full(samples.shape[0], -1, dtype=np.int64)
         radius = 0.5 * np.sqrt(lengths_m**2 + widths_m**2)  # the test's own half-diagonal
-        near = np.flatnonzero(rows_that_may_meet(plan_boxes, samples[..., TrajColumn.X], samples[..., TrajColumn.Y],
-                                                 radius))
+        x = np.ascontiguousarray(samples[..., TrajColumn.X])
+        y = np.ascontiguousarray(samples[..., TrajColumn.Y])
+        bounds = centre_bounds(x, y)  # (M, 4): the broad phase's and the near boxes' bounding boxes
+        near = np.flatnonzero(rows_whose_centres_may_meet(plan_boxes, bounds, radius))
         if near.size:
-            tested = overlap_at_one_level(levels, trajectories_overlap_any_time, plan_boxes,
-                                          trajectory_boxes(samples[near], lengths_m[near], widths_m[near]),
-                                          plan_road_z_m, road_z_m[near])
-            overlap[near], first_step_b[near] = tested.overlap, tested.first_step_b
+            # A sample's boxes keep its agent's size: prepared from the bounds already made
+            # (``BoxTrajectories.of_one_size``, ``prepare``'s bits) instead of by the test.
+            boxes = BoxTrajectories.of_one_size(trajectory_boxes(samples[near], lengths_m[near], widths_m[near]),
+                                                bounds[near])
+            if levels is None:  # one road level: the test's first touching sample steps alone
+                first_step_b[near] = any_time_first_steps_b(plan_boxes, boxes)
+                overlap[near] = first_step_b[near] >= 0
+            else:
+                tested = overlap_at_one_level(levels, trajectories_overlap_any_time, plan_boxes, boxes,
+                                              plan_road_z_m, road_z_m[near])
+                overlap[near], first_step_b[near] = tested.overlap, tested.first_step_b
         return overlap, first_step_b
 
     def compute_predicted_trajectories(self, observation: PredictionInput) -> Prediction:

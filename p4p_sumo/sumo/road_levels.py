@@ -787,6 +787,9 @@ def overlap_at_one_level(levels: RoadLevels | None, test, plan_boxes: np.ndarray
             raise ValueError("prepared box trajectories carry their own validity: restrict them with only()")
         hit = test(plan_boxes, boxes, **kwargs)
         boxes, valid_b = boxes.boxes, boxes.valid
+        # Every step valid: the plain test's answers without a mask (the ones ``plan_touch_steps`` keeps).
+        if levels is not None and test is trajectories_overlap_any_time and not kwargs and valid_b.all():
+            levels.remember_plan_touches(plan_boxes, boxes, hit)
     else:
         hit = test(plan_boxes, boxes, valid_b=valid_b, **kwargs)
         if levels is not None and test is trajectories_overlap_any_time and valid_b is None and not kwargs:
