@@ -82,19 +82,26 @@ def select_goal_set(goals_xy_m: torch.Tensor, probs: torch.Tensor, hit_radius_m:
     # a microsecond or a few and torch's take several to tens (a float comparison with a bool
     # result was 5x slower in torch). The same arithmetic: the comparison in the distances'
     # float32, 1 - cover is exact, a product is one rounding either way.
-    sup_np = sup.cpu().numpy()
-    remaining = sup_p.cpu().numpy().copy()  # (N, T) mass not yet covered
-    closed = ~(remaining[:, :g] > 0)
+    # Per step: one product into a kept output, the chosen column's goals uncovered in place, and
+    # the indices and clamped gains read out once after the loop (the same values, 6 steps'
+    # worth of small numpy calls fewer).
+    remaining_np = sup_p.cpu().numpy().copy()  # (N, T) mass not yet covered
+    remaining = torch.from_numpy(remaining_np)[:, None, :]  # (N, 1, T), sharing remaining_np's memory
+    closed = ~(remaining_np[:, :g] > 0)
     rows = np.arange(n)
-    chosen, gains = np.empty((n, k), dtype=np.int64), np.empty((n, k), dtype=remaining.dtype)
+    best = np.empty((n, k), dtype=np.int64)  # positions among the choices
+    gains = np.empty((n, k), dtype=remaining_np.dtype)
+    gain_out = torch.empty((n, 1, g), dtype=remaining.dtype)
+    gain = gain_out.numpy()[:, 0]  # (N, G): mass newly covered, a view of the product's output
     for step in range(k):
-        gain = (torch.from_numpy(remaining)[:, None, :] @ cover)[:, 0].numpy()  # (N, G): mass newly covered
-        gain[closed] = -1.0
-        best = gain.argmax(axis=1)  # the first of equal gains, as torch's argmax
-        chosen[:, step] = sup_np[rows, best]
-        gains[:, step] = np.maximum(gain[rows, best], 0.0)
-        remaining = remaining * (1.0 - cover_np[rows, :, best])
-        closed[rows, best] = True  # never twice, even when nothing is left to cover
+        torch.bmm(remaining, cover, out=gain_out)
+        np.copyto(gain, -1.0, where=closed)
+        best[:, step] = pick = gain.argmax(axis=1)  # the first of equal gains, as torch's argmax
+        gains[:, step] = gain[rows, pick]
+        remaining_np *= 1.0 - cover_np[rows, :, pick]
+        closed[rows, pick] = True  # never twice, even when nothing is left to cover
+    np.maximum(gains, 0.0, out=gains)
+    chosen = np.take_along_axis(sup.cpu().numpy(), best, axis=1)
     return torch.from_numpy(chosen).to(probs.device), torch.from_numpy(gains).to(probs.device)
 
 
@@ -133,12 +140,17 @@ def samples_in_world(local_xy_m: np.ndarray, origin_xy: np.ndarray, heading_rad:
     speed = np.hypot(dx, dy)
     speed /= STEP_S
     moving = speed >= MIN_HEADING_SPEED_MPS
-    motion_heading = np.arctan2(dy, dx)
-    # Carry the last moving heading forward (the current heading before the first move).
-    last = np.where(moving, np.arange(h)[None, None, :], -1)
-    last = np.maximum.accumulate(last, axis=2)
-    carried = np.take_along_axis(motion_heading, np.maximum(last, 0), axis=2)
-    heading = np.where(last >= 0, carried, np.asarray(heading_rad)[:, None, None])
+    # Carry the last moving heading forward (the current heading before the first move): each
+    # sample's heading options are its current heading, then each step's motion heading,
+    # and a step picks the one of its last moving step (0 before any), by one flat ``take``
+    # (a third of the time of the take_along_axis and two wheres it replaces; the same values).
+    heading_options = np.empty((n, k, h + 1))
+    heading_options[..., 0] = np.asarray(heading_rad, dtype=np.float64)[:, None]
+    np.arctan2(dy, dx, out=heading_options[..., 1:])
+    pick = moving * np.arange(1, h + 1)  # (N, K, H) int
+    np.maximum.accumulate(pick, axis=2, out=pick)
+    pick += np.arange(0, n * k * (h + 1), h + 1).reshape(n, k, 1)  # into the flattened options
+    heading = heading_options.reshape(-1).take(pick)
     out = np.empty((n, k, h, TRAJ_DIM))
     out[..., TrajColumn.X], out[..., TrajColumn.Y] = wx, wy
     out[..., TrajColumn.HEADING] = normalize_near_range_angles(heading)
