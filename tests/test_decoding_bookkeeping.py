@@ -12,8 +12,8 @@ import torch
 
 from p4p_sumo.process.torch_inference import torch_inference
 from p4p_sumo.trajectory import TrajColumn
-from p4p_sumo.trajectory_models.decoding import MIN_HEADING_SPEED_MPS, samples_in_world, select_goal_set
-from tests.test_learned_exact import _samples_in_world_plain, busy_inputs  # noqa: F401  (the fixture)
+from p4p_sumo.trajectory_models.decoding import MIN_HEADING_SPEED_MPS, samples_in_world, select_by_nms, select_goal_set
+from tests.test_learned_exact import _nms_by_definition, _samples_in_world_plain, busy_inputs  # noqa: F401
 
 
 def _goal_set_a9dee8f(goals_xy_m, probs, hit_radius_m, k=6, choices=64, support=128):
@@ -91,3 +91,19 @@ def test_samples_in_world_with_stops_equal_the_plain_form(busy_inputs):  # noqa:
     assert _same_bits(new, _samples_in_world_plain(local, origin_xy, heading_rad))
     speed = new[..., TrajColumn.SPEED]
     assert (speed < MIN_HEADING_SPEED_MPS).any() and (speed >= MIN_HEADING_SPEED_MPS).any()  # both branches taken
+
+
+def test_nms_equals_its_definition_on_the_busy_batch(busy_inputs):  # noqa: F811
+    """TNT's NMS on the shipped net's scored targets of the busy batch (agents that take more
+    than their 6 in the loop included), against ``test_learned_exact``'s definition."""
+    net, inputs = busy_inputs["tnt"]
+    with torch_inference(num_threads=1):
+        agent = net.agent_feature(*inputs[:3])
+        logits, offsets = net.targets(agent, inputs[3], inputs[4])
+        top_logits, top = logits.topk(32, dim=1)
+        targets = torch.gather(inputs[3][..., :2] + offsets, 1, top[..., None].expand(-1, -1, 2))
+        trajectories = net.completion(agent, targets)
+        scores = net.score(agent, trajectories).masked_fill(top_logits <= -1e8, float("-inf"))
+        ends = trajectories[:, :, -1] * net.scale_m
+    for distance_m, k in ((2.0, 6), (8.0, 6), (2.0, 3)):
+        assert select_by_nms(ends, scores, distance_m, k=k).tolist() == _nms_by_definition(ends, scores, distance_m, k)

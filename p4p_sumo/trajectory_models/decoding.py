@@ -42,18 +42,20 @@ def select_by_nms(end_xy_m: torch.Tensor, scores: torch.Tensor, distance_m: floa
     close = distance <= distance.dtype.type(distance_m)  # (N, T, T); compared in float32, as torch does
     # The greedy pass is pure logic on small boolean arrays: numpy, where each of its 32 x 4
     # operations costs a microsecond instead of torch's several (the same decisions).
+    # An agent that has its k keeps taking in the loop (no ``count < k`` test): what it takes
+    # after its k-th comes after it in score order, so its first k kept ones do not change.
     suppressed = ~torch.isfinite(torch.gather(scores, 1, order)).cpu().numpy()
-    kept = np.zeros((n, t), dtype=bool)
+    kept = np.zeros((t, n), dtype=bool)  # target-major: a step writes one contiguous row
     count = np.zeros(n, dtype=np.int64)
     for j in range(t):  # T is small (the top targets); agents stay batched
-        take = ~suppressed[:, j] & (count < k)
-        kept[:, j] = take
+        take = ~suppressed[:, j]
+        kept[j] = take
         count += take
-        if j >= k - 1 and (count >= k).all():  # every agent has its k: no later target is taken
+        if j >= k - 1 and count.min() >= k:  # every agent has its k: the rest cannot change it
             break
         suppressed |= close[:, j] & take[:, None]
-    # Rank: kept ones first (in score order), then the rest in score order.
-    chosen = np.argsort(~kept, axis=1, kind="stable")[:, :k]
+    # Rank: the first k kept ones (in score order), then the rest in score order.
+    chosen = np.argsort(~kept.T, axis=1, kind="stable")[:, :k]
     return torch.gather(order, 1, torch.from_numpy(chosen).to(order.device))
 
 
