@@ -1,8 +1,8 @@
-"""Round-13 inference shortcuts of TNT / DenseTNT give the bits of the plain forms, on a real busy
+"""Round 12's inference shortcuts of TNT give the bits of the plain forms, on a real busy
 batch (the bundled 95-agent scene's first 40 agents, the shipped weights) cut to several pass
 sizes, as closed-loop runs must stay byte-identical (issue 19): TNT's last global layer on the
-first polylines only, the candidate grid embedded once per batch, DenseTNT's goal layout cut
-after its last real column. Every comparison is ``torch.equal``."""
+first polylines only, the candidate grid embedded once per batch. Every comparison is
+``torch.equal``."""
 
 from __future__ import annotations
 
@@ -66,17 +66,3 @@ def test_tnt_targets_with_the_grid_shared_equal_the_plain_targets(busy_inputs): 
             shared = net.targets(agent, candidates, candidate_mask, share_grid=True)
             for a, b in zip(plain, shared):
                 assert _same_bits(a.contiguous(), b.contiguous()), f"{agents} agents"
-
-
-def test_densetnt_goal_layout_cut_after_its_last_real_column_equals_the_full_layout(busy_inputs):  # noqa: F811
-    net, inputs = busy_inputs["densetnt"]
-    cut_somewhere = False
-    with torch_inference(num_threads=1):
-        for agents in PASS_SIZES:
-            batch = _cut(inputs, agents)
-            candidate_mask = batch[4]
-            cut_somewhere |= int(candidate_mask.sum(1).max()) < candidate_mask.shape[1]
-            agent, logits = net.goal_logits(*batch)
-            agent_cut, logits_cut = net.goal_logits(*batch, inference=True)
-            assert _same_bits(agent_cut, agent) and _same_bits(logits_cut, logits), f"{agents} agents"
-    assert cut_somewhere  # the cut layout was exercised

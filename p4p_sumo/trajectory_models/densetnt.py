@@ -106,17 +106,9 @@ class DenseTNTNet(SceneNet):
         self.goal_head = deep_mlp(2 * h, h, 1)  # two hidden layers, as TNT's target head
         self.completion = TrajectoryCompletion(h)
 
-    def goal_logits(self, vectors, vector_mask, polyline_mask, candidates, candidate_mask, memo=None,
-                    inference: bool = False):
+    def goal_logits(self, vectors, vector_mask, polyline_mask, candidates, candidate_mask, memo=None):
         """Agent feature ``(N, H)`` and masked goal logits ``(N, M)`` (``memo``: a
-        ``models.polyline_memo.PolylineMemo``, the same bits).
-
-        ``inference`` (``predict``): the goal attention's ``(N, M)`` layout is cut after the last
-        column any agent of this batch has a real goal in (a pass of 32 agents often ends a
-        fifth before the step's M): the cut columns are padding in every row, and each scene's
-        attention product keeps its real rows' bits (a product's row does not depend on its
-        other rows, ``tests/test_learned_shortcuts.py``). Training keeps the full layout (its
-        backward sums over every slot)."""
+        ``models.polyline_memo.PolylineMemo``, the same bits)."""
         scene = self.encoder(vectors, vector_mask, polyline_mask, memo)
         agent = scene[:, 0]
         # The per-goal layers run on the real goals only (a third of a batch's slots are padding);
@@ -127,12 +119,7 @@ class DenseTNTNet(SceneNet):
         real = candidate_mask.reshape(-1).nonzero().squeeze(1)  # flat slot of every real goal
         owner = torch.div(real, m, rounding_mode="floor")  # its agent
         embedded = self.goal_embed(candidates.reshape(n * m, -1).index_select(0, real))  # (R, H)
-        if inference and real.numel():
-            column = real - owner * m  # each real goal's column in the (N, M) layout
-            slots = int(column.max()) + 1  # columns past it are padding for every agent
-            goals = self.goal_attention(embedded, owner * slots + column, slots, scene, polyline_mask)  # (R, H)
-        else:
-            goals = self.goal_attention(embedded, real, m, scene, polyline_mask)  # (R, H)
+        goals = self.goal_attention(embedded, real, m, scene, polyline_mask)  # (R, H)
         x = pair_forward_rows(self.goal_head, agent, goals, owner)  # the head reads [agent, goal]
         logits = torch.full((n * m,), MASKED_LOGIT, dtype=x.dtype, device=x.device).index_copy_(0, real, x[:, 0])
         logits = logits.view(n, m)
@@ -150,8 +137,7 @@ class DenseTNTNet(SceneNet):
     def predict(self, vectors, vector_mask, polyline_mask, candidates, candidate_mask,
                 memo=None) -> tuple[torch.Tensor, torch.Tensor]:
         """``(N, 6, 80, 2)`` scaled trajectories, best first, and ``(N, 6)`` hit masses."""
-        agent, logits = self.goal_logits(vectors, vector_mask, polyline_mask, candidates, candidate_mask, memo,
-                                         inference=True)
+        agent, logits = self.goal_logits(vectors, vector_mask, polyline_mask, candidates, candidate_mask, memo)
         probs = torch.softmax(logits, dim=1) * candidate_mask
         chosen, gains = select_goal_set(candidates[..., :2] * self.scale_m, probs, self.config.hit_radius_m)
         goals = torch.gather(candidates[..., :2], 1, chosen[..., None].expand(-1, -1, 2))
