@@ -37,6 +37,31 @@ YIELD_MARGIN_M = 2.0
 HEADING_LOOKAHEAD_M = 0.05
 
 
+def interp_xy_floats(points: np.ndarray, arc_m: list[float], s: float, k: int) -> tuple[float, float]:
+    """``(np.interp(s, arc_m, points[:, 0]), np.interp(s, arc_m, points[:, 1]))`` for one finite
+    ``s``, to the bit, in plain floats: the steps of np.interp's own loop (the vertex at or before
+    ``s``, then ``slope * (s - s_j) + f_j``, from the other end where that is NaN; before the
+    polyline its first point, from its last vertex on its last). ``points`` ``(M, 2)``, ``arc_m``
+    their arc lengths as a list, ``k`` the number of vertices at or before ``s`` (``bisect_right``
+    of ``arc_m``). Why: a single point looked up per call (a path's sub-path start, a route's
+    start point) costs a few numpy calls' set-up, more than the arithmetic."""
+    j = k - 1
+    if j < 0:
+        return float(points[0, 0]), float(points[0, 1])
+    if j == len(arc_m) - 1 or arc_m[j] == s:
+        return float(points[j, 0]), float(points[j, 1])
+    xy = []
+    for f in (points[j:j + 2, 0].tolist(), points[j:j + 2, 1].tolist()):
+        slope = (f[1] - f[0]) / (arc_m[j + 1] - arc_m[j])
+        value = slope * (s - arc_m[j]) + f[0]
+        if value != value:
+            value = slope * (s - arc_m[j + 1]) + f[1]
+            if value != value and f[0] == f[1]:
+                value = f[0]
+        xy.append(value)
+    return xy[0], xy[1]
+
+
 # -- paths ------------------------------------------------------------------------------------
 @dataclass(frozen=True)
 class Path:
@@ -278,26 +303,9 @@ class Path:
         return sub
 
     def _interp_floats(self, s: float, k: int) -> tuple[float, float]:
-        """``xy_at(s)`` for one finite ``s`` in [0, length], to the bit: the steps of np.interp's
-        own loop (the vertex at or before ``s``, then ``slope * (s - s_j) + f_j``, from the other
-        end where that is NaN), in plain floats. ``k``: the number of vertices at or before
-        ``s`` (``bisect_right`` of the arc lengths)."""
-        arc = self._segment_floats[0]
-        j = k - 1
-        if j < 0:
-            return float(self.points[0, 0]), float(self.points[0, 1])
-        if j == len(arc) - 1 or arc[j] == s:
-            return float(self.points[j, 0]), float(self.points[j, 1])
-        xy = []
-        for f in (self.points[j:j + 2, 0].tolist(), self.points[j:j + 2, 1].tolist()):
-            slope = (f[1] - f[0]) / (arc[j + 1] - arc[j])
-            value = slope * (s - arc[j]) + f[0]
-            if value != value:
-                value = slope * (s - arc[j + 1]) + f[1]
-                if value != value and f[0] == f[1]:
-                    value = f[0]
-            xy.append(value)
-        return xy[0], xy[1]
+        """``xy_at(s)`` for one finite ``s`` in [0, length], to the bit (``interp_xy_floats``).
+        ``k``: the number of vertices at or before ``s`` (``bisect_right`` of the arc lengths)."""
+        return interp_xy_floats(self.points, self._segment_floats[0], s, k)
 
     @cached_property
     def _vertex_gaps_m(self) -> np.ndarray:

@@ -3,7 +3,7 @@ construction they replace, to the bit.
 
 ``SumoLaneGraph.measured_route_polylines`` keeps, per (route, first-lane vertex), everything of a
 route polyline after its start point (``_route_tail``) and works the start point out in plain
-floats (``_point_at_floats``); ``physics._headings_at`` gives the two ranking headings of a path
+floats (``kinematics.interp_xy_floats``); ``physics._headings_at`` gives the two ranking headings of a path
 without its heading table, and ``trajectories_along`` looks its headings up in a table of the
 segments'. Each is checked here against the code it replaced, written out, on the bundled
 maps' lanes (real SUMO shapes: junction lanes of many points, lanes that end where the next

@@ -22,6 +22,7 @@ import numpy as np
 import shapely
 import sumolib
 
+from p4p_sumo.kinematics import interp_xy_floats
 from p4p_sumo.scenario import STEP_S, StateColumn, wrap_angle
 
 #: Ranking lanes for a box: a heading error costs this many metres of lateral distance per rad.
@@ -267,7 +268,8 @@ class SumoLaneGraph:
             k = int(np.searchsorted(self.cum_length[lane], start_s_m, side="right"))
             head = np.vstack([self.point_at(lane, start_s_m), self.shapes[lane][k:]])
             return [self._measured(np.concatenate([head, self._route_rest_after(route, head[-1])])) for route in routes]
-        sx, sy = self._point_at_floats(lane, start_s, k)
+        # point_at(lane, start_s) in plain floats, to the bit (np.interp's own steps)
+        sx, sy = interp_xy_floats(self.shapes[lane], self._cum_list[lane], start_s, k)
         out = []
         for route in routes:
             poly, segment, (tx, ty) = self._route_tail(tuple(route), k)
@@ -281,30 +283,6 @@ class SumoLaneGraph:
                 segment[0] = segment_0
                 out.append((poly, segment))
         return out
-
-    def _point_at_floats(self, lane: int, s_m: float, k: int) -> tuple[float, float]:
-        """``point_at(lane, s_m)`` for a finite ``s_m``, to the bit, in plain floats: the steps of
-        np.interp's own loop (the vertex at or before ``s_m``, then ``slope * (s - s_j) + f_j``,
-        from the other end where that is NaN; before the lane its first point, from its last
-        vertex on its last), as ``kinematics.Path._interp_floats``. ``k``: the number of
-        vertices at or before ``s_m`` (``bisect_right`` of the lane's arc lengths)."""
-        shape, cum = self.shapes[lane], self._cum_list[lane]
-        j = k - 1
-        if j < 0:
-            return tuple(shape[0].tolist())
-        if j == len(cum) - 1 or cum[j] == s_m:
-            return tuple(shape[j].tolist())
-        (x0, y0), (x1, y1) = shape[j:j + 2].tolist()
-        xy = []
-        for f0, f1 in ((x0, x1), (y0, y1)):
-            slope = (f1 - f0) / (cum[j + 1] - cum[j])
-            value = slope * (s_m - cum[j]) + f0
-            if value != value:
-                value = slope * (s_m - cum[j + 1]) + f1
-                if value != value and f0 == f1:
-                    value = f0
-            xy.append(value)
-        return xy[0], xy[1]
 
     def _route_tail(self, route: tuple[int, ...], k: int) -> tuple[np.ndarray, np.ndarray | None, tuple[float, float]]:
         """A route polyline from its first lane's vertex ``k`` on (``k`` < the lane's vertex
