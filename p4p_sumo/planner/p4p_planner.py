@@ -144,6 +144,9 @@ class PlanResult:
     emergency: bool
     yielded_to: list[int] = field(default_factory=list)  # ids whose samples caused the revision
     stop_s_m: float = float("nan")  # distance along the path to the stop point, when revised
+    #: (HORIZON_STEPS, 5) read-only: ``trajectory_boxes`` of ``nominal`` at the ego's size, as the
+    #: revision tested them (the step record reuses them); None when nobody was predicted
+    nominal_boxes: np.ndarray | None = None
 
 
 class P4PPlanner:
@@ -174,6 +177,9 @@ class P4PPlanner:
         #: (inputs, planner state, plan) of the last ``nominal_plan``, where it left the planner's
         #: state as it found it (``nominal_plan``: the same inputs and state make the same plan)
         self._last_nominal: tuple[tuple, tuple, NominalPlan] | None = None
+        #: (nominal plan, its boxes) of the last revision: a standing ego gets the same
+        #: (read-only) nominal plan step after step, and so the same boxes
+        self._last_nominal_boxes: tuple[NominalPlan, np.ndarray] | None = None
 
     # -- route -------------------------------------------------------------------------------
     def start(self, ego_state: np.ndarray, history: np.ndarray | None = None,
@@ -462,11 +468,11 @@ class P4PPlanner:
         n = prediction.agent_ids.shape[0]
         if n == 0:
             return PlanResult(nominal, nominal, False, False)
-        ego_boxes = trajectory_boxes(nominal, self.ego_length_m, self.ego_width_m)  # (H, 5)
+        ego_boxes = self._nominal_boxes(nominal_plan)  # (H, 5)
         hit = self._sample_hits(ego_boxes, prediction, agent_lengths_m, agent_widths_m, ego_road_z_m, agent_road_z_m,
                                 sample_boxes, sample_centres, sample_bounds)
         if not hit.overlap.any():
-            return PlanResult(nominal, nominal, False, False)
+            return PlanResult(nominal, nominal, False, False, nominal_boxes=ego_boxes)
         first = np.where(hit.overlap, hit.first_step, HORIZON_STEPS)
         # The earliest cross point over all colliding samples; margin per the other's length.
         stop_points = []
@@ -478,11 +484,22 @@ class P4PPlanner:
             cross_s = float(nominal_plan.s_m[step])
             stop_points.append((cross_s - margin, cross_s, int(prediction.agent_ids[i])))
         if not stop_points:
-            return PlanResult(nominal, nominal, False, False)
+            return PlanResult(nominal, nominal, False, False, nominal_boxes=ego_boxes)
         stop_s = min(p[0] for p in stop_points)
         cross_s = min(p[1] for p in stop_points)  # the emergency stop is judged on the cross point
         yielded_to = sorted({aid for _, _, aid in stop_points})
         speed = float(np.hypot(ego_state[StateColumn.VX], ego_state[StateColumn.VY]))
         s, v, emergency = stop_profile(speed, stop_s, self.config.acceleration_limits, cross_s_m=cross_s)
         plan = trajectory_along(nominal_plan.path, s, v, heading_on_point_rad=float(ego_state[StateColumn.HEADING]))
-        return PlanResult(nominal, plan, True, emergency, yielded_to, stop_s)
+        return PlanResult(nominal, plan, True, emergency, yielded_to, stop_s, ego_boxes)
+
+    def _nominal_boxes(self, nominal_plan: NominalPlan) -> np.ndarray:
+        """``trajectory_boxes`` of the nominal plan at the ego's size, read-only; the same plan
+        (``nominal_plan`` returns its last one while the ego stands) gets the same boxes."""
+        last = self._last_nominal_boxes
+        if last is not None and last[0] is nominal_plan:
+            return last[1]
+        boxes = trajectory_boxes(nominal_plan.trajectory, self.ego_length_m, self.ego_width_m)
+        boxes.flags.writeable = False
+        self._last_nominal_boxes = (nominal_plan, boxes)
+        return boxes

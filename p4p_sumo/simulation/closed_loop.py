@@ -151,7 +151,8 @@ def _step_record(step: int, nominal: np.ndarray, prediction: Prediction, has_rel
                  keep_all: bool, ego_plan_z_m: np.ndarray | None = None,
                  sample_boxes: np.ndarray | None = None,
                  sample_centres: tuple[np.ndarray, np.ndarray] | None = None,
-                 sample_bounds: np.ndarray | None = None) -> metric_lib.StepRecord:
+                 sample_bounds: np.ndarray | None = None,
+                 plan_boxes: np.ndarray | None = None) -> metric_lib.StepRecord:
     """The metric input of one step: the nominal plan P_t and the predicted samples as boxes,
     with the relations (thresholded at the predictor's ``yield_threshold``) and the declared
     conflicts.
@@ -160,9 +161,11 @@ def _step_record(step: int, nominal: np.ndarray, prediction: Prediction, has_rel
     in the first record (``keep_all``): minADE/minFDE use every agent there. ``sample_boxes``:
     the samples as boxes at those sizes when the caller has them (else the kept ones are made);
     ``sample_centres``: ``_sample_centres`` of the samples, ``sample_bounds``: ``_sample_bounds``
-    of them, when the caller has them.
+    of them, when the caller has them; ``plan_boxes``: ``trajectory_boxes`` of ``nominal`` at the
+    ego's size when the caller has them (the planner's ``PlanResult.nominal_boxes``).
     """
-    plan_boxes = trajectory_boxes(nominal, ego_length_m, ego_width_m)
+    if plan_boxes is None:
+        plan_boxes = trajectory_boxes(nominal, ego_length_m, ego_width_m)
     keep = np.ones(prediction.agent_ids.size, dtype=bool)
     if not keep_all:
         keep = _near_plan(plan_boxes, prediction.samples, lengths_m, widths_m, sample_centres, sample_bounds)
@@ -209,20 +212,22 @@ def _apply_targets(world: World, sumo_ids: list[str], ego_i: int, ego_next: np.n
     states = targets.states.copy()
     states[:, StateColumn.LENGTH], states[:, StateColumn.WIDTH] = lengths, widths
     valid, driven = targets.valid.tolist(), np.asarray(sumo_driven).tolist()  # plain bools for the loop
-    entering = np.array([valid[a] and a != ego_i and sumo_ids[a] not in world.present
+    present = world.present  # the world's own set: ``remove`` below takes agents out of it
+    entering = np.array([valid[a] and a != ego_i and sumo_ids[a] not in present
                          for a in range(len(sumo_ids))], dtype=bool)
     kept_out = set(_entries_on_the_ego(ego_next, states, entering, with_heights).tolist())
+    place, release, remove = world.place, world.release, world.remove  # ~100 calls each step
     for a, sid in enumerate(sumo_ids):
         if a == ego_i:
-            world.place(sid, ego_next)
+            place(sid, ego_next)
         elif a in kept_out:
             continue
-        elif valid[a] and driven[a] and sid in world.present:
-            world.release(sid)
+        elif valid[a] and driven[a] and sid in present:
+            release(sid)
         elif valid[a]:
-            world.place(sid, states[a])
+            place(sid, states[a])
         else:
-            world.remove(sid)
+            remove(sid)
     return kept_out
 
 
@@ -406,7 +411,7 @@ class ClosedLoop:
         record = _step_record(t - 1, nominal.trajectory, prediction, self.predictor.has_relation,
                               self.lengths[self.ego_i], self.widths[self.ego_i], self.lengths[rows], self.widths[rows],
                               keep_all=not self.step_records, ego_plan_z_m=self._plan_box_z_m(nominal.trajectory, road_z),
-                              sample_centres=centres, sample_bounds=bounds)
+                              sample_centres=centres, sample_bounds=bounds, plan_boxes=plan.nominal_boxes)
         if road_z is not None:
             record = dataclasses.replace(record, prediction_z_m=self._sample_box_z(record, road_z))
         self.step_records.append(record)

@@ -28,6 +28,13 @@ from p4p_sumo.scenario import STATE_DIM, STEP_S, ObjectType, StateColumn, normal
 
 _SUB_VARS = (libsumo.constants.VAR_POSITION, libsumo.constants.VAR_ANGLE, libsumo.constants.VAR_SPEED)
 MATCH_THRESHOLD_M = 5.0
+#: ``StateColumn`` indices as plain ints, and libsumo's two per-placement calls bound once: a
+#: busy scene places ~100 agents a step, and the enum and module look-ups were a good part of
+#: ``place``'s own cost.
+_X, _Y, _HEADING, _VX, _VY = (int(c) for c in (StateColumn.X, StateColumn.Y, StateColumn.HEADING,
+                                                StateColumn.VX, StateColumn.VY))
+_move_to_xy = libsumo.vehicle.moveToXY
+_set_speed = libsumo.vehicle.setSpeed
 FCD_ATTRIBUTES = "x,y,angle,speed,lane,pos,acceleration"
 
 #: SUMO vehicle class per WOMD object type. Pedestrians are vehicles of class "ignoring"
@@ -107,6 +114,7 @@ class SumoWorld:
         except Exception as exc:  # libsumo raises plain errors for unreadable files
             raise SumoStartError(f"{self.net_file}: SUMO cannot load this network ({exc})") from None
         self.specs: dict[str, AgentSpec] = {}
+        self._half_lengths: dict[str, float] = {}
         self._sizes_key: tuple[str, ...] | None = None
         self._sizes = np.zeros((0, 2))
         self.present: set[str] = set()
@@ -128,6 +136,7 @@ class SumoWorld:
         elif spec.object_type == ObjectType.CYCLIST:
             libsumo.vehicletype.setShapeClass(type_id, "bicycle")
         self.specs[spec.sumo_id] = spec
+        self._half_lengths[spec.sumo_id] = 0.5 * spec.length_m  # ``place``'s front bumper offset
         self._sizes_key = None  # ``_sizes_of`` reads the specs again
 
     def _add(self, spec: AgentSpec, edges: tuple[str, ...]) -> None:
@@ -147,27 +156,27 @@ class SumoWorld:
 
     def place(self, sumo_id: str, state: np.ndarray) -> None:
         """Put an agent at a box-centre state (``StateColumn`` layout) for the coming step."""
-        spec = self.specs[sumo_id]
         if sumo_id not in self.present:
+            spec = self.specs[sumo_id]
             self._add(spec, spec.route_edges)
         row = state.tolist()  # plain floats at once: numpy's scalar indexing is most of the cost here
-        heading = row[StateColumn.HEADING]
-        half = 0.5 * spec.length_m
-        x_front = row[StateColumn.X] + half * math.cos(heading)
-        y_front = row[StateColumn.Y] + half * math.sin(heading)
+        heading = row[_HEADING]
+        half = self._half_lengths[sumo_id]
+        x_front = row[_X] + half * math.cos(heading)
+        y_front = row[_Y] + half * math.sin(heading)
         # ``sumo_angle_deg`` on one float, in plain Python: numpy's scalar overhead is most of a
         # placement's own cost (degrees and % round as np.degrees and np.mod do, bit for bit).
         angle = (90.0 - math.degrees(heading)) % 360.0
         try:
-            libsumo.vehicle.moveToXY(sumo_id, "", -1, x_front, y_front, angle, keepRoute=3,
-                                     matchThreshold=MATCH_THRESHOLD_M)
+            _move_to_xy(sumo_id, "", -1, x_front, y_front, angle, 3, MATCH_THRESHOLD_M)  # keepRoute=3
         except libsumo.TraCIException:
             # Off its route (or off every lane): free placement keeps the exact position.
             self.fallback_placements += 1
             libsumo.vehicle.moveToXY(sumo_id, "", -1, x_front, y_front, angle, keepRoute=6,
                                      matchThreshold=100.0)
-        speed = float(np.hypot(row[StateColumn.VX], row[StateColumn.VY]))
-        libsumo.vehicle.setSpeed(sumo_id, max(speed, 0.0))
+        # np.hypot, not math.hypot: they differ in the last bit now and then (libm's hypot and
+        # CPython's own); the speed is >= 0 (hypot's sign), as SUMO needs it.
+        _set_speed(sumo_id, float(np.hypot(row[_VX], row[_VY])))
 
     def release(self, sumo_id: str) -> None:
         """Hand a present agent to SUMO's car-following and junction models (from this step on
