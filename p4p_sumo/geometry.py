@@ -152,6 +152,11 @@ def _box_sat_penetration_m(a: np.ndarray, b: np.ndarray, motion_ab: np.ndarray |
     axes of each box plus the segment's normal, and SAT on them is exact. ``motion_ab=None``
     means no motion (the plain box-box test, four axes). Positive result = overlap; for the
     static case it is the minimum translation distance that separates the boxes.
+
+    The axes are stacked along a leading axis and projected in one pass (the closed loop calls
+    this with a few dozen boxes at a time, where numpy's per-call cost is most of it): every
+    element goes through the arithmetic a per-axis pass would run, and the minimum over the
+    axes is taken in their order, so the bits are the per-axis ones.
     """
     a = np.asarray(a, dtype=np.float64)
     b = np.asarray(b, dtype=np.float64)
@@ -166,33 +171,39 @@ def _box_sat_penetration_m(a: np.ndarray, b: np.ndarray, motion_ab: np.ndarray |
     cos_d = np.abs(ca * cb + sa * sb)
     sin_d = np.abs(sb * ca - cb * sa)
 
+    # The axes (a's two, b's two): each one's direction and the two boxes' half extents along it.
+    axes = [(ca, sa, hla, hlb * cos_d + hwb * sin_d), (-sa, ca, hwa, hlb * sin_d + hwb * cos_d),
+            (cb, sb, hla * cos_d + hwa * sin_d, hlb), (-sb, cb, hla * sin_d + hwa * cos_d, hwb)]
     if motion_ab is None:
-        mx = my = None
-    else:
-        motion_ab = np.asarray(motion_ab, dtype=np.float64)
-        mx, my = motion_ab[..., 0], motion_ab[..., 1]
-
-    def axis(nx, ny, ra, rb):
-        # Centre gap of b minus a, and a's sweep offset, projected on axis n.
-        gap = dx * nx + dy * ny
-        if mx is None:
-            return ra + rb - np.abs(gap)
-        m = mx * nx + my * ny
-        return _interval_overlap(np.minimum(m, 0.0) - ra, np.maximum(m, 0.0) + ra, gap - rb, gap + rb)
-
-    pen = axis(ca, sa, hla, hlb * cos_d + hwb * sin_d)
-    pen = np.minimum(pen, axis(-sa, ca, hwa, hlb * sin_d + hwb * cos_d))
-    pen = np.minimum(pen, axis(cb, sb, hla * cos_d + hwa * sin_d, hlb))
-    pen = np.minimum(pen, axis(-sb, cb, hla * sin_d + hwa * cos_d, hwb))
-    if mx is not None:
-        norm = np.hypot(mx, my)
-        moving = norm > _MIN_SWEEP_M
-        safe = np.where(moving, norm, 1.0)
-        nx, ny = -my / safe, mx / safe
-        ra = hla * np.abs(ca * nx + sa * ny) + hwa * np.abs(-sa * nx + ca * ny)
-        rb = hlb * np.abs(cb * nx + sb * ny) + hwb * np.abs(-sb * nx + cb * ny)
-        pen_sweep = axis(nx, ny, ra, rb)
-        pen = np.minimum(pen, np.where(moving, pen_sweep, np.inf))
+        pen = None
+        for nx, ny, ra, rb in axes:
+            axis_pen = ra + rb - np.abs(dx * nx + dy * ny)  # centre gap of b minus a on the axis
+            pen = axis_pen if pen is None else np.minimum(pen, axis_pen)
+        return pen
+    motion_ab = np.asarray(motion_ab, dtype=np.float64)
+    mx, my = motion_ab[..., 0], motion_ab[..., 1]
+    norm = np.hypot(mx, my)
+    moving = norm > _MIN_SWEEP_M
+    safe = np.where(moving, norm, 1.0)
+    nx, ny = -my / safe, mx / safe  # the sweep's normal: the fifth axis
+    axes.append((nx, ny, hla * np.abs(ca * nx + sa * ny) + hwa * np.abs(-sa * nx + ca * ny),
+                 hlb * np.abs(cb * nx + sb * ny) + hwb * np.abs(-sb * nx + cb * ny)))
+    # The five axes stacked on a leading axis (broadcast on assignment) and projected in one
+    # pass: the swept test has twice the terms per axis, and numpy's per-call cost on the few
+    # dozen boxes the closed loop tests at a time was most of it. Every element goes through
+    # the arithmetic of a per-axis pass, and the minimum over the axes is taken in their order.
+    stacked = np.empty((4, len(axes)) + dx.shape)
+    for k, axis in enumerate(axes):
+        for part, value in zip(stacked, axis):
+            part[k] = value
+    nx, ny, ra, rb = stacked
+    gap = dx * nx + dy * ny  # centre gap of b minus a, and a's sweep offset, on each axis
+    m = mx * nx + my * ny
+    pens = _interval_overlap(np.minimum(m, 0.0) - ra, np.maximum(m, 0.0) + ra, gap - rb, gap + rb)
+    pens[4] = np.where(moving, pens[4], np.inf)
+    pen = pens[0]
+    for k in range(1, len(axes)):
+        pen = np.minimum(pen, pens[k])
     return pen
 
 
@@ -394,6 +405,17 @@ def _valid_or_finite(traj: np.ndarray, valid: np.ndarray | None) -> np.ndarray:
     return finite if valid is None else np.asarray(valid, dtype=bool) & finite
 
 
+def _broadcast_read_only(x: np.ndarray, shape: tuple[int, ...]) -> np.ndarray:
+    """``np.broadcast_to(x, shape)``: a read-only view of ``x`` (``x`` itself, viewed, where it has
+    the shape already: the same array without broadcast_to's Python-level cost, a few
+    microseconds a call, several calls per overlap test)."""
+    if x.shape != shape:
+        return np.broadcast_to(x, shape)
+    view = x.view()
+    view.flags.writeable = False
+    return view
+
+
 def _half_diagonal_m(boxes: np.ndarray) -> np.ndarray:
     """Radius of the circle around each box: a safe bound for the broad phase."""
     return 0.5 * np.sqrt(boxes[..., BoxColumn.LENGTH] ** 2 + boxes[..., BoxColumn.WIDTH] ** 2)
@@ -444,13 +466,22 @@ class BoxTrajectories(NamedTuple):
     aabb: np.ndarray  # (N, 4) ``_trajectory_aabb`` over the valid steps
 
     @classmethod
-    def prepare(cls, boxes: np.ndarray, valid: np.ndarray | None = None) -> BoxTrajectories:
+    def prepare(cls, boxes: np.ndarray, valid: np.ndarray | None = None,
+                leading_aabb: np.ndarray | None = None) -> BoxTrajectories:
+        """``leading_aabb`` ``(k, 4)``: the bounding boxes of the first k rows, known already
+        (``window_aabbs`` of the trajectories they are windows of); the others are made."""
         boxes = np.asarray(boxes, dtype=np.float64)
         if boxes.ndim != 3 or boxes.shape[-1] != BOX_DIM:
             raise ValueError(f"prepared box trajectories must be (N, T, {BOX_DIM}), got {boxes.shape}")
-        ok = np.broadcast_to(_valid_or_finite(boxes, valid), boxes.shape[:-1])
+        ok = _broadcast_read_only(_valid_or_finite(boxes, valid), boxes.shape[:-1])
         radius = _half_diagonal_m(boxes)
-        return cls(boxes, ok, radius, _trajectory_aabb(boxes, ok, radius))
+        if leading_aabb is None:
+            return cls(boxes, ok, radius, _trajectory_aabb(boxes, ok, radius))
+        known = leading_aabb.shape[0]
+        aabb = np.empty((boxes.shape[0], 4))
+        aabb[:known] = leading_aabb
+        aabb[known:] = _trajectory_aabb(boxes[known:], ok[known:], radius[known:])
+        return cls(boxes, ok, radius, aabb)
 
     @classmethod
     def of_one_size(cls, boxes: np.ndarray, centre_bounds_m: np.ndarray | None = None) -> BoxTrajectories:
@@ -553,7 +584,9 @@ def _batch_index(own: tuple[int, ...], lead: tuple[int, ...]) -> np.ndarray:
     """``(prod(lead),)`` index of one side's trajectory for each element of the broadcast batch."""
     if own == lead:
         return np.arange(math.prod(own))
-    return np.broadcast_to(np.arange(math.prod(own)).reshape(own), lead).ravel()
+    index = np.empty(lead, dtype=np.int64)  # filled by broadcast on assignment: np.broadcast_to's
+    index[...] = np.arange(math.prod(own)).reshape(own)  # values, without its Python-level cost
+    return index.reshape(-1)
 
 
 def _b_radius_and_aabb(fp: _FlatPair, traj_b) -> tuple[np.ndarray, np.ndarray]:
@@ -801,8 +834,8 @@ def _trajectory_aabb(boxes: np.ndarray, valid: np.ndarray, radius_m: np.ndarray)
     step). A trajectory whose size changes, and a few trajectories, take the per-step circles."""
     if boxes.ndim < 2 or boxes.shape[-2] == 0 or boxes[..., 0].size < _AABB_BY_EXTREMES_MIN_STEPS:
         return _trajectory_aabb_per_step(boxes, valid, radius_m)
-    valid = np.broadcast_to(np.asarray(valid, dtype=bool), boxes.shape[:-1])
-    radius_m = np.broadcast_to(radius_m, boxes.shape[:-1])
+    valid = _broadcast_read_only(np.asarray(valid, dtype=bool), boxes.shape[:-1])
+    radius_m = _broadcast_read_only(radius_m, boxes.shape[:-1])
     first_radius = radius_m[..., :1]
     if not ((radius_m == first_radius) | ~valid).all():
         return _trajectory_aabb_per_step(boxes, valid, radius_m)
@@ -830,6 +863,35 @@ def _trajectory_aabb_per_step(boxes: np.ndarray, valid: np.ndarray, radius_m: np
     aabb = ends.min(axis=-1, initial=np.inf)
     aabb[..., 2:] = -aabb[..., 2:]
     return aabb
+
+
+def window_aabbs(boxes: np.ndarray, valid: np.ndarray, window: int) -> np.ndarray:
+    """``(T, N, 4)``: for each start step s, ``_trajectory_aabb`` of the steps s .. s + window - 1
+    (cut at the end) of box trajectories ``boxes`` ``(N, T, 5)``, the valid (``valid`` ``(N, T)``)
+    finite steps counting, as ``BoxTrajectories.prepare`` counts them.
+
+    The reactive policy prepares the log followers' futures every step: windows of one log,
+    whose bounding boxes are most of the preparing. Here they come for every step at once
+    (van Herk / Gil-Werman): in blocks of ``window`` steps, running minima forwards and
+    backwards; a window's minimum is the backward one at its start and the forward one at its
+    end. The minimum of a set of non-NaN values is one of them whatever the order, so each is the
+    per-step circles' value (up to the sign of a zero, which no comparison sees)."""
+    boxes = np.asarray(boxes, dtype=np.float64)
+    rows, steps = boxes.shape[:2]
+    ok = _valid_or_finite(boxes, valid)
+    radius = _half_diagonal_m(boxes)
+    x, y = boxes[..., 0], boxes[..., 1]
+    blocks = -(-(steps + window - 1) // window)  # padded: the last window's end lies past the last step
+    ends = np.full((4, rows, blocks * window), np.inf)
+    ends[0, :, :steps], ends[1, :, :steps] = x - radius, y - radius
+    ends[2, :, :steps], ends[3, :, :steps] = -(x + radius), -(y + radius)  # a max is the negated min of the negated
+    np.copyto(ends[..., :steps], np.inf, where=~ok)
+    by_block = ends.reshape(4, rows, blocks, window)
+    forward = np.minimum.accumulate(by_block, axis=-1).reshape(ends.shape)
+    backward = np.minimum.accumulate(by_block[..., ::-1], axis=-1)[..., ::-1].reshape(ends.shape)
+    aabb = np.minimum(backward[..., :steps], forward[..., window - 1 : window - 1 + steps])  # (4, N, T)
+    aabb[2:] = -aabb[2:]
+    return np.ascontiguousarray(aabb.transpose(2, 1, 0))
 
 
 def _circles_meet_aabb(boxes: np.ndarray, radius_m: np.ndarray, aabb: np.ndarray) -> np.ndarray:

@@ -46,6 +46,7 @@ weights. Agent sizes are the ones SUMO knows (the median logged box).
 
 from __future__ import annotations
 
+import math
 from collections.abc import Collection
 from dataclasses import dataclass, replace
 
@@ -55,7 +56,7 @@ from p4p_sumo.scenario import STEP_S, ObjectType, StateColumn, agent_sizes
 from p4p_sumo.agents.base import AgentInput, AgentPolicy, AgentPolicyContext, AgentTargets
 from p4p_sumo.agents.step_answers import StepAnswers, input_bytes
 from p4p_sumo.geometry import (
-    BoxTrajectories, SameTimeOverlap, box_meets_path, make_boxes, trajectories_overlap_same_time,
+    BoxTrajectories, SameTimeOverlap, box_meets_path, make_boxes, trajectories_overlap_same_time, window_aabbs,
 )
 from p4p_sumo.kinematics import (
     YIELD_MARGIN_M, Path, constant_speed_profile, state_from_plan_row, stop_profile, trajectory_along,
@@ -142,6 +143,14 @@ class _StepView:
         return SameTimeOverlap(whole_overlap, whole_first)
 
 
+def _nan_as_zero(states: np.ndarray) -> np.ndarray:
+    """``np.nan_to_num(states)``, to the bit, for about half its cost on the run's states (NaN
+    where an agent is absent, never infinite: then ``np.nan_to_num`` itself, for its +-inf)."""
+    out = states.copy()
+    np.copyto(out, 0.0, where=np.isnan(out))
+    return np.nan_to_num(out) if np.isinf(out).any() else out
+
+
 def _logged_path(states: np.ndarray, valid: np.ndarray, start: int, now_xy: np.ndarray, heading: float) -> Path:
     """The agent's logged positions from ``start`` on, from where it is now, extended 80 m
     straight beyond the log's end (so the path never runs out within the horizon)."""
@@ -184,7 +193,12 @@ class ReactivePolicy(AgentPolicy):
         self.logs = LoggedFutures(context.scenario.tracks.states, context.scenario.tracks.valid)
         # The log as boxes, one row per track and step (``trajectory_boxes`` of the log at the
         # sizes SUMO knows): the futures' boxes are gathered from it each step (``_observe``).
-        self._log_boxes = self._state_boxes(context.scenario.tracks.states, slice(None)).reshape(-1, 5)
+        log_boxes = self._state_boxes(context.scenario.tracks.states, slice(None))
+        self._log_boxes = log_boxes.reshape(-1, 5)
+        # Each future's bounding box, by track and step (``window_aabbs``): a future's valid steps
+        # hold the log's own boxes (a step held back from the current state is one the log
+        # has no valid state at), so its bounding box is its window's of the log.
+        self._future_aabbs = window_aabbs(log_boxes, context.scenario.tracks.valid, HORIZON_STEPS)
         self.rng = np.random.default_rng([context.seed, 7])
         # A stream of its own, so who insists does not shift the routes --diverse draws.
         draws = np.random.default_rng([context.seed, 11]).random(context.scenario.tracks.num_tracks)
@@ -438,7 +452,9 @@ class ReactivePolicy(AgentPolicy):
         # as preparing the parts apart and concatenating them).
         boxes = np.empty((rows.size + len(plans), HORIZON_STEPS, 5))
         log_rows, held_back = self.logs.rows_after(step - 1, rows)
-        np.take(self._log_boxes, log_rows, axis=0, out=boxes[:rows.size])
+        # mode="clip" (the rows are in range: the same values) writes into ``out`` directly;
+        # the default "raise" buffers the whole gather first.
+        np.take(self._log_boxes, log_rows, axis=0, out=boxes[:rows.size], mode="clip")
         track, step_k = np.nonzero(held_back)
         if track.size:
             boxes[track, step_k] = self._state_boxes(np.nan_to_num(now[rows[track]]), rows[track])
@@ -446,13 +462,13 @@ class ReactivePolicy(AgentPolicy):
             boxes[k] = self._boxes(a, plan)
         valid = np.ones(boxes.shape[:2], dtype=bool)
         valid[:rows.size] = future_valid
-        batch = BoxTrajectories.prepare(boxes, valid)
+        batch = BoxTrajectories.prepare(boxes, valid, leading_aabb=self._future_aabbs[step, rows])
         return _StepView(
             step=step,
             now=now,
             present=present,
             signals=signals,
-            history=np.nan_to_num(agent_input.realised[:, step - HISTORY_STEPS : step]),
+            history=_nan_as_zero(agent_input.realised[:, step - HISTORY_STEPS : step]),
             history_valid=agent_input.realised_valid[:, step - HISTORY_STEPS : step],
             ego_plan=agent_input.ego_plan,
             future_rows=rows,
@@ -542,7 +558,7 @@ class ReactivePolicy(AgentPolicy):
         step_xy = pts[1:] - pts[:-1]
         s_plan = np.empty(len(pts))
         s_plan[0] = 0.0
-        np.cumsum(np.hypot(step_xy[:, 0], step_xy[:, 1]), out=s_plan[1:])
+        np.add.accumulate(np.hypot(step_xy[:, 0], step_xy[:, 1]), out=s_plan[1:])  # np.cumsum, without its wrapper
         follower_points, followers_hit = self._log_follower_stop_points(a, nominal, s_plan, view, follower_hits)
         stop_points = self._yield_stop_points(a, nominal, s_plan, view, planned, party_hits,
                                               follower_points) + follower_points
@@ -647,7 +663,9 @@ class ReactivePolicy(AgentPolicy):
             self._ego_crossing_since.pop(a, None)  # the ego is off its path: a fresh surprise next time
         hits = [(float(s_plan[int(collide.first_step[j]) + 1]) - YIELD_MARGIN_M, int(j))
                 for j in np.flatnonzero(collide.overlap)]
-        if not np.isfinite(s_plan).all():
+        # ``s_plan`` is a running sum of step lengths (>= 0) from 0: once NaN or infinite it stays
+        # so, so it is all finite where its end is.
+        if not math.isfinite(s_plan[-1]):
             return [point for point, j in hits if self._yields_to(a, nominal, parties[j], view)]
         ego_first = hits[:1] if hits and hits[0][1] == 0 else []
         nearest = min(other_points, default=np.inf)
