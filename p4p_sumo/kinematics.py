@@ -368,23 +368,46 @@ def join_with_bezier(
 def join_routes_with_bezier(position: np.ndarray, heading_rad: float, lane_paths: list[Path],
                             join_s_m: list[float]) -> list[Path]:
     """``join_with_bezier(position, heading_rad, lane_paths[i], join_s_m[i])`` for each i, to the
-    bit. The curve, the join point and the lane's direction and speed limit there depend only on
-    the lane path up to the join (its points, arc lengths and limits through the first vertex
-    past it), so they are built once for all lane paths that agree there bit for bit: an agent's
-    routes out of one start lane, joined on that lane (the curve was a third of the physics
-    generator's time on the WOMD sample)."""
-    joins: dict[tuple, _BezierJoin] = {}
-    out = []
-    for lane_path, join_s in zip(lane_paths, join_s_m):
-        k = int(np.searchsorted(lane_path.s_m, join_s, side="right"))  # the first vertex past the join
-        # Bytes, not values: -0.0 and 0.0 are equal but may not give the same bits downstream.
-        key = (float(join_s), k, lane_path.points[: k + 1].tobytes(), lane_path.s_m[: k + 1].tobytes(),
-               lane_path.speed_limit_mps[: k + 1].tobytes())
-        join = joins.get(key)
-        if join is None:
-            join = joins[key] = _BezierJoin.build(position, heading_rad, lane_path, join_s)
-        out.append(join.onto(lane_path, k))
-    return out
+    bit (``join_agents_routes_with_bezier`` of one agent)."""
+    return join_agents_routes_with_bezier(np.asarray(position, dtype=np.float64).reshape(1, 2), [heading_rad],
+                                          [lane_paths], [join_s_m])[0]
+
+
+def join_agents_routes_with_bezier(positions: np.ndarray, headings_rad: list[float], lane_paths: list[list[Path]],
+                                   join_s_m: list[list[float]]) -> list[list[Path]]:
+    """``join_routes_with_bezier(positions[a], headings_rad[a], lane_paths[a], join_s_m[a])`` of
+    each agent a, to the bit, every curve of every agent in one vectorised build.
+
+    Per agent, the curve, the join point and the lane's direction and speed limit there depend
+    only on the lane path up to the join (its points, arc lengths and limits through the first
+    vertex past it), so they are built once for all of its lane paths that agree there bit for
+    bit: its routes out of one start lane, joined on that lane (the curve was a third of the
+    physics generator's time on the WOMD sample). The curves of all agents are then one
+    elementwise pass (``_BezierJoin.build_many``) and the joined paths one measuring pass
+    (``_BezierJoin.onto_many``): per join, a dozen numpy calls on a few dozen points each were
+    most of the cost (elementwise numpy gives the same bits whatever the batch's shape)."""
+    keys: dict[tuple, int] = {}
+    join_position: list[int] = []  # per distinct join: the agent
+    join_lane: list[Path] = []
+    join_at: list[float] = []
+    uses: list[tuple[Path, int, int]] = []  # per path asked for: (lane path, vertex past the join, join)
+    for agent, (paths, joins_s) in enumerate(zip(lane_paths, join_s_m)):
+        for lane_path, join_s in zip(paths, joins_s):
+            k = int(lane_path.s_m.searchsorted(join_s, side="right"))  # the first vertex past the join
+            # Bytes, not values: -0.0 and 0.0 are equal but may not give the same bits downstream.
+            key = (agent, float(join_s), k, lane_path.points[: k + 1].tobytes(), lane_path.s_m[: k + 1].tobytes(),
+                   lane_path.speed_limit_mps[: k + 1].tobytes())
+            join = keys.get(key)
+            if join is None:
+                join = keys[key] = len(join_lane)
+                join_position.append(agent)
+                join_lane.append(lane_path)
+                join_at.append(join_s)
+            uses.append((lane_path, k, join))
+    joins = _BezierJoin.build_many(np.asarray(positions, dtype=np.float64).reshape(-1, 2)[join_position],
+                                   [headings_rad[a] for a in join_position], join_lane, join_at)
+    joined = iter(_BezierJoin.onto_many([(joins[j], lane_path, k) for lane_path, k, j in uses]))
+    return [[next(joined) for _ in paths] for paths in lane_paths]
 
 
 @dataclass(frozen=True)
@@ -398,6 +421,9 @@ class _BezierJoin:
 
     @classmethod
     def build(cls, position: np.ndarray, heading_rad: float, lane_path: Path, join_s_m: float) -> _BezierJoin:
+        """One join, numpy call by numpy call: the reference ``build_many`` reproduces, and what
+        it falls back on for a join it cannot take (an arc length or position not finite, a path
+        of one point)."""
         p1 = np.asarray(position, dtype=np.float64)
         p4 = lane_path.xy_at(np.array(join_s_m))
         d = float(np.hypot(*(p4 - p1)))
@@ -405,6 +431,75 @@ class _BezierJoin:
         p2 = p1 + min(7.0, d / 2.0) * np.array([np.cos(heading_rad), np.sin(heading_rad)])
         p3 = p4 - (d / 4.0) * np.array([np.cos(lane_dir), np.sin(lane_dir)])
         return cls(cubic_bezier(p1, p2, p3, p4), p4, float(lane_path.speed_limit_at(np.array(join_s_m))))
+
+    @classmethod
+    def build_many(cls, positions: np.ndarray, headings_rad: list[float], lane_paths: list[Path],
+                   join_s_m: list[float]) -> list[_BezierJoin]:
+        """``build(positions[i], headings_rad[i], lane_paths[i], join_s_m[i])`` of each i, to the
+        bit: the lane lookups in plain floats (the join point as ``interp_xy_floats``, the lane
+        direction from its segment's difference, the limit by index), then ``build``'s
+        arithmetic and ``cubic_bezier``'s on ``(J,)`` / ``(P, 2)`` arrays, each element the same
+        operations on the same numbers (the same ``np.linspace`` steps: ``i * (1 / n) + 0``, the
+        last 1), so the same bits."""
+        n = len(lane_paths)
+        out: list[_BezierJoin | None] = [None] * n
+        p4 = np.empty((n, 2))
+        lane_step = np.empty((n, 2))  # the difference of the lane segment holding the join
+        limits = [0.0] * n
+        batched = []
+        for i, (path, s) in enumerate(zip(lane_paths, join_s_m)):
+            s = float(s)
+            m = len(path.points)
+            if m < 2 or not math.isfinite(s):
+                continue
+            k = int(path.s_m.searchsorted(s, side="right"))
+            on_path = min(max(s, 0.0), float(path.s_m[-1]))  # xy_at's clip
+            k_on = k if on_path == s else int(path.s_m.searchsorted(on_path, side="right"))
+            p4[i] = interp_xy_floats(path.points, path.s_m, on_path, k_on)
+            j = min(max(k - 1, 0), m - 2)  # heading_at's segment
+            lane_step[i] = path.points[j + 1] - path.points[j]
+            limits[i] = float(path.speed_limit_mps[min(max(k - 1, 0), m - 1)])
+            batched.append(i)
+        rows = np.array(batched, dtype=np.int64)
+        p1, p4b, step = positions[rows], p4[rows], lane_step[rows]
+        heading = np.array([float(headings_rad[i]) for i in batched])
+        gap = p4b - p1
+        d = np.hypot(gap[:, 0], gap[:, 1])
+        lane_dir = np.arctan2(step[:, 1], step[:, 0])
+        finite = np.isfinite(d) & np.isfinite(heading) & np.isfinite(lane_dir)
+        if not finite.all():  # only finite numbers below (min, ceil and int treat the others their own way)
+            rows, p1, p4b, heading, d, lane_dir = (v[finite] for v in (rows, p1, p4b, heading, d, lane_dir))
+            batched = rows.tolist()
+        if len(batched) < n:
+            for i in sorted(set(range(n)) - set(batched)):
+                out[i] = cls.build(positions[i], headings_rad[i], lane_paths[i], join_s_m[i])
+        if not batched:
+            return out
+        ahead = np.minimum(d / 2.0, 7.0)  # min(7.0, d / 2.0) of finite numbers
+        p2 = np.empty_like(p1)
+        p2[:, 0], p2[:, 1] = np.cos(heading), np.sin(heading)
+        p2 = p1 + ahead[:, None] * p2
+        p3 = np.empty_like(p1)
+        p3[:, 0], p3[:, 1] = np.cos(lane_dir), np.sin(lane_dir)
+        p3 = p4b - (d / 4.0)[:, None] * p3
+        # cubic_bezier, all curves at once: point counts, then the curve points side by side.
+        legs = [q - p for p, q in ((p1, p2), (p2, p3), (p3, p4b))]
+        approx = np.hypot(legs[0][:, 0], legs[0][:, 1]) + np.hypot(legs[1][:, 0], legs[1][:, 1])
+        approx = approx + np.hypot(legs[2][:, 0], legs[2][:, 1])
+        segments = np.maximum(np.ceil(approx / 0.5), 2.0).astype(np.int64)  # max(int(ceil(.)), 2)
+        counts = segments + 1
+        curve_of = np.repeat(np.arange(rows.size), counts)
+        first = np.cumsum(counts) - counts
+        t = (np.arange(curve_of.size) - first[curve_of]).astype(np.float64)
+        t *= (1.0 / segments)[curve_of]  # np.linspace's y *= step (delta 1.0 / div)
+        t += 0.0
+        t[first + segments] = 1.0  # its last point, stop itself
+        t = t[:, None]
+        curves = ((1 - t) ** 3) * p1[curve_of] + 3 * ((1 - t) ** 2) * t * p2[curve_of] \
+            + 3 * (1 - t) * (t**2) * p3[curve_of] + (t**3) * p4b[curve_of]
+        for c, i in enumerate(batched):
+            out[i] = cls(curves[first[c]:first[c] + counts[c]], p4[i], limits[i])
+        return out
 
     def onto(self, lane_path: Path, k: int) -> Path:
         """The curve, then ``lane_path`` from its vertex ``k`` (the first past the join) on:
@@ -414,6 +509,37 @@ class _BezierJoin:
         points = np.vstack([self.curve, rest.points[1:]])
         limits = np.concatenate([np.full(len(self.curve), self.join_limit_mps), rest.speed_limit_mps[1:]])
         return Path.from_points(points, limits)
+
+    @staticmethod
+    def onto_many(requests: list[tuple[_BezierJoin, Path, int]]) -> list[Path]:
+        """``join.onto(lane_path, k)`` of each request, to the bit, measured in one pass: where no
+        point is dropped (every segment of the curve and of the lane from ``k`` on longer than
+        1e-6 m, as ``from_points`` tests), both of ``onto``'s ``from_points`` keep every point,
+        so the path is the curve's points then the lane's from ``k``, with the same ``np.hypot``
+        of the same differences and the same running sum; the rest (a point to drop, a value
+        not finite) run ``onto`` itself."""
+        if not requests:
+            return []
+        pieces = []
+        limit_pieces = []
+        for join, lane_path, k in requests:
+            pieces += (join.curve, lane_path.points[k:])
+            limit_pieces += (np.full(len(join.curve), join.join_limit_mps), lane_path.speed_limit_mps[k:])
+        points = np.concatenate(pieces)
+        limits = np.concatenate(limit_pieces)
+        step = points[1:] - points[:-1]
+        gaps = np.hypot(step[:, 0], step[:, 1])  # across two paths' boundary: never read
+        lengths = np.array([len(p) for p in pieces[1::2]]) + np.array([len(p) for p in pieces[::2]])
+        ends = np.cumsum(lengths)
+        long = gaps > 1e-6
+        out = []
+        for (join, lane_path, k), end, size in zip(requests, ends.tolist(), lengths.tolist()):
+            lo = end - size
+            if size < 2 or not long[lo:end - 1].all():
+                out.append(join.onto(lane_path, k))
+                continue
+            out.append(Path(points[lo:end], _arc_lengths(gaps[lo:end - 1]), limits[lo:end]))
+        return out
 
 
 # -- speed profiles ---------------------------------------------------------------------------

@@ -94,8 +94,9 @@ def test_routes_joined_on_their_shared_first_lane_share_one_curve_to_the_bit(mon
     lanes.append(Path.from_points(np.array([[0.0, 0.0], [3.0, 0.0], [5.0, 4.0], [9.0, 12.0]]), 13.9))
     position, heading = np.array([0.7, -1.3]), 0.35
     builds = []
-    build = kinematics._BezierJoin.build.__func__
-    monkeypatch.setattr(kinematics._BezierJoin, "build", classmethod(lambda cls, *a: builds.append(1) or build(cls, *a)))
+    build_many = kinematics._BezierJoin.build_many.__func__
+    monkeypatch.setattr(kinematics._BezierJoin, "build_many",
+                        classmethod(lambda cls, *a: builds.extend(a[2]) or build_many(cls, *a)))
     joined = join_routes_with_bezier(position, heading, lanes, [6.0] * len(lanes))
     assert len(builds) == 2  # the three routes of the shared lane, and the one that bends before the join
     for lane, path in zip(lanes, joined):

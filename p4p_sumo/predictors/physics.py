@@ -22,7 +22,7 @@ import numpy as np
 
 from p4p_sumo.scenario import (STEP_S, ObjectType, StateColumn, normalize_angle, normalize_near_range_angles,
                                wrap_angle)
-from p4p_sumo.kinematics import HEADING_LOOKAHEAD_M, Path, join_routes_with_bezier
+from p4p_sumo.kinematics import HEADING_LOOKAHEAD_M, Path, join_agents_routes_with_bezier, join_routes_with_bezier
 from p4p_sumo.sumo.lane_graph import motion_headings
 from p4p_sumo.predictors.base import Prediction, PredictionInput, Predictor
 from p4p_sumo.trajectory import HORIZON_STEPS, HORIZON_TIMES_S, NUM_SAMPLES, TRAJ_DIM, TrajColumn
@@ -61,6 +61,39 @@ class SampleRoutes:
     paths: list[Path]
     path_of: np.ndarray  # (K,) int
     speed_mps: np.ndarray  # (K,) float
+
+
+@dataclass
+class _LaneRoutes:
+    """An agent's routes along its lanes (``routes``, lane index chains) and their ``paths``,
+    from its position ``xy`` ``(2,)``; ``join_s_m``: where each path is to be joined from the
+    agent by a Bezier (None: it is on its lane's centre line, the paths are driven as they are)."""
+
+    xy: np.ndarray
+    routes: list[list[int]]
+    paths: list[Path]
+    join_s_m: list[float] | None
+
+
+#: The pedestrian rule's heading turns (rad), made once: the same np.radians of the same numbers.
+PEDESTRIAN_TURNS_RAD = np.radians(np.array(PEDESTRIAN_TURNS_DEG))
+
+
+def _pedestrian_samples(speeds: np.ndarray, headings: np.ndarray) -> np.ndarray:
+    """``(R, K, 2)``: the heading (rad) and speed (m/s) of each pedestrian-rule sample of each of
+    ``R`` agents, to be driven straight on (``_straight``): the turned headings at the agent's
+    speed, then its own heading at ``PEDESTRIAN_SLOW_FACTOR`` of it. For every such agent of a
+    step at once (a few numpy calls per agent, ``np.r_``'s set-up among them, cost more than
+    their arithmetic); elementwise, so each agent's the same bits as on its own."""
+    speeds = np.asarray(speeds, dtype=np.float64)
+    headings = np.asarray(headings, dtype=np.float64)
+    turns = PEDESTRIAN_TURNS_RAD.size
+    out = np.empty((speeds.size, turns + 1, 2))
+    out[:, :turns, 0] = headings[:, None] + PEDESTRIAN_TURNS_RAD
+    out[:, turns, 0] = headings
+    out[:, :turns, 1] = speeds[:, None]
+    out[:, turns, 1] = PEDESTRIAN_SLOW_FACTOR * speeds
+    return out
 
 
 def drive_paths(paths: list[Path], path_of: np.ndarray, speeds_mps: np.ndarray) -> np.ndarray:
@@ -229,14 +262,24 @@ class PhysicsPredictor(Predictor):
     def _pedestrian(speed: float, heading: float) -> np.ndarray:
         """``(K, 2)``: the heading (rad) and speed (m/s) of each sample, driven straight on
         (``_straight``)."""
-        turned = heading + np.radians(np.array(PEDESTRIAN_TURNS_DEG))
-        return np.stack([np.r_[turned, heading], np.r_[np.full(turned.size, speed), PEDESTRIAN_SLOW_FACTOR * speed]], axis=-1)
+        return _pedestrian_samples(np.array([speed]), np.array([heading]))[0]
 
     def _vehicle(self, state: np.ndarray, speed: float, heading: float, yaw_rate: float,
                  moving_heading: float | None = None, lane_matches: list | None = None) -> SampleRoutes | None:
         """The agent's samples as routes driven at constant speeds (``drive_paths`` drives them),
         or None when it is on no lane. ``lane_matches``: ``graph.match`` of the agent's position and heading within
         ``LANE_MATCH_DISTANCE_M`` when already made (``match_many`` for all agents at once)."""
+        routes = self._lane_routes(state, speed, heading, moving_heading, lane_matches)
+        if routes is None:
+            return None
+        if routes.join_s_m is not None:
+            routes.paths = join_routes_with_bezier(routes.xy, heading, routes.paths, routes.join_s_m)
+        return self._ranked(routes, speed, heading, yaw_rate)
+
+    def _lane_routes(self, state: np.ndarray, speed: float, heading: float, moving_heading: float | None,
+                     lane_matches: list | None) -> _LaneRoutes | None:
+        """``_vehicle``'s first half: the agent's routes along its lanes, not yet joined from where
+        it is (``_predicted`` joins every agent's at once), or None when it is on no lane."""
         graph = self.context.lane_graph
         xy = state[[StateColumn.X, StateColumn.Y]]
         # The lane that best explains where the agent is, how it points and where it has been
@@ -250,17 +293,21 @@ class PhysicsPredictor(Predictor):
         reach_m = speed * HORIZON_STEPS * STEP_S + 5.0
         join_ahead = max(MIN_JOIN_AHEAD_M, speed * JOIN_AHEAD_S)
         routes = graph.routes_from(best.lane, best.s_m, reach_m + join_ahead, max_routes=12)
+        kept = route_lane_paths(graph, routes, best.s_m)
+        lane_paths = [lane_path for _, lane_path in kept]
+        join_s = None
+        if best.distance_m > 0.2 or best.heading_error_rad > 0.05:  # off the lane centre: joined by a curve
+            join_s = [min(join_ahead, p.length_m) for p in lane_paths]
+        return _LaneRoutes(xy, [route for route, _ in kept], lane_paths, join_s)
+
+    def _ranked(self, routes: _LaneRoutes, speed: float, heading: float, yaw_rate: float) -> SampleRoutes | None:
+        """``_vehicle``'s second half: the agent's (joined) routes ranked, as its samples."""
+        graph = self.context.lane_graph
         # Where the agent is heading in 1 s, from its yaw rate: the ranking reference.
         probe_s = max(speed * 1.0, 2.0)
         expected = heading + yaw_rate * 1.0
-        kept = route_lane_paths(graph, routes, best.s_m)
-        lane_paths = [lane_path for _, lane_path in kept]
-        if best.distance_m > 0.2 or best.heading_error_rad > 0.05:  # off the lane centre: joined by a curve
-            joined = join_routes_with_bezier(xy, heading, lane_paths, [min(join_ahead, p.length_m) for p in lane_paths])
-        else:
-            joined = lane_paths
         ranked = []
-        for (route, _), path in zip(kept, joined):
+        for route, path in zip(routes.routes, routes.paths):
             # The path's heading 1 s and 3 s ahead, against the expected one (both in one call each).
             along, far = _headings_at(path, (min(probe_s, path.length_m), min(3 * probe_s, path.length_m)))
             off_along, off_far = wrap_angle(along - expected), wrap_angle(far - expected - yaw_rate * 2.0)
@@ -310,7 +357,6 @@ class PhysicsPredictor(Predictor):
             at = now[parked]
             out[parked] = _straight(at[:, None, StateColumn.X], at[:, None, StateColumn.Y], at[:, None, StateColumn.HEADING], 0.0)
         straight_rows: list[int] = []
-        straight_samples: list[list] = []  # per straight row: K x (heading, speed)
         driven_rows: list[int] = []  # all K samples driven
         top_rows: list[int] = []  # the top-1 sample driven (``top_only``)
         top_only = top_only.tolist() if top_only is not None else [False] * idx.size
@@ -319,16 +365,29 @@ class PhysicsPredictor(Predictor):
         speed_of: list[np.ndarray] = []
         top_path_of: list[int] = []
         top_speed: list[float] = []
-        for row in np.flatnonzero(~parked).tolist():
-            state = observation.history[idx[row], -1]
-            speed = float(speeds[row])
-            heading = float(state[StateColumn.HEADING])
-            routes = None
+        # Every moving vehicle's and cyclist's lane routes, then all their Bezier joins in one
+        # build (``join_agents_routes_with_bezier``), then each agent's ranking.
+        moving = np.flatnonzero(~parked).tolist()
+        speed_list, heading_list = speeds.tolist(), now[:, StateColumn.HEADING].tolist()
+        lane_routes: dict[int, _LaneRoutes] = {}
+        for row in moving:
             if on_lane_kind[row]:
-                routes = self._vehicle(state, speed, heading, yaw_rates[row], moving_headings[row], lane_matches.get(row))
+                routes = self._lane_routes(now[row], speed_list[row], heading_list[row], moving_headings[row],
+                                           lane_matches.get(row))
+                if routes is not None:
+                    lane_routes[row] = routes
+        to_join = [row for row, routes in lane_routes.items() if routes.join_s_m is not None]
+        if to_join:
+            joined = join_agents_routes_with_bezier(
+                np.array([lane_routes[row].xy for row in to_join]), [heading_list[row] for row in to_join],
+                [lane_routes[row].paths for row in to_join], [lane_routes[row].join_s_m for row in to_join])
+            for row, row_paths in zip(to_join, joined):
+                lane_routes[row].paths = row_paths
+        for row in moving:
+            speed, heading = speed_list[row], heading_list[row]
+            routes = self._ranked(lane_routes[row], speed, heading, yaw_rates[row]) if row in lane_routes else None
             if routes is None:
                 straight_rows.append(row)
-                straight_samples.append(self._pedestrian(speed, heading).tolist())
                 continue
             # Driven below, all agents' routes at once.
             if top_only[row]:
@@ -342,7 +401,7 @@ class PhysicsPredictor(Predictor):
             paths.extend(routes.paths)
         if straight_rows:  # pedestrians and agents on no lane, all at once
             rows = np.array(straight_rows)
-            hv = np.array(straight_samples)  # (R, K, 2)
+            hv = _pedestrian_samples(speeds[rows], now[rows, StateColumn.HEADING])  # (R, K, 2)
             xy = now[rows][:, None, [StateColumn.X, StateColumn.Y]]
             out[rows] = _straight(xy[..., 0], xy[..., 1], hv[..., 0], hv[..., 1])
         if paths:
