@@ -9,25 +9,11 @@ from pathlib import Path as FilePath
 import numpy as np
 import pytest
 
-from p4p_sumo.kinematics import Path, _BezierJoin, cubic_bezier, join_agents_routes_with_bezier, join_routes_with_bezier
+from p4p_sumo.kinematics import Path, _BezierJoin, join_agents_routes_with_bezier, join_routes_with_bezier
 from p4p_sumo.predictors.physics import route_lane_paths
+from tests.test_kinematics import _join_reference as _reference  # the first one-join construction
 
 NET = FilePath(__file__).resolve().parents[1] / "networks" / "58a14cb022464444" / "58a14cb022464444.net.xml"
-
-
-def _reference(position, heading_rad, lane_path, join_s_m):
-    """``join_with_bezier`` as first written: the curve, then the lane's ``sub_path`` at the join."""
-    p1 = np.asarray(position, dtype=np.float64)
-    p4 = lane_path.xy_at(np.array(join_s_m))
-    d = float(np.hypot(*(p4 - p1)))
-    lane_dir = lane_path.heading_at(np.array(join_s_m))
-    p2 = p1 + min(7.0, d / 2.0) * np.array([np.cos(heading_rad), np.sin(heading_rad)])
-    p3 = p4 - (d / 4.0) * np.array([np.cos(lane_dir), np.sin(lane_dir)])
-    curve = cubic_bezier(p1, p2, p3, p4)
-    rest = lane_path.sub_path(join_s_m)
-    limit0 = float(lane_path.speed_limit_at(np.array(join_s_m)))
-    return Path.from_points(np.vstack([curve, rest.points[1:]]),
-                            np.concatenate([np.full(len(curve), limit0), rest.speed_limit_mps[1:]]))
 
 
 def _same(got: Path, want: Path) -> bool:
@@ -105,3 +91,20 @@ def test_pedestrian_samples_of_all_agents_are_the_per_agent_np_r_construction_to
         turned = heading + np.radians(np.array(PEDESTRIAN_TURNS_DEG))
         want = np.stack([np.r_[turned, heading], np.r_[np.full(turned.size, speed), PEDESTRIAN_SLOW_FACTOR * speed]], axis=-1)
         assert samples.tobytes() == want.tobytes()
+
+
+def test_ranking_headings_of_all_paths_at_once_are_heading_at_of_each_to_the_bit(agents):
+    """``_headings_at_many`` of every route path (joined and not) of the agents, at arc lengths
+    before, inside, on a vertex, at the end and past the end of each, against ``heading_at``."""
+    from p4p_sumo.predictors.physics import _headings_at_many
+
+    paths = [p for _, _, lane_paths, _ in agents for p in lane_paths]
+    paths += [p for joined in join_agents_routes_with_bezier(np.array([a[0] for a in agents]), [a[1] for a in agents],
+                                                             [a[2] for a in agents], [a[3] for a in agents])
+              for p in joined]
+    probes = [(-1.0, 0.0, 0.31 * p.length_m, float(p.s_m[len(p.s_m) // 2]), p.length_m, p.length_m + 2.0)
+              for p in paths]
+    got = _headings_at_many(paths, probes)
+    assert len(got) == len(paths) > 400
+    for path, s, headings in zip(paths, probes, got):
+        assert np.array(headings).tobytes() == path.heading_at(np.array(s)).tobytes()

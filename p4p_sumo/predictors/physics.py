@@ -182,19 +182,36 @@ def route_lane_paths(graph, routes: list[list[int]], start_s_m: float) -> list[t
 
 
 def _headings_at(path: Path, s_m: tuple[float, ...]) -> list[float]:
-    """``path.heading_at(np.array(s_m)).tolist()`` of a path of two points or more: the
-    direction (``arctan2``, one element at a time: the same bits as of a whole array) of the
+    """``path.heading_at(np.array(s_m)).tolist()`` of a path of two points or more
+    (``_headings_at_many`` of one path)."""
+    return _headings_at_many([path], [s_m])[0]
+
+
+def _headings_at_many(paths: list[Path], s_m: list[tuple[float, ...]]) -> list[list[float]]:
+    """``path.heading_at(np.array(s)).tolist()`` of each path (two points or more) and its arc
+    lengths ``s``: the direction (``arctan2``: elementwise, the same bits in any batch) of the
     segment holding each arc length, the first segment's before the path and the last one's at
-    its end, worked out for those segments alone in plain floats. The ranking asks two headings
-    of each route path, new every step (the start moves), where ``heading_at`` made the path's
-    whole table of segment headings for them (a tenth of ``_vehicle``'s time)."""
-    last = len(path.points) - 2
-    points = path.points
+    its end, worked out for those segments alone, from their differences in plain floats, with
+    one ``arctan2`` for all paths. The ranking asks two headings of each route path of every
+    agent, new every step (the start moves), where ``heading_at`` made the path's whole table of
+    segment headings for them (a tenth of ``_vehicle``'s time), and one call per path was most
+    of the rest."""
+    dx: list[float] = []
+    dy: list[float] = []
+    for path, s in zip(paths, s_m):
+        last = len(path.points) - 2
+        points = path.points
+        for vertices in path.s_m.searchsorted(s, side="right").tolist():
+            k = min(max(vertices - 1, 0), last)
+            (x0, y0), (x1, y1) = points[k:k + 2].tolist()
+            dx.append(x1 - x0)
+            dy.append(y1 - y0)
+    headings = np.arctan2(np.array(dy), np.array(dx)).tolist()
     out = []
-    for vertices in path.s_m.searchsorted(s_m, side="right").tolist():
-        k = min(max(vertices - 1, 0), last)
-        (x0, y0), (x1, y1) = points[k:k + 2].tolist()
-        out.append(float(np.arctan2(y1 - y0, x1 - x0)))
+    at = 0
+    for s in s_m:
+        out.append(headings[at:at + len(s)])
+        at += len(s)
     return out
 
 
@@ -300,16 +317,25 @@ class PhysicsPredictor(Predictor):
             join_s = [min(join_ahead, p.length_m) for p in lane_paths]
         return _LaneRoutes(xy, [route for route, _ in kept], lane_paths, join_s)
 
-    def _ranked(self, routes: _LaneRoutes, speed: float, heading: float, yaw_rate: float) -> SampleRoutes | None:
-        """``_vehicle``'s second half: the agent's (joined) routes ranked, as its samples."""
+    @staticmethod
+    def _ranking_probes(routes: _LaneRoutes, speed: float) -> list[tuple[float, float]]:
+        """Per path, the arc lengths whose headings the ranking compares: 1 s and 3 s ahead."""
+        probe_s = max(speed * 1.0, 2.0)
+        return [(min(probe_s, path.length_m), min(3 * probe_s, path.length_m)) for path in routes.paths]
+
+    def _ranked(self, routes: _LaneRoutes, speed: float, heading: float, yaw_rate: float,
+                probe_headings: list[list[float]] | None = None) -> SampleRoutes | None:
+        """``_vehicle``'s second half: the agent's (joined) routes ranked, as its samples.
+        ``probe_headings``: ``_headings_at`` of each path at its ``_ranking_probes`` when
+        already made (``_headings_at_many`` for all agents at once)."""
         graph = self.context.lane_graph
         # Where the agent is heading in 1 s, from its yaw rate: the ranking reference.
-        probe_s = max(speed * 1.0, 2.0)
         expected = heading + yaw_rate * 1.0
+        if probe_headings is None:
+            probe_headings = _headings_at_many(routes.paths, self._ranking_probes(routes, speed))
         ranked = []
-        for route, path in zip(routes.routes, routes.paths):
-            # The path's heading 1 s and 3 s ahead, against the expected one (both in one call each).
-            along, far = _headings_at(path, (min(probe_s, path.length_m), min(3 * probe_s, path.length_m)))
+        for route, path, (along, far) in zip(routes.routes, routes.paths, probe_headings):
+            # The path's heading 1 s and 3 s ahead, against the expected one.
             off_along, off_far = wrap_angle(along - expected), wrap_angle(far - expected - yaw_rate * 2.0)
             score = abs(off_along) + 0.5 * abs(off_far)
             ranked.append((score, graph.lane_ids[route[-1]], path))
@@ -383,9 +409,16 @@ class PhysicsPredictor(Predictor):
                 [lane_routes[row].paths for row in to_join], [lane_routes[row].join_s_m for row in to_join])
             for row, row_paths in zip(to_join, joined):
                 lane_routes[row].paths = row_paths
+        # The ranking's headings of every agent's paths, in one pass.
+        probes = {row: self._ranking_probes(routes, speed_list[row]) for row, routes in lane_routes.items()}
+        headings = iter(_headings_at_many([path for routes in lane_routes.values() for path in routes.paths],
+                                          [pair for pairs in probes.values() for pair in pairs]))
+        probe_headings = {row: [next(headings) for _ in pairs] for row, pairs in probes.items()}
         for row in moving:
             speed, heading = speed_list[row], heading_list[row]
-            routes = self._ranked(lane_routes[row], speed, heading, yaw_rates[row]) if row in lane_routes else None
+            routes = None
+            if row in lane_routes:
+                routes = self._ranked(lane_routes[row], speed, heading, yaw_rates[row], probe_headings[row])
             if routes is None:
                 straight_rows.append(row)
                 continue

@@ -270,12 +270,15 @@ class SumoLaneGraph:
             return [self._measured(np.concatenate([head, self._route_rest_after(route, head[-1])])) for route in routes]
         # point_at(lane, start_s) in plain floats, to the bit (np.interp's own steps)
         sx, sy = interp_xy_floats(self.shapes[lane], self._cum_list[lane], start_s, k)
+        # The start point's segment, to the lane's vertex k: the same for every route (all of
+        # them start on this lane), so measured once.
+        tx, ty = self.shapes[lane][k].tolist()
+        segment_0 = np.hypot(tx - sx, ty - sy)  # poly[1] - poly[0]'s, as a difference of the rows
         out = []
         for route in routes:
-            poly, segment, (tx, ty) = self._route_tail(tuple(route), k)
+            poly, segment, _ = self._route_tail(tuple(route), k)
             poly = poly.copy()
             poly[0] = sx, sy
-            segment_0 = np.hypot(tx - sx, ty - sy)  # poly[1] - poly[0]'s, as a difference of the rows
             if segment is None or not segment_0 > 1e-6:
                 out.append(self._measured(poly))
             else:
