@@ -108,3 +108,23 @@ def test_ranking_headings_of_all_paths_at_once_are_heading_at_of_each_to_the_bit
     assert len(got) == len(paths) > 400
     for path, s, headings in zip(paths, probes, got):
         assert np.array(headings).tobytes() == path.heading_at(np.array(s)).tobytes()
+
+
+def test_drive_paths_drives_each_distinct_path_and_speed_once_to_the_bit(agents):
+    """Samples that repeat a (path, speed), out of path order, and speeds 0.0 / -0.0 (alike in
+    value only): each row is ``trajectory_along`` of its own path at its speed, bit for bit."""
+    from p4p_sumo.kinematics import constant_speed_profile, trajectory_along
+    from p4p_sumo.predictors.physics import drive_paths
+
+    paths = [p for _, _, lane_paths, _ in agents[:12] for p in lane_paths]
+    rng = np.random.default_rng(9)
+    path_of = rng.integers(0, len(paths), 60)
+    speeds = rng.choice([0.0, -0.0, 0.4, 6.1, 13.9, 30.0], 60)
+    path_of[:4], speeds[:4] = path_of[0], [6.1, 6.1, 0.0, -0.0]  # repeats, and zeros of both signs
+    got = drive_paths(paths, path_of, speeds)
+    for row, p, v in zip(got, path_of, speeds):
+        s = constant_speed_profile(np.array([v]), paths[p].length_m)
+        want = trajectory_along(paths[p], s, np.where(s < paths[p].length_m, v, 0.0))[0]
+        assert row.tobytes() == want.tobytes()
+    in_order = np.argsort(path_of, kind="stable")
+    assert drive_paths(paths, path_of[in_order], speeds[in_order]).tobytes() == got[in_order].tobytes()

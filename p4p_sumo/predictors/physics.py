@@ -100,12 +100,29 @@ def drive_paths(paths: list[Path], path_of: np.ndarray, speeds_mps: np.ndarray) 
     """``(S, 80, TRAJ_DIM)``: sample i drives ``paths[path_of[i]]`` at the constant speed
     ``speeds_mps[i]``, stopping (speed 0) at its end: ``trajectory_along(path,
     constant_speed_profile(v, L), where(s < L, v, 0))`` to the bit, for every sample of every agent
-    of a step at once (``trajectories_along``)."""
+    of a step at once (``trajectories_along``).
+
+    Each distinct (path, speed) is driven once, in path order, and copied to the samples that
+    ask for it: an agent with one route asks for one of its speed variants twice, and in path
+    order ``trajectories_along`` has no rows to reorder for its per-path lookups. The same
+    elementwise work on the same numbers per row, so the same bits."""
     path_of = np.asarray(path_of, dtype=np.int64)
-    speed = np.asarray(speeds_mps, dtype=np.float64)[:, None]
-    length_of = np.array([path.length_m for path in paths])[path_of][:, None]
+    speeds = np.asarray(speeds_mps, dtype=np.float64)
+    # The speeds' bits, not their values, tell samples apart (-0.0 and 0.0 drive alike only in value).
+    first_of: dict[tuple[int, int], int] = {}
+    sample_of = [first_of.setdefault(key, len(first_of)) for key in zip(path_of.tolist(), speeds.view(np.int64).tolist())]
+    distinct = sorted(first_of, key=lambda key: key[0])  # path order (stable: the order they came in)
+    rank_of = {key: rank for rank, key in enumerate(distinct)}
+    first_rank = [0] * len(distinct)
+    for key, index in first_of.items():
+        first_rank[index] = rank_of[key]
+    rows = np.array([first_rank[i] for i in sample_of], dtype=np.int64)
+    driven_path = np.array([key[0] for key in distinct], dtype=np.int64)
+    speed = np.array([key[1] for key in distinct], dtype=np.int64).view(np.float64)[:, None]
+    length_of = np.array([path.length_m for path in paths])[driven_path][:, None]
     s = np.minimum(speed * HORIZON_TIMES_S, length_of)  # constant_speed_profile
-    return trajectories_along(paths, path_of, s, np.where(s < length_of, speed, 0.0))
+    driven = trajectories_along(paths, driven_path, s, np.where(s < length_of, speed, 0.0))
+    return driven[rows] if len(distinct) < len(sample_of) or bool((rows[1:] < rows[:-1]).any()) else driven
 
 
 def trajectories_along(paths: list[Path], path_of: np.ndarray, s_m: np.ndarray, speed_mps: np.ndarray,
