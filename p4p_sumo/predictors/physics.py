@@ -22,7 +22,7 @@ import numpy as np
 
 from p4p_sumo.scenario import (STEP_S, ObjectType, StateColumn, normalize_angle, normalize_near_range_angles,
                                wrap_angle)
-from p4p_sumo.kinematics import HEADING_LOOKAHEAD_M, Path, join_routes_with_bezier
+from p4p_sumo.kinematics import HEADING_LOOKAHEAD_M, Path, join_agents_routes_with_bezier, join_routes_with_bezier
 from p4p_sumo.sumo.lane_graph import motion_headings
 from p4p_sumo.predictors.base import Prediction, PredictionInput, Predictor
 from p4p_sumo.trajectory import HORIZON_STEPS, HORIZON_TIMES_S, NUM_SAMPLES, TRAJ_DIM, TrajColumn
@@ -63,16 +63,66 @@ class SampleRoutes:
     speed_mps: np.ndarray  # (K,) float
 
 
+@dataclass
+class _LaneRoutes:
+    """An agent's routes along its lanes (``routes``, lane index chains) and their ``paths``,
+    from its position ``xy`` ``(2,)``; ``join_s_m``: where each path is to be joined from the
+    agent by a Bezier (None: it is on its lane's centre line, the paths are driven as they are)."""
+
+    xy: np.ndarray
+    routes: list[list[int]]
+    paths: list[Path]
+    join_s_m: list[float] | None
+
+
+#: The pedestrian rule's heading turns (rad), made once: the same np.radians of the same numbers.
+PEDESTRIAN_TURNS_RAD = np.radians(np.array(PEDESTRIAN_TURNS_DEG))
+
+
+def _pedestrian_samples(speeds: np.ndarray, headings: np.ndarray) -> np.ndarray:
+    """``(R, K, 2)``: the heading (rad) and speed (m/s) of each pedestrian-rule sample of each of
+    ``R`` agents, to be driven straight on (``_straight``): the turned headings at the agent's
+    speed, then its own heading at ``PEDESTRIAN_SLOW_FACTOR`` of it. For every such agent of a
+    step at once (a few numpy calls per agent, ``np.r_``'s set-up among them, cost more than
+    their arithmetic); elementwise, so each agent's the same bits as on its own."""
+    speeds = np.asarray(speeds, dtype=np.float64)
+    headings = np.asarray(headings, dtype=np.float64)
+    turns = PEDESTRIAN_TURNS_RAD.size
+    out = np.empty((speeds.size, turns + 1, 2))
+    out[:, :turns, 0] = headings[:, None] + PEDESTRIAN_TURNS_RAD
+    out[:, turns, 0] = headings
+    out[:, :turns, 1] = speeds[:, None]
+    out[:, turns, 1] = PEDESTRIAN_SLOW_FACTOR * speeds
+    return out
+
+
 def drive_paths(paths: list[Path], path_of: np.ndarray, speeds_mps: np.ndarray) -> np.ndarray:
     """``(S, 80, TRAJ_DIM)``: sample i drives ``paths[path_of[i]]`` at the constant speed
     ``speeds_mps[i]``, stopping (speed 0) at its end: ``trajectory_along(path,
     constant_speed_profile(v, L), where(s < L, v, 0))`` to the bit, for every sample of every agent
-    of a step at once (``trajectories_along``)."""
+    of a step at once (``trajectories_along``).
+
+    Each distinct (path, speed) is driven once, in path order, and copied to the samples that
+    ask for it: an agent with one route asks for one of its speed variants twice, and in path
+    order ``trajectories_along`` has no rows to reorder for its per-path lookups. The same
+    elementwise work on the same numbers per row, so the same bits."""
     path_of = np.asarray(path_of, dtype=np.int64)
-    speed = np.asarray(speeds_mps, dtype=np.float64)[:, None]
-    length_of = np.array([path.length_m for path in paths])[path_of][:, None]
+    speeds = np.asarray(speeds_mps, dtype=np.float64)
+    # The speeds' bits, not their values, tell samples apart (-0.0 and 0.0 drive alike only in value).
+    first_of: dict[tuple[int, int], int] = {}
+    sample_of = [first_of.setdefault(key, len(first_of)) for key in zip(path_of.tolist(), speeds.view(np.int64).tolist())]
+    distinct = sorted(first_of, key=lambda key: key[0])  # path order (stable: the order they came in)
+    rank_of = {key: rank for rank, key in enumerate(distinct)}
+    first_rank = [0] * len(distinct)
+    for key, index in first_of.items():
+        first_rank[index] = rank_of[key]
+    rows = np.array([first_rank[i] for i in sample_of], dtype=np.int64)
+    driven_path = np.array([key[0] for key in distinct], dtype=np.int64)
+    speed = np.array([key[1] for key in distinct], dtype=np.int64).view(np.float64)[:, None]
+    length_of = np.array([path.length_m for path in paths])[driven_path][:, None]
     s = np.minimum(speed * HORIZON_TIMES_S, length_of)  # constant_speed_profile
-    return trajectories_along(paths, path_of, s, np.where(s < length_of, speed, 0.0))
+    driven = trajectories_along(paths, driven_path, s, np.where(s < length_of, speed, 0.0))
+    return driven[rows] if len(distinct) < len(sample_of) or bool((rows[1:] < rows[:-1]).any()) else driven
 
 
 def trajectories_along(paths: list[Path], path_of: np.ndarray, s_m: np.ndarray, speed_mps: np.ndarray,
@@ -149,19 +199,36 @@ def route_lane_paths(graph, routes: list[list[int]], start_s_m: float) -> list[t
 
 
 def _headings_at(path: Path, s_m: tuple[float, ...]) -> list[float]:
-    """``path.heading_at(np.array(s_m)).tolist()`` of a path of two points or more: the
-    direction (``arctan2``, one element at a time: the same bits as of a whole array) of the
+    """``path.heading_at(np.array(s_m)).tolist()`` of a path of two points or more
+    (``_headings_at_many`` of one path)."""
+    return _headings_at_many([path], [s_m])[0]
+
+
+def _headings_at_many(paths: list[Path], s_m: list[tuple[float, ...]]) -> list[list[float]]:
+    """``path.heading_at(np.array(s)).tolist()`` of each path (two points or more) and its arc
+    lengths ``s``: the direction (``arctan2``: elementwise, the same bits in any batch) of the
     segment holding each arc length, the first segment's before the path and the last one's at
-    its end, worked out for those segments alone in plain floats. The ranking asks two headings
-    of each route path, new every step (the start moves), where ``heading_at`` made the path's
-    whole table of segment headings for them (a tenth of ``_vehicle``'s time)."""
-    last = len(path.points) - 2
-    points = path.points
+    its end, worked out for those segments alone, from their differences in plain floats, with
+    one ``arctan2`` for all paths. The ranking asks two headings of each route path of every
+    agent, new every step (the start moves), where ``heading_at`` made the path's whole table of
+    segment headings for them (a tenth of ``_vehicle``'s time), and one call per path was most
+    of the rest."""
+    dx: list[float] = []
+    dy: list[float] = []
+    for path, s in zip(paths, s_m):
+        last = len(path.points) - 2
+        points = path.points
+        for vertices in path.s_m.searchsorted(s, side="right").tolist():
+            k = min(max(vertices - 1, 0), last)
+            (x0, y0), (x1, y1) = points[k:k + 2].tolist()
+            dx.append(x1 - x0)
+            dy.append(y1 - y0)
+    headings = np.arctan2(np.array(dy), np.array(dx)).tolist()
     out = []
-    for vertices in path.s_m.searchsorted(s_m, side="right").tolist():
-        k = min(max(vertices - 1, 0), last)
-        (x0, y0), (x1, y1) = points[k:k + 2].tolist()
-        out.append(float(np.arctan2(y1 - y0, x1 - x0)))
+    at = 0
+    for s in s_m:
+        out.append(headings[at:at + len(s)])
+        at += len(s)
     return out
 
 
@@ -229,14 +296,24 @@ class PhysicsPredictor(Predictor):
     def _pedestrian(speed: float, heading: float) -> np.ndarray:
         """``(K, 2)``: the heading (rad) and speed (m/s) of each sample, driven straight on
         (``_straight``)."""
-        turned = heading + np.radians(np.array(PEDESTRIAN_TURNS_DEG))
-        return np.stack([np.r_[turned, heading], np.r_[np.full(turned.size, speed), PEDESTRIAN_SLOW_FACTOR * speed]], axis=-1)
+        return _pedestrian_samples(np.array([speed]), np.array([heading]))[0]
 
     def _vehicle(self, state: np.ndarray, speed: float, heading: float, yaw_rate: float,
                  moving_heading: float | None = None, lane_matches: list | None = None) -> SampleRoutes | None:
         """The agent's samples as routes driven at constant speeds (``drive_paths`` drives them),
         or None when it is on no lane. ``lane_matches``: ``graph.match`` of the agent's position and heading within
         ``LANE_MATCH_DISTANCE_M`` when already made (``match_many`` for all agents at once)."""
+        routes = self._lane_routes(state, speed, heading, moving_heading, lane_matches)
+        if routes is None:
+            return None
+        if routes.join_s_m is not None:
+            routes.paths = join_routes_with_bezier(routes.xy, heading, routes.paths, routes.join_s_m)
+        return self._ranked(routes, speed, heading, yaw_rate)
+
+    def _lane_routes(self, state: np.ndarray, speed: float, heading: float, moving_heading: float | None,
+                     lane_matches: list | None) -> _LaneRoutes | None:
+        """``_vehicle``'s first half: the agent's routes along its lanes, not yet joined from where
+        it is (``_predicted`` joins every agent's at once), or None when it is on no lane."""
         graph = self.context.lane_graph
         xy = state[[StateColumn.X, StateColumn.Y]]
         # The lane that best explains where the agent is, how it points and where it has been
@@ -250,19 +327,32 @@ class PhysicsPredictor(Predictor):
         reach_m = speed * HORIZON_STEPS * STEP_S + 5.0
         join_ahead = max(MIN_JOIN_AHEAD_M, speed * JOIN_AHEAD_S)
         routes = graph.routes_from(best.lane, best.s_m, reach_m + join_ahead, max_routes=12)
-        # Where the agent is heading in 1 s, from its yaw rate: the ranking reference.
-        probe_s = max(speed * 1.0, 2.0)
-        expected = heading + yaw_rate * 1.0
         kept = route_lane_paths(graph, routes, best.s_m)
         lane_paths = [lane_path for _, lane_path in kept]
+        join_s = None
         if best.distance_m > 0.2 or best.heading_error_rad > 0.05:  # off the lane centre: joined by a curve
-            joined = join_routes_with_bezier(xy, heading, lane_paths, [min(join_ahead, p.length_m) for p in lane_paths])
-        else:
-            joined = lane_paths
+            join_s = [min(join_ahead, p.length_m) for p in lane_paths]
+        return _LaneRoutes(xy, [route for route, _ in kept], lane_paths, join_s)
+
+    @staticmethod
+    def _ranking_probes(routes: _LaneRoutes, speed: float) -> list[tuple[float, float]]:
+        """Per path, the arc lengths whose headings the ranking compares: 1 s and 3 s ahead."""
+        probe_s = max(speed * 1.0, 2.0)
+        return [(min(probe_s, path.length_m), min(3 * probe_s, path.length_m)) for path in routes.paths]
+
+    def _ranked(self, routes: _LaneRoutes, speed: float, heading: float, yaw_rate: float,
+                probe_headings: list[list[float]] | None = None) -> SampleRoutes | None:
+        """``_vehicle``'s second half: the agent's (joined) routes ranked, as its samples.
+        ``probe_headings``: ``_headings_at`` of each path at its ``_ranking_probes`` when
+        already made (``_headings_at_many`` for all agents at once)."""
+        graph = self.context.lane_graph
+        # Where the agent is heading in 1 s, from its yaw rate: the ranking reference.
+        expected = heading + yaw_rate * 1.0
+        if probe_headings is None:
+            probe_headings = _headings_at_many(routes.paths, self._ranking_probes(routes, speed))
         ranked = []
-        for (route, _), path in zip(kept, joined):
-            # The path's heading 1 s and 3 s ahead, against the expected one (both in one call each).
-            along, far = _headings_at(path, (min(probe_s, path.length_m), min(3 * probe_s, path.length_m)))
+        for route, path, (along, far) in zip(routes.routes, routes.paths, probe_headings):
+            # The path's heading 1 s and 3 s ahead, against the expected one.
             off_along, off_far = wrap_angle(along - expected), wrap_angle(far - expected - yaw_rate * 2.0)
             score = abs(off_along) + 0.5 * abs(off_far)
             ranked.append((score, graph.lane_ids[route[-1]], path))
@@ -310,7 +400,6 @@ class PhysicsPredictor(Predictor):
             at = now[parked]
             out[parked] = _straight(at[:, None, StateColumn.X], at[:, None, StateColumn.Y], at[:, None, StateColumn.HEADING], 0.0)
         straight_rows: list[int] = []
-        straight_samples: list[list] = []  # per straight row: K x (heading, speed)
         driven_rows: list[int] = []  # all K samples driven
         top_rows: list[int] = []  # the top-1 sample driven (``top_only``)
         top_only = top_only.tolist() if top_only is not None else [False] * idx.size
@@ -319,16 +408,36 @@ class PhysicsPredictor(Predictor):
         speed_of: list[np.ndarray] = []
         top_path_of: list[int] = []
         top_speed: list[float] = []
-        for row in np.flatnonzero(~parked).tolist():
-            state = observation.history[idx[row], -1]
-            speed = float(speeds[row])
-            heading = float(state[StateColumn.HEADING])
-            routes = None
+        # Every moving vehicle's and cyclist's lane routes, then all their Bezier joins in one
+        # build (``join_agents_routes_with_bezier``), then each agent's ranking.
+        moving = np.flatnonzero(~parked).tolist()
+        speed_list, heading_list = speeds.tolist(), now[:, StateColumn.HEADING].tolist()
+        lane_routes: dict[int, _LaneRoutes] = {}
+        for row in moving:
             if on_lane_kind[row]:
-                routes = self._vehicle(state, speed, heading, yaw_rates[row], moving_headings[row], lane_matches.get(row))
+                routes = self._lane_routes(now[row], speed_list[row], heading_list[row], moving_headings[row],
+                                           lane_matches.get(row))
+                if routes is not None:
+                    lane_routes[row] = routes
+        to_join = [row for row, routes in lane_routes.items() if routes.join_s_m is not None]
+        if to_join:
+            joined = join_agents_routes_with_bezier(
+                np.array([lane_routes[row].xy for row in to_join]), [heading_list[row] for row in to_join],
+                [lane_routes[row].paths for row in to_join], [lane_routes[row].join_s_m for row in to_join])
+            for row, row_paths in zip(to_join, joined):
+                lane_routes[row].paths = row_paths
+        # The ranking's headings of every agent's paths, in one pass.
+        probes = {row: self._ranking_probes(routes, speed_list[row]) for row, routes in lane_routes.items()}
+        headings = iter(_headings_at_many([path for routes in lane_routes.values() for path in routes.paths],
+                                          [pair for pairs in probes.values() for pair in pairs]))
+        probe_headings = {row: [next(headings) for _ in pairs] for row, pairs in probes.items()}
+        for row in moving:
+            speed, heading = speed_list[row], heading_list[row]
+            routes = None
+            if row in lane_routes:
+                routes = self._ranked(lane_routes[row], speed, heading, yaw_rates[row], probe_headings[row])
             if routes is None:
                 straight_rows.append(row)
-                straight_samples.append(self._pedestrian(speed, heading).tolist())
                 continue
             # Driven below, all agents' routes at once.
             if top_only[row]:
@@ -342,7 +451,7 @@ class PhysicsPredictor(Predictor):
             paths.extend(routes.paths)
         if straight_rows:  # pedestrians and agents on no lane, all at once
             rows = np.array(straight_rows)
-            hv = np.array(straight_samples)  # (R, K, 2)
+            hv = _pedestrian_samples(speeds[rows], now[rows, StateColumn.HEADING])  # (R, K, 2)
             xy = now[rows][:, None, [StateColumn.X, StateColumn.Y]]
             out[rows] = _straight(xy[..., 0], xy[..., 1], hv[..., 0], hv[..., 1])
         if paths:
