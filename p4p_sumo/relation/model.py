@@ -39,6 +39,7 @@ from p4p_sumo.process.torch_inference import torch_inference
 from p4p_sumo.models import WEIGHTS_DIR
 from p4p_sumo.models.scene_features import FeatureConfig, LaneMap, build_scene
 from p4p_sumo.models.scene_net import SceneNet, SceneNetConfig
+from p4p_sumo.models.vectornet import FIRST_ROWS
 from p4p_sumo.models.weights_file import read_weights_file, restore_net, write_weights_file
 from p4p_sumo.relation.features import SceneBatch, collate
 
@@ -74,15 +75,31 @@ class RelationNet(SceneNet):
         h = config.hidden_size
         self.head = nn.Sequential(nn.Linear(2 * h, h), nn.LayerNorm(h), nn.ReLU(), nn.Linear(h, 2))
 
-    def forward(self, vectors, vector_mask, polyline_mask, pair_scene, pair_target_slot) -> torch.Tensor:
-        """``(n, 2)`` logits (pass, yield) for the ``n`` (scene, target slot) queries."""
-        encoded = self.encoder(vectors, vector_mask, polyline_mask)  # (B, P, H)
+    def forward(self, vectors, vector_mask, polyline_mask, pair_scene, pair_target_slot,
+                first_rows: int | None = None) -> torch.Tensor:
+        """``(n, 2)`` logits (pass, yield) for the ``n`` (scene, target slot) queries.
+        ``first_rows``: the encoder's last global layer computes only the first that many
+        polylines of each scene (``VectorNetEncoder.forward``); every queried slot must lie
+        among them."""
+        encoded = self.encoder(vectors, vector_mask, polyline_mask, first_rows=first_rows)  # (B, P or rows, H)
         ego = encoded[pair_scene, 0]
         target = encoded[pair_scene, pair_target_slot]
         return self.head(torch.cat([ego, target], dim=-1))
 
     def forward_batch(self, batch: SceneBatch, device: torch.device | str = "cpu") -> torch.Tensor:
-        return self(*batch_tensors(batch, device))
+        """``forward`` of ``batch`` (inference). The head reads the ego (slot 0) and the targets,
+        which ``build_scene`` puts right after it, so the last global layer computes only the
+        first ``query_rows(batch)`` polylines (a busy scene's 96 become 16): the same bits as
+        the full encoding's rows (``vectornet.FIRST_ROWS``; ``tests/test_relation_rows.py``)."""
+        return self(*batch_tensors(batch, device), first_rows=query_rows(batch))
+
+
+def query_rows(batch: SceneBatch) -> int:
+    """How many leading polylines per scene the head of ``batch``'s queries reads: through the
+    highest target slot, and at least ``FIRST_ROWS`` (below that many rows a product can round
+    differently)."""
+    top = int(batch.pair_target_slot.max()) + 1 if batch.pair_target_slot.size else 1
+    return max(FIRST_ROWS, top)
 
 
 def batch_tensors(batch: SceneBatch, device) -> tuple[torch.Tensor, ...]:
