@@ -118,6 +118,33 @@ def to_world_frame(local_xy: np.ndarray, origin_xy: np.ndarray, heading_rad: np.
 # --------------------------------------------------------------------------------------------
 
 
+#: Lane points are tested for reach in blocks of this many consecutive (map order) points, the
+#: blocks whose bounding box is out of an agent's reach or behind it skipped (``lane_candidates``).
+CANDIDATE_BLOCK = 32
+#: A block is skipped only when it is further out than this (far above the round-off of either test).
+_CANDIDATE_BLOCK_MARGIN_M = 1.0
+
+
+@dataclass(frozen=True)
+class CandidateBlocks:
+    """A ``CandidateMap``'s points in blocks of ``CANDIDATE_BLOCK`` consecutive points (the last
+    padded with NaN, which no test passes) and each block's bounding box: made once per map."""
+
+    x: np.ndarray  # (K, B) float64
+    y: np.ndarray  # (K, B) float64
+    lo: np.ndarray  # (K, 2) the block's smallest x, y
+    hi: np.ndarray  # (K, 2) its largest
+
+    @classmethod
+    def from_points(cls, points_xy: np.ndarray, block: int = CANDIDATE_BLOCK) -> "CandidateBlocks":
+        k = -(-points_xy.shape[0] // block)
+        padded = np.full((k * block, 2), np.nan)
+        padded[: points_xy.shape[0]] = points_xy
+        padded = padded.reshape(k, block, 2)
+        return cls(np.ascontiguousarray(padded[..., 0]), np.ascontiguousarray(padded[..., 1]),
+                   np.nanmin(padded, axis=1), np.nanmax(padded, axis=1))
+
+
 @dataclass(frozen=True)
 class CandidateMap:
     """All lane centre-line points at ``spacing_m`` (world frame), built once per map."""
@@ -142,6 +169,11 @@ class CandidateMap:
 
     def __len__(self) -> int:
         return int(self.points_xy.shape[0])
+
+    @functools.cached_property
+    def blocks(self) -> CandidateBlocks:
+        """The points in blocks with their bounding boxes (``lane_candidates``), made at first use."""
+        return CandidateBlocks.from_points(self.points_xy)
 
 
 def reach_m(speed_mps: np.ndarray, config: TrajectoryFeatureConfig) -> np.ndarray:
@@ -181,44 +213,56 @@ def thin_to_cap_per_agent(owner: np.ndarray, points_xy: np.ndarray, num_agents: 
     Why: one ``np.unique`` and a dozen small numpy calls per agent were a third of a step's
     batch building (``build_agent_batch``); here each cell size tried is one sort over all the
     agents still over the cap. The same cells (the same float arithmetic), the same first point
-    per cell, the same fall-back to the first ``cap`` points (``tests/test_tnt.py``)."""
+    per cell, the same fall-back to the first ``cap`` points (``tests/test_tnt.py``).
+
+    Cost: a handful of passes over the points per cell size tried (mostly one: lane points are
+    nearly one-dimensional). A cell's key ``floor(x / cell) * 1_000_003 + floor(y / cell)`` is
+    formed in float64, exact (whole numbers far below 2**53 for any point in reach), and made an
+    integer, offset by agent, only at the first point of each run of equal keys, the points the
+    sort sees (a third to a tenth of them)."""
     counts = np.bincount(owner, minlength=num_agents)
-    keep = np.ones(owner.size, dtype=bool)
+    agent_first = np.cumsum(counts) - counts
     x, y = points_xy[:, 0], points_xy[:, 1]
     factor = np.maximum(2, -(-counts // cap))  # thin_to_cap's first cell size, in spacings
     pending = counts > cap
+    keep = ~pending[owner]  # agents under the cap keep every point; the others' kept points are set below
     while pending.any():
         last = pending & (factor > 64)  # no cell size up to 64 fits: the first ``cap`` points
         if last.any():
-            rank = np.arange(owner.size) - (np.cumsum(counts) - counts)[owner]
-            keep[last[owner]] = rank[last[owner]] < cap
+            rank = np.arange(owner.size) - agent_first[owner]
+            mine = last[owner]
+            keep[mine] = rank[mine] < cap
             pending &= ~last
             continue
-        rows = np.flatnonzero(pending[owner])
-        own = owner[rows]
-        # Column by column: numpy divides an (R, 2) array by an (R, 1) one several times slower
-        # than two (R,) arrays by an (R,) one, and gathers rows of a 1-D array faster too.
-        cell_m = factor[own] * spacing_m
-        key = np.floor(x[rows] / cell_m).astype(np.int64)
+        if pending.all():  # (the usual first pass: no gathers)
+            rows, px, py = None, x, y
+        else:
+            rows = np.flatnonzero(pending[owner])  # the pending agents' points, agent by agent
+            px, py = x[rows], y[rows]
+        counts_here = counts[pending]
+        cell_m = np.repeat(factor[pending] * spacing_m, counts_here)  # each point's agent's cell side
+        cell_y = py / cell_m
+        key = np.divide(px, cell_m, out=cell_m)
+        np.floor(key, out=key)
         key *= 1_000_003
-        key += np.floor(y[rows] / cell_m).astype(np.int64)  # thin_to_cap's cell key
-        key -= key.min()
-        key += own * (int(key.max()) + 1)  # one key per (agent, cell), agents apart
+        key += np.floor(cell_y, out=cell_y)  # thin_to_cap's cell key (exact whole numbers)
         # Lane points come in map order, so consecutive points mostly share a cell: a cell's
-        # first point is the first of a run of equal keys, and only the runs' first points
-        # are sorted (a third to a tenth of the points).
-        run = np.ones(rows.size, dtype=bool)
+        # first point is the first of a run of equal keys (a run ends at its agent's last point
+        # too), and only the runs' first points are sorted.
+        run = np.ones(key.size, dtype=bool)
         np.not_equal(key[1:], key[:-1], out=run[1:])
-        starts = np.flatnonzero(run)
-        key = key[starts]
-        order = np.argsort(key, kind="stable")  # a cell's first point comes first
-        key = key[order]
+        run[np.cumsum(counts_here) - counts_here] = True  # (a pending agent has points)
+        run_first = np.flatnonzero(run)
+        starts = run_first if rows is None else rows[run_first]  # the runs' first points, rows of ``points_xy``
+        start_key = key[run_first].astype(np.int64)
+        start_key -= start_key.min()
+        start_key += owner[starts] * (int(start_key.max()) + 1)  # one key per (agent, cell), agents apart
+        order = np.argsort(start_key, kind="stable")  # a cell's first point comes first
+        start_key = start_key[order]
         new_cell = np.ones(starts.size, dtype=bool)
-        np.not_equal(key[1:], key[:-1], out=new_cell[1:])
-        first = rows[starts[order[new_cell]]]
+        np.not_equal(start_key[1:], start_key[:-1], out=new_cell[1:])
+        first = starts[order[new_cell]]
         fits = pending & (np.bincount(owner[first], minlength=num_agents) <= cap)
-        done = fits[owner]
-        keep[done] = False
         keep[first[fits[owner[first]]]] = True
         pending &= ~fits
         factor[pending] += 1
@@ -229,28 +273,50 @@ def lane_candidates(candidate_map: CandidateMap, origin_xy: np.ndarray, heading_
                     speed_mps: np.ndarray, config: TrajectoryFeatureConfig) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Every agent's lane candidates: the lane points in reach (thinned when too many), agent
     frame, metres, as flat ``owner`` (non-decreasing agent index), ``x`` and ``y`` float64 arrays.
-    An agent's points depend on its own origin, heading and speed alone (``FrameMemo``)."""
+    An agent's points depend on its own origin, heading and speed alone (``FrameMemo``).
+
+    Cost: the points are tested block by block (``CandidateBlocks``): a block whose bounding box
+    is beyond an agent's reach, or wholly behind it, by more than a margin cannot hold a point in
+    its reach, and is skipped for it (a quarter to two fifths of the (agent, point) pairs on the
+    busy and WOMD maps, almost all behind the agent); the points of the other blocks get the elementwise arithmetic every
+    point got (``dx``, ``dy``, the rotation of ``frame_rotations``, the squared distance), so the
+    points in reach are the same, in map order, with the same coordinates; the frame's ``x`` is
+    computed for those alone."""
     n = origin_xy.shape[0]
     if len(candidate_map) == 0 or n == 0:
         return np.zeros(0, dtype=np.int64), np.zeros(0), np.zeros(0)
-    # The rotation of ``frame_rotations`` written out: (N, L) arithmetic, no (N, L, 2) copies;
-    # c dx - s dy, s dx + c dy and dx dx + dy dy with the sums in place (one product scratch).
-    dx = candidate_map.points_xy[None, :, 0] - origin_xy[:, 0, None]
-    dy = candidate_map.points_xy[None, :, 1] - origin_xy[:, 1, None]
+    blocks = candidate_map.blocks
     a = np.pi / 2.0 - np.asarray(heading_rad, dtype=np.float64)
-    c, s = np.cos(a)[:, None], np.sin(a)[:, None]
+    cos_a, sin_a = np.cos(a), np.sin(a)
+    reach = reach_m(speed_mps, config)
+    ox, oy = origin_xy[:, 0], origin_xy[:, 1]
+    # (agent, block) pairs that may hold a point in reach: the box's distance, and its furthest
+    # extent ahead along the agent's +y (the frame's y is linear: its largest value is at a corner).
+    gap_x = np.maximum(np.maximum(blocks.lo[None, :, 0] - ox[:, None], ox[:, None] - blocks.hi[None, :, 0]), 0.0)
+    gap_y = np.maximum(np.maximum(blocks.lo[None, :, 1] - oy[:, None], oy[:, None] - blocks.hi[None, :, 1]), 0.0)
+    near = gap_x * gap_x + gap_y * gap_y <= ((reach + _CANDIDATE_BLOCK_MARGIN_M) ** 2)[:, None]
+    ahead_x = np.where(sin_a[:, None] > 0, blocks.hi[None, :, 0], blocks.lo[None, :, 0]) - ox[:, None]
+    ahead_y = np.where(cos_a[:, None] > 0, blocks.hi[None, :, 1], blocks.lo[None, :, 1]) - oy[:, None]
+    near &= sin_a[:, None] * ahead_x + cos_a[:, None] * ahead_y >= -config.behind_limit_m - _CANDIDATE_BLOCK_MARGIN_M
+    agent, block = np.nonzero(near)  # agent by agent, blocks in map order
+    c, s = cos_a[agent, None], sin_a[agent, None]
+    dx = blocks.x[block]
+    dx -= ox[agent, None]
+    dy = blocks.y[block]
+    dy -= oy[agent, None]
     product = np.empty_like(dx)
-    local_x = c * dx
-    local_x -= np.multiply(s, dy, out=product)
     local_y = s * dx
     local_y += np.multiply(c, dy, out=product)
     dist2 = dx * dx
     dist2 += np.multiply(dy, dy, out=product)  # no square root: compared with reach squared
-    ok = dist2 <= (reach_m(speed_mps, config) ** 2)[:, None]
+    ok = dist2 <= (reach**2)[agent, None]  # (NaN padding: False)
     ok &= local_y >= -config.behind_limit_m
     flat = np.flatnonzero(ok)  # agent by agent, each in map order
-    owner = flat // ok.shape[1]
-    lane_x, lane_y = local_x.ravel()[flat], local_y.ravel()[flat]
+    owner = agent[flat // dx.shape[1]]
+    dx, dy = dx.ravel()[flat], dy.ravel()[flat]
+    lane_x = cos_a[owner] * dx
+    lane_x -= sin_a[owner] * dy
+    lane_y = local_y.ravel()[flat]
     keep = thin_to_cap_per_agent(owner, np.stack([lane_x, lane_y], axis=-1), n, config.lane_candidate_spacing_m,
                                  config.max_lane_candidates)
     kept = np.flatnonzero(keep)  # one index array for the three takes (a boolean mask is scanned each time)
@@ -406,7 +472,26 @@ _BOX_MARGIN_M = 1.0
 _MEASURE_ALL_SHARE = 0.5
 
 
-def nearest_point_distances(points_xy: np.ndarray, origin_xy: np.ndarray, radius_m: float) -> np.ndarray:
+@dataclass(frozen=True)
+class ChunkGeometry:
+    """A lane map's chunk points ``(C, V+1, 2)`` as contiguous ``x`` and ``y`` ``(C, V+1)`` arrays
+    (gathered rows and elementwise arithmetic on them run faster than on strided pairs; the same
+    values) and each chunk's bounding box ``lo`` / ``hi`` ``(C, 2)``: the same for every step on
+    a map, so ``FrameMemo`` makes it once (``nearest_point_distances``, ``lane_vectors``)."""
+
+    x: np.ndarray
+    y: np.ndarray
+    lo: np.ndarray
+    hi: np.ndarray
+
+    @classmethod
+    def of(cls, points_xy: np.ndarray) -> "ChunkGeometry":
+        return cls(np.ascontiguousarray(points_xy[..., 0]), np.ascontiguousarray(points_xy[..., 1]),
+                   points_xy.min(axis=1), points_xy.max(axis=1))
+
+
+def nearest_point_distances(points_xy: np.ndarray, origin_xy: np.ndarray, radius_m: float,
+                            geometry: ChunkGeometry | None = None) -> np.ndarray:
     """``(N, C)``: the distance from each origin ``(N, 2)`` to the nearest of each chunk's points
     ``(C, V+1, 2)`` (``hypot``, then the minimum over the chunk), ``inf`` where the chunk's
     bounding box is further than ``radius_m`` (+ a margin): exactly the distances of measuring
@@ -415,40 +500,44 @@ def nearest_point_distances(points_xy: np.ndarray, origin_xy: np.ndarray, radius
 
     Why: in an agent's map radius lie a fraction of a map's chunks; measuring every point of
     every chunk (``hypot`` is some 10 ns an element) was a fifth of a step's batch building on
-    the larger bundled maps."""
+    the larger bundled maps. ``geometry``: ``ChunkGeometry.of(points_xy)``, when kept."""
     n, c = origin_xy.shape[0], points_xy.shape[0]
-    lo, hi = points_xy.min(axis=1), points_xy.max(axis=1)  # (C, 2)
+    g = ChunkGeometry.of(points_xy) if geometry is None else geometry
+    lo, hi = g.lo, g.hi  # (C, 2)
     ox, oy = origin_xy[:, 0, None], origin_xy[:, 1, None]
     gap_x = np.maximum(np.maximum(lo[None, :, 0] - ox, ox - hi[None, :, 0]), 0.0)
     gap_y = np.maximum(np.maximum(lo[None, :, 1] - oy, oy - hi[None, :, 1]), 0.0)
     near_box = gap_x * gap_x + gap_y * gap_y <= (radius_m + _BOX_MARGIN_M) ** 2
     agent, chunk = np.nonzero(near_box)
     if agent.size > _MEASURE_ALL_SHARE * near_box.size:  # most chunks near (a small map): measure all, no gathers
-        return np.hypot(points_xy[None, :, :, 0] - origin_xy[:, None, None, 0],
-                        points_xy[None, :, :, 1] - origin_xy[:, None, None, 1]).min(axis=2)
+        return np.hypot(g.x[None] - origin_xy[:, None, None, 0], g.y[None] - origin_xy[:, None, None, 1]).min(axis=2)
     out = np.full((n, c), np.inf)
-    near = points_xy[chunk]  # (R, V+1, 2)
-    out[agent, chunk] = np.hypot(near[..., 0] - origin_xy[agent, 0, None], near[..., 1] - origin_xy[agent, 1, None]).min(axis=1)
+    near_x, near_y = g.x[chunk], g.y[chunk]  # (R, V+1)
+    near_x -= origin_xy[agent, 0, None]
+    near_y -= origin_xy[agent, 1, None]
+    out[agent, chunk] = np.hypot(near_x, near_y).min(axis=1)
     return out
 
 
 def lane_vectors(lane_map: LaneMap, origin_xy: np.ndarray, cos_a: np.ndarray, sin_a: np.ndarray,
-                 sc: FeatureConfig) -> tuple[np.ndarray, np.ndarray]:
+                 sc: FeatureConfig, geometry: ChunkGeometry | None = None) -> tuple[np.ndarray, np.ndarray]:
     """The lane slots of every agent's scene: its ``max_map_polylines`` nearest chunks (by their
     nearest point) within the map radius, in its frame (``cos_a`` / ``sin_a`` of pi/2 - heading):
     ``(N, K, V, VECTOR_DIM)`` float32 and ``(N, K, V)`` bool. An agent's rows depend on its own
-    origin and heading alone (``FrameMemo``)."""
+    origin and heading alone (``FrameMemo``). ``geometry``: ``ChunkGeometry.of(lane_map.points)``,
+    when kept. The nearest chunks are ``first_of_stable_argsort``'s, the stable sort's first ``K``."""
     n, v = origin_xy.shape[0], sc.vectors_per_polyline
     if not (len(lane_map) and sc.max_map_polylines):
         return np.zeros((n, 0, v, VECTOR_DIM), dtype=np.float32), np.zeros((n, 0, v), dtype=bool)
     c, s = cos_a[:, None, None], sin_a[:, None, None]
     ps = sc.position_scale_m
     pts = lane_map.points  # (C, V+1, 2)
-    dc = nearest_point_distances(pts, origin_xy, sc.map_radius_m)
+    g = ChunkGeometry.of(pts) if geometry is None else geometry
+    dc = nearest_point_distances(pts, origin_xy, sc.map_radius_m, g)
     dc[dc > sc.map_radius_m] = np.inf
-    chunks = np.argsort(dc, axis=1, kind="stable")[:, : sc.max_map_polylines]  # (N, K)
+    chunks = first_of_stable_argsort(dc, sc.max_map_polylines)  # (N, K)
     chunk_real = np.isfinite(np.take_along_axis(dc, chunks, axis=1))
-    wx, wy = pts[chunks][..., 0] - origin_xy[:, 0, None, None], pts[chunks][..., 1] - origin_xy[:, 1, None, None]
+    wx, wy = g.x[chunks] - origin_xy[:, 0, None, None], g.y[chunks] - origin_xy[:, 1, None, None]
     lx, ly = c * wx - s * wy, s * wx + c * wy  # the rotation of ``frame_rotations``
     sx, sy = lx[..., 1:] - lx[..., :-1], ly[..., 1:] - ly[..., :-1]
     norm = np.maximum(np.hypot(sx, sy), 1e-9)
@@ -480,6 +569,7 @@ class FrameMemo:
     def __init__(self) -> None:
         self._entries: dict[bytes, int] = {}  # an agent's four numbers -> its row in the last step's arrays
         self._built_with: tuple = ()
+        self._geometry: ChunkGeometry | None = None  # of the map it was built with
         self._last: tuple = ()  # the last step's lanes, lane mask, lane x, lane y, per-agent first point and count
 
     def frame_parts(self, lane_map: LaneMap, candidate_map: CandidateMap, origin_xy: np.ndarray,
@@ -495,13 +585,15 @@ class FrameMemo:
         if not (len(self._built_with) == 3 and self._built_with[0] is lane_map and self._built_with[1] is candidate_map
                 and self._built_with[2] == config):
             self._entries, self._built_with = {}, (lane_map, candidate_map, config)
+            self._geometry = ChunkGeometry.of(lane_map.points) if len(lane_map) else None
         keys = np.stack([origin_xy[:, 0], origin_xy[:, 1], heading_rad, speed_mps], axis=1)
         keys = [row.tobytes() for row in keys]
         entries = self._entries
         prev = np.array([entries.get(k, -1) for k in keys], dtype=np.int64)
         new = prev < 0
         fresh = np.flatnonzero(new)
-        lanes_new, mask_new = lane_vectors(lane_map, origin_xy[fresh], cos_a[fresh], sin_a[fresh], config.scene_config())
+        lanes_new, mask_new = lane_vectors(lane_map, origin_xy[fresh], cos_a[fresh], sin_a[fresh], config.scene_config(),
+                                           self._geometry)
         owner, lane_x, lane_y = lane_candidates(candidate_map, origin_xy[fresh], heading_rad[fresh], speed_mps[fresh], config)
         if fresh.size == n:
             lanes, lane_mask = lanes_new, mask_new
