@@ -23,7 +23,7 @@ import numpy as np
 from p4p_sumo.scenario import (STEP_S, ObjectType, StateColumn, normalize_angle, normalize_near_range_angles,
                                wrap_angle)
 from p4p_sumo.kinematics import HEADING_LOOKAHEAD_M, Path, join_agents_routes_with_bezier, join_routes_with_bezier
-from p4p_sumo.sumo.lane_graph import motion_headings
+from p4p_sumo.sumo.lane_graph import LaneMatch, motion_headings
 from p4p_sumo.predictors.base import Prediction, PredictionInput, Predictor
 from p4p_sumo.trajectory import HORIZON_STEPS, HORIZON_TIMES_S, NUM_SAMPLES, TRAJ_DIM, TrajColumn
 
@@ -50,6 +50,22 @@ def _straight(x, y, heading, speed) -> np.ndarray:
     out[..., TrajColumn.Y] = y + speed * HORIZON_TIMES_S * np.sin(heading)
     out[..., TrajColumn.HEADING] = normalize_near_range_angles(heading)
     out[..., TrajColumn.SPEED] = speed
+    return out
+
+
+def _standing(state: np.ndarray) -> np.ndarray:
+    """``(P, TRAJ_DIM)``: the one row that every step of ``_straight(x, y, heading, 0.0)`` is, of
+    each of ``P`` agents' states ``(P, STATE_DIM)``: at speed 0 the displacement ``(0.0 * t) *
+    cos(heading)`` is ``0.0 * cos(heading)`` at every (positive) time ``t``, so the same sums to
+    the bit, made once per agent and broadcast over its samples and steps (building all 80 steps
+    first and copying them to the K samples was a twelfth of the physics generator's time on a
+    busy scene, two thirds of whose agents are parked)."""
+    heading = state[:, StateColumn.HEADING]
+    out = np.empty((len(state), TRAJ_DIM))
+    out[:, TrajColumn.X] = state[:, StateColumn.X] + 0.0 * np.cos(heading)
+    out[:, TrajColumn.Y] = state[:, StateColumn.Y] + 0.0 * np.sin(heading)
+    out[:, TrajColumn.HEADING] = normalize_near_range_angles(heading)
+    out[:, TrajColumn.SPEED] = 0.0
     return out
 
 
@@ -192,10 +208,71 @@ def trajectories_along(paths: list[Path], path_of: np.ndarray, s_m: np.ndarray, 
 def route_lane_paths(graph, routes: list[list[int]], start_s_m: float) -> list[tuple[list[int], Path]]:
     """``(route, path)`` of each of ``routes`` (``graph.routes_from`` of one position) whose
     polyline from ``start_s_m`` on is at least 0.5 m long (a shorter one has no direction to
-    follow), in their order."""
+    follow), in their order (``route_lane_paths_many`` of one position)."""
+    return route_lane_paths_many(graph, [(routes, start_s_m)])[0]
+
+
+def route_lane_paths_many(graph, starts: list[tuple[list[int], float]]) -> list[list[tuple[list[int], Path]]]:
+    """``route_lane_paths(graph, routes, start_s_m)`` of each ``(routes, start_s_m)`` (every
+    agent of a step), to the bit: the routes' kept polylines (``graph.route_tails``) laid side by
+    side in zero-padded rows, their start points and first segments set in one go, and every
+    route's arc lengths from one ``np.add.accumulate`` along the rows, each path's arrays views
+    of its row (per route, copying and measuring its polyline was a sixth of the physics
+    generator's time on a busy scene). An accumulate is a running sum along each row whatever
+    the rows beside it, so each row's the same sums as ``_arc_lengths`` of the route alone. A
+    start that ``route_tails`` cannot cut, and a route with a repeated point, take the
+    per-route path (``measured_route_polylines``)."""
+    out: list[list[tuple[list[int], Path | None]]] = []
+    tails: list[np.ndarray] = []
+    segments: list[np.ndarray] = []
+    heads: list[tuple[float, float, float]] = []  # per batched route: start x, y, first segment
+    slots: list[tuple[int, int]] = []  # per batched route: (position, route) in ``out``
+    for routes, start_s_m in starts:
+        parts = graph.route_tails(routes, start_s_m)
+        if parts is None:
+            out.append(_measured_lane_paths(routes, graph.measured_route_polylines(routes, start_s_m)))
+            continue
+        (sx, sy), segment_0, kept = parts
+        mine: list[tuple[list[int], Path | None]] = []
+        for route, (tail, segment) in zip(routes, kept):
+            if segment is None or not segment_0 > 1e-6:  # a point to drop: measured on its own
+                poly = tail.copy()
+                poly[0] = sx, sy
+                mine.extend(_measured_lane_paths([route], [graph._measured(poly)]))
+                continue
+            slots.append((len(out), len(mine)))
+            mine.append((route, None))
+            tails.append(tail)
+            segments.append(segment)
+            heads.append((sx, sy, segment_0))
+        out.append(mine)
+    if tails:
+        num_points = np.array([len(tail) for tail in tails])
+        width = int(num_points.max())
+        points = np.zeros((len(tails), width, 2))
+        points[np.arange(width) < num_points[:, None]] = np.concatenate(tails)
+        head = np.array(heads)
+        points[:, 0] = head[:, :2]
+        gaps = np.zeros((len(tails), width - 1))
+        gaps[np.arange(width - 1) < num_points[:, None] - 1] = np.concatenate(segments)
+        gaps[:, 0] = head[:, 2]
+        arc = np.empty((len(tails), width))
+        arc[:, 0] = 0.0
+        np.add.accumulate(gaps, axis=1, out=arc[:, 1:])
+        limits = np.full((len(tails), width), 1.0)
+        for row, ((at, index), n, length) in enumerate(zip(slots, num_points.tolist(), arc[np.arange(len(tails)), num_points - 1].tolist())):
+            route = out[at][index][0]
+            out[at][index] = (route, None if length < 0.5 else Path(points[row, :n], arc[row, :n], limits[row, :n]))
+    return [[(route, path) for route, path in mine if path is not None] for mine in out]
+
+
+def _measured_lane_paths(routes: list[list[int]], measured: list[tuple[np.ndarray, np.ndarray | None]]
+                         ) -> list[tuple[list[int], Path | None]]:
+    """``(route, path)`` of each route's ``measured_route_polylines`` entry, the path None where
+    it is shorter than 0.5 m."""
     paths = (Path.from_points(polyline, 1.0) if segment is None else Path.from_measured_points(polyline, segment, 1.0)
-             for polyline, segment in graph.measured_route_polylines(routes, start_s_m))
-    return [(route, path) for route, path in zip(routes, paths) if not path.length_m < 0.5]
+             for polyline, segment in measured)
+    return [(route, None if path.length_m < 0.5 else path) for route, path in zip(routes, paths)]
 
 
 def _headings_at(path: Path, s_m: tuple[float, ...]) -> list[float]:
@@ -323,14 +400,25 @@ class PhysicsPredictor(Predictor):
         matches = graph.best_start_lanes(lane_matches, moving_heading)
         if not matches:
             return None
-        best = matches[0]
+        routes = self._start_routes(matches[0], speed)
+        return self._routes_along_lanes(xy, matches[0], speed, route_lane_paths(graph, routes, matches[0].s_m))
+
+    def _start_routes(self, start: LaneMatch, speed: float) -> list[list[int]]:
+        """The lane chains out of the agent's start lane ``start`` long enough for its horizon
+        and the join ahead (``_lane_routes``)."""
         reach_m = speed * HORIZON_STEPS * STEP_S + 5.0
         join_ahead = max(MIN_JOIN_AHEAD_M, speed * JOIN_AHEAD_S)
-        routes = graph.routes_from(best.lane, best.s_m, reach_m + join_ahead, max_routes=12)
-        kept = route_lane_paths(graph, routes, best.s_m)
+        return self.context.lane_graph.routes_from(start.lane, start.s_m, reach_m + join_ahead, max_routes=12)
+
+    @staticmethod
+    def _routes_along_lanes(xy: np.ndarray, start: LaneMatch, speed: float,
+                            kept: list[tuple[list[int], Path]]) -> _LaneRoutes:
+        """``_lane_routes``' answer from the agent's start lane and its kept ``(route, path)``
+        (``route_lane_paths`` of its ``_start_routes``)."""
         lane_paths = [lane_path for _, lane_path in kept]
         join_s = None
-        if best.distance_m > 0.2 or best.heading_error_rad > 0.05:  # off the lane centre: joined by a curve
+        if start.distance_m > 0.2 or start.heading_error_rad > 0.05:  # off the lane centre: joined by a curve
+            join_ahead = max(MIN_JOIN_AHEAD_M, speed * JOIN_AHEAD_S)
             join_s = [min(join_ahead, p.length_m) for p in lane_paths]
         return _LaneRoutes(xy, [route for route, _ in kept], lane_paths, join_s)
 
@@ -382,14 +470,10 @@ class PhysicsPredictor(Predictor):
         out = np.empty((idx.size, NUM_SAMPLES, HORIZON_STEPS, TRAJ_DIM))
         now = observation.history[idx, -1]
         speeds = np.hypot(now[:, StateColumn.VX], now[:, StateColumn.VY])
-        # Lane matches of every moving vehicle and cyclist in one batch of GEOS calls.
+        # The moving vehicles and cyclists: started on their lanes.
         kinds = observation.object_types[idx]
         on_lane_kind = (kinds == ObjectType.VEHICLE) | (kinds == ObjectType.CYCLIST)  # np.isin's answer, without its set-up
         on_lanes = (speeds >= PARKED_SPEED_MPS) & on_lane_kind
-        on_lane_kind = on_lane_kind.tolist()  # per agent below (an enum lookup per agent cost more than its test)
-        lane_matches = dict(zip(np.flatnonzero(on_lanes).tolist(), self.context.lane_graph.match_many(
-            now[on_lanes][:, [StateColumn.X, StateColumn.Y]], now[on_lanes, StateColumn.HEADING],
-            max_distance_m=LANE_MATCH_DISTANCE_M))) if on_lanes.any() else {}
         # Yaw rates and motion headings of every agent predicted, in one pass each.
         yaw_rates = _yaw_rates(observation.history[idx], observation.history_valid[idx]).tolist()
         moving_headings = motion_headings(observation.history[idx], observation.history_valid[idx])
@@ -397,8 +481,7 @@ class PhysicsPredictor(Predictor):
         # copied to all K (the same values the K identical samples would get).
         parked = speeds < PARKED_SPEED_MPS
         if parked.any():
-            at = now[parked]
-            out[parked] = _straight(at[:, None, StateColumn.X], at[:, None, StateColumn.Y], at[:, None, StateColumn.HEADING], 0.0)
+            out[parked] = _standing(now[parked])[:, None, None, :]
         straight_rows: list[int] = []
         driven_rows: list[int] = []  # all K samples driven
         top_rows: list[int] = []  # the top-1 sample driven (``top_only``)
@@ -412,13 +495,19 @@ class PhysicsPredictor(Predictor):
         # build (``join_agents_routes_with_bezier``), then each agent's ranking.
         moving = np.flatnonzero(~parked).tolist()
         speed_list, heading_list = speeds.tolist(), now[:, StateColumn.HEADING].tolist()
-        lane_routes: dict[int, _LaneRoutes] = {}
-        for row in moving:
-            if on_lane_kind[row]:
-                routes = self._lane_routes(now[row], speed_list[row], heading_list[row], moving_headings[row],
-                                           lane_matches.get(row))
-                if routes is not None:
-                    lane_routes[row] = routes
+        # Every moving vehicle's and cyclist's best start lane in one batch of GEOS calls, then
+        # all their routes' lane paths in one build (``route_lane_paths_many``).
+        lane_rows = np.flatnonzero(on_lanes).tolist()
+        starts = dict(zip(lane_rows, self.context.lane_graph.best_start_lane_many(
+            now[on_lanes][:, [StateColumn.X, StateColumn.Y]], now[on_lanes, StateColumn.HEADING],
+            [moving_headings[row] for row in lane_rows], max_distance_m=LANE_MATCH_DISTANCE_M))) if lane_rows else {}
+        started = [row for row in lane_rows if starts[row] is not None]
+        kept = route_lane_paths_many(self.context.lane_graph, [
+            (self._start_routes(starts[row], speed_list[row]), starts[row].s_m) for row in started])
+        now_xy = now[:, [StateColumn.X, StateColumn.Y]]
+        lane_routes: dict[int, _LaneRoutes] = {
+            row: self._routes_along_lanes(now_xy[row], starts[row], speed_list[row], row_kept)
+            for row, row_kept in zip(started, kept)}
         to_join = [row for row, routes in lane_routes.items() if routes.join_s_m is not None]
         if to_join:
             joined = join_agents_routes_with_bezier(

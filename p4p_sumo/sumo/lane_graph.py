@@ -222,6 +222,91 @@ class SumoLaneGraph:
         best = scored[0][0]
         return [m for value, _, m in scored if value <= best + EQUALLY_GOOD_M]
 
+    def best_start_lane_many(self, xy: np.ndarray, heading_rad: np.ndarray, motion_heading_rad: list[float | None],
+                             max_distance_m: float = 3.0, max_heading_error_rad: float = np.pi / 3
+                             ) -> list[LaneMatch | None]:
+        """``best_start_lanes(match_many(xy, heading_rad, ...)[i], motion_heading_rad[i])[0]`` of
+        each of ``(n, 2)`` positions (None where no lane matches), to the bit, without making
+        every candidate's ``LaneMatch`` or sorting twice: the physics generator starts each agent
+        on its best start lane alone, and the per-candidate objects, heading lookups and sorts
+        were a sixth of its time on a busy scene. The candidates' headings, errors and scores are
+        the same IEEE operations elementwise (``_lane_headings``; numpy's ``mod`` is Python's
+        float ``%``), and the least (score, lane) is the sorts' first (lane order is lane id
+        order); a point whose scores hold a NaN (no order to sort by) takes the per-match path."""
+        xy = np.asarray(xy, dtype=np.float64).reshape(-1, 2)
+        out: list[LaneMatch | None] = [None] * len(xy)
+        if not len(xy):
+            return out
+        points = shapely.points(xy)
+        which, candidates = self._tree.query(points, predicate="dwithin", distance=max_distance_m)
+        lines = self._line_array[candidates]
+        along = np.zeros(candidates.size)
+        on_line = self._is_line[candidates]
+        along[on_line] = shapely.line_locate_point(lines[on_line], points[which[on_line]])
+        dist = shapely.distance(lines, points[which])
+        lane_heading = self._lane_headings(candidates, along)
+        headings = np.asarray(heading_rad, dtype=np.float64).reshape(-1)
+        motion = np.array([np.nan if m is None else m for m in motion_heading_rad], dtype=np.float64)
+        err = np.abs(np.mod(headings[which] - lane_heading + math.pi, 2.0 * math.pi) - math.pi)
+        keep = err <= max_heading_error_rad
+        value = dist + HEADING_PENALTY_M_PER_RAD * err
+        has_motion = np.array([m is not None for m in motion_heading_rad], dtype=bool)[which]
+        motion_err = np.abs(np.mod(motion[which] - lane_heading + math.pi, 2.0 * math.pi) - math.pi)
+        value = np.where(has_motion, value + HEADING_PENALTY_M_PER_RAD * motion_err, value)
+        all_which, all_candidates, all_along, all_dist = which, candidates, along, dist
+        which, candidates, along, dist, err, value = (a[keep] for a in (which, candidates, along, dist, err, value))
+        order = np.lexsort((candidates, value, which))  # by point, then score, then lane (id order)
+        sorted_which = which[order]
+        first = order[np.flatnonzero(np.concatenate([[True], sorted_which[1:] != sorted_which[:-1]]))] if order.size else order
+        unordered = set(which[np.isnan(value)].tolist())
+        for n, lane, s, d, e in zip(which[first].tolist(), candidates[first].tolist(), along[first].tolist(),
+                                    dist[first].tolist(), err[first].tolist()):
+            if n in unordered:  # the per-match path, candidates in match_many's order
+                mine = all_which == n
+                matches = self._ranked_matches(all_candidates[mine], all_along[mine], all_dist[mine],
+                                               float(headings[n]), max_heading_error_rad)
+                best = self.best_start_lanes(matches, motion_heading_rad[n])
+                out[n] = best[0] if best else None
+            else:
+                out[n] = LaneMatch(lane, s, d, e)
+        return out
+
+    def _lane_headings(self, lanes: np.ndarray, s_m: np.ndarray) -> np.ndarray:
+        """``heading_at(lanes[i], s_m[i])`` of each element, to the bit: ``bisect_right`` on each
+        lane's cumulative lengths as one vectorised bisection over all of them (the same
+        comparisons, so the same segment, NaN included: it runs to the end), then the segment's
+        direction from the same table."""
+        flat_cum, first_cum, num_cum, flat_heading, first_heading, num_heading = self._heading_tables
+        lanes = np.asarray(lanes, dtype=np.int64)
+        s = np.asarray(s_m, dtype=np.float64)
+        lo = first_cum[lanes]
+        hi = lo + num_cum[lanes]
+        base = lo
+        for _ in range(self._heading_bisection_steps):  # enough to close every lane's interval
+            mid = (lo + hi) // 2  # at most hi: the tables end on a spare entry
+            left = s < flat_cum[mid]
+            hi = np.where(left, mid, hi)
+            lo = np.minimum(np.where(left, lo, mid + 1), hi)  # a closed interval stays closed
+        segments = num_heading[lanes]
+        k = np.minimum(np.maximum(lo - base - 1, 0), segments - 1)
+        return np.where(segments > 0, flat_heading[np.maximum(first_heading[lanes] + k, 0)], 0.0)
+
+    @cached_property
+    def _heading_tables(self) -> tuple[np.ndarray, ...]:
+        """Every lane's cumulative lengths and segment directions (``_cum_list``,
+        ``_segment_heading``) concatenated, with each lane's first index and count in them."""
+        num_cum = np.array([len(c) for c in self._cum_list], dtype=np.int64)
+        num_heading = np.array([len(h) for h in self._segment_heading], dtype=np.int64)
+        flat_cum = np.array([v for c in self._cum_list for v in c] + [0.0], dtype=np.float64)
+        flat_heading = np.array([v for h in self._segment_heading for v in h] + [0.0], dtype=np.float64)
+        return (flat_cum, np.cumsum(num_cum) - num_cum, num_cum,
+                flat_heading, np.cumsum(num_heading) - num_heading, num_heading)
+
+    @cached_property
+    def _heading_bisection_steps(self) -> int:
+        """The halvings that close a bisection over the longest lane's cumulative lengths."""
+        return int(max((len(c) for c in self._cum_list), default=0)).bit_length()
+
     # -- routes ------------------------------------------------------------------------------
     def routes_from(self, lane: int, s_m: float, distance_m: float, max_routes: int = 64) -> list[list[int]]:
         """Every lane sequence starting on ``lane`` at ``s_m`` that covers ``distance_m``
@@ -255,28 +340,16 @@ class SumoLaneGraph:
         """``route_polylines``, each with its segment lengths (``hypot`` of consecutive
         differences, all longer than 1e-6 m), or None where a repeated point was dropped from it:
         the predictors' paths along the routes need those lengths and would measure them again."""
-        if not routes:
-            return []
-        lane = routes[0][0]
-        if any(route[0] != lane for route in routes):
-            raise ValueError("route_polylines: the routes must start on one lane")
-        start_s = float(start_s_m)
-        k = bisect.bisect_right(self._cum_list[lane], start_s)
-        if k == len(self.shapes[lane]) or not math.isfinite(start_s):
+        parts = self.route_tails(routes, start_s_m)
+        if parts is None:
             # Past the lane's last vertex (the head is the start point alone), or no arc length:
             # the polylines made whole.
-            k = int(np.searchsorted(self.cum_length[lane], start_s_m, side="right"))
-            head = np.vstack([self.point_at(lane, start_s_m), self.shapes[lane][k:]])
+            k = int(np.searchsorted(self.cum_length[start_lane := routes[0][0]], start_s_m, side="right"))
+            head = np.vstack([self.point_at(start_lane, start_s_m), self.shapes[start_lane][k:]])
             return [self._measured(np.concatenate([head, self._route_rest_after(route, head[-1])])) for route in routes]
-        # point_at(lane, start_s) in plain floats, to the bit (np.interp's own steps)
-        sx, sy = interp_xy_floats(self.shapes[lane], self._cum_list[lane], start_s, k)
-        # The start point's segment, to the lane's vertex k: the same for every route (all of
-        # them start on this lane), so measured once.
-        tx, ty = self.shapes[lane][k].tolist()
-        segment_0 = np.hypot(tx - sx, ty - sy)  # poly[1] - poly[0]'s, as a difference of the rows
+        (sx, sy), segment_0, tails = parts
         out = []
-        for route in routes:
-            poly, segment, _ = self._route_tail(tuple(route), k)
+        for poly, segment in tails:
             poly = poly.copy()
             poly[0] = sx, sy
             if segment is None or not segment_0 > 1e-6:
@@ -286,6 +359,31 @@ class SumoLaneGraph:
                 segment[0] = segment_0
                 out.append((poly, segment))
         return out
+
+    def route_tails(self, routes: list[list[int]], start_s_m: float
+                    ) -> tuple[tuple[float, float], float, list[tuple[np.ndarray, np.ndarray | None]]] | None:
+        """The parts ``measured_route_polylines`` puts together, for callers that put many
+        routes' together at once: the start point ``(x, y)`` (``point_at(lane, start_s_m)``), the
+        length of its segment to the next vertex, and each route's kept polyline and segment
+        lengths (``_route_tail``: read-only, their first row and first length left for the start
+        point's). None where the start is past the first lane's last vertex or not finite (then
+        the polylines are made whole). ``routes``: all start on one lane (or none: ``[]``)."""
+        if not routes:
+            return (0.0, 0.0), 0.0, []
+        lane = routes[0][0]
+        if any(route[0] != lane for route in routes):
+            raise ValueError("route_polylines: the routes must start on one lane")
+        start_s = float(start_s_m)
+        k = bisect.bisect_right(self._cum_list[lane], start_s)
+        if k == len(self.shapes[lane]) or not math.isfinite(start_s):
+            return None
+        # point_at(lane, start_s) in plain floats, to the bit (np.interp's own steps)
+        sx, sy = interp_xy_floats(self.shapes[lane], self._cum_list[lane], start_s, k)
+        # The start point's segment, to the lane's vertex k: the same for every route (all of
+        # them start on this lane), so measured once.
+        tx, ty = self.shapes[lane][k].tolist()
+        segment_0 = float(np.hypot(tx - sx, ty - sy))  # poly[1] - poly[0]'s, as a difference of the rows
+        return (sx, sy), segment_0, [self._route_tail(tuple(route), k)[:2] for route in routes]
 
     def _route_tail(self, route: tuple[int, ...], k: int) -> tuple[np.ndarray, np.ndarray | None, tuple[float, float]]:
         """A route polyline from its first lane's vertex ``k`` on (``k`` < the lane's vertex
