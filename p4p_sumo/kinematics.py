@@ -155,7 +155,20 @@ class Path:
     def _wrapped_headings_by_vertex_count(self) -> np.ndarray:
         """``normalize_angle`` of ``_headings_by_vertex_count`` (elementwise: the same bits for
         the same heading; ``normalize_near_range_angles``, as arctan2's headings are in range),
-        made once per path, not once per trajectory point."""
+        made once per path, not once per trajectory point.
+
+        A ``sub_path`` (``_heading_origin``) takes its entries 2 on from its parent's wrapped
+        table, as ``_headings_by_vertex_count`` does from the unwrapped one (elementwise: the
+        same bits), and wraps only its first segment's heading (``_wrapped_heading``): the
+        planner cuts a fresh sub path each step and wraps its plan's headings, where wrapping
+        the whole table was a fifth of ``trajectory_along``."""
+        origin = self.__dict__.get("_heading_origin")
+        if origin is not None:
+            parent, k = origin
+            table = np.empty(len(self.points) + 1)
+            table[:2] = _wrapped_heading(float(self._first_segment_heading_rad[0]))
+            table[2:] = parent._wrapped_headings_by_vertex_count[k + 1:]
+            return table
         return normalize_near_range_angles(self._headings_by_vertex_count)
 
     @cached_property
@@ -332,6 +345,16 @@ class Path:
         limits[0] = self.speed_limit_at(np.array(start_s_m))
         limits[1:] = self.speed_limit_mps[k:]
         return Path.from_points(points, limits)
+
+
+def _wrapped_heading(heading_rad: float) -> float:
+    """``normalize_near_range_angles`` of one heading, to the bit, in plain floats where it is in
+    range (``heading + pi`` in ``[0, 2 pi)``: the same IEEE sum and difference, no ``mod``);
+    the array function otherwise (NaN, infinities, and pi itself, which wraps to -pi)."""
+    shifted = heading_rad + math.pi
+    if 0.0 <= shifted < 2.0 * math.pi:
+        return shifted - math.pi
+    return float(normalize_near_range_angles(heading_rad)[()])
 
 
 def _arc_lengths(segment_m: np.ndarray) -> np.ndarray:
@@ -727,12 +750,25 @@ class _NominalSteps:
                 return s_parts[0], v_parts[0]
             return np.concatenate(s_parts), np.concatenate(v_parts)
         rest_s, rest_v = [], []
-        for _ in range(steps - done):
-            cur_s, cur_v = self._step(cur_s, cur_v)
+        remaining = steps - done
+        while len(rest_s) < remaining:
+            next_s, next_v = self._step(cur_s, cur_v)
+            if _same_float(next_s, cur_s) and _same_float(next_v, cur_v):
+                # A fixed point (stopped at the path's end): a step is a pure function of the
+                # state, so every later one gives it again (most of a standing agent's loop).
+                rest_s.extend([cur_s] * (remaining - len(rest_s)))
+                rest_v.extend([cur_v] * (remaining - len(rest_v)))
+                break
+            cur_s, cur_v = next_s, next_v
             rest_s.append(cur_s)
             rest_v.append(cur_v)
         return (np.concatenate(s_parts + [np.array(rest_s, dtype=np.float64)]),
                 np.concatenate(v_parts + [np.array(rest_v, dtype=np.float64)]))
+
+
+def _same_float(a: float, b: float) -> bool:
+    """``a`` and ``b`` have the same bits (equal, and zeros of one sign; NaN never)."""
+    return a == b and math.copysign(1.0, a) == math.copysign(1.0, b)
 
 
 def stop_profile(speed_mps: float, stop_s_m: float, limits: AccelerationLimits, steps: int = HORIZON_STEPS, *,
