@@ -207,6 +207,19 @@ def test_arc_lengths_and_the_block_sums_are_cumsum_to_the_bit():
             assert np.add.accumulate(terms).tobytes() == terms.cumsum().tobytes()
 
 
+
+def plain_nominal_loop(v0: float, path: Path, accel: AccelerationLimits, steps: int) -> tuple[np.ndarray, np.ndarray]:
+    """``nominal_profile`` as the plain step loop, every step (``_NominalSteps._step``): the
+    reference its blocks and shortcuts must give to the bit."""
+    loop = kinematics._NominalSteps(v0, path, accel)
+    loop._vertex_list, loop._limit_list = path.s_m.tolist(), path.speed_limit_mps.tolist()
+    cur, s, v = (0.0, loop.v0), [], []
+    for _ in range(steps):
+        cur = loop._step(*cur)
+        s.append(cur[0])
+        v.append(cur[1])
+    return np.array(s, dtype=np.float64), np.array(v, dtype=np.float64)
+
 def test_nominal_profile_is_the_step_loop_to_the_bit():
     """``nominal_profile`` (blocks of running sums; one block's arrays returned as they are)
     against its own plain loop (``_NominalSteps._step`` every step) on paths whose limits change."""
@@ -219,12 +232,6 @@ def test_nominal_profile_is_the_step_loop_to_the_bit():
         v0 = float(rng.choice([0.0, rng.uniform(0.0, 25.0)]))
         for steps in (0, 1, 80):
             s, v = nominal_profile(v0, path, accel, steps)
-            loop = kinematics._NominalSteps(v0, path, accel)
-            loop._vertex_list, loop._limit_list = path.s_m.tolist(), path.speed_limit_mps.tolist()
-            cur, want_s, want_v = (0.0, loop.v0), [], []
-            for _ in range(steps):
-                cur = loop._step(*cur)
-                want_s.append(cur[0])
-                want_v.append(cur[1])
+            want_s, want_v = plain_nominal_loop(v0, path, accel, steps)
             assert s.dtype == np.float64 and s.shape == (steps,) and v.shape == (steps,)
-            assert s.tobytes() == np.array(want_s).tobytes() and v.tobytes() == np.array(want_v).tobytes()
+            assert s.tobytes() == want_s.tobytes() and v.tobytes() == want_v.tobytes()

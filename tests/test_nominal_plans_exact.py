@@ -15,19 +15,7 @@ from p4p_sumo.planner import p4p_planner
 from p4p_sumo.scenario import normalize_angle, normalize_near_range_angles
 from p4p_sumo.simulation.options import RunOptions
 from p4p_sumo.simulation.runner import prepare_scenario, run_prepared
-from tests.test_kinematics_floats import _trajectory_along_as_it_was
-
-
-def _plain_loop(v0: float, path: Path, accel: AccelerationLimits, steps: int) -> tuple[np.ndarray, np.ndarray]:
-    """``nominal_profile`` as the plain step loop, every step (``_NominalSteps._step``)."""
-    loop = kinematics._NominalSteps(v0, path, accel)
-    loop._vertex_list, loop._limit_list = path.s_m.tolist(), path.speed_limit_mps.tolist()
-    cur, s, v = (0.0, loop.v0), [], []
-    for _ in range(steps):
-        cur = loop._step(*cur)
-        s.append(cur[0])
-        v.append(cur[1])
-    return np.array(s, dtype=np.float64), np.array(v, dtype=np.float64)
+from tests.test_kinematics_floats import _trajectory_along_as_it_was, plain_nominal_loop
 
 
 def test_wrapped_heading_is_the_array_wrap_to_the_bit():
@@ -78,7 +66,7 @@ def test_a_sub_paths_wrapped_table_is_the_wrap_of_its_headings():
     assert inherited > 500
 
 
-def test_nominal_profile_at_a_fixed_point_is_the_plain_loop(monkeypatch):
+def test_nominal_profile_at_a_fixed_point_is_theplain_nominal_loop(monkeypatch):
     """Paths that end within the horizon (the loop stops at the end and stays): the same bits as
     the plain loop, with the loop's steps after the fixed point not run."""
     rng = np.random.default_rng(32)
@@ -95,7 +83,7 @@ def test_nominal_profile_at_a_fixed_point_is_the_plain_loop(monkeypatch):
         path = Path.from_points(points, rng.choice([5.0, 8.33, 13.4], n))
         accel = AccelerationLimits(float(rng.choice([0.5, 1.5, 3.0])), float(rng.choice([1.0, 3.0, 0.0])), 8.0, 2.0)
         v0 = float(rng.choice([0.0, -0.0, rng.uniform(0.0, 15.0)]))
-        want = _plain_loop(v0, path, accel, 80)
+        want = plain_nominal_loop(v0, path, accel, 80)
         monkeypatch.setattr(kinematics._NominalSteps, "_step", counted)
         got = nominal_profile(v0, path, accel, 80)
         monkeypatch.setattr(kinematics._NominalSteps, "_step", plain_step)
@@ -112,7 +100,7 @@ def test_a_closed_loop_runs_nominal_plans_are_the_plain_ones(monkeypatch):
 
     def checked_profile(speed_mps, path, limits, steps=kinematics.HORIZON_STEPS):
         got = plain_profile(speed_mps, path, limits, steps)
-        want = _plain_loop(speed_mps, path, limits, steps)
+        want = plain_nominal_loop(speed_mps, path, limits, steps)
         assert got[0].tobytes() == want[0].tobytes() and got[1].tobytes() == want[1].tobytes()
         seen["profiles"] += 1
         return got
