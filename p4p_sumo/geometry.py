@@ -713,12 +713,17 @@ def trajectories_overlap_same_time(
     first = np.full(num_pairs, -1, dtype=np.int64)
     if cand.size:
         ia, ib = fp.ia_of[cand], fp.ib_of[cand]
-        a, b = fp.a[ia], fp.b[ib]  # (n, T, 5) candidates only
+        # One a trajectory (the planner's and the reactive policy's one plan against many): its
+        # rows ``(1, T, ...)`` broadcast against the candidates' instead of copied once per
+        # candidate, and its box rows gathered by step alone: the same values, element for element.
+        one_a = fp.a.shape[0] == 1
+        of_a = slice(0, 1) if one_a else ia
+        a, b = fp.a[of_a], fp.b[ib]  # (n or 1, T, 5), (n, T, 5): candidates only
         a_rows, b_rows = a.reshape(-1, BOX_DIM), b.reshape(-1, BOX_DIM)
-        both = fp.valid_a[ia] & fp.valid_b[ib]
+        both = fp.valid_a[of_a] & fp.valid_b[ib]
         steps = np.arange(num_steps)
         level = fp.at_one_level(ia[:, None], steps, ib[:, None], steps)  # (n, T) or True
-        reach = ra_all[ia] + rb_all[ib]
+        reach = ra_all[of_a] + rb_all[ib]
         dist = np.hypot(b[..., 0] - a[..., 0], b[..., 1] - a[..., 1])
         hits = np.zeros(both.shape, dtype=bool)
 
@@ -731,7 +736,8 @@ def trajectories_overlap_same_time(
         gap_m = dist - reach
         if idx[0].size:
             rows = idx[0] * num_steps + idx[1]  # flat rows: np.take gathers faster than 2-D indexing
-            penetration = _box_sat_penetration_m(np.take(a_rows, rows, axis=0), np.take(b_rows, rows, axis=0), None)
+            penetration = _box_sat_penetration_m(np.take(a_rows, idx[1] if one_a else rows, axis=0),
+                                                 np.take(b_rows, rows, axis=0), None)
             hits[idx] = penetration > tolerance_m  # ``boxes_overlap``
             gap_m[idx] = np.maximum(gap_m[idx], -penetration)
 
@@ -761,7 +767,8 @@ def trajectories_overlap_same_time(
             p, k = np.nonzero(near_iv)
             if p.size:
                 rows = p * num_steps + k
-                hits[p, k] |= swept_boxes_overlap(np.take(a_rows, rows, axis=0), np.take(a_rows, rows + 1, axis=0),
+                rows_a = k if one_a else rows
+                hits[p, k] |= swept_boxes_overlap(np.take(a_rows, rows_a, axis=0), np.take(a_rows, rows_a + 1, axis=0),
                                                   np.take(b_rows, rows, axis=0), np.take(b_rows, rows + 1, axis=0),
                                                   tolerance_m)
 
@@ -1211,7 +1218,11 @@ def _repeats_previous_step(boxes: np.ndarray, valid: np.ndarray, z: np.ndarray |
 
 def _repeats_in_rows(boxes: np.ndarray, valid: np.ndarray, z: np.ndarray | None, rows: np.ndarray) -> np.ndarray:
     """``_repeats_previous_step`` of the trajectories ``rows`` of ``boxes`` ``(N, T, 5)``; False
-    in every other row."""
+    in every other row. ``rows`` sorted and unique (``np.unique``): where they are every row (all
+    the p4p predictor's near samples are candidates), the trajectories are taken as they are,
+    not gathered (a copy of every box): the same values."""
+    if rows.size == valid.shape[0]:  # sorted, unique and as many as the rows: every row
+        return _repeats_previous_step(boxes, valid, z)
     repeats = np.zeros(valid.shape, dtype=bool)
     repeats[rows] = _repeats_previous_step(boxes[rows], valid[rows], None if z is None else z[rows])
     return repeats
@@ -1236,6 +1247,24 @@ def _centre_offsets(frames: _AxisFrames, row_a: np.ndarray, row_b: np.ndarray):
     dx = np.take(frames.bx, row_b) - np.take(frames.ax, row_a)
     dy = np.take(frames.by, row_b) - np.take(frames.ay, row_a)
     return dx, dy, dx * dx + dy * dy
+
+
+def _least_per_key(values: np.ndarray, keys: np.ndarray, size: int) -> np.ndarray:
+    """``(size,)``: the least of ``values`` at each key of ``keys`` (``(n,)`` ints in
+    ``[0, size)``), +inf at a key none has: ``np.minimum.at(np.full(size, inf), keys, values)``
+    to the bit (a minimum is exact whatever the order; NaN wins either way, as in
+    ``np.minimum``), by one sort of the keys and ``np.minimum.reduceat`` over each key's run.
+    The two-round exact tests take each step's nearest step pair here: ``np.minimum.at`` cost
+    ~70 ns an element on their centre distances (0.5 ms a call on the busy scenes); keys that
+    fit 16 bits sort by radix (``kind="stable"``), a fraction of that."""
+    least = np.full(size, np.inf)
+    if keys.size == 0:
+        return least
+    order = np.argsort(keys.astype(np.uint16) if size <= 1 << 16 else keys, kind="stable")
+    sorted_keys = keys[order]
+    starts = np.flatnonzero(np.r_[True, sorted_keys[1:] != sorted_keys[:-1]])
+    least[sorted_keys[starts]] = np.minimum.reduceat(values[order], starts)
+    return least
 
 
 def _exact_hits_past_box_filter(a_rows: np.ndarray, b_rows: np.ndarray, frames: _AxisFrames, row_a: np.ndarray,
@@ -1280,10 +1309,8 @@ def _hits_that_decide(a_rows: np.ndarray, b_rows: np.ndarray, frames: _AxisFrame
     hit = np.zeros(n, dtype=bool)
     dx, dy, gap = _centre_offsets(frames, row_a, row_b)
     key_a, key_b = p * ta + i, p * tb + j
-    nearest_a = np.full(num_pairs * ta, np.inf)
-    nearest_b = np.full(num_pairs * tb, np.inf)
-    np.minimum.at(nearest_a, key_a, gap)
-    np.minimum.at(nearest_b, key_b, gap)
+    nearest_a = _least_per_key(gap, key_a, num_pairs * ta)
+    nearest_b = _least_per_key(gap, key_b, num_pairs * tb)
     first = np.flatnonzero((gap == nearest_a[key_a]) | (gap == nearest_b[key_b]) | np.isnan(gap))
     hit[first] = boxes_overlap(np.take(a_rows, row_a[first], axis=0), np.take(b_rows, row_b[first], axis=0),
                                tolerance_m)
@@ -1636,8 +1663,7 @@ def _last_hits(a_rows: np.ndarray, b_rows: np.ndarray, frames: _AxisFrames, row_
         return last
     dx, dy, gap = _centre_offsets(frames, row_a, row_b)
     key = p * tb + j
-    nearest = np.full(num_pairs * tb, np.inf)
-    np.minimum.at(nearest, key, gap)
+    nearest = _least_per_key(gap, key, num_pairs * tb)
     first = (gap == nearest[key]) | np.isnan(gap)
     tested = np.flatnonzero(first)
     hit = boxes_overlap(np.take(a_rows, row_a[tested], axis=0), np.take(b_rows, row_b[tested], axis=0), tolerance_m)
