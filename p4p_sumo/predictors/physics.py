@@ -238,7 +238,7 @@ def route_lane_paths_many(graph, starts: list[tuple[list[int], float]]) -> list[
             if segment is None or not segment_0 > 1e-6:  # a point to drop: measured on its own
                 poly = tail.copy()
                 poly[0] = sx, sy
-                mine.extend(_measured_lane_paths([route], [graph._measured(poly)]))
+                mine.extend(_measured_lane_paths([route], [graph.measured_polyline(poly)]))
                 continue
             slots.append((len(out), len(mine)))
             mine.append((route, None))

@@ -346,14 +346,14 @@ class SumoLaneGraph:
             # the polylines made whole.
             k = int(np.searchsorted(self.cum_length[start_lane := routes[0][0]], start_s_m, side="right"))
             head = np.vstack([self.point_at(start_lane, start_s_m), self.shapes[start_lane][k:]])
-            return [self._measured(np.concatenate([head, self._route_rest_after(route, head[-1])])) for route in routes]
+            return [self.measured_polyline(np.concatenate([head, self._route_rest_after(route, head[-1])])) for route in routes]
         (sx, sy), segment_0, tails = parts
         out = []
         for poly, segment in tails:
             poly = poly.copy()
             poly[0] = sx, sy
             if segment is None or not segment_0 > 1e-6:
-                out.append(self._measured(poly))
+                out.append(self.measured_polyline(poly))
             else:
                 segment = segment.copy()
                 segment[0] = segment_0
@@ -426,8 +426,10 @@ class SumoLaneGraph:
         return rest
 
     @staticmethod
-    def _measured(poly: np.ndarray) -> tuple[np.ndarray, np.ndarray | None]:
-        """``(poly, its segment lengths)``, or ``(poly less its repeated points, None)``."""
+    def measured_polyline(poly: np.ndarray) -> tuple[np.ndarray, np.ndarray | None]:
+        """``(poly, its segment lengths)``, or ``(poly less its repeated points, None)``: the
+        measuring every route polyline goes through, also for the physics generator's routes
+        that ``route_lane_paths_many`` cannot batch."""
         step = poly[1:] - poly[:-1]
         segment = np.hypot(step[:, 0], step[:, 1])
         long = segment > 1e-6
