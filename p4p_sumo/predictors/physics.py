@@ -22,7 +22,7 @@ import numpy as np
 
 from p4p_sumo.scenario import (STEP_S, ObjectType, StateColumn, normalize_angle, normalize_near_range_angles,
                                wrap_angle)
-from p4p_sumo.kinematics import HEADING_LOOKAHEAD_M, Path, join_agents_routes_with_bezier, join_routes_with_bezier
+from p4p_sumo.kinematics import HEADING_LOOKAHEAD_M, Path, join_agents_routes_with_bezier
 from p4p_sumo.sumo.lane_graph import LaneMatch, motion_headings
 from p4p_sumo.predictors.base import Prediction, PredictionInput, Predictor
 from p4p_sumo.trajectory import HORIZON_STEPS, HORIZON_TIMES_S, NUM_SAMPLES, TRAJ_DIM, TrajColumn
@@ -288,7 +288,7 @@ def _headings_at_many(paths: list[Path], s_m: list[tuple[float, ...]]) -> list[l
     its end, worked out for those segments alone, from their differences in plain floats, with
     one ``arctan2`` for all paths. The ranking asks two headings of each route path of every
     agent, new every step (the start moves), where ``heading_at`` made the path's whole table of
-    segment headings for them (a tenth of ``_vehicle``'s time), and one call per path was most
+    segment headings for them (a tenth of the per-agent route work's time), and one call per path was most
     of the rest."""
     dx: list[float] = []
     dy: list[float] = []
@@ -368,44 +368,10 @@ def _yaw_rates(history: np.ndarray, valid: np.ndarray) -> np.ndarray:
 class PhysicsPredictor(Predictor):
     name = "p4p-norelation"
 
-    # -- per agent type ----------------------------------------------------------------------
-    @staticmethod
-    def _pedestrian(speed: float, heading: float) -> np.ndarray:
-        """``(K, 2)``: the heading (rad) and speed (m/s) of each sample, driven straight on
-        (``_straight``)."""
-        return _pedestrian_samples(np.array([speed]), np.array([heading]))[0]
-
-    def _vehicle(self, state: np.ndarray, speed: float, heading: float, yaw_rate: float,
-                 moving_heading: float | None = None, lane_matches: list | None = None) -> SampleRoutes | None:
-        """The agent's samples as routes driven at constant speeds (``drive_paths`` drives them),
-        or None when it is on no lane. ``lane_matches``: ``graph.match`` of the agent's position and heading within
-        ``LANE_MATCH_DISTANCE_M`` when already made (``match_many`` for all agents at once)."""
-        routes = self._lane_routes(state, speed, heading, moving_heading, lane_matches)
-        if routes is None:
-            return None
-        if routes.join_s_m is not None:
-            routes.paths = join_routes_with_bezier(routes.xy, heading, routes.paths, routes.join_s_m)
-        return self._ranked(routes, speed, heading, yaw_rate)
-
-    def _lane_routes(self, state: np.ndarray, speed: float, heading: float, moving_heading: float | None,
-                     lane_matches: list | None) -> _LaneRoutes | None:
-        """``_vehicle``'s first half: the agent's routes along its lanes, not yet joined from where
-        it is (``_predicted`` joins every agent's at once), or None when it is on no lane."""
-        graph = self.context.lane_graph
-        xy = state[[StateColumn.X, StateColumn.Y]]
-        # The lane that best explains where the agent is, how it points and where it has been
-        # going for the last second: the same start rule as the planner's and the agents'.
-        if lane_matches is None:
-            lane_matches = graph.match(xy, heading, max_distance_m=LANE_MATCH_DISTANCE_M)
-        matches = graph.best_start_lanes(lane_matches, moving_heading)
-        if not matches:
-            return None
-        routes = self._start_routes(matches[0], speed)
-        return self._routes_along_lanes(xy, matches[0], speed, route_lane_paths(graph, routes, matches[0].s_m))
-
+    # -- per agent: the lane routes (``_predicted`` runs these for all agents at once) -------
     def _start_routes(self, start: LaneMatch, speed: float) -> list[list[int]]:
         """The lane chains out of the agent's start lane ``start`` long enough for its horizon
-        and the join ahead (``_lane_routes``)."""
+        and the join ahead."""
         reach_m = speed * HORIZON_STEPS * STEP_S + 5.0
         join_ahead = max(MIN_JOIN_AHEAD_M, speed * JOIN_AHEAD_S)
         return self.context.lane_graph.routes_from(start.lane, start.s_m, reach_m + join_ahead, max_routes=12)
@@ -413,8 +379,9 @@ class PhysicsPredictor(Predictor):
     @staticmethod
     def _routes_along_lanes(xy: np.ndarray, start: LaneMatch, speed: float,
                             kept: list[tuple[list[int], Path]]) -> _LaneRoutes:
-        """``_lane_routes``' answer from the agent's start lane and its kept ``(route, path)``
-        (``route_lane_paths`` of its ``_start_routes``)."""
+        """The agent's routes along its lanes, not yet joined from where it is (``_predicted``
+        joins every agent's at once), from its start lane and its kept ``(route, path)``
+        (``route_lane_paths_many`` of its ``_start_routes``)."""
         lane_paths = [lane_path for _, lane_path in kept]
         join_s = None
         if start.distance_m > 0.2 or start.heading_error_rad > 0.05:  # off the lane centre: joined by a curve
@@ -430,7 +397,7 @@ class PhysicsPredictor(Predictor):
 
     def _ranked(self, routes: _LaneRoutes, speed: float, heading: float, yaw_rate: float,
                 probe_headings: list[list[float]] | None = None) -> SampleRoutes | None:
-        """``_vehicle``'s second half: the agent's (joined) routes ranked, as its samples.
+        """The agent's (joined) routes ranked, as its samples (``drive_paths`` drives them).
         ``probe_headings``: ``_headings_at`` of each path at its ``_ranking_probes`` when
         already made (``_headings_at_many`` for all agents at once)."""
         graph = self.context.lane_graph
